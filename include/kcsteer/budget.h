@@ -1,0 +1,104 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the linear understeer budget — every contribution to the front and rear
+ * cornering compliances Df and Dr, their sums, K = Df - Dr and the 2-DOF metrics
+ * that follow from them.
+ *
+ * D_i is the tangent gradient of the axle's effective slip angle (tyre slip plus
+ * steer generated out of the turn) with lateral acceleration, at a reference
+ * lateral acceleration A (default 0). Rows per axle i, with m_i the axle's share
+ * of the mass, F_i the axle lateral force per unit ay (m_i shifted by the
+ * pneumatic trails), C0 the axle cornering stiffness at static load, Cg = camber
+ * stiffness / cornering stiffness, Kp the roll gradient (docs/budget.md derives
+ * each row):
+ *   tyre                    m_i / C0
+ *   load_transfer           (F_i + Cgam X_i) (1/C(A) - A C'(A)/C(A)^2 - 1/C0)
+ *   roll_steer              eps_i Kp
+ *   roll_camber             Cg Gp_i Kp
+ *   lateral_force_steer     Ey_i m_i / 2             (per wheel: half the axle force)
+ *   lateral_force_camber    Cg Gy_i m_i / 2
+ *   aligning_torque_shift   (F_i - m_i) c_i          (c_i: all force compliances of the axle)
+ *   aligning_torque_steer   En_i p_i m_i / 2
+ *   aligning_torque_camber  Cg Gn_i p_i m_i / 2
+ *   steering_compliance     m_f (p_f + t_c) / K_ss   (front; K_ss with assist at A)
+ * The rows sum exactly to D_i; K = Df - Dr.
+ */
+#ifndef KCSTEER_BUDGET_H
+#define KCSTEER_BUDGET_H
+
+#include "bicycle.h"
+#include "common.h"
+#include "design.h"
+#include "error.h"
+
+/** The budget rows, in DESIGN.md order. */
+typedef enum kcs_budget_row {
+    KCS_ROW_TYRE = 0,
+    KCS_ROW_LOAD_TRANSFER,
+    KCS_ROW_ROLL_STEER,
+    KCS_ROW_ROLL_CAMBER,
+    KCS_ROW_LATERAL_FORCE_STEER,
+    KCS_ROW_LATERAL_FORCE_CAMBER,
+    KCS_ROW_ALIGNING_TORQUE_SHIFT,
+    KCS_ROW_ALIGNING_TORQUE_STEER,
+    KCS_ROW_ALIGNING_TORQUE_CAMBER,
+    KCS_ROW_STEERING_COMPLIANCE,
+    KCS_ROW_COUNT
+} kcs_budget_row;
+
+/** Row name as used in JSON ("lateral_force_steer"); static storage. */
+KCS_API const char *kcs_budget_row_name(kcs_budget_row row);
+
+/** Derived properties of one axle at the reference lateral acceleration. */
+typedef struct kcs_axle_props {
+    double mass_kg;                        ///< m_i: static axle load / g
+    double lateral_force_per_ay_kg;        ///< F_i: axle lateral force per unit ay (N per m/s^2)
+    double cornering_stiffness_n_per_rad;  ///< C0, both tyres, static load
+    double cornering_stiffness_ref_n_per_rad; ///< C(A), with load transfer at the reference ay
+    double camber_stiffness_n_per_rad;     ///< both tyres
+    double camber_ratio;                   ///< Cg = camber / cornering stiffness at static load
+    double load_transfer_n_per_mps2;       ///< per-wheel vertical load change per unit ay
+    double effective_stiffness_n_per_rad;  ///< C_eff = m_i / D_i
+} kcs_axle_props;
+
+/** The budget and its 2-DOF consequences. Angles in rad, SI throughout. */
+typedef struct kcs_budget {
+    double reference_ay_mps2;
+    double front[KCS_ROW_COUNT];           ///< rows of Df, rad/(m/s^2)
+    double rear[KCS_ROW_COUNT];            ///< rows of Dr, rad/(m/s^2)
+    int steering_compliance_skipped;       ///< 1 when K&C steer already includes it
+    double df_rad_per_mps2;
+    double dr_rad_per_mps2;
+    double k_rad_per_mps2;                 ///< K = Df - Dr
+    double roll_gradient_rad_per_mps2;     ///< used (given or derived), 0 if unknown
+    double steering_stiffness_nm_per_rad;  ///< K_ss at the reference ay; 0 = rigid
+    double torsion_bar_torque_nm;          ///< at the reference ay (0 without a torsion bar)
+    kcs_axle_props front_axle, rear_axle;
+    double stability_margin_nm_per_rad;    ///< b Cr_eff - a Cf_eff
+    double static_margin;                  ///< (b Cr - a Cf)/(L (Cf + Cr)), effective stiffnesses
+    double neutral_steer_point_m;          ///< distance of the NSP behind the front axle
+    double characteristic_speed_mps;       ///< sqrt(L/K) when K > 0, else NaN
+    double critical_speed_mps;             ///< sqrt(-L/K) when K < 0, else NaN
+} kcs_budget;
+
+/**
+ * Compute the budget of @p v at the reference lateral acceleration @p ay_mps2 (>= 0).
+ * Allocates nothing.
+ *
+ * @return KCS_OK; KCS_EINVAL (negative ay); KCS_ERANGE when the model leaves its
+ *         domain at that ay (an inner wheel unloaded, a non-positive stiffness or
+ *         compliance)
+ */
+KCS_API int kcs_budget_compute(kcs_budget *out, const kcs_vehicle *v, double ay_mps2,
+                               kcs_error *err);
+
+/** The 2-DOF model with the budget's effective axle stiffnesses C_eff = m_i / D_i. */
+KCS_API void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget *b);
+
+/**
+ * The roll gradient of @p v (rad per m/s^2): given, or derived with the gravity term
+ * Kp = m h1 / (Kphi_f + Kphi_r - m g h1); 0 when neither is possible.
+ */
+KCS_API double kcs_vehicle_roll_gradient(const kcs_vehicle *v);
+
+#endif /* KCSTEER_BUDGET_H */

@@ -1,0 +1,155 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: vehicle designs — the physical model (kcs_vehicle, SI units) and the
+ * YAML design files it is loaded from (kcs_design).
+ *
+ * Sign conventions (docs/conventions.md): steer coefficients are positive when the
+ * axle steers OUT OF THE TURN; camber coefficients are relative to the ground and
+ * positive when the wheel leans toward the outside of the turn; lateral-force and
+ * aligning-torque compliances are per wheel, parallel load case (the force or moment
+ * at each wheel per g is half the axle's). Angles are radians internally.
+ */
+#ifndef KCSTEER_DESIGN_H
+#define KCSTEER_DESIGN_H
+
+#include <stddef.h>
+
+#include "common.h"
+#include "curve.h"
+#include "error.h"
+
+/** How an axle's cornering stiffness is given. */
+typedef enum kcs_stiffness_model {
+    KCS_STIFFNESS_AXLE = 0,     ///< axle_cornering_stiffness (both tyres), load independent
+    KCS_STIFFNESS_TYRE = 1,     ///< per tyre value, load independent
+    KCS_STIFFNESS_COEFF = 2,    ///< per tyre C = c1 Fz + c2 Fz^2 (c2 = 0: cornering coefficient)
+} kcs_stiffness_model;
+
+/** How a tyre's camber stiffness is given. */
+typedef enum kcs_camber_model {
+    KCS_CAMBER_NONE = 0,        ///< no camber thrust
+    KCS_CAMBER_TYRE = 1,        ///< per tyre value, N/rad
+    KCS_CAMBER_COEFF = 2,       ///< per tyre C_gamma = k Fz, k in 1/rad
+} kcs_camber_model;
+
+/** One axle: tyres, geometry and K&C gradients. */
+typedef struct kcs_axle {
+    double track_m;                        ///< 0 = not given
+    double roll_centre_height_m;           ///< may be negative (below ground)
+    double roll_stiffness_nm_per_rad;      ///< suspension roll stiffness; 0 = not given
+    kcs_stiffness_model stiffness_model;
+    double axle_cornering_stiffness_n_per_rad; ///< KCS_STIFFNESS_AXLE
+    double tyre_cornering_stiffness_n_per_rad; ///< KCS_STIFFNESS_TYRE
+    double cornering_c1_per_rad;           ///< KCS_STIFFNESS_COEFF: N/rad per N of load
+    double cornering_c2_per_rad_n;         ///< KCS_STIFFNESS_COEFF: <= 0
+    kcs_camber_model camber_model;
+    double camber_stiffness_n_per_rad;     ///< KCS_CAMBER_TYRE
+    double camber_coefficient_per_rad;     ///< KCS_CAMBER_COEFF
+    double pneumatic_trail_m;              ///< tyre force acts this far behind the contact centre
+    double roll_steer;                     ///< rad of axle steer out of the turn per rad of roll
+    double roll_camber;                    ///< rad of camber (ground, leaning out) per rad of roll
+    double lateral_force_steer_rad_per_n;  ///< per wheel, parallel; out of the turn
+    double lateral_force_camber_rad_per_n; ///< per wheel, parallel; leaning out
+    double aligning_torque_steer_rad_per_nm;  ///< per wheel; out of the turn per N*m of Mz
+    double aligning_torque_camber_rad_per_nm; ///< per wheel
+} kcs_axle;
+
+/** The steering system (front axle steers). */
+typedef struct kcs_steering {
+    double ratio;                          ///< steering-wheel angle per road-wheel angle; 0 = not given
+    double caster_trail_m;                 ///< mechanical trail at the ground
+    double stiffness_nm_per_rad;           ///< kingpin moment (both wheels) per rad of road-wheel
+                                           ///< steer, steering wheel held; 0 = derive or rigid
+    double torsion_bar_stiffness_nm_per_rad; ///< 0 = not given
+    double rack_gain_m_per_rad;            ///< rack travel per rad of pinion (c-factor / 2 pi); 0 = not given
+    double rack_piston_area_m2;            ///< 0 = no hydraulic assist
+    kcs_curve valve_curve;                 ///< assist pressure (Pa) vs torsion-bar torque (N*m)
+    int kc_includes_steering_compliance;   ///< 1: K&C steer was measured with the wheel held
+} kcs_steering;
+
+/** Roll behaviour of the whole vehicle. */
+typedef struct kcs_roll {
+    double gradient_rad_per_mps2;          ///< roll angle per lateral acceleration; < 0 = derive
+    double stiffness_distribution_front;   ///< front share of roll stiffness, 0..1; < 0 = derive
+} kcs_roll;
+
+/** The physical model of a vehicle, SI units, angles in radians. */
+typedef struct kcs_vehicle {
+    double mass_kg;
+    double yaw_inertia_kgm2;
+    double a_m;                            ///< CG to front axle
+    double b_m;                            ///< CG to rear axle
+    double cg_height_m;                    ///< 0 = not given
+    kcs_axle front;
+    kcs_axle rear;
+    kcs_roll roll;
+    kcs_steering steering;
+} kcs_vehicle;
+
+/** A loaded design file: name, model and where every value came from. Opaque. */
+typedef struct kcs_design kcs_design;
+
+/**
+ * Load and validate a design file.
+ *
+ * Every schema and range problem is added to @p diags (up to KCS_DIAG_MAX); a YAML
+ * syntax error ends the parse and is the only finding.
+ *
+ * @param[out] out   the design, or NULL on failure; free with kcs_design_free()
+ * @param[in]  path  file to read (copied)
+ * @param[out] diags findings, optional
+ * @return KCS_OK; KCS_EIO (cannot read), KCS_ESYNTAX, KCS_ESCHEMA, KCS_ERANGE (the
+ *         first finding's code), KCS_ENOMEM
+ */
+KCS_API int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diags);
+
+/**
+ * As kcs_design_load_file() for a memory buffer; @p name is used in locations.
+ */
+KCS_API int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *name,
+                             kcs_diag_list *diags);
+
+/** Release a design; NULL is a no-op. */
+KCS_API void kcs_design_free(kcs_design *d);
+
+/** The model. Owned by @p d; valid until kcs_design_free(). */
+KCS_API const kcs_vehicle *kcs_design_vehicle(const kcs_design *d);
+
+/** The design's `name:` (or the file name). Owned by @p d. */
+KCS_API const char *kcs_design_name(const kcs_design *d);
+
+/** The path the design was loaded from. Owned by @p d. */
+KCS_API const char *kcs_design_path(const kcs_design *d);
+
+/**
+ * Check a model against the physical ranges and cross-field rules of
+ * docs/design-format.md (the loader calls this). Findings carry no location.
+ *
+ * @return KCS_OK or the first finding's code
+ */
+KCS_API int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags);
+
+/** Wheelbase a + b, m. */
+KCS_API double kcs_vehicle_wheelbase(const kcs_vehicle *v);
+
+/** Description of one numeric design field, for documentation and addressing. */
+typedef struct kcs_field_info {
+    const char *path;          ///< "front.roll_steer"
+    const char *default_unit;  ///< unit of a bare number ("deg/kN"); "" if dimensionless
+    const char *si_unit;       ///< the SI unit stored in kcs_vehicle
+    const char *range;         ///< valid range in words ("> 0", "0 to 1")
+    const char *default_value; ///< "required", "0", or a rule
+    const char *doc;           ///< meaning and sign convention
+} kcs_field_info;
+
+/** Number of documented design fields. */
+KCS_API size_t kcs_design_field_count(void);
+
+/**
+ * Describe field @p i (< kcs_design_field_count()); the strings are static.
+ *
+ * @return KCS_OK, or KCS_EINVAL when @p i is out of range
+ */
+KCS_API int kcs_design_field(kcs_field_info *out, size_t i);
+
+#endif /* KCSTEER_DESIGN_H */

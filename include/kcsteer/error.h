@@ -1,0 +1,82 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer: status codes, error records with source locations, diagnostic lists. */
+#ifndef KCSTEER_ERROR_H
+#define KCSTEER_ERROR_H
+
+#include <stddef.h>
+
+#include "common.h"
+
+/** Status of every fallible kcsteer function: 0 on success, negative on failure. */
+typedef enum kcs_status {
+    KCS_OK = 0,
+    KCS_ERROR = -1,        /**< generic; details in the kcs_error */
+    KCS_ENOMEM = -2,       /**< allocation failed */
+    KCS_EIO = -3,          /**< a file cannot be opened, read or written */
+    KCS_ESYNTAX = -4,      /**< YAML is not well-formed */
+    KCS_ESCHEMA = -5,      /**< well-formed YAML of the wrong shape: keys, types, units */
+    KCS_ERANGE = -6,       /**< a value outside its physical range */
+    KCS_ENUMERIC = -7,     /**< a numerical method failed or produced a non-finite value */
+    KCS_ENOCONVERGE = -8,  /**< an iteration stopped without meeting its tolerance */
+    KCS_EINFEASIBLE = -9,  /**< the problem has no solution */
+    KCS_EINVAL = -10,      /**< the caller passed an invalid argument (a programming error) */
+} kcs_status;
+
+/** A position in an input file; line and column are 1-based, 0 means "unknown". */
+typedef struct kcs_srcloc {
+    const char *file; /**< borrowed: owned by the design or by the caller */
+    size_t line;
+    size_t column;
+} kcs_srcloc;
+
+/** One finding: a status, a one-line message and where it happened. */
+typedef struct kcs_error {
+    int code;               /**< a kcs_status */
+    char message[256];      /**< lower-case start, no final period */
+    kcs_srcloc where;       /**< the offending node, or line 0 when there is none */
+    char note[160];         /**< optional second line ("in mapping 'front' started here") */
+    kcs_srcloc note_where;  /**< location of the note */
+    int backend_status;     /**< raw GSL status when one is involved, else 0 */
+} kcs_error;
+
+/** Maximum findings a kcs_diag_list keeps; later ones are counted in `dropped`. */
+#define KCS_DIAG_MAX 50
+
+/** A caller-owned list of findings, filled by the loaders and validators. */
+typedef struct kcs_diag_list {
+    size_t count;                  /**< findings stored in items[] */
+    size_t dropped;                /**< findings beyond KCS_DIAG_MAX, not stored */
+    kcs_error items[KCS_DIAG_MAX];
+} kcs_diag_list;
+
+/** Reset @p list to empty. Owns nothing, so there is no dispose. */
+KCS_API void kcs_diag_init(kcs_diag_list *list);
+
+/**
+ * The static English name of a status ("YAML syntax error", ...).
+ *
+ * @param[in] status a kcs_status value
+ * @return a string owned by the library; never NULL
+ */
+KCS_API const char *kcs_strerror(int status);
+
+/**
+ * Format @p err as GNU diagnostics: `file:line:column: error: message`, followed by
+ * `file:line:column: note: ...` when a note is present. Without a location the
+ * prefix is `file: ` or nothing.
+ *
+ * @param[in]  err  the finding
+ * @param[out] buf  destination, always NUL-terminated when @p size > 0
+ * @param[in]  size bytes available in @p buf
+ * @return the length the full text needs (like snprintf)
+ */
+KCS_API int kcs_error_format(const kcs_error *err, char *buf, size_t size);
+
+/**
+ * Make GSL report errors by status instead of calling abort(). GSL's handler is
+ * process-global, so the library never changes it itself: an application calls this
+ * (or installs its own handler) once at start-up.
+ */
+KCS_API void kcs_gsl_handler_install(void);
+
+#endif /* KCSTEER_ERROR_H */

@@ -1,0 +1,15 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer: the umbrella header — includes the whole public API. */
+#ifndef KCSTEER_KCSTEER_H
+#define KCSTEER_KCSTEER_H
+
+#include "common.h"
+#include "error.h"
+#include "units.h"
+#include "curve.h"
+#include "design.h"
+#include "bicycle.h"
+#include "budget.h"
+#include "solve.h"
+
+#endif

@@ -1,0 +1,193 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer command line: option values with units, design loading and diagnostics. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+void cli_usage_error(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "kcsteer %s: ", cmd);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, "\nTry 'kcsteer %s --help'.\n", cmd);
+    va_end(ap);
+}
+
+int cli_parse_format(out_format *out, const char *arg, int allow_md)
+{
+    if (strcmp(arg, "text") == 0)
+        *out = FMT_TEXT;
+    else if (strcmp(arg, "json") == 0)
+        *out = FMT_JSON;
+    else if (strcmp(arg, "csv") == 0)
+        *out = FMT_CSV;
+    else if (allow_md && strcmp(arg, "md") == 0)
+        *out = FMT_MD;
+    else
+        return -1;
+    return 0;
+}
+
+int cli_parse_quantity(double *out, const char *opt, const char *arg, const char *default_unit)
+{
+    kcs_error e;
+    if (kcs_quantity_parse_as(out, arg, default_unit, NULL, &e) != KCS_OK) {
+        fprintf(stderr, "kcsteer: %s: %s\n", opt, e.message);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
+                   const char *default_unit)
+{
+    char *copy = strdup(arg);
+    if (!copy)
+        return -1;
+    *n = 0;
+    int rc = 0;
+    char *save = NULL;
+    for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        if (*n >= cap) {
+            fprintf(stderr, "kcsteer: %s: at most %zu values\n", opt, cap);
+            rc = -1;
+            break;
+        }
+        if (cli_parse_quantity(&out[*n], opt, tok, default_unit)) {
+            rc = -1;
+            break;
+        }
+        (*n)++;
+    }
+    if (!rc && *n == 0) {
+        fprintf(stderr, "kcsteer: %s: expected a comma-separated list\n", opt);
+        rc = -1;
+    }
+    free(copy);
+    return rc;
+}
+
+void cli_print_error(const kcs_error *e)
+{
+    char buf[1400];
+    kcs_error_format(e, buf, sizeof buf);
+    fprintf(stderr, "%s\n", buf);
+}
+
+int cli_exit_for(int status)
+{
+    switch (status) {
+    case KCS_OK: return EXIT_OK;
+    case KCS_ESYNTAX:
+    case KCS_ESCHEMA:
+    case KCS_ERANGE: return EXIT_INPUT;
+    case KCS_EIO: return EXIT_IO;
+    case KCS_ENUMERIC:
+    case KCS_ENOCONVERGE:
+    case KCS_EINFEASIBLE: return EXIT_COMPUTE;
+    default: return EXIT_INTERNAL;
+    }
+}
+
+kcs_design *cli_load_design(const char *path)
+{
+    static kcs_diag_list diags; /* ~30 kB: keep it off the stack */
+    kcs_diag_init(&diags);
+    kcs_design *d = NULL;
+    int rc = kcs_design_load_file(&d, path, &diags);
+    for (size_t i = 0; i < diags.count; i++)
+        cli_print_error(&diags.items[i]);
+    if (diags.dropped)
+        fprintf(stderr, "%s: note: %zu more problems not shown\n", path, diags.dropped);
+    if (rc != KCS_OK) {
+        kcs_design_free(d);
+        return NULL;
+    }
+    return d;
+}
+
+int opt_is_help(const char *arg)
+{
+    return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
+}
+
+int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    if (strncmp(a, name, n) != 0)
+        return 0;
+    if (a[n] == '=') {
+        *val = a + n + 1;
+        return 1;
+    }
+    if (a[n] != '\0')
+        return 0;
+    if (*i + 1 >= argc) {
+        cli_usage_error(cmd, "option '%s' needs a value", name);
+        return -1;
+    }
+    *val = argv[++*i];
+    return 1;
+}
+
+int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd,
+                  const char *help)
+{
+    const char *val;
+    int m;
+    if (opt_is_help(argv[*i])) {
+        fputs(help, stdout);
+        return 2;
+    }
+    if ((m = opt_value(argc, argv, i, "--format", &val, cmd)) != 0) {
+        if (m < 0)
+            return -1;
+        if (cli_parse_format(&c->format, val, 0)) {
+            cli_usage_error(cmd, "unknown format '%s' (text, json or csv)", val);
+            return -1;
+        }
+        return 1;
+    }
+    if ((m = opt_value(argc, argv, i, "--output", &val, cmd)) != 0 ||
+        (m = opt_value(argc, argv, i, "-o", &val, cmd)) != 0) {
+        if (m < 0)
+            return -1;
+        c->output = val;
+        return 1;
+    }
+    if (argv[*i][0] == '-' && argv[*i][1] != '\0')
+        return 0;
+    if (c->file) {
+        cli_usage_error(cmd, "unexpected argument '%s' (one design file only)", argv[*i]);
+        return -1;
+    }
+    c->file = argv[*i];
+    return 1;
+}
+
+int common_finish(const common_opts *c, const char *cmd)
+{
+    if (!c->file) {
+        cli_usage_error(cmd, "missing design file");
+        return -1;
+    }
+    return 0;
+}
+
+int cli_bicycle(kcs_bicycle *out, kcs_budget *budget, const kcs_design *d, const char *file)
+{
+    kcs_error e;
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    if (kcs_budget_compute(budget, v, 0.0, &e) != KCS_OK) {
+        e.where.file = file;
+        cli_print_error(&e);
+        return -1;
+    }
+    kcs_budget_bicycle(out, v, budget);
+    return 0;
+}

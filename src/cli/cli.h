@@ -1,0 +1,116 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer command line: shared declarations of the subcommands, options and writers. */
+#ifndef KCS_CLI_H
+#define KCS_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include <kcsteer/kcsteer.h>
+
+/** Exit statuses (README "Exit status"). */
+enum {
+    EXIT_OK = 0,
+    EXIT_INPUT = 1,    ///< design or input invalid; diagnostics printed
+    EXIT_USAGE = 2,    ///< bad command-line arguments
+    EXIT_COMPUTE = 3,  ///< computation failed (no solution, no convergence, numerical failure)
+    EXIT_IO = 4,       ///< an output could not be written
+    EXIT_INTERNAL = 70,
+};
+
+typedef enum out_format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_MD } out_format;
+
+/** Options common to the analysis commands. */
+typedef struct common_opts {
+    out_format format;
+    const char *output;   ///< -o FILE, or NULL for stdout
+    const char *file;     ///< the design
+} common_opts;
+
+/* args.c */
+/** Parse "text|json|csv" (and "md" where @p allow_md); prints a usage error. */
+int cli_parse_format(out_format *out, const char *arg, int allow_md);
+/** Parse a quantity with a default unit, checked by dimension; prints a usage error. */
+int cli_parse_quantity(double *out, const char *opt, const char *arg, const char *default_unit);
+/** Parse a comma-separated list of quantities. */
+int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
+                   const char *default_unit);
+void cli_usage_error(const char *cmd, const char *fmt, ...);
+/** Load a design, printing every diagnostic to stderr; NULL on failure. */
+kcs_design *cli_load_design(const char *path);
+/** Print one kcs_error to stderr in GNU format. */
+void cli_print_error(const kcs_error *e);
+/** Exit status for a library status code. */
+int cli_exit_for(int status);
+
+/* output.c: output to stdout or atomically to a file (temporary file, then rename). */
+typedef struct out_stream {
+    FILE *f;
+    char *path;
+    char *tmp;
+} out_stream;
+int out_open(out_stream *o, const char *path);
+/** Finish: flush, and rename into place when writing to a file. Returns an exit status. */
+int out_close(out_stream *o, int ok);
+
+/* A small JSON writer. */
+typedef struct json {
+    FILE *f;
+    int depth;
+    int first[32];
+    int after_key;
+} json;
+void json_init(json *j, FILE *f);
+void json_begin_object(json *j);
+void json_end_object(json *j);
+void json_begin_array(json *j);
+void json_end_array(json *j);
+void json_key(json *j, const char *key);
+void json_num(json *j, double v);      ///< null when not finite
+void json_int(json *j, long v);
+void json_str(json *j, const char *s);
+void json_bool(json *j, int v);
+void json_null(json *j);
+void json_kv_num(json *j, const char *key, double v);
+void json_kv_str(json *j, const char *key, const char *s);
+void json_finish(json *j);
+/** CSV field quoting. */
+void csv_str(FILE *f, const char *s);
+/** A number for CSV: %.12g, empty when not finite. */
+void csv_num(FILE *f, double v);
+
+/* Subcommands. */
+int cmd_check(int argc, char **argv);
+int cmd_budget(int argc, char **argv);
+int cmd_trim(int argc, char **argv);
+int cmd_dynamics(int argc, char **argv);
+int cmd_response(int argc, char **argv);
+int cmd_schema(int argc, char **argv);
+
+#define RAD2DEG KCS_DEG_PER_RAD
+#define MPS2_PER_G KCS_G_MPS2
+/** rad/(m/s^2) -> deg/g */
+#define DEG_PER_G(x) ((x) * KCS_DEG_PER_RAD * KCS_G_MPS2)
+
+#endif
+
+/**
+ * Match option @p name at argv[*i] as "--name VALUE" or "--name=VALUE"; on a match
+ * set *val (advancing *i past a separate value) and return 1; return -1 when the
+ * value is missing (usage error printed), 0 when argv[*i] is another option.
+ */
+int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd);
+/** 1 if argv[i] is --help or -h. */
+int opt_is_help(const char *arg);
+/**
+ * Handle the options every analysis command shares (--format, -o/--output, --help)
+ * and the positional design file. Returns 1 when argv[*i] was consumed, 0 when it is
+ * not a common option, -1 on a usage error, 2 when help was printed.
+ */
+int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd,
+                  const char *help);
+/** Check that the design file was given. */
+int common_finish(const common_opts *c, const char *cmd);
+/** The 2-DOF model of a design (effective stiffnesses of the 0 g budget). Prints errors. */
+int cli_bicycle(kcs_bicycle *out, kcs_budget *budget, const kcs_design *d, const char *file);
+/** Parse the common options for a command with its own options handled by @p own. */

@@ -1,0 +1,227 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer budget: the understeer budget with its reconciliation against a numerical solve. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: kcsteer budget FILE [--ay G] [--format text|json|csv] [-o FILE]\n"
+    "\n"
+    "Every contribution to the front and rear cornering compliances Df and Dr (deg/g),\n"
+    "their sums and the understeer gradient K = Df - Dr, as tangent gradients at a\n"
+    "reference lateral acceleration (default 0 g; the load_transfer row is zero there\n"
+    "and grows with ay). Also the stability and static margins, the neutral steer point,\n"
+    "the effective axle cornering stiffnesses, and the characteristic speed (K > 0) or\n"
+    "critical speed (K < 0).\n"
+    "\n"
+    "Sign convention: steer OUT OF THE TURN is positive on both axles, so a positive\n"
+    "rear entry is an oversteer effect and a negative rear entry adds understeer.\n"
+    "\n"
+    "Reconciliation: K is recomputed from a numerical steady-state solve of the same\n"
+    "model on a 100 m constant radius (slope of steer against ay); the relative residual\n"
+    "is printed with the budget.\n"
+    "\n"
+    "Options:\n"
+    "  --ay G        reference lateral acceleration, g by default (0.3, 2.9m/s^2)\n"
+    "  --format F    text (default), json or csv\n"
+    "  -o FILE       write to FILE (atomically) instead of standard output\n";
+
+#define RECONCILE_RADIUS_M 100.0
+
+static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const kcs_reconcile *rc)
+{
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    fprintf(f, "Understeer budget: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
+    fprintf(f, "Reference lateral acceleration: %.3f g (tangent gradients)\n",
+            b->reference_ay_mps2 / MPS2_PER_G);
+    fprintf(f, "Convention: K > 0 understeer; steer out of the turn is positive on both axles\n"
+               "(a positive rear entry is an oversteer effect, a negative one adds understeer).\n\n");
+    fprintf(f, "%-24s %12s %12s %14s\n", "contribution", "front deg/g", "rear deg/g", "K share deg/g");
+    for (int r = 0; r < KCS_ROW_COUNT; r++) {
+        if (r == KCS_ROW_STEERING_COMPLIANCE && b->steering_compliance_skipped) {
+            fprintf(f, "%-24s %12s %12s %14s\n", kcs_budget_row_name((kcs_budget_row)r),
+                    "(in K&C)", "-", "-");
+            continue;
+        }
+        double fr = DEG_PER_G(b->front[r]), rr = DEG_PER_G(b->rear[r]);
+        fprintf(f, "%-24s %12.4f %12.4f %14.4f\n", kcs_budget_row_name((kcs_budget_row)r), fr, rr,
+                fr - rr);
+    }
+    fprintf(f, "%-24s %12.4f %12.4f %14.4f\n\n", "total (Df, Dr, K)", DEG_PER_G(b->df_rad_per_mps2),
+            DEG_PER_G(b->dr_rad_per_mps2), DEG_PER_G(b->k_rad_per_mps2));
+    double L = kcs_vehicle_wheelbase(v);
+    fprintf(f, "understeer gradient K        %.4f deg/g = %.6e rad/(m/s^2)\n",
+            DEG_PER_G(b->k_rad_per_mps2), b->k_rad_per_mps2);
+    fprintf(f, "stability margin b Cr - a Cf %.3f kN*m/rad\n", b->stability_margin_nm_per_rad / 1e3);
+    fprintf(f, "static margin                %.4f (neutral steer point %.3f m behind the front "
+               "axle, %.3f m behind the CG)\n",
+            b->static_margin, b->neutral_steer_point_m, b->neutral_steer_point_m - v->a_m);
+    fprintf(f, "effective cornering stiffness front %.2f kN/rad, rear %.2f kN/rad\n",
+            b->front_axle.effective_stiffness_n_per_rad / 1e3,
+            b->rear_axle.effective_stiffness_n_per_rad / 1e3);
+    if (isfinite(b->characteristic_speed_mps))
+        fprintf(f, "characteristic speed         %.2f m/s (%.1f km/h)\n", b->characteristic_speed_mps,
+                b->characteristic_speed_mps * 3.6);
+    else if (isfinite(b->critical_speed_mps))
+        fprintf(f, "critical speed               %.2f m/s (%.1f km/h): oversteer, unstable above\n",
+                b->critical_speed_mps, b->critical_speed_mps * 3.6);
+    else
+        fprintf(f, "neutral steer: no characteristic or critical speed\n");
+    (void)L;
+    fprintf(f, "roll gradient                %.3f deg/g\n", DEG_PER_G(b->roll_gradient_rad_per_mps2));
+    fprintf(f, "reconciliation               K = %.6f deg/g from a numerical steady-state solve\n"
+               "                             (constant radius %.0f m); residual %.2e relative to "
+               "max(Df, Dr)\n",
+            DEG_PER_G(rc->k_numeric_rad_per_mps2), rc->radius_m, rc->residual);
+}
+
+static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const kcs_reconcile *rc)
+{
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    json j;
+    json_init(&j, f);
+    json_begin_object(&j);
+    json_kv_str(&j, "design", kcs_design_name(d));
+    json_kv_str(&j, "file", kcs_design_path(d));
+    json_kv_num(&j, "reference_ay_g", b->reference_ay_mps2 / MPS2_PER_G);
+    json_kv_num(&j, "K_deg_per_g", DEG_PER_G(b->k_rad_per_mps2));
+    json_kv_num(&j, "K_rad_per_mps2", b->k_rad_per_mps2);
+    json_kv_num(&j, "Df_deg_per_g", DEG_PER_G(b->df_rad_per_mps2));
+    json_kv_num(&j, "Dr_deg_per_g", DEG_PER_G(b->dr_rad_per_mps2));
+    json_kv_num(&j, "characteristic_speed_mps", b->characteristic_speed_mps);
+    json_kv_num(&j, "critical_speed_mps", b->critical_speed_mps);
+    json_kv_num(&j, "static_margin", b->static_margin);
+    json_kv_num(&j, "stability_margin_Nm_per_rad", b->stability_margin_nm_per_rad);
+    json_kv_num(&j, "neutral_steer_point_behind_front_axle_m", b->neutral_steer_point_m);
+    json_kv_num(&j, "neutral_steer_point_behind_cg_m", b->neutral_steer_point_m - v->a_m);
+    json_kv_num(&j, "front_effective_cornering_stiffness_N_per_rad",
+                b->front_axle.effective_stiffness_n_per_rad);
+    json_kv_num(&j, "rear_effective_cornering_stiffness_N_per_rad",
+                b->rear_axle.effective_stiffness_n_per_rad);
+    json_kv_num(&j, "roll_gradient_deg_per_g", DEG_PER_G(b->roll_gradient_rad_per_mps2));
+    json_kv_num(&j, "steering_stiffness_Nm_per_rad", b->steering_stiffness_nm_per_rad);
+    json_key(&j, "steering_compliance_in_kc");
+    json_bool(&j, b->steering_compliance_skipped);
+    json_key(&j, "terms");
+    json_begin_array(&j);
+    for (int r = 0; r < KCS_ROW_COUNT; r++) {
+        json_begin_object(&j);
+        json_kv_str(&j, "name", kcs_budget_row_name((kcs_budget_row)r));
+        json_kv_num(&j, "front_deg_per_g", DEG_PER_G(b->front[r]));
+        json_kv_num(&j, "rear_deg_per_g", DEG_PER_G(b->rear[r]));
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_key(&j, "reconciliation");
+    json_begin_object(&j);
+    json_kv_num(&j, "radius_m", rc->radius_m);
+    json_kv_num(&j, "K_numeric_deg_per_g", DEG_PER_G(rc->k_numeric_rad_per_mps2));
+    json_kv_num(&j, "Df_numeric_deg_per_g", DEG_PER_G(rc->df_numeric_rad_per_mps2));
+    json_kv_num(&j, "Dr_numeric_deg_per_g", DEG_PER_G(rc->dr_numeric_rad_per_mps2));
+    json_kv_num(&j, "residual", rc->residual);
+    json_end_object(&j);
+    json_end_object(&j);
+    json_finish(&j);
+}
+
+static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
+{
+    fputs("quantity,front,rear,unit\n", f);
+    for (int r = 0; r < KCS_ROW_COUNT; r++) {
+        fprintf(f, "%s,", kcs_budget_row_name((kcs_budget_row)r));
+        csv_num(f, DEG_PER_G(b->front[r]));
+        fputc(',', f);
+        csv_num(f, DEG_PER_G(b->rear[r]));
+        fputs(",deg/g\n", f);
+    }
+    fputs("total,", f);
+    csv_num(f, DEG_PER_G(b->df_rad_per_mps2));
+    fputc(',', f);
+    csv_num(f, DEG_PER_G(b->dr_rad_per_mps2));
+    fputs(",deg/g\n", f);
+    struct { const char *name; double v; const char *unit; } s[] = {
+        {"reference_ay", b->reference_ay_mps2 / MPS2_PER_G, "g"},
+        {"K", DEG_PER_G(b->k_rad_per_mps2), "deg/g"},
+        {"stability_margin", b->stability_margin_nm_per_rad, "N*m/rad"},
+        {"static_margin", b->static_margin, "1"},
+        {"neutral_steer_point_behind_front_axle", b->neutral_steer_point_m, "m"},
+        {"characteristic_speed", b->characteristic_speed_mps, "m/s"},
+        {"critical_speed", b->critical_speed_mps, "m/s"},
+        {"roll_gradient", DEG_PER_G(b->roll_gradient_rad_per_mps2), "deg/g"},
+        {"K_numeric", DEG_PER_G(rc->k_numeric_rad_per_mps2), "deg/g"},
+        {"reconciliation_residual", rc->residual, "1"},
+    };
+    for (size_t i = 0; i < sizeof s / sizeof s[0]; i++) {
+        fprintf(f, "%s,", s[i].name);
+        csv_num(f, s[i].v);
+        fprintf(f, ",,%s\n", s[i].unit);
+    }
+    fprintf(f, "effective_cornering_stiffness,");
+    csv_num(f, b->front_axle.effective_stiffness_n_per_rad);
+    fputc(',', f);
+    csv_num(f, b->rear_axle.effective_stiffness_n_per_rad);
+    fputs(",N/rad\n", f);
+}
+
+int cmd_budget(int argc, char **argv)
+{
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    double ay = 0.0;
+    for (int i = 1; i < argc; i++) {
+        const char *val;
+        int m = opt_value(argc, argv, &i, "--ay", &val, "budget");
+        if (m < 0)
+            return EXIT_USAGE;
+        if (m > 0) {
+            if (cli_parse_quantity(&ay, "--ay", val, "g"))
+                return EXIT_USAGE;
+            if (ay < 0.0) {
+                cli_usage_error("budget", "--ay must be >= 0 (the budget is symmetric)");
+                return EXIT_USAGE;
+            }
+            continue;
+        }
+        int r = common_option(argc, argv, &i, &c, "budget", help);
+        if (r == 2)
+            return EXIT_OK;
+        if (r < 0)
+            return EXIT_USAGE;
+        if (r == 0) {
+            cli_usage_error("budget", "unknown option '%s'", argv[i]);
+            return EXIT_USAGE;
+        }
+    }
+    if (common_finish(&c, "budget"))
+        return EXIT_USAGE;
+    kcs_design *d = cli_load_design(c.file);
+    if (!d)
+        return EXIT_INPUT;
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    kcs_budget b;
+    kcs_reconcile rc;
+    kcs_error e;
+    int status = kcs_budget_compute(&b, v, ay, &e);
+    if (status == KCS_OK)
+        status = kcs_budget_reconcile(&rc, v, &b, RECONCILE_RADIUS_M, &e);
+    if (status != KCS_OK) {
+        e.where.file = c.file;
+        cli_print_error(&e);
+        kcs_design_free(d);
+        return EXIT_COMPUTE;
+    }
+    out_stream o;
+    if (out_open(&o, c.output)) {
+        kcs_design_free(d);
+        return EXIT_IO;
+    }
+    if (c.format == FMT_JSON)
+        write_json(o.f, d, &b, &rc);
+    else if (c.format == FMT_CSV)
+        write_csv(o.f, &b, &rc);
+    else
+        write_text(o.f, d, &b, &rc);
+    kcs_design_free(d);
+    return out_close(&o, 1);
+}

@@ -1,0 +1,73 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer check: validate a design file, reporting every problem found. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: kcsteer check FILE [--format text|json]\n"
+    "\n"
+    "Load and validate a design file (docs/design-format.md). Every problem is printed\n"
+    "to stderr as FILE:LINE:COLUMN: error: MESSAGE; a YAML syntax error ends the parse,\n"
+    "all schema and range problems after it are reported in the same run.\n"
+    "\n"
+    "Exit status 0 when the design is valid, 1 when it is not.\n";
+
+int cmd_check(int argc, char **argv)
+{
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    for (int i = 1; i < argc; i++) {
+        int r = common_option(argc, argv, &i, &c, "check", help);
+        if (r == 2)
+            return EXIT_OK;
+        if (r < 0)
+            return EXIT_USAGE;
+        if (r == 0) {
+            cli_usage_error("check", "unknown option '%s'", argv[i]);
+            return EXIT_USAGE;
+        }
+    }
+    if (common_finish(&c, "check"))
+        return EXIT_USAGE;
+    static kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_design *d = NULL;
+    int rc = kcs_design_load_file(&d, c.file, &diags);
+    for (size_t i = 0; i < diags.count; i++)
+        cli_print_error(&diags.items[i]);
+    if (diags.dropped)
+        fprintf(stderr, "%s: note: %zu more problems not shown\n", c.file, diags.dropped);
+    if (c.format == FMT_JSON) {
+        json j;
+        json_init(&j, stdout);
+        json_begin_object(&j);
+        json_kv_str(&j, "file", c.file);
+        json_key(&j, "valid");
+        json_bool(&j, rc == KCS_OK);
+        json_key(&j, "diagnostics");
+        json_begin_array(&j);
+        for (size_t i = 0; i < diags.count; i++) {
+            const kcs_error *e = &diags.items[i];
+            json_begin_object(&j);
+            json_key(&j, "line");
+            json_int(&j, (long)e->where.line);
+            json_key(&j, "column");
+            json_int(&j, (long)e->where.column);
+            json_kv_str(&j, "kind", kcs_strerror(e->code));
+            json_kv_str(&j, "message", e->message);
+            json_end_object(&j);
+        }
+        json_end_array(&j);
+        json_end_object(&j);
+        json_finish(&j);
+    } else if (rc == KCS_OK) {
+        const kcs_vehicle *v = kcs_design_vehicle(d);
+        printf("%s: ok: '%s', %.1f kg, wheelbase %.3f m\n", c.file, kcs_design_name(d), v->mass_kg,
+               kcs_vehicle_wheelbase(v));
+    }
+    kcs_design_free(d);
+    if (fflush(stdout) != 0)
+        return EXIT_IO;
+    return rc == KCS_OK ? EXIT_OK : cli_exit_for(rc);
+}

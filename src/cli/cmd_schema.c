@@ -1,0 +1,89 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer schema: the design-file key reference, from the library's schema table. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: kcsteer schema [--format text|json|md]\n"
+    "\n"
+    "Print every design-file key with its default unit (the unit of a bare number),\n"
+    "the SI unit it is stored in, its valid range, its default and its meaning.\n"
+    "docs/design-format.md's key reference is this command's --format md output.\n";
+
+static void md_cell(const char *s)
+{
+    for (; *s; s++) {
+        if (*s == '|')
+            fputs("\\|", stdout);
+        else
+            fputc(*s, stdout);
+    }
+}
+
+int cmd_schema(int argc, char **argv)
+{
+    out_format fmt = FMT_TEXT;
+    for (int i = 1; i < argc; i++) {
+        const char *val;
+        int m;
+        if (opt_is_help(argv[i])) {
+            fputs(help, stdout);
+            return EXIT_OK;
+        }
+        if ((m = opt_value(argc, argv, &i, "--format", &val, "schema")) != 0) {
+            if (m < 0 || cli_parse_format(&fmt, val, 1) || fmt == FMT_CSV) {
+                cli_usage_error("schema", "unknown format '%s' (text, json or md)", m < 0 ? "" : val);
+                return EXIT_USAGE;
+            }
+            continue;
+        }
+        cli_usage_error("schema", "unknown argument '%s'", argv[i]);
+        return EXIT_USAGE;
+    }
+    size_t n = kcs_design_field_count();
+    kcs_field_info fi;
+    if (fmt == FMT_JSON) {
+        json j;
+        json_init(&j, stdout);
+        json_begin_array(&j);
+        for (size_t i = 0; i < n; i++) {
+            kcs_design_field(&fi, i);
+            json_begin_object(&j);
+            json_kv_str(&j, "key", fi.path);
+            json_kv_str(&j, "default_unit", fi.default_unit);
+            json_kv_str(&j, "si_unit", fi.si_unit);
+            json_kv_str(&j, "range", fi.range);
+            json_kv_str(&j, "default", fi.default_value);
+            json_kv_str(&j, "meaning", fi.doc);
+            json_end_object(&j);
+        }
+        json_end_array(&j);
+        json_finish(&j);
+    } else if (fmt == FMT_MD) {
+        puts("| key | bare number means | stored as | valid range | default | meaning |");
+        puts("|---|---|---|---|---|---|");
+        for (size_t i = 0; i < n; i++) {
+            kcs_design_field(&fi, i);
+            const char *cells[] = {fi.path, fi.default_unit[0] ? fi.default_unit : "1 (dimensionless)",
+                                   fi.si_unit, fi.range, fi.default_value, fi.doc};
+            for (size_t k = 0; k < 6; k++) {
+                fputs(k ? " | " : "| ", stdout);
+                if (k == 0)
+                    fputc('`', stdout);
+                md_cell(cells[k]);
+                if (k == 0)
+                    fputc('`', stdout);
+            }
+            puts(" |");
+        }
+    } else {
+        for (size_t i = 0; i < n; i++) {
+            kcs_design_field(&fi, i);
+            printf("%-44s %-12s %s\n    %s; default %s\n", fi.path,
+                   fi.default_unit[0] ? fi.default_unit : "1", fi.range, fi.doc, fi.default_value);
+        }
+    }
+    return fflush(stdout) == 0 ? EXIT_OK : EXIT_IO;
+}

@@ -1,0 +1,150 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer trim: a steady-state turn of the 2-DOF model at a speed. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: kcsteer trim FILE --speed V (--ay G | --radius R | --steer D)\n"
+    "                         [--format text|json|csv] [-o FILE]\n"
+    "\n"
+    "Steady-state turn of the 2-DOF model (effective axle stiffnesses from the 0 g\n"
+    "understeer budget) at forward speed V holding one of: lateral acceleration,\n"
+    "path radius, or road-wheel steer angle. Axes ISO 8855 (y left, a left turn is\n"
+    "positive); slip angle alpha = (v +/- a r)/U - delta and Fy = -C alpha, so a left\n"
+    "turn has negative slip angles (the signs of the seed 000 tables). A negative\n"
+    "--ay, --radius or --steer is a right turn.\n"
+    "\n"
+    "Options:\n"
+    "  --speed V    forward speed, m/s by default (20, 72km/h)\n"
+    "  --ay G       lateral acceleration, g by default (0.3, 2.94m/s^2)\n"
+    "  --radius R   path radius at the CG, m by default\n"
+    "  --steer D    road-wheel steer angle, deg by default\n"
+    "  --format F   text (default), json or csv;  -o FILE  write to FILE\n"
+    "\n"
+    "Example: kcsteer trim designs/buick-1949.yaml --speed 20 --ay 0.3\n";
+
+int cmd_trim(int argc, char **argv)
+{
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    double speed = NAN, value = NAN;
+    int have_speed = 0, inputs = 0;
+    kcs_trim_input kind = KCS_TRIM_LATERAL_ACCELERATION;
+    for (int i = 1; i < argc; i++) {
+        const char *val;
+        int m;
+        if ((m = opt_value(argc, argv, &i, "--speed", &val, "trim")) != 0) {
+            if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s"))
+                return EXIT_USAGE;
+            have_speed = 1;
+            continue;
+        }
+        struct { const char *name; const char *unit; kcs_trim_input kind; } in[] = {
+            {"--ay", "g", KCS_TRIM_LATERAL_ACCELERATION},
+            {"--radius", "m", KCS_TRIM_RADIUS},
+            {"--steer", "deg", KCS_TRIM_STEER},
+        };
+        int matched = 0;
+        for (size_t k = 0; k < 3 && !matched; k++) {
+            if ((m = opt_value(argc, argv, &i, in[k].name, &val, "trim")) != 0) {
+                if (m < 0 || cli_parse_quantity(&value, in[k].name, val, in[k].unit))
+                    return EXIT_USAGE;
+                kind = in[k].kind;
+                inputs++;
+                matched = 1;
+            }
+        }
+        if (matched)
+            continue;
+        int r = common_option(argc, argv, &i, &c, "trim", help);
+        if (r == 2)
+            return EXIT_OK;
+        if (r < 0)
+            return EXIT_USAGE;
+        if (r == 0) {
+            cli_usage_error("trim", "unknown option '%s'", argv[i]);
+            return EXIT_USAGE;
+        }
+    }
+    if (common_finish(&c, "trim"))
+        return EXIT_USAGE;
+    if (!have_speed || !(speed > 0.0)) {
+        cli_usage_error("trim", have_speed ? "--speed must be > 0" : "missing --speed");
+        return EXIT_USAGE;
+    }
+    if (inputs != 1) {
+        cli_usage_error("trim", "give exactly one of --ay, --radius and --steer");
+        return EXIT_USAGE;
+    }
+    kcs_design *d = cli_load_design(c.file);
+    if (!d)
+        return EXIT_INPUT;
+    kcs_bicycle bike;
+    kcs_budget b;
+    if (cli_bicycle(&bike, &b, d, c.file)) {
+        kcs_design_free(d);
+        return EXIT_COMPUTE;
+    }
+    kcs_trim t;
+    kcs_error e;
+    int rc = kcs_bicycle_trim(&t, &bike, speed, kind, value, &e);
+    if (rc != KCS_OK) {
+        fprintf(stderr, "kcsteer trim: %s\n", e.message);
+        kcs_design_free(d);
+        return rc == KCS_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
+    }
+    const double ratio = kcs_design_vehicle(d)->steering.ratio;
+    const double swa = ratio > 0.0 ? t.steer_rad * ratio * RAD2DEG : (double)NAN;
+    struct { const char *key, *label, *unit; double v; } rows[] = {
+        {"speed_mps", "speed", "m/s", t.speed_mps},
+        {"lateral_acceleration_g", "lateral acceleration", "g", t.lateral_acceleration_mps2 / MPS2_PER_G},
+        {"radius_m", "turn radius", "m", t.radius_m},
+        {"yaw_rate_deg_per_s", "yaw rate", "deg/s", t.yaw_rate_radps * RAD2DEG},
+        {"lateral_velocity_mps", "lateral velocity, v", "m/s", t.lateral_velocity_mps},
+        {"sideslip_deg", "sideslip at the CG", "deg", t.sideslip_rad * RAD2DEG},
+        {"steer_angle_deg", "steer angle (road wheel)", "deg", t.steer_rad * RAD2DEG},
+        {"steering_wheel_angle_deg", "steering-wheel angle", "deg", swa},
+        {"front_slip_angle_deg", "front slip angle", "deg", t.front_slip_rad * RAD2DEG},
+        {"rear_slip_angle_deg", "rear slip angle", "deg", t.rear_slip_rad * RAD2DEG},
+        {"front_lateral_force_N", "front lateral force", "N", t.front_force_n},
+        {"rear_lateral_force_N", "rear lateral force", "N", t.rear_force_n},
+    };
+    const size_t nrows = sizeof rows / sizeof rows[0];
+    out_stream o;
+    if (out_open(&o, c.output)) {
+        kcs_design_free(d);
+        return EXIT_IO;
+    }
+    if (c.format == FMT_JSON) {
+        json j;
+        json_init(&j, o.f);
+        json_begin_object(&j);
+        json_kv_str(&j, "design", kcs_design_name(d));
+        for (size_t k = 0; k < nrows; k++)
+            json_kv_num(&j, rows[k].key, rows[k].v);
+        json_end_object(&j);
+        json_finish(&j);
+    } else if (c.format == FMT_CSV) {
+        fputs("quantity,value,unit\n", o.f);
+        for (size_t k = 0; k < nrows; k++) {
+            fprintf(o.f, "%s,", rows[k].key);
+            csv_num(o.f, rows[k].v);
+            fprintf(o.f, ",%s\n", rows[k].unit);
+        }
+    } else {
+        fprintf(o.f, "Steady-state turn: %s (2-DOF model, ISO 8855 axes, left turn positive)\n\n",
+                kcs_design_name(d));
+        for (size_t k = 0; k < nrows; k++) {
+            if (!isfinite(rows[k].v) && k != 2)
+                continue;
+            if (rows[k].unit[0] == 'N')
+                fprintf(o.f, "%-28s %12.2f %s\n", rows[k].label, rows[k].v, rows[k].unit);
+            else
+                fprintf(o.f, "%-28s %12.4f %s\n", rows[k].label, rows[k].v, rows[k].unit);
+        }
+    }
+    kcs_design_free(d);
+    return out_close(&o, 1);
+}

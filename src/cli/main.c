@@ -1,0 +1,75 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer command line: the subcommand table and exit statuses. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+typedef struct command {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+} command;
+
+static const command commands[] = {
+    {"check", cmd_check, "validate a design file and report every problem"},
+    {"budget", cmd_budget, "the understeer budget: Df, Dr, K and every contribution"},
+    {"trim", cmd_trim, "a steady-state turn of the 2-DOF model"},
+    {"dynamics", cmd_dynamics, "eigenvalues, frequencies, damping and gains at speeds"},
+    {"response", cmd_response, "frequency response and step-steer response at a speed"},
+    {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
+};
+
+static void usage(FILE *f)
+{
+    fputs("usage: kcsteer COMMAND [OPTIONS] FILE\n"
+          "\n"
+          "Suspension K&C and steering design calculator: sums each axle's contributions\n"
+          "into the cornering compliances Df and Dr and the understeer gradient K = Df - Dr\n"
+          "(K > 0 understeer), and evaluates the 2-DOF handling model built on them.\n"
+          "\n"
+          "Commands:\n",
+          f);
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+    fputs("\n"
+          "Every analysis command takes --format text|json|csv, -o FILE (written atomically)\n"
+          "and --help. Values on the command line take units: --speed 100km/h, --ay 0.3\n"
+          "(g by default), --steer 2deg.\n"
+          "\n"
+          "Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error,\n"
+          "3 computation failed, 4 output could not be written, 70 internal error.\n"
+          "\n"
+          "Example: kcsteer budget designs/sedan.yaml --ay 0.3\n",
+          f);
+}
+
+int main(int argc, char **argv)
+{
+    kcs_gsl_handler_install();
+    if (argc < 2) {
+        usage(stderr);
+        return EXIT_USAGE;
+    }
+    const char *name = argv[1];
+    if (opt_is_help(name) || strcmp(name, "help") == 0) {
+        if (argc > 2)
+            for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+                if (strcmp(argv[2], commands[i].name) == 0) {
+                    char *sub[] = {argv[2], "--help", NULL};
+                    return commands[i].run(2, sub);
+                }
+        usage(stdout);
+        return EXIT_OK;
+    }
+    if (strcmp(name, "--version") == 0) {
+        printf("kcsteer %s\n", KCS_VERSION_STRING);
+        return EXIT_OK;
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(name, commands[i].name) == 0)
+            return commands[i].run(argc - 1, argv + 1);
+    fprintf(stderr, "kcsteer: unknown command '%s'\n\n", name);
+    usage(stderr);
+    return EXIT_USAGE;
+}

@@ -1,0 +1,222 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer command line: writers. A file output goes to a temporary file in the
+ * target's directory and is renamed into place only when complete, so a failed run
+ * never leaves a half-written file.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+int out_open(out_stream *o, const char *path)
+{
+    o->f = stdout;
+    o->path = NULL;
+    o->tmp = NULL;
+    if (!path || strcmp(path, "-") == 0)
+        return 0;
+    size_t n = strlen(path) + 16;
+    o->path = strdup(path);
+    o->tmp = malloc(n);
+    if (!o->path || !o->tmp) {
+        fprintf(stderr, "kcsteer: out of memory\n");
+        return -1;
+    }
+    snprintf(o->tmp, n, "%s.tmp.XXXXXX", path);
+    int fd = mkstemp(o->tmp);
+    if (fd < 0) {
+        fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
+        free(o->tmp);
+        o->tmp = NULL;
+        return -1;
+    }
+    o->f = fdopen(fd, "w");
+    if (!o->f) {
+        fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
+        close(fd);
+        unlink(o->tmp);
+        return -1;
+    }
+    return 0;
+}
+
+int out_close(out_stream *o, int ok)
+{
+    int status = EXIT_OK;
+    if (o->f == stdout) {
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            fprintf(stderr, "kcsteer: cannot write standard output: %s\n", strerror(errno));
+            status = EXIT_IO;
+        }
+        return status;
+    }
+    int failed = ferror(o->f) != 0;
+    if (fflush(o->f) != 0 || fsync(fileno(o->f)) != 0)
+        failed = 1;
+    int err = errno;
+    if (fclose(o->f) != 0)
+        failed = 1;
+    o->f = NULL;
+    if (ok && !failed && rename(o->tmp, o->path) != 0) {
+        err = errno;
+        failed = 1;
+    }
+    if (!ok || failed) {
+        unlink(o->tmp);
+        if (failed) {
+            fprintf(stderr, "kcsteer: cannot write '%s': %s\n", o->path, strerror(err));
+            status = EXIT_IO;
+        }
+    }
+    free(o->tmp);
+    free(o->path);
+    return status;
+}
+
+void json_init(json *j, FILE *f)
+{
+    j->f = f;
+    j->depth = 0;
+    j->first[0] = 1;
+    j->after_key = 0;
+}
+
+static void json_sep(json *j)
+{
+    if (j->after_key) {
+        j->after_key = 0;
+        return;
+    }
+    if (!j->first[j->depth])
+        fputc(',', j->f);
+    j->first[j->depth] = 0;
+    if (j->depth) {
+        fputc('\n', j->f);
+        for (int i = 0; i < j->depth; i++)
+            fputs("  ", j->f);
+    }
+}
+
+static void json_open(json *j, char c)
+{
+    json_sep(j);
+    fputc(c, j->f);
+    if (j->depth < 31)
+        j->depth++;
+    j->first[j->depth] = 1;
+}
+
+static void json_close(json *j, char c)
+{
+    int empty = j->first[j->depth];
+    j->depth--;
+    if (!empty) {
+        fputc('\n', j->f);
+        for (int i = 0; i < j->depth; i++)
+            fputs("  ", j->f);
+    }
+    fputc(c, j->f);
+}
+
+void json_begin_object(json *j) { json_open(j, '{'); }
+void json_end_object(json *j) { json_close(j, '}'); }
+void json_begin_array(json *j) { json_open(j, '['); }
+void json_end_array(json *j) { json_close(j, ']'); }
+
+static void json_raw_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        if (*p == '"' || *p == '\\')
+            fprintf(f, "\\%c", *p);
+        else if (*p < 0x20)
+            fprintf(f, "\\u%04x", *p);
+        else
+            fputc(*p, f);
+    }
+    fputc('"', f);
+}
+
+void json_key(json *j, const char *key)
+{
+    json_sep(j);
+    json_raw_str(j->f, key);
+    fputs(": ", j->f);
+    j->after_key = 1;
+}
+
+void json_num(json *j, double v)
+{
+    json_sep(j);
+    if (isfinite(v))
+        fprintf(j->f, "%.12g", v == 0.0 ? 0.0 : v);
+    else
+        fputs("null", j->f);
+}
+
+void json_int(json *j, long v)
+{
+    json_sep(j);
+    fprintf(j->f, "%ld", v);
+}
+
+void json_str(json *j, const char *s)
+{
+    json_sep(j);
+    json_raw_str(j->f, s);
+}
+
+void json_bool(json *j, int v)
+{
+    json_sep(j);
+    fputs(v ? "true" : "false", j->f);
+}
+
+void json_null(json *j)
+{
+    json_sep(j);
+    fputs("null", j->f);
+}
+
+void json_kv_num(json *j, const char *key, double v)
+{
+    json_key(j, key);
+    json_num(j, v);
+}
+
+void json_kv_str(json *j, const char *key, const char *s)
+{
+    json_key(j, key);
+    json_str(j, s);
+}
+
+void json_finish(json *j)
+{
+    fputc('\n', j->f);
+}
+
+void csv_str(FILE *f, const char *s)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', f);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', f);
+            fputc(*s, f);
+        }
+        fputc('"', f);
+    } else {
+        fputs(s, f);
+    }
+}
+
+void csv_num(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.12g", v == 0.0 ? 0.0 : v);
+}

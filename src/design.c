@@ -1,0 +1,368 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the design object — loading, accessors, geometry resolution and the
+ * cross-field rules of docs/design-format.md (which values need which others).
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "design_priv.h"
+#include "error_priv.h"
+
+void kcs_vehicle__defaults(kcs_vehicle *v)
+{
+    memset(v, 0, sizeof *v);
+    v->roll.gradient_rad_per_mps2 = -1.0;
+    v->roll.stiffness_distribution_front = -1.0;
+}
+
+double kcs_vehicle_wheelbase(const kcs_vehicle *v)
+{
+    return v->a_m + v->b_m;
+}
+
+static kcs_srcloc loc_of(const kcs_design *d, const char *path)
+{
+    if (!d)
+        return (kcs_srcloc){0};
+    size_t i = kcs_schema__find(path, strlen(path));
+    if (i != (size_t)-1 && d->loc[i].line)
+        return d->loc[i];
+    /* Fall back to the nearest enclosing mapping that was given. */
+    char buf[128];
+    snprintf(buf, sizeof buf, "%s", path);
+    char *dot;
+    while ((dot = strrchr(buf, '.')) != NULL) {
+        *dot = '\0';
+        i = kcs_schema__find(buf, strlen(buf));
+        if (i != (size_t)-1 && d->loc[i].line)
+            return d->loc[i];
+    }
+    return d->root_loc;
+}
+
+static int given(const kcs_design *d, const char *path)
+{
+    size_t i = kcs_schema__find(path, strlen(path));
+    return d && i != (size_t)-1 && d->loc[i].line != 0;
+}
+
+/* a, b and wheelbase: any two determine the third. */
+static void resolve_geometry(kcs_design *d, kcs_diag_list *diags)
+{
+    int ga = given(d, "vehicle.cg_to_front_axle"), gb = given(d, "vehicle.cg_to_rear_axle");
+    int gl = given(d, "vehicle.wheelbase");
+    if (!given(d, "vehicle"))
+        return;
+    double L = d->wheelbase_m;
+    if (ga + gb + gl < 2) {
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "vehicle"),
+                     "vehicle: give two of cg_to_front_axle, cg_to_rear_axle and wheelbase");
+        return;
+    }
+    if (ga && gb && gl) {
+        double sum = d->v.a_m + d->v.b_m;
+        if (fabs(sum - L) > 0.0005)
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "vehicle.wheelbase"),
+                         "vehicle.wheelbase (%g m) differs from cg_to_front_axle + cg_to_rear_axle "
+                         "(%g m) by more than 0.5 mm",
+                         L, sum);
+        return;
+    }
+    if (ga && gl) {
+        if (!(d->v.a_m < L))
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "vehicle.cg_to_front_axle"),
+                         "vehicle.cg_to_front_axle (%g m) must be less than the wheelbase (%g m)",
+                         d->v.a_m, L);
+        else
+            d->v.b_m = L - d->v.a_m;
+    } else if (gb && gl) {
+        if (!(d->v.b_m < L))
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "vehicle.cg_to_rear_axle"),
+                         "vehicle.cg_to_rear_axle (%g m) must be less than the wheelbase (%g m)",
+                         d->v.b_m, L);
+        else
+            d->v.a_m = L - d->v.b_m;
+    }
+}
+
+#define NEED(cond, at, ...)                                                                        \
+    do {                                                                                           \
+        if (!(cond))                                                                               \
+            kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, at), __VA_ARGS__);                          \
+    } while (0)
+
+static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *name, double W,
+                          const kcs_design *d, kcs_diag_list *diags)
+{
+    char p[128], q[128];
+    int has_axle = ax->axle_cornering_stiffness_n_per_rad > 0.0;
+    int has_tyre = ax->stiffness_model != KCS_STIFFNESS_AXLE;
+    snprintf(p, sizeof p, "%s.axle_cornering_stiffness", name);
+    snprintf(q, sizeof q, "%s.tyre.cornering_stiffness", name);
+    if (has_axle && has_tyre)
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, q),
+                     "%s: give either axle_cornering_stiffness or tyre.cornering_stiffness, not both",
+                     name);
+    else if (!has_axle && !has_tyre && (!d || given(d, name)))
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, name),
+                     "%s: missing cornering stiffness: give axle_cornering_stiffness or "
+                     "tyre.cornering_stiffness",
+                     name);
+    if (ax->stiffness_model == KCS_STIFFNESS_COEFF && W > 0.0) {
+        double fz = 0.5 * W;
+        double c = ax->cornering_c1_per_rad * fz + ax->cornering_c2_per_rad_n * fz * fz;
+        if (!(c > 0.0))
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, q),
+                         "%s: C(Fz) = c1 Fz + c2 Fz^2 is not positive at the static tyre load "
+                         "(Fz = %.1f N)",
+                         q, fz);
+        if (ax->cornering_c2_per_rad_n != 0.0) {
+            snprintf(p, sizeof p, "%s.tyre.cornering_stiffness.c2", name);
+            NEED(v->cg_height_m > 0.0, p, "%s needs vehicle.cg_height (load transfer)", p);
+            NEED(ax->track_m > 0.0, p, "%s needs %s.track (load transfer)", p, name);
+        }
+    }
+    /* Terms that need camber stiffness or pneumatic trail to mean anything. */
+    static const char *camber_terms[] = {"roll_camber", "lateral_force_camber",
+                                         "aligning_torque_camber"};
+    const double camber_vals[] = {ax->roll_camber, ax->lateral_force_camber_rad_per_n,
+                                  ax->aligning_torque_camber_rad_per_nm};
+    for (int i = 0; i < 3; i++) {
+        snprintf(p, sizeof p, "%s.%s", name, camber_terms[i]);
+        NEED(camber_vals[i] == 0.0 || ax->camber_model != KCS_CAMBER_NONE, p,
+             "%s needs %s.tyre.camber_stiffness (camber thrust)", p, name);
+    }
+    static const char *trail_terms[] = {"aligning_torque_steer", "aligning_torque_camber"};
+    const double trail_vals[] = {ax->aligning_torque_steer_rad_per_nm,
+                                 ax->aligning_torque_camber_rad_per_nm};
+    for (int i = 0; i < 2; i++) {
+        snprintf(p, sizeof p, "%s.%s", name, trail_terms[i]);
+        NEED(trail_vals[i] == 0.0 || ax->pneumatic_trail_m > 0.0, p,
+             "%s needs %s.tyre.pneumatic_trail (the aligning torque)", p, name);
+    }
+    int rolls = ax->roll_steer != 0.0 || ax->roll_camber != 0.0;
+    int roll_known = v->roll.gradient_rad_per_mps2 >= 0.0 ||
+                     (v->front.roll_stiffness_nm_per_rad > 0.0 &&
+                      v->rear.roll_stiffness_nm_per_rad > 0.0 && v->cg_height_m > 0.0);
+    snprintf(p, sizeof p, "%s.%s", name, ax->roll_steer != 0.0 ? "roll_steer" : "roll_camber");
+    NEED(!rolls || roll_known, p,
+         "%s needs roll.gradient, or front and rear roll_stiffness with vehicle.cg_height", p);
+}
+
+static void validate_curve(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags)
+{
+    const kcs_steering *s = &v->steering;
+    const kcs_curve *c = &s->valve_curve;
+    const char *T = "steering.valve_curve.torque", *P = "steering.valve_curve.pressure";
+    if (d && d->curve_nx != d->curve_ny) {
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, P),
+                     "steering.valve_curve: torque has %zu points but pressure has %zu", d->curve_nx,
+                     d->curve_ny);
+        return;
+    }
+    if (c->n == 0)
+        return;
+    if (c->n < 2) {
+        kcs_diag_add(diags, KCS_ERANGE, loc_of(d, T),
+                     "steering.valve_curve needs at least 2 points (got %zu)", c->n);
+        return;
+    }
+    if (c->x[0] != 0.0 || c->y[0] != 0.0)
+        kcs_diag_add(diags, KCS_ERANGE, loc_of(d, T),
+                     "steering.valve_curve must start at 0 N*m and 0 MPa (got %g N*m, %g MPa)",
+                     c->x[0], c->y[0] * 1e-6);
+    for (size_t i = 1; i < c->n; i++) {
+        if (!(c->x[i] > c->x[i - 1])) {
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, T),
+                         "%s must be strictly increasing (point %zu: %g N*m after %g N*m)", T,
+                         i + 1, c->x[i], c->x[i - 1]);
+            break;
+        }
+    }
+    for (size_t i = 1; i < c->n; i++) {
+        if (!(c->y[i] >= c->y[i - 1])) {
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, P),
+                         "%s must not decrease (point %zu: %g MPa after %g MPa)", P, i + 1,
+                         c->y[i] * 1e-6, c->y[i - 1] * 1e-6);
+            break;
+        }
+    }
+    const char *V = "steering.valve_curve";
+    NEED(s->rack_piston_area_m2 > 0.0, V, "%s needs steering.rack_piston_area", V);
+    NEED(s->rack_gain_m_per_rad > 0.0, V, "%s needs steering.rack_c_factor", V);
+    NEED(s->torsion_bar_stiffness_nm_per_rad > 0.0, V, "%s needs steering.torsion_bar_stiffness",
+         V);
+}
+
+int kcs_design__validate(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags)
+{
+    kcs_diag_list local;
+    if (!diags) {
+        kcs_diag_init(&local);
+        diags = &local;
+    }
+    size_t before = diags->count + diags->dropped;
+    if (!d) {
+        /* Without a file, the per-field ranges are checked here instead of by the loader. */
+        if (!(v->mass_kg > 0.0))
+            kcs_diag_add(diags, KCS_ERANGE, (kcs_srcloc){0}, "vehicle.mass must be > 0");
+        if (!(v->yaw_inertia_kgm2 > 0.0))
+            kcs_diag_add(diags, KCS_ERANGE, (kcs_srcloc){0}, "vehicle.yaw_inertia must be > 0");
+        if (!(v->a_m > 0.0) || !(v->b_m > 0.0))
+            kcs_diag_add(diags, KCS_ERANGE, (kcs_srcloc){0},
+                         "vehicle.cg_to_front_axle and cg_to_rear_axle must be > 0");
+    }
+    double L = v->a_m + v->b_m;
+    double W = v->mass_kg * KCS_G_MPS2;
+    int geometry_ok = v->a_m > 0.0 && v->b_m > 0.0 && v->mass_kg > 0.0;
+    validate_axle(v, &v->front, "front", geometry_ok ? W * v->b_m / L : 0.0, d, diags);
+    validate_axle(v, &v->rear, "rear", geometry_ok ? W * v->a_m / L : 0.0, d, diags);
+
+    int kf = v->front.roll_stiffness_nm_per_rad > 0.0, kr = v->rear.roll_stiffness_nm_per_rad > 0.0;
+    if (kf != kr)
+        kcs_diag_add(diags, KCS_ESCHEMA,
+                     loc_of(d, kf ? "front.roll_stiffness" : "rear.roll_stiffness"),
+                     "%s needs %s too", kf ? "front.roll_stiffness" : "rear.roll_stiffness",
+                     kf ? "rear.roll_stiffness" : "front.roll_stiffness");
+    if (kf && kr && v->roll.stiffness_distribution_front >= 0.0)
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "roll.stiffness_distribution_front"),
+                     "give roll.stiffness_distribution_front or front and rear roll_stiffness, "
+                     "not both");
+    if (kf && kr && v->roll.gradient_rad_per_mps2 < 0.0 && v->cg_height_m > 0.0 && geometry_ok) {
+        double hra = (v->b_m * v->front.roll_centre_height_m + v->a_m * v->rear.roll_centre_height_m) / L;
+        double h1 = v->cg_height_m - hra;
+        double kphi = v->front.roll_stiffness_nm_per_rad + v->rear.roll_stiffness_nm_per_rad;
+        if (!(kphi > W * h1))
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "front.roll_stiffness"),
+                         "total roll stiffness (%.1f N*m/deg) does not exceed the gravity roll "
+                         "moment m g h1 (%.1f N*m/deg): the body would roll over",
+                         kphi / KCS_DEG_PER_RAD, W * h1 / KCS_DEG_PER_RAD);
+    }
+    const kcs_steering *s = &v->steering;
+    NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || s->ratio > 0.0,
+         "steering.torsion_bar_stiffness", "steering.torsion_bar_stiffness needs steering.ratio");
+    validate_curve(v, d, diags);
+    return diags->count + diags->dropped > before ? diags->items[before < KCS_DIAG_MAX ? before : 0].code
+                                                  : KCS_OK;
+}
+
+int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags)
+{
+    return kcs_design__validate(v, NULL, diags);
+}
+
+static kcs_design *design_alloc(const char *name)
+{
+    kcs_design *d = calloc(1, sizeof *d);
+    if (!d)
+        return NULL;
+    d->path = strdup(name ? name : "<input>");
+    if (!d->path) {
+        free(d);
+        return NULL;
+    }
+    kcs_vehicle__defaults(&d->v);
+    return d;
+}
+
+void kcs_design_free(kcs_design *d)
+{
+    if (!d)
+        return;
+    free(d->path);
+    free(d->name);
+    free(d->description);
+    free(d);
+}
+
+int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *name,
+                     kcs_diag_list *diags)
+{
+    kcs_diag_list local;
+    if (!diags) {
+        kcs_diag_init(&local);
+        diags = &local;
+    }
+    *out = NULL;
+    kcs_design *d = design_alloc(name);
+    if (!d)
+        return kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    size_t before = diags->count;
+    int rc = kcs_design__load_yaml(d, buf, len, diags);
+    if (rc == KCS_ESYNTAX || rc == KCS_ENOMEM || d->root_loc.line == 0) {
+        kcs_design_free(d);
+        return rc;
+    }
+    d->v.steering.valve_curve.n = d->curve_nx == d->curve_ny ? d->curve_nx : 0;
+    if (d->v.steering.valve_curve.n >= 2)
+        kcs_curve_prepare(&d->v.steering.valve_curve);
+    resolve_geometry(d, diags);
+    kcs_design__validate(&d->v, d, diags);
+    if (diags->count > before || diags->dropped) {
+        rc = diags->items[before < KCS_DIAG_MAX ? before : 0].code;
+        kcs_design_free(d);
+        return rc;
+    }
+    *out = d;
+    return KCS_OK;
+}
+
+int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diags)
+{
+    *out = NULL;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return kcs_diag_add(diags, KCS_EIO, (kcs_srcloc){path, 0, 0}, "cannot open: %s",
+                            strerror(errno));
+    size_t cap = 1 << 16, len = 0;
+    char *buf = malloc(cap);
+    int rc = KCS_OK;
+    while (buf) {
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0)
+            break;
+        if (len == cap) {
+            if (cap > (64u << 20)) { /* far beyond any design; the loader refuses it */
+                break;
+            }
+            char *nb = realloc(buf, cap * 2);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+    }
+    if (!buf)
+        rc = kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){path, 0, 0}, "out of memory");
+    else if (ferror(f))
+        rc = kcs_diag_add(diags, KCS_EIO, (kcs_srcloc){path, 0, 0}, "cannot read: %s",
+                          strerror(errno));
+    fclose(f);
+    if (rc == KCS_OK)
+        rc = kcs_design_parse(out, buf, len, path, diags);
+    free(buf);
+    return rc;
+}
+
+const kcs_vehicle *kcs_design_vehicle(const kcs_design *d)
+{
+    return &d->v;
+}
+
+const char *kcs_design_name(const kcs_design *d)
+{
+    return d->name ? d->name : d->path;
+}
+
+const char *kcs_design_path(const kcs_design *d)
+{
+    return d->path;
+}

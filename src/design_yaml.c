@@ -1,0 +1,551 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: YAML design files -> kcs_design. The only file that includes <yaml.h>.
+ *
+ * Accepted shape (the authoritative key table is docs/design-format.md, generated
+ * from design_schema.c):
+ *   design   := MAPPING { name | description | vehicle | front | rear | roll | steering }
+ *   vehicle  := MAPPING { mass | yaw_inertia | cg_to_front_axle | cg_to_rear_axle
+ *                         | wheelbase | cg_height }
+ *   axle     := MAPPING { track | roll_centre_height | roll_stiffness
+ *                         | axle_cornering_stiffness | tyre | roll_steer | roll_camber
+ *                         | lateral_force_steer | lateral_force_camber
+ *                         | aligning_torque_steer | aligning_torque_camber }
+ *   tyre     := MAPPING { cornering_stiffness | camber_stiffness | pneumatic_trail }
+ *   cornering_stiffness := quantity | MAPPING { c1 | c2 }
+ *   valve_curve := MAPPING { torque: SEQUENCE of quantity, pressure: SEQUENCE of quantity }
+ *   quantity := PLAIN-SCALAR "number [unit]"
+ *
+ * Three layers of findings: a syntax error from libyaml stops the load; schema
+ * problems (unknown, duplicate or missing keys, wrong types and units, values out of
+ * range) are all collected; cross-field rules run last (design.c).
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <yaml.h>
+
+#include <kcsteer/units.h>
+
+#include "design_priv.h"
+#include "error_priv.h"
+
+/** Larger files are refused before parsing: no design needs more than this. */
+#define MAX_FILE_BYTES (8u << 20)
+
+typedef struct loader {
+    kcs_design *d;
+    yaml_document_t *doc;
+    kcs_diag_list *diags;
+    const char *buf;
+    size_t len;
+    int failed;
+} loader;
+
+static kcs_srcloc mark_loc(const loader *ld, yaml_mark_t m)
+{
+    kcs_srcloc l = {ld->d->path, m.line + 1, m.column + 1};
+    return l;
+}
+
+#define REPORT(ld, code, where, ...)                                                               \
+    do {                                                                                           \
+        (ld)->failed = 1;                                                                          \
+        kcs_diag_add((ld)->diags, (code), (where), __VA_ARGS__);                                   \
+    } while (0)
+
+static const char *node_kind_name(const yaml_node_t *n)
+{
+    switch (n->type) {
+    case YAML_MAPPING_NODE: return "a mapping";
+    case YAML_SEQUENCE_NODE: return "a list";
+    case YAML_SCALAR_NODE:
+        return n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE ? "a plain scalar" : "a quoted string";
+    default: return "nothing";
+    }
+}
+
+/* NUL-terminated copy of a scalar's value (libyaml scalars are not guaranteed to
+ * hold no NUL bytes: a "\0" escape puts one inside). */
+static char *scalar_text(const yaml_node_t *n, int *has_nul)
+{
+    size_t len = n->data.scalar.length;
+    char *s = malloc(len + 1);
+    if (!s)
+        return NULL;
+    memcpy(s, n->data.scalar.value, len);
+    s[len] = '\0';
+    *has_nul = strlen(s) != len;
+    return s;
+}
+
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 63 || lb > 63)
+        return 99;
+    size_t row[64];
+    for (size_t j = 0; j <= lb; j++)
+        row[j] = j;
+    for (size_t i = 1; i <= la; i++) {
+        size_t prev = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= lb; j++) {
+            size_t cur = row[j];
+            size_t cost = a[i - 1] != b[j - 1];
+            size_t best = prev + cost;
+            if (row[j] + 1 < best)
+                best = row[j] + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            row[j] = best;
+            prev = cur;
+        }
+    }
+    return row[lb];
+}
+
+/* The last path component of schema node i, and whether its parent is @p parent. */
+static int is_child(size_t i, const char *parent)
+{
+    const char *p = kcs_schema[i].path;
+    size_t pl = strlen(parent);
+    if (pl == 0)
+        return strchr(p, '.') == NULL;
+    return strncmp(p, parent, pl) == 0 && p[pl] == '.' && strchr(p + pl + 1, '.') == NULL;
+}
+
+static const char *leaf(const char *path)
+{
+    const char *dot = strrchr(path, '.');
+    return dot ? dot + 1 : path;
+}
+
+/* "did you mean" for an unknown key: the nearest sibling, else the same key elsewhere. */
+static void suggest(const char *parent, const char *key, char *out, size_t size)
+{
+    out[0] = '\0';
+    size_t best = 99, best_i = 0, kl = strlen(key);
+    for (size_t i = 0; i < kcs_schema_count; i++) {
+        if (!is_child(i, parent))
+            continue;
+        size_t dist = edit_distance(key, leaf(kcs_schema[i].path));
+        if (dist < best) {
+            best = dist;
+            best_i = i;
+        }
+    }
+    size_t limit = kl <= 4 ? 1 : (kl <= 8 ? 2 : 3);
+    if (best <= limit) {
+        snprintf(out, size, "; did you mean '%s'?", leaf(kcs_schema[best_i].path));
+        return;
+    }
+    for (size_t i = 0; i < kcs_schema_count; i++) {
+        if (strcmp(leaf(kcs_schema[i].path), key) == 0) {
+            snprintf(out, size, "; did you mean '%s'?", kcs_schema[i].path);
+            return;
+        }
+    }
+}
+
+static double *number_slot(kcs_design *d, size_t offset)
+{
+    return (double *)(void *)((char *)&d->v + offset);
+}
+
+static int check_range(loader *ld, const schema_node *s, double v, const char *text,
+                       kcs_srcloc where)
+{
+    int bad = (s->lo_open ? !(v > s->lo) : !(v >= s->lo)) ||
+              (s->hi_open ? !(v < s->hi) : !(v <= s->hi));
+    if (bad) {
+        REPORT(ld, KCS_ERANGE, where, "%s must be %s (got %s)", s->path, s->range_text, text);
+        return KCS_ERANGE;
+    }
+    return KCS_OK;
+}
+
+/* Parse a scalar quantity; on success *si_out and *dim_out are set. */
+static int scalar_quantity(loader *ld, const schema_node *s, const yaml_node_t *n, double *si_out,
+                           kcs_dim *dim_out, char **text_out)
+{
+    kcs_srcloc where = mark_loc(ld, n->start_mark);
+    if (n->type != YAML_SCALAR_NODE || n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE) {
+        REPORT(ld, KCS_ESCHEMA, where, "%s: expected a number, got %s", s->path, node_kind_name(n));
+        return KCS_ESCHEMA;
+    }
+    int has_nul;
+    char *text = scalar_text(n, &has_nul);
+    if (!text) {
+        REPORT(ld, KCS_ENOMEM, where, "out of memory");
+        return KCS_ENOMEM;
+    }
+    if (has_nul) {
+        REPORT(ld, KCS_ESCHEMA, where, "%s: expected a number, got text with a NUL byte", s->path);
+        free(text);
+        return KCS_ESCHEMA;
+    }
+    kcs_error e;
+    size_t col = 0;
+    int rc = kcs_quantity_parse(si_out, dim_out, text, s->unit[0] ? s->unit : NULL, &col, &e);
+    if (rc) {
+        /* Point into the scalar when it sits on one line, as plain scalars mostly do. */
+        if (n->start_mark.line == n->end_mark.line)
+            where.column += col;
+        REPORT(ld, rc, where, "%s: %s", s->path, e.message);
+        free(text);
+        return rc;
+    }
+    *text_out = text;
+    return KCS_OK;
+}
+
+static int want_dim(loader *ld, const schema_node *s, const yaml_node_t *n, const char *text,
+                    kcs_dim got, const char *unit, const char *alt_unit)
+{
+    kcs_unit want, alt;
+    kcs_unit_parse(&want, unit, strlen(unit), NULL, NULL);
+    if (kcs_dim_equal(got, want.dim))
+        return 1;
+    if (alt_unit) {
+        kcs_unit_parse(&alt, alt_unit, strlen(alt_unit), NULL, NULL);
+        if (kcs_dim_equal(got, alt.dim))
+            return 2;
+    }
+    char g[64], w[64], a[64] = "";
+    kcs_dim_format(got, g, sizeof g);
+    kcs_dim_format(want.dim, w, sizeof w);
+    if (alt_unit)
+        kcs_dim_format(alt.dim, a, sizeof a);
+    REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark),
+           "%s: wrong unit in '%s': expected %s%s%s, got %s", s->path, text, w,
+           alt_unit ? " or " : "", a, g);
+    return 0;
+}
+
+static void set_loc(loader *ld, size_t idx, const yaml_node_t *key, const yaml_node_t *val)
+{
+    ld->d->loc[idx] = mark_loc(ld, val->start_mark);
+    ld->d->key_loc[idx] = mark_loc(ld, key->start_mark);
+}
+
+static void load_number(loader *ld, size_t idx, const yaml_node_t *n)
+{
+    const schema_node *s = &kcs_schema[idx];
+    double v;
+    kcs_dim dim;
+    char *text = NULL;
+    if (scalar_quantity(ld, s, n, &v, &dim, &text))
+        return;
+    if (want_dim(ld, s, n, text, dim, s->unit[0] ? s->unit : "1", NULL) &&
+        check_range(ld, s, v, text, mark_loc(ld, n->start_mark)) == KCS_OK) {
+        if (strcmp(s->path, "vehicle.wheelbase") == 0)
+            ld->d->wheelbase_m = v;
+        else
+            *number_slot(ld->d, s->offset) = v;
+    }
+    free(text);
+}
+
+static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map);
+
+static void load_stiffness(loader *ld, size_t idx, const yaml_node_t *n)
+{
+    const schema_node *s = &kcs_schema[idx];
+    kcs_axle *ax = strncmp(s->path, "front", 5) == 0 ? &ld->d->v.front : &ld->d->v.rear;
+    if (n->type == YAML_MAPPING_NODE) {
+        ax->stiffness_model = KCS_STIFFNESS_COEFF;
+        walk_mapping(ld, s->path, n);
+        return;
+    }
+    double v;
+    kcs_dim dim;
+    char *text = NULL;
+    if (scalar_quantity(ld, s, n, &v, &dim, &text))
+        return;
+    int which = want_dim(ld, s, n, text, dim, "N/rad", "1/rad");
+    if (which && check_range(ld, s, v, text, mark_loc(ld, n->start_mark)) == KCS_OK) {
+        if (s->kind == SK_STIFFNESS) {
+            if (which == 1) {
+                ax->stiffness_model = KCS_STIFFNESS_TYRE;
+                ax->tyre_cornering_stiffness_n_per_rad = v;
+            } else {
+                ax->stiffness_model = KCS_STIFFNESS_COEFF;
+                ax->cornering_c1_per_rad = v;
+                ax->cornering_c2_per_rad_n = 0.0;
+            }
+        } else if (which == 1) {
+            ax->camber_model = KCS_CAMBER_TYRE;
+            ax->camber_stiffness_n_per_rad = v;
+        } else {
+            ax->camber_model = KCS_CAMBER_COEFF;
+            ax->camber_coefficient_per_rad = v;
+        }
+    }
+    free(text);
+}
+
+static void load_list(loader *ld, size_t idx, const yaml_node_t *n)
+{
+    const schema_node *s = &kcs_schema[idx];
+    kcs_curve *c = (kcs_curve *)(void *)((char *)&ld->d->v + s->offset);
+    if (n->type != YAML_SEQUENCE_NODE) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: expected a list of numbers, got %s",
+               s->path, node_kind_name(n));
+        return;
+    }
+    size_t count = (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
+    if (count > KCS_CURVE_MAX) {
+        REPORT(ld, KCS_ERANGE, mark_loc(ld, n->start_mark), "%s: too many points (%zu; at most %d)",
+               s->path, count, KCS_CURVE_MAX);
+        return;
+    }
+    double *dst = s->kind == SK_LIST_X ? c->x : c->y;
+    for (size_t i = 0; i < count; i++) {
+        const yaml_node_t *item = yaml_document_get_node(ld->doc, n->data.sequence.items.start[i]);
+        double v;
+        kcs_dim dim;
+        char *text = NULL;
+        if (!item || scalar_quantity(ld, s, item, &v, &dim, &text))
+            return;
+        int ok = want_dim(ld, s, item, text, dim, s->unit, NULL);
+        free(text);
+        if (!ok)
+            return;
+        dst[i] = v;
+    }
+    if (s->kind == SK_LIST_X)
+        ld->d->curve_nx = count;
+    else
+        ld->d->curve_ny = count;
+}
+
+static void load_bool(loader *ld, size_t idx, const yaml_node_t *n)
+{
+    const schema_node *s = &kcs_schema[idx];
+    static const char *yes[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
+    static const char *no[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
+    if (n->type == YAML_SCALAR_NODE && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE) {
+        const char *t = (const char *)n->data.scalar.value;
+        for (size_t i = 0; i < sizeof yes / sizeof yes[0]; i++) {
+            int *slot = (int *)(void *)((char *)&ld->d->v + s->offset);
+            if (strcmp(t, yes[i]) == 0) {
+                *slot = 1;
+                return;
+            }
+            if (strcmp(t, no[i]) == 0) {
+                *slot = 0;
+                return;
+            }
+        }
+    }
+    REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: expected true or false, got %s",
+           s->path, node_kind_name(n));
+}
+
+static void load_string(loader *ld, size_t idx, const yaml_node_t *n)
+{
+    const schema_node *s = &kcs_schema[idx];
+    if (n->type != YAML_SCALAR_NODE) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: expected text, got %s", s->path,
+               node_kind_name(n));
+        return;
+    }
+    int has_nul;
+    char *t = scalar_text(n, &has_nul);
+    if (!t) {
+        REPORT(ld, KCS_ENOMEM, mark_loc(ld, n->start_mark), "out of memory");
+        return;
+    }
+    if (has_nul) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: text contains a NUL byte", s->path);
+        free(t);
+        return;
+    }
+    char **slot = strcmp(s->path, "name") == 0 ? &ld->d->name : &ld->d->description;
+    free(*slot);
+    *slot = t;
+}
+
+static void load_value(loader *ld, size_t idx, const yaml_node_t *key, const yaml_node_t *val)
+{
+    set_loc(ld, idx, key, val);
+    const schema_node *s = &kcs_schema[idx];
+    switch (s->kind) {
+    case SK_MAP:
+        if (val->type != YAML_MAPPING_NODE) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, val->start_mark), "%s: expected a mapping, got %s",
+                   s->path, node_kind_name(val));
+            ld->d->loc[idx].line = 0; /* treat as absent for later rules */
+            return;
+        }
+        walk_mapping(ld, s->path, val);
+        return;
+    case SK_NUMBER: load_number(ld, idx, val); return;
+    case SK_STIFFNESS:
+    case SK_CAMBER: load_stiffness(ld, idx, val); return;
+    case SK_LIST_X:
+    case SK_LIST_Y: load_list(ld, idx, val); return;
+    case SK_BOOL: load_bool(ld, idx, val); return;
+    case SK_STRING: load_string(ld, idx, val); return;
+    }
+}
+
+static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map)
+{
+    unsigned char seen[sizeof ld->d->loc / sizeof ld->d->loc[0]] = {0};
+    char child[160];
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);
+        const yaml_node_t *val = yaml_document_get_node(ld->doc, p->value);
+        if (!key || !val)
+            continue;
+        if (key->type != YAML_SCALAR_NODE) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "expected a key name, got %s",
+                   node_kind_name(key));
+            continue;
+        }
+        int has_nul;
+        char *k = scalar_text(key, &has_nul);
+        if (!k) {
+            REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
+            return;
+        }
+        int n = path[0] ? snprintf(child, sizeof child, "%s.%s", path, k)
+                        : snprintf(child, sizeof child, "%s", k);
+        size_t idx = (n > 0 && (size_t)n < sizeof child && !has_nul)
+                         ? kcs_schema__find(child, (size_t)n)
+                         : (size_t)-1;
+        if (idx == (size_t)-1) {
+            char hint[200];
+            char shown[64];
+            snprintf(shown, sizeof shown, "%s", has_nul ? "(key with a NUL byte)" : k);
+            suggest(path, shown, hint, sizeof hint);
+            if (path[0])
+                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "unknown key '%s' in '%s'%s",
+                       shown, path, hint);
+            else
+                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "unknown key '%s'%s", shown,
+                       hint);
+        } else if (seen[idx]) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "duplicate key '%s'", child);
+            kcs_error_note(&ld->diags->items[ld->diags->count ? ld->diags->count - 1 : 0],
+                           ld->d->key_loc[idx], "first given here");
+        } else {
+            seen[idx] = 1;
+            load_value(ld, idx, key, val);
+        }
+        free(k);
+    }
+    /* Required keys of this mapping. */
+    for (size_t i = 0; i < kcs_schema_count; i++) {
+        if (is_child(i, path) && kcs_schema[i].required && !seen[i]) {
+            if (path[0])
+                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, map->start_mark),
+                       "missing required key '%s' in '%s'", leaf(kcs_schema[i].path), path);
+            else
+                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, map->start_mark), "missing required key '%s'",
+                       kcs_schema[i].path);
+        }
+    }
+}
+
+/* Line and column (1-based) of a byte offset, for reader errors that carry only an offset. */
+static kcs_srcloc offset_loc(const loader *ld, size_t off)
+{
+    kcs_srcloc l = {ld->d->path, 1, 1};
+    for (size_t i = 0; i < off && i < ld->len; i++) {
+        if (ld->buf[i] == '\n') {
+            l.line++;
+            l.column = 1;
+        } else if (((unsigned char)ld->buf[i] & 0xC0) != 0x80) {
+            l.column++;
+        }
+    }
+    return l;
+}
+
+static void syntax_error(loader *ld, yaml_parser_t *p)
+{
+    ld->failed = 1;
+    if (p->error == YAML_MEMORY_ERROR) {
+        kcs_diag_add(ld->diags, KCS_ENOMEM, (kcs_srcloc){ld->d->path, 0, 0}, "out of memory");
+        return;
+    }
+    const char *problem = p->problem ? p->problem : "malformed YAML";
+    if (p->error == YAML_READER_ERROR) {
+        kcs_diag_add(ld->diags, KCS_ESYNTAX, offset_loc(ld, p->problem_offset), "%s (byte %zu)",
+                     problem, p->problem_offset);
+        return;
+    }
+    kcs_diag_add(ld->diags, KCS_ESYNTAX, mark_loc(ld, p->problem_mark), "%s", problem);
+    if (p->context && ld->diags && ld->diags->count)
+        kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, p->context_mark),
+                       "%s", p->context);
+}
+
+
+int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags)
+{
+    kcs_diag_list local;
+    if (!diags) {
+        kcs_diag_init(&local);
+        diags = &local;
+    }
+    loader ld = {d, NULL, diags, buf, len, 0};
+    if (len > MAX_FILE_BYTES) {
+        kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){d->path, 0, 0},
+                     "file is too large for a design (%zu bytes; at most %u)", len, MAX_FILE_BYTES);
+        return KCS_ESCHEMA;
+    }
+    yaml_parser_t parser;
+    yaml_document_t doc, extra;
+    if (!yaml_parser_initialize(&parser)) {
+        kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){d->path, 0, 0}, "out of memory");
+        return KCS_ENOMEM;
+    }
+    yaml_parser_set_input_string(&parser, (const unsigned char *)buf, len);
+    if (!yaml_parser_load(&parser, &doc)) {
+        syntax_error(&ld, &parser);
+        yaml_parser_delete(&parser);
+        return kcs_diag_status(diags);
+    }
+    ld.doc = &doc;
+    yaml_node_t *root = yaml_document_get_root_node(&doc);
+    if (!root) {
+        kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){d->path, 1, 1},
+                     "empty design: expected a mapping with 'vehicle', 'front' and 'rear'");
+        yaml_document_delete(&doc);
+        yaml_parser_delete(&parser);
+        return KCS_ESCHEMA;
+    }
+    /* A second document is an error; a syntax error after the first one is too. */
+    if (!yaml_parser_load(&parser, &extra)) {
+        syntax_error(&ld, &parser);
+        yaml_document_delete(&doc);
+        yaml_parser_delete(&parser);
+        return kcs_diag_status(diags);
+    }
+    yaml_node_t *extra_root = yaml_document_get_root_node(&extra);
+    if (extra_root) {
+        kcs_diag_add(diags, KCS_ESCHEMA, mark_loc(&ld, extra.start_mark),
+                     "a design file holds one YAML document; a second one starts here");
+        ld.failed = 1;
+    }
+    yaml_document_delete(&extra);
+    if (!ld.failed) {
+        if (root->type != YAML_MAPPING_NODE)
+            REPORT(&ld, KCS_ESCHEMA, mark_loc(&ld, root->start_mark),
+                   "expected a mapping with 'vehicle', 'front' and 'rear', got %s",
+                   node_kind_name(root));
+        else
+            walk_mapping(&ld, "", root);
+        d->root_loc = mark_loc(&ld, root->start_mark);
+    }
+    yaml_document_delete(&doc);
+    yaml_parser_delete(&parser);
+    return kcs_diag_status(diags);
+}

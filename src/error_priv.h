@@ -1,0 +1,32 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer internal: setting error records and adding findings to lists. */
+#ifndef KCS_ERROR_PRIV_H
+#define KCS_ERROR_PRIV_H
+
+#include <kcsteer/error.h>
+
+#if defined(__GNUC__)
+#define KCS_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define KCS_PRINTF(f, a)
+#endif
+
+/** Fill @p err (may be NULL) and return @p code. */
+int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, ...)
+    KCS_PRINTF(4, 5);
+
+/** Attach a note line to @p err (may be NULL). */
+void kcs_error_note(kcs_error *err, kcs_srcloc where, const char *fmt, ...) KCS_PRINTF(3, 4);
+
+/** Append a finding to @p list (may be NULL); return @p code. */
+int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fmt, ...)
+    KCS_PRINTF(4, 5);
+
+/** Append a copy of @p e to @p list (may be NULL); return e->code. */
+int kcs_diag_push(kcs_diag_list *list, const kcs_error *e);
+
+/** First error code in @p list, or KCS_OK. */
+int kcs_diag_status(const kcs_diag_list *list);
+
+
+#endif

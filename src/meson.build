@@ -1,0 +1,33 @@
+# Module order (each includes only those before it):
+# error -> units -> curve -> design (schema, yaml) -> budget -> bicycle -> solve -> cli
+kcs_sources = files(
+  'error.c',
+  'units.c',
+  'curve.c',
+  'design_schema.c',
+  'design.c',
+  'design_yaml.c',
+  'budget.c',
+  'bicycle.c',
+  'bicycle_numeric.c',
+  'solve.c',
+)
+
+kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, m_dep]
+
+kcs_core = static_library('kcs_core', kcs_sources,
+  include_directories : inc,
+  c_args : ['-fvisibility=hidden'],
+  dependencies : kcs_deps)
+
+kcs_core_dep = declare_dependency(link_with : kcs_core, include_directories : inc,
+  dependencies : kcs_deps)
+
+libkcsteer = library('kcsteer', link_whole : kcs_core, dependencies : kcs_deps,
+  version : meson.project_version(), install : true)
+
+pkg = import('pkgconfig')
+pkg.generate(libkcsteer, name : 'kcsteer', description : 'Suspension K&C and steering design calculator',
+  subdirs : '')
+
+subdir('cli')

@@ -1,0 +1,1 @@
+# CLI-level tests (diagnostics, yaml-test-suite, golden) are registered here.

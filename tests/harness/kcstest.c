@@ -1,0 +1,94 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer test harness implementation (TAP version 13 subset). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "kcstest.h"
+
+static int case_failed;
+
+void kcst_note(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("# ", stdout);
+    vprintf(fmt, ap);
+    fputc('\n', stdout);
+    va_end(ap);
+}
+
+void kcst_check(int ok, const char *file, int line, const char *what)
+{
+    if (!ok) {
+        case_failed = 1;
+        printf("# %s:%d: check failed: %s\n", file, line, what);
+    }
+}
+
+void kcst_check_rel(double got, double want, double epsrel, const char *file, int line,
+                    const char *what)
+{
+    int ok;
+    if (isnan(want))
+        ok = isnan(got);
+    else if (isinf(want))
+        ok = got == want;
+    else
+        ok = isfinite(got) && fabs(got - want) <= epsrel * fabs(want);
+    if (!ok) {
+        case_failed = 1;
+        printf("# %s:%d: %s = %.17g, want %.17g (epsrel %g)\n", file, line, what, got, want,
+               epsrel);
+    }
+}
+
+void kcst_check_abs(double got, double want, double epsabs, const char *file, int line,
+                    const char *what)
+{
+    int ok = isfinite(got) && fabs(got - want) <= epsabs;
+    if (!ok) {
+        case_failed = 1;
+        printf("# %s:%d: %s = %.17g, want %.17g (epsabs %g)\n", file, line, what, got, want,
+               epsabs);
+    }
+}
+
+void kcst_check_status(int got, int want, const kcs_error *err, const char *file, int line,
+                       const char *what)
+{
+    if (got != want) {
+        char buf[1024] = "";
+        if (err && got != KCS_OK)
+            kcs_error_format(err, buf, sizeof buf);
+        case_failed = 1;
+        printf("# %s:%d: %s returned %d (%s), want %d: %s\n", file, line, what, got,
+               kcs_strerror(got), want, buf);
+    }
+}
+
+void kcst_check_str(const char *got, const char *want, const char *file, int line,
+                    const char *what)
+{
+    if (!got || strcmp(got, want) != 0) {
+        case_failed = 1;
+        printf("# %s:%d: %s =\n#   \"%s\"\n# want\n#   \"%s\"\n", file, line, what,
+               got ? got : "(null)", want);
+    }
+}
+
+int kcst_run(const kcst_case *cases)
+{
+    size_t n = 0;
+    while (cases[n].name)
+        n++;
+    printf("1..%zu\n", n);
+    for (size_t i = 0; i < n; i++) {
+        case_failed = 0;
+        cases[i].fn();
+        printf("%s %zu - %s\n", case_failed ? "not ok" : "ok", i + 1, cases[i].name);
+        fflush(stdout);
+    }
+    return 0;
+}

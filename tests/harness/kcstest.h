@@ -1,0 +1,44 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer test harness: TAP output, relative/absolute float checks, a case table. */
+#ifndef KCSTEST_H
+#define KCSTEST_H
+
+#include <stddef.h>
+
+#include <kcsteer/error.h>
+
+typedef void (*kcst_fn)(void);
+typedef struct kcst_case {
+    const char *name;
+    kcst_fn fn;
+} kcst_case;
+
+/** Run the null-terminated @p cases as TAP; returns the process exit status (always 0 so
+ *  meson reads failures from the TAP stream). */
+int kcst_run(const kcst_case *cases);
+
+/* Each check records a failure (with file:line and the values) in the current case. */
+void kcst_check(int ok, const char *file, int line, const char *what);
+void kcst_check_rel(double got, double want, double epsrel, const char *file, int line,
+                    const char *what);
+void kcst_check_abs(double got, double want, double epsabs, const char *file, int line,
+                    const char *what);
+void kcst_check_status(int got, int want, const kcs_error *err, const char *file, int line,
+                       const char *what);
+void kcst_check_str(const char *got, const char *want, const char *file, int line,
+                    const char *what);
+/** Print a TAP diagnostic line ("# ..."). */
+void kcst_note(const char *fmt, ...);
+
+#define CHECK(expr) kcst_check(!!(expr), __FILE__, __LINE__, #expr)
+#define CHECK_REL(got, want, epsrel) kcst_check_rel((got), (want), (epsrel), __FILE__, __LINE__, #got)
+#define CHECK_ABS(got, want, epsabs) kcst_check_abs((got), (want), (epsabs), __FILE__, __LINE__, #got)
+#define CHECK_STATUS(expr, want, errp) \
+    kcst_check_status((expr), (want), (errp), __FILE__, __LINE__, #expr)
+#define CHECK_OK(expr, errp) CHECK_STATUS(expr, KCS_OK, errp)
+#define CHECK_STR(got, want) kcst_check_str((got), (want), __FILE__, __LINE__, #got)
+/** Value printed in a seed table to @p ulp (e.g. 0.01): |got - printed| <= ulp/2 + slack. */
+#define CHECK_PRINTED(got, printed, ulp, slack) \
+    kcst_check_abs((got), (printed), 0.5 * (ulp) + (slack), __FILE__, __LINE__, #got)
+
+#endif

@@ -1,0 +1,22 @@
+if get_option('tests').disabled()
+  subdir_done()
+endif
+
+harness = static_library('kcstest', 'harness/kcstest.c', include_directories : inc,
+  dependencies : kcs_core_dep)
+harness_dep = declare_dependency(link_with : harness, include_directories : [inc, include_directories('harness')],
+  dependencies : kcs_core_dep)
+
+kcs_unit_tests = []
+foreach n : ['units', 'curve', 'design', 'budget', 'bicycle', 'seeds']
+  if import('fs').exists('unit/test_' + n + '.c')
+    kcs_unit_tests += n
+  endif
+endforeach
+foreach name : kcs_unit_tests
+  exe = executable('test-' + name, 'unit/test_' + name + '.c', dependencies : harness_dep)
+  test(name, exe, suite : 'unit', protocol : 'tap', workdir : meson.current_build_dir(),
+       env : ['KCS_SOURCE_ROOT=' + meson.project_source_root()], timeout : 60)
+endforeach
+
+subdir('cli')
