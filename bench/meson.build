@@ -1,2 +1,3 @@
-bench_budget = executable('bench-budget', 'bench_budget.c', dependencies : kcs_core_dep)
-benchmark('budget', bench_budget, args : ['2000000'], timeout : 300)
+bench_budget = executable('bench-budget', 'bench_budget.c', dependencies : kcs_core_dep,
+  c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
+benchmark('budget', bench_budget, args : ['5000000'], timeout : 300)

@@ -32,6 +32,7 @@
 
 #include "design_priv.h"
 #include "error_priv.h"
+#include "units_priv.h"
 
 /** Larger files are refused before parsing: no design needs more than this. */
 #define MAX_FILE_BYTES (8u << 20)
@@ -215,14 +216,19 @@ static int want_dim(loader *ld, const schema_node *s, const yaml_node_t *n, cons
         if (kcs_dim_equal(got, alt.dim))
             return 2;
     }
-    char g[64], w[64], a[64] = "";
-    kcs_dim_format(got, g, sizeof g);
-    kcs_dim_format(want.dim, w, sizeof w);
-    if (alt_unit)
+    char why[256];
+    if (alt_unit) {
+        char w[64], a[64], g[64];
+        kcs_dim_format(want.dim, w, sizeof w);
         kcs_dim_format(alt.dim, a, sizeof a);
-    REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark),
-           "%s: wrong unit in '%s': expected %s%s%s, got %s", s->path, text, w,
-           alt_unit ? " or " : "", a, g);
+        kcs_dim_format(got, g, sizeof g);
+        snprintf(why, sizeof why, "expected %s (a stiffness) or %s (per N of load), got %s", w, a,
+                 g);
+    } else {
+        kcs_units__mismatch(why, sizeof why, want.dim, s->unit, got);
+    }
+    REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: wrong unit in '%s': %s", s->path,
+           text, why);
     return 0;
 }
 

@@ -3,8 +3,8 @@
  * kcsteer: the steady turn of the linear K&C model solved numerically (GSL hybrid
  * Powell), and the budget reconciliation built on it. Sign convention: ISO 8855, a
  * left turn with A > 0; effective slips and steer out of the turn are positive.
- * Unknowns are scaled to order one: beta, delta (rad), Fyf/(m g), Fyr/(m g) and the
- * torsion-bar torque over 1 N*m.
+ * Unknowns are scaled to order one: beta, delta (rad), Fyf/(m g), Fyr/(m g); with hydraulic
+ * assist the torsion-bar torque follows from the front force through the rack balance.
  */
 #include <math.h>
 #include <string.h>
@@ -41,11 +41,10 @@ static int equations(const gsl_vector *x, void *params, gsl_vector *res)
 
     double steer_comp = 0.0;
     if (pb->torque_unknown) {
-        double t = gsl_vector_get(x, 4);
-        double rp = s->rack_gain_m_per_rad, ratio = s->ratio;
-        double p = kcs_curve_eval_odd(&s->valve_curve, t, NULL);
-        gsl_vector_set(res, 4, (t / rp + s->rack_piston_area_m2 * p - fyf * arm / (ratio * rp)) * rp);
-        steer_comp = t / (s->torsion_bar_stiffness_nm_per_rad * ratio);
+        /* The rack force balance is monotone in the torque: solve it inside the residual so the
+         * outer system stays four smooth equations. */
+        double t = kcs_budget__torsion_bar_torque(s, fyf * arm / (s->ratio * s->rack_gain_m_per_rad));
+        steer_comp = t / (s->torsion_bar_stiffness_nm_per_rad * s->ratio);
     } else if (pb->kss > 0.0) {
         steer_comp = fyf * arm / pb->kss;
     }
@@ -102,7 +101,7 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
                 pb.kss = s->ratio * s->ratio * s->torsion_bar_stiffness_nm_per_rad;
         }
     }
-    const size_t n = pb.torque_unknown ? 5 : 4;
+    const size_t n = 4;
     gsl_multiroot_function fn = {equations, n, &pb};
     gsl_multiroot_fsolver *solver = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
     gsl_vector *x = gsl_vector_alloc(n);
@@ -114,16 +113,15 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     gsl_vector_set(x, 1, L / R);
     gsl_vector_set(x, 2, A * v->b_m / (L * KCS_G_MPS2));
     gsl_vector_set(x, 3, A * v->a_m / (L * KCS_G_MPS2));
-    if (n == 5)
-        gsl_vector_set(x, 4, 0.0);
     int status = gsl_multiroot_fsolver_set(solver, &fn, x);
     if (status) {
         rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0}, "steady-state solve: %s",
                            gsl_strerror(status));
         goto out;
     }
-    /* Residuals scale with A; converge to a few ulps of the forces. */
-    const double tol = 1e-15 * (fabs(A) / KCS_G_MPS2 + 1e-12);
+    /* Residuals scale with A (forces over m g): stop near rounding level, or when the step
+     * no longer changes x; iterating past that lets the trust region collapse. */
+    const double tol = 1e-13 * (fabs(A) / KCS_G_MPS2 + 1e-12);
     int iter = 0;
     for (; iter < 200; iter++) {
         if (gsl_multiroot_test_residual(solver->f, tol) == GSL_SUCCESS)
@@ -136,8 +134,10 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
                                gsl_strerror(status));
             goto out;
         }
+        if (gsl_multiroot_test_delta(solver->dx, solver->x, 0.0, 1e-15) == GSL_SUCCESS)
+            break;
     }
-    if (gsl_multiroot_test_residual(solver->f, 1e3 * tol) != GSL_SUCCESS) {
+    if (gsl_multiroot_test_residual(solver->f, 1e2 * tol) != GSL_SUCCESS) {
         rc = kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
                            "steady-state solve did not converge at %.4f g on R = %g m",
                            A / KCS_G_MPS2, R);
@@ -152,7 +152,12 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     out->steer_rad = gsl_vector_get(r, 1);
     out->front_force_n = gsl_vector_get(r, 2) * mg;
     out->rear_force_n = gsl_vector_get(r, 3) * mg;
-    out->torsion_bar_torque_nm = n == 5 ? gsl_vector_get(r, 4) : 0.0;
+    out->torsion_bar_torque_nm =
+        pb.torque_unknown
+            ? kcs_budget__torsion_bar_torque(s, out->front_force_n *
+                                                    (v->front.pneumatic_trail_m + s->caster_trail_m) /
+                                                    (s->ratio * s->rack_gain_m_per_rad))
+            : 0.0;
     out->front_effective_slip_rad = out->steer_rad - out->sideslip_rad - v->a_m / R;
     out->rear_effective_slip_rad = v->b_m / R - out->sideslip_rad;
     out->iterations = iter;

@@ -20,6 +20,7 @@
 #include <kcsteer/units.h>
 
 #include "error_priv.h"
+#include "units_priv.h"
 
 #define PI 3.14159265358979323846
 
@@ -481,9 +482,6 @@ int kcs_quantity_parse_as(double *si_out, const char *text, const char *default_
     if (default_unit && kcs_unit_parse(&want, default_unit, strlen(default_unit), NULL, err))
         return KCS_EINVAL;
     if (!kcs_dim_equal(got, want.dim)) {
-        char g[64], w[64];
-        kcs_dim_format(got, g, sizeof g);
-        kcs_dim_format(want.dim, w, sizeof w);
         if (err_col) {
             /* Point at the unit text. */
             const char *p = text;
@@ -495,10 +493,25 @@ int kcs_quantity_parse_as(double *si_out, const char *text, const char *default_
                 p++;
             *err_col = (size_t)(p - text);
         }
-        return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){0},
-                             "wrong unit in '%s': expected %s (default %s), got %s", text, w,
-                             default_unit ? default_unit : "1", g);
+        char why[200];
+        kcs_units__mismatch(why, sizeof why, want.dim, default_unit, got);
+        return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){0}, "wrong unit in '%s': %s", text,
+                             why);
     }
     *si_out = v;
     return KCS_OK;
+}
+
+void kcs_units__mismatch(char *buf, size_t size, kcs_dim want, const char *example, kcs_dim got)
+{
+    char w[64], g[64];
+    kcs_dim_format(want, w, sizeof w);
+    kcs_dim_format(got, g, sizeof g);
+    static const kcs_dim none = D_NONE;
+    if (kcs_dim_equal(want, none))
+        snprintf(buf, size, "expected a dimensionless number, got %s", g);
+    else if (example && example[0] && strcmp(example, w) != 0)
+        snprintf(buf, size, "expected %s such as %s, got %s", w, example, g);
+    else
+        snprintf(buf, size, "expected %s, got %s", w, g);
 }

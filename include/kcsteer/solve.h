@@ -8,7 +8,7 @@
  * and yaw balance (tyre forces acting a pneumatic trail behind each axle), the two
  * axle tyre laws with load-transferred cornering stiffness, camber thrust, roll,
  * lateral-force and aligning-torque compliance steer and camber, and, with hydraulic
- * assist, the rack force balance for the torsion-bar torque. GSL's hybrid Powell
+ * assist, the rack force balance (manual plus assist force) for the torsion-bar torque. GSL's hybrid Powell
  * solver (gsl_multiroot_fsolver_hybrids) finds it.
  */
 #ifndef KCSTEER_SOLVE_H

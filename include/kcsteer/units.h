@@ -51,8 +51,8 @@ KCS_API int kcs_unit_parse(kcs_unit *out, const char *text, size_t len, size_t *
 KCS_API int kcs_dim_equal(kcs_dim a, kcs_dim b);
 
 /**
- * Write a dimension as an SI expression ("N*m/rad", "rad/(m/s^2)", "1"), preferring
- * N for M L T^-2 and Pa for M L^-1 T^-2.
+ * Write a dimension as an SI expression ("N*m/rad", "s^2*rad/m", "1"), folding mass
+ * into N (M L T^-2) where it appears.
  */
 KCS_API void kcs_dim_format(kcs_dim d, char *buf, size_t size);
 
@@ -64,8 +64,8 @@ KCS_API void kcs_dim_format(kcs_dim d, char *buf, size_t size);
  * @param[out] si_out       the value in SI units (radians for angles)
  * @param[out] dim_out      the dimension found (may be NULL)
  * @param[in]  text         NUL-terminated
- * @param[in]  default_unit unit expression for a bare number; NULL means the number
- *                          must carry no unit and is dimensionless
+ * @param[in]  default_unit unit expression for a bare number; NULL: a bare number is
+ *                          dimensionless (any unit is accepted; use _as to check it)
  * @param[out] err_col      on failure, 0-based byte offset of the problem (may be NULL)
  * @param[out] err          message without a location
  * @return KCS_OK, KCS_ESCHEMA (not a number, unknown unit), KCS_ERANGE (non-finite)
@@ -75,7 +75,8 @@ KCS_API int kcs_quantity_parse(double *si_out, kcs_dim *dim_out, const char *tex
 
 /**
  * Like kcs_quantity_parse, but the result must have the dimension of
- * @p default_unit; a mismatch is KCS_ESCHEMA "unit 'kg' is a mass, expected ...".
+ * @p default_unit; a mismatch is KCS_ESCHEMA "wrong unit in '2045 m': expected kg, got m"
+ * (or "expected rad/N such as deg/kN, got m" when the default is not the SI spelling).
  */
 KCS_API int kcs_quantity_parse_as(double *si_out, const char *text, const char *default_unit,
                                   size_t *err_col, kcs_error *err);
