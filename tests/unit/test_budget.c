@@ -1,0 +1,329 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Unit tests of the linear understeer budget (src/budget.c) and its reconciliation
+ * (src/solve.c). Every row is recomputed here by hand in engineering units (N, kN,
+ * deg, N/deg, deg/kN) from the formulas of DESIGN.md and PHYSICS.md 5, so a slip of
+ * radians, a factor 2 between wheel and axle, or a dropped term cannot pass.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include <kcsteer/kcsteer.h>
+
+#include "kcstest.h"
+
+#define G 9.80665
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+
+/* A sedan-like vehicle with "high-entropy" values, set in SI as the loader would. */
+static kcs_vehicle test_vehicle(void)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 1587.3;
+    v.yaw_inertia_kgm2 = 2611.9;
+    v.a_m = 1.0731;
+    v.b_m = 1.6842;
+    v.cg_height_m = 0.5437;
+    v.roll.gradient_rad_per_mps2 = -1.0; /* derive from the roll stiffnesses */
+    v.roll.stiffness_distribution_front = -1.0;
+    kcs_axle *f = &v.front, *r = &v.rear;
+    f->track_m = 1.5619;
+    f->roll_centre_height_m = 0.0713;
+    f->roll_stiffness_nm_per_rad = 1323.7 / DEG;
+    f->stiffness_model = KCS_STIFFNESS_COEFF;
+    f->cornering_c1_per_rad = 0.2713 / DEG;
+    f->cornering_c2_per_rad_n = -1.137e-5 / DEG;
+    f->camber_model = KCS_CAMBER_COEFF;
+    f->camber_coefficient_per_rad = 0.0117 / DEG;
+    f->pneumatic_trail_m = 0.0271;
+    f->roll_steer = 0.0417;
+    f->roll_camber = 0.8312;
+    f->lateral_force_steer_rad_per_n = 0.0337 * DEG / 1000.0;
+    f->lateral_force_camber_rad_per_n = 0.2417 * DEG / 1000.0;
+    f->aligning_torque_steer_rad_per_nm = 0.2683 * DEG / 100.0;
+    f->aligning_torque_camber_rad_per_nm = 0.0471 * DEG / 100.0;
+    r->track_m = 1.5583;
+    r->roll_centre_height_m = 0.1137;
+    r->roll_stiffness_nm_per_rad = 781.3 / DEG;
+    r->stiffness_model = KCS_STIFFNESS_COEFF;
+    r->cornering_c1_per_rad = 0.2789 / DEG;
+    r->cornering_c2_per_rad_n = -1.213e-5 / DEG;
+    r->camber_model = KCS_CAMBER_TYRE;
+    r->camber_stiffness_n_per_rad = 43.7 / DEG;
+    r->pneumatic_trail_m = 0.0243;
+    r->roll_steer = -0.0483;
+    r->roll_camber = 0.6117;
+    r->lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0;
+    r->lateral_force_camber_rad_per_n = 0.1913 * DEG / 1000.0;
+    r->aligning_torque_steer_rad_per_nm = 0.0817 * DEG / 100.0;
+    r->aligning_torque_camber_rad_per_nm = 0.0291 * DEG / 100.0;
+    kcs_steering *s = &v.steering;
+    s->ratio = 15.37;
+    s->caster_trail_m = 0.0213;
+    s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
+    s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
+    s->rack_piston_area_m2 = 797e-6;
+    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
+    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
+    s->valve_curve.n = 7;
+    for (int i = 0; i < 7; i++) {
+        s->valve_curve.x[i] = t[i];
+        s->valve_curve.y[i] = p[i] * 1e6;
+    }
+    kcs_curve_prepare(&s->valve_curve);
+    return v;
+}
+
+/* rad/(m/s^2) -> deg/g */
+static double dg(double x)
+{
+    return x * G / DEG;
+}
+
+/* Hand values shared by the cases, engineering units. */
+typedef struct hand {
+    double W, Wf, Wr, L;              /* N, m */
+    double Cf, Cr;                    /* axle N/deg at static load */
+    double Cgf, Cgr;                  /* camber/cornering stiffness ratio */
+    double Kp;                        /* deg/g */
+    double Kss;                       /* N*m/deg, at 0 g */
+} hand;
+
+static hand hand_values(const kcs_vehicle *v)
+{
+    hand h;
+    h.L = 1.0731 + 1.6842;
+    h.W = 1587.3 * G;
+    h.Wf = h.W * 1.6842 / h.L;
+    h.Wr = h.W * 1.0731 / h.L;
+    double fzf = h.Wf / 2.0, fzr = h.Wr / 2.0;
+    double cft = 0.2713 * fzf - 1.137e-5 * fzf * fzf; /* N/deg per tyre */
+    double crt = 0.2789 * fzr - 1.213e-5 * fzr * fzr;
+    h.Cf = 2.0 * cft;
+    h.Cr = 2.0 * crt;
+    h.Cgf = 0.0117 * fzf / cft;
+    h.Cgr = 43.7 / crt;
+    /* Roll gradient with the gravity term: phi/A = W h1 / (Kphi - W h1) per rad. */
+    double h1 = 0.5437 - (1.6842 * 0.0713 + 1.0731 * 0.1137) / h.L;
+    double kphi_deg = 1323.7 + 781.3;
+    h.Kp = h.W * h1 / (kphi_deg - h.W * h1 * DEG);
+    /* Kingpin stiffness: N^2 K_tb (1 + r_p A_p dP/dT), dP/dT at 0 = first secant 0.05 MPa/N*m. */
+    double rp = 0.0487 / (2.0 * PI);
+    h.Kss = 15.37 * 15.37 * 1.513 * (1.0 + rp * 797e-6 * 0.05e6);
+    (void)v;
+    return h;
+}
+
+static void test_rows_by_hand(void)
+{
+    kcs_vehicle v = test_vehicle();
+    kcs_budget b;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute(&b, &v, 0.0, &e), &e);
+    hand h = hand_values(&v);
+    const double eps = 1e-10;
+    CHECK_REL(dg(b.roll_gradient_rad_per_mps2), h.Kp, eps);
+    CHECK_REL(dg(b.front[KCS_ROW_TYRE]), h.Wf / h.Cf, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_TYRE]), h.Wr / h.Cr, eps);
+    CHECK_ABS(dg(b.front[KCS_ROW_LOAD_TRANSFER]), 0.0, 1e-15);
+    CHECK_ABS(dg(b.rear[KCS_ROW_LOAD_TRANSFER]), 0.0, 1e-15);
+    CHECK_REL(dg(b.front[KCS_ROW_ROLL_STEER]), 0.0417 * h.Kp, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_ROLL_STEER]), -0.0483 * h.Kp, eps);
+    CHECK_REL(dg(b.front[KCS_ROW_ROLL_CAMBER]), h.Cgf * 0.8312 * h.Kp, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_ROLL_CAMBER]), h.Cgr * 0.6117 * h.Kp, eps);
+    /* Per wheel, parallel load case: each wheel carries half the axle force per g. */
+    CHECK_REL(dg(b.front[KCS_ROW_LATERAL_FORCE_STEER]), 0.0337 * (h.Wf / 1000.0) / 2.0, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_LATERAL_FORCE_STEER]), -0.0231 * (h.Wr / 1000.0) / 2.0, eps);
+    CHECK_REL(dg(b.front[KCS_ROW_LATERAL_FORCE_CAMBER]), h.Cgf * 0.2417 * (h.Wf / 1000.0) / 2.0, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_LATERAL_FORCE_CAMBER]), h.Cgr * 0.1913 * (h.Wr / 1000.0) / 2.0, eps);
+    CHECK_REL(dg(b.front[KCS_ROW_ALIGNING_TORQUE_STEER]), 0.2683 * (h.Wf / 2.0 * 0.0271) / 100.0, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_ALIGNING_TORQUE_STEER]), 0.0817 * (h.Wr / 2.0 * 0.0243) / 100.0, eps);
+    CHECK_REL(dg(b.front[KCS_ROW_ALIGNING_TORQUE_CAMBER]),
+              h.Cgf * 0.0471 * (h.Wf / 2.0 * 0.0271) / 100.0, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_ALIGNING_TORQUE_CAMBER]),
+              h.Cgr * 0.0291 * (h.Wr / 2.0 * 0.0243) / 100.0, eps);
+    /* Steering compliance (Gillespie): Wf (p + t)/K_ss, front only. */
+    CHECK_REL(dg(b.front[KCS_ROW_STEERING_COMPLIANCE]), h.Wf * (0.0271 + 0.0213) / h.Kss, eps);
+    CHECK_ABS(b.rear[KCS_ROW_STEERING_COMPLIANCE], 0.0, 0.0);
+    CHECK_REL(b.steering_stiffness_nm_per_rad * DEG, h.Kss, eps);
+    /* Force shift: the trails put Fyf = W (b + pr)/(L + pr - pf) on the front axle; the
+     * change from W b/L passes through every force compliance of the axle. */
+    double pf = 0.0271, pr = 0.0243;
+    double dFf = h.W * ((1.6842 + pr) / (h.L + pr - pf) - 1.6842 / h.L);
+    double dFr = h.W * ((1.0731 - pf) / (h.L + pr - pf) - 1.0731 / h.L);
+    CHECK(dFf > 0.0 && dFr < 0.0);
+    double cf = 1.0 / h.Cf + (0.0337 + h.Cgf * 0.2417) / 2000.0 +
+                pf * (0.2683 + h.Cgf * 0.0471) / 200.0 + (pf + 0.0213) / h.Kss; /* deg/N */
+    double cr = 1.0 / h.Cr + (-0.0231 + h.Cgr * 0.1913) / 2000.0 + pr * (0.0817 + h.Cgr * 0.0291) / 200.0;
+    CHECK_REL(dg(b.front[KCS_ROW_ALIGNING_TORQUE_SHIFT]), dFf * cf, eps);
+    CHECK_REL(dg(b.rear[KCS_ROW_ALIGNING_TORQUE_SHIFT]), dFr * cr, eps);
+}
+
+static void test_rows_sum(void)
+{
+    kcs_vehicle v = test_vehicle();
+    const double ays[] = {0.0, 0.1 * G, 0.37 * G, 0.6 * G};
+    for (size_t k = 0; k < sizeof ays / sizeof ays[0]; k++) {
+        kcs_budget b;
+        kcs_error e;
+        CHECK_OK(kcs_budget_compute(&b, &v, ays[k], &e), &e);
+        double sf = 0.0, sr = 0.0;
+        for (int r = 0; r < KCS_ROW_COUNT; r++) {
+            sf += b.front[r];
+            sr += b.rear[r];
+        }
+        CHECK_REL(sf, b.df_rad_per_mps2, 1e-15);
+        CHECK_REL(sr, b.dr_rad_per_mps2, 1e-15);
+        CHECK_REL(b.k_rad_per_mps2, b.df_rad_per_mps2 - b.dr_rad_per_mps2, 1e-15);
+        /* The 2-DOF model on the effective stiffnesses has the same K. */
+        kcs_bicycle bike;
+        kcs_budget_bicycle(&bike, &v, &b);
+        CHECK_REL(kcs_bicycle_understeer_gradient(&bike), b.k_rad_per_mps2, 1e-12);
+        CHECK_REL(b.stability_margin_nm_per_rad, kcs_bicycle_stability_margin(&bike), 1e-12);
+        double L = v.a_m + v.b_m;
+        CHECK_REL(b.characteristic_speed_mps, sqrt(L / b.k_rad_per_mps2), 1e-12);
+        CHECK(isnan(b.critical_speed_mps));
+        /* Static margin and neutral steer point agree: NSP - a = SM L. */
+        CHECK_REL(b.neutral_steer_point_m - v.a_m, b.static_margin * L, 1e-12);
+    }
+}
+
+/* Load transfer: lambda per wheel per g by hand, and the row as the difference between a
+ * numerical tangent of the hand-written tyre slip and its static-stiffness part. */
+static void test_load_transfer(void)
+{
+    kcs_vehicle v = test_vehicle();
+    hand h = hand_values(&v);
+    const double A = 0.43; /* g */
+    kcs_budget b;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute(&b, &v, A * G, &e), &e);
+    double h1 = 0.5437 - (1.6842 * 0.0713 + 1.0731 * 0.1137) / h.L;
+    double rsd = 1323.7 / (1323.7 + 781.3);
+    double moment = h.W * h1 * (1.0 + h.Kp * DEG); /* N*m per g, with the gravity term */
+    double lf = (h.Wf * 0.0713 + rsd * moment) / 1.5619; /* N per g per wheel */
+    double lr = (h.Wr * 0.1137 + (1.0 - rsd) * moment) / 1.5583;
+    CHECK_REL(b.front_axle.load_transfer_n_per_mps2 * G, lf, 1e-10);
+    CHECK_REL(b.rear_axle.load_transfer_n_per_mps2 * G, lr, 1e-10);
+    /* Front tyre slip (deg) at A from the tyre law written out per wheel:
+     * slip = (F A + Cgam gamma(A)) / (C(Fz0 + lf A) + C(Fz0 - lf A)). */
+    double pf = 0.0271, pr = 0.0243;
+    double Ff = h.W * (1.6842 + pr) / (h.L + pr - pf);
+    double fz0 = h.Wf / 2.0;
+    double cgam = 0.0117 * h.Wf; /* N/deg, both wheels */
+    double cgf_static = h.Cgf;
+#define SLIP_F(a)                                                                                  \
+    ((Ff * (a) + cgam * (0.8312 * h.Kp * (a) + Ff * (a) * (0.2417 / 1000.0 + pf * 0.0471 / 100.0) / 2.0)) / \
+     (0.2713 * (fz0 + lf * (a)) - 1.137e-5 * pow(fz0 + lf * (a), 2) + 0.2713 * (fz0 - lf * (a)) -   \
+      1.137e-5 * pow(fz0 - lf * (a), 2)))
+    double step = 1e-4;
+    double tangent = (SLIP_F(A + step) - SLIP_F(A - step)) / (2.0 * step);
+    double statics = Ff / h.Cf + cgf_static * (0.8312 * h.Kp + Ff * (0.2417 / 1000.0 + pf * 0.0471 / 100.0) / 2.0);
+    CHECK_REL(dg(b.front[KCS_ROW_LOAD_TRANSFER]), tangent - statics, 1e-6);
+    CHECK(b.front[KCS_ROW_LOAD_TRANSFER] > 0.0); /* c2 < 0: transfer softens the axle */
+    CHECK(b.rear[KCS_ROW_LOAD_TRANSFER] > 0.0);
+#undef SLIP_F
+}
+
+static void test_reconciliation(void)
+{
+    kcs_vehicle v = test_vehicle();
+    const double ays[] = {0.0, 0.05 * G, 0.3 * G, 0.55 * G};
+    for (size_t k = 0; k < sizeof ays / sizeof ays[0]; k++) {
+        kcs_budget b;
+        kcs_reconcile rc;
+        kcs_error e;
+        CHECK_OK(kcs_budget_compute(&b, &v, ays[k], &e), &e);
+        CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+        CHECK(rc.residual < 1e-6);
+        CHECK(rc.residual_df < 1e-6);
+        CHECK(rc.residual_dr < 1e-6);
+        kcst_note("ay %.2f g: K %.6f deg/g, residual %.2e (Df %.2e, Dr %.2e)", ays[k] / G,
+                  dg(b.k_rad_per_mps2), rc.residual, rc.residual_df, rc.residual_dr);
+    }
+}
+
+static void test_steering_variants(void)
+{
+    kcs_vehicle v = test_vehicle();
+    hand h = hand_values(&v);
+    kcs_budget b;
+    kcs_error e;
+    /* A given kingpin stiffness replaces the torsion-bar estimate. */
+    v.steering.stiffness_nm_per_rad = 2731.0 / DEG;
+    CHECK_OK(kcs_budget_compute(&b, &v, 0.0, &e), &e);
+    CHECK_REL(dg(b.front[KCS_ROW_STEERING_COMPLIANCE]), h.Wf * (0.0271 + 0.0213) / 2731.0, 1e-10);
+    /* K&C measured with the wheel held: the row is skipped, not double counted. */
+    v.steering.kc_includes_steering_compliance = 1;
+    CHECK_OK(kcs_budget_compute(&b, &v, 0.0, &e), &e);
+    CHECK(b.steering_compliance_skipped);
+    CHECK_ABS(b.front[KCS_ROW_STEERING_COMPLIANCE], 0.0, 0.0);
+    /* No steering data: rigid steering, row zero. */
+    memset(&v.steering, 0, sizeof v.steering);
+    CHECK_OK(kcs_budget_compute(&b, &v, 0.0, &e), &e);
+    CHECK_ABS(b.front[KCS_ROW_STEERING_COMPLIANCE], 0.0, 0.0);
+    /* Assist stiffens the system: with more assist the row falls as ay grows. */
+    v = test_vehicle();
+    kcs_budget b0, b4;
+    CHECK_OK(kcs_budget_compute(&b0, &v, 0.0, &e), &e);
+    CHECK_OK(kcs_budget_compute(&b4, &v, 0.4 * G, &e), &e);
+    CHECK(b4.front[KCS_ROW_STEERING_COMPLIANCE] < b0.front[KCS_ROW_STEERING_COMPLIANCE]);
+    CHECK(b4.torsion_bar_torque_nm > 0.0);
+}
+
+static void test_domain_errors(void)
+{
+    kcs_vehicle v = test_vehicle();
+    kcs_budget b;
+    kcs_error e;
+    CHECK_STATUS(kcs_budget_compute(&b, &v, -1.0, &e), KCS_EINVAL, &e);
+    /* Far beyond the limit the inner wheels unload: the linear model says so. */
+    CHECK_STATUS(kcs_budget_compute(&b, &v, 3.0 * G, &e), KCS_ERANGE, &e);
+    CHECK(strstr(e.message, "unloaded") != NULL);
+    /* K&C terms that outweigh the tyres leave no positive compliance. */
+    v.rear.lateral_force_steer_rad_per_n = -3.0 * DEG / 1000.0;
+    CHECK_STATUS(kcs_budget_compute(&b, &v, 0.0, &e), KCS_ERANGE, &e);
+}
+
+static void test_seed_style(void)
+{
+    /* Axle stiffnesses only: Df = W_f/C_f, K equals seed 000's formula. */
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 1000.0;
+    v.yaw_inertia_kgm2 = 1500.0;
+    v.a_m = 1.35;
+    v.b_m = 1.15;
+    v.roll.gradient_rad_per_mps2 = -1.0;
+    v.roll.stiffness_distribution_front = -1.0;
+    v.front.axle_cornering_stiffness_n_per_rad = 53000.0;
+    v.rear.axle_cornering_stiffness_n_per_rad = 53000.0;
+    kcs_budget b;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute(&b, &v, 0.0, &e), &e);
+    double k1 = 1000.0 * (1.15 * 53000.0 - 1.35 * 53000.0) / (2.5 * 53000.0 * 53000.0);
+    CHECK_REL(b.k_rad_per_mps2, k1, 1e-13);
+    CHECK_REL(b.critical_speed_mps, sqrt(-2.5 / k1), 1e-13);
+    CHECK(isnan(b.characteristic_speed_mps));
+    CHECK_REL(b.stability_margin_nm_per_rad, -10600.0, 1e-12);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    static const kcst_case cases[] = {
+        {"every row against a hand calculation", test_rows_by_hand},
+        {"rows sum to Df and Dr; 2-DOF consistency", test_rows_sum},
+        {"load transfer by hand and by numerical tangent", test_load_transfer},
+        {"reconciliation residual below 1e-6", test_reconciliation},
+        {"steering stiffness given, in K&C, rigid, assisted", test_steering_variants},
+        {"domain errors", test_domain_errors},
+        {"seed-style axle stiffnesses", test_seed_style},
+        {NULL, NULL},
+    };
+    return kcst_run(cases);
+}
