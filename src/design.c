@@ -30,7 +30,7 @@ static kcs_srcloc loc_of(const kcs_design *d, const char *path)
         return (kcs_srcloc){0};
     size_t i = kcs_schema__find(path, strlen(path));
     if (i != (size_t)-1 && d->loc[i].line)
-        return d->loc[i];
+        return kcs_schema[i].kind == SK_MAP ? d->key_loc[i] : d->loc[i];
     /* Fall back to the nearest enclosing mapping that was given. */
     char buf[128];
     snprintf(buf, sizeof buf, "%s", path);
@@ -39,7 +39,7 @@ static kcs_srcloc loc_of(const kcs_design *d, const char *path)
         *dot = '\0';
         i = kcs_schema__find(buf, strlen(buf));
         if (i != (size_t)-1 && d->loc[i].line)
-            return d->loc[i];
+            return d->key_loc[i];
     }
     return d->root_loc;
 }
@@ -279,6 +279,36 @@ void kcs_design_free(kcs_design *d)
     free(d);
 }
 
+/* Order this load's findings by position in the file (stable: equal positions keep the
+ * order they were found in), so they read top to bottom like a compiler's. */
+static void sort_findings(kcs_diag_list *diags, size_t from)
+{
+    for (size_t i = from + 1; i < diags->count; i++) {
+        kcs_error e = diags->items[i];
+        size_t j = i;
+        while (j > from && (diags->items[j - 1].where.line > e.where.line ||
+                            (diags->items[j - 1].where.line == e.where.line &&
+                             diags->items[j - 1].where.column > e.where.column))) {
+            diags->items[j] = diags->items[j - 1];
+            j--;
+        }
+        diags->items[j] = e;
+    }
+}
+
+/* Free a design that failed to load. Its findings borrowed the design's copy of the
+ * path; point them at the caller's name, which outlives this call. */
+static void design_discard(kcs_design *d, const char *name, kcs_diag_list *diags)
+{
+    for (size_t i = 0; i < diags->count; i++) {
+        if (diags->items[i].where.file == d->path)
+            diags->items[i].where.file = name ? name : "<input>";
+        if (diags->items[i].note_where.file == d->path)
+            diags->items[i].note_where.file = name ? name : "<input>";
+    }
+    kcs_design_free(d);
+}
+
 int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *name,
                      kcs_diag_list *diags)
 {
@@ -294,7 +324,7 @@ int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *
     size_t before = diags->count;
     int rc = kcs_design__load_yaml(d, buf, len, diags);
     if (rc == KCS_ESYNTAX || rc == KCS_ENOMEM || d->root_loc.line == 0) {
-        kcs_design_free(d);
+        design_discard(d, name, diags);
         return rc;
     }
     d->v.steering.valve_curve.n = d->curve_nx == d->curve_ny ? d->curve_nx : 0;
@@ -303,8 +333,9 @@ int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *
     resolve_geometry(d, diags);
     kcs_design__validate(&d->v, d, diags);
     if (diags->count > before || diags->dropped) {
+        sort_findings(diags, before);
         rc = diags->items[before < KCS_DIAG_MAX ? before : 0].code;
-        kcs_design_free(d);
+        design_discard(d, name, diags);
         return rc;
     }
     *out = d;

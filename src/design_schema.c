@@ -55,7 +55,7 @@
     {#ax ".roll_camber", SK_NUMBER, "", "rad/rad", OFF(ax.roll_camber), -2.0, 2.0, 0, 0, 0,        \
      "-2 to 2", "0",                                                                               \
      "camber relative to the GROUND per roll angle, positive leaning toward the outside of "      \
-     "the turn (%); a rigid axle is 100 %"},                                                       \
+     "the turn (%); a wheel that keeps its camber to the body is 100 %, a rigid axle 0 %"},                                                       \
     {#ax ".lateral_force_steer", SK_NUMBER, "deg/kN", "rad/N",                                     \
      OFF(ax.lateral_force_steer_rad_per_n), ANY, 0, "any", "0",                                    \
      "steer out of the turn per lateral force, per wheel, parallel load case"},                    \
@@ -148,8 +148,12 @@ int kcs_design_field(kcs_field_info *out, size_t i)
         if (s->kind == SK_MAP)
             continue;
         if (i-- == 0) {
-            *out = (kcs_field_info){s->path, s->unit, s->si_unit, s->range_text, s->default_text,
-                                    s->doc};
+            static const char *const types[] = {
+                [SK_NUMBER] = "number", [SK_STIFFNESS] = "number or mapping",
+                [SK_CAMBER] = "number", [SK_LIST_X] = "list of numbers",
+                [SK_LIST_Y] = "list of numbers", [SK_BOOL] = "boolean", [SK_STRING] = "text"};
+            *out = (kcs_field_info){s->path, types[s->kind], s->unit, s->si_unit, s->range_text,
+                                    s->default_text, s->doc};
             return KCS_OK;
         }
     }

@@ -256,7 +256,7 @@ static void load_number(loader *ld, size_t idx, const yaml_node_t *n)
     free(text);
 }
 
-static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map);
+static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, kcs_srcloc at);
 
 static void load_stiffness(loader *ld, size_t idx, const yaml_node_t *n)
 {
@@ -264,7 +264,7 @@ static void load_stiffness(loader *ld, size_t idx, const yaml_node_t *n)
     kcs_axle *ax = strncmp(s->path, "front", 5) == 0 ? &ld->d->v.front : &ld->d->v.rear;
     if (n->type == YAML_MAPPING_NODE) {
         ax->stiffness_model = KCS_STIFFNESS_COEFF;
-        walk_mapping(ld, s->path, n);
+        walk_mapping(ld, s->path, n, ld->d->key_loc[idx]);
         return;
     }
     double v;
@@ -388,7 +388,7 @@ static void load_value(loader *ld, size_t idx, const yaml_node_t *key, const yam
             ld->d->loc[idx].line = 0; /* treat as absent for later rules */
             return;
         }
-        walk_mapping(ld, s->path, val);
+        walk_mapping(ld, s->path, val, mark_loc(ld, key->start_mark));
         return;
     case SK_NUMBER: load_number(ld, idx, val); return;
     case SK_STIFFNESS:
@@ -400,7 +400,9 @@ static void load_value(loader *ld, size_t idx, const yaml_node_t *key, const yam
     }
 }
 
-static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map)
+/* Walk @p map, the value of schema node @p path; missing keys are reported at @p at, the
+ * mapping's key (or the top of the file). */
+static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, kcs_srcloc at)
 {
     unsigned char seen[sizeof ld->d->loc / sizeof ld->d->loc[0]] = {0};
     char child[160];
@@ -450,11 +452,10 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map)
     for (size_t i = 0; i < kcs_schema_count; i++) {
         if (is_child(i, path) && kcs_schema[i].required && !seen[i]) {
             if (path[0])
-                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, map->start_mark),
-                       "missing required key '%s' in '%s'", leaf(kcs_schema[i].path), path);
+                REPORT(ld, KCS_ESCHEMA, at, "missing required key '%s' in '%s'",
+                       leaf(kcs_schema[i].path), path);
             else
-                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, map->start_mark), "missing required key '%s'",
-                       kcs_schema[i].path);
+                REPORT(ld, KCS_ESCHEMA, at, "missing required key '%s'", kcs_schema[i].path);
         }
     }
 }
@@ -548,7 +549,7 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
                    "expected a mapping with 'vehicle', 'front' and 'rear', got %s",
                    node_kind_name(root));
         else
-            walk_mapping(&ld, "", root);
+            walk_mapping(&ld, "", root, mark_loc(&ld, root->start_mark));
         d->root_loc = mark_loc(&ld, root->start_mark);
     }
     yaml_document_delete(&doc);

@@ -104,7 +104,8 @@ typedef struct kcs_design kcs_design;
 KCS_API int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diags);
 
 /**
- * As kcs_design_load_file() for a memory buffer; @p name is used in locations.
+ * As kcs_design_load_file() for a memory buffer. @p name is used in locations; the
+ * findings borrow it, so it must outlive @p diags.
  */
 KCS_API int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *name,
                              kcs_diag_list *diags);
@@ -135,6 +136,7 @@ KCS_API double kcs_vehicle_wheelbase(const kcs_vehicle *v);
 /** Description of one numeric design field, for documentation and addressing. */
 typedef struct kcs_field_info {
     const char *path;          ///< "front.roll_steer"
+    const char *type;          ///< "number", "text", "boolean", "list of numbers", "number or mapping"
     const char *default_unit;  ///< unit of a bare number ("deg/kN"); "" if dimensionless
     const char *si_unit;       ///< the SI unit stored in kcs_vehicle
     const char *range;         ///< valid range in words ("> 0", "0 to 1")

@@ -52,6 +52,7 @@ int cmd_schema(int argc, char **argv)
             kcs_design_field(&fi, i);
             json_begin_object(&j);
             json_kv_str(&j, "key", fi.path);
+            json_kv_str(&j, "type", fi.type);
             json_kv_str(&j, "default_unit", fi.default_unit);
             json_kv_str(&j, "si_unit", fi.si_unit);
             json_kv_str(&j, "range", fi.range);
@@ -62,12 +63,14 @@ int cmd_schema(int argc, char **argv)
         json_end_array(&j);
         json_finish(&j);
     } else if (fmt == FMT_MD) {
-        puts("| key | bare number means | stored as | valid range | default | meaning |");
+        puts("| key | bare number means | stored as (SI) | valid range | default | meaning |");
         puts("|---|---|---|---|---|---|");
         for (size_t i = 0; i < n; i++) {
             kcs_design_field(&fi, i);
-            const char *cells[] = {fi.path, fi.default_unit[0] ? fi.default_unit : "1 (dimensionless)",
-                                   fi.si_unit, fi.range, fi.default_value, fi.doc};
+            int numeric = strcmp(fi.type, "text") != 0 && strcmp(fi.type, "boolean") != 0;
+            const char *unit = !numeric ? "-" : fi.default_unit[0] ? fi.default_unit : "1 (dimensionless)";
+            const char *cells[] = {fi.path, unit, numeric ? fi.si_unit : fi.type, fi.range,
+                                   fi.default_value, fi.doc};
             for (size_t k = 0; k < 6; k++) {
                 fputs(k ? " | " : "| ", stdout);
                 if (k == 0)
