@@ -99,10 +99,11 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
                           const kcs_design *d, kcs_diag_list *diags)
 {
     char p[128], q[128];
-    int has_axle = ax->axle_cornering_stiffness_n_per_rad > 0.0;
-    int has_tyre = ax->stiffness_model != KCS_STIFFNESS_AXLE;
     snprintf(p, sizeof p, "%s.axle_cornering_stiffness", name);
     snprintf(q, sizeof q, "%s.tyre.cornering_stiffness", name);
+    /* A key that was given but rejected still counts as given: no cascade of findings. */
+    int has_axle = ax->axle_cornering_stiffness_n_per_rad > 0.0 || given(d, p);
+    int has_tyre = ax->stiffness_model != KCS_STIFFNESS_AXLE || given(d, q);
     if (has_axle && has_tyre)
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, q),
                      "%s: give either axle_cornering_stiffness or tyre.cornering_stiffness, not both",
