@@ -50,12 +50,23 @@ static int given(const kcs_design *d, const char *path)
     return d && i != (size_t)-1 && d->loc[i].line != 0;
 }
 
+/* Given but rejected: the loader already reported it, so rules that use it stay silent. */
+static int rejected(const kcs_design *d, const char *path)
+{
+    size_t i = kcs_schema__find(path, strlen(path));
+    return d && i != (size_t)-1 && d->rejected[i];
+}
+
+/* A rule's prerequisite is met by a usable value or by a key that was given at all. */
+#define HAVE(cond, path) ((cond) || given(d, path))
+
 /* a, b and wheelbase: any two determine the third. */
 static void resolve_geometry(kcs_design *d, kcs_diag_list *diags)
 {
     int ga = given(d, "vehicle.cg_to_front_axle"), gb = given(d, "vehicle.cg_to_rear_axle");
     int gl = given(d, "vehicle.wheelbase");
-    if (!given(d, "vehicle"))
+    if (!given(d, "vehicle") || rejected(d, "vehicle.cg_to_front_axle") ||
+        rejected(d, "vehicle.cg_to_rear_axle") || rejected(d, "vehicle.wheelbase"))
         return;
     double L = d->wheelbase_m;
     if (ga + gb + gl < 2) {
@@ -113,7 +124,8 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
                      "%s: missing cornering stiffness: give axle_cornering_stiffness or "
                      "tyre.cornering_stiffness",
                      name);
-    if (ax->stiffness_model == KCS_STIFFNESS_COEFF && W > 0.0) {
+    if (ax->stiffness_model == KCS_STIFFNESS_COEFF && W > 0.0 && ax->cornering_c1_per_rad > 0.0 &&
+        !rejected(d, q)) {
         double fz = 0.5 * W;
         double c = ax->cornering_c1_per_rad * fz + ax->cornering_c2_per_rad_n * fz * fz;
         if (!(c > 0.0))
@@ -123,8 +135,10 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
                          q, fz);
         if (ax->cornering_c2_per_rad_n != 0.0) {
             snprintf(p, sizeof p, "%s.tyre.cornering_stiffness.c2", name);
-            NEED(v->cg_height_m > 0.0, p, "%s needs vehicle.cg_height (load transfer)", p);
-            NEED(ax->track_m > 0.0, p, "%s needs %s.track (load transfer)", p, name);
+            snprintf(q, sizeof q, "%s.track", name);
+            NEED(HAVE(v->cg_height_m > 0.0, "vehicle.cg_height"), p,
+                 "%s needs vehicle.cg_height (load transfer)", p);
+            NEED(HAVE(ax->track_m > 0.0, q), p, "%s needs %s.track (load transfer)", p, name);
         }
     }
     /* Terms that need camber stiffness or pneumatic trail to mean anything. */
@@ -132,21 +146,24 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
                                          "aligning_torque_camber"};
     const double camber_vals[] = {ax->roll_camber, ax->lateral_force_camber_rad_per_n,
                                   ax->aligning_torque_camber_rad_per_nm};
+    snprintf(q, sizeof q, "%s.tyre.camber_stiffness", name);
     for (int i = 0; i < 3; i++) {
         snprintf(p, sizeof p, "%s.%s", name, camber_terms[i]);
-        NEED(camber_vals[i] == 0.0 || ax->camber_model != KCS_CAMBER_NONE, p,
+        NEED(camber_vals[i] == 0.0 || HAVE(ax->camber_model != KCS_CAMBER_NONE, q), p,
              "%s needs %s.tyre.camber_stiffness (camber thrust)", p, name);
     }
     static const char *trail_terms[] = {"aligning_torque_steer", "aligning_torque_camber"};
     const double trail_vals[] = {ax->aligning_torque_steer_rad_per_nm,
                                  ax->aligning_torque_camber_rad_per_nm};
+    snprintf(q, sizeof q, "%s.tyre.pneumatic_trail", name);
     for (int i = 0; i < 2; i++) {
         snprintf(p, sizeof p, "%s.%s", name, trail_terms[i]);
-        NEED(trail_vals[i] == 0.0 || ax->pneumatic_trail_m > 0.0, p,
+        NEED(trail_vals[i] == 0.0 || HAVE(ax->pneumatic_trail_m > 0.0, q), p,
              "%s needs %s.tyre.pneumatic_trail (the aligning torque)", p, name);
     }
     int rolls = ax->roll_steer != 0.0 || ax->roll_camber != 0.0;
-    int roll_known = v->roll.gradient_rad_per_mps2 >= 0.0 ||
+    int roll_known = HAVE(v->roll.gradient_rad_per_mps2 >= 0.0, "roll.gradient") ||
+                     rejected(d, "front.roll_stiffness") || rejected(d, "rear.roll_stiffness") ||
                      (v->front.roll_stiffness_nm_per_rad > 0.0 &&
                       v->rear.roll_stiffness_nm_per_rad > 0.0 && v->cg_height_m > 0.0);
     snprintf(p, sizeof p, "%s.%s", name, ax->roll_steer != 0.0 ? "roll_steer" : "roll_camber");
@@ -159,6 +176,10 @@ static void validate_curve(const kcs_vehicle *v, const kcs_design *d, kcs_diag_l
     const kcs_steering *s = &v->steering;
     const kcs_curve *c = &s->valve_curve;
     const char *T = "steering.valve_curve.torque", *P = "steering.valve_curve.pressure";
+    /* A list that is missing or was rejected has been reported; nothing to compare it with. */
+    if (d && given(d, "steering.valve_curve") &&
+        (!given(d, T) || !given(d, P) || rejected(d, T) || rejected(d, P)))
+        return;
     if (d && d->curve_nx != d->curve_ny) {
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, P),
                      "steering.valve_curve: torque has %zu points but pressure has %zu", d->curve_nx,
@@ -193,10 +214,12 @@ static void validate_curve(const kcs_vehicle *v, const kcs_design *d, kcs_diag_l
         }
     }
     const char *V = "steering.valve_curve";
-    NEED(s->rack_piston_area_m2 > 0.0, V, "%s needs steering.rack_piston_area", V);
-    NEED(s->rack_gain_m_per_rad > 0.0, V, "%s needs steering.rack_c_factor", V);
-    NEED(s->torsion_bar_stiffness_nm_per_rad > 0.0, V, "%s needs steering.torsion_bar_stiffness",
-         V);
+    NEED(HAVE(s->rack_piston_area_m2 > 0.0, "steering.rack_piston_area"), V,
+         "%s needs steering.rack_piston_area", V);
+    NEED(HAVE(s->rack_gain_m_per_rad > 0.0, "steering.rack_c_factor"), V,
+         "%s needs steering.rack_c_factor", V);
+    NEED(HAVE(s->torsion_bar_stiffness_nm_per_rad > 0.0, "steering.torsion_bar_stiffness"), V,
+         "%s needs steering.torsion_bar_stiffness", V);
 }
 
 int kcs_design__validate(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags)
@@ -223,17 +246,19 @@ int kcs_design__validate(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
     validate_axle(v, &v->front, "front", geometry_ok ? W * v->b_m / L : 0.0, d, diags);
     validate_axle(v, &v->rear, "rear", geometry_ok ? W * v->a_m / L : 0.0, d, diags);
 
-    int kf = v->front.roll_stiffness_nm_per_rad > 0.0, kr = v->rear.roll_stiffness_nm_per_rad > 0.0;
+    int kf = HAVE(v->front.roll_stiffness_nm_per_rad > 0.0, "front.roll_stiffness");
+    int kr = HAVE(v->rear.roll_stiffness_nm_per_rad > 0.0, "rear.roll_stiffness");
     if (kf != kr)
         kcs_diag_add(diags, KCS_ESCHEMA,
                      loc_of(d, kf ? "front.roll_stiffness" : "rear.roll_stiffness"),
                      "%s needs %s too", kf ? "front.roll_stiffness" : "rear.roll_stiffness",
                      kf ? "rear.roll_stiffness" : "front.roll_stiffness");
-    if (kf && kr && v->roll.stiffness_distribution_front >= 0.0)
+    if (kf && kr && HAVE(v->roll.stiffness_distribution_front >= 0.0, "roll.stiffness_distribution_front"))
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "roll.stiffness_distribution_front"),
                      "give roll.stiffness_distribution_front or front and rear roll_stiffness, "
                      "not both");
-    if (kf && kr && v->roll.gradient_rad_per_mps2 < 0.0 && v->cg_height_m > 0.0 && geometry_ok) {
+    if (v->front.roll_stiffness_nm_per_rad > 0.0 && v->rear.roll_stiffness_nm_per_rad > 0.0 &&
+        v->roll.gradient_rad_per_mps2 < 0.0 && v->cg_height_m > 0.0 && geometry_ok) {
         double hra = (v->b_m * v->front.roll_centre_height_m + v->a_m * v->rear.roll_centre_height_m) / L;
         double h1 = v->cg_height_m - hra;
         double kphi = v->front.roll_stiffness_nm_per_rad + v->rear.roll_stiffness_nm_per_rad;
@@ -244,7 +269,7 @@ int kcs_design__validate(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
                          kphi / KCS_DEG_PER_RAD, W * h1 / KCS_DEG_PER_RAD);
     }
     const kcs_steering *s = &v->steering;
-    NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || s->ratio > 0.0,
+    NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || HAVE(s->ratio > 0.0, "steering.ratio"),
          "steering.torsion_bar_stiffness", "steering.torsion_bar_stiffness needs steering.ratio");
     validate_curve(v, d, diags);
     return diags->count + diags->dropped > before ? diags->items[before < KCS_DIAG_MAX ? before : 0].code

@@ -45,6 +45,7 @@ struct kcs_design {
     kcs_vehicle v;
     kcs_srcloc loc[128];       ///< per schema node: where its value was (line 0 = absent)
     kcs_srcloc key_loc[128];   ///< per schema node: where its key was
+    unsigned char rejected[128]; ///< per schema node: given but rejected (no cascade of rules)
     size_t curve_nx, curve_ny; ///< lengths of the valve-curve lists as given
     double wheelbase_m;        ///< as given; 0 = absent (a + b is authoritative)
     kcs_srcloc root_loc;       ///< the top-level mapping

@@ -93,7 +93,7 @@ const schema_node kcs_schema[] = {
      "derived from roll stiffnesses, cg_height and roll centres (gravity term included)",
      "body roll angle per lateral acceleration, toward the outside of the turn"},
     {"roll.stiffness_distribution_front", SK_NUMBER, "", "1",
-     OFF(roll.stiffness_distribution_front), 0.0, 1.0, 1, 1, 0, "between 0 and 1 (exclusive)",
+     OFF(roll.stiffness_distribution_front), 0.0, 1.0, 1, 1, 0, "> 0 and < 1",
      "from front/rear roll_stiffness; else 0.5",
      "front share of total roll stiffness (fraction or %)"},
     {"steering", SK_MAP, "", "", 0, ANY, 0, "", "", "the steering system"},

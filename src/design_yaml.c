@@ -21,6 +21,7 @@
  * range) are all collected; cross-field rules run last (design.c).
  */
 #include <ctype.h>
+#include <math.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,6 +38,9 @@
 /** Larger files are refused before parsing: no design needs more than this. */
 #define MAX_FILE_BYTES (8u << 20)
 
+/** Deepest nesting of mappings and lists accepted; a design needs 4. */
+#define MAX_DEPTH 32
+
 typedef struct loader {
     kcs_design *d;
     yaml_document_t *doc;
@@ -44,6 +48,9 @@ typedef struct loader {
     const char *buf;
     size_t len;
     int failed;
+    int aliased;          ///< the scalar or list being loaded is an alias (defined earlier)
+    kcs_srcloc alias_at;  ///< then: the key that uses it, where its findings are reported
+    kcs_srcloc anchor_at; ///< and the anchor's own position, given as a note
 } loader;
 
 static kcs_srcloc mark_loc(const loader *ld, yaml_mark_t m)
@@ -56,6 +63,23 @@ static kcs_srcloc mark_loc(const loader *ld, yaml_mark_t m)
     do {                                                                                           \
         (ld)->failed = 1;                                                                          \
         kcs_diag_add((ld)->diags, (code), (where), __VA_ARGS__);                                   \
+    } while (0)
+
+/* Where a finding about value node @p n goes: the node itself, or, for an alias, the key
+ * that uses it (libyaml's document API keeps only the anchor's position). */
+static kcs_srcloc value_loc(const loader *ld, const yaml_node_t *n)
+{
+    return ld->aliased ? ld->alias_at : mark_loc(ld, n->start_mark);
+}
+
+/* A finding about a value, with a note pointing at the anchor when it came through an alias. */
+#define REPORT_VALUE(ld, code, node, ...)                                                          \
+    do {                                                                                           \
+        size_t n_before_ = (ld)->diags->count;                                                     \
+        REPORT(ld, code, value_loc(ld, node), __VA_ARGS__);                                        \
+        if ((ld)->aliased && (ld)->diags->count > n_before_)                                       \
+            kcs_error_note(&(ld)->diags->items[(ld)->diags->count - 1], (ld)->anchor_at,            \
+                           "the value is the anchor defined here");                                \
     } while (0)
 
 static const char *node_kind_name(const yaml_node_t *n)
@@ -163,7 +187,15 @@ static int check_range(loader *ld, const schema_node *s, double v, const char *t
     int bad = (s->lo_open ? !(v > s->lo) : !(v >= s->lo)) ||
               (s->hi_open ? !(v < s->hi) : !(v <= s->hi));
     if (bad) {
-        REPORT(ld, KCS_ERANGE, where, "%s must be %s (got %s)", s->path, s->range_text, text);
+        /* A bare ratio above 1 is most likely a percentage written without its unit. */
+        const char *hint = (!s->unit[0] && fabs(v) > 1.0 && !strpbrk(text, "%/"))
+                               ? " (a bare number is a fraction: write '4 %' for a percentage)"
+                               : "";
+        size_t before = ld->diags->count;
+        REPORT(ld, KCS_ERANGE, where, "%s must be %s (got %s)%s", s->path, s->range_text, text, hint);
+        if (ld->aliased && ld->diags->count > before)
+            kcs_error_note(&ld->diags->items[ld->diags->count - 1], ld->anchor_at,
+                           "the value is the anchor defined here");
         return KCS_ERANGE;
     }
     return KCS_OK;
@@ -173,9 +205,9 @@ static int check_range(loader *ld, const schema_node *s, double v, const char *t
 static int scalar_quantity(loader *ld, const schema_node *s, const yaml_node_t *n, double *si_out,
                            kcs_dim *dim_out, char **text_out)
 {
-    kcs_srcloc where = mark_loc(ld, n->start_mark);
+    kcs_srcloc where = value_loc(ld, n);
     if (n->type != YAML_SCALAR_NODE || n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE) {
-        REPORT(ld, KCS_ESCHEMA, where, "%s: expected a number, got %s", s->path, node_kind_name(n));
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a number, got %s", s->path, node_kind_name(n));
         return KCS_ESCHEMA;
     }
     int has_nul;
@@ -185,7 +217,7 @@ static int scalar_quantity(loader *ld, const schema_node *s, const yaml_node_t *
         return KCS_ENOMEM;
     }
     if (has_nul) {
-        REPORT(ld, KCS_ESCHEMA, where, "%s: expected a number, got text with a NUL byte", s->path);
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a number, got text with a NUL byte", s->path);
         free(text);
         return KCS_ESCHEMA;
     }
@@ -194,9 +226,13 @@ static int scalar_quantity(loader *ld, const schema_node *s, const yaml_node_t *
     int rc = kcs_quantity_parse(si_out, dim_out, text, s->unit[0] ? s->unit : NULL, &col, &e);
     if (rc) {
         /* Point into the scalar when it sits on one line, as plain scalars mostly do. */
-        if (n->start_mark.line == n->end_mark.line)
+        if (n->start_mark.line == n->end_mark.line && !ld->aliased)
             where.column += col;
+        size_t before = ld->diags->count;
         REPORT(ld, rc, where, "%s: %s", s->path, e.message);
+        if (ld->aliased && ld->diags->count > before)
+            kcs_error_note(&ld->diags->items[ld->diags->count - 1], ld->anchor_at,
+                           "the value is the anchor defined here");
         free(text);
         return rc;
     }
@@ -227,8 +263,7 @@ static int want_dim(loader *ld, const schema_node *s, const yaml_node_t *n, cons
     } else {
         kcs_units__mismatch(why, sizeof why, want.dim, s->unit, got);
     }
-    REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: wrong unit in '%s': %s", s->path,
-           text, why);
+    REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: wrong unit in '%s': %s", s->path, text, why);
     return 0;
 }
 
@@ -247,7 +282,7 @@ static void load_number(loader *ld, size_t idx, const yaml_node_t *n)
     if (scalar_quantity(ld, s, n, &v, &dim, &text))
         return;
     if (want_dim(ld, s, n, text, dim, s->unit[0] ? s->unit : "1", NULL) &&
-        check_range(ld, s, v, text, mark_loc(ld, n->start_mark)) == KCS_OK) {
+        check_range(ld, s, v, text, value_loc(ld, n)) == KCS_OK) {
         if (strcmp(s->path, "vehicle.wheelbase") == 0)
             ld->d->wheelbase_m = v;
         else
@@ -273,7 +308,7 @@ static void load_stiffness(loader *ld, size_t idx, const yaml_node_t *n)
     if (scalar_quantity(ld, s, n, &v, &dim, &text))
         return;
     int which = want_dim(ld, s, n, text, dim, "N/rad", "1/rad");
-    if (which && check_range(ld, s, v, text, mark_loc(ld, n->start_mark)) == KCS_OK) {
+    if (which && check_range(ld, s, v, text, value_loc(ld, n)) == KCS_OK) {
         if (s->kind == SK_STIFFNESS) {
             if (which == 1) {
                 ax->stiffness_model = KCS_STIFFNESS_TYRE;
@@ -299,14 +334,14 @@ static void load_list(loader *ld, size_t idx, const yaml_node_t *n)
     const schema_node *s = &kcs_schema[idx];
     kcs_curve *c = (kcs_curve *)(void *)((char *)&ld->d->v + s->offset);
     if (n->type != YAML_SEQUENCE_NODE) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: expected a list of numbers, got %s",
-               s->path, node_kind_name(n));
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a list of numbers, got %s", s->path,
+                     node_kind_name(n));
         return;
     }
     size_t count = (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
     if (count > KCS_CURVE_MAX) {
-        REPORT(ld, KCS_ERANGE, mark_loc(ld, n->start_mark), "%s: too many points (%zu; at most %d)",
-               s->path, count, KCS_CURVE_MAX);
+        REPORT_VALUE(ld, KCS_ERANGE, n, "%s: too many points (%zu; at most %d)", s->path, count,
+                     KCS_CURVE_MAX);
         return;
     }
     double *dst = s->kind == SK_LIST_X ? c->x : c->y;
@@ -348,16 +383,20 @@ static void load_bool(loader *ld, size_t idx, const yaml_node_t *n)
             }
         }
     }
-    REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: expected true or false, got %s",
-           s->path, node_kind_name(n));
+    if (n->type == YAML_SCALAR_NODE && n->data.scalar.length < 64 &&
+        !memchr(n->data.scalar.value, '\0', n->data.scalar.length))
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected true or false, got '%.*s'", s->path,
+                     (int)n->data.scalar.length, (const char *)n->data.scalar.value);
+    else
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected true or false, got %s", s->path,
+                     node_kind_name(n));
 }
 
 static void load_string(loader *ld, size_t idx, const yaml_node_t *n)
 {
     const schema_node *s = &kcs_schema[idx];
     if (n->type != YAML_SCALAR_NODE) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: expected text, got %s", s->path,
-               node_kind_name(n));
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected text, got %s", s->path, node_kind_name(n));
         return;
     }
     int has_nul;
@@ -367,7 +406,7 @@ static void load_string(loader *ld, size_t idx, const yaml_node_t *n)
         return;
     }
     if (has_nul) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, n->start_mark), "%s: text contains a NUL byte", s->path);
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: text contains a NUL byte", s->path);
         free(t);
         return;
     }
@@ -376,9 +415,35 @@ static void load_string(loader *ld, size_t idx, const yaml_node_t *n)
     *slot = t;
 }
 
+static int mark_before(yaml_mark_t a, yaml_mark_t b)
+{
+    return a.index < b.index;
+}
+
+static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml_node_t *val);
+
 static void load_value(loader *ld, size_t idx, const yaml_node_t *key, const yaml_node_t *val)
 {
     set_loc(ld, idx, key, val);
+    const schema_node *s = &kcs_schema[idx];
+    size_t before = ld->diags->count + ld->diags->dropped;
+    /* A value that starts before its key is an alias of an anchor defined earlier. Findings on
+     * scalars and lists go to the key; inside an aliased mapping they stay where the text is. */
+    int outer = ld->aliased;
+    if (s->kind != SK_MAP && !outer && mark_before(val->start_mark, key->start_mark)) {
+        ld->aliased = 1;
+        ld->alias_at = mark_loc(ld, key->start_mark);
+        ld->anchor_at = mark_loc(ld, val->start_mark);
+        ld->d->loc[idx] = ld->alias_at;
+    }
+    load_leaf(ld, idx, key, val);
+    ld->aliased = outer;
+    if (ld->diags->count + ld->diags->dropped > before)
+        ld->d->rejected[idx] = 1;
+}
+
+static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml_node_t *val)
+{
     const schema_node *s = &kcs_schema[idx];
     switch (s->kind) {
     case SK_MAP:
@@ -488,12 +553,61 @@ static void syntax_error(loader *ld, yaml_parser_t *p)
                      problem, p->problem_offset);
         return;
     }
+    if (p->error == YAML_COMPOSER_ERROR && p->context && strstr(p->context, "duplicate anchor")) {
+        /* libyaml words this as context "found duplicate anchor; first occurrence" and problem
+         * "second occurrence": say it the other way round. */
+        kcs_diag_add(ld->diags, KCS_ESYNTAX, mark_loc(ld, p->problem_mark),
+                     "duplicate anchor: an anchor name may be defined only once");
+        if (ld->diags->count)
+            kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, p->context_mark),
+                           "first defined here");
+        return;
+    }
     kcs_diag_add(ld->diags, KCS_ESYNTAX, mark_loc(ld, p->problem_mark), "%s", problem);
-    if (p->context && ld->diags && ld->diags->count)
+    if (p->context && ld->diags->count)
         kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, p->context_mark),
                        "%s", p->context);
 }
 
+
+/* A first pass over the events refuses nesting deeper than any design needs before the
+ * document is composed: libyaml's time grows with the square of the flow nesting depth, so
+ * a small file of brackets could otherwise keep it busy for minutes. Syntax errors found on
+ * the way are reported as usual. */
+static int check_depth(loader *ld)
+{
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser)) {
+        kcs_diag_add(ld->diags, KCS_ENOMEM, (kcs_srcloc){ld->d->path, 0, 0}, "out of memory");
+        return KCS_ENOMEM;
+    }
+    yaml_parser_set_input_string(&parser, (const unsigned char *)ld->buf, ld->len);
+    int depth = 0, rc = KCS_OK;
+    for (;;) {
+        yaml_event_t ev;
+        if (!yaml_parser_parse(&parser, &ev)) {
+            syntax_error(ld, &parser);
+            rc = kcs_diag_status(ld->diags);
+            break;
+        }
+        yaml_event_type_t type = ev.type;
+        if (type == YAML_SEQUENCE_START_EVENT || type == YAML_MAPPING_START_EVENT) {
+            if (++depth > MAX_DEPTH) {
+                kcs_diag_add(ld->diags, KCS_ESCHEMA, mark_loc(ld, ev.start_mark),
+                             "nesting deeper than %d levels: not a design", MAX_DEPTH);
+                ld->failed = 1;
+                rc = KCS_ESCHEMA;
+            }
+        } else if (type == YAML_SEQUENCE_END_EVENT || type == YAML_MAPPING_END_EVENT) {
+            depth--;
+        }
+        yaml_event_delete(&ev);
+        if (rc || type == YAML_STREAM_END_EVENT)
+            break;
+    }
+    yaml_parser_delete(&parser);
+    return rc;
+}
 
 int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags)
 {
@@ -502,12 +616,15 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
         kcs_diag_init(&local);
         diags = &local;
     }
-    loader ld = {d, NULL, diags, buf, len, 0};
+    loader ld = {d, NULL, diags, buf, len, 0, 0, {0}, {0}};
     if (len > MAX_FILE_BYTES) {
         kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){d->path, 0, 0},
                      "file is too large for a design (%zu bytes; at most %u)", len, MAX_FILE_BYTES);
         return KCS_ESCHEMA;
     }
+    int depth_rc = check_depth(&ld);
+    if (depth_rc)
+        return depth_rc;
     yaml_parser_t parser;
     yaml_document_t doc, extra;
     if (!yaml_parser_initialize(&parser)) {

@@ -1,1 +1,22 @@
 # CLI-level tests (diagnostics, yaml-test-suite, golden) are registered here.
+python3 = find_program('python3')
+
+# tests/data/bad/*.yaml: one file per diagnostic rule, exact expected stderr in *.err.
+test('diagnostics', python3,
+     args : [files('diagnostics.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'diagnostics', timeout : 120)
+
+# The official YAML test suite as hostile input (skipped when the suite is absent).
+test('yaml-suite', python3,
+     args : [files('yaml_suite.py'), kcs_cli,
+             meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite'],
+     protocol : 'tap', suite : 'fuzz', timeout : 600)
+
+# The commands end to end: JSON against seed 000, fixed names, usage errors, exit statuses,
+# atomic output files.
+test('cli', python3, args : [files('cli_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
+
+# docs/design-format.md's key reference is generated from the schema table.
+test('docs-sync', python3, args : [files('docs_sync.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli')

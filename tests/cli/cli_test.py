@@ -1,0 +1,179 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# End-to-end tests of the kcsteer command: JSON outputs against seed 000's tables, the
+# fixed JSON names, CSV shape, usage errors, exit statuses and atomic output files.
+# usage: cli_test.py KCSTEER SOURCE_ROOT       (TAP output)
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+results = []
+
+def run(*args, cwd=ROOT):
+    p = subprocess.run([KCS, *args], cwd=cwd, capture_output=True, text=True, timeout=60)
+    return p.returncode, p.stdout, p.stderr
+
+def check(name, cond, detail=""):
+    results.append((name, bool(cond), detail))
+
+def near(got, printed, ulp, slack=0.0):
+    return got is not None and abs(got - printed) <= 0.5 * ulp + slack
+
+def test_budget_json():
+    rc, out, err = run("budget", "designs/buick-1949.yaml", "--format", "json")
+    check("budget json exits 0", rc == 0, err)
+    j = json.loads(out)
+    for key in ("K_deg_per_g", "Df_deg_per_g", "Dr_deg_per_g", "characteristic_speed_mps",
+                "critical_speed_mps", "static_margin", "stability_margin_Nm_per_rad",
+                "reference_ay_g", "terms"):
+        check(f"budget json has {key}", key in j)
+    check("Buick K 0.91 deg/g", near(j["K_deg_per_g"], 0.91, 0.01))
+    check("understeering car: critical speed is null", j["critical_speed_mps"] is None)
+    # Characteristic speed by hand: sqrt(L / K1), K1 = m (b Cr - a Cf)/(L Cf Cr).
+    m, a, b, cf, cr = 2045.0, 1.488, 1.712, 77850.0, 76510.0
+    L = a + b
+    k1 = m * (b * cr - a * cf) / (L * cf * cr)
+    check("Buick characteristic speed", abs(j["characteristic_speed_mps"] - math.sqrt(L / k1)) < 1e-6)
+    names = [t["name"] for t in j["terms"]]
+    check("budget rows in DESIGN.md order", names == [
+        "tyre", "load_transfer", "roll_steer", "roll_camber", "lateral_force_steer",
+        "lateral_force_camber", "aligning_torque_shift", "aligning_torque_steer",
+        "aligning_torque_camber", "steering_compliance"], names)
+    total_f = sum(t["front_deg_per_g"] for t in j["terms"])
+    check("rows sum to Df", abs(total_f - j["Df_deg_per_g"]) < 1e-9)
+    check("reconciliation residual reported", j["reconciliation"]["residual"] < 1e-6)
+    rc, out, _ = run("budget", "designs/arbitrary-oversteer.yaml", "--format", "json")
+    j = json.loads(out)
+    check("oversteer: characteristic speed is null", j["characteristic_speed_mps"] is None)
+    check("oversteer: critical speed 41 m/s", near(j["critical_speed_mps"], 41.0, 1.0))
+
+def test_budget_ay():
+    rc, out, _ = run("budget", "designs/sedan.yaml", "--ay", "0.4", "--format", "json")
+    j = json.loads(out)
+    lt = [t for t in j["terms"] if t["name"] == "load_transfer"][0]
+    check("load transfer row non-zero above 0 g", lt["front_deg_per_g"] > 0 and lt["rear_deg_per_g"] > 0)
+    check("reference ay stated", abs(j["reference_ay_g"] - 0.4) < 1e-12)
+    rc2, out2, _ = run("budget", "designs/sedan.yaml", "--ay", "3.92266m/s^2", "--format", "json")
+    check("--ay accepts units", rc2 == 0 and abs(json.loads(out2)["K_deg_per_g"] - j["K_deg_per_g"]) < 1e-9)
+    rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json")
+    lt0 = [t for t in json.loads(out)["terms"] if t["name"] == "load_transfer"][0]
+    check("load transfer row zero at 0 g", lt0["front_deg_per_g"] == 0 and lt0["rear_deg_per_g"] == 0)
+
+def test_trim_json():
+    rc, out, err = run("trim", "designs/buick-1949.yaml", "--speed", "72km/h", "--ay", "0.3",
+                       "--format", "json")
+    check("trim json exits 0", rc == 0, err)
+    j = json.loads(out)
+    want = {"lateral_velocity_mps": (-0.48, 0.01), "steer_angle_deg": (1.62, 0.01),
+            "front_slip_angle_deg": (-2.37, 0.01), "rear_slip_angle_deg": (-2.09, 0.01),
+            "front_lateral_force_N": (3220.0, 10.0), "rear_lateral_force_N": (2800.0, 10.0),
+            "radius_m": (136.0, 1.0)}
+    # rear slip: the seed's rounded inputs give -2.0950; allow the input-rounding slack
+    # computed in tests/unit/test_bicycle.c (0.00135 deg).
+    for key, (printed, ulp) in want.items():
+        slack = 0.00135 if key == "rear_slip_angle_deg" else 0.0
+        check(f"Buick trim {key} {printed}", near(j.get(key), printed, ulp, slack), j.get(key))
+    rc, out, _ = run("trim", "designs/buick-1949.yaml", "--speed", "20", "--radius",
+                     str(j["radius_m"]), "--format", "json")
+    check("trim by radius matches trim by ay", abs(json.loads(out)["steer_angle_deg"] - j["steer_angle_deg"]) < 1e-9)
+    rc, out, _ = run("trim", "designs/buick-1949.yaml", "--speed", "20", "--steer",
+                     repr(j["steer_angle_deg"]) + "deg", "--format", "json")
+    check("trim by steer matches trim by ay", abs(json.loads(out)["lateral_acceleration_g"] - 0.3) < 1e-9)
+
+def test_dynamics_json():
+    rc, out, err = run("dynamics", "designs/buick-1949.yaml", "--speeds", "20,30,50", "--format", "json")
+    check("dynamics json exits 0", rc == 0, err)
+    j = json.loads(out)
+    table = [(-3.71, 1.65, 0.26, 0.91), (-2.48, 1.66, 0.26, 0.83), (-1.49, 1.67, 0.27, 0.67)]
+    for s, (re, im, fd, z) in zip(j["speeds"], table):
+        for key in ("speed_mps", "eigenvalues", "damped_frequency_hz", "natural_frequency_hz",
+                    "damping_ratio", "yaw_rate_gain_per_s", "lateral_acceleration_gain_mps2_per_rad"):
+            check(f"dynamics has {key}", key in s)
+        e = s["eigenvalues"][0]
+        check(f"Buick {s['speed_mps']} m/s eigenvalue", near(e["re"], re, 0.01) and near(abs(e["im"]), im, 0.01))
+        check(f"Buick {s['speed_mps']} m/s fd, zeta", near(s["damped_frequency_hz"], fd, 0.01) and near(s["damping_ratio"], z, 0.01))
+        # r/delta = U/(L + K1 U^2) by hand
+        U = s["speed_mps"]
+        m, a, b, cf, cr = 2045.0, 1.488, 1.712, 77850.0, 76510.0
+        L = a + b
+        k1 = m * (b * cr - a * cf) / (L * cf * cr)
+        check(f"yaw gain at {U} m/s", abs(s["yaw_rate_gain_per_s"] - U / (L + k1 * U * U)) < 1e-9)
+    rc, out, _ = run("dynamics", "designs/arbitrary-oversteer.yaml", "--speeds", "50", "--format", "json")
+    s = json.loads(out)["speeds"][0]
+    check("oversteer beyond Ucrit: unstable, null frequency", s["stable"] is False and s["natural_frequency_hz"] is None)
+
+def test_response_json():
+    rc, out, err = run("response", "designs/buick-1949.yaml", "--speed", "50", "--format", "json")
+    check("response json exits 0", rc == 0, err)
+    j = json.loads(out)
+    fr = j["frequency_response"]
+    check("frequency response points", len(fr) == 31)
+    st = j["step"]
+    check("step sized for 0.3 g", abs(st["steady_lateral_acceleration_g"] - 0.3) < 1e-9)
+    last = st["time_history"][-1]
+    check("step settles to steady state", abs(last["lateral_acceleration_g"] - 0.3) < 1e-3)
+    check("Buick at 50 m/s overshoots", st["yaw_rate_overshoot_percent"] > 5)
+    rc, out, _ = run("response", "designs/buick-1949.yaml", "--speed", "50", "--format", "csv", "--table", "step")
+    lines = out.splitlines()
+    check("step csv header", lines[0] == "t_s,yaw_rate_deg_per_s,lateral_acceleration_g,sideslip_deg")
+    check("step csv rows", len(lines) > 400)
+
+def test_csv():
+    rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "csv")
+    lines = out.splitlines()
+    check("budget csv header", lines[0] == "quantity,front,rear,unit")
+    check("budget csv rows", all(len(l.split(",")) == 4 for l in lines), lines[:3])
+
+def test_usage_and_status():
+    rc, _, err = run("budget")
+    check("missing file: exit 2", rc == 2 and "missing design file" in err, err)
+    rc, _, err = run("trim", "designs/sedan.yaml", "--ay", "0.3")
+    check("trim without speed: exit 2", rc == 2 and "missing --speed" in err, err)
+    rc, _, err = run("trim", "designs/sedan.yaml", "--speed", "20", "--ay", "0.3", "--radius", "100")
+    check("trim with two inputs: exit 2", rc == 2, err)
+    rc, _, err = run("budget", "designs/sedan.yaml", "--ay", "0.3kg")
+    check("wrong unit on the command line: exit 2", rc == 2 and "wrong unit" in err, err)
+    rc, _, err = run("budget", "designs/sedan.yaml", "--format", "xml")
+    check("unknown format: exit 2", rc == 2, err)
+    rc, _, err = run("frobnicate")
+    check("unknown command: exit 2", rc == 2, err)
+    rc, out, _ = run("--help")
+    check("--help lists the commands", rc == 0 and "budget" in out and "dynamics" in out)
+    for cmd in ("check", "budget", "trim", "dynamics", "response", "schema"):
+        rc, out, _ = run(cmd, "--help")
+        check(f"{cmd} --help", rc == 0 and out.startswith("usage: kcsteer " + cmd))
+    rc, _, err = run("budget", "designs/does-not-exist.yaml")
+    check("missing design: exit 1 with a message", rc == 1 and "cannot open" in err, err)
+
+def test_output_files():
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "b.json")
+        rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json", "-o", path)
+        check("-o writes the file, nothing on stdout", rc == 0 and out == "" and json.load(open(path))["K_deg_per_g"] > 0)
+        check("-o leaves no temporary file", os.listdir(d) == ["b.json"], os.listdir(d))
+        rc, _, err = run("budget", "designs/sedan.yaml", "-o", os.path.join(d, "missing-dir", "x.txt"))
+        check("unwritable output: exit 4", rc == 4 and "cannot write" in err, err)
+        rc, _, err = run("budget", "designs/sedan.yaml", "-o", os.path.join(d, "b.json"), "--ay", "9")
+        check("failed run keeps the previous output intact", rc == 3 and json.load(open(path))["reference_ay_g"] == 0, err)
+    if os.path.exists("/dev/full"):
+        p = subprocess.run(f"'{KCS}' budget designs/sedan.yaml > /dev/full", shell=True, cwd=ROOT,
+                           capture_output=True, text=True)
+        check("full disk on stdout: exit 4", p.returncode == 4, p.stderr)
+
+for t in (test_budget_json, test_budget_ay, test_trim_json, test_dynamics_json, test_response_json,
+          test_csv, test_usage_and_status, test_output_files):
+    try:
+        t()
+    except Exception as e:  # a crash or bad JSON is a failure, not a test-runner error
+        results.append((t.__name__, False, repr(e)))
+
+print(f"1..{len(results)}")
+for i, (name, ok, detail) in enumerate(results, 1):
+    print(f"{'ok' if ok else 'not ok'} {i} - {name}")
+    if not ok and detail != "":
+        for line in str(detail).splitlines()[:10]:
+            print(f"# {line}")

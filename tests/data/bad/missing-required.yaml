@@ -1,0 +1,9 @@
+# Rule: missing required key inside a mapping
+vehicle:
+  mass: 1500 kg
+  cg_to_front_axle: 1.2 m
+  cg_to_rear_axle: 1.5 m
+front:
+  axle_cornering_stiffness: 100 kN/rad
+rear:
+  axle_cornering_stiffness: 100 kN/rad

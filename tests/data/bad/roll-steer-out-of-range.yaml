@@ -1,0 +1,13 @@
+# Rule: roll_steer between -1 and 1 (a bare number is a fraction)
+vehicle:
+  mass: 1500 kg
+  yaw_inertia: 2500 kg*m^2
+  cg_to_front_axle: 1.2 m
+  cg_to_rear_axle: 1.5 m
+front:
+  roll_steer: 4
+  axle_cornering_stiffness: 100 kN/rad
+rear:
+  axle_cornering_stiffness: 100 kN/rad
+roll:
+  gradient: 3.6 deg/g

@@ -1,0 +1,15 @@
+# Rule: not both roll_stiffness and roll.stiffness_distribution_front
+vehicle:
+  mass: 1500 kg
+  yaw_inertia: 2500 kg*m^2
+  cg_to_front_axle: 1.2 m
+  cg_to_rear_axle: 1.5 m
+  cg_height: 0.55 m
+front:
+  roll_stiffness: 1350 N*m/deg
+  axle_cornering_stiffness: 100 kN/rad
+rear:
+  roll_stiffness: 800 N*m/deg
+  axle_cornering_stiffness: 100 kN/rad
+roll:
+  stiffness_distribution_front: 62 %

@@ -1,0 +1,4 @@
+# Rule: the top level must be a mapping
+- vehicle
+- front
+- rear

@@ -1,0 +1,2 @@
+# Rule: the top level must be a mapping
+1949 Buick
