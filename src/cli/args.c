@@ -179,15 +179,33 @@ int common_finish(const common_opts *c, const char *cmd)
     return 0;
 }
 
-int cli_bicycle(kcs_bicycle *out, kcs_budget *budget, const kcs_design *d, const char *file)
+int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, const char *file)
 {
+    *d = cli_load_design(file);
+    if (!*d)
+        return EXIT_INPUT;
     kcs_error e;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
+    const kcs_vehicle *v = kcs_design_vehicle(*d);
     if (kcs_budget_compute(budget, v, 0.0, &e) != KCS_OK) {
         e.where.file = file;
         cli_print_error(&e);
-        return -1;
+        kcs_design_free(*d);
+        *d = NULL;
+        return EXIT_COMPUTE;
     }
-    kcs_budget_bicycle(out, v, budget);
+    kcs_budget_bicycle(bike, v, budget);
     return 0;
+}
+
+int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const char *cmd,
+                          const char *help)
+{
+    int r = common_option(argc, argv, i, c, cmd, help);
+    if (r == 1)
+        return -1;
+    if (r == 2)
+        return EXIT_OK;
+    if (r == 0)
+        cli_usage_error(cmd, "unknown option '%s'", argv[*i]);
+    return EXIT_USAGE;
 }

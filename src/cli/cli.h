@@ -109,8 +109,17 @@ int opt_is_help(const char *arg);
  */
 int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd,
                   const char *help);
+/**
+ * common_option() for a command whose own options were tried first: returns -1 when
+ * argv[*i] was consumed, else the exit status to return now (help printed: 0, usage
+ * error or unknown option: 2).
+ */
+int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const char *cmd,
+                          const char *help);
 /** Check that the design file was given. */
 int common_finish(const common_opts *c, const char *cmd);
-/** The 2-DOF model of a design (effective stiffnesses of the 0 g budget). Prints errors. */
-int cli_bicycle(kcs_bicycle *out, kcs_budget *budget, const kcs_design *d, const char *file);
-/** Parse the common options for a command with its own options handled by @p own. */
+/**
+ * Load @p file and build its 2-DOF model (effective stiffnesses of the 0 g budget),
+ * printing any problem. Returns 0, or the exit status to return (the design is freed).
+ */
+int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, const char *file);

@@ -183,15 +183,9 @@ int cmd_budget(int argc, char **argv)
             }
             continue;
         }
-        int r = common_option(argc, argv, &i, &c, "budget", help);
-        if (r == 2)
-            return EXIT_OK;
-        if (r < 0)
-            return EXIT_USAGE;
-        if (r == 0) {
-            cli_usage_error("budget", "unknown option '%s'", argv[i]);
-            return EXIT_USAGE;
-        }
+        int r = common_option_or_exit(argc, argv, &i, &c, "budget", help);
+        if (r >= 0)
+            return r;
     }
     if (common_finish(&c, "budget"))
         return EXIT_USAGE;

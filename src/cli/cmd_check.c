@@ -18,15 +18,9 @@ int cmd_check(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     for (int i = 1; i < argc; i++) {
-        int r = common_option(argc, argv, &i, &c, "check", help);
-        if (r == 2)
-            return EXIT_OK;
-        if (r < 0)
-            return EXIT_USAGE;
-        if (r == 0) {
-            cli_usage_error("check", "unknown option '%s'", argv[i]);
-            return EXIT_USAGE;
-        }
+        int r = common_option_or_exit(argc, argv, &i, &c, "check", help);
+        if (r >= 0)
+            return r;
     }
     if (common_finish(&c, "check"))
         return EXIT_USAGE;

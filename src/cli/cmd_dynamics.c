@@ -44,15 +44,9 @@ int cmd_dynamics(int argc, char **argv)
                 return EXIT_USAGE;
             continue;
         }
-        int r = common_option(argc, argv, &i, &c, "dynamics", help);
-        if (r == 2)
-            return EXIT_OK;
-        if (r < 0)
-            return EXIT_USAGE;
-        if (r == 0) {
-            cli_usage_error("dynamics", "unknown option '%s'", argv[i]);
-            return EXIT_USAGE;
-        }
+        int r = common_option_or_exit(argc, argv, &i, &c, "dynamics", help);
+        if (r >= 0)
+            return r;
     }
     if (common_finish(&c, "dynamics"))
         return EXIT_USAGE;
@@ -65,15 +59,12 @@ int cmd_dynamics(int argc, char **argv)
             cli_usage_error("dynamics", "speeds must be > 0");
             return EXIT_USAGE;
         }
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
+    kcs_design *d;
     kcs_bicycle bike;
     kcs_budget b;
-    if (cli_bicycle(&bike, &b, d, c.file)) {
-        kcs_design_free(d);
-        return EXIT_COMPUTE;
-    }
+    int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
+    if (load_status)
+        return load_status;
     static row rows[MAX_SPEEDS];
     for (size_t k = 0; k < n; k++) {
         kcs_modes num;

@@ -71,15 +71,9 @@ int cmd_response(int argc, char **argv)
                 return EXIT_USAGE;
             }
         } else {
-            int r = common_option(argc, argv, &i, &c, "response", help);
-            if (r == 2)
-                return EXIT_OK;
-            if (r < 0)
-                return EXIT_USAGE;
-            if (r == 0) {
-                cli_usage_error("response", "unknown option '%s'", argv[i]);
-                return EXIT_USAGE;
-            }
+            int r = common_option_or_exit(argc, argv, &i, &c, "response", help);
+            if (r >= 0)
+                return r;
         }
     }
     if (common_finish(&c, "response"))
@@ -102,15 +96,12 @@ int cmd_response(int argc, char **argv)
         for (size_t k = 0; k < nf; k++)
             freqs[k] = 0.05 * pow(100.0, (double)k / (double)(nf - 1));
     }
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
+    kcs_design *d;
     kcs_bicycle bike;
     kcs_budget b;
-    if (cli_bicycle(&bike, &b, d, c.file)) {
-        kcs_design_free(d);
-        return EXIT_COMPUTE;
-    }
+    int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
+    if (load_status)
+        return load_status;
     kcs_gains g;
     kcs_bicycle_gains(&g, &bike, speed);
     if (isnan(steer))

@@ -58,15 +58,9 @@ int cmd_trim(int argc, char **argv)
         }
         if (matched)
             continue;
-        int r = common_option(argc, argv, &i, &c, "trim", help);
-        if (r == 2)
-            return EXIT_OK;
-        if (r < 0)
-            return EXIT_USAGE;
-        if (r == 0) {
-            cli_usage_error("trim", "unknown option '%s'", argv[i]);
-            return EXIT_USAGE;
-        }
+        int r = common_option_or_exit(argc, argv, &i, &c, "trim", help);
+        if (r >= 0)
+            return r;
     }
     if (common_finish(&c, "trim"))
         return EXIT_USAGE;
@@ -78,15 +72,12 @@ int cmd_trim(int argc, char **argv)
         cli_usage_error("trim", "give exactly one of --ay, --radius and --steer");
         return EXIT_USAGE;
     }
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
+    kcs_design *d;
     kcs_bicycle bike;
     kcs_budget b;
-    if (cli_bicycle(&bike, &b, d, c.file)) {
-        kcs_design_free(d);
-        return EXIT_COMPUTE;
-    }
+    int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
+    if (load_status)
+        return load_status;
     kcs_trim t;
     kcs_error e;
     int rc = kcs_bicycle_trim(&t, &bike, speed, kind, value, &e);
