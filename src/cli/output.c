@@ -25,24 +25,28 @@ int out_open(out_stream *o, const char *path)
     o->tmp = malloc(n);
     if (!o->path || !o->tmp) {
         fprintf(stderr, "kcsteer: out of memory\n");
-        return -1;
+        goto fail;
     }
     snprintf(o->tmp, n, "%s.tmp.XXXXXX", path);
     int fd = mkstemp(o->tmp);
     if (fd < 0) {
         fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
-        free(o->tmp);
-        o->tmp = NULL;
-        return -1;
+        goto fail;
     }
     o->f = fdopen(fd, "w");
     if (!o->f) {
         fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
         close(fd);
         unlink(o->tmp);
-        return -1;
+        goto fail;
     }
     return 0;
+fail:
+    free(o->tmp);
+    free(o->path);
+    o->tmp = o->path = NULL;
+    o->f = stdout;
+    return -1;
 }
 
 int out_close(out_stream *o, int ok)
