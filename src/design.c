@@ -124,8 +124,9 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
                      "%s: missing cornering stiffness: give axle_cornering_stiffness or "
                      "tyre.cornering_stiffness",
                      name);
-    if (ax->stiffness_model == KCS_STIFFNESS_COEFF && W > 0.0 && ax->cornering_c1_per_rad > 0.0 &&
-        !rejected(d, q)) {
+    /* With a file, a missing or rejected c1 has been reported already. */
+    if (ax->stiffness_model == KCS_STIFFNESS_COEFF && W > 0.0 &&
+        (!d || (ax->cornering_c1_per_rad > 0.0 && !rejected(d, q)))) {
         double fz = 0.5 * W;
         double c = ax->cornering_c1_per_rad * fz + ax->cornering_c2_per_rad_n * fz * fz;
         if (!(c > 0.0))
@@ -222,24 +223,48 @@ static void validate_curve(const kcs_vehicle *v, const kcs_design *d, kcs_diag_l
          "%s needs steering.torsion_bar_stiffness", V);
 }
 
+static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags);
+
+/* Without a file the loader has not checked the per-key ranges: check every numeric field
+ * that is set (0 is "not given" for the strictly positive ones, -1 "derive" for the roll
+ * markers). */
+static void validate_ranges(const kcs_vehicle *v, kcs_diag_list *diags)
+{
+    for (size_t i = 0; i < kcs_schema_count; i++) {
+        const schema_node *s = &kcs_schema[i];
+        if ((s->kind != SK_NUMBER && s->kind != SK_STIFFNESS && s->kind != SK_CAMBER) ||
+            strcmp(s->path, "vehicle.wheelbase") == 0)
+            continue;
+        double x = *(const double *)(const void *)((const char *)v + s->offset);
+        int essential = strncmp(s->path, "vehicle.", 8) == 0 && strcmp(s->path, "vehicle.cg_height");
+        int marker = (x == 0.0 && s->lo == 0.0 && s->lo_open && !essential) ||
+                     (x == -1.0 && strncmp(s->path, "roll.", 5) == 0);
+        if (marker)
+            continue;
+        int bad = !isfinite(x) || (s->lo_open ? !(x > s->lo) : !(x >= s->lo)) ||
+                  (s->hi_open ? !(x < s->hi) : !(x <= s->hi));
+        if (bad)
+            kcs_diag_add(diags, KCS_ERANGE, (kcs_srcloc){0}, "%s must be %s (got %g %s)", s->path,
+                         s->range_text, x, s->si_unit);
+    }
+}
+
 int kcs_design__validate(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags)
 {
-    kcs_diag_list local;
-    if (!diags) {
-        kcs_diag_init(&local);
-        diags = &local;
-    }
-    size_t before = diags->count + diags->dropped;
-    if (!d) {
-        /* Without a file, the per-field ranges are checked here instead of by the loader. */
-        if (!(v->mass_kg > 0.0))
-            kcs_diag_add(diags, KCS_ERANGE, (kcs_srcloc){0}, "vehicle.mass must be > 0");
-        if (!(v->yaw_inertia_kgm2 > 0.0))
-            kcs_diag_add(diags, KCS_ERANGE, (kcs_srcloc){0}, "vehicle.yaw_inertia must be > 0");
-        if (!(v->a_m > 0.0) || !(v->b_m > 0.0))
-            kcs_diag_add(diags, KCS_ERANGE, (kcs_srcloc){0},
-                         "vehicle.cg_to_front_axle and cg_to_rear_axle must be > 0");
-    }
+    kcs_diag_list *mine = malloc(sizeof *mine);
+    if (!mine)
+        return kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    kcs_diag_init(mine);
+    int rc = validate_into(v, d, mine);
+    kcs_diag_merge(diags, mine);
+    free(mine);
+    return rc;
+}
+
+static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags)
+{
+    if (!d)
+        validate_ranges(v, diags);
     double L = v->a_m + v->b_m;
     double W = v->mass_kg * KCS_G_MPS2;
     int geometry_ok = v->a_m > 0.0 && v->b_m > 0.0 && v->mass_kg > 0.0;
@@ -272,8 +297,7 @@ int kcs_design__validate(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
     NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || HAVE(s->ratio > 0.0, "steering.ratio"),
          "steering.torsion_bar_stiffness", "steering.torsion_bar_stiffness needs steering.ratio");
     validate_curve(v, d, diags);
-    return diags->count + diags->dropped > before ? diags->items[before < KCS_DIAG_MAX ? before : 0].code
-                                                  : KCS_OK;
+    return kcs_diag_status(diags);
 }
 
 int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags)
@@ -335,37 +359,45 @@ static void design_discard(kcs_design *d, const char *name, kcs_diag_list *diags
     kcs_design_free(d);
 }
 
-int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *name,
-                     kcs_diag_list *diags)
+/* Load into @p diags, which starts empty: its first finding is this load's status. */
+static int parse_into(kcs_design **out, const char *buf, size_t len, const char *name,
+                      kcs_diag_list *diags)
 {
-    kcs_diag_list local;
-    if (!diags) {
-        kcs_diag_init(&local);
-        diags = &local;
-    }
-    *out = NULL;
     kcs_design *d = design_alloc(name);
     if (!d)
         return kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
-    size_t before = diags->count;
     int rc = kcs_design__load_yaml(d, buf, len, diags);
     if (rc == KCS_ESYNTAX || rc == KCS_ENOMEM || d->root_loc.line == 0) {
         design_discard(d, name, diags);
-        return rc;
+        return rc ? rc : KCS_ESCHEMA;
     }
     d->v.steering.valve_curve.n = d->curve_nx == d->curve_ny ? d->curve_nx : 0;
     if (d->v.steering.valve_curve.n >= 2)
         kcs_curve_prepare(&d->v.steering.valve_curve);
     resolve_geometry(d, diags);
     kcs_design__validate(&d->v, d, diags);
-    if (diags->count > before || diags->dropped) {
-        sort_findings(diags, before);
-        rc = diags->items[before < KCS_DIAG_MAX ? before : 0].code;
+    if (diags->count || diags->dropped) {
+        sort_findings(diags, 0);
+        rc = diags->count ? diags->items[0].code : KCS_ESCHEMA;
         design_discard(d, name, diags);
         return rc;
     }
     *out = d;
     return KCS_OK;
+}
+
+int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *name,
+                     kcs_diag_list *diags)
+{
+    *out = NULL;
+    kcs_diag_list *mine = malloc(sizeof *mine);
+    if (!mine)
+        return kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    kcs_diag_init(mine);
+    int rc = parse_into(out, buf, len, name, mine);
+    kcs_diag_merge(diags, mine);
+    free(mine);
+    return rc;
 }
 
 int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diags)

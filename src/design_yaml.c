@@ -504,9 +504,11 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, k
                 REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "unknown key '%s'%s", shown,
                        hint);
         } else if (seen[idx]) {
+            size_t stored = ld->diags->count;
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "duplicate key '%s'", child);
-            kcs_error_note(&ld->diags->items[ld->diags->count ? ld->diags->count - 1 : 0],
-                           ld->d->key_loc[idx], "first given here");
+            if (ld->diags->count > stored)
+                kcs_error_note(&ld->diags->items[ld->diags->count - 1], ld->d->key_loc[idx],
+                               "first given here");
         } else {
             seen[idx] = 1;
             load_value(ld, idx, key, val);

@@ -94,9 +94,20 @@ int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fm
     return code;
 }
 
+void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src)
+{
+    if (!dst)
+        return;
+    for (size_t i = 0; i < src->count; i++)
+        kcs_diag_push(dst, &src->items[i]);
+    dst->dropped += src->dropped;
+}
+
 int kcs_diag_status(const kcs_diag_list *list)
 {
-    return list && list->count ? list->items[0].code : KCS_OK;
+    if (!list)
+        return KCS_OK;
+    return list->count ? list->items[0].code : (list->dropped ? KCS_ERROR : KCS_OK);
 }
 
 static int format_loc(char *buf, size_t size, kcs_srcloc w)

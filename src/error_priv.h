@@ -25,6 +25,9 @@ int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fm
 /** Append a copy of @p e to @p list (may be NULL); return e->code. */
 int kcs_diag_push(kcs_diag_list *list, const kcs_error *e);
 
+/** Append every finding of @p src to @p dst (may be NULL), with src's dropped count. */
+void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src);
+
 /** First error code in @p list, or KCS_OK. */
 int kcs_diag_status(const kcs_diag_list *list);
 
