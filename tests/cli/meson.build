@@ -20,3 +20,7 @@ test('cli', python3, args : [files('cli_test.py'), kcs_cli, meson.project_source
 # docs/design-format.md's key reference is generated from the schema table.
 test('docs-sync', python3, args : [files('docs_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli')
+
+# The README's tour shows real output.
+test('readme', python3, args : [files('readme_sync.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
