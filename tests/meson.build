@@ -20,3 +20,13 @@ foreach name : kcs_unit_tests
 endforeach
 
 subdir('cli')
+
+# Every public header compiles on its own.
+foreach h : ['kcsteer.h', 'common.h', 'error.h', 'units.h', 'curve.h', 'design.h', 'bicycle.h',
+             'budget.h', 'solve.h']
+  src = configure_file(input : 'headers/header_test.c.in', output : 'header_' + h + '.c',
+                       configuration : {'HEADER' : h})
+  exe = executable('header-' + h.replace('.h', ''), src,
+                   include_directories : include_directories('../include'))
+  test('header-' + h, exe, suite : 'headers')
+endforeach
