@@ -2,7 +2,7 @@
 /*
  * kcsteer: the linear understeer budget (Bundorf cornering compliances).
  *
- * Model (docs/budget.md): the axle's effective slip per unit ay is
+ * Model (docs/conventions.md): the axle's effective slip per unit ay is
  *   alpha_eff,i = A (F_i + Cgam_i X_i)/C_i(A) + s_i,
  * with X_i the camber (leaning out) and s_i the steer out of the turn per unit ay:
  *   X_i = Gp Kp + F_i (Gy + p Gn)/2,  s_i = eps Kp + F_i (Ey + p En)/2 [+ steering].

@@ -4,6 +4,8 @@
  * cross-field rules of docs/design-format.md (which values need which others).
  */
 #include <errno.h>
+#include <inttypes.h>
+#include <sys/stat.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -407,18 +409,25 @@ int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diag
     if (!f)
         return kcs_diag_add(diags, KCS_EIO, (kcs_srcloc){path, 0, 0}, "cannot open: %s",
                             strerror(errno));
+    /* A huge file is refused without being read; a pipe is read to one byte past the limit. */
+    const size_t limit = kcs_design__max_bytes() + 1;
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && (uintmax_t)st.st_size >= limit) {
+        fclose(f);
+        return kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){path, 0, 0},
+                            "file is too large for a design (%ju bytes; at most %zu)",
+                            (uintmax_t)st.st_size, limit - 1);
+    }
     size_t cap = 1 << 16, len = 0;
     char *buf = malloc(cap);
     int rc = KCS_OK;
-    while (buf) {
-        size_t got = fread(buf + len, 1, cap - len, f);
+    while (buf && len < limit) {
+        size_t want = cap - len < limit - len ? cap - len : limit - len;
+        size_t got = fread(buf + len, 1, want, f);
         len += got;
         if (got == 0)
             break;
-        if (len == cap) {
-            if (cap > (64u << 20)) { /* far beyond any design; the loader refuses it */
-                break;
-            }
+        if (len == cap && len < limit) {
             char *nb = realloc(buf, cap * 2);
             if (!nb) {
                 free(buf);

@@ -51,6 +51,9 @@ struct kcs_design {
     kcs_srcloc root_loc;       ///< the top-level mapping
 };
 
+/** Largest design file accepted, in bytes. */
+size_t kcs_design__max_bytes(void);
+
 /** Walk the YAML in @p buf into @p d (design_yaml.c); schema findings go to @p diags. */
 int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags);
 

@@ -572,6 +572,11 @@ static void syntax_error(loader *ld, yaml_parser_t *p)
 }
 
 
+size_t kcs_design__max_bytes(void)
+{
+    return MAX_FILE_BYTES;
+}
+
 /* A first pass over the events refuses nesting deeper than any design needs before the
  * document is composed: libyaml's time grows with the square of the flow nesting depth, so
  * a small file of brackets could otherwise keep it busy for minutes. Syntax errors found on

@@ -9,7 +9,7 @@
  * lateral acceleration A (default 0). Rows per axle i, with m_i the axle's share
  * of the mass, F_i the axle lateral force per unit ay (m_i shifted by the
  * pneumatic trails), C0 the axle cornering stiffness at static load, Cg = camber
- * stiffness / cornering stiffness, Kp the roll gradient (docs/budget.md derives
+ * stiffness / cornering stiffness, Kp the roll gradient (docs/conventions.md derives
  * each row):
  *   tyre                    m_i / C0
  *   load_transfer           (F_i + Cgam X_i) (1/C(A) - A C'(A)/C(A)^2 - 1/C0)
