@@ -626,7 +626,8 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
     loader ld = {d, NULL, diags, buf, len, 0, 0, {0}, {0}};
     if (len > MAX_FILE_BYTES) {
         kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){d->path, 0, 0},
-                     "file is too large for a design (%zu bytes; at most %u)", len, MAX_FILE_BYTES);
+                     "file is too large for a design (at least %zu bytes; at most %u)", len,
+                     MAX_FILE_BYTES);
         return KCS_ESCHEMA;
     }
     int depth_rc = check_depth(&ld);
