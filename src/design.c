@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <kcsteer/units.h>
+
 #include "design_priv.h"
 #include "error_priv.h"
 
@@ -174,55 +176,243 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
          "%s needs roll.gradient, or front and rear roll_stiffness with vehicle.cg_height", p);
 }
 
-static void validate_curve(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags)
+/* Scale of a schema default unit, to print SI values back in the file's units. */
+static double unit_scale(const char *unit)
 {
-    const kcs_steering *s = &v->steering;
-    const kcs_curve *c = &s->valve_curve;
-    const char *T = "steering.valve_curve.torque", *P = "steering.valve_curve.pressure";
-    /* A list that is missing or was rejected has been reported; nothing to compare it with. */
-    if (d && given(d, "steering.valve_curve") &&
-        (!given(d, T) || !given(d, P) || rejected(d, T) || rejected(d, P)))
-        return;
-    if (d && d->curve_nx != d->curve_ny) {
-        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, P),
-                     "steering.valve_curve: torque has %zu points but pressure has %zu", d->curve_nx,
-                     d->curve_ny);
-        return;
-    }
-    if (c->n == 0)
-        return;
+    kcs_unit u;
+    if (!unit || !unit[0] || kcs_unit_parse(&u, unit, strlen(unit), NULL, NULL))
+        return 1.0;
+    return u.scale;
+}
+
+/* A curve's shape: at least 2 points, from (0, 0), x strictly increasing; y non-decreasing
+ * and non-negative (valve curves, @p valve) or monotone (K&C tables). Names are the
+ * schema paths of the x and y lists; @p xn/@p yn their short names. */
+static void check_curve(const kcs_curve *c, const kcs_design *d, const char *table,
+                        const char *xpath, const char *ypath, kcs_srcloc at_x, kcs_srcloc at_y,
+                        int valve, double relief, kcs_diag_list *diags)
+{
+    size_t ix = kcs_schema__find(xpath, strlen(xpath)), iy = kcs_schema__find(ypath, strlen(ypath));
+    const char *xu = ix != (size_t)-1 ? kcs_schema[ix].unit : "", *yu = iy != (size_t)-1 ? kcs_schema[iy].unit : "";
+    const double xs = unit_scale(xu), ys = unit_scale(yu);
+    (void)d;
     if (c->n < 2) {
-        kcs_diag_add(diags, KCS_ERANGE, loc_of(d, T),
-                     "steering.valve_curve needs at least 2 points (got %zu)", c->n);
+        kcs_diag_add(diags, KCS_ERANGE, at_x, "%s needs at least 2 points (got %zu)", table, c->n);
         return;
     }
     if (c->x[0] != 0.0 || c->y[0] != 0.0)
-        kcs_diag_add(diags, KCS_ERANGE, loc_of(d, T),
-                     "steering.valve_curve must start at 0 N*m and 0 MPa (got %g N*m, %g MPa)",
-                     c->x[0], c->y[0] * 1e-6);
+        kcs_diag_add(diags, KCS_ERANGE, at_x, "%s must start at 0 %s and 0 %s (got %g %s, %g %s)",
+                     table, xu, yu, c->x[0] / xs, xu, c->y[0] / ys, yu);
     for (size_t i = 1; i < c->n; i++) {
         if (!(c->x[i] > c->x[i - 1])) {
-            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, T),
-                         "%s must be strictly increasing (point %zu: %g N*m after %g N*m)", T,
-                         i + 1, c->x[i], c->x[i - 1]);
+            kcs_diag_add(diags, KCS_ERANGE, at_x,
+                         "%s must be strictly increasing (point %zu: %g %s after %g %s)", xpath,
+                         i + 1, c->x[i] / xs, xu, c->x[i - 1] / xs, xu);
             break;
         }
     }
+    int up = 0, down = 0;
     for (size_t i = 1; i < c->n; i++) {
-        if (!(c->y[i] >= c->y[i - 1])) {
-            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, P),
-                         "%s must not decrease (point %zu: %g MPa after %g MPa)", P, i + 1,
-                         c->y[i] * 1e-6, c->y[i - 1] * 1e-6);
+        up |= c->y[i] > c->y[i - 1];
+        down |= c->y[i] < c->y[i - 1];
+        if (valve ? down : (up && down)) {
+            if (valve)
+                kcs_diag_add(diags, KCS_ERANGE, at_y, "%s must not decrease (point %zu: %g %s after %g %s)",
+                             ypath, i + 1, c->y[i] / ys, yu, c->y[i - 1] / ys, yu);
+            else
+                kcs_diag_add(diags, KCS_ERANGE, at_y,
+                             "%s must be monotone (point %zu reverses the trend: %g %s after %g %s)",
+                             ypath, i + 1, c->y[i] / ys, yu, c->y[i - 1] / ys, yu);
             break;
         }
     }
-    const char *V = "steering.valve_curve";
-    NEED(HAVE(s->rack_piston_area_m2 > 0.0, "steering.rack_piston_area"), V,
-         "%s needs steering.rack_piston_area", V);
-    NEED(HAVE(s->rack_gain_m_per_rad > 0.0, "steering.rack_c_factor"), V,
-         "%s needs steering.rack_c_factor", V);
-    NEED(HAVE(s->torsion_bar_stiffness_nm_per_rad > 0.0, "steering.torsion_bar_stiffness"), V,
-         "%s needs steering.torsion_bar_stiffness", V);
+    if (valve && relief > 0.0 && c->y[c->n - 1] > relief * (1.0 + 1e-12))
+        kcs_diag_add(diags, KCS_ERANGE, at_y,
+                     "%s reaches %g %s, above steering.relief_pressure (%g %s)", ypath,
+                     c->y[c->n - 1] / ys, yu, relief / ys, yu);
+}
+
+/* The list children of a table mapping, e.g. front.roll_steer.{roll, steer}. */
+typedef struct table_ref {
+    const char *table;   ///< "front.roll_steer"
+    size_t x[2], y;      ///< schema indices: x alternatives (torque/angle), y
+    kcs_curve *curve;
+    int valve;
+} table_ref;
+
+static size_t find_tables(table_ref *out, size_t cap, kcs_vehicle *v)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < kcs_schema_count && n < cap; i++) {
+        const schema_node *t = &kcs_schema[i];
+        if (t->kind != SK_TABLE && strcmp(t->path, "steering.valve_curve") != 0)
+            continue;
+        table_ref r = {t->path, {(size_t)-1, (size_t)-1}, (size_t)-1, NULL, t->kind != SK_TABLE};
+        size_t pl = strlen(t->path);
+        for (size_t k = 0; k < kcs_schema_count; k++) {
+            const schema_node *c = &kcs_schema[k];
+            if (strncmp(c->path, t->path, pl) != 0 || c->path[pl] != '.' || strchr(c->path + pl + 1, '.'))
+                continue;
+            if (c->kind == SK_LIST_X)
+                r.x[r.x[0] == (size_t)-1 ? 0 : 1] = k;
+            else if (c->kind == SK_LIST_Y) {
+                r.y = k;
+                r.curve = (kcs_curve *)(void *)((char *)v + c->offset);
+            }
+        }
+        if (r.curve)
+            out[n++] = r;
+    }
+    return n;
+}
+
+/* After loading: pair up the x and y lists of every table, convert valve angles to torque,
+ * prepare the interpolants. Lists that are missing or were rejected are already reported. */
+static void finish_tables(kcs_design *d, kcs_diag_list *diags)
+{
+    table_ref t[16];
+    size_t n = find_tables(t, 16, &d->v);
+    kcs_steering *s = &d->v.steering;
+    for (size_t i = 0; i < n; i++) {
+        size_t x0 = t[i].x[0], x1 = t[i].x[1], y = t[i].y;
+        int g0 = d->loc[x0].line != 0, g1 = x1 != (size_t)-1 && d->loc[x1].line != 0;
+        int gy = d->loc[y].line != 0;
+        if (!g0 && !g1 && !gy)
+            continue;
+        if (g0 && g1) {
+            kcs_diag_add(diags, KCS_ESCHEMA, d->key_loc[x1], "%s: give %s or %s, not both", t[i].table,
+                         strrchr(kcs_schema[x0].path, '.') + 1, strrchr(kcs_schema[x1].path, '.') + 1);
+            continue;
+        }
+        size_t x = g1 ? x1 : x0;
+        if (!g0 && !g1) {
+            kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, t[i].table), "missing key '%s' in '%s'",
+                         strrchr(kcs_schema[x0].path, '.') + 1, t[i].table);
+            continue;
+        }
+        if (!gy || d->rejected[x] || d->rejected[y])
+            continue;
+        if (d->list_n[x] != d->list_n[y]) {
+            kcs_diag_add(diags, KCS_ESCHEMA, d->loc[y], "%s: %s has %zu points but %s has %zu",
+                         t[i].table, strrchr(kcs_schema[x].path, '.') + 1, d->list_n[x],
+                         strrchr(kcs_schema[y].path, '.') + 1, d->list_n[y]);
+            continue;
+        }
+        kcs_curve *c = t[i].curve;
+        c->n = d->list_n[x];
+        if (strcmp(kcs_schema[x].path, "steering.valve_curve.angle") == 0) {
+            if (!(s->torsion_bar_stiffness_nm_per_rad > 0.0)) {
+                if (!given(d, "steering.torsion_bar_stiffness"))
+                    kcs_diag_add(diags, KCS_ESCHEMA, d->loc[x],
+                                 "steering.valve_curve.angle needs steering.torsion_bar_stiffness");
+                c->n = 0;
+                continue;
+            }
+            for (size_t k = 0; k < c->n; k++)
+                c->x[k] *= s->torsion_bar_stiffness_nm_per_rad;
+        }
+        check_curve(c, d, t[i].table, kcs_schema[x].path, kcs_schema[y].path, d->loc[x], d->loc[y],
+                    t[i].valve, s->relief_pressure_pa, diags);
+        kcs_curve_prepare(c);
+    }
+    /* The speed-indexed family. */
+    for (size_t k = 0; k < d->items; k++) {
+        kcs_curve *c = &s->valve_family[k];
+        if (d->item_bad[k])
+            continue;
+        if (d->item_nx[k] != d->item_ny[k]) {
+            kcs_diag_add(diags, KCS_ESCHEMA, d->item_y_loc[k],
+                         "steering.valve_curves[%zu]: %s has %zu points but pressure has %zu", k,
+                         d->item_angle[k] ? "angle" : "torque", d->item_nx[k], d->item_ny[k]);
+            d->item_bad[k] = 1;
+            continue;
+        }
+        c->n = d->item_nx[k];
+        if (d->item_angle[k]) {
+            if (!(s->torsion_bar_stiffness_nm_per_rad > 0.0)) {
+                kcs_diag_add(diags, KCS_ESCHEMA, d->item_x_loc[k],
+                             "steering.valve_curves[%zu].angle needs steering.torsion_bar_stiffness", k);
+                d->item_bad[k] = 1;
+                continue;
+            }
+            for (size_t q = 0; q < c->n; q++)
+                c->x[q] *= s->torsion_bar_stiffness_nm_per_rad;
+        }
+        char tname[64];
+        snprintf(tname, sizeof tname, "steering.valve_curves[%zu]", k);
+        check_curve(c, d, tname, d->item_angle[k] ? "steering.valve_curves.angle" : "steering.valve_curves.torque",
+                    "steering.valve_curves.pressure", d->item_x_loc[k], d->item_y_loc[k], 1,
+                    s->relief_pressure_pa, diags);
+        kcs_curve_prepare(c);
+        if (k && !d->item_bad[k - 1] && !(s->valve_family_speed_mps[k] > s->valve_family_speed_mps[k - 1]))
+            kcs_diag_add(diags, KCS_ERANGE, d->item_loc[k],
+                         "steering.valve_curves: speeds must increase (item %zu: %g km/h after %g km/h)",
+                         k, s->valve_family_speed_mps[k] * 3.6, s->valve_family_speed_mps[k - 1] * 3.6);
+    }
+    s->valve_family_n = d->items;
+}
+
+/* Cross-field rules of the steering system, roll stiffness sources and tyre options. */
+static void validate_systems(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags)
+{
+    const kcs_steering *s = &v->steering;
+    int assisted = s->valve_curve.n > 0 || s->valve_family_n > 0 || given(d, "steering.valve_curve") ||
+                   given(d, "steering.valve_curves");
+    const char *V = given(d, "steering.valve_curves") ? "steering.valve_curves" : "steering.valve_curve";
+    if (given(d, "steering.valve_curve") && given(d, "steering.valve_curves"))
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "steering.valve_curves"),
+                     "give steering.valve_curve or steering.valve_curves, not both");
+    if (assisted) {
+        NEED(HAVE(s->rack_piston_area_m2 > 0.0, "steering.rack_piston_area"), V,
+             "%s needs steering.rack_piston_area", V);
+        NEED(HAVE(s->rack_gain_m_per_rad > 0.0, "steering.rack_c_factor"), V,
+             "%s needs steering.rack_c_factor", V);
+        NEED(HAVE(s->torsion_bar_stiffness_nm_per_rad > 0.0, "steering.torsion_bar_stiffness"), V,
+             "%s needs steering.torsion_bar_stiffness", V);
+    }
+    if (!d) {
+        /* Without a file the tables have not been checked by finish_tables(). */
+        const kcs_curve *cs[] = {&s->valve_curve};
+        if (cs[0]->n)
+            check_curve(cs[0], d, "steering.valve_curve", "steering.valve_curve.torque",
+                        "steering.valve_curve.pressure", (kcs_srcloc){0}, (kcs_srcloc){0}, 1,
+                        s->relief_pressure_pa, diags);
+    }
+    /* Ratio: given, or from the steering arm and the rack gain; both must agree. */
+    if (s->ratio > 0.0 && s->steering_arm_m > 0.0 && s->rack_gain_m_per_rad > 0.0) {
+        double derived = s->steering_arm_m / s->rack_gain_m_per_rad;
+        if (fabs(derived - s->ratio) > 0.01 * s->ratio)
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "steering.steering_arm"),
+                         "steering.ratio (%g) differs by more than 1 %% from steering_arm / rack "
+                         "gain (%g)",
+                         s->ratio, derived);
+    }
+    NEED(!(s->steering_arm_m > 0.0) || HAVE(s->rack_gain_m_per_rad > 0.0, "steering.rack_c_factor"),
+         "steering.steering_arm", "steering.steering_arm needs steering.rack_c_factor");
+    static const char *axn[2] = {"front", "rear"};
+    const kcs_axle *ax[2] = {&v->front, &v->rear};
+    char p[128], q[128];
+    for (int i = 0; i < 2; i++) {
+        int springs = ax[i]->spring_rate_n_per_m > 0.0 || ax[i]->anti_roll_bar.diameter_m > 0.0;
+        snprintf(p, sizeof p, "%s.roll_stiffness", axn[i]);
+        snprintf(q, sizeof q, "%s.%s", axn[i], ax[i]->spring_rate_n_per_m > 0.0 ? "spring_rate" : "anti_roll_bar");
+        if (springs && HAVE(ax[i]->roll_stiffness_nm_per_rad > 0.0, p))
+            kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, q),
+                         "%s: give roll_stiffness or springs and anti-roll bar, not both", axn[i]);
+        if (ax[i]->anti_roll_bar.diameter_m > 0.0 &&
+            !(ax[i]->anti_roll_bar.inner_diameter_m < ax[i]->anti_roll_bar.diameter_m)) {
+            snprintf(q, sizeof q, "%s.anti_roll_bar.inner_diameter", axn[i]);
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, q), "%s (%g mm) must be less than the diameter (%g mm)",
+                         q, ax[i]->anti_roll_bar.inner_diameter_m * 1e3, ax[i]->anti_roll_bar.diameter_m * 1e3);
+        }
+        snprintf(q, sizeof q, "%s.anti_roll_bar", axn[i]);
+        snprintf(p, sizeof p, "%s.track", axn[i]);
+        NEED(!(ax[i]->anti_roll_bar.diameter_m > 0.0) || HAVE(ax[i]->track_m > 0.0, p), q,
+             "%s needs %s", q, p);
+        snprintf(q, sizeof q, "%s.spring_rate", axn[i]);
+        snprintf(p, sizeof p, "%s.track", axn[i]);
+        NEED(!(ax[i]->spring_rate_n_per_m > 0.0) || HAVE(ax[i]->track_m > 0.0, p), q, "%s needs %s", q, p);
+    }
 }
 
 static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags);
@@ -239,8 +429,8 @@ static void validate_ranges(const kcs_vehicle *v, kcs_diag_list *diags)
             continue;
         double x = *(const double *)(const void *)((const char *)v + s->offset);
         int essential = strncmp(s->path, "vehicle.", 8) == 0 && strcmp(s->path, "vehicle.cg_height");
-        int marker = (x == 0.0 && s->lo == 0.0 && s->lo_open && !essential) ||
-                     (x == -1.0 && strncmp(s->path, "roll.", 5) == 0);
+        /* 0 is "not given" throughout kcs_vehicle, -1 "derive" for the roll markers. */
+        int marker = (x == 0.0 && !essential) || (x == -1.0 && strncmp(s->path, "roll.", 5) == 0);
         if (marker)
             continue;
         int bad = !isfinite(x) || (s->lo_open ? !(x > s->lo) : !(x >= s->lo)) ||
@@ -298,7 +488,7 @@ static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
     const kcs_steering *s = &v->steering;
     NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || HAVE(s->ratio > 0.0, "steering.ratio"),
          "steering.torsion_bar_stiffness", "steering.torsion_bar_stiffness needs steering.ratio");
-    validate_curve(v, d, diags);
+    validate_systems(v, d, diags);
     return kcs_diag_status(diags);
 }
 
@@ -361,6 +551,28 @@ static void design_discard(kcs_design *d, const char *name, kcs_diag_list *diags
     kcs_design_free(d);
 }
 
+/* Defaults that depend on what was given: the magic formula is on when its mapping is. */
+static void finish_defaults(kcs_vehicle *v, const kcs_design *d)
+{
+    kcs_axle *ax[2] = {&v->front, &v->rear};
+    static const char *mf[2] = {"front.tyre.magic_formula", "rear.tyre.magic_formula"};
+    for (int i = 0; i < 2; i++) {
+        if (given(d, mf[i]) && ax[i]->magic_formula.peak_friction > 0.0) {
+            ax[i]->magic_formula.enabled = 1;
+            if (!(ax[i]->magic_formula.shape > 0.0))
+                ax[i]->magic_formula.shape = 1.3;
+        }
+        if (ax[i]->anti_roll_bar.diameter_m > 0.0) {
+            if (!(ax[i]->anti_roll_bar.motion_ratio > 0.0))
+                ax[i]->anti_roll_bar.motion_ratio = 1.0;
+            if (!(ax[i]->anti_roll_bar.shear_modulus_pa > 0.0))
+                ax[i]->anti_roll_bar.shear_modulus_pa = 79.3e9;
+        }
+        if (ax[i]->spring_rate_n_per_m > 0.0 && !(ax[i]->spring_motion_ratio > 0.0))
+            ax[i]->spring_motion_ratio = 1.0;
+    }
+}
+
 /* Load into @p diags, which starts empty: its first finding is this load's status. */
 static int parse_into(kcs_design **out, const char *buf, size_t len, const char *name,
                       kcs_diag_list *diags)
@@ -373,9 +585,8 @@ static int parse_into(kcs_design **out, const char *buf, size_t len, const char 
         design_discard(d, name, diags);
         return rc ? rc : KCS_ESCHEMA;
     }
-    d->v.steering.valve_curve.n = d->curve_nx == d->curve_ny ? d->curve_nx : 0;
-    if (d->v.steering.valve_curve.n >= 2)
-        kcs_curve_prepare(&d->v.steering.valve_curve);
+    finish_tables(d, diags);
+    finish_defaults(&d->v, d);
     resolve_geometry(d, diags);
     kcs_design__validate(&d->v, d, diags);
     if (diags->count || diags->dropped) {

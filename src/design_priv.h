@@ -14,9 +14,14 @@ typedef enum schema_kind {
     SK_CAMBER,     ///< camber stiffness: N/rad value or 1/rad coefficient
     SK_LIST_X,     ///< list of quantities -> the x column of the kcs_curve at `offset`
     SK_LIST_Y,     ///< list of quantities -> the y column of the kcs_curve at `offset`
+    SK_TABLE,      ///< a K&C gradient (number at `offset`) or a table mapping of two lists
+    SK_SEQ,        ///< a list of mappings: the speed-indexed valve curves
     SK_BOOL,       ///< true/false, stored as int at `offset`
     SK_STRING,     ///< name/description, kept in the design
 } schema_kind;
+
+/** Upper bound on the schema size (checked by a static assertion in design_schema.c). */
+#define KCS_SCHEMA_MAX 192
 
 typedef struct schema_node {
     const char *path;
@@ -43,10 +48,17 @@ struct kcs_design {
     char *name;
     char *description;
     kcs_vehicle v;
-    kcs_srcloc loc[128];       ///< per schema node: where its value was (line 0 = absent)
-    kcs_srcloc key_loc[128];   ///< per schema node: where its key was
-    unsigned char rejected[128]; ///< per schema node: given but rejected (no cascade of rules)
-    size_t curve_nx, curve_ny; ///< lengths of the valve-curve lists as given
+    kcs_srcloc loc[KCS_SCHEMA_MAX];     ///< per schema node: where its value was (line 0 = absent)
+    kcs_srcloc key_loc[KCS_SCHEMA_MAX]; ///< per schema node: where its key was
+    unsigned char rejected[KCS_SCHEMA_MAX]; ///< per schema node: given but rejected
+    size_t list_n[KCS_SCHEMA_MAX];      ///< per list node: points given
+    /* Per item of steering.valve_curves: where each list was, its length, rejection. */
+    size_t items;                       ///< items given
+    kcs_srcloc item_loc[KCS_VALVE_FAMILY_MAX];
+    kcs_srcloc item_x_loc[KCS_VALVE_FAMILY_MAX], item_y_loc[KCS_VALVE_FAMILY_MAX];
+    size_t item_nx[KCS_VALVE_FAMILY_MAX], item_ny[KCS_VALVE_FAMILY_MAX];
+    unsigned char item_bad[KCS_VALVE_FAMILY_MAX];  ///< an item with a rejected value
+    unsigned char item_angle[KCS_VALVE_FAMILY_MAX]; ///< the item's x is a valve angle
     double wheelbase_m;        ///< as given; 0 = absent (a + b is authoritative)
     kcs_srcloc root_loc;       ///< the top-level mapping
 };

@@ -48,26 +48,84 @@
      "per tyre: camber thrust per camber angle (N/rad, N/deg), or per N of load (1/deg)"},         \
     {#ax ".tyre.pneumatic_trail", SK_NUMBER, "m", "m", OFF(ax.pneumatic_trail_m), NONNEG, 0,      \
      ">= 0", "0", "distance the tyre lateral force acts behind the contact centre"},               \
-    {#ax ".roll_steer", SK_NUMBER, "", "rad/rad", OFF(ax.roll_steer), -1.0, 1.0, 0, 0, 0,          \
-     "-1 to 1", "0",                                                                               \
-     "axle steer OUT OF THE TURN per roll angle (deg/deg, %); from a K&C report: minus the "       \
-     "toe-in change of the outer (jounce) wheel per roll angle"},                                  \
-    {#ax ".roll_camber", SK_NUMBER, "", "rad/rad", OFF(ax.roll_camber), -2.0, 2.0, 0, 0, 0,        \
-     "-2 to 2", "0",                                                                               \
-     "camber relative to the GROUND per roll angle, positive leaning toward the outside of "      \
-     "the turn (%); a wheel that keeps its camber to the body is 100 %, a rigid axle 0 %"},                                                       \
-    {#ax ".lateral_force_steer", SK_NUMBER, "deg/kN", "rad/N",                                     \
-     OFF(ax.lateral_force_steer_rad_per_n), ANY, 0, "any", "0",                                    \
-     "steer out of the turn per lateral force, per wheel, parallel load case"},                    \
-    {#ax ".lateral_force_camber", SK_NUMBER, "deg/kN", "rad/N",                                    \
-     OFF(ax.lateral_force_camber_rad_per_n), ANY, 0, "any", "0",                                   \
-     "camber (leaning out) per lateral force, per wheel, parallel load case"},                     \
-    {#ax ".aligning_torque_steer", SK_NUMBER, "deg/100Nm", "rad/(N*m)",                            \
-     OFF(ax.aligning_torque_steer_rad_per_nm), ANY, 0, "any", "0",                                 \
-     "steer out of the turn per aligning torque, per wheel, parallel load case"},                  \
-    {#ax ".aligning_torque_camber", SK_NUMBER, "deg/100Nm", "rad/(N*m)",                           \
-     OFF(ax.aligning_torque_camber_rad_per_nm), ANY, 0, "any", "0",                                \
-     "camber (leaning out) per aligning torque, per wheel, parallel load case"}
+    AXLE_TYRE_EXTRA(ax, AX),                                                                       \
+    AXLE_SPRINGS(ax, AX),                                                                          \
+    AXLE_KC(ax, AX)
+
+#define KC_TABLE(ax, key, member, table, unit, si, range, lo, hi, doc, xname, xunit, xsi, yname, xdoc) \
+    {#ax "." key, SK_TABLE, unit, si, OFF(ax.member), lo, hi, 0, 0, 0, range, "0",                \
+     doc "; or a table {" xname ": [...], " yname ": [...]} (from 0, odd-extended)"},             \
+    {#ax "." key "." xname, SK_LIST_X, xunit, xsi, OFF(ax.table), ANY, 1, "starts at 0, increasing", \
+     "required in the table", xdoc},                                                               \
+    {#ax "." key "." yname, SK_LIST_Y, "deg", "rad", OFF(ax.table), ANY, 1, "starts at 0, monotone", \
+     "required in the table", "the " yname " at each point (deg by default)"}
+
+#define AXLE_KC(ax, AX)                                                                            \
+    KC_TABLE(ax, "roll_steer", roll_steer, roll_steer_table, "", "rad/rad", "-1 to 1", -1.0, 1.0, \
+             "axle steer OUT OF THE TURN per roll angle (deg/deg, %); from a K&C report: minus "  \
+             "the toe-in change of the outer (jounce) wheel per roll angle",                       \
+             "roll", "deg", "rad", "steer", "body roll angle points"),                             \
+    KC_TABLE(ax, "roll_camber", roll_camber, roll_camber_table, "", "rad/rad", "-2 to 2", -2.0,   \
+             2.0,                                                                                  \
+             "camber relative to the GROUND per roll angle, positive leaning toward the outside "  \
+             "of the turn (%); a wheel that keeps its camber to the body is 100 %, a rigid axle 0 %", \
+             "roll", "deg", "rad", "camber", "body roll angle points"),                            \
+    KC_TABLE(ax, "lateral_force_steer", lateral_force_steer_rad_per_n, lateral_force_steer_table, \
+             "deg/kN", "rad/N", "any", -INF, INF,                                                  \
+             "steer out of the turn per lateral force, per wheel, parallel load case",             \
+             "force", "N", "N", "steer", "lateral force per wheel"),                               \
+    KC_TABLE(ax, "lateral_force_camber", lateral_force_camber_rad_per_n,                          \
+             lateral_force_camber_table, "deg/kN", "rad/N", "any", -INF, INF,                      \
+             "camber (leaning out) per lateral force, per wheel, parallel load case",              \
+             "force", "N", "N", "camber", "lateral force per wheel"),                              \
+    KC_TABLE(ax, "aligning_torque_steer", aligning_torque_steer_rad_per_nm,                       \
+             aligning_torque_steer_table, "deg/100Nm", "rad/(N*m)", "any", -INF, INF,              \
+             "steer out of the turn per aligning torque, per wheel, parallel load case",           \
+             "torque", "N*m", "N*m", "steer", "aligning torque per wheel"),                        \
+    KC_TABLE(ax, "aligning_torque_camber", aligning_torque_camber_rad_per_nm,                     \
+             aligning_torque_camber_table, "deg/100Nm", "rad/(N*m)", "any", -INF, INF,             \
+             "camber (leaning out) per aligning torque, per wheel, parallel load case",            \
+             "torque", "N*m", "N*m", "camber", "aligning torque per wheel")
+
+#define AXLE_SPRINGS(ax, AX)                                                                       \
+    {#ax ".spring_rate", SK_NUMBER, "N/mm", "N/m", OFF(ax.spring_rate_n_per_m), POS, 0, "> 0",     \
+     "not given", AX " corner spring rate (one spring); with the anti-roll bar it gives the "     \
+     "roll stiffness Kphi = 1/2 k MR^2 t^2 + bar"},                                                \
+    {#ax ".spring_motion_ratio", SK_NUMBER, "", "1", OFF(ax.spring_motion_ratio), POS, 0, "> 0",   \
+     "1", "spring travel per wheel travel"},                                                       \
+    {#ax ".anti_roll_bar", SK_MAP, "", "", 0, ANY, 0, "", "no bar",                                \
+     AX " anti-roll bar: Kphi = G J/l (MR/lever)^2 t^2, J = pi (D^4 - d^4)/32"},                   \
+    {#ax ".anti_roll_bar.diameter", SK_NUMBER, "mm", "m", OFF(ax.anti_roll_bar.diameter_m), POS, 1, \
+     "> 0", "required in the mapping", "outer bar diameter"},                                      \
+    {#ax ".anti_roll_bar.inner_diameter", SK_NUMBER, "mm", "m",                                   \
+     OFF(ax.anti_roll_bar.inner_diameter_m), NONNEG, 0, ">= 0, < diameter", "0 (solid)",           \
+     "bore of a tubular bar"},                                                                     \
+    {#ax ".anti_roll_bar.length", SK_NUMBER, "mm", "m", OFF(ax.anti_roll_bar.length_m), POS, 1,    \
+     "> 0", "required in the mapping", "effective torsion length"},                                \
+    {#ax ".anti_roll_bar.lever_arm", SK_NUMBER, "mm", "m", OFF(ax.anti_roll_bar.lever_arm_m), POS, \
+     1, "> 0", "required in the mapping", "arm length from the bar axis to the drop link"},        \
+    {#ax ".anti_roll_bar.motion_ratio", SK_NUMBER, "", "1", OFF(ax.anti_roll_bar.motion_ratio),    \
+     POS, 0, "> 0", "1", "drop-link travel per wheel travel"},                                     \
+    {#ax ".anti_roll_bar.shear_modulus", SK_NUMBER, "GPa", "Pa",                                  \
+     OFF(ax.anti_roll_bar.shear_modulus_pa), POS, 0, "> 0", "79.3 GPa", "bar material shear modulus"}
+
+#define AXLE_TYRE_EXTRA(ax, AX)                                                                    \
+    {#ax ".tyre.parking_torque", SK_NUMBER, "N*m", "N*m", OFF(ax.parking_torque_nm), POS, 0, "> 0", \
+     "not given", "scrub torque of a non-rolling tyre at static load (parking effort)"},           \
+    {#ax ".tyre.magic_formula", SK_MAP, "", "", 0, ANY, 0, "", "linear tyre",                      \
+     "saturating lateral force Fy = D sin(C atan(B a - E (B a - atan(B a)))), B C D = C_alpha(Fz)"}, \
+    {#ax ".tyre.magic_formula.peak_friction", SK_NUMBER, "", "1",                                 \
+     OFF(ax.magic_formula.peak_friction), POS, 1, "> 0", "required in the mapping",                \
+     "peak friction coefficient mu at the nominal load"},                                          \
+    {#ax ".tyre.magic_formula.friction_load_sensitivity", SK_NUMBER, "", "1",                     \
+     OFF(ax.magic_formula.friction_load_sensitivity), -1.0, 1.0, 0, 0, 0, "-1 to 1", "0",          \
+     "relative change of mu per unit (Fz - Fz_nom)/Fz_nom (usually negative)"},                    \
+    {#ax ".tyre.magic_formula.nominal_load", SK_NUMBER, "N", "N",                                 \
+     OFF(ax.magic_formula.nominal_load_n), POS, 0, "> 0", "the static tyre load", "Fz_nom"},       \
+    {#ax ".tyre.magic_formula.shape", SK_NUMBER, "", "1", OFF(ax.magic_formula.shape), 1.0, 2.0,   \
+     1, 1, 0, "> 1 and < 2", "1.3", "shape factor C"},                                             \
+    {#ax ".tyre.magic_formula.curvature", SK_NUMBER, "", "1", OFF(ax.magic_formula.curvature),     \
+     -INF, 1.0, 0, 0, 0, "<= 1", "0", "curvature factor E"}
 
 const schema_node kcs_schema[] = {
     {"name", SK_STRING, "", "", 0, ANY, 0, "text", "the file name", "design name used in reports"},
@@ -113,10 +171,47 @@ const schema_node kcs_schema[] = {
      0, "> 0", "needed with a valve curve", "effective area of the power-steering rack piston"},
     {"steering.valve_curve", SK_MAP, "", "", OFF(steering.valve_curve), ANY, 0, "",
      "no assist", "assist pressure vs torsion-bar torque (both lists, same length, 2 to 64 points)"},
-    {"steering.valve_curve.torque", SK_LIST_X, "N*m", "N*m", OFF(steering.valve_curve), ANY, 1,
-     "starts at 0, strictly increasing", "required in the mapping", "torsion-bar torque points"},
+    {"steering.valve_curve.torque", SK_LIST_X, "N*m", "N*m", OFF(steering.valve_curve), ANY, 0,
+     "starts at 0, strictly increasing", "torque or angle required", "torsion-bar torque points"},
     {"steering.valve_curve.pressure", SK_LIST_Y, "MPa", "Pa", OFF(steering.valve_curve), ANY, 1,
      "starts at 0, non-decreasing", "required in the mapping", "assist pressure at each torque"},
+    {"steering.valve_curve.angle", SK_LIST_X, "deg", "rad", OFF(steering.valve_curve), ANY, 0,
+     "starts at 0, strictly increasing", "instead of torque",
+     "valve (torsion-bar twist) angle points; torque = torsion_bar_stiffness * angle"},
+    {"steering.valve_curves", SK_SEQ, "", "", OFF(steering.valve_family), ANY, 0, "", "none",
+     "a family of valve curves indexed by vehicle speed (2 to 6 items, increasing speed; "
+     "pressure is interpolated linearly in speed between them); replaces valve_curve"},
+    {"steering.valve_curves.speed", SK_NUMBER, "km/h", "m/s", OFF(steering.valve_family_speed_mps),
+     NONNEG, 1, ">= 0, increasing", "required in each item", "vehicle speed of this curve"},
+    {"steering.valve_curves.torque", SK_LIST_X, "N*m", "N*m", OFF(steering.valve_family), ANY, 0,
+     "starts at 0, strictly increasing", "torque or angle required", "torsion-bar torque points"},
+    {"steering.valve_curves.angle", SK_LIST_X, "deg", "rad", OFF(steering.valve_family), ANY, 0,
+     "starts at 0, strictly increasing", "torque or angle required", "valve angle points"},
+    {"steering.valve_curves.pressure", SK_LIST_Y, "MPa", "Pa", OFF(steering.valve_family), ANY, 1,
+     "starts at 0, non-decreasing", "required in each item", "assist pressure at each point"},
+    {"steering.relief_pressure", SK_NUMBER, "MPa", "Pa", OFF(steering.relief_pressure_pa), POS, 0,
+     "> 0, >= every valve-curve pressure", "the curve's end value",
+     "relief-valve pressure: the assist pressure never exceeds it"},
+    {"steering.steering_arm", SK_NUMBER, "mm", "m", OFF(steering.steering_arm_m), POS, 0, "> 0",
+     "ratio * rack c-factor / (2 pi)",
+     "effective steering-arm length (rack force = kingpin moment / arm); with rack_c_factor it "
+     "gives the ratio when ratio is not given"},
+    {"steering.kingpin_inclination", SK_NUMBER, "deg", "rad", OFF(steering.kingpin_inclination_rad),
+     -0.5, 0.5, 0, 0, 0, "-28.6 to 28.6 deg", "0", "kingpin (steering-axis) inclination"},
+    {"steering.kingpin_offset", SK_NUMBER, "mm", "m", OFF(steering.kingpin_offset_m), ANY, 0, "any",
+     "0", "scrub radius at the ground, positive outboard of the steering axis"},
+    {"steering.column_stiffness", SK_NUMBER, "N*m/deg", "N*m/rad",
+     OFF(steering.column_stiffness_nm_per_rad), POS, 0, "> 0", "rigid",
+     "steering column torsional stiffness, in series with the torsion bar"},
+    {"steering.gear_stiffness", SK_NUMBER, "N*m/deg", "N*m/rad",
+     OFF(steering.gear_stiffness_nm_per_rad), POS, 0, "> 0", "rigid",
+     "steering gear, rack mounts and tie rods, as a torsional stiffness at the pinion"},
+    {"steering.column_friction", SK_NUMBER, "N*m", "N*m", OFF(steering.column_friction_nm), NONNEG,
+     0, ">= 0", "0", "upstream friction torque (column bearings, valve), at the steering wheel"},
+    {"steering.rack_friction", SK_NUMBER, "N", "N", OFF(steering.rack_friction_n), NONNEG, 0,
+     ">= 0", "0", "downstream friction force at the rack (seals, yoke)"},
+    {"steering.lock", SK_NUMBER, "deg", "rad", OFF(steering.lock_rad), POS, 0, "> 0", "40 deg",
+     "road-wheel angle at full lock (parking-effort sweep)"},
     {"steering.kc_includes_steering_compliance", SK_BOOL, "", "",
      OFF(steering.kc_includes_steering_compliance), ANY, 0, "true or false", "false",
      "true when the K&C steer values were measured with the steering wheel held: the "
@@ -124,6 +219,8 @@ const schema_node kcs_schema[] = {
 };
 
 const size_t kcs_schema_count = sizeof kcs_schema / sizeof kcs_schema[0];
+_Static_assert(sizeof kcs_schema / sizeof kcs_schema[0] <= KCS_SCHEMA_MAX,
+               "KCS_SCHEMA_MAX in design_priv.h is too small for the schema");
 
 size_t kcs_schema__find(const char *path, size_t len)
 {
@@ -150,6 +247,7 @@ int kcs_design_field(kcs_field_info *out, size_t i)
         if (i-- == 0) {
             static const char *const types[] = {
                 [SK_NUMBER] = "number", [SK_STIFFNESS] = "number or mapping",
+                [SK_TABLE] = "number or table", [SK_SEQ] = "list of mappings",
                 [SK_CAMBER] = "number", [SK_LIST_X] = "list of numbers",
                 [SK_LIST_Y] = "list of numbers", [SK_BOOL] = "boolean", [SK_STRING] = "text"};
             *out = (kcs_field_info){s->path, types[s->kind], s->unit, s->si_unit, s->range_text,

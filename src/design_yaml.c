@@ -329,39 +329,149 @@ static void load_stiffness(loader *ld, size_t idx, const yaml_node_t *n)
     free(text);
 }
 
-static void load_list(loader *ld, size_t idx, const yaml_node_t *n)
+/* A list of quantities into @p dst (KCS_CURVE_MAX points); returns the count, or -1 when
+ * rejected (reported). */
+static long load_list_into(loader *ld, const schema_node *s, const yaml_node_t *n, double *dst)
 {
-    const schema_node *s = &kcs_schema[idx];
-    kcs_curve *c = (kcs_curve *)(void *)((char *)&ld->d->v + s->offset);
     if (n->type != YAML_SEQUENCE_NODE) {
         REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a list of numbers, got %s", s->path,
                      node_kind_name(n));
-        return;
+        return -1;
     }
     size_t count = (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
     if (count > KCS_CURVE_MAX) {
         REPORT_VALUE(ld, KCS_ERANGE, n, "%s: too many points (%zu; at most %d)", s->path, count,
                      KCS_CURVE_MAX);
-        return;
+        return -1;
     }
-    double *dst = s->kind == SK_LIST_X ? c->x : c->y;
     for (size_t i = 0; i < count; i++) {
         const yaml_node_t *item = yaml_document_get_node(ld->doc, n->data.sequence.items.start[i]);
         double v;
         kcs_dim dim;
         char *text = NULL;
         if (!item || scalar_quantity(ld, s, item, &v, &dim, &text))
-            return;
+            return -1;
         int ok = want_dim(ld, s, item, text, dim, s->unit, NULL);
         free(text);
         if (!ok)
-            return;
+            return -1;
         dst[i] = v;
     }
-    if (s->kind == SK_LIST_X)
-        ld->d->curve_nx = count;
-    else
-        ld->d->curve_ny = count;
+    return (long)count;
+}
+
+static void load_list(loader *ld, size_t idx, const yaml_node_t *n)
+{
+    const schema_node *s = &kcs_schema[idx];
+    kcs_curve *c = (kcs_curve *)(void *)((char *)&ld->d->v + s->offset);
+    long count = load_list_into(ld, s, n, s->kind == SK_LIST_X ? c->x : c->y);
+    if (count >= 0)
+        ld->d->list_n[idx] = (size_t)count;
+}
+
+/* steering.valve_curves: a list of {speed, torque | angle, pressure} mappings. */
+static void load_valve_family(loader *ld, size_t idx, const yaml_node_t *n)
+{
+    const schema_node *s = &kcs_schema[idx];
+    kcs_steering *st = &ld->d->v.steering;
+    if (n->type != YAML_SEQUENCE_NODE) {
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a list of mappings, got %s", s->path,
+                     node_kind_name(n));
+        return;
+    }
+    size_t count = (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
+    if (count < 2 || count > KCS_VALVE_FAMILY_MAX) {
+        REPORT_VALUE(ld, KCS_ERANGE, n, "%s: give 2 to %d curves (got %zu)", s->path,
+                     KCS_VALVE_FAMILY_MAX, count);
+        return;
+    }
+    const size_t i_speed = kcs_schema__find("steering.valve_curves.speed", 27);
+    const size_t i_torque = kcs_schema__find("steering.valve_curves.torque", 28);
+    const size_t i_angle = kcs_schema__find("steering.valve_curves.angle", 27);
+    const size_t i_press = kcs_schema__find("steering.valve_curves.pressure", 30);
+    ld->d->items = count;
+    for (size_t k = 0; k < count; k++) {
+        const yaml_node_t *item = yaml_document_get_node(ld->doc, n->data.sequence.items.start[k]);
+        if (!item)
+            continue;
+        ld->d->item_loc[k] = mark_loc(ld, item->start_mark);
+        size_t before = ld->diags->count + ld->diags->dropped;
+        if (item->type != YAML_MAPPING_NODE) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
+                   "%s[%zu]: expected a mapping {speed, torque, pressure}, got %s", s->path, k,
+                   node_kind_name(item));
+            ld->d->item_bad[k] = 1;
+            continue;
+        }
+        int have_speed = 0, have_x = 0, have_y = 0;
+        for (yaml_node_pair_t *p = item->data.mapping.pairs.start; p < item->data.mapping.pairs.top;
+             p++) {
+            const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);
+            const yaml_node_t *val = yaml_document_get_node(ld->doc, p->value);
+            if (!key || !val)
+                continue;
+            const char *k_text = key->type == YAML_SCALAR_NODE ? (const char *)key->data.scalar.value : "";
+            size_t which = (size_t)-1;
+            if (strcmp(k_text, "speed") == 0)
+                which = i_speed;
+            else if (strcmp(k_text, "torque") == 0)
+                which = i_torque;
+            else if (strcmp(k_text, "angle") == 0)
+                which = i_angle;
+            else if (strcmp(k_text, "pressure") == 0)
+                which = i_press;
+            if (which == (size_t)-1) {
+                char hint[200];
+                suggest(s->path, k_text, hint, sizeof hint);
+                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "unknown key '%.60s' in '%s[%zu]'%s",
+                       k_text, s->path, k, hint);
+                continue;
+            }
+            int *have = which == i_speed ? &have_speed : which == i_press ? &have_y : &have_x;
+            if (*have) {
+                REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark),
+                       which == i_speed || which == i_press ? "duplicate key '%s' in '%s[%zu]'"
+                                                            : "%s: give torque or angle, not both (in '%s[%zu]')",
+                       k_text, s->path, k);
+                continue;
+            }
+            *have = 1;
+            const schema_node *c = &kcs_schema[which];
+            if (which == i_speed) {
+                double v;
+                kcs_dim dim;
+                char *text = NULL;
+                if (!scalar_quantity(ld, c, val, &v, &dim, &text)) {
+                    if (want_dim(ld, c, val, text, dim, c->unit, NULL) &&
+                        check_range(ld, c, v, text, value_loc(ld, val)) == KCS_OK)
+                        st->valve_family_speed_mps[k] = v;
+                    free(text);
+                }
+            } else {
+                long got = load_list_into(ld, c, val,
+                                          which == i_press ? st->valve_family[k].y : st->valve_family[k].x);
+                if (which == i_press) {
+                    ld->d->item_ny[k] = got > 0 ? (size_t)got : 0;
+                    ld->d->item_y_loc[k] = mark_loc(ld, val->start_mark);
+                } else {
+                    ld->d->item_nx[k] = got > 0 ? (size_t)got : 0;
+                    ld->d->item_x_loc[k] = mark_loc(ld, val->start_mark);
+                    ld->d->item_angle[k] = which == i_angle;
+                }
+            }
+        }
+        if (!have_speed)
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
+                   "missing required key 'speed' in '%s[%zu]'", s->path, k);
+        if (!have_x)
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
+                   "missing key 'torque' (or 'angle') in '%s[%zu]'", s->path, k);
+        if (!have_y)
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
+                   "missing required key 'pressure' in '%s[%zu]'", s->path, k);
+        if (ld->diags->count + ld->diags->dropped > before)
+            ld->d->item_bad[k] = 1;
+    }
 }
 
 static void load_bool(loader *ld, size_t idx, const yaml_node_t *n)
@@ -456,6 +566,13 @@ static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml
         walk_mapping(ld, s->path, val, mark_loc(ld, key->start_mark));
         return;
     case SK_NUMBER: load_number(ld, idx, val); return;
+    case SK_TABLE:
+        if (val->type == YAML_MAPPING_NODE)
+            walk_mapping(ld, s->path, val, mark_loc(ld, key->start_mark));
+        else
+            load_number(ld, idx, val);
+        return;
+    case SK_SEQ: load_valve_family(ld, idx, val); return;
     case SK_STIFFNESS:
     case SK_CAMBER: load_stiffness(ld, idx, val); return;
     case SK_LIST_X:
@@ -469,7 +586,7 @@ static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml
  * mapping's key (or the top of the file). */
 static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, kcs_srcloc at)
 {
-    unsigned char seen[sizeof ld->d->loc / sizeof ld->d->loc[0]] = {0};
+    unsigned char seen[KCS_SCHEMA_MAX] = {0};
     char child[160];
     for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
         const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);

@@ -14,7 +14,7 @@
 #include "common.h"
 
 /** Most points a curve holds; a longer table is a design error. */
-#define KCS_CURVE_MAX 64
+#define KCS_CURVE_MAX 32
 
 /** A table of strictly increasing x and its y, with the slopes at the knots. */
 typedef struct kcs_curve {

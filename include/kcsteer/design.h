@@ -32,11 +32,38 @@ typedef enum kcs_camber_model {
     KCS_CAMBER_COEFF = 2,       ///< per tyre C_gamma = k Fz, k in 1/rad
 } kcs_camber_model;
 
-/** One axle: tyres, geometry and K&C gradients. */
+/** A saturating lateral tyre characteristic (Magic-Formula type, PHYSICS.md 5.2 / seed 002):
+ *  Fy = D sin(C atan(B a - E (B a - atan(B a)))), D = mu(Fz) Fz, B C D = C_alpha(Fz),
+ *  mu(Fz) = peak_friction (1 + friction_load_sensitivity (Fz - Fz_nom)/Fz_nom). */
+typedef struct kcs_magic_formula {
+    int enabled;                           ///< 0: the linear tyre (the default)
+    double peak_friction;                  ///< mu at the nominal load
+    double friction_load_sensitivity;      ///< d(mu)/mu per unit (Fz - Fz_nom)/Fz_nom, usually < 0
+    double nominal_load_n;                 ///< Fz_nom
+    double shape;                          ///< C, 1 < C < 2 (lateral ~1.3)
+    double curvature;                      ///< E, <= 1
+} kcs_magic_formula;
+
+/** An anti-roll bar between the wheels of one axle. */
+typedef struct kcs_anti_roll_bar {
+    double diameter_m;                     ///< 0 = no bar
+    double inner_diameter_m;               ///< 0 = solid bar
+    double length_m;                       ///< effective torsion length
+    double lever_arm_m;                    ///< arm length at the drop link
+    double motion_ratio;                   ///< drop-link travel per wheel travel (default 1)
+    double shear_modulus_pa;               ///< default 79.3 GPa (spring steel)
+} kcs_anti_roll_bar;
+
+/** One axle: tyres, geometry and K&C gradients. Each K&C term is a gradient or, when
+ *  its table has points, a tabulated curve (odd-extended, Steffen-interpolated) that
+ *  replaces the gradient. */
 typedef struct kcs_axle {
     double track_m;                        ///< 0 = not given
     double roll_centre_height_m;           ///< may be negative (below ground)
-    double roll_stiffness_nm_per_rad;      ///< suspension roll stiffness; 0 = not given
+    double roll_stiffness_nm_per_rad;      ///< suspension roll stiffness given directly; 0 = not given
+    double spring_rate_n_per_m;            ///< corner spring rate; 0 = not given
+    double spring_motion_ratio;            ///< spring travel per wheel travel; 0 = 1
+    kcs_anti_roll_bar anti_roll_bar;
     kcs_stiffness_model stiffness_model;
     double axle_cornering_stiffness_n_per_rad; ///< KCS_STIFFNESS_AXLE
     double tyre_cornering_stiffness_n_per_rad; ///< KCS_STIFFNESS_TYRE
@@ -52,7 +79,18 @@ typedef struct kcs_axle {
     double lateral_force_camber_rad_per_n; ///< per wheel, parallel; leaning out
     double aligning_torque_steer_rad_per_nm;  ///< per wheel; out of the turn per N*m of Mz
     double aligning_torque_camber_rad_per_nm; ///< per wheel
+    kcs_curve roll_steer_table;            ///< steer out (rad) vs roll angle (rad)
+    kcs_curve roll_camber_table;           ///< camber (rad) vs roll angle (rad)
+    kcs_curve lateral_force_steer_table;   ///< steer (rad) vs lateral force per wheel (N)
+    kcs_curve lateral_force_camber_table;  ///< camber (rad) vs lateral force per wheel (N)
+    kcs_curve aligning_torque_steer_table; ///< steer (rad) vs aligning torque per wheel (N*m)
+    kcs_curve aligning_torque_camber_table;///< camber (rad) vs aligning torque per wheel (N*m)
+    kcs_magic_formula magic_formula;       ///< saturating tyre option
+    double parking_torque_nm;              ///< scrub torque of a non-rolling tyre at static load
 } kcs_axle;
+
+/** Most curves in a speed-indexed valve family. */
+#define KCS_VALVE_FAMILY_MAX 6
 
 /** The steering system (front axle steers). */
 typedef struct kcs_steering {
@@ -64,6 +102,18 @@ typedef struct kcs_steering {
     double rack_gain_m_per_rad;            ///< rack travel per rad of pinion (c-factor / 2 pi); 0 = not given
     double rack_piston_area_m2;            ///< 0 = no hydraulic assist
     kcs_curve valve_curve;                 ///< assist pressure (Pa) vs torsion-bar torque (N*m)
+    size_t valve_family_n;                 ///< > 0: valve_family replaces valve_curve
+    double valve_family_speed_mps[KCS_VALVE_FAMILY_MAX]; ///< increasing
+    kcs_curve valve_family[KCS_VALVE_FAMILY_MAX]; ///< curve at each speed (linear in speed between)
+    double relief_pressure_pa;             ///< assist pressure limit; 0 = the curve's end value
+    double steering_arm_m;                 ///< effective steering-arm length; 0 = ratio * rack gain
+    double kingpin_inclination_rad;
+    double kingpin_offset_m;               ///< scrub radius at the ground
+    double column_stiffness_nm_per_rad;    ///< steering column, in series with the torsion bar; 0 = rigid
+    double gear_stiffness_nm_per_rad;      ///< gear and mounts, referred to the pinion; 0 = rigid
+    double column_friction_nm;             ///< upstream (steering-wheel side) friction torque
+    double rack_friction_n;                ///< downstream (rack) friction force
+    double lock_rad;                       ///< road-wheel angle at full lock; 0 = not given
     int kc_includes_steering_compliance;   ///< 1: K&C steer was measured with the wheel held
 } kcs_steering;
 
