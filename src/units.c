@@ -69,6 +69,7 @@ static const symbol symbols[] = {
     {"Pa", 1.0, D_PRESSURE},
     {"kPa", 1e3, D_PRESSURE},
     {"MPa", 1e6, D_PRESSURE},
+    {"GPa", 1e9, D_PRESSURE},
     {"bar", 1e5, D_PRESSURE},
 };
 

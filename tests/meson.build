@@ -30,3 +30,5 @@ foreach h : ['kcsteer.h', 'common.h', 'error.h', 'units.h', 'curve.h', 'design.h
                    include_directories : include_directories('../include'))
   test('header-' + h, exe, suite : 'headers')
 endforeach
+
+subdir('fuzz')
