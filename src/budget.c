@@ -16,6 +16,8 @@
 #include <string.h>
 
 #include <kcsteer/budget.h>
+#include <kcsteer/roll.h>
+#include <kcsteer/steering.h>
 
 #include "budget_priv.h"
 #include "error_priv.h"
@@ -38,55 +40,22 @@ const char *kcs_budget_row_name(kcs_budget_row row)
     return (unsigned)row < KCS_ROW_COUNT ? row_names[row] : "unknown";
 }
 
-/* Height of the CG above the roll axis, at the CG. */
-static double roll_arm(const kcs_vehicle *v)
-{
-    double L = v->a_m + v->b_m;
-    double h_axis = (v->b_m * v->front.roll_centre_height_m + v->a_m * v->rear.roll_centre_height_m) / L;
-    return v->cg_height_m - h_axis;
-}
-
 double kcs_vehicle_roll_gradient(const kcs_vehicle *v)
 {
-    if (v->roll.gradient_rad_per_mps2 >= 0.0)
-        return v->roll.gradient_rad_per_mps2;
-    double kphi = v->front.roll_stiffness_nm_per_rad + v->rear.roll_stiffness_nm_per_rad;
-    if (v->front.roll_stiffness_nm_per_rad > 0.0 && v->rear.roll_stiffness_nm_per_rad > 0.0 &&
-        v->cg_height_m > 0.0) {
-        double mh1 = v->mass_kg * roll_arm(v);
-        double denom = kphi - mh1 * KCS_G_MPS2;
-        return denom > 0.0 ? mh1 / denom : 0.0;
-    }
-    return 0.0;
+    kcs_roll_props rp;
+    return kcs_roll_compute(&rp, v, NULL) == KCS_OK ? rp.gradient_rad_per_mps2 : 0.0;
 }
 
-/* Front share of the elastic roll moment. */
-static double roll_distribution(const kcs_vehicle *v)
-{
-    double kf = v->front.roll_stiffness_nm_per_rad, kr = v->rear.roll_stiffness_nm_per_rad;
-    if (kf > 0.0 && kr > 0.0)
-        return kf / (kf + kr);
-    if (v->roll.stiffness_distribution_front >= 0.0)
-        return v->roll.stiffness_distribution_front;
-    return 0.5;
-}
-
-/* Per-wheel load transfer per unit ay: geometric (roll-centre) plus elastic share of the
- * roll moment m h1 (ay + g phi) (the gravity term), PHYSICS.md 5.2. */
 void kcs_budget__load_transfer(const kcs_vehicle *v, double kp, double *lf, double *lr)
 {
-    double L = v->a_m + v->b_m;
-    double mf = v->mass_kg * v->b_m / L, mr = v->mass_kg * v->a_m / L;
-    double moment = v->mass_kg * roll_arm(v) * (1.0 + KCS_G_MPS2 * kp);
-    double rsd = roll_distribution(v);
-    *lf = v->front.track_m > 0.0
-              ? (mf * v->front.roll_centre_height_m + rsd * moment) / v->front.track_m
-              : 0.0;
-    *lr = v->rear.track_m > 0.0
-              ? (mr * v->rear.roll_centre_height_m + (1.0 - rsd) * moment) / v->rear.track_m
-              : 0.0;
-    if (v->cg_height_m <= 0.0)
+    kcs_roll_props rp;
+    (void)kp;
+    if (kcs_roll_compute(&rp, v, NULL) != KCS_OK) {
         *lf = *lr = 0.0;
+        return;
+    }
+    *lf = rp.front.load_transfer_n_per_mps2;
+    *lr = rp.rear.load_transfer_n_per_mps2;
 }
 
 int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
@@ -130,37 +99,28 @@ int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F,
     return KCS_OK;
 }
 
-/* Torsion-bar torque at front axle force Fyf: T/r_p + A_p P(T) = Fyf (p + t)/(N r_p).
- * The left side is strictly increasing in T, so Newton steps kept inside a bracket
- * converge. */
-double kcs_budget__torsion_bar_torque(const kcs_steering *s, double rack_force)
+double kcs_budget__kc(double gradient, const kcs_curve *table, double x, double *slope)
 {
-    double rp = s->rack_gain_m_per_rad, ap = s->rack_piston_area_m2;
-    if (!(rp > 0.0) || !(ap > 0.0) || s->valve_curve.n < 2)
-        return rp > 0.0 ? rack_force * rp : 0.0;
-    double target = fabs(rack_force), lo = 0.0, hi = target * rp, t = hi;
-    for (int i = 0; i < 100; i++) {
-        double dp, p = kcs_curve_eval(&s->valve_curve, t, &dp);
-        double f = t / rp + ap * p - target;
-        if (fabs(f) <= 1e-13 * (target + 1.0))
-            break;
-        if (f > 0.0)
-            hi = t;
-        else
-            lo = t;
-        double step = t - f / (1.0 / rp + ap * dp);
-        t = (step > lo && step < hi) ? step : 0.5 * (lo + hi);
-    }
-    return copysign(t, rack_force);
+    if (table->n >= 2)
+        return kcs_curve_eval_odd(table, x, slope);
+    *slope = gradient;
+    return gradient * x;
 }
 
 int kcs_budget_compute(kcs_budget *out, const kcs_vehicle *v, double A, kcs_error *err)
+{
+    return kcs_budget_compute_at(out, v, A, KCS_REFERENCE_SPEED_MPS, err);
+}
+
+int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
+                          kcs_error *err)
 {
     if (!(A >= 0.0) || !isfinite(A))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "reference lateral acceleration must be >= 0");
     memset(out, 0, sizeof *out);
     out->reference_ay_mps2 = A;
+    out->speed_mps = speed;
     const double L = v->a_m + v->b_m, m = v->mass_kg;
     const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
     const double mf = m * v->b_m / L, mr = m * v->a_m / L;
@@ -177,29 +137,17 @@ int kcs_budget_compute(kcs_budget *out, const kcs_vehicle *v, double A, kcs_erro
     if (rc)
         return rc;
 
-    /* Steering-system stiffness at A (kingpin moment per road-wheel steer). */
+    /* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
     const kcs_steering *s = &v->steering;
-    double kss = 0.0;
-    double ratio = s->ratio;
-    if (s->kc_includes_steering_compliance) {
-        out->steering_compliance_skipped = 1;
-    } else if (s->stiffness_nm_per_rad > 0.0) {
-        kss = s->stiffness_nm_per_rad;
-    } else if (s->torsion_bar_stiffness_nm_per_rad > 0.0 && ratio > 0.0) {
-        double gain = 1.0;
-        if (s->valve_curve.n >= 2 && s->rack_gain_m_per_rad > 0.0 && s->rack_piston_area_m2 > 0.0) {
-            double rack_force = Ff * A * (pf + s->caster_trail_m) / (ratio * s->rack_gain_m_per_rad);
-            double t = kcs_budget__torsion_bar_torque(s, rack_force), dp;
-            kcs_curve_eval_odd(&s->valve_curve, t, &dp);
-            gain += s->rack_gain_m_per_rad * s->rack_piston_area_m2 * dp;
-            out->torsion_bar_torque_nm = t;
-        } else {
-            out->torsion_bar_torque_nm = Ff * A * (pf + s->caster_trail_m) / ratio;
-        }
-        kss = ratio * ratio * s->torsion_bar_stiffness_nm_per_rad * gain;
-    }
-    out->steering_stiffness_nm_per_rad = kss;
-    const double steer_per_force = kss > 0.0 ? (pf + s->caster_trail_m) / kss : 0.0;
+    kcs_steering_point sp;
+    rc = kcs_steering_solve(&sp, v, Ff * A, speed, err);
+    if (rc)
+        return rc;
+    out->steering_compliance_skipped = s->kc_includes_steering_compliance;
+    out->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
+    const double steer_per_force = sp.compliance_per_force_rad_per_n;
+    out->steering_stiffness_nm_per_rad =
+        steer_per_force > 0.0 ? (pf + s->caster_trail_m) / steer_per_force : 0.0;
 
     const kcs_axle *axes[2] = {&v->front, &v->rear};
     axle_work *ws[2] = {&wf, &wr};
@@ -210,17 +158,25 @@ int kcs_budget_compute(kcs_budget *out, const kcs_vehicle *v, double A, kcs_erro
         const axle_work *w = ws[i];
         double *r = rows[i];
         const double p = ax->pneumatic_trail_m;
-        const double ey = ax->lateral_force_steer_rad_per_n, gy = ax->lateral_force_camber_rad_per_n;
-        const double en = ax->aligning_torque_steer_rad_per_nm, gn = ax->aligning_torque_camber_rad_per_nm;
+        /* K&C terms: local slopes at this ay's roll angle, wheel force and wheel moment. */
+        const double phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
+        double eps, gp, ey, gy, en, gn;
+        kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
+        double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
+        kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
+        gam += kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
+        kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
+        gam += kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
         const double steer_c = i == 0 ? steer_per_force : 0.0;
         /* All slip per unit axle force at static stiffness (rad/N). */
         const double c = 1.0 / w->c0 + 0.5 * (ey + w->cg * gy) + 0.5 * p * (en + w->cg * gn) + steer_c;
-        const double X = ax->roll_camber * kp + 0.5 * w->F * (gy + p * gn);
+        /* Camber (leaning out) at A and its slope: the load-transfer row needs both. */
+        const double dgam = gp * kp + 0.5 * w->F * (gy + p * gn);
         r[KCS_ROW_TYRE] = w->m / w->c0;
-        r[KCS_ROW_LOAD_TRANSFER] =
-            (w->F + w->cgam * X) * (1.0 / w->ca - A * w->dca / (w->ca * w->ca) - 1.0 / w->c0);
-        r[KCS_ROW_ROLL_STEER] = ax->roll_steer * kp;
-        r[KCS_ROW_ROLL_CAMBER] = w->cg * ax->roll_camber * kp;
+        r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / w->ca - 1.0 / w->c0) -
+                                   (w->F * A + w->cgam * gam) * w->dca / (w->ca * w->ca);
+        r[KCS_ROW_ROLL_STEER] = eps * kp;
+        r[KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp;
         r[KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m;
         r[KCS_ROW_LATERAL_FORCE_CAMBER] = 0.5 * w->cg * gy * w->m;
         r[KCS_ROW_ALIGNING_TORQUE_SHIFT] = (w->F - w->m) * c;

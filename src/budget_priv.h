@@ -20,7 +20,7 @@ typedef struct axle_work {
 int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
                            double A, const char *name, kcs_error *err);
 void kcs_budget__load_transfer(const kcs_vehicle *v, double kp, double *lf, double *lr);
-/** Torsion-bar torque that balances @p rack_force (N) with manual and assist force. */
-double kcs_budget__torsion_bar_torque(const kcs_steering *s, double rack_force);
+/** A K&C term: the table (odd-extended) when it has points, else gradient * x; *slope set. */
+double kcs_budget__kc(double gradient, const kcs_curve *table, double x, double *slope);
 
 #endif

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <kcsteer/roll.h>
 #include <kcsteer/units.h>
 
 #include "design_priv.h"
@@ -169,8 +170,8 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
     int rolls = ax->roll_steer != 0.0 || ax->roll_camber != 0.0;
     int roll_known = HAVE(v->roll.gradient_rad_per_mps2 >= 0.0, "roll.gradient") ||
                      rejected(d, "front.roll_stiffness") || rejected(d, "rear.roll_stiffness") ||
-                     (v->front.roll_stiffness_nm_per_rad > 0.0 &&
-                      v->rear.roll_stiffness_nm_per_rad > 0.0 && v->cg_height_m > 0.0);
+                     (kcs_roll_axle_stiffness(&v->front, NULL, NULL) > 0.0 &&
+                      kcs_roll_axle_stiffness(&v->rear, NULL, NULL) > 0.0 && v->cg_height_m > 0.0);
     snprintf(p, sizeof p, "%s.%s", name, ax->roll_steer != 0.0 ? "roll_steer" : "roll_camber");
     NEED(!rolls || roll_known, p,
          "%s needs roll.gradient, or front and rear roll_stiffness with vehicle.cg_height", p);
@@ -463,27 +464,36 @@ static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
     validate_axle(v, &v->front, "front", geometry_ok ? W * v->b_m / L : 0.0, d, diags);
     validate_axle(v, &v->rear, "rear", geometry_ok ? W * v->a_m / L : 0.0, d, diags);
 
-    int kf = HAVE(v->front.roll_stiffness_nm_per_rad > 0.0, "front.roll_stiffness");
-    int kr = HAVE(v->rear.roll_stiffness_nm_per_rad > 0.0, "rear.roll_stiffness");
-    if (kf != kr)
-        kcs_diag_add(diags, KCS_ESCHEMA,
-                     loc_of(d, kf ? "front.roll_stiffness" : "rear.roll_stiffness"),
-                     "%s needs %s too", kf ? "front.roll_stiffness" : "rear.roll_stiffness",
-                     kf ? "rear.roll_stiffness" : "front.roll_stiffness");
+    /* Roll stiffness: on both axles or on neither, given or from springs and bars. */
+    const double kfv = kcs_roll_axle_stiffness(&v->front, NULL, NULL);
+    const double krv = kcs_roll_axle_stiffness(&v->rear, NULL, NULL);
+    int kf = HAVE(kfv > 0.0, "front.roll_stiffness") || given(d, "front.spring_rate") ||
+             given(d, "front.anti_roll_bar");
+    int kr = HAVE(krv > 0.0, "rear.roll_stiffness") || given(d, "rear.spring_rate") ||
+             given(d, "rear.anti_roll_bar");
+    if (kf != kr) {
+        const char *ax = kf ? "front" : "rear", *other = kf ? "rear" : "front";
+        char key[64];
+        snprintf(key, sizeof key, "%s.%s", ax,
+                 given(d, kf ? "front.roll_stiffness" : "rear.roll_stiffness") || !d ? "roll_stiffness"
+                 : given(d, kf ? "front.spring_rate" : "rear.spring_rate")         ? "spring_rate"
+                                                                                     : "anti_roll_bar");
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, key),
+                     "%s needs %s.roll_stiffness too (or %s springs and anti-roll bar)", key, other,
+                     other);
+    }
     if (kf && kr && HAVE(v->roll.stiffness_distribution_front >= 0.0, "roll.stiffness_distribution_front"))
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "roll.stiffness_distribution_front"),
                      "give roll.stiffness_distribution_front or front and rear roll_stiffness, "
                      "not both");
-    if (v->front.roll_stiffness_nm_per_rad > 0.0 && v->rear.roll_stiffness_nm_per_rad > 0.0 &&
-        v->roll.gradient_rad_per_mps2 < 0.0 && v->cg_height_m > 0.0 && geometry_ok) {
-        double hra = (v->b_m * v->front.roll_centre_height_m + v->a_m * v->rear.roll_centre_height_m) / L;
-        double h1 = v->cg_height_m - hra;
-        double kphi = v->front.roll_stiffness_nm_per_rad + v->rear.roll_stiffness_nm_per_rad;
-        if (!(kphi > W * h1))
-            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "front.roll_stiffness"),
-                         "total roll stiffness (%.1f N*m/deg) does not exceed the gravity roll "
-                         "moment m g h1 (%.1f N*m/deg): the body would roll over",
-                         kphi / KCS_DEG_PER_RAD, W * h1 / KCS_DEG_PER_RAD);
+    if (kfv > 0.0 && krv > 0.0 && v->roll.gradient_rad_per_mps2 < 0.0 && v->cg_height_m > 0.0 &&
+        geometry_ok) {
+        kcs_roll_props rp;
+        kcs_error e;
+        if (kcs_roll_compute(&rp, v, &e) != KCS_OK)
+            kcs_diag_add(diags, KCS_ERANGE,
+                         loc_of(d, given(d, "front.roll_stiffness") ? "front.roll_stiffness" : "front"),
+                         "%s", e.message);
     }
     const kcs_steering *s = &v->steering;
     NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || HAVE(s->ratio > 0.0, "steering.ratio"),

@@ -4,6 +4,8 @@ kcs_sources = files(
   'error.c',
   'units.c',
   'curve.c',
+  'roll.c',
+  'steering.c',
   'design_schema.c',
   'design.c',
   'design_yaml.c',

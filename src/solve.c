@@ -3,8 +3,8 @@
  * kcsteer: the steady turn of the linear K&C model solved numerically (GSL hybrid
  * Powell), and the budget reconciliation built on it. Sign convention: ISO 8855, a
  * left turn with A > 0; effective slips and steer out of the turn are positive.
- * Unknowns are scaled to order one: beta, delta (rad), Fyf/(m g), Fyr/(m g); with hydraulic
- * assist the torsion-bar torque follows from the front force through the rack balance.
+ * Unknowns are scaled to order one: beta, delta (rad), Fyf/(m g), Fyr/(m g); the steering
+ * system (rack balance, torsion bar, column, gear) follows from the front force.
  */
 #include <math.h>
 #include <string.h>
@@ -14,6 +14,7 @@
 #include <gsl/gsl_vector.h>
 
 #include <kcsteer/solve.h>
+#include <kcsteer/steering.h>
 
 #include "budget_priv.h"
 #include "error_priv.h"
@@ -22,8 +23,7 @@ typedef struct problem {
     const kcs_vehicle *v;
     double A, R, kp;
     axle_work f, r;
-    int torque_unknown; ///< the torsion-bar torque is a fifth unknown (hydraulic assist)
-    double kss;         ///< fixed steering stiffness (0 = rigid or torque unknown)
+    double speed;       ///< forward speed, for speed-sensitive assist
 } problem;
 
 static int equations(const gsl_vector *x, void *params, gsl_vector *res)
@@ -35,29 +35,33 @@ static int equations(const gsl_vector *x, void *params, gsl_vector *res)
     const double fyf = gsl_vector_get(x, 2) * mg, fyr = gsl_vector_get(x, 3) * mg;
     const double phi = pb->kp * pb->A;
     const kcs_axle *F = &v->front, *Rr = &v->rear;
-    const kcs_steering *s = &v->steering;
     const double pf = F->pneumatic_trail_m, pr = Rr->pneumatic_trail_m;
-    const double arm = pf + s->caster_trail_m;
 
-    double steer_comp = 0.0;
-    if (pb->torque_unknown) {
-        /* The rack force balance is monotone in the torque: solve it inside the residual so the
-         * outer system stays four smooth equations. */
-        double t = kcs_budget__torsion_bar_torque(s, fyf * arm / (s->ratio * s->rack_gain_m_per_rad));
-        steer_comp = t / (s->torsion_bar_stiffness_nm_per_rad * s->ratio);
-    } else if (pb->kss > 0.0) {
-        steer_comp = fyf * arm / pb->kss;
-    }
+    /* Steering compliance with the wheel held, at this front force (steering.h). */
+    kcs_steering_point sp;
+    if (kcs_steering_solve(&sp, v, fyf, pb->speed, NULL) != KCS_OK)
+        return GSL_EBADFUNC;
+    const double steer_comp = sp.compliance_steer_rad;
     /* Steer and camber out of the turn, per axle (per-wheel compliances, half the axle force). */
-    double sf = F->roll_steer * phi +
-                0.5 * fyf * (F->lateral_force_steer_rad_per_n + pf * F->aligning_torque_steer_rad_per_nm) +
+    double d_;
+    const double fwf = 0.5 * fyf, fwr = 0.5 * fyr;
+    double sf = kcs_budget__kc(F->roll_steer, &F->roll_steer_table, phi, &d_) +
+                kcs_budget__kc(F->lateral_force_steer_rad_per_n, &F->lateral_force_steer_table, fwf, &d_) +
+                kcs_budget__kc(F->aligning_torque_steer_rad_per_nm, &F->aligning_torque_steer_table,
+                               pf * fwf, &d_) +
                 steer_comp;
-    double gf = F->roll_camber * phi +
-                0.5 * fyf * (F->lateral_force_camber_rad_per_n + pf * F->aligning_torque_camber_rad_per_nm);
-    double sr = Rr->roll_steer * phi +
-                0.5 * fyr * (Rr->lateral_force_steer_rad_per_n + pr * Rr->aligning_torque_steer_rad_per_nm);
-    double gr = Rr->roll_camber * phi +
-                0.5 * fyr * (Rr->lateral_force_camber_rad_per_n + pr * Rr->aligning_torque_camber_rad_per_nm);
+    double gf = kcs_budget__kc(F->roll_camber, &F->roll_camber_table, phi, &d_) +
+                kcs_budget__kc(F->lateral_force_camber_rad_per_n, &F->lateral_force_camber_table, fwf, &d_) +
+                kcs_budget__kc(F->aligning_torque_camber_rad_per_nm, &F->aligning_torque_camber_table,
+                               pf * fwf, &d_);
+    double sr = kcs_budget__kc(Rr->roll_steer, &Rr->roll_steer_table, phi, &d_) +
+                kcs_budget__kc(Rr->lateral_force_steer_rad_per_n, &Rr->lateral_force_steer_table, fwr, &d_) +
+                kcs_budget__kc(Rr->aligning_torque_steer_rad_per_nm, &Rr->aligning_torque_steer_table,
+                               pr * fwr, &d_);
+    double gr = kcs_budget__kc(Rr->roll_camber, &Rr->roll_camber_table, phi, &d_) +
+                kcs_budget__kc(Rr->lateral_force_camber_rad_per_n, &Rr->lateral_force_camber_table, fwr, &d_) +
+                kcs_budget__kc(Rr->aligning_torque_camber_rad_per_nm, &Rr->aligning_torque_camber_table,
+                               pr * fwr, &d_);
     double slip_f = delta - sf - beta - v->a_m / pb->R;
     double slip_r = -sr - beta + v->b_m / pb->R;
     gsl_vector_set(res, 0, (fyf + fyr - m * pb->A) / mg);
@@ -71,7 +75,7 @@ static int equations(const gsl_vector *x, void *params, gsl_vector *res)
 }
 
 int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, double R,
-                     kcs_error *err)
+                     double speed, kcs_error *err)
 {
     if (!(R > 0.0) || !isfinite(A))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "radius must be > 0");
@@ -81,6 +85,7 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     pb.A = A;
     pb.R = R;
     pb.kp = kcs_vehicle_roll_gradient(v);
+    pb.speed = speed;
     const double L = v->a_m + v->b_m, m = v->mass_kg;
     double lf, lr;
     kcs_budget__load_transfer(v, pb.kp, &lf, &lr);
@@ -90,17 +95,6 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
         rc = kcs_budget__axle_setup(&pb.r, &v->rear, m * v->a_m / L, 0.0, lr, fabs(A), "rear", err);
     if (rc)
         return rc;
-    const kcs_steering *s = &v->steering;
-    if (!s->kc_includes_steering_compliance) {
-        if (s->stiffness_nm_per_rad > 0.0) {
-            pb.kss = s->stiffness_nm_per_rad;
-        } else if (s->torsion_bar_stiffness_nm_per_rad > 0.0 && s->ratio > 0.0) {
-            if (s->valve_curve.n >= 2 && s->rack_gain_m_per_rad > 0.0 && s->rack_piston_area_m2 > 0.0)
-                pb.torque_unknown = 1;
-            else
-                pb.kss = s->ratio * s->ratio * s->torsion_bar_stiffness_nm_per_rad;
-        }
-    }
     const size_t n = 4;
     gsl_multiroot_function fn = {equations, n, &pb};
     gsl_multiroot_fsolver *solver = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, n);
@@ -152,12 +146,9 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     out->steer_rad = gsl_vector_get(r, 1);
     out->front_force_n = gsl_vector_get(r, 2) * mg;
     out->rear_force_n = gsl_vector_get(r, 3) * mg;
-    out->torsion_bar_torque_nm =
-        pb.torque_unknown
-            ? kcs_budget__torsion_bar_torque(s, out->front_force_n *
-                                                    (v->front.pneumatic_trail_m + s->caster_trail_m) /
-                                                    (s->ratio * s->rack_gain_m_per_rad))
-            : 0.0;
+    kcs_steering_point sp;
+    kcs_steering_solve(&sp, v, out->front_force_n, speed, NULL);
+    out->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
     out->front_effective_slip_rad = out->steer_rad - out->sideslip_rad - v->a_m / R;
     out->rear_effective_slip_rad = v->b_m / R - out->sideslip_rad;
     out->iterations = iter;
@@ -169,13 +160,13 @@ out:
 }
 
 /* Central difference of the three slopes at A with step h. */
-static int slopes(double out[3], const kcs_vehicle *v, double A, double h, double R,
+static int slopes(double out[3], const kcs_vehicle *v, double A, double h, double R, double U,
                   kcs_error *err)
 {
     kcs_steady_state hi, lo;
-    int rc = kcs_steady_solve(&hi, v, A + h, R, err);
+    int rc = kcs_steady_solve(&hi, v, A + h, R, U, err);
     if (!rc)
-        rc = kcs_steady_solve(&lo, v, A - h, R, err);
+        rc = kcs_steady_solve(&lo, v, A - h, R, U, err);
     if (rc)
         return rc;
     out[0] = (hi.steer_rad - lo.steer_rad) / (2.0 * h);
@@ -192,11 +183,12 @@ int kcs_budget_reconcile(kcs_reconcile *out, const kcs_vehicle *v, const kcs_bud
      * O(h) appears where a valve-curve knot or the odd extension at 0 breaks smoothness. */
     const double h = 0.01;
     double d1[3], d2[3], d3[3];
-    int rc = slopes(d1, v, A, h, radius_m, err);
+    const double U = b->speed_mps;
+    int rc = slopes(d1, v, A, h, radius_m, U, err);
     if (!rc)
-        rc = slopes(d2, v, A, 0.5 * h, radius_m, err);
+        rc = slopes(d2, v, A, 0.5 * h, radius_m, U, err);
     if (!rc)
-        rc = slopes(d3, v, A, 0.25 * h, radius_m, err);
+        rc = slopes(d3, v, A, 0.25 * h, radius_m, U, err);
     if (rc)
         return rc;
     double e[3];

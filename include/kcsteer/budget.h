@@ -9,7 +9,8 @@
  * lateral acceleration A (default 0). Rows per axle i, with m_i the axle's share
  * of the mass, F_i the axle lateral force per unit ay (m_i shifted by the
  * pneumatic trails), C0 the axle cornering stiffness at static load, Cg = camber
- * stiffness / cornering stiffness, Kp the roll gradient (docs/conventions.md derives
+ * stiffness / cornering stiffness, Kp the roll gradient; tabulated K&C terms enter with
+ * their local slope at the reference ay (docs/conventions.md derives
  * each row):
  *   tyre                    m_i / C0
  *   load_transfer           (F_i + Cgam X_i) (1/C(A) - A C'(A)/C(A)^2 - 1/C0)
@@ -64,6 +65,7 @@ typedef struct kcs_axle_props {
 /** The budget and its 2-DOF consequences. Angles in rad, SI throughout. */
 typedef struct kcs_budget {
     double reference_ay_mps2;
+    double speed_mps;                      ///< for speed-sensitive assist only
     double front[KCS_ROW_COUNT];           ///< rows of Df, rad/(m/s^2)
     double rear[KCS_ROW_COUNT];            ///< rows of Dr, rad/(m/s^2)
     int steering_compliance_skipped;       ///< 1 when K&C steer already includes it
@@ -91,6 +93,13 @@ typedef struct kcs_budget {
  */
 KCS_API int kcs_budget_compute(kcs_budget *out, const kcs_vehicle *v, double ay_mps2,
                                kcs_error *err);
+
+/**
+ * As kcs_budget_compute() at forward speed @p speed_mps, which matters only for a
+ * speed-indexed valve-curve family (kcs_budget_compute() uses KCS_REFERENCE_SPEED_MPS).
+ */
+KCS_API int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double ay_mps2,
+                                  double speed_mps, kcs_error *err);
 
 /** The 2-DOF model with the budget's effective axle stiffnesses C_eff = m_i / D_i. */
 KCS_API void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget *b);

@@ -8,6 +8,8 @@
 #include "units.h"
 #include "curve.h"
 #include "design.h"
+#include "roll.h"
+#include "steering.h"
 #include "bicycle.h"
 #include "budget.h"
 #include "solve.h"

@@ -19,7 +19,7 @@
 #include "design.h"
 #include "error.h"
 
-/** A solved steady turn of the full linear-K&C model. */
+/** A solved steady turn of the axle-level K&C model. */
 typedef struct kcs_steady_state {
     double lateral_acceleration_mps2;
     double radius_m;
@@ -35,13 +35,13 @@ typedef struct kcs_steady_state {
 
 /**
  * Solve the steady turn at @p ay_mps2 (may be negative: a turn with the opposite
- * balance) on radius @p radius_m.
+ * balance) on radius @p radius_m; @p speed_mps matters only for speed-sensitive assist.
  *
  * @return KCS_OK; KCS_ENOCONVERGE when the solver does not converge; KCS_ENUMERIC;
  *         KCS_ERANGE (model out of its domain at that ay)
  */
 KCS_API int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double ay_mps2,
-                             double radius_m, kcs_error *err);
+                             double radius_m, double speed_mps, kcs_error *err);
 
 /** Budget against numerical solve. */
 typedef struct kcs_reconcile {

@@ -1,0 +1,253 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# Resource limits: hostile design files generated at run time (in a temporary directory,
+# never in the source tree) through `kcsteer check`. Every case must exit 1 with located
+# diagnostics (every stderr line `FILE:LINE:COL: error|note: ` or `FILE: error|note: `),
+# within 10 s, under a 1 GiB address-space limit, and not crash.
+# usage: limits.py KCSTEER SOURCE_ROOT [CASE...]     (TAP output)
+# Cases listed in KNOWN are reported as TAP TODO (expected failures, with the reason) until
+# the loader handles them; one that starts passing is an unexpected pass and fails the test.
+# Not run under KCS_WRAP (valgrind): the time and memory bounds are the point here.
+import os
+import re
+import resource
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+TIMEOUT = 10.0
+MEMORY = 1 << 30
+MAX_DESIGN = 8 << 20  # src/design_yaml.c MAX_FILE_BYTES
+
+# case name -> why it fails today (see the report of the fuzzing work).
+KNOWN = {
+    "underflow-1e-400-any-range": "1e-400 underflows to 0 and is accepted silently "
+                                  "(kcs_quantity_parse ignores strtod's ERANGE on underflow)",
+    "many-anchors": "libyaml's composer looks up every new anchor in a list of all earlier ones "
+                    "(quadratic); the loader sets no limit on the number of anchors",
+}
+
+
+def design(root):
+    with open(os.path.join(root, "designs", "buick-1949.yaml"), encoding="utf-8") as f:
+        return f.read()
+
+
+def replace_line(text, key, value):
+    """Replace the value of the (first) line `  key: ...`."""
+    new, n = re.subn(r"(?m)^(\s*%s:) .*$" % re.escape(key), lambda m: m.group(1) + " " + value,
+                     text, count=1)
+    assert n == 1, key
+    return new
+
+
+def laughs_lists(levels=10, width=10):
+    """Flow lists &l0 .. &l{levels-2}, each of `width` aliases of the one before."""
+    items = ["&l0 [%s]" % ", ".join(["lol"] * width)]
+    for i in range(1, levels - 1):
+        items.append("&l%d [%s]" % (i, ", ".join(["*l%d" % (i - 1)] * width)))
+    return items
+
+
+def cases(root):
+    base = design(root)
+    lists = laughs_lists()
+    top = "l8"
+    many = "[%s]" % ", ".join(["*%s" % top] * 10)
+    out = []
+
+    def add(name, data, expect=None, path_kind="file"):
+        out.append((name, data, expect, path_kind))
+
+    # Billion laughs: 10^9 leaves if aliases were expanded.
+    add("billion-laughs-valve-torque",
+        base + "steering:\n  valve_curve:\n    torque: [%s, %s]\n    pressure: %s\n" % (", ".join(lists), many, many),
+        "steering.valve_curve.torque")
+    add("billion-laughs-under-description",
+        replace_line(base, "description", "[%s]" % ", ".join(lists))
+        + "steering:\n  valve_curve:\n    torque: *%s\n    pressure: *%s\n" % (top, top),
+        "description: expected text")
+    add("billion-laughs-unknown-key", base + "lol: [%s, %s]\n" % (", ".join(lists), many),
+        "unknown key 'lol'")
+    maps = ["l0: &m0 {a: lol, b: lol, c: lol, d: lol, e: lol, f: lol, g: lol, h: lol, i: lol}"]
+    for i in range(1, 10):
+        maps.append("l%d: &m%d {%s}" % (i, i, ", ".join("%s: *m%d" % (k, i - 1) for k in "abcdefghi")))
+    add("billion-laughs-mappings-unknown-keys", base + "\n".join(maps) + "\n", "unknown key 'l0'")
+    add("billion-laughs-alias-as-key",
+        base + "junk: [%s]\nvehicle2:\n  *%s : 1\n" % (", ".join(lists), top), "unknown key")
+    add("billion-laughs-as-front-axle",
+        replace_line(replace_line(base, "description", "[%s]" % ", ".join(lists)),
+                     "axle_cornering_stiffness", "*%s" % top),
+        "front.axle_cornering_stiffness: expected a number, got a list")
+
+    # Nesting: the loader refuses more than 32 levels before composing the document.
+    deep = "nesting deeper than 32 levels"
+    add("deep-flow-lists", base + "junk: " + "[" * 100000 + "]" * 100000 + "\n", deep)
+    add("deep-flow-mappings", base + "junk: " + "{a: " * 50000 + "1" + "}" * 50000 + "\n", deep)
+    add("deep-flow-under-known-key", replace_line(base, "mass", "[" * 100000 + "]" * 100000), deep)
+    add("deep-block-mappings", base + "".join("  " * i + "a:\n" for i in range(1000)) + "  " * 1000
+        + "1\n", deep)
+    add("deep-block-lists", base + "junk:\n" + "- " * 100000 + "x\n", deep)
+    add("deep-nesting-unclosed", base + "junk: " + "[" * 100000 + "\n", None)
+
+    # Size: refused before reading (a regular file) or after the limit (a pipe).
+    add("file-100MB", None, "file is too large", "sparse-100MB")
+    add("pipe-100MB", None, "file is too large", "pipe-100MB")
+    add("file-8MB-plus-1", None, "file is too large", "file-limit-plus-1")
+    add("scalar-5MB-whole-file", "x" * (5 << 20), "expected a mapping")
+    add("scalar-5MB-mass", replace_line(base, "mass", "1" * (5 << 20)), "vehicle.mass")
+    add("scalar-5MB-quoted-name", replace_line(base, "name", '"' + "y" * (5 << 20) + '"')
+        + "bogus: 1\n", "unknown key 'bogus'")
+    add("key-5MB", base + "k" * (5 << 20) + ": 1\n", "unknown key")
+    add("nodes-8MB-list", base + "junk:\n" + "- 1\n" * ((MAX_DESIGN - len(base) - 16) // 4),
+        "unknown key 'junk'")
+    add("many-aliases", base + "junk:\n- &a [1]\n" + "- *a\n" * ((MAX_DESIGN - len(base) - 32) // 5),
+        "unknown key 'junk'")
+    add("many-anchors", base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(120000)),
+        "unknown key 'junk'")
+
+    # Bytes that are not text.
+    b = base.encode()
+    mid = b.index(b"vehicle:")
+    add("nul-byte-raw", b[:mid] + b"\0" + b[mid:], "control characters are not allowed")
+    add("nul-bytes-1MB", b"\0" * (1 << 20), "control characters are not allowed")
+    add("nul-escape-in-key", base + '"ma\\0ss": 1\n', "NUL byte")
+    add("nul-escape-in-name", replace_line(base, "name", '"a\\0b"'), "NUL byte")
+    for label, bad in (("ff", b"\xff\xfe"), ("overlong", b"\xc0\xaf"), ("surrogate", b"\xed\xa0\x80"),
+                       ("truncated-at-eof", b"\xe2\x82")):
+        if label == "truncated-at-eof":
+            data = b + b"junk: " + bad
+        else:
+            data = b[:mid] + b"name2: a" + bad + b"b\n" + b[mid:]
+        add("invalid-utf8-" + label, data, "invalid")
+    add("utf16-bom-with-utf8-text", b"\xff\xfe" + b, None)
+
+    # Numbers.
+    for n in ("1e999", "-1e999", "nan", ".nan", ".inf", "0x1p3", "-0", "1e-400", "1e-320 t"):
+        add("number-mass-" + n.replace(" ", "-"), replace_line(base, "mass", n), "vehicle.mass")
+    add("underflow-1e-400-any-range",
+        base.replace("front:\n", "front:\n  lateral_force_steer: 1e-400 deg/kN\n", 1),
+        "front.lateral_force_steer")
+
+    # Repetition: findings are capped at KCS_DIAG_MAX, the rest counted.
+    add("key-repeated-100000", base.replace("  mass: 2.045 t\n", "  mass: 2.045 t\n" * 100000, 1),
+        "duplicate key 'vehicle.mass'")
+    add("unknown-key-repeated-100000", base + "lateral_stifness: 1\n" * 100000, "unknown key")
+    add("mapping-100000-keys", base + "junk:\n" + "".join("  k%d: %d\n" % (i, i) for i in range(100000)),
+        "unknown key 'junk'")
+    return out
+
+
+def limit_memory():
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+
+
+def run_check(exe, path, stdin_data=None):
+    """Run `exe check path`; returns (status, stdout, stderr, seconds, max RSS in KiB)."""
+    p = subprocess.Popen([exe, "check", path], stdin=subprocess.PIPE if stdin_data else subprocess.DEVNULL,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=limit_memory)
+    got = {}
+
+    def drain(name, stream):
+        got[name] = stream.read()
+
+    threads = [threading.Thread(target=drain, args=(n, s)) for n, s in (("out", p.stdout), ("err", p.stderr))]
+    if stdin_data:
+        def feed():
+            try:
+                for i in range(0, len(stdin_data), 1 << 16):
+                    p.stdin.write(stdin_data[i:i + (1 << 16)])
+                p.stdin.close()
+            except (BrokenPipeError, ValueError):
+                pass
+        threads.append(threading.Thread(target=feed))
+    for t in threads:
+        t.start()
+    start = time.monotonic()
+    killed = False
+    while True:
+        pid, status, ru = os.wait4(p.pid, os.WNOHANG)
+        if pid:
+            break
+        if time.monotonic() - start > TIMEOUT:
+            p.kill()
+            killed = True
+            pid, status, ru = os.wait4(p.pid, 0)
+            break
+        time.sleep(0.005)
+    elapsed = time.monotonic() - start
+    p.returncode = os.waitstatus_to_exitcode(status)
+    for t in threads:
+        t.join()
+    return (None if killed else p.returncode), got.get("out", b""), got.get("err", b""), elapsed, ru.ru_maxrss
+
+
+def main():
+    if len(sys.argv) < 3:
+        print("usage: limits.py KCSTEER SOURCE_ROOT [CASE...]", file=sys.stderr)
+        print("1..0 # SKIP bad arguments")
+        return 0
+    exe, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    only = set(sys.argv[3:])
+    todo = cases(root)
+    if only:
+        todo = [c for c in todo if c[0] in only]
+    print("1..%d" % len(todo))
+    sys.stdout.flush()
+    with tempfile.TemporaryDirectory(prefix="kcs-limits-") as tmp:
+        for n, (name, data, expect, kind) in enumerate(todo, 1):
+            path = os.path.join(tmp, name + ".yaml")
+            stdin_data = None
+            if kind == "sparse-100MB":
+                with open(path, "wb") as f:
+                    f.truncate(100 << 20)
+            elif kind == "file-limit-plus-1":
+                with open(path, "wb") as f:
+                    f.write(b"#" * MAX_DESIGN + b"\n")
+            elif kind == "pipe-100MB":
+                path = "/dev/stdin"
+                stdin_data = (b"junk: " + b"x" * 1000 + b"\n") * (100 << 10)
+            else:
+                with open(path, "wb") as f:
+                    f.write(data.encode("utf-8") if isinstance(data, str) else data)
+            rc, out, err, secs, rss = run_check(exe, path, stdin_data)
+            text = err.decode("utf-8", "backslashreplace")
+            problems = []
+            if rc is None:
+                problems.append("killed after %.0f s (time limit)" % TIMEOUT)
+            elif rc < 0:
+                problems.append("killed by signal %d" % -rc)
+            elif rc != 1:
+                problems.append("exit status %d (expected 1)" % rc)
+            lines = text.splitlines()
+            if rc is not None and not lines:
+                problems.append("no diagnostic on stderr")
+            located = re.compile(re.escape(path) + r"(:\d+:\d+)?: (error|note): ")
+            for line in lines:
+                if not located.match(line):
+                    problems.append("stderr line not located: %r" % line[:200])
+                    break
+            if expect and rc is not None and expect not in text:
+                problems.append("no diagnostic mentions %r" % expect)
+            if kind in ("sparse-100MB", "pipe-100MB", "file-limit-plus-1") and secs > 2.0:
+                problems.append("took %.1f s to refuse an oversized input" % secs)
+            status = "not ok" if problems else "ok"
+            mark = ""
+            if name in KNOWN:
+                mark = " # TODO " + KNOWN[name]
+            first = lines[0][len(path):] if lines else ""
+            print("%s %d - %s (%.2f s, %d MiB)%s" % (status, n, name, secs, rss // 1024, mark))
+            print("# %s" % first[:200])
+            for p in problems:
+                print("# " + p)
+            sys.stdout.flush()
+            if os.path.exists(path) and path.startswith(tmp):
+                os.unlink(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
