@@ -13,6 +13,8 @@ kcs_sources = files(
   'bicycle.c',
   'bicycle_numeric.c',
   'solve.c',
+  'steady.c',
+  'oncentre.c',
 )
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, m_dep]

@@ -13,5 +13,7 @@
 #include "bicycle.h"
 #include "budget.h"
 #include "solve.h"
+#include "steady.h"
+#include "oncentre.h"
 
 #endif

@@ -86,6 +86,10 @@ int cmd_trim(int argc, char **argv);
 int cmd_dynamics(int argc, char **argv);
 int cmd_response(int argc, char **argv);
 int cmd_schema(int argc, char **argv);
+int cmd_roll(int argc, char **argv);
+int cmd_steering(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_oncentre(int argc, char **argv);
 
 #define RAD2DEG KCS_DEG_PER_RAD
 #define MPS2_PER_G KCS_G_MPS2

@@ -17,6 +17,10 @@ static const command commands[] = {
     {"trim", cmd_trim, "a steady-state turn of the 2-DOF model"},
     {"dynamics", cmd_dynamics, "eigenvalues, frequencies, damping and gains at speeds"},
     {"response", cmd_response, "frequency response and step-steer response at a speed"},
+    {"roll", cmd_roll, "roll stiffness, distribution, roll gradient and load transfer"},
+    {"sweep", cmd_sweep, "nonlinear steady-state cornering from 0 g to the limit (ISO 4138 tests)"},
+    {"steering", cmd_steering, "the steering-system curves: assist, forces, torques vs ay"},
+    {"oncentre", cmd_oncentre, "on-centre steering feel: sensitivity, torque gradients, weave"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
 

@@ -1,6 +1,7 @@
 kcs_cli = executable('kcsteer',
   'main.c', 'output.c', 'args.c', 'cmd_check.c', 'cmd_budget.c', 'cmd_trim.c', 'cmd_dynamics.c',
-  'cmd_response.c', 'cmd_schema.c',
+  'cmd_response.c', 'cmd_schema.c', 'cmd_roll.c', 'cmd_steering.c', 'cmd_sweep.c',
+  'cmd_oncentre.c',
   include_directories : include_directories('../../include'),
   link_with : libkcsteer,
   dependencies : [gsl_dep, m_dep],

@@ -1,0 +1,4 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer: oncentre (being written). */
+#include <kcsteer/oncentre.h>
+typedef int kcs_oncentre_unused;
