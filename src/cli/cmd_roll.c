@@ -1,13 +1,113 @@
 /* SPDX-License-Identifier: MIT */
-/* kcsteer roll (being written). */
+/* kcsteer roll: roll stiffness, distribution, roll gradient and per-wheel load transfer. */
+#include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "cli.h"
 
+static const char help[] =
+    "usage: kcsteer roll FILE [--format text|json|csv] [-o FILE]\n"
+    "\n"
+    "Roll stiffness per axle (given, or from the corner springs, 1/2 k MR^2 t^2, and the\n"
+    "anti-roll bar, G J/l (MR/lever)^2 t^2), the roll stiffness distribution, the roll\n"
+    "gradient (given, or derived with the gravity term m h1/(Kphi - m g h1)), and the\n"
+    "vertical load change of each wheel per g of lateral acceleration: geometric (through\n"
+    "the roll centre) plus elastic (the axle's share of the roll moment), outer wheel +,\n"
+    "inner wheel -. LLTD is the front share of the total load transfer, force basis.\n"
+    "A negative roll-centre height (below ground) is valid.\n";
+
 int cmd_roll(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "kcsteer roll: not available yet\n");
-    return EXIT_INTERNAL;
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    for (int i = 1; i < argc; i++) {
+        int r = common_option_or_exit(argc, argv, &i, &c, "roll", help);
+        if (r >= 0)
+            return r;
+    }
+    if (common_finish(&c, "roll"))
+        return EXIT_USAGE;
+    kcs_design *d = cli_load_design(c.file);
+    if (!d)
+        return EXIT_INPUT;
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    kcs_roll_props rp;
+    kcs_error e;
+    if (kcs_roll_compute(&rp, v, &e) != KCS_OK) {
+        e.where.file = c.file;
+        cli_print_error(&e);
+        kcs_design_free(d);
+        return EXIT_COMPUTE;
+    }
+    const double per_deg = 1.0 / KCS_DEG_PER_RAD; /* N*m/rad -> N*m/deg */
+    const double g = MPS2_PER_G;
+    struct { const char *key, *label, *unit; double v; } rows[] = {
+        {"front_roll_stiffness_Nm_per_deg", "front roll stiffness", "N*m/deg", rp.front.stiffness_nm_per_rad * per_deg},
+        {"front_spring_roll_stiffness_Nm_per_deg", "  from springs", "N*m/deg", rp.front.spring_stiffness_nm_per_rad * per_deg},
+        {"front_bar_roll_stiffness_Nm_per_deg", "  from anti-roll bar", "N*m/deg", rp.front.bar_stiffness_nm_per_rad * per_deg},
+        {"rear_roll_stiffness_Nm_per_deg", "rear roll stiffness", "N*m/deg", rp.rear.stiffness_nm_per_rad * per_deg},
+        {"rear_spring_roll_stiffness_Nm_per_deg", "  from springs", "N*m/deg", rp.rear.spring_stiffness_nm_per_rad * per_deg},
+        {"rear_bar_roll_stiffness_Nm_per_deg", "  from anti-roll bar", "N*m/deg", rp.rear.bar_stiffness_nm_per_rad * per_deg},
+        {"total_roll_stiffness_Nm_per_deg", "total roll stiffness", "N*m/deg", rp.total_stiffness_nm_per_rad * per_deg},
+        {"roll_stiffness_distribution_front_percent", "roll stiffness distribution, front", "%", 100.0 * rp.stiffness_distribution_front},
+        {"lltd_front_percent", "lateral load transfer distribution, front", "%", 100.0 * rp.lltd_front},
+        {"roll_axis_height_at_cg_m", "roll-axis height at the CG", "m", rp.roll_axis_height_m},
+        {"roll_arm_m", "CG above the roll axis, h1", "m", rp.roll_arm_m},
+        {"roll_gradient_deg_per_g", "roll gradient (used)", "deg/g", DEG_PER_G(rp.gradient_rad_per_mps2)},
+        {"roll_gradient_derived_deg_per_g", "roll gradient from stiffnesses", "deg/g", DEG_PER_G(rp.gradient_derived_rad_per_mps2)},
+        {"front_static_wheel_load_N", "front static wheel load", "N", rp.front.static_wheel_load_n},
+        {"front_geometric_transfer_N_per_g", "front load transfer per wheel: geometric", "N/g", rp.front.geometric_transfer_n_per_mps2 * g},
+        {"front_elastic_transfer_N_per_g", "front load transfer per wheel: elastic", "N/g", rp.front.elastic_transfer_n_per_mps2 * g},
+        {"front_load_transfer_N_per_g", "front load transfer per wheel", "N/g", rp.front.load_transfer_n_per_mps2 * g},
+        {"rear_static_wheel_load_N", "rear static wheel load", "N", rp.rear.static_wheel_load_n},
+        {"rear_geometric_transfer_N_per_g", "rear load transfer per wheel: geometric", "N/g", rp.rear.geometric_transfer_n_per_mps2 * g},
+        {"rear_elastic_transfer_N_per_g", "rear load transfer per wheel: elastic", "N/g", rp.rear.elastic_transfer_n_per_mps2 * g},
+        {"rear_load_transfer_N_per_g", "rear load transfer per wheel", "N/g", rp.rear.load_transfer_n_per_mps2 * g},
+    };
+    const size_t n = sizeof rows / sizeof rows[0];
+    out_stream o;
+    if (out_open(&o, c.output)) {
+        kcs_design_free(d);
+        return EXIT_IO;
+    }
+    if (c.format == FMT_JSON) {
+        json j;
+        json_init(&j, o.f);
+        json_begin_object(&j);
+        json_kv_str(&j, "design", kcs_design_name(d));
+        json_key(&j, "roll_gradient_given");
+        json_bool(&j, rp.gradient_given);
+        for (size_t k = 0; k < n; k++)
+            json_kv_num(&j, rows[k].key, rows[k].v);
+        json_end_object(&j);
+        json_finish(&j);
+    } else if (c.format == FMT_CSV) {
+        fputs("quantity,value,unit\n", o.f);
+        for (size_t k = 0; k < n; k++) {
+            fprintf(o.f, "%s,", rows[k].key);
+            csv_num(o.f, rows[k].v);
+            fprintf(o.f, ",%s\n", rows[k].unit);
+        }
+    } else {
+        fprintf(o.f, "Roll and load transfer: %s\n", kcs_design_name(d));
+        if (rp.total_stiffness_nm_per_rad <= 0.0)
+            fprintf(o.f, "(no roll stiffness in the design: the elastic split uses a %.0f %% front "
+                         "distribution)\n",
+                    100.0 * rp.stiffness_distribution_front);
+        fputc('\n', o.f);
+        for (size_t k = 0; k < n; k++) {
+            if (!isfinite(rows[k].v) || (rows[k].label[0] == ' ' && rows[k].v == 0.0))
+                continue;
+            fprintf(o.f, "%-44s %12.4g %s\n", rows[k].label, rows[k].v, rows[k].unit);
+        }
+        fprintf(o.f, "\nroll gradient: %s\n",
+                rp.gradient_given ? "given in the design"
+                : isfinite(rp.gradient_derived_rad_per_mps2)
+                    ? "derived from the roll stiffnesses, gravity term included"
+                    : "unknown (give roll.gradient, or roll stiffnesses with vehicle.cg_height)");
+        if (!(v->cg_height_m > 0.0) || !(v->front.track_m > 0.0) || !(v->rear.track_m > 0.0))
+            fprintf(o.f, "load transfer: needs vehicle.cg_height and both tracks (shown as 0)\n");
+    }
+    kcs_design_free(d);
+    return out_close(&o, 1);
 }

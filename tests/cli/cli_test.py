@@ -122,6 +122,18 @@ def test_response_json():
     check("step csv header", lines[0] == "t_s,yaw_rate_deg_per_s,lateral_acceleration_g,sideslip_deg")
     check("step csv rows", len(lines) > 400)
 
+def test_roll_json():
+    rc, out, err = run("roll", "designs/sedan.yaml", "--format", "json")
+    check("roll json exits 0", rc == 0, err)
+    j = json.loads(out)
+    # designs/sedan.yaml: 1350 and 800 N*m/deg
+    check("roll stiffness distribution by hand", abs(j["roll_stiffness_distribution_front_percent"] - 100 * 1350 / 2150) < 1e-9)
+    check("total roll stiffness", abs(j["total_roll_stiffness_Nm_per_deg"] - 2150) < 1e-9)
+    for key in ("roll_gradient_deg_per_g", "front_load_transfer_N_per_g", "rear_load_transfer_N_per_g", "lltd_front_percent"):
+        check(f"roll json has {key}", key in j)
+    rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json")
+    check("roll gradient agrees with the budget", abs(json.loads(out)["roll_gradient_deg_per_g"] - j["roll_gradient_deg_per_g"]) < 1e-9)
+
 def test_csv():
     rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "csv")
     lines = out.splitlines()
@@ -143,7 +155,7 @@ def test_usage_and_status():
     check("unknown command: exit 2", rc == 2, err)
     rc, out, _ = run("--help")
     check("--help lists the commands", rc == 0 and "budget" in out and "dynamics" in out)
-    for cmd in ("check", "budget", "trim", "dynamics", "response", "schema"):
+    for cmd in ("check", "budget", "trim", "dynamics", "response", "schema", "roll"):
         rc, out, _ = run(cmd, "--help")
         check(f"{cmd} --help", rc == 0 and out.startswith("usage: kcsteer " + cmd))
     rc, _, err = run("budget", "designs/does-not-exist.yaml")
@@ -164,7 +176,7 @@ def test_output_files():
                            capture_output=True, text=True)
         check("full disk on stdout: exit 4", p.returncode == 4, p.stderr)
 
-for t in (test_budget_json, test_budget_ay, test_trim_json, test_dynamics_json, test_response_json,
+for t in (test_budget_json, test_budget_ay, test_roll_json, test_trim_json, test_dynamics_json, test_response_json,
           test_csv, test_usage_and_status, test_output_files):
     try:
         t()
