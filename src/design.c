@@ -302,10 +302,9 @@ static void finish_tables(kcs_design *d, kcs_diag_list *diags)
         kcs_curve *c = t[i].curve;
         c->n = d->list_n[x];
         if (strcmp(kcs_schema[x].path, "steering.valve_curve.angle") == 0) {
+            /* Without a torsion bar the angle cannot become a torque; the steering rules
+             * report the missing torsion_bar_stiffness. */
             if (!(s->torsion_bar_stiffness_nm_per_rad > 0.0)) {
-                if (!given(d, "steering.torsion_bar_stiffness"))
-                    kcs_diag_add(diags, KCS_ESCHEMA, d->loc[x],
-                                 "steering.valve_curve.angle needs steering.torsion_bar_stiffness");
                 c->n = 0;
                 continue;
             }
@@ -331,8 +330,6 @@ static void finish_tables(kcs_design *d, kcs_diag_list *diags)
         c->n = d->item_nx[k];
         if (d->item_angle[k]) {
             if (!(s->torsion_bar_stiffness_nm_per_rad > 0.0)) {
-                kcs_diag_add(diags, KCS_ESCHEMA, d->item_x_loc[k],
-                             "steering.valve_curves[%zu].angle needs steering.torsion_bar_stiffness", k);
                 d->item_bad[k] = 1;
                 continue;
             }

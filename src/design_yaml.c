@@ -149,11 +149,10 @@ static const char *leaf(const char *path)
     return dot ? dot + 1 : path;
 }
 
-/* "did you mean" for an unknown key: the nearest sibling, else the same key elsewhere. */
-static void suggest(const char *parent, const char *key, char *out, size_t size)
+/* The sibling key an unknown @p key is most likely a misspelling of, or (size_t)-1. */
+static size_t nearest_sibling(const char *parent, const char *key)
 {
-    out[0] = '\0';
-    size_t best = 99, best_i = 0, kl = strlen(key);
+    size_t best = 99, best_i = (size_t)-1, kl = strlen(key);
     for (size_t i = 0; i < kcs_schema_count; i++) {
         if (!is_child(i, parent))
             continue;
@@ -164,8 +163,16 @@ static void suggest(const char *parent, const char *key, char *out, size_t size)
         }
     }
     size_t limit = kl <= 4 ? 1 : (kl <= 8 ? 2 : 3);
-    if (best <= limit) {
-        snprintf(out, size, "; did you mean '%s'?", leaf(kcs_schema[best_i].path));
+    return best <= limit ? best_i : (size_t)-1;
+}
+
+/* "did you mean" for an unknown key: the nearest sibling, else the same key elsewhere. */
+static void suggest(const char *parent, const char *key, char *out, size_t size)
+{
+    out[0] = '\0';
+    size_t near = nearest_sibling(parent, key);
+    if (near != (size_t)-1) {
+        snprintf(out, size, "; did you mean '%s'?", leaf(kcs_schema[near].path));
         return;
     }
     for (size_t i = 0; i < kcs_schema_count; i++) {
@@ -188,7 +195,9 @@ static int check_range(loader *ld, const schema_node *s, double v, const char *t
               (s->hi_open ? !(v < s->hi) : !(v <= s->hi));
     if (bad) {
         /* A bare ratio above 1 is most likely a percentage written without its unit. */
-        const char *hint = (!s->unit[0] && fabs(v) > 1.0 && !strpbrk(text, "%/"))
+        const char *hint = (!s->unit[0] && fabs(v) > 1.0 && !strpbrk(text, "%/") &&
+                            (strstr(s->path, "roll_steer") || strstr(s->path, "roll_camber") ||
+                             strstr(s->path, "distribution")))
                                ? " (a bare number is a fraction: write '4 %' for a percentage)"
                                : "";
         size_t before = ld->diags->count;
@@ -404,6 +413,8 @@ static void load_valve_family(loader *ld, size_t idx, const yaml_node_t *n)
             continue;
         }
         int have_speed = 0, have_x = 0, have_y = 0;
+        size_t near_miss[4] = {(size_t)-1, (size_t)-1, (size_t)-1, (size_t)-1};
+        size_t n_near = 0;
         for (yaml_node_pair_t *p = item->data.mapping.pairs.start; p < item->data.mapping.pairs.top;
              p++) {
             const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);
@@ -423,6 +434,8 @@ static void load_valve_family(loader *ld, size_t idx, const yaml_node_t *n)
             if (which == (size_t)-1) {
                 char hint[200];
                 suggest(s->path, k_text, hint, sizeof hint);
+                if (n_near < 4)
+                    near_miss[n_near++] = nearest_sibling(s->path, k_text);
                 REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "unknown key '%.60s' in '%s[%zu]'%s",
                        k_text, s->path, k, hint);
                 continue;
@@ -459,6 +472,11 @@ static void load_valve_family(loader *ld, size_t idx, const yaml_node_t *n)
                     ld->d->item_angle[k] = which == i_angle;
                 }
             }
+        }
+        for (size_t q = 0; q < n_near; q++) {
+            have_speed |= near_miss[q] == i_speed;
+            have_x |= near_miss[q] == i_torque || near_miss[q] == i_angle;
+            have_y |= near_miss[q] == i_press;
         }
         if (!have_speed)
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
@@ -587,6 +605,7 @@ static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml
 static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, kcs_srcloc at)
 {
     unsigned char seen[KCS_SCHEMA_MAX] = {0};
+    unsigned char suggested[KCS_SCHEMA_MAX] = {0}; /* a misspelling of it was reported */
     char child[160];
     for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
         const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);
@@ -614,6 +633,9 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, k
             char shown[64];
             snprintf(shown, sizeof shown, "%s", has_nul ? "(key with a NUL byte)" : k);
             suggest(path, shown, hint, sizeof hint);
+            size_t near = nearest_sibling(path, shown);
+            if (near != (size_t)-1)
+                suggested[near] = 1;
             if (path[0])
                 REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "unknown key '%s' in '%s'%s",
                        shown, path, hint);
@@ -634,7 +656,9 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, k
     }
     /* Required keys of this mapping. */
     for (size_t i = 0; i < kcs_schema_count; i++) {
-        if (is_child(i, path) && kcs_schema[i].required && !seen[i]) {
+        /* A required key whose misspelling was reported ("did you mean") is not reported
+         * missing as well. */
+        if (is_child(i, path) && kcs_schema[i].required && !seen[i] && !suggested[i]) {
             if (path[0])
                 REPORT(ld, KCS_ESCHEMA, at, "missing required key '%s' in '%s'",
                        leaf(kcs_schema[i].path), path);

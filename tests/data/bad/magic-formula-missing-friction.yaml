@@ -1,0 +1,16 @@
+# Rule: the Magic Formula needs the peak friction
+vehicle:
+  mass: 1500 kg
+  yaw_inertia: 2500 kg*m^2
+  cg_to_front_axle: 1.1 m
+  wheelbase: 2.7 m
+  cg_height: 0.55 m
+front:
+  track: 1.55 m
+  tyre:
+    cornering_stiffness: 1200 N/deg
+    magic_formula: {shape: 1.3}
+rear:
+  track: 1.55 m
+  tyre:
+    cornering_stiffness: 1200 N/deg
