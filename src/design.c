@@ -493,8 +493,10 @@ static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
                          "%s", e.message);
     }
     const kcs_steering *s = &v->steering;
-    NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || HAVE(s->ratio > 0.0, "steering.ratio"),
-         "steering.torsion_bar_stiffness", "steering.torsion_bar_stiffness needs steering.ratio");
+    NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || HAVE(s->ratio > 0.0, "steering.ratio") ||
+             (s->steering_arm_m > 0.0 && s->rack_gain_m_per_rad > 0.0),
+         "steering.torsion_bar_stiffness",
+         "steering.torsion_bar_stiffness needs steering.ratio (or steering_arm and rack_c_factor)");
     validate_systems(v, d, diags);
     return kcs_diag_status(diags);
 }

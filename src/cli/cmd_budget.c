@@ -25,6 +25,8 @@ static const char help[] =
     "\n"
     "Options:\n"
     "  --ay G        reference lateral acceleration, g by default (0.3, 2.9m/s^2)\n"
+    "  --speed V     forward speed for speed-sensitive assist (default 100 km/h; m/s by\n"
+    "                default); without a valve-curve family it changes nothing\n"
     "  --format F    text (default), json or csv\n"
     "  -o FILE       write to FILE (atomically) instead of standard output\n";
 
@@ -34,8 +36,9 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
 {
     const kcs_vehicle *v = kcs_design_vehicle(d);
     fprintf(f, "Understeer budget: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
-    fprintf(f, "Reference lateral acceleration: %.3f g (tangent gradients)\n",
-            b->reference_ay_mps2 / MPS2_PER_G);
+    fprintf(f, "Reference lateral acceleration: %.3f g (tangent gradients)%s\n",
+            b->reference_ay_mps2 / MPS2_PER_G,
+            kcs_design_vehicle(d)->steering.valve_family_n ? "; speed-sensitive assist at the --speed given" : "");
     fprintf(f, "Convention: K > 0 understeer; steer out of the turn is positive on both axles\n"
                "(a positive rear entry is an oversteer effect, a negative one adds understeer).\n\n");
     fprintf(f, "%-24s %12s %12s %14s\n", "contribution", "front deg/g", "rear deg/g", "K share deg/g");
@@ -86,6 +89,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_str(&j, "design", kcs_design_name(d));
     json_kv_str(&j, "file", kcs_design_path(d));
     json_kv_num(&j, "reference_ay_g", b->reference_ay_mps2 / MPS2_PER_G);
+    json_kv_num(&j, "speed_mps", b->speed_mps);
     json_kv_num(&j, "K_deg_per_g", DEG_PER_G(b->k_rad_per_mps2));
     json_kv_num(&j, "K_rad_per_mps2", b->k_rad_per_mps2);
     json_kv_num(&j, "Df_deg_per_g", DEG_PER_G(b->df_rad_per_mps2));
@@ -168,10 +172,22 @@ static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
 int cmd_budget(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    double ay = 0.0;
+    double ay = 0.0, speed = KCS_REFERENCE_SPEED_MPS;
     for (int i = 1; i < argc; i++) {
         const char *val;
-        int m = opt_value(argc, argv, &i, "--ay", &val, "budget");
+        int m = opt_value(argc, argv, &i, "--speed", &val, "budget");
+        if (m < 0)
+            return EXIT_USAGE;
+        if (m > 0) {
+            if (cli_parse_quantity(&speed, "--speed", val, "m/s"))
+                return EXIT_USAGE;
+            if (!(speed >= 0.0)) {
+                cli_usage_error("budget", "--speed must be >= 0");
+                return EXIT_USAGE;
+            }
+            continue;
+        }
+        m = opt_value(argc, argv, &i, "--ay", &val, "budget");
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0) {
@@ -196,7 +212,7 @@ int cmd_budget(int argc, char **argv)
     kcs_budget b;
     kcs_reconcile rc;
     kcs_error e;
-    int status = kcs_budget_compute(&b, v, ay, &e);
+    int status = kcs_budget_compute_at(&b, v, ay, speed, &e);
     if (status == KCS_OK)
         status = kcs_budget_reconcile(&rc, v, &b, RECONCILE_RADIUS_M, &e);
     if (status != KCS_OK) {

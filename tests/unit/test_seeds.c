@@ -190,7 +190,8 @@ static void test_reconciled(void)
 {
     static const char *names[] = {"buick-1949.yaml", "ferrari-monza.yaml",
                                   "arbitrary-understeer.yaml", "arbitrary-neutral.yaml",
-                                  "arbitrary-oversteer.yaml", "sedan.yaml"};
+                                  "arbitrary-oversteer.yaml", "sedan.yaml",
+                                  "sedan-nonlinear.yaml"};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
         kcs_vehicle v = load(names[i]);
         const double ays[] = {0.0, 0.3 * G};
