@@ -4,11 +4,14 @@
  * interpolation, odd in the torque, clamped at the relief pressure, linear in speed across
  * a family), the rack force balance solved for the torsion-bar torque (the left side
  * T/r_p + A_p P(T) is strictly increasing, so a bracketed Newton iteration converges), and
- * the compliance steer with the wheel held (include/kcsteer/steering.h).
+ * the compliance steer with the wheel held (include/kcsteer/steering.h); friction for a
+ * direction of steering, the steady-turn quantities at an ay, the standstill parking effort
+ * and the seed 002 curve set (docs/steering.md).
  */
 #include <math.h>
 #include <string.h>
 
+#include <kcsteer/budget.h>
 #include <kcsteer/steering.h>
 
 #include "error_priv.h"
@@ -95,26 +98,40 @@ static double balance_torque(const kcs_steering *s, double rack_force, double sp
     return copysign(t, rack_force);
 }
 
-int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
-                       kcs_error *err)
+/* +1 or -1: friction opposes the motion, which for winding on is along the load. A zero
+ * load counts as positive so that winding on from centre meets friction at once. */
+static double load_sign(double f)
+{
+    return f < 0.0 ? -1.0 : 1.0;
+}
+
+int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
+                           int direction, kcs_error *err)
 {
     if (!isfinite(fyf))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "front force is not finite");
+    if (direction < -1 || direction > 1)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "steering direction must be -1, 0 or 1 (got %d)", direction);
     const kcs_steering *s = &v->steering;
     memset(out, 0, sizeof *out);
     out->front_force_n = fyf;
     out->speed_mps = speed;
+    out->direction = direction;
     const double trail = v->front.pneumatic_trail_m + s->caster_trail_m;
     out->kingpin_moment_nm = fyf * trail;
     const double ratio = kcs_steering_ratio(s), arm = kcs_steering_arm(s);
     const double rp = s->rack_gain_m_per_rad, ktb = s->torsion_bar_stiffness_nm_per_rad;
+    const double sigma = direction * load_sign(fyf);
     double dT_dF = 0.0, dF_rack = 0.0;
     if (arm > 0.0) {
         out->rack_force_n = out->kingpin_moment_nm / arm;
         dF_rack = trail / arm;
+        /* Downstream friction acts on the rack, so it is fed through the valve with the load. */
+        out->rack_friction_force_n = sigma * s->rack_friction_n;
     }
     if (kcs_steering_assisted(s) && arm > 0.0) {
-        double t = balance_torque(s, out->rack_force_n, speed), dp;
+        double t = balance_torque(s, out->rack_force_n + out->rack_friction_force_n, speed), dp;
         out->torsion_bar_torque_nm = t;
         out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, speed, &dp);
         out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
@@ -123,10 +140,16 @@ int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v, double fyf
     } else if (ratio > 0.0) {
         /* Manual steering: the whole kingpin moment comes through the ratio. */
         out->torsion_bar_torque_nm = out->kingpin_moment_nm / ratio;
-        out->manual_force_n = out->rack_force_n;
+        if (rp > 0.0)
+            out->torsion_bar_torque_nm += out->rack_friction_force_n * rp;
+        else
+            out->rack_friction_force_n = 0.0; /* no rack gain: no way to the pinion */
+        out->manual_force_n = out->rack_force_n + out->rack_friction_force_n;
         dT_dF = trail / ratio;
     }
-    out->steering_wheel_torque_nm = out->torsion_bar_torque_nm;
+    /* Upstream friction is between the wheel and the torsion bar: it adds at the wheel only. */
+    out->column_friction_torque_nm = sigma * s->column_friction_nm;
+    out->steering_wheel_torque_nm = out->torsion_bar_torque_nm + out->column_friction_torque_nm;
     out->dtorque_dforce_m = dT_dF;
     const double t = out->torsion_bar_torque_nm;
     double twist = 0.0, dtwist = 0.0; /* pinion-side angle with the wheel held */
@@ -157,6 +180,237 @@ int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v, double fyf
                                s->gear_stiffness_nm_per_rad > 0.0)) {
         out->compliance_steer_rad = twist / ratio;
         out->compliance_per_force_rad_per_n = dtwist / ratio;
+    }
+    return KCS_OK;
+}
+
+int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
+                       kcs_error *err)
+{
+    return kcs_steering_solve_dir(out, v, fyf, speed, KCS_STEER_QUASI_STATIC, err);
+}
+
+double kcs_steering_front_force_per_ay(const kcs_vehicle *v)
+{
+    const double L = v->a_m + v->b_m, pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
+    return v->mass_kg * (v->b_m + pr) / (L + pr - pf);
+}
+
+int kcs_steering_at_ay(kcs_steering_ay *out, const kcs_vehicle *v, double ay, double speed,
+                       double road_wheel, kcs_error *err)
+{
+    if (!isfinite(ay) || !isfinite(road_wheel))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "lateral acceleration or road-wheel angle is not finite");
+    memset(out, 0, sizeof *out);
+    const double ff = kcs_steering_front_force_per_ay(v);
+    int rc = kcs_steering_solve_dir(&out->point, v, ff * ay, speed, KCS_STEER_QUASI_STATIC, err);
+    if (rc)
+        return rc;
+    kcs_steering_point branch;
+    kcs_steering_solve_dir(&branch, v, ff * ay, speed, KCS_STEER_WINDING, NULL);
+    out->steering_wheel_torque_winding_nm = branch.steering_wheel_torque_nm;
+    kcs_steering_solve_dir(&branch, v, ff * ay, speed, KCS_STEER_RETURNING, NULL);
+    out->steering_wheel_torque_returning_nm = branch.steering_wheel_torque_nm;
+    const double L = v->a_m + v->b_m, mf = v->mass_kg * v->b_m / L;
+    out->ay_mps2 = ay;
+    out->road_wheel_angle_rad = road_wheel;
+    /* The driver turns the wheel through the kinematic steer plus what the compliance gives
+     * away: N (delta + compliance steer), i.e. N delta + wind-up + gear twist. */
+    out->steering_wheel_angle_rad =
+        kcs_steering_ratio(&v->steering) * (road_wheel + out->point.compliance_steer_rad);
+    out->torque_gradient_nm_per_mps2 = out->point.dtorque_dforce_m * ff;
+    /* The budget books the steering row on the static axle mass and the trail shift
+     * (F_f - m_f) under aligning_torque_shift (budget.h); report both. */
+    out->understeer_rad_per_mps2 = out->point.compliance_per_force_rad_per_n * mf;
+    out->understeer_total_rad_per_mps2 = out->point.compliance_per_force_rad_per_n * ff;
+    return KCS_OK;
+}
+
+double kcs_steering_lock(const kcs_steering *s)
+{
+    return s->lock_rad > 0.0 ? s->lock_rad : KCS_DEFAULT_LOCK_RAD;
+}
+
+int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double delta, kcs_error *err)
+{
+    const kcs_steering *s = &v->steering;
+    if (!(delta >= 0.0) || !isfinite(delta))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "parking road-wheel angle must be finite and >= 0");
+    const double ratio = kcs_steering_ratio(s);
+    if (!(ratio > 0.0))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "parking effort needs steering.ratio (or steering_arm with rack_c_factor)");
+    if (!(v->front.parking_torque_nm > 0.0))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "parking effort needs front.tyre.parking_torque");
+    memset(out, 0, sizeof *out);
+    out->road_wheel_angle_rad = delta;
+    const double L = v->a_m + v->b_m, fz = 0.5 * v->mass_kg * v->b_m / L * KCS_G_MPS2;
+    const double kpi = s->kingpin_inclination_rad;
+    out->scrub_moment_nm = 2.0 * v->front.parking_torque_nm * tanh(delta / KCS_PARKING_BUILDUP_RAD);
+    /* The tilted axis swings the contact point down by d sin(KPI) cos(KPI) (1 - cos delta),
+     * lifting the car: Fz times the height rate, on both wheels. */
+    out->kingpin_lift_moment_nm = 2.0 * fz * s->kingpin_offset_m * sin(kpi) * cos(kpi) * sin(delta);
+    out->kingpin_moment_nm = out->scrub_moment_nm + out->kingpin_lift_moment_nm;
+    const double arm = kcs_steering_arm(s), rp = s->rack_gain_m_per_rad;
+    const double c = cos(delta);
+    const double sigma = load_sign(out->kingpin_moment_nm);
+    double t;
+    if (arm > 0.0 && rp > 0.0) {
+        /* Plan-view arm shortening (seed 002): the rack moves d sin(delta), so the arm is
+         * d cos(delta) and the rack force per kingpin moment grows towards lock. */
+        out->effective_arm_m = arm * c;
+        out->rack_force_n = out->kingpin_moment_nm / out->effective_arm_m;
+        out->rack_friction_force_n = sigma * s->rack_friction_n;
+        const double f = out->rack_force_n + out->rack_friction_force_n;
+        if (kcs_steering_assisted(s)) {
+            t = balance_torque(s, f, 0.0);
+            out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, 0.0, NULL);
+            out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
+        } else {
+            t = f * rp;
+        }
+        out->manual_force_n = t / rp;
+        out->steering_wheel_angle_rad = arm * sin(delta) / rp;
+    } else {
+        out->effective_arm_m = 0.0;
+        t = out->kingpin_moment_nm / (ratio * c);
+        out->steering_wheel_angle_rad = ratio * sin(delta);
+    }
+    out->torsion_bar_torque_nm = t;
+    out->steering_wheel_torque_nm = t + sigma * s->column_friction_nm;
+    if (s->torsion_bar_stiffness_nm_per_rad > 0.0)
+        out->steering_wheel_angle_rad += t / s->torsion_bar_stiffness_nm_per_rad;
+    if (s->column_stiffness_nm_per_rad > 0.0)
+        out->steering_wheel_angle_rad += t / s->column_stiffness_nm_per_rad;
+    return KCS_OK;
+}
+
+static void valve_sample(kcs_valve_sample *o, const kcs_steering *s, double t, double speed)
+{
+    o->torsion_bar_torque_nm = t;
+    o->valve_angle_rad = s->torsion_bar_stiffness_nm_per_rad > 0.0 ? t / s->torsion_bar_stiffness_nm_per_rad : 0.0;
+    o->assist_pressure_pa = kcs_steering_assist_pressure(s, t, speed, NULL);
+    o->assist_force_n = s->rack_piston_area_m2 * o->assist_pressure_pa;
+    o->manual_force_n = s->rack_gain_m_per_rad > 0.0 ? t / s->rack_gain_m_per_rad : 0.0;
+    o->total_force_n = o->assist_force_n + o->manual_force_n;
+}
+
+/* End torque of the curve that applies at @p speed (the family's curves may differ). */
+static double valve_end_torque(const kcs_steering *s)
+{
+    double t = 0.0;
+    if (s->valve_family_n >= 2) {
+        for (size_t k = 0; k < s->valve_family_n; k++)
+            if (s->valve_family[k].n && s->valve_family[k].x[s->valve_family[k].n - 1] > t)
+                t = s->valve_family[k].x[s->valve_family[k].n - 1];
+    } else if (s->valve_curve.n >= 2) {
+        t = s->valve_curve.x[s->valve_curve.n - 1];
+    }
+    return t;
+}
+
+int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
+                                const kcs_steering_curve_opts *opts, kcs_error *err)
+{
+    kcs_steering_curve_opts o = {0};
+    if (opts)
+        o = *opts;
+    const kcs_steering *s = &v->steering;
+    if (!(kcs_steering_ratio(s) > 0.0))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "the design has no steering ratio: give steering.ratio, or "
+                             "steering.steering_arm with steering.rack_c_factor");
+    if (o.speed_mps == 0.0)
+        o.speed_mps = KCS_REFERENCE_SPEED_MPS;
+    if (o.ay_max_mps2 == 0.0)
+        o.ay_max_mps2 = KCS_G_MPS2;
+    if (o.ay_step_mps2 == 0.0)
+        o.ay_step_mps2 = 0.01 * KCS_G_MPS2;
+    if (o.valve_n == 0)
+        o.valve_n = 61;
+    if (o.parking_step_rad == 0.0)
+        o.parking_step_rad = 0.5 / KCS_DEG_PER_RAD;
+    if (!(o.speed_mps > 0.0) || !isfinite(o.speed_mps) || !(o.ay_max_mps2 > 0.0) ||
+        !isfinite(o.ay_max_mps2) || !(o.ay_step_mps2 > 0.0) || o.valve_n < 2 ||
+        o.valve_n > KCS_STEERING_CURVE_MAX || !(o.parking_step_rad > 0.0))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "steering curves: speed, ay range and steps must be positive");
+    /* Round to the nearest whole number of steps so 1 g in 0.01 g steps gives 101 points. */
+    double steps = floor(o.ay_max_mps2 / o.ay_step_mps2 + 1e-9);
+    if (steps + 1.0 > KCS_STEERING_CURVE_MAX)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "steering curves: %.0f ay points, at most %d (use a larger step)",
+                             steps + 1.0, KCS_STEERING_CURVE_MAX);
+    double psteps = floor(kcs_steering_lock(s) / o.parking_step_rad + 1e-9);
+    if (psteps + 1.0 > KCS_STEERING_CURVE_MAX)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "steering curves: parking step too small for the lock angle");
+    memset(out, 0, sizeof *out);
+    out->speed_mps = o.speed_mps;
+    out->assisted = kcs_steering_assisted(s);
+
+    if (out->assisted) {
+        const double tend = valve_end_torque(s);
+        out->valve_n = o.valve_n;
+        for (size_t i = 0; i < o.valve_n; i++)
+            valve_sample(&out->valve[i], s, tend * (double)i / (double)(o.valve_n - 1), o.speed_mps);
+    }
+
+    /* Road-wheel angle of the linear steady turn without the steering system's own share,
+     * which kcs_steering_at_ay() adds back as the compliance steer at each ay. */
+    kcs_budget b;
+    int rc = kcs_budget_compute_at(&b, v, 0.0, o.speed_mps, err);
+    if (rc)
+        return rc;
+    kcs_steering_point p0;
+    rc = kcs_steering_solve(&p0, v, 0.0, o.speed_mps, err);
+    if (rc)
+        return rc;
+    const double L = v->a_m + v->b_m, ff = kcs_steering_front_force_per_ay(v);
+    const double k_rest = b.k_rad_per_mps2 - p0.compliance_per_force_rad_per_n * ff;
+    const double U2 = o.speed_mps * o.speed_mps;
+    out->ay_n = (size_t)steps + 1;
+    for (size_t i = 0; i < out->ay_n; i++) {
+        const double ay = i == out->ay_n - 1 && fabs(steps * o.ay_step_mps2 - o.ay_max_mps2) < 1e-9 * o.ay_max_mps2
+                              ? o.ay_max_mps2
+                              : (double)i * o.ay_step_mps2;
+        rc = kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, (L / U2 + k_rest) * ay, err);
+        if (rc)
+            return rc;
+    }
+    kcs_steering_ay a;
+    rc = kcs_steering_at_ay(&a, v, 0.0, o.speed_mps, 0.0, err);
+    if (rc)
+        return rc;
+    out->torque_gradient_0g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
+    rc = kcs_steering_at_ay(&a, v, 0.1 * KCS_G_MPS2, o.speed_mps, 0.0, err);
+    if (rc)
+        return rc;
+    out->torque_gradient_01g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
+
+    if (v->front.parking_torque_nm > 0.0) {
+        out->parking_n = (size_t)psteps + 1;
+        double sum = 0.0, lo = INFINITY, hi = -INFINITY;
+        size_t n = 0;
+        for (size_t i = 0; i < out->parking_n; i++) {
+            kcs_parking_point *pp = &out->parking[i];
+            rc = kcs_steering_parking(pp, v, (double)i * o.parking_step_rad, err);
+            if (rc)
+                return rc;
+            if (pp->steering_wheel_torque_nm > out->parking_peak_torque_nm)
+                out->parking_peak_torque_nm = pp->steering_wheel_torque_nm;
+            if (pp->road_wheel_angle_rad >= 3.0 * KCS_PARKING_BUILDUP_RAD) {
+                sum += pp->steering_wheel_torque_nm;
+                lo = fmin(lo, pp->steering_wheel_torque_nm);
+                hi = fmax(hi, pp->steering_wheel_torque_nm);
+                n++;
+            }
+        }
+        out->parking_plateau_torque_nm = n ? sum / (double)n : (double)NAN;
+        out->parking_plateau_spread_nm = n ? hi - lo : (double)NAN;
     }
     return KCS_OK;
 }

@@ -34,3 +34,12 @@ foreach h : ['kcsteer.h', 'common.h', 'error.h', 'units.h', 'curve.h', 'design.h
 endforeach
 
 subdir('fuzz')
+
+# meson test -C build --setup valgrind: every test binary under memcheck, and the kcsteer runs
+# of the python-driven CLI tests too (they prepend $KCS_WRAP). The fuzz suite (corpus replay,
+# resource limits, yaml-test-suite) is left out: add `--suite fuzz` to run it anyway.
+add_test_setup('valgrind',
+  exe_wrapper : ['valgrind', '--error-exitcode=1', '--leak-check=full',
+                 '--errors-for-leak-kinds=definite', '--track-origins=no', '-q'],
+  env : ['KCS_WRAP=valgrind --error-exitcode=99 -q --leak-check=full --errors-for-leak-kinds=definite'],
+  timeout_multiplier : 20, exclude_suites : ['fuzz'])

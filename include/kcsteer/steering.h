@@ -14,6 +14,13 @@
  *   [T (1/K_tb + 1/K_col) + F r_p / K_gear] / N
  * (torsion bar, column, and gear referred to the pinion; each term absent when that
  * part is rigid), or by M/K_ss when the design gives the kingpin stiffness K_ss.
+ *
+ * Friction (seed 002 "Power Steering Details": upstream column friction, downstream rack
+ * friction; PHYSICS.md 7.3): for a direction of steering s (+1 winding on, against the
+ * aligning moment; -1 returning; 0 quasi-static) and sigma = sign(F) (+1 at F = 0),
+ *   rack friction    F_eff = F + s sigma F_fric    (before the balance: the assist helps)
+ *   column friction  T_sw  = T + s sigma T_fric    (upstream: straight to the wheel)
+ * docs/steering.md derives every output and lists the sources.
  */
 #ifndef KCSTEER_STEERING_H
 #define KCSTEER_STEERING_H
@@ -45,6 +52,22 @@ KCS_API int kcs_steering_assisted(const kcs_steering *s);
 KCS_API double kcs_steering_assist_pressure(const kcs_steering *s, double torque_nm,
                                             double speed_mps, double *dp_dt);
 
+/** Road-wheel angle at full lock when the design gives none: 40 deg, in rad. */
+#define KCS_DEFAULT_LOCK_RAD (40.0 / 57.29577951308232)
+
+/**
+ * Build-up angle of the standstill scrub torque: M(delta) = M_max tanh(delta / delta_0),
+ * 2 deg in rad. An assumption (docs/steering.md "Parking effort"), not a measured value.
+ */
+#define KCS_PARKING_BUILDUP_RAD (2.0 / 57.29577951308232)
+
+/** Direction of steering-wheel motion for the friction terms. */
+typedef enum kcs_steer_direction {
+    KCS_STEER_RETURNING = -1,   ///< towards centre: friction helps hold the load
+    KCS_STEER_QUASI_STATIC = 0, ///< no friction (the mean of the two branches)
+    KCS_STEER_WINDING = 1,      ///< away from centre, against the aligning moment
+} kcs_steer_direction;
+
 /** The steering system at one front axle force. */
 typedef struct kcs_steering_point {
     double front_force_n;                 ///< Fyf, the axle lateral force
@@ -56,11 +79,14 @@ typedef struct kcs_steering_point {
     double assist_pressure_pa;
     double assist_force_n;                ///< A_p P
     double manual_force_n;                ///< T / r_p
-    double steering_wheel_torque_nm;      ///< quasi-static, without friction
+    double steering_wheel_torque_nm;      ///< T plus column friction (none from kcs_steering_solve)
     double dtorque_dforce_m;              ///< dT/dFyf, N*m per N
     double compliance_steer_rad;          ///< road-wheel steer out of the turn, wheel held
     double compliance_per_force_rad_per_n;///< d(compliance steer)/dFyf
     double wind_up_rad;                   ///< steering-wheel angle taken by the torsion bar and column
+    int direction;                        ///< kcs_steer_direction used
+    double rack_friction_force_n;         ///< s sigma F_fric, added to the rack force before the balance
+    double column_friction_torque_nm;     ///< s sigma T_fric, added to T at the wheel
 } kcs_steering_point;
 
 /**
@@ -71,5 +97,136 @@ typedef struct kcs_steering_point {
  */
 KCS_API int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v,
                                double front_force_n, double speed_mps, kcs_error *err);
+
+/**
+ * As kcs_steering_solve() with the friction of steering in @p direction: the rack
+ * friction joins the rack force before the balance (so the assist carries part of it)
+ * and the column friction adds to the steering-wheel torque. Direction
+ * KCS_STEER_QUASI_STATIC gives exactly kcs_steering_solve(). The compliance terms use
+ * the torsion-bar torque found (friction included); the gear term the tyre rack force.
+ * Allocates nothing.
+ *
+ * @return KCS_OK; KCS_EINVAL for a non-finite force or a direction outside -1..1
+ */
+KCS_API int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v,
+                                   double front_force_n, double speed_mps, int direction,
+                                   kcs_error *err);
+
+/** Front axle lateral force per unit ay with both pneumatic trails (budget.h F_f), kg:
+ *  m (b + p_r) / (L + p_r - p_f). */
+KCS_API double kcs_steering_front_force_per_ay(const kcs_vehicle *v);
+
+/** The steering system in a steady turn at one lateral acceleration. */
+typedef struct kcs_steering_ay {
+    double ay_mps2;
+    kcs_steering_point point;             ///< at Fyf = F_f ay, quasi-static (no friction)
+    double steering_wheel_torque_winding_nm;   ///< with rack and column friction, winding on
+    double steering_wheel_torque_returning_nm; ///< with friction, returning (the lower branch)
+    double road_wheel_angle_rad;          ///< as given by the caller
+    double steering_wheel_angle_rad;      ///< N (road-wheel angle + compliance steer)
+    double torque_gradient_nm_per_mps2;   ///< dT/d(ay), frictionless tangent
+    double understeer_rad_per_mps2;       ///< steering-system understeer, budget-row basis:
+                                          ///< compliance_per_force * m_f (= budget steering_compliance)
+    double understeer_total_rad_per_mps2; ///< the whole steer gradient, compliance_per_force * F_f
+                                          ///< (the budget books (F_f - m_f) of it under aligning_torque_shift)
+} kcs_steering_ay;
+
+/**
+ * The steering system of @p v at lateral acceleration @p ay_mps2 (signed; Fyf = F_f ay)
+ * and speed @p speed_mps, with the road wheels at @p road_wheel_angle_rad (the steer the
+ * turn needs, e.g. from a trim; it only sets the steering-wheel angle): the quasi-static
+ * point and the steering-wheel torque of both friction branches (three rack balances).
+ * Allocates nothing.
+ *
+ * @return KCS_OK; KCS_EINVAL for a non-finite input
+ */
+KCS_API int kcs_steering_at_ay(kcs_steering_ay *out, const kcs_vehicle *v, double ay_mps2,
+                               double speed_mps, double road_wheel_angle_rad, kcs_error *err);
+
+/** Road-wheel angle at full lock: steering.lock, or KCS_DEFAULT_LOCK_RAD. */
+KCS_API double kcs_steering_lock(const kcs_steering *s);
+
+/** Standstill steering at one road-wheel angle (docs/steering.md "Parking effort"). */
+typedef struct kcs_parking_point {
+    double road_wheel_angle_rad;
+    double steering_wheel_angle_rad;      ///< d sin(delta)/r_p (N sin(delta) without a rack gain) + wind-up
+    double scrub_moment_nm;               ///< 2 M_p tanh(delta/delta_0), both wheels
+    double kingpin_lift_moment_nm;        ///< 2 Fz d sin(KPI) sin(delta), both wheels
+    double kingpin_moment_nm;             ///< the sum, resisting the steer
+    double effective_arm_m;               ///< d cos(delta) (plan-view arm shortening)
+    double rack_force_n;                  ///< kingpin moment / effective arm (0 without an arm)
+    double rack_friction_force_n;         ///< winding on
+    double torsion_bar_torque_nm;
+    double assist_pressure_pa;
+    double assist_force_n;
+    double manual_force_n;
+    double steering_wheel_torque_nm;      ///< T + column friction, winding on
+} kcs_parking_point;
+
+/**
+ * Parking effort of @p v at road-wheel angle @p road_wheel_angle_rad (>= 0), steering
+ * away from centre at standstill: the scrub torque of the front tyres at static load
+ * (front parking_torque), the kingpin-inclination lift moment, the effective arm
+ * d cos(delta), and the rack balance with the assist at speed 0 (a family's lowest curve)
+ * plus rack and column friction. Allocates nothing.
+ *
+ * @return KCS_OK; KCS_EINVAL for a negative or non-finite angle, or a design without a
+ *         steering ratio or without front parking_torque
+ */
+KCS_API int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v,
+                                 double road_wheel_angle_rad, kcs_error *err);
+
+/** One point of the valve curves at a torsion-bar torque. */
+typedef struct kcs_valve_sample {
+    double torsion_bar_torque_nm;
+    double valve_angle_rad;               ///< T / K_tb
+    double assist_pressure_pa;
+    double assist_force_n;                ///< A_p P
+    double manual_force_n;                ///< T / r_p
+    double total_force_n;                 ///< manual + assist: the rack force this T holds
+} kcs_valve_sample;
+
+/** Most samples in each curve of kcs_steering_curves. */
+#define KCS_STEERING_CURVE_MAX 201
+
+/** Options of kcs_steering_curves_compute(); zero fields take the defaults. */
+typedef struct kcs_steering_curve_opts {
+    double speed_mps;                     ///< 0: KCS_REFERENCE_SPEED_MPS (100 km/h)
+    double ay_max_mps2;                   ///< 0: 1 g
+    double ay_step_mps2;                  ///< 0: 0.01 g (at most KCS_STEERING_CURVE_MAX points)
+    size_t valve_n;                       ///< 0: 61 torques from 0 to the curve's end
+    double parking_step_rad;              ///< 0: 0.5 deg, from 0 to lock
+} kcs_steering_curve_opts;
+
+/** The seed 002 curve set of a design (docs/steering.md "Outputs"). */
+typedef struct kcs_steering_curves {
+    double speed_mps;
+    int assisted;                         ///< kcs_steering_assisted()
+    size_t valve_n;                       ///< 0 without assist
+    kcs_valve_sample valve[KCS_STEERING_CURVE_MAX]; ///< pressure vs T and valve angle; forces vs T
+    size_t ay_n;
+    kcs_steering_ay ay[KCS_STEERING_CURVE_MAX];     ///< ay = 0, step, ..., ay_max
+    double torque_gradient_0g_nm_per_mps2;  ///< dT/d(ay) at 0 g
+    double torque_gradient_01g_nm_per_mps2; ///< at 0.1 g
+    size_t parking_n;                     ///< 0 without front parking_torque
+    kcs_parking_point parking[KCS_STEERING_CURVE_MAX];
+    double parking_peak_torque_nm;        ///< largest steering-wheel torque, 0 to lock
+    double parking_plateau_torque_nm;     ///< mean beyond 3 delta_0 (scrub torque built up)
+    double parking_plateau_spread_nm;     ///< max - min over that range
+} kcs_steering_curves;
+
+/**
+ * The seed 002 power-steering curve set of @p v: valve curves (assist pressure vs
+ * valve angle and vs torsion-bar torque; assist, manual and total force vs torque), the
+ * vs-ay curves (torsion-bar and steering-wheel torque, total steering force,
+ * steering-system understeer) at speed @p opts->speed_mps, and the parking effort. The
+ * road-wheel angle at each ay is the linear estimate L ay/U^2 + K_rest ay, K_rest the
+ * 0 g budget K without its steering share. @p opts may be NULL. Allocates nothing
+ * (the struct is large: allocate it, do not put it on a small stack).
+ *
+ * @return KCS_OK; KCS_EINVAL (no steering ratio, bad options); a budget error at 0 g
+ */
+KCS_API int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
+                                        const kcs_steering_curve_opts *opts, kcs_error *err);
 
 #endif /* KCSTEER_STEERING_H */

@@ -89,7 +89,6 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_str(&j, "design", kcs_design_name(d));
     json_kv_str(&j, "file", kcs_design_path(d));
     json_kv_num(&j, "reference_ay_g", b->reference_ay_mps2 / MPS2_PER_G);
-    json_kv_num(&j, "speed_mps", b->speed_mps);
     json_kv_num(&j, "K_deg_per_g", DEG_PER_G(b->k_rad_per_mps2));
     json_kv_num(&j, "K_rad_per_mps2", b->k_rad_per_mps2);
     json_kv_num(&j, "Df_deg_per_g", DEG_PER_G(b->df_rad_per_mps2));
@@ -108,6 +107,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_num(&j, "steering_stiffness_Nm_per_rad", b->steering_stiffness_nm_per_rad);
     json_key(&j, "steering_compliance_in_kc");
     json_bool(&j, b->steering_compliance_skipped);
+    json_kv_num(&j, "speed_mps", b->speed_mps);
     json_key(&j, "terms");
     json_begin_array(&j);
     for (int r = 0; r < KCS_ROW_COUNT; r++) {

@@ -6,6 +6,7 @@
 import json
 import math
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -13,8 +14,13 @@ import tempfile
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 results = []
 
+
+def kcs_command(exe, *args):
+    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
+
 def run(*args, cwd=ROOT):
-    p = subprocess.run([KCS, *args], cwd=cwd, capture_output=True, text=True, timeout=60)
+    p = subprocess.run(kcs_command(KCS, *args), cwd=cwd, capture_output=True, text=True, timeout=60)
     return p.returncode, p.stdout, p.stderr
 
 def check(name, cond, detail=""):
@@ -172,8 +178,8 @@ def test_output_files():
         rc, _, err = run("budget", "designs/sedan.yaml", "-o", os.path.join(d, "b.json"), "--ay", "9")
         check("failed run keeps the previous output intact", rc == 3 and json.load(open(path))["reference_ay_g"] == 0, err)
     if os.path.exists("/dev/full"):
-        p = subprocess.run(f"'{KCS}' budget designs/sedan.yaml > /dev/full", shell=True, cwd=ROOT,
-                           capture_output=True, text=True)
+        cmd = shlex.join(kcs_command(KCS, "budget", "designs/sedan.yaml")) + " > /dev/full"
+        p = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
         check("full disk on stdout: exit 4", p.returncode == 4, p.stderr)
 
 for t in (test_budget_json, test_budget_ay, test_roll_json, test_trim_json, test_dynamics_json, test_response_json,

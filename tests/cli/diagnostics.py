@@ -9,10 +9,16 @@ tests/data/bad/X.err. Every .yaml needs a .err and every .err a .yaml.
 """
 import difflib
 import os
+import shlex
 import subprocess
 import sys
 
 BAD = os.path.join("tests", "data", "bad")
+
+
+def kcs_command(exe, *args):
+    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
 
 
 def main():
@@ -40,7 +46,7 @@ def main():
             want = f.read()
         diag = []
         try:
-            r = subprocess.run([exe, "check", rel], cwd=root, stdin=subprocess.DEVNULL,
+            r = subprocess.run(kcs_command(exe, "check", rel), cwd=root, stdin=subprocess.DEVNULL,
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=30)
         except subprocess.TimeoutExpired:
             results.append((False, rel, ["timed out after 30 s"]))

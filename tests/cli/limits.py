@@ -3,7 +3,8 @@
 # Resource limits: hostile design files generated at run time (in a temporary directory,
 # never in the source tree) through `kcsteer check`. Every case must exit 1 with located
 # diagnostics (every stderr line `FILE:LINE:COL: error|note: ` or `FILE: error|note: `),
-# within 10 s, under a 1 GiB address-space limit, and not crash.
+# within 10 s, under a 1 GiB address-space limit, and not crash. (An AddressSanitizer build
+# cannot start under the limit: there it is dropped and the time limit is 30 s.)
 # usage: limits.py KCSTEER SOURCE_ROOT [CASE...]     (TAP output)
 # Cases listed in KNOWN are reported as TAP TODO (expected failures, with the reason) until
 # the loader handles them; one that starts passing is an unexpected pass and fails the test.
@@ -25,6 +26,8 @@ MAX_DESIGN = 8 << 20  # src/design_yaml.c MAX_FILE_BYTES
 KNOWN = {
     "underflow-1e-400-any-range": "1e-400 underflows to 0 and is accepted silently "
                                   "(kcs_quantity_parse ignores strtod's ERANGE on underflow)",
+    "number-mass-1e-320-t": "a subnormal value (1e-317 kg) passes the '> 0' range check; "
+                            "trim then reports zero tyre forces and budget an Ipopt failure",
     "many-anchors": "libyaml's composer looks up every new anchor in a list of all earlier ones "
                     "(quadratic); the loader sets no limit on the number of anchors",
 }
@@ -52,97 +55,116 @@ def laughs_lists(levels=10, width=10):
 
 
 def cases(root):
+    """Yield (name, data, expected text, kind) one at a time: the data of all cases is ~60 MB."""
     base = design(root)
     lists = laughs_lists()
     top = "l8"
     many = "[%s]" % ", ".join(["*%s" % top] * 10)
-    out = []
 
     def add(name, data, expect=None, path_kind="file"):
-        out.append((name, data, expect, path_kind))
+        return name, data, expect, path_kind
 
     # Billion laughs: 10^9 leaves if aliases were expanded.
-    add("billion-laughs-valve-torque",
+    yield add("billion-laughs-valve-torque",
         base + "steering:\n  valve_curve:\n    torque: [%s, %s]\n    pressure: %s\n" % (", ".join(lists), many, many),
         "steering.valve_curve.torque")
-    add("billion-laughs-under-description",
+    yield add("billion-laughs-under-description",
         replace_line(base, "description", "[%s]" % ", ".join(lists))
         + "steering:\n  valve_curve:\n    torque: *%s\n    pressure: *%s\n" % (top, top),
         "description: expected text")
-    add("billion-laughs-unknown-key", base + "lol: [%s, %s]\n" % (", ".join(lists), many),
+    yield add("billion-laughs-unknown-key", base + "lol: [%s, %s]\n" % (", ".join(lists), many),
         "unknown key 'lol'")
     maps = ["l0: &m0 {a: lol, b: lol, c: lol, d: lol, e: lol, f: lol, g: lol, h: lol, i: lol}"]
     for i in range(1, 10):
         maps.append("l%d: &m%d {%s}" % (i, i, ", ".join("%s: *m%d" % (k, i - 1) for k in "abcdefghi")))
-    add("billion-laughs-mappings-unknown-keys", base + "\n".join(maps) + "\n", "unknown key 'l0'")
-    add("billion-laughs-alias-as-key",
+    yield add("billion-laughs-mappings-unknown-keys", base + "\n".join(maps) + "\n", "unknown key 'l0'")
+    yield add("billion-laughs-alias-as-key",
         base + "junk: [%s]\nvehicle2:\n  *%s : 1\n" % (", ".join(lists), top), "unknown key")
-    add("billion-laughs-as-front-axle",
+    yield add("billion-laughs-as-front-axle",
         replace_line(replace_line(base, "description", "[%s]" % ", ".join(lists)),
                      "axle_cornering_stiffness", "*%s" % top),
         "front.axle_cornering_stiffness: expected a number, got a list")
 
     # Nesting: the loader refuses more than 32 levels before composing the document.
     deep = "nesting deeper than 32 levels"
-    add("deep-flow-lists", base + "junk: " + "[" * 100000 + "]" * 100000 + "\n", deep)
-    add("deep-flow-mappings", base + "junk: " + "{a: " * 50000 + "1" + "}" * 50000 + "\n", deep)
-    add("deep-flow-under-known-key", replace_line(base, "mass", "[" * 100000 + "]" * 100000), deep)
-    add("deep-block-mappings", base + "".join("  " * i + "a:\n" for i in range(1000)) + "  " * 1000
+    yield add("deep-flow-lists", base + "junk: " + "[" * 100000 + "]" * 100000 + "\n", deep)
+    yield add("deep-flow-mappings", base + "junk: " + "{a: " * 50000 + "1" + "}" * 50000 + "\n", deep)
+    yield add("deep-flow-under-known-key", replace_line(base, "mass", "[" * 100000 + "]" * 100000), deep)
+    yield add("deep-block-mappings", base + "".join("  " * i + "a:\n" for i in range(1000)) + "  " * 1000
         + "1\n", deep)
-    add("deep-block-lists", base + "junk:\n" + "- " * 100000 + "x\n", deep)
-    add("deep-nesting-unclosed", base + "junk: " + "[" * 100000 + "\n", None)
+    yield add("deep-block-lists", base + "junk:\n" + "- " * 100000 + "x\n", deep)
+    yield add("deep-nesting-unclosed", base + "junk: " + "[" * 100000 + "\n", None)
 
     # Size: refused before reading (a regular file) or after the limit (a pipe).
-    add("file-100MB", None, "file is too large", "sparse-100MB")
-    add("pipe-100MB", None, "file is too large", "pipe-100MB")
-    add("file-8MB-plus-1", None, "file is too large", "file-limit-plus-1")
-    add("scalar-5MB-whole-file", "x" * (5 << 20), "expected a mapping")
-    add("scalar-5MB-mass", replace_line(base, "mass", "1" * (5 << 20)), "vehicle.mass")
-    add("scalar-5MB-quoted-name", replace_line(base, "name", '"' + "y" * (5 << 20) + '"')
+    yield add("file-100MB", None, "file is too large", "sparse-100MB")
+    yield add("pipe-100MB", None, "file is too large", "pipe-100MB")
+    yield add("file-8MB-plus-1", None, "file is too large", "file-limit-plus-1")
+    yield add("scalar-5MB-whole-file", "x" * (5 << 20), "expected a mapping")
+    yield add("scalar-5MB-mass", replace_line(base, "mass", "1" * (5 << 20)), "vehicle.mass")
+    yield add("scalar-5MB-quoted-name", replace_line(base, "name", '"' + "y" * (5 << 20) + '"')
         + "bogus: 1\n", "unknown key 'bogus'")
-    add("key-5MB", base + "k" * (5 << 20) + ": 1\n", "unknown key")
-    add("nodes-8MB-list", base + "junk:\n" + "- 1\n" * ((MAX_DESIGN - len(base) - 16) // 4),
+    # libyaml refuses a plain key longer than 1024 characters (YAML's simple-key limit).
+    yield add("key-5MB", base + "k" * (5 << 20) + ": 1\n", "could not find expected ':'")
+    yield add("key-5MB-explicit", base + "? " + "k" * (5 << 20) + "\n: 1\n", "unknown key")
+    yield add("nodes-8MB-list", base + "junk:\n" + "- 1\n" * ((MAX_DESIGN - len(base) - 16) // 4),
         "unknown key 'junk'")
-    add("many-aliases", base + "junk:\n- &a [1]\n" + "- *a\n" * ((MAX_DESIGN - len(base) - 32) // 5),
+    yield add("many-aliases", base + "junk:\n- &a [1]\n" + "- *a\n" * ((MAX_DESIGN - len(base) - 32) // 5),
         "unknown key 'junk'")
-    add("many-anchors", base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(120000)),
+    yield add("many-anchors", base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(120000)),
         "unknown key 'junk'")
 
     # Bytes that are not text.
     b = base.encode()
     mid = b.index(b"vehicle:")
-    add("nul-byte-raw", b[:mid] + b"\0" + b[mid:], "control characters are not allowed")
-    add("nul-bytes-1MB", b"\0" * (1 << 20), "control characters are not allowed")
-    add("nul-escape-in-key", base + '"ma\\0ss": 1\n', "NUL byte")
-    add("nul-escape-in-name", replace_line(base, "name", '"a\\0b"'), "NUL byte")
+    yield add("nul-byte-raw", b[:mid] + b"\0" + b[mid:], "control characters are not allowed")
+    yield add("nul-bytes-1MB", b"\0" * (1 << 20), "control characters are not allowed")
+    yield add("nul-escape-in-key", base + '"ma\\0ss": 1\n', "NUL byte")
+    yield add("nul-escape-in-name", replace_line(base, "name", '"a\\0b"'), "NUL byte")
     for label, bad in (("ff", b"\xff\xfe"), ("overlong", b"\xc0\xaf"), ("surrogate", b"\xed\xa0\x80"),
                        ("truncated-at-eof", b"\xe2\x82")):
         if label == "truncated-at-eof":
             data = b + b"junk: " + bad
         else:
             data = b[:mid] + b"name2: a" + bad + b"b\n" + b[mid:]
-        add("invalid-utf8-" + label, data, "invalid")
-    add("utf16-bom-with-utf8-text", b"\xff\xfe" + b, None)
+        yield add("invalid-utf8-" + label, data, "invalid")
+    yield add("utf16-bom-with-utf8-text", b"\xff\xfe" + b, None)
 
     # Numbers.
-    for n in ("1e999", "-1e999", "nan", ".nan", ".inf", "0x1p3", "-0", "1e-400", "1e-320 t"):
-        add("number-mass-" + n.replace(" ", "-"), replace_line(base, "mass", n), "vehicle.mass")
-    add("underflow-1e-400-any-range",
+    for v in ("1e999", "-1e999", "nan", ".nan", ".inf", "0x1p3", "-0", "1e-400", "1e-320 t"):
+        yield add("number-mass-" + v.replace(" ", "-"), replace_line(base, "mass", v), "vehicle.mass")
+    yield add("underflow-1e-400-any-range",
         base.replace("front:\n", "front:\n  lateral_force_steer: 1e-400 deg/kN\n", 1),
         "front.lateral_force_steer")
 
     # Repetition: findings are capped at KCS_DIAG_MAX, the rest counted.
-    add("key-repeated-100000", base.replace("  mass: 2.045 t\n", "  mass: 2.045 t\n" * 100000, 1),
+    yield add("key-repeated-100000", base.replace("  mass: 2.045 t\n", "  mass: 2.045 t\n" * 100000, 1),
         "duplicate key 'vehicle.mass'")
-    add("unknown-key-repeated-100000", base + "lateral_stifness: 1\n" * 100000, "unknown key")
-    add("mapping-100000-keys", base + "junk:\n" + "".join("  k%d: %d\n" % (i, i) for i in range(100000)),
+    yield add("unknown-key-repeated-100000", base + "lateral_stifness: 1\n" * 100000, "unknown key")
+    yield add("mapping-100000-keys", base + "junk:\n" + "".join("  k%d: %d\n" % (i, i) for i in range(100000)),
         "unknown key 'junk'")
-    return out
+
+
+MEMORY_LIMIT = [True]  # off for an AddressSanitizer build: its shadow memory needs ~15 TiB of address space
 
 
 def limit_memory():
-    resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
+    if MEMORY_LIMIT[0]:
+        resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+
+
+def probe_memory_limit(exe, root):
+    """Keep the address-space limit unless the binary cannot even start under it (ASan)."""
+    good = os.path.join(root, "designs", "buick-1949.yaml")
+    r = subprocess.run([exe, "check", good], stdin=subprocess.DEVNULL, capture_output=True,
+                       preexec_fn=limit_memory, timeout=60)
+    if r.returncode != 0 and b"Sanitizer" in r.stderr:
+        global TIMEOUT
+        MEMORY_LIMIT[0] = False
+        TIMEOUT *= 3
+        return ("# sanitizer build: no address-space limit (ASan reserves ~15 TiB of shadow), "
+                "time limit %.0f s" % TIMEOUT)
+    return None
 
 
 def run_check(exe, path, stdin_data=None):
@@ -192,13 +214,15 @@ def main():
         return 0
     exe, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     only = set(sys.argv[3:])
-    todo = cases(root)
-    if only:
-        todo = [c for c in todo if c[0] in only]
-    print("1..%d" % len(todo))
-    sys.stdout.flush()
+    note = probe_memory_limit(exe, root)
+    if note:
+        print(note)
+    n = 0
     with tempfile.TemporaryDirectory(prefix="kcs-limits-") as tmp:
-        for n, (name, data, expect, kind) in enumerate(todo, 1):
+        for name, data, expect, kind in cases(root):
+            if only and name not in only:
+                continue
+            n += 1
             path = os.path.join(tmp, name + ".yaml")
             stdin_data = None
             if kind == "sparse-100MB":
@@ -239,13 +263,17 @@ def main():
             if name in KNOWN:
                 mark = " # TODO " + KNOWN[name]
             first = lines[0][len(path):] if lines else ""
-            print("%s %d - %s (%.2f s, %d MiB)%s" % (status, n, name, secs, rss // 1024, mark))
+            # The RSS includes the forked python before the exec: an upper bound.
+            print("%s %d - %s (%.2f s, max RSS <= %d MiB)%s" % (status, n, name, secs, rss // 1024,
+                                                                mark))
             print("# %s" % first[:200])
             for p in problems:
                 print("# " + p)
             sys.stdout.flush()
             if os.path.exists(path) and path.startswith(tmp):
                 os.unlink(path)
+            data = None
+    print("1..%d" % n)
     return 0
 
 

@@ -24,3 +24,8 @@ test('docs-sync', python3, args : [files('docs_sync.py'), kcs_cli, meson.project
 # The README's tour shows real output.
 test('readme', python3, args : [files('readme_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
+
+# Hostile inputs generated at run time: billion laughs, deep nesting, huge files and scalars,
+# NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 10 s and 1 GiB each.
+test('limits', python3, args : [files('limits.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'fuzz', timeout : 300)

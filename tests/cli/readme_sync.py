@@ -5,8 +5,14 @@
 # usage: readme_sync.py KCSTEER SOURCE_ROOT      (TAP output)
 import os
 import re
+import shlex
 import subprocess
 import sys
+
+
+def kcs_command(exe, *args):
+    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
 
 def main():
     kcs, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
@@ -28,7 +34,7 @@ def main():
         cases.append((cmd, "\n".join(block).rstrip("\n")))
     print(f"1..{len(cases)}")
     for n, (cmd, want) in enumerate(cases, 1):
-        shell = cmd.replace("kcsteer", f"'{kcs}'", 1) + " 2>&1"
+        shell = cmd.replace("kcsteer", shlex.join(kcs_command(kcs)), 1) + " 2>&1"
         got = subprocess.run(shell, shell=True, cwd=root, capture_output=True, text=True,
                              timeout=60).stdout.rstrip("\n")
         if got == want:

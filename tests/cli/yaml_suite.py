@@ -20,6 +20,7 @@ import concurrent.futures
 import json
 import os
 import re
+import shlex
 import subprocess
 import sys
 
@@ -30,6 +31,11 @@ KNOWN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "yaml_suite_kno
 # Deviation classes in yaml_suite_known.txt.
 ACCEPTS_INVALID = "accepts-invalid"   # suite says `error`, kcsteer reports no syntax error
 REJECTS_VALID = "rejects-valid"       # suite says valid, kcsteer reports a syntax error
+
+
+def kcs_command(exe, *args):
+    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
 
 
 def find_cases(suite):
@@ -56,7 +62,7 @@ def run_case(exe, suite, case):
     problems = []
     kind = message = None
     try:
-        r = subprocess.run([exe, "check", "--format", "json", path], stdin=subprocess.DEVNULL,
+        r = subprocess.run(kcs_command(exe, "check", "--format", "json", path), stdin=subprocess.DEVNULL,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=TIMEOUT)
     except subprocess.TimeoutExpired:
         return case, invalid, None, None, ["timed out after %d s" % TIMEOUT]
