@@ -1338,6 +1338,96 @@ static int is_numeric(const char *type)
            strcmp(type, "list of numbers") == 0;
 }
 
+/* The nonlinear/steering part of the format: K&C tables, springs and bars, the Magic
+ * Formula, the valve curve by angle, the speed family, the steering extras. */
+static void test_nonlinear_format(void)
+{
+    static const char yaml[] =
+        "vehicle: {mass: 1500 kg, yaw_inertia: 2500 kg*m^2, cg_to_front_axle: 1.1 m,\n"
+        "          wheelbase: 2.7 m, cg_height: 0.55 m}\n"
+        "front:\n"
+        "  track: 1.55 m\n"
+        "  spring_rate: 31 N/mm\n"
+        "  spring_motion_ratio: 0.93\n"
+        "  anti_roll_bar: {diameter: 21 mm, length: 780 mm, lever_arm: 175 mm}\n"
+        "  tyre:\n"
+        "    cornering_stiffness: 1200 N/deg\n"
+        "    parking_torque: 240 N*m\n"
+        "    magic_formula: {peak_friction: 1.02, nominal_load: 4.4 kN}\n"
+        "  roll_steer: {roll: [0, 2, 4], steer: [0, 0.09, 0.2]}\n"
+        "  lateral_force_steer: {force: [0, 2 kN, 4 kN], steer: [0, 3 mrad, 6.5 mrad]}\n"
+        "rear:\n"
+        "  track: 1.54 m\n"
+        "  spring_rate: 26 N/mm\n"
+        "  anti_roll_bar: {diameter: 19 mm, inner_diameter: 13 mm, length: 0.9 m, lever_arm: 200 mm,\n"
+        "                  motion_ratio: 0.8, shear_modulus: 80 GPa}\n"
+        "  tyre: {cornering_stiffness: 1100 N/deg}\n"
+        "steering:\n"
+        "  steering_arm: 120 mm\n"
+        "  rack_c_factor: 50 mm/rev\n"
+        "  torsion_bar_stiffness: 1.6 N*m/deg\n"
+        "  rack_piston_area: 8 cm^2\n"
+        "  kingpin_inclination: 12.5 deg\n"
+        "  kingpin_offset: 14 mm\n"
+        "  column_stiffness: 55 N*m/deg\n"
+        "  gear_stiffness: 140 N*m/deg\n"
+        "  column_friction: 0.35 N*m\n"
+        "  rack_friction: 120 N\n"
+        "  relief_pressure: 95 bar\n"
+        "  lock: 37 deg\n"
+        "  valve_curves:\n"
+        "    - {speed: 0, angle: [0, 1, 2, 3], pressure: [0, 0.2, 2, 8]}\n"
+        "    - {speed: 90 km/h, torque: [0, 2, 4], pressure: [0, 0.4, 4]}\n";
+    kcs_design *d = parse_ok(yaml);
+    if (!d)
+        return;
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    const double deg = PI / 180.0;
+    CHECK_REL(v->front.spring_rate_n_per_m, 31000.0, 1e-15);
+    CHECK_REL(v->front.spring_motion_ratio, 0.93, 1e-15);
+    CHECK_REL(v->rear.spring_motion_ratio, 1.0, 0.0); /* default */
+    CHECK_REL(v->front.anti_roll_bar.diameter_m, 0.021, 1e-15);
+    CHECK_REL(v->front.anti_roll_bar.motion_ratio, 1.0, 0.0);         /* default */
+    CHECK_REL(v->front.anti_roll_bar.shear_modulus_pa, 79.3e9, 1e-15); /* default steel */
+    CHECK_REL(v->rear.anti_roll_bar.inner_diameter_m, 0.013, 1e-15);
+    CHECK_REL(v->rear.anti_roll_bar.shear_modulus_pa, 80e9, 1e-15);
+    CHECK(v->front.magic_formula.enabled && !v->rear.magic_formula.enabled);
+    CHECK_REL(v->front.magic_formula.nominal_load_n, 4400.0, 1e-15);
+    CHECK_REL(v->front.magic_formula.shape, 1.3, 0.0); /* default */
+    CHECK_REL(v->front.parking_torque_nm, 240.0, 0.0);
+    /* Tables in SI: roll and steer in rad, force in N. */
+    const kcs_curve *rs = &v->front.roll_steer_table;
+    CHECK(rs->n == 3);
+    CHECK_REL(rs->x[1], 2.0 * deg, 1e-15);
+    CHECK_REL(rs->y[2], 0.2 * deg, 1e-15);
+    double slope;
+    CHECK_REL(kcs_curve_eval(rs, 2.0 * deg, &slope), 0.09 * deg, 1e-12); /* prepared */
+    const kcs_curve *lf = &v->front.lateral_force_steer_table;
+    CHECK(lf->n == 3);
+    CHECK_REL(lf->x[2], 4000.0, 1e-15);
+    CHECK_REL(lf->y[1], 0.003, 1e-15);
+    /* Steering: angle -> torque through the torsion bar; family speeds in m/s. */
+    const kcs_steering *s = &v->steering;
+    CHECK(s->valve_family_n == 2 && s->valve_curve.n == 0);
+    CHECK_REL(s->valve_family[0].x[3], 3.0 * deg * (1.6 / deg), 1e-12); /* 3 deg * 1.6 N*m/deg */
+    CHECK_REL(s->valve_family[0].y[3], 8e6, 1e-15);
+    CHECK_REL(s->valve_family_speed_mps[1], 25.0, 1e-15);
+    CHECK_REL(s->valve_family[1].x[2], 4.0, 1e-15);
+    CHECK_REL(s->relief_pressure_pa, 9.5e6, 1e-15);
+    CHECK_REL(s->rack_piston_area_m2, 8e-4, 1e-15);
+    CHECK_REL(s->rack_gain_m_per_rad, 0.05 / (2.0 * PI), 1e-15);
+    CHECK_REL(s->steering_arm_m, 0.12, 1e-15);
+    CHECK_REL(s->kingpin_inclination_rad, 12.5 * deg, 1e-15);
+    CHECK_REL(s->kingpin_offset_m, 0.014, 1e-15);
+    CHECK_REL(s->column_stiffness_nm_per_rad, 55.0 / deg, 1e-15);
+    CHECK_REL(s->gear_stiffness_nm_per_rad, 140.0 / deg, 1e-15);
+    CHECK_REL(s->column_friction_nm, 0.35, 0.0);
+    CHECK_REL(s->rack_friction_n, 120.0, 0.0);
+    CHECK_REL(s->lock_rad, 37.0 * deg, 1e-15);
+    CHECK(s->ratio == 0.0); /* derived, not stored: arm / gain */
+    kcs_design_free(d);
+}
+
 static void test_schema_table(void)
 {
     size_t n = kcs_design_field_count();
@@ -1410,6 +1500,8 @@ int main(void)
         {"diagnostics: NULL lists, *out on failure, file names", test_diag_null_and_names},
         {"diagnostics: a list reused across loads", test_diag_accumulate},
         {"schema table: count, docs table, units", test_schema_table},
+        {"nonlinear format: tables, springs and bars, magic formula, valve family",
+         test_nonlinear_format},
         {NULL, NULL},
     };
     return kcst_run(cases);
