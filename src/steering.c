@@ -298,7 +298,8 @@ static void valve_sample(kcs_valve_sample *o, const kcs_steering *s, double t, d
     o->total_force_n = o->assist_force_n + o->manual_force_n;
 }
 
-/* End torque of the curve that applies at @p speed (the family's curves may differ). */
+/* Last tabulated torque over all curves, so the valve table shows every curve's end
+ * (a family's curves may end at different torques). */
 static double valve_end_torque(const kcs_steering *s)
 {
     double t = 0.0;
