@@ -443,6 +443,13 @@ int kcs_quantity_parse(double *si_out, kcs_dim *dim_out, const char *text,
     if (!isfinite(v))
         return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
                              "number '%s' is out of range (not finite)", num);
+    /* A non-zero number that parses to 0 or to a subnormal has lost its digits: refuse it
+     * rather than silently use a different value. */
+    if (fpclassify(v) == FP_SUBNORMAL || (v == 0.0 && strpbrk(num, "123456789") &&
+                                          strpbrk(num, "eE") &&
+                                          strpbrk(num, "123456789") < strpbrk(num, "eE")))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "number '%s' is too small to represent (underflow)", num);
     /* Unit part, if any. */
     size_t us = i;
     while (us < len && isspace((unsigned char)s[us]))
@@ -462,6 +469,9 @@ int kcs_quantity_parse(double *si_out, kcs_dim *dim_out, const char *text,
             return KCS_EINVAL;
     }
     double si = v * u.scale;
+    if (fpclassify(si) == FP_SUBNORMAL || (si == 0.0 && v != 0.0))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "value '%s' is too small to represent in SI units (underflow)", text);
     if (!isfinite(si))
         return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
                              "value '%s' is out of range (not finite)", text);
