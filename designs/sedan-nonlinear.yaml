@@ -21,7 +21,7 @@ front:                            # MacPherson strut
     cornering_stiffness: {c1: 0.28 1/deg, c2: -1.2e-5 1/(deg*N)}
     camber_stiffness: 0.012 1/deg
     pneumatic_trail: 28 mm
-    parking_torque: 250 N*m       # scrub torque of a non-rolling tyre at the static load
+    parking_torque: 200 N*m       # scrub torque at standstill: (2/3) mu Fz a, mu 0.8, a 0.08 m
     magic_formula: {peak_friction: 1.05, friction_load_sensitivity: -0.12,
                     nominal_load: 4500 N, shape: 1.35, curvature: 0.0}
   roll_steer:                     # progressive: 4 % near centre, 5 % at 5 deg of roll

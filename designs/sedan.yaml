@@ -50,6 +50,7 @@ front:                           # MacPherson strut
                                  # 0.22 /deg); slope c1 + 2 c2 Fz > 0 up to 11.7 kN
     camber_stiffness: 0.012 1/deg  # per N of load: 58.5 N/deg at static load,
                                    # Cgamma/Calpha = 0.054 (radial tyre)
+    parking_torque: 200 N*m      # scrub torque at standstill: (2/3) mu Fz a, mu 0.8, a 0.08 m
     pneumatic_trail: 28 mm       # Minaker sample ~24-25 mm; a little higher on a
                                  # lightly-loaded-per-width front tyre
   roll_steer: 4 %                # [P10] 3-6.5 %: front steers OUT of the turn in roll

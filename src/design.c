@@ -197,6 +197,10 @@ static void check_curve(const kcs_curve *c, const kcs_design *d, const char *tab
     const char *xu = ix != (size_t)-1 ? kcs_schema[ix].unit : "", *yu = iy != (size_t)-1 ? kcs_schema[iy].unit : "";
     const double xs = unit_scale(xu), ys = unit_scale(yu);
     (void)d;
+    /* Shown names: the table's own name (with an item index for a family) and the column. */
+    char xn[96], yn[96];
+    snprintf(xn, sizeof xn, "%s.%s", table, strrchr(xpath, '.') + 1);
+    snprintf(yn, sizeof yn, "%s.%s", table, strrchr(ypath, '.') + 1);
     if (c->n < 2) {
         kcs_diag_add(diags, KCS_ERANGE, at_x, "%s needs at least 2 points (got %zu)", table, c->n);
         return;
@@ -207,7 +211,7 @@ static void check_curve(const kcs_curve *c, const kcs_design *d, const char *tab
     for (size_t i = 1; i < c->n; i++) {
         if (!(c->x[i] > c->x[i - 1])) {
             kcs_diag_add(diags, KCS_ERANGE, at_x,
-                         "%s must be strictly increasing (point %zu: %g %s after %g %s)", xpath,
+                         "%s must be strictly increasing (point %zu: %g %s after %g %s)", xn,
                          i + 1, c->x[i] / xs, xu, c->x[i - 1] / xs, xu);
             break;
         }
@@ -219,17 +223,17 @@ static void check_curve(const kcs_curve *c, const kcs_design *d, const char *tab
         if (valve ? down : (up && down)) {
             if (valve)
                 kcs_diag_add(diags, KCS_ERANGE, at_y, "%s must not decrease (point %zu: %g %s after %g %s)",
-                             ypath, i + 1, c->y[i] / ys, yu, c->y[i - 1] / ys, yu);
+                             yn, i + 1, c->y[i] / ys, yu, c->y[i - 1] / ys, yu);
             else
                 kcs_diag_add(diags, KCS_ERANGE, at_y,
                              "%s must be monotone (point %zu reverses the trend: %g %s after %g %s)",
-                             ypath, i + 1, c->y[i] / ys, yu, c->y[i - 1] / ys, yu);
+                             yn, i + 1, c->y[i] / ys, yu, c->y[i - 1] / ys, yu);
             break;
         }
     }
     if (valve && relief > 0.0 && c->y[c->n - 1] > relief * (1.0 + 1e-12))
         kcs_diag_add(diags, KCS_ERANGE, at_y,
-                     "%s reaches %g %s, above steering.relief_pressure (%g %s)", ypath,
+                     "%s reaches %g %s, above steering.relief_pressure (%g %s)", yn,
                      c->y[c->n - 1] / ys, yu, relief / ys, yu);
 }
 
