@@ -1,13 +1,334 @@
 /* SPDX-License-Identifier: MIT */
-/* kcsteer oncentre (being written). */
+/* kcsteer oncentre: on-centre steering metrics, quasi-static and from a simulated weave. */
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cli.h"
 
+static const char help[] =
+    "usage: kcsteer oncentre FILE [--speed V] [--frequency F] [--peak-ay G] [--cycles N]\n"
+    "                        [--table metrics|loops] [--format text|json|csv] [-o FILE]\n"
+    "\n"
+    "On-centre steering feel (PHYSICS.md 8, docs/oncentre.md). Two columns:\n"
+    "  quasi-static  slopes of the steady-state curves: ay vs SWA from the budget's\n"
+    "                K(ay), torque vs ay from the steering system at the front force;\n"
+    "                friction as two steady branches (winding on / returning)\n"
+    "  weave         a simulated weave test: SWA = A sin(2 pi f t), A the steady SWA\n"
+    "                of the peak ay, integrated in time (2-DOF vehicle, the compliant\n"
+    "                assisted steering, Coulomb column and rack friction); metrics from\n"
+    "                the loops of the last cycle. The weave is dynamic: even without\n"
+    "                friction its loops open by the vehicle's phase lag.\n"
+    "\n"
+    "Metrics (mean curve = average of the loop's two branches; slopes over +-5 % of\n"
+    "the peak ay):\n"
+    "  steering sensitivity     slope of mean ay vs SWA, at 0.1 g, g/100 deg\n"
+    "  minimum sensitivity      least slope from 0 to 0.75 of the peak ay\n"
+    "  torque gradient          slope of mean torque vs ay, at 0 g and 0.1 g, N*m/g\n"
+    "  torque at 0.1 g          mean steering-wheel torque at 0.1 g, N*m\n"
+    "  steering stiffness       slope of mean torque vs SWA at 0 g, N*m/deg\n"
+    "  yaw-rate gain            slope of mean yaw rate vs SWA at 0 g, (deg/s)/deg\n"
+    "  torque at 0 g            half-width of the torque-ay loop at ay = 0, N*m\n"
+    "  lat. accel. deadband     ay width of the torque-ay loop at zero torque, g\n"
+    "  torque deadband          SWA width of the torque-SWA loop at zero torque, deg\n"
+    "  steering hysteresis      SWA width of the ay-SWA loop at ay = 0, deg\n"
+    "\n"
+    "Options:\n"
+    "  --speed V         forward speed, m/s by default (default 100 km/h)\n"
+    "  --frequency F     weave frequency, Hz (default 0.2)\n"
+    "  --peak-ay G       steady-state peak lateral acceleration, g (default 0.2)\n"
+    "  --cycles N        weave cycles integrated, 2 to 1000 (default 3)\n"
+    "  --table T         what CSV prints: metrics (default) or loops (last-cycle samples)\n"
+    "  --format F        text (default), json or csv;  -o FILE  write to FILE\n";
+
+typedef struct row {
+    const char *name;       /* JSON/CSV key */
+    const char *label;      /* text */
+    const char *unit;
+    const char *definition;
+    size_t offset;          /* in kcs_oncentre_metrics */
+    double scale;           /* SI -> output unit */
+} row;
+
+#define OFF(f) offsetof(kcs_oncentre_metrics, f)
+/* (m/s^2)/rad -> g per 100 deg */
+#define SENS (100.0 / (MPS2_PER_G * RAD2DEG))
+
+static const row rows[] = {
+    {"steering_sensitivity_g_per_100deg", "steering sensitivity at 0.1 g", "g/100deg",
+     "slope of mean ay vs SWA at 0.1 g", OFF(sensitivity_01g_mps2_per_rad), SENS},
+    {"steering_sensitivity_0g_g_per_100deg", "steering sensitivity at 0 g", "g/100deg",
+     "slope of mean ay vs SWA at 0 g", OFF(sensitivity_0g_mps2_per_rad), SENS},
+    {"minimum_steering_sensitivity_g_per_100deg", "minimum steering sensitivity", "g/100deg",
+     "least slope of mean ay vs SWA, 0 to 0.75 peak ay", OFF(min_sensitivity_mps2_per_rad), SENS},
+    {"minimum_steering_sensitivity_ay_g", "  ...at", "g", "where the sensitivity is least",
+     OFF(min_sensitivity_ay_mps2), 1.0 / MPS2_PER_G},
+    {"torque_gradient_0g_Nm_per_g", "torque gradient at 0 g", "N*m/g",
+     "slope of mean torque vs ay at 0 g", OFF(torque_gradient_0g_nm_per_mps2), MPS2_PER_G},
+    {"torque_gradient_0_1g_Nm_per_g", "torque gradient at 0.1 g", "N*m/g",
+     "slope of mean torque vs ay at 0.1 g", OFF(torque_gradient_01g_nm_per_mps2), MPS2_PER_G},
+    {"torque_at_0_1g_Nm", "torque at 0.1 g", "N*m", "mean steering-wheel torque at 0.1 g",
+     OFF(torque_01g_nm), 1.0},
+    {"steering_stiffness_Nm_per_deg", "steering stiffness", "N*m/deg",
+     "slope of mean torque vs SWA at 0 g", OFF(steering_stiffness_nm_per_rad), 1.0 / RAD2DEG},
+    {"yaw_rate_gain_deg_per_s_per_deg", "yaw-rate gain", "(deg/s)/deg",
+     "slope of mean yaw rate vs SWA at 0 g", OFF(yaw_gain_per_s), 1.0},
+    {"torque_at_0g_Nm", "torque at 0 g", "N*m", "half-width of torque-ay loop at ay = 0",
+     OFF(torque_at_0g_nm), 1.0},
+    {"lateral_acceleration_deadband_g", "lateral acceleration deadband", "g",
+     "ay width of torque-ay loop at zero torque", OFF(ay_deadband_mps2), 1.0 / MPS2_PER_G},
+    {"torque_deadband_deg", "torque deadband", "deg",
+     "SWA width of torque-SWA loop at zero torque", OFF(torque_deadband_rad), RAD2DEG},
+    {"steering_hysteresis_deg", "steering hysteresis", "deg",
+     "SWA width of ay-SWA loop at ay = 0", OFF(hysteresis_rad), RAD2DEG},
+};
+#define NROWS (sizeof rows / sizeof rows[0])
+
+static double metric(const kcs_oncentre_metrics *m, const row *r)
+{
+    double v;
+    memcpy(&v, (const char *)m + r->offset, sizeof v);
+    return v * r->scale;
+}
+
+static double ratio(const kcs_oncentre_metrics *m)
+{
+    return m->min_sensitivity_mps2_per_rad / m->sensitivity_01g_mps2_per_rad;
+}
+
+static void json_metrics(json *j, const char *key, const kcs_oncentre_metrics *m)
+{
+    json_key(j, key);
+    json_begin_object(j);
+    for (size_t k = 0; k < NROWS; k++)
+        json_kv_num(j, rows[k].name, metric(m, &rows[k]));
+    json_kv_num(j, "sensitivity_ratio_minimum_to_0_1g", ratio(m));
+    json_end_object(j);
+}
+
+static const char *const loop_cols[] = {
+    "t_s", "steering_wheel_angle_deg", "steering_wheel_rate_deg_per_s", "road_wheel_angle_deg",
+    "lateral_acceleration_g", "yaw_rate_deg_per_s", "front_force_N", "torsion_bar_torque_Nm",
+    "steering_wheel_torque_Nm",
+};
+#define NLOOP (sizeof loop_cols / sizeof loop_cols[0])
+
+static void loop_values(double out[NLOOP], const kcs_oncentre_sample *s)
+{
+    out[0] = s->t_s;
+    out[1] = s->steering_wheel_angle_rad * RAD2DEG;
+    out[2] = s->steering_wheel_rate_radps * RAD2DEG;
+    out[3] = s->road_wheel_angle_rad * RAD2DEG;
+    out[4] = s->lateral_acceleration_mps2 / MPS2_PER_G;
+    out[5] = s->yaw_rate_radps * RAD2DEG;
+    out[6] = s->front_force_n;
+    out[7] = s->torsion_bar_torque_nm;
+    out[8] = s->steering_wheel_torque_nm;
+}
+
+static void text_num(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, " %12.4f", v);
+    else
+        fprintf(f, " %12s", "-");
+}
+
+static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *r)
+{
+    fprintf(f, "On-centre: %s at %.2f m/s (%.1f km/h)\n", kcs_design_name(d), r->speed_mps,
+            r->speed_mps * 3.6);
+    fprintf(f, "weave: %.3g Hz, SWA amplitude %.3f deg (steady-state peak %.3f g), %u cycles, "
+               "loops from the last\n",
+            r->frequency_hz, r->swa_amplitude_rad * RAD2DEG, r->peak_ay_mps2 / MPS2_PER_G,
+            r->cycles);
+    fprintf(f, "       reached %.4f g; ay lags SWA by %.3f s\n", r->weave_peak_ay_mps2 / MPS2_PER_G,
+            r->weave_ay_lag_s);
+    fprintf(f, "friction: column %.3f N*m; rack %.1f N = %.3f N*m at the torsion bar at 0 g%s\n\n",
+            r->column_friction_nm, kcs_design_vehicle(d)->steering.rack_friction_n,
+            r->rack_friction_torque_nm,
+            r->rack_friction_ignored ? " (ignored: no steering arm)" : "");
+    fprintf(f, "%-32s %-12s %12s %12s  %s\n", "metric", "unit", "quasi-static", "weave",
+            "definition");
+    for (size_t k = 0; k < NROWS; k++) {
+        fprintf(f, "%-32s %-12s", rows[k].label, rows[k].unit);
+        text_num(f, metric(&r->quasi_static, &rows[k]));
+        text_num(f, metric(&r->weave, &rows[k]));
+        fprintf(f, "  %s\n", rows[k].definition);
+    }
+    fprintf(f, "%-32s %-12s", "  minimum / at 0.1 g", "");
+    text_num(f, ratio(&r->quasi_static));
+    text_num(f, ratio(&r->weave));
+    fprintf(f, "  linearity\n");
+    fprintf(f, "\nSlopes are central differences over +-5 %% of the peak ay. The weave column "
+               "includes the vehicle's\ndynamics at %.3g Hz (frictionless loops open by its "
+               "phase lag); quasi-static friction metrics\ncome from the steady winding and "
+               "returning branches. Loop samples: --format json, or csv --table loops.\n",
+            r->frequency_hz);
+}
+
+static int parse_cycles(unsigned *out, const char *val)
+{
+    char *end;
+    errno = 0;
+    unsigned long n = strtoul(val, &end, 10);
+    if (errno || end == val || *end != '\0' || val[0] == '-' || n < 2 || n > 1000) {
+        cli_usage_error("oncentre", "--cycles is a whole number from 2 to 1000, not '%s'", val);
+        return -1;
+    }
+    *out = (unsigned)n;
+    return 0;
+}
+
 int cmd_oncentre(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "kcsteer oncentre: not available yet\n");
-    return EXIT_INTERNAL;
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    kcs_oncentre_opts opts = {0};
+        int table_loops = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *val;
+        int m;
+        if ((m = opt_value(argc, argv, &i, "--speed", &val, "oncentre")) != 0) {
+            if (m < 0 || cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s"))
+                return EXIT_USAGE;
+            if (!(opts.speed_mps > 0.0)) {
+                cli_usage_error("oncentre", "--speed must be > 0");
+                return EXIT_USAGE;
+            }
+        } else if ((m = opt_value(argc, argv, &i, "--frequency", &val, "oncentre")) != 0) {
+            if (m < 0 || cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz"))
+                return EXIT_USAGE;
+            if (!(opts.frequency_hz > 0.0) || opts.frequency_hz > 10.0) {
+                cli_usage_error("oncentre", "--frequency must be > 0 and at most 10 Hz");
+                return EXIT_USAGE;
+            }
+        } else if ((m = opt_value(argc, argv, &i, "--peak-ay", &val, "oncentre")) != 0) {
+            if (m < 0 || cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g"))
+                return EXIT_USAGE;
+            if (!(opts.peak_ay_mps2 > 0.0) || opts.peak_ay_mps2 > MPS2_PER_G) {
+                cli_usage_error("oncentre", "--peak-ay must be > 0 and at most 1 g");
+                return EXIT_USAGE;
+            }
+        } else if ((m = opt_value(argc, argv, &i, "--cycles", &val, "oncentre")) != 0) {
+            if (m < 0 || parse_cycles(&opts.cycles, val))
+                return EXIT_USAGE;
+        } else if ((m = opt_value(argc, argv, &i, "--table", &val, "oncentre")) != 0) {
+            if (m < 0)
+                return EXIT_USAGE;
+            if (strcmp(val, "loops") == 0)
+                table_loops = 1;
+            else if (strcmp(val, "metrics") != 0) {
+                cli_usage_error("oncentre", "--table is metrics or loops, not '%s'", val);
+                return EXIT_USAGE;
+            }
+        } else {
+            int r = common_option_or_exit(argc, argv, &i, &c, "oncentre", help);
+            if (r >= 0)
+                return r;
+        }
+    }
+    if (common_finish(&c, "oncentre"))
+        return EXIT_USAGE;
+    kcs_design *d = cli_load_design(c.file);
+    if (!d)
+        return EXIT_INPUT;
+    int status = EXIT_OK;
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    if (!r) {
+        fprintf(stderr, "kcsteer oncentre: out of memory\n");
+        kcs_design_free(d);
+        return EXIT_INTERNAL;
+    }
+    kcs_error e;
+    int rc = kcs_oncentre_compute(r, kcs_design_vehicle(d), &opts, &e);
+    if (rc != KCS_OK) {
+        e.where.file = c.file;
+        cli_print_error(&e);
+        status = rc == KCS_EINVAL ? EXIT_INPUT : cli_exit_for(rc);
+        goto out;
+    }
+    out_stream o;
+    if (out_open(&o, c.output)) {
+        status = EXIT_IO;
+        goto out;
+    }
+    FILE *f = o.f;
+    if (c.format == FMT_JSON) {
+        json j;
+        json_init(&j, f);
+        json_begin_object(&j);
+        json_kv_str(&j, "design", kcs_design_name(d));
+        json_kv_num(&j, "speed_mps", r->speed_mps);
+        json_kv_num(&j, "speed_kmh", r->speed_mps * 3.6);
+        json_kv_num(&j, "frequency_hz", r->frequency_hz);
+        json_kv_num(&j, "peak_ay_g", r->peak_ay_mps2 / MPS2_PER_G);
+        json_kv_num(&j, "cycles", (double)r->cycles);
+        json_kv_num(&j, "swa_amplitude_deg", r->swa_amplitude_rad * RAD2DEG);
+        json_kv_num(&j, "weave_peak_ay_g", r->weave_peak_ay_mps2 / MPS2_PER_G);
+        json_kv_num(&j, "weave_ay_lag_s", r->weave_ay_lag_s);
+        json_kv_num(&j, "column_friction_Nm", r->column_friction_nm);
+        json_kv_num(&j, "rack_friction_N", kcs_design_vehicle(d)->steering.rack_friction_n);
+        json_kv_num(&j, "rack_friction_torque_Nm", r->rack_friction_torque_nm);
+        json_key(&j, "rack_friction_ignored");
+        json_bool(&j, r->rack_friction_ignored);
+        json_kv_num(&j, "front_stiffness_without_steering_N_per_deg",
+                    r->front_stiffness_n_per_rad / RAD2DEG);
+        json_kv_num(&j, "rear_stiffness_N_per_deg", r->rear_stiffness_n_per_rad / RAD2DEG);
+        json_metrics(&j, "quasi_static", &r->quasi_static);
+        json_metrics(&j, "weave", &r->weave);
+        json_key(&j, "loop");
+        json_begin_array(&j);
+        for (size_t i = 0; i < r->n; i++) {
+            double v[NLOOP];
+            loop_values(v, &r->loop[i]);
+            json_begin_object(&j);
+            for (size_t k = 0; k < NLOOP; k++)
+                json_kv_num(&j, loop_cols[k], v[k]);
+            json_end_object(&j);
+        }
+        json_end_array(&j);
+        json_end_object(&j);
+        json_finish(&j);
+    } else if (c.format == FMT_CSV && table_loops) {
+        for (size_t k = 0; k < NLOOP; k++)
+            fprintf(f, "%s%s", k ? "," : "", loop_cols[k]);
+        fputc('\n', f);
+        for (size_t i = 0; i < r->n; i++) {
+            double v[NLOOP];
+            loop_values(v, &r->loop[i]);
+            for (size_t k = 0; k < NLOOP; k++) {
+                if (k)
+                    fputc(',', f);
+                csv_num(f, v[k]);
+            }
+            fputc('\n', f);
+        }
+    } else if (c.format == FMT_CSV) {
+        fputs("metric,unit,quasi_static,weave\n", f);
+        for (size_t k = 0; k < NROWS; k++) {
+            csv_str(f, rows[k].name);
+            fputc(',', f);
+            csv_str(f, rows[k].unit);
+            fputc(',', f);
+            csv_num(f, metric(&r->quasi_static, &rows[k]));
+            fputc(',', f);
+            csv_num(f, metric(&r->weave, &rows[k]));
+            fputc('\n', f);
+        }
+        fputs("sensitivity_ratio_minimum_to_0_1g,1,", f);
+        csv_num(f, ratio(&r->quasi_static));
+        fputc(',', f);
+        csv_num(f, ratio(&r->weave));
+        fputc('\n', f);
+    } else {
+        write_text(f, d, r);
+    }
+    status = out_close(&o, 1);
+out:
+    free(r);
+    kcs_design_free(d);
+    return status;
 }
