@@ -1,3 +1,6 @@
 bench_budget = executable('bench-budget', 'bench_budget.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('budget', bench_budget, args : ['5000000'], timeout : 300)
+bench_sweep = executable('bench-sweep', 'bench_sweep.c', dependencies : kcs_core_dep,
+  c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
+benchmark('sweep', bench_sweep, args : ['2000'], timeout : 300)

@@ -224,3 +224,104 @@ void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget
     out->cf_n_per_rad = b->front_axle.effective_stiffness_n_per_rad;
     out->cr_n_per_rad = b->rear_axle.effective_stiffness_n_per_rad;
 }
+
+int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
+                                const double ct[2], const double xlt[2], kcs_error *err)
+{
+    if (!(A >= 0.0) || !isfinite(A))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "reference lateral acceleration must be >= 0");
+    memset(out, 0, sizeof *out);
+    out->reference_ay_mps2 = A;
+    out->speed_mps = speed;
+    const double L = v->a_m + v->b_m, m = v->mass_kg;
+    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
+    const double mf = m * v->b_m / L, mr = m * v->a_m / L;
+    const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
+    const double kp = kcs_vehicle_roll_gradient(v);
+    out->roll_gradient_rad_per_mps2 = kp;
+    double lf = 0.0, lr = 0.0;
+    kcs_budget__load_transfer(v, kp, &lf, &lr);
+    axle_work wf, wr;
+    int rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, lf, A, "front", err);
+    if (!rc)
+        rc = kcs_budget__axle_setup(&wr, &v->rear, mr, Fr, lr, A, "rear", err);
+    if (rc)
+        return rc;
+    for (int i = 0; i < 2; i++)
+        if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "%s axle tangent cornering stiffness is not positive at %.3f g",
+                                 i ? "rear" : "front", A / KCS_G_MPS2);
+    const kcs_steering *s = &v->steering;
+    kcs_steering_point sp;
+    rc = kcs_steering_solve(&sp, v, Ff * A, speed, err);
+    if (rc)
+        return rc;
+    out->steering_compliance_skipped = s->kc_includes_steering_compliance;
+    out->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
+    const double steer_per_force = sp.compliance_per_force_rad_per_n;
+    out->steering_stiffness_nm_per_rad =
+        steer_per_force > 0.0 ? (pf + s->caster_trail_m) / steer_per_force : 0.0;
+
+    const kcs_axle *axes[2] = {&v->front, &v->rear};
+    axle_work *ws[2] = {&wf, &wr};
+    double *rows[2] = {out->front, out->rear};
+    double sums[2];
+    for (int i = 0; i < 2; i++) {
+        const kcs_axle *ax = axes[i];
+        axle_work *w = ws[i];
+        double *r = rows[i];
+        const double p = ax->pneumatic_trail_m;
+        const double phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
+        double eps, gp, ey, gy, en, gn;
+        kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
+        kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
+        kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
+        kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
+        kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
+        kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
+        const double steer_c = i == 0 ? steer_per_force : 0.0;
+        const double c = 1.0 / w->c0 + 0.5 * (ey + w->cg * gy) + 0.5 * p * (en + w->cg * gn) + steer_c;
+        const double dgam = gp * kp + 0.5 * w->F * (gy + p * gn);
+        r[KCS_ROW_TYRE] = w->m / w->c0;
+        r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / ct[i] - 1.0 / w->c0) - xlt[i] / ct[i];
+        r[KCS_ROW_ROLL_STEER] = eps * kp;
+        r[KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp;
+        r[KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m;
+        r[KCS_ROW_LATERAL_FORCE_CAMBER] = 0.5 * w->cg * gy * w->m;
+        r[KCS_ROW_ALIGNING_TORQUE_SHIFT] = (w->F - w->m) * c;
+        r[KCS_ROW_ALIGNING_TORQUE_STEER] = 0.5 * en * p * w->m;
+        r[KCS_ROW_ALIGNING_TORQUE_CAMBER] = 0.5 * w->cg * gn * p * w->m;
+        r[KCS_ROW_STEERING_COMPLIANCE] = steer_c * w->m;
+        double sum = 0.0;
+        for (int k = 0; k < KCS_ROW_COUNT; k++)
+            sum += r[k];
+        sums[i] = sum;
+        w->ca = ct[i];
+    }
+    out->df_rad_per_mps2 = sums[0];
+    out->dr_rad_per_mps2 = sums[1];
+    out->k_rad_per_mps2 = sums[0] - sums[1];
+    if (!(sums[0] > 0.0) || !(sums[1] > 0.0))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "%s cornering compliance is not positive (%g deg/g) at %.3f g",
+                             sums[0] > 0.0 ? "rear" : "front",
+                             (sums[0] > 0.0 ? sums[1] : sums[0]) * KCS_DEG_PER_RAD * KCS_G_MPS2,
+                             A / KCS_G_MPS2);
+    kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
+    for (int i = 0; i < 2; i++) {
+        const axle_work *w = ws[i];
+        *props[i] = (kcs_axle_props){w->m, w->F, w->c0, w->ca, w->cgam, w->cg, w->lambda,
+                                     w->m / sums[i]};
+    }
+    const double cf = out->front_axle.effective_stiffness_n_per_rad;
+    const double cr = out->rear_axle.effective_stiffness_n_per_rad;
+    out->stability_margin_nm_per_rad = v->b_m * cr - v->a_m * cf;
+    out->static_margin = out->stability_margin_nm_per_rad / (L * (cf + cr));
+    out->neutral_steer_point_m = L * cr / (cf + cr);
+    const double k = out->k_rad_per_mps2;
+    out->characteristic_speed_mps = k > 0.0 ? sqrt(L / k) : (double)NAN;
+    out->critical_speed_mps = k < 0.0 ? sqrt(-L / k) : (double)NAN;
+    return KCS_OK;
+}

@@ -23,4 +23,17 @@ void kcs_budget__load_transfer(const kcs_vehicle *v, double kp, double *lf, doub
 /** A K&C term: the table (odd-extended) when it has points, else gradient * x; *slope set. */
 double kcs_budget__kc(double gradient, const kcs_curve *table, double x, double *slope);
 
+/**
+ * The budget at @p A with each axle's tyre state given instead of the linear C(Fz): the
+ * tangent axle stiffness ct[i] (N/rad, both tyres, d(tyre force)/d(slip) at the operating
+ * slip) and the load-transfer sensitivity xlt[i] = sum_w dT/dFz_w * dFz_w/dA (N per m/s^2,
+ * the change of the tyre force at fixed slip as load transfers). The rows keep the
+ * static stiffness C0 of the linear budget; the load_transfer row takes the rest:
+ *   (F + Cgam gamma') (1/ct - 1/C0) - xlt/ct
+ * (with ct = C(A) and xlt = alpha C'(A) this is kcs_budget_compute_at()'s row exactly).
+ * For the Magic Formula it therefore also carries the tyre's saturation.
+ */
+int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
+                                const double ct[2], const double xlt[2], kcs_error *err);
+
 #endif
