@@ -140,6 +140,43 @@ def test_roll_json():
     rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json")
     check("roll gradient agrees with the budget", abs(json.loads(out)["roll_gradient_deg_per_g"] - j["roll_gradient_deg_per_g"]) < 1e-9)
 
+def test_sweep_json():
+    rc, out, err = run("sweep", "designs/sedan.yaml", "--format", "json", "--ay-max", "0.3")
+    check("sweep json exits 0", rc == 0, err)
+    j = json.loads(out)
+    pts = j["points"]
+    check("sweep 0 to 0.3 g in 0.01 g steps", len(pts) == 31 and abs(pts[-1]["ay_g"] - 0.3) < 1e-9, len(pts))
+    rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json")
+    b = json.loads(out)
+    check("sweep at 0 g reproduces the linear budget", abs(pts[0]["K_deg_per_g"] - b["K_deg_per_g"]) < 1e-9)
+    check("sweep reports the reconciliation residual", max(p["residual"] for p in pts) < 1e-6)
+    rc, out, err = run("sweep", "designs/sedan-nonlinear.yaml", "--format", "json")
+    j = json.loads(out)
+    check("Magic-Formula sweep finds the limit and the axle", j["summary"]["stop"] == "saturation"
+          and j["summary"]["limiting_axle"] in ("front", "rear")
+          and j["summary"]["limit_behaviour"] in ("plough", "spin"), j["summary"])
+    for test in ("constant-radius", "constant-speed", "constant-steer"):
+        rc, out, err = run("sweep", "designs/sedan.yaml", "--test", test, "--format", "csv", "--ay-max", "0.2")
+        check(f"sweep --test {test}", rc == 0 and out.count("\n") > 5, err)
+    rc, _, err = run("sweep", "designs/sedan.yaml", "--test", "figure-eight")
+    check("sweep with an unknown test: exit 2", rc == 2, err)
+
+def test_oncentre_json():
+    rc, out, err = run("oncentre", "designs/sedan.yaml", "--format", "json")
+    check("oncentre json exits 0", rc == 0, err)
+    j = json.loads(out)
+    q = j["quasi_static"]
+    for key in ("steering_sensitivity_g_per_100deg", "torque_gradient_0g_Nm_per_g",
+                "torque_gradient_0_1g_Nm_per_g", "torque_at_0_1g_Nm", "steering_stiffness_Nm_per_deg",
+                "yaw_rate_gain_deg_per_s_per_deg", "minimum_steering_sensitivity_g_per_100deg"):
+        check(f"oncentre has {key}", key in q and q[key] is not None)
+    for key in ("torque_deadband_deg", "lateral_acceleration_deadband_g", "steering_hysteresis_deg", "torque_at_0g_Nm"):
+        check(f"oncentre weave has {key}", key in j["weave"])
+    # PHYSICS.md 7.3: the torque gradient falls as the assist builds.
+    check("torque gradient at 0 g above that at 0.1 g", q["torque_gradient_0g_Nm_per_g"] > q["torque_gradient_0_1g_Nm_per_g"])
+    rc, out, _ = run("steering", "designs/sedan.yaml", "--format", "json")
+    check("steering json exits 0", rc == 0)
+
 def test_csv():
     rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "csv")
     lines = out.splitlines()
@@ -182,7 +219,7 @@ def test_output_files():
         p = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
         check("full disk on stdout: exit 4", p.returncode == 4, p.stderr)
 
-for t in (test_budget_json, test_budget_ay, test_roll_json, test_trim_json, test_dynamics_json, test_response_json,
+for t in (test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_trim_json, test_dynamics_json, test_response_json,
           test_csv, test_usage_and_status, test_output_files):
     try:
         t()
