@@ -9,12 +9,14 @@ kcs_sources = files(
   'design_schema.c',
   'design.c',
   'design_yaml.c',
+  'design_write.c',
   'budget.c',
   'bicycle.c',
   'bicycle_numeric.c',
   'solve.c',
   'steady.c',
   'oncentre.c',
+  'optim_ipopt.c',
 )
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, m_dep]

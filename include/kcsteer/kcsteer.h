@@ -8,6 +8,7 @@
 #include "units.h"
 #include "curve.h"
 #include "design.h"
+#include "design_write.h"
 #include "roll.h"
 #include "steering.h"
 #include "bicycle.h"
@@ -15,5 +16,6 @@
 #include "solve.h"
 #include "steady.h"
 #include "oncentre.h"
+#include "optim.h"
 
 #endif

@@ -1,3 +1,3 @@
-kcs_headers = files('kcsteer.h', 'common.h', 'error.h', 'units.h', 'design.h', 'budget.h',
-                    'bicycle.h', 'curve.h', 'solve.h', 'roll.h', 'steering.h', 'steady.h', 'oncentre.h')
+kcs_headers = files('kcsteer.h', 'common.h', 'error.h', 'units.h', 'design.h', 'design_write.h', 'budget.h',
+                    'bicycle.h', 'curve.h', 'solve.h', 'roll.h', 'steering.h', 'steady.h', 'oncentre.h', 'optim.h')
 install_headers(kcs_headers, subdir : 'kcsteer')
