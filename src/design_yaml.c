@@ -41,6 +41,9 @@
 /** Deepest nesting of mappings and lists accepted; a design needs 4. */
 #define MAX_DEPTH 32
 
+/** Most anchors accepted: a design uses a handful, and libyaml's composer is quadratic in them. */
+#define MAX_ANCHORS 1000
+
 typedef struct loader {
     kcs_design *d;
     yaml_document_t *doc;
@@ -718,9 +721,10 @@ size_t kcs_design__max_bytes(void)
     return MAX_FILE_BYTES;
 }
 
-/* A first pass over the events refuses nesting deeper than any design needs before the
- * document is composed: libyaml's time grows with the square of the flow nesting depth, so
- * a small file of brackets could otherwise keep it busy for minutes. Syntax errors found on
+/* A first pass over the events refuses nesting deeper than any design needs, and more
+ * anchors, before the document is composed: libyaml's time grows with the square of the
+ * flow nesting depth and of the number of anchors, so a small file could otherwise keep it
+ * busy for minutes. Syntax errors found on
  * the way are reported as usual. */
 static int check_depth(loader *ld)
 {
@@ -730,7 +734,7 @@ static int check_depth(loader *ld)
         return KCS_ENOMEM;
     }
     yaml_parser_set_input_string(&parser, (const unsigned char *)ld->buf, ld->len);
-    int depth = 0, rc = KCS_OK;
+    int depth = 0, anchors = 0, rc = KCS_OK;
     for (;;) {
         yaml_event_t ev;
         if (!yaml_parser_parse(&parser, &ev)) {
@@ -739,6 +743,17 @@ static int check_depth(loader *ld)
             break;
         }
         yaml_event_type_t type = ev.type;
+        const yaml_char_t *anchor = type == YAML_SCALAR_EVENT           ? ev.data.scalar.anchor
+                                    : type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.anchor
+                                    : type == YAML_MAPPING_START_EVENT  ? ev.data.mapping_start.anchor
+                                                                        : NULL;
+        if (anchor && ++anchors > MAX_ANCHORS && !rc) {
+            /* libyaml's composer compares each new anchor with all earlier ones. */
+            kcs_diag_add(ld->diags, KCS_ESCHEMA, mark_loc(ld, ev.start_mark),
+                         "more than %d anchors: not a design", MAX_ANCHORS);
+            ld->failed = 1;
+            rc = KCS_ESCHEMA;
+        }
         if (type == YAML_SEQUENCE_START_EVENT || type == YAML_MAPPING_START_EVENT) {
             if (++depth > MAX_DEPTH) {
                 kcs_diag_add(ld->diags, KCS_ESCHEMA, mark_loc(ld, ev.start_mark),
