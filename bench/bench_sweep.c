@@ -33,7 +33,7 @@ static int run(const char *label, const kcs_vehicle *v, long n, kcs_sweep_point 
     o.ay_max_mps2 = 0.8 * KCS_G_MPS2;
     kcs_sweep_summary s;
     kcs_error e;
-    double checksum = 0.0, best = INFINITY;
+    double checksum = 0.0, best = HUGE_VAL;
     for (long pass = 0; pass < 2; pass++) {
         long count = pass == 0 ? n / 10 + 1 : n;
         double t0 = now();

@@ -37,6 +37,9 @@ const char *kcs_strerror(int status)
 }
 
 static void vset(kcs_error *err, int code, kcs_srcloc where, const char *fmt, va_list ap)
+    KCS_PRINTF(4, 0);
+
+static void vset(kcs_error *err, int code, kcs_srcloc where, const char *fmt, va_list ap)
 {
     err->code = code;
     err->where = where;

@@ -382,7 +382,7 @@ static int quasi_static(kcs_oncentre_metrics *out, const model *m, const kcs_veh
     if (!rc)
         rc = qs_sensitivity(&out->sensitivity_01g_mps2_per_rad, m, v, g01, h, err);
     const size_t nlev = (size_t)floor(MIN_SENSITIVITY_SPAN / level_step + 1e-9);
-    double smin = INFINITY, amin = 0.0;
+    double smin = HUGE_VAL, amin = 0.0;
     for (size_t k = 0; k <= nlev && !rc; k++) {
         const double A = (double)k * h;
         double sk;

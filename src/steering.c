@@ -394,7 +394,7 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
 
     if (v->front.parking_torque_nm > 0.0) {
         out->parking_n = (size_t)psteps + 1;
-        double sum = 0.0, lo = INFINITY, hi = -INFINITY;
+        double sum = 0.0, lo = HUGE_VAL, hi = -HUGE_VAL;
         size_t n = 0;
         for (size_t i = 0; i < out->parking_n; i++) {
             kcs_parking_point *pp = &out->parking[i];

@@ -35,7 +35,7 @@ int cli_parse_quantity(double *out, const char *opt, const char *arg, const char
 /** Parse a comma-separated list of quantities. */
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit);
-void cli_usage_error(const char *cmd, const char *fmt, ...);
+void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /** Load a design, printing every diagnostic to stderr; NULL on failure. */
 kcs_design *cli_load_design(const char *path);
 /** Print one kcs_error to stderr in GNU format. */

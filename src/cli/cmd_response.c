@@ -36,7 +36,7 @@ static const char help[] =
 int cmd_response(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    double speed = NAN, step_ay = 0.3 * MPS2_PER_G, steer = NAN, duration = 5.0, dt = 0.01;
+    double speed = (double)NAN, step_ay = 0.3 * MPS2_PER_G, steer = (double)NAN, duration = 5.0, dt = 0.01;
     static double freqs[MAX_FREQ];
     size_t nf = 0;
     int table_step = 0;

@@ -284,7 +284,7 @@ int cmd_steering(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     /* SI throughout: cli_parse_quantity converts "0.05" (g by default) to m/s^2. */
-    double speed = KCS_REFERENCE_SPEED_MPS, ay_max = MPS2_PER_G, step = 0.05 * MPS2_PER_G, parking = NAN;
+    double speed = KCS_REFERENCE_SPEED_MPS, ay_max = MPS2_PER_G, step = 0.05 * MPS2_PER_G, parking = (double)NAN;
     table_kind table = TABLE_AY;
     for (int i = 1; i < argc; i++) {
         const char *val;

@@ -29,7 +29,7 @@ static const char help[] =
 int cmd_trim(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    double speed = NAN, value = NAN;
+    double speed = (double)NAN, value = (double)NAN;
     int have_speed = 0, inputs = 0;
     kcs_trim_input kind = KCS_TRIM_LATERAL_ACCELERATION;
     for (int i = 1; i < argc; i++) {

@@ -22,15 +22,9 @@ TIMEOUT = 10.0
 MEMORY = 1 << 30
 MAX_DESIGN = 8 << 20  # src/design_yaml.c MAX_FILE_BYTES
 
-# case name -> why it fails today (see the report of the fuzzing work).
-KNOWN = {
-    "underflow-1e-400-any-range": "1e-400 underflows to 0 and is accepted silently "
-                                  "(kcs_quantity_parse ignores strtod's ERANGE on underflow)",
-    "number-mass-1e-320-t": "a subnormal value (1e-317 kg) passes the '> 0' range check; "
-                            "trim then reports zero tyre forces and budget an Ipopt failure",
-    "many-anchors": "libyaml's composer looks up every new anchor in a list of all earlier ones "
-                    "(quadratic); the loader sets no limit on the number of anchors",
-}
+# case name -> why it fails today (reported as TAP TODO). None at present: the underflow
+# (5eaf24a) and many-anchors (1a9098d) cases were fixed in the loader.
+KNOWN = {}
 
 
 def design(root):
@@ -110,8 +104,13 @@ def cases(root):
         "unknown key 'junk'")
     yield add("many-aliases", base + "junk:\n- &a [1]\n" + "- *a\n" * ((MAX_DESIGN - len(base) - 32) // 5),
         "unknown key 'junk'")
+    # libyaml's composer checks every new anchor against all earlier ones (quadratic: 120000
+    # anchors took minutes), so the loader refuses more than 1000; each alias is looked up
+    # among them, which stays linear in the file size.
     yield add("many-anchors", base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(120000)),
-        "unknown key 'junk'")
+        "more than 1000 anchors")
+    yield add("anchors-1000-aliases-1M", base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(1000))
+        + "- *a999\n" * ((MAX_DESIGN - len(base) - 20000) // 8), "unknown key 'junk'")
 
     # Bytes that are not text.
     b = base.encode()
@@ -132,6 +131,7 @@ def cases(root):
     # Numbers.
     for v in ("1e999", "-1e999", "nan", ".nan", ".inf", "0x1p3", "-0", "1e-400", "1e-320 t"):
         yield add("number-mass-" + v.replace(" ", "-"), replace_line(base, "mass", v), "vehicle.mass")
+    # Underflow is refused like overflow (1e-400 was once read as 0 where any value goes).
     yield add("underflow-1e-400-any-range",
         base.replace("front:\n", "front:\n  lateral_force_steer: 1e-400 deg/kN\n", 1),
         "front.lateral_force_steer")

@@ -28,7 +28,7 @@ void kcst_check_status(int got, int want, const kcs_error *err, const char *file
 void kcst_check_str(const char *got, const char *want, const char *file, int line,
                     const char *what);
 /** Print a TAP diagnostic line ("# ..."). */
-void kcst_note(const char *fmt, ...);
+void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 #define CHECK(expr) kcst_check(!!(expr), __FILE__, __LINE__, #expr)
 #define CHECK_REL(got, want, epsrel) kcst_check_rel((got), (want), (epsrel), __FILE__, __LINE__, #got)

@@ -83,7 +83,7 @@ static void test_quantity_values(void)
     for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++) {
         const quantity_case *q = &quantities[i];
         kcs_error e = fresh_error();
-        double v = NAN;
+        double v = (double)NAN;
         kcs_dim d = {9, 9, 9, 9};
         size_t col = 99;
         int rc = kcs_quantity_parse(&v, &d, q->text, q->default_unit, &col, &e);
@@ -154,7 +154,7 @@ static void test_unit_dimensions(void)
 static void test_parse_as_accepts_same_dimension(void)
 {
     kcs_error e = fresh_error();
-    double v = NAN;
+    double v = (double)NAN;
     CHECK_OK(kcs_quantity_parse_as(&v, "2.045 t", "kg", NULL, &e), &e);
     CHECK_REL(v, 2045.0, 1e-15);
     CHECK_OK(kcs_quantity_parse_as(&v, "100km/h", "m/s", NULL, &e), &e);

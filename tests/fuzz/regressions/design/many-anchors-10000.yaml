@@ -1,4 +1,4 @@
-# kcsteer fuzz regression: time grows with the square of the number of anchors (libyaml composer); 10000 anchors here take ~0.2 s, the 8 MiB limit allows ~600000 (~10 min): tests/cli/limits.py many-anchors
+# kcsteer fuzz regression: 10000 anchors; libyaml's composer is quadratic in the number of anchors (120000 took minutes) until 1a9098d refused more than 1000
 # 1949 Buick: the understeering car of seed 000's linear handling case study.
 # Source: seed 000 ("2 DOF Handling Model", Wheel Dictionary, 07_-_Handling_-_Fundamentals.pdf),
 # page 34 "Vehicle parameters" table (1949 Buick column); seed 000 quotes

@@ -1,4 +1,4 @@
-# kcsteer fuzz regression: a subnormal mass (1e-320 t = 1e-317 kg) passes the '> 0' range check (exit 0); trim then gives zero tyre forces
+# kcsteer fuzz regression: a subnormal mass (1e-320 t) passed the "> 0" range check until 5eaf24a, now refused
 # 1949 Buick: the understeering car of seed 000's linear handling case study.
 # Source: seed 000 ("2 DOF Handling Model", Wheel Dictionary, 07_-_Handling_-_Fundamentals.pdf),
 # page 34 "Vehicle parameters" table (1949 Buick column); seed 000 quotes

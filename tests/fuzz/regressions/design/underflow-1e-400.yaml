@@ -1,4 +1,4 @@
-# kcsteer fuzz regression: 1e-400 underflows to 0 and `kcsteer check` accepts it (exit 0); it should be refused as out of range
+# kcsteer fuzz regression: 1e-400 underflows to 0; `kcsteer check` accepted it as 0 until 5eaf24a, now refused
 # 1949 Buick: the understeering car of seed 000's linear handling case study.
 # Source: seed 000 ("2 DOF Handling Model", Wheel Dictionary, 07_-_Handling_-_Fundamentals.pdf),
 # page 34 "Vehicle parameters" table (1949 Buick column); seed 000 quotes
