@@ -6,7 +6,11 @@
  *
  * usage: bench-budget [EVALUATIONS] [DESIGN.yaml]
  * The design (default: the sedan) is perturbed into 1024 variants (mass, CG,
- * stiffnesses, K&C gradients +/- up to 10 %) so the loop is not one cached answer.
+ * stiffnesses, K&C gradients +/- up to 10 %) so the loop is not one cached answer. The
+ * variants are parameter arrays applied to one working copy of the model before each
+ * evaluation, as a Monte Carlo or optimisation run does: the figure is the arithmetic
+ * (kcs_vehicle is ~18 kB with its curve tables, so 1024 whole copies would measure
+ * memory traffic instead).
  */
 #include <math.h>
 #include <stdio.h>
@@ -46,25 +50,27 @@ int main(int argc, char **argv)
         }
         return 1;
     }
-    kcs_vehicle *v = malloc(VARIANTS * sizeof *v);
+    /* Perturbed parameters, one array per field (structure of arrays). */
+    enum { MASS, A, C1F, C1R, CAXF, CAXR, EPSF, EPSR, EYF, EYR, NPAR };
+    static double par[NPAR][VARIANTS];
+    const kcs_vehicle *base = kcs_design_vehicle(d);
+    const double L = base->a_m + base->b_m;
     unsigned seed = 12345;
     for (int i = 0; i < VARIANTS; i++) {
-        v[i] = *kcs_design_vehicle(d);
-        v[i].mass_kg *= jitter(&seed);
-        double L = v[i].a_m + v[i].b_m, a = v[i].a_m * jitter(&seed);
-        if (a > 0.8 * L)
-            a = 0.8 * L;
-        v[i].a_m = a;
-        v[i].b_m = L - a;
-        v[i].front.cornering_c1_per_rad *= jitter(&seed);
-        v[i].rear.cornering_c1_per_rad *= jitter(&seed);
-        v[i].front.axle_cornering_stiffness_n_per_rad *= jitter(&seed);
-        v[i].rear.axle_cornering_stiffness_n_per_rad *= jitter(&seed);
-        v[i].front.roll_steer *= jitter(&seed);
-        v[i].rear.roll_steer *= jitter(&seed);
-        v[i].front.lateral_force_steer_rad_per_n *= jitter(&seed);
-        v[i].rear.lateral_force_steer_rad_per_n *= jitter(&seed);
+        par[MASS][i] = base->mass_kg * jitter(&seed);
+        double a = base->a_m * jitter(&seed);
+        par[A][i] = a > 0.8 * L ? 0.8 * L : a;
+        par[C1F][i] = base->front.cornering_c1_per_rad * jitter(&seed);
+        par[C1R][i] = base->rear.cornering_c1_per_rad * jitter(&seed);
+        par[CAXF][i] = base->front.axle_cornering_stiffness_n_per_rad * jitter(&seed);
+        par[CAXR][i] = base->rear.axle_cornering_stiffness_n_per_rad * jitter(&seed);
+        par[EPSF][i] = base->front.roll_steer * jitter(&seed);
+        par[EPSR][i] = base->rear.roll_steer * jitter(&seed);
+        par[EYF][i] = base->front.lateral_force_steer_rad_per_n * jitter(&seed);
+        par[EYR][i] = base->rear.lateral_force_steer_rad_per_n * jitter(&seed);
     }
+    kcs_vehicle *w = malloc(sizeof *w);
+    *w = *base;
     const double speed = 27.0;
     double checksum = 0.0;
     long failures = 0;
@@ -75,7 +81,19 @@ int main(int argc, char **argv)
         failures = 0;
         double t0 = now();
         for (long k = 0; k < count; k++) {
-            const kcs_vehicle *vk = &v[k & (VARIANTS - 1)];
+            const int i = (int)(k & (VARIANTS - 1));
+            w->mass_kg = par[MASS][i];
+            w->a_m = par[A][i];
+            w->b_m = L - par[A][i];
+            w->front.cornering_c1_per_rad = par[C1F][i];
+            w->rear.cornering_c1_per_rad = par[C1R][i];
+            w->front.axle_cornering_stiffness_n_per_rad = par[CAXF][i];
+            w->rear.axle_cornering_stiffness_n_per_rad = par[CAXR][i];
+            w->front.roll_steer = par[EPSF][i];
+            w->rear.roll_steer = par[EPSR][i];
+            w->front.lateral_force_steer_rad_per_n = par[EYF][i];
+            w->rear.lateral_force_steer_rad_per_n = par[EYR][i];
+            const kcs_vehicle *vk = w;
             kcs_budget b;
             kcs_bicycle bike;
             kcs_modes m;
@@ -96,7 +114,7 @@ int main(int argc, char **argv)
                    "checksum %.12g, %ld outside the model's domain)\n",
                    count, dt, (double)count / dt, 1e9 * dt / (double)count, checksum, failures);
     }
-    free(v);
+    free(w);
     free(diags);
     kcs_design_free(d);
     return 0;

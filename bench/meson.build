@@ -4,3 +4,6 @@ benchmark('budget', bench_budget, args : ['5000000'], timeout : 300)
 bench_sweep = executable('bench-sweep', 'bench_sweep.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('sweep', bench_sweep, args : ['2000'], timeout : 300)
+bench_oncentre = executable('bench-oncentre', 'bench_oncentre.c', dependencies : kcs_core_dep,
+  c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
+benchmark('oncentre', bench_oncentre, args : ['20'], timeout : 300)

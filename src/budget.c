@@ -125,11 +125,13 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
     const double mf = m * v->b_m / L, mr = m * v->a_m / L;
     const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
-    const double kp = kcs_vehicle_roll_gradient(v);
+    /* One roll solve gives the gradient and both axles' load transfer. */
+    kcs_roll_props rp;
+    const int roll_ok = kcs_roll_compute(&rp, v, NULL) == KCS_OK;
+    const double kp = roll_ok ? rp.gradient_rad_per_mps2 : 0.0;
     out->roll_gradient_rad_per_mps2 = kp;
-
-    double lf = 0.0, lr = 0.0;
-    kcs_budget__load_transfer(v, kp, &lf, &lr);
+    const double lf = roll_ok ? rp.front.load_transfer_n_per_mps2 : 0.0;
+    const double lr = roll_ok ? rp.rear.load_transfer_n_per_mps2 : 0.0;
     axle_work wf, wr;
     int rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, lf, A, "front", err);
     if (!rc)
