@@ -17,6 +17,9 @@ kcs_sources = files(
   'steady.c',
   'oncentre.c',
   'optim_ipopt.c',
+  'metrics.c',
+  'spec_yaml.c',
+  'target.c',
 )
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, m_dep]

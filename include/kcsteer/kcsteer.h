@@ -17,5 +17,8 @@
 #include "steady.h"
 #include "oncentre.h"
 #include "optim.h"
+#include "metrics.h"
+#include "spec.h"
+#include "target.h"
 
 #endif

@@ -29,3 +29,9 @@ test('readme', python3, args : [files('readme_sync.py'), kcs_cli, meson.project_
 # NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 10 s and 1 GiB each.
 test('limits', python3, args : [files('limits.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'fuzz', timeout : 300)
+
+# tests/data/bad-spec/*.yaml: one target spec per diagnostic rule, run through
+# `kcsteer check-spec`; exact expected stderr in *.err.
+test('spec-diagnostics', python3,
+     args : [files('spec_diagnostics.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'diagnostics', timeout : 120)

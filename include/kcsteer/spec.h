@@ -1,0 +1,108 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: target specs — a base design, the free design parameters with their bounds,
+ * the targets on named scalar metrics and the objective of an optimisation run.
+ *
+ * The file format is docs/spec-format.md. A spec refers to design fields by their
+ * design path (front.roll_steer, steering.torsion_bar_stiffness) and to metrics by
+ * their registered name (K_deg_per_g), both through <kcsteer/metrics.h>.
+ *
+ * Units: free-parameter values (bounds, base value, typical scale) are SI, as stored in
+ * kcs_vehicle (radians, N*m/rad, fractions). Target values (min, max, value, tolerance)
+ * are in the METRIC's own unit, the one its name ends with (deg/g for K_deg_per_g, m/s
+ * for characteristic_speed_mps), because that is what kcs_metric_eval() returns. The
+ * metric arguments (reference lateral acceleration and speed) are SI.
+ */
+#ifndef KCSTEER_SPEC_H
+#define KCSTEER_SPEC_H
+
+#include <stddef.h>
+
+#include "common.h"
+#include "design.h"
+#include "error.h"
+#include "metrics.h"
+
+/** Most free parameters in a spec. */
+#define KCS_SPEC_MAX_FREE 32
+/** Most targets in a spec. */
+#define KCS_SPEC_MAX_TARGETS 32
+
+/** What an optimisation run minimises while it meets the targets. */
+typedef enum kcs_spec_objective {
+    /** sum over the free parameters of ((x - base) / (upper - lower))^2: the least
+     *  change from the base design, each parameter normalised by its bound range. */
+    KCS_SPEC_LEAST_CHANGE = 0,
+    /** sum over the targets of weight * (distance outside [min, max] / scale)^2; the
+     *  targets become soft. */
+    KCS_SPEC_WEIGHTED_ERRORS = 1,
+} kcs_spec_objective;
+
+/** One free design parameter. */
+typedef struct kcs_spec_param {
+    char *path;          ///< design path as written ("front.roll_steer"); owned by the spec
+    kcs_field_ref field; ///< the addressed field (default unit, valid range, get/set)
+    double lower;        ///< lower bound, SI (lower < upper)
+    double upper;        ///< upper bound, SI
+    double base;         ///< the base design's value, SI; lower <= base <= upper
+    double typical;      ///< scale of the parameter, SI, > 0; 0 when not given
+    kcs_srcloc where;    ///< the path key in the spec file
+} kcs_spec_param;
+
+/** One target on a scalar metric: lower <= metric <= upper. */
+typedef struct kcs_spec_target {
+    const kcs_metric *metric; ///< from the metric registry (static)
+    const char *name;         ///< the metric's name (static, owned by the registry)
+    kcs_metric_args args;     ///< reference lateral acceleration and speed, SI
+    double min;               ///< in the metric's unit; -HUGE_VAL when there is no lower limit
+    double max;               ///< in the metric's unit; HUGE_VAL when there is no upper limit
+    int has_value;            ///< 1: given as value +- tolerance (min = value - tolerance, ...)
+    double value;             ///< with has_value: the nominal value, metric's unit
+    double tolerance;         ///< with has_value: > 0, metric's unit
+    double weight;            ///< > 0, default 1; used by KCS_SPEC_WEIGHTED_ERRORS
+    kcs_srcloc where;         ///< the target's list item in the spec file
+} kcs_spec_target;
+
+/** A loaded spec. Every member is owned by the spec and valid until kcs_spec_free(). */
+typedef struct kcs_spec {
+    char *path;                   ///< the spec file (or the name given to kcs_spec_parse)
+    char *name;                   ///< `name:`, or the file name when absent
+    char *design_path;            ///< the base design's path, resolved against the spec's directory
+    kcs_design *base;             ///< the loaded base design
+    kcs_spec_objective objective; ///< default KCS_SPEC_LEAST_CHANGE
+    size_t n_free;                ///< 1 to KCS_SPEC_MAX_FREE
+    kcs_spec_param free[KCS_SPEC_MAX_FREE];
+    size_t n_targets;             ///< 1 to KCS_SPEC_MAX_TARGETS
+    kcs_spec_target targets[KCS_SPEC_MAX_TARGETS];
+} kcs_spec;
+
+/**
+ * Load a spec file and its base design.
+ *
+ * The base design (`design:`, relative to the spec file's directory) is loaded too; its
+ * own findings go into @p diags and point into the design file. Findings are in file
+ * order, the base design's after the spec finding that introduces them.
+ *
+ * @param[out] out   the spec; NULL on failure. The caller owns it: kcs_spec_free().
+ * @param[in]  path  the spec file; the findings borrow it, so it must outlive @p diags
+ * @param[out] diags findings, optional
+ * @return KCS_OK; KCS_EIO (cannot read the spec), KCS_ESYNTAX, KCS_ESCHEMA, KCS_ERANGE
+ *         (the first finding's code), KCS_ENOMEM
+ */
+KCS_API int kcs_spec_load_file(kcs_spec **out, const char *path, kcs_diag_list *diags);
+
+/**
+ * As kcs_spec_load_file() for a memory buffer; @p name is the spec's file name, used in
+ * locations and to resolve a relative `design:` path (against the directory of @p name).
+ * The findings borrow @p name, so it must outlive @p diags.
+ */
+KCS_API int kcs_spec_parse(kcs_spec **out, const char *buf, size_t len, const char *name,
+                           kcs_diag_list *diags);
+
+/** Release a spec and its base design; NULL is a no-op. */
+KCS_API void kcs_spec_free(kcs_spec *spec);
+
+/** The static name of an objective ("least_change", "weighted_errors"). */
+KCS_API const char *kcs_spec_objective_name(kcs_spec_objective objective);
+
+#endif /* KCSTEER_SPEC_H */

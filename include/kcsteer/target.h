@@ -1,0 +1,87 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: target optimisation — find the design parameters of a spec (include/kcsteer/
+ * spec.h) that meet its targets with the least change from the base design, or say which
+ * targets conflict, by how much, and which bounds hold them back.
+ *
+ * The nonlinear program (docs/optimiser.md): variables are the free parameters in SI,
+ * bounded; with the least-change objective f = sum ((x - base)/(upper - lower))^2 and
+ * each target a constraint min <= metric(x) <= max; with weighted errors the targets
+ * become the objective sum w (excess/scale)^2 and there are no constraints. Metric
+ * derivatives are central finite differences (the optim layer's step per variable).
+ * When Ipopt finds the constrained problem infeasible, the elastic problem
+ *   min sum (p_j + n_j)/scale_j   s.t.   min_j <= metric_j(x) - p_j + n_j <= max_j,
+ * p, n >= 0, is solved to report the smallest violation of each target.
+ */
+#ifndef KCSTEER_TARGET_H
+#define KCSTEER_TARGET_H
+
+#include <stddef.h>
+
+#include "common.h"
+#include "design.h"
+#include "error.h"
+#include "optim.h"
+#include "spec.h"
+
+/** Options of kcs_target_optimise(). */
+typedef struct kcs_target_options {
+    int version;       ///< KCS_TARGET_OPTIONS_VERSION
+    int progress;      ///< 1: one line per Ipopt iteration on stderr
+    int max_iter;      ///< default 100
+    double tol;        ///< Ipopt tolerance of the scaled problem; default 1e-7
+} kcs_target_options;
+
+#define KCS_TARGET_OPTIONS_VERSION 1
+#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7}
+
+/** One free parameter after the run. */
+typedef struct kcs_target_param {
+    double base;        ///< SI
+    double optimum;     ///< SI, within [lower, upper]
+    int at_lower;       ///< 1 when the optimum sits on the lower bound (within 1e-6 of the range)
+    int at_upper;
+    double mult_lower;  ///< bound multipliers: the objective's sensitivity to each bound
+    double mult_upper;
+} kcs_target_param;
+
+/** One target after the run. */
+typedef struct kcs_target_outcome {
+    double achieved;     ///< metric at the optimum, in its unit
+    double base_value;   ///< metric of the base design
+    double margin;       ///< distance inside [min, max] to the nearer limit (< 0: violated)
+    double violation;    ///< how far outside [min, max] (0 when met)
+    double multiplier;   ///< Ipopt's constraint multiplier: objective per unit of the target
+    int met;             ///< 1 when min - tol <= achieved <= max + tol
+    char limited_by[256];///< for a violated target: the bounds that hold it back
+} kcs_target_outcome;
+
+/** Result of kcs_target_optimise(); dispose with kcs_target_result_dispose(). */
+typedef struct kcs_target_result {
+    int status;               ///< KCS_OK only when every target is met
+    int elastic;              ///< 1: the targets conflict; the elastic problem was solved
+    char message[256];        ///< plain-English outcome
+    kcs_optim_result run;     ///< the Ipopt run behind the reported point (history, status)
+    size_t n, m;
+    kcs_target_param param[KCS_SPEC_MAX_FREE];
+    kcs_target_outcome target[KCS_SPEC_MAX_TARGETS];
+    kcs_vehicle *optimum;     ///< the optimised model (owned; NULL before a result)
+} kcs_target_result;
+
+/** Prepare @p r for kcs_target_optimise(). */
+KCS_API void kcs_target_result_init(kcs_target_result *r);
+
+/** Free what @p r owns. NULL-safe; safe twice. */
+KCS_API void kcs_target_result_dispose(kcs_target_result *r);
+
+/**
+ * Optimise @p spec. Ipopt is not thread-safe: one call per process at a time.
+ *
+ * @return KCS_OK (every target met); KCS_EINFEASIBLE (the targets conflict: the
+ *         result holds the elastic point, each target's violation and its limiting
+ *         bounds); KCS_ENOCONVERGE; KCS_ENUMERIC; KCS_ENOMEM; KCS_EINVAL
+ */
+KCS_API int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
+                                const kcs_target_options *opts, kcs_error *err);
+
+#endif /* KCSTEER_TARGET_H */

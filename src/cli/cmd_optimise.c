@@ -1,0 +1,243 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer optimise: meet a spec's targets with the least change, or say why they conflict. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: kcsteer optimise SPEC [-o OUT.yaml] [--format text|json] [--progress]\n"
+    "\n"
+    "Find the free parameters of SPEC (docs/spec-format.md) that meet its targets with the\n"
+    "least change from the base design (each parameter normalised by its bounds), or the\n"
+    "best compromise of weighted target errors, with Ipopt (scaled variables, finite-\n"
+    "difference derivatives). When the targets cannot all be met within the bounds, the\n"
+    "elastic problem gives the smallest violation of each target and the bounds that\n"
+    "hold it back; success is never reported for an infeasible spec.\n"
+    "\n"
+    "Options:\n"
+    "  -o OUT.yaml   write the optimised design (a valid design file, with a header saying\n"
+    "                what changed); only when every target is met\n"
+    "  --format F    text (default) or json\n"
+    "  --progress    one line per Ipopt iteration on stderr (default when stderr is a terminal)\n"
+    "\n"
+    "Exit status: 0 every target met; 3 the targets conflict or the solve failed; 1 invalid\n"
+    "spec or design; 4 the output could not be written.\n";
+
+/* A free parameter's value in its design-file unit, as text. */
+static void show_param(char *buf, size_t size, const kcs_spec_param *p, double si)
+{
+    snprintf(buf, size, "%.6g%s%s", si / p->field.default_scale, p->field.default_unit[0] ? " " : "",
+             p->field.default_unit);
+}
+
+static void range_text(char *buf, size_t size, const kcs_spec_target *t)
+{
+    const char *u = t->metric->unit;
+    if (t->has_value)
+        snprintf(buf, size, "%g +/- %g %s", t->value, t->tolerance, u);
+    else if (isfinite(t->min) && isfinite(t->max))
+        snprintf(buf, size, "%g to %g %s", t->min, t->max, u);
+    else if (isfinite(t->min))
+        snprintf(buf, size, ">= %g %s", t->min, u);
+    else
+        snprintf(buf, size, "<= %g %s", t->max, u);
+}
+
+static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
+{
+    fprintf(f, "Optimisation: %s (%s)\nbase design: %s\nobjective: %s\n\n", spec->name, spec->path,
+            spec->design_path, kcs_spec_objective_name(spec->objective));
+    fprintf(f, "result: %s\n", r->message);
+    fprintf(f, "Ipopt: %s after %zu iterations, objective %.6g%s\n\n", r->run.backend_status_name,
+            r->run.iterations, r->run.objective, r->elastic ? " (elastic problem)" : "");
+    fprintf(f, "%-40s %16s %16s  %s\n", "free parameter", "base", "optimum", "bound");
+    for (size_t i = 0; i < r->n; i++) {
+        const kcs_spec_param *p = &spec->free[i];
+        char a[64], b[64];
+        show_param(a, sizeof a, p, r->param[i].base);
+        show_param(b, sizeof b, p, r->param[i].optimum);
+        fprintf(f, "%-40s %16s %16s  %s\n", p->path, a, b,
+                r->param[i].at_upper ? "at upper" : r->param[i].at_lower ? "at lower" : "");
+    }
+    fprintf(f, "\n%-38s %-26s %12s %12s %12s  %s\n", "target", "wanted", "base", "achieved", "margin",
+            "multiplier");
+    for (size_t j = 0; j < r->m; j++) {
+        const kcs_spec_target *t = &spec->targets[j];
+        const kcs_target_outcome *o = &r->target[j];
+        char want[64];
+        range_text(want, sizeof want, t);
+        fprintf(f, "%-38s %-26s %12.5g %12.5g %12.4g  %.3g%s\n", t->name, want, o->base_value,
+                o->achieved, o->margin, o->multiplier, o->met ? "" : "  NOT MET");
+    }
+    int any = 0;
+    for (size_t j = 0; j < r->m; j++) {
+        const kcs_spec_target *t = &spec->targets[j];
+        const kcs_target_outcome *o = &r->target[j];
+        if (o->met)
+            continue;
+        if (!any++)
+            fputs("\nConflicts:\n", f);
+        char want[64];
+        range_text(want, sizeof want, t);
+        fprintf(f, "  %s %s is %.4g %s %s", t->name, want, o->violation, t->metric->unit,
+                o->achieved < t->min ? "short" : "over");
+        if (o->limited_by[0])
+            fprintf(f, "; limited by %s", o->limited_by);
+        fputc('\n', f);
+    }
+    fputs("\nmargin: distance inside the wanted range (negative: violated); multiplier: change of "
+          "the objective per unit\nof the target's limit (Ipopt's constraint multiplier).\n",
+          f);
+}
+
+static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
+{
+    json j;
+    json_init(&j, f);
+    json_begin_object(&j);
+    json_kv_str(&j, "spec", spec->path);
+    json_kv_str(&j, "design", spec->design_path);
+    json_kv_str(&j, "objective", kcs_spec_objective_name(spec->objective));
+    json_kv_str(&j, "status", r->status == KCS_OK ? "met" : r->status == KCS_EINFEASIBLE ? "infeasible" : "failed");
+    json_kv_str(&j, "message", r->message);
+    json_kv_str(&j, "ipopt_status", r->run.backend_status_name);
+    json_key(&j, "iterations");
+    json_int(&j, (long)r->run.iterations);
+    json_kv_num(&j, "objective", r->run.objective);
+    json_key(&j, "elastic");
+    json_bool(&j, r->elastic);
+    json_key(&j, "free");
+    json_begin_array(&j);
+    for (size_t i = 0; i < r->n; i++) {
+        const kcs_spec_param *p = &spec->free[i];
+        json_begin_object(&j);
+        json_kv_str(&j, "path", p->path);
+        json_kv_str(&j, "unit", p->field.default_unit);
+        json_kv_num(&j, "base", r->param[i].base / p->field.default_scale);
+        json_kv_num(&j, "optimum", r->param[i].optimum / p->field.default_scale);
+        json_kv_num(&j, "lower", p->lower / p->field.default_scale);
+        json_kv_num(&j, "upper", p->upper / p->field.default_scale);
+        json_kv_str(&j, "active_bound", r->param[i].at_upper ? "upper" : r->param[i].at_lower ? "lower" : "");
+        json_kv_num(&j, "bound_multiplier", r->param[i].at_upper ? r->param[i].mult_upper : r->param[i].mult_lower);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_key(&j, "targets");
+    json_begin_array(&j);
+    for (size_t k = 0; k < r->m; k++) {
+        const kcs_spec_target *t = &spec->targets[k];
+        const kcs_target_outcome *o = &r->target[k];
+        json_begin_object(&j);
+        json_kv_str(&j, "metric", t->name);
+        json_kv_str(&j, "unit", t->metric->unit);
+        json_kv_num(&j, "min", t->min);
+        json_kv_num(&j, "max", t->max);
+        json_kv_num(&j, "base", o->base_value);
+        json_kv_num(&j, "achieved", o->achieved);
+        json_kv_num(&j, "margin", o->margin);
+        json_kv_num(&j, "violation", o->violation);
+        json_kv_num(&j, "multiplier", o->multiplier);
+        json_key(&j, "met");
+        json_bool(&j, o->met);
+        json_kv_str(&j, "limited_by", o->limited_by);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_key(&j, "history");
+    json_begin_array(&j);
+    for (size_t k = 0; k < r->run.history_len; k++) {
+        json_begin_object(&j);
+        json_kv_num(&j, "objective", r->run.history[k].objective);
+        json_kv_num(&j, "infeasibility", r->run.history[k].infeasibility);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_end_object(&j);
+    json_finish(&j);
+}
+
+int cmd_optimise(int argc, char **argv)
+{
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    int progress = isatty(2);
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--progress") == 0) {
+            progress = 1;
+            continue;
+        }
+        int r = common_option_or_exit(argc, argv, &i, &c, "optimise", help);
+        if (r >= 0)
+            return r;
+    }
+    if (!c.file) {
+        cli_usage_error("optimise", "missing spec file");
+        return EXIT_USAGE;
+    }
+    if (c.format == FMT_CSV) {
+        cli_usage_error("optimise", "--format is text or json");
+        return EXIT_USAGE;
+    }
+    static kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_spec *spec = NULL;
+    int rc = kcs_spec_load_file(&spec, c.file, &diags);
+    for (size_t i = 0; i < diags.count; i++)
+        cli_print_error(&diags.items[i]);
+    if (rc != KCS_OK)
+        return cli_exit_for(rc);
+    static kcs_target_result res;
+    kcs_target_result_init(&res);
+    kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;
+    opt.progress = progress;
+    kcs_error e;
+    rc = kcs_target_optimise(&res, spec, &opt, &e);
+    int status = EXIT_OK;
+    if (res.run.x == NULL) {
+        fprintf(stderr, "kcsteer optimise: %s\n", res.message[0] ? res.message : e.message);
+        status = EXIT_COMPUTE;
+        goto out;
+    }
+    out_stream o;
+    if (out_open(&o, NULL)) {
+        status = EXIT_IO;
+        goto out;
+    }
+    if (c.format == FMT_JSON)
+        write_json(o.f, spec, &res);
+    else
+        write_text(o.f, spec, &res);
+    status = out_close(&o, 1);
+    if (rc != KCS_OK) {
+        status = EXIT_COMPUTE;
+        if (c.output)
+            fprintf(stderr, "kcsteer optimise: not every target is met: %s not written\n", c.output);
+    } else if (c.output && status == EXIT_OK) {
+        char header[4096];
+        size_t len = (size_t)snprintf(header, sizeof header,
+                                      "Optimised by kcsteer optimise %s\nbase design: %s\n"
+                                      "%s; changed:",
+                                      c.file, spec->design_path, res.message);
+        for (size_t i = 0; i < res.n && len < sizeof header; i++) {
+            const kcs_spec_param *p = &spec->free[i];
+            if (res.param[i].optimum == res.param[i].base)
+                continue;
+            char a[64], b[64];
+            show_param(a, sizeof a, p, res.param[i].base);
+            show_param(b, sizeof b, p, res.param[i].optimum);
+            len += (size_t)snprintf(header + len, sizeof header - len, "\n  %s: %s -> %s", p->path, a, b);
+        }
+        if (kcs_design_write_file(c.output, spec->base, res.optimum, header, &e) != KCS_OK) {
+            fprintf(stderr, "kcsteer optimise: %s\n", e.message);
+            status = EXIT_IO;
+        } else {
+            fprintf(stderr, "kcsteer optimise: optimised design written to %s\n", c.output);
+        }
+    }
+out:
+    kcs_target_result_dispose(&res);
+    kcs_spec_free(spec);
+    return status;
+}

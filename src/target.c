@@ -1,0 +1,402 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: target optimisation of a spec (include/kcsteer/target.h): the least-change or
+ * weighted-error program over the free parameters, solved with the Ipopt layer (optim.h),
+ * and the elastic program that measures each target's violation when they conflict.
+ * Metric values come from the metric registry (metrics.h) on a working copy of the base
+ * model; their derivatives are the optim layer's finite differences.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kcsteer/metrics.h>
+#include <kcsteer/target.h>
+
+#include "error_priv.h"
+
+typedef struct ctx {
+    const kcs_spec *spec;
+    kcs_vehicle *w;      ///< working model, the base with the free parameters applied
+    size_t n, m;         ///< free parameters, targets
+    int mode;            ///< MODE_*
+    double scale[KCS_SPEC_MAX_TARGETS];
+    kcs_error err;       ///< the first evaluation failure
+    int failed;
+} ctx;
+
+enum { MODE_LEAST_CHANGE, MODE_WEIGHTED, MODE_ELASTIC };
+
+/* The weight of a least-change term in the elastic objective: the violations come first. */
+#define ELASTIC_CHANGE_WEIGHT 1e-4
+
+static double width(const kcs_spec_param *p)
+{
+    return p->upper - p->lower;
+}
+
+/* The size against which a target's excess is measured. */
+static double target_scale(const kcs_spec_target *t)
+{
+    if (t->has_value)
+        return t->tolerance;
+    if (isfinite(t->min) && isfinite(t->max))
+        return 0.5 * (t->max - t->min);
+    double b = isfinite(t->min) ? t->min : t->max;
+    return fmax(0.05 * fabs(b), 1e-6);
+}
+
+static double excess(const kcs_spec_target *t, double g)
+{
+    if (g < t->min)
+        return t->min - g;
+    if (g > t->max)
+        return g - t->max;
+    return 0.0;
+}
+
+static int apply_and_eval(ctx *c, const double *x, double *g)
+{
+    for (size_t i = 0; i < c->n; i++)
+        kcs_vehicle_field_set(c->w, &c->spec->free[i].field, x[i]);
+    for (size_t j = 0; j < c->m; j++) {
+        const kcs_spec_target *t = &c->spec->targets[j];
+        kcs_error e;
+        int rc = kcs_metric_eval(&g[j], t->metric, c->w, &t->args, &e);
+        if (rc == KCS_OK && !isfinite(g[j]))
+            rc = kcs_error_set(&e, KCS_ENUMERIC, (kcs_srcloc){0},
+                               "%s does not exist at this design (not finite)", t->name);
+        if (rc) {
+            if (!c->failed) {
+                c->err = e;
+                c->failed = 1;
+            }
+            return rc;
+        }
+    }
+    return KCS_OK;
+}
+
+static double least_change(const ctx *c, const double *x)
+{
+    double f = 0.0;
+    for (size_t i = 0; i < c->n; i++) {
+        const kcs_spec_param *p = &c->spec->free[i];
+        double d = (x[i] - p->base) / width(p);
+        f += d * d;
+    }
+    return f;
+}
+
+static int cb_f(const double *x, double *obj, void *payload)
+{
+    ctx *c = payload;
+    if (c->mode == MODE_WEIGHTED) {
+        double g[KCS_SPEC_MAX_TARGETS];
+        int rc = apply_and_eval(c, x, g);
+        if (rc)
+            return rc;
+        double f = 0.0;
+        for (size_t j = 0; j < c->m; j++) {
+            double e = excess(&c->spec->targets[j], g[j]) / c->scale[j];
+            f += c->spec->targets[j].weight * e * e;
+        }
+        *obj = f;
+        return KCS_OK;
+    }
+    double f = least_change(c, x);
+    if (c->mode == MODE_ELASTIC) {
+        f *= ELASTIC_CHANGE_WEIGHT;
+        for (size_t k = 0; k < 2 * c->m; k++)
+            f += x[c->n + k];
+    }
+    *obj = f;
+    return KCS_OK;
+}
+
+static int cb_grad_f(const double *x, double *grad, void *payload)
+{
+    ctx *c = payload;
+    const double k = c->mode == MODE_ELASTIC ? ELASTIC_CHANGE_WEIGHT : 1.0;
+    for (size_t i = 0; i < c->n; i++) {
+        const kcs_spec_param *p = &c->spec->free[i];
+        double w = width(p);
+        grad[i] = k * 2.0 * (x[i] - p->base) / (w * w);
+    }
+    if (c->mode == MODE_ELASTIC)
+        for (size_t q = 0; q < 2 * c->m; q++)
+            grad[c->n + q] = 1.0;
+    return KCS_OK;
+}
+
+static int cb_g(const double *x, double *gx, void *payload)
+{
+    ctx *c = payload;
+    int rc = apply_and_eval(c, x, gx);
+    if (rc)
+        return rc;
+    if (c->mode == MODE_ELASTIC)
+        for (size_t j = 0; j < c->m; j++)
+            gx[j] += c->scale[j] * (x[c->n + c->m + j] - x[c->n + j]);
+    return KCS_OK;
+}
+
+void kcs_target_result_init(kcs_target_result *r)
+{
+    memset(r, 0, sizeof *r);
+    kcs_optim_result_init(&r->run);
+}
+
+void kcs_target_result_dispose(kcs_target_result *r)
+{
+    if (!r)
+        return;
+    kcs_optim_result_dispose(&r->run);
+    free(r->optimum);
+    r->optimum = NULL;
+}
+
+/* One Ipopt run in @p mode from @p x0 (n + slacks). */
+static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
+                    const kcs_target_options *o, kcs_error *err)
+{
+    const size_t n = c->n, m = c->m;
+    const size_t nv = mode == MODE_ELASTIC ? n + 2 * m : n;
+    double lo[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS], hi[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS];
+    double typ[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS];
+    double glo[KCS_SPEC_MAX_TARGETS], ghi[KCS_SPEC_MAX_TARGETS];
+    for (size_t i = 0; i < n; i++) {
+        const kcs_spec_param *p = &c->spec->free[i];
+        lo[i] = p->lower;
+        hi[i] = p->upper;
+        typ[i] = p->typical > 0.0 ? p->typical : fmax(fabs(p->base), width(p));
+    }
+    for (size_t k = n; k < nv; k++) {
+        lo[k] = 0.0;
+        hi[k] = HUGE_VAL;
+        typ[k] = 1.0;
+    }
+    for (size_t j = 0; j < m; j++) {
+        glo[j] = c->spec->targets[j].min;
+        ghi[j] = c->spec->targets[j].max;
+    }
+    c->mode = mode;
+    kcs_optim_nlp nlp = {0};
+    nlp.n = nv;
+    nlp.m = mode == MODE_WEIGHTED ? 0 : m;
+    nlp.x_lower = lo;
+    nlp.x_upper = hi;
+    nlp.x_start = x0;
+    nlp.x_typical = typ;
+    nlp.g_lower = glo;
+    nlp.g_upper = ghi;
+    nlp.cb.f = cb_f;
+    nlp.cb.g = mode == MODE_WEIGHTED ? NULL : cb_g;
+    nlp.cb.grad_f = mode == MODE_WEIGHTED ? NULL : cb_grad_f;
+    nlp.payload = c;
+    kcs_optim_options oo = KCS_OPTIM_OPTIONS_INIT;
+    oo.tol = o->tol;
+    oo.max_iter = o->max_iter;
+    oo.progress = o->progress;
+    kcs_optim_result_dispose(res);
+    kcs_optim_result_init(res);
+    return kcs_optim_nlp_run(res, &nlp, &oo, err);
+}
+
+/* Which bounds hold a violated target back: parameters on a bound whose move past the
+ * bound would reduce the violation (the sign of a finite-difference derivative). */
+static void limiting_bounds(kcs_target_result *out, ctx *c, const double *x, size_t j, double g)
+{
+    char *buf = out->target[j].limited_by;
+    size_t len = 0;
+    buf[0] = '\0';
+    const kcs_spec_target *t = &c->spec->targets[j];
+    double xx[KCS_SPEC_MAX_FREE];
+    memcpy(xx, x, c->n * sizeof *xx);
+    for (size_t i = 0; i < c->n; i++) {
+        const kcs_target_param *pr = &out->param[i];
+        if (!pr->at_lower && !pr->at_upper)
+            continue;
+        const kcs_spec_param *p = &c->spec->free[i];
+        double h = 1e-4 * width(p), gh[KCS_SPEC_MAX_TARGETS];
+        xx[i] = pr->at_upper ? x[i] - h : x[i] + h;
+        int rc = apply_and_eval(c, xx, gh);
+        xx[i] = x[i];
+        if (rc)
+            continue;
+        /* d = change of the metric when the parameter moves outward (past its bound). */
+        double d = pr->at_upper ? g - gh[j] : g - gh[j];
+        int helps = (g < t->min && d > 0.0) || (g > t->max && d < 0.0);
+        if (!helps)
+            continue;
+        double shown = (pr->at_upper ? p->upper : p->lower) / p->field.default_scale;
+        int wrote = snprintf(buf + len, sizeof out->target[j].limited_by - len, "%s%s at its %s bound (%g%s%s)",
+                             len ? ", " : "", p->path, pr->at_upper ? "upper" : "lower", shown,
+                             p->field.default_unit[0] ? " " : "", p->field.default_unit);
+        if (wrote < 0 || (size_t)wrote >= sizeof out->target[j].limited_by - len)
+            break;
+        len += (size_t)wrote;
+    }
+}
+
+static void fill_outcome(kcs_target_result *out, ctx *c, const double *x, const double *base_g)
+{
+    double g[KCS_SPEC_MAX_TARGETS];
+    for (size_t i = 0; i < c->n; i++) {
+        const kcs_spec_param *p = &c->spec->free[i];
+        kcs_target_param *r = &out->param[i];
+        r->base = p->base;
+        r->optimum = x[i];
+        double tol = 1e-6 * width(p);
+        r->at_lower = x[i] - p->lower <= tol;
+        r->at_upper = p->upper - x[i] <= tol;
+        r->mult_lower = out->run.mult_x_lower && i < out->run.n ? out->run.mult_x_lower[i] : 0.0;
+        r->mult_upper = out->run.mult_x_upper && i < out->run.n ? out->run.mult_x_upper[i] : 0.0;
+    }
+    if (apply_and_eval(c, x, g))
+        return;
+    for (size_t j = 0; j < c->m; j++) {
+        const kcs_spec_target *t = &c->spec->targets[j];
+        kcs_target_outcome *o = &out->target[j];
+        o->achieved = g[j];
+        o->base_value = base_g[j];
+        o->violation = excess(t, g[j]);
+        o->margin = o->violation > 0.0 ? -o->violation : fmin(g[j] - t->min, t->max - g[j]);
+        o->multiplier = out->run.mult_g && j < out->run.m ? out->run.mult_g[j] : 0.0;
+        /* Ipopt meets constraints to ~1e-8 of their scale; allow that, nothing more. */
+        o->met = o->violation <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
+        o->limited_by[0] = '\0';
+    }
+    for (size_t j = 0; j < c->m; j++) {
+        if (out->target[j].met)
+            continue;
+        limiting_bounds(out, c, x, j, out->target[j].achieved);
+        /* Nothing on a bound: the other targets it trades against hold it back. */
+        if (!out->target[j].limited_by[0]) {
+            size_t len = 0;
+            char *buf = out->target[j].limited_by;
+            for (size_t k = 0; k < c->m; k++) {
+                if (k == j || (out->target[k].met && out->target[k].margin > 1e-3 * c->scale[k]))
+                    continue;
+                int w = snprintf(buf + len, sizeof out->target[j].limited_by - len, "%s%s",
+                                 len ? ", " : "the conflicting target ", c->spec->targets[k].name);
+                if (w < 0 || (size_t)w >= sizeof out->target[j].limited_by - len)
+                    break;
+                len += (size_t)w;
+            }
+        }
+    }
+    for (size_t i = 0; i < c->n; i++)
+        kcs_vehicle_field_set(c->w, &c->spec->free[i].field, x[i]);
+}
+
+static int all_met(const kcs_target_result *r)
+{
+    for (size_t j = 0; j < r->m; j++)
+        if (!r->target[j].met)
+            return 0;
+    return 1;
+}
+
+int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
+                        const kcs_target_options *opts, kcs_error *err)
+{
+    const kcs_target_options defaults = KCS_TARGET_OPTIONS_INIT;
+    const kcs_target_options *o = opts ? opts : &defaults;
+    if (!spec || !spec->base || spec->n_free == 0 || spec->n_targets == 0)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "spec has no free parameter or target");
+    kcs_target_result_dispose(out);
+    kcs_target_result_init(out);
+    ctx c;
+    memset(&c, 0, sizeof c);
+    c.spec = spec;
+    c.n = spec->n_free;
+    c.m = spec->n_targets;
+    out->n = c.n;
+    out->m = c.m;
+    c.w = malloc(sizeof *c.w);
+    if (!c.w)
+        return kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    *c.w = *kcs_design_vehicle(spec->base);
+    for (size_t j = 0; j < c.m; j++)
+        c.scale[j] = target_scale(&spec->targets[j]);
+
+    double x0[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS], base_g[KCS_SPEC_MAX_TARGETS];
+    for (size_t i = 0; i < c.n; i++)
+        x0[i] = spec->free[i].base;
+    int rc = apply_and_eval(&c, x0, base_g);
+    if (rc) {
+        if (err)
+            *err = c.err;
+        free(c.w);
+        return rc;
+    }
+    const int mode = spec->objective == KCS_SPEC_WEIGHTED_ERRORS ? MODE_WEIGHTED : MODE_LEAST_CHANGE;
+    kcs_error e;
+    c.failed = 0;
+    rc = run_mode(&out->run, &c, mode, x0, o, &e);
+    int have_point = out->run.x != NULL;
+    if (have_point)
+        fill_outcome(out, &c, out->run.x, base_g);
+    if (mode == MODE_WEIGHTED) {
+        /* Soft targets: the best compromise is the answer; say whether all were met. */
+        out->status = rc;
+        if (rc == KCS_OK && !all_met(out)) {
+            snprintf(out->message, sizeof out->message,
+                     "best compromise of the weighted errors: not every target is met");
+            out->status = KCS_EINFEASIBLE;
+            kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0}, "%s", out->message);
+        } else if (rc == KCS_OK) {
+            snprintf(out->message, sizeof out->message, "every target met");
+        }
+    } else if (rc == KCS_OK && have_point && all_met(out)) {
+        snprintf(out->message, sizeof out->message, "every target met with the least change");
+        out->status = KCS_OK;
+    } else if (rc == KCS_OK || rc == KCS_EINFEASIBLE || rc == KCS_ENOCONVERGE) {
+        /* The targets cannot all be met (or Ipopt could not tell): measure by how much. */
+        for (size_t j = 0; j < c.m; j++) {
+            x0[c.n + j] = excess(&spec->targets[j], base_g[j]) / c.scale[j] *
+                          (base_g[j] > spec->targets[j].max ? 1.0 : 0.0);
+            x0[c.n + c.m + j] = excess(&spec->targets[j], base_g[j]) / c.scale[j] *
+                                (base_g[j] < spec->targets[j].min ? 1.0 : 0.0);
+        }
+        kcs_error e2;
+        c.failed = 0;
+        int rc2 = run_mode(&out->run, &c, MODE_ELASTIC, x0, o, &e2);
+        if (rc2 == KCS_OK && out->run.x) {
+            fill_outcome(out, &c, out->run.x, base_g);
+            out->elastic = 1;
+            if (all_met(out)) {
+                snprintf(out->message, sizeof out->message,
+                         "every target met (found through the elastic problem; the direct solve "
+                         "did not converge)");
+                out->status = KCS_OK;
+            } else {
+                snprintf(out->message, sizeof out->message,
+                         "the targets cannot all be met within the bounds: the smallest violations "
+                         "are shown");
+                out->status = KCS_EINFEASIBLE;
+                kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0}, "%s", out->message);
+            }
+        } else {
+            out->status = rc2 ? rc2 : rc;
+            snprintf(out->message, sizeof out->message, "no solution: %.200s",
+                     rc2 ? e2.message : e.message);
+            if (err)
+                *err = rc2 ? e2 : e;
+        }
+    } else {
+        out->status = rc;
+        snprintf(out->message, sizeof out->message, "optimisation failed: %.200s",
+                 c.failed ? c.err.message : e.message);
+        if (err)
+            *err = c.failed ? c.err : e;
+    }
+    if (out->run.x) {
+        out->optimum = c.w; /* holds the reported point (fill_outcome applied it) */
+        c.w = NULL;
+    }
+    free(c.w);
+    return out->status;
+}

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Bad-spec diagnostics suite (TAP).
+
+usage: spec_diagnostics.py KCSTEER SOURCE_ROOT
+
+For every tests/data/bad-spec/X.yaml, runs `KCSTEER check-spec tests/data/bad-spec/X.yaml` with
+cwd = SOURCE_ROOT and requires exit status 1 and stderr byte-for-byte equal to
+tests/data/bad-spec/X.err. Every .yaml needs a .err and every .err a .yaml.
+"""
+import difflib
+import os
+import shlex
+import subprocess
+import sys
+
+BAD = os.path.join("tests", "data", "bad-spec")
+
+
+def kcs_command(exe, *args):
+    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
+
+
+def main():
+    if len(sys.argv) != 3:
+        print("usage: spec_diagnostics.py KCSTEER SOURCE_ROOT", file=sys.stderr)
+        print("1..0 # SKIP bad arguments")
+        return 0
+    exe = os.path.abspath(sys.argv[1])
+    root = sys.argv[2]
+    bad_dir = os.path.join(root, BAD)
+    names = sorted(os.listdir(bad_dir)) if os.path.isdir(bad_dir) else []
+    stems_yaml = {n[:-5] for n in names if n.endswith(".yaml")}
+    stems_err = {n[:-4] for n in names if n.endswith(".err")}
+
+    results = []  # (ok, name, diag lines)
+    for stem in sorted(stems_yaml | stems_err):
+        rel = os.path.join(BAD, stem + ".yaml")
+        if stem not in stems_err:
+            results.append((False, rel, ["missing expected-output file %s.err" % stem]))
+            continue
+        if stem not in stems_yaml:
+            results.append((False, rel, ["%s.err has no %s.yaml" % (stem, stem)]))
+            continue
+        with open(os.path.join(bad_dir, stem + ".err"), "rb") as f:
+            want = f.read()
+        diag = []
+        try:
+            r = subprocess.run(kcs_command(exe, "check-spec", rel), cwd=root, stdin=subprocess.DEVNULL,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=30)
+        except subprocess.TimeoutExpired:
+            results.append((False, rel, ["timed out after 30 s"]))
+            continue
+        got = r.stderr
+        if r.returncode != 1:
+            if r.returncode < 0:
+                diag.append("killed by signal %d (expected exit status 1)" % -r.returncode)
+            else:
+                diag.append("exit status %d (expected 1)" % r.returncode)
+        if got != want:
+            diag.append("stderr differs from %s.err:" % stem)
+            w = want.decode("utf-8", "backslashreplace").splitlines()
+            g = got.decode("utf-8", "backslashreplace").splitlines()
+            diag.extend(difflib.unified_diff(w, g, "expected", "actual", lineterm=""))
+            if w == g:
+                diag.append("(differs only in the final newline or line endings)")
+        results.append((not diag, rel, diag))
+
+    print("1..%d" % len(results))
+    for i, (ok, name, diag) in enumerate(results, 1):
+        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
+        for line in diag:
+            print("# " + line)
+    sys.stdout.flush()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,3 @@
+# neither free nor targets
+name: bad spec
+design: ../../../designs/sedan.yaml

@@ -1,0 +1,8 @@
+# weight <= 0
+name: bad spec
+design: ../../../designs/sedan.yaml
+objective: weighted_errors
+free:
+  front.roll_steer: {min: 0 %, max: 8 %}
+targets:
+  - {metric: K_deg_per_g, value: 3.0, tolerance: 0.1, weight: 0}

@@ -1,0 +1,6 @@
+# an empty target list
+name: bad spec
+design: ../../../designs/sedan.yaml
+free:
+  front.roll_steer: {min: 0 %, max: 8 %}
+targets: []

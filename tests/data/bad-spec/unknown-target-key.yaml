@@ -1,0 +1,7 @@
+# unknown key in a target
+name: bad spec
+design: ../../../designs/sedan.yaml
+free:
+  front.roll_steer: {min: 0 %, max: 8 %}
+targets:
+  - {metric: K_deg_per_g, value: 3.0, tolerence: 0.1}

@@ -1,0 +1,481 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Unit tests of field addressing and the metric registry (src/metrics.c).
+ *
+ * Field scales are worked out here from the unit definitions (1 deg = pi/180 rad,
+ * 1 g = 9.80665 m/s^2, 1 rev = 2 pi rad). Budget and 2-DOF metrics of seed 000's Buick
+ * are computed by hand from the closed forms of PHYSICS.md 3 (a seed-style design:
+ * axle stiffnesses only, so Df = m_f/Cf, Dr = m_r/Cr exactly); the on-centre metrics
+ * and the metrics of a K&C design are compared with the module APIs called directly,
+ * converted to the names' units here. The last case checks the budget row
+ * roll_steer = eps Kp through a finite difference of K.
+ */
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#include <kcsteer/kcsteer.h>
+
+#include "kcstest.h"
+
+#define G 9.80665
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+
+/* Seed 000, 1949 Buick: the 2-DOF parameters only. */
+static kcs_vehicle buick(void)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 2045.0;
+    v.yaw_inertia_kgm2 = 5428.0;
+    v.a_m = 1.488;
+    v.b_m = 1.712;
+    v.roll.gradient_rad_per_mps2 = 0.0;
+    v.roll.stiffness_distribution_front = 0.5;
+    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.front.axle_cornering_stiffness_n_per_rad = 77850.0;
+    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.rear.axle_cornering_stiffness_n_per_rad = 76510.0;
+    return v;
+}
+
+/* test_budget.c's sedan: load-sensitive tyres, K&C gradients, assisted steering. */
+static kcs_vehicle sedan(void)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 1587.3;
+    v.yaw_inertia_kgm2 = 2611.9;
+    v.a_m = 1.0731;
+    v.b_m = 1.6842;
+    v.cg_height_m = 0.5437;
+    v.roll.gradient_rad_per_mps2 = -1.0;
+    v.roll.stiffness_distribution_front = -1.0;
+    kcs_axle *f = &v.front, *r = &v.rear;
+    f->track_m = 1.5619;
+    f->roll_centre_height_m = 0.0713;
+    f->roll_stiffness_nm_per_rad = 1323.7 / DEG;
+    f->stiffness_model = KCS_STIFFNESS_COEFF;
+    f->cornering_c1_per_rad = 0.2713 / DEG;
+    f->cornering_c2_per_rad_n = -1.137e-5 / DEG;
+    f->camber_model = KCS_CAMBER_COEFF;
+    f->camber_coefficient_per_rad = 0.0117 / DEG;
+    f->pneumatic_trail_m = 0.0271;
+    f->roll_steer = 0.0417;
+    f->roll_camber = 0.8312;
+    f->lateral_force_steer_rad_per_n = 0.0337 * DEG / 1000.0;
+    f->aligning_torque_steer_rad_per_nm = 0.2683 * DEG / 100.0;
+    r->track_m = 1.5583;
+    r->roll_centre_height_m = 0.1137;
+    r->roll_stiffness_nm_per_rad = 781.3 / DEG;
+    r->stiffness_model = KCS_STIFFNESS_COEFF;
+    r->cornering_c1_per_rad = 0.2789 / DEG;
+    r->cornering_c2_per_rad_n = -1.213e-5 / DEG;
+    r->camber_model = KCS_CAMBER_TYRE;
+    r->camber_stiffness_n_per_rad = 43.7 / DEG;
+    r->pneumatic_trail_m = 0.0243;
+    r->roll_steer = -0.0483;
+    r->roll_camber = 0.6117;
+    r->lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0;
+    kcs_steering *s = &v.steering;
+    s->ratio = 15.37;
+    s->caster_trail_m = 0.0213;
+    s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
+    s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
+    s->rack_piston_area_m2 = 797e-6;
+    s->column_friction_nm = 0.31;
+    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
+    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
+    s->valve_curve.n = 7;
+    for (int i = 0; i < 7; i++) {
+        s->valve_curve.x[i] = t[i];
+        s->valve_curve.y[i] = p[i] * 1e6;
+    }
+    kcs_curve_prepare(&s->valve_curve);
+    return v;
+}
+
+static double metric(const kcs_vehicle *v, const char *name, double ay_mps2, double speed_mps)
+{
+    const kcs_metric *m;
+    kcs_error e;
+    double x = (double)NAN;
+    CHECK_OK(kcs_metric_lookup(&m, name, &e), &e);
+    if (!m)
+        return x;
+    kcs_metric_args a = {ay_mps2, speed_mps};
+    CHECK_OK(kcs_metric_eval(&x, m, v, &a, &e), &e);
+    return x;
+}
+
+static void test_field_lookup_good(void)
+{
+    static const struct {
+        const char *path;
+        size_t offset;
+        const char *si, *unit;
+        double scale, lo, hi;
+    } t[] = {
+        {"front.roll_steer", offsetof(kcs_vehicle, front.roll_steer), "rad/rad", "", 1.0, -1.0, 1.0},
+        {"steering.stiffness", offsetof(kcs_vehicle, steering.stiffness_nm_per_rad), "N*m/rad",
+         "N*m/deg", 180.0 / PI, 0.0, HUGE_VAL},
+        {"rear.lateral_force_steer", offsetof(kcs_vehicle, rear.lateral_force_steer_rad_per_n),
+         "rad/N", "deg/kN", DEG / 1000.0, -HUGE_VAL, HUGE_VAL},
+        {"front.aligning_torque_steer",
+         offsetof(kcs_vehicle, front.aligning_torque_steer_rad_per_nm), "rad/(N*m)", "deg/100Nm",
+         DEG / 100.0, -HUGE_VAL, HUGE_VAL},
+        {"roll.gradient", offsetof(kcs_vehicle, roll.gradient_rad_per_mps2), "rad/(m/s^2)",
+         "deg/g", DEG / G, 0.0, HUGE_VAL},
+        {"front.tyre.cornering_stiffness", offsetof(kcs_vehicle, front.tyre_cornering_stiffness_n_per_rad),
+         "N/rad", "N/rad", 1.0, 0.0, HUGE_VAL},
+        {"rear.tyre.cornering_stiffness.c2", offsetof(kcs_vehicle, rear.cornering_c2_per_rad_n),
+         "1/(rad*N)", "1/(deg*N)", 180.0 / PI, -HUGE_VAL, 0.0},
+        {"rear.tyre.camber_stiffness", offsetof(kcs_vehicle, rear.camber_stiffness_n_per_rad),
+         "N/rad", "N/rad", 1.0, 0.0, HUGE_VAL},
+        {"steering.rack_c_factor", offsetof(kcs_vehicle, steering.rack_gain_m_per_rad), "m/rad",
+         "mm/rev", 0.001 / (2.0 * PI), 0.0, HUGE_VAL},
+        {"front.anti_roll_bar.shear_modulus",
+         offsetof(kcs_vehicle, front.anti_roll_bar.shear_modulus_pa), "Pa", "GPa", 1e9, 0.0,
+         HUGE_VAL},
+        {"vehicle.cg_to_front_axle", offsetof(kcs_vehicle, a_m), "m", "m", 1.0, 0.0, HUGE_VAL},
+    };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        kcs_field_ref f;
+        kcs_error e;
+        CHECK_OK(kcs_vehicle_field_lookup(&f, t[i].path, &e), &e);
+        CHECK_STR(f.path, t[i].path);
+        CHECK(f.offset == t[i].offset);
+        CHECK_STR(f.si_unit, t[i].si);
+        CHECK_STR(f.default_unit, t[i].unit);
+        CHECK_REL(f.default_scale, t[i].scale, 1e-14);
+        CHECK(f.lo == t[i].lo);
+        CHECK(f.hi == t[i].hi);
+    }
+    kcs_field_ref f;
+    CHECK_OK(kcs_vehicle_field_lookup(&f, "steering.ratio", NULL), NULL);
+    CHECK(f.lo_open == 1 && f.hi_open == 0);
+    CHECK_STR(f.range, "> 0");
+}
+
+static void test_field_lookup_bad(void)
+{
+    static const char *const t[][2] = {
+        {"steering.valve_curve", "steering.valve_curve names a table, not a number"},
+        {"front.roll_steer.roll", "front.roll_steer.roll names a list, not a number"},
+        {"front", "front names a mapping, not a number"},
+        {"steering.valve_curves", "steering.valve_curves names a list of tables, not a number"},
+        {"steering.valve_curves.speed",
+         "steering.valve_curves.speed is one value per valve curve, not a number"},
+        {"steering.kc_includes_steering_compliance",
+         "steering.kc_includes_steering_compliance names a boolean, not a number"},
+        {"description", "description names text, not a number"},
+        {"vehicle.wheelbase", "vehicle.wheelbase is a + b, not stored: address "
+                              "vehicle.cg_to_front_axle or vehicle.cg_to_rear_axle"},
+        {"front.rol_steer", "unknown design field 'front.rol_steer'; did you mean 'front.roll_steer'?"},
+        {"steering.stifness",
+         "unknown design field 'steering.stifness'; did you mean 'steering.stiffness'?"},
+        {"roll_steer", "unknown design field 'roll_steer'; did you mean 'front.roll_steer'?"},
+        {"xyzzy", "unknown design field 'xyzzy' (`kcsteer schema` lists them)"},
+    };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        kcs_field_ref f = {0};
+        kcs_error e;
+        CHECK_STATUS(kcs_vehicle_field_lookup(&f, t[i][0], &e), KCS_EINVAL, NULL);
+        CHECK_STR(e.message, t[i][1]);
+        CHECK(f.path == NULL);
+    }
+}
+
+/* Each field stores exactly its own member, in SI. */
+static void test_field_round_trip(void)
+{
+    kcs_vehicle v = sedan();
+    struct {
+        const char *path;
+        double *member;
+    } t[] = {
+        {"vehicle.mass", &v.mass_kg},
+        {"vehicle.yaw_inertia", &v.yaw_inertia_kgm2},
+        {"vehicle.cg_height", &v.cg_height_m},
+        {"front.roll_steer", &v.front.roll_steer},
+        {"rear.roll_camber", &v.rear.roll_camber},
+        {"front.lateral_force_camber", &v.front.lateral_force_camber_rad_per_n},
+        {"rear.aligning_torque_camber", &v.rear.aligning_torque_camber_rad_per_nm},
+        {"front.tyre.cornering_stiffness.c1", &v.front.cornering_c1_per_rad},
+        {"front.tyre.pneumatic_trail", &v.front.pneumatic_trail_m},
+        {"rear.roll_stiffness", &v.rear.roll_stiffness_nm_per_rad},
+        {"front.anti_roll_bar.diameter", &v.front.anti_roll_bar.diameter_m},
+        {"rear.tyre.magic_formula.peak_friction", &v.rear.magic_formula.peak_friction},
+        {"roll.stiffness_distribution_front", &v.roll.stiffness_distribution_front},
+        {"steering.torsion_bar_stiffness", &v.steering.torsion_bar_stiffness_nm_per_rad},
+        {"steering.kingpin_offset", &v.steering.kingpin_offset_m},
+        {"steering.rack_friction", &v.steering.rack_friction_n},
+        {"steering.lock", &v.steering.lock_rad},
+    };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        kcs_field_ref f;
+        kcs_error e;
+        CHECK_OK(kcs_vehicle_field_lookup(&f, t[i].path, &e), &e);
+        kcs_vehicle before = v;
+        double x = 0.0137 * (double)(i + 1);
+        kcs_vehicle_field_set(&v, &f, x);
+        CHECK(*t[i].member == x);
+        CHECK(kcs_vehicle_field_get(&v, &f) == x);
+        *t[i].member = *(const double *)((const char *)&before + f.offset);
+        CHECK(memcmp(&v, &before, sizeof v) == 0); /* nothing else moved */
+    }
+    /* a and b are independent: setting a keeps b, so the wheelbase changes. */
+    kcs_field_ref fa;
+    CHECK_OK(kcs_vehicle_field_lookup(&fa, "vehicle.cg_to_front_axle", NULL), NULL);
+    kcs_vehicle_field_set(&v, &fa, 1.2);
+    CHECK(v.a_m == 1.2 && v.b_m == 1.6842);
+    CHECK_REL(kcs_vehicle_wheelbase(&v), 2.8842, 1e-15);
+}
+
+static void test_metric_listing(void)
+{
+    size_t n = kcs_metric_count();
+    CHECK(n >= 19);
+    CHECK(kcs_metric_at(n) == NULL);
+    for (size_t i = 0; i < n; i++) {
+        const kcs_metric *m = kcs_metric_at(i), *found;
+        CHECK(m && m->name[0] && m->description[0] && m->args != 0);
+        CHECK_OK(kcs_metric_lookup(&found, m->name, NULL), NULL);
+        CHECK(found == m);
+        for (size_t j = 0; j < i; j++)
+            CHECK(strcmp(kcs_metric_at(j)->name, m->name) != 0);
+    }
+    const kcs_metric *m;
+    CHECK_OK(kcs_metric_lookup(&m, "K_deg_per_g", NULL), NULL);
+    CHECK_STR(m->unit, "deg/g");
+    CHECK(m->args == (KCS_METRIC_ARG_AY | KCS_METRIC_ARG_SPEED));
+    CHECK_OK(kcs_metric_lookup(&m, "torque_at_0_1g_Nm", NULL), NULL);
+    CHECK(m->args == KCS_METRIC_ARG_SPEED);
+}
+
+static void test_metric_unknown(void)
+{
+    static const char *const t[][2] = {
+        {"K_deg_per", "unknown metric 'K_deg_per'; did you mean 'K_deg_per_g'?"},
+        {"yaw_damping_ratoi", "unknown metric 'yaw_damping_ratoi'; did you mean 'yaw_damping_ratio'?"},
+        {"critical_speed", "unknown metric 'critical_speed'; did you mean 'critical_speed_mps'?"},
+        {"understeer", "unknown metric 'understeer'"},
+    };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        const kcs_metric *m = kcs_metric_at(0);
+        kcs_error e;
+        CHECK_STATUS(kcs_metric_lookup(&m, t[i][0], &e), KCS_EINVAL, NULL);
+        CHECK_STR(e.message, t[i][1]);
+        CHECK(m == NULL);
+    }
+    /* A metric not from the table, and bad arguments. */
+    kcs_vehicle v = buick();
+    kcs_metric fake = *kcs_metric_at(0);
+    double x;
+    kcs_error e;
+    CHECK_STATUS(kcs_metric_eval(&x, &fake, &v, NULL, &e), KCS_EINVAL, NULL);
+    const kcs_metric *m;
+    CHECK_OK(kcs_metric_lookup(&m, "K_deg_per_g", NULL), NULL);
+    kcs_metric_args a = {-1.0, 0.0};
+    CHECK_STATUS(kcs_metric_eval(&x, m, &v, &a, &e), KCS_EINVAL, NULL);
+    CHECK_STR(e.message, "K_deg_per_g: the reference ay must be >= 0 and finite");
+    a = (kcs_metric_args){0.0, (double)NAN};
+    CHECK_STATUS(kcs_metric_eval(&x, m, &v, &a, &e), KCS_EINVAL, NULL);
+    /* Steering-wheel metrics need a ratio. */
+    CHECK_OK(kcs_metric_lookup(&m, "yaw_rate_gain_deg_per_s_per_deg_swa", NULL), NULL);
+    CHECK_STATUS(kcs_metric_eval(&x, m, &v, NULL, &e), KCS_EINVAL, NULL);
+    CHECK_STR(e.message, "yaw_rate_gain_deg_per_s_per_deg_swa needs steering.ratio");
+    /* The on-centre errors are passed through. */
+    CHECK_OK(kcs_metric_lookup(&m, "torque_at_0_1g_Nm", NULL), NULL);
+    CHECK_STATUS(kcs_metric_eval(&x, m, &v, NULL, &e), KCS_EINVAL, NULL);
+}
+
+/* Seed 000's Buick by hand: K = m (b Cr - a Cf)/(L Cf Cr) and the 2-DOF closed forms. */
+static void test_buick_by_hand(void)
+{
+    kcs_vehicle v = buick();
+    const double m = 2045.0, iz = 5428.0, a = 1.488, b = 1.712, L = a + b;
+    const double cf = 77850.0, cr = 76510.0;
+    const double k = m * (b * cr - a * cf) / (L * cf * cr); /* rad/(m/s^2) */
+    const double k_deg_g = k / DEG * G;
+    CHECK_REL(metric(&v, "K_deg_per_g", 0.0, 0.0), k_deg_g, 1e-12);
+    CHECK_PRINTED(metric(&v, "K_deg_per_g", 0.0, 0.0), 0.91, 0.01, 0.0); /* seed 000 */
+    CHECK_REL(metric(&v, "Df_deg_per_g", 0.0, 0.0), m * b / L / cf / DEG * G, 1e-12);
+    CHECK_REL(metric(&v, "Dr_deg_per_g", 0.0, 0.0), m * a / L / cr / DEG * G, 1e-12);
+    CHECK_REL(metric(&v, "characteristic_speed_mps", 0.0, 0.0), sqrt(L / k), 1e-12);
+    CHECK(isnan(metric(&v, "critical_speed_mps", 0.0, 0.0))); /* understeer: none */
+    CHECK_REL(metric(&v, "stability_margin_Nm_per_rad", 0.0, 0.0), b * cr - a * cf, 1e-12);
+    /* seed 000 prints 15.15 kN*m/rad for b Cr - a Cf = 15.144: rounded up, not to nearest */
+    CHECK_ABS(metric(&v, "stability_margin_Nm_per_rad", 0.0, 0.0) / 1000.0, 15.15, 0.01);
+    CHECK_REL(metric(&v, "static_margin", 0.0, 0.0), (b * cr - a * cf) / (L * (cf + cr)), 1e-12);
+    CHECK_REL(metric(&v, "neutral_steer_point_m", 0.0, 0.0), L * cr / (cf + cr), 1e-12);
+    CHECK(metric(&v, "roll_gradient_deg_per_g", 0.0, 0.0) == 0.0);
+
+    /* s^2 + c1 s + c0 = 0 at U; the default speed is 100 km/h. */
+    const double speeds[] = {100.0 / 3.6, 17.3, 41.9};
+    const double arg[] = {0.0, 17.3, 41.9};
+    for (size_t i = 0; i < 3; i++) {
+        double U = speeds[i];
+        double c1 = (cf + cr) / (m * U) + (a * a * cf + b * b * cr) / (iz * U);
+        double c0 = cf * cr * L * L / (m * iz * U * U) + (b * cr - a * cf) / iz;
+        double wn = sqrt(c0), zeta = c1 / (2.0 * wn);
+        CHECK_REL(metric(&v, "yaw_natural_frequency_hz", 0.0, arg[i]), wn / (2.0 * PI), 1e-12);
+        CHECK_REL(metric(&v, "yaw_damping_ratio", 0.0, arg[i]), zeta, 1e-12);
+        double fd = zeta < 1.0 ? wn * sqrt(1.0 - zeta * zeta) / (2.0 * PI) : 0.0;
+        CHECK_ABS(metric(&v, "yaw_damped_frequency_hz", 0.0, arg[i]), fd, 1e-12);
+        double den = L + k * U * U;
+        CHECK_REL(metric(&v, "yaw_rate_gain_per_s", 0.0, arg[i]), U / den, 1e-12);
+        CHECK_REL(metric(&v, "lateral_acceleration_gain_mps2_per_rad", 0.0, arg[i]), U * U / den,
+                  1e-12);
+        CHECK_REL(metric(&v, "curvature_gain_per_m_rad", 0.0, arg[i]), 1.0 / den, 1e-12);
+        CHECK_REL(metric(&v, "sideslip_gain", 0.0, arg[i]),
+                  (b - m * a * U * U / (L * cr)) / den, 1e-12);
+        /* Per steering-wheel angle with a ratio of 18.5: (deg/s)/deg and g per 100 deg. */
+        kcs_vehicle w = v;
+        w.steering.ratio = 18.5;
+        CHECK_REL(metric(&w, "yaw_rate_gain_deg_per_s_per_deg_swa", 0.0, arg[i]),
+                  U / den / 18.5, 1e-12);
+        CHECK_REL(metric(&w, "steering_sensitivity_g_per_100deg_swa", 0.0, arg[i]),
+                  U * U / den / 18.5 / G * DEG * 100.0, 1e-12);
+    }
+}
+
+/* The Buick mirrored front to rear oversteers: a critical speed, no characteristic speed,
+ * and no natural frequency above the critical speed. */
+static void test_oversteer(void)
+{
+    kcs_vehicle v = buick();
+    v.a_m = 1.712;
+    v.b_m = 1.488;
+    const double m = 2045.0, a = 1.712, b = 1.488, L = a + b, cf = 77850.0, cr = 76510.0;
+    const double k = m * (b * cr - a * cf) / (L * cf * cr);
+    CHECK(k < 0.0);
+    double vcrit = sqrt(-L / k);
+    CHECK_REL(metric(&v, "critical_speed_mps", 0.0, 0.0), vcrit, 1e-12);
+    CHECK(isnan(metric(&v, "characteristic_speed_mps", 0.0, 0.0)));
+    CHECK(metric(&v, "yaw_natural_frequency_hz", 0.0, 0.95 * vcrit) > 0.0);
+    CHECK(isnan(metric(&v, "yaw_natural_frequency_hz", 0.0, 1.05 * vcrit)));
+    CHECK(isnan(metric(&v, "yaw_damping_ratio", 0.0, 1.05 * vcrit)));
+}
+
+/* A K&C design: every budget and 2-DOF metric equals the module's own numbers. */
+static void test_sedan_budget_and_modes(void)
+{
+    kcs_vehicle v = sedan();
+    const double ays[] = {0.0, 0.3 * G};
+    for (size_t i = 0; i < 2; i++) {
+        kcs_budget bud;
+        kcs_error e;
+        CHECK_OK(kcs_budget_compute_at(&bud, &v, ays[i], 100.0 / 3.6, &e), &e);
+        CHECK_REL(metric(&v, "K_deg_per_g", ays[i], 0.0), bud.k_rad_per_mps2 / DEG * G, 1e-14);
+        CHECK_REL(metric(&v, "Df_deg_per_g", ays[i], 0.0), bud.df_rad_per_mps2 / DEG * G, 1e-14);
+        CHECK_REL(metric(&v, "Dr_deg_per_g", ays[i], 0.0), bud.dr_rad_per_mps2 / DEG * G, 1e-14);
+        CHECK_REL(metric(&v, "roll_gradient_deg_per_g", ays[i], 0.0),
+                  bud.roll_gradient_rad_per_mps2 / DEG * G, 1e-14);
+        CHECK_REL(metric(&v, "stability_margin_Nm_per_rad", ays[i], 0.0),
+                  bud.stability_margin_nm_per_rad, 1e-14);
+        kcs_bicycle bike;
+        kcs_budget_bicycle(&bike, &v, &bud);
+        kcs_modes md;
+        kcs_bicycle_modes(&md, &bike, 100.0 / 3.6);
+        CHECK_REL(metric(&v, "yaw_damping_ratio", ays[i], 0.0), md.damping_ratio, 1e-14);
+        CHECK_REL(metric(&v, "yaw_natural_frequency_hz", ays[i], 0.0), md.natural_frequency_hz,
+                  1e-14);
+        kcs_gains g;
+        kcs_bicycle_gains(&g, &bike, 100.0 / 3.6);
+        CHECK_REL(metric(&v, "yaw_rate_gain_deg_per_s_per_deg_swa", ays[i], 0.0),
+                  g.yaw_rate_gain_per_s / 15.37, 1e-14);
+    }
+}
+
+/* On-centre metrics are kcs_oncentre_quasi_static()'s, in the names' units. */
+static void test_sedan_oncentre(void)
+{
+    kcs_vehicle v = sedan();
+    const double speeds[] = {100.0 / 3.6, 23.7};
+    for (size_t i = 0; i < 2; i++) {
+        kcs_oncentre_opts o = {.speed_mps = speeds[i]};
+        kcs_oncentre_metrics q;
+        kcs_error e;
+        CHECK_OK(kcs_oncentre_quasi_static(&q, &v, i ? &o : NULL, &e), &e);
+        double arg = i ? speeds[i] : 0.0;
+        const double sens = 100.0 * DEG / G; /* (m/s^2)/rad -> g per 100 deg */
+        CHECK_REL(metric(&v, "steering_sensitivity_0g_g_per_100deg", 0.0, arg),
+                  q.sensitivity_0g_mps2_per_rad * sens, 1e-14);
+        CHECK_REL(metric(&v, "steering_sensitivity_0_1g_g_per_100deg", 0.0, arg),
+                  q.sensitivity_01g_mps2_per_rad * sens, 1e-14);
+        CHECK_REL(metric(&v, "minimum_steering_sensitivity_g_per_100deg", 0.0, arg),
+                  q.min_sensitivity_mps2_per_rad * sens, 1e-14);
+        CHECK_REL(metric(&v, "torque_gradient_0g_Nm_per_g", 0.0, arg),
+                  q.torque_gradient_0g_nm_per_mps2 * G, 1e-14);
+        CHECK_REL(metric(&v, "torque_gradient_0_1g_Nm_per_g", 0.0, arg),
+                  q.torque_gradient_01g_nm_per_mps2 * G, 1e-14);
+        CHECK_REL(metric(&v, "torque_at_0_1g_Nm", 0.0, arg), q.torque_01g_nm, 1e-14);
+        CHECK_REL(metric(&v, "steering_stiffness_Nm_per_deg", 0.0, arg),
+                  q.steering_stiffness_nm_per_rad * DEG, 1e-14);
+        CHECK_REL(metric(&v, "yaw_rate_gain_deg_per_s_per_deg", 0.0, arg), q.yaw_gain_per_s,
+                  1e-14);
+        CHECK_REL(metric(&v, "torque_at_0g_Nm", 0.0, arg), q.torque_at_0g_nm, 1e-14);
+        CHECK_REL(metric(&v, "lateral_acceleration_deadband_g", 0.0, arg),
+                  q.ay_deadband_mps2 / G, 1e-14);
+        CHECK_REL(metric(&v, "torque_deadband_deg", 0.0, arg), q.torque_deadband_rad / DEG,
+                  1e-14);
+        CHECK_REL(metric(&v, "steering_hysteresis_deg", 0.0, arg), q.hysteresis_rad / DEG, 1e-14);
+        CHECK(q.torque_01g_nm > 0.0 && q.torque_at_0g_nm > 0.0); /* the values are live */
+    }
+    /* A linear design by hand: the Buick with a ratio of 18.5 has the 2-DOF sensitivity
+     * ay/SWA = U^2/((L + K U^2) N) at every ay, with K = m (b Cr - a Cf)/(L Cf Cr). */
+    kcs_vehicle w = buick();
+    w.steering.ratio = 18.5;
+    const double m = 2045.0, a = 1.488, b = 1.712, L = a + b, cf = 77850.0, cr = 76510.0;
+    const double k = m * (b * cr - a * cf) / (L * cf * cr), U = 100.0 / 3.6;
+    const double want = U * U / ((L + k * U * U) * 18.5) / G * DEG * 100.0;
+    CHECK_REL(metric(&w, "steering_sensitivity_0g_g_per_100deg", 0.0, 0.0), want, 1e-9);
+    CHECK_REL(metric(&w, "steering_sensitivity_0_1g_g_per_100deg", 0.0, 0.0), want, 1e-9);
+    CHECK_REL(metric(&w, "yaw_rate_gain_deg_per_s_per_deg", 0.0, 0.0), U / ((L + k * U * U) * 18.5),
+              1e-9);
+}
+
+/* Budget row roll_steer = eps_f Kp (front) and eps_r Kp (rear), K = Df - Dr: so
+ * dK/d(eps_f) = Kp and dK/d(eps_r) = -Kp. With K in deg/g and eps in rad/rad, Kp comes
+ * out in deg/g: the roll gradient metric. Kp itself does not depend on eps. */
+static void test_roll_steer_derivative(void)
+{
+    static const char *const paths[] = {"front.roll_steer", "rear.roll_steer"};
+    const double ays[] = {0.0, 0.3 * G};
+    for (size_t i = 0; i < 2; i++) {
+        kcs_field_ref f;
+        kcs_error e;
+        CHECK_OK(kcs_vehicle_field_lookup(&f, paths[i], &e), &e);
+        for (size_t j = 0; j < 2; j++) {
+            kcs_vehicle v = sedan();
+            double eps = kcs_vehicle_field_get(&v, &f), h = 1e-3;
+            kcs_vehicle_field_set(&v, &f, eps + h);
+            double kp = metric(&v, "K_deg_per_g", ays[j], 0.0);
+            kcs_vehicle_field_set(&v, &f, eps - h);
+            double km = metric(&v, "K_deg_per_g", ays[j], 0.0);
+            double roll = metric(&v, "roll_gradient_deg_per_g", ays[j], 0.0);
+            CHECK(roll > 1.0);
+            CHECK_REL((kp - km) / (2.0 * h), i == 0 ? roll : -roll, 1e-7);
+        }
+    }
+}
+
+int main(void)
+{
+    static const kcst_case cases[] = {
+        {"field lookup: scalar keys, units, scales, ranges", test_field_lookup_good},
+        {"field lookup: non-numeric and unknown paths (exact messages)", test_field_lookup_bad},
+        {"field get/set: SI round trip, one member each; a keeps b", test_field_round_trip},
+        {"metric table: listing and lookup", test_metric_listing},
+        {"metric lookup: did-you-mean; eval argument errors", test_metric_unknown},
+        {"seed 000 Buick: budget and 2-DOF metrics by hand", test_buick_by_hand},
+        {"oversteer: critical speed, NaN where a metric does not exist", test_oversteer},
+        {"K&C sedan: budget and 2-DOF metrics equal the modules'", test_sedan_budget_and_modes},
+        {"K&C sedan: on-centre metrics equal kcs_oncentre_quasi_static's", test_sedan_oncentre},
+        {"dK/d roll_steer = +-roll gradient (finite difference)", test_roll_steer_derivative},
+        {NULL, NULL},
+    };
+    return kcst_run(cases);
+}

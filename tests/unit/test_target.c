@@ -1,0 +1,181 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Tests of target optimisation (src/target.c): a one-parameter spec whose optimum follows
+ * in closed form, bounds respected, a bound that holds a target back, conflicting targets
+ * diagnosed, never a success for an infeasible spec.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include <kcsteer/kcsteer.h>
+
+#include "kcstest.h"
+
+static char spec_name[1024];
+
+static kcs_spec *parse(const char *yaml)
+{
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    snprintf(spec_name, sizeof spec_name, "%s/specs/inline.yaml", root ? root : "..");
+    static kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_spec *s = NULL;
+    int rc = kcs_spec_parse(&s, yaml, strlen(yaml), spec_name, &dl);
+    CHECK_OK(rc, dl.count ? &dl.items[0] : NULL);
+    return rc == KCS_OK ? s : NULL;
+}
+
+static double metric(const kcs_vehicle *v, const char *name)
+{
+    const kcs_metric *m;
+    double x = (double)NAN;
+    kcs_error e;
+    CHECK_OK(kcs_metric_lookup(&m, name, &e), &e);
+    CHECK_OK(kcs_metric_eval(&x, m, v, NULL, &e), &e);
+    return x;
+}
+
+/* K is linear in the front roll steer: K(eps) = K0 + (eps - eps0) Kp (the roll_steer row is
+ * eps Kp), so the least change that brings K from below into [K* - tol, K* + tol] stops at
+ * K* - tol: eps = eps0 + (K* - tol - K0)/Kp, with Kp in deg/g per unit of eps. */
+static void test_closed_form(void)
+{
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n");
+    if (!s)
+        return;
+    const kcs_vehicle *v = kcs_design_vehicle(s->base);
+    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
+    const double eps_want = 0.04 + (2.8 - 0.05 - K0) / Kp;
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK(r.status == KCS_OK && r.target[0].met);
+    CHECK_REL(r.param[0].optimum, eps_want, 1e-6);
+    CHECK_ABS(r.target[0].achieved, 2.75, 1e-6);
+    CHECK(r.optimum != NULL);
+    if (r.optimum)
+        CHECK_ABS(metric(r.optimum, "K_deg_per_g"), r.target[0].achieved, 1e-12);
+    kcst_note("eps %.8f (closed form %.8f), %zu iterations", r.param[0].optimum, eps_want,
+              r.run.iterations);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
+static void test_bundled_feasible(void)
+{
+    static kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    char path[1024];
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    snprintf(path, sizeof path, "%s/specs/sedan-targets.yaml", root ? root : "..");
+    kcs_spec *s = NULL;
+    CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
+    if (!s)
+        return;
+    CHECK(s->n_free >= 8);
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    for (size_t i = 0; i < r.n; i++)
+        CHECK(r.param[i].optimum >= s->free[i].lower && r.param[i].optimum <= s->free[i].upper);
+    for (size_t j = 0; j < r.m; j++) {
+        CHECK(r.target[j].met);
+        /* Re-evaluate the metric independently on the reported model. */
+        double x = (double)NAN;
+        kcs_error e2;
+        CHECK_OK(kcs_metric_eval(&x, s->targets[j].metric, r.optimum, &s->targets[j].args, &e2), &e2);
+        CHECK(x >= s->targets[j].min - 1e-6 && x <= s->targets[j].max + 1e-6);
+    }
+    CHECK(r.run.iterations <= 50);
+    kcst_note("sedan-targets: %zu iterations, objective %g", r.run.iterations, r.run.objective);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
+static void test_bound_limits(void)
+{
+    /* Roll steer alone, capped at 5 %: K >= 4 deg/g cannot be reached, the bound says why. */
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 5 %}\n"
+                        "targets:\n  - {metric: K_deg_per_g, min: 4}\n");
+    if (!s)
+        return;
+    const kcs_vehicle *v = kcs_design_vehicle(s->base);
+    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_error e;
+    CHECK_STATUS(kcs_target_optimise(&r, s, NULL, &e), KCS_EINFEASIBLE, &e);
+    CHECK(r.elastic && r.param[0].at_upper && !r.target[0].met);
+    /* The best K at the bound, by hand: K0 + (0.05 - 0.04) Kp. */
+    CHECK_REL(r.target[0].achieved, K0 + 0.01 * Kp, 1e-6);
+    CHECK_REL(r.target[0].violation, 4.0 - (K0 + 0.01 * Kp), 1e-5);
+    CHECK(strstr(r.target[0].limited_by, "front.roll_steer at its upper bound") != NULL);
+    kcst_note("limited by: %s", r.target[0].limited_by);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
+static void test_conflict(void)
+{
+    char path[1024];
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    snprintf(path, sizeof path, "%s/specs/sedan-infeasible.yaml", root ? root : "..");
+    static kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_spec *s = NULL;
+    CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
+    if (!s)
+        return;
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_error e;
+    int rc = kcs_target_optimise(&r, s, NULL, &e);
+    CHECK(rc == KCS_EINFEASIBLE);
+    CHECK(r.status != KCS_OK);
+    int violated = 0;
+    for (size_t j = 0; j < r.m; j++)
+        violated += !r.target[j].met;
+    CHECK(violated >= 1);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
+static void test_weighted(void)
+{
+    /* Soft targets that can be met: the weighted-error optimum meets them (objective 0). */
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\nobjective: weighted_errors\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                        "targets:\n  - {metric: K_deg_per_g, min: 3.0, max: 3.4}\n");
+    if (!s)
+        return;
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK(r.target[0].met);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    static const kcst_case cases[] = {
+        {"one parameter: the roll steer that gives the target K, in closed form", test_closed_form},
+        {"sedan-targets: all met, bounds respected, metrics re-evaluated", test_bundled_feasible},
+        {"a bound that holds a target back is named", test_bound_limits},
+        {"sedan-infeasible: never a success, violations reported", test_conflict},
+        {"weighted errors on reachable targets", test_weighted},
+        {NULL, NULL},
+    };
+    return kcst_run(cases);
+}
