@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_qrng.h>
+
 #include <kcsteer/metrics.h>
 #include <kcsteer/target.h>
 
@@ -199,6 +201,7 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
     oo.tol = o->tol;
     oo.max_iter = o->max_iter;
     oo.progress = o->progress;
+    oo.derivative_test = o->derivative_test;
     kcs_optim_result_dispose(res);
     kcs_optim_result_init(res);
     return kcs_optim_nlp_run(res, &nlp, &oo, err);
@@ -299,6 +302,81 @@ static int all_met(const kcs_target_result *r)
     return 1;
 }
 
+/* Multi-start: least-change runs from the base and from Sobol points of the box; the
+ * feasible end points are grouped into distinct optima (two points are the same optimum
+ * when every parameter agrees within 1e-4 of its range). On return x0 holds the best
+ * feasible optimum, from which the caller's final run reports multipliers and outcomes. */
+static int multi_start(kcs_target_result *out, ctx *c, double *x0, const double *base_g,
+                       const kcs_target_options *o, kcs_error *e)
+{
+    gsl_qrng *q = c->n <= 40 ? gsl_qrng_alloc(gsl_qrng_sobol, (unsigned)c->n) : NULL;
+    if (!q)
+        return kcs_error_set(e, c->n > 40 ? KCS_EINVAL : KCS_ENOMEM, (kcs_srcloc){0},
+                             "multi-start needs at most 40 free parameters (Sobol sequence)");
+    double start[KCS_SPEC_MAX_FREE], best_x[KCS_SPEC_MAX_FREE], u[40];
+    double best = HUGE_VAL;
+    memcpy(best_x, x0, c->n * sizeof *best_x);
+    kcs_optim_result run;
+    kcs_optim_result_init(&run);
+    for (size_t k = 0; k < o->starts; k++) {
+        if (k == 0) {
+            memcpy(start, x0, c->n * sizeof *start);
+        } else {
+            gsl_qrng_get(q, u);
+            for (size_t i = 0; i < c->n; i++)
+                start[i] = c->spec->free[i].lower + u[i] * width(&c->spec->free[i]);
+        }
+        kcs_error ek;
+        c->failed = 0;
+        if (run_mode(&run, c, MODE_LEAST_CHANGE, start, o, &ek) != KCS_OK || !run.x)
+            continue;
+        double g[KCS_SPEC_MAX_TARGETS];
+        if (apply_and_eval(c, run.x, g))
+            continue;
+        int met = 1;
+        for (size_t j = 0; j < c->m; j++)
+            met &= excess(&c->spec->targets[j], g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
+        if (!met)
+            continue;
+        size_t q_i = 0;
+        for (; q_i < out->n_optima; q_i++) {
+            double d = 0.0;
+            for (size_t i = 0; i < c->n; i++)
+                d = fmax(d, fabs(out->optima[q_i].x[i] - run.x[i]) / width(&c->spec->free[i]));
+            if (d < 1e-4)
+                break;
+        }
+        if (q_i < out->n_optima) {
+            out->optima[q_i].times_found++;
+        } else if (out->n_optima < KCS_TARGET_OPTIMA_MAX) {
+            kcs_target_optimum *opt = &out->optima[out->n_optima++];
+            opt->start = k;
+            opt->objective = run.objective;
+            opt->times_found = 1;
+            memcpy(opt->x, run.x, c->n * sizeof *run.x);
+        }
+        if (run.objective < best) {
+            best = run.objective;
+            memcpy(best_x, run.x, c->n * sizeof *best_x);
+        }
+    }
+    kcs_optim_result_dispose(&run);
+    gsl_qrng_free(q);
+    /* Sort the optima by objective (few: insertion sort). */
+    for (size_t i = 1; i < out->n_optima; i++) {
+        kcs_target_optimum t = out->optima[i];
+        size_t j = i;
+        while (j > 0 && out->optima[j - 1].objective > t.objective) {
+            out->optima[j] = out->optima[j - 1];
+            j--;
+        }
+        out->optima[j] = t;
+    }
+    memcpy(x0, best_x, c->n * sizeof *x0);
+    (void)base_g;
+    return KCS_OK;
+}
+
 int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
                         const kcs_target_options *opts, kcs_error *err)
 {
@@ -335,7 +413,15 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
     const int mode = spec->objective == KCS_SPEC_WEIGHTED_ERRORS ? MODE_WEIGHTED : MODE_LEAST_CHANGE;
     kcs_error e;
     c.failed = 0;
+    if (o->starts > 1 && mode == MODE_LEAST_CHANGE) {
+        rc = multi_start(out, &c, x0, base_g, o, &e);
+        if (rc)
+            goto fail;
+    }
     rc = run_mode(&out->run, &c, mode, x0, o, &e);
+    out->starts = o->starts > 1 ? o->starts : 1;
+    if (o->derivative_test)
+        out->derivative_errors = out->run.derivative_errors;
     int have_point = out->run.x != NULL;
     if (have_point)
         fill_outcome(out, &c, out->run.x, base_g);
@@ -399,4 +485,11 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
     }
     free(c.w);
     return out->status;
+fail:
+    out->status = rc;
+    snprintf(out->message, sizeof out->message, "optimisation failed: %.200s", e.message);
+    if (err)
+        *err = e;
+    free(c.w);
+    return rc;
 }

@@ -30,10 +30,23 @@ typedef struct kcs_target_options {
     int progress;      ///< 1: one line per Ipopt iteration on stderr
     int max_iter;      ///< default 100
     double tol;        ///< Ipopt tolerance of the scaled problem; default 1e-7
+    size_t starts;     ///< 1: from the base design; N > 1: also from N - 1 Sobol points of the box
+    int derivative_test; ///< 1: Ipopt's first-order derivative checker on each run
 } kcs_target_options;
 
 #define KCS_TARGET_OPTIONS_VERSION 1
-#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7}
+#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0}
+
+/** Most distinct local optima kept from a multi-start run. */
+#define KCS_TARGET_OPTIMA_MAX 16
+
+/** A local optimum found from one start. */
+typedef struct kcs_target_optimum {
+    size_t start;                  ///< index of the start (0 = the base design)
+    double objective;
+    double x[KCS_SPEC_MAX_FREE];   ///< SI
+    size_t times_found;            ///< starts that converged to it
+} kcs_target_optimum;
 
 /** One free parameter after the run. */
 typedef struct kcs_target_param {
@@ -66,6 +79,10 @@ typedef struct kcs_target_result {
     kcs_target_param param[KCS_SPEC_MAX_FREE];
     kcs_target_outcome target[KCS_SPEC_MAX_TARGETS];
     kcs_vehicle *optimum;     ///< the optimised model (owned; NULL before a result)
+    size_t starts;            ///< starts run
+    size_t n_optima;          ///< distinct feasible local optima found (multi-start)
+    kcs_target_optimum optima[KCS_TARGET_OPTIMA_MAX]; ///< sorted by objective
+    int derivative_errors;    ///< with derivative_test: errors reported by Ipopt's checker
 } kcs_target_result;
 
 /** Prepare @p r for kcs_target_optimise(). */

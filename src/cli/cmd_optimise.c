@@ -8,7 +8,7 @@
 #include "cli.h"
 
 static const char help[] =
-    "usage: kcsteer optimise SPEC [-o OUT.yaml] [--format text|json] [--progress]\n"
+    "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--format text|json] [--progress]\n"
     "\n"
     "Find the free parameters of SPEC (docs/spec-format.md) that meet its targets with the\n"
     "least change from the base design (each parameter normalised by its bounds), or the\n"
@@ -20,6 +20,8 @@ static const char help[] =
     "Options:\n"
     "  -o OUT.yaml   write the optimised design (a valid design file, with a header saying\n"
     "                what changed); only when every target is met\n"
+    "  --starts N    also start from N - 1 Sobol points of the free parameters' box and\n"
+    "                report the distinct local optima; the best one is the result\n"
     "  --format F    text (default) or json\n"
     "  --progress    one line per Ipopt iteration on stderr (default when stderr is a terminal)\n"
     "\n"
@@ -88,6 +90,14 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
             fprintf(f, "; limited by %s", o->limited_by);
         fputc('\n', f);
     }
+    if (r->starts > 1) {
+        fprintf(f, "\nMulti-start: %zu starts, %zu distinct feasible local optima (best first)\n",
+                r->starts, r->n_optima);
+        for (size_t k = 0; k < r->n_optima; k++)
+            fprintf(f, "  objective %.6g  found %zu time%s, first from start %zu\n",
+                    r->optima[k].objective, r->optima[k].times_found,
+                    r->optima[k].times_found == 1 ? "" : "s", r->optima[k].start);
+    }
     fputs("\nmargin: distance inside the wanted range (negative: violated); multiplier: change of "
           "the objective per unit\nof the target's limit (Ipopt's constraint multiplier).\n",
           f);
@@ -146,6 +156,23 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_end_object(&j);
     }
     json_end_array(&j);
+    json_key(&j, "starts");
+    json_int(&j, (long)r->starts);
+    json_key(&j, "local_optima");
+    json_begin_array(&j);
+    for (size_t k = 0; k < r->n_optima; k++) {
+        json_begin_object(&j);
+        json_kv_num(&j, "objective", r->optima[k].objective);
+        json_key(&j, "times_found");
+        json_int(&j, (long)r->optima[k].times_found);
+        json_key(&j, "x");
+        json_begin_array(&j);
+        for (size_t i = 0; i < r->n; i++)
+            json_num(&j, r->optima[k].x[i] / spec->free[i].field.default_scale);
+        json_end_array(&j);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
     json_key(&j, "history");
     json_begin_array(&j);
     for (size_t k = 0; k < r->run.history_len; k++) {
@@ -163,9 +190,22 @@ int cmd_optimise(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int progress = isatty(2);
+    double starts = 1.0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--progress") == 0) {
             progress = 1;
+            continue;
+        }
+        const char *val;
+        int m = opt_value(argc, argv, &i, "--starts", &val, "optimise");
+        if (m < 0)
+            return EXIT_USAGE;
+        if (m > 0) {
+            if (cli_parse_quantity(&starts, "--starts", val, NULL) || !(starts >= 1.0) ||
+                starts > 10000.0 || starts != floor(starts)) {
+                cli_usage_error("optimise", "--starts is a whole number from 1 to 10000");
+                return EXIT_USAGE;
+            }
             continue;
         }
         int r = common_option_or_exit(argc, argv, &i, &c, "optimise", help);
@@ -192,6 +232,7 @@ int cmd_optimise(int argc, char **argv)
     kcs_target_result_init(&res);
     kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;
     opt.progress = progress;
+    opt.starts = (size_t)starts;
     kcs_error e;
     rc = kcs_target_optimise(&res, spec, &opt, &e);
     int status = EXIT_OK;

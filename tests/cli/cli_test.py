@@ -177,6 +177,27 @@ def test_oncentre_json():
     rc, out, _ = run("steering", "designs/sedan.yaml", "--format", "json")
     check("steering json exits 0", rc == 0)
 
+def test_optimise():
+    rc, out, err = run("check-spec", "specs/sedan-targets.yaml")
+    check("check-spec on the bundled spec", rc == 0 and "ok" in out, err)
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "opt.yaml")
+        rc, out, err = run("optimise", "specs/sedan-targets.yaml", "--format", "json", "-o", path)
+        check("optimise the bundled spec: exit 0", rc == 0, err)
+        j = json.loads(out)
+        check("optimise: every target met", j["status"] == "met" and all(t["met"] for t in j["targets"]))
+        check("optimise: within 50 iterations", j["iterations"] <= 50, j["iterations"])
+        check("optimise: bounds respected", all(f["lower"] - 1e-9 <= f["optimum"] <= f["upper"] + 1e-9 for f in j["free"]))
+        rc, out2, err = run("budget", path, "--format", "json")
+        check("the optimised design is a valid design", rc == 0, err)
+        k = [t for t in j["targets"] if t["metric"] == "K_deg_per_g"][0]
+        check("the optimised design has the achieved K", rc == 0 and abs(json.loads(out2)["K_deg_per_g"] - k["achieved"]) < 1e-6)
+        check("the optimised design says what changed", open(path).read().startswith("# Optimised by kcsteer optimise"))
+        bad = os.path.join(d, "bad.yaml")
+        rc, out, err = run("optimise", "specs/sedan-infeasible.yaml", "-o", bad)
+        check("infeasible spec: exit 3, no design written", rc == 3 and not os.path.exists(bad), err)
+        check("infeasible spec: the conflict is reported", "cannot all be met" in out and "short" in out, out[-400:])
+
 def test_csv():
     rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "csv")
     lines = out.splitlines()
@@ -219,7 +240,7 @@ def test_output_files():
         p = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
         check("full disk on stdout: exit 4", p.returncode == 4, p.stderr)
 
-for t in (test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_trim_json, test_dynamics_json, test_response_json,
+for t in (test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
           test_csv, test_usage_and_status, test_output_files):
     try:
         t()

@@ -166,6 +166,38 @@ static void test_weighted(void)
     kcs_spec_free(s);
 }
 
+/* Ipopt's derivative checker on the vehicle problem (exact objective gradient, the optim
+ * layer's finite-difference Jacobian of the metrics) reports no error; several starts find
+ * the same least-change optimum (the problem is nearly convex). */
+static void test_derivatives_and_starts(void)
+{
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                        "  rear.lateral_force_steer: {min: -0.1 deg/kN, max: 0.1 deg/kN}\n"
+                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n"
+                        "  - {metric: characteristic_speed_mps, min: 70 km/h}\n");
+    if (!s)
+        return;
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
+    o.derivative_test = 1;
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r, s, &o, &e), &e);
+    CHECK(r.derivative_errors == 0);
+    double x1[2] = {r.param[0].optimum, r.param[1].optimum};
+    kcs_target_result_dispose(&r);
+    kcs_target_result_init(&r);
+    o.derivative_test = 0;
+    o.starts = 6;
+    CHECK_OK(kcs_target_optimise(&r, s, &o, &e), &e);
+    CHECK(r.starts == 6 && r.n_optima >= 1);
+    CHECK_ABS(r.param[0].optimum, x1[0], 1e-6 * 0.2);
+    CHECK_ABS(r.param[1].optimum, x1[1], 1e-6 * 2e-4 * 3.14159265358979 / 180.0 * 1e3);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -175,6 +207,7 @@ int main(void)
         {"a bound that holds a target back is named", test_bound_limits},
         {"sedan-infeasible: never a success, violations reported", test_conflict},
         {"weighted errors on reachable targets", test_weighted},
+        {"derivative checker clean; multi-start agrees", test_derivatives_and_starts},
         {NULL, NULL},
     };
     return kcst_run(cases);
