@@ -6,10 +6,13 @@
  * Metric values come from the metric registry (metrics.h) on a working copy of the base
  * model; their derivatives are the optim layer's finite differences.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gsl/gsl_qrng.h>
 
@@ -302,67 +305,172 @@ static int all_met(const kcs_target_result *r)
     return 1;
 }
 
+/* One start's outcome: what the grouping of optima needs. */
+typedef struct start_record {
+    int met;          ///< converged and every target met
+    double objective;
+    double x[KCS_SPEC_MAX_FREE];
+} start_record;
+
+static void solve_start(start_record *rec, ctx *c, const double *start, const kcs_target_options *o)
+{
+    kcs_optim_result run;
+    kcs_optim_result_init(&run);
+    kcs_error ek;
+    memset(rec, 0, sizeof *rec);
+    c->failed = 0;
+    kcs_target_options quiet = *o;
+    quiet.progress = 0; /* many runs: no per-iteration lines */
+    if (run_mode(&run, c, MODE_LEAST_CHANGE, start, &quiet, &ek) == KCS_OK && run.x) {
+        double g[KCS_SPEC_MAX_TARGETS];
+        if (!apply_and_eval(c, run.x, g)) {
+            int met = 1;
+            for (size_t j = 0; j < c->m; j++)
+                met &= excess(&c->spec->targets[j], g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
+            rec->met = met;
+            rec->objective = run.objective;
+            memcpy(rec->x, run.x, c->n * sizeof *run.x);
+        }
+    }
+    kcs_optim_result_dispose(&run);
+}
+
+/* Solve starts [0, count) with @p jobs worker processes (Ipopt is not thread-safe): worker w
+ * takes every jobs-th start from w and sends its records through a pipe. Each start's run is
+ * deterministic, so the records, and everything built from them, do not depend on jobs. */
+static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t count,
+                        const kcs_target_options *o, kcs_error *e)
+{
+    size_t jobs = o->jobs > 1 ? o->jobs : 1;
+    if (jobs > count)
+        jobs = count;
+    if (jobs == 1) {
+        for (size_t k = 0; k < count; k++)
+            solve_start(&rec[k], c, starts + k * c->n, o);
+        return KCS_OK;
+    }
+    int fds[KCS_TARGET_JOBS_MAX];
+    pid_t pids[KCS_TARGET_JOBS_MAX];
+    fflush(NULL); /* or a child prints the parent's buffered output again */
+    for (size_t w = 0; w < jobs; w++) {
+        int p[2];
+        if (pipe(p) != 0)
+            return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot create a pipe: %s", strerror(errno));
+        pid_t pid = fork();
+        if (pid < 0)
+            return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(errno));
+        if (pid == 0) {
+            close(p[0]);
+            for (size_t k = w; k < count; k += jobs) {
+                start_record r;
+                solve_start(&r, c, starts + k * c->n, o);
+                const char *b = (const char *)&r;
+                size_t left = sizeof r;
+                while (left) {
+                    ssize_t got = write(p[1], b, left);
+                    if (got <= 0)
+                        _exit(1);
+                    b += got;
+                    left -= (size_t)got;
+                }
+            }
+            close(p[1]);
+            _exit(0);
+        }
+        close(p[1]);
+        fds[w] = p[0];
+        pids[w] = pid;
+    }
+    int rc = KCS_OK;
+    for (size_t w = 0; w < jobs; w++) {
+        for (size_t k = w; k < count; k += jobs) {
+            char *b = (char *)&rec[k];
+            size_t left = sizeof rec[k];
+            while (left) {
+                ssize_t got = read(fds[w], b, left);
+                if (got <= 0) {
+                    rc = KCS_ERROR;
+                    break;
+                }
+                b += got;
+                left -= (size_t)got;
+            }
+            if (rc)
+                break;
+        }
+        close(fds[w]);
+    }
+    for (size_t w = 0; w < jobs; w++) {
+        int st = 0;
+        if (waitpid(pids[w], &st, 0) < 0 || !WIFEXITED(st) || WEXITSTATUS(st) != 0)
+            rc = KCS_ERROR;
+    }
+    if (rc)
+        kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "a multi-start worker process failed");
+    return rc;
+}
+
 /* Multi-start: least-change runs from the base and from Sobol points of the box; the
- * feasible end points are grouped into distinct optima (two points are the same optimum
- * when every parameter agrees within 1e-4 of its range). On return x0 holds the best
- * feasible optimum, from which the caller's final run reports multipliers and outcomes. */
-static int multi_start(kcs_target_result *out, ctx *c, double *x0, const double *base_g,
-                       const kcs_target_options *o, kcs_error *e)
+ * feasible end points are grouped, in start order, into distinct optima (two points are
+ * the same optimum when every parameter agrees within 1e-4 of its range). On return x0
+ * holds the best feasible optimum, from which the caller's final run reports
+ * multipliers and outcomes. */
+static int multi_start(kcs_target_result *out, ctx *c, double *x0, const kcs_target_options *o,
+                       kcs_error *e)
 {
     gsl_qrng *q = c->n <= 40 ? gsl_qrng_alloc(gsl_qrng_sobol, (unsigned)c->n) : NULL;
     if (!q)
         return kcs_error_set(e, c->n > 40 ? KCS_EINVAL : KCS_ENOMEM, (kcs_srcloc){0},
                              "multi-start needs at most 40 free parameters (Sobol sequence)");
-    double start[KCS_SPEC_MAX_FREE], best_x[KCS_SPEC_MAX_FREE], u[40];
-    double best = HUGE_VAL;
-    memcpy(best_x, x0, c->n * sizeof *best_x);
-    kcs_optim_result run;
-    kcs_optim_result_init(&run);
-    for (size_t k = 0; k < o->starts; k++) {
+    const size_t count = o->starts;
+    double *starts = malloc(count * c->n * sizeof *starts);
+    start_record *rec = malloc(count * sizeof *rec);
+    int rc = KCS_OK;
+    if (!starts || !rec) {
+        rc = kcs_error_set(e, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+        goto done;
+    }
+    double u[40];
+    for (size_t k = 0; k < count; k++) {
+        double *sp = starts + k * c->n;
         if (k == 0) {
-            memcpy(start, x0, c->n * sizeof *start);
-        } else {
-            gsl_qrng_get(q, u);
-            for (size_t i = 0; i < c->n; i++)
-                start[i] = c->spec->free[i].lower + u[i] * width(&c->spec->free[i]);
+            memcpy(sp, x0, c->n * sizeof *sp);
+            continue;
         }
-        kcs_error ek;
-        c->failed = 0;
-        if (run_mode(&run, c, MODE_LEAST_CHANGE, start, o, &ek) != KCS_OK || !run.x)
+        gsl_qrng_get(q, u);
+        for (size_t i = 0; i < c->n; i++)
+            sp[i] = c->spec->free[i].lower + u[i] * width(&c->spec->free[i]);
+    }
+    rc = solve_starts(rec, c, starts, count, o, e);
+    if (rc)
+        goto done;
+    double best = HUGE_VAL;
+    for (size_t k = 0; k < count; k++) {
+        if (!rec[k].met)
             continue;
-        double g[KCS_SPEC_MAX_TARGETS];
-        if (apply_and_eval(c, run.x, g))
-            continue;
-        int met = 1;
-        for (size_t j = 0; j < c->m; j++)
-            met &= excess(&c->spec->targets[j], g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
-        if (!met)
-            continue;
-        size_t q_i = 0;
-        for (; q_i < out->n_optima; q_i++) {
+        size_t qi = 0;
+        for (; qi < out->n_optima; qi++) {
             double d = 0.0;
             for (size_t i = 0; i < c->n; i++)
-                d = fmax(d, fabs(out->optima[q_i].x[i] - run.x[i]) / width(&c->spec->free[i]));
+                d = fmax(d, fabs(out->optima[qi].x[i] - rec[k].x[i]) / width(&c->spec->free[i]));
             if (d < 1e-4)
                 break;
         }
-        if (q_i < out->n_optima) {
-            out->optima[q_i].times_found++;
+        if (qi < out->n_optima) {
+            out->optima[qi].times_found++;
         } else if (out->n_optima < KCS_TARGET_OPTIMA_MAX) {
             kcs_target_optimum *opt = &out->optima[out->n_optima++];
             opt->start = k;
-            opt->objective = run.objective;
+            opt->objective = rec[k].objective;
             opt->times_found = 1;
-            memcpy(opt->x, run.x, c->n * sizeof *run.x);
+            memcpy(opt->x, rec[k].x, c->n * sizeof *rec[k].x);
         }
-        if (run.objective < best) {
-            best = run.objective;
-            memcpy(best_x, run.x, c->n * sizeof *best_x);
+        if (rec[k].objective < best) {
+            best = rec[k].objective;
+            memcpy(x0, rec[k].x, c->n * sizeof *x0);
         }
     }
-    kcs_optim_result_dispose(&run);
-    gsl_qrng_free(q);
-    /* Sort the optima by objective (few: insertion sort). */
+    /* Sort the optima by objective (few: insertion sort, stable). */
     for (size_t i = 1; i < out->n_optima; i++) {
         kcs_target_optimum t = out->optima[i];
         size_t j = i;
@@ -372,9 +480,11 @@ static int multi_start(kcs_target_result *out, ctx *c, double *x0, const double 
         }
         out->optima[j] = t;
     }
-    memcpy(x0, best_x, c->n * sizeof *x0);
-    (void)base_g;
-    return KCS_OK;
+done:
+    free(starts);
+    free(rec);
+    gsl_qrng_free(q);
+    return rc;
 }
 
 int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
@@ -414,7 +524,7 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
     kcs_error e;
     c.failed = 0;
     if (o->starts > 1 && mode == MODE_LEAST_CHANGE) {
-        rc = multi_start(out, &c, x0, base_g, o, &e);
+        rc = multi_start(out, &c, x0, o, &e);
         if (rc)
             goto fail;
     }

@@ -32,10 +32,15 @@ typedef struct kcs_target_options {
     double tol;        ///< Ipopt tolerance of the scaled problem; default 1e-7
     size_t starts;     ///< 1: from the base design; N > 1: also from N - 1 Sobol points of the box
     int derivative_test; ///< 1: Ipopt's first-order derivative checker on each run
+    size_t jobs;       ///< worker processes for a multi-start run (1 to KCS_TARGET_JOBS_MAX)
 } kcs_target_options;
 
 #define KCS_TARGET_OPTIONS_VERSION 1
-#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0}
+#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0, 1}
+
+/** Most worker processes of a multi-start run (Ipopt and MUMPS are not thread-safe, so
+ *  parallel starts run in forked processes; results do not depend on the count). */
+#define KCS_TARGET_JOBS_MAX 64
 
 /** Most distinct local optima kept from a multi-start run. */
 #define KCS_TARGET_OPTIMA_MAX 16

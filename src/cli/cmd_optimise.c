@@ -8,7 +8,8 @@
 #include "cli.h"
 
 static const char help[] =
-    "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--format text|json] [--progress]\n"
+    "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--jobs N] [--format text|json]\n"
+    "                        [--progress]\n"
     "\n"
     "Find the free parameters of SPEC (docs/spec-format.md) that meet its targets with the\n"
     "least change from the base design (each parameter normalised by its bounds), or the\n"
@@ -22,6 +23,8 @@ static const char help[] =
     "                what changed); only when every target is met\n"
     "  --starts N    also start from N - 1 Sobol points of the free parameters' box and\n"
     "                report the distinct local optima; the best one is the result\n"
+    "  --jobs N      run the starts in N worker processes (Ipopt is not thread-safe);\n"
+    "                the result does not depend on N\n"
     "  --format F    text (default) or json\n"
     "  --progress    one line per Ipopt iteration on stderr (default when stderr is a terminal)\n"
     "\n"
@@ -190,14 +193,25 @@ int cmd_optimise(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int progress = isatty(2);
-    double starts = 1.0;
+    double starts = 1.0, jobs = 1.0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--progress") == 0) {
             progress = 1;
             continue;
         }
         const char *val;
-        int m = opt_value(argc, argv, &i, "--starts", &val, "optimise");
+        int m = opt_value(argc, argv, &i, "--jobs", &val, "optimise");
+        if (m < 0)
+            return EXIT_USAGE;
+        if (m > 0) {
+            if (cli_parse_quantity(&jobs, "--jobs", val, NULL) || !(jobs >= 1.0) ||
+                jobs > (double)KCS_TARGET_JOBS_MAX || jobs != floor(jobs)) {
+                cli_usage_error("optimise", "--jobs is a whole number from 1 to %d", KCS_TARGET_JOBS_MAX);
+                return EXIT_USAGE;
+            }
+            continue;
+        }
+        m = opt_value(argc, argv, &i, "--starts", &val, "optimise");
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0) {
@@ -233,6 +247,7 @@ int cmd_optimise(int argc, char **argv)
     kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;
     opt.progress = progress;
     opt.starts = (size_t)starts;
+    opt.jobs = (size_t)jobs;
     kcs_error e;
     rc = kcs_target_optimise(&res, spec, &opt, &e);
     int status = EXIT_OK;

@@ -193,6 +193,10 @@ def test_optimise():
         k = [t for t in j["targets"] if t["metric"] == "K_deg_per_g"][0]
         check("the optimised design has the achieved K", rc == 0 and abs(json.loads(out2)["K_deg_per_g"] - k["achieved"]) < 1e-6)
         check("the optimised design says what changed", open(path).read().startswith("# Optimised by kcsteer optimise"))
+        rc1, o1, _ = run("optimise", "specs/sedan-targets.yaml", "--starts", "6", "--jobs", "1", "--format", "json")
+        rc2, o2, _ = run("optimise", "specs/sedan-targets.yaml", "--starts", "6", "--jobs", "2", "--format", "json")
+        check("optimise --jobs 1 and --jobs 2 give identical results", rc1 == 0 and rc2 == 0 and o1 == o2)
+        check("multi-start reports its local optima", rc1 == 0 and len(json.loads(o1)["local_optima"]) >= 1)
         bad = os.path.join(d, "bad.yaml")
         rc, out, err = run("optimise", "specs/sedan-infeasible.yaml", "-o", bad)
         check("infeasible spec: exit 3, no design written", rc == 3 and not os.path.exists(bad), err)
