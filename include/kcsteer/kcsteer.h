@@ -20,5 +20,6 @@
 #include "metrics.h"
 #include "spec.h"
 #include "target.h"
+#include "explore.h"
 
 #endif

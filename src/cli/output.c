@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -20,6 +21,20 @@ int out_open(out_stream *o, const char *path)
     o->tmp = NULL;
     if (!path || strcmp(path, "-") == 0)
         return 0;
+    /* A device or FIFO (/dev/null, a pipe) is written in place: renaming a temporary file
+     * over it would replace the device itself. */
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        o->f = fopen(path, "w");
+        if (!o->f) {
+            fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
+            o->f = stdout;
+            return -1;
+        }
+        o->path = strdup(path);
+        o->tmp = NULL;
+        return 0;
+    }
     size_t n = strlen(path) + 16;
     o->path = strdup(path);
     o->tmp = malloc(n);
@@ -58,6 +73,15 @@ int out_close(out_stream *o, int ok)
             status = EXIT_IO;
         }
         return status;
+    }
+    if (!o->tmp) {
+        /* Written in place (a device or FIFO): just close it. */
+        int bad = ferror(o->f) != 0 || fclose(o->f) != 0;
+        o->f = NULL;
+        if (bad)
+            fprintf(stderr, "kcsteer: cannot write '%s': %s\n", o->path, strerror(errno));
+        free(o->path);
+        return bad ? EXIT_IO : EXIT_OK;
     }
     int failed = ferror(o->f) != 0;
     if (fflush(o->f) != 0 || fsync(fileno(o->f)) != 0)

@@ -240,11 +240,59 @@ def test_output_files():
         rc, _, err = run("budget", "designs/sedan.yaml", "-o", os.path.join(d, "b.json"), "--ay", "9")
         check("failed run keeps the previous output intact", rc == 3 and json.load(open(path))["reference_ay_g"] == 0, err)
     if os.path.exists("/dev/full"):
+        rc, _, err = run("budget", "designs/sedan.yaml", "-o", "/dev/full")
+        check("-o on a full disk (/dev/full): exit 4", rc == 4 and "No space left" in err, err)
+        check("/dev/full is still a device", not os.path.isfile("/dev/full"))
+    if os.path.exists("/dev/null"):
+        rc, _, err = run("roll", "designs/sedan.yaml", "-o", "/dev/null")
+        check("-o /dev/null writes in place and leaves the device", rc == 0 and not os.path.isfile("/dev/null"), err)
         cmd = shlex.join(kcs_command(KCS, "budget", "designs/sedan.yaml")) + " > /dev/full"
         p = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
         check("full disk on stdout: exit 4", p.returncode == 4, p.stderr)
 
-for t in (test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
+def test_explore():
+    import signal
+    import time
+    with tempfile.TemporaryDirectory() as d:
+        a, b, sa, sb = (os.path.join(d, n) for n in ("a.csv", "b.csv", "a.json", "b.json"))
+        base = ("explore", "specs/sedan-targets.yaml", "--samples", "3000", "--seed", "5")
+        rc1, _, err1 = run(*base, "--jobs", "1", "-o", a, "--summary", sa)
+        rc2, _, err2 = run(*base, "--jobs", "2", "-o", b, "--summary", sb)
+        check("explore exits 0", rc1 == 0 and rc2 == 0, err1 + err2)
+        check("explore: --jobs 1 and --jobs 2 give identical rows", open(a, "rb").read() == open(b, "rb").read())
+        check("explore: identical summaries", open(sa, "rb").read() == open(sb, "rb").read())
+        lines = open(a).read().splitlines()
+        check("explore: header and 3000 rows", lines[0].startswith("sample,front.roll_steer") and len(lines) == 3001)
+        j = json.load(open(sa))
+        t = {x["metric"]: x for x in j["targets"]}
+        check("explore: summary not partial", j["partial"] is False and j["done"] == 3000)
+        check("explore: torque gradient target always met", t["torque_gradient_0g_Nm_per_g"]["probability"] == 1.0)
+        k = t["K_deg_per_g"]
+        check("explore: percentiles ordered", k["min"] <= k["P1"] <= k["P5"] <= k["P50"] <= k["P95"] <= k["P99"] <= k["max"], k)
+        check("explore: histogram counts sum", sum(k["histogram"]["counts"]) == k["count"])
+        rc, out, _ = run("explore", "specs/sedan-targets.yaml", "--samples", "10", "--method", "grid", "--format", "json")
+        rows = [json.loads(l) for l in out.splitlines()]
+        check("explore grid: 2^11 samples, JSON lines", rc == 0 and rows[0]["explore"]["samples"] == 2048 and len(rows) == 2049)
+        rc, _, err = run("explore", "specs/sedan-targets.yaml", "--method", "halton")
+        check("explore: unknown method is a usage error", rc == 2, err)
+        # A real SIGINT: the rows done so far, marked partial, a valid prefix, exit 130.
+        out = os.path.join(d, "p.csv")
+        p = subprocess.Popen(kcs_command(KCS, "explore", "specs/sedan-targets.yaml", "--samples", "10000000",
+                                         "--jobs", "2", "-o", out, "--summary", sa),
+                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(0.5)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+        check("explore SIGINT: exit 130", p.returncode == 130, err)
+        lines = open(out).read().splitlines()
+        check("explore SIGINT: partial marker", lines[0].startswith("# PARTIAL: interrupted after "), lines[:1])
+        n = int(lines[0].split()[4])
+        idx = [int(l.split(",")[0]) for l in lines[2:]]
+        check("explore SIGINT: rows are the prefix 0..K-1", idx == list(range(n)) and n > 0, (n, len(idx)))
+        check("explore SIGINT: summary partial", json.load(open(sa))["partial"] is True)
+        check("explore SIGINT: no temporary files left", sorted(os.listdir(d)) == ["a.csv", "a.json", "b.csv", "b.json", "p.csv"], os.listdir(d))
+
+for t in (test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
           test_csv, test_usage_and_status, test_output_files):
     try:
         t()

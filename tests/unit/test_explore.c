@@ -1,0 +1,223 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Unit tests of the exploration sample plans and statistics (src/explore.c): grid count
+ * and corners, the Sobol sequence's first points, LHS stratification, Monte Carlo mean
+ * and sigma, determinism and block reproducibility, the Welford merge, and the
+ * probability of a target the base design meets whatever the free parameters.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kcsteer/kcsteer.h>
+
+#include "kcstest.h"
+
+static kcs_spec fake;
+
+static kcs_spec *box(size_t n)
+{
+    memset(&fake, 0, sizeof fake);
+    fake.n_free = n;
+    for (size_t i = 0; i < n; i++) {
+        fake.free[i].lower = -1.0 - (double)i;
+        fake.free[i].upper = 2.0 + (double)i;
+        fake.free[i].base = 0.5;
+    }
+    return &fake;
+}
+
+static void test_grid(void)
+{
+    kcs_explore_plan p;
+    kcs_error e;
+    CHECK_OK(kcs_explore_plan_init(&p, box(3), KCS_EXPLORE_GRID, KCS_EXPLORE_NORMAL, 1000, 1, &e), &e);
+    CHECK(p.levels == 10);
+    CHECK(p.n_samples == 1000);
+    CHECK_OK(kcs_explore_plan_init(&p, box(2), KCS_EXPLORE_GRID, KCS_EXPLORE_NORMAL, 2, 1, &e), &e);
+    CHECK(p.levels == 2 && p.n_samples == 4);
+    double x[8];
+    CHECK_OK(kcs_explore_samples(&p, 0, 4, x, &e), &e);
+    CHECK(x[0] == -1.0 && x[1] == -2.0); /* last parameter fastest */
+    CHECK(x[2] == -1.0 && x[3] == 3.0);
+    CHECK(x[4] == 2.0 && x[5] == -2.0);
+    CHECK(x[6] == 2.0 && x[7] == 3.0);
+    CHECK_STATUS(kcs_explore_samples(&p, 3, 2, x, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_explore_plan_init(&p, box(32), KCS_EXPLORE_GRID, KCS_EXPLORE_NORMAL, 1000000, 1, &e),
+                 KCS_OK, &e);
+    CHECK(p.levels == 2 && p.n_samples == 4294967296ull);
+}
+
+static void test_sobol(void)
+{
+    kcs_explore_plan p;
+    kcs_error e;
+    kcs_spec *s = box(2);
+    for (size_t i = 0; i < 2; i++) {
+        s->free[i].lower = 0.0;
+        s->free[i].upper = 1.0;
+    }
+    CHECK_OK(kcs_explore_plan_init(&p, s, KCS_EXPLORE_SOBOL, KCS_EXPLORE_NORMAL, 8, 1, &e), &e);
+    double x[16], y[4];
+    CHECK_OK(kcs_explore_samples(&p, 0, 8, x, &e), &e);
+    CHECK(x[0] == 0.5 && x[1] == 0.5);
+    CHECK(x[2] == 0.75 && x[3] == 0.25);
+    CHECK(x[4] == 0.25 && x[5] == 0.75);
+    CHECK(x[6] == 0.375 && x[7] == 0.375);
+    CHECK_OK(kcs_explore_samples(&p, 5, 2, y, &e), &e);
+    CHECK(memcmp(y, x + 10, sizeof y) == 0);
+    CHECK_STATUS(kcs_explore_plan_init(&p, box(32), KCS_EXPLORE_SOBOL, KCS_EXPLORE_NORMAL, 8, 1, &e), KCS_OK, &e);
+}
+
+static void test_lhs_strata(void)
+{
+    kcs_explore_plan p;
+    kcs_error e;
+    enum { N = 3000, D = 5 };
+    CHECK_OK(kcs_explore_plan_init(&p, box(D), KCS_EXPLORE_LHS, KCS_EXPLORE_NORMAL, N, 42, &e), &e);
+    double *x = malloc(sizeof(double) * N * D);
+    unsigned char *seen = calloc(N, 1);
+    CHECK_OK(kcs_explore_samples(&p, 0, N, x, &e), &e);
+    for (size_t d = 0; d < D; d++) {
+        memset(seen, 0, N);
+        size_t dup = 0;
+        for (size_t k = 0; k < N; k++) {
+            double u = (x[k * D + d] - p.lower[d]) / (p.upper[d] - p.lower[d]);
+            size_t st = (size_t)floor(u * N);
+            if (st >= N || seen[st]++)
+                dup++;
+        }
+        CHECK(dup == 0);
+    }
+    free(seen);
+    free(x);
+}
+
+static void test_montecarlo_moments(void)
+{
+    kcs_explore_plan p;
+    kcs_error e;
+    enum { N = 100000 };
+    double *x = malloc(sizeof(double) * N * 2);
+    for (int dist = 0; dist < 2; dist++) {
+        CHECK_OK(kcs_explore_plan_init(&p, box(2), KCS_EXPLORE_MONTECARLO, (kcs_explore_dist)dist, N, 7, &e), &e);
+        CHECK_OK(kcs_explore_samples(&p, 0, N, x, &e), &e);
+        for (size_t d = 0; d < 2; d++) {
+            kcs_explore_stat s;
+            kcs_explore_stat_init(&s, -10.0, 10.0, 20);
+            for (size_t k = 0; k < N; k++)
+                kcs_explore_stat_add(&s, x[k * 2 + d]);
+            double w = p.upper[d] - p.lower[d];
+            double mean = dist == KCS_EXPLORE_NORMAL ? 0.5 : 0.5 * (p.lower[d] + p.upper[d]);
+            double sigma = dist == KCS_EXPLORE_NORMAL ? w / 6.0 : w / sqrt(12.0);
+            /* 5 standard errors of the mean; sigma within 2 % (SE of s ~ sigma/sqrt(2N) = 0.2 %). */
+            CHECK_ABS(s.mean, mean, 5.0 * sigma / sqrt((double)N));
+            CHECK_REL(kcs_explore_stat_stddev(&s), sigma, 0.02);
+            if (dist == KCS_EXPLORE_NORMAL)
+                CHECK_ABS(kcs_explore_stat_quantile(&s, 0.5), 0.5, 0.05);
+        }
+    }
+    free(x);
+}
+
+static void test_determinism_and_blocks(void)
+{
+    kcs_explore_method methods[] = {KCS_EXPLORE_MONTECARLO, KCS_EXPLORE_LHS, KCS_EXPLORE_SOBOL, KCS_EXPLORE_GRID};
+    enum { N = 5000, D = 3 };
+    double *a = malloc(sizeof(double) * N * D), *b = malloc(sizeof(double) * N * D);
+    for (size_t m = 0; m < 4; m++) {
+        kcs_explore_plan p;
+        kcs_error e;
+        CHECK_OK(kcs_explore_plan_init(&p, box(D), methods[m], KCS_EXPLORE_NORMAL, N, 99, &e), &e);
+        size_t n = (size_t)p.n_samples < N ? (size_t)p.n_samples : N;
+        CHECK_OK(kcs_explore_samples(&p, 0, n, a, &e), &e);
+        CHECK_OK(kcs_explore_samples(&p, 0, n, b, &e), &e);
+        CHECK(memcmp(a, b, sizeof(double) * n * D) == 0);
+        /* ranges across and inside blocks: [1000, 2100), [2047, 2049), [3, 4) */
+        size_t ranges[][2] = {{1000, 1100}, {2047, 2}, {3, 1}, {n - 7, 7}};
+        for (size_t r = 0; r < 4; r++) {
+            CHECK_OK(kcs_explore_samples(&p, ranges[r][0], ranges[r][1], b, &e), &e);
+            CHECK(memcmp(a + ranges[r][0] * D, b, sizeof(double) * ranges[r][1] * D) == 0);
+        }
+        if (methods[m] == KCS_EXPLORE_MONTECARLO) {
+            kcs_explore_plan q;
+            CHECK_OK(kcs_explore_plan_init(&q, box(D), methods[m], KCS_EXPLORE_NORMAL, N, 100, &e), &e);
+            CHECK_OK(kcs_explore_samples(&q, 0, 10, b, &e), &e);
+            CHECK(memcmp(a, b, sizeof(double) * 10 * D) != 0);
+        }
+    }
+    free(a);
+    free(b);
+}
+
+static void test_welford_merge(void)
+{
+    static kcs_explore_stat all, p1, p2;
+    kcs_explore_stat_init(&all, 0.0, 100.0, 20);
+    kcs_explore_stat_init(&p1, 0.0, 100.0, 20);
+    kcs_explore_stat_init(&p2, 0.0, 100.0, 20);
+    for (int i = 0; i < 10000; i++) {
+        double x = 50.0 + 30.0 * sin((double)i * 0.37) + (double)(i % 7);
+        kcs_explore_stat_add(&all, x);
+        kcs_explore_stat_add(i < 3333 ? &p1 : &p2, x);
+    }
+    kcs_explore_stat_add(&p2, (double)NAN);
+    kcs_explore_stat_merge(&p1, &p2);
+    CHECK(p1.n == all.n && p1.n_nan == 1);
+    CHECK_REL(p1.mean, all.mean, 1e-13);
+    CHECK_REL(kcs_explore_stat_stddev(&p1), kcs_explore_stat_stddev(&all), 1e-12);
+    CHECK(p1.min == all.min && p1.max == all.max);
+    for (unsigned b = 0; b < 20; b++)
+        CHECK(kcs_explore_stat_bin(&p1, b) == kcs_explore_stat_bin(&all, b));
+    CHECK(kcs_explore_stat_quantile(&p1, 0.95) == kcs_explore_stat_quantile(&all, 0.95));
+}
+
+static void test_probability_one(void)
+{
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    char path[4096];
+    snprintf(path, sizeof path, "%s/specs/sedan-targets.yaml", root ? root : "..");
+    static kcs_diag_list diags;
+    kcs_spec *spec = NULL;
+    CHECK(kcs_spec_load_file(&spec, path, &diags) == KCS_OK);
+    if (!spec)
+        return;
+    /* Target 3, torque_gradient_0g_Nm_per_g 18..25, does not depend on the free parameters. */
+    CHECK_STR(spec->targets[2].name, "torque_gradient_0g_Nm_per_g");
+    kcs_explore_plan p;
+    kcs_error e;
+    CHECK_OK(kcs_explore_plan_init(&p, spec, KCS_EXPLORE_MONTECARLO, KCS_EXPLORE_NORMAL, 200, 3, &e), &e);
+    static double x[200 * KCS_SPEC_MAX_FREE];
+    CHECK_OK(kcs_explore_samples(&p, 0, 200, x, &e), &e);
+    kcs_vehicle v = *kcs_design_vehicle(spec->base);
+    size_t met = 0, met_k = 0;
+    for (size_t k = 0; k < 200; k++) {
+        for (size_t i = 0; i < spec->n_free; i++)
+            kcs_vehicle_field_set(&v, &spec->free[i].field, x[k * spec->n_free + i]);
+        double val;
+        CHECK_OK(kcs_metric_eval(&val, spec->targets[2].metric, &v, &spec->targets[2].args, &e), &e);
+        met += kcs_explore_margin(&spec->targets[2], val) >= 0.0;
+        CHECK_OK(kcs_metric_eval(&val, spec->targets[0].metric, &v, &spec->targets[0].args, &e), &e);
+        met_k += kcs_explore_margin(&spec->targets[0], val) >= 0.0;
+    }
+    CHECK(met == 200);
+    CHECK(met_k < 200);
+    CHECK(kcs_explore_margin(&spec->targets[0], (double)NAN) < 0.0);
+    kcs_spec_free(spec);
+}
+
+int main(void)
+{
+    static const kcst_case cases[] = {
+        {"grid: levels, count, corners, last parameter fastest", test_grid},
+        {"sobol: first points of the sequence; skipping", test_sobol},
+        {"lhs: one sample per stratum per dimension", test_lhs_strata},
+        {"montecarlo: mean and sigma of 100000 samples (normal, uniform)", test_montecarlo_moments},
+        {"determinism for a seed; ranges equal a full run's", test_determinism_and_blocks},
+        {"welford merge equals one pass; histograms add", test_welford_merge},
+        {"probability 1 for a target independent of the free parameters", test_probability_one},
+        {NULL, NULL},
+    };
+    return kcst_run(cases);
+}
