@@ -772,7 +772,7 @@ int kcs_design_write_file(const char *path, const kcs_design *d, const kcs_vehic
     /* Never rename over a device or FIFO (as root that would replace /dev/null itself):
      * write it in place. */
     struct stat dev;
-    if (stat(path, &dev) == 0 && !S_ISREG(dev.st_mode)) {
+    if (stat(path, &dev) == 0 && (S_ISCHR(dev.st_mode) || S_ISFIFO(dev.st_mode))) {
         FILE *f = fopen(path, "w");
         if (!f || fwrite(text, 1, len, f) != len || fclose(f) != 0) {
             rc = kcs_error_set(err, KCS_EIO, at, "cannot write: %s", strerror(errno));

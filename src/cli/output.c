@@ -24,7 +24,7 @@ int out_open(out_stream *o, const char *path)
     /* A device or FIFO (/dev/null, a pipe) is written in place: renaming a temporary file
      * over it would replace the device itself. */
     struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (stat(path, &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))) {
         o->f = fopen(path, "w");
         if (!o->f) {
             fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
