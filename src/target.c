@@ -381,25 +381,24 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
         fds[w] = p[0];
         pids[w] = pid;
     }
+    /* Read the records in start order, which alternates between the workers: reading one
+     * worker to the end first would leave the others blocked on a full pipe. */
     int rc = KCS_OK;
-    for (size_t w = 0; w < jobs; w++) {
-        for (size_t k = w; k < count; k += jobs) {
-            char *b = (char *)&rec[k];
-            size_t left = sizeof rec[k];
-            while (left) {
-                ssize_t got = read(fds[w], b, left);
-                if (got <= 0) {
-                    rc = KCS_ERROR;
-                    break;
-                }
-                b += got;
-                left -= (size_t)got;
-            }
-            if (rc)
+    for (size_t k = 0; k < count && !rc; k++) {
+        char *b = (char *)&rec[k];
+        size_t left = sizeof rec[k];
+        while (left) {
+            ssize_t got = read(fds[k % jobs], b, left);
+            if (got <= 0) {
+                rc = KCS_ERROR;
                 break;
+            }
+            b += got;
+            left -= (size_t)got;
         }
-        close(fds[w]);
     }
+    for (size_t w = 0; w < jobs; w++)
+        close(fds[w]);
     for (size_t w = 0; w < jobs; w++) {
         int st = 0;
         if (waitpid(pids[w], &st, 0) < 0 || !WIFEXITED(st) || WEXITSTATUS(st) != 0)
