@@ -8,6 +8,10 @@
  * text rows and the raw metric values (doubles) to two temporary files; the parent then
  * reads the blocks in index order, copies the rows and accumulates the statistics, so the
  * output and the summary are the same bytes for any --jobs.
+ *
+ * Built with -Dmpi=true and run under `mpirun -np P`, rank r is worker r of P (no fork):
+ * ranks 1..P-1 send their two files to rank 0, which merges them exactly as above, so the
+ * output is the same bytes as `--jobs P` and as any other worker count.
  */
 #include <errno.h>
 #include <math.h>
@@ -22,6 +26,49 @@
 #include <unistd.h>
 
 #include "cli.h"
+
+#ifdef KCS_WITH_MPI
+#include <mpi.h>
+
+/* Send a worker's temporary file to rank 0 (size first; UINT64_MAX marks a failed worker). */
+static void mpi_send_file(FILE *f, int failed)
+{
+    uint64_t size = UINT64_MAX;
+    if (!failed && fseek(f, 0, SEEK_END) == 0) {
+        long end = ftell(f);
+        size = end >= 0 ? (uint64_t)end : UINT64_MAX;
+        rewind(f);
+    }
+    MPI_Send(&size, 1, MPI_UINT64_T, 0, 0, MPI_COMM_WORLD);
+    static char chunk[1 << 20];
+    for (uint64_t left = size == UINT64_MAX ? 0 : size; left > 0;) {
+        size_t n = left < sizeof chunk ? (size_t)left : sizeof chunk;
+        if (fread(chunk, 1, n, f) != n)
+            memset(chunk, 0, n); /* sizes were announced: keep the stream in step */
+        MPI_Send(chunk, (int)n, MPI_BYTE, 0, 0, MPI_COMM_WORLD);
+        left -= n;
+    }
+}
+
+/* Receive a file from @p rank into @p f; 0, or -1 when the worker failed. */
+static int mpi_recv_file(FILE *f, int rank)
+{
+    uint64_t size;
+    MPI_Recv(&size, 1, MPI_UINT64_T, rank, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (size == UINT64_MAX)
+        return -1;
+    static char chunk[1 << 20];
+    int rc = 0;
+    for (uint64_t left = size; left > 0;) {
+        size_t n = left < sizeof chunk ? (size_t)left : sizeof chunk;
+        MPI_Recv(chunk, (int)n, MPI_BYTE, rank, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (fwrite(chunk, 1, n, f) != n)
+            rc = -1;
+        left -= n;
+    }
+    return fflush(f) == 0 ? rc : -1;
+}
+#endif
 
 static const char help[] =
     "usage: kcsteer explore SPEC [--samples N] [--method grid|sobol|lhs|montecarlo] [--jobs N]\n"
@@ -520,6 +567,19 @@ int cmd_explore(int argc, char **argv)
     }
 
     uint64_t nblocks = block_count(&c);
+#ifdef KCS_WITH_MPI
+    int mpi_size = 1, mpi_rank = 0;
+    {
+        int inited = 0;
+        MPI_Initialized(&inited);
+        if (!inited)
+            MPI_Init(NULL, NULL);
+        MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
+        MPI_Comm_rank(MPI_COMM_WORLD, &mpi_rank);
+        if (mpi_size > 1)
+            jobs = (uint64_t)mpi_size; /* one worker per rank */
+    }
+#endif
     unsigned J = (unsigned)(jobs < nblocks ? jobs : nblocks);
     for (unsigned w = 0; w < J; w++) {
         rows[w] = tmpfile();
@@ -539,6 +599,36 @@ int cmd_explore(int argc, char **argv)
     fflush(stdout);
     fflush(stderr);
     unsigned started = 0;
+    int forwarded = 0, failed = 0, worker_interrupted = 0;
+#ifdef KCS_WITH_MPI
+    if (mpi_size > 1) {
+        /* Rank r is worker r; the ranks past the block count have nothing to do. */
+        int st = (unsigned)mpi_rank < J ? run_worker(&c, (unsigned)mpi_rank, J, rows[mpi_rank], vals[mpi_rank]) : 0;
+        if (mpi_rank != 0) {
+            if ((unsigned)mpi_rank < J) {
+                mpi_send_file(rows[mpi_rank], st != 0 && st != 130);
+                mpi_send_file(vals[mpi_rank], st != 0 && st != 130);
+            }
+            for (unsigned w = 0; w < 256; w++) {
+                if (rows[w])
+                    fclose(rows[w]);
+                if (vals[w])
+                    fclose(vals[w]);
+            }
+            free(s.stat);
+            kcs_spec_free(spec);
+            MPI_Finalize();
+            return st == 130 ? EXIT_OK : st;
+        }
+        worker_interrupted = st == 130;
+        failed = st != 0 && st != 130;
+        for (unsigned w = 1; w < J; w++)
+            if (mpi_recv_file(rows[w], (int)w) || mpi_recv_file(vals[w], (int)w))
+                failed = 1;
+        MPI_Finalize();
+        goto merge;
+    }
+#endif
     for (unsigned w = 0; w < J; w++) {
         pid_t pid = fork();
         if (pid < 0) {
@@ -552,7 +642,6 @@ int cmd_explore(int argc, char **argv)
         pids[w] = pid;
         started++;
     }
-    int forwarded = 0, failed = 0, worker_interrupted = 0;
     unsigned running = started;
     double t0 = now_s(), last = 0.0;
     while (running > 0) {
@@ -604,6 +693,9 @@ int cmd_explore(int argc, char **argv)
     }
     if (progress)
         fputc('\n', stderr);
+#ifdef KCS_WITH_MPI
+merge:
+#endif
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
     if (failed || status != EXIT_OK) {

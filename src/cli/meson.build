@@ -1,3 +1,10 @@
+kcs_cli_deps = [gsl_dep, m_dep]
+kcs_cli_args = []
+if get_option('mpi')
+  kcs_cli_deps += dependency('mpi', language : 'c')
+  kcs_cli_args += '-DKCS_WITH_MPI'
+endif
+
 kcs_cli = executable('kcsteer',
   'main.c', 'output.c', 'args.c', 'cmd_check.c', 'cmd_budget.c', 'cmd_trim.c', 'cmd_dynamics.c',
   'cmd_response.c', 'cmd_schema.c', 'cmd_roll.c', 'cmd_steering.c', 'cmd_sweep.c',
@@ -5,5 +12,6 @@ kcs_cli = executable('kcsteer',
   'cmd_check_spec.c', 'cmd_optimise.c', 'cmd_explore.c',
   include_directories : include_directories('../../include'),
   link_with : libkcsteer,
-  dependencies : [gsl_dep, m_dep],
+  c_args : kcs_cli_args,
+  dependencies : kcs_cli_deps,
   install : true)

@@ -35,3 +35,9 @@ test('limits', python3, args : [files('limits.py'), kcs_cli, meson.project_sourc
 test('spec-diagnostics', python3,
      args : [files('spec_diagnostics.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'diagnostics', timeout : 120)
+
+# kcsteer explore under mpirun (only in a -Dmpi=true build).
+if get_option('mpi')
+  test('mpi-explore', python3, args : [files('mpi_test.py'), kcs_cli, meson.project_source_root()],
+       protocol : 'tap', suite : 'mpi', timeout : 300)
+endif
