@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Bad-input diagnostics suite (TAP).
 
-usage: diagnostics.py KCSTEER SOURCE_ROOT
+usage: diagnostics.py KCSTEER SOURCE_ROOT [COMMAND DIR]
 
-For every tests/data/bad/X.yaml, runs `KCSTEER check tests/data/bad/X.yaml` with
-cwd = SOURCE_ROOT and requires exit status 1 and stderr byte-for-byte equal to
-tests/data/bad/X.err. Every .yaml needs a .err and every .err a .yaml.
+For every DIR/X.yaml (default tests/data/bad), runs `KCSTEER COMMAND DIR/X.yaml`
+(default command: check; tests/data/bad-spec uses check-spec) with cwd = SOURCE_ROOT
+and requires exit status 1 and stderr byte-for-byte equal to DIR/X.err. Every .yaml
+needs a .err and every .err a .yaml.
 """
 import difflib
 import os
@@ -22,20 +23,21 @@ def kcs_command(exe, *args):
 
 
 def main():
-    if len(sys.argv) != 3:
-        print("usage: diagnostics.py KCSTEER SOURCE_ROOT", file=sys.stderr)
+    if len(sys.argv) not in (3, 5):
+        print("usage: diagnostics.py KCSTEER SOURCE_ROOT [COMMAND DIR]", file=sys.stderr)
         print("1..0 # SKIP bad arguments")
         return 0
     exe = os.path.abspath(sys.argv[1])
     root = sys.argv[2]
-    bad_dir = os.path.join(root, BAD)
+    command, bad = (sys.argv[3], sys.argv[4]) if len(sys.argv) == 5 else ("check", BAD)
+    bad_dir = os.path.join(root, bad)
     names = sorted(os.listdir(bad_dir)) if os.path.isdir(bad_dir) else []
     stems_yaml = {n[:-5] for n in names if n.endswith(".yaml")}
     stems_err = {n[:-4] for n in names if n.endswith(".err")}
 
     results = []  # (ok, name, diag lines)
     for stem in sorted(stems_yaml | stems_err):
-        rel = os.path.join(BAD, stem + ".yaml")
+        rel = os.path.join(bad, stem + ".yaml")
         if stem not in stems_err:
             results.append((False, rel, ["missing expected-output file %s.err" % stem]))
             continue
@@ -46,7 +48,7 @@ def main():
             want = f.read()
         diag = []
         try:
-            r = subprocess.run(kcs_command(exe, "check", rel), cwd=root, stdin=subprocess.DEVNULL,
+            r = subprocess.run(kcs_command(exe, command, rel), cwd=root, stdin=subprocess.DEVNULL,
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=30)
         except subprocess.TimeoutExpired:
             results.append((False, rel, ["timed out after 30 s"]))

@@ -33,7 +33,8 @@ test('limits', python3, args : [files('limits.py'), kcs_cli, meson.project_sourc
 # tests/data/bad-spec/*.yaml: one target spec per diagnostic rule, run through
 # `kcsteer check-spec`; exact expected stderr in *.err.
 test('spec-diagnostics', python3,
-     args : [files('spec_diagnostics.py'), kcs_cli, meson.project_source_root()],
+     args : [files('diagnostics.py'), kcs_cli, meson.project_source_root(), 'check-spec',
+             'tests/data/bad-spec'],
      protocol : 'tap', suite : 'diagnostics', timeout : 120)
 
 # kcsteer explore under mpirun (only in a -Dmpi=true build).
