@@ -5,6 +5,10 @@
 #include <string.h>
 #include <unistd.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "cli.h"
 
 static const char help[] =
@@ -242,6 +246,14 @@ int cmd_optimise(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
+#if defined(__GLIBC__)
+    /* Ipopt 3.11 with MUMPS frees and re-allocates ~2 MB of work arrays per solve, and
+     * glibc returns them to the kernel each time (brk/trim): keep them (TOOLCHAIN.md G7,
+     * about 25 % faster per solve). */
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+    mallopt(M_TOP_PAD, 64 << 20);
+#endif
     static kcs_target_result res;
     kcs_target_result_init(&res);
     kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;
