@@ -38,6 +38,8 @@ int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const ch
 void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /** Load a design, printing every diagnostic to stderr; NULL on failure. */
 kcs_design *cli_load_design(const char *path);
+/** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...]}. */
+void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags);
 /** Print one kcs_error to stderr in GNU format. */
 void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code. */

@@ -33,28 +33,7 @@ int cmd_check(int argc, char **argv)
     if (diags.dropped)
         fprintf(stderr, "%s: note: %zu more problems not shown\n", c.file, diags.dropped);
     if (c.format == FMT_JSON) {
-        json j;
-        json_init(&j, stdout);
-        json_begin_object(&j);
-        json_kv_str(&j, "file", c.file);
-        json_key(&j, "valid");
-        json_bool(&j, rc == KCS_OK);
-        json_key(&j, "diagnostics");
-        json_begin_array(&j);
-        for (size_t i = 0; i < diags.count; i++) {
-            const kcs_error *e = &diags.items[i];
-            json_begin_object(&j);
-            json_key(&j, "line");
-            json_int(&j, (long)e->where.line);
-            json_key(&j, "column");
-            json_int(&j, (long)e->where.column);
-            json_kv_str(&j, "kind", kcs_strerror(e->code));
-            json_kv_str(&j, "message", e->message);
-            json_end_object(&j);
-        }
-        json_end_array(&j);
-        json_end_object(&j);
-        json_finish(&j);
+        cli_write_diag_json(stdout, c.file, rc == KCS_OK, &diags);
     } else if (rc == KCS_OK) {
         const kcs_vehicle *v = kcs_design_vehicle(d);
         printf("%s: ok: '%s', %.1f kg, wheelbase %.3f m\n", c.file, kcs_design_name(d), v->mass_kg,

@@ -6,7 +6,7 @@
 #include "cli.h"
 
 static const char help[] =
-    "usage: kcsteer check-spec SPEC\n"
+    "usage: kcsteer check-spec SPEC [--format text|json]\n"
     "\n"
     "Load and validate a target spec (docs/spec-format.md): its base design, the free\n"
     "parameters and their bounds, the targets and the objective. Every problem is\n"
@@ -18,10 +18,23 @@ static const char help[] =
 int cmd_check_spec(int argc, char **argv)
 {
     const char *file = NULL;
+    int as_json = 0;
     for (int i = 1; i < argc; i++) {
         if (opt_is_help(argv[i])) {
             fputs(help, stdout);
             return EXIT_OK;
+        }
+        const char *val;
+        int m = opt_value(argc, argv, &i, "--format", &val, "check-spec");
+        if (m < 0)
+            return EXIT_USAGE;
+        if (m > 0) {
+            if (strcmp(val, "json") != 0 && strcmp(val, "text") != 0) {
+                cli_usage_error("check-spec", "unknown format '%s' (text or json)", val);
+                return EXIT_USAGE;
+            }
+            as_json = strcmp(val, "json") == 0;
+            continue;
         }
         if (argv[i][0] == '-' && argv[i][1] != '\0') {
             cli_usage_error("check-spec", "unknown option '%s'", argv[i]);
@@ -45,7 +58,9 @@ int cmd_check_spec(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (diags.dropped)
         fprintf(stderr, "%s: note: %zu more problems not shown\n", file, diags.dropped);
-    if (rc == KCS_OK)
+    if (as_json)
+        cli_write_diag_json(stdout, file, rc == KCS_OK, &diags);
+    else if (rc == KCS_OK)
         printf("%s: ok: %zu free parameters, %zu targets\n", file, spec->n_free, spec->n_targets);
     kcs_spec_free(spec);
     if (fflush(stdout) != 0)

@@ -42,3 +42,9 @@ if get_option('mpi')
   test('mpi-explore', python3, args : [files('mpi_test.py'), kcs_cli, meson.project_source_root()],
        protocol : 'tap', suite : 'mpi', timeout : 300)
 endif
+
+# The same suite through the spec loader.
+test('yaml-suite-spec', python3,
+     args : [files('yaml_suite.py'), kcs_cli,
+             meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite', '--command', 'check-spec'],
+     protocol : 'tap', suite : 'fuzz', timeout : 600)

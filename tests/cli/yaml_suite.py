@@ -56,13 +56,16 @@ def title(suite, case):
     return ""
 
 
+COMMAND = "check"
+
+
 def run_case(exe, suite, case):
     path = os.path.join(suite, case, "in.yaml")
     invalid = os.path.exists(os.path.join(suite, case, "error"))
     problems = []
     kind = message = None
     try:
-        r = subprocess.run(kcs_command(exe, "check", "--format", "json", path), stdin=subprocess.DEVNULL,
+        r = subprocess.run(kcs_command(exe, COMMAND, "--format", "json", path), stdin=subprocess.DEVNULL,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=TIMEOUT)
     except subprocess.TimeoutExpired:
         return case, invalid, None, None, ["timed out after %d s" % TIMEOUT]
@@ -121,10 +124,17 @@ def read_known():
 
 
 def main():
-    args = [a for a in sys.argv[1:] if a != "--list"]
-    listing = "--list" in sys.argv[1:]
+    global COMMAND
+    argv = sys.argv[1:]
+    if "--command" in argv:
+        k = argv.index("--command")
+        COMMAND = argv[k + 1]
+        del argv[k:k + 2]
+    args = [a for a in argv if a != "--list"]
+    listing = "--list" in argv
     if len(args) != 2:
-        print("usage: yaml_suite.py KCSTEER SUITE_DIR [--list]", file=sys.stderr)
+        print("usage: yaml_suite.py KCSTEER SUITE_DIR [--command check|check-spec] [--list]",
+              file=sys.stderr)
         print("1..0 # SKIP bad arguments")
         return 0
     exe, suite = os.path.abspath(args[0]), args[1]
