@@ -13,7 +13,7 @@ case $secs in
     '' | *[!0-9]*) echo "usage: sh tools/fuzz.sh [SECONDS]" >&2; exit 2 ;;
 esac
 dir=build-fuzz
-targets="design units"
+targets="design units spec"
 
 mkdir -p "$dir"
 result="$dir/fuzz-result.json"

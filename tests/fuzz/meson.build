@@ -4,11 +4,12 @@
 # -Dfuzzing=true (clang only) each target is also built as a libFuzzer binary fuzz-TARGET:
 #   CC=clang meson setup build-fuzz -Dfuzzing=true -Db_sanitize=address,undefined -Db_lundef=false
 # tools/fuzz.sh does that and runs them.
-fuzz_targets = ['design', 'units']
+fuzz_targets = ['design', 'units', 'spec']
+fuzz_args = ['-DSOURCE_ROOT="' + meson.project_source_root() + '"']
 
 foreach t : fuzz_targets
   replay = executable('fuzz-replay-' + t, 'fuzz_' + t + '.c', 'replay.c',
-                      dependencies : kcs_core_dep)
+                      dependencies : kcs_core_dep, c_args : fuzz_args)
   test('fuzz-replay-' + t, replay, suite : 'fuzz', protocol : 'tap', timeout : 120,
        args : [meson.current_source_dir() / 'corpus' / t,
                meson.current_source_dir() / 'regressions' / t])
@@ -35,6 +36,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) { return (int)(data
     dependencies : kcs_deps)
   foreach t : fuzz_targets
     executable('fuzz-' + t, 'fuzz_' + t + '.c', dependencies : kcs_core_fuzz_dep,
-               c_args : ['-fsanitize=fuzzer'], link_args : ['-fsanitize=fuzzer'])
+               c_args : ['-fsanitize=fuzzer'] + fuzz_args, link_args : ['-fsanitize=fuzzer'])
   endforeach
 endif

@@ -1,0 +1,8 @@
+# duplicate top-level key
+name: bad spec
+design: ../../../designs/sedan.yaml
+free:
+  front.roll_steer: {min: 0 %, max: 8 %}
+targets:
+  - {metric: K_deg_per_g, value: 3.0, tolerance: 0.1}
+design: ../../../designs/kart.yaml
