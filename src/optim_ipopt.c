@@ -57,6 +57,7 @@ typedef struct ctx {
     double *gbuf;      /* [m] constraint values at a perturbed point */
     double *g0;        /* [m] constraint values at x (one-sided stencils) */
     int progress;
+    const volatile sig_atomic_t *stop;
     /* first failure of a callback (or of the wrapper inside a callback) */
     int failed;
     kcs_error first;
@@ -502,7 +503,7 @@ static Bool intermediate(Index alg_mod, Index iter, Number obj, Number inf_pr, N
     if (c->progress)
         fprintf(stderr, "ipopt: iter %4d%c  objective %.10e  infeasibility %.3e\n", iter,
                 alg_mod == RestorationPhaseMode ? 'r' : ' ', obj, inf_pr);
-    return TRUE;
+    return !(c->stop && *c->stop); /* FALSE: User_Requested_Stop with this iterate */
 }
 
 /*
@@ -646,6 +647,7 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     c.n = n;
     c.m = m;
     c.progress = opts->progress;
+    c.stop = opts->stop;
     c.last_iter = -1;
     c.lb = alloc_n(n, sizeof *c.lb);
     c.ub = alloc_n(n, sizeof *c.ub);

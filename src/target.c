@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <signal.h>
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -205,6 +206,7 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
     oo.max_iter = o->max_iter;
     oo.progress = o->progress;
     oo.derivative_test = o->derivative_test;
+    oo.stop = o->stop;
     kcs_optim_result_dispose(res);
     kcs_optim_result_init(res);
     return kcs_optim_nlp_run(res, &nlp, &oo, err);
@@ -318,6 +320,8 @@ static void solve_start(start_record *rec, ctx *c, const double *start, const kc
     kcs_optim_result_init(&run);
     kcs_error ek;
     memset(rec, 0, sizeof *rec);
+    if (o->stop && *o->stop)
+        return; /* interrupted: the remaining starts count as not converged */
     c->failed = 0;
     kcs_target_options quiet = *o;
     quiet.progress = 0; /* many runs: no per-iteration lines */
@@ -383,12 +387,22 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
     }
     /* Read the records in start order, which alternates between the workers: reading one
      * worker to the end first would leave the others blocked on a full pipe. */
-    int rc = KCS_OK;
+    int rc = KCS_OK, forwarded = 0;
     for (size_t k = 0; k < count && !rc; k++) {
         char *b = (char *)&rec[k];
         size_t left = sizeof rec[k];
         while (left) {
             ssize_t got = read(fds[k % jobs], b, left);
+            if (got < 0 && errno == EINTR) {
+                /* A stop request reached this process only: pass it on to the workers,
+                 * which then send the rest of their records as not converged. */
+                if (o->stop && *o->stop && !forwarded) {
+                    for (size_t w = 0; w < jobs; w++)
+                        kill(pids[w], SIGINT);
+                    forwarded = 1;
+                }
+                continue;
+            }
             if (got <= 0) {
                 rc = KCS_ERROR;
                 break;
@@ -527,8 +541,33 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
         if (rc)
             goto fail;
     }
-    rc = run_mode(&out->run, &c, mode, x0, o, &e);
+    rc = o->stop && *o->stop ? KCS_ENOCONVERGE : run_mode(&out->run, &c, mode, x0, o, &e);
     out->starts = o->starts > 1 ? o->starts : 1;
+    if (o->stop && *o->stop) {
+        /* Interrupted: report the last iterate as what it is, and nothing else. */
+        out->interrupted = 1;
+        /* The last iterate of the run, or the best optimum the finished starts found. */
+        const double *xp = out->run.x ? out->run.x : (out->n_optima ? out->optima[0].x : NULL);
+        if (xp)
+            fill_outcome(out, &c, xp, base_g);
+        if (out->run.x)
+            snprintf(out->message, sizeof out->message,
+                     "interrupted after %zu iterations: the last iterate is shown, not an optimum",
+                     out->run.iterations);
+        else if (xp)
+            snprintf(out->message, sizeof out->message,
+                     "interrupted during the multi-start: the best of the finished starts is shown");
+        else
+            snprintf(out->message, sizeof out->message, "interrupted before any result");
+        out->status = KCS_ENOCONVERGE;
+        kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0}, "%s", out->message);
+        if (xp) {
+            out->optimum = c.w;
+            c.w = NULL;
+        }
+        free(c.w);
+        return out->status;
+    }
     if (o->derivative_test)
         out->derivative_errors = out->run.derivative_errors;
     int have_point = out->run.x != NULL;

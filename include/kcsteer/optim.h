@@ -19,6 +19,7 @@
 #ifndef KCSTEER_OPTIM_H
 #define KCSTEER_OPTIM_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "common.h"
@@ -90,10 +91,13 @@ typedef struct kcs_optim_options {
                           ///< count in kcs_optim_result.derivative_errors. The report is
                           ///< in Ipopt's variables: 0-based indices, and with scale_bounds
                           ///< derivatives by y (times the bound width). Default 0
+    const volatile sig_atomic_t *stop; ///< optional: when *stop becomes non-zero (a signal handler
+                          ///< sets it) the solve ends after the current iteration with
+                          ///< User_Requested_Stop and the last iterate. Default NULL
 } kcs_optim_options;
 
 /** Default options. */
-#define KCS_OPTIM_OPTIONS_INIT { KCS_OPTIM_OPTIONS_VERSION, 1e-8, 200, 1, 0, 0 }
+#define KCS_OPTIM_OPTIONS_INIT { KCS_OPTIM_OPTIONS_VERSION, 1e-8, 200, 1, 0, 0, NULL }
 
 /** backend_status when Ipopt was not run (invalid arguments, out of memory). */
 #define KCS_OPTIM_BACKEND_NONE (-1000)

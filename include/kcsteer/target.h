@@ -33,10 +33,12 @@ typedef struct kcs_target_options {
     size_t starts;     ///< 1: from the base design; N > 1: also from N - 1 Sobol points of the box
     int derivative_test; ///< 1: Ipopt's first-order derivative checker on each run
     size_t jobs;       ///< worker processes for a multi-start run (1 to KCS_TARGET_JOBS_MAX)
+    const volatile sig_atomic_t *stop; ///< optional: set by a signal handler to stop the run
+                       ///< after the current iteration (result.interrupted); NULL = never
 } kcs_target_options;
 
 #define KCS_TARGET_OPTIONS_VERSION 1
-#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0, 1}
+#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0, 1, NULL}
 
 /** Most worker processes of a multi-start run (Ipopt and MUMPS are not thread-safe, so
  *  parallel starts run in forked processes; results do not depend on the count). */
@@ -88,6 +90,8 @@ typedef struct kcs_target_result {
     size_t n_optima;          ///< distinct feasible local optima found (multi-start)
     kcs_target_optimum optima[KCS_TARGET_OPTIMA_MAX]; ///< sorted by objective
     int derivative_errors;    ///< with derivative_test: errors reported by Ipopt's checker
+    int interrupted;          ///< 1: stopped through options.stop; the point shown is the last
+                              ///< iterate, not an optimum (status KCS_ENOCONVERGE)
 } kcs_target_result;
 
 /** Prepare @p r for kcs_target_optimise(). */

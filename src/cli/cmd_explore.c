@@ -489,6 +489,20 @@ int cmd_explore(int argc, char **argv)
         cli_usage_error("explore", "--format is csv or json");
         return EXIT_USAGE;
     }
+    /* A partial output from an interrupted run is replaced, not resumed: say so. */
+    if (co.output) {
+        FILE *prev = fopen(co.output, "r");
+        char first[160] = "";
+        if (prev) {
+            if (!fgets(first, sizeof first, prev))
+                first[0] = '\0';
+            fclose(prev);
+        }
+        if (strncmp(first, "# PARTIAL", 9) == 0 || strstr(first, "\"partial\":true"))
+            fprintf(stderr, "kcsteer explore: %s is the partial output of an interrupted run; this "
+                            "run starts clean (explore does not resume)\n",
+                    co.output);
+    }
     static kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_spec *spec = NULL;

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer optimise: meet a spec's targets with the least change, or say why they conflict. */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -35,6 +36,14 @@ static const char help[] =
     "Exit status: 0 every target met; 3 the targets conflict or the solve failed; 1 invalid\n"
     "spec or design; 4 the output could not be written.\n";
 
+static volatile sig_atomic_t stop_requested;
+
+static void on_stop(int sig)
+{
+    (void)sig;
+    stop_requested = 1;
+}
+
 /* A free parameter's value in its design-file unit, as text. */
 static void show_param(char *buf, size_t size, const kcs_spec_param *p, double si)
 {
@@ -59,6 +68,8 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
 {
     fprintf(f, "Optimisation: %s (%s)\nbase design: %s\nobjective: %s\n\n", spec->name, spec->path,
             spec->design_path, kcs_spec_objective_name(spec->objective));
+    if (r->interrupted)
+        fputs("PARTIAL: interrupted; the point below is the last iterate, not an optimum\n", f);
     fprintf(f, "result: %s\n", r->message);
     fprintf(f, "Ipopt: %s after %zu iterations, objective %.6g%s\n\n", r->run.backend_status_name,
             r->run.iterations, r->run.objective, r->elastic ? " (elastic problem)" : "");
@@ -118,7 +129,10 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_kv_str(&j, "spec", spec->path);
     json_kv_str(&j, "design", spec->design_path);
     json_kv_str(&j, "objective", kcs_spec_objective_name(spec->objective));
-    json_kv_str(&j, "status", r->status == KCS_OK ? "met" : r->status == KCS_EINFEASIBLE ? "infeasible" : "failed");
+    json_kv_str(&j, "status", r->interrupted ? "interrupted" : r->status == KCS_OK ? "met"
+                              : r->status == KCS_EINFEASIBLE ? "infeasible" : "failed");
+    json_key(&j, "partial");
+    json_bool(&j, r->interrupted);
     json_kv_str(&j, "message", r->message);
     json_kv_str(&j, "ipopt_status", r->run.backend_status_name);
     json_key(&j, "iterations");
@@ -259,13 +273,22 @@ int cmd_optimise(int argc, char **argv)
     kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;
     opt.progress = progress;
     opt.starts = (size_t)starts;
+    /* Ctrl-C or SIGTERM: finish the current iteration and report it, marked as such. */
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    opt.stop = &stop_requested;
     opt.jobs = (size_t)jobs;
     kcs_error e;
     rc = kcs_target_optimise(&res, spec, &opt, &e);
     int status = EXIT_OK;
-    if (res.run.x == NULL) {
-        fprintf(stderr, "kcsteer optimise: %s\n", res.message[0] ? res.message : e.message);
-        status = EXIT_COMPUTE;
+    if (res.optimum == NULL) {
+        fprintf(stderr, "kcsteer optimise: %s%s\n", res.message[0] ? res.message : e.message,
+                res.interrupted ? "; a rerun starts clean (optimise does not resume)" : "");
+        status = res.interrupted ? 130 : EXIT_COMPUTE;
         goto out;
     }
     out_stream o;
@@ -278,7 +301,12 @@ int cmd_optimise(int argc, char **argv)
     else
         write_text(o.f, spec, &res);
     status = out_close(&o, 1);
-    if (rc != KCS_OK) {
+    if (res.interrupted) {
+        status = 130;
+        fprintf(stderr, "kcsteer optimise: interrupted: the result above is partial%s; a rerun "
+                        "starts clean (optimise does not resume)\n",
+                c.output ? " and no design was written" : "");
+    } else if (rc != KCS_OK) {
         status = EXIT_COMPUTE;
         if (c.output)
             fprintf(stderr, "kcsteer optimise: not every target is met: %s not written\n", c.output);

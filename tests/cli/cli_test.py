@@ -197,6 +197,17 @@ def test_optimise():
         rc2, o2, _ = run("optimise", "specs/sedan-targets.yaml", "--starts", "6", "--jobs", "2", "--format", "json")
         check("optimise --jobs 1 and --jobs 2 give identical results", rc1 == 0 and rc2 == 0 and o1 == o2)
         check("multi-start reports its local optima", rc1 == 0 and len(json.loads(o1)["local_optima"]) >= 1)
+        import signal, time
+        partial = os.path.join(d, "partial.yaml")
+        p = subprocess.Popen(kcs_command(KCS, "optimise", "specs/sedan-targets.yaml", "--starts", "500",
+                                         "--jobs", "2", "-o", partial),
+                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(1.5)
+        p.send_signal(signal.SIGINT)
+        out_i, err_i = p.communicate(timeout=120)
+        check("optimise interrupted: exit 130, marked partial, no design written",
+              p.returncode == 130 and "PARTIAL" in out_i and not os.path.exists(partial)
+              and "starts clean" in err_i, (p.returncode, err_i[-300:]))
         bad = os.path.join(d, "bad.yaml")
         rc, out, err = run("optimise", "specs/sedan-infeasible.yaml", "-o", bad)
         check("infeasible spec: exit 3, no design written", rc == 3 and not os.path.exists(bad), err)
