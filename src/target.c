@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <signal.h>
 #include <string.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -339,6 +340,20 @@ static void solve_start(start_record *rec, ctx *c, const double *start, const kc
     kcs_optim_result_dispose(&run);
 }
 
+/* Multi-start progress on stderr: the starts finished so far and how many met every
+ * target, rewritten in place; the caller ends the line. */
+static void report_starts(const start_record *rec, size_t done, size_t count, const kcs_target_options *o)
+{
+    if (!o->progress)
+        return;
+    size_t met = 0;
+    for (size_t k = 0; k < done; k++)
+        met += rec[k].met != 0;
+    fprintf(stderr, "\roptimise: start %zu/%zu finished, %zu met every target", done, count, met);
+    if (done == count)
+        fputc('\n', stderr);
+}
+
 /* Solve starts [0, count) with @p jobs worker processes (Ipopt is not thread-safe): worker w
  * takes every jobs-th start from w and sends its records through a pipe. Each start's run is
  * deterministic, so the records, and everything built from them, do not depend on jobs. */
@@ -349,8 +364,10 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
     if (jobs > count)
         jobs = count;
     if (jobs == 1) {
-        for (size_t k = 0; k < count; k++)
+        for (size_t k = 0; k < count; k++) {
             solve_start(&rec[k], c, starts + k * c->n, o);
+            report_starts(rec, k + 1, count, o);
+        }
         return KCS_OK;
     }
     int fds[KCS_TARGET_JOBS_MAX];
@@ -392,17 +409,21 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
         char *b = (char *)&rec[k];
         size_t left = sizeof rec[k];
         while (left) {
-            ssize_t got = read(fds[k % jobs], b, left);
-            if (got < 0 && errno == EINTR) {
-                /* A stop request reached this process only: pass it on to the workers,
-                 * which then send the rest of their records as not converged. */
-                if (o->stop && *o->stop && !forwarded) {
-                    for (size_t w = 0; w < jobs; w++)
-                        kill(pids[w], SIGINT);
-                    forwarded = 1;
-                }
-                continue;
+            /* A stop request reaches this process only: pass it on to the workers, which
+             * then send the rest of their records as not converged. Polling with a timeout
+             * sees it even where the signal does not interrupt a blocked read. */
+            if (o->stop && *o->stop && !forwarded) {
+                for (size_t w = 0; w < jobs; w++)
+                    kill(pids[w], SIGINT);
+                forwarded = 1;
             }
+            struct pollfd pfd = {.fd = fds[k % jobs], .events = POLLIN};
+            int ready = poll(&pfd, 1, 100);
+            if (ready == 0 || (ready < 0 && errno == EINTR))
+                continue;
+            ssize_t got = read(fds[k % jobs], b, left);
+            if (got < 0 && errno == EINTR)
+                continue;
             if (got <= 0) {
                 rc = KCS_ERROR;
                 break;
@@ -410,6 +431,8 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
             b += got;
             left -= (size_t)got;
         }
+        if (!rc)
+            report_starts(rec, k + 1, count, o);
     }
     for (size_t w = 0; w < jobs; w++)
         close(fds[w]);

@@ -27,7 +27,7 @@
 /** Options of kcs_target_optimise(). */
 typedef struct kcs_target_options {
     int version;       ///< KCS_TARGET_OPTIONS_VERSION
-    int progress;      ///< 1: one line per Ipopt iteration on stderr
+    int progress;      ///< 1: progress on stderr (Ipopt iterations; finished starts with multi-start)
     int max_iter;      ///< default 100
     double tol;        ///< Ipopt tolerance of the scaled problem; default 1e-7
     size_t starts;     ///< 1: from the base design; N > 1: also from N - 1 Sobol points of the box

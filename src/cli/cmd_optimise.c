@@ -31,7 +31,8 @@ static const char help[] =
     "  --jobs N      run the starts in N worker processes (Ipopt is not thread-safe);\n"
     "                the result does not depend on N\n"
     "  --format F    text (default) or json\n"
-    "  --progress    one line per Ipopt iteration on stderr (default when stderr is a terminal)\n"
+    "  --progress    progress on stderr: one line per Ipopt iteration, or with --starts the\n"
+    "                starts finished so far (default when stderr is a terminal)\n"
     "\n"
     "Exit status: 0 every target met; 3 the targets conflict or the solve failed; 1 invalid\n"
     "spec or design; 4 the output could not be written.\n";

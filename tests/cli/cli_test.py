@@ -3,6 +3,7 @@
 # End-to-end tests of the kcsteer command: JSON outputs against seed 000's tables, the
 # fixed JSON names, CSV shape, usage errors, exit statuses and atomic output files.
 # usage: cli_test.py KCSTEER SOURCE_ROOT       (TAP output)
+import re
 import json
 import math
 import os
@@ -177,6 +178,16 @@ def test_oncentre_json():
     rc, out, _ = run("steering", "designs/sedan.yaml", "--format", "json")
     check("steering json exits 0", rc == 0)
 
+def wait_for_progress(p, pattern):
+    """Read @p p's stderr progress until a line matches: the run has done some work, so a
+    SIGINT now tests an interruption mid-run, however slow the machine (or valgrind)."""
+    seen = ""
+    while True:
+        line = p.stderr.readline()  # text mode: a '\r' ends a line too
+        seen += line
+        if not line or re.search(pattern, line):
+            return seen
+
 def test_optimise():
     rc, out, err = run("check-spec", "specs/sedan-targets.yaml")
     check("check-spec on the bundled spec", rc == 0 and "ok" in out, err)
@@ -200,11 +211,12 @@ def test_optimise():
         import signal, time
         partial = os.path.join(d, "partial.yaml")
         p = subprocess.Popen(kcs_command(KCS, "optimise", "specs/sedan-targets.yaml", "--starts", "500",
-                                         "--jobs", "2", "-o", partial),
+                                         "--jobs", "2", "-o", partial, "--progress"),
                              cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        time.sleep(1.5)
+        seen = wait_for_progress(p, r"optimise: start [1-9][0-9]*/500 finished, [1-9]")
         p.send_signal(signal.SIGINT)
         out_i, err_i = p.communicate(timeout=120)
+        err_i = seen + err_i
         check("optimise interrupted: exit 130, marked partial, no design written",
               p.returncode == 130 and "PARTIAL" in out_i and not os.path.exists(partial)
               and "starts clean" in err_i, (p.returncode, err_i[-300:]))
@@ -289,11 +301,12 @@ def test_explore():
         # A real SIGINT: the rows done so far, marked partial, a valid prefix, exit 130.
         out = os.path.join(d, "p.csv")
         p = subprocess.Popen(kcs_command(KCS, "explore", "specs/sedan-targets.yaml", "--samples", "10000000",
-                                         "--jobs", "2", "-o", out, "--summary", sa),
+                                         "--jobs", "2", "-o", out, "--summary", sa, "--progress"),
                              cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        time.sleep(0.5)
+        seen = wait_for_progress(p, r"explore: [1-9][0-9]*/")
         p.send_signal(signal.SIGINT)
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=120)
+        err = seen + err
         check("explore SIGINT: exit 130", p.returncode == 130, err)
         lines = open(out).read().splitlines()
         check("explore SIGINT: partial marker", lines[0].startswith("# PARTIAL: interrupted after "), lines[:1])
