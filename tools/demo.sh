@@ -32,6 +32,7 @@ trap 'rm -f "$tmp"' EXIT
         echo
     done
 } > "$tmp"
+chmod =rw "$tmp" # mktemp makes it 0600; a report is an ordinary file (0666 less the umask)
 mv "$tmp" "$out"
 trap - EXIT
 echo "report written: $out"

@@ -48,6 +48,16 @@ int out_open(out_stream *o, const char *path)
         fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
         goto fail;
     }
+    /* mkstemp creates the file 0600; a report is an ordinary file, so 0666 less the umask
+     * (the CLI is single-threaded here, so reading the umask by setting it is safe). */
+    const mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0) {
+        fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
+        close(fd);
+        unlink(o->tmp);
+        goto fail;
+    }
     o->f = fdopen(fd, "w");
     if (!o->f) {
         fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));

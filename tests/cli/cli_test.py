@@ -258,6 +258,9 @@ def test_output_files():
         rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json", "-o", path)
         check("-o writes the file, nothing on stdout", rc == 0 and out == "" and json.load(open(path))["K_deg_per_g"] > 0)
         check("-o leaves no temporary file", os.listdir(d) == ["b.json"], os.listdir(d))
+        mask = os.umask(0o022); os.umask(mask)  # the test runner's umask, inherited by kcsteer
+        mode = os.stat(path).st_mode & 0o777
+        check("-o file mode is 0666 less the umask, not mkstemp's 0600", mode == 0o666 & ~mask, oct(mode))
         rc, _, err = run("budget", "designs/sedan.yaml", "-o", os.path.join(d, "missing-dir", "x.txt"))
         check("unwritable output: exit 4", rc == 4 and "cannot write" in err, err)
         rc, _, err = run("budget", "designs/sedan.yaml", "-o", os.path.join(d, "b.json"), "--ay", "9")
