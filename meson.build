@@ -20,6 +20,7 @@ m_dep = cc.find_library('m', required : false)
 gsl_dep = dependency('gsl', version : '>= 2.7')
 yaml_dep = dependency('yaml-0.1', version : '>= 0.2.5')
 ipopt_dep = dependency('ipopt', version : '>= 3.11')
+plplot_dep = dependency('plplot', version : '>= 5.13')
 
 inc = include_directories('include', 'src')
 
@@ -27,3 +28,6 @@ subdir('include/kcsteer')
 subdir('src')
 subdir('tests')
 subdir('bench')
+
+# `meson compile -C build reports`: regenerate the example reports in reports/.
+run_target('reports', command : ['sh', files('tools/reports.sh'), kcs_cli])

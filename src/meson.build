@@ -21,9 +21,13 @@ kcs_sources = files(
   'spec_yaml.c',
   'target.c',
   'explore.c',
+  'plot.c',
+  'report_doc.c',
+  'report_dir.c',
+  'report.c',
 )
 
-kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, m_dep]
+kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, plplot_dep, m_dep]
 
 kcs_core = static_library('kcs_core', kcs_sources,
   include_directories : inc,

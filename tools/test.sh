@@ -4,7 +4,7 @@
 # whole test suite. Usage: sh tools/test.sh [BUILD_DIR] [extra meson setup options...]
 set -eu
 cd "$(dirname "$0")/.."
-. tools/deps.sh
+KCS_TEST=1 . tools/deps.sh
 dir=${1:-build}
 [ $# -gt 0 ] && shift
 if [ -f "$dir/build.ninja" ]; then

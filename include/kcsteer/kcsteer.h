@@ -21,5 +21,6 @@
 #include "spec.h"
 #include "target.h"
 #include "explore.h"
+#include "report.h"
 
 #endif

@@ -16,6 +16,7 @@ static const command commands[] = {
     {"check-spec", cmd_check_spec, "validate a target spec (specs/*.yaml) and its base design"},
     {"optimise", cmd_optimise, "meet a spec's targets with the least change (Ipopt), or show the conflicts"},
     {"explore", cmd_explore, "grids, Sobol, LHS and tolerance Monte Carlo over a spec's free parameters"},
+    {"report", cmd_report, "a target-setting report (HTML, Markdown, plots, data) of a design or spec"},
     {"budget", cmd_budget, "the understeer budget: Df, Dr, K and every contribution"},
     {"trim", cmd_trim, "a steady-state turn of the 2-DOF model"},
     {"dynamics", cmd_dynamics, "eigenvalues, frequencies, damping and gains at speeds"},

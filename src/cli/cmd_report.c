@@ -1,0 +1,206 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer report: a target-setting report (HTML + Markdown + data) of a design or a spec. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: kcsteer report (DESIGN | SPEC) [-o DIR] [--starts N] [--jobs N]\n"
+    "                      [--explore METHOD] [--samples N] [--seed S] [--progress]\n"
+    "\n"
+    "Write a target-setting report (docs/report.md) to the directory DIR (default\n"
+    "reports/NAME, NAME the file's name without .yaml):\n"
+    "  DIR/index.html   a self-contained page: tables and charts inline (SVG), no network\n"
+    "  DIR/report.md    the same content as Markdown, the charts in DIR/plots/*.svg\n"
+    "  DIR/data/        every plotted series as ID.csv and ID.json\n"
+    "\n"
+    "For a DESIGN: the design summary and conventions, the understeer budget (table and\n"
+    "chart), K, steering-wheel angle and the handling diagram vs ay, steering torque, the\n"
+    "valve curves with their operating points, steering-system understeer, gains vs speed,\n"
+    "the root locus, Bode plots at two speeds, a step steer, and the on-centre weave.\n"
+    "For a SPEC (a file with a top-level `design:` key): the optimisation first (outcome,\n"
+    "and for conflicting targets the diagnosis up front; each target with its achieved value\n"
+    "and pass/fail; baseline against optimised; active bounds; the multipliers read as what\n"
+    "each target costs; the iteration history), a design-space exploration (histograms,\n"
+    "percentiles, probability of meeting each target), then the optimised design in full.\n"
+    "\n"
+    "The directory is written under a temporary name and renamed into place: a failed run\n"
+    "leaves the previous report, never half a report. An existing DIR that is not a kcsteer\n"
+    "report is never replaced.\n"
+    "\n"
+    "Options:\n"
+    "  -o DIR            the report directory\n"
+    "  --starts N        optimisation starts (spec; default 1, from the base design)\n"
+    "  --jobs N          worker processes for the starts (default 1)\n"
+    "  --explore METHOD  sobol (default), lhs, montecarlo (normal, sigma = range/6) or none\n"
+    "  --samples N       exploration samples (default 1024)\n"
+    "  --seed S          Monte Carlo / LHS seed (default 1)\n"
+    "  --progress        one line per section on stderr (default when stderr is a terminal)\n"
+    "\n"
+    "Exit status: 0 report written (and, for a spec, every target met); 3 report written but\n"
+    "the spec's targets are not met, or a calculation failed; 1 invalid input; 4 the report\n"
+    "could not be written.\n"
+    "\n"
+    "Example: kcsteer report specs/sedan-targets.yaml -o reports/sedan-targets\n";
+
+/* A spec has a top-level `design:` key; a design file never has one. */
+static int looks_like_spec(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    char line[512];
+    int spec = 0;
+    while (!spec && fgets(line, sizeof line, f))
+        spec = strncmp(line, "design:", 7) == 0;
+    fclose(f);
+    return spec;
+}
+
+static int parse_count(double *out, const char *opt, const char *val, double max)
+{
+    if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= 1.0) || *out > max ||
+        *out != floor(*out)) {
+        cli_usage_error("report", "%s is a whole number from 1 to %.0f", opt, max);
+        return -1;
+    }
+    return 0;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    kcs_report_options ro = KCS_REPORT_OPTIONS_INIT;
+    ro.progress = isatty(2);
+    double starts = 1, jobs = 1, samples = 1024, seed = 1;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--progress") == 0) {
+            ro.progress = 1;
+            continue;
+        }
+        const char *val;
+        int m;
+        if ((m = opt_value(argc, argv, &i, "--starts", &val, "report")) != 0) {
+            if (m < 0 || parse_count(&starts, "--starts", val, 10000))
+                return EXIT_USAGE;
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--jobs", &val, "report")) != 0) {
+            if (m < 0 || parse_count(&jobs, "--jobs", val, KCS_TARGET_JOBS_MAX))
+                return EXIT_USAGE;
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--samples", &val, "report")) != 0) {
+            if (m < 0 || parse_count(&samples, "--samples", val, 1e6))
+                return EXIT_USAGE;
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--seed", &val, "report")) != 0) {
+            if (m < 0 || parse_count(&seed, "--seed", val, 4294967295.0))
+                return EXIT_USAGE;
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--explore", &val, "report")) != 0) {
+            if (m < 0)
+                return EXIT_USAGE;
+            if (strcmp(val, "sobol") == 0)
+                ro.explore = KCS_EXPLORE_SOBOL;
+            else if (strcmp(val, "lhs") == 0)
+                ro.explore = KCS_EXPLORE_LHS;
+            else if (strcmp(val, "montecarlo") == 0)
+                ro.explore = KCS_EXPLORE_MONTECARLO;
+            else if (strcmp(val, "none") == 0)
+                samples = 0;
+            else {
+                cli_usage_error("report", "unknown --explore method '%s' (sobol, lhs, montecarlo "
+                                          "or none)", val);
+                return EXIT_USAGE;
+            }
+            continue;
+        }
+        int r = common_option_or_exit(argc, argv, &i, &c, "report", help);
+        if (r >= 0)
+            return r;
+    }
+    if (!c.file) {
+        cli_usage_error("report", "missing design or spec file");
+        return EXIT_USAGE;
+    }
+    if (c.format != FMT_TEXT) {
+        cli_usage_error("report", "a report is HTML and Markdown; --format does not apply");
+        return EXIT_USAGE;
+    }
+    ro.starts = (size_t)starts;
+    ro.jobs = (size_t)jobs;
+    ro.samples = (uint64_t)samples;
+    ro.seed = (uint64_t)seed;
+    char dir[4096];
+    if (c.output) {
+        snprintf(dir, sizeof dir, "%s", c.output);
+    } else {
+        const char *base = strrchr(c.file, '/');
+        base = base ? base + 1 : c.file;
+        size_t n = strlen(base);
+        if (n > 5 && strcmp(base + n - 5, ".yaml") == 0)
+            n -= 5;
+        snprintf(dir, sizeof dir, "reports/%.*s", (int)n, base);
+    }
+    /* The command as written (less -o and --progress), so the report says how to make it
+     * again and reports made in different places compare equal. */
+    char command[1024];
+    size_t k = (size_t)snprintf(command, sizeof command, "kcsteer");
+    for (int i = 0; i < argc && k < sizeof command; i++) {
+        if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) {
+            i++; /* where a report is written is not part of it */
+            continue;
+        }
+        if (strncmp(argv[i], "-o=", 3) == 0 || strncmp(argv[i], "--output=", 9) == 0 ||
+            strcmp(argv[i], "--progress") == 0)
+            continue;
+        k += (size_t)snprintf(command + k, sizeof command - k, " %s", argv[i]);
+    }
+    ro.command = command;
+
+    kcs_report_outcome out;
+    kcs_error e = {0};
+    int rc, status = EXIT_OK;
+    if (looks_like_spec(c.file)) {
+        static kcs_diag_list diags;
+        kcs_diag_init(&diags);
+        kcs_spec *spec = NULL;
+        rc = kcs_spec_load_file(&spec, c.file, &diags);
+        for (size_t i = 0; i < diags.count; i++)
+            cli_print_error(&diags.items[i]);
+        if (rc != KCS_OK)
+            return cli_exit_for(rc);
+#if defined(__GLIBC__)
+        mallopt(M_MMAP_THRESHOLD, 64 << 20); /* as optimise: keep Ipopt's work arrays */
+        mallopt(M_TRIM_THRESHOLD, 128 << 20);
+#endif
+        rc = kcs_report_spec(dir, spec, &ro, &out, &e);
+        kcs_spec_free(spec);
+        if (rc == KCS_OK && !out.targets_met)
+            status = EXIT_COMPUTE;
+    } else {
+        kcs_design *d = cli_load_design(c.file);
+        if (!d)
+            return EXIT_INPUT;
+        rc = kcs_report_design(dir, d, &ro, &out, &e);
+        kcs_design_free(d);
+    }
+    if (rc != KCS_OK) {
+        fprintf(stderr, "kcsteer report: %s\n", e.message);
+        return rc == KCS_EIO ? EXIT_IO : cli_exit_for(rc);
+    }
+    fprintf(stderr, "kcsteer report: wrote %s/index.html, %s/report.md and %zu charts%s\n", dir,
+            dir, out.figures,
+            status == EXIT_OK ? "" : "; the spec's targets are not met (see the outcome)");
+    return status;
+}

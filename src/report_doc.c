@@ -1,0 +1,497 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the report document writer — each block goes to index.html and report.md
+ * together; figures are drawn once to plots/ID.svg, inlined in the HTML, linked from
+ * the Markdown, and their series written to data/ID.csv and data/ID.json.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "report_priv.h"
+
+#define NOLOC ((kcs_srcloc){0})
+
+static const char page_style[] =
+    "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;margin:0;color:#1b1b1b;"
+    "background:#fafafa}\n"
+    "main{max-width:1000px;margin:0 auto;padding:1em 2em 4em;background:#fff}\n"
+    "h1{font-size:1.7em;border-bottom:2px solid #0072b2}h2{margin-top:2em;"
+    "border-bottom:1px solid #ccc}\n"
+    "table{border-collapse:collapse;margin:1em 0;font-size:0.92em}\n"
+    "th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:right}\n"
+    "th{background:#eef3f8}td:first-child,th:first-child{text-align:left}\n"
+    "code{font-family:ui-monospace,monospace;font-size:0.95em}\n"
+    "figure{margin:1.5em 0}figure svg{width:100%;height:auto;max-width:900px;"
+    "border:1px solid #e5e5e5}\n"
+    "figcaption{font-size:0.9em;color:#444}\n"
+    ".fail{background:#fdecea;border-left:5px solid #d55e00;padding:0.6em 1em}\n"
+    ".pass{background:#eaf6ee;border-left:5px solid #009e73;padding:0.6em 1em}\n"
+    ".note{background:#f3f3f3;border-left:5px solid #999;padding:0.6em 1em}\n";
+
+static void fail(rdoc *d, int code, const char *fmt, ...) KCS_PRINTF(3, 4);
+
+static void fail(rdoc *d, int code, const char *fmt, ...)
+{
+    if (d->status != KCS_OK)
+        return;
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    d->status = kcs_error_set(d->err, code, NOLOC, "%s", msg);
+}
+
+static void html_escape(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        switch (*s) {
+        case '<': fputs("&lt;", f); break;
+        case '>': fputs("&gt;", f); break;
+        case '&': fputs("&amp;", f); break;
+        case '"': fputs("&quot;", f); break;
+        default: fputc(*s, f);
+        }
+    }
+}
+
+/* Plain text with `code` spans: HTML gets <code>, Markdown keeps the backquotes. */
+static void html_text(FILE *f, const char *s)
+{
+    int code = 0;
+    for (const char *p = s; *p; p++) {
+        if (*p == '`') {
+            fputs(code ? "</code>" : "<code>", f);
+            code = !code;
+            continue;
+        }
+        char c[2] = {*p, 0};
+        html_escape(f, c);
+    }
+    if (code)
+        fputs("</code>", f);
+}
+
+static void md_cell(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        if (*s == '|')
+            fputc('\\', f);
+        fputc(*s, f);
+    }
+}
+
+static void vformat(char *buf, size_t size, const char *fmt, va_list ap)
+{
+    vsnprintf(buf, size, fmt, ap);
+}
+
+int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err)
+{
+    memset(d, 0, sizeof *d);
+    d->dir = dir;
+    d->err = err;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/index.html", dir);
+    d->html = fopen(path, "w");
+    snprintf(path, sizeof path, "%s/report.md", dir);
+    d->md = fopen(path, "w");
+    if (!d->html || !d->md) {
+        fail(d, KCS_EIO, "cannot write the report in %s", dir);
+        return d->status;
+    }
+    fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
+          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n<title>",
+          d->html);
+    html_escape(d->html, title);
+    fprintf(d->html, "</title>\n<style>\n%s</style>\n</head>\n<body>\n<main>\n", page_style);
+    fputs("<h1>", d->html);
+    html_text(d->html, title);
+    fputs("</h1>\n", d->html);
+    fprintf(d->md, "# %s\n\n", title);
+    return KCS_OK;
+}
+
+int rdoc_close(rdoc *d)
+{
+    if (d->html) {
+        fputs("</main>\n</body>\n</html>\n", d->html);
+        if (ferror(d->html) | fclose(d->html))
+            fail(d, KCS_EIO, "cannot write %s/index.html", d->dir);
+    }
+    if (d->md) {
+        if (ferror(d->md) | fclose(d->md))
+            fail(d, KCS_EIO, "cannot write %s/report.md", d->dir);
+    }
+    d->html = d->md = NULL;
+    return d->status;
+}
+
+void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
+{
+    char text[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vformat(text, sizeof text, fmt, ap);
+    va_end(ap);
+    fprintf(d->html, "<h%d id=\"%s\">", level, id);
+    html_text(d->html, text);
+    fprintf(d->html, "</h%d>\n", level);
+    fprintf(d->md, "%.*s %s\n\n", level, "######", text);
+}
+
+void rdoc_para(rdoc *d, const char *fmt, ...)
+{
+    char text[4096];
+    va_list ap;
+    va_start(ap, fmt);
+    vformat(text, sizeof text, fmt, ap);
+    va_end(ap);
+    fputs("<p>", d->html);
+    html_text(d->html, text);
+    fputs("</p>\n", d->html);
+    fprintf(d->md, "%s\n\n", text);
+}
+
+void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...)
+{
+    char text[4096];
+    va_list ap;
+    va_start(ap, fmt);
+    vformat(text, sizeof text, fmt, ap);
+    va_end(ap);
+    fprintf(d->html, "<p class=\"%s\">", kind);
+    html_text(d->html, text);
+    fputs("</p>\n", d->html);
+    const char *tag = strcmp(kind, "fail") == 0 ? "FAIL" : strcmp(kind, "pass") == 0 ? "PASS" : "NOTE";
+    fprintf(d->md, "> **%s:** %s\n\n", tag, text);
+}
+
+void rdoc_list_item(rdoc *d, const char *fmt, ...)
+{
+    char text[2048];
+    va_list ap;
+    va_start(ap, fmt);
+    vformat(text, sizeof text, fmt, ap);
+    va_end(ap);
+    if (!d->in_list)
+        fputs("<ul>\n", d->html);
+    d->in_list = 1;
+    fputs("<li>", d->html);
+    html_text(d->html, text);
+    fputs("</li>\n", d->html);
+    fprintf(d->md, "- %s\n", text);
+}
+
+void rdoc_list_end(rdoc *d)
+{
+    if (d->in_list)
+        fputs("</ul>\n", d->html);
+    d->in_list = 0;
+    fputs("\n", d->md);
+}
+
+void rdoc_table_begin(rdoc *d, int ncols, const char *const *header)
+{
+    d->table_cols = ncols;
+    fputs("<table>\n<thead><tr>", d->html);
+    fputs("|", d->md);
+    for (int i = 0; i < ncols; i++) {
+        fputs("<th>", d->html);
+        html_text(d->html, header[i]);
+        fputs("</th>", d->html);
+        fputc(' ', d->md);
+        md_cell(d->md, header[i]);
+        fputs(" |", d->md);
+    }
+    fputs("</tr></thead>\n<tbody>\n", d->html);
+    fputs("\n|", d->md);
+    for (int i = 0; i < ncols; i++)
+        fputs(i == 0 ? ":---|" : "---:|", d->md);
+    fputs("\n", d->md);
+}
+
+void rdoc_table_row(rdoc *d, const char *const *cells)
+{
+    fputs("<tr>", d->html);
+    fputs("|", d->md);
+    for (int i = 0; i < d->table_cols; i++) {
+        fputs("<td>", d->html);
+        html_text(d->html, cells[i]);
+        fputs("</td>", d->html);
+        fputc(' ', d->md);
+        md_cell(d->md, cells[i]);
+        fputs(" |", d->md);
+    }
+    fputs("</tr>\n", d->html);
+    fputs("\n", d->md);
+}
+
+void rdoc_table_end(rdoc *d)
+{
+    fputs("</tbody>\n</table>\n", d->html);
+    fputs("\n", d->md);
+}
+
+const char *rfmt(char *buf, size_t size, double v, int sig)
+{
+    if (!isfinite(v))
+        snprintf(buf, size, "n/a");
+    else
+        snprintf(buf, size, "%.*g", sig, v == 0.0 ? 0.0 : v); /* no "-0" */
+    return buf;
+}
+
+static void csv_text(FILE *f, const char *s)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', f);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', f);
+            fputc(*s, f);
+        }
+        fputc('"', f);
+    } else {
+        fputs(s, f);
+    }
+}
+
+static void json_text(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; s && *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+static void csv_num(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.9g", v);
+}
+
+static void json_num(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.9g", v);
+    else
+        fputs("null", f);
+}
+
+static FILE *data_file(rdoc *d, const char *id, const char *ext)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/data/%s.%s", d->dir, id, ext);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        fail(d, KCS_EIO, "cannot write %s", path);
+    return f;
+}
+
+static void close_data(rdoc *d, FILE *f, const char *id)
+{
+    if (f && (ferror(f) | fclose(f)))
+        fail(d, KCS_EIO, "cannot write the data of figure %s", id);
+}
+
+static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
+{
+    FILE *csv = data_file(d, id, "csv"), *js = data_file(d, id, "json");
+    if (!csv || !js) {
+        if (csv)
+            fclose(csv);
+        if (js)
+            fclose(js);
+        return;
+    }
+    fputs("series,", csv);
+    csv_text(csv, p->xlabel);
+    fputc(',', csv);
+    csv_text(csv, p->ylabel);
+    fputc('\n', csv);
+    fputs("{\"id\": ", js);
+    json_text(js, id);
+    fputs(", \"title\": ", js);
+    json_text(js, p->title);
+    fputs(", \"xlabel\": ", js);
+    json_text(js, p->xlabel);
+    fputs(", \"ylabel\": ", js);
+    json_text(js, p->ylabel);
+    fputs(", \"series\": [", js);
+    for (size_t s = 0; s < p->n_series; s++) {
+        const kcs_plot_series *sr = &p->series[s];
+        const char *label = sr->label ? sr->label : "";
+        fprintf(js, "%s\n  {\"label\": ", s ? "," : "");
+        json_text(js, label);
+        for (int axis = 0; axis < 2; axis++) {
+            fputs(axis ? ", \"y\": [" : ", \"x\": [", js);
+            for (size_t i = 0; i < sr->n; i++) {
+                if (i)
+                    fputs(", ", js);
+                json_num(js, axis ? sr->y[i] : sr->x[i]);
+            }
+            fputs("]", js);
+        }
+        fputs("}", js);
+        for (size_t i = 0; i < sr->n; i++) {
+            csv_text(csv, label);
+            fputc(',', csv);
+            csv_num(csv, sr->x[i]);
+            fputc(',', csv);
+            csv_num(csv, sr->y[i]);
+            fputc('\n', csv);
+        }
+    }
+    fputs("\n]}\n", js);
+    close_data(d, csv, id);
+    close_data(d, js, id);
+}
+
+static void write_bar_series(rdoc *d, const char *id, const kcs_bar_chart *c)
+{
+    FILE *csv = data_file(d, id, "csv"), *js = data_file(d, id, "json");
+    if (!csv || !js) {
+        if (csv)
+            fclose(csv);
+        if (js)
+            fclose(js);
+        return;
+    }
+    fputs("category", csv);
+    for (size_t g = 0; g < c->n_groups; g++) {
+        char col[256];
+        if (c->start[g]) {
+            snprintf(col, sizeof col, "%s start (%s)", c->group_label[g], c->xlabel);
+            fputc(',', csv);
+            csv_text(csv, col);
+        }
+        snprintf(col, sizeof col, "%s%s (%s)", c->group_label[g], c->start[g] ? " end" : "",
+                 c->xlabel);
+        fputc(',', csv);
+        csv_text(csv, col);
+    }
+    fputc('\n', csv);
+    for (size_t i = 0; i < c->n_cats; i++) {
+        csv_text(csv, c->cats[i]);
+        for (size_t g = 0; g < c->n_groups; g++) {
+            if (c->start[g]) {
+                fputc(',', csv);
+                csv_num(csv, c->start[g][i]);
+            }
+            fputc(',', csv);
+            csv_num(csv, c->end[g][i]);
+        }
+        fputc('\n', csv);
+    }
+    fputs("{\"id\": ", js);
+    json_text(js, id);
+    fputs(", \"title\": ", js);
+    json_text(js, c->title);
+    fputs(", \"xlabel\": ", js);
+    json_text(js, c->xlabel);
+    fputs(", \"categories\": [", js);
+    for (size_t i = 0; i < c->n_cats; i++) {
+        if (i)
+            fputs(", ", js);
+        json_text(js, c->cats[i]);
+    }
+    fputs("], \"groups\": [", js);
+    for (size_t g = 0; g < c->n_groups; g++) {
+        fprintf(js, "%s\n  {\"label\": ", g ? "," : "");
+        json_text(js, c->group_label[g]);
+        for (int part = c->start[g] ? 0 : 1; part < 2; part++) {
+            const double *v = part ? c->end[g] : c->start[g];
+            fputs(part ? ", \"end\": [" : ", \"start\": [", js);
+            for (size_t i = 0; i < c->n_cats; i++) {
+                if (i)
+                    fputs(", ", js);
+                json_num(js, v[i]);
+            }
+            fputs("]", js);
+        }
+        fputs("}", js);
+    }
+    fputs("\n]}\n", js);
+    close_data(d, csv, id);
+    close_data(d, js, id);
+}
+
+/* Copy plots/ID.svg into the page from its <svg> element on. */
+static void inline_svg(rdoc *d, const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        fail(d, KCS_EIO, "cannot read back %s", path);
+        return;
+    }
+    char buf[8192];
+    size_t n;
+    int started = 0;
+    while ((n = fread(buf, 1, sizeof buf - 1, f)) > 0) {
+        buf[n] = '\0';
+        const char *p = buf;
+        if (!started) {
+            p = strstr(buf, "<svg");
+            if (!p)
+                continue;
+            started = 1;
+        }
+        fwrite(p, 1, n - (size_t)(p - buf), d->html);
+    }
+    fclose(f);
+    if (!started)
+        fail(d, KCS_EIO, "%s holds no SVG", path);
+}
+
+static void figure_end(rdoc *d, const char *id, const char *svg, const char *caption)
+{
+    d->n_figures++;
+    fprintf(d->html, "<figure id=\"fig-%s\">\n", id);
+    inline_svg(d, svg);
+    fprintf(d->html, "<figcaption>Figure %zu: ", d->n_figures);
+    html_text(d->html, caption);
+    fprintf(d->html, " Data: <a href=\"data/%s.csv\">CSV</a>, <a href=\"data/%s.json\">JSON</a>."
+                     "</figcaption>\n</figure>\n", id, id);
+    fprintf(d->md, "![%s](plots/%s.svg)\n\n*Figure %zu: %s* Data: [CSV](data/%s.csv), "
+                   "[JSON](data/%s.json).\n\n", caption, id, d->n_figures, caption, id, id);
+}
+
+void rdoc_figure(rdoc *d, const char *id, const kcs_plot *p, const char *caption)
+{
+    if (d->status)
+        return;
+    char svg[4096];
+    snprintf(svg, sizeof svg, "%s/plots/%s.svg", d->dir, id);
+    int rc = kcs_plot_lines_svg(svg, p, d->err);
+    if (rc) {
+        d->status = rc;
+        return;
+    }
+    write_line_series(d, id, p);
+    figure_end(d, id, svg, caption);
+}
+
+void rdoc_bars(rdoc *d, const char *id, const kcs_bar_chart *c, const char *caption)
+{
+    if (d->status)
+        return;
+    char svg[4096];
+    snprintf(svg, sizeof svg, "%s/plots/%s.svg", d->dir, id);
+    int rc = kcs_plot_bars_svg(svg, c, d->err);
+    if (rc) {
+        d->status = rc;
+        return;
+    }
+    write_bar_series(d, id, c);
+    figure_end(d, id, svg, caption);
+}

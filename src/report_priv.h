@@ -1,0 +1,54 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer internal: the report document — one stream of blocks (headings, paragraphs,
+ * tables, figures) written to HTML and Markdown at once, so the two carry the same
+ * content; every figure's series also go to data/ID.csv and data/ID.json.
+ */
+#ifndef KCS_REPORT_PRIV_H
+#define KCS_REPORT_PRIV_H
+
+#include <stdio.h>
+
+#include <kcsteer/error.h>
+
+#include "error_priv.h"
+#include "plot_priv.h"
+
+#define KCS_REPORT_MAX_COLS 12
+
+typedef struct rdoc {
+    const char *dir;        ///< the (temporary) report directory
+    FILE *html, *md;
+    int status;             ///< first error; later blocks are skipped
+    kcs_error *err;
+    size_t n_figures;
+    int table_cols;
+    int in_list;
+} rdoc;
+
+/** Open DIR/index.html and DIR/report.md and write the page head. */
+int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err);
+/** Write the page foot and close the files; @return d->status. */
+int rdoc_close(rdoc *d);
+
+/* Text is plain; a `span` in backquotes is code. HTML-escaped as needed. */
+void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...) KCS_PRINTF(4, 5);
+void rdoc_para(rdoc *d, const char *fmt, ...) KCS_PRINTF(2, 3);
+/** A paragraph in a box: @p kind is "fail", "pass" or "note". */
+void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...) KCS_PRINTF(3, 4);
+void rdoc_list_item(rdoc *d, const char *fmt, ...) KCS_PRINTF(2, 3);
+void rdoc_list_end(rdoc *d);
+
+void rdoc_table_begin(rdoc *d, int ncols, const char *const *header);
+void rdoc_table_row(rdoc *d, const char *const *cells);
+void rdoc_table_end(rdoc *d);
+
+/** Draw a line chart as plots/ID.svg, inline it, and write its series. */
+void rdoc_figure(rdoc *d, const char *id, const kcs_plot *p, const char *caption);
+/** The same for a bar chart. */
+void rdoc_bars(rdoc *d, const char *id, const kcs_bar_chart *c, const char *caption);
+
+/** A number in @p buf with @p sig significant digits; "n/a" when not finite. */
+const char *rfmt(char *buf, size_t size, double v, int sig);
+
+#endif /* KCS_REPORT_PRIV_H */
