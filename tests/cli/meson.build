@@ -48,3 +48,11 @@ test('yaml-suite-spec', python3,
      args : [files('yaml_suite.py'), kcs_cli,
              meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite', '--command', 'check-spec'],
      protocol : 'tap', suite : 'fuzz', timeout : 600)
+
+# kcsteer report: files, labelled charts, headless Chromium rendering, numbers, atomicity.
+test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
+# The example reports in reports/ are golden: regenerated and compared number by number.
+test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)

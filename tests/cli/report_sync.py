@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# The example reports in reports/ (listed in reports/examples.txt) are golden files: each is
+# regenerated in a temporary directory and compared with the committed one — the same
+# files; the Markdown and the HTML text (charts aside) word for word, with every number
+# within one unit of its last printed digit (tables print 4 to 6 digits: a rounding flip is
+# tolerated, a change is not); the data files with every number within 1e-6 relative. `meson compile -C build reports`
+# regenerates them after an intended change.
+# usage: report_sync.py KCSTEER SOURCE_ROOT       (TAP output)
+import os
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+
+KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+results = []
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def check(name, cond, detail=""):
+    results.append((name, bool(cond), detail))
+
+
+def ulp(token):
+    """One unit in the last printed digit of a number as written: 0.001 for "2.507"."""
+    mant, _, exp = token.lower().partition("e")
+    decimals = len(mant.split(".")[1]) if "." in mant else 0
+    return 10.0 ** ((int(exp) if exp else 0) - decimals)
+
+
+def split(text):
+    """The text with its numbers taken out, and the numbers with their last-digit units."""
+    tokens = NUMBER.findall(text)
+    return NUMBER.sub("#", text), [(float(x), ulp(x)) for x in tokens]
+
+
+def compare(a, b, rel, abs_=1e-9):
+    """None when a and b agree: same words, numbers within tolerance; else where they differ.
+    rel None: within one unit of the last printed digit (tables round to 4-6 digits)."""
+    ta, na = split(a)
+    tb, nb = split(b)
+    if ta != tb:
+        la, lb = ta.splitlines(), tb.splitlines()
+        for i, (x, y) in enumerate(zip(la, lb)):
+            if x != y:
+                return f"line {i + 1}: {x[:160]!r} != {y[:160]!r}"
+        return f"{len(la)} lines != {len(lb)} lines"
+    for i, ((x, ux), (y, uy)) in enumerate(zip(na, nb)):
+        tol = 1.01 * max(ux, uy) if rel is None else rel * max(abs(x), abs(y))
+        if abs(x - y) > abs_ + tol:
+            return f"number {i}: {x} != {y}"
+    return None
+
+
+def without_charts(page):
+    return re.sub(r"<svg.*?</svg>", "<svg/>", page, flags=re.S)
+
+
+def files_of(top):
+    out = []
+    for d, _, fs in os.walk(top):
+        out += [os.path.relpath(os.path.join(d, f), top) for f in fs]
+    return sorted(out)
+
+
+def main():
+    examples = []
+    for line in open(os.path.join(ROOT, "reports", "examples.txt")):
+        if line.strip() and not line.startswith("#"):
+            name, *args = line.split()
+            examples.append((name, args))
+    check("examples listed", len(examples) >= 5, examples)
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, args in examples:
+            kept, made = os.path.join(ROOT, "reports", name), os.path.join(tmp, name)
+            cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, "report", *args, "-o", made]
+            p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
+            check(f"{name}: regenerated", p.returncode in (0, 3) and os.path.isdir(made), p.stderr)
+            if not os.path.isdir(made):
+                continue
+            check(f"{name}: committed in reports/", os.path.isdir(kept))
+            if not os.path.isdir(kept):
+                continue
+            fk, fm = files_of(kept), files_of(made)
+            check(f"{name}: the same files", fk == fm, sorted(set(fk) ^ set(fm)))
+            for rel in fm:
+                if rel not in fk or rel.endswith(".svg") or rel == ".kcsteer-report":
+                    continue
+                a = open(os.path.join(kept, rel)).read()
+                b = open(os.path.join(made, rel)).read()
+                if rel == "index.html":
+                    diff = compare(without_charts(a), without_charts(b), None)
+                elif rel == "report.md":
+                    diff = compare(a, b, None)
+                else:
+                    diff = compare(a, b, 1e-6)
+                check(f"{name}/{rel} in sync", diff is None,
+                      f"{diff}; run `meson compile -C build reports` after an intended change")
+    print(f"1..{len(results)}")
+    for i, (name, ok, detail) in enumerate(results, 1):
+        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
+        if not ok and detail != "":
+            print(f"# {detail!r}"[:2000])
+    return 0 if all(ok for _, ok, _ in results) else 1
+
+
+sys.exit(main())
