@@ -10,3 +10,7 @@ benchmark('oncentre', bench_oncentre, args : ['20'], timeout : 300)
 bench_optimise = executable('bench-optimise', 'bench_optimise.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('optimise', bench_optimise, args : ['10'], timeout : 300)
+bench_report = executable('bench-report', 'bench_report.c', dependencies : kcs_core_dep,
+  c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
+benchmark('report', bench_report, args : ['5', meson.project_source_root() / 'specs/sedan-targets.yaml',
+                                         meson.current_build_dir() / 'bench-report.out'], timeout : 300)
