@@ -21,6 +21,8 @@ kcs_sources = files(
   'spec_yaml.c',
   'target.c',
   'explore.c',
+  'sensitivity.c',
+  'compare.c',
 )
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, m_dep]

@@ -18,6 +18,7 @@
 
 #include "design_priv.h"
 #include "error_priv.h"
+#include "metrics_priv.h"
 
 #define NOLOC ((kcs_srcloc){0})
 
@@ -355,4 +356,89 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     double x = member(&g, d->offset) * d->scale;
     *out = d->source == SRC_GAINS_SWA ? x / v->steering.ratio : x;
     return KCS_OK;
+}
+
+size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
+                            const kcs_vehicle *v, const kcs_metric_args *args, kcs_error *err)
+{
+    double ay = args ? args->ay_mps2 : 0.0, speed = args ? args->speed_mps : 0.0;
+    if (speed == 0.0)
+        speed = KCS_REFERENCE_SPEED_MPS;
+    int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL;
+    /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
+    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0;
+    kcs_budget b;
+    kcs_bicycle bike;
+    kcs_modes md;
+    kcs_gains g;
+    kcs_oncentre_metrics om;
+    size_t failed = 0;
+    kcs_error first, scratch;
+    int have_first = 0;
+    for (size_t k = 0; k < n; k++) {
+        out[k] = NAN;
+        const metric_def *d = NULL;
+        for (size_t i = 0; i < N_DEFS && !d; i++)
+            if (ms[k] == &defs[i].pub)
+                d = &defs[i];
+        kcs_error *e = have_first ? &scratch : &first;
+        int rc = KCS_OK, wrote = 1; /* wrote: e holds this failure's message */
+        if (!d || !v || !args_ok) {
+            /* kcs_metric_eval() gives the exact message. */
+            double x;
+            rc = kcs_metric_eval(&x, ms[k], v, args, e);
+            if (rc == KCS_OK)
+                rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
+        } else if (d->source == SRC_ONCENTRE) {
+            if (have_oc == 0) {
+                kcs_oncentre_opts o = {.speed_mps = speed};
+                have_oc = kcs_oncentre_quasi_static(&om, v, &o, e) == KCS_OK ? 1 : -1;
+                rc = have_oc > 0 ? KCS_OK : e->code;
+            } else if (have_oc < 0) {
+                rc = KCS_ERROR; /* reported with the first metric of this source */
+                wrote = 0;
+            }
+            if (have_oc > 0)
+                out[k] = member(&om, d->offset) * d->scale;
+        } else if (d->source == SRC_GAINS_SWA && !(v->steering.ratio > 0.0)) {
+            rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "%s needs steering.ratio", ms[k]->name);
+        } else {
+            if (have_b == 0) {
+                have_b = kcs_budget_compute_at(&b, v, ay, speed, e) == KCS_OK ? 1 : -1;
+                rc = have_b > 0 ? KCS_OK : e->code;
+                if (have_b > 0)
+                    kcs_budget_bicycle(&bike, v, &b);
+            } else if (have_b < 0) {
+                rc = KCS_ERROR;
+                wrote = 0;
+            }
+            if (have_b > 0) {
+                if (d->source == SRC_BUDGET) {
+                    out[k] = member(&b, d->offset) * d->scale;
+                } else if (d->source == SRC_MODES) {
+                    if (!have_md) {
+                        kcs_bicycle_modes(&md, &bike, speed);
+                        have_md = 1;
+                    }
+                    out[k] = member(&md, d->offset) * d->scale;
+                } else {
+                    if (!have_g) {
+                        kcs_bicycle_gains(&g, &bike, speed);
+                        have_g = 1;
+                    }
+                    double x = member(&g, d->offset) * d->scale;
+                    out[k] = d->source == SRC_GAINS_SWA ? x / v->steering.ratio : x;
+                }
+            }
+        }
+        if (rc != KCS_OK) {
+            out[k] = NAN;
+            failed++;
+            if (wrote)
+                have_first = 1;
+        }
+    }
+    if (err && have_first)
+        *err = first;
+    return failed;
 }

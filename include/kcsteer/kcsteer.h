@@ -21,5 +21,7 @@
 #include "spec.h"
 #include "target.h"
 #include "explore.h"
+#include "sensitivity.h"
+#include "compare.h"
 
 #endif

@@ -1,5 +1,5 @@
 kcs_headers = files('kcsteer.h', 'common.h', 'error.h', 'units.h', 'design.h', 'design_write.h', 'budget.h',
                     'bicycle.h', 'curve.h', 'solve.h', 'roll.h', 'steering.h', 'steady.h', 'oncentre.h', 'optim.h',
                     'metrics.h', 'spec.h', 'target.h',
-                    'explore.h')
+                    'explore.h', 'sensitivity.h', 'compare.h')
 install_headers(kcs_headers, subdir : 'kcsteer')

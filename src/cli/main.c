@@ -24,6 +24,8 @@ static const command commands[] = {
     {"sweep", cmd_sweep, "nonlinear steady-state cornering from 0 g to the limit (ISO 4138 tests)"},
     {"steering", cmd_steering, "the steering-system curves: assist, forces, torques vs ay"},
     {"oncentre", cmd_oncentre, "on-centre steering feel: sensitivity, torque gradients, weave"},
+    {"sensitivity", cmd_sensitivity, "derivative, elasticity and swing of the metrics per design parameter"},
+    {"compare", cmd_compare, "budgets and metrics of several designs side by side, with differences"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
 
