@@ -319,7 +319,158 @@ def test_explore():
         check("explore SIGINT: summary partial", json.load(open(sa))["partial"] is True)
         check("explore SIGINT: no temporary files left", sorted(os.listdir(d)) == ["a.csv", "a.json", "b.csv", "b.json", "p.csv"], os.listdir(d))
 
-for t in (test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
+def sedan_variant(d, name, old, new):
+    """A copy of designs/sedan.yaml in directory d with the line fragment old replaced."""
+    text = open(os.path.join(ROOT, "designs", "sedan.yaml")).read()
+    assert text.count(old) == 1, old
+    path = os.path.join(d, name)
+    with open(path, "w") as f:
+        f.write(text.replace(old, new))
+    return path
+
+def budget_k(path):
+    rc, out, err = run("budget", path, "--format", "json")
+    if rc != 0:
+        raise RuntimeError(err)
+    return json.loads(out)
+
+def test_sensitivity():
+    rc, out, err = run("sensitivity", "designs/sedan.yaml", "--format", "json", "--metric", "K_deg_per_g",
+                       "--metric", "Df_deg_per_g")
+    check("sensitivity json exits 0", rc == 0, err)
+    j = json.loads(out)
+    check("sensitivity: spec null, 10 % swing", j["spec"] is None and j["swing_fraction"] == 0.1)
+    check("sensitivity: the two metrics asked for", [m["name"] for m in j["metrics"]] == ["K_deg_per_g", "Df_deg_per_g"])
+    k = j["metrics"][0]
+    rows = {r["parameter"]: r for r in k["tornado"]}
+    params = {p["path"]: p for p in j["parameters"]}
+    swings = [abs(r["swing"]) for r in k["tornado"] if r["swing"] is not None]
+    check("sensitivity: tornado order, largest |swing| first", swings == sorted(swings, reverse=True))
+    check("sensitivity: yaw inertia is inert for steady metrics", "vehicle.yaw_inertia" in j["inert"]
+          and "vehicle.yaw_inertia" not in rows)
+    check("sensitivity: derived roll gradient is not set", "roll.gradient" in j["not_set"])
+    # Finite differences done here: a copy of the design with one value changed, run through
+    # `kcsteer budget`, K differenced. Steps differ from the command's (5e-3 of the value).
+    cases = [("front.roll_steer", "roll_steer: 4 %", "roll_steer: {} %", 4.0, 0.01, "deg/g per 1"),
+             ("vehicle.mass", "mass: 1600 kg", "mass: {} kg", 1600.0, 1.0, "deg/g per kg"),
+             ("steering.torsion_bar_stiffness", "torsion_bar_stiffness: 1.5 N*m/deg",
+              "torsion_bar_stiffness: {} N*m/deg", 1.5, 1.0, "deg/g per N*m/deg")]
+    with tempfile.TemporaryDirectory() as d:
+        for path, old, fmt, value, scale, unit in cases:
+            h = 5e-3 * value
+            hi = budget_k(sedan_variant(d, "hi.yaml", old, fmt.format(repr(value + h))))
+            lo = budget_k(sedan_variant(d, "lo.yaml", old, fmt.format(repr(value - h))))
+            deriv = (hi["K_deg_per_g"] - lo["K_deg_per_g"]) / (2 * h * scale)
+            r = rows.get(path)
+            check(f"sensitivity: dK/d({path}) = finite difference of kcsteer budget",
+                  r is not None and abs(r["derivative"] - deriv) <= 1e-4 * abs(deriv), (r, deriv))
+            check(f"sensitivity: dK/d({path}) unit", r is not None and r["derivative_unit"] == unit, r)
+            dfd = (hi["Df_deg_per_g"] - lo["Df_deg_per_g"]) / (2 * h * scale)
+            rdf = {x["parameter"]: x for x in j["metrics"][1]["tornado"]}[path]
+            check(f"sensitivity: dDf/d({path})", abs(rdf["derivative"] - dfd) <= 1e-4 * abs(dfd), (rdf, dfd))
+            base = budget_k(os.path.join(ROOT, "designs", "sedan.yaml"))["K_deg_per_g"]
+            el = deriv * value * scale / base
+            check(f"sensitivity: elasticity of K to {path}", abs(r["elasticity"] - el) <= 1e-4 * abs(el), (r, el))
+            # The swing: K at value -+ 10 %, evaluated here.
+            khi = budget_k(sedan_variant(d, "hi.yaml", old, fmt.format(repr(value * 1.1))))["K_deg_per_g"]
+            klo = budget_k(sedan_variant(d, "lo.yaml", old, fmt.format(repr(value * 0.9))))["K_deg_per_g"]
+            check(f"sensitivity: swing of K over {path} -+ 10 %", abs(r["swing"] - (khi - klo)) <= 1e-9, (r, khi - klo))
+            check(f"sensitivity: range of {path}", abs(params[path]["lo"] - 0.9 * value * scale) < 1e-12 * value * scale
+                  and params[path]["range_source"] == "fraction", params[path])
+    # A spec: only its free parameters, over their bounds.
+    rc, out, err = run("sensitivity", "specs/sedan-tolerance.yaml", "--format", "json", "--metric", "K_deg_per_g")
+    j = json.loads(out)
+    check("sensitivity of a spec: exit 0, the spec named", rc == 0 and j["spec"] == "specs/sedan-tolerance.yaml", err)
+    check("sensitivity of a spec: its 8 free parameters only",
+          sorted(p["path"] for p in j["parameters"]) == sorted([
+              "front.roll_steer", "rear.roll_steer", "front.roll_camber", "rear.roll_camber",
+              "front.lateral_force_steer", "rear.lateral_force_steer", "front.aligning_torque_steer",
+              "rear.aligning_torque_steer"]) and all(p["range_source"] == "spec" for p in j["parameters"]))
+    p = {x["path"]: x for x in j["parameters"]}["front.roll_steer"]
+    check("sensitivity of a spec: bounds 3 % to 5 %", abs(p["lo"] - 0.03) < 1e-12 and abs(p["hi"] - 0.05) < 1e-12, p)
+    rc, out, err = run("sensitivity", "designs/sedan.yaml", "--format", "csv", "--metric", "K_deg_per_g")
+    lines = out.splitlines()
+    check("sensitivity csv header", rc == 0 and lines[0].startswith("metric,metric_unit,parameter,parameter_unit,value,lo,hi"), lines[:1])
+    check("sensitivity csv: 15 fields a row", all(len(l.split(",")) == 15 for l in lines), lines[:3])
+    rc, out, err = run("sensitivity", "designs/sedan.yaml", "--metric", "K_deg_per_g", "--swing", "20")
+    check("sensitivity text: units and the swing", rc == 0 and "deg/g per deg/kN" in out and "-+ 20 %" in out, err)
+    rc, out, _ = run("sensitivity", "--help")
+    check("sensitivity --help teaches elasticity", rc == 0 and out.startswith("usage: kcsteer sensitivity")
+          and "elasticity" in out and "default unit" in out)
+
+def test_compare():
+    rc, out, err = run("compare", "designs/sedan.yaml", "designs/sedan.yaml", "--format", "json")
+    check("compare json exits 0", rc == 0, err)
+    j = json.loads(out)
+    budget_rows = ["tyre", "load_transfer", "roll_steer", "roll_camber", "lateral_force_steer",
+                   "lateral_force_camber", "aligning_torque_shift", "aligning_torque_steer",
+                   "aligning_torque_camber", "steering_compliance"]
+    names = [r["name"] for r in j["rows"]]
+    check("compare rows: front and rear budget rows, Df, Dr, K, then metrics",
+          names[:23] == [f"front.{n}" for n in budget_rows] + [f"rear.{n}" for n in budget_rows] + ["Df", "Dr", "K"]
+          and "K_deg_per_g" in names[23:] and "torque_gradient_0g_Nm_per_g" in names[23:], names[:25])
+    bad = [r["name"] for r in j["rows"] if
+           not all(d == 0 for d in r["differences"]) and not (r["values"][0] is None and r["differences"] == [None, None])]
+    check("compare of a design with itself: every difference zero (or n/a with the value)", bad == [] and len(j["rows"]) > 40, bad)
+    crit = [r for r in j["rows"] if r["name"] == "critical_speed_mps"][0]
+    check("compare: a metric that does not exist is null", crit["values"] == [None, None] and crit["differences"] == [None, None])
+    # One known change: front roll steer 4 % -> 5 %. The roll-steer row is eps_f Kp, so
+    # front.roll_steer, Df and K move by 0.01 Kp; Kp by hand from the design's numbers:
+    # Kp = m h1 / (Kf + Kr - m g h1), h1 = h - (hf + (hr - hf) a / L).
+    m, a, L, h, hf, hr = 1600.0, 1.05, 2.775, 0.55, 0.070, 0.110
+    kf, kr = 1350.0 * 180 / math.pi, 800.0 * 180 / math.pi
+    h1 = h - (hf + (hr - hf) * a / L)
+    kp = m * h1 / (kf + kr - m * 9.80665 * h1) * 9.80665 * 180 / math.pi
+    with tempfile.TemporaryDirectory() as d:
+        b = sedan_variant(d, "b.yaml", "roll_steer: 4 %", "roll_steer: 5 %")
+        rc, out, err = run("compare", "designs/sedan.yaml", b, "--format", "json")
+        check("compare with a changed copy exits 0", rc == 0, err)
+        rows = {r["name"]: r for r in json.loads(out)["rows"]}
+        changed = sorted(n for n in rows if n.split(".")[0] in ("front", "rear") or n in ("Df", "Dr", "K")
+                         if rows[n]["differences"][1] != 0)
+        check("compare: exactly front.roll_steer, Df and K change in the budget", changed == ["Df", "K", "front.roll_steer"], changed)
+        for n in ("front.roll_steer", "Df", "K", "K_deg_per_g"):
+            check(f"compare: {n} moves by 0.01 Kp", abs(rows[n]["differences"][1] - 0.01 * kp) < 1e-9, (rows[n], 0.01 * kp))
+        check("compare: differences are B - A", abs(rows["K"]["values"][1] - rows["K"]["values"][0] - rows["K"]["differences"][1]) < 1e-10)
+        rc, out, _ = run("compare", "designs/sedan.yaml", b, "--format", "md")
+        check("compare md: a table with the roll steer row", rc == 0 and "| quantity | unit | A | B | d B-A |" in out
+              and "| front.roll_steer | deg/g |" in out)
+        rc, out, _ = run("compare", "designs/sedan.yaml", b, "--format", "csv")
+        lines = out.splitlines()
+        check("compare csv: header and one line a row", rc == 0 and lines[0].startswith("quantity,unit,designs/sedan.yaml,")
+              and len(lines) == 1 + len(rows) and all(len(l.split(",")) == 5 for l in lines), lines[:2])
+    rc, out, _ = run("compare", "designs/sedan.yaml", "designs/buick-1949.yaml")
+    check("compare text: n/a for on-centre metrics of a design without steering", rc == 0 and "n/a" in out
+          and "d B-A" in out)
+    rc, out, _ = run("compare", "--help")
+    check("compare --help", rc == 0 and out.startswith("usage: kcsteer compare"))
+
+def test_sensitivity_compare_usage():
+    try_s = "Try 'kcsteer sensitivity --help'.\n"
+    try_c = "Try 'kcsteer compare --help'.\n"
+    cases = [
+        (("compare", "designs/sedan.yaml"), 2, "kcsteer compare: needs at least two design files (got one)\n" + try_c),
+        (("compare",), 2, "kcsteer compare: missing design files (at least two)\n" + try_c),
+        (("compare", "designs/sedan.yaml", "designs/sedan.yaml", "--format", "xml"), 2,
+         "kcsteer compare: unknown format 'xml' (text, json, csv or md)\n" + try_c),
+        (("compare", "designs/sedan.yaml", "designs/sedan.yaml", "--bogus"), 2,
+         "kcsteer compare: unknown option '--bogus'\n" + try_c),
+        (("compare", "designs/sedan.yaml", "designs/nope.yaml"), 1,
+         "designs/nope.yaml: error: cannot open: No such file or directory\n"),
+        (("sensitivity",), 2, "kcsteer sensitivity: missing design or spec file\n" + try_s),
+        (("sensitivity", "designs/sedan.yaml", "--metric", "K_deg_per"), 2,
+         "kcsteer sensitivity: unknown metric 'K_deg_per'; did you mean 'K_deg_per_g'?\n" + try_s),
+        (("sensitivity", "designs/sedan.yaml", "--swing", "0"), 2,
+         "kcsteer sensitivity: --swing must be > 0 and <= 1000 (per cent)\n" + try_s),
+        (("sensitivity", "designs/nope.yaml"), 1, "designs/nope.yaml: error: cannot open: No such file or directory\n"),
+        (("sensitivity", "specs/nope.yaml"), 1, "specs/nope.yaml: error: cannot open: No such file or directory\n"),
+    ]
+    for args, want_rc, want_err in cases:
+        rc, out, err = run(*args)
+        check(f"usage: kcsteer {' '.join(args)} -> exit {want_rc}", rc == want_rc and err == want_err and out == "",
+              (rc, err))
+
+for t in (test_sensitivity, test_compare, test_sensitivity_compare_usage, test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
           test_csv, test_usage_and_status, test_output_files):
     try:
         t()
