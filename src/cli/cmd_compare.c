@@ -41,8 +41,10 @@ static void fmt_num(char *buf, size_t size, double x, int sign)
 {
     if (!isfinite(x))
         snprintf(buf, size, "n/a");
+    else if (sign && x != 0.0)
+        snprintf(buf, size, "%+.6g", x);
     else if (sign)
-        snprintf(buf, size, "%+.6g", x == 0.0 ? 0.0 : x);
+        snprintf(buf, size, "0");
     else
         snprintf(buf, size, "%.6g", x);
 }
@@ -280,6 +282,15 @@ int cmd_compare(int argc, char **argv)
     if (status == EXIT_OK) {
         kcs_error e;
         if (kcs_compare_compute(&r, v, n, &opt, &e) != KCS_OK) {
+            /* The library's note names the vehicle by position; point at its file. */
+            for (size_t i = 0; i < n; i++) {
+                kcs_budget b;
+                double speed = opt.speed_mps > 0.0 ? opt.speed_mps : KCS_REFERENCE_SPEED_MPS;
+                if (kcs_budget_compute_at(&b, v[i], opt.ay_mps2, speed, NULL) != KCS_OK) {
+                    e.where.file = files[i];
+                    break;
+                }
+            }
             cli_print_error(&e);
             status = EXIT_COMPUTE;
         }

@@ -37,7 +37,8 @@ static const char help[] =
     "  --metric NAME  a metric of docs/metrics.md (repeatable); default K_deg_per_g,\n"
     "                 Df_deg_per_g, Dr_deg_per_g, characteristic_speed_mps,\n"
     "                 critical_speed_mps and the on-centre metrics\n"
-    "  --swing PCT    the range of a design's parameters, per cent of each value (10)\n"
+    "  --swing PCT    the range of a design's parameters, per cent of each value\n"
+    "                 (default 10; 10 and 10% are the same)\n"
     "  --ay G         reference lateral acceleration of the budget metrics, g by default (0)\n"
     "  --speed V      forward speed, m/s by default (100 km/h)\n"
     "  --format F     text (default), json or csv\n"
@@ -114,9 +115,19 @@ static void write_text(FILE *f, const ctx *c)
         double base = r->base[j];
         char b[32];
         fmt_num(b, sizeof b, base);
-        fprintf(f, "\n%s: %s %s (%s)\n", m->name, b, mu, m->description);
-        fprintf(f, "  %-40s %12s %-10s %13s %-24s %10s %12s %12s %12s\n", "parameter", "value",
-                "unit", "dM/dp", "unit", "elasticity", "lo", "hi", "swing");
+        fprintf(f, "\n%s = %s %s: %s\n", m->name, b, mu, m->description);
+        /* Column widths from the contents: paths and units vary a lot in length. */
+        int wp = 9, wu = 4, wd = 4;
+        for (size_t k = 0; k < r->n_params; k++) {
+            const kcs_field_ref *fr = &r->params[k].field;
+            char du[64];
+            deriv_unit(du, sizeof du, m, fr);
+            wp = (int)fmax(wp, (double)strlen(fr->path));
+            wu = (int)fmax(wu, (double)strlen(fr->default_unit[0] ? fr->default_unit : "1"));
+            wd = (int)fmax(wd, (double)strlen(du));
+        }
+        fprintf(f, "  %-*s %10s %-*s %12s %-*s %10s %10s %10s %12s\n", wp, "parameter", "value", wu,
+                "unit", "dM/dp", wd, "unit", "elasticity", "lo", "hi", "swing");
         for (size_t k = 0; k < r->n_params; k++) {
             const kcs_sens_param *p = &r->params[c->order[k]];
             const kcs_sens_entry *e = kcs_sens_at(r, c->order[k], j);
@@ -128,9 +139,9 @@ static void write_text(FILE *f, const ctx *c)
             fmt_num(lo, sizeof lo, in_unit(&p->field, p->lo));
             fmt_num(hi, sizeof hi, in_unit(&p->field, p->hi));
             fmt_num(sw, sizeof sw, e->swing);
-            fprintf(f, "  %-40s %12s %-10s %13s %-24s %10s %12s %12s %12s %s\n", p->field.path, v,
-                    p->field.default_unit[0] ? p->field.default_unit : "1", d, du, el, lo, hi, sw,
-                    isfinite(e->swing) ? mu : "");
+            fprintf(f, "  %-*s %10s %-*s %12s %-*s %10s %10s %10s %12s%s%s\n", wp, p->field.path, v,
+                    wu, p->field.default_unit[0] ? p->field.default_unit : "1", d, wd, du, el, lo,
+                    hi, sw, isfinite(e->swing) ? " " : "", isfinite(e->swing) ? mu : "");
         }
     }
     if (r->n_inert) {
@@ -313,14 +324,15 @@ int cmd_sensitivity(int argc, char **argv)
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0) {
-            double pct;
-            if (cli_parse_quantity(&pct, "--swing", val, "1"))
+            /* Per cent by default: "10" and "10%" are both 0.1. */
+            double frac;
+            if (cli_parse_quantity(&frac, "--swing", val, "%"))
                 return EXIT_USAGE;
-            if (!(pct > 0.0 && pct <= 1000.0)) {
+            if (!(frac > 0.0 && frac <= 10.0)) {
                 cli_usage_error(cmd, "--swing must be > 0 and <= 1000 (per cent)");
                 return EXIT_USAGE;
             }
-            opt.swing_fraction = pct / 100.0;
+            opt.swing_fraction = frac;
             continue;
         }
         m = opt_value(argc, argv, &i, "--metric", &val, cmd);

@@ -40,7 +40,7 @@ static void usage(FILE *f)
           "Commands:\n",
           f);
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+        fprintf(f, "  %-11s %s\n", commands[i].name, commands[i].summary);
     fputs("\n"
           "Every analysis command takes --format text|json|csv, -o FILE (written atomically)\n"
           "and --help. Values on the command line take units: --speed 100km/h, --ay 0.3\n"

@@ -393,6 +393,8 @@ def test_sensitivity():
     check("sensitivity csv header", rc == 0 and lines[0].startswith("metric,metric_unit,parameter,parameter_unit,value,lo,hi"), lines[:1])
     check("sensitivity csv: 15 fields a row", all(len(l.split(",")) == 15 for l in lines), lines[:3])
     rc, out, err = run("sensitivity", "designs/sedan.yaml", "--metric", "K_deg_per_g", "--swing", "20")
+    rc2, out2, _ = run("sensitivity", "designs/sedan.yaml", "--metric", "K_deg_per_g", "--swing", "20%")
+    check("sensitivity: --swing 20 and --swing 20% are the same", rc2 == 0 and out2 == out)
     check("sensitivity text: units and the swing", rc == 0 and "deg/g per deg/kN" in out and "-+ 20 %" in out, err)
     rc, out, _ = run("sensitivity", "--help")
     check("sensitivity --help teaches elasticity", rc == 0 and out.startswith("usage: kcsteer sensitivity")
@@ -432,6 +434,11 @@ def test_compare():
         for n in ("front.roll_steer", "Df", "K", "K_deg_per_g"):
             check(f"compare: {n} moves by 0.01 Kp", abs(rows[n]["differences"][1] - 0.01 * kp) < 1e-9, (rows[n], 0.01 * kp))
         check("compare: differences are B - A", abs(rows["K"]["values"][1] - rows["K"]["values"][0] - rows["K"]["differences"][1]) < 1e-10)
+        high = sedan_variant(d, "high.yaml", "cg_height: 0.55 m", "cg_height: 0.66 m")
+        rc, out, err = run("compare", "designs/sedan.yaml", high, "--ay", "1.1")
+        check("compare: a budget that fails names the file, exit 3", rc == 3 and out == ""
+              and err.startswith(high + ": error: the inner rear wheel is unloaded at 1.100 g")
+              and "note: in vehicle 2 of the comparison" in err, (rc, err))
         rc, out, _ = run("compare", "designs/sedan.yaml", b, "--format", "md")
         check("compare md: a table with the roll steer row", rc == 0 and "| quantity | unit | A | B | d B-A |" in out
               and "| front.roll_steer | deg/g |" in out)
