@@ -209,3 +209,31 @@ int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const c
         cli_usage_error(cmd, "unknown option '%s'", argv[*i]);
     return EXIT_USAGE;
 }
+
+int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_mps2,
+                     double *speed_mps)
+{
+    const char *val;
+    int m = opt_value(argc, argv, i, "--speed", &val, cmd);
+    if (m > 0) {
+        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s"))
+            return -1;
+        if (!(*speed_mps > 0.0)) {
+            cli_usage_error(cmd, "--speed must be > 0");
+            return -1;
+        }
+        return 1;
+    }
+    if (m == 0)
+        m = opt_value(argc, argv, i, "--ay", &val, cmd);
+    if (m > 0) {
+        if (cli_parse_quantity(ay_mps2, "--ay", val, "g"))
+            return -1;
+        if (*ay_mps2 < 0.0) {
+            cli_usage_error(cmd, "--ay must be >= 0 (the budget is symmetric)");
+            return -1;
+        }
+        return 1;
+    }
+    return m;
+}

@@ -127,6 +127,13 @@ int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd
  */
 int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const char *cmd,
                           const char *help);
+/**
+ * Match --ay G (g by default, >= 0) or --speed V (m/s by default, > 0) at argv[*i] and
+ * store it in SI. Returns 1 when matched, 0 when argv[*i] is another option, -1 on a usage
+ * error (printed).
+ */
+int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_mps2,
+                     double *speed_mps);
 /** Check that the design file was given. */
 int common_finish(const common_opts *c, const char *cmd);
 /**

@@ -54,6 +54,22 @@ static const char *unit_or_1(const char *u)
     return u[0] ? u : "1";
 }
 
+/* The value cells, then the difference cells, of one row: right-aligned columns of the
+ * text table, or Markdown cells. */
+static void write_cells(FILE *f, const kcs_compare_row *row, size_t n, int md)
+{
+    char b[32];
+    for (size_t i = 0; i < 2 * n - 1; i++) {
+        int diff = i >= n;
+        fmt_num(b, sizeof b, diff ? row->diffs[i - n + 1] : row->values[i], diff);
+        if (md)
+            fprintf(f, " %s |", b);
+        else
+            fprintf(f, " %12s", b);
+    }
+    fputc('\n', f);
+}
+
 static void write_text(FILE *f, const ctx *c)
 {
     const kcs_compare_result *r = c->r;
@@ -74,16 +90,7 @@ static void write_text(FILE *f, const ctx *c)
         if (k == 2 * (size_t)KCS_ROW_COUNT || k == 2 * (size_t)KCS_ROW_COUNT + 3)
             fputc('\n', f);
         fprintf(f, "%-42s %-12s", row->name, unit_or_1(row->unit));
-        char b[32];
-        for (size_t i = 0; i < c->n; i++) {
-            fmt_num(b, sizeof b, row->values[i], 0);
-            fprintf(f, " %12s", b);
-        }
-        for (size_t i = 1; i < c->n; i++) {
-            fmt_num(b, sizeof b, row->diffs[i], 1);
-            fprintf(f, " %12s", b);
-        }
-        fputc('\n', f);
+        write_cells(f, row, c->n, 0);
     }
 }
 
@@ -107,16 +114,7 @@ static void write_md(FILE *f, const ctx *c)
     for (size_t k = 0; k < r->n_rows; k++) {
         const kcs_compare_row *row = &r->rows[k];
         fprintf(f, "| %s | %s |", row->name, unit_or_1(row->unit));
-        char b[32];
-        for (size_t i = 0; i < c->n; i++) {
-            fmt_num(b, sizeof b, row->values[i], 0);
-            fprintf(f, " %s |", b);
-        }
-        for (size_t i = 1; i < c->n; i++) {
-            fmt_num(b, sizeof b, row->diffs[i], 1);
-            fprintf(f, " %s |", b);
-        }
-        fputc('\n', f);
+        write_cells(f, row, c->n, 1);
     }
 }
 
@@ -207,61 +205,38 @@ static void write_csv(FILE *f, const ctx *c)
 int cmd_compare(int argc, char **argv)
 {
     static const char cmd[] = "compare";
-    out_format format = FMT_TEXT;
-    const char *output = NULL;
+    common_opts co = {FMT_TEXT, NULL, NULL};
     const char *files[MAX_FILES];
     size_t n = 0;
     kcs_compare_options opt = KCS_COMPARE_OPTIONS_INIT;
     for (int i = 1; i < argc; i++) {
         const char *val;
-        int m;
-        if (opt_is_help(argv[i])) {
-            fputs(help, stdout);
-            return EXIT_OK;
-        }
-        if ((m = opt_value(argc, argv, &i, "--speed", &val, cmd)) != 0) {
-            if (m < 0 || cli_parse_quantity(&opt.speed_mps, "--speed", val, "m/s"))
-                return EXIT_USAGE;
-            if (!(opt.speed_mps > 0.0)) {
-                cli_usage_error(cmd, "--speed must be > 0");
-                return EXIT_USAGE;
-            }
+        int m = cli_opt_ay_speed(argc, argv, &i, cmd, &opt.ay_mps2, &opt.speed_mps);
+        if (m < 0)
+            return EXIT_USAGE;
+        if (m > 0)
             continue;
-        }
-        if ((m = opt_value(argc, argv, &i, "--ay", &val, cmd)) != 0) {
-            if (m < 0 || cli_parse_quantity(&opt.ay_mps2, "--ay", val, "g"))
-                return EXIT_USAGE;
-            if (opt.ay_mps2 < 0.0) {
-                cli_usage_error(cmd, "--ay must be >= 0 (the budget is symmetric)");
-                return EXIT_USAGE;
-            }
-            continue;
-        }
+        /* --format here for md; the positional files here, as common_option takes one. */
         if ((m = opt_value(argc, argv, &i, "--format", &val, cmd)) != 0) {
             if (m < 0)
                 return EXIT_USAGE;
-            if (cli_parse_format(&format, val, 1)) {
+            if (cli_parse_format(&co.format, val, 1)) {
                 cli_usage_error(cmd, "unknown format '%s' (text, json, csv or md)", val);
                 return EXIT_USAGE;
             }
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--output", &val, cmd)) != 0 ||
-            (m = opt_value(argc, argv, &i, "-o", &val, cmd)) != 0) {
-            if (m < 0)
+        if (argv[i][0] != '-' || argv[i][1] == '\0') {
+            if (n == MAX_FILES) {
+                cli_usage_error(cmd, "at most %d design files", MAX_FILES);
                 return EXIT_USAGE;
-            output = val;
+            }
+            files[n++] = argv[i];
             continue;
         }
-        if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            cli_usage_error(cmd, "unknown option '%s'", argv[i]);
-            return EXIT_USAGE;
-        }
-        if (n == MAX_FILES) {
-            cli_usage_error(cmd, "at most %d design files", MAX_FILES);
-            return EXIT_USAGE;
-        }
-        files[n++] = argv[i];
+        int r = common_option_or_exit(argc, argv, &i, &co, cmd, help);
+        if (r >= 0)
+            return r;
     }
     if (n < 2) {
         cli_usage_error(cmd, n ? "needs at least two design files (got one)"
@@ -298,14 +273,14 @@ int cmd_compare(int argc, char **argv)
     if (status == EXIT_OK) {
         ctx c = {&r, d, files, n};
         out_stream o;
-        if (out_open(&o, output)) {
+        if (out_open(&o, co.output)) {
             status = EXIT_IO;
         } else {
-            if (format == FMT_JSON)
+            if (co.format == FMT_JSON)
                 write_json(o.f, &c);
-            else if (format == FMT_CSV)
+            else if (co.format == FMT_CSV)
                 write_csv(o.f, &c);
-            else if (format == FMT_MD)
+            else if (co.format == FMT_MD)
                 write_md(o.f, &c);
             else
                 write_text(o.f, &c);

@@ -296,30 +296,11 @@ int cmd_sensitivity(int argc, char **argv)
     size_t n_metrics = 0;
     for (int i = 1; i < argc; i++) {
         const char *val;
-        int m = opt_value(argc, argv, &i, "--speed", &val, cmd);
+        int m = cli_opt_ay_speed(argc, argv, &i, cmd, &opt.ay_mps2, &opt.speed_mps);
         if (m < 0)
             return EXIT_USAGE;
-        if (m > 0) {
-            if (cli_parse_quantity(&opt.speed_mps, "--speed", val, "m/s"))
-                return EXIT_USAGE;
-            if (!(opt.speed_mps > 0.0)) {
-                cli_usage_error(cmd, "--speed must be > 0");
-                return EXIT_USAGE;
-            }
+        if (m > 0)
             continue;
-        }
-        m = opt_value(argc, argv, &i, "--ay", &val, cmd);
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
-            if (cli_parse_quantity(&opt.ay_mps2, "--ay", val, "g"))
-                return EXIT_USAGE;
-            if (opt.ay_mps2 < 0.0) {
-                cli_usage_error(cmd, "--ay must be >= 0 (the budget is symmetric)");
-                return EXIT_USAGE;
-            }
-            continue;
-        }
         m = opt_value(argc, argv, &i, "--swing", &val, cmd);
         if (m < 0)
             return EXIT_USAGE;

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "kcstest.h"
@@ -91,4 +92,36 @@ int kcst_run(const kcst_case *cases)
         fflush(stdout);
     }
     return 0;
+}
+
+/* The path of @p rel under the source root, in @p buf. */
+static const char *source_path(char *buf, size_t size, const char *rel)
+{
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    snprintf(buf, size, "%s/%s", root ? root : "../..", rel);
+    return buf;
+}
+
+/* 1 when @p rc is KCS_OK; else notes the file that did not load. */
+static int loaded(int rc, const char *path)
+{
+    if (rc != KCS_OK)
+        kcst_note("cannot load %s", path);
+    return rc == KCS_OK;
+}
+
+kcs_design *kcst_load_design(const char *rel)
+{
+    char path[1024];
+    kcs_design *d = NULL;
+    loaded(kcs_design_load_file(&d, source_path(path, sizeof path, rel), NULL), path);
+    return d;
+}
+
+kcs_spec *kcst_load_spec(const char *rel)
+{
+    char path[1024];
+    kcs_spec *s = NULL;
+    loaded(kcs_spec_load_file(&s, source_path(path, sizeof path, rel), NULL), path);
+    return s;
 }

@@ -5,7 +5,9 @@
 
 #include <stddef.h>
 
+#include <kcsteer/design.h>
 #include <kcsteer/error.h>
+#include <kcsteer/spec.h>
 
 typedef void (*kcst_fn)(void);
 typedef struct kcst_case {
@@ -29,6 +31,11 @@ void kcst_check_str(const char *got, const char *want, const char *file, int lin
                     const char *what);
 /** Print a TAP diagnostic line ("# ..."). */
 void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/** Load a bundled file by its path from the source root ($KCS_SOURCE_ROOT, else ../..);
+ *  NULL (noted) on failure. Free with kcs_design_free() / kcs_spec_free(). */
+kcs_design *kcst_load_design(const char *rel);
+kcs_spec *kcst_load_spec(const char *rel);
 
 #define CHECK(expr) kcst_check(!!(expr), __FILE__, __LINE__, #expr)
 #define CHECK_REL(got, want, epsrel) kcst_check_rel((got), (want), (epsrel), __FILE__, __LINE__, #got)

@@ -9,28 +9,16 @@
  * characteristic speed becomes sqrt(L / K') with K' in rad/(m/s^2).
  */
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/kcsteer.h>
 
+#include "hand_roll.h"
 #include "kcstest.h"
 
 #define G 9.80665
 #define PI 3.14159265358979323846
 #define DEG_PER_G_SI (G * 180.0 / PI)
-
-static kcs_design *load(const char *rel)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", root ? root : "../..", rel);
-    kcs_design *d = NULL;
-    if (kcs_design_load_file(&d, path, NULL) != KCS_OK)
-        kcst_note("cannot load %s", path);
-    return d;
-}
 
 static const kcs_compare_row *row(const kcs_compare_result *r, const char *name)
 {
@@ -42,7 +30,7 @@ static const kcs_compare_row *row(const kcs_compare_result *r, const char *name)
 
 static void test_self_is_zero(void)
 {
-    kcs_design *d = load("designs/sedan-nonlinear.yaml");
+    kcs_design *d = kcst_load_design("designs/sedan-nonlinear.yaml");
     CHECK(d != NULL);
     if (!d)
         return;
@@ -71,7 +59,7 @@ static void test_self_is_zero(void)
 
 static void test_one_change(void)
 {
-    kcs_design *d = load("designs/sedan.yaml");
+    kcs_design *d = kcst_load_design("designs/sedan.yaml");
     CHECK(d != NULL);
     if (!d)
         return;
@@ -79,14 +67,8 @@ static void test_one_change(void)
     kcs_vehicle b = *a;
     const double d_eps = 0.01; /* 4 % -> 5 % */
     b.front.roll_steer += d_eps;
-    /* Kp by hand (see test_sensitivity.c): h1 above the roll axis under the CG. */
     const double L = a->a_m + a->b_m;
-    const double h1 = a->cg_height_m - (a->front.roll_centre_height_m +
-                                        (a->rear.roll_centre_height_m -
-                                         a->front.roll_centre_height_m) * a->a_m / L);
-    const double kp = a->mass_kg * h1 / (a->front.roll_stiffness_nm_per_rad +
-                                         a->rear.roll_stiffness_nm_per_rad - a->mass_kg * G * h1);
-    const double dk = d_eps * kp * DEG_PER_G_SI;
+    const double dk = d_eps * hand_roll_gradient(a) * DEG_PER_G_SI; /* Kp by hand */
     const kcs_vehicle *v[2] = {a, &b};
     kcs_compare_result r;
     kcs_error e;
@@ -113,7 +95,7 @@ static void test_one_change(void)
 
 static void test_missing_metrics_are_nan(void)
 {
-    kcs_design *s = load("designs/sedan.yaml"), *bk = load("designs/buick-1949.yaml");
+    kcs_design *s = kcst_load_design("designs/sedan.yaml"), *bk = kcst_load_design("designs/buick-1949.yaml");
     CHECK(s && bk);
     if (!s || !bk)
         return;
@@ -131,7 +113,7 @@ static void test_missing_metrics_are_nan(void)
 
 static void test_errors(void)
 {
-    kcs_design *d = load("designs/sedan.yaml");
+    kcs_design *d = kcst_load_design("designs/sedan.yaml");
     CHECK(d != NULL);
     if (!d)
         return;

@@ -13,12 +13,12 @@
  *    and the elasticity of K with respect to the mass is exactly 1.
  */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/kcsteer.h>
 
+#include "hand_roll.h"
 #include "kcstest.h"
 #include "metrics_priv.h"
 
@@ -27,34 +27,37 @@
 #define DEG (PI / 180.0)
 #define DEG_PER_G_SI (G / DEG) /* rad/(m/s^2) -> deg/g */
 
-static kcs_design *load(const char *rel)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", root ? root : "../..", rel);
-    kcs_design *d = NULL;
-    if (kcs_design_load_file(&d, path, NULL) != KCS_OK)
-        kcst_note("cannot load %s", path);
-    return d;
-}
-
-static kcs_spec *load_spec(const char *rel)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", root ? root : "../..", rel);
-    kcs_spec *s = NULL;
-    if (kcs_spec_load_file(&s, path, NULL) != KCS_OK)
-        kcst_note("cannot load %s", path);
-    return s;
-}
-
 static const kcs_metric *metric(const char *name)
 {
     const kcs_metric *m = NULL;
     kcs_metric_lookup(&m, name, NULL);
     return m;
 }
+
+/* Sensitivities of @p v (or @p spec) for the metrics named in @p names, at @p ay_g with a
+ * design swing of @p swing; checks that the run succeeds. */
+static void compute(kcs_sens_result *r, const kcs_vehicle *v, const kcs_spec *spec,
+                    const char *const *names, size_t n, double ay_g, double swing)
+{
+    const kcs_metric *list[8];
+    for (size_t i = 0; i < n && i < 8; i++)
+        list[i] = metric(names[i]);
+    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
+    opt.metrics = list;
+    opt.n_metrics = n;
+    opt.ay_mps2 = ay_g * G;
+    opt.swing_fraction = swing;
+    kcs_error e;
+    CHECK_OK(kcs_sensitivity_compute(r, v, spec, &opt, &e), &e);
+}
+
+/* Load a bundled design into d and its vehicle into v, or end the test case. */
+#define LOAD_OR_RETURN(d, v, rel)                \
+    kcs_design *d = kcst_load_design(rel);       \
+    CHECK(d != NULL);                            \
+    if (!d)                                      \
+        return;                                  \
+    const kcs_vehicle *v = kcs_design_vehicle(d)
 
 /* Row of parameter @p path in @p r, or SIZE_MAX. */
 static size_t row_of(const kcs_sens_result *r, const char *path)
@@ -112,7 +115,7 @@ static void test_eval_set_matches_eval(void)
         ms[i] = kcs_metric_at(i);
     const kcs_metric_args args = {0.2 * G, 20.0};
     for (size_t k = 0; k < sizeof designs / sizeof designs[0]; k++) {
-        kcs_design *d = load(designs[k]);
+        kcs_design *d = kcst_load_design(designs[k]);
         CHECK(d != NULL);
         if (!d)
             continue;
@@ -138,19 +141,11 @@ static void test_eval_set_matches_eval(void)
 /* Derivatives of K and of an on-centre metric against finite differences taken here. */
 static void test_derivatives_match_finite_differences(void)
 {
-    kcs_design *d = load("designs/sedan.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
-    const kcs_metric *mk = metric("K_deg_per_g"), *mt = metric("torque_gradient_0g_Nm_per_g");
-    const kcs_metric *list[] = {mk, mt};
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
-    opt.metrics = list;
-    opt.n_metrics = 2;
+    LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
+    static const char *const names[] = {"K_deg_per_g", "torque_gradient_0g_Nm_per_g"};
+    const kcs_metric *mt = metric(names[1]);
     kcs_sens_result r;
-    kcs_error e;
-    CHECK_OK(kcs_sensitivity_compute(&r, v, NULL, &opt, &e), &e);
+    compute(&r, v, NULL, names, 2, 0.0, 0.1);
     static const char *const paths[] = {"front.roll_steer", "vehicle.mass",
                                         "front.tyre.cornering_stiffness.c1",
                                         "steering.torsion_bar_stiffness",
@@ -189,37 +184,19 @@ static void test_derivatives_match_finite_differences(void)
 }
 
 /* dK/d(front.roll_steer) = +Kp and dK/d(rear.roll_steer) = -Kp (K = Df - Dr, the roll
- * steer row eps_i Kp in each), Kp the roll gradient derived from the roll stiffnesses:
- *   h_ra = hf + (hr - hf) a/L   roll-axis height under the CG
- *   h1   = h - h_ra
- *   Kp   = m h1 / (Kphi_f + Kphi_r - m g h1)   rad per m/s^2  (x 180/pi x g: deg/g)
+ * steer row eps_i Kp in each), Kp the roll gradient derived by hand from the roll
+ * stiffnesses (hand_roll.h; x 180/pi x g for deg/g).
  * Roll steer is dimensionless (rad/rad = deg/deg), so the derivative in deg/g per unit is
  * Kp in deg/g. */
 static void test_roll_steer_closed_form(void)
 {
-    kcs_design *d = load("designs/sedan.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
-    const double L = v->a_m + v->b_m;
-    const double h_ra = v->front.roll_centre_height_m +
-                        (v->rear.roll_centre_height_m - v->front.roll_centre_height_m) * v->a_m / L;
-    const double h1 = v->cg_height_m - h_ra;
-    const double kp = v->mass_kg * h1 /
-                      (v->front.roll_stiffness_nm_per_rad + v->rear.roll_stiffness_nm_per_rad -
-                       v->mass_kg * G * h1);
-    const double kp_deg_per_g = kp * DEG_PER_G_SI;
+    LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
+    const double kp_deg_per_g = hand_roll_gradient(v) * DEG_PER_G_SI;
     kcst_note("hand roll gradient %.6f deg/g", kp_deg_per_g);
     CHECK_REL(kp_deg_per_g, 3.6061, 1e-4); /* the design file's own hand check: 3.61 */
-    const kcs_metric *list[] = {metric("K_deg_per_g"), metric("Df_deg_per_g"),
-                                metric("Dr_deg_per_g")};
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
-    opt.metrics = list;
-    opt.n_metrics = 3;
+    static const char *const names[] = {"K_deg_per_g", "Df_deg_per_g", "Dr_deg_per_g"};
     kcs_sens_result r;
-    kcs_error e;
-    CHECK_OK(kcs_sensitivity_compute(&r, v, NULL, &opt, &e), &e);
+    compute(&r, v, NULL, names, 3, 0.0, 0.1);
     size_t f = row_of(&r, "front.roll_steer"), rr = row_of(&r, "rear.roll_steer");
     CHECK(f != (size_t)-1 && rr != (size_t)-1);
     if (f != (size_t)-1 && rr != (size_t)-1) {
@@ -240,20 +217,12 @@ static void test_roll_steer_closed_form(void)
  *   dK/dCf = -(m b/L)/Cf^2,   dK/dm = K/m (elasticity 1). */
 static void test_axle_stiffness_closed_form(void)
 {
-    kcs_design *d = load("designs/buick-1949.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
+    LOAD_OR_RETURN(d, v, "designs/buick-1949.yaml");
     const double m = 2045.0, a = 1.488, b = 1.712, cf = 77850.0, cr = 76510.0, L = a + b;
     CHECK_REL(v->front.axle_cornering_stiffness_n_per_rad, cf, 1e-12);
-    const kcs_metric *list[] = {metric("K_deg_per_g")};
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
-    opt.metrics = list;
-    opt.n_metrics = 1;
+    static const char *const names[] = {"K_deg_per_g"};
     kcs_sens_result r;
-    kcs_error e;
-    CHECK_OK(kcs_sensitivity_compute(&r, v, NULL, &opt, &e), &e);
+    compute(&r, v, NULL, names, 1, 0.0, 0.1);
     size_t i = row_of(&r, "front.axle_cornering_stiffness");
     size_t im = row_of(&r, "vehicle.mass");
     CHECK(i != (size_t)-1 && im != (size_t)-1);
@@ -284,11 +253,7 @@ static void test_axle_stiffness_closed_form(void)
 
 static void test_inert_unset_and_order(void)
 {
-    kcs_design *d = load("designs/sedan.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
+    LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
     kcs_sens_result r;
     kcs_error e;
     CHECK_OK(kcs_sensitivity_compute(&r, v, NULL, NULL, &e), &e);
@@ -327,17 +292,13 @@ static void test_inert_unset_and_order(void)
 /* With a spec: its free parameters only, over their bounds. */
 static void test_spec_ranges(void)
 {
-    kcs_spec *s = load_spec("specs/sedan-tolerance.yaml");
+    kcs_spec *s = kcst_load_spec("specs/sedan-tolerance.yaml");
     CHECK(s != NULL);
     if (!s)
         return;
-    const kcs_metric *list[] = {metric("K_deg_per_g")};
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
-    opt.metrics = list;
-    opt.n_metrics = 1;
+    static const char *const names[] = {"K_deg_per_g"};
     kcs_sens_result r;
-    kcs_error e;
-    CHECK_OK(kcs_sensitivity_compute(&r, NULL, s, &opt, &e), &e);
+    compute(&r, NULL, s, names, 1, 0.0, 0.1);
     CHECK(r.n_params + r.n_inert == s->n_free);
     CHECK(r.n_params == s->n_free);
     const kcs_vehicle *v = kcs_design_vehicle(s->base);
@@ -357,26 +318,16 @@ static void test_spec_ranges(void)
  * a 20 % higher CG lifts an inner wheel (the budget's KCS_ERANGE). */
 static void test_failed_evaluation_is_nan(void)
 {
-    kcs_design *d = load("designs/sedan.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
+    LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
     kcs_field_ref f;
     kcs_vehicle_field_lookup(&f, "vehicle.cg_height", NULL);
     kcs_vehicle w = *v;
     kcs_vehicle_field_set(&w, &f, 1.2 * kcs_vehicle_field_get(v, &f));
     kcs_budget b;
     CHECK_STATUS(kcs_budget_compute(&b, &w, 1.1 * G, NULL), KCS_ERANGE, NULL);
-    const kcs_metric *list[] = {metric("K_deg_per_g")};
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
-    opt.metrics = list;
-    opt.n_metrics = 1;
-    opt.ay_mps2 = 1.1 * G;
-    opt.swing_fraction = 0.2;
+    static const char *const names[] = {"K_deg_per_g"};
     kcs_sens_result r;
-    kcs_error e;
-    CHECK_OK(kcs_sensitivity_compute(&r, v, NULL, &opt, &e), &e);
+    compute(&r, v, NULL, names, 1, 1.1, 0.2);
     size_t i = row_of(&r, "vehicle.cg_height");
     CHECK(i != (size_t)-1);
     CHECK(r.n_failed >= 1);
@@ -392,11 +343,7 @@ static void test_failed_evaluation_is_nan(void)
 
 static void test_bad_arguments(void)
 {
-    kcs_design *d = load("designs/sedan.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
+    LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
     kcs_sens_result r;
     kcs_error e;
     kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
