@@ -55,6 +55,11 @@ int out_open(out_stream *o, const char *path);
 /** Finish: flush, and rename into place when writing to a file. Returns an exit status. */
 int out_close(out_stream *o, int ok);
 
+/** Writes one output format of a command's result @p ctx to @p f. */
+typedef void (*out_writer)(FILE *f, const void *ctx);
+/** out_open(), @p w, out_close(): returns the exit status (EXIT_IO when not written). */
+int out_write(const char *path, out_writer w, const void *ctx);
+
 /* A small JSON writer. */
 typedef struct json {
     FILE *f;
@@ -76,6 +81,9 @@ void json_null(json *j);
 void json_kv_num(json *j, const char *key, double v);
 void json_kv_str(json *j, const char *key, const char *s);
 void json_finish(json *j);
+/** "key": [numbers] (null where not finite) and "key": [strings]. */
+void json_kv_num_array(json *j, const char *key, const double *v, size_t n);
+void json_kv_str_array(json *j, const char *key, const char *const *s, size_t n);
 /** CSV field quoting. */
 void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */

@@ -70,8 +70,9 @@ static void write_cells(FILE *f, const kcs_compare_row *row, size_t n, int md)
     fputc('\n', f);
 }
 
-static void write_text(FILE *f, const ctx *c)
+static void write_text(FILE *f, const void *p)
 {
+    const ctx *c = p;
     const kcs_compare_result *r = c->r;
     fprintf(f, "Comparison at a reference lateral acceleration of %.3f g and %.2f m/s (%.1f km/h)\n",
             r->ay_mps2 / MPS2_PER_G, r->speed_mps, r->speed_mps * 3.6);
@@ -94,8 +95,9 @@ static void write_text(FILE *f, const ctx *c)
     }
 }
 
-static void write_md(FILE *f, const ctx *c)
+static void write_md(FILE *f, const void *p)
 {
+    const ctx *c = p;
     const kcs_compare_result *r = c->r;
     fprintf(f, "Comparison at a reference lateral acceleration of %.3f g and %.2f m/s. "
                "Differences from A: d = X - A; n/a where a quantity does not exist.\n\n",
@@ -128,8 +130,9 @@ static const char *kind_name(kcs_compare_kind k)
     }
 }
 
-static void write_json(FILE *f, const ctx *c)
+static void write_json(FILE *f, const void *p)
 {
+    const ctx *c = p;
     const kcs_compare_result *r = c->r;
     json j;
     json_init(&j, f);
@@ -153,16 +156,8 @@ static void write_json(FILE *f, const ctx *c)
         json_kv_str(&j, "name", row->name);
         json_kv_str(&j, "unit", row->unit);
         json_kv_str(&j, "kind", kind_name(row->kind));
-        json_key(&j, "values");
-        json_begin_array(&j);
-        for (size_t i = 0; i < c->n; i++)
-            json_num(&j, row->values[i]);
-        json_end_array(&j);
-        json_key(&j, "differences");
-        json_begin_array(&j);
-        for (size_t i = 0; i < c->n; i++)
-            json_num(&j, row->diffs[i]);
-        json_end_array(&j);
+        json_kv_num_array(&j, "values", row->values, c->n);
+        json_kv_num_array(&j, "differences", row->diffs, c->n);
         json_end_object(&j);
     }
     json_end_array(&j);
@@ -170,8 +165,9 @@ static void write_json(FILE *f, const ctx *c)
     json_finish(&j);
 }
 
-static void write_csv(FILE *f, const ctx *c)
+static void write_csv(FILE *f, const void *p)
 {
+    const ctx *c = p;
     const kcs_compare_result *r = c->r;
     fputs("quantity,unit", f);
     for (size_t i = 0; i < c->n; i++) {
@@ -272,20 +268,11 @@ int cmd_compare(int argc, char **argv)
     }
     if (status == EXIT_OK) {
         ctx c = {&r, d, files, n};
-        out_stream o;
-        if (out_open(&o, co.output)) {
-            status = EXIT_IO;
-        } else {
-            if (co.format == FMT_JSON)
-                write_json(o.f, &c);
-            else if (co.format == FMT_CSV)
-                write_csv(o.f, &c);
-            else if (co.format == FMT_MD)
-                write_md(o.f, &c);
-            else
-                write_text(o.f, &c);
-            status = out_close(&o, 1);
-        }
+        out_writer w = co.format == FMT_JSON ? write_json
+                       : co.format == FMT_CSV ? write_csv
+                       : co.format == FMT_MD  ? write_md
+                                              : write_text;
+        status = out_write(co.output, w, &c);
     }
     kcs_compare_result_dispose(&r);
     for (size_t i = 0; i < n; i++)

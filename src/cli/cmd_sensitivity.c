@@ -94,8 +94,9 @@ typedef struct ctx {
     size_t *order;
 } ctx;
 
-static void write_text(FILE *f, const ctx *c)
+static void write_text(FILE *f, const void *arg)
 {
+    const ctx *c = arg;
     const kcs_sens_result *r = c->r;
     fprintf(f, "Sensitivity: %s (%s)\n", c->name, c->file);
     fprintf(f, "Metrics at a reference lateral acceleration of %.3f g and %.2f m/s (%.1f km/h).\n",
@@ -158,8 +159,9 @@ static void write_text(FILE *f, const ctx *c)
         fprintf(f, "\n%zu evaluations of perturbed designs failed (shown as n/a)\n", r->n_failed);
 }
 
-static void write_json(FILE *f, const ctx *c)
+static void write_json(FILE *f, const void *arg)
 {
+    const ctx *c = arg;
     const kcs_sens_result *r = c->r;
     json j;
     json_init(&j, f);
@@ -228,24 +230,17 @@ static void write_json(FILE *f, const ctx *c)
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "inert");
-    json_begin_array(&j);
-    for (size_t i = 0; i < r->n_inert; i++)
-        json_str(&j, r->inert[i]);
-    json_end_array(&j);
-    json_key(&j, "not_set");
-    json_begin_array(&j);
-    for (size_t i = 0; i < r->n_unset; i++)
-        json_str(&j, r->unset[i]);
-    json_end_array(&j);
+    json_kv_str_array(&j, "inert", r->inert, r->n_inert);
+    json_kv_str_array(&j, "not_set", r->unset, r->n_unset);
     json_key(&j, "failed_evaluations");
     json_int(&j, (long)r->n_failed);
     json_end_object(&j);
     json_finish(&j);
 }
 
-static void write_csv(FILE *f, const ctx *c)
+static void write_csv(FILE *f, const void *arg)
 {
+    const ctx *c = arg;
     const kcs_sens_result *r = c->r;
     fputs("metric,metric_unit,parameter,parameter_unit,value,lo,hi,range_source,base,derivative,"
           "derivative_unit,elasticity,at_lo,at_hi,swing\n",
@@ -387,20 +382,14 @@ int cmd_sensitivity(int argc, char **argv)
     }
     x.r = &r;
     x.order = malloc((r.n_params ? r.n_params : 1) * sizeof *x.order);
-    out_stream o;
-    if (!x.order) {
+    if (!x.order)
         status = EXIT_INTERNAL;
-    } else if (out_open(&o, c.output)) {
-        status = EXIT_IO;
-    } else {
-        if (c.format == FMT_JSON)
-            write_json(o.f, &x);
-        else if (c.format == FMT_CSV)
-            write_csv(o.f, &x);
-        else
-            write_text(o.f, &x);
-        status = out_close(&o, 1);
-    }
+    else
+        status = out_write(c.output,
+                           c.format == FMT_JSON ? write_json
+                           : c.format == FMT_CSV ? write_csv
+                                                 : write_text,
+                           &x);
     free(x.order);
     kcs_sens_result_dispose(&r);
 out:

@@ -285,3 +285,30 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
     json_end_object(&j);
     json_finish(&j);
 }
+
+int out_write(const char *path, out_writer w, const void *ctx)
+{
+    out_stream o;
+    if (out_open(&o, path))
+        return EXIT_IO;
+    w(o.f, ctx);
+    return out_close(&o, 1);
+}
+
+void json_kv_num_array(json *j, const char *key, const double *v, size_t n)
+{
+    json_key(j, key);
+    json_begin_array(j);
+    for (size_t i = 0; i < n; i++)
+        json_num(j, v[i]);
+    json_end_array(j);
+}
+
+void json_kv_str_array(json *j, const char *key, const char *const *s, size_t n)
+{
+    json_key(j, key);
+    json_begin_array(j);
+    for (size_t i = 0; i < n; i++)
+        json_str(j, s[i]);
+    json_end_array(j);
+}

@@ -37,6 +37,14 @@ void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 kcs_design *kcst_load_design(const char *rel);
 kcs_spec *kcst_load_spec(const char *rel);
 
+/** Load a bundled design into @p d and its vehicle into @p v, or end the test case. */
+#define LOAD_OR_RETURN(d, v, rel)          \
+    kcs_design *d = kcst_load_design(rel); \
+    CHECK(d != NULL);                      \
+    if (!d)                                \
+        return;                            \
+    const kcs_vehicle *v = kcs_design_vehicle(d)
+
 #define CHECK(expr) kcst_check(!!(expr), __FILE__, __LINE__, #expr)
 #define CHECK_REL(got, want, epsrel) kcst_check_rel((got), (want), (epsrel), __FILE__, __LINE__, #got)
 #define CHECK_ABS(got, want, epsabs) kcst_check_abs((got), (want), (epsabs), __FILE__, __LINE__, #got)

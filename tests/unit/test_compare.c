@@ -30,11 +30,8 @@ static const kcs_compare_row *row(const kcs_compare_result *r, const char *name)
 
 static void test_self_is_zero(void)
 {
-    kcs_design *d = kcst_load_design("designs/sedan-nonlinear.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *v[3] = {kcs_design_vehicle(d), kcs_design_vehicle(d), kcs_design_vehicle(d)};
+    LOAD_OR_RETURN(d, one, "designs/sedan-nonlinear.yaml");
+    const kcs_vehicle *v[3] = {one, one, one};
     kcs_compare_result r;
     kcs_error e;
     CHECK_OK(kcs_compare_compute(&r, v, 3, NULL, &e), &e);
@@ -59,11 +56,7 @@ static void test_self_is_zero(void)
 
 static void test_one_change(void)
 {
-    kcs_design *d = kcst_load_design("designs/sedan.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *a = kcs_design_vehicle(d);
+    LOAD_OR_RETURN(d, a, "designs/sedan.yaml");
     kcs_vehicle b = *a;
     const double d_eps = 0.01; /* 4 % -> 5 % */
     b.front.roll_steer += d_eps;
@@ -113,11 +106,7 @@ static void test_missing_metrics_are_nan(void)
 
 static void test_errors(void)
 {
-    kcs_design *d = kcst_load_design("designs/sedan.yaml");
-    CHECK(d != NULL);
-    if (!d)
-        return;
-    const kcs_vehicle *a = kcs_design_vehicle(d);
+    LOAD_OR_RETURN(d, a, "designs/sedan.yaml");
     kcs_vehicle b = *a;
     b.cg_height_m *= 1.2;
     const kcs_vehicle *v[2] = {a, &b};

@@ -51,14 +51,6 @@ static void compute(kcs_sens_result *r, const kcs_vehicle *v, const kcs_spec *sp
     CHECK_OK(kcs_sensitivity_compute(r, v, spec, &opt, &e), &e);
 }
 
-/* Load a bundled design into d and its vehicle into v, or end the test case. */
-#define LOAD_OR_RETURN(d, v, rel)                \
-    kcs_design *d = kcst_load_design(rel);       \
-    CHECK(d != NULL);                            \
-    if (!d)                                      \
-        return;                                  \
-    const kcs_vehicle *v = kcs_design_vehicle(d)
-
 /* Row of parameter @p path in @p r, or SIZE_MAX. */
 static size_t row_of(const kcs_sens_result *r, const char *path)
 {
