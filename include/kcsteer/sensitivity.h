@@ -91,7 +91,9 @@ typedef struct kcs_sens_result {
                                  ///< range: a "not given" marker (0 for a > 0 field, a
                                  ///< negative roll.gradient); only without a spec
     const char **unset;          ///< [n_unset] their paths (static)
-    size_t n_failed;             ///< evaluations that failed (recorded as NaN)
+    size_t n_failed;             ///< metric evaluations of perturbed designs that failed
+                                 ///< (recorded as NaN), not counting metrics that
+                                 ///< already fail for the base design
     double ay_mps2, speed_mps;   ///< the metric arguments used (speed 0 resolved)
 } kcs_sens_result;
 
