@@ -20,9 +20,9 @@ kcs_sources = files(
   'metrics.c',
   'spec_yaml.c',
   'target.c',
-  'explore.c',
   'sensitivity.c',
   'compare.c',
+  'explore.c',
 )
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, m_dep]

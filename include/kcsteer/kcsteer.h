@@ -20,8 +20,8 @@
 #include "metrics.h"
 #include "spec.h"
 #include "target.h"
-#include "explore.h"
 #include "sensitivity.h"
 #include "compare.h"
+#include "explore.h"
 
 #endif

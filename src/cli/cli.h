@@ -102,9 +102,9 @@ int cmd_sweep(int argc, char **argv);
 int cmd_oncentre(int argc, char **argv);
 int cmd_check_spec(int argc, char **argv);
 int cmd_optimise(int argc, char **argv);
-int cmd_explore(int argc, char **argv);
 int cmd_sensitivity(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
+int cmd_explore(int argc, char **argv);
 
 #define RAD2DEG KCS_DEG_PER_RAD
 #define MPS2_PER_G KCS_G_MPS2
