@@ -20,6 +20,8 @@ kcs_sources = files(
   'metrics.c',
   'spec_yaml.c',
   'target.c',
+  'sensitivity.c',
+  'compare.c',
   'explore.c',
   'plot.c',
   'report_doc.c',

@@ -20,6 +20,8 @@
 #include "metrics.h"
 #include "spec.h"
 #include "target.h"
+#include "sensitivity.h"
+#include "compare.h"
 #include "explore.h"
 #include "report.h"
 

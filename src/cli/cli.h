@@ -55,6 +55,11 @@ int out_open(out_stream *o, const char *path);
 /** Finish: flush, and rename into place when writing to a file. Returns an exit status. */
 int out_close(out_stream *o, int ok);
 
+/** Writes one output format of a command's result @p ctx to @p f. */
+typedef void (*out_writer)(FILE *f, const void *ctx);
+/** out_open(), @p w, out_close(): returns the exit status (EXIT_IO when not written). */
+int out_write(const char *path, out_writer w, const void *ctx);
+
 /* A small JSON writer. */
 typedef struct json {
     FILE *f;
@@ -76,6 +81,9 @@ void json_null(json *j);
 void json_kv_num(json *j, const char *key, double v);
 void json_kv_str(json *j, const char *key, const char *s);
 void json_finish(json *j);
+/** "key": [numbers] (null where not finite) and "key": [strings]. */
+void json_kv_num_array(json *j, const char *key, const double *v, size_t n);
+void json_kv_str_array(json *j, const char *key, const char *const *s, size_t n);
 /** CSV field quoting. */
 void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */
@@ -94,6 +102,8 @@ int cmd_sweep(int argc, char **argv);
 int cmd_oncentre(int argc, char **argv);
 int cmd_check_spec(int argc, char **argv);
 int cmd_optimise(int argc, char **argv);
+int cmd_sensitivity(int argc, char **argv);
+int cmd_compare(int argc, char **argv);
 int cmd_explore(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 
@@ -126,6 +136,13 @@ int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd
  */
 int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const char *cmd,
                           const char *help);
+/**
+ * Match --ay G (g by default, >= 0) or --speed V (m/s by default, > 0) at argv[*i] and
+ * store it in SI. Returns 1 when matched, 0 when argv[*i] is another option, -1 on a usage
+ * error (printed).
+ */
+int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_mps2,
+                     double *speed_mps);
 /** Check that the design file was given. */
 int common_finish(const common_opts *c, const char *cmd);
 /**

@@ -25,6 +25,8 @@ static const command commands[] = {
     {"sweep", cmd_sweep, "nonlinear steady-state cornering from 0 g to the limit (ISO 4138 tests)"},
     {"steering", cmd_steering, "the steering-system curves: assist, forces, torques vs ay"},
     {"oncentre", cmd_oncentre, "on-centre steering feel: sensitivity, torque gradients, weave"},
+    {"sensitivity", cmd_sensitivity, "derivative, elasticity and swing of the metrics per design parameter"},
+    {"compare", cmd_compare, "budgets and metrics of several designs side by side, with differences"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
 
@@ -39,7 +41,7 @@ static void usage(FILE *f)
           "Commands:\n",
           f);
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+        fprintf(f, "  %-11s %s\n", commands[i].name, commands[i].summary);
     fputs("\n"
           "Every analysis command takes --format text|json|csv, -o FILE (written atomically)\n"
           "and --help. Values on the command line take units: --speed 100km/h, --ay 0.3\n"
