@@ -26,6 +26,7 @@ kcs_sources = files(
   'plot.c',
   'report_doc.c',
   'report_dir.c',
+  'report_contrib.c',
   'report.c',
 )
 

@@ -45,16 +45,6 @@ static void note_error(rep *r, const char *what, const kcs_error *e)
 #define N_(a) (sizeof(a) / sizeof((a)[0]))
 
 /* A design value in its file unit: "2045 kg". */
-/* A difference x1 - x0; "~0" inside round-off (1e-9 of the values), which optimiser
- * tolerances leave behind on parameters that did not need to move. */
-static const char *diff_text(char *buf, size_t size, double x0, double x1)
-{
-    double d = x1 - x0;
-    if (isfinite(d) && fabs(d) <= 1e-9 * fmax(fabs(x0), fabs(x1)) && d != 0.0)
-        return snprintf(buf, size, "~0"), buf;
-    return rfmt(buf, size, d, 4);
-}
-
 static void field_text(char *buf, size_t size, const kcs_field_ref *f, double si)
 {
     char num[32];
@@ -617,7 +607,7 @@ static void section_oncentre(rep *r, const kcs_vehicle *v)
 
 /* ---- the whole vehicle ---- */
 
-static void vehicle_sections(rep *r, const kcs_vehicle *v)
+static void vehicle_sections(rep *r, const kcs_vehicle *v, const kcs_spec *spec)
 {
     progress(r, "budget");
     int ok = section_budget(r, v);
@@ -629,6 +619,8 @@ static void vehicle_sections(rep *r, const kcs_vehicle *v)
         section_dynamics(r, v);
     progress(r, "on-centre weave");
     section_oncentre(r, v);
+    progress(r, "sensitivities");
+    kcs_report__sensitivity(&r->doc, v, spec, r->opt->swing_fraction);
 }
 
 static void report_head(rep *r)
@@ -661,7 +653,7 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
         report_head(&r);
         section_summary(&r, v, kcs_design_name(design), kcs_design_path(design));
         section_conventions(&r);
-        vehicle_sections(&r, v);
+        vehicle_sections(&r, v, NULL);
     }
     rc = rdoc_close(&r.doc);
     if (out)
@@ -830,45 +822,6 @@ static void section_history(rep *r, const kcs_target_result *res)
     rdoc_figure(d, "history", &p, "Ipopt's iterations: objective and the primal and dual "
                                   "infeasibilities (log scale; a zero is not drawn).");
     free(buf);
-}
-
-static void section_compare_metrics(rep *r, const kcs_spec *s, const kcs_vehicle *base,
-                                    const kcs_vehicle *opt)
-{
-    rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "compare", "Baseline against optimised");
-    kcs_budget b0, b1;
-    kcs_error e = {0};
-    if (kcs_budget_compute(&b0, base, 0.0, &e) || kcs_budget_compute(&b1, opt, 0.0, &e)) {
-        note_error(r, "The comparison", &e);
-        return;
-    }
-    (void)s;
-    const char *hdr[] = {"row or metric", "unit", "baseline", "optimised", "difference"};
-    rdoc_table_begin(d, 5, hdr);
-    char name[96], a[32], b[32], c[32];
-    for (int i = 0; i < KCS_ROW_COUNT; i++)
-        for (int ax = 0; ax < 2; ax++) {
-            double x0 = (ax ? b0.rear[i] : b0.front[i]) * DEG_PER_G;
-            double x1 = (ax ? b1.rear[i] : b1.front[i]) * DEG_PER_G;
-            snprintf(name, sizeof name, "%s `%s`", ax ? "rear" : "front",
-                     kcs_budget_row_name((kcs_budget_row)i));
-            rdoc_table_row(d, (const char *[]){name, "deg/g", rfmt(a, sizeof a, x0, 5),
-                                               rfmt(b, sizeof b, x1, 5),
-                                               diff_text(c, sizeof c, x0, x1)});
-        }
-    for (size_t i = 0; i < kcs_metric_count(); i++) {
-        const kcs_metric *m = kcs_metric_at(i);
-        double x0 = NAN, x1 = (double)NAN;
-        if (kcs_metric_eval(&x0, m, base, NULL, NULL) != KCS_OK)
-            x0 = (double)NAN;
-        if (kcs_metric_eval(&x1, m, opt, NULL, NULL) != KCS_OK)
-            x1 = (double)NAN;
-        snprintf(name, sizeof name, "`%s`", m->name);
-        rdoc_table_row(d, (const char *[]){name, m->unit[0] ? m->unit : "1", rfmt(a, sizeof a, x0, 5),
-                                           rfmt(b, sizeof b, x1, 5), diff_text(c, sizeof c, x0, x1)});
-    }
-    rdoc_table_end(d);
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -1057,14 +1010,14 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
         section_outcome(&r, spec, &res);
         section_targets(&r, spec, &res);
         section_parameters(&r, spec, &res);
-        section_compare_metrics(&r, spec, base, best);
+        kcs_report__compare(&r.doc, base, best);
         section_history(&r, &res);
         section_explore(&r, spec);
         section_conventions(&r);
         rdoc_heading(&r.doc, 1, "optimised", "The %s design", res.status == KCS_OK ? "optimised"
                                                                                   : "best compromise");
         section_summary(&r, best, kcs_design_name(spec->base), spec->design_path);
-        vehicle_sections(&r, best);
+        vehicle_sections(&r, best, spec);
     }
     rc = rdoc_close(&r.doc);
     if (out)

@@ -244,6 +244,16 @@ const char *rfmt(char *buf, size_t size, double v, int sig)
     return buf;
 }
 
+const char *rdiff(char *buf, size_t size, double x0, double x1)
+{
+    double d = x1 - x0;
+    if (isfinite(d) && d != 0.0 && fabs(d) <= 1e-9 * fmax(fabs(x0), fabs(x1))) {
+        snprintf(buf, size, "~0");
+        return buf;
+    }
+    return rfmt(buf, size, d, 4);
+}
+
 static void csv_text(FILE *f, const char *s)
 {
     if (strpbrk(s, ",\"\n")) {
@@ -466,32 +476,32 @@ static void figure_end(rdoc *d, const char *id, const char *svg, const char *cap
                    "[JSON](data/%s.json).\n\n", caption, id, d->n_figures, caption, id, id);
 }
 
-void rdoc_figure(rdoc *d, const char *id, const kcs_plot *p, const char *caption)
+/* One chart: a line chart @p p or a bar chart @p c. */
+static void figure(rdoc *d, const char *id, const kcs_plot *p, const kcs_bar_chart *c,
+                   const char *caption)
 {
     if (d->status)
         return;
     char svg[4096];
     snprintf(svg, sizeof svg, "%s/plots/%s.svg", d->dir, id);
-    int rc = kcs_plot_lines_svg(svg, p, d->err);
+    int rc = p ? kcs_plot_lines_svg(svg, p, d->err) : kcs_plot_bars_svg(svg, c, d->err);
     if (rc) {
         d->status = rc;
         return;
     }
-    write_line_series(d, id, p);
+    if (p)
+        write_line_series(d, id, p);
+    else
+        write_bar_series(d, id, c);
     figure_end(d, id, svg, caption);
+}
+
+void rdoc_figure(rdoc *d, const char *id, const kcs_plot *p, const char *caption)
+{
+    figure(d, id, p, NULL, caption);
 }
 
 void rdoc_bars(rdoc *d, const char *id, const kcs_bar_chart *c, const char *caption)
 {
-    if (d->status)
-        return;
-    char svg[4096];
-    snprintf(svg, sizeof svg, "%s/plots/%s.svg", d->dir, id);
-    int rc = kcs_plot_bars_svg(svg, c, d->err);
-    if (rc) {
-        d->status = rc;
-        return;
-    }
-    write_bar_series(d, id, c);
-    figure_end(d, id, svg, caption);
+    figure(d, id, NULL, c, caption);
 }

@@ -48,7 +48,20 @@ void rdoc_figure(rdoc *d, const char *id, const kcs_plot *p, const char *caption
 /** The same for a bar chart. */
 void rdoc_bars(rdoc *d, const char *id, const kcs_bar_chart *c, const char *caption);
 
+/* report_contrib.c: sections built on <kcsteer/sensitivity.h> and <kcsteer/compare.h>. */
+struct kcs_vehicle;
+struct kcs_spec;
+/** Tornado charts and elasticities; over the spec's bounds with @p spec, else +- @p swing_fraction. */
+void kcs_report__sensitivity(rdoc *d, const struct kcs_vehicle *v, const struct kcs_spec *spec,
+                             double swing_fraction);
+/** The baseline and the optimised design side by side. */
+void kcs_report__compare(rdoc *d, const struct kcs_vehicle *base, const struct kcs_vehicle *opt);
+
 /** A number in @p buf with @p sig significant digits; "n/a" when not finite. */
 const char *rfmt(char *buf, size_t size, double v, int sig);
+
+/** The difference x1 - x0 as rfmt() does it, or "~0" inside round-off (1e-9 of the
+ *  values), which the optimiser's tolerance leaves on what it did not need to move. */
+const char *rdiff(char *buf, size_t size, double x0, double x1);
 
 #endif /* KCS_REPORT_PRIV_H */

@@ -237,3 +237,16 @@ int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_
     }
     return m;
 }
+
+int cli_is_spec_file(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    char line[512];
+    int spec = 0;
+    while (!spec && fgets(line, sizeof line, f))
+        spec = strncmp(line, "design:", 7) == 0;
+    fclose(f);
+    return spec;
+}

@@ -36,6 +36,9 @@ int cli_parse_quantity(double *out, const char *opt, const char *arg, const char
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit);
 void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/** 1 when @p path has a top-level `design:` key, which a spec has and a design never
+ *  does (a spec in flow style is not recognised); 0 otherwise or when unreadable. */
+int cli_is_spec_file(const char *path);
 /** Load a design, printing every diagnostic to stderr; NULL on failure. */
 kcs_design *cli_load_design(const char *path);
 /** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...]}. */

@@ -50,20 +50,6 @@ static const char help[] =
     "\n"
     "Example: kcsteer report specs/sedan-targets.yaml -o reports/sedan-targets\n";
 
-/* A spec has a top-level `design:` key; a design file never has one. */
-static int looks_like_spec(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return 0;
-    char line[512];
-    int spec = 0;
-    while (!spec && fgets(line, sizeof line, f))
-        spec = strncmp(line, "design:", 7) == 0;
-    fclose(f);
-    return spec;
-}
-
 static int parse_count(double *out, const char *opt, const char *val, double max)
 {
     if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= 1.0) || *out > max ||
@@ -171,7 +157,7 @@ int cmd_report(int argc, char **argv)
     kcs_report_outcome out;
     kcs_error e = {0};
     int rc, status = EXIT_OK;
-    if (looks_like_spec(c.file)) {
+    if (cli_is_spec_file(c.file)) {
         static kcs_diag_list diags;
         kcs_diag_init(&diags);
         kcs_spec *spec = NULL;

@@ -46,20 +46,6 @@ static const char help[] =
 
 #define MAX_METRICS 64
 
-/* 1 when @p path has a top-level `design:` key (a spec), 0 otherwise or unreadable. */
-static int looks_like_spec(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return 0;
-    char line[512];
-    int spec = 0;
-    while (!spec && fgets(line, sizeof line, f))
-        spec = strncmp(line, "design:", 7) == 0;
-    fclose(f);
-    return spec;
-}
-
 static const char *range_name(kcs_sens_range r)
 {
     return r == KCS_SENS_RANGE_SPEC ? "spec" : r == KCS_SENS_RANGE_FRACTION ? "fraction" : "none";
@@ -352,7 +338,7 @@ int cmd_sensitivity(int argc, char **argv)
     ctx x = {0};
     x.file = c.file;
     x.swing_fraction = opt.swing_fraction;
-    if (looks_like_spec(c.file)) {
+    if (cli_is_spec_file(c.file)) {
         static kcs_diag_list diags; /* ~30 kB: keep it off the stack */
         kcs_diag_init(&diags);
         int rc = kcs_spec_load_file(&spec, c.file, &diags);

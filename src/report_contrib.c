@@ -1,0 +1,190 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the report sections on the contribution of each parameter (tornado charts
+ * and elasticities, from <kcsteer/sensitivity.h>) and on designs side by side (from
+ * <kcsteer/compare.h>).
+ */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kcsteer/compare.h>
+#include <kcsteer/metrics.h>
+#include <kcsteer/sensitivity.h>
+
+#include "report_priv.h"
+
+#define NOLOC ((kcs_srcloc){0})
+
+/* Bars of a tornado chart: the parameters with the largest swings of one metric. */
+#define TORNADO_BARS 12
+
+/* The metrics with a tornado chart, those of them that exist for the vehicle. */
+static const char *const tornado_metrics[] = {
+    "K_deg_per_g", "characteristic_speed_mps", "critical_speed_mps",
+    "steering_sensitivity_0g_g_per_100deg", "torque_gradient_0g_Nm_per_g",
+};
+
+static void range_text(char *buf, size_t size, const kcs_sens_param *p)
+{
+    const kcs_field_ref *f = &p->field;
+    if (p->range == KCS_SENS_RANGE_NONE) {
+        snprintf(buf, size, "-");
+        return;
+    }
+    snprintf(buf, size, "%.4g to %.4g%s%s", p->lo / f->default_scale, p->hi / f->default_scale,
+             f->default_unit[0] ? " " : "", f->default_unit);
+}
+
+static size_t metric_index(const kcs_sens_result *s, const char *name)
+{
+    for (size_t j = 0; j < s->n_metrics; j++)
+        if (strcmp(s->metrics[j]->name, name) == 0)
+            return j;
+    return (size_t)-1;
+}
+
+static const char *unit_of(const kcs_metric *m)
+{
+    return m->unit[0] ? m->unit : "1";
+}
+
+static void tornado(rdoc *d, const kcs_sens_result *s, size_t j, size_t *order)
+{
+    const kcs_metric *m = s->metrics[j];
+    if (kcs_sens_order(order, s, j) != KCS_OK)
+        return;
+    size_t n = 0;
+    const char *cats[TORNADO_BARS];
+    char labels[TORNADO_BARS][80];
+    double lo[TORNADO_BARS], hi[TORNADO_BARS];
+    for (size_t k = 0; k < s->n_params && n < TORNADO_BARS; k++) {
+        const kcs_sens_entry *e = kcs_sens_at(s, order[k], j);
+        if (!isfinite(e->swing) || e->swing == 0.0)
+            continue;
+        snprintf(labels[n], sizeof labels[n], "%s", s->params[order[k]].field.path);
+        cats[n] = labels[n];
+        lo[n] = e->at_lo - e->base;
+        hi[n] = e->at_hi - e->base;
+        n++;
+    }
+    if (n == 0)
+        return;
+    char title[128], xlabel[128], id[96], caption[320];
+    snprintf(title, sizeof title, "Contribution to %s", m->name);
+    snprintf(xlabel, sizeof xlabel, "change of %s from %.4g (%s)", m->name, s->base[j], unit_of(m));
+    snprintf(id, sizeof id, "tornado-%s", m->name);
+    for (char *c = id; *c; c++) /* file names: lower case, hyphens */
+        *c = *c == '_' ? '-' : (char)tolower((unsigned char)*c);
+    kcs_bar_chart c = {.title = title, .xlabel = xlabel, .n_cats = n, .cats = cats,
+                       .n_groups = 2, .group_label = {"parameter at its lower end", "at its upper end"},
+                       .end = {lo, hi}};
+    snprintf(caption, sizeof caption, "Tornado chart of `%s`: the change when each parameter "
+                                      "goes to either end of its range, the %zu largest swings "
+                                      "first.", m->name, n);
+    rdoc_bars(d, id, &c, caption);
+}
+
+void kcs_report__sensitivity(rdoc *d, const kcs_vehicle *v, const kcs_spec *spec,
+                                double swing_fraction)
+{
+    rdoc_heading(d, 2, "sensitivity", "Contribution of each parameter");
+    kcs_sens_options o = KCS_SENS_OPTIONS_INIT;
+    if (swing_fraction > 0.0)
+        o.swing_fraction = swing_fraction;
+    kcs_sens_result s;
+    kcs_error e = {0};
+    if (kcs_sensitivity_compute(&s, v, spec, &o, &e) != KCS_OK) {
+        rdoc_callout(d, "note", "The sensitivities could not be computed: %s", e.message);
+        return;
+    }
+    if (spec)
+        rdoc_para(d, "For each free parameter of the spec, about this design: the local "
+                     "derivative by central differences, the elasticity (dM/dp) p/M (0.5: 1 %% "
+                     "more of the parameter gives 0.5 %% more of the metric) and the swing "
+                     "M(upper) - M(lower) over the spec's bounds (docs/sensitivity.md).");
+    else
+        rdoc_para(d, "For every numeric design parameter that moves a metric: the local "
+                     "derivative by central differences, the elasticity (dM/dp) p/M (0.5: 1 %% "
+                     "more of the parameter gives 0.5 %% more of the metric) and the swing of "
+                     "the metric over the value +/- %.3g %% (docs/sensitivity.md).",
+                  100.0 * o.swing_fraction);
+    size_t *order = malloc((s.n_params ? s.n_params : 1) * sizeof *order);
+    if (!order) {
+        kcs_sens_result_dispose(&s);
+        return;
+    }
+    for (size_t t = 0; t < sizeof tornado_metrics / sizeof *tornado_metrics; t++) {
+        size_t j = metric_index(&s, tornado_metrics[t]);
+        if (j != (size_t)-1 && isfinite(s.base[j]))
+            tornado(d, &s, j, order);
+    }
+    size_t jk = metric_index(&s, "K_deg_per_g"), jf = metric_index(&s, "Df_deg_per_g"),
+           jr = metric_index(&s, "Dr_deg_per_g"), jv = metric_index(&s, "characteristic_speed_mps");
+    if (jk != (size_t)-1 && kcs_sens_order(order, &s, jk) == KCS_OK) {
+        rdoc_para(d, "Every parameter, by the size of its swing of K:");
+        const char *hdr[] = {"parameter", "range", "dK/dp (deg/g per unit)", "elasticity of K",
+                             "swing of K (deg/g)", "elasticity of Df", "elasticity of Dr",
+                             "elasticity of Uchar"};
+        rdoc_table_begin(d, 8, hdr);
+        for (size_t k = 0; k < s.n_params; k++) {
+            const kcs_sens_param *p = &s.params[order[k]];
+            const kcs_sens_entry *ek = kcs_sens_at(&s, order[k], jk);
+            char name[96], range[96], der[64], el[32], sw[32], ef[32], er[32], ev[32];
+            snprintf(name, sizeof name, "`%s`", p->field.path);
+            range_text(range, sizeof range, p);
+            rfmt(der, sizeof der, ek->derivative_per_unit, 4);
+            if (p->field.default_unit[0] && isfinite(ek->derivative_per_unit))
+                snprintf(der + strlen(der), sizeof der - strlen(der), " per %s", p->field.default_unit);
+            rfmt(el, sizeof el, ek->elasticity, 3);
+            rfmt(sw, sizeof sw, ek->swing, 4);
+            rfmt(ef, sizeof ef, jf != (size_t)-1 ? kcs_sens_at(&s, order[k], jf)->elasticity : (double)NAN, 3);
+            rfmt(er, sizeof er, jr != (size_t)-1 ? kcs_sens_at(&s, order[k], jr)->elasticity : (double)NAN, 3);
+            rfmt(ev, sizeof ev, jv != (size_t)-1 ? kcs_sens_at(&s, order[k], jv)->elasticity : (double)NAN, 3);
+            rdoc_table_row(d, (const char *[]){name, range, der, el, sw, ef, er, ev});
+        }
+        rdoc_table_end(d);
+    }
+    if (s.n_inert > 0) {
+        char list[2048] = "";
+        size_t len = 0;
+        for (size_t i = 0; i < s.n_inert && len + 64 < sizeof list; i++)
+            len += (size_t)snprintf(list + len, sizeof list - len, "%s`%s`", i ? ", " : "", s.inert[i]);
+        rdoc_para(d, "%zu parameters move none of these metrics in this design (a model they "
+                     "belong to is not in use, or a table overrides them): %s.", s.n_inert, list);
+    }
+    if (s.n_failed > 0)
+        rdoc_para(d, "%zu perturbed evaluations failed (outside the model's domain) and are "
+                     "shown as n/a.", s.n_failed);
+    free(order);
+    kcs_sens_result_dispose(&s);
+}
+
+void kcs_report__compare(rdoc *d, const kcs_vehicle *base, const kcs_vehicle *opt)
+{
+    rdoc_heading(d, 2, "compare", "Baseline against optimised");
+    const kcs_vehicle *v[2] = {base, opt};
+    kcs_compare_result c;
+    kcs_error e = {0};
+    if (kcs_compare_compute(&c, v, 2, NULL, &e) != KCS_OK) {
+        rdoc_callout(d, "note", "The comparison could not be computed: %s", e.message);
+        return;
+    }
+    rdoc_para(d, "Every budget row (deg/g) and every registered metric (docs/metrics.md) of "
+                 "the baseline and the optimised design, and the difference (`kcsteer compare`).");
+    const char *hdr[] = {"row or metric", "unit", "baseline", "optimised", "difference"};
+    rdoc_table_begin(d, 5, hdr);
+    for (size_t i = 0; i < c.n_rows; i++) {
+        const kcs_compare_row *r = &c.rows[i];
+        char name[64], a[32], b[32], df[32];
+        snprintf(name, sizeof name, "`%s`", r->name);
+        double x0 = r->values[0], x1 = r->values[1];
+        rdiff(df, sizeof df, x0, x1);
+        rdoc_table_row(d, (const char *[]){name, r->unit[0] ? r->unit : "1", rfmt(a, sizeof a, x0, 5),
+                                           rfmt(b, sizeof b, x1, 5), df});
+    }
+    rdoc_table_end(d);
+    kcs_compare_result_dispose(&c);
+}
