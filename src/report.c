@@ -653,6 +653,22 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
         report_head(&r);
         section_summary(&r, v, kcs_design_name(design), kcs_design_path(design));
         section_conventions(&r);
+        if (r.opt->n_compare > 0) {
+            const kcs_vehicle *vs[KCS_REPORT_MAX_COMPARE + 1] = {v};
+            /* Columns are headed by file names: design names are sentences. */
+            char self[128];
+            const char *path = kcs_design_path(design), *slash = strrchr(path, '/');
+            snprintf(self, sizeof self, "%s", slash ? slash + 1 : path);
+            char *dot = strstr(self, ".yaml");
+            if (dot && dot[5] == '\0')
+                *dot = '\0';
+            const char *names[KCS_REPORT_MAX_COMPARE + 1] = {self};
+            size_t n = r.opt->n_compare < KCS_REPORT_MAX_COMPARE ? r.opt->n_compare
+                                                                 : KCS_REPORT_MAX_COMPARE;
+            for (size_t i = 0; i < n; i++)
+                vs[i + 1] = r.opt->compare[i], names[i + 1] = r.opt->compare_names[i];
+            kcs_report__compare(&r.doc, "compare", "Side by side", n + 1, vs, names);
+        }
         vehicle_sections(&r, v, NULL);
     }
     rc = rdoc_close(&r.doc);
@@ -1010,7 +1026,9 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
         section_outcome(&r, spec, &res);
         section_targets(&r, spec, &res);
         section_parameters(&r, spec, &res);
-        kcs_report__compare(&r.doc, base, best);
+        kcs_report__compare(&r.doc, "compare", "Baseline against optimised", 2,
+                            (const kcs_vehicle *const[]){base, best},
+                            (const char *const[]){"baseline", "optimised"});
         section_history(&r, &res);
         section_explore(&r, spec);
         section_conventions(&r);

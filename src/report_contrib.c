@@ -10,8 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <kcsteer/budget.h>
 #include <kcsteer/compare.h>
 #include <kcsteer/metrics.h>
+#include <kcsteer/report.h>
 #include <kcsteer/sensitivity.h>
 
 #include "report_priv.h"
@@ -162,29 +164,77 @@ void kcs_report__sensitivity(rdoc *d, const kcs_vehicle *v, const kcs_spec *spec
     kcs_sens_result_dispose(&s);
 }
 
-void kcs_report__compare(rdoc *d, const kcs_vehicle *base, const kcs_vehicle *opt)
+void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
+                         const kcs_vehicle *const *v, const char *const *names)
 {
-    rdoc_heading(d, 2, "compare", "Baseline against optimised");
-    const kcs_vehicle *v[2] = {base, opt};
+    rdoc_heading(d, 2, id, "%s", title);
     kcs_compare_result c;
     kcs_error e = {0};
-    if (kcs_compare_compute(&c, v, 2, NULL, &e) != KCS_OK) {
+    if (n > KCS_REPORT_MAX_COMPARE + 1)
+        n = KCS_REPORT_MAX_COMPARE + 1;
+    if (kcs_compare_compute(&c, v, n, NULL, &e) != KCS_OK) {
         rdoc_callout(d, "note", "The comparison could not be computed: %s", e.message);
         return;
     }
-    rdoc_para(d, "Every budget row (deg/g) and every registered metric (docs/metrics.md) of "
-                 "the baseline and the optimised design, and the difference (`kcsteer compare`).");
-    const char *hdr[] = {"row or metric", "unit", "baseline", "optimised", "difference"};
-    rdoc_table_begin(d, 5, hdr);
+    rdoc_para(d, "Every budget row and every registered metric (docs/metrics.md) side by side "
+                 "at 0 g and 100 km/h, and each design's difference from `%s` (as `kcsteer "
+                 "compare` gives them).", names[0]);
+    const char *hdr[KCS_REPORT_MAX_COLS];
+    char head[KCS_REPORT_MAX_COLS][96];
+    int cols = 0;
+    hdr[cols++] = "row or metric";
+    hdr[cols++] = "unit";
+    for (size_t k = 0; k < n; k++) {
+        snprintf(head[cols], sizeof head[cols], "%s", names[k]);
+        hdr[cols] = head[cols], cols++;
+        if (k > 0) {
+            snprintf(head[cols], sizeof head[cols], "%s - %s", names[k], names[0]);
+            hdr[cols] = head[cols], cols++;
+        }
+    }
+    rdoc_table_begin(d, cols, hdr);
     for (size_t i = 0; i < c.n_rows; i++) {
         const kcs_compare_row *r = &c.rows[i];
-        char name[64], a[32], b[32], df[32];
-        snprintf(name, sizeof name, "`%s`", r->name);
-        double x0 = r->values[0], x1 = r->values[1];
-        rdiff(df, sizeof df, x0, x1);
-        rdoc_table_row(d, (const char *[]){name, r->unit[0] ? r->unit : "1", rfmt(a, sizeof a, x0, 5),
-                                           rfmt(b, sizeof b, x1, 5), df});
+        char cell[KCS_REPORT_MAX_COLS][64];
+        const char *row[KCS_REPORT_MAX_COLS];
+        int k = 0;
+        snprintf(cell[k], sizeof cell[k], "`%s`", r->name), row[k] = cell[k], k++;
+        row[k++] = r->unit[0] ? r->unit : "1";
+        for (size_t j = 0; j < n; j++) {
+            rfmt(cell[k], sizeof cell[k], r->values[j], 5), row[k] = cell[k], k++;
+            if (j > 0)
+                rdiff(cell[k], sizeof cell[k], r->values[0], r->values[j]), row[k] = cell[k], k++;
+        }
+        rdoc_table_row(d, row);
     }
     rdoc_table_end(d);
+    /* The budget rows' shares of K and K itself, one bar per design (the first three). */
+    size_t groups = n < KCS_PLOT_MAX_BAR_GROUPS ? n : KCS_PLOT_MAX_BAR_GROUPS;
+    double share[KCS_PLOT_MAX_BAR_GROUPS][KCS_ROW_COUNT + 1];
+    const char *cats[KCS_ROW_COUNT + 1];
+    for (int row = 0; row <= KCS_ROW_COUNT; row++) {
+        cats[row] = row < KCS_ROW_COUNT ? kcs_budget_row_name((kcs_budget_row)row) : "K";
+        for (size_t g = 0; g < groups; g++) {
+            const kcs_compare_row *f = NULL, *b = NULL;
+            for (size_t i = 0; i < c.n_rows; i++) {
+                const kcs_compare_row *r = &c.rows[i];
+                if (row == KCS_ROW_COUNT && r->kind == KCS_COMPARE_TOTAL && strcmp(r->name, "K") == 0)
+                    f = r;
+                else if (row < KCS_ROW_COUNT && strcmp(r->name + (r->kind == KCS_COMPARE_FRONT_ROW ? 6 : 5),
+                                                       cats[row]) == 0 &&
+                         r->kind <= KCS_COMPARE_REAR_ROW)
+                    *(r->kind == KCS_COMPARE_FRONT_ROW ? &f : &b) = r;
+            }
+            share[g][row] = (f ? f->values[g] : (double)NAN) - (b ? b->values[g] : 0.0);
+        }
+    }
+    kcs_bar_chart chart = {.title = "Share of K by budget row, side by side",
+                           .xlabel = "share of K, front row - rear row (deg/g)",
+                           .n_cats = KCS_ROW_COUNT + 1, .cats = cats, .n_groups = groups};
+    for (size_t g = 0; g < groups; g++)
+        chart.group_label[g] = names[g], chart.end[g] = share[g];
+    char fig[96];
+    snprintf(fig, sizeof fig, "%s-shares", id);
+    rdoc_bars(d, fig, &chart, "Each budget row's share of K (front minus rear) and K, per design.");
     kcs_compare_result_dispose(&c);
 }

@@ -54,8 +54,9 @@ struct kcs_spec;
 /** Tornado charts and elasticities; over the spec's bounds with @p spec, else +- @p swing_fraction. */
 void kcs_report__sensitivity(rdoc *d, const struct kcs_vehicle *v, const struct kcs_spec *spec,
                              double swing_fraction);
-/** The baseline and the optimised design side by side. */
-void kcs_report__compare(rdoc *d, const struct kcs_vehicle *base, const struct kcs_vehicle *opt);
+/** @p n designs side by side (the first the reference) under heading @p title. */
+void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
+                         const struct kcs_vehicle *const *v, const char *const *names);
 
 /** A number in @p buf with @p sig significant digits; "n/a" when not finite. */
 const char *rfmt(char *buf, size_t size, double v, int sig);

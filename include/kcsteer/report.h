@@ -36,11 +36,18 @@ typedef struct kcs_report_options {
     uint64_t samples;             ///< its samples; 0 = no explore section
     uint64_t seed;                ///< Monte Carlo / LHS seed
     double swing_fraction;        ///< sensitivity swing of a parameter without a range
+    size_t n_compare;             ///< design report: other designs to set beside it
+                                  ///< (at most KCS_REPORT_MAX_COMPARE)
+    const kcs_vehicle *const *compare;   ///< [n_compare], borrowed
+    const char *const *compare_names;    ///< [n_compare] their names, borrowed
 } kcs_report_options;
+
+/** Most other designs a design report compares with. */
+#define KCS_REPORT_MAX_COMPARE 4
 
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
-    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10}
+    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

@@ -42,6 +42,8 @@ static const char help[] =
     "  --explore METHOD  sobol (default), lhs, montecarlo (normal, sigma = range/6) or none\n"
     "  --samples N       exploration samples (default 1024)\n"
     "  --seed S          Monte Carlo / LHS seed (default 1)\n"
+    "  --compare FILE    a design report: set another design beside it (budget rows and\n"
+    "                    every metric with the differences, as kcsteer compare); up to 4\n"
     "  --progress        one line per section on stderr (default when stderr is a terminal)\n"
     "\n"
     "Exit status: 0 report written (and, for a spec, every target met); 3 report written but\n"
@@ -66,6 +68,8 @@ int cmd_report(int argc, char **argv)
     kcs_report_options ro = KCS_REPORT_OPTIONS_INIT;
     ro.progress = isatty(2);
     double starts = 1, jobs = 1, samples = 1024, seed = 1;
+    const char *compare_files[KCS_REPORT_MAX_COMPARE];
+    size_t n_compare = 0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--progress") == 0) {
             ro.progress = 1;
@@ -91,6 +95,16 @@ int cmd_report(int argc, char **argv)
         if ((m = opt_value(argc, argv, &i, "--seed", &val, "report")) != 0) {
             if (m < 0 || parse_count(&seed, "--seed", val, 4294967295.0))
                 return EXIT_USAGE;
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--compare", &val, "report")) != 0) {
+            if (m < 0)
+                return EXIT_USAGE;
+            if (n_compare == KCS_REPORT_MAX_COMPARE) {
+                cli_usage_error("report", "--compare is given at most %d times", KCS_REPORT_MAX_COMPARE);
+                return EXIT_USAGE;
+            }
+            compare_files[n_compare++] = val;
             continue;
         }
         if ((m = opt_value(argc, argv, &i, "--explore", &val, "report")) != 0) {
@@ -157,6 +171,11 @@ int cmd_report(int argc, char **argv)
     kcs_report_outcome out;
     kcs_error e = {0};
     int rc, status = EXIT_OK;
+    if (n_compare > 0 && cli_is_spec_file(c.file)) {
+        cli_usage_error("report", "--compare is for a design report (a spec report compares the "
+                                  "baseline with the optimised design)");
+        return EXIT_USAGE;
+    }
     if (cli_is_spec_file(c.file)) {
         static kcs_diag_list diags;
         kcs_diag_init(&diags);
@@ -176,10 +195,35 @@ int cmd_report(int argc, char **argv)
             status = EXIT_COMPUTE;
     } else {
         kcs_design *d = cli_load_design(c.file);
-        if (!d)
-            return EXIT_INPUT;
-        rc = kcs_report_design(dir, d, &ro, &out, &e);
+        kcs_design *others[KCS_REPORT_MAX_COMPARE] = {NULL};
+        const kcs_vehicle *ov[KCS_REPORT_MAX_COMPARE];
+        char names[KCS_REPORT_MAX_COMPARE][128];
+        const char *np[KCS_REPORT_MAX_COMPARE];
+        int loaded = d != NULL;
+        for (size_t i = 0; i < n_compare; i++) {
+            others[i] = cli_load_design(compare_files[i]);
+            loaded &= others[i] != NULL;
+            if (!others[i])
+                continue;
+            ov[i] = kcs_design_vehicle(others[i]);
+            const char *base = strrchr(compare_files[i], '/');
+            snprintf(names[i], sizeof names[i], "%s", base ? base + 1 : compare_files[i]);
+            size_t len = strlen(names[i]);
+            if (len > 5 && strcmp(names[i] + len - 5, ".yaml") == 0)
+                names[i][len - 5] = '\0';
+            np[i] = names[i];
+        }
+        if (loaded) {
+            ro.n_compare = n_compare;
+            ro.compare = ov;
+            ro.compare_names = np;
+            rc = kcs_report_design(dir, d, &ro, &out, &e);
+        }
         kcs_design_free(d);
+        for (size_t i = 0; i < n_compare; i++)
+            kcs_design_free(others[i]);
+        if (!loaded)
+            return EXIT_INPUT;
     }
     if (rc != KCS_OK) {
         fprintf(stderr, "kcsteer report: %s\n", e.message);

@@ -312,6 +312,38 @@ def test_atomic(tmp):
     check("the report directory is 0777 less the umask", mode == 0o777 & ~0o022, oct(mode))
 
 
+def test_compare_section(tmp):
+    d = os.path.join(tmp, "self")
+    rc, _, err = run("report", "designs/sedan.yaml", "--compare", "designs/sedan.yaml", "-o", d)
+    check("report --compare exits 0", rc == 0, err)
+    md = open(os.path.join(d, "report.md")).read()
+    rows = md_table(md, "row or metric | unit | sedan | sedan | sedan - sedan")
+    check("self-comparison section has every row", len(rows) >= 23 + 30, len(rows))
+    check("a design beside itself: every difference is 0 or n/a",
+          rows and all(r[4] in ("0", "n/a") for r in rows), [r for r in rows if r[4] not in ("0", "n/a")][:3])
+    d = os.path.join(tmp, "two")
+    rc, _, err = run("report", "designs/sedan.yaml", "--compare", "designs/buick-1949.yaml", "-o", d)
+    md = open(os.path.join(d, "report.md")).read()
+    rows = {r[0].strip("`"): r for r in md_table(md, "row or metric | unit | sedan | buick-1949")}
+    ks = [json.loads(run("budget", f, "--format", "json")[1])["K_deg_per_g"]
+          for f in ("designs/sedan.yaml", "designs/buick-1949.yaml")]
+    k = rows.get("K")
+    check("K side by side as `budget` gives it", k and close(num(k[2]), ks[0], 1e-4) and
+          close(num(k[3]), ks[1], 1e-4) and close(num(k[4]), ks[1] - ks[0], 1e-3), (k, ks))
+    check("the side-by-side chart is drawn", os.path.isfile(os.path.join(d, "plots", "compare-shares.svg")))
+    rc, _, err = run("report", "specs/sedan-targets.yaml", "--compare", "designs/sedan.yaml")
+    check("--compare with a spec: usage error", rc == 2 and err.startswith(
+        "kcsteer report: --compare is for a design report (a spec report compares the baseline "
+        "with the optimised design)\n"), err)
+    rc, _, err = run("report", "designs/sedan.yaml", *(["--compare", "designs/sedan.yaml"] * 5))
+    check("--compare at most 4 times", rc == 2 and err.startswith(
+        "kcsteer report: --compare is given at most 4 times\n"), err)
+    rc, _, err = run("report", "designs/sedan.yaml", "--compare", "designs/none.yaml", "-o",
+                     os.path.join(tmp, "nocmp"))
+    check("--compare with a missing file: exit 1, no report",
+          rc == 1 and not os.path.exists(os.path.join(tmp, "nocmp")), (rc, err))
+
+
 def test_usage(tmp):
     rc, _, err = run("report")
     check("no file: usage error", rc == 2 and err == "kcsteer report: missing design or spec file\n"
@@ -338,6 +370,7 @@ def main():
         test_explore(tmp)
         test_infeasible(tmp)
         test_atomic(tmp)
+        test_compare_section(tmp)
         test_usage(tmp)
     print(f"1..{len(results)}")
     for i, (name, ok, detail) in enumerate(results, 1):
