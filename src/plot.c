@@ -289,6 +289,7 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
         }
         pllsty(1);
         plwidth(1.0);
+        plssym(0.0, 1.5);
         if (points)
             for (size_t j = 0; j < sr->n; j++) {
                 PLFLT x = axis_x(p, sr->x[j]), y = sr->y[j];

@@ -202,13 +202,13 @@ static void section_sweep(rep *r, const kcs_vehicle *v)
     size_t n = sum.n_points;
     double *ay = buf, *kt = buf + cap, *ks = buf + 2 * cap, *kb = buf + 3 * cap;
     double *swa = buf + 4 * cap, *ack = buf + 5 * cap, *hd = buf + 6 * cap;
-    int has_ratio = v->steering.ratio > 0.0;
+    int has_ratio = kcs_steering_ratio(&v->steering) > 0.0;
     for (size_t i = 0; i < n; i++) {
         ay[i] = pt[i].ay_mps2 / G;
         kt[i] = pt[i].k_tangent_rad_per_mps2 * DEG_PER_G;
         ks[i] = i ? pt[i].k_secant_rad_per_mps2 * DEG_PER_G : kt[i];
         kb[i] = pt[i].k_rad_per_mps2 * DEG_PER_G;
-        double N = has_ratio ? v->steering.ratio : 1.0;
+        double N = has_ratio ? kcs_steering_ratio(&v->steering) : 1.0;
         swa[i] = N * pt[i].steer_rad * DEG;
         ack[i] = N * pt[i].ackermann_steer_rad * DEG;
         hd[i] = pt[i].handling_rad * DEG;
@@ -247,8 +247,8 @@ static void section_steering(rep *r, const kcs_vehicle *v)
 {
     rdoc *d = &r->doc;
     rdoc_heading(d, 2, "steering", "Steering system");
-    if (!(v->steering.ratio > 0.0)) {
-        rdoc_callout(d, "note", "The design gives no `steering.ratio`: no steering-system curves.");
+    if (!(kcs_steering_ratio(&v->steering) > 0.0)) {
+        rdoc_callout(d, "note", "The design gives no steering ratio (`steering.ratio`, or a rack c-factor and steering arm): no steering-system curves.");
         return;
     }
     kcs_steering_curves *c = malloc(sizeof *c);
@@ -314,17 +314,33 @@ static void section_steering(rep *r, const kcs_vehicle *v)
                 no++;
             }
         }
+        char at_speed[64];
+        snprintf(at_speed, sizeof at_speed, "valve curve at %.4g km/h", c->speed_mps * KMH);
         kcs_plot vp1 = {.title = "Valve curve: assist pressure vs torsion-bar torque",
                         .xlabel = "torsion-bar torque (N*m)", .ylabel = "assist pressure (bar)",
                         .zero_y = 1, .n_series = 2,
-                        .series = {{"valve curve", vt, vp, c->valve_n, KCS_PLOT_LINE},
+                        .series = {{at_speed, vt, vp, c->valve_n, KCS_PLOT_LINE},
                                    {"operating points 0.1 g ... 0.6 g", ot, op, no, KCS_PLOT_POINTS}}};
+        /* A speed-indexed family: each of its curves too (up to six), dashed. */
+        enum { FAM = KCS_PLOT_MAX_SERIES - 2 };
+        double *fam = malloc(FAM * c->valve_n * sizeof *fam);
+        char fam_label[FAM][64];
+        const kcs_steering *st = &v->steering;
+        for (size_t k = 0; fam && k < st->valve_family_n && k < FAM; k++) {
+            double uk = st->valve_family_speed_mps[k];
+            for (size_t i = 0; i < c->valve_n; i++)
+                fam[k * c->valve_n + i] = kcs_steering_assist_pressure(st, vt[i], uk, NULL) / 1e5;
+            snprintf(fam_label[k], sizeof fam_label[k], "family curve at %.4g km/h", uk * KMH);
+            vp1.series[vp1.n_series++] =
+                (kcs_plot_series){fam_label[k], vt, fam + k * c->valve_n, c->valve_n, KCS_PLOT_DASHED};
+        }
         rdoc_figure(d, "valve-torque", &vp1, "Assist pressure against torsion-bar torque, with the "
                                              "cornering operating points marked.");
+        free(fam);
         kcs_plot vp2 = {.title = "Valve curve: assist pressure vs valve angle",
                         .xlabel = "valve angle (deg)", .ylabel = "assist pressure (bar)",
                         .zero_y = 1, .n_series = 2,
-                        .series = {{"valve curve", va, vp, c->valve_n, KCS_PLOT_LINE},
+                        .series = {{at_speed, va, vp, c->valve_n, KCS_PLOT_LINE},
                                    {"operating points 0.1 g ... 0.6 g", oa, op, no, KCS_PLOT_POINTS}}};
         rdoc_figure(d, "valve-angle", &vp2, "Assist pressure against valve (torsion-bar) angle, "
                                             "with the same operating points.");
@@ -525,8 +541,8 @@ static void section_oncentre(rep *r, const kcs_vehicle *v)
 {
     rdoc *d = &r->doc;
     rdoc_heading(d, 2, "oncentre", "On-centre steering");
-    if (!(v->steering.ratio > 0.0)) {
-        rdoc_callout(d, "note", "The design gives no `steering.ratio`: no on-centre metrics.");
+    if (!(kcs_steering_ratio(&v->steering) > 0.0)) {
+        rdoc_callout(d, "note", "The design gives no steering ratio: no on-centre metrics.");
         return;
     }
     kcs_oncentre_result *o = malloc(sizeof *o);

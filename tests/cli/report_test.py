@@ -344,6 +344,29 @@ def test_compare_section(tmp):
           rc == 1 and not os.path.exists(os.path.join(tmp, "nocmp")), (rc, err))
 
 
+def test_valve_family(tmp):
+    """sedan-nonlinear: its ratio comes from the rack c-factor and steering arm, and its assist
+    from a speed-indexed valve family (designs/sedan-nonlinear.yaml, pressures in MPa)."""
+    d = os.path.join(tmp, "nl")
+    rc, _, err = run("report", "designs/sedan-nonlinear.yaml", "-o", d)
+    figs = set(f[:-4] for f in os.listdir(os.path.join(d, "plots")))
+    check("a derived steering ratio still gives the steering and on-centre charts",
+          {"valve-torque", "torque-vs-ay", "weave-torque-ay"} <= figs, figs)
+    if "valve-torque" not in figs:
+        return
+    series = {s["label"]: s for s in json.load(open(os.path.join(d, "data", "valve-torque.json")))["series"]}
+    def at(label, t):
+        s = series.get(label)
+        return s and next((y for x, y in zip(s["x"], s["y"]) if abs(x - t) < 1e-9), None)
+    # At a knot the curve is the table's value; at 100 km/h, linear in speed between
+    # the 60 and 120 km/h curves: at 4 N*m 2.6 + (40/60)(1.6 - 2.6) MPa = 19.333 bar.
+    for label, t, bar in (("family curve at 0 km/h", 3.0, 15.0), ("family curve at 60 km/h", 5.0, 54.0),
+                          ("family curve at 120 km/h", 4.0, 16.0),
+                          ("valve curve at 100 km/h", 4.0, 10 * (2.6 + 40 / 60 * (1.6 - 2.6)))):
+        check(f"{label}, {t} N*m: {bar:.4g} bar from the design's table", close(at(label, t), bar, 1e-8),  # data files carry 9 digits
+              at(label, t))
+
+
 def test_usage(tmp):
     rc, _, err = run("report")
     check("no file: usage error", rc == 2 and err == "kcsteer report: missing design or spec file\n"
@@ -371,6 +394,7 @@ def main():
         test_infeasible(tmp)
         test_atomic(tmp)
         test_compare_section(tmp)
+        test_valve_family(tmp)
         test_usage(tmp)
     print(f"1..{len(results)}")
     for i, (name, ok, detail) in enumerate(results, 1):
