@@ -314,16 +314,25 @@ static void close_data(rdoc *d, FILE *f, const char *id)
         fail(d, KCS_EIO, "cannot write the data of figure %s", id);
 }
 
+/* Both data files of a figure, or neither (1 when open). */
+static int open_data(rdoc *d, const char *id, FILE **csv, FILE **js)
+{
+    *csv = data_file(d, id, "csv");
+    *js = data_file(d, id, "json");
+    if (*csv && *js)
+        return 1;
+    if (*csv)
+        fclose(*csv);
+    if (*js)
+        fclose(*js);
+    return 0;
+}
+
 static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
 {
-    FILE *csv = data_file(d, id, "csv"), *js = data_file(d, id, "json");
-    if (!csv || !js) {
-        if (csv)
-            fclose(csv);
-        if (js)
-            fclose(js);
+    FILE *csv, *js;
+    if (!open_data(d, id, &csv, &js))
         return;
-    }
     fputs("series,", csv);
     csv_text(csv, p->xlabel);
     fputc(',', csv);
@@ -369,14 +378,9 @@ static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
 
 static void write_bar_series(rdoc *d, const char *id, const kcs_bar_chart *c)
 {
-    FILE *csv = data_file(d, id, "csv"), *js = data_file(d, id, "json");
-    if (!csv || !js) {
-        if (csv)
-            fclose(csv);
-        if (js)
-            fclose(js);
+    FILE *csv, *js;
+    if (!open_data(d, id, &csv, &js))
         return;
-    }
     fputs("category", csv);
     for (size_t g = 0; g < c->n_groups; g++) {
         char col[256];
