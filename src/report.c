@@ -31,9 +31,9 @@ typedef struct rep {
     kcs_error *err;
 } rep;
 
-static void progress(const rep *r, const char *what)
+static void progress(rep *r, const char *what)
 {
-    if (r->opt->progress)
+    if (r->opt->progress && !rdoc_stopped(&r->doc))
         fprintf(stderr, "kcsteer report: %s\n", what);
 }
 
@@ -666,6 +666,7 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
     char title[256];
     snprintf(title, sizeof title, "kcsteer report: %s", kcs_design_name(design));
     if (rdoc_open(&r.doc, tmp.path, title, err) == KCS_OK) {
+        r.doc.stop = r.opt->stop;
         report_head(&r);
         section_summary(&r, v, kcs_design_name(design), kcs_design_path(design));
         section_conventions(&r);
@@ -903,8 +904,18 @@ static void section_explore(rep *r, const kcs_spec *s)
     }
     const kcs_vehicle *base = kcs_design_vehicle(s->base);
     size_t all_met = 0, failed = 0;
+    size_t next_tenth = 1;
     for (size_t first = 0; first < n; first += KCS_EXPLORE_BLOCK) {
         size_t count = n - first < KCS_EXPLORE_BLOCK ? n - first : KCS_EXPLORE_BLOCK;
+        if (rdoc_stopped(d)) {
+            free(x), free(val), free(sorted), free(w);
+            return;
+        }
+        /* After the first block (the run has started), then every tenth. */
+        if (o->progress && first > 0 && (first == KCS_EXPLORE_BLOCK || first * 10 >= next_tenth * n)) {
+            fprintf(stderr, "kcsteer report: design space: %zu of %zu samples\n", first, n);
+            next_tenth = first * 10 / n + 1;
+        }
         if (kcs_explore_samples(&plan, first, count, x, &e)) {
             note_error(r, "The exploration", &e);
             free(x), free(val), free(sorted), free(w);
@@ -1013,10 +1024,16 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
     kcs_target_options to = KCS_TARGET_OPTIONS_INIT;
     to.starts = r.opt->starts ? r.opt->starts : 1;
     to.jobs = r.opt->jobs ? r.opt->jobs : 1;
+    to.stop = r.opt->stop;
+    to.progress = 0;
     kcs_target_result res;
     kcs_target_result_init(&res);
     kcs_error te = {0};
     int rc = kcs_target_optimise(&res, spec, &to, &te);
+    if (res.interrupted || (r.opt->stop && *r.opt->stop)) {
+        kcs_target_result_dispose(&res);
+        return kcs_error_set(err, KCS_ERROR, NOLOC, "interrupted");
+    }
     if (rc != KCS_OK && rc != KCS_EINFEASIBLE && !res.optimum) {
         kcs_target_result_dispose(&res);
         if (err)
@@ -1034,6 +1051,7 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
     char title[256];
     snprintf(title, sizeof title, "kcsteer report: %s", spec->name);
     if (rdoc_open(&r.doc, tmp.path, title, err) == KCS_OK) {
+        r.doc.stop = r.opt->stop;
         report_head(&r);
         rdoc_para(&r.doc, "Spec `%s` on the base design `%s`: %zu free parameters, %zu targets, "
                           "objective `%s`, %zu start%s.",

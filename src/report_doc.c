@@ -129,8 +129,16 @@ int rdoc_close(rdoc *d)
     return d->status;
 }
 
+int rdoc_stopped(rdoc *d)
+{
+    if (d->stop && *d->stop)
+        fail(d, KCS_ERROR, "interrupted");
+    return d->status != KCS_OK;
+}
+
 void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
 {
+    rdoc_stopped(d);
     char text[512];
     va_list ap;
     va_start(ap, fmt);
@@ -484,7 +492,7 @@ static void figure_end(rdoc *d, const char *id, const char *svg, const char *cap
 static void figure(rdoc *d, const char *id, const kcs_plot *p, const kcs_bar_chart *c,
                    const char *caption)
 {
-    if (d->status)
+    if (rdoc_stopped(d))
         return;
     char svg[4096];
     snprintf(svg, sizeof svg, "%s/plots/%s.svg", d->dir, id);

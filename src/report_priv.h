@@ -7,6 +7,7 @@
 #ifndef KCS_REPORT_PRIV_H
 #define KCS_REPORT_PRIV_H
 
+#include <signal.h>
 #include <stdio.h>
 
 #include <kcsteer/error.h>
@@ -24,8 +25,11 @@ typedef struct rdoc {
     size_t n_figures;
     int table_cols;
     int in_list;
+    const volatile sig_atomic_t *stop; ///< optional: abandon the report when set
 } rdoc;
 
+/** 1 when the report has failed or its stop flag is set (which fails it: "interrupted"). */
+int rdoc_stopped(rdoc *d);
 /** Open DIR/index.html and DIR/report.md and write the page head. */
 int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err);
 /** Write the page foot and close the files; @return d->status. */

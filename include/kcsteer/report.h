@@ -15,6 +15,7 @@
 #ifndef KCSTEER_REPORT_H
 #define KCSTEER_REPORT_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -40,6 +41,9 @@ typedef struct kcs_report_options {
                                   ///< (at most KCS_REPORT_MAX_COMPARE)
     const kcs_vehicle *const *compare;   ///< [n_compare], borrowed
     const char *const *compare_names;    ///< [n_compare] their names, borrowed
+    const volatile sig_atomic_t *stop;   ///< optional: set by a signal handler to abandon the
+                                  ///< report: KCS_ERROR "interrupted", the temporary directory
+                                  ///< removed, an old report left as it was; NULL = never
 } kcs_report_options;
 
 /** Most other designs a design report compares with. */
@@ -47,7 +51,7 @@ typedef struct kcs_report_options {
 
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
-    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL}
+    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL, NULL}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

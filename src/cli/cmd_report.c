@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer report: a target-setting report (HTML + Markdown + data) of a design or a spec. */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -48,9 +49,18 @@ static const char help[] =
     "\n"
     "Exit status: 0 report written (and, for a spec, every target met); 3 report written but\n"
     "the spec's targets are not met, or a calculation failed; 1 invalid input; 4 the report\n"
-    "could not be written.\n"
+    "could not be written; 130 interrupted (Ctrl-C or SIGTERM: nothing is written, an old\n"
+    "report is left as it was).\n"
     "\n"
     "Example: kcsteer report specs/sedan-targets.yaml -o reports/sedan-targets\n";
+
+static volatile sig_atomic_t stop_requested;
+
+static void on_stop(int sig)
+{
+    (void)sig;
+    stop_requested = 1;
+}
 
 static int parse_count(double *out, const char *opt, const char *val, double max)
 {
@@ -168,6 +178,15 @@ int cmd_report(int argc, char **argv)
     }
     ro.command = command;
 
+    /* Ctrl-C or SIGTERM: abandon the report; the library removes what it had written. */
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    ro.stop = &stop_requested;
+
     kcs_report_outcome out;
     kcs_error e = {0};
     int rc, status = EXIT_OK;
@@ -224,6 +243,11 @@ int cmd_report(int argc, char **argv)
             kcs_design_free(others[i]);
         if (!loaded)
             return EXIT_INPUT;
+    }
+    if (stop_requested) {
+        fprintf(stderr, "kcsteer report: interrupted; no report written (an existing %s is left "
+                        "as it was)\n", dir);
+        return 130;
     }
     if (rc != KCS_OK) {
         fprintf(stderr, "kcsteer report: %s\n", e.message);

@@ -308,6 +308,25 @@ def test_atomic(tmp):
     check("a failed write leaves the old report", open(os.path.join(rep, "index.html")).read() == after)
     check("a failed write leaves no temporary directory",
           not [f for f in os.listdir(tmp) if ".tmp" in f], os.listdir(tmp))
+    # Ctrl-C during a long exploration: exit 130, nothing new, the old report whole. The
+    # signal goes once the run has reported working on the samples (not after a fixed sleep).
+    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [
+        KCS, "report", "specs/sedan-targets.yaml", "--samples", "1000000", "--progress", "-o", rep]
+    p = subprocess.Popen(cmd, cwd=ROOT, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+    seen = []
+    for line in p.stderr:
+        seen.append(line)
+        if line.startswith("kcsteer report: design space: "):
+            p.send_signal(signal.SIGINT)
+            break
+    rest = p.stderr.read()
+    rc = p.wait(timeout=120)
+    check("Ctrl-C: exit 130", rc == 130, (rc, seen[-2:], rest))
+    check("Ctrl-C: says nothing was written", rest.endswith(
+        f"kcsteer report: interrupted; no report written (an existing {rep} is left as it was)\n"), rest)
+    check("Ctrl-C: the old report is whole", open(os.path.join(rep, "index.html")).read() == after)
+    check("Ctrl-C: no temporary directory left", not [f for f in os.listdir(tmp) if ".tmp" in f],
+          os.listdir(tmp))
     mode = os.stat(rep).st_mode & 0o777
     check("the report directory is 0777 less the umask", mode == 0o777 & ~0o022, oct(mode))
 
