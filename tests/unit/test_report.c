@@ -1,0 +1,184 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Unit tests of the report layer: the PLplot charts (src/plot.c) and the atomic report
+ * directory (src/report_dir.c) through the public kcs_report_design().
+ *
+ * PLplot's SVG device writes each label as one <tspan> of character references
+ * ("&#x4b;" for "K"), so a label is found by encoding it the same way here.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <kcsteer/kcsteer.h>
+
+#include "kcstest.h"
+#include "plot_priv.h"
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *s = malloc((size_t)n + 1);
+    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
+        free(s);
+        s = NULL;
+    }
+    if (s)
+        s[n] = '\0';
+    fclose(f);
+    return s;
+}
+
+/* 1 when @p svg holds @p text as one PLplot label. */
+static int has_label(const char *svg, const char *text)
+{
+    char want[1024] = ">";
+    size_t k = 1;
+    for (const char *p = text; *p && k + 8 < sizeof want; p++)
+        k += (size_t)snprintf(want + k, sizeof want - k, "&#x%x;", (unsigned char)*p);
+    snprintf(want + k, sizeof want - k, "</tspan>");
+    return strstr(svg, want) != NULL;
+}
+
+static void tmp_dir(char *buf, size_t size)
+{
+    snprintf(buf, size, "/tmp/kcs-test-report-XXXXXX");
+    if (!mkdtemp(buf))
+        buf[0] = '\0';
+}
+
+static void test_line_chart(void)
+{
+    char dir[64], path[128];
+    tmp_dir(dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/chart.svg", dir);
+    double x[50], y[50], z[50];
+    for (int i = 0; i < 50; i++) {
+        x[i] = 0.02 * i;
+        y[i] = 2.5 - x[i];
+        z[i] = i == 25 ? (double)NAN : 2.0 + x[i] * x[i]; /* a gap */
+    }
+    kcs_plot p = {.title = "K vs ay", .xlabel = "lateral acceleration (g)", .ylabel = "K (deg/g)",
+                  .n_series = 2,
+                  .series = {{"tangent", x, y, 50, KCS_PLOT_LINE}, {"secant", x, z, 50, KCS_PLOT_DASHED}},
+                  .n_vlines = 1, .vline = {{0.5, "mark"}}};
+    kcs_error e;
+    CHECK_OK(kcs_plot_lines_svg(path, &p, &e), &e);
+    char *svg = slurp(path);
+    CHECK(svg && strncmp(svg, "<?xml", 5) == 0 && strstr(svg, "<svg"));
+    if (svg) {
+        CHECK(has_label(svg, "K vs ay"));
+        CHECK(has_label(svg, "lateral acceleration (g)"));
+        CHECK(has_label(svg, "K (deg/g)"));
+        CHECK(has_label(svg, "tangent") && has_label(svg, "secant") && has_label(svg, "mark"));
+        CHECK(!strstr(svg, "stroke-opacity=\"1.000000\"")); /* compacted */
+        CHECK(strstr(svg, "<path ") != NULL);                /* dashes merged into paths */
+    }
+    free(svg);
+    /* Nothing finite to draw, and an unwritable file, are errors before PLplot starts. */
+    double nan[3] = {(double)NAN, (double)NAN, (double)NAN};
+    kcs_plot q = {.title = "empty", .xlabel = "x (m)", .ylabel = "y (m)", .n_series = 1,
+                  .series = {{NULL, nan, nan, 3, KCS_PLOT_LINE}}};
+    CHECK_STATUS(kcs_plot_lines_svg(path, &q, &e), KCS_EINVAL, &e);
+    CHECK_STR(e.message, "chart 'empty' has no finite points");
+    CHECK_STATUS(kcs_plot_lines_svg("/nonexistent/dir/c.svg", &p, &e), KCS_EIO, &e);
+    CHECK_STR(e.message, "cannot write /nonexistent/dir/c.svg");
+    unlink(path);
+    rmdir(dir);
+}
+
+static void test_bar_chart(void)
+{
+    char dir[64], path[128];
+    tmp_dir(dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/bars.svg", dir);
+    const char *cats[] = {"tyre", "roll_steer", "total"};
+    double f[] = {4.5, 0.14, 6.5}, r[] = {4.1, -0.18, 4.0};
+    kcs_bar_chart c = {.title = "Budget", .xlabel = "compliance (deg/g)", .n_cats = 3, .cats = cats,
+                       .n_groups = 2, .group_label = {"front", "rear"}, .end = {f, r}};
+    kcs_error e;
+    CHECK_OK(kcs_plot_bars_svg(path, &c, &e), &e);
+    char *svg = slurp(path);
+    CHECK(svg != NULL);
+    if (svg) {
+        CHECK(has_label(svg, "compliance (deg/g)") && has_label(svg, "roll_steer"));
+        CHECK(has_label(svg, "front") && has_label(svg, "rear"));
+        /* One filled bar per finite value: 6 bars. */
+        size_t bars = 0;
+        for (const char *s = svg; (s = strstr(s, "fill-rule=\"nonzero\"")); s++)
+            bars++;
+        CHECK(bars >= 6);
+    }
+    free(svg);
+    c.n_cats = 0;
+    CHECK_STATUS(kcs_plot_bars_svg(path, &c, &e), KCS_EINVAL, &e);
+    unlink(path);
+    rmdir(dir);
+}
+
+static int exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+static void test_report_dir(void)
+{
+    LOAD_OR_RETURN(d, v, "designs/buick-1949.yaml");
+    (void)v;
+    char dir[64], out[128], file[160];
+    tmp_dir(dir, sizeof dir);
+    kcs_error e;
+    CHECK_STATUS(kcs_report_design(NULL, d, NULL, NULL, &e), KCS_EINVAL, &e);
+    /* A regular file in the way: refused, left alone. */
+    snprintf(out, sizeof out, "%s/taken", dir);
+    FILE *f = fopen(out, "w");
+    if (f)
+        fclose(f);
+    CHECK_STATUS(kcs_report_design(out, d, NULL, NULL, &e), KCS_EIO, &e);
+    CHECK(strstr(e.message, "exists and is not a kcsteer report") != NULL);
+    unlink(out);
+    /* Interrupted before it starts: KCS_ERROR, nothing made. */
+    volatile sig_atomic_t stop = 1;
+    kcs_report_options o = KCS_REPORT_OPTIONS_INIT;
+    o.stop = &stop;
+    snprintf(out, sizeof out, "%s/rep", dir);
+    CHECK_STATUS(kcs_report_design(out, d, &o, NULL, &e), KCS_ERROR, &e);
+    CHECK_STR(e.message, "interrupted");
+    CHECK(!exists(out));
+    /* Written, then replaced in one step. */
+    kcs_report_outcome res;
+    CHECK_OK(kcs_report_design(out, d, NULL, &res, &e), &e);
+    CHECK(res.figures >= 10);
+    snprintf(file, sizeof file, "%s/index.html", out);
+    CHECK(exists(file));
+    snprintf(file, sizeof file, "%s/.kcsteer-report", out);
+    CHECK(exists(file));
+    CHECK_OK(kcs_report_design(out, d, NULL, &res, &e), &e);
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "ls -a %s | grep -c tmp >/dev/null || exit 0; exit 1", dir);
+    CHECK(system(cmd) == 0); /* no temporary directory left */
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    CHECK(system(cmd) == 0);
+    kcs_design_free(d);
+}
+
+static const kcst_case cases[] = {
+    {"a line chart: labels as text, compacted, gaps and dashes", test_line_chart},
+    {"a bar chart: categories, legend, one bar per value", test_bar_chart},
+    {"report directories: refused, interrupted, written, replaced", test_report_dir},
+    {NULL, NULL},
+};
+
+int main(void)
+{
+    return kcst_run(cases);
+}
