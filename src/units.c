@@ -122,6 +122,15 @@ static int fail(lexer *lx, size_t pos, const char *fmt, ...)
     return KCS_ESCHEMA;
 }
 
+/* Bytes of the UTF-8 character at @p pos, to quote it whole in a message, never past the
+ * end: the text is not NUL-terminated (a lead byte at the very end once read beyond it). */
+static int char_len(const lexer *lx, size_t pos)
+{
+    unsigned char lead = (unsigned char)lx->s[pos];
+    size_t n = lead >= 0xf0 ? 4 : lead >= 0xe0 ? 3 : lead >= 0xc0 ? 2 : 1;
+    return (int)(n < lx->len - pos ? n : lx->len - pos);
+}
+
 static void skip_ws(lexer *lx)
 {
     while (lx->pos < lx->len && (lx->s[lx->pos] == ' ' || lx->s[lx->pos] == '\t'))
@@ -186,7 +195,7 @@ static int parse_factor(lexer *lx, kcs_unit *out, int depth)
         out->scale = found->scale;
         out->dim = found->dim;
     } else {
-        return fail(lx, start, "unexpected '%.*s' in unit", (c & 0x80) ? 2 : 1, lx->s + start);
+        return fail(lx, start, "unexpected '%.*s' in unit", char_len(lx, start), lx->s + start);
     }
     /* Optional exponent. */
     int expo = 1;
@@ -280,8 +289,7 @@ int kcs_unit_parse(kcs_unit *out, const char *text, size_t len, size_t *err_pos,
     if (rc == KCS_OK) {
         skip_ws(&lx);
         if (lx.pos < lx.len)
-            rc = fail(&lx, lx.pos, "unexpected '%.*s' in unit", (text[lx.pos] & 0x80) ? 2 : 1,
-                      text + lx.pos);
+            rc = fail(&lx, lx.pos, "unexpected '%.*s' in unit", char_len(&lx, lx.pos), text + lx.pos);
     }
     if (rc) {
         if (err_pos)

@@ -3,12 +3,20 @@
  * kcsteer fuzz replay: feed files to a fuzz target's LLVMFuzzerTestOneInput without
  * libFuzzer, so the corpus and regressions run in every build (TAP output).
  * usage: fuzz-replay-TARGET FILE|DIR...   (a directory: each regular file in it, sorted)
+ *
+ * Each input runs twice: in an exact-size heap copy (ASan and valgrind see a read past its
+ * end), and flush against an unreadable page, so that a read past the end crashes in any
+ * build, even inside libc, which the sanitizers do not instrument (a units crash found by
+ * libFuzzer only when the buffer happened to end a page).
  */
+#define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "fuzz.h"
 
@@ -53,6 +61,22 @@ static int read_file(const char *path, unsigned char **out, size_t *len)
     return 0;
 }
 
+static void run_before_guard_page(const unsigned char *data, size_t len)
+{
+    size_t page = (size_t)sysconf(_SC_PAGESIZE);
+    size_t span = len ? (len + page - 1) / page * page : page;
+    unsigned char *m = mmap(NULL, span + page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                            -1, 0);
+    if (m == MAP_FAILED)
+        return;
+    if (mprotect(m + span, page, PROT_NONE) == 0) {
+        unsigned char *p = m + span - len;
+        memcpy(p, data, len);
+        LLVMFuzzerTestOneInput(p, len);
+    }
+    munmap(m, span + page);
+}
+
 static void replay_file(const char *path)
 {
     unsigned char *data;
@@ -66,6 +90,7 @@ static void replay_file(const char *path)
     printf("# %s\n", path); /* the last one shown is the culprit of a crash */
     fflush(stdout);
     LLVMFuzzerTestOneInput(data, len);
+    run_before_guard_page(data, len);
     free(data);
     printf("ok %d - %s (%zu bytes)\n", tests, path, len);
 }

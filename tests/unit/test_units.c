@@ -267,6 +267,11 @@ static void test_unit_parse_errors(void)
         {"N)", "unexpected ')' in unit", 1},
         {"N*m/kgf", "unknown unit 'kgf'", 4},
         {"N#", "unexpected '#' in unit", 1},
+        /* A character is quoted whole, and never beyond the text (a lead byte at the end). */
+        {"m/\xe2\x82\xac", "unexpected '\xe2\x82\xac' in unit", 2},
+        {"m\xe2\x82\xac", "unexpected '\xe2\x82\xac' in unit", 1},
+        {"m/\xe7", "unexpected '\xe7' in unit", 2},
+        {"m\xe7", "unexpected '\xe7' in unit", 1},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         kcs_unit u = {-1.0, {9, 9, 9, 9}};
