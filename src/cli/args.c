@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer command line: option values with units, design loading and diagnostics. */
 #include <stdarg.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -249,4 +250,22 @@ int cli_is_spec_file(const char *path)
         spec = strncmp(line, "design:", 7) == 0;
     fclose(f);
     return spec;
+}
+
+volatile sig_atomic_t cli_stop_requested;
+
+static void on_stop(int sig)
+{
+    (void)sig;
+    cli_stop_requested = 1;
+}
+
+void cli_catch_stop(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
 }

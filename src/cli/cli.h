@@ -3,6 +3,7 @@
 #ifndef KCS_CLI_H
 #define KCS_CLI_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -36,6 +37,10 @@ int cli_parse_quantity(double *out, const char *opt, const char *arg, const char
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit);
 void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/** Set by SIGINT or SIGTERM once cli_catch_stop() is called: long runs finish the current
+ *  step, then stop and say so (exit 130). */
+extern volatile sig_atomic_t cli_stop_requested;
+void cli_catch_stop(void);
 /** 1 when @p path has a top-level `design:` key, which a spec has and a design never
  *  does (a spec in flow style is not recognised); 0 otherwise or when unreadable. */
 int cli_is_spec_file(const char *path);

@@ -37,14 +37,6 @@ static const char help[] =
     "Exit status: 0 every target met; 3 the targets conflict or the solve failed; 1 invalid\n"
     "spec or design; 4 the output could not be written.\n";
 
-static volatile sig_atomic_t stop_requested;
-
-static void on_stop(int sig)
-{
-    (void)sig;
-    stop_requested = 1;
-}
-
 /* A free parameter's value in its design-file unit, as text. */
 static void show_param(char *buf, size_t size, const kcs_spec_param *p, double si)
 {
@@ -275,13 +267,8 @@ int cmd_optimise(int argc, char **argv)
     opt.progress = progress;
     opt.starts = (size_t)starts;
     /* Ctrl-C or SIGTERM: finish the current iteration and report it, marked as such. */
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_stop;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    opt.stop = &stop_requested;
+    cli_catch_stop();
+    opt.stop = &cli_stop_requested;
     opt.jobs = (size_t)jobs;
     kcs_error e;
     rc = kcs_target_optimise(&res, spec, &opt, &e);

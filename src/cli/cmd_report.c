@@ -54,14 +54,6 @@ static const char help[] =
     "\n"
     "Example: kcsteer report specs/sedan-targets.yaml -o reports/sedan-targets\n";
 
-static volatile sig_atomic_t stop_requested;
-
-static void on_stop(int sig)
-{
-    (void)sig;
-    stop_requested = 1;
-}
-
 static int parse_count(double *out, const char *opt, const char *val, double max)
 {
     if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= 1.0) || *out > max ||
@@ -179,13 +171,8 @@ int cmd_report(int argc, char **argv)
     ro.command = command;
 
     /* Ctrl-C or SIGTERM: abandon the report; the library removes what it had written. */
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_stop;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    ro.stop = &stop_requested;
+    cli_catch_stop();
+    ro.stop = &cli_stop_requested;
 
     kcs_report_outcome out;
     kcs_error e = {0};
@@ -244,7 +231,7 @@ int cmd_report(int argc, char **argv)
         if (!loaded)
             return EXIT_INPUT;
     }
-    if (stop_requested) {
+    if (cli_stop_requested) {
         fprintf(stderr, "kcsteer report: interrupted; no report written (an existing %s is left "
                         "as it was)\n", dir);
         return 130;
