@@ -118,16 +118,17 @@ static void section_conventions(rep *r)
 
 /* ---- the understeer budget ---- */
 
-static int section_budget(rep *r, const kcs_vehicle *v)
+/* The 0 g budget section; @p out gets the budget the dynamics sections build on. */
+static int section_budget(rep *r, const kcs_vehicle *v, kcs_budget *out)
 {
     rdoc *d = &r->doc;
-    kcs_budget b;
     kcs_error e = {0};
     rdoc_heading(d, 2, "budget", "Understeer budget at 0 g");
-    if (kcs_budget_compute(&b, v, 0.0, &e) != KCS_OK) {
+    if (kcs_budget_compute(out, v, 0.0, &e) != KCS_OK) {
         note_error(r, "The budget", &e);
         return 0;
     }
+    const kcs_budget b = *out;
     rdoc_para(d, "Each row's contribution to the front (Df) and rear (Dr) cornering compliance, "
                  "and its share of K = Df - Dr, as tangent gradients at 0 g.");
     const char *hdr[] = {"row", "front Df (deg/g)", "rear Dr (deg/g)", "share of K (deg/g)"};
@@ -202,13 +203,14 @@ static void section_sweep(rep *r, const kcs_vehicle *v)
     size_t n = sum.n_points;
     double *ay = buf, *kt = buf + cap, *ks = buf + 2 * cap, *kb = buf + 3 * cap;
     double *swa = buf + 4 * cap, *ack = buf + 5 * cap, *hd = buf + 6 * cap;
-    int has_ratio = kcs_steering_ratio(&v->steering) > 0.0;
+    double ratio = kcs_steering_ratio(&v->steering);
+    int has_ratio = ratio > 0.0;
+    double N = has_ratio ? ratio : 1.0;
     for (size_t i = 0; i < n; i++) {
         ay[i] = pt[i].ay_mps2 / G;
         kt[i] = pt[i].k_tangent_rad_per_mps2 * DEG_PER_G;
         ks[i] = i ? pt[i].k_secant_rad_per_mps2 * DEG_PER_G : kt[i];
         kb[i] = pt[i].k_rad_per_mps2 * DEG_PER_G;
-        double N = has_ratio ? kcs_steering_ratio(&v->steering) : 1.0;
         swa[i] = N * pt[i].steer_rad * DEG;
         ack[i] = N * pt[i].ackermann_steer_rad * DEG;
         hd[i] = pt[i].handling_rad * DEG;
@@ -517,12 +519,9 @@ static void section_step(rep *r, const dyn_ctx *x)
                                "steady-state value.");
 }
 
-static void section_dynamics(rep *r, const kcs_vehicle *v)
+static void section_dynamics(rep *r, const kcs_vehicle *v, const kcs_budget *b)
 {
-    dyn_ctx x;
-    kcs_error e = {0};
-    if (kcs_budget_compute(&x.b, v, 0.0, &e) != KCS_OK)
-        return; /* the budget section has said why */
+    dyn_ctx x = {.b = *b};
     kcs_budget_bicycle(&x.bike, v, &x.b);
     x.vmax = 200.0 / KMH;
     if (isfinite(x.b.critical_speed_mps) && x.b.critical_speed_mps < 0.9 * x.vmax)
@@ -626,13 +625,14 @@ static void section_oncentre(rep *r, const kcs_vehicle *v)
 static void vehicle_sections(rep *r, const kcs_vehicle *v, const kcs_spec *spec)
 {
     progress(r, "budget");
-    int ok = section_budget(r, v);
+    kcs_budget b;
+    int ok = section_budget(r, v, &b);
     progress(r, "steady-state cornering");
     section_sweep(r, v);
     progress(r, "steering system");
     section_steering(r, v);
     if (ok)
-        section_dynamics(r, v);
+        section_dynamics(r, v, &b);  /* after the budget section has said why not */
     progress(r, "on-centre weave");
     section_oncentre(r, v);
     progress(r, "sensitivities");
@@ -651,6 +651,17 @@ static void report_head(rep *r)
 }
 
 static const kcs_report_options default_opts = KCS_REPORT_OPTIONS_INIT;
+
+/* "designs/sedan.yaml" -> "sedan". */
+static const char *file_stem(char *buf, size_t size, const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    snprintf(buf, size, "%s", slash ? slash + 1 : path);
+    size_t len = strlen(buf);
+    if (len > 5 && strcmp(buf + len - 5, ".yaml") == 0)
+        buf[len - 5] = '\0';
+    return buf;
+}
 
 int kcs_report_design(const char *dir, const kcs_design *design, const kcs_report_options *opts,
                       kcs_report_outcome *out, kcs_error *err)
@@ -671,19 +682,17 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
         section_summary(&r, v, kcs_design_name(design), kcs_design_path(design));
         section_conventions(&r);
         if (r.opt->n_compare > 0) {
-            const kcs_vehicle *vs[KCS_REPORT_MAX_COMPARE + 1] = {v};
             /* Columns are headed by file names: design names are sentences. */
-            char self[128];
-            const char *path = kcs_design_path(design), *slash = strrchr(path, '/');
-            snprintf(self, sizeof self, "%s", slash ? slash + 1 : path);
-            char *dot = strstr(self, ".yaml");
-            if (dot && dot[5] == '\0')
-                *dot = '\0';
-            const char *names[KCS_REPORT_MAX_COMPARE + 1] = {self};
+            const kcs_vehicle *vs[KCS_REPORT_MAX_COMPARE + 1] = {v};
+            char stems[KCS_REPORT_MAX_COMPARE + 1][128];
+            const char *names[KCS_REPORT_MAX_COMPARE + 1];
             size_t n = r.opt->n_compare < KCS_REPORT_MAX_COMPARE ? r.opt->n_compare
                                                                  : KCS_REPORT_MAX_COMPARE;
-            for (size_t i = 0; i < n; i++)
-                vs[i + 1] = r.opt->compare[i], names[i + 1] = r.opt->compare_names[i];
+            for (size_t i = 0; i <= n; i++) {
+                const kcs_design *di = i ? r.opt->compare[i - 1] : design;
+                vs[i] = kcs_design_vehicle(di);
+                names[i] = file_stem(stems[i], sizeof stems[i], kcs_design_path(di));
+            }
             kcs_report__compare(&r.doc, "compare", "Side by side", n + 1, vs, names);
         }
         vehicle_sections(&r, v, NULL);
@@ -857,25 +866,29 @@ static void section_history(rep *r, const kcs_target_result *res)
     free(buf);
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double sorted_quantile(const double *v, size_t n, double p)
-{
-    if (n == 0)
-        return (double)NAN;
-    double h = p * (double)(n - 1);
-    size_t i = (size_t)h;
-    return i + 1 < n ? v[i] + (h - (double)i) * (v[i + 1] - v[i]) : v[n - 1];
-}
-
 static const char *method_name(kcs_explore_method m)
 {
     static const char *const names[] = {"grid", "Sobol", "Latin hypercube", "tolerance Monte Carlo"};
     return names[m];
+}
+
+/* The explore statistics of each target as `kcsteer explore` keeps them: a pilot of the
+ * first samples fixes each histogram's range (widened by a tenth on each side, values
+ * beyond it counted at the edges), then every sample is added in constant memory. */
+enum { EXPLORE_PILOT = 1000, EXPLORE_BINS = 20 };
+
+static void stats_from_pilot(kcs_explore_stat *st, size_t m, const double *pilot, size_t n0)
+{
+    for (size_t j = 0; j < m; j++) {
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (size_t k = 0; k < n0; k++)
+            if (isfinite(pilot[k * m + j]))
+                lo = fmin(lo, pilot[k * m + j]), hi = fmax(hi, pilot[k * m + j]);
+        double w = 0.1 * (hi - lo);
+        kcs_explore_stat_init(&st[j], lo - w, hi + w, EXPLORE_BINS);
+        for (size_t k = 0; k < n0; k++)
+            kcs_explore_stat_add(&st[j], pilot[k * m + j]);
+    }
 }
 
 static void section_explore(rep *r, const kcs_spec *s)
@@ -893,24 +906,23 @@ static void section_explore(rep *r, const kcs_spec *s)
         return;
     }
     size_t n = (size_t)plan.n_samples, m = s->n_targets, nf = s->n_free;
+    size_t n0 = n < EXPLORE_PILOT ? n : EXPLORE_PILOT;
     double *x = malloc(KCS_EXPLORE_BLOCK * nf * sizeof *x);
-    double *val = malloc(n * m * sizeof *val);
-    double *sorted = malloc(n * sizeof *sorted);
+    double *pilot = malloc(n0 * m * sizeof *pilot);
+    kcs_explore_stat *st = malloc(m * sizeof *st);
     kcs_vehicle *w = malloc(sizeof *w);
-    if (!x || !val || !sorted || !w) {
-        free(x), free(val), free(sorted), free(w);
+    if (!x || !pilot || !st || !w) {
+        free(x), free(pilot), free(st), free(w);
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
     const kcs_vehicle *base = kcs_design_vehicle(s->base);
-    size_t all_met = 0, failed = 0;
+    size_t all_met = 0, failed = 0, met[KCS_SPEC_MAX_TARGETS] = {0};
     size_t next_tenth = 1;
     for (size_t first = 0; first < n; first += KCS_EXPLORE_BLOCK) {
         size_t count = n - first < KCS_EXPLORE_BLOCK ? n - first : KCS_EXPLORE_BLOCK;
-        if (rdoc_stopped(d)) {
-            free(x), free(val), free(sorted), free(w);
-            return;
-        }
+        if (rdoc_stopped(d))
+            goto out;
         /* After the first block (the run has started), then every tenth. */
         if (o->progress && first > 0 && (first == KCS_EXPLORE_BLOCK || first * 10 >= next_tenth * n)) {
             fprintf(stderr, "kcsteer report: design space: %zu of %zu samples\n", first, n);
@@ -918,22 +930,28 @@ static void section_explore(rep *r, const kcs_spec *s)
         }
         if (kcs_explore_samples(&plan, first, count, x, &e)) {
             note_error(r, "The exploration", &e);
-            free(x), free(val), free(sorted), free(w);
-            return;
+            goto out;
         }
         for (size_t k = 0; k < count; k++) {
+            size_t i = first + k;
             *w = *base;
-            for (size_t i = 0; i < nf; i++)
-                kcs_vehicle_field_set(w, &s->free[i].field, x[k * nf + i]);
-            int met = 1;
+            for (size_t p = 0; p < nf; p++)
+                kcs_vehicle_field_set(w, &s->free[p].field, x[k * nf + p]);
+            int all = 1;
             for (size_t j = 0; j < m; j++) {
-                double y = (double)NAN;
+                double y = NAN;
                 if (kcs_metric_eval(&y, s->targets[j].metric, w, &s->targets[j].args, NULL))
                     y = NAN, failed++;
-                val[(first + k) * m + j] = y;
-                met &= kcs_explore_margin(&s->targets[j], y) >= 0.0;
+                int ok = kcs_explore_margin(&s->targets[j], y) >= 0.0;
+                met[j] += (size_t)ok, all &= ok;
+                if (i < n0)
+                    pilot[i * m + j] = y;
+                else
+                    kcs_explore_stat_add(&st[j], y);
             }
-            all_met += (size_t)met;
+            all_met += (size_t)all;
+            if (i + 1 == n0)
+                stats_from_pilot(st, m, pilot, n0);
         }
     }
     if (o->explore == KCS_EXPLORE_MONTECARLO)
@@ -942,76 +960,59 @@ static void section_explore(rep *r, const kcs_spec *s)
                      "tolerances.", n, (unsigned long long)o->seed);
     else
         rdoc_para(d, "%zu samples of the free parameters' box (%s).", n, method_name(o->explore));
-    rdoc_para(d, "Probability of meeting every target: %.4g %% (%zu of %zu samples)%s.",
+    rdoc_para(d, "Probability of meeting every target: %.4g %% (%zu of %zu samples)%s. "
+                 "Percentiles come from fine histograms, as `kcsteer explore` gives them.",
               100.0 * (double)all_met / (double)n, all_met, n,
               failed ? "; a metric that could not be computed counts as a miss" : "");
     const char *hdr[] = {"metric", "target", "P(met)", "min", "P5", "P50", "P95", "max"};
     rdoc_table_begin(d, 8, hdr);
-    for (size_t j = 0; j < m && d->status == KCS_OK; j++) {
+    for (size_t j = 0; j < m; j++) {
         const kcs_spec_target *t = &s->targets[j];
-        size_t nn = 0, met = 0;
-        for (size_t k = 0; k < n; k++) {
-            double y = val[k * m + j];
-            met += kcs_explore_margin(t, y) >= 0.0;
-            if (isfinite(y))
-                sorted[nn++] = y;
-        }
-        qsort(sorted, nn, sizeof *sorted, cmp_double);
         char name[96], range[96], pm[32], q[5][32];
         snprintf(name, sizeof name, "`%s`", t->name);
         target_range_text(range, sizeof range, t);
-        snprintf(pm, sizeof pm, "%.4g %%", 100.0 * (double)met / (double)n);
-        static const double ps[5] = {0.0, 0.05, 0.5, 0.95, 1.0};
-        for (int i = 0; i < 5; i++)
-            rfmt(q[i], sizeof q[i], sorted_quantile(sorted, nn, ps[i]), 5);
+        snprintf(pm, sizeof pm, "%.4g %%", 100.0 * (double)met[j] / (double)n);
+        int any = st[j].n > 0;
+        rfmt(q[0], sizeof q[0], any ? st[j].min : (double)NAN, 5);
+        rfmt(q[1], sizeof q[1], any ? kcs_explore_stat_quantile(&st[j], 0.05) : (double)NAN, 5);
+        rfmt(q[2], sizeof q[2], any ? kcs_explore_stat_quantile(&st[j], 0.50) : (double)NAN, 5);
+        rfmt(q[3], sizeof q[3], any ? kcs_explore_stat_quantile(&st[j], 0.95) : (double)NAN, 5);
+        rfmt(q[4], sizeof q[4], any ? st[j].max : (double)NAN, 5);
         rdoc_table_row(d, (const char *[]){name, range, pm, q[0], q[1], q[2], q[3], q[4]});
     }
     rdoc_table_end(d);
-    /* Histograms: 20 bins over the sampled range, drawn as steps, target limits marked. */
-    enum { NB = 20 };
+    /* Histograms drawn as steps, the target's limits marked. */
     for (size_t j = 0; j < m && d->status == KCS_OK; j++) {
         const kcs_spec_target *t = &s->targets[j];
-        double lo = HUGE_VAL, hi = -HUGE_VAL;
-        for (size_t k = 0; k < n; k++) {
-            double y = val[k * m + j];
-            if (isfinite(y))
-                lo = fmin(lo, y), hi = fmax(hi, y);
-        }
-        if (!(lo <= hi))
+        if (st[j].n == 0)
             continue;
-        if (hi == lo)
-            hi = lo + 1e-9 * fmax(1.0, fabs(lo));
-        double count[NB] = {0}, hx[2 * NB + 2], hy[2 * NB + 2];
-        for (size_t k = 0; k < n; k++) {
-            double y = val[k * m + j];
-            if (!isfinite(y))
-                continue;
-            int b = (int)((y - lo) / (hi - lo) * NB);
-            count[b >= NB ? NB - 1 : b] += 1.0;
-        }
-        double bw = (hi - lo) / NB;
+        double hx[2 * EXPLORE_BINS + 2], hy[2 * EXPLORE_BINS + 2];
+        double lo = st[j].lo, bw = (st[j].hi - st[j].lo) / EXPLORE_BINS;
         hx[0] = lo, hy[0] = 0.0;
-        for (int b = 0; b < NB; b++) {
-            hx[1 + 2 * b] = lo + bw * b, hy[1 + 2 * b] = 100.0 * count[b] / (double)n;
-            hx[2 + 2 * b] = lo + bw * (b + 1), hy[2 + 2 * b] = hy[1 + 2 * b];
+        for (unsigned b = 0; b < EXPLORE_BINS; b++) {
+            double share = 100.0 * (double)kcs_explore_stat_bin(&st[j], b) / (double)n;
+            hx[1 + 2 * b] = lo + bw * b, hy[1 + 2 * b] = share;
+            hx[2 + 2 * b] = lo + bw * (b + 1), hy[2 + 2 * b] = share;
         }
-        hx[2 * NB + 1] = hi, hy[2 * NB + 1] = 0.0;
+        hx[2 * EXPLORE_BINS + 1] = st[j].hi, hy[2 * EXPLORE_BINS + 1] = 0.0;
         char xl[128], title[160], id[96], cap[256];
         snprintf(xl, sizeof xl, "%s (%s)", t->name, t->metric->unit[0] ? t->metric->unit : "1");
         snprintf(title, sizeof title, "Distribution of %s", t->name);
         snprintf(id, sizeof id, "hist-%zu", j);
         kcs_plot p = {.title = title, .xlabel = xl, .ylabel = "share of samples per bin (%)",
                       .zero_y = 1, .n_series = 1,
-                      .series = {{"samples", hx, hy, 2 * NB + 2, KCS_PLOT_LINE}}};
+                      .series = {{"samples", hx, hy, 2 * EXPLORE_BINS + 2, KCS_PLOT_LINE}}};
         if (isfinite(t->min))
             p.vline[p.n_vlines++] = (kcs_plot_vline){t->min, "target min"};
         if (isfinite(t->max))
             p.vline[p.n_vlines++] = (kcs_plot_vline){t->max, "target max"};
-        snprintf(cap, sizeof cap, "Histogram of `%s` over the samples, 20 bins; the dotted lines "
-                                  "are the target's limits.", t->name);
+        snprintf(cap, sizeof cap, "Histogram of `%s` over the samples, 20 bins (values beyond "
+                                  "the range in the edge bins); the dotted lines are the target's "
+                                  "limits.", t->name);
         rdoc_figure(d, id, &p, cap);
     }
-    free(x), free(val), free(sorted), free(w);
+out:
+    free(x), free(pilot), free(st), free(w);
 }
 
 int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_options *opts,

@@ -208,25 +208,18 @@ void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
         rdoc_table_row(d, row);
     }
     rdoc_table_end(d);
-    /* The budget rows' shares of K and K itself, one bar per design (the first three). */
+    /* The budget rows' shares of K and K itself, one bar per design (the first three).
+     * compare.h fixes the row order: the front rows, the rear rows, Df, Dr, K. */
     size_t groups = n < KCS_PLOT_MAX_BAR_GROUPS ? n : KCS_PLOT_MAX_BAR_GROUPS;
     double share[KCS_PLOT_MAX_BAR_GROUPS][KCS_ROW_COUNT + 1];
     const char *cats[KCS_ROW_COUNT + 1];
+    const kcs_compare_row *front = c.rows, *rear = c.rows + KCS_ROW_COUNT;
+    const kcs_compare_row *k_row = c.rows + 2 * KCS_ROW_COUNT + 2;
     for (int row = 0; row <= KCS_ROW_COUNT; row++) {
         cats[row] = row < KCS_ROW_COUNT ? kcs_budget_row_name((kcs_budget_row)row) : "K";
-        for (size_t g = 0; g < groups; g++) {
-            const kcs_compare_row *f = NULL, *b = NULL;
-            for (size_t i = 0; i < c.n_rows; i++) {
-                const kcs_compare_row *r = &c.rows[i];
-                if (row == KCS_ROW_COUNT && r->kind == KCS_COMPARE_TOTAL && strcmp(r->name, "K") == 0)
-                    f = r;
-                else if (row < KCS_ROW_COUNT && strcmp(r->name + (r->kind == KCS_COMPARE_FRONT_ROW ? 6 : 5),
-                                                       cats[row]) == 0 &&
-                         r->kind <= KCS_COMPARE_REAR_ROW)
-                    *(r->kind == KCS_COMPARE_FRONT_ROW ? &f : &b) = r;
-            }
-            share[g][row] = (f ? f->values[g] : (double)NAN) - (b ? b->values[g] : 0.0);
-        }
+        for (size_t g = 0; g < groups; g++)
+            share[g][row] = row < KCS_ROW_COUNT ? front[row].values[g] - rear[row].values[g]
+                                                : k_row->values[g];
     }
     kcs_bar_chart chart = {.title = "Share of K by budget row, side by side",
                            .xlabel = "share of K, front row - rear row (deg/g)",

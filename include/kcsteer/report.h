@@ -38,9 +38,8 @@ typedef struct kcs_report_options {
     uint64_t seed;                ///< Monte Carlo / LHS seed
     double swing_fraction;        ///< sensitivity swing of a parameter without a range
     size_t n_compare;             ///< design report: other designs to set beside it
-                                  ///< (at most KCS_REPORT_MAX_COMPARE)
-    const kcs_vehicle *const *compare;   ///< [n_compare], borrowed
-    const char *const *compare_names;    ///< [n_compare] their names, borrowed
+                                  ///< (at most KCS_REPORT_MAX_COMPARE), headed by file name
+    const kcs_design *const *compare;    ///< [n_compare], borrowed
     const volatile sig_atomic_t *stop;   ///< optional: set by a signal handler to abandon the
                                   ///< report: KCS_ERROR "interrupted", the temporary directory
                                   ///< removed, an old report left as it was; NULL = never
@@ -51,7 +50,7 @@ typedef struct kcs_report_options {
 
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
-    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL, NULL}
+    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

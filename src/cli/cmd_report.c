@@ -202,27 +202,12 @@ int cmd_report(int argc, char **argv)
     } else {
         kcs_design *d = cli_load_design(c.file);
         kcs_design *others[KCS_REPORT_MAX_COMPARE] = {NULL};
-        const kcs_vehicle *ov[KCS_REPORT_MAX_COMPARE];
-        char names[KCS_REPORT_MAX_COMPARE][128];
-        const char *np[KCS_REPORT_MAX_COMPARE];
         int loaded = d != NULL;
-        for (size_t i = 0; i < n_compare; i++) {
-            others[i] = cli_load_design(compare_files[i]);
-            loaded &= others[i] != NULL;
-            if (!others[i])
-                continue;
-            ov[i] = kcs_design_vehicle(others[i]);
-            const char *base = strrchr(compare_files[i], '/');
-            snprintf(names[i], sizeof names[i], "%s", base ? base + 1 : compare_files[i]);
-            size_t len = strlen(names[i]);
-            if (len > 5 && strcmp(names[i] + len - 5, ".yaml") == 0)
-                names[i][len - 5] = '\0';
-            np[i] = names[i];
-        }
+        for (size_t i = 0; i < n_compare; i++)
+            loaded &= (others[i] = cli_load_design(compare_files[i])) != NULL;
         if (loaded) {
             ro.n_compare = n_compare;
-            ro.compare = ov;
-            ro.compare_names = np;
+            ro.compare = (const kcs_design *const *)others;
             rc = kcs_report_design(dir, d, &ro, &out, &e);
         }
         kcs_design_free(d);

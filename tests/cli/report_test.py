@@ -262,6 +262,9 @@ def test_explore(tmp):
         r = rows.get(t["metric"])
         check(f"P({t['metric']} met) as `explore` finds it",
               r and close(float(r[2].split()[0]) / 100, t["probability"], 1e-3), (r, t["probability"]))
+        want = [t["min"], t["P5"], t["P50"], t["P95"], t["max"]]
+        check(f"{t['metric']}: min, P5, P50, P95, max as `explore` finds them",
+              r and all(close(num(c), v, 1e-4) for c, v in zip(r[3:8], want)), (r, want))
 
 
 def test_infeasible(tmp):
