@@ -669,8 +669,12 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
     if (!dir || !design)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no report directory or design");
     rep r = {.opt = opts ? opts : &default_opts, .err = err};
+    const char *inputs[KCS_REPORT_MAX_COMPARE + 1] = {kcs_design_path(design)};
+    size_t n_in = 1;
+    for (size_t i = 0; i < r.opt->n_compare && i < KCS_REPORT_MAX_COMPARE; i++)
+        inputs[n_in++] = kcs_design_path(r.opt->compare[i]);
     kcs_report_dir tmp;
-    int rc = kcs_report_dir_begin(&tmp, dir, err);
+    int rc = kcs_report_dir_begin(&tmp, dir, inputs, n_in, err);
     if (rc)
         return rc;
     const kcs_vehicle *v = kcs_design_vehicle(design);
@@ -1021,6 +1025,12 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
     if (!dir || !spec)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no report directory or spec");
     rep r = {.opt = opts ? opts : &default_opts, .err = err};
+    /* The destination is checked before the optimisation, which can take long. */
+    kcs_report_dir tmp;
+    const char *inputs[] = {spec->path, spec->design_path};
+    int rc = kcs_report_dir_begin(&tmp, dir, inputs, 2, err);
+    if (rc)
+        return rc;
     progress(&r, "optimising");
     kcs_target_options to = KCS_TARGET_OPTIONS_INIT;
     to.starts = r.opt->starts ? r.opt->starts : 1;
@@ -1030,22 +1040,16 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
     kcs_target_result res;
     kcs_target_result_init(&res);
     kcs_error te = {0};
-    int rc = kcs_target_optimise(&res, spec, &to, &te);
+    rc = kcs_target_optimise(&res, spec, &to, &te);
     if (res.interrupted || (r.opt->stop && *r.opt->stop)) {
         kcs_target_result_dispose(&res);
-        return kcs_error_set(err, KCS_ERROR, NOLOC, "interrupted");
+        return kcs_report_dir_end(&tmp, kcs_error_set(err, KCS_ERROR, NOLOC, "interrupted"), err);
     }
     if (rc != KCS_OK && rc != KCS_EINFEASIBLE && !res.optimum) {
         kcs_target_result_dispose(&res);
         if (err)
             *err = te;
-        return rc;
-    }
-    kcs_report_dir tmp;
-    rc = kcs_report_dir_begin(&tmp, dir, err);
-    if (rc) {
-        kcs_target_result_dispose(&res);
-        return rc;
+        return kcs_report_dir_end(&tmp, rc, err);
     }
     const kcs_vehicle *base = kcs_design_vehicle(spec->base);
     const kcs_vehicle *best = res.optimum ? res.optimum : base;
