@@ -74,13 +74,51 @@ static void html_text(FILE *f, const char *s)
         fputs("</code>", f);
 }
 
+/* '&' that a Markdown renderer would read as a character reference ("&lt;", "&#60;"). */
+static int md_entity(const char *s)
+{
+    if (s[1] == '#')
+        return 1;
+    const char *p = s + 1;
+    while ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9'))
+        p++;
+    return p > s + 1 && *p == ';';
+}
+
+/*
+ * Plain text with `code` spans as Markdown, so that text from a design or spec (a name,
+ * a file name) stays text: outside code spans, what would start raw HTML or an autolink
+ * ('<' before a tag name, '/', '!' or '?'), a character reference, a link or image
+ * ('[', ']') or an escape ('\\') is backslash-escaped, and a line break becomes a space
+ * (it would end a heading or a table row). In a table @p cell, '|' is escaped everywhere.
+ */
+static void md_text(FILE *f, const char *s, int cell)
+{
+    int code = 0;
+    for (const char *p = s; *p; p++) {
+        unsigned char c = (unsigned char)*p;
+        if (c == '`')
+            code = !code;
+        if (c < 0x20) {
+            fputc(' ', f);
+            continue;
+        }
+        int esc = cell && c == '|';
+        if (!code) {
+            const unsigned char n = (unsigned char)p[1];
+            esc |= c == '\\' || c == '[' || c == ']' || (c == '&' && md_entity(p)) ||
+                   (c == '<' && (((n | 0x20) >= 'a' && (n | 0x20) <= 'z') || n == '/' ||
+                                 n == '!' || n == '?'));
+        }
+        if (esc)
+            fputc('\\', f);
+        fputc(c, f);
+    }
+}
+
 static void md_cell(FILE *f, const char *s)
 {
-    for (; *s; s++) {
-        if (*s == '|')
-            fputc('\\', f);
-        fputc(*s, f);
-    }
+    md_text(f, s, 1);
 }
 
 static void vformat(char *buf, size_t size, const char *fmt, va_list ap)
@@ -110,7 +148,9 @@ int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err)
     fputs("<h1>", d->html);
     html_text(d->html, title);
     fputs("</h1>\n", d->html);
-    fprintf(d->md, "# %s\n\n", title);
+    fputs("# ", d->md);
+    md_text(d->md, title, 0);
+    fputs("\n\n", d->md);
     return KCS_OK;
 }
 
@@ -147,7 +187,9 @@ void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
     fprintf(d->html, "<h%d id=\"%s\">", level, id);
     html_text(d->html, text);
     fprintf(d->html, "</h%d>\n", level);
-    fprintf(d->md, "%.*s %s\n\n", level, "######", text);
+    fprintf(d->md, "%.*s ", level, "######");
+    md_text(d->md, text, 0);
+    fputs("\n\n", d->md);
 }
 
 void rdoc_para(rdoc *d, const char *fmt, ...)
@@ -160,7 +202,8 @@ void rdoc_para(rdoc *d, const char *fmt, ...)
     fputs("<p>", d->html);
     html_text(d->html, text);
     fputs("</p>\n", d->html);
-    fprintf(d->md, "%s\n\n", text);
+    md_text(d->md, text, 0);
+    fputs("\n\n", d->md);
 }
 
 void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...)
@@ -174,7 +217,9 @@ void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...)
     html_text(d->html, text);
     fputs("</p>\n", d->html);
     const char *tag = strcmp(kind, "fail") == 0 ? "FAIL" : strcmp(kind, "pass") == 0 ? "PASS" : "NOTE";
-    fprintf(d->md, "> **%s:** %s\n\n", tag, text);
+    fprintf(d->md, "> **%s:** ", tag);
+    md_text(d->md, text, 0);
+    fputs("\n\n", d->md);
 }
 
 void rdoc_list_item(rdoc *d, const char *fmt, ...)
@@ -190,7 +235,9 @@ void rdoc_list_item(rdoc *d, const char *fmt, ...)
     fputs("<li>", d->html);
     html_text(d->html, text);
     fputs("</li>\n", d->html);
-    fprintf(d->md, "- %s\n", text);
+    fputs("- ", d->md);
+    md_text(d->md, text, 0);
+    fputs("\n", d->md);
 }
 
 void rdoc_list_end(rdoc *d)
@@ -484,8 +531,11 @@ static void figure_end(rdoc *d, const char *id, const char *svg, const char *cap
     html_text(d->html, caption);
     fprintf(d->html, " Data: <a href=\"data/%s.csv\">CSV</a>, <a href=\"data/%s.json\">JSON</a>."
                      "</figcaption>\n</figure>\n", id, id);
-    fprintf(d->md, "![%s](plots/%s.svg)\n\n*Figure %zu: %s* Data: [CSV](data/%s.csv), "
-                   "[JSON](data/%s.json).\n\n", caption, id, d->n_figures, caption, id, id);
+    fputs("![", d->md);
+    md_text(d->md, caption, 0);
+    fprintf(d->md, "](plots/%s.svg)\n\n*Figure %zu: ", id, d->n_figures);
+    md_text(d->md, caption, 0);
+    fprintf(d->md, "* Data: [CSV](data/%s.csv), [JSON](data/%s.json).\n\n", id, id);
 }
 
 /* One chart: a line chart @p p or a bar chart @p c. */

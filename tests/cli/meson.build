@@ -56,3 +56,8 @@ test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# kcsteer report deletes only what it wrote: the manifest, refusals with their messages,
+# -o through links, stale temporaries, names escaped in report.md and index.html.
+test('report-dir', python3, args : [files('report_dir_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
