@@ -200,8 +200,8 @@ static int owner_load(owner *o, const char *dir, const char *shown, kcs_error *e
     if (bad) {
         owner_free(o);
         return kcs_error_set(err, KCS_EIO, NOLOC,
-                             "%s/%s is not a kcsteer report manifest (line %zu); not replacing '%s'",
-                             shown, KCS_REPORT_MARKER, bad, shown);
+                             "'%s' has a damaged manifest (%s line %zu); not replacing it",
+                             shown, KCS_REPORT_MARKER, bad);
     }
     return KCS_OK;
 }

@@ -7,8 +7,10 @@
  * The directory is written atomically: it is built under a temporary name beside the
  * destination and renamed into place (an existing report is swapped out in one step and
  * then removed), so a failed run leaves the old report, or nothing, never half a report.
- * An existing directory that is not a kcsteer report (no .kcsteer-report marker) is never
- * replaced.
+ * The report's manifest (.kcsteer-report) lists every entry kcsteer wrote: an existing
+ * directory is replaced only when everything in it is listed, and only listed entries are
+ * removed; an input file inside the directory is refused; a directory given as a symbolic
+ * link is replaced where the link points (docs/report.md).
  *
  * PLplot, which draws the charts, keeps global state: one report per process at a time.
  */
@@ -61,7 +63,8 @@ typedef struct kcs_report_outcome {
 
 /**
  * Write the report of design @p d to directory @p dir.
- * @return KCS_OK; KCS_EIO (cannot write, or @p dir exists and is not a report);
+ * @return KCS_OK; KCS_EIO (cannot write, or refused: @p dir holds entries its manifest
+ *         does not list, holds an input, or is a dangling link);
  *         KCS_EINVAL; the errors of the calculations, passed through
  */
 KCS_API int kcs_report_design(const char *dir, const kcs_design *d,

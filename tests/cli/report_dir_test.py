@@ -127,8 +127,8 @@ def test_foreign(tmp):
     open(os.path.join(d, ".kcsteer-report"), "w").write("kcsteer report manifest 1\nkcsteer 0.1.0\n"
                                                          "file index.html\nrm -rf /\n")
     refused(tmp, "a damaged manifest", [SEDAN, "-o", "damaged"],
-            "kcsteer report: damaged/.kcsteer-report is not a kcsteer report manifest (line 4); "
-            "not replacing 'damaged'", [d])
+            "kcsteer report: 'damaged' has a damaged manifest (.kcsteer-report line 4); "
+            "not replacing it", [d])
 
 
 def test_legacy(tmp):
@@ -203,6 +203,17 @@ def test_symlinks(tmp):
           not os.path.exists(os.path.join(tmp, "nowhere")))
 
 
+def test_long_name(tmp):
+    """A 255-byte DIR name (the file-name limit): the temporary beside it must fit too."""
+    name = "r" * 255
+    for what in ("written", "replaced"):
+        rc, _, err = run("report", BUICK, "-o", name, cwd=tmp)
+        check(f"a 255-character -o name: {what}", rc == 0 and
+              os.path.exists(os.path.join(tmp, name, "index.html")), (rc, err[:300]))
+    check("a 255-character -o name: no temporary left", os.listdir(tmp) == [name],
+          [f[:40] for f in os.listdir(tmp)])
+
+
 def dead_pid():
     p = subprocess.Popen(["true"])
     p.wait()
@@ -271,7 +282,7 @@ def test_names(tmp):
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         for t in (test_manifest, test_foreign, test_legacy, test_inputs, test_symlinks,
-                  test_stale, test_names):
+                  test_long_name, test_stale, test_names):
             d = os.path.join(tmp, t.__name__)
             os.mkdir(d)
             try:
