@@ -669,10 +669,11 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
     if (!dir || !design)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no report directory or design");
     rep r = {.opt = opts ? opts : &default_opts, .err = err};
-    const char *inputs[KCS_REPORT_MAX_COMPARE + 1] = {kcs_design_path(design)};
+    kcs_report_input inputs[KCS_REPORT_MAX_COMPARE + 1] = {
+        {kcs_design_path(design), "input design"}};
     size_t n_in = 1;
     for (size_t i = 0; i < r.opt->n_compare && i < KCS_REPORT_MAX_COMPARE; i++)
-        inputs[n_in++] = kcs_design_path(r.opt->compare[i]);
+        inputs[n_in++] = (kcs_report_input){kcs_design_path(r.opt->compare[i]), "input design"};
     kcs_report_dir tmp;
     int rc = kcs_report_dir_begin(&tmp, dir, inputs, n_in, err);
     if (rc)
@@ -1027,7 +1028,8 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
     rep r = {.opt = opts ? opts : &default_opts, .err = err};
     /* The destination is checked before the optimisation, which can take long. */
     kcs_report_dir tmp;
-    const char *inputs[] = {spec->path, spec->design_path};
+    const kcs_report_input inputs[] = {{spec->path, "spec"},
+                                       {spec->design_path, "spec's base design"}};
     int rc = kcs_report_dir_begin(&tmp, dir, inputs, 2, err);
     if (rc)
         return rc;

@@ -104,7 +104,8 @@ static int report_shaped(const char *rel, int is_dir, const char *md)
     if (!ext || !id || ext < id || !id_ok(id + 1, (size_t)(ext - id - 1)))
         return 0;
     int ok = (strncmp(rel, "plots/", 6) == 0 && strcmp(ext, ".svg") == 0) ||
-             (strncmp(rel, "data/", 5) == 0 && (strcmp(ext, ".csv") == 0 || strcmp(ext, ".json") == 0));
+             (strncmp(rel, "data/", 5) == 0 &&
+              (strcmp(ext, ".csv") == 0 || strcmp(ext, ".json") == 0));
     if (!ok || !md)
         return ok;
     char link[4300];
@@ -303,20 +304,19 @@ static int check_replaceable(const kcs_report_dir *t, kcs_error *err)
     return rc;
 }
 
-/* Refuse when one of the report's inputs lies inside the existing directory t->final. */
-static int check_inputs(const kcs_report_dir *t, const char *const *inputs, size_t n,
+/* Refuse when one of the report's inputs lies inside the existing directory t->final
+ * (worded as the other outputs' refusals, include/kcsteer/fileio.h on branch output). */
+static int check_inputs(const kcs_report_dir *t, const kcs_report_input *inputs, size_t n,
                         kcs_error *err)
 {
     size_t len = strlen(t->final);
     for (size_t i = 0; i < n; i++) {
         char real[PATH_MAX];
-        if (!inputs || !inputs[i] || !realpath(inputs[i], real))
+        if (!inputs[i].path || !realpath(inputs[i].path, real))
             continue;
-        if (strncmp(real, t->final, len) == 0 && (real[len] == '/' || real[len] == '\0' ||
-                                                  strcmp(t->final, "/") == 0))
+        if (strncmp(real, t->final, len) == 0 && (real[len] == '/' || strcmp(t->final, "/") == 0))
             return kcs_error_set(err, KCS_EIO, NOLOC,
-                                 "the input '%s' is inside the report directory '%s'; not "
-                                 "replacing it", inputs[i], t->shown);
+                                 "refusing to write '%s': it contains the %s '%s'", t->shown, inputs[i].role, inputs[i].path);
     }
     return KCS_OK;
 }
@@ -391,8 +391,8 @@ static int resolve(kcs_report_dir *t, const char *dir, kcs_error *err)
             ssize_t n = readlink(t->shown, to, sizeof to - 1);
             to[n > 0 ? n : 0] = '\0';
             return kcs_error_set(err, KCS_EIO, NOLOC,
-                                 "'%s' is a symbolic link to '%s', which does not exist; not "
-                                 "writing the report through it", t->shown, to);
+                                 "refusing to write '%s': it is a symbolic link to '%s', which "
+                                 "does not exist", t->shown, to);
         }
         return kcs_error_set(err, KCS_EIO, NOLOC, "cannot resolve the report directory '%s': %s",
                              t->shown, strerror(errno));
@@ -401,7 +401,7 @@ static int resolve(kcs_report_dir *t, const char *dir, kcs_error *err)
     return KCS_OK;
 }
 
-int kcs_report_dir_begin(kcs_report_dir *t, const char *dir, const char *const *inputs,
+int kcs_report_dir_begin(kcs_report_dir *t, const char *dir, const kcs_report_input *inputs,
                          size_t n_inputs, kcs_error *err)
 {
     int rc = resolve(t, dir, err);

@@ -154,34 +154,33 @@ def test_inputs(tmp):
     r = report(tmp, "In")
     shutil.copy(BUICK, os.path.join(r, "mydesign.yaml"))
     refused(tmp, "the design inside the destination", ["In/mydesign.yaml", "-o", "In"],
-            "kcsteer report: the input 'In/mydesign.yaml' is inside the report directory 'In'; "
-            "not replacing it", [r])
+            "kcsteer report: refusing to write 'In': it contains the input design "
+            "'In/mydesign.yaml'", [r])
     check("... the design is kept", open(os.path.join(r, "mydesign.yaml")).read() ==
           open(BUICK).read())
     refused(tmp, "a compared design inside the destination",
             [SEDAN, "--compare", os.path.join(r, "mydesign.yaml"), "-o", "In"],
-            f"kcsteer report: the input '{os.path.join(r, 'mydesign.yaml')}' is inside the report "
-            "directory 'In'; not replacing it", [r])
+            "kcsteer report: refusing to write 'In': it contains the input design "
+            f"'{os.path.join(r, 'mydesign.yaml')}'", [r])
     # The same directory named through a symbolic link.
     os.symlink("In", os.path.join(tmp, "InLink"))
     refused(tmp, "the design inside the destination, through a link",
             ["In/mydesign.yaml", "-o", "InLink"],
-            "kcsteer report: the input 'In/mydesign.yaml' is inside the report directory 'InLink'; "
-            "not replacing it", [r])
+            "kcsteer report: refusing to write 'InLink': it contains the input design "
+            "'In/mydesign.yaml'", [r])
     # A spec inside it, and a spec whose base design is inside it.
     spec = open(os.path.join(ROOT, "specs", "sedan-targets.yaml")).read()
     spec_out = spec.replace("design: ../designs/sedan.yaml", f"design: {SEDAN}")
     open(os.path.join(r, "spec.yaml"), "w").write(spec_out)
     refused(tmp, "the spec inside the destination", ["In/spec.yaml", "-o", "In"],
-            "kcsteer report: the input 'In/spec.yaml' is inside the report directory 'In'; "
-            "not replacing it", [r])
+            "kcsteer report: refusing to write 'In': it contains the spec 'In/spec.yaml'", [r])
     os.remove(os.path.join(r, "spec.yaml"))
     shutil.copy(SEDAN, os.path.join(r, "base.yaml"))
     open(os.path.join(tmp, "spec.yaml"), "w").write(
         spec.replace("design: ../designs/sedan.yaml", "design: In/base.yaml"))
     refused(tmp, "the spec's base design inside the destination", ["spec.yaml", "-o", "In"],
-            "kcsteer report: the input 'In/base.yaml' is inside the report directory 'In'; "
-            "not replacing it", [r])
+            "kcsteer report: refusing to write 'In': it contains the spec's base design "
+            "'In/base.yaml'", [r])
 
 
 def test_symlinks(tmp):
@@ -197,8 +196,8 @@ def test_symlinks(tmp):
     os.symlink("nowhere", os.path.join(tmp, "Dangling"))
     rc, _, err = run("report", SEDAN, "-o", "Dangling", cwd=tmp)
     check("-o at a dangling link: exit 4", rc == 4, (rc, err))
-    check("... the message", err == "kcsteer report: 'Dangling' is a symbolic link to 'nowhere', "
-          "which does not exist; not writing the report through it\n", err)
+    check("... the message", err == "kcsteer report: refusing to write 'Dangling': it is a symbolic link to "
+          "'nowhere', which does not exist\n", err)
     check("... nothing made through it", os.path.islink(os.path.join(tmp, "Dangling")) and
           not os.path.exists(os.path.join(tmp, "nowhere")))
 
