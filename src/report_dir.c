@@ -316,7 +316,8 @@ static int check_inputs(const kcs_report_dir *t, const kcs_report_input *inputs,
             continue;
         if (strncmp(real, t->final, len) == 0 && (real[len] == '/' || strcmp(t->final, "/") == 0))
             return kcs_error_set(err, KCS_EIO, NOLOC,
-                                 "refusing to write '%s': it contains the %s '%s'", t->shown, inputs[i].role, inputs[i].path);
+                                 "refusing to write '%s': it contains the %s '%s'", t->shown,
+                                 inputs[i].role, inputs[i].path);
     }
     return KCS_OK;
 }
