@@ -276,6 +276,32 @@ def test_names(tmp):
     check("names: index.html heading escaped",
           "<h1>kcsteer report: " + html_name + "<code> &lt;img src=x&gt; </code>b</h1>" in page)
     check("names: no raw tag in index.html", "<script" not in page and "<img" not in page)
+    # A spec's name, and file names heading the columns of --compare.
+    spec = open(os.path.join(ROOT, "specs", "sedan-targets.yaml")).read()
+    spec = re.sub(r"(?m)^name: .*$", "name: '<img src=x onerror=alert(1)>'", spec)
+    spec = spec.replace("design: ../designs/sedan.yaml", f"design: {SEDAN}")
+    open(os.path.join(tmp, "spec.yaml"), "w").write(spec)
+    rc, _, err = run("report", "spec.yaml", "--explore", "none", "-o", "SP", cwd=tmp)
+    check("names: spec report written", rc in (0, 3), err)
+    md = open(os.path.join(tmp, "SP", "report.md")).read()
+    page = open(os.path.join(tmp, "SP", "index.html")).read()
+    check("names: a spec's name escaped in report.md",
+          md.splitlines()[0] == r"# kcsteer report: \<img src=x onerror=alert(1)>", md.splitlines()[0])
+    check("names: a spec's name escaped in index.html",
+          "<h1>kcsteer report: &lt;img src=x onerror=alert(1)&gt;</h1>" in page and "<img" not in page)
+    shutil.copy(SEDAN, os.path.join(tmp, "<b>x.yaml"))
+    rc, _, err = run("report", BUICK, "--compare", "<b>x.yaml", "-o", "CMP", cwd=tmp)
+    check("names: compare report written", rc == 0, err)
+    md = open(os.path.join(tmp, "CMP", "report.md")).read()
+    page = open(os.path.join(tmp, "CMP", "index.html")).read()
+    head = [l for l in md.splitlines() if l.startswith("| row or metric")]
+    check("names: a compared file's name escaped in report.md tables", head == [
+        r"| row or metric | unit | buick-1949 | \<b>x | \<b>x - buick-1949 |"], head)
+    # The command line quoted in a code span is literal Markdown; nowhere else is it raw.
+    rest = [l for l in md.splitlines() if "<b>" in l.replace(r"\<b>", "")]
+    check("names: ... and nowhere raw but in the quoted command", len(rest) == 1 and
+          rest[0].startswith("Made by `kcsteer report ") and "--compare <b>x.yaml`" in rest[0], rest)
+    check("names: ... and in index.html", "<th>&lt;b&gt;x</th>" in page and "<b>" not in page)
 
 
 def main():
