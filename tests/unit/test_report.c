@@ -171,10 +171,61 @@ static void test_report_dir(void)
     kcs_design_free(d);
 }
 
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+/* Through the library: a report holding a file kcsteer did not write, and a design inside
+ * the destination, are refused with the messages below and leave everything in place. */
+static void test_report_dir_refusals(void)
+{
+    LOAD_OR_RETURN(d, v, "designs/buick-1949.yaml");
+    (void)v;
+    char dir[64], out[128], file[192], msg[512];
+    tmp_dir(dir, sizeof dir);
+    snprintf(out, sizeof out, "%s/rep", dir);
+    kcs_error e;
+    CHECK_OK(kcs_report_design(out, d, NULL, NULL, &e), &e);
+    snprintf(file, sizeof file, "%s/notes.txt", out);
+    write_file(file, "mine\n");
+    CHECK_STATUS(kcs_report_design(out, d, NULL, NULL, &e), KCS_EIO, &e);
+    snprintf(msg, sizeof msg, "'%s' holds '%s/notes.txt', which kcsteer did not write; not "
+                              "replacing it", out, out);
+    CHECK_STR(e.message, msg);
+    CHECK(exists(file));
+    unlink(file);
+    /* The same design, read from inside the destination. */
+    snprintf(file, sizeof file, "%s/mine.yaml", out);
+    char *text = slurp(kcs_design_path(d));
+    CHECK(text != NULL);
+    write_file(file, text ? text : "");
+    free(text);
+    kcs_design *inside = NULL;
+    CHECK_OK(kcs_design_load_file(&inside, file, NULL), NULL);
+    if (inside) {
+        CHECK_STATUS(kcs_report_design(out, inside, NULL, NULL, &e), KCS_EIO, &e);
+        snprintf(msg, sizeof msg, "refusing to write '%s': it contains the input design '%s'",
+                 out, file);
+        CHECK_STR(e.message, msg);
+        CHECK(exists(file));
+        kcs_design_free(inside);
+    }
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    CHECK(system(cmd) == 0);
+    kcs_design_free(d);
+}
+
 static const kcst_case cases[] = {
     {"a line chart: labels as text, compacted, gaps and dashes", test_line_chart},
     {"a bar chart: categories, legend, one bar per value", test_bar_chart},
     {"report directories: refused, interrupted, written, replaced", test_report_dir},
+    {"report directories: a foreign file and an input inside refused", test_report_dir_refusals},
     {NULL, NULL},
 };
 
