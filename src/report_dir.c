@@ -295,8 +295,12 @@ static int check_replaceable(const kcs_report_dir *t, kcs_error *err)
     int rc = owner_load(&o, t->final, t->shown, err);
     if (rc)
         return rc;
-    char first[4200];
-    if (walk(t->final, "", 0, &o, 0, first, sizeof first))
+    char first[4200] = "";
+    if (walk(t->final, "", 0, &o, 0, first, sizeof first) == 0)
+        rc = KCS_OK;
+    else if (strcmp(first, ".") == 0)
+        rc = kcs_error_set(err, KCS_EIO, NOLOC, "cannot read '%s'; not replacing it", t->shown);
+    else
         rc = kcs_error_set(err, KCS_EIO, NOLOC,
                            "'%s' holds '%s/%s', which kcsteer did not write; not replacing it",
                            t->shown, t->shown, first);
@@ -305,7 +309,7 @@ static int check_replaceable(const kcs_report_dir *t, kcs_error *err)
 }
 
 /* Refuse when one of the report's inputs lies inside the existing directory t->final
- * (worded as the other outputs' refusals, include/kcsteer/fileio.h on branch output). */
+ * (worded as the refusals of the other outputs). */
 static int check_inputs(const kcs_report_dir *t, const kcs_report_input *inputs, size_t n,
                         kcs_error *err)
 {
