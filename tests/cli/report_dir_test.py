@@ -193,6 +193,25 @@ def test_symlinks(tmp):
           "sedan" in open(os.path.join(target, "index.html")).read().lower() and
           "Buick" not in open(os.path.join(target, "report.md")).read().splitlines()[0])
     check("... no temporary left", not [f for f in os.listdir(tmp) if ".tmp" in f], os.listdir(tmp))
+    # A chain of links, one of them relative to another directory.
+    os.mkdir(os.path.join(tmp, "sub"))
+    os.symlink("../Link", os.path.join(tmp, "sub", "Hop"))
+    os.symlink("sub/Hop", os.path.join(tmp, "Chain"))
+    rc, _, err = run("report", BUICK, "-o", "Chain", cwd=tmp)
+    check("-o at a chain of links: written where it ends", rc == 0 and
+          "Buick" in open(os.path.join(target, "report.md")).read().splitlines()[0], err)
+    check("... every link kept", [os.readlink(os.path.join(tmp, p)) for p in
+                                  ("Chain", "sub/Hop", "Link")] == ["sub/Hop", "../Link", "Target"])
+    check("... no temporary left", not [f for f in os.listdir(tmp) if ".tmp" in f] and
+          os.listdir(os.path.join(tmp, "sub")) == ["Hop"])
+    os.mkdir(os.path.join(tmp, "photos"))
+    open(os.path.join(tmp, "photos", "a.jpg"), "w").write("x")
+    os.symlink("photos", os.path.join(tmp, "ToPhotos"))
+    rc, _, err = run("report", BUICK, "-o", "ToPhotos", cwd=tmp)
+    check("-o at a link to a directory that is not a report: exit 4, named as given",
+          rc == 4 and err == "kcsteer report: 'ToPhotos' exists and is not a kcsteer report (no "
+          ".kcsteer-report); not replacing it\n", (rc, err))
+    check("... the directory untouched", os.listdir(os.path.join(tmp, "photos")) == ["a.jpg"])
     os.symlink("nowhere", os.path.join(tmp, "Dangling"))
     rc, _, err = run("report", SEDAN, "-o", "Dangling", cwd=tmp)
     check("-o at a dangling link: exit 4", rc == 4, (rc, err))
