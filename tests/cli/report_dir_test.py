@@ -265,6 +265,50 @@ def test_stale(tmp):
         shutil.rmtree(t)
 
 
+def start_spec_report(out, samples):
+    """A spec report to @out; returns the process once it is working on the samples."""
+    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [
+        KCS, "report", "specs/sedan-targets.yaml", "--samples", str(samples), "--progress",
+        "-o", out]
+    p = subprocess.Popen(cmd, cwd=ROOT, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                         text=True)
+    for line in p.stderr:
+        if line.startswith("kcsteer report: design space: "):
+            break
+    return p
+
+
+def test_killed(tmp):
+    """The issue's case: a report killed outright leaves its temporary; the next run removes it."""
+    out = os.path.join(tmp, "K")
+    p = start_spec_report(out, 1000000)
+    left = [f for f in os.listdir(tmp) if f.startswith(f".K.tmp.{p.pid}.")]
+    p.kill()
+    p.communicate(timeout=120)
+    check("SIGKILL: the run leaves .K.tmp.PID.XXXXXX", len(left) == 1 and
+          os.path.isdir(os.path.join(tmp, left[0])), os.listdir(tmp))
+    check("... with the pid in its name", re.fullmatch(rf"\.K\.tmp\.{p.pid}\.[A-Za-z0-9]{{6}}",
+                                                        left[0] if left else ""), left)
+    rc, _, err = run("report", BUICK, "-o", "K", cwd=tmp)
+    check("the next run writes the report", rc == 0, err)
+    check("... and removes the dead run's temporary", os.listdir(tmp) == ["K"], os.listdir(tmp))
+
+
+def test_late_file(tmp):
+    """A file put into the old report while the new one is made: refused at the end, kept."""
+    r = report(tmp, "Late")
+    before = open(os.path.join(r, "index.html")).read()
+    p = start_spec_report(r, 20000)
+    open(os.path.join(r, "late.txt"), "w").write("mine")
+    _, err = p.communicate(timeout=300)
+    check("a file added during the run: exit 4", p.returncode == 4, (p.returncode, err[-300:]))
+    check("... the message", err.endswith(f"kcsteer report: '{r}' holds '{r}/late.txt', which "
+                                          "kcsteer did not write; not replacing it\n"), err[-300:])
+    check("... the file and the old report kept", open(os.path.join(r, "late.txt")).read() ==
+          "mine" and open(os.path.join(r, "index.html")).read() == before)
+    check("... no temporary left", os.listdir(tmp) == ["Late"], os.listdir(tmp))
+
+
 def test_names(tmp):
     """A design's name is text in both documents: no HTML, link or reference gets through."""
     name = "<script>alert(1)</script> & [x](javascript:alert(2)) &lt;b&gt; a` <img src=x> `b"
@@ -326,7 +370,8 @@ def test_names(tmp):
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         for t in (test_manifest, test_foreign, test_legacy, test_inputs, test_symlinks,
-                  test_long_name, test_stale, test_names):
+                  test_long_name, test_stale, test_killed, test_late_file,
+                  test_names):
             d = os.path.join(tmp, t.__name__)
             os.mkdir(d)
             try:
