@@ -6,8 +6,12 @@
  * puts Number, Index, Bool, TRUE/FALSE and the unprefixed status names into the
  * global namespace.
  *
- * Variable mapping (scale_bounds). Ipopt works on y. For a variable with two
- * finite, distinct bounds,
+ * Variable mapping. Ipopt works on y. With caller scales (x_scale),
+ *     x = o + w y,  w = x_scale,  y bounds (l - o)/w, (u - o)/w
+ * with the offset o = l when l is finite and the start x0 lies within 1e3 w of it,
+ * else o = x0. So y is of order one near the start however large or small the bounds
+ * are; a y bound beyond Ipopt's infinity is dropped, and the clamp below keeps the x
+ * bound. Otherwise (scale_bounds), for a variable with two finite, distinct bounds,
  *     x = l + w y,  w = u - l,  y in [0, 1]
  * and otherwise x = y (w = 0 below means "identity"). So
  *     df/dy_i = w_i df/dx_i,   dg_j/dy_i = w_i dg_j/dx_i,   z(x)_i = z(y)_i / w_i
@@ -46,16 +50,22 @@ static const double ipopt_inf = 1e19;
 
 static const kcs_srcloc nowhere;
 
+/* With x_scale, y = 0 is the lower bound when the start is within this many scales of
+ * it (with x_scale = u - l, the same y as scale_bounds), else the start itself. */
+static const double scale_offset_max = 1e3;
+
 typedef struct ctx {
     const kcs_optim_nlp *nlp;
     size_t n, m;
     double *lb, *ub;   /* [n] bounds in x, +/-HUGE_VAL for none */
     double *w;         /* [n] y -> x scale, 0 = identity */
+    double *off;       /* [n] the x of y = 0 (with w > 0) */
     double *typ;       /* [n] typical magnitudes */
     double *x;         /* [n] evaluation point in x */
     double *xp;        /* [n] perturbed point */
     double *gbuf;      /* [m] constraint values at a perturbed point */
     double *g0;        /* [m] constraint values at x (one-sided stencils) */
+    double *fdcol;     /* [m] one Jacobian column */
     int progress;
     const volatile sig_atomic_t *stop;
     /* first failure of a callback (or of the wrapper inside a callback) */
@@ -251,7 +261,7 @@ static int call_g(ctx *c, const double *x, double *gx)
 static void to_x(const ctx *c, const double *y, double *x)
 {
     for (size_t i = 0; i < c->n; i++) {
-        double v = c->w[i] > 0 ? c->lb[i] + c->w[i] * y[i] : y[i];
+        double v = c->w[i] > 0 ? c->off[i] + c->w[i] * y[i] : y[i];
         if (v < c->lb[i])
             v = c->lb[i];
         if (v > c->ub[i])
@@ -260,11 +270,15 @@ static void to_x(const ctx *c, const double *y, double *x)
     }
 }
 
-static void make_stencil(stencil *s, double xi, double lb, double ub, double typ)
+/* The stencil of variable i. side 0: central where it fits, else one-sided into the
+ * side with more room; side +1 / -1: one-sided in that direction (the retry when a
+ * point of the first choice could not be evaluated). k = 0 when there is no room. */
+static void make_stencil(stencil *s, double xi, double lb, double ub, double typ, int side)
 {
     double h = cbrt(DBL_EPSILON) * fmax(fabs(xi), typ);
     s->c0 = 0.0;
-    if (xi + h <= ub && xi - h >= lb) {
+    s->k = 0;
+    if (side == 0 && xi + h <= ub && xi - h >= lb) {
         const double hp = (xi + h) - xi, hm = xi - (xi - h);
         s->k = 2;
         s->d[0] = hp;
@@ -273,17 +287,17 @@ static void make_stencil(stencil *s, double xi, double lb, double ub, double typ
         s->c[1] = -1.0 / (hp + hm);
         return;
     }
-    /* One-sided, into the side with more room; shrink when the room is short. */
+    /* One-sided; shrink when the room is short. */
     const double room_up = ub - xi, room_dn = xi - lb;
-    const double sign = room_up >= room_dn ? 1.0 : -1.0;
-    const double room = fmax(room_up, room_dn);
-    if (!(room > 0)) {
-        s->k = 0; /* fixed variable: no derivative */
-        return;
-    }
+    const double sign = side ? side : room_up >= room_dn ? 1.0 : -1.0;
+    const double room = sign > 0 ? room_up : room_dn;
+    if (!(room > 0))
+        return; /* fixed variable (or no room on the side asked for): no derivative */
     if (2.0 * h > room)
         h = 0.5 * room;
     const double d1 = (xi + sign * h) - xi, d2 = (xi + 2.0 * sign * h) - xi;
+    if (d1 == 0.0 || d2 == d1)
+        return;
     s->k = 2;
     s->d[0] = d1;
     s->d[1] = d2;
@@ -292,60 +306,74 @@ static void make_stencil(stencil *s, double xi, double lb, double ub, double typ
     s->c[1] = -d1 / (d2 * (d2 - d1));
 }
 
-static int fd_grad(ctx *c, double *grad)
+/* Column i of the derivative of F = f (m == 0 rows: out[0]) or g (out[0..m-1]) with one
+ * stencil; 0 when an evaluation failed. f0 / g0 at x are computed once, on demand. */
+static int fd_column(ctx *c, size_t i, const stencil *s, int is_g, double *f0, int *have0,
+                     double *out)
 {
-    double f0 = 0.0;
-    int have_f0 = 0;
+    const size_t rows = is_g ? c->m : 1;
+    for (size_t j = 0; j < rows; j++)
+        out[j] = 0.0;
+    if (s->c0 != 0.0) {
+        if (!*have0 && !(is_g ? call_g(c, c->x, c->g0) : call_f(c, c->x, f0)))
+            return 0;
+        *have0 = 1;
+        for (size_t j = 0; j < rows; j++)
+            out[j] = s->c0 * (is_g ? c->g0[j] : *f0);
+    }
+    int ok = 1;
+    for (int k = 0; k < s->k && ok; k++) {
+        double fk = 0.0;
+        c->xp[i] = c->x[i] + s->d[k];
+        ok = is_g ? call_g(c, c->xp, c->gbuf) : call_f(c, c->xp, &fk);
+        for (size_t j = 0; ok && j < rows; j++)
+            out[j] += s->c[k] * (is_g ? c->gbuf[j] : fk);
+    }
+    c->xp[i] = c->x[i];
+    return ok;
+}
+
+/*
+ * Finite-difference gradient (is_g 0, out[n]) or dense Jacobian (is_g 1, out[m*n]). When
+ * a perturbed point cannot be evaluated (a metric that stops existing just past x), the
+ * column is retried one-sided on each side in turn: x itself was evaluated, so one side
+ * usually is. The failures are still counted and the first is kept.
+ */
+static int fd_derivative(ctx *c, int is_g, double *out)
+{
+    double f0 = 0.0, col[1];
+    int have0 = 0;
+    double *buf = is_g ? c->fdcol : col;
     memcpy(c->xp, c->x, c->n * sizeof *c->xp);
     for (size_t i = 0; i < c->n; i++) {
         stencil s;
-        make_stencil(&s, c->x[i], c->lb[i], c->ub[i], c->typ[i]);
-        double d = 0.0;
-        if (s.c0 != 0.0) {
-            if (!have_f0 && !call_f(c, c->x, &f0))
-                return 0;
-            have_f0 = 1;
-            d = s.c0 * f0;
+        make_stencil(&s, c->x[i], c->lb[i], c->ub[i], c->typ[i], 0);
+        int ok = fd_column(c, i, &s, is_g, &f0, &have0, buf);
+        for (int side = 1; !ok && side >= -1; side -= 2) {
+            stencil t;
+            make_stencil(&t, c->x[i], c->lb[i], c->ub[i], c->typ[i], side);
+            if (t.k && !(s.c0 != 0.0 && t.d[0] == s.d[0]))
+                ok = fd_column(c, i, &t, is_g, &f0, &have0, buf);
         }
-        for (int k = 0; k < s.k; k++) {
-            double fk;
-            c->xp[i] = c->x[i] + s.d[k];
-            if (!call_f(c, c->xp, &fk))
-                return 0;
-            d += s.c[k] * fk;
-        }
-        c->xp[i] = c->x[i];
-        grad[i] = d;
+        if (!ok)
+            return 0;
+        if (is_g)
+            for (size_t j = 0; j < c->m; j++)
+                out[j * c->n + i] = buf[j];
+        else
+            out[i] = buf[0];
     }
     return 1;
 }
 
+static int fd_grad(ctx *c, double *grad)
+{
+    return fd_derivative(c, 0, grad);
+}
+
 static int fd_jac(ctx *c, double *jac)
 {
-    int have_g0 = 0;
-    memcpy(c->xp, c->x, c->n * sizeof *c->xp);
-    for (size_t i = 0; i < c->n; i++) {
-        stencil s;
-        make_stencil(&s, c->x[i], c->lb[i], c->ub[i], c->typ[i]);
-        for (size_t j = 0; j < c->m; j++)
-            jac[j * c->n + i] = 0.0;
-        if (s.c0 != 0.0) {
-            if (!have_g0 && !call_g(c, c->x, c->g0))
-                return 0;
-            have_g0 = 1;
-            for (size_t j = 0; j < c->m; j++)
-                jac[j * c->n + i] = s.c0 * c->g0[j];
-        }
-        for (int k = 0; k < s.k; k++) {
-            c->xp[i] = c->x[i] + s.d[k];
-            if (!call_g(c, c->xp, c->gbuf))
-                return 0;
-            for (size_t j = 0; j < c->m; j++)
-                jac[j * c->n + i] += s.c[k] * c->gbuf[j];
-        }
-        c->xp[i] = c->x[i];
-    }
-    return 1;
+    return fd_derivative(c, 1, jac);
 }
 
 static Bool eval_f(Index n, Number *y, Bool new_x, Number *obj, UserDataPtr ud)
@@ -567,6 +595,10 @@ static int check_problem(const kcs_optim_nlp *nlp, kcs_error *err)
             return kcs_error_set(err, KCS_EINVAL, nowhere,
                                  "variable %zu has a non-finite start value %g", i,
                                  nlp->x_start[i]);
+        if (nlp->x_scale && !(isfinite(nlp->x_scale[i]) && nlp->x_scale[i] > 0))
+            return kcs_error_set(err, KCS_EINVAL, nowhere,
+                                 "variable %zu: scale must be finite and > 0, got %g", i,
+                                 nlp->x_scale[i]);
         if (nlp->x_typical && !(isfinite(nlp->x_typical[i]) && nlp->x_typical[i] > 0))
             return kcs_error_set(err, KCS_EINVAL, nowhere,
                                  "variable %zu: typical magnitude must be finite and > 0, got %g",
@@ -652,11 +684,13 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     c.lb = alloc_n(n, sizeof *c.lb);
     c.ub = alloc_n(n, sizeof *c.ub);
     c.w = alloc_n(n, sizeof *c.w);
+    c.off = alloc_n(n, sizeof *c.off);
     c.typ = alloc_n(n, sizeof *c.typ);
     c.x = alloc_n(n, sizeof *c.x);
     c.xp = alloc_n(n, sizeof *c.xp);
     c.gbuf = alloc_n(m, sizeof *c.gbuf);
     c.g0 = alloc_n(m, sizeof *c.g0);
+    c.fdcol = alloc_n(m, sizeof *c.fdcol);
     yl = alloc_n(n, sizeof *yl);
     yu = alloc_n(n, sizeof *yu);
     gl = alloc_n(m, sizeof *gl);
@@ -668,7 +702,7 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     out->mult_x_upper = alloc_n(n, sizeof *out->mult_x_upper);
     out->g = alloc_n(m, sizeof *out->g);
     out->mult_g = alloc_n(m, sizeof *out->mult_g);
-    if (!c.lb || !c.ub || !c.w || !c.typ || !c.x || !c.xp || !c.gbuf || !c.g0 || !yl || !yu
+    if (!c.lb || !c.ub || !c.w || !c.off || !c.typ || !c.x || !c.xp || !c.gbuf || !c.g0 || !c.fdcol || !yl || !yu
         || !gl || !gu || !out->x || !out->mult_x_lower || !out->mult_x_upper || !out->g
         || !out->mult_g) {
         rc = kcs_error_set(err, KCS_ENOMEM, nowhere, "out of memory for a %zu x %zu problem", n,
@@ -681,8 +715,18 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
         c.lb[i] = is_finite_bound(l) ? l : -HUGE_VAL;
         c.ub[i] = is_finite_bound(u) ? u : HUGE_VAL;
         c.typ[i] = nlp->x_typical ? nlp->x_typical[i] : 1.0;
-        if (opts->scale_bounds && is_finite_bound(l) && is_finite_bound(u) && u > l) {
+        if (nlp->x_scale) {
+            const double s = nlp->x_scale[i], x0 = nlp->x_start[i];
+            c.w[i] = s;
+            c.off[i] = is_finite_bound(l) && x0 - l <= scale_offset_max * s ? l : x0;
+            yl[i] = is_finite_bound(l) ? (l - c.off[i]) / s : -ipopt_inf;
+            yu[i] = is_finite_bound(u) ? (u - c.off[i]) / s : ipopt_inf;
+            yl[i] = yl[i] > -ipopt_inf ? yl[i] : -ipopt_inf;
+            yu[i] = yu[i] < ipopt_inf ? yu[i] : ipopt_inf;
+            out->x[i] = (x0 - c.off[i]) / s;
+        } else if (opts->scale_bounds && is_finite_bound(l) && is_finite_bound(u) && u > l) {
             c.w[i] = u - l;
+            c.off[i] = l;
             yl[i] = 0.0;
             yu[i] = 1.0;
             out->x[i] = (nlp->x_start[i] - l) / c.w[i];
@@ -831,10 +875,12 @@ out:
     free(yu);
     free(yl);
     free(c.g0);
+    free(c.fdcol);
     free(c.gbuf);
     free(c.xp);
     free(c.x);
     free(c.typ);
+    free(c.off);
     free(c.w);
     free(c.ub);
     free(c.lb);

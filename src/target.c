@@ -28,7 +28,8 @@ typedef struct ctx {
     kcs_vehicle *w;      ///< working model, the base with the free parameters applied
     size_t n, m;         ///< free parameters, targets
     int mode;            ///< MODE_*
-    double scale[KCS_SPEC_MAX_TARGETS];
+    double scale[KCS_SPEC_MAX_TARGETS]; ///< target scales, metric units, > 0
+    double pscale[KCS_SPEC_MAX_FREE];   ///< free-parameter scales, SI, > 0
     kcs_error err;       ///< the first evaluation failure
     int failed;
 } ctx;
@@ -38,20 +39,40 @@ enum { MODE_LEAST_CHANGE, MODE_WEIGHTED, MODE_ELASTIC };
 /* The weight of a least-change term in the elastic objective: the violations come first. */
 #define ELASTIC_CHANGE_WEIGHT 1e-4
 
-static double width(const kcs_spec_param *p)
+/* How many parameter magnitudes a bound span may cover before the magnitude, not the
+ * span, scales the parameter (docs/optimiser.md, "Scaling of a spec"). */
+#define PARAM_SPAN_MAX 100.0
+
+/*
+ * A free parameter's scale: its bound span, unless the span is more than PARAM_SPAN_MAX
+ * times the parameter's magnitude (|base|, at least `typical` or one default unit), in
+ * which case that many magnitudes. A span of 1e15 N/rad around 53 kN/rad (or bounds
+ * 1e-300..1e300) would otherwise make every change that matters a rounding error of
+ * the normalised variable and of the least-change objective.
+ */
+static double param_scale(const kcs_spec_param *p)
 {
-    return p->upper - p->lower;
+    const double span = p->upper - p->lower;
+    const double unit = p->typical > 0.0 ? p->typical : p->field.default_scale;
+    const double mag = fmax(fabs(p->base), unit > 0.0 && isfinite(unit) ? unit : 1.0);
+    const double cap = PARAM_SPAN_MAX * mag;
+    return isfinite(span) && span > 0.0 && span <= cap ? span : cap;
 }
 
-/* The size against which a target's excess is measured. */
-static double target_scale(const kcs_spec_target *t)
+/*
+ * The size against which a target's excess is measured: the tolerance, the half-width
+ * of a range, or (one limit, or min = max) 5 % of the larger of the limit's and the base
+ * design's magnitude, never less than 1e-6 of the metric's unit: never 0.
+ */
+static double target_scale(const kcs_spec_target *t, double base_value)
 {
     if (t->has_value)
         return t->tolerance;
-    if (isfinite(t->min) && isfinite(t->max))
+    if (isfinite(t->min) && isfinite(t->max) && t->max > t->min)
         return 0.5 * (t->max - t->min);
-    double b = isfinite(t->min) ? t->min : t->max;
-    return fmax(0.05 * fabs(b), 1e-6);
+    const double b = isfinite(t->min) ? t->min : t->max;
+    const double mag = fmax(fabs(b), isfinite(base_value) ? fabs(base_value) : 0.0);
+    return fmax(0.05 * mag, 1e-6);
 }
 
 static double excess(const kcs_spec_target *t, double g)
@@ -89,8 +110,7 @@ static double least_change(const ctx *c, const double *x)
 {
     double f = 0.0;
     for (size_t i = 0; i < c->n; i++) {
-        const kcs_spec_param *p = &c->spec->free[i];
-        double d = (x[i] - p->base) / width(p);
+        double d = (x[i] - c->spec->free[i].base) / c->pscale[i];
         f += d * d;
     }
     return f;
@@ -127,9 +147,8 @@ static int cb_grad_f(const double *x, double *grad, void *payload)
     ctx *c = payload;
     const double k = c->mode == MODE_ELASTIC ? ELASTIC_CHANGE_WEIGHT : 1.0;
     for (size_t i = 0; i < c->n; i++) {
-        const kcs_spec_param *p = &c->spec->free[i];
-        double w = width(p);
-        grad[i] = k * 2.0 * (x[i] - p->base) / (w * w);
+        const double w = c->pscale[i];
+        grad[i] = k * 2.0 * (x[i] - c->spec->free[i].base) / (w * w);
     }
     if (c->mode == MODE_ELASTIC)
         for (size_t q = 0; q < 2 * c->m; q++)
@@ -172,17 +191,20 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
     const size_t nv = mode == MODE_ELASTIC ? n + 2 * m : n;
     double lo[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS], hi[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS];
     double typ[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS];
+    double sc[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS];
     double glo[KCS_SPEC_MAX_TARGETS], ghi[KCS_SPEC_MAX_TARGETS];
     for (size_t i = 0; i < n; i++) {
         const kcs_spec_param *p = &c->spec->free[i];
         lo[i] = p->lower;
         hi[i] = p->upper;
-        typ[i] = p->typical > 0.0 ? p->typical : fmax(fabs(p->base), width(p));
+        typ[i] = p->typical > 0.0 ? p->typical : fmax(fabs(p->base), c->pscale[i]);
+        sc[i] = c->pscale[i];
     }
     for (size_t k = n; k < nv; k++) {
         lo[k] = 0.0;
         hi[k] = HUGE_VAL;
         typ[k] = 1.0;
+        sc[k] = 1.0; /* slacks are in target scales already */
     }
     for (size_t j = 0; j < m; j++) {
         glo[j] = c->spec->targets[j].min;
@@ -196,6 +218,7 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
     nlp.x_upper = hi;
     nlp.x_start = x0;
     nlp.x_typical = typ;
+    nlp.x_scale = sc;
     nlp.g_lower = glo;
     nlp.g_upper = ghi;
     nlp.cb.f = cb_f;
@@ -228,7 +251,7 @@ static void limiting_bounds(kcs_target_result *out, ctx *c, const double *x, siz
         if (!pr->at_lower && !pr->at_upper)
             continue;
         const kcs_spec_param *p = &c->spec->free[i];
-        double h = 1e-4 * width(p), gh[KCS_SPEC_MAX_TARGETS];
+        double h = 1e-4 * c->pscale[i], gh[KCS_SPEC_MAX_TARGETS];
         xx[i] = pr->at_upper ? x[i] - h : x[i] + h;
         int rc = apply_and_eval(c, xx, gh);
         xx[i] = x[i];
@@ -257,7 +280,8 @@ static void fill_outcome(kcs_target_result *out, ctx *c, const double *x, const 
         kcs_target_param *r = &out->param[i];
         r->base = p->base;
         r->optimum = x[i];
-        double tol = 1e-6 * width(p);
+        /* On a bound within 1e-6 of the parameter's scale (not of an absurd span). */
+        double tol = 1e-6 * c->pscale[i];
         r->at_lower = x[i] - p->lower <= tol;
         r->at_upper = p->upper - x[i] <= tol;
         r->mult_lower = out->run.mult_x_lower && i < out->run.n ? out->run.mult_x_lower[i] : 0.0;
@@ -306,6 +330,26 @@ static int all_met(const kcs_target_result *r)
         if (!r->target[j].met)
             return 0;
     return 1;
+}
+
+/* A run that ended in an error: the message says what stopped it, preferring the
+ * metric's own failure (which names the target) to the Ipopt layer's, and keeps the
+ * layer's note (the design point) when the metric's error has none. */
+static void run_failure(kcs_target_result *out, const ctx *c, const kcs_error *e,
+                        const char *what, kcs_error *err)
+{
+    kcs_error r = c->failed ? c->err : *e;
+    if (c->failed && !r.note[0] && e->note[0]) {
+        memcpy(r.note, e->note, sizeof r.note);
+        r.note_where = e->note_where;
+    }
+    if (!r.message[0])
+        snprintf(r.message, sizeof r.message, "%s", kcs_strerror(r.code ? r.code : KCS_ERROR));
+    if (out->status == KCS_OK)
+        out->status = r.code ? r.code : KCS_ERROR;
+    snprintf(out->message, sizeof out->message, "%s: %.200s", what, r.message);
+    if (err)
+        *err = r;
 }
 
 /* One start's outcome: what the grouping of optima needs. */
@@ -474,8 +518,13 @@ static int multi_start(kcs_target_result *out, ctx *c, double *x0, const kcs_tar
             continue;
         }
         gsl_qrng_get(q, u);
-        for (size_t i = 0; i < c->n; i++)
-            sp[i] = c->spec->free[i].lower + u[i] * width(&c->spec->free[i]);
+        for (size_t i = 0; i < c->n; i++) {
+            /* The box, cut to base +- the scale where the span is absurdly wide. */
+            const kcs_spec_param *p = &c->spec->free[i];
+            const double lo = fmax(p->lower, p->base - c->pscale[i]);
+            const double hi = fmin(p->upper, p->base + c->pscale[i]);
+            sp[i] = lo + u[i] * (hi - lo);
+        }
     }
     rc = solve_starts(rec, c, starts, count, o, e);
     if (rc)
@@ -488,7 +537,7 @@ static int multi_start(kcs_target_result *out, ctx *c, double *x0, const kcs_tar
         for (; qi < out->n_optima; qi++) {
             double d = 0.0;
             for (size_t i = 0; i < c->n; i++)
-                d = fmax(d, fabs(out->optima[qi].x[i] - rec[k].x[i]) / width(&c->spec->free[i]));
+                d = fmax(d, fabs(out->optima[qi].x[i] - rec[k].x[i]) / c->pscale[i]);
             if (d < 1e-4)
                 break;
         }
@@ -543,8 +592,8 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
     if (!c.w)
         return kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
     *c.w = *kcs_design_vehicle(spec->base);
-    for (size_t j = 0; j < c.m; j++)
-        c.scale[j] = target_scale(&spec->targets[j]);
+    for (size_t i = 0; i < c.n; i++)
+        c.pscale[i] = param_scale(&spec->free[i]);
 
     double x0[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS], base_g[KCS_SPEC_MAX_TARGETS];
     for (size_t i = 0; i < c.n; i++)
@@ -556,6 +605,8 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
         free(c.w);
         return rc;
     }
+    for (size_t j = 0; j < c.m; j++)
+        c.scale[j] = target_scale(&spec->targets[j], base_g[j]);
     const int mode = spec->objective == KCS_SPEC_WEIGHTED_ERRORS ? MODE_WEIGHTED : MODE_LEAST_CHANGE;
     kcs_error e;
     c.failed = 0;
@@ -606,6 +657,10 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
             kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0}, "%s", out->message);
         } else if (rc == KCS_OK) {
             snprintf(out->message, sizeof out->message, "every target met");
+        } else {
+            /* Say why; the point, if Ipopt left one, is its last iterate, not a compromise. */
+            run_failure(out, &c, &e, have_point ? "the weighted-errors solve did not converge"
+                                                : "optimisation failed", err);
         }
     } else if (rc == KCS_OK && have_point && all_met(out)) {
         snprintf(out->message, sizeof out->message, "every target met with the least change");
@@ -645,10 +700,7 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
         }
     } else {
         out->status = rc;
-        snprintf(out->message, sizeof out->message, "optimisation failed: %.200s",
-                 c.failed ? c.err.message : e.message);
-        if (err)
-            *err = c.failed ? c.err : e;
+        run_failure(out, &c, &e, "optimisation failed", err);
     }
     if (out->run.x) {
         out->optimum = c.w; /* holds the reported point (fill_outcome applied it) */

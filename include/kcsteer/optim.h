@@ -71,6 +71,12 @@ typedef struct kcs_optim_nlp {
     const double *g_upper;    ///< [m] constraint upper bounds (NULL allowed when m == 0)
     kcs_optim_callbacks cb;   ///< evaluation callbacks
     void *payload;            ///< passed unchanged to every callback
+    const double *x_scale;    ///< [n] optional variable scales (> 0, finite, units of x): Ipopt
+                              ///< then works on y = (x - o)/x_scale, o = x_lower when finite and
+                              ///< x_start is within 1e3 scales of it, else o = x_start, whatever
+                              ///< the bounds (a y bound of magnitude >= 1e19 is no bound; the
+                              ///< bound on x still holds). Overrides scale_bounds. NULL: as
+                              ///< scale_bounds says
 } kcs_optim_nlp;
 
 /** Current version of kcs_optim_options; set by KCS_OPTIM_OPTIONS_INIT. */

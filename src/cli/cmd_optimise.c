@@ -130,7 +130,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_kv_str(&j, "ipopt_status", r->run.backend_status_name);
     json_key(&j, "iterations");
     json_int(&j, (long)r->run.iterations);
-    json_kv_num(&j, "objective", r->run.objective);
+    json_kv_num(&j, "objective_value", r->run.objective); /* "objective" names it above */
     json_key(&j, "elastic");
     json_bool(&j, r->elastic);
     json_key(&j, "free");
@@ -271,6 +271,7 @@ int cmd_optimise(int argc, char **argv)
     opt.stop = &cli_stop_requested;
     opt.jobs = (size_t)jobs;
     kcs_error e;
+    memset(&e, 0, sizeof e); /* a failure always sets it; never print an uninitialised one */
     rc = kcs_target_optimise(&res, spec, &opt, &e);
     int status = EXIT_OK;
     if (res.optimum == NULL) {
