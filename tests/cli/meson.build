@@ -56,3 +56,9 @@ test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# kcsteer optimise on badly scaled specs (equality targets, absurdly wide bounds, a weighted
+# optimum where a metric stops existing) and its JSON keys; optima derived by hand.
+test('optimise-scaling', python3,
+     args : [files('optimise_scaling.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
