@@ -448,6 +448,78 @@ static void test_nan_recovered(void)
     kcs_optim_result_dispose(&r);
 }
 
+/* ---- a finite-difference point past the edge of the domain --------------------- *
+ * f = (x - 0.999998)^2, defined only for x <= 1 (NaN past it). Near the optimum the
+ * central step h = cbrt(DBL_EPSILON) |x| ~ 6.1e-6 reaches past 1, so the gradient must
+ * come from the one-sided stencil on the left, which is exact for a quadratic. */
+static int edge_f(const double *x, double *obj, void *payload)
+{
+    (void)payload;
+    *obj = x[0] <= 1.0 ? (x[0] - 0.999998) * (x[0] - 0.999998) : nan("");
+    return KCS_OK;
+}
+
+static void test_fd_edge(void)
+{
+    static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL}, x0[1] = {-0.37};
+    kcs_optim_nlp p;
+    memset(&p, 0, sizeof p);
+    p.n = 1;
+    p.x_lower = lb;
+    p.x_upper = ub;
+    p.x_start = x0;
+    p.cb.f = edge_f;
+    kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
+    kcs_error err;
+    CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
+    kcst_note("edge: %zu failed evaluations, %zu iterations", r.eval_failures, r.iterations);
+    CHECK(r.eval_failures > 0); /* the central step did cross the edge */
+    if (r.x)
+        CHECK_ABS(r.x[0], 0.999998, 1e-8);
+    kcs_optim_result_dispose(&r);
+}
+
+/* ---- caller scales (x_scale) ----------------------------------------------------- *
+ * min ((x - 38434.5) / 1e4)^2 in [1e4, 1e15] from x = 53000: with the bounds mapped to
+ * [0, 1] the start is y = 4.3e-11, and Ipopt's bound push (0.01) moves it to x = 1e13
+ * (f = 1e18) before the first iteration. With a scale of 5.3e4 the start stays where
+ * it is: f = ((53000 - 38434.5) / 1e4)^2 = 2.12154 at iteration 0. */
+static int wide_f(const double *x, double *obj, void *payload)
+{
+    (void)payload;
+    const double d = (x[0] - 38434.5) / 1e4;
+    *obj = d * d;
+    return KCS_OK;
+}
+
+static void test_x_scale(void)
+{
+    static const double lb[1] = {1e4}, ub[1] = {1e15}, x0[1] = {53000.0}, sc[1] = {5.3e4};
+    kcs_optim_nlp p;
+    memset(&p, 0, sizeof p);
+    p.n = 1;
+    p.x_lower = lb;
+    p.x_upper = ub;
+    p.x_start = x0;
+    p.x_typical = x0;
+    p.x_scale = sc;
+    p.cb.f = wide_f;
+    kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
+    kcs_error err;
+    CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
+    kcst_note("x_scale: %zu iterations, x = %.9g", r.iterations, r.x ? r.x[0] : 0.0);
+    if (r.x)
+        CHECK_ABS(r.x[0], 38434.5, 1e-2);
+    CHECK(r.history_len > 0);
+    if (r.history_len > 0)
+        CHECK_REL(r.history[0].objective, 1.4565500 * 1.4565500, 1e-9);
+    static const double bad[1] = {0.0};
+    p.x_scale = bad;
+    CHECK_STATUS(kcs_optim_nlp_run(&r, &p, NULL, &err), KCS_EINVAL, &err);
+    CHECK_STR(err.message, "variable 0: scale must be finite and > 0, got 0");
+    kcs_optim_result_dispose(&r);
+}
+
 /* ---- derivative checker --------------------------------------------------------- */
 static void test_derivative_checker(void)
 {
@@ -559,6 +631,8 @@ int main(void)
         {"infeasible constraints", test_infeasible},
         {"NaN or failing callback is an error", test_nan_callback},
         {"NaN in a line search is recovered", test_nan_recovered},
+        {"finite differences at the edge of the domain", test_fd_edge},
+        {"caller scales over bounds 1e4..1e15", test_x_scale},
         {"derivative checker", test_derivative_checker},
         {"stray ipopt.opt is ignored", test_ipopt_opt_ignored},
         {"invalid arguments", test_invalid},
