@@ -30,8 +30,9 @@
 
 /** What an optimisation run minimises while it meets the targets. */
 typedef enum kcs_spec_objective {
-    /** sum over the free parameters of ((x - base) / (upper - lower))^2: the least
-     *  change from the base design, each parameter normalised by its bound range. */
+    /** sum over the free parameters of ((x - base) / s)^2: the least change from the
+     *  base design, each parameter normalised by its scale s, the bound range (or 100
+     *  times the parameter's magnitude when the range is wider; docs/optimise.md). */
     KCS_SPEC_LEAST_CHANGE = 0,
     /** sum over the targets of weight * (distance outside [min, max] / scale)^2; the
      *  targets become soft. */

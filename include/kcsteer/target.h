@@ -5,8 +5,9 @@
  * targets conflict, by how much, and which bounds hold them back.
  *
  * The nonlinear program (docs/optimiser.md): variables are the free parameters in SI,
- * bounded; with the least-change objective f = sum ((x - base)/(upper - lower))^2 and
- * each target a constraint min <= metric(x) <= max; with weighted errors the targets
+ * bounded, each with a scale s (its bound range, or 100 times its magnitude when the
+ * range is wider than that); with the least-change objective f = sum ((x - base)/s)^2
+ * and each target a constraint min <= metric(x) <= max; with weighted errors the targets
  * become the objective sum w (excess/scale)^2 and there are no constraints. Metric
  * derivatives are central finite differences (the optim layer's step per variable).
  * When Ipopt finds the constrained problem infeasible, the elastic problem
@@ -59,7 +60,7 @@ typedef struct kcs_target_optimum {
 typedef struct kcs_target_param {
     double base;        ///< SI
     double optimum;     ///< SI, within [lower, upper]
-    int at_lower;       ///< 1 when the optimum sits on the lower bound (within 1e-6 of the range)
+    int at_lower;       ///< 1 when the optimum sits on the lower bound (within 1e-6 of its scale)
     int at_upper;
     double mult_lower;  ///< bound multipliers: the objective's sensitivity to each bound
     double mult_upper;
