@@ -30,6 +30,7 @@ typedef struct ctx {
     int mode;            ///< MODE_*
     double scale[KCS_SPEC_MAX_TARGETS]; ///< target scales, metric units, > 0
     double pscale[KCS_SPEC_MAX_FREE];   ///< free-parameter scales, SI, > 0
+    double gref[KCS_SPEC_MAX_TARGETS];  ///< Ipopt sees target j as (metric - gref) / scale
     kcs_error err;       ///< the first evaluation failure
     int failed;
 } ctx;
@@ -69,10 +70,20 @@ static double target_scale(const kcs_spec_target *t, double base_value)
     if (t->has_value)
         return t->tolerance;
     if (isfinite(t->min) && isfinite(t->max) && t->max > t->min)
-        return 0.5 * (t->max - t->min);
+        return 0.5 * t->max - 0.5 * t->min; /* no overflow for limits near DBL_MAX */
     const double b = isfinite(t->min) ? t->min : t->max;
     const double mag = fmax(fabs(b), isfinite(base_value) ? fabs(base_value) : 0.0);
     return fmax(0.05 * mag, 1e-6);
+}
+
+/* The reference value of a target: the middle of its range, or its one limit. */
+static double target_ref(const kcs_spec_target *t)
+{
+    if (t->has_value)
+        return t->value;
+    if (isfinite(t->min) && isfinite(t->max))
+        return 0.5 * t->min + 0.5 * t->max;
+    return isfinite(t->min) ? t->min : t->max;
 }
 
 static double excess(const kcs_spec_target *t, double g)
@@ -162,9 +173,14 @@ static int cb_g(const double *x, double *gx, void *payload)
     int rc = apply_and_eval(c, x, gx);
     if (rc)
         return rc;
+    /* Ipopt sees each target in its own scale about its reference, so that its
+     * feasibility tolerances (about 1e-8 of a bound) mean the same for a target of
+     * 1e-7 deg/g and one of 1e4 N*m/rad. */
+    for (size_t j = 0; j < c->m; j++)
+        gx[j] = (gx[j] - c->gref[j]) / c->scale[j];
     if (c->mode == MODE_ELASTIC)
         for (size_t j = 0; j < c->m; j++)
-            gx[j] += c->scale[j] * (x[c->n + c->m + j] - x[c->n + j]);
+            gx[j] += x[c->n + c->m + j] - x[c->n + j];
     return KCS_OK;
 }
 
@@ -207,8 +223,9 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
         sc[k] = 1.0; /* slacks are in target scales already */
     }
     for (size_t j = 0; j < m; j++) {
-        glo[j] = c->spec->targets[j].min;
-        ghi[j] = c->spec->targets[j].max;
+        const kcs_spec_target *t = &c->spec->targets[j];
+        glo[j] = isfinite(t->min) ? (t->min - c->gref[j]) / c->scale[j] : -HUGE_VAL;
+        ghi[j] = isfinite(t->max) ? (t->max - c->gref[j]) / c->scale[j] : HUGE_VAL;
     }
     c->mode = mode;
     kcs_optim_nlp nlp = {0};
@@ -296,7 +313,8 @@ static void fill_outcome(kcs_target_result *out, ctx *c, const double *x, const 
         o->base_value = base_g[j];
         o->violation = excess(t, g[j]);
         o->margin = o->violation > 0.0 ? -o->violation : fmin(g[j] - t->min, t->max - g[j]);
-        o->multiplier = out->run.mult_g && j < out->run.m ? out->run.mult_g[j] : 0.0;
+        /* Ipopt's multiplier is per unit of the scaled target: per unit of the metric. */
+        o->multiplier = out->run.mult_g && j < out->run.m ? out->run.mult_g[j] / c->scale[j] : 0.0;
         /* Ipopt meets constraints to ~1e-8 of their scale; allow that, nothing more. */
         o->met = o->violation <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
         o->limited_by[0] = '\0';
@@ -605,8 +623,10 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
         free(c.w);
         return rc;
     }
-    for (size_t j = 0; j < c.m; j++)
+    for (size_t j = 0; j < c.m; j++) {
         c.scale[j] = target_scale(&spec->targets[j], base_g[j]);
+        c.gref[j] = target_ref(&spec->targets[j]);
+    }
     const int mode = spec->objective == KCS_SPEC_WEIGHTED_ERRORS ? MODE_WEIGHTED : MODE_LEAST_CHANGE;
     kcs_error e;
     c.failed = 0;

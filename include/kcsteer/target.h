@@ -10,9 +10,13 @@
  * and each target a constraint min <= metric(x) <= max; with weighted errors the targets
  * become the objective sum w (excess/scale)^2 and there are no constraints. Metric
  * derivatives are central finite differences (the optim layer's step per variable).
- * When Ipopt finds the constrained problem infeasible, the elastic problem
- *   min sum (p_j + n_j)/scale_j   s.t.   min_j <= metric_j(x) - p_j + n_j <= max_j,
- * p, n >= 0, is solved to report the smallest violation of each target.
+ * Ipopt sees each target as (metric - ref)/scale (ref the middle of its range or its
+ * one limit; scale the tolerance, half the range, or 5 % of the limit's or base value's
+ * magnitude, never 0). When Ipopt finds the constrained problem infeasible, the elastic
+ * problem
+ *   min sum (p_j + n_j)   s.t.   min_j <= metric_j(x) - scale_j (p_j - n_j) <= max_j,
+ * p, n >= 0 (plus 1e-4 of the least change), is solved to report the smallest violation
+ * of each target.
  */
 #ifndef KCSTEER_TARGET_H
 #define KCSTEER_TARGET_H
@@ -72,7 +76,8 @@ typedef struct kcs_target_outcome {
     double base_value;   ///< metric of the base design
     double margin;       ///< distance inside [min, max] to the nearer limit (< 0: violated)
     double violation;    ///< how far outside [min, max] (0 when met)
-    double multiplier;   ///< Ipopt's constraint multiplier: objective per unit of the target
+    double multiplier;   ///< Ipopt's constraint multiplier: objective per unit of the target's
+                         ///< metric (Ipopt's sign)
     int met;             ///< 1 when min - tol <= achieved <= max + tol
     char limited_by[256];///< for a violated target: the bounds that hold it back
 } kcs_target_outcome;

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 # kcsteer optimise on specs that used to break its scaling or its messages: a weighted
 # spec whose best point sits where a metric stops existing, an equality target
-# (min = max), free bounds far wider than the parameter (1e15 N/rad, 1e-300..1e300),
-# and JSON output without repeated keys. The expected optima are derived by hand below
+# (min = max), a target of 1e-7 +- 1e-9 deg/g, free bounds far wider than the parameter
+# (1e15 N/rad, 1e-300..1e300), and JSON output without repeated keys. The expected optima are derived by hand below
 # from the 2-DOF bicycle model of designs/arbitrary-oversteer.yaml (m 1 t, Cf = Cr =
 # 53 kN/rad, a 1.35 m, b 1.15 m), never from kcsteer itself.
 # usage: optimise_scaling.py KCSTEER SOURCE_ROOT       (TAP output)
@@ -129,6 +129,35 @@ def test_equality(d):
     check("report on the equality target: exit 0, not 70", rc == 0, f"{rc} {err}")
 
 
+def test_small_target(d):
+    # K = 1e-7 +- 1e-9 deg/g: a = b (1 - r)/(1 + r), r = (pi/180) 1e-7 C / (m g), as in
+    # test_equality. Ipopt relaxes a bound by 1e-8 of its magnitude; unscaled, that is
+    # ten times this target's tolerance, and the feasible spec was reported infeasible.
+    # The multiplier is df/dK = (df/da)/(dK/da) (Ipopt's sign: minus that), with
+    # f = ((a - 1.35)/1.5)^2 and dK/da = -(180/pi) (m g / C) 2 b / (a + b)^2.
+    r = math.radians(1e-7) * C / (M * G)
+    a_star = B * (1 - r) / (1 + r)
+    dk_da = -math.degrees(1.0) * (M * G / C) * 2 * B / (a_star + B) ** 2
+    lam = -(2 * (a_star - A) / 1.5 ** 2) / dk_da
+    path = spec(d, "k-small.yaml", """free:
+  vehicle.cg_to_front_axle: {min: 0.5 m, max: 2 m}
+targets:
+  - {metric: K_deg_per_g, value: 1e-7, tolerance: 1e-9}
+""")
+    rc, out, err = run("optimise", path, "--format", "json")
+    j, why = load_json(out)
+    check("target 1e-7 +- 1e-9 deg/g: exit 0", rc == 0 and j is not None, f"{rc} {err} {why}")
+    if j:
+        k = entry(j, "targets", "K_deg_per_g")
+        a = entry(j, "free", "vehicle.cg_to_front_axle")
+        check("target 1e-7 +- 1e-9 deg/g: met", j["status"] == "met" and k["met"]
+              and abs(k["achieved"] - 1e-7) <= 1e-9, f"{j['message']} {k['achieved']}")
+        check("target 1e-7 +- 1e-9 deg/g: a at the hand-derived point", abs(a["optimum"] - a_star) < 1e-6,
+              f"{a['optimum']} vs {a_star}")
+        check("target 1e-7 +- 1e-9 deg/g: multiplier per deg/g", abs(k["multiplier"] - lam) < 1e-3 * abs(lam),
+              f"{k['multiplier']} vs {lam}")
+
+
 def test_wide_bounds(d):
     # K = (180/pi)(Wf/Cf - Wr/Cr), Wf = m g b/L, Wr = m g a/L. The base K is -0.85
     # deg/g, below 1..2; raising K means lowering Cf, and the least change stops at
@@ -172,7 +201,7 @@ def test_json_keys(d):
 
 
 with tempfile.TemporaryDirectory() as tmp:
-    for t in (test_weighted_boundary, test_equality, test_wide_bounds, test_json_keys):
+    for t in (test_weighted_boundary, test_equality, test_small_target, test_wide_bounds, test_json_keys):
         try:
             t(tmp)
         except Exception as e:  # a crash of the test is a failure, not a pass
