@@ -166,6 +166,53 @@ static void test_weighted(void)
     kcs_spec_free(s);
 }
 
+/* A weighted run that stops short (here at its iteration limit) says so: the message and
+ * the error are set, never blank. */
+static void test_weighted_stopped(void)
+{
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\nobjective: weighted_errors\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                        "targets:\n  - {metric: K_deg_per_g, min: 3.0, max: 3.4}\n");
+    if (!s)
+        return;
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
+    o.max_iter = 1;
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    CHECK_STATUS(kcs_target_optimise(&r, s, &o, &e), KCS_ENOCONVERGE, &e);
+    CHECK(r.status == KCS_ENOCONVERGE);
+    CHECK_STR(r.message, "the weighted-errors solve did not converge: ipopt: the iteration limit "
+                         "was reached before convergence (Maximum_Iterations_Exceeded, -1)");
+    CHECK_STR(e.message, "ipopt: the iteration limit was reached before convergence "
+                         "(Maximum_Iterations_Exceeded, -1)");
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
+/* An equality target (min = max) is met at its value: K = K0 + (eps - eps0) Kp as in
+ * test_closed_form, so eps = eps0 + (2.9 - K0)/Kp. Its scale used to be 0. */
+static void test_equality(void)
+{
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                        "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n");
+    if (!s)
+        return;
+    const kcs_vehicle *v = kcs_design_vehicle(s->base);
+    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK(r.status == KCS_OK && r.target[0].met && !r.elastic);
+    CHECK_REL(r.param[0].optimum, 0.04 + (2.9 - K0) / Kp, 1e-6);
+    CHECK_ABS(r.target[0].achieved, 2.9, 1e-7);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
 /* Ipopt's derivative checker on the vehicle problem (exact objective gradient, the optim
  * layer's finite-difference Jacobian of the metrics) reports no error; several starts find
  * the same least-change optimum (the problem is nearly convex). */
@@ -207,6 +254,8 @@ int main(void)
         {"a bound that holds a target back is named", test_bound_limits},
         {"sedan-infeasible: never a success, violations reported", test_conflict},
         {"weighted errors on reachable targets", test_weighted},
+        {"a weighted run stopped short says why", test_weighted_stopped},
+        {"an equality target is met at its value", test_equality},
         {"derivative checker clean; multi-start agrees", test_derivatives_and_starts},
         {NULL, NULL},
     };
