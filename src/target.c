@@ -46,16 +46,17 @@ enum { MODE_LEAST_CHANGE, MODE_WEIGHTED, MODE_ELASTIC };
 
 /*
  * A free parameter's scale: its bound span, unless the span is more than PARAM_SPAN_MAX
- * times the parameter's magnitude (|base|, at least `typical` or one default unit), in
- * which case that many magnitudes. A span of 1e15 N/rad around 53 kN/rad (or bounds
+ * times the parameter's magnitude (the largest of |base|, `typical` and one default
+ * unit), in which case that many magnitudes. A span of 1e15 N/rad around 53 kN/rad (or bounds
  * 1e-300..1e300) would otherwise make every change that matters a rounding error of
  * the normalised variable and of the least-change objective.
  */
 static double param_scale(const kcs_spec_param *p)
 {
     const double span = p->upper - p->lower;
-    const double unit = p->typical > 0.0 ? p->typical : p->field.default_scale;
-    const double mag = fmax(fabs(p->base), unit > 0.0 && isfinite(unit) ? unit : 1.0);
+    const double unit = p->field.default_scale > 0.0 && isfinite(p->field.default_scale)
+                            ? p->field.default_scale : 1.0;
+    const double mag = fmax(fmax(fabs(p->base), unit), p->typical > 0.0 ? p->typical : 0.0);
     const double cap = PARAM_SPAN_MAX * mag;
     return isfinite(span) && span > 0.0 && span <= cap ? span : cap;
 }
@@ -350,14 +351,16 @@ static int all_met(const kcs_target_result *r)
     return 1;
 }
 
-/* A run that ended in an error: the message says what stopped it, preferring the
- * metric's own failure (which names the target) to the Ipopt layer's, and keeps the
- * layer's note (the design point) when the metric's error has none. */
+/* A run that ended in an error: the message says what stopped it. When an evaluation
+ * failure ended it (no point left), that is the metric's own failure, which names the
+ * target, with the Ipopt layer's note (the design point); otherwise the layer's error
+ * (an earlier, recovered failure is not the cause). */
 static void run_failure(kcs_target_result *out, const ctx *c, const kcs_error *e,
                         const char *what, kcs_error *err)
 {
-    kcs_error r = c->failed ? c->err : *e;
-    if (c->failed && !r.note[0] && e->note[0]) {
+    const int eval = c->failed && !out->run.x;
+    kcs_error r = eval ? c->err : *e;
+    if (eval && !r.note[0] && e->note[0]) {
         memcpy(r.note, e->note, sizeof r.note);
         r.note_where = e->note_where;
     }
@@ -629,6 +632,7 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
     }
     const int mode = spec->objective == KCS_SPEC_WEIGHTED_ERRORS ? MODE_WEIGHTED : MODE_LEAST_CHANGE;
     kcs_error e;
+    memset(&e, 0, sizeof e);
     c.failed = 0;
     if (o->starts > 1 && mode == MODE_LEAST_CHANGE) {
         rc = multi_start(out, &c, x0, o, &e);
