@@ -94,6 +94,10 @@ targets:
               f"{a['optimum']} vs {a_star}")
         check("weighted: critical speed 35 m/s", abs(u["achieved"] - U) < 1e-5, u["achieved"])
         check("weighted: message says what happened", j["message"] == "every target met", j["message"])
+    rc, out, err = run("report", path, "-o", os.path.join(d, "report-weighted"))
+    check("report on the weighted spec: exit 0, no blank error line",
+          rc == 0 and all(line.split("report:", 1)[1].strip() for line in err.splitlines() if "report:" in line),
+          f"{rc} {err}")
 
 
 def k_equal_spec(d):
