@@ -652,6 +652,39 @@ static void *alloc_n(size_t count, size_t size)
     return calloc(count ? count : 1, size);
 }
 
+/* x -> y for every variable (file comment): the bounds in x, the map w/off, and the
+ * bounds and start in y. */
+static void map_variables(ctx *c, int scale_bounds, double *yl, double *yu, double *y0)
+{
+    const kcs_optim_nlp *nlp = c->nlp;
+    for (size_t i = 0; i < c->n; i++) {
+        const double l = nlp->x_lower[i], u = nlp->x_upper[i];
+        c->lb[i] = is_finite_bound(l) ? l : -HUGE_VAL;
+        c->ub[i] = is_finite_bound(u) ? u : HUGE_VAL;
+        c->typ[i] = nlp->x_typical ? nlp->x_typical[i] : 1.0;
+        if (nlp->x_scale) {
+            const double s = nlp->x_scale[i], x0 = nlp->x_start[i];
+            c->w[i] = s;
+            c->off[i] = is_finite_bound(l) && x0 - l <= scale_offset_max * s ? l : x0;
+            yl[i] = is_finite_bound(l) ? (l - c->off[i]) / s : -ipopt_inf;
+            yu[i] = is_finite_bound(u) ? (u - c->off[i]) / s : ipopt_inf;
+            yl[i] = yl[i] > -ipopt_inf ? yl[i] : -ipopt_inf;
+            yu[i] = yu[i] < ipopt_inf ? yu[i] : ipopt_inf;
+            y0[i] = (x0 - c->off[i]) / s;
+        } else if (scale_bounds && is_finite_bound(l) && is_finite_bound(u) && u > l) {
+            c->w[i] = u - l;
+            c->off[i] = l;
+            yl[i] = 0.0;
+            yu[i] = 1.0;
+            y0[i] = (nlp->x_start[i] - l) / c->w[i];
+        } else {
+            yl[i] = is_finite_bound(l) ? l : -ipopt_inf;
+            yu[i] = is_finite_bound(u) ? u : ipopt_inf;
+            y0[i] = nlp->x_start[i];
+        }
+    }
+}
+
 int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
                       const kcs_optim_options *opts, kcs_error *err)
 {
@@ -710,32 +743,7 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
         goto out;
     }
 
-    for (size_t i = 0; i < n; i++) {
-        const double l = nlp->x_lower[i], u = nlp->x_upper[i];
-        c.lb[i] = is_finite_bound(l) ? l : -HUGE_VAL;
-        c.ub[i] = is_finite_bound(u) ? u : HUGE_VAL;
-        c.typ[i] = nlp->x_typical ? nlp->x_typical[i] : 1.0;
-        if (nlp->x_scale) {
-            const double s = nlp->x_scale[i], x0 = nlp->x_start[i];
-            c.w[i] = s;
-            c.off[i] = is_finite_bound(l) && x0 - l <= scale_offset_max * s ? l : x0;
-            yl[i] = is_finite_bound(l) ? (l - c.off[i]) / s : -ipopt_inf;
-            yu[i] = is_finite_bound(u) ? (u - c.off[i]) / s : ipopt_inf;
-            yl[i] = yl[i] > -ipopt_inf ? yl[i] : -ipopt_inf;
-            yu[i] = yu[i] < ipopt_inf ? yu[i] : ipopt_inf;
-            out->x[i] = (x0 - c.off[i]) / s;
-        } else if (opts->scale_bounds && is_finite_bound(l) && is_finite_bound(u) && u > l) {
-            c.w[i] = u - l;
-            c.off[i] = l;
-            yl[i] = 0.0;
-            yu[i] = 1.0;
-            out->x[i] = (nlp->x_start[i] - l) / c.w[i];
-        } else {
-            yl[i] = is_finite_bound(l) ? l : -ipopt_inf;
-            yu[i] = is_finite_bound(u) ? u : ipopt_inf;
-            out->x[i] = nlp->x_start[i];
-        }
-    }
+    map_variables(&c, opts->scale_bounds, yl, yu, out->x);
     for (size_t j = 0; j < m; j++) {
         gl[j] = is_finite_bound(nlp->g_lower[j]) ? nlp->g_lower[j] : -ipopt_inf;
         gu[j] = is_finite_bound(nlp->g_upper[j]) ? nlp->g_upper[j] : ipopt_inf;
