@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # kcsteer optimise on specs that used to break its scaling or its messages: a weighted
 # spec whose best point sits where a metric stops existing, an equality target
-# (min = max), a target of 1e-7 +- 1e-9 deg/g, free bounds far wider than the parameter
+# (min = max), targets with a limit of 0, a target of 1e-7 +- 1e-9 deg/g, free bounds far wider than the parameter
 # (1e15 N/rad, 1e-300..1e300), and JSON output without repeated keys. The expected optima are derived by hand below
 # from the 2-DOF bicycle model of designs/arbitrary-oversteer.yaml (m 1 t, Cf = Cr =
 # 53 kN/rad, a 1.35 m, b 1.15 m), never from kcsteer itself.
@@ -162,6 +162,27 @@ targets:
               f"{k['multiplier']} vs {lam}")
 
 
+def test_zero_limits(d):
+    # K >= 0 and K <= 0 together: neutral steer, K = 0 at a = b (Cf = Cr) = 1.15 m. A
+    # limit of 0 used to give the target a scale of 1e-6 deg/g, and the feasible pair
+    # was reported as conflicting.
+    path = spec(d, "k-zero.yaml", """free:
+  vehicle.cg_to_front_axle: {min: 0.5 m, max: 2 m}
+targets:
+  - {metric: K_deg_per_g, min: 0}
+  - {metric: K_deg_per_g, max: 0}
+""")
+    rc, out, err = run("optimise", path, "--format", "json")
+    j, why = load_json(out)
+    check("K >= 0 and K <= 0: exit 0, met", rc == 0 and j is not None and j["status"] == "met",
+          f"{rc} {err} {why}")
+    if j:
+        a = entry(j, "free", "vehicle.cg_to_front_axle")
+        check("K >= 0 and K <= 0: a = b", abs(a["optimum"] - B) < 1e-6, a["optimum"])
+        check("K >= 0 and K <= 0: K = 0", all(abs(t["achieved"]) < 1e-6 for t in j["targets"]),
+              [t["achieved"] for t in j["targets"]])
+
+
 def test_wide_bounds(d):
     # K = (180/pi)(Wf/Cf - Wr/Cr), Wf = m g b/L, Wr = m g a/L. The base K is -0.85
     # deg/g, below 1..2; raising K means lowering Cf, and the least change stops at
@@ -205,7 +226,8 @@ def test_json_keys(d):
 
 
 with tempfile.TemporaryDirectory() as tmp:
-    for t in (test_weighted_boundary, test_equality, test_small_target, test_wide_bounds, test_json_keys):
+    for t in (test_weighted_boundary, test_equality, test_small_target, test_zero_limits, test_wide_bounds,
+              test_json_keys):
         try:
             t(tmp)
         except Exception as e:  # a crash of the test is a failure, not a pass
