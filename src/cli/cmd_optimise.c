@@ -17,8 +17,9 @@ static const char help[] =
     "                        [--progress]\n"
     "\n"
     "Find the free parameters of SPEC (docs/spec-format.md) that meet its targets with the\n"
-    "least change from the base design (each parameter normalised by its bounds), or the\n"
-    "best compromise of weighted target errors, with Ipopt (scaled variables, finite-\n"
+    "least change from the base design (each parameter normalised by its bound range, or\n"
+    "by 100 times its magnitude where the range is wider: docs/optimise.md), or the best\n"
+    "compromise of weighted target errors, with Ipopt (scaled variables, finite-\n"
     "difference derivatives). When the targets cannot all be met within the bounds, the\n"
     "elastic problem gives the smallest violation of each target and the bounds that\n"
     "hold it back; success is never reported for an infeasible spec.\n"
@@ -130,7 +131,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_kv_str(&j, "ipopt_status", r->run.backend_status_name);
     json_key(&j, "iterations");
     json_int(&j, (long)r->run.iterations);
-    json_kv_num(&j, "objective", r->run.objective);
+    json_kv_num(&j, "objective_value", r->run.objective); /* "objective" names it above */
     json_key(&j, "elastic");
     json_bool(&j, r->elastic);
     json_key(&j, "free");
@@ -271,6 +272,7 @@ int cmd_optimise(int argc, char **argv)
     opt.stop = &cli_stop_requested;
     opt.jobs = (size_t)jobs;
     kcs_error e;
+    memset(&e, 0, sizeof e); /* a failure always sets it; never print an uninitialised one */
     rc = kcs_target_optimise(&res, spec, &opt, &e);
     int status = EXIT_OK;
     if (res.optimum == NULL) {

@@ -61,3 +61,8 @@ test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.pro
 # -o through links, stale temporaries, names escaped in report.md and index.html.
 test('report-dir', python3, args : [files('report_dir_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
+# kcsteer optimise on badly scaled specs (equality targets, absurdly wide bounds, a weighted
+# optimum where a metric stops existing) and its JSON keys; optima derived by hand.
+test('optimise-scaling', python3,
+     args : [files('optimise_scaling.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
