@@ -1,7 +1,8 @@
 # Module order (each includes only those before it):
-# error -> units -> curve -> design (schema, yaml) -> budget -> bicycle -> solve -> cli
+# error -> fileio -> units -> curve -> design (schema, yaml) -> budget -> bicycle -> solve -> cli
 kcs_sources = files(
   'error.c',
+  'fileio.c',
   'units.c',
   'curve.c',
   'roll.c',
