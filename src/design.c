@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <kcsteer/fileio.h>
 #include <kcsteer/roll.h>
 #include <kcsteer/units.h>
 
@@ -629,10 +630,10 @@ int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *
 int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diags)
 {
     *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return kcs_diag_add(diags, KCS_EIO, (kcs_srcloc){path, 0, 0}, "cannot open: %s",
-                            strerror(errno));
+    FILE *f;
+    kcs_error open_err;
+    if (kcs_fileio_open_input(&f, path, &open_err) != KCS_OK)
+        return kcs_diag_add(diags, open_err.code, open_err.where, "%s", open_err.message);
     /* A huge file is refused without being read; a pipe is read to one byte past the limit. */
     const size_t limit = kcs_design__max_bytes() + 1;
     struct stat st;

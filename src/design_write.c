@@ -35,6 +35,7 @@
 #include <unistd.h>
 
 #include <kcsteer/design_write.h>
+#include <kcsteer/fileio.h>
 #include <kcsteer/units.h>
 
 #include "design_priv.h"
@@ -718,44 +719,8 @@ int kcs_design_write(FILE *f, const kcs_design *d, const kcs_vehicle *v,
 }
 
 /* ------------------------------------------------------------------------------------------ */
-/* Atomic replacement. */
-
-/* 0666 less the umask. The umask can be read only by setting it, which is process-wide
- * and races with other threads, so it comes from /proc; without /proc the file keeps
- * mkstemp's private 0600. */
-static mode_t new_file_mode(void)
-{
-    mode_t mode = 0600;
-    FILE *f = fopen("/proc/self/status", "r");
-    if (!f)
-        return mode;
-    char line[256];
-    while (fgets(line, sizeof line, f)) {
-        unsigned mask;
-        if (sscanf(line, "Umask: %o", &mask) == 1) {
-            mode = (mode_t)(0666u & ~mask);
-            break;
-        }
-    }
-    fclose(f);
-    return mode;
-}
-
-/* Make the rename durable. It has happened by now, so a failure here (some file systems
- * cannot sync a directory) only weakens crash safety and is not reported. */
-static void sync_dir(const char *path)
-{
-    const char *slash = strrchr(path, '/');
-    char *dir = slash ? strndup(path, slash == path ? 1 : (size_t)(slash - path)) : strdup(".");
-    if (!dir)
-        return;
-    int fd = open(dir, O_RDONLY | O_DIRECTORY);
-    if (fd >= 0) {
-        (void)fsync(fd);
-        close(fd);
-    }
-    free(dir);
-}
+/* Atomic replacement, by the output policy of fileio.h (links written through, devices in
+ * place, the temporary file's name within NAME_MAX). */
 
 int kcs_design_write_file(const char *path, const kcs_design *d, const kcs_vehicle *v,
                           const char *header_comment, kcs_error *err)
@@ -763,78 +728,24 @@ int kcs_design_write_file(const char *path, const kcs_design *d, const kcs_vehic
     if (!path)
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "invalid argument: 'path'");
     const kcs_srcloc at = {path, 0, 0};
-    char *text = NULL, *tmp = NULL;
+    char *text = NULL;
     size_t len = 0;
-    int fd = -1;
     int rc = render(&text, &len, d, v, header_comment, err);
     if (rc)
-        goto out;
-    /* Never rename over a device or FIFO (as root that would replace /dev/null itself):
-     * write it in place. */
-    struct stat dev;
-    if (stat(path, &dev) == 0 && (S_ISCHR(dev.st_mode) || S_ISFIFO(dev.st_mode))) {
-        FILE *f = fopen(path, "w");
-        if (!f || fwrite(text, 1, len, f) != len || fclose(f) != 0) {
-            rc = kcs_error_set(err, KCS_EIO, at, "cannot write: %s", strerror(errno));
-            if (f)
-                fclose(f);
+        return rc;
+    kcs_fileio_out o;
+    rc = kcs_fileio_open(&o, path, NULL, 0, err);
+    if (rc == KCS_OK) {
+        if (fwrite(text, 1, len, o.f) != len) {
+            int e = errno;
+            kcs_fileio_abandon(&o);
+            rc = kcs_error_set(err, KCS_EIO, at, "cannot write '%s': %s", path, strerror(e));
+        } else {
+            rc = kcs_fileio_commit(&o, err);
         }
-        goto out;
     }
-    const size_t pl = strlen(path);
-    tmp = malloc(pl + sizeof ".XXXXXX");
-    if (!tmp) {
-        rc = kcs_error_set(err, KCS_ENOMEM, at, "out of memory");
-        goto out;
-    }
-    memcpy(tmp, path, pl);
-    memcpy(tmp + pl, ".XXXXXX", sizeof ".XXXXXX");
-    fd = mkstemp(tmp);
-    if (fd < 0) {
-        rc = kcs_error_set(err, KCS_EIO, at, "cannot create a temporary file: %s", strerror(errno));
-        free(tmp);
-        tmp = NULL; /* nothing to remove */
-        goto out;
-    }
-    struct stat st;
-    const mode_t mode = stat(path, &st) == 0 ? (st.st_mode & 0777) : new_file_mode();
-    if (fchmod(fd, mode) != 0) {
-        rc = kcs_error_set(err, KCS_EIO, at, "cannot set the permissions of '%s': %s", tmp,
-                           strerror(errno));
-        goto out;
-    }
-    for (size_t done = 0; done < len;) {
-        ssize_t n = write(fd, text + done, len - done);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0) {
-            rc = kcs_error_set(err, KCS_EIO, at, "cannot write '%s': %s", tmp, strerror(errno));
-            goto out;
-        }
-        done += (size_t)n;
-    }
-    if (fsync(fd) != 0) {
-        rc = kcs_error_set(err, KCS_EIO, at, "cannot sync '%s': %s", tmp, strerror(errno));
-        goto out;
-    }
-    const int closed = close(fd);
-    fd = -1;
-    if (closed != 0) {
-        rc = kcs_error_set(err, KCS_EIO, at, "cannot write '%s': %s", tmp, strerror(errno));
-        goto out;
-    }
-    if (rename(tmp, path) != 0) {
-        rc = kcs_error_set(err, KCS_EIO, at, "cannot rename '%s' into place: %s", tmp,
-                           strerror(errno));
-        goto out;
-    }
-    sync_dir(path);
-out:
-    if (fd >= 0)
-        close(fd);
-    if (tmp && rc)
-        unlink(tmp);
-    free(tmp);
+    if (rc && err)
+        err->where = at;
     free(text);
     return rc;
 }

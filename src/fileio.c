@@ -64,7 +64,7 @@ static char *dir_of(const char *path)
 /* @p link's target read from @p path, joined to @p path's directory when relative. */
 static char *follow(const char *path, const char *link)
 {
-    if (link[0] == '/')
+    if (link[0] == '/' || !strchr(path, '/'))
         return strdup(link);
     char *dir = dir_of(path);
     if (!dir)

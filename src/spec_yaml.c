@@ -46,6 +46,7 @@
 
 #include <yaml.h>
 
+#include <kcsteer/fileio.h>
 #include <kcsteer/spec.h>
 #include <kcsteer/units.h>
 
@@ -1104,10 +1105,10 @@ int kcs_spec_load_file(kcs_spec **out, const char *path, kcs_diag_list *diags)
         return kcs_diag_add(diags, KCS_EINVAL, (kcs_srcloc){0}, "invalid argument: '%s'",
                             out ? "path" : "out");
     *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return kcs_diag_add(diags, KCS_EIO, (kcs_srcloc){path, 0, 0}, "cannot open: %s",
-                            strerror(errno));
+    FILE *f;
+    kcs_error open_err;
+    if (kcs_fileio_open_input(&f, path, &open_err) != KCS_OK)
+        return kcs_diag_add(diags, open_err.code, open_err.where, "%s", open_err.message);
     /* A huge file is refused without being read; a pipe is read to one byte past the limit. */
     const size_t limit = (size_t)MAX_FILE_BYTES + 1;
     struct stat st;

@@ -99,6 +99,7 @@ kcs_design *cli_load_design(const char *path)
     static kcs_diag_list diags; /* ~30 kB: keep it off the stack */
     kcs_diag_init(&diags);
     kcs_design *d = NULL;
+    cli_note_input(path, "input design");
     int rc = kcs_design_load_file(&d, path, &diags);
     for (size_t i = 0; i < diags.count; i++)
         cli_print_error(&diags.items[i]);
@@ -241,9 +242,10 @@ int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_
 
 int cli_is_spec_file(const char *path)
 {
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return 0;
+    FILE *f;
+    kcs_error e;
+    if (kcs_fileio_open_input(&f, path, &e) != KCS_OK)
+        return 0; /* the loader says why */
     char line[512];
     int spec = 0;
     while (!spec && fgets(line, sizeof line, f))

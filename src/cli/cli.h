@@ -53,14 +53,27 @@ void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code. */
 int cli_exit_for(int status);
 
-/* output.c: output to stdout or atomically to a file (temporary file, then rename). */
+/* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
+ * policy of kcsteer/fileio.h. */
+/** The command being run, "kcsteer NAME", for messages (main() sets it). */
+extern const char *cli_command;
+/** Record an input the command reads (@p role as the refusal names it: "input design"),
+ *  so that no output may be that file. */
+void cli_note_input(const char *path, const char *role);
+/** cli_note_input() of a spec file @p path and its base design. */
+void cli_note_spec(const kcs_spec *spec, const char *path);
+/** Refuse @p path now (before a long computation) if it cannot be an output: one of the
+ *  recorded inputs, a dangling link, a directory. Returns EXIT_OK or EXIT_IO (printed). */
+int cli_check_output(const char *path);
 typedef struct out_stream {
     FILE *f;
-    char *path;
-    char *tmp;
+    int to_stdout;
+    kcs_fileio_out fo;
 } out_stream;
+/** Open @p path (NULL or "-": stdout) for writing; -1 when refused or failed (printed). */
 int out_open(out_stream *o, const char *path);
-/** Finish: flush, and rename into place when writing to a file. Returns an exit status. */
+/** Finish: flush, and rename into place when writing to a file (@p ok 0: discard).
+ *  Returns an exit status. */
 int out_close(out_stream *o, int ok);
 
 /** Writes one output format of a command's result @p ctx to @p f. */

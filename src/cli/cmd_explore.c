@@ -352,42 +352,6 @@ static void write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t
     fprintf(f, "all targets met: %.4f\n", done ? (double)s->met_all / (double)done : (double)NAN);
 }
 
-/*
- * out_open() for a path that may be a device or a FIFO (-o /dev/null): those are written
- * in place, since renaming a temporary file over them would replace the device.
- */
-static int open_output(out_stream *o, int *direct, const char *path)
-{
-    struct stat st;
-    *direct = 0;
-    if (path && strcmp(path, "-") != 0 && stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        *direct = 1;
-        o->path = o->tmp = NULL;
-        o->f = fopen(path, "w");
-        if (!o->f) {
-            fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
-            return -1;
-        }
-        return 0;
-    }
-    return out_open(o, path);
-}
-
-static int close_output(out_stream *o, int direct, int ok)
-{
-    if (!direct)
-        return out_close(o, ok);
-    int failed = ferror(o->f) != 0;
-    if (fclose(o->f) != 0)
-        failed = 1;
-    o->f = NULL;
-    if (failed) {
-        fprintf(stderr, "kcsteer: cannot write the output: %s\n", strerror(errno));
-        return EXIT_IO;
-    }
-    return EXIT_OK;
-}
-
 static int parse_u64(uint64_t *out, const char *opt, const char *arg, uint64_t min)
 {
     char *end;
@@ -490,10 +454,12 @@ int cmd_explore(int argc, char **argv)
         return EXIT_USAGE;
     }
     /* A partial output from an interrupted run is replaced, not resumed: say so. */
-    if (co.output) {
-        FILE *prev = fopen(co.output, "r");
+    struct stat prev_st;
+    if (co.output && stat(co.output, &prev_st) == 0 && S_ISREG(prev_st.st_mode)) {
+        FILE *prev;
+        kcs_error prev_err;
         char first[160] = "";
-        if (prev) {
+        if (kcs_fileio_open_input(&prev, co.output, &prev_err) == KCS_OK) {
             if (!fgets(first, sizeof first, prev))
                 first[0] = '\0';
             fclose(prev);
@@ -511,6 +477,12 @@ int cmd_explore(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
+    /* An output that is an input, a dangling link or a directory: refused before the run. */
+    cli_note_spec(spec, co.file);
+    if (cli_check_output(co.output) != EXIT_OK || cli_check_output(summary_path) != EXIT_OK) {
+        kcs_spec_free(spec);
+        return EXIT_IO;
+    }
 
     static ctx c;
     memset(&c, 0, sizeof c);
@@ -737,8 +709,7 @@ merge:
     int partial = prefix < c.plan.n_samples || worker_interrupted || interrupted;
 
     out_stream o;
-    int direct;
-    if (open_output(&o, &direct, co.output)) {
+    if (out_open(&o, co.output)) {
         status = EXIT_IO;
         goto out;
     }
@@ -793,7 +764,7 @@ merge:
         }
         free(line);
     }
-    int os = close_output(&o, direct, status == EXIT_OK);
+    int os = out_close(&o, status == EXIT_OK);
     if (status == EXIT_OK)
         status = os;
     if (status != EXIT_OK)
@@ -801,13 +772,12 @@ merge:
     write_summary_text(stderr, &c, &s, prefix, partial);
     if (summary_path) {
         out_stream so;
-        int sdirect;
-        if (open_output(&so, &sdirect, summary_path)) {
+        if (out_open(&so, summary_path)) {
             status = EXIT_IO;
             goto out;
         }
         write_summary_json(so.f, &c, &s, prefix, partial);
-        status = close_output(&so, sdirect, 1);
+        status = out_close(&so, 1);
         if (status != EXIT_OK)
             goto out;
     }

@@ -253,6 +253,13 @@ int cmd_optimise(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
+    /* -o naming the spec, its base design, a dangling link or a directory: refused now,
+     * not after the solve. */
+    cli_note_spec(spec, c.file);
+    if (cli_check_output(c.output) != EXIT_OK) {
+        kcs_spec_free(spec);
+        return EXIT_IO;
+    }
 #if defined(__GLIBC__)
     /* Ipopt 3.11 with MUMPS frees and re-allocates ~2 MB of work arrays per solve, and
      * glibc returns them to the kernel each time (brk/trim): keep them (TOOLCHAIN.md G7,
@@ -313,7 +320,9 @@ int cmd_optimise(int argc, char **argv)
             show_param(b, sizeof b, p, res.param[i].optimum);
             len += (size_t)snprintf(header + len, sizeof header - len, "\n  %s: %s -> %s", p->path, a, b);
         }
-        if (kcs_design_write_file(c.output, spec->base, res.optimum, header, &e) != KCS_OK) {
+        if (cli_check_output(c.output) != EXIT_OK) {
+            status = EXIT_IO;
+        } else if (kcs_design_write_file(c.output, spec->base, res.optimum, header, &e) != KCS_OK) {
             fprintf(stderr, "kcsteer optimise: %s\n", e.message);
             status = EXIT_IO;
         } else {

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer command line: the subcommand table and exit statuses. */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -54,6 +55,29 @@ static void usage(FILE *f)
           f);
 }
 
+/* What was printed to standard output must have reached it (--help > /dev/full is a
+ * failure): a command that succeeded fails with exit 4 when the final flush fails. */
+static int finish(int status)
+{
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        if (status == EXIT_OK) {
+            fprintf(stderr, "%s: cannot write standard output: %s\n", cli_command,
+                    strerror(errno ? errno : EIO));
+            status = EXIT_IO;
+        }
+    }
+    return status;
+}
+
+static int run(const command *c, int argc, char **argv)
+{
+    static char name[64];
+    snprintf(name, sizeof name, "kcsteer %s", c->name);
+    cli_command = name;
+    return c->run(argc, argv);
+}
+
 int main(int argc, char **argv)
 {
     kcs_gsl_handler_install();
@@ -67,18 +91,18 @@ int main(int argc, char **argv)
             for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
                 if (strcmp(argv[2], commands[i].name) == 0) {
                     char *sub[] = {argv[2], "--help", NULL};
-                    return commands[i].run(2, sub);
+                    return finish(run(&commands[i], 2, sub));
                 }
         usage(stdout);
-        return EXIT_OK;
+        return finish(EXIT_OK);
     }
     if (strcmp(name, "--version") == 0) {
         printf("kcsteer %s\n", KCS_VERSION_STRING);
-        return EXIT_OK;
+        return finish(EXIT_OK);
     }
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(name, commands[i].name) == 0)
-            return commands[i].run(argc - 1, argv + 1);
+            return finish(run(&commands[i], argc - 1, argv + 1));
     fprintf(stderr, "kcsteer: unknown command '%s'\n\n", name);
     usage(stderr);
     return EXIT_USAGE;

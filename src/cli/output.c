@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * kcsteer command line: writers. A file output goes to a temporary file in the
- * target's directory and is renamed into place only when complete, so a failed run
- * never leaves a half-written file.
+ * kcsteer command line: writers. A file output goes through kcs_fileio_open(): a
+ * temporary file beside the (link's) target, renamed into place only when complete, so a
+ * failed run never leaves a half-written file; devices and /dev/stdout are written in
+ * place; an output that is one of the command's inputs is refused.
  */
 #include <errno.h>
 #include <math.h>
@@ -14,106 +15,95 @@
 
 #include "cli.h"
 
+const char *cli_command = "kcsteer";
+
+/* Every input the command reads, for the "an output is never an input" check. */
+static kcs_fileio_input *inputs;
+static size_t n_inputs, cap_inputs;
+
+void cli_note_input(const char *path, const char *role)
+{
+    if (!path)
+        return;
+    if (n_inputs == cap_inputs) {
+        size_t cap = cap_inputs ? 2 * cap_inputs : 8;
+        kcs_fileio_input *grown = realloc(inputs, cap * sizeof *grown);
+        if (!grown)
+            return; /* out of memory: out_open() then fails too */
+        inputs = grown;
+        cap_inputs = cap;
+    }
+    char *copy = strdup(path);
+    if (copy)
+        inputs[n_inputs++] = (kcs_fileio_input){copy, role};
+}
+
+void cli_note_spec(const kcs_spec *spec, const char *path)
+{
+    cli_note_input(path, "spec");
+    if (spec)
+        cli_note_input(spec->design_path, "spec's base design");
+}
+
+static void print_refusal(const kcs_error *e)
+{
+    fprintf(stderr, "%s: %s\n", cli_command, e->message);
+}
+
+int cli_check_output(const char *path)
+{
+    if (!path || strcmp(path, "-") == 0)
+        return EXIT_OK;
+    kcs_fileio_target t;
+    kcs_error e;
+    int rc = kcs_fileio_resolve(&t, path, KCS_FILEIO_FILE, &e);
+    if (rc == KCS_OK)
+        rc = kcs_fileio_check_inputs(&t, path, inputs, n_inputs, &e);
+    kcs_fileio_target_dispose(&t);
+    if (rc != KCS_OK) {
+        print_refusal(&e);
+        return EXIT_IO;
+    }
+    return EXIT_OK;
+}
+
 int out_open(out_stream *o, const char *path)
 {
     o->f = stdout;
-    o->path = NULL;
-    o->tmp = NULL;
+    o->to_stdout = 1;
     if (!path || strcmp(path, "-") == 0)
         return 0;
-    /* A device or FIFO (/dev/null, a pipe) is written in place: renaming a temporary file
-     * over it would replace the device itself. */
-    struct stat st;
-    if (stat(path, &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))) {
-        o->f = fopen(path, "w");
-        if (!o->f) {
-            fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
-            o->f = stdout;
-            return -1;
-        }
-        o->path = strdup(path);
-        o->tmp = NULL;
-        return 0;
+    kcs_error e;
+    if (kcs_fileio_open(&o->fo, path, inputs, n_inputs, &e) != KCS_OK) {
+        print_refusal(&e);
+        return -1;
     }
-    size_t n = strlen(path) + 16;
-    o->path = strdup(path);
-    o->tmp = malloc(n);
-    if (!o->path || !o->tmp) {
-        fprintf(stderr, "kcsteer: out of memory\n");
-        goto fail;
-    }
-    snprintf(o->tmp, n, "%s.tmp.XXXXXX", path);
-    int fd = mkstemp(o->tmp);
-    if (fd < 0) {
-        fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
-        goto fail;
-    }
-    /* mkstemp creates the file 0600; a report is an ordinary file, so 0666 less the umask
-     * (the CLI is single-threaded here, so reading the umask by setting it is safe). */
-    const mode_t mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask) != 0) {
-        fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
-        close(fd);
-        unlink(o->tmp);
-        goto fail;
-    }
-    o->f = fdopen(fd, "w");
-    if (!o->f) {
-        fprintf(stderr, "kcsteer: cannot write '%s': %s\n", path, strerror(errno));
-        close(fd);
-        unlink(o->tmp);
-        goto fail;
-    }
+    o->f = o->fo.f;
+    o->to_stdout = 0;
     return 0;
-fail:
-    free(o->tmp);
-    free(o->path);
-    o->tmp = o->path = NULL;
-    o->f = stdout;
-    return -1;
 }
 
 int out_close(out_stream *o, int ok)
 {
-    int status = EXIT_OK;
-    if (o->f == stdout) {
+    if (o->to_stdout) {
         if (fflush(stdout) != 0 || ferror(stdout)) {
-            fprintf(stderr, "kcsteer: cannot write standard output: %s\n", strerror(errno));
-            status = EXIT_IO;
+            fprintf(stderr, "%s: cannot write standard output: %s\n", cli_command,
+                    strerror(errno));
+            return EXIT_IO;
         }
-        return status;
+        return EXIT_OK;
     }
-    if (!o->tmp) {
-        /* Written in place (a device or FIFO): just close it. */
-        int bad = ferror(o->f) != 0 || fclose(o->f) != 0;
-        o->f = NULL;
-        if (bad)
-            fprintf(stderr, "kcsteer: cannot write '%s': %s\n", o->path, strerror(errno));
-        free(o->path);
-        return bad ? EXIT_IO : EXIT_OK;
-    }
-    int failed = ferror(o->f) != 0;
-    if (fflush(o->f) != 0 || fsync(fileno(o->f)) != 0)
-        failed = 1;
-    int err = errno;
-    if (fclose(o->f) != 0)
-        failed = 1;
     o->f = NULL;
-    if (ok && !failed && rename(o->tmp, o->path) != 0) {
-        err = errno;
-        failed = 1;
+    if (!ok) {
+        kcs_fileio_abandon(&o->fo);
+        return EXIT_OK;
     }
-    if (!ok || failed) {
-        unlink(o->tmp);
-        if (failed) {
-            fprintf(stderr, "kcsteer: cannot write '%s': %s\n", o->path, strerror(err));
-            status = EXIT_IO;
-        }
+    kcs_error e;
+    if (kcs_fileio_commit(&o->fo, &e) != KCS_OK) {
+        print_refusal(&e);
+        return EXIT_IO;
     }
-    free(o->tmp);
-    free(o->path);
-    return status;
+    return EXIT_OK;
 }
 
 void json_init(json *j, FILE *f)

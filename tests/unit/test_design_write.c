@@ -896,7 +896,7 @@ static void test_write_file(void)
     list_dir(dir, listing, sizeof listing);
     CHECK_STR(listing, "out.yaml");
 
-    /* The rename fails (the target is a non-empty directory): the temporary is removed. */
+    /* The target is a directory: refused before a temporary file is made. */
     char sub[300], inner[320];
     snprintf(sub, sizeof sub, "%s/sub", dir);
     snprintf(inner, sizeof inner, "%s/keep", sub);
@@ -907,7 +907,7 @@ static void test_write_file(void)
         fclose(keep);
     memset(&e, 0, sizeof e);
     CHECK_STATUS(kcs_design_write_file(sub, d, NULL, NULL, &e), KCS_EIO, &e);
-    CHECK(strstr(e.message, "cannot rename") != NULL);
+    CHECK(strstr(e.message, "it is a directory") != NULL);
     list_dir(dir, listing, sizeof listing);
     CHECK(strcmp(listing, "out.yaml sub") == 0 || strcmp(listing, "sub out.yaml") == 0);
     if (strcmp(listing, "out.yaml sub") != 0 && strcmp(listing, "sub out.yaml") != 0)
