@@ -32,15 +32,23 @@ int cmd_check(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (diags.dropped)
         fprintf(stderr, "%s: note: %zu more problems not shown\n", c.file, diags.dropped);
+    /* -o is honoured like everywhere else (it was silently ignored). */
+    cli_note_input(c.file, "input design");
+    out_stream o;
+    if (out_open(&o, c.output)) {
+        kcs_design_free(d);
+        return EXIT_IO;
+    }
     if (c.format == FMT_JSON) {
-        cli_write_diag_json(stdout, c.file, rc == KCS_OK, &diags);
+        cli_write_diag_json(o.f, c.file, rc == KCS_OK, &diags);
     } else if (rc == KCS_OK) {
         const kcs_vehicle *v = kcs_design_vehicle(d);
-        printf("%s: ok: '%s', %.1f kg, wheelbase %.3f m\n", c.file, kcs_design_name(d), v->mass_kg,
-               kcs_vehicle_wheelbase(v));
+        fprintf(o.f, "%s: ok: '%s', %.1f kg, wheelbase %.3f m\n", c.file, kcs_design_name(d),
+                v->mass_kg, kcs_vehicle_wheelbase(v));
     }
     kcs_design_free(d);
-    if (fflush(stdout) != 0)
-        return EXIT_IO;
+    int status = out_close(&o, 1);
+    if (status != EXIT_OK)
+        return status;
     return rc == KCS_OK ? EXIT_OK : cli_exit_for(rc);
 }

@@ -17,6 +17,11 @@ test('yaml-suite', python3,
 test('cli', python3, args : [files('cli_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
 
+# Where outputs go: an input is never overwritten, links written through, devices and
+# /dev/stdout in place, full devices and FIFO inputs (tests/cli/output_test.py).
+test('output', python3, args : [files('output_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
 # docs/design-format.md's key reference is generated from the schema table.
 test('docs-sync', python3, args : [files('docs_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli')
