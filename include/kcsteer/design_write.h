@@ -73,18 +73,22 @@ KCS_API int kcs_design_write(FILE *f, const kcs_design *d, const kcs_vehicle *v,
                              const char *header_comment, kcs_error *err);
 
 /**
- * As kcs_design_write(), into the file @p path, atomically: the design goes into a
- * temporary file in the same directory, which is synced and renamed over @p path. A
- * reader sees the old file or the new one, never part of one. The new file keeps an
- * existing file's permissions, else gets 0666 less the umask.
+ * As kcs_design_write(), into the file @p path, atomically by the output policy of
+ * kcsteer/fileio.h (kcs_fileio_open()): the design goes into a temporary file beside the
+ * final target (a symbolic link is written through, a dangling one refused), which is
+ * synced and renamed onto it; a device or /dev/stdout is written in place. A reader sees
+ * the old file or the new one, never part of one. The new file keeps an existing file's
+ * permissions, else gets 0666 less the umask. The caller checks that @p path is none of
+ * its inputs (kcs_fileio_check_inputs()).
  *
  * @param[in] path           the file to create or replace
  * @param[in] d              as kcs_design_write()
  * @param[in] v              as kcs_design_write()
  * @param[in] header_comment as kcs_design_write()
  * @param[out] err           the failure, optional; its location borrows @p path
- * @return KCS_OK; KCS_EIO (cannot create, write, sync or rename: the temporary file is
- *         removed and the message has the strerror() text), or as kcs_design_write()
+ * @return KCS_OK; KCS_EIO (refused by the policy, or cannot create, write, sync or rename:
+ *         the temporary file is removed and the message has the strerror() text), or as
+ *         kcs_design_write()
  */
 KCS_API int kcs_design_write_file(const char *path, const kcs_design *d, const kcs_vehicle *v,
                                   const char *header_comment, kcs_error *err);
