@@ -176,6 +176,8 @@ int kcs_fileio_resolve(kcs_fileio_target *out, const char *path, kcs_fileio_kind
     if (!out || !path)
         return kcs_error_set(err, KCS_EINVAL, none, "invalid argument: '%s'", out ? "path" : "out");
     *out = (kcs_fileio_target){KCS_FILEIO_REPLACE, NULL, -1, 0, 0};
+    if (!*path)
+        return kcs_error_set(err, KCS_EIO, none, "cannot write '': %s", strerror(ENOENT));
     out->target = strdup(path);
     if (!out->target)
         return kcs_error_set(err, KCS_ENOMEM, none, "out of memory");

@@ -188,6 +188,10 @@ static void test_descriptors_in_place(void)
     struct stat st;
     CHECK(lstat(buf[1], &st) == 0 && S_ISLNK(st.st_mode));
     CHECK_STR(content(buf[0]), "through fd\n");
+    /* An empty name is no file. */
+    CHECK_STATUS(kcs_fileio_resolve(&t, "", KCS_FILEIO_FILE, &e), KCS_EIO, &e);
+    CHECK_STR(e.message, "cannot write '': No such file or directory");
+    kcs_fileio_target_dispose(&t);
     /* Nothing is created in /dev. */
     CHECK_STATUS(kcs_fileio_resolve(&t, "/dev/kcs-no-such-file", KCS_FILEIO_FILE, &e), KCS_EIO, &e);
     CHECK_STR(e.message, "refusing to write '/dev/kcs-no-such-file': kcsteer creates no file in "
