@@ -158,10 +158,16 @@ static int new_output(kcs_fileio_target *out, const char *path, int hops, kcs_er
                              "not exist",
                              path, out->target);
     char *dir = dir_of(out->target);
-    char *real = dir ? realpath(dir, NULL) : NULL;
-    int special = real ? in_dev_or_proc(real) : dir && in_dev_or_proc(dir);
-    free(real);
+    if (!dir)
+        return kcs_error_set(err, KCS_ENOMEM, none, "out of memory");
+    /* A missing directory fails now, before a long run, not at the rename. */
+    char *real = realpath(dir, NULL);
+    int e = errno;
     free(dir);
+    if (!real)
+        return kcs_error_set(err, KCS_EIO, none, "cannot write '%s': %s", path, strerror(e));
+    int special = in_dev_or_proc(real);
+    free(real);
     if (special)
         return kcs_error_set(err, KCS_EIO, none,
                              "refusing to write '%s': kcsteer creates no file in /dev or /proc",

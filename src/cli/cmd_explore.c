@@ -483,6 +483,12 @@ int cmd_explore(int argc, char **argv)
         kcs_spec_free(spec);
         return EXIT_IO;
     }
+    if (cli_same_output(co.output, summary_path)) {
+        cli_usage_error("explore", "-o and --summary name the same file ('%s', '%s')", co.output,
+                        summary_path);
+        kcs_spec_free(spec);
+        return EXIT_USAGE;
+    }
 
     static ctx c;
     memset(&c, 0, sizeof c);

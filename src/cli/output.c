@@ -5,6 +5,7 @@
  * failed run never leaves a half-written file; devices and /dev/stdout are written in
  * place; an output that is one of the command's inputs is refused.
  */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -65,6 +66,44 @@ int cli_check_output(const char *path)
         return EXIT_IO;
     }
     return EXIT_OK;
+}
+
+/* The file a REPLACE output @p t ends as: realpath of its directory + its last name. */
+static char *final_name(const kcs_fileio_target *t)
+{
+    const char *slash = strrchr(t->target, '/');
+    char *dir = slash ? strndup(t->target, slash == t->target ? 1 : (size_t)(slash - t->target))
+                      : strdup(".");
+    char *real = dir ? realpath(dir, NULL) : NULL;
+    free(dir);
+    if (!real)
+        return NULL;
+    const char *base = slash ? slash + 1 : t->target;
+    size_t n = strlen(real) + strlen(base) + 2;
+    char *out = malloc(n);
+    if (out)
+        snprintf(out, n, "%s/%s", real, base);
+    free(real);
+    return out;
+}
+
+int cli_same_output(const char *a, const char *b)
+{
+    if (!a || !b || strcmp(a, "-") == 0 || strcmp(b, "-") == 0)
+        return 0;
+    kcs_fileio_target ta, tb;
+    int same = 0;
+    if (kcs_fileio_resolve(&ta, a, KCS_FILEIO_FILE, NULL) == KCS_OK &&
+        kcs_fileio_resolve(&tb, b, KCS_FILEIO_FILE, NULL) == KCS_OK &&
+        ta.how == KCS_FILEIO_REPLACE && tb.how == KCS_FILEIO_REPLACE) {
+        char *fa = final_name(&ta), *fb = final_name(&tb);
+        same = fa && fb && strcmp(fa, fb) == 0;
+        free(fa);
+        free(fb);
+    }
+    kcs_fileio_target_dispose(&ta);
+    kcs_fileio_target_dispose(&tb);
+    return same;
 }
 
 int out_open(out_stream *o, const char *path)

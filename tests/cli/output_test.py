@@ -113,6 +113,21 @@ def test_spec_inputs():
             check(f"{' '.join(args)}: nothing changed", snapshot(d) == before)
 
 
+def test_refused_up_front():
+    with tempfile.TemporaryDirectory(prefix="kcs-out-") as d:
+        spec_dir(d)
+        before = snapshot(d)
+        rc, so, se = run("optimise", "spec.yaml", "-o", "no-dir/opt.yaml", cwd=d)
+        check("optimise -o into a missing directory: refused before the solve (no result printed)",
+              rc == 4 and so == "" and se == "kcsteer optimise: cannot write 'no-dir/opt.yaml': "
+              f"{os.strerror(2)}\n", (rc, se[-300:]))
+        rc, so, se = run("explore", "spec.yaml", "--samples", "4", "-o", "out.csv", "--summary", "./out.csv", cwd=d)
+        check("explore -o X --summary X: refused (the summary would replace the samples)",
+              rc == 2 and so == "" and se == "kcsteer explore: -o and --summary name the same file "
+              "('out.csv', './out.csv')\nTry 'kcsteer explore --help'.\n", (rc, se))
+        check("refused up front: nothing created", snapshot(d) == before)
+
+
 def test_symlinks():
     rc, expect, _ = run("budget", BUICK)
     with tempfile.TemporaryDirectory(prefix="kcs-out-") as d:
@@ -262,7 +277,7 @@ def test_fifo_input():
         check("explore -o FIFO: written in place to its reader", rc == 0 and got.startswith("sample,"), (rc, se))
 
 
-for t in (test_output_is_the_input, test_spec_inputs, test_symlinks, test_stdout_in_place, test_full_device,
+for t in (test_output_is_the_input, test_spec_inputs, test_refused_up_front, test_symlinks, test_stdout_in_place, test_full_device,
           test_long_names, test_fifo_input):
     try:
         t()
