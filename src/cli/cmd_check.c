@@ -47,7 +47,8 @@ int cmd_check(int argc, char **argv)
                 v->mass_kg, kcs_vehicle_wheelbase(v));
     }
     kcs_design_free(d);
-    int status = out_close(&o, 1);
+    /* An invalid design in text form has no output: no file is made or replaced. */
+    int status = out_close(&o, c.format == FMT_JSON || rc == KCS_OK);
     if (status != EXIT_OK)
         return status;
     return rc == KCS_OK ? EXIT_OK : cli_exit_for(rc);

@@ -128,6 +128,19 @@ def test_refused_up_front():
         check("refused up front: nothing created", snapshot(d) == before)
 
 
+def test_check_output():
+    with tempfile.TemporaryDirectory(prefix="kcs-out-") as d:
+        shutil.copy(SEDAN, os.path.join(d, "in.yaml"))
+        rc, so, se = run("check", "in.yaml", "-o", "ok.txt", cwd=d)
+        _, want, _ = run("check", "in.yaml", cwd=d)
+        with open(os.path.join(d, "ok.txt")) as f:
+            check("check -o FILE writes the file (it was ignored)", rc == 0 and so == "" and f.read() == want, (rc, se))
+        with open(os.path.join(d, "bad.yaml"), "w") as f:
+            f.write("name: x\n")
+        rc, so, se = run("check", "bad.yaml", "-o", "bad.txt", cwd=d)
+        check("check of an invalid design -o FILE (text): no file made", rc == 1 and not os.path.exists(os.path.join(d, "bad.txt")))
+
+
 def test_symlinks():
     rc, expect, _ = run("budget", BUICK)
     with tempfile.TemporaryDirectory(prefix="kcs-out-") as d:
@@ -277,7 +290,7 @@ def test_fifo_input():
         check("explore -o FIFO: written in place to its reader", rc == 0 and got.startswith("sample,"), (rc, se))
 
 
-for t in (test_output_is_the_input, test_spec_inputs, test_refused_up_front, test_symlinks, test_stdout_in_place, test_full_device,
+for t in (test_output_is_the_input, test_spec_inputs, test_refused_up_front, test_check_output, test_symlinks, test_stdout_in_place, test_full_device,
           test_long_names, test_fifo_input):
     try:
         t()
