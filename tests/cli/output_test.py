@@ -193,6 +193,14 @@ def test_stdout_in_place():
             check("-o link to /proc/self/fd/1: the redirected file gets the output", rc == 0 and f.read() == expect, se)
         check("-o link to /proc/self/fd/1: still a link", os.path.islink(os.path.join(d, "stdout")))
         check("-o link to /proc/self/fd/1: nothing else created", sorted(os.listdir(d)) == ["captured.txt", "stdout"])
+        # Standard output appended to the input design: the descriptor is the input file.
+        shutil.copy(SEDAN, os.path.join(d, "in.yaml"))
+        with open(os.path.join(d, "in.yaml"), "a") as f:
+            rc, _, se = run("budget", "in.yaml", "-o", "stdout", cwd=d, stdout=f)
+        with open(os.path.join(d, "in.yaml"), "rb") as f, open(SEDAN, "rb") as g:
+            check("-o (a link to) /proc/self/fd/1 >> the input: refused, input unchanged",
+                  rc == 4 and se == "kcsteer budget: refusing to write 'stdout': it is the input design 'in.yaml'\n"
+                  and f.read() == g.read() and os.path.islink(os.path.join(d, "stdout")), (rc, se))
         # The real /dev/stdout, in a private mount namespace whose /dev is a scratch tmpfs, so
         # a kcsteer that renamed over it could only replace the scratch link.
         if shutil.which("unshare") and subprocess.run(["unshare", "-m", "true"], capture_output=True).returncode == 0:
