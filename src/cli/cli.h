@@ -65,6 +65,9 @@ void cli_note_spec(const kcs_spec *spec, const char *path);
 /** Refuse @p path now (before a long computation) if it cannot be an output: one of the
  *  recorded inputs, a dangling link, a directory. Returns EXIT_OK or EXIT_IO (printed). */
 int cli_check_output(const char *path);
+/** cli_check_output() for a file (KCS_FILEIO_FILE) or a directory output (KCS_FILEIO_DIR:
+ *  a report directory that is or contains a recorded input is refused). */
+int cli_check_output_kind(const char *path, kcs_fileio_kind kind);
 /** 1 when the outputs @p a and @p b would replace the same file (the second would
  *  silently replace the first); devices and descriptors are never the same. */
 int cli_same_output(const char *a, const char *b);

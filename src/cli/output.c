@@ -53,11 +53,16 @@ static void print_refusal(const kcs_error *e)
 
 int cli_check_output(const char *path)
 {
+    return cli_check_output_kind(path, KCS_FILEIO_FILE);
+}
+
+int cli_check_output_kind(const char *path, kcs_fileio_kind kind)
+{
     if (!path || strcmp(path, "-") == 0)
         return EXIT_OK;
     kcs_fileio_target t;
     kcs_error e;
-    int rc = kcs_fileio_resolve(&t, path, KCS_FILEIO_FILE, &e);
+    int rc = kcs_fileio_resolve(&t, path, kind, &e);
     if (rc == KCS_OK)
         rc = kcs_fileio_check_inputs(&t, path, inputs, n_inputs, &e);
     kcs_fileio_target_dispose(&t);
