@@ -6,11 +6,14 @@ test('diagnostics', python3,
      args : [files('diagnostics.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'diagnostics', timeout : 120)
 
-# The official YAML test suite as hostile input (skipped when the suite is absent).
+# The official YAML test suite as hostile input: in $KCS_YAML_TEST_SUITE (relative to the
+# source root) or else ../shared/yaml-test-suite beside the source root; a TAP skip that
+# says where it looked when it is absent.
+yaml_suite_default = meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite'
+yaml_suite_env = ['KCS_SOURCE_ROOT=' + meson.project_source_root()]
 test('yaml-suite', python3,
-     args : [files('yaml_suite.py'), kcs_cli,
-             meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite'],
-     protocol : 'tap', suite : 'fuzz', timeout : 600)
+     args : [files('yaml_suite.py'), kcs_cli, yaml_suite_default],
+     env : yaml_suite_env, protocol : 'tap', suite : 'fuzz', timeout : 600)
 
 # The commands end to end: JSON against seed 000, fixed names, usage errors, exit statuses,
 # atomic output files.
@@ -45,9 +48,8 @@ endif
 
 # The same suite through the spec loader.
 test('yaml-suite-spec', python3,
-     args : [files('yaml_suite.py'), kcs_cli,
-             meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite', '--command', 'check-spec'],
-     protocol : 'tap', suite : 'fuzz', timeout : 600)
+     args : [files('yaml_suite.py'), kcs_cli, yaml_suite_default, '--command', 'check-spec'],
+     env : yaml_suite_env, protocol : 'tap', suite : 'fuzz', timeout : 600)
 
 # kcsteer report: files, labelled charts, headless Chromium rendering, numbers, atomicity.
 test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_source_root()],

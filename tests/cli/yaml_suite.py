@@ -3,6 +3,11 @@
 
 usage: yaml_suite.py KCSTEER SUITE_DIR [--list]
 
+The suite is looked for in $KCS_YAML_TEST_SUITE when that is set (a relative path is
+taken from $KCS_SOURCE_ROOT, else from the current directory), otherwise in SUITE_DIR
+(meson passes ../shared/yaml-test-suite beside the source root). When it is absent the
+test is a TAP skip that says where it looked and how to point it elsewhere.
+
 Every case directory (one holding in.yaml; a file named `error` marks invalid YAML)
 is fed to `KCSTEER check --format json CASE/in.yaml`. For every case:
   * exit status exactly 1 (no case is a valid design), no signal, within 10 s;
@@ -57,6 +62,7 @@ def title(suite, case):
 
 
 COMMAND = "check"
+ENV_SUITE = "KCS_YAML_TEST_SUITE"
 
 
 def run_case(exe, suite, case):
@@ -123,6 +129,14 @@ def read_known():
     return known
 
 
+def suite_dir(default):
+    """$KCS_YAML_TEST_SUITE (relative to $KCS_SOURCE_ROOT when that is set), else @default."""
+    env = os.environ.get(ENV_SUITE, "")
+    if not env:
+        return default
+    return os.path.join(os.environ.get("KCS_SOURCE_ROOT", os.getcwd()), env)
+
+
 def main():
     global COMMAND
     argv = sys.argv[1:]
@@ -137,9 +151,10 @@ def main():
               file=sys.stderr)
         print("1..0 # SKIP bad arguments")
         return 0
-    exe, suite = os.path.abspath(args[0]), args[1]
+    exe, suite = os.path.abspath(args[0]), suite_dir(args[1])
     if not os.path.isdir(suite):
-        print("1..0 # SKIP yaml-test-suite not found")
+        print("1..0 # SKIP yaml-test-suite not found at %s (set KCS_YAML_TEST_SUITE to a "
+              "checkout of https://github.com/yaml/yaml-test-suite, data branch)" % suite)
         return 0
     cases = find_cases(suite)
     jobs = max(2, min(16, os.cpu_count() or 2))
