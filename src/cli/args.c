@@ -46,13 +46,25 @@ int cli_parse_quantity(double *out, const char *opt, const char *arg, const char
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit)
 {
+    *n = 0;
+    if (!*arg) {
+        fprintf(stderr, "kcsteer: %s: expected a comma-separated list\n", opt);
+        return -1;
+    }
     char *copy = strdup(arg);
     if (!copy)
         return -1;
-    *n = 0;
     int rc = 0;
-    char *save = NULL;
-    for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    /* Split by hand: strtok would read "10,,20" as "10,20" and hide a missing value. */
+    for (char *tok = copy, *end;; tok = end + 1) {
+        end = strchr(tok, ',');
+        if (end)
+            *end = '\0';
+        if (!*tok) {
+            fprintf(stderr, "kcsteer: %s: value %zu of '%s' is empty\n", opt, *n + 1, arg);
+            rc = -1;
+            break;
+        }
         if (*n >= cap) {
             fprintf(stderr, "kcsteer: %s: at most %zu values\n", opt, cap);
             rc = -1;
@@ -63,10 +75,8 @@ int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const ch
             break;
         }
         (*n)++;
-    }
-    if (!rc && *n == 0) {
-        fprintf(stderr, "kcsteer: %s: expected a comma-separated list\n", opt);
-        rc = -1;
+        if (!end)
+            break;
     }
     free(copy);
     return rc;
@@ -116,18 +126,41 @@ int opt_is_help(const char *arg)
     return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
 
+/* A run's valued options, each given at most once: a repeated one would silently keep the
+ * last value. The few that collect a list are exempt. One command runs per process. */
+static const char *opts_seen[64];
+static size_t n_opts_seen;
+
+static int first_time(const char *name, const char *cmd)
+{
+    static const char *const repeatable[] = {"--compare", "--metric"};
+    for (size_t k = 0; k < sizeof repeatable / sizeof repeatable[0]; k++)
+        if (strcmp(name, repeatable[k]) == 0)
+            return 1;
+    if (strcmp(name, "-o") == 0)
+        name = "--output";
+    for (size_t k = 0; k < n_opts_seen; k++)
+        if (strcmp(opts_seen[k], name) == 0) {
+            cli_usage_error(cmd, "option '%s' given more than once", name);
+            return 0;
+        }
+    if (n_opts_seen < sizeof opts_seen / sizeof opts_seen[0])
+        opts_seen[n_opts_seen++] = name;
+    return 1;
+}
+
 int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd)
 {
     const char *a = argv[*i];
     size_t n = strlen(name);
-    if (strncmp(a, name, n) != 0)
+    if (strncmp(a, name, n) != 0 || (a[n] != '=' && a[n] != '\0'))
         return 0;
+    if (!first_time(name, cmd))
+        return -1;
     if (a[n] == '=') {
         *val = a + n + 1;
         return 1;
     }
-    if (a[n] != '\0')
-        return 0;
     if (*i + 1 >= argc) {
         cli_usage_error(cmd, "option '%s' needs a value", name);
         return -1;

@@ -33,7 +33,7 @@ typedef struct common_opts {
 int cli_parse_format(out_format *out, const char *arg, int allow_md);
 /** Parse a quantity with a default unit, checked by dimension; prints a usage error. */
 int cli_parse_quantity(double *out, const char *opt, const char *arg, const char *default_unit);
-/** Parse a comma-separated list of quantities. */
+/** Parse a comma-separated list of quantities; an empty element ("10,,20") is an error. */
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit);
 void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -125,7 +125,8 @@ int cmd_report(int argc, char **argv);
 /**
  * Match option @p name at argv[*i] as "--name VALUE" or "--name=VALUE"; on a match
  * set *val (advancing *i past a separate value) and return 1; return -1 when the
- * value is missing (usage error printed), 0 when argv[*i] is another option.
+ * value is missing or the option was given before (usage error printed; --compare and
+ * --metric may repeat, -o and --output are one option), 0 when argv[*i] is another option.
  */
 int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd);
 /** 1 if argv[i] is --help or -h. */

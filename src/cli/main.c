@@ -54,6 +54,52 @@ static void usage(FILE *f)
           f);
 }
 
+/* Levenshtein distance, with an adjacent transposition counting as one edit ("buget"). */
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 32 || lb > 32)
+        return (size_t)-1;
+    size_t d[33][33];
+    for (size_t i = 0; i <= la; i++)
+        d[i][0] = i;
+    for (size_t j = 0; j <= lb; j++)
+        d[0][j] = j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            size_t best = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            if (d[i - 1][j] + 1 < best)
+                best = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < best)
+                best = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < best)
+                best = d[i - 2][j - 2] + 1;
+            d[i][j] = best;
+        }
+    return d[la][lb];
+}
+
+/* The command a misspelt @p name most likely meant: one or two edits away (one for
+ * names of up to four letters), a unique nearest; else NULL. */
+static const char *nearest_command(const char *name)
+{
+    size_t best = (size_t)-1, limit = strlen(name) <= 4 ? 1 : 2;
+    const char *near = NULL;
+    int ties = 0;
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++) {
+        size_t d = edit_distance(name, commands[i].name);
+        if (d < best) {
+            best = d;
+            near = commands[i].name;
+            ties = 0;
+        } else if (d == best) {
+            ties = 1;
+        }
+    }
+    return best <= limit && !ties ? near : NULL;
+}
+
 int main(int argc, char **argv)
 {
     kcs_gsl_handler_install();
@@ -79,6 +125,12 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(name, commands[i].name) == 0)
             return commands[i].run(argc - 1, argv + 1);
+    const char *near = nearest_command(name);
+    if (near) {
+        fprintf(stderr, "kcsteer: unknown command '%s'; did you mean '%s'?\n"
+                        "Try 'kcsteer --help'.\n", name, near);
+        return EXIT_USAGE;
+    }
     fprintf(stderr, "kcsteer: unknown command '%s'\n\n", name);
     usage(stderr);
     return EXIT_USAGE;

@@ -58,3 +58,8 @@ test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Command-line rules with exact messages: repeated options, empty list elements, "did you
+# mean" for commands, the YAML test suite's skip.
+test('cli-args', python3, args : [files('args_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)

@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# Command-line rules with their exact messages: a valued option given twice is refused
+# (exit 2) instead of silently keeping the last value; an empty element of a list option
+# ("--speeds 10,,20") is refused; a misspelt command gets "did you mean"; the YAML test
+# suite's skip says where it looked.
+# usage: args_test.py KCSTEER SOURCE_ROOT       (TAP output)
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+
+KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+results = []
+
+
+def kcs_command(*args):
+    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+
+
+def run(*args):
+    p = subprocess.run(kcs_command(*args), cwd=ROOT, capture_output=True, text=True,
+                       stdin=subprocess.DEVNULL, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(name, cond, detail=""):
+    results.append((name, bool(cond), detail))
+
+
+def expect(name, args, status, stderr, stdout=""):
+    """Exit status and stderr exactly; stdout exactly (empty by default)."""
+    rc, out, err = run(*args)
+    check(name, rc == status and err == stderr and out == stdout,
+          "exit %d (want %d)\nstderr: %r\nwant:   %r\nstdout: %r" % (rc, status, err, stderr, out[:300]))
+
+
+def usage(cmd, text):
+    return "kcsteer %s: %s\nTry 'kcsteer %s --help'.\n" % (cmd, text, cmd)
+
+
+def test_repeated_options():
+    sedan = "designs/sedan.yaml"
+    for cmd, args, opt in (
+            ("budget", ["--ay", "0.1", "--ay", "0.2"], "--ay"),
+            ("budget", ["--ay=0.1", "--ay", "0.2"], "--ay"),
+            ("budget", ["--speed", "20", "--speed=30"], "--speed"),
+            ("budget", ["--format", "json", "--format", "csv"], "--format"),
+            ("trim", ["--speed", "20", "--speed", "30", "--ay", "0.3"], "--speed"),
+            ("dynamics", ["--speeds", "10", "--speeds", "20"], "--speeds"),
+            ("sweep", ["--test", "constant-radius", "--test", "constant-speed"], "--test"),
+            ("oncentre", ["--speed", "100km/h", "--speed", "80km/h"], "--speed"),
+            ("sensitivity", ["--swing", "10", "--swing", "20"], "--swing"),
+            ("steering", ["--ay-max", "0.5", "--ay-max", "0.6"], "--ay-max")):
+        expect("%s %s twice: exit 2, exact message" % (cmd, " ".join(args)), [cmd, sedan] + args, 2,
+               usage(cmd, "option '%s' given more than once" % opt))
+    # -o and --output are one option: the second one must not silently win.
+    with tempfile.TemporaryDirectory(prefix="kcs-args-") as tmp:
+        a, b = os.path.join(tmp, "a.json"), os.path.join(tmp, "b.json")
+        expect("-o then --output: refused", ["budget", sedan, "-o", a, "--output", b], 2,
+               usage("budget", "option '--output' given more than once"))
+        check("-o then --output: nothing written", os.listdir(tmp) == [], os.listdir(tmp))
+    expect("check-spec --format twice", ["check-spec", "specs/sedan-targets.yaml", "--format", "json",
+                                         "--format", "text"], 2,
+           usage("check-spec", "option '--format' given more than once"))
+    expect("explore --samples twice", ["explore", "specs/sedan-tolerance.yaml", "--samples", "8",
+                                       "--samples", "16"], 2,
+           usage("explore", "option '--samples' given more than once"))
+    # Options that collect a list may repeat: two --metric give two metrics.
+    rc, out, err = run("sensitivity", sedan, "--metric", "K_deg_per_g", "--metric",
+                       "characteristic_speed_mps", "--format", "json")
+    check("sensitivity --metric twice is still allowed", rc == 0 and "characteristic_speed_mps" in out
+          and "K_deg_per_g" in out, err)
+
+
+def test_list_elements():
+    for arg, k in (("10,,20", 2), ("10,20,", 3), (",10", 1), ("10,,", 2)):
+        expect("--speeds %r: empty value %d refused" % (arg, k),
+               ["dynamics", "designs/sedan.yaml", "--speeds", arg], 2,
+               "kcsteer: --speeds: value %d of '%s' is empty\n" % (k, arg))
+    expect("response --frequencies '1,,2' refused", ["response", "designs/sedan.yaml", "--speed", "20",
+                                                     "--frequencies", "1,,2"], 2,
+           "kcsteer: --frequencies: value 2 of '1,,2' is empty\n")
+    rc, out, err = run("dynamics", "designs/buick-1949.yaml", "--speeds", "10,20", "--format", "json")
+    check("--speeds 10,20 still accepted", rc == 0 and out.count('"speed_mps"') == 2, err)
+
+
+def test_did_you_mean():
+    for typo, cmd in (("budgt", "budget"), ("buget", "budget"), ("chek", "check"),
+                      ("optimize", "optimise"), ("sweeep", "sweep"), ("explor", "explore")):
+        expect("'kcsteer %s' suggests '%s'" % (typo, cmd), [typo, "designs/sedan.yaml"], 2,
+               "kcsteer: unknown command '%s'; did you mean '%s'?\nTry 'kcsteer --help'.\n"
+               % (typo, cmd))
+    rc, out, err = run("frobnicate", "designs/sedan.yaml")
+    check("a word far from every command: no suggestion, the usage",
+          rc == 2 and err.startswith("kcsteer: unknown command 'frobnicate'\n\nusage: kcsteer")
+          and "did you mean" not in err, err)
+
+
+def test_yaml_suite_skip():
+    script = os.path.join(ROOT, "tests", "cli", "yaml_suite.py")
+    missing = os.path.join(tempfile.gettempdir(), "kcs-no-such-yaml-test-suite")
+    env = dict(os.environ, KCS_YAML_TEST_SUITE=missing)
+    p = subprocess.run([sys.executable, script, KCS, os.path.join(ROOT, "nowhere")], env=env,
+                       capture_output=True, text=True, timeout=60)
+    want = ("1..0 # SKIP yaml-test-suite not found at %s (set KCS_YAML_TEST_SUITE to a checkout "
+            "of https://github.com/yaml/yaml-test-suite, data branch)\n" % missing)
+    check("yaml-suite: $KCS_YAML_TEST_SUITE is used and the skip says where it looked",
+          p.stdout == want, p.stdout + p.stderr)
+    env = dict(os.environ, KCS_YAML_TEST_SUITE="no/such/dir", KCS_SOURCE_ROOT=ROOT)
+    p = subprocess.run([sys.executable, script, KCS, "/nowhere"], env=env, capture_output=True,
+                       text=True, timeout=60)
+    check("yaml-suite: a relative $KCS_YAML_TEST_SUITE is taken from the source root",
+          ("not found at %s/no/such/dir " % ROOT) in p.stdout, p.stdout)
+
+
+def main():
+    test_repeated_options()
+    test_list_elements()
+    test_did_you_mean()
+    test_yaml_suite_skip()
+    print("1..%d" % len(results))
+    for i, (name, ok, detail) in enumerate(results, 1):
+        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
+        if not ok and detail:
+            for line in str(detail).splitlines():
+                print("# " + line)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
