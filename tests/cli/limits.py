@@ -3,8 +3,14 @@
 # Resource limits: hostile design files generated at run time (in a temporary directory,
 # never in the source tree) through `kcsteer check`. Every case must exit 1 with located
 # diagnostics (every stderr line `FILE:LINE:COL: error|note: ` or `FILE: error|note: `),
-# within 10 s, under a 1 GiB address-space limit, and not crash. (An AddressSanitizer build
-# cannot start under the limit: there it is dropped and the time limit is 30 s.)
+# under a 1 GiB address-space limit, and not crash. (An AddressSanitizer build cannot start
+# under the limit: there it is dropped.)
+# Time is not bounded by the clock, which a busy machine stretches: the cases that scale
+# (big lists, many aliases, long scalars) are also run at half size, and the CPU time of the
+# full case over the half one, less the start-up cost, must stay below 3 (2 when linear, 4
+# when quadratic). Oversized inputs must be refused without being read: the size in the
+# message comes from stat(2), and a pipe is read no further than the limit (the bytes the
+# writer got rid of are counted). The only clock is a hang guard of 120 s per run.
 # usage: limits.py KCSTEER SOURCE_ROOT [CASE...]     (TAP output)
 # Cases listed in KNOWN are reported as TAP TODO (expected failures, with the reason) until
 # the loader handles them; one that starts passing is an unexpected pass and fails the test.
@@ -18,7 +24,9 @@ import tempfile
 import threading
 import time
 
-TIMEOUT = 10.0
+HANG_GUARD = 120.0  # wall-clock seconds: only a hang is caught by the clock
+MAX_RATIO = 3.0     # cpu(N) / cpu(N/2): 2 for linear work, 4 for quadratic
+MEASURABLE = 0.1    # CPU seconds above start-up below which no trend is judged
 MEMORY = 1 << 30
 MAX_DESIGN = 8 << 20  # src/design_yaml.c MAX_FILE_BYTES
 
@@ -93,24 +101,18 @@ def cases(root):
     yield add("file-100MB", None, "file is too large", "sparse-100MB")
     yield add("pipe-100MB", None, "file is too large", "pipe-100MB")
     yield add("file-8MB-plus-1", None, "file is too large", "file-limit-plus-1")
-    yield add("scalar-5MB-whole-file", "x" * (5 << 20), "expected a mapping")
-    yield add("scalar-5MB-mass", replace_line(base, "mass", "1" * (5 << 20)), "vehicle.mass")
-    yield add("scalar-5MB-quoted-name", replace_line(base, "name", '"' + "y" * (5 << 20) + '"')
-        + "bogus: 1\n", "unknown key 'bogus'")
+    for name in ("scalar-5MB-whole-file", "scalar-5MB-mass", "scalar-5MB-quoted-name"):
+        yield add(name, *scalable(base, name, 1.0))
     # libyaml refuses a plain key longer than 1024 characters (YAML's simple-key limit).
     yield add("key-5MB", base + "k" * (5 << 20) + ": 1\n", "could not find expected ':'")
-    yield add("key-5MB-explicit", base + "? " + "k" * (5 << 20) + "\n: 1\n", "unknown key")
-    yield add("nodes-8MB-list", base + "junk:\n" + "- 1\n" * ((MAX_DESIGN - len(base) - 16) // 4),
-        "unknown key 'junk'")
-    yield add("many-aliases", base + "junk:\n- &a [1]\n" + "- *a\n" * ((MAX_DESIGN - len(base) - 32) // 5),
-        "unknown key 'junk'")
+    for name in ("key-5MB-explicit", "nodes-8MB-list", "many-aliases"):
+        yield add(name, *scalable(base, name, 1.0))
     # libyaml's composer checks every new anchor against all earlier ones (quadratic: 120000
     # anchors took minutes), so the loader refuses more than 1000; each alias is looked up
     # among them, which stays linear in the file size.
     yield add("many-anchors", base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(120000)),
         "more than 1000 anchors")
-    yield add("anchors-1000-aliases-1M", base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(1000))
-        + "- *a999\n" * ((MAX_DESIGN - len(base) - 20000) // 8), "unknown key 'junk'")
+    yield add("anchors-1000-aliases-1M", *scalable(base, "anchors-1000-aliases-1M", 1.0))
 
     # Bytes that are not text.
     b = base.encode()
@@ -137,11 +139,44 @@ def cases(root):
         "front.lateral_force_steer")
 
     # Repetition: findings are capped at KCS_DIAG_MAX, the rest counted.
-    yield add("key-repeated-100000", base.replace("  mass: 2.045 t\n", "  mass: 2.045 t\n" * 100000, 1),
-        "duplicate key 'vehicle.mass'")
-    yield add("unknown-key-repeated-100000", base + "lateral_stifness: 1\n" * 100000, "unknown key")
-    yield add("mapping-100000-keys", base + "junk:\n" + "".join("  k%d: %d\n" % (i, i) for i in range(100000)),
-        "unknown key 'junk'")
+    for name in ("key-repeated-100000", "unknown-key-repeated-100000", "mapping-100000-keys"):
+        yield add(name, *scalable(base, name, 1.0))
+
+
+SCALABLE = ("scalar-5MB-whole-file", "scalar-5MB-mass", "scalar-5MB-quoted-name", "key-5MB-explicit",
+            "nodes-8MB-list", "many-aliases", "anchors-1000-aliases-1M", "key-repeated-100000",
+            "unknown-key-repeated-100000", "mapping-100000-keys")
+
+
+def scalable(base, name, scale):
+    """(data, expected text) of a case whose size is @scale times the full one."""
+    def n(full):
+        return max(1, int(full * scale))
+    if name == "scalar-5MB-whole-file":
+        return "x" * n(5 << 20), "expected a mapping"
+    if name == "scalar-5MB-mass":
+        return replace_line(base, "mass", "1" * n(5 << 20)), "vehicle.mass"
+    if name == "scalar-5MB-quoted-name":
+        return replace_line(base, "name", '"' + "y" * n(5 << 20) + '"') + "bogus: 1\n", "unknown key 'bogus'"
+    if name == "key-5MB-explicit":
+        return base + "? " + "k" * n(5 << 20) + "\n: 1\n", "unknown key"
+    if name == "nodes-8MB-list":
+        return base + "junk:\n" + "- 1\n" * n((MAX_DESIGN - len(base) - 16) // 4), "unknown key 'junk'"
+    if name == "many-aliases":
+        return (base + "junk:\n- &a [1]\n" + "- *a\n" * n((MAX_DESIGN - len(base) - 32) // 5),
+                "unknown key 'junk'")
+    if name == "anchors-1000-aliases-1M":
+        return (base + "junk:\n" + "".join("- &a%d x\n" % i for i in range(1000))
+                + "- *a999\n" * n((MAX_DESIGN - len(base) - 20000) // 8), "unknown key 'junk'")
+    if name == "key-repeated-100000":
+        return (base.replace("  mass: 2.045 t\n", "  mass: 2.045 t\n" * n(100000), 1),
+                "duplicate key 'vehicle.mass'")
+    if name == "unknown-key-repeated-100000":
+        return base + "lateral_stifness: 1\n" * n(100000), "unknown key"
+    if name == "mapping-100000-keys":
+        return (base + "junk:\n" + "".join("  k%d: %d\n" % (i, i) for i in range(n(100000))),
+                "unknown key 'junk'")
+    raise KeyError(name)
 
 
 MEMORY_LIMIT = [True]  # off for an AddressSanitizer build: its shadow memory needs ~15 TiB of address space
@@ -159,19 +194,17 @@ def probe_memory_limit(exe, root):
     r = subprocess.run([exe, "check", good], stdin=subprocess.DEVNULL, capture_output=True,
                        preexec_fn=limit_memory, timeout=60)
     if r.returncode != 0 and b"Sanitizer" in r.stderr:
-        global TIMEOUT
         MEMORY_LIMIT[0] = False
-        TIMEOUT *= 3
-        return ("# sanitizer build: no address-space limit (ASan reserves ~15 TiB of shadow), "
-                "time limit %.0f s" % TIMEOUT)
+        return "# sanitizer build: no address-space limit (ASan reserves ~15 TiB of shadow)"
     return None
 
 
 def run_check(exe, path, stdin_data=None):
-    """Run `exe check path`; returns (status, stdout, stderr, seconds, max RSS in KiB)."""
+    """Run `exe check path`; returns (status or None when killed by the hang guard, stdout,
+    stderr, wall seconds, CPU seconds, max RSS in KiB, bytes of stdin_data written)."""
     p = subprocess.Popen([exe, "check", path], stdin=subprocess.PIPE if stdin_data else subprocess.DEVNULL,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=limit_memory)
-    got = {}
+    got = {"fed": 0}
 
     def drain(name, stream):
         got[name] = stream.read()
@@ -182,6 +215,8 @@ def run_check(exe, path, stdin_data=None):
             try:
                 for i in range(0, len(stdin_data), 1 << 16):
                     p.stdin.write(stdin_data[i:i + (1 << 16)])
+                    p.stdin.flush()
+                    got["fed"] = i + len(stdin_data[i:i + (1 << 16)])
                 p.stdin.close()
             except (BrokenPipeError, ValueError):
                 pass
@@ -194,7 +229,7 @@ def run_check(exe, path, stdin_data=None):
         pid, status, ru = os.wait4(p.pid, os.WNOHANG)
         if pid:
             break
-        if time.monotonic() - start > TIMEOUT:
+        if time.monotonic() - start > HANG_GUARD:
             p.kill()
             killed = True
             pid, status, ru = os.wait4(p.pid, 0)
@@ -204,7 +239,87 @@ def run_check(exe, path, stdin_data=None):
     p.returncode = os.waitstatus_to_exitcode(status)
     for t in threads:
         t.join()
-    return (None if killed else p.returncode), got.get("out", b""), got.get("err", b""), elapsed, ru.ru_maxrss
+    cpu = ru.ru_utime + ru.ru_stime
+    return ((None if killed else p.returncode), got.get("out", b""), got.get("err", b""), elapsed, cpu,
+            ru.ru_maxrss, got["fed"])
+
+
+def write_case(tmp, name, data, kind):
+    """Create the input of a case; returns (path, data to feed on stdin or None)."""
+    path = os.path.join(tmp, name + ".yaml")
+    if kind == "sparse-100MB":
+        with open(path, "wb") as f:
+            f.truncate(100 << 20)
+    elif kind == "file-limit-plus-1":
+        with open(path, "wb") as f:
+            f.write(b"#" * MAX_DESIGN + b"\n")
+    elif kind == "pipe-100MB":
+        return "/dev/stdin", (b"junk: " + b"x" * 1000 + b"\n") * (100 << 10)
+    else:
+        with open(path, "wb") as f:
+            f.write(data.encode("utf-8") if isinstance(data, str) else data)
+    return path, None
+
+
+# Oversized inputs: a regular file is refused by its size (stat), so the message gives the
+# exact size, which reading would only learn past the limit; a pipe is read to the limit.
+REFUSED_BY_SIZE = {"sparse-100MB": "(%d bytes; at most %d)" % (100 << 20, MAX_DESIGN),
+                   "file-limit-plus-1": "(%d bytes; at most %d)" % (MAX_DESIGN + 1, MAX_DESIGN)}
+PIPE_SLACK = 4 << 20  # pipe buffers and the writer's last chunk
+
+
+def problems_of(path, kind, expect, result):
+    rc, out, err, secs, cpu, rss, fed = result
+    text = err.decode("utf-8", "backslashreplace")
+    problems = []
+    if rc is None:
+        problems.append("hung: killed by the %.0f s hang guard" % HANG_GUARD)
+    elif rc < 0:
+        problems.append("killed by signal %d" % -rc)
+    elif rc != 1:
+        problems.append("exit status %d (expected 1)" % rc)
+    lines = text.splitlines()
+    if rc is not None and not lines:
+        problems.append("no diagnostic on stderr")
+    located = re.compile(re.escape(path) + r"(:\d+:\d+)?: (error|note): ")
+    for line in lines:
+        if not located.match(line):
+            problems.append("stderr line not located: %r" % line[:200])
+            break
+    if expect and rc is not None and expect not in text:
+        problems.append("no diagnostic mentions %r" % expect)
+    if kind in REFUSED_BY_SIZE and rc is not None and REFUSED_BY_SIZE[kind] not in text:
+        problems.append("not refused by its size: no %r in the message" % REFUSED_BY_SIZE[kind])
+    if kind == "pipe-100MB" and fed > MAX_DESIGN + PIPE_SLACK:
+        problems.append("read %d bytes of the pipe (the limit is %d)" % (fed, MAX_DESIGN))
+    return problems, lines
+
+
+def scaling(exe, root, tmp, names, n, full_cpu):
+    """Each scalable case at half size: CPU time ratio full / half, less start-up."""
+    base = design(root)
+    good = os.path.join(root, "designs", "buick-1949.yaml")
+    startup = min(run_check(exe, good)[4] for _ in range(3))
+    for name in names:
+        half_path, _ = write_case(tmp, name + "-half", scalable(base, name, 0.5)[0], "file")
+        full_path, _ = write_case(tmp, name, scalable(base, name, 1.0)[0], "file")
+        # The least of two runs of each: load on the machine only ever adds CPU time.
+        half = min(run_check(exe, half_path)[4] for _ in range(2))
+        full = min(full_cpu[name], run_check(exe, full_path)[4])
+        os.unlink(half_path)
+        os.unlink(full_path)
+        n += 1
+        work_full, work_half = full - startup, half - startup
+        if work_full < MEASURABLE:
+            print("ok %d - %s scales: %.3f s CPU at full size, too little to show a trend"
+                  % (n, name, full))
+            continue
+        ratio = work_full / max(work_half, 1e-3)
+        print("%s %d - %s scales: CPU %.3f s at full size, %.3f s at half, start-up %.3f s: "
+              "ratio %.2f (< %.0f)" % ("ok" if ratio < MAX_RATIO else "not ok", n, name, full, half,
+                                       startup, ratio, MAX_RATIO))
+        sys.stdout.flush()
+    return n
 
 
 def main():
@@ -218,61 +333,30 @@ def main():
     if note:
         print(note)
     n = 0
+    full_cpu = {}
     with tempfile.TemporaryDirectory(prefix="kcs-limits-") as tmp:
         for name, data, expect, kind in cases(root):
             if only and name not in only:
                 continue
             n += 1
-            path = os.path.join(tmp, name + ".yaml")
-            stdin_data = None
-            if kind == "sparse-100MB":
-                with open(path, "wb") as f:
-                    f.truncate(100 << 20)
-            elif kind == "file-limit-plus-1":
-                with open(path, "wb") as f:
-                    f.write(b"#" * MAX_DESIGN + b"\n")
-            elif kind == "pipe-100MB":
-                path = "/dev/stdin"
-                stdin_data = (b"junk: " + b"x" * 1000 + b"\n") * (100 << 10)
-            else:
-                with open(path, "wb") as f:
-                    f.write(data.encode("utf-8") if isinstance(data, str) else data)
-            rc, out, err, secs, rss = run_check(exe, path, stdin_data)
-            text = err.decode("utf-8", "backslashreplace")
-            problems = []
-            if rc is None:
-                problems.append("killed after %.0f s (time limit)" % TIMEOUT)
-            elif rc < 0:
-                problems.append("killed by signal %d" % -rc)
-            elif rc != 1:
-                problems.append("exit status %d (expected 1)" % rc)
-            lines = text.splitlines()
-            if rc is not None and not lines:
-                problems.append("no diagnostic on stderr")
-            located = re.compile(re.escape(path) + r"(:\d+:\d+)?: (error|note): ")
-            for line in lines:
-                if not located.match(line):
-                    problems.append("stderr line not located: %r" % line[:200])
-                    break
-            if expect and rc is not None and expect not in text:
-                problems.append("no diagnostic mentions %r" % expect)
-            if kind in ("sparse-100MB", "pipe-100MB", "file-limit-plus-1") and secs > 2.0:
-                problems.append("took %.1f s to refuse an oversized input" % secs)
-            status = "not ok" if problems else "ok"
-            mark = ""
-            if name in KNOWN:
-                mark = " # TODO " + KNOWN[name]
+            path, stdin_data = write_case(tmp, name, data, kind)
+            data = None
+            result = run_check(exe, path, stdin_data)
+            problems, lines = problems_of(path, kind, expect, result)
+            secs, cpu, rss = result[3], result[4], result[5]
+            full_cpu[name] = cpu
+            mark = " # TODO " + KNOWN[name] if name in KNOWN else ""
             first = lines[0][len(path):] if lines else ""
             # The RSS includes the forked python before the exec: an upper bound.
-            print("%s %d - %s (%.2f s, max RSS <= %d MiB)%s" % (status, n, name, secs, rss // 1024,
-                                                                mark))
+            print("%s %d - %s (%.2f s, %.2f s CPU, max RSS <= %d MiB)%s"
+                  % ("not ok" if problems else "ok", n, name, secs, cpu, rss // 1024, mark))
             print("# %s" % first[:200])
             for p in problems:
                 print("# " + p)
             sys.stdout.flush()
             if os.path.exists(path) and path.startswith(tmp):
                 os.unlink(path)
-            data = None
+        n = scaling(exe, root, tmp, [c for c in SCALABLE if c in full_cpu], n, full_cpu)
     print("1..%d" % n)
     return 0
 

@@ -29,9 +29,10 @@ test('readme', python3, args : [files('readme_sync.py'), kcs_cli, meson.project_
      protocol : 'tap', suite : 'cli', timeout : 120)
 
 # Hostile inputs generated at run time: billion laughs, deep nesting, huge files and scalars,
-# NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 10 s and 1 GiB each.
+# NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 1 GiB each, CPU time linear in
+# the size (full over half size < 3), oversized inputs refused unread; a 120 s hang guard.
 test('limits', python3, args : [files('limits.py'), kcs_cli, meson.project_source_root()],
-     protocol : 'tap', suite : 'fuzz', timeout : 300)
+     protocol : 'tap', suite : 'fuzz', timeout : 900)
 
 # tests/data/bad-spec/*.yaml: one target spec per diagnostic rule, run through
 # `kcsteer check-spec`; exact expected stderr in *.err.

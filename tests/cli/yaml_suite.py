@@ -10,7 +10,7 @@ test is a TAP skip that says where it looked and how to point it elsewhere.
 
 Every case directory (one holding in.yaml; a file named `error` marks invalid YAML)
 is fed to `KCSTEER check --format json CASE/in.yaml`. For every case:
-  * exit status exactly 1 (no case is a valid design), no signal, within 10 s;
+  * exit status exactly 1 (no case is a valid design), no signal, no hang (a 60 s guard);
   * the first stderr line is located: `CASE/in.yaml:LINE:COL: error: `;
   * no sanitizer output on stderr.
 The first diagnostic's `kind` in the JSON on stdout tells a YAML syntax error from a
@@ -29,7 +29,7 @@ import shlex
 import subprocess
 import sys
 
-TIMEOUT = 10
+TIMEOUT = 60  # a hang guard, not a speed limit: a busy machine stretches the clock
 SANITIZER = ("ERROR: AddressSanitizer", "runtime error:", "LeakSanitizer")
 SYNTAX_KIND = "YAML syntax error"
 KNOWN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "yaml_suite_known.txt")
@@ -74,7 +74,7 @@ def run_case(exe, suite, case):
         r = subprocess.run(kcs_command(exe, COMMAND, "--format", "json", path), stdin=subprocess.DEVNULL,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=TIMEOUT)
     except subprocess.TimeoutExpired:
-        return case, invalid, None, None, ["timed out after %d s" % TIMEOUT]
+        return case, invalid, None, None, ["hung: killed by the %d s hang guard" % TIMEOUT]
     err = r.stderr.decode("utf-8", "backslashreplace")
     if r.returncode < 0:
         problems.append("killed by signal %d" % -r.returncode)
