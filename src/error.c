@@ -124,15 +124,26 @@ static int format_loc(char *buf, size_t size, kcs_srcloc w)
     return 0;
 }
 
-int kcs_error_format(const kcs_error *err, char *buf, size_t size)
+static int format_as(const kcs_error *err, const char *severity, char *buf, size_t size)
 {
     char loc[512], nloc[512];
     format_loc(loc, sizeof loc, err->where);
     if (err->note[0]) {
         format_loc(nloc, sizeof nloc, err->note_where);
-        return snprintf(buf, size, "%serror: %s\n%snote: %s", loc, err->message, nloc, err->note);
+        return snprintf(buf, size, "%s%s: %s\n%snote: %s", loc, severity, err->message, nloc,
+                        err->note);
     }
-    return snprintf(buf, size, "%serror: %s", loc, err->message);
+    return snprintf(buf, size, "%s%s: %s", loc, severity, err->message);
+}
+
+int kcs_error_format(const kcs_error *err, char *buf, size_t size)
+{
+    return format_as(err, "error", buf, size);
+}
+
+int kcs_warning_format(const kcs_error *err, char *buf, size_t size)
+{
+    return format_as(err, "warning", buf, size);
 }
 
 void kcs_gsl_handler_install(void)

@@ -204,4 +204,39 @@ KCS_API size_t kcs_design_field_count(void);
  */
 KCS_API int kcs_design_field(kcs_field_info *out, size_t i);
 
+/**
+ * A range of values seen on production vehicles. A value outside it is legal (the design
+ * loads and is analysed as given) but most likely a slip: a wrong unit, a misplaced
+ * decimal point. docs/design-format.md "Plausible ranges" lists them with their sources.
+ */
+typedef struct kcs_plausible_info {
+    const char *key;      ///< "steering.rack_friction"; under front and rear when per_axle ("track")
+    int per_axle;         ///< 1: the key is checked under front: and under rear:
+    const char *form;     ///< "" or the form of the value checked ("as a value", "per N of load", "every point")
+    const char *unit;     ///< unit of lo, hi and of the value in a warning; "" if dimensionless
+    double lo, hi;        ///< the range, in @c unit, both ends included
+    const char *typical;  ///< typical production values, in words
+    const char *source;   ///< where the range comes from (short references, see the docs)
+} kcs_plausible_info;
+
+/** Number of plausible ranges. */
+KCS_API size_t kcs_plausible_count(void);
+
+/**
+ * Describe plausible range @p i (< kcs_plausible_count()); the strings are static.
+ *
+ * @return KCS_OK, or KCS_EINVAL when @p i is out of range
+ */
+KCS_API int kcs_plausible_range(kcs_plausible_info *out, size_t i);
+
+/**
+ * Add a warning to @p out for every value of @p d outside its plausible range, in file
+ * order: "KEY: VALUE UNIT is outside the range seen on production vehicles (LO..HI UNIT)",
+ * located at the value. The findings have code KCS_ERANGE but are warnings: the design
+ * stays valid and nothing is changed. Format them with kcs_warning_format().
+ *
+ * @return the number of warnings added (stored or dropped)
+ */
+KCS_API size_t kcs_design_warnings(kcs_diag_list *out, const kcs_design *d);
+
 #endif /* KCSTEER_DESIGN_H */

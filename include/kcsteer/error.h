@@ -73,6 +73,12 @@ KCS_API const char *kcs_strerror(int status);
 KCS_API int kcs_error_format(const kcs_error *err, char *buf, size_t size);
 
 /**
+ * As kcs_error_format(), for a finding that is a warning: `file:line:column: warning:
+ * message` (kcs_design_warnings()).
+ */
+KCS_API int kcs_warning_format(const kcs_error *err, char *buf, size_t size);
+
+/**
  * Make GSL report errors by status instead of calling abort(). GSL's handler is
  * process-global, so the library never changes it itself: an application calls this
  * (or installs its own handler) once at start-up.

@@ -104,6 +104,24 @@ int cli_exit_for(int status)
     }
 }
 
+size_t cli_print_warnings(const kcs_design *d, int as_errors)
+{
+    static kcs_diag_list w; /* ~30 kB: keep it off the stack */
+    kcs_diag_init(&w);
+    size_t n = kcs_design_warnings(&w, d);
+    char buf[1400];
+    for (size_t i = 0; i < w.count; i++) {
+        if (as_errors)
+            kcs_error_format(&w.items[i], buf, sizeof buf);
+        else
+            kcs_warning_format(&w.items[i], buf, sizeof buf);
+        fprintf(stderr, "%s\n", buf);
+    }
+    if (w.dropped)
+        fprintf(stderr, "%s: note: %zu more warnings not shown\n", kcs_design_path(d), w.dropped);
+    return n;
+}
+
 kcs_design *cli_load_design(const char *path)
 {
     static kcs_diag_list diags; /* ~30 kB: keep it off the stack */
@@ -118,6 +136,7 @@ kcs_design *cli_load_design(const char *path)
         kcs_design_free(d);
         return NULL;
     }
+    cli_print_warnings(d, 0);
     return d;
 }
 

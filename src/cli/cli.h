@@ -44,10 +44,17 @@ void cli_catch_stop(void);
 /** 1 when @p path has a top-level `design:` key, which a spec has and a design never
  *  does (a spec in flow style is not recognised); 0 otherwise or when unreadable. */
 int cli_is_spec_file(const char *path);
-/** Load a design, printing every diagnostic to stderr; NULL on failure. */
+/**
+ * Print the plausibility warnings of @p d to stderr (kcs_design_warnings()), as errors when
+ * @p as_errors (check --strict); returns how many there are.
+ */
+size_t cli_print_warnings(const kcs_design *d, int as_errors);
+/** Load a design, printing every diagnostic and warning to stderr; NULL on failure. */
 kcs_design *cli_load_design(const char *path);
-/** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...]}. */
-void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags);
+/** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...],
+ *  "warnings": [...]} (@p warnings may be NULL: an empty list). */
+void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags,
+                         const kcs_diag_list *warnings);
 /** Print one kcs_error to stderr in GNU format. */
 void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code. */

@@ -6,34 +6,53 @@
 #include "cli.h"
 
 static const char help[] =
-    "usage: kcsteer check FILE [--format text|json]\n"
+    "usage: kcsteer check FILE [--strict] [--format text|json]\n"
     "\n"
     "Load and validate a design file (docs/design-format.md). Every problem is printed\n"
     "to stderr as FILE:LINE:COLUMN: error: MESSAGE; a YAML syntax error ends the parse,\n"
     "all schema and range problems after it are reported in the same run.\n"
     "\n"
-    "Exit status 0 when the design is valid, 1 when it is not.\n";
+    "A valid design may still hold values outside the range seen on production vehicles\n"
+    "(docs/design-format.md, \"Plausible ranges\"): each is printed as\n"
+    "FILE:LINE:COLUMN: warning: MESSAGE, by this and every command that loads the design,\n"
+    "and changes no result. --strict makes them errors.\n"
+    "\n"
+    "Exit status 0 when the design is valid, 1 when it is not (or, with --strict, when\n"
+    "it has a warning).\n";
 
 int cmd_check(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
+    int strict = 0;
     for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--strict") == 0) {
+            strict = 1;
+            continue;
+        }
         int r = common_option_or_exit(argc, argv, &i, &c, "check", help);
         if (r >= 0)
             return r;
     }
     if (common_finish(&c, "check"))
         return EXIT_USAGE;
-    static kcs_diag_list diags;
+    static kcs_diag_list diags, warnings;
     kcs_diag_init(&diags);
+    kcs_diag_init(&warnings);
     kcs_design *d = NULL;
     int rc = kcs_design_load_file(&d, c.file, &diags);
     for (size_t i = 0; i < diags.count; i++)
         cli_print_error(&diags.items[i]);
     if (diags.dropped)
         fprintf(stderr, "%s: note: %zu more problems not shown\n", c.file, diags.dropped);
+    if (rc == KCS_OK) {
+        kcs_design_warnings(&warnings, d);
+        if (cli_print_warnings(d, strict) && strict)
+            rc = KCS_ERANGE;
+    }
     if (c.format == FMT_JSON) {
-        cli_write_diag_json(stdout, c.file, rc == KCS_OK, &diags);
+        int as_errors = strict && warnings.count;
+        cli_write_diag_json(stdout, c.file, rc == KCS_OK, as_errors ? &warnings : &diags,
+                            as_errors ? NULL : &warnings);
     } else if (rc == KCS_OK) {
         const kcs_vehicle *v = kcs_design_vehicle(d);
         printf("%s: ok: '%s', %.1f kg, wheelbase %.3f m\n", c.file, kcs_design_name(d), v->mass_kg,

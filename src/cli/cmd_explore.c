@@ -511,6 +511,7 @@ int cmd_explore(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
+    cli_print_warnings(spec->base, 0);
 
     static ctx c;
     memset(&c, 0, sizeof c);

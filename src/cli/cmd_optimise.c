@@ -253,6 +253,7 @@ int cmd_optimise(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
+    cli_print_warnings(spec->base, 0);
 #if defined(__GLIBC__)
     /* Ipopt 3.11 with MUMPS frees and re-allocates ~2 MB of work arrays per solve, and
      * glibc returns them to the kernel each time (brk/trim): keep them (TOOLCHAIN.md G7,

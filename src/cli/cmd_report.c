@@ -191,6 +191,7 @@ int cmd_report(int argc, char **argv)
             cli_print_error(&diags.items[i]);
         if (rc != KCS_OK)
             return cli_exit_for(rc);
+        cli_print_warnings(spec->base, 0);
 #if defined(__GLIBC__)
         mallopt(M_MMAP_THRESHOLD, 64 << 20); /* as optimise: keep Ipopt's work arrays */
         mallopt(M_TRIM_THRESHOLD, 128 << 20);

@@ -6,11 +6,14 @@
 #include "cli.h"
 
 static const char help[] =
-    "usage: kcsteer schema [--format text|json|md]\n"
+    "usage: kcsteer schema [--plausible] [--format text|json|md]\n"
     "\n"
     "Print every design-file key with its default unit (the unit of a bare number),\n"
     "the SI unit it is stored in, its valid range, its default and its meaning.\n"
-    "docs/design-format.md's key reference is this command's --format md output.\n";
+    "docs/design-format.md's key reference is this command's --format md output.\n"
+    "\n"
+    "--plausible prints instead the ranges seen on production vehicles, outside which a\n"
+    "value is a warning (docs/design-format.md \"Plausible ranges\"), with their sources.\n";
 
 static void md_cell(const char *s)
 {
@@ -22,15 +25,82 @@ static void md_cell(const char *s)
     }
 }
 
+/* The key of a plausible range as written in a design: "front.track, rear.track". */
+static void plausible_key(char *buf, size_t size, const kcs_plausible_info *p)
+{
+    if (p->per_axle)
+        snprintf(buf, size, "front.%s, rear.%s", p->key, p->key);
+    else
+        snprintf(buf, size, "%s", p->key);
+}
+
+static int print_plausible(out_format fmt)
+{
+    size_t n = kcs_plausible_count();
+    kcs_plausible_info p;
+    char key[160];
+    if (fmt == FMT_JSON) {
+        json j;
+        json_init(&j, stdout);
+        json_begin_array(&j);
+        for (size_t i = 0; i < n; i++) {
+            kcs_plausible_range(&p, i);
+            json_begin_object(&j);
+            json_kv_str(&j, "key", p.key);
+            json_key(&j, "per_axle");
+            json_bool(&j, p.per_axle);
+            json_kv_str(&j, "form", p.form);
+            json_kv_str(&j, "unit", p.unit);
+            json_kv_num(&j, "low", p.lo);
+            json_kv_num(&j, "high", p.hi);
+            json_kv_str(&j, "typical", p.typical);
+            json_kv_str(&j, "source", p.source);
+            json_end_object(&j);
+        }
+        json_end_array(&j);
+        json_finish(&j);
+    } else if (fmt == FMT_MD) {
+        puts("| key | plausible range | typical production values | source |");
+        puts("|---|---|---|---|");
+        for (size_t i = 0; i < n; i++) {
+            kcs_plausible_range(&p, i);
+            if (p.per_axle)
+                snprintf(key, sizeof key, "`front.%s`, `rear.%s`", p.key, p.key);
+            else
+                snprintf(key, sizeof key, "`%s`", p.key);
+            printf("| %s%s%s%s | %g to %g%s%s | ", key, p.form[0] ? " (" : "", p.form,
+                   p.form[0] ? ")" : "", p.lo, p.hi, p.unit[0] ? " " : "", p.unit);
+            md_cell(p.typical);
+            fputs(" | ", stdout);
+            md_cell(p.source);
+            puts(" |");
+        }
+    } else {
+        for (size_t i = 0; i < n; i++) {
+            kcs_plausible_range(&p, i);
+            plausible_key(key, sizeof key, &p);
+            printf("%s%s%s%s: %g..%g%s%s\n    typical %s; %s\n", key, p.form[0] ? " (" : "",
+                   p.form, p.form[0] ? ")" : "", p.lo, p.hi, p.unit[0] ? " " : "", p.unit,
+                   p.typical, p.source);
+        }
+    }
+    return fflush(stdout) == 0 ? EXIT_OK : EXIT_IO;
+}
+
 int cmd_schema(int argc, char **argv)
 {
     out_format fmt = FMT_TEXT;
+    int plausible = 0;
     for (int i = 1; i < argc; i++) {
         const char *val;
         int m;
         if (opt_is_help(argv[i])) {
             fputs(help, stdout);
             return EXIT_OK;
+        }
+        if (strcmp(argv[i], "--plausible") == 0) {
+            plausible = 1;
+            continue;
         }
         if ((m = opt_value(argc, argv, &i, "--format", &val, "schema")) != 0) {
             if (m < 0 || cli_parse_format(&fmt, val, 1) || fmt == FMT_CSV) {
@@ -42,6 +112,8 @@ int cmd_schema(int argc, char **argv)
         cli_usage_error("schema", "unknown argument '%s'", argv[i]);
         return EXIT_USAGE;
     }
+    if (plausible)
+        return print_plausible(fmt);
     size_t n = kcs_design_field_count();
     kcs_field_info fi;
     if (fmt == FMT_JSON) {

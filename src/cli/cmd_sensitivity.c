@@ -346,6 +346,7 @@ int cmd_sensitivity(int argc, char **argv)
             cli_print_error(&diags.items[i]);
         if (rc != KCS_OK)
             return rc == KCS_ENOMEM ? EXIT_INTERNAL : EXIT_INPUT;
+        cli_print_warnings(spec->base, 0);
         v = kcs_design_vehicle(spec->base);
         x.name = spec->name;
         x.spec_path = spec->path;

@@ -259,7 +259,27 @@ void csv_num(FILE *f, double v)
         fprintf(f, "%.12g", v == 0.0 ? 0.0 : v);
 }
 
-void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags)
+static void diag_array(json *j, const char *key, const char *file, const kcs_diag_list *diags)
+{
+    json_key(j, key);
+    json_begin_array(j);
+    for (size_t i = 0; diags && i < diags->count; i++) {
+        const kcs_error *e = &diags->items[i];
+        json_begin_object(j);
+        json_kv_str(j, "file", e->where.file ? e->where.file : file);
+        json_key(j, "line");
+        json_int(j, (long)e->where.line);
+        json_key(j, "column");
+        json_int(j, (long)e->where.column);
+        json_kv_str(j, "kind", kcs_strerror(e->code));
+        json_kv_str(j, "message", e->message);
+        json_end_object(j);
+    }
+    json_end_array(j);
+}
+
+void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags,
+                         const kcs_diag_list *warnings)
 {
     json j;
     json_init(&j, f);
@@ -267,21 +287,8 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
     json_kv_str(&j, "file", file);
     json_key(&j, "valid");
     json_bool(&j, valid);
-    json_key(&j, "diagnostics");
-    json_begin_array(&j);
-    for (size_t i = 0; i < diags->count; i++) {
-        const kcs_error *e = &diags->items[i];
-        json_begin_object(&j);
-        json_kv_str(&j, "file", e->where.file ? e->where.file : file);
-        json_key(&j, "line");
-        json_int(&j, (long)e->where.line);
-        json_key(&j, "column");
-        json_int(&j, (long)e->where.column);
-        json_kv_str(&j, "kind", kcs_strerror(e->code));
-        json_kv_str(&j, "message", e->message);
-        json_end_object(&j);
-    }
-    json_end_array(&j);
+    diag_array(&j, "diagnostics", file, diags);
+    diag_array(&j, "warnings", file, warnings);
     json_end_object(&j);
     json_finish(&j);
 }

@@ -4,7 +4,8 @@
 usage: diagnostics.py KCSTEER SOURCE_ROOT [COMMAND DIR]
 
 For every DIR/X.yaml (default tests/data/bad), runs `KCSTEER COMMAND DIR/X.yaml`
-(default command: check; tests/data/bad-spec uses check-spec) with cwd = SOURCE_ROOT
+(default command: check; tests/data/bad-spec uses check-spec, tests/data/warn
+`check --strict`: COMMAND is split at spaces) with cwd = SOURCE_ROOT
 and requires exit status 1 and stderr byte-for-byte equal to DIR/X.err. Every .yaml
 needs a .err and every .err a .yaml.
 """
@@ -48,7 +49,7 @@ def main():
             want = f.read()
         diag = []
         try:
-            r = subprocess.run(kcs_command(exe, command, rel), cwd=root, stdin=subprocess.DEVNULL,
+            r = subprocess.run(kcs_command(exe, *command.split(), rel), cwd=root, stdin=subprocess.DEVNULL,
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=30)
         except subprocess.TimeoutExpired:
             results.append((False, rel, ["timed out after 30 s"]))

@@ -64,3 +64,12 @@ test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.pro
 # mean" for commands, the YAML test suite's skip.
 test('cli-args', python3, args : [files('args_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Plausibility warnings: tests/data/warn/*.yaml under `check --strict` with the exact
+# messages (as errors), and the same files as warnings through every kind of command.
+test('warnings', python3,
+     args : [files('diagnostics.py'), kcs_cli, meson.project_source_root(), 'check --strict',
+             'tests/data/warn'],
+     protocol : 'tap', suite : 'diagnostics', timeout : 120)
+test('warnings-cli', python3, args : [files('warnings_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
