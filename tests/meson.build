@@ -9,7 +9,8 @@ harness_dep = declare_dependency(link_with : harness, include_directories : [inc
 
 kcs_unit_tests = []
 foreach n : ['units', 'curve', 'design', 'design_write', 'budget', 'bicycle', 'seeds', 'roll', 'steering', 'steady',
-             'oncentre', 'optim', 'metrics', 'spec', 'target', 'explore', 'sensitivity', 'compare', 'report']
+             'oncentre', 'optim', 'metrics', 'spec', 'target', 'explore', 'sensitivity', 'compare', 'report',
+             'plausible']
   if import('fs').exists('unit/test_' + n + '.c')
     kcs_unit_tests += n
   endif
