@@ -114,12 +114,12 @@ static const plaus_entry table[] = {
 
 #define N_ENTRIES (sizeof table / sizeof table[0])
 
-size_t kcs_plausible_count(void)
+size_t kcs_design_plausible_count(void)
 {
     return N_ENTRIES;
 }
 
-int kcs_plausible_range(kcs_plausible_info *out, size_t i)
+int kcs_design_plausible_range(kcs_plausible_info *out, size_t i)
 {
     if (i >= N_ENTRIES)
         return KCS_EINVAL;
@@ -244,6 +244,8 @@ static void check_lists(kcs_diag_list *out, const kcs_design *d, const plaus_ent
 
 size_t kcs_design_warnings(kcs_diag_list *out, const kcs_design *d)
 {
+    if (!out || !d)
+        return 0;
     const size_t before = out->count, total = out->count + out->dropped;
     for (size_t k = 0; k < N_ENTRIES; k++) {
         const plaus_entry *e = &table[k];

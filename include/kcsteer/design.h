@@ -220,14 +220,14 @@ typedef struct kcs_plausible_info {
 } kcs_plausible_info;
 
 /** Number of plausible ranges. */
-KCS_API size_t kcs_plausible_count(void);
+KCS_API size_t kcs_design_plausible_count(void);
 
 /**
- * Describe plausible range @p i (< kcs_plausible_count()); the strings are static.
+ * Describe plausible range @p i (< kcs_design_plausible_count()); the strings are static.
  *
  * @return KCS_OK, or KCS_EINVAL when @p i is out of range
  */
-KCS_API int kcs_plausible_range(kcs_plausible_info *out, size_t i);
+KCS_API int kcs_design_plausible_range(kcs_plausible_info *out, size_t i);
 
 /**
  * Add a warning to @p out for every value of @p d outside its plausible range, in file

@@ -36,7 +36,7 @@ static void plausible_key(char *buf, size_t size, const kcs_plausible_info *p)
 
 static int print_plausible(out_format fmt)
 {
-    size_t n = kcs_plausible_count();
+    size_t n = kcs_design_plausible_count();
     kcs_plausible_info p;
     char key[160];
     if (fmt == FMT_JSON) {
@@ -44,7 +44,7 @@ static int print_plausible(out_format fmt)
         json_init(&j, stdout);
         json_begin_array(&j);
         for (size_t i = 0; i < n; i++) {
-            kcs_plausible_range(&p, i);
+            kcs_design_plausible_range(&p, i);
             json_begin_object(&j);
             json_kv_str(&j, "key", p.key);
             json_key(&j, "per_axle");
@@ -63,7 +63,7 @@ static int print_plausible(out_format fmt)
         puts("| key | plausible range | typical production values | source |");
         puts("|---|---|---|---|");
         for (size_t i = 0; i < n; i++) {
-            kcs_plausible_range(&p, i);
+            kcs_design_plausible_range(&p, i);
             if (p.per_axle)
                 snprintf(key, sizeof key, "`front.%s`, `rear.%s`", p.key, p.key);
             else
@@ -77,7 +77,7 @@ static int print_plausible(out_format fmt)
         }
     } else {
         for (size_t i = 0; i < n; i++) {
-            kcs_plausible_range(&p, i);
+            kcs_design_plausible_range(&p, i);
             plausible_key(key, sizeof key, &p);
             printf("%s%s%s%s: %g..%g%s%s\n    typical %s; %s\n", key, p.form[0] ? " (" : "",
                    p.form, p.form[0] ? ")" : "", p.lo, p.hi, p.unit[0] ? " " : "", p.unit,

@@ -70,11 +70,11 @@ static int field_unit(const char *path, char *unit, size_t size)
 
 static void test_table(void)
 {
-    size_t n = kcs_plausible_count();
+    size_t n = kcs_design_plausible_count();
     CHECK(n >= 30);
     kcs_plausible_info p;
     for (size_t i = 0; i < n; i++) {
-        CHECK_OK(kcs_plausible_range(&p, i), NULL);
+        CHECK_OK(kcs_design_plausible_range(&p, i), NULL);
         char path[128], unit[64];
         snprintf(path, sizeof path, "%s%s", p.per_axle ? "front." : "", p.key);
         int known = field_unit(path, unit, sizeof unit);
@@ -96,7 +96,7 @@ static void test_table(void)
             kcst_note("'%s': unit '%s' is not of the dimension of '%s'", path, p.unit, want);
         CHECK(ok);
     }
-    CHECK(kcs_plausible_range(&p, n) == KCS_EINVAL);
+    CHECK(kcs_design_plausible_range(&p, n) == KCS_EINVAL);
 }
 
 static void test_bounds_inclusive(void)
