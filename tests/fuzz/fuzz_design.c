@@ -51,6 +51,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         require(kcs_vehicle_validate(v, NULL) == KCS_OK, "a loaded design validates");
         require(kcs_design_name(d) != NULL, "a design has a name");
         require(strcmp(kcs_design_path(d), NAME) == 0, "path is the name given");
+        /* Plausibility warnings of a loaded design: located in the file, never fatal. */
+        kcs_diag_init(diags);
+        size_t nw = kcs_design_warnings(diags, d);
+        require(nw == diags->count + diags->dropped, "the warning count is what was added");
+        for (size_t i = 0; i < diags->count; i++) {
+            char buf[1024];
+            kcs_warning_format(&diags->items[i], buf, sizeof buf);
+            require(diags->items[i].where.line > 0, "a warning is located");
+            require(strstr(buf, ": warning: ") != NULL, "a warning formats as a warning");
+        }
+        kcs_diag_init(diags);
     } else {
         require(d == NULL, "failure returns no design");
         require(rc < 0, "failure is a negative status");
