@@ -33,7 +33,7 @@ typedef struct common_opts {
 int cli_parse_format(out_format *out, const char *arg, int allow_md);
 /** Parse a quantity with a default unit, checked by dimension; prints a usage error. */
 int cli_parse_quantity(double *out, const char *opt, const char *arg, const char *default_unit);
-/** Parse a comma-separated list of quantities. */
+/** Parse a comma-separated list of quantities; an empty element ("10,,20") is an error. */
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit);
 void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -44,10 +44,17 @@ void cli_catch_stop(void);
 /** 1 when @p path has a top-level `design:` key, which a spec has and a design never
  *  does (a spec in flow style is not recognised); 0 otherwise or when unreadable. */
 int cli_is_spec_file(const char *path);
-/** Load a design, printing every diagnostic to stderr; NULL on failure. */
+/**
+ * Print the plausibility warnings of @p d to stderr (kcs_design_warnings()), as errors when
+ * @p as_errors (check --strict); returns how many there are.
+ */
+size_t cli_print_warnings(const kcs_design *d, int as_errors);
+/** Load a design, printing every diagnostic and warning to stderr; NULL on failure. */
 kcs_design *cli_load_design(const char *path);
-/** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...]}. */
-void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags);
+/** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...],
+ *  "warnings": [...]} (@p warnings may be NULL: an empty list). */
+void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags,
+                         const kcs_diag_list *warnings);
 /** Print one kcs_error to stderr in GNU format. */
 void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code. */
@@ -144,7 +151,8 @@ int cmd_report(int argc, char **argv);
 /**
  * Match option @p name at argv[*i] as "--name VALUE" or "--name=VALUE"; on a match
  * set *val (advancing *i past a separate value) and return 1; return -1 when the
- * value is missing (usage error printed), 0 when argv[*i] is another option.
+ * value is missing or the option was given before (usage error printed; --compare and
+ * --metric may repeat, -o and --output are one option), 0 when argv[*i] is another option.
  */
 int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd);
 /** 1 if argv[i] is --help or -h. */

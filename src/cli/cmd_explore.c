@@ -489,6 +489,7 @@ int cmd_explore(int argc, char **argv)
         kcs_spec_free(spec);
         return EXIT_USAGE;
     }
+    cli_print_warnings(spec->base, 0);
 
     static ctx c;
     memset(&c, 0, sizeof c);

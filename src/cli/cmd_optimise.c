@@ -261,6 +261,7 @@ int cmd_optimise(int argc, char **argv)
         kcs_spec_free(spec);
         return EXIT_IO;
     }
+    cli_print_warnings(spec->base, 0);
 #if defined(__GLIBC__)
     /* Ipopt 3.11 with MUMPS frees and re-allocates ~2 MB of work arrays per solve, and
      * glibc returns them to the kernel each time (brk/trim): keep them (TOOLCHAIN.md G7,

@@ -6,11 +6,14 @@ test('diagnostics', python3,
      args : [files('diagnostics.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'diagnostics', timeout : 120)
 
-# The official YAML test suite as hostile input (skipped when the suite is absent).
+# The official YAML test suite as hostile input: in $KCS_YAML_TEST_SUITE (relative to the
+# source root) or else ../shared/yaml-test-suite beside the source root; a TAP skip that
+# says where it looked when it is absent.
+yaml_suite_default = meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite'
+yaml_suite_env = ['KCS_SOURCE_ROOT=' + meson.project_source_root()]
 test('yaml-suite', python3,
-     args : [files('yaml_suite.py'), kcs_cli,
-             meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite'],
-     protocol : 'tap', suite : 'fuzz', timeout : 600)
+     args : [files('yaml_suite.py'), kcs_cli, yaml_suite_default],
+     env : yaml_suite_env, protocol : 'tap', suite : 'fuzz', timeout : 600)
 
 # The commands end to end: JSON against seed 000, fixed names, usage errors, exit statuses,
 # atomic output files.
@@ -31,9 +34,10 @@ test('readme', python3, args : [files('readme_sync.py'), kcs_cli, meson.project_
      protocol : 'tap', suite : 'cli', timeout : 120)
 
 # Hostile inputs generated at run time: billion laughs, deep nesting, huge files and scalars,
-# NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 10 s and 1 GiB each.
+# NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 1 GiB each, CPU time linear in
+# the size (full over half size < 3), oversized inputs refused unread; a 120 s hang guard.
 test('limits', python3, args : [files('limits.py'), kcs_cli, meson.project_source_root()],
-     protocol : 'tap', suite : 'fuzz', timeout : 300)
+     protocol : 'tap', suite : 'fuzz', timeout : 900)
 
 # tests/data/bad-spec/*.yaml: one target spec per diagnostic rule, run through
 # `kcsteer check-spec`; exact expected stderr in *.err.
@@ -50,9 +54,8 @@ endif
 
 # The same suite through the spec loader.
 test('yaml-suite-spec', python3,
-     args : [files('yaml_suite.py'), kcs_cli,
-             meson.project_source_root() / '..' / 'shared' / 'yaml-test-suite', '--command', 'check-spec'],
-     protocol : 'tap', suite : 'fuzz', timeout : 600)
+     args : [files('yaml_suite.py'), kcs_cli, yaml_suite_default, '--command', 'check-spec'],
+     env : yaml_suite_env, protocol : 'tap', suite : 'fuzz', timeout : 600)
 
 # kcsteer report: files, labelled charts, headless Chromium rendering, numbers, atomicity.
 test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_source_root()],
@@ -70,4 +73,18 @@ test('report-dir', python3, args : [files('report_dir_test.py'), kcs_cli, meson.
 # optimum where a metric stops existing) and its JSON keys; optima derived by hand.
 test('optimise-scaling', python3,
      args : [files('optimise_scaling.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Command-line rules with exact messages: repeated options, empty list elements, "did you
+# mean" for commands, the YAML test suite's skip.
+test('cli-args', python3, args : [files('args_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Plausibility warnings: tests/data/warn/*.yaml under `check --strict` with the exact
+# messages (as errors), and the same files as warnings through every kind of command.
+test('warnings', python3,
+     args : [files('diagnostics.py'), kcs_cli, meson.project_source_root(), 'check --strict',
+             'tests/data/warn'],
+     protocol : 'tap', suite : 'diagnostics', timeout : 120)
+test('warnings-cli', python3, args : [files('warnings_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)

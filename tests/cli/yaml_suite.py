@@ -3,9 +3,14 @@
 
 usage: yaml_suite.py KCSTEER SUITE_DIR [--list]
 
+The suite is looked for in $KCS_YAML_TEST_SUITE when that is set (a relative path is
+taken from $KCS_SOURCE_ROOT, else from the current directory), otherwise in SUITE_DIR
+(meson passes ../shared/yaml-test-suite beside the source root). When it is absent the
+test is a TAP skip that says where it looked and how to point it elsewhere.
+
 Every case directory (one holding in.yaml; a file named `error` marks invalid YAML)
 is fed to `KCSTEER check --format json CASE/in.yaml`. For every case:
-  * exit status exactly 1 (no case is a valid design), no signal, within 10 s;
+  * exit status exactly 1 (no case is a valid design), no signal, no hang (a 60 s guard);
   * the first stderr line is located: `CASE/in.yaml:LINE:COL: error: `;
   * no sanitizer output on stderr.
 The first diagnostic's `kind` in the JSON on stdout tells a YAML syntax error from a
@@ -24,7 +29,7 @@ import shlex
 import subprocess
 import sys
 
-TIMEOUT = 10
+TIMEOUT = 60  # a hang guard, not a speed limit: a busy machine stretches the clock
 SANITIZER = ("ERROR: AddressSanitizer", "runtime error:", "LeakSanitizer")
 SYNTAX_KIND = "YAML syntax error"
 KNOWN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "yaml_suite_known.txt")
@@ -57,6 +62,7 @@ def title(suite, case):
 
 
 COMMAND = "check"
+ENV_SUITE = "KCS_YAML_TEST_SUITE"
 
 
 def run_case(exe, suite, case):
@@ -68,7 +74,7 @@ def run_case(exe, suite, case):
         r = subprocess.run(kcs_command(exe, COMMAND, "--format", "json", path), stdin=subprocess.DEVNULL,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=TIMEOUT)
     except subprocess.TimeoutExpired:
-        return case, invalid, None, None, ["timed out after %d s" % TIMEOUT]
+        return case, invalid, None, None, ["hung: killed by the %d s hang guard" % TIMEOUT]
     err = r.stderr.decode("utf-8", "backslashreplace")
     if r.returncode < 0:
         problems.append("killed by signal %d" % -r.returncode)
@@ -123,6 +129,14 @@ def read_known():
     return known
 
 
+def suite_dir(default):
+    """$KCS_YAML_TEST_SUITE (relative to $KCS_SOURCE_ROOT when that is set), else @default."""
+    env = os.environ.get(ENV_SUITE, "")
+    if not env:
+        return default
+    return os.path.join(os.environ.get("KCS_SOURCE_ROOT", os.getcwd()), env)
+
+
 def main():
     global COMMAND
     argv = sys.argv[1:]
@@ -137,9 +151,10 @@ def main():
               file=sys.stderr)
         print("1..0 # SKIP bad arguments")
         return 0
-    exe, suite = os.path.abspath(args[0]), args[1]
+    exe, suite = os.path.abspath(args[0]), suite_dir(args[1])
     if not os.path.isdir(suite):
-        print("1..0 # SKIP yaml-test-suite not found")
+        print("1..0 # SKIP yaml-test-suite not found at %s (set KCS_YAML_TEST_SUITE to a "
+              "checkout of https://github.com/yaml/yaml-test-suite, data branch)" % suite)
         return 0
     cases = find_cases(suite)
     jobs = max(2, min(16, os.cpu_count() or 2))
