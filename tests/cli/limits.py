@@ -6,8 +6,8 @@
 # under a 1 GiB address-space limit, and not crash. (An AddressSanitizer build cannot start
 # under the limit: there it is dropped.)
 # Time is not bounded by the clock, which a busy machine stretches: the cases that scale
-# (big lists, many aliases, long scalars) are also run at half size, and the CPU time of the
-# full case over the half one, less the start-up cost, must stay below 3 (2 when linear, 4
+# (big lists, many aliases, long scalars) are also run at a quarter of their size, and the CPU time of the
+# full case over the quarter one, less the start-up cost, must stay below 8 (4 when linear, 16
 # when quadratic). Oversized inputs must be refused without being read: the size in the
 # message comes from stat(2), and a pipe is read no further than the limit (the bytes the
 # writer got rid of are counted). The only clock is a hang guard of 120 s per run.
@@ -25,7 +25,8 @@ import threading
 import time
 
 HANG_GUARD = 120.0  # wall-clock seconds: only a hang is caught by the clock
-MAX_RATIO = 3.0     # cpu(N) / cpu(N/2): 2 for linear work, 4 for quadratic
+MAX_RATIO = 8.0     # cpu(N) / cpu(N/4): 4 for linear work, 16 for quadratic (a wide gap:
+                    # CPU times of a few tenths of a second vary by tens of % under load)
 MEASURABLE = 0.1    # CPU seconds above start-up below which no trend is judged
 MEMORY = 1 << 30
 MAX_DESIGN = 8 << 20  # src/design_yaml.c MAX_FILE_BYTES
@@ -296,16 +297,16 @@ def problems_of(path, kind, expect, result):
 
 
 def scaling(exe, root, tmp, names, n, full_cpu):
-    """Each scalable case at half size: CPU time ratio full / half, less start-up."""
+    """Each scalable case at a quarter of its size: CPU time ratio full / quarter, less start-up."""
     base = design(root)
     good = os.path.join(root, "designs", "buick-1949.yaml")
     startup = min(run_check(exe, good)[4] for _ in range(3))
     for name in names:
-        half_path, _ = write_case(tmp, name + "-half", scalable(base, name, 0.5)[0], "file")
+        half_path, _ = write_case(tmp, name + "-quarter", scalable(base, name, 0.25)[0], "file")
         full_path, _ = write_case(tmp, name, scalable(base, name, 1.0)[0], "file")
-        # The least of two runs of each: load on the machine only ever adds CPU time.
-        half = min(run_check(exe, half_path)[4] for _ in range(2))
-        full = min(full_cpu[name], run_check(exe, full_path)[4])
+        # The least of three runs of each: load on the machine only ever adds CPU time.
+        half = min(run_check(exe, half_path)[4] for _ in range(3))
+        full = min([full_cpu[name]] + [run_check(exe, full_path)[4] for _ in range(2)])
         os.unlink(half_path)
         os.unlink(full_path)
         n += 1
@@ -315,7 +316,7 @@ def scaling(exe, root, tmp, names, n, full_cpu):
                   % (n, name, full))
             continue
         ratio = work_full / max(work_half, 1e-3)
-        print("%s %d - %s scales: CPU %.3f s at full size, %.3f s at half, start-up %.3f s: "
+        print("%s %d - %s scales: CPU %.3f s at full size, %.3f s at a quarter, start-up %.3f s: "
               "ratio %.2f (< %.0f)" % ("ok" if ratio < MAX_RATIO else "not ok", n, name, full, half,
                                        startup, ratio, MAX_RATIO))
         sys.stdout.flush()

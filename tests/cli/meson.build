@@ -35,7 +35,7 @@ test('readme', python3, args : [files('readme_sync.py'), kcs_cli, meson.project_
 
 # Hostile inputs generated at run time: billion laughs, deep nesting, huge files and scalars,
 # NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 1 GiB each, CPU time linear in
-# the size (full over half size < 3), oversized inputs refused unread; a 120 s hang guard.
+# the size (full over quarter size < 8), oversized inputs refused unread; a 120 s hang guard.
 test('limits', python3, args : [files('limits.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'fuzz', timeout : 900)
 
