@@ -32,6 +32,7 @@ const char *kcs_strerror(int status)
     case KCS_ENOCONVERGE: return "no convergence";
     case KCS_EINFEASIBLE: return "infeasible problem";
     case KCS_EINVAL: return "invalid argument";
+    case KCS_EINTR: return "interrupted";
     default: return "unknown status";
     }
 }
@@ -138,4 +139,21 @@ int kcs_error_format(const kcs_error *err, char *buf, size_t size)
 void kcs_gsl_handler_install(void)
 {
     gsl_set_error_handler_off();
+}
+
+static const volatile sig_atomic_t *stop_flag;
+
+void kcs_stop_flag_set(const volatile sig_atomic_t *flag)
+{
+    stop_flag = flag;
+}
+
+int kcs_stop_requested(void)
+{
+    return stop_flag && *stop_flag;
+}
+
+int kcs__check_stop(kcs_error *err)
+{
+    return kcs_stop_requested() ? kcs_error_set(err, KCS_EINTR, no_loc, "interrupted") : KCS_OK;
 }

@@ -31,5 +31,8 @@ void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src);
 /** First error code in @p list, or KCS_OK. */
 int kcs_diag_status(const kcs_diag_list *list);
 
+/** KCS_EINTR with the message "interrupted" when the stop flag is set, else KCS_OK. */
+int kcs__check_stop(kcs_error *err);
+
 
 #endif

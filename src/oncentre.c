@@ -47,6 +47,14 @@ static const double two_pi = 6.283185307179586476925286766559;
 #define DEFAULT_LEVEL_STEP 0.05
 #define DEFAULT_FRICTION_SMOOTHING 0.02
 #define DEFAULT_EPSREL 1e-9
+/* Default work bounds of the weave (oncentre.h): the least step as a fraction of the
+ * period, and the evaluation budget's terms. A weave needs about 2 evaluations per
+ * sample interval, and for its stiffness about 2 per unit of period x |eigenvalue|
+ * (rkf45's stability limit); the factors leave a margin of ~10. */
+#define DEFAULT_MIN_STEP 1e-9
+#define BUDGET_BASE 20000.0
+#define BUDGET_PER_SAMPLE 20.0
+#define BUDGET_PER_STIFFNESS 200.0
 /* The metrics' range for the least sensitivity, as a fraction of the peak ay: beyond
  * it the weave's mean curve runs into the rounded ends of the loop. */
 #define MIN_SENSITIVITY_SPAN 0.75
@@ -64,8 +72,8 @@ typedef struct model {
     /* Weave input. */
     double amp, omega, omega0;
     double delta_guess;
-    size_t nrhs;
-    int status;             /* first steering failure inside the RHS */
+    size_t nrhs, max_rhs;   /* evaluations so far and their bound */
+    int status;             /* first failure inside the RHS: steering, bound, stop */
 } model;
 
 /* The steering system at a front tyre force with friction direction sigma in [-1, 1]. */
@@ -125,8 +133,19 @@ static int weave_rhs(double t, const double x[], double dx[], void *params)
 {
     model *m = params;
     instant q;
+    /* The bounds are checked here, where the work is done: a stiff weave takes tiny
+     * steps inside one driver call, so a check between samples would come too late. */
+    int rc = KCS_OK;
+    if (kcs_stop_requested())
+        rc = KCS_EINTR;
+    else if (m->nrhs >= m->max_rhs)
+        rc = KCS_ENOCONVERGE;
+    if (rc != KCS_OK) {
+        m->status = rc;
+        return GSL_EBADFUNC;
+    }
     m->nrhs++;
-    int rc = evaluate(&q, m, t, x);
+    rc = evaluate(&q, m, t, x);
     if (rc != KCS_OK) {
         if (m->status == KCS_OK)
             m->status = rc;
@@ -199,9 +218,9 @@ static double loop_slope(const double *x, const double *y, size_t stride, size_t
 }
 
 typedef struct settings {
-    double U, f, peak, level_step, smoothing, epsrel;
+    double U, f, peak, level_step, smoothing, epsrel, min_step;
     unsigned cycles;
-    size_t spc;
+    size_t spc, max_rhs;
 } settings;
 
 static int read_opts(settings *s, const kcs_oncentre_opts *o, kcs_error *err)
@@ -218,6 +237,8 @@ static int read_opts(settings *s, const kcs_oncentre_opts *o, kcs_error *err)
     s->smoothing = o->friction_smoothing > 0.0 ? o->friction_smoothing
                                                : DEFAULT_FRICTION_SMOOTHING;
     s->epsrel = o->epsrel > 0.0 ? o->epsrel : DEFAULT_EPSREL;
+    s->max_rhs = o->max_evaluations;
+    s->min_step = o->min_step_s > 0.0 ? o->min_step_s : DEFAULT_MIN_STEP / s->f;
     const kcs_srcloc nowhere = {0};
     if (!(o->speed_mps >= 0.0) || !(o->frequency_hz >= 0.0) || !(o->peak_ay_mps2 >= 0.0) ||
         !isfinite(s->U) || !isfinite(s->f) || !isfinite(s->peak))
@@ -436,6 +457,63 @@ int kcs_oncentre_quasi_static(kcs_oncentre_metrics *out, const kcs_vehicle *v,
     return rc;
 }
 
+/* The weave's own ranges (oncentre.h): beyond them it is meaningless or its work grows
+ * without bound. */
+static int weave_range(const settings *s, kcs_error *err)
+{
+    const kcs_srcloc nowhere = {0};
+    if (!(s->f >= KCS_ONCENTRE_FREQUENCY_MIN_HZ && s->f <= KCS_ONCENTRE_FREQUENCY_MAX_HZ))
+        return kcs_error_set(err, KCS_EINVAL, nowhere,
+                             "weave frequency must be between %g and %g Hz (got %g)",
+                             KCS_ONCENTRE_FREQUENCY_MIN_HZ, KCS_ONCENTRE_FREQUENCY_MAX_HZ, s->f);
+    if (!(s->U >= KCS_ONCENTRE_SPEED_MIN_MPS && s->U <= KCS_ONCENTRE_SPEED_MAX_MPS))
+        return kcs_error_set(err, KCS_EINVAL, nowhere,
+                             "weave speed must be between %g and %g m/s (got %g)",
+                             KCS_ONCENTRE_SPEED_MIN_MPS, KCS_ONCENTRE_SPEED_MAX_MPS, s->U);
+    return KCS_OK;
+}
+
+/* The evaluation budget of a weave (oncentre.h): fixed, per sample, and per unit of
+ * stiffness, the integrated time over the fastest mode's time constant. */
+static size_t weave_budget(const settings *s, const kcs_modes *modes, double period)
+{
+    double lambda = 0.0;
+    for (int i = 0; i < 2; i++)
+        lambda = fmax(lambda, hypot(modes->eig_re[i], modes->eig_im[i]));
+    const double n = BUDGET_BASE + BUDGET_PER_SAMPLE * (double)s->cycles * (double)s->spc +
+                     BUDGET_PER_STIFFNESS * (double)s->cycles * period * lambda;
+    return n < 1e12 ? (size_t)n : (size_t)1e12;
+}
+
+/* Why the integration stopped, at time t of t_end: a bound, the stop flag, the steering
+ * loop or GSL. */
+static int weave_failed(kcs_error *err, const model *m, const settings *s, int st, double t,
+                        double t_end)
+{
+    const kcs_srcloc nowhere = {0};
+    int rc;
+    if (m->status == KCS_EINTR)
+        return kcs_error_set(err, KCS_EINTR, nowhere, "interrupted");
+    if (m->status == KCS_ENOCONVERGE)
+        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
+                           "weave integration stopped at t = %.4g s of %.4g s: it needs more "
+                           "than %zu evaluations (the steering makes it too stiff to "
+                           "integrate; check its frictions and stiffnesses)",
+                           t, t_end, m->max_rhs);
+    else if (st == GSL_ENOPROG)
+        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
+                           "weave integration stopped at t = %.4g s of %.4g s: its step fell "
+                           "below %.3g s (the steering makes it too stiff to integrate; "
+                           "check its frictions and stiffnesses)", t, t_end, s->min_step);
+    else
+        rc = kcs_error_set(err, KCS_ENUMERIC, nowhere, "weave integration failed at t = %.4g s: %s",
+                           t, m->status != KCS_OK ? "the steering loop did not converge"
+                                                  : gsl_strerror(st));
+    if (err)
+        err->backend_status = st;
+    return rc;
+}
+
 /* The weave metrics from the loop samples. */
 static void weave_metrics(kcs_oncentre_metrics *w, const kcs_oncentre_result *r, double h)
 {
@@ -498,6 +576,8 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     memset(out, 0, offsetof(kcs_oncentre_result, loop));
     int rc = read_opts(&s, opts, err);
     if (!rc)
+        rc = weave_range(&s, err);
+    if (!rc)
         rc = model_setup(&m, v, s.U, err);
     if (!rc)
         rc = quasi_static(&out->quasi_static, &m, v, s.peak, s.level_step, err);
@@ -528,6 +608,9 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
         return kcs_error_set(err, KCS_EINVAL, nowhere,
                              "no weave at %g m/s: the 2-DOF model is unstable (beyond the "
                              "critical speed)", s.U);
+    const double period = 1.0 / s.f;
+    m.max_rhs = s.max_rhs ? s.max_rhs : weave_budget(&s, &modes, period);
+    out->max_evaluations = m.max_rhs;
 
     /* Amplitude: the weave model's own steady SWA at the peak ay (oncentre.h). */
     double amp;
@@ -543,12 +626,12 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     /* Error control per state, scaled by its peak size (as bicycle_numeric.c). */
     const double r_pk = s.peak / s.U;
     const double scale[2] = {m.L * r_pk, r_pk};
-    const double period = 1.0 / s.f;
     gsl_odeiv2_system sys = {weave_rhs, NULL, 2, &m};
     drv = gsl_odeiv2_driver_alloc_scaled_new(&sys, gsl_odeiv2_step_rkf45, period * 1e-3,
                                              s.epsrel, 0.0, 0.0, 0.0, scale);
     if (!drv)
         return kcs_error_set(err, KCS_ENOMEM, nowhere, "cannot allocate the ODE driver");
+    gsl_odeiv2_driver_set_hmin(drv, s.min_step);
     double x[2] = {0.0, 0.0}, t = 0.0;
     const double t0 = (double)(s.cycles - 1) * period;
     out->n = s.spc + 1;
@@ -556,12 +639,7 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
         const double tk = t0 + period * (double)k / (double)s.spc;
         const int st = gsl_odeiv2_driver_apply(drv, &t, tk, x);
         if (st != GSL_SUCCESS || m.status != KCS_OK) {
-            rc = kcs_error_set(err, KCS_ENUMERIC, nowhere,
-                               "weave integration failed at t = %.4g s: %s", t,
-                               m.status != KCS_OK ? "the steering loop did not converge"
-                                                  : gsl_strerror(st));
-            if (err)
-                err->backend_status = st;
+            rc = weave_failed(err, &m, &s, st, t, t0 + period);
             break;
         }
         instant q;

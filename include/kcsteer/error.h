@@ -3,6 +3,7 @@
 #ifndef KCSTEER_ERROR_H
 #define KCSTEER_ERROR_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "common.h"
@@ -20,6 +21,7 @@ typedef enum kcs_status {
     KCS_ENOCONVERGE = -8,  /**< an iteration stopped without meeting its tolerance */
     KCS_EINFEASIBLE = -9,  /**< the problem has no solution */
     KCS_EINVAL = -10,      /**< the caller passed an invalid argument (a programming error) */
+    KCS_EINTR = -11,       /**< abandoned because the stop flag (kcs_stop_flag_set) was set */
 } kcs_status;
 
 /** A position in an input file; line and column are 1-based, 0 means "unknown". */
@@ -78,5 +80,29 @@ KCS_API int kcs_error_format(const kcs_error *err, char *buf, size_t size);
  * (or installs its own handler) once at start-up.
  */
 KCS_API void kcs_gsl_handler_install(void);
+
+/**
+ * Install the process-wide stop flag: the one interrupt mechanism of the library.
+ *
+ * Every loop that can run long (ODE integrations, sweeps, the report's sections and
+ * charts, sensitivity and comparison runs) polls it at least every few milliseconds of
+ * work and, once *@p flag is non-zero, abandons the computation with KCS_EINTR (message
+ * "interrupted"), writing no partial result. An application sets the flag from its
+ * SIGINT/SIGTERM handler. The options structs that also carry a `stop` pointer
+ * (kcs_optim_options, kcs_report_options, kcs_target_options) are polled as well; either
+ * one stops the run.
+ *
+ * Call it once at start-up, before any computation and before forking workers (which
+ * inherit it); it is not synchronised with running computations.
+ *
+ * @param[in] flag borrowed for the life of the process; NULL removes the hook
+ */
+KCS_API void kcs_stop_flag_set(const volatile sig_atomic_t *flag);
+
+/**
+ * 1 when the installed stop flag (kcs_stop_flag_set) is set, else 0 (also without one).
+ * Async-signal-safe and cheap: a load through a pointer.
+ */
+KCS_API int kcs_stop_requested(void);
 
 #endif /* KCSTEER_ERROR_H */

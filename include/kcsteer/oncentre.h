@@ -31,6 +31,15 @@
 
 /** Default weave frequency, Hz (Norman 1984 / ISO 13674-1). */
 #define KCS_ONCENTRE_FREQUENCY_HZ 0.2
+/** Lowest weave frequency, Hz: slower is the quasi-static column, and the integration's
+ *  work grows with the period. */
+#define KCS_ONCENTRE_FREQUENCY_MIN_HZ 0.01
+/** Highest weave frequency, Hz: far above the 2-DOF model's yaw and sideslip modes. */
+#define KCS_ONCENTRE_FREQUENCY_MAX_HZ 10.0
+/** Lowest and highest speed of the weave, m/s: on-centre feel is a road-speed test, and
+ *  below 1 m/s the tyres' lag makes the integration stiff. */
+#define KCS_ONCENTRE_SPEED_MIN_MPS 1.0
+#define KCS_ONCENTRE_SPEED_MAX_MPS 100.0
 /** Default steady-state peak lateral acceleration of the weave: 0.2 g, in m/s^2. */
 #define KCS_ONCENTRE_PEAK_AY_MPS2 (0.2 * KCS_G_MPS2)
 /** Default number of weave cycles integrated (the loops come from the last). */
@@ -55,6 +64,13 @@ typedef struct kcs_oncentre_opts {
                                ///< the peak steering-wheel rate 2 pi f A
     double epsrel;             ///< 0: 1e-9; ODE error per step, relative to the states'
                                ///< peak sizes (rkf45)
+    size_t max_evaluations;    ///< 0: proportional to the problem, 20000 + 20 x cycles x
+                               ///< samples_per_cycle + 200 x cycles x period x |fastest
+                               ///< eigenvalue| (about 10 x what a weave needs); the weave
+                               ///< fails with KCS_ENOCONVERGE when its right-hand side
+                               ///< would be evaluated more often
+    double min_step_s;         ///< 0: 1e-9 of the period; the weave fails with
+                               ///< KCS_ENOCONVERGE when the ODE step falls below it
 } kcs_oncentre_opts;
 
 /**
@@ -122,6 +138,7 @@ typedef struct kcs_oncentre_result {
     double rack_friction_torque_nm;         ///< the rack friction as torsion-bar torque at 0 g
     int rack_friction_ignored;              ///< 1: rack friction given but no arm to refer it
     size_t rhs_evaluations;                 ///< ODE right-hand-side calls
+    size_t max_evaluations;                 ///< the bound they were held to
     size_t n;                               ///< samples in loop (samples_per_cycle + 1)
     kcs_oncentre_sample loop[KCS_ONCENTRE_SAMPLES_MAX]; ///< the last cycle, SWA from 0 up
 } kcs_oncentre_result;
@@ -152,9 +169,16 @@ KCS_API int kcs_oncentre_quasi_static(kcs_oncentre_metrics *out, const kcs_vehic
  * @param[in]  v     the vehicle (borrowed for the call)
  * @param[in]  opts  NULL for the defaults
  * @param[out] err   optional
+ * The work is bounded: the integration stops with KCS_ENOCONVERGE when it needs more
+ * right-hand-side evaluations than opts->max_evaluations or a step shorter than
+ * opts->min_step_s (a design whose steering makes the weave too stiff, such as an
+ * enormous rack friction), and it polls the stop flag (kcs_stop_flag_set) at every
+ * evaluation.
+ *
  * @return KCS_OK; KCS_EINVAL (bad options, no steering ratio, a 2-DOF model unstable
  *         at the speed); KCS_ERANGE (budget); KCS_ENOMEM; KCS_ENUMERIC (the
- *         integration or the steering loop failed)
+ *         integration or the steering loop failed); KCS_ENOCONVERGE (a work bound was
+ *         hit); KCS_EINTR (the stop flag was set)
  */
 KCS_API int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
                                  const kcs_oncentre_opts *opts, kcs_error *err);

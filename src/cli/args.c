@@ -74,6 +74,10 @@ int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const ch
 
 void cli_print_error(const kcs_error *e)
 {
+    if (e->code == KCS_EINTR) {
+        cli_interrupted();
+        return;
+    }
     char buf[1400];
     kcs_error_format(e, buf, sizeof buf);
     fprintf(stderr, "%s\n", buf);
@@ -90,6 +94,7 @@ int cli_exit_for(int status)
     case KCS_ENUMERIC:
     case KCS_ENOCONVERGE:
     case KCS_EINFEASIBLE: return EXIT_COMPUTE;
+    case KCS_EINTR: return EXIT_INTERRUPTED;
     default: return EXIT_INTERNAL;
     }
 }
@@ -268,4 +273,16 @@ void cli_catch_stop(void)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    kcs_stop_flag_set(&cli_stop_requested);
+}
+
+const char *cli_command = "";
+
+int cli_interrupted(void)
+{
+    static int said;
+    if (!said)
+        fprintf(stderr, "kcsteer %s: interrupted; no output written\n", cli_command);
+    said = 1;
+    return EXIT_INTERRUPTED;
 }

@@ -17,6 +17,7 @@ enum {
     EXIT_COMPUTE = 3,  ///< computation failed (no solution, no convergence, numerical failure)
     EXIT_IO = 4,       ///< an output could not be written
     EXIT_INTERNAL = 70,
+    EXIT_INTERRUPTED = 130, ///< SIGINT or SIGTERM: abandoned, no output written
 };
 
 typedef enum out_format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_MD } out_format;
@@ -40,7 +41,14 @@ void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((forma
 /** Set by SIGINT or SIGTERM once cli_catch_stop() is called: long runs finish the current
  *  step, then stop and say so (exit 130). */
 extern volatile sig_atomic_t cli_stop_requested;
+/** Catch SIGINT and SIGTERM into cli_stop_requested, which is also installed as the
+ *  library's stop flag (kcs_stop_flag_set): main() calls it for every command. */
 void cli_catch_stop(void);
+/** The running subcommand's name ("oncentre"), set by main(). */
+extern const char *cli_command;
+/** Print "kcsteer CMD: interrupted; no output written" (once per run) and return
+ *  EXIT_INTERRUPTED. */
+int cli_interrupted(void);
 /** 1 when @p path has a top-level `design:` key, which a spec has and a design never
  *  does (a spec in flow style is not recognised); 0 otherwise or when unreadable. */
 int cli_is_spec_file(const char *path);
@@ -48,7 +56,7 @@ int cli_is_spec_file(const char *path);
 kcs_design *cli_load_design(const char *path);
 /** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...]}. */
 void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags);
-/** Print one kcs_error to stderr in GNU format. */
+/** Print one kcs_error to stderr in GNU format (KCS_EINTR: cli_interrupted()). */
 void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code. */
 int cli_exit_for(int status);

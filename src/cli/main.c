@@ -48,7 +48,8 @@ static void usage(FILE *f)
           "(g by default), --steer 2deg.\n"
           "\n"
           "Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error,\n"
-          "3 computation failed, 4 output could not be written, 70 internal error.\n"
+          "3 computation failed, 4 output could not be written, 70 internal error,\n"
+          "130 interrupted (SIGINT or SIGTERM; no output written).\n"
           "\n"
           "Example: kcsteer budget designs/sedan.yaml --ay 0.3\n",
           f);
@@ -77,8 +78,14 @@ int main(int argc, char **argv)
         return EXIT_OK;
     }
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(name, commands[i].name) == 0)
-            return commands[i].run(argc - 1, argv + 1);
+        if (strcmp(name, commands[i].name) == 0) {
+            /* Every command stops on SIGINT/SIGTERM: long loops poll the flag through
+             * the library's hook; a command that finishes anyway still reports it. */
+            cli_command = commands[i].name;
+            cli_catch_stop();
+            const int rc = commands[i].run(argc - 1, argv + 1);
+            return cli_stop_requested && rc != EXIT_INTERRUPTED ? cli_interrupted() : rc;
+        }
     fprintf(stderr, "kcsteer: unknown command '%s'\n\n", name);
     usage(stderr);
     return EXIT_USAGE;
