@@ -29,6 +29,7 @@
 
 #include <kcsteer/bicycle.h>
 
+#include "bicycle_priv.h"
 #include "error_priv.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
@@ -152,7 +153,15 @@ typedef struct step_params {
     lin2 s;
     double U;
     double delta;
+    size_t nrhs, max_rhs;   /* evaluations so far and their bound */
+    int status;             /* KCS_ENOCONVERGE (bound) or KCS_EINTR (stop flag) */
 } step_params;
+
+/* Default work bounds (bicycle_priv.h): as oncentre.c's, about 10 x what is needed. */
+#define STEP_MIN_STEP 1e-9
+#define STEP_BUDGET_BASE 20000.0
+#define STEP_BUDGET_PER_SAMPLE 20.0
+#define STEP_BUDGET_PER_STIFFNESS 200.0
 
 static void step_deriv(const step_params *p, const double x[2], double dx[2])
 {
@@ -163,6 +172,12 @@ static void step_deriv(const step_params *p, const double x[2], double dx[2])
 static int step_rhs(double t, const double x[], double dx[], void *params)
 {
     (void)t;
+    step_params *p = params;
+    if (kcs_stop_requested() || p->nrhs >= p->max_rhs) {
+        p->status = kcs_stop_requested() ? KCS_EINTR : KCS_ENOCONVERGE;
+        return GSL_EBADFUNC;
+    }
+    p->nrhs++;
     step_deriv(params, x, dx);
     if (!isfinite(dx[0]) || !isfinite(dx[1]))
         return GSL_EBADFUNC;
@@ -243,6 +258,43 @@ int kcs_bicycle_step_response(kcs_step_result *out, const kcs_bicycle *v,
                               double *lateral_acceleration_mps2, double *sideslip_rad,
                               size_t capacity, kcs_error *err)
 {
+    return kcs_bicycle__step_response_bounded(out, v, speed_mps, steer_rad, t_end_s, dt_s, t_s,
+                                              yaw_rate_radps, lateral_acceleration_mps2,
+                                              sideslip_rad, capacity, 0, 0.0, err);
+}
+
+/* Why the integration stopped at t: a bound, the stop flag or GSL. */
+static int step_failed(kcs_error *err, const step_params *p, int st, double t, double t_end,
+                       double hmin)
+{
+    const kcs_srcloc nowhere = {0};
+    int rc;
+    if (p->status == KCS_EINTR)
+        return kcs_error_set(err, KCS_EINTR, nowhere, "interrupted");
+    if (p->status == KCS_ENOCONVERGE)
+        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
+                           "step-response integration stopped at t = %.4g s of %.4g s: it "
+                           "needs more than %zu evaluations", t, t_end, p->max_rhs);
+    else if (st == GSL_ENOPROG)
+        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
+                           "step-response integration stopped at t = %.4g s of %.4g s: its "
+                           "step fell below %.3g s", t, t_end, hmin);
+    else
+        rc = kcs_error_set(err, KCS_ENUMERIC, nowhere,
+                           "step-response integration failed at t = %g s: %s", t,
+                           gsl_strerror(st));
+    if (err)
+        err->backend_status = st;
+    return rc;
+}
+
+int kcs_bicycle__step_response_bounded(kcs_step_result *out, const kcs_bicycle *v,
+                                       double speed_mps, double steer_rad, double t_end_s,
+                                       double dt_s, double *t_s, double *yaw_rate_radps,
+                                       double *lateral_acceleration_mps2, double *sideslip_rad,
+                                       size_t capacity, size_t max_evaluations,
+                                       double min_step_s, kcs_error *err)
+{
     const kcs_srcloc nowhere = {0};
     gsl_odeiv2_driver *drv = NULL;
     int rc = KCS_OK;
@@ -308,6 +360,7 @@ int kcs_bicycle_step_response(kcs_step_result *out, const kcs_bicycle *v,
     const size_t total = (size_t)floor(steps * (1 + 4 * DBL_EPSILON)) + 1;
     const int store = t_s || yaw_rate_radps || lateral_acceleration_mps2 || sideslip_rad;
     gsl_odeiv2_system sys = {step_rhs, NULL, 2, &p};
+    double hmin = 0.0;
     if (r_ss != 0) {
         const double t_fast = 1.0 / (2 * modes.damping_ratio * modes.natural_frequency_hz
                                      * two_pi);
@@ -318,6 +371,17 @@ int kcs_bicycle_step_response(kcs_step_result *out, const kcs_bicycle *v,
             rc = kcs_error_set(err, KCS_ENOMEM, nowhere, "cannot allocate the ODE driver");
             goto out;
         }
+        /* The work bounds: per sample, and per unit of t_end over the fastest mode's time
+         * constant (|eigenvalue|), where rkf45's stability limits the step. */
+        double lambda = 0.0;
+        for (int i = 0; i < 2; i++)
+            lambda = fmax(lambda, hypot(modes.eig_re[i], modes.eig_im[i]));
+        const double budget = STEP_BUDGET_BASE + STEP_BUDGET_PER_SAMPLE * (double)total +
+                              STEP_BUDGET_PER_STIFFNESS * t_end_s * lambda;
+        p.max_rhs = max_evaluations ? max_evaluations
+                                    : budget < 1e12 ? (size_t)budget : (size_t)1e12;
+        hmin = min_step_s > 0.0 ? min_step_s : STEP_MIN_STEP * fmin(dt_s, t_fast);
+        gsl_odeiv2_driver_set_hmin(drv, hmin);
     }
 
     double x[2] = {0, 0}, t = 0;
@@ -328,11 +392,7 @@ int kcs_bicycle_step_response(kcs_step_result *out, const kcs_bicycle *v,
         if (i > 0 && drv) {
             const int st = gsl_odeiv2_driver_apply(drv, &t, ti, x);
             if (st != GSL_SUCCESS) {
-                rc = kcs_error_set(err, KCS_ENUMERIC, nowhere,
-                                   "step-response integration failed at t = %g s: %s", t,
-                                   gsl_strerror(st));
-                if (err)
-                    err->backend_status = st;
+                rc = step_failed(err, &p, st, t, t_end_s, hmin);
                 goto out;
             }
         }

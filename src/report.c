@@ -551,7 +551,8 @@ static void section_oncentre(rep *r, const kcs_vehicle *v)
         return;
     }
     if (kcs_oncentre_compute(o, v, NULL, &e) != KCS_OK) {
-        note_error(r, "The on-centre weave", &e);
+        if (!rdoc_stopped(d)) /* an interrupted weave abandons the report */
+            note_error(r, "The on-centre weave", &e);
         free(o);
         return;
     }

@@ -131,7 +131,8 @@ int rdoc_close(rdoc *d)
 
 int rdoc_stopped(rdoc *d)
 {
-    if (d->stop && *d->stop)
+    /* Either stop mechanism (report.h's option, error.h's process-wide flag). */
+    if ((d->stop && *d->stop) || kcs_stop_requested())
         fail(d, KCS_ERROR, "interrupted");
     return d->status != KCS_OK;
 }

@@ -843,6 +843,8 @@ int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *su
     size_t n = 0;
     for (size_t k = 0; k < n_grid; k++) {
         const double A = (double)k * o->ay_step_mps2;
+        if (kcs__check_stop(err)) /* a load through a pointer: poll at every point */
+            return KCS_EINTR;
         if (n == cap) {
             sum->stop = KCS_SWEEP_STOP_CAPACITY;
             snprintf(sum->message, sizeof sum->message,

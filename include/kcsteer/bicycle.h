@@ -158,8 +158,14 @@ typedef struct kcs_step_result {
  * @param[out] out   metrics
  * @param[out] t_s, yaw_rate_radps, lateral_acceleration_mps2, sideslip_rad
  *                   optional arrays of @p capacity samples each (may be NULL)
+ * The work is bounded: the integration fails with KCS_ENOCONVERGE when it would need
+ * more than 20000 + 20 x samples + 200 x t_end x |fastest eigenvalue| right-hand-side
+ * evaluations (about 10 x what it needs) or a step below 1e-9 of the shorter of dt and
+ * the fastest mode's time constant; it polls the stop flag (kcs_stop_flag_set).
+ *
  * @return KCS_OK, KCS_EINVAL (dt or t_end not positive, or an unstable speed),
- *         KCS_ENOMEM, KCS_ENUMERIC (integration failed)
+ *         KCS_ENOMEM, KCS_ENUMERIC (integration failed), KCS_ENOCONVERGE (a work bound
+ *         was hit), KCS_EINTR (the stop flag was set)
  */
 KCS_API int kcs_bicycle_step_response(kcs_step_result *out, const kcs_bicycle *v,
                                       double speed_mps, double steer_rad, double t_end_s,

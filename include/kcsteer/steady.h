@@ -191,7 +191,7 @@ KCS_API int kcs_steady_point_compute(kcs_sweep_point *out, const kcs_vehicle *v,
  * @param[out] summary  how it went
  * @return KCS_OK (the summary says why it stopped); KCS_EINVAL for invalid options or
  *         @p cap == 0; KCS_EINFEASIBLE / KCS_ERANGE / KCS_ENUMERIC when not even the
- *         0 g point exists
+ *         0 g point exists; KCS_EINTR when the stop flag (kcs_stop_flag_set) is set
  */
 KCS_API int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *summary,
                               const kcs_vehicle *v, const kcs_sweep_options *opt, kcs_error *err);

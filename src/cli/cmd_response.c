@@ -120,6 +120,10 @@ int cmd_response(int argc, char **argv)
         goto out;
     }
     int rc = kcs_bicycle_step_response(&st, &bike, speed, steer, duration, dt, t, r, ay, beta, cap, &e);
+    if (rc == KCS_EINTR) {
+        status = cli_interrupted();
+        goto out;
+    }
     if (rc != KCS_OK) {
         fprintf(stderr, "kcsteer response: %s\n", e.message);
         status = rc == KCS_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;

@@ -460,7 +460,7 @@ int cmd_sweep(int argc, char **argv)
         } else {
             e.where.file = c.file;
             cli_print_error(&e);
-            status = EXIT_COMPUTE;
+            status = status == KCS_EINTR ? EXIT_INTERRUPTED : EXIT_COMPUTE;
         }
         free(pts);
         kcs_design_free(d);
