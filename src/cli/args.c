@@ -18,6 +18,16 @@ void cli_usage_error(const char *cmd, const char *fmt, ...)
     va_end(ap);
 }
 
+int cli_check_range(const char *cmd, const char *opt, const char *val, double x, double lo,
+                    double hi, double per_unit, const char *unit, const char *why)
+{
+    if (x >= lo && x <= hi)
+        return 0;
+    cli_usage_error(cmd, "%s %s: must be between %g and %g %s (%s)", opt, val, lo / per_unit,
+                    hi / per_unit, unit, why);
+    return -1;
+}
+
 int cli_parse_format(out_format *out, const char *arg, int allow_md)
 {
     if (strcmp(arg, "text") == 0)
@@ -222,12 +232,10 @@ int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_
     const char *val;
     int m = opt_value(argc, argv, i, "--speed", &val, cmd);
     if (m > 0) {
-        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s"))
+        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s") ||
+            cli_check_range(cmd, "--speed", val, *speed_mps, CLI_SPEED_MIN_MPS,
+                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
             return -1;
-        if (!(*speed_mps > 0.0)) {
-            cli_usage_error(cmd, "--speed must be > 0");
-            return -1;
-        }
         return 1;
     }
     if (m == 0)

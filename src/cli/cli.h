@@ -38,6 +38,18 @@ int cli_parse_quantity(double *out, const char *opt, const char *arg, const char
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit);
 void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/**
+ * Range check of an option's value @p x (SI): when it is not in [lo, hi] (or not a
+ * number), print "kcsteer CMD: OPT VAL: must be between LO and HI UNIT (WHY)" with the
+ * bounds divided by @p per_unit, and return -1; else 0.
+ */
+int cli_check_range(const char *cmd, const char *opt, const char *val, double x, double lo,
+                    double hi, double per_unit, const char *unit, const char *why);
+/** The speed range of the vehicle models on the command line, m/s, and why. */
+#define CLI_SPEED_MIN_MPS 1.0
+#define CLI_SPEED_MAX_MPS 100.0
+#define CLI_SPEED_WHY "the vehicle models' range: tyres need a rolling speed, and 100 m/s " \
+                      "is 360 km/h"
 /** Set by SIGINT or SIGTERM once cli_catch_stop() is called: long runs finish the current
  *  step, then stop and say so (exit 130). */
 extern volatile sig_atomic_t cli_stop_requested;

@@ -176,7 +176,9 @@ static int parse_cycles(unsigned *out, const char *val)
     errno = 0;
     unsigned long n = strtoul(val, &end, 10);
     if (errno || end == val || *end != '\0' || val[0] == '-' || n < 2 || n > 1000) {
-        cli_usage_error("oncentre", "--cycles is a whole number from 2 to 1000, not '%s'", val);
+        cli_usage_error("oncentre", "--cycles %s: must be a whole number from 2 to 1000 (the "
+                                    "loops are the last cycle, after one or more to settle)",
+                        val);
         return -1;
     }
     *out = (unsigned)n;
@@ -192,26 +194,26 @@ int cmd_oncentre(int argc, char **argv)
         const char *val;
         int m;
         if ((m = opt_value(argc, argv, &i, "--speed", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s"))
+            if (m < 0 || cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s") ||
+                cli_check_range("oncentre", "--speed", val, opts.speed_mps,
+                                KCS_ONCENTRE_SPEED_MIN_MPS, KCS_ONCENTRE_SPEED_MAX_MPS, 1.0,
+                                "m/s", "on-centre feel is a road-speed test; slower, the "
+                                "weave is too stiff to integrate"))
                 return EXIT_USAGE;
-            if (!(opts.speed_mps > 0.0)) {
-                cli_usage_error("oncentre", "--speed must be > 0");
-                return EXIT_USAGE;
-            }
         } else if ((m = opt_value(argc, argv, &i, "--frequency", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz"))
+            if (m < 0 || cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz") ||
+                cli_check_range("oncentre", "--frequency", val, opts.frequency_hz,
+                                KCS_ONCENTRE_FREQUENCY_MIN_HZ, KCS_ONCENTRE_FREQUENCY_MAX_HZ,
+                                1.0, "Hz", "slower weaves are the quasi-static column and cost "
+                                "work in proportion to their period; faster ones are beyond "
+                                "the 2-DOF model"))
                 return EXIT_USAGE;
-            if (!(opts.frequency_hz > 0.0) || opts.frequency_hz > 10.0) {
-                cli_usage_error("oncentre", "--frequency must be > 0 and at most 10 Hz");
-                return EXIT_USAGE;
-            }
         } else if ((m = opt_value(argc, argv, &i, "--peak-ay", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g"))
+            if (m < 0 || cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g") ||
+                cli_check_range("oncentre", "--peak-ay", val, opts.peak_ay_mps2,
+                                0.01 * MPS2_PER_G, MPS2_PER_G, MPS2_PER_G, "g",
+                                "on-centre is the linear range; no tyre holds more than 1 g"))
                 return EXIT_USAGE;
-            if (!(opts.peak_ay_mps2 > 0.0) || opts.peak_ay_mps2 > MPS2_PER_G) {
-                cli_usage_error("oncentre", "--peak-ay must be > 0 and at most 1 g");
-                return EXIT_USAGE;
-            }
         } else if ((m = opt_value(argc, argv, &i, "--cycles", &val, "oncentre")) != 0) {
             if (m < 0 || parse_cycles(&opts.cycles, val))
                 return EXIT_USAGE;

@@ -40,12 +40,14 @@ int cmd_response(int argc, char **argv)
     static double freqs[MAX_FREQ];
     size_t nf = 0;
     int table_step = 0;
+    const char *speed_val = "", *duration_val = "5", *dt_val = "0.01";
     for (int i = 1; i < argc; i++) {
         const char *val;
         int m;
         if ((m = opt_value(argc, argv, &i, "--speed", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s"))
                 return EXIT_USAGE;
+            speed_val = val;
         } else if ((m = opt_value(argc, argv, &i, "--step-ay", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&step_ay, "--step-ay", val, "g"))
                 return EXIT_USAGE;
@@ -55,9 +57,11 @@ int cmd_response(int argc, char **argv)
         } else if ((m = opt_value(argc, argv, &i, "--duration", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&duration, "--duration", val, "s"))
                 return EXIT_USAGE;
+            duration_val = val;
         } else if ((m = opt_value(argc, argv, &i, "--dt", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&dt, "--dt", val, "s"))
                 return EXIT_USAGE;
+            dt_val = val;
         } else if ((m = opt_value(argc, argv, &i, "--frequencies", &val, "response")) != 0) {
             if (m < 0 || cli_parse_list(freqs, MAX_FREQ, &nf, "--frequencies", val, "Hz"))
                 return EXIT_USAGE;
@@ -78,19 +82,32 @@ int cmd_response(int argc, char **argv)
     }
     if (common_finish(&c, "response"))
         return EXIT_USAGE;
-    if (!(speed > 0.0)) {
-        cli_usage_error("response", isnan(speed) ? "missing --speed" : "--speed must be > 0");
+    if (isnan(speed)) {
+        cli_usage_error("response", "missing --speed");
         return EXIT_USAGE;
     }
-    if (!(duration > 0.0) || !(dt > 0.0) || duration / dt > 1e6) {
-        cli_usage_error("response", "--duration and --dt must be > 0, at most 1e6 samples");
+    /* The work of the step response grows with the duration over the fastest mode's time
+     * constant, which shrinks with the speed: both are bounded here. */
+    char text[32];
+    if (cli_check_range("response", "--speed", speed_val, speed, CLI_SPEED_MIN_MPS,
+                        CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY) ||
+        cli_check_range("response", "--duration", duration_val, duration, 0.1, 100.0, 1.0, "s",
+                        "the 2-DOF step response settles within seconds"))
         return EXIT_USAGE;
-    }
-    for (size_t k = 0; k < nf; k++)
-        if (!(freqs[k] > 0.0) || (k && !(freqs[k] > freqs[k - 1]))) {
-            cli_usage_error("response", "--frequencies must be positive and increasing");
+    if (cli_check_range("response", "--dt", dt_val, dt, 1e-4, duration, 1.0, "s",
+                        "the output interval: at most the duration, and 0.1 ms resolves "
+                        "the fastest 2-DOF mode"))
+        return EXIT_USAGE;
+    for (size_t k = 0; k < nf; k++) {
+        snprintf(text, sizeof text, "%g", freqs[k]);
+        if (cli_check_range("response", "--frequencies", text, freqs[k], 1e-3, 100.0, 1.0, "Hz",
+                            "the 2-DOF model's modes are near 1 Hz"))
+            return EXIT_USAGE;
+        if (k && !(freqs[k] > freqs[k - 1])) {
+            cli_usage_error("response", "--frequencies must be increasing");
             return EXIT_USAGE;
         }
+    }
     if (nf == 0) {
         nf = 31;
         for (size_t k = 0; k < nf; k++)
