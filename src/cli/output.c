@@ -93,10 +93,10 @@ int out_close(out_stream *o, int ok)
         free(o->path);
         return bad ? EXIT_IO : EXIT_OK;
     }
-    /* Interrupted while writing: the file is not put in place (main() says so). */
+    /* Interrupted while writing: the file is not put in place. */
     if (cli_stop_requested) {
         ok = 0;
-        status = EXIT_INTERRUPTED;
+        status = cli_interrupted();
     }
     int failed = ferror(o->f) != 0;
     if (fflush(o->f) != 0 || fsync(fileno(o->f)) != 0)

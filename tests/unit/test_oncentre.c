@@ -14,6 +14,7 @@
  */
 #include <complex.h>
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -430,6 +431,131 @@ static void test_errors(void)
     free(r);
 }
 
+/* The weave's default evaluation budget (oncentre.h), by hand: 20000 + 20 x cycles x
+ * samples + 200 x cycles x period x |fastest eigenvalue| of the 2-DOF state matrix. */
+static void test_budget_default(void)
+{
+    kcs_vehicle v = linear_vehicle();
+    kcs_oncentre_result *r = run(&v, NULL);
+    if (!r)
+        return;
+    const double U = 100.0 / 3.6, m = 1587.3, iz = 2611.9, a = 1.0731, b = 1.6842;
+    const double cf = 2113.7 / DEG, cr = 1598.3 / DEG;
+    const double a11 = -(cf + cr) / (m * U), a12 = (b * cr - a * cf) / (m * U) - U;
+    const double a21 = (b * cr - a * cf) / (iz * U), a22 = -(a * a * cf + b * b * cr) / (iz * U);
+    const double tr = a11 + a22, det = a11 * a22 - a12 * a21, disc = tr * tr - 4.0 * det;
+    /* A complex pair has |lambda| = sqrt(det); real roots the larger magnitude. */
+    const double lambda = disc < 0.0 ? sqrt(det) : (fabs(tr) + sqrt(disc)) / 2.0;
+    const double want = 20000.0 + 20.0 * 3.0 * 360.0 + 200.0 * 3.0 * 5.0 * lambda;
+    kcst_note("budget %zu evaluations for %zu used (|lambda| %.4f 1/s)", r->max_evaluations,
+              r->rhs_evaluations, lambda);
+    CHECK_ABS((double)r->max_evaluations, floor(want), 1.0);
+    CHECK(r->rhs_evaluations < r->max_evaluations / 4);
+    free(r);
+}
+
+/* The evaluation bound: a weave held to 500 evaluations stops at exactly 500. */
+static void test_step_limit(void)
+{
+    kcs_vehicle v = assisted_vehicle();
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_error e;
+    if (!r)
+        return;
+    kcs_oncentre_opts o = {.max_evaluations = 500};
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
+    CHECK(r->rhs_evaluations == 500);
+    CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
+    CHECK(strstr(e.message, " s of 15 s: it needs more than 500 evaluations (the steering makes "
+                            "it too stiff to integrate; check its frictions and stiffnesses)"));
+    free(r);
+}
+
+/* An absurd rack friction makes the weave stiff beyond any step (the friction force
+ * swings by 2e20 N within the tanh's smoothing): the step collapses at once and the
+ * default least step, 1e-9 of the 5 s period, ends the run instead of hours of work. */
+static void test_min_step(void)
+{
+    kcs_vehicle v = compliant_vehicle();
+    v.steering.rack_friction_n = 1e20;
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_error e;
+    if (!r)
+        return;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENOCONVERGE, &e);
+    CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
+    CHECK(strstr(e.message, " s of 15 s: its step fell below 5e-09 s (the steering makes it "
+                            "too stiff to integrate; check its frictions and stiffnesses)"));
+    CHECK(r->rhs_evaluations < r->max_evaluations);
+    kcst_note("%s (%zu evaluations)", e.message, r->rhs_evaluations);
+    free(r);
+}
+
+/* Without a least step the same weave is held by its evaluation budget instead. */
+static void test_huge_friction(void)
+{
+    kcs_vehicle v = compliant_vehicle();
+    v.steering.rack_friction_n = 1e20;
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_error e;
+    if (!r)
+        return;
+    kcs_oncentre_opts o = {.min_step_s = 1e-300};
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
+    CHECK(r->max_evaluations > 20000 && r->rhs_evaluations == r->max_evaluations);
+    char want[128];
+    snprintf(want, sizeof want, "it needs more than %zu evaluations", r->max_evaluations);
+    CHECK(strstr(e.message, want));
+    free(r);
+}
+
+/* The stop flag abandons the weave at its first evaluation, and only while it is set. */
+static void test_stop_flag(void)
+{
+    kcs_vehicle v = assisted_vehicle();
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_error e;
+    static volatile sig_atomic_t flag;
+    if (!r)
+        return;
+    kcs_stop_flag_set(&flag);
+    flag = 1;
+    CHECK(kcs_stop_requested() == 1);
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_EINTR, &e);
+    CHECK_STR(e.message, "interrupted");
+    CHECK(r->rhs_evaluations == 0);
+    flag = 0;
+    CHECK_OK(kcs_oncentre_compute(r, &v, NULL, &e), &e);
+    kcs_stop_flag_set(NULL);
+    flag = 1;
+    CHECK(kcs_stop_requested() == 0);
+    free(r);
+}
+
+/* The weave's frequency and speed ranges (oncentre.h), with the value in the message. */
+static void test_ranges(void)
+{
+    kcs_vehicle v = linear_vehicle();
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_error e;
+    if (!r)
+        return;
+    kcs_oncentre_opts o = {.frequency_hz = 1e-6};
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
+    CHECK_STR(e.message, "weave frequency must be between 0.01 and 10 Hz (got 1e-06)");
+    o = (kcs_oncentre_opts){.frequency_hz = 10.5};
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
+    o = (kcs_oncentre_opts){.speed_mps = 0.5};
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
+    CHECK_STR(e.message, "weave speed must be between 1 and 100 m/s (got 0.5)");
+    o = (kcs_oncentre_opts){.speed_mps = 0.5};
+    kcs_oncentre_metrics q;
+    CHECK_OK(kcs_oncentre_quasi_static(&q, &v, &o, &e), &e); /* no integration: no range */
+    o = (kcs_oncentre_opts){.frequency_hz = 0.01, .speed_mps = 1.0};
+    CHECK_OK(kcs_oncentre_compute(r, &v, &o, &e), &e); /* the range's ends are in it */
+    free(r);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -444,6 +570,12 @@ int main(void)
         {"loops widen with friction", test_friction_monotone},
         {"loop crossings", test_loop_cross},
         {"errors", test_errors},
+        {"default evaluation budget by hand", test_budget_default},
+        {"evaluation bound", test_step_limit},
+        {"huge rack friction: the least step", test_min_step},
+        {"huge rack friction: the evaluation budget", test_huge_friction},
+        {"stop flag", test_stop_flag},
+        {"frequency and speed ranges", test_ranges},
         {NULL, NULL},
     };
     return kcst_run(cases);
