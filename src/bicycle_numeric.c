@@ -263,6 +263,20 @@ int kcs_bicycle_step_response(kcs_step_result *out, const kcs_bicycle *v,
                                               sideslip_rad, capacity, 0, 0.0, err);
 }
 
+int kcs_bicycle__ode_advance(gsl_odeiv2_driver *d, double *t, double t1, double y[],
+                             double hmin)
+{
+    while (*t < t1) {
+        const double t0 = *t;
+        const int st = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, d->sys, t, t1, &d->h, y);
+        if (st != GSL_SUCCESS)
+            return st;
+        if (*t < t1 && *t - t0 < hmin)
+            return GSL_ENOPROG;
+    }
+    return GSL_SUCCESS;
+}
+
 /* Why the integration stopped at t: a bound, the stop flag or GSL. */
 static int step_failed(kcs_error *err, const step_params *p, int st, double t, double t_end,
                        double hmin)
@@ -381,7 +395,6 @@ int kcs_bicycle__step_response_bounded(kcs_step_result *out, const kcs_bicycle *
         p.max_rhs = max_evaluations ? max_evaluations
                                     : budget < 1e12 ? (size_t)budget : (size_t)1e12;
         hmin = min_step_s > 0.0 ? min_step_s : STEP_MIN_STEP * fmin(dt_s, t_fast);
-        gsl_odeiv2_driver_set_hmin(drv, hmin);
     }
 
     double x[2] = {0, 0}, t = 0;
@@ -390,7 +403,7 @@ int kcs_bicycle__step_response_bounded(kcs_step_result *out, const kcs_bicycle *
     for (size_t i = 0; i < total; i++) {
         const double ti = (double)i * dt_s;
         if (i > 0 && drv) {
-            const int st = gsl_odeiv2_driver_apply(drv, &t, ti, x);
+            const int st = kcs_bicycle__ode_advance(drv, &t, ti, x, hmin);
             if (st != GSL_SUCCESS) {
                 rc = step_failed(err, &p, st, t, t_end_s, hmin);
                 goto out;

@@ -3,7 +3,18 @@
 #ifndef KCS_BICYCLE_PRIV_H
 #define KCS_BICYCLE_PRIV_H
 
+#include <gsl/gsl_odeiv2.h>
+
 #include <kcsteer/bicycle.h>
+
+/**
+ * gsl_odeiv2_driver_apply() from *t to @p t1 (> *t) with a least step: fails with
+ * GSL_ENOPROG when an accepted step that does not end at t1 is shorter than @p hmin.
+ * (The driver's own hmin does not fail: it clamps the step and accepts its error.)
+ * The step-count bound is the caller's, in its right-hand side.
+ */
+int kcs_bicycle__ode_advance(gsl_odeiv2_driver *d, double *t, double t1, double y[],
+                             double hmin);
 
 /**
  * kcs_bicycle_step_response() held to at most @p max_evaluations right-hand-side

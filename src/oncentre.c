@@ -35,6 +35,7 @@
 #include <kcsteer/oncentre.h>
 #include <kcsteer/steering.h>
 
+#include "bicycle_priv.h"
 #include "error_priv.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
@@ -631,13 +632,12 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
                                              s.epsrel, 0.0, 0.0, 0.0, scale);
     if (!drv)
         return kcs_error_set(err, KCS_ENOMEM, nowhere, "cannot allocate the ODE driver");
-    gsl_odeiv2_driver_set_hmin(drv, s.min_step);
     double x[2] = {0.0, 0.0}, t = 0.0;
     const double t0 = (double)(s.cycles - 1) * period;
     out->n = s.spc + 1;
     for (size_t k = 0; k <= s.spc && rc == KCS_OK; k++) {
         const double tk = t0 + period * (double)k / (double)s.spc;
-        const int st = gsl_odeiv2_driver_apply(drv, &t, tk, x);
+        const int st = kcs_bicycle__ode_advance(drv, &t, tk, x, s.min_step);
         if (st != GSL_SUCCESS || m.status != KCS_OK) {
             rc = weave_failed(err, &m, &s, st, t, t0 + period);
             break;

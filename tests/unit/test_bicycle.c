@@ -3,13 +3,16 @@
 #include <complex.h>
 #include <float.h>
 #include <math.h>
+#include <signal.h>
 #include <stddef.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_errno.h>
 
 #include <kcsteer/bicycle.h>
 
+#include "bicycle_priv.h"
 #include "kcstest.h"
 
 #define G KCS_G_MPS2
@@ -615,6 +618,36 @@ static void test_step_response_edges(void)
     CHECK(err.backend_status == GSL_EBADFUNC);
 }
 
+/* The step response's work bounds (bicycle_priv.h) and the stop flag. */
+static void test_step_response_bounds(void)
+{
+    kcs_error err;
+    kcs_step_result res;
+    /* An evaluation bound of 60 stops rkf45 (6 per step) within its tenth step. */
+    CHECK_STATUS(kcs_bicycle__step_response_bounded(&res, &buick, 30, 0.01, 5, 0.01, NULL, NULL,
+                                                    NULL, NULL, 0, 60, 0.0, &err),
+                 KCS_ENOCONVERGE, &err);
+    CHECK(strstr(err.message, "step-response integration stopped at t = ") == err.message);
+    CHECK(strstr(err.message, " s of 5 s: it needs more than 60 evaluations"));
+    /* A least step of 1 s: the controller must shrink the step below it (one 5 s sample,
+     * so no sample time clips the step first). */
+    CHECK_STATUS(kcs_bicycle__step_response_bounded(&res, &buick, 30, 0.01, 5, 5, NULL, NULL,
+                                                    NULL, NULL, 0, 0, 1.0, &err),
+                 KCS_ENOCONVERGE, &err);
+    CHECK(strstr(err.message, " s of 5 s: its step fell below 1 s"));
+    /* The defaults leave a normal response alone. */
+    CHECK_OK(kcs_bicycle__step_response_bounded(&res, &buick, 30, 0.01, 5, 0.01, NULL, NULL,
+                                                NULL, NULL, 0, 0, 0.0, &err),
+             &err);
+    static volatile sig_atomic_t flag = 1;
+    kcs_stop_flag_set(&flag);
+    CHECK_STATUS(kcs_bicycle_step_response(&res, &buick, 30, 0.01, 5, 0.01, NULL, NULL, NULL,
+                                           NULL, 0, &err),
+                 KCS_EINTR, &err);
+    CHECK_STR(err.message, "interrupted");
+    kcs_stop_flag_set(NULL);
+}
+
 /* 6. Trim by radius and by steer reproduce the trim by lateral acceleration. */
 
 static void check_trims_agree(const kcs_trim *x, const kcs_trim *y)
@@ -687,6 +720,7 @@ static const kcst_case cases[] = {
     {"frequency_response", test_frequency_response},
     {"step_response", test_step_response},
     {"step_response_edges", test_step_response_edges},
+    {"step_response_bounds", test_step_response_bounds},
     {"trim_inputs_agree", test_trim_inputs_agree},
     {NULL, NULL},
 };
