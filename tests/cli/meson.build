@@ -56,3 +56,8 @@ test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Bounded work and interrupts: option ranges (exact messages), a weave too stiff to
+# integrate, SIGINT/SIGTERM mid-run (exit 130, no file left).
+test('bounds', python3, args : [files('bounds_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)

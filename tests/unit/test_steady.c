@@ -8,6 +8,7 @@
  * never from the sweep's own output.
  */
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -596,6 +597,23 @@ static void test_errors(void)
     CHECK_STR(kcs_sweep_stop_name(KCS_SWEEP_STOP_SATURATION), "saturation");
 }
 
+/* The stop flag abandons a sweep (KCS_EINTR), and a cleared flag lets it run. */
+static void test_stop_flag(void)
+{
+    kcs_vehicle v = plain_vehicle();
+    kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+    o.radius_m = 87.3;
+    kcs_sweep_summary s;
+    kcs_error e;
+    static volatile sig_atomic_t flag = 1;
+    kcs_stop_flag_set(&flag);
+    CHECK_STATUS(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), KCS_EINTR, &e);
+    CHECK_STR(e.message, "interrupted");
+    flag = 0;
+    CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
+    kcs_stop_flag_set(NULL);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -611,6 +629,7 @@ int main(void)
         {"tabulated roll steer", test_tables},
         {"inner wheel lift", test_wheel_lift},
         {"invalid options and stops", test_errors},
+        {"stop flag", test_stop_flag},
         {NULL, NULL},
     };
     return kcst_run(cases);
