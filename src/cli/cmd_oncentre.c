@@ -37,12 +37,16 @@ static const char help[] =
     "  steering hysteresis      SWA width of the ay-SWA loop at ay = 0, deg\n"
     "\n"
     "Options:\n"
-    "  --speed V         forward speed, m/s by default (default 100 km/h)\n"
-    "  --frequency F     weave frequency, Hz (default 0.2)\n"
-    "  --peak-ay G       steady-state peak lateral acceleration, g (default 0.2)\n"
+    "  --speed V         forward speed, m/s by default, 1 to 100 (default 100 km/h)\n"
+    "  --frequency F     weave frequency, Hz, 0.01 to 10 (default 0.2)\n"
+    "  --peak-ay G       steady-state peak lateral acceleration, g, 0.01 to 1 (default 0.2)\n"
     "  --cycles N        weave cycles integrated, 2 to 1000 (default 3)\n"
     "  --table T         what CSV prints: metrics (default) or loops (last-cycle samples)\n"
-    "  --format F        text (default), json or csv;  -o FILE  write to FILE\n";
+    "  --format F        text (default), json or csv;  -o FILE  write to FILE\n"
+    "\n"
+    "The weave's work is bounded (docs/oncentre.md \"Bounds\"): a design whose steering\n"
+    "makes it too stiff to integrate fails with exit 3. Ctrl-C or SIGTERM stops any\n"
+    "command: exit 130, no output written.\n";
 
 typedef struct row {
     const char *name;       /* JSON/CSV key */

@@ -22,12 +22,13 @@ static const char help[] =
     "  overshoot          (peak - steady)/steady of the yaw rate, in %\n"
     "\n"
     "Options:\n"
-    "  --speed V         forward speed, m/s by default\n"
+    "  --speed V         forward speed, m/s by default, 1 to 100\n"
     "  --step-ay G       size the step for this steady lateral acceleration (default 0.3 g)\n"
     "  --steer D         or give the road-wheel step directly, deg by default\n"
-    "  --duration T      length of the time history, s (default 5)\n"
-    "  --dt T            output interval, s (default 0.01)\n"
-    "  --frequencies L   comma-separated, Hz (default 31 points from 0.05 to 5 Hz)\n"
+    "  --duration T      length of the time history, s, 0.1 to 100 (default 5)\n"
+    "  --dt T            output interval, s, 0.0001 to the duration (default 0.01)\n"
+    "  --frequencies L   comma-separated, increasing, Hz, 0.001 to 100 (default 31 points\n"
+    "                    from 0.05 to 5 Hz)\n"
     "  --table T         which table CSV prints: frequency (default) or step\n"
     "  --format F        text (default), json or csv;  -o FILE  write to FILE\n";
 
