@@ -100,7 +100,8 @@ def test_ranges():
                   "--frequencies", "0.001,100", "--format", "json"),
                  ("dynamics", sedan, "--speeds", "1,100", "--format", "json")):
         rc, out, err = run(*args)
-        check(f"range end accepted: kcsteer {' '.join(args)}", rc == 0 and out.startswith("{"), (rc, err))
+        check(f"range end accepted: kcsteer {' '.join(args)}",
+              rc == 0 and out.startswith("{"), (rc, err))
 
 
 def stiff_design(d):
