@@ -399,6 +399,10 @@ int cmd_sweep(int argc, char **argv)
                 cli_usage_error("sweep", "%s must be > 0", q[k].name);
                 return EXIT_USAGE;
             }
+            if (q[k].dst == &o.speed_mps &&
+                cli_check_range("sweep", "--speed", val, o.speed_mps, CLI_SPEED_MIN_MPS,
+                                CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
+                return EXIT_USAGE;
             if (q[k].flag)
                 *q[k].flag = 1;
             matched = 1;

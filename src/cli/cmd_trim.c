@@ -36,7 +36,9 @@ int cmd_trim(int argc, char **argv)
         const char *val;
         int m;
         if ((m = opt_value(argc, argv, &i, "--speed", &val, "trim")) != 0) {
-            if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s"))
+            if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s") ||
+                cli_check_range("trim", "--speed", val, speed, CLI_SPEED_MIN_MPS,
+                                CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
                 return EXIT_USAGE;
             have_speed = 1;
             continue;
