@@ -84,10 +84,12 @@ KCS_API void kcs_gsl_handler_install(void);
 /**
  * Install the process-wide stop flag: the one interrupt mechanism of the library.
  *
- * Every loop that can run long (ODE integrations, sweeps, the report's sections and
- * charts, sensitivity and comparison runs) polls it at least every few milliseconds of
- * work and, once *@p flag is non-zero, abandons the computation with KCS_EINTR (message
- * "interrupted"), writing no partial result. An application sets the flag from its
+ * Every loop that can run long polls it at least every few milliseconds of work: the
+ * ODE right-hand sides of kcs_oncentre_compute() and kcs_bicycle_step_response(), each
+ * point of kcs_sweep_compute(), and the report between its sections, charts and sample
+ * blocks. Once *@p flag is non-zero the computation is abandoned with KCS_EINTR (message
+ * "interrupted") and no partial result. The other computations finish in well under a
+ * second and do not poll. An application sets the flag from its
  * SIGINT/SIGTERM handler. The options structs that also carry a `stop` pointer
  * (kcs_optim_options, kcs_report_options, kcs_target_options) are polled as well; either
  * one stops the run.
