@@ -77,17 +77,22 @@ double kcs_steering_assist_pressure(const kcs_steering *s, double torque, double
     return p;
 }
 
-/* T/r_p + A_p P(T) = F for T, F >= 0. */
-static double balance_torque(const kcs_steering *s, double rack_force, double speed)
+/* T/r_p + A_p P(T) = F for T, F >= 0: Newton safeguarded by bisection, so 100 steps
+ * reach the resolution of a double unless P is not a function (NaN); returns 0 then. */
+static int balance_torque(double *t_out, const kcs_steering *s, double rack_force, double speed)
 {
     const double rp = s->rack_gain_m_per_rad, ap = s->rack_piston_area_m2;
     const double target = fabs(rack_force);
     double lo = 0.0, hi = target * rp, t = hi;
-    for (int i = 0; i < 100 && target > 0.0; i++) {
+    int done = !(target > 0.0);
+    double f = 0.0;
+    for (int i = 0; i < 100 && !done; i++) {
         double dp, p = kcs_steering_assist_pressure(s, t, speed, &dp);
-        double f = t / rp + ap * p - target;
-        if (fabs(f) <= 1e-13 * target)
+        f = t / rp + ap * p - target;
+        if (fabs(f) <= 1e-13 * target) {
+            done = 1;
             break;
+        }
         if (f > 0.0)
             hi = t;
         else
@@ -95,7 +100,8 @@ static double balance_torque(const kcs_steering *s, double rack_force, double sp
         double step = t - f / (1.0 / rp + ap * dp);
         t = (step > lo && step < hi) ? step : 0.5 * (lo + hi);
     }
-    return copysign(t, rack_force);
+    *t_out = copysign(t, rack_force);
+    return done || (isfinite(f) && hi - lo <= 1e-12 * hi);
 }
 
 /* +1 or -1: friction opposes the motion, which for winding on is along the load. A zero
@@ -131,7 +137,11 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         out->rack_friction_force_n = sigma * s->rack_friction_n;
     }
     if (kcs_steering_assisted(s) && arm > 0.0) {
-        double t = balance_torque(s, out->rack_force_n + out->rack_friction_force_n, speed), dp;
+        double t, dp;
+        if (!balance_torque(&t, s, out->rack_force_n + out->rack_friction_force_n, speed))
+            return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
+                                 "the rack force balance did not converge at %g N in 100 "
+                                 "steps", out->rack_force_n + out->rack_friction_force_n);
         out->torsion_bar_torque_nm = t;
         out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, speed, &dp);
         out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
@@ -266,7 +276,10 @@ int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double de
         out->rack_friction_force_n = sigma * s->rack_friction_n;
         const double f = out->rack_force_n + out->rack_friction_force_n;
         if (kcs_steering_assisted(s)) {
-            t = balance_torque(s, f, 0.0);
+            if (!balance_torque(&t, s, f, 0.0))
+                return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
+                                     "the rack force balance did not converge at %g N in 100 "
+                                     "steps", f);
             out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, 0.0, NULL);
             out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
         } else {

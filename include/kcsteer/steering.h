@@ -106,7 +106,9 @@ KCS_API int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v,
  * the torsion-bar torque found (friction included); the gear term the tyre rack force.
  * Allocates nothing.
  *
- * @return KCS_OK; KCS_EINVAL for a non-finite force or a direction outside -1..1
+ * @return KCS_OK; KCS_EINVAL for a non-finite force or a direction outside -1..1;
+ *         KCS_ENOCONVERGE when the rack force balance of an assisted steering does not
+ *         converge in its 100 safeguarded Newton steps (a valve curve that is not a function)
  */
 KCS_API int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v,
                                    double front_force_n, double speed_mps, int direction,
@@ -171,7 +173,8 @@ typedef struct kcs_parking_point {
  * plus rack and column friction. Allocates nothing.
  *
  * @return KCS_OK; KCS_EINVAL for a negative or non-finite angle, or a design without a
- *         steering ratio or without front parking_torque
+ *         steering ratio or without front parking_torque; KCS_ENOCONVERGE as
+ *         kcs_steering_solve_dir()
  */
 KCS_API int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v,
                                  double road_wheel_angle_rad, kcs_error *err);

@@ -472,6 +472,22 @@ static void test_sedan(void)
     CHECK(c.torque_gradient_0g_nm_per_mps2 > c.torque_gradient_01g_nm_per_mps2);
 }
 
+/* A valve curve that is not a function (a NaN pressure, which validation rejects in a
+ * design file) cannot balance the rack: the bounded iteration says so instead of
+ * returning a bisection point as if it were the balance. */
+static void test_balance_not_converged(void)
+{
+    kcs_vehicle v = test_vehicle();
+    for (size_t i = 1; i < v.steering.valve_curve.n; i++)
+        v.steering.valve_curve.y[i] = (double)NAN;
+    kcs_curve_prepare(&v.steering.valve_curve);
+    kcs_steering_point sp;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_solve(&sp, &v, 2000.0, 27.0, &e), KCS_ENOCONVERGE, &e);
+    CHECK(strstr(e.message, "the rack force balance did not converge at ") == e.message);
+    CHECK(strstr(e.message, " N in 100 steps"));
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -488,6 +504,7 @@ int main(void)
         {"parking: assisted plateau, manual rise, kingpin lift", test_parking},
         {"no steering ratio", test_no_ratio},
         {"bundled sedan", test_sedan},
+        {"rack balance not converged", test_balance_not_converged},
         {NULL, NULL},
     };
     return kcst_run(cases);
