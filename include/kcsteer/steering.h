@@ -93,7 +93,8 @@ typedef struct kcs_steering_point {
  * Solve the steering system of @p v at front axle force @p front_force_n (signed) and
  * speed @p speed_mps. Allocates nothing.
  *
- * @return KCS_OK; KCS_EINVAL for a non-finite force
+ * @return KCS_OK; KCS_EINVAL for a non-finite force; KCS_ENOCONVERGE as
+ *         kcs_steering_solve_dir()
  */
 KCS_API int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v,
                                double front_force_n, double speed_mps, kcs_error *err);
