@@ -145,11 +145,27 @@ def test_stiff_weave():
               and note[0].endswith(want_tail.strip()), note)
 
 
+def catches_stop(pid):
+    """1 when process @p pid catches SIGINT and SIGTERM (/proc/PID/status SigCgt)."""
+    try:
+        for line in open(f"/proc/{pid}/status"):
+            if line.startswith("SigCgt:"):
+                mask = int(line.split()[1], 16)
+                return (mask >> (signal.SIGINT - 1)) & (mask >> (signal.SIGTERM - 1)) & 1
+    except OSError:
+        pass
+    return 0
+
+
 def interrupt(args, sig, d, out_name):
-    """Start kcsteer @p args writing -o d/out_name, let it work for 0.5 s, send @p sig."""
+    """Start kcsteer @p args writing -o d/out_name; once it catches the signals (however
+    slow its start, e.g. under valgrind), let it work for 0.5 s and send @p sig."""
     before = sorted(os.listdir(d))
     p = subprocess.Popen(kcs_command(*args, "-o", os.path.join(d, out_name)), cwd=ROOT,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    start = time.monotonic()
+    while not catches_stop(p.pid) and p.poll() is None and time.monotonic() - start < GUARD:
+        time.sleep(0.01)
     time.sleep(0.5)
     running = p.poll() is None
     p.send_signal(sig)
