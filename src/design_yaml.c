@@ -721,6 +721,26 @@ size_t kcs_design__max_bytes(void)
     return MAX_FILE_BYTES;
 }
 
+/* libyaml's input: the buffer in 16 kB pieces, refused once the stop flag is set, so
+ * that the seconds a hostile 8 MB file takes to parse end at Ctrl-C (KCS_EINTR). */
+typedef struct source {
+    const unsigned char *p;
+    size_t left;
+} source;
+
+static int read_source(void *data, unsigned char *buffer, size_t size, size_t *size_read)
+{
+    source *src = data;
+    if (kcs_stop_requested())
+        return 0; /* a reader error; the caller asks the flag again */
+    const size_t n = size < src->left ? size : src->left;
+    memcpy(buffer, src->p, n);
+    src->p += n;
+    src->left -= n;
+    *size_read = n;
+    return 1;
+}
+
 /* A first pass over the events refuses nesting deeper than any design needs, and more
  * anchors, before the document is composed: libyaml's time grows with the square of the
  * flow nesting depth and of the number of anchors, so a small file could otherwise keep it
@@ -733,11 +753,16 @@ static int check_depth(loader *ld)
         kcs_diag_add(ld->diags, KCS_ENOMEM, (kcs_srcloc){ld->d->path, 0, 0}, "out of memory");
         return KCS_ENOMEM;
     }
-    yaml_parser_set_input_string(&parser, (const unsigned char *)ld->buf, ld->len);
+    source src = {(const unsigned char *)ld->buf, ld->len};
+    yaml_parser_set_input(&parser, read_source, &src);
     int depth = 0, anchors = 0, rc = KCS_OK;
     for (;;) {
         yaml_event_t ev;
         if (!yaml_parser_parse(&parser, &ev)) {
+            if (kcs_stop_requested()) {
+                rc = KCS_EINTR;
+                break;
+            }
             syntax_error(ld, &parser);
             rc = kcs_diag_status(ld->diags);
             break;
@@ -795,11 +820,14 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
         kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){d->path, 0, 0}, "out of memory");
         return KCS_ENOMEM;
     }
-    yaml_parser_set_input_string(&parser, (const unsigned char *)buf, len);
+    source src = {(const unsigned char *)buf, len};
+    yaml_parser_set_input(&parser, read_source, &src);
     if (!yaml_parser_load(&parser, &doc)) {
-        syntax_error(&ld, &parser);
+        const int stopped = kcs_stop_requested();
+        if (!stopped)
+            syntax_error(&ld, &parser);
         yaml_parser_delete(&parser);
-        return kcs_diag_status(diags);
+        return stopped ? KCS_EINTR : kcs_diag_status(diags);
     }
     ld.doc = &doc;
     yaml_node_t *root = yaml_document_get_root_node(&doc);
@@ -812,10 +840,12 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
     }
     /* A second document is an error; a syntax error after the first one is too. */
     if (!yaml_parser_load(&parser, &extra)) {
-        syntax_error(&ld, &parser);
+        const int stopped = kcs_stop_requested();
+        if (!stopped)
+            syntax_error(&ld, &parser);
         yaml_document_delete(&doc);
         yaml_parser_delete(&parser);
-        return kcs_diag_status(diags);
+        return stopped ? KCS_EINTR : kcs_diag_status(diags);
     }
     yaml_node_t *extra_root = yaml_document_get_root_node(&extra);
     if (extra_root) {

@@ -900,18 +900,48 @@ static void syntax_error(loader *ld, yaml_parser_t *p)
                        p->context);
 }
 
+/* libyaml's input: the buffer in 16 kB pieces, refused once the stop flag is set, so
+ * that a hostile file's seconds of parsing end at Ctrl-C (reported as KCS_EINTR). */
+typedef struct source {
+    const unsigned char *p;
+    size_t left;
+} source;
+
+static int read_source(void *data, unsigned char *buffer, size_t size, size_t *size_read)
+{
+    source *src = data;
+    if (kcs_stop_requested())
+        return 0; /* a reader error; parse_failed() asks the flag again */
+    const size_t n = size < src->left ? size : src->left;
+    memcpy(buffer, src->p, n);
+    src->p += n;
+    src->left -= n;
+    *size_read = n;
+    return 1;
+}
+
+/* A failed parse: interrupted (the stop flag), or a syntax error. */
+static void parse_failed(loader *ld, yaml_parser_t *parser)
+{
+    if (kcs_stop_requested())
+        REPORT(ld, KCS_EINTR, ((kcs_srcloc){ld->s->path, 0, 0}), "interrupted");
+    else
+        syntax_error(ld, parser);
+}
+
 /* Refuse deep nesting and many anchors before composing (libyaml is quadratic in both). */
 static int prepass(loader *ld)
 {
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser))
         return REPORT(ld, KCS_ENOMEM, ((kcs_srcloc){ld->s->path, 0, 0}), "out of memory");
-    yaml_parser_set_input_string(&parser, (const unsigned char *)ld->buf, ld->len);
+    source src = {(const unsigned char *)ld->buf, ld->len};
+    yaml_parser_set_input(&parser, read_source, &src);
     int depth = 0, anchors = 0, rc = KCS_OK;
     for (;;) {
         yaml_event_t ev;
         if (!yaml_parser_parse(&parser, &ev)) {
-            syntax_error(ld, &parser);
+            parse_failed(ld, &parser);
             rc = kcs_diag_status(ld->diags);
             break;
         }
@@ -948,9 +978,10 @@ static void load_yaml(loader *ld)
         REPORT(ld, KCS_ENOMEM, ((kcs_srcloc){ld->s->path, 0, 0}), "out of memory");
         return;
     }
-    yaml_parser_set_input_string(&parser, (const unsigned char *)ld->buf, ld->len);
+    source src = {(const unsigned char *)ld->buf, ld->len};
+    yaml_parser_set_input(&parser, read_source, &src);
     if (!yaml_parser_load(&parser, &doc)) {
-        syntax_error(ld, &parser);
+        parse_failed(ld, &parser);
         yaml_parser_delete(&parser);
         return;
     }
@@ -960,7 +991,7 @@ static void load_yaml(loader *ld)
         REPORT(ld, KCS_ESCHEMA, ((kcs_srcloc){ld->s->path, 1, 1}),
                "empty spec: expected a mapping with 'design', 'free' and 'targets'");
     } else if (!yaml_parser_load(&parser, &extra)) {
-        syntax_error(ld, &parser);
+        parse_failed(ld, &parser);
     } else {
         if (yaml_document_get_root_node(&extra))
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, extra.start_mark),

@@ -104,7 +104,7 @@ int cli_exit_for(int status)
     case KCS_ENUMERIC:
     case KCS_ENOCONVERGE:
     case KCS_EINFEASIBLE: return EXIT_COMPUTE;
-    case KCS_EINTR: return EXIT_INTERRUPTED;
+    case KCS_EINTR: return cli_interrupted(); /* says so once */
     default: return EXIT_INTERNAL;
     }
 }

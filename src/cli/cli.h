@@ -70,7 +70,7 @@ kcs_design *cli_load_design(const char *path);
 void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags);
 /** Print one kcs_error to stderr in GNU format (KCS_EINTR: cli_interrupted()). */
 void cli_print_error(const kcs_error *e);
-/** Exit status for a library status code. */
+/** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */
 int cli_exit_for(int status);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename). */

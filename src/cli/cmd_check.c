@@ -28,6 +28,10 @@ int cmd_check(int argc, char **argv)
     kcs_diag_init(&diags);
     kcs_design *d = NULL;
     int rc = kcs_design_load_file(&d, c.file, &diags);
+    if (rc == KCS_EINTR) { /* not a finding: nothing is printed but that */
+        kcs_design_free(d);
+        return cli_exit_for(rc);
+    }
     for (size_t i = 0; i < diags.count; i++)
         cli_print_error(&diags.items[i]);
     if (diags.dropped)

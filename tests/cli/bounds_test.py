@@ -161,7 +161,8 @@ def interrupt(args, sig, d, out_name):
     """Start kcsteer @p args writing -o d/out_name; once it catches the signals (however
     slow its start, e.g. under valgrind), let it work for 0.5 s and send @p sig."""
     before = sorted(os.listdir(d))
-    p = subprocess.Popen(kcs_command(*args, "-o", os.path.join(d, out_name)), cwd=ROOT,
+    out = ("-o", os.path.join(d, out_name)) if out_name else ()
+    p = subprocess.Popen(kcs_command(*args, *out), cwd=ROOT,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     start = time.monotonic()
     while not catches_stop(p.pid) and p.poll() is None and time.monotonic() - start < GUARD:
@@ -194,7 +195,25 @@ def test_interrupts():
                 check(f"{name}: no output or temporary file", after == before, after)
 
 
-for t in (test_ranges, test_stiff_weave, test_interrupts):
+def test_interrupt_loading():
+    """A hostile 8 MB design (1000 anchors, a million aliases) takes seconds to parse:
+    SIGINT stops check and budget while libyaml reads it, with nothing on stdout."""
+    with tempfile.TemporaryDirectory() as d:
+        base = open(os.path.join(ROOT, "designs", "sedan.yaml")).read()
+        body = "".join("- &a%d x\n" % i for i in range(1000))
+        n = ((8 << 20) - len(base) - 20000) // 8
+        path = os.path.join(d, "aliases.yaml")
+        open(path, "w").write(base + "junk:\n" + body + "- *a999\n" * n)
+        for cmd, fmt in (("check", "json"), ("budget", "text")):
+            running, rc, out, err, before, after = interrupt((cmd, path, "--format", fmt),
+                                                             signal.SIGINT, d, None)
+            check(f"loading {cmd}: still running after 0.5 s", running)
+            check(f"loading {cmd}: exit 130, exact message, nothing on stdout", rc == 130 and
+                  err == f"kcsteer {cmd}: interrupted; no output written\n" and out == "",
+                  (rc, out[-200:], err[-300:]))
+
+
+for t in (test_ranges, test_stiff_weave, test_interrupts, test_interrupt_loading):
     try:
         t()
     except Exception as e:  # a crash or a hang is a failure, not a test-runner error
