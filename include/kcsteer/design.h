@@ -149,7 +149,8 @@ typedef struct kcs_design kcs_design;
  * @param[in]  path  file to read (copied)
  * @param[out] diags findings, optional
  * @return KCS_OK; KCS_EIO (cannot read), KCS_ESYNTAX, KCS_ESCHEMA, KCS_ERANGE (the
- *         first finding's code), KCS_ENOMEM
+ *         first finding's code), KCS_ENOMEM; KCS_EINTR (no finding added) when the stop
+ *         flag (kcs_stop_flag_set) is set while the YAML is parsed
  */
 KCS_API int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diags);
 

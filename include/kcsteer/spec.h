@@ -87,7 +87,8 @@ typedef struct kcs_spec {
  * @param[in]  path  the spec file; the findings borrow it, so it must outlive @p diags
  * @param[out] diags findings, optional
  * @return KCS_OK; KCS_EIO (cannot read the spec), KCS_ESYNTAX, KCS_ESCHEMA, KCS_ERANGE
- *         (the first finding's code), KCS_ENOMEM
+ *         (the first finding's code), KCS_ENOMEM; KCS_EINTR (a finding "interrupted")
+ *         when the stop flag (kcs_stop_flag_set) is set while the YAML is parsed
  */
 KCS_API int kcs_spec_load_file(kcs_spec **out, const char *path, kcs_diag_list *diags);
 
