@@ -50,6 +50,9 @@ int cli_check_range(const char *cmd, const char *opt, const char *val, double x,
 #define CLI_SPEED_MAX_MPS 100.0
 #define CLI_SPEED_WHY "the vehicle models' range: tyres need a rolling speed, and 100 m/s " \
                       "is 360 km/h"
+/** Why a speed-sensitive assist's speed (0 allowed: parking) stops at 100 m/s. */
+#define CLI_ASSIST_SPEED_WHY "the speed of a speed-sensitive assist: 0 is parking, and 100 m/s " \
+                             "is 360 km/h"
 /** Set by SIGINT or SIGTERM once cli_catch_stop() is called: long runs finish the current
  *  step, then stop and say so (exit 130). */
 extern volatile sig_atomic_t cli_stop_requested;

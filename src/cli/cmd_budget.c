@@ -179,12 +179,10 @@ int cmd_budget(int argc, char **argv)
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0) {
-            if (cli_parse_quantity(&speed, "--speed", val, "m/s"))
+            if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
+                cli_check_range("budget", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS, 1.0,
+                                "m/s", CLI_ASSIST_SPEED_WHY))
                 return EXIT_USAGE;
-            if (!(speed >= 0.0)) {
-                cli_usage_error("budget", "--speed must be >= 0");
-                return EXIT_USAGE;
-            }
             continue;
         }
         m = opt_value(argc, argv, &i, "--ay", &val, "budget");

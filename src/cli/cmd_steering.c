@@ -304,6 +304,10 @@ int cmd_steering(int argc, char **argv)
                     cli_usage_error("steering", "%s must be > 0", q[k].name);
                     return EXIT_USAGE;
                 }
+                if (q[k].dst == &speed &&
+                    cli_check_range("steering", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS,
+                                    1.0, "m/s", CLI_ASSIST_SPEED_WHY))
+                    return EXIT_USAGE;
                 matched = 1;
             }
         }

@@ -87,6 +87,12 @@ def test_ranges():
          f"kcsteer trim: --speed 1e300: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
         (("sweep", sedan, "--test", "constant-speed", "--speed", "1e-300"),
          f"kcsteer sweep: --speed 1e-300: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
+        (("budget", sedan, "--speed", "-1"),
+         "kcsteer budget: --speed -1: must be between 0 and 100 m/s (the speed of a "
+         "speed-sensitive assist: 0 is parking, and 100 m/s is 360 km/h)\n"),
+        (("steering", sedan, "--speed", "1e300"),
+         "kcsteer steering: --speed 1e300: must be between 0 and 100 m/s (the speed of a "
+         "speed-sensitive assist: 0 is parking, and 100 m/s is 360 km/h)\n"),
         (("compare", sedan, "designs/sedan-nonlinear.yaml", "--speed", "0"),
          f"kcsteer compare: --speed 0: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
         (("sensitivity", sedan, "--speed", "1000"),
