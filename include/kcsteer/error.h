@@ -89,10 +89,10 @@ KCS_API void kcs_gsl_handler_install(void);
  * point of kcs_sweep_compute(), and the report between its sections, charts and sample
  * blocks. Once *@p flag is non-zero the computation is abandoned with KCS_EINTR (message
  * "interrupted") and no partial result. The other computations finish in well under a
- * second and do not poll. An application sets the flag from its
- * SIGINT/SIGTERM handler. The options structs that also carry a `stop` pointer
- * (kcs_optim_options, kcs_report_options, kcs_target_options) are polled as well; either
- * one stops the run.
+ * second and do not poll. An application sets the flag from its SIGINT/SIGTERM
+ * handler. The optimiser and the target runs (kcs_optim_options, kcs_target_options)
+ * poll only their own `stop` pointer, which keeps their partial-result semantics: point
+ * it at the same flag. The report polls both its kcs_report_options `stop` and this one.
  *
  * Call it once at start-up, before any computation and before forking workers (which
  * inherit it); it is not synchronised with running computations.
