@@ -3,6 +3,7 @@
 #ifndef KCSTEER_ERROR_H
 #define KCSTEER_ERROR_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "common.h"
@@ -20,6 +21,7 @@ typedef enum kcs_status {
     KCS_ENOCONVERGE = -8,  /**< an iteration stopped without meeting its tolerance */
     KCS_EINFEASIBLE = -9,  /**< the problem has no solution */
     KCS_EINVAL = -10,      /**< the caller passed an invalid argument (a programming error) */
+    KCS_EINTR = -11,       /**< abandoned because the stop flag (kcs_stop_flag_set) was set */
 } kcs_status;
 
 /** A position in an input file; line and column are 1-based, 0 means "unknown". */
@@ -84,5 +86,31 @@ KCS_API int kcs_warning_format(const kcs_error *err, char *buf, size_t size);
  * (or installs its own handler) once at start-up.
  */
 KCS_API void kcs_gsl_handler_install(void);
+
+/**
+ * Install the process-wide stop flag: the one interrupt mechanism of the library.
+ *
+ * Every loop that can run long polls it at least every few milliseconds of work: the
+ * ODE right-hand sides of kcs_oncentre_compute() and kcs_bicycle_step_response(), each
+ * point of kcs_sweep_compute(), and the report between its sections, charts and sample
+ * blocks. Once *@p flag is non-zero the computation is abandoned with KCS_EINTR (message
+ * "interrupted") and no partial result. The other computations finish in well under a
+ * second and do not poll. An application sets the flag from its SIGINT/SIGTERM
+ * handler. The optimiser and the target runs (kcs_optim_options, kcs_target_options)
+ * poll only their own `stop` pointer, which keeps their partial-result semantics: point
+ * it at the same flag. The report polls both its kcs_report_options `stop` and this one.
+ *
+ * Call it once at start-up, before any computation and before forking workers (which
+ * inherit it); it is not synchronised with running computations.
+ *
+ * @param[in] flag borrowed for the life of the process; NULL removes the hook
+ */
+KCS_API void kcs_stop_flag_set(const volatile sig_atomic_t *flag);
+
+/**
+ * 1 when the installed stop flag (kcs_stop_flag_set) is set, else 0 (also without one).
+ * Async-signal-safe and cheap: a load through a pointer.
+ */
+KCS_API int kcs_stop_requested(void);
 
 #endif /* KCSTEER_ERROR_H */

@@ -18,6 +18,16 @@ void cli_usage_error(const char *cmd, const char *fmt, ...)
     va_end(ap);
 }
 
+int cli_check_range(const char *cmd, const char *opt, const char *val, double x, double lo,
+                    double hi, double per_unit, const char *unit, const char *why)
+{
+    if (x >= lo && x <= hi)
+        return 0;
+    cli_usage_error(cmd, "%s %s: must be between %g and %g %s (%s)", opt, val, lo / per_unit,
+                    hi / per_unit, unit, why);
+    return -1;
+}
+
 int cli_parse_format(out_format *out, const char *arg, int allow_md)
 {
     if (strcmp(arg, "text") == 0)
@@ -84,6 +94,10 @@ int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const ch
 
 void cli_print_error(const kcs_error *e)
 {
+    if (e->code == KCS_EINTR) {
+        cli_interrupted();
+        return;
+    }
     char buf[1400];
     kcs_error_format(e, buf, sizeof buf);
     fprintf(stderr, "%s\n", buf);
@@ -100,6 +114,7 @@ int cli_exit_for(int status)
     case KCS_ENUMERIC:
     case KCS_ENOCONVERGE:
     case KCS_EINFEASIBLE: return EXIT_COMPUTE;
+    case KCS_EINTR: return cli_interrupted(); /* says so once */
     default: return EXIT_INTERNAL;
     }
 }
@@ -270,12 +285,10 @@ int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_
     const char *val;
     int m = opt_value(argc, argv, i, "--speed", &val, cmd);
     if (m > 0) {
-        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s"))
+        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s") ||
+            cli_check_range(cmd, "--speed", val, *speed_mps, CLI_SPEED_MIN_MPS,
+                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
             return -1;
-        if (!(*speed_mps > 0.0)) {
-            cli_usage_error(cmd, "--speed must be > 0");
-            return -1;
-        }
         return 1;
     }
     if (m == 0)
@@ -322,4 +335,14 @@ void cli_catch_stop(void)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    kcs_stop_flag_set(&cli_stop_requested);
+}
+
+int cli_interrupted(void)
+{
+    static int said;
+    if (!said)
+        fprintf(stderr, "%s: interrupted; no output written\n", cli_command);
+    said = 1;
+    return EXIT_INTERRUPTED;
 }

@@ -17,6 +17,7 @@ enum {
     EXIT_COMPUTE = 3,  ///< computation failed (no solution, no convergence, numerical failure)
     EXIT_IO = 4,       ///< an output could not be written
     EXIT_INTERNAL = 70,
+    EXIT_INTERRUPTED = 130, ///< SIGINT or SIGTERM: abandoned, no output written
 };
 
 typedef enum out_format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_MD } out_format;
@@ -37,10 +38,30 @@ int cli_parse_quantity(double *out, const char *opt, const char *arg, const char
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit);
 void cli_usage_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/**
+ * Range check of an option's value @p x (SI): when it is not in [lo, hi] (or not a
+ * number), print "kcsteer CMD: OPT VAL: must be between LO and HI UNIT (WHY)" with the
+ * bounds divided by @p per_unit, and return -1; else 0.
+ */
+int cli_check_range(const char *cmd, const char *opt, const char *val, double x, double lo,
+                    double hi, double per_unit, const char *unit, const char *why);
+/** The speed range of the vehicle models on the command line, m/s, and why. */
+#define CLI_SPEED_MIN_MPS 1.0
+#define CLI_SPEED_MAX_MPS 100.0
+#define CLI_SPEED_WHY "the vehicle models' range: tyres need a rolling speed, and 100 m/s " \
+                      "is 360 km/h"
+/** Why a speed-sensitive assist's speed (0 allowed: parking) stops at 100 m/s. */
+#define CLI_ASSIST_SPEED_WHY "the speed of a speed-sensitive assist: 0 is parking, and 100 m/s " \
+                             "is 360 km/h"
 /** Set by SIGINT or SIGTERM once cli_catch_stop() is called: long runs finish the current
  *  step, then stop and say so (exit 130). */
 extern volatile sig_atomic_t cli_stop_requested;
+/** Catch SIGINT and SIGTERM into cli_stop_requested, which is also installed as the
+ *  library's stop flag (kcs_stop_flag_set): main() calls it for every command. */
 void cli_catch_stop(void);
+/** Print "kcsteer CMD: interrupted; no output written" (once per run) and return
+ *  EXIT_INTERRUPTED. */
+int cli_interrupted(void);
 /** 1 when @p path has a top-level `design:` key, which a spec has and a design never
  *  does (a spec in flow style is not recognised); 0 otherwise or when unreadable. */
 int cli_is_spec_file(const char *path);
@@ -55,9 +76,9 @@ kcs_design *cli_load_design(const char *path);
  *  "warnings": [...]} (@p warnings may be NULL: an empty list). */
 void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags,
                          const kcs_diag_list *warnings);
-/** Print one kcs_error to stderr in GNU format. */
+/** Print one kcs_error to stderr in GNU format (KCS_EINTR: cli_interrupted()). */
 void cli_print_error(const kcs_error *e);
-/** Exit status for a library status code. */
+/** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */
 int cli_exit_for(int status);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the

@@ -137,6 +137,12 @@ int out_close(out_stream *o, int ok)
         }
         return EXIT_OK;
     }
+    /* Interrupted while writing: the file is not put in place. */
+    if (cli_stop_requested) {
+        kcs_fileio_abandon(&o->fo);
+        o->f = NULL;
+        return cli_interrupted();
+    }
     o->f = NULL;
     if (!ok) {
         kcs_fileio_abandon(&o->fo);

@@ -88,3 +88,8 @@ test('warnings', python3,
      protocol : 'tap', suite : 'diagnostics', timeout : 120)
 test('warnings-cli', python3, args : [files('warnings_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Bounded work and interrupts: option ranges (exact messages), a weave too stiff to
+# integrate, SIGINT/SIGTERM mid-run (exit 130, no file left).
+test('bounds', python3, args : [files('bounds_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
