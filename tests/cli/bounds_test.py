@@ -138,8 +138,14 @@ def test_stiff_weave():
         want_tail = (" s of 15 s: its step fell below 5e-09 s (the steering makes it too stiff "
                      "to integrate; check its frictions and stiffnesses)\n")
         check("stiff weave: oncentre exit 3, nothing on stdout", rc == 3 and out == "", (rc, err))
-        check("stiff weave: oncentre's exact message", err.startswith(want_head) and
-              err.endswith(want_tail) and err.count("\n") == 1, err)
+        # The implausible friction is also warned about (docs/design-format.md, plausible
+        # ranges) on the line before the error.
+        warning, _, error = err.partition("\n")
+        check("stiff weave: the friction is warned about",
+              warning.endswith(": warning: steering.rack_friction: 1e+20 N is outside the range "
+                               "seen on production vehicles (0..2000 N)"), err)
+        check("stiff weave: oncentre's exact message", error.startswith(want_head) and
+              error.endswith(want_tail) and error.count("\n") == 1, err)
         rep = os.path.join(d, "rep")
         rc, out, err = run("report", path, "-o", rep, cwd=d)
         check("stiff weave: the report is written (exit 0)", rc == 0, (rc, err))
