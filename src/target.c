@@ -13,6 +13,9 @@
 #include <signal.h>
 #include <string.h>
 #include <poll.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -354,6 +357,30 @@ static void report_starts(const start_record *rec, size_t done, size_t count, co
         fputc('\n', stderr);
 }
 
+/* In a worker just forked from @p parent: die with the parent. PR_SET_PDEATHSIG kills the
+ * worker when the parent dies (kill -9 included); the getppid() check covers a parent
+ * that died before the prctl() call, whose death signal would then never come. */
+static void die_with_parent(pid_t parent)
+{
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    if (getppid() != parent)
+        _exit(1);
+}
+
+/* Stop and reap the @p n workers started so far (a later one could not be started). */
+static void stop_workers(const pid_t *pids, const int *fds, size_t n)
+{
+    for (size_t w = 0; w < n; w++) {
+        kill(pids[w], SIGKILL);
+        close(fds[w]);
+    }
+    for (size_t w = 0; w < n; w++)
+        while (waitpid(pids[w], NULL, 0) < 0 && errno == EINTR)
+            ;
+}
+
 /* Solve starts [0, count) with @p jobs worker processes (Ipopt is not thread-safe): worker w
  * takes every jobs-th start from w and sends its records through a pipe. Each start's run is
  * deterministic, so the records, and everything built from them, do not depend on jobs. */
@@ -373,15 +400,24 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
     int fds[KCS_TARGET_JOBS_MAX];
     pid_t pids[KCS_TARGET_JOBS_MAX];
     fflush(NULL); /* or a child prints the parent's buffered output again */
+    const pid_t parent = getpid();
     for (size_t w = 0; w < jobs; w++) {
         int p[2];
-        if (pipe(p) != 0)
-            return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot create a pipe: %s", strerror(errno));
-        pid_t pid = fork();
-        if (pid < 0)
-            return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(errno));
-        if (pid == 0) {
+        pid_t pid = -1;
+        if (pipe(p) == 0 && (pid = fork()) < 0) {
             close(p[0]);
+            close(p[1]);
+        }
+        if (pid < 0) {
+            int err = errno;
+            stop_workers(pids, fds, w);
+            return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(err));
+        }
+        if (pid == 0) {
+            die_with_parent(parent);
+            close(p[0]);
+            for (size_t v = 0; v < w; v++)
+                close(fds[v]); /* the earlier workers' read ends belong to the parent */
             for (size_t k = w; k < count; k += jobs) {
                 start_record r;
                 solve_start(&r, c, starts + k * c->n, o);
