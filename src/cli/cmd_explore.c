@@ -3,24 +3,30 @@
  * kcsteer explore: sample a spec's free parameters (grid, Sobol, LHS, tolerance Monte
  * Carlo), evaluate every target metric and stream one row per sample (docs/explore.md).
  *
- * Workers are fork()ed processes (Ipopt/MUMPS are not thread-safe; TOOLCHAIN.md 3).
- * Worker w evaluates blocks w, w + J, w + 2J, ... of KCS_EXPLORE_BLOCK samples and writes
- * text rows and the raw metric values (doubles) to two temporary files; the parent then
- * reads the blocks in index order, copies the rows and accumulates the statistics, so the
- * output and the summary are the same bytes for any --jobs.
+ * Workers are fork()ed processes (Ipopt/MUMPS are not thread-safe; see docs/explore.md).
+ * Worker w evaluates blocks w, w + J, w + 2J, ... of KCS_EXPLORE_BLOCK samples and sends
+ * one record per sample (the text row and the raw metric values) through a pipe; the
+ * parent merges the records in sample order, writes the rows and accumulates the
+ * statistics, so the output and the summary are the same bytes for any --jobs. Nothing
+ * goes to temporary files: the parent holds at most a window of bytes per worker ahead
+ * of the merge, and a worker further ahead waits on its full pipe.
  *
  * Built with -Dmpi=true and run under `mpirun -np P`, rank r is worker r of P (no fork):
- * ranks 1..P-1 send their two files to rank 0, which merges them exactly as above, so the
- * output is the same bytes as `--jobs P` and as any other worker count.
+ * ranks 1..P-1 send each block's records to rank 0 as messages, and rank 0 evaluates its
+ * own blocks and merges exactly as above, so the output is the same bytes as `--jobs P`.
  */
 #include <errno.h>
 #include <math.h>
+#include <poll.h>
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -29,46 +35,14 @@
 
 #ifdef KCS_WITH_MPI
 #include <mpi.h>
-
-/* Send a worker's temporary file to rank 0 (size first; UINT64_MAX marks a failed worker). */
-static void mpi_send_file(FILE *f, int failed)
-{
-    uint64_t size = UINT64_MAX;
-    if (!failed && fseek(f, 0, SEEK_END) == 0) {
-        long end = ftell(f);
-        size = end >= 0 ? (uint64_t)end : UINT64_MAX;
-        rewind(f);
-    }
-    MPI_Send(&size, 1, MPI_UINT64_T, 0, 0, MPI_COMM_WORLD);
-    static char chunk[1 << 20];
-    for (uint64_t left = size == UINT64_MAX ? 0 : size; left > 0;) {
-        size_t n = left < sizeof chunk ? (size_t)left : sizeof chunk;
-        if (fread(chunk, 1, n, f) != n)
-            memset(chunk, 0, n); /* sizes were announced: keep the stream in step */
-        MPI_Send(chunk, (int)n, MPI_BYTE, 0, 0, MPI_COMM_WORLD);
-        left -= n;
-    }
-}
-
-/* Receive a file from @p rank into @p f; 0, or -1 when the worker failed. */
-static int mpi_recv_file(FILE *f, int rank)
-{
-    uint64_t size;
-    MPI_Recv(&size, 1, MPI_UINT64_T, rank, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (size == UINT64_MAX)
-        return -1;
-    static char chunk[1 << 20];
-    int rc = 0;
-    for (uint64_t left = size; left > 0;) {
-        size_t n = left < sizeof chunk ? (size_t)left : sizeof chunk;
-        MPI_Recv(chunk, (int)n, MPI_BYTE, rank, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (fwrite(chunk, 1, n, f) != n)
-            rc = -1;
-        left -= n;
-    }
-    return fflush(f) == 0 ? rc : -1;
-}
 #endif
+
+/* Sample indices are written as JSON numbers, which readers hold as doubles: exact to 2^53. */
+#define MAX_SAMPLES (UINT64_C(1) << 53)
+/* The longest row: 32 parameters and 2 x 32 target columns, names under 128 bytes. */
+#define ROW_MAX 32768
+/* A record: sample index (8 bytes), row length (4), the row, then m doubles. */
+#define REC_HEAD 12
 
 static const char help[] =
     "usage: kcsteer explore SPEC [--samples N] [--method grid|sobol|lhs|montecarlo] [--jobs N]\n"
@@ -82,7 +56,8 @@ static const char help[] =
     "meeting each target and the worst sample of each. See docs/explore.md.\n"
     "\n"
     "Options:\n"
-    "  --samples N       samples (default 1000); a grid uses max(2, round(N^(1/n))) levels\n"
+    "  --samples N       samples (default 1000, at most 2^53); a grid uses max(2, round(N^(1/n)))\n"
+    "                    levels per parameter\n"
     "  --method M        montecarlo (default): tolerance analysis around the base design,\n"
     "                    the bounds being +-3 sigma; grid, sobol or lhs over the bounds\n"
     "  --distribution D  montecarlo: normal (default, sigma = (upper - lower)/6) or uniform\n"
@@ -147,7 +122,8 @@ static void evaluate(const ctx *c, kcs_vehicle *v, const double *x, double *val)
     }
 }
 
-static void format_row(const ctx *c, char *buf, uint64_t k, const double *x, const double *val)
+/* Writes sample k's row to @p buf (at most ROW_MAX bytes); returns its length. */
+static size_t format_row(const ctx *c, char *buf, uint64_t k, const double *x, const double *val)
 {
     char *p = buf;
     int all = 1;
@@ -169,8 +145,8 @@ static void format_row(const ctx *c, char *buf, uint64_t k, const double *x, con
             all &= met;
             p += sprintf(p, ",\"%s\":%s", c->names[2][j], met ? "true" : "false");
         }
-        sprintf(p, ",\"met_all\":%s}\n", all ? "true" : "false");
-        return;
+        p += sprintf(p, ",\"met_all\":%s}\n", all ? "true" : "false");
+        return (size_t)(p - buf);
     }
     p += sprintf(p, "%llu", (unsigned long long)k);
     for (size_t i = 0; i < c->n; i++) {
@@ -187,47 +163,119 @@ static void format_row(const ctx *c, char *buf, uint64_t k, const double *x, con
         *p++ = ',';
         *p++ = met ? '1' : '0';
     }
-    sprintf(p, ",%d\n", all);
+    p += sprintf(p, ",%d\n", all);
+    return (size_t)(p - buf);
 }
 
-/* Worker w of J: returns the exit status of the worker process. */
-static int run_worker(const ctx *c, unsigned w, unsigned jobs, FILE *rows, FILE *vals)
+/* A growable byte buffer: a worker's block of records, or what the parent has read of a
+ * worker's stream and not merged yet. */
+typedef struct bytes {
+    char *p;
+    size_t len, cap;
+} bytes;
+
+static int bytes_reserve(bytes *b, size_t extra)
 {
-    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
+    if (b->len + extra <= b->cap)
+        return 0;
+    size_t cap = b->cap ? b->cap : (size_t)1 << 16;
+    while (cap < b->len + extra)
+        cap *= 2;
+    char *p = realloc(b->p, cap);
+    if (!p)
+        return -1;
+    b->p = p;
+    b->cap = cap;
+    return 0;
+}
+
+/* Appends sample k's record to @p b. */
+static int put_record(bytes *b, const ctx *c, uint64_t k, const double *x, const double *val)
+{
+    if (bytes_reserve(b, REC_HEAD + ROW_MAX + c->m * sizeof(double)))
+        return -1;
+    char *rec = b->p + b->len;
+    uint32_t len = (uint32_t)format_row(c, rec + REC_HEAD, k, x, val);
+    memcpy(rec, &k, 8);
+    memcpy(rec + 8, &len, 4);
+    memcpy(rec + REC_HEAD + len, val, c->m * sizeof(double));
+    b->len += REC_HEAD + len + c->m * sizeof(double);
+    return 0;
+}
+
+/* Asked by a worker every 64 samples: has the run been stopped from elsewhere? */
+typedef int (*stop_fn)(void *arg);
+
+/* Evaluates block @p blk into records appended to @p out. Returns 0; 130 when stopped
+ * (interrupt, or @p stop), the records done so far being in @p out; or an exit status. */
+static int eval_block(bytes *out, const ctx *c, kcs_vehicle *v, uint64_t blk, stop_fn stop, void *arg)
+{
     static double x[KCS_EXPLORE_BLOCK * KCS_SPEC_MAX_FREE];
     double val[KCS_SPEC_MAX_TARGETS];
-    char line[16384];
-    static char bufr[1 << 16], bufv[1 << 16];
-    setvbuf(rows, bufr, _IOFBF, sizeof bufr);
-    setvbuf(vals, bufv, _IOFBF, sizeof bufv);
-    int status = 0;
-    for (uint64_t b = w; b < block_count(c) && !status; b += jobs) {
-        size_t s = block_size(c, b);
-        kcs_error e;
-        if (kcs_explore_samples(&c->plan, b * KCS_EXPLORE_BLOCK, s, x, &e) != KCS_OK) {
-            fprintf(stderr, "kcsteer explore: %s\n", e.message);
-            status = EXIT_COMPUTE;
-            break;
-        }
-        for (size_t i = 0; i < s; i++) {
-            if (interrupted) {
-                status = 130;
-                break;
-            }
-            uint64_t k = b * KCS_EXPLORE_BLOCK + i;
-            evaluate(c, &v, x + i * c->n, val);
-            format_row(c, line, k, x + i * c->n, val);
-            fputs(line, rows);
-            fwrite(val, sizeof(double), c->m, vals);
+    size_t s = block_size(c, blk);
+    kcs_error e;
+    if (kcs_explore_samples(&c->plan, blk * KCS_EXPLORE_BLOCK, s, x, &e) != KCS_OK) {
+        fprintf(stderr, "kcsteer explore: %s\n", e.message);
+        return EXIT_COMPUTE;
+    }
+    for (size_t i = 0; i < s; i++) {
+        if (interrupted || (stop && i % 64 == 0 && stop(arg)))
+            return 130;
+        evaluate(c, v, x + i * c->n, val);
+        if (put_record(out, c, blk * KCS_EXPLORE_BLOCK + i, x + i * c->n, val)) {
+            fprintf(stderr, "kcsteer explore: out of memory\n");
+            return EXIT_INTERNAL;
         }
     }
-    if (fflush(rows) != 0 || fflush(vals) != 0 || ferror(rows) || ferror(vals)) {
-        fprintf(stderr, "kcsteer explore: worker %u cannot write its temporary file: %s\n", w, strerror(errno));
-        status = EXIT_IO;
+    return 0;
+}
+
+static int write_all(int fd, const char *p, size_t n)
+{
+    while (n > 0) {
+        ssize_t got = write(fd, p, n);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got <= 0)
+            return -1;
+        p += got;
+        n -= (size_t)got;
+    }
+    return 0;
+}
+
+/* In a worker just forked from @p parent: die with it. PR_SET_PDEATHSIG kills the worker
+ * when the parent dies (kill -9 included); the getppid() check covers a parent that died
+ * before prctl(), whose death signal would never come. */
+static void die_with_parent(pid_t parent)
+{
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    if (getppid() != parent)
+        _exit(EXIT_INTERNAL);
+}
+
+/* Worker w of J: sends its blocks' records to @p fd; returns the worker's exit status. */
+static int run_worker(const ctx *c, unsigned w, unsigned jobs, int fd, pid_t parent)
+{
+    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
+    static bytes b;
+    int status = 0;
+    for (uint64_t blk = w; blk < block_count(c) && !status; blk += jobs) {
+        if (getppid() != parent)
+            return EXIT_INTERNAL; /* orphaned where PR_SET_PDEATHSIG does not exist */
+        b.len = 0;
+        status = eval_block(&b, c, &v, blk, NULL, NULL);
+        if (write_all(fd, b.p, b.len) != 0) {
+            if (interrupted)
+                return 130; /* the parent has what it needs and closed the pipe */
+            fprintf(stderr, "kcsteer explore: worker %u cannot send its rows: %s\n", w, strerror(errno));
+            return EXIT_IO;
+        }
     }
     return status;
 }
-
 static double now_s(void)
 {
     struct timespec ts;
@@ -333,23 +381,40 @@ static void write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_t
     json_finish(&j);
 }
 
+/* A statistic of the text summary, or "-" where it does not exist (no finite value). */
+static void put_stat(FILE *f, int width, int prec, char conv, double v)
+{
+    if (isfinite(v))
+        fprintf(f, conv == 'f' ? " %*.*f" : " %*.*g", width, prec, v);
+    else
+        fprintf(f, " %*s", width, "-");
+}
+
 static void write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial)
 {
-    fprintf(f, "explore %s: %s, %llu of %llu samples%s%s\n", c->spec->name, method_name(c->plan.method),
-            (unsigned long long)done, (unsigned long long)c->plan.n_samples, partial ? " (PARTIAL)" : "",
-            c->plan.levels ? "" : "");
+    fprintf(f, "explore %s: %s, %llu of %llu samples%s\n", c->spec->name, method_name(c->plan.method),
+            (unsigned long long)done, (unsigned long long)c->plan.n_samples, partial ? " (PARTIAL)" : "");
     if (c->plan.levels)
         fprintf(f, "grid: %u levels per parameter\n", c->plan.levels);
     fprintf(f, "%-40s %11s %11s %11s %11s %11s %11s %9s\n", "metric", "min", "P5", "P50", "P95", "max",
             "stddev", "P(met)");
+    const double nan = (double)NAN;
     for (size_t t = 0; t < c->m; t++) {
         const kcs_explore_stat *st = &s->stat[t];
-        fprintf(f, "%-40s %11.5g %11.5g %11.5g %11.5g %11.5g %11.4g %9.4f\n", c->names[1][t], st->min,
-                kcs_explore_stat_quantile(st, 0.05), kcs_explore_stat_quantile(st, 0.5),
-                kcs_explore_stat_quantile(st, 0.95), st->max, kcs_explore_stat_stddev(st),
-                done ? (double)s->met[t] / (double)done : (double)NAN);
+        int some = st->n > 0;
+        fprintf(f, "%-40s", c->names[1][t]);
+        put_stat(f, 11, 5, 'g', some ? st->min : nan);
+        put_stat(f, 11, 5, 'g', some ? kcs_explore_stat_quantile(st, 0.05) : nan);
+        put_stat(f, 11, 5, 'g', some ? kcs_explore_stat_quantile(st, 0.5) : nan);
+        put_stat(f, 11, 5, 'g', some ? kcs_explore_stat_quantile(st, 0.95) : nan);
+        put_stat(f, 11, 5, 'g', some ? st->max : nan);
+        put_stat(f, 11, 4, 'g', kcs_explore_stat_stddev(st));
+        put_stat(f, 9, 4, 'f', done ? (double)s->met[t] / (double)done : nan);
+        fputc('\n', f);
     }
-    fprintf(f, "all targets met: %.4f\n", done ? (double)s->met_all / (double)done : (double)NAN);
+    fputs("all targets met:", f);
+    put_stat(f, 0, 4, 'f', done ? (double)s->met_all / (double)done : nan);
+    fputc('\n', f);
 }
 
 /*
@@ -388,6 +453,420 @@ static int close_output(out_stream *o, int direct, int ok)
     return EXIT_OK;
 }
 
+/* The merge: rows 0..done-1 are written to @p out and in the statistics. */
+typedef struct sink {
+    const ctx *c;
+    FILE *out;
+    summary *s;
+    uint64_t done;
+} sink;
+
+static void sink_add(sink *k, const char *row, size_t len, const double *val)
+{
+    const ctx *c = k->c;
+    summary *s = k->s;
+    fwrite(row, 1, len, k->out);
+    int all = 1;
+    for (size_t t = 0; t < c->m; t++) {
+        kcs_explore_stat_add(&s->stat[t], val[t]);
+        double mg = kcs_explore_margin(&c->spec->targets[t], val[t]);
+        if (mg >= 0.0)
+            s->met[t]++;
+        else
+            all = 0;
+        if (mg < s->worst_margin[t]) {
+            s->worst_margin[t] = mg;
+            s->worst_index[t] = k->done;
+            s->worst_value[t] = val[t];
+        }
+    }
+    s->met_all += (uint64_t)all;
+    k->done++;
+}
+
+/* Merges the record at @p p (@p avail bytes): 1 when taken (*used bytes), 0 when it is
+ * not complete yet, -1 when it is not the next sample (a corrupt stream). */
+static int take_record(sink *k, const char *p, size_t avail, size_t *used)
+{
+    uint64_t index;
+    uint32_t len;
+    if (avail < REC_HEAD)
+        return 0;
+    memcpy(&index, p, 8);
+    memcpy(&len, p + 8, 4);
+    if (index != k->done || len == 0 || len > ROW_MAX)
+        return -1;
+    size_t n = REC_HEAD + len + k->c->m * sizeof(double);
+    if (avail < n)
+        return 0;
+    double val[KCS_SPEC_MAX_TARGETS];
+    memcpy(val, p + REC_HEAD + len, k->c->m * sizeof(double));
+    sink_add(k, p + REC_HEAD, len, val);
+    *used = n;
+    return 1;
+}
+
+/* Merges every record of @p b; -1 when one is corrupt or cut. */
+static int take_all(sink *k, const bytes *b)
+{
+    size_t off = 0, used;
+    int r = 1;
+    while (off < b->len && (r = take_record(k, b->p + off, b->len - off, &used)) > 0)
+        off += used;
+    return off == b->len ? 0 : -1;
+}
+
+static void show_progress(const sink *k, double t0, double *last)
+{
+    double t = now_s();
+    if (t - *last < 0.2)
+        return;
+    double rate = (double)k->done / (t - t0 + 1e-9);
+    double eta = rate > 0 ? (double)(k->c->plan.n_samples - k->done) / rate : 0.0;
+    fprintf(stderr, "\rexplore: %llu/%llu samples  %.0f/s  ETA %.0f s   ", (unsigned long long)k->done,
+            (unsigned long long)k->c->plan.n_samples, rate, eta);
+    *last = t;
+}
+
+/* One process, no fork (--jobs 1). Returns 0, 130 when interrupted, or an exit status. */
+static int run_local(sink *k, int progress)
+{
+    kcs_vehicle v = *kcs_design_vehicle(k->c->spec->base);
+    static bytes b;
+    double t0 = now_s(), last = 0.0;
+    int status = 0;
+    for (uint64_t blk = 0; blk < block_count(k->c) && !status; blk++) {
+        b.len = 0;
+        status = eval_block(&b, k->c, &v, blk, NULL, NULL);
+        if (take_all(k, &b))
+            status = EXIT_INTERNAL;
+        if (progress)
+            show_progress(k, t0, &last);
+    }
+    return status;
+}
+
+/* The fork pool: worker w's pid, the read end of its pipe, and what was read of it. */
+typedef struct pool {
+    unsigned J;
+    pid_t pid[256];
+    int fd[256];
+    bytes in[256];
+    size_t off[256];
+    int eof[256];
+} pool;
+
+static int pool_start(pool *pl, const ctx *c, unsigned J)
+{
+    const pid_t parent = getpid();
+    fflush(NULL); /* or a child writes the parent's buffered output again */
+    for (unsigned w = 0; w < J; w++) {
+        int p[2];
+        pid_t pid = -1;
+        if (pipe(p) == 0 && (pid = fork()) < 0) {
+            close(p[0]);
+            close(p[1]);
+        }
+        if (pid < 0) {
+            fprintf(stderr, "kcsteer explore: cannot start a worker: %s\n", strerror(errno));
+            return -1;
+        }
+        if (pid == 0) {
+            die_with_parent(parent);
+            signal(SIGPIPE, SIG_IGN); /* a closed pipe is a write error, handled */
+            close(p[0]);
+            for (unsigned u = 0; u < w; u++)
+                close(pl->fd[u]); /* the parent's, or the parent could not close them */
+            _exit(run_worker(c, w, J, p[1], parent));
+        }
+        close(p[1]);
+        pl->fd[w] = p[0];
+        pl->pid[w] = pid;
+        pl->J = w + 1;
+    }
+    return 0;
+}
+
+/* Reads what the workers sent: worker @p need always, the others while less than @p window
+ * bytes ahead (beyond that they wait on their full pipes). -1 on a poll error. */
+static int pool_read(pool *pl, unsigned need, size_t window)
+{
+    struct pollfd pfd[256];
+    unsigned who[256], n = 0;
+    for (unsigned w = 0; w < pl->J; w++)
+        if (!pl->eof[w] && (w == need || pl->in[w].len - pl->off[w] < window)) {
+            pfd[n] = (struct pollfd){.fd = pl->fd[w], .events = POLLIN};
+            who[n++] = w;
+        }
+    int ready = poll(pfd, n, 100);
+    if (ready < 0)
+        return errno == EINTR ? 0 : -1;
+    for (unsigned i = 0; i < n; i++) {
+        if (!(pfd[i].revents & (POLLIN | POLLHUP | POLLERR)))
+            continue;
+        unsigned w = who[i];
+        bytes *b = &pl->in[w];
+        if (pl->off[w] > 0 && pl->off[w] >= b->len - pl->off[w]) {
+            memmove(b->p, b->p + pl->off[w], b->len - pl->off[w]);
+            b->len -= pl->off[w];
+            pl->off[w] = 0;
+        }
+        if (bytes_reserve(b, (size_t)1 << 16))
+            return -1;
+        ssize_t got = read(pl->fd[w], b->p + b->len, (size_t)1 << 16);
+        if (got > 0)
+            b->len += (size_t)got;
+        else if (got == 0 || errno != EINTR)
+            pl->eof[w] = 1;
+    }
+    return 0;
+}
+
+/* Merges the workers' records in sample order until all are in or the worker of the next
+ * sample has stopped (interrupted or failed; pool_finish says which). */
+static int pool_merge(pool *pl, sink *k, int progress)
+{
+    const size_t window = pl->J <= 32 ? (size_t)1 << 20 : ((size_t)32 << 20) / pl->J;
+    double t0 = now_s(), last = 0.0;
+    int forwarded = 0;
+    while (k->done < k->c->plan.n_samples) {
+        unsigned need = (unsigned)((k->done / KCS_EXPLORE_BLOCK) % pl->J);
+        bytes *b = &pl->in[need];
+        size_t used;
+        int r = take_record(k, b->p ? b->p + pl->off[need] : NULL, b->len - pl->off[need], &used);
+        if (r < 0) {
+            fprintf(stderr, "kcsteer explore: worker %u sent a corrupt record\n", need);
+            return EXIT_INTERNAL;
+        }
+        if (r > 0) {
+            pl->off[need] += used;
+            continue;
+        }
+        if (pl->eof[need])
+            break;
+        if (interrupted && !forwarded) {
+            for (unsigned w = 0; w < pl->J; w++)
+                kill(pl->pid[w], SIGINT);
+            forwarded = 1;
+        }
+        if (progress)
+            show_progress(k, t0, &last);
+        if (pool_read(pl, need, window)) {
+            fprintf(stderr, "kcsteer explore: cannot read the workers' rows: %s\n", strerror(errno));
+            return EXIT_INTERNAL;
+        }
+    }
+    return 0;
+}
+
+/* Stops the workers (when the merge ended early), closes the pipes and reaps them. Returns
+ * 0; 130 when one stopped on an interrupt; EXIT_COMPUTE when one failed. */
+static int pool_finish(pool *pl, int early)
+{
+    int status = 0;
+    for (unsigned w = 0; w < pl->J; w++) {
+        if (early)
+            kill(pl->pid[w], SIGINT);
+        close(pl->fd[w]); /* a worker blocked on its full pipe gets EPIPE */
+        free(pl->in[w].p);
+    }
+    for (unsigned w = 0; w < pl->J; w++) {
+        int ws;
+        while (waitpid(pl->pid[w], &ws, 0) < 0)
+            if (errno != EINTR) {
+                ws = 0;
+                break;
+            }
+        if (WIFEXITED(ws) && WEXITSTATUS(ws) == 0)
+            continue;
+        if (WIFEXITED(ws) && WEXITSTATUS(ws) == 130) {
+            if (!status)
+                status = 130;
+            continue;
+        }
+        if (WIFSIGNALED(ws))
+            fprintf(stderr, "kcsteer explore: worker %u killed by signal %d\n", w, WTERMSIG(ws));
+        else
+            fprintf(stderr, "kcsteer explore: worker %u failed (exit %d)\n", w, WEXITSTATUS(ws));
+        status = EXIT_COMPUTE;
+    }
+    return status;
+}
+
+/* --jobs J >= 2: returns 0, 130 when interrupted, or an exit status. */
+static int run_pool(sink *k, unsigned J, int progress)
+{
+    static pool pl;
+    memset(&pl, 0, sizeof pl);
+    int status = pool_start(&pl, k->c, J) ? EXIT_INTERNAL : pool_merge(&pl, k, progress);
+    int ws = pool_finish(&pl, status != 0 || k->done < k->c->plan.n_samples);
+    if (status == 0 || (status == 130 && ws == EXIT_COMPUTE))
+        status = ws;
+    return status;
+}
+
+#ifdef KCS_WITH_MPI
+enum { TAG_ROWS = 1, TAG_STOP = 2 };
+#define MPI_END UINT64_MAX
+
+/* A worker rank's stop_fn: has rank 0 sent its (only) stop message? */
+static int mpi_stopped(void *arg)
+{
+    int *got = arg, flag = 0;
+    if (!*got) {
+        MPI_Iprobe(0, TAG_STOP, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+        if (flag) {
+            MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            *got = 1;
+        }
+    }
+    return *got;
+}
+
+/* Rank r > 0 of P: each block of r, r + P, ... goes to rank 0 as {bytes, 0} and the
+ * records; then {MPI_END, status}. Rank 0 sends every rank one stop message, read while
+ * working or at the end. A failure is reported to rank 0, so the exit status is 0. */
+static int mpi_worker(const ctx *c, unsigned r, unsigned P)
+{
+    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
+    static bytes b;
+    int stopped = 0, status = 0;
+    for (uint64_t blk = r; blk < block_count(c) && !status && !stopped; blk += P) {
+        b.len = 0;
+        status = eval_block(&b, c, &v, blk, mpi_stopped, &stopped);
+        uint64_t head[2] = {b.len, 0};
+        MPI_Send(head, 2, MPI_UINT64_T, 0, TAG_ROWS, MPI_COMM_WORLD);
+        if (b.len > 0)
+            MPI_Send(b.p, (int)b.len, MPI_BYTE, 0, TAG_ROWS, MPI_COMM_WORLD);
+    }
+    uint64_t end[2] = {MPI_END, (uint64_t)status};
+    MPI_Send(end, 2, MPI_UINT64_T, 0, TAG_ROWS, MPI_COMM_WORLD);
+    if (!stopped)
+        MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    return EXIT_OK;
+}
+
+/* Rank 0: the next message of rank @p r into @p b; returns MPI_END's status + 1 at the
+ * end, else 0. Waits with MPI_Iprobe, so an interrupt is passed on while waiting. */
+static int mpi_next(bytes *b, unsigned r, unsigned P, int *stop_sent)
+{
+    for (;;) {
+        int flag = 0;
+        MPI_Iprobe((int)r, TAG_ROWS, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+        if (flag)
+            break;
+        if (interrupted && !*stop_sent) {
+            for (unsigned q = 1; q < P; q++)
+                MPI_Send(NULL, 0, MPI_BYTE, (int)q, TAG_STOP, MPI_COMM_WORLD);
+            *stop_sent = 1;
+        }
+        struct timespec ts = {0, 1000000};
+        nanosleep(&ts, NULL);
+    }
+    uint64_t head[2];
+    MPI_Recv(head, 2, MPI_UINT64_T, (int)r, TAG_ROWS, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    b->len = 0;
+    if (head[0] == MPI_END)
+        return (int)head[1] + 1;
+    if (bytes_reserve(b, (size_t)head[0]))
+        MPI_Abort(MPI_COMM_WORLD, EXIT_INTERNAL); /* the sender would wait forever */
+    MPI_Recv(b->p, (int)head[0], MPI_BYTE, (int)r, TAG_ROWS, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    b->len = (size_t)head[0];
+    return 0;
+}
+
+/* Rank 0 of P: evaluates blocks 0, P, 2P, ... itself and takes the others from their
+ * ranks, in block order, until all are in or a block comes short (its rank stopped);
+ * then stops the ranks and drains them. @p k NULL: only stop and drain (no output). */
+static int run_mpi(sink *k, const ctx *c, unsigned P, int progress)
+{
+    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
+    static bytes b;
+    static int ended[4096];
+    int status = k ? 0 : EXIT_IO, stop_sent = 0;
+    double t0 = now_s(), last = 0.0;
+    for (uint64_t blk = 0; blk < block_count(c) && !status; blk++) {
+        unsigned r = (unsigned)(blk % P);
+        b.len = 0;
+        if (r == 0)
+            status = eval_block(&b, c, &v, blk, NULL, NULL);
+        else if ((ended[r] = mpi_next(&b, r, P, &stop_sent)) != 0)
+            status = ended[r] - 1 ? ended[r] - 1 : 130;
+        if (take_all(k, &b))
+            status = EXIT_INTERNAL;
+        else if (!status && k->done < blk * KCS_EXPLORE_BLOCK + block_size(c, blk))
+            status = 130; /* rank r was interrupted inside the block */
+        if (progress)
+            show_progress(k, t0, &last);
+    }
+    if (!stop_sent)
+        for (unsigned q = 1; q < P; q++)
+            MPI_Send(NULL, 0, MPI_BYTE, (int)q, TAG_STOP, MPI_COMM_WORLD);
+    for (unsigned q = 1; q < P; q++)
+        while (!ended[q])
+            if ((ended[q] = mpi_next(&b, q, P, &stop_sent)) > 1 && ended[q] != 131)
+                status = EXIT_COMPUTE;
+    return status;
+}
+#endif
+
+/* Does the regular file @p path end with the partial marker of an interrupted run (its
+ * last line, see write_trailer)? Anything else (a FIFO, a device) is not read. */
+static int was_partial(const char *path)
+{
+    struct stat st;
+    if (stat(path, &st) != 0 || !S_ISREG(st.st_mode))
+        return 0;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 0;
+    char tail[512];
+    size_t n = 0;
+    if (fseek(f, st.st_size > (off_t)sizeof tail - 1 ? st.st_size - (off_t)sizeof tail + 1 : 0, SEEK_SET) == 0)
+        n = fread(tail, 1, sizeof tail - 1, f);
+    fclose(f);
+    while (n > 0 && tail[n - 1] == '\n')
+        n--;
+    tail[n] = '\0';
+    char *last = strrchr(tail, '\n');
+    last = last ? last + 1 : tail;
+    return strncmp(last, "# PARTIAL", 9) == 0 || strstr(last, "\"partial\":true") != NULL;
+}
+
+/* The first line(s): CSV column names, or the JSON lines' header object. */
+static void write_header(FILE *f, const ctx *c)
+{
+    if (c->json) {
+        fprintf(f, "{\"explore\":{\"method\":\"%s\",\"samples\":%llu}}\n", method_name(c->plan.method),
+                (unsigned long long)c->plan.n_samples);
+        return;
+    }
+    fputs("sample", f);
+    for (size_t i = 0; i < c->n; i++) {
+        fputc(',', f);
+        csv_str(f, c->names[0][i]);
+    }
+    for (size_t k = 0; k < 2; k++)
+        for (size_t t = 0; t < c->m; t++) {
+            fputc(',', f);
+            csv_str(f, c->names[k + 1][t]);
+        }
+    fputs(",met_all\n", f);
+}
+
+/* The last line of an output that stops before the last sample: rows are streamed as they
+ * are merged, so the marker can only come at the end. */
+static void write_trailer(FILE *f, const ctx *c, uint64_t done, const char *why)
+{
+    if (c->json)
+        fprintf(f, "{\"explore\":{\"method\":\"%s\",\"samples\":%llu,\"done\":%llu,\"partial\":true,"
+                   "\"reason\":\"%s\"}}\n",
+                method_name(c->plan.method), (unsigned long long)c->plan.n_samples, (unsigned long long)done, why);
+    else
+        fprintf(f, "# PARTIAL: %s after %llu of %llu samples\n", why, (unsigned long long)done,
+                (unsigned long long)c->plan.n_samples);
+}
+
 static int parse_u64(uint64_t *out, const char *opt, const char *arg, uint64_t min)
 {
     char *end;
@@ -419,6 +898,11 @@ int cmd_explore(int argc, char **argv)
         if ((r = opt_value(argc, argv, &i, "--samples", &val, "explore")) != 0) {
             if (r < 0 || parse_u64(&samples, "--samples", val, 1))
                 return EXIT_USAGE;
+            if (samples > MAX_SAMPLES) {
+                cli_usage_error("explore", "--samples is at most 2^53 = 9007199254740992 (sample "
+                                           "indices must stay exact as JSON numbers), not %s", val);
+                return EXIT_USAGE;
+            }
             continue;
         }
         if ((r = opt_value(argc, argv, &i, "--seed", &val, "explore")) != 0) {
@@ -490,19 +974,10 @@ int cmd_explore(int argc, char **argv)
         return EXIT_USAGE;
     }
     /* A partial output from an interrupted run is replaced, not resumed: say so. */
-    if (co.output) {
-        FILE *prev = fopen(co.output, "r");
-        char first[160] = "";
-        if (prev) {
-            if (!fgets(first, sizeof first, prev))
-                first[0] = '\0';
-            fclose(prev);
-        }
-        if (strncmp(first, "# PARTIAL", 9) == 0 || strstr(first, "\"partial\":true"))
-            fprintf(stderr, "kcsteer explore: %s is the partial output of an interrupted run; this "
-                            "run starts clean (explore does not resume)\n",
-                    co.output);
-    }
+    if (co.output && was_partial(co.output))
+        fprintf(stderr, "kcsteer explore: %s is the partial output of an interrupted run; this "
+                        "run starts clean (explore does not resume)\n",
+                co.output);
     static kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_spec *spec = NULL;
@@ -522,8 +997,6 @@ int cmd_explore(int argc, char **argv)
     int status = EXIT_OK;
     summary s;
     memset(&s, 0, sizeof s);
-    FILE *rows[256] = {0}, *vals[256] = {0};
-    pid_t pids[256] = {0};
     if (kcs_explore_plan_init(&c.plan, spec, method, dist, samples, seed, &e) != KCS_OK) {
         cli_usage_error("explore", "%s", e.message + strlen("explore: "));
         status = EXIT_USAGE;
@@ -580,9 +1053,8 @@ int cmd_explore(int argc, char **argv)
         }
     }
 
-    uint64_t nblocks = block_count(&c);
-#ifdef KCS_WITH_MPI
     int mpi_size = 1, mpi_rank = 0;
+#ifdef KCS_WITH_MPI
     {
         int inited = 0;
         MPI_Initialized(&inited);
@@ -590,215 +1062,69 @@ int cmd_explore(int argc, char **argv)
             MPI_Init(NULL, NULL);
         MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
         MPI_Comm_rank(MPI_COMM_WORLD, &mpi_rank);
-        if (mpi_size > 1)
-            jobs = (uint64_t)mpi_size; /* one worker per rank */
-    }
-#endif
-    unsigned J = (unsigned)(jobs < nblocks ? jobs : nblocks);
-    for (unsigned w = 0; w < J; w++) {
-        rows[w] = tmpfile();
-        vals[w] = tmpfile();
-        if (!rows[w] || !vals[w]) {
-            fprintf(stderr, "kcsteer explore: cannot create a temporary file: %s\n", strerror(errno));
-            status = EXIT_IO;
+        if (mpi_size > 4096) {
+            if (mpi_rank == 0)
+                fprintf(stderr, "kcsteer explore: at most 4096 MPI ranks\n");
+            status = EXIT_USAGE;
             goto out;
         }
     }
+#endif
     struct sigaction sa, old_int, old_term;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
+    sa.sa_flags = SA_RESTART; /* a write to the output is not cut short; poll still wakes */
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
-    fflush(stdout);
-    fflush(stderr);
-    unsigned started = 0;
-    int forwarded = 0, failed = 0, worker_interrupted = 0;
 #ifdef KCS_WITH_MPI
-    if (mpi_size > 1) {
-        /* Rank r is worker r; the ranks past the block count have nothing to do. */
-        int st = (unsigned)mpi_rank < J ? run_worker(&c, (unsigned)mpi_rank, J, rows[mpi_rank], vals[mpi_rank]) : 0;
-        if (mpi_rank != 0) {
-            if ((unsigned)mpi_rank < J) {
-                mpi_send_file(rows[mpi_rank], st != 0 && st != 130);
-                mpi_send_file(vals[mpi_rank], st != 0 && st != 130);
-            }
-            for (unsigned w = 0; w < 256; w++) {
-                if (rows[w])
-                    fclose(rows[w]);
-                if (vals[w])
-                    fclose(vals[w]);
-            }
-            free(s.stat);
-            kcs_spec_free(spec);
-            MPI_Finalize();
-            return st == 130 ? EXIT_OK : st;
-        }
-        worker_interrupted = st == 130;
-        failed = st != 0 && st != 130;
-        for (unsigned w = 1; w < J; w++)
-            if (mpi_recv_file(rows[w], (int)w) || mpi_recv_file(vals[w], (int)w))
-                failed = 1;
-        MPI_Finalize();
-        goto merge;
-    }
-#endif
-    for (unsigned w = 0; w < J; w++) {
-        pid_t pid = fork();
-        if (pid < 0) {
-            fprintf(stderr, "kcsteer explore: fork failed: %s\n", strerror(errno));
-            status = EXIT_INTERNAL;
-            interrupted = 1;
-            break;
-        }
-        if (pid == 0)
-            _exit(run_worker(&c, w, J, rows[w], vals[w]));
-        pids[w] = pid;
-        started++;
-    }
-    unsigned running = started;
-    double t0 = now_s(), last = 0.0;
-    while (running > 0) {
-        if (interrupted && !forwarded) {
-            for (unsigned w = 0; w < started; w++)
-                if (pids[w] > 0)
-                    kill(pids[w], SIGINT);
-            forwarded = 1;
-        }
-        int ws;
-        pid_t pid = waitpid(-1, &ws, WNOHANG);
-        if (pid > 0) {
-            for (unsigned w = 0; w < started; w++)
-                if (pids[w] == pid) {
-                    pids[w] = -1;
-                    running--;
-                    if (WIFEXITED(ws) && WEXITSTATUS(ws) == 130)
-                        worker_interrupted = 1;
-                    else if (!WIFEXITED(ws) || WEXITSTATUS(ws) != 0) {
-                        if (WIFSIGNALED(ws))
-                            fprintf(stderr, "kcsteer explore: worker %u killed by signal %d\n", w, WTERMSIG(ws));
-                        else
-                            fprintf(stderr, "kcsteer explore: worker %u failed (exit %d)\n", w, WEXITSTATUS(ws));
-                        failed = 1;
-                        if (!interrupted)
-                            interrupted = 1; /* stop the others */
-                    }
-                }
-            continue;
-        }
-        if (pid < 0 && errno != EINTR)
-            break;
-        double t = now_s();
-        if (progress && t - last >= 0.2) {
-            uint64_t done = 0;
-            for (unsigned w = 0; w < started; w++) {
-                struct stat st;
-                if (fstat(fileno(vals[w]), &st) == 0)
-                    done += (uint64_t)st.st_size / (c.m * sizeof(double));
-            }
-            double rate = (double)done / (t - t0 + 1e-9);
-            double eta = rate > 0 ? (double)(c.plan.n_samples - done) / rate : 0.0;
-            fprintf(stderr, "\rexplore: %llu/%llu samples  %.0f/s  ETA %.0f s   ", (unsigned long long)done,
-                    (unsigned long long)c.plan.n_samples, rate, eta);
-            last = t;
-        }
-        struct timespec ts = {0, 20000000};
-        nanosleep(&ts, NULL);
-    }
-    if (progress)
-        fputc('\n', stderr);
-#ifdef KCS_WITH_MPI
-merge:
-#endif
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
-    if (failed || status != EXIT_OK) {
-        fprintf(stderr, "kcsteer explore: a worker failed; no output written\n");
-        if (status == EXIT_OK)
-            status = EXIT_COMPUTE;
+    if (mpi_size > 1 && mpi_rank > 0) {
+        status = mpi_worker(&c, (unsigned)mpi_rank, (unsigned)mpi_size);
         goto out;
     }
-
-    /* The complete prefix: blocks in index order while their worker finished them. */
-    uint64_t done_w[256], prefix = 0;
-    for (unsigned w = 0; w < J; w++) {
-        fseek(vals[w], 0, SEEK_END);
-        done_w[w] = (uint64_t)ftell(vals[w]) / (c.m * sizeof(double));
-        rewind(vals[w]);
-        rewind(rows[w]);
-    }
-    for (uint64_t b = 0; b < nblocks; b++) {
-        uint64_t before = (b / J) * KCS_EXPLORE_BLOCK, sz = block_size(&c, b);
-        uint64_t have = done_w[b % J] > before ? done_w[b % J] - before : 0;
-        prefix += have < sz ? have : sz;
-        if (have < sz)
-            break;
-    }
-    int partial = prefix < c.plan.n_samples || worker_interrupted || interrupted;
-
+#endif
     out_stream o;
     int direct;
     if (open_output(&o, &direct, co.output)) {
         status = EXIT_IO;
+#ifdef KCS_WITH_MPI
+        if (mpi_size > 1)
+            run_mpi(NULL, &c, (unsigned)mpi_size, 0); /* stop the other ranks */
+#endif
         goto out;
     }
-    if (c.json) {
-        fprintf(o.f, "{\"explore\":{\"method\":\"%s\",\"samples\":%llu,\"done\":%llu,\"partial\":%s}}\n",
-                method_name(c.plan.method), (unsigned long long)c.plan.n_samples, (unsigned long long)prefix,
-                partial ? "true" : "false");
-    } else {
-        if (partial)
-            fprintf(o.f, "# PARTIAL: interrupted after %llu of %llu samples\n", (unsigned long long)prefix,
-                    (unsigned long long)c.plan.n_samples);
-        fputs("sample", o.f);
-        for (size_t i = 0; i < c.n; i++) {
-            fputc(',', o.f);
-            csv_str(o.f, c.names[0][i]);
-        }
-        for (size_t k = 0; k < 2; k++)
-            for (size_t t = 0; t < c.m; t++) {
-                fputc(',', o.f);
-                csv_str(o.f, c.names[k + 1][t]);
-            }
-        fputs(",met_all\n", o.f);
+    write_header(o.f, &c);
+    sink k = {&c, o.f, &s, 0};
+    uint64_t nblocks = block_count(&c);
+    unsigned J = (unsigned)(jobs < nblocks ? jobs : nblocks);
+    int run;
+#ifdef KCS_WITH_MPI
+    if (mpi_size > 1)
+        run = run_mpi(&k, &c, (unsigned)mpi_size, progress);
+    else
+#endif
+        run = J > 1 ? run_pool(&k, J, progress) : run_local(&k, progress);
+    if (progress)
+        fputc('\n', stderr);
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
+    int partial = k.done < c.plan.n_samples;
+    if (run != 0 && run != 130) {
+        if (direct || !co.output || strcmp(co.output, "-") == 0)
+            write_trailer(o.f, &c, k.done, "a worker failed");
+        close_output(&o, direct, 0);
+        fprintf(stderr, "kcsteer explore: a worker failed after %llu of %llu samples; %s\n",
+                (unsigned long long)k.done, (unsigned long long)c.plan.n_samples,
+                co.output && !direct ? "no output written" : "the output is incomplete");
+        status = run;
+        goto out;
     }
-    {
-        char *line = NULL;
-        size_t cap = 0;
-        double val[KCS_SPEC_MAX_TARGETS];
-        for (uint64_t k = 0; k < prefix; k++) {
-            unsigned w = (unsigned)((k / KCS_EXPLORE_BLOCK) % J);
-            ssize_t len = getline(&line, &cap, rows[w]);
-            if (len <= 0 || fread(val, sizeof(double), c.m, vals[w]) != c.m) {
-                fprintf(stderr, "kcsteer explore: cannot read a worker's temporary file\n");
-                status = EXIT_IO;
-                break;
-            }
-            fwrite(line, 1, (size_t)len, o.f);
-            int all = 1;
-            for (size_t t = 0; t < c.m; t++) {
-                kcs_explore_stat_add(&s.stat[t], val[t]);
-                double mg = kcs_explore_margin(&spec->targets[t], val[t]);
-                if (mg >= 0.0)
-                    s.met[t]++;
-                else
-                    all = 0;
-                if (mg < s.worst_margin[t]) {
-                    s.worst_margin[t] = mg;
-                    s.worst_index[t] = k;
-                    s.worst_value[t] = val[t];
-                }
-            }
-            s.met_all += (uint64_t)all;
-        }
-        free(line);
-    }
-    int os = close_output(&o, direct, status == EXIT_OK);
-    if (status == EXIT_OK)
-        status = os;
+    if (partial)
+        write_trailer(o.f, &c, k.done, "interrupted");
+    status = close_output(&o, direct, 1);
     if (status != EXIT_OK)
         goto out;
-    write_summary_text(stderr, &c, &s, prefix, partial);
+    write_summary_text(stderr, &c, &s, k.done, partial);
     if (summary_path) {
         out_stream so;
         int sdirect;
@@ -806,24 +1132,29 @@ merge:
             status = EXIT_IO;
             goto out;
         }
-        write_summary_json(so.f, &c, &s, prefix, partial);
+        write_summary_json(so.f, &c, &s, k.done, partial);
         status = close_output(&so, sdirect, 1);
         if (status != EXIT_OK)
             goto out;
     }
     if (partial) {
         fprintf(stderr, "kcsteer explore: interrupted: %llu of %llu samples written (partial)\n",
-                (unsigned long long)prefix, (unsigned long long)c.plan.n_samples);
+                (unsigned long long)k.done, (unsigned long long)c.plan.n_samples);
         status = 130;
     }
 out:
-    for (unsigned w = 0; w < 256; w++) {
-        if (rows[w])
-            fclose(rows[w]);
-        if (vals[w])
-            fclose(vals[w]);
-    }
     free(s.stat);
     kcs_spec_free(spec);
+#ifdef KCS_WITH_MPI
+    {
+        int inited = 0, finalized = 0;
+        MPI_Initialized(&inited);
+        MPI_Finalized(&finalized);
+        if (inited && !finalized)
+            MPI_Finalize();
+    }
+#endif
+    (void)mpi_rank;
+    (void)mpi_size;
     return status;
 }

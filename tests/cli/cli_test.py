@@ -312,9 +312,10 @@ def test_explore():
         err = seen + err
         check("explore SIGINT: exit 130", p.returncode == 130, err)
         lines = open(out).read().splitlines()
-        check("explore SIGINT: partial marker", lines[0].startswith("# PARTIAL: interrupted after "), lines[:1])
-        n = int(lines[0].split()[4])
-        idx = [int(l.split(",")[0]) for l in lines[2:]]
+        # Rows are streamed as they are merged, so the marker is the last line.
+        check("explore SIGINT: partial marker", lines[-1].startswith("# PARTIAL: interrupted after "), lines[-1:])
+        n = int(lines[-1].split()[4])
+        idx = [int(l.split(",")[0]) for l in lines[1:-1]]
         check("explore SIGINT: rows are the prefix 0..K-1", idx == list(range(n)) and n > 0, (n, len(idx)))
         check("explore SIGINT: summary partial", json.load(open(sa))["partial"] is True)
         check("explore SIGINT: no temporary files left", sorted(os.listdir(d)) == ["a.csv", "a.json", "b.csv", "b.json", "p.csv"], os.listdir(d))
