@@ -56,3 +56,8 @@ test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Worker processes: they die with their parent (kill -9), explore streams without
+# temporary files and gives the same bytes for any --jobs, sample counts are range-checked.
+test('workers', python3, args : [files('workers_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)
