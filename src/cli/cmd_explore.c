@@ -69,8 +69,8 @@ static const char help[] =
     "  --summary FILE    write the statistics as JSON to FILE\n"
     "  --progress        progress on stderr (default when stderr is a terminal)\n"
     "\n"
-    "Ctrl-C stops the run: the samples done so far (the complete prefix) are written,\n"
-    "marked partial, and the exit status is 130.\n"
+    "Ctrl-C stops the run: the samples done so far (the complete prefix) are written, the\n"
+    "last line marks them partial, and the exit status is 130.\n"
     "\n"
     "Exit status: 0 done; 130 interrupted (partial output); 1 invalid spec; 2 usage;\n"
     "3 a worker failed; 4 the output could not be written.\n";
