@@ -74,9 +74,12 @@ def wait_for(p, pattern):
             return seen
 
 
-def kill9_parent(name, args, pattern, want_workers=2):
+def kill9_parent(name, args, pattern, want_workers=2, stop_workers=False):
     """Start a run with workers, kill -9 the parent mid-run, and poll /proc until no worker
-    survives (at most ORPHAN_GUARD_S). Any survivor (ours) is killed afterwards."""
+    survives (at most ORPHAN_GUARD_S). Any survivor (ours) is killed afterwards.
+    @p stop_workers: SIGSTOP the workers first, as a worker deep in a long computation that
+    writes nothing would be: it must die with its parent all the same, not at its next
+    write to the parent's closed pipe."""
     p = subprocess.Popen([KCS, *args], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     seen = wait_for(p, pattern)
     kids = {}
@@ -85,6 +88,9 @@ def kill9_parent(name, args, pattern, want_workers=2):
         kids = children(p.pid)
         time.sleep(0.05)
     check(f"{name}: {want_workers} workers running", len(kids) == want_workers, (kids, seen[-300:]))
+    if stop_workers:
+        for w in kids:
+            os.kill(w, signal.SIGSTOP)
     p.kill()
     p.wait()
     p.stderr.close()  # the workers hold the pipe's other end: do not read it
@@ -104,9 +110,14 @@ def test_orphans(d):
                  ["explore", "specs/sedan-targets.yaml", "--samples", "100000000", "--jobs", "2",
                   "-o", os.path.join(d, "orphan.csv"), "--progress"],
                  r"explore: [1-9][0-9]*/")
-    kill9_parent("optimise --starts 8 --jobs 2",
-                 ["optimise", "specs/sedan-targets.yaml", "--starts", "8", "--jobs", "2", "--progress"],
-                 r"optimise: start [1-9][0-9]*/8 finished")
+    # 200 starts: the workers are still busy when they are stopped (8 take about 0.4 s).
+    kill9_parent("optimise --starts 200 --jobs 2 (workers stopped)",
+                 ["optimise", "specs/sedan-targets.yaml", "--starts", "200", "--jobs", "2", "--progress"],
+                 r"optimise: start [1-9][0-9]*/200 finished", stop_workers=True)
+    kill9_parent("explore --jobs 2 (workers stopped)",
+                 ["explore", "specs/sedan-targets.yaml", "--samples", "100000000", "--jobs", "2",
+                  "-o", os.path.join(d, "orphan2.csv"), "--progress"],
+                 r"explore: [1-9][0-9]*/", stop_workers=True)
 
 
 def test_samples_range(d):
