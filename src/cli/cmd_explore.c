@@ -540,6 +540,8 @@ static int run_local(sink *k, int progress)
         status = eval_block(&b, k->c, &v, blk, NULL, NULL);
         if (take_all(k, &b))
             status = EXIT_INTERNAL;
+        else if (ferror(k->out))
+            status = EXIT_IO; /* a full disk: stop now, not after the last sample */
         if (progress)
             show_progress(k, t0, &last);
     }
@@ -640,6 +642,8 @@ static int pool_merge(pool *pl, sink *k, int progress)
         }
         if (r > 0) {
             pl->off[need] += used;
+            if (k->done % KCS_EXPLORE_BLOCK == 0 && ferror(k->out))
+                return EXIT_IO;
             continue;
         }
         if (pl->eof[need])
@@ -794,6 +798,8 @@ static int run_mpi(sink *k, const ctx *c, unsigned P, int progress)
             status = ended[r] - 1 ? ended[r] - 1 : 130;
         if (take_all(k, &b))
             status = EXIT_INTERNAL;
+        else if (ferror(k->out))
+            status = EXIT_IO;
         else if (!status && k->done < blk * KCS_EXPLORE_BLOCK + block_size(c, blk))
             status = 130; /* rank r was interrupted inside the block */
         if (progress)
@@ -878,6 +884,133 @@ static int parse_u64(uint64_t *out, const char *opt, const char *arg, uint64_t m
     }
     *out = v;
     return 0;
+}
+
+/* Histogram ranges: the first min(1000, N) samples, widened by 10 % of their span. */
+static int init_summary(summary *s, const ctx *c, unsigned bins)
+{
+    s->stat = calloc(c->m, sizeof *s->stat);
+    if (!s->stat)
+        return -1;
+    size_t n0 = c->plan.n_samples < 1000 ? (size_t)c->plan.n_samples : 1000;
+    static double x0[1000 * KCS_SPEC_MAX_FREE];
+    double lo[KCS_SPEC_MAX_TARGETS], hi[KCS_SPEC_MAX_TARGETS], val[KCS_SPEC_MAX_TARGETS];
+    for (size_t t = 0; t < c->m; t++) {
+        lo[t] = HUGE_VAL;
+        hi[t] = -HUGE_VAL;
+    }
+    kcs_explore_samples(&c->plan, 0, n0, x0, NULL);
+    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
+    for (size_t k = 0; k < n0; k++) {
+        evaluate(c, &v, x0 + k * c->n, val);
+        for (size_t t = 0; t < c->m; t++)
+            if (isfinite(val[t])) {
+                lo[t] = fmin(lo[t], val[t]);
+                hi[t] = fmax(hi[t], val[t]);
+            }
+    }
+    for (size_t t = 0; t < c->m; t++) {
+        double w = 0.1 * (hi[t] - lo[t]);
+        kcs_explore_stat_init(&s->stat[t], lo[t] - w, hi[t] + w, bins);
+        s->worst_margin[t] = HUGE_VAL;
+        s->worst_value[t] = (double)NAN;
+    }
+    return 0;
+}
+
+/* Evaluate every sample (in this process, forked workers or MPI ranks), write the rows,
+ * the trailer when partial, and the statistics. Returns the exit status. */
+static int run_and_write(const ctx *c, summary *s, const char *output, const char *summary_path,
+                         uint64_t jobs, int progress, int mpi_size, int mpi_rank)
+{
+    (void)mpi_size;
+    (void)mpi_rank;
+#ifdef KCS_WITH_MPI
+    if (mpi_size > 1 && mpi_rank > 0)
+        return mpi_worker(c, (unsigned)mpi_rank, (unsigned)mpi_size);
+#endif
+    out_stream o;
+    int direct;
+    if (open_output(&o, &direct, output)) {
+#ifdef KCS_WITH_MPI
+        if (mpi_size > 1)
+            run_mpi(NULL, c, (unsigned)mpi_size, 0); /* stop the other ranks */
+#endif
+        return EXIT_IO;
+    }
+    write_header(o.f, c);
+    sink k = {c, o.f, s, 0};
+    uint64_t nblocks = block_count(c);
+    unsigned J = (unsigned)(jobs < nblocks ? jobs : nblocks);
+    int run;
+#ifdef KCS_WITH_MPI
+    if (mpi_size > 1)
+        run = run_mpi(&k, c, (unsigned)mpi_size, progress);
+    else
+#endif
+        run = J > 1 ? run_pool(&k, J, progress) : run_local(&k, progress);
+    if (progress)
+        fputc('\n', stderr);
+    int partial = k.done < c->plan.n_samples;
+    if (run == EXIT_IO)
+        return close_output(&o, direct, 1); /* says why; with -o, removes its temporary file */
+    if (run != 0 && run != 130) {
+        if (direct || !output || strcmp(output, "-") == 0)
+            write_trailer(o.f, c, k.done, "a worker failed");
+        close_output(&o, direct, 0);
+        fprintf(stderr, "kcsteer explore: a worker failed after %llu of %llu samples; %s\n",
+                (unsigned long long)k.done, (unsigned long long)c->plan.n_samples,
+                output && !direct ? "no output written" : "the output is incomplete");
+        return run;
+    }
+    if (partial)
+        write_trailer(o.f, c, k.done, "interrupted");
+    int status = close_output(&o, direct, 1);
+    if (status != EXIT_OK)
+        return status;
+    write_summary_text(stderr, c, s, k.done, partial);
+    if (summary_path) {
+        out_stream so;
+        int sdirect;
+        if (open_output(&so, &sdirect, summary_path))
+            return EXIT_IO;
+        write_summary_json(so.f, c, s, k.done, partial);
+        status = close_output(&so, sdirect, 1);
+        if (status != EXIT_OK)
+            return status;
+    }
+    if (partial) {
+        fprintf(stderr, "kcsteer explore: interrupted: %llu of %llu samples written (partial)\n",
+                (unsigned long long)k.done, (unsigned long long)c->plan.n_samples);
+        status = 130;
+    }
+    return status;
+}
+
+/* run_and_write() as MPI rank (MPI_Init/MPI_Finalize around it), or alone. */
+static int run_explore(const ctx *c, summary *s, const char *output, const char *summary_path, uint64_t jobs,
+                       int progress)
+{
+    int mpi_size = 1, mpi_rank = 0;
+#ifdef KCS_WITH_MPI
+    int inited = 0;
+    MPI_Initialized(&inited);
+    if (!inited)
+        MPI_Init(NULL, NULL);
+    MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
+    MPI_Comm_rank(MPI_COMM_WORLD, &mpi_rank);
+    if (mpi_size > 4096) {
+        if (mpi_rank == 0)
+            fprintf(stderr, "kcsteer explore: at most 4096 MPI ranks\n");
+        MPI_Finalize();
+        return EXIT_USAGE;
+    }
+#endif
+    int status = run_and_write(c, s, output, summary_path, jobs, progress, mpi_size, mpi_rank);
+#ifdef KCS_WITH_MPI
+    MPI_Finalize(); /* on every path, or mpirun reports an abnormal end (also with -np 1) */
+#endif
+    return status;
 }
 
 int cmd_explore(int argc, char **argv)
@@ -1020,141 +1153,23 @@ int cmd_explore(int argc, char **argv)
         snprintf(c.names[2][t], sizeof c.names[2][t], "met_%s", c.names[1][t]);
     }
 
-    /* Histogram ranges: the first min(1000, N) samples, widened by 10 % of their span. */
-    s.stat = calloc(c.m, sizeof *s.stat);
-    if (!s.stat) {
-        fprintf(stderr, "kcsteer explore: out of memory\n");
-        status = EXIT_INTERNAL;
-        goto out;
-    }
-    {
-        size_t n0 = c.plan.n_samples < 1000 ? (size_t)c.plan.n_samples : 1000;
-        static double x0[1000 * KCS_SPEC_MAX_FREE];
-        double lo[KCS_SPEC_MAX_TARGETS], hi[KCS_SPEC_MAX_TARGETS], val[KCS_SPEC_MAX_TARGETS];
-        for (size_t t = 0; t < c.m; t++) {
-            lo[t] = HUGE_VAL;
-            hi[t] = -HUGE_VAL;
-        }
-        kcs_explore_samples(&c.plan, 0, n0, x0, NULL);
-        kcs_vehicle v = *kcs_design_vehicle(spec->base);
-        for (size_t k = 0; k < n0; k++) {
-            evaluate(&c, &v, x0 + k * c.n, val);
-            for (size_t t = 0; t < c.m; t++)
-                if (isfinite(val[t])) {
-                    lo[t] = fmin(lo[t], val[t]);
-                    hi[t] = fmax(hi[t], val[t]);
-                }
-        }
-        for (size_t t = 0; t < c.m; t++) {
-            double w = 0.1 * (hi[t] - lo[t]);
-            kcs_explore_stat_init(&s.stat[t], lo[t] - w, hi[t] + w, (unsigned)bins);
-            s.worst_margin[t] = HUGE_VAL;
-            s.worst_value[t] = (double)NAN;
-        }
-    }
-
-    int mpi_size = 1, mpi_rank = 0;
-#ifdef KCS_WITH_MPI
-    {
-        int inited = 0;
-        MPI_Initialized(&inited);
-        if (!inited)
-            MPI_Init(NULL, NULL);
-        MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
-        MPI_Comm_rank(MPI_COMM_WORLD, &mpi_rank);
-        if (mpi_size > 4096) {
-            if (mpi_rank == 0)
-                fprintf(stderr, "kcsteer explore: at most 4096 MPI ranks\n");
-            status = EXIT_USAGE;
-            goto out;
-        }
-    }
-#endif
-    struct sigaction sa, old_int, old_term;
+    /* From here on an interrupt gives a marked partial output (of no rows, if it comes
+     * before the first sample), also on an MPI rank that is slower to start than rank 0. */
+    struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sa.sa_flags = SA_RESTART; /* a write to the output is not cut short; poll still wakes */
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-#ifdef KCS_WITH_MPI
-    if (mpi_size > 1 && mpi_rank > 0) {
-        status = mpi_worker(&c, (unsigned)mpi_rank, (unsigned)mpi_size);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    if (init_summary(&s, &c, (unsigned)bins)) {
+        fprintf(stderr, "kcsteer explore: out of memory\n");
+        status = EXIT_INTERNAL;
         goto out;
     }
-#endif
-    out_stream o;
-    int direct;
-    if (open_output(&o, &direct, co.output)) {
-        status = EXIT_IO;
-#ifdef KCS_WITH_MPI
-        if (mpi_size > 1)
-            run_mpi(NULL, &c, (unsigned)mpi_size, 0); /* stop the other ranks */
-#endif
-        goto out;
-    }
-    write_header(o.f, &c);
-    sink k = {&c, o.f, &s, 0};
-    uint64_t nblocks = block_count(&c);
-    unsigned J = (unsigned)(jobs < nblocks ? jobs : nblocks);
-    int run;
-#ifdef KCS_WITH_MPI
-    if (mpi_size > 1)
-        run = run_mpi(&k, &c, (unsigned)mpi_size, progress);
-    else
-#endif
-        run = J > 1 ? run_pool(&k, J, progress) : run_local(&k, progress);
-    if (progress)
-        fputc('\n', stderr);
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
-    int partial = k.done < c.plan.n_samples;
-    if (run != 0 && run != 130) {
-        if (direct || !co.output || strcmp(co.output, "-") == 0)
-            write_trailer(o.f, &c, k.done, "a worker failed");
-        close_output(&o, direct, 0);
-        fprintf(stderr, "kcsteer explore: a worker failed after %llu of %llu samples; %s\n",
-                (unsigned long long)k.done, (unsigned long long)c.plan.n_samples,
-                co.output && !direct ? "no output written" : "the output is incomplete");
-        status = run;
-        goto out;
-    }
-    if (partial)
-        write_trailer(o.f, &c, k.done, "interrupted");
-    status = close_output(&o, direct, 1);
-    if (status != EXIT_OK)
-        goto out;
-    write_summary_text(stderr, &c, &s, k.done, partial);
-    if (summary_path) {
-        out_stream so;
-        int sdirect;
-        if (open_output(&so, &sdirect, summary_path)) {
-            status = EXIT_IO;
-            goto out;
-        }
-        write_summary_json(so.f, &c, &s, k.done, partial);
-        status = close_output(&so, sdirect, 1);
-        if (status != EXIT_OK)
-            goto out;
-    }
-    if (partial) {
-        fprintf(stderr, "kcsteer explore: interrupted: %llu of %llu samples written (partial)\n",
-                (unsigned long long)k.done, (unsigned long long)c.plan.n_samples);
-        status = 130;
-    }
+    status = run_explore(&c, &s, co.output, summary_path, jobs, progress);
 out:
     free(s.stat);
     kcs_spec_free(spec);
-#ifdef KCS_WITH_MPI
-    {
-        int inited = 0, finalized = 0;
-        MPI_Initialized(&inited);
-        MPI_Finalized(&finalized);
-        if (inited && !finalized)
-            MPI_Finalize();
-    }
-#endif
-    (void)mpi_rank;
-    (void)mpi_size;
     return status;
 }

@@ -30,12 +30,9 @@ def interrupted(mpirun, kcs, root, env, d, who):
     """SIGINT to the ranks (who="ranks") or SIGTERM to mpirun (who="mpirun") mid-run: the
     output holds the prefix 0..K-1 with the partial marker as its last line. Signalled
     ranks exit 130 and so does mpirun; signalled itself, Open MPI's mpirun terminates the
-    ranks (SIGTERM, then SIGKILL after odls_base_sigkill_timeout, 1 s by default, 60 s
-    here) and exits 1 by its
+    ranks (SIGTERM, then SIGKILL after odls_base_sigkill_timeout, 1 s) and exits 1 by its
     own rule, so only the output is checked then."""
     out, summ = os.path.join(d, who + ".csv"), os.path.join(d, who + ".json")
-    if who == "mpirun":  # a generous grace before SIGKILL: the machine may be busy
-        env = dict(env, OMPI_MCA_odls_base_sigkill_timeout="60")
     p = subprocess.Popen([mpirun, "-np", "2", kcs, "explore", "specs/sedan-targets.yaml", "--samples", "100000000",
                           "-o", out, "--summary", summ, "--progress"],
                          cwd=root, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -43,7 +40,8 @@ def interrupted(mpirun, kcs, root, env, d, who):
     while True:
         line = p.stderr.readline()
         seen += line
-        if not line or re.search(r"explore: [1-9][0-9]*/", line):
+        # 3000 samples done: rank 1 has sent its first block, so it is under way too.
+        if not line or re.search(r"explore: ([3-9][0-9]{3}|[0-9]{5,})/", line):
             break
     if who == "ranks":
         for r in ranks_of(p.pid):
@@ -98,7 +96,7 @@ def main():
     for i, (name, ok, detail) in enumerate(results, 1):
         print(f"{'ok' if ok else 'not ok'} {i} - {name}")
         if not ok and detail:
-            for line in detail.splitlines()[-8:]:
+            for line in str(detail).splitlines()[-8:]:
                 print(f"# {line}")
     return 0
 
