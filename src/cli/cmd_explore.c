@@ -772,6 +772,8 @@ static int mpi_next(bytes *b, unsigned r, unsigned P, int *stop_sent)
     b->len = 0;
     if (head[0] == MPI_END)
         return (int)head[1] + 1;
+    if (head[0] == 0)
+        return 0; /* stopped before its block's first sample: no records follow */
     if (bytes_reserve(b, (size_t)head[0]))
         MPI_Abort(MPI_COMM_WORLD, EXIT_INTERNAL); /* the sender would wait forever */
     MPI_Recv(b->p, (int)head[0], MPI_BYTE, (int)r, TAG_ROWS, MPI_COMM_WORLD, MPI_STATUS_IGNORE);

@@ -90,6 +90,9 @@ def main():
         rc4, r4, s4, e4 = run([mpirun, "-np", "1"], "mpi1")
         results.append(("mpirun -np 1 exits 0 (MPI_Finalize on the fork path too)", rc4 == 0, e4[-500:]))
         results.append(("mpirun -np 1: identical rows and summary", r4 == r1 and s4 == s1 and r1 != "", ""))
+        rc5, r5, s5, e5 = run([mpirun, "-np", "1"], "mpi1jobs2", ("--jobs", "2"))
+        results.append(("mpirun -np 1 --jobs 2 (forked workers in a rank): exit 0, identical rows and summary",
+                         rc5 == 0 and r5 == r1 and s5 == s1, e5[-500:]))
         results += interrupted(mpirun, kcs, root, env, d, "ranks")
         results += interrupted(mpirun, kcs, root, env, d, "mpirun")
     print(f"1..{len(results)}")
