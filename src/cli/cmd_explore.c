@@ -957,12 +957,15 @@ static int run_and_write(const ctx *c, summary *s, const char *output, const cha
     if (run == EXIT_IO)
         return close_output(&o, direct, 1); /* says why; with -o, removes its temporary file */
     if (run != 0 && run != 130) {
-        if (direct || !output || strcmp(output, "-") == 0)
+        /* -o is a temporary file until it is renamed: drop it. What went to standard
+         * output or a device stays, and ends with the marker. */
+        int to_file = output && strcmp(output, "-") != 0 && !direct;
+        if (!to_file)
             write_trailer(o.f, c, k.done, "a worker failed");
-        close_output(&o, direct, 0);
+        close_output(&o, direct, !to_file);
         fprintf(stderr, "kcsteer explore: a worker failed after %llu of %llu samples; %s\n",
                 (unsigned long long)k.done, (unsigned long long)c->plan.n_samples,
-                output && !direct ? "no output written" : "the output is incomplete");
+                to_file ? "no output written" : "the output is incomplete");
         return run;
     }
     if (partial)

@@ -267,6 +267,21 @@ def test_worker_killed(d):
           re.search(r"kcsteer explore: worker [01] killed by signal 9\n", err)
           and re.search(r"kcsteer explore: a worker failed after [0-9]+ of 100000000 samples; no output written\n",
                         err) and not os.path.exists(out), err[-400:])
+    # On standard output the rows already streamed stay: the marker ends them.
+    with open(os.path.join(d, "stdout.csv"), "w") as f:
+        p = subprocess.Popen([KCS, "explore", "specs/sedan-targets.yaml", "--samples", "100000000", "--jobs", "2",
+                              "--progress"], cwd=ROOT, stdout=f, stderr=subprocess.PIPE, text=True)
+        wait_for(p, r"explore: [1-9][0-9]*/")
+        kids = children(p.pid)
+        if kids:
+            os.kill(min(kids), signal.SIGKILL)
+        _, err = p.communicate(timeout=120)
+    lines = open(os.path.join(d, "stdout.csv")).read().splitlines()
+    m = re.search(r"kcsteer explore: a worker failed after ([0-9]+) of 100000000 samples; the output is incomplete\n",
+                  err)
+    check("explore to stdout, a worker killed: exit 3, the rows so far, then the marker",
+          p.returncode == 3 and m and lines[-1] == f"# PARTIAL: a worker failed after {m.group(1)} of 100000000 samples"
+          and len(lines) == int(m.group(1)) + 2, (p.returncode, lines[-1:], err[-300:]))
 
 
 def main():
