@@ -61,7 +61,8 @@ static const char help[] =
     "  --method M        montecarlo (default): tolerance analysis around the base design,\n"
     "                    the bounds being +-3 sigma; grid, sobol or lhs over the bounds\n"
     "  --distribution D  montecarlo: normal (default, sigma = (upper - lower)/6) or uniform\n"
-    "  --seed S          random seed (default 1); the same seed gives the same samples\n"
+    "  --seed S          random seed (default 1, at most 2^53); the same seed gives the same\n"
+    "                    samples\n"
     "  --jobs N          worker processes (default 1); the output does not depend on N\n"
     "  --bins B          histogram bins (default 20, at most 100)\n"
     "  --format F        csv (default) or json (JSON lines)\n"
@@ -1046,6 +1047,11 @@ int cmd_explore(int argc, char **argv)
         if ((r = opt_value(argc, argv, &i, "--seed", &val, "explore")) != 0) {
             if (r < 0 || parse_u64(&seed, "--seed", val, 0))
                 return EXIT_USAGE;
+            if (seed > MAX_SAMPLES) { /* the summary writes it as a JSON number too */
+                cli_usage_error("explore", "--seed is at most 2^53 = 9007199254740992 (it must stay exact "
+                                           "as a JSON number), not %s", val);
+                return EXIT_USAGE;
+            }
             continue;
         }
         if ((r = opt_value(argc, argv, &i, "--jobs", &val, "explore")) != 0) {

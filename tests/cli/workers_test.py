@@ -126,6 +126,10 @@ def test_samples_range(d):
     for n in ("18446744073709551615", "9007199254740993"):
         rc, out, err = run("explore", "specs/sedan-tolerance.yaml", "--samples", n)
         check(f"--samples {n}: exit 2, exact message", rc == 2 and err == want.format(n) and out == "", (rc, err))
+    rc, out, err = run("explore", "specs/sedan-tolerance.yaml", "--seed", "18446744073709551615")
+    check("--seed 2^64-1: exit 2, exact message (the summary printed it as -1)", rc == 2 and err ==
+          "kcsteer explore: --seed is at most 2^53 = 9007199254740992 (it must stay exact as a JSON number), "
+          "not 18446744073709551615\nTry 'kcsteer explore --help'.\n", (rc, err))
     # 2^53 itself is accepted: the run gets as far as opening its output (exit 4 here),
     # which it does before evaluating any sample.
     rc, _, err = run("explore", "specs/sedan-tolerance.yaml", "--samples", "9007199254740992",
