@@ -93,3 +93,7 @@ test('warnings-cli', python3, args : [files('warnings_test.py'), kcs_cli, meson.
 # integrate, SIGINT/SIGTERM mid-run (exit 130, no file left).
 test('bounds', python3, args : [files('bounds_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+# Worker processes: they die with their parent (kill -9), explore streams without
+# temporary files and gives the same bytes for any --jobs, sample counts are range-checked.
+test('workers', python3, args : [files('workers_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)
