@@ -24,9 +24,9 @@
 #
 # Hand check (0 g; the kcsteer budget agrees to the printed digit): static tyre loads
 # 4877 N front, 2968 N rear; C(Fz) 1080 / 725 N/deg per tyre; derived roll gradient
-# 3.61 deg/g; steering stiffness 471 N*m/deg; Df 6.47, Dr 3.96, K 2.51 deg/g
-# (steering compliance 0.99 of it); characteristic speed 90 km/h [P83]; on-centre
-# torque gradient ~23 N*m/g. At 0.3 g the assist stiffens the steering and K falls to
+# 3.61 deg/g; steering stiffness 416 N*m/deg; Df 6.61, Dr 3.96, K 2.64 deg/g
+# (steering compliance 1.13 of it); characteristic speed 87 km/h [P83]; on-centre
+# torque gradient ~27 N*m/g. At 0.3 g the assist stiffens the steering and K falls to
 # ~1.75 deg/g. Inner wheels keep 2070 N (f) and 1170 N (r) at 0.8 g.
 name: Mid-size FWD sedan (MacPherson / multilink), reference
 description: >-
@@ -104,8 +104,8 @@ steering:
   kc_includes_steering_compliance: false  # the K&C steer values above were measured
                                           # with the rack held: the budget adds the
                                           # steering compliance row
-  # stiffness: 470 N*m/deg      # kingpin moment per road-wheel steer, wheel held;
+  # stiffness: 416 N*m/deg      # kingpin moment per road-wheel steer, wheel held;
   #                             # overrides the value derived from the torsion bar,
-  #                             # N^2 K_tb (1 + r_p A_p dP/dT) = 240.25 x 1.5 x 1.307
-  #                             # = 471 N*m/deg at 0 g (and constant: no assist gain
+  #                             # N^2 K_tb (1 + r_p A_p dP/dT) = 240.25 x 1.5 x 1.154
+  #                             # = 416 N*m/deg at 0 g (and constant: no assist gain
   #                             # with ay once given)

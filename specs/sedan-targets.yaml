@@ -1,15 +1,15 @@
 # Sedan understeer and on-centre targets (format: docs/spec-format.md). Raise the
-# reference sedan's understeer from 2.5 to 3.0 deg/g, keep its characteristic speed in
+# reference sedan's understeer from 2.6 to 3.0 deg/g, keep its characteristic speed in
 # the band of current cars (PHYSICS.md 8.3: 65-100 km/h), bring the on-centre steering
 # sensitivity at 0.1 g down into 1.45-1.6 g/100deg and keep the 0 g torque gradient,
 # changing the design as little as possible.
 #
 # The targets are achievable inside the bounds (kcs_metric_eval, 100 km/h):
 #                                          K deg/g  Uchar m/s  Tgrad0 N*m/g  sens0.1 g/100deg
-#   base design                             2.507     24.94      24.54        1.635 (too high)
-#   torsion bar 1.0 N*m/deg, rest as base   3.012     22.75      24.54        1.553   all met
-#   torsion bar 1.2 N*m/deg and front
-#     aligning_torque_steer 0.40 deg/100Nm  2.968     22.92      24.54        1.515   all met
+#   base design                             2.642     24.29      26.59        1.625 (too high)
+#   torsion bar 1.1 N*m/deg, rest as base   3.058     22.58      26.59        1.561   all met
+#   torsion bar 1.3 N*m/deg and front
+#     aligning_torque_steer 0.40 deg/100Nm  3.026     22.70      26.59        1.519   all met
 # Each bound alone moves K by 0.03 (roll camber) to 0.45 (torsion bar) deg/g. The torque
 # gradient at 0 g does not depend on any of these parameters in the model (it follows
 # trail, ratio and assist gain), so that target only guards the base value.
@@ -35,5 +35,5 @@ free:                            # bounds around the PHYSICS.md 10 design ranges
 targets:
   - {metric: K_deg_per_g, at_ay: 0 g, value: 3.0, tolerance: 0.1}
   - {metric: characteristic_speed_mps, min: 70 km/h, max: 95 km/h}
-  - {metric: torque_gradient_0g_Nm_per_g, at_speed: 100 km/h, min: 18, max: 25}
+  - {metric: torque_gradient_0g_Nm_per_g, at_speed: 100 km/h, min: 20, max: 28}
   - {metric: steering_sensitivity_0_1g_g_per_100deg, at_speed: 100 km/h, min: 1.45, max: 1.6}

@@ -3,7 +3,8 @@
  * kcsteer: Steffen monotone interpolation (M. Steffen, "A simple method for monotonic
  * interpolation in one dimension", A&A 239, 443-450, 1990, eq. 11 for interior
  * slopes). The end slopes are the end secants, as in GSL's gsl_interp_steffen,
- * which tests/unit/test_curve.c checks against.
+ * which tests/unit/test_curve.c checks against. Curves for an odd extension use the
+ * same knot slopes inside a shape-preserving quadratic spline (Schumaker 1983, curve.h).
  */
 #include <math.h>
 
@@ -30,6 +31,60 @@ void kcs_curve_prepare(kcs_curve *c)
         double m = fmin(fabs(s0), fmin(fabs(s1), 0.5 * fabs(p)));
         c->slope[i] = (sign(s0) + sign(s1)) * m;
     }
+}
+
+void kcs_curve_prepare_odd(kcs_curve *c)
+{
+    size_t n = c->n;
+    kcs_curve_prepare(c);
+    c->shape = 1;
+    if (n < 3)
+        return; /* the straight line: both end slopes are the secant */
+    /* Steffen's interior slope lies between its two secants and within twice the smaller
+     * one, so (3 s - d) / 2 lies between s/2 and 3s/2 (monotone) and below s when d > s
+     * (convex). */
+    double s_first = (c->y[1] - c->y[0]) / (c->x[1] - c->x[0]);
+    double s_last = (c->y[n - 1] - c->y[n - 2]) / (c->x[n - 1] - c->x[n - 2]);
+    c->slope[0] = 0.5 * (3.0 * s_first - c->slope[1]);
+    c->slope[n - 1] = 0.5 * (3.0 * s_last - c->slope[n - 2]);
+}
+
+/*
+ * Schumaker's quadratic on [x0, x0 + h] with secant s and knot slopes d0, d1: the slope is
+ * linear from d0 to db at the inner knot x0 + al, then linear to d1, with db fixed by the
+ * secant. The inner knot (Schumaker 1983, lemma 2.4 and 2.5) puts db between d0 and d1
+ * whenever s is, so a convex interval stays convex; when s is not between them the
+ * midpoint keeps db of the sign of s (|d0|, |d1| <= 2 |s|), so monotone stays monotone.
+ */
+static double quadratic(double t, double h, double y0, double y1, double s, double d0, double d1,
+                        int centre, double *dydx)
+{
+    double al;
+    if (centre)
+        al = h / 3.0; /* db = d0 for d0 = (3 s - d1)/2: y'' = 0 at the centre, y'' odd-continuous */
+    else if ((d0 - s) * (d1 - s) >= 0.0)
+        al = 0.5 * h;
+    else if (fabs(d1 - s) < fabs(d0 - s))
+        al = 0.5 * h * (d1 - s) / (d1 - d0);
+    else
+        al = h - 0.5 * h * (s - d0) / (d1 - d0);
+    const double be = h - al;
+    const double db = 2.0 * s - (al * d0 + be * d1) / h;
+    if (t <= al && al > 0.0) {
+        if (dydx)
+            *dydx = d0 + (db - d0) * (t / al);
+        return y0 + t * (d0 + 0.5 * (db - d0) * (t / al));
+    }
+    /* From the right end, so that the value at x0 + h is y1 exactly. */
+    const double u = h - t;
+    if (!(be > 0.0)) { /* al rounded to h: t == h */
+        if (dydx)
+            *dydx = d1;
+        return y1;
+    }
+    if (dydx)
+        *dydx = d1 - (d1 - db) * (u / be);
+    return y1 - u * (d1 - 0.5 * (d1 - db) * (u / be));
 }
 
 double kcs_curve_eval(const kcs_curve *c, double x, double *dydx)
@@ -64,6 +119,8 @@ double kcs_curve_eval(const kcs_curve *c, double x, double *dydx)
     double t = x - c->x[lo];
     double s = (c->y[lo + 1] - c->y[lo]) / h;
     double y0 = c->y[lo], d0 = c->slope[lo], d1 = c->slope[lo + 1];
+    if (c->shape)
+        return quadratic(t, h, y0, c->y[lo + 1], s, d0, d1, lo == 0 && c->n > 2, dydx);
     /* Cubic a (x-xi)^3 + b (x-xi)^2 + d0 (x-xi) + y0 (Steffen eq. 2-5). */
     double a = (d0 + d1 - 2.0 * s) / (h * h);
     double b = (3.0 * s - 2.0 * d0 - d1) / h;

@@ -317,7 +317,10 @@ static void finish_tables(kcs_design *d, kcs_diag_list *diags)
         }
         check_curve(c, d, t[i].table, kcs_schema[x].path, kcs_schema[y].path, d->loc[x], d->loc[y],
                     t[i].valve, s->relief_pressure_pa, diags);
-        kcs_curve_prepare(c);
+        if (t[i].valve)
+            kcs_curve_prepare_odd(c); /* convex at the centre: curve.h */
+        else
+            kcs_curve_prepare(c);
     }
     /* The speed-indexed family. */
     for (size_t k = 0; k < d->items; k++) {
@@ -345,7 +348,7 @@ static void finish_tables(kcs_design *d, kcs_diag_list *diags)
         check_curve(c, d, tname, d->item_angle[k] ? "steering.valve_curves.angle" : "steering.valve_curves.torque",
                     "steering.valve_curves.pressure", d->item_x_loc[k], d->item_y_loc[k], 1,
                     s->relief_pressure_pa, diags);
-        kcs_curve_prepare(c);
+        kcs_curve_prepare_odd(c);
         if (k && !d->item_bad[k - 1] && !(s->valve_family_speed_mps[k] > s->valve_family_speed_mps[k - 1]))
             kcs_diag_add(diags, KCS_ERANGE, d->item_loc[k],
                          "steering.valve_curves: speeds must increase (item %zu: %g km/h after %g km/h)",

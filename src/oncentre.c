@@ -397,7 +397,11 @@ static int quasi_static(kcs_oncentre_metrics *out, const model *m, const kcs_veh
     out->min_sensitivity_mps2_per_rad = smin;
     out->min_sensitivity_ay_mps2 = amin;
     out->yaw_gain_per_s = out->sensitivity_0g_mps2_per_rad / m->U; /* steady r = ay/U */
-    out->torque_gradient_0g_nm_per_mps2 = (qs_torque(m, h) - qs_torque(m, -h)) / (2.0 * h);
+    /* At 0 g the steering command's tangent (one definition of the on-centre gradient); on
+     * the valve curve's straight centre (curve.h) it is also the band slope. */
+    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, m->U, err);
+    if (rc)
+        return rc;
     out->torque_gradient_01g_nm_per_mps2 =
         (qs_torque(m, g01 + h) - qs_torque(m, g01 - h)) / (2.0 * h);
     out->torque_01g_nm = qs_torque(m, g01);

@@ -227,6 +227,17 @@ int kcs_steering_at_ay(kcs_steering_ay *out, const kcs_vehicle *v, double ay, do
     return KCS_OK;
 }
 
+int kcs_steering_torque_gradient(double *out, const kcs_vehicle *v, double ay, double speed,
+                                 kcs_error *err)
+{
+    kcs_steering_ay a;
+    *out = (double)NAN;
+    int rc = kcs_steering_at_ay(&a, v, ay, speed, 0.0, err);
+    if (!rc)
+        *out = a.torque_gradient_nm_per_mps2;
+    return rc;
+}
+
 double kcs_steering_lock(const kcs_steering *s)
 {
     return s->lock_rad > 0.0 ? s->lock_rad : KCS_DEFAULT_LOCK_RAD;
@@ -382,15 +393,12 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
         if (rc)
             return rc;
     }
-    kcs_steering_ay a;
-    rc = kcs_steering_at_ay(&a, v, 0.0, o.speed_mps, 0.0, err);
+    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
+    if (!rc)
+        rc = kcs_steering_torque_gradient(&out->torque_gradient_01g_nm_per_mps2, v,
+                                          0.1 * KCS_G_MPS2, o.speed_mps, err);
     if (rc)
         return rc;
-    out->torque_gradient_0g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
-    rc = kcs_steering_at_ay(&a, v, 0.1 * KCS_G_MPS2, o.speed_mps, 0.0, err);
-    if (rc)
-        return rc;
-    out->torque_gradient_01g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
 
     if (v->front.parking_torque_nm > 0.0) {
         out->parking_n = (size_t)psteps + 1;

@@ -22,6 +22,7 @@ typedef struct kcs_curve {
     double x[KCS_CURVE_MAX];       ///< strictly increasing
     double y[KCS_CURVE_MAX];
     double slope[KCS_CURVE_MAX];   ///< dy/dx at each knot, set by kcs_curve_prepare()
+    int shape;                     ///< 0: Steffen cubic; 1: shape-preserving quadratic (prepare_odd)
 } kcs_curve;
 
 /**
@@ -29,6 +30,22 @@ typedef struct kcs_curve {
  * With n == 2 the curve is the straight line through the points.
  */
 KCS_API void kcs_curve_prepare(kcs_curve *c);
+
+/**
+ * Prepare a curve through (0, 0) for its odd extension (kcs_curve_eval_odd()): valve
+ * curves. The interior knot slopes are Steffen's; between the knots the curve is
+ * Schumaker's shape-preserving C1 quadratic spline (L. L. Schumaker, "On shape preserving
+ * quadratic spline interpolation", SIAM J. Numer. Anal. 20, 854-864, 1983), which keeps
+ * monotone data monotone and strictly convex (or concave) data convex (concave): the slope
+ * of a convex table rises on every interval. The end slopes are (3 s - d) / 2, s the end
+ * secant and d the neighbouring knot slope, less than s for convex data: with the end
+ * secant (Steffen's end rule) a convex table's slope dips after the knot, and at the
+ * centre of the odd extension that dip would be the on-centre gradient. On the first
+ * interval the inner knot is at a third, where the slope is still the centre slope: the
+ * curvature is zero at the centre, so the odd extension is C2 there and straight on
+ * |x| <= x[1]/3.
+ */
+KCS_API void kcs_curve_prepare_odd(kcs_curve *c);
 
 /**
  * Evaluate the curve and its slope at @p x. Outside [x[0], x[n-1]] the curve is

@@ -143,6 +143,17 @@ typedef struct kcs_steering_ay {
 KCS_API int kcs_steering_at_ay(kcs_steering_ay *out, const kcs_vehicle *v, double ay_mps2,
                                double speed_mps, double road_wheel_angle_rad, kcs_error *err);
 
+/**
+ * The on-centre torque gradient: dT_sw/d(ay) of the frictionless steady turn at
+ * @p ay_mps2, the tangent (kcs_steering_ay.torque_gradient_nm_per_mps2). The one
+ * definition behind `steering` (kcs_steering_curves_compute()) and the quasi-static column
+ * of `oncentre` (kcs_oncentre_quasi_static()), N*m per m/s^2.
+ *
+ * @return KCS_OK; KCS_EINVAL for a non-finite input
+ */
+KCS_API int kcs_steering_torque_gradient(double *out, const kcs_vehicle *v, double ay_mps2,
+                                         double speed_mps, kcs_error *err);
+
 /** Road-wheel angle at full lock: steering.lock, or KCS_DEFAULT_LOCK_RAD. */
 KCS_API double kcs_steering_lock(const kcs_steering *s);
 

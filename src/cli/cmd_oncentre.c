@@ -163,8 +163,9 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *
     text_num(f, ratio(&r->quasi_static));
     text_num(f, ratio(&r->weave));
     fprintf(f, "  linearity\n");
-    fprintf(f, "\nSlopes are central differences over +-5 %% of the peak ay. The weave column "
-               "includes the vehicle's\ndynamics at %.3g Hz (frictionless loops open by its "
+    fprintf(f, "\nSlopes are central differences over +-5 %% of the peak ay, except the quasi-static "
+               "torque gradient\nat 0 g: the tangent, as `kcsteer steering` gives it. The weave "
+               "column includes the vehicle's\ndynamics at %.3g Hz (frictionless loops open by its "
                "phase lag); quasi-static friction metrics\ncome from the steady winding and "
                "returning branches. Loop samples: --format json, or csv --table loops.\n",
             r->frequency_hz);

@@ -596,13 +596,14 @@ static void test_camber_stiffness(void)
                KCS_ESCHEMA, &dl);
 }
 
-/* Steffen's slopes, by hand: end secants; interior eq. 11. */
+/* A valve curve's knot slopes, by hand: interior Steffen eq. 11; the ends (3 s - d)/2 from
+ * the end secant s and the neighbouring interior slope d (curve.h, kcs_curve_prepare_odd). */
 static double steffen_slope(const double *x, const double *y, size_t n, size_t i)
 {
     if (i == 0)
-        return (y[1] - y[0]) / (x[1] - x[0]);
+        return 0.5 * (3.0 * (y[1] - y[0]) / (x[1] - x[0]) - steffen_slope(x, y, n, 1));
     if (i == n - 1)
-        return (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]);
+        return 0.5 * (3.0 * (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]) - steffen_slope(x, y, n, n - 2));
     double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
     double s0 = (y[i] - y[i - 1]) / h0, s1 = (y[i + 1] - y[i]) / h1;
     double p = (s0 * h1 + s1 * h0) / (h0 + h1);

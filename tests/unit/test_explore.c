@@ -183,7 +183,7 @@ static void test_probability_one(void)
     CHECK(kcs_spec_load_file(&spec, path, &diags) == KCS_OK);
     if (!spec)
         return;
-    /* Target 3, torque_gradient_0g_Nm_per_g 18..25, does not depend on the free parameters. */
+    /* Target 3, torque_gradient_0g_Nm_per_g 20..28, does not depend on the free parameters. */
     CHECK_STR(spec->targets[2].name, "torque_gradient_0g_Nm_per_g");
     kcs_explore_plan p;
     kcs_error e;

@@ -83,7 +83,7 @@ static kcs_vehicle assisted_vehicle(void)
         s->valve_curve.x[i] = t[i];
         s->valve_curve.y[i] = p[i] * 1e6;
     }
-    kcs_curve_prepare(&s->valve_curve);
+    kcs_curve_prepare_odd(&s->valve_curve); /* as the loader prepares a valve curve */
     return v;
 }
 
@@ -263,8 +263,8 @@ static void test_weave_equals_quasi_static(void)
                             (gn.lateral_acceleration_gain_mps2_per_rad * cos(phi)) - 1.0);
     /* Beyond the linear dynamics: sampling (<= 4e-4 here, halved at 1440 samples per
      * cycle) and the lag smearing the branches of the curved valve characteristic across
-     * the +-0.01 g band (~1e-3 on the 0 g sensitivity, where the valve slope has its
-     * cusp): 2e-3. */
+     * the +-0.01 g band: 2e-3. The quasi-static 0 g torque gradient is the tangent; on the
+     * valve curve's straight centre (curve.h) it is the band slope. */
     const double tol = dyn + 2e-3;
     kcst_note("dynamic part at %.3g Hz: %.2e; phase %.3f deg", f, dyn, phi / DEG);
     const kcs_oncentre_metrics *q = &r->quasi_static, *w = &r->weave;

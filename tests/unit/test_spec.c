@@ -166,12 +166,12 @@ static void test_bundled(void)
     CHECK_REL(t->max, 95.0 / 3.6, 1e-12);
     t = &s->targets[2];
     CHECK_STR(t->name, "torque_gradient_0g_Nm_per_g");
-    CHECK_REL(t->min, 18.0, EPS); /* bare: the metric's N*m/g */
+    CHECK_REL(t->min, 20.0, EPS); /* bare: the metric's N*m/g */
     CHECK_REL(t->args.speed_mps, 100.0 / 3.6, 1e-12);
 
-    /* The targets are met at the point the spec's comment names: torsion bar 1.0 N*m/deg. */
+    /* The targets are met at the point the spec's comment names: torsion bar 1.1 N*m/deg. */
     kcs_vehicle v = *kcs_design_vehicle(s->base);
-    kcs_vehicle_field_set(&v, &param(s, "steering.torsion_bar_stiffness")->field, 1.0 / DEG);
+    kcs_vehicle_field_set(&v, &param(s, "steering.torsion_bar_stiffness")->field, 1.1 / DEG);
     for (size_t i = 0; i < s->n_targets; i++) {
         double x = NAN;
         kcs_error e;

@@ -444,17 +444,17 @@ static void test_sedan(void)
     static kcs_vehicle v;
     v = *kcs_design_vehicle(d);
     kcs_design_free(d);
-    /* The design file's own hand check: ~23 N*m/g on centre, steering compliance 0.99 deg/g.
-     * Manual-equivalent 0 g gradient: F_f (p + t_c)/arm/(1/r_p + A_p P'(0)) with
+    /* By hand. Manual-equivalent 0 g gradient: F_f (p + t_c)/arm/(1/r_p + A_p P'(0)) with
      * F_f = 1600 (1.725 + 0.025)/(2.775 - 0.003), arm = 15.5 r_p, r_p = 48 mm/(2 pi),
-     * P'(0) = 0.05 MPa/(N*m) (end secant). */
+     * P'(0) = (3 s - d)/2 = 0.025 MPa/(N*m), the centre slope of curve.h from the first
+     * secant s = 0.05 and Steffen's slope at 1 N*m, d = 2 min(0.05, 0.25, 0.15/2) = 0.1. */
     double rp = 0.048 / (2.0 * PI), ff = 1600.0 * 1.75 / 2.772;
-    double g0 = ff * 0.048 / (15.5 * rp) / (1.0 / rp + 804e-6 * 0.05 * MPA);
+    double g0 = ff * 0.048 / (15.5 * rp) / (1.0 / rp + 804e-6 * 0.025 * MPA);
     kcs_error e;
     kcs_steering_ay a;
     CHECK_OK(kcs_steering_at_ay(&a, &v, 0.0, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
     CHECK_REL(a.torque_gradient_nm_per_mps2, g0, 1e-12);
-    CHECK_ABS(a.torque_gradient_nm_per_mps2 * G, 23.5, 0.5);
+    CHECK_ABS(a.torque_gradient_nm_per_mps2 * G, 26.6, 0.05);
     kcs_budget b;
     const double ays[] = {0.0, 0.1 * G, 0.3 * G};
     for (int i = 0; i < 3; i++) {
@@ -463,7 +463,11 @@ static void test_sedan(void)
         CHECK_REL(a.understeer_rad_per_mps2, b.front[KCS_ROW_STEERING_COMPLIANCE], 1e-14);
     }
     CHECK_OK(kcs_steering_at_ay(&a, &v, 0.0, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
-    CHECK_ABS(a.understeer_rad_per_mps2 * G / DEG, 0.99, 0.005);
+    /* Row m_f (p + t_c)/K_ss, K_ss = N^2 K_tb (1 + r_p A_p P'(0)) (docs/design-format.md),
+     * m_f = 1600 x 1.725/2.775: 1.126 deg/g. */
+    const double kss = 15.5 * 15.5 * (1.5 / DEG) * (1.0 + rp * 804e-6 * 0.025 * MPA);
+    CHECK_REL(a.understeer_rad_per_mps2, 1600.0 * 1.725 / 2.775 * 0.048 / kss, 1e-12);
+    CHECK_ABS(a.understeer_rad_per_mps2 * G / DEG, 1.126, 0.0005);
     /* The proposed parking torque (200 N*m per tyre, docs/steering.md) gives the seed plateau. */
     v.front.parking_torque_nm = 200.0;
     static kcs_steering_curves c;
