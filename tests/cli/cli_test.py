@@ -177,6 +177,20 @@ def test_oncentre_json():
     check("torque gradient at 0 g above that at 0.1 g", q["torque_gradient_0g_Nm_per_g"] > q["torque_gradient_0_1g_Nm_per_g"])
     rc, out, _ = run("steering", "designs/sedan.yaml", "--format", "json")
     check("steering json exits 0", rc == 0)
+    # One definition of the 0 g torque gradient: the two commands print the same number, and
+    # it is the hand value F_f (p + t_c)/arm/(1/r_p + A_p P'(0)) with P'(0) = 0.025 MPa/(N*m)
+    # (tests/unit/test_steering.c): 26.5924 N*m/g.
+    s = json.loads(out)
+    for d in ("designs/sedan.yaml", "designs/sedan-nonlinear.yaml"):
+        _, o1, _ = run("steering", d, "--format", "json")
+        _, o2, _ = run("oncentre", d, "--format", "json")
+        g1 = json.loads(o1)["torque_gradient_0g_Nm_per_g"]
+        g2 = json.loads(o2)["quasi_static"]["torque_gradient_0g_Nm_per_g"]
+        check(f"{d}: steering and oncentre give one 0 g torque gradient ({g1} vs {g2})", g1 == g2)
+    r = 0.048 / (2 * 3.141592653589793)
+    hand = 1600 * 1.75 / 2.772 * 0.048 / (15.5 * r) / (1 / r + 804e-6 * 0.025e6) * 9.80665
+    check(f"sedan 0 g torque gradient by hand ({s['torque_gradient_0g_Nm_per_g']} vs {hand:.6g})",
+          abs(s["torque_gradient_0g_Nm_per_g"] - hand) < 1e-6 * hand)
 
 def wait_for_progress(p, pattern):
     """Read @p p's stderr progress until a line matches: the run has done some work, so a

@@ -249,6 +249,173 @@ static void test_two_points(void)
     }
 }
 
+static kcs_curve make_odd(const double *x, const double *y, size_t n)
+{
+    kcs_curve c;
+    memset(&c, 0, sizeof c);
+    c.n = n;
+    memcpy(c.x, x, n * sizeof x[0]);
+    memcpy(c.y, y, n * sizeof y[0]);
+    kcs_curve_prepare_odd(&c);
+    return c;
+}
+
+/* Convex valve-like tables: the sedan's, uneven spacing, and a steep near-relief rise. */
+static const table convex[] = {
+    {"valve", 7, {0, 1, 2, 3, 4, 5, 6}, {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6}},
+    {"uneven", 6, {0, 0.4, 1.9, 2.3, 4.8, 5.1}, {0, 0.01, 0.2, 0.35, 2.4, 3.1}},
+    {"steep", 5, {0, 1, 2, 3, 4}, {0, 0.001, 0.1, 1.5, 9.0}},
+};
+
+/*
+ * Valve table by hand. Steffen's interior slopes (test_valve_by_hand): 0.1 at 1, 0.475 at 2,
+ * 1.15 at 3; at 4: s 1.6, 2.8, p 2.2, 2 min(1.6, 2.8, 1.1) = 2.2; at 5: s 2.8, 3.2, p 3.0,
+ * 2 min(2.8, 3.2, 1.5) = 3.0. Ends (3 s - d)/2: centre (0.15 - 0.1)/2 = 0.025 (the old end
+ * secant 0.05 made the slope dip to 0.033 at 0.33), far end (9.6 - 3.0)/2 = 3.3.
+ * First interval: inner knot at 1/3, slope 0.025 up to it, then linear to 0.1 at 1:
+ * y(1/3) = 0.025/3, y'(2/3) = 0.025 + 0.075 (1/3)/(2/3) = 0.0625,
+ * y(2/3) = 0.025/3 + (0.025 + 0.0625)/2 (1/3) = 0.0229166...
+ * Interval [2, 3]: s 0.7 between d0 0.475 and d1 1.15, |d1 - s| = 0.45 >= |d0 - s| = 0.225:
+ * inner knot at 1 - (1/2)(0.225/0.675) = 5/6, db = 1.4 - (5/6 0.475 + 1/6 1.15) = 0.8125;
+ * y(2.5) = 0.3 + 0.5 (0.475 + (0.8125 - 0.475)(0.5/(5/6))/2) = 0.3 + 0.5 x 0.57625 = 0.588125.
+ */
+static void test_odd_valve_by_hand(void)
+{
+    kcs_curve c = make_odd(convex[0].x, convex[0].y, 7);
+    const double want[7] = {0.025, 0.1, 0.475, 1.15, 2.2, 3.0, 3.3};
+    for (size_t i = 0; i < 7; i++) {
+        double d;
+        CHECK_REL(c.slope[i], want[i], 1e-14);
+        CHECK_ABS(kcs_curve_eval(&c, c.x[i], &d), c.y[i], 1e-15);
+        CHECK_REL(d, want[i], 1e-13);
+    }
+    double d;
+    CHECK_REL(kcs_curve_eval(&c, 1.0 / 3.0, &d), 0.025 / 3.0, 1e-13);
+    CHECK_REL(d, 0.025, 1e-13);
+    CHECK_REL(kcs_curve_eval(&c, 0.2, &d), 0.005, 1e-13); /* straight: 0.025 x */
+    CHECK_REL(d, 0.025, 1e-13);
+    CHECK_REL(kcs_curve_eval(&c, 2.0 / 3.0, &d), 0.025 / 3.0 + 0.0875 / 6.0, 1e-13);
+    CHECK_REL(d, 0.0625, 1e-13);
+    CHECK_REL(kcs_curve_eval(&c, 2.5, &d), 0.588125, 1e-13);
+    CHECK_REL(kcs_curve_eval(&c, 2.0 + 5.0 / 6.0, &d), 0.3 + (5.0 / 6.0) * (0.475 + 0.8125) / 2.0, 1e-13);
+    CHECK_REL(d, 0.8125, 1e-12);
+    /* The old centre: the end secant 0.05 is more than convexity allows. */
+    CHECK(c.slope[0] < 0.05);
+}
+
+/* Convex data: the slope never falls on [0, x_last] (dense sampling), and it is >= 0. */
+static void test_odd_convex_slope_monotone(void)
+{
+    for (size_t k = 0; k < sizeof convex / sizeof convex[0]; k++) {
+        const table *t = &convex[k];
+        kcs_curve c = make_odd(t->x, t->y, t->n);
+        const double xe = t->x[t->n - 1];
+        double prev = -HUGE_VAL;
+        size_t bad = 0;
+        const int m = 20001;
+        for (int j = 0; j < m; j++) {
+            double x = xe * j / (double)(m - 1), d;
+            kcs_curve_eval_odd(&c, x, &d);
+            double slack = 1e-13 * fabs(d);
+            int ok = d >= prev - slack && d >= 0.0;
+            CHECK(ok);
+            if (!ok && bad++ < 5)
+                kcst_note("%s: x = %.17g: slope %.17g after %.17g", t->name, x, d, prev);
+            prev = d;
+        }
+        /* And the old interpolant does dip there: the test would catch it. */
+        if (k == 0) {
+            kcs_curve old = make_curve(t);
+            double d0, d1;
+            kcs_curve_eval_odd(&old, 0.0, &d0);
+            kcs_curve_eval_odd(&old, 1.0 / 3.0, &d1);
+            CHECK(d1 < d0);
+        }
+    }
+}
+
+/* Odd, through the knots, C1 (left and right slopes agree at every knot and inner knot,
+ * and the returned slope matches a central difference), monotone values. */
+static void test_odd_shape(void)
+{
+    for (size_t k = 0; k < sizeof convex / sizeof convex[0]; k++) {
+        const table *t = &convex[k];
+        kcs_curve c = make_odd(t->x, t->y, t->n);
+        const double xe = t->x[t->n - 1];
+        double ys, ss;
+        scales(t, &ys, &ss);
+        for (size_t i = 0; i < t->n; i++) {
+            double d;
+            CHECK_ABS(kcs_curve_eval_odd(&c, t->x[i], &d), t->y[i], 1e-15 * ys);
+            CHECK_ABS(kcs_curve_eval_odd(&c, -t->x[i], NULL), -t->y[i], 1e-15 * ys);
+            if (i + 1 < t->n && i > 0) {
+                double dl, dr, e = 1e-9 * (t->x[i + 1] - t->x[i - 1]);
+                kcs_curve_eval(&c, t->x[i] - e, &dl);
+                kcs_curve_eval(&c, t->x[i] + e, &dr);
+                CHECK_ABS(dl, dr, 1e-6 * ss);
+            }
+        }
+        double prev = -HUGE_VAL;
+        for (int j = -4000; j <= 4000; j++) {
+            double x = xe * j / 4000.0, dp, dm;
+            double yp = kcs_curve_eval_odd(&c, x, &dp), ym = kcs_curve_eval_odd(&c, -x, &dm);
+            CHECK(ym == -yp);
+            CHECK(dm == dp);
+            CHECK(yp >= prev);
+            prev = yp;
+            /* C1 everywhere, inner knots included: a central difference over +-1e-7 of the
+             * range agrees with the slope to the second-derivative jump times 1e-7. */
+            double e = 1e-7 * xe;
+            if (fabs(x) + e < xe) {
+                double fd = (kcs_curve_eval_odd(&c, x + e, NULL) - kcs_curve_eval_odd(&c, x - e, NULL)) / (2 * e);
+                CHECK_ABS(fd, dp, 1e-5 * ss);
+            }
+        }
+    }
+}
+
+/* Monotone non-convex tables stay monotone within each interval (no overshoot). */
+static void test_odd_monotone_general(void)
+{
+    static const table t[] = {
+        {"flat", 5, {0, 1.3, 2.1, 3.7, 4.4}, {0, 1.1, 1.1, 1.1, 2.9}},
+        {"concave", 5, {0, 1, 2, 3, 4}, {0, 3.0, 4.5, 5.2, 5.4}},
+        {"s-shape", 6, {0, 1, 2, 3, 4, 5}, {0, 0.1, 2.0, 2.2, 5.0, 5.1}},
+    };
+    for (size_t k = 0; k < sizeof t / sizeof t[0]; k++) {
+        kcs_curve c = make_odd(t[k].x, t[k].y, t[k].n);
+        for (size_t i = 0; i + 1 < t[k].n; i++) {
+            double prev = t[k].y[i];
+            for (int j = 0; j <= 400; j++) {
+                double x = t[k].x[i] + (t[k].x[i + 1] - t[k].x[i]) * j / 400.0, d;
+                double y = kcs_curve_eval_odd(&c, x, &d);
+                int ok = y >= prev - 1e-15 && y <= t[k].y[i + 1] + 1e-15 && d >= 0.0;
+                CHECK(ok);
+                if (!ok)
+                    kcst_note("%s: x = %.17g: y %.17g after %.17g, y' %.17g", t[k].name, x, y, prev, d);
+                prev = y;
+            }
+        }
+    }
+    /* Concave data: the slope never rises (the mirror of the convex case). */
+    kcs_curve c = make_odd(t[1].x, t[1].y, t[1].n);
+    double prev = HUGE_VAL;
+    for (int j = 0; j <= 8000; j++) {
+        double d;
+        kcs_curve_eval_odd(&c, 4.0 * j / 8000.0, &d);
+        CHECK(d <= prev * (1 + 1e-13));
+        prev = d;
+    }
+    /* Two points: the straight line. */
+    const double x2[2] = {0, 2}, y2[2] = {0, 3};
+    kcs_curve l = make_odd(x2, y2, 2);
+    for (int j = -50; j <= 50; j++) {
+        double x = 2.0 * j / 50.0, d;
+        CHECK_ABS(kcs_curve_eval_odd(&l, x, &d), 1.5 * x, 1e-15);
+        CHECK_REL(d, 1.5, 1e-15);
+    }
+}
+
 static const kcst_case cases[] = {
     {"value and slope match gsl_interp_steffen to 1e-12", test_matches_gsl_steffen},
     {"valve table: Steffen eq. 11 slopes and a midpoint by hand", test_valve_by_hand},
@@ -258,6 +425,10 @@ static const kcst_case cases[] = {
     {"outside the table the end value is held with slope 0", test_held_outside},
     {"kcs_curve_eval_odd is odd with an even slope", test_odd_extension},
     {"a 2-point curve is the straight line", test_two_points},
+    {"odd valve curve: knot slopes, inner knots and values by hand", test_odd_valve_by_hand},
+    {"odd curve of convex data: slope monotone on [0, x_last]", test_odd_convex_slope_monotone},
+    {"odd curve: odd, through the knots, C1, monotone", test_odd_shape},
+    {"odd curve: monotone and concave data keep their shape; 2 points a line", test_odd_monotone_general},
     {NULL, NULL},
 };
 

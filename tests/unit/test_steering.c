@@ -476,11 +476,75 @@ static void test_sedan(void)
     CHECK(c.torque_gradient_0g_nm_per_mps2 > c.torque_gradient_01g_nm_per_mps2);
 }
 
+/*
+ * The sedan's steering_compliance row falls with ay (docs/conventions.md): assist stiffens
+ * the steering as the torque grows, and a convex valve table has a rising slope
+ * (curve.h). Sampled every 0.0005 g from 0 to 0.5 g through the budget; with the old
+ * interpolant the row rose from 0.994 to 1.077 deg/g by 0.015 g.
+ */
+static void test_sedan_compliance_falls(void)
+{
+    kcs_design *d = kcst_load_design("designs/sedan.yaml");
+    if (!d)
+        return;
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    double prev = HUGE_VAL;
+    size_t bad = 0;
+    for (int i = 0; i <= 1000; i++) {
+        const double ay = 0.0005 * i * G;
+        kcs_budget b;
+        kcs_error e;
+        CHECK_OK(kcs_budget_compute_at(&b, v, ay, KCS_REFERENCE_SPEED_MPS, &e), &e);
+        const double row = b.front[KCS_ROW_STEERING_COMPLIANCE];
+        CHECK(row > 0.0 && row <= prev);
+        if (!(row > 0.0 && row <= prev) && bad++ < 5)
+            kcst_note("ay %.4f g: steering_compliance %.9f deg/g after %.9f", ay / G, row * G / DEG,
+                      prev * G / DEG);
+        prev = row;
+    }
+    kcs_design_free(d);
+}
+
+/* One 0 g torque gradient: `steering` and `oncentre` (quasi-static) both report
+ * kcs_steering_torque_gradient(), so the numbers are the same double. */
+static void test_torque_gradient_shared(void)
+{
+    const char *designs[] = {"designs/sedan.yaml", "designs/sedan-nonlinear.yaml"};
+    for (size_t k = 0; k < 2; k++) {
+        kcs_design *d = kcst_load_design(designs[k]);
+        if (!d)
+            continue;
+        const kcs_vehicle *v = kcs_design_vehicle(d);
+        static kcs_steering_curves c;
+        kcs_oncentre_metrics q;
+        kcs_error e;
+        double g = NAN;
+        CHECK_OK(kcs_steering_curves_compute(&c, v, NULL, &e), &e);
+        CHECK_OK(kcs_oncentre_quasi_static(&q, v, NULL, &e), &e);
+        CHECK_OK(kcs_steering_torque_gradient(&g, v, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
+        CHECK(c.torque_gradient_0g_nm_per_mps2 == q.torque_gradient_0g_nm_per_mps2);
+        CHECK(g == c.torque_gradient_0g_nm_per_mps2);
+        if (c.torque_gradient_0g_nm_per_mps2 != q.torque_gradient_0g_nm_per_mps2)
+            kcst_note("%s: steering %.17g, oncentre %.17g N*m/g", designs[k],
+                      c.torque_gradient_0g_nm_per_mps2 * G, q.torque_gradient_0g_nm_per_mps2 * G);
+        /* The tangent is also the slope over the oncentre band +-0.01 g: the valve curve is
+         * straight near the centre. */
+        kcs_steering_ay lo, hi;
+        CHECK_OK(kcs_steering_at_ay(&lo, v, -0.01 * G, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
+        CHECK_OK(kcs_steering_at_ay(&hi, v, 0.01 * G, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
+        CHECK_REL((hi.point.steering_wheel_torque_nm - lo.point.steering_wheel_torque_nm) / (0.02 * G), g,
+                  1e-9);
+        kcs_design_free(d);
+    }
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     static const kcst_case cases[] = {
         {"rack force balance closes to rounding", test_balance_closes},
+        {"sedan: steering_compliance row falls with ay, 0 to 0.5 g", test_sedan_compliance_falls},
+        {"one 0 g torque gradient for steering and oncentre", test_torque_gradient_shared},
         {"manual steering closed form", test_manual_closed_form},
         {"assist rises monotonically with torque, odd", test_assist_monotone},
         {"torque gradient falls as assist builds", test_torque_gradient_falls},
