@@ -600,9 +600,11 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     out->dr_rad_per_mps2 = b.dr_rad_per_mps2;
     out->k_rad_per_mps2 = b.k_rad_per_mps2;
 
-    /* Reconciliation at fixed speed; the step shrinks near the limit so A + h exists. */
+    /* Reconciliation at fixed speed. Near the limit the slip grows like the square root
+     * of the distance d to it, so the differences converge only for h << d: the step
+     * shrinks until A + 16 h exists (h <= d/16). */
     state probe;
-    for (int k = 0; k < 30 && eval_near(&probe, md, A + h, U, 0, &st) != KCS_OK; k++)
+    for (int k = 0; k < 30 && eval_near(&probe, md, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
         h *= 0.25;
     double num[3];
     rc = slopes(num, md, p, A, U, h, U, &st);

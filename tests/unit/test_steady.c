@@ -511,6 +511,56 @@ static void test_mf_limit_brute_force(void)
     CHECK(last->k_tangent_rad_per_mps2 > pts[s.n_points / 2].k_tangent_rad_per_mps2 || first == 1);
 }
 
+/*
+ * The reconciliation bound docs/sweep.md states, over every bundled design and test at two
+ * steps: within 0.01 g of the limit the residual stays below 1e-7 (the difference step
+ * shrinks with the distance to it; it was 2.8e-4 at 0.92 g for sedan-nonlinear), and
+ * everywhere below 2e-5 (first-order differences where a point falls within the step of
+ * a curvature jump of a tabulated curve).
+ */
+static void test_residual_bound(void)
+{
+    static const char *designs[] = {"arbitrary-neutral", "arbitrary-oversteer", "arbitrary-understeer",
+                                    "buick-1949", "ferrari-monza", "sedan-nonlinear", "sedan"};
+    static kcs_sweep_point many[600];
+    const double steps[] = {0.01, 0.0037};
+    double worst = 0.0, worst_near = 0.0;
+    for (size_t k = 0; k < sizeof designs / sizeof designs[0]; k++) {
+        char rel[128];
+        snprintf(rel, sizeof rel, "designs/%s.yaml", designs[k]);
+        kcs_design *d = kcst_load_design(rel);
+        if (!d)
+            continue;
+        for (int t = 0; t < 3; t++) {
+            if (t == KCS_TEST_CONSTANT_STEER && !(kcs_steering_ratio(&kcs_design_vehicle(d)->steering) > 0.0))
+                continue; /* the seed designs have no steering */
+            for (int j = 0; j < 2; j++) {
+                kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+                o.test = (kcs_sweep_test)t;
+                o.ay_max_mps2 = 1.5 * G;
+                o.ay_step_mps2 = steps[j] * G;
+                kcs_sweep_summary sum;
+                kcs_error e;
+                CHECK_OK(kcs_sweep_compute(many, 600, &sum, kcs_design_vehicle(d), &o, &e), &e);
+                for (size_t i = 0; i < sum.n_points; i++) {
+                    const double r = many[i].residual;
+                    const int near = sum.limit_ay_mps2 > 0.0 && isfinite(sum.limit_ay_mps2) &&
+                                     sum.limit_ay_mps2 - many[i].ay_mps2 < 0.01 * G;
+                    CHECK(r < 2e-5 && (!near || r < 1e-7));
+                    if (!(r < 2e-5 && (!near || r < 1e-7)))
+                        kcst_note("%s test %d step %g g: residual %.3g at %.5f g (limit %.5f g)", designs[k],
+                                  t, steps[j], r, many[i].ay_mps2 / G, sum.limit_ay_mps2 / G);
+                    worst = fmax(worst, r);
+                    if (near)
+                        worst_near = fmax(worst_near, r);
+                }
+            }
+        }
+        kcs_design_free(d);
+    }
+    kcst_note("largest residual %.3g; within 0.01 g of a limit %.3g", worst, worst_near);
+}
+
 static void test_tables(void)
 {
     kcs_vehicle v = plain_vehicle();
@@ -609,6 +659,7 @@ int main(void)
         {"Magic Formula limit mu g, plough and spin", test_mf_limit_closed_form},
         {"Magic Formula limit against a brute-force scan", test_mf_limit_brute_force},
         {"tabulated roll steer", test_tables},
+        {"reconciliation residual within the documented bound, bundled designs", test_residual_bound},
         {"inner wheel lift", test_wheel_lift},
         {"invalid options and stops", test_errors},
         {NULL, NULL},
