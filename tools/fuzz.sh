@@ -13,7 +13,7 @@ case $secs in
     '' | *[!0-9]*) echo "usage: sh tools/fuzz.sh [SECONDS]" >&2; exit 2 ;;
 esac
 dir=build-fuzz
-targets="design units spec"
+targets="design units spec physics"
 
 mkdir -p "$dir"
 result="$dir/fuzz-result.json"
@@ -66,7 +66,10 @@ for t in $targets; do
     if [ -f "tests/fuzz/$t.dict" ]; then dict="-dict=tests/fuzz/$t.dict"; fi
     echo "== fuzz-$t: $secs s"
     rc=0
-    "$dir/tests/fuzz/fuzz-$t" -max_total_time="$secs" -max_len=65536 -timeout=10 \
+    # physics reads at most 1 + 8 x 12 bytes (fuzz_physics.c): longer inputs waste mutations.
+    maxlen=65536
+    if [ "$t" = physics ]; then maxlen=128; fi
+    "$dir/tests/fuzz/fuzz-$t" -max_total_time="$secs" -max_len="$maxlen" -timeout=10 \
         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" $dict \
         "$corpus" >"$log" 2>&1 || rc=$?
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)

@@ -4,7 +4,7 @@
 # -Dfuzzing=true (clang only) each target is also built as a libFuzzer binary fuzz-TARGET:
 #   CC=clang meson setup build-fuzz -Dfuzzing=true -Db_sanitize=address,undefined -Db_lundef=false
 # tools/fuzz.sh does that and runs them.
-fuzz_targets = ['design', 'units', 'spec']
+fuzz_targets = ['design', 'units', 'spec', 'physics']
 fuzz_args = ['-DSOURCE_ROOT="' + meson.project_source_root() + '"']
 
 foreach t : fuzz_targets
