@@ -43,6 +43,13 @@ static const double two_pi = 6.283185307179586476925286766559;
  * steer is smooth, so a handful of steps reach the resolution of a double. */
 #define STEER_ITER_MAX 30
 
+/* Work bound of the weave, per cycle: a bundled design needs about 2500 right-hand sides
+ * a cycle (plus at most 12 per sample: two RK45 steps); one whose dynamics are orders of
+ * magnitude faster than the weave (a yaw inertia of 0.5 kg m^2) would need millions of
+ * explicit steps, so it stops with an error instead. */
+#define WEAVE_RHS_PER_CYCLE 50000
+#define WEAVE_RHS_PER_SAMPLE 12
+
 /* Default option values (oncentre.h). */
 #define DEFAULT_LEVEL_STEP 0.05
 #define DEFAULT_FRICTION_SMOOTHING 0.02
@@ -64,8 +71,9 @@ typedef struct model {
     /* Weave input. */
     double amp, omega, omega0;
     double delta_guess;
-    size_t nrhs;
+    size_t nrhs, nrhs_max;
     int status;             /* first steering failure inside the RHS */
+    int too_stiff;          /* stopped at WEAVE_RHS_MAX */
 } model;
 
 /* The steering system at a front tyre force with friction direction sigma in [-1, 1]. */
@@ -125,7 +133,10 @@ static int weave_rhs(double t, const double x[], double dx[], void *params)
 {
     model *m = params;
     instant q;
-    m->nrhs++;
+    if (++m->nrhs > m->nrhs_max) {
+        m->too_stiff = 1;
+        return GSL_EBADFUNC;
+    }
     int rc = evaluate(&q, m, t, x);
     if (rc != KCS_OK) {
         if (m->status == KCS_OK)
@@ -548,6 +559,7 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     const double r_pk = s.peak / s.U;
     const double scale[2] = {m.L * r_pk, r_pk};
     const double period = 1.0 / s.f;
+    m.nrhs_max = (size_t)s.cycles * (WEAVE_RHS_PER_CYCLE + WEAVE_RHS_PER_SAMPLE * s.spc);
     gsl_odeiv2_system sys = {weave_rhs, NULL, 2, &m};
     drv = gsl_odeiv2_driver_alloc_scaled_new(&sys, gsl_odeiv2_step_rkf45, period * 1e-3,
                                              s.epsrel, 0.0, 0.0, 0.0, scale);
@@ -559,6 +571,13 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     for (size_t k = 0; k <= s.spc && rc == KCS_OK; k++) {
         const double tk = t0 + period * (double)k / (double)s.spc;
         const int st = gsl_odeiv2_driver_apply(drv, &t, tk, x);
+        if (m.too_stiff) {
+            rc = kcs_error_set(err, KCS_ENUMERIC, nowhere,
+                               "weave integration stopped after %zu evaluations at t = %.4g s: "
+                               "the vehicle's yaw and lateral dynamics are too fast for a %.3g Hz weave",
+                               m.nrhs_max, t, s.f);
+            break;
+        }
         if (st != GSL_SUCCESS || m.status != KCS_OK) {
             rc = kcs_error_set(err, KCS_ENUMERIC, nowhere,
                                "weave integration failed at t = %.4g s: %s", t,

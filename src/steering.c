@@ -409,6 +409,11 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
             rc = kcs_steering_parking(pp, v, (double)i * o.parking_step_rad, err);
             if (rc)
                 return rc;
+            if (!isfinite(pp->steering_wheel_torque_nm) || !isfinite(pp->steering_wheel_angle_rad))
+                return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                     "the parking effort overflows at %.1f deg road-wheel angle "
+                                     "(front.tyre.parking_torque %g N*m)",
+                                     pp->road_wheel_angle_rad * KCS_DEG_PER_RAD, v->front.parking_torque_nm);
             if (pp->steering_wheel_torque_nm > out->parking_peak_torque_nm)
                 out->parking_peak_torque_nm = pp->steering_wheel_torque_nm;
             if (pp->road_wheel_angle_rad >= 3.0 * KCS_PARKING_BUILDUP_RAD) {

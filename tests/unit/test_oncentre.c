@@ -430,6 +430,28 @@ static void test_errors(void)
     free(r);
 }
 
+/* A design whose dynamics are far faster than the weave (found by fuzz_physics: the sedan
+ * with a yaw inertia of 0.5 kg m^2 took seconds) stops at the work bound with an error;
+ * the quasi-static metrics, which need no integration, still come. */
+static void test_weave_work_bound(void)
+{
+    kcs_vehicle v = assisted_vehicle();
+    v.yaw_inertia_kgm2 = 0.5;
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    CHECK(r != NULL);
+    if (!r)
+        return;
+    kcs_error e;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENUMERIC, &e);
+    /* The bound: 3 cycles x (50000 + 12 x 360 samples) = 162960 evaluations. */
+    CHECK(strncmp(e.message, "weave integration stopped after 162960 evaluations at t = ", 58) == 0);
+    CHECK(strstr(e.message, ": the vehicle's yaw and lateral dynamics are too fast for a 0.2 Hz weave") != NULL);
+    kcst_note("%s", e.message);
+    kcs_oncentre_metrics q;
+    CHECK_OK(kcs_oncentre_quasi_static(&q, &v, NULL, &e), &e);
+    free(r);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -444,6 +466,7 @@ int main(void)
         {"loops widen with friction", test_friction_monotone},
         {"loop crossings", test_loop_cross},
         {"errors", test_errors},
+        {"a weave too stiff to integrate stops at the work bound", test_weave_work_bound},
         {NULL, NULL},
     };
     return kcst_run(cases);

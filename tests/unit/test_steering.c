@@ -411,6 +411,21 @@ static void test_parking(void)
     CHECK_STATUS(kcs_steering_curves_compute(&c, &v, &o, &e), KCS_EINVAL, &e);
 }
 
+/* A parking torque the loader accepts but no arithmetic survives (fuzz_physics: 1.7e308 N*m
+ * made every parking torque inf or NaN) is an error, not a curve of non-finite numbers. */
+static void test_parking_overflow(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.front.parking_torque_nm = 1.7e308;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, "the parking effort overflows at 0.0 deg road-wheel angle "
+                         "(front.tyre.parking_torque 1.7e+308 N*m)");
+    v.front.parking_torque_nm = 200.0;
+    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+}
+
 static void test_no_ratio(void)
 {
     kcs_vehicle v = test_vehicle();
@@ -544,6 +559,7 @@ int main(void)
     static const kcst_case cases[] = {
         {"rack force balance closes to rounding", test_balance_closes},
         {"sedan: steering_compliance row falls with ay, 0 to 0.5 g", test_sedan_compliance_falls},
+        {"a parking effort that overflows is an error", test_parking_overflow},
         {"one 0 g torque gradient for steering and oncentre", test_torque_gradient_shared},
         {"manual steering closed form", test_manual_closed_form},
         {"assist rises monotonically with torque, odd", test_assist_monotone},
