@@ -181,6 +181,14 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         out->compliance_steer_rad = twist / ratio;
         out->compliance_per_force_rad_per_n = dtwist / ratio;
     }
+    /* Values the loader accepts can still overflow here (a ratio of 1e-306): an error, so
+     * that no analysis goes on with an infinite torque or steer. */
+    if (!isfinite(out->steering_wheel_torque_nm) || !isfinite(out->dtorque_dforce_m) ||
+        !isfinite(out->compliance_steer_rad) || !isfinite(out->compliance_per_force_rad_per_n) ||
+        !isfinite(out->assist_force_n) || !isfinite(out->wind_up_rad))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "the steering system has no finite solution at a front force of %g N "
+                             "(steering ratio %g, steering arm %g m)", fyf, ratio, arm);
     return KCS_OK;
 }
 

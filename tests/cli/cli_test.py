@@ -192,6 +192,21 @@ def test_oncentre_json():
     check(f"sedan 0 g torque gradient by hand ({s['torque_gradient_0g_Nm_per_g']} vs {hand:.6g})",
           abs(s["torque_gradient_0g_Nm_per_g"] - hand) < 1e-6 * hand)
 
+def test_oncentre_work_bound():
+    # A yaw inertia of 0.5 kg*m^2 makes the weave stiff (fuzz_physics): it stops at its work
+    # bound, 3 cycles x (50000 + 12 x 360) = 162960 evaluations, with exit status 3.
+    text = open(os.path.join(ROOT, "designs/sedan.yaml"), encoding="utf-8").read()
+    text = re.sub(r"(?m)^  yaw_inertia: .*$", "  yaw_inertia: 0.5 kg*m^2", text)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "stiff.yaml")
+        open(path, "w", encoding="utf-8").write(text)
+        rc, out, err = run("oncentre", path)
+        check("stiff weave exits 3", rc == 3, err)
+        check("stiff weave message", err == path + ": error: weave integration stopped after 162960 "
+              "evaluations at t = 2.873 s: the vehicle's yaw and lateral dynamics are too fast for a "
+              "0.2 Hz weave\n", err)
+        check("stiff weave prints no result", out == "")
+
 def wait_for_progress(p, pattern):
     """Read @p p's stderr progress until a line matches: the run has done some work, so a
     SIGINT now tests an interruption mid-run, however slow the machine (or valgrind)."""
@@ -491,7 +506,7 @@ def test_sensitivity_compare_usage():
         check(f"usage: kcsteer {' '.join(args)} -> exit {want_rc}", rc == want_rc and err == want_err and out == "",
               (rc, err))
 
-for t in (test_sensitivity, test_compare, test_sensitivity_compare_usage, test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
+for t in (test_sensitivity, test_compare, test_sensitivity_compare_usage, test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_oncentre_work_bound, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
           test_csv, test_usage_and_status, test_output_files):
     try:
         t()

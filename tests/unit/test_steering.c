@@ -426,6 +426,25 @@ static void test_parking_overflow(void)
     CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
 }
 
+/* A ratio the loader accepts (> 0) but whose steering arm underflows (fuzz_physics: 2.4e-306
+ * gave an infinite compliance steer, which the sweep printed as inf): an error. */
+static void test_non_finite_solution(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.steering.ratio = 1e-306;
+    v.steering.steering_arm_m = 0.0;
+    kcs_steering_point p;
+    kcs_error e;
+    char want[256];
+    snprintf(want, sizeof want,
+             "the steering system has no finite solution at a front force of 1000 N "
+             "(steering ratio 1e-306, steering arm %g m)", 1e-306 * v.steering.rack_gain_m_per_rad);
+    CHECK_STATUS(kcs_steering_solve(&p, &v, 1000.0, 20.0, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, want);
+    v.steering.ratio = 15.5;
+    CHECK_OK(kcs_steering_solve(&p, &v, 1000.0, 20.0, &e), &e);
+}
+
 static void test_no_ratio(void)
 {
     kcs_vehicle v = test_vehicle();
@@ -560,6 +579,7 @@ int main(void)
         {"rack force balance closes to rounding", test_balance_closes},
         {"sedan: steering_compliance row falls with ay, 0 to 0.5 g", test_sedan_compliance_falls},
         {"a parking effort that overflows is an error", test_parking_overflow},
+        {"a steering solution that overflows is an error", test_non_finite_solution},
         {"one 0 g torque gradient for steering and oncentre", test_torque_gradient_shared},
         {"manual steering closed form", test_manual_closed_form},
         {"assist rises monotonically with torque, odd", test_assist_monotone},
