@@ -397,9 +397,15 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
         const double ay = i == out->ay_n - 1 && fabs(steps * o.ay_step_mps2 - o.ay_max_mps2) < 1e-9 * o.ay_max_mps2
                               ? o.ay_max_mps2
                               : (double)i * o.ay_step_mps2;
-        rc = kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, (L / U2 + k_rest) * ay, err);
+        const double road_wheel = (L / U2 + k_rest) * ay;
+        rc = isfinite(road_wheel) ? kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, road_wheel, err)
+                                  : KCS_OK;
         if (rc)
             return rc;
+        if (!isfinite(road_wheel) || !isfinite(out->ay[i].steering_wheel_angle_rad))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel angle overflows at %.2f g: the understeer "
+                                 "gradient is out of range", ay / KCS_G_MPS2);
     }
     rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
     if (!rc)

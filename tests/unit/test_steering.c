@@ -445,6 +445,25 @@ static void test_non_finite_solution(void)
     CHECK_OK(kcs_steering_solve(&p, &v, 1000.0, 20.0, &e), &e);
 }
 
+/* A finite but absurd understeer gradient (fuzz_physics: lateral_force_steer 1.7e308 deg/kN)
+ * overflows the steering-wheel angle of the steering curves: an error, not inf. */
+static void test_swa_overflow(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.front.lateral_force_steer_rad_per_n = 1e305;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK(strncmp(e.message, "the steering-wheel angle overflows at ", 38) == 0);
+    CHECK(strstr(e.message, " g: the understeer gradient is out of range") != NULL);
+    kcst_note("%s", e.message);
+    /* Larger: the budget's K itself is infinite, so the road-wheel angle is not finite even at
+     * 0 g (inf x 0); it was an 'invalid argument' from kcs_steering_at_ay(). */
+    v.front.lateral_force_steer_rad_per_n = 1e306;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, "the steering-wheel angle overflows at 0.00 g: the understeer gradient is out of range");
+}
+
 static void test_no_ratio(void)
 {
     kcs_vehicle v = test_vehicle();
@@ -580,6 +599,7 @@ int main(void)
         {"sedan: steering_compliance row falls with ay, 0 to 0.5 g", test_sedan_compliance_falls},
         {"a parking effort that overflows is an error", test_parking_overflow},
         {"a steering solution that overflows is an error", test_non_finite_solution},
+        {"a steering-wheel angle that overflows is an error", test_swa_overflow},
         {"one 0 g torque gradient for steering and oncentre", test_torque_gradient_shared},
         {"manual steering closed form", test_manual_closed_form},
         {"assist rises monotonically with torque, odd", test_assist_monotone},
