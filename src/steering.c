@@ -365,6 +365,12 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                              "steering curves: %.0f ay points, at most %d (use a larger step)",
                              steps + 1.0, KCS_STEERING_CURVE_MAX);
     double psteps = floor(kcs_steering_lock(s) / o.parking_step_rad + 1e-9);
+    if (psteps + 1.0 > KCS_STEERING_CURVE_MAX && !(opts && opts->parking_step_rad > 0.0))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "steering.lock (%g deg) is beyond the parking table: at most %g deg "
+                             "in %g deg steps", s->lock_rad * KCS_DEG_PER_RAD,
+                             (KCS_STEERING_CURVE_MAX - 1) * o.parking_step_rad * KCS_DEG_PER_RAD,
+                             o.parking_step_rad * KCS_DEG_PER_RAD);
     if (psteps + 1.0 > KCS_STEERING_CURVE_MAX)
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "steering curves: parking step too small for the lock angle");

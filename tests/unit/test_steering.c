@@ -464,6 +464,21 @@ static void test_swa_overflow(void)
     CHECK_STR(e.message, "the steering-wheel angle overflows at 0.00 g: the understeer gradient is out of range");
 }
 
+/* A lock the loader accepts (> 0) but the parking table cannot reach in its default 0.5 deg
+ * steps (fuzz_physics) is the design's fault: named as such, not as a bad option. */
+static void test_lock_beyond_table(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.front.parking_torque_nm = 200.0;
+    v.steering.lock_rad = 120.0 * DEG;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, "steering.lock (120 deg) is beyond the parking table: at most 100 deg in 0.5 deg steps");
+    v.steering.lock_rad = 100.0 * DEG;
+    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+}
+
 static void test_no_ratio(void)
 {
     kcs_vehicle v = test_vehicle();
@@ -600,6 +615,7 @@ int main(void)
         {"a parking effort that overflows is an error", test_parking_overflow},
         {"a steering solution that overflows is an error", test_non_finite_solution},
         {"a steering-wheel angle that overflows is an error", test_swa_overflow},
+        {"a lock beyond the parking table names steering.lock", test_lock_beyond_table},
         {"one 0 g torque gradient for steering and oncentre", test_torque_gradient_shared},
         {"manual steering closed form", test_manual_closed_form},
         {"assist rises monotonically with torque, odd", test_assist_monotone},
