@@ -548,6 +548,11 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     double amp;
     if (branch(&m, s.peak, 0.0, &amp, NULL))
         return kcs_error_set(err, KCS_ENUMERIC, nowhere, "steering solve failed");
+    /* Finite in any unit it is printed in (a K of 1e306 rad/(m/s^2) passes the loader). */
+    if (!isfinite(amp * 1e4))
+        return kcs_error_set(err, KCS_ERANGE, nowhere,
+                             "the weave's steering-wheel amplitude overflows: the understeer "
+                             "gradient is out of range");
     out->swa_amplitude_rad = amp;
     m.amp = amp;
     m.omega = two_pi * s.f;

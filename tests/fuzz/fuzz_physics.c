@@ -187,23 +187,26 @@ static void failed(const char *what, int rc, const kcs_error *e)
  * sweep (whose non-finite finds are not fixed yet) it is printed once per kind and the run
  * goes on, unless KCS_FUZZ_PHYSICS_STRICT=1, which also makes unlocated failures abort.
  */
+/* Finite in SI and in any unit it is printed in (deg/g is 562 x rad/(m/s^2), mm 1000 x m):
+ * a value within 1e4 of overflow prints as inf. */
 static void finite(double x, const char *what)
 {
-    if (isfinite(x))
+    if (isfinite(x * 1e4))
         return;
     if (stage_strict || strict_all()) {
-        fprintf(stderr, "fuzz_physics: invariant broken: %s: %s is finite on success (got %g)\n",
-                stage, what, x);
+        fprintf(stderr, "fuzz_physics: invariant broken: %s: %s is finite on success (x 1e4: %g)\n",
+                stage, what, x * 1e4);
         abort();
     }
     char key[96];
-    snprintf(key, sizeof key, "%s: non-finite %s", stage, what);
+    snprintf(key, sizeof key, "%s: out of range: %s", stage, what);
     for (size_t i = 0; i < nseen; i++)
         if (strcmp(seen[i], key) == 0)
             return;
     if (nseen < sizeof seen / sizeof seen[0])
         memcpy(seen[nseen++], key, sizeof key);
-    fprintf(stderr, "fuzz_physics: %s: success with a non-finite %s (%g)\n", stage, what, x);
+    fprintf(stderr, "fuzz_physics: %s: a success where %s is not finite (x 1e4: %g)\n", stage,
+            what, x * 1e4);
 }
 
 #define FINITE(x, what) finite((x), what)

@@ -452,6 +452,22 @@ static void test_weave_work_bound(void)
     free(r);
 }
 
+/* A finite but absurd understeer gradient (fuzz_physics: lateral_force_steer 1.7e308 deg/kN)
+ * gives a weave amplitude that overflows in degrees: an error, not inf. */
+static void test_amplitude_overflow(void)
+{
+    kcs_vehicle v = assisted_vehicle();
+    v.front.lateral_force_steer_rad_per_n = 3e303;
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    CHECK(r != NULL);
+    if (!r)
+        return;
+    kcs_error e;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, "the weave's steering-wheel amplitude overflows: the understeer gradient is out of range");
+    free(r);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -467,6 +483,7 @@ int main(void)
         {"loop crossings", test_loop_cross},
         {"errors", test_errors},
         {"a weave too stiff to integrate stops at the work bound", test_weave_work_bound},
+        {"a weave amplitude that overflows is an error", test_amplitude_overflow},
         {NULL, NULL},
     };
     return kcst_run(cases);
