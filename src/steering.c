@@ -332,6 +332,12 @@ static double valve_end_torque(const kcs_steering *s)
     return t;
 }
 
+/* Finite in any unit it is printed in: a value within 1e4 of overflow prints as inf. */
+static int printable(double x)
+{
+    return isfinite(x * 1e4);
+}
+
 int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                                 const kcs_steering_curve_opts *opts, kcs_error *err)
 {
@@ -408,10 +414,17 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                                   : KCS_OK;
         if (rc)
             return rc;
-        if (!isfinite(road_wheel) || !isfinite(out->ay[i].steering_wheel_angle_rad))
+        if (!printable(road_wheel) || !printable(out->ay[i].steering_wheel_angle_rad))
             return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
                                  "the steering-wheel angle overflows at %.2f g: the understeer "
                                  "gradient is out of range", ay / KCS_G_MPS2);
+        const kcs_steering_ay *a = &out->ay[i];
+        if (!printable(a->steering_wheel_torque_winding_nm) || !printable(a->steering_wheel_torque_returning_nm) ||
+            !printable(a->point.rack_force_n) || !printable(a->point.assist_force_n))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel torque overflows at %.2f g (steering.rack_friction "
+                                 "%g N, steering.column_friction %g N*m)", ay / KCS_G_MPS2,
+                                 s->rack_friction_n, s->column_friction_nm);
     }
     rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
     if (!rc)
@@ -429,7 +442,8 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
             rc = kcs_steering_parking(pp, v, (double)i * o.parking_step_rad, err);
             if (rc)
                 return rc;
-            if (!isfinite(pp->steering_wheel_torque_nm) || !isfinite(pp->steering_wheel_angle_rad))
+            if (!printable(pp->steering_wheel_torque_nm) || !printable(pp->steering_wheel_angle_rad) ||
+                !printable(pp->rack_force_n))
                 return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
                                      "the parking effort overflows at %.1f deg road-wheel angle "
                                      "(front.tyre.parking_torque %g N*m)",

@@ -479,6 +479,21 @@ static void test_lock_beyond_table(void)
     CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
 }
 
+/* A rack friction the loader accepts (1.7e308 N, fuzz_physics) gives torques that are finite
+ * in N*m but not in every printed unit: an error naming the friction. */
+static void test_friction_overflow(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.steering.rack_friction_n = 1.7e308;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    char want[160];
+    snprintf(want, sizeof want, "the steering-wheel torque overflows at 0.00 g (steering.rack_friction "
+             "1.7e+308 N, steering.column_friction %g N*m)", v.steering.column_friction_nm);
+    CHECK_STR(e.message, want);
+}
+
 static void test_no_ratio(void)
 {
     kcs_vehicle v = test_vehicle();
@@ -616,6 +631,7 @@ int main(void)
         {"a steering solution that overflows is an error", test_non_finite_solution},
         {"a steering-wheel angle that overflows is an error", test_swa_overflow},
         {"a lock beyond the parking table names steering.lock", test_lock_beyond_table},
+        {"a friction torque that overflows is an error", test_friction_overflow},
         {"one 0 g torque gradient for steering and oncentre", test_torque_gradient_shared},
         {"manual steering closed form", test_manual_closed_form},
         {"assist rises monotonically with torque, odd", test_assist_monotone},
