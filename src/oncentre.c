@@ -419,7 +419,11 @@ static int quasi_static(kcs_oncentre_metrics *out, const model *m, const kcs_veh
     out->min_sensitivity_mps2_per_rad = smin;
     out->min_sensitivity_ay_mps2 = amin;
     out->yaw_gain_per_s = out->sensitivity_0g_mps2_per_rad / m->U; /* steady r = ay/U */
-    out->torque_gradient_0g_nm_per_mps2 = (qs_torque(m, h) - qs_torque(m, -h)) / (2.0 * h);
+    /* At 0 g the steering command's tangent (one definition of the on-centre gradient); on
+     * the valve curve's straight centre (curve.h) it is also the band slope. */
+    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, m->U, err);
+    if (rc)
+        return rc;
     out->torque_gradient_01g_nm_per_mps2 =
         (qs_torque(m, g01 + h) - qs_torque(m, g01 - h)) / (2.0 * h);
     out->torque_01g_nm = qs_torque(m, g01);
@@ -617,6 +621,11 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     double amp;
     if (branch(&m, s.peak, 0.0, &amp, NULL))
         return kcs_error_set(err, KCS_ENUMERIC, nowhere, "steering solve failed");
+    /* Finite in any unit it is printed in (a K of 1e306 rad/(m/s^2) passes the loader). */
+    if (!isfinite(amp * 1e4))
+        return kcs_error_set(err, KCS_ERANGE, nowhere,
+                             "the weave's steering-wheel amplitude overflows: the understeer "
+                             "gradient is out of range");
     out->swa_amplitude_rad = amp;
     m.amp = amp;
     m.omega = two_pi * s.f;

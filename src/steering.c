@@ -191,6 +191,14 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         out->compliance_steer_rad = twist / ratio;
         out->compliance_per_force_rad_per_n = dtwist / ratio;
     }
+    /* Values the loader accepts can still overflow here (a ratio of 1e-306): an error, so
+     * that no analysis goes on with an infinite torque or steer. */
+    if (!isfinite(out->steering_wheel_torque_nm) || !isfinite(out->dtorque_dforce_m) ||
+        !isfinite(out->compliance_steer_rad) || !isfinite(out->compliance_per_force_rad_per_n) ||
+        !isfinite(out->assist_force_n) || !isfinite(out->wind_up_rad))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "the steering system has no finite solution at a front force of %g N "
+                             "(steering ratio %g, steering arm %g m)", fyf, ratio, arm);
     return KCS_OK;
 }
 
@@ -235,6 +243,17 @@ int kcs_steering_at_ay(kcs_steering_ay *out, const kcs_vehicle *v, double ay, do
     out->understeer_rad_per_mps2 = out->point.compliance_per_force_rad_per_n * mf;
     out->understeer_total_rad_per_mps2 = out->point.compliance_per_force_rad_per_n * ff;
     return KCS_OK;
+}
+
+int kcs_steering_torque_gradient(double *out, const kcs_vehicle *v, double ay, double speed,
+                                 kcs_error *err)
+{
+    kcs_steering_ay a;
+    *out = (double)NAN;
+    int rc = kcs_steering_at_ay(&a, v, ay, speed, 0.0, err);
+    if (!rc)
+        *out = a.torque_gradient_nm_per_mps2;
+    return rc;
 }
 
 double kcs_steering_lock(const kcs_steering *s)
@@ -326,6 +345,12 @@ static double valve_end_torque(const kcs_steering *s)
     return t;
 }
 
+/* Finite in any unit it is printed in: a value within 1e4 of overflow prints as inf. */
+static int printable(double x)
+{
+    return isfinite(x * 1e4);
+}
+
 int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                                 const kcs_steering_curve_opts *opts, kcs_error *err)
 {
@@ -359,6 +384,12 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                              "steering curves: %.0f ay points, at most %d (use a larger step)",
                              steps + 1.0, KCS_STEERING_CURVE_MAX);
     double psteps = floor(kcs_steering_lock(s) / o.parking_step_rad + 1e-9);
+    if (psteps + 1.0 > KCS_STEERING_CURVE_MAX && !(opts && opts->parking_step_rad > 0.0))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "steering.lock (%g deg) is beyond the parking table: at most %g deg "
+                             "in %g deg steps", s->lock_rad * KCS_DEG_PER_RAD,
+                             (KCS_STEERING_CURVE_MAX - 1) * o.parking_step_rad * KCS_DEG_PER_RAD,
+                             o.parking_step_rad * KCS_DEG_PER_RAD);
     if (psteps + 1.0 > KCS_STEERING_CURVE_MAX)
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "steering curves: parking step too small for the lock angle");
@@ -391,19 +422,29 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
         const double ay = i == out->ay_n - 1 && fabs(steps * o.ay_step_mps2 - o.ay_max_mps2) < 1e-9 * o.ay_max_mps2
                               ? o.ay_max_mps2
                               : (double)i * o.ay_step_mps2;
-        rc = kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, (L / U2 + k_rest) * ay, err);
+        const double road_wheel = (L / U2 + k_rest) * ay;
+        rc = isfinite(road_wheel) ? kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, road_wheel, err)
+                                  : KCS_OK;
         if (rc)
             return rc;
+        if (!printable(road_wheel) || !printable(out->ay[i].steering_wheel_angle_rad))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel angle overflows at %.2f g: the understeer "
+                                 "gradient is out of range", ay / KCS_G_MPS2);
+        const kcs_steering_ay *a = &out->ay[i];
+        if (!printable(a->steering_wheel_torque_winding_nm) || !printable(a->steering_wheel_torque_returning_nm) ||
+            !printable(a->point.rack_force_n) || !printable(a->point.assist_force_n))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel torque overflows at %.2f g (steering.rack_friction "
+                                 "%g N, steering.column_friction %g N*m)", ay / KCS_G_MPS2,
+                                 s->rack_friction_n, s->column_friction_nm);
     }
-    kcs_steering_ay a;
-    rc = kcs_steering_at_ay(&a, v, 0.0, o.speed_mps, 0.0, err);
+    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
+    if (!rc)
+        rc = kcs_steering_torque_gradient(&out->torque_gradient_01g_nm_per_mps2, v,
+                                          0.1 * KCS_G_MPS2, o.speed_mps, err);
     if (rc)
         return rc;
-    out->torque_gradient_0g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
-    rc = kcs_steering_at_ay(&a, v, 0.1 * KCS_G_MPS2, o.speed_mps, 0.0, err);
-    if (rc)
-        return rc;
-    out->torque_gradient_01g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
 
     if (v->front.parking_torque_nm > 0.0) {
         out->parking_n = (size_t)psteps + 1;
@@ -414,6 +455,12 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
             rc = kcs_steering_parking(pp, v, (double)i * o.parking_step_rad, err);
             if (rc)
                 return rc;
+            if (!printable(pp->steering_wheel_torque_nm) || !printable(pp->steering_wheel_angle_rad) ||
+                !printable(pp->rack_force_n))
+                return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                     "the parking effort overflows at %.1f deg road-wheel angle "
+                                     "(front.tyre.parking_torque %g N*m)",
+                                     pp->road_wheel_angle_rad * KCS_DEG_PER_RAD, v->front.parking_torque_nm);
             if (pp->steering_wheel_torque_nm > out->parking_peak_torque_nm)
                 out->parking_peak_torque_nm = pp->steering_wheel_torque_nm;
             if (pp->road_wheel_angle_rad >= 3.0 * KCS_PARKING_BUILDUP_RAD) {

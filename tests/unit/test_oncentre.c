@@ -84,7 +84,7 @@ static kcs_vehicle assisted_vehicle(void)
         s->valve_curve.x[i] = t[i];
         s->valve_curve.y[i] = p[i] * 1e6;
     }
-    kcs_curve_prepare(&s->valve_curve);
+    kcs_curve_prepare_odd(&s->valve_curve); /* as the loader prepares a valve curve */
     return v;
 }
 
@@ -264,8 +264,8 @@ static void test_weave_equals_quasi_static(void)
                             (gn.lateral_acceleration_gain_mps2_per_rad * cos(phi)) - 1.0);
     /* Beyond the linear dynamics: sampling (<= 4e-4 here, halved at 1440 samples per
      * cycle) and the lag smearing the branches of the curved valve characteristic across
-     * the +-0.01 g band (~1e-3 on the 0 g sensitivity, where the valve slope has its
-     * cusp): 2e-3. */
+     * the +-0.01 g band: 2e-3. The quasi-static 0 g torque gradient is the tangent; on the
+     * valve curve's straight centre (curve.h) it is the band slope. */
     const double tol = dyn + 2e-3;
     kcst_note("dynamic part at %.3g Hz: %.2e; phase %.3f deg", f, dyn, phi / DEG);
     const kcs_oncentre_metrics *q = &r->quasi_static, *w = &r->weave;
@@ -556,6 +556,44 @@ static void test_ranges(void)
     free(r);
 }
 
+/* A design whose dynamics are far faster than the weave (found by fuzz_physics: the sedan
+ * with a yaw inertia of 0.5 kg m^2 took seconds) stops at the work bound with an error;
+ * the quasi-static metrics, which need no integration, still come. */
+static void test_weave_work_bound(void)
+{
+    kcs_vehicle v = assisted_vehicle();
+    v.yaw_inertia_kgm2 = 0.5;
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    CHECK(r != NULL);
+    if (!r)
+        return;
+    kcs_error e;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENUMERIC, &e);
+    /* The bound: 3 cycles x (50000 + 12 x 360 samples) = 162960 evaluations. */
+    CHECK(strncmp(e.message, "weave integration stopped after 162960 evaluations at t = ", 58) == 0);
+    CHECK(strstr(e.message, ": the vehicle's yaw and lateral dynamics are too fast for a 0.2 Hz weave") != NULL);
+    kcst_note("%s", e.message);
+    kcs_oncentre_metrics q;
+    CHECK_OK(kcs_oncentre_quasi_static(&q, &v, NULL, &e), &e);
+    free(r);
+}
+
+/* A finite but absurd understeer gradient (fuzz_physics: lateral_force_steer 1.7e308 deg/kN)
+ * gives a weave amplitude that overflows in degrees: an error, not inf. */
+static void test_amplitude_overflow(void)
+{
+    kcs_vehicle v = assisted_vehicle();
+    v.front.lateral_force_steer_rad_per_n = 3e303;
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    CHECK(r != NULL);
+    if (!r)
+        return;
+    kcs_error e;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, "the weave's steering-wheel amplitude overflows: the understeer gradient is out of range");
+    free(r);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -576,6 +614,8 @@ int main(void)
         {"huge rack friction: the evaluation budget", test_huge_friction},
         {"stop flag", test_stop_flag},
         {"frequency and speed ranges", test_ranges},
+        {"a weave too stiff to integrate stops at the work bound", test_weave_work_bound},
+        {"a weave amplitude that overflows is an error", test_amplitude_overflow},
         {NULL, NULL},
     };
     return kcst_run(cases);
