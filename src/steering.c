@@ -111,6 +111,15 @@ static double load_sign(double f)
     return f < 0.0 ? -1.0 : 1.0;
 }
 
+/* Values the loader accepts can still overflow in the steering (a ratio of 1e-306): an
+ * error, so that no analysis goes on with an infinite force, torque or steer. */
+static int no_finite_solution(kcs_error *err, double fyf, double ratio, double arm)
+{
+    return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                         "the steering system has no finite solution at a front force of %g N "
+                         "(steering ratio %g, steering arm %g m)", fyf, ratio, arm);
+}
+
 int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
                            int direction, kcs_error *err)
 {
@@ -136,6 +145,8 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         /* Downstream friction acts on the rack, so it is fed through the valve with the load. */
         out->rack_friction_force_n = sigma * s->rack_friction_n;
     }
+    if (arm > 0.0 && !isfinite(out->rack_force_n + out->rack_friction_force_n))
+        return no_finite_solution(err, fyf, ratio, arm);
     if (kcs_steering_assisted(s) && arm > 0.0) {
         double t, dp;
         if (!balance_torque(&t, s, out->rack_force_n + out->rack_friction_force_n, speed))
@@ -191,14 +202,10 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         out->compliance_steer_rad = twist / ratio;
         out->compliance_per_force_rad_per_n = dtwist / ratio;
     }
-    /* Values the loader accepts can still overflow here (a ratio of 1e-306): an error, so
-     * that no analysis goes on with an infinite torque or steer. */
     if (!isfinite(out->steering_wheel_torque_nm) || !isfinite(out->dtorque_dforce_m) ||
         !isfinite(out->compliance_steer_rad) || !isfinite(out->compliance_per_force_rad_per_n) ||
         !isfinite(out->assist_force_n) || !isfinite(out->wind_up_rad))
-        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                             "the steering system has no finite solution at a front force of %g N "
-                             "(steering ratio %g, steering arm %g m)", fyf, ratio, arm);
+        return no_finite_solution(err, fyf, ratio, arm);
     return KCS_OK;
 }
 

@@ -557,24 +557,23 @@ static void test_ranges(void)
 }
 
 /* A design whose dynamics are far faster than the weave (found by fuzz_physics: the sedan
- * with a yaw inertia of 0.5 kg m^2 took seconds) stops at the work bound with an error;
- * the quasi-static metrics, which need no integration, still come. */
+ * with a yaw inertia of 0.5 kg m^2) gets an evaluation budget in proportion to its fastest
+ * mode (oncentre.h), so its work is bounded and it still gets a finite result. */
 static void test_weave_work_bound(void)
 {
     kcs_vehicle v = assisted_vehicle();
+    kcs_oncentre_result *base = run(&v, NULL);
     v.yaw_inertia_kgm2 = 0.5;
-    kcs_oncentre_result *r = malloc(sizeof *r);
-    CHECK(r != NULL);
-    if (!r)
-        return;
-    kcs_error e;
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENUMERIC, &e);
-    /* The bound: 3 cycles x (50000 + 12 x 360 samples) = 162960 evaluations. */
-    CHECK(strncmp(e.message, "weave integration stopped after 162960 evaluations at t = ", 58) == 0);
-    CHECK(strstr(e.message, ": the vehicle's yaw and lateral dynamics are too fast for a 0.2 Hz weave") != NULL);
-    kcst_note("%s", e.message);
-    kcs_oncentre_metrics q;
-    CHECK_OK(kcs_oncentre_quasi_static(&q, &v, NULL, &e), &e);
+    kcs_oncentre_result *r = run(&v, NULL);
+    CHECK(base != NULL && r != NULL);
+    if (base && r) {
+        CHECK(r->rhs_evaluations <= r->max_evaluations);
+        CHECK(r->max_evaluations > 10 * base->max_evaluations);
+        CHECK(isfinite(r->weave.sensitivity_0g_mps2_per_rad));
+        kcst_note("%zu of %zu evaluations (the car's own inertia: %zu of %zu)", r->rhs_evaluations,
+                  r->max_evaluations, base->rhs_evaluations, base->max_evaluations);
+    }
+    free(base);
     free(r);
 }
 
