@@ -333,8 +333,8 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         *out = member(&om, d->offset) * d->scale;
         return KCS_OK;
     }
-    if (d->source == SRC_GAINS_SWA && !(v->steering.ratio > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s needs steering.ratio", m->name);
+    if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0))
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)", m->name);
     kcs_budget b;
     int rc = kcs_budget_compute_at(&b, v, ay, speed, err);
     if (rc != KCS_OK)
@@ -354,7 +354,7 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     kcs_gains g;
     kcs_bicycle_gains(&g, &bike, speed);
     double x = member(&g, d->offset) * d->scale;
-    *out = d->source == SRC_GAINS_SWA ? x / v->steering.ratio : x;
+    *out = d->source == SRC_GAINS_SWA ? x / kcs_steering_ratio(&v->steering) : x;
     return KCS_OK;
 }
 
@@ -400,8 +400,8 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
             }
             if (have_oc > 0)
                 out[k] = member(&om, d->offset) * d->scale;
-        } else if (d->source == SRC_GAINS_SWA && !(v->steering.ratio > 0.0)) {
-            rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "%s needs steering.ratio", ms[k]->name);
+        } else if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0)) {
+            rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)", ms[k]->name);
         } else {
             if (have_b == 0) {
                 have_b = kcs_budget_compute_at(&b, v, ay, speed, e) == KCS_OK ? 1 : -1;
@@ -427,7 +427,7 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
                         have_g = 1;
                     }
                     double x = member(&g, d->offset) * d->scale;
-                    out[k] = d->source == SRC_GAINS_SWA ? x / v->steering.ratio : x;
+                    out[k] = d->source == SRC_GAINS_SWA ? x / kcs_steering_ratio(&v->steering) : x;
                 }
             }
         }

@@ -29,9 +29,8 @@ double kcs_steering_arm(const kcs_steering *s)
 {
     if (s->steering_arm_m > 0.0)
         return s->steering_arm_m;
-    if (s->ratio > 0.0 && s->rack_gain_m_per_rad > 0.0)
-        return s->ratio * s->rack_gain_m_per_rad;
-    return 0.0;
+    /* The ratio through its accessor: the one reader of the field (tests/cli/ratio_access.py). */
+    return kcs_steering_ratio(s) * s->rack_gain_m_per_rad;
 }
 
 int kcs_steering_assisted(const kcs_steering *s)

@@ -13,7 +13,8 @@ static const char help[] =
     "0 g understeer budget): eigenvalues of the state matrix, natural and damped\n"
     "frequency, damping ratio; and the steady-state gains per road-wheel steer angle\n"
     "(yaw rate, lateral acceleration, curvature, sideslip), with steering sensitivity\n"
-    "and yaw gain per steering-wheel angle when the design gives steering.ratio.\n"
+    "and yaw gain per steering-wheel angle when the design has a steering ratio\n"
+    "(steering.ratio, or steering_arm with rack_c_factor).\n"
     "Eigenvalues come from the closed form and are cross-checked against GSL's\n"
     "non-symmetric eigensolver; the largest relative difference is printed.\n"
     "\n"
@@ -83,7 +84,7 @@ int cmd_dynamics(int argc, char **argv)
                                     num.eig_im[q] - rows[k].modes.eig_im[q]));
         rows[k].check = diff / scale;
     }
-    const double ratio = kcs_design_vehicle(d)->steering.ratio;
+    const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
     out_stream o;
     if (out_open(&o, c.output)) {
         kcs_design_free(d);

@@ -86,7 +86,7 @@ int cmd_trim(int argc, char **argv)
         kcs_design_free(d);
         return rc == KCS_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
     }
-    const double ratio = kcs_design_vehicle(d)->steering.ratio;
+    const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
     const double swa = ratio > 0.0 ? t.steer_rad * ratio * RAD2DEG : (double)NAN;
     struct { const char *key, *label, *unit; double v; } rows[] = {
         {"speed_mps", "speed", "m/s", t.speed_mps},

@@ -56,3 +56,12 @@ test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Item: one steering-ratio accessor. No source outside kcs_steering_ratio() reads the field.
+test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_source_root()],
+     protocol : 'tap', suite : 'cli')
+
+# Derived steering ratio everywhere; values that do not exist printed with their reason;
+# inputs outside the model's range refused.
+test('physics', python3, args : [files('physics_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
