@@ -13,6 +13,7 @@
  * no allocation: this is the hot path of the benchmark and the optimiser.
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <kcsteer/budget.h>
@@ -34,6 +35,74 @@ static const char *const row_names[KCS_ROW_COUNT] = {
     "aligning_torque_camber",
     "steering_compliance",
 };
+
+/* The design key (relative to the axle, or absolute) behind each row: an analysis that
+ * fails because of a row names it, and the design turns the name into a file location. */
+static const char *stiffness_key(const kcs_axle *ax)
+{
+    switch (ax->stiffness_model) {
+    case KCS_STIFFNESS_AXLE: return "axle_cornering_stiffness";
+    case KCS_STIFFNESS_TYRE: return "tyre.cornering_stiffness";
+    default: return "tyre.cornering_stiffness.c1";
+    }
+}
+
+static const char *row_key(const kcs_axle *ax, int row)
+{
+    static const char *const keys[KCS_ROW_COUNT] = {
+        NULL, NULL, "roll_steer", "roll_camber", "lateral_force_steer", "lateral_force_camber",
+        "tyre.pneumatic_trail", "aligning_torque_steer", "aligning_torque_camber",
+        "steering.torsion_bar_stiffness"};
+    if (row == KCS_ROW_LOAD_TRANSFER && ax->stiffness_model == KCS_STIFFNESS_COEFF)
+        return "tyre.cornering_stiffness.c2";
+    return keys[row] ? keys[row] : stiffness_key(ax);
+}
+
+/*
+ * A cornering compliance that is not positive, or not a number: blame the row that makes
+ * it so (a row that is not finite, else the most negative row against the tyres), at its
+ * design key, with the tyres' key second. Never prints a value that is not finite.
+ */
+static int compliance_error(kcs_error *err, const kcs_axle *ax, const char *name,
+                            const double r[KCS_ROW_COUNT], double sum, double A)
+{
+    const double u = KCS_DEG_PER_RAD * KCS_G_MPS2;
+    char at[32] = "";
+    if (A > 0.0)
+        snprintf(at, sizeof at, " at %.3f g", A / KCS_G_MPS2);
+    int worst = -1;
+    for (int k = 0; k < KCS_ROW_COUNT && worst < 0; k++)
+        if (!isfinite(r[k]))
+            worst = k;
+    if (worst >= 0 || !isfinite(sum)) {
+        if (worst < 0) /* finite rows whose sum overflows: the largest one */
+            for (int k = 0; k < KCS_ROW_COUNT; k++)
+                if (worst < 0 || fabs(r[k]) > fabs(r[worst]))
+                    worst = k;
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "%s cornering compliance cannot be computed%s: its %s row is not a finite "
+                      "number (a value far outside the range of road vehicles)",
+                      name, at, row_names[worst]);
+        kcs_error_key(err, name, row_key(ax, worst), worst ? stiffness_key(ax) : "vehicle.mass");
+        return KCS_ERANGE;
+    }
+    worst = KCS_ROW_TYRE;
+    for (int k = 0; k < KCS_ROW_COUNT; k++)
+        if (r[k] < r[worst])
+            worst = k;
+    if (worst == KCS_ROW_TYRE || !(r[worst] < 0.0))
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "%s cornering compliance is %.4g deg/g%s, not positive: the tyres give "
+                      "%.4g deg/g", name, sum * u, at, r[KCS_ROW_TYRE] * u);
+    else
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "%s cornering compliance is %.4g deg/g%s, not positive: the %s row "
+                      "(%.4g deg/g) outweighs the tyres (%.4g deg/g)",
+                      name, sum * u, at, row_names[worst], r[worst] * u, r[KCS_ROW_TYRE] * u);
+    kcs_error_key(err, name, row_key(ax, worst),
+                  worst == KCS_ROW_TYRE ? "vehicle.mass" : stiffness_key(ax));
+    return KCS_ERANGE;
+}
 
 const char *kcs_budget_row_name(kcs_budget_row row)
 {
@@ -58,6 +127,71 @@ void kcs_budget__load_transfer(const kcs_vehicle *v, double kp, double *lf, doub
     *lr = rp.rear.load_transfer_n_per_mps2;
 }
 
+/* The inner wheel unloaded: blame the larger part of the load transfer, geometric (the
+ * roll centre) or elastic (the CG height's roll moment), with the track second. */
+static int unloaded_error(kcs_error *err, const kcs_axle *ax, const char *name, double m,
+                          double lambda, double A, double fz0)
+{
+    const double geometric = m * ax->roll_centre_height_m / ax->track_m;
+    const char *key = !isfinite(geometric) || fabs(geometric) >= 0.5 * fabs(lambda)
+                          ? "roll_centre_height" : "vehicle.cg_height";
+    if (!isfinite(lambda * A) || !isfinite(fz0))
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "the %s load transfer cannot be computed: it is not a finite number (a "
+                      "value far outside the range of road vehicles)", name);
+    else
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "the inner %s wheel is unloaded at %.3f g: load transfer %.4g N per wheel "
+                      "against a static load of %.4g N", name, A / KCS_G_MPS2, lambda * A, fz0);
+    kcs_error_key(err, name, key, "track");
+    return KCS_ERANGE;
+}
+
+/* An axle stiffness that is not positive: with C(Fz) = c1 Fz + c2 Fz^2 it is c2 against
+ * the load; otherwise the stiffness (or the mass that loads it) is out of range. */
+static int stiffness_error(kcs_error *err, const kcs_axle *ax, const char *name,
+                           const axle_work *w, double A, double fz0)
+{
+    const int coeff = ax->stiffness_model == KCS_STIFFNESS_COEFF;
+    if (!isfinite(w->c0) || !isfinite(w->ca) || !isfinite(fz0)) {
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "the %s axle cornering stiffness at the static load cannot be computed: it "
+                      "is not a finite number (a value far outside the range of road vehicles)",
+                      name);
+        kcs_error_key(err, name, stiffness_key(ax), "vehicle.mass");
+    } else if (!(w->c0 > 0.0)) {
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "the %s axle cornering stiffness is %.4g N/rad at the static load of %.4g N "
+                      "per wheel, not positive%s",
+                      name, w->c0, fz0, coeff ? ": c2 Fz^2 outweighs c1 Fz" : "");
+        kcs_error_key(err, name, coeff ? "tyre.cornering_stiffness.c2" : stiffness_key(ax),
+                      "vehicle.mass");
+    } else {
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "the %s axle cornering stiffness falls to %.4g N/rad at %.3f g, not "
+                      "positive: c2 with the load transfer outweighs c1",
+                      name, w->ca, A / KCS_G_MPS2);
+        kcs_error_key(err, name, "tyre.cornering_stiffness.c2", "roll_centre_height");
+    }
+    return KCS_ERANGE;
+}
+
+/*
+ * Above 0 g a failure belongs to the reference ay asked for, not to the design (which
+ * analyses at 0 g): no result there (KCS_EINFEASIBLE), and no key to blame.
+ */
+static int beyond_reference(int rc, double A, kcs_error *err)
+{
+    if (rc == KCS_ERANGE && A > 0.0) {
+        if (err) {
+            err->code = KCS_EINFEASIBLE;
+            err->key[0][0] = err->key[1][0] = '\0';
+        }
+        return KCS_EINFEASIBLE;
+    }
+    return rc;
+}
+
 int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
                       double A, const char *name, kcs_error *err)
 {
@@ -78,17 +212,13 @@ int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F,
     if (ax->stiffness_model == KCS_STIFFNESS_COEFF && ax->cornering_c2_per_rad_n != 0.0) {
         double dfz = lambda * A;
         if (!(dfz < fz0))
-            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                                 "the inner %s wheel is unloaded at %.3f g (load transfer %.0f N "
-                                 "per wheel, static load %.0f N)",
-                                 name, A / KCS_G_MPS2, dfz, fz0);
+            return beyond_reference(unloaded_error(err, ax, name, m, lambda, A, fz0), A, err);
         double k = 2.0 * ax->cornering_c2_per_rad_n * lambda * lambda;
         w->ca = w->c0 + k * A * A;
         w->dca = 2.0 * k * A;
     }
-    if (!(w->c0 > 0.0) || !(w->ca > 0.0))
-        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                             "%s axle cornering stiffness is not positive", name);
+    if (!(w->c0 > 0.0) || !(w->ca > 0.0) || !isfinite(w->c0) || !isfinite(w->ca))
+        return beyond_reference(stiffness_error(err, ax, name, w, A, fz0), A, err);
     switch (ax->camber_model) {
     case KCS_CAMBER_TYRE: w->cgam = 2.0 * ax->camber_stiffness_n_per_rad; break;
     case KCS_CAMBER_COEFF: w->cgam = ax->camber_coefficient_per_rad * 2.0 * fz0; break;
@@ -127,13 +257,15 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
     /* One roll solve gives the gradient and both axles' load transfer. */
     kcs_roll_props rp;
-    const int roll_ok = kcs_roll_compute(&rp, v, NULL) == KCS_OK;
-    const double kp = roll_ok ? rp.gradient_rad_per_mps2 : 0.0;
+    int rc = kcs_roll_compute(&rp, v, err);
+    if (rc)
+        return rc;
+    const double kp = rp.gradient_rad_per_mps2;
     out->roll_gradient_rad_per_mps2 = kp;
-    const double lf = roll_ok ? rp.front.load_transfer_n_per_mps2 : 0.0;
-    const double lr = roll_ok ? rp.rear.load_transfer_n_per_mps2 : 0.0;
+    const double lf = rp.front.load_transfer_n_per_mps2;
+    const double lr = rp.rear.load_transfer_n_per_mps2;
     axle_work wf, wr;
-    int rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, lf, A, "front", err);
+    rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, lf, A, "front", err);
     if (!rc)
         rc = kcs_budget__axle_setup(&wr, &v->rear, mr, Fr, lr, A, "rear", err);
     if (rc)
@@ -193,12 +325,10 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     out->df_rad_per_mps2 = sums[0];
     out->dr_rad_per_mps2 = sums[1];
     out->k_rad_per_mps2 = sums[0] - sums[1];
-    if (!(sums[0] > 0.0) || !(sums[1] > 0.0))
-        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                             "%s cornering compliance is not positive (%g deg/g): the K&C terms "
-                             "outweigh the tyres",
-                             sums[0] > 0.0 ? "rear" : "front",
-                             (sums[0] > 0.0 ? sums[1] : sums[0]) * KCS_DEG_PER_RAD * KCS_G_MPS2);
+    for (int i = 0; i < 2; i++)
+        if (!(sums[i] > 0.0) || !isfinite(sums[i]))
+            return beyond_reference(
+                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A), A, err);
 
     kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
     for (int i = 0; i < 2; i++) {
@@ -252,9 +382,14 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
         return rc;
     for (int i = 0; i < 2; i++)
         if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
-            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                                 "%s axle tangent cornering stiffness is not positive at %.3f g",
-                                 i ? "rear" : "front", A / KCS_G_MPS2);
+        {
+            kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                          "the %s axle tangent cornering stiffness is not positive at %.3f g",
+                          i ? "rear" : "front", A / KCS_G_MPS2);
+            const kcs_axle *ax = i ? &v->rear : &v->front;
+            kcs_error_key(err, i ? "rear" : "front", stiffness_key(ax), "vehicle.mass");
+            return beyond_reference(KCS_ERANGE, A, err);
+        }
     const kcs_steering *s = &v->steering;
     kcs_steering_point sp;
     rc = kcs_steering_solve(&sp, v, Ff * A, speed, err);
@@ -305,12 +440,10 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
     out->df_rad_per_mps2 = sums[0];
     out->dr_rad_per_mps2 = sums[1];
     out->k_rad_per_mps2 = sums[0] - sums[1];
-    if (!(sums[0] > 0.0) || !(sums[1] > 0.0))
-        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                             "%s cornering compliance is not positive (%g deg/g) at %.3f g",
-                             sums[0] > 0.0 ? "rear" : "front",
-                             (sums[0] > 0.0 ? sums[1] : sums[0]) * KCS_DEG_PER_RAD * KCS_G_MPS2,
-                             A / KCS_G_MPS2);
+    for (int i = 0; i < 2; i++)
+        if (!(sums[i] > 0.0) || !isfinite(sums[i]))
+            return beyond_reference(
+                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A), A, err);
     kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
     for (int i = 0; i < 2; i++) {
         const axle_work *w = ws[i];

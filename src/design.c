@@ -688,3 +688,24 @@ const char *kcs_design_path(const kcs_design *d)
 {
     return d->path;
 }
+
+/* A key the analyses named: only an exact schema path counts (the array may hold anything
+ * when a caller filled the record by hand). */
+static int named_key(const char *key, size_t size)
+{
+    size_t n = strnlen(key, size);
+    return n > 0 && n < size && kcs_schema__find(key, n) != (size_t)-1;
+}
+
+void kcs_design_locate_error(const kcs_design *d, kcs_error *err)
+{
+    if (!d || !err || err->where.line)
+        return;
+    if (named_key(err->key[0], sizeof err->key[0]))
+        err->where = loc_of(d, err->key[0]);
+    err->where.file = d->path;
+    if (!err->note[0] && named_key(err->key[1], sizeof err->key[1]) && given(d, err->key[1]))
+        kcs_error_note(err, (kcs_srcloc){d->path, loc_of(d, err->key[1]).line,
+                                         loc_of(d, err->key[1]).column},
+                       "%s is here", err->key[1]);
+}

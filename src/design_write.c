@@ -363,6 +363,12 @@ static void put_quantity(writer *w, const char *path, double x, const char *unit
         fail(w, KCS_ERANGE, "%s: cannot write a non-finite value (%g)", path, x);
         return;
     }
+    /* The loader refuses sizes outside KCS_MAGNITUDE_MIN..MAX (design.h): never write one. */
+    if (x != 0.0 && (fabs(x) < KCS_MAGNITUDE_MIN || fabs(x) > KCS_MAGNITUDE_MAX)) {
+        fail(w, KCS_ERANGE, "%s: %g %s is outside the sizes a design may give (%g to %g, or 0)",
+             path, x, si_unit, KCS_MAGNITUDE_MIN, KCS_MAGNITUDE_MAX);
+        return;
+    }
     /* The loader refuses subnormal values as underflowed (units.c). */
     if (fpclassify(x) == FP_SUBNORMAL) {
         fail(w, KCS_ERANGE, "%s: %g %s is too small to write (subnormal)", path, x, si_unit);

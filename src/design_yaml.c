@@ -191,9 +191,26 @@ static double *number_slot(kcs_design *d, size_t offset)
     return (double *)(void *)((char *)&d->v + offset);
 }
 
+/* Every number the model computes with is 0 or of a size within KCS_MAGNITUDE_MIN ..
+ * KCS_MAGNITUDE_MAX in SI units: products of several such values stay finite in double
+ * precision, and every vehicle's values lie well inside. */
+static int check_magnitude(loader *ld, const schema_node *s, double v, const char *text,
+                           kcs_srcloc where)
+{
+    double a = fabs(v);
+    if (a == 0.0 || (a >= KCS_MAGNITUDE_MIN && a <= KCS_MAGNITUDE_MAX))
+        return KCS_OK;
+    REPORT(ld, KCS_ERANGE, where,
+           "%s: %s is outside the sizes the model computes with (%g to %g %s, or 0)", s->path, text, KCS_MAGNITUDE_MIN, KCS_MAGNITUDE_MAX,
+           s->si_unit[0] && strcmp(s->si_unit, "1") ? s->si_unit : "(dimensionless)");
+    return KCS_ERANGE;
+}
+
 static int check_range(loader *ld, const schema_node *s, double v, const char *text,
                        kcs_srcloc where)
 {
+    if (check_magnitude(ld, s, v, text, where) != KCS_OK)
+        return KCS_ERANGE;
     int bad = (s->lo_open ? !(v > s->lo) : !(v >= s->lo)) ||
               (s->hi_open ? !(v < s->hi) : !(v <= s->hi));
     if (bad) {
@@ -363,7 +380,8 @@ static long load_list_into(loader *ld, const schema_node *s, const yaml_node_t *
         char *text = NULL;
         if (!item || scalar_quantity(ld, s, item, &v, &dim, &text))
             return -1;
-        int ok = want_dim(ld, s, item, text, dim, s->unit, NULL);
+        int ok = want_dim(ld, s, item, text, dim, s->unit, NULL) &&
+                 check_magnitude(ld, s, v, text, value_loc(ld, item)) == KCS_OK;
         free(text);
         if (!ok)
             return -1;

@@ -47,6 +47,7 @@ static void vset(kcs_error *err, int code, kcs_srcloc where, const char *fmt, va
     err->note[0] = '\0';
     err->note_where = no_loc;
     err->backend_status = 0;
+    err->key[0][0] = err->key[1][0] = '\0';
 }
 
 int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, ...)
@@ -68,6 +69,22 @@ void kcs_error_note(kcs_error *err, kcs_srcloc where, const char *fmt, ...)
         vsnprintf(err->note, sizeof err->note, fmt, ap);
         va_end(ap);
         err->note_where = where;
+    }
+}
+
+void kcs_error_key(kcs_error *err, const char *axle, const char *key0, const char *key1)
+{
+    if (!err)
+        return;
+    const char *keys[2] = {key0, key1};
+    for (int i = 0; i < 2; i++) {
+        if (!keys[i] || !keys[i][0])
+            err->key[i][0] = '\0';
+        else if (axle && strncmp(keys[i], "vehicle.", 8) && strncmp(keys[i], "steering.", 9) &&
+                 strncmp(keys[i], "roll.", 5))
+            snprintf(err->key[i], sizeof err->key[i], "%s.%s", axle, keys[i]);
+        else
+            snprintf(err->key[i], sizeof err->key[i], "%s", keys[i]);
     }
 }
 

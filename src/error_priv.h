@@ -18,6 +18,14 @@ int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, .
 /** Attach a note line to @p err (may be NULL). */
 void kcs_error_note(kcs_error *err, kcs_srcloc where, const char *fmt, ...) KCS_PRINTF(3, 4);
 
+/**
+ * Name the design keys most responsible for @p err (may be NULL): @p key0 first, @p key1
+ * (may be NULL) second. A key relative to an axle ("roll_steer") is prefixed with
+ * @p axle ("front"/"rear") when @p axle is non-NULL; keys under vehicle., steering. and
+ * roll. are taken as they are.
+ */
+void kcs_error_key(kcs_error *err, const char *axle, const char *key0, const char *key1);
+
 /** Append a finding to @p list (may be NULL); return @p code. */
 int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fmt, ...)
     KCS_PRINTF(4, 5);

@@ -334,7 +334,13 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         return KCS_OK;
     }
     if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)", m->name);
+    {
+        kcs_error_set(err, KCS_EINVAL, NOLOC,
+                      "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)",
+                      m->name);
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
     kcs_budget b;
     int rc = kcs_budget_compute_at(&b, v, ay, speed, err);
     if (rc != KCS_OK)
@@ -401,7 +407,10 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
             if (have_oc > 0)
                 out[k] = member(&om, d->offset) * d->scale;
         } else if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0)) {
-            rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)", ms[k]->name);
+            rc = kcs_error_set(e, KCS_EINVAL, NOLOC,
+                               "%s needs a steering ratio (steering.ratio, or steering_arm with "
+                               "rack_c_factor)", ms[k]->name);
+            kcs_error_key(e, NULL, "steering.ratio", NULL);
         } else {
             if (have_b == 0) {
                 have_b = kcs_budget_compute_at(&b, v, ay, speed, e) == KCS_OK ? 1 : -1;

@@ -40,6 +40,54 @@ double kcs_roll_axle_stiffness(const kcs_axle *ax, double *spring_part, double *
     return ax->roll_stiffness_nm_per_rad;
 }
 
+/* The key behind an axle's roll stiffness: the anti-roll bar, the springs or the value. */
+static const char *stiffness_key(const kcs_vehicle *v, int front)
+{
+    const kcs_axle *ax = front ? &v->front : &v->rear;
+    if (ax->anti_roll_bar.diameter_m > 0.0)
+        return front ? "front.anti_roll_bar.diameter" : "rear.anti_roll_bar.diameter";
+    if (ax->spring_rate_n_per_m > 0.0)
+        return front ? "front.spring_rate" : "rear.spring_rate";
+    return front ? "front.roll_stiffness" : "rear.roll_stiffness";
+}
+
+/* Results that are not finite come from values far outside any vehicle: name the key. */
+static int finite_or_blame(const kcs_roll_props *p, const kcs_vehicle *v, kcs_error *err)
+{
+    const kcs_roll_axle *ax[2] = {&p->front, &p->rear};
+    for (int i = 0; i < 2; i++) {
+        const char *name = i ? "rear" : "front";
+        if (!isfinite(ax[i]->stiffness_nm_per_rad)) {
+            kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                          "the %s roll stiffness is not a finite number (a value far outside the "
+                          "range of road vehicles)", name);
+            kcs_error_key(err, NULL, stiffness_key(v, !i), NULL);
+            return KCS_ERANGE;
+        }
+    }
+    if (!isfinite(p->gradient_rad_per_mps2)) {
+        kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                      "the roll gradient is not a finite number (a value far outside the range "
+                      "of road vehicles)");
+        kcs_error_key(err, NULL, p->gradient_given ? "roll.gradient" : "vehicle.cg_height", NULL);
+        return KCS_ERANGE;
+    }
+    for (int i = 0; i < 2; i++) {
+        if (!isfinite(ax[i]->load_transfer_n_per_mps2)) {
+            const char *name = i ? "rear" : "front";
+            const kcs_axle *a = i ? &v->rear : &v->front;
+            kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                          "the %s load transfer is not a finite number (a value far outside the "
+                          "range of road vehicles)", name);
+            kcs_error_key(err, name, isfinite(ax[i]->geometric_transfer_n_per_mps2) &&
+                                         isfinite(a->roll_centre_height_m / a->track_m)
+                                     ? "vehicle.cg_height" : "roll_centre_height", "track");
+            return KCS_ERANGE;
+        }
+    }
+    return KCS_OK;
+}
+
 int kcs_roll_compute(kcs_roll_props *out, const kcs_vehicle *v, kcs_error *err)
 {
     memset(out, 0, sizeof *out);
@@ -64,12 +112,23 @@ int kcs_roll_compute(kcs_roll_props *out, const kcs_vehicle *v, kcs_error *err)
     out->gradient_derived_rad_per_mps2 = (double)NAN;
     if (known && v->cg_height_m > 0.0) {
         double denom = kf + kr - mh1 * KCS_G_MPS2;
-        if (!(denom > 0.0))
-            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                                 "total roll stiffness (%.1f N*m/deg) does not exceed the gravity "
-                                 "roll moment m g h1 (%.1f N*m/deg): the body would roll over",
-                                 (kf + kr) / KCS_DEG_PER_RAD, mh1 * KCS_G_MPS2 / KCS_DEG_PER_RAD);
-        out->gradient_derived_rad_per_mps2 = mh1 / denom;
+        out->gradient_given = v->roll.gradient_rad_per_mps2 >= 0.0;
+        if (!(denom > 0.0) && !out->gradient_given) {
+            if (!isfinite(denom))
+                kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                              "the roll gradient cannot be computed: the roll stiffness or the "
+                              "gravity roll moment is not a finite number (a value far outside "
+                              "the range of road vehicles)");
+            else
+                kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                              "total roll stiffness (%.1f N*m/deg) does not exceed the gravity "
+                              "roll moment m g h1 (%.1f N*m/deg): the body would roll over",
+                              (kf + kr) / KCS_DEG_PER_RAD, mh1 * KCS_G_MPS2 / KCS_DEG_PER_RAD);
+            kcs_error_key(err, NULL, "vehicle.cg_height", stiffness_key(v, kf <= kr));
+            return KCS_ERANGE;
+        }
+        /* A given gradient stands; the derived one exists only with a positive margin. */
+        out->gradient_derived_rad_per_mps2 = denom > 0.0 ? mh1 / denom : (double)NAN;
     }
     out->gradient_given = v->roll.gradient_rad_per_mps2 >= 0.0;
     out->gradient_rad_per_mps2 =
@@ -93,5 +152,5 @@ int kcs_roll_compute(kcs_roll_props *out, const kcs_vehicle *v, kcs_error *err)
         out->rear.geometric_transfer_n_per_mps2 + out->rear.elastic_transfer_n_per_mps2;
     const double total = out->front.load_transfer_n_per_mps2 + out->rear.load_transfer_n_per_mps2;
     out->lltd_front = total != 0.0 ? out->front.load_transfer_n_per_mps2 / total : (double)NAN;
-    return KCS_OK;
+    return finite_or_blame(out, v, err);
 }

@@ -19,6 +19,12 @@
 #include "error.h"
 
 /** How an axle's cornering stiffness is given. */
+/** Sizes of the numbers a design may give, in SI units (0 is always allowed): products of
+ *  several such values stay finite in double precision, and every road vehicle's values lie
+ *  well inside. The loader refuses a value outside with its location. */
+#define KCS_MAGNITUDE_MIN 1e-12
+#define KCS_MAGNITUDE_MAX 1e12
+
 typedef enum kcs_stiffness_model {
     KCS_STIFFNESS_AXLE = 0,     ///< axle_cornering_stiffness (both tyres), load independent
     KCS_STIFFNESS_TYRE = 1,     ///< per tyre value, load independent
@@ -171,6 +177,15 @@ KCS_API const char *kcs_design_name(const kcs_design *d);
 
 /** The path the design was loaded from. Owned by @p d. */
 KCS_API const char *kcs_design_path(const kcs_design *d);
+
+/**
+ * Give an analysis error of this design's model a location: when @p err names design
+ * keys (kcs_error.key) and has no location yet, `where` becomes the value of the first
+ * key in the file (or, for a key left to its default, the nearest enclosing mapping that
+ * was given), and a second key given in the file becomes the note "KEY is here".
+ * Errors without keys get the design's path, so they still say which file.
+ */
+KCS_API void kcs_design_locate_error(const kcs_design *d, kcs_error *err);
 
 /**
  * Check a model against the physical ranges and cross-field rules of

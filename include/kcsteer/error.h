@@ -37,6 +37,11 @@ typedef struct kcs_error {
     char note[160];         /**< optional second line ("in mapping 'front' started here") */
     kcs_srcloc note_where;  /**< location of the note */
     int backend_status;     /**< raw GSL status when one is involved, else 0 */
+    /** The design keys most responsible for an analysis failure, as schema paths
+     *  ("front.axle_cornering_stiffness"), most responsible first; "" when none. The
+     *  analyses see only the model, so they name keys and kcs_design_locate_error()
+     *  turns the names into file locations. */
+    char key[2][64];
 } kcs_error;
 
 /** Maximum findings a kcs_diag_list keeps; later ones are counted in `dropped`. */

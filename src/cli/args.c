@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 void cli_usage_error(const char *cmd, const char *fmt, ...)
 {
@@ -188,11 +189,10 @@ int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, cons
     kcs_error e;
     const kcs_vehicle *v = kcs_design_vehicle(*d);
     if (kcs_budget_compute(budget, v, 0.0, &e) != KCS_OK) {
-        e.where.file = file;
-        cli_print_error(&e);
+        int status = cli_analysis_failed(*d, &e);
         kcs_design_free(*d);
         *d = NULL;
-        return EXIT_COMPUTE;
+        return status;
     }
     kcs_budget_bicycle(bike, v, budget);
     return 0;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer budget FILE [--ay G] [--format text|json|csv] [-o FILE]\n"
@@ -216,10 +217,9 @@ int cmd_budget(int argc, char **argv)
     if (status == KCS_OK)
         status = kcs_budget_reconcile(&rc, v, &b, RECONCILE_RADIUS_M, &e);
     if (status != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
+        status = cli_analysis_failed(d, &e);
         kcs_design_free(d);
-        return EXIT_COMPUTE;
+        return status;
     }
     out_stream o;
     if (out_open(&o, c.output)) {

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer dynamics FILE --speeds LIST [--format text|json|csv] [-o FILE]\n"

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer oncentre FILE [--speed V] [--frequency F] [--peak-ay G] [--cycles N]\n"
@@ -245,9 +246,7 @@ int cmd_oncentre(int argc, char **argv)
     kcs_error e;
     int rc = kcs_oncentre_compute(r, kcs_design_vehicle(d), &opts, &e);
     if (rc != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
-        status = rc == KCS_EINVAL ? EXIT_INPUT : cli_exit_for(rc);
+        status = cli_analysis_failed(d, &e);
         goto out;
     }
     out_stream o;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer response FILE --speed V [--step-ay G | --steer D] [--duration T]\n"

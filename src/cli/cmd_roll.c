@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer roll FILE [--format text|json|csv] [-o FILE]\n"
@@ -34,10 +35,9 @@ int cmd_roll(int argc, char **argv)
     kcs_roll_props rp;
     kcs_error e;
     if (kcs_roll_compute(&rp, v, &e) != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
+        int status = cli_analysis_failed(d, &e);
         kcs_design_free(d);
-        return EXIT_COMPUTE;
+        return status;
     }
     const double per_deg = 1.0 / KCS_DEG_PER_RAD; /* N*m/rad -> N*m/deg */
     const double g = MPS2_PER_G;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer steering FILE [--speed V] [--ay-max G] [--step G] [--parking-torque M]\n"
@@ -367,11 +368,10 @@ int cmd_steering(int argc, char **argv)
     kcs_error e;
     int rc = kcs_steering_curves_compute(curves, &v, &opts, &e);
     if (rc != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
+        rc = cli_analysis_failed(d, &e);
         free(curves);
         kcs_design_free(d);
-        return EXIT_COMPUTE;
+        return rc;
     }
     out_stream o;
     if (out_open(&o, c.output)) {

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer sweep FILE [--test constant-radius|constant-speed|constant-steer]\n"
@@ -454,13 +455,11 @@ int cmd_sweep(int argc, char **argv)
     kcs_error e;
     int status = kcs_sweep_compute(pts, cap, &s, v, &o, &e);
     if (status != KCS_OK) {
-        if (status == KCS_EINVAL) {
+        if (status == KCS_EINVAL && !e.key[0][0]) {
             cli_usage_error("sweep", "%s", e.message);
             status = EXIT_USAGE;
         } else {
-            e.where.file = c.file;
-            cli_print_error(&e);
-            status = EXIT_COMPUTE;
+            status = cli_analysis_failed(d, &e);
         }
         free(pts);
         kcs_design_free(d);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer trim FILE --speed V (--ay G | --radius R | --steer D)\n"

@@ -604,20 +604,20 @@ static void test_si_fallback(void)
     if (!d)
         return;
     kcs_vehicle v = *kcs_design_vehicle(d);
-    v.steering.stiffness_nm_per_rad = 1e-307;     /* 1.7e-309 N*m/deg: subnormal */
-    v.steering.valve_curve.y[1] = 2.5e-303;       /* 2.5e-309 MPa: subnormal */
+    /* The loader accepts sizes 1e-12 to 1e12 in SI units (KCS_MAGNITUDE_MIN/MAX), so the
+     * writer refuses anything outside, and a value at the edge round-trips. */
+    v.steering.stiffness_nm_per_rad = 1e-12;      /* 1.7e-14 N*m/deg */
     char *t = write_text(d, &v, NULL);
     kcs_design *d2 = t ? reparse(t) : NULL;
-    if (d2) {
+    if (d2)
         check_same_model(kcs_design_vehicle(d2), &v);
-        CHECK(strstr(t, "\n  stiffness: 1e-307 N*m/rad  # ~1.74532925199433e-309 N*m/deg\n") !=
-              NULL);
-        CHECK(strstr(t, "pressure: [0, 2.5e-303 Pa, 0.3, ") != NULL);
-        if (!strstr(t, "pressure: [0, 2.5e-303 Pa, 0.3, "))
-            show_text(t);
-    }
+    CHECK(d2 != NULL);
     free(t);
     kcs_design_free(d2);
+    v.steering.stiffness_nm_per_rad = 1e-307;
+    t = write_text_at(d, &v, NULL, KCS_ERANGE, __FILE__, __LINE__);
+    CHECK(t && t[0] == '\0');
+    free(t);
     v.steering.stiffness_nm_per_rad = 4.9406564584124654e-324;
     t = write_text_at(d, &v, NULL, KCS_ERANGE, __FILE__, __LINE__);
     CHECK(t && t[0] == '\0');

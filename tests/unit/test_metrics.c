@@ -285,7 +285,8 @@ static void test_metric_unknown(void)
     /* Steering-wheel metrics need a ratio. */
     CHECK_OK(kcs_metric_lookup(&m, "yaw_rate_gain_deg_per_s_per_deg_swa", NULL), NULL);
     CHECK_STATUS(kcs_metric_eval(&x, m, &v, NULL, &e), KCS_EINVAL, NULL);
-    CHECK_STR(e.message, "yaw_rate_gain_deg_per_s_per_deg_swa needs steering.ratio");
+    CHECK_STR(e.message, "yaw_rate_gain_deg_per_s_per_deg_swa needs a steering ratio (steering.ratio, "
+                         "or steering_arm with rack_c_factor)");
     /* The on-centre errors are passed through. */
     CHECK_OK(kcs_metric_lookup(&m, "torque_at_0_1g_Nm", NULL), NULL);
     CHECK_STATUS(kcs_metric_eval(&x, m, &v, NULL, &e), KCS_EINVAL, NULL);
