@@ -389,6 +389,16 @@ static void validate_systems(const kcs_vehicle *v, const kcs_design *d, kcs_diag
                          "gain (%g)",
                          s->ratio, derived);
     }
+    /* A derived ratio obeys the given one's range: outside it, compliance steer = twist / ratio
+     * and every steering-wheel quantity lose their meaning. */
+    if (!(s->ratio > 0.0) && s->steering_arm_m > 0.0 && s->rack_gain_m_per_rad > 0.0) {
+        double derived = s->steering_arm_m / s->rack_gain_m_per_rad;
+        if (!(derived >= KCS_RATIO_MIN && derived <= KCS_RATIO_MAX))
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "steering.rack_c_factor"),
+                         "steering.steering_arm / rack_c_factor gives a steering ratio of %.4g; "
+                         "the ratio must be %g to %g (steering-wheel angle per road-wheel angle)",
+                         derived, KCS_RATIO_MIN, KCS_RATIO_MAX);
+    }
     NEED(!(s->steering_arm_m > 0.0) || HAVE(s->rack_gain_m_per_rad > 0.0, "steering.rack_c_factor"),
          "steering.steering_arm", "steering.steering_arm needs steering.rack_c_factor");
     static const char *axn[2] = {"front", "rear"};

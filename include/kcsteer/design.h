@@ -25,6 +25,11 @@
 #define KCS_MAGNITUDE_MIN 1e-12
 #define KCS_MAGNITUDE_MAX 1e12
 
+/** Range of the overall steering ratio, given or derived (steering_arm / rack gain): from a
+ *  direct 1:1 steering to the slowest truck box, with room to spare. */
+#define KCS_RATIO_MIN 1.0
+#define KCS_RATIO_MAX 100.0
+
 typedef enum kcs_stiffness_model {
     KCS_STIFFNESS_AXLE = 0,     ///< axle_cornering_stiffness (both tyres), load independent
     KCS_STIFFNESS_TYRE = 1,     ///< per tyre value, load independent

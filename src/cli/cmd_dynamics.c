@@ -29,7 +29,77 @@ typedef struct row {
     kcs_modes modes;
     kcs_gains gains;
     double check;   ///< relative difference closed form vs GSL
+    double critical_speed_mps; ///< of the design; NaN when there is none
 } row;
+
+/* The columns every format prints, as values or the reason there is none. */
+enum { C_FD, C_FN, C_ZETA, C_R, C_AY, C_CURV, C_BETA, C_RSWA, C_SS, NCOLS };
+static const char *const col_json[NCOLS] = {
+    "damped_frequency_hz", "natural_frequency_hz", "damping_ratio", "yaw_rate_gain_per_s",
+    "lateral_acceleration_gain_mps2_per_rad", "curvature_gain_per_m_rad", "sideslip_gain",
+    "yaw_rate_gain_deg_per_s_per_deg_swa", "steering_sensitivity_g_per_100deg_swa"};
+
+/* The reasons a table can give, and which of them it gave (the text output lists those). */
+enum { R_CRIT_GAIN, R_CRIT_ZETA, R_UNSTABLE, R_NO_RATIO, NREASONS };
+typedef struct reasons {
+    const char *token[NREASONS];
+    char text[NREASONS][128];
+    int used[NREASONS];
+} reasons;
+
+static void reasons_init(reasons *w, double ucrit)
+{
+    memset(w, 0, sizeof *w);
+    w->token[R_CRIT_GAIN] = "\u221e";
+    snprintf(w->text[R_CRIT_GAIN], sizeof w->text[0], "at the critical speed %.2f m/s", ucrit);
+    w->token[R_CRIT_ZETA] = "\u221e";
+    snprintf(w->text[R_CRIT_ZETA], sizeof w->text[0],
+             "at the critical speed %.2f m/s (a zero eigenvalue)", ucrit);
+    w->token[R_UNSTABLE] = "none";
+    snprintf(w->text[R_UNSTABLE], sizeof w->text[0],
+             "unstable above the critical speed %.2f m/s (no natural frequency or damping)", ucrit);
+    w->token[R_NO_RATIO] = "n/a";
+    snprintf(w->text[R_NO_RATIO], sizeof w->text[0],
+             "no steering ratio (give steering.ratio, or steering_arm with rack_c_factor)");
+}
+
+static cli_value because(reasons *w, int r)
+{
+    w->used[r] = 1;
+    return cli_none(w->token[r], w->text[r]);
+}
+
+static void columns_of(cli_value x[NCOLS], const row *rw, double ratio, reasons *w)
+{
+    const kcs_modes *md = &rw->modes;
+    const kcs_gains *g = &rw->gains;
+    const double ucrit = rw->critical_speed_mps;
+    x[C_FD] = cli_val(md->damped_frequency_hz);
+    x[C_FN] = cli_val(md->natural_frequency_hz);
+    x[C_ZETA] = cli_val(md->damping_ratio);
+    x[C_R] = cli_val(g->yaw_rate_gain_per_s);
+    x[C_AY] = cli_val(g->lateral_acceleration_gain_mps2_per_rad);
+    x[C_CURV] = cli_val(g->curvature_gain_per_m_rad);
+    x[C_BETA] = cli_val(g->sideslip_gain);
+    x[C_RSWA] = ratio > 0.0 ? cli_val(g->yaw_rate_gain_per_s / ratio) : because(w, R_NO_RATIO);
+    x[C_SS] = ratio > 0.0 ? cli_val(100.0 * g->lateral_acceleration_gain_mps2_per_rad /
+                                    (MPS2_PER_G * ratio * RAD2DEG))
+                          : because(w, R_NO_RATIO);
+    if (cli_at_critical_speed(g->speed_mps, ucrit)) {
+        /* L + K U^2 = 0: the gains are infinite, one eigenvalue is zero. */
+        for (int q = C_R; q < NCOLS; q++)
+            if (!x[q].reason)
+                x[q] = because(w, R_CRIT_GAIN);
+        x[C_FD] = cli_val(0.0);
+        x[C_FN] = cli_val(0.0);
+        x[C_ZETA] = because(w, R_CRIT_ZETA);
+    } else if (!md->stable) {
+        if (!isfinite(md->natural_frequency_hz))
+            x[C_FN] = because(w, R_UNSTABLE);
+        if (!isfinite(md->damping_ratio))
+            x[C_ZETA] = because(w, R_UNSTABLE);
+    }
+}
 
 int cmd_dynamics(int argc, char **argv)
 {
@@ -56,11 +126,14 @@ int cmd_dynamics(int argc, char **argv)
         cli_usage_error("dynamics", "missing --speeds");
         return EXIT_USAGE;
     }
-    for (size_t k = 0; k < n; k++)
+    for (size_t k = 0; k < n; k++) {
         if (!(speeds[k] > 0.0)) {
             cli_usage_error("dynamics", "speeds must be > 0");
             return EXIT_USAGE;
         }
+        if (cli_check_speed("dynamics", "--speeds", speeds[k]))
+            return EXIT_USAGE;
+    }
     kcs_design *d;
     kcs_bicycle bike;
     kcs_budget b;
@@ -84,6 +157,7 @@ int cmd_dynamics(int argc, char **argv)
             diff = fmax(diff, hypot(num.eig_re[q] - rows[k].modes.eig_re[q],
                                     num.eig_im[q] - rows[k].modes.eig_im[q]));
         rows[k].check = diff / scale;
+        rows[k].critical_speed_mps = b.critical_speed_mps;
     }
     const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
     out_stream o;
@@ -91,6 +165,8 @@ int cmd_dynamics(int argc, char **argv)
         kcs_design_free(d);
         return EXIT_IO;
     }
+    reasons why;
+    reasons_init(&why, b.critical_speed_mps);
     FILE *f = o.f;
     if (c.format == FMT_JSON) {
         json j;
@@ -104,7 +180,8 @@ int cmd_dynamics(int argc, char **argv)
         json_begin_array(&j);
         for (size_t k = 0; k < n; k++) {
             const kcs_modes *md = &rows[k].modes;
-            const kcs_gains *g = &rows[k].gains;
+            cli_value x[NCOLS];
+            columns_of(x, &rows[k], ratio, &why);
             json_begin_object(&j);
             json_kv_num(&j, "speed_mps", speeds[k]);
             json_key(&j, "eigenvalues");
@@ -118,20 +195,8 @@ int cmd_dynamics(int argc, char **argv)
             json_end_array(&j);
             json_key(&j, "stable");
             json_bool(&j, md->stable);
-            json_kv_num(&j, "damped_frequency_hz", md->damped_frequency_hz);
-            json_kv_num(&j, "natural_frequency_hz", md->natural_frequency_hz);
-            json_kv_num(&j, "damping_ratio", md->damping_ratio);
-            json_kv_num(&j, "yaw_rate_gain_per_s", g->yaw_rate_gain_per_s);
-            json_kv_num(&j, "lateral_acceleration_gain_mps2_per_rad",
-                        g->lateral_acceleration_gain_mps2_per_rad);
-            json_kv_num(&j, "curvature_gain_per_m_rad", g->curvature_gain_per_m_rad);
-            json_kv_num(&j, "sideslip_gain", g->sideslip_gain);
-            json_kv_num(&j, "yaw_rate_gain_deg_per_s_per_deg_swa",
-                        ratio > 0.0 ? g->yaw_rate_gain_per_s / ratio : (double)NAN);
-            json_kv_num(&j, "steering_sensitivity_g_per_100deg_swa",
-                        ratio > 0.0 ? 100.0 * g->lateral_acceleration_gain_mps2_per_rad /
-                                          (MPS2_PER_G * ratio * RAD2DEG)
-                                    : (double)NAN);
+            for (int q = 0; q < NCOLS; q++)
+                val_json(&j, col_json[q], x[q]);
             json_kv_num(&j, "eigenvalue_check_rel", rows[k].check);
             json_end_object(&j);
         }
@@ -145,18 +210,18 @@ int cmd_dynamics(int argc, char **argv)
               f);
         for (size_t k = 0; k < n; k++) {
             const kcs_modes *md = &rows[k].modes;
-            const kcs_gains *g = &rows[k].gains;
-            double v[] = {speeds[k], md->eig_re[0], md->eig_im[0], md->eig_re[1], md->eig_im[1],
-                          md->damped_frequency_hz, md->natural_frequency_hz, md->damping_ratio,
-                          g->yaw_rate_gain_per_s, g->lateral_acceleration_gain_mps2_per_rad,
-                          g->curvature_gain_per_m_rad, g->sideslip_gain,
-                          ratio > 0.0 ? 100.0 * g->lateral_acceleration_gain_mps2_per_rad /
-                                            (MPS2_PER_G * ratio * RAD2DEG)
-                                      : (double)NAN};
+            cli_value x[NCOLS];
+            columns_of(x, &rows[k], ratio, &why);
+            double v[] = {speeds[k], md->eig_re[0], md->eig_im[0], md->eig_re[1], md->eig_im[1]};
             for (size_t q = 0; q < sizeof v / sizeof v[0]; q++) {
                 if (q)
                     fputc(',', f);
                 csv_num(f, v[q]);
+            }
+            static const int csv_cols[] = {C_FD, C_FN, C_ZETA, C_R, C_AY, C_CURV, C_BETA, C_SS};
+            for (size_t q = 0; q < sizeof csv_cols / sizeof csv_cols[0]; q++) {
+                fputc(',', f);
+                val_csv(f, x[csv_cols[q]]);
             }
             fputc('\n', f);
         }
@@ -169,28 +234,44 @@ int cmd_dynamics(int argc, char **argv)
                 "1/s", "g/deg", "g/100deg");
         for (size_t k = 0; k < n; k++) {
             const kcs_modes *md = &rows[k].modes;
-            const kcs_gains *g = &rows[k].gains;
+            cli_value x[NCOLS];
+            columns_of(x, &rows[k], ratio, &why);
             char eig[64];
             if (md->oscillatory)
                 snprintf(eig, sizeof eig, "%.3f +/- %.3fi", md->eig_re[0], md->eig_im[0]);
             else
                 snprintf(eig, sizeof eig, "%.3f, %.3f", md->eig_re[0], md->eig_re[1]);
-            double ss = ratio > 0.0 ? 100.0 * g->lateral_acceleration_gain_mps2_per_rad /
-                                          (MPS2_PER_G * ratio * RAD2DEG)
-                                    : (double)NAN;
-            fprintf(f, "%8.2f  %-24s %8.3f %8.3f %7.3f  %10.4f %12.5f %8.3f%s\n", speeds[k], eig,
-                    md->damped_frequency_hz, md->natural_frequency_hz, md->damping_ratio,
-                    g->yaw_rate_gain_per_s,
-                    g->lateral_acceleration_gain_mps2_per_rad / (MPS2_PER_G * RAD2DEG), ss,
-                    md->stable ? "" : "  UNSTABLE");
+            fprintf(f, "%8.2f  %-24s ", speeds[k], eig);
+            val_text(f, 8, 3, x[C_FD]);
+            fputc(' ', f);
+            val_text(f, 8, 3, x[C_FN]);
+            fputc(' ', f);
+            val_text(f, 7, 3, x[C_ZETA]);
+            fputs("  ", f);
+            val_text(f, 10, 4, x[C_R]);
+            fputc(' ', f);
+            if (x[C_AY].reason)
+                val_text(f, 12, 5, x[C_AY]);
+            else
+                val_text(f, 12, 5, cli_val(x[C_AY].v / (MPS2_PER_G * RAD2DEG)));
+            fputc(' ', f);
+            val_text(f, 8, 3, x[C_SS]);
+            fprintf(f, "%s\n", md->stable ? "" : "  UNSTABLE");
         }
         double worst = 0.0;
         for (size_t k = 0; k < n; k++)
             worst = fmax(worst, rows[k].check);
-        fprintf(f, "\nf_d damped frequency, f_n natural frequency, zeta damping ratio (nan: no "
-                   "oscillation possible, unstable);\nSS steering sensitivity per steering-wheel "
-                   "angle. Closed form vs GSL eigenvalues: max rel. difference %.1e\n",
+        fprintf(f, "\nf_d damped frequency, f_n natural frequency, zeta damping ratio;\nSS steering "
+                   "sensitivity per steering-wheel angle. Closed form vs GSL eigenvalues: max rel. "
+                   "difference %.1e\n",
                 worst);
+        for (int q = 0; q < NREASONS; q++) {
+            int shown = 0; /* one line per token: the first reason that used it */
+            for (int p = 0; p < q; p++)
+                shown |= why.used[p] && strcmp(why.token[p], why.token[q]) == 0;
+            if (why.used[q] && !shown)
+                fprintf(f, "%s: %s\n", why.token[q], why.text[q]);
+        }
     }
     kcs_design_free(d);
     return out_close(&o, 1);

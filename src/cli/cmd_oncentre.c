@@ -138,6 +138,39 @@ static void text_num(FILE *f, double v)
         fprintf(f, " %12s", "-");
 }
 
+/* Why the weave has no lag: ay does not cross zero upwards in the last cycle. */
+#define NO_LAG "ay has no upward zero crossing in the last cycle"
+
+/*
+ * The weave's loops come from its last cycle, so the slowest free mode of the 2-DOF model
+ * must have decayed by then (to 1 %: t >= 4.6 time constants). Near the critical speed of
+ * an oversteering car it never does: refuse such a speed, with the bound, before running.
+ */
+static int check_weave_settles(const kcs_design *d, const kcs_oncentre_opts *o)
+{
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    kcs_budget b;
+    if (kcs_budget_compute(&b, v, 0.0, NULL) != KCS_OK)
+        return 0; /* the analysis reports the design's problem itself */
+    const double U = o->speed_mps > 0.0 ? o->speed_mps : KCS_REFERENCE_SPEED_MPS;
+    if (cli_check_below_critical("oncentre", "--speed", U, b.critical_speed_mps))
+        return EXIT_USAGE;
+    kcs_bicycle bike;
+    kcs_modes md;
+    kcs_budget_bicycle(&bike, v, &b);
+    kcs_bicycle_modes(&md, &bike, U);
+    const double f = o->frequency_hz > 0.0 ? o->frequency_hz : KCS_ONCENTRE_FREQUENCY_HZ;
+    const unsigned n = o->cycles ? o->cycles : KCS_ONCENTRE_CYCLES;
+    const double t_last = (double)(n - 1) / f, tau = -1.0 / md.eig_re[0];
+    if (md.eig_re[0] < 0.0 && tau * log(100.0) <= t_last)
+        return 0;
+    cli_usage_error("oncentre", "--speed %g m/s: the weave cannot settle: the slowest mode of the "
+                    "2-DOF model decays with a time constant of %.3g s, and the last of %u cycles "
+                    "at %g Hz starts at %g s (needs at most %.3g s; lower the speed, or raise "
+                    "--cycles)", U, tau, n, f, t_last, t_last / log(100.0));
+    return EXIT_USAGE;
+}
+
 static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *r)
 {
     fprintf(f, "On-centre: %s at %.2f m/s (%.1f km/h)\n", kcs_design_name(d), r->speed_mps,
@@ -146,8 +179,11 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *
                "loops from the last\n",
             r->frequency_hz, r->swa_amplitude_rad * RAD2DEG, r->peak_ay_mps2 / MPS2_PER_G,
             r->cycles);
-    fprintf(f, "       reached %.4f g; ay lags SWA by %.3f s\n", r->weave_peak_ay_mps2 / MPS2_PER_G,
-            r->weave_ay_lag_s);
+    fprintf(f, "       reached %.4f g; ay lags SWA by ", r->weave_peak_ay_mps2 / MPS2_PER_G);
+    if (isfinite(r->weave_ay_lag_s))
+        fprintf(f, "%.3f s\n", r->weave_ay_lag_s);
+    else
+        fprintf(f, "none (%s)\n", NO_LAG);
     fprintf(f, "friction: column %.3f N*m; rack %.1f N = %.3f N*m at the torsion bar at 0 g%s\n\n",
             r->column_friction_nm, kcs_design_vehicle(d)->steering.rack_friction_n,
             r->rack_friction_torque_nm,
@@ -237,6 +273,11 @@ int cmd_oncentre(int argc, char **argv)
     if (!d)
         return EXIT_INPUT;
     int status = EXIT_OK;
+    if ((opts.speed_mps > 0.0 && cli_check_speed("oncentre", "--speed", opts.speed_mps)) ||
+        check_weave_settles(d, &opts)) {
+        kcs_design_free(d);
+        return EXIT_USAGE;
+    }
     kcs_oncentre_result *r = malloc(sizeof *r);
     if (!r) {
         fprintf(stderr, "kcsteer oncentre: out of memory\n");
@@ -267,7 +308,8 @@ int cmd_oncentre(int argc, char **argv)
         json_kv_num(&j, "cycles", (double)r->cycles);
         json_kv_num(&j, "swa_amplitude_deg", r->swa_amplitude_rad * RAD2DEG);
         json_kv_num(&j, "weave_peak_ay_g", r->weave_peak_ay_mps2 / MPS2_PER_G);
-        json_kv_num(&j, "weave_ay_lag_s", r->weave_ay_lag_s);
+        val_json(&j, "weave_ay_lag_s",
+                 isfinite(r->weave_ay_lag_s) ? cli_val(r->weave_ay_lag_s) : cli_none("none", NO_LAG));
         json_kv_num(&j, "column_friction_Nm", r->column_friction_nm);
         json_kv_num(&j, "rack_friction_N", kcs_design_vehicle(d)->steering.rack_friction_n);
         json_kv_num(&j, "rack_friction_torque_Nm", r->rack_friction_torque_nm);

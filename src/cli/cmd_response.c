@@ -87,11 +87,16 @@ int cmd_response(int argc, char **argv)
         cli_usage_error("response", "--duration and --dt must be > 0, at most 1e6 samples");
         return EXIT_USAGE;
     }
-    for (size_t k = 0; k < nf; k++)
+    for (size_t k = 0; k < nf; k++) {
         if (!(freqs[k] > 0.0) || (k && !(freqs[k] > freqs[k - 1]))) {
             cli_usage_error("response", "--frequencies must be positive and increasing");
             return EXIT_USAGE;
         }
+        if (cli_check_frequency("response", "--frequencies", freqs[k]))
+            return EXIT_USAGE;
+    }
+    if (cli_check_speed("response", "--speed", speed))
+        return EXIT_USAGE;
     if (nf == 0) {
         nf = 31;
         for (size_t k = 0; k < nf; k++)
@@ -103,6 +108,10 @@ int cmd_response(int argc, char **argv)
     int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
     if (load_status)
         return load_status;
+    if (cli_check_below_critical("response", "--speed", speed, b.critical_speed_mps)) {
+        kcs_design_free(d);
+        return EXIT_USAGE;
+    }
     kcs_gains g;
     kcs_bicycle_gains(&g, &bike, speed);
     if (isnan(steer))
@@ -123,7 +132,7 @@ int cmd_response(int argc, char **argv)
     int rc = kcs_bicycle_step_response(&st, &bike, speed, steer, duration, dt, t, r, ay, beta, cap, &e);
     if (rc != KCS_OK) {
         fprintf(stderr, "kcsteer response: %s\n", e.message);
-        status = rc == KCS_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
+        status = cli_exit_status(&e);
         goto out;
     }
     out_stream o;

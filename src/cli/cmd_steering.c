@@ -136,6 +136,15 @@ static double field(const void *row, const valve_col *c)
     return v * c->scale;
 }
 
+/* The parking plateau is the mean beyond 3 build-up angles: a lock short of that has none. */
+static const char *no_plateau(const kcs_steering *s)
+{
+    static char why[128];
+    snprintf(why, sizeof why, "the lock, %.1f deg, is short of the %.0f deg where the plateau starts",
+             kcs_steering_lock(s) * RAD2DEG, 3.0 * KCS_PARKING_BUILDUP_RAD * RAD2DEG);
+    return why;
+}
+
 static void csv_table(FILE *f, const void *rows, size_t n, size_t stride, const valve_col *cols,
                       size_t ncols)
 {
@@ -207,8 +216,11 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         json_kv_num(&j, "lock_deg", kcs_steering_lock(s) * RAD2DEG);
         json_kv_num(&j, "buildup_angle_deg", KCS_PARKING_BUILDUP_RAD * RAD2DEG);
         json_kv_num(&j, "peak_steering_wheel_torque_Nm", c->parking_peak_torque_nm);
-        json_kv_num(&j, "plateau_steering_wheel_torque_Nm", c->parking_plateau_torque_nm);
-        json_kv_num(&j, "plateau_spread_Nm", c->parking_plateau_spread_nm);
+        int plateau = isfinite(c->parking_plateau_torque_nm);
+        val_json(&j, "plateau_steering_wheel_torque_Nm",
+                 plateau ? cli_val(c->parking_plateau_torque_nm) : cli_none("none", no_plateau(s)));
+        val_json(&j, "plateau_spread_Nm",
+                 plateau ? cli_val(c->parking_plateau_spread_nm) : cli_none("none", no_plateau(s)));
         json_key(&j, "curve");
         json_columns(&j, c->parking, c->parking_n, sizeof c->parking[0], parking_cols, N_PARKING_COLS);
         json_end_object(&j);
@@ -259,11 +271,16 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         fprintf(f, "\nParking effort (standstill, winding on; scrub torque %.0f N*m per tyre, "
                    "build-up %.0f deg)\n",
                 v->front.parking_torque_nm, KCS_PARKING_BUILDUP_RAD * RAD2DEG);
-        fprintf(f, "peak steering-wheel torque %.2f N*m; plateau %.2f N*m (spread %.2f N*m beyond "
-                   "%.0f deg); at lock (%.1f deg road wheel, %.0f deg steering wheel) %.2f N*m\n",
-                c->parking_peak_torque_nm, c->parking_plateau_torque_nm, c->parking_plateau_spread_nm,
-                3.0 * KCS_PARKING_BUILDUP_RAD * RAD2DEG, last->road_wheel_angle_rad * RAD2DEG,
-                last->steering_wheel_angle_rad * RAD2DEG, last->steering_wheel_torque_nm);
+        fprintf(f, "peak steering-wheel torque %.2f N*m; ", c->parking_peak_torque_nm);
+        if (isfinite(c->parking_plateau_torque_nm))
+            fprintf(f, "plateau %.2f N*m (spread %.2f N*m beyond %.0f deg)",
+                    c->parking_plateau_torque_nm, c->parking_plateau_spread_nm,
+                    3.0 * KCS_PARKING_BUILDUP_RAD * RAD2DEG);
+        else
+            fprintf(f, "plateau none (%s)", no_plateau(s));
+        fprintf(f, "; at lock (%.1f deg road wheel, %.0f deg steering wheel) %.2f N*m\n",
+                last->road_wheel_angle_rad * RAD2DEG, last->steering_wheel_angle_rad * RAD2DEG,
+                last->steering_wheel_torque_nm);
         fprintf(f, "%8s %9s %10s %9s %9s %9s\n", "rw deg", "swa deg", "Mkp N*m", "Frack N", "Ttb N*m",
                 "Tsw N*m");
         for (size_t i = 0; i < c->parking_n; i++) {

@@ -73,6 +73,8 @@ int cmd_trim(int argc, char **argv)
         cli_usage_error("trim", "give exactly one of --ay, --radius and --steer");
         return EXIT_USAGE;
     }
+    if (cli_check_speed("trim", "--speed", speed))
+        return EXIT_USAGE;
     kcs_design *d;
     kcs_bicycle bike;
     kcs_budget b;
@@ -82,10 +84,20 @@ int cmd_trim(int argc, char **argv)
     kcs_trim t;
     kcs_error e;
     int rc = kcs_bicycle_trim(&t, &bike, speed, kind, value, &e);
+    if (kind == KCS_TRIM_STEER && cli_at_critical_speed(speed, b.critical_speed_mps))
+        rc = KCS_EINFEASIBLE; /* to 1e-9: the gain the steer would multiply is rounding noise */
+    if (rc == KCS_EINFEASIBLE && kind == KCS_TRIM_STEER) {
+        /* L + K U^2 = 0: every yaw rate is steady at zero steer, none at another. */
+        cli_usage_error("trim", "--speed %g m/s: no steady turn holds a steer angle at the "
+                        "critical speed %.2f m/s of this design; give --ay or --radius, or "
+                        "another speed", speed, b.critical_speed_mps);
+        kcs_design_free(d);
+        return EXIT_USAGE;
+    }
     if (rc != KCS_OK) {
         fprintf(stderr, "kcsteer trim: %s\n", e.message);
         kcs_design_free(d);
-        return rc == KCS_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
+        return cli_exit_status(&e);
     }
     const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
     const double swa = ratio > 0.0 ? t.steer_rad * ratio * RAD2DEG : (double)NAN;

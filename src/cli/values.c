@@ -111,3 +111,14 @@ int cli_check_frequency(const char *cmd, const char *opt, double hz)
                   "the 2-DOF model has no tyre lag or suspension modes; handling response "
                   "lies between a steady state and a few Hz");
 }
+
+int cli_check_below_critical(const char *cmd, const char *opt, double speed_mps,
+                             double critical_speed_mps)
+{
+    if (!isfinite(critical_speed_mps) || speed_mps < critical_speed_mps * (1.0 - 1e-9))
+        return 0;
+    cli_usage_error(cmd, "%s %g m/s: must be below the critical speed %.2f m/s of this design "
+                    "(the 2-DOF model is unstable at and above it)", opt, speed_mps,
+                    critical_speed_mps);
+    return EXIT_USAGE;
+}

@@ -50,6 +50,14 @@ void val_csv(FILE *f, cli_value x);
  */
 int cli_at_critical_speed(double speed_mps, double critical_speed_mps);
 
+/**
+ * Refuse a speed at or above the design's critical speed (an oversteering car: the 2-DOF
+ * model is unstable there, and nothing settles): prints the usage error with the critical
+ * speed and returns EXIT_USAGE, else 0. @p critical_speed_mps NaN: no critical speed.
+ */
+int cli_check_below_critical(const char *cmd, const char *opt, double speed_mps,
+                             double critical_speed_mps);
+
 /** Range of forward speeds the commands accept, m/s, and why (README, docs/). */
 #define CLI_SPEED_MIN_MPS 1.0
 #define CLI_SPEED_MAX_MPS 150.0

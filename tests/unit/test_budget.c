@@ -281,12 +281,18 @@ static void test_domain_errors(void)
     kcs_budget b;
     kcs_error e;
     CHECK_STATUS(kcs_budget_compute(&b, &v, -1.0, &e), KCS_EINVAL, &e);
-    /* Far beyond the limit the inner wheels unload: the linear model says so. */
-    CHECK_STATUS(kcs_budget_compute(&b, &v, 3.0 * G, &e), KCS_ERANGE, &e);
+    /* Far beyond the limit the inner wheels unload: the linear model says so. That is no
+     * result at the ay asked for (KCS_EINFEASIBLE), not the design's fault: no key named. */
+    CHECK_STATUS(kcs_budget_compute(&b, &v, 3.0 * G, &e), KCS_EINFEASIBLE, &e);
     CHECK(strstr(e.message, "unloaded") != NULL);
-    /* K&C terms that outweigh the tyres leave no positive compliance. */
+    CHECK(e.key[0][0] == '\0');
+    /* K&C terms that outweigh the tyres leave no positive compliance: the row is named. */
     v.rear.lateral_force_steer_rad_per_n = -3.0 * DEG / 1000.0;
     CHECK_STATUS(kcs_budget_compute(&b, &v, 0.0, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.key[0], "rear.lateral_force_steer");
+    CHECK(strstr(e.message, "rear cornering compliance is ") == e.message);
+    CHECK(strstr(e.message, "not positive: the lateral_force_steer row") != NULL);
+    CHECK(strstr(e.message, "nan") == NULL);
 }
 
 static void test_seed_style(void)

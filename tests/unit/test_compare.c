@@ -116,7 +116,7 @@ static void test_errors(void)
     CHECK(r.rows == NULL && r.n_rows == 0);
     kcs_compare_options opt = KCS_COMPARE_OPTIONS_INIT;
     opt.ay_mps2 = 1.1 * G; /* the higher CG lifts an inner wheel of vehicle 2 */
-    CHECK_STATUS(kcs_compare_compute(&r, v, 2, &opt, &e), KCS_ERANGE, &e);
+    CHECK_STATUS(kcs_compare_compute(&r, v, 2, &opt, &e), KCS_EINFEASIBLE, &e);
     CHECK(strstr(e.note, "vehicle 2") != NULL);
     CHECK(r.rows == NULL);
     opt.ay_mps2 = -1.0;

@@ -154,8 +154,9 @@ static void test_field_lookup_good(void)
     }
     kcs_field_ref f;
     CHECK_OK(kcs_vehicle_field_lookup(&f, "steering.ratio", NULL), NULL);
-    CHECK(f.lo_open == 1 && f.hi_open == 0);
-    CHECK_STR(f.range, "> 0");
+    /* 1 to 100, closed (KCS_RATIO_MIN/MAX): a ratio outside means nothing to the model. */
+    CHECK(f.lo_open == 0 && f.hi_open == 0 && f.lo == 1.0 && f.hi == 100.0);
+    CHECK_STR(f.range, "1 to 100");
 }
 
 static void test_field_lookup_bad(void)

@@ -316,7 +316,8 @@ static void test_failed_evaluation_is_nan(void)
     kcs_vehicle w = *v;
     kcs_vehicle_field_set(&w, &f, 1.2 * kcs_vehicle_field_get(v, &f));
     kcs_budget b;
-    CHECK_STATUS(kcs_budget_compute(&b, &w, 1.1 * G, NULL), KCS_ERANGE, NULL);
+    /* No result at that ay (the design itself analyses at 0 g): KCS_EINFEASIBLE. */
+    CHECK_STATUS(kcs_budget_compute(&b, &w, 1.1 * G, NULL), KCS_EINFEASIBLE, NULL);
     static const char *const names[] = {"K_deg_per_g"};
     kcs_sens_result r;
     compute(&r, v, NULL, names, 1, 1.1, 0.2);

@@ -332,7 +332,7 @@ static void test_diagnostics(void)
     expect_one(HEAD "free:\n  steering.torsion_bar_stiffness: {min: 1 N*m/deg, max: 1.2 N*m/deg}\n"
                TGT1, KCS_ERANGE, "value 1.5 N*m/deg is above max", 4, 57);
     expect_one(HEAD "free:\n  steering.ratio: {min: 0, max: 20}\n" TGT1, KCS_ERANGE,
-               "free.steering.ratio.min must be > 0", 4, 25);
+               "free.steering.ratio.min must be 1 to 100", 4, 25);
     expect_one(HEAD "free:\n  front.roll_steer: {min: 0 %, max: 8 %, typical: 0}\n" TGT1,
                KCS_ERANGE, "typical must be > 0", 4, 51);
     expect_one(HEAD "free:\n  front.roll_steer: {min: 0, max: 0.08}\n  rear.roll_steer: {min: -0.08, "

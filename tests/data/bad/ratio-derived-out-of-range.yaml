@@ -1,0 +1,13 @@
+# Rule: a ratio derived from steering_arm / rack_c_factor must be 1 to 100
+vehicle:
+  mass: 1500 kg
+  yaw_inertia: 2500 kg*m^2
+  cg_to_front_axle: 1.2 m
+  cg_to_rear_axle: 1.5 m
+front:
+  axle_cornering_stiffness: 100 kN/rad
+rear:
+  axle_cornering_stiffness: 100 kN/rad
+steering:
+  steering_arm: 118 mm
+  rack_c_factor: 1e9 mm/rev

@@ -1,0 +1,13 @@
+# Rule: steering.lock must be < 90 deg (the kingpin moment's lever is cos of the lock)
+vehicle:
+  mass: 1500 kg
+  yaw_inertia: 2500 kg*m^2
+  cg_to_front_axle: 1.2 m
+  cg_to_rear_axle: 1.5 m
+front:
+  axle_cornering_stiffness: 100 kN/rad
+rear:
+  axle_cornering_stiffness: 100 kN/rad
+steering:
+  ratio: 15.5
+  lock: 90 deg
