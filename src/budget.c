@@ -64,7 +64,8 @@ static const char *row_key(const kcs_axle *ax, int row)
  * design key, with the tyres' key second. Never prints a value that is not finite.
  */
 static int compliance_error(kcs_error *err, const kcs_axle *ax, const char *name,
-                            const double r[KCS_ROW_COUNT], double sum, double A)
+                            const double r[KCS_ROW_COUNT], double sum, double A,
+                            int gradient_given)
 {
     const double u = KCS_DEG_PER_RAD * KCS_G_MPS2;
     char at[32] = "";
@@ -99,8 +100,11 @@ static int compliance_error(kcs_error *err, const kcs_axle *ax, const char *name
                       "%s cornering compliance is %.4g deg/g%s, not positive: the %s row "
                       "(%.4g deg/g) outweighs the tyres (%.4g deg/g)",
                       name, sum * u, at, row_names[worst], r[worst] * u, r[KCS_ROW_TYRE] * u);
+    /* The roll rows scale with the roll gradient: when it is given, it is the second key. */
+    const int roll_row = worst == KCS_ROW_ROLL_STEER || worst == KCS_ROW_ROLL_CAMBER;
     kcs_error_key(err, name, row_key(ax, worst),
-                  worst == KCS_ROW_TYRE ? "vehicle.mass" : stiffness_key(ax));
+                  worst == KCS_ROW_TYRE ? "vehicle.mass"
+                  : roll_row && gradient_given ? "roll.gradient" : stiffness_key(ax));
     return KCS_ERANGE;
 }
 
@@ -328,7 +332,9 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     for (int i = 0; i < 2; i++)
         if (!(sums[i] > 0.0) || !isfinite(sums[i]))
             return beyond_reference(
-                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A), A, err);
+                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A,
+                                 v->roll.gradient_rad_per_mps2 >= 0.0),
+                A, err);
 
     kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
     for (int i = 0; i < 2; i++) {
@@ -443,7 +449,9 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
     for (int i = 0; i < 2; i++)
         if (!(sums[i] > 0.0) || !isfinite(sums[i]))
             return beyond_reference(
-                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A), A, err);
+                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A,
+                                 v->roll.gradient_rad_per_mps2 >= 0.0),
+                A, err);
     kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
     for (int i = 0; i < 2; i++) {
         const axle_work *w = ws[i];

@@ -245,10 +245,13 @@ static int model_setup(model *m, const kcs_vehicle *v, double U, kcs_error *err)
     m->v = v;
     m->U = U;
     m->N = kcs_steering_ratio(&v->steering);
-    if (!(m->N > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, nowhere,
-                             "on-centre metrics need a steering ratio (steering.ratio, or "
-                             "steering_arm and rack_c_factor)");
+    if (!(m->N > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, nowhere,
+                      "on-centre metrics need a steering ratio (steering.ratio, or "
+                      "steering_arm and rack_c_factor)");
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
     kcs_budget b0;
     int rc = kcs_budget_compute_at(&b0, v, 0.0, U, err);
     if (rc)
@@ -269,10 +272,14 @@ static int model_setup(model *m, const kcs_vehicle *v, double U, kcs_error *err)
     /* The budget books c F_f of Df to the steering (its steering_compliance row and its
      * share of aligning_torque_shift); the weave supplies that part dynamically. */
     const double df_rest = b0.df_rad_per_mps2 - sp0.compliance_per_force_rad_per_n * m->ff;
-    if (!(df_rest > 0.0))
-        return kcs_error_set(err, KCS_ERANGE, nowhere,
-                             "the front cornering compliance without the steering is not "
-                             "positive (%g deg/g)", df_rest * KCS_DEG_PER_RAD * KCS_G_MPS2);
+    if (!(df_rest > 0.0)) {
+        kcs_error_set(err, KCS_ERANGE, nowhere,
+                      "the front cornering compliance without the steering is %.4g deg/g, not "
+                      "positive: the steering_compliance row is all of it",
+                      df_rest * KCS_DEG_PER_RAD * KCS_G_MPS2);
+        kcs_error_key(err, NULL, "steering.torsion_bar_stiffness", "front");
+        return KCS_ERANGE;
+    }
     m->cf = b0.front_axle.mass_kg / df_rest;
     m->cr = b0.rear_axle.effective_stiffness_n_per_rad;
     m->k_rest = m->L / (U * U) + df_rest - b0.dr_rad_per_mps2;

@@ -88,7 +88,9 @@ def main():
                         BADNUM.search(err) and err.strip().splitlines()[0][:160]) or "stdout"))
                 if rc not in (0, 1, 2, 3, 4, 70, 130):
                     problems.append("%s: exit %d %s" % (cmd[0], rc, err.strip()[:160]))
-                if rc != 0 and not LOCATED.search(err):
+                # Bad input (1) must be located; usage (2, an option out of range for this
+                # design) and no result (3) name the option or the file.
+                if rc == 1 and not LOCATED.search(err):
                     problems.append("%s: exit %d, no location: %s" % (cmd[0], rc, err.strip()[:200]))
             if problems:
                 print("%s:\n  %s" % (os.path.basename(path), "\n  ".join(problems)))
@@ -103,8 +105,9 @@ def main():
             if len(statuses - {0}) > 1:
                 counts["mixed"] += 1
     print("summary: %(valid)d pass check; %(analysed)d analysed by every command; "
-          "%(unlocated)d refused somewhere without a location; %(nan)d print nan/inf; "
-          "%(mixed)d get different failure statuses from different commands" % counts)
+          "%(unlocated)d refused as bad input (exit 1) somewhere without a location; "
+          "%(nan)d print nan/inf; %(mixed)d get different failure statuses from different "
+          "commands" % counts)
     return 0
 
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer compare A.yaml B.yaml [C.yaml ...] [--ay G] [--speed V]\n"
@@ -253,17 +254,18 @@ int cmd_compare(int argc, char **argv)
     if (status == EXIT_OK) {
         kcs_error e;
         if (kcs_compare_compute(&r, v, n, &opt, &e) != KCS_OK) {
-            /* The library's note names the vehicle by position; point at its file. */
+            /* The library's note names the vehicle by position; point at its file, and at the
+             * key the error names. */
+            size_t bad = 0;
             for (size_t i = 0; i < n; i++) {
                 kcs_budget b;
                 double speed = opt.speed_mps > 0.0 ? opt.speed_mps : KCS_REFERENCE_SPEED_MPS;
                 if (kcs_budget_compute_at(&b, v[i], opt.ay_mps2, speed, NULL) != KCS_OK) {
-                    e.where.file = files[i];
+                    bad = i;
                     break;
                 }
             }
-            cli_print_error(&e);
-            status = EXIT_COMPUTE;
+            status = cli_analysis_failed(d[bad], &e);
         }
     }
     if (status == EXIT_OK) {

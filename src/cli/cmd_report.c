@@ -11,6 +11,7 @@
 #endif
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer report (DESIGN | SPEC) [-o DIR] [--starts N] [--jobs N]\n"
@@ -205,6 +206,13 @@ int cmd_report(int argc, char **argv)
         int loaded = d != NULL;
         for (size_t i = 0; i < n_compare; i++)
             loaded &= (others[i] = cli_load_design(compare_files[i])) != NULL;
+        kcs_budget b0;
+        kcs_error e0;
+        if (loaded && kcs_budget_compute(&b0, kcs_design_vehicle(d), 0.0, &e0) != KCS_OK) {
+            /* A design that cannot be analysed has no report: say why, at its key. */
+            status = cli_analysis_failed(d, &e0);
+            loaded = 0;
+        }
         if (loaded) {
             ro.n_compare = n_compare;
             ro.compare = (const kcs_design *const *)others;
@@ -214,7 +222,7 @@ int cmd_report(int argc, char **argv)
         for (size_t i = 0; i < n_compare; i++)
             kcs_design_free(others[i]);
         if (!loaded)
-            return EXIT_INPUT;
+            return status != EXIT_OK ? status : EXIT_INPUT;
     }
     if (cli_stop_requested) {
         fprintf(stderr, "kcsteer report: interrupted; no report written (an existing %s is left "

@@ -34,6 +34,30 @@ static const char help[] =
 
 #define MAX_FREQ 512
 
+/* A step-response time, or why there is none. */
+static cli_value reached(double t, double duration)
+{
+    static char why[96];
+    if (isfinite(t))
+        return cli_val(t);
+    snprintf(why, sizeof why, "not reached within the %g s simulated; raise --duration", duration);
+    return cli_none("none", why);
+}
+
+static cli_value peak(double t)
+{
+    return isfinite(t) ? cli_val(t)
+                       : cli_none("none", "the yaw rate never exceeds its steady state: no overshoot");
+}
+
+static void text_time(FILE *f, const char *label, cli_value x)
+{
+    if (x.reason)
+        fprintf(f, "  %s none (%s)\n", label, x.reason);
+    else
+        fprintf(f, "  %s %.3f s\n", label, x.v);
+}
+
 int cmd_response(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -166,10 +190,11 @@ int cmd_response(int argc, char **argv)
         json_kv_num(&j, "steer_deg", st.steer_rad * RAD2DEG);
         json_kv_num(&j, "steady_yaw_rate_deg_per_s", st.steady_yaw_rate_radps * RAD2DEG);
         json_kv_num(&j, "steady_lateral_acceleration_g", st.steady_lateral_acceleration_mps2 / MPS2_PER_G);
-        json_kv_num(&j, "yaw_rate_response_time_s", st.yaw_rate_response_time_s);
-        json_kv_num(&j, "yaw_rate_peak_time_s", st.yaw_rate_peak_time_s);
+        val_json(&j, "yaw_rate_response_time_s", reached(st.yaw_rate_response_time_s, duration));
+        val_json(&j, "yaw_rate_peak_time_s", peak(st.yaw_rate_peak_time_s));
         json_kv_num(&j, "yaw_rate_overshoot_percent", 100.0 * st.yaw_rate_overshoot);
-        json_kv_num(&j, "lateral_acceleration_response_time_s", st.lateral_acceleration_response_time_s);
+        val_json(&j, "lateral_acceleration_response_time_s",
+                 reached(st.lateral_acceleration_response_time_s, duration));
         json_key(&j, "time_history");
         json_begin_array(&j);
         for (size_t k = 0; k < st.n; k++) {
@@ -225,11 +250,11 @@ int cmd_response(int argc, char **argv)
         fprintf(f, "\nStep steer of %.4f deg road wheel at t = 0 (steady state %.3f g, %.3f deg/s)\n",
                 st.steer_rad * RAD2DEG, st.steady_lateral_acceleration_mps2 / MPS2_PER_G,
                 st.steady_yaw_rate_radps * RAD2DEG);
-        fprintf(f, "  yaw-rate response time (90 %%)        %.3f s\n", st.yaw_rate_response_time_s);
-        fprintf(f, "  yaw-rate peak response time          %.3f s\n", st.yaw_rate_peak_time_s);
+        text_time(f, "yaw-rate response time (90 %)       ", reached(st.yaw_rate_response_time_s, duration));
+        text_time(f, "yaw-rate peak response time         ", peak(st.yaw_rate_peak_time_s));
         fprintf(f, "  yaw-rate overshoot                   %.2f %%\n", 100.0 * st.yaw_rate_overshoot);
-        fprintf(f, "  lateral-acceleration response (90 %%) %.3f s\n",
-                st.lateral_acceleration_response_time_s);
+        text_time(f, "lateral-acceleration response (90 %)",
+                  reached(st.lateral_acceleration_response_time_s, duration));
         fprintf(f, "(idealised step at t = 0, not ISO 7401's 50 %%-of-SWA origin; time history with "
                    "--format json or --format csv --table step)\n");
     }

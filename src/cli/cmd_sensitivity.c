@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer sensitivity FILE [--metric NAME]... [--swing PCT] [--ay G] [--speed V]\n"
@@ -361,9 +362,7 @@ int cmd_sensitivity(int argc, char **argv)
     kcs_error e;
     int status = EXIT_OK;
     if (kcs_sensitivity_compute(&r, v, spec, &opt, &e) != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
-        status = EXIT_COMPUTE;
+        status = cli_analysis_failed(spec ? spec->base : d, &e);
         goto out;
     }
     x.r = &r;

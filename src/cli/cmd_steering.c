@@ -359,18 +359,19 @@ int cmd_steering(int argc, char **argv)
     static kcs_vehicle v;
     v = *kcs_design_vehicle(d);
     if (kcs_steering_ratio(&v.steering) <= 0.0) {
-        fprintf(stderr, "%s: error: the design has no steering ratio: give steering.ratio, or "
-                        "steering.steering_arm with steering.rack_c_factor\n", c.file);
+        int st = cli_design_error(d, "steering.ratio", "the design has no steering ratio: give "
+                                  "steering.ratio, or steering.steering_arm with "
+                                  "steering.rack_c_factor");
         kcs_design_free(d);
-        return EXIT_INPUT;
+        return st;
     }
     if (isfinite(parking))
         v.front.parking_torque_nm = parking;
     if (table == TABLE_PARKING && c.format == FMT_CSV && !(v.front.parking_torque_nm > 0.0)) {
-        fprintf(stderr, "%s: error: the parking table needs front.tyre.parking_torque (or "
-                        "--parking-torque)\n", c.file);
+        int st = cli_design_error(d, "front.tyre.parking_torque", "the parking table needs "
+                                  "front.tyre.parking_torque (or --parking-torque)");
         kcs_design_free(d);
-        return EXIT_INPUT;
+        return st;
     }
     kcs_steering_curves *curves = malloc(sizeof *curves);
     if (!curves) {

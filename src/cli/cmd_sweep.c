@@ -434,10 +434,10 @@ int cmd_sweep(int argc, char **argv)
         return EXIT_INPUT;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     if (o.test == KCS_TEST_CONSTANT_STEER && !(kcs_steering_ratio(&v->steering) > 0.0)) {
-        fprintf(stderr, "%s: error: the constant-steer test needs steering.ratio (the "
-                        "steering-wheel angle is held)\n", c.file);
+        int st = cli_design_error(d, "steering.ratio", "the constant-steer test needs a steering "
+                                  "ratio (the steering-wheel angle is held)");
         kcs_design_free(d);
-        return EXIT_INPUT;
+        return st;
     }
     size_t cap = kcs_sweep_capacity(v, &o);
     if (cap == 0 || cap > 100000) {

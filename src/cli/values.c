@@ -2,6 +2,7 @@
 /* kcsteer command line: located analysis failures, exit statuses, values with reasons,
  * option ranges (values.h). */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -30,6 +31,19 @@ int cli_analysis_failed(const kcs_design *d, kcs_error *e)
     kcs_design_locate_error(d, e);
     cli_print_error(e);
     return cli_exit_status(e);
+}
+
+int cli_design_error(const kcs_design *d, const char *key, const char *fmt, ...)
+{
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    e.code = KCS_EINVAL;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(e.message, sizeof e.message, fmt, ap);
+    va_end(ap);
+    snprintf(e.key[0], sizeof e.key[0], "%s", key);
+    return cli_analysis_failed(d, &e);
 }
 
 cli_value cli_val(double v)

@@ -24,6 +24,13 @@ int cli_exit_status(const kcs_error *e);
  */
 int cli_analysis_failed(const kcs_design *d, kcs_error *e);
 
+/**
+ * Report that design @p d lacks what this command needs (a design error the CLI finds):
+ * located at design key @p key (or the nearest enclosing mapping given), exit 1.
+ */
+int cli_design_error(const kcs_design *d, const char *key, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 /* Values that do not exist: a number, or a reason why there is none. */
 typedef struct cli_value {
     double v;            ///< the value when reason is NULL

@@ -65,3 +65,9 @@ test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_so
 # inputs outside the model's range refused.
 test('physics', python3, args : [files('physics_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# tests/data/unanalysable/*.yaml: designs that pass check but cannot be analysed; every
+# analysis command exits 1 with the exact located message in *.err.
+test('unanalysable', python3,
+     args : [files('unanalysable.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'diagnostics', timeout : 300)
