@@ -12,9 +12,9 @@
 /** Exit statuses (README "Exit status"). */
 enum {
     EXIT_OK = 0,
-    EXIT_INPUT = 1,    ///< design or input invalid; diagnostics printed
-    EXIT_USAGE = 2,    ///< bad command-line arguments
-    EXIT_COMPUTE = 3,  ///< computation failed (no solution, no convergence, numerical failure)
+    EXIT_INPUT = 1,    ///< input invalid, or a design that cannot be analysed; located diagnostics
+    EXIT_USAGE = 2,    ///< bad command-line arguments, or an option outside the model's range
+    EXIT_COMPUTE = 3,  ///< targets not met, or no result for a valid design (no convergence, ...)
     EXIT_IO = 4,       ///< an output could not be written
     EXIT_INTERNAL = 70,
 };

@@ -71,3 +71,8 @@ test('physics', python3, args : [files('physics_test.py'), kcs_cli, meson.projec
 test('unanalysable', python3,
      args : [files('unanalysable.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'diagnostics', timeout : 300)
+
+# The README's exit-status table against every command.
+test('exit-codes', python3,
+     args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)

@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# The README's "Exit status" table, command by command: every command is run with inputs
+# that produce each status that applies to it, and the status and message are asserted.
+#   0 ok, 1 bad input (including a design that passes check but cannot be analysed),
+#   2 usage, 3 targets not met / no result, 4 output not written.
+# (70 internal errors have no input that triggers them; 130 is tested with the interrupts.)
+# usage: exit_codes_test.py KCSTEER SOURCE_ROOT       (TAP output)
+import os
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+
+KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+results = []
+BAD = "tests/data/bad/magnitude-mass-tiny.yaml"          # refused by the loader
+UNANALYSABLE = "tests/data/unanalysable/rear-compliance-negative.yaml"  # passes check
+BAD_SPEC = "tests/data/bad-spec/design-invalid.yaml"
+NOWHERE = "/nonexistent-kcsteer-dir/out"
+
+
+def read(rel):
+    return open(os.path.join(ROOT, rel), encoding="utf-8").read()
+
+
+def run(*args):
+    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                       timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def expect(name, args, status, err=None, err_re=None, out_re=None):
+    rc, out, e = run(*args)
+    ok = rc == status
+    if err is not None:
+        ok = ok and e == err
+    if err_re is not None:
+        ok = ok and re.search(err_re, e) is not None
+    if out_re is not None:
+        ok = ok and re.search(out_re, out) is not None
+    results.append((ok, "%s: exit %d" % (name, status),
+                    "got exit %d\nargs %s\nstderr:\n%s" % (rc, " ".join(args), e)))
+
+
+def usage(cmd):
+    return "kcsteer %s: unknown option '--bogus'\nTry 'kcsteer %s --help'.\n" % (cmd, cmd)
+
+
+# Commands that analyse a design, with the arguments of a quick successful run.
+DESIGN_COMMANDS = {
+    "budget": [],
+    "trim": ["--speed", "20", "--ay", "0.3"],
+    "dynamics": ["--speeds", "20,30"],
+    "response": ["--speed", "20"],
+    "roll": [],
+    "sweep": ["--step", "0.25"],
+    "steering": [],
+    "oncentre": [],
+    "sensitivity": [],
+}
+
+
+def test_design_commands():
+    bad_err = read(BAD.replace(".yaml", ".err"))
+    una_err = read(UNANALYSABLE.replace(".yaml", ".err"))
+    for cmd, extra in DESIGN_COMMANDS.items():
+        expect(cmd + " ok", [cmd, "designs/sedan.yaml"] + extra, 0)
+        expect(cmd + " bad design", [cmd, BAD] + extra, 1, err=bad_err)
+        if cmd != "roll":  # roll needs no cornering compliance: it analyses this design
+            expect(cmd + " unanalysable design", [cmd, UNANALYSABLE] + extra, 1, err=una_err)
+        expect(cmd + " unknown option", [cmd, "designs/sedan.yaml", "--bogus"], 2, err=usage(cmd))
+        expect(cmd + " unwritable -o", [cmd, "designs/sedan.yaml", "-o", NOWHERE] + extra, 4,
+               err_re=re.escape(NOWHERE))
+    # No result for a valid design: the inner front wheel lifts below 9 g.
+    first = "designs/sedan.yaml: error: the inner front wheel is unloaded at 9.000 g: load " \
+            "transfer 3.162e+04 N per wheel against a static load of 4877 N\n"
+    expect("budget --ay 9", ["budget", "designs/sedan.yaml", "--ay", "9"], 3, err=first)
+    expect("compare --ay 9", ["compare", "designs/sedan.yaml", "designs/sedan.yaml", "--ay", "9"],
+           3, err=first + "note: in vehicle 1 of the comparison\n")
+    # Options outside the range where the model means anything: usage.
+    expect("trim --speed 1e300", ["trim", "designs/buick-1949.yaml", "--speed", "1e300", "--ay",
+                                  "0.3"], 2, err_re=r"^kcsteer trim: --speed 1e\+300 m/s: must be "
+                                                    r"between 1 and 150 m/s \(")
+    expect("response above the critical speed",
+           ["response", "designs/arbitrary-oversteer.yaml", "--speed", "50"], 2,
+           err="kcsteer response: --speed 50 m/s: must be below the critical speed 40.70 m/s of "
+               "this design (the 2-DOF model is unstable at and above it)\n"
+               "Try 'kcsteer response --help'.\n")
+
+
+def test_check_and_schema():
+    expect("check ok", ["check", "designs/sedan.yaml"], 0)
+    expect("check bad design", ["check", BAD], 1, err=read(BAD.replace(".yaml", ".err")))
+    expect("check missing file", ["check"], 2, err_re=r"^kcsteer check: ")
+    expect("check-spec ok", ["check-spec", "specs/sedan-targets.yaml"], 0)
+    expect("check-spec bad spec", ["check-spec", BAD_SPEC], 1,
+           err=read(BAD_SPEC.replace(".yaml", ".err")))
+    expect("check-spec unknown option", ["check-spec", "specs/sedan-targets.yaml", "--bogus"], 2,
+           err_re=r"^kcsteer check-spec: ")
+    expect("schema ok", ["schema"], 0, out_re=r"vehicle\.mass")
+    expect("schema unknown argument", ["schema", "--bogus"], 2,
+           err="kcsteer schema: unknown argument '--bogus'\nTry 'kcsteer schema --help'.\n")
+
+
+def test_spec_commands():
+    spec_err = read(BAD_SPEC.replace(".yaml", ".err"))
+    expect("optimise ok", ["optimise", "specs/sedan-targets.yaml"], 0)
+    expect("optimise targets not met", ["optimise", "specs/sedan-infeasible.yaml"], 3,
+           out_re=r"NOT MET")
+    expect("optimise bad spec", ["optimise", BAD_SPEC], 1, err=spec_err)
+    expect("optimise unknown option", ["optimise", "specs/sedan-targets.yaml", "--bogus"], 2,
+           err=usage("optimise"))
+    expect("optimise unwritable -o", ["optimise", "specs/sedan-targets.yaml", "-o", NOWHERE], 4,
+           err_re=r"^kcsteer optimise: cannot ")
+    ex = ["--method", "montecarlo", "--samples", "10"]
+    expect("explore ok", ["explore", "specs/sedan-tolerance.yaml"] + ex, 0)
+    expect("explore bad spec", ["explore", BAD_SPEC] + ex, 1, err=spec_err)
+    expect("explore unknown option", ["explore", "specs/sedan-tolerance.yaml", "--bogus"], 2,
+           err=usage("explore"))
+    expect("explore unwritable -o", ["explore", "specs/sedan-tolerance.yaml", "-o", NOWHERE] + ex,
+           4, err_re=re.escape(NOWHERE))
+    expect("sensitivity of a spec ok", ["sensitivity", "specs/sedan-tolerance.yaml"], 0)
+    expect("sensitivity bad spec", ["sensitivity", BAD_SPEC], 1, err=spec_err)
+
+
+def test_compare_and_report():
+    expect("compare ok", ["compare", "designs/buick-1949.yaml", "designs/ferrari-monza.yaml"], 0)
+    expect("compare bad design", ["compare", "designs/sedan.yaml", BAD], 1,
+           err=read(BAD.replace(".yaml", ".err")))
+    una = read(UNANALYSABLE.replace(".yaml", ".err")).splitlines()[0]
+    expect("compare unanalysable design", ["compare", UNANALYSABLE, "designs/sedan.yaml"], 1,
+           err=una + "\nnote: in vehicle 1 of the comparison\n")
+    expect("compare one file", ["compare", "designs/sedan.yaml"], 2,
+           err_re=r"^kcsteer compare: needs at least two design files \(got one\)\n")
+    expect("compare unwritable -o",
+           ["compare", "designs/buick-1949.yaml", "designs/ferrari-monza.yaml", "-o", NOWHERE], 4,
+           err_re=re.escape(NOWHERE))
+    with tempfile.TemporaryDirectory() as d:
+        expect("report ok", ["report", "designs/buick-1949.yaml", "-o", os.path.join(d, "a")], 0,
+               err_re=r"^kcsteer report: wrote ")
+        expect("report bad design", ["report", BAD, "-o", os.path.join(d, "b")], 1,
+               err=read(BAD.replace(".yaml", ".err")))
+        expect("report unanalysable design", ["report", UNANALYSABLE, "-o", os.path.join(d, "c")],
+               1, err=read(UNANALYSABLE.replace(".yaml", ".err")))
+        expect("report bad spec", ["report", BAD_SPEC, "-o", os.path.join(d, "d")], 1,
+               err=read(BAD_SPEC.replace(".yaml", ".err")))
+        expect("report unknown option", ["report", "designs/sedan.yaml", "--bogus"], 2,
+               err=usage("report"))
+        expect("report unwritable -o", ["report", "designs/buick-1949.yaml", "-o",
+                                        NOWHERE + "/deeper"], 4, err_re=r"nonexistent-kcsteer-dir")
+
+
+def main():
+    for t in [test_check_and_schema, test_design_commands, test_spec_commands,
+              test_compare_and_report]:
+        t()
+    print("1..%d" % len(results))
+    for i, (ok, name, detail) in enumerate(results, 1):
+        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
+        if not ok:
+            for line in detail.splitlines()[:12]:
+                print("#   " + line)
+    return 0 if all(r[0] for r in results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
