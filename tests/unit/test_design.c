@@ -1477,6 +1477,50 @@ static void test_schema_table(void)
     free(doc);
 }
 
+/* Analysis errors name keys; the design turns them into the value's location in the file. */
+static void test_locate_error(void)
+{
+    static const char yaml[] = "name: x\n"
+                               "vehicle:\n"
+                               "  mass: 1000 kg\n"
+                               "  yaw_inertia: 1500 kg*m^2\n"
+                               "  cg_to_front_axle: 1.15 m\n"
+                               "  cg_to_rear_axle: 1.35 m\n"
+                               "front:\n"
+                               "  axle_cornering_stiffness: 53 kN/rad\n"
+                               "rear:\n"
+                               "  axle_cornering_stiffness: 53 kN/rad\n"
+                               "  lateral_force_steer: -3 deg/kN\n";
+    kcs_design *d = parse_ok_at(yaml, __FILE__, __LINE__);
+    if (!d)
+        return;
+    kcs_budget b;
+    kcs_error e;
+    CHECK(kcs_budget_compute(&b, kcs_design_vehicle(d), 0.0, &e) == KCS_ERANGE);
+    CHECK_STR(e.key[0], "rear.lateral_force_steer");
+    CHECK_STR(e.key[1], "rear.axle_cornering_stiffness");
+    kcs_design_locate_error(d, &e);
+    /* Line 11 "  lateral_force_steer: -3 deg/kN": the value starts at column 24. */
+    CHECK(e.where.line == 11 && e.where.column == 24);
+    CHECK(e.where.file != NULL && strcmp(e.where.file, kcs_design_path(d)) == 0);
+    CHECK_STR(e.note, "rear.axle_cornering_stiffness is here");
+    CHECK(e.note_where.line == 10 && e.note_where.column == 29);
+    /* A key left to its default points at the nearest mapping given: 'rear' (line 9). */
+    kcs_error f;
+    memset(&f, 0, sizeof f);
+    snprintf(f.key[0], sizeof f.key[0], "rear.roll_steer");
+    kcs_design_locate_error(d, &f);
+    CHECK(f.where.line == 9 && f.where.column == 1);
+    CHECK(f.note[0] == '\0');
+    /* Anything that is not a schema path names no place, only the file. */
+    memset(&f, 'x', sizeof f);
+    f.where.line = 0;
+    f.note[0] = '\0';
+    kcs_design_locate_error(d, &f);
+    CHECK(f.where.line == 0 && f.where.file == kcs_design_path(d));
+    kcs_design_free(d);
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -1497,6 +1541,7 @@ int main(void)
         {"diagnostics: kcs_error_format, note for a duplicate key", test_diag_format},
         {"diagnostics: a syntax error is the only finding", test_diag_syntax},
         {"diagnostics: missing file", test_diag_io},
+        {"analysis errors located at the keys they name", test_locate_error},
         {"diagnostics: NULL lists, *out on failure, file names", test_diag_null_and_names},
         {"diagnostics: a list reused across loads", test_diag_accumulate},
         {"schema table: count, docs table, units", test_schema_table},
