@@ -109,8 +109,9 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     gsl_vector_set(x, 3, A * v->a_m / (L * KCS_G_MPS2));
     int status = gsl_multiroot_fsolver_set(solver, &fn, x);
     if (status) {
-        rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0}, "steady-state solve: %s",
-                           gsl_strerror(status));
+        rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
+                           "the numerical steady-state solve cannot start "
+                           "at %.4f g on R = %g m (GSL: %s)", A / KCS_G_MPS2, R, gsl_strerror(status));
         goto out;
     }
     /* Residuals scale with A (forces over m g): stop near rounding level, or when the step
@@ -125,7 +126,9 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
         if (status == GSL_ENOPROG || status == GSL_ENOPROGJ)
             break;
         if (status) {
-            rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0}, "steady-state solve: %s",
+            rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
+                               "the numerical steady-state solve failed "
+                               "at %.4f g on R = %g m (GSL: %s)", A / KCS_G_MPS2, R,
                                gsl_strerror(status));
             goto out;
         }

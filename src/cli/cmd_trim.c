@@ -27,6 +27,32 @@ static const char help[] =
     "\n"
     "Example: kcsteer trim designs/buick-1949.yaml --speed 20 --ay 0.3\n";
 
+/*
+ * The linear 2-DOF model means something for road tyres below their friction limit (about
+ * 1.5 g: refuse beyond 2 g) and for small steer angles (delta ~ L/R: a radius of at least
+ * twice the wheelbase, a steer of at most 30 deg).
+ */
+static int check_input(kcs_trim_input kind, double value, double wheelbase)
+{
+    if (kind == KCS_TRIM_LATERAL_ACCELERATION && fabs(value) > 2.0 * MPS2_PER_G) {
+        cli_usage_error("trim", "--ay %g g: must be at most 2 g in size (the linear tyre has no "
+                        "limit, road tyres give no more than about 1.5 g)", value / MPS2_PER_G);
+        return EXIT_USAGE;
+    }
+    if (kind == KCS_TRIM_RADIUS && fabs(value) < 2.0 * wheelbase) {
+        cli_usage_error("trim", "--radius %g m: must be at least %.3g m in size, twice the "
+                        "wheelbase (the 2-DOF model's steer angles are small)", value,
+                        2.0 * wheelbase);
+        return EXIT_USAGE;
+    }
+    if (kind == KCS_TRIM_STEER && fabs(value) > 30.0 / RAD2DEG) {
+        cli_usage_error("trim", "--steer %g deg: must be at most 30 deg in size (the 2-DOF "
+                        "model's steer angles are small)", value * RAD2DEG);
+        return EXIT_USAGE;
+    }
+    return 0;
+}
+
 int cmd_trim(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -81,6 +107,10 @@ int cmd_trim(int argc, char **argv)
     int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
     if (load_status)
         return load_status;
+    if (check_input(kind, value, bike.a_m + bike.b_m)) {
+        kcs_design_free(d);
+        return EXIT_USAGE;
+    }
     kcs_trim t;
     kcs_error e;
     int rc = kcs_bicycle_trim(&t, &bike, speed, kind, value, &e);

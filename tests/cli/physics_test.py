@@ -126,6 +126,17 @@ def test_option_ranges():
               "response", "--frequencies 1e+300 Hz: must be between 0.001 and 100 Hz (the 2-DOF "
               "model has no tyre lag or suspension modes; handling response lies between a "
               "steady state and a few Hz)"), err)
+    # Buick: a 1.488 m + b 1.712 m = 3.2 m wheelbase, so twice it is 6.4 m.
+    for opt, v, msg in (
+            ("--ay", "1e300", "--ay 1e+300 g: must be at most 2 g in size (the linear tyre has no "
+             "limit, road tyres give no more than about 1.5 g)"),
+            ("--radius", "1e-300", "--radius 1e-300 m: must be at least 6.4 m in size, twice the "
+             "wheelbase (the 2-DOF model's steer angles are small)"),
+            ("--steer", "1e300", "--steer 1e+300 deg: must be at most 30 deg in size (the 2-DOF "
+             "model's steer angles are small)")):
+        rc, out, err = run("trim", "designs/buick-1949.yaml", "--speed", "20", opt, v)
+        check("range: trim %s %s refused with the range" % (opt, v),
+              rc == 2 and out == "" and err == usage("trim", msg), err)
     rc, out, err = run("trim", OVER, "--speed", "%.12g" % UCRIT, "--steer", "1")
     check("range: trim --steer at the critical speed refused",
           rc == 2 and err == usage("trim", "--speed 40.6971 m/s: no steady turn holds a steer "
