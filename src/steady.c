@@ -426,10 +426,18 @@ static int axle_error(kcs_error *err, const model *md, const state *st, double A
                                  A / KCS_G_MPS2, name, s->force, s->peak,
                                  i ? "limit oversteer (spin)" : "limit understeer (plough)");
         case AXLE_BAD_TYRE:
-            return kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
-                                 "%s tyre cornering stiffness or peak force is not positive at %.3f g "
-                                 "(wheel loads %.0f N and %.0f N)",
-                                 name, A / KCS_G_MPS2, s->fz[0], s->fz[1]);
+            kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
+                          "%s tyre cornering stiffness or peak force is not positive at %.3f g "
+                          "(wheel loads %.0f N and %.0f N)",
+                          name, A / KCS_G_MPS2, s->fz[0], s->fz[1]);
+            /* At 0 g nothing but the design's tyre can be the cause: name it (bad input). */
+            if (A == 0.0) {
+                kcs_error_key(err, name, "tyre.cornering_stiffness", "vehicle.mass");
+                if (err)
+                    err->code = KCS_ERANGE;
+                return KCS_ERANGE;
+            }
+            return KCS_ENUMERIC;
         default: break;
         }
     }

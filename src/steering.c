@@ -238,12 +238,18 @@ int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double de
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "parking road-wheel angle must be finite and >= 0");
     const double ratio = kcs_steering_ratio(s);
-    if (!(ratio > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "parking effort needs steering.ratio (or steering_arm with rack_c_factor)");
-    if (!(v->front.parking_torque_nm > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "parking effort needs front.tyre.parking_torque");
+    if (!(ratio > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                      "parking effort needs steering.ratio (or steering_arm with rack_c_factor)");
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
+    if (!(v->front.parking_torque_nm > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                      "parking effort needs front.tyre.parking_torque");
+        kcs_error_key(err, NULL, "front.tyre.parking_torque", NULL);
+        return KCS_EINVAL;
+    }
     memset(out, 0, sizeof *out);
     out->road_wheel_angle_rad = delta;
     const double L = v->a_m + v->b_m, fz = 0.5 * v->mass_kg * v->b_m / L * KCS_G_MPS2;
@@ -319,10 +325,13 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
     if (opts)
         o = *opts;
     const kcs_steering *s = &v->steering;
-    if (!(kcs_steering_ratio(s) > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "the design has no steering ratio: give steering.ratio, or "
-                             "steering.steering_arm with steering.rack_c_factor");
+    if (!(kcs_steering_ratio(s) > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                      "the design has no steering ratio: give steering.ratio, or "
+                      "steering.steering_arm with steering.rack_c_factor");
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
     if (o.speed_mps == 0.0)
         o.speed_mps = KCS_REFERENCE_SPEED_MPS;
     if (o.ay_max_mps2 == 0.0)
