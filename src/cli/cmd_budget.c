@@ -94,8 +94,15 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_num(&j, "K_rad_per_mps2", b->k_rad_per_mps2);
     json_kv_num(&j, "Df_deg_per_g", DEG_PER_G(b->df_rad_per_mps2));
     json_kv_num(&j, "Dr_deg_per_g", DEG_PER_G(b->dr_rad_per_mps2));
-    json_kv_num(&j, "characteristic_speed_mps", b->characteristic_speed_mps);
-    json_kv_num(&j, "critical_speed_mps", b->critical_speed_mps);
+    const char *steer = b->k_rad_per_mps2 > 0.0   ? "understeer (K > 0)"
+                        : b->k_rad_per_mps2 < 0.0 ? "oversteer (K < 0)"
+                                                  : "neutral steer (K = 0)";
+    val_json(&j, "characteristic_speed_mps",
+             isfinite(b->characteristic_speed_mps) ? cli_val(b->characteristic_speed_mps)
+                                                   : cli_none("none", steer));
+    val_json(&j, "critical_speed_mps", isfinite(b->critical_speed_mps)
+                                           ? cli_val(b->critical_speed_mps)
+                                           : cli_none("none", steer));
     json_kv_num(&j, "static_margin", b->static_margin);
     json_kv_num(&j, "stability_margin_Nm_per_rad", b->stability_margin_nm_per_rad);
     json_kv_num(&j, "neutral_steer_point_behind_front_axle_m", b->neutral_steer_point_m);

@@ -220,6 +220,20 @@ def test_sweep_rack_c_factor():
               "(steering-wheel angle per road-wheel angle)\n" % path, err)
 
 
+def test_budget_speed_reasons():
+    rc, out, err = run("budget", OVER, "--format", "json")
+    j = json.loads(out)
+    check("budget: no characteristic speed for an oversteering car, with the reason",
+          j["characteristic_speed_mps"] is None and
+          j["characteristic_speed_mps_reason"] == "oversteer (K < 0)" and
+          "critical_speed_mps_reason" not in j and abs(j["critical_speed_mps"] - UCRIT) < 1e-9, j)
+    rc, out, err = run("budget", "designs/buick-1949.yaml", "--format", "json")
+    j = json.loads(out)
+    check("budget: no critical speed for an understeering car, with the reason",
+          j["critical_speed_mps"] is None and
+          j["critical_speed_mps_reason"] == "understeer (K > 0)", j)
+
+
 def test_no_nan_anywhere():
     """Every command's text, JSON and CSV on the cases above and the bundled designs."""
     cases = []
