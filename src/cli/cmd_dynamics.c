@@ -101,6 +101,149 @@ static void columns_of(cli_value x[NCOLS], const row *rw, double ratio, reasons 
     }
 }
 
+/* What the writers print: the rows, the design's budget, the ratio and the reasons used. */
+typedef struct dyn_out {
+    const kcs_design *d;
+    const kcs_budget *b;
+    const row *rows;
+    const double *speeds;
+    size_t n;
+    double ratio;
+    reasons *why;
+} dyn_out;
+
+static void write_json(FILE *f, const dyn_out *o)
+{
+    const kcs_design *d = o->d;
+    const kcs_budget *bp = o->b;
+    const row *rows = o->rows;
+    const double *speeds = o->speeds;
+    const size_t n = o->n;
+    const double ratio = o->ratio;
+    reasons *why = o->why;
+    json j;
+    json_init(&j, f);
+    json_begin_object(&j);
+    json_kv_str(&j, "design", kcs_design_name(d));
+    json_kv_num(&j, "K_deg_per_g", DEG_PER_G(bp->k_rad_per_mps2));
+    json_kv_num(&j, "characteristic_speed_mps", bp->characteristic_speed_mps);
+    json_kv_num(&j, "critical_speed_mps", bp->critical_speed_mps);
+    json_key(&j, "speeds");
+    json_begin_array(&j);
+    for (size_t k = 0; k < n; k++) {
+        const kcs_modes *md = &rows[k].modes;
+        cli_value x[NCOLS];
+        columns_of(x, &rows[k], ratio, why);
+        json_begin_object(&j);
+        json_kv_num(&j, "speed_mps", speeds[k]);
+        json_key(&j, "eigenvalues");
+        json_begin_array(&j);
+        for (int q = 0; q < 2; q++) {
+            json_begin_object(&j);
+            json_kv_num(&j, "re", md->eig_re[q]);
+            json_kv_num(&j, "im", md->eig_im[q]);
+            json_end_object(&j);
+        }
+        json_end_array(&j);
+        json_key(&j, "stable");
+        json_bool(&j, md->stable);
+        for (int q = 0; q < NCOLS; q++)
+            val_json(&j, col_json[q], x[q]);
+        json_kv_num(&j, "eigenvalue_check_rel", rows[k].check);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_end_object(&j);
+    json_finish(&j);
+}
+
+static void write_csv(FILE *f, const dyn_out *o)
+{
+    const row *rows = o->rows;
+    const double *speeds = o->speeds;
+    const size_t n = o->n;
+    const double ratio = o->ratio;
+    reasons *why = o->why;
+    fputs("speed_mps,eig1_re,eig1_im,eig2_re,eig2_im,damped_frequency_hz,natural_frequency_hz,"
+          "damping_ratio,yaw_rate_gain_per_s,lateral_acceleration_gain_mps2_per_rad,"
+          "curvature_gain_per_m_rad,sideslip_gain,steering_sensitivity_g_per_100deg_swa\n",
+          f);
+    for (size_t k = 0; k < n; k++) {
+        const kcs_modes *md = &rows[k].modes;
+        cli_value x[NCOLS];
+        columns_of(x, &rows[k], ratio, why);
+        double v[] = {speeds[k], md->eig_re[0], md->eig_im[0], md->eig_re[1], md->eig_im[1]};
+        for (size_t q = 0; q < sizeof v / sizeof v[0]; q++) {
+            if (q)
+                fputc(',', f);
+            csv_num(f, v[q]);
+        }
+        static const int csv_cols[] = {C_FD, C_FN, C_ZETA, C_R, C_AY, C_CURV, C_BETA, C_SS};
+        for (size_t q = 0; q < sizeof csv_cols / sizeof csv_cols[0]; q++) {
+            fputc(',', f);
+            val_csv(f, x[csv_cols[q]]);
+        }
+        fputc('\n', f);
+    }
+}
+
+static void write_text(FILE *f, const dyn_out *o)
+{
+    const kcs_design *d = o->d;
+    const kcs_budget *bp = o->b;
+    const row *rows = o->rows;
+    const double *speeds = o->speeds;
+    const size_t n = o->n;
+    const double ratio = o->ratio;
+    reasons *why = o->why;
+    fprintf(f, "2-DOF dynamics: %s (K = %.3f deg/g)\n\n", kcs_design_name(d),
+            DEG_PER_G(bp->k_rad_per_mps2));
+    fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "speed", "eigenvalues", "f_d", "f_n",
+            "zeta", "r/delta", "ay/delta", "SS");
+    fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "m/s", "1/s", "Hz", "Hz", "",
+            "1/s", "g/deg", "g/100deg");
+    for (size_t k = 0; k < n; k++) {
+        const kcs_modes *md = &rows[k].modes;
+        cli_value x[NCOLS];
+        columns_of(x, &rows[k], ratio, why);
+        char eig[64];
+        if (md->oscillatory)
+            snprintf(eig, sizeof eig, "%.3f +/- %.3fi", md->eig_re[0], md->eig_im[0]);
+        else
+            snprintf(eig, sizeof eig, "%.3f, %.3f", md->eig_re[0], md->eig_re[1]);
+        fprintf(f, "%8.2f  %-24s ", speeds[k], eig);
+        val_text(f, 8, 3, x[C_FD]);
+        fputc(' ', f);
+        val_text(f, 8, 3, x[C_FN]);
+        fputc(' ', f);
+        val_text(f, 7, 3, x[C_ZETA]);
+        fputs("  ", f);
+        val_text(f, 10, 4, x[C_R]);
+        fputc(' ', f);
+        if (x[C_AY].reason)
+            val_text(f, 12, 5, x[C_AY]);
+        else
+            val_text(f, 12, 5, cli_val(x[C_AY].v / (MPS2_PER_G * RAD2DEG)));
+        fputc(' ', f);
+        val_text(f, 8, 3, x[C_SS]);
+        fprintf(f, "%s\n", md->stable ? "" : "  UNSTABLE");
+    }
+    double worst = 0.0;
+    for (size_t k = 0; k < n; k++)
+        worst = fmax(worst, rows[k].check);
+    fprintf(f, "\nf_d damped frequency, f_n natural frequency, zeta damping ratio;\nSS steering "
+               "sensitivity per steering-wheel angle. Closed form vs GSL eigenvalues: max rel. "
+               "difference %.1e\n",
+            worst);
+    for (int q = 0; q < NREASONS; q++) {
+        int shown = 0; /* one line per token: the first reason that used it */
+        for (int p = 0; p < q; p++)
+            shown |= why->used[p] && strcmp(why->token[p], why->token[q]) == 0;
+        if (why->used[q] && !shown)
+            fprintf(f, "%s: %s\n", why->token[q], why->text[q]);
+    }
+}
+
 int cmd_dynamics(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -167,112 +310,13 @@ int cmd_dynamics(int argc, char **argv)
     }
     reasons why;
     reasons_init(&why, b.critical_speed_mps);
-    FILE *f = o.f;
-    if (c.format == FMT_JSON) {
-        json j;
-        json_init(&j, f);
-        json_begin_object(&j);
-        json_kv_str(&j, "design", kcs_design_name(d));
-        json_kv_num(&j, "K_deg_per_g", DEG_PER_G(b.k_rad_per_mps2));
-        json_kv_num(&j, "characteristic_speed_mps", b.characteristic_speed_mps);
-        json_kv_num(&j, "critical_speed_mps", b.critical_speed_mps);
-        json_key(&j, "speeds");
-        json_begin_array(&j);
-        for (size_t k = 0; k < n; k++) {
-            const kcs_modes *md = &rows[k].modes;
-            cli_value x[NCOLS];
-            columns_of(x, &rows[k], ratio, &why);
-            json_begin_object(&j);
-            json_kv_num(&j, "speed_mps", speeds[k]);
-            json_key(&j, "eigenvalues");
-            json_begin_array(&j);
-            for (int q = 0; q < 2; q++) {
-                json_begin_object(&j);
-                json_kv_num(&j, "re", md->eig_re[q]);
-                json_kv_num(&j, "im", md->eig_im[q]);
-                json_end_object(&j);
-            }
-            json_end_array(&j);
-            json_key(&j, "stable");
-            json_bool(&j, md->stable);
-            for (int q = 0; q < NCOLS; q++)
-                val_json(&j, col_json[q], x[q]);
-            json_kv_num(&j, "eigenvalue_check_rel", rows[k].check);
-            json_end_object(&j);
-        }
-        json_end_array(&j);
-        json_end_object(&j);
-        json_finish(&j);
-    } else if (c.format == FMT_CSV) {
-        fputs("speed_mps,eig1_re,eig1_im,eig2_re,eig2_im,damped_frequency_hz,natural_frequency_hz,"
-              "damping_ratio,yaw_rate_gain_per_s,lateral_acceleration_gain_mps2_per_rad,"
-              "curvature_gain_per_m_rad,sideslip_gain,steering_sensitivity_g_per_100deg_swa\n",
-              f);
-        for (size_t k = 0; k < n; k++) {
-            const kcs_modes *md = &rows[k].modes;
-            cli_value x[NCOLS];
-            columns_of(x, &rows[k], ratio, &why);
-            double v[] = {speeds[k], md->eig_re[0], md->eig_im[0], md->eig_re[1], md->eig_im[1]};
-            for (size_t q = 0; q < sizeof v / sizeof v[0]; q++) {
-                if (q)
-                    fputc(',', f);
-                csv_num(f, v[q]);
-            }
-            static const int csv_cols[] = {C_FD, C_FN, C_ZETA, C_R, C_AY, C_CURV, C_BETA, C_SS};
-            for (size_t q = 0; q < sizeof csv_cols / sizeof csv_cols[0]; q++) {
-                fputc(',', f);
-                val_csv(f, x[csv_cols[q]]);
-            }
-            fputc('\n', f);
-        }
-    } else {
-        fprintf(f, "2-DOF dynamics: %s (K = %.3f deg/g)\n\n", kcs_design_name(d),
-                DEG_PER_G(b.k_rad_per_mps2));
-        fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "speed", "eigenvalues", "f_d", "f_n",
-                "zeta", "r/delta", "ay/delta", "SS");
-        fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "m/s", "1/s", "Hz", "Hz", "",
-                "1/s", "g/deg", "g/100deg");
-        for (size_t k = 0; k < n; k++) {
-            const kcs_modes *md = &rows[k].modes;
-            cli_value x[NCOLS];
-            columns_of(x, &rows[k], ratio, &why);
-            char eig[64];
-            if (md->oscillatory)
-                snprintf(eig, sizeof eig, "%.3f +/- %.3fi", md->eig_re[0], md->eig_im[0]);
-            else
-                snprintf(eig, sizeof eig, "%.3f, %.3f", md->eig_re[0], md->eig_re[1]);
-            fprintf(f, "%8.2f  %-24s ", speeds[k], eig);
-            val_text(f, 8, 3, x[C_FD]);
-            fputc(' ', f);
-            val_text(f, 8, 3, x[C_FN]);
-            fputc(' ', f);
-            val_text(f, 7, 3, x[C_ZETA]);
-            fputs("  ", f);
-            val_text(f, 10, 4, x[C_R]);
-            fputc(' ', f);
-            if (x[C_AY].reason)
-                val_text(f, 12, 5, x[C_AY]);
-            else
-                val_text(f, 12, 5, cli_val(x[C_AY].v / (MPS2_PER_G * RAD2DEG)));
-            fputc(' ', f);
-            val_text(f, 8, 3, x[C_SS]);
-            fprintf(f, "%s\n", md->stable ? "" : "  UNSTABLE");
-        }
-        double worst = 0.0;
-        for (size_t k = 0; k < n; k++)
-            worst = fmax(worst, rows[k].check);
-        fprintf(f, "\nf_d damped frequency, f_n natural frequency, zeta damping ratio;\nSS steering "
-                   "sensitivity per steering-wheel angle. Closed form vs GSL eigenvalues: max rel. "
-                   "difference %.1e\n",
-                worst);
-        for (int q = 0; q < NREASONS; q++) {
-            int shown = 0; /* one line per token: the first reason that used it */
-            for (int p = 0; p < q; p++)
-                shown |= why.used[p] && strcmp(why.token[p], why.token[q]) == 0;
-            if (why.used[q] && !shown)
-                fprintf(f, "%s: %s\n", why.token[q], why.text[q]);
-        }
-    }
+    const dyn_out x = {d, &b, rows, speeds, n, ratio, &why};
+    if (c.format == FMT_JSON)
+        write_json(o.f, &x);
+    else if (c.format == FMT_CSV)
+        write_csv(o.f, &x);
+    else
+        write_text(o.f, &x);
     kcs_design_free(d);
     return out_close(&o, 1);
 }
