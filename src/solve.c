@@ -117,7 +117,10 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     /* Residuals scale with A (forces over m g): stop near rounding level, or when the step
      * no longer changes x; iterating past that lets the trust region collapse. */
     /* At A = 0 the root is x = (0, L/R, 0, 0): allow rounding at the scale of the steer. */
-    const double tol = 1e-13 * (fabs(A) / KCS_G_MPS2) + 1e-16 * L / R;
+    /* The slip rows are C alpha / (m g): their rounding grows with the stiffness per weight,
+     * about 5 for a car; scale the tolerance for designs far stiffer than that. */
+    const double stiff = fmax(1.0, (pb.f.ca + pb.r.ca) / (10.0 * m * KCS_G_MPS2));
+    const double tol = stiff * (1e-13 * (fabs(A) / KCS_G_MPS2) + 1e-16 * L / R);
     int iter = 0;
     for (; iter < 200; iter++) {
         if (gsl_multiroot_test_residual(solver->f, tol) == GSL_SUCCESS)

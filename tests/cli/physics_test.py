@@ -234,6 +234,23 @@ def test_budget_speed_reasons():
           j["critical_speed_mps_reason"] == "understeer (K > 0)", j)
 
 
+def test_light_car_reconciles():
+    """A 2 kg Buick (cornering stiffness 40 000 times its weight): the numerical solve that
+    checks the budget converges; K = m (b Cr - a Cf)/(L Cf Cr) by hand."""
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "light.yaml")
+        text = open(os.path.join(ROOT, "designs/buick-1949.yaml")).read()
+        open(path, "w").write(text.replace("mass: 2.045 t", "mass: 2.045 kg"))
+        check("light car: the Buick gives its mass as 2.045 t", "mass: 2.045 t" in text)
+        rc, out, err = run("budget", path, "--format", "json")
+        j = json.loads(out) if rc == 0 else {}
+        m, a, b, cf, cr = 2.045, 1.488, 1.712, 77850.0, 76510.0
+        k = m * (b * cr - a * cf) / ((a + b) * cf * cr) * (180.0 / math.pi) * G
+        check("light car: budget exits 0 with K by hand and a small residual",
+              rc == 0 and abs(j["K_deg_per_g"] - k) < 1e-9 * abs(k) + 1e-12 and
+              j["reconciliation"]["residual"] < 1e-6, out + err)
+
+
 def test_no_nan_anywhere():
     """Every command's text, JSON and CSV on the cases above and the bundled designs."""
     cases = []
