@@ -153,6 +153,8 @@ static int check_weave_settles(const kcs_design *d, const kcs_oncentre_opts *o)
     if (kcs_budget_compute(&b, v, 0.0, NULL) != KCS_OK)
         return 0; /* the analysis reports the design's problem itself */
     const double U = o->speed_mps > 0.0 ? o->speed_mps : KCS_REFERENCE_SPEED_MPS;
+    if (o->speed_mps > 0.0 && cli_check_speed("oncentre", "--speed", U))
+        return EXIT_USAGE;
     if (cli_check_below_critical("oncentre", "--speed", U, b.critical_speed_mps))
         return EXIT_USAGE;
     kcs_bicycle bike;
@@ -273,11 +275,8 @@ int cmd_oncentre(int argc, char **argv)
     if (!d)
         return EXIT_INPUT;
     int status = EXIT_OK;
-    if ((opts.speed_mps > 0.0 && cli_check_speed("oncentre", "--speed", opts.speed_mps)) ||
-        check_weave_settles(d, &opts)) {
-        kcs_design_free(d);
-        return EXIT_USAGE;
-    }
+    if (check_weave_settles(d, &opts))
+        return kcs_design_free(d), EXIT_USAGE;
     kcs_oncentre_result *r = malloc(sizeof *r);
     if (!r) {
         fprintf(stderr, "kcsteer oncentre: out of memory\n");
