@@ -342,14 +342,31 @@ static void write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t
         fprintf(f, "grid: %u levels per parameter\n", c->plan.levels);
     fprintf(f, "%-40s %11s %11s %11s %11s %11s %11s %9s\n", "metric", "min", "P5", "P50", "P95", "max",
             "stddev", "P(met)");
+    int none = 0;
     for (size_t t = 0; t < c->m; t++) {
         const kcs_explore_stat *st = &s->stat[t];
-        fprintf(f, "%-40s %11.5g %11.5g %11.5g %11.5g %11.5g %11.4g %9.4f\n", c->names[1][t], st->min,
-                kcs_explore_stat_quantile(st, 0.05), kcs_explore_stat_quantile(st, 0.5),
-                kcs_explore_stat_quantile(st, 0.95), st->max, kcs_explore_stat_stddev(st),
-                done ? (double)s->met[t] / (double)done : (double)NAN);
+        const double v[6] = {st->min, kcs_explore_stat_quantile(st, 0.05),
+                             kcs_explore_stat_quantile(st, 0.5), kcs_explore_stat_quantile(st, 0.95),
+                             st->max, kcs_explore_stat_stddev(st)};
+        fprintf(f, "%-40s", c->names[1][t]);
+        for (int q = 0; q < 6; q++) {
+            /* No sample gave a finite value: say none, never nan or inf. */
+            if (isfinite(v[q]) && isfinite(st->min))
+                fprintf(f, " %11.*g", q == 5 ? 4 : 5, v[q]);
+            else
+                fprintf(f, " %11s", "none"), none = 1;
+        }
+        if (done)
+            fprintf(f, " %9.4f\n", (double)s->met[t] / (double)done);
+        else
+            fprintf(f, " %9s\n", "none");
     }
-    fprintf(f, "all targets met: %.4f\n", done ? (double)s->met_all / (double)done : (double)NAN);
+    if (done)
+        fprintf(f, "all targets met: %.4f\n", (double)s->met_all / (double)done);
+    else
+        fprintf(f, "all targets met: none (no sample was run)\n");
+    if (none)
+        fprintf(f, "none: no sample gave a value (every one failed to analyse)\n");
 }
 
 /*

@@ -11,6 +11,7 @@
 #endif
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--jobs N] [--format text|json]\n"
@@ -253,6 +254,11 @@ int cmd_optimise(int argc, char **argv)
         cli_print_error(&diags.items[i]);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
+    int bad = cli_check_analysable(spec->base);
+    if (bad) {
+        kcs_spec_free(spec);
+        return bad;
+    }
 #if defined(__GLIBC__)
     /* Ipopt 3.11 with MUMPS frees and re-allocates ~2 MB of work arrays per solve, and
      * glibc returns them to the kernel each time (brk/trim): keep them (TOOLCHAIN.md G7,

@@ -192,6 +192,11 @@ int cmd_report(int argc, char **argv)
             cli_print_error(&diags.items[i]);
         if (rc != KCS_OK)
             return cli_exit_for(rc);
+        int bad = cli_check_analysable(spec->base);
+        if (bad) {
+            kcs_spec_free(spec);
+            return bad;
+        }
 #if defined(__GLIBC__)
         mallopt(M_MMAP_THRESHOLD, 64 << 20); /* as optimise: keep Ipopt's work arrays */
         mallopt(M_TRIM_THRESHOLD, 128 << 20);
@@ -206,13 +211,9 @@ int cmd_report(int argc, char **argv)
         int loaded = d != NULL;
         for (size_t i = 0; i < n_compare; i++)
             loaded &= (others[i] = cli_load_design(compare_files[i])) != NULL;
-        kcs_budget b0;
-        kcs_error e0;
-        if (loaded && kcs_budget_compute(&b0, kcs_design_vehicle(d), 0.0, &e0) != KCS_OK) {
-            /* A design that cannot be analysed has no report: say why, at its key. */
-            status = cli_analysis_failed(d, &e0);
+        /* A design that cannot be analysed has no report: say why, at its key. */
+        if (loaded && (status = cli_check_analysable(d)) != EXIT_OK)
             loaded = 0;
-        }
         if (loaded) {
             ro.n_compare = n_compare;
             ro.compare = (const kcs_design *const *)others;

@@ -46,6 +46,15 @@ int cli_design_error(const kcs_design *d, const char *key, const char *fmt, ...)
     return cli_analysis_failed(d, &e);
 }
 
+int cli_check_analysable(const kcs_design *d)
+{
+    kcs_budget b;
+    kcs_error e;
+    if (kcs_budget_compute(&b, kcs_design_vehicle(d), 0.0, &e) == KCS_OK)
+        return 0;
+    return cli_analysis_failed(d, &e);
+}
+
 cli_value cli_val(double v)
 {
     return (cli_value){v, NULL, NULL};

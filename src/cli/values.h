@@ -31,6 +31,12 @@ int cli_analysis_failed(const kcs_design *d, kcs_error *e);
 int cli_design_error(const kcs_design *d, const char *key, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/**
+ * 0 when the 0 g budget of design @p d can be formed; else the located error is printed
+ * and its exit status returned (a spec's base design that cannot be analysed: exit 1).
+ */
+int cli_check_analysable(const kcs_design *d);
+
 /* Values that do not exist: a number, or a reason why there is none. */
 typedef struct cli_value {
     double v;            ///< the value when reason is NULL

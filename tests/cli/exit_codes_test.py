@@ -122,6 +122,21 @@ def test_spec_commands():
            err=usage("explore"))
     expect("explore unwritable -o", ["explore", "specs/sedan-tolerance.yaml", "-o", NOWHERE] + ex,
            4, err_re=re.escape(NOWHERE))
+    # A valid spec whose base design cannot be analysed: bad input, at the design's key.
+    una_spec = "tests/data/unanalysable-spec/base-unanalysable.yaml"
+    una_err = read(UNANALYSABLE.replace(".yaml", ".err"))
+    expect("check-spec of a spec with an unanalysable base", ["check-spec", una_spec], 0)
+    expect("optimise unanalysable base", ["optimise", una_spec], 1, err=una_err)
+    expect("sensitivity unanalysable base", ["sensitivity", una_spec], 1, err=una_err)
+    with tempfile.TemporaryDirectory() as d:
+        expect("report unanalysable base", ["report", una_spec, "-o", os.path.join(d, "r")], 1,
+               err=una_err)
+    # explore studies the samples: every one fails, so no statistic exists.
+    expect("explore unanalysable base: runs, no statistic",
+           ["explore", una_spec, "--method", "montecarlo", "--samples", "5"], 0,
+           err_re=r"K_deg_per_g +none +none +none +none +none +none +0\.0000\n"
+                  r"all targets met: 0\.0000\nnone: no sample gave a value \(every one failed "
+                  r"to analyse\)\n$")
     expect("sensitivity of a spec ok", ["sensitivity", "specs/sedan-tolerance.yaml"], 0)
     expect("sensitivity bad spec", ["sensitivity", BAD_SPEC], 1, err=spec_err)
 
