@@ -393,6 +393,16 @@ static void validate_systems(const kcs_vehicle *v, const kcs_design *d, kcs_diag
                          "gain (%g)",
                          s->ratio, derived);
     }
+    /* A derived ratio obeys the given one's range: outside it, compliance steer = twist / ratio
+     * and every steering-wheel quantity lose their meaning. */
+    if (!(s->ratio > 0.0) && s->steering_arm_m > 0.0 && s->rack_gain_m_per_rad > 0.0) {
+        double derived = s->steering_arm_m / s->rack_gain_m_per_rad;
+        if (!(derived >= KCS_RATIO_MIN && derived <= KCS_RATIO_MAX))
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "steering.rack_c_factor"),
+                         "steering.steering_arm / rack_c_factor gives a steering ratio of %.4g; "
+                         "the ratio must be %g to %g (steering-wheel angle per road-wheel angle)",
+                         derived, KCS_RATIO_MIN, KCS_RATIO_MAX);
+    }
     NEED(!(s->steering_arm_m > 0.0) || HAVE(s->rack_gain_m_per_rad > 0.0, "steering.rack_c_factor"),
          "steering.steering_arm", "steering.steering_arm needs steering.rack_c_factor");
     static const char *axn[2] = {"front", "rear"};
@@ -691,4 +701,25 @@ const char *kcs_design_name(const kcs_design *d)
 const char *kcs_design_path(const kcs_design *d)
 {
     return d->path;
+}
+
+/* A key the analyses named: only an exact schema path counts (the array may hold anything
+ * when a caller filled the record by hand). */
+static int named_key(const char *key, size_t size)
+{
+    size_t n = strnlen(key, size);
+    return n > 0 && n < size && kcs_schema__find(key, n) != (size_t)-1;
+}
+
+void kcs_design_locate_error(const kcs_design *d, kcs_error *err)
+{
+    if (!d || !err || err->where.line)
+        return;
+    if (named_key(err->key[0], sizeof err->key[0]))
+        err->where = loc_of(d, err->key[0]);
+    err->where.file = d->path;
+    if (!err->note[0] && named_key(err->key[1], sizeof err->key[1]) && given(d, err->key[1]))
+        kcs_error_note(err, (kcs_srcloc){d->path, loc_of(d, err->key[1]).line,
+                                         loc_of(d, err->key[1]).column},
+                       "%s is here", err->key[1]);
 }

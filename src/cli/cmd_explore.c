@@ -382,15 +382,6 @@ static void write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_t
     json_finish(&j);
 }
 
-/* A statistic of the text summary, or "-" where it does not exist (no finite value). */
-static void put_stat(FILE *f, int width, int prec, char conv, double v)
-{
-    if (isfinite(v))
-        fprintf(f, conv == 'f' ? " %*.*f" : " %*.*g", width, prec, v);
-    else
-        fprintf(f, " %*s", width, "-");
-}
-
 static void write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial)
 {
     fprintf(f, "explore %s: %s, %llu of %llu samples%s\n", c->spec->name, method_name(c->plan.method),
@@ -399,23 +390,31 @@ static void write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t
         fprintf(f, "grid: %u levels per parameter\n", c->plan.levels);
     fprintf(f, "%-40s %11s %11s %11s %11s %11s %11s %9s\n", "metric", "min", "P5", "P50", "P95", "max",
             "stddev", "P(met)");
-    const double nan = (double)NAN;
+    int none = 0;
     for (size_t t = 0; t < c->m; t++) {
         const kcs_explore_stat *st = &s->stat[t];
-        int some = st->n > 0;
+        const double v[6] = {st->min, kcs_explore_stat_quantile(st, 0.05),
+                             kcs_explore_stat_quantile(st, 0.5), kcs_explore_stat_quantile(st, 0.95),
+                             st->max, kcs_explore_stat_stddev(st)};
         fprintf(f, "%-40s", c->names[1][t]);
-        put_stat(f, 11, 5, 'g', some ? st->min : nan);
-        put_stat(f, 11, 5, 'g', some ? kcs_explore_stat_quantile(st, 0.05) : nan);
-        put_stat(f, 11, 5, 'g', some ? kcs_explore_stat_quantile(st, 0.5) : nan);
-        put_stat(f, 11, 5, 'g', some ? kcs_explore_stat_quantile(st, 0.95) : nan);
-        put_stat(f, 11, 5, 'g', some ? st->max : nan);
-        put_stat(f, 11, 4, 'g', kcs_explore_stat_stddev(st));
-        put_stat(f, 9, 4, 'f', done ? (double)s->met[t] / (double)done : nan);
-        fputc('\n', f);
+        for (int q = 0; q < 6; q++) {
+            /* No sample gave a finite value: say none, never nan or inf. */
+            if (isfinite(v[q]) && isfinite(st->min))
+                fprintf(f, " %11.*g", q == 5 ? 4 : 5, v[q]);
+            else
+                fprintf(f, " %11s", "none"), none = 1;
+        }
+        if (done)
+            fprintf(f, " %9.4f\n", (double)s->met[t] / (double)done);
+        else
+            fprintf(f, " %9s\n", "none");
     }
-    fputs("all targets met:", f);
-    put_stat(f, 0, 4, 'f', done ? (double)s->met_all / (double)done : nan);
-    fputc('\n', f);
+    if (done)
+        fprintf(f, "all targets met: %.4f\n", (double)s->met_all / (double)done);
+    else
+        fprintf(f, "all targets met: none (no sample was run)\n");
+    if (none)
+        fprintf(f, "none: no sample gave a value (every one failed to analyse)\n");
 }
 
 /* out_open(), and whether the output is written in place (standard output, a device or a

@@ -11,6 +11,7 @@
 #endif
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer report (DESIGN | SPEC) [-o DIR] [--starts N] [--jobs N]\n"
@@ -195,6 +196,11 @@ int cmd_report(int argc, char **argv)
         if (rc != KCS_OK)
             return cli_exit_for(rc);
         cli_print_warnings(spec->base, 0);
+        int bad = cli_check_analysable(spec->base);
+        if (bad) {
+            kcs_spec_free(spec);
+            return bad;
+        }
 #if defined(__GLIBC__)
         mallopt(M_MMAP_THRESHOLD, 64 << 20); /* as optimise: keep Ipopt's work arrays */
         mallopt(M_TRIM_THRESHOLD, 128 << 20);
@@ -209,6 +215,9 @@ int cmd_report(int argc, char **argv)
         int loaded = d != NULL;
         for (size_t i = 0; i < n_compare; i++)
             loaded &= (others[i] = cli_load_design(compare_files[i])) != NULL;
+        /* A design that cannot be analysed has no report: say why, at its key. */
+        if (loaded && (status = cli_check_analysable(d)) != EXIT_OK)
+            loaded = 0;
         if (loaded) {
             ro.n_compare = n_compare;
             ro.compare = (const kcs_design *const *)others;
@@ -218,7 +227,7 @@ int cmd_report(int argc, char **argv)
         for (size_t i = 0; i < n_compare; i++)
             kcs_design_free(others[i]);
         if (!loaded)
-            return EXIT_INPUT;
+            return status != EXIT_OK ? status : EXIT_INPUT;
     }
     if (cli_stop_requested) {
         fprintf(stderr, "kcsteer report: interrupted; no report written (an existing %s is left "

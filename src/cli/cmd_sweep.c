@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer sweep FILE [--test constant-radius|constant-speed|constant-steer]\n"
@@ -437,10 +438,10 @@ int cmd_sweep(int argc, char **argv)
         return EXIT_INPUT;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     if (o.test == KCS_TEST_CONSTANT_STEER && !(kcs_steering_ratio(&v->steering) > 0.0)) {
-        fprintf(stderr, "%s: error: the constant-steer test needs steering.ratio (the "
-                        "steering-wheel angle is held)\n", c.file);
+        int st = cli_design_error(d, "steering.ratio", "the constant-steer test needs a steering "
+                                  "ratio (the steering-wheel angle is held)");
         kcs_design_free(d);
-        return EXIT_INPUT;
+        return st;
     }
     size_t cap = kcs_sweep_capacity(v, &o);
     if (cap == 0 || cap > 100000) {
@@ -458,13 +459,11 @@ int cmd_sweep(int argc, char **argv)
     kcs_error e;
     int status = kcs_sweep_compute(pts, cap, &s, v, &o, &e);
     if (status != KCS_OK) {
-        if (status == KCS_EINVAL) {
+        if (status == KCS_EINVAL && !e.key[0][0]) {
             cli_usage_error("sweep", "%s", e.message);
             status = EXIT_USAGE;
         } else {
-            e.where.file = c.file;
-            cli_print_error(&e);
-            status = status == KCS_EINTR ? EXIT_INTERRUPTED : EXIT_COMPUTE;
+            status = status == KCS_EINTR ? cli_interrupted() : cli_analysis_failed(d, &e);
         }
         free(pts);
         kcs_design_free(d);

@@ -97,3 +97,23 @@ test('bounds', python3, args : [files('bounds_test.py'), kcs_cli, meson.project_
 # temporary files and gives the same bytes for any --jobs, sample counts are range-checked.
 test('workers', python3, args : [files('workers_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
+
+# Item: one steering-ratio accessor. No source outside kcs_steering_ratio() reads the field.
+test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_source_root()],
+     protocol : 'tap', suite : 'cli')
+
+# Derived steering ratio everywhere; values that do not exist printed with their reason;
+# inputs outside the model's range refused.
+test('physics', python3, args : [files('physics_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
+# tests/data/unanalysable/*.yaml: designs that pass check but cannot be analysed; every
+# analysis command exits 1 with the exact located message in *.err.
+test('unanalysable', python3,
+     args : [files('unanalysable.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'diagnostics', timeout : 300)
+
+# The README's exit-status table against every command.
+test('exit-codes', python3,
+     args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)

@@ -154,8 +154,9 @@ static void test_field_lookup_good(void)
     }
     kcs_field_ref f;
     CHECK_OK(kcs_vehicle_field_lookup(&f, "steering.ratio", NULL), NULL);
-    CHECK(f.lo_open == 1 && f.hi_open == 0);
-    CHECK_STR(f.range, "> 0");
+    /* 1 to 100, closed (KCS_RATIO_MIN/MAX): a ratio outside means nothing to the model. */
+    CHECK(f.lo_open == 0 && f.hi_open == 0 && f.lo == 1.0 && f.hi == 100.0);
+    CHECK_STR(f.range, "1 to 100");
 }
 
 static void test_field_lookup_bad(void)
@@ -285,7 +286,8 @@ static void test_metric_unknown(void)
     /* Steering-wheel metrics need a ratio. */
     CHECK_OK(kcs_metric_lookup(&m, "yaw_rate_gain_deg_per_s_per_deg_swa", NULL), NULL);
     CHECK_STATUS(kcs_metric_eval(&x, m, &v, NULL, &e), KCS_EINVAL, NULL);
-    CHECK_STR(e.message, "yaw_rate_gain_deg_per_s_per_deg_swa needs steering.ratio");
+    CHECK_STR(e.message, "yaw_rate_gain_deg_per_s_per_deg_swa needs a steering ratio (steering.ratio, "
+                         "or steering_arm with rack_c_factor)");
     /* The on-centre errors are passed through. */
     CHECK_OK(kcs_metric_lookup(&m, "torque_at_0_1g_Nm", NULL), NULL);
     CHECK_STATUS(kcs_metric_eval(&x, m, &v, NULL, &e), KCS_EINVAL, NULL);
