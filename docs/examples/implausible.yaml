@@ -11,7 +11,7 @@ steering:
   torsion_bar_stiffness: 1.5 N*m/deg
   rack_c_factor: 48 mm/rev
   rack_piston_area: 804 mm^2
-  rack_friction: 1.5e20 N
+  rack_friction: 1.5e5 N
   valve_curve:
     torque:   [0, 1, 2, 3, 4, 5, 6]
     pressure: [0, 0.5, 3, 10, 26, 54, 75]

@@ -414,7 +414,8 @@ static void write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t
     else
         fprintf(f, "all targets met: none (no sample was run)\n");
     if (none)
-        fprintf(f, "none: no sample gave a value (every one failed to analyse)\n");
+        fprintf(f, "none: no sample gave a finite value (the metric does not exist for these designs, or they "
+                   "could not be analysed)\n");
 }
 
 /* out_open(), and whether the output is written in place (standard output, a device or a

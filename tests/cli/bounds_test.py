@@ -115,34 +115,35 @@ def test_ranges():
 
 
 def stiff_design(d):
-    """designs/sedan-nonlinear.yaml with a 1e20 N rack friction (a typing slip for 150 N)."""
+    """designs/sedan-nonlinear.yaml with a 1e12 N rack friction (a typing slip for 150 N; 1e12
+    is the largest size the loader takes, docs/design-format.md)."""
     src = open(os.path.join(ROOT, "designs", "sedan-nonlinear.yaml")).read()
     lines = src.splitlines(keepends=True)
     n = [i for i, l in enumerate(lines) if l.strip().startswith("rack_friction:")]
     assert len(n) == 1, "sedan-nonlinear.yaml has one rack_friction"
     indent = lines[n[0]][: len(lines[n[0]]) - len(lines[n[0]].lstrip())]
-    lines[n[0]] = f"{indent}rack_friction: 1e20 N\n"
+    lines[n[0]] = f"{indent}rack_friction: 1e12 N\n"
     path = os.path.join(d, "stiff.yaml")
     open(path, "w").write("".join(lines))
     return path
 
 
 def test_stiff_weave():
-    """The weave of a 1e20 N rack friction stops at its least step: a clear error (exit 3)
-    from oncentre, a note in the report, both well within the hang guard."""
+    """The weave of a 1e12 N rack friction cannot balance the steering: a clear error (exit 3)
+    from oncentre, a note in the report, both well within the hang guard (the least step
+    and the evaluation budget of a weave are unit-tested in tests/unit/test_oncentre.c)."""
     with tempfile.TemporaryDirectory() as d:
         path = stiff_design(d)
         rc, out, err = run("oncentre", path, cwd=d)
-        # 1e-9 of the 0.2 Hz weave's 5 s period; the t where the step collapsed is GSL's.
-        want_head = f"{path}: error: weave integration stopped at t = "
-        want_tail = (" s of 15 s: its step fell below 5e-09 s (the steering makes it too stiff "
-                     "to integrate; check its frictions and stiffnesses)\n")
+        # The t where the steering loop gave up is the integrator's.
+        want_head = f"{path}: error: weave integration failed at t = "
+        want_tail = " s: the steering loop did not converge\n"
         check("stiff weave: oncentre exit 3, nothing on stdout", rc == 3 and out == "", (rc, err))
         # The implausible friction is also warned about (docs/design-format.md, plausible
         # ranges) on the line before the error.
         warning, _, error = err.partition("\n")
         check("stiff weave: the friction is warned about",
-              warning.endswith(": warning: steering.rack_friction: 1e+20 N is outside the range "
+              warning.endswith(": warning: steering.rack_friction: 1e+12 N is outside the range "
                                "seen on production vehicles (0..2000 N)"), err)
         check("stiff weave: oncentre's exact message", error.startswith(want_head) and
               error.endswith(want_tail) and error.count("\n") == 1, err)
@@ -153,7 +154,7 @@ def test_stiff_weave():
         note = [l for l in md.splitlines() if "on-centre weave could not be computed" in l]
         check("stiff weave: the report notes why the weave is missing",
               len(note) == 1 and note[0].startswith("> **NOTE:** The on-centre weave could not be "
-                                                    "computed: weave integration stopped at t = ")
+                                                    "computed: weave integration failed at t = ")
               and note[0].endswith(want_tail.strip()), note)
 
 

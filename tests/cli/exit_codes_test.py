@@ -82,8 +82,8 @@ def test_design_commands():
            3, err=first + "note: in vehicle 1 of the comparison\n")
     # Options outside the range where the model means anything: usage.
     expect("trim --speed 1e300", ["trim", "designs/buick-1949.yaml", "--speed", "1e300", "--ay",
-                                  "0.3"], 2, err_re=r"^kcsteer trim: --speed 1e\+300 m/s: must be "
-                                                    r"between 1 and 150 m/s \(")
+                                  "0.3"], 2, err_re=r"^kcsteer trim: --speed 1e300: must be "
+                                                    r"between 1 and 100 m/s \(")
     expect("response above the critical speed",
            ["response", "designs/arbitrary-oversteer.yaml", "--speed", "50"], 2,
            err="kcsteer response: --speed 50 m/s: must be below the critical speed 40.70 m/s of "
@@ -135,8 +135,8 @@ def test_spec_commands():
     expect("explore unanalysable base: runs, no statistic",
            ["explore", una_spec, "--method", "montecarlo", "--samples", "5"], 0,
            err_re=r"K_deg_per_g +none +none +none +none +none +none +0\.0000\n"
-                  r"all targets met: 0\.0000\nnone: no sample gave a value \(every one failed "
-                  r"to analyse\)\n$")
+                  r"all targets met: 0\.0000\nnone: no sample gave a finite value \(the metric "
+                  r"does not exist for these designs, or they could not be analysed\)\n$")
     expect("sensitivity of a spec ok", ["sensitivity", "specs/sedan-tolerance.yaml"], 0)
     expect("sensitivity bad spec", ["sensitivity", BAD_SPEC], 1, err=spec_err)
 
@@ -145,9 +145,11 @@ def test_compare_and_report():
     expect("compare ok", ["compare", "designs/buick-1949.yaml", "designs/ferrari-monza.yaml"], 0)
     expect("compare bad design", ["compare", "designs/sedan.yaml", BAD], 1,
            err=read(BAD.replace(".yaml", ".err")))
-    una = read(UNANALYSABLE.replace(".yaml", ".err")).splitlines()[0]
+    # The design's plausibility warnings, its located error (not the notes at other keys),
+    # and which vehicle of the comparison it is.
+    una = [l for l in read(UNANALYSABLE.replace(".yaml", ".err")).splitlines() if ": note: " not in l]
     expect("compare unanalysable design", ["compare", UNANALYSABLE, "designs/sedan.yaml"], 1,
-           err=una + "\nnote: in vehicle 1 of the comparison\n")
+           err="\n".join(una) + "\nnote: in vehicle 1 of the comparison\n")
     expect("compare one file", ["compare", "designs/sedan.yaml"], 2,
            err_re=r"^kcsteer compare: needs at least two design files \(got one\)\n")
     expect("compare unwritable -o",

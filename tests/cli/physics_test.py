@@ -108,24 +108,23 @@ def usage(cmd, msg):
     return "kcsteer %s: %s\nTry 'kcsteer %s --help'.\n" % (cmd, msg, cmd)
 
 
-SPEED_WHY = ("(the linear 2-DOF model: slip angles (v + a r)/U mean nothing at a crawl, and no "
-             "road vehicle's tyres run beyond 540 km/h)")
+SPEED_WHY = ("(the vehicle models' range: tyres need a rolling speed, and 100 m/s is 360 "
+             "km/h)")
 
 
 def test_option_ranges():
-    for v, shown in (("1e300", "1e+300"), ("1e-300", "1e-300")):
+    for v, shown in (("1e300", "1e300"), ("1e-300", "1e-300")):
         rc, out, err = run("trim", "designs/buick-1949.yaml", "--speed", v, "--ay", "0.3")
         check("range: trim --speed %s refused with the range" % v,
               rc == 2 and out == "" and err == usage(
-                  "trim", "--speed %s m/s: must be between 1 and 150 m/s %s" % (shown, SPEED_WHY)),
+                  "trim", "--speed %s: must be between 1 and 100 m/s %s" % (shown, SPEED_WHY)),
               err)
     rc, out, err = run("response", "designs/buick-1949.yaml", "--speed", "30", "--frequencies",
                        "1e300")
     check("range: response --frequencies 1e300 refused with the range",
           rc == 2 and out == "" and err == usage(
-              "response", "--frequencies 1e+300 Hz: must be between 0.001 and 100 Hz (the 2-DOF "
-              "model has no tyre lag or suspension modes; handling response lies between a "
-              "steady state and a few Hz)"), err)
+              "response", "--frequencies 1e+300: must be between 0.001 and 100 Hz (the 2-DOF "
+              "model's modes are near 1 Hz)"), err)
     # Buick: a 1.488 m + b 1.712 m = 3.2 m wheelbase, so twice it is 6.4 m.
     for opt, v, msg in (
             ("--ay", "1e300", "--ay 1e+300 g: must be at most 2 g in size (the linear tyre has no "

@@ -40,7 +40,13 @@ def main():
         want = open(os.path.join(root, DIR, stem + ".err"), encoding="utf-8").read()
         rc, out, err = run(exe, root, ["check", rel])
         results.append((rc == 0, "%s passes check" % stem, err))
-        results.append((re.match(re.escape(rel) + r":\d+:\d+: error: ", want) is not None
+        # The plausibility warnings of the design's values (docs/design-format.md) come
+        # first, then the located error.
+        lines = want.splitlines()
+        warnings = [l for l in lines if re.match(re.escape(rel) + r":\d+:\d+: warning: ", l)]
+        error = lines[len(warnings)] if len(lines) > len(warnings) else ""
+        results.append((re.match(re.escape(rel) + r":\d+:\d+: error: ", error) is not None
+                        and lines[:len(warnings)] == warnings
                         and not BADNUM.search(want), "%s.err is located, no nan/inf" % stem, want))
         for c in COMMANDS:
             args = [c[0].split()[-1], rel] + c[1:]
@@ -49,7 +55,7 @@ def main():
                             "%s: %s exits 1 with the located message" % (stem, args[0]),
                             "exit %d\n%s" % (rc, err)))
         rc, out, err = run(exe, root, ["compare", rel, "designs/sedan.yaml"])
-        first = want.splitlines()[0] + "\nnote: in vehicle 1 of the comparison\n"
+        first = "".join(w + "\n" for w in warnings) + error + "\nnote: in vehicle 1 of the comparison\n"
         results.append((rc == 1 and err == first, "%s: compare exits 1 naming the vehicle" % stem,
                         "exit %d\n%s" % (rc, err)))
         with tempfile.TemporaryDirectory() as d:

@@ -60,9 +60,9 @@ def test_exact_examples():
     check("75 MPa valve curve: the exact warning", err == (
         "tests/data/warn/valve-curve-75MPa.yaml:14:15: warning: steering.valve_curve.pressure: "
         "75 MPa is outside the range seen on production vehicles (0..16 MPa)\n"), err)
-    rc, _, err = run("check", "--strict", os.path.join(WARN, "rack-friction-1e20.yaml"))
-    check("1e20 N rack friction under --strict: an error, exit 1", rc == 1 and err == (
-        "tests/data/warn/rack-friction-1e20.yaml:8:18: error: steering.rack_friction: 1e+20 N "
+    rc, _, err = run("check", "--strict", os.path.join(WARN, "rack-friction-1e5.yaml"))
+    check("1e5 N rack friction under --strict: an error, exit 1", rc == 1 and err == (
+        "tests/data/warn/rack-friction-1e5.yaml:8:18: error: steering.rack_friction: 100000 N "
         "is outside the range seen on production vehicles (0..2000 N)\n"), err)
     # 1080 bare is N/rad per tyre: 1080 * pi / 180 = 18.8496 N/deg.
     check("a bare tyre stiffness is shown in N/deg: 1080 N/rad = 18.8496 N/deg",
@@ -93,16 +93,16 @@ def test_results_unchanged():
     got = json.loads(out)["K_deg_per_g"] if rc == 0 else None
     check("warned design: K = %.6f deg/g by hand" % k, got is not None and abs(got - k) < 1e-9 * abs(k),
           "got %r (exit %d, %s)" % (got, rc, err))
-    # The rack friction does not enter the budget: the 1e20 N file's budget is that of the
+    # The rack friction does not enter the budget: the 1e5 N file's budget is that of the
     # same file with a plausible friction.
-    with open(os.path.join(ROOT, WARN, "rack-friction-1e20.yaml"), encoding="utf-8") as f:
+    with open(os.path.join(ROOT, WARN, "rack-friction-1e5.yaml"), encoding="utf-8") as f:
         text = f.read()
     with tempfile.TemporaryDirectory(prefix="kcs-warn-") as tmp:
         plain = os.path.join(tmp, "rack-friction-150.yaml")
         with open(plain, "w", encoding="utf-8") as f:
-            f.write(text.replace("rack_friction: 1e20 N", "rack_friction: 150 N")
-                    .replace("name: rack friction 1e20 N", "name: rack friction 150 N"))
-        rc1, o1, e1 = run("budget", os.path.join(WARN, "rack-friction-1e20.yaml"), "--format", "json")
+            f.write(text.replace("rack_friction: 1e5 N", "rack_friction: 150 N")
+                    .replace("name: rack friction 1e5 N", "name: rack friction 150 N"))
+        rc1, o1, e1 = run("budget", os.path.join(WARN, "rack-friction-1e5.yaml"), "--format", "json")
         rc2, o2, e2 = run("budget", plain, "--format", "json")
         j1, j2 = (json.loads(o) if o else {} for o in (o1, o2))
         for j in (j1, j2):  # the file and design names differ, and only they may
@@ -129,15 +129,15 @@ def test_spec_base_design():
         with open(os.path.join(ROOT, "designs", "sedan.yaml"), encoding="utf-8") as f:
             design = f.read()
         design = design.replace("  rack_piston_area: 804 mm^2", "  rack_piston_area: 804 mm^2\n"
-                                "  rack_friction: 1e20 N", 1)
+                                "  rack_friction: 1e5 N", 1)
         with open(os.path.join(tmp, "sedan.yaml"), "w", encoding="utf-8") as f:
             f.write(design)
-        line = design[:design.index("rack_friction: 1e20")].count("\n") + 1
+        line = design[:design.index("rack_friction: 1e5")].count("\n") + 1
         with open(os.path.join(ROOT, "specs", "sedan-targets.yaml"), encoding="utf-8") as f:
             spec = re.sub(r"(?m)^design: .*$", "design: sedan.yaml", f.read())
         with open(os.path.join(tmp, "spec.yaml"), "w", encoding="utf-8") as f:
             f.write(spec)
-        want = ("sedan.yaml:%d:18: warning: steering.rack_friction: 1e+20 N is outside the range "
+        want = ("sedan.yaml:%d:18: warning: steering.rack_friction: 100000 N is outside the range "
                 "seen on production vehicles (0..2000 N)\n" % line)
         rc, out, err = run("check-spec", "spec.yaml", cwd=tmp)
         check("check-spec: the base design's warning, exit 0", rc == 0 and err == want, err)
@@ -150,13 +150,13 @@ def test_spec_base_design():
 
 
 def test_json():
-    rel = os.path.join(WARN, "rack-friction-1e20.yaml")
+    rel = os.path.join(WARN, "rack-friction-1e5.yaml")
     rc, out, err = run("check", rel, "--format", "json")
     j = json.loads(out) if out else {}
     w = j.get("warnings") or [{}]
     check("check --format json: valid, the warning listed", rc == 0 and j["valid"] is True
           and j["diagnostics"] == [] and len(j.get("warnings", [])) == 1 and w[0].get("line") == 8
-          and w[0].get("column") == 18 and w[0].get("message", "").startswith("steering.rack_friction: 1e+20 N"), out)
+          and w[0].get("column") == 18 and w[0].get("message", "").startswith("steering.rack_friction: 100000 N"), out)
     rc, out, err = run("check", rel, "--strict", "--format", "json")
     j = json.loads(out) if out else {}
     check("check --strict --format json: invalid, the warning is a diagnostic",

@@ -457,11 +457,13 @@ static void test_swa_overflow(void)
     CHECK(strncmp(e.message, "the steering-wheel angle overflows at ", 38) == 0);
     CHECK(strstr(e.message, " g: the understeer gradient is out of range") != NULL);
     kcst_note("%s", e.message);
-    /* Larger: the budget's K itself is infinite, so the road-wheel angle is not finite even at
-     * 0 g (inf x 0); it was an 'invalid argument' from kcs_steering_at_ay(). */
+    /* Larger: the budget's lateral_force_steer row itself is not finite, and the budget says
+     * so at that key before any steering-wheel angle is formed (inf x 0 at 0 g). */
     v.front.lateral_force_steer_rad_per_n = 1e306;
-    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
-    CHECK_STR(e.message, "the steering-wheel angle overflows at 0.00 g: the understeer gradient is out of range");
+    CHECK(kcs_steering_curves_compute(&c, &v, NULL, &e) != KCS_OK);
+    CHECK_STR(e.message, "front cornering compliance cannot be computed: its lateral_force_steer "
+                         "row is not a finite number (a value far outside the range of road vehicles)");
+    CHECK_STR(e.key[0], "front.lateral_force_steer");
 }
 
 /* A lock the loader accepts (> 0) but the parking table cannot reach in its default 0.5 deg

@@ -21,6 +21,6 @@ roll:
   gradient: 36 deg/g
   stiffness_distribution_front: 62 %
 steering:
-  ratio: 155
+  ratio: 35
   kingpin_inclination: 13 deg
-  lock: 380 deg
+  lock: 80 deg
