@@ -99,6 +99,140 @@ static size_t merge_segments(char *out, const char *in)
     return k;
 }
 
+/* The UTF-8 bytes of code point @p cp in @p out (at most 4); 0 for none. */
+static size_t utf8(char *out, unsigned long cp)
+{
+    if (cp < 0x80) {
+        out[0] = (char)cp;
+        return 1;
+    }
+    if (cp < 0x800) {
+        out[0] = (char)(0xC0 | (cp >> 6)), out[1] = (char)(0x80 | (cp & 0x3F));
+        return 2;
+    }
+    if (cp < 0x10000) {
+        out[0] = (char)(0xE0 | (cp >> 12)), out[1] = (char)(0x80 | ((cp >> 6) & 0x3F));
+        out[2] = (char)(0x80 | (cp & 0x3F));
+        return 3;
+    }
+    if (cp < 0x110000) {
+        out[0] = (char)(0xF0 | (cp >> 18)), out[1] = (char)(0x80 | ((cp >> 12) & 0x3F));
+        out[2] = (char)(0x80 | ((cp >> 6) & 0x3F)), out[3] = (char)(0x80 | (cp & 0x3F));
+        return 4;
+    }
+    return 0;
+}
+
+/* A "%f" number (six decimals) at @p p, as in PLplot's text positions: its length, or 0. */
+static size_t fixed6(const char *p)
+{
+    size_t i = *p == '-';
+    size_t d = 0;
+    while (p[i] >= '0' && p[i] <= '9')
+        i++, d++;
+    if (!d || p[i] != '.')
+        return 0;
+    for (size_t j = 1; j <= 6; j++)
+        if (p[i + j] < '0' || p[i + j] > '9')
+            return 0;
+    return p[i + 7] >= '0' && p[i + 7] <= '9' ? 0 : i + 7;
+}
+
+/* PLplot spells text out: every character as "&#x..;", positions to 1e-6 pt, default
+ * attributes. Characters become UTF-8 (the markup ones stay escaped), positions keep 0.01
+ * pt, defaults go: text is two thirds of a chart otherwise. In place: output <= input. */
+static size_t compact_text(char *s)
+{
+    static const char *const drop[] = {" dominant-baseline=\"no-change\"", " x=\"0.000000\"",
+                                       " x=\"-0.000000\"", " font-style=\"normal\"",
+                                       " font-weight=\"normal\"", " font-family=\"sans-serif\""};
+    size_t k = 0;
+    const char *p = s;
+    while (*p) {
+        if (strncmp(p, "<text ", 6) != 0) {
+            s[k++] = *p++;
+            continue;
+        }
+        const char *end = strstr(p, "</text>");
+        if (!end) {
+            while (*p)
+                s[k++] = *p++;
+            break;
+        }
+        int in_tag = 0;
+        while (p < end) {
+            size_t n = 0;
+            int hit = 0;
+            for (size_t i = 0; i < sizeof drop / sizeof *drop && !hit; i++)
+                if (strncmp(p, drop[i], (n = strlen(drop[i]))) == 0)
+                    p += n, hit = 1;
+            if (hit)
+                continue;
+            if (*p == '<')
+                in_tag = 1;
+            else if (*p == '>')
+                in_tag = 0;
+            if (in_tag && (p[-1] == ' ' || p[-1] == '(' || p[-1] == '"') && (n = fixed6(p))) {
+                char num[64];
+                snprintf(num, sizeof num, "%.2f", strtod(p, NULL));
+                size_t m = strlen(num);
+                while (num[m - 1] == '0')
+                    m--;
+                if (num[m - 1] == '.')
+                    m--;
+                num[m] = '\0';
+                if (strcmp(num, "-0") == 0)
+                    strcpy(num, "0"), m = 1;
+                memcpy(s + k, num, m);
+                k += m, p += n;
+                continue;
+            }
+            if (!in_tag && strncmp(p, "&#x", 3) == 0) {
+                char *q;
+                unsigned long cp = strtoul(p + 3, &q, 16);
+                if (*q == ';' && q > p + 3 && cp != '<' && cp != '>' && cp != '&' && cp >= 0x20) {
+                    size_t m = utf8(s + k, cp);
+                    if (m) {
+                        k += m, p = q + 1;
+                        continue;
+                    }
+                }
+            }
+            s[k++] = *p++;
+        }
+    }
+    s[k] = '\0';
+    return k;
+}
+
+/* Consecutive texts each in its own group with the same clip path ("</g>" then the same
+ * "<g clip-path=...>" again) share one group. Lines are elements; in place. */
+static size_t merge_clip_groups(char *s)
+{
+    size_t k = 0;
+    const char *open = NULL; /* the clip group line the output is inside of, if any */
+    size_t open_len = 0;
+    for (const char *line = s; *line;) {
+        const char *end = strchr(line, '\n');
+        size_t len = end ? (size_t)(end - line) + 1 : strlen(line);
+        if (open && strncmp(line, "</g>\n", 5) == 0 && strncmp(line + 5, open, open_len) == 0) {
+            line += 5 + open_len; /* the group closes and reopens: keep it open */
+            continue;
+        }
+        int is_clip = strncmp(line, "<g clip-path=", 13) == 0 && line[len - 2] == '>';
+        int is_text = strncmp(line, "<text ", 6) == 0; /* before memmove overwrites it */
+        memmove(s + k, line, len);
+        if (is_clip)
+            open = s + k, open_len = len;
+        else if (!is_text)
+            open = NULL;
+        k += len;
+        line += len;
+    }
+    s[k] = '\0';
+    return k;
+}
+
 /* PLplot's SVG is verbose (one attribute a line, opacities of 1 spelt out): squeeze it
  * to about half, which matters for reports kept in the repository. */
 static int compact(const char *path, kcs_error *err)
@@ -151,6 +285,15 @@ static int compact(const char *path, kcs_error *err)
             in[k++] = *p++;
     }
     in[k] = '\0';
+    /* the font family, dropped from each text, is set once on the root element */
+    k = compact_text(in);
+    k = merge_clip_groups(in);
+    char *root = strstr(in, "<svg ");
+    static const char font[] = "font-family=\"sans-serif\" ";
+    if (root && k + sizeof font < (size_t)size) {
+        memmove(root + 5 + strlen(font), root + 5, k - (size_t)(root + 5 - in) + 1);
+        memcpy(root + 5, font, strlen(font));
+    }
     k = merge_segments(in, in);
     f = fopen(path, "wb");
     int ok = f && fwrite(in, 1, k, f) == k;
