@@ -138,6 +138,26 @@ static size_t fixed6(const char *p)
     return p[i + 7] >= '0' && p[i + 7] <= '9' ? 0 : i + 7;
 }
 
+/* Whether the text element from @p p to @p end needs xml:space="preserve": its characters
+ * (markup aside) begin or end with a space or hold two in a row, which SVG would squeeze. */
+static int keeps_spaces(const char *p, const char *end)
+{
+    int in_tag = 0, any = 0;
+    char prev = '\0';
+    for (; p < end; p++) {
+        if (*p == '<' || *p == '>') {
+            in_tag = *p == '<';
+            continue;
+        }
+        if (in_tag)
+            continue;
+        if (*p == '\t' || *p == '\n' || (*p == ' ' && (!any || prev == ' ')))
+            return 1;
+        any = 1, prev = *p;
+    }
+    return prev == ' ';
+}
+
 /* PLplot spells text out: every character as "&#x..;", positions to 1e-6 pt, default
  * attributes. Characters become UTF-8 (the markup ones stay escaped), positions keep 0.01
  * pt, defaults go: text is two thirds of a chart otherwise. In place: output <= input. */
@@ -159,13 +179,15 @@ static size_t compact_text(char *s)
                 s[k++] = *p++;
             break;
         }
-        int in_tag = 0;
+        int in_tag = 0, spaces = keeps_spaces(p, end);
         while (p < end) {
             size_t n = 0;
             int hit = 0;
             for (size_t i = 0; i < sizeof drop / sizeof *drop && !hit; i++)
                 if (strncmp(p, drop[i], (n = strlen(drop[i]))) == 0)
                     p += n, hit = 1;
+            if (!hit && !spaces && strncmp(p, " xml:space=\"preserve\"", 21) == 0)
+                p += 21, hit = 1;
             if (hit)
                 continue;
             if (*p == '<')
@@ -199,6 +221,48 @@ static size_t compact_text(char *s)
                 }
             }
             s[k++] = *p++;
+        }
+    }
+    s[k] = '\0';
+    return k;
+}
+
+/* Path and polyline coordinates to 0.1 pt (PLplot writes 0.01 pt; 0.1 pt is a seventh of
+ * a pixel on a 900 pt chart shown 1200 px wide). In place: output <= input. */
+static size_t round_coordinates(char *s)
+{
+    size_t k = 0;
+    const char *p = s;
+    while (*p) {
+        int attr = strncmp(p, " d=\"", 4) == 0 ? 4 : strncmp(p, " points=\"", 9) == 0 ? 9 : 0;
+        if (!attr) {
+            s[k++] = *p++;
+            continue;
+        }
+        memmove(s + k, p, (size_t)attr);
+        k += (size_t)attr, p += attr;
+        while (*p && *p != '"') {
+            char *q;
+            double v = (*p == '-' || (*p >= '0' && *p <= '9')) ? strtod(p, &q) : 0.0;
+            if (*p != '-' && (*p < '0' || *p > '9')) {
+                s[k++] = *p++;
+                continue;
+            }
+            char num[64];
+            int m = snprintf(num, sizeof num, "%.1f", v);
+            if (m > 2 && num[m - 1] == '0' && num[m - 2] == '.')
+                m -= 2;
+            num[m] = '\0';
+            if (strcmp(num, "-0") == 0)
+                strcpy(num, "0"), m = 1;
+            if ((size_t)m <= (size_t)(q - p)) {
+                memcpy(s + k, num, (size_t)m);
+                k += (size_t)m;
+            } else { /* never longer than what it replaces */
+                memmove(s + k, p, (size_t)(q - p));
+                k += (size_t)(q - p);
+            }
+            p = q;
         }
     }
     s[k] = '\0';
@@ -295,6 +359,7 @@ static int compact(const char *path, kcs_error *err)
         memcpy(root + 5, font, strlen(font));
     }
     k = merge_segments(in, in);
+    k = round_coordinates(in);
     f = fopen(path, "wb");
     int ok = f && fwrite(in, 1, k, f) == k;
     if (f)
