@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 # The example reports in reports/ (listed in reports/examples.txt) are golden files: each is
-# regenerated in a temporary directory and compared with the committed one — the same
-# files; the Markdown and the HTML text (charts aside) word for word, with every number
-# within one unit of its last printed digit (tables print 4 to 6 digits: a rounding flip is
-# tolerated, a change is not); the data files with every number within 1e-6 relative. `meson compile -C build reports`
-# regenerates them after an intended change.
+# regenerated in a temporary directory and compared with the committed one. Kept are the
+# files a git host shows (report.md, plots/*.svg, data/*.csv, the manifest); index.html
+# (which inlines the same SVGs) and data/*.json (the CSV again) are made here and by
+# tools/demo.sh, never kept. Compared: the same kept files; the Markdown word for word, with
+# every number within one unit of its last printed digit (tables print 4 to 6 digits: a
+# rounding flip is tolerated, a change is not); the CSV files with every number within 1e-6
+# relative. reports/ stays within 4 MB. `meson compile -C build reports` regenerates them
+# after an intended change.
 # usage: report_sync.py KCSTEER SOURCE_ROOT       (TAP output)
 import os
 import re
@@ -16,6 +19,9 @@ import tempfile
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 results = []
+# Made from the same run, not kept in reports/ (tools/reports.sh removes them).
+GENERATED_ONLY = re.compile(r"^(index\.html|data/[^/]+\.json)$")
+SIZE_LIMIT = 4_000_000  # bytes of reports/, the target
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
@@ -54,10 +60,6 @@ def compare(a, b, rel, abs_=1e-9):
     return None
 
 
-def without_charts(page):
-    return re.sub(r"<svg.*?</svg>", "<svg/>", page, flags=re.S)
-
-
 def files_of(top):
     out = []
     for d, _, fs in os.walk(top):
@@ -83,21 +85,32 @@ def main():
             check(f"{name}: committed in reports/", os.path.isdir(kept))
             if not os.path.isdir(kept):
                 continue
-            fk, fm = files_of(kept), files_of(made)
+            fm_all = files_of(made)
+            fk = [f for f in files_of(kept) if not GENERATED_ONLY.match(f)]
+            fm = [f for f in fm_all if not GENERATED_ONLY.match(f)]
             check(f"{name}: the same files", fk == fm, sorted(set(fk) ^ set(fm)))
+            check(f"{name}: index.html made, charts inlined",
+                  "index.html" in fm_all and open(os.path.join(made, "index.html")).read().count("<svg")
+                  == sum(f.startswith("plots/") for f in fm))
+            json_made = sorted(f[:-5] for f in fm_all if f.startswith("data/") and f.endswith(".json"))
+            csv_kept = sorted(f[:-4] for f in fk if f.startswith("data/") and f.endswith(".csv"))
+            check(f"{name}: each data/*.json made has its data/*.csv kept", json_made == csv_kept,
+                  sorted(set(json_made) ^ set(csv_kept)))
             for rel in fm:
                 if rel not in fk or rel.endswith(".svg") or rel == ".kcsteer-report":
                     continue
                 a = open(os.path.join(kept, rel)).read()
                 b = open(os.path.join(made, rel)).read()
-                if rel == "index.html":
-                    diff = compare(without_charts(a), without_charts(b), None)
-                elif rel == "report.md":
-                    diff = compare(a, b, None)
-                else:
-                    diff = compare(a, b, 1e-6)
+                diff = compare(a, b, None if rel == "report.md" else 1e-6)
                 check(f"{name}/{rel} in sync", diff is None,
                       f"{diff}; run `meson compile -C build reports` after an intended change")
+    kept_bytes = 0
+    for d, _, fs in os.walk(os.path.join(ROOT, "reports")):
+        for f in fs:
+            rel = os.path.relpath(os.path.join(d, f), os.path.join(ROOT, "reports"))
+            if not GENERATED_ONLY.match(rel.split(os.sep, 1)[-1]):
+                kept_bytes += os.path.getsize(os.path.join(d, f))
+    check(f"reports/ is at most {SIZE_LIMIT} bytes", kept_bytes <= SIZE_LIMIT, kept_bytes)
     print(f"1..{len(results)}")
     for i, (name, ok, detail) in enumerate(results, 1):
         print(f"{'ok' if ok else 'not ok'} {i} - {name}")
