@@ -1,12 +1,14 @@
-# "Arbitrary vehicle", neutral variant, from seed 000 page 24 ("steady cornering results for an
-# arbitrary vehicle", Wheel Dictionary 2 DOF Handling Model, 07_-_Handling_-_Fundamentals.pdf):
+# "Arbitrary vehicle", neutral variant, from the 2-DOF handling-model lecture notes "Handling -
+# Fundamentals" (Wheel Dictionary, "2 DOF Handling Model"), "steady cornering results for an
+# arbitrary vehicle":
 # m 1 t, I 1.5 t*m^2, Cf = Cr = 53 kN/rad, wheelbase 2.5 m, with the CG moved to
-# a = 1.25 m, b = 1.25 m for the neutral case. Seed 000 prints for it: bCr - aCf 0 kN*m/rad,
+# a = 1.25 m, b = 1.25 m for the neutral case. The notes print for it: bCr - aCf 0 kN*m/rad,
 # K 0 deg/g, Ucrit - (none) (the table's forward speed, U = 20 m/s, is a run condition,
 # not a design key).
-# Seed-style design: axle cornering stiffnesses only.
-name: Arbitrary vehicle, neutral (seed 000)
-description: Seed 000 page 24 arbitrary vehicle, a = 1.25 m, b = 1.25 m
+# A 2-DOF-only design: axle cornering stiffnesses only (tests/unit/test_seeds.c checks the
+# printed results).
+name: Arbitrary vehicle, neutral
+description: Arbitrary vehicle of a linear handling case study, a = 1.25 m, b = 1.25 m
 vehicle:
   mass: 1 t
   yaw_inertia: 1.5 t*m^2

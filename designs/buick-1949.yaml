@@ -1,11 +1,13 @@
-# 1949 Buick: the understeering car of seed 000's linear handling case study.
-# Source: seed 000 ("2 DOF Handling Model", Wheel Dictionary, 07_-_Handling_-_Fundamentals.pdf),
-# page 34 "Vehicle parameters" table (1949 Buick column); seed 000 quotes
-# stability margin 15.15 kN*m/rad and K 0.91 deg/g for it. Values exactly as printed, in the printed units.
-# Seed-style design: the 2-DOF model only knows the two AXLE cornering stiffnesses
+# 1949 Buick: the understeering car of a classic linear (2-DOF) handling case study, beside the
+# Ferrari Monza (designs/ferrari-monza.yaml).
+# Source: the 2-DOF handling-model lecture notes "Handling - Fundamentals" (Wheel Dictionary,
+# "2 DOF Handling Model"), "Vehicle parameters" table (1949 Buick column), which quotes
+# stability margin 15.15 kN*m/rad and K 0.91 deg/g for it. Values exactly as printed, in the printed units;
+# tests/unit/test_seeds.c checks kcsteer against the results the notes print.
+# A 2-DOF-only design: the model only knows the two AXLE cornering stiffnesses
 # (both tyres, load independent); no K&C, roll or steering data.
-name: 1949 Buick (seed 000)
-description: Seed 000 linear handling case study, 1949 Buick column
+name: 1949 Buick
+description: Linear handling case study, 1949 Buick column
 vehicle:
   mass: 2.045 t
   yaw_inertia: 5.428 t*m^2

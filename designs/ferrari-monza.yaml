@@ -1,11 +1,13 @@
-# Ferrari Monza: the near-neutral car of seed 000's linear handling case study.
-# Source: seed 000 ("2 DOF Handling Model", Wheel Dictionary, 07_-_Handling_-_Fundamentals.pdf),
-# page 34 "Vehicle parameters" table (Ferrari Monza column); seed 000 quotes
-# stability margin 3.20 kN*m/rad and K 0.05 deg/g for it. Values exactly as printed, in the printed units.
-# Seed-style design: the 2-DOF model only knows the two AXLE cornering stiffnesses
+# Ferrari Monza: the near-neutral car of a classic linear (2-DOF) handling case study, beside the
+# 1949 Buick (designs/buick-1949.yaml).
+# Source: the 2-DOF handling-model lecture notes "Handling - Fundamentals" (Wheel Dictionary,
+# "2 DOF Handling Model"), "Vehicle parameters" table (Ferrari Monza column), which quotes
+# stability margin 3.20 kN*m/rad and K 0.05 deg/g for it. Values exactly as printed, in the printed units;
+# tests/unit/test_seeds.c checks kcsteer against the results the notes print.
+# A 2-DOF-only design: the model only knows the two AXLE cornering stiffnesses
 # (both tyres, load independent); no K&C, roll or steering data.
-name: Ferrari Monza (seed 000)
-description: Seed 000 linear handling case study, Ferrari Monza column
+name: Ferrari Monza
+description: Linear handling case study, Ferrari Monza column
 vehicle:
   mass: 1.008 t
   yaw_inertia: 1.031 t*m^2

@@ -3,7 +3,7 @@
 # roll stiffness, tabulated (nonlinear) roll steer and lateral-force steer, a saturating
 # Magic-Formula tyre for the limit, a speed-sensitive power-steering valve family, and the
 # steering-system compliances and frictions. Plausible values, not a measured vehicle;
-# sources as in sedan.yaml ([P..] = ../shared/PHYSICS.md section, [S2] = seed 002).
+# sources as in sedan.yaml ([P..] = docs/physics.md section, [PS] = typical power-steering values).
 name: Mid-size FWD sedan, nonlinear K&C and speed-sensitive steering
 vehicle:
   mass: 1600 kg

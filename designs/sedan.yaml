@@ -3,19 +3,19 @@
 # alternatives that cannot be given together are in commented-out blocks below).
 #
 # It is a plausible composite, NOT a measured car. Sources for the values:
-#   [P10]  /work/shared/PHYSICS.md section 10: K&C design ranges (roll steer f 3-6.5 %,
+#   [P10]  docs/physics.md section 10: K&C design ranges (roll steer f 3-6.5 %,
 #          r -8 to -3 % as rear roll UNDERsteer; roll camber f 80-90 %, r 50-65 %;
 #          Fy steer f 0.008-0.05, r 0.015-0.04 deg/kN; Fy camber f 0.1-0.3,
 #          r 0.15-0.4 deg/kN; Mz steer f 0.2-0.4, r 0.06-0.1 deg/100Nm; roll gradient
 #          3.5-3.8 deg/g) [indicative]; Minaker EoM_samples (tyre trails 24-25 mm,
 #          Mz steer f 0.235 deg/100Nm, Fy steer f 0.058 deg/kN).
 #   [TSX]  kktse: 2007 Acura TSX Df 6.7, Dr 3.1, K 3.6 deg/g; steering ratio 14.8.
-#   [S2]   seed 002 (MSC / A. Muir): power-assist pressure 0..~8.6 MPa over 0..6 N*m of
+#   [PS]   indicative hydraulic rotary-valve values (docs/physics.md 7.1): power-assist pressure 0..~8.6 MPa over 0..6 N*m of
 #          torsion-bar torque and 0..4 deg of valve angle (=> ~1.5 N*m/deg torsion bar).
-#   [P75]  PHYSICS.md 7.5: torsion bars 1.5-2.5 N*m/deg; ratios 14.8-16.
+#   [P75]  docs/physics.md 7.5: torsion bars 1.5-2.5 N*m/deg; ratios 14.8-16.
 #   [Alt]  Altair MotionView K&C outputs: units %, deg/kN, deg/100Nm, per wheel,
 #          parallel load case.
-#   [P83]  PHYSICS.md 8.3: characteristic speed of current cars ~65-100 km/h.
+#   [P83]  docs/physics.md 8.3: characteristic speed of current cars ~65-100 km/h.
 #
 # Sign conventions (docs/design-format.md): steer OUT OF THE TURN is positive on BOTH
 # axles, so a negative rear steer entry is an understeer effect; camber is relative to
@@ -57,7 +57,7 @@ front:                           # MacPherson strut
                                  # (roll understeer; K&C: outer wheel toes out in jounce)
   roll_camber: 85 %              # [P10] 80-90 %: a strut leans out with the body
   lateral_force_steer: 0.03 deg/kN   # [P10] 0.008-0.05; toe-out of the loaded wheel
-  lateral_force_camber: 0.25 deg/kN  # [P10] 0.1-0.3; strut bending dominates [S2]
+  lateral_force_camber: 0.25 deg/kN  # [P10] 0.1-0.3; strut bending dominates
   aligning_torque_steer: 0.25 deg/100Nm  # [P10] 0.2-0.4; Minaker 0.235; rack held
   aligning_torque_camber: 0.05 deg/100Nm
 
@@ -79,7 +79,7 @@ rear:                            # multilink (a twist beam would be ~-2 % roll s
                                      # toes IN (into the turn) = understeer, negative
   lateral_force_camber: 0.20 deg/kN  # [P10] 0.15-0.4
   aligning_torque_steer: 0.08 deg/100Nm  # [P10] 0.06-0.1; Mz toes the rear out of the
-                                         # turn: always an oversteer effect [S2]
+                                         # turn: always an oversteer effect (docs/physics.md 5.7)
   aligning_torque_camber: 0.03 deg/100Nm
 
 # roll.gradient is left out so that it is derived from the per-axle roll stiffnesses:
@@ -95,10 +95,10 @@ rear:                            # multilink (a twist beam would be ~-2 % roll s
 steering:
   ratio: 15.5                    # [P75] 14.8-16 ([TSX] 14.8)
   caster_trail: 20 mm            # mechanical trail at the ground
-  torsion_bar_stiffness: 1.5 N*m/deg  # [S2] ~6 N*m at ~4 deg valve angle; [P75] 1.5-2.5
+  torsion_bar_stiffness: 1.5 N*m/deg  # [PS] ~6 N*m at ~4 deg valve angle; [P75] 1.5-2.5
   rack_c_factor: 48 mm/rev       # => steering-arm length N c/(2 pi) = 118 mm
   rack_piston_area: 804 mm^2     # 40 mm bore, 24 mm rod: pi/4 (40^2 - 24^2)
-  valve_curve:                   # assist pressure vs torsion-bar torque, seed 002 shape
+  valve_curve:                   # assist pressure vs torsion-bar torque, a typical rotary-valve shape
     torque:   [0, 1, 2, 3, 4, 5, 6]               # N*m (the default unit)
     pressure: [0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6]  # MPa (the default unit)
   kc_includes_steering_compliance: false  # the K&C steer values above were measured

@@ -1,6 +1,6 @@
 # Sedan understeer and on-centre targets (format: docs/spec-format.md). Raise the
 # reference sedan's understeer from 2.5 to 3.0 deg/g, keep its characteristic speed in
-# the band of current cars (PHYSICS.md 8.3: 65-100 km/h), bring the on-centre steering
+# the band of current cars (docs/physics.md 8.3: 65-100 km/h), bring the on-centre steering
 # sensitivity at 0.1 g down into 1.45-1.6 g/100deg and keep the 0 g torque gradient,
 # changing the design as little as possible.
 #
@@ -16,7 +16,7 @@
 name: Sedan understeer and on-centre targets
 design: ../designs/sedan.yaml
 objective: least_change
-free:                            # bounds around the PHYSICS.md 10 design ranges
+free:                            # bounds around the docs/physics.md 10 design ranges
   front.roll_steer: {min: 0 %, max: 8 %}
   rear.roll_steer: {min: -8 %, max: 0 %}
   front.roll_camber: {min: 70 %, max: 95 %}
@@ -27,7 +27,7 @@ free:                            # bounds around the PHYSICS.md 10 design ranges
   rear.aligning_torque_steer: {min: 0.02 deg/100Nm, max: 0.15 deg/100Nm}
   front.roll_stiffness: {min: 1000 N*m/deg, max: 1800 N*m/deg}
   rear.roll_stiffness: {min: 500 N*m/deg, max: 1100 N*m/deg}
-  steering.torsion_bar_stiffness: {min: 1.0 N*m/deg, max: 2.5 N*m/deg}  # PHYSICS.md 7.5
+  steering.torsion_bar_stiffness: {min: 1.0 N*m/deg, max: 2.5 N*m/deg}  # docs/physics.md 7.5
   # The roll stiffness distribution is free through the two axle stiffnesses: the sedan
   # gives front and rear roll_stiffness, so roll.stiffness_distribution_front is derived
   # (62.8 %) and is not a field of this design. A valve-curve scale is not a design

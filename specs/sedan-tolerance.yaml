@@ -1,8 +1,7 @@
 # kcsteer spec (docs/spec-format.md) for a tolerance study of the reference sedan's K&C:
 # `kcsteer explore specs/sedan-tolerance.yaml --method montecarlo` varies each K&C gradient
 # around its nominal value (the bounds are the +/- 3 sigma production band of a normal
-# distribution; seed 002 warns that roll steer is "very, very sensitive to build
-# tolerances") and reports how often the understeer targets are still met.
+# distribution; roll steer is notoriously sensitive to build tolerances) and reports how often the understeer targets are still met.
 name: Sedan K&C build tolerances against the understeer targets
 design: ../designs/sedan.yaml
 objective: least_change

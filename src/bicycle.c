@@ -2,7 +2,7 @@
 /* kcsteer: closed-form linear 2-DOF (bicycle) model: K, trim, gains, modes, FRF. */
 
 /*
- * Model: PHYSICS.md section 3 (seed 000). ISO 8855 axes (x forward, y left, z up),
+ * Model: docs/physics.md section 3 (seed 000). ISO 8855 axes (x forward, y left, z up),
  * state x = [v, r], input delta (road wheel), axle stiffnesses C > 0 with
  *
  *     alpha_f = (v + a r)/U - delta,  alpha_r = (v - b r)/U,  Fy = -C alpha,
@@ -139,7 +139,7 @@ void kcs_bicycle_gains(kcs_gains *out, const kcs_bicycle *v, double speed_mps)
     out->sideslip_gain = (v->b_m - v->mass_kg * v->a_m * U * U / (L * v->cr_n_per_rad)) * curv;
 }
 
-/* Coefficients of D(s) = s^2 + c1 s + c0 (PHYSICS.md 3.4). */
+/* Coefficients of D(s) = s^2 + c1 s + c0 (docs/physics.md 3.4). */
 static void char_poly(const kcs_bicycle *v, double U, double *c1, double *c0)
 {
     const double m = v->mass_kg, iz = v->yaw_inertia_kgm2, a = v->a_m, b = v->b_m;

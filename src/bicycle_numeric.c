@@ -2,7 +2,7 @@
 /* kcsteer: GSL parts of the 2-DOF model: eigen-solve of A, step-steer integration. */
 
 /*
- * Model: PHYSICS.md 3.1 (seed 000), ISO 8855 axes, x = [v, r], x_dot = A x + B delta:
+ * Model: docs/physics.md 3.1 (seed 000), ISO 8855 axes, x = [v, r], x_dot = A x + B delta:
  *
  *     A = [ -(Cf+Cr)/(m U)          (b Cr - a Cf)/(m U) - U   ]    B = [ Cf/m    ]
  *         [ (b Cr - a Cf)/(Iz U)    -(a^2 Cf + b^2 Cr)/(Iz U) ]        [ a Cf/Iz ]
@@ -10,7 +10,7 @@
  *     ay = v_dot + U r.
  *
  * The eigenvalues are the cross-check of the closed form in bicycle.c. The step is
- * the idealised one of PHYSICS.md 3.6 (delta jumps at t = 0 from straight running),
+ * the idealised one of docs/physics.md 3.6 (delta jumps at t = 0 from straight running),
  * not ISO 7401's origin at 50 % of the steering-wheel ramp.
  *
  * GSL errors: inputs are screened so that GSL is not asked to fail, and every return

@@ -30,7 +30,7 @@
     {#ax ".axle_cornering_stiffness", SK_NUMBER, "N/rad", "N/rad",                                 \
      OFF(ax.axle_cornering_stiffness_n_per_rad), POS, 0, "> 0",                                    \
      "one of this or tyre.cornering_stiffness",                                                    \
-     AX " axle cornering stiffness, both tyres, load independent (seed-style designs)"},           \
+     AX " axle cornering stiffness, both tyres, load independent (2-DOF-only designs)"},           \
     {#ax ".tyre", SK_MAP, "", "", 0, ANY, 0, "", "", AX " tyre, one of the pair"},                \
     {#ax ".tyre.cornering_stiffness", SK_STIFFNESS, "N/rad", "N/rad",                              \
      OFF(ax.tyre_cornering_stiffness_n_per_rad), POS, 0, "> 0",                                    \

@@ -238,7 +238,7 @@ static void section_sweep(rep *r, const kcs_vehicle *v)
     kcs_plot h = {.title = "Handling diagram", .xlabel = "L/R - delta (deg)",
                   .ylabel = "lateral acceleration (g)", .zero_y = 1, .n_series = 1,
                   .series = {{NULL, hd, ay, n, KCS_PLOT_LINE}}};
-    rdoc_figure(d, "handling-diagram", &h, "Handling diagram (seed 001): lateral acceleration "
+    rdoc_figure(d, "handling-diagram", &h, "Handling diagram (Pacejka ch. 1): lateral acceleration "
                                            "against L/R - delta; leaning left is understeer.");
     free(pt), free(buf);
 }

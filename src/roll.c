@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * kcsteer: roll stiffness from springs and anti-roll bars, roll gradient with the
- * gravity term, and per-wheel lateral load transfer (PHYSICS.md 5.2, after kktse's
+ * gravity term, and per-wheel lateral load transfer (docs/physics.md 5.2, after kktse's
  * simplified lateral load transfer analysis: total mass treated as sprung, unsprung
  * mass and tyre vertical compliance neglected).
  */

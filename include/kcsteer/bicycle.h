@@ -6,7 +6,7 @@
  * rate and positive lateral acceleration go together. Slip angles follow
  * alpha_f = (v + a r)/U - delta, alpha_r = (v - b r)/U, and the axle force is
  * Fy = -C alpha with C > 0, so a steady left turn has negative slip angles and, for
- * a typical car, a negative lateral velocity (the signs of seed 000's tables).
+ * a typical car, a negative lateral velocity (the signs of the Buick case study's tables, designs/buick-1949.yaml).
  *
  * The stiffnesses are axle values (both tyres). For a design with K&C data they are
  * the effective stiffnesses C_eff = W_axle / D of the understeer budget, so the
@@ -106,14 +106,14 @@ typedef struct kcs_modes {
 } kcs_modes;
 
 /**
- * Eigenvalues from the closed form s^2 + 2 zeta wn s + wn^2 = 0 (PHYSICS.md 3.4).
+ * Eigenvalues from the closed form s^2 + 2 zeta wn s + wn^2 = 0 (docs/physics.md 3.4).
  * Pure arithmetic, no allocation: the form the benchmark and the optimiser use.
  */
 KCS_API void kcs_bicycle_modes(kcs_modes *out, const kcs_bicycle *v, double speed_mps);
 
 /**
  * The same eigenvalues from GSL's non-symmetric eigensolver applied to the state
- * matrix A of PHYSICS.md 3.1; frequencies and damping are derived from them.
+ * matrix A of docs/physics.md 3.1; frequencies and damping are derived from them.
  *
  * @return KCS_OK, KCS_ENOMEM, or KCS_ENUMERIC when GSL fails
  */
@@ -130,7 +130,7 @@ typedef struct kcs_freq_point {
 } kcs_freq_point;
 
 /**
- * Evaluate the transfer functions of PHYSICS.md 3.5 at s = j 2 pi f for each of the
+ * Evaluate the transfer functions of docs/physics.md 3.5 at s = j 2 pi f for each of the
  * @p n frequencies. Phases are unwrapped along the given (increasing) frequencies.
  */
 KCS_API void kcs_bicycle_frequency_response(kcs_freq_point *out, const kcs_bicycle *v,
@@ -153,7 +153,7 @@ typedef struct kcs_step_result {
  * Integrate the 2-DOF equations of motion after an ideal step of road-wheel steer
  * @p steer_rad at t = 0 from straight running, with GSL's ODE driver (rkf45,
  * adaptive, output sampled every @p dt_s up to @p t_end_s). The definition is the
- * idealised step of PHYSICS.md 3.6 (not ISO 7401's 50 %-of-SWA origin).
+ * idealised step of docs/physics.md 3.6 (not ISO 7401's 50 %-of-SWA origin).
  *
  * @param[out] out   metrics
  * @param[out] t_s, yaw_rate_radps, lateral_acceleration_mps2, sideslip_rad

@@ -32,7 +32,7 @@
 #include "design.h"
 #include "error.h"
 
-/** The budget rows, in DESIGN.md order. */
+/** The budget rows, in the order of docs/physics.md 5.10 (front and rear alike). */
 typedef enum kcs_budget_row {
     KCS_ROW_TYRE = 0,
     KCS_ROW_LOAD_TRANSFER,

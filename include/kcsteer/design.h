@@ -32,7 +32,7 @@ typedef enum kcs_camber_model {
     KCS_CAMBER_COEFF = 2,       ///< per tyre C_gamma = k Fz, k in 1/rad
 } kcs_camber_model;
 
-/** A saturating lateral tyre characteristic (Magic-Formula type, PHYSICS.md 5.2 / seed 002):
+/** A saturating lateral tyre characteristic (Magic-Formula type, Pacejka ch. 4):
  *  Fy = D sin(C atan(B a - E (B a - atan(B a)))), D = mu(Fz) Fz, B C D = C_alpha(Fz),
  *  mu(Fz) = peak_friction (1 + friction_load_sensitivity (Fz - Fz_nom)/Fz_nom). */
 typedef struct kcs_magic_formula {

@@ -3,7 +3,7 @@
  * kcsteer: on-centre steering feel — quasi-static metrics from the budget and the
  * steering system, and a simulated weave test (sinusoidal steering-wheel angle) in the
  * time domain with the 2-DOF vehicle, the compliant assisted steering and its friction
- * (PHYSICS.md 3.3, 7.3 and 8; definitions and model in docs/oncentre.md).
+ * (docs/physics.md 3.3, 7.3 and 8; definitions and model in docs/oncentre.md).
  *
  * Angles here are steering-wheel angles (SWA) unless a name says road wheel. Internal
  * units are SI with radians: a steering sensitivity is (m/s^2)/rad of SWA, a torque

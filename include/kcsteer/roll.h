@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * kcsteer: roll stiffness and lateral load transfer (PHYSICS.md 5.2).
+ * kcsteer: roll stiffness and lateral load transfer (docs/physics.md 5.2).
  *
  * Roll stiffness per axle is given directly or built from the corner springs,
  * Kphi_s = 1/2 k MR^2 t^2, and the anti-roll bar, Kphi_arb = (G J / l) (MR / lever)^2 t^2

@@ -91,7 +91,7 @@ typedef struct kcs_sweep_point {
     double curvature_per_m;            ///< 1/R
     double steer_rad;                  ///< delta: road-wheel steer = steering-wheel angle / N
     double ackermann_steer_rad;        ///< L/R
-    double handling_rad;               ///< L/R - delta: abscissa of the handling diagram (seed 001)
+    double handling_rad;               ///< L/R - delta: abscissa of the handling diagram (Pacejka ch. 1)
     double rack_steer_rad;             ///< delta minus the steering-system compliance steer
     double steering_wheel_angle_rad;   ///< N delta; NaN without a steering ratio
     double sideslip_rad;               ///< beta at the CG, ISO sign

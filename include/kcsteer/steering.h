@@ -2,7 +2,7 @@
 /*
  * kcsteer: the steering system — ratio and arm, hydraulic assist from the valve curve
  * (or a speed-indexed family), the rack force balance, torsion-bar and steering-wheel
- * torque, and the compliance steer with the steering wheel held (PHYSICS.md 7).
+ * torque, and the compliance steer with the steering wheel held (docs/physics.md 7).
  *
  * Force path (front axle lateral force Fyf > 0 in a left turn):
  *   kingpin moment   M = Fyf (p_f + t_c)           (both wheels; pneumatic + caster trail)
@@ -15,8 +15,8 @@
  * (torsion bar, column, and gear referred to the pinion; each term absent when that
  * part is rigid), or by M/K_ss when the design gives the kingpin stiffness K_ss.
  *
- * Friction (seed 002 "Power Steering Details": upstream column friction, downstream rack
- * friction; PHYSICS.md 7.3): for a direction of steering s (+1 winding on, against the
+ * Friction (upstream column friction, downstream rack friction; docs/physics.md 7.3):
+ * for a direction of steering s (+1 winding on, against the
  * aligning moment; -1 returning; 0 quasi-static) and sigma = sign(F) (+1 at F = 0),
  *   rack friction    F_eff = F + s sigma F_fric    (before the balance: the assist helps)
  *   column friction  T_sw  = T + s sigma T_fric    (upstream: straight to the wheel)
@@ -198,7 +198,7 @@ typedef struct kcs_steering_curve_opts {
     double parking_step_rad;              ///< 0: 0.5 deg, from 0 to lock
 } kcs_steering_curve_opts;
 
-/** The seed 002 curve set of a design (docs/steering.md "Outputs"). */
+/** The power-steering curve set of a design (docs/steering.md "Outputs"). */
 typedef struct kcs_steering_curves {
     double speed_mps;
     int assisted;                         ///< kcs_steering_assisted()
@@ -216,7 +216,7 @@ typedef struct kcs_steering_curves {
 } kcs_steering_curves;
 
 /**
- * The seed 002 power-steering curve set of @p v: valve curves (assist pressure vs
+ * The power-steering curve set of @p v: valve curves (assist pressure vs
  * valve angle and vs torsion-bar torque; assist, manual and total force vs torque), the
  * vs-ay curves (torsion-bar and steering-wheel torque, total steering force,
  * steering-system understeer) at speed @p opts->speed_mps, and the parking effort. The

@@ -3,7 +3,7 @@
  * kcsteer explore: sample a spec's free parameters (grid, Sobol, LHS, tolerance Monte
  * Carlo), evaluate every target metric and stream one row per sample (docs/explore.md).
  *
- * Workers are fork()ed processes (Ipopt/MUMPS are not thread-safe; TOOLCHAIN.md 3).
+ * Workers are fork()ed processes (Ipopt/MUMPS are not thread-safe; docs/optimiser.md).
  * Worker w evaluates blocks w, w + J, w + 2J, ... of KCS_EXPLORE_BLOCK samples and writes
  * text rows and the raw metric values (doubles) to two temporary files; the parent then
  * reads the blocks in index order, copies the rows and accumulates the statistics, so the

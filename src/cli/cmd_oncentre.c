@@ -13,7 +13,7 @@ static const char help[] =
     "usage: kcsteer oncentre FILE [--speed V] [--frequency F] [--peak-ay G] [--cycles N]\n"
     "                        [--table metrics|loops] [--format text|json|csv] [-o FILE]\n"
     "\n"
-    "On-centre steering feel (PHYSICS.md 8, docs/oncentre.md). Two columns:\n"
+    "On-centre steering feel (docs/physics.md 8, docs/oncentre.md). Two columns:\n"
     "  quasi-static  slopes of the steady-state curves: ay vs SWA from the budget's\n"
     "                K(ay), torque vs ay from the steering system at the front force;\n"
     "                friction as two steady branches (winding on / returning)\n"

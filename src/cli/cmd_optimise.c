@@ -264,7 +264,7 @@ int cmd_optimise(int argc, char **argv)
     cli_print_warnings(spec->base, 0);
 #if defined(__GLIBC__)
     /* Ipopt 3.11 with MUMPS frees and re-allocates ~2 MB of work arrays per solve, and
-     * glibc returns them to the kernel each time (brk/trim): keep them (TOOLCHAIN.md G7,
+     * glibc returns them to the kernel each time (brk/trim): keep them (measured:
      * about 25 % faster per solve). */
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 128 << 20);

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* kcsteer steering: the seed 002 power-steering curves, torque gradients and parking effort. */
+/* kcsteer steering: the power-steering curves, torque gradients and parking effort. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,7 +12,7 @@ static const char help[] =
     "                             [--table vs-ay|valve|parking] [--format text|json|csv]\n"
     "                             [-o FILE]\n"
     "\n"
-    "The steering system of a design (docs/steering.md, PHYSICS.md 7, seed 002):\n"
+    "The steering system of a design (docs/steering.md, docs/physics.md 7):\n"
     "  valve curves   assist pressure vs torsion-bar torque and vs valve angle (T/K_tb);\n"
     "                 assist force A_p P, manual force T/r_p and their sum vs torque\n"
     "  vs ay          front force F_f ay -> kingpin moment Fyf (pneumatic + caster trail)\n"

@@ -61,6 +61,11 @@ test('yaml-suite-spec', python3,
 test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
 
+# What a user reads (README, docs, designs, specs, --help, report text) cites only what a
+# user can find: no path outside the repository, no notes file or seed text kept elsewhere.
+test('user-refs', python3, args : [files('user_refs.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
+
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
