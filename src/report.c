@@ -54,7 +54,10 @@ static void field_text(char *buf, size_t size, const kcs_field_ref *f, double si
 
 /* ---- design summary and conventions ---- */
 
-static void section_summary(rep *r, const kcs_vehicle *v, const char *name, const char *file)
+/* @p optimised: NULL for a design as its file gives it; else what the vehicle is, the
+ * spec's result ("optimised" or "best compromise"), named after the spec. */
+static void section_summary(rep *r, const kcs_vehicle *v, const char *name, const char *file,
+                            const char *optimised, const char *spec_name, const char *spec_path)
 {
     rdoc *d = &r->doc;
     static const char *const paths[] = {
@@ -66,9 +69,16 @@ static void section_summary(rep *r, const kcs_vehicle *v, const char *name, cons
         "steering.torsion_bar_stiffness", "steering.caster_trail",
     };
     rdoc_heading(d, 2, "design", "Design summary");
-    rdoc_para(d, "Design `%s` from `%s`. The values below are the file's, in its default units; "
-                 "a blank (not given) value is derived or unused. The whole file is the input of "
-                 "record.", name, file);
+    if (optimised)
+        rdoc_para(d, "Design `%s, %s`: the base design `%s` from `%s` with the free parameters "
+                     "of `%s` at the values the optimiser found (\"Baseline and optimised "
+                     "parameters\" above). The values below are this design's, in the base "
+                     "file's default units; a blank (not given) value is derived or unused.",
+                  spec_name, optimised, name, file, spec_path);
+    else
+        rdoc_para(d, "Design `%s` from `%s`. The values below are the file's, in its default "
+                     "units; a blank (not given) value is derived or unused. The whole file is "
+                     "the input of record.", name, file);
     const char *hdr[] = {"parameter", "value"};
     rdoc_table_begin(d, 2, hdr);
     char val[64];
@@ -561,33 +571,53 @@ static void section_oncentre(rep *r, const kcs_vehicle *v)
               o->frequency_hz, o->speed_mps * KMH, o->peak_ay_mps2 / G, o->swa_amplitude_rad * DEG,
               o->cycles);
     const double sens = 100.0 / (G * DEG); /* (m/s^2)/rad -> g/(100 deg) */
-    struct { const char *name, *unit; size_t off; double scale; } rows[] = {
-#define OC(m, u, s) {#m, u, offsetof(kcs_oncentre_metrics, m), s}
-        OC(sensitivity_0g_mps2_per_rad, "g/100deg", sens),
-        OC(sensitivity_01g_mps2_per_rad, "g/100deg", sens),
-        OC(min_sensitivity_mps2_per_rad, "g/100deg", sens),
-        OC(torque_gradient_0g_nm_per_mps2, "N*m/g", G),
-        OC(torque_gradient_01g_nm_per_mps2, "N*m/g", G),
-        OC(torque_01g_nm, "N*m", 1.0),
-        OC(steering_stiffness_nm_per_rad, "N*m/deg", 1.0 / DEG),
-        OC(yaw_gain_per_s, "(deg/s)/deg", 1.0),
-        OC(torque_at_0g_nm, "N*m", 1.0),
-        OC(ay_deadband_mps2, "g", 1.0 / G),
-        OC(torque_deadband_rad, "deg", DEG),
-        OC(hysteresis_rad, "deg", DEG),
+    /* Names a person reads (kcsteer oncentre's JSON and CSV keep the keys); width: a loop
+     * width, where a negative value is a loop opened the other way, not a band. */
+    struct { const char *name, *unit; size_t off; double scale; int width; } rows[] = {
+#define OC(m, n, u, s, w) {n, u, offsetof(kcs_oncentre_metrics, m), s, w}
+        OC(sensitivity_0g_mps2_per_rad, "steering sensitivity at 0 g", "g/100 deg", sens, 0),
+        OC(sensitivity_01g_mps2_per_rad, "steering sensitivity at 0.1 g", "g/100 deg", sens, 0),
+        OC(min_sensitivity_mps2_per_rad, "minimum steering sensitivity", "g/100 deg", sens, 0),
+        OC(torque_gradient_0g_nm_per_mps2, "torque gradient at 0 g", "N*m/g", G, 0),
+        OC(torque_gradient_01g_nm_per_mps2, "torque gradient at 0.1 g", "N*m/g", G, 0),
+        OC(torque_01g_nm, "steering-wheel torque at 0.1 g", "N*m", 1.0, 0),
+        OC(steering_stiffness_nm_per_rad, "steering stiffness", "N*m/deg", 1.0 / DEG, 0),
+        OC(yaw_gain_per_s, "yaw-rate gain", "(deg/s)/deg", 1.0, 0),
+        OC(torque_at_0g_nm, "torque at 0 g", "N*m", 1.0, 1),
+        OC(ay_deadband_mps2, "lateral-acceleration deadband", "g", 1.0 / G, 1),
+        OC(torque_deadband_rad, "torque deadband", "deg", DEG, 1),
+        OC(hysteresis_rad, "steering hysteresis", "deg", DEG, 1),
 #undef OC
     };
     const char *hdr[] = {"metric", "unit", "quasi-static", "weave"};
     rdoc_table_begin(d, 4, hdr);
+    char reversed[640] = ""; /* at most the 4 widths x 2 columns, ~60 characters each */
+    size_t nrev = 0;
     for (size_t i = 0; i < N_(rows); i++) {
-        double q = *(const double *)((const char *)&o->quasi_static + rows[i].off) * rows[i].scale;
-        double w = *(const double *)((const char *)&o->weave + rows[i].off) * rows[i].scale;
-        char name[80], a[32], b[32];
-        snprintf(name, sizeof name, "`%s`", rows[i].name);
-        rdoc_table_row(d, (const char *[]){name, rows[i].unit, rfmt(a, sizeof a, q, 4),
-                                           rfmt(b, sizeof b, w, 4)});
+        double v2[2] = {*(const double *)((const char *)&o->quasi_static + rows[i].off) * rows[i].scale,
+                        *(const double *)((const char *)&o->weave + rows[i].off) * rows[i].scale};
+        char cell[2][48];
+        for (int c = 0; c < 2; c++) {
+            if (rows[i].width && v2[c] < 0.0) { /* "none", and the signed value below */
+                snprintf(cell[c], sizeof cell[c], "none (see below)");
+                char sv[32];
+                nrev += (size_t)snprintf(reversed + nrev, nrev < sizeof reversed ? sizeof reversed - nrev : 0,
+                                         "%s%s %s %s (%s)", nrev ? "; " : "", rows[i].name,
+                                         rfmt(sv, sizeof sv, v2[c], 4), rows[i].unit,
+                                         c ? "weave" : "quasi-static");
+            } else {
+                rfmt(cell[c], sizeof cell[c], v2[c], 4);
+            }
+        }
+        rdoc_table_row(d, (const char *[]){rows[i].name, rows[i].unit, cell[0], cell[1]});
     }
     rdoc_table_end(d);
+    if (nrev)
+        rdoc_para(d, "none: the loop opens the other way, so it has no band to measure. "
+                     "The torque follows the front tyre force, which lags the steering-wheel "
+                     "angle in the weave and opens the loop backward; friction opens it forward, "
+                     "and here the lag is the larger (docs/oncentre.md). Signed widths, as "
+                     "`kcsteer oncentre` prints them: %s.", reversed);
     size_t n = o->n;
     double *buf = malloc(3 * n * sizeof *buf);
     if (!buf) {
@@ -684,7 +714,7 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
     if (rdoc_open(&r.doc, tmp.path, title, err) == KCS_OK) {
         r.doc.stop = r.opt->stop;
         report_head(&r);
-        section_summary(&r, v, kcs_design_name(design), kcs_design_path(design));
+        section_summary(&r, v, kcs_design_name(design), kcs_design_path(design), NULL, NULL, NULL);
         section_conventions(&r);
         if (r.opt->n_compare > 0) {
             /* Columns are headed by file names: design names are sentences. */
@@ -1001,8 +1031,10 @@ static void section_explore(rep *r, const kcs_spec *s)
         }
         hx[2 * EXPLORE_BINS + 1] = st[j].hi, hy[2 * EXPLORE_BINS + 1] = 0.0;
         char xl[128], title[160], id[96], cap[256];
-        snprintf(xl, sizeof xl, "%s (%s)", t->name, t->metric->unit[0] ? t->metric->unit : "1");
-        snprintf(title, sizeof title, "Distribution of %s", t->name);
+        const char *label = strcmp(t->name, t->metric->name) == 0
+                                ? kcs_report__metric_label(t->metric->name) : t->name;
+        snprintf(xl, sizeof xl, "%s (%s)", label, kcs_report__unit_label(t->metric->unit));
+        snprintf(title, sizeof title, "Distribution of the %s", label);
         snprintf(id, sizeof id, "hist-%zu", j);
         kcs_plot p = {.title = title, .xlabel = xl, .ylabel = "share of samples per bin (%)",
                       .zero_y = 1, .n_series = 1,
@@ -1011,9 +1043,9 @@ static void section_explore(rep *r, const kcs_spec *s)
             p.vline[p.n_vlines++] = (kcs_plot_vline){t->min, "target min"};
         if (isfinite(t->max))
             p.vline[p.n_vlines++] = (kcs_plot_vline){t->max, "target max"};
-        snprintf(cap, sizeof cap, "Histogram of `%s` over the samples, 20 bins (values beyond "
-                                  "the range in the edge bins); the dotted lines are the target's "
-                                  "limits.", t->name);
+        snprintf(cap, sizeof cap, "Histogram of the %s (target `%s`) over the samples, 20 bins "
+                                  "(values beyond the range in the edge bins); the dotted lines are "
+                                  "the target's limits.", label, t->name);
         rdoc_figure(d, id, &p, cap);
     }
 out:
@@ -1073,9 +1105,10 @@ int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_opti
         section_history(&r, &res);
         section_explore(&r, spec);
         section_conventions(&r);
-        rdoc_heading(&r.doc, 1, "optimised", "The %s design", res.status == KCS_OK ? "optimised"
-                                                                                  : "best compromise");
-        section_summary(&r, best, kcs_design_name(spec->base), spec->design_path);
+        const char *what = res.status == KCS_OK ? "optimised" : "best compromise";
+        rdoc_heading(&r.doc, 1, "optimised", "The %s design", what);
+        section_summary(&r, best, kcs_design_name(spec->base), spec->design_path,
+                        res.optimum ? what : NULL, spec->name, spec->path);
         vehicle_sections(&r, best, spec);
     }
     rc = rdoc_close(&r.doc);

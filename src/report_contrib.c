@@ -20,6 +20,64 @@
 
 #define NOLOC ((kcs_srcloc){0})
 
+/* Names a person reads, for every registered metric (docs/metrics.md). */
+static const struct { const char *key, *label; } metric_labels[] = {
+    {"K_deg_per_g", "understeer gradient K"},
+    {"Df_deg_per_g", "front cornering compliance Df"},
+    {"Dr_deg_per_g", "rear cornering compliance Dr"},
+    {"characteristic_speed_mps", "characteristic speed"},
+    {"critical_speed_mps", "critical speed"},
+    {"stability_margin_Nm_per_rad", "stability margin b Cr - a Cf"},
+    {"static_margin", "static margin"},
+    {"neutral_steer_point_m", "neutral steer point behind the front axle"},
+    {"roll_gradient_deg_per_g", "roll gradient"},
+    {"yaw_damping_ratio", "yaw damping ratio"},
+    {"yaw_natural_frequency_hz", "yaw natural frequency"},
+    {"yaw_damped_frequency_hz", "yaw damped frequency"},
+    {"yaw_rate_gain_per_s", "yaw-rate gain (road wheel)"},
+    {"lateral_acceleration_gain_mps2_per_rad", "lateral-acceleration gain (road wheel)"},
+    {"curvature_gain_per_m_rad", "curvature gain (road wheel)"},
+    {"sideslip_gain", "sideslip gain (road wheel)"},
+    {"yaw_rate_gain_deg_per_s_per_deg_swa", "yaw-rate gain (steering wheel)"},
+    {"steering_sensitivity_g_per_100deg_swa", "steering sensitivity (linear)"},
+    {"steering_sensitivity_0g_g_per_100deg", "steering sensitivity at 0 g"},
+    {"steering_sensitivity_0_1g_g_per_100deg", "steering sensitivity at 0.1 g"},
+    {"minimum_steering_sensitivity_g_per_100deg", "minimum steering sensitivity"},
+    {"torque_gradient_0g_Nm_per_g", "torque gradient at 0 g"},
+    {"torque_gradient_0_1g_Nm_per_g", "torque gradient at 0.1 g"},
+    {"torque_at_0_1g_Nm", "steering-wheel torque at 0.1 g"},
+    {"steering_stiffness_Nm_per_deg", "steering stiffness"},
+    {"yaw_rate_gain_deg_per_s_per_deg", "on-centre yaw-rate gain"},
+    {"torque_at_0g_Nm", "torque at 0 g"},
+    {"lateral_acceleration_deadband_g", "lateral-acceleration deadband"},
+    {"torque_deadband_deg", "torque deadband"},
+    {"steering_hysteresis_deg", "steering hysteresis"},
+};
+
+const char *kcs_report__metric_label(const char *name)
+{
+    for (size_t i = 0; i < sizeof metric_labels / sizeof *metric_labels; i++)
+        if (strcmp(metric_labels[i].key, name) == 0)
+            return metric_labels[i].label;
+    return name;
+}
+
+const char *kcs_report__key_label(char *buf, size_t size, const char *key)
+{
+    snprintf(buf, size, "%s", key);
+    for (char *c = buf; *c; c++)
+        if (*c == '.' || *c == '_')
+            *c = ' ';
+    return buf;
+}
+
+const char *kcs_report__unit_label(const char *unit)
+{
+    if (!unit || !unit[0])
+        return "1";
+    return strcmp(unit, "g/100deg") == 0 ? "g/100 deg" : unit;
+}
+
 /* Bars of a tornado chart: the parameters with the largest swings of one metric. */
 #define TORNADO_BARS 12
 
@@ -48,11 +106,6 @@ static size_t metric_index(const kcs_sens_result *s, const char *name)
     return (size_t)-1;
 }
 
-static const char *unit_of(const kcs_metric *m)
-{
-    return m->unit[0] ? m->unit : "1";
-}
-
 static void tornado(rdoc *d, const kcs_sens_result *s, size_t j, size_t *order)
 {
     const kcs_metric *m = s->metrics[j];
@@ -66,7 +119,7 @@ static void tornado(rdoc *d, const kcs_sens_result *s, size_t j, size_t *order)
         const kcs_sens_entry *e = kcs_sens_at(s, order[k], j);
         if (!isfinite(e->swing) || e->swing == 0.0)
             continue;
-        snprintf(labels[n], sizeof labels[n], "%s", s->params[order[k]].field.path);
+        kcs_report__key_label(labels[n], sizeof labels[n], s->params[order[k]].field.path);
         cats[n] = labels[n];
         lo[n] = e->at_lo - e->base;
         hi[n] = e->at_hi - e->base;
@@ -74,18 +127,19 @@ static void tornado(rdoc *d, const kcs_sens_result *s, size_t j, size_t *order)
     }
     if (n == 0)
         return;
-    char title[128], xlabel[128], id[96], caption[320];
-    snprintf(title, sizeof title, "Contribution to %s", m->name);
-    snprintf(xlabel, sizeof xlabel, "change of %s from %.4g (%s)", m->name, s->base[j], unit_of(m));
+    char title[128], xlabel[160], id[96], caption[320];
+    const char *label = kcs_report__metric_label(m->name), *unit = kcs_report__unit_label(m->unit);
+    snprintf(title, sizeof title, "Contribution to the %s", label);
+    snprintf(xlabel, sizeof xlabel, "change of the %s from %.4g %s (%s)", label, s->base[j], unit, unit);
     snprintf(id, sizeof id, "tornado-%s", m->name);
     for (char *c = id; *c; c++) /* file names: lower case, hyphens */
         *c = *c == '_' ? '-' : (char)tolower((unsigned char)*c);
     kcs_bar_chart c = {.title = title, .xlabel = xlabel, .n_cats = n, .cats = cats,
                        .n_groups = 2, .group_label = {"parameter at its lower end", "at its upper end"},
                        .end = {lo, hi}};
-    snprintf(caption, sizeof caption, "Tornado chart of `%s`: the change when each parameter "
-                                      "goes to either end of its range, the %zu largest swings "
-                                      "first.", m->name, n);
+    snprintf(caption, sizeof caption, "Tornado chart of the %s (%s): the change when each "
+                                      "parameter goes to either end of its range, the %zu "
+                                      "largest swings first.", label, unit, n);
     rdoc_bars(d, id, &c, caption);
 }
 
@@ -198,8 +252,13 @@ void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
         char cell[KCS_REPORT_MAX_COLS][64];
         const char *row[KCS_REPORT_MAX_COLS];
         int k = 0;
-        snprintf(cell[k], sizeof cell[k], "`%s`", r->name), row[k] = cell[k], k++;
-        row[k++] = r->unit[0] ? r->unit : "1";
+        const char *label = kcs_report__metric_label(r->name);
+        if (label == r->name) /* a budget row, "front.roll_steer" */
+            label = kcs_report__key_label(cell[k], sizeof cell[k], r->name);
+        else
+            snprintf(cell[k], sizeof cell[k], "%s", label);
+        row[k] = cell[k], k++;
+        row[k++] = kcs_report__unit_label(r->unit);
         for (size_t j = 0; j < n; j++) {
             rfmt(cell[k], sizeof cell[k], r->values[j], 5), row[k] = cell[k], k++;
             if (j > 0)
@@ -213,10 +272,13 @@ void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
     size_t groups = n < KCS_PLOT_MAX_BAR_GROUPS ? n : KCS_PLOT_MAX_BAR_GROUPS;
     double share[KCS_PLOT_MAX_BAR_GROUPS][KCS_ROW_COUNT + 1];
     const char *cats[KCS_ROW_COUNT + 1];
+    char cat_text[KCS_ROW_COUNT][48];
     const kcs_compare_row *front = c.rows, *rear = c.rows + KCS_ROW_COUNT;
     const kcs_compare_row *k_row = c.rows + 2 * KCS_ROW_COUNT + 2;
     for (int row = 0; row <= KCS_ROW_COUNT; row++) {
-        cats[row] = row < KCS_ROW_COUNT ? kcs_budget_row_name((kcs_budget_row)row) : "K";
+        cats[row] = row < KCS_ROW_COUNT ? kcs_report__key_label(cat_text[row], sizeof cat_text[row],
+                                                                kcs_budget_row_name((kcs_budget_row)row))
+                                        : "K";
         for (size_t g = 0; g < groups; g++)
             share[g][row] = row < KCS_ROW_COUNT ? front[row].values[g] - rear[row].values[g]
                                                 : k_row->values[g];

@@ -62,6 +62,16 @@ void kcs_report__sensitivity(rdoc *d, const struct kcs_vehicle *v, const struct 
 void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
                          const struct kcs_vehicle *const *v, const char *const *names);
 
+/** What a person reads for metric @p name ("K_deg_per_g" -> "understeer gradient K"): the
+ *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the
+ *  key. The key itself when it has no name here. */
+const char *kcs_report__metric_label(const char *name);
+/** A key written for a person: "front.roll_steer" -> "front roll steer" (dots and
+ *  underscores to spaces). */
+const char *kcs_report__key_label(char *buf, size_t size, const char *key);
+/** A unit as the report prints it: "g/100deg" -> "g/100 deg", "" -> "1". */
+const char *kcs_report__unit_label(const char *unit);
+
 /** A number in @p buf with @p sig significant digits; "n/a" when not finite. */
 const char *rfmt(char *buf, size_t size, double v, int sig);
 

@@ -244,6 +244,54 @@ def test_numbers(tmp, md):
     check("Buick yaw-rate gain curve is U/(L + K1 U^2)", ok)
 
 
+def test_labels(tmp, spec_md):
+    """Labels a person reads are names with units (the JSON keeps the keys); a loop width
+    that is negative (a loop opened the other way) reads "none" with the signed value in
+    words; the optimised design is named after its spec. Run after test_numbers, which
+    writes tmp/sedan."""
+    d = os.path.join(tmp, "sedan")
+    md = open(os.path.join(d, "report.md")).read()
+    rows = {r[0]: r for r in md_table(md, "metric | unit | quasi-static | weave")}
+    check("on-centre table: names, not keys", rows and not any("_" in k or "`" in k for k in rows),
+          list(rows))
+    rc, out, _ = run("oncentre", "designs/sedan.yaml", "--format", "json")
+    oc = json.loads(out)
+    want = {"steering sensitivity at 0 g": ("g/100 deg", "steering_sensitivity_0g_g_per_100deg"),
+            "torque gradient at 0 g": ("N*m/g", "torque_gradient_0g_Nm_per_g"),
+            "steering hysteresis": ("deg", "steering_hysteresis_deg")}
+    for name, (unit, key) in want.items():
+        r = rows.get(name)
+        check(f"on-centre '{name}' in {unit} as `oncentre` gives it",
+              r and r[1] == unit and close(num(r[3]), oc["weave"][key], 1e-3), (r, oc["weave"][key]))
+    # The frictionless sedan's weave opens the torque-SWA loop backward: oncentre says
+    # negative (docs/oncentre.md); the report must not print a negative width as a band.
+    tdb = oc["weave"]["torque_deadband_deg"]
+    r = rows.get("torque deadband")
+    check("frictionless sedan: oncentre gives a negative torque deadband", tdb < 0, tdb)
+    check("negative torque deadband reads 'none'", r and r[1] == "deg" and r[3] == "none (see below)", r)
+    check("and the signed value is said in words",
+          f"Signed widths, as `kcsteer oncentre` prints them: torque deadband {tdb:.4g} deg (weave)." in md,
+          re.findall(r"Signed widths[^\n]*", md))
+    check("a zero width is still a number", r and r[2] == "0", r)
+    # Tornado charts: title, axis and caption name the metric with its unit.
+    texts = svg_texts(os.path.join(d, "plots", "tornado-k-deg-per-g.svg"))
+    check("tornado title names K", "Contribution to the understeer gradient K" in texts, texts[:4])
+    check("tornado axis: name, value and unit",
+          any(re.fullmatch(r"change of the understeer gradient K from 2\.50\d deg/g \(deg/g\)", t)
+              for t in texts), [t for t in texts if t.startswith("change")])
+    check("tornado bars: parameters in words", "vehicle mass" in texts and
+          not any(re.fullmatch(r"[a-z]+\.[a-z_.]+", t) for t in texts), texts)
+    check("no metric key in a tornado caption",
+          not re.search(r"Tornado chart of `", md), re.findall(r"Tornado chart of [^:]*", md))
+    # The spec report's last part is the optimised design, named after the spec file.
+    spec_name = re.search(r"^name: (.*)$", open(os.path.join(ROOT, "specs", "sedan-targets.yaml")).read(),
+                          re.M).group(1)
+    tail = spec_md.split("\n# The optimised design\n", 1)
+    check("optimised design section named", len(tail) == 2 and
+          f"Design `{spec_name}, optimised`: the base design" in tail[1].split("\n## ", 2)[1],
+          tail[-1][:400])
+
+
 def test_explore(tmp):
     d = os.path.join(tmp, "tol")
     rc, _, err = run("report", "specs/sedan-tolerance.yaml", "--explore", "montecarlo",
@@ -412,6 +460,7 @@ def main():
         out, md = test_spec_report(tmp)
         test_chromium(out, len(re.findall(r"!\[[^\]]*\]\(plots/", md)))
         test_numbers(tmp, md)
+        test_labels(tmp, md)
         test_explore(tmp)
         test_infeasible(tmp)
         test_atomic(tmp)

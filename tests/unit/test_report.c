@@ -37,13 +37,15 @@ static char *slurp(const char *path)
     return s;
 }
 
-/* 1 when @p svg holds @p text as one PLplot label. */
+/* 1 when @p svg holds @p text as one PLplot label: its characters as they are, the markup
+ * ones as PLplot escapes them ("&#x26;" for '&'; plot.c's compaction keeps those). */
 static int has_label(const char *svg, const char *text)
 {
     char want[1024] = ">";
     size_t k = 1;
     for (const char *p = text; *p && k + 8 < sizeof want; p++)
-        k += (size_t)snprintf(want + k, sizeof want - k, "&#x%x;", (unsigned char)*p);
+        k += (size_t)(strchr("<>&", *p) ? snprintf(want + k, sizeof want - k, "&#x%x;", (unsigned char)*p)
+                                        : snprintf(want + k, sizeof want - k, "%c", *p));
     snprintf(want + k, sizeof want - k, "</tspan>");
     return strstr(svg, want) != NULL;
 }
