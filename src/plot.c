@@ -151,9 +151,14 @@ static int keeps_spaces(const char *p, const char *end)
         }
         if (in_tag)
             continue;
-        if (*p == '\t' || *p == '\n' || (*p == ' ' && (!any || prev == ' ')))
+        char c = *p;
+        if (strncmp(p, "&#x20;", 6) == 0) /* PLplot writes every character so */
+            c = ' ', p += 5;
+        else if (strncmp(p, "&#x9;", 5) == 0 || strncmp(p, "&#xa;", 5) == 0)
             return 1;
-        any = 1, prev = *p;
+        if (c == '\t' || c == '\n' || (c == ' ' && (!any || prev == ' ')))
+            return 1;
+        any = 1, prev = c;
     }
     return prev == ' ';
 }
@@ -242,9 +247,9 @@ static size_t round_coordinates(char *s)
         memmove(s + k, p, (size_t)attr);
         k += (size_t)attr, p += attr;
         while (*p && *p != '"') {
-            char *q;
+            char *q = (char *)p;
             double v = (*p == '-' || (*p >= '0' && *p <= '9')) ? strtod(p, &q) : 0.0;
-            if (*p != '-' && (*p < '0' || *p > '9')) {
+            if (q == p) { /* not a number: copied as it is */
                 s[k++] = *p++;
                 continue;
             }

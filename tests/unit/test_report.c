@@ -71,7 +71,7 @@ static void test_line_chart(void)
     kcs_plot p = {.title = "K vs ay", .xlabel = "lateral acceleration (g)", .ylabel = "K (deg/g)",
                   .n_series = 2,
                   .series = {{"tangent", x, y, 50, KCS_PLOT_LINE}, {"secant", x, z, 50, KCS_PLOT_DASHED}},
-                  .n_vlines = 1, .vline = {{0.5, "mark"}}};
+                  .n_vlines = 2, .vline = {{0.5, "mark"}, {0.7, "two  spaces & more"}}};
     kcs_error e;
     CHECK_OK(kcs_plot_lines_svg(path, &p, &e), &e);
     char *svg = slurp(path);
@@ -83,6 +83,24 @@ static void test_line_chart(void)
         CHECK(has_label(svg, "tangent") && has_label(svg, "secant") && has_label(svg, "mark"));
         CHECK(!strstr(svg, "stroke-opacity=\"1.000000\"")); /* compacted */
         CHECK(strstr(svg, "<path ") != NULL);                /* dashes merged into paths */
+        /* Text compacted: characters as they are (a markup one escaped), no default
+         * attributes, the font once on the root; xml:space only where SVG would squeeze
+         * the spaces, so exactly once (the vline label with two spaces). */
+        CHECK(has_label(svg, "two  spaces & more"));
+        CHECK(!strstr(svg, "&#x4b;") && !strstr(svg, "font-style=") && !strstr(svg, "x=\"0.000000\""));
+        CHECK(strstr(svg, "<svg font-family=\"sans-serif\" ") != NULL);
+        const char *sp = strstr(svg, "xml:space=\"preserve\"");
+        CHECK(sp && !strstr(sp + 1, "xml:space=") && strstr(sp, "two  spaces") &&
+              strstr(sp, "two  spaces") < strstr(sp, "</text>"));
+        /* Coordinates of lines to 0.1 pt: no path or polyline number has two decimals. */
+        int fine = 0;
+        for (const char *a = svg; (a = strstr(a, " points=\"")); a++)
+            for (const char *c = a + 9; *c && *c != '"'; c++)
+                fine |= c[0] == '.' && c[1] >= '0' && c[1] <= '9' && c[2] >= '0' && c[2] <= '9';
+        for (const char *a = svg; (a = strstr(a, " d=\"")); a++)
+            for (const char *c = a + 4; *c && *c != '"'; c++)
+                fine |= c[0] == '.' && c[1] >= '0' && c[1] <= '9' && c[2] >= '0' && c[2] <= '9';
+        CHECK(!fine);
     }
     free(svg);
     /* Nothing finite to draw, and an unwritable file, are errors before PLplot starts. */
