@@ -135,8 +135,10 @@ def test_legacy(tmp):
     """Reports of kcsteer 0.1.0 carry a one-line marker: replaced when shaped as a report."""
     old = os.path.join(tmp, "old")
     shutil.copytree(os.path.join(ROOT, "reports", "sedan"), old)
-    check("legacy: the example is a 0.1.0 report", open(os.path.join(old, ".kcsteer-report")).read()
-          == "This directory is a kcsteer report; kcsteer report may replace it.\n")
+    # The kept example as kcsteer 0.1.0 marked it (the examples now carry a manifest).
+    open(os.path.join(old, ".kcsteer-report"), "w").write(
+        "This directory is a kcsteer report; kcsteer report may replace it.\n")
+    check("legacy: the example is shaped as a report", os.path.isfile(os.path.join(old, "report.md")))
     junk = os.path.join(tmp, "old-junk")
     shutil.copytree(old, junk)
     open(os.path.join(junk, "data", "mine.csv"), "w").write("1\n")  # not linked by report.md
