@@ -145,13 +145,14 @@ static int section_budget(rep *r, const kcs_vehicle *v, kcs_budget *out)
     rdoc_table_begin(d, 4, hdr);
     const char *cats[KCS_ROW_COUNT + 1];
     double fr[KCS_ROW_COUNT + 1], re[KCS_ROW_COUNT + 1], sh[KCS_ROW_COUNT + 1];
-    char c1[32], c2[32], c3[32], name[64];
-    for (int i = 0; i < KCS_ROW_COUNT; i++) {
-        cats[i] = kcs_budget_row_name((kcs_budget_row)i);
+    char c1[32], c2[32], c3[32], name[64], row_text[KCS_ROW_COUNT][48];
+    for (int i = 0; i < KCS_ROW_COUNT; i++) { /* rows in words; `kcsteer budget` keeps the keys */
+        cats[i] = kcs_report__key_label(row_text[i], sizeof row_text[i],
+                                        kcs_budget_row_name((kcs_budget_row)i));
         fr[i] = b.front[i] * DEG_PER_G;
         re[i] = b.rear[i] * DEG_PER_G;
         sh[i] = fr[i] - re[i];
-        snprintf(name, sizeof name, "`%s`", cats[i]);
+        snprintf(name, sizeof name, "%s", cats[i]);
         rdoc_table_row(d, (const char *[]){name, rfmt(c1, sizeof c1, fr[i], 5),
                                            rfmt(c2, sizeof c2, re[i], 5), rfmt(c3, sizeof c3, sh[i], 5)});
     }

@@ -209,9 +209,9 @@ def test_numbers(tmp, md):
     md = open(os.path.join(d, "report.md")).read()
     rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json")
     b = json.loads(out)
-    rows = {r[0].strip("`"): r for r in md_table(md, "row")}
+    rows = {r[0]: r for r in md_table(md, "row")}
     for term in b["terms"]:
-        r = rows.get(term["name"])
+        r = rows.get(term["name"].replace("_", " "))  # the report names the rows in words
         check(f"budget row {term['name']} as `budget` gives it",
               r and close(num(r[1]), term["front_deg_per_g"], 1e-4) and
               close(num(r[2]), term["rear_deg_per_g"], 1e-4), (r, term))
