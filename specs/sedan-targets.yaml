@@ -1,6 +1,6 @@
 # Sedan understeer and on-centre targets (format: docs/spec-format.md). Raise the
 # reference sedan's understeer from 2.6 to 3.0 deg/g, keep its characteristic speed in
-# the band of current cars (PHYSICS.md 8.3: 65-100 km/h), bring the on-centre steering
+# the band of current cars (docs/physics.md 8.3: 65-100 km/h), bring the on-centre steering
 # sensitivity at 0.1 g down into 1.45-1.6 g/100deg and keep the 0 g torque gradient,
 # changing the design as little as possible.
 #

@@ -276,9 +276,10 @@ def test_labels(tmp, spec_md):
     # Tornado charts: title, axis and caption name the metric with its unit.
     texts = svg_texts(os.path.join(d, "plots", "tornado-k-deg-per-g.svg"))
     check("tornado title names K", "Contribution to the understeer gradient K" in texts, texts[:4])
+    k = json.loads(run("budget", "designs/sedan.yaml", "--format", "json")[1])["K_deg_per_g"]
     check("tornado axis: name, value and unit",
-          any(re.fullmatch(r"change of the understeer gradient K from 2\.50\d deg/g \(deg/g\)", t)
-              for t in texts), [t for t in texts if t.startswith("change")])
+          f"change of the understeer gradient K from {k:.4g} deg/g (deg/g)" in texts,
+          (k, [t for t in texts if t.startswith("change")]))
     check("tornado bars: parameters in words", "vehicle mass" in texts and
           not any(re.fullmatch(r"[a-z]+\.[a-z_.]+", t) for t in texts), texts)
     check("no metric key in a tornado caption",
