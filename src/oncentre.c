@@ -56,6 +56,11 @@ static const double two_pi = 6.283185307179586476925286766559;
 #define BUDGET_BASE 20000.0
 #define BUDGET_PER_SAMPLE 20.0
 #define BUDGET_PER_STIFFNESS 200.0
+/* ...but never more than this per second of weave (a bundled design needs about 500, and
+ * even 1 m/s, where the tyres' lag C/(m U) is ~130 1/s, about 300): a design whose yaw or
+ * lateral modes are orders of magnitude faster than any car's (a yaw inertia of 0.5 kg m^2)
+ * would need millions of explicit steps, and stops with an error instead. */
+#define BUDGET_MAX_PER_SECOND 10000.0
 /* The metrics' range for the least sensitivity, as a fraction of the peak ay: beyond
  * it the weave's mean curve runs into the rounded ends of the loop. */
 #define MIN_SENSITIVITY_SPAN 0.75
@@ -492,9 +497,11 @@ static size_t weave_budget(const settings *s, const kcs_modes *modes, double per
     double lambda = 0.0;
     for (int i = 0; i < 2; i++)
         lambda = fmax(lambda, hypot(modes->eig_re[i], modes->eig_im[i]));
-    const double n = BUDGET_BASE + BUDGET_PER_SAMPLE * (double)s->cycles * (double)s->spc +
-                     BUDGET_PER_STIFFNESS * (double)s->cycles * period * lambda;
-    return n < 1e12 ? (size_t)n : (size_t)1e12;
+    const double per_sample = BUDGET_PER_SAMPLE * (double)s->cycles * (double)s->spc;
+    const double n = BUDGET_BASE + per_sample +
+                     fmin(BUDGET_PER_STIFFNESS * lambda, BUDGET_MAX_PER_SECOND) * period *
+                         (double)s->cycles;
+    return (size_t)n;
 }
 
 /* Why the integration stopped, at time t of t_end: a bound, the stop flag, the steering
@@ -509,8 +516,9 @@ static int weave_failed(kcs_error *err, const model *m, const settings *s, int s
     if (m->status == KCS_ENOCONVERGE)
         rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
                            "weave integration stopped at t = %.4g s of %.4g s: it needs more "
-                           "than %zu evaluations (the steering makes it too stiff to "
-                           "integrate; check its frictions and stiffnesses)",
+                           "than %zu evaluations (its dynamics are too fast for the weave: "
+                           "check the steering's frictions and stiffnesses and the vehicle's "
+                           "inertia)",
                            t, t_end, m->max_rhs);
     else if (st == GSL_ENOPROG)
         rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,

@@ -65,8 +65,8 @@ typedef struct kcs_oncentre_opts {
     double epsrel;             ///< 0: 1e-9; ODE error per step, relative to the states'
                                ///< peak sizes (rkf45)
     size_t max_evaluations;    ///< 0: proportional to the problem, 20000 + 20 x cycles x
-                               ///< samples_per_cycle + 200 x cycles x period x |fastest
-                               ///< eigenvalue| (about 10 x what a weave needs); the weave
+                               ///< samples_per_cycle + cycles x period x min(200 x |fastest
+                               ///< eigenvalue|, 10000 1/s) (about 10 x what a weave needs); the weave
                                ///< fails with KCS_ENOCONVERGE when its right-hand side
                                ///< would be evaluated more often
     double min_step_s;         ///< 0: 1e-9 of the period; the weave fails with

@@ -193,20 +193,26 @@ def test_oncentre_json():
           abs(s["torque_gradient_0g_Nm_per_g"] - hand) < 1e-6 * hand)
 
 def test_oncentre_work_bound():
-    # A yaw inertia of 0.5 kg*m^2 makes the weave stiff (fuzz_physics): its evaluation budget
-    # grows with the fastest mode (docs/oncentre.md "Bounds"), so the work is bounded and the
-    # result is finite; the implausible inertia is warned about.
+    # A yaw inertia of 0.5 kg*m^2 makes the weave stiff (fuzz_physics): it stops at its capped
+    # evaluation budget, 20000 + 20 x 3 cycles x 360 samples + 3 cycles x 5 s x 10000 1/s = 191600
+    # (docs/oncentre.md "Bounds"), with exit status 3, after the warning about the inertia.
     text = open(os.path.join(ROOT, "designs/sedan.yaml"), encoding="utf-8").read()
     text = re.sub(r"(?m)^  yaw_inertia: .*$", "  yaw_inertia: 0.5 kg*m^2", text)
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "stiff.yaml")
         open(path, "w", encoding="utf-8").write(text)
-        rc, out, err = run("oncentre", path, "--format", "json")
-        check("stiff weave exits 0", rc == 0, err)
-        check("stiff weave: the inertia is warned about", "warning: vehicle.yaw_inertia: 0.5 kg*m^2 is "
-              "outside the range seen on production vehicles" in err, err)
-        check("stiff weave: a finite result", rc == 0 and "nan" not in out and "inf" not in out
-              and json.loads(out)["weave"]["steering_sensitivity_0g_g_per_100deg"] is not None, out[:300])
+        rc, out, err = run("oncentre", path)
+        lines = err.splitlines()
+        check("stiff weave exits 3", rc == 3, err)
+        check("stiff weave: the inertia is warned about", len(lines) == 2 and lines[0].endswith(
+              ": warning: vehicle.yaw_inertia: 0.5 kg*m^2 is outside the range seen on production "
+              "vehicles (200..12000 kg*m^2)"), err)
+        check("stiff weave message", len(lines) == 2 and
+              lines[1].startswith(path + ": error: weave integration stopped at t = ") and
+              lines[1].endswith(" s of 15 s: it needs more than 191600 evaluations (its dynamics "
+                                "are too fast for the weave: check the steering's frictions and "
+                                "stiffnesses and the vehicle's inertia)"), err)
+        check("stiff weave prints no result", out == "")
 
 def wait_for_progress(p, pattern):
     """Read @p p's stderr progress until a line matches: the run has done some work, so a

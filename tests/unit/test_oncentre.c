@@ -466,8 +466,9 @@ static void test_step_limit(void)
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
     CHECK(r->rhs_evaluations == 500);
     CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
-    CHECK(strstr(e.message, " s of 15 s: it needs more than 500 evaluations (the steering makes "
-                            "it too stiff to integrate; check its frictions and stiffnesses)"));
+    CHECK(strstr(e.message, " s of 15 s: it needs more than 500 evaluations (its dynamics are "
+                            "too fast for the weave: check the steering's frictions and "
+                            "stiffnesses and the vehicle's inertia)"));
     free(r);
 }
 
@@ -557,23 +558,27 @@ static void test_ranges(void)
 }
 
 /* A design whose dynamics are far faster than the weave (found by fuzz_physics: the sedan
- * with a yaw inertia of 0.5 kg m^2) gets an evaluation budget in proportion to its fastest
- * mode (oncentre.h), so its work is bounded and it still gets a finite result. */
+ * with a yaw inertia of 0.5 kg m^2 took seconds) stops at the capped evaluation budget,
+ * 20000 + 20 x 3 cycles x 360 samples + 3 cycles x 5 s x 10000 1/s = 191600 (oncentre.h), with an error; the
+ * quasi-static metrics, which need no integration, still come. */
 static void test_weave_work_bound(void)
 {
     kcs_vehicle v = assisted_vehicle();
-    kcs_oncentre_result *base = run(&v, NULL);
     v.yaw_inertia_kgm2 = 0.5;
-    kcs_oncentre_result *r = run(&v, NULL);
-    CHECK(base != NULL && r != NULL);
-    if (base && r) {
-        CHECK(r->rhs_evaluations <= r->max_evaluations);
-        CHECK(r->max_evaluations > 10 * base->max_evaluations);
-        CHECK(isfinite(r->weave.sensitivity_0g_mps2_per_rad));
-        kcst_note("%zu of %zu evaluations (the car's own inertia: %zu of %zu)", r->rhs_evaluations,
-                  r->max_evaluations, base->rhs_evaluations, base->max_evaluations);
-    }
-    free(base);
+    kcs_oncentre_result *r = malloc(sizeof *r);
+    CHECK(r != NULL);
+    if (!r)
+        return;
+    kcs_error e;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENOCONVERGE, &e);
+    CHECK(r->max_evaluations == 191600 && r->rhs_evaluations == 191600);
+    CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
+    CHECK(strstr(e.message, " s of 15 s: it needs more than 191600 evaluations (its dynamics are "
+                            "too fast for the weave: check the steering's frictions and "
+                            "stiffnesses and the vehicle's inertia)") != NULL);
+    kcst_note("%s", e.message);
+    kcs_oncentre_metrics q;
+    CHECK_OK(kcs_oncentre_quasi_static(&q, &v, NULL, &e), &e);
     free(r);
 }
 
