@@ -1,5 +1,6 @@
 # Module order (each includes only those before it):
 # error -> fileio -> units -> curve -> design (schema, yaml) -> budget -> bicycle -> solve -> cli
+# (batch: after budget and metrics)
 kcs_sources = files(
   'error.c',
   'fileio.c',
@@ -30,13 +31,22 @@ kcs_sources = files(
   'report_dir.c',
   'report_contrib.c',
   'report.c',
+  'batch.c',
 )
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, plplot_dep, m_dep]
 
+# The batch kernel is built apart: -O3 vectorises its loops (the project builds -O2) and
+# -fno-math-errno and -fno-trapping-math let sqrt and the selects vectorise (no FP traps or
+# errno are used); its results do not change (batch_kernel.c).
+kcs_batch_kernel = static_library('kcs_batch_kernel', 'batch_kernel.c',
+  include_directories : inc,
+  c_args : ['-fvisibility=hidden', '-O3', '-fno-math-errno', '-fno-trapping-math'])
+
 kcs_core = static_library('kcs_core', kcs_sources,
   include_directories : inc,
   c_args : ['-fvisibility=hidden'],
+  link_whole : kcs_batch_kernel,
   dependencies : kcs_deps)
 
 kcs_core_dep = declare_dependency(link_with : kcs_core, include_directories : inc,

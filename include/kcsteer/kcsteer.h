@@ -19,6 +19,7 @@
 #include "oncentre.h"
 #include "optim.h"
 #include "metrics.h"
+#include "batch.h"
 #include "spec.h"
 #include "target.h"
 #include "sensitivity.h"

@@ -1,0 +1,326 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the batch kernel — the linear budget at 0 g and the 2-DOF metrics of one block
+ * of designs, structure of arrays.
+ *
+ * Every expression repeats the scalar path's operations in the scalar path's order
+ * (budget.c, roll.c, steering.c, bicycle.c; this file is built with -ffp-contract=off
+ * like the rest), so the results are the same numbers, not a re-derivation. At ay = 0 the
+ * load-transfer row is exactly +-0 (C(A) = C0, C'(A) = 0) and adding it changes no sum, so
+ * it is left out. Branches on a design's values are selects, so the loops vectorise; the
+ * file is built with -O3 -fno-math-errno for that (sqrt of a negative is selected away).
+ *
+ * The same body is compiled three times: baseline, AVX2 and AVX-512 (target attributes,
+ * chosen at run time by batch.c), so a baseline build still runs on any x86-64.
+ */
+#include <float.h>
+#include <math.h>
+
+#include <kcsteer/common.h>
+#include <kcsteer/design.h>
+
+#include "batch_priv.h"
+
+#define B KCS_BATCH_BLOCK
+#define INLINE static inline __attribute__((always_inline))
+
+static const double two_pi = 6.283185307179586476925286766559;
+
+/* Axle loads and lateral forces per unit ay (budget.c: mf, mr, Ff, Fr). */
+INLINE void stage_geometry(batch_inter *restrict w, const double *const *in)
+{
+    const double *restrict m = in[SL_M], *restrict a = in[SL_A], *restrict b = in[SL_B];
+    const double *restrict pf = in[batch_slot_axle(0, AX_P)], *restrict pr = in[batch_slot_axle(1, AX_P)];
+    for (int i = 0; i < B; i++) {
+        const double L = a[i] + b[i], d = L + pr[i] - pf[i];
+        w->L[i] = L;
+        w->mf[i] = m[i] * b[i] / L;
+        w->mr[i] = m[i] * a[i] / L;
+        w->ff[i] = m[i] * (b[i] + pr[i]) / d;
+        w->fr[i] = m[i] * (a[i] - pf[i]) / d;
+    }
+}
+
+/* The roll gradient as kcs_budget_compute() takes it from kcs_roll_compute(): given or
+ * derived, and 0 when the roll solve fails (the body would roll over). */
+INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const double *const *in)
+{
+    const double *restrict m = in[SL_M], *restrict a = in[SL_A], *restrict b = in[SL_B];
+    const double *restrict h = in[SL_H], *restrict rg = in[SL_RG];
+    const double *restrict hf = in[batch_slot_axle(0, AX_HRC)], *restrict hr = in[batch_slot_axle(1, AX_HRC)];
+    const double *restrict kf = in[batch_slot_axle(0, AX_KPHI)], *restrict kr = in[batch_slot_axle(1, AX_KPHI)];
+    for (int i = 0; i < B; i++) {
+        const double axis = (b[i] * hf[i] + a[i] * hr[i]) / L[i];
+        const double h1 = h[i] > 0.0 ? h[i] - axis : 0.0;
+        const double mh1 = m[i] * h1;
+        const double denom = kf[i] + kr[i] - mh1 * KCS_G_MPS2;
+        const double derived = mh1 / denom;
+        /* derives: both roll stiffnesses known and a CG height; fails: it would roll over */
+        double kp = fabs(derived) <= DBL_MAX ? derived : 0.0;
+        kp = denom > 0.0 ? kp : -1.0;
+        kp = h[i] > 0.0 ? kp : 0.0;
+        kp = kr[i] > 0.0 ? kp : 0.0;
+        kp = kf[i] > 0.0 ? kp : 0.0; /* -1.0: the roll solve fails */
+        const double used = rg[i] >= 0.0 ? rg[i] : kp;
+        w->kp[i] = kp == -1.0 ? 0.0 : used;
+    }
+}
+
+/* One axle's static cornering stiffness C0, 1/C0, the tyre row m/C0, Cg and its status
+ * (budget.c kcs_budget__axle_setup() at A = 0). */
+INLINE void stage_axle(batch_inter *restrict w, int ax, const double *restrict mi,
+                       const batch_plan *p, const double *const *in)
+{
+    const double *restrict cax = in[batch_slot_axle(ax, AX_CAX)];
+    const double *restrict cty = in[batch_slot_axle(ax, AX_CTY)];
+    const double *restrict c1 = in[batch_slot_axle(ax, AX_C1)];
+    const double *restrict c2 = in[batch_slot_axle(ax, AX_C2)];
+    const double *restrict cams = in[batch_slot_axle(ax, AX_CAMS)];
+    const double *restrict camc = in[batch_slot_axle(ax, AX_CAMC)];
+    const int sm = p->stiffness_model[ax], cm = p->camber_model[ax];
+    double *restrict c0o = w->c0[ax], *restrict invo = w->inv[ax], *restrict tyo = w->tyre[ax];
+    double *restrict cgo = w->cg[ax], *restrict sto = w->st[ax];
+    /* The models are per batch: one loop each, so no branch stays in a loop. */
+    if (sm == KCS_STIFFNESS_AXLE)
+        for (int i = 0; i < B; i++)
+            c0o[i] = cax[i];
+    else if (sm == KCS_STIFFNESS_TYRE)
+        for (int i = 0; i < B; i++)
+            c0o[i] = 2.0 * cty[i];
+    else
+        for (int i = 0; i < B; i++) {
+            const double fz0 = 0.5 * mi[i] * KCS_G_MPS2;
+            c0o[i] = 2.0 * (c1[i] * fz0 + c2[i] * fz0 * fz0);
+        }
+    if (cm == KCS_CAMBER_TYRE)
+        for (int i = 0; i < B; i++)
+            cgo[i] = 2.0 * cams[i];
+    else if (cm == KCS_CAMBER_COEFF)
+        for (int i = 0; i < B; i++)
+            cgo[i] = camc[i] * 2.0 * (0.5 * mi[i] * KCS_G_MPS2);
+    else
+        for (int i = 0; i < B; i++)
+            cgo[i] = 0.0;
+    const int coeff = sm == KCS_STIFFNESS_COEFF;
+    for (int i = 0; i < B; i++) {
+        const double c0 = c0o[i], fz0 = 0.5 * mi[i] * KCS_G_MPS2;
+        invo[i] = 1.0 / c0;
+        tyo[i] = mi[i] / c0;
+        cgo[i] = cgo[i] / c0; /* Cgam / C0 */
+        double s = c0 > 0.0 ? 0.0 : (double)KCS_ERANGE;
+        const double c2x = coeff ? c2[i] : 0.0;
+        s = 0.0 < fz0 || c2x == 0.0 ? s : (double)KCS_ERANGE; /* an unloaded wheel */
+        sto[i] = s;
+    }
+}
+
+/* Steering compliance per front axle force at zero force (steering.c): the kingpin moment
+ * arm over steering.stiffness, or the torsion bar/column/gear value of the plan. */
+INLINE void stage_steer(batch_inter *restrict w, const batch_plan *p, const double *const *in)
+{
+    const double *restrict pf = in[batch_slot_axle(0, AX_P)], *restrict kss = in[SL_KSS];
+    const double ct = p->caster_trail, fb = p->steer_fallback;
+    const int skip = p->kc_includes_steering;
+    for (int i = 0; i < B; i++) {
+        const double q = (pf[i] + ct) / kss[i]; /* unconditional: a select vectorises */
+        const double c = kss[i] > 0.0 ? q : fb;
+        w->sc[0][i] = skip ? 0.0 : c;
+        w->sc[1][i] = 0.0;
+    }
+}
+
+/* D_i as budget.c sums its rows, in the same order. */
+INLINE double axle_sum(double m, double F, double inv, double tyre, double cg, double sc, double p,
+                       double kp, double eps, double gp, double ey, double gy, double en, double gn)
+{
+    const double c = inv + 0.5 * (ey + cg * gy) + 0.5 * p * (en + cg * gn) + sc;
+    double s = tyre;
+    s += eps * kp;
+    s += cg * gp * kp;
+    s += 0.5 * ey * m;
+    s += 0.5 * cg * gy * m;
+    s += (F - m) * c;
+    s += 0.5 * en * p * m;
+    s += 0.5 * cg * gn * p * m;
+    s += sc * m;
+    return s;
+}
+
+typedef struct block_ptrs {
+    const double *L, *mf, *mr, *ff, *fr, *kp;
+    const double *inv[2], *tyre[2], *cg[2], *st[2], *sc[2];
+} block_ptrs;
+
+/* The budget sums, the status and the budget metrics; cf, cr for the 2-DOF stages. */
+INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *restrict cfo,
+                         double *restrict cro, const block_ptrs *w, const double *const *in)
+{
+    const double *restrict a = in[SL_A], *restrict b = in[SL_B];
+    const double *restrict L = w->L, *restrict mf = w->mf, *restrict mr = w->mr;
+    const double *restrict ff = w->ff, *restrict fr = w->fr, *restrict kp = w->kp;
+#define AXIN(ax, k) const double *restrict k##ax = in[batch_slot_axle(ax, AX_##k)]
+    AXIN(0, P); AXIN(0, EPS); AXIN(0, GP); AXIN(0, EY); AXIN(0, GY); AXIN(0, EN); AXIN(0, GN);
+    AXIN(1, P); AXIN(1, EPS); AXIN(1, GP); AXIN(1, EY); AXIN(1, GY); AXIN(1, EN); AXIN(1, GN);
+#undef AXIN
+    const double *restrict inv0 = w->inv[0], *restrict inv1 = w->inv[1];
+    const double *restrict ty0 = w->tyre[0], *restrict ty1 = w->tyre[1];
+    const double *restrict cg0 = w->cg[0], *restrict cg1 = w->cg[1];
+    const double *restrict st0 = w->st[0], *restrict st1 = w->st[1];
+    const double *restrict sc0 = w->sc[0], *restrict sc1 = w->sc[1];
+    for (int i = 0; i < B; i++) {
+        const double df = axle_sum(mf[i], ff[i], inv0[i], ty0[i], cg0[i], sc0[i], P0[i], kp[i],
+                                   EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i]);
+        const double dr = axle_sum(mr[i], fr[i], inv1[i], ty1[i], cg1[i], sc1[i], P1[i], kp[i],
+                                   EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i]);
+        /* The scalar path's order of checks: front axle, rear axle, force, sums. */
+        double s = df > 0.0 ? 0.0 : (double)KCS_ERANGE;
+        s = dr > 0.0 ? s : (double)KCS_ERANGE;
+        s = fabs(ff[i]) <= DBL_MAX ? s : (double)KCS_EINVAL;
+        s = st1[i] != 0.0 ? st1[i] : s;
+        st[i] = st0[i] != 0.0 ? st0[i] : s;
+        const double cf = mf[i] / df, cr = mr[i] / dr, k = df - dr;
+        const double margin = b[i] * cr - a[i] * cf;
+        const double q = sqrt(L[i] / fabs(k)); /* L/|k| is L/k or -L/k exactly */
+        o[OUT_K][i] = k;
+        o[OUT_DF][i] = df;
+        o[OUT_DR][i] = dr;
+        o[OUT_CHAR][i] = k > 0.0 ? q : (double)NAN;
+        o[OUT_CRIT][i] = k < 0.0 ? q : (double)NAN;
+        o[OUT_MARGIN][i] = margin;
+        o[OUT_STATIC][i] = margin / (L[i] * (cf + cr));
+        o[OUT_NSP][i] = L[i] * cr / (cf + cr);
+        o[OUT_KP][i] = kp[i];
+        cfo[i] = cf;
+        cro[i] = cr;
+    }
+}
+
+/* bicycle.c kcs_bicycle_modes(): frequencies and damping from the characteristic polynomial. */
+INLINE void stage_modes(double (*restrict o)[B], const double *restrict cf, const double *restrict cr,
+                        const double *restrict L, double U, const double *const *in)
+{
+    const double *restrict m = in[SL_M], *restrict iz = in[SL_IZ];
+    const double *restrict a = in[SL_A], *restrict b = in[SL_B];
+    for (int i = 0; i < B; i++) {
+        const double c1 = (cf[i] + cr[i]) / (m[i] * U) +
+                          (a[i] * a[i] * cf[i] + b[i] * b[i] * cr[i]) / (iz[i] * U);
+        const double wn2 = (cf[i] * cr[i] * L[i] * L[i] / (m[i] * U * U) + (b[i] * cr[i] - a[i] * cf[i])) /
+                           iz[i];
+        const double h = 0.5 * c1, disc = h * h - wn2;
+        const double wn = sqrt(wn2), fn = wn / two_pi, zeta = c1 / (2 * wn);
+        const double fd = sqrt(-disc) / two_pi;
+        o[OUT_FN][i] = wn2 > 0 ? fn : (double)NAN;
+        o[OUT_ZETA][i] = wn2 > 0 ? zeta : (double)NAN;
+        o[OUT_FD][i] = disc < 0 ? fd : 0.0;
+    }
+}
+
+/* bicycle.c kcs_bicycle_gains(). */
+INLINE void stage_gains(double (*restrict o)[B], const double *restrict cf, const double *restrict cr,
+                        const double *restrict L, double U, const double *const *in)
+{
+    const double *restrict m = in[SL_M], *restrict a = in[SL_A], *restrict b = in[SL_B];
+    for (int i = 0; i < B; i++) {
+        const double k1 = m[i] * (b[i] * cr[i] - a[i] * cf[i]) / (L[i] * cf[i] * cr[i]);
+        const double curv = 1.0 / (L[i] + k1 * U * U);
+        o[OUT_CURV][i] = curv;
+        o[OUT_YAW][i] = U * curv;
+        o[OUT_AYG][i] = U * U * curv;
+        o[OUT_BETA][i] = (b[i] - m[i] * a[i] * U * U / (L[i] * cr[i])) * curv;
+    }
+}
+
+INLINE void set_fixed(block_ptrs *bp, const batch_inter *f, int geometry, int roll, int axle, int steer)
+{
+    if (geometry) {
+        bp->L = f->L;
+        bp->mf = f->mf;
+        bp->mr = f->mr;
+        bp->ff = f->ff;
+        bp->fr = f->fr;
+    }
+    if (roll)
+        bp->kp = f->kp;
+    for (int ax = 0; ax < 2; ax++)
+        if (axle & (1 << ax)) {
+            bp->inv[ax] = f->inv[ax];
+            bp->tyre[ax] = f->tyre[ax];
+            bp->cg[ax] = f->cg[ax];
+            bp->st[ax] = f->st[ax];
+        }
+    if (steer) {
+        bp->sc[0] = f->sc[0];
+        bp->sc[1] = f->sc[1];
+    }
+}
+
+INLINE void block_body(const batch_plan *p, const double *const *in, double *const *out, int *status,
+                       size_t start, size_t count)
+{
+    batch_inter loc;
+    block_ptrs bp;
+    /* Stages that depend on no free field read the plan's values. */
+    set_fixed(&bp, &loc, 1, 1, 3, 1);
+    set_fixed(&bp, &p->fixed, !p->run_geometry, !p->run_roll,
+              (!p->run_axle[0]) | (!p->run_axle[1]) << 1, !p->run_steer);
+    if (p->run_geometry)
+        stage_geometry(&loc, in);
+    if (p->run_roll)
+        stage_roll(&loc, bp.L, in);
+    for (int ax = 0; ax < 2; ax++)
+        if (p->run_axle[ax])
+            stage_axle(&loc, ax, ax ? bp.mr : bp.mf, p, in);
+    if (p->run_steer)
+        stage_steer(&loc, p, in);
+    double o[OUT_COUNT][B], st[B], cf[B], cr[B];
+    stage_budget(o, st, cf, cr, &bp, in);
+    if (p->run_modes)
+        stage_modes(o, cf, cr, bp.L, p->speed, in);
+    if (p->run_gains)
+        stage_gains(o, cf, cr, bp.L, p->speed, in);
+    for (size_t k = 0; k < p->nmetrics; k++) {
+        const double *restrict x = o[p->metric_out[k]];
+        const double scale = p->metric_scale[k], div = p->metric_div[k];
+        double *restrict y = out[k] + start;
+        if (div != 0.0)
+            for (size_t i = 0; i < count; i++)
+                y[i] = st[i] == 0.0 ? x[i] * scale / div : (double)NAN;
+        else
+            for (size_t i = 0; i < count; i++)
+                y[i] = st[i] == 0.0 ? x[i] * scale : (double)NAN;
+    }
+    if (status)
+        for (size_t i = 0; i < count; i++)
+            status[start + i] = (int)st[i];
+}
+
+void kcs_batch__block_baseline(const batch_plan *p, const double *const *in, double *const *out,
+                               int *status, size_t start, size_t count)
+{
+    block_body(p, in, out, status, start, count);
+}
+
+#ifdef KCS_BATCH_X86
+__attribute__((target("avx2")))
+void kcs_batch__block_avx2(const batch_plan *p, const double *const *in, double *const *out,
+                           int *status, size_t start, size_t count)
+{
+    block_body(p, in, out, status, start, count);
+}
+
+__attribute__((target("avx512f,avx512dq,avx512vl,prefer-vector-width=512")))
+void kcs_batch__block_avx512(const batch_plan *p, const double *const *in, double *const *out,
+                             int *status, size_t start, size_t count)
+{
+    block_body(p, in, out, status, start, count);
+}
+#endif
+
+void kcs_batch__intermediates(batch_inter *w, const batch_plan *p, const double *const *in)
+{
+    stage_geometry(w, in);
+    stage_roll(w, w->L, in);
+    stage_axle(w, 0, w->mf, p, in);
+    stage_axle(w, 1, w->mr, p, in);
+    stage_steer(w, p, in);
+}
