@@ -14,3 +14,8 @@ bench_report = executable('bench-report', 'bench_report.c', dependencies : kcs_c
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('report', bench_report, args : ['5', meson.project_source_root() / 'specs/sedan-targets.yaml',
                                          meson.current_build_dir() / 'bench-report.out'], timeout : 300)
+# -O3 -fno-math-errno -fno-trapping-math: the divider loops vectorise like the batch kernel.
+bench_batch = executable('bench-batch', 'bench_batch.c', dependencies : kcs_core_dep,
+  c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"', '-O3', '-fno-math-errno',
+            '-fno-trapping-math'])
+benchmark('batch', bench_batch, args : ['4000000', '7'], timeout : 300)

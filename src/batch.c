@@ -290,8 +290,12 @@ static int map_metrics(batch_plan *p, const kcs_vehicle *v, const kcs_metric *co
         p->metric_out[k] = mm->out;
         p->metric_scale[k] = mm->scale;
         p->metric_div[k] = mm->swa ? v->steering.ratio : 0.0;
+        if (mm->out >= OUT_MARGIN && mm->out <= OUT_NSP)
+            p->run_margins = 1;
         if (mm->out >= OUT_ZETA && mm->out <= OUT_FD)
             p->run_modes = 1;
+        if (mm->out == OUT_FD)
+            p->run_damped = 1;
         if (mm->out >= OUT_YAW)
             p->run_gains = 1;
     }

@@ -151,11 +151,10 @@ typedef struct block_ptrs {
     const double *inv[2], *tyre[2], *cg[2], *st[2], *sc[2];
 } block_ptrs;
 
-/* The budget sums, the status and the budget metrics; cf, cr for the 2-DOF stages. */
+/* The budget sums, the status, K, Df, Dr and the speeds; cf, cr for the later stages. */
 INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *restrict cfo,
                          double *restrict cro, const block_ptrs *w, const double *const *in)
 {
-    const double *restrict a = in[SL_A], *restrict b = in[SL_B];
     const double *restrict L = w->L, *restrict mf = w->mf, *restrict mr = w->mr;
     const double *restrict ff = w->ff, *restrict fr = w->fr, *restrict kp = w->kp;
 #define AXIN(ax, k) const double *restrict k##ax = in[batch_slot_axle(ax, AX_##k)]
@@ -178,41 +177,56 @@ INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *r
         s = fabs(ff[i]) <= DBL_MAX ? s : (double)KCS_EINVAL;
         s = st1[i] != 0.0 ? st1[i] : s;
         st[i] = st0[i] != 0.0 ? st0[i] : s;
-        const double cf = mf[i] / df, cr = mr[i] / dr, k = df - dr;
-        const double margin = b[i] * cr - a[i] * cf;
+        const double k = df - dr;
         const double q = sqrt(L[i] / fabs(k)); /* L/|k| is L/k or -L/k exactly */
         o[OUT_K][i] = k;
         o[OUT_DF][i] = df;
         o[OUT_DR][i] = dr;
         o[OUT_CHAR][i] = k > 0.0 ? q : (double)NAN;
         o[OUT_CRIT][i] = k < 0.0 ? q : (double)NAN;
-        o[OUT_MARGIN][i] = margin;
-        o[OUT_STATIC][i] = margin / (L[i] * (cf + cr));
-        o[OUT_NSP][i] = L[i] * cr / (cf + cr);
         o[OUT_KP][i] = kp[i];
-        cfo[i] = cf;
-        cro[i] = cr;
+        cfo[i] = mf[i] / df;
+        cro[i] = mr[i] / dr;
     }
 }
 
-/* bicycle.c kcs_bicycle_modes(): frequencies and damping from the characteristic polynomial. */
+/* Stability margin, static margin and neutral steer point (budget.c). */
+INLINE void stage_margins(double (*restrict o)[B], const double *restrict cf, const double *restrict cr,
+                          const double *restrict L, const double *const *in)
+{
+    const double *restrict a = in[SL_A], *restrict b = in[SL_B];
+    for (int i = 0; i < B; i++) {
+        const double margin = b[i] * cr[i] - a[i] * cf[i];
+        o[OUT_MARGIN][i] = margin;
+        o[OUT_STATIC][i] = margin / (L[i] * (cf[i] + cr[i]));
+        o[OUT_NSP][i] = L[i] * cr[i] / (cf[i] + cr[i]);
+    }
+}
+
+/* bicycle.c kcs_bicycle_modes(): frequencies and damping from the characteristic polynomial;
+ * the damped frequency only when asked for (it costs a square root and a division). */
 INLINE void stage_modes(double (*restrict o)[B], const double *restrict cf, const double *restrict cr,
-                        const double *restrict L, double U, const double *const *in)
+                        const double *restrict L, double U, int damped, const double *const *in)
 {
     const double *restrict m = in[SL_M], *restrict iz = in[SL_IZ];
     const double *restrict a = in[SL_A], *restrict b = in[SL_B];
+    double disc[B];
     for (int i = 0; i < B; i++) {
         const double c1 = (cf[i] + cr[i]) / (m[i] * U) +
                           (a[i] * a[i] * cf[i] + b[i] * b[i] * cr[i]) / (iz[i] * U);
         const double wn2 = (cf[i] * cr[i] * L[i] * L[i] / (m[i] * U * U) + (b[i] * cr[i] - a[i] * cf[i])) /
                            iz[i];
-        const double h = 0.5 * c1, disc = h * h - wn2;
+        const double h = 0.5 * c1;
         const double wn = sqrt(wn2), fn = wn / two_pi, zeta = c1 / (2 * wn);
-        const double fd = sqrt(-disc) / two_pi;
+        disc[i] = h * h - wn2;
         o[OUT_FN][i] = wn2 > 0 ? fn : (double)NAN;
         o[OUT_ZETA][i] = wn2 > 0 ? zeta : (double)NAN;
-        o[OUT_FD][i] = disc < 0 ? fd : 0.0;
     }
+    if (damped)
+        for (int i = 0; i < B; i++) {
+            const double fd = sqrt(-disc[i]) / two_pi;
+            o[OUT_FD][i] = disc[i] < 0 ? fd : 0.0;
+        }
 }
 
 /* bicycle.c kcs_bicycle_gains(). */
@@ -274,8 +288,10 @@ INLINE void block_body(const batch_plan *p, const double *const *in, double *con
         stage_steer(&loc, p, in);
     double o[OUT_COUNT][B], st[B], cf[B], cr[B];
     stage_budget(o, st, cf, cr, &bp, in);
+    if (p->run_margins)
+        stage_margins(o, cf, cr, bp.L, in);
     if (p->run_modes)
-        stage_modes(o, cf, cr, bp.L, p->speed, in);
+        stage_modes(o, cf, cr, bp.L, p->speed, p->run_damped, in);
     if (p->run_gains)
         stage_gains(o, cf, cr, bp.L, p->speed, in);
     for (size_t k = 0; k < p->nmetrics; k++) {

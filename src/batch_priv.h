@@ -49,7 +49,8 @@ typedef struct batch_plan {
     double caster_trail, steer_fallback;  /* compliance when steering.stiffness <= 0 */
     double speed;                         /* U, m/s */
     int has_springs[2];                   /* roll stiffness from springs/bar: KPHI fixed */
-    int run_geometry, run_roll, run_axle[2], run_steer, run_modes, run_gains;
+    int run_geometry, run_roll, run_axle[2], run_steer;
+    int run_margins, run_modes, run_damped, run_gains; /* optional outputs asked for */
     double konst[SL_COUNT][KCS_BATCH_BLOCK]; /* the base value of every input, broadcast */
     batch_inter fixed;                    /* every intermediate of the base vehicle */
     /* Requested metrics: kernel output, scale, divisor (the steering ratio or 0). */
