@@ -81,7 +81,11 @@ OPS_LOOP(div_base, BASE_ATTR, x[i] / y[i])
 OPS_LOOP(sqrt_base, BASE_ATTR, sqrt(x[i] + y[i]))
 #if defined(__x86_64__) && defined(__GNUC__)
 #define AVX2_ATTR __attribute__((target("avx2")))
+#if defined(__clang__)
+#define AVX512_ATTR __attribute__((target("avx512f,avx512dq,avx512vl")))
+#else
 #define AVX512_ATTR __attribute__((target("avx512f,avx512dq,avx512vl,prefer-vector-width=512")))
+#endif
 OPS_LOOP(div_avx2, AVX2_ATTR, x[i] / y[i])
 OPS_LOOP(sqrt_avx2, AVX2_ATTR, sqrt(x[i] + y[i]))
 OPS_LOOP(div_avx512, AVX512_ATTR, x[i] / y[i])

@@ -324,7 +324,7 @@ void kcs_batch__block_avx2(const batch_plan *p, const double *const *in, double 
     block_body(p, in, out, status, start, count);
 }
 
-__attribute__((target("avx512f,avx512dq,avx512vl,prefer-vector-width=512")))
+__attribute__((target(KCS_BATCH_AVX512_TARGET)))
 void kcs_batch__block_avx512(const batch_plan *p, const double *const *in, double *const *out,
                              int *status, size_t start, size_t count)
 {

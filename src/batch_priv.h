@@ -70,6 +70,12 @@ void kcs_batch__block_baseline(const batch_plan *p, const double *const *in, dou
                                int *status, size_t start, size_t count);
 #if defined(__x86_64__) && defined(__GNUC__)
 #define KCS_BATCH_X86 1
+/* GCC keeps 512-bit vectors only when told to; clang's target attribute has no such option. */
+#if defined(__clang__)
+#define KCS_BATCH_AVX512_TARGET "avx512f,avx512dq,avx512vl"
+#else
+#define KCS_BATCH_AVX512_TARGET "avx512f,avx512dq,avx512vl,prefer-vector-width=512"
+#endif
 void kcs_batch__block_avx2(const batch_plan *p, const double *const *in, double *const *out,
                            int *status, size_t start, size_t count);
 void kcs_batch__block_avx512(const batch_plan *p, const double *const *in, double *const *out,
