@@ -60,7 +60,9 @@ int kcs_batch_isa_supported(kcs_batch_isa isa)
 
 int kcs_batch_set_isa(kcs_batch *b, kcs_batch_isa isa, kcs_error *err)
 {
-    if (!b || !kcs_batch_isa_supported(isa))
+    if (!b)
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "no batch plan");
+    if (!kcs_batch_isa_supported(isa))
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "this build or CPU cannot run the %s kernel",
                              kcs_batch_isa_name(isa));
     if (isa == KCS_BATCH_ISA_AUTO)
@@ -228,12 +230,12 @@ static int map_fields(batch_plan *p, uint64_t *free_mask, const kcs_vehicle *v,
 {
     *free_mask = 0;
     for (size_t j = 0; j < nfields; j++) {
-        kcs_field_ref f;
+        kcs_field_ref f, g;
         int rc = kcs_vehicle_field_lookup(&f, fields[j], err);
         if (rc)
             return rc;
         for (size_t i = 0; i < j; i++)
-            if (strcmp(fields[i], fields[j]) == 0)
+            if (kcs_vehicle_field_lookup(&g, fields[i], NULL) == KCS_OK && g.offset == f.offset)
                 return kcs_error_set(err, KCS_EINVAL, NOLOC, "field '%s' is given twice", f.path);
         const int s = slot_of(f.offset);
         if (s < 0)
