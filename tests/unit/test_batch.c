@@ -183,9 +183,14 @@ static void compare_batch(tally *t, const kcs_vehicle *v, size_t n, size_t nf, d
     }
     const kcs_metric *ms[N_MET];
     size_t nm = 0;
+    /* Every metric, or a random selection (the optional stages are then skipped). */
+    const int some = uniform(0, 1) < 0.5;
     for (size_t j = 0; j < N_MET; j++)
-        if (v->steering.ratio > 0.0 || !strstr(batch_metrics[j], "swa"))
+        if ((v->steering.ratio > 0.0 || !strstr(batch_metrics[j], "swa")) &&
+            (!some || uniform(0, 1) < 0.4 || (j == N_MET - 1 && nm == 0)))
             ms[nm++] = metric(batch_metrics[j]);
+    if (nm == 0)
+        ms[nm++] = metric("yaw_natural_frequency_hz");
     kcs_metric_args args = {.ay_mps2 = 0.0, .speed_mps = speed};
     kcs_batch *b = NULL;
     kcs_error err;
