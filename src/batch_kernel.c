@@ -152,8 +152,9 @@ typedef struct block_ptrs {
 } block_ptrs;
 
 /* The budget sums, the status, K, Df, Dr and the speeds; cf, cr for the later stages. */
-INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *restrict cfo,
-                         double *restrict cro, const block_ptrs *w, const double *const *in)
+INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *restrict ok,
+                         double *restrict cfo, double *restrict cro, const block_ptrs *w,
+                         const double *const *in)
 {
     const double *restrict L = w->L, *restrict mf = w->mf, *restrict mr = w->mr;
     const double *restrict ff = w->ff, *restrict fr = w->fr, *restrict kp = w->kp;
@@ -188,6 +189,8 @@ INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *r
         cfo[i] = mf[i] / df;
         cro[i] = mr[i] / dr;
     }
+    for (int i = 0; i < B; i++)
+        ok[i] = st[i] == 0.0 ? 1.0 : (double)NAN; /* x * ok: x itself, or NaN */
 }
 
 /* Stability margin, static margin and neutral steer point (budget.c). */
@@ -286,8 +289,8 @@ INLINE void block_body(const batch_plan *p, const double *const *in, double *con
             stage_axle(&loc, ax, ax ? bp.mr : bp.mf, p, in);
     if (p->run_steer)
         stage_steer(&loc, p, in);
-    double o[OUT_COUNT][B], st[B], cf[B], cr[B];
-    stage_budget(o, st, cf, cr, &bp, in);
+    double o[OUT_COUNT][B], st[B], ok[B], cf[B], cr[B];
+    stage_budget(o, st, ok, cf, cr, &bp, in);
     if (p->run_margins)
         stage_margins(o, cf, cr, bp.L, in);
     if (p->run_modes)
@@ -298,12 +301,13 @@ INLINE void block_body(const batch_plan *p, const double *const *in, double *con
         const double *restrict x = o[p->metric_out[k]];
         const double scale = p->metric_scale[k], div = p->metric_div[k];
         double *restrict y = out[k] + start;
+        /* Multiplying by 1.0 changes no value (not even -0): no branch, no select. */
         if (div != 0.0)
             for (size_t i = 0; i < count; i++)
-                y[i] = st[i] == 0.0 ? x[i] * scale / div : (double)NAN;
+                y[i] = x[i] * scale / div * ok[i];
         else
             for (size_t i = 0; i < count; i++)
-                y[i] = st[i] == 0.0 ? x[i] * scale : (double)NAN;
+                y[i] = x[i] * scale * ok[i];
     }
     if (status)
         for (size_t i = 0; i < count; i++)
