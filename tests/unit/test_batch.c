@@ -360,6 +360,57 @@ static void test_variants(void)
     kcs_design_free(d);
 }
 
+/* The statuses of designs the scalar path refuses, one of each. */
+static void test_statuses(void)
+{
+    LOAD_OR_RETURN(d, base, "designs/sedan.yaml");
+    kcs_vehicle *v = malloc(sizeof *v);
+    *v = *base;
+    v->steering.stiffness_nm_per_rad = 450.0 / DEG; /* so the front trail may vary */
+    const char *fields[] = {"front.tyre.pneumatic_trail", "front.roll_steer",
+                            "rear.tyre.cornering_stiffness.c1"};
+    const kcs_metric *ms[1] = {metric("K_deg_per_g")};
+    kcs_batch *b = NULL;
+    kcs_error err;
+    CHECK_OK(kcs_batch_create(&b, v, fields, 3, ms, 1, NULL, &err), &err);
+    if (!b) {
+        free(v);
+        kcs_design_free(d);
+        return;
+    }
+    const double L = v->a_m + v->b_m, pr = v->rear.pneumatic_trail_m;
+    const double pf0 = v->front.pneumatic_trail_m, eps0 = v->front.roll_steer;
+    const double c10 = v->rear.cornering_c1_per_rad;
+    /* 0: the base; 1: pf = L + pr puts the axle forces' lever at 0, F_f = m (b + pr)/0 is
+     * infinite (KCS_EINVAL from the steering solve); 2: roll steer -3 rad/rad makes
+     * eps Kp = -3 x 0.0064 rad/(m/s^2) (3.61 deg/g) outweigh Df = 0.0115 (Df < 0, KCS_ERANGE);
+     * 3: c1 = 0 behind: C0 = 0 (KCS_ERANGE); 4: both 1 and 3: the axle comes first. */
+    const double pf[5] = {pf0, L + pr, pf0, pf0, L + pr};
+    const double eps[5] = {eps0, eps0, -3.0, eps0, eps0};
+    const double c1[5] = {c10, c10, c10, 0.0, 0.0};
+    const int want[5] = {KCS_OK, KCS_EINVAL, KCS_ERANGE, KCS_ERANGE, KCS_ERANGE};
+    const double *in[3] = {pf, eps, c1};
+    double o[5];
+    double *out[1] = {o};
+    int st[5];
+    CHECK_OK(kcs_batch_eval(out, st, b, in, 5, &err), &err);
+    kcs_field_ref refs[3];
+    for (int j = 0; j < 3; j++)
+        CHECK_OK(kcs_vehicle_field_lookup(&refs[j], fields[j], NULL), NULL);
+    for (int i = 0; i < 5; i++) {
+        kcs_vehicle w = *v;
+        for (int j = 0; j < 3; j++)
+            kcs_vehicle_field_set(&w, &refs[j], in[j][i]);
+        double x;
+        CHECK(st[i] == want[i]);
+        CHECK(kcs_metric_eval(&x, ms[0], &w, NULL, NULL) == want[i]);
+        CHECK(want[i] == KCS_OK ? isfinite(o[i]) : isnan(o[i]));
+    }
+    kcs_batch_free(b);
+    free(v);
+    kcs_design_free(d);
+}
+
 /* ---- refusals ------------------------------------------------------------------------------ */
 
 static void expect_refusal(const kcs_vehicle *v, const char *field, const char *mname,
@@ -447,6 +498,7 @@ int main(void)
         {"closed_form", test_closed_form},
         {"bundled_designs", test_bundled_designs},
         {"variants", test_variants},
+        {"statuses", test_statuses},
         {"refusals", test_refusals},
         {NULL, NULL},
     };
