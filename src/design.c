@@ -318,7 +318,10 @@ static void finish_tables(kcs_design *d, kcs_diag_list *diags)
         }
         check_curve(c, d, t[i].table, kcs_schema[x].path, kcs_schema[y].path, d->loc[x], d->loc[y],
                     t[i].valve, s->relief_pressure_pa, diags);
-        kcs_curve_prepare(c);
+        if (t[i].valve)
+            kcs_curve_prepare_odd(c); /* convex at the centre: curve.h */
+        else
+            kcs_curve_prepare(c);
     }
     /* The speed-indexed family. */
     for (size_t k = 0; k < d->items; k++) {
@@ -346,7 +349,7 @@ static void finish_tables(kcs_design *d, kcs_diag_list *diags)
         check_curve(c, d, tname, d->item_angle[k] ? "steering.valve_curves.angle" : "steering.valve_curves.torque",
                     "steering.valve_curves.pressure", d->item_x_loc[k], d->item_y_loc[k], 1,
                     s->relief_pressure_pa, diags);
-        kcs_curve_prepare(c);
+        kcs_curve_prepare_odd(c);
         if (k && !d->item_bad[k - 1] && !(s->valve_family_speed_mps[k] > s->valve_family_speed_mps[k - 1]))
             kcs_diag_add(diags, KCS_ERANGE, d->item_loc[k],
                          "steering.valve_curves: speeds must increase (item %zu: %g km/h after %g km/h)",
@@ -389,6 +392,16 @@ static void validate_systems(const kcs_vehicle *v, const kcs_design *d, kcs_diag
                          "steering.ratio (%g) differs by more than 1 %% from steering_arm / rack "
                          "gain (%g)",
                          s->ratio, derived);
+    }
+    /* A derived ratio obeys the given one's range: outside it, compliance steer = twist / ratio
+     * and every steering-wheel quantity lose their meaning. */
+    if (!(s->ratio > 0.0) && s->steering_arm_m > 0.0 && s->rack_gain_m_per_rad > 0.0) {
+        double derived = s->steering_arm_m / s->rack_gain_m_per_rad;
+        if (!(derived >= KCS_RATIO_MIN && derived <= KCS_RATIO_MAX))
+            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "steering.rack_c_factor"),
+                         "steering.steering_arm / rack_c_factor gives a steering ratio of %.4g; "
+                         "the ratio must be %g to %g (steering-wheel angle per road-wheel angle)",
+                         derived, KCS_RATIO_MIN, KCS_RATIO_MAX);
     }
     NEED(!(s->steering_arm_m > 0.0) || HAVE(s->rack_gain_m_per_rad > 0.0, "steering.rack_c_factor"),
          "steering.steering_arm", "steering.steering_arm needs steering.rack_c_factor");
@@ -688,4 +701,25 @@ const char *kcs_design_name(const kcs_design *d)
 const char *kcs_design_path(const kcs_design *d)
 {
     return d->path;
+}
+
+/* A key the analyses named: only an exact schema path counts (the array may hold anything
+ * when a caller filled the record by hand). */
+static int named_key(const char *key, size_t size)
+{
+    size_t n = strnlen(key, size);
+    return n > 0 && n < size && kcs_schema__find(key, n) != (size_t)-1;
+}
+
+void kcs_design_locate_error(const kcs_design *d, kcs_error *err)
+{
+    if (!d || !err || err->where.line)
+        return;
+    if (named_key(err->key[0], sizeof err->key[0]))
+        err->where = loc_of(d, err->key[0]);
+    err->where.file = d->path;
+    if (!err->note[0] && named_key(err->key[1], sizeof err->key[1]) && given(d, err->key[1]))
+        kcs_error_note(err, (kcs_srcloc){d->path, loc_of(d, err->key[1]).line,
+                                         loc_of(d, err->key[1]).column},
+                       "%s is here", err->key[1]);
 }

@@ -30,7 +30,7 @@
     {#ax ".axle_cornering_stiffness", SK_NUMBER, "N/rad", "N/rad",                                 \
      OFF(ax.axle_cornering_stiffness_n_per_rad), POS, 0, "> 0",                                    \
      "one of this or tyre.cornering_stiffness",                                                    \
-     AX " axle cornering stiffness, both tyres, load independent (seed-style designs)"},           \
+     AX " axle cornering stiffness, both tyres, load independent (2-DOF-only designs)"},           \
     {#ax ".tyre", SK_MAP, "", "", 0, ANY, 0, "", "", AX " tyre, one of the pair"},                \
     {#ax ".tyre.cornering_stiffness", SK_STIFFNESS, "N/rad", "N/rad",                              \
      OFF(ax.tyre_cornering_stiffness_n_per_rad), POS, 0, "> 0",                                    \
@@ -155,8 +155,10 @@ const schema_node kcs_schema[] = {
      "from front/rear roll_stiffness; else 0.5",
      "front share of total roll stiffness (fraction or %)"},
     {"steering", SK_MAP, "", "", 0, ANY, 0, "", "", "the steering system"},
-    {"steering.ratio", SK_NUMBER, "", "1", OFF(steering.ratio), POS, 0, "> 0",
-     "needed for steering-wheel outputs", "overall ratio: steering-wheel angle per road-wheel angle"},
+    {"steering.ratio", SK_NUMBER, "", "1", OFF(steering.ratio), KCS_RATIO_MIN, KCS_RATIO_MAX, 0, 0, 0,
+     "1 to 100", "needed for steering-wheel outputs",
+     "overall ratio: steering-wheel angle per road-wheel angle (given, or steering_arm / rack gain, "
+     "which must lie in the same range)"},
     {"steering.caster_trail", SK_NUMBER, "m", "m", OFF(steering.caster_trail_m), ANY, 0, "any",
      "0", "mechanical (caster) trail at the ground, positive behind the kingpin axis"},
     {"steering.stiffness", SK_NUMBER, "N*m/deg", "N*m/rad", OFF(steering.stiffness_nm_per_rad),
@@ -210,8 +212,9 @@ const schema_node kcs_schema[] = {
      0, ">= 0", "0", "upstream friction torque (column bearings, valve), at the steering wheel"},
     {"steering.rack_friction", SK_NUMBER, "N", "N", OFF(steering.rack_friction_n), NONNEG, 0,
      ">= 0", "0", "downstream friction force at the rack (seals, yoke)"},
-    {"steering.lock", SK_NUMBER, "deg", "rad", OFF(steering.lock_rad), POS, 0, "> 0", "40 deg",
-     "road-wheel angle at full lock (parking-effort sweep)"},
+    {"steering.lock", SK_NUMBER, "deg", "rad", OFF(steering.lock_rad), 0.0, 1.5707963267948966,
+     1, 1, 0, "> 0 and < 90 deg", "40 deg",
+     "road-wheel angle at full lock (parking-effort sweep; the kingpin moment's lever is cos of it)"},
     {"steering.kc_includes_steering_compliance", SK_BOOL, "", "",
      OFF(steering.kc_includes_steering_compliance), ANY, 0, "true or false", "false",
      "true when the K&C steer values were measured with the steering wheel held: the "

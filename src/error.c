@@ -32,6 +32,7 @@ const char *kcs_strerror(int status)
     case KCS_ENOCONVERGE: return "no convergence";
     case KCS_EINFEASIBLE: return "infeasible problem";
     case KCS_EINVAL: return "invalid argument";
+    case KCS_EINTR: return "interrupted";
     default: return "unknown status";
     }
 }
@@ -47,6 +48,7 @@ static void vset(kcs_error *err, int code, kcs_srcloc where, const char *fmt, va
     err->note[0] = '\0';
     err->note_where = no_loc;
     err->backend_status = 0;
+    err->key[0][0] = err->key[1][0] = '\0';
 }
 
 int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, ...)
@@ -68,6 +70,22 @@ void kcs_error_note(kcs_error *err, kcs_srcloc where, const char *fmt, ...)
         vsnprintf(err->note, sizeof err->note, fmt, ap);
         va_end(ap);
         err->note_where = where;
+    }
+}
+
+void kcs_error_key(kcs_error *err, const char *axle, const char *key0, const char *key1)
+{
+    if (!err)
+        return;
+    const char *keys[2] = {key0, key1};
+    for (int i = 0; i < 2; i++) {
+        if (!keys[i] || !keys[i][0])
+            err->key[i][0] = '\0';
+        else if (axle && strncmp(keys[i], "vehicle.", 8) && strncmp(keys[i], "steering.", 9) &&
+                 strncmp(keys[i], "roll.", 5))
+            snprintf(err->key[i], sizeof err->key[i], "%s.%s", axle, keys[i]);
+        else
+            snprintf(err->key[i], sizeof err->key[i], "%s", keys[i]);
     }
 }
 
@@ -149,4 +167,21 @@ int kcs_warning_format(const kcs_error *err, char *buf, size_t size)
 void kcs_gsl_handler_install(void)
 {
     gsl_set_error_handler_off();
+}
+
+static const volatile sig_atomic_t *stop_flag;
+
+void kcs_stop_flag_set(const volatile sig_atomic_t *flag)
+{
+    stop_flag = flag;
+}
+
+int kcs_stop_requested(void)
+{
+    return stop_flag && *stop_flag;
+}
+
+int kcs__check_stop(kcs_error *err)
+{
+    return kcs_stop_requested() ? kcs_error_set(err, KCS_EINTR, no_loc, "interrupted") : KCS_OK;
 }

@@ -195,9 +195,9 @@ static const metric_def defs[] = {
     BUD("Dr_deg_per_g", "deg/g", dr_rad_per_mps2, DEG_PER_G,
         "rear cornering compliance: the sum of the rear budget rows"),
     BUD("characteristic_speed_mps", "m/s", characteristic_speed_mps, 1.0,
-        "sqrt(L/K): the speed of the greatest yaw-rate gain; NaN unless K > 0"),
+        "sqrt(L/K): the speed of the greatest yaw-rate gain; none unless K > 0"),
     BUD("critical_speed_mps", "m/s", critical_speed_mps, 1.0,
-        "sqrt(-L/K): the 2-DOF model is unstable above it; NaN unless K < 0"),
+        "sqrt(-L/K): the 2-DOF model is unstable above it; none unless K < 0"),
     BUD("stability_margin_Nm_per_rad", "N*m/rad", stability_margin_nm_per_rad, 1.0,
         "b Cr - a Cf with the effective axle stiffnesses; > 0 is understeer"),
     BUD("static_margin", "", static_margin, 1.0,
@@ -207,9 +207,9 @@ static const metric_def defs[] = {
     BUD("roll_gradient_deg_per_g", "deg/g", roll_gradient_rad_per_mps2, DEG_PER_G,
         "body roll per lateral acceleration, given or derived (0 when neither)"),
     MOD("yaw_damping_ratio", "", damping_ratio, 1.0,
-        "damping ratio of the 2-DOF yaw/sideslip mode; NaN when unstable"),
+        "damping ratio of the 2-DOF yaw/sideslip mode; none when unstable"),
     MOD("yaw_natural_frequency_hz", "Hz", natural_frequency_hz, 1.0,
-        "undamped natural frequency of the 2-DOF mode; NaN when unstable"),
+        "undamped natural frequency of the 2-DOF mode; none when unstable"),
     MOD("yaw_damped_frequency_hz", "Hz", damped_frequency_hz, 1.0,
         "damped frequency of the 2-DOF mode; 0 when not oscillatory"),
     GAIN(SRC_GAINS, "yaw_rate_gain_per_s", "1/s", yaw_rate_gain_per_s, 1.0,
@@ -333,8 +333,14 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         *out = member(&om, d->offset) * d->scale;
         return KCS_OK;
     }
-    if (d->source == SRC_GAINS_SWA && !(v->steering.ratio > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s needs steering.ratio", m->name);
+    if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0))
+    {
+        kcs_error_set(err, KCS_EINVAL, NOLOC,
+                      "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)",
+                      m->name);
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
     kcs_budget b;
     int rc = kcs_budget_compute_at(&b, v, ay, speed, err);
     if (rc != KCS_OK)
@@ -354,7 +360,7 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     kcs_gains g;
     kcs_bicycle_gains(&g, &bike, speed);
     double x = member(&g, d->offset) * d->scale;
-    *out = d->source == SRC_GAINS_SWA ? x / v->steering.ratio : x;
+    *out = d->source == SRC_GAINS_SWA ? x / kcs_steering_ratio(&v->steering) : x;
     return KCS_OK;
 }
 
@@ -400,8 +406,11 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
             }
             if (have_oc > 0)
                 out[k] = member(&om, d->offset) * d->scale;
-        } else if (d->source == SRC_GAINS_SWA && !(v->steering.ratio > 0.0)) {
-            rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "%s needs steering.ratio", ms[k]->name);
+        } else if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0)) {
+            rc = kcs_error_set(e, KCS_EINVAL, NOLOC,
+                               "%s needs a steering ratio (steering.ratio, or steering_arm with "
+                               "rack_c_factor)", ms[k]->name);
+            kcs_error_key(e, NULL, "steering.ratio", NULL);
         } else {
             if (have_b == 0) {
                 have_b = kcs_budget_compute_at(&b, v, ay, speed, e) == KCS_OK ? 1 : -1;
@@ -427,7 +436,7 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
                         have_g = 1;
                     }
                     double x = member(&g, d->offset) * d->scale;
-                    out[k] = d->source == SRC_GAINS_SWA ? x / v->steering.ratio : x;
+                    out[k] = d->source == SRC_GAINS_SWA ? x / kcs_steering_ratio(&v->steering) : x;
                 }
             }
         }

@@ -35,6 +35,7 @@
 #include <kcsteer/oncentre.h>
 #include <kcsteer/steering.h>
 
+#include "bicycle_priv.h"
 #include "error_priv.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
@@ -47,6 +48,14 @@ static const double two_pi = 6.283185307179586476925286766559;
 #define DEFAULT_LEVEL_STEP 0.05
 #define DEFAULT_FRICTION_SMOOTHING 0.02
 #define DEFAULT_EPSREL 1e-9
+/* Default work bounds of the weave (oncentre.h): the least step as a fraction of the
+ * period, and the evaluation budget's terms. A weave needs about 2 evaluations per
+ * sample interval, and for its stiffness about 2 per unit of period x |eigenvalue|
+ * (rkf45's stability limit); the factors leave a margin of ~10. */
+#define DEFAULT_MIN_STEP 1e-9
+#define BUDGET_BASE 20000.0
+#define BUDGET_PER_SAMPLE 20.0
+#define BUDGET_PER_STIFFNESS 200.0
 /* The metrics' range for the least sensitivity, as a fraction of the peak ay: beyond
  * it the weave's mean curve runs into the rounded ends of the loop. */
 #define MIN_SENSITIVITY_SPAN 0.75
@@ -64,8 +73,8 @@ typedef struct model {
     /* Weave input. */
     double amp, omega, omega0;
     double delta_guess;
-    size_t nrhs;
-    int status;             /* first steering failure inside the RHS */
+    size_t nrhs, max_rhs;   /* evaluations so far and their bound */
+    int status;             /* first failure inside the RHS: steering, bound, stop */
 } model;
 
 /* The steering system at a front tyre force with friction direction sigma in [-1, 1]. */
@@ -125,8 +134,19 @@ static int weave_rhs(double t, const double x[], double dx[], void *params)
 {
     model *m = params;
     instant q;
+    /* The bounds are checked here, where the work is done: a stiff weave takes tiny
+     * steps inside one driver call, so a check between samples would come too late. */
+    int rc = KCS_OK;
+    if (kcs_stop_requested())
+        rc = KCS_EINTR;
+    else if (m->nrhs >= m->max_rhs)
+        rc = KCS_ENOCONVERGE;
+    if (rc != KCS_OK) {
+        m->status = rc;
+        return GSL_EBADFUNC;
+    }
     m->nrhs++;
-    int rc = evaluate(&q, m, t, x);
+    rc = evaluate(&q, m, t, x);
     if (rc != KCS_OK) {
         if (m->status == KCS_OK)
             m->status = rc;
@@ -199,9 +219,9 @@ static double loop_slope(const double *x, const double *y, size_t stride, size_t
 }
 
 typedef struct settings {
-    double U, f, peak, level_step, smoothing, epsrel;
+    double U, f, peak, level_step, smoothing, epsrel, min_step;
     unsigned cycles;
-    size_t spc;
+    size_t spc, max_rhs;
 } settings;
 
 static int read_opts(settings *s, const kcs_oncentre_opts *o, kcs_error *err)
@@ -218,6 +238,8 @@ static int read_opts(settings *s, const kcs_oncentre_opts *o, kcs_error *err)
     s->smoothing = o->friction_smoothing > 0.0 ? o->friction_smoothing
                                                : DEFAULT_FRICTION_SMOOTHING;
     s->epsrel = o->epsrel > 0.0 ? o->epsrel : DEFAULT_EPSREL;
+    s->max_rhs = o->max_evaluations;
+    s->min_step = o->min_step_s > 0.0 ? o->min_step_s : DEFAULT_MIN_STEP / s->f;
     const kcs_srcloc nowhere = {0};
     if (!(o->speed_mps >= 0.0) || !(o->frequency_hz >= 0.0) || !(o->peak_ay_mps2 >= 0.0) ||
         !isfinite(s->U) || !isfinite(s->f) || !isfinite(s->peak))
@@ -245,10 +267,13 @@ static int model_setup(model *m, const kcs_vehicle *v, double U, kcs_error *err)
     m->v = v;
     m->U = U;
     m->N = kcs_steering_ratio(&v->steering);
-    if (!(m->N > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, nowhere,
-                             "on-centre metrics need a steering ratio (steering.ratio, or "
-                             "steering_arm and rack_c_factor)");
+    if (!(m->N > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, nowhere,
+                      "on-centre metrics need a steering ratio (steering.ratio, or "
+                      "steering_arm and rack_c_factor)");
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
     kcs_budget b0;
     int rc = kcs_budget_compute_at(&b0, v, 0.0, U, err);
     if (rc)
@@ -269,10 +294,14 @@ static int model_setup(model *m, const kcs_vehicle *v, double U, kcs_error *err)
     /* The budget books c F_f of Df to the steering (its steering_compliance row and its
      * share of aligning_torque_shift); the weave supplies that part dynamically. */
     const double df_rest = b0.df_rad_per_mps2 - sp0.compliance_per_force_rad_per_n * m->ff;
-    if (!(df_rest > 0.0))
-        return kcs_error_set(err, KCS_ERANGE, nowhere,
-                             "the front cornering compliance without the steering is not "
-                             "positive (%g deg/g)", df_rest * KCS_DEG_PER_RAD * KCS_G_MPS2);
+    if (!(df_rest > 0.0)) {
+        kcs_error_set(err, KCS_ERANGE, nowhere,
+                      "the front cornering compliance without the steering is %.4g deg/g, not "
+                      "positive: the steering_compliance row is all of it",
+                      df_rest * KCS_DEG_PER_RAD * KCS_G_MPS2);
+        kcs_error_key(err, NULL, "steering.torsion_bar_stiffness", "front");
+        return KCS_ERANGE;
+    }
     m->cf = b0.front_axle.mass_kg / df_rest;
     m->cr = b0.rear_axle.effective_stiffness_n_per_rad;
     m->k_rest = m->L / (U * U) + df_rest - b0.dr_rad_per_mps2;
@@ -397,7 +426,11 @@ static int quasi_static(kcs_oncentre_metrics *out, const model *m, const kcs_veh
     out->min_sensitivity_mps2_per_rad = smin;
     out->min_sensitivity_ay_mps2 = amin;
     out->yaw_gain_per_s = out->sensitivity_0g_mps2_per_rad / m->U; /* steady r = ay/U */
-    out->torque_gradient_0g_nm_per_mps2 = (qs_torque(m, h) - qs_torque(m, -h)) / (2.0 * h);
+    /* At 0 g the steering command's tangent (one definition of the on-centre gradient); on
+     * the valve curve's straight centre (curve.h) it is also the band slope. */
+    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, m->U, err);
+    if (rc)
+        return rc;
     out->torque_gradient_01g_nm_per_mps2 =
         (qs_torque(m, g01 + h) - qs_torque(m, g01 - h)) / (2.0 * h);
     out->torque_01g_nm = qs_torque(m, g01);
@@ -433,6 +466,63 @@ int kcs_oncentre_quasi_static(kcs_oncentre_metrics *out, const kcs_vehicle *v,
         rc = model_setup(&m, v, s.U, err);
     if (!rc)
         rc = quasi_static(out, &m, v, s.peak, s.level_step, err);
+    return rc;
+}
+
+/* The weave's own ranges (oncentre.h): beyond them it is meaningless or its work grows
+ * without bound. */
+static int weave_range(const settings *s, kcs_error *err)
+{
+    const kcs_srcloc nowhere = {0};
+    if (!(s->f >= KCS_ONCENTRE_FREQUENCY_MIN_HZ && s->f <= KCS_ONCENTRE_FREQUENCY_MAX_HZ))
+        return kcs_error_set(err, KCS_EINVAL, nowhere,
+                             "weave frequency must be between %g and %g Hz (got %g)",
+                             KCS_ONCENTRE_FREQUENCY_MIN_HZ, KCS_ONCENTRE_FREQUENCY_MAX_HZ, s->f);
+    if (!(s->U >= KCS_ONCENTRE_SPEED_MIN_MPS && s->U <= KCS_ONCENTRE_SPEED_MAX_MPS))
+        return kcs_error_set(err, KCS_EINVAL, nowhere,
+                             "weave speed must be between %g and %g m/s (got %g)",
+                             KCS_ONCENTRE_SPEED_MIN_MPS, KCS_ONCENTRE_SPEED_MAX_MPS, s->U);
+    return KCS_OK;
+}
+
+/* The evaluation budget of a weave (oncentre.h): fixed, per sample, and per unit of
+ * stiffness, the integrated time over the fastest mode's time constant. */
+static size_t weave_budget(const settings *s, const kcs_modes *modes, double period)
+{
+    double lambda = 0.0;
+    for (int i = 0; i < 2; i++)
+        lambda = fmax(lambda, hypot(modes->eig_re[i], modes->eig_im[i]));
+    const double n = BUDGET_BASE + BUDGET_PER_SAMPLE * (double)s->cycles * (double)s->spc +
+                     BUDGET_PER_STIFFNESS * (double)s->cycles * period * lambda;
+    return n < 1e12 ? (size_t)n : (size_t)1e12;
+}
+
+/* Why the integration stopped, at time t of t_end: a bound, the stop flag, the steering
+ * loop or GSL. */
+static int weave_failed(kcs_error *err, const model *m, const settings *s, int st, double t,
+                        double t_end)
+{
+    const kcs_srcloc nowhere = {0};
+    int rc;
+    if (m->status == KCS_EINTR)
+        return kcs_error_set(err, KCS_EINTR, nowhere, "interrupted");
+    if (m->status == KCS_ENOCONVERGE)
+        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
+                           "weave integration stopped at t = %.4g s of %.4g s: it needs more "
+                           "than %zu evaluations (the steering makes it too stiff to "
+                           "integrate; check its frictions and stiffnesses)",
+                           t, t_end, m->max_rhs);
+    else if (st == GSL_ENOPROG)
+        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
+                           "weave integration stopped at t = %.4g s of %.4g s: its step fell "
+                           "below %.3g s (the steering makes it too stiff to integrate; "
+                           "check its frictions and stiffnesses)", t, t_end, s->min_step);
+    else
+        rc = kcs_error_set(err, KCS_ENUMERIC, nowhere, "weave integration failed at t = %.4g s: %s",
+                           t, m->status != KCS_OK ? "the steering loop did not converge"
+                                                  : gsl_strerror(st));
+    if (err)
+        err->backend_status = st;
     return rc;
 }
 
@@ -498,6 +588,8 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     memset(out, 0, offsetof(kcs_oncentre_result, loop));
     int rc = read_opts(&s, opts, err);
     if (!rc)
+        rc = weave_range(&s, err);
+    if (!rc)
         rc = model_setup(&m, v, s.U, err);
     if (!rc)
         rc = quasi_static(&out->quasi_static, &m, v, s.peak, s.level_step, err);
@@ -528,11 +620,19 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
         return kcs_error_set(err, KCS_EINVAL, nowhere,
                              "no weave at %g m/s: the 2-DOF model is unstable (beyond the "
                              "critical speed)", s.U);
+    const double period = 1.0 / s.f;
+    m.max_rhs = s.max_rhs ? s.max_rhs : weave_budget(&s, &modes, period);
+    out->max_evaluations = m.max_rhs;
 
     /* Amplitude: the weave model's own steady SWA at the peak ay (oncentre.h). */
     double amp;
     if (branch(&m, s.peak, 0.0, &amp, NULL))
         return kcs_error_set(err, KCS_ENUMERIC, nowhere, "steering solve failed");
+    /* Finite in any unit it is printed in (a K of 1e306 rad/(m/s^2) passes the loader). */
+    if (!isfinite(amp * 1e4))
+        return kcs_error_set(err, KCS_ERANGE, nowhere,
+                             "the weave's steering-wheel amplitude overflows: the understeer "
+                             "gradient is out of range");
     out->swa_amplitude_rad = amp;
     m.amp = amp;
     m.omega = two_pi * s.f;
@@ -543,7 +643,6 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     /* Error control per state, scaled by its peak size (as bicycle_numeric.c). */
     const double r_pk = s.peak / s.U;
     const double scale[2] = {m.L * r_pk, r_pk};
-    const double period = 1.0 / s.f;
     gsl_odeiv2_system sys = {weave_rhs, NULL, 2, &m};
     drv = gsl_odeiv2_driver_alloc_scaled_new(&sys, gsl_odeiv2_step_rkf45, period * 1e-3,
                                              s.epsrel, 0.0, 0.0, 0.0, scale);
@@ -554,14 +653,9 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     out->n = s.spc + 1;
     for (size_t k = 0; k <= s.spc && rc == KCS_OK; k++) {
         const double tk = t0 + period * (double)k / (double)s.spc;
-        const int st = gsl_odeiv2_driver_apply(drv, &t, tk, x);
+        const int st = kcs_bicycle__ode_advance(drv, &t, tk, x, s.min_step);
         if (st != GSL_SUCCESS || m.status != KCS_OK) {
-            rc = kcs_error_set(err, KCS_ENUMERIC, nowhere,
-                               "weave integration failed at t = %.4g s: %s", t,
-                               m.status != KCS_OK ? "the steering loop did not converge"
-                                                  : gsl_strerror(st));
-            if (err)
-                err->backend_status = st;
+            rc = weave_failed(err, &m, &s, st, t, t0 + period);
             break;
         }
         instant q;

@@ -109,14 +109,18 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     gsl_vector_set(x, 3, A * v->a_m / (L * KCS_G_MPS2));
     int status = gsl_multiroot_fsolver_set(solver, &fn, x);
     if (status) {
-        rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0}, "steady-state solve: %s",
-                           gsl_strerror(status));
+        rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
+                           "the numerical steady-state solve cannot start "
+                           "at %.4f g on R = %g m (GSL: %s)", A / KCS_G_MPS2, R, gsl_strerror(status));
         goto out;
     }
     /* Residuals scale with A (forces over m g): stop near rounding level, or when the step
      * no longer changes x; iterating past that lets the trust region collapse. */
     /* At A = 0 the root is x = (0, L/R, 0, 0): allow rounding at the scale of the steer. */
-    const double tol = 1e-13 * (fabs(A) / KCS_G_MPS2) + 1e-16 * L / R;
+    /* The slip rows are C alpha / (m g): their rounding grows with the stiffness per weight,
+     * about 5 for a car; scale the tolerance for designs far stiffer than that. */
+    const double stiff = fmax(1.0, (pb.f.ca + pb.r.ca) / (10.0 * m * KCS_G_MPS2));
+    const double tol = stiff * (1e-13 * (fabs(A) / KCS_G_MPS2) + 1e-16 * L / R);
     int iter = 0;
     for (; iter < 200; iter++) {
         if (gsl_multiroot_test_residual(solver->f, tol) == GSL_SUCCESS)
@@ -125,7 +129,9 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
         if (status == GSL_ENOPROG || status == GSL_ENOPROGJ)
             break;
         if (status) {
-            rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0}, "steady-state solve: %s",
+            rc = kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
+                               "the numerical steady-state solve failed "
+                               "at %.4f g on R = %g m (GSL: %s)", A / KCS_G_MPS2, R,
                                gsl_strerror(status));
             goto out;
         }

@@ -426,10 +426,18 @@ static int axle_error(kcs_error *err, const model *md, const state *st, double A
                                  A / KCS_G_MPS2, name, s->force, s->peak,
                                  i ? "limit oversteer (spin)" : "limit understeer (plough)");
         case AXLE_BAD_TYRE:
-            return kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
-                                 "%s tyre cornering stiffness or peak force is not positive at %.3f g "
-                                 "(wheel loads %.0f N and %.0f N)",
-                                 name, A / KCS_G_MPS2, s->fz[0], s->fz[1]);
+            kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
+                          "%s tyre cornering stiffness or peak force is not positive at %.3f g "
+                          "(wheel loads %.0f N and %.0f N)",
+                          name, A / KCS_G_MPS2, s->fz[0], s->fz[1]);
+            /* At 0 g nothing but the design's tyre can be the cause: name it (bad input). */
+            if (A == 0.0) {
+                kcs_error_key(err, name, "tyre.cornering_stiffness", "vehicle.mass");
+                if (err)
+                    err->code = KCS_ERANGE;
+                return KCS_ERANGE;
+            }
+            return KCS_ENUMERIC;
         default: break;
         }
     }
@@ -600,9 +608,11 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     out->dr_rad_per_mps2 = b.dr_rad_per_mps2;
     out->k_rad_per_mps2 = b.k_rad_per_mps2;
 
-    /* Reconciliation at fixed speed; the step shrinks near the limit so A + h exists. */
+    /* Reconciliation at fixed speed. Near the limit the slip grows like the square root
+     * of the distance d to it, so the differences converge only for h << d: the step
+     * shrinks until A + 16 h exists (h <= d/16). */
     state probe;
-    for (int k = 0; k < 30 && eval_near(&probe, md, A + h, U, 0, &st) != KCS_OK; k++)
+    for (int k = 0; k < 30 && eval_near(&probe, md, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
         h *= 0.25;
     double num[3];
     rc = slopes(num, md, p, A, U, h, U, &st);
@@ -843,6 +853,8 @@ int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *su
     size_t n = 0;
     for (size_t k = 0; k < n_grid; k++) {
         const double A = (double)k * o->ay_step_mps2;
+        if (kcs__check_stop(err)) /* a load through a pointer: poll at every point */
+            return KCS_EINTR;
         if (n == cap) {
             sum->stop = KCS_SWEEP_STOP_CAPACITY;
             snprintf(sum->message, sizeof sum->message,

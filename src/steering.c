@@ -29,9 +29,8 @@ double kcs_steering_arm(const kcs_steering *s)
 {
     if (s->steering_arm_m > 0.0)
         return s->steering_arm_m;
-    if (s->ratio > 0.0 && s->rack_gain_m_per_rad > 0.0)
-        return s->ratio * s->rack_gain_m_per_rad;
-    return 0.0;
+    /* The ratio through its accessor: the one reader of the field (tests/cli/ratio_access.py). */
+    return kcs_steering_ratio(s) * s->rack_gain_m_per_rad;
 }
 
 int kcs_steering_assisted(const kcs_steering *s)
@@ -77,17 +76,22 @@ double kcs_steering_assist_pressure(const kcs_steering *s, double torque, double
     return p;
 }
 
-/* T/r_p + A_p P(T) = F for T, F >= 0. */
-static double balance_torque(const kcs_steering *s, double rack_force, double speed)
+/* T/r_p + A_p P(T) = F for T, F >= 0: Newton safeguarded by bisection, so 100 steps
+ * reach the resolution of a double unless P is not a function (NaN); returns 0 then. */
+static int balance_torque(double *t_out, const kcs_steering *s, double rack_force, double speed)
 {
     const double rp = s->rack_gain_m_per_rad, ap = s->rack_piston_area_m2;
     const double target = fabs(rack_force);
     double lo = 0.0, hi = target * rp, t = hi;
-    for (int i = 0; i < 100 && target > 0.0; i++) {
+    int done = !(target > 0.0);
+    double f = 0.0;
+    for (int i = 0; i < 100 && !done; i++) {
         double dp, p = kcs_steering_assist_pressure(s, t, speed, &dp);
-        double f = t / rp + ap * p - target;
-        if (fabs(f) <= 1e-13 * target)
+        f = t / rp + ap * p - target;
+        if (fabs(f) <= 1e-13 * target) {
+            done = 1;
             break;
+        }
         if (f > 0.0)
             hi = t;
         else
@@ -95,7 +99,8 @@ static double balance_torque(const kcs_steering *s, double rack_force, double sp
         double step = t - f / (1.0 / rp + ap * dp);
         t = (step > lo && step < hi) ? step : 0.5 * (lo + hi);
     }
-    return copysign(t, rack_force);
+    *t_out = copysign(t, rack_force);
+    return done || (isfinite(f) && hi - lo <= 1e-12 * hi);
 }
 
 /* +1 or -1: friction opposes the motion, which for winding on is along the load. A zero
@@ -103,6 +108,15 @@ static double balance_torque(const kcs_steering *s, double rack_force, double sp
 static double load_sign(double f)
 {
     return f < 0.0 ? -1.0 : 1.0;
+}
+
+/* Values the loader accepts can still overflow in the steering (a ratio of 1e-306): an
+ * error, so that no analysis goes on with an infinite force, torque or steer. */
+static int no_finite_solution(kcs_error *err, double fyf, double ratio, double arm)
+{
+    return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                         "the steering system has no finite solution at a front force of %g N "
+                         "(steering ratio %g, steering arm %g m)", fyf, ratio, arm);
 }
 
 int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
@@ -130,8 +144,14 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         /* Downstream friction acts on the rack, so it is fed through the valve with the load. */
         out->rack_friction_force_n = sigma * s->rack_friction_n;
     }
+    if (arm > 0.0 && !isfinite(out->rack_force_n + out->rack_friction_force_n))
+        return no_finite_solution(err, fyf, ratio, arm);
     if (kcs_steering_assisted(s) && arm > 0.0) {
-        double t = balance_torque(s, out->rack_force_n + out->rack_friction_force_n, speed), dp;
+        double t, dp;
+        if (!balance_torque(&t, s, out->rack_force_n + out->rack_friction_force_n, speed))
+            return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
+                                 "the rack force balance did not converge at %g N in 100 "
+                                 "steps", out->rack_force_n + out->rack_friction_force_n);
         out->torsion_bar_torque_nm = t;
         out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, speed, &dp);
         out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
@@ -181,6 +201,10 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         out->compliance_steer_rad = twist / ratio;
         out->compliance_per_force_rad_per_n = dtwist / ratio;
     }
+    if (!isfinite(out->steering_wheel_torque_nm) || !isfinite(out->dtorque_dforce_m) ||
+        !isfinite(out->compliance_steer_rad) || !isfinite(out->compliance_per_force_rad_per_n) ||
+        !isfinite(out->assist_force_n) || !isfinite(out->wind_up_rad))
+        return no_finite_solution(err, fyf, ratio, arm);
     return KCS_OK;
 }
 
@@ -227,6 +251,17 @@ int kcs_steering_at_ay(kcs_steering_ay *out, const kcs_vehicle *v, double ay, do
     return KCS_OK;
 }
 
+int kcs_steering_torque_gradient(double *out, const kcs_vehicle *v, double ay, double speed,
+                                 kcs_error *err)
+{
+    kcs_steering_ay a;
+    *out = (double)NAN;
+    int rc = kcs_steering_at_ay(&a, v, ay, speed, 0.0, err);
+    if (!rc)
+        *out = a.torque_gradient_nm_per_mps2;
+    return rc;
+}
+
 double kcs_steering_lock(const kcs_steering *s)
 {
     return s->lock_rad > 0.0 ? s->lock_rad : KCS_DEFAULT_LOCK_RAD;
@@ -239,12 +274,18 @@ int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double de
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "parking road-wheel angle must be finite and >= 0");
     const double ratio = kcs_steering_ratio(s);
-    if (!(ratio > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "parking effort needs steering.ratio (or steering_arm with rack_c_factor)");
-    if (!(v->front.parking_torque_nm > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "parking effort needs front.tyre.parking_torque");
+    if (!(ratio > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                      "parking effort needs steering.ratio (or steering_arm with rack_c_factor)");
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
+    if (!(v->front.parking_torque_nm > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                      "parking effort needs front.tyre.parking_torque");
+        kcs_error_key(err, NULL, "front.tyre.parking_torque", NULL);
+        return KCS_EINVAL;
+    }
     memset(out, 0, sizeof *out);
     out->road_wheel_angle_rad = delta;
     const double L = v->a_m + v->b_m, fz = 0.5 * v->mass_kg * v->b_m / L * KCS_G_MPS2;
@@ -266,7 +307,10 @@ int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double de
         out->rack_friction_force_n = sigma * s->rack_friction_n;
         const double f = out->rack_force_n + out->rack_friction_force_n;
         if (kcs_steering_assisted(s)) {
-            t = balance_torque(s, f, 0.0);
+            if (!balance_torque(&t, s, f, 0.0))
+                return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
+                                     "the rack force balance did not converge at %g N in 100 "
+                                     "steps", f);
             out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, 0.0, NULL);
             out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
         } else {
@@ -313,6 +357,12 @@ static double valve_end_torque(const kcs_steering *s)
     return t;
 }
 
+/* Finite in any unit it is printed in: a value within 1e4 of overflow prints as inf. */
+static int printable(double x)
+{
+    return isfinite(x * 1e4);
+}
+
 int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                                 const kcs_steering_curve_opts *opts, kcs_error *err)
 {
@@ -320,10 +370,13 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
     if (opts)
         o = *opts;
     const kcs_steering *s = &v->steering;
-    if (!(kcs_steering_ratio(s) > 0.0))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "the design has no steering ratio: give steering.ratio, or "
-                             "steering.steering_arm with steering.rack_c_factor");
+    if (!(kcs_steering_ratio(s) > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                      "the design has no steering ratio: give steering.ratio, or "
+                      "steering.steering_arm with steering.rack_c_factor");
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
     if (o.speed_mps == 0.0)
         o.speed_mps = KCS_REFERENCE_SPEED_MPS;
     if (o.ay_max_mps2 == 0.0)
@@ -346,6 +399,12 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                              "steering curves: %.0f ay points, at most %d (use a larger step)",
                              steps + 1.0, KCS_STEERING_CURVE_MAX);
     double psteps = floor(kcs_steering_lock(s) / o.parking_step_rad + 1e-9);
+    if (psteps + 1.0 > KCS_STEERING_CURVE_MAX && !(opts && opts->parking_step_rad > 0.0))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "steering.lock (%g deg) is beyond the parking table: at most %g deg "
+                             "in %g deg steps", s->lock_rad * KCS_DEG_PER_RAD,
+                             (KCS_STEERING_CURVE_MAX - 1) * o.parking_step_rad * KCS_DEG_PER_RAD,
+                             o.parking_step_rad * KCS_DEG_PER_RAD);
     if (psteps + 1.0 > KCS_STEERING_CURVE_MAX)
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "steering curves: parking step too small for the lock angle");
@@ -378,19 +437,29 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
         const double ay = i == out->ay_n - 1 && fabs(steps * o.ay_step_mps2 - o.ay_max_mps2) < 1e-9 * o.ay_max_mps2
                               ? o.ay_max_mps2
                               : (double)i * o.ay_step_mps2;
-        rc = kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, (L / U2 + k_rest) * ay, err);
+        const double road_wheel = (L / U2 + k_rest) * ay;
+        rc = isfinite(road_wheel) ? kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, road_wheel, err)
+                                  : KCS_OK;
         if (rc)
             return rc;
+        if (!printable(road_wheel) || !printable(out->ay[i].steering_wheel_angle_rad))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel angle overflows at %.2f g: the understeer "
+                                 "gradient is out of range", ay / KCS_G_MPS2);
+        const kcs_steering_ay *a = &out->ay[i];
+        if (!printable(a->steering_wheel_torque_winding_nm) || !printable(a->steering_wheel_torque_returning_nm) ||
+            !printable(a->point.rack_force_n) || !printable(a->point.assist_force_n))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel torque overflows at %.2f g (steering.rack_friction "
+                                 "%g N, steering.column_friction %g N*m)", ay / KCS_G_MPS2,
+                                 s->rack_friction_n, s->column_friction_nm);
     }
-    kcs_steering_ay a;
-    rc = kcs_steering_at_ay(&a, v, 0.0, o.speed_mps, 0.0, err);
+    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
+    if (!rc)
+        rc = kcs_steering_torque_gradient(&out->torque_gradient_01g_nm_per_mps2, v,
+                                          0.1 * KCS_G_MPS2, o.speed_mps, err);
     if (rc)
         return rc;
-    out->torque_gradient_0g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
-    rc = kcs_steering_at_ay(&a, v, 0.1 * KCS_G_MPS2, o.speed_mps, 0.0, err);
-    if (rc)
-        return rc;
-    out->torque_gradient_01g_nm_per_mps2 = a.torque_gradient_nm_per_mps2;
 
     if (v->front.parking_torque_nm > 0.0) {
         out->parking_n = (size_t)psteps + 1;
@@ -401,6 +470,12 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
             rc = kcs_steering_parking(pp, v, (double)i * o.parking_step_rad, err);
             if (rc)
                 return rc;
+            if (!printable(pp->steering_wheel_torque_nm) || !printable(pp->steering_wheel_angle_rad) ||
+                !printable(pp->rack_force_n))
+                return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                     "the parking effort overflows at %.1f deg road-wheel angle "
+                                     "(front.tyre.parking_torque %g N*m)",
+                                     pp->road_wheel_angle_rad * KCS_DEG_PER_RAD, v->front.parking_torque_nm);
             if (pp->steering_wheel_torque_nm > out->parking_peak_torque_nm)
                 out->parking_peak_torque_nm = pp->steering_wheel_torque_nm;
             if (pp->road_wheel_angle_rad >= 3.0 * KCS_PARKING_BUILDUP_RAD) {

@@ -91,7 +91,7 @@ typedef struct kcs_sweep_point {
     double curvature_per_m;            ///< 1/R
     double steer_rad;                  ///< delta: road-wheel steer = steering-wheel angle / N
     double ackermann_steer_rad;        ///< L/R
-    double handling_rad;               ///< L/R - delta: abscissa of the handling diagram (seed 001)
+    double handling_rad;               ///< L/R - delta: abscissa of the handling diagram (Pacejka ch. 1)
     double rack_steer_rad;             ///< delta minus the steering-system compliance steer
     double steering_wheel_angle_rad;   ///< N delta; NaN without a steering ratio
     double sideslip_rad;               ///< beta at the CG, ISO sign
@@ -191,7 +191,7 @@ KCS_API int kcs_steady_point_compute(kcs_sweep_point *out, const kcs_vehicle *v,
  * @param[out] summary  how it went
  * @return KCS_OK (the summary says why it stopped); KCS_EINVAL for invalid options or
  *         @p cap == 0; KCS_EINFEASIBLE / KCS_ERANGE / KCS_ENUMERIC when not even the
- *         0 g point exists
+ *         0 g point exists; KCS_EINTR when the stop flag (kcs_stop_flag_set) is set
  */
 KCS_API int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *summary,
                               const kcs_vehicle *v, const kcs_sweep_options *opt, kcs_error *err);

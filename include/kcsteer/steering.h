@@ -2,7 +2,7 @@
 /*
  * kcsteer: the steering system — ratio and arm, hydraulic assist from the valve curve
  * (or a speed-indexed family), the rack force balance, torsion-bar and steering-wheel
- * torque, and the compliance steer with the steering wheel held (PHYSICS.md 7).
+ * torque, and the compliance steer with the steering wheel held (docs/physics.md 7).
  *
  * Force path (front axle lateral force Fyf > 0 in a left turn):
  *   kingpin moment   M = Fyf (p_f + t_c)           (both wheels; pneumatic + caster trail)
@@ -15,8 +15,8 @@
  * (torsion bar, column, and gear referred to the pinion; each term absent when that
  * part is rigid), or by M/K_ss when the design gives the kingpin stiffness K_ss.
  *
- * Friction (seed 002 "Power Steering Details": upstream column friction, downstream rack
- * friction; PHYSICS.md 7.3): for a direction of steering s (+1 winding on, against the
+ * Friction (upstream column friction, downstream rack friction; docs/physics.md 7.3):
+ * for a direction of steering s (+1 winding on, against the
  * aligning moment; -1 returning; 0 quasi-static) and sigma = sign(F) (+1 at F = 0),
  *   rack friction    F_eff = F + s sigma F_fric    (before the balance: the assist helps)
  *   column friction  T_sw  = T + s sigma T_fric    (upstream: straight to the wheel)
@@ -93,7 +93,8 @@ typedef struct kcs_steering_point {
  * Solve the steering system of @p v at front axle force @p front_force_n (signed) and
  * speed @p speed_mps. Allocates nothing.
  *
- * @return KCS_OK; KCS_EINVAL for a non-finite force
+ * @return KCS_OK; KCS_EINVAL for a non-finite force; KCS_ENOCONVERGE as
+ *         kcs_steering_solve_dir()
  */
 KCS_API int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v,
                                double front_force_n, double speed_mps, kcs_error *err);
@@ -106,7 +107,9 @@ KCS_API int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v,
  * the torsion-bar torque found (friction included); the gear term the tyre rack force.
  * Allocates nothing.
  *
- * @return KCS_OK; KCS_EINVAL for a non-finite force or a direction outside -1..1
+ * @return KCS_OK; KCS_EINVAL for a non-finite force or a direction outside -1..1;
+ *         KCS_ENOCONVERGE when the rack force balance of an assisted steering does not
+ *         converge in its 100 safeguarded Newton steps (a valve curve that is not a function)
  */
 KCS_API int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v,
                                    double front_force_n, double speed_mps, int direction,
@@ -143,6 +146,17 @@ typedef struct kcs_steering_ay {
 KCS_API int kcs_steering_at_ay(kcs_steering_ay *out, const kcs_vehicle *v, double ay_mps2,
                                double speed_mps, double road_wheel_angle_rad, kcs_error *err);
 
+/**
+ * The on-centre torque gradient: dT_sw/d(ay) of the frictionless steady turn at
+ * @p ay_mps2, the tangent (kcs_steering_ay.torque_gradient_nm_per_mps2). The one
+ * definition behind `steering` (kcs_steering_curves_compute()) and the quasi-static column
+ * of `oncentre` (kcs_oncentre_quasi_static()), N*m per m/s^2.
+ *
+ * @return KCS_OK; KCS_EINVAL for a non-finite input
+ */
+KCS_API int kcs_steering_torque_gradient(double *out, const kcs_vehicle *v, double ay_mps2,
+                                         double speed_mps, kcs_error *err);
+
 /** Road-wheel angle at full lock: steering.lock, or KCS_DEFAULT_LOCK_RAD. */
 KCS_API double kcs_steering_lock(const kcs_steering *s);
 
@@ -171,7 +185,8 @@ typedef struct kcs_parking_point {
  * plus rack and column friction. Allocates nothing.
  *
  * @return KCS_OK; KCS_EINVAL for a negative or non-finite angle, or a design without a
- *         steering ratio or without front parking_torque
+ *         steering ratio or without front parking_torque; KCS_ENOCONVERGE as
+ *         kcs_steering_solve_dir()
  */
 KCS_API int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v,
                                  double road_wheel_angle_rad, kcs_error *err);
@@ -198,7 +213,7 @@ typedef struct kcs_steering_curve_opts {
     double parking_step_rad;              ///< 0: 0.5 deg, from 0 to lock
 } kcs_steering_curve_opts;
 
-/** The seed 002 curve set of a design (docs/steering.md "Outputs"). */
+/** The power-steering curve set of a design (docs/steering.md "Outputs"). */
 typedef struct kcs_steering_curves {
     double speed_mps;
     int assisted;                         ///< kcs_steering_assisted()
@@ -216,7 +231,7 @@ typedef struct kcs_steering_curves {
 } kcs_steering_curves;
 
 /**
- * The seed 002 power-steering curve set of @p v: valve curves (assist pressure vs
+ * The power-steering curve set of @p v: valve curves (assist pressure vs
  * valve angle and vs torsion-bar torque; assist, manual and total force vs torque), the
  * vs-ay curves (torsion-bar and steering-wheel torque, total steering force,
  * steering-system understeer) at speed @p opts->speed_mps, and the parking effort. The

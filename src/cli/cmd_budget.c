@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer budget FILE [--ay G] [--format text|json|csv] [-o FILE]\n"
@@ -93,8 +94,15 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_num(&j, "K_rad_per_mps2", b->k_rad_per_mps2);
     json_kv_num(&j, "Df_deg_per_g", DEG_PER_G(b->df_rad_per_mps2));
     json_kv_num(&j, "Dr_deg_per_g", DEG_PER_G(b->dr_rad_per_mps2));
-    json_kv_num(&j, "characteristic_speed_mps", b->characteristic_speed_mps);
-    json_kv_num(&j, "critical_speed_mps", b->critical_speed_mps);
+    const char *steer = b->k_rad_per_mps2 > 0.0   ? "understeer (K > 0)"
+                        : b->k_rad_per_mps2 < 0.0 ? "oversteer (K < 0)"
+                                                  : "neutral steer (K = 0)";
+    val_json(&j, "characteristic_speed_mps",
+             isfinite(b->characteristic_speed_mps) ? cli_val(b->characteristic_speed_mps)
+                                                   : cli_none("none", steer));
+    val_json(&j, "critical_speed_mps", isfinite(b->critical_speed_mps)
+                                           ? cli_val(b->critical_speed_mps)
+                                           : cli_none("none", steer));
     json_kv_num(&j, "static_margin", b->static_margin);
     json_kv_num(&j, "stability_margin_Nm_per_rad", b->stability_margin_nm_per_rad);
     json_kv_num(&j, "neutral_steer_point_behind_front_axle_m", b->neutral_steer_point_m);
@@ -179,12 +187,10 @@ int cmd_budget(int argc, char **argv)
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0) {
-            if (cli_parse_quantity(&speed, "--speed", val, "m/s"))
+            if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
+                cli_check_range("budget", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS, 1.0,
+                                "m/s", CLI_ASSIST_SPEED_WHY))
                 return EXIT_USAGE;
-            if (!(speed >= 0.0)) {
-                cli_usage_error("budget", "--speed must be >= 0");
-                return EXIT_USAGE;
-            }
             continue;
         }
         m = opt_value(argc, argv, &i, "--ay", &val, "budget");
@@ -216,10 +222,9 @@ int cmd_budget(int argc, char **argv)
     if (status == KCS_OK)
         status = kcs_budget_reconcile(&rc, v, &b, RECONCILE_RADIUS_M, &e);
     if (status != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
+        status = cli_analysis_failed(d, &e);
         kcs_design_free(d);
-        return EXIT_COMPUTE;
+        return status;
     }
     out_stream o;
     if (out_open(&o, c.output)) {

@@ -8,12 +8,13 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer oncentre FILE [--speed V] [--frequency F] [--peak-ay G] [--cycles N]\n"
     "                        [--table metrics|loops] [--format text|json|csv] [-o FILE]\n"
     "\n"
-    "On-centre steering feel (PHYSICS.md 8, docs/oncentre.md). Two columns:\n"
+    "On-centre steering feel (docs/physics.md 8, docs/oncentre.md). Two columns:\n"
     "  quasi-static  slopes of the steady-state curves: ay vs SWA from the budget's\n"
     "                K(ay), torque vs ay from the steering system at the front force;\n"
     "                friction as two steady branches (winding on / returning)\n"
@@ -37,12 +38,16 @@ static const char help[] =
     "  steering hysteresis      SWA width of the ay-SWA loop at ay = 0, deg\n"
     "\n"
     "Options:\n"
-    "  --speed V         forward speed, m/s by default (default 100 km/h)\n"
-    "  --frequency F     weave frequency, Hz (default 0.2)\n"
-    "  --peak-ay G       steady-state peak lateral acceleration, g (default 0.2)\n"
+    "  --speed V         forward speed, m/s by default, 1 to 100 (default 100 km/h)\n"
+    "  --frequency F     weave frequency, Hz, 0.01 to 10 (default 0.2)\n"
+    "  --peak-ay G       steady-state peak lateral acceleration, g, 0.01 to 1 (default 0.2)\n"
     "  --cycles N        weave cycles integrated, 2 to 1000 (default 3)\n"
     "  --table T         what CSV prints: metrics (default) or loops (last-cycle samples)\n"
-    "  --format F        text (default), json or csv;  -o FILE  write to FILE\n";
+    "  --format F        text (default), json or csv;  -o FILE  write to FILE\n"
+    "\n"
+    "The weave's work is bounded (docs/oncentre.md \"Bounds\"): a design whose steering\n"
+    "makes it too stiff to integrate fails with exit 3. Ctrl-C or SIGTERM stops any\n"
+    "command: exit 130, no output written.\n";
 
 typedef struct row {
     const char *name;       /* JSON/CSV key */
@@ -137,6 +142,41 @@ static void text_num(FILE *f, double v)
         fprintf(f, " %12s", "-");
 }
 
+/* Why the weave has no lag: ay does not cross zero upwards in the last cycle. */
+#define NO_LAG "ay has no upward zero crossing in the last cycle"
+
+/*
+ * The weave's loops come from its last cycle, so the slowest free mode of the 2-DOF model
+ * must have decayed by then (to 1 %: t >= 4.6 time constants). Near the critical speed of
+ * an oversteering car it never does: refuse such a speed, with the bound, before running.
+ */
+static int check_weave_settles(const kcs_design *d, const kcs_oncentre_opts *o)
+{
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    kcs_budget b;
+    if (kcs_budget_compute(&b, v, 0.0, NULL) != KCS_OK)
+        return 0; /* the analysis reports the design's problem itself */
+    const double U = o->speed_mps > 0.0 ? o->speed_mps : KCS_REFERENCE_SPEED_MPS;
+    if (o->speed_mps > 0.0 && cli_check_speed("oncentre", "--speed", U))
+        return EXIT_USAGE;
+    if (cli_check_below_critical("oncentre", "--speed", U, b.critical_speed_mps))
+        return EXIT_USAGE;
+    kcs_bicycle bike;
+    kcs_modes md;
+    kcs_budget_bicycle(&bike, v, &b);
+    kcs_bicycle_modes(&md, &bike, U);
+    const double f = o->frequency_hz > 0.0 ? o->frequency_hz : KCS_ONCENTRE_FREQUENCY_HZ;
+    const unsigned n = o->cycles ? o->cycles : KCS_ONCENTRE_CYCLES;
+    const double t_last = (double)(n - 1) / f, tau = -1.0 / md.eig_re[0];
+    if (md.eig_re[0] < 0.0 && tau * log(100.0) <= t_last)
+        return 0;
+    cli_usage_error("oncentre", "--speed %g m/s: the weave cannot settle: the slowest mode of the "
+                    "2-DOF model decays with a time constant of %.3g s, and the last of %u cycles "
+                    "at %g Hz starts at %g s (needs at most %.3g s; lower the speed, or raise "
+                    "--cycles)", U, tau, n, f, t_last, t_last / log(100.0));
+    return EXIT_USAGE;
+}
+
 static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *r)
 {
     fprintf(f, "On-centre: %s at %.2f m/s (%.1f km/h)\n", kcs_design_name(d), r->speed_mps,
@@ -145,8 +185,11 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *
                "loops from the last\n",
             r->frequency_hz, r->swa_amplitude_rad * RAD2DEG, r->peak_ay_mps2 / MPS2_PER_G,
             r->cycles);
-    fprintf(f, "       reached %.4f g; ay lags SWA by %.3f s\n", r->weave_peak_ay_mps2 / MPS2_PER_G,
-            r->weave_ay_lag_s);
+    fprintf(f, "       reached %.4f g; ay lags SWA by ", r->weave_peak_ay_mps2 / MPS2_PER_G);
+    if (isfinite(r->weave_ay_lag_s))
+        fprintf(f, "%.3f s\n", r->weave_ay_lag_s);
+    else
+        fprintf(f, "none (%s)\n", NO_LAG);
     fprintf(f, "friction: column %.3f N*m; rack %.1f N = %.3f N*m at the torsion bar at 0 g%s\n\n",
             r->column_friction_nm, kcs_design_vehicle(d)->steering.rack_friction_n,
             r->rack_friction_torque_nm,
@@ -163,8 +206,9 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *
     text_num(f, ratio(&r->quasi_static));
     text_num(f, ratio(&r->weave));
     fprintf(f, "  linearity\n");
-    fprintf(f, "\nSlopes are central differences over +-5 %% of the peak ay. The weave column "
-               "includes the vehicle's\ndynamics at %.3g Hz (frictionless loops open by its "
+    fprintf(f, "\nSlopes are central differences over +-5 %% of the peak ay, except the quasi-static "
+               "torque gradient\nat 0 g: the tangent, as `kcsteer steering` gives it. The weave "
+               "column includes the vehicle's\ndynamics at %.3g Hz (frictionless loops open by its "
                "phase lag); quasi-static friction metrics\ncome from the steady winding and "
                "returning branches. Loop samples: --format json, or csv --table loops.\n",
             r->frequency_hz);
@@ -176,7 +220,9 @@ static int parse_cycles(unsigned *out, const char *val)
     errno = 0;
     unsigned long n = strtoul(val, &end, 10);
     if (errno || end == val || *end != '\0' || val[0] == '-' || n < 2 || n > 1000) {
-        cli_usage_error("oncentre", "--cycles is a whole number from 2 to 1000, not '%s'", val);
+        cli_usage_error("oncentre", "--cycles %s: must be a whole number from 2 to 1000 (the "
+                                    "loops are the last cycle, after one or more to settle)",
+                        val);
         return -1;
     }
     *out = (unsigned)n;
@@ -192,26 +238,26 @@ int cmd_oncentre(int argc, char **argv)
         const char *val;
         int m;
         if ((m = opt_value(argc, argv, &i, "--speed", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s"))
+            if (m < 0 || cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s") ||
+                cli_check_range("oncentre", "--speed", val, opts.speed_mps,
+                                KCS_ONCENTRE_SPEED_MIN_MPS, KCS_ONCENTRE_SPEED_MAX_MPS, 1.0,
+                                "m/s", "on-centre feel is a road-speed test; slower, the "
+                                "weave is too stiff to integrate"))
                 return EXIT_USAGE;
-            if (!(opts.speed_mps > 0.0)) {
-                cli_usage_error("oncentre", "--speed must be > 0");
-                return EXIT_USAGE;
-            }
         } else if ((m = opt_value(argc, argv, &i, "--frequency", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz"))
+            if (m < 0 || cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz") ||
+                cli_check_range("oncentre", "--frequency", val, opts.frequency_hz,
+                                KCS_ONCENTRE_FREQUENCY_MIN_HZ, KCS_ONCENTRE_FREQUENCY_MAX_HZ,
+                                1.0, "Hz", "slower weaves are the quasi-static column and cost "
+                                "work in proportion to their period; faster ones are beyond "
+                                "the 2-DOF model"))
                 return EXIT_USAGE;
-            if (!(opts.frequency_hz > 0.0) || opts.frequency_hz > 10.0) {
-                cli_usage_error("oncentre", "--frequency must be > 0 and at most 10 Hz");
-                return EXIT_USAGE;
-            }
         } else if ((m = opt_value(argc, argv, &i, "--peak-ay", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g"))
+            if (m < 0 || cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g") ||
+                cli_check_range("oncentre", "--peak-ay", val, opts.peak_ay_mps2,
+                                0.01 * MPS2_PER_G, MPS2_PER_G, MPS2_PER_G, "g",
+                                "on-centre is the linear range; no tyre holds more than 1 g"))
                 return EXIT_USAGE;
-            if (!(opts.peak_ay_mps2 > 0.0) || opts.peak_ay_mps2 > MPS2_PER_G) {
-                cli_usage_error("oncentre", "--peak-ay must be > 0 and at most 1 g");
-                return EXIT_USAGE;
-            }
         } else if ((m = opt_value(argc, argv, &i, "--cycles", &val, "oncentre")) != 0) {
             if (m < 0 || parse_cycles(&opts.cycles, val))
                 return EXIT_USAGE;
@@ -236,6 +282,8 @@ int cmd_oncentre(int argc, char **argv)
     if (!d)
         return EXIT_INPUT;
     int status = EXIT_OK;
+    if (check_weave_settles(d, &opts))
+        return kcs_design_free(d), EXIT_USAGE;
     kcs_oncentre_result *r = malloc(sizeof *r);
     if (!r) {
         fprintf(stderr, "kcsteer oncentre: out of memory\n");
@@ -245,9 +293,7 @@ int cmd_oncentre(int argc, char **argv)
     kcs_error e;
     int rc = kcs_oncentre_compute(r, kcs_design_vehicle(d), &opts, &e);
     if (rc != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
-        status = rc == KCS_EINVAL ? EXIT_INPUT : cli_exit_for(rc);
+        status = cli_analysis_failed(d, &e);
         goto out;
     }
     out_stream o;
@@ -268,7 +314,8 @@ int cmd_oncentre(int argc, char **argv)
         json_kv_num(&j, "cycles", (double)r->cycles);
         json_kv_num(&j, "swa_amplitude_deg", r->swa_amplitude_rad * RAD2DEG);
         json_kv_num(&j, "weave_peak_ay_g", r->weave_peak_ay_mps2 / MPS2_PER_G);
-        json_kv_num(&j, "weave_ay_lag_s", r->weave_ay_lag_s);
+        val_json(&j, "weave_ay_lag_s",
+                 isfinite(r->weave_ay_lag_s) ? cli_val(r->weave_ay_lag_s) : cli_none("none", NO_LAG));
         json_kv_num(&j, "column_friction_Nm", r->column_friction_nm);
         json_kv_num(&j, "rack_friction_N", kcs_design_vehicle(d)->steering.rack_friction_n);
         json_kv_num(&j, "rack_friction_torque_Nm", r->rack_friction_torque_nm);

@@ -11,6 +11,7 @@
 #endif
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--jobs N] [--format text|json]\n"
@@ -262,9 +263,14 @@ int cmd_optimise(int argc, char **argv)
         return EXIT_IO;
     }
     cli_print_warnings(spec->base, 0);
+    int bad = cli_check_analysable(spec->base);
+    if (bad) {
+        kcs_spec_free(spec);
+        return bad;
+    }
 #if defined(__GLIBC__)
     /* Ipopt 3.11 with MUMPS frees and re-allocates ~2 MB of work arrays per solve, and
-     * glibc returns them to the kernel each time (brk/trim): keep them (TOOLCHAIN.md G7,
+     * glibc returns them to the kernel each time (brk/trim): keep them (measured:
      * about 25 % faster per solve). */
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 128 << 20);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer response FILE --speed V [--step-ay G | --steer D] [--duration T]\n"
@@ -22,16 +23,41 @@ static const char help[] =
     "  overshoot          (peak - steady)/steady of the yaw rate, in %\n"
     "\n"
     "Options:\n"
-    "  --speed V         forward speed, m/s by default\n"
+    "  --speed V         forward speed, m/s by default, 1 to 100\n"
     "  --step-ay G       size the step for this steady lateral acceleration (default 0.3 g)\n"
     "  --steer D         or give the road-wheel step directly, deg by default\n"
-    "  --duration T      length of the time history, s (default 5)\n"
-    "  --dt T            output interval, s (default 0.01)\n"
-    "  --frequencies L   comma-separated, Hz (default 31 points from 0.05 to 5 Hz)\n"
+    "  --duration T      length of the time history, s, 0.1 to 100 (default 5)\n"
+    "  --dt T            output interval, s, 0.0001 to the duration (default 0.01)\n"
+    "  --frequencies L   comma-separated, increasing, Hz, 0.001 to 100 (default 31 points\n"
+    "                    from 0.05 to 5 Hz)\n"
     "  --table T         which table CSV prints: frequency (default) or step\n"
     "  --format F        text (default), json or csv;  -o FILE  write to FILE\n";
 
 #define MAX_FREQ 512
+
+/* A step-response time, or why there is none. */
+static cli_value reached(double t, double duration)
+{
+    static char why[96];
+    if (isfinite(t))
+        return cli_val(t);
+    snprintf(why, sizeof why, "not reached within the %g s simulated; raise --duration", duration);
+    return cli_none("none", why);
+}
+
+static cli_value peak(double t)
+{
+    return isfinite(t) ? cli_val(t)
+                       : cli_none("none", "the yaw rate never exceeds its steady state: no overshoot");
+}
+
+static void text_time(FILE *f, const char *label, cli_value x)
+{
+    if (x.reason)
+        fprintf(f, "  %s none (%s)\n", label, x.reason);
+    else
+        fprintf(f, "  %s %.3f s\n", label, x.v);
+}
 
 int cmd_response(int argc, char **argv)
 {
@@ -40,12 +66,14 @@ int cmd_response(int argc, char **argv)
     static double freqs[MAX_FREQ];
     size_t nf = 0;
     int table_step = 0;
+    const char *speed_val = "", *duration_val = "5", *dt_val = "0.01";
     for (int i = 1; i < argc; i++) {
         const char *val;
         int m;
         if ((m = opt_value(argc, argv, &i, "--speed", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s"))
                 return EXIT_USAGE;
+            speed_val = val;
         } else if ((m = opt_value(argc, argv, &i, "--step-ay", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&step_ay, "--step-ay", val, "g"))
                 return EXIT_USAGE;
@@ -55,9 +83,11 @@ int cmd_response(int argc, char **argv)
         } else if ((m = opt_value(argc, argv, &i, "--duration", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&duration, "--duration", val, "s"))
                 return EXIT_USAGE;
+            duration_val = val;
         } else if ((m = opt_value(argc, argv, &i, "--dt", &val, "response")) != 0) {
             if (m < 0 || cli_parse_quantity(&dt, "--dt", val, "s"))
                 return EXIT_USAGE;
+            dt_val = val;
         } else if ((m = opt_value(argc, argv, &i, "--frequencies", &val, "response")) != 0) {
             if (m < 0 || cli_parse_list(freqs, MAX_FREQ, &nf, "--frequencies", val, "Hz"))
                 return EXIT_USAGE;
@@ -78,19 +108,32 @@ int cmd_response(int argc, char **argv)
     }
     if (common_finish(&c, "response"))
         return EXIT_USAGE;
-    if (!(speed > 0.0)) {
-        cli_usage_error("response", isnan(speed) ? "missing --speed" : "--speed must be > 0");
+    if (isnan(speed)) {
+        cli_usage_error("response", "missing --speed");
         return EXIT_USAGE;
     }
-    if (!(duration > 0.0) || !(dt > 0.0) || duration / dt > 1e6) {
-        cli_usage_error("response", "--duration and --dt must be > 0, at most 1e6 samples");
+    /* The work of the step response grows with the duration over the fastest mode's time
+     * constant, which shrinks with the speed: both are bounded here. */
+    char text[32];
+    if (cli_check_range("response", "--speed", speed_val, speed, CLI_SPEED_MIN_MPS,
+                        CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY) ||
+        cli_check_range("response", "--duration", duration_val, duration, 0.1, 100.0, 1.0, "s",
+                        "the 2-DOF step response settles within seconds"))
         return EXIT_USAGE;
-    }
-    for (size_t k = 0; k < nf; k++)
-        if (!(freqs[k] > 0.0) || (k && !(freqs[k] > freqs[k - 1]))) {
-            cli_usage_error("response", "--frequencies must be positive and increasing");
+    if (cli_check_range("response", "--dt", dt_val, dt, 1e-4, duration, 1.0, "s",
+                        "the output interval: at most the duration, and 0.1 ms resolves "
+                        "the fastest 2-DOF mode"))
+        return EXIT_USAGE;
+    for (size_t k = 0; k < nf; k++) {
+        snprintf(text, sizeof text, "%g", freqs[k]);
+        if (cli_check_range("response", "--frequencies", text, freqs[k], 1e-3, 100.0, 1.0, "Hz",
+                            "the 2-DOF model's modes are near 1 Hz"))
+            return EXIT_USAGE;
+        if (k && !(freqs[k] > freqs[k - 1])) {
+            cli_usage_error("response", "--frequencies must be increasing");
             return EXIT_USAGE;
         }
+    }
     if (nf == 0) {
         nf = 31;
         for (size_t k = 0; k < nf; k++)
@@ -102,6 +145,10 @@ int cmd_response(int argc, char **argv)
     int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
     if (load_status)
         return load_status;
+    if (cli_check_below_critical("response", "--speed", speed, b.critical_speed_mps)) {
+        kcs_design_free(d);
+        return EXIT_USAGE;
+    }
     kcs_gains g;
     kcs_bicycle_gains(&g, &bike, speed);
     if (isnan(steer))
@@ -120,9 +167,13 @@ int cmd_response(int argc, char **argv)
         goto out;
     }
     int rc = kcs_bicycle_step_response(&st, &bike, speed, steer, duration, dt, t, r, ay, beta, cap, &e);
+    if (rc == KCS_EINTR) {
+        status = cli_interrupted();
+        goto out;
+    }
     if (rc != KCS_OK) {
         fprintf(stderr, "kcsteer response: %s\n", e.message);
-        status = rc == KCS_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
+        status = cli_exit_status(&e);
         goto out;
     }
     out_stream o;
@@ -156,10 +207,11 @@ int cmd_response(int argc, char **argv)
         json_kv_num(&j, "steer_deg", st.steer_rad * RAD2DEG);
         json_kv_num(&j, "steady_yaw_rate_deg_per_s", st.steady_yaw_rate_radps * RAD2DEG);
         json_kv_num(&j, "steady_lateral_acceleration_g", st.steady_lateral_acceleration_mps2 / MPS2_PER_G);
-        json_kv_num(&j, "yaw_rate_response_time_s", st.yaw_rate_response_time_s);
-        json_kv_num(&j, "yaw_rate_peak_time_s", st.yaw_rate_peak_time_s);
+        val_json(&j, "yaw_rate_response_time_s", reached(st.yaw_rate_response_time_s, duration));
+        val_json(&j, "yaw_rate_peak_time_s", peak(st.yaw_rate_peak_time_s));
         json_kv_num(&j, "yaw_rate_overshoot_percent", 100.0 * st.yaw_rate_overshoot);
-        json_kv_num(&j, "lateral_acceleration_response_time_s", st.lateral_acceleration_response_time_s);
+        val_json(&j, "lateral_acceleration_response_time_s",
+                 reached(st.lateral_acceleration_response_time_s, duration));
         json_key(&j, "time_history");
         json_begin_array(&j);
         for (size_t k = 0; k < st.n; k++) {
@@ -215,11 +267,11 @@ int cmd_response(int argc, char **argv)
         fprintf(f, "\nStep steer of %.4f deg road wheel at t = 0 (steady state %.3f g, %.3f deg/s)\n",
                 st.steer_rad * RAD2DEG, st.steady_lateral_acceleration_mps2 / MPS2_PER_G,
                 st.steady_yaw_rate_radps * RAD2DEG);
-        fprintf(f, "  yaw-rate response time (90 %%)        %.3f s\n", st.yaw_rate_response_time_s);
-        fprintf(f, "  yaw-rate peak response time          %.3f s\n", st.yaw_rate_peak_time_s);
+        text_time(f, "yaw-rate response time (90 %)       ", reached(st.yaw_rate_response_time_s, duration));
+        text_time(f, "yaw-rate peak response time         ", peak(st.yaw_rate_peak_time_s));
         fprintf(f, "  yaw-rate overshoot                   %.2f %%\n", 100.0 * st.yaw_rate_overshoot);
-        fprintf(f, "  lateral-acceleration response (90 %%) %.3f s\n",
-                st.lateral_acceleration_response_time_s);
+        text_time(f, "lateral-acceleration response (90 %)",
+                  reached(st.lateral_acceleration_response_time_s, duration));
         fprintf(f, "(idealised step at t = 0, not ISO 7401's 50 %%-of-SWA origin; time history with "
                    "--format json or --format csv --table step)\n");
     }

@@ -1,18 +1,19 @@
 /* SPDX-License-Identifier: MIT */
-/* kcsteer steering: the seed 002 power-steering curves, torque gradients and parking effort. */
+/* kcsteer steering: the power-steering curves, torque gradients and parking effort. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer steering FILE [--speed V] [--ay-max G] [--step G] [--parking-torque M]\n"
     "                             [--table vs-ay|valve|parking] [--format text|json|csv]\n"
     "                             [-o FILE]\n"
     "\n"
-    "The steering system of a design (docs/steering.md, PHYSICS.md 7, seed 002):\n"
+    "The steering system of a design (docs/steering.md, docs/physics.md 7):\n"
     "  valve curves   assist pressure vs torsion-bar torque and vs valve angle (T/K_tb);\n"
     "                 assist force A_p P, manual force T/r_p and their sum vs torque\n"
     "  vs ay          front force F_f ay -> kingpin moment Fyf (pneumatic + caster trail)\n"
@@ -135,6 +136,15 @@ static double field(const void *row, const valve_col *c)
     return v * c->scale;
 }
 
+/* The parking plateau is the mean beyond 3 build-up angles: a lock short of that has none. */
+static const char *no_plateau(const kcs_steering *s)
+{
+    static char why[128];
+    snprintf(why, sizeof why, "the lock, %.1f deg, is short of the %.0f deg where the plateau starts",
+             kcs_steering_lock(s) * RAD2DEG, 3.0 * KCS_PARKING_BUILDUP_RAD * RAD2DEG);
+    return why;
+}
+
 static void csv_table(FILE *f, const void *rows, size_t n, size_t stride, const valve_col *cols,
                       size_t ncols)
 {
@@ -206,8 +216,11 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         json_kv_num(&j, "lock_deg", kcs_steering_lock(s) * RAD2DEG);
         json_kv_num(&j, "buildup_angle_deg", KCS_PARKING_BUILDUP_RAD * RAD2DEG);
         json_kv_num(&j, "peak_steering_wheel_torque_Nm", c->parking_peak_torque_nm);
-        json_kv_num(&j, "plateau_steering_wheel_torque_Nm", c->parking_plateau_torque_nm);
-        json_kv_num(&j, "plateau_spread_Nm", c->parking_plateau_spread_nm);
+        int plateau = isfinite(c->parking_plateau_torque_nm);
+        val_json(&j, "plateau_steering_wheel_torque_Nm",
+                 plateau ? cli_val(c->parking_plateau_torque_nm) : cli_none("none", no_plateau(s)));
+        val_json(&j, "plateau_spread_Nm",
+                 plateau ? cli_val(c->parking_plateau_spread_nm) : cli_none("none", no_plateau(s)));
         json_key(&j, "curve");
         json_columns(&j, c->parking, c->parking_n, sizeof c->parking[0], parking_cols, N_PARKING_COLS);
         json_end_object(&j);
@@ -258,11 +271,16 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         fprintf(f, "\nParking effort (standstill, winding on; scrub torque %.0f N*m per tyre, "
                    "build-up %.0f deg)\n",
                 v->front.parking_torque_nm, KCS_PARKING_BUILDUP_RAD * RAD2DEG);
-        fprintf(f, "peak steering-wheel torque %.2f N*m; plateau %.2f N*m (spread %.2f N*m beyond "
-                   "%.0f deg); at lock (%.1f deg road wheel, %.0f deg steering wheel) %.2f N*m\n",
-                c->parking_peak_torque_nm, c->parking_plateau_torque_nm, c->parking_plateau_spread_nm,
-                3.0 * KCS_PARKING_BUILDUP_RAD * RAD2DEG, last->road_wheel_angle_rad * RAD2DEG,
-                last->steering_wheel_angle_rad * RAD2DEG, last->steering_wheel_torque_nm);
+        fprintf(f, "peak steering-wheel torque %.2f N*m; ", c->parking_peak_torque_nm);
+        if (isfinite(c->parking_plateau_torque_nm))
+            fprintf(f, "plateau %.2f N*m (spread %.2f N*m beyond %.0f deg)",
+                    c->parking_plateau_torque_nm, c->parking_plateau_spread_nm,
+                    3.0 * KCS_PARKING_BUILDUP_RAD * RAD2DEG);
+        else
+            fprintf(f, "plateau none (%s)", no_plateau(s));
+        fprintf(f, "; at lock (%.1f deg road wheel, %.0f deg steering wheel) %.2f N*m\n",
+                last->road_wheel_angle_rad * RAD2DEG, last->steering_wheel_angle_rad * RAD2DEG,
+                last->steering_wheel_torque_nm);
         fprintf(f, "%8s %9s %10s %9s %9s %9s\n", "rw deg", "swa deg", "Mkp N*m", "Frack N", "Ttb N*m",
                 "Tsw N*m");
         for (size_t i = 0; i < c->parking_n; i++) {
@@ -304,6 +322,10 @@ int cmd_steering(int argc, char **argv)
                     cli_usage_error("steering", "%s must be > 0", q[k].name);
                     return EXIT_USAGE;
                 }
+                if (q[k].dst == &speed &&
+                    cli_check_range("steering", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS,
+                                    1.0, "m/s", CLI_ASSIST_SPEED_WHY))
+                    return EXIT_USAGE;
                 matched = 1;
             }
         }
@@ -341,18 +363,19 @@ int cmd_steering(int argc, char **argv)
     static kcs_vehicle v;
     v = *kcs_design_vehicle(d);
     if (kcs_steering_ratio(&v.steering) <= 0.0) {
-        fprintf(stderr, "%s: error: the design has no steering ratio: give steering.ratio, or "
-                        "steering.steering_arm with steering.rack_c_factor\n", c.file);
+        int st = cli_design_error(d, "steering.ratio", "the design has no steering ratio: give "
+                                  "steering.ratio, or steering.steering_arm with "
+                                  "steering.rack_c_factor");
         kcs_design_free(d);
-        return EXIT_INPUT;
+        return st;
     }
     if (isfinite(parking))
         v.front.parking_torque_nm = parking;
     if (table == TABLE_PARKING && c.format == FMT_CSV && !(v.front.parking_torque_nm > 0.0)) {
-        fprintf(stderr, "%s: error: the parking table needs front.tyre.parking_torque (or "
-                        "--parking-torque)\n", c.file);
+        int st = cli_design_error(d, "front.tyre.parking_torque", "the parking table needs "
+                                  "front.tyre.parking_torque (or --parking-torque)");
         kcs_design_free(d);
-        return EXIT_INPUT;
+        return st;
     }
     kcs_steering_curves *curves = malloc(sizeof *curves);
     if (!curves) {
@@ -367,11 +390,10 @@ int cmd_steering(int argc, char **argv)
     kcs_error e;
     int rc = kcs_steering_curves_compute(curves, &v, &opts, &e);
     if (rc != KCS_OK) {
-        e.where.file = c.file;
-        cli_print_error(&e);
+        rc = cli_analysis_failed(d, &e);
         free(curves);
         kcs_design_free(d);
-        return EXIT_COMPUTE;
+        return rc;
     }
     out_stream o;
     if (out_open(&o, c.output)) {

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "values.h"
 
 static const char help[] =
     "usage: kcsteer trim FILE --speed V (--ay G | --radius R | --steer D)\n"
@@ -14,8 +15,8 @@ static const char help[] =
     "understeer budget) at forward speed V holding one of: lateral acceleration,\n"
     "path radius, or road-wheel steer angle. Axes ISO 8855 (y left, a left turn is\n"
     "positive); slip angle alpha = (v +/- a r)/U - delta and Fy = -C alpha, so a left\n"
-    "turn has negative slip angles (the signs of the seed 000 tables). A negative\n"
-    "--ay, --radius or --steer is a right turn.\n"
+    "turn has negative slip angles (the signs of the Buick case study,\n"
+    "designs/buick-1949.yaml). A negative --ay, --radius or --steer is a right turn.\n"
     "\n"
     "Options:\n"
     "  --speed V    forward speed, m/s by default (20, 72km/h)\n"
@@ -25,6 +26,32 @@ static const char help[] =
     "  --format F   text (default), json or csv;  -o FILE  write to FILE\n"
     "\n"
     "Example: kcsteer trim designs/buick-1949.yaml --speed 20 --ay 0.3\n";
+
+/*
+ * The linear 2-DOF model means something for road tyres below their friction limit (about
+ * 1.5 g: refuse beyond 2 g) and for small steer angles (delta ~ L/R: a radius of at least
+ * twice the wheelbase, a steer of at most 30 deg).
+ */
+static int check_input(kcs_trim_input kind, double value, double wheelbase)
+{
+    if (kind == KCS_TRIM_LATERAL_ACCELERATION && fabs(value) > 2.0 * MPS2_PER_G) {
+        cli_usage_error("trim", "--ay %g g: must be at most 2 g in size (the linear tyre has no "
+                        "limit, road tyres give no more than about 1.5 g)", value / MPS2_PER_G);
+        return EXIT_USAGE;
+    }
+    if (kind == KCS_TRIM_RADIUS && fabs(value) < 2.0 * wheelbase) {
+        cli_usage_error("trim", "--radius %g m: must be at least %.3g m in size, twice the "
+                        "wheelbase (the 2-DOF model's steer angles are small)", value,
+                        2.0 * wheelbase);
+        return EXIT_USAGE;
+    }
+    if (kind == KCS_TRIM_STEER && fabs(value) > 30.0 / RAD2DEG) {
+        cli_usage_error("trim", "--steer %g deg: must be at most 30 deg in size (the 2-DOF "
+                        "model's steer angles are small)", value * RAD2DEG);
+        return EXIT_USAGE;
+    }
+    return 0;
+}
 
 int cmd_trim(int argc, char **argv)
 {
@@ -36,7 +63,9 @@ int cmd_trim(int argc, char **argv)
         const char *val;
         int m;
         if ((m = opt_value(argc, argv, &i, "--speed", &val, "trim")) != 0) {
-            if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s"))
+            if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s") ||
+                cli_check_range("trim", "--speed", val, speed, CLI_SPEED_MIN_MPS,
+                                CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
                 return EXIT_USAGE;
             have_speed = 1;
             continue;
@@ -72,21 +101,37 @@ int cmd_trim(int argc, char **argv)
         cli_usage_error("trim", "give exactly one of --ay, --radius and --steer");
         return EXIT_USAGE;
     }
+    if (cli_check_speed("trim", "--speed", speed))
+        return EXIT_USAGE;
     kcs_design *d;
     kcs_bicycle bike;
     kcs_budget b;
     int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
     if (load_status)
         return load_status;
+    if (check_input(kind, value, bike.a_m + bike.b_m)) {
+        kcs_design_free(d);
+        return EXIT_USAGE;
+    }
     kcs_trim t;
     kcs_error e;
     int rc = kcs_bicycle_trim(&t, &bike, speed, kind, value, &e);
+    if (kind == KCS_TRIM_STEER && cli_at_critical_speed(speed, b.critical_speed_mps))
+        rc = KCS_EINFEASIBLE; /* to 1e-9: the gain the steer would multiply is rounding noise */
+    if (rc == KCS_EINFEASIBLE && kind == KCS_TRIM_STEER) {
+        /* L + K U^2 = 0: every yaw rate is steady at zero steer, none at another. */
+        cli_usage_error("trim", "--speed %g m/s: no steady turn holds a steer angle at the "
+                        "critical speed %.2f m/s of this design; give --ay or --radius, or "
+                        "another speed", speed, b.critical_speed_mps);
+        kcs_design_free(d);
+        return EXIT_USAGE;
+    }
     if (rc != KCS_OK) {
         fprintf(stderr, "kcsteer trim: %s\n", e.message);
         kcs_design_free(d);
-        return rc == KCS_EINVAL ? EXIT_USAGE : EXIT_COMPUTE;
+        return cli_exit_status(&e);
     }
-    const double ratio = kcs_design_vehicle(d)->steering.ratio;
+    const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
     const double swa = ratio > 0.0 ? t.steer_rad * ratio * RAD2DEG : (double)NAN;
     struct { const char *key, *label, *unit; double v; } rows[] = {
         {"speed_mps", "speed", "m/s", t.speed_mps},

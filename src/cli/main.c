@@ -49,7 +49,8 @@ static void usage(FILE *f)
           "(g by default), --steer 2deg.\n"
           "\n"
           "Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error,\n"
-          "3 computation failed, 4 output could not be written, 70 internal error.\n"
+          "3 computation failed, 4 output could not be written, 70 internal error,\n"
+          "130 interrupted (SIGINT or SIGTERM; no output written).\n"
           "\n"
           "Example: kcsteer budget designs/sedan.yaml --ay 0.3\n",
           f);
@@ -147,8 +148,13 @@ int main(int argc, char **argv)
         return finish(EXIT_OK);
     }
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(name, commands[i].name) == 0)
-            return finish(run(&commands[i], argc - 1, argv + 1));
+        if (strcmp(name, commands[i].name) == 0) {
+            /* Every command stops on SIGINT/SIGTERM: long loops poll the flag through
+             * the library's hook; a command that finishes anyway still reports it. */
+            cli_catch_stop();
+            const int rc = run(&commands[i], argc - 1, argv + 1);
+            return finish(cli_stop_requested && rc != EXIT_INTERRUPTED ? cli_interrupted() : rc);
+        }
     const char *near = nearest_command(name);
     if (near) {
         fprintf(stderr, "kcsteer: unknown command '%s'; did you mean '%s'?\n"

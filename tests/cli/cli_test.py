@@ -177,6 +177,36 @@ def test_oncentre_json():
     check("torque gradient at 0 g above that at 0.1 g", q["torque_gradient_0g_Nm_per_g"] > q["torque_gradient_0_1g_Nm_per_g"])
     rc, out, _ = run("steering", "designs/sedan.yaml", "--format", "json")
     check("steering json exits 0", rc == 0)
+    # One definition of the 0 g torque gradient: the two commands print the same number, and
+    # it is the hand value F_f (p + t_c)/arm/(1/r_p + A_p P'(0)) with P'(0) = 0.025 MPa/(N*m)
+    # (tests/unit/test_steering.c): 26.5924 N*m/g.
+    s = json.loads(out)
+    for d in ("designs/sedan.yaml", "designs/sedan-nonlinear.yaml"):
+        _, o1, _ = run("steering", d, "--format", "json")
+        _, o2, _ = run("oncentre", d, "--format", "json")
+        g1 = json.loads(o1)["torque_gradient_0g_Nm_per_g"]
+        g2 = json.loads(o2)["quasi_static"]["torque_gradient_0g_Nm_per_g"]
+        check(f"{d}: steering and oncentre give one 0 g torque gradient ({g1} vs {g2})", g1 == g2)
+    r = 0.048 / (2 * 3.141592653589793)
+    hand = 1600 * 1.75 / 2.772 * 0.048 / (15.5 * r) / (1 / r + 804e-6 * 0.025e6) * 9.80665
+    check(f"sedan 0 g torque gradient by hand ({s['torque_gradient_0g_Nm_per_g']} vs {hand:.6g})",
+          abs(s["torque_gradient_0g_Nm_per_g"] - hand) < 1e-6 * hand)
+
+def test_oncentre_work_bound():
+    # A yaw inertia of 0.5 kg*m^2 makes the weave stiff (fuzz_physics): its evaluation budget
+    # grows with the fastest mode (docs/oncentre.md "Bounds"), so the work is bounded and the
+    # result is finite; the implausible inertia is warned about.
+    text = open(os.path.join(ROOT, "designs/sedan.yaml"), encoding="utf-8").read()
+    text = re.sub(r"(?m)^  yaw_inertia: .*$", "  yaw_inertia: 0.5 kg*m^2", text)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "stiff.yaml")
+        open(path, "w", encoding="utf-8").write(text)
+        rc, out, err = run("oncentre", path, "--format", "json")
+        check("stiff weave exits 0", rc == 0, err)
+        check("stiff weave: the inertia is warned about", "warning: vehicle.yaw_inertia: 0.5 kg*m^2 is "
+              "outside the range seen on production vehicles" in err, err)
+        check("stiff weave: a finite result", rc == 0 and "nan" not in out and "inf" not in out
+              and json.loads(out)["weave"]["steering_sensitivity_0g_g_per_100deg"] is not None, out[:300])
 
 def wait_for_progress(p, pattern):
     """Read @p p's stderr progress until a line matches: the run has done some work, so a
@@ -312,9 +342,10 @@ def test_explore():
         err = seen + err
         check("explore SIGINT: exit 130", p.returncode == 130, err)
         lines = open(out).read().splitlines()
-        check("explore SIGINT: partial marker", lines[0].startswith("# PARTIAL: interrupted after "), lines[:1])
-        n = int(lines[0].split()[4])
-        idx = [int(l.split(",")[0]) for l in lines[2:]]
+        # Rows are streamed as they are merged, so the marker is the last line.
+        check("explore SIGINT: partial marker", lines[-1].startswith("# PARTIAL: interrupted after "), lines[-1:])
+        n = int(lines[-1].split()[4])
+        idx = [int(l.split(",")[0]) for l in lines[1:-1]]
         check("explore SIGINT: rows are the prefix 0..K-1", idx == list(range(n)) and n > 0, (n, len(idx)))
         check("explore SIGINT: summary partial", json.load(open(sa))["partial"] is True)
         check("explore SIGINT: no temporary files left", sorted(os.listdir(d)) == ["a.csv", "a.json", "b.csv", "b.json", "p.csv"], os.listdir(d))
@@ -477,7 +508,7 @@ def test_sensitivity_compare_usage():
         check(f"usage: kcsteer {' '.join(args)} -> exit {want_rc}", rc == want_rc and err == want_err and out == "",
               (rc, err))
 
-for t in (test_sensitivity, test_compare, test_sensitivity_compare_usage, test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
+for t in (test_sensitivity, test_compare, test_sensitivity_compare_usage, test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_oncentre_work_bound, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
           test_csv, test_usage_and_status, test_output_files):
     try:
         t()

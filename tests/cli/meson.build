@@ -61,6 +61,11 @@ test('yaml-suite-spec', python3,
 test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
 
+# What a user reads (README, docs, designs, specs, --help, report text) cites only what a
+# user can find: no path outside the repository, no notes file or seed text kept elsewhere.
+test('user-refs', python3, args : [files('user_refs.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
+
 # The example reports in reports/ are golden: regenerated and compared number by number.
 test('report-sync', python3, args : [files('report_sync.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
@@ -88,3 +93,32 @@ test('warnings', python3,
      protocol : 'tap', suite : 'diagnostics', timeout : 120)
 test('warnings-cli', python3, args : [files('warnings_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# Bounded work and interrupts: option ranges (exact messages), a weave too stiff to
+# integrate, SIGINT/SIGTERM mid-run (exit 130, no file left).
+test('bounds', python3, args : [files('bounds_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+# Worker processes: they die with their parent (kill -9), explore streams without
+# temporary files and gives the same bytes for any --jobs, sample counts are range-checked.
+test('workers', python3, args : [files('workers_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)
+
+# Item: one steering-ratio accessor. No source outside kcs_steering_ratio() reads the field.
+test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_source_root()],
+     protocol : 'tap', suite : 'cli')
+
+# Derived steering ratio everywhere; values that do not exist printed with their reason;
+# inputs outside the model's range refused.
+test('physics', python3, args : [files('physics_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
+# tests/data/unanalysable/*.yaml: designs that pass check but cannot be analysed; every
+# analysis command exits 1 with the exact located message in *.err.
+test('unanalysable', python3,
+     args : [files('unanalysable.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'diagnostics', timeout : 300)
+
+# The README's exit-status table against every command.
+test('exit-codes', python3,
+     args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)

@@ -411,6 +411,91 @@ static void test_parking(void)
     CHECK_STATUS(kcs_steering_curves_compute(&c, &v, &o, &e), KCS_EINVAL, &e);
 }
 
+/* A parking torque the loader accepts but no arithmetic survives (fuzz_physics: 1.7e308 N*m
+ * made every parking torque inf or NaN) is an error, not a curve of non-finite numbers. */
+static void test_parking_overflow(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.front.parking_torque_nm = 1.7e308;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, "the parking effort overflows at 0.0 deg road-wheel angle "
+                         "(front.tyre.parking_torque 1.7e+308 N*m)");
+    v.front.parking_torque_nm = 200.0;
+    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+}
+
+/* A ratio the loader accepts (> 0) but whose steering arm underflows (fuzz_physics: 2.4e-306
+ * gave an infinite compliance steer, which the sweep printed as inf): an error. */
+static void test_non_finite_solution(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.steering.ratio = 1e-306;
+    v.steering.steering_arm_m = 0.0;
+    kcs_steering_point p;
+    kcs_error e;
+    char want[256];
+    snprintf(want, sizeof want,
+             "the steering system has no finite solution at a front force of 1000 N "
+             "(steering ratio 1e-306, steering arm %g m)", 1e-306 * v.steering.rack_gain_m_per_rad);
+    CHECK_STATUS(kcs_steering_solve(&p, &v, 1000.0, 20.0, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, want);
+    v.steering.ratio = 15.5;
+    CHECK_OK(kcs_steering_solve(&p, &v, 1000.0, 20.0, &e), &e);
+}
+
+/* A finite but absurd understeer gradient (fuzz_physics: lateral_force_steer 1.7e308 deg/kN)
+ * overflows the steering-wheel angle of the steering curves: an error, not inf. */
+static void test_swa_overflow(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.front.lateral_force_steer_rad_per_n = 1e305;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK(strncmp(e.message, "the steering-wheel angle overflows at ", 38) == 0);
+    CHECK(strstr(e.message, " g: the understeer gradient is out of range") != NULL);
+    kcst_note("%s", e.message);
+    /* Larger: the budget's lateral_force_steer row itself is not finite, and the budget says
+     * so at that key before any steering-wheel angle is formed (inf x 0 at 0 g). */
+    v.front.lateral_force_steer_rad_per_n = 1e306;
+    CHECK(kcs_steering_curves_compute(&c, &v, NULL, &e) != KCS_OK);
+    CHECK_STR(e.message, "front cornering compliance cannot be computed: its lateral_force_steer "
+                         "row is not a finite number (a value far outside the range of road vehicles)");
+    CHECK_STR(e.key[0], "front.lateral_force_steer");
+}
+
+/* A lock the loader accepts (> 0) but the parking table cannot reach in its default 0.5 deg
+ * steps (fuzz_physics) is the design's fault: named as such, not as a bad option. */
+static void test_lock_beyond_table(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.front.parking_torque_nm = 200.0;
+    v.steering.lock_rad = 120.0 * DEG;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, "steering.lock (120 deg) is beyond the parking table: at most 100 deg in 0.5 deg steps");
+    v.steering.lock_rad = 100.0 * DEG;
+    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+}
+
+/* A rack friction the loader accepts (1.7e308 N, fuzz_physics) gives torques that are finite
+ * in N*m but not in every printed unit: an error naming the friction. */
+static void test_friction_overflow(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.steering.rack_friction_n = 1.7e308;
+    static kcs_steering_curves c;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    char want[160];
+    snprintf(want, sizeof want, "the steering-wheel torque overflows at 0.00 g (steering.rack_friction "
+             "1.7e+308 N, steering.column_friction %g N*m)", v.steering.column_friction_nm);
+    CHECK_STR(e.message, want);
+}
+
 static void test_no_ratio(void)
 {
     kcs_vehicle v = test_vehicle();
@@ -444,17 +529,17 @@ static void test_sedan(void)
     static kcs_vehicle v;
     v = *kcs_design_vehicle(d);
     kcs_design_free(d);
-    /* The design file's own hand check: ~23 N*m/g on centre, steering compliance 0.99 deg/g.
-     * Manual-equivalent 0 g gradient: F_f (p + t_c)/arm/(1/r_p + A_p P'(0)) with
+    /* By hand. Manual-equivalent 0 g gradient: F_f (p + t_c)/arm/(1/r_p + A_p P'(0)) with
      * F_f = 1600 (1.725 + 0.025)/(2.775 - 0.003), arm = 15.5 r_p, r_p = 48 mm/(2 pi),
-     * P'(0) = 0.05 MPa/(N*m) (end secant). */
+     * P'(0) = (3 s - d)/2 = 0.025 MPa/(N*m), the centre slope of curve.h from the first
+     * secant s = 0.05 and Steffen's slope at 1 N*m, d = 2 min(0.05, 0.25, 0.15/2) = 0.1. */
     double rp = 0.048 / (2.0 * PI), ff = 1600.0 * 1.75 / 2.772;
-    double g0 = ff * 0.048 / (15.5 * rp) / (1.0 / rp + 804e-6 * 0.05 * MPA);
+    double g0 = ff * 0.048 / (15.5 * rp) / (1.0 / rp + 804e-6 * 0.025 * MPA);
     kcs_error e;
     kcs_steering_ay a;
     CHECK_OK(kcs_steering_at_ay(&a, &v, 0.0, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
     CHECK_REL(a.torque_gradient_nm_per_mps2, g0, 1e-12);
-    CHECK_ABS(a.torque_gradient_nm_per_mps2 * G, 23.5, 0.5);
+    CHECK_ABS(a.torque_gradient_nm_per_mps2 * G, 26.6, 0.05);
     kcs_budget b;
     const double ays[] = {0.0, 0.1 * G, 0.3 * G};
     for (int i = 0; i < 3; i++) {
@@ -463,7 +548,11 @@ static void test_sedan(void)
         CHECK_REL(a.understeer_rad_per_mps2, b.front[KCS_ROW_STEERING_COMPLIANCE], 1e-14);
     }
     CHECK_OK(kcs_steering_at_ay(&a, &v, 0.0, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
-    CHECK_ABS(a.understeer_rad_per_mps2 * G / DEG, 0.99, 0.005);
+    /* Row m_f (p + t_c)/K_ss, K_ss = N^2 K_tb (1 + r_p A_p P'(0)) (docs/design-format.md),
+     * m_f = 1600 x 1.725/2.775: 1.126 deg/g. */
+    const double kss = 15.5 * 15.5 * (1.5 / DEG) * (1.0 + rp * 804e-6 * 0.025 * MPA);
+    CHECK_REL(a.understeer_rad_per_mps2, 1600.0 * 1.725 / 2.775 * 0.048 / kss, 1e-12);
+    CHECK_ABS(a.understeer_rad_per_mps2 * G / DEG, 1.126, 0.0005);
     /* The proposed parking torque (200 N*m per tyre, docs/steering.md) gives the seed plateau. */
     v.front.parking_torque_nm = 200.0;
     static kcs_steering_curves c;
@@ -472,11 +561,96 @@ static void test_sedan(void)
     CHECK(c.torque_gradient_0g_nm_per_mps2 > c.torque_gradient_01g_nm_per_mps2);
 }
 
+/* A valve curve that is not a function (a NaN pressure, which validation rejects in a
+ * design file) cannot balance the rack: the bounded iteration says so instead of
+ * returning a bisection point as if it were the balance. */
+static void test_balance_not_converged(void)
+{
+    kcs_vehicle v = test_vehicle();
+    for (size_t i = 1; i < v.steering.valve_curve.n; i++)
+        v.steering.valve_curve.y[i] = (double)NAN;
+    kcs_curve_prepare(&v.steering.valve_curve);
+    kcs_steering_point sp;
+    kcs_error e;
+    CHECK_STATUS(kcs_steering_solve(&sp, &v, 2000.0, 27.0, &e), KCS_ENOCONVERGE, &e);
+    CHECK(strstr(e.message, "the rack force balance did not converge at ") == e.message);
+    CHECK(strstr(e.message, " N in 100 steps"));
+}
+
+/*
+ * The sedan's steering_compliance row falls with ay (docs/conventions.md): assist stiffens
+ * the steering as the torque grows, and a convex valve table has a rising slope
+ * (curve.h). Sampled every 0.0005 g from 0 to 0.5 g through the budget; with the old
+ * interpolant the row rose from 0.994 to 1.077 deg/g by 0.015 g.
+ */
+static void test_sedan_compliance_falls(void)
+{
+    kcs_design *d = kcst_load_design("designs/sedan.yaml");
+    if (!d)
+        return;
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    double prev = HUGE_VAL;
+    size_t bad = 0;
+    for (int i = 0; i <= 1000; i++) {
+        const double ay = 0.0005 * i * G;
+        kcs_budget b;
+        kcs_error e;
+        CHECK_OK(kcs_budget_compute_at(&b, v, ay, KCS_REFERENCE_SPEED_MPS, &e), &e);
+        const double row = b.front[KCS_ROW_STEERING_COMPLIANCE];
+        CHECK(row > 0.0 && row <= prev);
+        if (!(row > 0.0 && row <= prev) && bad++ < 5)
+            kcst_note("ay %.4f g: steering_compliance %.9f deg/g after %.9f", ay / G, row * G / DEG,
+                      prev * G / DEG);
+        prev = row;
+    }
+    kcs_design_free(d);
+}
+
+/* One 0 g torque gradient: `steering` and `oncentre` (quasi-static) both report
+ * kcs_steering_torque_gradient(), so the numbers are the same double. */
+static void test_torque_gradient_shared(void)
+{
+    const char *designs[] = {"designs/sedan.yaml", "designs/sedan-nonlinear.yaml"};
+    for (size_t k = 0; k < 2; k++) {
+        kcs_design *d = kcst_load_design(designs[k]);
+        if (!d)
+            continue;
+        const kcs_vehicle *v = kcs_design_vehicle(d);
+        static kcs_steering_curves c;
+        kcs_oncentre_metrics q;
+        kcs_error e;
+        double g = NAN;
+        CHECK_OK(kcs_steering_curves_compute(&c, v, NULL, &e), &e);
+        CHECK_OK(kcs_oncentre_quasi_static(&q, v, NULL, &e), &e);
+        CHECK_OK(kcs_steering_torque_gradient(&g, v, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
+        CHECK(c.torque_gradient_0g_nm_per_mps2 == q.torque_gradient_0g_nm_per_mps2);
+        CHECK(g == c.torque_gradient_0g_nm_per_mps2);
+        if (c.torque_gradient_0g_nm_per_mps2 != q.torque_gradient_0g_nm_per_mps2)
+            kcst_note("%s: steering %.17g, oncentre %.17g N*m/g", designs[k],
+                      c.torque_gradient_0g_nm_per_mps2 * G, q.torque_gradient_0g_nm_per_mps2 * G);
+        /* The tangent is also the slope over the oncentre band +-0.01 g: the valve curve is
+         * straight near the centre. */
+        kcs_steering_ay lo, hi;
+        CHECK_OK(kcs_steering_at_ay(&lo, v, -0.01 * G, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
+        CHECK_OK(kcs_steering_at_ay(&hi, v, 0.01 * G, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
+        CHECK_REL((hi.point.steering_wheel_torque_nm - lo.point.steering_wheel_torque_nm) / (0.02 * G), g,
+                  1e-9);
+        kcs_design_free(d);
+    }
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     static const kcst_case cases[] = {
         {"rack force balance closes to rounding", test_balance_closes},
+        {"sedan: steering_compliance row falls with ay, 0 to 0.5 g", test_sedan_compliance_falls},
+        {"a parking effort that overflows is an error", test_parking_overflow},
+        {"a steering solution that overflows is an error", test_non_finite_solution},
+        {"a steering-wheel angle that overflows is an error", test_swa_overflow},
+        {"a lock beyond the parking table names steering.lock", test_lock_beyond_table},
+        {"a friction torque that overflows is an error", test_friction_overflow},
+        {"one 0 g torque gradient for steering and oncentre", test_torque_gradient_shared},
         {"manual steering closed form", test_manual_closed_form},
         {"assist rises monotonically with torque, odd", test_assist_monotone},
         {"torque gradient falls as assist builds", test_torque_gradient_falls},
@@ -488,6 +662,7 @@ int main(void)
         {"parking: assisted plateau, manual rise, kingpin lift", test_parking},
         {"no steering ratio", test_no_ratio},
         {"bundled sedan", test_sedan},
+        {"rack balance not converged", test_balance_not_converged},
         {NULL, NULL},
     };
     return kcst_run(cases);
