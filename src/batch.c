@@ -287,11 +287,15 @@ static int map_metrics(batch_plan *p, const kcs_vehicle *v, const kcs_metric *co
                                  "metric '%s' is not available in the batch path (budget, mode "
                                  "and gain metrics are)",
                                  metrics[k] ? metrics[k]->name : "(null)");
-        if (mm->swa && !(v->steering.ratio > 0.0))
-            return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s needs steering.ratio", mm->name);
+        /* The ratio given, or derived from steering_arm / rack gain (kcs_steering_ratio()). */
+        const double ratio = kcs_steering_ratio(&v->steering);
+        if (mm->swa && !(ratio > 0.0))
+            return kcs_error_set(err, KCS_EINVAL, NOLOC,
+                                 "%s needs a steering ratio (steering.ratio, or steering_arm with "
+                                 "rack_c_factor)", mm->name);
         p->metric_out[k] = mm->out;
         p->metric_scale[k] = mm->scale;
-        p->metric_div[k] = mm->swa ? v->steering.ratio : 0.0;
+        p->metric_div[k] = mm->swa ? ratio : 0.0;
         if (mm->out >= OUT_MARGIN && mm->out <= OUT_NSP)
             p->run_margins = 1;
         if (mm->out >= OUT_ZETA && mm->out <= OUT_FD)
@@ -320,6 +324,22 @@ static int plan_constants(batch_plan *p, const kcs_vehicle *v, double speed, kcs
     p->speed = speed;
     p->kc_includes_steering = v->steering.kc_includes_steering_compliance != 0;
     p->caster_trail = v->steering.caster_trail_m;
+    p->track[0] = v->front.track_m;
+    p->track[1] = v->rear.track_m;
+    p->rsd_default = v->roll.stiffness_distribution_front >= 0.0 ? v->roll.stiffness_distribution_front
+                                                                  : 0.5;
+    /* What kcs_steering_solve() checks at zero force besides the compliance (steering.c). */
+    const kcs_steering *s = &v->steering;
+    p->steer_arm = kcs_steering_arm(s);
+    p->steer_ratio = kcs_steering_ratio(s);
+    p->steer_assisted = kcs_steering_assisted(s) && p->steer_arm > 0.0;
+    p->steer_friction = 0.0 * s->rack_friction_n; /* sigma = 0: quasi-static */
+    p->steer_den = 1.0;
+    if (p->steer_assisted) {
+        double dp = 0.0;
+        kcs_steering_assist_pressure(s, 0.0, speed, &dp);
+        p->steer_den = 1.0 / s->rack_gain_m_per_rad + s->rack_piston_area_m2 * dp;
+    }
     /* The torsion bar/column/gear compliance, as kcs_steering_solve() gives it at zero force
      * without steering.stiffness. */
     kcs_vehicle *w = malloc(sizeof *w);

@@ -6,9 +6,10 @@
  * Every expression repeats the scalar path's operations in the scalar path's order
  * (budget.c, roll.c, steering.c, bicycle.c; this file is built with -ffp-contract=off
  * like the rest), so the results are the same numbers, not a re-derivation. At ay = 0 the
- * load-transfer row is exactly +-0 (C(A) = C0, C'(A) = 0) and adding it changes no sum, so
- * it is left out. Branches on a design's values are selects, so the loops vectorise; the
- * file is built with -O3 -fno-math-errno for that (sqrt of a negative is selected away).
+ * load-transfer row is +-0 (C(A) = C0, C'(A) = 0), or NaN where the scalar path's is; the
+ * statuses follow the scalar path's checks in its order (roll, axles, force, steering,
+ * sums). Branches on a design's values are selects, so the loops vectorise; the file is
+ * built with -O3 -fno-math-errno for that (sqrt of a negative is selected away).
  *
  * The same body is compiled three times: baseline, AVX2 and AVX-512 (target attributes,
  * chosen at run time by batch.c), so a baseline build still runs on any x86-64.
@@ -41,28 +42,47 @@ INLINE void stage_geometry(batch_inter *restrict w, const double *const *in)
     }
 }
 
-/* The roll gradient as kcs_budget_compute() takes it from kcs_roll_compute(): given or
- * derived, and 0 when the roll solve fails (the body would roll over). */
-INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const double *const *in)
+/* The roll gradient and load transfer as kcs_budget_compute() takes them from
+ * kcs_roll_compute() (roll.c, same operations): given or derived, and the roll solve's
+ * status: KCS_ERANGE when the body would roll over and no gradient is given, or when a
+ * roll stiffness, the gradient or a load transfer is not a finite number. */
+INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const batch_plan *p,
+                       const double *const *in)
 {
     const double *restrict m = in[SL_M], *restrict a = in[SL_A], *restrict b = in[SL_B];
     const double *restrict h = in[SL_H], *restrict rg = in[SL_RG];
     const double *restrict hf = in[batch_slot_axle(0, AX_HRC)], *restrict hr = in[batch_slot_axle(1, AX_HRC)];
     const double *restrict kf = in[batch_slot_axle(0, AX_KPHI)], *restrict kr = in[batch_slot_axle(1, AX_KPHI)];
+    const double tf = p->track[0], tr = p->track[1], rsd0 = p->rsd_default;
+    const int has_tf = tf > 0.0, has_tr = tr > 0.0;
     for (int i = 0; i < B; i++) {
+        const double mf = m[i] * b[i] / L[i], mr = m[i] * a[i] / L[i];
+        const int known = kf[i] > 0.0 && kr[i] > 0.0;
         const double axis = (b[i] * hf[i] + a[i] * hr[i]) / L[i];
         const double h1 = h[i] > 0.0 ? h[i] - axis : 0.0;
         const double mh1 = m[i] * h1;
         const double denom = kf[i] + kr[i] - mh1 * KCS_G_MPS2;
-        const double derived = mh1 / denom;
-        /* derives: both roll stiffnesses known and a CG height; fails: it would roll over */
-        double kp = fabs(derived) <= DBL_MAX ? derived : 0.0;
-        kp = denom > 0.0 ? kp : -1.0;
-        kp = h[i] > 0.0 ? kp : 0.0;
-        kp = kr[i] > 0.0 ? kp : 0.0;
-        kp = kf[i] > 0.0 ? kp : 0.0; /* -1.0: the roll solve fails */
-        const double used = rg[i] >= 0.0 ? rg[i] : kp;
-        w->kp[i] = kp == -1.0 ? 0.0 : used;
+        const double quot = mh1 / denom; /* unconditional: a select vectorises */
+        const int solve = known && h[i] > 0.0;
+        const int given = rg[i] >= 0.0;
+        const double derived = solve && denom > 0.0 ? quot : (double)NAN;
+        const double kp = given ? rg[i] : (fabs(derived) <= DBL_MAX ? derived : 0.0);
+        /* Load transfer per unit ay (zero without a CG height or a track). */
+        const double rsd = known ? kf[i] / (kf[i] + kr[i]) : rsd0;
+        const double moment = mh1 * (1.0 + KCS_G_MPS2 * kp);
+        const double gf = mf * hf[i] / tf, ef = rsd * moment / tf;
+        const double gr = mr * hr[i] / tr, er = (1.0 - rsd) * moment / tr;
+        const int ch = h[i] > 0.0;
+        const double ltf = (ch && has_tf ? gf : 0.0) + (ch && has_tf ? ef : 0.0);
+        const double ltr = (ch && has_tr ? gr : 0.0) + (ch && has_tr ? er : 0.0);
+        double s = solve && !(denom > 0.0) && !given ? (double)KCS_ERANGE : 0.0;
+        const int finite = fabs(kf[i]) <= DBL_MAX && fabs(kr[i]) <= DBL_MAX &&
+                           fabs(kp) <= DBL_MAX && fabs(ltf) <= DBL_MAX && fabs(ltr) <= DBL_MAX;
+        s = finite ? s : (double)KCS_ERANGE;
+        w->kp[i] = kp;
+        w->lt[0][i] = ltf;
+        w->lt[1][i] = ltr;
+        w->rst[i] = s;
     }
 }
 
@@ -79,7 +99,7 @@ INLINE void stage_axle(batch_inter *restrict w, int ax, const double *restrict m
     const double *restrict camc = in[batch_slot_axle(ax, AX_CAMC)];
     const int sm = p->stiffness_model[ax], cm = p->camber_model[ax];
     double *restrict c0o = w->c0[ax], *restrict invo = w->inv[ax], *restrict tyo = w->tyre[ax];
-    double *restrict cgo = w->cg[ax], *restrict sto = w->st[ax];
+    double *restrict cgo = w->cg[ax], *restrict sto = w->st[ax], *restrict cgamo = w->cgam[ax];
     /* The models are per batch: one loop each, so no branch stays in a loop. */
     if (sm == KCS_STIFFNESS_AXLE)
         for (int i = 0; i < B; i++)
@@ -106,8 +126,9 @@ INLINE void stage_axle(batch_inter *restrict w, int ax, const double *restrict m
         const double c0 = c0o[i], fz0 = 0.5 * mi[i] * KCS_G_MPS2;
         invo[i] = 1.0 / c0;
         tyo[i] = mi[i] / c0;
+        cgamo[i] = cgo[i];
         cgo[i] = cgo[i] / c0; /* Cgam / C0 */
-        double s = c0 > 0.0 ? 0.0 : (double)KCS_ERANGE;
+        double s = c0 > 0.0 && c0 <= DBL_MAX ? 0.0 : (double)KCS_ERANGE; /* positive, finite */
         const double c2x = coeff ? c2[i] : 0.0;
         s = 0.0 < fz0 || c2x == 0.0 ? s : (double)KCS_ERANGE; /* an unloaded wheel */
         sto[i] = s;
@@ -115,26 +136,53 @@ INLINE void stage_axle(batch_inter *restrict w, int ax, const double *restrict m
 }
 
 /* Steering compliance per front axle force at zero force (steering.c): the kingpin moment
- * arm over steering.stiffness, or the torsion bar/column/gear value of the plan. */
+ * arm over steering.stiffness, or the torsion bar/column/gear value of the plan; and the
+ * solve's status: KCS_ERANGE when a result it checks is not finite (the rack force, the
+ * torque per force, the compliance steer and its slope). */
 INLINE void stage_steer(batch_inter *restrict w, const batch_plan *p, const double *const *in)
 {
     const double *restrict pf = in[batch_slot_axle(0, AX_P)], *restrict kss = in[SL_KSS];
     const double ct = p->caster_trail, fb = p->steer_fallback;
-    const int skip = p->kc_includes_steering;
+    const double arm = p->steer_arm, den = p->steer_den, ratio = p->steer_ratio;
+    const double fric = p->steer_friction;
+    const int skip = p->kc_includes_steering, assisted = p->steer_assisted;
+    const int has_arm = arm > 0.0, has_ratio = ratio > 0.0;
     for (int i = 0; i < B; i++) {
-        const double q = (pf[i] + ct) / kss[i]; /* unconditional: a select vectorises */
+        const double trail = pf[i] + ct;
+        const double kingpin = 0.0 * trail; /* fyf trail at fyf = 0 */
+        const double rack = kingpin / arm;
+        const double dt_assist = trail / arm / den, dt_manual = trail / ratio;
+        const double dt = assisted ? dt_assist : has_ratio ? dt_manual : 0.0;
+        const double q = trail / kss[i]; /* unconditional: a select vectorises */
+        const double qs = kingpin / kss[i];
         const double c = kss[i] > 0.0 ? q : fb;
-        w->sc[0][i] = skip ? 0.0 : c;
+        const double cs = kss[i] > 0.0 ? qs : 0.0;
+        const double cpf = skip ? 0.0 : c;
+        const double csteer = skip ? 0.0 : cs;
+        int finite = fabs(dt) <= DBL_MAX && fabs(cpf) <= DBL_MAX && fabs(csteer) <= DBL_MAX;
+        finite = finite && (!has_arm || fabs(rack + fric) <= DBL_MAX);
+        w->sc[0][i] = cpf;
         w->sc[1][i] = 0.0;
+        w->sst[i] = finite ? 0.0 : (double)KCS_ERANGE;
     }
 }
 
-/* D_i as budget.c sums its rows, in the same order. */
-INLINE double axle_sum(double m, double F, double inv, double tyre, double cg, double sc, double p,
-                       double kp, double eps, double gp, double ey, double gy, double en, double gn)
+/* D_i as budget.c sums its rows, in the same order. The load-transfer row at A = 0:
+ * C(A) = C0 and C'(A) = 0, so it is +-0 (no sum changes) or NaN where the scalar path's is
+ * (1/C0 or C0^2 out of range, a camber term that is not finite): computed as budget.c
+ * does, with the camber at 0 from the slopes (0, or NaN where the scalar's is not finite). */
+INLINE double axle_sum(double m, double F, double inv, double tyre, double cg, double cgam,
+                       double c0, double sc, double p, double kp, double eps, double gp, double ey,
+                       double gy, double en, double gn)
 {
     const double c = inv + 0.5 * (ey + cg * gy) + 0.5 * p * (en + cg * gn) + sc;
+    const double phi = kp * 0.0, fw = 0.5 * F * 0.0, mz = p * fw;
+    const double gam = gp * phi + gy * fw + gn * mz;
+    const double dgam = gp * kp + 0.5 * F * (gy + p * gn);
+    const double dca = 0.0;
+    const double lt = (F + cgam * dgam) * (inv - inv) - (F * 0.0 + cgam * gam) * dca / (c0 * c0);
     double s = tyre;
+    s += lt;
     s += eps * kp;
     s += cg * gp * kp;
     s += 0.5 * ey * m;
@@ -147,14 +195,14 @@ INLINE double axle_sum(double m, double F, double inv, double tyre, double cg, d
 }
 
 typedef struct block_ptrs {
-    const double *L, *mf, *mr, *ff, *fr, *kp;
-    const double *inv[2], *tyre[2], *cg[2], *st[2], *sc[2];
+    const double *L, *mf, *mr, *ff, *fr, *kp, *rst, *lt[2];
+    const double *inv[2], *tyre[2], *cg[2], *cgam[2], *c0[2], *st[2], *sc[2], *sst;
 } block_ptrs;
 
 /* The budget sums, the status, K, Df, Dr and the speeds; cf, cr for the later stages. */
 INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *restrict ok,
                          double *restrict cfo, double *restrict cro, const block_ptrs *w,
-                         const double *const *in)
+                         const batch_plan *p, const double *const *in)
 {
     const double *restrict L = w->L, *restrict mf = w->mf, *restrict mr = w->mr;
     const double *restrict ff = w->ff, *restrict fr = w->fr, *restrict kp = w->kp;
@@ -165,19 +213,33 @@ INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *r
     const double *restrict inv0 = w->inv[0], *restrict inv1 = w->inv[1];
     const double *restrict ty0 = w->tyre[0], *restrict ty1 = w->tyre[1];
     const double *restrict cg0 = w->cg[0], *restrict cg1 = w->cg[1];
+    const double *restrict cgam0 = w->cgam[0], *restrict cgam1 = w->cgam[1];
+    const double *restrict c00 = w->c0[0], *restrict c01 = w->c0[1];
     const double *restrict st0 = w->st[0], *restrict st1 = w->st[1];
     const double *restrict sc0 = w->sc[0], *restrict sc1 = w->sc[1];
+    const double *restrict rst = w->rst, *restrict sst = w->sst;
+    const double *restrict lt0 = w->lt[0], *restrict lt1 = w->lt[1];
+    const double *restrict c20 = in[batch_slot_axle(0, AX_C2)], *restrict c21 = in[batch_slot_axle(1, AX_C2)];
+    const int coeff0 = p->stiffness_model[0] == KCS_STIFFNESS_COEFF;
+    const int coeff1 = p->stiffness_model[1] == KCS_STIFFNESS_COEFF;
     for (int i = 0; i < B; i++) {
-        const double df = axle_sum(mf[i], ff[i], inv0[i], ty0[i], cg0[i], sc0[i], P0[i], kp[i],
+        const double df = axle_sum(mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i], P0[i], kp[i],
                                    EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i]);
-        const double dr = axle_sum(mr[i], fr[i], inv1[i], ty1[i], cg1[i], sc1[i], P1[i], kp[i],
+        const double dr = axle_sum(mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i], P1[i], kp[i],
                                    EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i]);
-        /* The scalar path's order of checks: front axle, rear axle, force, sums. */
-        double s = df > 0.0 ? 0.0 : (double)KCS_ERANGE;
-        s = dr > 0.0 ? s : (double)KCS_ERANGE;
+        /* C(A) = C0 + k A A at A = 0 is C0 only while k = 2 c2 lambda^2 is finite. */
+        const double k0 = 2.0 * c20[i] * lt0[i] * lt0[i], k1 = 2.0 * c21[i] * lt1[i] * lt1[i];
+        const double sa0 = coeff0 && c20[i] != 0.0 && !(fabs(k0) <= DBL_MAX) ? (double)KCS_ERANGE : st0[i];
+        const double sa1 = coeff1 && c21[i] != 0.0 && !(fabs(k1) <= DBL_MAX) ? (double)KCS_ERANGE : st1[i];
+        /* The scalar path's order of checks: roll solve, front axle, rear axle, force,
+         * steering solve, sums (positive and finite). */
+        double s = df > 0.0 && df <= DBL_MAX ? 0.0 : (double)KCS_ERANGE;
+        s = dr > 0.0 && dr <= DBL_MAX ? s : (double)KCS_ERANGE;
+        s = sst[i] != 0.0 ? sst[i] : s;
         s = fabs(ff[i]) <= DBL_MAX ? s : (double)KCS_EINVAL;
-        s = st1[i] != 0.0 ? st1[i] : s;
-        st[i] = st0[i] != 0.0 ? st0[i] : s;
+        s = sa1 != 0.0 ? sa1 : s;
+        s = sa0 != 0.0 ? sa0 : s;
+        st[i] = rst[i] != 0.0 ? rst[i] : s;
         const double k = df - dr;
         const double q = sqrt(L[i] / fabs(k)); /* L/|k| is L/k or -L/k exactly */
         o[OUT_K][i] = k;
@@ -256,18 +318,25 @@ INLINE void set_fixed(block_ptrs *bp, const batch_inter *f, int geometry, int ro
         bp->ff = f->ff;
         bp->fr = f->fr;
     }
-    if (roll)
+    if (roll) {
         bp->kp = f->kp;
+        bp->rst = f->rst;
+        bp->lt[0] = f->lt[0];
+        bp->lt[1] = f->lt[1];
+    }
     for (int ax = 0; ax < 2; ax++)
         if (axle & (1 << ax)) {
             bp->inv[ax] = f->inv[ax];
             bp->tyre[ax] = f->tyre[ax];
             bp->cg[ax] = f->cg[ax];
             bp->st[ax] = f->st[ax];
+            bp->cgam[ax] = f->cgam[ax];
+            bp->c0[ax] = f->c0[ax];
         }
     if (steer) {
         bp->sc[0] = f->sc[0];
         bp->sc[1] = f->sc[1];
+        bp->sst = f->sst;
     }
 }
 
@@ -283,14 +352,14 @@ INLINE void block_body(const batch_plan *p, const double *const *in, double *con
     if (p->run_geometry)
         stage_geometry(&loc, in);
     if (p->run_roll)
-        stage_roll(&loc, bp.L, in);
+        stage_roll(&loc, bp.L, p, in);
     for (int ax = 0; ax < 2; ax++)
         if (p->run_axle[ax])
             stage_axle(&loc, ax, ax ? bp.mr : bp.mf, p, in);
     if (p->run_steer)
         stage_steer(&loc, p, in);
     double o[OUT_COUNT][B], st[B], ok[B], cf[B], cr[B];
-    stage_budget(o, st, ok, cf, cr, &bp, in);
+    stage_budget(o, st, ok, cf, cr, &bp, p, in);
     if (p->run_margins)
         stage_margins(o, cf, cr, bp.L, in);
     if (p->run_modes)
@@ -339,7 +408,7 @@ void kcs_batch__block_avx512(const batch_plan *p, const double *const *in, doubl
 void kcs_batch__intermediates(batch_inter *w, const batch_plan *p, const double *const *in)
 {
     stage_geometry(w, in);
-    stage_roll(w, w->L, in);
+    stage_roll(w, w->L, p, in);
     stage_axle(w, 0, w->mf, p, in);
     stage_axle(w, 1, w->mr, p, in);
     stage_steer(w, p, in);

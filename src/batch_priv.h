@@ -37,9 +37,13 @@ typedef struct batch_inter {
     double L[KCS_BATCH_BLOCK], mf[KCS_BATCH_BLOCK], mr[KCS_BATCH_BLOCK];
     double ff[KCS_BATCH_BLOCK], fr[KCS_BATCH_BLOCK];
     double kp[KCS_BATCH_BLOCK];
+    double rst[KCS_BATCH_BLOCK];   /* the roll solve's status (kcs_roll_compute) */
+    double lt[2][KCS_BATCH_BLOCK]; /* load transfer per unit ay, per axle */
     double c0[2][KCS_BATCH_BLOCK], inv[2][KCS_BATCH_BLOCK], tyre[2][KCS_BATCH_BLOCK];
     double cg[2][KCS_BATCH_BLOCK], st[2][KCS_BATCH_BLOCK];
+    double cgam[2][KCS_BATCH_BLOCK]; /* the camber thrust stiffness Cgam */
     double sc[2][KCS_BATCH_BLOCK]; /* steering compliance per axle force: front; rear 0 */
+    double sst[KCS_BATCH_BLOCK];   /* the steering solve's status at zero force */
 } batch_inter;
 
 /* The per-batch constants and which stages depend on a free field. */
@@ -48,6 +52,12 @@ typedef struct batch_plan {
     int kc_includes_steering;
     double caster_trail, steer_fallback;  /* compliance when steering.stiffness <= 0 */
     double speed;                         /* U, m/s */
+    double track[2], rsd_default;         /* roll.c: track, the distribution when not derived */
+    /* kcs_steering_solve() at zero force: the steering arm (0: none), whether the valve
+     * carries the rack force, the valve term 1/r_p + A_p P'(0), the ratio, and the rack
+     * friction term sigma F_fric (sigma = 0 quasi-static). */
+    double steer_arm, steer_den, steer_ratio, steer_friction;
+    int steer_assisted;
     int has_springs[2];                   /* roll stiffness from springs/bar: KPHI fixed */
     int run_geometry, run_roll, run_axle[2], run_steer;
     int run_margins, run_modes, run_damped, run_gains; /* optional outputs asked for */

@@ -13,9 +13,10 @@
  * Each value equals what kcs_metric_eval() gives for the base vehicle with the free
  * fields set (the same operations in the same order: bit-identical in practice, tested
  * to 1e-12 relative), including NaN for a metric that does not exist (the critical speed
- * of an understeering design, ...). A design the scalar path refuses (a non-positive
- * cornering compliance or stiffness, an unloaded wheel, a non-finite axle force) gets its
- * kcs_status in @c status and NaN in every metric.
+ * of an understeering design, ...). A design the scalar path refuses (a body that would
+ * roll over with no roll gradient given, a cornering compliance or stiffness that is not
+ * positive or not finite, an unloaded wheel, a non-finite axle force, roll or steering
+ * result) gets its kcs_status in @c status and NaN in every metric.
  *
  * The batch path covers the budget at the reference lateral acceleration 0 (the linear
  * budget) and the budget, mode and gain metrics; kcs_batch_create() refuses, with a message
@@ -61,7 +62,7 @@ typedef struct kcs_batch kcs_batch;
  * @param[out] err      optional
  * @return KCS_OK; KCS_EINVAL (an unknown or repeated field, a field or metric the batch
  *         path does not cover, ay > 0, a bad speed, a steering-wheel metric without
- *         steering.ratio); KCS_ENOMEM
+ *         a steering ratio, given or derived: kcs_steering_ratio()); KCS_ENOMEM
  */
 KCS_API int kcs_batch_create(kcs_batch **out, const kcs_vehicle *base,
                              const char *const *fields, size_t nfields,

@@ -150,7 +150,7 @@ typedef struct tally {
 
 /* A value for field @p f near @p base: K&C terms may change sign (some designs then fail),
  * "not given" markers (0, roll.gradient < 0) are kept half of the time, and a roll stiffness
- * may be too small to hold the body (the scalar path then takes no roll gradient). */
+ * may be too small to hold the body (the scalar path then fails unless a gradient is given). */
 static double draw(const char *f, double base)
 {
     const int kc = strstr(f, "steer") || strstr(f, "camber") || strstr(f, "centre");
@@ -186,7 +186,7 @@ static void compare_batch(tally *t, const kcs_vehicle *v, size_t n, size_t nf, d
     /* Every metric, or a random selection (the optional stages are then skipped). */
     const int some = uniform(0, 1) < 0.5;
     for (size_t j = 0; j < N_MET; j++)
-        if ((v->steering.ratio > 0.0 || !strstr(batch_metrics[j], "swa")) &&
+        if ((kcs_steering_ratio(&v->steering) > 0.0 || !strstr(batch_metrics[j], "swa")) &&
             (!some || uniform(0, 1) < 0.4 || (j == N_MET - 1 && nm == 0)))
             ms[nm++] = metric(batch_metrics[j]);
     if (nm == 0)
@@ -451,7 +451,8 @@ static void test_refusals(void)
     expect_refusal(v, "vehicle.mass", "K_deg_per_g", &fast, "the speed must be >= 0 and finite");
     kcs_vehicle bu = buick();
     expect_refusal(&bu, "vehicle.mass", "steering_sensitivity_g_per_100deg_swa", NULL,
-                   "steering_sensitivity_g_per_100deg_swa needs steering.ratio");
+                   "steering_sensitivity_g_per_100deg_swa needs a steering ratio "
+                   "(steering.ratio, or steering_arm with rack_c_factor)");
     /* A field the base vehicle does not read is accepted and, as in the scalar path, ignored:
      * the sedan's roll stiffness is given, so its camber model decides; here a gradient whose
      * table is absent changes K, one under a table would not (sedan-nonlinear below). */
