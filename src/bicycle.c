@@ -2,7 +2,7 @@
 /* kcsteer: closed-form linear 2-DOF (bicycle) model: K, trim, gains, modes, FRF. */
 
 /*
- * Model: docs/physics.md section 3 (seed 000). ISO 8855 axes (x forward, y left, z up),
+ * Model: docs/physics.md section 3 (Gillespie ch. 6). ISO 8855 axes (x forward, y left, z up),
  * state x = [v, r], input delta (road wheel), axle stiffnesses C > 0 with
  *
  *     alpha_f = (v + a r)/U - delta,  alpha_r = (v - b r)/U,  Fy = -C alpha,

@@ -2,7 +2,7 @@
 /* kcsteer: GSL parts of the 2-DOF model: eigen-solve of A, step-steer integration. */
 
 /*
- * Model: docs/physics.md 3.1 (seed 000), ISO 8855 axes, x = [v, r], x_dot = A x + B delta:
+ * Model: docs/physics.md 3.1 (Gillespie ch. 6), ISO 8855 axes, x = [v, r], x_dot = A x + B delta:
  *
  *     A = [ -(Cf+Cr)/(m U)          (b Cr - a Cf)/(m U) - U   ]    B = [ Cf/m    ]
  *         [ (b Cr - a Cf)/(Iz U)    -(a^2 Cf + b^2 Cr)/(Iz U) ]        [ a Cf/Iz ]

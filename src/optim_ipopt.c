@@ -167,7 +167,7 @@ static const char *status_message(int s)
     }
 }
 
-/* STYLE.md 3.3, the ApplicationReturnStatus table. */
+/* Ipopt's ApplicationReturnStatus mapped onto kcs_status (kcsteer/error.h). */
 static int map_status(int s)
 {
     switch (s) {

@@ -3,7 +3,7 @@
  * kcsteer: YAML target specs -> kcs_spec (docs/spec-format.md is the authoritative
  * description).
  *
- * This is the SECOND file that includes <yaml.h> (STYLE.md 3.1 names design_yaml.c as
+ * This is the SECOND file that includes <yaml.h> (the house rule names design_yaml.c as
  * the only one). The rule keeps libyaml behind one boundary; a spec is a different
  * document with its own schema, and threading it through the design loader's
  * schema-table walk would make that walk know about metrics. The two loaders share

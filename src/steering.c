@@ -6,7 +6,7 @@
  * T/r_p + A_p P(T) is strictly increasing, so a bracketed Newton iteration converges), and
  * the compliance steer with the wheel held (include/kcsteer/steering.h); friction for a
  * direction of steering, the steady-turn quantities at an ay, the standstill parking effort
- * and the seed 002 curve set (docs/steering.md).
+ * and the power-steering curve set (docs/steering.md).
  */
 #include <math.h>
 #include <string.h>
@@ -300,7 +300,7 @@ int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double de
     const double sigma = load_sign(out->kingpin_moment_nm);
     double t;
     if (arm > 0.0 && rp > 0.0) {
-        /* Plan-view arm shortening (seed 002): the rack moves d sin(delta), so the arm is
+        /* Plan-view arm shortening (docs/steering.md): the rack moves d sin(delta), so the arm is
          * d cos(delta) and the rack force per kingpin moment grows towards lock. */
         out->effective_arm_m = arm * c;
         out->rack_force_n = out->kingpin_moment_nm / out->effective_arm_m;
