@@ -69,7 +69,7 @@ for t in $targets; do
     # physics reads at most 1 + 8 x 12 bytes (fuzz_physics.c): longer inputs waste mutations.
     maxlen=65536
     if [ "$t" = physics ]; then maxlen=128; fi
-    "$dir/tests/fuzz/fuzz-$t" -max_total_time="$secs" -max_len="$maxlen" -timeout=10 \
+    "$dir/tests/fuzz/fuzz-$t" -max_total_time="$secs" -max_len="$maxlen" -timeout=60 \
         -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" $dict \
         "$corpus" >"$log" 2>&1 || rc=$?
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)

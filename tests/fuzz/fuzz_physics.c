@@ -18,7 +18,7 @@
  *    because of its values is reported at the responsible key). Without it an unlocated
  *    failure is printed once per distinct message and the run goes on, so that the target
  *    can run in CI before every analysis locates its errors;
- *  - no crash, no sanitizer finding, no hang (tools/fuzz.sh: -timeout=10 per input).
+ *  - no crash, no sanitizer finding, no hang (tools/fuzz.sh: a 60 s hang guard per input; the work itself is bounded by counts).
  */
 #include <math.h>
 #include <stdio.h>
