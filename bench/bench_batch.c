@@ -23,33 +23,15 @@
 
 #include <kcsteer/kcsteer.h>
 
+#include "bench.h"
+
 #define CHUNK 4096
 #define STREAM 1000000
 #define NFIELD 11
 #define NMETRIC 7
 #define MAX_REPS 101
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* This thread's CPU time: on a shared machine, the time the core actually ran it. */
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static double jitter(unsigned *state)
-{
-    *state = *state * 1664525u + 1013904223u;
-    return 0.9 + 0.2 * ((double)(*state >> 8) / 16777216.0);
-}
-
 static int cmp_double(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;
@@ -105,9 +87,9 @@ static double ops_ns(ops_fn f, int reps)
     double t[MAX_REPS];
     const int inner = 2000;
     for (int r = 0; r < reps; r++) {
-        double t0 = now();
+        double t0 = bench_now();
         f(y, x, inner);
-        t[r] = (now() - t0) / ((double)inner * DIV_N);
+        t[r] = (bench_now() - t0) / ((double)inner * DIV_N);
         for (int i = 0; i < DIV_N; i++)
             y[i] = 1.0 + 1e-4 * i; /* keep the operands normal */
     }
@@ -122,19 +104,19 @@ static void fill(double *par[NFIELD], size_t n, const kcs_vehicle *base, unsigne
 {
     const double L = base->a_m + base->b_m;
     for (size_t i = 0; i < n; i++) {
-        par[0][i] = base->mass_kg * jitter(seed);
-        double a = base->a_m * jitter(seed);
+        par[0][i] = base->mass_kg * bench_jitter(seed);
+        double a = base->a_m * bench_jitter(seed);
         a = a > 0.8 * L ? 0.8 * L : a;
         par[1][i] = a;
         par[2][i] = L - a;
-        par[3][i] = base->front.cornering_c1_per_rad * jitter(seed);
-        par[4][i] = base->rear.cornering_c1_per_rad * jitter(seed);
-        par[5][i] = base->front.axle_cornering_stiffness_n_per_rad * jitter(seed);
-        par[6][i] = base->rear.axle_cornering_stiffness_n_per_rad * jitter(seed);
-        par[7][i] = base->front.roll_steer * jitter(seed);
-        par[8][i] = base->rear.roll_steer * jitter(seed);
-        par[9][i] = base->front.lateral_force_steer_rad_per_n * jitter(seed);
-        par[10][i] = base->rear.lateral_force_steer_rad_per_n * jitter(seed);
+        par[3][i] = base->front.cornering_c1_per_rad * bench_jitter(seed);
+        par[4][i] = base->rear.cornering_c1_per_rad * bench_jitter(seed);
+        par[5][i] = base->front.axle_cornering_stiffness_n_per_rad * bench_jitter(seed);
+        par[6][i] = base->rear.axle_cornering_stiffness_n_per_rad * bench_jitter(seed);
+        par[7][i] = base->front.roll_steer * bench_jitter(seed);
+        par[8][i] = base->rear.roll_steer * bench_jitter(seed);
+        par[9][i] = base->front.lateral_force_steer_rad_per_n * bench_jitter(seed);
+        par[10][i] = base->rear.lateral_force_steer_rad_per_n * bench_jitter(seed);
     }
 }
 
@@ -212,11 +194,11 @@ int main(int argc, char **argv)
         double tc[MAX_REPS], tcpu[MAX_REPS], ts[MAX_REPS], best, median;
         kcs_batch_eval(out, NULL, b, in, CHUNK, NULL); /* warm-up */
         for (int r = 0; r < reps; r++) {
-            double t0 = now(), c0 = cpu_now();
+            double t0 = bench_now(), c0 = bench_cpu_now();
             for (long c = 0; c < chunks; c++)
                 kcs_batch_eval(out, NULL, b, in, CHUNK, NULL);
-            tcpu[r] = (cpu_now() - c0) / (double)(chunks * CHUNK);
-            tc[r] = (now() - t0) / (double)(chunks * CHUNK);
+            tcpu[r] = (bench_cpu_now() - c0) / (double)(chunks * CHUNK);
+            tc[r] = (bench_now() - t0) / (double)(chunks * CHUNK);
         }
         const double sum_cached = checksum(out, CHUNK);
         best_median(tc, reps, &best, &median);
@@ -230,9 +212,9 @@ int main(int argc, char **argv)
                kcs_batch_isa_name((kcs_batch_isa)isa), 1e-6 / best, 1e9 * best, 1e-6 / median,
                1e9 * median);
         for (int r = 0; r < reps; r++) {
-            double t0 = now();
+            double t0 = bench_now();
             kcs_batch_eval(out, NULL, b, in, STREAM, NULL);
-            ts[r] = (now() - t0) / (double)STREAM;
+            ts[r] = (bench_now() - t0) / (double)STREAM;
         }
         best_median(ts, reps, &best, &median);
         printf("%-8s streamed (%d designs x %d):    best %6.1f M designs/s (%5.2f ns), median %6.1f M/s "

@@ -19,20 +19,9 @@
 
 #include <kcsteer/kcsteer.h>
 
+#include "bench.h"
+
 #define VARIANTS 1024
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static double jitter(unsigned *state)
-{
-    *state = *state * 1664525u + 1013904223u;
-    return 0.9 + 0.2 * ((double)(*state >> 8) / 16777216.0);
-}
 
 int main(int argc, char **argv)
 {
@@ -57,17 +46,17 @@ int main(int argc, char **argv)
     const double L = base->a_m + base->b_m;
     unsigned seed = 12345;
     for (int i = 0; i < VARIANTS; i++) {
-        par[MASS][i] = base->mass_kg * jitter(&seed);
-        double a = base->a_m * jitter(&seed);
+        par[MASS][i] = base->mass_kg * bench_jitter(&seed);
+        double a = base->a_m * bench_jitter(&seed);
         par[A][i] = a > 0.8 * L ? 0.8 * L : a;
-        par[C1F][i] = base->front.cornering_c1_per_rad * jitter(&seed);
-        par[C1R][i] = base->rear.cornering_c1_per_rad * jitter(&seed);
-        par[CAXF][i] = base->front.axle_cornering_stiffness_n_per_rad * jitter(&seed);
-        par[CAXR][i] = base->rear.axle_cornering_stiffness_n_per_rad * jitter(&seed);
-        par[EPSF][i] = base->front.roll_steer * jitter(&seed);
-        par[EPSR][i] = base->rear.roll_steer * jitter(&seed);
-        par[EYF][i] = base->front.lateral_force_steer_rad_per_n * jitter(&seed);
-        par[EYR][i] = base->rear.lateral_force_steer_rad_per_n * jitter(&seed);
+        par[C1F][i] = base->front.cornering_c1_per_rad * bench_jitter(&seed);
+        par[C1R][i] = base->rear.cornering_c1_per_rad * bench_jitter(&seed);
+        par[CAXF][i] = base->front.axle_cornering_stiffness_n_per_rad * bench_jitter(&seed);
+        par[CAXR][i] = base->rear.axle_cornering_stiffness_n_per_rad * bench_jitter(&seed);
+        par[EPSF][i] = base->front.roll_steer * bench_jitter(&seed);
+        par[EPSR][i] = base->rear.roll_steer * bench_jitter(&seed);
+        par[EYF][i] = base->front.lateral_force_steer_rad_per_n * bench_jitter(&seed);
+        par[EYR][i] = base->rear.lateral_force_steer_rad_per_n * bench_jitter(&seed);
     }
     kcs_vehicle *w = malloc(sizeof *w);
     *w = *base;
@@ -79,7 +68,7 @@ int main(int argc, char **argv)
         long count = pass == 0 ? n / 10 + 1 : n;
         checksum = 0.0;
         failures = 0;
-        double t0 = now();
+        double t0 = bench_now();
         for (long k = 0; k < count; k++) {
             const int i = (int)(k & (VARIANTS - 1));
             w->mass_kg = par[MASS][i];
@@ -108,7 +97,7 @@ int main(int argc, char **argv)
             checksum += b.k_rad_per_mps2 + b.df_rad_per_mps2 + b.dr_rad_per_mps2 + 1e-6 * speed_limit +
                         1e-6 * (m.eig_re[0] + m.eig_im[0]);
         }
-        double dt = now() - t0;
+        double dt = bench_now() - t0;
         if (pass == 1)
             printf("%ld evaluations in %.3f s: %.0f designs/s, %.1f ns each (one core; "
                    "checksum %.12g, %ld outside the model's domain)\n",

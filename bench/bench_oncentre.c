@@ -13,12 +13,7 @@
 
 #include <kcsteer/kcsteer.h>
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench.h"
 
 int main(int argc, char **argv)
 {
@@ -37,19 +32,19 @@ int main(int argc, char **argv)
     kcs_error e;
     double best = HUGE_VAL, total = 0.0, qs_best = HUGE_VAL;
     for (int i = 0; i < runs; i++) {
-        double t0 = now();
+        double t0 = bench_now();
         if (kcs_oncentre_compute(r, v, NULL, &e) != KCS_OK) {
             fprintf(stderr, "weave: %s\n", e.message);
             return 1;
         }
-        double dt = now() - t0;
+        double dt = bench_now() - t0;
         total += dt;
         best = fmin(best, dt);
         kcs_oncentre_metrics m;
-        t0 = now();
+        t0 = bench_now();
         if (kcs_oncentre_quasi_static(&m, v, NULL, &e) != KCS_OK)
             return 1;
-        qs_best = fmin(qs_best, now() - t0);
+        qs_best = fmin(qs_best, bench_now() - t0);
     }
     printf("%s: 3-cycle weave best %.2f ms, mean %.2f ms over %d runs; quasi-static metrics best "
            "%.1f us (one core)\n",

@@ -12,12 +12,7 @@
 
 #include <kcsteer/kcsteer.h>
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench.h"
 
 int main(int argc, char **argv)
 {
@@ -37,9 +32,9 @@ int main(int argc, char **argv)
     size_t iterations = 0;
     kcs_error e;
     for (int i = 0; i < runs; i++) {
-        double t0 = now();
+        double t0 = bench_now();
         int rc = kcs_target_optimise(r, spec, NULL, &e);
-        double dt = now() - t0;
+        double dt = bench_now() - t0;
         if (rc != KCS_OK) {
             fprintf(stderr, "optimise: %s\n", r->message);
             return 1;

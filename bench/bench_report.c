@@ -13,12 +13,7 @@
 
 #include <kcsteer/kcsteer.h>
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench.h"
 
 int main(int argc, char **argv)
 {
@@ -29,7 +24,7 @@ int main(int argc, char **argv)
     double best = HUGE_VAL, total = 0.0;
     size_t figures = 0;
     for (int i = 0; i < runs; i++) {
-        double t0 = now();
+        double t0 = bench_now();
         kcs_diag_list *diags = malloc(sizeof *diags);
         kcs_diag_init(diags);
         kcs_spec *spec = NULL;
@@ -46,7 +41,7 @@ int main(int argc, char **argv)
         }
         kcs_spec_free(spec);
         free(diags);
-        double t = now() - t0;
+        double t = bench_now() - t0;
         best = fmin(best, t);
         total += t;
         figures = res.figures;

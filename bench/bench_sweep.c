@@ -18,14 +18,9 @@
 
 #include <kcsteer/kcsteer.h>
 
-#define NPTS 128
+#include "bench.h"
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#define NPTS 128
 
 static int run(const char *label, const kcs_vehicle *v, long n, kcs_sweep_point *pts)
 {
@@ -36,19 +31,19 @@ static int run(const char *label, const kcs_vehicle *v, long n, kcs_sweep_point 
     double checksum = 0.0, best = HUGE_VAL;
     for (long pass = 0; pass < 2; pass++) {
         long count = pass == 0 ? n / 10 + 1 : n;
-        double t0 = now();
+        double t0 = bench_now();
         for (long k = 0; k < count; k++) {
-            double t1 = now();
+            double t1 = bench_now();
             if (kcs_sweep_compute(pts, NPTS, &s, v, &o, &e) != KCS_OK) {
                 fprintf(stderr, "%s: %s\n", label, e.message);
                 return 1;
             }
-            double dt1 = now() - t1;
+            double dt1 = bench_now() - t1;
             if (dt1 < best)
                 best = dt1;
             checksum += pts[s.n_points - 1].steer_rad + pts[s.n_points - 1].torsion_bar_torque_nm;
         }
-        double dt = now() - t0;
+        double dt = bench_now() - t0;
         if (pass == 1)
             printf("%-44s %3zu points (%s) %8.3f ms per sweep (best %.3f ms), %6.2f us per "
                    "point; checksum %.9g\n",

@@ -125,3 +125,20 @@ kcs_spec *kcst_load_spec(const char *rel)
     loaded(kcs_spec_load_file(&s, source_path(path, sizeof path, rel), NULL), path);
     return s;
 }
+
+kcs_vehicle kcst_buick(void)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 2045.0;
+    v.yaw_inertia_kgm2 = 5428.0;
+    v.a_m = 1.488;
+    v.b_m = 1.712;
+    v.roll.gradient_rad_per_mps2 = 0.0;
+    v.roll.stiffness_distribution_front = 0.5;
+    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.front.axle_cornering_stiffness_n_per_rad = 77850.0;
+    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.rear.axle_cornering_stiffness_n_per_rad = 76510.0;
+    return v;
+}

@@ -35,6 +35,8 @@ void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /** Load a bundled file by its path from the source root ($KCS_SOURCE_ROOT, else ../..);
  *  NULL (noted) on failure. Free with kcs_design_free() / kcs_spec_free(). */
 kcs_design *kcst_load_design(const char *rel);
+/** The 1949 Buick of the handling acceptance tables, the 2-DOF parameters only. */
+kcs_vehicle kcst_buick(void);
 kcs_spec *kcst_load_spec(const char *rel);
 
 /** Load a bundled design into @p d and its vehicle into @p v, or end the test case. */

@@ -44,27 +44,9 @@ static const kcs_metric *metric(const char *name)
     return m;
 }
 
-/* Seed 000's Buick, the 2-DOF parameters only. */
-static kcs_vehicle buick(void)
-{
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 2045.0;
-    v.yaw_inertia_kgm2 = 5428.0;
-    v.a_m = 1.488;
-    v.b_m = 1.712;
-    v.roll.gradient_rad_per_mps2 = 0.0;
-    v.roll.stiffness_distribution_front = 0.5;
-    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.front.axle_cornering_stiffness_n_per_rad = 77850.0;
-    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.rear.axle_cornering_stiffness_n_per_rad = 76510.0;
-    return v;
-}
-
 static void test_closed_form(void)
 {
-    kcs_vehicle v = buick();
+    kcs_vehicle v = kcst_buick();
     const char *fields[] = {"vehicle.cg_to_front_axle", "vehicle.cg_to_rear_axle",
                             "front.axle_cornering_stiffness", "rear.axle_cornering_stiffness"};
     const kcs_metric *ms[] = {metric("K_deg_per_g"), metric("Df_deg_per_g"), metric("Dr_deg_per_g"),
@@ -449,7 +431,7 @@ static void test_refusals(void)
                    "the batch path evaluates the budget at ay = 0 only (got 3 m/s^2)");
     kcs_metric_args fast = {.speed_mps = -1.0};
     expect_refusal(v, "vehicle.mass", "K_deg_per_g", &fast, "the speed must be >= 0 and finite");
-    kcs_vehicle bu = buick();
+    kcs_vehicle bu = kcst_buick();
     expect_refusal(&bu, "vehicle.mass", "steering_sensitivity_g_per_100deg_swa", NULL,
                    "steering_sensitivity_g_per_100deg_swa needs a steering ratio "
                    "(steering.ratio, or steering_arm with rack_c_factor)");

@@ -22,24 +22,6 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 
-/* Seed 000, 1949 Buick: the 2-DOF parameters only. */
-static kcs_vehicle buick(void)
-{
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 2045.0;
-    v.yaw_inertia_kgm2 = 5428.0;
-    v.a_m = 1.488;
-    v.b_m = 1.712;
-    v.roll.gradient_rad_per_mps2 = 0.0;
-    v.roll.stiffness_distribution_front = 0.5;
-    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.front.axle_cornering_stiffness_n_per_rad = 77850.0;
-    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.rear.axle_cornering_stiffness_n_per_rad = 76510.0;
-    return v;
-}
-
 /* test_budget.c's sedan: load-sensitive tyres, K&C gradients, assisted steering. */
 static kcs_vehicle sedan(void)
 {
@@ -271,7 +253,7 @@ static void test_metric_unknown(void)
         CHECK(m == NULL);
     }
     /* A metric not from the table, and bad arguments. */
-    kcs_vehicle v = buick();
+    kcs_vehicle v = kcst_buick();
     kcs_metric fake = *kcs_metric_at(0);
     double x;
     kcs_error e;
@@ -296,7 +278,7 @@ static void test_metric_unknown(void)
 /* Seed 000's Buick by hand: K = m (b Cr - a Cf)/(L Cf Cr) and the 2-DOF closed forms. */
 static void test_buick_by_hand(void)
 {
-    kcs_vehicle v = buick();
+    kcs_vehicle v = kcst_buick();
     const double m = 2045.0, iz = 5428.0, a = 1.488, b = 1.712, L = a + b;
     const double cf = 77850.0, cr = 76510.0;
     const double k = m * (b * cr - a * cf) / (L * cf * cr); /* rad/(m/s^2) */
@@ -347,7 +329,7 @@ static void test_buick_by_hand(void)
  * and no natural frequency above the critical speed. */
 static void test_oversteer(void)
 {
-    kcs_vehicle v = buick();
+    kcs_vehicle v = kcst_buick();
     v.a_m = 1.712;
     v.b_m = 1.488;
     const double m = 2045.0, a = 1.712, b = 1.488, L = a + b, cf = 77850.0, cr = 76510.0;
@@ -428,7 +410,7 @@ static void test_sedan_oncentre(void)
     }
     /* A linear design by hand: the Buick with a ratio of 18.5 has the 2-DOF sensitivity
      * ay/SWA = U^2/((L + K U^2) N) at every ay, with K = m (b Cr - a Cf)/(L Cf Cr). */
-    kcs_vehicle w = buick();
+    kcs_vehicle w = kcst_buick();
     w.steering.ratio = 18.5;
     const double m = 2045.0, a = 1.488, b = 1.712, L = a + b, cf = 77850.0, cr = 76510.0;
     const double k = m * (b * cr - a * cf) / (L * cf * cr), U = 100.0 / 3.6;
