@@ -22,7 +22,10 @@ yaml_dep = dependency('yaml-0.1', version : '>= 0.2.5')
 ipopt_dep = dependency('ipopt', version : '>= 3.11')
 plplot_dep = dependency('plplot', version : '>= 5.13')
 
-inc = include_directories('include', 'src')
+kcs_public_inc = include_directories('include')
+# The tests, benches and fuzz targets are white-box: they also see each layer's headers.
+inc = include_directories('include', 'src/base', 'src/design', 'src/model', 'src/steady',
+                          'src/study', 'src/report')
 
 subdir('include/kcsteer')
 subdir('src')

@@ -1,52 +1,49 @@
-# Module order (each includes only those before it):
-# error -> fileio -> units -> curve -> design (schema, yaml) -> budget -> bicycle -> solve -> cli
-# (batch: after budget and metrics)
-kcs_sources = files(
-  'error.c',
-  'fileio.c',
-  'units.c',
-  'curve.c',
-  'roll.c',
-  'steering.c',
-  'design_schema.c',
-  'design.c',
-  'design_yaml.c',
-  'design_plausible.c',
-  'design_write.c',
-  'budget.c',
-  'bicycle.c',
-  'bicycle_numeric.c',
-  'solve.c',
-  'steady.c',
-  'oncentre.c',
-  'optim_ipopt.c',
-  'metrics.c',
-  'spec_yaml.c',
-  'target.c',
-  'sensitivity.c',
-  'compare.c',
-  'explore.c',
-  'plot.c',
-  'report_doc.c',
-  'report_dir.c',
-  'report_contrib.c',
-  'report.c',
-  'batch.c',
-)
+# The library in layers, lowest first (docs/architecture.md):
+#   base -> design -> model -> steady -> study -> report (-> cli, the command)
+# Each folder lists its sources in its own meson.build and is compiled with include/ and its
+# own folder only: a layer reaches a lower one through include/kcsteer/ or that layer's
+# interface header (src/base/base.h, src/model/model.h), never through a *_priv.h.
+subdir('base')
+subdir('design')
+subdir('model')
+subdir('steady')
+subdir('study')
+subdir('report')
+
+kcs_layers = [
+  ['base', kcs_base_sources],
+  ['design', kcs_design_sources],
+  ['model', kcs_model_sources],
+  ['steady', kcs_steady_sources],
+  ['study', kcs_study_sources],
+  ['report', kcs_report_sources],
+]
+kcs_sources = []
+foreach l : kcs_layers
+  kcs_sources += l[1]
+endforeach
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, plplot_dep, m_dep]
 
 # The batch kernel is built apart: -O3 vectorises its loops (the project builds -O2) and
 # -fno-math-errno and -fno-trapping-math let sqrt and the selects vectorise (no FP traps or
 # errno are used); its results do not change (batch_kernel.c).
-kcs_batch_kernel = static_library('kcs_batch_kernel', 'batch_kernel.c',
-  include_directories : inc,
+kcs_batch_kernel = static_library('kcs_batch_kernel', kcs_study_kernel_sources,
+  include_directories : [kcs_public_inc, include_directories('study')],
+  implicit_include_directories : false,
   c_args : ['-fvisibility=hidden', '-O3', '-fno-math-errno', '-fno-trapping-math'])
 
-kcs_core = static_library('kcs_core', kcs_sources,
-  include_directories : inc,
-  c_args : ['-fvisibility=hidden'],
-  link_whole : kcs_batch_kernel,
+kcs_layer_libs = []
+foreach l : kcs_layers
+  kcs_layer_libs += static_library('kcs_' + l[0], l[1],
+    include_directories : [kcs_public_inc, include_directories(l[0])],
+    implicit_include_directories : false,
+    c_args : ['-fvisibility=hidden'],
+    dependencies : kcs_deps)
+endforeach
+
+kcs_core = static_library('kcs_core',
+  link_whole : kcs_layer_libs + [kcs_batch_kernel],
   dependencies : kcs_deps)
 
 kcs_core_dep = declare_dependency(link_with : kcs_core, include_directories : inc,

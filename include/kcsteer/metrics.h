@@ -1,12 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * kcsteer: design fields addressed by path and named scalar metrics — the two
- * vocabularies of target optimisation and design-space studies (docs/metrics.md).
- *
- * A field path is a design-file key ("front.roll_steer", "steering.stiffness",
- * "front.tyre.cornering_stiffness.c1"); kcs_vehicle_field_lookup() resolves it to the
- * double it sets in kcs_vehicle, with its SI unit, the default unit of a bare number
- * in a design file and the valid range. Values pass in and out in SI (radians).
+ * kcsteer: named scalar metrics — with the design fields addressed by path (design.h),
+ * the two vocabularies of target optimisation and design-space studies (docs/metrics.md).
  *
  * A metric is a scalar the calculator reports, named like the command line's JSON
  * keys with the unit in the name ("K_deg_per_g", "yaw_natural_frequency_hz");
@@ -20,50 +15,6 @@
 #include "common.h"
 #include "design.h"
 #include "error.h"
-
-/**
- * A numeric design field, resolved. Every pointer is static. Setting a field writes
- * only its own member; in particular:
- *  - vehicle.cg_to_front_axle / vehicle.cg_to_rear_axle are a and b: setting one keeps
- *    the other, so the wheelbase a + b changes with it (vehicle.wheelbase is not a
- *    field: it is a + b, not stored);
- *  - a K&C gradient (front.roll_steer, ...) is used only while its table is empty;
- *  - front.tyre.cornering_stiffness (and its c1, c2) and front.axle_cornering_stiffness
- *    act only under the stiffness model the vehicle uses, front.tyre.camber_stiffness
- *    only under KCS_CAMBER_TYRE; the field does not switch the model;
- *  - "not given" markers (0, or < 0 for roll.gradient) are ordinary values here.
- */
-typedef struct kcs_field_ref {
-    const char *path;          ///< the schema path, "front.roll_steer"
-    size_t offset;             ///< byte offset of the double in kcs_vehicle
-    const char *si_unit;       ///< unit of the stored value, "rad/N"
-    const char *default_unit;  ///< unit of a bare number in a design file, "deg/kN"; "" = 1
-    double default_scale;      ///< SI value of one default unit: si = number * default_scale
-    double lo, hi;             ///< valid range in SI (may be -HUGE_VAL / HUGE_VAL)
-    int lo_open, hi_open;      ///< 1: the bound itself is excluded
-    const char *range;         ///< the range in words ("> 0", "-1 to 1")
-} kcs_field_ref;
-
-/**
- * Resolve the design path @p path to a numeric field: a number, a K&C gradient (the
- * number form of a number-or-table key), the scalar form of a cornering or camber
- * stiffness, or the c1/c2 coefficients. Lists, tables, mappings, booleans, text,
- * vehicle.wheelbase and the per-item steering.valve_curves.speed are not fields.
- *
- * @param[out] out  the field (unchanged on failure)
- * @param[in]  path NUL-terminated
- * @param[out] err  optional; messages such as "steering.valve_curve names a table, not
- *                  a number" or "unknown design field 'front.rol_steer'; did you mean
- *                  'front.roll_steer'?"
- * @return KCS_OK or KCS_EINVAL
- */
-KCS_API int kcs_vehicle_field_lookup(kcs_field_ref *out, const char *path, kcs_error *err);
-
-/** The value of field @p f of @p v, SI. */
-KCS_API double kcs_vehicle_field_get(const kcs_vehicle *v, const kcs_field_ref *f);
-
-/** Store @p si in field @p f of @p v. No range check: compare with f->lo, f->hi. */
-KCS_API void kcs_vehicle_field_set(kcs_vehicle *v, const kcs_field_ref *f, double si);
 
 /** Which arguments of kcs_metric_args a metric depends on (flags). */
 typedef enum kcs_metric_arg {

@@ -9,7 +9,7 @@
  * f and g come from caller callbacks. Exact first derivatives are optional: without
  * them the wrapper differentiates f and g by finite differences. The Hessian of the
  * Lagrangian is always Ipopt's limited-memory quasi-Newton (L-BFGS) approximation.
- * No Ipopt type appears here; the backend is src/optim_ipopt.c. docs/optimiser.md
+ * No Ipopt type appears here; the backend is src/study/optim_ipopt.c. docs/optimiser.md
  * describes the options, the status meanings and the process rule below.
  *
  * NOT THREAD-SAFE: Debian's Ipopt 3.11 + sequential MUMPS keep Fortran module

@@ -29,7 +29,7 @@ MAX_RATIO = 8.0     # cpu(N) / cpu(N/4): 4 for linear work, 16 for quadratic (a 
                     # CPU times of a few tenths of a second vary by tens of % under load)
 MEASURABLE = 0.1    # CPU seconds above start-up below which no trend is judged
 MEMORY = 1 << 30
-MAX_DESIGN = 8 << 20  # src/design_yaml.c MAX_FILE_BYTES
+MAX_DESIGN = 8 << 20  # src/design/design_yaml.c MAX_FILE_BYTES
 
 # case name -> why it fails today (reported as TAP TODO). None at present: the underflow
 # (5eaf24a) and many-anchors (1a9098d) cases were fixed in the loader.

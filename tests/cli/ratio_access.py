@@ -12,8 +12,8 @@ import os
 import re
 import sys
 
-ALLOWED_FILES = {"src/design.c", "src/design_schema.c"}
-ACCESSOR = ("src/steering.c", "kcs_steering_ratio")
+ALLOWED_FILES = {"src/design/design.c", "src/design/design_schema.c"}
+ACCESSOR = ("src/model/steering.c", "kcs_steering_ratio")
 
 
 def strip(code):

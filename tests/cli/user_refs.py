@@ -62,7 +62,7 @@ def problems(text, where, base_dir):
 
 def user_files():
     pats = ["README.md", "docs/**/*.md", "designs/*.yaml", "specs/*", "include/kcsteer/*.h",
-            "tools/*.sh", "src/cli/*.c", "src/cli/*.h", "src/report*.c",
+            "tools/*.sh", "src/cli/*.c", "src/cli/*.h", "src/report/*.c",
             "reports/README.md", "reports/examples.txt", "reports/*/report.md",
             "reports/*/plots/*.svg"]
     files = []

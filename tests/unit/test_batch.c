@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the batch API (src/batch.c, src/batch_kernel.c).
+ * Unit tests of the batch API (src/study/batch.c, src/study/batch_kernel.c).
  *
  * 1. A seed-style vehicle (axle stiffnesses only, no roll gradient) against the closed
  *    forms worked out here: Df = m b/(L Cf), Dr = m a/(L Cr), K = Df - Dr, including an

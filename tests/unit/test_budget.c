@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the linear understeer budget (src/budget.c) and its reconciliation
- * (src/solve.c). Every row is recomputed here by hand in engineering units (N, kN,
+ * Unit tests of the linear understeer budget (src/model/budget.c) and its reconciliation
+ * (src/steady/reconcile.c). Every row is recomputed here by hand in engineering units (N, kN,
  * deg, N/deg, deg/kN) from the formulas of DESIGN.md and PHYSICS.md 5, so a slip of
  * radians, a factor 2 between wheel and axle, or a dropped term cannot pass.
  */

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the side-by-side comparison (src/compare.c).
+ * Unit tests of the side-by-side comparison (src/study/compare.c).
  *
  * A design against itself differs by exactly zero in every row. Against a copy with one
  * K&C gradient changed, the expected change is derived here: the roll-steer row is

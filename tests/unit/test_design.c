@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the design loader (src/design_yaml.c, src/design.c, src/design_schema.c):
+ * Unit tests of the design loader (src/design/design_yaml.c, src/design/design.c,
+ * src/design/design_schema.c):
  * units in values, the documented alternatives, the bundled designs, kcs_vehicle_validate,
  * the diagnostics API and the schema table against docs/design-format.md.
  *

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the design writer (src/design_write.c): the shortest round-trip number
+ * Unit tests of the design writer (src/design/design_write.c): the shortest round-trip number
  * formatter, load -> write -> load round trips of every bundled design and of changed
  * models, the choice among alternatives the loader refuses together, the header comment,
  * string quoting, and the atomic file replacement.

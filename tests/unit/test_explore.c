@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the exploration sample plans and statistics (src/explore.c): grid count
+ * Unit tests of the exploration sample plans and statistics (src/study/explore.c): grid count
  * and corners, the Sobol sequence's first points, LHS stratification, Monte Carlo mean
  * and sigma, determinism and block reproducibility, the Welford merge, and the
  * probability of a target the base design meets whatever the free parameters.

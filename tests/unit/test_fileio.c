@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the input/output policy (src/fileio.c): links written through, dangling
+ * Unit tests of the input/output policy (src/base/fileio.c): links written through, dangling
  * links and directories refused, descriptors and devices written in place, an output
  * that is an input refused, temporary names within NAME_MAX, FIFOs refused as input.
  * Each case works in its own fresh temporary directory.

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of field addressing and the metric registry (src/metrics.c).
+ * Unit tests of field addressing (src/design/design_field.c) and the metric registry
+ * (src/study/metrics.c).
  *
  * Field scales are worked out here from the unit definitions (1 deg = pi/180 rad,
  * 1 g = 9.80665 m/s^2, 1 rev = 2 pi rad). Budget and 2-DOF metrics of seed 000's Buick

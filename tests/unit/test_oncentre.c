@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the on-centre metrics (src/oncentre.c).
+ * Unit tests of the on-centre metrics (src/steady/oncentre.c).
  *
  * Expected values come from hand calculations written here (closed-form steering
  * sensitivity, torque through the ratio, friction referred through the rack) or from an

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the generic Ipopt layer (src/optim_ipopt.c) on standard problems:
+ * Unit tests of the generic Ipopt layer (src/study/optim_ipopt.c) on standard problems:
  * HS071 (Hock & Schittkowski no. 71, the Ipopt example) with exact and with
  * finite-difference derivatives, Rosenbrock, a bounded quadratic with its optimum
  * on a corner, an infeasible problem, failing callbacks, the derivative checker and

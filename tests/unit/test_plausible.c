@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the plausibility warnings (src/design_plausible.c): the table against the
+ * Unit tests of the plausibility warnings (src/design/design_plausible.c): the table against the
  * schema (every key exists, units of the key's dimension, lo < hi, a source for each), the
  * inclusive bounds after unit conversion, the forms that are and are not checked, the
  * exact message and its location, and that the design is left as it was.

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the report layer: the PLplot charts (src/plot.c) and the atomic report
- * directory (src/report_dir.c) through the public kcs_report_design().
+ * Unit tests of the report layer: the PLplot charts (src/report/plot.c) and the atomic report
+ * directory (src/report/report_dir.c) through the public kcs_report_design().
  *
  * PLplot's SVG device writes each label as one <tspan> of character references
  * ("&#x4b;" for "K"), so a label is found by encoding it the same way here.

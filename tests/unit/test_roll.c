@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of roll stiffness and load transfer (src/roll.c), against hand calculations
+ * Unit tests of roll stiffness and load transfer (src/model/roll.c), against hand calculations
  * written here: spring and bar roll stiffness from first principles (wheel moving
  * +/- t/2 phi), the roll gradient with the gravity term, geometric and elastic transfer.
  */

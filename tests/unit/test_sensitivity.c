@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of parameter sensitivities (src/sensitivity.c) and of the shared metric
- * evaluation behind them (kcs_metric__eval_set in src/metrics.c).
+ * Unit tests of parameter sensitivities (src/study/sensitivity.c) and of the shared metric
+ * evaluation behind them (kcs_metric__eval_set in src/study/metrics.c).
  *
  * Expected values come from outside the module: finite differences of the calculator
  * taken here (kcs_vehicle_field_set on a copy, then kcs_budget_compute or

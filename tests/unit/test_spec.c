@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the target-spec loader (src/spec_yaml.c): the bundled specs, free
+ * Unit tests of the target-spec loader (src/study/spec_yaml.c): the bundled specs, free
  * parameters and targets against hand conversions, design path resolution, and every
  * diagnostic rule (each also has a tests/data/bad-spec/ file with its exact stderr).
  *

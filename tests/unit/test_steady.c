@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the nonlinear quasi-static cornering sweep (src/steady.c). Expected
+ * Unit tests of the nonlinear quasi-static cornering sweep (src/steady/sweep.c). Expected
  * values come from closed forms written out here (the 2-DOF steady state of PHYSICS.md
  * 3.3 and seed 001, the load-transferred axle stiffness of PHYSICS.md 5.2, the Magic
  * Formula peak D = mu Fz), from independent methods (GSL hybrids in kcs_steady_solve(),
@@ -16,7 +16,7 @@
 
 #include <kcsteer/kcsteer.h>
 
-#include "budget_priv.h"
+#include "model.h"
 #include "kcstest.h"
 
 #define G 9.80665

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the steering system (src/steering.c): the rack force balance, manual
+ * Unit tests of the steering system (src/model/steering.c): the rack force balance, manual
  * steering, the assist curve and its relief clamp, speed families, friction, the
  * steering-system understeer against the budget row, the parking effort and the seed 002
  * curve shapes. Expected numbers are worked out here from PHYSICS.md 7 and the Steffen

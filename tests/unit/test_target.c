@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Tests of target optimisation (src/target.c): a one-parameter spec whose optimum follows
+ * Tests of target optimisation (src/study/target.c): a one-parameter spec whose optimum follows
  * in closed form, bounds respected, a bound that holds a target back, conflicting targets
  * diagnosed, never a success for an infeasible spec.
  */

@@ -1,0 +1,58 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer internal: the base layer's interface for the layers above (docs/architecture.md):
+ * setting error records, adding findings to lists, the wording of unit mismatches.
+ */
+#ifndef KCS_BASE_H
+#define KCS_BASE_H
+
+#include <stddef.h>
+
+#include <kcsteer/error.h>
+#include <kcsteer/units.h>
+
+#if defined(__GNUC__)
+#define KCS_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define KCS_PRINTF(f, a)
+#endif
+
+/** Fill @p err (may be NULL) and return @p code. */
+int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, ...)
+    KCS_PRINTF(4, 5);
+
+/** Attach a note line to @p err (may be NULL). */
+void kcs_error_note(kcs_error *err, kcs_srcloc where, const char *fmt, ...) KCS_PRINTF(3, 4);
+
+/**
+ * Name the design keys most responsible for @p err (may be NULL): @p key0 first, @p key1
+ * (may be NULL) second. A key relative to an axle ("roll_steer") is prefixed with
+ * @p axle ("front"/"rear") when @p axle is non-NULL; keys under vehicle., steering. and
+ * roll. are taken as they are.
+ */
+void kcs_error_key(kcs_error *err, const char *axle, const char *key0, const char *key1);
+
+/** Append a finding to @p list (may be NULL); return @p code. */
+int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fmt, ...)
+    KCS_PRINTF(4, 5);
+
+/** Append a copy of @p e to @p list (may be NULL); return e->code. */
+int kcs_diag_push(kcs_diag_list *list, const kcs_error *e);
+
+/** Append every finding of @p src to @p dst (may be NULL), with src's dropped count. */
+void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src);
+
+/** First error code in @p list, or KCS_OK. */
+int kcs_diag_status(const kcs_diag_list *list);
+
+/** KCS_EINTR with the message "interrupted" when the stop flag is set, else KCS_OK. */
+int kcs__check_stop(kcs_error *err);
+
+/**
+ * "expected kg, got m", "expected rad/N such as deg/kN, got m",
+ * "expected a dimensionless number, got m": @p example is shown when it is not
+ * already the SI spelling of @p want.
+ */
+void kcs_units__mismatch(char *buf, size_t size, kcs_dim want, const char *example, kcs_dim got);
+
+#endif

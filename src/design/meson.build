@@ -1,0 +1,10 @@
+# The design layer: the vehicle model, the schema, YAML load and write, plausibility,
+# fields by path (docs/architecture.md).
+kcs_design_sources = files(
+  'design_schema.c',
+  'design.c',
+  'design_yaml.c',
+  'design_plausible.c',
+  'design_write.c',
+  'design_field.c',
+)

@@ -1,0 +1,9 @@
+# The model layer: roll, steering statics, the budget, the bicycle model
+# (docs/architecture.md).
+kcs_model_sources = files(
+  'roll.c',
+  'steering.c',
+  'budget.c',
+  'bicycle.c',
+  'bicycle_numeric.c',
+)

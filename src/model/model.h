@@ -1,0 +1,55 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer internal: the model layer's interface for the layers above (docs/architecture.md):
+ * the axle properties and K&C terms the budget shares with the reconciliation, the sweep
+ * and the batch kernel, and the bounded ODE step the on-centre weave uses.
+ */
+#ifndef KCS_MODEL_H
+#define KCS_MODEL_H
+
+#include <gsl/gsl_odeiv2.h>
+
+#include <kcsteer/bicycle.h>
+#include <kcsteer/budget.h>
+
+/** One axle at a lateral acceleration A (both tyres). */
+typedef struct axle_work {
+    double m;      ///< axle mass share, kg
+    double F;      ///< axle lateral force per unit ay, kg
+    double c0;     ///< cornering stiffness at static load, N/rad
+    double ca;     ///< cornering stiffness at A (load transfer), N/rad
+    double dca;    ///< dC/dA at A
+    double cgam;   ///< camber stiffness, N/rad
+    double cg;     ///< cgam / c0
+    double lambda; ///< per-wheel load transfer per unit ay, N/(m/s^2)
+} axle_work;
+
+int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
+                           double A, const char *name, kcs_error *err);
+void kcs_budget__load_transfer(const kcs_vehicle *v, double kp, double *lf, double *lr);
+/** A K&C term: the table (odd-extended) when it has points, else gradient * x; *slope set. */
+double kcs_budget__kc(double gradient, const kcs_curve *table, double x, double *slope);
+
+/**
+ * The budget at @p A with each axle's tyre state given instead of the linear C(Fz): the
+ * tangent axle stiffness ct[i] (N/rad, both tyres, d(tyre force)/d(slip) at the operating
+ * slip) and the load-transfer sensitivity xlt[i] = sum_w dT/dFz_w * dFz_w/dA (N per m/s^2,
+ * the change of the tyre force at fixed slip as load transfers). The rows keep the
+ * static stiffness C0 of the linear budget; the load_transfer row takes the rest:
+ *   (F + Cgam gamma') (1/ct - 1/C0) - xlt/ct
+ * (with ct = C(A) and xlt = alpha C'(A) this is kcs_budget_compute_at()'s row exactly).
+ * For the Magic Formula it therefore also carries the tyre's saturation.
+ */
+int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
+                                const double ct[2], const double xlt[2], kcs_error *err);
+
+/**
+ * gsl_odeiv2_driver_apply() from *t to @p t1 (> *t) with a least step: fails with
+ * GSL_ENOPROG when an accepted step that does not end at t1 is shorter than @p hmin.
+ * (The driver's own hmin does not fail: it clamps the step and accepts its error.)
+ * The step-count bound is the caller's, in its right-hand side.
+ */
+int kcs_bicycle__ode_advance(gsl_odeiv2_driver *d, double *t, double t1, double y[],
+                             double hmin);
+
+#endif

@@ -1,0 +1,82 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer internal: the report document — one stream of blocks (headings, paragraphs,
+ * tables, figures) written to HTML and Markdown at once, so the two carry the same
+ * content; every figure's series also go to data/ID.csv and data/ID.json.
+ */
+#ifndef KCS_REPORT_PRIV_H
+#define KCS_REPORT_PRIV_H
+
+#include <signal.h>
+#include <stdio.h>
+
+#include <kcsteer/error.h>
+
+#include "../base/base.h"
+#include "plot_priv.h"
+
+#define KCS_REPORT_MAX_COLS 12
+
+typedef struct rdoc {
+    const char *dir;        ///< the (temporary) report directory
+    FILE *html, *md;
+    int status;             ///< first error; later blocks are skipped
+    kcs_error *err;
+    size_t n_figures;
+    int table_cols;
+    int in_list;
+    const volatile sig_atomic_t *stop; ///< optional: abandon the report when set
+} rdoc;
+
+/** 1 when the report has failed or its stop flag is set (which fails it: "interrupted"). */
+int rdoc_stopped(rdoc *d);
+/** Open DIR/index.html and DIR/report.md and write the page head. */
+int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err);
+/** Write the page foot and close the files; @return d->status. */
+int rdoc_close(rdoc *d);
+
+/* Text is plain; a `span` in backquotes is code. HTML-escaped as needed. */
+void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...) KCS_PRINTF(4, 5);
+void rdoc_para(rdoc *d, const char *fmt, ...) KCS_PRINTF(2, 3);
+/** A paragraph in a box: @p kind is "fail", "pass" or "note". */
+void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...) KCS_PRINTF(3, 4);
+void rdoc_list_item(rdoc *d, const char *fmt, ...) KCS_PRINTF(2, 3);
+void rdoc_list_end(rdoc *d);
+
+void rdoc_table_begin(rdoc *d, int ncols, const char *const *header);
+void rdoc_table_row(rdoc *d, const char *const *cells);
+void rdoc_table_end(rdoc *d);
+
+/** Draw a line chart as plots/ID.svg, inline it, and write its series. */
+void rdoc_figure(rdoc *d, const char *id, const kcs_plot *p, const char *caption);
+/** The same for a bar chart. */
+void rdoc_bars(rdoc *d, const char *id, const kcs_bar_chart *c, const char *caption);
+
+/* report_contrib.c: sections built on <kcsteer/sensitivity.h> and <kcsteer/compare.h>. */
+struct kcs_vehicle;
+struct kcs_spec;
+/** Tornado charts and elasticities; over the spec's bounds with @p spec, else +- @p swing_fraction. */
+void kcs_report__sensitivity(rdoc *d, const struct kcs_vehicle *v, const struct kcs_spec *spec,
+                             double swing_fraction);
+/** @p n designs side by side (the first the reference) under heading @p title. */
+void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
+                         const struct kcs_vehicle *const *v, const char *const *names);
+
+/** What a person reads for metric @p name ("K_deg_per_g" -> "understeer gradient K"): the
+ *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the
+ *  key. The key itself when it has no name here. */
+const char *kcs_report__metric_label(const char *name);
+/** A key written for a person: "front.roll_steer" -> "front roll steer" (dots and
+ *  underscores to spaces). */
+const char *kcs_report__key_label(char *buf, size_t size, const char *key);
+/** A unit as the report prints it: "g/100deg" -> "g/100 deg", "" -> "1". */
+const char *kcs_report__unit_label(const char *unit);
+
+/** A number in @p buf with @p sig significant digits; "n/a" when not finite. */
+const char *rfmt(char *buf, size_t size, double v, int sig);
+
+/** The difference x1 - x0 as rfmt() does it, or "~0" inside round-off (1e-9 of the
+ *  values), which the optimiser's tolerance leaves on what it did not need to move. */
+const char *rdiff(char *buf, size_t size, double x0, double x1);
+
+#endif /* KCS_REPORT_PRIV_H */

@@ -1,0 +1,8 @@
+# The steady layer: the reconciliation, the sweep, the steering curves, on-centre
+# (docs/architecture.md).
+kcs_steady_sources = files(
+  'reconcile.c',
+  'sweep.c',
+  'steering_curves.c',
+  'oncentre.c',
+)

@@ -1,0 +1,172 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the power-steering curve set (docs/steering.md) — the valve table, the
+ * steering-wheel angle and torque against ay along the linear steady turn, and the parking
+ * effort. It needs the budget as well as the steering statics, so it sits above both.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <kcsteer/budget.h>
+#include <kcsteer/steering.h>
+
+#include "../base/base.h"
+
+static void valve_sample(kcs_valve_sample *o, const kcs_steering *s, double t, double speed)
+{
+    o->torsion_bar_torque_nm = t;
+    o->valve_angle_rad = s->torsion_bar_stiffness_nm_per_rad > 0.0 ? t / s->torsion_bar_stiffness_nm_per_rad : 0.0;
+    o->assist_pressure_pa = kcs_steering_assist_pressure(s, t, speed, NULL);
+    o->assist_force_n = s->rack_piston_area_m2 * o->assist_pressure_pa;
+    o->manual_force_n = s->rack_gain_m_per_rad > 0.0 ? t / s->rack_gain_m_per_rad : 0.0;
+    o->total_force_n = o->assist_force_n + o->manual_force_n;
+}
+
+/* Last tabulated torque over all curves, so the valve table shows every curve's end
+ * (a family's curves may end at different torques). */
+static double valve_end_torque(const kcs_steering *s)
+{
+    double t = 0.0;
+    if (s->valve_family_n >= 2) {
+        for (size_t k = 0; k < s->valve_family_n; k++)
+            if (s->valve_family[k].n && s->valve_family[k].x[s->valve_family[k].n - 1] > t)
+                t = s->valve_family[k].x[s->valve_family[k].n - 1];
+    } else if (s->valve_curve.n >= 2) {
+        t = s->valve_curve.x[s->valve_curve.n - 1];
+    }
+    return t;
+}
+
+/* Finite in any unit it is printed in: a value within 1e4 of overflow prints as inf. */
+static int printable(double x)
+{
+    return isfinite(x * 1e4);
+}
+
+int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
+                                const kcs_steering_curve_opts *opts, kcs_error *err)
+{
+    kcs_steering_curve_opts o = {0};
+    if (opts)
+        o = *opts;
+    const kcs_steering *s = &v->steering;
+    if (!(kcs_steering_ratio(s) > 0.0)) {
+        kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                      "the design has no steering ratio: give steering.ratio, or "
+                      "steering.steering_arm with steering.rack_c_factor");
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
+    if (o.speed_mps == 0.0)
+        o.speed_mps = KCS_REFERENCE_SPEED_MPS;
+    if (o.ay_max_mps2 == 0.0)
+        o.ay_max_mps2 = KCS_G_MPS2;
+    if (o.ay_step_mps2 == 0.0)
+        o.ay_step_mps2 = 0.01 * KCS_G_MPS2;
+    if (o.valve_n == 0)
+        o.valve_n = 61;
+    if (o.parking_step_rad == 0.0)
+        o.parking_step_rad = 0.5 / KCS_DEG_PER_RAD;
+    if (!(o.speed_mps > 0.0) || !isfinite(o.speed_mps) || !(o.ay_max_mps2 > 0.0) ||
+        !isfinite(o.ay_max_mps2) || !(o.ay_step_mps2 > 0.0) || o.valve_n < 2 ||
+        o.valve_n > KCS_STEERING_CURVE_MAX || !(o.parking_step_rad > 0.0))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "steering curves: speed, ay range and steps must be positive");
+    /* Round to the nearest whole number of steps so 1 g in 0.01 g steps gives 101 points. */
+    double steps = floor(o.ay_max_mps2 / o.ay_step_mps2 + 1e-9);
+    if (steps + 1.0 > KCS_STEERING_CURVE_MAX)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "steering curves: %.0f ay points, at most %d (use a larger step)",
+                             steps + 1.0, KCS_STEERING_CURVE_MAX);
+    double psteps = floor(kcs_steering_lock(s) / o.parking_step_rad + 1e-9);
+    if (psteps + 1.0 > KCS_STEERING_CURVE_MAX && !(opts && opts->parking_step_rad > 0.0))
+        return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                             "steering.lock (%g deg) is beyond the parking table: at most %g deg "
+                             "in %g deg steps", s->lock_rad * KCS_DEG_PER_RAD,
+                             (KCS_STEERING_CURVE_MAX - 1) * o.parking_step_rad * KCS_DEG_PER_RAD,
+                             o.parking_step_rad * KCS_DEG_PER_RAD);
+    if (psteps + 1.0 > KCS_STEERING_CURVE_MAX)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "steering curves: parking step too small for the lock angle");
+    memset(out, 0, sizeof *out);
+    out->speed_mps = o.speed_mps;
+    out->assisted = kcs_steering_assisted(s);
+
+    if (out->assisted) {
+        const double tend = valve_end_torque(s);
+        out->valve_n = o.valve_n;
+        for (size_t i = 0; i < o.valve_n; i++)
+            valve_sample(&out->valve[i], s, tend * (double)i / (double)(o.valve_n - 1), o.speed_mps);
+    }
+
+    /* Road-wheel angle of the linear steady turn without the steering system's own share,
+     * which kcs_steering_at_ay() adds back as the compliance steer at each ay. */
+    kcs_budget b;
+    int rc = kcs_budget_compute_at(&b, v, 0.0, o.speed_mps, err);
+    if (rc)
+        return rc;
+    kcs_steering_point p0;
+    rc = kcs_steering_solve(&p0, v, 0.0, o.speed_mps, err);
+    if (rc)
+        return rc;
+    const double L = v->a_m + v->b_m, ff = kcs_steering_front_force_per_ay(v);
+    const double k_rest = b.k_rad_per_mps2 - p0.compliance_per_force_rad_per_n * ff;
+    const double U2 = o.speed_mps * o.speed_mps;
+    out->ay_n = (size_t)steps + 1;
+    for (size_t i = 0; i < out->ay_n; i++) {
+        const double ay = i == out->ay_n - 1 && fabs(steps * o.ay_step_mps2 - o.ay_max_mps2) < 1e-9 * o.ay_max_mps2
+                              ? o.ay_max_mps2
+                              : (double)i * o.ay_step_mps2;
+        const double road_wheel = (L / U2 + k_rest) * ay;
+        rc = isfinite(road_wheel) ? kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, road_wheel, err)
+                                  : KCS_OK;
+        if (rc)
+            return rc;
+        if (!printable(road_wheel) || !printable(out->ay[i].steering_wheel_angle_rad))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel angle overflows at %.2f g: the understeer "
+                                 "gradient is out of range", ay / KCS_G_MPS2);
+        const kcs_steering_ay *a = &out->ay[i];
+        if (!printable(a->steering_wheel_torque_winding_nm) || !printable(a->steering_wheel_torque_returning_nm) ||
+            !printable(a->point.rack_force_n) || !printable(a->point.assist_force_n))
+            return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                 "the steering-wheel torque overflows at %.2f g (steering.rack_friction "
+                                 "%g N, steering.column_friction %g N*m)", ay / KCS_G_MPS2,
+                                 s->rack_friction_n, s->column_friction_nm);
+    }
+    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
+    if (!rc)
+        rc = kcs_steering_torque_gradient(&out->torque_gradient_01g_nm_per_mps2, v,
+                                          0.1 * KCS_G_MPS2, o.speed_mps, err);
+    if (rc)
+        return rc;
+
+    if (v->front.parking_torque_nm > 0.0) {
+        out->parking_n = (size_t)psteps + 1;
+        double sum = 0.0, lo = HUGE_VAL, hi = -HUGE_VAL;
+        size_t n = 0;
+        for (size_t i = 0; i < out->parking_n; i++) {
+            kcs_parking_point *pp = &out->parking[i];
+            rc = kcs_steering_parking(pp, v, (double)i * o.parking_step_rad, err);
+            if (rc)
+                return rc;
+            if (!printable(pp->steering_wheel_torque_nm) || !printable(pp->steering_wheel_angle_rad) ||
+                !printable(pp->rack_force_n))
+                return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                                     "the parking effort overflows at %.1f deg road-wheel angle "
+                                     "(front.tyre.parking_torque %g N*m)",
+                                     pp->road_wheel_angle_rad * KCS_DEG_PER_RAD, v->front.parking_torque_nm);
+            if (pp->steering_wheel_torque_nm > out->parking_peak_torque_nm)
+                out->parking_peak_torque_nm = pp->steering_wheel_torque_nm;
+            if (pp->road_wheel_angle_rad >= 3.0 * KCS_PARKING_BUILDUP_RAD) {
+                sum += pp->steering_wheel_torque_nm;
+                lo = fmin(lo, pp->steering_wheel_torque_nm);
+                hi = fmax(hi, pp->steering_wheel_torque_nm);
+                n++;
+            }
+        }
+        out->parking_plateau_torque_nm = n ? sum / (double)n : (double)NAN;
+        out->parking_plateau_spread_nm = n ? hi - lo : (double)NAN;
+    }
+    return KCS_OK;
+}

@@ -1,0 +1,13 @@
+# The study layer: metrics, specs, the optimiser, targets, sensitivity, compare, explore,
+# batch evaluation (docs/architecture.md). The batch kernel is built apart (src/meson.build).
+kcs_study_sources = files(
+  'optim_ipopt.c',
+  'metrics.c',
+  'spec_yaml.c',
+  'target.c',
+  'sensitivity.c',
+  'compare.c',
+  'explore.c',
+  'batch.c',
+)
+kcs_study_kernel_sources = files('batch_kernel.c')

@@ -1,0 +1,354 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the registry of named scalar metrics (over the budget, the 2-DOF model and the
+ * quasi-static on-centre metrics). Definitions in docs/metrics.md.
+ */
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <kcsteer/bicycle.h>
+#include <kcsteer/budget.h>
+#include <kcsteer/metrics.h>
+#include <kcsteer/oncentre.h>
+#include <kcsteer/steering.h>
+#include <kcsteer/units.h>
+
+#include "../base/base.h"
+#include "metrics_priv.h"
+
+#define NOLOC ((kcs_srcloc){0})
+
+/* ---- edit distance and did-you-mean ------------------------------------------------------ */
+
+/* Levenshtein distance; long strings are "far" (99). */
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 127 || lb > 127)
+        return 99;
+    size_t row[128];
+    for (size_t j = 0; j <= lb; j++)
+        row[j] = j;
+    for (size_t i = 1; i <= la; i++) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= lb; j++) {
+            size_t up = row[j];
+            size_t best = diag + (a[i - 1] != b[j - 1]);
+            if (up + 1 < best)
+                best = up + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+/* Edits allowed for a suggestion, by the length of what was typed. */
+static size_t edit_limit(size_t len)
+{
+    return len <= 4 ? 1 : (len <= 8 ? 2 : 3);
+}
+
+/* ---- metrics ------------------------------------------------------------------------------ */
+
+/* Where a metric's value comes from. */
+typedef enum metric_source {
+    SRC_BUDGET,    /* kcs_budget at (ay, speed) */
+    SRC_MODES,     /* kcs_modes of the budget's 2-DOF model at speed */
+    SRC_GAINS,     /* kcs_gains of the same, per road-wheel angle */
+    SRC_GAINS_SWA, /* kcs_gains per steering-wheel angle (divided by the ratio) */
+    SRC_ONCENTRE,  /* kcs_oncentre_metrics, quasi-static, at speed */
+} metric_source;
+
+typedef struct metric_def {
+    kcs_metric pub;        /* first: kcs_metric_at() hands out &pub */
+    metric_source source;
+    size_t offset;         /* of a double in the source struct */
+    double scale;          /* SI -> the unit of the name */
+} metric_def;
+
+#define G KCS_G_MPS2
+#define R2D KCS_DEG_PER_RAD
+#define DEG_PER_G (R2D * G)              /* rad/(m/s^2) -> deg/g */
+#define SENS (100.0 / (G * R2D))         /* (m/s^2)/rad -> g/100 deg */
+#define AY KCS_METRIC_ARG_AY
+#define SPD KCS_METRIC_ARG_SPEED
+
+#define BUD(name, unit, member, scale, desc) \
+    {{name, unit, AY | SPD, desc}, SRC_BUDGET, offsetof(kcs_budget, member), scale}
+#define MOD(name, unit, member, scale, desc) \
+    {{name, unit, AY | SPD, desc}, SRC_MODES, offsetof(kcs_modes, member), scale}
+#define GAIN(src, name, unit, member, scale, desc) \
+    {{name, unit, AY | SPD, desc}, src, offsetof(kcs_gains, member), scale}
+#define OC(name, unit, member, scale, desc) \
+    {{name, unit, SPD, desc}, SRC_ONCENTRE, offsetof(kcs_oncentre_metrics, member), scale}
+
+static const metric_def defs[] = {
+    BUD("K_deg_per_g", "deg/g", k_rad_per_mps2, DEG_PER_G,
+        "understeer gradient K = Df - Dr (tangent, at the reference ay)"),
+    BUD("Df_deg_per_g", "deg/g", df_rad_per_mps2, DEG_PER_G,
+        "front cornering compliance: the sum of the front budget rows"),
+    BUD("Dr_deg_per_g", "deg/g", dr_rad_per_mps2, DEG_PER_G,
+        "rear cornering compliance: the sum of the rear budget rows"),
+    BUD("characteristic_speed_mps", "m/s", characteristic_speed_mps, 1.0,
+        "sqrt(L/K): the speed of the greatest yaw-rate gain; none unless K > 0"),
+    BUD("critical_speed_mps", "m/s", critical_speed_mps, 1.0,
+        "sqrt(-L/K): the 2-DOF model is unstable above it; none unless K < 0"),
+    BUD("stability_margin_Nm_per_rad", "N*m/rad", stability_margin_nm_per_rad, 1.0,
+        "b Cr - a Cf with the effective axle stiffnesses; > 0 is understeer"),
+    BUD("static_margin", "", static_margin, 1.0,
+        "(b Cr - a Cf)/(L (Cf + Cr)): neutral steer point behind the CG per wheelbase"),
+    BUD("neutral_steer_point_m", "m", neutral_steer_point_m, 1.0,
+        "distance of the neutral steer point behind the front axle, L Cr/(Cf + Cr)"),
+    BUD("roll_gradient_deg_per_g", "deg/g", roll_gradient_rad_per_mps2, DEG_PER_G,
+        "body roll per lateral acceleration, given or derived (0 when neither)"),
+    MOD("yaw_damping_ratio", "", damping_ratio, 1.0,
+        "damping ratio of the 2-DOF yaw/sideslip mode; none when unstable"),
+    MOD("yaw_natural_frequency_hz", "Hz", natural_frequency_hz, 1.0,
+        "undamped natural frequency of the 2-DOF mode; none when unstable"),
+    MOD("yaw_damped_frequency_hz", "Hz", damped_frequency_hz, 1.0,
+        "damped frequency of the 2-DOF mode; 0 when not oscillatory"),
+    GAIN(SRC_GAINS, "yaw_rate_gain_per_s", "1/s", yaw_rate_gain_per_s, 1.0,
+         "steady yaw rate per road-wheel angle, U/(L + K U^2), (rad/s)/rad"),
+    GAIN(SRC_GAINS, "lateral_acceleration_gain_mps2_per_rad", "(m/s^2)/rad",
+         lateral_acceleration_gain_mps2_per_rad, 1.0,
+         "steady lateral acceleration per road-wheel angle, U^2/(L + K U^2)"),
+    GAIN(SRC_GAINS, "curvature_gain_per_m_rad", "1/(m*rad)", curvature_gain_per_m_rad, 1.0,
+         "steady path curvature per road-wheel angle, 1/(L + K U^2)"),
+    GAIN(SRC_GAINS, "sideslip_gain", "rad/rad", sideslip_gain, 1.0,
+         "steady sideslip at the CG per road-wheel angle"),
+    GAIN(SRC_GAINS_SWA, "yaw_rate_gain_deg_per_s_per_deg_swa", "(deg/s)/deg",
+         yaw_rate_gain_per_s, 1.0,
+         "2-DOF steady yaw rate per steering-wheel angle: yaw_rate_gain_per_s / ratio"),
+    GAIN(SRC_GAINS_SWA, "steering_sensitivity_g_per_100deg_swa", "g/100deg",
+         lateral_acceleration_gain_mps2_per_rad, SENS,
+         "2-DOF steady lateral acceleration per steering-wheel angle (linear, at the "
+         "reference ay)"),
+    OC("steering_sensitivity_0g_g_per_100deg", "g/100deg", sensitivity_0g_mps2_per_rad, SENS,
+       "on-centre: slope of ay vs steering-wheel angle at 0 g"),
+    OC("steering_sensitivity_0_1g_g_per_100deg", "g/100deg", sensitivity_01g_mps2_per_rad, SENS,
+       "on-centre: slope of ay vs steering-wheel angle at 0.1 g"),
+    OC("minimum_steering_sensitivity_g_per_100deg", "g/100deg", min_sensitivity_mps2_per_rad,
+       SENS, "on-centre: least steering sensitivity from 0 to 0.15 g"),
+    OC("torque_gradient_0g_Nm_per_g", "N*m/g", torque_gradient_0g_nm_per_mps2, G,
+       "on-centre: slope of steering-wheel torque vs ay at 0 g"),
+    OC("torque_gradient_0_1g_Nm_per_g", "N*m/g", torque_gradient_01g_nm_per_mps2, G,
+       "on-centre: slope of steering-wheel torque vs ay at 0.1 g"),
+    OC("torque_at_0_1g_Nm", "N*m", torque_01g_nm, 1.0,
+       "on-centre: steering-wheel torque at 0.1 g (mean of winding and returning)"),
+    OC("steering_stiffness_Nm_per_deg", "N*m/deg", steering_stiffness_nm_per_rad, 1.0 / R2D,
+       "on-centre: slope of steering-wheel torque vs steering-wheel angle at 0 g"),
+    OC("yaw_rate_gain_deg_per_s_per_deg", "(deg/s)/deg", yaw_gain_per_s, 1.0,
+       "on-centre: slope of yaw rate vs steering-wheel angle at 0 g"),
+    OC("torque_at_0g_Nm", "N*m", torque_at_0g_nm, 1.0,
+       "on-centre: half-width of the torque-ay loop at 0 g (friction)"),
+    OC("lateral_acceleration_deadband_g", "g", ay_deadband_mps2, 1.0 / G,
+       "on-centre: ay width of the torque-ay loop at zero torque (friction)"),
+    OC("torque_deadband_deg", "deg", torque_deadband_rad, R2D,
+       "on-centre: steering-wheel angle width of the torque-angle loop at zero torque"),
+    OC("steering_hysteresis_deg", "deg", hysteresis_rad, R2D,
+       "on-centre: steering-wheel angle width of the ay-angle loop at 0 g"),
+};
+
+#define N_DEFS (sizeof defs / sizeof defs[0])
+
+size_t kcs_metric_count(void)
+{
+    return N_DEFS;
+}
+
+const kcs_metric *kcs_metric_at(size_t i)
+{
+    return i < N_DEFS ? &defs[i].pub : NULL;
+}
+
+int kcs_metric_lookup(const kcs_metric **out, const char *name, kcs_error *err)
+{
+    if (out)
+        *out = NULL;
+    if (!out || !name)
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "no metric name given");
+    size_t best = 99, best_i = 0;
+    for (size_t i = 0; i < N_DEFS; i++) {
+        if (strcmp(defs[i].pub.name, name) == 0) {
+            *out = &defs[i].pub;
+            return KCS_OK;
+        }
+        size_t d = edit_distance(name, defs[i].pub.name);
+        if (d < best) {
+            best = d;
+            best_i = i;
+        }
+    }
+    size_t nl = strlen(name);
+    if (best > edit_limit(nl)) {
+        /* The name without its unit suffix: "critical_speed" for "critical_speed_mps". */
+        best_i = N_DEFS;
+        for (size_t i = 0; i < N_DEFS && best_i == N_DEFS; i++)
+            if (nl && strncmp(defs[i].pub.name, name, nl) == 0 && defs[i].pub.name[nl] == '_')
+                best_i = i;
+    }
+    if (best_i < N_DEFS)
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "unknown metric '%.80s'; did you mean '%s'?",
+                             name, defs[best_i].pub.name);
+    return kcs_error_set(err, KCS_EINVAL, NOLOC, "unknown metric '%.80s'", name);
+}
+
+static double member(const void *base, size_t offset)
+{
+    double x;
+    memcpy(&x, (const char *)base + offset, sizeof x);
+    return x;
+}
+
+int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
+                    const kcs_metric_args *args, kcs_error *err)
+{
+    const metric_def *d = NULL;
+    for (size_t i = 0; i < N_DEFS && !d; i++)
+        if (m == &defs[i].pub)
+            d = &defs[i];
+    if (!out || !d || !v)
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
+    double ay = args ? args->ay_mps2 : 0.0, speed = args ? args->speed_mps : 0.0;
+    if (!(ay >= 0.0 && ay < HUGE_VAL))
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the reference ay must be >= 0 and finite",
+                             m->name);
+    if (!(speed >= 0.0 && speed < HUGE_VAL))
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the speed must be >= 0 and finite",
+                             m->name);
+    if (speed == 0.0)
+        speed = KCS_REFERENCE_SPEED_MPS;
+
+    if (d->source == SRC_ONCENTRE) {
+        kcs_oncentre_opts o = {.speed_mps = speed};
+        kcs_oncentre_metrics om;
+        int rc = kcs_oncentre_quasi_static(&om, v, &o, err);
+        if (rc != KCS_OK)
+            return rc;
+        *out = member(&om, d->offset) * d->scale;
+        return KCS_OK;
+    }
+    if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0))
+    {
+        kcs_error_set(err, KCS_EINVAL, NOLOC,
+                      "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)",
+                      m->name);
+        kcs_error_key(err, NULL, "steering.ratio", NULL);
+        return KCS_EINVAL;
+    }
+    kcs_budget b;
+    int rc = kcs_budget_compute_at(&b, v, ay, speed, err);
+    if (rc != KCS_OK)
+        return rc;
+    if (d->source == SRC_BUDGET) {
+        *out = member(&b, d->offset) * d->scale;
+        return KCS_OK;
+    }
+    kcs_bicycle bike;
+    kcs_budget_bicycle(&bike, v, &b);
+    if (d->source == SRC_MODES) {
+        kcs_modes md;
+        kcs_bicycle_modes(&md, &bike, speed);
+        *out = member(&md, d->offset) * d->scale;
+        return KCS_OK;
+    }
+    kcs_gains g;
+    kcs_bicycle_gains(&g, &bike, speed);
+    double x = member(&g, d->offset) * d->scale;
+    *out = d->source == SRC_GAINS_SWA ? x / kcs_steering_ratio(&v->steering) : x;
+    return KCS_OK;
+}
+
+size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
+                            const kcs_vehicle *v, const kcs_metric_args *args, kcs_error *err)
+{
+    double ay = args ? args->ay_mps2 : 0.0, speed = args ? args->speed_mps : 0.0;
+    if (speed == 0.0)
+        speed = KCS_REFERENCE_SPEED_MPS;
+    int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL;
+    /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
+    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0;
+    kcs_budget b;
+    kcs_bicycle bike;
+    kcs_modes md;
+    kcs_gains g;
+    kcs_oncentre_metrics om;
+    size_t failed = 0;
+    kcs_error first, scratch;
+    int have_first = 0;
+    for (size_t k = 0; k < n; k++) {
+        out[k] = NAN;
+        const metric_def *d = NULL;
+        for (size_t i = 0; i < N_DEFS && !d; i++)
+            if (ms[k] == &defs[i].pub)
+                d = &defs[i];
+        kcs_error *e = have_first ? &scratch : &first;
+        int rc = KCS_OK, wrote = 1; /* wrote: e holds this failure's message */
+        if (!d || !v || !args_ok) {
+            /* kcs_metric_eval() gives the exact message. */
+            double x;
+            rc = kcs_metric_eval(&x, ms[k], v, args, e);
+            if (rc == KCS_OK)
+                rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
+        } else if (d->source == SRC_ONCENTRE) {
+            if (have_oc == 0) {
+                kcs_oncentre_opts o = {.speed_mps = speed};
+                have_oc = kcs_oncentre_quasi_static(&om, v, &o, e) == KCS_OK ? 1 : -1;
+                rc = have_oc > 0 ? KCS_OK : e->code;
+            } else if (have_oc < 0) {
+                rc = KCS_ERROR; /* reported with the first metric of this source */
+                wrote = 0;
+            }
+            if (have_oc > 0)
+                out[k] = member(&om, d->offset) * d->scale;
+        } else if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0)) {
+            rc = kcs_error_set(e, KCS_EINVAL, NOLOC,
+                               "%s needs a steering ratio (steering.ratio, or steering_arm with "
+                               "rack_c_factor)", ms[k]->name);
+            kcs_error_key(e, NULL, "steering.ratio", NULL);
+        } else {
+            if (have_b == 0) {
+                have_b = kcs_budget_compute_at(&b, v, ay, speed, e) == KCS_OK ? 1 : -1;
+                rc = have_b > 0 ? KCS_OK : e->code;
+                if (have_b > 0)
+                    kcs_budget_bicycle(&bike, v, &b);
+            } else if (have_b < 0) {
+                rc = KCS_ERROR;
+                wrote = 0;
+            }
+            if (have_b > 0) {
+                if (d->source == SRC_BUDGET) {
+                    out[k] = member(&b, d->offset) * d->scale;
+                } else if (d->source == SRC_MODES) {
+                    if (!have_md) {
+                        kcs_bicycle_modes(&md, &bike, speed);
+                        have_md = 1;
+                    }
+                    out[k] = member(&md, d->offset) * d->scale;
+                } else {
+                    if (!have_g) {
+                        kcs_bicycle_gains(&g, &bike, speed);
+                        have_g = 1;
+                    }
+                    double x = member(&g, d->offset) * d->scale;
+                    out[k] = d->source == SRC_GAINS_SWA ? x / kcs_steering_ratio(&v->steering) : x;
+                }
+            }
+        }
+        if (rc != KCS_OK) {
+            out[k] = NAN;
+            failed++;
+            if (wrote)
+                have_first = 1;
+        }
+    }
+    if (err && have_first)
+        *err = first;
+    return failed;
+}
