@@ -35,7 +35,7 @@ int main(int argc, char **argv)
         kcs_report_options o = KCS_REPORT_OPTIONS_INIT;
         kcs_report_outcome res;
         kcs_error e;
-        if (kcs_report_spec(out, spec, &o, &res, &e) != KCS_OK) {
+        if (kcs_report_spec(&res, out, spec, &o, &e) != KCS_OK) {
             fprintf(stderr, "report failed: %s\n", e.message);
             return 1;
         }

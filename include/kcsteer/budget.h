@@ -108,6 +108,6 @@ KCS_API void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kc
  * The roll gradient of @p v (rad per m/s^2): given, or derived with the gravity term
  * Kp = m h1 / (Kphi_f + Kphi_r - m g h1); 0 when neither is possible.
  */
-KCS_API double kcs_vehicle_roll_gradient(const kcs_vehicle *v);
+KCS_API double kcs_budget_roll_gradient(const kcs_vehicle *v);
 
 #endif /* KCSTEER_BUDGET_H */

@@ -62,14 +62,14 @@ typedef struct kcs_report_outcome {
 } kcs_report_outcome;
 
 /**
- * Write the report of design @p d to directory @p dir.
+ * Write the report of design @p d to directory @p dir; @p out (may be NULL) says what it
+ * found.
  * @return KCS_OK; KCS_EIO (cannot write, or refused: @p dir holds entries its manifest
  *         does not list, holds an input, or is a dangling link);
  *         KCS_EINVAL; the errors of the calculations, passed through
  */
-KCS_API int kcs_report_design(const char *dir, const kcs_design *d,
-                              const kcs_report_options *opts, kcs_report_outcome *out,
-                              kcs_error *err);
+KCS_API int kcs_report_design(kcs_report_outcome *out, const char *dir, const kcs_design *d,
+                              const kcs_report_options *opts, kcs_error *err);
 
 /**
  * Write the report of spec @p spec to @p dir: optimise it (kcs_target_optimise()), then
@@ -77,8 +77,7 @@ KCS_API int kcs_report_design(const char *dir, const kcs_design *d,
  * in full. A spec whose targets conflict still gives a report (KCS_OK); out->targets_met
  * says whether they were met.
  */
-KCS_API int kcs_report_spec(const char *dir, const kcs_spec *spec,
-                            const kcs_report_options *opts, kcs_report_outcome *out,
-                            kcs_error *err);
+KCS_API int kcs_report_spec(kcs_report_outcome *out, const char *dir, const kcs_spec *spec,
+                            const kcs_report_options *opts, kcs_error *err);
 
 #endif /* KCSTEER_REPORT_H */

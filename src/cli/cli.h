@@ -167,8 +167,6 @@ int cmd_report(int argc, char **argv);
 /** rad/(m/s^2) -> deg/g */
 #define DEG_PER_G(x) ((x) * KCS_DEG_PER_RAD * KCS_G_MPS2)
 
-#endif
-
 /**
  * Match option @p name at argv[*i] as "--name VALUE" or "--name=VALUE"; on a match
  * set *val (advancing *i past a separate value) and return 1; return -1 when the
@@ -206,3 +204,5 @@ int common_finish(const common_opts *c, const char *cmd);
  * printing any problem. Returns 0, or the exit status to return (the design is freed).
  */
 int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, const char *file);
+
+#endif

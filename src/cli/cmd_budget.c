@@ -220,7 +220,7 @@ int cmd_budget(int argc, char **argv)
     kcs_error e;
     int status = kcs_budget_compute_at(&b, v, ay, speed, &e);
     if (status == KCS_OK)
-        status = kcs_budget_reconcile(&rc, v, &b, RECONCILE_RADIUS_M, &e);
+        status = kcs_reconcile_budget(&rc, v, &b, RECONCILE_RADIUS_M, &e);
     if (status != KCS_OK) {
         status = cli_analysis_failed(d, &e);
         kcs_design_free(d);

@@ -205,7 +205,7 @@ int cmd_report(int argc, char **argv)
         mallopt(M_MMAP_THRESHOLD, 64 << 20); /* as optimise: keep Ipopt's work arrays */
         mallopt(M_TRIM_THRESHOLD, 128 << 20);
 #endif
-        rc = kcs_report_spec(dir, spec, &ro, &out, &e);
+        rc = kcs_report_spec(&out, dir, spec, &ro, &e);
         kcs_spec_free(spec);
         if (rc == KCS_OK && !out.targets_met)
             status = EXIT_COMPUTE;
@@ -221,7 +221,7 @@ int cmd_report(int argc, char **argv)
         if (loaded) {
             ro.n_compare = n_compare;
             ro.compare = (const kcs_design *const *)others;
-            rc = kcs_report_design(dir, d, &ro, &out, &e);
+            rc = kcs_report_design(&out, dir, d, &ro, &e);
         }
         kcs_design_free(d);
         for (size_t i = 0; i < n_compare; i++)

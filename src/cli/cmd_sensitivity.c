@@ -47,9 +47,9 @@ static const char help[] =
 
 #define MAX_METRICS 64
 
-static const char *range_name(kcs_sens_range r)
+static const char *range_name(kcs_sensitivity_range r)
 {
-    return r == KCS_SENS_RANGE_SPEC ? "spec" : r == KCS_SENS_RANGE_FRACTION ? "fraction" : "none";
+    return r == KCS_SENSITIVITY_RANGE_SPEC ? "spec" : r == KCS_SENSITIVITY_RANGE_FRACTION ? "fraction" : "none";
 }
 
 /* "deg/g per deg/kN"; a dimensionless side is "1". */
@@ -77,14 +77,14 @@ typedef struct ctx {
     const char *file;
     const char *spec_path;
     double swing_fraction;
-    const kcs_sens_result *r;
+    const kcs_sensitivity_result *r;
     size_t *order;
 } ctx;
 
 static void write_text(FILE *f, const void *arg)
 {
     const ctx *c = arg;
-    const kcs_sens_result *r = c->r;
+    const kcs_sensitivity_result *r = c->r;
     fprintf(f, "Sensitivity: %s (%s)\n", c->name, c->file);
     fprintf(f, "Metrics at a reference lateral acceleration of %.3f g and %.2f m/s (%.1f km/h).\n",
             r->ay_mps2 / MPS2_PER_G, r->speed_mps, r->speed_mps * 3.6);
@@ -99,7 +99,7 @@ static void write_text(FILE *f, const void *arg)
     for (size_t j = 0; j < r->n_metrics; j++) {
         const kcs_metric *m = r->metrics[j];
         const char *mu = m->unit[0] ? m->unit : "1";
-        kcs_sens_order(c->order, r, j);
+        kcs_sensitivity_order(c->order, r, j);
         double base = r->base[j];
         char b[32];
         fmt_num(b, sizeof b, base);
@@ -117,8 +117,8 @@ static void write_text(FILE *f, const void *arg)
         fprintf(f, "  %-*s %10s %-*s %12s %-*s %10s %10s %10s %12s\n", wp, "parameter", "value", wu,
                 "unit", "dM/dp", wd, "unit", "elasticity", "lo", "hi", "swing");
         for (size_t k = 0; k < r->n_params; k++) {
-            const kcs_sens_param *p = &r->params[c->order[k]];
-            const kcs_sens_entry *e = kcs_sens_at(r, c->order[k], j);
+            const kcs_sensitivity_param *p = &r->params[c->order[k]];
+            const kcs_sensitivity_entry *e = kcs_sensitivity_at(r, c->order[k], j);
             char du[64], v[32], d[32], el[32], lo[32], hi[32], sw[40];
             deriv_unit(du, sizeof du, m, &p->field);
             fmt_num(v, sizeof v, in_unit(&p->field, p->value));
@@ -149,7 +149,7 @@ static void write_text(FILE *f, const void *arg)
 static void write_json(FILE *f, const void *arg)
 {
     const ctx *c = arg;
-    const kcs_sens_result *r = c->r;
+    const kcs_sensitivity_result *r = c->r;
     json j;
     json_init(&j, f);
     json_begin_object(&j);
@@ -170,7 +170,7 @@ static void write_json(FILE *f, const void *arg)
     json_key(&j, "parameters");
     json_begin_array(&j);
     for (size_t i = 0; i < r->n_params; i++) {
-        const kcs_sens_param *p = &r->params[i];
+        const kcs_sensitivity_param *p = &r->params[i];
         json_begin_object(&j);
         json_kv_str(&j, "path", p->field.path);
         json_kv_str(&j, "unit", p->field.default_unit);
@@ -194,12 +194,12 @@ static void write_json(FILE *f, const void *arg)
         json_kv_str(&j, "name", mt->name);
         json_kv_str(&j, "unit", mt->unit);
         json_kv_num(&j, "base", r->base[m]);
-        kcs_sens_order(c->order, r, m);
+        kcs_sensitivity_order(c->order, r, m);
         json_key(&j, "tornado");
         json_begin_array(&j);
         for (size_t k = 0; k < r->n_params; k++) {
-            const kcs_sens_param *p = &r->params[c->order[k]];
-            const kcs_sens_entry *e = kcs_sens_at(r, c->order[k], m);
+            const kcs_sensitivity_param *p = &r->params[c->order[k]];
+            const kcs_sensitivity_entry *e = kcs_sensitivity_at(r, c->order[k], m);
             char du[64];
             deriv_unit(du, sizeof du, mt, &p->field);
             json_begin_object(&j);
@@ -228,16 +228,16 @@ static void write_json(FILE *f, const void *arg)
 static void write_csv(FILE *f, const void *arg)
 {
     const ctx *c = arg;
-    const kcs_sens_result *r = c->r;
+    const kcs_sensitivity_result *r = c->r;
     fputs("metric,metric_unit,parameter,parameter_unit,value,lo,hi,range_source,base,derivative,"
           "derivative_unit,elasticity,at_lo,at_hi,swing\n",
           f);
     for (size_t m = 0; m < r->n_metrics; m++) {
         const kcs_metric *mt = r->metrics[m];
-        kcs_sens_order(c->order, r, m);
+        kcs_sensitivity_order(c->order, r, m);
         for (size_t k = 0; k < r->n_params; k++) {
-            const kcs_sens_param *p = &r->params[c->order[k]];
-            const kcs_sens_entry *e = kcs_sens_at(r, c->order[k], m);
+            const kcs_sensitivity_param *p = &r->params[c->order[k]];
+            const kcs_sensitivity_entry *e = kcs_sensitivity_at(r, c->order[k], m);
             char du[64];
             deriv_unit(du, sizeof du, mt, &p->field);
             csv_str(f, mt->name);
@@ -273,7 +273,7 @@ int cmd_sensitivity(int argc, char **argv)
 {
     static const char cmd[] = "sensitivity";
     common_opts c = {FMT_TEXT, NULL, NULL};
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
+    kcs_sensitivity_options opt = KCS_SENSITIVITY_OPTIONS_INIT;
     const kcs_metric *metrics[MAX_METRICS];
     size_t n_metrics = 0;
     for (int i = 1; i < argc; i++) {
@@ -360,7 +360,7 @@ int cmd_sensitivity(int argc, char **argv)
         x.name = kcs_design_name(d);
     }
 
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     kcs_error e;
     int status = EXIT_OK;
     if (kcs_sensitivity_compute(&r, v, spec, &opt, &e) != KCS_OK) {
@@ -378,7 +378,7 @@ int cmd_sensitivity(int argc, char **argv)
                                                  : write_text,
                            &x);
     free(x.order);
-    kcs_sens_result_dispose(&r);
+    kcs_sensitivity_result_dispose(&r);
 out:
     kcs_spec_free(spec);
     kcs_design_free(d);

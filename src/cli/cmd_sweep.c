@@ -236,7 +236,7 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
                    "lateral_force_steer/camber, aligning_torque_shift/steer/camber, "
                    "steering_compliance\n",
                 a ? "Rear" : "Front",
-                kcs_steady_saturating(v) ? " (with tyre saturation)" : "");
+                kcs_sweep_saturating(v) ? " (with tyre saturation)" : "");
         fprintf(f, "%6s", "ay g");
         for (int r = 0; r < KCS_ROW_COUNT; r++)
             fprintf(f, " %7s", abbrev[r]);

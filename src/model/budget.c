@@ -113,7 +113,7 @@ const char *kcs_budget_row_name(kcs_budget_row row)
     return (unsigned)row < KCS_ROW_COUNT ? row_names[row] : "unknown";
 }
 
-double kcs_vehicle_roll_gradient(const kcs_vehicle *v)
+double kcs_budget_roll_gradient(const kcs_vehicle *v)
 {
     kcs_roll_props rp;
     return kcs_roll_compute(&rp, v, NULL) == KCS_OK ? rp.gradient_rad_per_mps2 : 0.0;
@@ -376,7 +376,7 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
     const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
     const double mf = m * v->b_m / L, mr = m * v->a_m / L;
     const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
-    const double kp = kcs_vehicle_roll_gradient(v);
+    const double kp = kcs_budget_roll_gradient(v);
     out->roll_gradient_rad_per_mps2 = kp;
     double lf = 0.0, lr = 0.0;
     kcs_budget__load_transfer(v, kp, &lf, &lr);

@@ -13,8 +13,9 @@
 #include <kcsteer/metrics.h>
 #include <kcsteer/oncentre.h>
 #include <kcsteer/report.h>
-#include <kcsteer/steady.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/steering_curves.h>
+#include <kcsteer/sweep.h>
 
 #include "report_dir_priv.h"
 #include "report_priv.h"
@@ -695,8 +696,8 @@ static const char *file_stem(char *buf, size_t size, const char *path)
     return buf;
 }
 
-int kcs_report_design(const char *dir, const kcs_design *design, const kcs_report_options *opts,
-                      kcs_report_outcome *out, kcs_error *err)
+int kcs_report_design(kcs_report_outcome *out, const char *dir, const kcs_design *design,
+                      const kcs_report_options *opts, kcs_error *err)
 {
     if (!dir || !design)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no report directory or design");
@@ -1054,8 +1055,8 @@ out:
     free(x), free(pilot), free(st), free(w);
 }
 
-int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_options *opts,
-                    kcs_report_outcome *out, kcs_error *err)
+int kcs_report_spec(kcs_report_outcome *out, const char *dir, const kcs_spec *spec,
+                    const kcs_report_options *opts, kcs_error *err)
 {
     if (!dir || !spec)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no report directory or spec");

@@ -87,10 +87,10 @@ static const char *const tornado_metrics[] = {
     "steering_sensitivity_0g_g_per_100deg", "torque_gradient_0g_Nm_per_g",
 };
 
-static void range_text(char *buf, size_t size, const kcs_sens_param *p)
+static void range_text(char *buf, size_t size, const kcs_sensitivity_param *p)
 {
     const kcs_field_ref *f = &p->field;
-    if (p->range == KCS_SENS_RANGE_NONE) {
+    if (p->range == KCS_SENSITIVITY_RANGE_NONE) {
         snprintf(buf, size, "-");
         return;
     }
@@ -98,7 +98,7 @@ static void range_text(char *buf, size_t size, const kcs_sens_param *p)
              f->default_unit[0] ? " " : "", f->default_unit);
 }
 
-static size_t metric_index(const kcs_sens_result *s, const char *name)
+static size_t metric_index(const kcs_sensitivity_result *s, const char *name)
 {
     for (size_t j = 0; j < s->n_metrics; j++)
         if (strcmp(s->metrics[j]->name, name) == 0)
@@ -106,17 +106,17 @@ static size_t metric_index(const kcs_sens_result *s, const char *name)
     return (size_t)-1;
 }
 
-static void tornado(rdoc *d, const kcs_sens_result *s, size_t j, size_t *order)
+static void tornado(rdoc *d, const kcs_sensitivity_result *s, size_t j, size_t *order)
 {
     const kcs_metric *m = s->metrics[j];
-    if (kcs_sens_order(order, s, j) != KCS_OK)
+    if (kcs_sensitivity_order(order, s, j) != KCS_OK)
         return;
     size_t n = 0;
     const char *cats[TORNADO_BARS];
     char labels[TORNADO_BARS][80];
     double lo[TORNADO_BARS], hi[TORNADO_BARS];
     for (size_t k = 0; k < s->n_params && n < TORNADO_BARS; k++) {
-        const kcs_sens_entry *e = kcs_sens_at(s, order[k], j);
+        const kcs_sensitivity_entry *e = kcs_sensitivity_at(s, order[k], j);
         if (!isfinite(e->swing) || e->swing == 0.0)
             continue;
         kcs_report__key_label(labels[n], sizeof labels[n], s->params[order[k]].field.path);
@@ -147,10 +147,10 @@ void kcs_report__sensitivity(rdoc *d, const kcs_vehicle *v, const kcs_spec *spec
                                 double swing_fraction)
 {
     rdoc_heading(d, 2, "sensitivity", "Contribution of each parameter");
-    kcs_sens_options o = KCS_SENS_OPTIONS_INIT;
+    kcs_sensitivity_options o = KCS_SENSITIVITY_OPTIONS_INIT;
     if (swing_fraction > 0.0)
         o.swing_fraction = swing_fraction;
-    kcs_sens_result s;
+    kcs_sensitivity_result s;
     kcs_error e = {0};
     if (kcs_sensitivity_compute(&s, v, spec, &o, &e) != KCS_OK) {
         rdoc_callout(d, "note", "The sensitivities could not be computed: %s", e.message);
@@ -169,7 +169,7 @@ void kcs_report__sensitivity(rdoc *d, const kcs_vehicle *v, const kcs_spec *spec
                   100.0 * o.swing_fraction);
     size_t *order = malloc((s.n_params ? s.n_params : 1) * sizeof *order);
     if (!order) {
-        kcs_sens_result_dispose(&s);
+        kcs_sensitivity_result_dispose(&s);
         return;
     }
     for (size_t t = 0; t < sizeof tornado_metrics / sizeof *tornado_metrics; t++) {
@@ -179,15 +179,15 @@ void kcs_report__sensitivity(rdoc *d, const kcs_vehicle *v, const kcs_spec *spec
     }
     size_t jk = metric_index(&s, "K_deg_per_g"), jf = metric_index(&s, "Df_deg_per_g"),
            jr = metric_index(&s, "Dr_deg_per_g"), jv = metric_index(&s, "characteristic_speed_mps");
-    if (jk != (size_t)-1 && kcs_sens_order(order, &s, jk) == KCS_OK) {
+    if (jk != (size_t)-1 && kcs_sensitivity_order(order, &s, jk) == KCS_OK) {
         rdoc_para(d, "Every parameter, by the size of its swing of K:");
         const char *hdr[] = {"parameter", "range", "dK/dp (deg/g per unit)", "elasticity of K",
                              "swing of K (deg/g)", "elasticity of Df", "elasticity of Dr",
                              "elasticity of Uchar"};
         rdoc_table_begin(d, 8, hdr);
         for (size_t k = 0; k < s.n_params; k++) {
-            const kcs_sens_param *p = &s.params[order[k]];
-            const kcs_sens_entry *ek = kcs_sens_at(&s, order[k], jk);
+            const kcs_sensitivity_param *p = &s.params[order[k]];
+            const kcs_sensitivity_entry *ek = kcs_sensitivity_at(&s, order[k], jk);
             char name[96], range[96], der[64], el[32], sw[32], ef[32], er[32], ev[32];
             snprintf(name, sizeof name, "`%s`", p->field.path);
             range_text(range, sizeof range, p);
@@ -196,9 +196,9 @@ void kcs_report__sensitivity(rdoc *d, const kcs_vehicle *v, const kcs_spec *spec
                 snprintf(der + strlen(der), sizeof der - strlen(der), " per %s", p->field.default_unit);
             rfmt(el, sizeof el, ek->elasticity, 3);
             rfmt(sw, sizeof sw, ek->swing, 4);
-            rfmt(ef, sizeof ef, jf != (size_t)-1 ? kcs_sens_at(&s, order[k], jf)->elasticity : (double)NAN, 3);
-            rfmt(er, sizeof er, jr != (size_t)-1 ? kcs_sens_at(&s, order[k], jr)->elasticity : (double)NAN, 3);
-            rfmt(ev, sizeof ev, jv != (size_t)-1 ? kcs_sens_at(&s, order[k], jv)->elasticity : (double)NAN, 3);
+            rfmt(ef, sizeof ef, jf != (size_t)-1 ? kcs_sensitivity_at(&s, order[k], jf)->elasticity : (double)NAN, 3);
+            rfmt(er, sizeof er, jr != (size_t)-1 ? kcs_sensitivity_at(&s, order[k], jr)->elasticity : (double)NAN, 3);
+            rfmt(ev, sizeof ev, jv != (size_t)-1 ? kcs_sensitivity_at(&s, order[k], jv)->elasticity : (double)NAN, 3);
             rdoc_table_row(d, (const char *[]){name, range, der, el, sw, ef, er, ev});
         }
         rdoc_table_end(d);
@@ -215,7 +215,7 @@ void kcs_report__sensitivity(rdoc *d, const kcs_vehicle *v, const kcs_spec *spec
         rdoc_para(d, "%zu perturbed evaluations failed (outside the model's domain) and are "
                      "shown as n/a.", s.n_failed);
     free(order);
-    kcs_sens_result_dispose(&s);
+    kcs_sensitivity_result_dispose(&s);
 }
 
 void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,

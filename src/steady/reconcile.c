@@ -13,7 +13,7 @@
 #include <gsl/gsl_multiroots.h>
 #include <gsl/gsl_vector.h>
 
-#include <kcsteer/solve.h>
+#include <kcsteer/reconcile.h>
 #include <kcsteer/steering.h>
 
 #include "../base/base.h"
@@ -74,8 +74,8 @@ static int equations(const gsl_vector *x, void *params, gsl_vector *res)
     return GSL_SUCCESS;
 }
 
-int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, double R,
-                     double speed, kcs_error *err)
+int kcs_reconcile_solve_turn(kcs_reconcile_turn *out, const kcs_vehicle *v, double A, double R,
+                             double speed, kcs_error *err)
 {
     if (!(R > 0.0) || !isfinite(A))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "radius must be > 0");
@@ -84,7 +84,7 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     pb.v = v;
     pb.A = A;
     pb.R = R;
-    pb.kp = kcs_vehicle_roll_gradient(v);
+    pb.kp = kcs_budget_roll_gradient(v);
     pb.speed = speed;
     const double L = v->a_m + v->b_m, m = v->mass_kg;
     double lf, lr;
@@ -170,10 +170,10 @@ out:
 static int slopes(double out[3], const kcs_vehicle *v, double A, double h, double R, double U,
                   kcs_error *err)
 {
-    kcs_steady_state hi, lo;
-    int rc = kcs_steady_solve(&hi, v, A + h, R, U, err);
+    kcs_reconcile_turn hi, lo;
+    int rc = kcs_reconcile_solve_turn(&hi, v, A + h, R, U, err);
     if (!rc)
-        rc = kcs_steady_solve(&lo, v, A - h, R, U, err);
+        rc = kcs_reconcile_solve_turn(&lo, v, A - h, R, U, err);
     if (rc)
         return rc;
     out[0] = (hi.steer_rad - lo.steer_rad) / (2.0 * h);
@@ -182,7 +182,7 @@ static int slopes(double out[3], const kcs_vehicle *v, double A, double h, doubl
     return KCS_OK;
 }
 
-int kcs_budget_reconcile(kcs_reconcile *out, const kcs_vehicle *v, const kcs_budget *b,
+int kcs_reconcile_budget(kcs_reconcile *out, const kcs_vehicle *v, const kcs_budget *b,
                          double radius_m, kcs_error *err)
 {
     const double A = b->reference_ay_mps2;

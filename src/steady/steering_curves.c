@@ -9,6 +9,7 @@
 
 #include <kcsteer/budget.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/steering_curves.h>
 
 #include "../base/base.h"
 

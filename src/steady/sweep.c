@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * kcsteer: nonlinear quasi-static cornering per wheel, its tangent budget and the ISO
- * 4138 steady-state test procedures (include/kcsteer/steady.h, docs/sweep.md).
+ * 4138 steady-state test procedures (include/kcsteer/sweep.h, docs/sweep.md).
  *
  * Sign convention: ISO 8855, a left turn with A >= 0; forces, slips and steer are
  * magnitudes toward the turn, K&C steer out of the turn and camber leaning out
@@ -16,12 +16,12 @@
  *     S(alpha) = sum_w T(alpha, Fz_w) = F_i A + sum_w Cgam_w gamma_i,
  * closed form for the linear tyre, and for the Magic Formula monotone on [0, alpha*]
  * (alpha* the axle's peak, between the two wheels' peak slips), solved there by Newton's
- * method safeguarded by bisection. The 4x4 system of kcs_steady_solve() (GSL hybrids)
- * decouples into these exactly; kcs_steady_solve() stays the independent check (tests).
+ * method safeguarded by bisection. The 4x4 system of kcs_reconcile_solve_turn() (GSL hybrids)
+ * decouples into these exactly; kcs_reconcile_solve_turn() stays the independent check (tests).
  * A target above S(alpha*) has no balance: that axle saturates. The tangent budget uses
  * the local stiffness dS/dalpha and the load sensitivity sum_w dT/dFz_w dFz_w/dA; the
  * rows are reconciled against Richardson-extrapolated central differences of the solve
- * at fixed speed, as kcs_budget_reconcile() does.
+ * at fixed speed, as kcs_reconcile_budget() does.
  *
  * Magic Formula (design.h, Pacejka): T = D sin(C atan(B a - E (B a - atan(B a)))),
  * D = mu(Fz) Fz, B = C(Fz)/(C D); its peak is at C atan(phi) = pi/2.
@@ -31,8 +31,8 @@
 #include <string.h>
 
 #include <kcsteer/roll.h>
-#include <kcsteer/steady.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/sweep.h>
 
 #include "../base/base.h"
 #include "../model/model.h"
@@ -317,7 +317,7 @@ static void model_setup(model *md, const kcs_vehicle *v)
     md->F[1] = md->m * (v->a_m - pf) / (md->L + pr - pf);
     md->fz0[0] = 0.5 * md->m * v->b_m / md->L * KCS_G_MPS2;
     md->fz0[1] = 0.5 * md->m * v->a_m / md->L * KCS_G_MPS2;
-    md->kp = kcs_vehicle_roll_gradient(v);
+    md->kp = kcs_budget_roll_gradient(v);
     kcs_budget__load_transfer(v, md->kp, &md->lambda[0], &md->lambda[1]);
     md->ratio = kcs_steering_ratio(&v->steering);
     md->speed_sensitive = v->steering.valve_family_n >= 2 && kcs_steering_assisted(&v->steering);
@@ -534,7 +534,7 @@ static int slopes(double out[3], const model *md, const path *p, double A, doubl
         d[k][2] = (dh - dl) / (2.0 * hk);
     }
     /* The O(h) and O(h^2) terms: O(h) where a table knot or the odd extension at 0
-     * breaks smoothness (see kcs_budget_reconcile()). */
+     * breaks smoothness (see kcs_reconcile_budget()). */
     for (int i = 0; i < 3; i++) {
         double ra = 2.0 * d[1][i] - d[0][i], rb = 2.0 * d[2][i] - d[1][i];
         out[i] = (4.0 * rb - ra) / 3.0;
@@ -655,7 +655,7 @@ const char *kcs_sweep_stop_name(kcs_sweep_stop stop)
     return (unsigned)stop < sizeof names / sizeof names[0] ? names[stop] : "unknown";
 }
 
-int kcs_steady_saturating(const kcs_vehicle *v)
+int kcs_sweep_saturating(const kcs_vehicle *v)
 {
     return (v->front.magic_formula.enabled && v->front.magic_formula.peak_friction > 0.0) ||
            (v->rear.magic_formula.enabled && v->rear.magic_formula.peak_friction > 0.0);
@@ -665,7 +665,7 @@ static double resolved_ay_max(const kcs_vehicle *v, const kcs_sweep_options *o)
 {
     if (o->ay_max_mps2 > 0.0)
         return o->ay_max_mps2;
-    return (kcs_steady_saturating(v) ? 1.5 : 0.8) * KCS_G_MPS2;
+    return (kcs_sweep_saturating(v) ? 1.5 : 0.8) * KCS_G_MPS2;
 }
 
 static size_t grid_points(double ay_max, double step)
@@ -681,8 +681,8 @@ size_t kcs_sweep_capacity(const kcs_vehicle *v, const kcs_sweep_options *opt)
     return grid_points(resolved_ay_max(v, opt), opt->ay_step_mps2);
 }
 
-int kcs_steady_point_compute(kcs_sweep_point *out, const kcs_vehicle *v, double A, double R,
-                             double U, double h, kcs_error *err)
+int kcs_sweep_point_compute(kcs_sweep_point *out, const kcs_vehicle *v, double A, double R,
+                            double U, double h, kcs_error *err)
 {
     if (!out || !v)
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "invalid argument: NULL");

@@ -35,7 +35,7 @@ static int is_on_centre(const kcs_metric *m)
     return strncmp(m->description, "on-centre", 9) == 0;
 }
 
-size_t kcs_sens_default_metrics(const kcs_metric **out, size_t cap)
+size_t kcs_sensitivity_default_metrics(const kcs_metric **out, size_t cap)
 {
     static const char *const first[] = {"K_deg_per_g", "Df_deg_per_g", "Dr_deg_per_g",
                                         "characteristic_speed_mps", "critical_speed_mps"};
@@ -93,7 +93,7 @@ static int is_registry_metric(const kcs_metric *m)
     return 0;
 }
 
-void kcs_sens_result_dispose(kcs_sens_result *r)
+void kcs_sensitivity_result_dispose(kcs_sensitivity_result *r)
 {
     if (!r)
         return;
@@ -106,14 +106,15 @@ void kcs_sens_result_dispose(kcs_sens_result *r)
     memset(r, 0, sizeof *r);
 }
 
-const kcs_sens_entry *kcs_sens_at(const kcs_sens_result *r, size_t param, size_t metric)
+const kcs_sensitivity_entry *kcs_sensitivity_at(const kcs_sensitivity_result *r, size_t param,
+                                                size_t metric)
 {
     if (!r || param >= r->n_params || metric >= r->n_metrics)
         return NULL;
     return &r->entries[param * r->n_metrics + metric];
 }
 
-int kcs_sens_order(size_t *idx, const kcs_sens_result *r, size_t metric)
+int kcs_sensitivity_order(size_t *idx, const kcs_sensitivity_result *r, size_t metric)
 {
     if (!idx || !r || metric >= r->n_metrics)
         return kcs_error_set(NULL, KCS_EINVAL, NOLOC, "metric index out of range");
@@ -156,7 +157,8 @@ typedef struct work {
 } work;
 
 /* Fill row @p row of @p out for parameter @p prm; returns 1 when the parameter is inert. */
-static int one_param(kcs_sens_result *out, size_t row, const kcs_sens_param *prm, work *k)
+static int one_param(kcs_sensitivity_result *out, size_t row, const kcs_sensitivity_param *prm,
+                     work *k)
 {
     const kcs_field_ref *f = &prm->field;
     const double p = prm->value, h = prm->step;
@@ -174,7 +176,7 @@ static int one_param(kcs_sens_result *out, size_t row, const kcs_sens_param *prm
         for (size_t j = 0; j < n; j++)
             m1[j] = m2[j] = NAN;
     }
-    int has_range = prm->range != KCS_SENS_RANGE_NONE;
+    int has_range = prm->range != KCS_SENSITIVITY_RANGE_NONE;
     if (has_range && prm->lo != p)
         fails += eval_at(mlo, k->w, f, p, prm->lo, k->ms, n, &k->args);
     else
@@ -192,7 +194,7 @@ static int one_param(kcs_sens_result *out, size_t row, const kcs_sens_param *prm
                 same(mlo[j], k->base[j]) && same(mhi[j], k->base[j]);
     if (inert)
         return 1;
-    kcs_sens_entry *e = &out->entries[row * n];
+    kcs_sensitivity_entry *e = &out->entries[row * n];
     for (size_t j = 0; j < n; j++) {
         double d;
         if (prm->one_sided == 0)
@@ -214,7 +216,7 @@ static int one_param(kcs_sens_result *out, size_t row, const kcs_sens_param *prm
 }
 
 /* The difference step and its direction for value p of field f. */
-static void choose_step(kcs_sens_param *prm, double rel_step)
+static void choose_step(kcs_sensitivity_param *prm, double rel_step)
 {
     const kcs_field_ref *f = &prm->field;
     const double p = prm->value;
@@ -240,10 +242,10 @@ static void choose_step(kcs_sens_param *prm, double rel_step)
     prm->one_sided = 1;
 }
 
-int kcs_sensitivity_compute(kcs_sens_result *out, const kcs_vehicle *v, const kcs_spec *spec,
-                            const kcs_sens_options *opt, kcs_error *err)
+int kcs_sensitivity_compute(kcs_sensitivity_result *out, const kcs_vehicle *v, const kcs_spec *spec,
+                            const kcs_sensitivity_options *opt, kcs_error *err)
 {
-    static const kcs_sens_options defaults = KCS_SENS_OPTIONS_INIT;
+    static const kcs_sensitivity_options defaults = KCS_SENSITIVITY_OPTIONS_INIT;
     if (!out)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "sensitivity: no result given");
     memset(out, 0, sizeof *out);
@@ -253,9 +255,9 @@ int kcs_sensitivity_compute(kcs_sens_result *out, const kcs_vehicle *v, const kc
         v = kcs_design_vehicle(spec->base);
     if (!v)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "sensitivity: no vehicle given");
-    if (opt->version != KCS_SENS_OPTIONS_VERSION)
+    if (opt->version != KCS_SENSITIVITY_OPTIONS_VERSION)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "sensitivity: options version %d, expected %d",
-                             opt->version, KCS_SENS_OPTIONS_VERSION);
+                             opt->version, KCS_SENSITIVITY_OPTIONS_VERSION);
     if (!(opt->swing_fraction > 0.0 && opt->swing_fraction < HUGE_VAL))
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "sensitivity: the swing fraction must be > 0");
     if (!(opt->rel_step > 0.0 && opt->rel_step < 1.0))
@@ -272,7 +274,7 @@ int kcs_sensitivity_compute(kcs_sens_result *out, const kcs_vehicle *v, const kc
             return kcs_error_set(err, KCS_EINVAL, NOLOC,
                                  "sensitivity: metric %zu is not from the registry", j);
 
-    size_t n = opt->metrics ? opt->n_metrics : kcs_sens_default_metrics(NULL, 0);
+    size_t n = opt->metrics ? opt->n_metrics : kcs_sensitivity_default_metrics(NULL, 0);
     size_t cap = spec ? spec->n_free : kcs_design_field_count();
     work k = {0};
     k.n = n;
@@ -293,14 +295,14 @@ int kcs_sensitivity_compute(kcs_sens_result *out, const kcs_vehicle *v, const kc
         free(k.w);
         free(k.base);
         free(seen);
-        kcs_sens_result_dispose(out);
+        kcs_sensitivity_result_dispose(out);
         return kcs_error_set(err, KCS_ENOMEM, NOLOC, "sensitivity: out of memory");
     }
     k.buf = k.base + n;
     if (opt->metrics)
         memcpy(k.ms, opt->metrics, n * sizeof *k.ms);
     else
-        kcs_sens_default_metrics(k.ms, n);
+        kcs_sensitivity_default_metrics(k.ms, n);
     *k.w = *v;
 
     /* The base design: a metric that cannot be evaluated there (an on-centre metric of a
@@ -317,14 +319,14 @@ int kcs_sensitivity_compute(kcs_sens_result *out, const kcs_vehicle *v, const kc
 
     size_t n_rows = 0, n_seen = 0;
     for (size_t i = 0; i < cap; i++) {
-        kcs_sens_param prm;
+        kcs_sensitivity_param prm;
         memset(&prm, 0, sizeof prm);
         if (spec) {
             prm.field = spec->free[i].field;
             prm.value = kcs_vehicle_field_get(v, &prm.field);
             prm.lo = spec->free[i].lower;
             prm.hi = spec->free[i].upper;
-            prm.range = KCS_SENS_RANGE_SPEC;
+            prm.range = KCS_SENSITIVITY_RANGE_SPEC;
         } else {
             kcs_field_info info;
             if (kcs_design_field(&info, i) != KCS_OK ||
@@ -344,12 +346,12 @@ int kcs_sensitivity_compute(kcs_sens_result *out, const kcs_vehicle *v, const kc
                 continue;
             }
             if (prm.value != 0.0) {
-                prm.range = KCS_SENS_RANGE_FRACTION;
+                prm.range = KCS_SENSITIVITY_RANGE_FRACTION;
                 double d = opt->swing_fraction * fabs(prm.value);
                 prm.lo = clip(&prm.field, prm.value, prm.value - d);
                 prm.hi = clip(&prm.field, prm.value, prm.value + d);
             } else {
-                prm.range = KCS_SENS_RANGE_NONE;
+                prm.range = KCS_SENSITIVITY_RANGE_NONE;
                 prm.lo = prm.hi = NAN;
             }
         }
@@ -374,6 +376,6 @@ done:
     free(k.w);
     free(k.base);
     if (rc != KCS_OK)
-        kcs_sens_result_dispose(out);
+        kcs_sensitivity_result_dispose(out);
     return rc;
 }

@@ -219,7 +219,7 @@ static void run_budget(const kcs_vehicle *v)
     memset(&e, 0, sizeof e);
     int rc = kcs_budget_compute_at(&b, v, 0.0, KCS_REFERENCE_SPEED_MPS, &e);
     if (rc == KCS_OK)
-        rc = kcs_budget_reconcile(&r, v, &b, 100.0, &e);
+        rc = kcs_reconcile_budget(&r, v, &b, 100.0, &e);
     if (rc != KCS_OK) {
         failed("budget", rc, &e);
         return;

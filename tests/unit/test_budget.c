@@ -238,7 +238,7 @@ static void test_reconciliation(void)
         kcs_reconcile rc;
         kcs_error e;
         CHECK_OK(kcs_budget_compute(&b, &v, ays[k], &e), &e);
-        CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+        CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
         CHECK(rc.residual < 1e-6);
         CHECK(rc.residual_df < 1e-6);
         CHECK(rc.residual_dr < 1e-6);

@@ -157,13 +157,13 @@ static void test_report_dir(void)
     char dir[64], out[128], file[160];
     tmp_dir(dir, sizeof dir);
     kcs_error e;
-    CHECK_STATUS(kcs_report_design(NULL, d, NULL, NULL, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_report_design(NULL, NULL, d, NULL, &e), KCS_EINVAL, &e);
     /* A regular file in the way: refused, left alone. */
     snprintf(out, sizeof out, "%s/taken", dir);
     FILE *f = fopen(out, "w");
     if (f)
         fclose(f);
-    CHECK_STATUS(kcs_report_design(out, d, NULL, NULL, &e), KCS_EIO, &e);
+    CHECK_STATUS(kcs_report_design(NULL, out, d, NULL, &e), KCS_EIO, &e);
     CHECK(strstr(e.message, "exists and is not a kcsteer report") != NULL);
     unlink(out);
     /* Interrupted before it starts: KCS_ERROR, nothing made. */
@@ -171,18 +171,18 @@ static void test_report_dir(void)
     kcs_report_options o = KCS_REPORT_OPTIONS_INIT;
     o.stop = &stop;
     snprintf(out, sizeof out, "%s/rep", dir);
-    CHECK_STATUS(kcs_report_design(out, d, &o, NULL, &e), KCS_ERROR, &e);
+    CHECK_STATUS(kcs_report_design(NULL, out, d, &o, &e), KCS_ERROR, &e);
     CHECK_STR(e.message, "interrupted");
     CHECK(!exists(out));
     /* Written, then replaced in one step. */
     kcs_report_outcome res;
-    CHECK_OK(kcs_report_design(out, d, NULL, &res, &e), &e);
+    CHECK_OK(kcs_report_design(&res, out, d, NULL, &e), &e);
     CHECK(res.figures >= 10);
     snprintf(file, sizeof file, "%s/index.html", out);
     CHECK(exists(file));
     snprintf(file, sizeof file, "%s/.kcsteer-report", out);
     CHECK(exists(file));
-    CHECK_OK(kcs_report_design(out, d, NULL, &res, &e), &e);
+    CHECK_OK(kcs_report_design(&res, out, d, NULL, &e), &e);
     char cmd[256];
     snprintf(cmd, sizeof cmd, "ls -a %s | grep -c tmp >/dev/null || exit 0; exit 1", dir);
     CHECK(system(cmd) == 0); /* no temporary directory left */
@@ -210,10 +210,10 @@ static void test_report_dir_refusals(void)
     tmp_dir(dir, sizeof dir);
     snprintf(out, sizeof out, "%s/rep", dir);
     kcs_error e;
-    CHECK_OK(kcs_report_design(out, d, NULL, NULL, &e), &e);
+    CHECK_OK(kcs_report_design(NULL, out, d, NULL, &e), &e);
     snprintf(file, sizeof file, "%s/notes.txt", out);
     write_file(file, "mine\n");
-    CHECK_STATUS(kcs_report_design(out, d, NULL, NULL, &e), KCS_EIO, &e);
+    CHECK_STATUS(kcs_report_design(NULL, out, d, NULL, &e), KCS_EIO, &e);
     snprintf(msg, sizeof msg, "'%s' holds '%s/notes.txt', which kcsteer did not write; not "
                               "replacing it", out, out);
     CHECK_STR(e.message, msg);
@@ -228,7 +228,7 @@ static void test_report_dir_refusals(void)
     kcs_design *inside = NULL;
     CHECK_OK(kcs_design_load_file(&inside, file, NULL), NULL);
     if (inside) {
-        CHECK_STATUS(kcs_report_design(out, inside, NULL, NULL, &e), KCS_EIO, &e);
+        CHECK_STATUS(kcs_report_design(NULL, out, inside, NULL, &e), KCS_EIO, &e);
         snprintf(msg, sizeof msg, "refusing to write '%s': it contains the input design '%s'",
                  out, file);
         CHECK_STR(e.message, msg);

@@ -36,13 +36,13 @@ static const kcs_metric *metric(const char *name)
 
 /* Sensitivities of @p v (or @p spec) for the metrics named in @p names, at @p ay_g with a
  * design swing of @p swing; checks that the run succeeds. */
-static void compute(kcs_sens_result *r, const kcs_vehicle *v, const kcs_spec *spec,
+static void compute(kcs_sensitivity_result *r, const kcs_vehicle *v, const kcs_spec *spec,
                     const char *const *names, size_t n, double ay_g, double swing)
 {
     const kcs_metric *list[8];
     for (size_t i = 0; i < n && i < 8; i++)
         list[i] = metric(names[i]);
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
+    kcs_sensitivity_options opt = KCS_SENSITIVITY_OPTIONS_INIT;
     opt.metrics = list;
     opt.n_metrics = n;
     opt.ay_mps2 = ay_g * G;
@@ -52,7 +52,7 @@ static void compute(kcs_sens_result *r, const kcs_vehicle *v, const kcs_spec *sp
 }
 
 /* Row of parameter @p path in @p r, or SIZE_MAX. */
-static size_t row_of(const kcs_sens_result *r, const char *path)
+static size_t row_of(const kcs_sensitivity_result *r, const char *path)
 {
     for (size_t i = 0; i < r->n_params; i++)
         if (strcmp(r->params[i].field.path, path) == 0)
@@ -136,7 +136,7 @@ static void test_derivatives_match_finite_differences(void)
     LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
     static const char *const names[] = {"K_deg_per_g", "torque_gradient_0g_Nm_per_g"};
     const kcs_metric *mt = metric(names[1]);
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     compute(&r, v, NULL, names, 2, 0.0, 0.1);
     static const char *const paths[] = {"front.roll_steer", "vehicle.mass",
                                         "front.tyre.cornering_stiffness.c1",
@@ -152,7 +152,7 @@ static void test_derivatives_match_finite_differences(void)
         kcs_vehicle_field_lookup(&f, paths[k], NULL);
         const double p = kcs_vehicle_field_get(v, &f), h = 1e-4 * fabs(p);
         const double dk = (k_with(v, paths[k], p + h) - k_with(v, paths[k], p - h)) / (2 * h);
-        const kcs_sens_entry *ek = kcs_sens_at(&r, i, 0), *et = kcs_sens_at(&r, i, 1);
+        const kcs_sensitivity_entry *ek = kcs_sensitivity_at(&r, i, 0), *et = kcs_sensitivity_at(&r, i, 1);
         kcst_note("%s: dK/dp %.9g (module) %.9g (here)", paths[k], ek->derivative, dk);
         CHECK_REL(ek->derivative, dk, 1e-5);
         CHECK_REL(ek->derivative_per_unit, dk * f.default_scale, 1e-5);
@@ -171,7 +171,7 @@ static void test_derivatives_match_finite_differences(void)
         CHECK_REL(et->swing, metric_with(v, mt, paths[k], hi) - metric_with(v, mt, paths[k], lo),
                   1e-9);
     }
-    kcs_sens_result_dispose(&r);
+    kcs_sensitivity_result_dispose(&r);
     kcs_design_free(d);
 }
 
@@ -187,21 +187,21 @@ static void test_roll_steer_closed_form(void)
     kcst_note("hand roll gradient %.6f deg/g", kp_deg_per_g);
     CHECK_REL(kp_deg_per_g, 3.6061, 1e-4); /* the design file's own hand check: 3.61 */
     static const char *const names[] = {"K_deg_per_g", "Df_deg_per_g", "Dr_deg_per_g"};
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     compute(&r, v, NULL, names, 3, 0.0, 0.1);
     size_t f = row_of(&r, "front.roll_steer"), rr = row_of(&r, "rear.roll_steer");
     CHECK(f != (size_t)-1 && rr != (size_t)-1);
     if (f != (size_t)-1 && rr != (size_t)-1) {
-        CHECK_REL(kcs_sens_at(&r, f, 0)->derivative_per_unit, kp_deg_per_g, 1e-9);
-        CHECK_REL(kcs_sens_at(&r, f, 1)->derivative_per_unit, kp_deg_per_g, 1e-9);
-        CHECK_ABS(kcs_sens_at(&r, f, 2)->derivative_per_unit, 0.0, 1e-12);
-        CHECK_REL(kcs_sens_at(&r, rr, 0)->derivative_per_unit, -kp_deg_per_g, 1e-9);
-        CHECK_REL(kcs_sens_at(&r, rr, 2)->derivative_per_unit, kp_deg_per_g, 1e-9);
+        CHECK_REL(kcs_sensitivity_at(&r, f, 0)->derivative_per_unit, kp_deg_per_g, 1e-9);
+        CHECK_REL(kcs_sensitivity_at(&r, f, 1)->derivative_per_unit, kp_deg_per_g, 1e-9);
+        CHECK_ABS(kcs_sensitivity_at(&r, f, 2)->derivative_per_unit, 0.0, 1e-12);
+        CHECK_REL(kcs_sensitivity_at(&r, rr, 0)->derivative_per_unit, -kp_deg_per_g, 1e-9);
+        CHECK_REL(kcs_sensitivity_at(&r, rr, 2)->derivative_per_unit, kp_deg_per_g, 1e-9);
         /* K is linear in roll steer: the swing over +-10 % is exactly 0.2 eps Kp. */
-        CHECK_REL(kcs_sens_at(&r, f, 0)->swing, 0.2 * 0.04 * kp_deg_per_g, 1e-9);
+        CHECK_REL(kcs_sensitivity_at(&r, f, 0)->swing, 0.2 * 0.04 * kp_deg_per_g, 1e-9);
         CHECK(r.params[f].one_sided == 0);
     }
-    kcs_sens_result_dispose(&r);
+    kcs_sensitivity_result_dispose(&r);
     kcs_design_free(d);
 }
 
@@ -213,7 +213,7 @@ static void test_axle_stiffness_closed_form(void)
     const double m = 2045.0, a = 1.488, b = 1.712, cf = 77850.0, cr = 76510.0, L = a + b;
     CHECK_REL(v->front.axle_cornering_stiffness_n_per_rad, cf, 1e-12);
     static const char *const names[] = {"K_deg_per_g"};
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     compute(&r, v, NULL, names, 1, 0.0, 0.1);
     size_t i = row_of(&r, "front.axle_cornering_stiffness");
     size_t im = row_of(&r, "vehicle.mass");
@@ -222,35 +222,35 @@ static void test_axle_stiffness_closed_form(void)
         const double want = -(m * b / L) / (cf * cf) * DEG_PER_G_SI; /* deg/g per N/rad */
         /* Central differences of 1/Cf with h = 1e-3 Cf are off by (h/Cf)^2 = 1e-6
          * relative (Taylor: f'''h^2/6 over f', f = 1/C): allow 2e-6. */
-        CHECK_REL(kcs_sens_at(&r, i, 0)->derivative, want, 2e-6);
-        CHECK_REL(kcs_sens_at(&r, i, 0)->base, (m * b / L / cf - m * a / L / cr) * DEG_PER_G_SI,
+        CHECK_REL(kcs_sensitivity_at(&r, i, 0)->derivative, want, 2e-6);
+        CHECK_REL(kcs_sensitivity_at(&r, i, 0)->base, (m * b / L / cf - m * a / L / cr) * DEG_PER_G_SI,
                   1e-12);
-        CHECK_REL(kcs_sens_at(&r, im, 0)->elasticity, 1.0, 1e-9);
+        CHECK_REL(kcs_sensitivity_at(&r, im, 0)->elasticity, 1.0, 1e-9);
         /* Swing over Cf (1 -+ 0.1): m_f/Cf at both ends, by hand. */
         const double swing = (m * b / L) * (1.0 / (1.1 * cf) - 1.0 / (0.9 * cf)) * DEG_PER_G_SI;
-        CHECK_REL(kcs_sens_at(&r, i, 0)->swing, swing, 1e-12);
+        CHECK_REL(kcs_sensitivity_at(&r, i, 0)->swing, swing, 1e-12);
     }
     /* The seed design has zero K&C gradients: they get a derivative, no swing. */
     size_t z = row_of(&r, "front.lateral_force_steer");
     CHECK(z != (size_t)-1);
     if (z != (size_t)-1) {
-        CHECK(r.params[z].range == KCS_SENS_RANGE_NONE);
-        CHECK(isnan(kcs_sens_at(&r, z, 0)->swing));
-        CHECK(isnan(kcs_sens_at(&r, z, 0)->elasticity));
-        CHECK(kcs_sens_at(&r, z, 0)->derivative > 0.0);
+        CHECK(r.params[z].range == KCS_SENSITIVITY_RANGE_NONE);
+        CHECK(isnan(kcs_sensitivity_at(&r, z, 0)->swing));
+        CHECK(isnan(kcs_sensitivity_at(&r, z, 0)->elasticity));
+        CHECK(kcs_sensitivity_at(&r, z, 0)->derivative > 0.0);
     }
-    kcs_sens_result_dispose(&r);
+    kcs_sensitivity_result_dispose(&r);
     kcs_design_free(d);
 }
 
 static void test_inert_unset_and_order(void)
 {
     LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     kcs_error e;
     CHECK_OK(kcs_sensitivity_compute(&r, v, NULL, NULL, &e), &e);
     /* Default metrics: 5 budget metrics and the on-centre ones. */
-    CHECK(r.n_metrics == kcs_sens_default_metrics(NULL, 0));
+    CHECK(r.n_metrics == kcs_sensitivity_default_metrics(NULL, 0));
     CHECK_STR(r.metrics[0]->name, "K_deg_per_g");
     CHECK_STR(r.metrics[4]->name, "critical_speed_mps");
     for (size_t j = 5; j < r.n_metrics; j++)
@@ -266,18 +266,18 @@ static void test_inert_unset_and_order(void)
     /* Critical speed does not exist for this understeering car: NaN throughout. */
     CHECK(isnan(r.base[4]));
     size_t *idx = malloc(r.n_params * sizeof *idx);
-    CHECK_OK(kcs_sens_order(idx, &r, 0), NULL);
+    CHECK_OK(kcs_sensitivity_order(idx, &r, 0), NULL);
     for (size_t k = 1; k < r.n_params; k++) {
-        double a = fabs(kcs_sens_at(&r, idx[k - 1], 0)->swing);
-        double b = fabs(kcs_sens_at(&r, idx[k], 0)->swing);
+        double a = fabs(kcs_sensitivity_at(&r, idx[k - 1], 0)->swing);
+        double b = fabs(kcs_sensitivity_at(&r, idx[k], 0)->swing);
         CHECK(isnan(b) || a >= b);
         if (isnan(a))
             CHECK(isnan(b));
     }
     CHECK_STR(r.params[idx[0]].field.path, "front.tyre.cornering_stiffness.c1");
-    CHECK_STATUS(kcs_sens_order(idx, &r, r.n_metrics), KCS_EINVAL, NULL);
+    CHECK_STATUS(kcs_sensitivity_order(idx, &r, r.n_metrics), KCS_EINVAL, NULL);
     free(idx);
-    kcs_sens_result_dispose(&r);
+    kcs_sensitivity_result_dispose(&r);
     kcs_design_free(d);
 }
 
@@ -289,20 +289,20 @@ static void test_spec_ranges(void)
     if (!s)
         return;
     static const char *const names[] = {"K_deg_per_g"};
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     compute(&r, NULL, s, names, 1, 0.0, 0.1);
     CHECK(r.n_params + r.n_inert == s->n_free);
     CHECK(r.n_params == s->n_free);
     const kcs_vehicle *v = kcs_design_vehicle(s->base);
     for (size_t i = 0; i < r.n_params && i < s->n_free; i++) {
         CHECK_STR(r.params[i].field.path, s->free[i].path);
-        CHECK(r.params[i].range == KCS_SENS_RANGE_SPEC);
+        CHECK(r.params[i].range == KCS_SENSITIVITY_RANGE_SPEC);
         CHECK(r.params[i].lo == s->free[i].lower && r.params[i].hi == s->free[i].upper);
         const double want = k_with(v, s->free[i].path, s->free[i].upper) -
                             k_with(v, s->free[i].path, s->free[i].lower);
-        CHECK_REL(kcs_sens_at(&r, i, 0)->swing, want, 1e-12);
+        CHECK_REL(kcs_sensitivity_at(&r, i, 0)->swing, want, 1e-12);
     }
-    kcs_sens_result_dispose(&r);
+    kcs_sensitivity_result_dispose(&r);
     kcs_spec_free(s);
 }
 
@@ -319,42 +319,42 @@ static void test_failed_evaluation_is_nan(void)
     /* No result at that ay (the design itself analyses at 0 g): KCS_EINFEASIBLE. */
     CHECK_STATUS(kcs_budget_compute(&b, &w, 1.1 * G, NULL), KCS_EINFEASIBLE, NULL);
     static const char *const names[] = {"K_deg_per_g"};
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     compute(&r, v, NULL, names, 1, 1.1, 0.2);
     size_t i = row_of(&r, "vehicle.cg_height");
     CHECK(i != (size_t)-1);
     CHECK(r.n_failed >= 1);
     if (i != (size_t)-1) {
-        CHECK(isnan(kcs_sens_at(&r, i, 0)->at_hi));
-        CHECK(isnan(kcs_sens_at(&r, i, 0)->swing));
-        CHECK(isfinite(kcs_sens_at(&r, i, 0)->at_lo));
-        CHECK(isfinite(kcs_sens_at(&r, i, 0)->derivative));
+        CHECK(isnan(kcs_sensitivity_at(&r, i, 0)->at_hi));
+        CHECK(isnan(kcs_sensitivity_at(&r, i, 0)->swing));
+        CHECK(isfinite(kcs_sensitivity_at(&r, i, 0)->at_lo));
+        CHECK(isfinite(kcs_sensitivity_at(&r, i, 0)->derivative));
     }
-    kcs_sens_result_dispose(&r);
+    kcs_sensitivity_result_dispose(&r);
     kcs_design_free(d);
 }
 
 static void test_bad_arguments(void)
 {
     LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
-    kcs_sens_result r;
+    kcs_sensitivity_result r;
     kcs_error e;
-    kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
+    kcs_sensitivity_options opt = KCS_SENSITIVITY_OPTIONS_INIT;
     opt.version = 99;
     CHECK_STATUS(kcs_sensitivity_compute(&r, v, NULL, &opt, &e), KCS_EINVAL, &e);
     CHECK(r.n_params == 0 && r.entries == NULL);
-    opt = (kcs_sens_options)KCS_SENS_OPTIONS_INIT;
+    opt = (kcs_sensitivity_options)KCS_SENSITIVITY_OPTIONS_INIT;
     opt.swing_fraction = 0.0;
     CHECK_STATUS(kcs_sensitivity_compute(&r, v, NULL, &opt, &e), KCS_EINVAL, &e);
-    opt = (kcs_sens_options)KCS_SENS_OPTIONS_INIT;
+    opt = (kcs_sensitivity_options)KCS_SENSITIVITY_OPTIONS_INIT;
     kcs_metric fake = {"fake", "", 0, "not registered"};
     const kcs_metric *list[] = {&fake};
     opt.metrics = list;
     opt.n_metrics = 1;
     CHECK_STATUS(kcs_sensitivity_compute(&r, v, NULL, &opt, &e), KCS_EINVAL, &e);
     CHECK_STATUS(kcs_sensitivity_compute(&r, NULL, NULL, NULL, &e), KCS_EINVAL, &e);
-    kcs_sens_result_dispose(&r);
-    kcs_sens_result_dispose(NULL);
+    kcs_sensitivity_result_dispose(&r);
+    kcs_sensitivity_result_dispose(NULL);
     kcs_design_free(d);
 }
 

@@ -3,7 +3,7 @@
  * Unit tests of the nonlinear quasi-static cornering sweep (src/steady/sweep.c). Expected
  * values come from closed forms written out here (the 2-DOF steady state of PHYSICS.md
  * 3.3 and seed 001, the load-transferred axle stiffness of PHYSICS.md 5.2, the Magic
- * Formula peak D = mu Fz), from independent methods (GSL hybrids in kcs_steady_solve(),
+ * Formula peak D = mu Fz), from independent methods (GSL hybrids in kcs_reconcile_solve_turn(),
  * the linear budget of kcs_budget_compute(), a brute-force scan of the tyre curves), and
  * never from the sweep's own output.
  */
@@ -294,8 +294,8 @@ static void test_linear_matches_core(void)
     const size_t idx[] = {1, 5, 30, 55};
     for (size_t k = 0; k < sizeof idx / sizeof idx[0]; k++) {
         const kcs_sweep_point *p = &pts[idx[k]];
-        kcs_steady_state ss;
-        CHECK_OK(kcs_steady_solve(&ss, &v, p->ay_mps2, 100.0, p->speed_mps, &e), &e);
+        kcs_reconcile_turn ss;
+        CHECK_OK(kcs_reconcile_solve_turn(&ss, &v, p->ay_mps2, 100.0, p->speed_mps, &e), &e);
         CHECK_REL(p->steer_rad, ss.steer_rad, 1e-9);
         CHECK_REL(p->sideslip_rad, ss.sideslip_rad, 1e-8);
         CHECK_REL(p->axle_force_n[0], ss.front_force_n, 1e-9);
@@ -327,7 +327,7 @@ static void test_tangent_budget_is_linear_budget(void)
     kcs_error e;
     CHECK_OK(kcs_budget_compute_at(&b, &v, A, U, &e), &e);
     kcs_sweep_point p;
-    CHECK_OK(kcs_steady_point_compute(&p, &v, A, U * U / A, U, 0.0, &e), &e);
+    CHECK_OK(kcs_sweep_point_compute(&p, &v, A, U * U / A, U, 0.0, &e), &e);
     /* xlt = alpha dC/dA; alpha from the point's tyre slip. */
     const double ct[2] = {b.front_axle.cornering_stiffness_ref_n_per_rad,
                           b.rear_axle.cornering_stiffness_ref_n_per_rad};
@@ -368,7 +368,7 @@ static void test_mf_limit_closed_form(void)
     kcs_error e;
     const double L = 1.1273 + 1.5819, m = 1493.7, mf = m * 1.5819 / L;
     kcs_vehicle v = mf_plain(0.873, 0.931);
-    CHECK(kcs_steady_saturating(&v));
+    CHECK(kcs_sweep_saturating(&v));
     CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
     CHECK(s.stop == KCS_SWEEP_STOP_SATURATION);
     CHECK(s.limiting_axle == 0); /* plough */
@@ -383,7 +383,7 @@ static void test_mf_limit_closed_form(void)
     CHECK_REL(s.limit_ay_mps2, 0.911 * G, 1e-9);
     /* Beyond the limit a single point has no steady state. */
     kcs_sweep_point p;
-    CHECK_STATUS(kcs_steady_point_compute(&p, &v, 0.92 * G, 100.0, 30.0, 0.0, &e), KCS_EINFEASIBLE, &e);
+    CHECK_STATUS(kcs_sweep_point_compute(&p, &v, 0.92 * G, 100.0, 30.0, 0.0, &e), KCS_EINFEASIBLE, &e);
     CHECK(strstr(e.message, "rear") != NULL && strstr(e.message, "spin") != NULL);
 }
 
@@ -641,8 +641,8 @@ static void test_errors(void)
     CHECK(s.stop == KCS_SWEEP_STOP_SPEED);
     CHECK(s.n_points == (size_t)floor(50.0 * 50.0 / 2000.0 / (0.01 * G)) + 1);
     kcs_sweep_point p;
-    CHECK_STATUS(kcs_steady_point_compute(&p, &v, -1.0, 100.0, 10.0, 0.0, &e), KCS_EINVAL, &e);
-    CHECK_STATUS(kcs_steady_point_compute(&p, &v, 1.0, 0.0, 10.0, 0.0, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_sweep_point_compute(&p, &v, -1.0, 100.0, 10.0, 0.0, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_sweep_point_compute(&p, &v, 1.0, 0.0, 10.0, 0.0, &e), KCS_EINVAL, &e);
     CHECK_STR(kcs_sweep_test_name(KCS_TEST_CONSTANT_STEER), "constant-steer");
     CHECK_STR(kcs_sweep_stop_name(KCS_SWEEP_STOP_SATURATION), "saturation");
 }

@@ -11,8 +11,8 @@
  * assist, the rack force balance (manual plus assist force) for the torsion-bar torque. GSL's hybrid Powell
  * solver (gsl_multiroot_fsolver_hybrids) finds it.
  */
-#ifndef KCSTEER_SOLVE_H
-#define KCSTEER_SOLVE_H
+#ifndef KCSTEER_RECONCILE_H
+#define KCSTEER_RECONCILE_H
 
 #include "budget.h"
 #include "common.h"
@@ -20,7 +20,7 @@
 #include "error.h"
 
 /** A solved steady turn of the axle-level K&C model. */
-typedef struct kcs_steady_state {
+typedef struct kcs_reconcile_turn {
     double lateral_acceleration_mps2;
     double radius_m;
     double steer_rad;              ///< road-wheel steer delta
@@ -31,7 +31,7 @@ typedef struct kcs_steady_state {
     double front_effective_slip_rad; ///< delta - beta - a/R
     double rear_effective_slip_rad;  ///< b/R - beta
     int iterations;
-} kcs_steady_state;
+} kcs_reconcile_turn;
 
 /**
  * Solve the steady turn at @p ay_mps2 (may be negative: a turn with the opposite
@@ -40,8 +40,8 @@ typedef struct kcs_steady_state {
  * @return KCS_OK; KCS_ENOCONVERGE when the solver does not converge; KCS_ENUMERIC;
  *         KCS_ERANGE (model out of its domain at that ay)
  */
-KCS_API int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double ay_mps2,
-                             double radius_m, double speed_mps, kcs_error *err);
+KCS_API int kcs_reconcile_solve_turn(kcs_reconcile_turn *out, const kcs_vehicle *v, double ay_mps2,
+                                     double radius_m, double speed_mps, kcs_error *err);
 
 /** Budget against numerical solve. */
 typedef struct kcs_reconcile {
@@ -57,11 +57,11 @@ typedef struct kcs_reconcile {
 } kcs_reconcile;
 
 /**
- * Reconcile @p b (computed for @p v) with central differences of kcs_steady_solve()
+ * Reconcile @p b (computed for @p v) with central differences of kcs_reconcile_solve_turn()
  * about the budget's reference ay, at constant radius @p radius_m (K is then the
  * slope of steer against ay, with no Ackermann term to subtract).
  */
-KCS_API int kcs_budget_reconcile(kcs_reconcile *out, const kcs_vehicle *v, const kcs_budget *b,
+KCS_API int kcs_reconcile_budget(kcs_reconcile *out, const kcs_vehicle *v, const kcs_budget *b,
                                  double radius_m, kcs_error *err);
 
-#endif /* KCSTEER_SOLVE_H */
+#endif /* KCSTEER_RECONCILE_H */

@@ -20,16 +20,16 @@
  *                    design.h (B C D = C(Fz), D = mu(Fz) Fz), camber thrust linear
  *   kinematics       delta = L/R + e_f - e_r, beta = b/R - e_r, e_i = alpha_i + s_i
  * The K&C steer uses the axle's mean wheel force (the K&C rig's parallel load case),
- * as the budget and kcs_steady_solve() do. Steering-wheel angle = N delta: delta is
+ * as the budget and kcs_reconcile_solve_turn() do. Steering-wheel angle = N delta: delta is
  * the steering-wheel angle over the overall ratio, the angle K is the gradient of;
  * the rack sets delta minus the steering-system compliance steer, and the torsion bar
  * and column take the rest of the steering-wheel angle (kcs_steering_point.wind_up_rad).
  *
  * With linear tyres this is algebraically the model of kcs_budget_compute() and
- * kcs_steady_solve(): sum_w C(Fz0 +/- dFz) = C0 + 2 c2 dFz^2.
+ * kcs_reconcile_solve_turn(): sum_w C(Fz0 +/- dFz) = C0 + 2 c2 dFz^2.
  */
-#ifndef KCSTEER_STEADY_H
-#define KCSTEER_STEADY_H
+#ifndef KCSTEER_SWEEP_H
+#define KCSTEER_SWEEP_H
 
 #include <stddef.h>
 
@@ -152,7 +152,7 @@ KCS_API const char *kcs_sweep_test_name(kcs_sweep_test test);
 KCS_API const char *kcs_sweep_stop_name(kcs_sweep_stop stop);
 
 /** 1 when either axle of @p v has the saturating (Magic-Formula) tyre. */
-KCS_API int kcs_steady_saturating(const kcs_vehicle *v);
+KCS_API int kcs_sweep_saturating(const kcs_vehicle *v);
 
 /**
  * Points a sweep with @p opt can write at most: floor(ay_max / step) + 1, with the
@@ -174,9 +174,9 @@ KCS_API size_t kcs_sweep_capacity(const kcs_vehicle *v, const kcs_sweep_options 
  *         or an inner wheel unloads; KCS_ERANGE when the budget leaves its domain;
  *         KCS_ENUMERIC for a tyre or stiffness that is not positive
  */
-KCS_API int kcs_steady_point_compute(kcs_sweep_point *out, const kcs_vehicle *v, double ay_mps2,
-                                     double radius_m, double speed_mps, double diff_step_mps2,
-                                     kcs_error *err);
+KCS_API int kcs_sweep_point_compute(kcs_sweep_point *out, const kcs_vehicle *v, double ay_mps2,
+                                    double radius_m, double speed_mps, double diff_step_mps2,
+                                    kcs_error *err);
 
 /**
  * Sweep lateral acceleration from 0 in steps of @p opt->ay_step_mps2 following the
@@ -196,4 +196,4 @@ KCS_API int kcs_steady_point_compute(kcs_sweep_point *out, const kcs_vehicle *v,
 KCS_API int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *summary,
                               const kcs_vehicle *v, const kcs_sweep_options *opt, kcs_error *err);
 
-#endif /* KCSTEER_STEADY_H */
+#endif /* KCSTEER_SWEEP_H */
