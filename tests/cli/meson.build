@@ -107,6 +107,16 @@ test('workers', python3, args : [files('workers_test.py'), kcs_cli, meson.projec
 test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_source_root()],
      protocol : 'tap', suite : 'cli')
 
+# The layer folders of docs/architecture.md, from the #include lines: private headers stay
+# in their folder, no layer includes a higher one, no include cycle between modules.
+test('layout', python3, args : [files('layout_test.py'), meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
+
+# Function and file sizes under src/ (150 and 800 lines). Suite 'architecture' is outside
+# the default run (tests/meson.build) until the splits of issue 14 are in.
+test('sizes', python3, args : [files('sizes_test.py'), meson.project_source_root()],
+     protocol : 'tap', suite : 'architecture')
+
 # Derived steering ratio everywhere; values that do not exist printed with their reason;
 # inputs outside the model's range refused.
 test('physics', python3, args : [files('physics_test.py'), kcs_cli, meson.project_source_root()],
