@@ -5,7 +5,7 @@
  *
  * The file format is docs/spec-format.md. A spec refers to design fields by their
  * design path (front.roll_steer, steering.torsion_bar_stiffness) and to metrics by
- * their registered name (K_deg_per_g), both through <kcsteer/metrics.h>.
+ * their registered name (K_deg_per_g), through <kcsteer/design.h> and <kcsteer/metrics.h>.
  *
  * Units: free-parameter values (bounds, base value, typical scale) are SI, as stored in
  * kcs_vehicle (radians, N*m/rad, fractions). Target values (min, max, value, tolerance)
