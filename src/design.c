@@ -429,6 +429,14 @@ static void validate_systems(const kcs_vehicle *v, const kcs_design *d, kcs_diag
         snprintf(p, sizeof p, "%s.track", axn[i]);
         NEED(!(ax[i]->spring_rate_n_per_m > 0.0) || HAVE(ax[i]->track_m > 0.0, p), q, "%s needs %s", q, p);
     }
+    /* The AWD split is the only split a layout leaves open. */
+    const kcs_drive *dr = &v->drive;
+    NEED(dr->layout != KCS_DRIVE_AWD || HAVE(dr->front_torque_share > 0.0, "drive.front_torque_share"),
+         "drive.layout", "drive.layout AWD needs drive.front_torque_share");
+    if (dr->front_torque_share > 0.0 && dr->layout != KCS_DRIVE_AWD)
+        kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "drive.front_torque_share"),
+                     "drive.front_torque_share is for layout AWD only (FWD drives the front "
+                     "axle alone, RWD the rear)");
 }
 
 static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags);

@@ -125,7 +125,13 @@
     {#ax ".tyre.magic_formula.shape", SK_NUMBER, "", "1", OFF(ax.magic_formula.shape), 1.0, 2.0,   \
      1, 1, 0, "> 1 and < 2", "1.3", "shape factor C"},                                             \
     {#ax ".tyre.magic_formula.curvature", SK_NUMBER, "", "1", OFF(ax.magic_formula.curvature),     \
-     -INF, 1.0, 0, 0, 0, "<= 1", "0", "curvature factor E"}
+     -INF, 1.0, 0, 0, 0, "<= 1", "0", "curvature factor E"},                                  \
+    {#ax ".tyre.friction", SK_NUMBER, "", "1", OFF(ax.friction), POS, 0, "> 0",                   \
+     "magic_formula.peak_friction, else 1", "tyre-road friction coefficient of the friction "   \
+     "ellipse (longitudinal-force analyses, docs/traction.md)"},                               \
+    {#ax ".tyre.lateral_stiffness", SK_NUMBER, "N/mm", "N/m", OFF(ax.tyre_lateral_stiffness_n_per_m), \
+     POS, 0, "> 0", "not given (no tractive_aligning row)", "lateral carcass stiffness: the "     \
+     "contact patch moves Fy/k, the lever of the tractive force about the wheel's steer axis"}
 
 const schema_node kcs_schema[] = {
     {"name", SK_STRING, "", "", 0, ANY, 0, "text", "the file name", "design name used in reports"},
@@ -219,6 +225,16 @@ const schema_node kcs_schema[] = {
      OFF(steering.kc_includes_steering_compliance), ANY, 0, "true or false", "false",
      "true when the K&C steer values were measured with the steering wheel held: the "
      "steering_compliance budget row is then skipped"},
+    {"drive", SK_MAP, "", "", 0, ANY, 0, "", "not given (no --ax analyses)",
+     "which axles drive, for analyses at a longitudinal acceleration (docs/traction.md)"},
+    {"drive.layout", SK_STRING, "", "", OFF(drive.layout), ANY, 1, "FWD, RWD or AWD",
+     "required in the mapping", "driven axles: front, rear or both"},
+    {"drive.front_torque_share", SK_NUMBER, "", "1", OFF(drive.front_torque_share), 0.0, 1.0, 1,
+     1, 0, "> 0 and < 1", "required with AWD", "front share of the tractive force (fraction or %)"},
+    {"brakes", SK_MAP, "", "", 0, ANY, 0, "", "not given (no braking analyses)",
+     "brake balance, for analyses under braking (--ax < 0)"},
+    {"brakes.front_share", SK_NUMBER, "", "1", OFF(drive.brake_front_share), 0.0, 1.0, 1, 1, 0,
+     "> 0 and < 1", "required in the mapping", "front share of the braking force (fraction or %)"},
 };
 
 const size_t kcs_schema_count = sizeof kcs_schema / sizeof kcs_schema[0];

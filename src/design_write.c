@@ -259,6 +259,8 @@ static int wanted(const writer *w, size_t i)
     const kcs_axle *ax = axle_of(v, s->path);
     switch (s->kind) {
     case SK_STRING:
+        if (strcmp(s->path, "drive.layout") == 0)
+            return v->drive.layout != KCS_DRIVE_NONE;
         return w->d && (strcmp(s->path, "name") == 0 ? w->d->name : w->d->description) != NULL;
     case SK_MAP:
         /* The model switches these on; their keys are written only with them. */
@@ -597,6 +599,11 @@ static void emit(writer *w, size_t i, int depth)
     indent(w, depth);
     switch (s->kind) {
     case SK_STRING:
+        if (strcmp(s->path, "drive.layout") == 0) {
+            static const char *const layouts[] = {"", "FWD", "RWD", "AWD"};
+            fprintf(w->f, "%s: %s\n", key, layouts[w->v->drive.layout & 3]);
+            return;
+        }
         fprintf(w->f, "%s: ", key);
         put_string(w, strcmp(s->path, "name") == 0 ? w->d->name : w->d->description);
         fputc('\n', w->f);

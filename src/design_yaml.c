@@ -559,6 +559,17 @@ static void load_string(loader *ld, size_t idx, const yaml_node_t *n)
         free(t);
         return;
     }
+    if (strcmp(s->path, "drive.layout") == 0) {
+        static const char *const layouts[] = {"FWD", "RWD", "AWD"};
+        kcs_drive_layout *slot = (kcs_drive_layout *)(void *)((char *)&ld->d->v + s->offset);
+        for (int i = 0; i < 3; i++)
+            if (strcmp(t, layouts[i]) == 0)
+                *slot = (kcs_drive_layout)(KCS_DRIVE_FWD + i);
+        if (*slot == KCS_DRIVE_NONE)
+            REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected FWD, RWD or AWD, got '%.40s'", s->path, t);
+        free(t);
+        return;
+    }
     char **slot = strcmp(s->path, "name") == 0 ? &ld->d->name : &ld->d->description;
     free(*slot);
     *slot = t;

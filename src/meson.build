@@ -14,6 +14,8 @@ kcs_sources = files(
   'design_plausible.c',
   'design_write.c',
   'budget.c',
+  'budget_traction.c',
+  'traction_gg.c',
   'bicycle.c',
   'bicycle_numeric.c',
   'solve.c',

@@ -18,12 +18,15 @@
 
 #include "budget_priv.h"
 #include "error_priv.h"
+#include "traction_priv.h"
 
 typedef struct problem {
     const kcs_vehicle *v;
     double A, R, kp;
     axle_work f, r;
     double speed;       ///< forward speed, for speed-sensitive assist
+    double fxf;         ///< front axle longitudinal force (docs/traction.md), N
+    double dmz[2];      ///< aligning moment per wheel per unit axle force from Fx (m)
 } problem;
 
 static int equations(const gsl_vector *x, void *params, gsl_vector *res)
@@ -39,33 +42,37 @@ static int equations(const gsl_vector *x, void *params, gsl_vector *res)
 
     /* Steering compliance with the wheel held, at this front force (steering.h). */
     kcs_steering_point sp;
-    if (kcs_steering_solve(&sp, v, fyf, pb->speed, NULL) != KCS_OK)
+    const double arm = pf + v->steering.caster_trail_m; /* Fx's moment as an equivalent force */
+    const double fsteer = fyf + (arm > 0.0 ? 2.0 * pb->dmz[0] * fyf / arm : 0.0);
+    if (kcs_steering_solve(&sp, v, fsteer, pb->speed, NULL) != KCS_OK)
         return GSL_EBADFUNC;
     const double steer_comp = sp.compliance_steer_rad;
     /* Steer and camber out of the turn, per axle (per-wheel compliances, half the axle force). */
     double d_;
     const double fwf = 0.5 * fyf, fwr = 0.5 * fyr;
+    const double mzf = pf * fwf + pb->dmz[0] * fyf, mzr = pr * fwr + pb->dmz[1] * fyr;
     double sf = kcs_budget__kc(F->roll_steer, &F->roll_steer_table, phi, &d_) +
                 kcs_budget__kc(F->lateral_force_steer_rad_per_n, &F->lateral_force_steer_table, fwf, &d_) +
                 kcs_budget__kc(F->aligning_torque_steer_rad_per_nm, &F->aligning_torque_steer_table,
-                               pf * fwf, &d_) +
+                               mzf, &d_) +
                 steer_comp;
     double gf = kcs_budget__kc(F->roll_camber, &F->roll_camber_table, phi, &d_) +
                 kcs_budget__kc(F->lateral_force_camber_rad_per_n, &F->lateral_force_camber_table, fwf, &d_) +
                 kcs_budget__kc(F->aligning_torque_camber_rad_per_nm, &F->aligning_torque_camber_table,
-                               pf * fwf, &d_);
+                               mzf, &d_);
     double sr = kcs_budget__kc(Rr->roll_steer, &Rr->roll_steer_table, phi, &d_) +
                 kcs_budget__kc(Rr->lateral_force_steer_rad_per_n, &Rr->lateral_force_steer_table, fwr, &d_) +
                 kcs_budget__kc(Rr->aligning_torque_steer_rad_per_nm, &Rr->aligning_torque_steer_table,
-                               pr * fwr, &d_);
+                               mzr, &d_);
     double gr = kcs_budget__kc(Rr->roll_camber, &Rr->roll_camber_table, phi, &d_) +
                 kcs_budget__kc(Rr->lateral_force_camber_rad_per_n, &Rr->lateral_force_camber_table, fwr, &d_) +
                 kcs_budget__kc(Rr->aligning_torque_camber_rad_per_nm, &Rr->aligning_torque_camber_table,
-                               pr * fwr, &d_);
+                               mzr, &d_);
     double slip_f = delta - sf - beta - v->a_m / pb->R;
     double slip_r = -sr - beta + v->b_m / pb->R;
-    gsl_vector_set(res, 0, (fyf + fyr - m * pb->A) / mg);
-    gsl_vector_set(res, 1, ((v->a_m - pf) * fyf - (v->b_m + pr) * fyr) / (mg * L));
+    const double t = pb->fxf * delta; /* lateral component of the front tractive force */
+    gsl_vector_set(res, 0, (fyf + fyr + t - m * pb->A) / mg);
+    gsl_vector_set(res, 1, ((v->a_m - pf) * fyf + v->a_m * t - (v->b_m + pr) * fyr) / (mg * L));
     gsl_vector_set(res, 2, (pb->f.ca * slip_f - pb->f.cgam * gf - fyf) / mg);
     gsl_vector_set(res, 3, (pb->r.ca * slip_r - pb->r.cgam * gr - fyr) / mg);
     for (size_t i = 0; i < res->size; i++)
@@ -76,6 +83,33 @@ static int equations(const gsl_vector *x, void *params, gsl_vector *res)
 
 int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, double R,
                      double speed, kcs_error *err)
+{
+    return kcs_steady_solve_ax(out, v, A, 0.0, R, speed, err);
+}
+
+/* The traction model of docs/traction.md on the axle work: the stiffness at the shifted
+ * load times the ellipse, the patch moment, the front force. */
+static int traction_setup(problem *pb, const kcs_vehicle *v, double ax, kcs_error *err)
+{
+    kcs_traction_state ts;
+    int rc = kcs_traction_state_compute(&ts, v, ax, err);
+    if (rc || ax == 0.0)
+        return rc;
+    const double L = v->a_m + v->b_m, mg = v->mass_kg * KCS_G_MPS2;
+    const double w0[2] = {mg * v->b_m / L, mg * v->a_m / L};
+    axle_work *w[2] = {&pb->f, &pb->r};
+    const kcs_axle *axes[2] = {&v->front, &v->rear};
+    for (int i = 0; i < 2; i++) {
+        w[i]->ca = ts.ellipse[i] * (w[i]->ca + kcs_traction__stiffness_shift(axes[i], w0[i], ts.load_n[i]));
+        const double k = axes[i]->tyre_lateral_stiffness_n_per_m;
+        pb->dmz[i] = k > 0.0 ? ts.fx_n[i] / (4.0 * k) : 0.0;
+    }
+    pb->fxf = ts.fx_n[0];
+    return KCS_OK;
+}
+
+int kcs_steady_solve_ax(kcs_steady_state *out, const kcs_vehicle *v, double A, double ax,
+                        double R, double speed, kcs_error *err)
 {
     if (!(R > 0.0) || !isfinite(A))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "radius must be > 0");
@@ -93,6 +127,8 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     int rc = kcs_budget__axle_setup(&pb.f, &v->front, m * v->b_m / L, 0.0, lf, fabs(A), "front", err);
     if (!rc)
         rc = kcs_budget__axle_setup(&pb.r, &v->rear, m * v->a_m / L, 0.0, lr, fabs(A), "rear", err);
+    if (!rc)
+        rc = traction_setup(&pb, v, ax, err);
     if (rc)
         return rc;
     const size_t n = 4;
@@ -167,13 +203,13 @@ out:
 }
 
 /* Central difference of the three slopes at A with step h. */
-static int slopes(double out[3], const kcs_vehicle *v, double A, double h, double R, double U,
-                  kcs_error *err)
+static int slopes(double out[3], const kcs_vehicle *v, double A, double ax, double h, double R,
+                  double U, kcs_error *err)
 {
     kcs_steady_state hi, lo;
-    int rc = kcs_steady_solve(&hi, v, A + h, R, U, err);
+    int rc = kcs_steady_solve_ax(&hi, v, A + h, ax, R, U, err);
     if (!rc)
-        rc = kcs_steady_solve(&lo, v, A - h, R, U, err);
+        rc = kcs_steady_solve_ax(&lo, v, A - h, ax, R, U, err);
     if (rc)
         return rc;
     out[0] = (hi.steer_rad - lo.steer_rad) / (2.0 * h);
@@ -190,12 +226,12 @@ int kcs_budget_reconcile(kcs_reconcile *out, const kcs_vehicle *v, const kcs_bud
      * O(h) appears where a valve-curve knot or the odd extension at 0 breaks smoothness. */
     const double h = 0.01;
     double d1[3], d2[3], d3[3];
-    const double U = b->speed_mps;
-    int rc = slopes(d1, v, A, h, radius_m, U, err);
+    const double U = b->speed_mps, ax = b->longitudinal_accel_mps2;
+    int rc = slopes(d1, v, A, ax, h, radius_m, U, err);
     if (!rc)
-        rc = slopes(d2, v, A, 0.5 * h, radius_m, U, err);
+        rc = slopes(d2, v, A, ax, 0.5 * h, radius_m, U, err);
     if (!rc)
-        rc = slopes(d3, v, A, 0.25 * h, radius_m, U, err);
+        rc = slopes(d3, v, A, ax, 0.25 * h, radius_m, U, err);
     if (rc)
         return rc;
     double e[3];

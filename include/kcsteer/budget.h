@@ -47,6 +47,15 @@ typedef enum kcs_budget_row {
     KCS_ROW_COUNT
 } kcs_budget_row;
 
+/** The rows a longitudinal acceleration adds (include/kcsteer/traction.h, docs/traction.md). */
+typedef enum kcs_traction_row {
+    KCS_TROW_LONGITUDINAL_LOAD_TRANSFER = 0, ///< m ax h / L through C(Fz)
+    KCS_TROW_COMBINED_SLIP,                  ///< friction-ellipse loss of cornering stiffness
+    KCS_TROW_TRACTIVE_ALIGNING,              ///< Fx on the laterally displaced contact patch
+    KCS_TROW_TRACTIVE_LATERAL,               ///< Fx delta: lateral component on steered wheels
+    KCS_TROW_COUNT
+} kcs_traction_row;
+
 /** Row name as used in JSON ("lateral_force_steer"); static storage. */
 KCS_API const char *kcs_budget_row_name(kcs_budget_row row);
 
@@ -81,6 +90,9 @@ typedef struct kcs_budget {
     double neutral_steer_point_m;          ///< distance of the NSP behind the front axle
     double characteristic_speed_mps;       ///< sqrt(L/K) when K > 0, else NaN
     double critical_speed_mps;             ///< sqrt(-L/K) when K < 0, else NaN
+    double longitudinal_accel_mps2;        ///< ax of the traction rows (0: none, all rows 0)
+    double traction_front[KCS_TROW_COUNT]; ///< rows of Df from longitudinal force, in df
+    double traction_rear[KCS_TROW_COUNT];  ///< rows of Dr, in dr
 } kcs_budget;
 
 /**

@@ -98,6 +98,8 @@ typedef struct kcs_axle {
     kcs_curve aligning_torque_camber_table;///< camber (rad) vs aligning torque per wheel (N*m)
     kcs_magic_formula magic_formula;       ///< saturating tyre option
     double parking_torque_nm;              ///< scrub torque of a non-rolling tyre at static load
+    double friction;                       ///< friction coefficient of the ellipse; 0 = not given
+    double tyre_lateral_stiffness_n_per_m; ///< carcass lateral stiffness per tyre; 0 = not given
 } kcs_axle;
 
 /** Most curves in a speed-indexed valve family. */
@@ -134,6 +136,21 @@ typedef struct kcs_roll {
     double stiffness_distribution_front;   ///< front share of roll stiffness, 0..1; < 0 = derive
 } kcs_roll;
 
+/** Which axles drive (design key drive.layout); docs/traction.md. */
+typedef enum kcs_drive_layout {
+    KCS_DRIVE_NONE = 0,                    ///< not given: no longitudinal analysis
+    KCS_DRIVE_FWD,
+    KCS_DRIVE_RWD,
+    KCS_DRIVE_AWD,
+} kcs_drive_layout;
+
+/** Drive and brake force split between the axles. */
+typedef struct kcs_drive {
+    kcs_drive_layout layout;
+    double front_torque_share;             ///< front share of the tractive force (AWD); FWD 1, RWD 0
+    double brake_front_share;              ///< front share of the braking force; 0 = not given
+} kcs_drive;
+
 /** The physical model of a vehicle, SI units, angles in radians. */
 typedef struct kcs_vehicle {
     double mass_kg;
@@ -145,6 +162,7 @@ typedef struct kcs_vehicle {
     kcs_axle rear;
     kcs_roll roll;
     kcs_steering steering;
+    kcs_drive drive;                       ///< traction and braking (docs/traction.md)
 } kcs_vehicle;
 
 /** A loaded design file: name, model and where every value came from. Opaque. */

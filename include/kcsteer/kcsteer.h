@@ -26,5 +26,6 @@
 #include "compare.h"
 #include "explore.h"
 #include "report.h"
+#include "traction.h"
 
 #endif

@@ -43,7 +43,15 @@ typedef struct kcs_steady_state {
 KCS_API int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double ay_mps2,
                              double radius_m, double speed_mps, kcs_error *err);
 
-/** Budget against numerical solve. */
+/**
+ * As kcs_steady_solve() at a constant longitudinal acceleration @p ax_mps2 (the model
+ * of include/kcsteer/traction.h: shifted loads, friction ellipse, the tractive force's
+ * patch moment and its lateral component Fx_f delta). ax = 0 is kcs_steady_solve().
+ */
+KCS_API int kcs_steady_solve_ax(kcs_steady_state *out, const kcs_vehicle *v, double ay_mps2,
+                                double ax_mps2, double radius_m, double speed_mps, kcs_error *err);
+
+/** Budget against numerical solve (at the budget's longitudinal_accel_mps2). */
 typedef struct kcs_reconcile {
     double radius_m;               ///< constant-radius test radius used
     double reference_ay_mps2;

@@ -8,7 +8,7 @@
 #include "values.h"
 
 static const char help[] =
-    "usage: kcsteer budget FILE [--ay G] [--format text|json|csv] [-o FILE]\n"
+    "usage: kcsteer budget FILE [--ay G] [--ax G] [--format text|json|csv] [-o FILE]\n"
     "\n"
     "Every contribution to the front and rear cornering compliances Df and Dr (deg/g),\n"
     "their sums and the understeer gradient K = Df - Dr, as tangent gradients at a\n"
@@ -26,12 +26,19 @@ static const char help[] =
     "\n"
     "Options:\n"
     "  --ay G        reference lateral acceleration, g by default (0.3, 2.9m/s^2)\n"
+    "  --ax G        longitudinal acceleration, g by default; negative is braking\n"
+    "                (needs drive: or brakes: in the design; docs/traction.md): adds\n"
+    "                the traction rows\n"
     "  --speed V     forward speed for speed-sensitive assist (default 100 km/h; m/s by\n"
     "                default); without a valve-curve family it changes nothing\n"
     "  --format F    text (default), json or csv\n"
     "  -o FILE       write to FILE (atomically) instead of standard output\n";
 
 #define RECONCILE_RADIUS_M 100.0
+/* At ax != 0 the front tractive force's lateral part Fx L/R moves the front tyre force off
+ * the budget's operating point (F A, the straight-running limit): reconcile where L/R is
+ * small (docs/traction.md). */
+#define TRACTION_RECONCILE_RADIUS_M 10000.0
 
 static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const kcs_reconcile *rc)
 {
@@ -40,6 +47,10 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     fprintf(f, "Reference lateral acceleration: %.3f g (tangent gradients)%s\n",
             b->reference_ay_mps2 / MPS2_PER_G,
             kcs_design_vehicle(d)->steering.valve_family_n ? "; speed-sensitive assist at the --speed given" : "");
+    if (b->longitudinal_accel_mps2 != 0.0)
+        fprintf(f, "Longitudinal acceleration: %.3f g (%s; traction rows at the end)\n",
+                b->longitudinal_accel_mps2 / MPS2_PER_G,
+                b->longitudinal_accel_mps2 > 0.0 ? kcs_drive_layout_name(v->drive.layout) : "braking");
     fprintf(f, "Convention: K > 0 understeer; steer out of the turn is positive on both axles\n"
                "(a positive rear entry is an oversteer effect, a negative one adds understeer).\n\n");
     fprintf(f, "%-24s %12s %12s %14s\n", "contribution", "front deg/g", "rear deg/g", "K share deg/g");
@@ -53,6 +64,8 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
         fprintf(f, "%-24s %12.4f %12.4f %14.4f\n", kcs_budget_row_name((kcs_budget_row)r), fr, rr,
                 fr - rr);
     }
+    if (b->longitudinal_accel_mps2 != 0.0)
+        cli_traction_rows_text(f, b);
     fprintf(f, "%-24s %12.4f %12.4f %14.4f\n\n", "total (Df, Dr, K)", DEG_PER_G(b->df_rad_per_mps2),
             DEG_PER_G(b->dr_rad_per_mps2), DEG_PER_G(b->k_rad_per_mps2));
     double L = kcs_vehicle_wheelbase(v);
@@ -126,6 +139,8 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
         json_end_object(&j);
     }
     json_end_array(&j);
+    if (b->longitudinal_accel_mps2 != 0.0)
+        cli_traction_rows_json(&j, kcs_design_vehicle(d), b);
     json_key(&j, "reconciliation");
     json_begin_object(&j);
     json_kv_num(&j, "radius_m", rc->radius_m);
@@ -146,6 +161,13 @@ static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
         csv_num(f, DEG_PER_G(b->front[r]));
         fputc(',', f);
         csv_num(f, DEG_PER_G(b->rear[r]));
+        fputs(",deg/g\n", f);
+    }
+    for (int r = 0; b->longitudinal_accel_mps2 != 0.0 && r < KCS_TROW_COUNT; r++) {
+        fprintf(f, "%s,", kcs_traction_row_name((kcs_traction_row)r));
+        csv_num(f, DEG_PER_G(b->traction_front[r]));
+        fputc(',', f);
+        csv_num(f, DEG_PER_G(b->traction_rear[r]));
         fputs(",deg/g\n", f);
     }
     fputs("total,", f);
@@ -180,7 +202,7 @@ static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
 int cmd_budget(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    double ay = 0.0, speed = KCS_REFERENCE_SPEED_MPS;
+    double ay = 0.0, ax = 0.0, speed = KCS_REFERENCE_SPEED_MPS;
     for (int i = 1; i < argc; i++) {
         const char *val;
         int m = opt_value(argc, argv, &i, "--speed", &val, "budget");
@@ -193,6 +215,11 @@ int cmd_budget(int argc, char **argv)
                 return EXIT_USAGE;
             continue;
         }
+        m = opt_value(argc, argv, &i, "--ax", &val, "budget");
+        if (m < 0 || (m > 0 && cli_parse_ax(&ax, "budget", val)))
+            return EXIT_USAGE;
+        if (m > 0)
+            continue;
         m = opt_value(argc, argv, &i, "--ay", &val, "budget");
         if (m < 0)
             return EXIT_USAGE;
@@ -218,9 +245,10 @@ int cmd_budget(int argc, char **argv)
     kcs_budget b;
     kcs_reconcile rc;
     kcs_error e;
-    int status = kcs_budget_compute_at(&b, v, ay, speed, &e);
+    int status = kcs_budget_compute_ax(&b, v, ay, ax, speed, &e);
     if (status == KCS_OK)
-        status = kcs_budget_reconcile(&rc, v, &b, RECONCILE_RADIUS_M, &e);
+        status = kcs_budget_reconcile(&rc, v, &b, ax != 0.0 ? TRACTION_RECONCILE_RADIUS_M
+                                                             : RECONCILE_RADIUS_M, &e);
     if (status != KCS_OK) {
         status = cli_analysis_failed(d, &e);
         kcs_design_free(d);

@@ -24,6 +24,7 @@ static const command commands[] = {
     {"response", cmd_response, "frequency response and step-steer response at a speed"},
     {"roll", cmd_roll, "roll stiffness, distribution, roll gradient and load transfer"},
     {"sweep", cmd_sweep, "nonlinear steady-state cornering from 0 g to the limit (ISO 4138 tests)"},
+    {"gg", cmd_gg, "the g-g diagram: combined ax-ay limit in each direction, and which axle limits"},
     {"steering", cmd_steering, "the steering-system curves: assist, forces, torques vs ay"},
     {"oncentre", cmd_oncentre, "on-centre steering feel: sensitivity, torque gradients, weave"},
     {"sensitivity", cmd_sensitivity, "derivative, elasticity and swing of the metrics per design parameter"},

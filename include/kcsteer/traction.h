@@ -1,0 +1,83 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: longitudinal forces in the steady turn — traction and braking at a constant
+ * longitudinal acceleration ax, their budget rows, and the g-g diagram.
+ * docs/traction.md derives the rows. Axle tractive (braking) force Fx_i = share_i m ax,
+ * the share from drive.layout / front_torque_share (ax > 0) or brakes.front_share
+ * (ax < 0); axle loads W_f = m g b/L - m ax h/L, W_r = m g a/L + m ax h/L.
+ * The rows, added to the budget in this order (each the change of D_i it makes):
+ *   longitudinal_load_transfer  C(Fz) at the shifted static load
+ *   combined_slip               C g_i, g_i = sqrt(1 - (Fx_i/(mu_i W_i))^2) (friction ellipse)
+ *   tractive_aligning           Fx_i/2 on the patch moved Fy_w/k_lat: steer via the
+ *                               aligning-torque compliances (and the steering, front)
+ *   tractive_lateral            Fx_f delta adds to the front lateral force: at constant
+ *                               radius K = K''/(1 + Fx_f (k_f c_f + k_r c_r))
+ */
+#ifndef KCSTEER_TRACTION_H
+#define KCSTEER_TRACTION_H
+
+#include <stddef.h>
+
+#include "budget.h"
+#include "common.h"
+#include "design.h"
+#include "error.h"
+
+/** Row name as used in JSON ("combined_slip"); static storage. */
+KCS_API const char *kcs_traction_row_name(kcs_traction_row row);
+
+/** "FWD", "RWD", "AWD" or "none"; static storage. */
+KCS_API const char *kcs_drive_layout_name(kcs_drive_layout layout);
+
+/** The axle forces and loads at a longitudinal acceleration. */
+typedef struct kcs_traction_state {
+    double ax_mps2;
+    double front_share;             ///< front share of the longitudinal force
+    double fx_n[2];                 ///< front, rear axle longitudinal force (N, + driving)
+    double load_n[2];               ///< axle loads with the longitudinal load transfer
+    double friction[2];             ///< mu of each axle's tyres at its mean wheel load
+    double ellipse[2];              ///< g_i = sqrt(1 - (Fx_i/(mu_i W_i))^2)
+} kcs_traction_state;
+
+/**
+ * The axle forces of @p v at @p ax_mps2. ax = 0 needs nothing and gives g = 1.
+ * @return KCS_OK; KCS_ESCHEMA when the design lacks what ax needs (drive for ax > 0,
+ *         brakes for ax < 0, vehicle.cg_height), naming the key in err; KCS_EINFEASIBLE
+ *         when an axle cannot transmit its force (Fx_i >= mu_i W_i) or unloads
+ */
+KCS_API int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v,
+                                       double ax_mps2, kcs_error *err);
+
+/**
+ * kcs_budget_compute_at() at longitudinal acceleration @p ax_mps2: the same ten rows
+ * (unchanged by ax) plus the traction rows in traction_front/traction_rear, which df,
+ * dr, K and the derived metrics include. ax = 0 is kcs_budget_compute_at() exactly.
+ */
+KCS_API int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double ay_mps2,
+                                  double ax_mps2, double speed_mps, kcs_error *err);
+
+/** One direction of the g-g diagram. */
+typedef struct kcs_gg_point {
+    double direction_rad;           ///< from +ax (traction) toward +ay: ax = r cos, ay = r sin
+    double ax_mps2, ay_mps2;        ///< the envelope point
+    int limiting_axle;              ///< 0 front (plough under ay), 1 rear (spin)
+} kcs_gg_point;
+
+/**
+ * The g-g envelope of @p v: in each of @p n directions (from +ax, counter-clockwise,
+ * 2 pi k / n) the largest combined acceleration at which both axles hold their forces
+ * inside the friction ellipse of their wheels (per wheel: lateral load transfer, load-
+ * sensitive mu, the axle's Fx split equally). Directions with ax > 0 need drive, ax < 0
+ * brakes; without them only the two pure-ay directions are computed (the rest NaN).
+ * @return KCS_OK; KCS_EINVAL (n < 4 or > 3600)
+ */
+KCS_API int kcs_gg_compute(kcs_gg_point *points, size_t n, const kcs_vehicle *v, kcs_error *err);
+
+/**
+ * The steady-turn limit ay at a fixed @p ax_mps2 by the same construction, and the axle
+ * that saturates first (0 front = plough, 1 rear = spin).
+ */
+KCS_API int kcs_gg_limit_ay(double *ay_mps2, int *axle, const kcs_vehicle *v, double ax_mps2,
+                            kcs_error *err);
+
+#endif /* KCSTEER_TRACTION_H */

@@ -1,0 +1,263 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the budget at a longitudinal acceleration (include/kcsteer/traction.h,
+ * docs/traction.md). The ten rows of kcs_budget_compute_at() do not change with ax;
+ * the traction rows are added one effect at a time, each the change of D_i it makes,
+ * so they sum exactly to the model's D_i (kcs_steady_solve_ax() is the same model
+ * solved numerically). All arithmetic: the budget benchmark's hot path.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <kcsteer/roll.h>
+#include <kcsteer/steering.h>
+#include <kcsteer/traction.h>
+
+#include "budget_priv.h"
+#include "error_priv.h"
+#include "traction_priv.h"
+
+static const char *const trow_names[KCS_TROW_COUNT] = {
+    "longitudinal_load_transfer",
+    "combined_slip",
+    "tractive_aligning",
+    "tractive_lateral",
+};
+
+const char *kcs_traction_row_name(kcs_traction_row row)
+{
+    return (unsigned)row < KCS_TROW_COUNT ? trow_names[row] : "unknown";
+}
+
+const char *kcs_drive_layout_name(kcs_drive_layout layout)
+{
+    static const char *const names[] = {"none", "FWD", "RWD", "AWD"};
+    return (unsigned)layout < 4 ? names[layout] : "none";
+}
+
+double kcs_traction__friction(const kcs_axle *ax, double fz, double fz_static)
+{
+    const kcs_magic_formula *mf = &ax->magic_formula;
+    if (ax->friction > 0.0)
+        return ax->friction;
+    if (!mf->enabled)
+        return 1.0;
+    const double nom = mf->nominal_load_n > 0.0 ? mf->nominal_load_n : fz_static;
+    return mf->peak_friction * (1.0 + mf->friction_load_sensitivity * (fz - nom) / nom);
+}
+
+double kcs_traction__stiffness_shift(const kcs_axle *ax, double w_static, double w)
+{
+    if (ax->stiffness_model != KCS_STIFFNESS_COEFF)
+        return 0.0; /* a constant stiffness does not feel the load */
+    const double f0 = 0.5 * w_static, f1 = 0.5 * w;
+    return 2.0 * (ax->cornering_c1_per_rad * (f1 - f0) +
+                  ax->cornering_c2_per_rad_n * (f1 * f1 - f0 * f0));
+}
+
+int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, double ax,
+                               kcs_error *err)
+{
+    memset(out, 0, sizeof *out);
+    out->ax_mps2 = ax;
+    out->ellipse[0] = out->ellipse[1] = 1.0;
+    const double L = v->a_m + v->b_m, m = v->mass_kg, g = KCS_G_MPS2;
+    const double w0[2] = {m * g * v->b_m / L, m * g * v->a_m / L};
+    if (!isfinite(ax))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "longitudinal acceleration must be a finite number");
+    const kcs_drive *d = &v->drive;
+    if (ax > 0.0 && d->layout == KCS_DRIVE_NONE) {
+        kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){0},
+                      "an analysis under power (ax > 0) needs the drive layout: add "
+                      "drive: {layout: FWD, RWD or AWD} to the design");
+        kcs_error_key(err, NULL, "drive", NULL);
+        return KCS_ESCHEMA;
+    }
+    if (ax < 0.0 && !(d->brake_front_share > 0.0)) {
+        kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){0},
+                      "an analysis under braking (ax < 0) needs the brake balance: add "
+                      "brakes: {front_share: ...} to the design");
+        kcs_error_key(err, NULL, "brakes", NULL);
+        return KCS_ESCHEMA;
+    }
+    if (ax != 0.0 && !(v->cg_height_m > 0.0)) {
+        kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){0},
+                      "an analysis at ax != 0 needs vehicle.cg_height for the longitudinal "
+                      "load transfer");
+        kcs_error_key(err, NULL, "vehicle.cg_height", NULL);
+        return KCS_ESCHEMA;
+    }
+    double share = 0.0;
+    if (ax > 0.0)
+        share = d->layout == KCS_DRIVE_FWD ? 1.0
+                : d->layout == KCS_DRIVE_RWD ? 0.0 : d->front_torque_share;
+    else if (ax < 0.0)
+        share = d->brake_front_share;
+    out->front_share = share;
+    const double dw = m * ax * v->cg_height_m / L;
+    out->fx_n[0] = share * m * ax;
+    out->fx_n[1] = (1.0 - share) * m * ax;
+    out->load_n[0] = w0[0] - dw;
+    out->load_n[1] = w0[1] + dw;
+    const kcs_axle *axes[2] = {&v->front, &v->rear};
+    for (int i = 0; i < 2; i++) {
+        const char *name = i ? "rear" : "front";
+        if (!(out->load_n[i] > 0.0)) {
+            kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
+                          "the %s axle lifts at ax = %.3f g: longitudinal load transfer %.4g N "
+                          "against a static load of %.4g N", name, ax / g, fabs(dw), w0[i]);
+            return KCS_EINFEASIBLE;
+        }
+        const double mu = kcs_traction__friction(axes[i], 0.5 * out->load_n[i], 0.5 * w0[i]);
+        const double u = out->fx_n[i] / (mu * out->load_n[i]);
+        out->friction[i] = mu;
+        if (!(fabs(u) < 1.0)) {
+            kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
+                          "the %s axle cannot transmit %.4g N of %s force on %.4g N of load "
+                          "(friction %.3g) at ax = %.3f g", name, fabs(out->fx_n[i]),
+                          ax > 0.0 ? "tractive" : "braking", out->load_n[i], mu, ax / g);
+            return KCS_EINFEASIBLE;
+        }
+        out->ellipse[i] = sqrt(1.0 - u * u);
+    }
+    return KCS_OK;
+}
+
+/* The parts of an axle's effective slip E(Y, A) that the traction rows change:
+ * S = (F + Cgam gamma')/C - (F A + Cgam gamma) C'/C^2 (the stiffness part of D_i) and
+ * dE/dY = (1 + Cgam hy)/C + rest. */
+typedef struct trac_axle {
+    axle_work w;
+    double gam, dgam;    ///< camber at A and its slope with A
+    double hy;           ///< d(camber)/d(tyre force Y)
+    double rest;         ///< d(steer)/dY: K&C steer and the steering compliance
+    double mz_steer;     ///< steer per aligning moment of one wheel (K&C, steering)
+    double mz_camber;    ///< camber per aligning moment of one wheel
+} trac_axle;
+
+static double stiff_part(const trac_axle *t, double A, double c, double dc)
+{
+    const axle_work *w = &t->w;
+    return (w->F + w->cgam * t->dgam) / c - (w->F * A + w->cgam * t->gam) * dc / (c * c);
+}
+
+static int trac_setup(trac_axle t[2], const kcs_vehicle *v, double A, double speed, kcs_error *err)
+{
+    const double L = v->a_m + v->b_m, m = v->mass_kg;
+    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
+    const double F[2] = {m * (v->b_m + pr) / (L + pr - pf), m * (v->a_m - pf) / (L + pr - pf)};
+    const double mi[2] = {m * v->b_m / L, m * v->a_m / L};
+    kcs_roll_props rp;
+    int rc = kcs_roll_compute(&rp, v, err);
+    if (rc)
+        return rc;
+    const double kp = rp.gradient_rad_per_mps2;
+    const double lt[2] = {rp.front.load_transfer_n_per_mps2, rp.rear.load_transfer_n_per_mps2};
+    kcs_steering_point sp;
+    rc = kcs_steering_solve(&sp, v, F[0] * A, speed, err);
+    if (rc)
+        return rc;
+    const double spf = sp.compliance_per_force_rad_per_n;
+    const double arm = pf + v->steering.caster_trail_m; /* kingpin moment per front force */
+    const kcs_axle *axes[2] = {&v->front, &v->rear};
+    for (int i = 0; i < 2; i++) {
+        const kcs_axle *ax = axes[i];
+        rc = kcs_budget__axle_setup(&t[i].w, ax, mi[i], F[i], lt[i], A, i ? "rear" : "front", err);
+        if (rc)
+            return rc;
+        const double p = ax->pneumatic_trail_m, phi = kp * A, fw = 0.5 * F[i] * A, mz = p * fw;
+        double eps, gp, ey, gy, en, gn;
+        kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
+        double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
+        kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
+        gam += kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
+        kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
+        gam += kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
+        const double steer_c = i == 0 ? spf : 0.0;
+        t[i].gam = gam;
+        t[i].dgam = gp * kp + 0.5 * F[i] * (gy + p * gn);
+        t[i].hy = 0.5 * (gy + p * gn);
+        t[i].rest = 0.5 * (ey + p * en) + steer_c;
+        /* Both wheels' moments act on the rack: 2 Mz over the steering stiffness arm / spf. */
+        t[i].mz_steer = en + (i == 0 && arm > 0.0 ? 2.0 * spf / arm : 0.0);
+        t[i].mz_camber = gn;
+    }
+    return KCS_OK;
+}
+
+int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, kcs_error *err)
+{
+    kcs_traction_state ts;
+    int rc = kcs_traction_state_compute(&ts, v, ax, err);
+    if (rc)
+        return rc;
+    const double A = out->reference_ay_mps2;
+    trac_axle t[2];
+    rc = trac_setup(t, v, A, out->speed_mps, err);
+    if (rc)
+        return rc;
+    out->longitudinal_accel_mps2 = ax;
+    const double L = v->a_m + v->b_m, m = v->mass_kg, g = KCS_G_MPS2;
+    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
+    const double w0[2] = {m * g * v->b_m / L, m * g * v->a_m / L};
+    const kcs_axle *axes[2] = {&v->front, &v->rear};
+    double *rows[2] = {out->traction_front, out->traction_rear};
+    double d[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2}, c[2];
+    for (int i = 0; i < 2; i++) {
+        const axle_work *w = &t[i].w;
+        double *r = rows[i];
+        const double cd = w->ca + kcs_traction__stiffness_shift(axes[i], w0[i], ts.load_n[i]);
+        const double ge = ts.ellipse[i], cc = ge * cd;
+        const double s0 = stiff_part(&t[i], A, w->ca, w->dca);
+        const double sd = stiff_part(&t[i], A, cd, w->dca);
+        r[KCS_TROW_LONGITUDINAL_LOAD_TRANSFER] = sd - s0;
+        r[KCS_TROW_COMBINED_SLIP] = stiff_part(&t[i], A, cc, ge * w->dca) - sd;
+        const double klat = axes[i]->tyre_lateral_stiffness_n_per_m;
+        /* Each wheel's Fx_i/2 acts at the patch moved (Y/2)/k_lat: dMz/dY = Fx_i/(4 k_lat). */
+        const double dmz = klat > 0.0 ? ts.fx_n[i] / (4.0 * klat) : 0.0;
+        const double dc = dmz * (t[i].mz_steer + w->cgam * t[i].mz_camber / cc);
+        r[KCS_TROW_TRACTIVE_ALIGNING] = dc * w->F;
+        c[i] = (1.0 + w->cgam * t[i].hy) / cc + t[i].rest + dc;
+        for (int k = 0; k < KCS_TROW_TRACTIVE_LATERAL; k++)
+            d[i] += r[k];
+    }
+    /* Fx_f delta acts at the front axle: the tyres give F_f A - kf T, the rear F_r A + kr T. */
+    const double kf = (L + pr) / (L + pr - pf), kr = pf / (L + pr - pf);
+    const double fxf = ts.fx_n[0];
+    const double k = (d[0] - d[1]) / (1.0 + fxf * (kf * c[0] + kr * c[1]));
+    out->traction_front[KCS_TROW_TRACTIVE_LATERAL] = -c[0] * kf * fxf * k;
+    out->traction_rear[KCS_TROW_TRACTIVE_LATERAL] = c[1] * kr * fxf * k;
+    double sums[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2};
+    for (int i = 0; i < 2; i++)
+        for (int r = 0; r < KCS_TROW_COUNT; r++)
+            sums[i] += rows[i][r];
+    if (!(sums[0] > 0.0) || !(sums[1] > 0.0) || !isfinite(sums[0]) || !isfinite(sums[1]))
+        return kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
+                             "the %s cornering compliance is not positive at ax = %.3f g: the "
+                             "model has no steady turn there", sums[0] > 0.0 ? "rear" : "front",
+                             ax / g);
+    out->df_rad_per_mps2 = sums[0];
+    out->dr_rad_per_mps2 = sums[1];
+    out->k_rad_per_mps2 = sums[0] - sums[1];
+    out->front_axle.effective_stiffness_n_per_rad = out->front_axle.mass_kg / sums[0];
+    out->rear_axle.effective_stiffness_n_per_rad = out->rear_axle.mass_kg / sums[1];
+    const double cf = out->front_axle.effective_stiffness_n_per_rad;
+    const double cr = out->rear_axle.effective_stiffness_n_per_rad;
+    out->stability_margin_nm_per_rad = v->b_m * cr - v->a_m * cf;
+    out->static_margin = out->stability_margin_nm_per_rad / (L * (cf + cr));
+    out->neutral_steer_point_m = L * cr / (cf + cr);
+    const double kk = out->k_rad_per_mps2;
+    out->characteristic_speed_mps = kk > 0.0 ? sqrt(L / kk) : (double)NAN;
+    out->critical_speed_mps = kk < 0.0 ? sqrt(-L / kk) : (double)NAN;
+    return KCS_OK;
+}
+
+int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                          double speed, kcs_error *err)
+{
+    int rc = kcs_budget_compute_at(out, v, A, speed, err);
+    if (rc || ax == 0.0)
+        return rc;
+    return kcs_traction__rows(out, v, ax, err);
+}

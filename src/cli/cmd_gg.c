@@ -1,0 +1,185 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer gg: the g-g diagram; and the --ax option and traction rows the analysis commands share. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "values.h"
+
+static const char help[] =
+    "usage: kcsteer gg FILE [--directions N] [--format text|json|csv] [-o FILE]\n"
+    "\n"
+    "The g-g diagram: in each of N directions of the (ax, ay) plane, from +ax (full\n"
+    "power) counter-clockwise, the largest combined acceleration at which every wheel\n"
+    "keeps its longitudinal and lateral force inside its friction ellipse, and the axle\n"
+    "that reaches it first (front: plough, limit understeer; rear: spin, limit\n"
+    "oversteer). Loads carry the longitudinal (m ax h / L) and lateral load transfer;\n"
+    "the drive split (drive:) or the brake balance (brakes:) shares Fx between the\n"
+    "axles. Directions the design cannot analyse (power without drive:, braking without\n"
+    "brakes:) are reported as not computed. docs/traction.md has the construction.\n"
+    "\n"
+    "Options:\n"
+    "  --directions N  number of directions, 4 to 3600 (default 72: every 5 deg)\n"
+    "  --format F      text (default), json or csv\n"
+    "  -o FILE         write to FILE (atomically) instead of standard output\n";
+
+int cli_parse_ax(double *ax, const char *cmd, const char *val)
+{
+    if (cli_parse_quantity(ax, "--ax", val, "g"))
+        return -1;
+    return cli_check_range(cmd, "--ax", val, *ax, -1.5 * MPS2_PER_G, 1.5 * MPS2_PER_G, MPS2_PER_G,
+                           "g", "the range of road-vehicle traction and braking");
+}
+
+void cli_traction_rows_text(FILE *f, const kcs_budget *b)
+{
+    for (int r = 0; r < KCS_TROW_COUNT; r++) {
+        double fr = DEG_PER_G(b->traction_front[r]), rr = DEG_PER_G(b->traction_rear[r]);
+        fprintf(f, "%-24.24s %12.4f %12.4f %14.4f\n", kcs_traction_row_name((kcs_traction_row)r),
+                fr, rr, fr - rr);
+    }
+}
+
+void cli_traction_rows_json(json *j, const kcs_vehicle *v, const kcs_budget *b)
+{
+    json_kv_num(j, "longitudinal_accel_g", b->longitudinal_accel_mps2 / MPS2_PER_G);
+    json_kv_str(j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
+    json_key(j, "traction_terms");
+    json_begin_array(j);
+    for (int r = 0; r < KCS_TROW_COUNT; r++) {
+        json_begin_object(j);
+        json_kv_str(j, "name", kcs_traction_row_name((kcs_traction_row)r));
+        json_kv_num(j, "front_deg_per_g", DEG_PER_G(b->traction_front[r]));
+        json_kv_num(j, "rear_deg_per_g", DEG_PER_G(b->traction_rear[r]));
+        json_end_object(j);
+    }
+    json_end_array(j);
+}
+
+static const char *axle_word(int axle)
+{
+    return axle == 0 ? "front (plough)" : axle == 1 ? "rear (spin)" : "-";
+}
+
+static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n)
+{
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    fprintf(f, "g-g diagram: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
+    fprintf(f, "Drive %s; brakes %s; %zu directions from +ax (power) counter-clockwise.\n\n",
+            kcs_drive_layout_name(v->drive.layout),
+            v->drive.brake_front_share > 0.0 ? "given" : "not given", n);
+    fprintf(f, "%12s %10s %10s %12s  %s\n", "direction deg", "ax g", "ay g", "combined g",
+            "limiting axle");
+    for (size_t k = 0; k < n; k++) {
+        if (!isfinite(p[k].ax_mps2)) {
+            fprintf(f, "%12.1f %10s %10s %12s  not computed (%s)\n", p[k].direction_rad * RAD2DEG,
+                    "-", "-", "-", cos(p[k].direction_rad) > 0.0 ? "no drive: in the design"
+                                                                 : "no brakes: in the design");
+            continue;
+        }
+        fprintf(f, "%12.1f %10.4f %10.4f %12.4f  %s\n", p[k].direction_rad * RAD2DEG,
+                p[k].ax_mps2 / MPS2_PER_G, p[k].ay_mps2 / MPS2_PER_G,
+                hypot(p[k].ax_mps2, p[k].ay_mps2) / MPS2_PER_G, axle_word(p[k].limiting_axle));
+    }
+}
+
+static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n)
+{
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    json j;
+    json_init(&j, f);
+    json_begin_object(&j);
+    json_kv_str(&j, "design", kcs_design_name(d));
+    json_kv_str(&j, "file", kcs_design_path(d));
+    json_kv_str(&j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
+    json_key(&j, "points");
+    json_begin_array(&j);
+    for (size_t k = 0; k < n; k++) {
+        json_begin_object(&j);
+        json_kv_num(&j, "direction_deg", p[k].direction_rad * RAD2DEG);
+        json_kv_num(&j, "ax_g", p[k].ax_mps2 / MPS2_PER_G);
+        json_kv_num(&j, "ay_g", p[k].ay_mps2 / MPS2_PER_G);
+        json_kv_str(&j, "limiting_axle", p[k].limiting_axle == 0   ? "front"
+                                         : p[k].limiting_axle == 1 ? "rear"
+                                                                   : "none");
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_end_object(&j);
+    json_finish(&j);
+}
+
+static void write_csv(FILE *f, const kcs_gg_point *p, size_t n)
+{
+    fputs("direction_deg,ax_g,ay_g,limiting_axle\n", f);
+    for (size_t k = 0; k < n; k++) {
+        csv_num(f, p[k].direction_rad * RAD2DEG);
+        fputc(',', f);
+        csv_num(f, p[k].ax_mps2 / MPS2_PER_G);
+        fputc(',', f);
+        csv_num(f, p[k].ay_mps2 / MPS2_PER_G);
+        fprintf(f, ",%s\n", p[k].limiting_axle == 0 ? "front" : p[k].limiting_axle == 1 ? "rear" : "");
+    }
+}
+
+int cmd_gg(int argc, char **argv)
+{
+    common_opts c = {FMT_TEXT, NULL, NULL};
+    double dirs = 72.0;
+    for (int i = 1; i < argc; i++) {
+        const char *val;
+        int m = opt_value(argc, argv, &i, "--directions", &val, "gg");
+        if (m < 0)
+            return EXIT_USAGE;
+        if (m > 0) {
+            char *end;
+            dirs = strtod(val, &end);
+            if (*end || dirs != floor(dirs) || !(dirs >= 4.0 && dirs <= 3600.0)) {
+                cli_usage_error("gg", "--directions %s: must be a whole number from 4 to 3600", val);
+                return EXIT_USAGE;
+            }
+            continue;
+        }
+        int r = common_option_or_exit(argc, argv, &i, &c, "gg", help);
+        if (r >= 0)
+            return r;
+    }
+    if (common_finish(&c, "gg"))
+        return EXIT_USAGE;
+    kcs_design *d = cli_load_design(c.file);
+    if (!d)
+        return EXIT_INPUT;
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    const size_t n = (size_t)dirs;
+    kcs_gg_point *p = malloc(n * sizeof *p);
+    if (!p) {
+        fprintf(stderr, "kcsteer gg: out of memory\n");
+        kcs_design_free(d);
+        return EXIT_INTERNAL;
+    }
+    kcs_error e;
+    int status = kcs_gg_compute(p, n, v, &e);
+    if (status != KCS_OK) {
+        status = cli_analysis_failed(d, &e);
+        free(p);
+        kcs_design_free(d);
+        return status;
+    }
+    out_stream o;
+    if (out_open(&o, c.output)) {
+        free(p);
+        kcs_design_free(d);
+        return EXIT_IO;
+    }
+    if (c.format == FMT_JSON)
+        write_json(o.f, d, p, n);
+    else if (c.format == FMT_CSV)
+        write_csv(o.f, p, n);
+    else
+        write_text(o.f, d, p, n);
+    free(p);
+    kcs_design_free(d);
+    return out_close(&o, 1);
+}
