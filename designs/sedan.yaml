@@ -109,3 +109,10 @@ steering:
   #                             # N^2 K_tb (1 + r_p A_p dP/dT) = 240.25 x 1.5 x 1.154
   #                             # = 416 N*m/deg at 0 g (and constant: no assist gain
   #                             # with ay once given)
+
+# Front-wheel drive, open differential (docs/traction.md): the --ax analyses and the
+# g-g diagram. A typical front-biased brake balance for a 62 % front-weight car.
+drive:
+  layout: FWD
+brakes:
+  front_share: 70 %

@@ -1,0 +1,352 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Unit tests of the traction rows (src/budget_traction.c), the steady solve at ax != 0
+ * (src/solve.c) and the g-g diagram (src/traction_gg.c). The rows are derived by hand
+ * here for vehicles simple enough to write the whole compliance down (docs/traction.md);
+ * the bundled designs are checked against the numerical solve and for the signs the
+ * texts give (FWD ploughs under power, RWD loosens, front-biased braking loosens the rear).
+ */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include <kcsteer/kcsteer.h>
+
+#include "kcstest.h"
+
+#define G 9.80665
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+#define U_DEG_G (180.0 / PI * G) /* rad/(m/s^2) -> deg/g */
+
+/* Two load-independent axles, no trail, no K&C, no steering: Df = m_f/C_f exactly. */
+static kcs_vehicle simple_vehicle(kcs_drive_layout layout)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 1000.0;
+    v.yaw_inertia_kgm2 = 1500.0;
+    v.a_m = 1.35;
+    v.b_m = 1.15;
+    v.cg_height_m = 0.5;
+    v.roll.gradient_rad_per_mps2 = -1.0;
+    v.roll.stiffness_distribution_front = -1.0;
+    v.front.axle_cornering_stiffness_n_per_rad = 53000.0;
+    v.rear.axle_cornering_stiffness_n_per_rad = 60000.0;
+    v.drive.layout = layout;
+    v.drive.brake_front_share = 0.7;
+    return v;
+}
+
+/*
+ * FWD at ax = 0.2 g, mu = 1 (the default). By hand:
+ *   W_f = m g b/L - m ax h/L = 4511.059 - 392.266 = 4118.793 N, Fx_f = m ax = 1961.33 N,
+ *   g_f = sqrt(1 - (Fx_f/W_f)^2); a constant stiffness feels no load transfer (row 0);
+ *   combined_slip = m_f/(g_f C_f) - m_f/C_f (m_f = m b/L = 460 kg);
+ *   the front tyres give m_f ay - Fx_f delta, so at constant radius
+ *   K = (m_f/(g_f C_f) - m_r/C_r)/(1 + Fx_f/(g_f C_f)), tractive_lateral = -Fx_f K/(g_f C_f).
+ */
+static void test_fwd_by_hand(void)
+{
+    kcs_vehicle v = simple_vehicle(KCS_DRIVE_FWD);
+    const double ax = 0.2 * G, m = 1000.0, mf = 460.0, mr = 540.0;
+    const double wf = m * G * 1.15 / 2.5 - m * ax * 0.5 / 2.5, fx = m * ax;
+    CHECK_REL(wf, 4118.793, 1e-6);
+    const double gf = sqrt(1.0 - (fx / wf) * (fx / wf));
+    const double cf = 53000.0 * gf, cr = 60000.0;
+    const double k = (mf / cf - mr / cr) / (1.0 + fx / cf);
+    kcs_budget b;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK_ABS(b.traction_front[KCS_TROW_LONGITUDINAL_LOAD_TRANSFER], 0.0, 1e-18);
+    CHECK_REL(b.traction_front[KCS_TROW_COMBINED_SLIP], mf / cf - mf / 53000.0, 1e-12);
+    CHECK_ABS(b.traction_rear[KCS_TROW_COMBINED_SLIP], 0.0, 1e-18);
+    CHECK_REL(b.traction_front[KCS_TROW_TRACTIVE_LATERAL], -fx * k / cf, 1e-12);
+    CHECK_ABS(b.traction_rear[KCS_TROW_TRACTIVE_LATERAL], 0.0, 1e-18);
+    CHECK_REL(b.k_rad_per_mps2, k, 1e-12);
+    /* The ten rows do not move with ax. */
+    kcs_budget b0;
+    CHECK_OK(kcs_budget_compute_ax(&b0, &v, 0.0, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK(memcmp(b.front, b0.front, sizeof b.front) == 0);
+    CHECK(memcmp(b.rear, b0.rear, sizeof b.rear) == 0);
+    kcs_reconcile rc;
+    CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+    CHECK(rc.residual < 1e-9);
+    CHECK_REL(rc.k_numeric_rad_per_mps2, k, 1e-8);
+}
+
+/*
+ * RWD with C(Fz) = 2 (c1 Fz + c2 Fz^2) per axle, at ax = 0.3 g, ay = 0:
+ *   longitudinal_load_transfer_i = m_i/C(W_i'/2) - m_i/C(W_i/2),
+ *   combined_slip_r = m_r/(g_r C(W_r'/2)) - m_r/C(W_r'/2), g_r = sqrt(1 - (m ax/(mu W_r'))^2),
+ *   no front force, no tractive_lateral.
+ * Braking at -0.3 g with 70 % front: both axles get an ellipse loss and the front
+ * tractive_lateral K/(1 + Fx_f/C_f) with Fx_f = -0.7 m 0.3 g < 0.
+ */
+static void test_rwd_load_sensitive_by_hand(void)
+{
+    kcs_vehicle v = simple_vehicle(KCS_DRIVE_RWD);
+    const double c1 = 0.28 / DEG, c2 = -1.2e-5 / DEG;
+    kcs_axle *ax2[2] = {&v.front, &v.rear};
+    for (int i = 0; i < 2; i++) {
+        ax2[i]->axle_cornering_stiffness_n_per_rad = 0.0;
+        ax2[i]->stiffness_model = KCS_STIFFNESS_COEFF;
+        ax2[i]->cornering_c1_per_rad = c1;
+        ax2[i]->cornering_c2_per_rad_n = c2;
+        ax2[i]->friction = 1.1;
+    }
+    const double m = 1000.0, mi[2] = {460.0, 540.0}, L = 2.5;
+#define C_AXLE(w) (2.0 * (c1 * 0.5 * (w) + c2 * 0.25 * (w) * (w)))
+    for (int sgn = 1; sgn >= -1; sgn -= 2) {
+        const double ax = sgn * 0.3 * G;
+        const double w0[2] = {m * G * 1.15 / L, m * G * 1.35 / L};
+        const double dw = m * ax * 0.5 / L, w[2] = {w0[0] - dw, w0[1] + dw};
+        const double share = sgn > 0 ? 0.0 : 0.7;
+        const double fx[2] = {share * m * ax, (1.0 - share) * m * ax};
+        kcs_budget b;
+        kcs_error e;
+        CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
+        const double *rows[2] = {b.traction_front, b.traction_rear};
+        double d[2];
+        for (int i = 0; i < 2; i++) {
+            const double c = C_AXLE(w[i]), g = sqrt(1.0 - pow(fx[i] / (1.1 * w[i]), 2));
+            CHECK_REL(rows[i][KCS_TROW_LONGITUDINAL_LOAD_TRANSFER], mi[i] / c - mi[i] / C_AXLE(w0[i]),
+                      1e-11);
+            if (fx[i] == 0.0)
+                CHECK_ABS(rows[i][KCS_TROW_COMBINED_SLIP], 0.0, 1e-18);
+            else
+                CHECK_REL(rows[i][KCS_TROW_COMBINED_SLIP], mi[i] / (g * c) - mi[i] / c, 1e-11);
+            d[i] = mi[i] / (g * c);
+        }
+        const double cf = C_AXLE(w[0]) * sqrt(1.0 - pow(fx[0] / (1.1 * w[0]), 2));
+        const double k = (d[0] - d[1]) / (1.0 + fx[0] / cf);
+        CHECK_REL(b.k_rad_per_mps2, k, 1e-11);
+        CHECK_REL(b.traction_front[KCS_TROW_TRACTIVE_LATERAL] + 1.0, 1.0 - fx[0] * k / cf, 1e-14);
+    }
+#undef C_AXLE
+}
+
+/*
+ * The patch moment: each front wheel's Fx_f/2 acts on the patch moved (Y/2)/k_lat, so the
+ * rack sees 2 (Fx_f/2)(Y/2)/k_lat = Fx_f Y/(2 k_lat) and the wheels steer out of the turn
+ * by that over the steering stiffness K_ss: with dY/dA = m_f the row is
+ * Fx_f m_f/(2 k_lat K_ss). k_lat 190 N/mm, K_ss 416 N*m/deg, FWD at 0.1 g.
+ */
+static void test_aligning_by_hand(void)
+{
+    kcs_vehicle v = simple_vehicle(KCS_DRIVE_FWD);
+    v.front.tyre_lateral_stiffness_n_per_m = 190e3;
+    v.steering.stiffness_nm_per_rad = 416.0 / DEG;
+    v.steering.caster_trail_m = 0.02;
+    const double fx = 1000.0 * 0.1 * G, kss = 416.0 / DEG;
+    kcs_budget b;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.1 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    const double want = fx * 460.0 / (2.0 * 190e3 * kss);
+    CHECK_REL(b.traction_front[KCS_TROW_TRACTIVE_ALIGNING], want, 1e-12);
+    CHECK(want * U_DEG_G > 0.005 && want * U_DEG_G < 0.05); /* understeer, a few 0.01 deg/g */
+    kcs_reconcile rc;
+    CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+    CHECK(rc.residual < 1e-9);
+}
+
+/* ax = 0 is today's budget, bit for bit, on every bundled design with a drive. */
+static void test_ax_zero_is_today(void)
+{
+    const char *files[] = {"designs/sedan.yaml", "designs/coupe-rwd.yaml", "designs/sedan-nonlinear.yaml"};
+    for (size_t i = 0; i < 3; i++) {
+        LOAD_OR_RETURN(d, v, files[i]);
+        for (double ay = 0.0; ay < 0.45 * G; ay += 0.2 * G) {
+            kcs_budget a, b;
+            kcs_error e;
+            memset(&a, 0x5a, sizeof a);
+            CHECK_OK(kcs_budget_compute_at(&a, v, ay, 20.0, &e), &e);
+            CHECK_OK(kcs_budget_compute_ax(&b, v, ay, 0.0, 20.0, &e), &e);
+            CHECK(memcmp(&a, &b, sizeof a) == 0);
+        }
+        kcs_design_free(d);
+    }
+}
+
+/* Against the numerical solve at A = 0 on a long radius (docs/traction.md), both signs. */
+static void test_reconcile_designs(void)
+{
+    const char *files[] = {"designs/sedan.yaml", "designs/coupe-rwd.yaml"};
+    for (size_t i = 0; i < 2; i++) {
+        LOAD_OR_RETURN(d, v, files[i]);
+        for (int k = -3; k <= 3; k++) {
+            if (k == 0)
+                continue;
+            kcs_budget b;
+            kcs_reconcile rc;
+            kcs_error e;
+            CHECK_OK(kcs_budget_compute_ax(&b, v, 0.0, 0.1 * k * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
+            CHECK_OK(kcs_budget_reconcile(&rc, v, &b, 1e4, &e), &e);
+            CHECK(rc.residual < 1e-6);
+            CHECK(rc.residual_df < 1e-6 && rc.residual_dr < 1e-6);
+        }
+        kcs_design_free(d);
+    }
+}
+
+static double k_at(const kcs_vehicle *v, double ax, kcs_budget *b)
+{
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute_ax(b, v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    return b->k_rad_per_mps2;
+}
+
+/* The layout's own rows: everything but the longitudinal load transfer (all layouts). */
+static double layout_share(const kcs_budget *b)
+{
+    double s = 0.0;
+    for (int r = KCS_TROW_COMBINED_SLIP; r < KCS_TROW_COUNT; r++)
+        s += b->traction_front[r] - b->traction_rear[r];
+    return s;
+}
+
+static void test_signs_bundled(void)
+{
+    kcs_budget b0, b;
+    {
+        LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
+        CHECK(v->drive.layout == KCS_DRIVE_FWD);
+        const double k0 = k_at(v, 0.0, &b0);
+        for (int k = 1; k <= 3; k++) {
+            CHECK(k_at(v, 0.1 * k * G, &b) > k0); /* FWD: more understeer under power */
+            CHECK(layout_share(&b) > 0.0);
+            CHECK(b.traction_front[KCS_TROW_TRACTIVE_LATERAL] < 0.0); /* Fx delta: oversteer */
+        }
+        k_at(v, -0.3 * G, &b); /* braking, 70 % front: the rear loosens */
+        CHECK(b.dr_rad_per_mps2 > b0.dr_rad_per_mps2);
+        CHECK(b.k_rad_per_mps2 < b0.k_rad_per_mps2);
+        kcs_design_free(d);
+    }
+    {
+        LOAD_OR_RETURN(d, v, "designs/coupe-rwd.yaml");
+        CHECK(v->drive.layout == KCS_DRIVE_RWD);
+        const double k0 = k_at(v, 0.0, &b0);
+        for (int k = 1; k <= 3; k++) {
+            k_at(v, 0.1 * k * G, &b);
+            CHECK(layout_share(&b) < 0.0); /* RWD: the rear's stiffness loss loosens it */
+            CHECK(b.traction_front[KCS_TROW_COMBINED_SLIP] == 0.0);
+        }
+        CHECK(k_at(v, 0.3 * G, &b) < k0); /* net of the load transfer too, at 0.3 g */
+        k_at(v, -0.3 * G, &b);
+        CHECK(b.dr_rad_per_mps2 > b0.dr_rad_per_mps2);
+        kcs_design_free(d);
+    }
+}
+
+static void test_missing_inputs(void)
+{
+    kcs_vehicle v = simple_vehicle(KCS_DRIVE_NONE);
+    v.drive.brake_front_share = 0.0;
+    kcs_budget b;
+    kcs_error e;
+    CHECK_STATUS(kcs_budget_compute_ax(&b, &v, 0.0, 0.1 * G, 20.0, &e), KCS_ESCHEMA, &e);
+    CHECK_STR(e.key[0], "drive");
+    CHECK_STATUS(kcs_budget_compute_ax(&b, &v, 0.0, -0.1 * G, 20.0, &e), KCS_ESCHEMA, &e);
+    CHECK_STR(e.key[0], "brakes");
+    v.drive.layout = KCS_DRIVE_FWD;
+    v.cg_height_m = 0.0;
+    CHECK_STATUS(kcs_budget_compute_ax(&b, &v, 0.0, 0.1 * G, 20.0, &e), KCS_ESCHEMA, &e);
+    CHECK_STR(e.key[0], "vehicle.cg_height");
+    /* More than the front can transmit: m 0.5 g on W_f' < 4.5 kN with mu 1. */
+    v.cg_height_m = 0.5;
+    CHECK_STATUS(kcs_budget_compute_ax(&b, &v, 0.0, 0.5 * G, 20.0, &e), KCS_EINFEASIBLE, &e);
+}
+
+/*
+ * g-g of the simple vehicle with mu = 1 everywhere and no trails, by hand:
+ *   pure ay:    each axle needs m_i ay and has mu W_i = mu m_i g: ay = mu g (both axles);
+ *   FWD power:  m ax = mu (m g b/L - m ax h/L)  =>  ax = mu g (b/L)/(1 + mu h/L);
+ *   braking:    front 0.7 m |ax| = mu (W_f + m |ax| h/L) => |ax| = mu g (b/L)/(0.7 - mu h/L),
+ *               rear 0.3 m |ax| = mu (W_r - m |ax| h/L)  => |ax| = mu g (a/L)/(0.3 + mu h/L);
+ *               the smaller limits: the front, 0.92 g against 1.08 g for the rear.
+ */
+static void test_gg_by_hand(void)
+{
+    kcs_vehicle v = simple_vehicle(KCS_DRIVE_FWD);
+    v.front.track_m = v.rear.track_m = 1.5;
+    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
+    v.rear.roll_stiffness_nm_per_rad = 800.0 / DEG;
+    kcs_gg_point p[72];
+    kcs_error e;
+    CHECK_OK(kcs_gg_compute(p, 72, &v, &e), &e);
+    CHECK_REL(p[18].ay_mps2, G, 1e-9);
+    CHECK_ABS(p[18].ax_mps2, 0.0, 1e-12);
+    CHECK_REL(p[0].ax_mps2, G * (1.15 / 2.5) / (1.0 + 0.5 / 2.5), 1e-9);
+    CHECK(p[0].limiting_axle == 0);
+    const double bf = G * (1.15 / 2.5) / (0.7 - 0.5 / 2.5), br = G * (1.35 / 2.5) / (0.3 + 0.5 / 2.5);
+    CHECK_REL(-p[36].ax_mps2, fmin(bf, br), 1e-9);
+    CHECK(p[36].limiting_axle == (bf < br ? 0 : 1));
+    for (int k = 0; k < 72; k++) /* inside the point-mass bound mu g */
+        CHECK(hypot(p[k].ax_mps2, p[k].ay_mps2) <= G * (1.0 + 1e-9));
+    double ay;
+    int axle;
+    CHECK_OK(kcs_gg_limit_ay(&ay, &axle, &v, 0.0, &e), &e);
+    CHECK_REL(ay, p[18].ay_mps2, 1e-12);
+    /* Under power the limit ay falls below mu g, and the driven front saturates. */
+    CHECK_OK(kcs_gg_limit_ay(&ay, &axle, &v, 0.2 * G, &e), &e);
+    CHECK(ay < 0.99 * G && axle == 0);
+}
+
+/*
+ * The pure-ay point is the sweep's limit where the constructions coincide: a Magic Formula
+ * tyre with a cornering coefficient (C proportional to Fz, so both wheels of an axle peak
+ * at the same slip), load-independent mu and no camber thrust. Then the axle's peak force
+ * is sum mu Fz_w on either model; the trails make the front's share of m ay differ from m_f.
+ */
+static void test_gg_matches_sweep(void)
+{
+    kcs_vehicle v = simple_vehicle(KCS_DRIVE_RWD);
+    v.cg_height_m = 0.35; /* low enough that an axle saturates before a wheel lifts */
+    v.front.track_m = v.rear.track_m = 1.5;
+    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
+    v.rear.roll_stiffness_nm_per_rad = 700.0 / DEG;
+    kcs_axle *ax2[2] = {&v.front, &v.rear};
+    for (int i = 0; i < 2; i++) {
+        ax2[i]->axle_cornering_stiffness_n_per_rad = 0.0;
+        ax2[i]->stiffness_model = KCS_STIFFNESS_COEFF;
+        ax2[i]->cornering_c1_per_rad = (i ? 0.24 : 0.2) / DEG;
+        ax2[i]->magic_formula.enabled = 1;
+        ax2[i]->magic_formula.peak_friction = i ? 1.1 : 1.0;
+        ax2[i]->pneumatic_trail_m = i ? 0.02 : 0.03;
+        ax2[i]->magic_formula.shape = 1.3;
+    }
+    kcs_sweep_options opt = KCS_SWEEP_OPTIONS_INIT;
+    opt.ay_step_mps2 = 0.05 * G;
+    kcs_sweep_point pts[64];
+    kcs_sweep_summary sum;
+    kcs_error e;
+    CHECK_OK(kcs_sweep_compute(pts, 64, &sum, &v, &opt, &e), &e);
+    kcst_note("sweep stop: %s", sum.message);
+    CHECK(sum.stop == KCS_SWEEP_STOP_SATURATION);
+    kcs_gg_point p[8];
+    CHECK_OK(kcs_gg_compute(p, 8, &v, &e), &e);
+    kcst_note("sweep limit %.6f g, g-g pure ay %.6f g", sum.limit_ay_mps2 / G, p[2].ay_mps2 / G);
+    CHECK_REL(p[2].ay_mps2, sum.limit_ay_mps2, 1e-6);
+    /* By hand: the front needs m (b + p_r)/(L + p_r - p_f) ay and has mu_f m g b/L. */
+    CHECK_REL(p[2].ay_mps2, G * 1.15 / 2.5 * (2.5 + 0.02 - 0.03) / (1.15 + 0.02), 1e-9);
+    CHECK(p[2].limiting_axle == sum.limiting_axle);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    static const kcst_case cases[] = {
+        {"FWD rows by hand, ten rows unchanged, solve agrees", test_fwd_by_hand},
+        {"RWD and braking with load-sensitive tyres by hand", test_rwd_load_sensitive_by_hand},
+        {"tractive aligning moment by hand", test_aligning_by_hand},
+        {"ax = 0 is today's budget exactly", test_ax_zero_is_today},
+        {"bundled designs reconcile at +-0.1..0.3 g", test_reconcile_designs},
+        {"signs on the bundled designs", test_signs_bundled},
+        {"missing drive, brakes, cg height; traction limit", test_missing_inputs},
+        {"g-g diagram by hand", test_gg_by_hand},
+        {"g-g pure-ay point equals the sweep's limit", test_gg_matches_sweep},
+        {NULL, NULL},
+    };
+    return kcst_run(cases);
+}
