@@ -433,7 +433,8 @@ static void validate_systems(const kcs_vehicle *v, const kcs_design *d, kcs_diag
     const kcs_drive *dr = &v->drive;
     NEED(dr->layout != KCS_DRIVE_AWD || HAVE(dr->front_torque_share > 0.0, "drive.front_torque_share"),
          "drive.layout", "drive.layout AWD needs drive.front_torque_share");
-    if (dr->front_torque_share > 0.0 && dr->layout != KCS_DRIVE_AWD)
+    if (dr->front_torque_share > 0.0 && dr->layout != KCS_DRIVE_AWD &&
+        dr->layout != KCS_DRIVE_NONE) /* a missing layout is reported already */
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "drive.front_torque_share"),
                      "drive.front_torque_share is for layout AWD only (FWD drives the front "
                      "axle alone, RWD the rear)");

@@ -122,3 +122,7 @@ test('unanalysable', python3,
 test('exit-codes', python3,
      args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
+
+# --ax and kcsteer gg: exact messages, ranges, ax = 0 unchanged, numbers by hand.
+test('traction', python3, args : [files('traction_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# `--ax` and `kcsteer gg` end to end (docs/traction.md): the exact messages when a design
+# lacks what ax needs, option ranges, ax = 0 output unchanged, and numbers against hand
+# derivations re-implemented here from the formulas of docs/traction.md.
+# usage: traction_test.py KCSTEER SOURCE_ROOT       (TAP output)
+import json
+import math
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+
+KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+G = 9.80665
+results = []
+
+
+def run(*args):
+    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                       timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(name, ok, detail=""):
+    results.append((name, bool(ok), detail))
+
+
+def expect(name, args, status, err):
+    rc, out, e = run(*args)
+    check(name, rc == status and e == err, f"status {rc}, stderr {e!r}")
+
+
+SIMPLE = """vehicle:
+  mass: 1000 kg
+  yaw_inertia: 1500 kg*m^2
+  cg_to_front_axle: 1.35 m
+  cg_to_rear_axle: 1.15 m
+  cg_height: 0.5 m
+front:
+  axle_cornering_stiffness: 53 kN/rad
+rear:
+  axle_cornering_stiffness: 60 kN/rad
+"""
+
+with tempfile.TemporaryDirectory() as tmp:
+    bare = os.path.join(tmp, "bare.yaml")
+    open(bare, "w").write(SIMPLE)
+    fwd = os.path.join(tmp, "fwd.yaml")
+    open(fwd, "w").write(SIMPLE + "drive: {layout: FWD}\nbrakes: {front_share: 70 %}\n")
+
+    expect("power without drive: says what to add, exit 1", ["budget", bare, "--ax", "0.2"], 1,
+           f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
+           "drive: {layout: FWD, RWD or AWD} to the design\n")
+    expect("braking without brakes: says what to add, exit 1", ["budget", bare, "--ax", "-0.2"], 1,
+           f"{bare}:1:1: error: an analysis under braking (ax < 0) needs the brake balance: add "
+           "brakes: {front_share: ...} to the design\n")
+    expect("--ax out of range is a usage error", ["budget", fwd, "--ax", "2"], 2,
+           "kcsteer budget: --ax 2: must be between -1.5 and 1.5 g (the range of road-vehicle "
+           "traction and braking)\nTry 'kcsteer budget --help'.\n")
+    # m ax = 4903 N against W_f = 1000 g 1.15/2.5 - 1000 (0.5 g) 0.5/2.5 = 3530 N.
+    expect("--ax beyond the front's traction: no steady turn, exit 3", ["budget", fwd, "--ax", "0.5"], 3,
+           f"{fwd}: error: the front axle cannot transmit 4903 N of tractive force on 3530 N of "
+           "load (friction 1) at ax = 0.500 g\n")
+    expect("--directions outside 4..3600", ["gg", fwd, "--directions", "3"], 2,
+           "kcsteer gg: --directions 3: must be a whole number from 4 to 3600\n"
+           "Try 'kcsteer gg --help'.\n")
+
+    # ax = 0 prints today's budget, byte for byte, in every format.
+    for fmt in ("text", "json", "csv"):
+        a = run("budget", "designs/sedan.yaml", "--format", fmt)
+        b = run("budget", "designs/sedan.yaml", "--format", fmt, "--ax", "0")
+        check(f"--ax 0 leaves the {fmt} budget unchanged", a == b and a[0] == 0)
+
+    # FWD at 0.2 g by hand (docs/traction.md): W_f = m g b/L - m ax h/L, g_f from the
+    # ellipse, K = (m_f/(g_f C_f) - m_r/C_r)/(1 + Fx/(g_f C_f)) at constant radius.
+    rc, out, e = run("budget", fwd, "--ax", "0.2", "--format", "json")
+    j = json.loads(out) if rc == 0 else {}
+    m, a, b, h, L, ax = 1000.0, 1.35, 1.15, 0.5, 2.5, 0.2 * G
+    wf = m * G * b / L - m * ax * h / L
+    fx = m * ax
+    cf = 53000.0 * math.sqrt(1 - (fx / wf) ** 2)
+    k = (m * b / L / cf - m * a / L / 60000.0) / (1 + fx / cf)
+    u = 180 / math.pi * G
+    check("FWD 0.2 g: K by hand", rc == 0 and abs(j["K_deg_per_g"] - k * u) < 1e-9 * abs(k * u),
+          f"{j.get('K_deg_per_g')} vs {k * u}")
+    rows = {t["name"]: t for t in j.get("traction_terms", [])}
+    check("FWD 0.2 g: combined_slip row by hand",
+          abs(rows.get("combined_slip", {}).get("front_deg_per_g", 0)
+              - (m * b / L) * (1 / cf - 1 / 53000.0) * u) < 1e-9)
+    check("FWD 0.2 g: tractive_lateral row by hand",
+          abs(rows.get("tractive_lateral", {}).get("front_deg_per_g", 0) + fx * k / cf * u) < 1e-9)
+    check("FWD 0.2 g: reconciled", rc == 0 and j["reconciliation"]["residual"] < 1e-6)
+
+    # The g-g diagram by hand: pure ay = mu g; full power ax = mu g (b/L)/(1 + mu h/L);
+    # braking, 70 % front: the front limits at mu g (b/L)/(0.7 - mu h/L).
+    rc, out, e = run("gg", fwd, "--directions", "4", "--format", "json")
+    pts = json.loads(out)["points"] if rc == 0 else []
+    check("g-g: four directions", len(pts) == 4, e)
+    if len(pts) == 4:
+        check("g-g: full power by hand", abs(pts[0]["ax_g"] - (b / L) / (1 + h / L)) < 1e-9
+              and pts[0]["limiting_axle"] == "front")
+        check("g-g: pure ay = mu g", abs(pts[1]["ay_g"] - 1.0) < 1e-9 and pts[1]["ax_g"] == 0)
+        check("g-g: braking by hand", abs(-pts[2]["ax_g"] - (b / L) / (0.7 - h / L)) < 1e-9
+              and pts[2]["limiting_axle"] == "front")
+    rc, out, e = run("gg", bare, "--directions", "4")
+    check("g-g without drive or brakes: only the pure-ay directions",
+          rc == 0 and "not computed (no drive: in the design)" in out
+          and "not computed (no brakes: in the design)" in out and "nan" not in out.lower(), out)
+
+print(f"1..{len(results)}")
+for i, (name, ok, detail) in enumerate(results, 1):
+    print(f"{'ok' if ok else 'not ok'} {i} - {name}")
+    if not ok and detail:
+        print("# " + detail.replace("\n", "\n# "))
