@@ -4,7 +4,8 @@
  * characteristic/critical speed, eigenvalues at one speed) of many designs through
  * the public API, allocating nothing per evaluation.
  *
- * usage: bench-budget [EVALUATIONS] [DESIGN.yaml]
+ * usage: bench-budget [EVALUATIONS] [DESIGN.yaml] [AX_G]
+ * AX_G: the budget at that longitudinal acceleration (g; docs/traction.md), default 0.
  * The design (default: the sedan) is perturbed into 1024 variants (mass, CG,
  * stiffnesses, K&C gradients +/- up to 10 %) so the loop is not one cached answer. The
  * variants are parameter arrays applied to one working copy of the model before each
@@ -28,6 +29,7 @@ int main(int argc, char **argv)
     kcs_gsl_handler_install();
     long n = argc > 1 ? atol(argv[1]) : 2000000;
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
+    const double ax = argc > 3 ? atof(argv[3]) * KCS_G_MPS2 : 0.0;
     kcs_design *d = NULL;
     kcs_diag_list *diags = malloc(sizeof *diags);
     kcs_diag_init(diags);
@@ -86,7 +88,7 @@ int main(int argc, char **argv)
             kcs_budget b;
             kcs_bicycle bike;
             kcs_modes m;
-            if (kcs_budget_compute(&b, vk, 0.0, NULL) != KCS_OK) {
+            if (kcs_budget_compute_ax(&b, vk, 0.0, ax, KCS_REFERENCE_SPEED_MPS, NULL) != KCS_OK) {
                 failures++;
                 continue;
             }

@@ -9,8 +9,6 @@
 #include <math.h>
 #include <string.h>
 
-#include <kcsteer/roll.h>
-#include <kcsteer/steering.h>
 #include <kcsteer/traction.h>
 
 #include "budget_priv.h"
@@ -142,48 +140,45 @@ static double stiff_part(const trac_axle *t, double A, double c, double dc)
     return (w->F + w->cgam * t->dgam) / c - (w->F * A + w->cgam * t->gam) * dc / (c * c);
 }
 
-static int trac_setup(trac_axle t[2], const kcs_vehicle *v, double A, double speed, kcs_error *err)
+/* From the budget just computed: its roll gradient, load transfer, stiffnesses and steering
+ * stiffness, so the rows cost no second roll or steering solve (the benchmark's 1.5x). */
+static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b)
 {
-    const double L = v->a_m + v->b_m, m = v->mass_kg;
-    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
-    const double F[2] = {m * (v->b_m + pr) / (L + pr - pf), m * (v->a_m - pf) / (L + pr - pf)};
-    const double mi[2] = {m * v->b_m / L, m * v->a_m / L};
-    kcs_roll_props rp;
-    int rc = kcs_roll_compute(&rp, v, err);
-    if (rc)
-        return rc;
-    const double kp = rp.gradient_rad_per_mps2;
-    const double lt[2] = {rp.front.load_transfer_n_per_mps2, rp.rear.load_transfer_n_per_mps2};
-    kcs_steering_point sp;
-    rc = kcs_steering_solve(&sp, v, F[0] * A, speed, err);
-    if (rc)
-        return rc;
-    const double spf = sp.compliance_per_force_rad_per_n;
-    const double arm = pf + v->steering.caster_trail_m; /* kingpin moment per front force */
+    const double A = b->reference_ay_mps2, kp = b->roll_gradient_rad_per_mps2;
+    const double arm = v->front.pneumatic_trail_m + v->steering.caster_trail_m;
+    const double kss = b->steering_stiffness_nm_per_rad;
+    const double spf = kss > 0.0 && !b->steering_compliance_skipped ? arm / kss : 0.0;
     const kcs_axle *axes[2] = {&v->front, &v->rear};
+    const kcs_axle_props *pr[2] = {&b->front_axle, &b->rear_axle};
     for (int i = 0; i < 2; i++) {
         const kcs_axle *ax = axes[i];
-        rc = kcs_budget__axle_setup(&t[i].w, ax, mi[i], F[i], lt[i], A, i ? "rear" : "front", err);
-        if (rc)
-            return rc;
-        const double p = ax->pneumatic_trail_m, phi = kp * A, fw = 0.5 * F[i] * A, mz = p * fw;
-        double eps, gp, ey, gy, en, gn;
-        kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
+        axle_work *w = &t[i].w;
+        w->m = pr[i]->mass_kg;
+        w->F = pr[i]->lateral_force_per_ay_kg;
+        w->c0 = pr[i]->cornering_stiffness_n_per_rad;
+        w->ca = pr[i]->cornering_stiffness_ref_n_per_rad;
+        w->cgam = pr[i]->camber_stiffness_n_per_rad;
+        w->lambda = pr[i]->load_transfer_n_per_mps2;
+        /* d C(A)/dA of kcs_budget__axle_setup(): C0 + 2 c2 (lambda A)^2 */
+        w->dca = ax->stiffness_model == KCS_STIFFNESS_COEFF
+                     ? 4.0 * ax->cornering_c2_per_rad_n * w->lambda * w->lambda * A : 0.0;
+        const double p = ax->pneumatic_trail_m, phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
+        double d_, gp, ey, gy, en, gn;
         double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
         kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
         gam += kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
         kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
         gam += kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
+        (void)d_;
         const double steer_c = i == 0 ? spf : 0.0;
         t[i].gam = gam;
-        t[i].dgam = gp * kp + 0.5 * F[i] * (gy + p * gn);
+        t[i].dgam = gp * kp + 0.5 * w->F * (gy + p * gn);
         t[i].hy = 0.5 * (gy + p * gn);
         t[i].rest = 0.5 * (ey + p * en) + steer_c;
         /* Both wheels' moments act on the rack: 2 Mz over the steering stiffness arm / spf. */
         t[i].mz_steer = en + (i == 0 && arm > 0.0 ? 2.0 * spf / arm : 0.0);
         t[i].mz_camber = gn;
     }
-    return KCS_OK;
 }
 
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, kcs_error *err)
@@ -194,9 +189,7 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, kcs_err
         return rc;
     const double A = out->reference_ay_mps2;
     trac_axle t[2];
-    rc = trac_setup(t, v, A, out->speed_mps, err);
-    if (rc)
-        return rc;
+    trac_setup(t, v, out);
     out->longitudinal_accel_mps2 = ax;
     const double L = v->a_m + v->b_m, m = v->mass_kg, g = KCS_G_MPS2;
     const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;

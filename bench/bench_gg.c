@@ -1,0 +1,47 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Benchmark: the g-g diagram of 72 directions (kcs_gg_compute(), docs/traction.md) of
+ * the FWD sedan, through the public API. The target is under 50 ms per diagram.
+ *
+ * usage: bench-gg [DIAGRAMS] [DESIGN.yaml]
+ */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include <kcsteer/kcsteer.h>
+
+#include "bench.h"
+
+int main(int argc, char **argv)
+{
+    kcs_gsl_handler_install();
+    long n = argc > 1 ? atol(argv[1]) : 200;
+    const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
+    kcs_design *d = NULL;
+    kcs_diag_list *diags = malloc(sizeof *diags);
+    kcs_diag_init(diags);
+    if (kcs_design_load_file(&d, path, diags) != KCS_OK) {
+        fprintf(stderr, "cannot load %s\n", path);
+        return 1;
+    }
+    const kcs_vehicle *v = kcs_design_vehicle(d);
+    kcs_gg_point p[72];
+    double checksum = 0.0;
+    for (int pass = 0; pass < 2; pass++) {
+        long count = pass == 0 ? n / 10 + 1 : n;
+        double t0 = bench_now(), c0 = bench_cpu_now();
+        for (long k = 0; k < count; k++) {
+            if (kcs_gg_compute(p, 72, v, NULL) != KCS_OK)
+                return 1;
+            checksum += p[k % 72].ay_mps2;
+        }
+        double dt = bench_now() - t0, dc = bench_cpu_now() - c0;
+        if (pass == 1)
+            printf("%ld g-g diagrams of 72 directions in %.3f s: %.3f ms each (%.3f ms CPU; "
+                   "checksum %.12g)\n", count, dt, 1e3 * dt / (double)count,
+                   1e3 * dc / (double)count, checksum);
+    }
+    free(diags);
+    kcs_design_free(d);
+    return 0;
+}
