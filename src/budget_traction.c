@@ -16,7 +16,7 @@
 #include "traction_priv.h"
 
 static const char *const trow_names[KCS_TROW_COUNT] = {
-    "longitudinal_load_transfer",
+    "longitudinal_transfer",
     "combined_slip",
     "tractive_aligning",
     "tractive_lateral",

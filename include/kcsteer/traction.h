@@ -6,7 +6,7 @@
  * the share from drive.layout / front_torque_share (ax > 0) or brakes.front_share
  * (ax < 0); axle loads W_f = m g b/L - m ax h/L, W_r = m g a/L + m ax h/L.
  * The rows, added to the budget in this order (each the change of D_i it makes):
- *   longitudinal_load_transfer  C(Fz) at the shifted static load
+ *   longitudinal_transfer  C(Fz) at the shifted static load
  *   combined_slip               C g_i, g_i = sqrt(1 - (Fx_i/(mu_i W_i))^2) (friction ellipse)
  *   tractive_aligning           Fx_i/2 on the patch moved Fy_w/k_lat: steer via the
  *                               aligning-torque compliances (and the steering, front)

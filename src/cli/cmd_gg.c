@@ -37,7 +37,7 @@ void cli_traction_rows_text(FILE *f, const kcs_budget *b)
 {
     for (int r = 0; r < KCS_TROW_COUNT; r++) {
         double fr = DEG_PER_G(b->traction_front[r]), rr = DEG_PER_G(b->traction_rear[r]);
-        fprintf(f, "%-24.24s %12.4f %12.4f %14.4f\n", kcs_traction_row_name((kcs_traction_row)r),
+        fprintf(f, "%-24s %12.4f %12.4f %14.4f\n", kcs_traction_row_name((kcs_traction_row)r),
                 fr, rr, fr - rr);
     }
 }

@@ -78,7 +78,7 @@ static void test_fwd_by_hand(void)
 
 /*
  * RWD with C(Fz) = 2 (c1 Fz + c2 Fz^2) per axle, at ax = 0.3 g, ay = 0:
- *   longitudinal_load_transfer_i = m_i/C(W_i'/2) - m_i/C(W_i/2),
+ *   longitudinal_transfer_i = m_i/C(W_i'/2) - m_i/C(W_i/2),
  *   combined_slip_r = m_r/(g_r C(W_r'/2)) - m_r/C(W_r'/2), g_r = sqrt(1 - (m ax/(mu W_r'))^2),
  *   no front force, no tractive_lateral.
  * Braking at -0.3 g with 70 % front: both axles get an ellipse loss and the front
