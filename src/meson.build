@@ -32,6 +32,7 @@ kcs_sources = files(
   'report_doc.c',
   'report_dir.c',
   'report_contrib.c',
+  'report_traction.c',
   'report.c',
   'batch.c',
 )

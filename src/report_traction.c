@@ -1,0 +1,151 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the report's traction section (docs/traction.md, docs/report.md): the traction
+ * rows of the budget under power and braking, K against ax at fixed ay, and the g-g
+ * diagram. Only for a design with a drive layout or a brake balance.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include <kcsteer/solve.h>
+#include <kcsteer/steering.h>
+#include <kcsteer/traction.h>
+
+#include "report_priv.h"
+
+#define U_DEG_G (KCS_DEG_PER_RAD * KCS_G_MPS2)
+#define KAX_N 51   /* -0.5 g to 0.5 g in 0.02 g */
+#define GG_N 72
+
+static void rows_table(rdoc *d, const kcs_vehicle *v, const double ax[2], int n)
+{
+    kcs_budget b[2];
+    kcs_reconcile rc[2];
+    int ok[2] = {0, 0};
+    char buf[2][64], cells[5][64];
+    for (int k = 0; k < n; k++) {
+        kcs_error e;
+        ok[k] = kcs_budget_compute_ax(&b[k], v, 0.0, ax[k], KCS_REFERENCE_SPEED_MPS, &e) == KCS_OK &&
+                kcs_budget_reconcile(&rc[k], v, &b[k], 1e4, &e) == KCS_OK;
+        if (!ok[k])
+            rdoc_callout(d, "note", "At ax = %.2f g the budget has no result: %s", ax[k] / KCS_G_MPS2,
+                         e.message);
+    }
+    const char *head[5] = {"row (deg/g)", "front", "rear", "front", "rear"};
+    snprintf(buf[0], sizeof buf[0], "front at %+.2f g", ax[0] / KCS_G_MPS2);
+    snprintf(buf[1], sizeof buf[1], "rear at %+.2f g", ax[0] / KCS_G_MPS2);
+    head[1] = buf[0];
+    head[2] = buf[1];
+    char h3[64], h4[64];
+    if (n > 1) {
+        snprintf(h3, sizeof h3, "front at %+.2f g", ax[1] / KCS_G_MPS2);
+        snprintf(h4, sizeof h4, "rear at %+.2f g", ax[1] / KCS_G_MPS2);
+        head[3] = h3;
+        head[4] = h4;
+    }
+    const int cols = 1 + 2 * n;
+    rdoc_table_begin(d, cols, head);
+    for (int r = 0; r <= KCS_TROW_COUNT + 1; r++) {
+        const char *cell[5];
+        snprintf(cells[0], sizeof cells[0], "%s",
+                 r < KCS_TROW_COUNT ? kcs_traction_row_name((kcs_traction_row)r)
+                 : r == KCS_TROW_COUNT ? "Df, Dr (all rows)" : "reconciliation residual");
+        cell[0] = cells[0];
+        for (int k = 0; k < n; k++) {
+            double f = NAN, rr = NAN;
+            if (ok[k] && r < KCS_TROW_COUNT) {
+                f = b[k].traction_front[r] * U_DEG_G;
+                rr = b[k].traction_rear[r] * U_DEG_G;
+            } else if (ok[k] && r == KCS_TROW_COUNT) {
+                f = b[k].df_rad_per_mps2 * U_DEG_G;
+                rr = b[k].dr_rad_per_mps2 * U_DEG_G;
+            } else if (ok[k]) {
+                f = rc[k].residual_df;
+                rr = rc[k].residual_dr;
+            }
+            rfmt(cells[1 + 2 * k], sizeof cells[1 + 2 * k], f, 4);
+            rfmt(cells[2 + 2 * k], sizeof cells[2 + 2 * k], rr, 4);
+            cell[1 + 2 * k] = cells[1 + 2 * k];
+            cell[2 + 2 * k] = cells[2 + 2 * k];
+        }
+        rdoc_table_row(d, cell);
+    }
+    rdoc_table_end(d);
+}
+
+static void k_vs_ax(rdoc *d, const kcs_vehicle *v)
+{
+    static const double ays[2] = {0.0, 0.3};
+    double x[KAX_N], y[2][KAX_N];
+    for (int i = 0; i < KAX_N; i++) {
+        x[i] = -0.5 + 0.02 * i;
+        for (int s = 0; s < 2; s++) {
+            kcs_budget b;
+            y[s][i] = kcs_budget_compute_ax(&b, v, ays[s] * KCS_G_MPS2, x[i] * KCS_G_MPS2,
+                                            KCS_REFERENCE_SPEED_MPS, NULL) == KCS_OK
+                          ? b.k_rad_per_mps2 * U_DEG_G
+                          : (double)NAN;
+        }
+    }
+    kcs_plot p = {"Understeer gradient against longitudinal acceleration",
+                  "longitudinal acceleration ax (g; < 0 braking)", "K (deg/g)", 0, 1, 0, 2,
+                  {{"at 0 g", x, y[0], KAX_N, KCS_PLOT_LINE},
+                   {"at 0.3 g", x, y[1], KAX_N, KCS_PLOT_DASHED}}, 0, {{0, NULL}}};
+    rdoc_figure(d, "traction-k-vs-ax", &p,
+                "The budget's K at fixed ay while driving (ax > 0) or braking (ax < 0): the "
+                "curve ends where an axle can no longer transmit its force.");
+}
+
+static void gg_chart(rdoc *d, const kcs_vehicle *v)
+{
+    kcs_gg_point pts[GG_N];
+    kcs_error e;
+    if (kcs_gg_compute(pts, GG_N, v, &e) != KCS_OK) {
+        rdoc_callout(d, "note", "No g-g diagram: %s", e.message);
+        return;
+    }
+    double ax[GG_N + 1], ay[GG_N + 1];
+    for (int k = 0; k <= GG_N; k++) { /* closed: the first point again */
+        ax[k] = pts[k % GG_N].ax_mps2 / KCS_G_MPS2;
+        ay[k] = pts[k % GG_N].ay_mps2 / KCS_G_MPS2;
+    }
+    kcs_plot p = {"g-g diagram (friction ellipses of the four wheels)",
+                  "longitudinal acceleration ax (g)", "lateral acceleration ay (g)", 0, 0, 1, 1,
+                  {{"envelope", ax, ay, GG_N + 1, KCS_PLOT_LINE}}, 0, {{0, NULL}}};
+    rdoc_figure(d, "traction-gg", &p,
+                "The largest combined acceleration in each direction with every wheel inside "
+                "its friction ellipse; gaps are directions the design cannot analyse "
+                "(power without drive:, braking without brakes:).");
+    double lim[2];
+    int axle[2];
+    static const double at[2] = {0.2, -0.2};
+    for (int k = 0; k < 2; k++)
+        if (kcs_gg_limit_ay(&lim[k], &axle[k], v, at[k] * KCS_G_MPS2, NULL) == KCS_OK)
+            rdoc_list_item(d, "at ax = %+.1f g the limit ay is %.3f g: the %s axle saturates "
+                              "first (%s)", at[k], lim[k] / KCS_G_MPS2, axle[k] ? "rear" : "front",
+                           axle[k] ? "spin, limit oversteer" : "plough, limit understeer");
+    rdoc_list_end(d);
+}
+
+void kcs_report__traction(rdoc *d, const kcs_vehicle *v)
+{
+    const int power = v->drive.layout != KCS_DRIVE_NONE, brakes = v->drive.brake_front_share > 0.0;
+    if ((!power && !brakes) || rdoc_stopped(d))
+        return;
+    rdoc_heading(d, 2, "traction", "Traction and braking in the turn");
+    rdoc_para(d, "Drive `%s`%s. The budget at a longitudinal acceleration adds four rows per "
+                 "axle (docs/traction.md): the longitudinal load transfer through C(Fz), the "
+                 "friction-ellipse loss of cornering stiffness, the tractive force on the "
+                 "displaced contact patch, and its lateral component on the steered wheels. "
+                 "Each is reconciled against the numerical steady-state solve.",
+              kcs_drive_layout_name(v->drive.layout), brakes ? ", brake balance given" : "");
+    double ax[2];
+    int n = 0;
+    if (power)
+        ax[n++] = 0.2 * KCS_G_MPS2;
+    if (brakes)
+        ax[n++] = -0.2 * KCS_G_MPS2;
+    rows_table(d, v, ax, n);
+    k_vs_ax(d, v);
+    gg_chart(d, v);
+}
