@@ -9,7 +9,7 @@
 #include "values.h"
 
 static const char help[] =
-    "usage: kcsteer gg FILE [--directions N] [--format text|json|csv] [-o FILE]\n"
+    "usage: kcsteer gg FILE [--directions N] [--ax G] [--format text|json|csv] [-o FILE]\n"
     "\n"
     "The g-g diagram: in each of N directions of the (ax, ay) plane, from +ax (full\n"
     "power) counter-clockwise, the largest combined acceleration at which every wheel\n"
@@ -22,6 +22,8 @@ static const char help[] =
     "\n"
     "Options:\n"
     "  --directions N  number of directions, 4 to 3600 (default 72: every 5 deg)\n"
+    "  --ax G          also the limit ay at this longitudinal acceleration (g; negative:\n"
+    "                  braking) and the axle that saturates there\n"
     "  --format F      text (default), json or csv\n"
     "  -o FILE         write to FILE (atomically) instead of standard output\n";
 
@@ -63,7 +65,15 @@ static const char *axle_word(int axle)
     return axle == 0 ? "front (plough)" : axle == 1 ? "rear (spin)" : "-";
 }
 
-static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n)
+/* The limit ay at a fixed ax (--ax), when asked. */
+typedef struct gg_limit {
+    int asked;
+    double ax, ay;
+    int axle;
+} gg_limit;
+
+static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n,
+                       const gg_limit *lim)
 {
     const kcs_vehicle *v = kcs_design_vehicle(d);
     fprintf(f, "g-g diagram: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
@@ -83,9 +93,14 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
                 p[k].ax_mps2 / MPS2_PER_G, p[k].ay_mps2 / MPS2_PER_G,
                 hypot(p[k].ax_mps2, p[k].ay_mps2) / MPS2_PER_G, axle_word(p[k].limiting_axle));
     }
+    if (lim->asked)
+        fprintf(f, "\nlimit ay at ax = %.4f g: %.4f g; the %s axle saturates first (%s)\n",
+                lim->ax / MPS2_PER_G, lim->ay / MPS2_PER_G, lim->axle ? "rear" : "front",
+                lim->axle ? "spin, limit oversteer" : "plough, limit understeer");
 }
 
-static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n)
+static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n,
+                       const gg_limit *lim)
 {
     const kcs_vehicle *v = kcs_design_vehicle(d);
     json j;
@@ -107,6 +122,15 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
         json_end_object(&j);
     }
     json_end_array(&j);
+    if (lim->asked) {
+        json_key(&j, "limit");
+        json_begin_object(&j);
+        json_kv_num(&j, "ax_g", lim->ax / MPS2_PER_G);
+        json_kv_num(&j, "ay_g", lim->ay / MPS2_PER_G);
+        json_kv_str(&j, "limiting_axle", lim->axle ? "rear" : "front");
+        json_kv_str(&j, "limit_behaviour", lim->axle ? "spin" : "plough");
+        json_end_object(&j);
+    }
     json_end_object(&j);
     json_finish(&j);
 }
@@ -128,9 +152,17 @@ int cmd_gg(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     double dirs = 72.0;
+    gg_limit lim = {0, 0.0, 0.0, -1};
     for (int i = 1; i < argc; i++) {
         const char *val;
-        int m = opt_value(argc, argv, &i, "--directions", &val, "gg");
+        int m = opt_value(argc, argv, &i, "--ax", &val, "gg");
+        if (m < 0 || (m > 0 && cli_parse_ax(&lim.ax, "gg", val)))
+            return EXIT_USAGE;
+        if (m > 0) {
+            lim.asked = 1;
+            continue;
+        }
+        m = opt_value(argc, argv, &i, "--directions", &val, "gg");
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0) {
@@ -161,6 +193,8 @@ int cmd_gg(int argc, char **argv)
     }
     kcs_error e;
     int status = kcs_gg_compute(p, n, v, &e);
+    if (status == KCS_OK && lim.asked)
+        status = kcs_gg_limit_ay(&lim.ay, &lim.axle, v, lim.ax, &e);
     if (status != KCS_OK) {
         status = cli_analysis_failed(d, &e);
         free(p);
@@ -174,11 +208,11 @@ int cmd_gg(int argc, char **argv)
         return EXIT_IO;
     }
     if (c.format == FMT_JSON)
-        write_json(o.f, d, p, n);
+        write_json(o.f, d, p, n, &lim);
     else if (c.format == FMT_CSV)
         write_csv(o.f, p, n);
     else
-        write_text(o.f, d, p, n);
+        write_text(o.f, d, p, n, &lim);
     free(p);
     kcs_design_free(d);
     return out_close(&o, 1);

@@ -9,7 +9,7 @@
 
 static const char help[] =
     "usage: kcsteer trim FILE --speed V (--ay G | --radius R | --steer D)\n"
-    "                         [--format text|json|csv] [-o FILE]\n"
+    "                         [--ax G] [--format text|json|csv] [-o FILE]\n"
     "\n"
     "Steady-state turn of the 2-DOF model (effective axle stiffnesses from the 0 g\n"
     "understeer budget) at forward speed V holding one of: lateral acceleration,\n"
@@ -23,6 +23,8 @@ static const char help[] =
     "  --ay G       lateral acceleration, g by default (0.3, 2.94m/s^2)\n"
     "  --radius R   path radius at the CG, m by default\n"
     "  --steer D    road-wheel steer angle, deg by default\n"
+    "  --ax G       longitudinal acceleration, g (negative: braking): the effective\n"
+    "               stiffnesses of the budget with its traction rows (docs/traction.md)\n"
     "  --format F   text (default), json or csv;  -o FILE  write to FILE\n"
     "\n"
     "Example: kcsteer trim designs/buick-1949.yaml --speed 20 --ay 0.3\n";
@@ -56,7 +58,7 @@ static int check_input(kcs_trim_input kind, double value, double wheelbase)
 int cmd_trim(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    double speed = (double)NAN, value = (double)NAN;
+    double speed = (double)NAN, value = (double)NAN, ax = 0.0;
     int have_speed = 0, inputs = 0;
     kcs_trim_input kind = KCS_TRIM_LATERAL_ACCELERATION;
     for (int i = 1; i < argc; i++) {
@@ -68,6 +70,11 @@ int cmd_trim(int argc, char **argv)
                                 CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
                 return EXIT_USAGE;
             have_speed = 1;
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--ax", &val, "trim")) != 0) {
+            if (m < 0 || cli_parse_ax(&ax, "trim", val))
+                return EXIT_USAGE;
             continue;
         }
         struct { const char *name; const char *unit; kcs_trim_input kind; } in[] = {
@@ -109,12 +116,21 @@ int cmd_trim(int argc, char **argv)
     int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
     if (load_status)
         return load_status;
+    kcs_error e;
+    if (ax != 0.0) {
+        const kcs_vehicle *v = kcs_design_vehicle(d);
+        if (kcs_budget_compute_ax(&b, v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e) != KCS_OK) {
+            int st = cli_analysis_failed(d, &e);
+            kcs_design_free(d);
+            return st;
+        }
+        kcs_budget_bicycle(&bike, v, &b);
+    }
     if (check_input(kind, value, bike.a_m + bike.b_m)) {
         kcs_design_free(d);
         return EXIT_USAGE;
     }
     kcs_trim t;
-    kcs_error e;
     int rc = kcs_bicycle_trim(&t, &bike, speed, kind, value, &e);
     if (kind == KCS_TRIM_STEER && cli_at_critical_speed(speed, b.critical_speed_mps))
         rc = KCS_EINFEASIBLE; /* to 1e-9: the gain the steer would multiply is rounding noise */
@@ -158,12 +174,19 @@ int cmd_trim(int argc, char **argv)
         json_init(&j, o.f);
         json_begin_object(&j);
         json_kv_str(&j, "design", kcs_design_name(d));
+        if (ax != 0.0)
+            json_kv_num(&j, "longitudinal_acceleration_g", ax / MPS2_PER_G);
         for (size_t k = 0; k < nrows; k++)
             json_kv_num(&j, rows[k].key, rows[k].v);
         json_end_object(&j);
         json_finish(&j);
     } else if (c.format == FMT_CSV) {
         fputs("quantity,value,unit\n", o.f);
+        if (ax != 0.0) {
+            fputs("longitudinal_acceleration,", o.f);
+            csv_num(o.f, ax / MPS2_PER_G);
+            fputs(",g\n", o.f);
+        }
         for (size_t k = 0; k < nrows; k++) {
             fprintf(o.f, "%s,", rows[k].key);
             csv_num(o.f, rows[k].v);
@@ -172,6 +195,9 @@ int cmd_trim(int argc, char **argv)
     } else {
         fprintf(o.f, "Steady-state turn: %s (2-DOF model, ISO 8855 axes, left turn positive)\n\n",
                 kcs_design_name(d));
+        if (ax != 0.0)
+            fprintf(o.f, "%-28s %12.4f g (budget with its traction rows)\n",
+                    "longitudinal acceleration", ax / MPS2_PER_G);
         for (size_t k = 0; k < nrows; k++) {
             if (!isfinite(rows[k].v) && k != 2)
                 continue;

@@ -110,6 +110,48 @@ with tempfile.TemporaryDirectory() as tmp:
           rc == 0 and "not computed (no drive: in the design)" in out
           and "not computed (no brakes: in the design)" in out and "nan" not in out.lower(), out)
 
+    # trim --ax: the 2-DOF turn with the budget's effective stiffnesses at ax. Steady
+    # state at U, ay: delta = L/R + K ay (constant radius and speed alike for the 2-DOF
+    # model), with K the FWD 0.2 g gradient derived above.
+    rc, out, e = run("trim", fwd, "--speed", "20", "--ay", "0.3", "--ax", "0.2", "--format", "json")
+    t = json.loads(out) if rc == 0 else {}
+    ay = 0.3 * G
+    want = math.degrees(L / (20.0 ** 2 / ay) + k * ay)
+    check("trim --ax: steer = L/R + K ay with the traction K", rc == 0
+          and abs(t["steer_angle_deg"] - want) < 1e-9 * want
+          and t["longitudinal_acceleration_g"] == 0.2, f"{t.get('steer_angle_deg')} vs {want}")
+    expect("trim --ax without drive: what to add", ["trim", bare, "--speed", "20", "--ay", "0.3",
+                                                    "--ax", "0.1"], 1,
+           f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
+           "drive: {layout: FWD, RWD or AWD} to the design\n")
+
+    # gg --ax: the limit ay at ax = 0.2 g, FWD: the front needs m_f ay and has
+    # sqrt((mu W_f')^2 - Fx^2) with W_f' = m g b/L - m ax h/L (mu 1, no lateral transfer
+    # without tracks: each wheel carries half).
+    rc, out, e = run("gg", fwd, "--directions", "4", "--ax", "0.2", "--format", "json")
+    lim = json.loads(out).get("limit", {}) if rc == 0 else {}
+    wf2 = m * G * b / L - m * ax * h / L
+    ay_front = math.sqrt(wf2 ** 2 - (m * ax) ** 2) / (m * b / L) / G
+    ay_rear = (m * G * a / L + m * ax * h / L) / (m * a / L) / G
+    check("gg --ax: limit ay by hand, the driven front saturates",
+          abs(lim.get("ay_g", 0) - min(ay_front, ay_rear)) < 1e-9
+          and lim.get("limiting_axle") == "front" and lim.get("limit_behaviour") == "plough",
+          f"{lim} vs {ay_front}, {ay_rear}")
+
+    # AWD: the split shares Fx; with 40 % front the combined_slip row is in both axles.
+    awd = os.path.join(tmp, "awd.yaml")
+    open(awd, "w").write(SIMPLE + "drive: {layout: AWD, front_torque_share: 40 %}\n")
+    rc, out, e = run("budget", awd, "--ax", "0.2", "--format", "json")
+    rows = {t["name"]: t for t in json.loads(out).get("traction_terms", [])} if rc == 0 else {}
+    wr = m * G * a / L + m * ax * h / L
+    gf = math.sqrt(1 - (0.4 * fx / wf) ** 2)
+    gr = math.sqrt(1 - (0.6 * fx / wr) ** 2)
+    check("AWD 40 %: combined_slip rows by hand",
+          abs(rows.get("combined_slip", {}).get("front_deg_per_g", 0)
+              - (m * b / L) * (1 / (53000.0 * gf) - 1 / 53000.0) * u) < 1e-9
+          and abs(rows.get("combined_slip", {}).get("rear_deg_per_g", 0)
+                  - (m * a / L) * (1 / (60000.0 * gr) - 1 / 60000.0) * u) < 1e-9, out + e)
+
 print(f"1..{len(results)}")
 for i, (name, ok, detail) in enumerate(results, 1):
     print(f"{'ok' if ok else 'not ok'} {i} - {name}")
