@@ -247,7 +247,7 @@ int cmd_budget(int argc, char **argv)
     kcs_error e;
     int status = kcs_budget_compute_ax(&b, v, ay, ax, speed, &e);
     if (status == KCS_OK)
-        status = kcs_budget_reconcile(&rc, v, &b, ax != 0.0 ? TRACTION_RECONCILE_RADIUS_M
+        status = kcs_reconcile_budget(&rc, v, &b, ax != 0.0 ? TRACTION_RECONCILE_RADIUS_M
                                                              : RECONCILE_RADIUS_M, &e);
     if (status != KCS_OK) {
         status = cli_analysis_failed(d, &e);

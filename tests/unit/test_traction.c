@@ -71,7 +71,7 @@ static void test_fwd_by_hand(void)
     CHECK(memcmp(b.front, b0.front, sizeof b.front) == 0);
     CHECK(memcmp(b.rear, b0.rear, sizeof b.rear) == 0);
     kcs_reconcile rc;
-    CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+    CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
     CHECK(rc.residual < 1e-9);
     CHECK_REL(rc.k_numeric_rad_per_mps2, k, 1e-8);
 }
@@ -147,7 +147,7 @@ static void test_aligning_by_hand(void)
     CHECK_REL(b.traction_front[KCS_TROW_TRACTIVE_ALIGNING], want, 1e-12);
     CHECK(want * U_DEG_G > 0.005 && want * U_DEG_G < 0.05); /* understeer, a few 0.01 deg/g */
     kcs_reconcile rc;
-    CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+    CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
     CHECK(rc.residual < 1e-9);
 }
 
@@ -182,7 +182,7 @@ static void test_reconcile_designs(void)
             kcs_reconcile rc;
             kcs_error e;
             CHECK_OK(kcs_budget_compute_ax(&b, v, 0.0, 0.1 * k * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
-            CHECK_OK(kcs_budget_reconcile(&rc, v, &b, 1e4, &e), &e);
+            CHECK_OK(kcs_reconcile_budget(&rc, v, &b, 1e4, &e), &e);
             CHECK(rc.residual < 1e-6);
             CHECK(rc.residual_df < 1e-6 && rc.residual_dr < 1e-6);
         }
