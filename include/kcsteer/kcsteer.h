@@ -27,5 +27,6 @@
 #include "compare.h"
 #include "explore.h"
 #include "report.h"
+#include "traction.h"
 
 #endif

@@ -4,6 +4,8 @@ kcs_model_sources = files(
   'roll.c',
   'steering.c',
   'budget.c',
+  'budget_traction.c',
+  'traction_gg.c',
   'bicycle.c',
   'bicycle_numeric.c',
 )

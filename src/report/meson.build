@@ -5,5 +5,6 @@ kcs_report_sources = files(
   'report_doc.c',
   'report_dir.c',
   'report_contrib.c',
+  'report_traction.c',
   'report.c',
 )
