@@ -24,6 +24,7 @@
 #include "target.h"
 #include "sensitivity.h"
 #include "compare.h"
+#include "identify.h"
 #include "explore.h"
 #include "report.h"
 

@@ -27,6 +27,7 @@ static const command commands[] = {
     {"steering", cmd_steering, "the steering-system curves: assist, forces, torques vs ay"},
     {"oncentre", cmd_oncentre, "on-centre steering feel: sensitivity, torque gradients, weave"},
     {"sensitivity", cmd_sensitivity, "derivative, elasticity and swing of the metrics per design parameter"},
+    {"identify", cmd_identify, "K, Df, Dr and the linear range from a steady-state vehicle test (CSV)"},
     {"compare", cmd_compare, "budgets and metrics of several designs side by side, with differences"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
