@@ -95,7 +95,7 @@ typedef struct line_fit {
 
 /* y = slope x + intercept over the samples idx[m]; the interval as the file header says. */
 static void fit_line(line_fit *f, const double *x, const double *y, const size_t *idx, size_t m,
-                     double *res)
+                     double *res, int autocorr)
 {
     double sx = 0, sy = 0;
     for (size_t j = 0; j < m; j++) {
@@ -117,7 +117,7 @@ static void fit_line(line_fit *f, const double *x, const double *y, const size_t
     }
     f->rms = sqrt(sse / (double)m);
     double tau = 1.0;
-    for (size_t lag = 1; lag < m / 2 && sse > 0.0; lag++) {
+    for (size_t lag = 1; autocorr && lag < m / 2 && sse > 0.0; lag++) {
         double c = 0;
         for (size_t j = lag; j < m; j++)
             c += res[j] * res[j - lag];
@@ -161,7 +161,8 @@ static double departure(const double *a, const double *res, size_t m, double k, 
 }
 
 typedef struct work {
-    double *f[KCS_CH_COUNT], *a, *y, *res, *scratch;
+    const double *raw[KCS_CH_COUNT];
+    double *f[KCS_CH_COUNT], *a, *y, *res, *scratch, *ar, *yr;
     size_t *qs, *fit;
 } work;
 
@@ -257,6 +258,14 @@ static double held_median(const kcs_identify_result *r, const work *w, size_t n)
     return m ? median(w->res, m, w->scratch) : (double)NAN;
 }
 
+/* The white-noise interval: the same fit on the unfiltered samples, plain OLS. */
+static double raw_ci(const work *w, const double *yraw, size_t nf)
+{
+    line_fit f = {0, 0, 0, 0, 0};
+    fit_line(&f, w->ar, yraw, w->fit, nf, w->scratch, 0);
+    return f.ci95;
+}
+
 static void fit_all(kcs_identify_result *r, const work *w, size_t nq, size_t nf)
 {
     const double *u = w->f[KCS_CH_SPEED], *yaw = w->f[KCS_CH_YAW_RATE];
@@ -266,8 +275,15 @@ static void fit_all(kcs_identify_result *r, const work *w, size_t nq, size_t nf)
         size_t i = w->qs[j];
         w->y[i] = (use_swa ? swa[i] / N : 0.0) - L * yaw[i] / u[i];
     }
+    const double *ur = w->raw[KCS_CH_SPEED], *yawr = w->raw[KCS_CH_YAW_RATE];
+    for (size_t j = 0; j < nf; j++) {
+        size_t i = w->fit[j];
+        w->ar[i] = ur[i] * yawr[i];
+        w->yr[i] = (use_swa ? w->raw[KCS_CH_SWA][i] / N : 0.0) - L * yawr[i] / ur[i];
+    }
     line_fit k = {0, 0, 0, 0, 0};
-    fit_line(&k, w->a, w->y, w->fit, nf, w->res);
+    fit_line(&k, w->a, w->y, w->fit, nf, w->res, 1);
+    k.ci95 = fmax(k.ci95, raw_ci(w, w->yr, nf));
     r->k_rad_per_mps2.value = k.slope;
     r->k_rad_per_mps2.ci95 = k.ci95;
     r->residual_rms_rad = k.rms;
@@ -284,7 +300,8 @@ static void fit_all(kcs_identify_result *r, const work *w, size_t nq, size_t nf)
     r->linear_range_mps2 = isnan(dl) ? dr : isnan(dr) ? dl : fmin(dl, dr);
     if (r->method != KCS_TEST_CONSTANT_STEER) {
         line_fit s = {0, 0, 0, 0, 0};
-        fit_line(&s, w->a, swa, w->fit, nf, w->res);
+        fit_line(&s, w->a, swa, w->fit, nf, w->res, 1);
+        s.ci95 = fmax(s.ci95, raw_ci(w, w->raw[KCS_CH_SWA], nf));
         r->swa_gradient_rad_per_mps2.value = s.slope;
         r->swa_gradient_rad_per_mps2.ci95 = s.ci95;
         if (r->method == KCS_TEST_CONSTANT_SPEED && s.slope != 0.0)
@@ -296,8 +313,14 @@ static void fit_all(kcs_identify_result *r, const work *w, size_t nq, size_t nf)
             size_t i = w->qs[j];
             w->y[i] = beta[i] - (r->cg_to_rear_axle_m + r->sensor_ahead_m) * yaw[i] / u[i];
         }
+        for (size_t j = 0; j < nf; j++) {
+            size_t i = w->fit[j];
+            w->yr[i] = w->raw[KCS_CH_SIDESLIP][i] -
+                       (r->cg_to_rear_axle_m + r->sensor_ahead_m) * yawr[i] / ur[i];
+        }
         line_fit d = {0, 0, 0, 0, 0};
-        fit_line(&d, w->a, w->y, w->fit, nf, w->res);
+        fit_line(&d, w->a, w->y, w->fit, nf, w->res, 1);
+        d.ci95 = fmax(d.ci95, raw_ci(w, w->yr, nf));
         r->dr_rad_per_mps2.value = -d.slope;
         r->dr_rad_per_mps2.ci95 = d.ci95;
         r->df_rad_per_mps2.value = k.slope - d.slope;
@@ -332,8 +355,12 @@ int kcs_identify__fit(kcs_identify_result *out, const kcs_test_data *t,
     w.res = malloc(n * sizeof(double));
     w.qs = malloc(n * sizeof(size_t));
     w.fit = malloc(n * sizeof(size_t));
+    w.ar = malloc(n * sizeof(double));
+    w.yr = malloc(n * sizeof(double));
+    for (int ch = 0; ch < KCS_CH_COUNT; ch++)
+        w.raw[ch] = t->x[ch];
     double fs = 0;
-    if (ok && w.a && w.y && w.res && w.qs && w.fit) {
+    if (ok && w.a && w.y && w.res && w.qs && w.fit && w.ar && w.yr) {
         w.scratch = malloc(2 * n * sizeof(double));
         if (w.scratch && (rc = sample_rate(&fs, t, o, w.scratch, file, err)) == KCS_OK) {
             pad = (size_t)ceil(3.0 * fs / o->cutoff_hz);
@@ -393,6 +420,8 @@ out:
     free(w.res);
     free(w.qs);
     free(w.fit);
+    free(w.ar);
+    free(w.yr);
     free(w.scratch);
     return rc;
 }

@@ -122,3 +122,9 @@ test('unanalysable', python3,
 test('exit-codes', python3,
      args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
+
+# kcsteer identify: test files generated from the 2-DOF model with known parameters and
+# seeded noise (identify_gen.py), 200-draw interval coverage, the three ISO 4138 methods,
+# the correlation's closed form, and tests/data/bad-identify/*.csv with exact diagnostics.
+test('identify', python3, args : [files('identify_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)
