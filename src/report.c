@@ -701,11 +701,13 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
     if (!dir || !design)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no report directory or design");
     rep r = {.opt = opts ? opts : &default_opts, .err = err};
-    kcs_report_input inputs[KCS_REPORT_MAX_COMPARE + 1] = {
+    kcs_report_input inputs[KCS_REPORT_MAX_COMPARE + KCS_REPORT_MAX_TESTS + 1] = {
         {kcs_design_path(design), "input design"}};
     size_t n_in = 1;
     for (size_t i = 0; i < r.opt->n_compare && i < KCS_REPORT_MAX_COMPARE; i++)
         inputs[n_in++] = (kcs_report_input){kcs_design_path(r.opt->compare[i]), "input design"};
+    for (size_t i = 0; i < r.opt->n_tests && i < KCS_REPORT_MAX_TESTS; i++)
+        inputs[n_in++] = (kcs_report_input){r.opt->tests[i], "test file"};
     kcs_report_dir tmp;
     int rc = kcs_report_dir_begin(&tmp, dir, inputs, n_in, err);
     if (rc)
@@ -733,6 +735,7 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
             kcs_report__compare(&r.doc, "compare", "Side by side", n + 1, vs, names);
         }
         vehicle_sections(&r, v, NULL);
+        kcs_report__correlation(&r.doc, v, r.opt->n_tests, r.opt->tests);
     }
     rc = rdoc_close(&r.doc);
     if (out)

@@ -62,6 +62,11 @@ void kcs_report__sensitivity(rdoc *d, const struct kcs_vehicle *v, const struct 
 void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
                          const struct kcs_vehicle *const *v, const char *const *names);
 
+/* report_correlation.c: vehicle tests (<kcsteer/identify.h>) against the design's budget. */
+/** The correlation section of @p n test files; nothing when @p n is 0. */
+void kcs_report__correlation(rdoc *d, const struct kcs_vehicle *v, size_t n,
+                             const char *const *tests);
+
 /** What a person reads for metric @p name ("K_deg_per_g" -> "understeer gradient K"): the
  *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the
  *  key. The key itself when it has no name here. */

@@ -45,14 +45,21 @@ typedef struct kcs_report_options {
     const volatile sig_atomic_t *stop;   ///< optional: set by a signal handler to abandon the
                                   ///< report: KCS_ERROR "interrupted", the temporary directory
                                   ///< removed, an old report left as it was; NULL = never
+    size_t n_tests;               ///< design report: steady-state vehicle test files for a
+                                  ///< correlation section (kcsteer identify), at most
+                                  ///< KCS_REPORT_MAX_TESTS
+    const char *const *tests;     ///< [n_tests] paths, borrowed
 } kcs_report_options;
+
+/** Most vehicle test files a design report correlates with. */
+#define KCS_REPORT_MAX_TESTS 4
 
 /** Most other designs a design report compares with. */
 #define KCS_REPORT_MAX_COMPARE 4
 
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
-    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL}
+    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL, 0, NULL}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

@@ -49,6 +49,8 @@ static const char help[] =
     "  --seed S          Monte Carlo / LHS seed (default 1)\n"
     "  --compare FILE    a design report: set another design beside it (budget rows and\n"
     "                    every metric with the differences, as kcsteer compare); up to 4\n"
+    "  --test FILE       a design report: a correlation section with this steady-state\n"
+    "                    vehicle test (as kcsteer identify --design; docs/identify.md); up to 4\n"
     "  --progress        one line per section on stderr (default when stderr is a terminal)\n"
     "\n"
     "Exit status: 0 report written (and, for a spec, every target met); 3 report written but\n"
@@ -76,6 +78,8 @@ int cmd_report(int argc, char **argv)
     double starts = 1, jobs = 1, samples = 1024, seed = 1;
     const char *compare_files[KCS_REPORT_MAX_COMPARE];
     size_t n_compare = 0;
+    const char *test_files[KCS_REPORT_MAX_TESTS];
+    size_t n_tests = 0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--progress") == 0) {
             ro.progress = 1;
@@ -111,6 +115,16 @@ int cmd_report(int argc, char **argv)
                 return EXIT_USAGE;
             }
             compare_files[n_compare++] = val;
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--test", &val, "report")) != 0) {
+            if (m < 0)
+                return EXIT_USAGE;
+            if (n_tests == KCS_REPORT_MAX_TESTS) {
+                cli_usage_error("report", "--test is given at most %d times", KCS_REPORT_MAX_TESTS);
+                return EXIT_USAGE;
+            }
+            test_files[n_tests++] = val;
             continue;
         }
         if ((m = opt_value(argc, argv, &i, "--explore", &val, "report")) != 0) {
@@ -181,6 +195,10 @@ int cmd_report(int argc, char **argv)
     kcs_report_outcome out;
     kcs_error e = {0};
     int rc, status = EXIT_OK;
+    if (n_tests > 0 && cli_is_spec_file(c.file)) {
+        cli_usage_error("report", "--test is for a design report");
+        return EXIT_USAGE;
+    }
     if (n_compare > 0 && cli_is_spec_file(c.file)) {
         cli_usage_error("report", "--compare is for a design report (a spec report compares the "
                                   "baseline with the optimised design)");
@@ -218,7 +236,25 @@ int cmd_report(int argc, char **argv)
         /* A design that cannot be analysed has no report: say why, at its key. */
         if (loaded && (status = cli_check_analysable(d)) != EXIT_OK)
             loaded = 0;
+        /* A test file that cannot be identified is a located input error, before any report. */
+        for (size_t i = 0; loaded && i < n_tests; i++) {
+            kcs_identify_options io = KCS_IDENTIFY_OPTIONS_INIT;
+            const kcs_vehicle *v = kcs_design_vehicle(d);
+            io.wheelbase_m = kcs_vehicle_wheelbase(v);
+            io.cg_to_rear_axle_m = v->b_m;
+            if (kcs_steering_ratio(&v->steering) > 0.0)
+                io.steering_ratio = kcs_steering_ratio(&v->steering);
+            kcs_identify_result ir;
+            kcs_error ie;
+            if ((rc = kcs_identify_load_file(&ir, test_files[i], &io, &ie)) != KCS_OK) {
+                cli_print_error(&ie);
+                status = cli_exit_for(rc);
+                loaded = 0;
+            }
+        }
         if (loaded) {
+            ro.n_tests = n_tests;
+            ro.tests = test_files;
             ro.n_compare = n_compare;
             ro.compare = (const kcs_design *const *)others;
             rc = kcs_report_design(dir, d, &ro, &out, &e);

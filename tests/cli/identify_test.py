@@ -250,13 +250,31 @@ def test_usage():
        "the bundled sample identifies", r.stderr)
 
 
+def test_report():
+    """report --test: a correlation section with the test's K beside the model's; a test file
+    that cannot be identified is a located input error (exit 1) and no report."""
+    out = os.path.join(TMP, "rep")
+    r = run("report", "designs/sedan.yaml", "--test", "data/sedan-ramp-steer.csv", "-o", out)
+    md = open(os.path.join(out, "report.md")).read() if r.returncode == 0 else ""
+    j, _ = identify(open(os.path.join(ROOT, "data", "sedan-ramp-steer.csv")).read(), name="s.csv")
+    sec = md[md.find("## Correlation with vehicle tests"):]
+    ok(r.returncode == 0 and "### Test `data/sedan-ramp-steer.csv`" in sec and j is not None
+       and "| understeer gradient K | deg/g | %.4g +/- " % j["K_deg_per_g"] in sec,
+       "report --test has the correlation section with the identified K", r.stderr)
+    bad = os.path.join("tests", "data", "bad-identify", "nan-cell.csv")
+    r = run("report", "designs/sedan.yaml", "--test", bad, "-o", os.path.join(TMP, "rep2"))
+    want = open(os.path.join(ROOT, bad[:-4] + ".err"), "rb").read()
+    ok(r.returncode == 1 and r.stderr == want and not os.path.exists(os.path.join(TMP, "rep2")),
+       "report --test with a bad test file: its diagnostic, exit 1, no report", r.stderr)
+
+
 def main():
     global EXE, ROOT, TMP
     EXE, ROOT = os.path.abspath(sys.argv[1]), sys.argv[2]
     with tempfile.TemporaryDirectory() as TMP:
         for t in (test_exact_methods, test_low_speed_sideslip, test_roll_accelerometer,
                   test_methods_agree, test_linear_range, test_correlation, test_bad_files,
-                  test_usage, test_coverage):
+                  test_usage, test_report, test_coverage):
             t()
     print("1..%d" % len(results))
     for i, (good, name, diag) in enumerate(results, 1):
