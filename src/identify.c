@@ -173,10 +173,17 @@ static int parse_meta(kcs_test_data *t, const line_view *l, const char *file, kc
         double si;
         size_t ecol = 0;
         kcs_error e;
-        int rc = q[i].unit ? kcs_quantity_parse_as(&si, text, q[i].unit, &ecol, &e)
-                           : kcs_quantity_parse(&si, NULL, text, NULL, &ecol, &e);
-        if (rc == KCS_OK && q[i].unit == NULL && strpbrk(text, " abcdefghijklmnopqrstuvwxyz%"))
-            rc = kcs_error_set(&e, KCS_ESCHEMA, at(NULL, 0, 0), "expected a plain number");
+        int rc = KCS_OK;
+        if (q[i].unit) {
+            rc = kcs_quantity_parse_as(&si, text, q[i].unit, &ecol, &e);
+        } else { /* a ratio: a plain number, no unit */
+            char *end = NULL;
+            errno = 0;
+            si = strtod(text, &end);
+            if (end == text || *end != '\0' || !isfinite(si) || errno == ERANGE ||
+                strpbrk(text, "xX"))
+                rc = kcs_error_set(&e, KCS_ESCHEMA, at(NULL, 0, 0), "expected a plain number");
+        }
         if (rc != KCS_OK)
             return kcs_error_set(err, rc, at(file, l->no, col + ecol), "%s: %s", q[i].key,
                                  e.message);
@@ -189,6 +196,20 @@ static int parse_meta(kcs_test_data *t, const line_view *l, const char *file, kc
         return KCS_OK;
     }
     return KCS_OK; /* any other comment */
+}
+
+/* 1 when the rest of a column name after a channel's prefix is another channel with a unit
+ * ("steering_wheel_angle_rate_deg_s": "rate_deg_s"), not an unknown unit of this one. */
+static int other_channel(const char *u, size_t ul)
+{
+    for (int ch = 0; ch < KCS_CH_COUNT; ch++)
+        for (int k = 0; k < 3 && channels[ch].units[k].suffix; k++) {
+            size_t sl = strlen(channels[ch].units[k].suffix);
+            if (ul > sl + 1 && u[ul - sl - 1] == '_' &&
+                memcmp(u + ul - sl, channels[ch].units[k].suffix, sl) == 0)
+                return 1;
+        }
+    return 0;
 }
 
 /* Map the header's cells to channels. */
@@ -227,6 +248,8 @@ static int parse_header(kcs_test_data *t, const line_view *l, const char *file, 
                 for (int k = 0; k < 3 && channels[ch].units[k].suffix; k++)
                     if (key_is(u, ul, channels[ch].units[k].suffix))
                         found = k;
+                if (found < 0 && other_channel(u, ul))
+                    continue;
                 if (found < 0) {
                     char list[64] = "";
                     for (int k = 0; k < 3 && channels[ch].units[k].suffix; k++)

@@ -278,8 +278,9 @@ static void fit_all(kcs_identify_result *r, const work *w, size_t nq, size_t nf)
     const double *ur = w->raw[KCS_CH_SPEED], *yawr = w->raw[KCS_CH_YAW_RATE];
     for (size_t j = 0; j < nf; j++) {
         size_t i = w->fit[j];
-        w->ar[i] = ur[i] * yawr[i];
-        w->yr[i] = (use_swa ? w->raw[KCS_CH_SWA][i] / N : 0.0) - L * yawr[i] / ur[i];
+        double ui = ur[i] > 0.5 ? ur[i] : u[i]; /* a raw dropout: the filtered speed */
+        w->ar[i] = ui * yawr[i];
+        w->yr[i] = (use_swa ? w->raw[KCS_CH_SWA][i] / N : 0.0) - L * yawr[i] / ui;
     }
     line_fit k = {0, 0, 0, 0, 0};
     fit_line(&k, w->a, w->y, w->fit, nf, w->res, 1);
@@ -315,8 +316,8 @@ static void fit_all(kcs_identify_result *r, const work *w, size_t nq, size_t nf)
         }
         for (size_t j = 0; j < nf; j++) {
             size_t i = w->fit[j];
-            w->yr[i] = w->raw[KCS_CH_SIDESLIP][i] -
-                       (r->cg_to_rear_axle_m + r->sensor_ahead_m) * yawr[i] / ur[i];
+            w->yr[i] = w->raw[KCS_CH_SIDESLIP][i] - (r->cg_to_rear_axle_m + r->sensor_ahead_m) *
+                                                         yawr[i] / (ur[i] > 0.5 ? ur[i] : u[i]);
         }
         line_fit d = {0, 0, 0, 0, 0};
         fit_line(&d, w->a, w->y, w->fit, nf, w->res, 1);
