@@ -119,6 +119,21 @@ def test_roll_accelerometer():
        "a roll-contaminated accelerometer does not change K", err or j["K_deg_per_g"])
 
 
+def test_extra_columns():
+    """Columns that are not channels are ignored, also those that start like one
+    (steering_wheel_angle_rate_deg_s, speed_limit_kmh): K is the generating K, and a ratio
+    written 1.52e1 is a plain number."""
+    text, _ = gen.generate("constant_speed", 6, noise=NOISE_FREE)
+    lines = text.splitlines()
+    hdr = next(i for i, l in enumerate(lines) if l.startswith("time_s"))
+    lines = [l.replace("# steering_ratio: 15.2", "# steering_ratio: 1.52e1") for l in lines[:hdr]] + \
+        [lines[hdr] + ",steering_wheel_angle_rate_deg_s,speed_limit_kmh,roll_angle_deg"] + \
+        [l + ",1.0,100,0.5" for l in lines[hdr + 1:]]
+    j, err = identify("\n".join(lines) + "\n")
+    ok(j is not None and abs(j["K_deg_per_g"] - gen.SEDAN["K"] * DEG_PER_G) < 1e-3,
+       "extra columns are ignored; a ratio in exponent form is a number", err)
+
+
 def test_coverage():
     """200 seeded noise draws of a constant-speed ramp steer: the 95 % interval of K holds the
     generating K in at least 95 % of them (the issue's criterion)."""
@@ -274,7 +289,7 @@ def main():
     with tempfile.TemporaryDirectory() as TMP:
         for t in (test_exact_methods, test_low_speed_sideslip, test_roll_accelerometer,
                   test_methods_agree, test_linear_range, test_correlation, test_bad_files,
-                  test_usage, test_report, test_coverage):
+                  test_usage, test_report, test_extra_columns, test_coverage):
             t()
     print("1..%d" % len(results))
     for i, (good, name, diag) in enumerate(results, 1):
