@@ -28,9 +28,9 @@
 #include "budget.h"
 #include "common.h"
 #include "error.h"
-#include "steady.h"
+#include "sweep.h"
 
-/** The ISO 4138 method of a test: kcs_sweep_test of steady.h (the same three procedures). */
+/** The ISO 4138 method of a test: kcs_sweep_test of sweep.h (the same three procedures). */
 typedef kcs_sweep_test kcs_test_method;
 
 /** No method given (the file's `# method:` line decides). */
