@@ -110,8 +110,13 @@ static void write_text(FILE *f, const void *vp)
                "(|ay| <= %.3g g, steady-state ay = U r) at %.1f km/h mean\n",
             r->cutoff_hz, r->quasi_steady, r->fitted, r->window_mps2 / MPS2_PER_G,
             r->speed_mean_mps * 3.6);
-    fprintf(f, "vehicle: wheelbase %.4g m, steering ratio %.4g, cg_to_rear_axle %.4g m\n",
-            r->wheelbase_m, r->steering_ratio, r->cg_to_rear_axle_m);
+    char ratio[32] = "not used", rear[32] = "not used";
+    if (isfinite(r->steering_ratio))
+        snprintf(ratio, sizeof ratio, "%.4g", r->steering_ratio);
+    if (isfinite(r->cg_to_rear_axle_m) && r->has_sideslip)
+        snprintf(rear, sizeof rear, "%.4g m", r->cg_to_rear_axle_m);
+    fprintf(f, "vehicle: wheelbase %.4g m, steering ratio %s, cg_to_rear_axle %s\n",
+            r->wheelbase_m, ratio, rear);
     fprintf(f, "convention: K > 0 understeer; D is axle slip out of the turn per g\n\n");
     fprintf(f, "%-34s %12s %14s  %s\n", "quantity", "value", "95 % interval", "unit");
     qrow q[8];
