@@ -134,6 +134,23 @@ def test_extra_columns():
        "extra columns are ignored; a ratio in exponent form is a number", err)
 
 
+def test_no_nan_printed():
+    """A constant-steer test without a ratio or a sideslip channel has quantities that do not
+    exist: text says why ('-'), JSON has null, CSV an empty cell; never nan or inf."""
+    text, _ = gen.generate("constant_steer", 7, sideslip=False)
+    text = "".join(l for l in text.splitlines(True) if not l.startswith("# steering_ratio"))
+    path = os.path.join(TMP, "steer.csv")
+    with open(path, "w") as f:
+        f.write(text)
+    outs = [run("identify", path, "--format", fmt) for fmt in ("text", "json", "csv")]
+    bad = [o.stdout.decode() for o in outs
+           if o.returncode != 0 or any(w in o.stdout.decode().lower() for w in ("nan", "inf"))]
+    j = json.loads(outs[1].stdout) if outs[1].returncode == 0 else {}
+    ok(not bad and j.get("Dr_deg_per_g", 0) is None and j.get("steering_ratio", 0) is None
+       and j.get("steering_sensitivity_g_per_100deg", 0) is None,
+       "constant steer without ratio or sideslip: no nan or inf in text, JSON or CSV", *bad)
+
+
 def test_coverage():
     """200 seeded noise draws of a constant-speed ramp steer: the 95 % interval of K holds the
     generating K in at least 95 % of them (the issue's criterion)."""
@@ -289,7 +306,7 @@ def main():
     with tempfile.TemporaryDirectory() as TMP:
         for t in (test_exact_methods, test_low_speed_sideslip, test_roll_accelerometer,
                   test_methods_agree, test_linear_range, test_correlation, test_bad_files,
-                  test_usage, test_report, test_extra_columns, test_coverage):
+                  test_usage, test_report, test_extra_columns, test_no_nan_printed, test_coverage):
             t()
     print("1..%d" % len(results))
     for i, (good, name, diag) in enumerate(results, 1):
