@@ -25,6 +25,7 @@
 #include "target.h"
 #include "sensitivity.h"
 #include "compare.h"
+#include "identify.h"
 #include "explore.h"
 #include "report.h"
 #include "traction.h"

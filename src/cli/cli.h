@@ -170,6 +170,7 @@ int cli_parse_ax(double *ax_mps2, const char *cmd, const char *val);
 void cli_traction_rows_text(FILE *f, const kcs_budget *b);
 /** The traction rows and the drive state as JSON members of the budget object. */
 void cli_traction_rows_json(json *j, const kcs_vehicle *v, const kcs_budget *b);
+int cmd_identify(int argc, char **argv);
 
 #define RAD2DEG KCS_DEG_PER_RAD
 #define MPS2_PER_G KCS_G_MPS2

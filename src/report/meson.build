@@ -6,5 +6,6 @@ kcs_report_sources = files(
   'report_dir.c',
   'report_contrib.c',
   'report_traction.c',
+  'report_correlation.c',
   'report.c',
 )

@@ -7,6 +7,9 @@ kcs_study_sources = files(
   'target.c',
   'sensitivity.c',
   'compare.c',
+  'identify.c',
+  'identify_fit.c',
+  'identify_correlate.c',
   'explore.c',
   'batch.c',
 )
