@@ -9,6 +9,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <kcsteer/json.h>
+
 #include "report_priv.h"
 
 #define NOLOC ((kcs_srcloc){0})
@@ -325,33 +327,10 @@ static void csv_text(FILE *f, const char *s)
     }
 }
 
-static void json_text(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            fprintf(f, "\\%c", c);
-        else if (c < 0x20)
-            fprintf(f, "\\u%04x", c);
-        else
-            fputc(c, f);
-    }
-    fputc('"', f);
-}
-
 static void csv_num(FILE *f, double v)
 {
     if (isfinite(v))
         fprintf(f, "%.9g", v);
-}
-
-static void json_num(FILE *f, double v)
-{
-    if (isfinite(v))
-        fprintf(f, "%.9g", v);
-    else
-        fputs("null", f);
 }
 
 static FILE *data_file(rdoc *d, const char *id, const char *ext)
@@ -394,30 +373,23 @@ static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
     fputc(',', csv);
     csv_text(csv, p->ylabel);
     fputc('\n', csv);
-    fputs("{\"id\": ", js);
-    json_text(js, id);
-    fputs(", \"title\": ", js);
-    json_text(js, p->title);
-    fputs(", \"xlabel\": ", js);
-    json_text(js, p->xlabel);
-    fputs(", \"ylabel\": ", js);
-    json_text(js, p->ylabel);
-    fputs(", \"series\": [", js);
+    kcs_json j;
+    kcs_json_init(&j, js, KCS_JSON_COMPACT, 9);
+    kcs_json_begin_object(&j);
+    kcs_json_kv_str(&j, "id", id);
+    kcs_json_kv_str(&j, "title", p->title);
+    kcs_json_kv_str(&j, "xlabel", p->xlabel);
+    kcs_json_kv_str(&j, "ylabel", p->ylabel);
+    kcs_json_key(&j, "series");
+    kcs_json_begin_array_rows(&j);
     for (size_t s = 0; s < p->n_series; s++) {
         const kcs_plot_series *sr = &p->series[s];
         const char *label = sr->label ? sr->label : "";
-        fprintf(js, "%s\n  {\"label\": ", s ? "," : "");
-        json_text(js, label);
-        for (int axis = 0; axis < 2; axis++) {
-            fputs(axis ? ", \"y\": [" : ", \"x\": [", js);
-            for (size_t i = 0; i < sr->n; i++) {
-                if (i)
-                    fputs(", ", js);
-                json_num(js, axis ? sr->y[i] : sr->x[i]);
-            }
-            fputs("]", js);
-        }
-        fputs("}", js);
+        kcs_json_begin_object(&j);
+        kcs_json_kv_str(&j, "label", label);
+        kcs_json_kv_num_array(&j, "x", sr->x, sr->n);
+        kcs_json_kv_num_array(&j, "y", sr->y, sr->n);
+        kcs_json_end_object(&j);
         for (size_t i = 0; i < sr->n; i++) {
             csv_text(csv, label);
             fputc(',', csv);
@@ -427,7 +399,9 @@ static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
             fputc('\n', csv);
         }
     }
-    fputs("\n]}\n", js);
+    kcs_json_end_array(&j);
+    kcs_json_end_object(&j);
+    kcs_json_finish(&j);
     close_data(d, csv, id);
     close_data(d, js, id);
 }
@@ -463,35 +437,26 @@ static void write_bar_series(rdoc *d, const char *id, const kcs_bar_chart *c)
         }
         fputc('\n', csv);
     }
-    fputs("{\"id\": ", js);
-    json_text(js, id);
-    fputs(", \"title\": ", js);
-    json_text(js, c->title);
-    fputs(", \"xlabel\": ", js);
-    json_text(js, c->xlabel);
-    fputs(", \"categories\": [", js);
-    for (size_t i = 0; i < c->n_cats; i++) {
-        if (i)
-            fputs(", ", js);
-        json_text(js, c->cats[i]);
-    }
-    fputs("], \"groups\": [", js);
+    kcs_json j;
+    kcs_json_init(&j, js, KCS_JSON_COMPACT, 9);
+    kcs_json_begin_object(&j);
+    kcs_json_kv_str(&j, "id", id);
+    kcs_json_kv_str(&j, "title", c->title);
+    kcs_json_kv_str(&j, "xlabel", c->xlabel);
+    kcs_json_kv_str_array(&j, "categories", c->cats, c->n_cats);
+    kcs_json_key(&j, "groups");
+    kcs_json_begin_array_rows(&j);
     for (size_t g = 0; g < c->n_groups; g++) {
-        fprintf(js, "%s\n  {\"label\": ", g ? "," : "");
-        json_text(js, c->group_label[g]);
-        for (int part = c->start[g] ? 0 : 1; part < 2; part++) {
-            const double *v = part ? c->end[g] : c->start[g];
-            fputs(part ? ", \"end\": [" : ", \"start\": [", js);
-            for (size_t i = 0; i < c->n_cats; i++) {
-                if (i)
-                    fputs(", ", js);
-                json_num(js, v[i]);
-            }
-            fputs("]", js);
-        }
-        fputs("}", js);
+        kcs_json_begin_object(&j);
+        kcs_json_kv_str(&j, "label", c->group_label[g]);
+        if (c->start[g])
+            kcs_json_kv_num_array(&j, "start", c->start[g], c->n_cats);
+        kcs_json_kv_num_array(&j, "end", c->end[g], c->n_cats);
+        kcs_json_end_object(&j);
     }
-    fputs("\n]}\n", js);
+    kcs_json_end_array(&j);
+    kcs_json_end_object(&j);
+    kcs_json_finish(&j);
     close_data(d, csv, id);
     close_data(d, js, id);
 }

@@ -6,6 +6,7 @@
 #include "common.h"
 #include "error.h"
 #include "fileio.h"
+#include "json.h"
 #include "units.h"
 #include "curve.h"
 #include "design.h"

@@ -115,30 +115,35 @@ typedef void (*out_writer)(FILE *f, const void *ctx);
 /** out_open(), @p w, out_close(): returns the exit status (EXIT_IO when not written). */
 int out_write(const char *path, out_writer w, const void *ctx);
 
-/* A small JSON writer. */
-typedef struct json {
-    FILE *f;
-    int depth;
-    int first[32];
-    int after_key;
-} json;
-void json_init(json *j, FILE *f);
-void json_begin_object(json *j);
-void json_end_object(json *j);
-void json_begin_array(json *j);
-void json_end_array(json *j);
-void json_key(json *j, const char *key);
-void json_num(json *j, double v);      ///< null when not finite
-void json_int(json *j, long v);
-void json_str(json *j, const char *s);
-void json_bool(json *j, int v);
-void json_null(json *j);
-void json_kv_num(json *j, const char *key, double v);
-void json_kv_str(json *j, const char *key, const char *s);
-void json_finish(json *j);
+/* JSON through the library's one writer (kcsteer/json.h), under the names the commands
+ * use: pretty-printed, numbers to 12 significant digits. */
+typedef kcs_json json;
+static inline void json_init(json *j, FILE *f) { kcs_json_init(j, f, KCS_JSON_PRETTY, 12); }
+static inline void json_begin_object(json *j) { kcs_json_begin_object(j); }
+static inline void json_end_object(json *j) { kcs_json_end_object(j); }
+static inline void json_begin_array(json *j) { kcs_json_begin_array(j); }
+static inline void json_end_array(json *j) { kcs_json_end_array(j); }
+static inline void json_key(json *j, const char *key) { kcs_json_key(j, key); }
+static inline void json_num(json *j, double v) { kcs_json_num(j, v); } ///< null when not finite
+static inline void json_int(json *j, long v) { kcs_json_int(j, v); }
+static inline void json_str(json *j, const char *s) { kcs_json_str(j, s); }
+static inline void json_bool(json *j, int v) { kcs_json_bool(j, v); }
+static inline void json_null(json *j) { kcs_json_null(j); }
+static inline void json_kv_num(json *j, const char *key, double v) { kcs_json_kv_num(j, key, v); }
+static inline void json_kv_str(json *j, const char *key, const char *s)
+{
+    kcs_json_kv_str(j, key, s);
+}
+static inline void json_finish(json *j) { kcs_json_finish(j); }
 /** "key": [numbers] (null where not finite) and "key": [strings]. */
-void json_kv_num_array(json *j, const char *key, const double *v, size_t n);
-void json_kv_str_array(json *j, const char *key, const char *const *s, size_t n);
+static inline void json_kv_num_array(json *j, const char *key, const double *v, size_t n)
+{
+    kcs_json_kv_num_array(j, key, v, n);
+}
+static inline void json_kv_str_array(json *j, const char *key, const char *const *s, size_t n)
+{
+    kcs_json_kv_str_array(j, key, s, n);
+}
 /** CSV field quoting. */
 void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */
