@@ -10,7 +10,7 @@ harness_dep = declare_dependency(link_with : harness, include_directories : [inc
 kcs_unit_tests = []
 foreach n : ['fileio', 'units', 'curve', 'design', 'design_write', 'budget', 'bicycle', 'seeds', 'roll', 'steering', 'steady',
              'oncentre', 'optim', 'metrics', 'spec', 'target', 'explore', 'sensitivity', 'compare', 'report',
-             'plausible', 'batch']
+             'plausible', 'batch', 'json']
   if import('fs').exists('unit/test_' + n + '.c')
     kcs_unit_tests += n
   endif
@@ -22,6 +22,7 @@ foreach name : kcs_unit_tests
 endforeach
 
 subdir('cli')
+subdir('json')
 
 # Every public header compiles on its own.
 foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'json.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'bicycle.h', 'roll.h',
