@@ -17,7 +17,6 @@
 #include "budget_priv.h"
 #include "error_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
 #define DEG_PER_G (KCS_DEG_PER_RAD * KCS_G_MPS2)        /* as metrics.c scales them */
 #define SENS (100.0 / (KCS_G_MPS2 * KCS_DEG_PER_RAD))
 

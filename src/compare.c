@@ -20,7 +20,6 @@
 #include "error_priv.h"
 #include "metrics_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
 #define DEG_PER_G (KCS_DEG_PER_RAD * KCS_G_MPS2) /* rad/(m/s^2) -> deg/g */
 
 void kcs_compare_result_dispose(kcs_compare_result *r)

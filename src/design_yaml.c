@@ -110,32 +110,6 @@ static char *scalar_text(const yaml_node_t *n, int *has_nul)
     return s;
 }
 
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 63 || lb > 63)
-        return 99;
-    size_t row[64];
-    for (size_t j = 0; j <= lb; j++)
-        row[j] = j;
-    for (size_t i = 1; i <= la; i++) {
-        size_t prev = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= lb; j++) {
-            size_t cur = row[j];
-            size_t cost = a[i - 1] != b[j - 1];
-            size_t best = prev + cost;
-            if (row[j] + 1 < best)
-                best = row[j] + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            row[j] = best;
-            prev = cur;
-        }
-    }
-    return row[lb];
-}
-
 /* The last path component of schema node i, and whether its parent is @p parent. */
 static int is_child(size_t i, const char *parent)
 {
@@ -159,14 +133,13 @@ static size_t nearest_sibling(const char *parent, const char *key)
     for (size_t i = 0; i < kcs_schema_count; i++) {
         if (!is_child(i, parent))
             continue;
-        size_t dist = edit_distance(key, leaf(kcs_schema[i].path));
+        size_t dist = kcs_edit_distance(key, leaf(kcs_schema[i].path), 0);
         if (dist < best) {
             best = dist;
             best_i = i;
         }
     }
-    size_t limit = kl <= 4 ? 1 : (kl <= 8 ? 2 : 3);
-    return best <= limit ? best_i : (size_t)-1;
+    return best <= kcs_edit_limit(kl) ? best_i : (size_t)-1;
 }
 
 /* "did you mean" for an unknown key: the nearest sibling, else the same key elsewhere. */

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer: error records, GNU-style formatting, diagnostic lists, the GSL bridge. */
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -184,4 +185,41 @@ int kcs_stop_requested(void)
 int kcs__check_stop(kcs_error *err)
 {
     return kcs_stop_requested() ? kcs_error_set(err, KCS_EINTR, no_loc, "interrupted") : KCS_OK;
+}
+
+size_t kcs_edit_distance(const char *a, const char *b, int transpose)
+{
+    enum { MAX = 127 };
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > MAX || lb > MAX)
+        return SIZE_MAX;
+    /* Three rows of the distance matrix: i - 2 (for a transposition), i - 1 and i. */
+    size_t rows[3][MAX + 1];
+    size_t *two = rows[0], *up = rows[1], *cur = rows[2];
+    for (size_t j = 0; j <= lb; j++)
+        up[j] = j;
+    for (size_t i = 1; i <= la; i++) {
+        cur[0] = i;
+        for (size_t j = 1; j <= lb; j++) {
+            size_t best = up[j - 1] + (a[i - 1] != b[j - 1]);
+            if (up[j] + 1 < best)
+                best = up[j] + 1;
+            if (cur[j - 1] + 1 < best)
+                best = cur[j - 1] + 1;
+            if (transpose && i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                two[j - 2] + 1 < best)
+                best = two[j - 2] + 1;
+            cur[j] = best;
+        }
+        size_t *t = two;
+        two = up;
+        up = cur;
+        cur = t;
+    }
+    return up[lb];
+}
+
+size_t kcs_edit_limit(size_t len)
+{
+    return len <= 4 ? 1 : (len <= 8 ? 2 : 3);
 }

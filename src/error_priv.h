@@ -11,6 +11,9 @@
 #define KCS_PRINTF(f, a)
 #endif
 
+/** No source location: a problem that is not at a place in an input file. */
+#define NOLOC ((kcs_srcloc){0})
+
 /** Fill @p err (may be NULL) and return @p code. */
 int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, ...)
     KCS_PRINTF(4, 5);

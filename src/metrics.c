@@ -20,41 +20,7 @@
 #include "error_priv.h"
 #include "metrics_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
-
-/* ---- edit distance and did-you-mean ------------------------------------------------------ */
-
-/* Levenshtein distance; long strings are "far" (99). */
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 127 || lb > 127)
-        return 99;
-    size_t row[128];
-    for (size_t j = 0; j <= lb; j++)
-        row[j] = j;
-    for (size_t i = 1; i <= la; i++) {
-        size_t diag = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= lb; j++) {
-            size_t up = row[j];
-            size_t best = diag + (a[i - 1] != b[j - 1]);
-            if (up + 1 < best)
-                best = up + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            row[j] = best;
-            diag = up;
-        }
-    }
-    return row[lb];
-}
-
-/* Edits allowed for a suggestion, by the length of what was typed. */
-static size_t edit_limit(size_t len)
-{
-    return len <= 4 ? 1 : (len <= 8 ? 2 : 3);
-}
+/* ---- did-you-mean ---------------------------------------------------------------------- */
 
 static const char *leaf(const char *path)
 {
@@ -121,13 +87,13 @@ int kcs_vehicle_field_lookup(kcs_field_ref *out, const char *path, kcs_error *er
     for (size_t k = 0; k < kcs_schema_count; k++) {
         if (not_a_field(&kcs_schema[k]))
             continue;
-        size_t d = edit_distance(path, kcs_schema[k].path);
+        size_t d = kcs_edit_distance(path, kcs_schema[k].path, 0);
         if (d < best) {
             best = d;
             best_i = k;
         }
     }
-    if (best > edit_limit(strlen(path))) {
+    if (best > kcs_edit_limit(strlen(path))) {
         best_i = (size_t)-1;
         for (size_t k = 0; k < kcs_schema_count && best_i == (size_t)-1; k++)
             if (!not_a_field(&kcs_schema[k]) && strcmp(leaf(kcs_schema[k].path), leaf(path)) == 0)
@@ -278,14 +244,14 @@ int kcs_metric_lookup(const kcs_metric **out, const char *name, kcs_error *err)
             *out = &defs[i].pub;
             return KCS_OK;
         }
-        size_t d = edit_distance(name, defs[i].pub.name);
+        size_t d = kcs_edit_distance(name, defs[i].pub.name, 0);
         if (d < best) {
             best = d;
             best_i = i;
         }
     }
     size_t nl = strlen(name);
-    if (best > edit_limit(nl)) {
+    if (best > kcs_edit_limit(nl)) {
         /* The name without its unit suffix: "critical_speed" for "critical_speed_mps". */
         best_i = N_DEFS;
         for (size_t i = 0; i < N_DEFS && best_i == N_DEFS; i++)

@@ -13,8 +13,6 @@
 #include "error_priv.h"
 #include "plot_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
-
 /* Page in SVG points: 900 x 500 reads well at a laptop's width. */
 enum { PAGE_W = 900, PAGE_H = 500 };
 

@@ -19,7 +19,6 @@
 #include "report_dir_priv.h"
 #include "report_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
 #define DEG KCS_DEG_PER_RAD
 #define G KCS_G_MPS2
 #define DEG_PER_G (KCS_DEG_PER_RAD * KCS_G_MPS2) /* rad/(m/s^2) -> deg/g */

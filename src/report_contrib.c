@@ -18,8 +18,6 @@
 
 #include "report_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
-
 /* Names a person reads, for every registered metric (docs/metrics.md). */
 static const struct { const char *key, *label; } metric_labels[] = {
     {"K_deg_per_g", "understeer gradient K"},

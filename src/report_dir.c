@@ -28,7 +28,6 @@
 #include "error_priv.h"
 #include "report_dir_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
 #define MANIFEST_HEAD "kcsteer report manifest 1"
 /* What kcsteer 0.1.0 wrote into the marker. */
 #define LEGACY_MARKER "This directory is a kcsteer report; kcsteer report may replace it."

@@ -13,8 +13,6 @@
 
 #include "report_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
-
 static const char page_style[] =
     "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;margin:0;color:#1b1b1b;"
     "background:#fafafa}\n"

@@ -23,8 +23,6 @@
 #include "error_priv.h"
 #include "metrics_priv.h"
 
-#define NOLOC ((kcs_srcloc){0})
-
 /* Absolute floor of the step, in default units of the field. */
 #define STEP_FLOOR_UNITS 1e-6
 /* An open bound is approached to this fraction of the distance from the value. */

@@ -116,31 +116,6 @@ static const char *node_kind_name(const yaml_node_t *n)
     }
 }
 
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 63 || lb > 63)
-        return 99;
-    size_t row[64];
-    for (size_t j = 0; j <= lb; j++)
-        row[j] = j;
-    for (size_t i = 1; i <= la; i++) {
-        size_t prev = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= lb; j++) {
-            size_t cur = row[j];
-            size_t best = prev + (a[i - 1] != b[j - 1]);
-            if (row[j] + 1 < best)
-                best = row[j] + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            row[j] = best;
-            prev = cur;
-        }
-    }
-    return row[lb];
-}
-
 /* "; did you mean 'x'?" for @p word among the NULL-terminated @p choices, or "". Words a
  * user may bring from elsewhere (lower/upper for min/max) are mapped explicitly. Returns
  * the index of the suggestion, or -1. */
@@ -155,14 +130,14 @@ static int suggest(const char *word, const char *const *choices, char *out, size
     size_t best = 99;
     int best_i = -1;
     for (int i = 0; choices[i]; i++) {
-        size_t d = edit_distance(word, choices[i]);
+        size_t d = kcs_edit_distance(word, choices[i], 0);
         if (d < best) {
             best = d;
             best_i = i;
         }
     }
     size_t wl = strlen(word);
-    if (best > (wl <= 4 ? 1u : (wl <= 8 ? 2u : 3u))) {
+    if (best > kcs_edit_limit(wl)) {
         best_i = -1;
         for (size_t i = 0; i < sizeof synonyms / sizeof synonyms[0]; i++)
             for (int j = 0; choices[j]; j++)

@@ -60,6 +60,17 @@ typedef struct kcs_diag_list {
 KCS_API void kcs_diag_init(kcs_diag_list *list);
 
 /**
+ * Levenshtein distance between @p a and @p b, for "did you mean" suggestions; with
+ * @p transpose an adjacent transposition ("buget") counts as one edit (optimal string
+ * alignment). SIZE_MAX when either string is longer than 127 bytes.
+ */
+KCS_API size_t kcs_edit_distance(const char *a, const char *b, int transpose);
+
+/** The most edits a suggestion may be from a word of @p len bytes: 1 up to 4 bytes, 2 up
+ *  to 8, else 3. */
+KCS_API size_t kcs_edit_limit(size_t len);
+
+/**
  * The static English name of a status ("YAML syntax error", ...).
  *
  * @param[in] status a kcs_status value

@@ -79,32 +79,6 @@ static int run(const command *c, int argc, char **argv)
     return c->run(argc, argv);
 }
 
-/* Levenshtein distance, with an adjacent transposition counting as one edit ("buget"). */
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 32 || lb > 32)
-        return (size_t)-1;
-    size_t d[33][33];
-    for (size_t i = 0; i <= la; i++)
-        d[i][0] = i;
-    for (size_t j = 0; j <= lb; j++)
-        d[0][j] = j;
-    for (size_t i = 1; i <= la; i++)
-        for (size_t j = 1; j <= lb; j++) {
-            size_t best = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
-            if (d[i - 1][j] + 1 < best)
-                best = d[i - 1][j] + 1;
-            if (d[i][j - 1] + 1 < best)
-                best = d[i][j - 1] + 1;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
-                d[i - 2][j - 2] + 1 < best)
-                best = d[i - 2][j - 2] + 1;
-            d[i][j] = best;
-        }
-    return d[la][lb];
-}
-
 /* The command a misspelt @p name most likely meant: one or two edits away (one for
  * names of up to four letters), a unique nearest; else NULL. */
 static const char *nearest_command(const char *name)
@@ -113,7 +87,7 @@ static const char *nearest_command(const char *name)
     const char *near = NULL;
     int ties = 0;
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++) {
-        size_t d = edit_distance(name, commands[i].name);
+        size_t d = kcs_edit_distance(name, commands[i].name, 1);
         if (d < best) {
             best = d;
             near = commands[i].name;
