@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * kcsteer: YAML design files -> kcs_design. The only file that includes <yaml.h>.
+ * kcsteer: YAML design files -> kcs_design. The libyaml front end (the guarded parse,
+ * syntax errors, node helpers) is yaml_doc.c, shared with the spec loader.
  *
  * Accepted shape (the authoritative key table is docs/design-format.md, generated
  * from design_schema.c):
@@ -34,6 +35,7 @@
 #include "design_priv.h"
 #include "error_priv.h"
 #include "units_priv.h"
+#include "yaml_doc_priv.h"
 
 /** Larger files are refused before parsing: no design needs more than this. */
 #define MAX_FILE_BYTES (8u << 20)
@@ -58,8 +60,7 @@ typedef struct loader {
 
 static kcs_srcloc mark_loc(const loader *ld, yaml_mark_t m)
 {
-    kcs_srcloc l = {ld->d->path, m.line + 1, m.column + 1};
-    return l;
+    return kcs_yaml__loc(ld->d->path, m);
 }
 
 #define REPORT(ld, code, where, ...)                                                               \
@@ -84,31 +85,6 @@ static kcs_srcloc value_loc(const loader *ld, const yaml_node_t *n)
             kcs_error_note(&(ld)->diags->items[(ld)->diags->count - 1], (ld)->anchor_at,            \
                            "the value is the anchor defined here");                                \
     } while (0)
-
-static const char *node_kind_name(const yaml_node_t *n)
-{
-    switch (n->type) {
-    case YAML_MAPPING_NODE: return "a mapping";
-    case YAML_SEQUENCE_NODE: return "a list";
-    case YAML_SCALAR_NODE:
-        return n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE ? "a plain scalar" : "a quoted string";
-    default: return "nothing";
-    }
-}
-
-/* NUL-terminated copy of a scalar's value (libyaml scalars are not guaranteed to
- * hold no NUL bytes: a "\0" escape puts one inside). */
-static char *scalar_text(const yaml_node_t *n, int *has_nul)
-{
-    size_t len = n->data.scalar.length;
-    char *s = malloc(len + 1);
-    if (!s)
-        return NULL;
-    memcpy(s, n->data.scalar.value, len);
-    s[len] = '\0';
-    *has_nul = strlen(s) != len;
-    return s;
-}
 
 /* The last path component of schema node i, and whether its parent is @p parent. */
 static int is_child(size_t i, const char *parent)
@@ -209,11 +185,11 @@ static int scalar_quantity(loader *ld, const schema_node *s, const yaml_node_t *
 {
     kcs_srcloc where = value_loc(ld, n);
     if (n->type != YAML_SCALAR_NODE || n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE) {
-        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a number, got %s", s->path, node_kind_name(n));
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a number, got %s", s->path, kcs_yaml__node_kind(n, 0));
         return KCS_ESCHEMA;
     }
     int has_nul;
-    char *text = scalar_text(n, &has_nul);
+    char *text = kcs_yaml__scalar_text(n, &has_nul);
     if (!text) {
         REPORT(ld, KCS_ENOMEM, where, "out of memory");
         return KCS_ENOMEM;
@@ -337,7 +313,7 @@ static long load_list_into(loader *ld, const schema_node *s, const yaml_node_t *
 {
     if (n->type != YAML_SEQUENCE_NODE) {
         REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a list of numbers, got %s", s->path,
-                     node_kind_name(n));
+                     kcs_yaml__node_kind(n, 0));
         return -1;
     }
     size_t count = (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
@@ -379,7 +355,7 @@ static void load_valve_family(loader *ld, size_t idx, const yaml_node_t *n)
     kcs_steering *st = &ld->d->v.steering;
     if (n->type != YAML_SEQUENCE_NODE) {
         REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected a list of mappings, got %s", s->path,
-                     node_kind_name(n));
+                     kcs_yaml__node_kind(n, 0));
         return;
     }
     size_t count = (size_t)(n->data.sequence.items.top - n->data.sequence.items.start);
@@ -402,7 +378,7 @@ static void load_valve_family(loader *ld, size_t idx, const yaml_node_t *n)
         if (item->type != YAML_MAPPING_NODE) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
                    "%s[%zu]: expected a mapping {speed, torque, pressure}, got %s", s->path, k,
-                   node_kind_name(item));
+                   kcs_yaml__node_kind(item, 0));
             ld->d->item_bad[k] = 1;
             continue;
         }
@@ -511,18 +487,18 @@ static void load_bool(loader *ld, size_t idx, const yaml_node_t *n)
                      (int)n->data.scalar.length, (const char *)n->data.scalar.value);
     else
         REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected true or false, got %s", s->path,
-                     node_kind_name(n));
+                     kcs_yaml__node_kind(n, 0));
 }
 
 static void load_string(loader *ld, size_t idx, const yaml_node_t *n)
 {
     const schema_node *s = &kcs_schema[idx];
     if (n->type != YAML_SCALAR_NODE) {
-        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected text, got %s", s->path, node_kind_name(n));
+        REPORT_VALUE(ld, KCS_ESCHEMA, n, "%s: expected text, got %s", s->path, kcs_yaml__node_kind(n, 0));
         return;
     }
     int has_nul;
-    char *t = scalar_text(n, &has_nul);
+    char *t = kcs_yaml__scalar_text(n, &has_nul);
     if (!t) {
         REPORT(ld, KCS_ENOMEM, mark_loc(ld, n->start_mark), "out of memory");
         return;
@@ -571,7 +547,7 @@ static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml
     case SK_MAP:
         if (val->type != YAML_MAPPING_NODE) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, val->start_mark), "%s: expected a mapping, got %s",
-                   s->path, node_kind_name(val));
+                   s->path, kcs_yaml__node_kind(val, 0));
             ld->d->loc[idx].line = 0; /* treat as absent for later rules */
             return;
         }
@@ -608,11 +584,11 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, k
             continue;
         if (key->type != YAML_SCALAR_NODE) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "expected a key name, got %s",
-                   node_kind_name(key));
+                   kcs_yaml__node_kind(key, 0));
             continue;
         }
         int has_nul;
-        char *k = scalar_text(key, &has_nul);
+        char *k = kcs_yaml__scalar_text(key, &has_nul);
         if (!k) {
             REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
             return;
@@ -662,130 +638,9 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, k
     }
 }
 
-/* Line and column (1-based) of a byte offset, for reader errors that carry only an offset. */
-static kcs_srcloc offset_loc(const loader *ld, size_t off)
-{
-    kcs_srcloc l = {ld->d->path, 1, 1};
-    for (size_t i = 0; i < off && i < ld->len; i++) {
-        if (ld->buf[i] == '\n') {
-            l.line++;
-            l.column = 1;
-        } else if (((unsigned char)ld->buf[i] & 0xC0) != 0x80) {
-            l.column++;
-        }
-    }
-    return l;
-}
-
-static void syntax_error(loader *ld, yaml_parser_t *p)
-{
-    ld->failed = 1;
-    if (p->error == YAML_MEMORY_ERROR) {
-        kcs_diag_add(ld->diags, KCS_ENOMEM, (kcs_srcloc){ld->d->path, 0, 0}, "out of memory");
-        return;
-    }
-    const char *problem = p->problem ? p->problem : "malformed YAML";
-    if (p->error == YAML_READER_ERROR) {
-        kcs_diag_add(ld->diags, KCS_ESYNTAX, offset_loc(ld, p->problem_offset), "%s (byte %zu)",
-                     problem, p->problem_offset);
-        return;
-    }
-    if (p->error == YAML_COMPOSER_ERROR && p->context && strstr(p->context, "duplicate anchor")) {
-        /* libyaml words this as context "found duplicate anchor; first occurrence" and problem
-         * "second occurrence": say it the other way round. */
-        kcs_diag_add(ld->diags, KCS_ESYNTAX, mark_loc(ld, p->problem_mark),
-                     "duplicate anchor: an anchor name may be defined only once");
-        if (ld->diags->count)
-            kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, p->context_mark),
-                           "first defined here");
-        return;
-    }
-    kcs_diag_add(ld->diags, KCS_ESYNTAX, mark_loc(ld, p->problem_mark), "%s", problem);
-    if (p->context && ld->diags->count)
-        kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, p->context_mark),
-                       "%s", p->context);
-}
-
-
 size_t kcs_design__max_bytes(void)
 {
     return MAX_FILE_BYTES;
-}
-
-/* libyaml's input: the buffer in 16 kB pieces, refused once the stop flag is set, so
- * that the seconds a hostile 8 MB file takes to parse end at Ctrl-C (KCS_EINTR). */
-typedef struct source {
-    const unsigned char *p;
-    size_t left;
-} source;
-
-static int read_source(void *data, unsigned char *buffer, size_t size, size_t *size_read)
-{
-    source *src = data;
-    if (kcs_stop_requested())
-        return 0; /* a reader error; the caller asks the flag again */
-    const size_t n = size < src->left ? size : src->left;
-    memcpy(buffer, src->p, n);
-    src->p += n;
-    src->left -= n;
-    *size_read = n;
-    return 1;
-}
-
-/* A first pass over the events refuses nesting deeper than any design needs, and more
- * anchors, before the document is composed: libyaml's time grows with the square of the
- * flow nesting depth and of the number of anchors, so a small file could otherwise keep it
- * busy for minutes. Syntax errors found on
- * the way are reported as usual. */
-static int check_depth(loader *ld)
-{
-    yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser)) {
-        kcs_diag_add(ld->diags, KCS_ENOMEM, (kcs_srcloc){ld->d->path, 0, 0}, "out of memory");
-        return KCS_ENOMEM;
-    }
-    source src = {(const unsigned char *)ld->buf, ld->len};
-    yaml_parser_set_input(&parser, read_source, &src);
-    int depth = 0, anchors = 0, rc = KCS_OK;
-    for (;;) {
-        yaml_event_t ev;
-        if (!yaml_parser_parse(&parser, &ev)) {
-            if (kcs_stop_requested()) {
-                rc = KCS_EINTR;
-                break;
-            }
-            syntax_error(ld, &parser);
-            rc = kcs_diag_status(ld->diags);
-            break;
-        }
-        yaml_event_type_t type = ev.type;
-        const yaml_char_t *anchor = type == YAML_SCALAR_EVENT           ? ev.data.scalar.anchor
-                                    : type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.anchor
-                                    : type == YAML_MAPPING_START_EVENT  ? ev.data.mapping_start.anchor
-                                                                        : NULL;
-        if (anchor && ++anchors > MAX_ANCHORS && !rc) {
-            /* libyaml's composer compares each new anchor with all earlier ones. */
-            kcs_diag_add(ld->diags, KCS_ESCHEMA, mark_loc(ld, ev.start_mark),
-                         "more than %d anchors: not a design", MAX_ANCHORS);
-            ld->failed = 1;
-            rc = KCS_ESCHEMA;
-        }
-        if (type == YAML_SEQUENCE_START_EVENT || type == YAML_MAPPING_START_EVENT) {
-            if (++depth > MAX_DEPTH) {
-                kcs_diag_add(ld->diags, KCS_ESCHEMA, mark_loc(ld, ev.start_mark),
-                             "nesting deeper than %d levels: not a design", MAX_DEPTH);
-                ld->failed = 1;
-                rc = KCS_ESCHEMA;
-            }
-        } else if (type == YAML_SEQUENCE_END_EVENT || type == YAML_MAPPING_END_EVENT) {
-            depth--;
-        }
-        yaml_event_delete(&ev);
-        if (rc || type == YAML_STREAM_END_EVENT)
-            break;
-    }
-    yaml_parser_delete(&parser);
-    return rc;
 }
 
 int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags)
@@ -802,59 +657,17 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
                      MAX_FILE_BYTES);
         return KCS_ESCHEMA;
     }
-    int depth_rc = check_depth(&ld);
-    if (depth_rc)
-        return depth_rc;
-    yaml_parser_t parser;
-    yaml_document_t doc, extra;
-    if (!yaml_parser_initialize(&parser)) {
-        kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){d->path, 0, 0}, "out of memory");
-        return KCS_ENOMEM;
-    }
-    source src = {(const unsigned char *)buf, len};
-    yaml_parser_set_input(&parser, read_source, &src);
-    if (!yaml_parser_load(&parser, &doc)) {
-        const int stopped = kcs_stop_requested();
-        if (!stopped)
-            syntax_error(&ld, &parser);
-        yaml_parser_delete(&parser);
-        return stopped ? KCS_EINTR : kcs_diag_status(diags);
-    }
+    const kcs_yaml_src src = {d->path, buf, len, diags, "design",
+                              "a mapping with 'vehicle', 'front' and 'rear'", MAX_DEPTH, MAX_ANCHORS,
+                              0, 0};
+    yaml_document_t doc;
+    int rc = kcs_yaml__load_mapping(&doc, &src);
+    if (rc)
+        return rc;
     ld.doc = &doc;
     yaml_node_t *root = yaml_document_get_root_node(&doc);
-    if (!root) {
-        kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){d->path, 1, 1},
-                     "empty design: expected a mapping with 'vehicle', 'front' and 'rear'");
-        yaml_document_delete(&doc);
-        yaml_parser_delete(&parser);
-        return KCS_ESCHEMA;
-    }
-    /* A second document is an error; a syntax error after the first one is too. */
-    if (!yaml_parser_load(&parser, &extra)) {
-        const int stopped = kcs_stop_requested();
-        if (!stopped)
-            syntax_error(&ld, &parser);
-        yaml_document_delete(&doc);
-        yaml_parser_delete(&parser);
-        return stopped ? KCS_EINTR : kcs_diag_status(diags);
-    }
-    yaml_node_t *extra_root = yaml_document_get_root_node(&extra);
-    if (extra_root) {
-        kcs_diag_add(diags, KCS_ESCHEMA, mark_loc(&ld, extra.start_mark),
-                     "a design file holds one YAML document; a second one starts here");
-        ld.failed = 1;
-    }
-    yaml_document_delete(&extra);
-    if (!ld.failed) {
-        if (root->type != YAML_MAPPING_NODE)
-            REPORT(&ld, KCS_ESCHEMA, mark_loc(&ld, root->start_mark),
-                   "expected a mapping with 'vehicle', 'front' and 'rear', got %s",
-                   node_kind_name(root));
-        else
-            walk_mapping(&ld, "", root, mark_loc(&ld, root->start_mark));
-        d->root_loc = mark_loc(&ld, root->start_mark);
-    }
+    walk_mapping(&ld, "", root, mark_loc(&ld, root->start_mark));
+    d->root_loc = mark_loc(&ld, root->start_mark);
     yaml_document_delete(&doc);
-    yaml_parser_delete(&parser);
     return kcs_diag_status(diags);
 }

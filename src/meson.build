@@ -3,6 +3,7 @@
 # (batch: after budget and metrics)
 kcs_sources = files(
   'error.c',
+  'yaml_doc.c',
   'json.c',
   'fileio.c',
   'units.c',

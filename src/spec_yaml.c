@@ -3,12 +3,12 @@
  * kcsteer: YAML target specs -> kcs_spec (docs/spec-format.md is the authoritative
  * description).
  *
- * This is the SECOND file that includes <yaml.h> (the house rule names design_yaml.c as
- * the only one). The rule keeps libyaml behind one boundary; a spec is a different
- * document with its own schema, and threading it through the design loader's
- * schema-table walk would make that walk know about metrics. The two loaders share
- * their conventions (event pre-pass, syntax-error mapping, did-you-mean, notes for
- * duplicates and aliases, findings sorted by position), not code.
+ * With design_yaml.c and yaml_doc.c, one of the files that include <yaml.h>. A spec is a
+ * different document with its own schema, and threading it through the design loader's
+ * schema-table walk would make that walk know about metrics; the two loaders share the
+ * libyaml front end (yaml_doc_priv.h: the guarded parse, syntax errors, node helpers) and
+ * their conventions (did-you-mean, notes for duplicates and aliases, findings sorted by
+ * position).
  *
  * Accepted shape:
  *   spec    := MAPPING { name | description | design | objective | free | targets }
@@ -51,6 +51,7 @@
 #include <kcsteer/units.h>
 
 #include "error_priv.h"
+#include "yaml_doc_priv.h"
 
 /** Larger files are refused before parsing: a spec is a page of YAML. */
 #define MAX_FILE_BYTES (1u << 20)
@@ -76,7 +77,7 @@ typedef struct loader {
 
 static kcs_srcloc mark_loc(const loader *ld, yaml_mark_t m)
 {
-    return (kcs_srcloc){ld->s->path, m.line + 1, m.column + 1};
+    return kcs_yaml__loc(ld->s->path, m);
 }
 
 #define REPORT(ld, code, where, ...) kcs_diag_add((ld)->diags, (code), (where), __VA_ARGS__)
@@ -102,19 +103,6 @@ static kcs_srcloc value_loc(const loader *ld, const yaml_node_t *key, const yaml
             kcs_error_note(&(ld)->diags->items[(ld)->diags->count - 1],                            \
                            mark_loc(ld, (val)->start_mark), "the value is the anchor defined here"); \
     } while (0)
-
-static const char *node_kind_name(const yaml_node_t *n)
-{
-    switch (n->type) {
-    case YAML_MAPPING_NODE: return "a mapping";
-    case YAML_SEQUENCE_NODE: return "a list";
-    case YAML_SCALAR_NODE:
-        if (n->data.scalar.length == 0 && n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE)
-            return "nothing";
-        return n->data.scalar.style == YAML_PLAIN_SCALAR_STYLE ? "a plain scalar" : "a quoted string";
-    default: return "nothing";
-    }
-}
 
 /* "; did you mean 'x'?" for @p word among the NULL-terminated @p choices, or "". Words a
  * user may bring from elsewhere (lower/upper for min/max) are mapped explicitly. Returns
@@ -149,30 +137,17 @@ static int suggest(const char *word, const char *const *choices, char *out, size
     return best_i;
 }
 
-/* NUL-terminated copy of a scalar; NULL with *has_nul when it holds a NUL byte. */
-static char *scalar_text(const yaml_node_t *n, int *has_nul)
-{
-    size_t len = n->data.scalar.length;
-    *has_nul = memchr(n->data.scalar.value, '\0', len) != NULL;
-    char *t = malloc(len + 1);
-    if (t) {
-        memcpy(t, n->data.scalar.value, len);
-        t[len] = '\0';
-    }
-    return t;
-}
-
 /* A text value (`name`, `design`, `metric`, `objective`); NULL when rejected (reported). */
 static char *get_text(loader *ld, const char *label, const yaml_node_t *key, const yaml_node_t *val)
 {
     if (val->type != YAML_SCALAR_NODE || (val->data.scalar.length == 0 &&
                                           val->data.scalar.style == YAML_PLAIN_SCALAR_STYLE)) {
         REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: expected text, got %s", label,
-                     node_kind_name(val));
+                     kcs_yaml__node_kind(val, 1));
         return NULL;
     }
     int has_nul;
-    char *t = scalar_text(val, &has_nul);
+    char *t = kcs_yaml__scalar_text(val, &has_nul);
     if (!t) {
         REPORT(ld, KCS_ENOMEM, value_loc(ld, key, val), "out of memory");
         return NULL;
@@ -193,11 +168,11 @@ static int get_quantity(loader *ld, const char *label, const yaml_node_t *key,
     *text_out = NULL;
     if (val->type != YAML_SCALAR_NODE || val->data.scalar.style != YAML_PLAIN_SCALAR_STYLE) {
         REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: expected a number, got %s", label,
-                     node_kind_name(val));
+                     kcs_yaml__node_kind(val, 1));
         return KCS_ESCHEMA;
     }
     int has_nul;
-    char *text = scalar_text(val, &has_nul);
+    char *text = kcs_yaml__scalar_text(val, &has_nul);
     if (!text)
         return REPORT(ld, KCS_ENOMEM, value_loc(ld, key, val), "out of memory");
     if (has_nul) {
@@ -251,11 +226,11 @@ static void walk_pairs(loader *ld, const char *where, const yaml_node_t *map, pa
             continue;
         if (key->type != YAML_SCALAR_NODE) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "expected a key name, got %s",
-                   node_kind_name(key));
+                   kcs_yaml__node_kind(key, 1));
             continue;
         }
         int has_nul;
-        char *k = scalar_text(key, &has_nul);
+        char *k = kcs_yaml__scalar_text(key, &has_nul);
         if (!k) {
             REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
             return;
@@ -387,7 +362,7 @@ static void free_pair(loader *ld, const char *k, const yaml_node_t *key, const y
     snprintf(b.label, sizeof b.label, "free.%s", k);
     if (val->type != YAML_MAPPING_NODE) {
         REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: expected a mapping {min, max}, got %s", b.label,
-                     node_kind_name(val));
+                     kcs_yaml__node_kind(val, 1));
         return;
     }
     walk_pairs(ld, b.label, val, bound_pair, &b);
@@ -494,7 +469,7 @@ static void load_target(loader *ld, size_t k, const yaml_node_t *item)
     snprintf(t.label, sizeof t.label, "targets[%zu]", k);
     if (item->type != YAML_MAPPING_NODE) {
         REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
-               "%s: expected a mapping {metric, ...}, got %s", t.label, node_kind_name(item));
+               "%s: expected a mapping {metric, ...}, got %s", t.label, kcs_yaml__node_kind(item, 1));
         return;
     }
     size_t before = ld->diags->count + ld->diags->dropped;
@@ -802,7 +777,7 @@ static void walk_spec(loader *ld, const yaml_node_t *root)
         if (val->type != YAML_MAPPING_NODE)
             REPORT_VALUE(ld, KCS_ESCHEMA, key, val,
                          "free: expected a mapping of design paths to bounds, got %s",
-                         node_kind_name(val));
+                         kcs_yaml__node_kind(val, 1));
         else if (val->data.mapping.pairs.top == val->data.mapping.pairs.start)
             REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "free: no free parameters (at least one is needed)");
         else
@@ -812,7 +787,7 @@ static void walk_spec(loader *ld, const yaml_node_t *root)
         const yaml_node_t *key = t.key[5], *val = t.val[5];
         if (val->type != YAML_SEQUENCE_NODE) {
             REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "targets: expected a list of targets, got %s",
-                         node_kind_name(val));
+                         kcs_yaml__node_kind(val, 1));
             return;
         }
         size_t count = (size_t)(val->data.sequence.items.top - val->data.sequence.items.start);
@@ -833,155 +808,17 @@ static void walk_spec(loader *ld, const yaml_node_t *root)
     }
 }
 
-/* ------------------------------------------------------------------------------------------ */
-/* libyaml: syntax errors and the event pre-pass, as in design_yaml.c. */
-
-static kcs_srcloc offset_loc(const loader *ld, size_t off)
-{
-    kcs_srcloc l = {ld->s->path, 1, 1};
-    for (size_t i = 0; i < off && i < ld->len; i++) {
-        if (ld->buf[i] == '\n') {
-            l.line++;
-            l.column = 1;
-        } else if (((unsigned char)ld->buf[i] & 0xC0) != 0x80) {
-            l.column++;
-        }
-    }
-    return l;
-}
-
-static void syntax_error(loader *ld, yaml_parser_t *p)
-{
-    if (p->error == YAML_MEMORY_ERROR) {
-        REPORT(ld, KCS_ENOMEM, ((kcs_srcloc){ld->s->path, 0, 0}), "out of memory");
-        return;
-    }
-    const char *problem = p->problem ? p->problem : "malformed YAML";
-    if (p->error == YAML_READER_ERROR) {
-        REPORT(ld, KCS_ESYNTAX, offset_loc(ld, p->problem_offset), "%s (byte %zu)", problem,
-               p->problem_offset);
-        return;
-    }
-    if (p->error == YAML_COMPOSER_ERROR && p->context && strstr(p->context, "duplicate anchor")) {
-        REPORT(ld, KCS_ESYNTAX, mark_loc(ld, p->problem_mark),
-               "duplicate anchor: an anchor name may be defined only once");
-        if (ld->diags->count)
-            kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, p->context_mark),
-                           "first defined here");
-        return;
-    }
-    REPORT(ld, KCS_ESYNTAX, mark_loc(ld, p->problem_mark), "%s", problem);
-    if (p->context && ld->diags->count)
-        kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, p->context_mark), "%s",
-                       p->context);
-}
-
-/* libyaml's input: the buffer in 16 kB pieces, refused once the stop flag is set, so
- * that a hostile file's seconds of parsing end at Ctrl-C (reported as KCS_EINTR). */
-typedef struct source {
-    const unsigned char *p;
-    size_t left;
-} source;
-
-static int read_source(void *data, unsigned char *buffer, size_t size, size_t *size_read)
-{
-    source *src = data;
-    if (kcs_stop_requested())
-        return 0; /* a reader error; parse_failed() asks the flag again */
-    const size_t n = size < src->left ? size : src->left;
-    memcpy(buffer, src->p, n);
-    src->p += n;
-    src->left -= n;
-    *size_read = n;
-    return 1;
-}
-
-/* A failed parse: interrupted (the stop flag), or a syntax error. */
-static void parse_failed(loader *ld, yaml_parser_t *parser)
-{
-    if (kcs_stop_requested())
-        REPORT(ld, KCS_EINTR, ((kcs_srcloc){ld->s->path, 0, 0}), "interrupted");
-    else
-        syntax_error(ld, parser);
-}
-
-/* Refuse deep nesting and many anchors before composing (libyaml is quadratic in both). */
-static int prepass(loader *ld)
-{
-    yaml_parser_t parser;
-    if (!yaml_parser_initialize(&parser))
-        return REPORT(ld, KCS_ENOMEM, ((kcs_srcloc){ld->s->path, 0, 0}), "out of memory");
-    source src = {(const unsigned char *)ld->buf, ld->len};
-    yaml_parser_set_input(&parser, read_source, &src);
-    int depth = 0, anchors = 0, rc = KCS_OK;
-    for (;;) {
-        yaml_event_t ev;
-        if (!yaml_parser_parse(&parser, &ev)) {
-            parse_failed(ld, &parser);
-            rc = kcs_diag_status(ld->diags);
-            break;
-        }
-        yaml_event_type_t type = ev.type;
-        const yaml_char_t *anchor = type == YAML_SCALAR_EVENT           ? ev.data.scalar.anchor
-                                    : type == YAML_SEQUENCE_START_EVENT ? ev.data.sequence_start.anchor
-                                    : type == YAML_MAPPING_START_EVENT  ? ev.data.mapping_start.anchor
-                                                                        : NULL;
-        if (anchor && ++anchors > MAX_ANCHORS)
-            rc = REPORT(ld, KCS_ESCHEMA, mark_loc(ld, ev.start_mark),
-                        "more than %d anchors: not a spec", MAX_ANCHORS);
-        if (type == YAML_SEQUENCE_START_EVENT || type == YAML_MAPPING_START_EVENT) {
-            if (++depth > MAX_DEPTH)
-                rc = REPORT(ld, KCS_ESCHEMA, mark_loc(ld, ev.start_mark),
-                            "nesting deeper than %d levels: not a spec", MAX_DEPTH);
-        } else if (type == YAML_SEQUENCE_END_EVENT || type == YAML_MAPPING_END_EVENT) {
-            depth--;
-        }
-        yaml_event_delete(&ev);
-        if (rc || type == YAML_STREAM_END_EVENT)
-            break;
-    }
-    yaml_parser_delete(&parser);
-    return rc;
-}
-
 static void load_yaml(loader *ld)
 {
-    if (prepass(ld))
+    const kcs_yaml_src src = {ld->s->path, ld->buf, ld->len, ld->diags, "spec",
+                              "a mapping with 'design', 'free' and 'targets'", MAX_DEPTH,
+                              MAX_ANCHORS, 1, 1};
+    yaml_document_t doc;
+    if (kcs_yaml__load_mapping(&doc, &src))
         return;
-    yaml_parser_t parser;
-    yaml_document_t doc, extra;
-    if (!yaml_parser_initialize(&parser)) {
-        REPORT(ld, KCS_ENOMEM, ((kcs_srcloc){ld->s->path, 0, 0}), "out of memory");
-        return;
-    }
-    source src = {(const unsigned char *)ld->buf, ld->len};
-    yaml_parser_set_input(&parser, read_source, &src);
-    if (!yaml_parser_load(&parser, &doc)) {
-        parse_failed(ld, &parser);
-        yaml_parser_delete(&parser);
-        return;
-    }
     ld->doc = &doc;
-    yaml_node_t *root = yaml_document_get_root_node(&doc);
-    if (!root) {
-        REPORT(ld, KCS_ESCHEMA, ((kcs_srcloc){ld->s->path, 1, 1}),
-               "empty spec: expected a mapping with 'design', 'free' and 'targets'");
-    } else if (!yaml_parser_load(&parser, &extra)) {
-        parse_failed(ld, &parser);
-    } else {
-        if (yaml_document_get_root_node(&extra))
-            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, extra.start_mark),
-                   "a spec file holds one YAML document; a second one starts here");
-        else if (root->type != YAML_MAPPING_NODE)
-            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, root->start_mark),
-                   "expected a mapping with 'design', 'free' and 'targets', got %s",
-                   node_kind_name(root));
-        else
-            walk_spec(ld, root);
-        yaml_document_delete(&extra);
-    }
+    walk_spec(ld, yaml_document_get_root_node(&doc));
     yaml_document_delete(&doc);
-    yaml_parser_delete(&parser);
 }
 
 /* ------------------------------------------------------------------------------------------ */
