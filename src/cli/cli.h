@@ -81,6 +81,53 @@ void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */
 int cli_exit_for(int status);
 
+/* options.c: a command's options from its getopt_long table, with kcsteer's messages. */
+#include <getopt.h>
+/** Option ids (struct option.val) shared by the commands; a command's own start at
+ *  CLI_OPT_OWN. -o and -h are 'o' and 'h'. */
+enum {
+    CLI_ARG = 1, ///< cli_next(): a positional argument
+    CLI_OPT_FORMAT = 256,
+    CLI_OPT_SPEED,
+    CLI_OPT_AY,
+    CLI_OPT_OWN = 300,
+};
+/** The table entries of --format, -o/--output and -h/--help (cli_common() handles them). */
+#define CLI_COMMON_OPTIONS                                                                   \
+    {"format", required_argument, NULL, CLI_OPT_FORMAT},                                   \
+    {"output", required_argument, NULL, 'o'},                                              \
+    {"help", no_argument, NULL, 'h'}
+#define CLI_MAX_OPTIONS 64
+typedef struct cli_args {
+    const char *cmd;
+    int argc;
+    char **argv;
+    const struct option *opts; ///< the command's table, ending with {0}
+    const char *help;
+    const char *token;         ///< the argv element last returned (for messages)
+    unsigned char seen[CLI_MAX_OPTIONS];
+} cli_args;
+/** Start reading @p argv (argv[0] is the command) against @p opts. */
+void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
+                   const struct option *opts, const char *help);
+/**
+ * The next option or argument, in command-line order: its id (the table's val) with *val
+ * its value (NULL for a flag), CLI_ARG with *val the argument, 0 at the end, '?' for an
+ * unknown option (a->token; nothing printed), -1 for a usage error already printed (a
+ * missing value, a repeated option). Long options match by their whole name only.
+ */
+int cli_next(cli_args *a, const char **val);
+/**
+ * The common ids: --format, -o, --help (printed), the one positional design file, '?'
+ * ("unknown option"), -1. Returns -1 when handled, else the exit status to return now.
+ */
+int cli_common(cli_args *a, int id, const char *val, common_opts *c);
+/**
+ * --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100) in SI: 1 when @p id
+ * is one of them, 0 when not, -1 on a usage error (printed).
+ */
+int cli_ay_speed(const cli_args *a, int id, const char *val, double *ay_mps2, double *speed_mps);
+
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */
 /** The command being run, "kcsteer NAME", for messages (main() sets it). */

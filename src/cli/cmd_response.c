@@ -59,114 +59,241 @@ static void text_time(FILE *f, const char *label, cli_value x)
         fprintf(f, "  %s %.3f s\n", label, x.v);
 }
 
-int cmd_response(int argc, char **argv)
+/* What the writers print. */
+typedef struct response {
+    const kcs_design *d;
+    double speed, duration;
+    const kcs_freq_point *fr;
+    size_t nf;
+    kcs_step_result st;
+    const double *t, *r, *ay, *beta;
+} response;
+
+static void write_json(FILE *f, const void *ctx)
 {
-    common_opts c = {FMT_TEXT, NULL, NULL};
-    double speed = (double)NAN, step_ay = 0.3 * MPS2_PER_G, steer = (double)NAN, duration = 5.0, dt = 0.01;
-    static double freqs[MAX_FREQ];
-    size_t nf = 0;
-    int table_step = 0;
-    const char *speed_val = "", *duration_val = "5", *dt_val = "0.01";
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m;
-        if ((m = opt_value(argc, argv, &i, "--speed", &val, "response")) != 0) {
-            if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s"))
-                return EXIT_USAGE;
-            speed_val = val;
-        } else if ((m = opt_value(argc, argv, &i, "--step-ay", &val, "response")) != 0) {
-            if (m < 0 || cli_parse_quantity(&step_ay, "--step-ay", val, "g"))
-                return EXIT_USAGE;
-        } else if ((m = opt_value(argc, argv, &i, "--steer", &val, "response")) != 0) {
-            if (m < 0 || cli_parse_quantity(&steer, "--steer", val, "deg"))
-                return EXIT_USAGE;
-        } else if ((m = opt_value(argc, argv, &i, "--duration", &val, "response")) != 0) {
-            if (m < 0 || cli_parse_quantity(&duration, "--duration", val, "s"))
-                return EXIT_USAGE;
-            duration_val = val;
-        } else if ((m = opt_value(argc, argv, &i, "--dt", &val, "response")) != 0) {
-            if (m < 0 || cli_parse_quantity(&dt, "--dt", val, "s"))
-                return EXIT_USAGE;
-            dt_val = val;
-        } else if ((m = opt_value(argc, argv, &i, "--frequencies", &val, "response")) != 0) {
-            if (m < 0 || cli_parse_list(freqs, MAX_FREQ, &nf, "--frequencies", val, "Hz"))
-                return EXIT_USAGE;
-        } else if ((m = opt_value(argc, argv, &i, "--table", &val, "response")) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
-            if (strcmp(val, "step") == 0)
-                table_step = 1;
-            else if (strcmp(val, "frequency") != 0) {
-                cli_usage_error("response", "--table is frequency or step, not '%s'", val);
-                return EXIT_USAGE;
-            }
-        } else {
-            int r = common_option_or_exit(argc, argv, &i, &c, "response", help);
-            if (r >= 0)
-                return r;
-        }
+    const response *x = ctx;
+    json j;
+    json_init(&j, f);
+    json_begin_object(&j);
+    json_kv_str(&j, "design", kcs_design_name(x->d));
+    json_kv_num(&j, "speed_mps", x->speed);
+    json_key(&j, "frequency_response");
+    json_begin_array(&j);
+    for (size_t k = 0; k < x->nf; k++) {
+        json_begin_object(&j);
+        json_kv_num(&j, "frequency_hz", x->fr[k].frequency_hz);
+        json_kv_num(&j, "yaw_rate_gain_per_s", x->fr[k].yaw_rate_gain_per_s);
+        json_kv_num(&j, "yaw_rate_phase_deg", x->fr[k].yaw_rate_phase_deg);
+        json_kv_num(&j, "lateral_acceleration_gain_mps2_per_rad",
+                    x->fr[k].lateral_acceleration_gain_mps2_per_rad);
+        json_kv_num(&j, "lateral_acceleration_phase_deg", x->fr[k].lateral_acceleration_phase_deg);
+        json_end_object(&j);
     }
-    if (common_finish(&c, "response"))
+    json_end_array(&j);
+    json_key(&j, "step");
+    json_begin_object(&j);
+    json_kv_str(&j, "definition", "idealised step at t = 0; response time to 90 % of steady state");
+    json_kv_num(&j, "steer_deg", x->st.steer_rad * RAD2DEG);
+    json_kv_num(&j, "steady_yaw_rate_deg_per_s", x->st.steady_yaw_rate_radps * RAD2DEG);
+    json_kv_num(&j, "steady_lateral_acceleration_g", x->st.steady_lateral_acceleration_mps2 / MPS2_PER_G);
+    val_json(&j, "yaw_rate_response_time_s", reached(x->st.yaw_rate_response_time_s, x->duration));
+    val_json(&j, "yaw_rate_peak_time_s", peak(x->st.yaw_rate_peak_time_s));
+    json_kv_num(&j, "yaw_rate_overshoot_percent", 100.0 * x->st.yaw_rate_overshoot);
+    val_json(&j, "lateral_acceleration_response_time_s",
+             reached(x->st.lateral_acceleration_response_time_s, x->duration));
+    json_key(&j, "time_history");
+    json_begin_array(&j);
+    for (size_t k = 0; k < x->st.n; k++) {
+        json_begin_object(&j);
+        json_kv_num(&j, "t_s", x->t[k]);
+        json_kv_num(&j, "yaw_rate_deg_per_s", x->r[k] * RAD2DEG);
+        json_kv_num(&j, "lateral_acceleration_g", x->ay[k] / MPS2_PER_G);
+        json_kv_num(&j, "sideslip_deg", x->beta[k] * RAD2DEG);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_end_object(&j);
+    json_end_object(&j);
+    json_finish(&j);
+}
+
+static void write_csv_step(FILE *f, const void *ctx)
+{
+    const response *x = ctx;
+    fputs("t_s,yaw_rate_deg_per_s,lateral_acceleration_g,sideslip_deg\n", f);
+    for (size_t k = 0; k < x->st.n; k++) {
+        csv_num(f, x->t[k]);
+        fputc(',', f);
+        csv_num(f, x->r[k] * RAD2DEG);
+        fputc(',', f);
+        csv_num(f, x->ay[k] / MPS2_PER_G);
+        fputc(',', f);
+        csv_num(f, x->beta[k] * RAD2DEG);
+        fputc('\n', f);
+    }
+}
+
+static void write_csv_frequency(FILE *f, const void *ctx)
+{
+    const response *x = ctx;
+    fputs("frequency_hz,yaw_rate_gain_per_s,yaw_rate_phase_deg,"
+          "lateral_acceleration_gain_mps2_per_rad,lateral_acceleration_phase_deg\n",
+          f);
+    for (size_t k = 0; k < x->nf; k++) {
+        double v[] = {x->fr[k].frequency_hz, x->fr[k].yaw_rate_gain_per_s, x->fr[k].yaw_rate_phase_deg,
+                      x->fr[k].lateral_acceleration_gain_mps2_per_rad,
+                      x->fr[k].lateral_acceleration_phase_deg};
+        for (size_t q = 0; q < 5; q++) {
+            if (q)
+                fputc(',', f);
+            csv_num(f, v[q]);
+        }
+        fputc('\n', f);
+    }
+}
+
+static void write_text(FILE *f, const void *ctx)
+{
+    const response *x = ctx;
+    fprintf(f, "2-DOF response: %s at %.2f m/s (%.1f km/h)\n\n", kcs_design_name(x->d), x->speed,
+            x->speed * 3.6);
+    fprintf(f, "%10s %14s %10s %16s %10s\n", "frequency", "r/delta", "phase", "ay/delta",
+            "phase");
+    fprintf(f, "%10s %14s %10s %16s %10s\n", "Hz", "1/s", "deg", "g/deg", "deg");
+    for (size_t k = 0; k < x->nf; k++)
+        fprintf(f, "%10.3f %14.4f %10.2f %16.5f %10.2f\n", x->fr[k].frequency_hz,
+                x->fr[k].yaw_rate_gain_per_s, x->fr[k].yaw_rate_phase_deg,
+                x->fr[k].lateral_acceleration_gain_mps2_per_rad / (MPS2_PER_G * RAD2DEG),
+                x->fr[k].lateral_acceleration_phase_deg);
+    fprintf(f, "\nStep steer of %.4f deg road wheel at t = 0 (steady state %.3f g, %.3f deg/s)\n",
+            x->st.steer_rad * RAD2DEG, x->st.steady_lateral_acceleration_mps2 / MPS2_PER_G,
+            x->st.steady_yaw_rate_radps * RAD2DEG);
+    text_time(f, "yaw-rate response time (90 %)       ", reached(x->st.yaw_rate_response_time_s, x->duration));
+    text_time(f, "yaw-rate peak response time         ", peak(x->st.yaw_rate_peak_time_s));
+    fprintf(f, "  yaw-rate overshoot                   %.2f %%\n", 100.0 * x->st.yaw_rate_overshoot);
+    text_time(f, "lateral-acceleration response (90 %)",
+              reached(x->st.lateral_acceleration_response_time_s, x->duration));
+    fprintf(f, "(idealised step at t = 0, not ISO 7401's 50 %%-of-SWA origin; time history with "
+               "--format json or --format csv --table step)\n");
+}
+
+/* The command line of a response run. */
+typedef struct response_opts {
+    common_opts c;
+    double speed, step_ay, steer, duration, dt;
+    double freqs[MAX_FREQ];
+    size_t nf;
+    int table_step;
+    const char *speed_val, *duration_val, *dt_val;
+} response_opts;
+
+enum { O_STEP_AY = CLI_OPT_OWN, O_STEER, O_DURATION, O_DT, O_FREQUENCIES, O_TABLE };
+
+static const struct option options[] = {
+    CLI_COMMON_OPTIONS,
+    {"speed", required_argument, NULL, CLI_OPT_SPEED},
+    {"step-ay", required_argument, NULL, O_STEP_AY},
+    {"steer", required_argument, NULL, O_STEER},
+    {"duration", required_argument, NULL, O_DURATION},
+    {"dt", required_argument, NULL, O_DT},
+    {"frequencies", required_argument, NULL, O_FREQUENCIES},
+    {"table", required_argument, NULL, O_TABLE},
+    {0},
+};
+
+/* One option of @p o; returns -1 when taken, else the exit status to return now. */
+static int take_option(response_opts *o, cli_args *a, int id, const char *val)
+{
+    switch (id) {
+    case CLI_OPT_SPEED:
+        o->speed_val = val;
+        return cli_parse_quantity(&o->speed, "--speed", val, "m/s") ? EXIT_USAGE : -1;
+    case O_STEP_AY: return cli_parse_quantity(&o->step_ay, "--step-ay", val, "g") ? EXIT_USAGE : -1;
+    case O_STEER: return cli_parse_quantity(&o->steer, "--steer", val, "deg") ? EXIT_USAGE : -1;
+    case O_DURATION:
+        o->duration_val = val;
+        return cli_parse_quantity(&o->duration, "--duration", val, "s") ? EXIT_USAGE : -1;
+    case O_DT:
+        o->dt_val = val;
+        return cli_parse_quantity(&o->dt, "--dt", val, "s") ? EXIT_USAGE : -1;
+    case O_FREQUENCIES:
+        return cli_parse_list(o->freqs, MAX_FREQ, &o->nf, "--frequencies", val, "Hz") ? EXIT_USAGE
+                                                                                       : -1;
+    case O_TABLE:
+        if (strcmp(val, "step") == 0)
+            o->table_step = 1;
+        else if (strcmp(val, "frequency") != 0) {
+            cli_usage_error("response", "--table is frequency or step, not '%s'", val);
+            return EXIT_USAGE;
+        }
+        return -1;
+    default: return cli_common(a, id, val, &o->c);
+    }
+}
+
+/* The ranges of the options, and the default frequencies. The work of the step response
+ * grows with the duration over the fastest mode's time constant, which shrinks with the
+ * speed: both are bounded here. */
+static int check_options(response_opts *o)
+{
+    if (common_finish(&o->c, "response"))
         return EXIT_USAGE;
-    if (isnan(speed)) {
+    if (isnan(o->speed)) {
         cli_usage_error("response", "missing --speed");
         return EXIT_USAGE;
     }
-    /* The work of the step response grows with the duration over the fastest mode's time
-     * constant, which shrinks with the speed: both are bounded here. */
-    char text[32];
-    if (cli_check_range("response", "--speed", speed_val, speed, CLI_SPEED_MIN_MPS,
+    if (cli_check_range("response", "--speed", o->speed_val, o->speed, CLI_SPEED_MIN_MPS,
                         CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY) ||
-        cli_check_range("response", "--duration", duration_val, duration, 0.1, 100.0, 1.0, "s",
-                        "the 2-DOF step response settles within seconds"))
+        cli_check_range("response", "--duration", o->duration_val, o->duration, 0.1, 100.0, 1.0,
+                        "s", "the 2-DOF step response settles within seconds"))
         return EXIT_USAGE;
-    if (cli_check_range("response", "--dt", dt_val, dt, 1e-4, duration, 1.0, "s",
+    if (cli_check_range("response", "--dt", o->dt_val, o->dt, 1e-4, o->duration, 1.0, "s",
                         "the output interval: at most the duration, and 0.1 ms resolves "
                         "the fastest 2-DOF mode"))
         return EXIT_USAGE;
-    for (size_t k = 0; k < nf; k++) {
-        snprintf(text, sizeof text, "%g", freqs[k]);
-        if (cli_check_range("response", "--frequencies", text, freqs[k], 1e-3, 100.0, 1.0, "Hz",
-                            "the 2-DOF model's modes are near 1 Hz"))
+    char text[32];
+    for (size_t k = 0; k < o->nf; k++) {
+        snprintf(text, sizeof text, "%g", o->freqs[k]);
+        if (cli_check_range("response", "--frequencies", text, o->freqs[k], 1e-3, 100.0, 1.0,
+                            "Hz", "the 2-DOF model's modes are near 1 Hz"))
             return EXIT_USAGE;
-        if (k && !(freqs[k] > freqs[k - 1])) {
+        if (k && !(o->freqs[k] > o->freqs[k - 1])) {
             cli_usage_error("response", "--frequencies must be increasing");
             return EXIT_USAGE;
         }
     }
-    if (nf == 0) {
-        nf = 31;
-        for (size_t k = 0; k < nf; k++)
-            freqs[k] = 0.05 * pow(100.0, (double)k / (double)(nf - 1));
+    if (o->nf == 0) {
+        o->nf = 31;
+        for (size_t k = 0; k < o->nf; k++)
+            o->freqs[k] = 0.05 * pow(100.0, (double)k / (double)(o->nf - 1));
     }
-    kcs_design *d;
-    kcs_bicycle bike;
-    kcs_budget b;
-    int load_status = cli_load_bicycle(&d, &bike, &b, c.file);
-    if (load_status)
-        return load_status;
-    if (cli_check_below_critical("response", "--speed", speed, b.critical_speed_mps)) {
-        kcs_design_free(d);
-        return EXIT_USAGE;
-    }
+    return EXIT_OK;
+}
+
+/* Compute the responses of @p d and write them. */
+static int run(const response_opts *o, const kcs_design *d, const kcs_bicycle *bike)
+{
+    response x = {.d = d, .speed = o->speed, .duration = o->duration, .nf = o->nf};
     kcs_gains g;
-    kcs_bicycle_gains(&g, &bike, speed);
+    kcs_bicycle_gains(&g, bike, o->speed);
+    double steer = o->steer;
     if (isnan(steer))
-        steer = step_ay / g.lateral_acceleration_gain_mps2_per_rad;
+        steer = o->step_ay / g.lateral_acceleration_gain_mps2_per_rad;
     static kcs_freq_point fr[MAX_FREQ];
-    kcs_bicycle_frequency_response(fr, &bike, speed, freqs, nf);
-    size_t cap = (size_t)(duration / dt) + 2;
+    kcs_bicycle_frequency_response(fr, bike, o->speed, o->freqs, o->nf);
+    x.fr = fr;
+    size_t cap = (size_t)(o->duration / o->dt) + 2;
     double *t = malloc(cap * sizeof *t), *r = malloc(cap * sizeof *r);
     double *ay = malloc(cap * sizeof *ay), *beta = malloc(cap * sizeof *beta);
     int status = EXIT_OK;
-    kcs_step_result st;
     kcs_error e;
     if (!t || !r || !ay || !beta) {
         fprintf(stderr, "kcsteer response: out of memory\n");
         status = EXIT_INTERNAL;
         goto out;
     }
-    int rc = kcs_bicycle_step_response(&st, &bike, speed, steer, duration, dt, t, r, ay, beta, cap, &e);
+    int rc = kcs_bicycle_step_response(&x.st, bike, o->speed, steer, o->duration, o->dt, t, r, ay,
+                                       beta, cap, &e);
     if (rc == KCS_EINTR) {
         status = cli_interrupted();
         goto out;
@@ -176,111 +303,50 @@ int cmd_response(int argc, char **argv)
         status = cli_exit_status(&e);
         goto out;
     }
-    out_stream o;
-    if (out_open(&o, c.output)) {
-        status = EXIT_IO;
-        goto out;
-    }
-    FILE *f = o.f;
-    if (c.format == FMT_JSON) {
-        json j;
-        json_init(&j, f);
-        json_begin_object(&j);
-        json_kv_str(&j, "design", kcs_design_name(d));
-        json_kv_num(&j, "speed_mps", speed);
-        json_key(&j, "frequency_response");
-        json_begin_array(&j);
-        for (size_t k = 0; k < nf; k++) {
-            json_begin_object(&j);
-            json_kv_num(&j, "frequency_hz", fr[k].frequency_hz);
-            json_kv_num(&j, "yaw_rate_gain_per_s", fr[k].yaw_rate_gain_per_s);
-            json_kv_num(&j, "yaw_rate_phase_deg", fr[k].yaw_rate_phase_deg);
-            json_kv_num(&j, "lateral_acceleration_gain_mps2_per_rad",
-                        fr[k].lateral_acceleration_gain_mps2_per_rad);
-            json_kv_num(&j, "lateral_acceleration_phase_deg", fr[k].lateral_acceleration_phase_deg);
-            json_end_object(&j);
-        }
-        json_end_array(&j);
-        json_key(&j, "step");
-        json_begin_object(&j);
-        json_kv_str(&j, "definition", "idealised step at t = 0; response time to 90 % of steady state");
-        json_kv_num(&j, "steer_deg", st.steer_rad * RAD2DEG);
-        json_kv_num(&j, "steady_yaw_rate_deg_per_s", st.steady_yaw_rate_radps * RAD2DEG);
-        json_kv_num(&j, "steady_lateral_acceleration_g", st.steady_lateral_acceleration_mps2 / MPS2_PER_G);
-        val_json(&j, "yaw_rate_response_time_s", reached(st.yaw_rate_response_time_s, duration));
-        val_json(&j, "yaw_rate_peak_time_s", peak(st.yaw_rate_peak_time_s));
-        json_kv_num(&j, "yaw_rate_overshoot_percent", 100.0 * st.yaw_rate_overshoot);
-        val_json(&j, "lateral_acceleration_response_time_s",
-                 reached(st.lateral_acceleration_response_time_s, duration));
-        json_key(&j, "time_history");
-        json_begin_array(&j);
-        for (size_t k = 0; k < st.n; k++) {
-            json_begin_object(&j);
-            json_kv_num(&j, "t_s", t[k]);
-            json_kv_num(&j, "yaw_rate_deg_per_s", r[k] * RAD2DEG);
-            json_kv_num(&j, "lateral_acceleration_g", ay[k] / MPS2_PER_G);
-            json_kv_num(&j, "sideslip_deg", beta[k] * RAD2DEG);
-            json_end_object(&j);
-        }
-        json_end_array(&j);
-        json_end_object(&j);
-        json_end_object(&j);
-        json_finish(&j);
-    } else if (c.format == FMT_CSV && table_step) {
-        fputs("t_s,yaw_rate_deg_per_s,lateral_acceleration_g,sideslip_deg\n", f);
-        for (size_t k = 0; k < st.n; k++) {
-            csv_num(f, t[k]);
-            fputc(',', f);
-            csv_num(f, r[k] * RAD2DEG);
-            fputc(',', f);
-            csv_num(f, ay[k] / MPS2_PER_G);
-            fputc(',', f);
-            csv_num(f, beta[k] * RAD2DEG);
-            fputc('\n', f);
-        }
-    } else if (c.format == FMT_CSV) {
-        fputs("frequency_hz,yaw_rate_gain_per_s,yaw_rate_phase_deg,"
-              "lateral_acceleration_gain_mps2_per_rad,lateral_acceleration_phase_deg\n",
-              f);
-        for (size_t k = 0; k < nf; k++) {
-            double v[] = {fr[k].frequency_hz, fr[k].yaw_rate_gain_per_s, fr[k].yaw_rate_phase_deg,
-                          fr[k].lateral_acceleration_gain_mps2_per_rad,
-                          fr[k].lateral_acceleration_phase_deg};
-            for (size_t q = 0; q < 5; q++) {
-                if (q)
-                    fputc(',', f);
-                csv_num(f, v[q]);
-            }
-            fputc('\n', f);
-        }
-    } else {
-        fprintf(f, "2-DOF response: %s at %.2f m/s (%.1f km/h)\n\n", kcs_design_name(d), speed,
-                speed * 3.6);
-        fprintf(f, "%10s %14s %10s %16s %10s\n", "frequency", "r/delta", "phase", "ay/delta",
-                "phase");
-        fprintf(f, "%10s %14s %10s %16s %10s\n", "Hz", "1/s", "deg", "g/deg", "deg");
-        for (size_t k = 0; k < nf; k++)
-            fprintf(f, "%10.3f %14.4f %10.2f %16.5f %10.2f\n", fr[k].frequency_hz,
-                    fr[k].yaw_rate_gain_per_s, fr[k].yaw_rate_phase_deg,
-                    fr[k].lateral_acceleration_gain_mps2_per_rad / (MPS2_PER_G * RAD2DEG),
-                    fr[k].lateral_acceleration_phase_deg);
-        fprintf(f, "\nStep steer of %.4f deg road wheel at t = 0 (steady state %.3f g, %.3f deg/s)\n",
-                st.steer_rad * RAD2DEG, st.steady_lateral_acceleration_mps2 / MPS2_PER_G,
-                st.steady_yaw_rate_radps * RAD2DEG);
-        text_time(f, "yaw-rate response time (90 %)       ", reached(st.yaw_rate_response_time_s, duration));
-        text_time(f, "yaw-rate peak response time         ", peak(st.yaw_rate_peak_time_s));
-        fprintf(f, "  yaw-rate overshoot                   %.2f %%\n", 100.0 * st.yaw_rate_overshoot);
-        text_time(f, "lateral-acceleration response (90 %)",
-                  reached(st.lateral_acceleration_response_time_s, duration));
-        fprintf(f, "(idealised step at t = 0, not ISO 7401's 50 %%-of-SWA origin; time history with "
-                   "--format json or --format csv --table step)\n");
-    }
-    status = out_close(&o, 1);
+    x.t = t;
+    x.r = r;
+    x.ay = ay;
+    x.beta = beta;
+    out_writer w = o->c.format == FMT_JSON                    ? write_json
+                   : o->c.format == FMT_CSV && o->table_step ? write_csv_step
+                   : o->c.format == FMT_CSV                  ? write_csv_frequency
+                                                             : write_text;
+    status = out_write(o->c.output, w, &x);
 out:
     free(t);
     free(r);
     free(ay);
     free(beta);
+    return status;
+}
+
+int cmd_response(int argc, char **argv)
+{
+    static response_opts o; /* the frequency list: 4 kB */
+    o = (response_opts){.c = {FMT_TEXT, NULL, NULL}, .speed = (double)NAN,
+                        .step_ay = 0.3 * MPS2_PER_G, .steer = (double)NAN, .duration = 5.0,
+                        .dt = 0.01, .speed_val = "", .duration_val = "5", .dt_val = "0.01"};
+    cli_args a;
+    cli_args_init(&a, "response", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        int r = take_option(&o, &a, id, val);
+        if (r >= 0)
+            return r;
+    }
+    int status = check_options(&o);
+    if (status)
+        return status;
+    kcs_design *d;
+    kcs_bicycle bike;
+    kcs_budget b;
+    status = cli_load_bicycle(&d, &bike, &b, o.c.file);
+    if (status)
+        return status;
+    if (cli_check_below_critical("response", "--speed", o.speed, b.critical_speed_mps))
+        status = EXIT_USAGE;
+    else
+        status = run(&o, d, &bike);
     kcs_design_free(d);
     return status;
 }

@@ -6,7 +6,7 @@ if get_option('mpi')
 endif
 
 kcs_cli = executable('kcsteer',
-  'main.c', 'output.c', 'args.c', 'cmd_check.c', 'cmd_budget.c', 'cmd_trim.c', 'cmd_dynamics.c',
+  'main.c', 'output.c', 'args.c', 'options.c', 'cmd_check.c', 'cmd_budget.c', 'cmd_trim.c', 'cmd_dynamics.c',
   'cmd_response.c', 'cmd_schema.c', 'cmd_roll.c', 'cmd_steering.c', 'cmd_sweep.c',
   'cmd_sensitivity.c', 'cmd_compare.c',
   'cmd_oncentre.c', 'values.c',

@@ -1,0 +1,167 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer command line: the options of a command from its getopt_long table, with
+ * kcsteer's rules and messages instead of getopt's (opterr = 0):
+ *  - a long option is matched by its whole name only (getopt_long would take "--spe"
+ *    for --speed): anything else is "unknown option 'TOKEN'";
+ *  - the short options are -o (also -o=FILE) and -h, each alone;
+ *  - a valued option is given at most once (a repeat would silently keep the last
+ *    value), except --compare and --metric, which collect a list; -o is --output;
+ *  - "--" is not an end-of-options marker (no command takes a file named "-x").
+ * Options and arguments are returned in command-line order (optstring "-").
+ */
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
+                   const struct option *opts, const char *help)
+{
+    memset(a, 0, sizeof *a);
+    a->cmd = cmd;
+    a->argc = argc;
+    a->argv = argv;
+    a->opts = opts;
+    a->help = help;
+    opterr = 0;
+    optind = 0; /* glibc: start over */
+}
+
+/* The table entry of long option token @p t ("--name" or "--name=value"), or -1. */
+static int find_long(const cli_args *a, const char *t)
+{
+    const char *name = t + 2;
+    size_t n = strcspn(name, "=");
+    for (int k = 0; a->opts[k].name; k++)
+        if (strlen(a->opts[k].name) == n && strncmp(a->opts[k].name, name, n) == 0)
+            return k;
+    return -1;
+}
+
+static int find_val(const cli_args *a, int val)
+{
+    for (int k = 0; a->opts[k].name; k++)
+        if (a->opts[k].val == val)
+            return k;
+    return -1;
+}
+
+static int repeatable(const char *name)
+{
+    return strcmp(name, "compare") == 0 || strcmp(name, "metric") == 0;
+}
+
+/* The option at table entry @p k is met: refuse a repeat of a valued one. */
+static int first_time(cli_args *a, int k)
+{
+    const struct option *o = &a->opts[k];
+    if (o->has_arg == no_argument || repeatable(o->name))
+        return 1;
+    int id = find_val(a, o->val); /* -o and --output share one entry's flag */
+    if (id >= 0 && id < CLI_MAX_OPTIONS) {
+        if (a->seen[id]) {
+            cli_usage_error(a->cmd, "option '--%s' given more than once", a->opts[id].name);
+            return 0;
+        }
+        a->seen[id] = 1;
+    }
+    return 1;
+}
+
+/* Which table entry the token @p t names, by kcsteer's rules; -1 when none. */
+static int entry_of(const cli_args *a, const char *t)
+{
+    if (t[1] == '-')
+        return t[2] ? find_long(a, t) : -1;
+    if ((t[1] == 'o' || t[1] == 'h') && (t[2] == '\0' || (t[1] == 'o' && t[2] == '=')))
+        return find_val(a, t[1]);
+    return -1;
+}
+
+int cli_next(cli_args *a, const char **val)
+{
+    int at = optind ? optind : 1;
+    *val = NULL;
+    if (at >= a->argc)
+        return 0;
+    const char *t = a->argv[at];
+    a->token = t;
+    int k = -1;
+    if (t[0] == '-' && t[1] != '\0') {
+        k = entry_of(a, t);
+        if (k < 0) {
+            optind = at + 1;
+            return '?';
+        }
+        if (!first_time(a, k))
+            return -1;
+    }
+    int longindex = -1;
+    int c = getopt_long(a->argc, a->argv, "-:o:h", a->opts, &longindex);
+    if (c == -1)
+        return 0;
+    if (c == ':') {
+        /* the token name, as given: "--output" or "-o" */
+        cli_usage_error(a->cmd, "option '%.*s' needs a value", (int)strcspn(t, "="), t);
+        return -1;
+    }
+    if (c == '?') /* a value given to an option that takes none: --strict=1 */
+        return '?';
+    *val = optarg;
+    if (c == 'o' && t[1] == 'o' && t[2] == '=')
+        *val = t + 3;
+    return c;
+}
+
+int cli_common(cli_args *a, int id, const char *val, common_opts *c)
+{
+    switch (id) {
+    case 'h':
+        fputs(a->help, stdout);
+        return EXIT_OK;
+    case CLI_OPT_FORMAT:
+        if (cli_parse_format(&c->format, val, 0)) {
+            cli_usage_error(a->cmd, "unknown format '%s' (text, json or csv)", val);
+            return EXIT_USAGE;
+        }
+        return -1;
+    case 'o':
+        c->output = val;
+        return -1;
+    case CLI_ARG:
+        if (c->file) {
+            cli_usage_error(a->cmd, "unexpected argument '%s' (one design file only)", val);
+            return EXIT_USAGE;
+        }
+        c->file = val;
+        return -1;
+    case -1:
+        return EXIT_USAGE;
+    default:
+        cli_usage_error(a->cmd, "unknown option '%s'", a->token);
+        return EXIT_USAGE;
+    }
+}
+
+int cli_ay_speed(const cli_args *a, int id, const char *val, double *ay_mps2, double *speed_mps)
+{
+    if (id == CLI_OPT_SPEED) {
+        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s") ||
+            cli_check_range(a->cmd, "--speed", val, *speed_mps, CLI_SPEED_MIN_MPS,
+                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
+            return -1;
+        return 1;
+    }
+    if (id == CLI_OPT_AY) {
+        if (cli_parse_quantity(ay_mps2, "--ay", val, "g"))
+            return -1;
+        if (*ay_mps2 < 0.0) {
+            cli_usage_error(a->cmd, "--ay must be >= 0 (the budget is symmetric)");
+            return -1;
+        }
+        return 1;
+    }
+    return 0;
+}
