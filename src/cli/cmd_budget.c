@@ -181,22 +181,25 @@ int cmd_budget(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     double ay = 0.0, speed = KCS_REFERENCE_SPEED_MPS;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m = opt_value(argc, argv, &i, "--speed", &val, "budget");
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"speed", required_argument, NULL, CLI_OPT_SPEED},
+        {"ay", required_argument, NULL, CLI_OPT_AY},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "budget", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == CLI_OPT_SPEED) {
+            /* 0 allowed here: the assist's speed, parking */
             if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
                 cli_check_range("budget", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS, 1.0,
                                 "m/s", CLI_ASSIST_SPEED_WHY))
                 return EXIT_USAGE;
             continue;
         }
-        m = opt_value(argc, argv, &i, "--ay", &val, "budget");
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+        if (id == CLI_OPT_AY) {
             if (cli_parse_quantity(&ay, "--ay", val, "g"))
                 return EXIT_USAGE;
             if (ay < 0.0) {
@@ -205,7 +208,7 @@ int cmd_budget(int argc, char **argv)
             }
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, "budget", help);
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }

@@ -20,16 +20,26 @@ static const char help[] =
     "Exit status 0 when the design is valid, 1 when it is not (or, with --strict, when\n"
     "it has a warning).\n";
 
+enum { O_STRICT = CLI_OPT_OWN };
+static const struct option options[] = {
+    CLI_COMMON_OPTIONS,
+    {"strict", no_argument, NULL, O_STRICT},
+    {0},
+};
+
 int cmd_check(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int strict = 0;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--strict") == 0) {
+    cli_args a;
+    cli_args_init(&a, "check", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == O_STRICT) {
             strict = 1;
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, "check", help);
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }

@@ -249,17 +249,22 @@ int cmd_dynamics(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     static double speeds[MAX_SPEEDS];
     size_t n = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m = opt_value(argc, argv, &i, "--speeds", &val, "dynamics");
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+    enum { O_SPEEDS = CLI_OPT_OWN };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"speeds", required_argument, NULL, O_SPEEDS},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "dynamics", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == O_SPEEDS) {
             if (cli_parse_list(speeds, MAX_SPEEDS, &n, "--speeds", val, "m/s"))
                 return EXIT_USAGE;
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, "dynamics", help);
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }

@@ -18,11 +18,16 @@ static const char help[] =
     "inner wheel -. LLTD is the front share of the total load transfer, force basis.\n"
     "A negative roll-centre height (below ground) is valid.\n";
 
+static const struct option options[] = {CLI_COMMON_OPTIONS, {0}};
+
 int cmd_roll(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    for (int i = 1; i < argc; i++) {
-        int r = common_option_or_exit(argc, argv, &i, &c, "roll", help);
+    cli_args a;
+    cli_args_init(&a, "roll", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }

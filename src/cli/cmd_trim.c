@@ -59,35 +59,41 @@ int cmd_trim(int argc, char **argv)
     double speed = (double)NAN, value = (double)NAN;
     int have_speed = 0, inputs = 0;
     kcs_trim_input kind = KCS_TRIM_LATERAL_ACCELERATION;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m;
-        if ((m = opt_value(argc, argv, &i, "--speed", &val, "trim")) != 0) {
-            if (m < 0 || cli_parse_quantity(&speed, "--speed", val, "m/s") ||
+    /* The three ways to give the trim condition: option ids CLI_OPT_OWN + k. */
+    static const struct { const char *name; const char *unit; kcs_trim_input kind; } in[] = {
+        {"--ay", "g", KCS_TRIM_LATERAL_ACCELERATION},
+        {"--radius", "m", KCS_TRIM_RADIUS},
+        {"--steer", "deg", KCS_TRIM_STEER},
+    };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"speed", required_argument, NULL, CLI_OPT_SPEED},
+        {"ay", required_argument, NULL, CLI_OPT_OWN},
+        {"radius", required_argument, NULL, CLI_OPT_OWN + 1},
+        {"steer", required_argument, NULL, CLI_OPT_OWN + 2},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "trim", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == CLI_OPT_SPEED) {
+            if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
                 cli_check_range("trim", "--speed", val, speed, CLI_SPEED_MIN_MPS,
                                 CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
                 return EXIT_USAGE;
             have_speed = 1;
             continue;
         }
-        struct { const char *name; const char *unit; kcs_trim_input kind; } in[] = {
-            {"--ay", "g", KCS_TRIM_LATERAL_ACCELERATION},
-            {"--radius", "m", KCS_TRIM_RADIUS},
-            {"--steer", "deg", KCS_TRIM_STEER},
-        };
-        int matched = 0;
-        for (size_t k = 0; k < 3 && !matched; k++) {
-            if ((m = opt_value(argc, argv, &i, in[k].name, &val, "trim")) != 0) {
-                if (m < 0 || cli_parse_quantity(&value, in[k].name, val, in[k].unit))
-                    return EXIT_USAGE;
-                kind = in[k].kind;
-                inputs++;
-                matched = 1;
-            }
-        }
-        if (matched)
+        if (id >= CLI_OPT_OWN && id < CLI_OPT_OWN + 3) {
+            size_t k = (size_t)(id - CLI_OPT_OWN);
+            if (cli_parse_quantity(&value, in[k].name, val, in[k].unit))
+                return EXIT_USAGE;
+            kind = in[k].kind;
+            inputs++;
             continue;
-        int r = common_option_or_exit(argc, argv, &i, &c, "trim", help);
+        }
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }
