@@ -206,32 +206,38 @@ int cmd_compare(int argc, char **argv)
     const char *files[MAX_FILES];
     size_t n = 0;
     kcs_compare_options opt = KCS_COMPARE_OPTIONS_INIT;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m = cli_opt_ay_speed(argc, argv, &i, cmd, &opt.ay_mps2, &opt.speed_mps);
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"speed", required_argument, NULL, CLI_OPT_SPEED},
+        {"ay", required_argument, NULL, CLI_OPT_AY},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, cmd, argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        int m = cli_ay_speed(&a, id, val, &opt.ay_mps2, &opt.speed_mps);
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0)
             continue;
-        /* --format here for md; the positional files here, as common_option takes one. */
-        if ((m = opt_value(argc, argv, &i, "--format", &val, cmd)) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
+        /* --format here for md; the positional files here, as cli_common takes one. */
+        if (id == CLI_OPT_FORMAT) {
             if (cli_parse_format(&co.format, val, 1)) {
                 cli_usage_error(cmd, "unknown format '%s' (text, json, csv or md)", val);
                 return EXIT_USAGE;
             }
             continue;
         }
-        if (argv[i][0] != '-' || argv[i][1] == '\0') {
+        if (id == CLI_ARG) {
             if (n == MAX_FILES) {
                 cli_usage_error(cmd, "at most %d design files", MAX_FILES);
                 return EXIT_USAGE;
             }
-            files[n++] = argv[i];
+            files[n++] = val;
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &co, cmd, help);
+        int r = cli_common(&a, id, val, &co);
         if (r >= 0)
             return r;
     }

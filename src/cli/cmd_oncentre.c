@@ -233,37 +233,46 @@ int cmd_oncentre(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     kcs_oncentre_opts opts = {0};
-        int table_loops = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m;
-        if ((m = opt_value(argc, argv, &i, "--speed", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s") ||
+    int table_loops = 0;
+    enum { O_FREQUENCY = CLI_OPT_OWN, O_PEAK_AY, O_CYCLES, O_TABLE };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"speed", required_argument, NULL, CLI_OPT_SPEED},
+        {"frequency", required_argument, NULL, O_FREQUENCY},
+        {"peak-ay", required_argument, NULL, O_PEAK_AY},
+        {"cycles", required_argument, NULL, O_CYCLES},
+        {"table", required_argument, NULL, O_TABLE},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "oncentre", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == CLI_OPT_SPEED) {
+            if (cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s") ||
                 cli_check_range("oncentre", "--speed", val, opts.speed_mps,
                                 KCS_ONCENTRE_SPEED_MIN_MPS, KCS_ONCENTRE_SPEED_MAX_MPS, 1.0,
                                 "m/s", "on-centre feel is a road-speed test; slower, the "
                                 "weave is too stiff to integrate"))
                 return EXIT_USAGE;
-        } else if ((m = opt_value(argc, argv, &i, "--frequency", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz") ||
+        } else if (id == O_FREQUENCY) {
+            if (cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz") ||
                 cli_check_range("oncentre", "--frequency", val, opts.frequency_hz,
                                 KCS_ONCENTRE_FREQUENCY_MIN_HZ, KCS_ONCENTRE_FREQUENCY_MAX_HZ,
                                 1.0, "Hz", "slower weaves are the quasi-static column and cost "
                                 "work in proportion to their period; faster ones are beyond "
                                 "the 2-DOF model"))
                 return EXIT_USAGE;
-        } else if ((m = opt_value(argc, argv, &i, "--peak-ay", &val, "oncentre")) != 0) {
-            if (m < 0 || cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g") ||
+        } else if (id == O_PEAK_AY) {
+            if (cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g") ||
                 cli_check_range("oncentre", "--peak-ay", val, opts.peak_ay_mps2,
                                 0.01 * MPS2_PER_G, MPS2_PER_G, MPS2_PER_G, "g",
                                 "on-centre is the linear range; no tyre holds more than 1 g"))
                 return EXIT_USAGE;
-        } else if ((m = opt_value(argc, argv, &i, "--cycles", &val, "oncentre")) != 0) {
-            if (m < 0 || parse_cycles(&opts.cycles, val))
+        } else if (id == O_CYCLES) {
+            if (parse_cycles(&opts.cycles, val))
                 return EXIT_USAGE;
-        } else if ((m = opt_value(argc, argv, &i, "--table", &val, "oncentre")) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
+        } else if (id == O_TABLE) {
             if (strcmp(val, "loops") == 0)
                 table_loops = 1;
             else if (strcmp(val, "metrics") != 0) {
@@ -271,7 +280,7 @@ int cmd_oncentre(int argc, char **argv)
                 return EXIT_USAGE;
             }
         } else {
-            int r = common_option_or_exit(argc, argv, &i, &c, "oncentre", help);
+            int r = cli_common(&a, id, val, &c);
             if (r >= 0)
                 return r;
         }
