@@ -276,17 +276,25 @@ int cmd_sensitivity(int argc, char **argv)
     kcs_sens_options opt = KCS_SENS_OPTIONS_INIT;
     const kcs_metric *metrics[MAX_METRICS];
     size_t n_metrics = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m = cli_opt_ay_speed(argc, argv, &i, cmd, &opt.ay_mps2, &opt.speed_mps);
+    enum { O_SWING = CLI_OPT_OWN, O_METRIC };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"speed", required_argument, NULL, CLI_OPT_SPEED},
+        {"ay", required_argument, NULL, CLI_OPT_AY},
+        {"swing", required_argument, NULL, O_SWING},
+        {"metric", required_argument, NULL, O_METRIC},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, cmd, argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        int m = cli_ay_speed(&a, id, val, &opt.ay_mps2, &opt.speed_mps);
         if (m < 0)
             return EXIT_USAGE;
         if (m > 0)
             continue;
-        m = opt_value(argc, argv, &i, "--swing", &val, cmd);
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+        if (id == O_SWING) {
             /* Per cent by default: "10" and "10%" are both 0.1. */
             double frac;
             if (cli_parse_quantity(&frac, "--swing", val, "%"))
@@ -298,10 +306,7 @@ int cmd_sensitivity(int argc, char **argv)
             opt.swing_fraction = frac;
             continue;
         }
-        m = opt_value(argc, argv, &i, "--metric", &val, cmd);
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+        if (id == O_METRIC) {
             kcs_error e;
             const kcs_metric *mt;
             if (kcs_metric_lookup(&mt, val, &e) != KCS_OK) {
@@ -320,7 +325,7 @@ int cmd_sensitivity(int argc, char **argv)
             metrics[n_metrics++] = mt;
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, cmd, help);
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }

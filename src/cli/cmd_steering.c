@@ -304,36 +304,42 @@ int cmd_steering(int argc, char **argv)
     /* SI throughout: cli_parse_quantity converts "0.05" (g by default) to m/s^2. */
     double speed = KCS_REFERENCE_SPEED_MPS, ay_max = MPS2_PER_G, step = 0.05 * MPS2_PER_G, parking = (double)NAN;
     table_kind table = TABLE_AY;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m;
-        struct { const char *name, *unit; double *dst; } q[] = {
-            {"--speed", "m/s", &speed},
-            {"--ay-max", "g", &ay_max},
-            {"--step", "g", &step},
-            {"--parking-torque", "N*m", &parking},
-        };
-        int matched = 0;
-        for (size_t k = 0; k < sizeof q / sizeof q[0] && !matched; k++) {
-            if ((m = opt_value(argc, argv, &i, q[k].name, &val, "steering")) != 0) {
-                if (m < 0 || cli_parse_quantity(q[k].dst, q[k].name, val, q[k].unit))
-                    return EXIT_USAGE;
-                if (!(*q[k].dst > 0.0)) {
-                    cli_usage_error("steering", "%s must be > 0", q[k].name);
-                    return EXIT_USAGE;
-                }
-                if (q[k].dst == &speed &&
-                    cli_check_range("steering", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS,
-                                    1.0, "m/s", CLI_ASSIST_SPEED_WHY))
-                    return EXIT_USAGE;
-                matched = 1;
-            }
-        }
-        if (matched)
-            continue;
-        if ((m = opt_value(argc, argv, &i, "--table", &val, "steering")) != 0) {
-            if (m < 0)
+    /* The quantities, option ids CLI_OPT_OWN + k. */
+    const struct { const char *name, *unit; double *dst; } q[] = {
+        {"--speed", "m/s", &speed},
+        {"--ay-max", "g", &ay_max},
+        {"--step", "g", &step},
+        {"--parking-torque", "N*m", &parking},
+    };
+    enum { O_TABLE = CLI_OPT_OWN + 4 };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"speed", required_argument, NULL, CLI_OPT_OWN},
+        {"ay-max", required_argument, NULL, CLI_OPT_OWN + 1},
+        {"step", required_argument, NULL, CLI_OPT_OWN + 2},
+        {"parking-torque", required_argument, NULL, CLI_OPT_OWN + 3},
+        {"table", required_argument, NULL, O_TABLE},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "steering", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id >= CLI_OPT_OWN && id < O_TABLE) {
+            size_t k = (size_t)(id - CLI_OPT_OWN);
+            if (cli_parse_quantity(q[k].dst, q[k].name, val, q[k].unit))
                 return EXIT_USAGE;
+            if (!(*q[k].dst > 0.0)) {
+                cli_usage_error("steering", "%s must be > 0", q[k].name);
+                return EXIT_USAGE;
+            }
+            if (q[k].dst == &speed &&
+                cli_check_range("steering", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS, 1.0,
+                                "m/s", CLI_ASSIST_SPEED_WHY))
+                return EXIT_USAGE;
+            continue;
+        }
+        if (id == O_TABLE) {
             if (strcmp(val, "vs-ay") == 0)
                 table = TABLE_AY;
             else if (strcmp(val, "valve") == 0)
@@ -346,7 +352,7 @@ int cmd_steering(int argc, char **argv)
             }
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, "steering", help);
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }

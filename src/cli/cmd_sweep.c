@@ -370,12 +370,30 @@ int cmd_sweep(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     int have_radius = 0, have_speed = 0, have_swa = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m;
-        if ((m = opt_value(argc, argv, &i, "--test", &val, "sweep")) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
+    /* The quantities, option ids CLI_OPT_OWN + k. */
+    const struct { const char *name; const char *unit; double *dst; int *flag; } q[] = {
+        {"--radius", "m", &o.radius_m, &have_radius},
+        {"--speed", "m/s", &o.speed_mps, &have_speed},
+        {"--swa", "deg", &o.steering_wheel_angle_rad, &have_swa},
+        {"--ay-max", "g", &o.ay_max_mps2, NULL},
+        {"--step", "g", &o.ay_step_mps2, NULL},
+    };
+    enum { O_TEST = CLI_OPT_OWN + 5 };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"test", required_argument, NULL, O_TEST},
+        {"radius", required_argument, NULL, CLI_OPT_OWN},
+        {"speed", required_argument, NULL, CLI_OPT_OWN + 1},
+        {"swa", required_argument, NULL, CLI_OPT_OWN + 2},
+        {"ay-max", required_argument, NULL, CLI_OPT_OWN + 3},
+        {"step", required_argument, NULL, CLI_OPT_OWN + 4},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "sweep", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == O_TEST) {
             if (parse_test(&o.test, val)) {
                 cli_usage_error("sweep", "unknown test '%s' (constant-radius, constant-speed or "
                                          "constant-steer)", val);
@@ -383,18 +401,9 @@ int cmd_sweep(int argc, char **argv)
             }
             continue;
         }
-        struct { const char *name; const char *unit; double *dst; int *flag; } q[] = {
-            {"--radius", "m", &o.radius_m, &have_radius},
-            {"--speed", "m/s", &o.speed_mps, &have_speed},
-            {"--swa", "deg", &o.steering_wheel_angle_rad, &have_swa},
-            {"--ay-max", "g", &o.ay_max_mps2, NULL},
-            {"--step", "g", &o.ay_step_mps2, NULL},
-        };
-        int matched = 0;
-        for (size_t k = 0; k < sizeof q / sizeof q[0] && !matched; k++) {
-            if ((m = opt_value(argc, argv, &i, q[k].name, &val, "sweep")) == 0)
-                continue;
-            if (m < 0 || cli_parse_quantity(q[k].dst, q[k].name, val, q[k].unit))
+        if (id >= CLI_OPT_OWN && id < O_TEST) {
+            size_t k = (size_t)(id - CLI_OPT_OWN);
+            if (cli_parse_quantity(q[k].dst, q[k].name, val, q[k].unit))
                 return EXIT_USAGE;
             if (!(*q[k].dst > 0.0)) {
                 cli_usage_error("sweep", "%s must be > 0", q[k].name);
@@ -406,11 +415,9 @@ int cmd_sweep(int argc, char **argv)
                 return EXIT_USAGE;
             if (q[k].flag)
                 *q[k].flag = 1;
-            matched = 1;
-        }
-        if (matched)
             continue;
-        int r = common_option_or_exit(argc, argv, &i, &c, "sweep", help);
+        }
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }
