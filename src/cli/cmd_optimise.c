@@ -207,16 +207,23 @@ int cmd_optimise(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     int progress = isatty(2);
     double starts = 1.0, jobs = 1.0;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--progress") == 0) {
+    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"progress", no_argument, NULL, O_PROGRESS},
+        {"jobs", required_argument, NULL, O_JOBS},
+        {"starts", required_argument, NULL, O_STARTS},
+        {0},
+    };
+    cli_args args;
+    cli_args_init(&args, "optimise", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&args, &val)) != 0;) {
+        if (id == O_PROGRESS) {
             progress = 1;
             continue;
         }
-        const char *val;
-        int m = opt_value(argc, argv, &i, "--jobs", &val, "optimise");
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+        if (id == O_JOBS) {
             if (cli_parse_quantity(&jobs, "--jobs", val, NULL) || !(jobs >= 1.0) ||
                 jobs > (double)KCS_TARGET_JOBS_MAX || jobs != floor(jobs)) {
                 cli_usage_error("optimise", "--jobs is a whole number from 1 to %d", KCS_TARGET_JOBS_MAX);
@@ -224,10 +231,7 @@ int cmd_optimise(int argc, char **argv)
             }
             continue;
         }
-        m = opt_value(argc, argv, &i, "--starts", &val, "optimise");
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+        if (id == O_STARTS) {
             if (cli_parse_quantity(&starts, "--starts", val, NULL) || !(starts >= 1.0) ||
                 starts > 10000.0 || starts != floor(starts)) {
                 cli_usage_error("optimise", "--starts is a whole number from 1 to 10000");
@@ -235,7 +239,7 @@ int cmd_optimise(int argc, char **argv)
             }
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, "optimise", help);
+        int r = cli_common(&args, id, val, &c);
         if (r >= 0)
             return r;
     }

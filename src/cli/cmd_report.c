@@ -76,36 +76,47 @@ int cmd_report(int argc, char **argv)
     double starts = 1, jobs = 1, samples = 1024, seed = 1;
     const char *compare_files[KCS_REPORT_MAX_COMPARE];
     size_t n_compare = 0;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--progress") == 0) {
+    enum { O_PROGRESS = CLI_OPT_OWN, O_STARTS, O_JOBS, O_SAMPLES, O_SEED, O_COMPARE, O_EXPLORE };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"progress", no_argument, NULL, O_PROGRESS},
+        {"starts", required_argument, NULL, O_STARTS},
+        {"jobs", required_argument, NULL, O_JOBS},
+        {"samples", required_argument, NULL, O_SAMPLES},
+        {"seed", required_argument, NULL, O_SEED},
+        {"compare", required_argument, NULL, O_COMPARE},
+        {"explore", required_argument, NULL, O_EXPLORE},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "report", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == O_PROGRESS) {
             ro.progress = 1;
             continue;
         }
-        const char *val;
-        int m;
-        if ((m = opt_value(argc, argv, &i, "--starts", &val, "report")) != 0) {
-            if (m < 0 || parse_count(&starts, "--starts", val, 10000))
+        if (id == O_STARTS) {
+            if (parse_count(&starts, "--starts", val, 10000))
                 return EXIT_USAGE;
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--jobs", &val, "report")) != 0) {
-            if (m < 0 || parse_count(&jobs, "--jobs", val, KCS_TARGET_JOBS_MAX))
+        if (id == O_JOBS) {
+            if (parse_count(&jobs, "--jobs", val, KCS_TARGET_JOBS_MAX))
                 return EXIT_USAGE;
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--samples", &val, "report")) != 0) {
-            if (m < 0 || parse_count(&samples, "--samples", val, 1e6))
+        if (id == O_SAMPLES) {
+            if (parse_count(&samples, "--samples", val, 1e6))
                 return EXIT_USAGE;
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--seed", &val, "report")) != 0) {
-            if (m < 0 || parse_count(&seed, "--seed", val, 4294967295.0))
+        if (id == O_SEED) {
+            if (parse_count(&seed, "--seed", val, 4294967295.0))
                 return EXIT_USAGE;
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--compare", &val, "report")) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
+        if (id == O_COMPARE) {
             if (n_compare == KCS_REPORT_MAX_COMPARE) {
                 cli_usage_error("report", "--compare is given at most %d times", KCS_REPORT_MAX_COMPARE);
                 return EXIT_USAGE;
@@ -113,9 +124,7 @@ int cmd_report(int argc, char **argv)
             compare_files[n_compare++] = val;
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--explore", &val, "report")) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
+        if (id == O_EXPLORE) {
             if (strcmp(val, "sobol") == 0)
                 ro.explore = KCS_EXPLORE_SOBOL;
             else if (strcmp(val, "lhs") == 0)
@@ -131,7 +140,7 @@ int cmd_report(int argc, char **argv)
             }
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, "report", help);
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }
