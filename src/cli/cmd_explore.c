@@ -1000,15 +1000,30 @@ int cmd_explore(int argc, char **argv)
     kcs_explore_dist dist = KCS_EXPLORE_NORMAL;
     const char *summary_path = NULL;
     int progress = isatty(2);
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int r;
-        if (strcmp(argv[i], "--progress") == 0) {
+    enum { O_PROGRESS = CLI_OPT_OWN, O_SAMPLES, O_SEED, O_JOBS, O_BINS, O_SUMMARY, O_METHOD,
+           O_DISTRIBUTION };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"progress", no_argument, NULL, O_PROGRESS},
+        {"samples", required_argument, NULL, O_SAMPLES},
+        {"seed", required_argument, NULL, O_SEED},
+        {"jobs", required_argument, NULL, O_JOBS},
+        {"bins", required_argument, NULL, O_BINS},
+        {"summary", required_argument, NULL, O_SUMMARY},
+        {"method", required_argument, NULL, O_METHOD},
+        {"distribution", required_argument, NULL, O_DISTRIBUTION},
+        {0},
+    };
+    cli_args args;
+    cli_args_init(&args, "explore", argc, argv, options, help);
+    const char *val;
+    for (int id, r; (id = cli_next(&args, &val)) != 0;) {
+        if (id == O_PROGRESS) {
             progress = 1;
             continue;
         }
-        if ((r = opt_value(argc, argv, &i, "--samples", &val, "explore")) != 0) {
-            if (r < 0 || parse_u64(&samples, "--samples", val, 1))
+        if (id == O_SAMPLES) {
+            if (parse_u64(&samples, "--samples", val, 1))
                 return EXIT_USAGE;
             if (samples > MAX_SAMPLES) {
                 cli_usage_error("explore", "--samples is at most 2^53 = 9007199254740992 (sample "
@@ -1017,8 +1032,8 @@ int cmd_explore(int argc, char **argv)
             }
             continue;
         }
-        if ((r = opt_value(argc, argv, &i, "--seed", &val, "explore")) != 0) {
-            if (r < 0 || parse_u64(&seed, "--seed", val, 0))
+        if (id == O_SEED) {
+            if (parse_u64(&seed, "--seed", val, 0))
                 return EXIT_USAGE;
             if (seed > MAX_SAMPLES) { /* the summary writes it as a JSON number too */
                 cli_usage_error("explore", "--seed is at most 2^53 = 9007199254740992 (it must stay exact "
@@ -1027,8 +1042,8 @@ int cmd_explore(int argc, char **argv)
             }
             continue;
         }
-        if ((r = opt_value(argc, argv, &i, "--jobs", &val, "explore")) != 0) {
-            if (r < 0 || parse_u64(&jobs, "--jobs", val, 1))
+        if (id == O_JOBS) {
+            if (parse_u64(&jobs, "--jobs", val, 1))
                 return EXIT_USAGE;
             if (jobs > 256) {
                 cli_usage_error("explore", "--jobs is at most 256");
@@ -1036,8 +1051,8 @@ int cmd_explore(int argc, char **argv)
             }
             continue;
         }
-        if ((r = opt_value(argc, argv, &i, "--bins", &val, "explore")) != 0) {
-            if (r < 0 || parse_u64(&bins, "--bins", val, 1))
+        if (id == O_BINS) {
+            if (parse_u64(&bins, "--bins", val, 1))
                 return EXIT_USAGE;
             if (bins > KCS_EXPLORE_MAX_BINS) {
                 cli_usage_error("explore", "--bins is at most %d", KCS_EXPLORE_MAX_BINS);
@@ -1045,15 +1060,11 @@ int cmd_explore(int argc, char **argv)
             }
             continue;
         }
-        if ((r = opt_value(argc, argv, &i, "--summary", &val, "explore")) != 0) {
-            if (r < 0)
-                return EXIT_USAGE;
+        if (id == O_SUMMARY) {
             summary_path = val;
             continue;
         }
-        if ((r = opt_value(argc, argv, &i, "--method", &val, "explore")) != 0) {
-            if (r < 0)
-                return EXIT_USAGE;
+        if (id == O_METHOD) {
             const char *names[] = {"grid", "sobol", "lhs", "montecarlo"};
             size_t k = 0;
             while (k < 4 && strcmp(val, names[k]) != 0)
@@ -1065,9 +1076,7 @@ int cmd_explore(int argc, char **argv)
             method = (kcs_explore_method)k;
             continue;
         }
-        if ((r = opt_value(argc, argv, &i, "--distribution", &val, "explore")) != 0) {
-            if (r < 0)
-                return EXIT_USAGE;
+        if (id == O_DISTRIBUTION) {
             if (strcmp(val, "normal") == 0)
                 dist = KCS_EXPLORE_NORMAL;
             else if (strcmp(val, "uniform") == 0)
@@ -1078,7 +1087,7 @@ int cmd_explore(int argc, char **argv)
             }
             continue;
         }
-        r = common_option_or_exit(argc, argv, &i, &co, "explore", help);
+        r = cli_common(&args, id, val, &co);
         if (r >= 0)
             return r;
     }
