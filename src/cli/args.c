@@ -162,84 +162,6 @@ int opt_is_help(const char *arg)
     return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
 
-/* A run's valued options, each given at most once: a repeated one would silently keep the
- * last value. The few that collect a list are exempt. One command runs per process. */
-static const char *opts_seen[64];
-static size_t n_opts_seen;
-
-static int first_time(const char *name, const char *cmd)
-{
-    static const char *const repeatable[] = {"--compare", "--metric"};
-    for (size_t k = 0; k < sizeof repeatable / sizeof repeatable[0]; k++)
-        if (strcmp(name, repeatable[k]) == 0)
-            return 1;
-    if (strcmp(name, "-o") == 0)
-        name = "--output";
-    for (size_t k = 0; k < n_opts_seen; k++)
-        if (strcmp(opts_seen[k], name) == 0) {
-            cli_usage_error(cmd, "option '%s' given more than once", name);
-            return 0;
-        }
-    if (n_opts_seen < sizeof opts_seen / sizeof opts_seen[0])
-        opts_seen[n_opts_seen++] = name;
-    return 1;
-}
-
-int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) != 0 || (a[n] != '=' && a[n] != '\0'))
-        return 0;
-    if (!first_time(name, cmd))
-        return -1;
-    if (a[n] == '=') {
-        *val = a + n + 1;
-        return 1;
-    }
-    if (*i + 1 >= argc) {
-        cli_usage_error(cmd, "option '%s' needs a value", name);
-        return -1;
-    }
-    *val = argv[++*i];
-    return 1;
-}
-
-int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd,
-                  const char *help)
-{
-    const char *val;
-    int m;
-    if (opt_is_help(argv[*i])) {
-        fputs(help, stdout);
-        return 2;
-    }
-    if ((m = opt_value(argc, argv, i, "--format", &val, cmd)) != 0) {
-        if (m < 0)
-            return -1;
-        if (cli_parse_format(&c->format, val, 0)) {
-            cli_usage_error(cmd, "unknown format '%s' (text, json or csv)", val);
-            return -1;
-        }
-        return 1;
-    }
-    if ((m = opt_value(argc, argv, i, "--output", &val, cmd)) != 0 ||
-        (m = opt_value(argc, argv, i, "-o", &val, cmd)) != 0) {
-        if (m < 0)
-            return -1;
-        c->output = val;
-        return 1;
-    }
-    if (argv[*i][0] == '-' && argv[*i][1] != '\0')
-        return 0;
-    if (c->file) {
-        cli_usage_error(cmd, "unexpected argument '%s' (one design file only)", argv[*i]);
-        return -1;
-    }
-    c->file = argv[*i];
-    return 1;
-}
-
 int common_finish(const common_opts *c, const char *cmd)
 {
     if (!c->file) {
@@ -264,45 +186,6 @@ int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, cons
     }
     kcs_budget_bicycle(bike, v, budget);
     return 0;
-}
-
-int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const char *cmd,
-                          const char *help)
-{
-    int r = common_option(argc, argv, i, c, cmd, help);
-    if (r == 1)
-        return -1;
-    if (r == 2)
-        return EXIT_OK;
-    if (r == 0)
-        cli_usage_error(cmd, "unknown option '%s'", argv[*i]);
-    return EXIT_USAGE;
-}
-
-int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_mps2,
-                     double *speed_mps)
-{
-    const char *val;
-    int m = opt_value(argc, argv, i, "--speed", &val, cmd);
-    if (m > 0) {
-        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s") ||
-            cli_check_range(cmd, "--speed", val, *speed_mps, CLI_SPEED_MIN_MPS,
-                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
-            return -1;
-        return 1;
-    }
-    if (m == 0)
-        m = opt_value(argc, argv, i, "--ay", &val, cmd);
-    if (m > 0) {
-        if (cli_parse_quantity(ay_mps2, "--ay", val, "g"))
-            return -1;
-        if (*ay_mps2 < 0.0) {
-            cli_usage_error(cmd, "--ay must be >= 0 (the budget is symmetric)");
-            return -1;
-        }
-        return 1;
-    }
-    return m;
 }
 
 int cli_is_spec_file(const char *path)

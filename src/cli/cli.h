@@ -221,36 +221,8 @@ int cmd_report(int argc, char **argv);
 
 #endif
 
-/**
- * Match option @p name at argv[*i] as "--name VALUE" or "--name=VALUE"; on a match
- * set *val (advancing *i past a separate value) and return 1; return -1 when the
- * value is missing or the option was given before (usage error printed; --compare and
- * --metric may repeat, -o and --output are one option), 0 when argv[*i] is another option.
- */
-int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd);
-/** 1 if argv[i] is --help or -h. */
+/** 1 if @p arg is --help or -h. */
 int opt_is_help(const char *arg);
-/**
- * Handle the options every analysis command shares (--format, -o/--output, --help)
- * and the positional design file. Returns 1 when argv[*i] was consumed, 0 when it is
- * not a common option, -1 on a usage error, 2 when help was printed.
- */
-int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd,
-                  const char *help);
-/**
- * common_option() for a command whose own options were tried first: returns -1 when
- * argv[*i] was consumed, else the exit status to return now (help printed: 0, usage
- * error or unknown option: 2).
- */
-int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const char *cmd,
-                          const char *help);
-/**
- * Match --ay G (g by default, >= 0) or --speed V (m/s by default, > 0) at argv[*i] and
- * store it in SI. Returns 1 when matched, 0 when argv[*i] is another option, -1 on a usage
- * error (printed).
- */
-int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_mps2,
-                     double *speed_mps);
 /** Check that the design file was given. */
 int common_finish(const common_opts *c, const char *cmd);
 /**

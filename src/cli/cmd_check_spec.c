@@ -22,36 +22,37 @@ int cmd_check_spec(int argc, char **argv)
 {
     const char *file = NULL;
     int as_json = 0, strict = 0;
-    for (int i = 1; i < argc; i++) {
-        if (opt_is_help(argv[i])) {
-            fputs(help, stdout);
-            return EXIT_OK;
-        }
-        if (strcmp(argv[i], "--strict") == 0) {
-            strict = 1;
-            continue;
-        }
-        const char *val;
-        int m = opt_value(argc, argv, &i, "--format", &val, "check-spec");
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+    enum { O_STRICT = CLI_OPT_OWN };
+    static const struct option options[] = {
+        {"help", no_argument, NULL, 'h'},
+        {"strict", no_argument, NULL, O_STRICT},
+        {"format", required_argument, NULL, CLI_OPT_FORMAT},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "check-spec", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        switch (id) {
+        case 'h': fputs(help, stdout); return EXIT_OK;
+        case O_STRICT: strict = 1; break;
+        case CLI_OPT_FORMAT:
             if (strcmp(val, "json") != 0 && strcmp(val, "text") != 0) {
                 cli_usage_error("check-spec", "unknown format '%s' (text or json)", val);
                 return EXIT_USAGE;
             }
             as_json = strcmp(val, "json") == 0;
-            continue;
+            break;
+        case CLI_ARG:
+            if (file) {
+                cli_usage_error("check-spec", "more than one spec file ('%s', '%s')", file, val);
+                return EXIT_USAGE;
+            }
+            file = val;
+            break;
+        case '?': cli_usage_error("check-spec", "unknown option '%s'", a.token); return EXIT_USAGE;
+        default: return EXIT_USAGE;
         }
-        if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            cli_usage_error("check-spec", "unknown option '%s'", argv[i]);
-            return EXIT_USAGE;
-        }
-        if (file) {
-            cli_usage_error("check-spec", "more than one spec file ('%s', '%s')", file, argv[i]);
-            return EXIT_USAGE;
-        }
-        file = argv[i];
     }
     if (!file) {
         cli_usage_error("check-spec", "no spec file given");

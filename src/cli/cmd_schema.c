@@ -91,26 +91,29 @@ int cmd_schema(int argc, char **argv)
 {
     out_format fmt = FMT_TEXT;
     int plausible = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m;
-        if (opt_is_help(argv[i])) {
-            fputs(help, stdout);
-            return EXIT_OK;
-        }
-        if (strcmp(argv[i], "--plausible") == 0) {
-            plausible = 1;
-            continue;
-        }
-        if ((m = opt_value(argc, argv, &i, "--format", &val, "schema")) != 0) {
-            if (m < 0 || cli_parse_format(&fmt, val, 1) || fmt == FMT_CSV) {
-                cli_usage_error("schema", "unknown format '%s' (text, json or md)", m < 0 ? "" : val);
+    enum { O_PLAUSIBLE = CLI_OPT_OWN };
+    static const struct option options[] = {
+        {"help", no_argument, NULL, 'h'},
+        {"plausible", no_argument, NULL, O_PLAUSIBLE},
+        {"format", required_argument, NULL, CLI_OPT_FORMAT},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "schema", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        switch (id) {
+        case 'h': fputs(help, stdout); return EXIT_OK;
+        case O_PLAUSIBLE: plausible = 1; break;
+        case CLI_OPT_FORMAT:
+            if (cli_parse_format(&fmt, val, 1) || fmt == FMT_CSV) {
+                cli_usage_error("schema", "unknown format '%s' (text, json or md)", val);
                 return EXIT_USAGE;
             }
-            continue;
+            break;
+        case -1: return EXIT_USAGE;
+        default: cli_usage_error("schema", "unknown argument '%s'", a.token); return EXIT_USAGE;
         }
-        cli_usage_error("schema", "unknown argument '%s'", argv[i]);
-        return EXIT_USAGE;
     }
     if (plausible)
         return print_plausible(fmt);

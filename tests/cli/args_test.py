@@ -116,7 +116,33 @@ def test_yaml_suite_skip():
           ("not found at %s/no/such/dir " % ROOT) in p.stdout, p.stdout)
 
 
+def test_option_tables():
+    """The getopt_long tables keep kcsteer's rules: whole names only, -o and -h alone,
+    one message per mistake."""
+    sedan = "designs/sedan.yaml"
+    # getopt_long alone would take an unambiguous prefix ("--spe" for --speed).
+    expect("response --spe: a prefix is not the option", ["response", sedan, "--spe", "20"], 2,
+           usage("response", "unknown option '--spe'"))
+    expect("check --strict=1: a flag takes no value", ["check", sedan, "--strict=1"], 2,
+           usage("check", "unknown option '--strict=1'"))
+    expect("budget -ojson.txt: no value glued to -o", ["budget", sedan, "-ojson.txt"], 2,
+           usage("budget", "unknown option '-ojson.txt'"))
+    expect("roll --: not an end-of-options marker", ["roll", sedan, "--"], 2,
+           usage("roll", "unknown option '--'"))
+    expect("trim --radius at the end: needs a value", ["trim", sedan, "--speed", "20", "--radius"], 2,
+           usage("trim", "option '--radius' needs a value"))
+    # One message for a missing value (schema printed a second, "unknown format ''").
+    expect("schema --format without a value: one message", ["schema", "--format"], 2,
+           usage("schema", "option '--format' needs a value"))
+    with tempfile.TemporaryDirectory(prefix="kcs-args-") as tmp:
+        out = os.path.join(tmp, "b.json")
+        rc, _, err = run("budget", sedan, "--format=json", "-o=" + out)
+        check("budget -o=FILE --format=json: written there", rc == 0 and os.path.exists(out)
+              and open(out).read().lstrip().startswith("{"), err)
+
+
 def main():
+    test_option_tables()
     test_repeated_options()
     test_list_elements()
     test_did_you_mean()
