@@ -24,6 +24,8 @@ kcs_sources = files(
   'optim_ipopt.c',
   'metrics.c',
   'spec_yaml.c',
+  'spec_free.c',
+  'spec_targets.c',
   'target.c',
   'sensitivity.c',
   'compare.c',

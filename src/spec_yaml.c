@@ -50,8 +50,7 @@
 #include <kcsteer/spec.h>
 #include <kcsteer/units.h>
 
-#include "error_priv.h"
-#include "yaml_doc_priv.h"
+#include "spec_priv.h"
 
 /** Larger files are refused before parsing: a spec is a page of YAML. */
 #define MAX_FILE_BYTES (1u << 20)
@@ -61,48 +60,6 @@
 
 /** Most anchors accepted (libyaml's composer is quadratic in them). */
 #define MAX_ANCHORS 200
-
-#define NO_LIMIT HUGE_VAL
-
-typedef struct loader {
-    kcs_spec *s;
-    yaml_document_t *doc;
-    kcs_diag_list *diags;      ///< the spec's findings
-    kcs_diag_list *design;     ///< the base design's findings, placed after `intro`
-    kcs_srcloc intro;          ///< where the finding that introduces them is (line 0: none)
-    size_t free_seen;          ///< entries of `free` met so far
-    const char *buf;
-    size_t len;
-} loader;
-
-static kcs_srcloc mark_loc(const loader *ld, yaml_mark_t m)
-{
-    return kcs_yaml__loc(ld->s->path, m);
-}
-
-#define REPORT(ld, code, where, ...) kcs_diag_add((ld)->diags, (code), (where), __VA_ARGS__)
-
-/* A value that starts before its key is an alias of an anchor defined earlier: libyaml's
- * document API keeps only the anchor's position, so findings about it go to the key, with
- * a note at the anchor. */
-static int aliased(const yaml_node_t *key, const yaml_node_t *val)
-{
-    return val->start_mark.index < key->start_mark.index;
-}
-
-static kcs_srcloc value_loc(const loader *ld, const yaml_node_t *key, const yaml_node_t *val)
-{
-    return mark_loc(ld, aliased(key, val) ? key->start_mark : val->start_mark);
-}
-
-#define REPORT_VALUE(ld, code, key, val, ...)                                                      \
-    do {                                                                                           \
-        size_t n_before_ = (ld)->diags->count;                                                     \
-        REPORT(ld, code, value_loc(ld, key, val), __VA_ARGS__);                                    \
-        if (aliased(key, val) && (ld)->diags->count > n_before_)                                   \
-            kcs_error_note(&(ld)->diags->items[(ld)->diags->count - 1],                            \
-                           mark_loc(ld, (val)->start_mark), "the value is the anchor defined here"); \
-    } while (0)
 
 /* "; did you mean 'x'?" for @p word among the NULL-terminated @p choices, or "". Words a
  * user may bring from elsewhere (lower/upper for min/max) are mapped explicitly. Returns
@@ -138,7 +95,7 @@ static int suggest(const char *word, const char *const *choices, char *out, size
 }
 
 /* A text value (`name`, `design`, `metric`, `objective`); NULL when rejected (reported). */
-static char *get_text(loader *ld, const char *label, const yaml_node_t *key, const yaml_node_t *val)
+char *kcs_spec__get_text(spec_loader *ld, const char *label, const yaml_node_t *key, const yaml_node_t *val)
 {
     if (val->type != YAML_SCALAR_NODE || (val->data.scalar.length == 0 &&
                                           val->data.scalar.style == YAML_PLAIN_SCALAR_STYLE)) {
@@ -162,7 +119,7 @@ static char *get_text(loader *ld, const char *label, const yaml_node_t *key, con
 
 /* A quantity in SI with the dimension of @p unit ("" or NULL: dimensionless); *text_out
  * gets the text as written (caller frees). Returns KCS_OK or the reported code. */
-static int get_quantity(loader *ld, const char *label, const yaml_node_t *key,
+int kcs_spec__get_quantity(spec_loader *ld, const char *label, const yaml_node_t *key,
                         const yaml_node_t *val, const char *unit, double *si, char **text_out)
 {
     *text_out = NULL;
@@ -202,7 +159,7 @@ static int get_quantity(loader *ld, const char *label, const yaml_node_t *key,
 }
 
 /* SI value of one @p unit ("" = 1). */
-static double unit_scale(const char *unit)
+double kcs_spec__unit_scale(const char *unit)
 {
     kcs_unit u;
     if (!unit || !unit[0] || kcs_unit_parse(&u, unit, strlen(unit), NULL, NULL) != KCS_OK)
@@ -212,10 +169,7 @@ static double unit_scale(const char *unit)
 
 /* Iterate a mapping's pairs, reporting non-scalar keys and duplicates (with a note at the
  * first). Calls @p fn for each first occurrence of a text key. */
-typedef void (*pair_fn)(loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
-                        void *payload);
-
-static void walk_pairs(loader *ld, const char *where, const yaml_node_t *map, pair_fn fn,
+void kcs_spec__walk_pairs(spec_loader *ld, const char *where, const yaml_node_t *map, pair_fn fn,
                        void *payload)
 {
     yaml_node_pair_t *start = map->data.mapping.pairs.start;
@@ -266,7 +220,7 @@ static void walk_pairs(loader *ld, const char *where, const yaml_node_t *map, pa
 
 /* Report an unknown key; returns the index of the suggested key (which is then not also
  * reported missing), or -1. */
-static int unknown_key(loader *ld, const char *k, const yaml_node_t *key, const char *where,
+int kcs_spec__unknown_key(spec_loader *ld, const char *k, const yaml_node_t *key, const char *where,
                        const char *const *choices)
 {
     char hint[128];
@@ -277,298 +231,6 @@ static int unknown_key(loader *ld, const char *k, const yaml_node_t *key, const 
     else
         REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "unknown key '%.80s'%s", k, hint);
     return near;
-}
-
-/* ------------------------------------------------------------------------------------------ */
-/* Free parameters. */
-
-typedef struct bounds_state {
-    kcs_spec_param *p;
-    char label[160];
-    const yaml_node_t *key[3], *val[3]; ///< min, max, typical as found
-    int suggested[3];                   ///< a misspelling of it was reported
-    double si[3];
-    char *text[3];
-    int ok[3];
-} bounds_state;
-
-static const char *const bound_keys[] = {"min", "max", "typical", NULL};
-
-/* "must be > 0" from a field's range; NULL when @p x lies in it. */
-static int in_field_range(const kcs_field_ref *f, double x)
-{
-    return (f->lo_open ? x > f->lo : x >= f->lo) && (f->hi_open ? x < f->hi : x <= f->hi);
-}
-
-static void bound_pair(loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
-                       void *payload)
-{
-    bounds_state *b = payload;
-    int i = 0;
-    while (bound_keys[i] && strcmp(bound_keys[i], k) != 0)
-        i++;
-    if (!bound_keys[i]) {
-        int near = unknown_key(ld, k, key, b->label, bound_keys);
-        if (near >= 0)
-            b->suggested[near] = 1;
-        return;
-    }
-    char label[200];
-    snprintf(label, sizeof label, "%s.%s", b->label, k);
-    b->key[i] = key;
-    b->val[i] = val;
-    if (get_quantity(ld, label, key, val, b->p->field.default_unit, &b->si[i], &b->text[i]))
-        return;
-    if (i < 2 && !in_field_range(&b->p->field, b->si[i])) {
-        REPORT_VALUE(ld, KCS_ERANGE, key, val, "%s must be %s (got %s)", label, b->p->field.range,
-                     b->text[i]);
-        return;
-    }
-    if (i == 2 && !(b->si[i] > 0.0)) {
-        REPORT_VALUE(ld, KCS_ERANGE, key, val, "%s must be > 0 (got %s)", label, b->text[i]);
-        return;
-    }
-    b->ok[i] = 1;
-}
-
-/* The base value in the field's default unit, for messages: "0.04", "1.5 N*m/deg". */
-static void format_base(char *buf, size_t size, const kcs_field_ref *f, double si)
-{
-    const char *u = f->default_unit;
-    snprintf(buf, size, "%.6g%s%s", si / f->default_scale, u[0] ? " " : "", u);
-}
-
-static void free_pair(loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
-                      void *payload)
-{
-    (void)payload;
-    kcs_spec *s = ld->s;
-    if (++ld->free_seen == KCS_SPEC_MAX_FREE + 1)
-        /* Reported once, at the first parameter too many. */
-        REPORT(ld, KCS_ERANGE, mark_loc(ld, key->start_mark),
-               "more than %d free parameters (at most %d)", KCS_SPEC_MAX_FREE, KCS_SPEC_MAX_FREE);
-    if (ld->free_seen > KCS_SPEC_MAX_FREE)
-        return;
-    kcs_error e;
-    kcs_field_ref f;
-    if (kcs_vehicle_field_lookup(&f, k, &e) != KCS_OK) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "free: %s", e.message);
-        return;
-    }
-    bounds_state b = {0};
-    kcs_spec_param tmp = {0};
-    tmp.field = f;
-    b.p = &tmp;
-    snprintf(b.label, sizeof b.label, "free.%s", k);
-    if (val->type != YAML_MAPPING_NODE) {
-        REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: expected a mapping {min, max}, got %s", b.label,
-                     kcs_yaml__node_kind(val, 1));
-        return;
-    }
-    walk_pairs(ld, b.label, val, bound_pair, &b);
-    for (int i = 0; i < 2; i++)
-        if (!b.key[i] && !b.suggested[i])
-            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "missing required key '%s' in '%s'",
-                   bound_keys[i], b.label);
-    int ok = b.ok[0] && b.ok[1] && (b.ok[2] || !b.key[2]);
-    if (b.ok[0] && b.ok[1] && !(b.si[0] < b.si[1])) {
-        REPORT_VALUE(ld, KCS_ERANGE, b.key[1], b.val[1], "%s: min (%s) must be less than max (%s)",
-                     b.label, b.text[0], b.text[1]);
-        ok = 0;
-    }
-    if (ok && s->base) {
-        double base = kcs_vehicle_field_get(kcs_design_vehicle(s->base), &f);
-        char bt[64];
-        format_base(bt, sizeof bt, &f, base);
-        if (!(base >= b.si[0])) {
-            REPORT_VALUE(ld, KCS_ERANGE, b.key[0], b.val[0],
-                         "%s: the base design's value %s is below min (%s)", b.label, bt, b.text[0]);
-            ok = 0;
-        } else if (!(base <= b.si[1])) {
-            REPORT_VALUE(ld, KCS_ERANGE, b.key[1], b.val[1],
-                         "%s: the base design's value %s is above max (%s)", b.label, bt, b.text[1]);
-            ok = 0;
-        }
-        tmp.base = base;
-    }
-    for (int i = 0; i < 3; i++)
-        free(b.text[i]);
-    if (!ok)
-        return;
-    tmp.path = strdup(k);
-    if (!tmp.path) {
-        REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
-        return;
-    }
-    tmp.lower = b.si[0];
-    tmp.upper = b.si[1];
-    tmp.typical = b.key[2] ? b.si[2] : 0.0;
-    tmp.where = mark_loc(ld, key->start_mark);
-    s->free[s->n_free++] = tmp;
-}
-
-/* ------------------------------------------------------------------------------------------ */
-/* Targets. */
-
-enum { T_METRIC, T_AY, T_SPEED, T_VALUE, T_TOL, T_MIN, T_MAX, T_WEIGHT, T_N };
-
-static const char *const target_keys[] = {"metric",    "at_ay", "at_speed", "value", "tolerance",
-                                          "min",       "max",   "weight",   NULL};
-
-typedef struct target_state {
-    char label[48];                      ///< "targets[2]", for its keys
-    char what[160];                      ///< "targets[2] (K_deg_per_g)", for the item
-    const yaml_node_t *key[T_N], *val[T_N];
-    int suggested[T_N];                  ///< a misspelling of it was reported
-} target_state;
-
-static void target_pair(loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
-                        void *payload)
-{
-    target_state *t = payload;
-    int i = 0;
-    while (target_keys[i] && strcmp(target_keys[i], k) != 0)
-        i++;
-    if (!target_keys[i]) {
-        int near = unknown_key(ld, k, key, t->label, target_keys);
-        if (near >= 0)
-            t->suggested[near] = 1;
-        return;
-    }
-    t->key[i] = key;
-    t->val[i] = val;
-}
-
-/* The rules on which limits a target gives, once its values are parsed. */
-static void limit_rules(loader *ld, const target_state *t, const yaml_node_t *item,
-                        const int ok[], const double v[], char *const texts[])
-{
-    if (t->key[T_VALUE] && (t->key[T_MIN] || t->key[T_MAX])) {
-        int i = t->key[T_MIN] ? T_MIN : T_MAX;
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t->key[i]->start_mark),
-               "%s: give value and tolerance, or min and/or max, not both", t->what);
-    } else if (t->key[T_VALUE] && !t->key[T_TOL]) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t->key[T_VALUE]->start_mark),
-               "%s: value needs a tolerance (the target is value +- tolerance)", t->what);
-    } else if (t->key[T_TOL] && !t->key[T_VALUE]) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t->key[T_TOL]->start_mark),
-               "%s: tolerance needs a value", t->what);
-    } else if (!t->key[T_VALUE] && !t->key[T_MIN] && !t->key[T_MAX]) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
-               "%s: no limit: give value and tolerance, or min and/or max", t->what);
-    } else if (ok[T_MIN] && ok[T_MAX] && v[T_MIN] > v[T_MAX]) {
-        REPORT_VALUE(ld, KCS_ERANGE, t->key[T_MAX], t->val[T_MAX],
-                     "%s: min (%s) must not exceed max (%s)", t->what, texts[T_MIN], texts[T_MAX]);
-    }
-}
-
-static void load_target(loader *ld, size_t k, const yaml_node_t *item)
-{
-    kcs_spec *s = ld->s;
-    target_state t = {0};
-    snprintf(t.label, sizeof t.label, "targets[%zu]", k);
-    if (item->type != YAML_MAPPING_NODE) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
-               "%s: expected a mapping {metric, ...}, got %s", t.label, kcs_yaml__node_kind(item, 1));
-        return;
-    }
-    size_t before = ld->diags->count + ld->diags->dropped;
-    walk_pairs(ld, t.label, item, target_pair, &t);
-    if (!t.key[T_METRIC] && !t.suggested[T_METRIC]) {
-        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark), "missing required key 'metric' in '%s'",
-               t.label);
-        return;
-    }
-    if (!t.key[T_METRIC])
-        return;
-    char *name = get_text(ld, "metric", t.key[T_METRIC], t.val[T_METRIC]);
-    if (!name)
-        return;
-    kcs_error e;
-    const kcs_metric *m;
-    int rc = kcs_metric_lookup(&m, name, &e);
-    free(name);
-    if (rc != KCS_OK) {
-        REPORT_VALUE(ld, KCS_ESCHEMA, t.key[T_METRIC], t.val[T_METRIC], "%s", e.message);
-        return;
-    }
-    kcs_spec_target tg = {m, m->name, {0.0, 0.0}, -NO_LIMIT, NO_LIMIT, 0, 0.0, 0.0, 1.0,
-                          mark_loc(ld, item->start_mark)};
-    snprintf(t.what, sizeof t.what, "%s (%s)", t.label, m->name);
-
-    /* Arguments: SI; each must be one the metric depends on. */
-    static const struct { int slot; unsigned flag; const char *unit; } args[] = {
-        {T_AY, KCS_METRIC_ARG_AY, "g"}, {T_SPEED, KCS_METRIC_ARG_SPEED, "m/s"}};
-    for (size_t a = 0; a < 2; a++) {
-        int i = args[a].slot;
-        if (!t.key[i])
-            continue;
-        if (!(m->args & args[a].flag)) {
-            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t.key[i]->start_mark),
-                   "%s: %s does not depend on %s", t.label, m->name, target_keys[i]);
-            continue;
-        }
-        double x;
-        char *text;
-        char label[96];
-        snprintf(label, sizeof label, "%s.%s", t.label, target_keys[i]);
-        if (get_quantity(ld, label, t.key[i], t.val[i], args[a].unit, &x, &text))
-            continue;
-        /* 0 speed would mean "the default speed" to kcs_metric_eval: not what was written. */
-        if (i == T_AY ? !(x >= 0.0) : !(x > 0.0))
-            REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i], "%s must be %s (got %s)", label,
-                         i == T_AY ? ">= 0" : "> 0", text);
-        else if (i == T_AY)
-            tg.args.ay_mps2 = x;
-        else
-            tg.args.speed_mps = x;
-        free(text);
-    }
-
-    /* Limits, in the metric's unit. */
-    double v[T_N] = {0};
-    int ok[T_N] = {0};
-    char *texts[T_N] = {0};
-    const double scale = unit_scale(m->unit);
-    for (int i = T_VALUE; i < T_N; i++) {
-        if (!t.key[i])
-            continue;
-        char label[96], *text;
-        snprintf(label, sizeof label, "%s.%s", t.label, target_keys[i]);
-        if (get_quantity(ld, label, t.key[i], t.val[i], i == T_WEIGHT ? NULL : m->unit, &v[i], &text))
-            continue;
-        if (i != T_WEIGHT)
-            v[i] /= scale;
-        if ((i == T_TOL || i == T_WEIGHT) && !(v[i] > 0.0))
-            REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i], "%s must be > 0 (got %s)", label, text);
-        else
-            ok[i] = 1;
-        texts[i] = text;
-    }
-    /* A misspelt limit key was reported with its suggestion: no rule about the limits. */
-    int shape_known = !t.suggested[T_VALUE] && !t.suggested[T_TOL] && !t.suggested[T_MIN] &&
-                      !t.suggested[T_MAX];
-    if (shape_known)
-        limit_rules(ld, &t, item, ok, v, texts);
-    for (int i = 0; i < T_N; i++)
-        free(texts[i]);
-    if (ld->diags->count + ld->diags->dropped > before)
-        return;
-    if (t.key[T_VALUE]) {
-        tg.has_value = 1;
-        tg.value = v[T_VALUE];
-        tg.tolerance = v[T_TOL];
-        tg.min = tg.value - tg.tolerance;
-        tg.max = tg.value + tg.tolerance;
-    } else {
-        if (t.key[T_MIN])
-            tg.min = v[T_MIN];
-        if (t.key[T_MAX])
-            tg.max = v[T_MAX];
-    }
-    if (t.key[T_WEIGHT])
-        tg.weight = v[T_WEIGHT];
-    s->targets[s->n_targets++] = tg;
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -669,10 +331,10 @@ static char *resolve_path(const char *spec_path, const char *rel)
     return out;
 }
 
-static void load_design(loader *ld, const yaml_node_t *key, const yaml_node_t *val)
+static void load_design(spec_loader *ld, const yaml_node_t *key, const yaml_node_t *val)
 {
     kcs_spec *s = ld->s;
-    char *rel = get_text(ld, "design", key, val);
+    char *rel = kcs_spec__get_text(ld, "design", key, val);
     if (!rel)
         return;
     s->design_path = resolve_path(s->path, rel);
@@ -721,7 +383,7 @@ typedef struct top_state {
     const yaml_node_t *key[6], *val[6];
 } top_state;
 
-static void top_pair(loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
+static void top_pair(spec_loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
                      void *payload)
 {
     top_state *t = payload;
@@ -729,37 +391,37 @@ static void top_pair(loader *ld, const char *k, const yaml_node_t *key, const ya
     while (top_keys[i] && strcmp(top_keys[i], k) != 0)
         i++;
     if (!top_keys[i]) {
-        unknown_key(ld, k, key, "", top_keys);
+        kcs_spec__unknown_key(ld, k, key, "", top_keys);
         return;
     }
     t->key[i] = key;
     t->val[i] = val;
 }
 
-static void walk_spec(loader *ld, const yaml_node_t *root)
+static void walk_spec(spec_loader *ld, const yaml_node_t *root)
 {
     kcs_spec *s = ld->s;
     top_state t = {0};
-    walk_pairs(ld, "", root, top_pair, &t);
+    kcs_spec__walk_pairs(ld, "", root, top_pair, &t);
     kcs_srcloc at = mark_loc(ld, root->start_mark);
     for (int i = 2; i < 6; i++)
         if (i != 3 && !t.key[i])
             REPORT(ld, KCS_ESCHEMA, at, "missing required key '%s'", top_keys[i]);
     if (t.key[0]) {
-        char *name = get_text(ld, "name", t.key[0], t.val[0]);
+        char *name = kcs_spec__get_text(ld, "name", t.key[0], t.val[0]);
         if (name) {
             free(s->name);
             s->name = name;
         }
     }
     if (t.key[1])
-        free(get_text(ld, "description", t.key[1], t.val[1]));
+        free(kcs_spec__get_text(ld, "description", t.key[1], t.val[1]));
     /* The design first: the free parameters' base values come from it. */
     if (t.key[2])
         load_design(ld, t.key[2], t.val[2]);
     if (t.key[3]) {
         static const char *const objectives[] = {"least_change", "weighted_errors", NULL};
-        char *o = get_text(ld, "objective", t.key[3], t.val[3]);
+        char *o = kcs_spec__get_text(ld, "objective", t.key[3], t.val[3]);
         if (o && strcmp(o, objectives[0]) == 0) {
             s->objective = KCS_SPEC_LEAST_CHANGE;
         } else if (o && strcmp(o, objectives[1]) == 0) {
@@ -781,7 +443,7 @@ static void walk_spec(loader *ld, const yaml_node_t *root)
         else if (val->data.mapping.pairs.top == val->data.mapping.pairs.start)
             REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "free: no free parameters (at least one is needed)");
         else
-            walk_pairs(ld, "free", val, free_pair, NULL);
+            kcs_spec__walk_pairs(ld, "free", val, kcs_spec__free_pair, NULL);
     }
     if (t.key[5]) {
         const yaml_node_t *key = t.key[5], *val = t.val[5];
@@ -803,12 +465,12 @@ static void walk_spec(loader *ld, const yaml_node_t *root)
                        KCS_SPEC_MAX_TARGETS);
                 break;
             }
-            load_target(ld, k, item);
+            kcs_spec__load_target(ld, k, item);
         }
     }
 }
 
-static void load_yaml(loader *ld)
+static void load_yaml(spec_loader *ld)
 {
     const kcs_yaml_src src = {ld->s->path, ld->buf, ld->len, ld->diags, "spec",
                               "a mapping with 'design', 'free' and 'targets'", MAX_DEPTH,
@@ -862,7 +524,7 @@ static int key_before(sort_key a, sort_key b)
 
 /* Merge the spec's findings (in file order) and the base design's (after their
  * introduction) into @p dst. */
-static void merge_sorted(kcs_diag_list *dst, const loader *ld)
+static void merge_sorted(kcs_diag_list *dst, const spec_loader *ld)
 {
     const size_t n = ld->diags->count, m = ld->design->count;
     sort_key keys[2 * KCS_DIAG_MAX];
@@ -915,7 +577,7 @@ int kcs_spec_parse(kcs_spec **out, const char *buf, size_t len, const char *name
     }
     kcs_diag_init(&mine[0]);
     kcs_diag_init(&mine[1]);
-    loader ld = {s, NULL, &mine[0], &mine[1], {0}, 0, buf, len};
+    spec_loader ld = {s, NULL, &mine[0], &mine[1], {0}, 0, buf, len};
     if (len > MAX_FILE_BYTES)
         REPORT(&ld, KCS_ESCHEMA, ((kcs_srcloc){name, 0, 0}),
                "file is too large for a spec (%zu bytes; at most %u)", len, MAX_FILE_BYTES);

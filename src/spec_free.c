@@ -1,0 +1,136 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer: the `free` mapping of a target spec (spec_yaml.c loads the rest). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kcsteer/spec.h>
+#include <kcsteer/units.h>
+
+#include "spec_priv.h"
+
+typedef struct bounds_state {
+    kcs_spec_param *p;
+    char label[160];
+    const yaml_node_t *key[3], *val[3]; ///< min, max, typical as found
+    int suggested[3];                   ///< a misspelling of it was reported
+    double si[3];
+    char *text[3];
+    int ok[3];
+} bounds_state;
+
+static const char *const bound_keys[] = {"min", "max", "typical", NULL};
+
+/* "must be > 0" from a field's range; NULL when @p x lies in it. */
+static int in_field_range(const kcs_field_ref *f, double x)
+{
+    return (f->lo_open ? x > f->lo : x >= f->lo) && (f->hi_open ? x < f->hi : x <= f->hi);
+}
+
+static void bound_pair(spec_loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
+                       void *payload)
+{
+    bounds_state *b = payload;
+    int i = 0;
+    while (bound_keys[i] && strcmp(bound_keys[i], k) != 0)
+        i++;
+    if (!bound_keys[i]) {
+        int near = kcs_spec__unknown_key(ld, k, key, b->label, bound_keys);
+        if (near >= 0)
+            b->suggested[near] = 1;
+        return;
+    }
+    char label[200];
+    snprintf(label, sizeof label, "%s.%s", b->label, k);
+    b->key[i] = key;
+    b->val[i] = val;
+    if (kcs_spec__get_quantity(ld, label, key, val, b->p->field.default_unit, &b->si[i], &b->text[i]))
+        return;
+    if (i < 2 && !in_field_range(&b->p->field, b->si[i])) {
+        REPORT_VALUE(ld, KCS_ERANGE, key, val, "%s must be %s (got %s)", label, b->p->field.range,
+                     b->text[i]);
+        return;
+    }
+    if (i == 2 && !(b->si[i] > 0.0)) {
+        REPORT_VALUE(ld, KCS_ERANGE, key, val, "%s must be > 0 (got %s)", label, b->text[i]);
+        return;
+    }
+    b->ok[i] = 1;
+}
+
+/* The base value in the field's default unit, for messages: "0.04", "1.5 N*m/deg". */
+static void format_base(char *buf, size_t size, const kcs_field_ref *f, double si)
+{
+    const char *u = f->default_unit;
+    snprintf(buf, size, "%.6g%s%s", si / f->default_scale, u[0] ? " " : "", u);
+}
+
+void kcs_spec__free_pair(spec_loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
+                      void *payload)
+{
+    (void)payload;
+    kcs_spec *s = ld->s;
+    if (++ld->free_seen == KCS_SPEC_MAX_FREE + 1)
+        /* Reported once, at the first parameter too many. */
+        REPORT(ld, KCS_ERANGE, mark_loc(ld, key->start_mark),
+               "more than %d free parameters (at most %d)", KCS_SPEC_MAX_FREE, KCS_SPEC_MAX_FREE);
+    if (ld->free_seen > KCS_SPEC_MAX_FREE)
+        return;
+    kcs_error e;
+    kcs_field_ref f;
+    if (kcs_vehicle_field_lookup(&f, k, &e) != KCS_OK) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "free: %s", e.message);
+        return;
+    }
+    bounds_state b = {0};
+    kcs_spec_param tmp = {0};
+    tmp.field = f;
+    b.p = &tmp;
+    snprintf(b.label, sizeof b.label, "free.%s", k);
+    if (val->type != YAML_MAPPING_NODE) {
+        REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: expected a mapping {min, max}, got %s", b.label,
+                     kcs_yaml__node_kind(val, 1));
+        return;
+    }
+    kcs_spec__walk_pairs(ld, b.label, val, bound_pair, &b);
+    for (int i = 0; i < 2; i++)
+        if (!b.key[i] && !b.suggested[i])
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "missing required key '%s' in '%s'",
+                   bound_keys[i], b.label);
+    int ok = b.ok[0] && b.ok[1] && (b.ok[2] || !b.key[2]);
+    if (b.ok[0] && b.ok[1] && !(b.si[0] < b.si[1])) {
+        REPORT_VALUE(ld, KCS_ERANGE, b.key[1], b.val[1], "%s: min (%s) must be less than max (%s)",
+                     b.label, b.text[0], b.text[1]);
+        ok = 0;
+    }
+    if (ok && s->base) {
+        double base = kcs_vehicle_field_get(kcs_design_vehicle(s->base), &f);
+        char bt[64];
+        format_base(bt, sizeof bt, &f, base);
+        if (!(base >= b.si[0])) {
+            REPORT_VALUE(ld, KCS_ERANGE, b.key[0], b.val[0],
+                         "%s: the base design's value %s is below min (%s)", b.label, bt, b.text[0]);
+            ok = 0;
+        } else if (!(base <= b.si[1])) {
+            REPORT_VALUE(ld, KCS_ERANGE, b.key[1], b.val[1],
+                         "%s: the base design's value %s is above max (%s)", b.label, bt, b.text[1]);
+            ok = 0;
+        }
+        tmp.base = base;
+    }
+    for (int i = 0; i < 3; i++)
+        free(b.text[i]);
+    if (!ok)
+        return;
+    tmp.path = strdup(k);
+    if (!tmp.path) {
+        REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
+        return;
+    }
+    tmp.lower = b.si[0];
+    tmp.upper = b.si[1];
+    tmp.typical = b.key[2] ? b.si[2] : 0.0;
+    tmp.where = mark_loc(ld, key->start_mark);
+    s->free[s->n_free++] = tmp;
+}

@@ -1,0 +1,173 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer: the `targets` list of a target spec (spec_yaml.c loads the rest). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kcsteer/metrics.h>
+#include <kcsteer/spec.h>
+#include <kcsteer/units.h>
+
+#include "spec_priv.h"
+
+enum { T_METRIC, T_AY, T_SPEED, T_VALUE, T_TOL, T_MIN, T_MAX, T_WEIGHT, T_N };
+
+static const char *const target_keys[] = {"metric",    "at_ay", "at_speed", "value", "tolerance",
+                                          "min",       "max",   "weight",   NULL};
+
+typedef struct target_state {
+    char label[48];                      ///< "targets[2]", for its keys
+    char what[160];                      ///< "targets[2] (K_deg_per_g)", for the item
+    const yaml_node_t *key[T_N], *val[T_N];
+    int suggested[T_N];                  ///< a misspelling of it was reported
+} target_state;
+
+static void target_pair(spec_loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
+                        void *payload)
+{
+    target_state *t = payload;
+    int i = 0;
+    while (target_keys[i] && strcmp(target_keys[i], k) != 0)
+        i++;
+    if (!target_keys[i]) {
+        int near = kcs_spec__unknown_key(ld, k, key, t->label, target_keys);
+        if (near >= 0)
+            t->suggested[near] = 1;
+        return;
+    }
+    t->key[i] = key;
+    t->val[i] = val;
+}
+
+/* The rules on which limits a target gives, once its values are parsed. */
+static void limit_rules(spec_loader *ld, const target_state *t, const yaml_node_t *item,
+                        const int ok[], const double v[], char *const texts[])
+{
+    if (t->key[T_VALUE] && (t->key[T_MIN] || t->key[T_MAX])) {
+        int i = t->key[T_MIN] ? T_MIN : T_MAX;
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t->key[i]->start_mark),
+               "%s: give value and tolerance, or min and/or max, not both", t->what);
+    } else if (t->key[T_VALUE] && !t->key[T_TOL]) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t->key[T_VALUE]->start_mark),
+               "%s: value needs a tolerance (the target is value +- tolerance)", t->what);
+    } else if (t->key[T_TOL] && !t->key[T_VALUE]) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t->key[T_TOL]->start_mark),
+               "%s: tolerance needs a value", t->what);
+    } else if (!t->key[T_VALUE] && !t->key[T_MIN] && !t->key[T_MAX]) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
+               "%s: no limit: give value and tolerance, or min and/or max", t->what);
+    } else if (ok[T_MIN] && ok[T_MAX] && v[T_MIN] > v[T_MAX]) {
+        REPORT_VALUE(ld, KCS_ERANGE, t->key[T_MAX], t->val[T_MAX],
+                     "%s: min (%s) must not exceed max (%s)", t->what, texts[T_MIN], texts[T_MAX]);
+    }
+}
+
+void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
+{
+    kcs_spec *s = ld->s;
+    target_state t = {0};
+    snprintf(t.label, sizeof t.label, "targets[%zu]", k);
+    if (item->type != YAML_MAPPING_NODE) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark),
+               "%s: expected a mapping {metric, ...}, got %s", t.label, kcs_yaml__node_kind(item, 1));
+        return;
+    }
+    size_t before = ld->diags->count + ld->diags->dropped;
+    kcs_spec__walk_pairs(ld, t.label, item, target_pair, &t);
+    if (!t.key[T_METRIC] && !t.suggested[T_METRIC]) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, item->start_mark), "missing required key 'metric' in '%s'",
+               t.label);
+        return;
+    }
+    if (!t.key[T_METRIC])
+        return;
+    char *name = kcs_spec__get_text(ld, "metric", t.key[T_METRIC], t.val[T_METRIC]);
+    if (!name)
+        return;
+    kcs_error e;
+    const kcs_metric *m;
+    int rc = kcs_metric_lookup(&m, name, &e);
+    free(name);
+    if (rc != KCS_OK) {
+        REPORT_VALUE(ld, KCS_ESCHEMA, t.key[T_METRIC], t.val[T_METRIC], "%s", e.message);
+        return;
+    }
+    kcs_spec_target tg = {m, m->name, {0.0, 0.0}, -NO_LIMIT, NO_LIMIT, 0, 0.0, 0.0, 1.0,
+                          mark_loc(ld, item->start_mark)};
+    snprintf(t.what, sizeof t.what, "%s (%s)", t.label, m->name);
+
+    /* Arguments: SI; each must be one the metric depends on. */
+    static const struct { int slot; unsigned flag; const char *unit; } args[] = {
+        {T_AY, KCS_METRIC_ARG_AY, "g"}, {T_SPEED, KCS_METRIC_ARG_SPEED, "m/s"}};
+    for (size_t a = 0; a < 2; a++) {
+        int i = args[a].slot;
+        if (!t.key[i])
+            continue;
+        if (!(m->args & args[a].flag)) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, t.key[i]->start_mark),
+                   "%s: %s does not depend on %s", t.label, m->name, target_keys[i]);
+            continue;
+        }
+        double x;
+        char *text;
+        char label[96];
+        snprintf(label, sizeof label, "%s.%s", t.label, target_keys[i]);
+        if (kcs_spec__get_quantity(ld, label, t.key[i], t.val[i], args[a].unit, &x, &text))
+            continue;
+        /* 0 speed would mean "the default speed" to kcs_metric_eval: not what was written. */
+        if (i == T_AY ? !(x >= 0.0) : !(x > 0.0))
+            REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i], "%s must be %s (got %s)", label,
+                         i == T_AY ? ">= 0" : "> 0", text);
+        else if (i == T_AY)
+            tg.args.ay_mps2 = x;
+        else
+            tg.args.speed_mps = x;
+        free(text);
+    }
+
+    /* Limits, in the metric's unit. */
+    double v[T_N] = {0};
+    int ok[T_N] = {0};
+    char *texts[T_N] = {0};
+    const double scale = kcs_spec__unit_scale(m->unit);
+    for (int i = T_VALUE; i < T_N; i++) {
+        if (!t.key[i])
+            continue;
+        char label[96], *text;
+        snprintf(label, sizeof label, "%s.%s", t.label, target_keys[i]);
+        if (kcs_spec__get_quantity(ld, label, t.key[i], t.val[i], i == T_WEIGHT ? NULL : m->unit, &v[i], &text))
+            continue;
+        if (i != T_WEIGHT)
+            v[i] /= scale;
+        if ((i == T_TOL || i == T_WEIGHT) && !(v[i] > 0.0))
+            REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i], "%s must be > 0 (got %s)", label, text);
+        else
+            ok[i] = 1;
+        texts[i] = text;
+    }
+    /* A misspelt limit key was reported with its suggestion: no rule about the limits. */
+    int shape_known = !t.suggested[T_VALUE] && !t.suggested[T_TOL] && !t.suggested[T_MIN] &&
+                      !t.suggested[T_MAX];
+    if (shape_known)
+        limit_rules(ld, &t, item, ok, v, texts);
+    for (int i = 0; i < T_N; i++)
+        free(texts[i]);
+    if (ld->diags->count + ld->diags->dropped > before)
+        return;
+    if (t.key[T_VALUE]) {
+        tg.has_value = 1;
+        tg.value = v[T_VALUE];
+        tg.tolerance = v[T_TOL];
+        tg.min = tg.value - tg.tolerance;
+        tg.max = tg.value + tg.tolerance;
+    } else {
+        if (t.key[T_MIN])
+            tg.min = v[T_MIN];
+        if (t.key[T_MAX])
+            tg.max = v[T_MAX];
+    }
+    if (t.key[T_WEIGHT])
+        tg.weight = v[T_WEIGHT];
+    s->targets[s->n_targets++] = tg;
+}
