@@ -35,6 +35,8 @@ kcs_sources = files(
   'report_dir.c',
   'report_contrib.c',
   'report.c',
+  'report_vehicle.c',
+  'report_spec.c',
   'batch.c',
 )
 

@@ -1,0 +1,68 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer internal: a report's sections, shared by report.c (the entry points, the
+ * summary and conventions), report_vehicle.c (the analyses of one vehicle) and
+ * report_spec.c (what a spec report adds: outcome, targets, parameters, history,
+ * design space).
+ */
+#ifndef KCS_REPORT_SECTION_PRIV_H
+#define KCS_REPORT_SECTION_PRIV_H
+
+#include <stdio.h>
+
+#include <kcsteer/budget.h>
+#include <kcsteer/design.h>
+#include <kcsteer/report.h>
+#include <kcsteer/spec.h>
+#include <kcsteer/target.h>
+
+#include "report_priv.h"
+
+#define DEG KCS_DEG_PER_RAD
+#define G KCS_G_MPS2
+#define DEG_PER_G (KCS_DEG_PER_RAD * KCS_G_MPS2) /* rad/(m/s^2) -> deg/g */
+#define KMH 3.6
+
+typedef struct rep {
+    rdoc doc;
+    const kcs_report_options *opt;
+    kcs_error *err;
+} rep;
+
+static inline void progress(rep *r, const char *what)
+{
+    if (r->opt->progress && !rdoc_stopped(&r->doc))
+        fprintf(stderr, "kcsteer report: %s\n", what);
+}
+
+static inline void note_error(rep *r, const char *what, const kcs_error *e)
+{
+    rdoc_callout(&r->doc, "note", "%s could not be computed: %s", what, e->message);
+}
+
+#define N_(a) (sizeof(a) / sizeof((a)[0]))
+
+/* A design value in its file unit: "2045 kg". */
+static inline void field_text(char *buf, size_t size, const kcs_field_ref *f, double si)
+{
+    char num[32];
+    rfmt(num, sizeof num, si / f->default_scale, 5);
+    snprintf(buf, size, "%s%s%s", num, f->default_unit[0] ? " " : "", f->default_unit);
+}
+
+/* report_vehicle.c. The budget section fills @p out and returns 1 when it could be
+ * computed (else 0: the dynamics, which need it, are left out). */
+int kcs_report__budget(rep *r, const kcs_vehicle *v, kcs_budget *out);
+void kcs_report__sweep(rep *r, const kcs_vehicle *v);
+void kcs_report__steering(rep *r, const kcs_vehicle *v);
+void kcs_report__dynamics(rep *r, const kcs_vehicle *v, const kcs_budget *b);
+void kcs_report__oncentre(rep *r, const kcs_vehicle *v);
+
+/* report_spec.c */
+void kcs_report__outcome(rep *r, const kcs_spec *s, const kcs_target_result *res);
+void kcs_report__parameters(rep *r, const kcs_spec *s, const kcs_target_result *res);
+void kcs_report__targets(rep *r, const kcs_spec *s, const kcs_target_result *res);
+void kcs_report__history(rep *r, const kcs_target_result *res);
+void kcs_report__explore(rep *r, const kcs_spec *s);
+
+#endif

@@ -1,0 +1,329 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer: what a spec report adds: the outcome, the targets and free parameters, the
+ * optimiser's history and the design space around the result (docs/report.md). */
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kcsteer/budget.h>
+#include <kcsteer/metrics.h>
+#include <kcsteer/oncentre.h>
+#include <kcsteer/report.h>
+#include <kcsteer/steady.h>
+#include <kcsteer/steering.h>
+
+#include "report_section_priv.h"
+
+static void target_range_text(char *buf, size_t size, const kcs_spec_target *t)
+{
+    const char *u = t->metric->unit[0] ? t->metric->unit : "1";
+    if (t->has_value)
+        snprintf(buf, size, "%.6g +/- %.6g %s", t->value, t->tolerance, u);
+    else if (isfinite(t->min) && isfinite(t->max))
+        snprintf(buf, size, "%.6g to %.6g %s", t->min, t->max, u);
+    else if (isfinite(t->min))
+        snprintf(buf, size, ">= %.6g %s", t->min, u);
+    else
+        snprintf(buf, size, "<= %.6g %s", t->max, u);
+}
+
+void kcs_report__outcome(rep *r, const kcs_spec *s, const kcs_target_result *res)
+{
+    rdoc *d = &r->doc;
+    rdoc_heading(d, 2, "outcome", "Outcome");
+    if (res->status == KCS_OK) {
+        rdoc_callout(d, "pass", "Every target is met: %s", res->message);
+        return;
+    }
+    rdoc_callout(d, "fail", "The targets are not met: %s", res->message);
+    if (!res->elastic)
+        return;
+    rdoc_para(d, "Diagnosis: the targets conflict within the bounds. The point reported is the "
+                 "elastic problem's, the smallest total violation (each target weighed by its "
+                 "width); each violated target, by how much and what holds it back:");
+    for (size_t j = 0; j < s->n_targets; j++) {
+        const kcs_target_outcome *o = &res->target[j];
+        if (o->met)
+            continue;
+        char range[96];
+        target_range_text(range, sizeof range, &s->targets[j]);
+        rdoc_list_item(d, "`%s`: achieved %.5g %s against %s, %.4g %s outside%s%s",
+                       s->targets[j].name, o->achieved, s->targets[j].metric->unit, range,
+                       o->violation, s->targets[j].metric->unit, o->limited_by[0] ? "; limited by " : "",
+                       o->limited_by);
+    }
+    rdoc_list_end(d);
+}
+
+void kcs_report__parameters(rep *r, const kcs_spec *s, const kcs_target_result *res)
+{
+    rdoc *d = &r->doc;
+    rdoc_heading(d, 2, "parameters", "Baseline and optimised parameters");
+    rdoc_para(d, "Free parameters in their design-file units. A bound multiplier is Ipopt's z: "
+                 "the objective's rate of change per unit of that bound (SI) while the bound is "
+                 "active.");
+    const char *hdr[] = {"parameter", "lower", "baseline", "optimised", "upper", "change",
+                         "active bound", "bound multiplier"};
+    rdoc_table_begin(d, 8, hdr);
+    for (size_t i = 0; i < s->n_free; i++) {
+        const kcs_spec_param *p = &s->free[i];
+        const kcs_target_param *q = &res->param[i];
+        char name[96], lo[48], base[48], opt[48], hi[48], ch[48], mult[32];
+        snprintf(name, sizeof name, "`%s`", p->path);
+        field_text(lo, sizeof lo, &p->field, p->lower);
+        field_text(base, sizeof base, &p->field, q->base);
+        field_text(opt, sizeof opt, &p->field, q->optimum);
+        field_text(hi, sizeof hi, &p->field, p->upper);
+        if (fabs(q->optimum - q->base) <= 1e-9 * (p->upper - p->lower))
+            snprintf(ch, sizeof ch, "~0");
+        else
+            field_text(ch, sizeof ch, &p->field, q->optimum - q->base);
+        const char *active = q->at_lower ? "lower" : q->at_upper ? "upper" : "-";
+        rfmt(mult, sizeof mult, q->at_lower ? q->mult_lower : q->at_upper ? q->mult_upper : (double)NAN, 4);
+        if (!q->at_lower && !q->at_upper)
+            snprintf(mult, sizeof mult, "-");
+        rdoc_table_row(d, (const char *[]){name, lo, base, opt, hi, ch, active, mult});
+    }
+    rdoc_table_end(d);
+}
+
+void kcs_report__targets(rep *r, const kcs_spec *s, const kcs_target_result *res)
+{
+    rdoc *d = &r->doc;
+    rdoc_heading(d, 2, "targets", "Targets");
+    const char *hdr[] = {"metric", "target", "baseline", "achieved", "margin", "result",
+                         "multiplier"};
+    rdoc_table_begin(d, 7, hdr);
+    for (size_t j = 0; j < s->n_targets; j++) {
+        const kcs_spec_target *t = &s->targets[j];
+        const kcs_target_outcome *o = &res->target[j];
+        char name[96], range[96], base[32], ach[32], mar[32], mult[32];
+        snprintf(name, sizeof name, "`%s`", t->name);
+        target_range_text(range, sizeof range, t);
+        rdoc_table_row(d, (const char *[]){name, range, rfmt(base, sizeof base, o->base_value, 5),
+                                           rfmt(ach, sizeof ach, o->achieved, 5),
+                                           rfmt(mar, sizeof mar, o->margin, 4),
+                                           o->met ? "pass" : "FAIL",
+                                           rfmt(mult, sizeof mult, o->multiplier, 4)});
+    }
+    rdoc_table_end(d);
+    if (res->elastic)
+        return;
+    rdoc_para(d, "What each target costs: moving an active limit by one unit of its metric "
+                 "changes the optimal objective (%s) by minus its multiplier. A target with a "
+                 "multiplier near 0 is not what sets the design.",
+              kcs_spec_objective_name(s->objective));
+    for (size_t j = 0; j < s->n_targets; j++) {
+        const kcs_spec_target *t = &s->targets[j];
+        double lam = res->target[j].multiplier;
+        /* Active: on its limit (margin ~ 0) with a multiplier that is not round-off. */
+        double size = fmax(1.0, fabs(res->target[j].achieved));
+        if (!isfinite(lam) || fabs(lam) < 1e-7 || res->target[j].margin > 1e-5 * size) {
+            rdoc_list_item(d, "`%s`: inactive (multiplier %.2g); it costs nothing at the optimum.",
+                           t->name, lam);
+            continue;
+        }
+        const char *limit = lam > 0 ? "upper" : "lower";
+        rdoc_list_item(d, "`%s`: the %s limit is active; raising it by 1 %s changes the objective "
+                          "by %+.4g (objective at the optimum %.4g).",
+                       t->name, limit, t->metric->unit[0] ? t->metric->unit : "(1)", -lam,
+                       res->run.objective);
+    }
+    rdoc_list_end(d);
+}
+
+void kcs_report__history(rep *r, const kcs_target_result *res)
+{
+    rdoc *d = &r->doc;
+    rdoc_heading(d, 2, "history", "Iteration history");
+    size_t n = res->run.history_len;
+    rdoc_para(d, "Ipopt: %s (%s), %zu iterations, objective %.6g%s; %zu objective and %zu "
+                 "constraint evaluations (finite differences included).",
+              res->run.message, res->run.backend_status_name, res->run.iterations,
+              res->run.objective, res->elastic ? " (elastic problem)" : "", res->run.f_evals,
+              res->run.g_evals);
+    if (n == 0)
+        return;
+    double *buf = malloc(4 * n * sizeof *buf);
+    if (!buf) {
+        r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
+        return;
+    }
+    double *k = buf, *f = buf + n, *pr = buf + 2 * n, *du = buf + 3 * n;
+    const char *hdr[] = {"iteration", "objective", "primal infeasibility", "dual infeasibility"};
+    rdoc_table_begin(d, 4, hdr);
+    for (size_t i = 0; i < n; i++) {
+        const kcs_optim_iter *it = &res->run.history[i];
+        k[i] = (double)i;
+        f[i] = it->objective > 0 ? log10(it->objective) : (double)NAN;
+        pr[i] = it->infeasibility > 0 ? log10(it->infeasibility) : (double)NAN;
+        du[i] = it->dual_infeasibility > 0 ? log10(it->dual_infeasibility) : (double)NAN;
+        char a[32], b[32], c[32], e[32];
+        snprintf(a, sizeof a, "%zu%s", i, it->restoration ? "r" : "");
+        rdoc_table_row(d, (const char *[]){a, rfmt(b, sizeof b, it->objective, 6),
+                                           rfmt(c, sizeof c, it->infeasibility, 3),
+                                           rfmt(e, sizeof e, it->dual_infeasibility, 3)});
+    }
+    rdoc_table_end(d);
+    kcs_plot p = {.title = "Convergence", .xlabel = "iteration (1)",
+                  .ylabel = "log10 of the value (1)", .n_series = 3,
+                  .series = {{"objective", k, f, n, KCS_PLOT_LINE_POINTS},
+                             {"primal infeasibility", k, pr, n, KCS_PLOT_LINE_POINTS},
+                             {"dual infeasibility", k, du, n, KCS_PLOT_DASHED}}};
+    rdoc_figure(d, "history", &p, "Ipopt's iterations: objective and the primal and dual "
+                                  "infeasibilities (log scale; a zero is not drawn).");
+    free(buf);
+}
+
+static const char *method_name(kcs_explore_method m)
+{
+    static const char *const names[] = {"grid", "Sobol", "Latin hypercube", "tolerance Monte Carlo"};
+    return names[m];
+}
+
+/* The explore statistics of each target as `kcsteer explore` keeps them: a pilot of the
+ * first samples fixes each histogram's range (widened by a tenth on each side, values
+ * beyond it counted at the edges), then every sample is added in constant memory. */
+enum { EXPLORE_PILOT = 1000, EXPLORE_BINS = 20 };
+
+static void stats_from_pilot(kcs_explore_stat *st, size_t m, const double *pilot, size_t n0)
+{
+    for (size_t j = 0; j < m; j++) {
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (size_t k = 0; k < n0; k++)
+            if (isfinite(pilot[k * m + j]))
+                lo = fmin(lo, pilot[k * m + j]), hi = fmax(hi, pilot[k * m + j]);
+        double w = 0.1 * (hi - lo);
+        kcs_explore_stat_init(&st[j], lo - w, hi + w, EXPLORE_BINS);
+        for (size_t k = 0; k < n0; k++)
+            kcs_explore_stat_add(&st[j], pilot[k * m + j]);
+    }
+}
+
+void kcs_report__explore(rep *r, const kcs_spec *s)
+{
+    rdoc *d = &r->doc;
+    const kcs_report_options *o = r->opt;
+    if (o->samples == 0)
+        return;
+    progress(r, "design-space exploration");
+    rdoc_heading(d, 2, "explore", "Design space: %s", method_name(o->explore));
+    kcs_explore_plan plan;
+    kcs_error e = {0};
+    if (kcs_explore_plan_init(&plan, s, o->explore, KCS_EXPLORE_NORMAL, o->samples, o->seed, &e)) {
+        note_error(r, "The exploration", &e);
+        return;
+    }
+    size_t n = (size_t)plan.n_samples, m = s->n_targets, nf = s->n_free;
+    size_t n0 = n < EXPLORE_PILOT ? n : EXPLORE_PILOT;
+    double *x = malloc(KCS_EXPLORE_BLOCK * nf * sizeof *x);
+    double *pilot = malloc(n0 * m * sizeof *pilot);
+    kcs_explore_stat *st = malloc(m * sizeof *st);
+    kcs_vehicle *w = malloc(sizeof *w);
+    if (!x || !pilot || !st || !w) {
+        free(x), free(pilot), free(st), free(w);
+        r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
+        return;
+    }
+    const kcs_vehicle *base = kcs_design_vehicle(s->base);
+    size_t all_met = 0, failed = 0, met[KCS_SPEC_MAX_TARGETS] = {0};
+    size_t next_tenth = 1;
+    for (size_t first = 0; first < n; first += KCS_EXPLORE_BLOCK) {
+        size_t count = n - first < KCS_EXPLORE_BLOCK ? n - first : KCS_EXPLORE_BLOCK;
+        if (rdoc_stopped(d))
+            goto out;
+        /* After the first block (the run has started), then every tenth. */
+        if (o->progress && first > 0 && (first == KCS_EXPLORE_BLOCK || first * 10 >= next_tenth * n)) {
+            fprintf(stderr, "kcsteer report: design space: %zu of %zu samples\n", first, n);
+            next_tenth = first * 10 / n + 1;
+        }
+        if (kcs_explore_samples(&plan, first, count, x, &e)) {
+            note_error(r, "The exploration", &e);
+            goto out;
+        }
+        for (size_t k = 0; k < count; k++) {
+            size_t i = first + k;
+            *w = *base;
+            for (size_t p = 0; p < nf; p++)
+                kcs_vehicle_field_set(w, &s->free[p].field, x[k * nf + p]);
+            int all = 1;
+            for (size_t j = 0; j < m; j++) {
+                double y = NAN;
+                if (kcs_metric_eval(&y, s->targets[j].metric, w, &s->targets[j].args, NULL))
+                    y = NAN, failed++;
+                int ok = kcs_explore_margin(&s->targets[j], y) >= 0.0;
+                met[j] += (size_t)ok, all &= ok;
+                if (i < n0)
+                    pilot[i * m + j] = y;
+                else
+                    kcs_explore_stat_add(&st[j], y);
+            }
+            all_met += (size_t)all;
+            if (i + 1 == n0)
+                stats_from_pilot(st, m, pilot, n0);
+        }
+    }
+    if (o->explore == KCS_EXPLORE_MONTECARLO)
+        rdoc_para(d, "%zu samples, each free parameter normal about its baseline with sigma = "
+                     "(upper - lower)/6 (seed %llu): the bounds are read as +/- 3 sigma "
+                     "tolerances.", n, (unsigned long long)o->seed);
+    else
+        rdoc_para(d, "%zu samples of the free parameters' box (%s).", n, method_name(o->explore));
+    rdoc_para(d, "Probability of meeting every target: %.4g %% (%zu of %zu samples)%s. "
+                 "Percentiles come from fine histograms, as `kcsteer explore` gives them.",
+              100.0 * (double)all_met / (double)n, all_met, n,
+              failed ? "; a metric that could not be computed counts as a miss" : "");
+    const char *hdr[] = {"metric", "target", "P(met)", "min", "P5", "P50", "P95", "max"};
+    rdoc_table_begin(d, 8, hdr);
+    for (size_t j = 0; j < m; j++) {
+        const kcs_spec_target *t = &s->targets[j];
+        char name[96], range[96], pm[32], q[5][32];
+        snprintf(name, sizeof name, "`%s`", t->name);
+        target_range_text(range, sizeof range, t);
+        snprintf(pm, sizeof pm, "%.4g %%", 100.0 * (double)met[j] / (double)n);
+        int any = st[j].n > 0;
+        rfmt(q[0], sizeof q[0], any ? st[j].min : (double)NAN, 5);
+        rfmt(q[1], sizeof q[1], any ? kcs_explore_stat_quantile(&st[j], 0.05) : (double)NAN, 5);
+        rfmt(q[2], sizeof q[2], any ? kcs_explore_stat_quantile(&st[j], 0.50) : (double)NAN, 5);
+        rfmt(q[3], sizeof q[3], any ? kcs_explore_stat_quantile(&st[j], 0.95) : (double)NAN, 5);
+        rfmt(q[4], sizeof q[4], any ? st[j].max : (double)NAN, 5);
+        rdoc_table_row(d, (const char *[]){name, range, pm, q[0], q[1], q[2], q[3], q[4]});
+    }
+    rdoc_table_end(d);
+    /* Histograms drawn as steps, the target's limits marked. */
+    for (size_t j = 0; j < m && d->status == KCS_OK; j++) {
+        const kcs_spec_target *t = &s->targets[j];
+        if (st[j].n == 0)
+            continue;
+        double hx[2 * EXPLORE_BINS + 2], hy[2 * EXPLORE_BINS + 2];
+        double lo = st[j].lo, bw = (st[j].hi - st[j].lo) / EXPLORE_BINS;
+        hx[0] = lo, hy[0] = 0.0;
+        for (unsigned b = 0; b < EXPLORE_BINS; b++) {
+            double share = 100.0 * (double)kcs_explore_stat_bin(&st[j], b) / (double)n;
+            hx[1 + 2 * b] = lo + bw * b, hy[1 + 2 * b] = share;
+            hx[2 + 2 * b] = lo + bw * (b + 1), hy[2 + 2 * b] = share;
+        }
+        hx[2 * EXPLORE_BINS + 1] = st[j].hi, hy[2 * EXPLORE_BINS + 1] = 0.0;
+        char xl[128], title[160], id[96], cap[256];
+        const char *label = strcmp(t->name, t->metric->name) == 0
+                                ? kcs_report__metric_label(t->metric->name) : t->name;
+        snprintf(xl, sizeof xl, "%s (%s)", label, kcs_report__unit_label(t->metric->unit));
+        snprintf(title, sizeof title, "Distribution of the %s", label);
+        snprintf(id, sizeof id, "hist-%zu", j);
+        kcs_plot p = {.title = title, .xlabel = xl, .ylabel = "share of samples per bin (%)",
+                      .zero_y = 1, .n_series = 1,
+                      .series = {{"samples", hx, hy, 2 * EXPLORE_BINS + 2, KCS_PLOT_LINE}}};
+        if (isfinite(t->min))
+            p.vline[p.n_vlines++] = (kcs_plot_vline){t->min, "target min"};
+        if (isfinite(t->max))
+            p.vline[p.n_vlines++] = (kcs_plot_vline){t->max, "target max"};
+        snprintf(cap, sizeof cap, "Histogram of the %s (target `%s`) over the samples, 20 bins "
+                                  "(values beyond the range in the edge bins); the dotted lines are "
+                                  "the target's limits.", label, t->name);
+        rdoc_figure(d, id, &p, cap);
+    }
+out:
+    free(x), free(pilot), free(st), free(w);
+}
