@@ -992,6 +992,21 @@ static int run_explore(const ctx *c, summary *s, const char *output, const char 
     return status;
 }
 
+enum { O_PROGRESS = CLI_OPT_OWN, O_SAMPLES, O_SEED, O_JOBS, O_BINS, O_SUMMARY, O_METHOD,
+       O_DISTRIBUTION };
+static const struct option options[] = {
+    CLI_COMMON_OPTIONS,
+    {"progress", no_argument, NULL, O_PROGRESS},
+    {"samples", required_argument, NULL, O_SAMPLES},
+    {"seed", required_argument, NULL, O_SEED},
+    {"jobs", required_argument, NULL, O_JOBS},
+    {"bins", required_argument, NULL, O_BINS},
+    {"summary", required_argument, NULL, O_SUMMARY},
+    {"method", required_argument, NULL, O_METHOD},
+    {"distribution", required_argument, NULL, O_DISTRIBUTION},
+    {0},
+};
+
 int cmd_explore(int argc, char **argv)
 {
     common_opts co = {FMT_CSV, NULL, NULL};
@@ -1000,20 +1015,6 @@ int cmd_explore(int argc, char **argv)
     kcs_explore_dist dist = KCS_EXPLORE_NORMAL;
     const char *summary_path = NULL;
     int progress = isatty(2);
-    enum { O_PROGRESS = CLI_OPT_OWN, O_SAMPLES, O_SEED, O_JOBS, O_BINS, O_SUMMARY, O_METHOD,
-           O_DISTRIBUTION };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"progress", no_argument, NULL, O_PROGRESS},
-        {"samples", required_argument, NULL, O_SAMPLES},
-        {"seed", required_argument, NULL, O_SEED},
-        {"jobs", required_argument, NULL, O_JOBS},
-        {"bins", required_argument, NULL, O_BINS},
-        {"summary", required_argument, NULL, O_SUMMARY},
-        {"method", required_argument, NULL, O_METHOD},
-        {"distribution", required_argument, NULL, O_DISTRIBUTION},
-        {0},
-    };
     cli_args args;
     cli_args_init(&args, "explore", argc, argv, options, help);
     const char *val;

@@ -229,6 +229,98 @@ static int parse_cycles(unsigned *out, const char *val)
     return 0;
 }
 
+/* What the writers print. */
+typedef struct oncentre_out {
+    const kcs_design *d;
+    const kcs_oncentre_result *r;
+} oncentre_out;
+
+static void write_json(FILE *f, const void *ctx)
+{
+    const kcs_design *d = ((const oncentre_out *)ctx)->d;
+    const kcs_oncentre_result *r = ((const oncentre_out *)ctx)->r;
+    json j;
+    json_init(&j, f);
+    json_begin_object(&j);
+    json_kv_str(&j, "design", kcs_design_name(d));
+    json_kv_num(&j, "speed_mps", r->speed_mps);
+    json_kv_num(&j, "speed_kmh", r->speed_mps * 3.6);
+    json_kv_num(&j, "frequency_hz", r->frequency_hz);
+    json_kv_num(&j, "peak_ay_g", r->peak_ay_mps2 / MPS2_PER_G);
+    json_kv_num(&j, "cycles", (double)r->cycles);
+    json_kv_num(&j, "swa_amplitude_deg", r->swa_amplitude_rad * RAD2DEG);
+    json_kv_num(&j, "weave_peak_ay_g", r->weave_peak_ay_mps2 / MPS2_PER_G);
+    val_json(&j, "weave_ay_lag_s",
+             isfinite(r->weave_ay_lag_s) ? cli_val(r->weave_ay_lag_s) : cli_none("none", NO_LAG));
+    json_kv_num(&j, "column_friction_Nm", r->column_friction_nm);
+    json_kv_num(&j, "rack_friction_N", kcs_design_vehicle(d)->steering.rack_friction_n);
+    json_kv_num(&j, "rack_friction_torque_Nm", r->rack_friction_torque_nm);
+    json_key(&j, "rack_friction_ignored");
+    json_bool(&j, r->rack_friction_ignored);
+    json_kv_num(&j, "front_stiffness_without_steering_N_per_deg",
+                r->front_stiffness_n_per_rad / RAD2DEG);
+    json_kv_num(&j, "rear_stiffness_N_per_deg", r->rear_stiffness_n_per_rad / RAD2DEG);
+    json_metrics(&j, "quasi_static", &r->quasi_static);
+    json_metrics(&j, "weave", &r->weave);
+    json_key(&j, "loop");
+    json_begin_array(&j);
+    for (size_t i = 0; i < r->n; i++) {
+        double v[NLOOP];
+        loop_values(v, &r->loop[i]);
+        json_begin_object(&j);
+        for (size_t k = 0; k < NLOOP; k++)
+            json_kv_num(&j, loop_cols[k], v[k]);
+        json_end_object(&j);
+    }
+    json_end_array(&j);
+    json_end_object(&j);
+    json_finish(&j);
+}
+
+static void write_csv_loops(FILE *f, const void *ctx)
+{
+    const kcs_oncentre_result *r = ((const oncentre_out *)ctx)->r;
+    for (size_t k = 0; k < NLOOP; k++)
+        fprintf(f, "%s%s", k ? "," : "", loop_cols[k]);
+    fputc('\n', f);
+    for (size_t i = 0; i < r->n; i++) {
+        double v[NLOOP];
+        loop_values(v, &r->loop[i]);
+        for (size_t k = 0; k < NLOOP; k++) {
+            if (k)
+                fputc(',', f);
+            csv_num(f, v[k]);
+        }
+        fputc('\n', f);
+    }
+}
+
+static void write_csv_metrics(FILE *f, const void *ctx)
+{
+    const kcs_oncentre_result *r = ((const oncentre_out *)ctx)->r;
+    fputs("metric,unit,quasi_static,weave\n", f);
+    for (size_t k = 0; k < NROWS; k++) {
+        csv_str(f, rows[k].name);
+        fputc(',', f);
+        csv_str(f, rows[k].unit);
+        fputc(',', f);
+        csv_num(f, metric(&r->quasi_static, &rows[k]));
+        fputc(',', f);
+        csv_num(f, metric(&r->weave, &rows[k]));
+        fputc('\n', f);
+    }
+    fputs("sensitivity_ratio_minimum_to_0_1g,1,", f);
+    csv_num(f, ratio(&r->quasi_static));
+    fputc(',', f);
+    csv_num(f, ratio(&r->weave));
+    fputc('\n', f);
+}
+
+static void write_text_out(FILE *f, const void *ctx)
+{
+    write_text(f, ((const oncentre_out *)ctx)->d, ((const oncentre_out *)ctx)->r);
+}
+
 int cmd_oncentre(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -305,84 +397,12 @@ int cmd_oncentre(int argc, char **argv)
         status = cli_analysis_failed(d, &e);
         goto out;
     }
-    out_stream o;
-    if (out_open(&o, c.output)) {
-        status = EXIT_IO;
-        goto out;
-    }
-    FILE *f = o.f;
-    if (c.format == FMT_JSON) {
-        json j;
-        json_init(&j, f);
-        json_begin_object(&j);
-        json_kv_str(&j, "design", kcs_design_name(d));
-        json_kv_num(&j, "speed_mps", r->speed_mps);
-        json_kv_num(&j, "speed_kmh", r->speed_mps * 3.6);
-        json_kv_num(&j, "frequency_hz", r->frequency_hz);
-        json_kv_num(&j, "peak_ay_g", r->peak_ay_mps2 / MPS2_PER_G);
-        json_kv_num(&j, "cycles", (double)r->cycles);
-        json_kv_num(&j, "swa_amplitude_deg", r->swa_amplitude_rad * RAD2DEG);
-        json_kv_num(&j, "weave_peak_ay_g", r->weave_peak_ay_mps2 / MPS2_PER_G);
-        val_json(&j, "weave_ay_lag_s",
-                 isfinite(r->weave_ay_lag_s) ? cli_val(r->weave_ay_lag_s) : cli_none("none", NO_LAG));
-        json_kv_num(&j, "column_friction_Nm", r->column_friction_nm);
-        json_kv_num(&j, "rack_friction_N", kcs_design_vehicle(d)->steering.rack_friction_n);
-        json_kv_num(&j, "rack_friction_torque_Nm", r->rack_friction_torque_nm);
-        json_key(&j, "rack_friction_ignored");
-        json_bool(&j, r->rack_friction_ignored);
-        json_kv_num(&j, "front_stiffness_without_steering_N_per_deg",
-                    r->front_stiffness_n_per_rad / RAD2DEG);
-        json_kv_num(&j, "rear_stiffness_N_per_deg", r->rear_stiffness_n_per_rad / RAD2DEG);
-        json_metrics(&j, "quasi_static", &r->quasi_static);
-        json_metrics(&j, "weave", &r->weave);
-        json_key(&j, "loop");
-        json_begin_array(&j);
-        for (size_t i = 0; i < r->n; i++) {
-            double v[NLOOP];
-            loop_values(v, &r->loop[i]);
-            json_begin_object(&j);
-            for (size_t k = 0; k < NLOOP; k++)
-                json_kv_num(&j, loop_cols[k], v[k]);
-            json_end_object(&j);
-        }
-        json_end_array(&j);
-        json_end_object(&j);
-        json_finish(&j);
-    } else if (c.format == FMT_CSV && table_loops) {
-        for (size_t k = 0; k < NLOOP; k++)
-            fprintf(f, "%s%s", k ? "," : "", loop_cols[k]);
-        fputc('\n', f);
-        for (size_t i = 0; i < r->n; i++) {
-            double v[NLOOP];
-            loop_values(v, &r->loop[i]);
-            for (size_t k = 0; k < NLOOP; k++) {
-                if (k)
-                    fputc(',', f);
-                csv_num(f, v[k]);
-            }
-            fputc('\n', f);
-        }
-    } else if (c.format == FMT_CSV) {
-        fputs("metric,unit,quasi_static,weave\n", f);
-        for (size_t k = 0; k < NROWS; k++) {
-            csv_str(f, rows[k].name);
-            fputc(',', f);
-            csv_str(f, rows[k].unit);
-            fputc(',', f);
-            csv_num(f, metric(&r->quasi_static, &rows[k]));
-            fputc(',', f);
-            csv_num(f, metric(&r->weave, &rows[k]));
-            fputc('\n', f);
-        }
-        fputs("sensitivity_ratio_minimum_to_0_1g,1,", f);
-        csv_num(f, ratio(&r->quasi_static));
-        fputc(',', f);
-        csv_num(f, ratio(&r->weave));
-        fputc('\n', f);
-    } else {
-        write_text(f, d, r);
-    }
-    status = out_close(&o, 1);
+    const oncentre_out x = {d, r};
+    out_writer w = c.format == FMT_JSON                 ? write_json
+                   : c.format == FMT_CSV && table_loops ? write_csv_loops
+                   : c.format == FMT_CSV                ? write_csv_metrics
+                                                        : write_text_out;
+    status = out_write(c.output, w, &x);
 out:
     free(r);
     kcs_design_free(d);

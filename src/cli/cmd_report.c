@@ -68,14 +68,18 @@ static int parse_count(double *out, const char *opt, const char *val, double max
     return 0;
 }
 
-int cmd_report(int argc, char **argv)
-{
-    common_opts c = {FMT_TEXT, NULL, NULL};
-    kcs_report_options ro = KCS_REPORT_OPTIONS_INIT;
-    ro.progress = isatty(2);
-    double starts = 1, jobs = 1, samples = 1024, seed = 1;
+/* The command line of a report run. */
+typedef struct report_args {
+    common_opts c;
+    kcs_report_options ro;
+    double starts, jobs, samples, seed;
     const char *compare_files[KCS_REPORT_MAX_COMPARE];
-    size_t n_compare = 0;
+    size_t n_compare;
+} report_args;
+
+/* Read the options into @p x; returns -1, or the exit status to return now. */
+static int parse_options(report_args *x, int argc, char **argv)
+{
     enum { O_PROGRESS = CLI_OPT_OWN, O_STARTS, O_JOBS, O_SAMPLES, O_SEED, O_COMPARE, O_EXPLORE };
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
@@ -93,46 +97,46 @@ int cmd_report(int argc, char **argv)
     const char *val;
     for (int id; (id = cli_next(&a, &val)) != 0;) {
         if (id == O_PROGRESS) {
-            ro.progress = 1;
+            x->ro.progress = 1;
             continue;
         }
         if (id == O_STARTS) {
-            if (parse_count(&starts, "--starts", val, 10000))
+            if (parse_count(&x->starts, "--starts", val, 10000))
                 return EXIT_USAGE;
             continue;
         }
         if (id == O_JOBS) {
-            if (parse_count(&jobs, "--jobs", val, KCS_TARGET_JOBS_MAX))
+            if (parse_count(&x->jobs, "--jobs", val, KCS_TARGET_JOBS_MAX))
                 return EXIT_USAGE;
             continue;
         }
         if (id == O_SAMPLES) {
-            if (parse_count(&samples, "--samples", val, 1e6))
+            if (parse_count(&x->samples, "--samples", val, 1e6))
                 return EXIT_USAGE;
             continue;
         }
         if (id == O_SEED) {
-            if (parse_count(&seed, "--seed", val, 4294967295.0))
+            if (parse_count(&x->seed, "--seed", val, 4294967295.0))
                 return EXIT_USAGE;
             continue;
         }
         if (id == O_COMPARE) {
-            if (n_compare == KCS_REPORT_MAX_COMPARE) {
+            if (x->n_compare == KCS_REPORT_MAX_COMPARE) {
                 cli_usage_error("report", "--compare is given at most %d times", KCS_REPORT_MAX_COMPARE);
                 return EXIT_USAGE;
             }
-            compare_files[n_compare++] = val;
+            x->compare_files[x->n_compare++] = val;
             continue;
         }
         if (id == O_EXPLORE) {
             if (strcmp(val, "sobol") == 0)
-                ro.explore = KCS_EXPLORE_SOBOL;
+                x->ro.explore = KCS_EXPLORE_SOBOL;
             else if (strcmp(val, "lhs") == 0)
-                ro.explore = KCS_EXPLORE_LHS;
+                x->ro.explore = KCS_EXPLORE_LHS;
             else if (strcmp(val, "montecarlo") == 0)
-                ro.explore = KCS_EXPLORE_MONTECARLO;
+                x->ro.explore = KCS_EXPLORE_MONTECARLO;
             else if (strcmp(val, "none") == 0)
-                samples = 0;
+                x->samples = 0;
             else {
                 cli_usage_error("report", "unknown --explore method '%s' (sobol, lhs, montecarlo "
                                           "or none)", val);
@@ -140,10 +144,28 @@ int cmd_report(int argc, char **argv)
             }
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
+        int r = cli_common(&a, id, val, &x->c);
         if (r >= 0)
             return r;
     }
+    return -1;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    static report_args x; /* zeroed: the compare list */
+    x.c = (common_opts){FMT_TEXT, NULL, NULL};
+    x.ro = (kcs_report_options)KCS_REPORT_OPTIONS_INIT;
+    x.ro.progress = isatty(2);
+    x.starts = 1, x.jobs = 1, x.samples = 1024, x.seed = 1;
+    int parsed = parse_options(&x, argc, argv);
+    if (parsed >= 0)
+        return parsed;
+    common_opts c = x.c;
+    kcs_report_options ro = x.ro;
+    double starts = x.starts, jobs = x.jobs, samples = x.samples, seed = x.seed;
+    const char *const *compare_files = x.compare_files;
+    size_t n_compare = x.n_compare;
     if (!c.file) {
         cli_usage_error("report", "missing design or spec file");
         return EXIT_USAGE;
