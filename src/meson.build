@@ -8,6 +8,7 @@ kcs_sources = files(
   'fileio.c',
   'units.c',
   'curve.c',
+  'roots.c',
   'roll.c',
   'steering.c',
   'design_schema.c',

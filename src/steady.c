@@ -36,6 +36,7 @@
 
 #include "budget_priv.h"
 #include "error_priv.h"
+#include "roots_priv.h"
 
 #define PI 3.14159265358979323846
 #define HALF_PI (0.5 * PI)
@@ -186,26 +187,29 @@ static double mf_pair_eval(mf_pair *q, const mf_wheel w[2], double a)
 /* S(alpha) = target on [lo, hi] where S increases: Newton safeguarded by bisection.
  * Returns 1 when |S - target| <= tolf at q->a (q holds that evaluation), 0 when the
  * bracket holds no root. */
+typedef struct mf_target {
+    mf_pair *q;
+    const mf_wheel *w;
+    double target;
+} mf_target;
+
+static double mf_residual(double a, double *df, void *params)
+{
+    const mf_target *t = params;
+    double f = mf_pair_eval(t->q, t->w, a) - t->target;
+    *df = t->q->d[0] + t->q->d[1];
+    return f;
+}
+
 static int mf_invert(mf_pair *q, const mf_wheel w[2], double target, double lo, double hi,
                      double guess, double tolf)
 {
-    double x = guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
-    for (int it = 0; it < 200; it++) {
-        double f = mf_pair_eval(q, w, x) - target, d = q->d[0] + q->d[1];
-        if (fabs(f) <= tolf)
-            return 1;
-        if (f > 0.0)
-            hi = x;
-        else
-            lo = x;
-        double xn = x - f / d;
-        if (!(d > 0.0) || !(xn > lo && xn < hi))
-            xn = 0.5 * (lo + hi);
-        if (hi - lo <= 1e-16 * hi)
-            break;
-        x = xn;
-    }
-    return fabs(mf_pair_eval(q, w, x) - target) <= 1e3 * tolf;
+    mf_target t = {q, w, target};
+    kcs_root r;
+    double x0 = guess > lo && guess < hi ? guess : 0.5 * (lo + hi);
+    if (kcs_root__newton_bracketed(&r, mf_residual, &t, lo, hi, x0, tolf, 1e-16, 200))
+        return 1;
+    return fabs(mf_pair_eval(q, w, r.x) - target) <= 1e3 * tolf;
 }
 
 /* The axle peak: dS/dalpha = 0 between the two wheels' peak slips (Illinois). */

@@ -15,6 +15,7 @@
 #include <kcsteer/steering.h>
 
 #include "error_priv.h"
+#include "roots_priv.h"
 
 double kcs_steering_ratio(const kcs_steering *s)
 {
@@ -76,31 +77,37 @@ double kcs_steering_assist_pressure(const kcs_steering *s, double torque, double
     return p;
 }
 
-/* T/r_p + A_p P(T) = F for T, F >= 0: Newton safeguarded by bisection, so 100 steps
- * reach the resolution of a double unless P is not a function (NaN); returns 0 then. */
+typedef struct balance {
+    const kcs_steering *s;
+    double speed, target;
+} balance;
+
+/* T/r_p + A_p P(T) - F and its slope. */
+static double balance_residual(double t, double *df, void *params)
+{
+    const balance *b = params;
+    const double rp = b->s->rack_gain_m_per_rad, ap = b->s->rack_piston_area_m2;
+    double dp, p = kcs_steering_assist_pressure(b->s, t, b->speed, &dp);
+    *df = 1.0 / rp + ap * dp;
+    return t / rp + ap * p - b->target;
+}
+
+/* T/r_p + A_p P(T) = F for T, F >= 0: Newton safeguarded by bisection from T = F r_p (no
+ * assist), so 100 steps reach the resolution of a double unless P is not a function
+ * (NaN); returns 0 then. */
 static int balance_torque(double *t_out, const kcs_steering *s, double rack_force, double speed)
 {
-    const double rp = s->rack_gain_m_per_rad, ap = s->rack_piston_area_m2;
-    const double target = fabs(rack_force);
-    double lo = 0.0, hi = target * rp, t = hi;
-    int done = !(target > 0.0);
-    double f = 0.0;
-    for (int i = 0; i < 100 && !done; i++) {
-        double dp, p = kcs_steering_assist_pressure(s, t, speed, &dp);
-        f = t / rp + ap * p - target;
-        if (fabs(f) <= 1e-13 * target) {
-            done = 1;
-            break;
-        }
-        if (f > 0.0)
-            hi = t;
-        else
-            lo = t;
-        double step = t - f / (1.0 / rp + ap * dp);
-        t = (step > lo && step < hi) ? step : 0.5 * (lo + hi);
+    const double target = fabs(rack_force), hi = target * s->rack_gain_m_per_rad;
+    if (!(target > 0.0)) {
+        *t_out = copysign(hi, rack_force);
+        return 1;
     }
-    *t_out = copysign(t, rack_force);
-    return done || (isfinite(f) && hi - lo <= 1e-12 * hi);
+    balance b = {s, speed, target};
+    kcs_root r;
+    int done = kcs_root__newton_bracketed(&r, balance_residual, &b, 0.0, hi, hi, 1e-13 * target,
+                                          0.0, 100);
+    *t_out = copysign(r.x, rack_force);
+    return done || (isfinite(r.f) && r.hi - r.lo <= 1e-12 * r.hi);
 }
 
 /* +1 or -1: friction opposes the motion, which for winding on is along the load. A zero
