@@ -219,8 +219,6 @@ int cmd_report(int argc, char **argv);
 /** rad/(m/s^2) -> deg/g */
 #define DEG_PER_G(x) ((x) * KCS_DEG_PER_RAD * KCS_G_MPS2)
 
-#endif
-
 /** 1 if @p arg is --help or -h. */
 int opt_is_help(const char *arg);
 /** Check that the design file was given. */
@@ -230,3 +228,5 @@ int common_finish(const common_opts *c, const char *cmd);
  * printing any problem. Returns 0, or the exit status to return (the design is freed).
  */
 int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, const char *file);
+
+#endif

@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: MIT */
-/* kcsteer unit tests: the bracketed Newton root finder (roots_priv.h) against closed forms
+/* kcsteer unit tests: the bracketed Newton root finder (src/base/base.h) against closed forms
  * and gsl_root_fsolver_brent. */
 #include <math.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
-#include "roots_priv.h"
+#include "base.h"
 #include "kcstest.h"
 
 static int calls;

@@ -1,0 +1,11 @@
+# The base layer: error records, file output, units, curves, the JSON writer, the libyaml
+# front end of the loaders, the root finder (docs/architecture.md).
+kcs_base_sources = files(
+  'error.c',
+  'fileio.c',
+  'units.c',
+  'curve.c',
+  'json.c',
+  'yaml_doc.c',
+  'roots.c',
+)
