@@ -97,6 +97,10 @@ enum {
     {"format", required_argument, NULL, CLI_OPT_FORMAT},                                   \
     {"output", required_argument, NULL, 'o'},                                              \
     {"help", no_argument, NULL, 'h'}
+/** The table entries of --speed and --ay (cli_ay_speed() reads them). */
+#define CLI_AY_SPEED_OPTIONS                                                                 \
+    {"speed", required_argument, NULL, CLI_OPT_SPEED},                                     \
+    {"ay", required_argument, NULL, CLI_OPT_AY}
 #define CLI_MAX_OPTIONS 64
 typedef struct cli_args {
     const char *cmd;

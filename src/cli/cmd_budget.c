@@ -183,8 +183,7 @@ int cmd_budget(int argc, char **argv)
     double ay = 0.0, speed = KCS_REFERENCE_SPEED_MPS;
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
-        {"speed", required_argument, NULL, CLI_OPT_SPEED},
-        {"ay", required_argument, NULL, CLI_OPT_AY},
+        CLI_AY_SPEED_OPTIONS,
         {0},
     };
     cli_args a;

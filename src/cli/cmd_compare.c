@@ -208,8 +208,7 @@ int cmd_compare(int argc, char **argv)
     kcs_compare_options opt = KCS_COMPARE_OPTIONS_INIT;
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
-        {"speed", required_argument, NULL, CLI_OPT_SPEED},
-        {"ay", required_argument, NULL, CLI_OPT_AY},
+        CLI_AY_SPEED_OPTIONS,
         {0},
     };
     cli_args a;

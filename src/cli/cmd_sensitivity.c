@@ -279,8 +279,7 @@ int cmd_sensitivity(int argc, char **argv)
     enum { O_SWING = CLI_OPT_OWN, O_METRIC };
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
-        {"speed", required_argument, NULL, CLI_OPT_SPEED},
-        {"ay", required_argument, NULL, CLI_OPT_AY},
+        CLI_AY_SPEED_OPTIONS,
         {"swing", required_argument, NULL, O_SWING},
         {"metric", required_argument, NULL, O_METRIC},
         {0},

@@ -3,6 +3,7 @@
 kcs_steady_sources = files(
   'reconcile.c',
   'sweep.c',
+  'sweep_tyres.c',
   'steering_curves.c',
   'oncentre.c',
 )

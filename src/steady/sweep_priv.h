@@ -1,0 +1,62 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer internal: the sweep's model and state (sweep.c), and the tyres of an axle at its
+ * loads (sweep_tyres.c). */
+#ifndef KCS_SWEEP_PRIV_H
+#define KCS_SWEEP_PRIV_H
+
+#include <kcsteer/design.h>
+#include <kcsteer/steering.h>
+
+#define PI 3.14159265358979323846
+#define HALF_PI (0.5 * PI)
+
+/* Failure kinds of one axle at one ay. */
+enum { AXLE_OK = 0, AXLE_SATURATED = 1, AXLE_LIFT = 2, AXLE_BAD_TYRE = 3 };
+
+typedef struct tyre_model {
+    const kcs_axle *ax;
+    int mf;                 ///< Magic Formula on
+    double C, E, mu0, sens, fzn;
+    double xpeak;           ///< B alpha at a single tyre's peak; +inf when the curve has none
+} tyre_model;
+
+typedef struct model {
+    const kcs_vehicle *v;
+    double m, L;
+    double F[2];            ///< axle force per unit ay, kg
+    double fz0[2];          ///< static wheel load, N
+    double lambda[2];       ///< per-wheel load transfer per unit ay, N/(m/s^2)
+    double kp;              ///< roll gradient, rad/(m/s^2)
+    double ratio;           ///< overall steering ratio; 0 unknown
+    tyre_model t[2];
+    int any_mf;
+    int speed_sensitive;    ///< a speed-indexed valve family: the state depends on U
+} model;
+
+typedef struct axle_state {
+    double force;           ///< F_i A
+    double fz[2], thrust[2], fy[2];
+    double steer, camber, slip, eff;
+    double ct, xlt, peak;
+    double target;          ///< |F A + camber thrust|: what the tyres must give
+    double a_abs;           ///< |A| of this state
+    int fail;               ///< AXLE_*
+} axle_state;
+
+typedef struct state {
+    double roll;
+    axle_state ax[2];
+    kcs_steering_point sp;
+} state;
+
+/* sweep_tyres.c */
+/** Camber stiffness of one tyre at load @p fz. */
+double kcs_sweep__camber_c(const kcs_axle *ax, double fz);
+/** B alpha at the peak of a Magic Formula curve of shape @p C and curvature @p E (+inf
+ *  when the curve has none). */
+double kcs_sweep__mf_peak_x(double C, double E);
+/** Solve one axle's tyres at its loads for target = F A + camber thrust (>= 0 or < 0). */
+void kcs_sweep__axle_tyres(axle_state *s, const tyre_model *t, double lambda, int want_peak,
+                           const axle_state *hint);
+
+#endif
