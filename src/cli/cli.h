@@ -81,6 +81,57 @@ void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */
 int cli_exit_for(int status);
 
+/* options.c: a command's options from its getopt_long table, with kcsteer's messages. */
+#include <getopt.h>
+/** Option ids (struct option.val) shared by the commands; a command's own start at
+ *  CLI_OPT_OWN. -o and -h are 'o' and 'h'. */
+enum {
+    CLI_ARG = 1, ///< cli_next(): a positional argument
+    CLI_OPT_FORMAT = 256,
+    CLI_OPT_SPEED,
+    CLI_OPT_AY,
+    CLI_OPT_OWN = 300,
+};
+/** The table entries of --format, -o/--output and -h/--help (cli_common() handles them). */
+#define CLI_COMMON_OPTIONS                                                                   \
+    {"format", required_argument, NULL, CLI_OPT_FORMAT},                                   \
+    {"output", required_argument, NULL, 'o'},                                              \
+    {"help", no_argument, NULL, 'h'}
+/** The table entries of --speed and --ay (cli_ay_speed() reads them). */
+#define CLI_AY_SPEED_OPTIONS                                                                 \
+    {"speed", required_argument, NULL, CLI_OPT_SPEED},                                     \
+    {"ay", required_argument, NULL, CLI_OPT_AY}
+#define CLI_MAX_OPTIONS 64
+typedef struct cli_args {
+    const char *cmd;
+    int argc;
+    char **argv;
+    const struct option *opts; ///< the command's table, ending with {0}
+    const char *help;
+    const char *token;         ///< the argv element last returned (for messages)
+    unsigned char seen[CLI_MAX_OPTIONS];
+} cli_args;
+/** Start reading @p argv (argv[0] is the command) against @p opts. */
+void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
+                   const struct option *opts, const char *help);
+/**
+ * The next option or argument, in command-line order: its id (the table's val) with *val
+ * its value (NULL for a flag), CLI_ARG with *val the argument, 0 at the end, '?' for an
+ * unknown option (a->token; nothing printed), -1 for a usage error already printed (a
+ * missing value, a repeated option). Long options match by their whole name only.
+ */
+int cli_next(cli_args *a, const char **val);
+/**
+ * The common ids: --format, -o, --help (printed), the one positional design file, '?'
+ * ("unknown option"), -1. Returns -1 when handled, else the exit status to return now.
+ */
+int cli_common(cli_args *a, int id, const char *val, common_opts *c);
+/**
+ * --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100) in SI: 1 when @p id
+ * is one of them, 0 when not, -1 on a usage error (printed).
+ */
+int cli_ay_speed(const cli_args *a, int id, const char *val, double *ay_mps2, double *speed_mps);
+
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */
 /** The command being run, "kcsteer NAME", for messages (main() sets it). */
@@ -115,30 +166,35 @@ typedef void (*out_writer)(FILE *f, const void *ctx);
 /** out_open(), @p w, out_close(): returns the exit status (EXIT_IO when not written). */
 int out_write(const char *path, out_writer w, const void *ctx);
 
-/* A small JSON writer. */
-typedef struct json {
-    FILE *f;
-    int depth;
-    int first[32];
-    int after_key;
-} json;
-void json_init(json *j, FILE *f);
-void json_begin_object(json *j);
-void json_end_object(json *j);
-void json_begin_array(json *j);
-void json_end_array(json *j);
-void json_key(json *j, const char *key);
-void json_num(json *j, double v);      ///< null when not finite
-void json_int(json *j, long v);
-void json_str(json *j, const char *s);
-void json_bool(json *j, int v);
-void json_null(json *j);
-void json_kv_num(json *j, const char *key, double v);
-void json_kv_str(json *j, const char *key, const char *s);
-void json_finish(json *j);
+/* JSON through the library's one writer (kcsteer/json.h), under the names the commands
+ * use: pretty-printed, numbers to 12 significant digits. */
+typedef kcs_json json;
+static inline void json_init(json *j, FILE *f) { kcs_json_init(j, f, KCS_JSON_PRETTY, 12); }
+static inline void json_begin_object(json *j) { kcs_json_begin_object(j); }
+static inline void json_end_object(json *j) { kcs_json_end_object(j); }
+static inline void json_begin_array(json *j) { kcs_json_begin_array(j); }
+static inline void json_end_array(json *j) { kcs_json_end_array(j); }
+static inline void json_key(json *j, const char *key) { kcs_json_key(j, key); }
+static inline void json_num(json *j, double v) { kcs_json_num(j, v); } ///< null when not finite
+static inline void json_int(json *j, long v) { kcs_json_int(j, v); }
+static inline void json_str(json *j, const char *s) { kcs_json_str(j, s); }
+static inline void json_bool(json *j, int v) { kcs_json_bool(j, v); }
+static inline void json_null(json *j) { kcs_json_null(j); }
+static inline void json_kv_num(json *j, const char *key, double v) { kcs_json_kv_num(j, key, v); }
+static inline void json_kv_str(json *j, const char *key, const char *s)
+{
+    kcs_json_kv_str(j, key, s);
+}
+static inline void json_finish(json *j) { kcs_json_finish(j); }
 /** "key": [numbers] (null where not finite) and "key": [strings]. */
-void json_kv_num_array(json *j, const char *key, const double *v, size_t n);
-void json_kv_str_array(json *j, const char *key, const char *const *s, size_t n);
+static inline void json_kv_num_array(json *j, const char *key, const double *v, size_t n)
+{
+    kcs_json_kv_num_array(j, key, v, n);
+}
+static inline void json_kv_str_array(json *j, const char *key, const char *const *s, size_t n)
+{
+    kcs_json_kv_str_array(j, key, s, n);
+}
 /** CSV field quoting. */
 void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */
@@ -177,36 +233,8 @@ int cmd_identify(int argc, char **argv);
 /** rad/(m/s^2) -> deg/g */
 #define DEG_PER_G(x) ((x) * KCS_DEG_PER_RAD * KCS_G_MPS2)
 
-/**
- * Match option @p name at argv[*i] as "--name VALUE" or "--name=VALUE"; on a match
- * set *val (advancing *i past a separate value) and return 1; return -1 when the
- * value is missing or the option was given before (usage error printed; --compare and
- * --metric may repeat, -o and --output are one option), 0 when argv[*i] is another option.
- */
-int opt_value(int argc, char **argv, int *i, const char *name, const char **val, const char *cmd);
-/** 1 if argv[i] is --help or -h. */
+/** 1 if @p arg is --help or -h. */
 int opt_is_help(const char *arg);
-/**
- * Handle the options every analysis command shares (--format, -o/--output, --help)
- * and the positional design file. Returns 1 when argv[*i] was consumed, 0 when it is
- * not a common option, -1 on a usage error, 2 when help was printed.
- */
-int common_option(int argc, char **argv, int *i, common_opts *c, const char *cmd,
-                  const char *help);
-/**
- * common_option() for a command whose own options were tried first: returns -1 when
- * argv[*i] was consumed, else the exit status to return now (help printed: 0, usage
- * error or unknown option: 2).
- */
-int common_option_or_exit(int argc, char **argv, int *i, common_opts *c, const char *cmd,
-                          const char *help);
-/**
- * Match --ay G (g by default, >= 0) or --speed V (m/s by default, > 0) at argv[*i] and
- * store it in SI. Returns 1 when matched, 0 when argv[*i] is another option, -1 on a usage
- * error (printed).
- */
-int cli_opt_ay_speed(int argc, char **argv, int *i, const char *cmd, double *ay_mps2,
-                     double *speed_mps);
 /** Check that the design file was given. */
 int common_finish(const common_opts *c, const char *cmd);
 /**

@@ -153,19 +153,24 @@ int cmd_gg(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     double dirs = 72.0;
     gg_limit lim = {0, 0.0, 0.0, -1};
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m = opt_value(argc, argv, &i, "--ax", &val, "gg");
-        if (m < 0 || (m > 0 && cli_parse_ax(&lim.ax, "gg", val)))
-            return EXIT_USAGE;
-        if (m > 0) {
+    enum { O_AX = CLI_OPT_OWN, O_DIRECTIONS };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"ax", required_argument, NULL, O_AX},
+        {"directions", required_argument, NULL, O_DIRECTIONS},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "gg", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == O_AX) {
+            if (cli_parse_ax(&lim.ax, "gg", val))
+                return EXIT_USAGE;
             lim.asked = 1;
             continue;
         }
-        m = opt_value(argc, argv, &i, "--directions", &val, "gg");
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0) {
+        if (id == O_DIRECTIONS) {
             char *end;
             dirs = strtod(val, &end);
             if (*end || dirs != floor(dirs) || !(dirs >= 4.0 && dirs <= 3600.0)) {
@@ -174,7 +179,7 @@ int cmd_gg(int argc, char **argv)
             }
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, &c, "gg", help);
+        int r = cli_common(&a, id, val, &c);
         if (r >= 0)
             return r;
     }

@@ -227,18 +227,24 @@ static void write_csv(FILE *f, const void *vp)
 static int parse_args(int argc, char **argv, common_opts *c, const char **design,
                       kcs_identify_options *o)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *val;
-        int m;
-        if ((m = opt_value(argc, argv, &i, "--design", &val, "identify")) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
+    enum { O_DESIGN = CLI_OPT_OWN, O_METHOD, O_WINDOW, O_CUTOFF };
+    static const struct option options[] = {
+        CLI_COMMON_OPTIONS,
+        {"design", required_argument, NULL, O_DESIGN},
+        {"method", required_argument, NULL, O_METHOD},
+        {"window", required_argument, NULL, O_WINDOW},
+        {"cutoff", required_argument, NULL, O_CUTOFF},
+        {0},
+    };
+    cli_args a;
+    cli_args_init(&a, "identify", argc, argv, options, help);
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == O_DESIGN) {
             *design = val;
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--method", &val, "identify")) != 0) {
-            if (m < 0)
-                return EXIT_USAGE;
+        if (id == O_METHOD) {
             o->method = KCS_TEST_METHOD_UNKNOWN;
             for (int k = 0; k <= 2; k++)
                 if (strcmp(val, kcs_test_method_name((kcs_test_method)k)) == 0)
@@ -250,22 +256,22 @@ static int parse_args(int argc, char **argv, common_opts *c, const char **design
             }
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--window", &val, "identify")) != 0) {
-            if (m < 0 || cli_parse_quantity(&o->window_mps2, "--window", val, "g") ||
+        if (id == O_WINDOW) {
+            if (cli_parse_quantity(&o->window_mps2, "--window", val, "g") ||
                 cli_check_range("identify", "--window", val, o->window_mps2, 0.02 * MPS2_PER_G,
                                 2.0 * MPS2_PER_G, MPS2_PER_G, "g",
                                 "a fit needs 0.02 g of spread; 2 g is beyond any tyre"))
                 return EXIT_USAGE;
             continue;
         }
-        if ((m = opt_value(argc, argv, &i, "--cutoff", &val, "identify")) != 0) {
-            if (m < 0 || cli_parse_quantity(&o->cutoff_hz, "--cutoff", val, "Hz") ||
+        if (id == O_CUTOFF) {
+            if (cli_parse_quantity(&o->cutoff_hz, "--cutoff", val, "Hz") ||
                 cli_check_range("identify", "--cutoff", val, o->cutoff_hz, 0.1, 50.0, 1.0, "Hz",
                                 "steady-state content is below 2 Hz"))
                 return EXIT_USAGE;
             continue;
         }
-        int r = common_option_or_exit(argc, argv, &i, c, "identify", help);
+        int r = cli_common(&a, id, val, c);
         if (r >= 0)
             return r;
     }

@@ -8,4 +8,6 @@ kcs_report_sources = files(
   'report_traction.c',
   'report_correlation.c',
   'report.c',
+  'report_vehicle.c',
+  'report_spec.c',
 )

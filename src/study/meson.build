@@ -4,6 +4,8 @@ kcs_study_sources = files(
   'optim_ipopt.c',
   'metrics.c',
   'spec_yaml.c',
+  'spec_free.c',
+  'spec_targets.c',
   'target.c',
   'sensitivity.c',
   'compare.c',
