@@ -1,5 +1,5 @@
 kcs_headers = files('kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'units.h', 'design.h', 'design_write.h', 'budget.h',
-                    'bicycle.h', 'curve.h', 'solve.h', 'roll.h', 'steering.h', 'steady.h', 'oncentre.h', 'optim.h',
+                    'bicycle.h', 'curve.h', 'tyre_mf.h', 'solve.h', 'roll.h', 'steering.h', 'steady.h', 'oncentre.h', 'optim.h',
                     'sensitivity.h', 'compare.h',
                     'metrics.h', 'spec.h', 'target.h',
                     'explore.h', 'report.h', 'batch.h')

@@ -28,6 +28,7 @@ static const command commands[] = {
     {"oncentre", cmd_oncentre, "on-centre steering feel: sensitivity, torque gradients, weave"},
     {"sensitivity", cmd_sensitivity, "derivative, elasticity and swing of the metrics per design parameter"},
     {"compare", cmd_compare, "budgets and metrics of several designs side by side, with differences"},
+    {"tyre", cmd_tyre, "a Magic Formula tyre property file (.tir): stiffnesses, friction, trail"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
 
