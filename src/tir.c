@@ -204,8 +204,8 @@ static void store_string(ctx *c, int k, const char *v, size_t n)
     up[m] = '\0';
     static const int unit_keys[5] = {K_LENGTH, K_FORCE, K_ANGLE, K_MASS, K_TIME};
     for (int u = 0; u < 5; u++)
-        if (k == unit_keys[u])
-            snprintf(c->units[u], sizeof c->units[u], "%s", up);
+        if (k == unit_keys[u]) /* as written, for the message; compared case-blind */
+            snprintf(c->units[u], sizeof c->units[u], "%.*s", (int)(n < 23 ? n : 23), v);
     if (k == K_TYRESIDE)
         snprintf(c->t->side, sizeof c->t->side, "%s", up);
     if (k == K_PROPERTY_FILE_FORMAT)
@@ -314,7 +314,7 @@ static double unit_factor(int u, const char *name)
         {4, "MILLISECOND", 1e-3},
     };
     for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
-        if (t[i].u == u && strcmp(t[i].name, name) == 0)
+        if (t[i].u == u && word_is(name, strlen(name), t[i].name))
             return t[i].f;
     return 0.0;
 }
@@ -418,14 +418,14 @@ static int finish(ctx *c)
         if (!(t->p[k] > 0.0)) {
             loc l = c->key_at[k];
             rc = kcs_diag_add(c->diags, KCS_ESCHEMA, at(c, l.line, l.col),
-                              "%s = %g %s must be > 0", keys[k].name, t->p[k],
+                              "%s = %g %s: must be > 0", keys[k].name, t->p[k],
                               k == K_FNOMIN ? "N" : "m");
         }
     }
     if (t->given[K_NOMPRES] && !(t->p[K_NOMPRES] > 0.0)) {
         loc l = c->key_at[K_NOMPRES];
         rc = kcs_diag_add(c->diags, KCS_ESCHEMA, at(c, l.line, l.col),
-                          "NOMPRES = %g Pa must be > 0 (the pressure terms divide by it)",
+                          "NOMPRES = %g Pa: must be > 0 (the pressure terms divide by it)",
                           t->p[K_NOMPRES]);
     }
     return rc ? KCS_ESCHEMA : KCS_OK;

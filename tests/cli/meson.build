@@ -122,3 +122,8 @@ test('unanalysable', python3,
 test('exit-codes', python3,
      args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
+
+# kcsteer tyre: the MF 5.2 and 6.1 equations re-implemented in Python on a grid, a closed-form
+# .tir, the public files in ../shared/tir (skipped when absent) and tests/data/bad-tir.
+test('tyre', python3, args : [files('tyre_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
