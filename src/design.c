@@ -120,7 +120,8 @@ static void validate_axle(const kcs_vehicle *v, const kcs_axle *ax, const char *
     snprintf(q, sizeof q, "%s.tyre.cornering_stiffness", name);
     /* A key that was given but rejected still counts as given: no cascade of findings. */
     int has_axle = ax->axle_cornering_stiffness_n_per_rad > 0.0 || given(d, p);
-    int has_tyre = ax->stiffness_model != KCS_STIFFNESS_AXLE || given(d, q);
+    int has_tyre = ax->stiffness_model != KCS_STIFFNESS_AXLE || given(d, q) ||
+                   (d && d->tyre_file[strcmp(name, "rear") == 0]); /* reported there */
     if (has_axle && has_tyre)
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, q),
                      "%s: give either axle_cornering_stiffness or tyre.cornering_stiffness, not both",
@@ -545,6 +546,10 @@ void kcs_design_free(kcs_design *d)
     free(d->path);
     free(d->name);
     free(d->description);
+    for (int i = 0; i < 2; i++) {
+        free(d->tyre_file[i]);
+        kcs_tyre_mf_free(d->tyre_mf[i]);
+    }
     free(d);
 }
 
@@ -615,6 +620,7 @@ static int parse_into(kcs_design **out, const char *buf, size_t len, const char 
     finish_tables(d, diags);
     finish_defaults(&d->v, d);
     resolve_geometry(d, diags);
+    kcs_design__tyre_files(d, diags);
     kcs_design__validate(&d->v, d, diags);
     if (diags->count || diags->dropped) {
         sort_findings(diags, 0);

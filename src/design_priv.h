@@ -6,6 +6,7 @@
 #include <stddef.h>
 
 #include <kcsteer/design.h>
+#include <kcsteer/tyre_mf.h>
 
 typedef enum schema_kind {
     SK_MAP,        ///< a mapping of known keys
@@ -61,6 +62,8 @@ struct kcs_design {
     unsigned char item_angle[KCS_VALVE_FAMILY_MAX]; ///< the item's x is a valve angle
     double wheelbase_m;        ///< as given; 0 = absent (a + b is authoritative)
     kcs_srcloc root_loc;       ///< the top-level mapping
+    char *tyre_file[2];        ///< front, rear tyre.property_file as written; NULL = none
+    kcs_tyre_mf *tyre_mf[2];   ///< the files read (design_tyre.c)
 };
 
 /** Largest design file accepted, in bytes. */
@@ -68,6 +71,13 @@ size_t kcs_design__max_bytes(void);
 
 /** Walk the YAML in @p buf into @p d (design_yaml.c); schema findings go to @p diags. */
 int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags);
+
+/**
+ * Read each axle's tyre.property_file (relative to the design file) and set the axle's
+ * tyre model from it at the static wheel load (design_tyre.c); problems go to @p diags
+ * at the property_file key.
+ */
+void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags);
 
 /** Defaults of an empty model (the "not given" markers). */
 void kcs_vehicle__defaults(kcs_vehicle *v);

@@ -110,6 +110,9 @@
      OFF(ax.anti_roll_bar.shear_modulus_pa), POS, 0, "> 0", "79.3 GPa", "bar material shear modulus"}
 
 #define AXLE_TYRE_EXTRA(ax, AX)                                                                    \
+    {#ax ".tyre.property_file", SK_STRING, "", "", 0, ANY, 0, "path", "not given",                  \
+     "Magic Formula property file (.tir, MF 5.2 or 6.1), relative to the design file: the "      \
+     "tyre's stiffnesses, trail and saturating curve at the static wheel load"},                  \
     {#ax ".tyre.parking_torque", SK_NUMBER, "N*m", "N*m", OFF(ax.parking_torque_nm), POS, 0, "> 0", \
      "not given", "scrub torque of a non-rolling tyre at static load (parking effort)"},           \
     {#ax ".tyre.magic_formula", SK_MAP, "", "", 0, ANY, 0, "", "linear tyre",                      \

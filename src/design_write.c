@@ -259,6 +259,9 @@ static int wanted(const writer *w, size_t i)
     const kcs_axle *ax = axle_of(v, s->path);
     switch (s->kind) {
     case SK_STRING:
+        /* A property file is written as the tyre values it gave (self-contained). */
+        if (strstr(s->path, ".property_file"))
+            return 0;
         return w->d && (strcmp(s->path, "name") == 0 ? w->d->name : w->d->description) != NULL;
     case SK_MAP:
         /* The model switches these on; their keys are written only with them. */

@@ -560,6 +560,8 @@ static void load_string(loader *ld, size_t idx, const yaml_node_t *n)
         return;
     }
     char **slot = strcmp(s->path, "name") == 0 ? &ld->d->name : &ld->d->description;
+    if (strstr(s->path, ".tyre.property_file"))
+        slot = &ld->d->tyre_file[strncmp(s->path, "rear", 4) == 0];
     free(*slot);
     *slot = t;
 }

@@ -15,6 +15,7 @@ kcs_sources = files(
   'design_yaml.c',
   'design_plausible.c',
   'design_write.c',
+  'design_tyre.c',
   'budget.c',
   'bicycle.c',
   'bicycle_numeric.c',

@@ -309,6 +309,17 @@ double kcs_tyre_mf_slip_stiffness(const kcs_tyre_mf *t, double fz)
     return x.Kxk;
 }
 
+double kcs_tyre_mf_lateral_shape(const kcs_tyre_mf *t, double fz, double *shape,
+                                 double *curvature, double *mu_load_sensitivity)
+{
+    basic b;
+    basic_vars(&b, t, fz, 0.0, 0.0);
+    *shape = P(PCY1) * P(LCY);
+    *curvature = (P(PEY1) + P(PEY2) * b.dfz) * P(LEY);
+    *mu_load_sensitivity = safe_div(P(PDY2), P(PDY1));
+    return b.fz0p;
+}
+
 void kcs_tyre_mf_free(kcs_tyre_mf *t)
 {
     free(t);

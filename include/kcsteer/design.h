@@ -149,6 +149,7 @@ typedef struct kcs_vehicle {
 
 /** A loaded design file: name, model and where every value came from. Opaque. */
 typedef struct kcs_design kcs_design;
+typedef struct kcs_tyre_mf kcs_tyre_mf; /* kcsteer/tyre_mf.h */
 
 /**
  * Load and validate a design file.
@@ -183,6 +184,10 @@ KCS_API const char *kcs_design_name(const kcs_design *d);
 
 /** The path the design was loaded from. Owned by @p d. */
 KCS_API const char *kcs_design_path(const kcs_design *d);
+
+/** The Magic Formula tyre of the front (@p rear 0) or rear axle's tyre.property_file,
+ *  owned by the design; NULL when that axle has none. */
+KCS_API const kcs_tyre_mf *kcs_design_tyre_mf(const kcs_design *d, int rear);
 
 /**
  * Give an analysis error of this design's model a location: when @p err names design

@@ -108,6 +108,15 @@ KCS_API double kcs_tyre_mf_peak_mu_x(const kcs_tyre_mf *t, double fz);
 /** Pneumatic trail at zero slip (m), Dt of (4.E42) at gamma = 0: the trail's peak value. */
 KCS_API double kcs_tyre_mf_trail0(const kcs_tyre_mf *t, double fz);
 
+/**
+ * The lateral curve's shape for a simpler saturating model: *@p shape = PCY1 LCY, the
+ * curvature at @p fz averaged over both slip directions, (PEY1 + PEY2 dfz) LEY, and the
+ * friction's load sensitivity PDY2/PDY1 (mu(Fz) = mu(Fz0') (1 + sens dfz)). Returns the
+ * scaled nominal load Fz0' = FNOMIN LFZO (N).
+ */
+KCS_API double kcs_tyre_mf_lateral_shape(const kcs_tyre_mf *t, double fz, double *shape,
+                                         double *curvature, double *mu_load_sensitivity);
+
 /** Longitudinal slip stiffness Kxk (N per unit slip) at @p fz (gamma = 0, 4.E15). */
 KCS_API double kcs_tyre_mf_slip_stiffness(const kcs_tyre_mf *t, double fz);
 

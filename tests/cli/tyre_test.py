@@ -443,6 +443,44 @@ def bad_files():
            "exit %d\n--- got\n%s--- want\n%s" % (r.returncode, r.stderr.decode(), want.decode()))
 
 
+G = 9.80665
+
+
+def budget_check():
+    """The 0 g budget of a design on property files against the hand formulas at the
+    static wheel loads: tyre row W/(2 Ca) per axle, roll-camber row (Cg/Ca) x roll camber x
+    roll gradient, aligning-torque-steer row (1/2) ats x t x W, with Ca = |Kya(Fz)|,
+    Cg = Kyg(Fz) and t = -dMz/dFy at zero slip, all from the equations above."""
+    design = os.path.join("tests", "data", "tyre", "sedan-mf.yaml")
+    r = run("budget", design, "--format", "json")
+    if r.returncode:
+        ok(False, "budget of %s" % design, r.stderr.decode())
+        return
+    rows = {t["name"]: t for t in json.loads(r.stdout)["terms"]}
+    m, a, L = 1585.0, 1.065, 2.745
+    axles = (("front", m * (L - a) / L, "205-55R16-mf61.tir", 0.80, 0.32),
+             ("rear", m * a / L, "205-55R16-mf52.tir", 0.65, 0.07))
+    bad = []
+    for name, mass, tir, roll_camber, ats in axles:
+        t = Tyre(os.path.join(ROOT, "data", tir))
+        fz = 0.5 * mass * G
+        ca = abs(lat(t, fz, 0.0, 0.0)["Kya"])
+        cg = camber_stiffness(t, fz)
+        h = 1e-4
+        trail = -(mz(t, fz, h, 0)["Mz"] - mz(t, fz, -h, 0)["Mz"]) / (lat(t, fz, h, 0)["Fy"] - lat(t, fz, -h, 0)["Fy"])
+        want = {"tyre": mass / (2 * ca) * G * 180 / math.pi,
+                "roll_camber": cg / ca * roll_camber * 4.2,
+                "aligning_torque_steer": 0.5 * (ats / 100.0) * trail * mass * G}
+        for row, w in want.items():
+            got = rows[row][name + "_deg_per_g"]
+            if not close(got, w, 1e-7):
+                bad.append("%s %s: budget %r, hand %r" % (name, row, got, w))
+    ok(not bad, "budget with property files: tyre, roll-camber and aligning-torque rows = hand values "
+       "at the wheel loads", "\n".join(bad))
+    r = run("check", design)
+    ok(r.returncode == 0, "check: a design on property files is valid", r.stderr.decode())
+
+
 def usage_checks():
     r = run("tyre", "data/205-55R16-mf52.tir", "--slip", "75")
     ok(r.returncode == 2 and b"--slip" in r.stderr and b"60 deg" in r.stderr,
@@ -471,6 +509,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         closed_form_check(tmp)
     bad_files()
+    budget_check()
     usage_checks()
     tir = shared_dir()
     skip = None

@@ -1,0 +1,158 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: a design's tyre.property_file. The Magic Formula file is read once, at load,
+ * and sets the axle's tyre model at its static wheel load Fz0 (docs/tyre-mf.md):
+ *
+ *   cornering stiffness C(Fz) = c1 Fz + c2 Fz^2 with C(Fz0) = |Kya(Fz0)| and
+ *     c2 = C''(Fz0)/2 (<= 0), so the budget's tyre row is exact at the wheel load and the
+ *     load-transfer row follows the file's curvature (c2 = 0 without cg_height and track);
+ *   camber stiffness = Kyg(Fz0) in kcsteer's sign;
+ *   pneumatic trail = -dMz/dFy at zero slip and camber (the aligning stiffness over the
+ *     cornering stiffness, residual moment included);
+ *   the saturating tyre: mu(Fz) = |mu_y| (1 + (PDY2/PDY1) dfz) exactly, shape PCY1 LCY,
+ *     curvature (PEY1 + PEY2 dfz0) LEY (both slip directions alike).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "design_priv.h"
+#include "error_priv.h"
+
+static const char *const axle_name[2] = {"front", "rear"};
+
+static kcs_srcloc node_loc(const kcs_design *d, const char *path)
+{
+    size_t i = kcs_schema__find(path, strlen(path));
+    return i == (size_t)-1 ? (kcs_srcloc){d->path, 0, 0} : d->loc[i];
+}
+
+static int node_given(const kcs_design *d, const char *path)
+{
+    size_t i = kcs_schema__find(path, strlen(path));
+    return i != (size_t)-1 && d->loc[i].line != 0;
+}
+
+/* The file's path: as written when absolute, else beside the design file. */
+static char *resolve(const kcs_design *d, const char *file)
+{
+    const char *slash = d->path ? strrchr(d->path, '/') : NULL;
+    size_t dir = file[0] == '/' || !slash ? 0 : (size_t)(slash - d->path) + 1;
+    char *p = malloc(dir + strlen(file) + 1);
+    if (p) {
+        memcpy(p, d->path, dir);
+        strcpy(p + dir, file);
+    }
+    return p;
+}
+
+/* The file's findings as one error at the property_file key (the tyre file's own
+ * locations are in the message: the design's findings must not point into it). */
+static void report_file(const kcs_design *d, const char *key, const kcs_diag_list *tir,
+                        kcs_diag_list *diags)
+{
+    const kcs_srcloc at = node_loc(d, key);
+    char buf[512];
+    for (size_t i = 0; i < tir->count; i++) {
+        const kcs_error *e = &tir->items[i];
+        if (e->where.line)
+            snprintf(buf, sizeof buf, "%s:%zu:%zu: %s", e->where.file, e->where.line,
+                     e->where.column, e->message);
+        else
+            snprintf(buf, sizeof buf, "%s: %s", e->where.file, e->message);
+        kcs_diag_add(diags, e->code == KCS_ENOMEM ? KCS_ENOMEM : KCS_ESCHEMA, at, "%s: %s", key,
+                     buf);
+    }
+}
+
+/* Keys the file replaces: giving both is ambiguous. */
+static int conflicts(const kcs_design *d, int i, const char *key, kcs_diag_list *diags)
+{
+    static const char *const replaced[] = {"axle_cornering_stiffness", "tyre.cornering_stiffness",
+                                           "tyre.camber_stiffness", "tyre.pneumatic_trail",
+                                           "tyre.magic_formula"};
+    int n = 0;
+    char path[96];
+    for (size_t k = 0; k < sizeof replaced / sizeof replaced[0]; k++) {
+        snprintf(path, sizeof path, "%s.%s", axle_name[i], replaced[k]);
+        if (node_given(d, path)) {
+            kcs_diag_add(diags, KCS_ESCHEMA, node_loc(d, path),
+                         "%s: give either %s or %s, not both (the property file gives it)",
+                         path, key, path);
+            n++;
+        }
+    }
+    return n;
+}
+
+static void apply(kcs_vehicle *v, kcs_axle *ax, const kcs_tyre_mf *t, double fz0)
+{
+    /* C''(Fz0) from the analytic slope at Fz0 +- h. */
+    const double h = 1e-3 * fz0;
+    double d0, dp, dm;
+    const double c = kcs_tyre_mf_cornering_stiffness(t, fz0, 0.0, &d0);
+    kcs_tyre_mf_cornering_stiffness(t, fz0 + h, 0.0, &dp);
+    kcs_tyre_mf_cornering_stiffness(t, fz0 - h, 0.0, &dm);
+    double c2 = 0.5 * (dp - dm) / (2.0 * h);
+    if (!(c2 < 0.0) || !(v->cg_height_m > 0.0) || !(ax->track_m > 0.0))
+        c2 = 0.0;
+    ax->stiffness_model = KCS_STIFFNESS_COEFF;
+    ax->cornering_c2_per_rad_n = c2;
+    ax->cornering_c1_per_rad = (c - c2 * fz0 * fz0) / fz0;
+    ax->camber_model = KCS_CAMBER_TYRE;
+    ax->camber_stiffness_n_per_rad = kcs_tyre_mf_camber_stiffness(t, fz0);
+    const double a = 1e-4;
+    const double dfy = kcs_tyre_mf_fy(t, fz0, a, 0.0) - kcs_tyre_mf_fy(t, fz0, -a, 0.0);
+    const double dmz = kcs_tyre_mf_mz(t, fz0, a, 0.0, NULL, NULL) -
+                       kcs_tyre_mf_mz(t, fz0, -a, 0.0, NULL, NULL);
+    ax->pneumatic_trail_m = dfy != 0.0 ? -dmz / dfy : 0.0;
+    double shape, curv, sens;
+    const double fzn = kcs_tyre_mf_lateral_shape(t, fz0, &shape, &curv, &sens);
+    const double mu = kcs_tyre_mf_peak_mu(t, fzn);
+    /* The saturating model's range (1 < C < 2, E <= 1): outside it the tyre stays linear. */
+    if (shape > 1.0 && shape < 2.0 && curv <= 1.0 && mu > 0.0 && fabs(sens) <= 1.0) {
+        ax->magic_formula.enabled = 1;
+        ax->magic_formula.peak_friction = mu;
+        ax->magic_formula.friction_load_sensitivity = sens;
+        ax->magic_formula.nominal_load_n = fzn;
+        ax->magic_formula.shape = shape;
+        ax->magic_formula.curvature = curv;
+    }
+}
+
+void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags)
+{
+    kcs_axle *axes[2] = {&d->v.front, &d->v.rear};
+    const double L = d->v.a_m + d->v.b_m;
+    for (int i = 0; i < 2; i++) {
+        if (!d->tyre_file[i])
+            continue;
+        char key[64];
+        snprintf(key, sizeof key, "%s.tyre.property_file", axle_name[i]);
+        if (conflicts(d, i, key, diags))
+            continue;
+        char *path = resolve(d, d->tyre_file[i]);
+        kcs_diag_list *tir = malloc(sizeof *tir);
+        if (!path || !tir) {
+            free(path);
+            free(tir);
+            kcs_diag_add(diags, KCS_ENOMEM, node_loc(d, key), "out of memory");
+            continue;
+        }
+        kcs_diag_init(tir);
+        if (kcs_tyre_mf_load(&d->tyre_mf[i], path, tir, NULL) != KCS_OK)
+            report_file(d, key, tir, diags);
+        free(tir);
+        free(path);
+        if (!d->tyre_mf[i] || !(d->v.mass_kg > 0.0) || !(L > 0.0))
+            continue; /* the mass or geometry finding has been reported */
+        const double share = i == 0 ? d->v.b_m / L : d->v.a_m / L;
+        apply(&d->v, axes[i], d->tyre_mf[i], 0.5 * d->v.mass_kg * share * KCS_G_MPS2);
+    }
+}
+
+const kcs_tyre_mf *kcs_design_tyre_mf(const kcs_design *d, int rear)
+{
+    return d ? d->tyre_mf[rear ? 1 : 0] : NULL;
+}
