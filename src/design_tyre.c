@@ -152,6 +152,11 @@ void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags)
     }
 }
 
+const char *kcs_design_tyre_file(const kcs_design *d, int rear)
+{
+    return d ? d->tyre_file[rear ? 1 : 0] : NULL;
+}
+
 const kcs_tyre_mf *kcs_design_tyre_mf(const kcs_design *d, int rear)
 {
     return d ? d->tyre_mf[rear ? 1 : 0] : NULL;

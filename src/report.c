@@ -733,6 +733,7 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
             kcs_report__compare(&r.doc, "compare", "Side by side", n + 1, vs, names);
         }
         vehicle_sections(&r, v, NULL);
+        kcs_report__tyres(&r.doc, design);
     }
     rc = rdoc_close(&r.doc);
     if (out)

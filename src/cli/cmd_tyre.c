@@ -213,14 +213,13 @@ static void write_text(FILE *f, const void *vctx)
     if (kcs_tyre_mf_pressure(t) > 0.0)
         fprintf(f, ", pressure %.0f kPa", kcs_tyre_mf_pressure(t) / 1e3);
     fputs("\n\n", f);
-    static const char *label[] = {
-        "load Fz                      N", "cornering stiffness |Kya| N/deg",
-        "cornering coefficient    1/deg", "load sensitivity d|Kya|/dFz 1/deg",
-        "camber stiffness         N/deg", "peak friction mu_y",
-        "peak friction mu_x", "trail at zero slip          mm",
-        "slip stiffness Kxk           N"};
+    static const char *label[][2] = {
+        {"load Fz", "N"}, {"cornering stiffness |Kya|", "N/deg"},
+        {"cornering coefficient |Kya|/Fz", "1/deg"}, {"load sensitivity d|Kya|/dFz", "1/deg"},
+        {"camber stiffness", "N/deg"}, {"peak friction mu_y", "1"}, {"peak friction mu_x", "1"},
+        {"trail at zero slip", "mm"}, {"slip stiffness Kxk", "N"}};
     for (size_t row = 0; row < sizeof label / sizeof label[0]; row++) {
-        fprintf(f, "%-34s", label[row]);
+        fprintf(f, "%-31s %-5s", label[row][0], label[row][1]);
         for (size_t i = 0; i < o->nload; i++) {
             char_row r;
             char_at(&r, t, o->load[i]);

@@ -494,7 +494,7 @@ def usage_checks():
        "csv: a header and three loads", r.stdout.decode())
     r = run("tyre", "data/205-55R16-mf61.tir")
     txt = r.stdout.decode()
-    ok(r.returncode == 0 and "N/deg" in txt and "trail at zero slip          mm" in txt and "nan" not in txt,
+    ok(r.returncode == 0 and "N/deg" in txt and re.search(r"(?m)^trail at zero slip +mm ", txt) and "nan" not in txt,
        "text: units on every row, no nan", txt)
 
 

@@ -1,0 +1,102 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer: the report's tyre section: each Magic Formula property file of the design, its
+ * characteristic values and Fy, Mz and trail against slip angle at three loads. */
+#include <math.h>
+#include <stdio.h>
+
+#include <kcsteer/design.h>
+#include <kcsteer/tyre_mf.h>
+
+#include "report_priv.h"
+
+#define G_MPS2 9.80665
+#define DEG_PER_RAD 57.29577951308232
+#define TYRE_POINTS 61
+
+static void tyre_table(rdoc *d, const kcs_tyre_mf *t, const double fz[3])
+{
+    static const char *const head[] = {"quantity (per tyre)", "light", "static", "heavy"};
+    rdoc_table_begin(d, 4, head);
+    char c[4][32];
+    const char *cells[4] = {c[0], c[1], c[2], c[3]};
+    for (int row = 0; row < 6; row++) {
+        static const char *const label[] = {"wheel load Fz (N)", "cornering stiffness (N/deg)",
+                                            "camber stiffness (N/deg)", "peak friction mu_y",
+                                            "trail at zero slip (mm)", "slip stiffness Kxk (N)"};
+        snprintf(c[0], sizeof c[0], "%s", label[row]);
+        for (int i = 0; i < 3; i++) {
+            const double v[] = {fz[i],
+                                kcs_tyre_mf_cornering_stiffness(t, fz[i], 0.0, NULL) / DEG_PER_RAD,
+                                kcs_tyre_mf_camber_stiffness(t, fz[i]) / DEG_PER_RAD,
+                                kcs_tyre_mf_peak_mu(t, fz[i]), 1e3 * kcs_tyre_mf_trail0(t, fz[i]),
+                                kcs_tyre_mf_slip_stiffness(t, fz[i])};
+            rfmt(c[i + 1], sizeof c[i + 1], v[row], 4);
+        }
+        rdoc_table_row(d, cells);
+    }
+    rdoc_table_end(d);
+}
+
+static void tyre_axle(rdoc *d, const kcs_design *design, int rear)
+{
+    const kcs_tyre_mf *t = kcs_design_tyre_mf(design, rear);
+    const kcs_vehicle *v = kcs_design_vehicle(design);
+    const char *axle = rear ? "rear" : "front";
+    const double L = v->a_m + v->b_m;
+    const double fz0 = 0.5 * v->mass_kg * G_MPS2 * (rear ? v->a_m : v->b_m) / L;
+    const double fz[3] = {0.5 * fz0, fz0, 1.5 * fz0};
+    rdoc_heading(d, 3, rear ? "tyre-rear" : "tyre-front", "%s tyre: `%s`", rear ? "Rear" : "Front",
+                 kcs_design_tyre_file(design, rear));
+    rdoc_para(d, "%s, evaluated as written (ISO axes, no side mirroring). The model takes the "
+                 "cornering stiffness, camber stiffness and trail at the static wheel load "
+                 "(%.0f N) and the peak friction and curve shape for the limit.",
+              kcs_tyre_mf_version(t) == KCS_MF_61 ? "MF 6.1" : "MF 5.2", fz0);
+    tyre_table(d, t, fz);
+    static double a[TYRE_POINTS], fy[3][TYRE_POINTS], mz[3][TYRE_POINTS], tr[3][TYRE_POINTS];
+    for (int k = 0; k < TYRE_POINTS; k++) {
+        a[k] = 15.0 * k / (TYRE_POINTS - 1);
+        for (int i = 0; i < 3; i++) {
+            fy[i][k] = -kcs_tyre_mf_fy(t, fz[i], a[k] / DEG_PER_RAD, 0.0);
+            mz[i][k] = kcs_tyre_mf_mz(t, fz[i], a[k] / DEG_PER_RAD, 0.0, &tr[i][k], NULL);
+            tr[i][k] *= 1e3;
+        }
+    }
+    char lab[3][48], id[32], title[96];
+    for (int i = 0; i < 3; i++)
+        snprintf(lab[i], sizeof lab[i], "Fz %.0f N", fz[i]);
+    const double *ys[3][3] = {{fy[0], fy[1], fy[2]}, {mz[0], mz[1], mz[2]}, {tr[0], tr[1], tr[2]}};
+    static const char *const what[3] = {"fy", "mz", "trail"};
+    static const char *const ylabel[3] = {"lateral force -Fy (N)", "aligning moment Mz (N*m)",
+                                          "pneumatic trail t (mm)"};
+    static const char *const cap[3] = {
+        "Lateral force against slip angle at three loads, zero camber (-Fy: toward the turn "
+        "for a positive slip angle).",
+        "Aligning moment against slip angle: it peaks and falls well before the lateral force "
+        "does, which is what lightens the steering near the limit.",
+        "Pneumatic trail against slip angle: largest at zero slip, falling as the contact patch "
+        "slides from its rear."};
+    for (int f = 0; f < 3; f++) {
+        snprintf(id, sizeof id, "tyre-%s-%s", axle, what[f]);
+        snprintf(title, sizeof title, "%s tyre: %s vs slip angle", rear ? "Rear" : "Front",
+                 f == 0 ? "Fy" : f == 1 ? "Mz" : "trail");
+        kcs_plot p = {.title = title, .xlabel = "slip angle (deg)", .ylabel = ylabel[f],
+                      .zero_y = 1, .n_series = 3,
+                      .series = {{lab[0], a, ys[f][0], TYRE_POINTS, KCS_PLOT_DASHED},
+                                 {lab[1], a, ys[f][1], TYRE_POINTS, KCS_PLOT_LINE},
+                                 {lab[2], a, ys[f][2], TYRE_POINTS, KCS_PLOT_LINE_POINTS}}};
+        rdoc_figure(d, id, &p, cap[f]);
+    }
+}
+
+void kcs_report__tyres(rdoc *d, const kcs_design *design)
+{
+    const int front = kcs_design_tyre_mf(design, 0) != NULL;
+    const int rear = kcs_design_tyre_mf(design, 1) != NULL;
+    if (!front && !rear)
+        return;
+    rdoc_heading(d, 2, "tyres", "Tyres: Magic Formula property files");
+    if (front)
+        tyre_axle(d, design, 0);
+    if (rear)
+        tyre_axle(d, design, 1);
+}
