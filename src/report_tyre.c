@@ -83,7 +83,7 @@ static void tyre_axle(rdoc *d, const kcs_design *design, int rear)
                       .zero_y = 1, .n_series = 3,
                       .series = {{lab[0], a, ys[f][0], TYRE_POINTS, KCS_PLOT_DASHED},
                                  {lab[1], a, ys[f][1], TYRE_POINTS, KCS_PLOT_LINE},
-                                 {lab[2], a, ys[f][2], TYRE_POINTS, KCS_PLOT_LINE_POINTS}}};
+                                 {lab[2], a, ys[f][2], TYRE_POINTS, KCS_PLOT_LINE}}};
         rdoc_figure(d, id, &p, cap[f]);
     }
 }

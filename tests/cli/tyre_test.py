@@ -481,6 +481,52 @@ def budget_check():
     ok(r.returncode == 0, "check: a design on property files is valid", r.stderr.decode())
 
 
+def report_check():
+    """The report's tyre section: six charts whose data equal the equations (9 digits in
+    the data files) at the static wheel load and half and 1.5 times it."""
+    design = os.path.join("tests", "data", "tyre", "sedan-mf.yaml")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "rep")
+        r = run("report", design, "-o", out)
+        if r.returncode:
+            ok(False, "report of %s" % design, r.stderr.decode())
+            return
+        ids = ["tyre-%s-%s" % (a, q) for a in ("front", "rear") for q in ("fy", "mz", "trail")]
+        ok(all(os.path.exists(os.path.join(out, "plots", i + ".svg")) for i in ids),
+           "report: Fy, Mz and trail charts for both axles")
+        with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
+            md = f.read()
+        ok("## Tyres: Magic Formula property files" in md and "205-55R16-mf52.tir" in md,
+           "report: the tyre section names the files")
+        m, a, L = 1585.0, 1.065, 2.745
+        bad = []
+        for axle, mass, tir in (("front", m * (L - a) / L, "205-55R16-mf61.tir"),
+                                ("rear", m * a / L, "205-55R16-mf52.tir")):
+            t = Tyre(os.path.join(ROOT, "data", tir))
+            fz0 = 0.5 * mass * G
+            for q in ("fy", "mz", "trail"):
+                with open(os.path.join(out, "data", "tyre-%s-%s.json" % (axle, q))) as f:
+                    series = json.load(f)["series"]
+                if len(series) != 3:
+                    bad.append("%s %s: %d series" % (axle, q, len(series)))
+                    continue
+                for s_, fz in zip(series, (0.5 * fz0, fz0, 1.5 * fz0)):
+                    for x, y in zip(s_["x"], s_["y"]):
+                        al = math.radians(x)
+                        want = {"fy": -lat(t, fz, al, 0.0)["Fy"], "mz": mz(t, fz, al, 0.0)["Mz"],
+                                "trail": 1e3 * mz(t, fz, al, 0.0)["trail"]}[q]
+                        if not close(y, want, 1e-8, 1e-3):
+                            bad.append("%s %s Fz %g slip %g deg: %r vs %r" % (axle, q, fz, x, y, want))
+        ok(not bad, "report: the tyre charts' data equal the equations at 0.5, 1, 1.5 x the wheel load",
+           "\n".join(bad[:6]))
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "rep")
+        r = run("report", "designs/sedan.yaml", "-o", out)
+        md = open(os.path.join(out, "report.md"), encoding="utf-8").read() if r.returncode == 0 else ""
+        ok(r.returncode == 0 and "Tyres: Magic Formula" not in md,
+           "report of a design without property files: no tyre section", r.stderr.decode())
+
+
 def usage_checks():
     r = run("tyre", "data/205-55R16-mf52.tir", "--slip", "75")
     ok(r.returncode == 2 and b"--slip" in r.stderr and b"60 deg" in r.stderr,
@@ -510,6 +556,7 @@ def main():
         closed_form_check(tmp)
     bad_files()
     budget_check()
+    report_check()
     usage_checks()
     tir = shared_dir()
     skip = None
