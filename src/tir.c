@@ -148,6 +148,15 @@ static void section_line(ctx *c, const char *s, size_t n, size_t line, size_t co
                  (int)len, name);
 }
 
+/* At most 40 bytes of @p s for a message, control and non-ASCII bytes as '?'. */
+static void printable(char out[41], const char *s, size_t n)
+{
+    size_t m = n < 40 ? n : 40;
+    for (size_t i = 0; i < m; i++)
+        out[i] = s[i] >= 0x20 && s[i] < 0x7f ? s[i] : '?';
+    out[m] = '\0';
+}
+
 /* The value's text: quoted (without the quotes) or a bare token. Returns -1 on error. */
 static int value_text(ctx *c, const char *s, size_t n, size_t line, size_t col0, size_t *vb,
                       size_t *vl, int *quoted)
@@ -160,6 +169,7 @@ static int value_text(ctx *c, const char *s, size_t n, size_t line, size_t col0,
                -1;
     *quoted = s[i] == '\'' || s[i] == '"';
     size_t b = i, e;
+    char shown[41];
     if (*quoted) {
         e = i + 1;
         while (e < n && s[e] != s[i])
@@ -182,7 +192,8 @@ static int value_text(ctx *c, const char *s, size_t n, size_t line, size_t col0,
         e++;
     if (e < n)
         return kcs_diag_add(c->diags, KCS_ESCHEMA, at(c, line, col0 + e),
-                            "unexpected text after the value: '%.*s'", (int)(n - e), s + e),
+                            "unexpected text after the value: '%s'",
+                            (printable(shown, s + e, n - e), shown)),
                -1;
     return 0;
 }
@@ -221,9 +232,10 @@ static void key_line(ctx *c, const char *s, size_t n, size_t line, size_t col)
     while (eq < n && (s[eq] == ' ' || s[eq] == '\t'))
         eq++;
     if (e == 0 || eq == n || s[eq] != '=') {
+        char shown[41];
+        printable(shown, s, n);
         kcs_diag_add(c->diags, KCS_ESCHEMA, at(c, line, col),
-                     "cannot read '%.*s': expected NAME = value, a [SECTION] or a table row",
-                     (int)(n > 40 ? 40 : n), s);
+                     "cannot read '%s': expected NAME = value, a [SECTION] or a table row", shown);
         return;
     }
     size_t vb, vl;
@@ -269,8 +281,10 @@ static void key_line(ctx *c, const char *s, size_t n, size_t line, size_t col)
             x = NAN;
     }
     if (!isfinite(x)) {
-        kcs_diag_add(c->diags, KCS_ESCHEMA, at(c, line, vcol), "%s = '%.*s' is not a finite number",
-                     keys[k].name, (int)(vl > 40 ? 40 : vl), v);
+        char shown[41];
+        printable(shown, v, vl);
+        kcs_diag_add(c->diags, KCS_ESCHEMA, at(c, line, vcol), "%s = '%s' is not a finite number",
+                     keys[k].name, shown);
         return;
     }
     c->t->p[k] = x;
@@ -452,6 +466,16 @@ static int read_all(const char *path, char **buf, size_t *len, kcs_diag_list *di
                             TIR_MAX_BYTES >> 20);
     }
     b[n] = '\0';
+    const char *nul = memchr(b, '\0', n);
+    if (nul) {
+        size_t line = 1, col = 1;
+        for (const char *q = b; q < nul; q++, col++)
+            if (*q == '\n')
+                line++, col = 0;
+        free(b);
+        return kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){path, line, col},
+                            "a NUL byte: not a text property file");
+    }
     *buf = b;
     *len = n;
     return KCS_OK;
