@@ -10,7 +10,7 @@ harness_dep = declare_dependency(link_with : harness, include_directories : [inc
 kcs_unit_tests = []
 foreach n : ['fileio', 'units', 'curve', 'design', 'design_write', 'budget', 'bicycle', 'seeds', 'roll', 'steering', 'steady',
              'oncentre', 'optim', 'metrics', 'spec', 'target', 'explore', 'sensitivity', 'compare', 'report',
-             'plausible', 'batch']
+             'plausible', 'batch', 'tyre_mf']
   if import('fs').exists('unit/test_' + n + '.c')
     kcs_unit_tests += n
   endif
@@ -26,7 +26,7 @@ subdir('cli')
 # Every public header compiles on its own.
 foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'bicycle.h', 'roll.h',
              'steering.h', 'steady.h', 'oncentre.h',
-             'budget.h', 'solve.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h']
+             'budget.h', 'solve.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h', 'tyre_mf.h']
   src = configure_file(input : 'headers/header_test.c.in', output : 'header_' + h + '.c',
                        configuration : {'HEADER' : h})
   exe = executable('header-' + h.replace('.h', ''), src,
