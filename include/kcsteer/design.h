@@ -192,6 +192,9 @@ KCS_API const kcs_tyre_mf *kcs_design_tyre_mf(const kcs_design *d, int rear);
 /** That axle's tyre.property_file as written in the design, or NULL. */
 KCS_API const char *kcs_design_tyre_file(const kcs_design *d, int rear);
 
+/** The same resolved against the design file's folder (the path that was read), or NULL. */
+KCS_API const char *kcs_design_tyre_path(const kcs_design *d, int rear);
+
 /**
  * Give an analysis error of this design's model a location: when @p err names design
  * keys (kcs_error.key) and has no location yet, `where` becomes the value of the first

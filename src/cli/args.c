@@ -153,6 +153,8 @@ kcs_design *cli_load_design(const char *path)
         kcs_design_free(d);
         return NULL;
     }
+    for (int rear = 0; rear < 2; rear++) /* no output may replace a tyre file read */
+        cli_note_input(kcs_design_tyre_path(d, rear), "input property file");
     cli_print_warnings(d, 0);
     return d;
 }

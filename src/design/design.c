@@ -548,6 +548,7 @@ void kcs_design_free(kcs_design *d)
     free(d->description);
     for (int i = 0; i < 2; i++) {
         free(d->tyre_file[i]);
+        free(d->tyre_path[i]);
         kcs_tyre_mf_free(d->tyre_mf[i]);
     }
     free(d);

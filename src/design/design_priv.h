@@ -63,6 +63,7 @@ struct kcs_design {
     double wheelbase_m;        ///< as given; 0 = absent (a + b is authoritative)
     kcs_srcloc root_loc;       ///< the top-level mapping
     char *tyre_file[2];        ///< front, rear tyre.property_file as written; NULL = none
+    char *tyre_path[2];        ///< the same, resolved against the design's folder
     kcs_tyre_mf *tyre_mf[2];   ///< the files read (design_tyre.c)
 };
 

@@ -144,7 +144,8 @@ void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags)
         if (kcs_tyre_mf_load(&d->tyre_mf[i], path, tir, NULL) != KCS_OK)
             report_file(d, key, tir, diags);
         free(tir);
-        free(path);
+        free(d->tyre_path[i]);
+        d->tyre_path[i] = path;
         if (!d->tyre_mf[i] || !(d->v.mass_kg > 0.0) || !(L > 0.0))
             continue; /* the mass or geometry finding has been reported */
         const double share = i == 0 ? d->v.b_m / L : d->v.a_m / L;
@@ -155,6 +156,11 @@ void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags)
 const char *kcs_design_tyre_file(const kcs_design *d, int rear)
 {
     return d ? d->tyre_file[rear ? 1 : 0] : NULL;
+}
+
+const char *kcs_design_tyre_path(const kcs_design *d, int rear)
+{
+    return d ? d->tyre_path[rear ? 1 : 0] : NULL;
 }
 
 const kcs_tyre_mf *kcs_design_tyre_mf(const kcs_design *d, int rear)

@@ -702,9 +702,12 @@ int kcs_report_design(kcs_report_outcome *out, const char *dir, const kcs_design
     if (!dir || !design)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no report directory or design");
     rep r = {.opt = opts ? opts : &default_opts, .err = err};
-    kcs_report_input inputs[KCS_REPORT_MAX_COMPARE + 1] = {
+    kcs_report_input inputs[KCS_REPORT_MAX_COMPARE + 3] = {
         {kcs_design_path(design), "input design"}};
     size_t n_in = 1;
+    for (int rear = 0; rear < 2; rear++)
+        if (kcs_design_tyre_path(design, rear))
+            inputs[n_in++] = (kcs_report_input){kcs_design_tyre_path(design, rear), "input property file"};
     for (size_t i = 0; i < r.opt->n_compare && i < KCS_REPORT_MAX_COMPARE; i++)
         inputs[n_in++] = (kcs_report_input){kcs_design_path(r.opt->compare[i]), "input design"};
     kcs_report_dir tmp;

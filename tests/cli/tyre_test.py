@@ -527,6 +527,32 @@ def report_check():
            "report of a design without property files: no tyre section", r.stderr.decode())
 
 
+def refuse_check():
+    """kcsteer never writes over a property file it read: exit 4, the file unchanged (on
+    copies in a temporary folder, so that a failure cannot touch data/)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        tir = os.path.join(tmp, "tyre.tir")
+        with open(os.path.join(ROOT, "data", "205-55R16-mf61.tir"), "rb") as f:
+            before = f.read()
+        with open(tir, "wb") as f:
+            f.write(before)
+        design = os.path.join(tmp, "car.yaml")
+        with open(os.path.join(ROOT, "tests", "data", "tyre", "sedan-mf.yaml"), encoding="utf-8") as f:
+            text = f.read().replace("../../../data/205-55R16-mf61.tir", "tyre.tir")
+        with open(design, "w", encoding="utf-8") as f:
+            f.write(text.replace("../../../data/205-55R16-mf52.tir",
+                                 os.path.join(ROOT, "data", "205-55R16-mf52.tir")))
+        for args in (("budget", design), ("tyre", tir)):
+            r = run(*args, "-o", tir)
+            with open(tir, "rb") as f:
+                same = f.read() == before
+            want = ("kcsteer %s: refusing to write '%s': it is the input property file '%s'\n"
+                    % (args[0], tir, tir)).encode()
+            ok(r.returncode == 4 and same and r.stderr == want,
+               "%s -o the property file it read: refused, exit 4, file unchanged" % args[0],
+               "exit %d: %s" % (r.returncode, r.stderr.decode()))
+
+
 def usage_checks():
     r = run("tyre", "data/205-55R16-mf52.tir", "--slip", "75")
     ok(r.returncode == 2 and b"--slip" in r.stderr and b"60 deg" in r.stderr,
@@ -557,6 +583,7 @@ def main():
     bad_files()
     budget_check()
     report_check()
+    refuse_check()
     usage_checks()
     tir = shared_dir()
     skip = None
