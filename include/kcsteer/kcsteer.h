@@ -9,6 +9,7 @@
 #include "json.h"
 #include "units.h"
 #include "curve.h"
+#include "tyre_mf.h"
 #include "design.h"
 #include "design_write.h"
 #include "roll.h"

@@ -1,6 +1,6 @@
 kcs_headers = files('kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'json.h', 'units.h', 'design.h', 'design_write.h', 'budget.h',
                     'bicycle.h', 'curve.h', 'reconcile.h', 'roll.h', 'steering.h', 'steering_curves.h', 'sweep.h', 'oncentre.h', 'optim.h',
-                    'sensitivity.h', 'compare.h', 'identify.h',
+                    'sensitivity.h', 'compare.h', 'identify.h', 'tyre_mf.h',
                     'metrics.h', 'spec.h', 'target.h',
                     'explore.h', 'report.h', 'batch.h', 'traction.h')
 install_headers(kcs_headers, subdir : 'kcsteer')

@@ -30,6 +30,7 @@ static const command commands[] = {
     {"sensitivity", cmd_sensitivity, "derivative, elasticity and swing of the metrics per design parameter"},
     {"identify", cmd_identify, "K, Df, Dr and the linear range from a steady-state vehicle test (CSV)"},
     {"compare", cmd_compare, "budgets and metrics of several designs side by side, with differences"},
+    {"tyre", cmd_tyre, "a Magic Formula tyre property file (.tir): stiffnesses, friction, trail"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
 

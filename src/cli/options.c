@@ -50,7 +50,8 @@ static int find_val(const cli_args *a, int val)
 
 static int repeatable(const char *name)
 {
-    return strcmp(name, "compare") == 0 || strcmp(name, "metric") == 0;
+    return strcmp(name, "compare") == 0 || strcmp(name, "metric") == 0 ||
+           strcmp(name, "test") == 0;
 }
 
 /* The option at table entry @p k is met: refuse a repeat of a valued one. */

@@ -7,4 +7,7 @@ kcs_design_sources = files(
   'design_plausible.c',
   'design_write.c',
   'design_field.c',
+  'tir.c',
+  'tyre_mf.c',
+  'design_tyre.c',
 )

@@ -69,6 +69,9 @@ void kcs_report__traction(rdoc *d, const struct kcs_vehicle *v);
 /** The correlation section of @p n test files; nothing when @p n is 0. */
 void kcs_report__correlation(rdoc *d, const struct kcs_vehicle *v, size_t n,
                              const char *const *tests);
+/* report_tyre.c: the design's Magic Formula property files (nothing when it has none). */
+struct kcs_design;
+void kcs_report__tyres(rdoc *d, const struct kcs_design *design);
 
 /** What a person reads for metric @p name ("K_deg_per_g" -> "understeer gradient K"): the
  *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the
