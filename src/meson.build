@@ -6,6 +6,8 @@ kcs_sources = files(
   'fileio.c',
   'units.c',
   'curve.c',
+  'kcdata.c',
+  'kcdata_value.c',
   'roll.c',
   'steering.c',
   'design_schema.c',

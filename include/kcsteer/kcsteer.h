@@ -8,6 +8,7 @@
 #include "fileio.h"
 #include "units.h"
 #include "curve.h"
+#include "kcdata.h"
 #include "design.h"
 #include "design_write.h"
 #include "roll.h"

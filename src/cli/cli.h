@@ -161,6 +161,7 @@ int cmd_sensitivity(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_explore(int argc, char **argv);
 int cmd_report(int argc, char **argv);
+int cmd_kc(int argc, char **argv);
 
 #define RAD2DEG KCS_DEG_PER_RAD
 #define MPS2_PER_G KCS_G_MPS2

@@ -28,6 +28,7 @@ static const command commands[] = {
     {"oncentre", cmd_oncentre, "on-centre steering feel: sensitivity, torque gradients, weave"},
     {"sensitivity", cmd_sensitivity, "derivative, elasticity and swing of the metrics per design parameter"},
     {"compare", cmd_compare, "budgets and metrics of several designs side by side, with differences"},
+    {"kc", cmd_kc, "the gradient table of a K&C rig file (CSV), and its design lines"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
 

@@ -1,0 +1,785 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: K&C rig CSV files and their gradients (docs/kc-data.md). The file is kept in
+ * memory so that a finding about a cell can be located after the parse; the columns are
+ * converted to SI once.
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kcsteer/kcdata.h>
+
+#include "error_priv.h"
+
+/** Largest file accepted: a 100 000-row export of a dozen channels is ~10 MB. */
+#define MAX_FILE_BYTES (256u << 20)
+#define MAX_TESTS 16
+#define MAX_COLS 128
+#define KC_NAN ((double)NAN)
+
+enum dimension { DIM_LENGTH, DIM_ANGLE, DIM_FORCE, DIM_MOMENT, DIM_TIME };
+
+static const struct { const char *sym; double scale; enum dimension dim; } units[] = {
+    {"mm", 1e-3, DIM_LENGTH}, {"m", 1.0, DIM_LENGTH},         {"deg", 1.0 / KCS_DEG_PER_RAD, DIM_ANGLE},
+    {"rad", 1.0, DIM_ANGLE},  {"mrad", 1e-3, DIM_ANGLE},      {"N", 1.0, DIM_FORCE},
+    {"kN", 1e3, DIM_FORCE},   {"Nm", 1.0, DIM_MOMENT},        {"kNm", 1e3, DIM_MOMENT},
+    {"s", 1.0, DIM_TIME},
+};
+#define UNIT_LIST "mm, m, deg, rad, mrad, N, kN, Nm, kNm, s"
+
+static const char *const dim_words[] = {"a length (mm, m)", "an angle (deg, rad, mrad)",
+                                        "a force (N, kN)", "a moment (Nm, kNm)", "a time (s)"};
+
+/* Channels with a known meaning, and their dimension. */
+static const struct { const char *base; enum dimension dim; } known[] = {
+    {"wheel_travel", DIM_LENGTH}, {"body_roll", DIM_ANGLE},   {"lateral_force", DIM_FORCE},
+    {"aligning_torque", DIM_MOMENT}, {"toe", DIM_ANGLE},      {"camber", DIM_ANGLE},
+    {"lateral_displacement", DIM_LENGTH}, {"time", DIM_TIME},
+};
+
+static const struct { const char *name; kcs_kc_test kind; } test_names[] = {
+    {"bump", KCS_KC_BUMP},
+    {"heave", KCS_KC_BUMP},
+    {"bounce", KCS_KC_BUMP},
+    {"roll", KCS_KC_ROLL},
+    {"lateral_parallel", KCS_KC_LATERAL_PARALLEL},
+    {"lateral_opposed", KCS_KC_LATERAL_OPPOSED},
+    {"aligning_parallel", KCS_KC_ALIGNING_PARALLEL},
+    {"aligning_opposed", KCS_KC_ALIGNING_OPPOSED},
+};
+#define TEST_LIST "bump, roll, lateral_parallel, lateral_opposed, aligning_parallel, aligning_opposed"
+
+typedef struct column {
+    char name[64];     ///< as in the header, "front_toe_left_deg"
+    char channel[64];  ///< without the unit, "front_toe_left"
+    const char *unit;  ///< the suffix symbol
+    double scale;
+    size_t col;        ///< 1-based character column of the header cell
+    double *v;         ///< per row, SI; KC_NAN = empty cell
+} column;
+
+struct kcs_kcdata {
+    const char *name;  ///< borrowed
+    char *buf;         ///< the file, for locating cells
+    size_t len;
+    size_t header_line;
+    size_t ncols;
+    column cols[MAX_COLS];
+    long test_col;     ///< index among the cells of the `test` column, -1 = none
+    size_t ntests;
+    char test_label[MAX_TESTS][32];
+    kcs_kc_test test_kind[MAX_TESTS];
+    size_t nrows, cap;
+    size_t *row_line;  ///< 1-based line of each row
+    size_t *row_off;   ///< byte offset of each row's first character
+    unsigned char *row_test;
+};
+
+static const signed char conv_sign[KCS_KC_TEST_COUNT][3][2] = {
+    /*                     toe L,R   camber L,R   lateral disp L,R */
+    [KCS_KC_BUMP] = {{1, 1}, {1, 1}, {1, 1}},
+    [KCS_KC_ROLL] = {{1, -1}, {-1, 1}, {0, 0}},
+    [KCS_KC_LATERAL_PARALLEL] = {{1, -1}, {-1, 1}, {1, 1}},
+    [KCS_KC_LATERAL_OPPOSED] = {{1, 1}, {-1, -1}, {1, -1}},
+    [KCS_KC_ALIGNING_PARALLEL] = {{-1, 1}, {1, -1}, {0, 0}},
+    [KCS_KC_ALIGNING_OPPOSED] = {{-1, -1}, {1, 1}, {0, 0}},
+};
+
+/* kcsteer = sign * rig + offset: roll camber to the ground adds the body's own roll. */
+static int conv(double *sign, double *offset, kcs_kc_test t, kcs_kc_quantity q, kcs_kc_side s)
+{
+    if ((unsigned)t >= KCS_KC_TEST_COUNT || (unsigned)q > KCS_KC_LATERAL_DISP || (unsigned)s > 1 ||
+        conv_sign[t][q][s] == 0)
+        return KCS_EINVAL;
+    *sign = conv_sign[t][q][s];
+    *offset = (t == KCS_KC_ROLL && q == KCS_KC_CAMBER) ? 1.0 : 0.0;
+    return KCS_OK;
+}
+
+int kcs_kc_to_kcsteer(double *out, kcs_kc_test test, kcs_kc_quantity q, kcs_kc_side side,
+                      double rig_gradient)
+{
+    double s, o;
+    if (conv(&s, &o, test, q, side))
+        return KCS_EINVAL;
+    *out = s * rig_gradient + o;
+    return KCS_OK;
+}
+
+int kcs_kc_to_rig(double *out, kcs_kc_test test, kcs_kc_quantity q, kcs_kc_side side,
+                  double kcsteer_value)
+{
+    double s, o;
+    if (conv(&s, &o, test, q, side))
+        return KCS_EINVAL;
+    *out = (kcsteer_value - o) / s;
+    return KCS_OK;
+}
+
+const char *kcs_kc_test_name(kcs_kc_test test)
+{
+    static const char *const n[] = {"bump", "roll", "lateral_parallel", "lateral_opposed",
+                                    "aligning_parallel", "aligning_opposed"};
+    return (unsigned)test < KCS_KC_TEST_COUNT ? n[test] : NULL;
+}
+
+const char *kcs_kc_test_input(kcs_kc_test test)
+{
+    static const char *const n[] = {"wheel_travel", "body_roll", "lateral_force", "lateral_force",
+                                    "aligning_torque", "aligning_torque"};
+    return (unsigned)test < KCS_KC_TEST_COUNT ? n[test] : NULL;
+}
+
+double kcs_kc_default_window(kcs_kc_test test)
+{
+    static const double w[] = {0.020, 1.0 / KCS_DEG_PER_RAD, 1000.0, 1000.0, 100.0, 100.0};
+    return (unsigned)test < KCS_KC_TEST_COUNT ? w[test] : KC_NAN;
+}
+
+static int test_kind_of(const char *name, kcs_kc_test *kind)
+{
+    for (size_t i = 0; i < sizeof test_names / sizeof test_names[0]; i++)
+        if (strcmp(name, test_names[i].name) == 0) {
+            *kind = test_names[i].kind;
+            return 1;
+        }
+    return 0;
+}
+
+/* ---- parsing ------------------------------------------------------------------------- */
+
+typedef struct cell { const char *s; size_t n, col; } cell;
+
+/* Split one line (without its newline) into trimmed comma-separated cells. */
+static size_t split(const char *line, size_t len, cell *cells, size_t cap)
+{
+    size_t n = 0, i = 0;
+    for (;;) {
+        size_t start = i;
+        while (i < len && line[i] != ',')
+            i++;
+        size_t a = start, b = i;
+        while (a < b && (line[a] == ' ' || line[a] == '\t'))
+            a++;
+        while (b > a && (line[b - 1] == ' ' || line[b - 1] == '\t' || line[b - 1] == '\r'))
+            b--;
+        if (n < cap)
+            cells[n] = (cell){line + a, b - a, a + 1};
+        n++;
+        if (i >= len)
+            return n;
+        i++;
+    }
+}
+
+static int header(kcs_kcdata *d, const char *line, size_t len, kcs_error *err)
+{
+    cell c[MAX_COLS + 2];
+    size_t n = split(line, len, c, MAX_COLS + 2);
+    kcs_srcloc at = {d->name, d->header_line, 1};
+    if (n > MAX_COLS + 1)
+        return kcs_error_set(err, KCS_ESCHEMA, at, "too many columns (%zu; at most %d)", n, MAX_COLS);
+    d->test_col = -1;
+    for (size_t i = 0; i < n; i++) {
+        at.column = c[i].col;
+        char name[64];
+        if (c[i].n == 0 || c[i].n >= sizeof name)
+            return kcs_error_set(err, KCS_ESCHEMA, at, "column %zu has %s name", i + 1,
+                                 c[i].n ? "a too long" : "no");
+        memcpy(name, c[i].s, c[i].n);
+        name[c[i].n] = '\0';
+        if (strcmp(name, "test") == 0) {
+            d->test_col = (long)i;
+            continue;
+        }
+        for (size_t k = 0; k < d->ncols; k++)
+            if (strcmp(d->cols[k].name, name) == 0)
+                return kcs_error_set(err, KCS_ESCHEMA, at, "duplicate column '%s'", name);
+        const char *us = strrchr(name, '_');
+        if (!us)
+            return kcs_error_set(err, KCS_ESCHEMA, at,
+                                 "column '%s' has no unit suffix (write it as toe_left_deg)", name);
+        size_t u = 0, nu = sizeof units / sizeof units[0];
+        while (u < nu && strcmp(units[u].sym, us + 1) != 0)
+            u++;
+        if (u == nu) {
+            at.column += (size_t)(us + 1 - name);
+            return kcs_error_set(err, KCS_ESCHEMA, at, "unknown unit '%s' in column '%s' (units: %s)",
+                                 us + 1, name, UNIT_LIST);
+        }
+        column *col = &d->cols[d->ncols];
+        memcpy(col->name, name, sizeof name);
+        memcpy(col->channel, name, (size_t)(us - name));
+        col->channel[us - name] = '\0';
+        col->unit = units[u].sym;
+        col->scale = units[u].scale;
+        col->col = c[i].col;
+        for (size_t k = 0; k < sizeof known / sizeof known[0]; k++) {
+            size_t bl = strlen(known[k].base);
+            const char *p = strstr(col->channel, known[k].base);
+            if (p && (p == col->channel || p[-1] == '_') && (p[bl] == '\0' || p[bl] == '_') &&
+                known[k].dim != units[u].dim)
+                return kcs_error_set(err, KCS_ESCHEMA, at, "column '%s': %s is %s, not %s", name,
+                                     known[k].base, dim_words[known[k].dim], us + 1);
+        }
+        d->ncols++;
+    }
+    if (d->ncols == 0)
+        return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){d->name, d->header_line, 1},
+                             "the header names no channels");
+    return KCS_OK;
+}
+
+static long add_test(kcs_kcdata *d, const char *label, size_t len, kcs_srcloc at, kcs_error *err)
+{
+    for (size_t t = 0; t < d->ntests; t++)
+        if (strlen(d->test_label[t]) == len && memcmp(d->test_label[t], label, len) == 0)
+            return (long)t;
+    char name[32];
+    if (len == 0 || len >= sizeof name)
+        return kcs_error_set(err, KCS_ESCHEMA, at, "%s test name", len ? "a too long" : "an empty");
+    memcpy(name, label, len);
+    name[len] = '\0';
+    kcs_kc_test kind;
+    if (!test_kind_of(name, &kind))
+        return kcs_error_set(err, KCS_ESCHEMA, at, "unknown test '%s' (tests: %s)", name, TEST_LIST);
+    if (d->ntests == MAX_TESTS)
+        return kcs_error_set(err, KCS_ESCHEMA, at, "too many tests (at most %d)", MAX_TESTS);
+    memcpy(d->test_label[d->ntests], name, len + 1);
+    d->test_kind[d->ntests] = kind;
+    return (long)d->ntests++;
+}
+
+static int grow(kcs_kcdata *d)
+{
+    size_t cap = d->cap ? 2 * d->cap : 256;
+    size_t *l = realloc(d->row_line, cap * sizeof *l);
+    if (!l)
+        return KCS_ENOMEM;
+    d->row_line = l;
+    size_t *o = realloc(d->row_off, cap * sizeof *o);
+    if (!o)
+        return KCS_ENOMEM;
+    d->row_off = o;
+    unsigned char *t = realloc(d->row_test, cap);
+    if (!t)
+        return KCS_ENOMEM;
+    d->row_test = t;
+    for (size_t k = 0; k < d->ncols; k++) {
+        double *v = realloc(d->cols[k].v, cap * sizeof *v);
+        if (!v)
+            return KCS_ENOMEM;
+        d->cols[k].v = v;
+    }
+    d->cap = cap;
+    return KCS_OK;
+}
+
+static int row(kcs_kcdata *d, const char *line, size_t len, size_t lineno, long file_test,
+               kcs_error *err)
+{
+    cell c[MAX_COLS + 2];
+    size_t want = d->ncols + (d->test_col >= 0);
+    size_t n = split(line, len, c, MAX_COLS + 2);
+    kcs_srcloc at = {d->name, lineno, 1};
+    if (n != want)
+        return kcs_error_set(err, KCS_ESCHEMA, at, "row has %zu cells, the header %zu", n, want);
+    if (d->nrows == d->cap && grow(d))
+        return kcs_error_set(err, KCS_ENOMEM, at, "out of memory");
+    size_t r = d->nrows, k = 0;
+    long t = file_test;
+    for (size_t i = 0; i < n; i++) {
+        at.column = c[i].col;
+        if ((long)i == d->test_col) {
+            t = add_test(d, c[i].s, c[i].n, at, err);
+            if (t < 0)
+                return (int)t;
+            continue;
+        }
+        column *col = &d->cols[k++];
+        double v = KC_NAN;
+        if (c[i].n) {
+            char tmp[64], *end;
+            if (c[i].n >= sizeof tmp)
+                return kcs_error_set(err, KCS_ESCHEMA, at, "cell too long in column '%s'", col->name);
+            memcpy(tmp, c[i].s, c[i].n);
+            tmp[c[i].n] = '\0';
+            errno = 0;
+            v = strtod(tmp, &end);
+            if (*end || end == tmp)
+                return kcs_error_set(err, KCS_ESCHEMA, at, "'%s' in column '%s' is not a number", tmp,
+                                     col->name);
+            if (!isfinite(v) || errno == ERANGE)
+                return kcs_error_set(err, KCS_ESCHEMA, at,
+                                     "'%s' in column '%s': NaN and infinite cells are refused "
+                                     "(leave a cell empty where a channel was not measured)",
+                                     tmp, col->name);
+            v *= col->scale;
+        }
+        col->v[r] = v;
+    }
+    if (t < 0)
+        return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){d->name, d->header_line, 1},
+                             "the file does not say which test it is: add a 'test' column or a "
+                             "'# test: NAME' comment line (tests: %s)", TEST_LIST);
+    d->row_line[r] = lineno;
+    d->row_off[r] = (size_t)(line - d->buf);
+    d->row_test[r] = (unsigned char)t;
+    d->nrows++;
+    return KCS_OK;
+}
+
+/* A one-test file without a `test` column or comment: its input channel names the test
+ * (a lateral or aligning test is then the parallel one). */
+static long infer_test(kcs_kcdata *d, kcs_error *err)
+{
+    static const kcs_kc_test cand[] = {KCS_KC_BUMP, KCS_KC_ROLL, KCS_KC_LATERAL_PARALLEL,
+                                       KCS_KC_ALIGNING_PARALLEL};
+    long found = -1;
+    for (size_t i = 0; i < 4; i++)
+        for (size_t k = 0; k < d->ncols; k++) {
+            const char *in = kcs_kc_test_input(cand[i]);
+            const char *p = strstr(d->cols[k].channel, in);
+            if (p && p[strlen(in)] == '\0' && found != (long)cand[i]) {
+                if (found >= 0)
+                    return -1;
+                found = (long)cand[i];
+            }
+        }
+    if (found < 0)
+        return -1;
+    const char *nm = kcs_kc_test_name((kcs_kc_test)found);
+    return add_test(d, nm, strlen(nm), (kcs_srcloc){d->name, d->header_line, 1}, err);
+}
+
+static int parse_lines(kcs_kcdata *d, kcs_error *err)
+{
+    long file_test = -1;
+    int have_header = 0;
+    size_t lineno = 0;
+    for (size_t pos = 0; pos < d->len;) {
+        const char *line = d->buf + pos;
+        const char *nl = memchr(line, '\n', d->len - pos);
+        size_t len = nl ? (size_t)(nl - line) : d->len - pos;
+        pos += len + 1;
+        lineno++;
+        size_t a = 0;
+        while (a < len && (line[a] == ' ' || line[a] == '\t' || line[a] == '\r'))
+            a++;
+        if (a == len)
+            continue;
+        if (memchr(line, '\0', len))
+            return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){d->name, lineno, 1},
+                                 "a NUL byte in the line (not a text file?)");
+        if (line[a] == '#') {
+            const char *p = line + a + 1;
+            size_t rest = len - a - 1;
+            while (rest && *p == ' ')
+                p++, rest--;
+            if (rest > 5 && strncmp(p, "test:", 5) == 0 && !have_header) {
+                const char *q = p + 5;
+                size_t m = rest - 5;
+                while (m && *q == ' ')
+                    q++, m--;
+                while (m && (q[m - 1] == ' ' || q[m - 1] == '\r'))
+                    m--;
+                file_test = add_test(d, q, m, (kcs_srcloc){d->name, lineno, (size_t)(q - line) + 1},
+                                     err);
+                if (file_test < 0)
+                    return (int)file_test;
+            }
+            continue;
+        }
+        if (!have_header) {
+            d->header_line = lineno;
+            int rc = header(d, line, len, err);
+            if (rc)
+                return rc;
+            have_header = 1;
+            if (file_test < 0 && d->test_col < 0) {
+                kcs_error e2;
+                file_test = infer_test(d, &e2);
+            }
+            continue;
+        }
+        int rc = row(d, line, len, lineno, d->test_col >= 0 ? -1 : file_test, err);
+        if (rc)
+            return rc;
+    }
+    if (!have_header)
+        return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){d->name, lineno ? lineno : 1, 1},
+                             "no header row: expected channel names such as body_roll_deg,toe_left_deg");
+    if (d->nrows == 0)
+        return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){d->name, d->header_line, 1},
+                             "no data rows after the header");
+    return KCS_OK;
+}
+
+int kcs_kcdata_parse(kcs_kcdata **out, const char *buf, size_t len, const char *name,
+                     kcs_error *err)
+{
+    *out = NULL;
+    kcs_kcdata *d = calloc(1, sizeof *d);
+    char *copy = malloc(len + 1);
+    if (!d || !copy) {
+        free(d);
+        free(copy);
+        return kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){name, 0, 0}, "out of memory");
+    }
+    memcpy(copy, buf, len);
+    copy[len] = '\0';
+    d->name = name;
+    d->buf = copy;
+    d->len = len;
+    int rc = parse_lines(d, err);
+    if (rc) {
+        kcs_kcdata_free(d);
+        return rc;
+    }
+    *out = d;
+    return KCS_OK;
+}
+
+int kcs_kcdata_load_file(kcs_kcdata **out, const char *path, kcs_error *err)
+{
+    *out = NULL;
+    kcs_srcloc at = {path, 0, 0};
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return kcs_error_set(err, KCS_EIO, at, "cannot open: %s", strerror(errno));
+    size_t cap = 1 << 16, len = 0;
+    char *buf = malloc(cap);
+    int rc = KCS_OK;
+    while (buf) {
+        if (len == cap) {
+            if (cap >= MAX_FILE_BYTES) {
+                rc = kcs_error_set(err, KCS_EIO, at, "file larger than %u MB", MAX_FILE_BYTES >> 20);
+                break;
+            }
+            char *nb = realloc(buf, cap * 2);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0) {
+            if (ferror(f))
+                rc = kcs_error_set(err, KCS_EIO, at, "cannot read: %s", strerror(errno));
+            break;
+        }
+    }
+    fclose(f);
+    if (!buf)
+        return kcs_error_set(err, KCS_ENOMEM, at, "out of memory");
+    if (rc == KCS_OK)
+        rc = kcs_kcdata_parse(out, buf, len, path, err);
+    free(buf);
+    return rc;
+}
+
+void kcs_kcdata_free(kcs_kcdata *d)
+{
+    if (!d)
+        return;
+    for (size_t k = 0; k < d->ncols; k++)
+        free(d->cols[k].v);
+    free(d->row_line);
+    free(d->row_off);
+    free(d->row_test);
+    free(d->buf);
+    free(d);
+}
+
+size_t kcs_kcdata_test_count(const kcs_kcdata *d) { return d->ntests; }
+kcs_kc_test kcs_kcdata_test_kind(const kcs_kcdata *d, size_t i) { return d->test_kind[i]; }
+const char *kcs_kcdata_test_label(const kcs_kcdata *d, size_t i) { return d->test_label[i]; }
+size_t kcs_kcdata_row_count(const kcs_kcdata *d) { return d->nrows; }
+
+size_t kcs_kcdata_find_test(const kcs_kcdata *d, const char *name)
+{
+    for (size_t t = 0; t < d->ntests; t++)
+        if (strcmp(d->test_label[t], name) == 0)
+            return t;
+    kcs_kc_test kind;
+    if (!test_kind_of(name, &kind))
+        return (size_t)-1;
+    size_t hit = (size_t)-1, count = 0;
+    for (size_t t = 0; t < d->ntests; t++)
+        if (d->test_kind[t] == kind) {
+            hit = t;
+            count++;
+        }
+    return count == 1 ? hit : (size_t)-1;
+}
+
+static const column *find_col(const kcs_kcdata *d, const char *channel)
+{
+    for (size_t k = 0; k < d->ncols; k++)
+        if (strcmp(d->cols[k].channel, channel) == 0)
+            return &d->cols[k];
+    return NULL;
+}
+
+int kcs_kcdata_has_channel(const kcs_kcdata *d, const char *channel)
+{
+    return find_col(d, channel) != NULL;
+}
+
+/* Edit distance, for "did you mean". */
+static size_t distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b), row_[80];
+    if (la >= 79 || lb >= 79)
+        return (size_t)-1;
+    for (size_t j = 0; j <= lb; j++)
+        row_[j] = j;
+    for (size_t i = 1; i <= la; i++) {
+        size_t prev = row_[0];
+        row_[0] = i;
+        for (size_t j = 1; j <= lb; j++) {
+            size_t cur = row_[j];
+            size_t best = prev + (a[i - 1] != b[j - 1]);
+            if (row_[j] + 1 < best)
+                best = row_[j] + 1;
+            if (row_[j - 1] + 1 < best)
+                best = row_[j - 1] + 1;
+            row_[j] = best;
+            prev = cur;
+        }
+    }
+    return row_[lb];
+}
+
+static int missing_channel(const kcs_kcdata *d, size_t test, const char *what, const char *channel,
+                           kcs_error *err)
+{
+    const column *best = NULL;
+    size_t bd = (size_t)-1;
+    for (size_t k = 0; k < d->ncols; k++) {
+        size_t dd = distance(channel, d->cols[k].channel);
+        if (dd < bd) {
+            bd = dd;
+            best = &d->cols[k];
+        }
+    }
+    char hint[96] = "";
+    if (best && bd <= 3)
+        snprintf(hint, sizeof hint, " (did you mean '%s'?)", best->channel);
+    return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){d->name, d->header_line, 1},
+                         "test '%s' has no %s '%s'%s", d->test_label[test], what, channel, hint);
+}
+
+/* The character column of cell @p k (0-based, header order) in row @p r. */
+static size_t cell_col(const kcs_kcdata *d, size_t r, const column *c)
+{
+    size_t k = (size_t)(c - d->cols);
+    if (d->test_col >= 0 && (long)k >= d->test_col)
+        k++;
+    const char *p = d->buf + d->row_off[r];
+    size_t col = 1;
+    for (size_t i = 0; i < k && p[col - 1] && p[col - 1] != '\n'; col++)
+        if (p[col - 1] == ',')
+            i++;
+    while (p[col - 1] == ' ' || p[col - 1] == '\t')
+        col++;
+    return col;
+}
+
+/* The input column of @p channel in this file: "front_body_roll" when the channel is
+ * "front_..." and the file has it, else "body_roll". */
+static const column *input_col(const kcs_kcdata *d, kcs_kc_test kind, const char *channel,
+                               char *name, size_t size)
+{
+    const char *in = kcs_kc_test_input(kind);
+    const char *prefixes[] = {"front_", "rear_"};
+    for (size_t i = 0; i < 2; i++)
+        if (strncmp(channel, prefixes[i], strlen(prefixes[i])) == 0) {
+            snprintf(name, size, "%s%s", prefixes[i], in);
+            const column *c = find_col(d, name);
+            if (c)
+                return c;
+        }
+    snprintf(name, size, "%s", in);
+    return find_col(d, name);
+}
+
+typedef struct stroke_fit { size_t n; double sx, sy, sxx, sxy, ssr, slope, icpt; } stroke_fit;
+typedef struct pt { double x, y; int dir; } pt;
+
+static void fit_line(stroke_fit *f, const pt *p, size_t np, int dir)
+{
+    memset(f, 0, sizeof *f);
+    for (size_t i = 0; i < np; i++)
+        if (p[i].dir == dir) {
+            f->n++;
+            f->sx += p[i].x;
+            f->sy += p[i].y;
+        }
+    if (f->n == 0)
+        return;
+    double mx = f->sx / (double)f->n, my = f->sy / (double)f->n;
+    for (size_t i = 0; i < np; i++)
+        if (p[i].dir == dir) {
+            f->sxx += (p[i].x - mx) * (p[i].x - mx);
+            f->sxy += (p[i].x - mx) * (p[i].y - my);
+        }
+    f->slope = f->sxx > 0.0 ? f->sxy / f->sxx : KC_NAN;
+    f->icpt = my - f->slope * mx;
+    for (size_t i = 0; i < np; i++)
+        if (p[i].dir == dir) {
+            double r = p[i].y - (f->icpt + f->slope * p[i].x);
+            f->ssr += r * r;
+        }
+}
+
+/* The test's rows in the window, with their stroke direction; checks empty cells and
+ * turning points. Returns the point count or a negative status. */
+static long window_points(const kcs_kcdata *d, size_t test, const column *xc, const column *yc,
+                          double w, pt *p, kcs_error *err)
+{
+    long np = 0;
+    int dir = 0;
+    double prev = KC_NAN;
+    size_t prev_r = 0;
+    const double tol = 1e-9 * w;
+    for (size_t r = 0; r < d->nrows; r++) {
+        if (d->row_test[r] != test)
+            continue;
+        const column *cs[2] = {xc, yc};
+        for (int k = 0; k < 2; k++)
+            if (isnan(cs[k]->v[r]))
+                return kcs_error_set(err, KCS_ESCHEMA,
+                                     (kcs_srcloc){d->name, d->row_line[r], cell_col(d, r, cs[k])},
+                                     "empty cell in column '%s' of test '%s' (every row of the "
+                                     "test needs a value)", cs[k]->name, d->test_label[test]);
+        double x = xc->v[r];
+        if (!isnan(prev) && x != prev) {
+            int nd = x > prev ? 1 : -1;
+            if (dir != 0 && nd != dir && fabs(prev) < w - tol)
+                return kcs_error_set(err, KCS_ERANGE,
+                                     (kcs_srcloc){d->name, d->row_line[prev_r], cell_col(d, prev_r, xc)},
+                                     "%s turns back at %g %s, inside the window (+-%g %s): each "
+                                     "stroke must run through the window", xc->name,
+                                     prev / xc->scale, xc->unit, w / xc->scale, xc->unit);
+            if (dir == 0) /* the rows before the first move belong to its stroke */
+                for (long i = 0; i < np; i++)
+                    p[i].dir = nd;
+            dir = nd;
+        }
+        if (fabs(x) <= w + tol)
+            p[np++] = (pt){x, yc->v[r], dir};
+        prev = x;
+        prev_r = r;
+    }
+    return np;
+}
+
+int kcs_kcdata_fit(kcs_kc_fit *out, const kcs_kcdata *d, size_t test, const char *channel,
+                   double window, kcs_error *err)
+{
+    memset(out, 0, sizeof *out);
+    kcs_srcloc head = {d->name, d->header_line, 1};
+    if (test >= d->ntests || !(window > 0.0))
+        return kcs_error_set(err, KCS_EINVAL, head, "no such test or a window not > 0");
+    const column *yc = find_col(d, channel);
+    if (!yc)
+        return missing_channel(d, test, "channel", channel, err);
+    char in[80];
+    const column *xc = input_col(d, d->test_kind[test], channel, in, sizeof in);
+    if (!xc)
+        return missing_channel(d, test, "input channel", in, err);
+    snprintf(out->input, sizeof out->input, "%s", xc->name);
+    snprintf(out->column, sizeof out->column, "%s", yc->name);
+    out->at = (kcs_srcloc){d->name, d->header_line, yc->col};
+    size_t rows = 0;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (size_t r = 0; r < d->nrows; r++)
+        if (d->row_test[r] == test && !isnan(xc->v[r])) {
+            rows++;
+            lo = fmin(lo, xc->v[r]);
+            hi = fmax(hi, xc->v[r]);
+        }
+    out->x_min = lo;
+    out->x_max = hi;
+    out->window = window;
+    kcs_srcloc at_in = {d->name, d->header_line, xc->col};
+    const double tol = 1e-9 * window;
+    if (rows && (-window < lo - tol || window > hi + tol))
+        return kcs_error_set(err, KCS_ERANGE, at_in,
+                             "window +-%g %s is wider than the data: %s runs from %g to %g %s in "
+                             "test '%s'", window / xc->scale, xc->unit, xc->name, lo / xc->scale,
+                             hi / xc->scale, xc->unit, d->test_label[test]);
+    pt *p = malloc((rows ? rows : 1) * sizeof *p);
+    if (!p)
+        return kcs_error_set(err, KCS_ENOMEM, head, "out of memory");
+    long np = window_points(d, test, xc, yc, window, p, err);
+    if (np < 0) {
+        free(p);
+        return (int)np;
+    }
+    stroke_fit up, dn;
+    fit_line(&up, p, (size_t)np, 1);
+    fit_line(&dn, p, (size_t)np, -1);
+    stroke_fit one;
+    fit_line(&one, p, (size_t)np, 0); /* a file whose input never moves */
+    free(p);
+    if ((up.n > 0 && up.n < 3) || (dn.n > 0 && dn.n < 3) || up.n + dn.n < 3 || one.n ||
+        (up.n && !(up.sxx > 0.0)) || (dn.n && !(dn.sxx > 0.0)))
+        return kcs_error_set(err, KCS_ERANGE, at_in,
+                             "too few points in the window: %zu up and %zu down of %s within +-%g "
+                             "%s in test '%s' (at least 3 per stroke)", up.n, dn.n, xc->name,
+                             window / xc->scale, xc->unit, d->test_label[test]);
+    out->slope_up = up.n ? up.slope : KC_NAN;
+    out->slope_down = dn.n ? dn.slope : KC_NAN;
+    out->points = up.n + dn.n;
+    if (up.n && dn.n) {
+        out->slope = 0.5 * (up.slope + dn.slope);
+        out->intercept = 0.5 * (up.icpt + dn.icpt);
+        out->hysteresis = fabs(up.icpt - dn.icpt);
+    } else {
+        const stroke_fit *f = up.n ? &up : &dn;
+        out->slope = f->slope;
+        out->intercept = f->icpt;
+        out->hysteresis = KC_NAN;
+    }
+    out->residual = sqrt((up.ssr + dn.ssr) / (double)out->points);
+    return KCS_OK;
+}
+
+size_t kcs_kcdata_samples(const kcs_kcdata *d, size_t test, const char *channel, double *x,
+                          double *y, int *stroke, size_t cap)
+{
+    const column *yc = find_col(d, channel);
+    char in[80];
+    const column *xc = yc && test < d->ntests
+                           ? input_col(d, d->test_kind[test], channel, in, sizeof in) : NULL;
+    if (!xc)
+        return 0;
+    size_t n = 0;
+    double prev = KC_NAN;
+    int dir = 0;
+    for (size_t r = 0; r < d->nrows; r++) {
+        if (d->row_test[r] != test || isnan(xc->v[r]) || isnan(yc->v[r]))
+            continue;
+        if (!isnan(prev) && xc->v[r] != prev)
+            dir = xc->v[r] > prev ? 1 : -1;
+        prev = xc->v[r];
+        if (n < cap) {
+            x[n] = xc->v[r];
+            y[n] = yc->v[r];
+            if (stroke)
+                stroke[n] = dir;
+        }
+        n++;
+    }
+    return n;
+}
