@@ -6,6 +6,7 @@
 #include <stddef.h>
 
 #include <kcsteer/design.h>
+#include <kcsteer/kcdata.h>
 
 typedef enum schema_kind {
     SK_MAP,        ///< a mapping of known keys
@@ -61,7 +62,23 @@ struct kcs_design {
     unsigned char item_angle[KCS_VALVE_FAMILY_MAX]; ///< the item's x is a valve angle
     double wheelbase_m;        ///< as given; 0 = absent (a + b is authoritative)
     kcs_srcloc root_loc;       ///< the top-level mapping
+    size_t kc_src_n;           ///< K&C values taken from rig files ({from: ...})
+    kcs_kc_source kc_src[12];
 };
+
+/** A K&C value given as {from: FILE, test:, channel:, window:}; NULL = not given. */
+typedef struct kcs_kc_ref {
+    const char *from, *test, *channel, *window;
+    kcs_srcloc at, from_at, test_at, channel_at, window_at;
+} kcs_kc_ref;
+
+/**
+ * Read the rig file of @p ref (relative to the design), fit it and store the value of
+ * schema node @p idx in *@p value (SI) and its provenance in @p d (design_kc.c). Findings go
+ * to @p diags, located in the design or, for a problem of the data, in the rig file.
+ */
+int kcs_design__kc_resolve(kcs_design *d, size_t idx, const kcs_kc_ref *ref, double *value,
+                           kcs_diag_list *diags);
 
 /** Largest design file accepted, in bytes. */
 size_t kcs_design__max_bytes(void);

@@ -591,6 +591,72 @@ static void load_value(loader *ld, size_t idx, const yaml_node_t *key, const yam
         ld->d->rejected[idx] = 1;
 }
 
+static int has_key(const loader *ld, const yaml_node_t *map, const char *name)
+{
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        const yaml_node_t *k = yaml_document_get_node(ld->doc, p->key);
+        if (k && k->type == YAML_SCALAR_NODE && k->data.scalar.length == strlen(name) &&
+            memcmp(k->data.scalar.value, name, k->data.scalar.length) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+/* A K&C value measured on a rig: {from: FILE, test: NAME, channel: NAME, window: QUANTITY}
+ * (docs/kc-data.md); design_kc.c reads and fits the file. */
+static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
+{
+    const schema_node *s = &kcs_schema[idx];
+    static const char *const names[] = {"from", "test", "channel", "window"};
+    kcs_kc_ref ref = {0};
+    ref.at = mark_loc(ld, map->start_mark);
+    char *text[4] = {0};
+    kcs_srcloc *at[4] = {&ref.from_at, &ref.test_at, &ref.channel_at, &ref.window_at};
+    int bad = 0;
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        const yaml_node_t *k = yaml_document_get_node(ld->doc, p->key);
+        const yaml_node_t *v = yaml_document_get_node(ld->doc, p->value);
+        if (!k || !v)
+            continue;
+        int has_nul;
+        char *kt = k->type == YAML_SCALAR_NODE ? scalar_text(k, &has_nul) : NULL;
+        size_t i = 0;
+        while (kt && i < 4 && strcmp(kt, names[i]) != 0)
+            i++;
+        if (!kt || i == 4) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, k->start_mark),
+                   "unknown key '%s' in '%s' (a measured value takes from, test, channel, window)",
+                   kt ? kt : "?", s->path);
+            bad = 1;
+        } else if (text[i]) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, k->start_mark), "duplicate key '%s.%s'", s->path, kt);
+            bad = 1;
+        } else if (v->type != YAML_SCALAR_NODE || !(text[i] = scalar_text(v, &has_nul)) || has_nul) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, v->start_mark), "%s.%s: expected text, got %s",
+                   s->path, kt, node_kind_name(v));
+            bad = 1;
+        } else {
+            *at[i] = mark_loc(ld, v->start_mark);
+        }
+        free(kt);
+    }
+    ref.from = text[0];
+    ref.test = text[1];
+    ref.channel = text[2];
+    ref.window = text[3];
+    double v;
+    if (!bad && kcs_design__kc_resolve(ld->d, idx, &ref, &v, ld->diags) == KCS_OK) {
+        char shown[64];
+        snprintf(shown, sizeof shown, "%.6g (from %s)", v, ref.from);
+        if (check_range(ld, s, v, shown, ref.at) == KCS_OK)
+            *number_slot(ld->d, s->offset) = v;
+    } else {
+        ld->failed = 1;
+    }
+    for (int i = 0; i < 4; i++)
+        free(text[i]);
+}
+
 static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml_node_t *val)
 {
     const schema_node *s = &kcs_schema[idx];
@@ -606,7 +672,9 @@ static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml
         return;
     case SK_NUMBER: load_number(ld, idx, val); return;
     case SK_TABLE:
-        if (val->type == YAML_MAPPING_NODE)
+        if (val->type == YAML_MAPPING_NODE && has_key(ld, val, "from"))
+            load_kc_ref(ld, idx, val);
+        else if (val->type == YAML_MAPPING_NODE)
             walk_mapping(ld, s->path, val, mark_loc(ld, key->start_mark));
         else
             load_number(ld, idx, val);

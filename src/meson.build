@@ -13,6 +13,7 @@ kcs_sources = files(
   'design_schema.c',
   'design.c',
   'design_yaml.c',
+  'design_kc.c',
   'design_plausible.c',
   'design_write.c',
   'budget.c',

@@ -17,6 +17,7 @@
 #include "common.h"
 #include "curve.h"
 #include "error.h"
+#include "kcdata.h"
 
 /** How an axle's cornering stiffness is given. */
 /** Sizes of the numbers a design may give, in SI units (0 is always allowed): products of
@@ -200,6 +201,12 @@ KCS_API void kcs_design_locate_error(const kcs_design *d, kcs_error *err);
  * @return KCS_OK or the first finding's code
  */
 KCS_API int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags);
+
+/** Number of K&C values the design took from rig files (`{from: FILE, ...}`). */
+KCS_API size_t kcs_design_kc_source_count(const kcs_design *d);
+
+/** Provenance of K&C value @p i (< kcs_design_kc_source_count()); owned by @p d. */
+KCS_API const kcs_kc_source *kcs_design_kc_source(const kcs_design *d, size_t i);
 
 /** Wheelbase a + b, m. */
 KCS_API double kcs_vehicle_wheelbase(const kcs_vehicle *v);
