@@ -144,6 +144,12 @@ void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */
 void csv_num(FILE *f, double v);
 
+/* kc_sources.c: where a design's K&C values from rig files came from. */
+/** "kc_sources": [{key, file, test, channel, window, value, unit, residual_deg, ...}]. */
+void cli_kc_sources_json(json *j, const kcs_design *d);
+/** One line per value taken from a rig file; nothing when there is none. */
+void cli_kc_sources_text(FILE *f, const kcs_design *d);
+
 /* Subcommands. */
 int cmd_check(int argc, char **argv);
 int cmd_budget(int argc, char **argv);

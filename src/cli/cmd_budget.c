@@ -79,6 +79,7 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
                "                             (constant radius %.0f m); residual %.2e relative to "
                "max(Df, Dr)\n",
             DEG_PER_G(rc->k_numeric_rad_per_mps2), rc->radius_m, rc->residual);
+    cli_kc_sources_text(f, d);
 }
 
 static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const kcs_reconcile *rc)
@@ -134,6 +135,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_num(&j, "Dr_numeric_deg_per_g", DEG_PER_G(rc->dr_numeric_rad_per_mps2));
     json_kv_num(&j, "residual", rc->residual);
     json_end_object(&j);
+    cli_kc_sources_json(&j, d);
     json_end_object(&j);
     json_finish(&j);
 }

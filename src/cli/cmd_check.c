@@ -68,6 +68,7 @@ int cmd_check(int argc, char **argv)
         const kcs_vehicle *v = kcs_design_vehicle(d);
         fprintf(o.f, "%s: ok: '%s', %.1f kg, wheelbase %.3f m\n", c.file, kcs_design_name(d),
                 v->mass_kg, kcs_vehicle_wheelbase(v));
+        cli_kc_sources_text(o.f, d);
     }
     kcs_design_free(d);
     /* An invalid design in text form has no output: no file is made or replaced. */
