@@ -177,7 +177,10 @@ int kcs_design__kc_resolve(kcs_design *d, size_t idx, const kcs_kc_ref *ref, dou
                 if (data_at.line)
                     kcs_error_note(&e, (kcs_srcloc){keep_name(data_at.file), data_at.line,
                                                     data_at.column},
-                                   "in %s", ref->from);
+                                   "%s", mine.line == ref->channel_at.line &&
+                                                 mine.column == ref->channel_at.column
+                                             ? "the rig file's header"
+                                             : "the input column in the rig file");
                 char msg[sizeof e.message + 80];
                 snprintf(msg, sizeof msg, "%s: %s", key, e.message);
                 size_t n = strlen(msg) < sizeof e.message ? strlen(msg) : sizeof e.message - 1;

@@ -14,6 +14,7 @@
 #include <kcsteer/kcdata.h>
 
 #include "error_priv.h"
+#include "kcdata_priv.h"
 
 /** Largest file accepted: a 100 000-row export of a dozen channels is ~10 MB. */
 #define MAX_FILE_BYTES (256u << 20)
@@ -535,7 +536,7 @@ int kcs_kcdata_has_channel(const kcs_kcdata *d, const char *channel)
 }
 
 /* Edit distance, for "did you mean". */
-static size_t distance(const char *a, const char *b)
+size_t kcs_kcdata__distance(const char *a, const char *b)
 {
     size_t la = strlen(a), lb = strlen(b), row_[80];
     if (la >= 79 || lb >= 79)
@@ -565,15 +566,21 @@ static int missing_channel(const kcs_kcdata *d, size_t test, const char *what, c
     const column *best = NULL;
     size_t bd = (size_t)-1;
     for (size_t k = 0; k < d->ncols; k++) {
-        size_t dd = distance(channel, d->cols[k].channel);
+        size_t dd = kcs_kcdata__distance(channel, d->cols[k].channel);
         if (dd < bd) {
             bd = dd;
             best = &d->cols[k];
         }
     }
-    char hint[96] = "";
-    if (best && bd <= 3)
+    char hint[128] = "";
+    if (best && bd <= 3) {
         snprintf(hint, sizeof hint, " (did you mean '%s'?)", best->channel);
+    } else {
+        size_t n = (size_t)snprintf(hint, sizeof hint, " (channels:");
+        for (size_t k = 0; k < d->ncols && n + strlen(d->cols[k].channel) + 8 < sizeof hint; k++)
+            n += (size_t)snprintf(hint + n, sizeof hint - n, " %s", d->cols[k].channel);
+        snprintf(hint + n, sizeof hint - n, ")");
+    }
     return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){d->name, d->header_line, 1},
                          "test '%s' has no %s '%s'%s", d->test_label[test], what, channel, hint);
 }

@@ -8,6 +8,7 @@
 #include <kcsteer/kcdata.h>
 
 #include "error_priv.h"
+#include "kcdata_priv.h"
 
 #define KC_NAN ((double)NAN)
 
@@ -63,10 +64,19 @@ int kcs_kc_value(kcs_kc_source *out, const kcs_kcdata *d, size_t test, const cha
         else
             q = -1;
     }
-    if (q < 0)
+    if (q < 0) {
+        static const char *const forms[] = {"toe", "toe_left", "toe_right", "camber",
+                                            "camber_left", "camber_right"};
+        char hint[48] = "";
+        for (size_t i = 0; i < sizeof forms / sizeof forms[0]; i++)
+            if (kcs_kcdata__distance(channel, forms[i]) <= 2) {
+                snprintf(hint, sizeof hint, " (did you mean '%s'?)", forms[i]);
+                break;
+            }
         return kcs_error_set(err, KCS_ESCHEMA, none,
-                             "channel '%s': expected toe, camber or lateral_displacement, "
-                             "optionally with _left or _right", channel);
+                             "unknown channel '%s'%s: expected toe, camber or "
+                             "lateral_displacement, optionally with _left or _right", channel, hint);
+    }
     kcs_kc_test kind = kcs_kcdata_test_kind(d, test);
     snprintf(out->channel, sizeof out->channel, "%s", channel);
     snprintf(out->test, sizeof out->test, "%s", kcs_kcdata_test_label(d, test));

@@ -122,3 +122,8 @@ test('unanalysable', python3,
 test('exit-codes', python3,
      args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
+
+# K&C rig data: tests/data/bad-kc/*.csv with exact diagnostics, hand-made noiseless files,
+# the synthetic data/ files against designs/sedan.yaml, designs/sedan-measured.yaml.
+test('kc', python3, args : [files('kc_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
