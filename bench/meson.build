@@ -19,3 +19,5 @@ bench_batch = executable('bench-batch', 'bench_batch.c', dependencies : kcs_core
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"', '-O3', '-fno-math-errno',
             '-fno-trapping-math'])
 benchmark('batch', bench_batch, args : ['4000000', '7'], timeout : 300)
+bench_kcdata = executable('bench-kcdata', 'bench_kcdata.c', dependencies : kcs_core_dep)
+benchmark('kcdata', bench_kcdata, args : ['10', '100000'], timeout : 300)

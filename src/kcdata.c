@@ -155,6 +155,41 @@ static int test_kind_of(const char *name, kcs_kc_test *kind)
 
 typedef struct cell { const char *s; size_t n, col; } cell;
 
+/* Plain decimals ("-0.04125") of at most 15 digits: the integer mantissa and the power of ten
+ * are exact doubles, so one division rounds correctly, exactly like strtod (Clinger's fast
+ * path); strtod, ~10 times slower, takes everything else. Returns 0 when not applicable. */
+static int fast_decimal(const char *s, size_t n, double *out)
+{
+    static const double p10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    size_t i = 0;
+    int neg = 0, digits = 0, frac = -1, any = 0;
+    unsigned long long m = 0;
+    if (i < n && (s[i] == '-' || s[i] == '+'))
+        neg = s[i++] == '-';
+    for (; i < n; i++) {
+        if (s[i] >= '0' && s[i] <= '9') {
+            any = 1;
+            m = m * 10 + (unsigned)(s[i] - '0');
+            if (m)
+                digits++;
+            if (frac >= 0)
+                frac++;
+            if (digits > 15 || frac > 22)
+                return 0;
+        } else if (s[i] == '.' && frac < 0) {
+            frac = 0;
+        } else {
+            return 0;
+        }
+    }
+    if (!any)
+        return 0;
+    double v = (double)m / p10[frac > 0 ? frac : 0];
+    *out = neg ? -v : v;
+    return 1;
+}
+
 /* Split one line (without its newline) into trimmed comma-separated cells. */
 static size_t split(const char *line, size_t len, cell *cells, size_t cap)
 {
@@ -303,7 +338,9 @@ static int row(kcs_kcdata *d, const char *line, size_t len, size_t lineno, long 
         }
         column *col = &d->cols[k++];
         double v = KC_NAN;
-        if (c[i].n) {
+        if (c[i].n && fast_decimal(c[i].s, c[i].n, &v)) {
+            v *= col->scale;
+        } else if (c[i].n) {
             char tmp[64], *end;
             if (c[i].n >= sizeof tmp)
                 return kcs_error_set(err, KCS_ESCHEMA, at, "cell too long in column '%s'", col->name);
