@@ -33,6 +33,40 @@ static const char *keep_name(const char *path)
     return c;
 }
 
+/* "designs/../data/x.csv" -> "data/x.csv": the path as a user would write it from here. A
+ * ".." after a symbolic link may differ from the lexical result, so the file is opened by
+ * the joined path and only shown normalised. */
+static void normalise(char *p)
+{
+    char *seg[64];
+    size_t n = 0, lead = 0; /* leading ".." kept */
+    int abs = p[0] == '/';
+    char tmp[512];
+    snprintf(tmp, sizeof tmp, "%s", p);
+    char *save = NULL;
+    for (char *t = strtok_r(tmp, "/", &save); t && n < 64; t = strtok_r(NULL, "/", &save)) {
+        if (strcmp(t, ".") == 0)
+            continue;
+        if (strcmp(t, "..") == 0 && n > lead)
+            n--;
+        else if (strcmp(t, "..") == 0 && abs)
+            continue;
+        else {
+            seg[n++] = t;
+            if (strcmp(t, "..") == 0)
+                lead = n;
+        }
+    }
+    size_t len = 0;
+    char out[512];
+    out[0] = '\0';
+    if (abs)
+        out[len++] = '/', out[len] = '\0';
+    for (size_t i = 0; i < n && len < sizeof out; i++)
+        len += (size_t)snprintf(out + len, sizeof out - len, "%s%s", i ? "/" : "", seg[i]);
+    snprintf(p, 512, "%s", n || abs ? out : ".");
+}
+
 static const char *leaf_of(const char *path)
 {
     const char *dot = strrchr(path, '.');
@@ -198,6 +232,7 @@ int kcs_design__kc_resolve(kcs_design *d, size_t idx, const kcs_kc_ref *ref, dou
     snprintf(src.key, sizeof src.key, "%s", key);
     snprintf(src.file, sizeof src.file, "%s", ref->from);
     snprintf(src.path, sizeof src.path, "%s", path);
+    normalise(src.path);
     if (d->kc_src_n < sizeof d->kc_src / sizeof d->kc_src[0])
         d->kc_src[d->kc_src_n++] = src;
     *value = src.value;

@@ -94,6 +94,11 @@ static void write_text(FILE *f, const void *p)
         fprintf(f, "%-42s %-12s", row->name, unit_or_1(row->unit));
         write_cells(f, row, c->n, 0);
     }
+    for (size_t i = 0; i < c->n; i++)
+        if (kcs_design_kc_source_count(c->d[i])) {
+            fprintf(f, "\n[%c] ", (int)('A' + i));
+            cli_kc_sources_text(f, c->d[i]);
+        }
 }
 
 static void write_md(FILE *f, const void *p)
@@ -146,6 +151,7 @@ static void write_json(FILE *f, const void *p)
         json_begin_object(&j);
         json_kv_str(&j, "design", kcs_design_name(c->d[i]));
         json_kv_str(&j, "file", c->files[i]);
+        cli_kc_sources_json(&j, c->d[i]);
         json_end_object(&j);
     }
     json_end_array(&j);

@@ -119,7 +119,8 @@ static int compute(kc_ctx *c)
 static void write_text(FILE *f, const void *p)
 {
     const kc_ctx *c = p;
-    fprintf(f, "K&C gradients: %s (%zu tests, %zu rows)\n", c->file, kcs_kcdata_test_count(c->d),
+    size_t nt = kcs_kcdata_test_count(c->d);
+    fprintf(f, "K&C gradients: %s (%zu test%s, %zu rows)\n", c->file, nt, nt == 1 ? "" : "s",
             kcs_kcdata_row_count(c->d));
     fputs("kcsteer convention: steer out of the turn, camber to the ground leaning out, per wheel\n"
           "(bump: rig convention, toe-in and camber top-out per jounce)\n\n", f);
@@ -145,7 +146,7 @@ static void write_text(FILE *f, const void *p)
                 r->v.test, r->axle[0] ? r->axle : "-", r->quantity, l, rr, m, u, w, r->v.points,
                 res, hy);
         if (r->kind == KCS_KC_ROLL)
-            fprintf(f, "%-18s %-6s %-23s %10.4g %10.4g %10.4g %-10s\n", "", "", "", r->v.value_left,
+            fprintf(f, "%-18s %-6s %-23s %10.4g %10.4g %10.4g %s\n", "", "", "", r->v.value_left,
                     r->v.value_right, r->v.value, "deg/deg");
     }
 }

@@ -35,6 +35,7 @@ void cli_kc_sources_json(json *j, const kcs_design *d)
         json_begin_object(j);
         json_kv_str(j, "key", s->key);
         json_kv_str(j, "file", s->file);
+        json_kv_str(j, "path", s->path);
         json_kv_str(j, "test", s->test);
         json_kv_str(j, "channel", s->channel);
         json_kv_str(j, "window", w);
@@ -70,7 +71,7 @@ void cli_kc_sources_text(FILE *f, const kcs_design *d)
         else
             snprintf(hy, sizeof hy, "hysteresis %.3g deg", s->hysteresis * KCS_DEG_PER_RAD);
         fprintf(f, "  %-30s %10.4g %-10s %s, test %s, channel %s, window %s, residual %.3g deg, "
-                   "%s\n", s->key, v, u, s->file, s->test, s->channel, w,
+                   "%s\n", s->key, v, u, s->path, s->test, s->channel, w,
                 s->residual * KCS_DEG_PER_RAD, hy);
     }
 }
