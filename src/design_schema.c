@@ -54,7 +54,8 @@
 
 #define KC_TABLE(ax, key, member, table, unit, si, range, lo, hi, doc, xname, xunit, xsi, yname, xdoc) \
     {#ax "." key, SK_TABLE, unit, si, OFF(ax.member), lo, hi, 0, 0, 0, range, "0",                \
-     doc "; or a table {" xname ": [...], " yname ": [...]} (from 0, odd-extended)"},             \
+     doc "; or a table {" xname ": [...], " yname ": [...]} (from 0, odd-extended); or measured, " \
+     "{from: FILE, test, channel, window} (docs/kc-data.md)"},                                     \
     {#ax "." key "." xname, SK_LIST_X, xunit, xsi, OFF(ax.table), ANY, 1, "starts at 0, increasing", \
      "required in the table", xdoc},                                                               \
     {#ax "." key "." yname, SK_LIST_Y, "deg", "rad", OFF(ax.table), ANY, 1, "starts at 0, monotone", \
