@@ -100,6 +100,9 @@ int kcs_kc_value(kcs_kc_source *out, const kcs_kcdata *d, size_t test, const cha
                                  out->test, kcs_kc_test_name(kind), bases[q]);
         sum += v[s];
         used++;
+        snprintf(out->chan[s], sizeof out->chan[s], "%s", names[s]);
+        out->rig_slope[s] = f[s].slope;
+        out->rig_intercept[s] = f[s].intercept;
         out->residual = fmax(out->residual, f[s].residual);
         if (!isnan(f[s].hysteresis))
             out->hysteresis = isnan(out->hysteresis) ? f[s].hysteresis

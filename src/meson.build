@@ -33,6 +33,7 @@ kcs_sources = files(
   'report_doc.c',
   'report_dir.c',
   'report_contrib.c',
+  'report_kc.c',
   'report.c',
   'batch.c',
 )

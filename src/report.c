@@ -718,6 +718,7 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
         report_head(&r);
         section_summary(&r, v, kcs_design_name(design), kcs_design_path(design), NULL, NULL, NULL);
         section_conventions(&r);
+        kcs_report__kc(&r.doc, design);
         if (r.opt->n_compare > 0) {
             /* Columns are headed by file names: design names are sentences. */
             const kcs_vehicle *vs[KCS_REPORT_MAX_COMPARE + 1] = {v};

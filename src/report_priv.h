@@ -62,6 +62,10 @@ void kcs_report__sensitivity(rdoc *d, const struct kcs_vehicle *v, const struct 
 void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
                          const struct kcs_vehicle *const *v, const char *const *names);
 
+/* report_kc.c: the K&C values a design took from rig files, with their curves and fits. */
+struct kcs_design;
+void kcs_report__kc(rdoc *d, const struct kcs_design *design);
+
 /** What a person reads for metric @p name ("K_deg_per_g" -> "understeer gradient K"): the
  *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the
  *  key. The key itself when it has no name here. */
