@@ -204,6 +204,32 @@ if rc1 == 0 and rc2 == 0:
 else:
     check("budgets of sedan and sedan-measured", False, e1 + e2)
 
+# ---- provenance in check, compare and the report ------------------------------------------
+rc, out, err = run("check", "designs/sedan-measured.yaml")
+lines = [l for l in out.splitlines() if l.startswith("  front.") or l.startswith("  rear.")]
+check("check lists the 12 rig-file values with file, test, channel, window, residual",
+      rc == 0 and len(lines) == 12 and all("test " in l and "window +-" in l and "residual " in l for l in lines)
+      and "front.roll_steer" in lines[0] and "data/sedan-kc.csv" in lines[0], out + err)
+rc, out, err = run("compare", "designs/sedan.yaml", "designs/sedan-measured.yaml", "--format", "json")
+ds = json.loads(out)["designs"] if rc == 0 else []
+check("compare JSON: no kc_sources for the typed design, 12 for the measured one",
+      len(ds) == 2 and ds[0]["kc_sources"] == [] and len(ds[1]["kc_sources"]) == 12 and
+      ds[1]["kc_sources"][0]["path"] == "data/sedan-kc.csv", err)
+with tempfile.TemporaryDirectory() as tmp:
+    rd = os.path.join(tmp, "rep")
+    rc, out, err = run("report", "designs/sedan-measured.yaml", "-o", rd)
+    md = open(os.path.join(rd, "report.md"), encoding="utf-8").read() if rc == 0 else ""
+    charts = sorted(f for f in os.listdir(os.path.join(rd, "plots")) if f.startswith("kc-")) if rc == 0 else []
+    check("report: a K&C section with the sources table and one chart per value (12)",
+          "## K&C from rig data" in md and "| front.roll_steer | 3.973 % | data/sedan-kc.csv |" in md
+          and len(charts) == 12, err + str(charts))
+    # The chart's fit line: its slope is the table's rig slope (left wheel: roll steer = +slope).
+    series = json.load(open(os.path.join(rd, "data", "kc-front-roll_steer.json"))) if rc == 0 else {}
+    txt = json.dumps(series)
+    check("report: the front roll steer chart's data has both wheels and both fit lines",
+          "front_toe_left, measured" in txt and "front_toe_right, measured" in txt and
+          "left, fit over the window" in txt and "right, fit over the window" in txt, txt[:300])
+
 # ---- usage ----------------------------------------------------------------------------------
 rc, out, err = run("kc")
 check("kc without a file: usage error, exit 2", rc == 2, err)
