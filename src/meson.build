@@ -7,6 +7,7 @@ kcs_sources = files(
   'units.c',
   'curve.c',
   'kcdata.c',
+  'kcdata_fit.c',
   'kcdata_value.c',
   'roll.c',
   'steering.c',

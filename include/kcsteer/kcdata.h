@@ -158,7 +158,7 @@ typedef struct kcs_kc_source {
     double residual;       ///< largest RMS fit residual of the wheels used, channel SI
     double hysteresis;     ///< largest hysteresis of the wheels used, channel SI; NAN: none
     size_t points;         ///< points in the window, per wheel
-    char chan[2][64];      ///< the channels fitted, left and right ("front_toe_left"); "" unused
+    char chan[2][80];      ///< the channels fitted, left and right ("front_toe_left"); "" unused
     double rig_slope[2];   ///< their fitted slopes, rig convention, SI
     double rig_intercept[2]; ///< their fitted values at the design position, SI
 } kcs_kc_source;
