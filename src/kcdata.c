@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <kcsteer/fileio.h>
 #include <kcsteer/kcdata.h>
 
 #include "error_priv.h"
@@ -457,9 +458,10 @@ int kcs_kcdata_load_file(kcs_kcdata **out, const char *path, kcs_error *err)
 {
     *out = NULL;
     kcs_srcloc at = {path, 0, 0};
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return kcs_error_set(err, KCS_EIO, at, "cannot open: %s", strerror(errno));
+    FILE *f;
+    /* A FIFO or a device is refused without blocking: reading never hangs. */
+    if (kcs_fileio_open_input(&f, path, err) != KCS_OK)
+        return KCS_EIO;
     size_t cap = 1 << 16, len = 0;
     char *buf = malloc(cap);
     int rc = KCS_OK;

@@ -238,6 +238,20 @@ check("--design-snippet with --format: exit 2", rc == 2 and "--design-snippet pr
 rc, out, err = run("kc", "data/none.csv")
 check("a missing data file: exit 1, located", rc == 1 and err.startswith("data/none.csv: error: cannot open"), err)
 
+with tempfile.TemporaryDirectory() as tmp:
+    fifo = os.path.join(tmp, "rig.csv")
+    os.mkfifo(fifo)
+    rc, out, err = run("kc", fifo)
+    check("a FIFO as the data file: refused without blocking, exit 1",
+          rc == 1 and err == "%s: error: cannot open: not a regular file (a FIFO)\n" % fifo, err)
+    copy = os.path.join(tmp, "roll.csv")
+    with open(copy, "w") as f:
+        f.write(open(os.path.join(ROOT, "data/sedan-kc-roll.csv")).read())
+    before = open(copy).read()
+    rc, out, err = run("kc", copy, "-o", copy)
+    check("-o onto the data file: refused (exit 4), the file unchanged",
+          rc == 4 and open(copy).read() == before, err)
+
 print("1..%d" % len(results))
 for i, (ok, name, diag) in enumerate(results, 1):
     print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
