@@ -10,6 +10,7 @@
 #include "units.h"
 #include "curve.h"
 #include "tyre_mf.h"
+#include "kcdata.h"
 #include "design.h"
 #include "design_write.h"
 #include "roll.h"

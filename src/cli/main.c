@@ -31,6 +31,7 @@ static const command commands[] = {
     {"identify", cmd_identify, "K, Df, Dr and the linear range from a steady-state vehicle test (CSV)"},
     {"compare", cmd_compare, "budgets and metrics of several designs side by side, with differences"},
     {"tyre", cmd_tyre, "a Magic Formula tyre property file (.tir): stiffnesses, friction, trail"},
+    {"kc", cmd_kc, "the gradient table of a K&C rig file (CSV), and its design lines"},
     {"schema", cmd_schema, "the design-file key reference (docs/design-format.md)"},
 };
 

@@ -48,17 +48,17 @@ static int find_val(const cli_args *a, int val)
     return -1;
 }
 
-static int repeatable(const char *name)
+static int repeatable(const cli_args *a, const char *name)
 {
     return strcmp(name, "compare") == 0 || strcmp(name, "metric") == 0 ||
-           strcmp(name, "test") == 0;
+           (strcmp(name, "test") == 0 && strcmp(a->cmd, "report") == 0); /* report --test */
 }
 
 /* The option at table entry @p k is met: refuse a repeat of a valued one. */
 static int first_time(cli_args *a, int k)
 {
     const struct option *o = &a->opts[k];
-    if (o->has_arg == no_argument || repeatable(o->name))
+    if (o->has_arg == no_argument || repeatable(a, o->name))
         return 1;
     int id = find_val(a, o->val); /* -o and --output share one entry's flag */
     if (id >= 0 && id < CLI_MAX_OPTIONS) {

@@ -7,6 +7,7 @@
 
 #include <kcsteer/design.h>
 #include <kcsteer/tyre_mf.h>
+#include <kcsteer/kcdata.h>
 
 typedef enum schema_kind {
     SK_MAP,        ///< a mapping of known keys
@@ -65,7 +66,23 @@ struct kcs_design {
     char *tyre_file[2];        ///< front, rear tyre.property_file as written; NULL = none
     char *tyre_path[2];        ///< the same, resolved against the design's folder
     kcs_tyre_mf *tyre_mf[2];   ///< the files read (design_tyre.c)
+    size_t kc_src_n;           ///< K&C values taken from rig files ({from: ...})
+    kcs_kc_source kc_src[12];
 };
+
+/** A K&C value given as {from: FILE, test:, channel:, window:}; NULL = not given. */
+typedef struct kcs_kc_ref {
+    const char *from, *test, *channel, *window;
+    kcs_srcloc at, from_at, test_at, channel_at, window_at;
+} kcs_kc_ref;
+
+/**
+ * Read the rig file of @p ref (relative to the design), fit it and store the value of
+ * schema node @p idx in *@p value (SI) and its provenance in @p d (design_kc.c). Findings go
+ * to @p diags, located in the design or, for a problem of the data, in the rig file.
+ */
+int kcs_design__kc_resolve(kcs_design *d, size_t idx, const kcs_kc_ref *ref, double *value,
+                           kcs_diag_list *diags);
 
 /** Largest design file accepted, in bytes. */
 size_t kcs_design__max_bytes(void);

@@ -7,7 +7,7 @@ kcs_report_sources = files(
   'report_contrib.c',
   'report_traction.c',
   'report_correlation.c',
-  'report_tyre.c',
+  'report_tyre.c', 'report_kc.c',
   'report.c',
   'report_vehicle.c',
   'report_spec.c',

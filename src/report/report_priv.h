@@ -72,6 +72,9 @@ void kcs_report__correlation(rdoc *d, const struct kcs_vehicle *v, size_t n,
 /* report_tyre.c: the design's Magic Formula property files (nothing when it has none). */
 struct kcs_design;
 void kcs_report__tyres(rdoc *d, const struct kcs_design *design);
+/* report_kc.c: the K&C values a design took from rig files, with their curves and fits. */
+struct kcs_design;
+void kcs_report__kc(rdoc *d, const struct kcs_design *design);
 
 /** What a person reads for metric @p name ("K_deg_per_g" -> "understeer gradient K"): the
  *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the

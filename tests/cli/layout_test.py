@@ -38,6 +38,13 @@ KNOWN = {
     "include cycle: design.h -> roll.h -> design.h",
 }
 
+# A layer's interfaces for the layers above: <layer>.h, and a few named here with the reason.
+INTERFACES = {
+    # The YAML front end of the two loaders (designs, specs) has its own header so that
+    # <yaml.h> reaches only them, not every file that includes base.h.
+    "base": {"base.h", "yaml_doc.h"},
+}
+
 INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]*([<"])([^>"]+)[>"]', re.M)
 API_DECL = re.compile(r"\bKCS_API\b[^;(]*?\b(\w+)\s*\(", re.S)
 # A definition in the house style: return type and name from column 0, the body's brace
@@ -155,7 +162,7 @@ def analyse(root):
                            "include/kcsteer/" % (where, target))
             elif target.endswith("_priv.h"):
                 bad.append("%s: includes %s, a private header of src/%s/" % (where, target, other))
-            elif os.path.basename(target) != other + ".h":
+            elif os.path.basename(target) not in INTERFACES.get(other, {other + ".h"}):
                 bad.append("%s: includes %s; src/%s/ is reached through %s.h only"
                            % (where, target, other, other))
             elif RANK[other] > RANK[me]:
