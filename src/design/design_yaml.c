@@ -580,7 +580,7 @@ static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
         if (!k || !v)
             continue;
         int has_nul;
-        char *kt = k->type == YAML_SCALAR_NODE ? scalar_text(k, &has_nul) : NULL;
+        char *kt = k->type == YAML_SCALAR_NODE ? kcs_yaml__scalar_text(k, &has_nul) : NULL;
         size_t i = 0;
         while (kt && i < 4 && strcmp(kt, names[i]) != 0)
             i++;
@@ -592,9 +592,9 @@ static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
         } else if (text[i]) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, k->start_mark), "duplicate key '%s.%s'", s->path, kt);
             bad = 1;
-        } else if (v->type != YAML_SCALAR_NODE || !(text[i] = scalar_text(v, &has_nul)) || has_nul) {
+        } else if (v->type != YAML_SCALAR_NODE || !(text[i] = kcs_yaml__scalar_text(v, &has_nul)) || has_nul) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, v->start_mark), "%s.%s: expected text, got %s",
-                   s->path, kt, node_kind_name(v));
+                   s->path, kt, kcs_yaml__node_kind(v, 0));
             bad = 1;
         } else {
             *at[i] = mark_loc(ld, v->start_mark);
