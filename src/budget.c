@@ -119,16 +119,61 @@ double kcs_vehicle_roll_gradient(const kcs_vehicle *v)
     return kcs_roll_compute(&rp, v, NULL) == KCS_OK ? rp.gradient_rad_per_mps2 : 0.0;
 }
 
-void kcs_budget__load_transfer(const kcs_vehicle *v, double kp, double *lf, double *lr)
+void kcs_budget_state_init(kcs_budget_state *st, double A, double speed)
+{
+    memset(st, 0, sizeof *st);
+    st->reference_ay_mps2 = A;
+    st->speed_mps = speed;
+}
+
+/* One roll solve gives the gradient and both axles' load transfer. */
+static int solve_roll(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err)
 {
     kcs_roll_props rp;
-    (void)kp;
-    if (kcs_roll_compute(&rp, v, NULL) != KCS_OK) {
-        *lf = *lr = 0.0;
-        return;
-    }
-    *lf = rp.front.load_transfer_n_per_mps2;
-    *lr = rp.rear.load_transfer_n_per_mps2;
+    int rc = kcs_roll_compute(&rp, v, err);
+    if (rc)
+        return rc;
+    st->roll_gradient_rad_per_mps2 = rp.gradient_rad_per_mps2;
+    st->load_transfer_n_per_mps2[0] = rp.front.load_transfer_n_per_mps2;
+    st->load_transfer_n_per_mps2[1] = rp.rear.load_transfer_n_per_mps2;
+    st->solved |= KCS_BUDGET_ROLL;
+    return KCS_OK;
+}
+
+/* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
+static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err)
+{
+    kcs_steering_point sp;
+    const double ff = kcs_steering_front_force_per_ay(v);
+    int rc = kcs_steering_solve(&sp, v, ff * st->reference_ay_mps2, st->speed_mps, err);
+    if (rc)
+        return rc;
+    st->steer_per_force_rad_per_n = sp.compliance_per_force_rad_per_n;
+    st->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
+    st->solved |= KCS_BUDGET_STEERING;
+    return KCS_OK;
+}
+
+int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned parts,
+                           kcs_error *err)
+{
+    int rc = KCS_OK;
+    if (parts & KCS_BUDGET_ROLL)
+        rc = solve_roll(st, v, err);
+    if (!rc && (parts & KCS_BUDGET_STEERING))
+        rc = solve_steering(st, v, err);
+    return rc;
+}
+
+int kcs_budget__roll(double *kp, double lambda[2], const kcs_vehicle *v, kcs_error *err)
+{
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, 0.0, KCS_REFERENCE_SPEED_MPS);
+    int rc = solve_roll(&st, v, err);
+    *kp = st.roll_gradient_rad_per_mps2;
+    lambda[0] = st.load_transfer_n_per_mps2[0];
+    lambda[1] = st.load_transfer_n_per_mps2[1];
+    return rc;
 }
 
 /* The inner wheel unloaded: blame the larger part of the load transfer, geometric (the
@@ -246,96 +291,61 @@ int kcs_budget_compute(kcs_budget *out, const kcs_vehicle *v, double A, kcs_erro
     return kcs_budget_compute_at(out, v, A, KCS_REFERENCE_SPEED_MPS, err);
 }
 
-int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
-                          kcs_error *err)
+/* The tangent axle stiffnesses of kcs_budget__compute_tangent() must be positive. */
+static int tangent_error(kcs_error *err, const kcs_vehicle *v, int i, double A)
 {
-    if (!(A >= 0.0) || !isfinite(A))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "reference lateral acceleration must be >= 0");
-    memset(out, 0, sizeof *out);
-    out->reference_ay_mps2 = A;
-    out->speed_mps = speed;
-    const double L = v->a_m + v->b_m, m = v->mass_kg;
-    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
-    const double mf = m * v->b_m / L, mr = m * v->a_m / L;
-    const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
-    /* One roll solve gives the gradient and both axles' load transfer. */
-    kcs_roll_props rp;
-    int rc = kcs_roll_compute(&rp, v, err);
-    if (rc)
-        return rc;
-    const double kp = rp.gradient_rad_per_mps2;
-    out->roll_gradient_rad_per_mps2 = kp;
-    const double lf = rp.front.load_transfer_n_per_mps2;
-    const double lr = rp.rear.load_transfer_n_per_mps2;
-    axle_work wf, wr;
-    rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, lf, A, "front", err);
-    if (!rc)
-        rc = kcs_budget__axle_setup(&wr, &v->rear, mr, Fr, lr, A, "rear", err);
-    if (rc)
-        return rc;
+    kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
+                  "the %s axle tangent cornering stiffness is not positive at %.3f g",
+                  i ? "rear" : "front", A / KCS_G_MPS2);
+    kcs_error_key(err, i ? "rear" : "front", stiffness_key(i ? &v->rear : &v->front),
+                  "vehicle.mass");
+    return beyond_reference(KCS_ERANGE, A, err);
+}
 
-    /* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
-    const kcs_steering *s = &v->steering;
-    kcs_steering_point sp;
-    rc = kcs_steering_solve(&sp, v, Ff * A, speed, err);
-    if (rc)
-        return rc;
-    out->steering_compliance_skipped = s->kc_includes_steering_compliance;
-    out->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
-    const double steer_per_force = sp.compliance_per_force_rad_per_n;
-    out->steering_stiffness_nm_per_rad =
-        steer_per_force > 0.0 ? (pf + s->caster_trail_m) / steer_per_force : 0.0;
-
-    const kcs_axle *axes[2] = {&v->front, &v->rear};
-    axle_work *ws[2] = {&wf, &wr};
-    double *rows[2] = {out->front, out->rear};
-    double sums[2];
-    for (int i = 0; i < 2; i++) {
-        const kcs_axle *ax = axes[i];
-        const axle_work *w = ws[i];
-        double *r = rows[i];
-        const double p = ax->pneumatic_trail_m;
-        /* K&C terms: local slopes at this ay's roll angle, wheel force and wheel moment. */
-        const double phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
-        double eps, gp, ey, gy, en, gn;
-        kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
-        double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
-        kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
-        gam += kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
-        kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
-        gam += kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
-        const double steer_c = i == 0 ? steer_per_force : 0.0;
-        /* All slip per unit axle force at static stiffness (rad/N). */
-        const double c = 1.0 / w->c0 + 0.5 * (ey + w->cg * gy) + 0.5 * p * (en + w->cg * gn) + steer_c;
-        /* Camber (leaning out) at A and its slope: the load-transfer row needs both. */
-        const double dgam = gp * kp + 0.5 * w->F * (gy + p * gn);
-        r[KCS_ROW_TYRE] = w->m / w->c0;
+/* The rows of one axle (docs/conventions.md); the load-transfer row takes the linear C(A)
+ * (ct NULL) or the given tangent stiffness and load-transfer sensitivity. */
+static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_work *w,
+                        double kp, double A, double steer_c, const double *ct, const double *xlt)
+{
+    const double p = ax->pneumatic_trail_m;
+    /* K&C terms: local slopes at this ay's roll angle, wheel force and wheel moment. */
+    const double phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
+    double eps, gp, ey, gy, en, gn;
+    kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
+    double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
+    kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
+    gam += kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
+    kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
+    gam += kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
+    /* All slip per unit axle force at static stiffness (rad/N). */
+    const double c = 1.0 / w->c0 + 0.5 * (ey + w->cg * gy) + 0.5 * p * (en + w->cg * gn) + steer_c;
+    /* Camber (leaning out) at A and its slope: the load-transfer row needs both. */
+    const double dgam = gp * kp + 0.5 * w->F * (gy + p * gn);
+    r[KCS_ROW_TYRE] = w->m / w->c0;
+    if (ct)
+        r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / *ct - 1.0 / w->c0) - *xlt / *ct;
+    else
         r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / w->ca - 1.0 / w->c0) -
                                    (w->F * A + w->cgam * gam) * w->dca / (w->ca * w->ca);
-        r[KCS_ROW_ROLL_STEER] = eps * kp;
-        r[KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp;
-        r[KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m;
-        r[KCS_ROW_LATERAL_FORCE_CAMBER] = 0.5 * w->cg * gy * w->m;
-        r[KCS_ROW_ALIGNING_TORQUE_SHIFT] = (w->F - w->m) * c;
-        r[KCS_ROW_ALIGNING_TORQUE_STEER] = 0.5 * en * p * w->m;
-        r[KCS_ROW_ALIGNING_TORQUE_CAMBER] = 0.5 * w->cg * gn * p * w->m;
-        r[KCS_ROW_STEERING_COMPLIANCE] = steer_c * w->m;
-        double sum = 0.0;
-        for (int k = 0; k < KCS_ROW_COUNT; k++)
-            sum += r[k];
-        sums[i] = sum;
-    }
-    out->df_rad_per_mps2 = sums[0];
-    out->dr_rad_per_mps2 = sums[1];
-    out->k_rad_per_mps2 = sums[0] - sums[1];
-    for (int i = 0; i < 2; i++)
-        if (!(sums[i] > 0.0) || !isfinite(sums[i]))
-            return beyond_reference(
-                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A,
-                                 v->roll.gradient_rad_per_mps2 >= 0.0),
-                A, err);
+    r[KCS_ROW_ROLL_STEER] = eps * kp;
+    r[KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp;
+    r[KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m;
+    r[KCS_ROW_LATERAL_FORCE_CAMBER] = 0.5 * w->cg * gy * w->m;
+    r[KCS_ROW_ALIGNING_TORQUE_SHIFT] = (w->F - w->m) * c;
+    r[KCS_ROW_ALIGNING_TORQUE_STEER] = 0.5 * en * p * w->m;
+    r[KCS_ROW_ALIGNING_TORQUE_CAMBER] = 0.5 * w->cg * gn * p * w->m;
+    r[KCS_ROW_STEERING_COMPLIANCE] = steer_c * w->m;
+    double sum = 0.0;
+    for (int k = 0; k < KCS_ROW_COUNT; k++)
+        sum += r[k];
+    return sum;
+}
 
+/* The 2-DOF consequences of the compliances: effective stiffnesses, margins, speeds. */
+static void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2],
+                   const double sums[2])
+{
+    const double L = v->a_m + v->b_m;
     kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
     for (int i = 0; i < 2; i++) {
         const axle_work *w = ws[i];
@@ -350,7 +360,88 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     const double k = out->k_rad_per_mps2;
     out->characteristic_speed_mps = k > 0.0 ? sqrt(L / k) : (double)NAN;
     out->critical_speed_mps = k < 0.0 ? sqrt(-L / k) : (double)NAN;
+}
+
+/*
+ * The one row builder of the linear (ct NULL) and the tangent budget, on the state @p st0:
+ * the roll solve, the axle set-up, the tangent check, the steering solve, the rows. The
+ * parts of the state already solved are not solved again.
+ */
+static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0,
+                 const double ct[2], const double xlt[2], kcs_error *err)
+{
+    const double A = st0->reference_ay_mps2;
+    if (!(A >= 0.0) || !isfinite(A))
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
+                             "reference lateral acceleration must be >= 0");
+    memset(out, 0, sizeof *out);
+    out->reference_ay_mps2 = A;
+    out->speed_mps = st0->speed_mps;
+    kcs_budget_state st = *st0;
+    int rc = st.solved & KCS_BUDGET_ROLL ? KCS_OK : solve_roll(&st, v, err);
+    if (rc)
+        return rc;
+    const double L = v->a_m + v->b_m, m = v->mass_kg;
+    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
+    const double mf = m * v->b_m / L, mr = m * v->a_m / L;
+    const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
+    const double kp = st.roll_gradient_rad_per_mps2;
+    out->roll_gradient_rad_per_mps2 = kp;
+    axle_work wf, wr;
+    rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, st.load_transfer_n_per_mps2[0], A,
+                                "front", err);
+    if (!rc)
+        rc = kcs_budget__axle_setup(&wr, &v->rear, mr, Fr, st.load_transfer_n_per_mps2[1], A,
+                                    "rear", err);
+    if (rc)
+        return rc;
+    for (int i = 0; ct && i < 2; i++)
+        if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
+            return tangent_error(err, v, i, A);
+    if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering(&st, v, err)))
+        return rc;
+    const kcs_steering *s = &v->steering;
+    out->steering_compliance_skipped = s->kc_includes_steering_compliance;
+    out->torsion_bar_torque_nm = st.torsion_bar_torque_nm;
+    const double steer_per_force = st.steer_per_force_rad_per_n;
+    out->steering_stiffness_nm_per_rad =
+        steer_per_force > 0.0 ? (pf + s->caster_trail_m) / steer_per_force : 0.0;
+
+    const kcs_axle *axes[2] = {&v->front, &v->rear};
+    axle_work *const ws[2] = {&wf, &wr};
+    double *rows[2] = {out->front, out->rear};
+    double sums[2];
+    for (int i = 0; i < 2; i++) {
+        sums[i] = axle_rows(rows[i], axes[i], ws[i], kp, A, i == 0 ? steer_per_force : 0.0,
+                            ct ? &ct[i] : NULL, ct ? &xlt[i] : NULL);
+        if (ct)
+            ws[i]->ca = ct[i];
+    }
+    out->df_rad_per_mps2 = sums[0];
+    out->dr_rad_per_mps2 = sums[1];
+    out->k_rad_per_mps2 = sums[0] - sums[1];
+    for (int i = 0; i < 2; i++)
+        if (!(sums[i] > 0.0) || !isfinite(sums[i]))
+            return beyond_reference(
+                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A,
+                                 v->roll.gradient_rad_per_mps2 >= 0.0),
+                A, err);
+    finish(out, v, ws, sums);
     return KCS_OK;
+}
+
+int kcs_budget_compute_state(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
+                             kcs_error *err)
+{
+    return build(out, v, st, NULL, NULL, err);
+}
+
+int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
+                          kcs_error *err)
+{
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, A, speed);
+    return build(out, v, &st, NULL, NULL, err);
 }
 
 void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget *b)
@@ -366,105 +457,7 @@ void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget
 int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
                                 const double ct[2], const double xlt[2], kcs_error *err)
 {
-    if (!(A >= 0.0) || !isfinite(A))
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                             "reference lateral acceleration must be >= 0");
-    memset(out, 0, sizeof *out);
-    out->reference_ay_mps2 = A;
-    out->speed_mps = speed;
-    const double L = v->a_m + v->b_m, m = v->mass_kg;
-    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
-    const double mf = m * v->b_m / L, mr = m * v->a_m / L;
-    const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
-    const double kp = kcs_vehicle_roll_gradient(v);
-    out->roll_gradient_rad_per_mps2 = kp;
-    double lf = 0.0, lr = 0.0;
-    kcs_budget__load_transfer(v, kp, &lf, &lr);
-    axle_work wf, wr;
-    int rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, lf, A, "front", err);
-    if (!rc)
-        rc = kcs_budget__axle_setup(&wr, &v->rear, mr, Fr, lr, A, "rear", err);
-    if (rc)
-        return rc;
-    for (int i = 0; i < 2; i++)
-        if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
-        {
-            kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
-                          "the %s axle tangent cornering stiffness is not positive at %.3f g",
-                          i ? "rear" : "front", A / KCS_G_MPS2);
-            const kcs_axle *ax = i ? &v->rear : &v->front;
-            kcs_error_key(err, i ? "rear" : "front", stiffness_key(ax), "vehicle.mass");
-            return beyond_reference(KCS_ERANGE, A, err);
-        }
-    const kcs_steering *s = &v->steering;
-    kcs_steering_point sp;
-    rc = kcs_steering_solve(&sp, v, Ff * A, speed, err);
-    if (rc)
-        return rc;
-    out->steering_compliance_skipped = s->kc_includes_steering_compliance;
-    out->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
-    const double steer_per_force = sp.compliance_per_force_rad_per_n;
-    out->steering_stiffness_nm_per_rad =
-        steer_per_force > 0.0 ? (pf + s->caster_trail_m) / steer_per_force : 0.0;
-
-    const kcs_axle *axes[2] = {&v->front, &v->rear};
-    axle_work *ws[2] = {&wf, &wr};
-    double *rows[2] = {out->front, out->rear};
-    double sums[2];
-    for (int i = 0; i < 2; i++) {
-        const kcs_axle *ax = axes[i];
-        axle_work *w = ws[i];
-        double *r = rows[i];
-        const double p = ax->pneumatic_trail_m;
-        const double phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
-        double eps, gp, ey, gy, en, gn;
-        kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
-        kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
-        kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
-        kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
-        kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
-        kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
-        const double steer_c = i == 0 ? steer_per_force : 0.0;
-        const double c = 1.0 / w->c0 + 0.5 * (ey + w->cg * gy) + 0.5 * p * (en + w->cg * gn) + steer_c;
-        const double dgam = gp * kp + 0.5 * w->F * (gy + p * gn);
-        r[KCS_ROW_TYRE] = w->m / w->c0;
-        r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / ct[i] - 1.0 / w->c0) - xlt[i] / ct[i];
-        r[KCS_ROW_ROLL_STEER] = eps * kp;
-        r[KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp;
-        r[KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m;
-        r[KCS_ROW_LATERAL_FORCE_CAMBER] = 0.5 * w->cg * gy * w->m;
-        r[KCS_ROW_ALIGNING_TORQUE_SHIFT] = (w->F - w->m) * c;
-        r[KCS_ROW_ALIGNING_TORQUE_STEER] = 0.5 * en * p * w->m;
-        r[KCS_ROW_ALIGNING_TORQUE_CAMBER] = 0.5 * w->cg * gn * p * w->m;
-        r[KCS_ROW_STEERING_COMPLIANCE] = steer_c * w->m;
-        double sum = 0.0;
-        for (int k = 0; k < KCS_ROW_COUNT; k++)
-            sum += r[k];
-        sums[i] = sum;
-        w->ca = ct[i];
-    }
-    out->df_rad_per_mps2 = sums[0];
-    out->dr_rad_per_mps2 = sums[1];
-    out->k_rad_per_mps2 = sums[0] - sums[1];
-    for (int i = 0; i < 2; i++)
-        if (!(sums[i] > 0.0) || !isfinite(sums[i]))
-            return beyond_reference(
-                compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A,
-                                 v->roll.gradient_rad_per_mps2 >= 0.0),
-                A, err);
-    kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
-    for (int i = 0; i < 2; i++) {
-        const axle_work *w = ws[i];
-        *props[i] = (kcs_axle_props){w->m, w->F, w->c0, w->ca, w->cgam, w->cg, w->lambda,
-                                     w->m / sums[i]};
-    }
-    const double cf = out->front_axle.effective_stiffness_n_per_rad;
-    const double cr = out->rear_axle.effective_stiffness_n_per_rad;
-    out->stability_margin_nm_per_rad = v->b_m * cr - v->a_m * cf;
-    out->static_margin = out->stability_margin_nm_per_rad / (L * (cf + cr));
-    out->neutral_steer_point_m = L * cr / (cf + cr);
-    const double k = out->k_rad_per_mps2;
-    out->characteristic_speed_mps = k > 0.0 ? sqrt(L / k) : (double)NAN;
-    out->critical_speed_mps = k < 0.0 ? sqrt(-L / k) : (double)NAN;
-    return KCS_OK;
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, A, speed);
+    return build(out, v, &st, ct, xlt, err);
 }

@@ -19,7 +19,9 @@ typedef struct axle_work {
 
 int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
                            double A, const char *name, kcs_error *err);
-void kcs_budget__load_transfer(const kcs_vehicle *v, double kp, double *lf, double *lr);
+/** The roll gradient @p kp and the per-wheel load transfer @p lambda (front, rear) of one
+ *  roll solve; its error, located at the responsible key, when it fails (0s then). */
+int kcs_budget__roll(double *kp, double lambda[2], const kcs_vehicle *v, kcs_error *err);
 /** A K&C term: the table (odd-extended) when it has points, else gradient * x; *slope set. */
 double kcs_budget__kc(double gradient, const kcs_curve *table, double x, double *slope);
 

@@ -84,15 +84,17 @@ int kcs_steady_solve(kcs_steady_state *out, const kcs_vehicle *v, double A, doub
     pb.v = v;
     pb.A = A;
     pb.R = R;
-    pb.kp = kcs_vehicle_roll_gradient(v);
     pb.speed = speed;
     const double L = v->a_m + v->b_m, m = v->mass_kg;
-    double lf, lr;
-    kcs_budget__load_transfer(v, pb.kp, &lf, &lr);
+    double lambda[2];
+    int rc = kcs_budget__roll(&pb.kp, lambda, v, err);
     /* Axle properties only (stiffness at |A|, camber stiffness); the forces are unknowns. */
-    int rc = kcs_budget__axle_setup(&pb.f, &v->front, m * v->b_m / L, 0.0, lf, fabs(A), "front", err);
     if (!rc)
-        rc = kcs_budget__axle_setup(&pb.r, &v->rear, m * v->a_m / L, 0.0, lr, fabs(A), "rear", err);
+        rc = kcs_budget__axle_setup(&pb.f, &v->front, m * v->b_m / L, 0.0, lambda[0], fabs(A),
+                                    "front", err);
+    if (!rc)
+        rc = kcs_budget__axle_setup(&pb.r, &v->rear, m * v->a_m / L, 0.0, lambda[1], fabs(A),
+                                    "rear", err);
     if (rc)
         return rc;
     const size_t n = 4;

@@ -317,8 +317,8 @@ static void model_setup(model *md, const kcs_vehicle *v)
     md->F[1] = md->m * (v->a_m - pf) / (md->L + pr - pf);
     md->fz0[0] = 0.5 * md->m * v->b_m / md->L * KCS_G_MPS2;
     md->fz0[1] = 0.5 * md->m * v->a_m / md->L * KCS_G_MPS2;
-    md->kp = kcs_vehicle_roll_gradient(v);
-    kcs_budget__load_transfer(v, md->kp, &md->lambda[0], &md->lambda[1]);
+    /* A failed roll solve leaves 0s here; each point's budget reports it at its key. */
+    kcs_budget__roll(&md->kp, md->lambda, v, NULL);
     md->ratio = kcs_steering_ratio(&v->steering);
     md->speed_sensitive = v->steering.valve_family_n >= 2 && kcs_steering_assisted(&v->steering);
     const kcs_axle *ax[2] = {&v->front, &v->rear};

@@ -83,6 +83,49 @@ typedef struct kcs_budget {
     double critical_speed_mps;             ///< sqrt(-L/K) when K < 0, else NaN
 } kcs_budget;
 
+/** The parts of a kcs_budget_state (flags). */
+typedef enum kcs_budget_part {
+    KCS_BUDGET_ROLL = 1u,     ///< the roll solve: gradient and both axles' load transfer
+    KCS_BUDGET_STEERING = 2u, ///< the steering statics at the front force of the reference ay
+} kcs_budget_part;
+
+/**
+ * The solved roll and steering state a budget rests on, computed once per design state
+ * and passed down. A study whose free parameters touch none of a part's inputs solves
+ * that part once for the whole run (the roll reads the mass, the axle positions, the CG
+ * height, the roll centres, tracks, springs, bars and the roll block; the steering reads
+ * the steering block and, above 0 g, the front force per ay: mass, axle positions and
+ * pneumatic trails). A part not in @c solved is solved by kcs_budget_compute_state().
+ */
+typedef struct kcs_budget_state {
+    double reference_ay_mps2;         ///< A, >= 0
+    double speed_mps;                 ///< for speed-sensitive assist only
+    unsigned solved;                  ///< kcs_budget_part flags of the parts filled in
+    double roll_gradient_rad_per_mps2;
+    double load_transfer_n_per_mps2[2]; ///< per wheel, front and rear
+    double steer_per_force_rad_per_n; ///< front compliance steer per N of front force at A
+    double torsion_bar_torque_nm;     ///< at the front force of A
+} kcs_budget_state;
+
+/** A state at @p ay_mps2 and @p speed_mps with no part solved yet. */
+KCS_API void kcs_budget_state_init(kcs_budget_state *st, double ay_mps2, double speed_mps);
+
+/**
+ * Solve the @p parts (kcs_budget_part flags) of @p st for @p v; the others are kept.
+ *
+ * @return KCS_OK; the roll solve's or the steering solve's error (located at the
+ *         responsible design key); the parts that failed stay unsolved
+ */
+KCS_API int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned parts,
+                                   kcs_error *err);
+
+/**
+ * The budget of @p v on the solved state @p st (its parts not solved are solved here, on
+ * a copy, in the order kcs_budget_compute_at() solves them: same values, same errors).
+ */
+KCS_API int kcs_budget_compute_state(kcs_budget *out, const kcs_vehicle *v,
+                                     const kcs_budget_state *st, kcs_error *err);
+
 /**
  * Compute the budget of @p v at the reference lateral acceleration @p ay_mps2 (>= 0).
  * Allocates nothing.

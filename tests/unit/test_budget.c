@@ -6,6 +6,7 @@
  * radians, a factor 2 between wheel and axle, or a dropped term cannot pass.
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -318,6 +319,72 @@ static void test_seed_style(void)
     CHECK_REL(b.stability_margin_nm_per_rad, -10600.0, 1e-12);
 }
 
+/* A body that would roll over: every analysis that needs the roll solve fails with its
+ * message at vehicle.cg_height (not a silent roll gradient of 0). */
+static void test_roll_failure(void)
+{
+    kcs_vehicle v = test_vehicle();
+    v.front.roll_stiffness_nm_per_rad = 50.0 / DEG;
+    v.rear.roll_stiffness_nm_per_rad = 40.0 / DEG;
+    /* m g h1 by hand, N*m/deg: h1 = h - (b z_f + a z_r)/L. */
+    const double L = 1.0731 + 1.6842;
+    const double h1 = 0.5437 - (1.6842 * 0.0713 + 1.0731 * 0.1137) / L;
+    char want[256];
+    snprintf(want, sizeof want,
+             "total roll stiffness (90.0 N*m/deg) does not exceed the gravity roll moment m g h1 "
+             "(%.1f N*m/deg): the body would roll over", 1587.3 * G * h1 * DEG);
+    kcst_note("expected: %s", want);
+    kcs_error e;
+    kcs_steady_state ss;
+    CHECK_STATUS(kcs_steady_solve(&ss, &v, 0.3 * G, 100.0, 20.0, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, want);
+    CHECK_STR(e.key[0], "vehicle.cg_height");
+    CHECK_STR(e.key[1], "rear.roll_stiffness");
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, 0.0, 20.0);
+    CHECK_STATUS(kcs_budget_state_solve(&st, &v, KCS_BUDGET_ROLL, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, want);
+    CHECK(st.solved == 0);
+    kcs_budget b;
+    CHECK_STATUS(kcs_budget_compute_state(&b, &v, &st, &e), KCS_ERANGE, &e);
+    CHECK_STR(e.message, want);
+    CHECK_STR(e.key[0], "vehicle.cg_height");
+}
+
+/* A state solved once serves every design whose roll and steering inputs are unchanged:
+ * the budget on it is the budget computed from scratch, to the bit. */
+static void test_state_reuse(void)
+{
+    kcs_vehicle v = test_vehicle();
+    hand h = hand_values(&v);
+    const double A = 0.3 * G;
+    kcs_budget_state st;
+    kcs_error e;
+    kcs_budget_state_init(&st, A, 20.0);
+    CHECK_OK(kcs_budget_state_solve(&st, &v, KCS_BUDGET_ROLL | KCS_BUDGET_STEERING, &e), &e);
+    CHECK(st.solved == (KCS_BUDGET_ROLL | KCS_BUDGET_STEERING));
+    CHECK_REL(st.roll_gradient_rad_per_mps2 * G / DEG, h.Kp, 1e-10);
+    const double shifts[] = {1.0, 0.7, 1.3};
+    for (size_t k = 0; k < 3; k++) {
+        v.front.roll_steer = 0.0417 * shifts[k];
+        v.rear.lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0 * shifts[k];
+        v.front.cornering_c1_per_rad = 0.2713 / DEG * shifts[k];
+        kcs_budget fresh, reused;
+        CHECK_OK(kcs_budget_compute_at(&fresh, &v, A, 20.0, &e), &e);
+        CHECK_OK(kcs_budget_compute_state(&reused, &v, &st, &e), &e);
+        CHECK(memcmp(&fresh, &reused, sizeof fresh) == 0);
+    }
+    /* The state is taken as given: a changed roll input is the caller's to re-solve. */
+    v.cg_height_m = 0.6;
+    kcs_budget fresh, stale;
+    CHECK_OK(kcs_budget_compute_at(&fresh, &v, A, 20.0, &e), &e);
+    CHECK_OK(kcs_budget_compute_state(&stale, &v, &st, &e), &e);
+    CHECK(fresh.roll_gradient_rad_per_mps2 > stale.roll_gradient_rad_per_mps2);
+    CHECK_OK(kcs_budget_state_solve(&st, &v, KCS_BUDGET_ROLL, &e), &e);
+    CHECK_OK(kcs_budget_compute_state(&stale, &v, &st, &e), &e);
+    CHECK(memcmp(&fresh, &stale, sizeof fresh) == 0);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -329,6 +396,8 @@ int main(void)
         {"steering stiffness given, in K&C, rigid, assisted", test_steering_variants},
         {"domain errors", test_domain_errors},
         {"seed-style axle stiffnesses", test_seed_style},
+        {"a roll solve that fails is an error at its key", test_roll_failure},
+        {"a solved state reused gives the budget from scratch", test_state_reuse},
         {NULL, NULL},
     };
     return kcst_run(cases);
