@@ -21,6 +21,7 @@ kcs_sources = files(
   'oncentre.c',
   'optim_ipopt.c',
   'metrics.c',
+  'spec_eval.c',
   'spec_yaml.c',
   'target.c',
   'sensitivity.c',

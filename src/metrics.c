@@ -367,6 +367,13 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
 size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
                             const kcs_vehicle *v, const kcs_metric_args *args, kcs_error *err)
 {
+    return kcs_metric__eval_state(out, NULL, ms, n, v, args, NULL, err);
+}
+
+size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const *ms, size_t n,
+                              const kcs_vehicle *v, const kcs_metric_args *args,
+                              const kcs_budget_state *st, kcs_error *err)
+{
     double ay = args ? args->ay_mps2 : 0.0, speed = args ? args->speed_mps : 0.0;
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
@@ -413,7 +420,8 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
             kcs_error_key(e, NULL, "steering.ratio", NULL);
         } else {
             if (have_b == 0) {
-                have_b = kcs_budget_compute_at(&b, v, ay, speed, e) == KCS_OK ? 1 : -1;
+                have_b = (st ? kcs_budget_compute_state(&b, v, st, e)
+                             : kcs_budget_compute_at(&b, v, ay, speed, e)) == KCS_OK ? 1 : -1;
                 rc = have_b > 0 ? KCS_OK : e->code;
                 if (have_b > 0)
                     kcs_budget_bicycle(&bike, v, &b);
@@ -440,6 +448,8 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
                 }
             }
         }
+        if (status)
+            status[k] = rc;
         if (rc != KCS_OK) {
             out[k] = NAN;
             failed++;

@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 
+#include <kcsteer/budget.h>
 #include <kcsteer/metrics.h>
 
 /**
@@ -19,5 +20,14 @@
  */
 size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
                             const kcs_vehicle *v, const kcs_metric_args *args, kcs_error *err);
+
+/**
+ * As kcs_metric__eval_set(), with each metric's status in @p status (optional; KCS_OK or
+ * an error code) and the budget on the solved state @p st (optional: NULL solves it here;
+ * else made for @p args' ay and speed, the speed 0 read as KCS_REFERENCE_SPEED_MPS).
+ */
+size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const *ms, size_t n,
+                              const kcs_vehicle *v, const kcs_metric_args *args,
+                              const kcs_budget_state *st, kcs_error *err);
 
 #endif

@@ -15,6 +15,7 @@
 #include <kcsteer/report.h>
 #include <kcsteer/steady.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/study.h>
 
 #include "report_dir_priv.h"
 #include "report_priv.h"
@@ -947,13 +948,12 @@ static void section_explore(rep *r, const kcs_spec *s)
     double *x = malloc(KCS_EXPLORE_BLOCK * nf * sizeof *x);
     double *pilot = malloc(n0 * m * sizeof *pilot);
     kcs_explore_stat *st = malloc(m * sizeof *st);
-    kcs_vehicle *w = malloc(sizeof *w);
-    if (!x || !pilot || !st || !w) {
-        free(x), free(pilot), free(st), free(w);
+    kcs_spec_evaluator *ev = NULL;
+    if (!x || !pilot || !st || kcs_spec_evaluator_new(&ev, s, NULL, NULL)) {
+        free(x), free(pilot), free(st);
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
-    const kcs_vehicle *base = kcs_design_vehicle(s->base);
     size_t all_met = 0, failed = 0, met[KCS_SPEC_MAX_TARGETS] = {0};
     size_t next_tenth = 1;
     for (size_t first = 0; first < n; first += KCS_EXPLORE_BLOCK) {
@@ -971,14 +971,11 @@ static void section_explore(rep *r, const kcs_spec *s)
         }
         for (size_t k = 0; k < count; k++) {
             size_t i = first + k;
-            *w = *base;
-            for (size_t p = 0; p < nf; p++)
-                kcs_vehicle_field_set(w, &s->free[p].field, x[k * nf + p]);
+            double y_all[KCS_SPEC_MAX_TARGETS];
+            failed += kcs_spec_eval(y_all, NULL, ev, x + k * nf, NULL);
             int all = 1;
             for (size_t j = 0; j < m; j++) {
-                double y = NAN;
-                if (kcs_metric_eval(&y, s->targets[j].metric, w, &s->targets[j].args, NULL))
-                    y = NAN, failed++;
+                const double y = y_all[j];
                 int ok = kcs_explore_margin(&s->targets[j], y) >= 0.0;
                 met[j] += (size_t)ok, all &= ok;
                 if (i < n0)
@@ -1051,7 +1048,8 @@ static void section_explore(rep *r, const kcs_spec *s)
         rdoc_figure(d, id, &p, cap);
     }
 out:
-    free(x), free(pilot), free(st), free(w);
+    free(x), free(pilot), free(st);
+    kcs_spec_evaluator_free(ev);
 }
 
 int kcs_report_spec(const char *dir, const kcs_spec *spec, const kcs_report_options *opts,

@@ -22,13 +22,15 @@
 #include <gsl/gsl_qrng.h>
 
 #include <kcsteer/metrics.h>
+#include <kcsteer/study.h>
 #include <kcsteer/target.h>
 
 #include "error_priv.h"
 
 typedef struct ctx {
     const kcs_spec *spec;
-    kcs_vehicle *w;      ///< working model, the base with the free parameters applied
+    kcs_vehicle *w;      ///< the model of the reported point (fill_outcome applies it)
+    kcs_spec_evaluator *ev; ///< evaluates the targets at a point
     size_t n, m;         ///< free parameters, targets
     int mode;            ///< MODE_*
     double scale[KCS_SPEC_MAX_TARGETS]; ///< target scales, metric units, > 0
@@ -101,15 +103,15 @@ static double excess(const kcs_spec_target *t, double g)
 
 static int apply_and_eval(ctx *c, const double *x, double *g)
 {
-    for (size_t i = 0; i < c->n; i++)
-        kcs_vehicle_field_set(c->w, &c->spec->free[i].field, x[i]);
+    int status[KCS_SPEC_MAX_TARGETS];
+    kcs_error e;
+    kcs_spec_eval(g, status, c->ev, x, &e);
     for (size_t j = 0; j < c->m; j++) {
-        const kcs_spec_target *t = &c->spec->targets[j];
-        kcs_error e;
-        int rc = kcs_metric_eval(&g[j], t->metric, c->w, &t->args, &e);
+        int rc = status[j]; /* e holds the first failure's error */
         if (rc == KCS_OK && !isfinite(g[j]))
             rc = kcs_error_set(&e, KCS_ENUMERIC, (kcs_srcloc){0},
-                               "%s does not exist at this design (not finite)", t->name);
+                               "%s does not exist at this design (not finite)",
+                               c->spec->targets[j].name);
         if (rc) {
             if (!c->failed) {
                 c->err = e;
@@ -629,18 +631,13 @@ done:
     return rc;
 }
 
-int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
-                        const kcs_target_options *opts, kcs_error *err)
+static int optimise(kcs_target_result *out, const kcs_spec *spec, const kcs_target_options *o,
+                    kcs_spec_evaluator *ev, kcs_error *err)
 {
-    const kcs_target_options defaults = KCS_TARGET_OPTIONS_INIT;
-    const kcs_target_options *o = opts ? opts : &defaults;
-    if (!spec || !spec->base || spec->n_free == 0 || spec->n_targets == 0)
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "spec has no free parameter or target");
-    kcs_target_result_dispose(out);
-    kcs_target_result_init(out);
     ctx c;
     memset(&c, 0, sizeof c);
     c.spec = spec;
+    c.ev = ev;
     c.n = spec->n_free;
     c.m = spec->n_targets;
     out->n = c.n;
@@ -774,5 +771,23 @@ fail:
     if (err)
         *err = e;
     free(c.w);
+    return rc;
+}
+
+int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
+                        const kcs_target_options *opts, kcs_error *err)
+{
+    const kcs_target_options defaults = KCS_TARGET_OPTIONS_INIT;
+    const kcs_target_options *o = opts ? opts : &defaults;
+    if (!spec || !spec->base || spec->n_free == 0 || spec->n_targets == 0)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "spec has no free parameter or target");
+    kcs_target_result_dispose(out);
+    kcs_target_result_init(out);
+    kcs_spec_evaluator *ev;
+    int rc = kcs_spec_evaluator_new(&ev, spec, NULL, err);
+    if (rc)
+        return rc;
+    rc = optimise(out, spec, o, ev, err);
+    kcs_spec_evaluator_free(ev);
     return rc;
 }

@@ -22,6 +22,7 @@
 #include "batch.h"
 #include "spec.h"
 #include "target.h"
+#include "study.h"
 #include "sensitivity.h"
 #include "compare.h"
 #include "explore.h"

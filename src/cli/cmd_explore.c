@@ -89,6 +89,7 @@ typedef struct ctx {
     kcs_explore_plan plan;
     size_t n, m;
     int json;
+    kcs_spec_evaluator *ev; /* each process evaluates on its own copy (fork, MPI rank) */
     char names[3][KCS_SPEC_MAX_FREE + KCS_SPEC_MAX_TARGETS][128]; /* param, metric, met */
 } ctx;
 
@@ -110,17 +111,10 @@ static char *put_num(char *p, double v)
     return p;
 }
 
-/* Evaluate the targets of one sample; returns the number met. */
-static void evaluate(const ctx *c, kcs_vehicle *v, const double *x, double *val)
+/* Evaluate the targets of one sample (NaN where a metric fails). */
+static void evaluate(const ctx *c, const double *x, double *val)
 {
-    for (size_t i = 0; i < c->n; i++)
-        kcs_vehicle_field_set(v, &c->spec->free[i].field, x[i]);
-    for (size_t j = 0; j < c->m; j++) {
-        const kcs_spec_target *t = &c->spec->targets[j];
-        kcs_error e;
-        if (kcs_metric_eval(&val[j], t->metric, v, &t->args, &e) != KCS_OK)
-            val[j] = (double)NAN;
-    }
+    kcs_spec_eval(val, NULL, c->ev, x, NULL);
 }
 
 /* Writes sample k's row to @p buf (at most ROW_MAX bytes); returns its length. */
@@ -209,7 +203,7 @@ typedef int (*stop_fn)(void *arg);
 
 /* Evaluates block @p blk into records appended to @p out. Returns 0; 130 when stopped
  * (interrupt, or @p stop), the records done so far being in @p out; or an exit status. */
-static int eval_block(bytes *out, const ctx *c, kcs_vehicle *v, uint64_t blk, stop_fn stop, void *arg)
+static int eval_block(bytes *out, const ctx *c, uint64_t blk, stop_fn stop, void *arg)
 {
     static double x[KCS_EXPLORE_BLOCK * KCS_SPEC_MAX_FREE];
     double val[KCS_SPEC_MAX_TARGETS];
@@ -222,7 +216,7 @@ static int eval_block(bytes *out, const ctx *c, kcs_vehicle *v, uint64_t blk, st
     for (size_t i = 0; i < s; i++) {
         if (interrupted || (stop && i % 64 == 0 && stop(arg)))
             return 130;
-        evaluate(c, v, x + i * c->n, val);
+        evaluate(c, x + i * c->n, val);
         if (put_record(out, c, blk * KCS_EXPLORE_BLOCK + i, x + i * c->n, val)) {
             fprintf(stderr, "kcsteer explore: out of memory\n");
             return EXIT_INTERNAL;
@@ -260,14 +254,13 @@ static void die_with_parent(pid_t parent)
 /* Worker w of J: sends its blocks' records to @p fd; returns the worker's exit status. */
 static int run_worker(const ctx *c, unsigned w, unsigned jobs, int fd, pid_t parent)
 {
-    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
     static bytes b;
     int status = 0;
     for (uint64_t blk = w; blk < block_count(c) && !status; blk += jobs) {
         if (getppid() != parent)
             return EXIT_INTERNAL; /* orphaned where PR_SET_PDEATHSIG does not exist */
         b.len = 0;
-        status = eval_block(&b, c, &v, blk, NULL, NULL);
+        status = eval_block(&b, c, blk, NULL, NULL);
         if (write_all(fd, b.p, b.len) != 0) {
             if (interrupted)
                 return 130; /* the parent has what it needs and closed the pipe */
@@ -505,13 +498,12 @@ static void show_progress(const sink *k, double t0, double *last)
 /* One process, no fork (--jobs 1). Returns 0, 130 when interrupted, or an exit status. */
 static int run_local(sink *k, int progress)
 {
-    kcs_vehicle v = *kcs_design_vehicle(k->c->spec->base);
     static bytes b;
     double t0 = now_s(), last = 0.0;
     int status = 0;
     for (uint64_t blk = 0; blk < block_count(k->c) && !status; blk++) {
         b.len = 0;
-        status = eval_block(&b, k->c, &v, blk, NULL, NULL);
+        status = eval_block(&b, k->c, blk, NULL, NULL);
         if (take_all(k, &b))
             status = EXIT_INTERNAL;
         else if (ferror(k->out))
@@ -706,12 +698,11 @@ static int mpi_stopped(void *arg)
  * working or at the end. A failure is reported to rank 0, so the exit status is 0. */
 static int mpi_worker(const ctx *c, unsigned r, unsigned P)
 {
-    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
     static bytes b;
     int stopped = 0, status = 0;
     for (uint64_t blk = r; blk < block_count(c) && !status && !stopped; blk += P) {
         b.len = 0;
-        status = eval_block(&b, c, &v, blk, mpi_stopped, &stopped);
+        status = eval_block(&b, c, blk, mpi_stopped, &stopped);
         uint64_t head[2] = {b.len, 0};
         MPI_Send(head, 2, MPI_UINT64_T, 0, TAG_ROWS, MPI_COMM_WORLD);
         if (b.len > 0)
@@ -760,7 +751,6 @@ static int mpi_next(bytes *b, unsigned r, unsigned P, int *stop_sent)
  * then stops the ranks and drains them. @p k NULL: only stop and drain (no output). */
 static int run_mpi(sink *k, const ctx *c, unsigned P, int progress)
 {
-    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
     static bytes b;
     static int ended[4096];
     int status = k ? 0 : EXIT_IO, stop_sent = 0;
@@ -769,7 +759,7 @@ static int run_mpi(sink *k, const ctx *c, unsigned P, int progress)
         unsigned r = (unsigned)(blk % P);
         b.len = 0;
         if (r == 0)
-            status = eval_block(&b, c, &v, blk, NULL, NULL);
+            status = eval_block(&b, c, blk, NULL, NULL);
         else if ((ended[r] = mpi_next(&b, r, P, &stop_sent)) != 0)
             status = ended[r] - 1 ? ended[r] - 1 : 130;
         if (take_all(k, &b))
@@ -876,9 +866,8 @@ static int init_summary(summary *s, const ctx *c, unsigned bins)
         hi[t] = -HUGE_VAL;
     }
     kcs_explore_samples(&c->plan, 0, n0, x0, NULL);
-    kcs_vehicle v = *kcs_design_vehicle(c->spec->base);
     for (size_t k = 0; k < n0; k++) {
-        evaluate(c, &v, x0 + k * c->n, val);
+        evaluate(c, x0 + k * c->n, val);
         for (size_t t = 0; t < c->m; t++)
             if (isfinite(val[t])) {
                 lo[t] = fmin(lo[t], val[t]);
@@ -1159,7 +1148,8 @@ int cmd_explore(int argc, char **argv)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    if (init_summary(&s, &c, (unsigned)bins)) {
+    if (kcs_spec_evaluator_new(&c.ev, spec, NULL, &e) != KCS_OK ||
+        init_summary(&s, &c, (unsigned)bins)) {
         fprintf(stderr, "kcsteer explore: out of memory\n");
         status = EXIT_INTERNAL;
         goto out;
@@ -1167,6 +1157,7 @@ int cmd_explore(int argc, char **argv)
     status = run_explore(&c, &s, co.output, summary_path, jobs, progress);
 out:
     free(s.stat);
+    kcs_spec_evaluator_free(c.ev);
     kcs_spec_free(spec);
     return status;
 }
