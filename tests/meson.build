@@ -10,7 +10,7 @@ harness_dep = declare_dependency(link_with : harness, include_directories : [inc
 kcs_unit_tests = []
 foreach n : ['fileio', 'units', 'curve', 'design', 'design_write', 'budget', 'bicycle', 'seeds', 'roll', 'steering', 'steady',
              'oncentre', 'optim', 'metrics', 'spec', 'target', 'explore', 'sensitivity', 'compare', 'report',
-             'plausible', 'batch']
+             'plausible', 'batch', 'study']
   if import('fs').exists('unit/test_' + n + '.c')
     kcs_unit_tests += n
   endif
