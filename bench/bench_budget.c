@@ -11,6 +11,13 @@
  * evaluation, as a Monte Carlo or optimisation run does: the figure is the arithmetic
  * (kcs_vehicle is ~18 kB with its curve tables, so 1024 whole copies would measure
  * memory traffic instead).
+ *
+ * Three loops: (1) every perturbed input free, a budget from scratch per design (the
+ * roll and steering solves included); (2) the mass and the axle positions fixed, the
+ * tyre and K&C inputs free, still from scratch; (3) as (2) with the roll and steering
+ * state (kcs_budget_state) solved once and hoisted out of the loop, as the study engine
+ * does when no free parameter feeds it. The rates are per CPU second of this thread
+ * (what other load on the machine does not stretch) and per wall-clock second.
  */
 #include <math.h>
 #include <stdio.h>
@@ -22,6 +29,67 @@
 #include "bench.h"
 
 #define VARIANTS 1024
+
+/* Perturbed parameters, one array per field (structure of arrays). */
+enum { MASS, A, C1F, C1R, CAXF, CAXR, EPSF, EPSR, EYF, EYR, NPAR };
+static double par[NPAR][VARIANTS];
+
+enum { ALL_FREE, KC_FREE, KC_FREE_HOISTED };
+
+/* One timed loop of @p count evaluations in @p mode on the working copy @p w. */
+static void run(kcs_vehicle *w, double L, long count, int mode, int print)
+{
+    const double speed = 27.0;
+    double checksum = 0.0;
+    long failures = 0;
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, 0.0, KCS_REFERENCE_SPEED_MPS);
+    if (mode == KC_FREE_HOISTED &&
+        kcs_budget_state_solve(&st, w, KCS_BUDGET_ROLL | KCS_BUDGET_STEERING, NULL) != KCS_OK)
+        failures = count;
+    double t0 = bench_now(), c0 = bench_cpu_now();
+    for (long k = 0; k < count && failures < count; k++) {
+        const int i = (int)(k & (VARIANTS - 1));
+        if (mode == ALL_FREE) {
+            w->mass_kg = par[MASS][i];
+            w->a_m = par[A][i];
+            w->b_m = L - par[A][i];
+        }
+        w->front.cornering_c1_per_rad = par[C1F][i];
+        w->rear.cornering_c1_per_rad = par[C1R][i];
+        w->front.axle_cornering_stiffness_n_per_rad = par[CAXF][i];
+        w->rear.axle_cornering_stiffness_n_per_rad = par[CAXR][i];
+        w->front.roll_steer = par[EPSF][i];
+        w->rear.roll_steer = par[EPSR][i];
+        w->front.lateral_force_steer_rad_per_n = par[EYF][i];
+        w->rear.lateral_force_steer_rad_per_n = par[EYR][i];
+        const kcs_vehicle *vk = w;
+        kcs_budget b;
+        kcs_bicycle bike;
+        kcs_modes m;
+        int rc = mode == KC_FREE_HOISTED ? kcs_budget_compute_state(&b, vk, &st, NULL)
+                                         : kcs_budget_compute(&b, vk, 0.0, NULL);
+        if (rc != KCS_OK) {
+            failures++;
+            continue;
+        }
+        kcs_budget_bicycle(&bike, vk, &b);
+        kcs_bicycle_modes(&m, &bike, speed);
+        double speed_limit = isfinite(b.characteristic_speed_mps) ? b.characteristic_speed_mps
+                                                                   : b.critical_speed_mps;
+        checksum += b.k_rad_per_mps2 + b.df_rad_per_mps2 + b.dr_rad_per_mps2 + 1e-6 * speed_limit +
+                    1e-6 * (m.eig_re[0] + m.eig_im[0]);
+    }
+    double cpu = bench_cpu_now() - c0, dt = bench_now() - t0;
+    static const char *const names[] = {
+        "all inputs free, from scratch", "K&C and tyres free, from scratch",
+        "K&C and tyres free, roll/steering state hoisted"};
+    if (print)
+        printf("%s: %ld evaluations in %.3f s CPU (%.3f s wall): %.0f designs/s, %.1f ns each "
+               "(%.0f designs/s wall; one core; checksum %.12g, %ld outside the model's domain)\n",
+               names[mode], count, cpu, dt, (double)count / cpu, 1e9 * cpu / (double)count,
+               (double)count / dt, checksum, failures);
+}
 
 int main(int argc, char **argv)
 {
@@ -39,9 +107,6 @@ int main(int argc, char **argv)
         }
         return 1;
     }
-    /* Perturbed parameters, one array per field (structure of arrays). */
-    enum { MASS, A, C1F, C1R, CAXF, CAXR, EPSF, EPSR, EYF, EYR, NPAR };
-    static double par[NPAR][VARIANTS];
     const kcs_vehicle *base = kcs_design_vehicle(d);
     const double L = base->a_m + base->b_m;
     unsigned seed = 12345;
@@ -59,49 +124,11 @@ int main(int argc, char **argv)
         par[EYR][i] = base->rear.lateral_force_steer_rad_per_n * bench_jitter(&seed);
     }
     kcs_vehicle *w = malloc(sizeof *w);
-    *w = *base;
-    const double speed = 27.0;
-    double checksum = 0.0;
-    long failures = 0;
-    /* Warm-up, then the timed loop. */
-    for (int pass = 0; pass < 2; pass++) {
-        long count = pass == 0 ? n / 10 + 1 : n;
-        checksum = 0.0;
-        failures = 0;
-        double t0 = bench_now();
-        for (long k = 0; k < count; k++) {
-            const int i = (int)(k & (VARIANTS - 1));
-            w->mass_kg = par[MASS][i];
-            w->a_m = par[A][i];
-            w->b_m = L - par[A][i];
-            w->front.cornering_c1_per_rad = par[C1F][i];
-            w->rear.cornering_c1_per_rad = par[C1R][i];
-            w->front.axle_cornering_stiffness_n_per_rad = par[CAXF][i];
-            w->rear.axle_cornering_stiffness_n_per_rad = par[CAXR][i];
-            w->front.roll_steer = par[EPSF][i];
-            w->rear.roll_steer = par[EPSR][i];
-            w->front.lateral_force_steer_rad_per_n = par[EYF][i];
-            w->rear.lateral_force_steer_rad_per_n = par[EYR][i];
-            const kcs_vehicle *vk = w;
-            kcs_budget b;
-            kcs_bicycle bike;
-            kcs_modes m;
-            if (kcs_budget_compute(&b, vk, 0.0, NULL) != KCS_OK) {
-                failures++;
-                continue;
-            }
-            kcs_budget_bicycle(&bike, vk, &b);
-            kcs_bicycle_modes(&m, &bike, speed);
-            double speed_limit = isfinite(b.characteristic_speed_mps) ? b.characteristic_speed_mps
-                                                                       : b.critical_speed_mps;
-            checksum += b.k_rad_per_mps2 + b.df_rad_per_mps2 + b.dr_rad_per_mps2 + 1e-6 * speed_limit +
-                        1e-6 * (m.eig_re[0] + m.eig_im[0]);
-        }
-        double dt = bench_now() - t0;
-        if (pass == 1)
-            printf("%ld evaluations in %.3f s: %.0f designs/s, %.1f ns each (one core; "
-                   "checksum %.12g, %ld outside the model's domain)\n",
-                   count, dt, (double)count / dt, 1e9 * dt / (double)count, checksum, failures);
+    for (int mode = ALL_FREE; mode <= KC_FREE_HOISTED; mode++) {
+        *w = *base;
+        run(w, L, n / 10 + 1, mode, 0); /* warm-up */
+        *w = *base;
+        run(w, L, n, mode, 1);
     }
     free(w);
     free(diags);
