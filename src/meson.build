@@ -3,6 +3,7 @@
 # (batch: after budget and metrics)
 kcs_sources = files(
   'error.c',
+  'message.c',
   'fileio.c',
   'units.c',
   'curve.c',

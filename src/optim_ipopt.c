@@ -67,6 +67,7 @@ typedef struct ctx {
     double *g0;        /* [m] constraint values at x (one-sided stencils) */
     double *fdcol;     /* [m] one Jacobian column */
     int progress;
+    const kcs_messenger *message;
     const volatile sig_atomic_t *stop;
     /* first failure of a callback (or of the wrapper inside a callback) */
     int failed;
@@ -529,7 +530,7 @@ static Bool intermediate(Index alg_mod, Index iter, Number obj, Number inf_pr, N
         c->hist_len = k + 1;
     c->last_iter = iter;
     if (c->progress)
-        fprintf(stderr, "ipopt: iter %4d%c  objective %.10e  infeasibility %.3e\n", iter,
+        kcs_message(c->message, "ipopt: iter %4d%c  objective %.10e  infeasibility %.3e\n", iter,
                 alg_mod == RestorationPhaseMode ? 'r' : ' ', obj, inf_pr);
     return !(c->stop && *c->stop); /* FALSE: User_Requested_Stop with this iterate */
 }
@@ -540,9 +541,9 @@ static Bool intermediate(Index alg_mod, Index iter, Number obj, Number inf_pr, N
  *     "Derivative checker detected %d error(s)."           (J_WARNING)
  * and prints each flagged entry as a line starting with '*' (J_WARNING). Checked on
  * 3.11.9 with an output file at print level J_WARNING (4). Returns the count, or -1
- * when neither line is found. The report is echoed to stderr.
+ * when neither line is found. The report goes to the messenger @p m.
  */
-static int parse_derivative_report(const char *path)
+static int parse_derivative_report(const char *path, const kcs_messenger *m)
 {
     FILE *fp = fopen(path, "r");
     if (!fp)
@@ -554,7 +555,7 @@ static int parse_derivative_report(const char *path)
         if (strstr(line, "Starting derivative checker"))
             in_report = 1;
         if (in_report && line[0] != '\n')
-            fputs(line, stderr);
+            kcs_message(m, "%s", line);
         if (strstr(line, "No errors detected by derivative checker.")) {
             errors = 0;
             in_report = 0;
@@ -712,6 +713,7 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     c.n = n;
     c.m = m;
     c.progress = opts->progress;
+    c.message = &opts->message;
     c.stop = opts->stop;
     c.last_iter = -1;
     c.lb = alloc_n(n, sizeof *c.lb);
@@ -825,7 +827,7 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     out->history_len = c.hist_len;
     c.hist = NULL;
     if (report_path[0])
-        out->derivative_errors = parse_derivative_report(report_path);
+        out->derivative_errors = parse_derivative_report(report_path, &opts->message);
 
     /* Back to x: multipliers of y-bounds scale by 1/w. */
     double *y = c.x;

@@ -35,7 +35,7 @@ typedef struct rep {
 static void progress(rep *r, const char *what)
 {
     if (r->opt->progress && !rdoc_stopped(&r->doc))
-        fprintf(stderr, "kcsteer report: %s\n", what);
+        kcs_message(&r->opt->message, "kcsteer report: %s\n", what);
 }
 
 static void note_error(rep *r, const char *what, const kcs_error *e)
@@ -962,7 +962,8 @@ static void section_explore(rep *r, const kcs_spec *s)
             goto out;
         /* After the first block (the run has started), then every tenth. */
         if (o->progress && first > 0 && (first == KCS_EXPLORE_BLOCK || first * 10 >= next_tenth * n)) {
-            fprintf(stderr, "kcsteer report: design space: %zu of %zu samples\n", first, n);
+            kcs_message(&o->message, "kcsteer report: design space: %zu of %zu samples\n",
+                        first, n);
             next_tenth = first * 10 / n + 1;
         }
         if (kcs_explore_samples(&plan, first, count, x, &e)) {

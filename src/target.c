@@ -253,6 +253,7 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
     oo.max_iter = o->max_iter;
     oo.progress = o->progress;
     oo.derivative_test = o->derivative_test;
+    oo.message = o->message;
     oo.stop = o->stop;
     kcs_optim_result_dispose(res);
     kcs_optim_result_init(res);
@@ -410,7 +411,7 @@ static void solve_start(start_record *rec, ctx *c, const double *start, const kc
     kcs_optim_result_dispose(&run);
 }
 
-/* Multi-start progress on stderr: the starts finished so far and how many met every
+/* Multi-start progress to the messenger: the starts finished so far and how many met every
  * target, rewritten in place; the caller ends the line. */
 static void report_starts(const start_record *rec, size_t done, size_t count, const kcs_target_options *o)
 {
@@ -419,9 +420,8 @@ static void report_starts(const start_record *rec, size_t done, size_t count, co
     size_t met = 0;
     for (size_t k = 0; k < done; k++)
         met += rec[k].met != 0;
-    fprintf(stderr, "\roptimise: start %zu/%zu finished, %zu met every target", done, count, met);
-    if (done == count)
-        fputc('\n', stderr);
+    kcs_message(&o->message, "\roptimise: start %zu/%zu finished, %zu met every target%s", done,
+                count, met, done == count ? "\n" : "");
 }
 
 /* In a worker just forked from @p parent: die with the parent. PR_SET_PDEATHSIG kills the

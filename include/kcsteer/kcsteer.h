@@ -5,6 +5,7 @@
 
 #include "common.h"
 #include "error.h"
+#include "message.h"
 #include "fileio.h"
 #include "units.h"
 #include "curve.h"

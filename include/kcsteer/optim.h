@@ -24,6 +24,7 @@
 
 #include "common.h"
 #include "error.h"
+#include "message.h"
 
 /**
  * Caller callbacks. Each returns KCS_OK, or a negative kcs_status to report an
@@ -90,20 +91,22 @@ typedef struct kcs_optim_options {
     int scale_bounds;     ///< 1: each variable with two finite, distinct bounds is mapped
                           ///< to [0, 1] (x = lower + (upper - lower) y) before Ipopt sees it.
                           ///< Results are reported in x. Default 1
-    int progress;         ///< 1: print "iteration, objective, infeasibility" to stderr
+    int progress;         ///< 1: "iteration, objective, infeasibility" to the messenger
                           ///< after every Ipopt iteration. Default 0
     int derivative_test;  ///< 1: run Ipopt's first-order derivative checker at the
-                          ///< start point, echo its report to stderr and store the error
+                          ///< start point, pass its report to the messenger and store the error
                           ///< count in kcs_optim_result.derivative_errors. The report is
                           ///< in Ipopt's variables: 0-based indices, and with scale_bounds
                           ///< derivatives by y (times the bound width). Default 0
     const volatile sig_atomic_t *stop; ///< optional: when *stop becomes non-zero (a signal handler
                           ///< sets it) the solve ends after the current iteration with
                           ///< User_Requested_Stop and the last iterate. Default NULL
+    kcs_messenger message; ///< where the progress lines and the derivative report go;
+                          ///< default none (dropped)
 } kcs_optim_options;
 
 /** Default options. */
-#define KCS_OPTIM_OPTIONS_INIT { KCS_OPTIM_OPTIONS_VERSION, 1e-8, 200, 1, 0, 0, NULL }
+#define KCS_OPTIM_OPTIONS_INIT { KCS_OPTIM_OPTIONS_VERSION, 1e-8, 200, 1, 0, 0, NULL, {NULL, NULL} }
 
 /** backend_status when Ipopt was not run (invalid arguments, out of memory). */
 #define KCS_OPTIM_BACKEND_NONE (-1000)

@@ -31,7 +31,7 @@
 /** Options of a report; start from KCS_REPORT_OPTIONS_INIT. */
 typedef struct kcs_report_options {
     int version;                  ///< KCS_REPORT_OPTIONS_VERSION
-    int progress;                 ///< 1: one line per section on stderr
+    int progress;                 ///< 1: one line per section to the messenger
     const char *command;          ///< the command that made the report, printed in it; optional
     size_t starts;                ///< optimisation starts (spec); 1 = from the base design
     size_t jobs;                  ///< worker processes of a multi-start run
@@ -45,6 +45,7 @@ typedef struct kcs_report_options {
     const volatile sig_atomic_t *stop;   ///< optional: set by a signal handler to abandon the
                                   ///< report: KCS_ERROR "interrupted", the temporary directory
                                   ///< removed, an old report left as it was; NULL = never
+    kcs_messenger message;        ///< where progress goes; default none (dropped)
 } kcs_report_options;
 
 /** Most other designs a design report compares with. */
@@ -52,7 +53,8 @@ typedef struct kcs_report_options {
 
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
-    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL}
+    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL,    \
+     {NULL, NULL}}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

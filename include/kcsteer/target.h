@@ -32,7 +32,7 @@
 /** Options of kcs_target_optimise(). */
 typedef struct kcs_target_options {
     int version;       ///< KCS_TARGET_OPTIONS_VERSION
-    int progress;      ///< 1: progress on stderr (Ipopt iterations; finished starts with multi-start)
+    int progress;      ///< 1: progress to the messenger (Ipopt iterations; finished starts)
     int max_iter;      ///< default 100
     double tol;        ///< Ipopt tolerance of the scaled problem; default 1e-7
     size_t starts;     ///< 1: from the base design; N > 1: also from N - 1 Sobol points of the box
@@ -40,10 +40,11 @@ typedef struct kcs_target_options {
     size_t jobs;       ///< worker processes for a multi-start run (1 to KCS_TARGET_JOBS_MAX)
     const volatile sig_atomic_t *stop; ///< optional: set by a signal handler to stop the run
                        ///< after the current iteration (result.interrupted); NULL = never
+    kcs_messenger message; ///< where progress goes (see progress); default none (dropped)
 } kcs_target_options;
 
 #define KCS_TARGET_OPTIONS_VERSION 1
-#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0, 1, NULL}
+#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0, 1, NULL, {NULL, NULL}}
 
 /** Most worker processes of a multi-start run (Ipopt and MUMPS are not thread-safe, so
  *  parallel starts run in forked processes; results do not depend on the count). */

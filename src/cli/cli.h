@@ -162,6 +162,9 @@ int cmd_compare(int argc, char **argv);
 int cmd_explore(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 
+/** The library's messages (progress, reports) to stderr, as they come (cli_message.c). */
+kcs_messenger cli_messenger(void);
+
 #define RAD2DEG KCS_DEG_PER_RAD
 #define MPS2_PER_G KCS_G_MPS2
 /** rad/(m/s^2) -> deg/g */

@@ -280,6 +280,7 @@ int cmd_optimise(int argc, char **argv)
     kcs_target_result_init(&res);
     kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;
     opt.progress = progress;
+    opt.message = cli_messenger();
     opt.starts = (size_t)starts;
     /* Ctrl-C or SIGTERM: finish the current iteration and report it, marked as such. */
     cli_catch_stop();

@@ -73,6 +73,7 @@ int cmd_report(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     kcs_report_options ro = KCS_REPORT_OPTIONS_INIT;
     ro.progress = isatty(2);
+    ro.message = cli_messenger();
     double starts = 1, jobs = 1, samples = 1024, seed = 1;
     const char *compare_files[KCS_REPORT_MAX_COMPARE];
     size_t n_compare = 0;

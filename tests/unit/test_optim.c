@@ -212,14 +212,35 @@ static void test_rosenbrock(void)
     kcs_optim_result_dispose(&r);
 }
 
+/* A messenger as the kcsteer command's: each message to stderr. */
+static void to_stderr(void *cookie, const char *text)
+{
+    (void)cookie;
+    fputs(text, stderr);
+}
+
+/* A messenger that keeps the messages. */
+typedef struct captured {
+    char text[4096];
+    int calls;
+} captured;
+
+static void capture(void *cookie, const char *text)
+{
+    captured *c = cookie;
+    c->calls++;
+    strncat(c->text, text, sizeof c->text - strlen(c->text) - 1);
+}
+
 /* Max-iteration stop: not a success, the last iterate kept for diagnosis; the progress
- * lines (one per iteration, 0..max_iter) go to stderr. */
+ * lines (one per iteration, 0..max_iter) go to the messenger, here to stderr. */
 static void test_max_iter_and_progress(void)
 {
     const kcs_optim_nlp p = rosenbrock();
     kcs_optim_options o = KCS_OPTIM_OPTIONS_INIT;
     o.max_iter = 3;
     o.progress = 1;
+    o.message = (kcs_messenger){to_stderr, NULL};
     char path[] = "optim-progress-XXXXXX";
     const int fd = mkstemp(path);
     CHECK(fd >= 0);
@@ -251,6 +272,50 @@ static void test_max_iter_and_progress(void)
         fclose(fp);
     unlink(path);
     CHECK(lines == 4);
+    kcs_optim_result_dispose(&r);
+}
+
+/* The library does not print: without a messenger stderr stays empty; with one, each
+ * iteration is one message "ipopt: iter %4d ..." (0..max_iter), nothing else. */
+static void test_messenger(void)
+{
+    const kcs_optim_nlp p = rosenbrock();
+    kcs_optim_options o = KCS_OPTIM_OPTIONS_INIT;
+    o.max_iter = 3;
+    o.progress = 1;
+    char path[] = "optim-quiet-XXXXXX";
+    const int fd = mkstemp(path);
+    CHECK(fd >= 0);
+    fflush(stderr);
+    const int saved = dup(2);
+    dup2(fd, 2);
+    kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
+    kcs_error err;
+    int rc = kcs_optim_nlp_run(&r, &p, &o, &err);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    CHECK(lseek(fd, 0, SEEK_END) == 0);
+    close(fd);
+    unlink(path);
+    CHECK_STATUS(rc, KCS_ENOCONVERGE, &err);
+    kcs_optim_result_dispose(&r);
+    static captured cap;
+    memset(&cap, 0, sizeof cap);
+    o.message = (kcs_messenger){capture, &cap};
+    rc = kcs_optim_nlp_run(&r, &p, &o, &err);
+    CHECK_STATUS(rc, KCS_ENOCONVERGE, &err);
+    CHECK(cap.calls == 4);
+    const char *q = cap.text;
+    for (int k = 0; k < 4 && q; k++) {
+        char head[32];
+        snprintf(head, sizeof head, "ipopt: iter %4d", k);
+        CHECK(strncmp(q, head, strlen(head)) == 0);
+        CHECK(strstr(q, "  objective ") != NULL);
+        q = strchr(q, '\n');
+        q = q ? q + 1 : NULL;
+    }
+    CHECK(q && *q == '\0');
     kcs_optim_result_dispose(&r);
 }
 
@@ -627,6 +692,7 @@ int main(void)
         {"hs071 with finite differences", test_hs071_fd},
         {"rosenbrock", test_rosenbrock},
         {"max_iter stop and progress lines", test_max_iter_and_progress},
+        {"no messenger: silent; a messenger: one message per iteration", test_messenger},
         {"bounded quadratic: corner optimum, bound multipliers", test_bounded_quadratic},
         {"infeasible constraints", test_infeasible},
         {"NaN or failing callback is an error", test_nan_callback},
