@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the linear understeer budget (src/budget.c) and its reconciliation
- * (src/solve.c). Every row is recomputed here by hand in engineering units (N, kN,
+ * Unit tests of the linear understeer budget (src/model/budget.c) and its reconciliation
+ * (src/steady/reconcile.c). Every row is recomputed here by hand in engineering units (N, kN,
  * deg, N/deg, deg/kN) from the formulas of DESIGN.md and PHYSICS.md 5, so a slip of
  * radians, a factor 2 between wheel and axle, or a dropped term cannot pass.
  */
@@ -239,7 +239,7 @@ static void test_reconciliation(void)
         kcs_reconcile rc;
         kcs_error e;
         CHECK_OK(kcs_budget_compute(&b, &v, ays[k], &e), &e);
-        CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+        CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
         CHECK(rc.residual < 1e-6);
         CHECK(rc.residual_df < 1e-6);
         CHECK(rc.residual_dr < 1e-6);
@@ -335,8 +335,8 @@ static void test_roll_failure(void)
              "(%.1f N*m/deg): the body would roll over", 1587.3 * G * h1 * DEG);
     kcst_note("expected: %s", want);
     kcs_error e;
-    kcs_steady_state ss;
-    CHECK_STATUS(kcs_steady_solve(&ss, &v, 0.3 * G, 100.0, 20.0, &e), KCS_ERANGE, &e);
+    kcs_reconcile_turn ss;
+    CHECK_STATUS(kcs_reconcile_solve_turn(&ss, &v, 0.3 * G, 100.0, 20.0, &e), KCS_ERANGE, &e);
     CHECK_STR(e.message, want);
     CHECK_STR(e.key[0], "vehicle.cg_height");
     CHECK_STR(e.key[1], "rear.roll_stiffness");
