@@ -1,6 +1,7 @@
 # The study layer: metrics, specs, the optimiser, targets, sensitivity, compare, explore,
 # batch evaluation (docs/architecture.md). The batch kernel is built apart (src/meson.build).
 kcs_study_sources = files(
+  'optim.c',
   'optim_ipopt.c',
   'metrics.c',
   'spec_eval.c',

@@ -44,6 +44,7 @@
 #include <kcsteer/optim.h>
 
 #include "../base/base.h"
+#include "optim_priv.h"
 
 /* Ipopt's default nlp_lower_bound_inf / nlp_upper_bound_inf. */
 static const double ipopt_inf = 1e19;
@@ -78,13 +79,6 @@ typedef struct ctx {
     size_t hist_len, hist_cap;
     int last_iter;
 } ctx;
-
-typedef struct stencil {
-    int k;          /* number of perturbed points: 0 (fixed variable), 1..2 */
-    double d[2];    /* signed offsets of the perturbed points */
-    double c[2];    /* their weights */
-    double c0;      /* weight of F(x) */
-} stencil;
 
 static int set_num(IpoptProblem p, const char *kw, double v)
 {
@@ -271,42 +265,6 @@ static void to_x(const ctx *c, const double *y, double *x)
     }
 }
 
-/* The stencil of variable i. side 0: central where it fits, else one-sided into the
- * side with more room; side +1 / -1: one-sided in that direction (the retry when a
- * point of the first choice could not be evaluated). k = 0 when there is no room. */
-static void make_stencil(stencil *s, double xi, double lb, double ub, double typ, int side)
-{
-    double h = cbrt(DBL_EPSILON) * fmax(fabs(xi), typ);
-    s->c0 = 0.0;
-    s->k = 0;
-    if (side == 0 && xi + h <= ub && xi - h >= lb) {
-        const double hp = (xi + h) - xi, hm = xi - (xi - h);
-        s->k = 2;
-        s->d[0] = hp;
-        s->d[1] = -hm;
-        s->c[0] = 1.0 / (hp + hm);
-        s->c[1] = -1.0 / (hp + hm);
-        return;
-    }
-    /* One-sided; shrink when the room is short. */
-    const double room_up = ub - xi, room_dn = xi - lb;
-    const double sign = side ? side : room_up >= room_dn ? 1.0 : -1.0;
-    const double room = sign > 0 ? room_up : room_dn;
-    if (!(room > 0))
-        return; /* fixed variable (or no room on the side asked for): no derivative */
-    if (2.0 * h > room)
-        h = 0.5 * room;
-    const double d1 = (xi + sign * h) - xi, d2 = (xi + 2.0 * sign * h) - xi;
-    if (d1 == 0.0 || d2 == d1)
-        return;
-    s->k = 2;
-    s->d[0] = d1;
-    s->d[1] = d2;
-    s->c0 = -(d1 + d2) / (d1 * d2);
-    s->c[0] = d2 / (d1 * (d2 - d1));
-    s->c[1] = -d1 / (d2 * (d2 - d1));
-}
-
 /* Column i of the derivative of F = f (m == 0 rows: out[0]) or g (out[0..m-1]) with one
  * stencil; 0 when an evaluation failed. f0 / g0 at x are computed once, on demand. */
 static int fd_column(ctx *c, size_t i, const stencil *s, int is_g, double *f0, int *have0,
@@ -348,11 +306,11 @@ static int fd_derivative(ctx *c, int is_g, double *out)
     memcpy(c->xp, c->x, c->n * sizeof *c->xp);
     for (size_t i = 0; i < c->n; i++) {
         stencil s;
-        make_stencil(&s, c->x[i], c->lb[i], c->ub[i], c->typ[i], 0);
+        kcs_optim__stencil(&s, c->x[i], c->lb[i], c->ub[i], c->typ[i], 0);
         int ok = fd_column(c, i, &s, is_g, &f0, &have0, buf);
         for (int side = 1; !ok && side >= -1; side -= 2) {
             stencil t;
-            make_stencil(&t, c->x[i], c->lb[i], c->ub[i], c->typ[i], side);
+            kcs_optim__stencil(&t, c->x[i], c->lb[i], c->ub[i], c->typ[i], side);
             if (t.k && !(s.c0 != 0.0 && t.d[0] == s.d[0]))
                 ok = fd_column(c, i, &t, is_g, &f0, &have0, buf);
         }
@@ -535,119 +493,6 @@ static Bool intermediate(Index alg_mod, Index iter, Number obj, Number inf_pr, N
     return !(c->stop && *c->stop); /* FALSE: User_Requested_Stop with this iterate */
 }
 
-/*
- * Ipopt 3.11 (IpTNLPAdapter.cpp, CheckDerivatives) ends its report with one of
- *     "No errors detected by derivative checker."         (J_SUMMARY)
- *     "Derivative checker detected %d error(s)."           (J_WARNING)
- * and prints each flagged entry as a line starting with '*' (J_WARNING). Checked on
- * 3.11.9 with an output file at print level J_WARNING (4). Returns the count, or -1
- * when neither line is found. The report goes to the messenger @p m.
- */
-static int parse_derivative_report(const char *path, const kcs_messenger *m)
-{
-    FILE *fp = fopen(path, "r");
-    if (!fp)
-        return -1;
-    char line[512];
-    int errors = -1, in_report = 0;
-    while (fgets(line, sizeof line, fp)) {
-        int k;
-        if (strstr(line, "Starting derivative checker"))
-            in_report = 1;
-        if (in_report && line[0] != '\n')
-            kcs_message(m, "%s", line);
-        if (strstr(line, "No errors detected by derivative checker.")) {
-            errors = 0;
-            in_report = 0;
-        } else if (sscanf(line, " Derivative checker detected %d error", &k) == 1) {
-            errors = k;
-            in_report = 0;
-        }
-    }
-    fclose(fp);
-    return errors;
-}
-
-static int check_problem(const kcs_optim_nlp *nlp, kcs_error *err)
-{
-    if (!nlp)
-        return kcs_error_set(err, KCS_EINVAL, nowhere, "invalid argument: 'nlp'");
-    if (nlp->n < 1 || nlp->n > INT_MAX)
-        return kcs_error_set(err, KCS_EINVAL, nowhere,
-                             "the number of variables must be in 1..%d, got %zu", INT_MAX, nlp->n);
-    if (nlp->m > INT_MAX || (nlp->m > 0 && nlp->n > (size_t)INT_MAX / nlp->m))
-        return kcs_error_set(err, KCS_EINVAL, nowhere,
-                             "%zu constraints x %zu variables is too large a dense Jacobian",
-                             nlp->m, nlp->n);
-    if (!nlp->x_lower || !nlp->x_upper || !nlp->x_start)
-        return kcs_error_set(err, KCS_EINVAL, nowhere,
-                             "x_lower, x_upper and x_start are required");
-    if (!nlp->cb.f)
-        return kcs_error_set(err, KCS_EINVAL, nowhere, "the objective callback f is required");
-    if (nlp->m > 0 && (!nlp->cb.g || !nlp->g_lower || !nlp->g_upper))
-        return kcs_error_set(err, KCS_EINVAL, nowhere,
-                             "%zu constraints need g, g_lower and g_upper", nlp->m);
-    for (size_t i = 0; i < nlp->n; i++) {
-        const double l = nlp->x_lower[i], u = nlp->x_upper[i];
-        if (isnan(l) || isnan(u) || l > u || l == HUGE_VAL || u == -HUGE_VAL)
-            return kcs_error_set(err, KCS_EINVAL, nowhere,
-                                 "variable %zu has invalid bounds [%g, %g]", i, l, u);
-        if (!isfinite(nlp->x_start[i]))
-            return kcs_error_set(err, KCS_EINVAL, nowhere,
-                                 "variable %zu has a non-finite start value %g", i,
-                                 nlp->x_start[i]);
-        if (nlp->x_scale && !(isfinite(nlp->x_scale[i]) && nlp->x_scale[i] > 0))
-            return kcs_error_set(err, KCS_EINVAL, nowhere,
-                                 "variable %zu: scale must be finite and > 0, got %g", i,
-                                 nlp->x_scale[i]);
-        if (nlp->x_typical && !(isfinite(nlp->x_typical[i]) && nlp->x_typical[i] > 0))
-            return kcs_error_set(err, KCS_EINVAL, nowhere,
-                                 "variable %zu: typical magnitude must be finite and > 0, got %g",
-                                 i, nlp->x_typical[i]);
-    }
-    for (size_t j = 0; j < nlp->m; j++) {
-        const double l = nlp->g_lower[j], u = nlp->g_upper[j];
-        if (isnan(l) || isnan(u) || l > u || l == HUGE_VAL || u == -HUGE_VAL)
-            return kcs_error_set(err, KCS_EINVAL, nowhere,
-                                 "constraint %zu has invalid bounds [%g, %g]", j, l, u);
-    }
-    return KCS_OK;
-}
-
-static int check_options(const kcs_optim_options *o, kcs_error *err)
-{
-    if (o->version != KCS_OPTIM_OPTIONS_VERSION)
-        return kcs_error_set(err, KCS_EINVAL, nowhere,
-                             "options version %d is not supported (expected %d)", o->version,
-                             KCS_OPTIM_OPTIONS_VERSION);
-    if (!(isfinite(o->tol) && o->tol > 0))
-        return kcs_error_set(err, KCS_EINVAL, nowhere, "tol must be finite and > 0, got %g",
-                             o->tol);
-    if (o->max_iter < 0)
-        return kcs_error_set(err, KCS_EINVAL, nowhere, "max_iter must be >= 0, got %d",
-                             o->max_iter);
-    return KCS_OK;
-}
-
-void kcs_optim_result_init(kcs_optim_result *r)
-{
-    const kcs_optim_result empty = KCS_OPTIM_RESULT_INIT;
-    *r = empty;
-}
-
-void kcs_optim_result_dispose(kcs_optim_result *r)
-{
-    if (!r)
-        return;
-    free(r->x);
-    free(r->g);
-    free(r->mult_g);
-    free(r->mult_x_lower);
-    free(r->mult_x_upper);
-    free(r->history);
-    kcs_optim_result_init(r);
-}
-
 static void *alloc_n(size_t count, size_t size)
 {
     return calloc(count ? count : 1, size);
@@ -686,50 +531,22 @@ static void map_variables(ctx *c, int scale_bounds, double *yl, double *yu, doub
     }
 }
 
-int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
-                      const kcs_optim_options *opts, kcs_error *err)
+/* The solver's work arrays and the result's, all or none (KCS_ENOMEM). */
+static int alloc_work(ctx *c, double *bnd[4], kcs_optim_result *out, kcs_error *err)
 {
-    const kcs_optim_options defaults = KCS_OPTIM_OPTIONS_INIT;
-    IpoptProblem p = NULL;
-    ctx c;
-    char report_path[PATH_MAX] = "";
-    double *yl = NULL, *yu = NULL, *gl = NULL, *gu = NULL;
-    int rc;
-    int not_a_result = 0;
-
-    memset(&c, 0, sizeof c);
-    if (!out)
-        return kcs_error_set(err, KCS_EINVAL, nowhere, "invalid argument: 'out'");
-    kcs_optim_result_dispose(out);
-    if (!opts)
-        opts = &defaults;
-    if ((rc = check_problem(nlp, err)) != KCS_OK || (rc = check_options(opts, err)) != KCS_OK) {
-        out->status = rc;
-        return rc;
-    }
-
-    const size_t n = nlp->n, m = nlp->m;
-    c.nlp = nlp;
-    c.n = n;
-    c.m = m;
-    c.progress = opts->progress;
-    c.message = &opts->message;
-    c.stop = opts->stop;
-    c.last_iter = -1;
-    c.lb = alloc_n(n, sizeof *c.lb);
-    c.ub = alloc_n(n, sizeof *c.ub);
-    c.w = alloc_n(n, sizeof *c.w);
-    c.off = alloc_n(n, sizeof *c.off);
-    c.typ = alloc_n(n, sizeof *c.typ);
-    c.x = alloc_n(n, sizeof *c.x);
-    c.xp = alloc_n(n, sizeof *c.xp);
-    c.gbuf = alloc_n(m, sizeof *c.gbuf);
-    c.g0 = alloc_n(m, sizeof *c.g0);
-    c.fdcol = alloc_n(m, sizeof *c.fdcol);
-    yl = alloc_n(n, sizeof *yl);
-    yu = alloc_n(n, sizeof *yu);
-    gl = alloc_n(m, sizeof *gl);
-    gu = alloc_n(m, sizeof *gu);
+    const size_t n = c->n, m = c->m;
+    c->lb = alloc_n(n, sizeof *c->lb);
+    c->ub = alloc_n(n, sizeof *c->ub);
+    c->w = alloc_n(n, sizeof *c->w);
+    c->off = alloc_n(n, sizeof *c->off);
+    c->typ = alloc_n(n, sizeof *c->typ);
+    c->x = alloc_n(n, sizeof *c->x);
+    c->xp = alloc_n(n, sizeof *c->xp);
+    c->gbuf = alloc_n(m, sizeof *c->gbuf);
+    c->g0 = alloc_n(m, sizeof *c->g0);
+    c->fdcol = alloc_n(m, sizeof *c->fdcol);
+    for (int k = 0; k < 4; k++)
+        bnd[k] = alloc_n(k < 2 ? n : m, sizeof *bnd[k]);
     out->n = n;
     out->m = m;
     out->x = alloc_n(n, sizeof *out->x);
@@ -737,28 +554,61 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     out->mult_x_upper = alloc_n(n, sizeof *out->mult_x_upper);
     out->g = alloc_n(m, sizeof *out->g);
     out->mult_g = alloc_n(m, sizeof *out->mult_g);
-    if (!c.lb || !c.ub || !c.w || !c.off || !c.typ || !c.x || !c.xp || !c.gbuf || !c.g0 || !c.fdcol || !yl || !yu
-        || !gl || !gu || !out->x || !out->mult_x_lower || !out->mult_x_upper || !out->g
-        || !out->mult_g) {
-        rc = kcs_error_set(err, KCS_ENOMEM, nowhere, "out of memory for a %zu x %zu problem", n,
-                           m);
-        goto out;
-    }
+    if (!c->lb || !c->ub || !c->w || !c->off || !c->typ || !c->x || !c->xp || !c->gbuf || !c->g0 ||
+        !c->fdcol || !bnd[0] || !bnd[1] || !bnd[2] || !bnd[3] || !out->x || !out->mult_x_lower ||
+        !out->mult_x_upper || !out->g || !out->mult_g)
+        return kcs_error_set(err, KCS_ENOMEM, nowhere, "out of memory for a %zu x %zu problem", n,
+                             m);
+    return KCS_OK;
+}
 
-    map_variables(&c, opts->scale_bounds, yl, yu, out->x);
-    for (size_t j = 0; j < m; j++) {
-        gl[j] = is_finite_bound(nlp->g_lower[j]) ? nlp->g_lower[j] : -ipopt_inf;
-        gu[j] = is_finite_bound(nlp->g_upper[j]) ? nlp->g_upper[j] : ipopt_inf;
-    }
+static void free_work(ctx *c, double *bnd[4])
+{
+    free(c->hist);
+    for (int k = 3; k >= 0; k--)
+        free(bnd[k]);
+    free(c->g0);
+    free(c->fdcol);
+    free(c->gbuf);
+    free(c->xp);
+    free(c->x);
+    free(c->typ);
+    free(c->off);
+    free(c->w);
+    free(c->ub);
+    free(c->lb);
+}
 
-    p = CreateIpoptProblem((Index)n, yl, yu, (Index)m, gl, gu, (Index)(n * m), 0, 0, eval_f,
-                           eval_g, eval_grad_f, eval_jac_g, eval_h);
-    if (!p) {
-        rc = kcs_error_set(err, KCS_ENOMEM, nowhere, "CreateIpoptProblem failed");
-        goto out;
+/* The derivative checker writes its report to a temporary file (@p report_path, PATH_MAX)
+ * that Ipopt opens; the options that run it. */
+static int derivative_test_options(IpoptProblem p, char *report_path, const char **bad,
+                                   kcs_error *err)
+{
+    const char *tmp = getenv("TMPDIR");
+    snprintf(report_path, PATH_MAX, "%s/kcs-ipopt-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    const int fd = mkstemp(report_path);
+    if (fd < 0) {
+        report_path[0] = '\0';
+        return kcs_error_set(err, KCS_EIO, nowhere,
+                             "cannot create a temporary file for the derivative checker");
     }
+    close(fd);
+    char path[PATH_MAX];
+    snprintf(path, sizeof path, "%s", report_path);
+    /* J_WARNING (4): the checker's report, not the iteration lines. */
+    if (!OpenIpoptOutputFile(p, path, 4))
+        return kcs_error_set(err, KCS_EIO, nowhere, "Ipopt cannot open '%s'", report_path);
+    if (!set_str(p, "derivative_test", "first-order"))
+        *bad = "derivative_test";
+    else if (!set_str(p, "derivative_test_print_all", "no"))
+        *bad = "derivative_test_print_all";
+    return KCS_OK;
+}
 
-    /* Everything we rely on is set explicitly; ipopt.opt is not read. */
+/* Everything we rely on is set explicitly; ipopt.opt is not read. */
+static int set_options(IpoptProblem p, const kcs_optim_options *opts, char *report_path,
+                       kcs_error *err)
+{
     const char *bad = NULL;
     if (!set_str(p, "option_file_name", ""))
         bad = "option_file_name";
@@ -779,33 +629,118 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     else if (!SetIntermediateCallback(p, intermediate))
         bad = "intermediate_callback";
     if (!bad && opts->derivative_test) {
-        const char *tmp = getenv("TMPDIR");
-        snprintf(report_path, sizeof report_path, "%s/kcs-ipopt-XXXXXX",
-                 tmp && *tmp ? tmp : "/tmp");
-        const int fd = mkstemp(report_path);
-        if (fd < 0) {
-            report_path[0] = '\0';
-            rc = kcs_error_set(err, KCS_EIO, nowhere,
-                               "cannot create a temporary file for the derivative checker");
-            goto out;
-        }
-        close(fd);
-        char path[PATH_MAX];
-        snprintf(path, sizeof path, "%s", report_path);
-        /* J_WARNING (4): the checker's report, not the iteration lines. */
-        if (!OpenIpoptOutputFile(p, path, 4)) {
-            rc = kcs_error_set(err, KCS_EIO, nowhere, "Ipopt cannot open '%s'", report_path);
-            goto out;
-        }
-        if (!set_str(p, "derivative_test", "first-order"))
-            bad = "derivative_test";
-        else if (!set_str(p, "derivative_test_print_all", "no"))
-            bad = "derivative_test_print_all";
+        int rc = derivative_test_options(p, report_path, &bad, err);
+        if (rc)
+            return rc;
     }
-    if (bad) {
-        rc = kcs_error_set(err, KCS_EINVAL, nowhere, "Ipopt rejected option '%s'", bad);
+    if (bad)
+        return kcs_error_set(err, KCS_EINVAL, nowhere, "Ipopt rejected option '%s'", bad);
+    return KCS_OK;
+}
+
+/* What Ipopt's status @p st and the iterate mean: the result's fields, in x, and the
+ * status. *not_a_result: the root cause was an evaluation failure (no point to keep). */
+static int take_result(kcs_optim_result *out, ctx *c, int st, double obj,
+                       const char *report_path, const kcs_optim_options *opts,
+                       int *not_a_result, kcs_error *err)
+{
+    out->backend_status = st;
+    out->backend_status_name = status_name(st);
+    out->message = status_message(st);
+    out->acceptable_only = st == Solved_To_Acceptable_Level;
+    out->iterations = c->last_iter > 0 ? (size_t)c->last_iter : 0;
+    out->objective = obj;
+    out->eval_failures = c->eval_failures;
+    out->f_evals = c->f_evals;
+    out->g_evals = c->g_evals;
+    out->history = c->hist;
+    out->history_len = c->hist_len;
+    c->hist = NULL;
+    if (report_path[0])
+        out->derivative_errors = kcs_optim__derivative_report(report_path, &opts->message);
+
+    /* Back to x: multipliers of y-bounds scale by 1/w. */
+    double *y = c->x;
+    memcpy(y, out->x, c->n * sizeof *y);
+    to_x(c, y, out->x);
+    for (size_t i = 0; i < c->n; i++)
+        if (c->w[i] > 0) {
+            out->mult_x_lower[i] /= c->w[i];
+            out->mult_x_upper[i] /= c->w[i];
+        }
+
+    int rc = map_status(st);
+    if (rc == KCS_OK) {
+        if (report_path[0] && out->derivative_errors < 0)
+            rc = kcs_error_set(err, KCS_EIO, nowhere,
+                               "the derivative checker's report was not found in '%s'",
+                               report_path);
+    } else if (c->failed && (st == Invalid_Number_Detected || st == User_Requested_Stop)) {
+        /* The root cause is ours to report: the callback's code and message. */
+        rc = c->first.code;
+        *not_a_result = 1;
+        if (err) {
+            *err = c->first;
+            err->backend_status = st;
+        }
+    } else {
+        kcs_error_set(err, rc, nowhere, "ipopt: %s (%s, %d)", out->message, out->backend_status_name,
+                      st);
+        if (c->failed)
+            kcs_error_note(err, nowhere, "an evaluation failed earlier: %s", c->first.message);
+        if (err)
+            err->backend_status = st;
+    }
+    return rc;
+}
+
+int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
+                      const kcs_optim_options *opts, kcs_error *err)
+{
+    const kcs_optim_options defaults = KCS_OPTIM_OPTIONS_INIT;
+    IpoptProblem p = NULL;
+    ctx c;
+    char report_path[PATH_MAX] = "";
+    double *bnd[4] = {NULL, NULL, NULL, NULL}; /* y lower, y upper, g lower, g upper */
+    int rc;
+    int not_a_result = 0;
+
+    memset(&c, 0, sizeof c);
+    if (!out)
+        return kcs_error_set(err, KCS_EINVAL, nowhere, "invalid argument: 'out'");
+    kcs_optim_result_dispose(out);
+    if (!opts)
+        opts = &defaults;
+    if ((rc = kcs_optim__check_problem(nlp, err)) != KCS_OK || (rc = kcs_optim__check_options(opts, err)) != KCS_OK) {
+        out->status = rc;
+        return rc;
+    }
+
+    const size_t n = nlp->n, m = nlp->m;
+    c.nlp = nlp;
+    c.n = n;
+    c.m = m;
+    c.progress = opts->progress;
+    c.message = &opts->message;
+    c.stop = opts->stop;
+    c.last_iter = -1;
+    if ((rc = alloc_work(&c, bnd, out, err)) != KCS_OK)
+        goto out;
+
+    map_variables(&c, opts->scale_bounds, bnd[0], bnd[1], out->x);
+    for (size_t j = 0; j < m; j++) {
+        bnd[2][j] = is_finite_bound(nlp->g_lower[j]) ? nlp->g_lower[j] : -ipopt_inf;
+        bnd[3][j] = is_finite_bound(nlp->g_upper[j]) ? nlp->g_upper[j] : ipopt_inf;
+    }
+
+    p = CreateIpoptProblem((Index)n, bnd[0], bnd[1], (Index)m, bnd[2], bnd[3], (Index)(n * m), 0,
+                           0, eval_f, eval_g, eval_grad_f, eval_jac_g, eval_h);
+    if (!p) {
+        rc = kcs_error_set(err, KCS_ENOMEM, nowhere, "CreateIpoptProblem failed");
         goto out;
     }
+    if ((rc = set_options(p, opts, report_path, err)) != KCS_OK)
+        goto out;
 
     double obj = nan("");
     const int st = IpoptSolve(p, out->x, m ? out->g : NULL, &obj, m ? out->mult_g : NULL,
@@ -813,54 +748,7 @@ int kcs_optim_nlp_run(kcs_optim_result *out, const kcs_optim_nlp *nlp,
     /* Freeing the problem closes the output file, which the parser then reads. */
     FreeIpoptProblem(p);
     p = NULL;
-
-    out->backend_status = st;
-    out->backend_status_name = status_name(st);
-    out->message = status_message(st);
-    out->acceptable_only = st == Solved_To_Acceptable_Level;
-    out->iterations = c.last_iter > 0 ? (size_t)c.last_iter : 0;
-    out->objective = obj;
-    out->eval_failures = c.eval_failures;
-    out->f_evals = c.f_evals;
-    out->g_evals = c.g_evals;
-    out->history = c.hist;
-    out->history_len = c.hist_len;
-    c.hist = NULL;
-    if (report_path[0])
-        out->derivative_errors = parse_derivative_report(report_path, &opts->message);
-
-    /* Back to x: multipliers of y-bounds scale by 1/w. */
-    double *y = c.x;
-    memcpy(y, out->x, n * sizeof *y);
-    to_x(&c, y, out->x);
-    for (size_t i = 0; i < n; i++)
-        if (c.w[i] > 0) {
-            out->mult_x_lower[i] /= c.w[i];
-            out->mult_x_upper[i] /= c.w[i];
-        }
-
-    rc = map_status(st);
-    if (rc == KCS_OK) {
-        if (report_path[0] && out->derivative_errors < 0)
-            rc = kcs_error_set(err, KCS_EIO, nowhere,
-                               "the derivative checker's report was not found in '%s'",
-                               report_path);
-    } else if (c.failed && (st == Invalid_Number_Detected || st == User_Requested_Stop)) {
-        /* The root cause is ours to report: the callback's code and message. */
-        rc = c.first.code;
-        not_a_result = 1;
-        if (err) {
-            *err = c.first;
-            err->backend_status = st;
-        }
-    } else {
-        kcs_error_set(err, rc, nowhere, "ipopt: %s (%s, %d)", out->message, out->backend_status_name,
-                      st);
-        if (c.failed)
-            kcs_error_note(err, nowhere, "an evaluation failed earlier: %s", c.first.message);
-        if (err)
-            err->backend_status = st;
-    }
+    rc = take_result(out, &c, st, obj, report_path, opts, &not_a_result, err);
 
 out:
     if (p)
@@ -879,20 +767,6 @@ out:
         out->eval_failures = fails;
     }
     out->status = rc;
-    free(c.hist);
-    free(gu);
-    free(gl);
-    free(yu);
-    free(yl);
-    free(c.g0);
-    free(c.fdcol);
-    free(c.gbuf);
-    free(c.xp);
-    free(c.x);
-    free(c.typ);
-    free(c.off);
-    free(c.w);
-    free(c.ub);
-    free(c.lb);
+    free_work(&c, bnd);
     return rc;
 }
