@@ -1,0 +1,58 @@
+/* SPDX-License-Identifier: MIT */
+/* kcsteer CLI: what the explore command's parsing (cmd_explore.c), its run (explore_run.c)
+ * and its writers (explore_write.c) share. */
+#ifndef KCS_EXPLORE_PRIV_H
+#define KCS_EXPLORE_PRIV_H
+
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "cli.h"
+
+
+/* Sample indices are written as JSON numbers, which readers hold as doubles: exact to 2^53. */
+#define MAX_SAMPLES (UINT64_C(1) << 53)
+/* The longest row: 32 parameters and 2 x 32 target columns, names under 128 bytes. */
+#define ROW_MAX 32768
+/* A record: sample index (8 bytes), row length (4), the row, then m doubles. */
+#define REC_HEAD 12
+
+
+/* Set by the SIGINT/SIGTERM handler: the run stops and writes what it has (partial). */
+extern volatile sig_atomic_t explore_interrupted;
+
+typedef struct ctx {
+    const kcs_spec *spec;
+    kcs_explore_plan plan;
+    size_t n, m;
+    int json;
+    kcs_spec_evaluator *ev; /* each process evaluates on its own copy (fork, MPI rank) */
+    char names[3][KCS_SPEC_MAX_FREE + KCS_SPEC_MAX_TARGETS][128]; /* param, metric, met */
+} ctx;
+
+typedef struct summary {
+    kcs_explore_stat *stat; /* m of them */
+    uint64_t met[KCS_SPEC_MAX_TARGETS], met_all;
+    double worst_margin[KCS_SPEC_MAX_TARGETS];
+    uint64_t worst_index[KCS_SPEC_MAX_TARGETS];
+    double worst_value[KCS_SPEC_MAX_TARGETS];
+} summary;
+
+/* Writes sample k's row to @p buf (at most ROW_MAX bytes); returns its length. */
+size_t explore_format_row(const ctx *c, char *buf, uint64_t k, const double *x, const double *val);
+const char *explore_method_name(kcs_explore_method m);
+void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial);
+void explore_write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial);
+int explore_open_output(out_stream *o, int *direct, const char *path);
+int explore_was_partial(const char *path);
+void explore_write_header(FILE *f, const ctx *c);
+void explore_write_trailer(FILE *f, const ctx *c, uint64_t done, const char *why);
+/* Histogram ranges from the first samples; -1 when out of memory. */
+int explore_init_summary(summary *s, const ctx *c, unsigned bins);
+/* Every sample evaluated (here, forked workers or MPI ranks), the rows and statistics
+ * written; the exit status. */
+int explore_run_explore(const ctx *c, summary *s, const char *output, const char *summary_path,
+                        uint64_t jobs, int progress);
+
+#endif
