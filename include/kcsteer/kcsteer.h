@@ -25,6 +25,7 @@
 #include "spec.h"
 #include "target.h"
 #include "study.h"
+#include "pool.h"
 #include "sensitivity.h"
 #include "compare.h"
 #include "explore.h"

@@ -2,5 +2,5 @@ kcs_headers = files('kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'units.h', '
                     'bicycle.h', 'curve.h', 'reconcile.h', 'roll.h', 'steering.h', 'steering_curves.h', 'sweep.h', 'oncentre.h', 'optim.h',
                     'sensitivity.h', 'compare.h',
                     'metrics.h', 'spec.h', 'target.h',
-                    'explore.h', 'report.h', 'batch.h', 'study.h', 'message.h')
+                    'explore.h', 'report.h', 'batch.h', 'study.h', 'message.h', 'pool.h')
 install_headers(kcs_headers, subdir : 'kcsteer')

@@ -24,12 +24,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#ifdef __linux__
-#include <sys/prctl.h>
-#endif
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+
+#include <kcsteer/pool.h>
 
 #include "explore_priv.h"
 
@@ -132,18 +131,6 @@ static int write_all(int fd, const char *p, size_t n)
         n -= (size_t)got;
     }
     return 0;
-}
-
-/* In a worker just forked from @p parent: die with it. PR_SET_PDEATHSIG kills the worker
- * when the parent dies (kill -9 included); the getppid() check covers a parent that died
- * before prctl(), whose death signal would never come. */
-static void die_with_parent(pid_t parent)
-{
-#ifdef __linux__
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-#endif
-    if (getppid() != parent)
-        _exit(EXIT_INTERNAL);
 }
 
 /* Worker w of J: sends its blocks' records to @p fd; returns the worker's exit status. */
@@ -266,6 +253,20 @@ static int run_local(sink *k, int progress)
     return status;
 }
 
+/* What pool_worker() needs to be worker w of J. */
+typedef struct worker_job {
+    const ctx *c;
+    unsigned jobs;
+    pid_t parent;
+} worker_job;
+
+/* run_worker() as a kcs_pool_worker_fn. */
+static int pool_worker(void *arg, unsigned w, int fd)
+{
+    const worker_job *j = arg;
+    return run_worker(j->c, w, j->jobs, fd, j->parent);
+}
+
 /* The fork pool: worker w's pid, the read end of its pipe, and what was read of it. */
 typedef struct pool {
     unsigned J;
@@ -278,32 +279,12 @@ typedef struct pool {
 
 static int pool_start(pool *pl, const ctx *c, unsigned J)
 {
-    const pid_t parent = getpid();
-    fflush(NULL); /* or a child writes the parent's buffered output again */
-    for (unsigned w = 0; w < J; w++) {
-        int p[2];
-        pid_t pid = -1;
-        if (pipe(p) == 0 && (pid = fork()) < 0) {
-            close(p[0]);
-            close(p[1]);
-        }
-        if (pid < 0) {
-            fprintf(stderr, "kcsteer explore: cannot start a worker: %s\n", strerror(errno));
-            return -1;
-        }
-        if (pid == 0) {
-            die_with_parent(parent);
-            signal(SIGPIPE, SIG_IGN); /* a closed pipe is a write error, handled */
-            close(p[0]);
-            for (unsigned u = 0; u < w; u++)
-                close(pl->fd[u]); /* the parent's, or the parent could not close them */
-            _exit(run_worker(c, w, J, p[1], parent));
-        }
-        close(p[1]);
-        pl->fd[w] = p[0];
-        pl->pid[w] = pid;
-        pl->J = w + 1;
+    worker_job job = {c, J, getpid()};
+    if (kcs_pool_start(pl->pid, pl->fd, J, pool_worker, &job) != 0) {
+        fprintf(stderr, "kcsteer explore: cannot start a worker: %s\n", strerror(errno));
+        return -1;
     }
+    pl->J = J;
     return 0;
 }
 

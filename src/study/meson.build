@@ -5,6 +5,7 @@ kcs_study_sources = files(
   'optim_ipopt.c',
   'metrics.c',
   'spec_eval.c',
+  'pool.c',
   'spec_yaml.c',
   'target.c',
   'sensitivity.c',

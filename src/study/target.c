@@ -13,15 +13,13 @@
 #include <signal.h>
 #include <string.h>
 #include <poll.h>
-#ifdef __linux__
-#include <sys/prctl.h>
-#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <gsl/gsl_qrng.h>
 
 #include <kcsteer/metrics.h>
+#include <kcsteer/pool.h>
 #include <kcsteer/study.h>
 #include <kcsteer/target.h>
 
@@ -424,28 +422,33 @@ static void report_starts(const start_record *rec, size_t done, size_t count, co
                 count, met, done == count ? "\n" : "");
 }
 
-/* In a worker just forked from @p parent: die with the parent. PR_SET_PDEATHSIG kills the
- * worker when the parent dies (kill -9 included); the getppid() check covers a parent
- * that died before the prctl() call, whose death signal would then never come. */
-static void die_with_parent(pid_t parent)
-{
-#ifdef __linux__
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-#endif
-    if (getppid() != parent)
-        _exit(1);
-}
+/* What a multi-start worker needs: every jobs-th start from its index. */
+typedef struct start_job {
+    ctx *c;
+    const double *starts;
+    size_t count, jobs;
+    const kcs_target_options *o;
+} start_job;
 
-/* Stop and reap the @p n workers started so far (a later one could not be started). */
-static void stop_workers(const pid_t *pids, const int *fds, size_t n)
+/* Worker w (a kcs_pool_worker_fn): solves its starts and sends their records. */
+static int start_worker(void *arg, unsigned w, int fd)
 {
-    for (size_t w = 0; w < n; w++) {
-        kill(pids[w], SIGKILL);
-        close(fds[w]);
+    const start_job *j = arg;
+    for (size_t k = w; k < j->count; k += j->jobs) {
+        start_record r;
+        solve_start(&r, j->c, j->starts + k * j->c->n, j->o);
+        const char *b = (const char *)&r;
+        size_t left = sizeof r;
+        while (left) {
+            ssize_t got = write(fd, b, left);
+            if (got <= 0)
+                return 1;
+            b += got;
+            left -= (size_t)got;
+        }
     }
-    for (size_t w = 0; w < n; w++)
-        while (waitpid(pids[w], NULL, 0) < 0 && errno == EINTR)
-            ;
+    close(fd);
+    return 0;
 }
 
 /* Solve starts [0, count) with @p jobs worker processes (Ipopt is not thread-safe): worker w
@@ -466,45 +469,10 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
     }
     int fds[KCS_TARGET_JOBS_MAX];
     pid_t pids[KCS_TARGET_JOBS_MAX];
-    fflush(NULL); /* or a child prints the parent's buffered output again */
-    const pid_t parent = getpid();
-    for (size_t w = 0; w < jobs; w++) {
-        int p[2];
-        pid_t pid = -1;
-        if (pipe(p) == 0 && (pid = fork()) < 0) {
-            close(p[0]);
-            close(p[1]);
-        }
-        if (pid < 0) {
-            int err = errno;
-            stop_workers(pids, fds, w);
-            return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(err));
-        }
-        if (pid == 0) {
-            die_with_parent(parent);
-            close(p[0]);
-            for (size_t v = 0; v < w; v++)
-                close(fds[v]); /* the earlier workers' read ends belong to the parent */
-            for (size_t k = w; k < count; k += jobs) {
-                start_record r;
-                solve_start(&r, c, starts + k * c->n, o);
-                const char *b = (const char *)&r;
-                size_t left = sizeof r;
-                while (left) {
-                    ssize_t got = write(p[1], b, left);
-                    if (got <= 0)
-                        _exit(1);
-                    b += got;
-                    left -= (size_t)got;
-                }
-            }
-            close(p[1]);
-            _exit(0);
-        }
-        close(p[1]);
-        fds[w] = p[0];
-        pids[w] = pid;
-    }
+    start_job job = {c, starts, count, jobs, o};
+    if (kcs_pool_start(pids, fds, (unsigned)jobs, start_worker, &job) != 0)
+        return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s",
+                             strerror(errno));
     /* Read the records in start order, which alternates between the workers: reading one
      * worker to the end first would leave the others blocked on a full pipe. */
     int rc = KCS_OK, forwarded = 0;
