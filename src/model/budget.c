@@ -141,10 +141,9 @@ static int solve_roll(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err
 }
 
 /* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
-static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err)
+static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, double ff, kcs_error *err)
 {
     kcs_steering_point sp;
-    const double ff = kcs_steering_front_force_per_ay(v);
     int rc = kcs_steering_solve(&sp, v, ff * st->reference_ay_mps2, st->speed_mps, err);
     if (rc)
         return rc;
@@ -161,7 +160,7 @@ int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned 
     if (parts & KCS_BUDGET_ROLL)
         rc = solve_roll(st, v, err);
     if (!rc && (parts & KCS_BUDGET_STEERING))
-        rc = solve_steering(st, v, err);
+        rc = solve_steering(st, v, kcs_steering_front_force_per_ay(v), err);
     return rc;
 }
 
@@ -398,7 +397,7 @@ static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *
     for (int i = 0; ct && i < 2; i++)
         if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
             return tangent_error(err, v, i, A);
-    if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering(&st, v, err)))
+    if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering(&st, v, Ff, err)))
         return rc;
     const kcs_steering *s = &v->steering;
     out->steering_compliance_skipped = s->kc_includes_steering_compliance;
