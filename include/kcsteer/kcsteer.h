@@ -5,6 +5,7 @@
 
 #include "common.h"
 #include "error.h"
+#include "message.h"
 #include "fileio.h"
 #include "json.h"
 #include "units.h"
@@ -26,6 +27,8 @@
 #include "batch.h"
 #include "spec.h"
 #include "target.h"
+#include "study.h"
+#include "pool.h"
 #include "sensitivity.h"
 #include "compare.h"
 #include "identify.h"

@@ -31,7 +31,7 @@
 /** Options of a report; start from KCS_REPORT_OPTIONS_INIT. */
 typedef struct kcs_report_options {
     int version;                  ///< KCS_REPORT_OPTIONS_VERSION
-    int progress;                 ///< 1: one line per section on stderr
+    int progress;                 ///< 1: one line per section to the messenger
     const char *command;          ///< the command that made the report, printed in it; optional
     size_t starts;                ///< optimisation starts (spec); 1 = from the base design
     size_t jobs;                  ///< worker processes of a multi-start run
@@ -49,6 +49,7 @@ typedef struct kcs_report_options {
                                   ///< correlation section (kcsteer identify), at most
                                   ///< KCS_REPORT_MAX_TESTS
     const char *const *tests;     ///< [n_tests] paths, borrowed
+    kcs_messenger message;        ///< where progress goes; default none (dropped)
 } kcs_report_options;
 
 /** Most vehicle test files a design report correlates with. */
@@ -59,7 +60,8 @@ typedef struct kcs_report_options {
 
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
-    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL, 0, NULL}
+    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL,    \
+     0, NULL, {NULL, NULL}}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

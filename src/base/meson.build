@@ -2,6 +2,7 @@
 # front end of the loaders, the root finder (docs/architecture.md).
 kcs_base_sources = files(
   'error.c',
+  'message.c',
   'fileio.c',
   'units.c',
   'curve.c',

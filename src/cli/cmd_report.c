@@ -170,6 +170,7 @@ int cmd_report(int argc, char **argv)
     x.c = (common_opts){FMT_TEXT, NULL, NULL};
     x.ro = (kcs_report_options)KCS_REPORT_OPTIONS_INIT;
     x.ro.progress = isatty(2);
+    x.ro.message = cli_messenger();
     x.starts = 1, x.jobs = 1, x.samples = 1024, x.seed = 1;
     int parsed = parse_options(&x, argc, argv);
     if (parsed >= 0)

@@ -32,7 +32,7 @@ typedef struct rep {
 static inline void progress(rep *r, const char *what)
 {
     if (r->opt->progress && !rdoc_stopped(&r->doc))
-        fprintf(stderr, "kcsteer report: %s\n", what);
+        kcs_message(&r->opt->message, "kcsteer report: %s\n", what);
 }
 
 static inline void note_error(rep *r, const char *what, const kcs_error *e)

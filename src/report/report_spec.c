@@ -13,6 +13,7 @@
 #include <kcsteer/report.h>
 #include <kcsteer/steering.h>
 #include <kcsteer/steering_curves.h>
+#include <kcsteer/study.h>
 #include <kcsteer/sweep.h>
 
 #include "report_section_priv.h"
@@ -222,13 +223,12 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
     double *x = malloc(KCS_EXPLORE_BLOCK * nf * sizeof *x);
     double *pilot = malloc(n0 * m * sizeof *pilot);
     kcs_explore_stat *st = malloc(m * sizeof *st);
-    kcs_vehicle *w = malloc(sizeof *w);
-    if (!x || !pilot || !st || !w) {
-        free(x), free(pilot), free(st), free(w);
+    kcs_spec_evaluator *ev = NULL;
+    if (!x || !pilot || !st || kcs_spec_evaluator_new(&ev, s, NULL, NULL)) {
+        free(x), free(pilot), free(st);
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
-    const kcs_vehicle *base = kcs_design_vehicle(s->base);
     size_t all_met = 0, failed = 0, met[KCS_SPEC_MAX_TARGETS] = {0};
     size_t next_tenth = 1;
     for (size_t first = 0; first < n; first += KCS_EXPLORE_BLOCK) {
@@ -237,7 +237,8 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
             goto out;
         /* After the first block (the run has started), then every tenth. */
         if (o->progress && first > 0 && (first == KCS_EXPLORE_BLOCK || first * 10 >= next_tenth * n)) {
-            fprintf(stderr, "kcsteer report: design space: %zu of %zu samples\n", first, n);
+            kcs_message(&o->message, "kcsteer report: design space: %zu of %zu samples\n",
+                        first, n);
             next_tenth = first * 10 / n + 1;
         }
         if (kcs_explore_samples(&plan, first, count, x, &e)) {
@@ -246,14 +247,11 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
         }
         for (size_t k = 0; k < count; k++) {
             size_t i = first + k;
-            *w = *base;
-            for (size_t p = 0; p < nf; p++)
-                kcs_vehicle_field_set(w, &s->free[p].field, x[k * nf + p]);
+            double y_all[KCS_SPEC_MAX_TARGETS];
+            failed += kcs_spec_eval(y_all, NULL, ev, x + k * nf, NULL);
             int all = 1;
             for (size_t j = 0; j < m; j++) {
-                double y = NAN;
-                if (kcs_metric_eval(&y, s->targets[j].metric, w, &s->targets[j].args, NULL))
-                    y = NAN, failed++;
+                const double y = y_all[j];
                 int ok = kcs_explore_margin(&s->targets[j], y) >= 0.0;
                 met[j] += (size_t)ok, all &= ok;
                 if (i < n0)
@@ -326,5 +324,6 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
         rdoc_figure(d, id, &p, cap);
     }
 out:
-    free(x), free(pilot), free(st), free(w);
+    free(x), free(pilot), free(st);
+    kcs_spec_evaluator_free(ev);
 }

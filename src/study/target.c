@@ -13,22 +13,22 @@
 #include <signal.h>
 #include <string.h>
 #include <poll.h>
-#ifdef __linux__
-#include <sys/prctl.h>
-#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <gsl/gsl_qrng.h>
 
 #include <kcsteer/metrics.h>
+#include <kcsteer/pool.h>
+#include <kcsteer/study.h>
 #include <kcsteer/target.h>
 
 #include "../base/base.h"
 
 typedef struct ctx {
     const kcs_spec *spec;
-    kcs_vehicle *w;      ///< working model, the base with the free parameters applied
+    kcs_vehicle *w;      ///< the model of the reported point (fill_outcome applies it)
+    kcs_spec_evaluator *ev; ///< evaluates the targets at a point
     size_t n, m;         ///< free parameters, targets
     int mode;            ///< MODE_*
     double scale[KCS_SPEC_MAX_TARGETS]; ///< target scales, metric units, > 0
@@ -101,15 +101,15 @@ static double excess(const kcs_spec_target *t, double g)
 
 static int apply_and_eval(ctx *c, const double *x, double *g)
 {
-    for (size_t i = 0; i < c->n; i++)
-        kcs_vehicle_field_set(c->w, &c->spec->free[i].field, x[i]);
+    int status[KCS_SPEC_MAX_TARGETS];
+    kcs_error e;
+    kcs_spec_eval(g, status, c->ev, x, &e);
     for (size_t j = 0; j < c->m; j++) {
-        const kcs_spec_target *t = &c->spec->targets[j];
-        kcs_error e;
-        int rc = kcs_metric_eval(&g[j], t->metric, c->w, &t->args, &e);
+        int rc = status[j]; /* e holds the first failure's error */
         if (rc == KCS_OK && !isfinite(g[j]))
             rc = kcs_error_set(&e, KCS_ENUMERIC, (kcs_srcloc){0},
-                               "%s does not exist at this design (not finite)", t->name);
+                               "%s does not exist at this design (not finite)",
+                               c->spec->targets[j].name);
         if (rc) {
             if (!c->failed) {
                 c->err = e;
@@ -251,6 +251,7 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
     oo.max_iter = o->max_iter;
     oo.progress = o->progress;
     oo.derivative_test = o->derivative_test;
+    oo.message = o->message;
     oo.stop = o->stop;
     kcs_optim_result_dispose(res);
     kcs_optim_result_init(res);
@@ -408,7 +409,7 @@ static void solve_start(start_record *rec, ctx *c, const double *start, const kc
     kcs_optim_result_dispose(&run);
 }
 
-/* Multi-start progress on stderr: the starts finished so far and how many met every
+/* Multi-start progress to the messenger: the starts finished so far and how many met every
  * target, rewritten in place; the caller ends the line. */
 static void report_starts(const start_record *rec, size_t done, size_t count, const kcs_target_options *o)
 {
@@ -417,33 +418,37 @@ static void report_starts(const start_record *rec, size_t done, size_t count, co
     size_t met = 0;
     for (size_t k = 0; k < done; k++)
         met += rec[k].met != 0;
-    fprintf(stderr, "\roptimise: start %zu/%zu finished, %zu met every target", done, count, met);
-    if (done == count)
-        fputc('\n', stderr);
+    kcs_message(&o->message, "\roptimise: start %zu/%zu finished, %zu met every target%s", done,
+                count, met, done == count ? "\n" : "");
 }
 
-/* In a worker just forked from @p parent: die with the parent. PR_SET_PDEATHSIG kills the
- * worker when the parent dies (kill -9 included); the getppid() check covers a parent
- * that died before the prctl() call, whose death signal would then never come. */
-static void die_with_parent(pid_t parent)
-{
-#ifdef __linux__
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-#endif
-    if (getppid() != parent)
-        _exit(1);
-}
+/* What a multi-start worker needs: every jobs-th start from its index. */
+typedef struct start_job {
+    ctx *c;
+    const double *starts;
+    size_t count, jobs;
+    const kcs_target_options *o;
+} start_job;
 
-/* Stop and reap the @p n workers started so far (a later one could not be started). */
-static void stop_workers(const pid_t *pids, const int *fds, size_t n)
+/* Worker w (a kcs_pool_worker_fn): solves its starts and sends their records. */
+static int start_worker(void *arg, unsigned w, int fd)
 {
-    for (size_t w = 0; w < n; w++) {
-        kill(pids[w], SIGKILL);
-        close(fds[w]);
+    const start_job *j = arg;
+    for (size_t k = w; k < j->count; k += j->jobs) {
+        start_record r;
+        solve_start(&r, j->c, j->starts + k * j->c->n, j->o);
+        const char *b = (const char *)&r;
+        size_t left = sizeof r;
+        while (left) {
+            ssize_t got = write(fd, b, left);
+            if (got <= 0)
+                return 1;
+            b += got;
+            left -= (size_t)got;
+        }
     }
-    for (size_t w = 0; w < n; w++)
-        while (waitpid(pids[w], NULL, 0) < 0 && errno == EINTR)
-            ;
+    close(fd);
+    return 0;
 }
 
 /* Solve starts [0, count) with @p jobs worker processes (Ipopt is not thread-safe): worker w
@@ -464,45 +469,10 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
     }
     int fds[KCS_TARGET_JOBS_MAX];
     pid_t pids[KCS_TARGET_JOBS_MAX];
-    fflush(NULL); /* or a child prints the parent's buffered output again */
-    const pid_t parent = getpid();
-    for (size_t w = 0; w < jobs; w++) {
-        int p[2];
-        pid_t pid = -1;
-        if (pipe(p) == 0 && (pid = fork()) < 0) {
-            close(p[0]);
-            close(p[1]);
-        }
-        if (pid < 0) {
-            int err = errno;
-            stop_workers(pids, fds, w);
-            return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(err));
-        }
-        if (pid == 0) {
-            die_with_parent(parent);
-            close(p[0]);
-            for (size_t v = 0; v < w; v++)
-                close(fds[v]); /* the earlier workers' read ends belong to the parent */
-            for (size_t k = w; k < count; k += jobs) {
-                start_record r;
-                solve_start(&r, c, starts + k * c->n, o);
-                const char *b = (const char *)&r;
-                size_t left = sizeof r;
-                while (left) {
-                    ssize_t got = write(p[1], b, left);
-                    if (got <= 0)
-                        _exit(1);
-                    b += got;
-                    left -= (size_t)got;
-                }
-            }
-            close(p[1]);
-            _exit(0);
-        }
-        close(p[1]);
-        fds[w] = p[0];
-        pids[w] = pid;
-    }
+    start_job job = {c, starts, count, jobs, o};
+    if (kcs_pool_start(pids, fds, (unsigned)jobs, start_worker, &job) != 0)
+        return kcs_error_set(e, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s",
+                             strerror(errno));
     /* Read the records in start order, which alternates between the workers: reading one
      * worker to the end first would leave the others blocked on a full pipe. */
     int rc = KCS_OK, forwarded = 0;
@@ -629,18 +599,13 @@ done:
     return rc;
 }
 
-int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
-                        const kcs_target_options *opts, kcs_error *err)
+static int optimise(kcs_target_result *out, const kcs_spec *spec, const kcs_target_options *o,
+                    kcs_spec_evaluator *ev, kcs_error *err)
 {
-    const kcs_target_options defaults = KCS_TARGET_OPTIONS_INIT;
-    const kcs_target_options *o = opts ? opts : &defaults;
-    if (!spec || !spec->base || spec->n_free == 0 || spec->n_targets == 0)
-        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "spec has no free parameter or target");
-    kcs_target_result_dispose(out);
-    kcs_target_result_init(out);
     ctx c;
     memset(&c, 0, sizeof c);
     c.spec = spec;
+    c.ev = ev;
     c.n = spec->n_free;
     c.m = spec->n_targets;
     out->n = c.n;
@@ -774,5 +739,23 @@ fail:
     if (err)
         *err = e;
     free(c.w);
+    return rc;
+}
+
+int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
+                        const kcs_target_options *opts, kcs_error *err)
+{
+    const kcs_target_options defaults = KCS_TARGET_OPTIONS_INIT;
+    const kcs_target_options *o = opts ? opts : &defaults;
+    if (!spec || !spec->base || spec->n_free == 0 || spec->n_targets == 0)
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "spec has no free parameter or target");
+    kcs_target_result_dispose(out);
+    kcs_target_result_init(out);
+    kcs_spec_evaluator *ev;
+    int rc = kcs_spec_evaluator_new(&ev, spec, NULL, err);
+    if (rc)
+        return rc;
+    rc = optimise(out, spec, o, ev, err);
+    kcs_spec_evaluator_free(ev);
     return rc;
 }
