@@ -475,6 +475,14 @@ int kcs_quantity_parse(double *si_out, kcs_dim *dim_out, const char *text,
     } else if (default_unit) {
         if (kcs_unit_parse(&u, default_unit, strlen(default_unit), NULL, err))
             return KCS_EINVAL;
+        /* A bare speed is ambiguous (`at_speed: 120` meant km/h was read as m/s): only 0,
+         * the same in every unit, may go without one. */
+        static const kcs_dim speed = {0, 1, -1, 0};
+        if (kcs_dim_equal(u.dim, speed) && v != 0.0) {
+            *err_col = start;
+            return kcs_error_set(err, KCS_ESCHEMA, (kcs_srcloc){0},
+                                 "a speed needs a unit: write %s km/h or %.3g m/s", num, v / 3.6);
+        }
     }
     double si = v * u.scale;
     if (fpclassify(si) == FP_SUBNORMAL || (si == 0.0 && v != 0.0))

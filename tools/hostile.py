@@ -15,8 +15,8 @@ import re
 import subprocess
 import sys
 
-COMMANDS = [["budget"], ["trim", "--speed", "20", "--ay", "0.3"], ["dynamics", "--speeds", "20,30"],
-            ["response", "--speed", "20"], ["roll"], ["sweep", "--step", "0.25"], ["steering"],
+COMMANDS = [["budget"], ["trim", "--speed", "20m/s", "--ay", "0.3"], ["dynamics", "--speeds", "20,30m/s"],
+            ["response", "--speed", "20m/s"], ["roll"], ["sweep", "--step", "0.25"], ["steering"],
             ["oncentre"]]
 VARIANTS = ["0", "1e-300", "1e300", "-1", "NEG", "X1e3", "X1e-3"]
 NUM = re.compile(r"^(\s*(?:- )?[a-z_0-9]+:\s+)(-?[0-9][0-9.e+-]*)(\s*[^#\n{\[]*)(.*)$")

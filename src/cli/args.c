@@ -2,6 +2,7 @@
 /* kcsteer command line: option values with units, design loading and diagnostics. */
 #include <stdarg.h>
 #include <signal.h>
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,6 +55,32 @@ int cli_parse_quantity(double *out, const char *opt, const char *arg, const char
     return 0;
 }
 
+/* The unit text after the number in @p tok ("m/s" in "20 m/s"), or NULL. */
+static const char *unit_part(const char *tok)
+{
+    const char *p = tok;
+    while (isspace((unsigned char)*p))
+        p++;
+    if (*p == '+' || *p == '-')
+        p++;
+    while (isdigit((unsigned char)*p) || *p == '.')
+        p++;
+    if ((*p == 'e' || *p == 'E') && (isdigit((unsigned char)p[1]) ||
+                                      ((p[1] == '+' || p[1] == '-') && isdigit((unsigned char)p[2])))) {
+        p += 2;
+        while (isdigit((unsigned char)*p))
+            p++;
+    }
+    while (isspace((unsigned char)*p))
+        p++;
+    return *p ? p : NULL;
+}
+
+static int has_unit(const char *tok)
+{
+    return unit_part(tok) != NULL;
+}
+
 int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const char *arg,
                    const char *default_unit)
 {
@@ -65,6 +92,8 @@ int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const ch
     char *copy = strdup(arg);
     if (!copy)
         return -1;
+    const char *last = strrchr(arg, ',');
+    const char *last_unit = unit_part(last ? last + 1 : arg);
     int rc = 0;
     /* Split by hand: strtok would read "10,,20" as "10,20" and hide a missing value. */
     for (char *tok = copy, *end;; tok = end + 1) {
@@ -80,6 +109,17 @@ int cli_parse_list(double *out, size_t cap, size_t *n, const char *opt, const ch
             fprintf(stderr, "kcsteer: %s: at most %zu values\n", opt, cap);
             rc = -1;
             break;
+        }
+        /* A unit written once at the end ("20,30,50 m/s") applies to the bare values
+         * before it: a bare speed is refused, and the list would repeat it. */
+        char with_unit[160];
+        const char *lu = last_unit ? last_unit : "";
+        const size_t tl = strlen(tok), ul = strlen(lu);
+        if (end && ul && !has_unit(tok) && tl + ul + 2 <= sizeof with_unit) {
+            memcpy(with_unit, tok, tl);
+            with_unit[tl] = ' ';
+            memcpy(with_unit + tl + 1, lu, ul + 1);
+            tok = with_unit;
         }
         if (cli_parse_quantity(&out[*n], opt, tok, default_unit)) {
             rc = -1;

@@ -46,10 +46,10 @@ def test_repeated_options():
     for cmd, args, opt in (
             ("budget", ["--ay", "0.1", "--ay", "0.2"], "--ay"),
             ("budget", ["--ay=0.1", "--ay", "0.2"], "--ay"),
-            ("budget", ["--speed", "20", "--speed=30"], "--speed"),
+            ("budget", ["--speed", "20m/s", "--speed=30m/s"], "--speed"),
             ("budget", ["--format", "json", "--format", "csv"], "--format"),
-            ("trim", ["--speed", "20", "--speed", "30", "--ay", "0.3"], "--speed"),
-            ("dynamics", ["--speeds", "10", "--speeds", "20"], "--speeds"),
+            ("trim", ["--speed", "20m/s", "--speed", "30m/s", "--ay", "0.3"], "--speed"),
+            ("dynamics", ["--speeds", "10m/s", "--speeds", "20m/s"], "--speeds"),
             ("sweep", ["--test", "constant-radius", "--test", "constant-speed"], "--test"),
             ("oncentre", ["--speed", "100km/h", "--speed", "80km/h"], "--speed"),
             ("sensitivity", ["--swing", "10", "--swing", "20"], "--swing"),
@@ -76,15 +76,36 @@ def test_repeated_options():
 
 
 def test_list_elements():
-    for arg, k in (("10,,20", 2), ("10,20,", 3), (",10", 1), ("10,,", 2)):
+    for arg, k in (("10,,20m/s", 2), ("10m/s,20m/s,", 3), (",10m/s", 1), ("10m/s,,", 2)):
         expect("--speeds %r: empty value %d refused" % (arg, k),
                ["dynamics", "designs/sedan.yaml", "--speeds", arg], 2,
                "kcsteer: --speeds: value %d of '%s' is empty\n" % (k, arg))
-    expect("response --frequencies '1,,2' refused", ["response", "designs/sedan.yaml", "--speed", "20",
+    expect("response --frequencies '1,,2' refused", ["response", "designs/sedan.yaml", "--speed", "20m/s",
                                                      "--frequencies", "1,,2"], 2,
            "kcsteer: --frequencies: value 2 of '1,,2' is empty\n")
-    rc, out, err = run("dynamics", "designs/buick-1949.yaml", "--speeds", "10,20", "--format", "json")
+    rc, out, err = run("dynamics", "designs/buick-1949.yaml", "--speeds", "10,20m/s", "--format", "json")
     check("--speeds 10,20 still accepted", rc == 0 and out.count('"speed_mps"') == 2, err)
+
+
+def test_bare_speed():
+    """A speed without a unit is refused (km/h or m/s?), with the two readings as the hint;
+    a bare 0 is the same in every unit; one unit at the end of a list serves the list."""
+    sedan = "designs/sedan.yaml"
+    hint = "kcsteer: %s: a speed needs a unit: write %s km/h or %s m/s\n"
+    expect("budget --speed 120 refused", ["budget", sedan, "--speed", "120"], 2,
+           hint % ("--speed", "120", "33.3"))
+    expect("oncentre --speed 30 refused", ["oncentre", sedan, "--speed", "30"], 2,
+           hint % ("--speed", "30", "8.33"))
+    expect("dynamics --speeds 20,30 refused", ["dynamics", sedan, "--speeds", "20,30"], 2,
+           hint % ("--speeds", "20", "5.56"))
+    expect("dynamics --speeds 20,30m/s,40: no unit at the end, 20 refused",
+           ["dynamics", sedan, "--speeds", "20,30m/s,40"], 2, hint % ("--speeds", "20", "5.56"))
+    rc, out, err = run("dynamics", sedan, "--speeds", "72,108 km/h", "--format", "json")
+    # 72 km/h = 20 m/s, 108 km/h = 30 m/s.
+    check("--speeds '72,108 km/h': the unit serves the list",
+          rc == 0 and '"speed_mps": 20,' in out and '"speed_mps": 30,' in out, err + out[:400])
+    rc, out, err = run("budget", sedan, "--speed", "0")
+    check("budget --speed 0 (bare 0, parking) accepted", rc == 0, err)
 
 
 def test_did_you_mean():
@@ -119,6 +140,7 @@ def test_yaml_suite_skip():
 def main():
     test_repeated_options()
     test_list_elements()
+    test_bare_speed()
     test_did_you_mean()
     test_yaml_suite_skip()
     print("1..%d" % len(results))

@@ -51,8 +51,8 @@ def test_ranges():
          f"kcsteer oncentre: --frequency 1e-6: must be between 0.01 and 10 Hz ({FREQ_WHY})\n"),
         (("oncentre", sedan, "--frequency", "20"),
          f"kcsteer oncentre: --frequency 20: must be between 0.01 and 10 Hz ({FREQ_WHY})\n"),
-        (("oncentre", sedan, "--speed", "0.5"),
-         "kcsteer oncentre: --speed 0.5: must be between 1 and 100 m/s (on-centre feel is a "
+        (("oncentre", sedan, "--speed", "0.5m/s"),
+         "kcsteer oncentre: --speed 0.5m/s: must be between 1 and 100 m/s (on-centre feel is a "
          "road-speed test; slower, the weave is too stiff to integrate)\n"),
         (("oncentre", sedan, "--speed", "400km/h"),
          "kcsteer oncentre: --speed 400km/h: must be between 1 and 100 m/s (on-centre feel is a "
@@ -63,40 +63,40 @@ def test_ranges():
         (("oncentre", sedan, "--cycles", "5000"),
          "kcsteer oncentre: --cycles 5000: must be a whole number from 2 to 1000 (the loops are "
          "the last cycle, after one or more to settle)\n"),
-        (("response", sedan, "--speed", "1e-4"),
-         f"kcsteer response: --speed 1e-4: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
-        (("response", sedan, "--speed", "30", "--duration", "1e5"),
+        (("response", sedan, "--speed", "1e-4m/s"),
+         f"kcsteer response: --speed 1e-4m/s: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
+        (("response", sedan, "--speed", "30m/s", "--duration", "1e5"),
          "kcsteer response: --duration 1e5: must be between 0.1 and 100 s (the 2-DOF step "
          "response settles within seconds)\n"),
-        (("response", sedan, "--speed", "30", "--dt", "1e-9"),
+        (("response", sedan, "--speed", "30m/s", "--dt", "1e-9"),
          "kcsteer response: --dt 1e-9: must be between 0.0001 and 5 s (the output interval: at "
          "most the duration, and 0.1 ms resolves the fastest 2-DOF mode)\n"),
-        (("response", sedan, "--speed", "30", "--duration", "2", "--dt", "3"),
+        (("response", sedan, "--speed", "30m/s", "--duration", "2", "--dt", "3"),
          "kcsteer response: --dt 3: must be between 0.0001 and 2 s (the output interval: at "
          "most the duration, and 0.1 ms resolves the fastest 2-DOF mode)\n"),
-        (("response", sedan, "--speed", "30", "--frequencies", "0.1,1e-12"),
+        (("response", sedan, "--speed", "30m/s", "--frequencies", "0.1,1e-12"),
          "kcsteer response: --frequencies 1e-12: must be between 0.001 and 100 Hz (the 2-DOF "
          "model's modes are near 1 Hz)\n"),
-        (("response", sedan, "--speed", "30", "--frequencies", "0.5,0.2"),
+        (("response", sedan, "--speed", "30m/s", "--frequencies", "0.5,0.2"),
          "kcsteer response: --frequencies must be increasing\n"),
-        (("dynamics", sedan, "--speeds", "20,1e300"),
+        (("dynamics", sedan, "--speeds", "20,1e300m/s"),
          f"kcsteer dynamics: --speeds 1e+300: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
-        (("dynamics", sedan, "--speeds", "0"),
+        (("dynamics", sedan, "--speeds", "0m/s"),
          f"kcsteer dynamics: --speeds 0: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
-        (("trim", sedan, "--speed", "1e300", "--ay", "0.3"),
-         f"kcsteer trim: --speed 1e300: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
-        (("sweep", sedan, "--test", "constant-speed", "--speed", "1e-300"),
-         f"kcsteer sweep: --speed 1e-300: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
-        (("budget", sedan, "--speed", "-1"),
-         "kcsteer budget: --speed -1: must be between 0 and 100 m/s (the speed of a "
+        (("trim", sedan, "--speed", "1e300m/s", "--ay", "0.3"),
+         f"kcsteer trim: --speed 1e300m/s: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
+        (("sweep", sedan, "--test", "constant-speed", "--speed", "1e-300m/s"),
+         f"kcsteer sweep: --speed 1e-300m/s: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
+        (("budget", sedan, "--speed", "-1m/s"),
+         "kcsteer budget: --speed -1m/s: must be between 0 and 100 m/s (the speed of a "
          "speed-sensitive assist: 0 is parking, and 100 m/s is 360 km/h)\n"),
-        (("steering", sedan, "--speed", "1e300"),
-         "kcsteer steering: --speed 1e300: must be between 0 and 100 m/s (the speed of a "
+        (("steering", sedan, "--speed", "1e300m/s"),
+         "kcsteer steering: --speed 1e300m/s: must be between 0 and 100 m/s (the speed of a "
          "speed-sensitive assist: 0 is parking, and 100 m/s is 360 km/h)\n"),
-        (("compare", sedan, "designs/sedan-nonlinear.yaml", "--speed", "0"),
-         f"kcsteer compare: --speed 0: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
-        (("sensitivity", sedan, "--speed", "1000"),
-         f"kcsteer sensitivity: --speed 1000: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
+        (("compare", sedan, "designs/sedan-nonlinear.yaml", "--speed", "0m/s"),
+         f"kcsteer compare: --speed 0m/s: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
+        (("sensitivity", sedan, "--speed", "1000m/s"),
+         f"kcsteer sensitivity: --speed 1000m/s: must be between 1 and 100 m/s ({SPEED_WHY})\n"),
     ]
     for args, want in cases:
         cmd = args[0]
@@ -105,10 +105,10 @@ def test_ranges():
               rc == 2 and out == "" and err == want + try_(cmd), (rc, err))
     # The ends of each range are inside it.
     for args in (("oncentre", sedan, "--frequency", "0.01", "--format", "json"),
-                 ("oncentre", sedan, "--frequency", "10", "--speed", "1", "--format", "json"),
-                 ("response", sedan, "--speed", "100", "--duration", "0.1", "--dt", "0.1",
+                 ("oncentre", sedan, "--frequency", "10", "--speed", "1m/s", "--format", "json"),
+                 ("response", sedan, "--speed", "100m/s", "--duration", "0.1", "--dt", "0.1",
                   "--frequencies", "0.001,100", "--format", "json"),
-                 ("dynamics", sedan, "--speeds", "1,100", "--format", "json")):
+                 ("dynamics", sedan, "--speeds", "1,100m/s", "--format", "json")):
         rc, out, err = run(*args)
         check(f"range end accepted: kcsteer {' '.join(args)}",
               rc == 0 and out.startswith("{"), (rc, err))
@@ -193,7 +193,7 @@ def test_interrupts():
     jobs = [
         ("oncentre", ("oncentre", "designs/sedan-nonlinear.yaml", "--cycles", "1000")),
         ("sweep", ("sweep", "designs/sedan-nonlinear.yaml", "--step", "0.00002")),
-        ("response", ("response", "designs/sedan.yaml", "--speed", "30", "--duration", "100",
+        ("response", ("response", "designs/sedan.yaml", "--speed", "30m/s", "--duration", "100",
                       "--dt", "1e-4", "--format", "csv", "--table", "step")),
     ]
     for cmd, args in jobs:

@@ -84,15 +84,15 @@ def test_trim_json():
     for key, (printed, ulp) in want.items():
         slack = 0.00135 if key == "rear_slip_angle_deg" else 0.0
         check(f"Buick trim {key} {printed}", near(j.get(key), printed, ulp, slack), j.get(key))
-    rc, out, _ = run("trim", "designs/buick-1949.yaml", "--speed", "20", "--radius",
+    rc, out, _ = run("trim", "designs/buick-1949.yaml", "--speed", "20m/s", "--radius",
                      str(j["radius_m"]), "--format", "json")
     check("trim by radius matches trim by ay", abs(json.loads(out)["steer_angle_deg"] - j["steer_angle_deg"]) < 1e-9)
-    rc, out, _ = run("trim", "designs/buick-1949.yaml", "--speed", "20", "--steer",
+    rc, out, _ = run("trim", "designs/buick-1949.yaml", "--speed", "20m/s", "--steer",
                      repr(j["steer_angle_deg"]) + "deg", "--format", "json")
     check("trim by steer matches trim by ay", abs(json.loads(out)["lateral_acceleration_g"] - 0.3) < 1e-9)
 
 def test_dynamics_json():
-    rc, out, err = run("dynamics", "designs/buick-1949.yaml", "--speeds", "20,30,50", "--format", "json")
+    rc, out, err = run("dynamics", "designs/buick-1949.yaml", "--speeds", "20,30,50m/s", "--format", "json")
     check("dynamics json exits 0", rc == 0, err)
     j = json.loads(out)
     table = [(-3.71, 1.65, 0.26, 0.91), (-2.48, 1.66, 0.26, 0.83), (-1.49, 1.67, 0.27, 0.67)]
@@ -109,12 +109,12 @@ def test_dynamics_json():
         L = a + b
         k1 = m * (b * cr - a * cf) / (L * cf * cr)
         check(f"yaw gain at {U} m/s", abs(s["yaw_rate_gain_per_s"] - U / (L + k1 * U * U)) < 1e-9)
-    rc, out, _ = run("dynamics", "designs/arbitrary-oversteer.yaml", "--speeds", "50", "--format", "json")
+    rc, out, _ = run("dynamics", "designs/arbitrary-oversteer.yaml", "--speeds", "50m/s", "--format", "json")
     s = json.loads(out)["speeds"][0]
     check("oversteer beyond Ucrit: unstable, null frequency", s["stable"] is False and s["natural_frequency_hz"] is None)
 
 def test_response_json():
-    rc, out, err = run("response", "designs/buick-1949.yaml", "--speed", "50", "--format", "json")
+    rc, out, err = run("response", "designs/buick-1949.yaml", "--speed", "50m/s", "--format", "json")
     check("response json exits 0", rc == 0, err)
     j = json.loads(out)
     fr = j["frequency_response"]
@@ -124,7 +124,7 @@ def test_response_json():
     last = st["time_history"][-1]
     check("step settles to steady state", abs(last["lateral_acceleration_g"] - 0.3) < 1e-3)
     check("Buick at 50 m/s overshoots", st["yaw_rate_overshoot_percent"] > 5)
-    rc, out, _ = run("response", "designs/buick-1949.yaml", "--speed", "50", "--format", "csv", "--table", "step")
+    rc, out, _ = run("response", "designs/buick-1949.yaml", "--speed", "50m/s", "--format", "csv", "--table", "step")
     lines = out.splitlines()
     check("step csv header", lines[0] == "t_s,yaw_rate_deg_per_s,lateral_acceleration_g,sideslip_deg")
     check("step csv rows", len(lines) > 400)
@@ -272,7 +272,7 @@ def test_usage_and_status():
     check("missing file: exit 2", rc == 2 and "missing design file" in err, err)
     rc, _, err = run("trim", "designs/sedan.yaml", "--ay", "0.3")
     check("trim without speed: exit 2", rc == 2 and "missing --speed" in err, err)
-    rc, _, err = run("trim", "designs/sedan.yaml", "--speed", "20", "--ay", "0.3", "--radius", "100")
+    rc, _, err = run("trim", "designs/sedan.yaml", "--speed", "20m/s", "--ay", "0.3", "--radius", "100")
     check("trim with two inputs: exit 2", rc == 2, err)
     rc, _, err = run("budget", "designs/sedan.yaml", "--ay", "0.3kg")
     check("wrong unit on the command line: exit 2", rc == 2 and "wrong unit" in err, err)

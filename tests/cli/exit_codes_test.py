@@ -52,9 +52,9 @@ def usage(cmd):
 # Commands that analyse a design, with the arguments of a quick successful run.
 DESIGN_COMMANDS = {
     "budget": [],
-    "trim": ["--speed", "20", "--ay", "0.3"],
-    "dynamics": ["--speeds", "20,30"],
-    "response": ["--speed", "20"],
+    "trim": ["--speed", "20m/s", "--ay", "0.3"],
+    "dynamics": ["--speeds", "20,30m/s"],
+    "response": ["--speed", "20m/s"],
     "roll": [],
     "sweep": ["--step", "0.25"],
     "steering": [],
@@ -81,11 +81,11 @@ def test_design_commands():
     expect("compare --ay 9", ["compare", "designs/sedan.yaml", "designs/sedan.yaml", "--ay", "9"],
            3, err=first + "note: in vehicle 1 of the comparison\n")
     # Options outside the range where the model means anything: usage.
-    expect("trim --speed 1e300", ["trim", "designs/buick-1949.yaml", "--speed", "1e300", "--ay",
+    expect("trim --speed 1e300", ["trim", "designs/buick-1949.yaml", "--speed", "1e300m/s", "--ay",
                                   "0.3"], 2, err_re=r"^kcsteer trim: --speed 1e300: must be "
                                                     r"between 1 and 100 m/s \(")
     expect("response above the critical speed",
-           ["response", "designs/arbitrary-oversteer.yaml", "--speed", "50"], 2,
+           ["response", "designs/arbitrary-oversteer.yaml", "--speed", "50m/s"], 2,
            err="kcsteer response: --speed 50 m/s: must be below the critical speed 40.70 m/s of "
                "this design (the 2-DOF model is unstable at and above it)\n"
                "Try 'kcsteer response --help'.\n")

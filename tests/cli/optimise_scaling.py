@@ -76,7 +76,7 @@ def test_weighted_boundary(d):
 free:
   vehicle.cg_to_front_axle: {min: 0.5 m, max: 2 m}
 targets:
-  - {metric: critical_speed_mps, min: 30, max: 35}
+  - {metric: critical_speed_mps, min: 30 m/s, max: 35 m/s}
   - {metric: yaw_damping_ratio, at_speed: 35 m/s, min: 0.7}
 """)
     rc, out, err = run("optimise", path)

@@ -54,8 +54,8 @@ def snapshot(d):
 
 
 # Extra arguments each -o command needs to produce an output.
-COMMANDS = [("budget", []), ("trim", ["--speed", "20", "--ay", "0.3"]),
-            ("dynamics", ["--speeds", "10,20"]), ("response", ["--speed", "20"]), ("roll", []),
+COMMANDS = [("budget", []), ("trim", ["--speed", "20m/s", "--ay", "0.3"]),
+            ("dynamics", ["--speeds", "10,20m/s"]), ("response", ["--speed", "20m/s"]), ("roll", []),
             ("sweep", []), ("steering", []), ("oncentre", []), ("sensitivity", []), ("check", [])]
 
 

@@ -33,7 +33,7 @@ def check(name, cond, detail=""):
 
 
 def test_derived_ratio():
-    rc, out, err = run("dynamics", NONLIN, "--speeds", "27.78", "--format", "json")
+    rc, out, err = run("dynamics", NONLIN, "--speeds", "27.78m/s", "--format", "json")
     check("ratio: dynamics json exits 0", rc == 0, err)
     s = json.loads(out)["speeds"][0] if rc == 0 else {}
     ay = s.get("lateral_acceleration_gain_mps2_per_rad")
@@ -44,16 +44,16 @@ def test_derived_ratio():
     r = s.get("yaw_rate_gain_deg_per_s_per_deg_swa")
     check("ratio: dynamics yaw gain per SWA from the derived ratio",
           r is not None and abs(r - s["yaw_rate_gain_per_s"] / RATIO) < 1e-12, f"{r}")
-    rc, out, err = run("dynamics", NONLIN, "--speeds", "27.78")
+    rc, out, err = run("dynamics", NONLIN, "--speeds", "27.78m/s")
     row = [l for l in out.splitlines() if l.strip().startswith("27.78")]
     check("ratio: dynamics text SS column is a number",
           rc == 0 and row and re.search(r"\s1\.\d{3}\s*$", row[0]), out + err)
-    rc, out, err = run("trim", NONLIN, "--speed", "20", "--ay", "0.3", "--format", "json")
+    rc, out, err = run("trim", NONLIN, "--speed", "20m/s", "--ay", "0.3", "--format", "json")
     j = json.loads(out) if rc == 0 else {}
     swa, steer = j.get("steering_wheel_angle_deg"), j.get("steer_angle_deg")
     check("ratio: trim steering-wheel angle = 15.4985 x road-wheel steer",
           swa is not None and steer and abs(swa - RATIO * steer) < 1e-9 * abs(swa), f"{swa} {steer}")
-    rc, out, err = run("trim", NONLIN, "--speed", "20", "--ay", "0.3")
+    rc, out, err = run("trim", NONLIN, "--speed", "20m/s", "--ay", "0.3")
     check("ratio: trim text shows the steering-wheel angle", "steering-wheel angle" in out, out + err)
     rc, out, err = run("compare", "designs/sedan.yaml", NONLIN, "--format", "json")
     check("ratio: compare json exits 0", rc == 0, err)
@@ -97,7 +97,7 @@ def test_dynamics_at_critical_speed():
     rc, out, err = run("dynamics", OVER, "--speeds", u, "--format", "csv")
     line = out.splitlines()[1].split(",")
     check("crit: CSV gains empty", line[7:] == ["", "", "", "", "", ""], out)
-    rc, out, err = run("dynamics", OVER, "--speeds", "50")
+    rc, out, err = run("dynamics", OVER, "--speeds", "50m/s")
     check("above crit: no natural frequency or damping, with the reason",
           re.search(r"\snone\s+none\s", out) and
           "none: unstable above the critical speed 40.70 m/s (no natural frequency or damping)"
@@ -119,7 +119,7 @@ def test_option_ranges():
               rc == 2 and out == "" and err == usage(
                   "trim", "--speed %s: must be between 1 and 100 m/s %s" % (shown, SPEED_WHY)),
               err)
-    rc, out, err = run("response", "designs/buick-1949.yaml", "--speed", "30", "--frequencies",
+    rc, out, err = run("response", "designs/buick-1949.yaml", "--speed", "30m/s", "--frequencies",
                        "1e300")
     check("range: response --frequencies 1e300 refused with the range",
           rc == 2 and out == "" and err == usage(
@@ -133,7 +133,7 @@ def test_option_ranges():
              "wheelbase (the 2-DOF model's steer angles are small)"),
             ("--steer", "1e300", "--steer 1e+300 deg: must be at most 30 deg in size (the 2-DOF "
              "model's steer angles are small)")):
-        rc, out, err = run("trim", "designs/buick-1949.yaml", "--speed", "20", opt, v)
+        rc, out, err = run("trim", "designs/buick-1949.yaml", "--speed", "20m/s", opt, v)
         check("range: trim %s %s refused with the range" % (opt, v),
               rc == 2 and out == "" and err == usage("trim", msg), err)
     rc, out, err = run("trim", OVER, "--speed", "%.12g" % UCRIT, "--steer", "1")
@@ -158,7 +158,7 @@ def oversteer_with_ratio(d):
 def test_oncentre_near_critical():
     with tempfile.TemporaryDirectory() as d:
         path = oversteer_with_ratio(d)
-        rc, out, err = run("oncentre", path, "--speed", "40.69")
+        rc, out, err = run("oncentre", path, "--speed", "40.69m/s")
         # The last of 3 cycles at 0.2 Hz starts at 10 s: the slowest mode must decay to 1 % by
         # then, a time constant of at most 10 / ln(100) = 2.17 s.
         check("oncentre just below Ucrit: refused, the weave cannot settle",
@@ -167,12 +167,12 @@ def test_oncentre_near_critical():
                   r"of the 2-DOF model decays with a time constant of [0-9.e+]+ s, and the last of "
                   r"3 cycles at 0\.2 Hz starts at 10 s \(needs at most 2\.17 s; lower the speed, "
                   r"or raise --cycles\)\nTry 'kcsteer oncentre --help'\.\n", err), err)
-        rc, out, err = run("oncentre", path, "--speed", "41")
+        rc, out, err = run("oncentre", path, "--speed", "41m/s")
         check("oncentre above Ucrit: refused with the critical speed",
               rc == 2 and err == usage("oncentre", "--speed 41 m/s: must be below the critical "
                                        "speed 40.70 m/s of this design (the 2-DOF model is "
                                        "unstable at and above it)"), err)
-        rc, out, err = run("oncentre", path, "--speed", "30")
+        rc, out, err = run("oncentre", path, "--speed", "30m/s")
         check("oncentre well below Ucrit: runs, no nan", rc == 0 and not BADNUM.search(out),
               out + err)
 
@@ -255,9 +255,9 @@ def test_no_nan_anywhere():
     cases = []
     for design in sorted(os.listdir(os.path.join(ROOT, "designs"))):
         p = "designs/" + design
-        cases += [["budget", p], ["trim", p, "--speed", "20", "--ay", "0.3"],
-                  ["dynamics", p, "--speeds", "20,40.6970514902,50"], ["roll", p],
-                  ["response", p, "--speed", "20"], ["sweep", p, "--step", "0.25"],
+        cases += [["budget", p], ["trim", p, "--speed", "20m/s", "--ay", "0.3"],
+                  ["dynamics", p, "--speeds", "20,40.6970514902,50m/s"], ["roll", p],
+                  ["response", p, "--speed", "20m/s"], ["sweep", p, "--step", "0.25"],
                   ["steering", p], ["oncentre", p], ["sensitivity", p]]
     cases += [["dynamics", OVER, "--speeds", "%.12g" % UCRIT],
               ["trim", OVER, "--speed", "%.12g" % UCRIT, "--ay", "0.3"],

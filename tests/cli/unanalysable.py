@@ -18,8 +18,8 @@ import sys
 import tempfile
 
 DIR = os.path.join("tests", "data", "unanalysable")
-COMMANDS = [["budget"], ["trim", "--speed", "20", "--ay", "0.3"], ["dynamics", "--speeds", "20"],
-            ["response", "--speed", "20"], ["budget", "--ay", "0"], ["sweep"],
+COMMANDS = [["budget"], ["trim", "--speed", "20m/s", "--ay", "0.3"], ["dynamics", "--speeds", "20m/s"],
+            ["response", "--speed", "20m/s"], ["budget", "--ay", "0"], ["sweep"],
             ["steering"], ["oncentre"], ["sensitivity"]]
 BADNUM = re.compile(r"(?<![A-Za-z_])(-?nan|-?inf(inity)?)(?![A-Za-z_])", re.I)
 

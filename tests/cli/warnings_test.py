@@ -73,8 +73,8 @@ def test_exact_examples():
 def test_commands_warn():
     rel = os.path.join(WARN, "mass-16t.yaml")
     want = warnings_of("mass-16t")
-    for args in (["budget", rel], ["roll", rel], ["dynamics", rel, "--speeds", "20"],
-                 ["trim", rel, "--speed", "20", "--ay", "0.1"],
+    for args in (["budget", rel], ["roll", rel], ["dynamics", rel, "--speeds", "20m/s"],
+                 ["trim", rel, "--speed", "20m/s", "--ay", "0.1"],
                  ["sensitivity", rel, "--metric", "K_deg_per_g"]):
         rc, out, err = run(*args)
         check("%s prints the warning and succeeds" % args[0], rc == 0 and err == want and out,

@@ -144,7 +144,7 @@ def test_no_nan(d):
     with open(spec, "w") as f:
         f.write(f"name: oversteer\ndesign: {ROOT}/designs/arbitrary-oversteer.yaml\nobjective: least_change\n"
                 "free:\n  vehicle.cg_to_front_axle: {min: 1.3 m, max: 1.4 m}\n"
-                "targets:\n  - {metric: characteristic_speed_mps, min: 20, max: 30}\n")
+                "targets:\n  - {metric: characteristic_speed_mps, min: 20 m/s, max: 30 m/s}\n")
     rc, out, err = run("explore", spec, "--samples", "50", "--jobs", "2")
     rows = out.splitlines()[1:]
     check("explore, no finite metric value: rows have an empty cell", rc == 0 and len(rows) == 50

@@ -210,7 +210,7 @@ static void test_units_and_defaults(void)
                    "  vehicle.cg_to_front_axle: {min: 1000 mm, max: 1.1}\n"
                    "targets:\n"
                    "  - {metric: K_deg_per_g, at_ay: 2.4517 m/s^2, min: 0.05 rad/g}\n"
-                   "  - {metric: yaw_natural_frequency_hz, at_speed: 27.78, max: 1.5}\n"
+                   "  - {metric: yaw_natural_frequency_hz, at_speed: 27.78 m/s, max: 1.5}\n"
                    "  - {metric: characteristic_speed_mps, max: 90 km/h, weight: 0.5}\n"),
              dl.count ? &dl.items[0] : NULL);
     show(&dl);
