@@ -26,8 +26,8 @@ static const char help[] =
     "\n"
     "Options:\n"
     "  --ay G        reference lateral acceleration, g by default (0.3, 2.9m/s^2)\n"
-    "  --speed V     forward speed for speed-sensitive assist (default 100 km/h; m/s by\n"
-    "                default); without a valve-curve family it changes nothing\n"
+    "  --speed V     forward speed for speed-sensitive assist, with its unit (default\n"
+    "                100 km/h); without a valve-curve family it changes nothing\n"
     "  --format F    text (default), json or csv\n"
     "  -o FILE       write to FILE (atomically) instead of standard output\n";
 

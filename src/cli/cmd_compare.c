@@ -25,7 +25,7 @@ static const char help[] =
     "\n"
     "Options:\n"
     "  --ay G        reference lateral acceleration of the budget, g by default (0)\n"
-    "  --speed V     forward speed of the speed-dependent metrics, m/s by default (100 km/h)\n"
+    "  --speed V     forward speed of the speed-dependent metrics, with its unit (100 km/h)\n"
     "  --format F    text (default), json, csv or md (a Markdown table)\n"
     "  -o FILE       write to FILE (atomically) instead of standard output\n";
 

@@ -20,7 +20,7 @@ static const char help[] =
     "non-symmetric eigensolver; the largest relative difference is printed.\n"
     "\n"
     "Options:\n"
-    "  --speeds LIST  comma-separated speeds, m/s by default (20,30,50 or 60km/h,100km/h)\n"
+    "  --speeds LIST  comma-separated speeds with units (20,30,50m/s or 60km/h,100km/h)\n"
     "  --format F     text (default), json or csv;  -o FILE  write to FILE\n";
 
 #define MAX_SPEEDS 256

@@ -38,7 +38,7 @@ static const char help[] =
     "  steering hysteresis      SWA width of the ay-SWA loop at ay = 0, deg\n"
     "\n"
     "Options:\n"
-    "  --speed V         forward speed, m/s by default, 1 to 100 (default 100 km/h)\n"
+    "  --speed V         forward speed with its unit, 1 to 100 m/s (default 100 km/h)\n"
     "  --frequency F     weave frequency, Hz, 0.01 to 10 (default 0.2)\n"
     "  --peak-ay G       steady-state peak lateral acceleration, g, 0.01 to 1 (default 0.2)\n"
     "  --cycles N        weave cycles integrated, 2 to 1000 (default 3)\n"

@@ -23,7 +23,7 @@ static const char help[] =
     "  overshoot          (peak - steady)/steady of the yaw rate, in %\n"
     "\n"
     "Options:\n"
-    "  --speed V         forward speed, m/s by default, 1 to 100\n"
+    "  --speed V         forward speed with its unit, 1 to 100 m/s (30m/s)\n"
     "  --step-ay G       size the step for this steady lateral acceleration (default 0.3 g)\n"
     "  --steer D         or give the road-wheel step directly, deg by default\n"
     "  --duration T      length of the time history, s, 0.1 to 100 (default 5)\n"

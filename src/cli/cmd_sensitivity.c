@@ -41,7 +41,7 @@ static const char help[] =
     "  --swing PCT    the range of a design's parameters, per cent of each value\n"
     "                 (default 10; 10 and 10% are the same)\n"
     "  --ay G         reference lateral acceleration of the budget metrics, g by default (0)\n"
-    "  --speed V      forward speed, m/s by default (100 km/h)\n"
+    "  --speed V      forward speed with its unit (100 km/h)\n"
     "  --format F     text (default), json or csv\n"
     "  -o FILE        write to FILE (atomically) instead of standard output\n";
 

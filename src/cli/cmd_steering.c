@@ -30,7 +30,7 @@ static const char help[] =
     "curve is flat, so it falls as the assist builds (0 g > 0.1 g).\n"
     "\n"
     "Options:\n"
-    "  --speed V            speed for speed-sensitive assist, m/s by default (100km/h)\n"
+    "  --speed V            speed for speed-sensitive assist, with its unit (100km/h)\n"
     "  --ay-max G           end of the ay sweep, g by default (default 1)\n"
     "  --step G             ay step, g by default (default 0.05; 0.01 for fine curves)\n"
     "  --parking-torque M   scrub torque per front tyre at static load, N*m by default;\n"

@@ -42,7 +42,7 @@ static const char help[] =
     "Options:\n"
     "  --test T      constant-radius (default), constant-speed or constant-steer\n"
     "  --radius R    test radius, m by default (100)\n"
-    "  --speed V     test speed, m/s by default (100km/h)\n"
+    "  --speed V     test speed with its unit (100km/h)\n"
     "  --swa A       constant-steer steering-wheel angle, deg by default\n"
     "  --ay-max G    last lateral acceleration, g by default (0.8 g with linear tyres,\n"
     "                1.5 g with the saturating tyre, where the limit ends the sweep)\n"

@@ -19,13 +19,13 @@ static const char help[] =
     "designs/buick-1949.yaml). A negative --ay, --radius or --steer is a right turn.\n"
     "\n"
     "Options:\n"
-    "  --speed V    forward speed, m/s by default (20, 72km/h)\n"
+    "  --speed V    forward speed with its unit (20m/s, 72km/h)\n"
     "  --ay G       lateral acceleration, g by default (0.3, 2.94m/s^2)\n"
     "  --radius R   path radius at the CG, m by default\n"
     "  --steer D    road-wheel steer angle, deg by default\n"
     "  --format F   text (default), json or csv;  -o FILE  write to FILE\n"
     "\n"
-    "Example: kcsteer trim designs/buick-1949.yaml --speed 20 --ay 0.3\n";
+    "Example: kcsteer trim designs/buick-1949.yaml --speed 20m/s --ay 0.3\n";
 
 /*
  * The linear 2-DOF model means something for road tyres below their friction limit (about
