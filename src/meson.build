@@ -22,6 +22,7 @@ kcs_sources = files(
   'optim_ipopt.c',
   'metrics.c',
   'spec_yaml.c',
+  'spec_target.c',
   'target.c',
   'sensitivity.c',
   'compare.c',

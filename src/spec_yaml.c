@@ -260,6 +260,34 @@ static double unit_scale(const char *unit)
     return u.scale;
 }
 
+/* The unit part of a quantity's text ("km/h" of "70 km/h"), copied to @p buf; "" when
+ * the number is bare or the unit does not fit. */
+static void written_unit(char *buf, size_t size, const char *text)
+{
+    const char *p = text;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    if (*p == '+' || *p == '-')
+        p++;
+    while ((*p >= '0' && *p <= '9') || *p == '.')
+        p++;
+    if ((*p == 'e' || *p == 'E') && ((p[1] >= '0' && p[1] <= '9') ||
+                                     ((p[1] == '+' || p[1] == '-') && p[2] >= '0' && p[2] <= '9'))) {
+        p += 2;
+        while (*p >= '0' && *p <= '9')
+            p++;
+    }
+    while (*p == ' ' || *p == '\t')
+        p++;
+    size_t n = strlen(p);
+    while (n > 0 && (p[n - 1] == ' ' || p[n - 1] == '\t'))
+        n--;
+    if (n >= size)
+        n = 0;
+    memcpy(buf, p, n);
+    buf[n] = '\0';
+}
+
 /* Iterate a mapping's pairs, reporting non-scalar keys and duplicates (with a note at the
  * first). Calls @p fn for each first occurrence of a text key. */
 typedef void (*pair_fn)(loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
@@ -441,6 +469,10 @@ static void free_pair(loader *ld, const char *k, const yaml_node_t *key, const y
         }
         tmp.base = base;
     }
+    if (ok) {
+        written_unit(tmp.unit, sizeof tmp.unit, b.text[0]);
+        tmp.unit_scale = tmp.unit[0] ? unit_scale(tmp.unit) : f.default_scale;
+    }
     for (int i = 0; i < 3; i++)
         free(b.text[i]);
     if (!ok)
@@ -542,10 +574,11 @@ static void load_target(loader *ld, size_t k, const yaml_node_t *item)
         REPORT_VALUE(ld, KCS_ESCHEMA, t.key[T_METRIC], t.val[T_METRIC], "%s", e.message);
         return;
     }
-    kcs_spec_target tg = {m, m->name, {0.0, 0.0}, -NO_LIMIT, NO_LIMIT, 0, 0.0, 0.0, 1.0,
-                          mark_loc(ld, item->start_mark)};
+    kcs_spec_target tg = {.metric = m, .name = m->name, .min = -NO_LIMIT, .max = NO_LIMIT,
+                          .weight = 1.0, .where = mark_loc(ld, item->start_mark)};
     snprintf(t.what, sizeof t.what, "%s (%s)", t.label, m->name);
 
+    char cond_ay[32] = "0 g", cond_speed[32] = "100 km/h";
     /* Arguments: SI; each must be one the metric depends on. */
     static const struct { int slot; unsigned flag; const char *unit; } args[] = {
         {T_AY, KCS_METRIC_ARG_AY, "g"}, {T_SPEED, KCS_METRIC_ARG_SPEED, "m/s"}};
@@ -572,7 +605,16 @@ static void load_target(loader *ld, size_t k, const yaml_node_t *item)
             tg.args.ay_mps2 = x;
         else
             tg.args.speed_mps = x;
+        snprintf(i == T_AY ? cond_ay : cond_speed, sizeof cond_ay, "%s", text);
         free(text);
+    }
+    /* Where the target is evaluated, as written (the defaults otherwise). */
+    if (m->args & KCS_METRIC_ARG_AY)
+        snprintf(tg.conditions, sizeof tg.conditions, "%.30s", cond_ay);
+    if (m->args & KCS_METRIC_ARG_SPEED) {
+        size_t used = strlen(tg.conditions);
+        snprintf(tg.conditions + used, sizeof tg.conditions - used, "%s%.30s", used ? ", " : "",
+                 cond_speed);
     }
 
     /* Limits, in the metric's unit. */
@@ -600,6 +642,11 @@ static void load_target(loader *ld, size_t k, const yaml_node_t *item)
                       !t.suggested[T_MAX];
     if (shape_known)
         limit_rules(ld, &t, item, ok, v, texts);
+    /* Echo the limits in the unit of the first one written (value, min, else max). */
+    for (int i = T_VALUE; i < T_WEIGHT && !tg.unit[0]; i++)
+        if (texts[i] && i != T_TOL)
+            written_unit(tg.unit, sizeof tg.unit, texts[i]);
+    tg.unit_scale = tg.unit[0] ? unit_scale(tg.unit) / scale : 1.0;
     for (int i = 0; i < T_N; i++)
         free(texts[i]);
     if (ld->diags->count + ld->diags->dropped > before)
@@ -618,6 +665,7 @@ static void load_target(loader *ld, size_t k, const yaml_node_t *item)
     }
     if (t.key[T_WEIGHT])
         tg.weight = v[T_WEIGHT];
+    kcs_spec_target_set_form(&tg);
     s->targets[s->n_targets++] = tg;
 }
 

@@ -34,6 +34,7 @@ typedef struct ctx {
     double scale[KCS_SPEC_MAX_TARGETS]; ///< target scales, metric units, > 0
     double pscale[KCS_SPEC_MAX_FREE];   ///< free-parameter scales, SI, > 0
     double gref[KCS_SPEC_MAX_TARGETS];  ///< Ipopt sees target j as (metric - gref) / scale
+    double base_val[KCS_SPEC_MAX_TARGETS]; ///< the base design's metric values (for display)
     kcs_error err;       ///< the first evaluation failure
     int failed;
 } ctx;
@@ -67,35 +68,37 @@ static double param_scale(const kcs_spec_param *p)
 /*
  * The size against which a target's excess is measured: the tolerance, the half-width
  * of a range, or (one limit, or min = max) 5 % of the larger of the limit's and the base
- * design's magnitude, never less than 1e-6 of the metric's unit: never 0.
+ * design's magnitude, never less than 1e-6 of the metric's unit: never 0. All in the
+ * quantity the target constrains (q = K/L for a speed: kcs_spec_target_eval()), whose
+ * limits are q_min, q_max.
  */
 static double target_scale(const kcs_spec_target *t, double base_value)
 {
-    if (t->has_value)
+    if (t->has_value && t->form == KCS_TARGET_FORM_METRIC)
         return t->tolerance;
-    if (isfinite(t->min) && isfinite(t->max) && t->max > t->min)
-        return 0.5 * t->max - 0.5 * t->min; /* no overflow for limits near DBL_MAX */
-    const double b = isfinite(t->min) ? t->min : t->max;
+    if (isfinite(t->q_min) && isfinite(t->q_max) && t->q_max > t->q_min)
+        return 0.5 * t->q_max - 0.5 * t->q_min; /* no overflow for limits near DBL_MAX */
+    const double b = isfinite(t->q_min) ? t->q_min : t->q_max;
     const double mag = fmax(fabs(b), isfinite(base_value) ? fabs(base_value) : 0.0);
-    return fmax(0.05 * mag, 1e-6);
+    return t->form == KCS_TARGET_FORM_METRIC ? fmax(0.05 * mag, 1e-6) : 0.05 * mag + 1e-12;
 }
 
 /* The reference value of a target: the middle of its range, or its one limit. */
 static double target_ref(const kcs_spec_target *t)
 {
-    if (t->has_value)
+    if (t->has_value && t->form == KCS_TARGET_FORM_METRIC)
         return t->value;
-    if (isfinite(t->min) && isfinite(t->max))
-        return 0.5 * t->min + 0.5 * t->max;
-    return isfinite(t->min) ? t->min : t->max;
+    if (isfinite(t->q_min) && isfinite(t->q_max))
+        return 0.5 * t->q_min + 0.5 * t->q_max;
+    return isfinite(t->q_min) ? t->q_min : t->q_max;
 }
 
 static double excess(const kcs_spec_target *t, double g)
 {
-    if (g < t->min)
-        return t->min - g;
-    if (g > t->max)
-        return g - t->max;
+    if (g < t->q_min)
+        return t->q_min - g;
+    if (g > t->q_max)
+        return g - t->q_max;
     return 0.0;
 }
 
@@ -106,7 +109,7 @@ static int apply_and_eval(ctx *c, const double *x, double *g)
     for (size_t j = 0; j < c->m; j++) {
         const kcs_spec_target *t = &c->spec->targets[j];
         kcs_error e;
-        int rc = kcs_metric_eval(&g[j], t->metric, c->w, &t->args, &e);
+        int rc = kcs_spec_target_eval(&g[j], NULL, t, c->w, &e);
         if (rc == KCS_OK && !isfinite(g[j]))
             rc = kcs_error_set(&e, KCS_ENUMERIC, (kcs_srcloc){0},
                                "%s does not exist at this design (not finite)", t->name);
@@ -228,8 +231,8 @@ static int run_mode(kcs_optim_result *res, ctx *c, int mode, const double *x0,
     }
     for (size_t j = 0; j < m; j++) {
         const kcs_spec_target *t = &c->spec->targets[j];
-        glo[j] = isfinite(t->min) ? (t->min - c->gref[j]) / c->scale[j] : -HUGE_VAL;
-        ghi[j] = isfinite(t->max) ? (t->max - c->gref[j]) / c->scale[j] : HUGE_VAL;
+        glo[j] = isfinite(t->q_min) ? (t->q_min - c->gref[j]) / c->scale[j] : -HUGE_VAL;
+        ghi[j] = isfinite(t->q_max) ? (t->q_max - c->gref[j]) / c->scale[j] : HUGE_VAL;
     }
     c->mode = mode;
     kcs_optim_nlp nlp = {0};
@@ -280,7 +283,7 @@ static void limiting_bounds(kcs_target_result *out, ctx *c, const double *x, siz
             continue;
         /* d = change of the metric when the parameter moves outward (past its bound). */
         double d = pr->at_upper ? g - gh[j] : g - gh[j];
-        int helps = (g < t->min && d > 0.0) || (g > t->max && d < 0.0);
+        int helps = (g < t->q_min && d > 0.0) || (g > t->q_max && d < 0.0);
         if (!helps)
             continue;
         double shown = (pr->at_upper ? p->upper : p->lower) / p->field.default_scale;
@@ -313,14 +316,37 @@ static void fill_outcome(kcs_target_result *out, ctx *c, const double *x, const 
     for (size_t j = 0; j < c->m; j++) {
         const kcs_spec_target *t = &c->spec->targets[j];
         kcs_target_outcome *o = &out->target[j];
-        o->achieved = g[j];
-        o->base_value = base_g[j];
-        o->violation = excess(t, g[j]);
-        o->margin = o->violation > 0.0 ? -o->violation : fmin(g[j] - t->min, t->max - g[j]);
+        double val = g[j];
+        if (t->form != KCS_TARGET_FORM_METRIC)
+            kcs_spec_target_eval(NULL, &val, t, c->w, NULL);
+        o->achieved = val;
+        o->base_value = c->base_val[j];
+        o->achieved_q = g[j];
+        o->base_q = base_g[j];
+        /* Ipopt meets constraints to ~1e-8 of their scale; allow that, nothing more. */
+        o->met = excess(t, g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
+        if (t->form == KCS_TARGET_FORM_METRIC) {
+            o->violation = excess(t, g[j]);
+            o->margin = o->violation > 0.0 ? -o->violation : fmin(g[j] - t->min, t->max - g[j]);
+        } else if (isfinite(val)) {
+            /* A speed that exists: margin and violation in its unit. */
+            o->violation = o->met ? 0.0 : val < t->min ? t->min - val : val - t->max;
+            o->margin = o->met ? fmin(val - t->min, t->max - val) : -o->violation;
+        } else {
+            /* Beyond every speed or none: met without limit, or missed without measure. */
+            o->violation = o->met ? 0.0 : HUGE_VAL;
+            o->margin = o->met ? HUGE_VAL : -HUGE_VAL;
+        }
         /* Ipopt's multiplier is per unit of the scaled target: per unit of the metric. */
         o->multiplier = out->run.mult_g && j < out->run.m ? out->run.mult_g[j] / c->scale[j] : 0.0;
-        /* Ipopt meets constraints to ~1e-8 of their scale; allow that, nothing more. */
-        o->met = o->violation <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
+        if (t->form != KCS_TARGET_FORM_METRIC && o->multiplier != 0.0) {
+            /* Per unit of q, to per m/s of the nearer speed limit U: q_lim = +-1/U^2, so
+             * d q_lim / dU = -2 q_lim / U. */
+            const int lower = fabs(g[j] - t->q_min) <= fabs(g[j] - t->q_max);
+            const double ql = lower ? t->q_min : t->q_max;
+            const double u = ql == 0.0 ? HUGE_VAL : 1.0 / sqrt(fabs(ql));
+            o->multiplier = isfinite(u) ? o->multiplier * (-2.0 * ql / u) : 0.0;
+        }
         o->limited_by[0] = '\0';
     }
     for (size_t j = 0; j < c->m; j++) {
@@ -665,6 +691,9 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
     for (size_t j = 0; j < c.m; j++) {
         c.scale[j] = target_scale(&spec->targets[j], base_g[j]);
         c.gref[j] = target_ref(&spec->targets[j]);
+        c.base_val[j] = base_g[j];
+        if (spec->targets[j].form != KCS_TARGET_FORM_METRIC)
+            kcs_spec_target_eval(NULL, &c.base_val[j], &spec->targets[j], c.w, NULL);
     }
     const int mode = spec->objective == KCS_SPEC_WEIGHTED_ERRORS ? MODE_WEIGHTED : MODE_LEAST_CHANGE;
     kcs_error e;
@@ -729,9 +758,9 @@ int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
         /* The targets cannot all be met (or Ipopt could not tell): measure by how much. */
         for (size_t j = 0; j < c.m; j++) {
             x0[c.n + j] = excess(&spec->targets[j], base_g[j]) / c.scale[j] *
-                          (base_g[j] > spec->targets[j].max ? 1.0 : 0.0);
+                          (base_g[j] > spec->targets[j].q_max ? 1.0 : 0.0);
             x0[c.n + c.m + j] = excess(&spec->targets[j], base_g[j]) / c.scale[j] *
-                                (base_g[j] < spec->targets[j].min ? 1.0 : 0.0);
+                                (base_g[j] < spec->targets[j].q_min ? 1.0 : 0.0);
         }
         kcs_error e2;
         c.failed = 0;

@@ -48,7 +48,20 @@ typedef struct kcs_spec_param {
     double base;         ///< the base design's value, SI; lower <= base <= upper
     double typical;      ///< scale of the parameter, SI, > 0; 0 when not given
     kcs_srcloc where;    ///< the path key in the spec file
+    char unit[24];       ///< the unit the bounds were written in ("mm"); "" = the field's default
+    double unit_scale;   ///< SI value of one @c unit (the field's default_scale when unit is "")
 } kcs_spec_param;
+
+/** How a target is evaluated (kcs_spec_target_eval()). */
+typedef enum kcs_target_form {
+    /** the metric itself, limits min and max */
+    KCS_TARGET_FORM_METRIC = 0,
+    /** critical or characteristic speed, through q = K/L (K in rad/(m/s^2), L the
+     *  wheelbase; s^2/m^2): -1/Ucrit^2 when K < 0, 1/Uchar^2 when K > 0. q is smooth and
+     *  finite across neutral steer, where the speeds stop existing: Ucrit >= X is
+     *  q >= -1/X^2 (met by every understeering car), Uchar <= X is q >= 1/X^2. */
+    KCS_TARGET_FORM_INVERSE_SPEED2 = 1,
+} kcs_target_form;
 
 /** One target on a scalar metric: lower <= metric <= upper. */
 typedef struct kcs_spec_target {
@@ -62,6 +75,11 @@ typedef struct kcs_spec_target {
     double tolerance;         ///< with has_value: > 0, metric's unit
     double weight;            ///< > 0, default 1; used by KCS_SPEC_WEIGHTED_ERRORS
     kcs_srcloc where;         ///< the target's list item in the spec file
+    kcs_target_form form;     ///< what the optimiser constrains (kcs_spec_target_eval())
+    double q_min, q_max;      ///< the limits of that quantity (min, max for the metric form)
+    char unit[24];            ///< the unit the limits were written in ("km/h"); "" = the metric's
+    double unit_scale;        ///< the metric-unit value of one @c unit (1 when unit is "")
+    char conditions[64];      ///< where it is evaluated, as written: "0.3 g, 120 km/h"; "" = none
 } kcs_spec_target;
 
 /** A loaded spec. Every member is owned by the spec and valid until kcs_spec_free(). */
@@ -100,6 +118,36 @@ KCS_API int kcs_spec_load_file(kcs_spec **out, const char *path, kcs_diag_list *
  */
 KCS_API int kcs_spec_parse(kcs_spec **out, const char *buf, size_t len, const char *name,
                            kcs_diag_list *diags);
+
+/**
+ * Evaluate target @p t of @p v: @p q is the quantity its limits q_min, q_max apply to
+ * (smooth and finite for a speed target across neutral steer) and @p value the metric.
+ * For a speed target, @p value is HUGE_VAL where the speed lies beyond every finite
+ * speed (the critical speed of an understeering or neutral car, the characteristic
+ * speed of a neutral one) and NaN where it does not exist (the characteristic speed of
+ * an oversteering car); kcs_spec_target_none() says why.
+ *
+ * @param[out] q     may be NULL
+ * @param[out] value may be NULL
+ * @return KCS_OK or the metric's error (kcs_metric_eval())
+ */
+KCS_API int kcs_spec_target_eval(double *q, double *value, const kcs_spec_target *t,
+                                 const kcs_vehicle *v, kcs_error *err);
+
+/** Fill @p t's form and q_min, q_max from its metric and min, max (the loader does). */
+KCS_API void kcs_spec_target_set_form(kcs_spec_target *t);
+
+/** Why @p t's metric has no finite value at q (from kcs_spec_target_eval()):
+ *  "none: understeer", "none: oversteer", "none: neutral steer"; NULL when it has one. */
+KCS_API const char *kcs_spec_target_none(const kcs_spec_target *t, double q);
+
+/** A value of @p t's metric (metric unit) as text in the unit the target was written in:
+ *  "80.3 km/h"; @p digits significant digits. A non-finite value gives "none". */
+KCS_API void kcs_spec_target_format(char *buf, size_t size, const kcs_spec_target *t, double value,
+                                    int digits);
+
+/** @p t's wanted range as written: "70 to 95 km/h", ">= 60 m/s", "3 +/- 0.1 deg/g". */
+KCS_API void kcs_spec_target_range_text(char *buf, size_t size, const kcs_spec_target *t);
 
 /** Release a spec and its base design; NULL is a no-op. */
 KCS_API void kcs_spec_free(kcs_spec *spec);

@@ -72,9 +72,13 @@ typedef struct kcs_target_param {
 
 /** One target after the run. */
 typedef struct kcs_target_outcome {
-    double achieved;     ///< metric at the optimum, in its unit
-    double base_value;   ///< metric of the base design
-    double margin;       ///< distance inside [min, max] to the nearer limit (< 0: violated)
+    double achieved;     ///< metric at the optimum, in its unit; for a speed, HUGE_VAL beyond
+                         ///< every speed and NaN when none (kcs_spec_target_eval())
+    double base_value;   ///< metric of the base design (as achieved)
+    double achieved_q;   ///< the constrained quantity at the optimum (q = K/L for a speed)
+    double base_q;       ///< the constrained quantity of the base design
+    double margin;       ///< distance inside [min, max] to the nearer limit (< 0: violated);
+                         ///< +-HUGE_VAL for a speed beyond every speed or none
     double violation;    ///< how far outside [min, max] (0 when met)
     double multiplier;   ///< Ipopt's constraint multiplier: objective per unit of the target's
                          ///< metric (Ipopt's sign)

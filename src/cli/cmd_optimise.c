@@ -27,7 +27,8 @@ static const char help[] =
     "\n"
     "Options:\n"
     "  -o OUT.yaml   write the optimised design (a valid design file, with a header saying\n"
-    "                what changed); only when every target is met\n"
+    "                what changed); when the targets conflict, the best compromise, its\n"
+    "                header marked 'does NOT meet every target' with the violations (exit 3)\n"
     "  --starts N    also start from N - 1 Sobol points of the free parameters' box and\n"
     "                report the distinct local optima; the best one is the result\n"
     "  --jobs N      run the starts in N worker processes (Ipopt is not thread-safe);\n"
@@ -39,24 +40,37 @@ static const char help[] =
     "Exit status: 0 every target met; 3 the targets conflict or the solve failed; 1 invalid\n"
     "spec or design; 4 the output could not be written.\n";
 
-/* A free parameter's value in its design-file unit, as text. */
+/* A free parameter's value in the unit its bounds were written in, as text. */
 static void show_param(char *buf, size_t size, const kcs_spec_param *p, double si)
 {
-    snprintf(buf, size, "%.6g%s%s", si / p->field.default_scale, p->field.default_unit[0] ? " " : "",
-             p->field.default_unit);
+    const char *u = p->unit[0] ? p->unit : p->field.default_unit;
+    const double s = p->unit[0] ? p->unit_scale : p->field.default_scale;
+    snprintf(buf, size, "%.6g%s%s", si / s, u[0] ? " " : "", u);
 }
 
 static void range_text(char *buf, size_t size, const kcs_spec_target *t)
 {
-    const char *u = t->metric->unit;
-    if (t->has_value)
-        snprintf(buf, size, "%g +/- %g %s", t->value, t->tolerance, u);
-    else if (isfinite(t->min) && isfinite(t->max))
-        snprintf(buf, size, "%g to %g %s", t->min, t->max, u);
-    else if (isfinite(t->min))
-        snprintf(buf, size, ">= %g %s", t->min, u);
+    kcs_spec_target_range_text(buf, size, t);
+}
+
+/* A target's value as written ("80.3 km/h"), or why it has none ("none: understeer"). */
+static void show_value(char *buf, size_t size, const kcs_spec_target *t, double v, double q)
+{
+    const char *why = isfinite(v) ? NULL : kcs_spec_target_none(t, q);
+    if (why)
+        snprintf(buf, size, "%s", why);
     else
-        snprintf(buf, size, "<= %g %s", t->max, u);
+        kcs_spec_target_format(buf, size, t, v, 5);
+}
+
+/* A margin or violation in the target's written unit; unbounded when the metric lies
+ * beyond every finite value. */
+static void show_margin(char *buf, size_t size, const kcs_spec_target *t, double m)
+{
+    if (isinf(m))
+        snprintf(buf, size, "%s", m > 0.0 ? "unbounded" : "none");
+    else
+        kcs_spec_target_format(buf, size, t, m, 4);
 }
 
 static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
@@ -77,15 +91,21 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         fprintf(f, "%-40s %16s %16s  %s\n", p->path, a, b,
                 r->param[i].at_upper ? "at upper" : r->param[i].at_lower ? "at lower" : "");
     }
-    fprintf(f, "\n%-38s %-26s %12s %12s %12s  %s\n", "target", "wanted", "base", "achieved", "margin",
-            "multiplier");
+    fprintf(f, "\n%-38s %-18s %-24s %18s %18s %14s  %s\n", "target", "at", "wanted", "base",
+            "achieved", "margin", "multiplier");
     for (size_t j = 0; j < r->m; j++) {
         const kcs_spec_target *t = &spec->targets[j];
         const kcs_target_outcome *o = &r->target[j];
-        char want[64];
+        char want[64], base[48], got[48], margin[48];
         range_text(want, sizeof want, t);
-        fprintf(f, "%-38s %-26s %12.5g %12.5g %12.4g  %.3g%s\n", t->name, want, o->base_value,
-                o->achieved, o->margin, o->multiplier, o->met ? "" : "  NOT MET");
+        show_value(base, sizeof base, t, o->base_value, o->base_q);
+        show_value(got, sizeof got, t, o->achieved, o->achieved_q);
+        show_margin(margin, sizeof margin, t, o->margin);
+        /* Per unit of the limit as written: per km/h for a target written in km/h. */
+        const double mult = o->multiplier * (t->unit[0] ? t->unit_scale : 1.0);
+        fprintf(f, "%-38s %-18s %-24s %18s %18s %14s  %.3g%s\n", t->name,
+                t->conditions[0] ? t->conditions : "-", want, base, got, margin, mult,
+                o->met ? "" : "  NOT MET");
     }
     int any = 0;
     for (size_t j = 0; j < r->m; j++) {
@@ -97,8 +117,14 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
             fputs("\nConflicts:\n", f);
         char want[64];
         range_text(want, sizeof want, t);
-        fprintf(f, "  %s %s is %.4g %s %s", t->name, want, o->violation, t->metric->unit,
-                o->achieved < t->min ? "short" : "over");
+        char by[48];
+        if (isfinite(o->violation)) {
+            kcs_spec_target_format(by, sizeof by, t, o->violation, 4);
+            fprintf(f, "  %s %s is %s %s", t->name, want, by, o->achieved < t->min ? "short" : "over");
+        } else {
+            show_value(by, sizeof by, t, o->achieved, o->achieved_q);
+            fprintf(f, "  %s %s is missed: %s", t->name, want, by);
+        }
         if (o->limited_by[0])
             fprintf(f, "; limited by %s", o->limited_by);
         fputc('\n', f);
@@ -111,8 +137,9 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
                     r->optima[k].objective, r->optima[k].times_found,
                     r->optima[k].times_found == 1 ? "" : "s", r->optima[k].start);
     }
-    fputs("\nmargin: distance inside the wanted range (negative: violated); multiplier: change of "
-          "the objective per unit\nof the target's limit (Ipopt's constraint multiplier).\n",
+    fputs("\nat: the reference ay and the speed each target is evaluated at; margin: distance "
+          "inside the wanted range\n(negative: violated); multiplier: change of the objective per "
+          "unit of the target's limit (Ipopt's\nconstraint multiplier).\n",
           f);
 }
 
@@ -159,12 +186,25 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_begin_object(&j);
         json_kv_str(&j, "metric", t->name);
         json_kv_str(&j, "unit", t->metric->unit);
+        char want[64];
+        range_text(want, sizeof want, t);
+        json_kv_str(&j, "wanted", want);
+        json_kv_str(&j, "written_unit", t->unit[0] ? t->unit : t->metric->unit);
+        json_kv_str(&j, "at", t->conditions);
         json_kv_num(&j, "min", t->min);
         json_kv_num(&j, "max", t->max);
-        json_kv_num(&j, "base", o->base_value);
-        json_kv_num(&j, "achieved", o->achieved);
-        json_kv_num(&j, "margin", o->margin);
-        json_kv_num(&j, "violation", o->violation);
+        const char *why_base = kcs_spec_target_none(t, o->base_q);
+        const char *why_got = kcs_spec_target_none(t, o->achieved_q);
+        val_json(&j, "base", isfinite(o->base_value) ? cli_val(o->base_value)
+                                                     : cli_none("none", why_base));
+        val_json(&j, "achieved", isfinite(o->achieved) ? cli_val(o->achieved)
+                                                       : cli_none("none", why_got));
+        val_json(&j, "margin", isfinite(o->margin) ? cli_val(o->margin)
+                               : cli_none("none", o->margin > 0.0 ? "unbounded: the metric does "
+                                                                    "not exist on the met side"
+                                                                  : why_got));
+        val_json(&j, "violation", isfinite(o->violation) ? cli_val(o->violation)
+                                  : cli_none("none", why_got));
         json_kv_num(&j, "multiplier", o->multiplier);
         json_key(&j, "met");
         json_bool(&j, o->met);
@@ -200,6 +240,59 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_end_array(&j);
     json_end_object(&j);
     json_finish(&j);
+}
+
+/* The header of a written design: what changed, and for a compromise the violations. */
+static size_t design_header(char *header, size_t size, const char *spec_file, const kcs_spec *spec,
+                            const kcs_target_result *res, int met)
+{
+    size_t len = (size_t)snprintf(header, size, "Optimised by kcsteer optimise %s\nbase design: %s\n",
+                                  spec_file, spec->design_path);
+    if (!met && len < size)
+        len += (size_t)snprintf(header + len, size - len,
+                                "the best compromise: this design does NOT meet every target\n");
+    if (len < size)
+        len += (size_t)snprintf(header + len, size - len, "%s; changed:", res->message);
+    for (size_t i = 0; i < res->n && len < size; i++) {
+        const kcs_spec_param *p = &spec->free[i];
+        if (res->param[i].optimum == res->param[i].base)
+            continue;
+        char a[64], b[64];
+        show_param(a, sizeof a, p, res->param[i].base);
+        show_param(b, sizeof b, p, res->param[i].optimum);
+        len += (size_t)snprintf(header + len, size - len, "\n  %s: %s -> %s", p->path, a, b);
+    }
+    for (size_t j = 0; j < res->m && !met && len < size; j++) {
+        const kcs_spec_target *t = &spec->targets[j];
+        const kcs_target_outcome *o = &res->target[j];
+        if (o->met)
+            continue;
+        char want[64], got[48];
+        range_text(want, sizeof want, t);
+        show_value(got, sizeof got, t, o->achieved, o->achieved_q);
+        len += (size_t)snprintf(header + len, size - len, "\n  NOT MET: %s %s%s%s: %s", t->name, want,
+                                t->conditions[0] ? " at " : "", t->conditions, got);
+    }
+    return len;
+}
+
+/* Write the optimised design to @p out; EXIT_OK or EXIT_IO. */
+static int write_design(const char *out, const char *spec_file, const kcs_spec *spec,
+                        const kcs_target_result *res, int met)
+{
+    char header[4096];
+    design_header(header, sizeof header, spec_file, spec, res, met);
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    if (cli_check_output(out) != EXIT_OK)
+        return EXIT_IO;
+    if (kcs_design_write_file(out, spec->base, res->optimum, header, &e) != KCS_OK) {
+        fprintf(stderr, "kcsteer optimise: %s\n", e.message);
+        return EXIT_IO;
+    }
+    fprintf(stderr, "kcsteer optimise: %s written to %s\n",
+            met ? "optimised design" : "best compromise (does NOT meet every target)", out);
+    return EXIT_OK;
 }
 
 int cmd_optimise(int argc, char **argv)
@@ -310,33 +403,17 @@ int cmd_optimise(int argc, char **argv)
         fprintf(stderr, "kcsteer optimise: interrupted: the result above is partial%s; a rerun "
                         "starts clean (optimise does not resume)\n",
                 c.output ? " and no design was written" : "");
-    } else if (rc != KCS_OK) {
+    } else if (rc != KCS_OK && !(rc == KCS_EINFEASIBLE && c.output)) {
         status = EXIT_COMPUTE;
         if (c.output)
-            fprintf(stderr, "kcsteer optimise: not every target is met: %s not written\n", c.output);
+            fprintf(stderr, "kcsteer optimise: no result: %s not written\n", c.output);
     } else if (c.output && status == EXIT_OK) {
-        char header[4096];
-        size_t len = (size_t)snprintf(header, sizeof header,
-                                      "Optimised by kcsteer optimise %s\nbase design: %s\n"
-                                      "%s; changed:",
-                                      c.file, spec->design_path, res.message);
-        for (size_t i = 0; i < res.n && len < sizeof header; i++) {
-            const kcs_spec_param *p = &spec->free[i];
-            if (res.param[i].optimum == res.param[i].base)
-                continue;
-            char a[64], b[64];
-            show_param(a, sizeof a, p, res.param[i].base);
-            show_param(b, sizeof b, p, res.param[i].optimum);
-            len += (size_t)snprintf(header + len, sizeof header - len, "\n  %s: %s -> %s", p->path, a, b);
-        }
-        if (cli_check_output(c.output) != EXIT_OK) {
-            status = EXIT_IO;
-        } else if (kcs_design_write_file(c.output, spec->base, res.optimum, header, &e) != KCS_OK) {
-            fprintf(stderr, "kcsteer optimise: %s\n", e.message);
-            status = EXIT_IO;
-        } else {
-            fprintf(stderr, "kcsteer optimise: optimised design written to %s\n", c.output);
-        }
+        /* Met, or the best compromise of conflicting targets (marked so; exit 3). */
+        status = write_design(c.output, c.file, spec, &res, rc == KCS_OK);
+        if (status == EXIT_OK && rc != KCS_OK)
+            status = EXIT_COMPUTE;
+    } else if (rc != KCS_OK) {
+        status = EXIT_COMPUTE;
     }
 out:
     kcs_target_result_dispose(&res);
