@@ -326,8 +326,10 @@ double kcs_explore_stat_quantile(const kcs_explore_stat *s, double p)
 
 double kcs_explore_margin(const kcs_spec_target *t, double value)
 {
-    if (!isfinite(value))
+    /* HUGE_VAL is a speed beyond every speed (kcs_spec_target_eval()): it meets a min,
+     * never a finite max. */
+    if (isnan(value) || value == -HUGE_VAL)
         return -HUGE_VAL;
-    double a = value - t->min, b = t->max - value;
+    double a = value - t->min, b = isinf(value) && isinf(t->max) ? HUGE_VAL : t->max - value;
     return a < b ? a : b;
 }

@@ -977,7 +977,7 @@ static void section_explore(rep *r, const kcs_spec *s)
             int all = 1;
             for (size_t j = 0; j < m; j++) {
                 double y = NAN;
-                if (kcs_metric_eval(&y, s->targets[j].metric, w, &s->targets[j].args, NULL))
+                if (kcs_spec_target_eval(NULL, &y, &s->targets[j], w, NULL))
                     y = NAN, failed++;
                 int ok = kcs_explore_margin(&s->targets[j], y) >= 0.0;
                 met[j] += (size_t)ok, all &= ok;

@@ -107,7 +107,8 @@ KCS_API double kcs_explore_stat_quantile(const kcs_explore_stat *s, double p);
 
 /**
  * Margin of @p value for target @p t: the distance inside [min, max] (negative outside),
- * -HUGE_VAL for NaN. The target is met when the margin is >= 0.
+ * -HUGE_VAL for NaN. HUGE_VAL, a speed beyond every speed (kcs_spec_target_eval()),
+ * meets a min and misses a finite max. The target is met when the margin is >= 0.
  */
 KCS_API double kcs_explore_margin(const kcs_spec_target *t, double value);
 

@@ -118,7 +118,9 @@ static void evaluate(const ctx *c, kcs_vehicle *v, const double *x, double *val)
     for (size_t j = 0; j < c->m; j++) {
         const kcs_spec_target *t = &c->spec->targets[j];
         kcs_error e;
-        if (kcs_metric_eval(&val[j], t->metric, v, &t->args, &e) != KCS_OK)
+        /* A speed target: HUGE_VAL where the speed lies beyond every speed (met by a Ucrit
+         * >= X target, as an understeering car does). */
+        if (kcs_spec_target_eval(NULL, &val[j], t, v, &e) != KCS_OK)
             val[j] = (double)NAN;
     }
 }

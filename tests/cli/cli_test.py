@@ -258,7 +258,8 @@ def test_optimise():
               and "starts clean" in err_i, (p.returncode, err_i[-300:]))
         bad = os.path.join(d, "bad.yaml")
         rc, out, err = run("optimise", "specs/sedan-infeasible.yaml", "-o", bad)
-        check("infeasible spec: exit 3, no design written", rc == 3 and not os.path.exists(bad), err)
+        check("infeasible spec: exit 3, the compromise written and marked",
+              rc == 3 and os.path.exists(bad) and "does NOT meet every target" in open(bad).read(), err)
         check("infeasible spec: the conflict is reported", "cannot all be met" in out and "short" in out, out[-400:])
 
 def test_csv():

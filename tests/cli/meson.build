@@ -122,3 +122,9 @@ test('unanalysable', python3,
 test('exit-codes', python3,
      args : [files('exit_codes_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
+
+# Targets as engineers mean them (issue 11): speed targets across neutral steer (closed
+# forms of the 2-DOF car), units as written, the conditions of each target, the best
+# compromise written when targets conflict.
+test('targets', python3, args : [files('targets_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)

@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# Targets that mean what engineers mean (issue 11):
+#  - critical and characteristic speed targets across neutral steer. Ucrit >= X is
+#    K >= -L/X^2 and Uchar <= X is K >= L/X^2 (K in rad/(m/s^2)), so an understeering car
+#    meets a Ucrit >= X target, and the optimum of an oversteering 2-DOF car is the closed
+#    form below, not a number the optimiser printed;
+#  - targets echoed in the unit written, with the conditions they are evaluated at;
+#  - conflicting targets: -o writes the best compromise, marked, exit 3.
+# usage: targets_test.py KCSTEER SOURCE_ROOT       (TAP output)
+import json
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+
+KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+results = []
+
+# designs/arbitrary-oversteer.yaml, read by hand: m = 1000 kg, a = 1.35 m, b = 1.15 m,
+# Cf = Cr = 53 kN/rad, L = 2.5 m. K = m (b Cr - a Cf) / (L Cf Cr) = -1.509e-3 rad/(m/s^2),
+# Ucrit = sqrt(-L/K) = 40.70 m/s.
+M, A, B, CR, L = 1000.0, 1.35, 1.15, 53000.0, 2.5
+
+
+def cf_for_k(k):
+    """The front axle stiffness that gives understeer gradient k (rad/(m/s^2)) with Cr
+    held: K = m b/(L Cf) - m a/(L Cr), solved for Cf."""
+    return M * B / (L * (k + M * A / (L * CR)))
+
+
+def kcs_command(*args):
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+
+
+def run(*args):
+    p = subprocess.run(kcs_command(*args), cwd=ROOT, capture_output=True, text=True,
+                       stdin=subprocess.DEVNULL, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(name, cond, detail=""):
+    results.append((name, bool(cond), detail))
+
+
+def spec(d, name, text):
+    path = os.path.join(d, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def target(doc, metric):
+    return next(t for t in doc["targets"] if t["metric"] == metric)
+
+
+def test_ucrit_understeer(d):
+    sedan = os.path.join(ROOT, "designs", "sedan.yaml")
+    for objective in ("least_change", "weighted_errors"):
+        p = spec(d, "ucrit-%s.yaml" % objective,
+                 "design: %s\nobjective: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
+                 "targets:\n  - {metric: critical_speed_mps, min: 60 m/s}\n" % (sedan, objective))
+        rc, out, err = run("optimise", p)
+        line = next((l for l in out.splitlines() if l.startswith("critical_speed_mps")), "")
+        check("%s: understeering sedan meets Ucrit >= 60 m/s at the baseline, exit 0" % objective,
+              rc == 0 and "none: understeer" in line and "NOT MET" not in line
+              and "result: every target met" in out, (rc, err, out[-800:]))
+        check("%s: no nan or inf shown" % objective,
+              "nan" not in out.lower() and " inf" not in out.lower(), out)
+        rc, out, err = run("optimise", p, "--format", "json")
+        t = target(json.loads(out), "critical_speed_mps") if rc == 0 else {}
+        check("%s json: achieved null with the reason" % objective,
+              t.get("achieved", 0) is None and t.get("achieved_reason") == "none: understeer"
+              and t.get("met") is True and t.get("wanted") == ">= 60 m/s", (rc, err, t))
+    # Near neutral steer: Ucrit >= 2000 m/s is K >= -L/2000^2, met by every understeering car.
+    p = spec(d, "ucrit-2000.yaml",
+             "design: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
+             "targets:\n  - {metric: critical_speed_mps, min: 2000 m/s}\n" % sedan)
+    rc, out, err = run("optimise", p)
+    check("Ucrit >= 2000 m/s on the understeering sedan: met, exit 0", rc == 0, (rc, err))
+
+
+def optimum(out, path):
+    doc = json.loads(out)
+    f = next(x for x in doc["free"] if x["path"] == path)
+    scale = {"N/rad": 1.0, "kN/rad": 1000.0}[f["unit"]]
+    return f["optimum"] * scale, doc
+
+
+def test_oversteer_moved(d):
+    over = os.path.join(ROOT, "designs", "arbitrary-oversteer.yaml")
+    free = "free:\n  front.axle_cornering_stiffness: {min: 30 kN/rad, max: 53 kN/rad}\n"
+    # Ucrit >= 216 km/h = 60 m/s: the constraint is active, K = -L/60^2.
+    p = spec(d, "over-ucrit.yaml", "design: %s\n%stargets:\n"
+             "  - {metric: critical_speed_mps, min: 216 km/h}\n" % (over, free))
+    rc, out, err = run("optimise", p, "--format", "json")
+    want = cf_for_k(-L / 60.0 ** 2)  # 48451 N/rad
+    cf, doc = optimum(out, "front.axle_cornering_stiffness") if rc == 0 else (0.0, {})
+    check("oversteering car moved onto Ucrit >= 60 m/s: Cf = m b/(L (K + m a/(L Cr))) = %.1f N/rad" % want,
+          rc == 0 and abs(cf - want) <= 1e-5 * want, (rc, err, cf, want))
+    t = target(doc, "critical_speed_mps") if doc else {}
+    check("... achieved 60 m/s in SI, wanted echoed in km/h",
+          abs(t.get("achieved", 0) - 60.0) < 1e-4 and t.get("wanted") == ">= 216 km/h"
+          and t.get("written_unit") == "km/h" and t.get("at") == "0 g, 100 km/h", t)
+    rc, out, err = run("optimise", p)
+    line = next((l for l in out.splitlines() if l.startswith("critical_speed_mps")), "")
+    # sqrt(2.5/1.509434e-3) = 40.697 m/s = 146.51 km/h at the base; 216 km/h at the optimum.
+    check("... text: base 146.51 km/h, achieved 216 km/h, conditions shown",
+          "146.51 km/h" in line and " 216 km/h" in line and "0 g, 100 km/h" in line, line)
+
+    # From the other side of neutral steer: Uchar <= 30 m/s is K >= L/30^2 > 0.
+    p = spec(d, "over-uchar.yaml", "design: %s\n%stargets:\n"
+             "  - {metric: characteristic_speed_mps, max: 30 m/s}\n" % (over, free))
+    rc, out, err = run("optimise", p, "--format", "json")
+    want = cf_for_k(L / 30.0 ** 2)  # 35477 N/rad
+    cf, doc = optimum(out, "front.axle_cornering_stiffness") if rc == 0 else (0.0, {})
+    check("oversteering start converges onto Uchar <= 30 m/s across neutral steer: Cf = %.1f N/rad"
+          % want, rc == 0 and abs(cf - want) <= 1e-5 * want, (rc, err, cf, want))
+    t = target(doc, "characteristic_speed_mps") if doc else {}
+    check("... the base has no characteristic speed: null, 'none: oversteer'",
+          t.get("base", 0) is None and t.get("base_reason") == "none: oversteer", t)
+
+    # weighted_errors, Ucrit >= 300 m/s met: a result line and exit 0.
+    p = spec(d, "over-weighted.yaml", "design: %s\nobjective: weighted_errors\n%stargets:\n"
+             "  - {metric: critical_speed_mps, min: 300 m/s}\n" % (over, free))
+    rc, out, err = run("optimise", p)
+    check("weighted_errors with a met Ucrit target: result printed, exit 0",
+          rc == 0 and "result: every target met" in out, (rc, err, out[:600]))
+
+
+def test_explore_all_understeer(d):
+    sedan = os.path.join(ROOT, "designs", "sedan.yaml")
+    p = spec(d, "ex.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\n"
+             "targets:\n  - {metric: critical_speed_mps, min: 60 m/s}\n" % sedan)
+    summ = os.path.join(d, "summary.json")
+    rc, out, err = run("explore", p, "--samples", "64", "--method", "sobol", "-o",
+                       os.path.join(d, "ex.csv"), "--summary", summ)
+    doc = json.load(open(summ)) if rc == 0 and os.path.exists(summ) else {}
+    t = doc.get("targets", [{}])[0]
+    # Every roll steer in 0..8 % leaves the sedan understeering (K 2.5 to 2.8 deg/g).
+    check("explore: P(met) of Ucrit >= 60 m/s is 1 for an all-understeer sample",
+          rc == 0 and t.get("probability") == 1, (rc, err, t))
+
+
+def test_conflict_writes_compromise(d):
+    out_path = os.path.join(d, "compromise.yaml")
+    rc, out, err = run("optimise", "specs/sedan-infeasible.yaml", "-o", out_path)
+    text = open(out_path).read() if os.path.exists(out_path) else ""
+    head = "".join(l for l in text.splitlines(True) if l.startswith("#"))
+    check("conflicting targets: exit 3 and the compromise written",
+          rc == 3 and text and "best compromise (does NOT meet every target) written to" in err,
+          (rc, err))
+    check("... its header says it does NOT meet every target and lists the violation",
+          "does NOT meet every target" in head and
+          "NOT MET: characteristic_speed_mps >= 100 km/h at 0 g, 100 km/h:" in head, head)
+    rc2, _, err2 = run("check", out_path)
+    check("... and it is a valid design", rc2 == 0, err2)
+
+
+def main():
+    with tempfile.TemporaryDirectory() as d:
+        test_ucrit_understeer(d)
+        test_oversteer_moved(d)
+        test_explore_all_understeer(d)
+        test_conflict_writes_compromise(d)
+    print("1..%d" % len(results))
+    for i, (name, ok, detail) in enumerate(results, 1):
+        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
+        if not ok and detail:
+            for line in str(detail).splitlines():
+                print("# " + line)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
