@@ -742,17 +742,25 @@ int kcs_report_design(const char *dir, const kcs_design *design, const kcs_repor
 
 /* ---- spec reports ---- */
 
+/* The wanted range in the unit the spec was written in ("70 to 95 km/h"). */
 static void target_range_text(char *buf, size_t size, const kcs_spec_target *t)
 {
-    const char *u = t->metric->unit[0] ? t->metric->unit : "1";
-    if (t->has_value)
-        snprintf(buf, size, "%.6g +/- %.6g %s", t->value, t->tolerance, u);
-    else if (isfinite(t->min) && isfinite(t->max))
-        snprintf(buf, size, "%.6g to %.6g %s", t->min, t->max, u);
-    else if (isfinite(t->min))
-        snprintf(buf, size, ">= %.6g %s", t->min, u);
+    kcs_spec_target_range_text(buf, size, t);
+}
+
+/* A target's value in its written unit, "none: understeer" for a speed that does not
+ * exist, "unbounded" for an infinite margin. */
+static const char *target_value_text(char *buf, size_t size, const kcs_spec_target *t, double v,
+                                     double q, int digits)
+{
+    const char *why = isfinite(v) ? NULL : kcs_spec_target_none(t, q);
+    if (why)
+        snprintf(buf, size, "%s", why);
+    else if (isinf(v))
+        snprintf(buf, size, "%s", v > 0.0 ? "unbounded" : "none");
     else
-        snprintf(buf, size, "<= %.6g %s", t->max, u);
+        kcs_spec_target_format(buf, size, t, v, digits);
+    return buf;
 }
 
 static void section_outcome(rep *r, const kcs_spec *s, const kcs_target_result *res)
@@ -773,12 +781,14 @@ static void section_outcome(rep *r, const kcs_spec *s, const kcs_target_result *
         const kcs_target_outcome *o = &res->target[j];
         if (o->met)
             continue;
-        char range[96];
-        target_range_text(range, sizeof range, &s->targets[j]);
-        rdoc_list_item(d, "`%s`: achieved %.5g %s against %s, %.4g %s outside%s%s",
-                       s->targets[j].name, o->achieved, s->targets[j].metric->unit, range,
-                       o->violation, s->targets[j].metric->unit, o->limited_by[0] ? "; limited by " : "",
-                       o->limited_by);
+        char range[96], got[48], by[48];
+        const kcs_spec_target *t = &s->targets[j];
+        target_range_text(range, sizeof range, t);
+        rdoc_list_item(d, "`%s` (at %s): achieved %s against %s, %s outside%s%s", t->name,
+                       t->conditions[0] ? t->conditions : "-",
+                       target_value_text(got, sizeof got, t, o->achieved, o->achieved_q, 5), range,
+                       target_value_text(by, sizeof by, t, o->violation, o->achieved_q, 4),
+                       o->limited_by[0] ? "; limited by " : "", o->limited_by);
     }
     rdoc_list_end(d);
 }
@@ -819,18 +829,19 @@ static void section_targets(rep *r, const kcs_spec *s, const kcs_target_result *
 {
     rdoc *d = &r->doc;
     rdoc_heading(d, 2, "targets", "Targets");
-    const char *hdr[] = {"metric", "target", "baseline", "achieved", "margin", "result",
-                         "multiplier"};
-    rdoc_table_begin(d, 7, hdr);
+    const char *hdr[] = {"metric", "at (ay, speed)", "target", "baseline", "achieved", "margin",
+                         "result", "multiplier"};
+    rdoc_table_begin(d, 8, hdr);
     for (size_t j = 0; j < s->n_targets; j++) {
         const kcs_spec_target *t = &s->targets[j];
         const kcs_target_outcome *o = &res->target[j];
-        char name[96], range[96], base[32], ach[32], mar[32], mult[32];
+        char name[96], range[96], base[48], ach[48], mar[48], mult[32];
         snprintf(name, sizeof name, "`%s`", t->name);
         target_range_text(range, sizeof range, t);
-        rdoc_table_row(d, (const char *[]){name, range, rfmt(base, sizeof base, o->base_value, 5),
-                                           rfmt(ach, sizeof ach, o->achieved, 5),
-                                           rfmt(mar, sizeof mar, o->margin, 4),
+        rdoc_table_row(d, (const char *[]){name, t->conditions[0] ? t->conditions : "-", range,
+                                           target_value_text(base, sizeof base, t, o->base_value, o->base_q, 5),
+                                           target_value_text(ach, sizeof ach, t, o->achieved, o->achieved_q, 5),
+                                           target_value_text(mar, sizeof mar, t, o->margin, (double)NAN, 4),
                                            o->met ? "pass" : "FAIL",
                                            rfmt(mult, sizeof mult, o->multiplier, 4)});
     }

@@ -81,6 +81,21 @@ def test_ucrit_understeer(d):
     check("Ucrit >= 2000 m/s on the understeering sedan: met, exit 0", rc == 0, (rc, err))
 
 
+def test_report_table(d):
+    sedan = os.path.join(ROOT, "designs", "sedan.yaml")
+    p = spec(d, "rep.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
+             "targets:\n  - {metric: critical_speed_mps, min: 60 m/s}\n"
+             "  - {metric: characteristic_speed_mps, at_ay: 0.1 g, min: 70 km/h, max: 95 km/h}\n" % sedan)
+    rc, out, err = run("report", p, "-o", os.path.join(d, "rep"))
+    md = os.path.join(d, "rep", "report.md")
+    text = open(md).read() if os.path.exists(md) else ""
+    check("report: the targets table shows the conditions and the units as written",
+          rc == 0 and "| metric | at (ay, speed) | target |" in text
+          and "| `critical_speed_mps` | 0 g, 100 km/h | >= 60 m/s | none: understeer | none: understeer | unbounded | pass |" in text
+          and "| `characteristic_speed_mps` | 0.1 g, 100 km/h | 70 to 95 km/h |" in text,
+          (rc, err, [l for l in text.splitlines() if "speed_mps" in l][:4]))
+
+
 def optimum(out, path):
     doc = json.loads(out)
     f = next(x for x in doc["free"] if x["path"] == path)
@@ -163,6 +178,7 @@ def main():
         test_ucrit_understeer(d)
         test_oversteer_moved(d)
         test_explore_all_understeer(d)
+        test_report_table(d)
         test_conflict_writes_compromise(d)
     print("1..%d" % len(results))
     for i, (name, ok, detail) in enumerate(results, 1):
