@@ -164,7 +164,17 @@ static void test_bundled(void)
     CHECK(!t->has_value);
     CHECK_REL(t->min, 70.0 / 3.6, 1e-12); /* km/h -> the metric's m/s */
     CHECK_REL(t->max, 95.0 / 3.6, 1e-12);
+    CHECK_STR(t->unit, "km/h");
+    CHECK_REL(t->unit_scale, 1.0 / 3.6, 1e-12);
+    CHECK_STR(t->conditions, "0 g, 100 km/h");
     t = &s->targets[2];
+    CHECK_STR(t->name, "critical_speed_mps");
+    CHECK(t->form == KCS_TARGET_FORM_INVERSE_SPEED2);
+    /* Ucrit >= 250 km/h is K/L >= -1/(250/3.6 m/s)^2; no upper limit. */
+    CHECK_REL(t->q_min, -1.0 / ((250.0 / 3.6) * (250.0 / 3.6)), 1e-12);
+    CHECK(t->q_max == HUGE_VAL);
+    CHECK_STR(t->conditions, "0.4 g, 100 km/h");
+    t = &s->targets[3];
     CHECK_STR(t->name, "torque_gradient_0g_Nm_per_g");
     CHECK_REL(t->min, 20.0, EPS); /* bare: the metric's N*m/g */
     CHECK_REL(t->args.speed_mps, 100.0 / 3.6, 1e-12);
@@ -175,7 +185,8 @@ static void test_bundled(void)
     for (size_t i = 0; i < s->n_targets; i++) {
         double x = NAN;
         kcs_error e;
-        CHECK_OK(kcs_metric_eval(&x, s->targets[i].metric, &v, &s->targets[i].args, &e), &e);
+        /* x is HUGE_VAL for the critical speed of the understeering sedan: none, met. */
+        CHECK_OK(kcs_spec_target_eval(NULL, &x, &s->targets[i], &v, &e), &e);
         CHECK(x >= s->targets[i].min && x <= s->targets[i].max);
         if (!(x >= s->targets[i].min && x <= s->targets[i].max))
             kcst_note("%s = %g outside [%g, %g]", s->targets[i].name, x, s->targets[i].min,

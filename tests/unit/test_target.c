@@ -91,7 +91,8 @@ static void test_bundled_feasible(void)
         /* Re-evaluate the metric independently on the reported model. */
         double x = (double)NAN;
         kcs_error e2;
-        CHECK_OK(kcs_metric_eval(&x, s->targets[j].metric, r.optimum, &s->targets[j].args, &e2), &e2);
+        /* x is HUGE_VAL for a critical speed the understeering optimum does not have. */
+        CHECK_OK(kcs_spec_target_eval(NULL, &x, &s->targets[j], r.optimum, &e2), &e2);
         CHECK(x >= s->targets[j].min - 1e-6 && x <= s->targets[j].max + 1e-6);
     }
     CHECK(r.run.iterations <= 50);
