@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * Unit tests of the linear understeer budget (src/budget.c) and its reconciliation
- * (src/solve.c). Every row is recomputed here by hand in engineering units (N, kN,
+ * Unit tests of the linear understeer budget (src/model/budget.c) and its reconciliation
+ * (src/steady/reconcile.c). Every row is recomputed here by hand in engineering units (N, kN,
  * deg, N/deg, deg/kN) from the formulas of DESIGN.md and PHYSICS.md 5, so a slip of
  * radians, a factor 2 between wheel and axle, or a dropped term cannot pass.
  */
@@ -238,7 +238,7 @@ static void test_reconciliation(void)
         kcs_reconcile rc;
         kcs_error e;
         CHECK_OK(kcs_budget_compute(&b, &v, ays[k], &e), &e);
-        CHECK_OK(kcs_budget_reconcile(&rc, &v, &b, 100.0, &e), &e);
+        CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
         CHECK(rc.residual < 1e-6);
         CHECK(rc.residual_df < 1e-6);
         CHECK(rc.residual_dr < 1e-6);
