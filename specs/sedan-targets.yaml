@@ -35,8 +35,8 @@ free:                            # bounds around the docs/physics.md 10 design r
 targets:
   - {metric: K_deg_per_g, at_ay: 0 g, value: 3.0, tolerance: 0.1}
   - {metric: characteristic_speed_mps, min: 70 km/h, max: 95 km/h}
+  - {metric: torque_gradient_0g_Nm_per_g, at_speed: 100 km/h, min: 20, max: 28}
+  - {metric: steering_sensitivity_0_1g_g_per_100deg, at_speed: 100 km/h, min: 1.45, max: 1.6}
   # An understeering car has no critical speed, so this holds for every K >= 0 (it is
   # K >= -L/Ucrit^2) and guards the box against oversteer below 250 km/h at 0.4 g.
   - {metric: critical_speed_mps, at_ay: 0.4 g, min: 250 km/h}
-  - {metric: torque_gradient_0g_Nm_per_g, at_speed: 100 km/h, min: 20, max: 28}
-  - {metric: steering_sensitivity_0_1g_g_per_100deg, at_speed: 100 km/h, min: 1.45, max: 1.6}

@@ -197,12 +197,19 @@ def test_numbers(tmp, md):
     rc, out, err = run("optimise", "specs/sedan-targets.yaml", "--format", "json")
     j = json.loads(out)
     targets = {r[0].strip("`"): r for r in md_table(md, "metric") if r[0].startswith("`")}
+    # Columns: metric, at, target, baseline, achieved, margin, result, multiplier; values in
+    # the unit the spec wrote (km/h for the speeds, 1 km/h = 1/3.6 m/s).
+    per_unit = {"km/h": 1 / 3.6}
     for t in j["targets"]:
         row = targets.get(t["metric"])
-        check(f"target {t['metric']} achieved as optimise says",
-              row and close(num(row[3]), t["achieved"], 1e-4), (row, t["achieved"]))
+        if t["achieved"] is None:
+            ok = row and row[4] == t["achieved_reason"]
+        else:
+            ok = row and close(num(row[4]) * per_unit.get(t["written_unit"], 1.0), t["achieved"], 1e-4)
+        check(f"target {t['metric']} achieved as optimise says", ok, (row, t["achieved"]))
         check(f"target {t['metric']} pass/fail as optimise says",
-              row and row[5] == ("pass" if t["met"] else "FAIL"), row)
+              row and row[6] == ("pass" if t["met"] else "FAIL"), row)
+        check(f"target {t['metric']} conditions as optimise says", row and row[1] == t["at"], row)
     d = os.path.join(tmp, "sedan")
     rc, _, err = run("report", "designs/sedan.yaml", "-o", d)
     check("design report exits 0", rc == 0, err)

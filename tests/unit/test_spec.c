@@ -168,16 +168,17 @@ static void test_bundled(void)
     CHECK_REL(t->unit_scale, 1.0 / 3.6, 1e-12);
     CHECK_STR(t->conditions, "0 g, 100 km/h");
     t = &s->targets[2];
+    CHECK_STR(t->name, "torque_gradient_0g_Nm_per_g");
+    CHECK_REL(t->min, 20.0, EPS); /* bare: the metric's N*m/g */
+    CHECK_REL(t->args.speed_mps, 100.0 / 3.6, 1e-12);
+    CHECK_STR(t->conditions, "100 km/h"); /* it does not depend on ay */
+    t = &s->targets[4];
     CHECK_STR(t->name, "critical_speed_mps");
     CHECK(t->form == KCS_TARGET_FORM_INVERSE_SPEED2);
     /* Ucrit >= 250 km/h is K/L >= -1/(250/3.6 m/s)^2; no upper limit. */
     CHECK_REL(t->q_min, -1.0 / ((250.0 / 3.6) * (250.0 / 3.6)), 1e-12);
     CHECK(t->q_max == HUGE_VAL);
     CHECK_STR(t->conditions, "0.4 g, 100 km/h");
-    t = &s->targets[3];
-    CHECK_STR(t->name, "torque_gradient_0g_Nm_per_g");
-    CHECK_REL(t->min, 20.0, EPS); /* bare: the metric's N*m/g */
-    CHECK_REL(t->args.speed_mps, 100.0 / 3.6, 1e-12);
 
     /* The targets are met at the point the spec's comment names: torsion bar 1.1 N*m/deg. */
     kcs_vehicle v = *kcs_design_vehicle(s->base);
