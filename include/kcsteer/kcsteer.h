@@ -10,6 +10,7 @@
 #include "curve.h"
 #include "design.h"
 #include "design_write.h"
+#include "design_splice.h"
 #include "roll.h"
 #include "steering.h"
 #include "steering_curves.h"

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -257,10 +258,12 @@ static size_t design_header(char *header, size_t size, const char *spec_file, co
         const kcs_spec_param *p = &spec->free[i];
         if (res->param[i].optimum == res->param[i].base)
             continue;
-        char a[64], b[64];
+        char a[64], b[64], dl[64];
         show_param(a, sizeof a, p, res->param[i].base);
         show_param(b, sizeof b, p, res->param[i].optimum);
-        len += (size_t)snprintf(header + len, size - len, "\n  %s: %s -> %s", p->path, a, b);
+        show_param(dl, sizeof dl, p, res->param[i].optimum - res->param[i].base);
+        len += (size_t)snprintf(header + len, size - len, "\n  %s: %s -> %s (%s%s)", p->path, a, b,
+                                res->param[i].optimum > res->param[i].base ? "+" : "", dl);
     }
     for (size_t j = 0; j < res->m && !met && len < size; j++) {
         const kcs_spec_target *t = &spec->targets[j];
@@ -276,6 +279,97 @@ static size_t design_header(char *header, size_t size, const char *spec_file, co
     return len;
 }
 
+/* x rounded to @p d significant digits. */
+static double round_sig(double x, int d)
+{
+    if (x == 0.0 || !isfinite(x))
+        return x;
+    char b[64];
+    snprintf(b, sizeof b, "%.*e", d - 1, x);
+    return strtod(b, NULL);
+}
+
+/* The fewest significant digits (3 to 15) with which the changed parameters may be
+ * written: rounding all of them moves no target by more than 1 % of its tolerance (half
+ * its range, or 5 % of its one limit), in the quantity it constrains. */
+static int digits_needed(const kcs_spec *spec, const kcs_target_result *res)
+{
+    kcs_vehicle v = *res->optimum;
+    double q0[KCS_SPEC_MAX_TARGETS];
+    for (size_t j = 0; j < res->m; j++)
+        if (kcs_spec_target_eval(&q0[j], NULL, &spec->targets[j], res->optimum, NULL))
+            q0[j] = (double)NAN;
+    for (int d = 3; d < 15; d++) {
+        for (size_t i = 0; i < res->n; i++)
+            kcs_vehicle_field_set(&v, &spec->free[i].field, round_sig(res->param[i].optimum, d));
+        int ok = 1;
+        for (size_t j = 0; j < res->m && ok; j++) {
+            const kcs_spec_target *t = &spec->targets[j];
+            double q, tol;
+            if (isfinite(t->q_min) && isfinite(t->q_max) && t->q_max > t->q_min)
+                tol = 0.5 * (t->q_max - t->q_min);
+            else
+                tol = 0.05 * fmax(fabs(isfinite(t->q_min) ? t->q_min : t->q_max), fabs(q0[j]));
+            ok = isnan(q0[j]) || (kcs_spec_target_eval(&q, NULL, t, &v, NULL) == KCS_OK &&
+                                  fabs(q - q0[j]) <= 0.01 * tol);
+        }
+        if (ok)
+            return d;
+    }
+    return 15;
+}
+
+/* The spec's base design file, read whole; NULL when it cannot be read. */
+static char *read_design_text(const char *path, size_t *len)
+{
+    FILE *f = NULL;
+    if (kcs_fileio_open_input(&f, path, NULL) != KCS_OK)
+        return NULL;
+    size_t cap = 1 << 16, n = 0;
+    char *b = malloc(cap);
+    for (size_t got; b && (got = fread(b + n, 1, cap - n, f)) > 0;) {
+        n += got;
+        if (n == cap) {
+            char *nb = realloc(b, cap *= 2);
+            if (!nb) {
+                free(b);
+                b = NULL;
+            }
+            b = nb;
+        }
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (bad) {
+        free(b);
+        return NULL;
+    }
+    *len = n;
+    return b;
+}
+
+/* The user's file with the changed free parameters replaced (docs/optimise.md). */
+static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
+                         const kcs_target_result *res, const char *header, kcs_error *e)
+{
+    size_t len = 0;
+    char *text = read_design_text(spec->design_path, &len);
+    if (!text) {
+        e->code = KCS_EIO;
+        snprintf(e->message, sizeof e->message, "cannot read '%.200s'", spec->design_path);
+        return KCS_EIO;
+    }
+    kcs_splice_value v[KCS_SPEC_MAX_FREE];
+    size_t n = 0;
+    const int d = digits_needed(spec, res);
+    for (size_t i = 0; i < res->n; i++)
+        if (res->param[i].optimum != res->param[i].base)
+            v[n++] = (kcs_splice_value){&spec->free[i].field, round_sig(res->param[i].optimum, d), d};
+    int rc = kcs_design_splice(out, out_len, text, len, v, n, header, NULL, e);
+    free(text);
+    return rc;
+}
+
 /* Write the optimised design to @p out; EXIT_OK or EXIT_IO. */
 static int write_design(const char *out, const char *spec_file, const kcs_spec *spec,
                         const kcs_target_result *res, int met)
@@ -286,9 +380,32 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
     memset(&e, 0, sizeof e);
     if (cli_check_output(out) != EXIT_OK)
         return EXIT_IO;
-    if (kcs_design_write_file(out, spec->base, res->optimum, header, &e) != KCS_OK) {
-        fprintf(stderr, "kcsteer optimise: %s\n", e.message);
-        return EXIT_IO;
+    char *text = NULL;
+    size_t len = 0;
+    if (splice_design(&text, &len, spec, res, header, &e) != KCS_OK) {
+        /* The file cannot be spliced: write the whole design instead, and say so. */
+        fprintf(stderr, "kcsteer optimise: %s; the design is written in full instead\n", e.message);
+        if (kcs_design_write_file(out, spec->base, res->optimum, header, &e) != KCS_OK) {
+            fprintf(stderr, "kcsteer optimise: %s\n", e.message);
+            return EXIT_IO;
+        }
+    } else {
+        kcs_fileio_out o;
+        int rc = kcs_fileio_open(&o, out, NULL, 0, &e);
+        if (rc == KCS_OK) {
+            if (fwrite(text, 1, len, o.f) != len) {
+                kcs_fileio_abandon(&o);
+                rc = KCS_EIO;
+                snprintf(e.message, sizeof e.message, "cannot write '%.200s'", out);
+            } else {
+                rc = kcs_fileio_commit(&o, &e);
+            }
+        }
+        free(text);
+        if (rc != KCS_OK) {
+            fprintf(stderr, "kcsteer optimise: %s\n", e.message);
+            return EXIT_IO;
+        }
     }
     fprintf(stderr, "kcsteer optimise: %s written to %s\n",
             met ? "optimised design" : "best compromise (does NOT meet every target)", out);

@@ -6,5 +6,6 @@ kcs_design_sources = files(
   'design_yaml.c',
   'design_plausible.c',
   'design_write.c',
+  'design_splice.c',
   'design_field.c',
 )
