@@ -173,12 +173,45 @@ def test_conflict_writes_compromise(d):
     check("... and it is a valid design", rc2 == 0, err2)
 
 
+def golden(f, lo, hi):
+    g = (5 ** 0.5 - 1) / 2
+    for _ in range(200):
+        x1, x2 = hi - g * (hi - lo), lo + g * (hi - lo)
+        if f(x1) < f(x2):
+            hi = x2
+        else:
+            lo = x1
+    return (lo + hi) / 2
+
+
+def test_splice(d):
+    """optimise -o keeps the user's file: the whole output against a file written by hand.
+    The optimum, derived independently: least change ((Cf - 53k)/23k)^2 + ((Cr - 53k)/10k)^2
+    on K(Cf, Cr) = -L/60^2 (Ucrit >= 216 km/h, active), Cf from the constraint, Cr by golden
+    section: Cf = 49152.5 N/rad, Cr = 53714.9 N/rad. Five significant digits are the fewest
+    with which the target moves by at most 1 % of its tolerance (5 % of 1/60^2 s^2/m^2, so
+    1.4e-7 s^2/m^2): with four (49150 and 53710 N/rad) q = K/L moves by
+    (m b 2.5/Cf^2 - m a 4.9/Cr^2)/L^2 = -1.8e-7 s^2/m^2."""
+    def cf_of(cr):
+        return M * B / (L * (-L / 60.0 ** 2 + M * A / (L * cr)))
+    cr = golden(lambda c: ((cf_of(c) - 53e3) / 23e3) ** 2 + ((c - 53e3) / 10e3) ** 2, 50e3, 60e3)
+    check("splice: the independent optimum is the one the expected file writes",
+          round(cf_of(cr)) == 49153 and round(cr / 1000, 3) == 53.715, (cf_of(cr), cr))
+    out = os.path.join(d, "car-out.yaml")
+    rc, _, err = run("optimise", "tests/data/splice/car-spec.yaml", "-o", out)
+    got = open(out).read() if os.path.exists(out) else ""
+    want = open(os.path.join(ROOT, "tests", "data", "splice", "car-expected.yaml")).read()
+    check("splice: the whole output file equals tests/data/splice/car-expected.yaml",
+          rc == 0 and got == want, (rc, err, got))
+
+
 def main():
     with tempfile.TemporaryDirectory() as d:
         test_ucrit_understeer(d)
         test_oversteer_moved(d)
         test_explore_all_understeer(d)
         test_report_table(d)
+        test_splice(d)
         test_conflict_writes_compromise(d)
     print("1..%d" % len(results))
     for i, (name, ok, detail) in enumerate(results, 1):
