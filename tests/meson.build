@@ -10,7 +10,7 @@ harness_dep = declare_dependency(link_with : harness, include_directories : [inc
 kcs_unit_tests = []
 foreach n : ['fileio', 'units', 'curve', 'design', 'design_write', 'budget', 'bicycle', 'seeds', 'roll', 'steering', 'steady',
              'oncentre', 'optim', 'metrics', 'spec', 'target', 'explore', 'sensitivity', 'compare', 'report',
-             'plausible', 'batch']
+             'plausible', 'batch', 'splice']
   if import('fs').exists('unit/test_' + n + '.c')
     kcs_unit_tests += n
   endif
@@ -24,7 +24,7 @@ endforeach
 subdir('cli')
 
 # Every public header compiles on its own.
-foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'bicycle.h', 'roll.h',
+foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'design_splice.h', 'bicycle.h', 'roll.h',
              'steering.h', 'steering_curves.h', 'sweep.h', 'oncentre.h',
              'budget.h', 'reconcile.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h']
   src = configure_file(input : 'headers/header_test.c.in', output : 'header_' + h + '.c',

@@ -274,7 +274,7 @@ static int add_missing(const splicer *s, const kcs_splice_value *v, edit *x, kcs
     char val[160];
     const char *u = v->field->default_unit;
     char def[64];
-    snprintf(def, sizeof def, "%s%s", u[0] ? " " : "", u);
+    snprintf(def, sizeof def, "0%s%s", u[0] ? " " : "", u); /* as if written "0 N*m/deg" */
     if (value_text(val, sizeof val, v, def))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "%s: no unit to write it in", path);
     const mapinfo *m = NULL;
