@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer optimise: meet a spec's targets with the least change, or say why they conflict. */
+#include <errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -376,7 +377,11 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
                         const kcs_target_result *res, int met)
 {
     char header[4096];
-    design_header(header, sizeof header, spec_file, spec, res, met);
+    size_t hl = design_header(header, sizeof header, spec_file, spec, res, met);
+    if (hl < sizeof header)
+        snprintf(header + hl, sizeof header - hl,
+                 "\nvalues written to %d significant digits: no target moves by more than 1 %% of "
+                 "its tolerance", digits_needed(spec, res));
     kcs_error e;
     memset(&e, 0, sizeof e);
     if (cli_check_output(out) != EXIT_OK)
@@ -395,9 +400,10 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
         int rc = kcs_fileio_open(&o, out, NULL, 0, &e);
         if (rc == KCS_OK) {
             if (fwrite(text, 1, len, o.f) != len) {
+                int en = errno;
                 kcs_fileio_abandon(&o);
                 rc = KCS_EIO;
-                snprintf(e.message, sizeof e.message, "cannot write '%.200s'", out);
+                snprintf(e.message, sizeof e.message, "cannot write '%.200s': %s", out, strerror(en));
             } else {
                 rc = kcs_fileio_commit(&o, &e);
             }

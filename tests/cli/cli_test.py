@@ -238,7 +238,10 @@ def test_optimise():
         rc, out2, err = run("budget", path, "--format", "json")
         check("the optimised design is a valid design", rc == 0, err)
         k = [t for t in j["targets"] if t["metric"] == "K_deg_per_g"][0]
-        check("the optimised design has the achieved K", rc == 0 and abs(json.loads(out2)["K_deg_per_g"] - k["achieved"]) < 1e-6)
+        # The values are written to the digits that move no target by more than 1 % of its
+        # tolerance (docs/optimise.md): K's is 0.1 deg/g.
+        check("the optimised design has the achieved K",
+              rc == 0 and abs(json.loads(out2)["K_deg_per_g"] - k["achieved"]) <= 1e-3 + 1e-9)
         check("the optimised design says what changed", open(path).read().startswith("# Optimised by kcsteer optimise"))
         rc1, o1, _ = run("optimise", "specs/sedan-targets.yaml", "--starts", "6", "--jobs", "1", "--format", "json")
         rc2, o2, _ = run("optimise", "specs/sedan-targets.yaml", "--starts", "6", "--jobs", "2", "--format", "json")

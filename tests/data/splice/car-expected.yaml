@@ -3,6 +3,7 @@
 # every target met with the least change; changed:
 #   front.axle_cornering_stiffness: 53 kN/rad -> 49.1525 kN/rad (-3.84749 kN/rad)
 #   rear.axle_cornering_stiffness: 53 kN/rad -> 53.7149 kN/rad (+0.714924 kN/rad)
+# values written to 5 significant digits: no target moves by more than 1 % of its tolerance
 # A 2-DOF car for the splice test (designs/arbitrary-oversteer.yaml in other units).
 name: Splice test car   # the name stays
 vehicle:
