@@ -26,7 +26,7 @@ subdir('cli')
 # Every public header compiles on its own.
 foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'design_splice.h', 'bicycle.h', 'roll.h',
              'steering.h', 'steering_curves.h', 'sweep.h', 'oncentre.h',
-             'budget.h', 'reconcile.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h']
+             'budget.h', 'reconcile.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'target_grid.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h']
   src = configure_file(input : 'headers/header_test.c.in', output : 'header_' + h + '.c',
                        configuration : {'HEADER' : h})
   exe = executable('header-' + h.replace('.h', ''), src,

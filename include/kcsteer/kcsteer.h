@@ -24,6 +24,7 @@
 #include "batch.h"
 #include "spec.h"
 #include "target.h"
+#include "target_grid.h"
 #include "sensitivity.h"
 #include "compare.h"
 #include "explore.h"

@@ -25,6 +25,8 @@
 
 /** Most free parameters in a spec. */
 #define KCS_SPEC_MAX_FREE 32
+/** Most `values:` of a free parameter. */
+#define KCS_SPEC_MAX_VALUES 32
 /** Most targets in a spec. */
 #define KCS_SPEC_MAX_TARGETS 32
 
@@ -50,6 +52,9 @@ typedef struct kcs_spec_param {
     kcs_srcloc where;    ///< the path key in the spec file
     char unit[24];       ///< the unit the bounds were written in ("mm"); "" = the field's default
     double unit_scale;   ///< SI value of one @c unit (the field's default_scale when unit is "")
+    double step;         ///< `step:`, SI, > 0: buildable values are whole multiples; 0 = none
+    size_t n_values;     ///< `values:` (catalogue parts): how many, 0 = none
+    double values[KCS_SPEC_MAX_VALUES]; ///< ascending, SI, within [lower, upper]
 } kcs_spec_param;
 
 /** How a target is evaluated (kcs_spec_target_eval()). */

@@ -6,6 +6,7 @@ kcs_study_sources = files(
   'spec_yaml.c',
   'spec_target.c',
   'target.c',
+  'target_grid.c',
   'sensitivity.c',
   'compare.c',
   'explore.c',

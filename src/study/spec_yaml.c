@@ -363,14 +363,49 @@ static int unknown_key(loader *ld, const char *k, const yaml_node_t *key, const 
 typedef struct bounds_state {
     kcs_spec_param *p;
     char label[160];
-    const yaml_node_t *key[3], *val[3]; ///< min, max, typical as found
-    int suggested[3];                   ///< a misspelling of it was reported
-    double si[3];
-    char *text[3];
-    int ok[3];
+    const yaml_node_t *key[5], *val[5]; ///< min, max, typical, step, values as found
+    int suggested[5];                   ///< a misspelling of it was reported
+    double si[5];
+    char *text[5];
+    int ok[5];
+    size_t n_values;
+    double values[KCS_SPEC_MAX_VALUES];
 } bounds_state;
 
-static const char *const bound_keys[] = {"min", "max", "typical", NULL};
+static const char *const bound_keys[] = {"min", "max", "typical", "step", "values", NULL};
+
+/* `values: [18 mm, 19 mm, 20 mm]`: quantities in the field's dimension, ascending. */
+static void values_list(loader *ld, bounds_state *b, const char *label, const yaml_node_t *key,
+                        const yaml_node_t *val)
+{
+    if (val->type != YAML_SEQUENCE_NODE || val->data.sequence.items.top == val->data.sequence.items.start) {
+        REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: expected a list of values, got %s", label,
+                     node_kind_name(val));
+        return;
+    }
+    size_t n = (size_t)(val->data.sequence.items.top - val->data.sequence.items.start);
+    if (n > KCS_SPEC_MAX_VALUES) {
+        REPORT_VALUE(ld, KCS_ERANGE, key, val, "%s: at most %d values (got %zu)", label,
+                     KCS_SPEC_MAX_VALUES, n);
+        return;
+    }
+    for (size_t k = 0; k < n; k++) {
+        const yaml_node_t *item = yaml_document_get_node(ld->doc, val->data.sequence.items.start[k]);
+        char il[240], *text;
+        if (snprintf(il, sizeof il, "%s[%zu]", label, k) >= (int)sizeof il)
+            il[0] = '\0';
+        if (!item || get_quantity(ld, il, item, item, b->p->field.default_unit, &b->values[k], &text))
+            return;
+        int bad = k > 0 && !(b->values[k] > b->values[k - 1]);
+        if (bad)
+            REPORT_VALUE(ld, KCS_ERANGE, item, item, "%s: the values must be increasing (got %s)", il, text);
+        free(text);
+        if (bad)
+            return;
+    }
+    b->n_values = n;
+    b->ok[4] = 1;
+}
 
 /* "must be > 0" from a field's range; NULL when @p x lies in it. */
 static int in_field_range(const kcs_field_ref *f, double x)
@@ -395,6 +430,10 @@ static void bound_pair(loader *ld, const char *k, const yaml_node_t *key, const 
     snprintf(label, sizeof label, "%s.%s", b->label, k);
     b->key[i] = key;
     b->val[i] = val;
+    if (i == 4) {
+        values_list(ld, b, label, key, val);
+        return;
+    }
     if (get_quantity(ld, label, key, val, b->p->field.default_unit, &b->si[i], &b->text[i]))
         return;
     if (i < 2 && !in_field_range(&b->p->field, b->si[i])) {
@@ -402,7 +441,7 @@ static void bound_pair(loader *ld, const char *k, const yaml_node_t *key, const 
                      b->text[i]);
         return;
     }
-    if (i == 2 && !(b->si[i] > 0.0)) {
+    if (i >= 2 && !(b->si[i] > 0.0)) {
         REPORT_VALUE(ld, KCS_ERANGE, key, val, "%s must be > 0 (got %s)", label, b->text[i]);
         return;
     }
@@ -448,7 +487,19 @@ static void free_pair(loader *ld, const char *k, const yaml_node_t *key, const y
         if (!b.key[i] && !b.suggested[i])
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "missing required key '%s' in '%s'",
                    bound_keys[i], b.label);
-    int ok = b.ok[0] && b.ok[1] && (b.ok[2] || !b.key[2]);
+    int ok = b.ok[0] && b.ok[1] && (b.ok[2] || !b.key[2]) && (b.ok[3] || !b.key[3]) &&
+             (b.ok[4] || !b.key[4]);
+    if (b.key[3] && b.key[4]) {
+        REPORT(ld, KCS_ESCHEMA, mark_loc(ld, b.key[4]->start_mark),
+               "%s: give step or values, not both", b.label);
+        ok = 0;
+    }
+    for (size_t q = 0; ok && b.ok[4] && q < b.n_values; q++)
+        if (!(b.values[q] >= b.si[0] && b.values[q] <= b.si[1])) {
+            const yaml_node_t *item = yaml_document_get_node(ld->doc, b.val[4]->data.sequence.items.start[q]);
+            REPORT_VALUE(ld, KCS_ERANGE, item, item, "%s.values[%zu] lies outside min and max", b.label, q);
+            ok = 0;
+        }
     if (b.ok[0] && b.ok[1] && !(b.si[0] < b.si[1])) {
         REPORT_VALUE(ld, KCS_ERANGE, b.key[1], b.val[1], "%s: min (%s) must be less than max (%s)",
                      b.label, b.text[0], b.text[1]);
@@ -473,10 +524,13 @@ static void free_pair(loader *ld, const char *k, const yaml_node_t *key, const y
         written_unit(tmp.unit, sizeof tmp.unit, b.text[0]);
         tmp.unit_scale = tmp.unit[0] ? unit_scale(tmp.unit) : f.default_scale;
     }
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 5; i++)
         free(b.text[i]);
     if (!ok)
         return;
+    tmp.step = b.ok[3] ? b.si[3] : 0.0;
+    tmp.n_values = b.n_values;
+    memcpy(tmp.values, b.values, b.n_values * sizeof *b.values);
     tmp.path = strdup(k);
     if (!tmp.path) {
         REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
