@@ -76,6 +76,52 @@ static void show_margin(char *buf, size_t size, const kcs_spec_target *t, double
         kcs_spec_target_format(buf, size, t, m, 4);
 }
 
+/* The optimum rounded to the `step:` / `values:` grids (n_grid 0: none in the spec). */
+static kcs_grid_result grid;
+
+/* The optimum's free parameters, SI. */
+static const double *opt_x(const kcs_target_result *r)
+{
+    static double x[KCS_SPEC_MAX_FREE];
+    for (size_t i = 0; i < r->n; i++)
+        x[i] = r->param[i].optimum;
+    return x;
+}
+
+/* The rounded design's standing, one line: "meets every target; smallest margin ...". */
+static void grid_text(char *buf, size_t size, const kcs_spec *spec)
+{
+    const kcs_spec_target *t = &spec->targets[grid.worst];
+    char m[48];
+    if (isinf(grid.worst_margin))
+        snprintf(m, sizeof m, "%s", grid.worst_margin > 0.0 ? "unbounded" : "none");
+    else
+        kcs_spec_target_format(m, sizeof m, t, fabs(grid.worst_margin), 4);
+    if (grid.met)
+        snprintf(buf, size, "the rounded design meets every target; smallest margin %s (%s)", m, t->name);
+    else
+        snprintf(buf, size, "the rounded design does NOT meet every target: %s misses by %s", t->name, m);
+}
+
+static void write_grid(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
+{
+    if (!grid.n_grid)
+        return;
+    fprintf(f, "\nBuildable values (step/values; %zu grid designs searched):\n", grid.tried);
+    for (size_t i = 0; i < r->n; i++) {
+        const kcs_spec_param *p = &spec->free[i];
+        if (!(p->step > 0.0 || p->n_values))
+            continue;
+        char a[64], b[64];
+        show_param(a, sizeof a, p, r->param[i].optimum);
+        show_param(b, sizeof b, p, grid.x[i]);
+        fprintf(f, "  %-38s %16s -> %s\n", p->path, a, b);
+    }
+    char line[256];
+    grid_text(line, sizeof line, spec);
+    fprintf(f, "  %s\n", line);
+}
+
 static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
 {
     fprintf(f, "Optimisation: %s (%s)\nbase design: %s\nobjective: %s\n\n", spec->name, spec->path,
@@ -132,6 +178,7 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
             fprintf(f, "; limited by %s", o->limited_by);
         fputc('\n', f);
     }
+    write_grid(f, spec, r);
     if (r->starts > 1) {
         fprintf(f, "\nMulti-start: %zu starts, %zu distinct feasible local optima (best first)\n",
                 r->starts, r->n_optima);
@@ -260,12 +307,20 @@ static size_t design_header(char *header, size_t size, const char *spec_file, co
         const kcs_spec_param *p = &spec->free[i];
         if (res->param[i].optimum == res->param[i].base)
             continue;
-        char a[64], b[64], dl[64];
+        /* On a grid, the rounded value is what is written. */
+        const int on_grid = grid.n_grid && (p->step > 0.0 || p->n_values);
+        const double x = on_grid ? grid.x[i] : res->param[i].optimum;
+        char a[64], b[64], dl[64], from[96] = "";
         show_param(a, sizeof a, p, res->param[i].base);
-        show_param(b, sizeof b, p, res->param[i].optimum);
-        show_param(dl, sizeof dl, p, res->param[i].optimum - res->param[i].base);
-        len += (size_t)snprintf(header + len, size - len, "\n  %s: %s -> %s (%s%s)", p->path, a, b,
-                                res->param[i].optimum > res->param[i].base ? "+" : "", dl);
+        show_param(b, sizeof b, p, x);
+        show_param(dl, sizeof dl, p, x - res->param[i].base);
+        if (on_grid) {
+            char c[64];
+            show_param(c, sizeof c, p, res->param[i].optimum);
+            snprintf(from, sizeof from, ", on its grid, from %s", c);
+        }
+        len += (size_t)snprintf(header + len, size - len, "\n  %s: %s -> %s (%s%s%s)", p->path, a, b,
+                                x > res->param[i].base ? "+" : "", dl, from);
     }
     for (size_t j = 0; j < res->m && !met && len < size; j++) {
         const kcs_spec_target *t = &spec->targets[j];
@@ -366,7 +421,9 @@ static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
     const int d = digits_needed(spec, res);
     for (size_t i = 0; i < res->n; i++)
         if (res->param[i].optimum != res->param[i].base)
-            v[n++] = (kcs_splice_value){&spec->free[i].field, round_sig(res->param[i].optimum, d), d};
+            v[n++] = grid.n_grid && (spec->free[i].step > 0.0 || spec->free[i].n_values)
+                         ? (kcs_splice_value){&spec->free[i].field, grid.x[i], 15}
+                         : (kcs_splice_value){&spec->free[i].field, round_sig(res->param[i].optimum, d), d};
     int rc = kcs_design_splice(out, out_len, text, len, v, n, header, NULL, e);
     free(text);
     return rc;
@@ -382,6 +439,12 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
         snprintf(header + hl, sizeof header - hl,
                  "\nvalues written to %d significant digits: no target moves by more than 1 %% of "
                  "its tolerance", digits_needed(spec, res));
+    hl = strlen(header);
+    if (grid.n_grid && hl < sizeof header) {
+        char line[256];
+        grid_text(line, sizeof line, spec);
+        snprintf(header + hl, sizeof header - hl, "\nbuildable values (step/values): %s", line);
+    }
     kcs_error e;
     memset(&e, 0, sizeof e);
     if (cli_check_output(out) != EXIT_OK)
@@ -512,6 +575,9 @@ int cmd_optimise(int argc, char **argv)
         status = res.interrupted ? 130 : EXIT_COMPUTE;
         goto out;
     }
+    memset(&grid, 0, sizeof grid);
+    if (!res.interrupted && kcs_target_round(&grid, spec, res.optimum ? opt_x(&res) : NULL, &e) != KCS_OK)
+        grid.n_grid = 0;
     out_stream o;
     if (out_open(&o, NULL)) {
         status = EXIT_IO;
@@ -533,11 +599,11 @@ int cmd_optimise(int argc, char **argv)
             fprintf(stderr, "kcsteer optimise: no result: %s not written\n", c.output);
     } else if (c.output && status == EXIT_OK) {
         /* Met, or the best compromise of conflicting targets (marked so; exit 3). */
-        status = write_design(c.output, c.file, spec, &res, rc == KCS_OK);
-        if (status == EXIT_OK && rc != KCS_OK)
+        status = write_design(c.output, c.file, spec, &res, rc == KCS_OK && (!grid.n_grid || grid.met));
+        if (status == EXIT_OK && (rc != KCS_OK || (grid.n_grid && !grid.met)))
             status = EXIT_COMPUTE;
-    } else if (rc != KCS_OK) {
-        status = EXIT_COMPUTE;
+    } else if (rc != KCS_OK || (grid.n_grid && !grid.met)) {
+        status = EXIT_COMPUTE; /* the rounded design is what would be built */
     }
 out:
     kcs_target_result_dispose(&res);
