@@ -205,6 +205,45 @@ def test_splice(d):
           rc == 0 and got == want, (rc, err, got))
 
 
+def ucrit(cf, cr=CR):
+    """Critical speed of the 2-DOF car, m/s: sqrt(-L/K), K = m b/(L Cf) - m a/(L Cr)."""
+    return (-L / (M * B / (L * cf) - M * A / (L * cr))) ** 0.5
+
+
+def test_buildable(d):
+    """step: / values: on the front axle stiffness of the oversteering car with Ucrit >=
+    216 km/h (60 m/s): the continuous optimum is Cf = 48450.5 N/rad (cf_for_k above); a
+    smaller Cf adds understeer, so the grid point below it meets the target and the one
+    above misses."""
+    over = os.path.join(ROOT, "designs", "arbitrary-oversteer.yaml")
+    cases = (
+        # step 1 kN/rad: 48 and 49 searched; 48 meets, Ucrit(48 kN/rad) = 64.26 m/s.
+        ("step: 1 kN/rad", 0, "48 kN/rad", True, (ucrit(48e3) - 60.0) * 3.6),
+        # values 46, 48.5, 50: 48.5 (nearest) misses (Ucrit 59.58 m/s), 46 meets (115 m/s).
+        ("values: [46 kN/rad, 48.5 kN/rad, 50 kN/rad]", 0, "46 kN/rad", True, (ucrit(46e3) - 60.0) * 3.6),
+        # values 49, 50: nothing below the optimum, 49 misses by 60 - 55.87 m/s.
+        ("values: [49 kN/rad, 50 kN/rad]", 3, "49 kN/rad", False, (60.0 - ucrit(49e3)) * 3.6),
+    )
+    for k, (grid, status, value, met, margin_kmh) in enumerate(cases):
+        p = spec(d, "grid%d.yaml" % k, "design: %s\nfree:\n  front.axle_cornering_stiffness: "
+                 "{min: 30 kN/rad, max: 53 kN/rad, %s}\ntargets:\n"
+                 "  - {metric: critical_speed_mps, min: 216 km/h}\n" % (over, grid))
+        out_path = os.path.join(d, "grid%d-out.yaml" % k)
+        rc, out, err = run("optimise", p, "-o", out_path)
+        lines = out.split("Buildable values", 1)[-1].splitlines()
+        want_line = ("the rounded design meets every target; smallest margin %.4g km/h (critical_speed_mps)"
+                     if met else
+                     "the rounded design does NOT meet every target: critical_speed_mps misses by %.4g km/h") % margin_kmh
+        check("%s: exit %d, rounded to %s, %s" % (grid, status, value, want_line),
+              rc == status and any(l.strip().endswith("-> " + value) for l in lines)
+              and any(l.strip() == want_line for l in lines), (rc, err, lines[:5]))
+        text = open(out_path).read() if os.path.exists(out_path) else ""
+        kn = float(value.split()[0])
+        check("%s: the written design holds the grid value" % grid,
+              "axle_cornering_stiffness: %g kN/rad" % kn in text and
+              (met or "does NOT meet every target" in text), text[:900])
+
+
 def main():
     with tempfile.TemporaryDirectory() as d:
         test_ucrit_understeer(d)
@@ -212,6 +251,7 @@ def main():
         test_explore_all_understeer(d)
         test_report_table(d)
         test_splice(d)
+        test_buildable(d)
         test_conflict_writes_compromise(d)
     print("1..%d" % len(results))
     for i, (name, ok, detail) in enumerate(results, 1):
