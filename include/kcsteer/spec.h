@@ -154,6 +154,12 @@ KCS_API void kcs_spec_target_format(char *buf, size_t size, const kcs_spec_targe
 /** @p t's wanted range as written: "70 to 95 km/h", ">= 60 m/s", "3 +/- 0.1 deg/g". */
 KCS_API void kcs_spec_target_range_text(char *buf, size_t size, const kcs_spec_target *t);
 
+/** For a speed target met (or not) at q with metric @p value: the margin and violation in
+ *  the metric's unit (+-HUGE_VAL where the speed does not exist), and @p multiplier (per
+ *  unit of q on entry) converted to per m/s of the nearer limit. */
+KCS_API void kcs_spec_target_speed_outcome(double *margin, double *violation, double *multiplier,
+                                           const kcs_spec_target *t, double q, double value, int met);
+
 /** Release a spec and its base design; NULL is a no-op. */
 KCS_API void kcs_spec_free(kcs_spec *spec);
 

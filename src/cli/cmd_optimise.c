@@ -262,6 +262,23 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_end_object(&j);
     }
     json_end_array(&j);
+    if (grid.n_grid) {
+        /* Buildable values: the rounded design, in the free parameters' design-file units. */
+        json_key(&j, "rounded");
+        json_begin_object(&j);
+        json_key(&j, "met");
+        json_bool(&j, grid.met);
+        json_key(&j, "x");
+        json_begin_array(&j);
+        for (size_t i = 0; i < r->n; i++)
+            json_num(&j, grid.x[i] / spec->free[i].field.default_scale);
+        json_end_array(&j);
+        json_kv_str(&j, "worst_target", spec->targets[grid.worst].name);
+        val_json(&j, "worst_margin", isfinite(grid.worst_margin) ? cli_val(grid.worst_margin)
+                                     : cli_none("none", grid.worst_margin > 0.0 ? "unbounded"
+                                                                                 : "the metric does not exist"));
+        json_end_object(&j);
+    }
     json_key(&j, "starts");
     json_int(&j, (long)r->starts);
     json_key(&j, "local_optima");

@@ -139,3 +139,25 @@ void kcs_spec_target_range_text(char *buf, size_t size, const kcs_spec_target *t
     else
         snprintf(buf, size, "<= %.6g%s%s", t->max / s, sp, u);
 }
+
+void kcs_spec_target_speed_outcome(double *margin, double *violation, double *multiplier,
+                                   const kcs_spec_target *t, double q, double value, int met)
+{
+    if (isfinite(value)) {
+        /* A speed that exists: margin and violation in its unit. */
+        *violation = met ? 0.0 : value < t->min ? t->min - value : value - t->max;
+        *margin = met ? fmin(value - t->min, t->max - value) : -*violation;
+    } else {
+        /* Beyond every speed or none: met without limit, or missed without measure. */
+        *violation = met ? 0.0 : HUGE_VAL;
+        *margin = met ? HUGE_VAL : -HUGE_VAL;
+    }
+    if (*multiplier == 0.0)
+        return;
+    /* Per unit of q, to per m/s of the nearer speed limit U: q_lim = +-1/U^2, so
+     * d q_lim / dU = -2 q_lim / U. */
+    const int lower = fabs(q - t->q_min) <= fabs(q - t->q_max);
+    const double ql = lower ? t->q_min : t->q_max;
+    const double u = ql == 0.0 ? HUGE_VAL : 1.0 / sqrt(fabs(ql));
+    *multiplier = isfinite(u) ? *multiplier * (-2.0 * ql / u) : 0.0;
+}

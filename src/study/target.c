@@ -328,25 +328,12 @@ static void fill_outcome(kcs_target_result *out, ctx *c, const double *x, const 
         if (t->form == KCS_TARGET_FORM_METRIC) {
             o->violation = excess(t, g[j]);
             o->margin = o->violation > 0.0 ? -o->violation : fmin(g[j] - t->min, t->max - g[j]);
-        } else if (isfinite(val)) {
-            /* A speed that exists: margin and violation in its unit. */
-            o->violation = o->met ? 0.0 : val < t->min ? t->min - val : val - t->max;
-            o->margin = o->met ? fmin(val - t->min, t->max - val) : -o->violation;
-        } else {
-            /* Beyond every speed or none: met without limit, or missed without measure. */
-            o->violation = o->met ? 0.0 : HUGE_VAL;
-            o->margin = o->met ? HUGE_VAL : -HUGE_VAL;
         }
         /* Ipopt's multiplier is per unit of the scaled target: per unit of the metric. */
         o->multiplier = out->run.mult_g && j < out->run.m ? out->run.mult_g[j] / c->scale[j] : 0.0;
-        if (t->form != KCS_TARGET_FORM_METRIC && o->multiplier != 0.0) {
-            /* Per unit of q, to per m/s of the nearer speed limit U: q_lim = +-1/U^2, so
-             * d q_lim / dU = -2 q_lim / U. */
-            const int lower = fabs(g[j] - t->q_min) <= fabs(g[j] - t->q_max);
-            const double ql = lower ? t->q_min : t->q_max;
-            const double u = ql == 0.0 ? HUGE_VAL : 1.0 / sqrt(fabs(ql));
-            o->multiplier = isfinite(u) ? o->multiplier * (-2.0 * ql / u) : 0.0;
-        }
+        if (t->form != KCS_TARGET_FORM_METRIC)
+            kcs_spec_target_speed_outcome(&o->margin, &o->violation, &o->multiplier, t, g[j], val,
+                                          o->met);
         o->limited_by[0] = '\0';
     }
     for (size_t j = 0; j < c->m; j++) {

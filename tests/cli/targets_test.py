@@ -237,8 +237,12 @@ def test_buildable(d):
         check("%s: exit %d, rounded to %s, %s" % (grid, status, value, want_line),
               rc == status and any(l.strip().endswith("-> " + value) for l in lines)
               and any(l.strip() == want_line for l in lines), (rc, err, lines[:5]))
-        text = open(out_path).read() if os.path.exists(out_path) else ""
+        rc, out, err = run("optimise", p, "--format", "json")
+        r = json.loads(out).get("rounded", {}) if out else {}
         kn = float(value.split()[0])
+        check("%s json: rounded x and met" % grid,
+              r.get("met") is met and abs(r.get("x", [0])[0] - kn * 1000) < 1e-6, r)
+        text = open(out_path).read() if os.path.exists(out_path) else ""
         check("%s: the written design holds the grid value" % grid,
               "axle_cornering_stiffness: %g kN/rad" % kn in text and
               (met or "does NOT meet every target" in text), text[:900])
