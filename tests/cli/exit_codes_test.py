@@ -82,7 +82,7 @@ def test_design_commands():
            3, err=first + "note: in vehicle 1 of the comparison\n")
     # Options outside the range where the model means anything: usage.
     expect("trim --speed 1e300", ["trim", "designs/buick-1949.yaml", "--speed", "1e300m/s", "--ay",
-                                  "0.3"], 2, err_re=r"^kcsteer trim: --speed 1e300: must be "
+                                  "0.3"], 2, err_re=r"^kcsteer trim: --speed 1e300m/s: must be "
                                                     r"between 1 and 100 m/s \(")
     expect("response above the critical speed",
            ["response", "designs/arbitrary-oversteer.yaml", "--speed", "50m/s"], 2,

@@ -76,7 +76,7 @@ BADNUM = re.compile(r"(?<![A-Za-z_])(-?nan|-?inf(inity)?)(?![A-Za-z_])", re.I)
 
 
 def test_dynamics_at_critical_speed():
-    u = "%.12g" % UCRIT
+    u = "%.12gm/s" % UCRIT
     rc, out, err = run("dynamics", OVER, "--speeds", u)
     row = [l for l in out.splitlines() if l.strip().startswith("40.70")]
     check("crit: dynamics exits 0", rc == 0, err)
@@ -113,7 +113,7 @@ SPEED_WHY = ("(the vehicle models' range: tyres need a rolling speed, and 100 m/
 
 
 def test_option_ranges():
-    for v, shown in (("1e300", "1e300"), ("1e-300", "1e-300")):
+    for v, shown in (("1e300m/s", "1e300m/s"), ("1e-300m/s", "1e-300m/s")):
         rc, out, err = run("trim", "designs/buick-1949.yaml", "--speed", v, "--ay", "0.3")
         check("range: trim --speed %s refused with the range" % v,
               rc == 2 and out == "" and err == usage(
@@ -136,12 +136,12 @@ def test_option_ranges():
         rc, out, err = run("trim", "designs/buick-1949.yaml", "--speed", "20m/s", opt, v)
         check("range: trim %s %s refused with the range" % (opt, v),
               rc == 2 and out == "" and err == usage("trim", msg), err)
-    rc, out, err = run("trim", OVER, "--speed", "%.12g" % UCRIT, "--steer", "1")
+    rc, out, err = run("trim", OVER, "--speed", "%.12gm/s" % UCRIT, "--steer", "1")
     check("range: trim --steer at the critical speed refused",
           rc == 2 and err == usage("trim", "--speed 40.6971 m/s: no steady turn holds a steer "
                                    "angle at the critical speed 40.70 m/s of this design; give "
                                    "--ay or --radius, or another speed"), err)
-    rc, out, err = run("trim", OVER, "--speed", "%.12g" % UCRIT, "--ay", "0.3", "--format", "json")
+    rc, out, err = run("trim", OVER, "--speed", "%.12gm/s" % UCRIT, "--ay", "0.3", "--format", "json")
     j = json.loads(out) if rc == 0 else {}
     # At Ucrit, L + K1 U^2 = 0: delta = (L + K1 U^2) r / U = 0 for any ay.
     check("range: trim --ay at the critical speed needs no steer",
@@ -259,8 +259,8 @@ def test_no_nan_anywhere():
                   ["dynamics", p, "--speeds", "20,40.6970514902,50m/s"], ["roll", p],
                   ["response", p, "--speed", "20m/s"], ["sweep", p, "--step", "0.25"],
                   ["steering", p], ["oncentre", p], ["sensitivity", p]]
-    cases += [["dynamics", OVER, "--speeds", "%.12g" % UCRIT],
-              ["trim", OVER, "--speed", "%.12g" % UCRIT, "--ay", "0.3"],
+    cases += [["dynamics", OVER, "--speeds", "%.12gm/s" % UCRIT],
+              ["trim", OVER, "--speed", "%.12gm/s" % UCRIT, "--ay", "0.3"],
               ["compare", "designs/sedan.yaml", OVER, "designs/buick-1949.yaml"]]
     found = []
     n = 0
