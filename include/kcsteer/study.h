@@ -45,6 +45,16 @@ KCS_API void kcs_spec_evaluator_free(kcs_spec_evaluator *ev);
 KCS_API size_t kcs_spec_eval(double *values, int *status, kcs_spec_evaluator *ev,
                              const double *x, kcs_error *err);
 
+/**
+ * As kcs_spec_eval(), and also each target's constrained quantity into @p q (optional,
+ * spec->n_targets): the metric itself, or q = K/L for a speed target, which is finite and
+ * smooth across neutral steer (kcs_spec_target_eval()). Speed targets' @p values are then
+ * speeds, HUGE_VAL where the speed lies beyond every speed (the critical speed of an
+ * understeering design).
+ */
+KCS_API size_t kcs_spec_eval_targets(double *q, double *values, int *status,
+                                     kcs_spec_evaluator *ev, const double *x, kcs_error *err);
+
 /** The working model: the base with the last free parameters applied (borrowed). */
 KCS_API const kcs_vehicle *kcs_spec_evaluator_vehicle(const kcs_spec_evaluator *ev);
 

@@ -29,8 +29,8 @@ static const char help[] =
     "  --ax G        longitudinal acceleration, g by default; negative is braking\n"
     "                (needs drive: or brakes: in the design; docs/traction.md): adds\n"
     "                the traction rows\n"
-    "  --speed V     forward speed for speed-sensitive assist (default 100 km/h; m/s by\n"
-    "                default); without a valve-curve family it changes nothing\n"
+    "  --speed V     forward speed for speed-sensitive assist, with its unit (default\n"
+    "                100 km/h); without a valve-curve family it changes nothing\n"
     "  --format F    text (default), json or csv\n"
     "  -o FILE       write to FILE (atomically) instead of standard output\n";
 

@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer optimise: meet a spec's targets with the least change, or say why they conflict. */
+#include <errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -26,8 +28,10 @@ static const char help[] =
     "hold it back; success is never reported for an infeasible spec.\n"
     "\n"
     "Options:\n"
-    "  -o OUT.yaml   write the optimised design (a valid design file, with a header saying\n"
-    "                what changed); only when every target is met\n"
+    "  -o OUT.yaml   write the optimised design: the base design's file with only the\n"
+    "                changed values replaced, in the units written, and a header saying\n"
+    "                what changed; when the targets conflict, the best compromise, its\n"
+    "                header marked 'does NOT meet every target' with the violations (exit 3)\n"
     "  --starts N    also start from N - 1 Sobol points of the free parameters' box and\n"
     "                report the distinct local optima; the best one is the result\n"
     "  --jobs N      run the starts in N worker processes (Ipopt is not thread-safe);\n"
@@ -39,24 +43,83 @@ static const char help[] =
     "Exit status: 0 every target met; 3 the targets conflict or the solve failed; 1 invalid\n"
     "spec or design; 4 the output could not be written.\n";
 
-/* A free parameter's value in its design-file unit, as text. */
+/* A free parameter's value in the unit its bounds were written in, as text. */
 static void show_param(char *buf, size_t size, const kcs_spec_param *p, double si)
 {
-    snprintf(buf, size, "%.6g%s%s", si / p->field.default_scale, p->field.default_unit[0] ? " " : "",
-             p->field.default_unit);
+    const char *u = p->unit[0] ? p->unit : p->field.default_unit;
+    const double s = p->unit[0] ? p->unit_scale : p->field.default_scale;
+    snprintf(buf, size, "%.6g%s%s", si / s, u[0] ? " " : "", u);
 }
 
 static void range_text(char *buf, size_t size, const kcs_spec_target *t)
 {
-    const char *u = t->metric->unit;
-    if (t->has_value)
-        snprintf(buf, size, "%g +/- %g %s", t->value, t->tolerance, u);
-    else if (isfinite(t->min) && isfinite(t->max))
-        snprintf(buf, size, "%g to %g %s", t->min, t->max, u);
-    else if (isfinite(t->min))
-        snprintf(buf, size, ">= %g %s", t->min, u);
+    kcs_spec_target_range_text(buf, size, t);
+}
+
+/* A target's value as written ("80.3 km/h"), or why it has none ("none: understeer"). */
+static void show_value(char *buf, size_t size, const kcs_spec_target *t, double v, double q)
+{
+    const char *why = isfinite(v) ? NULL : kcs_spec_target_none(t, q);
+    if (why)
+        snprintf(buf, size, "%s", why);
     else
-        snprintf(buf, size, "<= %g %s", t->max, u);
+        kcs_spec_target_format(buf, size, t, v, 5);
+}
+
+/* A margin or violation in the target's written unit; unbounded when the metric lies
+ * beyond every finite value. */
+static void show_margin(char *buf, size_t size, const kcs_spec_target *t, double m)
+{
+    if (isinf(m))
+        snprintf(buf, size, "%s", m > 0.0 ? "unbounded" : "none");
+    else
+        kcs_spec_target_format(buf, size, t, m, 4);
+}
+
+/* The optimum rounded to the `step:` / `values:` grids (n_grid 0: none in the spec). */
+static kcs_grid_result grid;
+
+/* The optimum's free parameters, SI. */
+static const double *opt_x(const kcs_target_result *r)
+{
+    static double x[KCS_SPEC_MAX_FREE];
+    for (size_t i = 0; i < r->n; i++)
+        x[i] = r->param[i].optimum;
+    return x;
+}
+
+/* The rounded design's standing, one line: "meets every target; smallest margin ...". */
+static void grid_text(char *buf, size_t size, const kcs_spec *spec)
+{
+    const kcs_spec_target *t = &spec->targets[grid.worst];
+    char m[48];
+    if (isinf(grid.worst_margin))
+        snprintf(m, sizeof m, "%s", grid.worst_margin > 0.0 ? "unbounded" : "none");
+    else
+        kcs_spec_target_format(m, sizeof m, t, fabs(grid.worst_margin), 4);
+    if (grid.met)
+        snprintf(buf, size, "the rounded design meets every target; smallest margin %s (%s)", m, t->name);
+    else
+        snprintf(buf, size, "the rounded design does NOT meet every target: %s misses by %s", t->name, m);
+}
+
+static void write_grid(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
+{
+    if (!grid.n_grid)
+        return;
+    fprintf(f, "\nBuildable values (step/values; %zu grid designs searched):\n", grid.tried);
+    for (size_t i = 0; i < r->n; i++) {
+        const kcs_spec_param *p = &spec->free[i];
+        if (!(p->step > 0.0 || p->n_values))
+            continue;
+        char a[64], b[64];
+        show_param(a, sizeof a, p, r->param[i].optimum);
+        show_param(b, sizeof b, p, grid.x[i]);
+        fprintf(f, "  %-38s %16s -> %s\n", p->path, a, b);
+    }
+    char line[256];
+    grid_text(line, sizeof line, spec);
+    fprintf(f, "  %s\n", line);
 }
 
 static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
@@ -77,15 +140,21 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         fprintf(f, "%-40s %16s %16s  %s\n", p->path, a, b,
                 r->param[i].at_upper ? "at upper" : r->param[i].at_lower ? "at lower" : "");
     }
-    fprintf(f, "\n%-38s %-26s %12s %12s %12s  %s\n", "target", "wanted", "base", "achieved", "margin",
-            "multiplier");
+    fprintf(f, "\n%-38s %-18s %-24s %18s %18s %14s  %s\n", "target", "at", "wanted", "base",
+            "achieved", "margin", "multiplier");
     for (size_t j = 0; j < r->m; j++) {
         const kcs_spec_target *t = &spec->targets[j];
         const kcs_target_outcome *o = &r->target[j];
-        char want[64];
+        char want[64], base[48], got[48], margin[48];
         range_text(want, sizeof want, t);
-        fprintf(f, "%-38s %-26s %12.5g %12.5g %12.4g  %.3g%s\n", t->name, want, o->base_value,
-                o->achieved, o->margin, o->multiplier, o->met ? "" : "  NOT MET");
+        show_value(base, sizeof base, t, o->base_value, o->base_q);
+        show_value(got, sizeof got, t, o->achieved, o->achieved_q);
+        show_margin(margin, sizeof margin, t, o->margin);
+        /* Per unit of the limit as written: per km/h for a target written in km/h. */
+        const double mult = o->multiplier * (t->unit[0] ? t->unit_scale : 1.0);
+        fprintf(f, "%-38s %-18s %-24s %18s %18s %14s  %.3g%s\n", t->name,
+                t->conditions[0] ? t->conditions : "-", want, base, got, margin, mult,
+                o->met ? "" : "  NOT MET");
     }
     int any = 0;
     for (size_t j = 0; j < r->m; j++) {
@@ -97,12 +166,19 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
             fputs("\nConflicts:\n", f);
         char want[64];
         range_text(want, sizeof want, t);
-        fprintf(f, "  %s %s is %.4g %s %s", t->name, want, o->violation, t->metric->unit,
-                o->achieved < t->min ? "short" : "over");
+        char by[48];
+        if (isfinite(o->violation)) {
+            kcs_spec_target_format(by, sizeof by, t, o->violation, 4);
+            fprintf(f, "  %s %s is %s %s", t->name, want, by, o->achieved < t->min ? "short" : "over");
+        } else {
+            show_value(by, sizeof by, t, o->achieved, o->achieved_q);
+            fprintf(f, "  %s %s is missed: %s", t->name, want, by);
+        }
         if (o->limited_by[0])
             fprintf(f, "; limited by %s", o->limited_by);
         fputc('\n', f);
     }
+    write_grid(f, spec, r);
     if (r->starts > 1) {
         fprintf(f, "\nMulti-start: %zu starts, %zu distinct feasible local optima (best first)\n",
                 r->starts, r->n_optima);
@@ -111,8 +187,9 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
                     r->optima[k].objective, r->optima[k].times_found,
                     r->optima[k].times_found == 1 ? "" : "s", r->optima[k].start);
     }
-    fputs("\nmargin: distance inside the wanted range (negative: violated); multiplier: change of "
-          "the objective per unit\nof the target's limit (Ipopt's constraint multiplier).\n",
+    fputs("\nat: the reference ay and the speed each target is evaluated at; margin: distance "
+          "inside the wanted range\n(negative: violated); multiplier: change of the objective per "
+          "unit of the target's limit (Ipopt's\nconstraint multiplier).\n",
           f);
 }
 
@@ -159,12 +236,25 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_begin_object(&j);
         json_kv_str(&j, "metric", t->name);
         json_kv_str(&j, "unit", t->metric->unit);
+        char want[64];
+        range_text(want, sizeof want, t);
+        json_kv_str(&j, "wanted", want);
+        json_kv_str(&j, "written_unit", t->unit[0] ? t->unit : t->metric->unit);
+        json_kv_str(&j, "at", t->conditions);
         json_kv_num(&j, "min", t->min);
         json_kv_num(&j, "max", t->max);
-        json_kv_num(&j, "base", o->base_value);
-        json_kv_num(&j, "achieved", o->achieved);
-        json_kv_num(&j, "margin", o->margin);
-        json_kv_num(&j, "violation", o->violation);
+        const char *why_base = kcs_spec_target_none(t, o->base_q);
+        const char *why_got = kcs_spec_target_none(t, o->achieved_q);
+        val_json(&j, "base", isfinite(o->base_value) ? cli_val(o->base_value)
+                                                     : cli_none("none", why_base));
+        val_json(&j, "achieved", isfinite(o->achieved) ? cli_val(o->achieved)
+                                                       : cli_none("none", why_got));
+        val_json(&j, "margin", isfinite(o->margin) ? cli_val(o->margin)
+                               : cli_none("none", o->margin > 0.0 ? "unbounded: the metric does "
+                                                                    "not exist on the met side"
+                                                                  : why_got));
+        val_json(&j, "violation", isfinite(o->violation) ? cli_val(o->violation)
+                                  : cli_none("none", why_got));
         json_kv_num(&j, "multiplier", o->multiplier);
         json_key(&j, "met");
         json_bool(&j, o->met);
@@ -172,6 +262,23 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_end_object(&j);
     }
     json_end_array(&j);
+    if (grid.n_grid) {
+        /* Buildable values: the rounded design, in the free parameters' design-file units. */
+        json_key(&j, "rounded");
+        json_begin_object(&j);
+        json_key(&j, "met");
+        json_bool(&j, grid.met);
+        json_key(&j, "x");
+        json_begin_array(&j);
+        for (size_t i = 0; i < r->n; i++)
+            json_num(&j, grid.x[i] / spec->free[i].field.default_scale);
+        json_end_array(&j);
+        json_kv_str(&j, "worst_target", spec->targets[grid.worst].name);
+        val_json(&j, "worst_margin", isfinite(grid.worst_margin) ? cli_val(grid.worst_margin)
+                                     : cli_none("none", grid.worst_margin > 0.0 ? "unbounded"
+                                                                                 : "the metric does not exist"));
+        json_end_object(&j);
+    }
     json_key(&j, "starts");
     json_int(&j, (long)r->starts);
     json_key(&j, "local_optima");
@@ -200,6 +307,196 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_end_array(&j);
     json_end_object(&j);
     json_finish(&j);
+}
+
+/* The header of a written design: what changed, and for a compromise the violations. */
+static size_t design_header(char *header, size_t size, const char *spec_file, const kcs_spec *spec,
+                            const kcs_target_result *res, int met)
+{
+    size_t len = (size_t)snprintf(header, size, "Optimised by kcsteer optimise %s\nbase design: %s\n",
+                                  spec_file, spec->design_path);
+    if (!met && len < size)
+        len += (size_t)snprintf(header + len, size - len,
+                                "the best compromise: this design does NOT meet every target\n");
+    if (len < size)
+        len += (size_t)snprintf(header + len, size - len, "%s; changed:", res->message);
+    for (size_t i = 0; i < res->n && len < size; i++) {
+        const kcs_spec_param *p = &spec->free[i];
+        if (res->param[i].optimum == res->param[i].base)
+            continue;
+        /* On a grid, the rounded value is what is written. */
+        const int on_grid = grid.n_grid && (p->step > 0.0 || p->n_values);
+        const double x = on_grid ? grid.x[i] : res->param[i].optimum;
+        char a[64], b[64], dl[64], from[96] = "";
+        show_param(a, sizeof a, p, res->param[i].base);
+        show_param(b, sizeof b, p, x);
+        show_param(dl, sizeof dl, p, x - res->param[i].base);
+        if (on_grid) {
+            char c[64];
+            show_param(c, sizeof c, p, res->param[i].optimum);
+            snprintf(from, sizeof from, ", on its grid, from %s", c);
+        }
+        len += (size_t)snprintf(header + len, size - len, "\n  %s: %s -> %s (%s%s%s)", p->path, a, b,
+                                x > res->param[i].base ? "+" : "", dl, from);
+    }
+    for (size_t j = 0; j < res->m && !met && len < size; j++) {
+        const kcs_spec_target *t = &spec->targets[j];
+        const kcs_target_outcome *o = &res->target[j];
+        if (o->met)
+            continue;
+        char want[64], got[48];
+        range_text(want, sizeof want, t);
+        show_value(got, sizeof got, t, o->achieved, o->achieved_q);
+        len += (size_t)snprintf(header + len, size - len, "\n  NOT MET: %s %s%s%s: %s", t->name, want,
+                                t->conditions[0] ? " at " : "", t->conditions, got);
+    }
+    return len;
+}
+
+/* x rounded to @p d significant digits. */
+static double round_sig(double x, int d)
+{
+    if (x == 0.0 || !isfinite(x))
+        return x;
+    char b[64];
+    snprintf(b, sizeof b, "%.*e", d - 1, x);
+    return strtod(b, NULL);
+}
+
+/* The fewest significant digits (3 to 15) with which the changed parameters may be
+ * written: rounding all of them moves no target by more than 1 % of its tolerance (half
+ * its range, or 5 % of its one limit), in the quantity it constrains. */
+static int digits_needed(const kcs_spec *spec, const kcs_target_result *res)
+{
+    kcs_vehicle v = *res->optimum;
+    double q0[KCS_SPEC_MAX_TARGETS];
+    for (size_t j = 0; j < res->m; j++)
+        if (kcs_spec_target_eval(&q0[j], NULL, &spec->targets[j], res->optimum, NULL))
+            q0[j] = (double)NAN;
+    for (int d = 3; d < 15; d++) {
+        for (size_t i = 0; i < res->n; i++)
+            kcs_vehicle_field_set(&v, &spec->free[i].field, round_sig(res->param[i].optimum, d));
+        int ok = 1;
+        for (size_t j = 0; j < res->m && ok; j++) {
+            const kcs_spec_target *t = &spec->targets[j];
+            double q, tol;
+            if (isfinite(t->q_min) && isfinite(t->q_max) && t->q_max > t->q_min)
+                tol = 0.5 * (t->q_max - t->q_min);
+            else
+                tol = 0.05 * fmax(fabs(isfinite(t->q_min) ? t->q_min : t->q_max), fabs(q0[j]));
+            ok = isnan(q0[j]) || (kcs_spec_target_eval(&q, NULL, t, &v, NULL) == KCS_OK &&
+                                  fabs(q - q0[j]) <= 0.01 * tol);
+        }
+        if (ok)
+            return d;
+    }
+    return 15;
+}
+
+/* The spec's base design file, read whole; NULL when it cannot be read. */
+static char *read_design_text(const char *path, size_t *len)
+{
+    FILE *f = NULL;
+    if (kcs_fileio_open_input(&f, path, NULL) != KCS_OK)
+        return NULL;
+    size_t cap = 1 << 16, n = 0;
+    char *b = malloc(cap);
+    for (size_t got; b && (got = fread(b + n, 1, cap - n, f)) > 0;) {
+        n += got;
+        if (n == cap) {
+            char *nb = realloc(b, cap *= 2);
+            if (!nb) {
+                free(b);
+                b = NULL;
+            }
+            b = nb;
+        }
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (bad) {
+        free(b);
+        return NULL;
+    }
+    *len = n;
+    return b;
+}
+
+/* The user's file with the changed free parameters replaced (docs/optimise.md). */
+static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
+                         const kcs_target_result *res, const char *header, kcs_error *e)
+{
+    size_t len = 0;
+    char *text = read_design_text(spec->design_path, &len);
+    if (!text) {
+        e->code = KCS_EIO;
+        snprintf(e->message, sizeof e->message, "cannot read '%.200s'", spec->design_path);
+        return KCS_EIO;
+    }
+    kcs_splice_value v[KCS_SPEC_MAX_FREE];
+    size_t n = 0;
+    const int d = digits_needed(spec, res);
+    for (size_t i = 0; i < res->n; i++)
+        if (res->param[i].optimum != res->param[i].base)
+            v[n++] = grid.n_grid && (spec->free[i].step > 0.0 || spec->free[i].n_values)
+                         ? (kcs_splice_value){&spec->free[i].field, grid.x[i], 15}
+                         : (kcs_splice_value){&spec->free[i].field, round_sig(res->param[i].optimum, d), d};
+    int rc = kcs_design_splice(out, out_len, text, len, v, n, header, NULL, e);
+    free(text);
+    return rc;
+}
+
+/* Write the optimised design to @p out; EXIT_OK or EXIT_IO. */
+static int write_design(const char *out, const char *spec_file, const kcs_spec *spec,
+                        const kcs_target_result *res, int met)
+{
+    char header[4096];
+    size_t hl = design_header(header, sizeof header, spec_file, spec, res, met);
+    if (hl < sizeof header)
+        snprintf(header + hl, sizeof header - hl,
+                 "\nvalues written to %d significant digits: no target moves by more than 1 %% of "
+                 "its tolerance", digits_needed(spec, res));
+    hl = strlen(header);
+    if (grid.n_grid && hl < sizeof header) {
+        char line[256];
+        grid_text(line, sizeof line, spec);
+        snprintf(header + hl, sizeof header - hl, "\nbuildable values (step/values): %s", line);
+    }
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    if (cli_check_output(out) != EXIT_OK)
+        return EXIT_IO;
+    char *text = NULL;
+    size_t len = 0;
+    if (splice_design(&text, &len, spec, res, header, &e) != KCS_OK) {
+        /* The file cannot be spliced: write the whole design instead, and say so. */
+        fprintf(stderr, "kcsteer optimise: %s; the design is written in full instead\n", e.message);
+        if (kcs_design_write_file(out, spec->base, res->optimum, header, &e) != KCS_OK) {
+            fprintf(stderr, "kcsteer optimise: %s\n", e.message);
+            return EXIT_IO;
+        }
+    } else {
+        kcs_fileio_out o;
+        int rc = kcs_fileio_open(&o, out, NULL, 0, &e);
+        if (rc == KCS_OK) {
+            if (fwrite(text, 1, len, o.f) != len) {
+                int en = errno;
+                kcs_fileio_abandon(&o);
+                rc = KCS_EIO;
+                snprintf(e.message, sizeof e.message, "cannot write '%.200s': %s", out, strerror(en));
+            } else {
+                rc = kcs_fileio_commit(&o, &e);
+            }
+        }
+        free(text);
+        if (rc != KCS_OK) {
+            fprintf(stderr, "kcsteer optimise: %s\n", e.message);
+            return EXIT_IO;
+        }
+    }
+    fprintf(stderr, "kcsteer optimise: %s written to %s\n",
+            met ? "optimised design" : "best compromise (does NOT meet every target)", out);
+    return EXIT_OK;
 }
 
 int cmd_optimise(int argc, char **argv)
@@ -300,6 +597,9 @@ int cmd_optimise(int argc, char **argv)
         status = res.interrupted ? 130 : EXIT_COMPUTE;
         goto out;
     }
+    memset(&grid, 0, sizeof grid);
+    if (!res.interrupted && kcs_target_round(&grid, spec, res.optimum ? opt_x(&res) : NULL, &e) != KCS_OK)
+        grid.n_grid = 0;
     out_stream o;
     if (out_open(&o, NULL)) {
         status = EXIT_IO;
@@ -315,33 +615,17 @@ int cmd_optimise(int argc, char **argv)
         fprintf(stderr, "kcsteer optimise: interrupted: the result above is partial%s; a rerun "
                         "starts clean (optimise does not resume)\n",
                 c.output ? " and no design was written" : "");
-    } else if (rc != KCS_OK) {
+    } else if (rc != KCS_OK && !(rc == KCS_EINFEASIBLE && c.output)) {
         status = EXIT_COMPUTE;
         if (c.output)
-            fprintf(stderr, "kcsteer optimise: not every target is met: %s not written\n", c.output);
+            fprintf(stderr, "kcsteer optimise: no result: %s not written\n", c.output);
     } else if (c.output && status == EXIT_OK) {
-        char header[4096];
-        size_t len = (size_t)snprintf(header, sizeof header,
-                                      "Optimised by kcsteer optimise %s\nbase design: %s\n"
-                                      "%s; changed:",
-                                      c.file, spec->design_path, res.message);
-        for (size_t i = 0; i < res.n && len < sizeof header; i++) {
-            const kcs_spec_param *p = &spec->free[i];
-            if (res.param[i].optimum == res.param[i].base)
-                continue;
-            char a[64], b[64];
-            show_param(a, sizeof a, p, res.param[i].base);
-            show_param(b, sizeof b, p, res.param[i].optimum);
-            len += (size_t)snprintf(header + len, sizeof header - len, "\n  %s: %s -> %s", p->path, a, b);
-        }
-        if (cli_check_output(c.output) != EXIT_OK) {
-            status = EXIT_IO;
-        } else if (kcs_design_write_file(c.output, spec->base, res.optimum, header, &e) != KCS_OK) {
-            fprintf(stderr, "kcsteer optimise: %s\n", e.message);
-            status = EXIT_IO;
-        } else {
-            fprintf(stderr, "kcsteer optimise: optimised design written to %s\n", c.output);
-        }
+        /* Met, or the best compromise of conflicting targets (marked so; exit 3). */
+        status = write_design(c.output, c.file, spec, &res, rc == KCS_OK && (!grid.n_grid || grid.met));
+        if (status == EXIT_OK && (rc != KCS_OK || (grid.n_grid && !grid.met)))
+            status = EXIT_COMPUTE;
+    } else if (rc != KCS_OK || (grid.n_grid && !grid.met)) {
+        status = EXIT_COMPUTE; /* the rounded design is what would be built */
     }
 out:
     kcs_target_result_dispose(&res);

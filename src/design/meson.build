@@ -10,6 +10,7 @@ kcs_design_sources = files(
   'design_kc.c',
   'design_plausible.c',
   'design_write.c',
+  'design_splice.c',
   'design_field.c',
   'tir.c',
   'tyre_mf.c',

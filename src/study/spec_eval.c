@@ -8,6 +8,7 @@
  * (src/roll.c) and the steering statics (kcs_steering_solve) is listed below by offset:
  * a field not listed feeds both, so a new field is never wrongly held fixed.
  */
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -145,8 +146,8 @@ const kcs_vehicle *kcs_spec_evaluator_vehicle(const kcs_spec_evaluator *ev)
     return &ev->w;
 }
 
-size_t kcs_spec_eval(double *values, int *status, kcs_spec_evaluator *ev, const double *x,
-                     kcs_error *err)
+static size_t eval_groups(double *values, int *status, kcs_spec_evaluator *ev, const double *x,
+                          kcs_error *err)
 {
     const kcs_spec *s = ev->spec;
     for (size_t i = 0; x && i < s->n_free; i++)
@@ -171,5 +172,56 @@ size_t kcs_spec_eval(double *values, int *status, kcs_spec_evaluator *ev, const 
             }
         }
     }
+    return failed;
+}
+
+/* A speed target constrains q = K/L, smooth across neutral steer (kcs_spec_target_eval());
+ * its value is the speed, HUGE_VAL where it lies beyond every speed. */
+static size_t eval_speed_targets(double *q, double *values, int *status, kcs_spec_evaluator *ev,
+                                 size_t failed, kcs_error *err)
+{
+    const kcs_spec *s = ev->spec;
+    int have_err = failed > 0;
+    for (size_t j = 0; j < s->n_targets; j++) {
+        const kcs_spec_target *t = &s->targets[j];
+        if (q)
+            q[j] = values[j];
+        if (t->form != KCS_TARGET_FORM_INVERSE_SPEED2)
+            continue;
+        int was = status ? status[j] : KCS_OK;
+        kcs_error e;
+        double qj = NAN, vj = NAN;
+        int rc = kcs_spec_target_eval(&qj, &vj, t, &ev->w, &e);
+        values[j] = vj;
+        if (q)
+            q[j] = qj;
+        if (status)
+            status[j] = rc;
+        if (rc != KCS_OK && was == KCS_OK) {
+            failed++;
+            if (err && !have_err)
+                *err = e, have_err = 1;
+        } else if (rc == KCS_OK && was != KCS_OK) {
+            failed--;
+        }
+    }
+    return failed;
+}
+
+size_t kcs_spec_eval(double *values, int *status, kcs_spec_evaluator *ev, const double *x,
+                     kcs_error *err)
+{
+    return kcs_spec_eval_targets(NULL, values, status, ev, x, err);
+}
+
+size_t kcs_spec_eval_targets(double *q, double *values, int *status, kcs_spec_evaluator *ev,
+                             const double *x, kcs_error *err)
+{
+    int st[KCS_SPEC_MAX_TARGETS];
+    size_t failed = eval_groups(values, st, ev, x, err);
+    failed = eval_speed_targets(q, values, st, ev, failed, err);
+    if (status)
+        for (size_t j = 0; j < ev->spec->n_targets; j++)
+            status[j] = st[j];
     return failed;
 }

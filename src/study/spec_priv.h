@@ -70,6 +70,9 @@ int kcs_spec__get_quantity(spec_loader *ld, const char *label, const yaml_node_t
                            const yaml_node_t *val, const char *unit, double *si, char **text_out);
 /** SI value of one @p unit ("" = 1). */
 double kcs_spec__unit_scale(const char *unit);
+/** The unit part of a quantity's text ("km/h" of "70 km/h"), copied to @p buf; "" when the
+ *  number is bare or the unit does not fit. */
+void kcs_spec__written_unit(char *buf, size_t size, const char *text);
 /** Called for each first occurrence of a text key of a mapping. */
 typedef void (*pair_fn)(spec_loader *ld, const char *k, const yaml_node_t *key,
                         const yaml_node_t *val, void *payload);

@@ -93,9 +93,11 @@ void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
         REPORT_VALUE(ld, KCS_ESCHEMA, t.key[T_METRIC], t.val[T_METRIC], "%s", e.message);
         return;
     }
-    kcs_spec_target tg = {m, m->name, {0.0, 0.0}, -NO_LIMIT, NO_LIMIT, 0, 0.0, 0.0, 1.0,
-                          mark_loc(ld, item->start_mark)};
+    kcs_spec_target tg = {.metric = m, .name = m->name, .min = -NO_LIMIT, .max = NO_LIMIT,
+                          .weight = 1.0, .where = mark_loc(ld, item->start_mark)};
     snprintf(t.what, sizeof t.what, "%s (%s)", t.label, m->name);
+
+    char cond_ay[32] = "0 g", cond_speed[32] = "100 km/h";
 
     /* Arguments: SI; each must be one the metric depends on. */
     static const struct { int slot; unsigned flag; const char *unit; } args[] = {
@@ -123,7 +125,16 @@ void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
             tg.args.ay_mps2 = x;
         else
             tg.args.speed_mps = x;
+        snprintf(i == T_AY ? cond_ay : cond_speed, sizeof cond_ay, "%s", text);
         free(text);
+    }
+    /* Where the target is evaluated, as written (the defaults otherwise). */
+    if (m->args & KCS_METRIC_ARG_AY)
+        snprintf(tg.conditions, sizeof tg.conditions, "%.30s", cond_ay);
+    if (m->args & KCS_METRIC_ARG_SPEED) {
+        size_t used = strlen(tg.conditions);
+        snprintf(tg.conditions + used, sizeof tg.conditions - used, "%s%.30s", used ? ", " : "",
+                 cond_speed);
     }
 
     /* Limits, in the metric's unit. */
@@ -151,6 +162,11 @@ void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
                       !t.suggested[T_MAX];
     if (shape_known)
         limit_rules(ld, &t, item, ok, v, texts);
+    /* Echo the limits in the unit of the first one written (value, min, else max). */
+    for (int i = T_VALUE; i < T_WEIGHT && !tg.unit[0]; i++)
+        if (texts[i] && i != T_TOL)
+            kcs_spec__written_unit(tg.unit, sizeof tg.unit, texts[i]);
+    tg.unit_scale = tg.unit[0] ? kcs_spec__unit_scale(tg.unit) / scale : 1.0;
     for (int i = 0; i < T_N; i++)
         free(texts[i]);
     if (ld->diags->count + ld->diags->dropped > before)
@@ -169,5 +185,6 @@ void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
     }
     if (t.key[T_WEIGHT])
         tg.weight = v[T_WEIGHT];
+    kcs_spec_target_set_form(&tg);
     s->targets[s->n_targets++] = tg;
 }

@@ -167,6 +167,32 @@ double kcs_spec__unit_scale(const char *unit)
     return u.scale;
 }
 
+void kcs_spec__written_unit(char *buf, size_t size, const char *text)
+{
+    const char *p = text;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    if (*p == '+' || *p == '-')
+        p++;
+    while ((*p >= '0' && *p <= '9') || *p == '.')
+        p++;
+    if ((*p == 'e' || *p == 'E') && ((p[1] >= '0' && p[1] <= '9') ||
+                                     ((p[1] == '+' || p[1] == '-') && p[2] >= '0' && p[2] <= '9'))) {
+        p += 2;
+        while (*p >= '0' && *p <= '9')
+            p++;
+    }
+    while (*p == ' ' || *p == '\t')
+        p++;
+    size_t n = strlen(p);
+    while (n > 0 && (p[n - 1] == ' ' || p[n - 1] == '\t'))
+        n--;
+    if (n >= size)
+        n = 0;
+    memcpy(buf, p, n);
+    buf[n] = '\0';
+}
+
 /* Iterate a mapping's pairs, reporting non-scalar keys and duplicates (with a note at the
  * first). Calls @p fn for each first occurrence of a text key. */
 void kcs_spec__walk_pairs(spec_loader *ld, const char *where, const yaml_node_t *map, pair_fn fn,

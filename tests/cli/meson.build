@@ -149,3 +149,8 @@ test('tyre', python3, args : [files('tyre_test.py'), kcs_cli, meson.project_sour
 # the synthetic data/ files against designs/sedan.yaml, designs/sedan-measured.yaml.
 test('kc', python3, args : [files('kc_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
+# Targets as engineers mean them (issue 11): speed targets across neutral steer (closed
+# forms of the 2-DOF car), units as written, the conditions of each target, the best
+# compromise written when targets conflict.
+test('targets', python3, args : [files('targets_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)

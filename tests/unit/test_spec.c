@@ -164,10 +164,21 @@ static void test_bundled(void)
     CHECK(!t->has_value);
     CHECK_REL(t->min, 70.0 / 3.6, 1e-12); /* km/h -> the metric's m/s */
     CHECK_REL(t->max, 95.0 / 3.6, 1e-12);
+    CHECK_STR(t->unit, "km/h");
+    CHECK_REL(t->unit_scale, 1.0 / 3.6, 1e-12);
+    CHECK_STR(t->conditions, "0 g, 100 km/h");
     t = &s->targets[2];
     CHECK_STR(t->name, "torque_gradient_0g_Nm_per_g");
     CHECK_REL(t->min, 20.0, EPS); /* bare: the metric's N*m/g */
     CHECK_REL(t->args.speed_mps, 100.0 / 3.6, 1e-12);
+    CHECK_STR(t->conditions, "100 km/h"); /* it does not depend on ay */
+    t = &s->targets[4];
+    CHECK_STR(t->name, "critical_speed_mps");
+    CHECK(t->form == KCS_TARGET_FORM_INVERSE_SPEED2);
+    /* Ucrit >= 250 km/h is K/L >= -1/(250/3.6 m/s)^2; no upper limit. */
+    CHECK_REL(t->q_min, -1.0 / ((250.0 / 3.6) * (250.0 / 3.6)), 1e-12);
+    CHECK(t->q_max == HUGE_VAL);
+    CHECK_STR(t->conditions, "0.4 g, 100 km/h");
 
     /* The targets are met at the point the spec's comment names: torsion bar 1.1 N*m/deg. */
     kcs_vehicle v = *kcs_design_vehicle(s->base);
@@ -175,7 +186,8 @@ static void test_bundled(void)
     for (size_t i = 0; i < s->n_targets; i++) {
         double x = NAN;
         kcs_error e;
-        CHECK_OK(kcs_metric_eval(&x, s->targets[i].metric, &v, &s->targets[i].args, &e), &e);
+        /* x is HUGE_VAL for the critical speed of the understeering sedan: none, met. */
+        CHECK_OK(kcs_spec_target_eval(NULL, &x, &s->targets[i], &v, &e), &e);
         CHECK(x >= s->targets[i].min && x <= s->targets[i].max);
         if (!(x >= s->targets[i].min && x <= s->targets[i].max))
             kcst_note("%s = %g outside [%g, %g]", s->targets[i].name, x, s->targets[i].min,
@@ -210,7 +222,7 @@ static void test_units_and_defaults(void)
                    "  vehicle.cg_to_front_axle: {min: 1000 mm, max: 1.1}\n"
                    "targets:\n"
                    "  - {metric: K_deg_per_g, at_ay: 2.4517 m/s^2, min: 0.05 rad/g}\n"
-                   "  - {metric: yaw_natural_frequency_hz, at_speed: 27.78, max: 1.5}\n"
+                   "  - {metric: yaw_natural_frequency_hz, at_speed: 27.78 m/s, max: 1.5}\n"
                    "  - {metric: characteristic_speed_mps, max: 90 km/h, weight: 0.5}\n"),
              dl.count ? &dl.items[0] : NULL);
     show(&dl);
