@@ -14,7 +14,7 @@
 
 #include "common.h"
 #include "error.h"
-#include "metrics.h"
+#include "design.h"
 
 /** One value to write. */
 typedef struct kcs_splice_value {

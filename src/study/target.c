@@ -320,7 +320,7 @@ static void fill_outcome(kcs_target_result *out, ctx *c, const double *x, const 
         kcs_target_outcome *o = &out->target[j];
         double val = g[j];
         if (t->form != KCS_TARGET_FORM_METRIC)
-            kcs_spec_target_eval(NULL, &val, t, c->w, NULL);
+            kcs_spec_target_eval(NULL, &val, t, kcs_spec_evaluator_vehicle(c->ev), NULL);
         o->achieved = val;
         o->base_value = c->base_val[j];
         o->achieved_q = g[j];

@@ -150,7 +150,7 @@ def test_option_tables():
            usage("budget", "unknown option '-ojson.txt'"))
     expect("roll --: not an end-of-options marker", ["roll", sedan, "--"], 2,
            usage("roll", "unknown option '--'"))
-    expect("trim --radius at the end: needs a value", ["trim", sedan, "--speed", "20", "--radius"], 2,
+    expect("trim --radius at the end: needs a value", ["trim", sedan, "--speed", "20m/s", "--radius"], 2,
            usage("trim", "option '--radius' needs a value"))
     # One message for a missing value (schema printed a second, "unknown format ''").
     expect("schema --format without a value: one message", ["schema", "--format"], 2,

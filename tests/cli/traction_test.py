@@ -113,14 +113,14 @@ with tempfile.TemporaryDirectory() as tmp:
     # trim --ax: the 2-DOF turn with the budget's effective stiffnesses at ax. Steady
     # state at U, ay: delta = L/R + K ay (constant radius and speed alike for the 2-DOF
     # model), with K the FWD 0.2 g gradient derived above.
-    rc, out, e = run("trim", fwd, "--speed", "20", "--ay", "0.3", "--ax", "0.2", "--format", "json")
+    rc, out, e = run("trim", fwd, "--speed", "20m/s", "--ay", "0.3", "--ax", "0.2", "--format", "json")
     t = json.loads(out) if rc == 0 else {}
     ay = 0.3 * G
     want = math.degrees(L / (20.0 ** 2 / ay) + k * ay)
     check("trim --ax: steer = L/R + K ay with the traction K", rc == 0
           and abs(t["steer_angle_deg"] - want) < 1e-9 * want
           and t["longitudinal_acceleration_g"] == 0.2, f"{t.get('steer_angle_deg')} vs {want}")
-    expect("trim --ax without drive: what to add", ["trim", bare, "--speed", "20", "--ay", "0.3",
+    expect("trim --ax without drive: what to add", ["trim", bare, "--speed", "20m/s", "--ay", "0.3",
                                                     "--ax", "0.1"], 1,
            f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
            "drive: {layout: FWD, RWD or AWD} to the design\n")

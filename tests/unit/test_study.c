@@ -45,7 +45,7 @@ static const char *const SPEC =
     "  - {metric: roll_gradient_deg_per_g, max: 10}\n"
     "  - {metric: K_deg_per_g, at_ay: 0.3 g, min: 1}\n"
     "  - {metric: torque_gradient_0g_Nm_per_g, at_speed: 100 km/h, min: 1}\n"
-    "  - {metric: characteristic_speed_mps, min: 1}\n"
+    "  - {metric: characteristic_speed_mps, min: 1 m/s}\n"
     "  - {metric: yaw_damping_ratio, at_speed: 30 m/s, min: 0.1}\n"
     "  - {metric: Dr_deg_per_g, at_ay: 0.3 g, min: 0}\n";
 
