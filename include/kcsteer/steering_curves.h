@@ -34,6 +34,8 @@ typedef struct kcs_steering_curve_opts {
     double ay_step_mps2;                  ///< 0: 0.01 g (at most KCS_STEERING_CURVE_MAX points)
     size_t valve_n;                       ///< 0: 61 torques from 0 to the curve's end
     double parking_step_rad;              ///< 0: 0.5 deg, from 0 to lock
+    double ax_mps2;                       ///< longitudinal acceleration of the vs-ay curves
+                                          ///< (0: none; docs/traction.md "steering --ax")
 } kcs_steering_curve_opts;
 
 /** The power-steering curve set of a design (docs/steering.md "Outputs"). */
@@ -59,7 +61,9 @@ typedef struct kcs_steering_curves {
  * vs-ay curves (torsion-bar and steering-wheel torque, total steering force,
  * steering-system understeer) at speed @p opts->speed_mps, and the parking effort. The
  * road-wheel angle at each ay is the linear estimate L ay/U^2 + K_rest ay, K_rest the
- * 0 g budget K without its steering share. @p opts may be NULL. Allocates nothing
+ * 0 g budget K without its steering share. At ax != 0 K is the budget's at ax and the
+ * Ackermann part is L ay/(U^2 (1 + S)), S = Fx_f (k_f c_f + k_r c_r) from its
+ * tractive_lateral rows (docs/traction.md). @p opts may be NULL. Allocates nothing
  * (the struct is large: allocate it, do not put it on a small stack).
  *
  * @return KCS_OK; KCS_EINVAL (no steering ratio, bad options); a budget error at 0 g

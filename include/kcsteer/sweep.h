@@ -78,10 +78,12 @@ typedef struct kcs_sweep_options {
     double speed_max_mps;              ///< stop when a test needs more; default 100 m/s
     double diff_step_mps2;             ///< central-difference step of the reconciliation
                                        ///< and of K (Richardson over h, h/2, h/4); default 0.002 m/s^2
+    double ax_mps2;                    ///< constant longitudinal acceleration (negative: braking);
+                                       ///< default 0 (docs/traction.md, "Sweeps at ax")
 } kcs_sweep_options;
 
 #define KCS_SWEEP_OPTIONS_INIT                                                                     \
-    {1, KCS_TEST_CONSTANT_RADIUS, 100.0, 100.0 / 3.6, 0.0, 0.0, 0.01 * KCS_G_MPS2, 100.0, 0.002}
+    {1, KCS_TEST_CONSTANT_RADIUS, 100.0, 100.0 / 3.6, 0.0, 0.0, 0.01 * KCS_G_MPS2, 100.0, 0.002, 0.0}
 
 /** One steady turn. Angles in rad, SI; a turn-relative sign convention (see the top). */
 typedef struct kcs_sweep_point {
@@ -125,6 +127,9 @@ typedef struct kcs_sweep_point {
     double torsion_bar_torque_nm;      ///< kcs_steering_solve() at the front axle force
     double steering_wheel_torque_nm;   ///< quasi-static, without friction
     double assist_pressure_pa;
+    double ax_mps2;                    ///< the sweep's longitudinal acceleration
+    double traction_front[KCS_TROW_COUNT]; ///< traction rows of Df (linear tyres; 0 at ax = 0)
+    double traction_rear[KCS_TROW_COUNT];  ///< traction rows of Dr
 } kcs_sweep_point;
 
 /** How a sweep went. */
@@ -177,6 +182,14 @@ KCS_API size_t kcs_sweep_capacity(const kcs_vehicle *v, const kcs_sweep_options 
 KCS_API int kcs_sweep_point_compute(kcs_sweep_point *out, const kcs_vehicle *v, double ay_mps2,
                                     double radius_m, double speed_mps, double diff_step_mps2,
                                     kcs_error *err);
+
+/**
+ * kcs_sweep_point_compute() at longitudinal acceleration @p ax_mps2 (docs/traction.md);
+ * ax = 0 is kcs_sweep_point_compute(). Also the errors of kcs_traction_state_compute().
+ */
+KCS_API int kcs_sweep_point_compute_ax(kcs_sweep_point *out, const kcs_vehicle *v, double ay_mps2,
+                                       double ax_mps2, double radius_m, double speed_mps,
+                                       double diff_step_mps2, kcs_error *err);
 
 /**
  * Sweep lateral acceleration from 0 in steps of @p opt->ay_step_mps2 following the

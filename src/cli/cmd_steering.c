@@ -10,7 +10,8 @@
 
 static const char help[] =
     "usage: kcsteer steering FILE [--speed V] [--ay-max G] [--step G] [--parking-torque M]\n"
-    "                             [--table vs-ay|valve|parking] [--format text|json|csv]\n"
+    "                             [--table vs-ay|valve|parking] [--ax G]\n"
+    "                             [--format text|json|csv]\n"
     "                             [-o FILE]\n"
     "\n"
     "The steering system of a design (docs/steering.md, docs/physics.md 7):\n"
@@ -36,6 +37,9 @@ static const char help[] =
     "  --parking-torque M   scrub torque per front tyre at static load, N*m by default;\n"
     "                       replaces front.tyre.parking_torque for this run\n"
     "  --table T            the CSV table: vs-ay (default), valve or parking\n"
+    "  --ax G               longitudinal acceleration of the vs-ay curves, g (negative:\n"
+    "                       braking): the steering-wheel angle with the budget's K at ax\n"
+    "                       (docs/traction.md); the torques stay those of F_f ay\n"
     "  --format F           text (default), json (every curve set) or csv\n"
     "  -o FILE              write to FILE (atomically) instead of standard output\n"
     "\n"
@@ -304,9 +308,15 @@ int cmd_steering(int argc, char **argv)
     /* SI throughout: cli_parse_quantity converts "0.05" (g by default) to m/s^2. */
     double speed = KCS_REFERENCE_SPEED_MPS, ay_max = MPS2_PER_G, step = 0.05 * MPS2_PER_G, parking = (double)NAN;
     table_kind table = TABLE_AY;
+    double ax = 0.0;
     for (int i = 1; i < argc; i++) {
         const char *val;
         int m;
+        if ((m = opt_value(argc, argv, &i, "--ax", &val, "steering")) != 0) {
+            if (m < 0 || cli_parse_ax(&ax, "steering", val))
+                return EXIT_USAGE;
+            continue;
+        }
         struct { const char *name, *unit; double *dst; } q[] = {
             {"--speed", "m/s", &speed},
             {"--ay-max", "g", &ay_max},
@@ -387,6 +397,7 @@ int cmd_steering(int argc, char **argv)
     opts.speed_mps = speed;
     opts.ay_max_mps2 = ay_max;
     opts.ay_step_mps2 = step;
+    opts.ax_mps2 = ax;
     kcs_error e;
     int rc = kcs_steering_curves_compute(curves, &v, &opts, &e);
     if (rc != KCS_OK) {

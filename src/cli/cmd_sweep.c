@@ -12,7 +12,7 @@
 static const char help[] =
     "usage: kcsteer sweep FILE [--test constant-radius|constant-speed|constant-steer]\n"
     "                          [--radius R] [--speed V] [--swa A] [--ay-max G] [--step G]\n"
-    "                          [--format text|json|csv] [-o FILE]\n"
+    "                          [--ax G] [--format text|json|csv] [-o FILE]\n"
     "\n"
     "Nonlinear quasi-static cornering: the steady turn at each lateral acceleration from\n"
     "0 g in steps of --step, per wheel: load transfer, roll, K&C steer and camber (gradients\n"
@@ -47,6 +47,8 @@ static const char help[] =
     "  --ay-max G    last lateral acceleration, g by default (0.8 g with linear tyres,\n"
     "                1.5 g with the saturating tyre, where the limit ends the sweep)\n"
     "  --step G      lateral-acceleration step, g by default (0.01)\n"
+    "  --ax G        constant longitudinal acceleration, g (negative: braking): the\n"
+    "                sweep under power or braking with the traction rows (docs/traction.md)\n"
     "  --format F    text (default), json or csv (one row per point)\n"
     "  -o FILE       write to FILE (atomically) instead of standard output\n"
     "\n"
@@ -153,6 +155,30 @@ static void num(FILE *f, int width, int prec, double x)
         fprintf(f, " %*s", width, "-");
 }
 
+/* The traction rows per point (a sweep at ax != 0). */
+static void write_traction_text(FILE *f, const kcs_vehicle *v, const kcs_sweep_point *pts,
+                                const kcs_sweep_summary *s)
+{
+    if (kcs_sweep_saturating(v)) {
+        fprintf(f, "\nTraction rows: with the Magic Formula the tangent stiffness of the solve\n"
+                   "carries the load shift and the ellipse (tyre and load_transfer rows); the\n"
+                   "tractive_aligning and tractive_lateral effects are in the residual.\n");
+        return;
+    }
+    fprintf(f, "\nTraction rows (deg/g): longitudinal_transfer, combined_slip, tractive_aligning,\n"
+               "tractive_lateral; front then rear\n");
+    fprintf(f, "%6s %8s %8s %8s %8s %8s %8s %8s %8s\n", "ay g", "f lg_tr", "f cb_sl", "f tr_al",
+            "f tr_lt", "r lg_tr", "r cb_sl", "r tr_al", "r tr_lt");
+    for (size_t i = 0; i < s->n_points; i++) {
+        const kcs_sweep_point *p = &pts[i];
+        fprintf(f, "%6.3f", p->ay_mps2 / MPS2_PER_G);
+        for (int a = 0; a < 2; a++)
+            for (int r = 0; r < KCS_TROW_COUNT; r++)
+                fprintf(f, " %8.4f", DEG_PER_G((a ? p->traction_rear : p->traction_front)[r]));
+        fputc('\n', f);
+    }
+}
+
 static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
                        const kcs_sweep_summary *s)
 {
@@ -167,6 +193,12 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
         fprintf(f, ", steering-wheel angle %.2f deg", DEG(s->steering_wheel_angle_rad));
     fprintf(f, "; ay 0 to %.3f g in %.4f g steps; tyres: %s\n", s->ay_max_mps2 / MPS2_PER_G,
             s->ay_step_mps2 / MPS2_PER_G, tyre_model(v));
+    const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
+    if (ax != 0.0)
+        fprintf(f, "Longitudinal acceleration %+.3f g (%s), drive %s; Df and Dr include the\n"
+                   "traction rows (docs/traction.md), K and the residual at constant radius.\n",
+                ax / MPS2_PER_G, ax > 0.0 ? "under power" : "braking",
+                kcs_drive_layout_name(v->drive.layout));
     fprintf(f, "Convention: K > 0 understeer; steer out of the turn positive on both axles; wheels\n"
                "outer/inner to the turn; delta = steering-wheel angle / ratio; K tangent =\n"
                "d(delta - L/R)/d(ay) along the test, secant = (delta - L/R)/ay.\n\n");
@@ -250,6 +282,8 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
             fputc('\n', f);
         }
     }
+    if (ax != 0.0)
+        write_traction_text(f, v, pts, s);
     fprintf(f, "\nStopped (%s): %s\n", kcs_sweep_stop_name(s->stop), s->message);
     if (isfinite(s->limit_ay_mps2))
         fprintf(f, "limit lateral acceleration   %.4f g%s%s%s\n", s->limit_ay_mps2 / MPS2_PER_G,
@@ -281,6 +315,11 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
     json_kv_num(&j, "steering_wheel_angle_deg", DEG(s->steering_wheel_angle_rad));
     json_kv_num(&j, "ay_max_g", s->ay_max_mps2 / MPS2_PER_G);
     json_kv_num(&j, "ay_step_g", s->ay_step_mps2 / MPS2_PER_G);
+    const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
+    if (ax != 0.0) {
+        json_kv_num(&j, "ax_g", ax / MPS2_PER_G);
+        json_kv_str(&j, "drive", kcs_drive_layout_name(kcs_design_vehicle(d)->drive.layout));
+    }
     json_key(&j, "summary");
     json_begin_object(&j);
     json_kv_str(&j, "stop", kcs_sweep_stop_name(s->stop));
@@ -319,6 +358,11 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
                 snprintf(key, sizeof key, "%s_deg_per_g", kcs_budget_row_name((kcs_budget_row)r));
                 json_kv_num(&j, key, DEG_PER_G(row[r]));
             }
+            for (int r = 0; ax != 0.0 && r < KCS_TROW_COUNT; r++) {
+                char key[64];
+                snprintf(key, sizeof key, "%s_deg_per_g", kcs_traction_row_name((kcs_traction_row)r));
+                json_kv_num(&j, key, DEG_PER_G((a ? p->traction_rear : p->traction_front)[r]));
+            }
             json_end_object(&j);
         }
         json_end_object(&j);
@@ -336,6 +380,11 @@ static void write_csv(FILE *f, const kcs_sweep_point *pts, const kcs_sweep_summa
     for (int a = 0; a < 2; a++)
         for (int r = 0; r < KCS_ROW_COUNT; r++)
             fprintf(f, ",%s_%s_deg_per_g", a ? "rear" : "front", kcs_budget_row_name((kcs_budget_row)r));
+    const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
+    for (int a = 0; ax != 0.0 && a < 2; a++)
+        for (int r = 0; r < KCS_TROW_COUNT; r++)
+            fprintf(f, ",%s_%s_deg_per_g", a ? "rear" : "front",
+                    kcs_traction_row_name((kcs_traction_row)r));
     fputc('\n', f);
     for (size_t i = 0; i < s->n_points; i++) {
         const kcs_sweep_point *p = &pts[i];
@@ -348,6 +397,11 @@ static void write_csv(FILE *f, const kcs_sweep_point *pts, const kcs_sweep_summa
             for (int r = 0; r < KCS_ROW_COUNT; r++) {
                 fputc(',', f);
                 csv_num(f, DEG_PER_G((a ? p->rear : p->front)[r]));
+            }
+        for (int a = 0; ax != 0.0 && a < 2; a++)
+            for (int r = 0; r < KCS_TROW_COUNT; r++) {
+                fputc(',', f);
+                csv_num(f, DEG_PER_G((a ? p->traction_rear : p->traction_front)[r]));
             }
         fputc('\n', f);
     }
@@ -381,6 +435,11 @@ int cmd_sweep(int argc, char **argv)
                                          "constant-steer)", val);
                 return EXIT_USAGE;
             }
+            continue;
+        }
+        if ((m = opt_value(argc, argv, &i, "--ax", &val, "sweep")) != 0) {
+            if (m < 0 || cli_parse_ax(&o.ax_mps2, "sweep", val))
+                return EXIT_USAGE;
             continue;
         }
         struct { const char *name; const char *unit; double *dst; int *flag; } q[] = {

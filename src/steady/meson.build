@@ -3,6 +3,7 @@
 kcs_steady_sources = files(
   'reconcile.c',
   'sweep.c',
+  'sweep_ax.c',
   'steering_curves.c',
   'oncentre.c',
 )

@@ -10,6 +10,7 @@
 #include <kcsteer/budget.h>
 #include <kcsteer/steering.h>
 #include <kcsteer/steering_curves.h>
+#include <kcsteer/traction.h>
 
 #include "../base/base.h"
 
@@ -103,9 +104,14 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
     /* Road-wheel angle of the linear steady turn without the steering system's own share,
      * which kcs_steering_at_ay() adds back as the compliance steer at each ay. */
     kcs_budget b;
-    int rc = kcs_budget_compute_at(&b, v, 0.0, o.speed_mps, err);
+    int rc = kcs_budget_compute_ax(&b, v, 0.0, o.ax_mps2, o.speed_mps, err);
     if (rc)
         return rc;
+    /* Fx_f delta at constant speed: delta = (L/U^2 + K'') ay / (1 + S), K = K''/(1 + S) the
+     * budget's constant-radius K; its tractive_lateral rows are -c_f k_f Fx_f K, +c_r k_r Fx_f K. */
+    const double tl = b.traction_rear[KCS_TROW_TRACTIVE_LATERAL] -
+                      b.traction_front[KCS_TROW_TRACTIVE_LATERAL];
+    const double sfx = b.k_rad_per_mps2 != 0.0 ? tl / b.k_rad_per_mps2 : 0.0;
     kcs_steering_point p0;
     rc = kcs_steering_solve(&p0, v, 0.0, o.speed_mps, err);
     if (rc)
@@ -118,7 +124,7 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
         const double ay = i == out->ay_n - 1 && fabs(steps * o.ay_step_mps2 - o.ay_max_mps2) < 1e-9 * o.ay_max_mps2
                               ? o.ay_max_mps2
                               : (double)i * o.ay_step_mps2;
-        const double road_wheel = (L / U2 + k_rest) * ay;
+        const double road_wheel = (L / (U2 * (1.0 + sfx)) + k_rest) * ay;
         rc = isfinite(road_wheel) ? kcs_steering_at_ay(&out->ay[i], v, ay, o.speed_mps, road_wheel, err)
                                   : KCS_OK;
         if (rc)

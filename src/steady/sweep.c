@@ -36,6 +36,7 @@
 
 #include "../base/base.h"
 #include "../model/model.h"
+#include "sweep_priv.h"
 
 #define PI 3.14159265358979323846
 #define HALF_PI (0.5 * PI)
@@ -48,6 +49,7 @@ typedef struct tyre_model {
     int mf;                 ///< Magic Formula on
     double C, E, mu0, sens, fzn;
     double xpeak;           ///< B alpha at a single tyre's peak; +inf when the curve has none
+    double g;               ///< friction-ellipse scale of the characteristic (1 at ax = 0)
 } tyre_model;
 
 typedef struct model {
@@ -61,6 +63,7 @@ typedef struct model {
     tyre_model t[2];
     int any_mf;
     int speed_sensitive;    ///< a speed-indexed valve family: the state depends on U
+    sweep_ax tx;            ///< the longitudinal state (sweep_ax.c)
 } model;
 
 typedef struct axle_state {
@@ -121,6 +124,8 @@ static int mf_setup(mf_wheel *w, const tyre_model *t, double fz)
         return -1;
     w->B = ca / (w->C * w->D);
     w->dB = (dca * w->D - ca * w->dD) / (w->C * w->D * w->D);
+    w->D *= t->g; /* the ellipse scales the curve, not its slip scale */
+    w->dD *= t->g;
     return 0;
 }
 
@@ -246,6 +251,7 @@ static void axle_tyres(axle_state *s, const tyre_model *t, double lambda, int wa
     if (!t->mf) {
         double dc0, dc1;
         double c0 = tyre_c(t->ax, s->fz[0], &dc0), c1 = tyre_c(t->ax, s->fz[1], &dc1);
+        c0 *= t->g, c1 *= t->g, dc0 *= t->g, dc1 *= t->g;
         s->ct = c0 + c1;
         if (!(s->ct > 0.0)) {
             s->fail = AXLE_BAD_TYRE;
@@ -321,6 +327,7 @@ static void model_setup(model *md, const kcs_vehicle *v)
     kcs_budget__load_transfer(v, md->kp, &md->lambda[0], &md->lambda[1]);
     md->ratio = kcs_steering_ratio(&v->steering);
     md->speed_sensitive = v->steering.valve_family_n >= 2 && kcs_steering_assisted(&v->steering);
+    kcs_sweep__ax_setup(&md->tx, v, 0.0, NULL);
     const kcs_axle *ax[2] = {&v->front, &v->rear};
     for (int i = 0; i < 2; i++) {
         tyre_model *t = &md->t[i];
@@ -333,6 +340,7 @@ static void model_setup(model *md, const kcs_vehicle *v)
         t->sens = mf->friction_load_sensitivity;
         t->fzn = mf->nominal_load_n > 0.0 ? mf->nominal_load_n : md->fz0[i];
         t->xpeak = t->mf ? mf_peak_x(t->C, t->E) : (double)INFINITY;
+        t->g = 1.0;
         md->any_mf |= t->mf;
     }
 }
@@ -341,12 +349,13 @@ static void model_setup(model *md, const kcs_vehicle *v)
  * The steady state at ay A (any sign) and speed U. Returns KCS_OK, KCS_EINFEASIBLE (an
  * axle's fail is set; both axles are always evaluated) or KCS_ENUMERIC (steering).
  */
-static int eval_near(state *st, const model *md, double A, double U, int want_peak,
-                     const state *hint)
+static int eval_forces(state *st, const model *md, double A, double U, int want_peak,
+                       const state *hint, const double dforce[2])
 {
     const kcs_vehicle *v = md->v;
     const double a = fabs(A), sg = A < 0.0 ? -1.0 : 1.0;
-    if (kcs_steering_solve(&st->sp, v, md->F[0] * a, U, NULL) != KCS_OK)
+    const double yf = md->F[0] * a + dforce[0];
+    if (kcs_steering_solve(&st->sp, v, kcs_sweep__ax_rack_force(&md->tx, yf), U, NULL) != KCS_OK)
         return KCS_ENUMERIC;
     st->roll = md->kp * a;
     const kcs_axle *axes[2] = {&v->front, &v->rear};
@@ -355,9 +364,10 @@ static int eval_near(state *st, const model *md, double A, double U, int want_pe
         const kcs_axle *ax = axes[i];
         axle_state *s = &st->ax[i];
         s->fail = AXLE_OK;
-        s->force = md->F[i] * a;
+        s->force = md->F[i] * a + dforce[i];
         s->a_abs = a;
-        const double fw = 0.5 * s->force, mz = ax->pneumatic_trail_m * fw, phi = st->roll;
+        const double fw = 0.5 * s->force, phi = st->roll;
+        const double mz = (ax->pneumatic_trail_m + md->tx.dmz[i]) * fw;
         double d_;
         s->steer = kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &d_) +
                    kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &d_) +
@@ -369,16 +379,17 @@ static int eval_near(state *st, const model *md, double A, double U, int want_pe
                     kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &d_) +
                     kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table,
                                    mz, &d_);
-        s->fz[0] = md->fz0[i] + md->lambda[i] * a;
-        s->fz[1] = md->fz0[i] - md->lambda[i] * a;
+        s->fz[0] = md->fz0[i] + md->tx.dfz[i] + md->lambda[i] * a;
+        s->fz[1] = md->fz0[i] + md->tx.dfz[i] - md->lambda[i] * a;
         s->peak = (double)INFINITY;
         if (!(s->fz[1] > 0.0)) {
             s->fail = AXLE_LIFT;
             rc = KCS_EINFEASIBLE;
             continue;
         }
-        s->thrust[0] = camber_c(ax, s->fz[0]) * s->camber;
-        s->thrust[1] = camber_c(ax, s->fz[1]) * s->camber;
+        /* camber thrust at the loads without the longitudinal transfer (docs/traction.md) */
+        s->thrust[0] = camber_c(ax, s->fz[0] - md->tx.dfz[i]) * s->camber;
+        s->thrust[1] = camber_c(ax, s->fz[1] - md->tx.dfz[i]) * s->camber;
         axle_tyres(s, &md->t[i], md->lambda[i], want_peak, hint ? &hint->ax[i] : NULL);
         if (s->fail) {
             rc = KCS_EINFEASIBLE;
@@ -399,6 +410,30 @@ static int eval_near(state *st, const model *md, double A, double U, int want_pe
     }
     if (sg < 0.0)
         st->roll = -st->roll;
+    return rc;
+}
+
+/* The state with Fx_f delta: a fixed point in delta (contraction Fx_f dE/dY, a few %). */
+static int eval_near(state *st, const model *md, double A, double U, int want_peak,
+                     const state *hint)
+{
+    double df[2] = {0.0, 0.0};
+    int rc = eval_forces(st, md, A, U, want_peak, hint, df);
+    if (md->tx.fxf == 0.0)
+        return rc;
+    const double a = fabs(A), sg = A < 0.0 ? -1.0 : 1.0;
+    /* delta toward the turn of A; a held (left-turn) curvature keeps its sign through A = 0 */
+    const double lk = md->tx.kappa_hold >= 0.0 ? sg * md->L * md->tx.kappa_hold
+                      : U > 0.0 ? md->L * a / (U * U) : 0.0;
+    double delta = 0.0;
+    for (int it = 0; it < 60 && rc == KCS_OK; it++) {
+        const double dn = lk + sg * (st->ax[0].eff - st->ax[1].eff);
+        if (it > 0 && fabs(dn - delta) <= 1e-15 * fabs(dn) + 1e-300)
+            break;
+        delta = dn;
+        kcs_sweep__ax_forces(df, &md->tx, delta);
+        rc = eval_forces(st, md, A, U, want_peak, hint, df);
+    }
     return rc;
 }
 
@@ -547,8 +582,12 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
                     double U, double h, kcs_error *err)
 {
     const kcs_vehicle *v = md->v;
+    /* At ax != 0 delta holds L kappa (the 0 g point of a constant-radius test is at U = 0),
+     * and the budget is the constant-radius gradient: differences at that kappa. */
+    model held = *md;
+    held.tx.kappa_hold = kappa;
     state st;
-    int rc = eval(&st, md, A, U, 1);
+    int rc = eval(&st, &held, A, U, 1);
     if (rc)
         return axle_error(err, md, &st, A);
     memset(out, 0, sizeof *out);
@@ -598,10 +637,15 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
                                        : (double)NAN);
         }
     } else {
-        rc = kcs_budget_compute_at(&b, v, A, U, err);
+        rc = kcs_budget_compute_ax(&b, v, A, md->tx.ax, U, err);
         if (rc)
             return rc;
+        if (md->tx.ax != 0.0) {
+            memcpy(out->traction_front, b.traction_front, sizeof out->traction_front);
+            memcpy(out->traction_rear, b.traction_rear, sizeof out->traction_rear);
+        }
     }
+    out->ax_mps2 = md->tx.ax;
     memcpy(out->front, b.front, sizeof out->front);
     memcpy(out->rear, b.rear, sizeof out->rear);
     out->df_rad_per_mps2 = b.df_rad_per_mps2;
@@ -612,10 +656,10 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
      * of the distance d to it, so the differences converge only for h << d: the step
      * shrinks until A + 16 h exists (h <= d/16). */
     state probe;
-    for (int k = 0; k < 30 && eval_near(&probe, md, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
+    for (int k = 0; k < 30 && eval_near(&probe, &held, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
         h *= 0.25;
     double num[3];
-    rc = slopes(num, md, p, A, U, h, U, &st);
+    rc = slopes(num, &held, p, A, U, h, U, &st);
     if (rc)
         return kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0},
                              "the central differences about %.4f g left the model", A / KCS_G_MPS2);
@@ -627,9 +671,10 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     /* K along the test path: differs from the fixed-speed slope only with a
      * speed-indexed assist in a test where the speed changes with ay. */
     out->k_tangent_rad_per_mps2 = num[2];
-    if (p && md->speed_sensitive && p->test != KCS_TEST_CONSTANT_SPEED) {
+    if (p && ((md->speed_sensitive && p->test != KCS_TEST_CONSTANT_SPEED) ||
+              (md->tx.fxf != 0.0 && p->test != KCS_TEST_CONSTANT_RADIUS))) {
         double pathk[3];
-        if (slopes(pathk, md, p, A, -1.0, h, U, &st) == KCS_OK)
+        if (slopes(pathk, md, p, A, p->test == KCS_TEST_CONSTANT_SPEED ? U : -1.0, h, U, &st) == KCS_OK)
             out->k_tangent_rad_per_mps2 = pathk[2];
     }
     out->k_secant_rad_per_mps2 = A > 0.0 ? (ef - er) / A : out->k_tangent_rad_per_mps2;
@@ -692,6 +737,21 @@ int kcs_sweep_point_compute(kcs_sweep_point *out, const kcs_vehicle *v, double A
                              A, R, U);
     model md;
     model_setup(&md, v);
+    return point_at(out, &md, NULL, A, 1.0 / R, U, h > 0.0 ? h : 0.002, err);
+}
+
+int kcs_sweep_point_compute_ax(kcs_sweep_point *out, const kcs_vehicle *v, double A, double ax,
+                               double R, double U, double h, kcs_error *err)
+{
+    if (!out || !v || !(A >= 0.0) || !isfinite(A) || !(R > 0.0) || !(U >= 0.0) || !isfinite(U))
+        return kcs_sweep_point_compute(out, v, A, R, U, h, err);
+    model md;
+    model_setup(&md, v);
+    int rc = kcs_sweep__ax_setup(&md.tx, v, ax, err);
+    if (rc)
+        return rc;
+    md.t[0].g = md.tx.g[0];
+    md.t[1].g = md.tx.g[1];
     return point_at(out, &md, NULL, A, 1.0 / R, U, h > 0.0 ? h : 0.002, err);
 }
 
@@ -806,6 +866,11 @@ int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *su
                              "need ay step > 0, ay max >= 0, maximum speed > 0");
     model md;
     model_setup(&md, v);
+    int arc = kcs_sweep__ax_setup(&md.tx, v, o->ax_mps2, err);
+    if (arc)
+        return arc;
+    md.t[0].g = md.tx.g[0];
+    md.t[1].g = md.tx.g[1];
     memset(sum, 0, sizeof *sum);
     sum->test = o->test;
     sum->limiting_axle = -1;

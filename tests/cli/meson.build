@@ -126,3 +126,7 @@ test('exit-codes', python3,
 # --ax and kcsteer gg: exact messages, ranges, ax = 0 unchanged, numbers by hand.
 test('traction', python3, args : [files('traction_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
+
+# sweep --ax and steering --ax: closed forms by hand, ax = 0 unchanged, the signs.
+test('traction-sweep', python3, args : [files('traction_sweep_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# `sweep --ax` and `steering --ax` end to end (docs/traction.md, "Sweeps and the steering
+# curves at ax"): the steady turn of a design without K&C at a constant ax against the
+# closed form re-derived here, ax = 0 output unchanged, the exact messages, and the signs
+# the texts give on the bundled designs (FWD more understeer under power, RWD less,
+# braking on a front-biased split loosens the car).
+# usage: traction_sweep_test.py KCSTEER SOURCE_ROOT       (TAP output)
+import json
+import math
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+
+KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+G = 9.80665
+results = []
+
+
+def run(*args):
+    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                       timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(name, ok, detail=""):
+    results.append((name, bool(ok), detail))
+
+
+def close(a, b, rel=1e-9, abs_=1e-12):
+    return a is not None and b is not None and abs(a - b) <= rel * abs(b) + abs_
+
+
+def sweep_json(*args):
+    rc, out, e = run("sweep", *args, "--format", "json")
+    return (json.loads(out) if rc == 0 else None), rc, e
+
+
+# A design without roll, K&C, trails or steering compliance: the tyres carry the axle
+# forces alone, so the turn at ax has a closed form.
+M, A_, B_, H = 1000.0, 1.35, 1.15, 0.5
+CF, CR = 53000.0, 60000.0
+L = A_ + B_
+SIMPLE = f"""vehicle:
+  mass: {M} kg
+  yaw_inertia: 1500 kg*m^2
+  cg_to_front_axle: {A_} m
+  cg_to_rear_axle: {B_} m
+  cg_height: {H} m
+front:
+  axle_cornering_stiffness: {CF / 1000} kN/rad
+rear:
+  axle_cornering_stiffness: {CR / 1000} kN/rad
+steering: {{ratio: 16}}
+"""
+
+
+def hand(ax_g, front_share):
+    """Axle stiffnesses with the friction ellipse (mu 1) and the front force Fx_f.
+    W_f = m g b/L - m ax h/L, W_r = m g a/L + m ax h/L, g_i = sqrt(1 - (Fx_i/W_i)^2)."""
+    ax = ax_g * G
+    wf = M * G * B_ / L - M * ax * H / L
+    wr = M * G * A_ / L + M * ax * H / L
+    fxf, fxr = front_share * M * ax, (1 - front_share) * M * ax
+    cf = CF * math.sqrt(1 - (fxf / wf) ** 2)
+    cr = CR * math.sqrt(1 - (fxr / wr) ** 2)
+    return cf, cr, fxf
+
+
+def delta(ay, kappa, cf, cr, fxf):
+    """Lateral balance with Fx_f delta at the front axle (no trails: all of it off the front
+    tyres): Yf = m b/L ay - Fx_f delta, Yr = m a/L ay; delta = L kappa + Yf/cf - Yr/cr, so
+    delta (1 + Fx_f/cf) = L kappa + (m b/L/cf - m a/L/cr) ay."""
+    return (L * kappa + (M * B_ / L / cf - M * A_ / L / cr) * ay) / (1 + fxf / cf)
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    def design(name, extra):
+        p = os.path.join(tmp, name)
+        open(p, "w").write(SIMPLE + extra)
+        return p
+
+    bare = design("bare.yaml", "")
+    fwd = design("fwd.yaml", "drive: {layout: FWD}\nbrakes: {front_share: 70 %}\n")
+    rwd = design("rwd.yaml", "drive: {layout: RWD}\n")
+
+    rc, out, e = run("sweep", bare, "--ax", "0.2")
+    check("sweep --ax without drive: says what to add, exit 1", rc == 1 and e ==
+          f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
+          "drive: {layout: FWD, RWD or AWD} to the design\n", f"{rc} {e!r}")
+    rc, out, e = run("steering", bare, "--ax", "-0.2")
+    check("steering --ax braking without brakes: says what to add, exit 1", rc == 1 and e ==
+          f"{bare}:1:1: error: an analysis under braking (ax < 0) needs the brake balance: add "
+          "brakes: {front_share: ...} to the design\n", f"{rc} {e!r}")
+    rc, out, e = run("sweep", fwd, "--ax", "2")
+    check("sweep --ax out of range is a usage error", rc == 2 and e ==
+          "kcsteer sweep: --ax 2: must be between -1.5 and 1.5 g (the range of road-vehicle "
+          "traction and braking)\nTry 'kcsteer sweep --help'.\n", f"{rc} {e!r}")
+
+    for fmt in ("text", "json", "csv"):
+        a = run("sweep", "designs/sedan.yaml", "--ay-max", "0.3", "--step", "0.1", "--format", fmt)
+        b = run("sweep", "designs/sedan.yaml", "--ay-max", "0.3", "--step", "0.1", "--format", fmt,
+                "--ax", "0")
+        check(f"sweep --ax 0 leaves the {fmt} output unchanged", a == b and a[0] == 0)
+    a = run("steering", "designs/sedan.yaml", "--format", "json")
+    b = run("steering", "designs/sedan.yaml", "--format", "json", "--ax", "0")
+    check("steering --ax 0 leaves the output unchanged", a == b and a[0] == 0)
+
+    # Constant radius 100 m: every point's steer against the closed form.
+    for name, path, ax_g, share in (("FWD power", fwd, 0.2, 1.0), ("FWD braking 70 %", fwd, -0.3, 0.7),
+                                    ("RWD power", rwd, 0.2, 0.0)):
+        j, rc, e = sweep_json(path, "--ax", str(ax_g), "--ay-max", "0.5", "--step", "0.1")
+        cf, cr, fxf = hand(ax_g, share)
+        pts = j["points"] if j else []
+        ok = len(pts) == 6 and all(
+            close(p["steer_deg"], math.degrees(delta(p["ay_mps2"], 0.01, cf, cr, fxf))) for p in pts)
+        check(f"{name}: sweep steer on 100 m = (L/R + (m_f/C_f' - m_r/C_r') ay)/(1 + Fx_f/C_f')", ok,
+              str([(p["ay_g"], p["steer_deg"]) for p in pts[:2]]))
+        k = math.degrees((M * B_ / L / cf - M * A_ / L / cr) / (1 + fxf / cf)) * G
+        check(f"{name}: K tangent at constant radius by hand ({k:.6f} deg/g)",
+              pts and all(close(p["K_tangent_deg_per_g"], k, 1e-7) for p in pts))
+        check(f"{name}: reconciled to rounding (residual < 1e-9)",
+              j and j["summary"]["max_residual"] < 1e-9, j and j["summary"]["max_residual"])
+
+    # Constant speed 20 m/s: kappa = ay/U^2 in delta, so K along the test is
+    # d(delta - L ay/U^2)/d(ay) = (L/U^2 + K'')/(1 + S) - L/U^2 (the path dependence).
+    cf, cr, fxf = hand(0.2, 1.0)
+    j, rc, e = sweep_json(fwd, "--ax", "0.2", "--test", "constant-speed", "--speed", "20",
+                          "--ay-max", "0.4", "--step", "0.2")
+    kpp = M * B_ / L / cf - M * A_ / L / cr
+    kspeed = math.degrees((L / 400 + kpp) / (1 + fxf / cf) - L / 400) * G
+    pts = j["points"] if j else []
+    check("FWD power at constant speed: steer with kappa = ay/U^2 by hand",
+          len(pts) == 3 and all(close(p["steer_deg"], math.degrees(delta(p["ay_mps2"], p["ay_mps2"] / 400,
+                                                                          cf, cr, fxf))) for p in pts))
+    check(f"FWD power at constant speed: K along the test by hand ({kspeed:.6f} deg/g)",
+          pts and all(close(p["K_tangent_deg_per_g"], kspeed, 1e-7) for p in pts[1:]))
+
+    # steering --ax at 20 m/s: the road-wheel angle (L/U^2 + K'') ay/(1 + Fx_f/C_f').
+    rc, out, e = run("steering", fwd, "--ax", "0.2", "--speed", "20", "--step", "0.25", "--format", "json")
+    sj = json.loads(out) if rc == 0 else {}
+    got = sj.get("vs_ay", {}).get("road_wheel_angle_deg", [])
+    want = [math.degrees((L / 400 + kpp) * i * 0.25 * G / (1 + fxf / cf)) for i in range(len(got))]
+    check("steering --ax 0.2: road-wheel angle at 20 m/s by hand",
+          len(got) == 5 and all(close(g_, w) for g_, w in zip(got, want)), f"{got} {want}")
+
+# The signs of the texts on the bundled designs, at 0.3 g on the 100 m circle. The coupe's
+# load-sensitive tyres make the longitudinal transfer an understeer effect at every layout;
+# at 0.4 g of power its rear combined_slip outweighs it (the budget: K 1.59 -> 0.89 deg/g).
+def k_at(path, ax, ay=0.3):
+    j, rc, e = sweep_json(path, "--ax", str(ax), "--ay-max", str(ay), "--step", str(ay))
+    return j["points"][-1]["K_tangent_deg_per_g"] if j else None
+
+
+for path, ax, sign, what in (("designs/sedan.yaml", 0.2, 1, "sedan (FWD) under power: more understeer"),
+                             ("designs/coupe-rwd.yaml", 0.4, -1, "coupe (RWD) under power: less understeer"),
+                             ("designs/sedan.yaml", -0.2, -1, "sedan braking on 70 % front: the rear loosens")):
+    k0, k1 = k_at(path, 0), k_at(path, ax)
+    check(f"sweep --ax {ax}: {what} ({k0} -> {k1} deg/g)", k0 is not None and k1 is not None and
+          sign * (k1 - k0) > 0.05)
+
+j, rc, e = sweep_json("designs/sedan.yaml", "--ax", "0.2", "--ay-max", "0.3", "--step", "0.1")
+pts = j["points"] if j else []
+check("sedan --ax 0.2: the 0 g point reconciles to rounding", pts and pts[0]["residual"] < 1e-9,
+      pts and pts[0]["residual"])
+check("sedan --ax 0.2: traction rows in the JSON budget", pts and
+      "combined_slip_deg_per_g" in pts[1]["budget"]["front"] and
+      pts[1]["budget"]["front"]["combined_slip_deg_per_g"] > 0)
+
+print(f"1..{len(results)}")
+for i, (name, ok, detail) in enumerate(results, 1):
+    print(f"{'ok' if ok else 'not ok'} {i} - {name}" + ("" if ok else f"  # {detail}"))
+sys.exit(0 if all(r[1] for r in results) else 1)
