@@ -45,6 +45,8 @@ typedef struct kcs_report_options {
     const volatile sig_atomic_t *stop;   ///< optional: set by a signal handler to abandon the
                                   ///< report: KCS_ERROR "interrupted", the temporary directory
                                   ///< removed, an old report left as it was; NULL = never
+    double ax_mps2;               ///< design report: the traction section also at this ax
+                                  ///< (0: only +/-0.2 g; docs/traction.md)
 } kcs_report_options;
 
 /** Most other designs a design report compares with. */
@@ -52,7 +54,7 @@ typedef struct kcs_report_options {
 
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
-    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL}
+    {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL, 0.0}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

@@ -15,7 +15,7 @@
 
 static const char help[] =
     "usage: kcsteer report (DESIGN | SPEC) [-o DIR] [--starts N] [--jobs N]\n"
-    "                      [--explore METHOD] [--samples N] [--seed S] [--progress]\n"
+    "                      [--explore METHOD] [--samples N] [--seed S] [--ax G] [--progress]\n"
     "\n"
     "Write a target-setting report (docs/report.md) to the directory DIR (default\n"
     "reports/NAME, NAME the file's name without .yaml):\n"
@@ -49,6 +49,8 @@ static const char help[] =
     "  --seed S          Monte Carlo / LHS seed (default 1)\n"
     "  --compare FILE    a design report: set another design beside it (budget rows and\n"
     "                    every metric with the differences, as kcsteer compare); up to 4\n"
+    "  --ax G            a design report: the traction section also at this longitudinal\n"
+    "                    acceleration, g (negative: braking), beside +/-0.2 g\n"
     "  --progress        one line per section on stderr (default when stderr is a terminal)\n"
     "\n"
     "Exit status: 0 report written (and, for a spec, every target met); 3 report written but\n"
@@ -83,6 +85,11 @@ int cmd_report(int argc, char **argv)
         }
         const char *val;
         int m;
+        if ((m = opt_value(argc, argv, &i, "--ax", &val, "report")) != 0) {
+            if (m < 0 || cli_parse_ax(&ro.ax_mps2, "report", val))
+                return EXIT_USAGE;
+            continue;
+        }
         if ((m = opt_value(argc, argv, &i, "--starts", &val, "report")) != 0) {
             if (m < 0 || parse_count(&starts, "--starts", val, 10000))
                 return EXIT_USAGE;
@@ -186,6 +193,10 @@ int cmd_report(int argc, char **argv)
                                   "baseline with the optimised design)");
         return EXIT_USAGE;
     }
+    if (ro.ax_mps2 != 0.0 && cli_is_spec_file(c.file)) {
+        cli_usage_error("report", "--ax is for a design report (a spec's targets give at_ax)");
+        return EXIT_USAGE;
+    }
     if (cli_is_spec_file(c.file)) {
         static kcs_diag_list diags;
         kcs_diag_init(&diags);
@@ -218,6 +229,12 @@ int cmd_report(int argc, char **argv)
         /* A design that cannot be analysed has no report: say why, at its key. */
         if (loaded && (status = cli_check_analysable(d)) != EXIT_OK)
             loaded = 0;
+        kcs_traction_state ts;
+        if (loaded && ro.ax_mps2 != 0.0 &&
+            kcs_traction_state_compute(&ts, kcs_design_vehicle(d), ro.ax_mps2, &e) != KCS_OK) {
+            status = cli_analysis_failed(d, &e); /* what the design lacks for --ax */
+            loaded = 0;
+        }
         if (loaded) {
             ro.n_compare = n_compare;
             ro.compare = (const kcs_design *const *)others;

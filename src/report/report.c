@@ -666,7 +666,7 @@ static void vehicle_sections(rep *r, const kcs_vehicle *v, const kcs_spec *spec)
     section_steering(r, v);
     if (ok)
         section_dynamics(r, v, &b);  /* after the budget section has said why not */
-    kcs_report__traction(&r->doc, v);
+    kcs_report__traction(&r->doc, v, r->opt->ax_mps2);
     progress(r, "on-centre weave");
     section_oncentre(r, v);
     progress(r, "sensitivities");

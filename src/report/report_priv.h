@@ -64,7 +64,7 @@ void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
 
 /* report_traction.c: the traction rows, K against ax and the g-g diagram (docs/traction.md);
  * nothing for a design without drive: or brakes:. */
-void kcs_report__traction(rdoc *d, const struct kcs_vehicle *v);
+void kcs_report__traction(rdoc *d, const struct kcs_vehicle *v, double ax_mps2);
 
 /** What a person reads for metric @p name ("K_deg_per_g" -> "understeer gradient K"): the
  *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the

@@ -17,12 +17,14 @@
 #define KAX_N 51   /* -0.5 g to 0.5 g in 0.02 g */
 #define GG_N 72
 
-static void rows_table(rdoc *d, const kcs_vehicle *v, const double ax[2], int n)
+#define ROWS_AX 3  /* +0.2 g, -0.2 g and the report's --ax */
+
+static void rows_table(rdoc *d, const kcs_vehicle *v, const double ax[ROWS_AX], int n)
 {
-    kcs_budget b[2];
-    kcs_reconcile rc[2];
-    int ok[2] = {0, 0};
-    char buf[2][64], cells[5][64];
+    kcs_budget b[ROWS_AX];
+    kcs_reconcile rc[ROWS_AX];
+    int ok[ROWS_AX] = {0, 0, 0};
+    char hd[2 * ROWS_AX][64], cells[1 + 2 * ROWS_AX][64];
     for (int k = 0; k < n; k++) {
         kcs_error e;
         ok[k] = kcs_budget_compute_ax(&b[k], v, 0.0, ax[k], KCS_REFERENCE_SPEED_MPS, &e) == KCS_OK &&
@@ -31,22 +33,17 @@ static void rows_table(rdoc *d, const kcs_vehicle *v, const double ax[2], int n)
             rdoc_callout(d, "note", "At ax = %.2f g the budget has no result: %s", ax[k] / KCS_G_MPS2,
                          e.message);
     }
-    const char *head[5] = {"row (deg/g)", "front", "rear", "front", "rear"};
-    snprintf(buf[0], sizeof buf[0], "front at %+.2f g", ax[0] / KCS_G_MPS2);
-    snprintf(buf[1], sizeof buf[1], "rear at %+.2f g", ax[0] / KCS_G_MPS2);
-    head[1] = buf[0];
-    head[2] = buf[1];
-    char h3[64], h4[64];
-    if (n > 1) {
-        snprintf(h3, sizeof h3, "front at %+.2f g", ax[1] / KCS_G_MPS2);
-        snprintf(h4, sizeof h4, "rear at %+.2f g", ax[1] / KCS_G_MPS2);
-        head[3] = h3;
-        head[4] = h4;
+    const char *head[1 + 2 * ROWS_AX] = {"row (deg/g)"};
+    for (int k = 0; k < n; k++) {
+        snprintf(hd[2 * k], sizeof hd[0], "front at %+.2f g", ax[k] / KCS_G_MPS2);
+        snprintf(hd[2 * k + 1], sizeof hd[0], "rear at %+.2f g", ax[k] / KCS_G_MPS2);
+        head[1 + 2 * k] = hd[2 * k];
+        head[2 + 2 * k] = hd[2 * k + 1];
     }
     const int cols = 1 + 2 * n;
     rdoc_table_begin(d, cols, head);
     for (int r = 0; r <= KCS_TROW_COUNT + 1; r++) {
-        const char *cell[5];
+        const char *cell[1 + 2 * ROWS_AX];
         snprintf(cells[0], sizeof cells[0], "%s",
                  r < KCS_TROW_COUNT ? kcs_traction_row_name((kcs_traction_row)r)
                  : r == KCS_TROW_COUNT ? "Df, Dr (all rows)" : "reconciliation residual");
@@ -96,7 +93,7 @@ static void k_vs_ax(rdoc *d, const kcs_vehicle *v)
                 "curve ends where an axle can no longer transmit its force.");
 }
 
-static void gg_chart(rdoc *d, const kcs_vehicle *v)
+static void gg_chart(rdoc *d, const kcs_vehicle *v, double ax_extra)
 {
     kcs_gg_point pts[GG_N];
     kcs_error e;
@@ -116,18 +113,18 @@ static void gg_chart(rdoc *d, const kcs_vehicle *v)
                 "The largest combined acceleration in each direction with every wheel inside "
                 "its friction ellipse; gaps are directions the design cannot analyse "
                 "(power without drive:, braking without brakes:).");
-    double lim[2];
-    int axle[2];
-    static const double at[2] = {0.2, -0.2};
-    for (int k = 0; k < 2; k++)
+    double lim[3];
+    int axle[3];
+    const double at[3] = {0.2, -0.2, ax_extra / KCS_G_MPS2};
+    for (int k = 0; k < (ax_extra != 0.0 ? 3 : 2); k++)
         if (kcs_gg_limit_ay(&lim[k], &axle[k], v, at[k] * KCS_G_MPS2, NULL) == KCS_OK)
-            rdoc_list_item(d, "at ax = %+.1f g the limit ay is %.3f g: the %s axle saturates "
+            rdoc_list_item(d, "at ax = %+.3g g the limit ay is %.3f g: the %s axle saturates "
                               "first (%s)", at[k], lim[k] / KCS_G_MPS2, axle[k] ? "rear" : "front",
                            axle[k] ? "spin, limit oversteer" : "plough, limit understeer");
     rdoc_list_end(d);
 }
 
-void kcs_report__traction(rdoc *d, const kcs_vehicle *v)
+void kcs_report__traction(rdoc *d, const kcs_vehicle *v, double ax_extra)
 {
     const int power = v->drive.layout != KCS_DRIVE_NONE, brakes = v->drive.brake_front_share > 0.0;
     if ((!power && !brakes) || rdoc_stopped(d))
@@ -139,13 +136,16 @@ void kcs_report__traction(rdoc *d, const kcs_vehicle *v)
                  "displaced contact patch, and its lateral component on the steered wheels. "
                  "Each is reconciled against the numerical steady-state solve.",
               kcs_drive_layout_name(v->drive.layout), brakes ? ", brake balance given" : "");
-    double ax[2];
+    double ax[ROWS_AX];
     int n = 0;
     if (power)
         ax[n++] = 0.2 * KCS_G_MPS2;
     if (brakes)
         ax[n++] = -0.2 * KCS_G_MPS2;
+    if (ax_extra != 0.0 && fabs(ax_extra - 0.2 * KCS_G_MPS2) > 1e-12 &&
+        fabs(ax_extra + 0.2 * KCS_G_MPS2) > 1e-12)
+        ax[n++] = ax_extra; /* kcsteer report --ax */
     rows_table(d, v, ax, n);
     k_vs_ax(d, v);
-    gg_chart(d, v);
+    gg_chart(d, v, ax_extra);
 }

@@ -147,6 +147,32 @@ with tempfile.TemporaryDirectory() as tmp:
     check("steering --ax 0.2: road-wheel angle at 20 m/s by hand",
           len(got) == 5 and all(close(g_, w) for g_, w in zip(got, want)), f"{got} {want}")
 
+    # report --ax: the traction rows at the given ax beside +/-0.2 g. combined_slip of the
+    # constant-stiffness front: m_f/(g_f C_f) - m_f/C_f (docs/traction.md, S with C' = 0).
+    out_dir = os.path.join(tmp, "rep")
+    rc, out, e = run("report", fwd, "--ax", "0.35", "-o", out_dir)
+    md = open(os.path.join(out_dir, "report.md")).read() if rc == 0 else ""
+    cf, cr, fxf = hand(0.35, 1.0)
+    cs = math.degrees(M * B_ / L / cf - M * B_ / L / CF) * G
+    line = next((ln for ln in md.splitlines() if ln.startswith("| combined_slip |")), "")
+    cellv = line.split("|")[6].strip() if line.count("|") >= 8 else ""
+    check("report --ax 0.35: a column pair at +0.35 g beside +/-0.2 g",
+          "| front at +0.20 g | rear at +0.20 g | front at -0.20 g | rear at -0.20 g | "
+          "front at +0.35 g | rear at +0.35 g |" in md, rc)
+    check(f"report --ax 0.35: combined_slip front by hand ({cs:.4g} deg/g)",
+          cellv and abs(float(cellv) - cs) <= 1e-3 * abs(cs), f"{cellv!r}")
+    check("report --ax 0.35: the limit ay at that ax is listed",
+          "- at ax = +0.35 g the limit ay is " in md)
+    rc, out, e = run("report", bare, "--ax", "0.2", "-o", os.path.join(tmp, "rep2"))
+    check("report --ax without drive: says what to add, exit 1, nothing written", rc == 1 and e ==
+          f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
+          "drive: {layout: FWD, RWD or AWD} to the design\n" and not os.path.exists(
+              os.path.join(tmp, "rep2")), f"{rc} {e!r}")
+    rc, out, e = run("report", "specs/sedan-targets.yaml", "--ax", "0.2", "-o", os.path.join(tmp, "rep3"))
+    check("report --ax on a spec is a usage error", rc == 2 and e ==
+          "kcsteer report: --ax is for a design report (a spec's targets give at_ax)\n"
+          "Try 'kcsteer report --help'.\n", f"{rc} {e!r}")
+
 # The signs of the texts on the bundled designs, at 0.3 g on the 100 m circle. The coupe's
 # load-sensitive tyres make the longitudinal transfer an understeer effect at every layout;
 # at 0.4 g of power its rear combined_slip outweighs it (the budget: K 1.59 -> 0.89 deg/g).
