@@ -20,12 +20,14 @@
 typedef enum kcs_metric_arg {
     KCS_METRIC_ARG_AY = 1u,     ///< reference lateral acceleration of the budget
     KCS_METRIC_ARG_SPEED = 2u,  ///< forward speed
+    KCS_METRIC_ARG_AX = 4u,     ///< longitudinal acceleration of the budget (docs/traction.md)
 } kcs_metric_arg;
 
 /** Arguments of kcs_metric_eval(); zero fields take the defaults. */
 typedef struct kcs_metric_args {
     double ay_mps2;     ///< budget reference lateral acceleration, >= 0; default 0 g
     double speed_mps;   ///< forward speed, >= 0; 0: KCS_REFERENCE_SPEED_MPS (100 km/h)
+    double ax_mps2;     ///< longitudinal acceleration, finite; default 0 (kcs_budget_compute_ax())
 } kcs_metric_args;
 
 /** One named scalar metric; static storage, listed by kcs_metric_at(). */
@@ -65,7 +67,7 @@ KCS_API int kcs_metric_lookup(const kcs_metric **out, const char *name, kcs_erro
  * @param[out] err  optional
  * @return KCS_OK; KCS_EINVAL (a metric not from this table, negative or non-finite
  *         arguments, a steering-wheel metric without steering.ratio); the errors of
- *         kcs_budget_compute_at() and kcs_oncentre_quasi_static(), passed through
+ *         kcs_budget_compute_ax() and kcs_oncentre_quasi_static(), passed through
  */
 KCS_API int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
                             const kcs_metric_args *args, kcs_error *err);

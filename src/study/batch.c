@@ -371,6 +371,8 @@ int kcs_batch_create(kcs_batch **out, const kcs_vehicle *base, const char *const
     if (ay != 0.0)
         return kcs_error_set(err, KCS_EINVAL, NOLOC,
                              "the batch path evaluates the budget at ay = 0 only (got %g m/s^2)", ay);
+    if (args && args->ax_mps2 != 0.0)
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "the batch path evaluates the budget at ax = 0 only");
     if (!(speed >= 0.0 && speed < HUGE_VAL))
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "the speed must be >= 0 and finite");
     if (speed == 0.0)

@@ -11,6 +11,7 @@
 #include <kcsteer/bicycle.h>
 #include <kcsteer/budget.h>
 #include <kcsteer/metrics.h>
+#include <kcsteer/traction.h>
 #include <kcsteer/oncentre.h>
 #include <kcsteer/steering.h>
 #include <kcsteer/units.h>
@@ -78,13 +79,14 @@ typedef struct metric_def {
 #define SENS (100.0 / (G * R2D))         /* (m/s^2)/rad -> g/100 deg */
 #define AY KCS_METRIC_ARG_AY
 #define SPD KCS_METRIC_ARG_SPEED
+#define AX KCS_METRIC_ARG_AX
 
 #define BUD(name, unit, member, scale, desc) \
-    {{name, unit, AY | SPD, desc}, SRC_BUDGET, offsetof(kcs_budget, member), scale}
+    {{name, unit, AY | SPD | AX, desc}, SRC_BUDGET, offsetof(kcs_budget, member), scale}
 #define MOD(name, unit, member, scale, desc) \
-    {{name, unit, AY | SPD, desc}, SRC_MODES, offsetof(kcs_modes, member), scale}
+    {{name, unit, AY | SPD | AX, desc}, SRC_MODES, offsetof(kcs_modes, member), scale}
 #define GAIN(src, name, unit, member, scale, desc) \
-    {{name, unit, AY | SPD, desc}, src, offsetof(kcs_gains, member), scale}
+    {{name, unit, AY | SPD | AX, desc}, src, offsetof(kcs_gains, member), scale}
 #define OC(name, unit, member, scale, desc) \
     {{name, unit, SPD, desc}, SRC_ONCENTRE, offsetof(kcs_oncentre_metrics, member), scale}
 
@@ -222,6 +224,10 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     if (!(speed >= 0.0 && speed < HUGE_VAL))
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the speed must be >= 0 and finite",
                              m->name);
+    const double ax = args ? args->ax_mps2 : 0.0;
+    if (!isfinite(ax))
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the longitudinal acceleration must be finite",
+                             m->name);
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
 
@@ -243,7 +249,7 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         return KCS_EINVAL;
     }
     kcs_budget b;
-    int rc = kcs_budget_compute_at(&b, v, ay, speed, err);
+    int rc = kcs_budget_compute_ax(&b, v, ay, ax, speed, err);
     if (rc != KCS_OK)
         return rc;
     if (d->source == SRC_BUDGET) {
@@ -271,7 +277,8 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
     double ay = args ? args->ay_mps2 : 0.0, speed = args ? args->speed_mps : 0.0;
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
-    int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL;
+    const double ax = args ? args->ax_mps2 : 0.0;
+    int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL && isfinite(ax);
     /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
     int have_b = 0, have_oc = 0, have_md = 0, have_g = 0;
     kcs_budget b;
@@ -314,7 +321,7 @@ size_t kcs_metric__eval_set(double *out, const kcs_metric *const *ms, size_t n,
             kcs_error_key(e, NULL, "steering.ratio", NULL);
         } else {
             if (have_b == 0) {
-                have_b = kcs_budget_compute_at(&b, v, ay, speed, e) == KCS_OK ? 1 : -1;
+                have_b = kcs_budget_compute_ax(&b, v, ay, ax, speed, e) == KCS_OK ? 1 : -1;
                 rc = have_b > 0 ? KCS_OK : e->code;
                 if (have_b > 0)
                     kcs_budget_bicycle(&bike, v, &b);

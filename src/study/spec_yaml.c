@@ -48,6 +48,7 @@
 
 #include <kcsteer/fileio.h>
 #include <kcsteer/spec.h>
+#include <kcsteer/traction.h>
 #include <kcsteer/units.h>
 
 #include "../base/base.h"
@@ -460,10 +461,10 @@ static void free_pair(loader *ld, const char *k, const yaml_node_t *key, const y
 /* ------------------------------------------------------------------------------------------ */
 /* Targets. */
 
-enum { T_METRIC, T_AY, T_SPEED, T_VALUE, T_TOL, T_MIN, T_MAX, T_WEIGHT, T_N };
+enum { T_METRIC, T_AY, T_SPEED, T_AX, T_VALUE, T_TOL, T_MIN, T_MAX, T_WEIGHT, T_N };
 
-static const char *const target_keys[] = {"metric",    "at_ay", "at_speed", "value", "tolerance",
-                                          "min",       "max",   "weight",   NULL};
+static const char *const target_keys[] = {"metric",    "at_ay", "at_speed", "at_ax", "value",
+                                          "tolerance", "min",   "max",      "weight", NULL};
 
 typedef struct target_state {
     char label[48];                      ///< "targets[2]", for its keys
@@ -512,6 +513,18 @@ static void limit_rules(loader *ld, const target_state *t, const yaml_node_t *it
     }
 }
 
+/* at_ax on a base design without what ax needs (drive:, brakes:, cg_height): said at at_ax. */
+static double ax_needs(loader *ld, const yaml_node_t *key, const yaml_node_t *val,
+                       const char *label, double ax)
+{
+    kcs_traction_state ts;
+    kcs_error e;
+    if (ld->s->base && kcs_traction_state_compute(&ts, kcs_design_vehicle(ld->s->base), ax, &e) ==
+                           KCS_ESCHEMA)
+        REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: %s", label, e.message);
+    return ax;
+}
+
 static void load_target(loader *ld, size_t k, const yaml_node_t *item)
 {
     kcs_spec *s = ld->s;
@@ -542,14 +555,15 @@ static void load_target(loader *ld, size_t k, const yaml_node_t *item)
         REPORT_VALUE(ld, KCS_ESCHEMA, t.key[T_METRIC], t.val[T_METRIC], "%s", e.message);
         return;
     }
-    kcs_spec_target tg = {m, m->name, {0.0, 0.0}, -NO_LIMIT, NO_LIMIT, 0, 0.0, 0.0, 1.0,
+    kcs_spec_target tg = {m, m->name, {0.0, 0.0, 0.0}, -NO_LIMIT, NO_LIMIT, 0, 0.0, 0.0, 1.0,
                           mark_loc(ld, item->start_mark)};
     snprintf(t.what, sizeof t.what, "%s (%s)", t.label, m->name);
 
     /* Arguments: SI; each must be one the metric depends on. */
     static const struct { int slot; unsigned flag; const char *unit; } args[] = {
-        {T_AY, KCS_METRIC_ARG_AY, "g"}, {T_SPEED, KCS_METRIC_ARG_SPEED, "m/s"}};
-    for (size_t a = 0; a < 2; a++) {
+        {T_AY, KCS_METRIC_ARG_AY, "g"}, {T_SPEED, KCS_METRIC_ARG_SPEED, "m/s"},
+        {T_AX, KCS_METRIC_ARG_AX, "g"}};
+    for (size_t a = 0; a < 3; a++) {
         int i = args[a].slot;
         if (!t.key[i])
             continue;
@@ -564,8 +578,14 @@ static void load_target(loader *ld, size_t k, const yaml_node_t *item)
         snprintf(label, sizeof label, "%s.%s", t.label, target_keys[i]);
         if (get_quantity(ld, label, t.key[i], t.val[i], args[a].unit, &x, &text))
             continue;
+        /* at_ax: the range of road-vehicle traction and braking, as --ax (docs/traction.md) */
+        if (i == T_AX && !(fabs(x) <= 1.5 * KCS_G_MPS2))
+            REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i],
+                         "%s must be between -1.5 g and 1.5 g (got %s)", label, text);
+        else if (i == T_AX)
+            tg.args.ax_mps2 = ax_needs(ld, t.key[i], t.val[i], label, x);
         /* 0 speed would mean "the default speed" to kcs_metric_eval: not what was written. */
-        if (i == T_AY ? !(x >= 0.0) : !(x > 0.0))
+        else if (i == T_AY ? !(x >= 0.0) : !(x > 0.0))
             REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i], "%s must be %s (got %s)", label,
                          i == T_AY ? ">= 0" : "> 0", text);
         else if (i == T_AY)

@@ -173,6 +173,26 @@ with tempfile.TemporaryDirectory() as tmp:
           "kcsteer report: --ax is for a design report (a spec's targets give at_ax)\n"
           "Try 'kcsteer report --help'.\n", f"{rc} {e!r}")
 
+    # A spec target at_ax: K at 0.2 g of power, (m_f/C_f' - m_r/C_r)/(1 + Fx_f/C_f'), with
+    # the rear stiffness free; the base value and the optimum C_r by hand.
+    spec = os.path.join(tmp, "ax.yaml")
+    open(spec, "w").write("name: at_ax\ndesign: fwd.yaml\nobjective: least_change\nfree:\n"
+                          "  rear.axle_cornering_stiffness: {min: 40 kN/rad, max: 90 kN/rad}\n"
+                          "targets:\n  - {metric: K_deg_per_g, at_ax: 0.2 g, value: 1.0, "
+                          "tolerance: 0.0001}\n")
+    rc, out, e = run("optimise", spec, "--format", "json")
+    oj = json.loads(out) if rc == 0 else {}
+    cf, cr, fxf = hand(0.2, 1.0)
+    kbase = math.degrees((M * B_ / L / cf - M * A_ / L / CR) / (1 + fxf / cf)) * G
+    tg = (oj.get("targets") or [{}])[0]
+    check(f"spec at_ax 0.2 g: the base K by hand ({kbase:.6f} deg/g, not the 0 g value)",
+          close(tg.get("base"), kbase, 1e-9), f"{rc} {e!r} {tg}")
+    k_si = tg.get("achieved", 0.0) / math.degrees(1) / G
+    cr_want = M * A_ / L / (M * B_ / L / cf - k_si * (1 + fxf / cf))
+    fr = (oj.get("free") or [{}])[0]
+    check(f"spec at_ax 0.2 g: the optimum rear stiffness by hand ({cr_want:.1f} N/rad)",
+          close(fr.get("optimum"), cr_want, 1e-8), f"{fr}")
+
 # The signs of the texts on the bundled designs, at 0.3 g on the 100 m circle. The coupe's
 # load-sensitive tyres make the longitudinal transfer an understeer effect at every layout;
 # at 0.4 g of power its rear combined_slip outweighs it (the budget: K 1.59 -> 0.89 deg/g).
