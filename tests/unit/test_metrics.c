@@ -233,7 +233,7 @@ static void test_metric_listing(void)
     const kcs_metric *m;
     CHECK_OK(kcs_metric_lookup(&m, "K_deg_per_g", NULL), NULL);
     CHECK_STR(m->unit, "deg/g");
-    CHECK(m->args == (KCS_METRIC_ARG_AY | KCS_METRIC_ARG_SPEED));
+    CHECK(m->args == (KCS_METRIC_ARG_AY | KCS_METRIC_ARG_SPEED | KCS_METRIC_ARG_AX));
     CHECK_OK(kcs_metric_lookup(&m, "torque_at_0_1g_Nm", NULL), NULL);
     CHECK(m->args == KCS_METRIC_ARG_SPEED);
 }
