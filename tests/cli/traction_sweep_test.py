@@ -216,6 +216,14 @@ check("sedan --ax 0.2: traction rows in the JSON budget", pts and
       "combined_slip_deg_per_g" in pts[1]["budget"]["front"] and
       pts[1]["budget"]["front"]["combined_slip_deg_per_g"] > 0)
 
+# Without a front longitudinal force (RWD under power) the sweep's solve and the budget are
+# the same linearisation: the coupe, with its tables and load-sensitive tyres, reconciles
+# to rounding at every ay (the 1e-3 at ay > 0 elsewhere is Fx_f delta's, docs/traction.md).
+j, rc, e = sweep_json("designs/coupe-rwd.yaml", "--ax", "0.2", "--ay-max", "0.6", "--step", "0.1")
+check("coupe (RWD) --ax 0.2: reconciled to rounding at every ay",
+      j and j["summary"]["max_residual"] < 1e-9 and len(j["points"]) == 7,
+      j and j["summary"]["max_residual"])
+
 print(f"1..{len(results)}")
 for i, (name, ok, detail) in enumerate(results, 1):
     print(f"{'ok' if ok else 'not ok'} {i} - {name}" + ("" if ok else f"  # {detail}"))
