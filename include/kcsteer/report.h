@@ -50,6 +50,8 @@ typedef struct kcs_report_options {
                                   ///< KCS_REPORT_MAX_TESTS
     const char *const *tests;     ///< [n_tests] paths, borrowed
     kcs_messenger message;        ///< where progress goes; default none (dropped)
+    double ax_mps2;               ///< design report: the traction section also at this ax
+                                  ///< (0: only +/-0.2 g; docs/traction.md)
 } kcs_report_options;
 
 /** Most vehicle test files a design report correlates with. */
@@ -61,7 +63,7 @@ typedef struct kcs_report_options {
 #define KCS_REPORT_OPTIONS_VERSION 1
 #define KCS_REPORT_OPTIONS_INIT                                                                    \
     {KCS_REPORT_OPTIONS_VERSION, 0, NULL, 1, 1, KCS_EXPLORE_SOBOL, 1024, 1, 0.10, 0, NULL, NULL,    \
-     0, NULL, {NULL, NULL}}
+     0, NULL, {NULL, NULL}, 0.0}
 
 /** What a spec report found. */
 typedef struct kcs_report_outcome {

@@ -15,7 +15,7 @@
 
 static const char help[] =
     "usage: kcsteer report (DESIGN | SPEC) [-o DIR] [--starts N] [--jobs N]\n"
-    "                      [--explore METHOD] [--samples N] [--seed S] [--progress]\n"
+    "                      [--explore METHOD] [--samples N] [--seed S] [--ax G] [--progress]\n"
     "\n"
     "Write a target-setting report (docs/report.md) to the directory DIR (default\n"
     "reports/NAME, NAME the file's name without .yaml):\n"
@@ -51,6 +51,8 @@ static const char help[] =
     "                    every metric with the differences, as kcsteer compare); up to 4\n"
     "  --test FILE       a design report: a correlation section with this steady-state\n"
     "                    vehicle test (as kcsteer identify --design; docs/identify.md); up to 4\n"
+    "  --ax G            a design report: the traction section also at this longitudinal\n"
+    "                    acceleration, g (negative: braking), beside +/-0.2 g\n"
     "  --progress        one line per section on stderr (default when stderr is a terminal)\n"
     "\n"
     "Exit status: 0 report written (and, for a spec, every target met); 3 report written but\n"
@@ -84,7 +86,8 @@ typedef struct report_args {
 /* Read the options into @p x; returns -1, or the exit status to return now. */
 static int parse_options(report_args *x, int argc, char **argv)
 {
-    enum { O_PROGRESS = CLI_OPT_OWN, O_STARTS, O_JOBS, O_SAMPLES, O_SEED, O_COMPARE, O_EXPLORE, O_TEST };
+    enum { O_PROGRESS = CLI_OPT_OWN, O_STARTS, O_JOBS, O_SAMPLES, O_SEED, O_COMPARE, O_EXPLORE, O_TEST,
+           O_AX };
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
         {"progress", no_argument, NULL, O_PROGRESS},
@@ -95,6 +98,7 @@ static int parse_options(report_args *x, int argc, char **argv)
         {"compare", required_argument, NULL, O_COMPARE},
         {"explore", required_argument, NULL, O_EXPLORE},
         {"test", required_argument, NULL, O_TEST},
+        {"ax", required_argument, NULL, O_AX},
         {0},
     };
     cli_args a;
@@ -131,6 +135,11 @@ static int parse_options(report_args *x, int argc, char **argv)
                 return EXIT_USAGE;
             }
             x->compare_files[x->n_compare++] = val;
+            continue;
+        }
+        if (id == O_AX) {
+            if (cli_parse_ax(&x->ro.ax_mps2, "report", val))
+                return EXIT_USAGE;
             continue;
         }
         if (id == O_TEST) {
@@ -237,6 +246,10 @@ int cmd_report(int argc, char **argv)
                                   "baseline with the optimised design)");
         return EXIT_USAGE;
     }
+    if (ro.ax_mps2 != 0.0 && cli_is_spec_file(c.file)) {
+        cli_usage_error("report", "--ax is for a design report (a spec's targets give at_ax)");
+        return EXIT_USAGE;
+    }
     if (cli_is_spec_file(c.file)) {
         static kcs_diag_list diags;
         kcs_diag_init(&diags);
@@ -284,6 +297,12 @@ int cmd_report(int argc, char **argv)
                 status = cli_exit_for(rc);
                 loaded = 0;
             }
+        }
+        kcs_traction_state ts;
+        if (loaded && ro.ax_mps2 != 0.0 &&
+            kcs_traction_state_compute(&ts, kcs_design_vehicle(d), ro.ax_mps2, &e) != KCS_OK) {
+            status = cli_analysis_failed(d, &e); /* what the design lacks for --ax */
+            loaded = 0;
         }
         if (loaded) {
             ro.n_tests = n_tests;

@@ -10,7 +10,8 @@
 
 static const char help[] =
     "usage: kcsteer steering FILE [--speed V] [--ay-max G] [--step G] [--parking-torque M]\n"
-    "                             [--table vs-ay|valve|parking] [--format text|json|csv]\n"
+    "                             [--table vs-ay|valve|parking] [--ax G]\n"
+    "                             [--format text|json|csv]\n"
     "                             [-o FILE]\n"
     "\n"
     "The steering system of a design (docs/steering.md, docs/physics.md 7):\n"
@@ -36,6 +37,9 @@ static const char help[] =
     "  --parking-torque M   scrub torque per front tyre at static load, N*m by default;\n"
     "                       replaces front.tyre.parking_torque for this run\n"
     "  --table T            the CSV table: vs-ay (default), valve or parking\n"
+    "  --ax G               longitudinal acceleration of the vs-ay curves, g (negative:\n"
+    "                       braking): the steering-wheel angle with the budget's K at ax\n"
+    "                       (docs/traction.md); the torques stay those of F_f ay\n"
     "  --format F           text (default), json (every curve set) or csv\n"
     "  -o FILE              write to FILE (atomically) instead of standard output\n"
     "\n"
@@ -311,7 +315,7 @@ int cmd_steering(int argc, char **argv)
         {"--step", "g", &step},
         {"--parking-torque", "N*m", &parking},
     };
-    enum { O_TABLE = CLI_OPT_OWN + 4 };
+    enum { O_TABLE = CLI_OPT_OWN + 4, O_AX };
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
         {"speed", required_argument, NULL, CLI_OPT_OWN},
@@ -319,12 +323,19 @@ int cmd_steering(int argc, char **argv)
         {"step", required_argument, NULL, CLI_OPT_OWN + 2},
         {"parking-torque", required_argument, NULL, CLI_OPT_OWN + 3},
         {"table", required_argument, NULL, O_TABLE},
+        {"ax", required_argument, NULL, O_AX},
         {0},
     };
     cli_args a;
     cli_args_init(&a, "steering", argc, argv, options, help);
     const char *val;
+    double ax = 0.0;
     for (int id; (id = cli_next(&a, &val)) != 0;) {
+        if (id == O_AX) {
+            if (cli_parse_ax(&ax, "steering", val))
+                return EXIT_USAGE;
+            continue;
+        }
         if (id >= CLI_OPT_OWN && id < O_TABLE) {
             size_t k = (size_t)(id - CLI_OPT_OWN);
             if (cli_parse_quantity(q[k].dst, q[k].name, val, q[k].unit))
@@ -393,6 +404,7 @@ int cmd_steering(int argc, char **argv)
     opts.speed_mps = speed;
     opts.ay_max_mps2 = ay_max;
     opts.ay_step_mps2 = step;
+    opts.ax_mps2 = ax;
     kcs_error e;
     int rc = kcs_steering_curves_compute(curves, &v, &opts, &e);
     if (rc != KCS_OK) {

@@ -107,7 +107,7 @@ static void vehicle_sections(rep *r, const kcs_vehicle *v, const kcs_spec *spec)
     kcs_report__steering(r, v);
     if (ok)
         kcs_report__dynamics(r, v, &b);  /* after the budget section has said why not */
-    kcs_report__traction(&r->doc, v);
+    kcs_report__traction(&r->doc, v, r->opt->ax_mps2);
     progress(r, "on-centre weave");
     kcs_report__oncentre(r, v);
     progress(r, "sensitivities");

@@ -64,7 +64,7 @@ void kcs_report__compare(rdoc *d, const char *id, const char *title, size_t n,
 
 /* report_traction.c: the traction rows, K against ax and the g-g diagram (docs/traction.md);
  * nothing for a design without drive: or brakes:. */
-void kcs_report__traction(rdoc *d, const struct kcs_vehicle *v);
+void kcs_report__traction(rdoc *d, const struct kcs_vehicle *v, double ax_mps2);
 /* report_correlation.c: vehicle tests (<kcsteer/identify.h>) against the design's budget. */
 /** The correlation section of @p n test files; nothing when @p n is 0. */
 void kcs_report__correlation(rdoc *d, const struct kcs_vehicle *v, size_t n,

@@ -6,9 +6,32 @@
 
 #include <kcsteer/design.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/sweep.h>
 
 #define PI 3.14159265358979323846
 #define HALF_PI (0.5 * PI)
+
+/* The longitudinal state of a constant-ax sweep (docs/traction.md): what the per-wheel
+ * model adds at ax != 0 (sweep_ax.c). All zero / one at ax = 0. */
+typedef struct sweep_ax {
+    double ax;              ///< m/s^2
+    double g[2];            ///< friction-ellipse factor of each axle's lateral characteristic
+    double dfz[2];          ///< per-wheel static load change from the longitudinal transfer, N
+    double fxf;             ///< front axle longitudinal force, N (its lateral component Fx_f delta)
+    double kf, kr;          ///< share of Fx_f delta taken off the front, added to the rear tyres
+    double dmz[2];          ///< patch moment per wheel per unit wheel lateral force, m
+    double arm;             ///< front pneumatic + caster trail (the moment on the rack), m
+    double kappa_hold;      ///< >= 0: curvature held in delta (constant-radius differences); < 0: A/U^2
+} sweep_ax;
+
+/** The state at @p ax (kcs_traction_state_compute()'s errors). ax = 0 sets the neutral state. */
+int kcs_sweep__ax_setup(sweep_ax *s, const kcs_vehicle *v, double ax, kcs_error *err);
+
+/** Tyre-force offsets of the two axles (magnitudes toward the turn) for road-wheel steer @p delta. */
+void kcs_sweep__ax_forces(double out[2], const sweep_ax *s, double delta);
+
+/** The equivalent front force on the rack of tyre force @p yf with the patch moments. */
+double kcs_sweep__ax_rack_force(const sweep_ax *s, double yf);
 
 /* Failure kinds of one axle at one ay. */
 enum { AXLE_OK = 0, AXLE_SATURATED = 1, AXLE_LIFT = 2, AXLE_BAD_TYRE = 3 };
@@ -18,6 +41,7 @@ typedef struct tyre_model {
     int mf;                 ///< Magic Formula on
     double C, E, mu0, sens, fzn;
     double xpeak;           ///< B alpha at a single tyre's peak; +inf when the curve has none
+    double g;               ///< friction-ellipse scale of the characteristic (1 at ax = 0)
 } tyre_model;
 
 typedef struct model {
@@ -31,6 +55,7 @@ typedef struct model {
     tyre_model t[2];
     int any_mf;
     int speed_sensitive;    ///< a speed-indexed valve family: the state depends on U
+    sweep_ax tx;            ///< the longitudinal state (sweep_ax.c)
 } model;
 
 typedef struct axle_state {

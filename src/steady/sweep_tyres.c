@@ -50,6 +50,8 @@ static int mf_setup(mf_wheel *w, const tyre_model *t, double fz)
         return -1;
     w->B = ca / (w->C * w->D);
     w->dB = (dca * w->D - ca * w->dD) / (w->C * w->D * w->D);
+    w->D *= t->g; /* the ellipse scales the curve, not its slip scale */
+    w->dD *= t->g;
     return 0;
 }
 
@@ -178,6 +180,7 @@ void kcs_sweep__axle_tyres(axle_state *s, const tyre_model *t, double lambda, in
     if (!t->mf) {
         double dc0, dc1;
         double c0 = tyre_c(t->ax, s->fz[0], &dc0), c1 = tyre_c(t->ax, s->fz[1], &dc1);
+        c0 *= t->g, c1 *= t->g, dc0 *= t->g, dc1 *= t->g;
         s->ct = c0 + c1;
         if (!(s->ct > 0.0)) {
             s->fail = AXLE_BAD_TYRE;

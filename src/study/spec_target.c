@@ -21,6 +21,7 @@
 #include <kcsteer/budget.h>
 #include <kcsteer/spec.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/traction.h>
 
 #include "../base/base.h"
 
@@ -82,7 +83,7 @@ int kcs_spec_target_eval(double *q, double *value, const kcs_spec_target *t,
     /* As kcs_metric_eval() does for the speeds: the budget at the target's ay and speed. */
     const double speed = t->args.speed_mps > 0.0 ? t->args.speed_mps : KCS_REFERENCE_SPEED_MPS;
     kcs_budget b;
-    int rc = kcs_budget_compute_at(&b, v, t->args.ay_mps2, speed, err);
+    int rc = kcs_budget_compute_ax(&b, v, t->args.ay_mps2, t->args.ax_mps2, speed, err);
     if (rc)
         return rc;
     const double L = kcs_vehicle_wheelbase(v);

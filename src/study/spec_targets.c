@@ -7,14 +7,15 @@
 
 #include <kcsteer/metrics.h>
 #include <kcsteer/spec.h>
+#include <kcsteer/traction.h>
 #include <kcsteer/units.h>
 
 #include "spec_priv.h"
 
-enum { T_METRIC, T_AY, T_SPEED, T_VALUE, T_TOL, T_MIN, T_MAX, T_WEIGHT, T_N };
+enum { T_METRIC, T_AY, T_SPEED, T_AX, T_VALUE, T_TOL, T_MIN, T_MAX, T_WEIGHT, T_N };
 
-static const char *const target_keys[] = {"metric",    "at_ay", "at_speed", "value", "tolerance",
-                                          "min",       "max",   "weight",   NULL};
+static const char *const target_keys[] = {"metric",    "at_ay", "at_speed", "at_ax", "value",
+                                          "tolerance", "min",   "max",      "weight", NULL};
 
 typedef struct target_state {
     char label[48];                      ///< "targets[2]", for its keys
@@ -63,6 +64,18 @@ static void limit_rules(spec_loader *ld, const target_state *t, const yaml_node_
     }
 }
 
+/* at_ax on a base design without what ax needs (drive:, brakes:, cg_height): said at at_ax. */
+static double ax_needs(spec_loader *ld, const yaml_node_t *key, const yaml_node_t *val,
+                       const char *label, double ax)
+{
+    kcs_traction_state ts;
+    kcs_error e;
+    if (ld->s->base && kcs_traction_state_compute(&ts, kcs_design_vehicle(ld->s->base), ax, &e) ==
+                           KCS_ESCHEMA)
+        REPORT_VALUE(ld, KCS_ESCHEMA, key, val, "%s: %s", label, e.message);
+    return ax;
+}
+
 void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
 {
     kcs_spec *s = ld->s;
@@ -101,8 +114,10 @@ void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
 
     /* Arguments: SI; each must be one the metric depends on. */
     static const struct { int slot; unsigned flag; const char *unit; } args[] = {
-        {T_AY, KCS_METRIC_ARG_AY, "g"}, {T_SPEED, KCS_METRIC_ARG_SPEED, "m/s"}};
-    for (size_t a = 0; a < 2; a++) {
+        {T_AY, KCS_METRIC_ARG_AY, "g"}, {T_SPEED, KCS_METRIC_ARG_SPEED, "m/s"},
+        {T_AX, KCS_METRIC_ARG_AX, "g"}};
+    char cond_ax[32] = "";
+    for (size_t a = 0; a < 3; a++) {
         int i = args[a].slot;
         if (!t.key[i])
             continue;
@@ -117,15 +132,21 @@ void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
         snprintf(label, sizeof label, "%s.%s", t.label, target_keys[i]);
         if (kcs_spec__get_quantity(ld, label, t.key[i], t.val[i], args[a].unit, &x, &text))
             continue;
+        /* at_ax: the range of road-vehicle traction and braking, as --ax (docs/traction.md) */
+        if (i == T_AX && !(fabs(x) <= 1.5 * KCS_G_MPS2))
+            REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i],
+                         "%s must be between -1.5 g and 1.5 g (got %s)", label, text);
+        else if (i == T_AX)
+            tg.args.ax_mps2 = ax_needs(ld, t.key[i], t.val[i], label, x);
         /* 0 speed would mean "the default speed" to kcs_metric_eval: not what was written. */
-        if (i == T_AY ? !(x >= 0.0) : !(x > 0.0))
+        else if (i == T_AY ? !(x >= 0.0) : !(x > 0.0))
             REPORT_VALUE(ld, KCS_ERANGE, t.key[i], t.val[i], "%s must be %s (got %s)", label,
                          i == T_AY ? ">= 0" : "> 0", text);
         else if (i == T_AY)
             tg.args.ay_mps2 = x;
         else
             tg.args.speed_mps = x;
-        snprintf(i == T_AY ? cond_ay : cond_speed, sizeof cond_ay, "%s", text);
+        snprintf(i == T_AY ? cond_ay : i == T_AX ? cond_ax : cond_speed, sizeof cond_ay, "%s", text);
         free(text);
     }
     /* Where the target is evaluated, as written (the defaults otherwise). */
@@ -135,6 +156,11 @@ void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item)
         size_t used = strlen(tg.conditions);
         snprintf(tg.conditions + used, sizeof tg.conditions - used, "%s%.30s", used ? ", " : "",
                  cond_speed);
+    }
+    if (cond_ax[0]) {
+        size_t used = strlen(tg.conditions);
+        snprintf(tg.conditions + used, sizeof tg.conditions - used, "%sax %.24s",
+                 used ? ", " : "", cond_ax);
     }
 
     /* Limits, in the metric's unit. */

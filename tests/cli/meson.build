@@ -154,3 +154,7 @@ test('kc', python3, args : [files('kc_test.py'), kcs_cli, meson.project_source_r
 # compromise written when targets conflict.
 test('targets', python3, args : [files('targets_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+
+# sweep --ax and steering --ax: closed forms by hand, ax = 0 unchanged, the signs.
+test('traction-sweep', python3, args : [files('traction_sweep_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
