@@ -128,7 +128,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # Constant speed 20 m/s: kappa = ay/U^2 in delta, so K along the test is
     # d(delta - L ay/U^2)/d(ay) = (L/U^2 + K'')/(1 + S) - L/U^2 (the path dependence).
     cf, cr, fxf = hand(0.2, 1.0)
-    j, rc, e = sweep_json(fwd, "--ax", "0.2", "--test", "constant-speed", "--speed", "20",
+    j, rc, e = sweep_json(fwd, "--ax", "0.2", "--test", "constant-speed", "--speed", "20m/s",
                           "--ay-max", "0.4", "--step", "0.2")
     kpp = M * B_ / L / cf - M * A_ / L / cr
     kspeed = math.degrees((L / 400 + kpp) / (1 + fxf / cf) - L / 400) * G
@@ -140,7 +140,7 @@ with tempfile.TemporaryDirectory() as tmp:
           pts and all(close(p["K_tangent_deg_per_g"], kspeed, 1e-7) for p in pts[1:]))
 
     # steering --ax at 20 m/s: the road-wheel angle (L/U^2 + K'') ay/(1 + Fx_f/C_f').
-    rc, out, e = run("steering", fwd, "--ax", "0.2", "--speed", "20", "--step", "0.25", "--format", "json")
+    rc, out, e = run("steering", fwd, "--ax", "0.2", "--speed", "20m/s", "--step", "0.25", "--format", "json")
     sj = json.loads(out) if rc == 0 else {}
     got = sj.get("vs_ay", {}).get("road_wheel_angle_deg", [])
     want = [math.degrees((L / 400 + kpp) * i * 0.25 * G / (1 + fxf / cf)) for i in range(len(got))]
