@@ -8,7 +8,9 @@
 # sedan.yaml's gradients plus nonlinearity, hysteresis and noise, so this design's budget is
 # close to sedan.yaml's, not equal (`kcsteer compare designs/sedan.yaml
 # designs/sedan-measured.yaml`; the K&C values themselves: `kcsteer kc data/sedan-kc.csv`).
-# Everything else is sedan.yaml's; its comments on the sources of those values apply.
+# The tyres come from the Magic Formula property file data/205-55R16-mf61.tir (synthetic,
+# docs/tyre-mf.md), evaluated at each axle's static wheel load; kcsteer tyre prints its
+# values. Everything else is sedan.yaml's; its comments on the sources of those values apply.
 name: Mid-size FWD sedan (MacPherson / multilink), K&C from rig data
 description: >-
   Composite modern front-drive mid-size sedan with hydraulic power steering; plausible
@@ -25,15 +27,11 @@ front:                           # MacPherson strut
   track: 1.580 m
   roll_centre_height: 70 mm      # MacPherson: typically 50-100 mm at design height
   roll_stiffness: 1350 N*m/deg   # springs + anti-roll bar; 62.8 % of the total
-  tyre:                          # 215/55 R17 all-season, one of the pair
-    cornering_stiffness: {c1: 0.28 1/deg, c2: -1.2e-5 1/(deg*N)}
-                                 # C(4877 N) = 1080 N/deg (cornering coefficient
-                                 # 0.22 /deg); slope c1 + 2 c2 Fz > 0 up to 11.7 kN
-    camber_stiffness: 0.012 1/deg  # per N of load: 58.5 N/deg at static load,
-                                   # Cgamma/Calpha = 0.054 (radial tyre)
+  tyre:                          # 205/55 R16, one of the pair: cornering and camber
+    property_file: ../data/205-55R16-mf61.tir  # stiffness, trail and the saturating curve
+                                 # from the Magic Formula file at the static wheel load
+                                 # (docs/tyre-mf.md); the file has no parking torque:
     parking_torque: 200 N*m      # scrub torque at standstill: (2/3) mu Fz a, mu 0.8, a 0.08 m
-    pneumatic_trail: 28 mm       # Minaker sample ~24-25 mm; a little higher on a
-                                 # lightly-loaded-per-width front tyre
   roll_steer: {from: ../data/sedan-kc.csv, test: roll, channel: toe, window: 1 deg}
   roll_camber: {from: ../data/sedan-kc.csv, test: roll, channel: camber, window: 1 deg}
   lateral_force_steer: {from: ../data/sedan-kc-lateral-parallel.csv, test: lateral_parallel, channel: toe, window: 1 kN}
@@ -46,11 +44,7 @@ rear:                            # multilink (a twist beam would be ~-2 % roll s
   track: 1.570 m
   roll_centre_height: 110 mm
   roll_stiffness: 800 N*m/deg    # total 2150 N*m/deg = 17x m g h1 (127 N*m/deg)
-  tyre:                          # same 215/55 R17
-    cornering_stiffness: {c1: 0.28 1/deg, c2: -1.2e-5 1/(deg*N)}
-                                 # C(2968 N) = 725 N/deg (0.244 /deg)
-    camber_stiffness: 45 N/deg   # as a value: Cgamma/Calpha = 0.062
-    pneumatic_trail: 25 mm       # Minaker sample
+  tyre: {property_file: ../data/205-55R16-mf61.tir}  # same 205/55 R16
   roll_steer: {from: ../data/sedan-kc.csv, test: roll, channel: toe, window: 1 deg}
   roll_camber: {from: ../data/sedan-kc.csv, test: roll, channel: camber, window: 1 deg}
   lateral_force_steer: {from: ../data/sedan-kc-lateral-parallel.csv, test: lateral_parallel, channel: toe, window: 1 kN}

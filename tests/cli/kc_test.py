@@ -172,9 +172,37 @@ with tempfile.TemporaryDirectory(dir=ROOT) as tmp:
     check("snippet as a design: 12 sources in budget JSON, the snippet's values", ok, err2 + out2[:300])
 
 # ---- sedan-measured against sedan ----------------------------------------------------------
+def tyre_blocks(text):
+    """The `  tyre:` blocks of a design's text (the key line and the lines indented deeper)."""
+    blocks, cur = [], None
+    for l in text.splitlines(True):
+        if l.startswith("  tyre:"):
+            cur = [l]
+            blocks.append(cur)
+        elif cur is not None and (l.startswith("   ") or not l.strip()):
+            cur.append(l)
+        else:
+            cur = None
+    return ["".join(b) for b in blocks]
+
+
+# sedan-measured takes its tyres from a .tir file, sedan types them: the K&C rows (which
+# carry the tyre's cornering and camber stiffness) are compared on a copy of sedan-measured
+# with sedan's typed tyre blocks, written here.
+measured = open(os.path.join(ROOT, "designs/sedan-measured.yaml"), encoding="utf-8").read()
+typed = open(os.path.join(ROOT, "designs/sedan.yaml"), encoding="utf-8").read()
+tb_m, tb_t = tyre_blocks(measured), tyre_blocks(typed)
+check("sedan-measured: both axles take their tyres from data/205-55R16-mf61.tir",
+      len(tb_m) == 2 and all("property_file: ../data/205-55R16-mf61.tir" in t for t in tb_m), str(tb_m))
 rc1, o1, e1 = run("budget", "designs/sedan.yaml", "--format", "json")
-rc2, o2, e2 = run("budget", "designs/sedan-measured.yaml", "--format", "json")
-if rc1 == 0 and rc2 == 0:
+with tempfile.TemporaryDirectory(dir=os.path.join(ROOT, "designs")) as tmp:
+    copy_text = measured
+    for m_blk, t_blk in zip(tb_m, tb_t):
+        copy_text = copy_text.replace(m_blk, t_blk, 1)
+    with open(os.path.join(tmp, "measured-typed-tyres.yaml"), "w", encoding="utf-8") as f:
+        f.write(copy_text.replace("../data/", "../../data/"))
+    rc2, o2, e2 = run("budget", os.path.join(tmp, "measured-typed-tyres.yaml"), "--format", "json")
+if rc1 == 0 and rc2 == 0 and len(tb_m) == 2:
     a, b = json.loads(o1), json.loads(o2)
     ra = {t["name"]: t for t in a["terms"]}
     rb = {t["name"]: t for t in b["terms"]}
@@ -203,6 +231,36 @@ if rc1 == 0 and rc2 == 0:
           abs(dk - explained) < 1e-3 and abs(dk) < 0.05, "%r %r" % (dk, explained))
 else:
     check("budgets of sedan and sedan-measured", False, e1 + e2)
+
+# The measured design's tyre rows from the .tir by hand. MF 6.1 (4.E25) at zero camber and
+# INFLPRES = NOMPRES (dpi = 0): |Kya| = |PKY1| Fz0' sin(PKY4 atan(Fz/(PKY2 Fz0'))) LKY with
+# Fz0' = FNOMIN LFZO; the tyre row is W/(2 |Kya(W/2)|) per axle, W = m g (b or a)/L.
+tir = {}
+for l in open(os.path.join(ROOT, "data/205-55R16-mf61.tir"), encoding="utf-8"):
+    l = l.split("$")[0]
+    if "=" in l:
+        k, v = (x.strip() for x in l.split("=", 1))
+        try:
+            tir[k.upper()] = float(v)
+        except ValueError:
+            pass
+fz0 = tir["FNOMIN"] * tir.get("LFZO", 1.0)
+check("the .tir file is MF 6.1 at its nominal pressure (the hand formula's conditions)",
+      tir["FITTYP"] == 61 and tir["INFLPRES"] == tir["NOMPRES"], str(tir.get("FITTYP")))
+
+
+def kya(fz):
+    return abs(tir["PKY1"]) * fz0 * math.sin(tir["PKY4"] * math.atan(fz / (tir["PKY2"] * fz0))) * tir.get("LKY", 1.0)
+
+
+G, M, L, A = 9.80665, 1600.0, 2.775, 1.050     # designs/sedan-measured.yaml's vehicle block
+rc, o, e = run("budget", "designs/sedan-measured.yaml", "--format", "json")
+rows = {t["name"]: t for t in json.loads(o)["terms"]} if rc == 0 else {}
+for axle, w in (("front", M * G * (L - A) / L), ("rear", M * G * A / L)):
+    want_row = w / (2 * kya(w / 2)) / DEG
+    got = rows.get("tyre", {}).get(axle + "_deg_per_g", float("nan"))
+    check("sedan-measured %s tyre row %.6f deg/g = W/(2 Kya) from the .tir by hand (%.6f)"
+          % (axle, got, want_row), rel(got, want_row) < 1e-9, e)
 
 # ---- provenance in check, compare and the report ------------------------------------------
 rc, out, err = run("check", "designs/sedan-measured.yaml")
