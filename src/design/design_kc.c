@@ -4,6 +4,7 @@
  * NAME, window: QUANTITY}` (docs/kc-data.md): the file is read and fitted while the design
  * loads, and the value keeps its source for the outputs.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -158,6 +159,142 @@ static int parse_window(double *w, const kcs_kc_ref *ref, kcs_kc_test kind, cons
     return KCS_OK;
 }
 
+/* The table grid: KC_GRID points from 0 to the smaller stroke end, both directions averaged
+ * and the odd part kept (the design's tables are odd-extended, docs/kc-data.md). */
+#define KC_GRID 11
+#define KC_MIN_STROKE_POINTS (2 * (KC_GRID - 1) + 1)
+
+/* Mean of the samples of direction @p dir interpolated at @p x0; NAN when no segment of that
+ * stroke crosses it. A turning point belongs to the stroke that reaches it. */
+static double stroke_at(const double *x, const double *y, const int *st, size_t n, int dir, double x0)
+{
+    double sum = 0.0;
+    size_t k = 0;
+    for (size_t i = 1; i < n; i++) {
+        if (st[i] != dir || st[i - 1] != dir)
+            continue;
+        double lo = fmin(x[i - 1], x[i]), hi = fmax(x[i - 1], x[i]);
+        if (x0 < lo || x0 > hi || lo == hi)
+            continue;
+        sum += y[i - 1] + (y[i] - y[i - 1]) * (x0 - x[i - 1]) / (x[i] - x[i - 1]);
+        k++;
+    }
+    return k ? sum / (double)k : (double)NAN;
+}
+
+/* One wheel's curve in kcsteer's convention on the grid @p gx, added to @p acc. The rig to
+ * kcsteer conversion is affine in the slope (kcs_kc_to_kcsteer), so a point (x, y) of the
+ * rig curve maps to a x + b y with a = conv(0), b = conv(1) - conv(0). */
+static int wheel_curve(double *acc, const double *gx, const kcs_kcdata *data, size_t test,
+                       const kcs_kc_source *src, int s, const char *key, const kcs_kc_ref *ref,
+                       kcs_diag_list *diags)
+{
+    size_t n = kcs_kcdata_samples(data, test, src->chan[s], NULL, NULL, NULL, 0);
+    double *x = malloc((n + 1) * sizeof *x), *y = malloc((n + 1) * sizeof *y);
+    int *st = malloc((n + 1) * sizeof *st);
+    int rc = KCS_OK;
+    if (!x || !y || !st) {
+        rc = kcs_diag_add(diags, KCS_ENOMEM, ref->at, "out of memory");
+        goto out;
+    }
+    kcs_kcdata_samples(data, test, src->chan[s], x, y, st, n);
+    size_t up = 0, down = 0;
+    for (size_t i = 0; i < n; i++)
+        up += st[i] > 0, down += st[i] < 0;
+    if (up < KC_MIN_STROKE_POINTS || down < KC_MIN_STROKE_POINTS) {
+        rc = kcs_diag_add(diags, KCS_ERANGE, ref->as_at,
+                          "%s: too few points for a table: %s has %zu up and %zu down in test "
+                          "'%s' (at least %d each, for the %d-point grid)", key, src->chan[s], up,
+                          down, src->test, KC_MIN_STROKE_POINTS, KC_GRID);
+        goto out;
+    }
+    kcs_kc_quantity q = strstr(src->chan[s], "toe") ? KCS_KC_TOE : KCS_KC_CAMBER;
+    double a, b1;
+    if (kcs_kc_to_kcsteer(&a, src->test_kind, q, (kcs_kc_side)s, 0.0) ||
+        kcs_kc_to_kcsteer(&b1, src->test_kind, q, (kcs_kc_side)s, 1.0)) {
+        rc = kcs_diag_add(diags, KCS_ESCHEMA, ref->at, "%s: no table for this test", key);
+        goto out;
+    }
+    for (size_t k = 1; k < KC_GRID; k++) {
+        double v = 0.0;
+        for (int dir = 1; dir >= -1; dir -= 2) {
+            double p = stroke_at(x, y, st, n, dir, gx[k]), m = stroke_at(x, y, st, n, dir, -gx[k]);
+            if (isnan(p) || isnan(m)) {
+                rc = kcs_diag_add(diags, KCS_ERANGE, ref->as_at,
+                                  "%s: the %s stroke of %s does not reach +-%g in test '%s'", key,
+                                  dir > 0 ? "up" : "down", src->chan[s], gx[k], src->test);
+                goto out;
+            }
+            v += 0.25 * (p - m); /* odd part, mean of the two strokes */
+        }
+        acc[k] += a * gx[k] + (b1 - a) * v;
+    }
+out:
+    free(x);
+    free(y);
+    free(st);
+    return rc;
+}
+
+/* `as: table`: the whole curve as the design's table of key @p idx (schema nodes idx + 1,
+ * idx + 2 are its x and y lists), the wheels averaged. */
+static int kc_table(kcs_design *d, size_t idx, const kcs_kcdata *data, size_t test,
+                    const kcs_kc_source *src, const kcs_kc_ref *ref, kcs_diag_list *diags)
+{
+    const char *key = kcs_schema[idx].path;
+    size_t ix = idx + 1, iy = idx + 2;
+    double end = INFINITY, gx[KC_GRID], acc[KC_GRID] = {0};
+    int used = 0;
+    for (int s = 0; s < 2; s++) {
+        if (!src->chan[s][0])
+            continue;
+        size_t n = kcs_kcdata_samples(data, test, src->chan[s], NULL, NULL, NULL, 0);
+        double *x = malloc((2 * n + 1) * sizeof *x);
+        int *st = malloc((n + 1) * sizeof *st);
+        if (!x || !st) {
+            free(x);
+            free(st);
+            return kcs_diag_add(diags, KCS_ENOMEM, ref->at, "out of memory");
+        }
+        kcs_kcdata_samples(data, test, src->chan[s], x, x + n, st, n);
+        /* the range both strokes cover on both sides of the design position */
+        double lo[2] = {0.0, 0.0}, hi[2] = {0.0, 0.0};
+        for (size_t i = 1; i < n; i++) {
+            if (st[i] == 0 || st[i - 1] != st[i])
+                continue;
+            int j = st[i] > 0;
+            lo[j] = fmin(lo[j], fmin(x[i], x[i - 1]));
+            hi[j] = fmax(hi[j], fmax(x[i], x[i - 1]));
+        }
+        end = fmin(end, fmin(fmin(-lo[0], hi[0]), fmin(-lo[1], hi[1])));
+        free(x);
+        free(st);
+    }
+    if (!(end > 0.0))
+        return kcs_diag_add(diags, KCS_ERANGE, ref->as_at,
+                            "%s: test '%s' does not run both ways from the design position", key,
+                            src->test);
+    for (int k = 0; k < KC_GRID; k++)
+        gx[k] = end * k / (KC_GRID - 1);
+    for (int s = 0; s < 2; s++) {
+        if (!src->chan[s][0])
+            continue;
+        int rc = wheel_curve(acc, gx, data, test, src, s, key, ref, diags);
+        if (rc != KCS_OK)
+            return rc;
+        used++;
+    }
+    kcs_curve *c = (kcs_curve *)(void *)((char *)&d->v + kcs_schema[ix].offset);
+    for (int k = 0; k < KC_GRID; k++) {
+        c->x[k] = gx[k];
+        c->y[k] = k ? acc[k] / used : 0.0;
+    }
+    d->list_n[ix] = d->list_n[iy] = KC_GRID;
+    d->loc[ix] = d->key_loc[ix] = ref->at;
+    d->loc[iy] = d->key_loc[iy] = ref->as_at;
+    return KCS_OK;
+}
+
 int kcs_design__kc_resolve(kcs_design *d, size_t idx, const kcs_kc_ref *ref, double *value,
                            kcs_diag_list *diags)
 {
@@ -226,6 +363,8 @@ int kcs_design__kc_resolve(kcs_design *d, size_t idx, const kcs_kc_ref *ref, dou
             }
         }
     }
+    if (rc == KCS_OK && ref->as && strcmp(ref->as, "table") == 0)
+        rc = kc_table(d, idx, data, test, &src, ref, diags);
     kcs_kcdata_free(data);
     if (rc != KCS_OK)
         return rc;

@@ -72,8 +72,8 @@ struct kcs_design {
 
 /** A K&C value given as {from: FILE, test:, channel:, window:}; NULL = not given. */
 typedef struct kcs_kc_ref {
-    const char *from, *test, *channel, *window;
-    kcs_srcloc at, from_at, test_at, channel_at, window_at;
+    const char *from, *test, *channel, *window, *as; /* as: "gradient" (NULL) or "table" */
+    kcs_srcloc at, from_at, test_at, channel_at, window_at, as_at;
 } kcs_kc_ref;
 
 /**

@@ -563,16 +563,16 @@ static int has_key(const loader *ld, const yaml_node_t *map, const char *name)
     return 0;
 }
 
-/* A K&C value measured on a rig: {from: FILE, test: NAME, channel: NAME, window: QUANTITY}
- * (docs/kc-data.md); design_kc.c reads and fits the file. */
+/* A K&C value measured on a rig: {from: FILE, test: NAME, channel: NAME, window: QUANTITY,
+ * as: gradient | table} (docs/kc-data.md); design_kc.c reads and fits the file. */
 static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
 {
     const schema_node *s = &kcs_schema[idx];
-    static const char *const names[] = {"from", "test", "channel", "window"};
+    static const char *const names[] = {"from", "test", "channel", "window", "as"};
     kcs_kc_ref ref = {0};
     ref.at = mark_loc(ld, map->start_mark);
-    char *text[4] = {0};
-    kcs_srcloc *at[4] = {&ref.from_at, &ref.test_at, &ref.channel_at, &ref.window_at};
+    char *text[5] = {0};
+    kcs_srcloc *at[5] = {&ref.from_at, &ref.test_at, &ref.channel_at, &ref.window_at, &ref.as_at};
     int bad = 0;
     for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
         const yaml_node_t *k = yaml_document_get_node(ld->doc, p->key);
@@ -582,11 +582,11 @@ static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
         int has_nul;
         char *kt = k->type == YAML_SCALAR_NODE ? kcs_yaml__scalar_text(k, &has_nul) : NULL;
         size_t i = 0;
-        while (kt && i < 4 && strcmp(kt, names[i]) != 0)
+        while (kt && i < 5 && strcmp(kt, names[i]) != 0)
             i++;
-        if (!kt || i == 4) {
+        if (!kt || i == 5) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, k->start_mark),
-                   "unknown key '%s' in '%s' (a measured value takes from, test, channel, window)",
+                   "unknown key '%s' in '%s' (a measured value takes from, test, channel, window, as)",
                    kt ? kt : "?", s->path);
             bad = 1;
         } else if (text[i]) {
@@ -605,6 +605,12 @@ static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
     ref.test = text[1];
     ref.channel = text[2];
     ref.window = text[3];
+    ref.as = text[4];
+    if (!bad && ref.as && strcmp(ref.as, "table") != 0 && strcmp(ref.as, "gradient") != 0) {
+        REPORT(ld, KCS_ESCHEMA, ref.as_at, "%s.as: expected 'gradient' or 'table', got '%s'",
+               s->path, ref.as);
+        bad = 1;
+    }
     double v;
     if (!bad && kcs_design__kc_resolve(ld->d, idx, &ref, &v, ld->diags) == KCS_OK) {
         char shown[64];
@@ -614,7 +620,7 @@ static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
     } else {
         ld->failed = 1;
     }
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 5; i++)
         free(text[i]);
 }
 

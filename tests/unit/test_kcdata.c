@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <unistd.h>
+
+#include <kcsteer/design.h>
 #include <kcsteer/kcdata.h>
 
 #include "kcstest.h"
@@ -200,6 +203,73 @@ static void test_fit_nonlinear_hysteresis(void)
     free(buf);
 }
 
+/* `as: table` on a noiseless roll file with a cubic, an offset and hysteresis (deg):
+ * toe_left = 0.05 x + 0.002 x^3 + 0.01 +- h/2, toe_right = -0.03 x - 0.002 x^3,
+ * camber_left = 0.1 x + 0.001 x^3, camber_right = -0.2 x - 0.001 x^3, x from 0 to 3.05, to
+ * -3.05, to 0 by 0.05 (both strokes cover +-3 deg: the grid ends there). By hand (docs/kc-data.md signs, as in test_signs_roll): roll steer left =
+ * toe_left, right = -toe_right, axle 0.04 x + 0.002 x^3; ground camber left = x -
+ * camber_left, right = x + camber_right, axle 0.85 x - 0.001 x^3. The offset and the
+ * hysteresis drop out (odd part, strokes averaged); the grid 0, 0.3, ..., 3 deg holds
+ * samples, so linear interpolation is exact. */
+static void test_table_from_file(void)
+{
+    char dir[] = "/tmp/kcs-kctable-XXXXXX";
+    CHECK(mkdtemp(dir) != NULL);
+    char csv[64], yaml[64];
+    snprintf(csv, sizeof csv, "%s/roll.csv", dir);
+    snprintf(yaml, sizeof yaml, "%s/d.yaml", dir);
+    FILE *f = fopen(csv, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fprintf(f, "# test: roll\nbody_roll_deg,toe_left_deg,toe_right_deg,camber_left_deg,camber_right_deg\n");
+    int k[4] = {0, 61, -61, 0};
+    for (int seg = 0; seg < 3; seg++) {
+        int step = k[seg + 1] > k[seg] ? 1 : -1;
+        for (int i = k[seg] + (seg ? step : 0); i != k[seg + 1] + step; i += step) {
+            double x = i / 20.0, x3 = x * x * x, h = step > 0 ? 0.005 : -0.005;
+            fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", x, 0.05 * x + 0.002 * x3 + 0.01 + h,
+                    -0.03 * x - 0.002 * x3, 0.1 * x + 0.001 * x3, -0.2 * x - 0.001 * x3);
+        }
+    }
+    fclose(f);
+    f = fopen(yaml, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fprintf(f, "vehicle: {mass: 1600 kg, yaw_inertia: 2650 kg*m^2, cg_to_front_axle: 1.05 m, "
+               "wheelbase: 2.775 m}\nroll: {gradient: 3.6 deg/g}\n"
+               "front:\n  axle_cornering_stiffness: 150 kN/rad\n"
+               "  tyre: {pneumatic_trail: 28 mm, camber_stiffness: 50 N/deg}\n"
+               "  roll_steer: {from: roll.csv, test: roll, channel: toe, as: table}\n"
+               "  roll_camber: {from: roll.csv, channel: camber, as: table}\n"
+               "rear:\n  axle_cornering_stiffness: 100 kN/rad\n"
+               "  tyre: {pneumatic_trail: 25 mm, camber_stiffness: 40 N/deg}\n");
+    fclose(f);
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_design *d = NULL;
+    int rc = kcs_design_load_file(&d, yaml, &diags);
+    for (size_t i = 0; i < diags.count; i++)
+        kcst_note("%s", diags.items[i].message);
+    CHECK(rc == KCS_OK && d);
+    if (d) {
+        const kcs_curve *st = &kcs_design_vehicle(d)->front.roll_steer_table;
+        const kcs_curve *cb = &kcs_design_vehicle(d)->front.roll_camber_table;
+        CHECK(st->n == 11 && cb->n == 11);
+        for (size_t i = 0; i < st->n && i < 11; i++) {
+            double x = 0.3 * (double)i;
+            CHECK_REL(st->x[i] + 1e-300, x * DEG + 1e-300, 1e-12);
+            CHECK_ABS(st->y[i], (0.04 * x + 0.002 * x * x * x) * DEG, 1e-14);
+            CHECK_ABS(cb->y[i], (0.85 * x - 0.001 * x * x * x) * DEG, 1e-14);
+        }
+        kcs_design_free(d);
+    }
+    remove(csv);
+    remove(yaml);
+    rmdir(dir);
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -209,6 +279,7 @@ int main(void)
         {"kcsteer to rig is the inverse", test_round_trip},
         {"noiseless file: the hand gradients to 1e-12", test_fit_noiseless},
         {"cubic nonlinearity and hysteresis: least-squares closed form", test_fit_nonlinear_hysteresis},
+        {"as: table: the up/down-averaged odd curve on the grid, by hand", test_table_from_file},
         {NULL, NULL},
     };
     return kcst_run(cases);
