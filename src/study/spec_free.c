@@ -123,6 +123,20 @@ void kcs_spec__free_pair(spec_loader *ld, const char *k, const yaml_node_t *key,
         REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "free: %s", e.message);
         return;
     }
+    /* A property file's tyre values are taken once, at the base design's static wheel
+     * loads (docs/tyre-mf.md): a free mass or CG position would move the loads and leave
+     * the tyres behind. */
+    if (s->base && (strcmp(k, "vehicle.mass") == 0 || strcmp(k, "vehicle.cg_to_front_axle") == 0 ||
+                    strcmp(k, "vehicle.cg_to_rear_axle") == 0)) {
+        int rear = kcs_design_tyre_file(s->base, 0) ? 0 : 1;
+        if (kcs_design_tyre_file(s->base, rear)) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark),
+                   "free: %s cannot be free: the %s tyres come from %s, whose values are taken "
+                   "at the design's static wheel loads; type the tyre values to study it",
+                   k, rear ? "rear" : "front", kcs_design_tyre_file(s->base, rear));
+            return;
+        }
+    }
     bounds_state b = {0};
     kcs_spec_param tmp = {0};
     tmp.field = f;
