@@ -560,6 +560,7 @@ void kcs_design_free(kcs_design *d)
         free(d->tyre_path[i]);
         kcs_tyre_mf_free(d->tyre_mf[i]);
     }
+    free(d->tyre_warn);
     free(d);
 }
 

@@ -278,5 +278,12 @@ size_t kcs_design_warnings(kcs_diag_list *out, const kcs_design *d)
         }
         out->items[j] = w;
     }
+    /* The property files' own warnings, located in those files, after the design's. */
+    for (size_t i = 0; d->tyre_warn && i < d->tyre_warn->count + d->tyre_warn->dropped; i++) {
+        if (i < d->tyre_warn->count)
+            kcs_diag_push(out, &d->tyre_warn->items[i]);
+        else
+            kcs_diag_add(out, KCS_ESCHEMA, (kcs_srcloc){0}, "more property-file warnings");
+    }
     return out->count + out->dropped - total;
 }

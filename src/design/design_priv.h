@@ -66,6 +66,7 @@ struct kcs_design {
     char *tyre_file[2];        ///< front, rear tyre.property_file as written; NULL = none
     char *tyre_path[2];        ///< the same, resolved against the design's folder
     kcs_tyre_mf *tyre_mf[2];   ///< the files read (design_tyre.c)
+    kcs_diag_list *tyre_warn;  ///< their warnings (unknown sections, keys); NULL = none
     size_t kc_src_n;           ///< K&C values taken from rig files ({from: ...})
     kcs_kc_source kc_src[12];
 };

@@ -141,7 +141,12 @@ void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags)
             continue;
         }
         kcs_diag_init(tir);
-        if (kcs_tyre_mf_load(&d->tyre_mf[i], path, tir, NULL) != KCS_OK)
+        if (!d->tyre_warn && (d->tyre_warn = malloc(sizeof *d->tyre_warn)) != NULL)
+            kcs_diag_init(d->tyre_warn);
+        /* The warnings are located in the file by its path, kept in tyre_path[i] below; a
+         * file both axles read warns once. */
+        const int again = i == 1 && d->tyre_path[0] && strcmp(d->tyre_path[0], path) == 0;
+        if (kcs_tyre_mf_load(&d->tyre_mf[i], path, tir, again ? NULL : d->tyre_warn) != KCS_OK)
             report_file(d, key, tir, diags);
         free(tir);
         free(d->tyre_path[i]);
