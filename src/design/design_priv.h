@@ -66,14 +66,15 @@ struct kcs_design {
     char *tyre_file[2];        ///< front, rear tyre.property_file as written; NULL = none
     char *tyre_path[2];        ///< the same, resolved against the design's folder
     kcs_tyre_mf *tyre_mf[2];   ///< the files read (design_tyre.c)
+    kcs_diag_list *tyre_warn;  ///< their warnings (unknown sections, keys); NULL = none
     size_t kc_src_n;           ///< K&C values taken from rig files ({from: ...})
     kcs_kc_source kc_src[12];
 };
 
 /** A K&C value given as {from: FILE, test:, channel:, window:}; NULL = not given. */
 typedef struct kcs_kc_ref {
-    const char *from, *test, *channel, *window;
-    kcs_srcloc at, from_at, test_at, channel_at, window_at;
+    const char *from, *test, *channel, *window, *as; /* as: "gradient" (NULL) or "table" */
+    kcs_srcloc at, from_at, test_at, channel_at, window_at, as_at;
 } kcs_kc_ref;
 
 /**
