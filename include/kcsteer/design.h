@@ -181,7 +181,8 @@ typedef struct kcs_tyre_mf kcs_tyre_mf; /* kcsteer/tyre_mf.h */
  * @param[out] diags findings, optional
  * @return KCS_OK; KCS_EIO (cannot read), KCS_ESYNTAX, KCS_ESCHEMA, KCS_ERANGE (the
  *         first finding's code), KCS_ENOMEM; KCS_EINTR (no finding added) when the stop
- *         flag (kcs_stop_flag_set) is set while the YAML is parsed
+ *         flag (kcs_stop_flag_set) is set while the YAML is parsed. The model's own
+ *         check (kcs_design_check_analysable(), roll.h) is not run here.
  */
 KCS_API int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diags);
 
@@ -225,17 +226,21 @@ KCS_API void kcs_design_locate_error(const kcs_design *d, kcs_error *err);
 
 /**
  * Check a model against the physical ranges and cross-field rules of
- * docs/design-format.md (the loader calls this). Findings carry no location.
+ * docs/design-format.md (the loader calls this; kcs_vehicle_validate() in roll.h adds the
+ * model's check). Findings carry no location.
  *
  * @return KCS_OK or the first finding's code
  */
-KCS_API int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags);
+KCS_API int kcs_vehicle_check_rules(const kcs_vehicle *v, kcs_diag_list *diags);
 
 /** Number of K&C values the design took from rig files (`{from: FILE, ...}`). */
 KCS_API size_t kcs_design_kc_source_count(const kcs_design *d);
 
 /** Provenance of K&C value @p i (< kcs_design_kc_source_count()); owned by @p d. */
 KCS_API const kcs_kc_source *kcs_design_kc_source(const kcs_design *d, size_t i);
+
+/** Roll stiffness of one axle from the design (given, or springs plus bar); 0 if unknown. */
+KCS_API double kcs_roll_axle_stiffness(const kcs_axle *ax, double *spring_part, double *bar_part);
 
 /** Wheelbase a + b, m. */
 KCS_API double kcs_vehicle_wheelbase(const kcs_vehicle *v);

@@ -42,9 +42,6 @@ typedef struct kcs_roll_props {
     double lltd_front;                      ///< front share of the total load transfer (force basis)
 } kcs_roll_props;
 
-/** Roll stiffness of one axle from the design (given, or springs plus bar); 0 if unknown. */
-KCS_API double kcs_roll_axle_stiffness(const kcs_axle *ax, double *spring_part, double *bar_part);
-
 /**
  * Roll stiffness, distribution, gradient and load transfer of @p v. Allocates nothing.
  *
@@ -52,5 +49,24 @@ KCS_API double kcs_roll_axle_stiffness(const kcs_axle *ax, double *spring_part, 
  *         moment m g h1 (the body would roll over)
  */
 KCS_API int kcs_roll_compute(kcs_roll_props *out, const kcs_vehicle *v, kcs_error *err);
+
+/**
+ * The model's check of a loaded design: a design can pass the loader's rules and still not
+ * be analysable because of its values (a body that would roll over). The command line
+ * runs this after every load; a library user calls it after kcs_design_load_file().
+ * The finding is located at the responsible key; its file is @p d's path (valid while
+ * @p d lives).
+ *
+ * @return KCS_OK, or the code of the finding added to @p diags (KCS_ERANGE)
+ */
+KCS_API int kcs_design_check_analysable(const kcs_design *d, kcs_diag_list *diags);
+
+/**
+ * kcs_vehicle_check_rules() and the model's check (the body would roll over) of a model
+ * with no file. Findings carry no location.
+ *
+ * @return KCS_OK or the first finding's code
+ */
+KCS_API int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags);
 
 #endif /* KCSTEER_ROLL_H */

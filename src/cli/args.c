@@ -185,6 +185,8 @@ kcs_design *cli_load_design(const char *path)
     kcs_design *d = NULL;
     cli_note_input(path, "input design");
     int rc = kcs_design_load_file(&d, path, &diags);
+    if (rc == KCS_OK)
+        rc = kcs_design_check_analysable(d, &diags);
     for (size_t i = 0; i < diags.count; i++)
         cli_print_error(&diags.items[i]);
     if (diags.dropped)

@@ -54,6 +54,8 @@ int cmd_check(int argc, char **argv)
         kcs_design_free(d);
         return cli_exit_for(rc);
     }
+    if (rc == KCS_OK)
+        rc = kcs_design_check_analysable(d, &diags);
     for (size_t i = 0; i < diags.count; i++)
         cli_print_error(&diags.items[i]);
     if (diags.dropped)

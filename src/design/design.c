@@ -12,7 +12,6 @@
 #include <string.h>
 
 #include <kcsteer/fileio.h>
-#include <kcsteer/roll.h>
 #include <kcsteer/units.h>
 
 #include "../base/base.h"
@@ -28,6 +27,33 @@ void kcs_vehicle__defaults(kcs_vehicle *v)
 double kcs_vehicle_wheelbase(const kcs_vehicle *v)
 {
     return v->a_m + v->b_m;
+}
+
+/* Here, not in the model, because the loader's rules need it. */
+double kcs_roll_axle_stiffness(const kcs_axle *ax, double *spring_part, double *bar_part)
+{
+    double ks = 0.0, kb = 0.0;
+    const double t = ax->track_m;
+    if (ax->spring_rate_n_per_m > 0.0) {
+        double mr = ax->spring_motion_ratio > 0.0 ? ax->spring_motion_ratio : 1.0;
+        ks = 0.5 * ax->spring_rate_n_per_m * mr * mr * t * t;
+    }
+    const kcs_anti_roll_bar *b = &ax->anti_roll_bar;
+    if (b->diameter_m > 0.0 && b->length_m > 0.0 && b->lever_arm_m > 0.0) {
+        double D = b->diameter_m, d = b->inner_diameter_m;
+        double J = 3.14159265358979323846 * (D * D * D * D - d * d * d * d) / 32.0;
+        double G = b->shear_modulus_pa > 0.0 ? b->shear_modulus_pa : 79.3e9;
+        double mr = b->motion_ratio > 0.0 ? b->motion_ratio : 1.0;
+        double twist_per_travel = mr / b->lever_arm_m; /* rad of bar twist per m of wheel travel */
+        kb = G * J / b->length_m * twist_per_travel * twist_per_travel * t * t;
+    }
+    if (spring_part)
+        *spring_part = ks;
+    if (bar_part)
+        *bar_part = kb;
+    if (ks > 0.0 || kb > 0.0)
+        return ks + kb;
+    return ax->roll_stiffness_nm_per_rad;
 }
 
 static kcs_srcloc loc_of(const kcs_design *d, const char *path)
@@ -511,15 +537,6 @@ static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "roll.stiffness_distribution_front"),
                      "give roll.stiffness_distribution_front or front and rear roll_stiffness, "
                      "not both");
-    if (kfv > 0.0 && krv > 0.0 && v->roll.gradient_rad_per_mps2 < 0.0 && v->cg_height_m > 0.0 &&
-        geometry_ok) {
-        kcs_roll_props rp;
-        kcs_error e;
-        if (kcs_roll_compute(&rp, v, &e) != KCS_OK)
-            kcs_diag_add(diags, KCS_ERANGE,
-                         loc_of(d, given(d, "front.roll_stiffness") ? "front.roll_stiffness" : "front"),
-                         "%s", e.message);
-    }
     const kcs_steering *s = &v->steering;
     NEED(s->torsion_bar_stiffness_nm_per_rad == 0.0 || HAVE(s->ratio > 0.0, "steering.ratio") ||
              (s->steering_arm_m > 0.0 && s->rack_gain_m_per_rad > 0.0),
@@ -529,7 +546,7 @@ static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
     return kcs_diag_status(diags);
 }
 
-int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags)
+int kcs_vehicle_check_rules(const kcs_vehicle *v, kcs_diag_list *diags)
 {
     return kcs_design__validate(v, NULL, diags);
 }

@@ -6,39 +6,12 @@
  * mass and tyre vertical compliance neglected).
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <kcsteer/roll.h>
 
 #include "../base/base.h"
-
-#define PI 3.14159265358979323846
-
-double kcs_roll_axle_stiffness(const kcs_axle *ax, double *spring_part, double *bar_part)
-{
-    double ks = 0.0, kb = 0.0;
-    const double t = ax->track_m;
-    if (ax->spring_rate_n_per_m > 0.0) {
-        double mr = ax->spring_motion_ratio > 0.0 ? ax->spring_motion_ratio : 1.0;
-        ks = 0.5 * ax->spring_rate_n_per_m * mr * mr * t * t;
-    }
-    const kcs_anti_roll_bar *b = &ax->anti_roll_bar;
-    if (b->diameter_m > 0.0 && b->length_m > 0.0 && b->lever_arm_m > 0.0) {
-        double D = b->diameter_m, d = b->inner_diameter_m;
-        double J = PI * (D * D * D * D - d * d * d * d) / 32.0;
-        double G = b->shear_modulus_pa > 0.0 ? b->shear_modulus_pa : 79.3e9;
-        double mr = b->motion_ratio > 0.0 ? b->motion_ratio : 1.0;
-        double twist_per_travel = mr / b->lever_arm_m; /* rad of bar twist per m of wheel travel */
-        kb = G * J / b->length_m * twist_per_travel * twist_per_travel * t * t;
-    }
-    if (spring_part)
-        *spring_part = ks;
-    if (bar_part)
-        *bar_part = kb;
-    if (ks > 0.0 || kb > 0.0)
-        return ks + kb;
-    return ax->roll_stiffness_nm_per_rad;
-}
 
 /* The key behind an axle's roll stiffness: the anti-roll bar, the springs or the value. */
 static const char *stiffness_key(const kcs_vehicle *v, int front)
@@ -153,4 +126,40 @@ int kcs_roll_compute(kcs_roll_props *out, const kcs_vehicle *v, kcs_error *err)
     const double total = out->front.load_transfer_n_per_mps2 + out->rear.load_transfer_n_per_mps2;
     out->lltd_front = total != 0.0 ? out->front.load_transfer_n_per_mps2 / total : (double)NAN;
     return finite_or_blame(out, v, err);
+}
+
+/* Does the roll solve of @p v fail (into @p e)? Only asked when the loader's rules let
+ * the gradient be derived. */
+static int rolls_over(const kcs_vehicle *v, kcs_error *e)
+{
+    const int geometry_ok = v->a_m > 0.0 && v->b_m > 0.0 && v->mass_kg > 0.0;
+    if (!(kcs_roll_axle_stiffness(&v->front, NULL, NULL) > 0.0 &&
+          kcs_roll_axle_stiffness(&v->rear, NULL, NULL) > 0.0 && v->roll.gradient_rad_per_mps2 < 0.0 &&
+          v->cg_height_m > 0.0 && geometry_ok))
+        return 0;
+    kcs_roll_props rp;
+    return kcs_roll_compute(&rp, v, e) != KCS_OK;
+}
+
+int kcs_vehicle_validate(const kcs_vehicle *v, kcs_diag_list *diags)
+{
+    int rc = kcs_vehicle_check_rules(v, diags);
+    kcs_error e;
+    if (rc == KCS_OK && rolls_over(v, &e))
+        rc = kcs_diag_add(diags, e.code, (kcs_srcloc){0}, "%s", e.message);
+    return rc;
+}
+
+int kcs_design_check_analysable(const kcs_design *d, kcs_diag_list *diags)
+{
+    kcs_error e;
+    if (!rolls_over(kcs_design_vehicle(d), &e))
+        return KCS_OK;
+    /* At front.roll_stiffness (or the front mapping when it is not given), with no note:
+     * the key the user changes first, as `check` always reported it. */
+    kcs_error at;
+    memset(&at, 0, sizeof at);
+    snprintf(at.key[0], sizeof at.key[0], "front.roll_stiffness");
+    kcs_design_locate_error(d, &at);
+    return kcs_diag_add(diags, e.code, at.where, "%s", e.message);
 }

@@ -47,6 +47,7 @@
 #include <yaml.h>
 
 #include <kcsteer/fileio.h>
+#include <kcsteer/roll.h>
 #include <kcsteer/spec.h>
 #include <kcsteer/units.h>
 
@@ -371,6 +372,14 @@ static void load_design(spec_loader *ld, const yaml_node_t *key, const yaml_node
     }
     kcs_diag_init(ld->design);
     int rc = kcs_design_load_file(&s->base, s->design_path, ld->design);
+    if (rc == KCS_OK && (rc = kcs_design_check_analysable(s->base, ld->design)) != KCS_OK) {
+        /* The finding borrowed the design's path: point it at ours before the free. */
+        for (size_t i = 0; i < ld->design->count; i++)
+            if (ld->design->items[i].where.file == kcs_design_path(s->base))
+                ld->design->items[i].where.file = s->design_path;
+        kcs_design_free(s->base);
+        s->base = NULL;
+    }
     if (rc == KCS_OK)
         return;
     const char *name = intern(s->design_path);

@@ -30,13 +30,7 @@ RANK = {name: i for i, name in enumerate(LAYERS)}
 
 # Known violations still to be removed, each with its reason. An entry that no longer
 # occurs fails the test too, so this list cannot go stale.
-KNOWN = {
-    # The validator runs the roll solve to report a roll stiffness too low for the CG
-    # height at its key while loading (tests/data/bad/roll-stiffness-too-low): the
-    # analysability checks belong above the model (issue 14, open).
-    "src/design/design.c:15: the design layer includes kcsteer/roll.h of the model layer",
-    "include cycle: design.h -> roll.h -> design.h",
-}
+KNOWN = set()
 
 # A layer's interfaces for the layers above: <layer>.h, and a few named here with the reason.
 INTERFACES = {

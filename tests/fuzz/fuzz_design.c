@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include <kcsteer/design.h>
+#include <kcsteer/roll.h>
 
 #include "fuzz.h"
 
