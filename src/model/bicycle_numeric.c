@@ -303,6 +303,26 @@ static int step_failed(kcs_error *err, const step_params *p, int st, double t, d
     return rc;
 }
 
+/* The arguments of a step response: positive dt and t_end, not too many samples, a
+ * positive speed and a finite steer. */
+static int check_step_args(double speed_mps, double steer_rad, double t_end_s, double dt_s,
+                           kcs_error *err)
+{
+    const kcs_srcloc nowhere = {0};
+    if (!(isfinite(dt_s) && dt_s > 0 && isfinite(t_end_s) && t_end_s > 0))
+        return kcs_error_set(err, KCS_EINVAL, nowhere,
+                             "step response needs positive dt and t_end, got %g s and %g s",
+                             dt_s, t_end_s);
+    if (!(isfinite(speed_mps) && speed_mps > 0) || !isfinite(steer_rad))
+        return kcs_error_set(err, KCS_EINVAL, nowhere,
+                             "step response needs a positive speed and a finite steer");
+    const double steps = t_end_s / dt_s;
+    if (!(steps < (double)(SIZE_MAX / 2)))
+        return kcs_error_set(err, KCS_EINVAL, nowhere, "t_end/dt = %g is too many samples",
+                             steps);
+    return KCS_OK;
+}
+
 int kcs_bicycle__step_response_bounded(kcs_step_result *out, const kcs_bicycle *v,
                                        double speed_mps, double steer_rad, double t_end_s,
                                        double dt_s, double *t_s, double *yaw_rate_radps,
@@ -323,23 +343,9 @@ int kcs_bicycle__step_response_bounded(kcs_step_result *out, const kcs_bicycle *
     out->lateral_acceleration_response_time_s = (double)NAN;
     out->n = 0;
 
-    if (!(isfinite(dt_s) && dt_s > 0 && isfinite(t_end_s) && t_end_s > 0)) {
-        rc = kcs_error_set(err, KCS_EINVAL, nowhere,
-                           "step response needs positive dt and t_end, got %g s and %g s",
-                           dt_s, t_end_s);
-        goto out;
-    }
-    if (!(isfinite(speed_mps) && speed_mps > 0) || !isfinite(steer_rad)) {
-        rc = kcs_error_set(err, KCS_EINVAL, nowhere,
-                           "step response needs a positive speed and a finite steer");
-        goto out;
-    }
     const double steps = t_end_s / dt_s;
-    if (!(steps < (double)(SIZE_MAX / 2))) {
-        rc = kcs_error_set(err, KCS_EINVAL, nowhere, "t_end/dt = %g is too many samples",
-                           steps);
+    if ((rc = check_step_args(speed_mps, steer_rad, t_end_s, dt_s, err)) != KCS_OK)
         goto out;
-    }
 
     kcs_modes modes;
     kcs_bicycle_modes(&modes, v, speed_mps);
