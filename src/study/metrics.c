@@ -29,6 +29,9 @@ typedef enum metric_source {
     SRC_GAINS,     /* kcs_gains of the same, per road-wheel angle */
     SRC_GAINS_SWA, /* kcs_gains per steering-wheel angle (divided by the ratio) */
     SRC_ONCENTRE,  /* kcs_oncentre_metrics, quasi-static, at speed */
+    SRC_ROW,       /* one budget row: offset = side * KCS_ROW_COUNT + row */
+    SRC_ROW_SHARE, /* that row's signed share of K */
+    SRC_LLTD,      /* front share of the lateral load transfer */
 } metric_source;
 
 typedef struct metric_def {
@@ -119,7 +122,35 @@ static const metric_def defs[] = {
        "on-centre: steering-wheel angle width of the torque-angle loop at zero torque"),
     OC("steering_hysteresis_deg", "deg", hysteresis_rad, R2D,
        "on-centre: steering-wheel angle width of the ay-angle loop at 0 g"),
+    {{"load_transfer_distribution_front_pct", "%", AY | SPD,
+      "front axle's share of the total lateral load transfer at the reference ay"},
+     SRC_LLTD, 0, 100.0},
 };
+
+/* The budget rows as metrics: looked up by name and evaluated like the table above, but not
+ * listed by kcs_metric_at() (compare and sensitivity show the rows already). */
+#define ROW(side, s, row, r)                                                                   \
+    {{"budget_" side "_" r "_deg_per_g", "deg/g", AY | SPD, side " budget row " r},          \
+     SRC_ROW, (size_t)(s) * KCS_ROW_COUNT + (row), DEG_PER_G},                                \
+    {{"budget_" side "_" r "_share_pct", "%", AY | SPD,                                        \
+      "share of K of the " side " budget row " r " (rear rows count negative)"},             \
+     SRC_ROW_SHARE, (size_t)(s) * KCS_ROW_COUNT + (row), 100.0}
+#define ROWS(row, r) ROW("front", 0, row, r), ROW("rear", 1, row, r)
+
+static const metric_def row_defs[] = {
+    ROWS(KCS_ROW_TYRE, "tyre"),
+    ROWS(KCS_ROW_LOAD_TRANSFER, "load_transfer"),
+    ROWS(KCS_ROW_ROLL_STEER, "roll_steer"),
+    ROWS(KCS_ROW_ROLL_CAMBER, "roll_camber"),
+    ROWS(KCS_ROW_LATERAL_FORCE_STEER, "lateral_force_steer"),
+    ROWS(KCS_ROW_LATERAL_FORCE_CAMBER, "lateral_force_camber"),
+    ROWS(KCS_ROW_ALIGNING_TORQUE_SHIFT, "aligning_torque_shift"),
+    ROWS(KCS_ROW_ALIGNING_TORQUE_STEER, "aligning_torque_steer"),
+    ROWS(KCS_ROW_ALIGNING_TORQUE_CAMBER, "aligning_torque_camber"),
+    ROWS(KCS_ROW_STEERING_COMPLIANCE, "steering_compliance"),
+};
+
+#define N_ROW_DEFS (sizeof row_defs / sizeof row_defs[0])
 
 #define N_DEFS (sizeof defs / sizeof defs[0])
 
@@ -133,19 +164,39 @@ const kcs_metric *kcs_metric_at(size_t i)
     return i < N_DEFS ? &defs[i].pub : NULL;
 }
 
+/* Metric j of both tables: defs first, then row_defs. */
+static const metric_def *def_at(size_t j)
+{
+    return j < N_DEFS ? &defs[j] : j < N_DEFS + N_ROW_DEFS ? &row_defs[j - N_DEFS] : NULL;
+}
+
+static const metric_def *find_def(const kcs_metric *m)
+{
+    for (size_t j = 0; j < N_DEFS + N_ROW_DEFS; j++)
+        if (m == &def_at(j)->pub)
+            return def_at(j);
+    return NULL;
+}
+
+int kcs_metric__known(const kcs_metric *m)
+{
+    return m && find_def(m) != NULL;
+}
+
 int kcs_metric_lookup(const kcs_metric **out, const char *name, kcs_error *err)
 {
     if (out)
         *out = NULL;
     if (!out || !name)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no metric name given");
+    const size_t n_all = N_DEFS + N_ROW_DEFS;
     size_t best = 99, best_i = 0;
-    for (size_t i = 0; i < N_DEFS; i++) {
-        if (strcmp(defs[i].pub.name, name) == 0) {
-            *out = &defs[i].pub;
+    for (size_t i = 0; i < n_all; i++) {
+        if (strcmp(def_at(i)->pub.name, name) == 0) {
+            *out = &def_at(i)->pub;
             return KCS_OK;
         }
-        size_t d = kcs_edit_distance(name, defs[i].pub.name, 0);
+        size_t d = kcs_edit_distance(name, def_at(i)->pub.name, 0);
         if (d < best) {
             best = d;
             best_i = i;
@@ -154,14 +205,14 @@ int kcs_metric_lookup(const kcs_metric **out, const char *name, kcs_error *err)
     size_t nl = strlen(name);
     if (best > kcs_edit_limit(nl)) {
         /* The name without its unit suffix: "critical_speed" for "critical_speed_mps". */
-        best_i = N_DEFS;
-        for (size_t i = 0; i < N_DEFS && best_i == N_DEFS; i++)
-            if (nl && strncmp(defs[i].pub.name, name, nl) == 0 && defs[i].pub.name[nl] == '_')
+        best_i = n_all;
+        for (size_t i = 0; i < n_all && best_i == n_all; i++)
+            if (nl && strncmp(def_at(i)->pub.name, name, nl) == 0 && def_at(i)->pub.name[nl] == '_')
                 best_i = i;
     }
-    if (best_i < N_DEFS)
+    if (best_i < n_all)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "unknown metric '%.80s'; did you mean '%s'?",
-                             name, defs[best_i].pub.name);
+                             name, def_at(best_i)->pub.name);
     return kcs_error_set(err, KCS_EINVAL, NOLOC, "unknown metric '%.80s'", name);
 }
 
@@ -172,13 +223,35 @@ static double member(const void *base, size_t offset)
     return x;
 }
 
+/* A budget-derived metric (SRC_BUDGET, SRC_ROW, SRC_ROW_SHARE, SRC_LLTD) from @p b. */
+static double budget_value(const metric_def *d, const kcs_budget *b)
+{
+    if (d->source == SRC_BUDGET)
+        return member(b, d->offset) * d->scale;
+    if (d->source == SRC_LLTD) {
+        /* Per-wheel load transfer per ay; the wheel count is the same front and rear. */
+        double f = b->front_axle.load_transfer_n_per_mps2, r = b->rear_axle.load_transfer_n_per_mps2;
+        return f + r > 0.0 ? d->scale * f / (f + r) : (double)NAN;
+    }
+    size_t row = d->offset % KCS_ROW_COUNT;
+    int rear = d->offset >= KCS_ROW_COUNT;
+    double x = rear ? b->rear[row] : b->front[row];
+    if (d->source == SRC_ROW)
+        return x * d->scale;
+    /* K = Df - Dr: a rear row adds -x to K. No share of a zero K. */
+    double k = b->k_rad_per_mps2;
+    return k != 0.0 ? d->scale * (rear ? -x : x) / k : (double)NAN;
+}
+
+static int from_budget(metric_source s)
+{
+    return s == SRC_BUDGET || s == SRC_ROW || s == SRC_ROW_SHARE || s == SRC_LLTD;
+}
+
 int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
                     const kcs_metric_args *args, kcs_error *err)
 {
-    const metric_def *d = NULL;
-    for (size_t i = 0; i < N_DEFS && !d; i++)
-        if (m == &defs[i].pub)
-            d = &defs[i];
+    const metric_def *d = find_def(m);
     if (!out || !d || !v)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
     double ay = args ? args->ay_mps2 : 0.0, speed = args ? args->speed_mps : 0.0;
@@ -212,8 +285,8 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     int rc = kcs_budget_compute_at(&b, v, ay, speed, err);
     if (rc != KCS_OK)
         return rc;
-    if (d->source == SRC_BUDGET) {
-        *out = member(&b, d->offset) * d->scale;
+    if (from_budget(d->source)) {
+        *out = budget_value(d, &b);
         return KCS_OK;
     }
     kcs_bicycle bike;
@@ -257,10 +330,7 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
     int have_first = 0;
     for (size_t k = 0; k < n; k++) {
         out[k] = NAN;
-        const metric_def *d = NULL;
-        for (size_t i = 0; i < N_DEFS && !d; i++)
-            if (ms[k] == &defs[i].pub)
-                d = &defs[i];
+        const metric_def *d = find_def(ms[k]);
         kcs_error *e = have_first ? &scratch : &first;
         int rc = KCS_OK, wrote = 1; /* wrote: e holds this failure's message */
         if (!d || !v || !args_ok) {
@@ -297,8 +367,8 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
                 wrote = 0;
             }
             if (have_b > 0) {
-                if (d->source == SRC_BUDGET) {
-                    out[k] = member(&b, d->offset) * d->scale;
+                if (from_budget(d->source)) {
+                    out[k] = budget_value(d, &b);
                 } else if (d->source == SRC_MODES) {
                     if (!have_md) {
                         kcs_bicycle_modes(&md, &bike, speed);

@@ -30,4 +30,7 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
                               const kcs_vehicle *v, const kcs_metric_args *args,
                               const kcs_budget_state *st, kcs_error *err);
 
+/** 1 if @p m is a metric of the registry (listed or a budget row), else 0. */
+int kcs_metric__known(const kcs_metric *m);
+
 #endif

@@ -85,10 +85,7 @@ static int same(double a, double b)
 
 static int is_registry_metric(const kcs_metric *m)
 {
-    for (size_t i = 0; i < kcs_metric_count(); i++)
-        if (kcs_metric_at(i) == m)
-            return 1;
-    return 0;
+    return kcs_metric__known(m);
 }
 
 void kcs_sensitivity_result_dispose(kcs_sensitivity_result *r)

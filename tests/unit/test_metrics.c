@@ -13,10 +13,12 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <kcsteer/kcsteer.h>
 
+#include "hand_roll.h"
 #include "kcstest.h"
 
 #define G 9.80665
@@ -447,6 +449,76 @@ static void test_roll_steer_derivative(void)
     }
 }
 
+/* The budget rows as metrics, by hand. Seed 000's Buick has axle stiffnesses only, so its
+ * only rows are the tyre rows m_f/Cf and m_r/Cr (m_f = m b/L): front share Df/K, rear
+ * share -Dr/K. The sedan's roll steer rows are eps_i Kp with Kp from hand_roll.h; the
+ * signed shares of all rows add up to K, 100 %. */
+static void test_budget_row_metrics(void)
+{
+    kcs_vehicle v = kcst_buick();
+    const double m = 2045.0, a = 1.488, b = 1.712, L = a + b, cf = 77850.0, cr = 76510.0;
+    const double df = m * b / L / cf, dr = m * a / L / cr, k = df - dr;
+    CHECK_REL(metric(&v, "budget_front_tyre_deg_per_g", 0.0, 0.0), df / DEG * G, 1e-12);
+    CHECK_REL(metric(&v, "budget_rear_tyre_deg_per_g", 0.0, 0.0), dr / DEG * G, 1e-12);
+    CHECK_REL(metric(&v, "budget_front_tyre_share_pct", 0.0, 0.0), 100.0 * df / k, 1e-12);
+    CHECK_REL(metric(&v, "budget_rear_tyre_share_pct", 0.0, 0.0), -100.0 * dr / k, 1e-12);
+    CHECK(metric(&v, "budget_front_roll_steer_deg_per_g", 0.0, 0.0) == 0.0);
+
+    kcs_vehicle s = sedan();
+    const double kp = hand_roll_gradient(&s) / DEG * G; /* deg/g */
+    const double kd = metric(&s, "K_deg_per_g", 0.0, 0.0);
+    CHECK_REL(metric(&s, "budget_front_roll_steer_deg_per_g", 0.0, 0.0), 0.0417 * kp, 1e-9);
+    CHECK_REL(metric(&s, "budget_rear_roll_steer_deg_per_g", 0.0, 0.0), -0.0483 * kp, 1e-9);
+    CHECK_REL(metric(&s, "budget_front_roll_steer_share_pct", 0.0, 0.0), 100.0 * 0.0417 * kp / kd,
+              1e-9);
+    /* rear roll steer -eps_r Kp adds to K: a positive share */
+    CHECK_REL(metric(&s, "budget_rear_roll_steer_share_pct", 0.0, 0.0), 100.0 * 0.0483 * kp / kd,
+              1e-9);
+    static const char *const rows[] = {
+        "tyre", "load_transfer", "roll_steer", "roll_camber", "lateral_force_steer",
+        "lateral_force_camber", "aligning_torque_shift", "aligning_torque_steer",
+        "aligning_torque_camber", "steering_compliance"};
+    for (size_t j = 0; j < 2; j++) {
+        const double ay = j ? 0.4 * G : 0.0;
+        double sum = 0.0;
+        for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+            for (int rear = 0; rear < 2; rear++) {
+                char name[96];
+                snprintf(name, sizeof name, "budget_%s_%s_share_pct", rear ? "rear" : "front", rows[i]);
+                sum += metric(&s, name, ay, 0.0);
+            }
+        CHECK_REL(sum, 100.0, 1e-9);
+    }
+    /* Listed: no (compare shows the rows); known to lookup, with did-you-mean. */
+    for (size_t i = 0; i < kcs_metric_count(); i++)
+        CHECK(strncmp(kcs_metric_at(i)->name, "budget_", 7) != 0);
+    const kcs_metric *mm;
+    kcs_error e;
+    CHECK_STATUS(kcs_metric_lookup(&mm, "budget_front_roll_stear_deg_per_g", &e), KCS_EINVAL, NULL);
+    CHECK_STR(e.message, "unknown metric 'budget_front_roll_stear_deg_per_g'; did you mean "
+                         "'budget_front_roll_steer_deg_per_g'?");
+}
+
+/* Lateral load transfer distribution of the sedan at 0 g, by hand (no unsprung masses):
+ * per wheel, axle i carries (Kphi_i Kp + m_i h_i) ay / t_i, elastic through its roll
+ * stiffness and geometric through its roll centre; LLTD = front / (front + rear) on the
+ * force basis (per wheel: the two axles have two wheels each). */
+static void test_load_transfer_distribution(void)
+{
+    kcs_vehicle v = sedan();
+    const double kp = hand_roll_gradient(&v), L = v.a_m + v.b_m;
+    const double mf = v.mass_kg * v.b_m / L, mr = v.mass_kg * v.a_m / L;
+    const double f = (v.front.roll_stiffness_nm_per_rad * kp + mf * v.front.roll_centre_height_m) /
+                     v.front.track_m;
+    const double r = (v.rear.roll_stiffness_nm_per_rad * kp + mr * v.rear.roll_centre_height_m) /
+                     v.rear.track_m;
+    CHECK_REL(metric(&v, "load_transfer_distribution_front_pct", 0.0, 0.0), 100.0 * f / (f + r),
+              1e-9);
+    /* Buick: no track, no load transfer, so no distribution (NaN, KCS_OK). */
+    kcs_vehicle b = kcst_buick();
+    CHECK(isnan(metric(&b, "load_transfer_distribution_front_pct", 0.0, 0.0)));
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -460,6 +532,8 @@ int main(void)
         {"K&C sedan: budget and 2-DOF metrics equal the modules'", test_sedan_budget_and_modes},
         {"K&C sedan: on-centre metrics equal kcs_oncentre_quasi_static's", test_sedan_oncentre},
         {"dK/d roll_steer = +-roll gradient (finite difference)", test_roll_steer_derivative},
+        {"budget rows and their shares of K by hand", test_budget_row_metrics},
+        {"lateral load transfer distribution by hand", test_load_transfer_distribution},
         {NULL, NULL},
     };
     return kcst_run(cases);
