@@ -16,9 +16,21 @@ static const char help[] =
     "vertical load change of each wheel per g of lateral acceleration: geometric (through\n"
     "the roll centre) plus elastic (the axle's share of the roll moment), outer wheel +,\n"
     "inner wheel -. LLTD is the front share of the total load transfer, force basis.\n"
+    "The spring-rate and wheel-rate (k MR^2) distributions are shown when both axles give\n"
+    "corner springs.\n"
     "A negative roll-centre height (below ground) is valid.\n";
 
 static const struct option options[] = {CLI_COMMON_OPTIONS, {0}};
+
+/* Front (rear = 0) or rear share in % of the metric @p name; NaN when it does not exist. */
+static double rate_share(const char *name, const kcs_vehicle *v, int rear)
+{
+    const kcs_metric *m;
+    double x = NAN;
+    if (kcs_metric_lookup(&m, name, NULL) != KCS_OK || kcs_metric_eval(&x, m, v, NULL, NULL) != KCS_OK)
+        return NAN;
+    return rear ? 100.0 - x : x;
+}
 
 int cmd_roll(int argc, char **argv)
 {
@@ -55,6 +67,11 @@ int cmd_roll(int argc, char **argv)
         {"rear_bar_roll_stiffness_Nm_per_deg", "  from anti-roll bar", "N*m/deg", rp.rear.bar_stiffness_nm_per_rad * per_deg},
         {"total_roll_stiffness_Nm_per_deg", "total roll stiffness", "N*m/deg", rp.total_stiffness_nm_per_rad * per_deg},
         {"roll_stiffness_distribution_front_percent", "roll stiffness distribution, front", "%", 100.0 * rp.stiffness_distribution_front},
+        {"roll_stiffness_distribution_rear_percent", "roll stiffness distribution, rear", "%", 100.0 * (1.0 - rp.stiffness_distribution_front)},
+        {"spring_rate_distribution_front_percent", "spring rate distribution, front", "%", rate_share("spring_rate_distribution_front_pct", v, 0)},
+        {"spring_rate_distribution_rear_percent", "spring rate distribution, rear", "%", rate_share("spring_rate_distribution_front_pct", v, 1)},
+        {"wheel_rate_distribution_front_percent", "wheel rate distribution, front", "%", rate_share("wheel_rate_distribution_front_pct", v, 0)},
+        {"wheel_rate_distribution_rear_percent", "wheel rate distribution, rear", "%", rate_share("wheel_rate_distribution_front_pct", v, 1)},
         {"lltd_front_percent", "lateral load transfer distribution, front", "%", 100.0 * rp.lltd_front},
         {"roll_axis_height_at_cg_m", "roll-axis height at the CG", "m", rp.roll_axis_height_m},
         {"roll_arm_m", "CG above the roll axis, h1", "m", rp.roll_arm_m},

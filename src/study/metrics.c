@@ -32,6 +32,7 @@ typedef enum metric_source {
     SRC_ROW,       /* one budget row: offset = side * KCS_ROW_COUNT + row */
     SRC_ROW_SHARE, /* that row's signed share of K */
     SRC_LLTD,      /* front share of the lateral load transfer */
+    SRC_RATES,     /* front share of the corner spring (offset 0) or wheel (1) rates */
 } metric_source;
 
 typedef struct metric_def {
@@ -125,6 +126,13 @@ static const metric_def defs[] = {
     {{"load_transfer_distribution_front_pct", "%", AY | SPD,
       "front axle's share of the total lateral load transfer at the reference ay"},
      SRC_LLTD, 0, 100.0},
+    {{"spring_rate_distribution_front_pct", "%", 0,
+      "front share of the corner spring rates, kf/(kf + kr); none unless both are given"},
+     SRC_RATES, 0, 100.0},
+    {{"wheel_rate_distribution_front_pct", "%", 0,
+      "front share of the wheel rates k MR^2 (MR: spring per wheel travel); none unless both "
+      "springs are given"},
+     SRC_RATES, 1, 100.0},
 };
 
 /* The budget rows as metrics: looked up by name and evaluated like the table above, but not
@@ -243,6 +251,20 @@ static double budget_value(const metric_def *d, const kcs_budget *b)
     return k != 0.0 ? d->scale * (rear ? -x : x) / k : (double)NAN;
 }
 
+/* SRC_RATES: straight from the design, no computation shared. */
+static double rate_value(const metric_def *d, const kcs_vehicle *v)
+{
+    double k[2];
+    const kcs_axle *ax[2] = {&v->front, &v->rear};
+    for (int i = 0; i < 2; i++) {
+        double mr = ax[i]->spring_motion_ratio > 0.0 ? ax[i]->spring_motion_ratio : 1.0;
+        k[i] = ax[i]->spring_rate_n_per_m * (d->offset ? mr * mr : 1.0);
+        if (!(k[i] > 0.0))
+            return (double)NAN;
+    }
+    return d->scale * k[0] / (k[0] + k[1]);
+}
+
 static int from_budget(metric_source s)
 {
     return s == SRC_BUDGET || s == SRC_ROW || s == SRC_ROW_SHARE || s == SRC_LLTD;
@@ -264,6 +286,10 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
 
+    if (d->source == SRC_RATES) {
+        *out = rate_value(d, v);
+        return KCS_OK;
+    }
     if (d->source == SRC_ONCENTRE) {
         kcs_oncentre_opts o = {.speed_mps = speed};
         kcs_oncentre_metrics om;
@@ -339,6 +365,8 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
             rc = kcs_metric_eval(&x, ms[k], v, args, e);
             if (rc == KCS_OK)
                 rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
+        } else if (d->source == SRC_RATES) {
+            out[k] = rate_value(d, v);
         } else if (d->source == SRC_ONCENTRE) {
             if (have_oc == 0) {
                 kcs_oncentre_opts o = {.speed_mps = speed};

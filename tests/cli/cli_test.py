@@ -140,6 +140,25 @@ def test_roll_json():
         check(f"roll json has {key}", key in j)
     rc, out, _ = run("budget", "designs/sedan.yaml", "--format", "json")
     check("roll gradient agrees with the budget", abs(json.loads(out)["roll_gradient_deg_per_g"] - j["roll_gradient_deg_per_g"]) < 1e-9)
+    check("roll stiffness distribution rear", abs(j["roll_stiffness_distribution_rear_percent"] - 100 * 800 / 2150) < 1e-9)
+    # designs/sedan.yaml gives no corner springs: no spring or wheel rate distribution
+    check("no spring rate distribution without springs", j["spring_rate_distribution_front_percent"] is None)
+    rc, out, err = run("roll", "designs/sedan-nonlinear.yaml", "--format", "json")
+    check("roll json nonlinear exits 0", rc == 0, err)
+    j = json.loads(out)
+    # designs/sedan-nonlinear.yaml: springs 30 and 25 N/mm, spring motion ratios 0.95 and 0.75;
+    # wheel rate k MR^2
+    kf, kr = 30 * 0.95 ** 2, 25 * 0.75 ** 2
+    for key, want in (("spring_rate_distribution_front_percent", 100 * 30 / 55),
+                      ("spring_rate_distribution_rear_percent", 100 * 25 / 55),
+                      ("wheel_rate_distribution_front_percent", 100 * kf / (kf + kr)),
+                      ("wheel_rate_distribution_rear_percent", 100 * kr / (kf + kr))):
+        check(f"roll {key} by hand", abs(j[key] - want) < 1e-9, j.get(key))
+    rc, out, _ = run("roll", "designs/sedan-nonlinear.yaml")
+    check("roll text shows the wheel rate distribution",
+          re.search(r"^wheel rate distribution, front +65\.82 %$", out, re.M) is not None, out)
+    rc, out, _ = run("roll", "designs/sedan.yaml")
+    check("roll text hides a distribution that does not exist", "spring rate" not in out and "nan" not in out, out)
 
 def test_sweep_json():
     rc, out, err = run("sweep", "designs/sedan.yaml", "--format", "json", "--ay-max", "0.3")
