@@ -40,3 +40,7 @@ targets:
   # An understeering car has no critical speed, so this holds for every K >= 0 (it is
   # K >= -L/Ucrit^2) and guards the box against oversteer below 250 km/h at 0.4 g.
   - {metric: critical_speed_mps, at_ay: 0.4 g, min: 250 km/h}
+  # A single budget row: front roll steer (front.roll_steer times the roll gradient) kept
+  # under 0.3 deg/g, so the added understeer does not all come from roll steer (0.144 deg/g
+  # in the base design, at most 0.29 deg/g inside the roll_steer bound).
+  - {metric: budget_front_roll_steer_deg_per_g, at_ay: 0.4 g, max: 0.3 deg/g}
