@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/bicycle.h>
@@ -13,6 +14,7 @@
 #include <kcsteer/metrics.h>
 #include <kcsteer/oncentre.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/sweep.h>
 #include <kcsteer/units.h>
 
 #include "../base/base.h"
@@ -32,6 +34,7 @@ typedef enum metric_source {
     SRC_ROW,       /* one budget row: offset = side * KCS_ROW_COUNT + row */
     SRC_ROW_SHARE, /* that row's signed share of K */
     SRC_LLTD,      /* front share of the lateral load transfer */
+    SRC_SWEEP,     /* the constant-speed sweep's limit: ay (offset 0) or the axle (1) */
     SRC_RATES,     /* front share of the corner spring (offset 0) or wheel (1) rates */
 } metric_source;
 
@@ -133,6 +136,14 @@ static const metric_def defs[] = {
       "front share of the wheel rates k MR^2 (MR: spring per wheel travel); none unless both "
       "springs are given"},
      SRC_RATES, 1, 100.0},
+    {{"limit_ay_g", "g", SPD,
+      "limit lateral acceleration of the constant-speed sweep, where an axle saturates; none "
+      "without a saturating tyre or below 1.5 g"},
+     SRC_SWEEP, 0, 1.0 / G},
+    {{"limit_axle", "", SPD,
+      "the axle that saturates first in that sweep: 0 front (plough), 1 rear (spin); none "
+      "when there is no limit"},
+     SRC_SWEEP, 1, 1.0},
 };
 
 /* The budget rows as metrics: looked up by name and evaluated like the table above, but not
@@ -251,6 +262,28 @@ static double budget_value(const metric_def *d, const kcs_budget *b)
     return k != 0.0 ? d->scale * (rear ? -x : x) / k : (double)NAN;
 }
 
+/* The limit of the constant-speed sweep at @p speed: out[0] ay in m/s^2, out[1] the axle
+ * (0, 1), both NaN when the sweep ends elsewhere (linear tyres, ay max, wheel lift). */
+static int sweep_limit(double out[2], const kcs_vehicle *v, double speed, kcs_error *err)
+{
+    out[0] = out[1] = NAN;
+    kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+    o.test = KCS_TEST_CONSTANT_SPEED;
+    o.speed_mps = speed;
+    size_t cap = kcs_sweep_capacity(v, &o);
+    kcs_sweep_point *pts = cap ? malloc(cap * sizeof *pts) : NULL;
+    if (!pts)
+        return kcs_error_set(err, KCS_ENOMEM, NOLOC, "limit: out of memory");
+    kcs_sweep_summary sum;
+    int rc = kcs_sweep_compute(pts, cap, &sum, v, &o, err);
+    free(pts);
+    if (rc == KCS_OK && sum.stop == KCS_SWEEP_STOP_SATURATION && sum.limiting_axle >= 0) {
+        out[0] = sum.limit_ay_mps2;
+        out[1] = sum.limiting_axle;
+    }
+    return rc;
+}
+
 /* SRC_RATES: straight from the design, no computation shared. */
 static double rate_value(const metric_def *d, const kcs_vehicle *v)
 {
@@ -289,6 +322,13 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     if (d->source == SRC_RATES) {
         *out = rate_value(d, v);
         return KCS_OK;
+    }
+    if (d->source == SRC_SWEEP) {
+        double lim[2];
+        int rc = sweep_limit(lim, v, speed, err);
+        if (rc == KCS_OK)
+            *out = lim[d->offset] * d->scale;
+        return rc;
     }
     if (d->source == SRC_ONCENTRE) {
         kcs_oncentre_opts o = {.speed_mps = speed};
@@ -345,7 +385,8 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
         speed = KCS_REFERENCE_SPEED_MPS;
     int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL;
     /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
-    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0;
+    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0, have_sw = 0;
+    double lim[2];
     kcs_budget b;
     kcs_bicycle bike;
     kcs_modes md;
@@ -367,6 +408,17 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
                 rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
         } else if (d->source == SRC_RATES) {
             out[k] = rate_value(d, v);
+        } else if (d->source == SRC_SWEEP) {
+            /* One sweep for both limit metrics of the set. */
+            if (have_sw == 0) {
+                have_sw = sweep_limit(lim, v, speed, e) == KCS_OK ? 1 : -1;
+                rc = have_sw > 0 ? KCS_OK : e->code;
+            } else if (have_sw < 0) {
+                rc = KCS_ERROR;
+                wrote = 0;
+            }
+            if (have_sw > 0)
+                out[k] = lim[d->offset] * d->scale;
         } else if (d->source == SRC_ONCENTRE) {
             if (have_oc == 0) {
                 kcs_oncentre_opts o = {.speed_mps = speed};

@@ -19,6 +19,7 @@
 #include <kcsteer/kcsteer.h>
 
 #include "hand_roll.h"
+#include "metrics_priv.h"
 #include "kcstest.h"
 
 #define G 9.80665
@@ -226,7 +227,9 @@ static void test_metric_listing(void)
     CHECK(kcs_metric_at(n) == NULL);
     for (size_t i = 0; i < n; i++) {
         const kcs_metric *m = kcs_metric_at(i), *found;
-        CHECK(m && m->name[0] && m->description[0] && m->args != 0);
+        /* Only the rate distributions, read from the design, take no argument. */
+        CHECK(m && m->name[0] && m->description[0] &&
+              (m->args != 0 || strstr(m->name, "_rate_distribution_front_pct")));
         CHECK_OK(kcs_metric_lookup(&found, m->name, NULL), NULL);
         CHECK(found == m);
         for (size_t j = 0; j < i; j++)
@@ -519,6 +522,60 @@ static void test_load_transfer_distribution(void)
     CHECK(isnan(metric(&b, "load_transfer_distribution_front_pct", 0.0, 0.0)));
 }
 
+/* A Magic-Formula vehicle (test_steady.c's mf_plain): axle stiffness C = c1 Fz and a
+ * load-independent mu, so both wheels of an axle peak at the same slip and the axle gives
+ * exactly mu m_i g: the limit ay is min(mu_f, mu_r) g, on the axle with the lower mu. */
+static kcs_vehicle mf_plain(double mu_f, double mu_r)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 1493.7;
+    v.yaw_inertia_kgm2 = 2417.3;
+    v.a_m = 1.1273;
+    v.b_m = 1.5819;
+    v.cg_height_m = 0.43;
+    v.roll.gradient_rad_per_mps2 = 3.71 * DEG / G;
+    v.roll.stiffness_distribution_front = 0.6137;
+    v.front.track_m = 1.5531;
+    v.rear.track_m = 1.5467;
+    v.front.roll_centre_height_m = 0.0617;
+    v.rear.roll_centre_height_m = 0.1043;
+    v.steering.ratio = 15.7;
+    v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
+    v.front.cornering_c1_per_rad = 0.2391 / DEG;
+    v.rear.cornering_c1_per_rad = 0.2573 / DEG;
+    kcs_magic_formula mf = {1, mu_f, 0.0, 0.0, 1.37, -0.31};
+    v.front.magic_formula = mf;
+    mf.peak_friction = mu_r;
+    mf.shape = 1.29;
+    mf.curvature = 0.27;
+    v.rear.magic_formula = mf;
+    return v;
+}
+
+static void test_limit_metrics(void)
+{
+    kcs_vehicle v = mf_plain(0.873, 0.931);
+    CHECK_REL(metric(&v, "limit_ay_g", 0.0, 100.0 / 3.6), 0.873, 1e-9);
+    CHECK(metric(&v, "limit_axle", 0.0, 100.0 / 3.6) == 0.0); /* front: plough */
+    v = mf_plain(0.947, 0.911);
+    CHECK_REL(metric(&v, "limit_ay_g", 0.0, 60.0 / 3.6), 0.911, 1e-9);
+    CHECK(metric(&v, "limit_axle", 0.0, 60.0 / 3.6) == 1.0); /* rear: spin */
+    /* Both from one sweep in a set, as kcs_spec_eval asks for them. */
+    const kcs_metric *ms[2];
+    CHECK_OK(kcs_metric_lookup(&ms[0], "limit_ay_g", NULL), NULL);
+    CHECK_OK(kcs_metric_lookup(&ms[1], "limit_axle", NULL), NULL);
+    double x[2];
+    kcs_metric_args a = {0.0, 0.0};
+    CHECK(kcs_metric__eval_set(x, ms, 2, &v, &a, NULL) == 0);
+    CHECK_REL(x[0], 0.911, 1e-9);
+    CHECK(x[1] == 1.0);
+    /* Linear tyres: no limit, none (NaN), not an error. */
+    kcs_vehicle b = kcst_buick();
+    CHECK(isnan(metric(&b, "limit_ay_g", 0.0, 0.0)));
+    CHECK(isnan(metric(&b, "limit_axle", 0.0, 0.0)));
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -534,6 +591,7 @@ int main(void)
         {"dK/d roll_steer = +-roll gradient (finite difference)", test_roll_steer_derivative},
         {"budget rows and their shares of K by hand", test_budget_row_metrics},
         {"lateral load transfer distribution by hand", test_load_transfer_distribution},
+        {"limit ay and limiting axle: min(mu_f, mu_r) g closed form", test_limit_metrics},
         {NULL, NULL},
     };
     return kcst_run(cases);
