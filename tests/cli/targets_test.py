@@ -81,6 +81,42 @@ def test_ucrit_understeer(d):
     check("Ucrit >= 2000 m/s on the understeering sedan: met, exit 0", rc == 0, (rc, err))
 
 
+def test_new_metrics(d):
+    """Budget row, LLTD, rate distribution and limit targets, values by hand or by identity."""
+    sedan = os.path.join(ROOT, "designs", "sedan.yaml")
+    p = spec(d, "row.yaml",
+             "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\ntargets:\n"
+             "  - {metric: budget_front_roll_steer_deg_per_g, max: 0.3 deg/g}\n"
+             "  - {metric: budget_rear_roll_steer_share_pct, max: 50 %%}\n" % sedan)
+    rc, out, err = run("optimise", p, "--format", "json")
+    doc = json.loads(out) if rc == 0 else {"targets": []}
+    rc2, bout, _ = run("budget", sedan, "--format", "json")
+    kp = json.loads(bout)["roll_gradient_deg_per_g"] if rc2 == 0 else float("nan")
+    t = next((t for t in doc["targets"] if t["metric"] == "budget_front_roll_steer_deg_per_g"), {})
+    # designs/sedan.yaml: front.roll_steer 4 %; the row is eps_f times the roll gradient
+    check("budget row target: base = 0.04 x roll gradient", rc == 0 and t.get("base") is not None
+          and abs(t["base"] - 0.04 * kp) < 1e-9, (rc, err, t, kp))
+    nonlin = os.path.join(ROOT, "designs", "sedan-nonlinear.yaml")
+    p = spec(d, "lim.yaml",
+             "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\ntargets:\n"
+             "  - {metric: limit_ay_g, at_speed: 100 km/h, min: 0.85 g}\n"
+             "  - {metric: limit_axle, value: 0, tolerance: 0.5}\n"
+             "  - {metric: wheel_rate_distribution_front_pct, max: 70 %%}\n" % nonlin)
+    rc, out, err = run("optimise", p, "--format", "json")
+    doc = json.loads(out) if rc == 0 else {"targets": []}
+    t = next((t for t in doc["targets"] if t["metric"] == "wheel_rate_distribution_front_pct"), {})
+    # springs 30 and 25 N/mm, spring motion ratios 0.95 and 0.75: wheel rate k MR^2
+    kf, kr = 30 * 0.95 ** 2, 25 * 0.75 ** 2
+    check("wheel rate distribution target: base by hand", rc == 0 and t.get("base") is not None
+          and abs(t["base"] - 100 * kf / (kf + kr)) < 1e-9, (rc, err, t))
+    t = next((t for t in doc["targets"] if t["metric"] == "limit_axle"), {})
+    # the sweep of this design ends with the front axle saturating (kcsteer sweep: plough)
+    check("limit axle target: front (0) and met", t.get("base") == 0 and t.get("met") is True,
+          (rc, err, t))
+    rc, out, err = run("optimise", p)
+    check("limit targets: text shows no nan", rc == 0 and "nan" not in out.lower(), (rc, err, out))
+
+
 def test_report_table(d):
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
     p = spec(d, "rep.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
@@ -254,6 +290,7 @@ def main():
         test_oversteer_moved(d)
         test_explore_all_understeer(d)
         test_report_table(d)
+        test_new_metrics(d)
         test_splice(d)
         test_buildable(d)
         test_conflict_writes_compromise(d)
