@@ -35,6 +35,7 @@ typedef enum metric_source {
     SRC_ROW_SHARE, /* that row's signed share of K */
     SRC_LLTD,      /* front share of the lateral load transfer */
     SRC_SWEEP,     /* the constant-speed sweep's limit: ay (offset 0) or the axle (1) */
+    SRC_STEP,      /* kcs_step_result of the budget's 2-DOF model at speed */
     SRC_RATES,     /* front share of the corner spring (offset 0) or wheel (1) rates */
 } metric_source;
 
@@ -136,6 +137,17 @@ static const metric_def defs[] = {
       "front share of the wheel rates k MR^2 (MR: spring per wheel travel); none unless both "
       "springs are given"},
      SRC_RATES, 1, 100.0},
+    {{"yaw_rate_response_time_s", "s", AY | SPD,
+      "2-DOF step steer: first time the yaw rate reaches 90 % of its steady value; none "
+      "when unstable"},
+     SRC_STEP, offsetof(kcs_step_result, yaw_rate_response_time_s), 1.0},
+    {{"lateral_acceleration_response_time_s", "s", AY | SPD,
+      "2-DOF step steer: first time ay reaches 90 % of its steady value; none when unstable"},
+     SRC_STEP, offsetof(kcs_step_result, lateral_acceleration_response_time_s), 1.0},
+    {{"yaw_rate_overshoot_pct", "%", AY | SPD,
+      "2-DOF step steer: peak yaw rate above its steady value, per steady value; 0 without "
+      "overshoot, none when unstable"},
+     SRC_STEP, offsetof(kcs_step_result, yaw_rate_overshoot), 100.0},
     {{"limit_ay_g", "g", SPD,
       "limit lateral acceleration of the constant-speed sweep, where an axle saturates; none "
       "without a saturating tyre or below 1.5 g"},
@@ -284,6 +296,23 @@ static int sweep_limit(double out[2], const kcs_vehicle *v, double speed, kcs_er
     return rc;
 }
 
+/* The step steer of @p bike at @p speed: 1 deg of road-wheel steer (the model is linear), 5 s
+ * as `kcsteer response`, sampled every 1 ms. An unstable speed has no step metrics (NaN). */
+static int step_metrics(kcs_step_result *out, const kcs_bicycle *bike, double speed,
+                        kcs_error *err)
+{
+    kcs_modes md;
+    kcs_bicycle_modes(&md, bike, speed);
+    if (!(md.damping_ratio > 0.0)) {
+        memset(out, 0, sizeof *out);
+        out->yaw_rate_response_time_s = out->lateral_acceleration_response_time_s = NAN;
+        out->yaw_rate_overshoot = NAN;
+        return KCS_OK;
+    }
+    return kcs_bicycle_step_response(out, bike, speed, 1.0 / R2D, 5.0, 1e-3, NULL, NULL, NULL,
+                                     NULL, 0, err);
+}
+
 /* SRC_RATES: straight from the design, no computation shared. */
 static double rate_value(const metric_def *d, const kcs_vehicle *v)
 {
@@ -363,6 +392,13 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         *out = member(&md, d->offset) * d->scale;
         return KCS_OK;
     }
+    if (d->source == SRC_STEP) {
+        kcs_step_result sr;
+        rc = step_metrics(&sr, &bike, speed, err);
+        if (rc == KCS_OK)
+            *out = member(&sr, d->offset) * d->scale;
+        return rc;
+    }
     kcs_gains g;
     kcs_bicycle_gains(&g, &bike, speed);
     double x = member(&g, d->offset) * d->scale;
@@ -385,7 +421,8 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
         speed = KCS_REFERENCE_SPEED_MPS;
     int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL;
     /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
-    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0, have_sw = 0;
+    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0, have_sw = 0, have_st = 0;
+    kcs_step_result sr;
     double lim[2];
     kcs_budget b;
     kcs_bicycle bike;
@@ -455,6 +492,15 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
                         have_md = 1;
                     }
                     out[k] = member(&md, d->offset) * d->scale;
+                } else if (d->source == SRC_STEP) {
+                    if (have_st == 0)
+                        have_st = step_metrics(&sr, &bike, speed, e) == KCS_OK ? 1 : -1;
+                    else if (have_st < 0)
+                        wrote = 0;
+                    if (have_st > 0)
+                        out[k] = member(&sr, d->offset) * d->scale;
+                    else
+                        rc = wrote ? e->code : KCS_ERROR;
                 } else {
                     if (!have_g) {
                         kcs_bicycle_gains(&g, &bike, speed);

@@ -576,6 +576,63 @@ static void test_limit_metrics(void)
     CHECK(isnan(metric(&b, "limit_axle", 0.0, 0.0)));
 }
 
+/* The step steer of seed 000's Buick, integrated here by classical RK4 (dt 0.1 ms) from the
+ * 2-DOF equations with its axle stiffnesses:
+ *   m (v' + U r) = Ff + Fr,  Iz r' = a Ff - b Fr,
+ *   Ff = Cf (delta - (v + a r)/U),  Fr = Cr (b r - v)/U,  ay = v' + U r,
+ * the 90 % times interpolated linearly, the overshoot from the largest sampled r. */
+static void hand_step(double U, double out[3])
+{
+    const double m = 2045.0, iz = 5428.0, a = 1.488, b = 1.712, cf = 77850.0, cr = 76510.0;
+    const double L = a + b, K = m * (b * cr - a * cf) / (L * cf * cr), delta = 1.0 * DEG;
+    const double r_ss = U / (L + K * U * U) * delta, ay_ss = U * r_ss;
+    double x[2] = {0.0, 0.0}, t = 0.0, h = 1e-4, r_max = 0.0;
+    double t_r = (double)NAN, t_ay = (double)NAN, prev_r = 0.0, prev_ay = 0.0;
+    for (int i = 0; i < 50000; i++) {
+        double k[4][2], y[2];
+        for (int j = 0; j < 4; j++) {
+            const double c = j == 0 ? 0.0 : j == 3 ? 1.0 : 0.5;
+            y[0] = x[0] + (j ? c * h * k[j - 1][0] : 0.0);
+            y[1] = x[1] + (j ? c * h * k[j - 1][1] : 0.0);
+            double ff = cf * (delta - (y[0] + a * y[1]) / U), fr = cr * (b * y[1] - y[0]) / U;
+            k[j][0] = (ff + fr) / m - U * y[1];
+            k[j][1] = (a * ff - b * fr) / iz;
+        }
+        x[0] += h / 6.0 * (k[0][0] + 2.0 * k[1][0] + 2.0 * k[2][0] + k[3][0]);
+        x[1] += h / 6.0 * (k[0][1] + 2.0 * k[1][1] + 2.0 * k[2][1] + k[3][1]);
+        t += h;
+        double ff = cf * (delta - (x[0] + a * x[1]) / U), fr = cr * (b * x[1] - x[0]) / U;
+        double r = x[1], ay = (ff + fr) / m;
+        if (isnan(t_r) && r >= 0.9 * r_ss)
+            t_r = t - h * (r - 0.9 * r_ss) / (r - prev_r);
+        if (isnan(t_ay) && ay >= 0.9 * ay_ss)
+            t_ay = t - h * (ay - 0.9 * ay_ss) / (ay - prev_ay);
+        r_max = r > r_max ? r : r_max;
+        prev_r = r;
+        prev_ay = ay;
+    }
+    out[0] = t_r;
+    out[1] = t_ay;
+    out[2] = r_max > r_ss ? 100.0 * (r_max - r_ss) / r_ss : 0.0;
+}
+
+static void test_step_metrics(void)
+{
+    kcs_vehicle v = kcst_buick();
+    const double speeds[] = {20.0, 35.0};
+    for (size_t i = 0; i < 2; i++) {
+        double want[3];
+        hand_step(speeds[i], want);
+        CHECK(want[2] > 0.0);
+        CHECK_ABS(metric(&v, "yaw_rate_response_time_s", 0.0, speeds[i]), want[0], 2e-3);
+        CHECK_ABS(metric(&v, "lateral_acceleration_response_time_s", 0.0, speeds[i]), want[1], 2e-3);
+        CHECK_ABS(metric(&v, "yaw_rate_overshoot_pct", 0.0, speeds[i]), want[2], 0.05);
+    }
+    /* Above the critical speed of an oversteering car there is no step response: none. */
+    v.rear.axle_cornering_stiffness_n_per_rad = 50000.0;
+    CHECK(isnan(metric(&v, "yaw_rate_overshoot_pct", 0.0, 60.0)));
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -591,6 +648,7 @@ int main(void)
         {"dK/d roll_steer = +-roll gradient (finite difference)", test_roll_steer_derivative},
         {"budget rows and their shares of K by hand", test_budget_row_metrics},
         {"lateral load transfer distribution by hand", test_load_transfer_distribution},
+        {"step steer: response times and overshoot vs an RK4 integration", test_step_metrics},
         {"limit ay and limiting axle: min(mu_f, mu_r) g closed form", test_limit_metrics},
         {NULL, NULL},
     };
