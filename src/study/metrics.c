@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/bicycle.h>
@@ -14,6 +15,7 @@
 #include <kcsteer/traction.h>
 #include <kcsteer/oncentre.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/sweep.h>
 #include <kcsteer/units.h>
 
 #include "../base/base.h"
@@ -30,6 +32,12 @@ typedef enum metric_source {
     SRC_GAINS,     /* kcs_gains of the same, per road-wheel angle */
     SRC_GAINS_SWA, /* kcs_gains per steering-wheel angle (divided by the ratio) */
     SRC_ONCENTRE,  /* kcs_oncentre_metrics, quasi-static, at speed */
+    SRC_ROW,       /* one budget row: offset = side * KCS_ROW_COUNT + row */
+    SRC_ROW_SHARE, /* that row's signed share of K */
+    SRC_LLTD,      /* front share of the lateral load transfer */
+    SRC_SWEEP,     /* the constant-speed sweep's limit: ay (offset 0) or the axle (1) */
+    SRC_STEP,      /* kcs_step_result of the budget's 2-DOF model at speed */
+    SRC_RATES,     /* front share of the corner spring (offset 0) or wheel (1) rates */
 } metric_source;
 
 typedef struct metric_def {
@@ -121,7 +129,61 @@ static const metric_def defs[] = {
        "on-centre: steering-wheel angle width of the torque-angle loop at zero torque"),
     OC("steering_hysteresis_deg", "deg", hysteresis_rad, R2D,
        "on-centre: steering-wheel angle width of the ay-angle loop at 0 g"),
+    {{"load_transfer_distribution_front_pct", "%", AY | SPD,
+      "front axle's share of the total lateral load transfer at the reference ay"},
+     SRC_LLTD, 0, 100.0},
+    {{"spring_rate_distribution_front_pct", "%", 0,
+      "front share of the corner spring rates, kf/(kf + kr); none unless both are given"},
+     SRC_RATES, 0, 100.0},
+    {{"wheel_rate_distribution_front_pct", "%", 0,
+      "front share of the wheel rates k MR^2 (MR: spring per wheel travel); none unless both "
+      "springs are given"},
+     SRC_RATES, 1, 100.0},
+    {{"yaw_rate_response_time_s", "s", AY | SPD,
+      "2-DOF step steer: first time the yaw rate reaches 90 % of its steady value; none "
+      "when unstable"},
+     SRC_STEP, offsetof(kcs_step_result, yaw_rate_response_time_s), 1.0},
+    {{"lateral_acceleration_response_time_s", "s", AY | SPD,
+      "2-DOF step steer: first time ay reaches 90 % of its steady value; none when unstable"},
+     SRC_STEP, offsetof(kcs_step_result, lateral_acceleration_response_time_s), 1.0},
+    {{"yaw_rate_overshoot_pct", "%", AY | SPD,
+      "2-DOF step steer: peak yaw rate above its steady value, per steady value; 0 without "
+      "overshoot, none when unstable"},
+     SRC_STEP, offsetof(kcs_step_result, yaw_rate_overshoot), 100.0},
+    {{"limit_ay_g", "g", SPD,
+      "limit lateral acceleration of the constant-speed sweep, where an axle saturates; none "
+      "without a saturating tyre or below 1.5 g"},
+     SRC_SWEEP, 0, 1.0 / G},
+    {{"limit_axle", "", SPD,
+      "the axle that saturates first in that sweep: 0 front (plough), 1 rear (spin); none "
+      "when there is no limit"},
+     SRC_SWEEP, 1, 1.0},
 };
+
+/* The budget rows as metrics: looked up by name and evaluated like the table above, but not
+ * listed by kcs_metric_at() (compare and sensitivity show the rows already). */
+#define ROW(side, s, row, r)                                                                   \
+    {{"budget_" side "_" r "_deg_per_g", "deg/g", AY | SPD, side " budget row " r},          \
+     SRC_ROW, (size_t)(s) * KCS_ROW_COUNT + (row), DEG_PER_G},                                \
+    {{"budget_" side "_" r "_share_pct", "%", AY | SPD,                                        \
+      "share of K of the " side " budget row " r " (rear rows count negative)"},             \
+     SRC_ROW_SHARE, (size_t)(s) * KCS_ROW_COUNT + (row), 100.0}
+#define ROWS(row, r) ROW("front", 0, row, r), ROW("rear", 1, row, r)
+
+static const metric_def row_defs[] = {
+    ROWS(KCS_ROW_TYRE, "tyre"),
+    ROWS(KCS_ROW_LOAD_TRANSFER, "load_transfer"),
+    ROWS(KCS_ROW_ROLL_STEER, "roll_steer"),
+    ROWS(KCS_ROW_ROLL_CAMBER, "roll_camber"),
+    ROWS(KCS_ROW_LATERAL_FORCE_STEER, "lateral_force_steer"),
+    ROWS(KCS_ROW_LATERAL_FORCE_CAMBER, "lateral_force_camber"),
+    ROWS(KCS_ROW_ALIGNING_TORQUE_SHIFT, "aligning_torque_shift"),
+    ROWS(KCS_ROW_ALIGNING_TORQUE_STEER, "aligning_torque_steer"),
+    ROWS(KCS_ROW_ALIGNING_TORQUE_CAMBER, "aligning_torque_camber"),
+    ROWS(KCS_ROW_STEERING_COMPLIANCE, "steering_compliance"),
+};
+
+#define N_ROW_DEFS (sizeof row_defs / sizeof row_defs[0])
 
 #define N_DEFS (sizeof defs / sizeof defs[0])
 
@@ -135,19 +197,39 @@ const kcs_metric *kcs_metric_at(size_t i)
     return i < N_DEFS ? &defs[i].pub : NULL;
 }
 
+/* Metric j of both tables: defs first, then row_defs. */
+static const metric_def *def_at(size_t j)
+{
+    return j < N_DEFS ? &defs[j] : j < N_DEFS + N_ROW_DEFS ? &row_defs[j - N_DEFS] : NULL;
+}
+
+static const metric_def *find_def(const kcs_metric *m)
+{
+    for (size_t j = 0; j < N_DEFS + N_ROW_DEFS; j++)
+        if (m == &def_at(j)->pub)
+            return def_at(j);
+    return NULL;
+}
+
+int kcs_metric__known(const kcs_metric *m)
+{
+    return m && find_def(m) != NULL;
+}
+
 int kcs_metric_lookup(const kcs_metric **out, const char *name, kcs_error *err)
 {
     if (out)
         *out = NULL;
     if (!out || !name)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "no metric name given");
+    const size_t n_all = N_DEFS + N_ROW_DEFS;
     size_t best = 99, best_i = 0;
-    for (size_t i = 0; i < N_DEFS; i++) {
-        if (strcmp(defs[i].pub.name, name) == 0) {
-            *out = &defs[i].pub;
+    for (size_t i = 0; i < n_all; i++) {
+        if (strcmp(def_at(i)->pub.name, name) == 0) {
+            *out = &def_at(i)->pub;
             return KCS_OK;
         }
-        size_t d = kcs_edit_distance(name, defs[i].pub.name, 0);
+        size_t d = kcs_edit_distance(name, def_at(i)->pub.name, 0);
         if (d < best) {
             best = d;
             best_i = i;
@@ -156,14 +238,14 @@ int kcs_metric_lookup(const kcs_metric **out, const char *name, kcs_error *err)
     size_t nl = strlen(name);
     if (best > kcs_edit_limit(nl)) {
         /* The name without its unit suffix: "critical_speed" for "critical_speed_mps". */
-        best_i = N_DEFS;
-        for (size_t i = 0; i < N_DEFS && best_i == N_DEFS; i++)
-            if (nl && strncmp(defs[i].pub.name, name, nl) == 0 && defs[i].pub.name[nl] == '_')
+        best_i = n_all;
+        for (size_t i = 0; i < n_all && best_i == n_all; i++)
+            if (nl && strncmp(def_at(i)->pub.name, name, nl) == 0 && def_at(i)->pub.name[nl] == '_')
                 best_i = i;
     }
-    if (best_i < N_DEFS)
+    if (best_i < n_all)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "unknown metric '%.80s'; did you mean '%s'?",
-                             name, defs[best_i].pub.name);
+                             name, def_at(best_i)->pub.name);
     return kcs_error_set(err, KCS_EINVAL, NOLOC, "unknown metric '%.80s'", name);
 }
 
@@ -174,13 +256,88 @@ static double member(const void *base, size_t offset)
     return x;
 }
 
+/* A budget-derived metric (SRC_BUDGET, SRC_ROW, SRC_ROW_SHARE, SRC_LLTD) from @p b. */
+static double budget_value(const metric_def *d, const kcs_budget *b)
+{
+    if (d->source == SRC_BUDGET)
+        return member(b, d->offset) * d->scale;
+    if (d->source == SRC_LLTD) {
+        /* Per-wheel load transfer per ay; the wheel count is the same front and rear. */
+        double f = b->front_axle.load_transfer_n_per_mps2, r = b->rear_axle.load_transfer_n_per_mps2;
+        return f + r > 0.0 ? d->scale * f / (f + r) : (double)NAN;
+    }
+    size_t row = d->offset % KCS_ROW_COUNT;
+    int rear = d->offset >= KCS_ROW_COUNT;
+    double x = rear ? b->rear[row] : b->front[row];
+    if (d->source == SRC_ROW)
+        return x * d->scale;
+    /* K = Df - Dr: a rear row adds -x to K. No share of a zero K. */
+    double k = b->k_rad_per_mps2;
+    return k != 0.0 ? d->scale * (rear ? -x : x) / k : (double)NAN;
+}
+
+/* The limit of the constant-speed sweep at @p speed: out[0] ay in m/s^2, out[1] the axle
+ * (0, 1), both NaN when the sweep ends elsewhere (linear tyres, ay max, wheel lift). */
+static int sweep_limit(double out[2], const kcs_vehicle *v, double speed, kcs_error *err)
+{
+    out[0] = out[1] = NAN;
+    kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+    o.test = KCS_TEST_CONSTANT_SPEED;
+    o.speed_mps = speed;
+    size_t cap = kcs_sweep_capacity(v, &o);
+    kcs_sweep_point *pts = cap ? malloc(cap * sizeof *pts) : NULL;
+    if (!pts)
+        return kcs_error_set(err, KCS_ENOMEM, NOLOC, "limit: out of memory");
+    kcs_sweep_summary sum;
+    int rc = kcs_sweep_compute(pts, cap, &sum, v, &o, err);
+    free(pts);
+    if (rc == KCS_OK && sum.stop == KCS_SWEEP_STOP_SATURATION && sum.limiting_axle >= 0) {
+        out[0] = sum.limit_ay_mps2;
+        out[1] = sum.limiting_axle;
+    }
+    return rc;
+}
+
+/* The step steer of @p bike at @p speed: 1 deg of road-wheel steer (the model is linear), 5 s
+ * as `kcsteer response`, sampled every 1 ms. An unstable speed has no step metrics (NaN). */
+static int step_metrics(kcs_step_result *out, const kcs_bicycle *bike, double speed,
+                        kcs_error *err)
+{
+    kcs_modes md;
+    kcs_bicycle_modes(&md, bike, speed);
+    if (!(md.damping_ratio > 0.0)) {
+        memset(out, 0, sizeof *out);
+        out->yaw_rate_response_time_s = out->lateral_acceleration_response_time_s = NAN;
+        out->yaw_rate_overshoot = NAN;
+        return KCS_OK;
+    }
+    return kcs_bicycle_step_response(out, bike, speed, 1.0 / R2D, 5.0, 1e-3, NULL, NULL, NULL,
+                                     NULL, 0, err);
+}
+
+/* SRC_RATES: straight from the design, no computation shared. */
+static double rate_value(const metric_def *d, const kcs_vehicle *v)
+{
+    double k[2];
+    const kcs_axle *ax[2] = {&v->front, &v->rear};
+    for (int i = 0; i < 2; i++) {
+        double mr = ax[i]->spring_motion_ratio > 0.0 ? ax[i]->spring_motion_ratio : 1.0;
+        k[i] = ax[i]->spring_rate_n_per_m * (d->offset ? mr * mr : 1.0);
+        if (!(k[i] > 0.0))
+            return (double)NAN;
+    }
+    return d->scale * k[0] / (k[0] + k[1]);
+}
+
+static int from_budget(metric_source s)
+{
+    return s == SRC_BUDGET || s == SRC_ROW || s == SRC_ROW_SHARE || s == SRC_LLTD;
+}
+
 int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
                     const kcs_metric_args *args, kcs_error *err)
 {
-    const metric_def *d = NULL;
-    for (size_t i = 0; i < N_DEFS && !d; i++)
-        if (m == &defs[i].pub)
-            d = &defs[i];
+    const metric_def *d = find_def(m);
     if (!out || !d || !v)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
     double ay = args ? args->ay_mps2 : 0.0, speed = args ? args->speed_mps : 0.0;
@@ -197,6 +354,17 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
 
+    if (d->source == SRC_RATES) {
+        *out = rate_value(d, v);
+        return KCS_OK;
+    }
+    if (d->source == SRC_SWEEP) {
+        double lim[2];
+        int rc = sweep_limit(lim, v, speed, err);
+        if (rc == KCS_OK)
+            *out = lim[d->offset] * d->scale;
+        return rc;
+    }
     if (d->source == SRC_ONCENTRE) {
         kcs_oncentre_opts o = {.speed_mps = speed};
         kcs_oncentre_metrics om;
@@ -218,8 +386,8 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     int rc = kcs_budget_compute_ax(&b, v, ay, ax, speed, err);
     if (rc != KCS_OK)
         return rc;
-    if (d->source == SRC_BUDGET) {
-        *out = member(&b, d->offset) * d->scale;
+    if (from_budget(d->source)) {
+        *out = budget_value(d, &b);
         return KCS_OK;
     }
     kcs_bicycle bike;
@@ -229,6 +397,13 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         kcs_bicycle_modes(&md, &bike, speed);
         *out = member(&md, d->offset) * d->scale;
         return KCS_OK;
+    }
+    if (d->source == SRC_STEP) {
+        kcs_step_result sr;
+        rc = step_metrics(&sr, &bike, speed, err);
+        if (rc == KCS_OK)
+            *out = member(&sr, d->offset) * d->scale;
+        return rc;
     }
     kcs_gains g;
     kcs_bicycle_gains(&g, &bike, speed);
@@ -253,7 +428,9 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
     const double ax = args ? args->ax_mps2 : 0.0;
     int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL && isfinite(ax);
     /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
-    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0;
+    int have_b = 0, have_oc = 0, have_md = 0, have_g = 0, have_sw = 0, have_st = 0;
+    kcs_step_result sr;
+    double lim[2];
     kcs_budget b;
     kcs_bicycle bike;
     kcs_modes md;
@@ -264,10 +441,7 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
     int have_first = 0;
     for (size_t k = 0; k < n; k++) {
         out[k] = NAN;
-        const metric_def *d = NULL;
-        for (size_t i = 0; i < N_DEFS && !d; i++)
-            if (ms[k] == &defs[i].pub)
-                d = &defs[i];
+        const metric_def *d = find_def(ms[k]);
         kcs_error *e = have_first ? &scratch : &first;
         int rc = KCS_OK, wrote = 1; /* wrote: e holds this failure's message */
         if (!d || !v || !args_ok) {
@@ -276,6 +450,19 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
             rc = kcs_metric_eval(&x, ms[k], v, args, e);
             if (rc == KCS_OK)
                 rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
+        } else if (d->source == SRC_RATES) {
+            out[k] = rate_value(d, v);
+        } else if (d->source == SRC_SWEEP) {
+            /* One sweep for both limit metrics of the set. */
+            if (have_sw == 0) {
+                have_sw = sweep_limit(lim, v, speed, e) == KCS_OK ? 1 : -1;
+                rc = have_sw > 0 ? KCS_OK : e->code;
+            } else if (have_sw < 0) {
+                rc = KCS_ERROR;
+                wrote = 0;
+            }
+            if (have_sw > 0)
+                out[k] = lim[d->offset] * d->scale;
         } else if (d->source == SRC_ONCENTRE) {
             if (have_oc == 0) {
                 kcs_oncentre_opts o = {.speed_mps = speed};
@@ -307,14 +494,23 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
                 wrote = 0;
             }
             if (have_b > 0) {
-                if (d->source == SRC_BUDGET) {
-                    out[k] = member(&b, d->offset) * d->scale;
+                if (from_budget(d->source)) {
+                    out[k] = budget_value(d, &b);
                 } else if (d->source == SRC_MODES) {
                     if (!have_md) {
                         kcs_bicycle_modes(&md, &bike, speed);
                         have_md = 1;
                     }
                     out[k] = member(&md, d->offset) * d->scale;
+                } else if (d->source == SRC_STEP) {
+                    if (have_st == 0)
+                        have_st = step_metrics(&sr, &bike, speed, e) == KCS_OK ? 1 : -1;
+                    else if (have_st < 0)
+                        wrote = 0;
+                    if (have_st > 0)
+                        out[k] = member(&sr, d->offset) * d->scale;
+                    else
+                        rc = wrote ? e->code : KCS_ERROR;
                 } else {
                     if (!have_g) {
                         kcs_bicycle_gains(&g, &bike, speed);

@@ -13,10 +13,13 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <kcsteer/kcsteer.h>
 
+#include "hand_roll.h"
+#include "metrics_priv.h"
 #include "kcstest.h"
 
 #define G 9.80665
@@ -224,7 +227,9 @@ static void test_metric_listing(void)
     CHECK(kcs_metric_at(n) == NULL);
     for (size_t i = 0; i < n; i++) {
         const kcs_metric *m = kcs_metric_at(i), *found;
-        CHECK(m && m->name[0] && m->description[0] && m->args != 0);
+        /* Only the rate distributions, read from the design, take no argument. */
+        CHECK(m && m->name[0] && m->description[0] &&
+              (m->args != 0 || strstr(m->name, "_rate_distribution_front_pct")));
         CHECK_OK(kcs_metric_lookup(&found, m->name, NULL), NULL);
         CHECK(found == m);
         for (size_t j = 0; j < i; j++)
@@ -447,6 +452,187 @@ static void test_roll_steer_derivative(void)
     }
 }
 
+/* The budget rows as metrics, by hand. Seed 000's Buick has axle stiffnesses only, so its
+ * only rows are the tyre rows m_f/Cf and m_r/Cr (m_f = m b/L): front share Df/K, rear
+ * share -Dr/K. The sedan's roll steer rows are eps_i Kp with Kp from hand_roll.h; the
+ * signed shares of all rows add up to K, 100 %. */
+static void test_budget_row_metrics(void)
+{
+    kcs_vehicle v = kcst_buick();
+    const double m = 2045.0, a = 1.488, b = 1.712, L = a + b, cf = 77850.0, cr = 76510.0;
+    const double df = m * b / L / cf, dr = m * a / L / cr, k = df - dr;
+    CHECK_REL(metric(&v, "budget_front_tyre_deg_per_g", 0.0, 0.0), df / DEG * G, 1e-12);
+    CHECK_REL(metric(&v, "budget_rear_tyre_deg_per_g", 0.0, 0.0), dr / DEG * G, 1e-12);
+    CHECK_REL(metric(&v, "budget_front_tyre_share_pct", 0.0, 0.0), 100.0 * df / k, 1e-12);
+    CHECK_REL(metric(&v, "budget_rear_tyre_share_pct", 0.0, 0.0), -100.0 * dr / k, 1e-12);
+    CHECK(metric(&v, "budget_front_roll_steer_deg_per_g", 0.0, 0.0) == 0.0);
+
+    kcs_vehicle s = sedan();
+    const double kp = hand_roll_gradient(&s) / DEG * G; /* deg/g */
+    const double kd = metric(&s, "K_deg_per_g", 0.0, 0.0);
+    CHECK_REL(metric(&s, "budget_front_roll_steer_deg_per_g", 0.0, 0.0), 0.0417 * kp, 1e-9);
+    CHECK_REL(metric(&s, "budget_rear_roll_steer_deg_per_g", 0.0, 0.0), -0.0483 * kp, 1e-9);
+    CHECK_REL(metric(&s, "budget_front_roll_steer_share_pct", 0.0, 0.0), 100.0 * 0.0417 * kp / kd,
+              1e-9);
+    /* rear roll steer -eps_r Kp adds to K: a positive share */
+    CHECK_REL(metric(&s, "budget_rear_roll_steer_share_pct", 0.0, 0.0), 100.0 * 0.0483 * kp / kd,
+              1e-9);
+    static const char *const rows[] = {
+        "tyre", "load_transfer", "roll_steer", "roll_camber", "lateral_force_steer",
+        "lateral_force_camber", "aligning_torque_shift", "aligning_torque_steer",
+        "aligning_torque_camber", "steering_compliance"};
+    for (size_t j = 0; j < 2; j++) {
+        const double ay = j ? 0.4 * G : 0.0;
+        double sum = 0.0;
+        for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+            for (int rear = 0; rear < 2; rear++) {
+                char name[96];
+                snprintf(name, sizeof name, "budget_%s_%s_share_pct", rear ? "rear" : "front", rows[i]);
+                sum += metric(&s, name, ay, 0.0);
+            }
+        CHECK_REL(sum, 100.0, 1e-9);
+    }
+    /* Listed: no (compare shows the rows); known to lookup, with did-you-mean. */
+    for (size_t i = 0; i < kcs_metric_count(); i++)
+        CHECK(strncmp(kcs_metric_at(i)->name, "budget_", 7) != 0);
+    const kcs_metric *mm;
+    kcs_error e;
+    CHECK_STATUS(kcs_metric_lookup(&mm, "budget_front_roll_stear_deg_per_g", &e), KCS_EINVAL, NULL);
+    CHECK_STR(e.message, "unknown metric 'budget_front_roll_stear_deg_per_g'; did you mean "
+                         "'budget_front_roll_steer_deg_per_g'?");
+}
+
+/* Lateral load transfer distribution of the sedan at 0 g, by hand (no unsprung masses):
+ * per wheel, axle i carries (Kphi_i Kp + m_i h_i) ay / t_i, elastic through its roll
+ * stiffness and geometric through its roll centre; LLTD = front / (front + rear) on the
+ * force basis (per wheel: the two axles have two wheels each). */
+static void test_load_transfer_distribution(void)
+{
+    kcs_vehicle v = sedan();
+    const double kp = hand_roll_gradient(&v), L = v.a_m + v.b_m;
+    const double mf = v.mass_kg * v.b_m / L, mr = v.mass_kg * v.a_m / L;
+    const double f = (v.front.roll_stiffness_nm_per_rad * kp + mf * v.front.roll_centre_height_m) /
+                     v.front.track_m;
+    const double r = (v.rear.roll_stiffness_nm_per_rad * kp + mr * v.rear.roll_centre_height_m) /
+                     v.rear.track_m;
+    CHECK_REL(metric(&v, "load_transfer_distribution_front_pct", 0.0, 0.0), 100.0 * f / (f + r),
+              1e-9);
+    /* Buick: no track, no load transfer, so no distribution (NaN, KCS_OK). */
+    kcs_vehicle b = kcst_buick();
+    CHECK(isnan(metric(&b, "load_transfer_distribution_front_pct", 0.0, 0.0)));
+}
+
+/* A Magic-Formula vehicle (test_steady.c's mf_plain): axle stiffness C = c1 Fz and a
+ * load-independent mu, so both wheels of an axle peak at the same slip and the axle gives
+ * exactly mu m_i g: the limit ay is min(mu_f, mu_r) g, on the axle with the lower mu. */
+static kcs_vehicle mf_plain(double mu_f, double mu_r)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 1493.7;
+    v.yaw_inertia_kgm2 = 2417.3;
+    v.a_m = 1.1273;
+    v.b_m = 1.5819;
+    v.cg_height_m = 0.43;
+    v.roll.gradient_rad_per_mps2 = 3.71 * DEG / G;
+    v.roll.stiffness_distribution_front = 0.6137;
+    v.front.track_m = 1.5531;
+    v.rear.track_m = 1.5467;
+    v.front.roll_centre_height_m = 0.0617;
+    v.rear.roll_centre_height_m = 0.1043;
+    v.steering.ratio = 15.7;
+    v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
+    v.front.cornering_c1_per_rad = 0.2391 / DEG;
+    v.rear.cornering_c1_per_rad = 0.2573 / DEG;
+    kcs_magic_formula mf = {1, mu_f, 0.0, 0.0, 1.37, -0.31};
+    v.front.magic_formula = mf;
+    mf.peak_friction = mu_r;
+    mf.shape = 1.29;
+    mf.curvature = 0.27;
+    v.rear.magic_formula = mf;
+    return v;
+}
+
+static void test_limit_metrics(void)
+{
+    kcs_vehicle v = mf_plain(0.873, 0.931);
+    CHECK_REL(metric(&v, "limit_ay_g", 0.0, 100.0 / 3.6), 0.873, 1e-9);
+    CHECK(metric(&v, "limit_axle", 0.0, 100.0 / 3.6) == 0.0); /* front: plough */
+    v = mf_plain(0.947, 0.911);
+    CHECK_REL(metric(&v, "limit_ay_g", 0.0, 60.0 / 3.6), 0.911, 1e-9);
+    CHECK(metric(&v, "limit_axle", 0.0, 60.0 / 3.6) == 1.0); /* rear: spin */
+    /* Both from one sweep in a set, as kcs_spec_eval asks for them. */
+    const kcs_metric *ms[2];
+    CHECK_OK(kcs_metric_lookup(&ms[0], "limit_ay_g", NULL), NULL);
+    CHECK_OK(kcs_metric_lookup(&ms[1], "limit_axle", NULL), NULL);
+    double x[2];
+    kcs_metric_args a = {0.0, 0.0};
+    CHECK(kcs_metric__eval_set(x, ms, 2, &v, &a, NULL) == 0);
+    CHECK_REL(x[0], 0.911, 1e-9);
+    CHECK(x[1] == 1.0);
+    /* Linear tyres: no limit, none (NaN), not an error. */
+    kcs_vehicle b = kcst_buick();
+    CHECK(isnan(metric(&b, "limit_ay_g", 0.0, 0.0)));
+    CHECK(isnan(metric(&b, "limit_axle", 0.0, 0.0)));
+}
+
+/* The step steer of seed 000's Buick, integrated here by classical RK4 (dt 0.1 ms) from the
+ * 2-DOF equations with its axle stiffnesses:
+ *   m (v' + U r) = Ff + Fr,  Iz r' = a Ff - b Fr,
+ *   Ff = Cf (delta - (v + a r)/U),  Fr = Cr (b r - v)/U,  ay = v' + U r,
+ * the 90 % times interpolated linearly, the overshoot from the largest sampled r. */
+static void hand_step(double U, double out[3])
+{
+    const double m = 2045.0, iz = 5428.0, a = 1.488, b = 1.712, cf = 77850.0, cr = 76510.0;
+    const double L = a + b, K = m * (b * cr - a * cf) / (L * cf * cr), delta = 1.0 * DEG;
+    const double r_ss = U / (L + K * U * U) * delta, ay_ss = U * r_ss;
+    double x[2] = {0.0, 0.0}, t = 0.0, h = 1e-4, r_max = 0.0;
+    double t_r = (double)NAN, t_ay = (double)NAN, prev_r = 0.0, prev_ay = 0.0;
+    for (int i = 0; i < 50000; i++) {
+        double k[4][2], y[2];
+        for (int j = 0; j < 4; j++) {
+            const double c = j == 0 ? 0.0 : j == 3 ? 1.0 : 0.5;
+            y[0] = x[0] + (j ? c * h * k[j - 1][0] : 0.0);
+            y[1] = x[1] + (j ? c * h * k[j - 1][1] : 0.0);
+            double ff = cf * (delta - (y[0] + a * y[1]) / U), fr = cr * (b * y[1] - y[0]) / U;
+            k[j][0] = (ff + fr) / m - U * y[1];
+            k[j][1] = (a * ff - b * fr) / iz;
+        }
+        x[0] += h / 6.0 * (k[0][0] + 2.0 * k[1][0] + 2.0 * k[2][0] + k[3][0]);
+        x[1] += h / 6.0 * (k[0][1] + 2.0 * k[1][1] + 2.0 * k[2][1] + k[3][1]);
+        t += h;
+        double ff = cf * (delta - (x[0] + a * x[1]) / U), fr = cr * (b * x[1] - x[0]) / U;
+        double r = x[1], ay = (ff + fr) / m;
+        if (isnan(t_r) && r >= 0.9 * r_ss)
+            t_r = t - h * (r - 0.9 * r_ss) / (r - prev_r);
+        if (isnan(t_ay) && ay >= 0.9 * ay_ss)
+            t_ay = t - h * (ay - 0.9 * ay_ss) / (ay - prev_ay);
+        r_max = r > r_max ? r : r_max;
+        prev_r = r;
+        prev_ay = ay;
+    }
+    out[0] = t_r;
+    out[1] = t_ay;
+    out[2] = r_max > r_ss ? 100.0 * (r_max - r_ss) / r_ss : 0.0;
+}
+
+static void test_step_metrics(void)
+{
+    kcs_vehicle v = kcst_buick();
+    const double speeds[] = {20.0, 35.0};
+    for (size_t i = 0; i < 2; i++) {
+        double want[3];
+        hand_step(speeds[i], want);
+        CHECK(want[2] > 0.0);
+        CHECK_ABS(metric(&v, "yaw_rate_response_time_s", 0.0, speeds[i]), want[0], 2e-3);
+        CHECK_ABS(metric(&v, "lateral_acceleration_response_time_s", 0.0, speeds[i]), want[1], 2e-3);
+        CHECK_ABS(metric(&v, "yaw_rate_overshoot_pct", 0.0, speeds[i]), want[2], 0.05);
+    }
+    /* Above the critical speed of an oversteering car there is no step response: none. */
+    v.rear.axle_cornering_stiffness_n_per_rad = 50000.0;
+    CHECK(isnan(metric(&v, "yaw_rate_overshoot_pct", 0.0, 60.0)));
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -460,6 +646,10 @@ int main(void)
         {"K&C sedan: budget and 2-DOF metrics equal the modules'", test_sedan_budget_and_modes},
         {"K&C sedan: on-centre metrics equal kcs_oncentre_quasi_static's", test_sedan_oncentre},
         {"dK/d roll_steer = +-roll gradient (finite difference)", test_roll_steer_derivative},
+        {"budget rows and their shares of K by hand", test_budget_row_metrics},
+        {"lateral load transfer distribution by hand", test_load_transfer_distribution},
+        {"step steer: response times and overshoot vs an RK4 integration", test_step_metrics},
+        {"limit ay and limiting axle: min(mu_f, mu_r) g closed form", test_limit_metrics},
         {NULL, NULL},
     };
     return kcst_run(cases);
