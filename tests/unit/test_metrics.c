@@ -566,7 +566,7 @@ static void test_limit_metrics(void)
     CHECK_OK(kcs_metric_lookup(&ms[0], "limit_ay_g", NULL), NULL);
     CHECK_OK(kcs_metric_lookup(&ms[1], "limit_axle", NULL), NULL);
     double x[2];
-    kcs_metric_args a = {0.0, 0.0};
+    kcs_metric_args a = {0.0, 0.0, 0.0};
     CHECK(kcs_metric__eval_set(x, ms, 2, &v, &a, NULL) == 0);
     CHECK_REL(x[0], 0.911, 1e-9);
     CHECK(x[1] == 1.0);
