@@ -56,6 +56,17 @@ KCS_API int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicl
 KCS_API int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double ay_mps2,
                                   double ax_mps2, double speed_mps, kcs_error *err);
 
+/**
+ * kcs_budget_compute_ax() at the operating point of a steady turn with road-wheel steer
+ * @p steer_rad (e.g. kcs_reconcile_solve_turn_ax() on the reconciliation radius): the
+ * K&C slopes, steering compliance and C'(A) are taken at the axle forces the tractive
+ * force's lateral part Fx_f delta leaves, so the rows reconcile with that solve to rounding
+ * at ay > 0 too (docs/traction.md). ax = 0 is kcs_budget_compute_at() exactly.
+ */
+KCS_API int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double ay_mps2,
+                                       double ax_mps2, double steer_rad, double speed_mps,
+                                       kcs_error *err);
+
 /** One direction of the g-g diagram. */
 typedef struct kcs_gg_point {
     double direction_rad;           ///< from +ax (traction) toward +ay: ax = r cos, ay = r sin

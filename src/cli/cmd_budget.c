@@ -251,6 +251,13 @@ int cmd_budget(int argc, char **argv)
     kcs_reconcile rc;
     kcs_error e;
     int status = kcs_budget_compute_ax(&b, v, ay, ax, speed, &e);
+    if (status == KCS_OK && ax != 0.0) {
+        /* The rows at the reconciliation turn's own front force (docs/traction.md). */
+        kcs_reconcile_turn t;
+        status = kcs_reconcile_solve_turn_ax(&t, v, ay, ax, TRACTION_RECONCILE_RADIUS_M, speed, &e);
+        if (status == KCS_OK)
+            status = kcs_budget_compute_ax_turn(&b, v, ay, ax, t.steer_rad, speed, &e);
+    }
     if (status == KCS_OK)
         status = kcs_reconcile_budget(&rc, v, &b, ax != 0.0 ? TRACTION_RECONCILE_RADIUS_M
                                                              : RECONCILE_RADIUS_M, &e);

@@ -141,16 +141,22 @@ static int solve_roll(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err
 }
 
 /* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
-static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, double ff, kcs_error *err)
+static int solve_steering_at(kcs_budget_state *st, const kcs_vehicle *v, double force,
+                             kcs_error *err)
 {
     kcs_steering_point sp;
-    int rc = kcs_steering_solve(&sp, v, ff * st->reference_ay_mps2, st->speed_mps, err);
+    int rc = kcs_steering_solve(&sp, v, force, st->speed_mps, err);
     if (rc)
         return rc;
     st->steer_per_force_rad_per_n = sp.compliance_per_force_rad_per_n;
     st->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
     st->solved |= KCS_BUDGET_STEERING;
     return KCS_OK;
+}
+
+static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, double ff, kcs_error *err)
+{
+    return solve_steering_at(st, v, ff * st->reference_ay_mps2, err);
 }
 
 int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned parts,
@@ -248,6 +254,7 @@ int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F,
     w->F = F;
     w->lambda = lambda;
     w->dca = 0.0;
+    w->yoff = w->dmz = 0.0;
     switch (ax->stiffness_model) {
     case KCS_STIFFNESS_AXLE: w->c0 = ax->axle_cornering_stiffness_n_per_rad; break;
     case KCS_STIFFNESS_TYRE: w->c0 = 2.0 * ax->tyre_cornering_stiffness_n_per_rad; break;
@@ -308,7 +315,7 @@ static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_
 {
     const double p = ax->pneumatic_trail_m;
     /* K&C terms: local slopes at this ay's roll angle, wheel force and wheel moment. */
-    const double phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
+    const double phi = kp * A, fw = 0.5 * (w->F * A + w->yoff), mz = p * fw + w->dmz * 2.0 * fw;
     double eps, gp, ey, gy, en, gn;
     kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
     double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
@@ -325,7 +332,7 @@ static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_
         r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / *ct - 1.0 / w->c0) - *xlt / *ct;
     else
         r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / w->ca - 1.0 / w->c0) -
-                                   (w->F * A + w->cgam * gam) * w->dca / (w->ca * w->ca);
+                                   (w->F * A + w->yoff + w->cgam * gam) * w->dca / (w->ca * w->ca);
     r[KCS_ROW_ROLL_STEER] = eps * kp;
     r[KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp;
     r[KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m;
@@ -367,7 +374,7 @@ static void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2]
  * parts of the state already solved are not solved again.
  */
 static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0,
-                 const double ct[2], const double xlt[2], kcs_error *err)
+                 const double ct[2], const double xlt[2], const double sh[4], kcs_error *err)
 {
     const double A = st0->reference_ay_mps2;
     if (!(A >= 0.0) || !isfinite(A))
@@ -397,7 +404,13 @@ static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *
     for (int i = 0; ct && i < 2; i++)
         if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
             return tangent_error(err, v, i, A);
-    if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering(&st, v, Ff, err)))
+    if (sh) {
+        wf.yoff = sh[0], wr.yoff = sh[1], wf.dmz = sh[2], wr.dmz = sh[3];
+        /* As the solve: the moment of Fx as an equivalent force at the steering arm. */
+        const double arm = pf + v->steering.caster_trail_m, yf = Ff * A + sh[0];
+        if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * sh[2] * yf / arm : 0.0), err)))
+            return rc;
+    } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering(&st, v, Ff, err)))
         return rc;
     const kcs_steering *s = &v->steering;
     out->steering_compliance_skipped = s->kc_includes_steering_compliance;
@@ -432,7 +445,7 @@ static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *
 int kcs_budget_compute_state(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
                              kcs_error *err)
 {
-    return build(out, v, st, NULL, NULL, err);
+    return build(out, v, st, NULL, NULL, NULL, err);
 }
 
 int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
@@ -440,7 +453,16 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
 {
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
-    return build(out, v, &st, NULL, NULL, err);
+    return build(out, v, &st, NULL, NULL, NULL, err);
+}
+
+int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
+                                const double yoff[2], const double dmz[2], kcs_error *err)
+{
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, A, speed);
+    const double sh[4] = {yoff[0], yoff[1], dmz[0], dmz[1]};
+    return build(out, v, &st, NULL, NULL, sh, err);
 }
 
 void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget *b)
@@ -458,5 +480,5 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
 {
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
-    return build(out, v, &st, ct, xlt, err);
+    return build(out, v, &st, ct, xlt, NULL, err);
 }

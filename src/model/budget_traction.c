@@ -136,12 +136,13 @@ typedef struct trac_axle {
 static double stiff_part(const trac_axle *t, double A, double c, double dc)
 {
     const axle_work *w = &t->w;
-    return (w->F + w->cgam * t->dgam) / c - (w->F * A + w->cgam * t->gam) * dc / (c * c);
+    return (w->F + w->cgam * t->dgam) / c - (w->F * A + w->yoff + w->cgam * t->gam) * dc / (c * c);
 }
 
 /* From the budget just computed: its roll gradient, load transfer, stiffnesses and steering
  * stiffness, so the rows cost no second roll or steering solve (the benchmark's 1.5x). */
-static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b)
+static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b,
+                       const double yoff[2], const double dmz[2])
 {
     const double A = b->reference_ay_mps2, kp = b->roll_gradient_rad_per_mps2;
     const double arm = v->front.pneumatic_trail_m + v->steering.caster_trail_m;
@@ -158,10 +159,13 @@ static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b
         w->ca = pr[i]->cornering_stiffness_ref_n_per_rad;
         w->cgam = pr[i]->camber_stiffness_n_per_rad;
         w->lambda = pr[i]->load_transfer_n_per_mps2;
+        w->yoff = yoff ? yoff[i] : 0.0;
+        w->dmz = yoff ? dmz[i] : 0.0;
         /* d C(A)/dA of kcs_budget__axle_setup(): C0 + 2 c2 (lambda A)^2 */
         w->dca = ax->stiffness_model == KCS_STIFFNESS_COEFF
                      ? 4.0 * ax->cornering_c2_per_rad_n * w->lambda * w->lambda * A : 0.0;
-        const double p = ax->pneumatic_trail_m, phi = kp * A, fw = 0.5 * w->F * A, mz = p * fw;
+        const double p = ax->pneumatic_trail_m, phi = kp * A, fw = 0.5 * (w->F * A + w->yoff);
+        const double mz = p * fw + w->dmz * 2.0 * fw;
         double d_, gp, ey, gy, en, gn;
         double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
         kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
@@ -180,7 +184,18 @@ static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b
     }
 }
 
-int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, kcs_error *err)
+/* Each wheel's Fx_i/2 acts at the patch moved (Y/2)/k_lat: dMz/dY = Fx_i/(4 k_lat). */
+static void patch_moment(double dmz[2], const kcs_vehicle *v, const kcs_traction_state *ts)
+{
+    const kcs_axle *axes[2] = {&v->front, &v->rear};
+    for (int i = 0; i < 2; i++) {
+        const double klat = axes[i]->tyre_lateral_stiffness_n_per_m;
+        dmz[i] = klat > 0.0 ? ts->fx_n[i] / (4.0 * klat) : 0.0;
+    }
+}
+
+int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
+                       kcs_error *err)
 {
     kcs_traction_state ts;
     int rc = kcs_traction_state_compute(&ts, v, ax, err);
@@ -188,7 +203,9 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, kcs_err
         return rc;
     const double A = out->reference_ay_mps2;
     trac_axle t[2];
-    trac_setup(t, v, out);
+    double dmzs[2];
+    patch_moment(dmzs, v, &ts);
+    trac_setup(t, v, out, yoff, dmzs);
     out->longitudinal_accel_mps2 = ax;
     const double L = v->a_m + v->b_m, m = v->mass_kg, g = KCS_G_MPS2;
     const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
@@ -205,9 +222,7 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, kcs_err
         const double sd = stiff_part(&t[i], A, cd, w->dca);
         r[KCS_TROW_LONGITUDINAL_LOAD_TRANSFER] = sd - s0;
         r[KCS_TROW_COMBINED_SLIP] = stiff_part(&t[i], A, cc, ge * w->dca) - sd;
-        const double klat = axes[i]->tyre_lateral_stiffness_n_per_m;
-        /* Each wheel's Fx_i/2 acts at the patch moved (Y/2)/k_lat: dMz/dY = Fx_i/(4 k_lat). */
-        const double dmz = klat > 0.0 ? ts.fx_n[i] / (4.0 * klat) : 0.0;
+        const double dmz = dmzs[i];
         const double dc = dmz * (t[i].mz_steer + w->cgam * t[i].mz_camber / cc);
         r[KCS_TROW_TRACTIVE_ALIGNING] = dc * w->F;
         c[i] = (1.0 + w->cgam * t[i].hy) / cc + t[i].rest + dc;
@@ -251,5 +266,24 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     int rc = kcs_budget_compute_at(out, v, A, speed, err);
     if (rc || ax == 0.0)
         return rc;
-    return kcs_traction__rows(out, v, ax, err);
+    return kcs_traction__rows(out, v, ax, NULL, err);
+}
+
+int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                               double steer_rad, double speed, kcs_error *err)
+{
+    if (ax == 0.0)
+        return kcs_budget_compute_at(out, v, A, speed, err);
+    kcs_traction_state ts;
+    int rc = kcs_traction_state_compute(&ts, v, ax, err);
+    if (rc)
+        return rc;
+    /* Fx_f delta at the front axle: the tyres give F_f A - kf T, the rear F_r A + kr T. */
+    const double L = v->a_m + v->b_m, pf = v->front.pneumatic_trail_m;
+    const double pr = v->rear.pneumatic_trail_m, t = ts.fx_n[0] * steer_rad;
+    const double yoff[2] = {-(L + pr) / (L + pr - pf) * t, pf / (L + pr - pf) * t};
+    double dmz[2];
+    patch_moment(dmz, v, &ts);
+    rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, err);
+    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, err);
 }

@@ -23,6 +23,8 @@ typedef struct axle_work {
     double cgam;   ///< camber stiffness, N/rad
     double cg;     ///< cgam / c0
     double lambda; ///< per-wheel load transfer per unit ay, N/(m/s^2)
+    double yoff;   ///< axle force at A minus F A (the tractive force's lateral part), N
+    double dmz;    ///< wheel aligning moment per N of axle force from Fx (m)
 } axle_work;
 
 int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
@@ -65,7 +67,13 @@ double kcs_traction__friction(const kcs_axle *ax, double fz, double fz_static);
  *  @p w_static to @p w (N): 0 unless C(Fz) = c1 Fz + c2 Fz^2. */
 double kcs_traction__stiffness_shift(const kcs_axle *ax, double w_static, double w);
 
-/** Add the traction rows at @p ax to @p out, a budget of kcs_budget_compute_at(). */
-int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, kcs_error *err);
+/** Add the traction rows at @p ax to @p out, a budget of kcs_budget_compute_at() or of
+ *  kcs_budget__compute_shifted() with the same @p yoff (axle force offsets, or NULL). */
+int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
+                       kcs_error *err);
+/** kcs_budget_compute_at() with each axle's force F A + yoff[i] and the wheel moment
+ *  (p/2 + dmz[i]) times it: the rows at the numerical solve's operating point. */
+int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
+                                const double yoff[2], const double dmz[2], kcs_error *err);
 
 #endif

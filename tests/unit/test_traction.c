@@ -190,6 +190,30 @@ static void test_reconcile_designs(void)
     }
 }
 
+/* At ay > 0 with Fx_f != 0: the rows at the solve's own axle forces (F_f A - kf Fx_f delta)
+ * reconcile to the ax = 0 standard; sedan FWD under power and braking, 0.1 to 0.5 g. */
+static void test_reconcile_turn_ay(void)
+{
+    LOAD_OR_RETURN(d, v, "designs/sedan.yaml");
+    const double axs[2] = {0.2 * G, -0.3 * G}, R = 1e4;
+    for (int i = 0; i < 2; i++)
+        for (int k = 1; k <= 5; k++) {
+            const double ay = 0.1 * k * G;
+            kcs_reconcile_turn t;
+            kcs_budget b;
+            kcs_reconcile rc;
+            kcs_error e;
+            CHECK_OK(kcs_reconcile_solve_turn_ax(&t, v, ay, axs[i], R, KCS_REFERENCE_SPEED_MPS, &e), &e);
+            CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, axs[i], t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
+            CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
+            kcst_note("ax %.1f g ay %.1f g: residual %.3g (df %.3g, dr %.3g)", axs[i] / G, ay / G,
+                      rc.residual, rc.residual_df, rc.residual_dr);
+            CHECK(rc.residual < 1e-9);
+            CHECK(rc.residual_df < 1e-9 && rc.residual_dr < 1e-9);
+        }
+    kcs_design_free(d);
+}
+
 static double k_at(const kcs_vehicle *v, double ax, kcs_budget *b)
 {
     kcs_error e;
@@ -342,6 +366,7 @@ int main(void)
         {"tractive aligning moment by hand", test_aligning_by_hand},
         {"ax = 0 is today's budget exactly", test_ax_zero_is_today},
         {"bundled designs reconcile at +-0.1..0.3 g", test_reconcile_designs},
+        {"sedan reconciles at ay 0.1..0.5 g, ax +0.2/-0.3 g", test_reconcile_turn_ay},
         {"signs on the bundled designs", test_signs_bundled},
         {"missing drive, brakes, cg height; traction limit", test_missing_inputs},
         {"g-g diagram by hand", test_gg_by_hand},
