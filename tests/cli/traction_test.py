@@ -93,6 +93,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check("FWD 0.2 g: tractive_lateral row by hand",
           abs(rows.get("tractive_lateral", {}).get("front_deg_per_g", 0) + fx * k / cf * u) < 1e-9)
     check("FWD 0.2 g: reconciled", rc == 0 and j["reconciliation"]["residual"] < 1e-6)
+    # At ay > 0 with a front longitudinal force the rows are taken at the turn's own front
+    # force F_f A - k_f Fx_f delta: the ax = 0 standard (it was ~1e-4 at F_f A).
+    for axg, ayg in (("0.2", "0.3"), ("-0.3", "0.1")):
+        rc2, out2, _ = run("budget", "designs/sedan.yaml", "--ax", axg, "--ay", ayg, "--format", "json")
+        res = json.loads(out2)["reconciliation"]["residual"] if rc2 == 0 else 1.0
+        check(f"sedan ax {axg} g, ay {ayg} g: reconciled to rounding", res < 1e-9, f"{res}")
 
     # The g-g diagram by hand: pure ay = mu g; full power ax = mu g (b/L)/(1 + mu h/L);
     # braking, 70 % front: the front limits at mu g (b/L)/(0.7 - mu h/L).
