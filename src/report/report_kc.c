@@ -52,6 +52,26 @@ static void kc_table(rdoc *d, const kcs_design *design)
 }
 
 /* One chart: both wheels' samples (deg against the input) and their fitted lines. */
+/* The chart draws at most this many samples per wheel (every k-th; the fit used them all),
+ * which keeps a report of rig files small. */
+#define KC_CHART_POINTS 60
+
+/* Keep every k-th of the @p n points (and the last); returns the count kept and k. */
+static size_t thin(double *x, double *y, size_t n, size_t *stride)
+{
+    size_t k = (n + KC_CHART_POINTS - 1) / KC_CHART_POINTS, m = 0;
+    if (k < 2) {
+        *stride = 1;
+        return n;
+    }
+    for (size_t i = 0; i < n; i += k, m++)
+        x[m] = x[i], y[m] = y[i];
+    if ((n - 1) % k)
+        x[m] = x[n - 1], y[m] = y[n - 1], m++;
+    *stride = k;
+    return m;
+}
+
 static void kc_figure(rdoc *d, const kcs_kc_source *s)
 {
     kcs_kcdata *data;
@@ -69,6 +89,7 @@ static void kc_figure(rdoc *d, const kcs_kc_source *s)
     double fx[2][2], fy[2][2];
     static const char *const side[] = {"left", "right"};
     char labels[2][2][80];
+    size_t stride = 1, total = 0;
     for (int w = 0; w < 2 && t != (size_t)-1; w++) {
         if (!s->chan[w][0])
             continue;
@@ -82,6 +103,8 @@ static void kc_figure(rdoc *d, const kcs_kc_source *s)
             buf[w][0][i] /= per;
             buf[w][1][i] *= KCS_DEG_PER_RAD;
         }
+        total = n;
+        n = thin(buf[w][0], buf[w][1], n, &stride);
         snprintf(labels[w][0], sizeof labels[w][0], "%s, measured", s->chan[w]);
         p.series[p.n_series++] = (kcs_plot_series){labels[w][0], buf[w][0], buf[w][1], n,
                                                    KCS_PLOT_LINE};
@@ -110,6 +133,11 @@ static void kc_figure(rdoc *d, const kcs_kc_source *s)
     snprintf(cap, sizeof cap, "%s from %s: both wheels as measured (rig convention: toe-in, "
                               "camber top-out to the body) and the least-squares lines over the "
                               "window, up and down strokes averaged.", s->key, s->path);
+    if (stride > 1) {
+        size_t used = strlen(cap);
+        snprintf(cap + used, sizeof cap - used, " Every %zu-th of the %zu samples per wheel is "
+                 "drawn; the fit used them all.", stride, total);
+    }
     if (p.n_series)
         rdoc_figure(d, id, &p, cap);
     for (int w = 0; w < 2; w++) {
