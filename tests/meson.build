@@ -44,8 +44,4 @@ add_test_setup('valgrind',
   exe_wrapper : ['valgrind', '--error-exitcode=1', '--leak-check=full',
                  '--errors-for-leak-kinds=definite', '--track-origins=no', '-q'],
   env : ['KCS_WRAP=valgrind --error-exitcode=99 -q --leak-check=full --errors-for-leak-kinds=definite'],
-  timeout_multiplier : 20, exclude_suites : ['fuzz', 'architecture'])
-
-# The default run leaves out suite 'architecture' (the size limits, not met yet): add
-# `--suite architecture` to run it.
-add_test_setup('default', is_default : true, exclude_suites : ['architecture'])
+  timeout_multiplier : 20, exclude_suites : ['fuzz'])

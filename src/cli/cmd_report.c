@@ -173,6 +173,38 @@ static int parse_options(report_args *x, int argc, char **argv)
     return -1;
 }
 
+/* -o DIR, else reports/NAME for the file NAME.yaml. */
+static void report_dir(char *dir, size_t size, const common_opts *c)
+{
+    if (c->output) {
+        snprintf(dir, size, "%s", c->output);
+        return;
+    }
+    const char *base = strrchr(c->file, '/');
+    base = base ? base + 1 : c->file;
+    size_t n = strlen(base);
+    if (n > 5 && strcmp(base + n - 5, ".yaml") == 0)
+        n -= 5;
+    snprintf(dir, size, "reports/%.*s", (int)n, base);
+}
+
+/* The command as written (less -o and --progress), so the report says how to make it
+ * again and reports made in different places compare equal. */
+static void command_text(char *command, size_t size, int argc, char **argv)
+{
+    size_t k = (size_t)snprintf(command, size, "kcsteer");
+    for (int i = 0; i < argc && k < size; i++) {
+        if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) {
+            i++; /* where a report is written is not part of it */
+            continue;
+        }
+        if (strncmp(argv[i], "-o=", 3) == 0 || strncmp(argv[i], "--output=", 9) == 0 ||
+            strcmp(argv[i], "--progress") == 0)
+            continue;
+        k += (size_t)snprintf(command + k, size - k, " %s", argv[i]);
+    }
+}
+
 int cmd_report(int argc, char **argv)
 {
     static report_args x; /* zeroed: the compare list */
@@ -203,31 +235,9 @@ int cmd_report(int argc, char **argv)
     ro.jobs = (size_t)jobs;
     ro.samples = (uint64_t)samples;
     ro.seed = (uint64_t)seed;
-    char dir[4096];
-    if (c.output) {
-        snprintf(dir, sizeof dir, "%s", c.output);
-    } else {
-        const char *base = strrchr(c.file, '/');
-        base = base ? base + 1 : c.file;
-        size_t n = strlen(base);
-        if (n > 5 && strcmp(base + n - 5, ".yaml") == 0)
-            n -= 5;
-        snprintf(dir, sizeof dir, "reports/%.*s", (int)n, base);
-    }
-    /* The command as written (less -o and --progress), so the report says how to make it
-     * again and reports made in different places compare equal. */
-    char command[1024];
-    size_t k = (size_t)snprintf(command, sizeof command, "kcsteer");
-    for (int i = 0; i < argc && k < sizeof command; i++) {
-        if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) {
-            i++; /* where a report is written is not part of it */
-            continue;
-        }
-        if (strncmp(argv[i], "-o=", 3) == 0 || strncmp(argv[i], "--output=", 9) == 0 ||
-            strcmp(argv[i], "--progress") == 0)
-            continue;
-        k += (size_t)snprintf(command + k, sizeof command - k, " %s", argv[i]);
-    }
+    char dir[4096], command[1024];
+    report_dir(dir, sizeof dir, &c);
+    command_text(command, sizeof command, argc, argv);
     ro.command = command;
 
     /* Ctrl-C or SIGTERM: abandon the report; the library removes what it had written. */

@@ -55,6 +55,70 @@ static int check_input(kcs_trim_input kind, double value, double wheelbase)
     return 0;
 }
 
+/* The steady turn @p t of design @p d as text, JSON or CSV to the command's output. */
+static int write_trim(const common_opts *c, const kcs_design *d, const kcs_trim *t, double ax)
+{
+    const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
+    const double swa = ratio > 0.0 ? t->steer_rad * ratio * RAD2DEG : (double)NAN;
+    struct { const char *key, *label, *unit; double v; } rows[] = {
+        {"speed_mps", "speed", "m/s", t->speed_mps},
+        {"lateral_acceleration_g", "lateral acceleration", "g", t->lateral_acceleration_mps2 / MPS2_PER_G},
+        {"radius_m", "turn radius", "m", t->radius_m},
+        {"yaw_rate_deg_per_s", "yaw rate", "deg/s", t->yaw_rate_radps * RAD2DEG},
+        {"lateral_velocity_mps", "lateral velocity, v", "m/s", t->lateral_velocity_mps},
+        {"sideslip_deg", "sideslip at the CG", "deg", t->sideslip_rad * RAD2DEG},
+        {"steer_angle_deg", "steer angle (road wheel)", "deg", t->steer_rad * RAD2DEG},
+        {"steering_wheel_angle_deg", "steering-wheel angle", "deg", swa},
+        {"front_slip_angle_deg", "front slip angle", "deg", t->front_slip_rad * RAD2DEG},
+        {"rear_slip_angle_deg", "rear slip angle", "deg", t->rear_slip_rad * RAD2DEG},
+        {"front_lateral_force_N", "front lateral force", "N", t->front_force_n},
+        {"rear_lateral_force_N", "rear lateral force", "N", t->rear_force_n},
+    };
+    const size_t nrows = sizeof rows / sizeof rows[0];
+    out_stream o;
+    if (out_open(&o, c->output))
+        return EXIT_IO;
+    if (c->format == FMT_JSON) {
+        json j;
+        json_init(&j, o.f);
+        json_begin_object(&j);
+        json_kv_str(&j, "design", kcs_design_name(d));
+        if (ax != 0.0)
+            json_kv_num(&j, "longitudinal_acceleration_g", ax / MPS2_PER_G);
+        for (size_t k = 0; k < nrows; k++)
+            json_kv_num(&j, rows[k].key, rows[k].v);
+        json_end_object(&j);
+        json_finish(&j);
+    } else if (c->format == FMT_CSV) {
+        fputs("quantity,value,unit\n", o.f);
+        if (ax != 0.0) {
+            fputs("longitudinal_acceleration,", o.f);
+            csv_num(o.f, ax / MPS2_PER_G);
+            fputs(",g\n", o.f);
+        }
+        for (size_t k = 0; k < nrows; k++) {
+            fprintf(o.f, "%s,", rows[k].key);
+            csv_num(o.f, rows[k].v);
+            fprintf(o.f, ",%s\n", rows[k].unit);
+        }
+    } else {
+        fprintf(o.f, "Steady-state turn: %s (2-DOF model, ISO 8855 axes, left turn positive)\n\n",
+                kcs_design_name(d));
+        if (ax != 0.0)
+            fprintf(o.f, "%-28s %12.4f g (budget with its traction rows)\n",
+                    "longitudinal acceleration", ax / MPS2_PER_G);
+        for (size_t k = 0; k < nrows; k++) {
+            if (!isfinite(rows[k].v) && k != 2)
+                continue;
+            if (rows[k].unit[0] == 'N')
+                fprintf(o.f, "%-28s %12.2f %s\n", rows[k].label, rows[k].v, rows[k].unit);
+            else
+                fprintf(o.f, "%-28s %12.4f %s\n", rows[k].label, rows[k].v, rows[k].unit);
+        }
+    }
+    return out_close(&o, 1);
+}
+
 int cmd_trim(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -154,66 +218,7 @@ int cmd_trim(int argc, char **argv)
         kcs_design_free(d);
         return cli_exit_status(&e);
     }
-    const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
-    const double swa = ratio > 0.0 ? t.steer_rad * ratio * RAD2DEG : (double)NAN;
-    struct { const char *key, *label, *unit; double v; } rows[] = {
-        {"speed_mps", "speed", "m/s", t.speed_mps},
-        {"lateral_acceleration_g", "lateral acceleration", "g", t.lateral_acceleration_mps2 / MPS2_PER_G},
-        {"radius_m", "turn radius", "m", t.radius_m},
-        {"yaw_rate_deg_per_s", "yaw rate", "deg/s", t.yaw_rate_radps * RAD2DEG},
-        {"lateral_velocity_mps", "lateral velocity, v", "m/s", t.lateral_velocity_mps},
-        {"sideslip_deg", "sideslip at the CG", "deg", t.sideslip_rad * RAD2DEG},
-        {"steer_angle_deg", "steer angle (road wheel)", "deg", t.steer_rad * RAD2DEG},
-        {"steering_wheel_angle_deg", "steering-wheel angle", "deg", swa},
-        {"front_slip_angle_deg", "front slip angle", "deg", t.front_slip_rad * RAD2DEG},
-        {"rear_slip_angle_deg", "rear slip angle", "deg", t.rear_slip_rad * RAD2DEG},
-        {"front_lateral_force_N", "front lateral force", "N", t.front_force_n},
-        {"rear_lateral_force_N", "rear lateral force", "N", t.rear_force_n},
-    };
-    const size_t nrows = sizeof rows / sizeof rows[0];
-    out_stream o;
-    if (out_open(&o, c.output)) {
-        kcs_design_free(d);
-        return EXIT_IO;
-    }
-    if (c.format == FMT_JSON) {
-        json j;
-        json_init(&j, o.f);
-        json_begin_object(&j);
-        json_kv_str(&j, "design", kcs_design_name(d));
-        if (ax != 0.0)
-            json_kv_num(&j, "longitudinal_acceleration_g", ax / MPS2_PER_G);
-        for (size_t k = 0; k < nrows; k++)
-            json_kv_num(&j, rows[k].key, rows[k].v);
-        json_end_object(&j);
-        json_finish(&j);
-    } else if (c.format == FMT_CSV) {
-        fputs("quantity,value,unit\n", o.f);
-        if (ax != 0.0) {
-            fputs("longitudinal_acceleration,", o.f);
-            csv_num(o.f, ax / MPS2_PER_G);
-            fputs(",g\n", o.f);
-        }
-        for (size_t k = 0; k < nrows; k++) {
-            fprintf(o.f, "%s,", rows[k].key);
-            csv_num(o.f, rows[k].v);
-            fprintf(o.f, ",%s\n", rows[k].unit);
-        }
-    } else {
-        fprintf(o.f, "Steady-state turn: %s (2-DOF model, ISO 8855 axes, left turn positive)\n\n",
-                kcs_design_name(d));
-        if (ax != 0.0)
-            fprintf(o.f, "%-28s %12.4f g (budget with its traction rows)\n",
-                    "longitudinal acceleration", ax / MPS2_PER_G);
-        for (size_t k = 0; k < nrows; k++) {
-            if (!isfinite(rows[k].v) && k != 2)
-                continue;
-            if (rows[k].unit[0] == 'N')
-                fprintf(o.f, "%-28s %12.2f %s\n", rows[k].label, rows[k].v, rows[k].unit);
-            else
-                fprintf(o.f, "%-28s %12.4f %s\n", rows[k].label, rows[k].v, rows[k].unit);
-        }
-    }
+    int status = write_trim(&c, d, &t, ax);
     kcs_design_free(d);
-    return out_close(&o, 1);
+    return status;
 }

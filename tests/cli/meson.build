@@ -112,10 +112,9 @@ test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_so
 test('layout', python3, args : [files('layout_test.py'), meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
 
-# Function and file sizes under src/ (150 and 800 lines). Suite 'architecture' is outside
-# the default run (tests/meson.build) until the splits of issue 14 are in.
+# Function and file sizes under src/: at most 150 and 800 lines.
 test('sizes', python3, args : [files('sizes_test.py'), meson.project_source_root()],
-     protocol : 'tap', suite : 'architecture')
+     protocol : 'tap', suite : 'cli')
 
 # Derived steering ratio everywhere; values that do not exist printed with their reason;
 # inputs outside the model's range refused.

@@ -3,8 +3,7 @@
 
 A function's length runs from the first line of its definition (return type) to its
 closing brace; a file's is its line count. Every offender is listed with its size.
-Suite 'architecture', outside the default run until the splits of issue 14 are in:
-  meson test -C build --suite architecture
+In the default run (suite cli).
 
 Usage: sizes_test.py SOURCE_ROOT
 """
