@@ -21,13 +21,18 @@ typedef enum kcs_metric_arg {
     KCS_METRIC_ARG_AY = 1u,     ///< reference lateral acceleration of the budget
     KCS_METRIC_ARG_SPEED = 2u,  ///< forward speed
     KCS_METRIC_ARG_AX = 4u,     ///< longitudinal acceleration of the budget (docs/traction.md)
+    KCS_METRIC_ARG_FREQUENCY = 8u, ///< steering frequency of a frequency-response metric
 } kcs_metric_arg;
+
+/** The frequency of a frequency-response metric when kcs_metric_args gives none. */
+#define KCS_METRIC_DEFAULT_FREQUENCY_HZ 1.0
 
 /** Arguments of kcs_metric_eval(); zero fields take the defaults. */
 typedef struct kcs_metric_args {
     double ay_mps2;     ///< budget reference lateral acceleration, >= 0; default 0 g
     double speed_mps;   ///< forward speed, >= 0; 0: KCS_REFERENCE_SPEED_MPS (100 km/h)
     double ax_mps2;     ///< longitudinal acceleration, finite; default 0 (kcs_budget_compute_ax())
+    double frequency_hz; ///< steering frequency, >= 0; 0: KCS_METRIC_DEFAULT_FREQUENCY_HZ (1 Hz)
 } kcs_metric_args;
 
 /** One named scalar metric; static storage, listed by kcs_metric_at(). */

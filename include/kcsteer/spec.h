@@ -151,7 +151,11 @@ KCS_API const char *kcs_spec_target_none(const kcs_spec_target *t, double q);
 KCS_API void kcs_spec_target_format(char *buf, size_t size, const kcs_spec_target *t, double value,
                                     int digits);
 
-/** @p t's wanted range as written: "70 to 95 km/h", ">= 60 m/s", "3 +/- 0.1 deg/g". */
+/** The word for a value of @p t's metric where it has one: "front" (0) or "rear" (1) for
+ *  limit_axle; NULL otherwise. */
+KCS_API const char *kcs_spec_target_word(const kcs_spec_target *t, double value);
+
+/** @p t's wanted range as written (an axle as "front (plough)" or "rear (spin)"): "70 to 95 km/h", ">= 60 m/s", "3 +/- 0.1 deg/g". */
 KCS_API void kcs_spec_target_range_text(char *buf, size_t size, const kcs_spec_target *t);
 
 /** For a speed target met (or not) at q with metric @p value: the margin and violation in

@@ -60,8 +60,9 @@ static void range_text(char *buf, size_t size, const kcs_spec_target *t)
 static void show_value(char *buf, size_t size, const kcs_spec_target *t, double v, double q)
 {
     const char *why = isfinite(v) ? NULL : kcs_spec_target_none(t, q);
-    if (why)
-        snprintf(buf, size, "%s", why);
+    const char *word = kcs_spec_target_word(t, v);
+    if (why || word)
+        snprintf(buf, size, "%s", why ? why : word);
     else
         kcs_spec_target_format(buf, size, t, v, 5);
 }
@@ -140,7 +141,7 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         fprintf(f, "%-40s %16s %16s  %s\n", p->path, a, b,
                 r->param[i].at_upper ? "at upper" : r->param[i].at_lower ? "at lower" : "");
     }
-    fprintf(f, "\n%-38s %-18s %-24s %18s %18s %14s  %s\n", "target", "at", "wanted", "base",
+    fprintf(f, "\n%-38s %-26s %-24s %18s %18s %14s  %s\n", "target", "at", "wanted", "base",
             "achieved", "margin", "multiplier");
     for (size_t j = 0; j < r->m; j++) {
         const kcs_spec_target *t = &spec->targets[j];
@@ -152,7 +153,7 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         show_margin(margin, sizeof margin, t, o->margin);
         /* Per unit of the limit as written: per km/h for a target written in km/h. */
         const double mult = o->multiplier * (t->unit[0] ? t->unit_scale : 1.0);
-        fprintf(f, "%-38s %-18s %-24s %18s %18s %14s  %.3g%s\n", t->name,
+        fprintf(f, "%-38s %-26s %-24s %18s %18s %14s  %.3g%s\n", t->name,
                 t->conditions[0] ? t->conditions : "-", want, base, got, margin, mult,
                 o->met ? "" : "  NOT MET");
     }
@@ -187,9 +188,9 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
                     r->optima[k].objective, r->optima[k].times_found,
                     r->optima[k].times_found == 1 ? "" : "s", r->optima[k].start);
     }
-    fputs("\nat: the reference ay and the speed each target is evaluated at; margin: distance "
-          "inside the wanted range\n(negative: violated); multiplier: change of the objective per "
-          "unit of the target's limit (Ipopt's\nconstraint multiplier).\n",
+    fputs("\nat: the reference ay, the speed (and ax, frequency) each target is evaluated at; "
+          "margin: distance\ninside the wanted range (negative: violated); multiplier: change of "
+          "the objective per unit of\nthe target's limit (Ipopt's constraint multiplier).\n",
           f);
 }
 
@@ -255,6 +256,15 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
                                                                   : why_got));
         val_json(&j, "violation", isfinite(o->violation) ? cli_val(o->violation)
                                   : cli_none("none", why_got));
+        /* limit_axle: the number above and its word ("front", "rear"). */
+        if (kcs_spec_target_word(t, 0.0)) {
+            const char *wb = kcs_spec_target_word(t, o->base_value);
+            const char *wg = kcs_spec_target_word(t, o->achieved);
+            json_key(&j, "base_word");
+            wb ? json_str(&j, wb) : json_null(&j);
+            json_key(&j, "achieved_word");
+            wg ? json_str(&j, wg) : json_null(&j);
+        }
         json_kv_num(&j, "multiplier", o->multiplier);
         json_key(&j, "met");
         json_bool(&j, o->met);

@@ -92,7 +92,7 @@ int kcs_compare_compute(kcs_compare_result *out, const kcs_vehicle *const *v, si
             snprintf(row->name, sizeof row->name, "%s", ms[m]->name);
         }
     }
-    const kcs_metric_args args = {opt->ay_mps2, speed, 0.0};
+    const kcs_metric_args args = {.ay_mps2 = opt->ay_mps2, .speed_mps = speed};
     int rc = KCS_OK;
     for (size_t i = 0; i < n && rc == KCS_OK; i++) {
         kcs_budget b;

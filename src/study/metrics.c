@@ -38,6 +38,9 @@ typedef enum metric_source {
     SRC_SWEEP,     /* the constant-speed sweep's limit: ay (offset 0) or the axle (1) */
     SRC_STEP,      /* kcs_step_result of the budget's 2-DOF model at speed */
     SRC_RATES,     /* front share of the corner spring (offset 0) or wheel (1) rates */
+    SRC_SWA_GRAD,  /* steering-wheel angle gradient N (L/U^2 + K) of the budget at (ay, speed) */
+    SRC_SW_TORQUE, /* steady-state steering-wheel torque at ay (kcs_steering_at_ay) */
+    SRC_PHASE,     /* phase lag of yaw rate (offset 0) or ay (1) per steer at the frequency */
 } metric_source;
 
 typedef struct metric_def {
@@ -54,6 +57,7 @@ typedef struct metric_def {
 #define AY KCS_METRIC_ARG_AY
 #define SPD KCS_METRIC_ARG_SPEED
 #define AX KCS_METRIC_ARG_AX
+#define FRQ KCS_METRIC_ARG_FREQUENCY
 
 #define BUD(name, unit, member, scale, desc) \
     {{name, unit, AY | SPD | AX, desc}, SRC_BUDGET, offsetof(kcs_budget, member), scale}
@@ -158,6 +162,22 @@ static const metric_def defs[] = {
       "the axle that saturates first in that sweep: 0 front (plough), 1 rear (spin); none "
       "when there is no limit"},
      SRC_SWEEP, 1, 1.0},
+    /* Steering-system and frequency-response metrics: their own sources, below. */
+    {{"swa_gradient_deg_per_g", "deg/g", AY | SPD,
+      "steering-wheel angle gradient at constant speed, ratio (L/U^2 + K), K tangent at the "
+      "reference ay"},
+     SRC_SWA_GRAD, 0, DEG_PER_G},
+    {{"steering_wheel_torque_Nm", "N*m", AY | SPD,
+      "steady-state steering-wheel torque at the reference ay (frictionless, as `steering`)"},
+     SRC_SW_TORQUE, 0, 1.0},
+    {{"yaw_rate_phase_lag_deg", "deg", AY | SPD | FRQ,
+      "2-DOF frequency response: lag of the yaw rate behind the steer at the frequency; none "
+      "when unstable"},
+     SRC_PHASE, 0, 1.0},
+    {{"lateral_acceleration_phase_lag_deg", "deg", AY | SPD | FRQ,
+      "2-DOF frequency response: lag of ay behind the steer at the frequency; none when "
+      "unstable"},
+     SRC_PHASE, 1, 1.0},
 };
 
 /* The budget rows as metrics: looked up by name and evaluated like the table above, but not
@@ -329,6 +349,58 @@ static double rate_value(const metric_def *d, const kcs_vehicle *v)
     return d->scale * k[0] / (k[0] + k[1]);
 }
 
+/* ---- steering-system and frequency-response metrics ---------------------------------- */
+
+/* Which of these sources need an overall steering ratio. */
+static int needs_ratio(metric_source s)
+{
+    return s == SRC_GAINS_SWA || s == SRC_SWA_GRAD || s == SRC_SW_TORQUE;
+}
+
+static int no_ratio(kcs_error *err, const kcs_metric *m)
+{
+    kcs_error_set(err, KCS_EINVAL, NOLOC,
+                  "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)",
+                  m->name);
+    kcs_error_key(err, NULL, "steering.ratio", NULL);
+    return KCS_EINVAL;
+}
+
+/* SRC_SWA_GRAD: at constant speed delta = (L/U^2 + K) ay to first order about the reference
+ * ay, K the budget's tangent; the driver turns the wheel N times that (the steering
+ * compliance is a budget row of K). */
+static double swa_gradient(const metric_def *d, const kcs_vehicle *v, const kcs_budget *b,
+                           double speed)
+{
+    const double L = kcs_vehicle_wheelbase(v);
+    return d->scale * kcs_steering_ratio(&v->steering) * (L / (speed * speed) + b->k_rad_per_mps2);
+}
+
+/* SRC_SW_TORQUE: the quasi-static (frictionless) torque of the steady turn at ay, the
+ * `steering` command's torque curve; the road-wheel angle does not change the torque. */
+static int sw_torque(double *out, const metric_def *d, const kcs_vehicle *v, double ay,
+                     double speed, kcs_error *err)
+{
+    kcs_steering_ay sa;
+    int rc = kcs_steering_at_ay(&sa, v, ay, speed, 0.0, err);
+    if (rc == KCS_OK)
+        *out = d->scale * sa.point.steering_wheel_torque_nm;
+    return rc;
+}
+
+/* SRC_PHASE: -arg(H(j 2 pi f)) of the budget's 2-DOF model; an unstable model has no
+ * steady sinusoidal response, so no lag (NaN). */
+static double phase_lag(const metric_def *d, const kcs_bicycle *bike, double speed, double f)
+{
+    kcs_modes md;
+    kcs_bicycle_modes(&md, bike, speed);
+    if (!(md.damping_ratio > 0.0))
+        return (double)NAN;
+    kcs_freq_point fp;
+    kcs_bicycle_frequency_response(&fp, bike, speed, &f, 1);
+    return -d->scale * (d->offset ? fp.lateral_acceleration_phase_deg : fp.yaw_rate_phase_deg);
+}
+
 static int from_budget(metric_source s)
 {
     return s == SRC_BUDGET || s == SRC_ROW || s == SRC_ROW_SHARE || s == SRC_LLTD;
@@ -374,14 +446,14 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         *out = member(&om, d->offset) * d->scale;
         return KCS_OK;
     }
-    if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0))
-    {
-        kcs_error_set(err, KCS_EINVAL, NOLOC,
-                      "%s needs a steering ratio (steering.ratio, or steering_arm with rack_c_factor)",
-                      m->name);
-        kcs_error_key(err, NULL, "steering.ratio", NULL);
-        return KCS_EINVAL;
-    }
+    if (needs_ratio(d->source) && !(kcs_steering_ratio(&v->steering) > 0.0))
+        return no_ratio(err, m);
+    if (d->source == SRC_SW_TORQUE)
+        return sw_torque(out, d, v, ay, speed, err);
+    const double freq = args && args->frequency_hz > 0.0 ? args->frequency_hz
+                                                          : KCS_METRIC_DEFAULT_FREQUENCY_HZ;
+    if (!(freq < HUGE_VAL))
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the frequency must be finite", m->name);
     kcs_budget b;
     int rc = kcs_budget_compute_ax(&b, v, ay, ax, speed, err);
     if (rc != KCS_OK)
@@ -390,8 +462,16 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         *out = budget_value(d, &b);
         return KCS_OK;
     }
+    if (d->source == SRC_SWA_GRAD) {
+        *out = swa_gradient(d, v, &b, speed);
+        return KCS_OK;
+    }
     kcs_bicycle bike;
     kcs_budget_bicycle(&bike, v, &b);
+    if (d->source == SRC_PHASE) {
+        *out = phase_lag(d, &bike, speed, freq);
+        return KCS_OK;
+    }
     if (d->source == SRC_MODES) {
         kcs_modes md;
         kcs_bicycle_modes(&md, &bike, speed);
@@ -426,7 +506,10 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
     const double ax = args ? args->ax_mps2 : 0.0;
-    int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL && isfinite(ax);
+    const double freq = args && args->frequency_hz > 0.0 ? args->frequency_hz
+                                                          : KCS_METRIC_DEFAULT_FREQUENCY_HZ;
+    int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL && isfinite(ax) &&
+                  freq < HUGE_VAL;
     /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
     int have_b = 0, have_oc = 0, have_md = 0, have_g = 0, have_sw = 0, have_st = 0;
     kcs_step_result sr;
@@ -474,11 +557,10 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
             }
             if (have_oc > 0)
                 out[k] = member(&om, d->offset) * d->scale;
-        } else if (d->source == SRC_GAINS_SWA && !(kcs_steering_ratio(&v->steering) > 0.0)) {
-            rc = kcs_error_set(e, KCS_EINVAL, NOLOC,
-                               "%s needs a steering ratio (steering.ratio, or steering_arm with "
-                               "rack_c_factor)", ms[k]->name);
-            kcs_error_key(e, NULL, "steering.ratio", NULL);
+        } else if (needs_ratio(d->source) && !(kcs_steering_ratio(&v->steering) > 0.0)) {
+            rc = no_ratio(e, ms[k]);
+        } else if (d->source == SRC_SW_TORQUE) {
+            rc = sw_torque(&out[k], d, v, ay, speed, e);
         } else {
             if (have_b == 0) {
                 /* The hoisted state is the budget at ax = 0; at ax != 0 it is computed whole. */
@@ -496,6 +578,10 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
             if (have_b > 0) {
                 if (from_budget(d->source)) {
                     out[k] = budget_value(d, &b);
+                } else if (d->source == SRC_SWA_GRAD) {
+                    out[k] = swa_gradient(d, v, &b, speed);
+                } else if (d->source == SRC_PHASE) {
+                    out[k] = phase_lag(d, &bike, speed, freq);
                 } else if (d->source == SRC_MODES) {
                     if (!have_md) {
                         kcs_bicycle_modes(&md, &bike, speed);

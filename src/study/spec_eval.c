@@ -99,6 +99,7 @@ static void make_groups(kcs_spec_evaluator *ev, unsigned fed)
         size_t k = 0;
         while (k < ev->n_groups && !(ev->g[k].args.ay_mps2 == a->ay_mps2 &&
                                      ev->g[k].args.ax_mps2 == a->ax_mps2 &&
+                                     ev->g[k].args.frequency_hz == a->frequency_hz &&
                                      ref_speed(ev->g[k].args.speed_mps) == ref_speed(a->speed_mps)))
             k++;
         group *g = &ev->g[k];

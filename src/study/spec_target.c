@@ -126,8 +126,27 @@ void kcs_spec_target_format(char *buf, size_t size, const kcs_spec_target *t, do
     snprintf(buf, size, "%.*g%s%s", digits, value / s, u[0] ? " " : "", u);
 }
 
+/* limit_axle: 0 front, 1 rear. */
+static int is_axle(const kcs_spec_target *t)
+{
+    return strcmp(t->metric->name, "limit_axle") == 0;
+}
+
+const char *kcs_spec_target_word(const kcs_spec_target *t, double value)
+{
+    if (!is_axle(t))
+        return NULL;
+    return value == 0.0 ? "front" : value == 1.0 ? "rear" : NULL;
+}
+
 void kcs_spec_target_range_text(char *buf, size_t size, const kcs_spec_target *t)
 {
+    /* An axle target that admits one axle only is shown as that axle. */
+    if (is_axle(t) && t->has_value && (t->value == 0.0 || t->value == 1.0) &&
+        t->tolerance > 0.0 && t->tolerance < 1.0) {
+        snprintf(buf, size, "%s", t->value == 0.0 ? "front (plough)" : "rear (spin)");
+        return;
+    }
     const char *u = t->unit[0] ? t->unit : t->metric->unit;
     const char *sp = u[0] ? " " : "";
     const double s = t->unit[0] && t->unit_scale > 0.0 ? t->unit_scale : 1.0;

@@ -70,7 +70,7 @@ static int suggest(const char *word, const char *const *choices, char *out, size
     static const char *const synonyms[][2] = {
         {"lower", "min"}, {"upper", "max"}, {"minimum", "min"}, {"maximum", "max"},
         {"lo", "min"},    {"hi", "max"},    {"tol", "tolerance"}, {"target", "value"},
-        {"ay", "at_ay"},  {"speed", "at_speed"}, {"base", "design"}, {"parameters", "free"},
+        {"ay", "at_ay"},  {"speed", "at_speed"}, {"frequency", "at_frequency"}, {"base", "design"}, {"parameters", "free"},
     };
     out[0] = '\0';
     size_t best = 99;

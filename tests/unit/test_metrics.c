@@ -90,7 +90,7 @@ static double metric(const kcs_vehicle *v, const char *name, double ay_mps2, dou
     CHECK_OK(kcs_metric_lookup(&m, name, &e), &e);
     if (!m)
         return x;
-    kcs_metric_args a = {ay_mps2, speed_mps, 0.0};
+    kcs_metric_args a = {ay_mps2, speed_mps, 0.0, 0.0};
     CHECK_OK(kcs_metric_eval(&x, m, v, &a, &e), &e);
     return x;
 }
@@ -266,10 +266,10 @@ static void test_metric_unknown(void)
     CHECK_STATUS(kcs_metric_eval(&x, &fake, &v, NULL, &e), KCS_EINVAL, NULL);
     const kcs_metric *m;
     CHECK_OK(kcs_metric_lookup(&m, "K_deg_per_g", NULL), NULL);
-    kcs_metric_args a = {-1.0, 0.0, 0.0};
+    kcs_metric_args a = {-1.0, 0.0, 0.0, 0.0};
     CHECK_STATUS(kcs_metric_eval(&x, m, &v, &a, &e), KCS_EINVAL, NULL);
     CHECK_STR(e.message, "K_deg_per_g: the reference ay must be >= 0 and finite");
-    a = (kcs_metric_args){0.0, (double)NAN, 0.0};
+    a = (kcs_metric_args){0.0, (double)NAN, 0.0, 0.0};
     CHECK_STATUS(kcs_metric_eval(&x, m, &v, &a, &e), KCS_EINVAL, NULL);
     /* Steering-wheel metrics need a ratio. */
     CHECK_OK(kcs_metric_lookup(&m, "yaw_rate_gain_deg_per_s_per_deg_swa", NULL), NULL);
@@ -566,7 +566,7 @@ static void test_limit_metrics(void)
     CHECK_OK(kcs_metric_lookup(&ms[0], "limit_ay_g", NULL), NULL);
     CHECK_OK(kcs_metric_lookup(&ms[1], "limit_axle", NULL), NULL);
     double x[2];
-    kcs_metric_args a = {0.0, 0.0, 0.0};
+    kcs_metric_args a = {0.0, 0.0, 0.0, 0.0};
     CHECK(kcs_metric__eval_set(x, ms, 2, &v, &a, NULL) == 0);
     CHECK_REL(x[0], 0.911, 1e-9);
     CHECK(x[1] == 1.0);

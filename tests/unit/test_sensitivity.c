@@ -105,7 +105,7 @@ static void test_eval_set_matches_eval(void)
     CHECK(n <= 64);
     for (size_t i = 0; i < n; i++)
         ms[i] = kcs_metric_at(i);
-    const kcs_metric_args args = {0.2 * G, 20.0, 0.0};
+    const kcs_metric_args args = {0.2 * G, 20.0, 0.0, 0.0};
     for (size_t k = 0; k < sizeof designs / sizeof designs[0]; k++) {
         kcs_design *d = kcst_load_design(designs[k]);
         CHECK(d != NULL);
