@@ -72,12 +72,32 @@ static void fmt_num(char *buf, size_t size, double x)
         snprintf(buf, size, "n/a");
 }
 
+/* Why metric @p m has no value at the base design, for the speeds that exist on one side of
+ * neutral steer only ("none: understeer"); NULL for any other metric or a finite value. */
+static const char *none_reason(const kcs_sensitivity_result *r, const kcs_metric *m, double base,
+                               const kcs_vehicle *v)
+{
+    const int crit = strcmp(m->name, "critical_speed_mps") == 0;
+    if (isfinite(base) || !(crit || strcmp(m->name, "characteristic_speed_mps") == 0))
+        return NULL;
+    const kcs_metric *km;
+    double k;
+    kcs_metric_args a = {.ay_mps2 = r->ay_mps2, .speed_mps = r->speed_mps};
+    if (kcs_metric_lookup(&km, "K_deg_per_g", NULL) || kcs_metric_eval(&k, km, v, &a, NULL) ||
+        isnan(k))
+        return NULL;
+    if (k == 0.0)
+        return "none: neutral steer";
+    return crit ? (k > 0.0 ? "none: understeer" : NULL) : (k < 0.0 ? "none: oversteer" : NULL);
+}
+
 typedef struct ctx {
     const char *name;
     const char *file;
     const char *spec_path;
     double swing_fraction;
     const kcs_sensitivity_result *r;
+    const kcs_vehicle *v;
     size_t *order;
 } ctx;
 
@@ -103,7 +123,15 @@ static void write_text(FILE *f, const void *arg)
         double base = r->base[j];
         char b[32];
         fmt_num(b, sizeof b, base);
-        fprintf(f, "\n%s = %s %s: %s\n", m->name, b, mu, m->description);
+        const char *why = none_reason(r, m, base, c->v);
+        if (why)
+            /* No speed, so no derivative of it: K's row says how far neutral steer is. */
+            fprintf(f, "\n%s = %s: %s\n  (no derivative where the speed does not exist; "
+                       "across neutral steer read K_deg_per_g:\n  %s)\n",
+                    m->name, why, m->description,
+                    strncmp(m->name, "critical", 8) == 0 ? "Ucrit >= X is K >= -L/X^2" : "Uchar <= X is K >= L/X^2");
+        else
+            fprintf(f, "\n%s = %s %s: %s\n", m->name, b, mu, m->description);
         /* Column widths from the contents: paths and units vary a lot in length. */
         int wp = 9, wu = 4, wd = 4;
         for (size_t k = 0; k < r->n_params; k++) {
@@ -193,7 +221,8 @@ static void write_json(FILE *f, const void *arg)
         json_begin_object(&j);
         json_kv_str(&j, "name", mt->name);
         json_kv_str(&j, "unit", mt->unit);
-        json_kv_num(&j, "base", r->base[m]);
+        const char *why = none_reason(r, mt, r->base[m], c->v);
+        val_json(&j, "base", why ? cli_none("none", why) : cli_val(r->base[m]));
         kcs_sensitivity_order(c->order, r, m);
         json_key(&j, "tornado");
         json_begin_array(&j);
@@ -372,6 +401,7 @@ int cmd_sensitivity(int argc, char **argv)
         goto out;
     }
     x.r = &r;
+    x.v = v;
     x.order = malloc((r.n_params ? r.n_params : 1) * sizeof *x.order);
     if (!x.order)
         status = EXIT_INTERNAL;
