@@ -104,8 +104,8 @@ static int get_frequency(spec_loader *ld, const char *label, const yaml_node_t *
         rc = REPORT(ld, KCS_ESCHEMA, where, "%s: a frequency needs a unit: write %s Hz or %.3g rad/s",
                     label, text, si * 2.0 * 3.14159265358979323846);
     } else if (rc == KCS_OK && !kcs_dim_equal(dim, per_s) && !kcs_dim_equal(dim, rad_per_s)) {
-        rc = REPORT(ld, KCS_ESCHEMA, where, "%s: wrong unit in '%s': expected a frequency (Hz, "
-                    "or rad/s)", label, text);
+        rc = REPORT(ld, KCS_ESCHEMA, where, "%s: wrong unit in '%s': expected Hz or rad/s, got %s",
+                    label, text, unit);
     } else if (rc != KCS_OK) {
         if (!aliased(key, val) && val->start_mark.line == val->end_mark.line)
             where.column += col;

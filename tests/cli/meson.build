@@ -154,6 +154,12 @@ test('kc', python3, args : [files('kc_test.py'), kcs_cli, meson.project_source_r
 test('targets', python3, args : [files('targets_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
 
+# The steering-system and frequency-response targets (swa gradient, torque at ay, phase
+# lag at a frequency against the 2-DOF equations solved in the test), limit_axle as a
+# word, sensitivity of a speed that does not exist.
+test('targets-steer', python3, args : [files('targets_steer_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
 # sweep --ax and steering --ax: closed forms by hand, ax = 0 unchanged, the signs.
 test('traction-sweep', python3, args : [files('traction_sweep_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
