@@ -633,6 +633,48 @@ static void test_step_metrics(void)
     CHECK(isnan(metric(&v, "yaw_rate_overshoot_pct", 0.0, 60.0)));
 }
 
+/* The steering-system and frequency-response metrics: the set evaluation (kcs_spec_eval's
+ * path) gives what kcs_metric_eval gives, the frequency is an argument (0 = 1 Hz), and the
+ * SWA gradient of the K&C sedan is N (L/U^2 + K) with K the budget metric. */
+static void test_steer_and_phase_metrics(void)
+{
+    kcs_vehicle v = sedan();
+    static const char *const names[] = {"swa_gradient_deg_per_g", "steering_wheel_torque_Nm",
+                                        "yaw_rate_phase_lag_deg",
+                                        "lateral_acceleration_phase_lag_deg", "K_deg_per_g"};
+    const kcs_metric *ms[5];
+    for (size_t i = 0; i < 5; i++)
+        CHECK_OK(kcs_metric_lookup(&ms[i], names[i], NULL), NULL);
+    const double U = 30.0, ay = 0.3 * G;
+    kcs_metric_args a = {ay, U, 0.0, 2.0};
+    double set[5], one;
+    CHECK(kcs_metric__eval_set(set, ms, 5, &v, &a, NULL) == 0);
+    for (size_t i = 0; i < 5; i++) {
+        CHECK_OK(kcs_metric_eval(&one, ms[i], &v, &a, NULL), NULL);
+        CHECK(one == set[i]);
+        CHECK(isfinite(one));
+    }
+    const double L = v.a_m + v.b_m;
+    CHECK_REL(set[0], v.steering.ratio * (L / (U * U) * (180.0 / PI) * G + set[4]), 1e-12);
+    /* The torque rises with ay and is 0 at 0 g; a lag at 2 Hz exceeds the one at 1 Hz. */
+    CHECK(set[1] > 0.0 && metric(&v, "steering_wheel_torque_Nm", 0.0, U) == 0.0);
+    double lag1;
+    a.frequency_hz = 0.0;
+    CHECK_OK(kcs_metric_eval(&lag1, ms[2], &v, &a, NULL), NULL);
+    a.frequency_hz = 1.0;
+    CHECK_OK(kcs_metric_eval(&one, ms[2], &v, &a, NULL), NULL);
+    CHECK(lag1 == one && lag1 > 0.0 && lag1 < set[2]);
+    /* Without a steering ratio the steering-wheel metrics are errors at steering.ratio. */
+    kcs_vehicle b = kcst_buick();
+    b.steering.ratio = 0.0;
+    b.steering.rack_gain_m_per_rad = 0.0;
+    kcs_error e;
+    CHECK(kcs_metric_eval(&one, ms[0], &b, NULL, &e) == KCS_EINVAL);
+    CHECK_STR(e.message, "swa_gradient_deg_per_g needs a steering ratio (steering.ratio, or "
+                         "steering_arm with rack_c_factor)");
+    CHECK(kcs_metric_eval(&one, ms[1], &b, NULL, &e) == KCS_EINVAL);
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -650,6 +692,7 @@ int main(void)
         {"lateral load transfer distribution by hand", test_load_transfer_distribution},
         {"step steer: response times and overshoot vs an RK4 integration", test_step_metrics},
         {"limit ay and limiting axle: min(mu_f, mu_r) g closed form", test_limit_metrics},
+        {"swa gradient, torque, phase lags: set = single, frequency argument", test_steer_and_phase_metrics},
         {NULL, NULL},
     };
     return kcst_run(cases);
