@@ -39,6 +39,17 @@ static const char *target_value_text(char *buf, size_t size, const kcs_spec_targ
     return buf;
 }
 
+/* A value of the metric itself: as target_value_text, or its word (limit_axle: "front"). */
+static const char *metric_value_text(char *buf, size_t size, const kcs_spec_target *t, double v,
+                                     double q)
+{
+    const char *word = kcs_spec_target_word(t, v);
+    if (!word)
+        return target_value_text(buf, size, t, v, q, 5);
+    snprintf(buf, size, "%s", word);
+    return buf;
+}
+
 void kcs_report__outcome(rep *r, const kcs_spec *s, const kcs_target_result *res)
 {
     rdoc *d = &r->doc;
@@ -62,7 +73,7 @@ void kcs_report__outcome(rep *r, const kcs_spec *s, const kcs_target_result *res
         target_range_text(range, sizeof range, t);
         rdoc_list_item(d, "`%s` (at %s): achieved %s against %s, %s outside%s%s", t->name,
                        t->conditions[0] ? t->conditions : "-",
-                       target_value_text(got, sizeof got, t, o->achieved, o->achieved_q, 5), range,
+                       metric_value_text(got, sizeof got, t, o->achieved, o->achieved_q), range,
                        target_value_text(by, sizeof by, t, o->violation, o->achieved_q, 4),
                        o->limited_by[0] ? "; limited by " : "", o->limited_by);
     }
@@ -105,7 +116,7 @@ void kcs_report__targets(rep *r, const kcs_spec *s, const kcs_target_result *res
 {
     rdoc *d = &r->doc;
     rdoc_heading(d, 2, "targets", "Targets");
-    const char *hdr[] = {"metric", "at (ay, speed)", "target", "baseline", "achieved", "margin",
+    const char *hdr[] = {"metric", "at (ay, speed, frequency)", "target", "baseline", "achieved", "margin",
                          "result", "multiplier"};
     rdoc_table_begin(d, 8, hdr);
     for (size_t j = 0; j < s->n_targets; j++) {
@@ -115,8 +126,8 @@ void kcs_report__targets(rep *r, const kcs_spec *s, const kcs_target_result *res
         snprintf(name, sizeof name, "`%s`", t->name);
         target_range_text(range, sizeof range, t);
         rdoc_table_row(d, (const char *[]){name, t->conditions[0] ? t->conditions : "-", range,
-                                           target_value_text(base, sizeof base, t, o->base_value, o->base_q, 5),
-                                           target_value_text(ach, sizeof ach, t, o->achieved, o->achieved_q, 5),
+                                           metric_value_text(base, sizeof base, t, o->base_value, o->base_q),
+                                           metric_value_text(ach, sizeof ach, t, o->achieved, o->achieved_q),
                                            target_value_text(mar, sizeof mar, t, o->margin, (double)NAN, 4),
                                            o->met ? "pass" : "FAIL",
                                            rfmt(mult, sizeof mult, o->multiplier, 4)});

@@ -222,6 +222,21 @@ def test_limit_axle_word(d):
           (rc, err, line))
 
 
+def test_report_words(d):
+    nonlin = os.path.join(ROOT, "designs", "sedan-nonlinear.yaml")
+    p = write(d, "rep.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\n"
+              "targets:\n  - {metric: limit_axle, value: plough}\n"
+              "  - {metric: yaw_rate_phase_lag_deg, at_frequency: 1 Hz, max: 60 deg}\n" % nonlin)
+    rc, out, err = run("report", p, "-o", os.path.join(d, "rep"))
+    md = os.path.join(d, "rep", "report.md")
+    text = open(md).read() if os.path.exists(md) else ""
+    check("report: limit_axle as words, the phase lag's frequency in the at column",
+          rc == 0 and "| metric | at (ay, speed, frequency) | target |" in text
+          and "| `limit_axle` | 100 km/h | front (plough) | front | front | 0.5 | pass |" in text
+          and "| `yaw_rate_phase_lag_deg` | 0 g, 100 km/h, 1 Hz | <= 60 deg |" in text,
+          (rc, err, [l for l in text.splitlines() if "limit_axle" in l or "phase" in l][:3]))
+
+
 def test_sensitivity_none(d):
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
     rc, out, err = run("sensitivity", sedan)
@@ -262,6 +277,7 @@ def main():
         test_torque(d)
         test_phase(d)
         test_limit_axle_word(d)
+        test_report_words(d)
         test_sensitivity_none(d)
     print("1..%d" % len(results))
     for i, (name, ok, detail) in enumerate(results, 1):

@@ -126,7 +126,7 @@ def test_report_table(d):
     md = os.path.join(d, "rep", "report.md")
     text = open(md).read() if os.path.exists(md) else ""
     check("report: the targets table shows the conditions and the units as written",
-          rc == 0 and "| metric | at (ay, speed) | target |" in text
+          rc == 0 and "| metric | at (ay, speed, frequency) | target |" in text
           and "| `critical_speed_mps` | 0 g, 100 km/h | >= 60 m/s | none: understeer | none: understeer | unbounded | pass |" in text
           and "| `characteristic_speed_mps` | 0.1 g, 100 km/h | 70 to 95 km/h |" in text,
           (rc, err, [l for l in text.splitlines() if "speed_mps" in l][:4]))
