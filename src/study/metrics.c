@@ -401,6 +401,13 @@ static double phase_lag(const metric_def *d, const kcs_bicycle *bike, double spe
     return -d->scale * (d->offset ? fp.lateral_acceleration_phase_deg : fp.yaw_rate_phase_deg);
 }
 
+/* The frequency argument: 0 is the default; a negative or NaN one stays so, to be refused. */
+static double frequency_of(const kcs_metric_args *args)
+{
+    const double f = args ? args->frequency_hz : 0.0;
+    return f == 0.0 ? KCS_METRIC_DEFAULT_FREQUENCY_HZ : isnan(f) || f < 0.0 ? -1.0 : f;
+}
+
 static int from_budget(metric_source s)
 {
     return s == SRC_BUDGET || s == SRC_ROW || s == SRC_ROW_SHARE || s == SRC_LLTD;
@@ -422,6 +429,10 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
     const double ax = args ? args->ax_mps2 : 0.0;
     if (!isfinite(ax))
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the longitudinal acceleration must be finite",
+                             m->name);
+    const double freq = frequency_of(args);
+    if (!(freq > 0.0 && freq < HUGE_VAL))
+        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the frequency must be >= 0 and finite",
                              m->name);
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
@@ -450,10 +461,6 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         return no_ratio(err, m);
     if (d->source == SRC_SW_TORQUE)
         return sw_torque(out, d, v, ay, speed, err);
-    const double freq = args && args->frequency_hz > 0.0 ? args->frequency_hz
-                                                          : KCS_METRIC_DEFAULT_FREQUENCY_HZ;
-    if (!(freq < HUGE_VAL))
-        return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s: the frequency must be finite", m->name);
     kcs_budget b;
     int rc = kcs_budget_compute_ax(&b, v, ay, ax, speed, err);
     if (rc != KCS_OK)
@@ -506,10 +513,9 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
     if (speed == 0.0)
         speed = KCS_REFERENCE_SPEED_MPS;
     const double ax = args ? args->ax_mps2 : 0.0;
-    const double freq = args && args->frequency_hz > 0.0 ? args->frequency_hz
-                                                          : KCS_METRIC_DEFAULT_FREQUENCY_HZ;
+    const double freq = frequency_of(args);
     int args_ok = ay >= 0.0 && ay < HUGE_VAL && speed > 0.0 && speed < HUGE_VAL && isfinite(ax) &&
-                  freq < HUGE_VAL;
+                  freq > 0.0 && freq < HUGE_VAL;
     /* Each source is computed on first use; 0 = not yet, 1 = done, -1 = failed. */
     int have_b = 0, have_oc = 0, have_md = 0, have_g = 0, have_sw = 0, have_st = 0;
     kcs_step_result sr;

@@ -664,11 +664,15 @@ static void test_steer_and_phase_metrics(void)
     a.frequency_hz = 1.0;
     CHECK_OK(kcs_metric_eval(&one, ms[2], &v, &a, NULL), NULL);
     CHECK(lag1 == one && lag1 > 0.0 && lag1 < set[2]);
+    kcs_error e;
+    a.frequency_hz = -1.0;
+    CHECK(kcs_metric_eval(&one, ms[2], &v, &a, &e) == KCS_EINVAL);
+    CHECK_STR(e.message, "yaw_rate_phase_lag_deg: the frequency must be >= 0 and finite");
+    CHECK(kcs_metric__eval_set(set, ms, 5, &v, &a, NULL) == 5);
     /* Without a steering ratio the steering-wheel metrics are errors at steering.ratio. */
     kcs_vehicle b = kcst_buick();
     b.steering.ratio = 0.0;
     b.steering.rack_gain_m_per_rad = 0.0;
-    kcs_error e;
     CHECK(kcs_metric_eval(&one, ms[0], &b, NULL, &e) == KCS_EINVAL);
     CHECK_STR(e.message, "swa_gradient_deg_per_g needs a steering ratio (steering.ratio, or "
                          "steering_arm with rack_c_factor)");
