@@ -72,7 +72,7 @@ typedef enum kcs_target_form {
 typedef struct kcs_spec_target {
     const kcs_metric *metric; ///< from the metric registry (static)
     const char *name;         ///< the metric's name (static, owned by the registry)
-    kcs_metric_args args;     ///< reference lateral acceleration and speed, SI
+    kcs_metric_args args;     ///< reference ay, speed, ax and frequency (Hz), SI
     double min;               ///< in the metric's unit; -HUGE_VAL when there is no lower limit
     double max;               ///< in the metric's unit; HUGE_VAL when there is no upper limit
     int has_value;            ///< 1: given as value +- tolerance (min = value - tolerance, ...)
@@ -84,7 +84,7 @@ typedef struct kcs_spec_target {
     double q_min, q_max;      ///< the limits of that quantity (min, max for the metric form)
     char unit[24];            ///< the unit the limits were written in ("km/h"); "" = the metric's
     double unit_scale;        ///< the metric-unit value of one @c unit (1 when unit is "")
-    char conditions[64];      ///< where it is evaluated, as written: "0.3 g, 120 km/h"; "" = none
+    char conditions[64];      ///< where it is evaluated, as written: "0.3 g, 120 km/h", "0 g, 20 m/s, 1 Hz"; "" = none
 } kcs_spec_target;
 
 /** A loaded spec. Every member is owned by the spec and valid until kcs_spec_free(). */
