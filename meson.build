@@ -29,6 +29,7 @@ inc = include_directories('include', 'src/base', 'src/design', 'src/model', 'src
 
 subdir('include/kcsteer')
 subdir('src')
+subdir('python')
 subdir('tests')
 subdir('bench')
 

@@ -1,0 +1,248 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer._kcsteer: Design.evaluate — many designs at once through the batch API
+ * (include/kcsteer/batch.h), or through kcs_metric_eval() one design at a time where the
+ * batch plan refuses (a metric or field it does not cover, ay > 0). Inputs that are already
+ * contiguous float64 vectors are read in place; the outputs are written straight into the
+ * returned arrays. The GIL is released around each chunk, and Ctrl-C is checked between
+ * chunks.
+ */
+#include "kcsteer_priv.h"
+
+#include <math.h>
+#include <string.h>
+
+static Py_ssize_t input_copies; /* inputs converted (not contiguous float64 vectors) so far */
+
+PyObject *kcs_py_input_copies(PyObject *self, PyObject *unused)
+{
+    (void)self;
+    (void)unused;
+    return PyLong_FromSsize_t(input_copies);
+}
+
+typedef struct eval_job {
+    size_t nf, nm, n;
+    kcs_field_ref fref[KCS_SPEC_MAX_FREE];
+    const char *fname[KCS_SPEC_MAX_FREE];
+    const kcs_metric *metric[64];
+    PyArrayObject *in_arr[KCS_SPEC_MAX_FREE];
+    const double *in[KCS_SPEC_MAX_FREE];
+    double *out[64];
+    int *status;
+    kcs_metric_args margs;
+} eval_job;
+
+/* The fields' and metrics' names, resolved: KeyError with the library's suggestion. */
+static int resolve(eval_job *j, PyObject *fields, PyObject *metrics)
+{
+    j->nf = (size_t)PyTuple_GET_SIZE(fields);
+    j->nm = (size_t)PyTuple_GET_SIZE(metrics);
+    if (j->nf > KCS_SPEC_MAX_FREE || j->nm > 64 || j->nm == 0) {
+        PyErr_Format(kcs_py_error, "evaluate takes 1 to 64 metrics and at most %d fields",
+                     KCS_SPEC_MAX_FREE);
+        return -1;
+    }
+    for (size_t i = 0; i < j->nf; i++) {
+        if (kcs_py_field(&j->fref[i], PyTuple_GET_ITEM(fields, i)) < 0)
+            return -1;
+        j->fname[i] = PyUnicode_AsUTF8(PyTuple_GET_ITEM(fields, i));
+        for (size_t k = 0; k < i; k++)
+            if (j->fref[k].offset == j->fref[i].offset) {
+                PyErr_Format(kcs_py_error, "field '%s' is given twice", j->fname[i]);
+                return -1;
+            }
+    }
+    for (size_t i = 0; i < j->nm; i++) {
+        const char *name = PyUnicode_AsUTF8(PyTuple_GET_ITEM(metrics, i));
+        kcs_error e;
+        memset(&e, 0, sizeof e);
+        if (!name)
+            return -1;
+        if (kcs_metric_lookup(&j->metric[i], name, &e) != KCS_OK) {
+            PyErr_SetString(PyExc_KeyError, e.message);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* Each input as a contiguous float64 vector (in place when it is one already); scalars and
+ * 0-d arrays are repeated to the common length. */
+static int inputs(eval_job *j, PyObject *arrays)
+{
+    Py_ssize_t n = -1;
+    for (size_t i = 0; i < j->nf; i++) {
+        PyObject *obj = PyTuple_GET_ITEM(arrays, i);
+        PyObject *a = PyArray_FROMANY(obj, NPY_DOUBLE, 0, 1, NPY_ARRAY_IN_ARRAY);
+        if (!a)
+            return -1;
+        if (a != obj)
+            input_copies++;
+        j->in_arr[i] = (PyArrayObject *)a;
+        if (PyArray_NDIM(j->in_arr[i]) == 1) {
+            Py_ssize_t len = PyArray_DIM(j->in_arr[i], 0);
+            if (n >= 0 && len != n) {
+                PyErr_Format(kcs_py_error, "'%s' has %zd values, the fields before it %zd", j->fname[i],
+                             len, n);
+                return -1;
+            }
+            n = len;
+        }
+    }
+    j->n = n < 0 ? 1 : (size_t)n;
+    for (size_t i = 0; i < j->nf; i++) {
+        if (PyArray_NDIM(j->in_arr[i]) == 0) {
+            double x = *(const double *)PyArray_DATA(j->in_arr[i]);
+            double *d;
+            PyObject *full = kcs_py_vector((npy_intp)j->n, &d);
+            if (!full)
+                return -1;
+            for (size_t k = 0; k < j->n; k++)
+                d[k] = x;
+            Py_SETREF(j->in_arr[i], (PyArrayObject *)full);
+        }
+        j->in[i] = (const double *)PyArray_DATA(j->in_arr[i]);
+    }
+    return 0;
+}
+
+/* Designs [first, first + count) through kcs_metric_eval(); a design one metric refuses
+ * gets that status and NaN everywhere, as the batch path gives it. */
+static void scalar_chunk(const eval_job *j, kcs_vehicle *work, size_t first, size_t count)
+{
+    for (size_t i = first; i < first + count; i++) {
+        for (size_t f = 0; f < j->nf; f++)
+            kcs_vehicle_field_set(work, &j->fref[f], j->in[f][i]);
+        j->status[i] = KCS_OK;
+        for (size_t m = 0; m < j->nm; m++) {
+            int rc = kcs_metric_eval(&j->out[m][i], j->metric[m], work, &j->margs, NULL);
+            if (rc != KCS_OK) {
+                j->status[i] = rc;
+                for (size_t k = 0; k < j->nm; k++)
+                    j->out[k][i] = (double)NAN;
+                break;
+            }
+        }
+    }
+}
+
+static int batch_chunk(const eval_job *j, const kcs_batch *b, size_t first, size_t count, kcs_error *e)
+{
+    const double *in[KCS_SPEC_MAX_FREE];
+    double *out[64];
+    for (size_t f = 0; f < j->nf; f++)
+        in[f] = j->in[f] + first;
+    for (size_t m = 0; m < j->nm; m++)
+        out[m] = j->out[m] + first;
+    return kcs_batch_eval(out, j->status + first, b, in, count, e);
+}
+
+/* The loop over chunks; -1 with an exception set on Ctrl-C or a failure. */
+static int run(eval_job *j, const kcs_batch *b, const kcs_vehicle *base, size_t chunk)
+{
+    kcs_vehicle *work = NULL;
+    if (!b) {
+        work = malloc(sizeof *work);
+        if (!work) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        *work = *base;
+    }
+    int rc = KCS_OK;
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    for (size_t first = 0; first < j->n && rc == KCS_OK; first += chunk) {
+        size_t count = j->n - first < chunk ? j->n - first : chunk;
+        Py_BEGIN_ALLOW_THREADS
+        if (b)
+            rc = batch_chunk(j, b, first, count, &e);
+        else
+            scalar_chunk(j, work, first, count);
+        Py_END_ALLOW_THREADS
+        if (PyErr_CheckSignals() < 0) {
+            free(work);
+            return -1;
+        }
+    }
+    free(work);
+    if (rc != KCS_OK) {
+        kcs_py_raise(&e, NULL);
+        return -1;
+    }
+    return 0;
+}
+
+static PyObject *outputs(eval_job *j, PyObject *metrics, PyObject **status)
+{
+    PyObject *d = PyDict_New();
+    npy_intp n = (npy_intp)j->n;
+    *status = PyArray_SimpleNew(1, &n, NPY_INT);
+    if (!d || !*status) {
+        Py_XDECREF(d);
+        return NULL;
+    }
+    j->status = (int *)PyArray_DATA((PyArrayObject *)*status);
+    for (size_t m = 0; m < j->nm; m++) {
+        PyObject *a = kcs_py_vector(n, &j->out[m]);
+        if (!a || PyDict_SetItem(d, PyTuple_GET_ITEM(metrics, m), a) < 0) {
+            Py_XDECREF(a);
+            Py_DECREF(d);
+            return NULL;
+        }
+        Py_DECREF(a);
+    }
+    return d;
+}
+
+PyObject *kcs_py_evaluate(PyObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwl[] = {"fields", "arrays", "metrics", "ay_mps2", "ax_mps2", "speed", "chunk", "path", NULL};
+    PyObject *fields, *arrays, *metrics, *speed_obj = NULL;
+    Py_ssize_t chunk = 65536;
+    const char *path = "auto";
+    eval_job *j = calloc(1, sizeof *j);
+    if (!j)
+        return PyErr_NoMemory();
+    PyObject *res = NULL, *dict = NULL, *status = NULL;
+    kcs_batch *b = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "O!O!O!|ddOns", kwl, &PyTuple_Type, &fields, &PyTuple_Type,
+                                     &arrays, &PyTuple_Type, &metrics, &j->margs.ay_mps2, &j->margs.ax_mps2,
+                                     &speed_obj, &chunk, &path))
+        goto out;
+    if (speed_obj && speed_obj != Py_None && kcs_py_speed(&j->margs.speed_mps, speed_obj, "speed") < 0)
+        goto out;
+    int want_batch = strcmp(path, "batch") == 0, want_scalar = strcmp(path, "scalar") == 0;
+    if ((!want_batch && !want_scalar && strcmp(path, "auto") != 0) || chunk < 1 ||
+        PyTuple_GET_SIZE(arrays) != PyTuple_GET_SIZE(fields)) {
+        PyErr_SetString(kcs_py_error, "path is auto, batch or scalar, chunk >= 1, one array per field");
+        goto out;
+    }
+    if (resolve(j, fields, metrics) < 0 || inputs(j, arrays) < 0)
+        goto out;
+    const kcs_vehicle *base = ((kcs_py_design *)self)->vehicle;
+    if (!want_scalar) {
+        kcs_error e;
+        memset(&e, 0, sizeof e);
+        if (kcs_batch_create(&b, base, j->fname, j->nf, j->metric, j->nm, &j->margs, &e) != KCS_OK) {
+            if (want_batch || e.code != KCS_EINVAL) {
+                kcs_py_raise(&e, ((kcs_py_design *)self)->design);
+                goto out;
+            }
+            b = NULL; /* not covered by the batch path: the scalar path gives the same values */
+        }
+    }
+    dict = outputs(j, metrics, &status);
+    if (!dict || run(j, b, base, (size_t)chunk) < 0)
+        goto out;
+    res = Py_BuildValue("(OOs)", dict, status, b ? "batch" : "scalar");
+out:
+    kcs_batch_free(b);
+    for (size_t i = 0; i < KCS_SPEC_MAX_FREE; i++)
+        Py_XDECREF(j->in_arr[i]);
+    Py_XDECREF(dict);
+    Py_XDECREF(status);
+    free(j);
+    return res;
+}
