@@ -108,7 +108,7 @@ class Design:
             speeds = [speeds]
         return self._c._dynamics(list(np.asarray(speeds, dtype=object).ravel()))
 
-    def steering(self, speed=None, ay_max=1.0, ay_step=0.01):
+    def steering(self, speed=None, ay_max=1.0, ay_step=0.05):
         """The power-steering curves (`kcsteer steering`): "vs_ay" (torques, pressure,
         angles against ay from 0 to ay_max g), "valve" and "parking", dicts of numpy arrays."""
         return self._c._steering(speed, _mps2(ay_max, "ay_max"), _mps2(ay_step, "ay_step"))

@@ -84,7 +84,10 @@ PyObject *kcs_py_raise_diags(int code, const kcs_diag_list *diags)
         }
     }
     if (diags->dropped) {
-        PyObject *s = PyUnicode_FromFormat("%zu more findings not shown", diags->dropped);
+        /* As the command line says it. */
+        const char *file = diags->count ? diags->items[0].where.file : NULL;
+        PyObject *s = file ? PyUnicode_FromFormat("%s: note: %zu more problems not shown", file, diags->dropped)
+                           : PyUnicode_FromFormat("note: %zu more problems not shown", diags->dropped);
         if (!s || PyList_Append(lines, s) < 0) {
             Py_XDECREF(s);
             Py_DECREF(lines);
