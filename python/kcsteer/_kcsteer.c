@@ -43,7 +43,11 @@ PyObject *kcs_py_raise_lines(int code, PyObject *lines)
 static int append_error(PyObject *lines, const kcs_error *e)
 {
     char buf[1024];
-    kcs_error_format(e, buf, sizeof buf);
+    /* Without a file it is an error of the call: the message alone, as ValueError's are. */
+    if (e->where.file)
+        kcs_error_format(e, buf, sizeof buf);
+    else
+        snprintf(buf, sizeof buf, "%s", e->message);
     /* A note is a second line of the same finding: one list entry per line. */
     char *save = NULL;
     for (char *ln = strtok_r(buf, "\n", &save); ln; ln = strtok_r(NULL, "\n", &save)) {

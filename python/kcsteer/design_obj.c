@@ -26,6 +26,8 @@ static int in_range(const kcs_field_ref *f, double x)
 {
     if (!isfinite(x))
         return 0;
+    if (x == 0.0)
+        return 1; /* "not given", as in a design file */
     if (f->lo_open ? !(x > f->lo) : !(x >= f->lo))
         return 0;
     return f->hi_open ? x < f->hi : x <= f->hi;

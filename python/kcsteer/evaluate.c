@@ -227,7 +227,7 @@ PyObject *kcs_py_evaluate(PyObject *self, PyObject *args, PyObject *kw)
         memset(&e, 0, sizeof e);
         if (kcs_batch_create(&b, base, j->fname, j->nf, j->metric, j->nm, &j->margs, &e) != KCS_OK) {
             if (want_batch || e.code != KCS_EINVAL) {
-                kcs_py_raise(&e, ((kcs_py_design *)self)->design);
+                kcs_py_raise(&e, NULL); /* about the call, not a place in the design */
                 goto out;
             }
             b = NULL; /* not covered by the batch path: the scalar path gives the same values */

@@ -51,9 +51,13 @@ def test_budget_records_are_flat_rows():
 def test_budget_with_traction_rows_matches_cli():
     want = cli_json("budget", "designs/sedan.yaml", "--ax", "0.2")
     b = design("sedan").budget(ax=0.2)
-    names = [t["name"] for t in want["terms"]] + [t["name"] for t in want.get("traction_terms", [])]
     assert close(b.K_deg_per_g, want["K_deg_per_g"])
-    assert len(b) == 1 + len(names) or len(b) == 1 + 10 + 4
+    assert close(b.summary["longitudinal_accel_g"], 0.2)
+    assert len(want["traction_terms"]) == 4
+    for t in want["terms"] + want["traction_terms"]:
+        assert close(b[t["name"]]["front_deg_per_g"], t["front_deg_per_g"]), t
+        assert close(b[t["name"]]["rear_deg_per_g"], t["rear_deg_per_g"]), t
+    assert len(b) == 10 + 4 + 1
 
 
 def test_metric_agrees_with_budget():
