@@ -134,11 +134,15 @@ def test_fallback_where_the_batch_plan_refuses():
         d.evaluate({"front.roll_steer": x}, ["K_deg_per_g"], ay=0.3, path="batch")
     assert str(e.value) == "the batch path evaluates the budget at ay = 0 only (got 2.94199 m/s^2)"
     # A field that needs a roll solve per design, and a metric outside the batch path.
-    r = d.evaluate({"vehicle.cg_height": np.array([0.5, 0.55])}, ["K_deg_per_g"])
+    r = d.evaluate({"front.track": np.array([1.5, 1.6])}, ["K_deg_per_g"])
     assert r.path == "scalar"
+    for i, t in enumerate([1.5, 1.6]):
+        d["front.track"] = t
+        assert r["K_deg_per_g"][i] == d.metric("K_deg_per_g")
+    d.reset()
     with pytest.raises(kcsteer.Error) as e:
-        d.evaluate({"vehicle.cg_height": np.array([0.5, 0.55])}, ["K_deg_per_g"], path="batch")
-    assert str(e.value) == ("the batch path cannot vary 'vehicle.cg_height' (it needs a per-design "
+        d.evaluate({"front.track": np.array([1.5, 1.6])}, ["K_deg_per_g"], path="batch")
+    assert str(e.value) == ("the batch path cannot vary 'front.track' (it needs a per-design "
                             "roll or steering-system solve); evaluate such designs one at a time")
     r = d.evaluate({"front.roll_steer": x[:2]}, ["K_deg_per_g", "torque_gradient_0g_Nm_per_g"])
     assert r.path == "scalar"
