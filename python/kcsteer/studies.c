@@ -167,9 +167,7 @@ static PyObject *none_or(double v)
 {
     if (isfinite(v))
         return PyFloat_FromDouble(v);
-    if (v == HUGE_VAL)
-        return PyFloat_FromDouble(v); /* a speed beyond every speed: inf is the value */
-    Py_RETURN_NONE;
+    Py_RETURN_NONE; /* a speed beyond every speed or none at all: no number, as in the JSON */
 }
 
 static PyObject *optimise_result(const kcs_target_result *r, const kcs_spec *spec)

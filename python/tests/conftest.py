@@ -18,11 +18,11 @@ def root():
     return ROOT
 
 
-def cli_json(*args):
-    """`kcsteer ARGS --format json` run in the source root, parsed."""
+def cli_json(*args, codes=(0,)):
+    """`kcsteer ARGS --format json` run in the source root, parsed; its exit status in codes."""
     r = subprocess.run([CLI, *args, "--format", "json"], cwd=ROOT, stdin=subprocess.DEVNULL,
                        capture_output=True, timeout=300)
-    assert r.returncode == 0, r.stderr.decode()
+    assert r.returncode in codes, r.stderr.decode()
     return json.loads(r.stdout)
 
 
