@@ -27,3 +27,10 @@ bench_batch = executable('bench-batch', 'bench_batch.c', dependencies : kcs_core
 benchmark('batch', bench_batch, args : ['4000000', '7'], timeout : 300)
 bench_kcdata = executable('bench-kcdata', 'bench_kcdata.c', dependencies : kcs_core_dep)
 benchmark('kcdata', bench_kcdata, args : ['10', '100000'], timeout : 300)
+# Design.evaluate from Python on 1e6 designs beside a numpy peer (bench/python_evaluate.py);
+# only when the Python module is built (-Dpython).
+if is_variable('kcs_py_ext')
+  benchmark('python', py, args : [files('python_evaluate.py'), meson.project_source_root(), '1000000', '7'],
+            env : {'PYTHONPATH' : meson.project_build_root() / 'python'},
+            depends : [kcs_py_ext, kcs_py_files], timeout : 600)
+endif
