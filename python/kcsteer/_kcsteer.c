@@ -10,6 +10,7 @@
 #include <string.h>
 
 PyObject *kcs_py_error;
+PyThread_type_lock kcs_py_ipopt_lock;
 volatile sig_atomic_t kcs_py_stop_flag;
 static unsigned long main_thread; /* threading.main_thread().ident, read at import */
 
@@ -362,6 +363,11 @@ PyMODINIT_FUNC PyInit__kcsteer(void)
     if (PyErr_Occurred()) {
         Py_DECREF(m);
         return NULL;
+    }
+    kcs_py_ipopt_lock = PyThread_allocate_lock();
+    if (!kcs_py_ipopt_lock) {
+        Py_DECREF(m);
+        return PyErr_NoMemory();
     }
     kcs_gsl_handler_install();
     kcs_stop_flag_set(&kcs_py_stop_flag);

@@ -26,6 +26,8 @@ typedef struct kcs_py_design {
 extern PyTypeObject kcs_py_design_type;
 /** kcsteer.Error (a ValueError subclass), made in the module's init. */
 extern PyObject *kcs_py_error;
+/** Held around every Ipopt solve (Ipopt 3.11 is not thread-safe); made in the module's init. */
+extern PyThread_type_lock kcs_py_ipopt_lock;
 
 /** Raise kcsteer.Error with @p n diagnostics lines (the attribute `diagnostics`), or
  *  KeyboardInterrupt for KCS_EINTR and MemoryError for KCS_ENOMEM. Returns NULL. */

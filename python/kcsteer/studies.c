@@ -239,8 +239,14 @@ PyObject *kcs_py_optimise(PyObject *self, PyObject *args, PyObject *kw)
     memset(&e, 0, sizeof e);
     kcs_py_stop stop;
     kcs_py_stop_begin(&stop);
-    /* The GIL stays held: Ipopt 3.11 is not thread-safe, so two solves must never overlap. */
-    int rc = kcs_target_optimise(res, spec, &opt, &e);
+    /* Ipopt 3.11 is not thread-safe: one solve at a time in the process, other Python
+     * threads run meanwhile (and a second optimise waits here, the GIL released). */
+    int rc;
+    Py_BEGIN_ALLOW_THREADS
+    PyThread_acquire_lock(kcs_py_ipopt_lock, WAIT_LOCK);
+    rc = kcs_target_optimise(res, spec, &opt, &e);
+    PyThread_release_lock(kcs_py_ipopt_lock);
+    Py_END_ALLOW_THREADS
     PyObject *r = NULL;
     if (kcs_py_stop_end(&stop) || res->interrupted) {
         if (!PyErr_Occurred())

@@ -113,3 +113,38 @@ def test_ctrl_c_stops_a_long_explore():
     finally:
         timer.cancel()
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_ctrl_c_stops_a_long_optimise():
+    """SIGINT during a 2000-start optimisation (about a minute): the solver's stop pointer
+    ends it after the current iteration, and KeyboardInterrupt is raised, no partial result."""
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            kcsteer.optimise(os.path.join(ROOT, "specs", "sedan-targets.yaml"), starts=2000)
+    finally:
+        timer.cancel()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    # The next run is whole again.
+    assert kcsteer.optimise(os.path.join(ROOT, "specs", "sedan-targets.yaml")).met
+
+
+def test_ctrl_c_from_outside_stops_explore():
+    """Ctrl-C as a terminal sends it: SIGINT to a python process inside a long explore. It
+    ends with KeyboardInterrupt (a traceback; Python then dies of SIGINT, as it does for an
+    uncaught KeyboardInterrupt), long before the run's end."""
+    import subprocess
+    import sys
+    code = ("import sys, kcsteer\n"
+            "print('started', flush=True)\n"
+            "kcsteer.explore(sys.argv[1], samples=20_000_000)\n"
+            "print('finished', flush=True)\n")
+    p = subprocess.Popen([sys.executable, "-c", code, os.path.join(ROOT, "specs", "sedan-tolerance.yaml")],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert p.stdout.readline() == "started\n"
+    threading.Event().wait(0.5)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=300)  # a hang guard only
+    assert "finished" not in out
+    assert p.returncode in (1, -signal.SIGINT) and err.rstrip().endswith("KeyboardInterrupt"), err
