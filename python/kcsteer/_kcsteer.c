@@ -111,11 +111,12 @@ static void on_sigint(int sig)
 
 void kcs_py_stop_begin(kcs_py_stop *s)
 {
-    kcs_py_stop_flag = 0;
     s->active = 0;
-    /* Signal handlers belong to the main thread; elsewhere Ctrl-C waits for the call. */
+    /* Signal handlers belong to the main thread: a call in another thread stops only when
+     * a main-thread window catches Ctrl-C meanwhile (the flag is process-wide). */
     if (PyThread_get_thread_ident() != main_thread)
         return;
+    kcs_py_stop_flag = 0;
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_sigint;
@@ -125,8 +126,13 @@ void kcs_py_stop_begin(kcs_py_stop *s)
 
 int kcs_py_stop_end(kcs_py_stop *s)
 {
-    if (s->active)
-        sigaction(SIGINT, &s->old, NULL);
+    if (!s->active) {
+        if (!kcs_py_stop_flag)
+            return 0;
+        PyErr_SetNone(PyExc_KeyboardInterrupt); /* the main thread's window clears the flag */
+        return 1;
+    }
+    sigaction(SIGINT, &s->old, NULL);
     s->active = 0;
     if (!kcs_py_stop_flag)
         return 0;

@@ -4,8 +4,8 @@
  * (include/kcsteer/batch.h), or through kcs_metric_eval() one design at a time where the
  * batch plan refuses (a metric or field it does not cover, ay > 0). Inputs that are already
  * contiguous float64 vectors are read in place; the outputs are written straight into the
- * returned arrays. The GIL is released around each chunk, and Ctrl-C is checked between
- * chunks.
+ * returned arrays. The GIL is released around each chunk; Ctrl-C stops the batch path
+ * between chunks and the scalar path between designs.
  */
 #include "kcsteer_priv.h"
 
@@ -111,7 +111,7 @@ static int inputs(eval_job *j, PyObject *arrays)
  * gets that status and NaN everywhere, as the batch path gives it. */
 static void scalar_chunk(const eval_job *j, kcs_vehicle *work, size_t first, size_t count)
 {
-    for (size_t i = first; i < first + count; i++) {
+    for (size_t i = first; i < first + count && !kcs_stop_requested(); i++) {
         for (size_t f = 0; f < j->nf; f++)
             kcs_vehicle_field_set(work, &j->fref[f], j->in[f][i]);
         j->status[i] = KCS_OK;
@@ -153,7 +153,11 @@ static int run(eval_job *j, const kcs_batch *b, const kcs_vehicle *base, size_t 
     int rc = KCS_OK;
     kcs_error e;
     memset(&e, 0, sizeof e);
-    for (size_t first = 0; first < j->n && rc == KCS_OK; first += chunk) {
+    /* Ctrl-C sets the library's flag: the scalar path sees it at the next design (and an
+     * on-centre metric inside its ODE), the batch path at the next chunk. */
+    kcs_py_stop stop;
+    kcs_py_stop_begin(&stop);
+    for (size_t first = 0; first < j->n && rc == KCS_OK && !kcs_stop_requested(); first += chunk) {
         size_t count = j->n - first < chunk ? j->n - first : chunk;
         Py_BEGIN_ALLOW_THREADS
         if (b)
@@ -161,12 +165,14 @@ static int run(eval_job *j, const kcs_batch *b, const kcs_vehicle *base, size_t 
         else
             scalar_chunk(j, work, first, count);
         Py_END_ALLOW_THREADS
-        if (PyErr_CheckSignals() < 0) {
+        if (!stop.active && PyErr_CheckSignals() < 0) { /* outside the main thread */
             free(work);
             return -1;
         }
     }
     free(work);
+    if (kcs_py_stop_end(&stop))
+        return -1;
     if (rc != KCS_OK) {
         kcs_py_raise(&e, NULL);
         return -1;
