@@ -112,3 +112,17 @@ def test_every_bad_design_gives_the_diagnostics_of_kcsteer_check(monkeypatch):
             if e.diagnostics != want:
                 wrong.append("%s: %r != %r" % (rel, e.diagnostics, want))
     assert not wrong, "\n".join(wrong)
+
+
+def test_warnings_are_those_of_kcsteer_check(monkeypatch):
+    """tests/data/warn/X.err is the exact stderr of `kcsteer check --strict X.yaml` (the
+    warnings as errors); Design.warnings() gives the same lines as warnings."""
+    monkeypatch.chdir(ROOT)
+    files = sorted(glob.glob(os.path.join(ROOT, "tests", "data", "warn", "*.yaml")))
+    assert len(files) >= 5
+    for path in files:
+        rel = os.path.relpath(path, ROOT)
+        with open(path[:-5] + ".err", encoding="utf-8") as f:
+            want = [ln.replace(": error: ", ": warning: ", 1) for ln in f.read().splitlines()
+                    if ": error: " in ln]
+        assert kcsteer.load(rel).warnings() == want, rel
