@@ -10,4 +10,4 @@ kcs_py_files = []
 foreach f : ['__init__.py', '_results.py']
   kcs_py_files += import('fs').copyfile(f)
 endforeach
-py.install_sources('__init__.py', '_results.py', subdir : 'kcsteer')
+py.install_sources('__init__.py', '_results.py', subdir : 'kcsteer', pure : false)
