@@ -126,3 +126,11 @@ def test_warnings_are_those_of_kcsteer_check(monkeypatch):
             want = [ln.replace(": error: ", ": warning: ", 1) for ln in f.read().splitlines()
                     if ": error: " in ln]
         assert kcsteer.load(rel).warnings() == want, rel
+
+
+def test_load_takes_a_path_object(sedan_path):
+    import pathlib
+    d = kcsteer.load(pathlib.Path(sedan_path))
+    assert d.path == sedan_path and d["rear.roll_steer"] == pytest.approx(-0.05, rel=1e-15)
+    with pytest.raises(TypeError):
+        kcsteer.load(b"designs/sedan.yaml")
