@@ -101,6 +101,9 @@ typedef struct kcs_axle {
     double parking_torque_nm;              ///< scrub torque of a non-rolling tyre at static load
     double friction;                       ///< friction coefficient of the ellipse; 0 = not given
     double tyre_lateral_stiffness_n_per_m; ///< carcass lateral stiffness per tyre; 0 = not given
+    /** The property file's tyre (tyre_mf.h), borrowed from the design; NULL without one.
+     *  With it the sweep takes each wheel's aligning moment from the file's Mz. */
+    const struct kcs_tyre_mf *tyre_mf;
 } kcs_axle;
 
 /** Most curves in a speed-indexed valve family. */

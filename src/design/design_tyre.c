@@ -102,6 +102,7 @@ static void apply(kcs_vehicle *v, kcs_axle *ax, const kcs_tyre_mf *t, double fz0
     ax->cornering_c1_per_rad = (c - c2 * fz0 * fz0) / fz0;
     ax->camber_model = KCS_CAMBER_TYRE;
     ax->camber_stiffness_n_per_rad = kcs_tyre_mf_camber_stiffness(t, fz0);
+    ax->tyre_mf = t;
     const double a = 1e-4;
     const double dfy = kcs_tyre_mf_fy(t, fz0, a, 0.0) - kcs_tyre_mf_fy(t, fz0, -a, 0.0);
     const double dmz = kcs_tyre_mf_mz(t, fz0, a, 0.0, NULL, NULL) -

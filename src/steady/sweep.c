@@ -70,53 +70,91 @@ static void model_setup(model *md, const kcs_vehicle *v)
     }
 }
 
+/* One axle at |A| = a with per-wheel aligning moments mz[2] (kcsteer sign): the K&C
+ * steer and camber, the loads and the tyres. Returns KCS_OK or KCS_EINFEASIBLE. */
+static int axle_at(axle_state *s, const model *md, int i, double a, double phi, const double mz[2],
+                   int want_peak, const axle_state *hint)
+{
+    const kcs_axle *ax = i ? &md->v->rear : &md->v->front;
+    s->fail = AXLE_OK;
+    s->force = md->F[i] * a;
+    s->a_abs = a;
+    /* The K&C tables are per wheel for parallel moments: the pair's mean is that part. */
+    const double fw = 0.5 * s->force, mzm = 0.5 * (mz[0] + mz[1]);
+    double d_;
+    s->steer = kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &d_) +
+               kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &d_) +
+               kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table,
+                              mzm, &d_);
+    s->camber = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &d_) +
+                kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &d_) +
+                kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table,
+                               mzm, &d_);
+    s->fz[0] = md->fz0[i] + md->lambda[i] * a;
+    s->fz[1] = md->fz0[i] - md->lambda[i] * a;
+    s->peak = (double)INFINITY;
+    s->mz[0] = mz[0];
+    s->mz[1] = mz[1];
+    if (!(s->fz[1] > 0.0)) {
+        s->fail = AXLE_LIFT;
+        return KCS_EINFEASIBLE;
+    }
+    s->thrust[0] = kcs_sweep__camber_c(ax, s->fz[0]) * s->camber;
+    s->thrust[1] = kcs_sweep__camber_c(ax, s->fz[1]) * s->camber;
+    kcs_sweep__axle_tyres(s, &md->t[i], md->lambda[i], want_peak, hint);
+    return s->fail ? KCS_EINFEASIBLE : KCS_OK;
+}
+
 /*
  * The steady state at ay A (any sign) and speed U. Returns KCS_OK, KCS_EINFEASIBLE (an
  * axle's fail is set; both axles are always evaluated) or KCS_ENUMERIC (steering).
+ *
+ * Without a property file each wheel's aligning moment is the constant trail times its
+ * share of the axle force. With one, it is the file's Mz at the wheel's slip and load,
+ * which moves the camber (aligning-torque camber) and so the slip: a fixed point, a
+ * contraction by the small aligning-torque camber gradient, iterated to 1e-12 N*m.
  */
 static int eval_near(state *st, const model *md, double A, double U, int want_peak,
                      const state *hint)
 {
     const kcs_vehicle *v = md->v;
     const double a = fabs(A), sg = A < 0.0 ? -1.0 : 1.0;
-    if (kcs_steering_solve(&st->sp, v, md->F[0] * a, U, NULL) != KCS_OK)
-        return KCS_ENUMERIC;
     st->roll = md->kp * a;
-    const kcs_axle *axes[2] = {&v->front, &v->rear};
     int rc = KCS_OK;
     for (int i = 0; i < 2; i++) {
-        const kcs_axle *ax = axes[i];
+        const kcs_axle *ax = i ? &v->rear : &v->front;
         axle_state *s = &st->ax[i];
-        s->fail = AXLE_OK;
-        s->force = md->F[i] * a;
-        s->a_abs = a;
-        const double fw = 0.5 * s->force, mz = ax->pneumatic_trail_m * fw, phi = st->roll;
-        double d_;
-        s->steer = kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &d_) +
-                   kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &d_) +
-                   kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table,
-                                  mz, &d_);
-        if (i == 0)
-            s->steer += st->sp.compliance_steer_rad;
-        s->camber = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &d_) +
-                    kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &d_) +
-                    kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table,
-                                   mz, &d_);
-        s->fz[0] = md->fz0[i] + md->lambda[i] * a;
-        s->fz[1] = md->fz0[i] - md->lambda[i] * a;
-        s->peak = (double)INFINITY;
-        if (!(s->fz[1] > 0.0)) {
-            s->fail = AXLE_LIFT;
-            rc = KCS_EINFEASIBLE;
-            continue;
+        const double mz0 = ax->pneumatic_trail_m * (0.5 * (md->F[i] * a));
+        double mz[2] = {mz0, mz0};
+        int r = axle_at(s, md, i, a, st->roll, mz, want_peak, hint ? &hint->ax[i] : NULL);
+        for (int it = 0; ax->tyre_mf && !r && it < 50; it++) {
+            double nz[2], dz = 0.0;
+            for (int w = 0; w < 2; w++) {
+                nz[w] = kcs_sweep__mf_mz(ax->tyre_mf, s->fz[w], s->slip);
+                dz = fmax(dz, fabs(nz[w] - mz[w]));
+            }
+            if (dz <= 1e-12 * (1.0 + fabs(nz[0]) + fabs(nz[1])))
+                break;
+            mz[0] = nz[0];
+            mz[1] = nz[1];
+            r = axle_at(s, md, i, a, st->roll, mz, want_peak, hint ? &hint->ax[i] : NULL);
         }
-        s->thrust[0] = kcs_sweep__camber_c(ax, s->fz[0]) * s->camber;
-        s->thrust[1] = kcs_sweep__camber_c(ax, s->fz[1]) * s->camber;
-        kcs_sweep__axle_tyres(s, &md->t[i], md->lambda[i], want_peak, hint ? &hint->ax[i] : NULL);
-        if (s->fail) {
-            rc = KCS_EINFEASIBLE;
+        if (r)
+            rc = r;
+    }
+    /* The kingpin moment M = Mz_f + Fyf t_c; kcs_steering_solve() forms it as F (p_f + t_c),
+     * so with the file's moments it gets the force that gives the same M. */
+    double fyf = md->F[0] * a;
+    const double arm = v->front.pneumatic_trail_m + v->steering.caster_trail_m;
+    if (v->front.tyre_mf && st->ax[0].fail == AXLE_OK && arm != 0.0)
+        fyf = (st->ax[0].mz[0] + st->ax[0].mz[1] + md->F[0] * a * v->steering.caster_trail_m) / arm;
+    if (kcs_steering_solve(&st->sp, v, fyf, U, NULL) != KCS_OK)
+        return KCS_ENUMERIC;
+    st->ax[0].steer += st->sp.compliance_steer_rad;
+    for (int i = 0; i < 2; i++) {
+        axle_state *s = &st->ax[i];
+        if (s->fail)
             continue;
-        }
         s->eff = s->slip + s->steer;
         if (sg < 0.0) {
             s->force = -s->force;
@@ -127,6 +165,7 @@ static int eval_near(state *st, const model *md, double A, double U, int want_pe
             for (int w = 0; w < 2; w++) {
                 s->thrust[w] = -s->thrust[w];
                 s->fy[w] = -s->fy[w];
+                s->mz[w] = -s->mz[w];
             }
         }
     }

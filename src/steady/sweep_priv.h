@@ -36,6 +36,7 @@ typedef struct model {
 typedef struct axle_state {
     double force;           ///< F_i A
     double fz[2], thrust[2], fy[2];
+    double mz[2];           ///< aligning moment per wheel (kcsteer sign: resists the turn)
     double steer, camber, slip, eff;
     double ct, xlt, peak;
     double target;          ///< |F A + camber thrust|: what the tyres must give
@@ -55,6 +56,10 @@ double kcs_sweep__camber_c(const kcs_axle *ax, double fz);
 /** B alpha at the peak of a Magic Formula curve of shape @p C and curvature @p E (+inf
  *  when the curve has none). */
 double kcs_sweep__mf_peak_x(double C, double E);
+/** One wheel's aligning moment (N*m, kcsteer sign: > 0 resists a turn taken with slip
+ *  @p slip > 0) from the property file at load @p fz and zero inclination: the part of
+ *  Mz odd in the slip, so that it vanishes at 0 g as the constant trail's does. */
+double kcs_sweep__mf_mz(const struct kcs_tyre_mf *t, double fz, double slip);
 /** Solve one axle's tyres at its loads for target = F A + camber thrust (>= 0 or < 0). */
 void kcs_sweep__axle_tyres(axle_state *s, const tyre_model *t, double lambda, int want_peak,
                            const axle_state *hint);

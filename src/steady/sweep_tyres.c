@@ -5,6 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include <kcsteer/tyre_mf.h>
+
 #include "../base/base.h"
 #include "sweep_priv.h"
 
@@ -236,4 +238,14 @@ void kcs_sweep__axle_tyres(axle_state *s, const tyre_model *t, double lambda, in
     s->xlt = sg * lambda * (q.z[0] - q.z[1]);
     s->fy[0] = sg * q.t[0] - s->thrust[0];
     s->fy[1] = sg * q.t[1] - s->thrust[1];
+}
+
+double kcs_sweep__mf_mz(const kcs_tyre_mf *t, double fz, double slip)
+{
+    /* The file's axes: a normal tyre gives Fy < 0 and Mz > 0 at alpha > 0. The sign of
+     * its cornering slope maps them onto kcsteer's (force toward the turn > 0). */
+    const double h = 1e-6;
+    const double sk = kcs_tyre_mf_fy(t, fz, h, 0.0) - kcs_tyre_mf_fy(t, fz, -h, 0.0) < 0.0 ? 1.0 : -1.0;
+    return sk * 0.5 * (kcs_tyre_mf_mz(t, fz, slip, 0.0, NULL, NULL) -
+                       kcs_tyre_mf_mz(t, fz, -slip, 0.0, NULL, NULL));
 }

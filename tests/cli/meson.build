@@ -145,6 +145,10 @@ test('identify', python3, args : [files('identify_test.py'), kcs_cli, meson.proj
 # .tir, the public files in ../shared/tir (skipped when absent) and tests/data/bad-tir.
 test('tyre', python3, args : [files('tyre_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+# The sweep's aligning moment and steering-wheel torque from the .tir Mz at each wheel's
+# slip and load, against the MF equations in tyre_test.py and the rack-force chain.
+test('trail', python3, args : [files('trail_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 120)
 # K&C rig data: tests/data/bad-kc/*.csv with exact diagnostics, hand-made noiseless files,
 # the synthetic data/ files against designs/sedan.yaml, designs/sedan-measured.yaml.
 test('kc', python3, args : [files('kc_test.py'), kcs_cli, meson.project_source_root()],

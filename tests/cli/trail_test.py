@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""kcsteer sweep with Magic Formula property files: the aligning moment and the
+steering-wheel torque from the file's Mz at each wheel's slip and load (TAP).
+
+usage: trail_test.py KCSTEER SOURCE_ROOT
+
+On tests/data/tyre/sedan-mf.yaml (manual steering, no assist) at every sweep point:
+  - each wheel's aligning moment is the odd part of the file's Mz at the wheel's load and
+    the axle's slip, zero inclination: mz = -sgn(dFy/dalpha) (Mz(a) - Mz(-a)) / 2, with
+    Mz from the independent MF 5.2 / 6.1 implementation in tyre_test.py;
+  - the rack-force chain of docs/steering.md: kingpin moment M = Mz_fo + Mz_fi + Fyf t_c,
+    Fyf = m (b + p_r) / (L + p_r - p_f) ay (the zero-slip trails p = -dMz/dFy at the
+    static load fix the axle forces), manual steering T = M / N;
+  - the front K&C steer: roll steer + lateral-force steer at Fyf/2 + aligning-torque steer
+    at the wheels' mean mz + the torsion-bar compliance T / (K_tb N);
+  - the torque gradient falls with ay and the peak torque comes before the limit ay.
+"""
+import json
+import math
+import os
+import shlex
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tyre_test as mfpy  # noqa: E402  the independent MF equations
+
+RESULTS = []
+G = 9.80665
+
+
+def ok(cond, name, diag=""):
+    RESULTS.append((bool(cond), name, diag))
+
+
+def close(got, want, rel, floor):
+    return abs(got - want) <= rel * abs(want) + floor
+
+
+def odd_mz(t, fz, slip):
+    sk = 1.0 if mfpy.lat(t, fz, 1e-6, 0.0)["Fy"] - mfpy.lat(t, fz, -1e-6, 0.0)["Fy"] < 0 else -1.0
+    return sk * 0.5 * (mfpy.mz(t, fz, slip, 0.0)["Mz"] - mfpy.mz(t, fz, -slip, 0.0)["Mz"])
+
+
+def zero_trail(t, fz):
+    a = 1e-4
+    dfy = mfpy.lat(t, fz, a, 0.0)["Fy"] - mfpy.lat(t, fz, -a, 0.0)["Fy"]
+    dmz = mfpy.mz(t, fz, a, 0.0)["Mz"] - mfpy.mz(t, fz, -a, 0.0)["Mz"]
+    return -dmz / dfy
+
+
+def main():
+    if len(sys.argv) != 3:
+        print("1..0 # SKIP usage: trail_test.py KCSTEER SOURCE_ROOT")
+        return 0
+    exe, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    front = mfpy.Tyre(os.path.join(root, "data", "205-55R16-mf61.tir"))
+    rear = mfpy.Tyre(os.path.join(root, "data", "205-55R16-mf52.tir"))
+    # tests/data/tyre/sedan-mf.yaml
+    m, a, L, N, tc, ktb = 1585.0, 1.065, 2.745, 15.8, 0.021, 1.9 * 180.0 / math.pi
+    b = L - a
+    fzf0, fzr0 = 0.5 * m * G * b / L, 0.5 * m * G * a / L
+    pf, pr = zero_trail(front, fzf0), zero_trail(rear, fzr0)
+    Ff = m * (b + pr) / (L + pr - pf)
+    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [
+        exe, "sweep", "tests/data/tyre/sedan-mf.yaml", "--step", "0.05", "--format", "json"]
+    r = subprocess.run(cmd, cwd=root, stdin=subprocess.DEVNULL, capture_output=True, timeout=120)
+    ok(r.returncode == 0, "sweep runs", r.stderr.decode())
+    d = json.loads(r.stdout) if r.returncode == 0 else {"points": [], "summary": {}}
+    pts = d["points"]
+    ok(len(pts) >= 10, "the sweep has points to the limit (%d)" % len(pts))
+    bad_t, bad_kc = [], []
+    for p in pts:
+        A = p["ay_mps2"]
+        sf = math.radians(p["front_slip_deg"])
+        mzo = odd_mz(front, p["front_outer_load_N"], sf)
+        mzi = odd_mz(front, p["front_inner_load_N"], sf)
+        M = mzo + mzi + Ff * A * tc
+        T = M / N
+        if not close(p["steering_wheel_torque_Nm"], T, 1e-7, 1e-9):
+            bad_t.append("%g g: %.12g N*m, expected %.12g" % (p["ay_g"], p["steering_wheel_torque_Nm"], T))
+        roll = math.radians(p["roll_deg"])
+        kc = (0.045 * roll + math.radians(0.11) / 1e3 * 0.5 * Ff * A
+              + math.radians(0.32) / 100.0 * 0.5 * (mzo + mzi) + T / ktb / N)
+        if not close(math.radians(p["front_kc_steer_deg"]), kc, 1e-7, 1e-12):
+            bad_kc.append("%g g: %.12g deg, expected %.12g" % (p["ay_g"], p["front_kc_steer_deg"],
+                                                               math.degrees(kc)))
+    ok(pts and not bad_t, "steering-wheel torque = (Mz_fo + Mz_fi + Fyf t_c)/N from the file's Mz at "
+       "each point", "\n".join(bad_t))
+    ok(pts and not bad_kc, "front K&C steer uses the wheels' Mz and the torsion-bar compliance",
+       "\n".join(bad_kc))
+    if len(pts) >= 10:
+        tq = [p["steering_wheel_torque_Nm"] for p in pts]
+        ay = [p["ay_g"] for p in pts]
+        grad = [(tq[k + 1] - tq[k]) / (ay[k + 1] - ay[k]) for k in range(len(tq) - 1)]
+        ok(all(grad[k + 1] < grad[k] for k in range(1, len(grad) - 1)),
+           "the torque gradient falls with ay", " ".join("%.3f" % g for g in grad))
+        ok(grad[-1] < 0.5 * grad[0], "the torque gradient near the limit is under half the "
+           "on-centre one (%.2f vs %.2f N*m/g)" % (grad[-1], grad[0]))
+        kmax = max(range(len(tq)), key=lambda k: tq[k])
+        lim = d["summary"].get("limit_ay_g", float("nan"))
+        ok(kmax < len(tq) - 1 and ay[kmax] < lim, "the peak torque (%.2f N*m at %.2f g) comes "
+           "before the limit (%.4f g)" % (tq[kmax], ay[kmax], lim))
+    print("1..%d" % len(RESULTS))
+    for n, (good, name, diag) in enumerate(RESULTS, 1):
+        print("%s %d - %s" % ("ok" if good else "not ok", n, name))
+        if not good and diag:
+            for line in diag.splitlines():
+                print("# " + line)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
