@@ -10,8 +10,40 @@
 #include <kcsteer/budget.h>
 #include <kcsteer/steering.h>
 #include <kcsteer/steering_curves.h>
+#include <kcsteer/sweep.h>
 
 #include "../base/base.h"
+#include "sweep_priv.h"
+
+/*
+ * With a front tyre property file: the point at ay from the sweep's steady turn at this
+ * speed, whose kingpin moment takes the file's Mz at each front wheel's load and slip
+ * (docs/steering.md). Returns KCS_OK, KCS_EINFEASIBLE beyond the sweep's limit, or an error.
+ */
+static int mf_point(kcs_steering_ay *a, const kcs_vehicle *v, double ay, double speed)
+{
+    kcs_sweep_point pt;
+    if (ay == 0.0)
+        return KCS_OK;
+    int rc = kcs_sweep_point_compute(&pt, v, ay, speed * speed / ay, speed, 0.0, NULL);
+    if (rc)
+        return rc;
+    const double tc = v->steering.caster_trail_m, arm = v->front.pneumatic_trail_m + tc;
+    if (arm == 0.0)
+        return KCS_OK;
+    const double mz = kcs_sweep__mf_mz(v->front.tyre_mf, pt.wheel_load_n[0], pt.slip_rad[0]) +
+                      kcs_sweep__mf_mz(v->front.tyre_mf, pt.wheel_load_n[1], pt.slip_rad[0]);
+    const double f = (mz + kcs_steering_front_force_per_ay(v) * ay * tc) / arm;
+    kcs_steering_point branch;
+    rc = kcs_steering_solve_dir(&a->point, v, f, speed, KCS_STEER_QUASI_STATIC, NULL);
+    if (rc)
+        return rc;
+    kcs_steering_solve_dir(&branch, v, f, speed, KCS_STEER_WINDING, NULL);
+    a->steering_wheel_torque_winding_nm = branch.steering_wheel_torque_nm;
+    kcs_steering_solve_dir(&branch, v, f, speed, KCS_STEER_RETURNING, NULL);
+    a->steering_wheel_torque_returning_nm = branch.steering_wheel_torque_nm;
+    return KCS_OK;
+}
 
 static void valve_sample(kcs_valve_sample *o, const kcs_steering *s, double t, double speed)
 {
@@ -123,6 +155,17 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                                   : KCS_OK;
         if (rc)
             return rc;
+        if (v->front.tyre_mf && isfinite(road_wheel)) {
+            rc = mf_point(&out->ay[i], v, ay, o.speed_mps);
+            if (rc == KCS_EINFEASIBLE && i > 0) { /* beyond the limit: the curves end there */
+                out->ay_n = i;
+                break;
+            }
+            if (rc)
+                return kcs_error_set(err, rc, (kcs_srcloc){0},
+                                     "no steady turn at %.2f g and %.1f km/h for the tyre's aligning "
+                                     "moment", ay / KCS_G_MPS2, o.speed_mps * 3.6);
+        }
         if (!printable(road_wheel) || !printable(out->ay[i].steering_wheel_angle_rad))
             return kcs_error_set(err, KCS_ERANGE, (kcs_srcloc){0},
                                  "the steering-wheel angle overflows at %.2f g: the understeer "

@@ -13,7 +13,10 @@ On tests/data/tyre/sedan-mf.yaml (manual steering, no assist) at every sweep poi
     static load fix the axle forces), manual steering T = M / N;
   - the front K&C steer: roll steer + lateral-force steer at Fyf/2 + aligning-torque steer
     at the wheels' mean mz + the torsion-bar compliance T / (K_tb N);
-  - the torque gradient falls with ay and the peak torque comes before the limit ay.
+  - the torque gradient falls with ay and the peak torque comes before the limit ay;
+  - `kcsteer steering` at 100 km/h: its torque at each ay is the constant-speed sweep's at
+    100 km/h (checked above against the independent chain), its ay list ends before that
+    sweep's limit, and its torque peaks before its last point.
 """
 import json
 import math
@@ -47,6 +50,36 @@ def zero_trail(t, fz):
     dfy = mfpy.lat(t, fz, a, 0.0)["Fy"] - mfpy.lat(t, fz, -a, 0.0)["Fy"]
     dmz = mfpy.mz(t, fz, a, 0.0)["Mz"] - mfpy.mz(t, fz, -a, 0.0)["Mz"]
     return -dmz / dfy
+
+
+def run_json(exe, root, *args):
+    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args, "--format", "json"]
+    r = subprocess.run(cmd, cwd=root, stdin=subprocess.DEVNULL, capture_output=True, timeout=120)
+    ok(r.returncode == 0, " ".join(args[:2]) + " runs", r.stderr.decode())
+    return json.loads(r.stdout) if r.returncode == 0 else None
+
+
+def steering_check(exe, root):
+    f = "tests/data/tyre/sedan-mf.yaml"
+    sw = run_json(exe, root, "sweep", f, "--test", "constant-speed", "--speed", "100km/h",
+                  "--step", "0.05")
+    st = run_json(exe, root, "steering", f, "--speed", "100km/h", "--step", "0.05")
+    if not sw or not st:
+        return
+    want = {round(p["ay_g"], 6): p["steering_wheel_torque_Nm"] for p in sw["points"]}
+    v = st["vs_ay"]
+    ays, tq = v["ay_g"], v["torsion_bar_torque_Nm"]
+    bad = ["%g g: %.9g vs sweep %s" % (a, t, want.get(round(a, 6)))
+           for a, t in zip(ays, tq)
+           if round(a, 6) not in want or not close(t, want[round(a, 6)], 1e-9, 1e-9)]
+    ok(len(ays) > 10 and not bad, "steering torque vs ay = the constant-speed sweep's torque",
+       "\n".join(bad))
+    lim = sw["summary"]["limit_ay_g"]
+    ok(ays[-1] < lim and ays[-1] + 0.05 > lim, "the steering curves end at the last ay before the "
+       "limit (%.2f g, limit %.4f g)" % (ays[-1], lim))
+    kmax = max(range(len(tq)), key=lambda k: tq[k])
+    ok(0 < kmax < len(tq) - 1, "the steering command's torque peaks before its last point "
+       "(%.2f N*m at %.2f g)" % (tq[kmax], ays[kmax]))
 
 
 def main():
@@ -101,6 +134,7 @@ def main():
         lim = d["summary"].get("limit_ay_g", float("nan"))
         ok(kmax < len(tq) - 1 and ay[kmax] < lim, "the peak torque (%.2f N*m at %.2f g) comes "
            "before the limit (%.4f g)" % (tq[kmax], ay[kmax], lim))
+    steering_check(exe, root)
     print("1..%d" % len(RESULTS))
     for n, (good, name, diag) in enumerate(RESULTS, 1):
         print("%s %d - %s" % ("ok" if good else "not ok", n, name))
