@@ -98,6 +98,18 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
  */
 void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags);
 
+/** Whether axle @p i (0 front, 1 rear) of @p v still has what @p d's property file set,
+ *  so that writing the file (not its values) gives the identical model. */
+int kcs_design__tyre_kept(const kcs_design *d, const kcs_vehicle *v, int i);
+
+/**
+ * Axle @p i's property_file text for a design written to @p target (NULL: a stream):
+ * as given when absolute or when the target is in the design's folder; else relative to
+ * the target's folder; absolute for a stream or a device (docs/design-format.md).
+ * malloc'd; NULL when out of memory.
+ */
+char *kcs_design__tyre_file_text(const kcs_design *d, int i, const char *target);
+
 /** Defaults of an empty model (the "not given" markers). */
 void kcs_vehicle__defaults(kcs_vehicle *v);
 

@@ -12,10 +12,12 @@
  *   the saturating tyre: mu(Fz) = |mu_y| (1 + (PDY2/PDY1) dfz) exactly, shape PCY1 LCY,
  *     curvature (PEY1 + PEY2 dfz0) LEY (both slip directions alike).
  */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "design_priv.h"
 #include "../base/base.h"
@@ -172,4 +174,83 @@ const char *kcs_design_tyre_path(const kcs_design *d, int rear)
 const kcs_tyre_mf *kcs_design_tyre_mf(const kcs_design *d, int rear)
 {
     return d ? d->tyre_mf[rear ? 1 : 0] : NULL;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* Writing the file back (design_write.c). */
+
+int kcs_design__tyre_kept(const kcs_design *d, const kcs_vehicle *v, int i)
+{
+    if (!d || !d->tyre_file[i] || !d->tyre_mf[i])
+        return 0;
+    const kcs_axle *a = i ? &v->rear : &v->front, *b = i ? &d->v.rear : &d->v.front;
+    /* Everything apply() set, unchanged: the file still gives this model. */
+    return a->tyre_mf == b->tyre_mf && a->stiffness_model == b->stiffness_model &&
+           a->cornering_c1_per_rad == b->cornering_c1_per_rad &&
+           a->cornering_c2_per_rad_n == b->cornering_c2_per_rad_n &&
+           a->camber_model == b->camber_model &&
+           a->camber_stiffness_n_per_rad == b->camber_stiffness_n_per_rad &&
+           a->pneumatic_trail_m == b->pneumatic_trail_m &&
+           memcmp(&a->magic_formula, &b->magic_formula, sizeof a->magic_formula) == 0;
+}
+
+/* The folder of @p file, resolved (NULL when it does not exist). */
+static char *real_dir(const char *file)
+{
+    const char *slash = strrchr(file, '/');
+    if (!slash)
+        return realpath(".", NULL);
+    if (slash == file)
+        return realpath("/", NULL);
+    char *dir = strndup(file, (size_t)(slash - file));
+    char *r = dir ? realpath(dir, NULL) : NULL;
+    free(dir);
+    return r;
+}
+
+/* @p to relative to folder @p from, both absolute and resolved. */
+static char *relative(const char *from, const char *to)
+{
+    size_t common = 0, k = 0;
+    for (; from[k] && from[k] == to[k]; k++)
+        if (from[k] == '/')
+            common = k;
+    if (!from[k] && (to[k] == '/' || !to[k]))
+        common = k; /* from is a folder above to */
+    size_t ups = 0;
+    for (const char *p = from + common; *p; p++)
+        ups += p[0] == '/' && p[1] != '\0';
+    const char *rest = to + common + (to[common] == '/');
+    char *out = malloc(3 * ups + strlen(rest) + 1);
+    if (out) {
+        out[0] = '\0';
+        for (size_t u = 0; u < ups; u++)
+            strcat(out, "../");
+        strcat(out, rest);
+    }
+    return out;
+}
+
+char *kcs_design__tyre_file_text(const kcs_design *d, int i, const char *target)
+{
+    const char *given = d->tyre_file[i];
+    if (given[0] == '/')
+        return strdup(given);
+    char *file = realpath(d->tyre_path[i], NULL);
+    if (!file) /* gone since the load: as it was found then */
+        return strdup(d->tyre_path[i]);
+    struct stat st;
+    char *to_dir = target && (stat(target, &st) != 0 || S_ISREG(st.st_mode)) ? real_dir(target) : NULL;
+    char *from_dir = d->path ? real_dir(d->path) : NULL;
+    char *out;
+    if (!to_dir) /* a stream or a device: it could be read from anywhere */
+        out = strdup(file);
+    else if (from_dir && strcmp(from_dir, to_dir) == 0)
+        out = strdup(given);
+    else
+        out = relative(to_dir, file);
+    free(file);
+    free(to_dir);
+    free(from_dir);
+    return out;
 }

@@ -104,6 +104,8 @@ typedef struct writer {
     int rc;                ///< the first failure; later output is discarded with the text
     int write_a, write_b, write_l;
     double wheelbase_m;    ///< when write_l
+    const char *target;    ///< the file written; NULL for a stream
+    int tyre_file[2];      ///< front, rear: property_file written instead of its values
 } writer;
 
 static void fail(writer *w, int code, const char *fmt, ...) KCS_PRINTF(3, 4);
@@ -252,18 +254,35 @@ static int any_child_wanted(const writer *w, size_t i)
     return 0;
 }
 
+/* Keys a written property file gives (design_tyre.c refuses them beside it). */
+static int tyre_file_gives(const writer *w, const char *path)
+{
+    static const char *const keys[] = {".axle_cornering_stiffness", ".tyre.cornering_stiffness",
+                                       ".tyre.camber_stiffness", ".tyre.pneumatic_trail",
+                                       ".tyre.magic_formula"};
+    const int i = strncmp(path, "rear.", 5) == 0;
+    if (!w->tyre_file[i])
+        return 0;
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
+        if (ends_with(path, keys[k]))
+            return 1;
+    return 0;
+}
+
 static int wanted(const writer *w, size_t i)
 {
     const schema_node *s = &kcs_schema[i];
     const kcs_vehicle *v = w->v;
     const kcs_axle *ax = axle_of(v, s->path);
+    if (ax && tyre_file_gives(w, s->path))
+        return 0;
     switch (s->kind) {
     case SK_STRING:
         if (strcmp(s->path, "drive.layout") == 0)
             return v->drive.layout != KCS_DRIVE_NONE;
-        /* A property file is written as the tyre values it gave (self-contained). */
-        if (strstr(s->path, ".property_file"))
-            return 0;
+        /* The file itself while the model still has its values, else those values. */
+        if (ax && ends_with(s->path, ".property_file"))
+            return w->tyre_file[ax == &v->rear];
         return w->d && (strcmp(s->path, "name") == 0 ? w->d->name : w->d->description) != NULL;
     case SK_MAP:
         /* The model switches these on; their keys are written only with them. */
@@ -607,6 +626,16 @@ static void emit(writer *w, size_t i, int depth)
             fprintf(w->f, "%s: %s\n", key, layouts[w->v->drive.layout & 3]);
             return;
         }
+        if (ax) { /* property_file */
+            char *text = kcs_design__tyre_file_text(w->d, ax == &w->v->rear, w->target);
+            if (!text)
+                fail(w, KCS_ENOMEM, "out of memory");
+            fprintf(w->f, "%s: ", key);
+            put_string(w, text ? text : "");
+            fputc('\n', w->f);
+            free(text);
+            return;
+        }
         fprintf(w->f, "%s: ", key);
         put_string(w, strcmp(s->path, "name") == 0 ? w->d->name : w->d->description);
         fputc('\n', w->f);
@@ -677,7 +706,7 @@ static void emit(writer *w, size_t i, int depth)
 
 /* The whole file into a malloc'd buffer. */
 static int render(char **out, size_t *len, const kcs_design *d, const kcs_vehicle *v,
-                  const char *header_comment, kcs_error *err)
+                  const char *target, const char *header_comment, kcs_error *err)
 {
     *out = NULL;
     *len = 0;
@@ -688,7 +717,9 @@ static int render(char **out, size_t *len, const kcs_design *d, const kcs_vehicl
     FILE *f = open_memstream(out, len);
     if (!f)
         return kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
-    writer w = {f, d, v, err, KCS_OK, 1, 1, 0, 0.0};
+    writer w = {f, d, v, err, KCS_OK, 1, 1, 0, 0.0, target, {0, 0}};
+    for (int i = 0; i < 2; i++)
+        w.tyre_file[i] = kcs_design__tyre_kept(d, v, i);
     plan_geometry(&w);
     int wrote = 0;
     if (header_comment && header_comment[0]) {
@@ -724,7 +755,7 @@ int kcs_design_write(FILE *f, const kcs_design *d, const kcs_vehicle *v,
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "invalid argument: 'f'");
     char *text;
     size_t len;
-    int rc = render(&text, &len, d, v, header_comment, err);
+    int rc = render(&text, &len, d, v, NULL, header_comment, err);
     if (rc)
         return rc;
     if (fwrite(text, 1, len, f) != len || fflush(f) != 0)
@@ -746,7 +777,7 @@ int kcs_design_write_file(const char *path, const kcs_design *d, const kcs_vehic
     const kcs_srcloc at = {path, 0, 0};
     char *text = NULL;
     size_t len = 0;
-    int rc = render(&text, &len, d, v, header_comment, err);
+    int rc = render(&text, &len, d, v, path, header_comment, err);
     if (rc)
         return rc;
     kcs_fileio_out o;

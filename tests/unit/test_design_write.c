@@ -13,10 +13,12 @@
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* open_memstream, mkdtemp; meson defines it project-wide */
 #endif
+#define _XOPEN_SOURCE 700 /* realpath */
 
 #include <dirent.h>
 #include <errno.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -217,6 +219,36 @@ static void check_same_model_at(const kcs_vehicle *got, const kcs_vehicle *want,
 }
 #define check_same_model(got, want) check_same_model_at((got), (want), __FILE__, __LINE__)
 
+/* The same property-file tyre: Fy, Mz and Fx identical on a grid of load, slip, camber. */
+static int same_tyre(const kcs_tyre_mf *a, const kcs_tyre_mf *b)
+{
+    if (!a || !b)
+        return a == b;
+    for (int i = 1; i <= 3; i++) {
+        const double fz = 2000.0 * i;
+        for (int k = -4; k <= 4; k++) {
+            const double s = 0.03 * k, g = 0.01 * (k % 3);
+            if (kcs_tyre_mf_fy(a, fz, s, g) != kcs_tyre_mf_fy(b, fz, s, g) ||
+                kcs_tyre_mf_mz(a, fz, s, g, NULL, NULL) != kcs_tyre_mf_mz(b, fz, s, g, NULL, NULL) ||
+                kcs_tyre_mf_fx(a, fz, s, g) != kcs_tyre_mf_fx(b, fz, s, g))
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* Byte for byte, but for the borrowed property-file tyres, which must be the same tyre. */
+static int same_vehicle(const kcs_vehicle *a, const kcs_vehicle *b)
+{
+    static kcs_vehicle x, y; /* memcpy keeps the padding bytes the loader's calloc zeroed */
+    memcpy(&x, a, sizeof x);
+    memcpy(&y, b, sizeof y);
+    const int tyres = same_tyre(x.front.tyre_mf, y.front.tyre_mf) &&
+                      same_tyre(x.rear.tyre_mf, y.rear.tyre_mf);
+    x.front.tyre_mf = x.rear.tyre_mf = y.front.tyre_mf = y.rear.tyre_mf = NULL;
+    return tyres && memcmp(&x, &y, sizeof x) == 0;
+}
+
 /* The first line of @p text that starts with @p key (after indentation), or NULL. */
 static const char *find_key(const char *text, const char *key)
 {
@@ -385,8 +417,9 @@ static void test_bundled_round_trip(void)
         if (d2) {
             kcst_note("%s: %zu bytes written", de->d_name, strlen(text));
             check_same_model(kcs_design_vehicle(d2), kcs_design_vehicle(d));
-            /* Both models come from calloc'd designs filled field by field: identical bytes. */
-            CHECK(memcmp(kcs_design_vehicle(d2), kcs_design_vehicle(d), sizeof(kcs_vehicle)) == 0);
+            /* Both models come from calloc'd designs filled field by field: identical bytes
+             * (a property file's tyre: the same Fy, Mz and Fx). */
+            CHECK(same_vehicle(kcs_design_vehicle(d2), kcs_design_vehicle(d)));
             CHECK_STR(kcs_design_name(d2), kcs_design_name(d));
             CHECK((d->description == NULL) == (d2->description == NULL));
             if (d->description && d2->description) {
@@ -928,6 +961,136 @@ static void test_write_file(void)
     kcs_design_free(d);
 }
 
+
+/* ------------------------------------------------------------------------------------------ */
+/* A property file is written as the file, found from wherever the design is written. */
+
+static int copy_file(const char *from, const char *to)
+{
+    char *text = slurp(from);
+    FILE *f = text ? fopen(to, "w") : NULL;
+    int ok = f && fputs(text, f) >= 0;
+    if (f)
+        ok = fclose(f) == 0 && ok;
+    free(text);
+    return ok;
+}
+
+/* The line of @p text with key @p key, without its indentation, into @p out. */
+static void key_line(char *out, size_t size, const char *text, const char *key)
+{
+    const char *p = find_key(text, key);
+    const char *nl = p ? strchr(p, '\n') : NULL;
+    snprintf(out, size, "%.*s", p ? (nl ? (int)(nl - p) : (int)strlen(p)) : 0, p ? p : "");
+}
+
+/* Load @p path and check it is @p want's model, property-file tyres included. */
+static void check_reload(const char *path, const kcs_design *want)
+{
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_design *d2 = NULL;
+    CHECK_OK(kcs_design_load_file(&d2, path, &dl), dl.count ? &dl.items[0] : NULL);
+    if (!d2)
+        return;
+    check_same_model(kcs_design_vehicle(d2), kcs_design_vehicle(want));
+    CHECK(kcs_design_vehicle(d2)->front.tyre_mf != NULL);
+    CHECK(same_vehicle(kcs_design_vehicle(d2), kcs_design_vehicle(want)));
+    kcs_design_free(d2);
+}
+
+static void test_property_file(void)
+{
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    if (!root) {
+        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
+        return;
+    }
+    /* A tree like the repository's: t/designs/car.yaml reads ../data/mf.tir. */
+    char dir[] = "design-tyre-XXXXXX";
+    CHECK(mkdtemp(dir) != NULL);
+    char designs[64], data[64], out[64], deep[80], tir[256], src[1100], car[128];
+    snprintf(designs, sizeof designs, "%s/designs", dir);
+    snprintf(data, sizeof data, "%s/data", dir);
+    snprintf(out, sizeof out, "%s/out", dir);
+    snprintf(deep, sizeof deep, "%s/out/deep", dir);
+    CHECK(mkdir(designs, 0755) == 0 && mkdir(data, 0755) == 0 && mkdir(out, 0755) == 0 &&
+          mkdir(deep, 0755) == 0);
+    snprintf(src, sizeof src, "%s/data/205-55R16-mf61.tir", root);
+    snprintf(tir, sizeof tir, "%s/mf.tir", data);
+    CHECK(copy_file(src, tir));
+    snprintf(car, sizeof car, "%s/car.yaml", designs);
+    FILE *f = fopen(car, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("name: tir car\nvehicle: {mass: 1600 kg, yaw_inertia: 2650 kg*m^2, cg_to_front_axle: "
+          "1.05 m, wheelbase: 2.775 m, cg_height: 0.55 m}\n"
+          "front: {track: 1.58 m, roll_steer: 0.05, tyre: {property_file: ../data/mf.tir}}\n"
+          "rear: {track: 1.57 m, tyre: {property_file: ../data/mf.tir}}\n"
+          "roll: {gradient: 3.6 deg/g, stiffness_distribution_front: 60 %}\n",
+          f);
+    fclose(f);
+    kcs_design *d = NULL;
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    CHECK_OK(kcs_design_load_file(&d, car, &dl), dl.count ? &dl.items[0] : NULL);
+    if (!d)
+        return;
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    char line[512], path[128], abs_tir[PATH_MAX + 40];
+    char *real = realpath(tir, NULL);
+    snprintf(abs_tir, sizeof abs_tir, "property_file: \"%s\"", real ? real : "?");
+    free(real);
+
+    /* Beside the design: as it was given; none of the keys the file replaces. */
+    const char *const cases[][2] = {{"designs/again.yaml", "property_file: \"../data/mf.tir\""},
+                                    {"out/moved.yaml", "property_file: \"../data/mf.tir\""},
+                                    {"out/deep/moved.yaml", "property_file: \"../../data/mf.tir\""},
+                                    {"top.yaml", "property_file: \"data/mf.tir\""}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        snprintf(path, sizeof path, "%s/%s", dir, cases[k][0]);
+        CHECK_OK(kcs_design_write_file(path, d, NULL, NULL, &e), &e);
+        char *text = slurp(path);
+        CHECK(text != NULL);
+        if (!text)
+            continue;
+        key_line(line, sizeof line, text, "property_file");
+        CHECK_STR(line, cases[k][1]);
+        CHECK(!find_key(text, "cornering_stiffness") && !find_key(text, "camber_stiffness") &&
+              !find_key(text, "pneumatic_trail") && !find_key(text, "magic_formula"));
+        free(text);
+        check_reload(path, d);
+        remove(path);
+    }
+    /* A stream has no folder: the resolved absolute path. */
+    char *text = write_text(d, NULL, NULL);
+    key_line(line, sizeof line, text ? text : "", "property_file");
+    CHECK_STR(line, abs_tir);
+    free(text);
+
+    /* A model whose front tyre values were changed is no longer the file's: its values are
+     * written (the rear keeps the file). */
+    kcs_vehicle v = *kcs_design_vehicle(d);
+    v.front.camber_stiffness_n_per_rad *= 1.1;
+    text = write_text(d, &v, NULL);
+    CHECK(text && strstr(text, "\nfront:\n") && strstr(text, "  tyre:\n    cornering_stiffness:"));
+    const char *rear = text ? strstr(text, "\nrear:\n") : NULL;
+    CHECK(rear && strstr(rear, "property_file: \"/") && !strstr(rear, "camber_stiffness"));
+    CHECK(text && rear && strstr(text, "property_file") > rear); /* none at the front */
+    free(text);
+
+    remove(tir);
+    remove(car);
+    rmdir(deep);
+    rmdir(out);
+    rmdir(data);
+    rmdir(designs);
+    CHECK(rmdir(dir) == 0);
+    kcs_design_free(d);
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -944,6 +1107,8 @@ int main(void)
         {"strings: quotes, backslashes, controls and Unicode round-trip", test_strings},
         {"errors: non-finite values and invalid arguments", test_write_errors},
         {"write_file: atomic replacement, permissions, failures leave nothing", test_write_file},
+        {"property file: written as the file, found from the written design's folder",
+         test_property_file},
         {NULL, NULL},
     };
     return kcst_run(cases);
