@@ -209,4 +209,32 @@ KCS_API int kcs_sweep_point_compute_ax(kcs_sweep_point *out, const kcs_vehicle *
 KCS_API int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *summary,
                               const kcs_vehicle *v, const kcs_sweep_options *opt, kcs_error *err);
 
+/** One direction of the g-g diagram. */
+typedef struct kcs_gg_point {
+    double direction_rad;           ///< from +ax (traction) toward +ay: ax = r cos, ay = r sin
+    double ax_mps2, ay_mps2;        ///< the envelope point
+    int limiting_axle;              ///< 0 front (plough under ay), 1 rear (spin)
+} kcs_gg_point;
+
+/**
+ * The g-g envelope of @p v: in each of @p n directions (from +ax, counter-clockwise,
+ * 2 pi k / n) the largest combined acceleration at which the sweep's steady turn exists
+ * on its default constant radius (100 m): the per-wheel model of kcs_sweep_compute() at
+ * that ax (load transfers, K&C, camber thrust, each axle's lateral characteristic scaled
+ * by its friction-ellipse factor, Fx_f delta), so the pure-ay points are the sweep's
+ * limit ay (docs/traction.md). Directions with ax > 0 need drive, ax < 0 brakes; without
+ * them only the two pure-ay directions are computed (the rest NaN).
+ * @return KCS_OK; KCS_EINVAL (n < 4 or > 3600); the roll solve's errors; KCS_EINTR when
+ *         the stop flag is set
+ */
+KCS_API int kcs_gg_compute(kcs_gg_point *points, size_t n, const kcs_vehicle *v, kcs_error *err);
+
+/**
+ * The steady-turn limit ay at a fixed @p ax_mps2 by the same construction (the limit of
+ * the constant-radius sweep at that ax), and the axle that saturates first (0 front =
+ * plough, 1 rear = spin). Also the errors of kcs_traction_state_compute().
+ */
+KCS_API int kcs_gg_limit_ay(double *ay_mps2, int *axle, const kcs_vehicle *v, double ax_mps2,
+                            kcs_error *err);
+
 #endif /* KCSTEER_SWEEP_H */

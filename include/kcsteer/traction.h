@@ -67,28 +67,4 @@ KCS_API int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, do
                                        double ax_mps2, double steer_rad, double speed_mps,
                                        kcs_error *err);
 
-/** One direction of the g-g diagram. */
-typedef struct kcs_gg_point {
-    double direction_rad;           ///< from +ax (traction) toward +ay: ax = r cos, ay = r sin
-    double ax_mps2, ay_mps2;        ///< the envelope point
-    int limiting_axle;              ///< 0 front (plough under ay), 1 rear (spin)
-} kcs_gg_point;
-
-/**
- * The g-g envelope of @p v: in each of @p n directions (from +ax, counter-clockwise,
- * 2 pi k / n) the largest combined acceleration at which both axles hold their forces
- * inside the friction ellipse of their wheels (per wheel: lateral load transfer, load-
- * sensitive mu, the axle's Fx split equally). Directions with ax > 0 need drive, ax < 0
- * brakes; without them only the two pure-ay directions are computed (the rest NaN).
- * @return KCS_OK; KCS_EINVAL (n < 4 or > 3600)
- */
-KCS_API int kcs_gg_compute(kcs_gg_point *points, size_t n, const kcs_vehicle *v, kcs_error *err);
-
-/**
- * The steady-turn limit ay at a fixed @p ax_mps2 by the same construction, and the axle
- * that saturates first (0 front = plough, 1 rear = spin).
- */
-KCS_API int kcs_gg_limit_ay(double *ay_mps2, int *axle, const kcs_vehicle *v, double ax_mps2,
-                            kcs_error *err);
-
 #endif /* KCSTEER_TRACTION_H */

@@ -84,9 +84,12 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
             "limiting axle");
     for (size_t k = 0; k < n; k++) {
         if (!isfinite(p[k].ax_mps2)) {
+            const double c = cos(p[k].direction_rad);
             fprintf(f, "%12.1f %10s %10s %12s  not computed (%s)\n", p[k].direction_rad * RAD2DEG,
-                    "-", "-", "-", cos(p[k].direction_rad) > 0.0 ? "no drive: in the design"
-                                                                 : "no brakes: in the design");
+                    "-", "-", "-",
+                    c > 1e-12 && v->drive.layout == KCS_DRIVE_NONE      ? "no drive: in the design"
+                    : c < -1e-12 && !(v->drive.brake_front_share > 0.0) ? "no brakes: in the design"
+                                                                        : "no grip limit: linear tyres");
             continue;
         }
         fprintf(f, "%12.1f %10.4f %10.4f %12.4f  %s\n", p[k].direction_rad * RAD2DEG,

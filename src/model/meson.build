@@ -5,7 +5,6 @@ kcs_model_sources = files(
   'steering.c',
   'budget.c',
   'budget_traction.c',
-  'traction_gg.c',
   'bicycle.c',
   'bicycle_numeric.c',
 )

@@ -9,6 +9,7 @@
 
 #include <kcsteer/reconcile.h>
 #include <kcsteer/steering.h>
+#include <kcsteer/sweep.h>
 #include <kcsteer/traction.h>
 
 #include "report_priv.h"

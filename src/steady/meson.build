@@ -3,7 +3,7 @@
 kcs_steady_sources = files(
   'reconcile.c',
   'sweep.c',
-  'sweep_tyres.c', 'sweep_ax.c',
+  'sweep_tyres.c', 'sweep_ax.c', 'sweep_gg.c',
   'steering_curves.c',
   'oncentre.c',
 )

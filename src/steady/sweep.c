@@ -212,6 +212,16 @@ static int eval(state *st, const model *md, double A, double U, int want_peak)
     return eval_near(st, md, A, U, want_peak, NULL);
 }
 
+void kcs_sweep__setup(model *md, const kcs_vehicle *v)
+{
+    model_setup(md, v);
+}
+
+int kcs_sweep__eval(state *st, const model *md, double A, double U)
+{
+    return eval(st, md, A, U, 0);
+}
+
 /* An error message for a failed axle. */
 static int axle_error(kcs_error *err, const model *md, const state *st, double A)
 {

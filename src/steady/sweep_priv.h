@@ -75,6 +75,13 @@ typedef struct state {
     kcs_steering_point sp;
 } state;
 
+/* sweep.c, for the g-g (sweep_gg.c) */
+/** The model of @p v at ax = 0 (set tx with kcs_sweep__ax_setup() and t[i].g for ax). */
+void kcs_sweep__setup(model *md, const kcs_vehicle *v);
+/** The steady state at ay @p A and speed @p U: KCS_OK, KCS_EINFEASIBLE (an axle's fail
+ *  is set) or KCS_ENUMERIC. */
+int kcs_sweep__eval(state *st, const model *md, double A, double U);
+
 /* sweep_tyres.c */
 /** Camber stiffness of one tyre at load @p fz. */
 double kcs_sweep__camber_c(const kcs_axle *ax, double fz);

@@ -159,5 +159,8 @@ test('targets', python3, args : [files('targets_test.py'), kcs_cli, meson.projec
      protocol : 'tap', suite : 'cli', timeout : 300)
 
 # sweep --ax and steering --ax: closed forms by hand, ax = 0 unchanged, the signs.
+# The g-g envelope is the sweep's: pure-ay points = the sweep's limit on every bundled design.
+test('gg-sweep', python3, args : [files('gg_sweep_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
 test('traction-sweep', python3, args : [files('traction_sweep_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)

@@ -161,8 +161,18 @@ with tempfile.TemporaryDirectory() as tmp:
           "front at +0.35 g | rear at +0.35 g |" in md, rc)
     check(f"report --ax 0.35: combined_slip front by hand ({cs:.4g} deg/g)",
           cellv and abs(float(cellv) - cs) <= 1e-3 * abs(cs), f"{cellv!r}")
-    check("report --ax 0.35: the limit ay at that ax is listed",
-          "- at ax = +0.35 g the limit ay is " in md)
+    # The limit ay comes from the g-g, the envelope of the sweep's turns: the linear tyres
+    # have no grip limit, so none is listed; on saturating tyres it is.
+    check("report --ax 0.35, linear tyres: no limit ay listed (they have none)",
+          rc == 0 and "the limit ay is" not in md)
+    tyre = "  tyre: {cornering_stiffness: 0.2 1/deg, magic_formula: {peak_friction: 1, shape: 1.3}}\n"
+    mft = os.path.join(tmp, "fwd-mf.yaml")
+    open(mft, "w").write(open(fwd).read().replace(f"  axle_cornering_stiffness: {CF / 1000} kN/rad\n", tyre)
+                         .replace(f"  axle_cornering_stiffness: {CR / 1000} kN/rad\n", tyre))
+    rc, out, e = run("report", mft, "--ax", "0.35", "-o", os.path.join(tmp, "rep-mf"))
+    md = open(os.path.join(tmp, "rep-mf", "report.md")).read() if rc == 0 else ""
+    check("report --ax 0.35, saturating tyres: the limit ay at that ax is listed",
+          "- at ax = +0.35 g the limit ay is " in md, e)
     rc, out, e = run("report", bare, "--ax", "0.2", "-o", os.path.join(tmp, "rep2"))
     check("report --ax without drive: says what to add, exit 1, nothing written", rc == 1 and e ==
           f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "

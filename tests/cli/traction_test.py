@@ -100,9 +100,21 @@ with tempfile.TemporaryDirectory() as tmp:
         res = json.loads(out2)["reconciliation"]["residual"] if rc2 == 0 else 1.0
         check(f"sedan ax {axg} g, ay {ayg} g: reconciled to rounding", res < 1e-9, f"{res}")
 
-    # The g-g diagram by hand: pure ay = mu g; full power ax = mu g (b/L)/(1 + mu h/L);
-    # braking, 70 % front: the front limits at mu g (b/L)/(0.7 - mu h/L).
-    rc, out, e = run("gg", fwd, "--directions", "4", "--format", "json")
+    # The g-g diagram is the envelope of the sweep's steady states, so it needs tyres with
+    # a grip limit: the same car on saturating tyres (Magic Formula, C proportional to Fz,
+    # mu = 1 at every load, no trails, no camber thrust). By hand: pure ay = mu g (each axle
+    # needs m_i ay and has mu m_i g); full power (a straight line: no lateral force)
+    # ax = mu g (b/L)/(1 + mu h/L); braking, 70 % front: the front limits at
+    # mu g (b/L)/(0.7 - mu h/L).
+    mft = os.path.join(tmp, "mf.yaml")
+    tyre = "  tyre: {cornering_stiffness: 0.2 1/deg, magic_formula: {peak_friction: 1, shape: 1.3}}\n"
+    open(mft, "w").write(SIMPLE.replace("  axle_cornering_stiffness: 53 kN/rad\n", tyre)
+                         .replace("  axle_cornering_stiffness: 60 kN/rad\n", tyre)
+                         + "drive: {layout: FWD}\nbrakes: {front_share: 70 %}\n")
+    open(os.path.join(tmp, "bare-mf.yaml"), "w").write(
+        SIMPLE.replace("  axle_cornering_stiffness: 53 kN/rad\n", tyre)
+        .replace("  axle_cornering_stiffness: 60 kN/rad\n", tyre))
+    rc, out, e = run("gg", mft, "--directions", "4", "--format", "json")
     pts = json.loads(out)["points"] if rc == 0 else []
     check("g-g: four directions", len(pts) == 4, e)
     if len(pts) == 4:
@@ -111,7 +123,7 @@ with tempfile.TemporaryDirectory() as tmp:
         check("g-g: pure ay = mu g", abs(pts[1]["ay_g"] - 1.0) < 1e-9 and pts[1]["ax_g"] == 0)
         check("g-g: braking by hand", abs(-pts[2]["ax_g"] - (b / L) / (0.7 - h / L)) < 1e-9
               and pts[2]["limiting_axle"] == "front")
-    rc, out, e = run("gg", bare, "--directions", "4")
+    rc, out, e = run("gg", bare.replace("bare.yaml", "bare-mf.yaml"), "--directions", "4")
     check("g-g without drive or brakes: only the pure-ay directions",
           rc == 0 and "not computed (no drive: in the design)" in out
           and "not computed (no brakes: in the design)" in out and "nan" not in out.lower(), out)
@@ -131,10 +143,12 @@ with tempfile.TemporaryDirectory() as tmp:
            f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
            "drive: {layout: FWD, RWD or AWD} to the design\n")
 
-    # gg --ax: the limit ay at ax = 0.2 g, FWD: the front needs m_f ay and has
-    # sqrt((mu W_f')^2 - Fx^2) with W_f' = m g b/L - m ax h/L (mu 1, no lateral transfer
-    # without tracks: each wheel carries half).
-    rc, out, e = run("gg", fwd, "--directions", "4", "--ax", "0.2", "--format", "json")
+    # gg --ax: the limit ay at ax = 0.2 g, FWD: the front needs m_f ay and has the peak of
+    # its curve scaled by the ellipse, g_f mu W_f' = sqrt((mu W_f')^2 - Fx^2) with
+    # W_f' = m g b/L - m ax h/L (mu 1, no lateral transfer without tracks). The limit is
+    # where the turn exists before the tractive force's lateral part Fx_f delta is added
+    # (docs/traction.md, "The g-g diagram").
+    rc, out, e = run("gg", mft, "--directions", "4", "--ax", "0.2", "--format", "json")
     lim = json.loads(out).get("limit", {}) if rc == 0 else {}
     wf2 = m * G * b / L - m * ax * h / L
     ay_front = math.sqrt(wf2 ** 2 - (m * ax) ** 2) / (m * b / L) / G

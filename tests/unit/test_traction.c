@@ -283,8 +283,12 @@ static void test_missing_inputs(void)
 }
 
 /*
- * g-g of the simple vehicle with mu = 1 everywhere and no trails, by hand:
- *   pure ay:    each axle needs m_i ay and has mu W_i = mu m_i g: ay = mu g (both axles);
+ * g-g of the simple vehicle with the sweep's saturating tyres (Magic Formula, cornering
+ * stiffness proportional to the load, load-independent mu = 1, no camber thrust) and no
+ * trails, by hand (the g-g is the envelope of the sweep's steady states, docs/traction.md):
+ *   pure ay:    each axle needs m_i ay and has sum_w mu Fz_w = mu m_i g: ay = mu g (both);
+ *   pure ax:    a straight line (the path's curvature ay/U^2 is 0): no lateral force, so
+ *               the limit is where the driven or braked axle cannot transmit its Fx_i:
  *   FWD power:  m ax = mu (m g b/L - m ax h/L)  =>  ax = mu g (b/L)/(1 + mu h/L);
  *   braking:    front 0.7 m |ax| = mu (W_f + m |ax| h/L) => |ax| = mu g (b/L)/(0.7 - mu h/L),
  *               rear 0.3 m |ax| = mu (W_r - m |ax| h/L)  => |ax| = mu g (a/L)/(0.3 + mu h/L);
@@ -296,6 +300,15 @@ static void test_gg_by_hand(void)
     v.front.track_m = v.rear.track_m = 1.5;
     v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
     v.rear.roll_stiffness_nm_per_rad = 800.0 / DEG;
+    kcs_axle *axes[2] = {&v.front, &v.rear};
+    for (int i = 0; i < 2; i++) {
+        axes[i]->axle_cornering_stiffness_n_per_rad = 0.0;
+        axes[i]->stiffness_model = KCS_STIFFNESS_COEFF;
+        axes[i]->cornering_c1_per_rad = 0.2 / DEG;
+        axes[i]->magic_formula.enabled = 1;
+        axes[i]->magic_formula.peak_friction = 1.0;
+        axes[i]->magic_formula.shape = 1.3;
+    }
     kcs_gg_point p[72];
     kcs_error e;
     CHECK_OK(kcs_gg_compute(p, 72, &v, &e), &e);
