@@ -417,7 +417,8 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
                                        : (double)NAN);
         }
     } else {
-        rc = kcs_budget_compute_ax(&b, v, A, md->tx.ax, U, err);
+        /* at the point's own steer: the front force F_f A - k_f Fx_f delta (docs/traction.md) */
+        rc = kcs_budget_compute_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, err);
         if (rc)
             return rc;
         if (md->tx.ax != 0.0) {

@@ -234,6 +234,26 @@ check("coupe (RWD) --ax 0.2: reconciled to rounding at every ay",
       j and j["summary"]["max_residual"] < 1e-9 and len(j["points"]) == 7,
       j and j["summary"]["max_residual"])
 
+# With a front longitudinal force (FWD under power, any front braking) each sweep point's
+# budget is taken at the point's own road-wheel steer (kcs_budget_compute_ax_turn()), so the
+# constant-ax sweep meets the sweep's own standard (docs/sweep.md, "Reconciliation"):
+# typically 1e-12 to 1e-9, at most 2e-5 where a point lies within the difference step of a
+# table or valve-curve knot. (It was of order 1e-3 at ay > 0, 1.6e-2 on the sedan at +0.2 g.)
+with tempfile.TemporaryDirectory() as tmp:
+    rwd_sedan = os.path.join(tmp, "sedan-rwd.yaml")
+    open(rwd_sedan, "w").write(open(os.path.join(ROOT, "designs", "sedan.yaml")).read()
+                               .replace("layout: FWD", "layout: RWD"))
+    for path, what in (("designs/sedan.yaml", "sedan (FWD)"), ("designs/coupe-rwd.yaml", "coupe (RWD)"),
+                       (rwd_sedan, "sedan as RWD")):
+        for ax in ("0.2", "-0.2"):
+            for test in (("--test", "constant-radius"), ("--test", "constant-speed", "--speed", "80km/h")):
+                j, rc, e = sweep_json(path, "--ax", ax, "--ay-max", "0.7", "--step", "0.05", *test)
+                res = [p["residual"] for p in j["points"]] if j else []
+                typical = sum(r <= 1e-9 for r in res)
+                check(f"{what} --ax {ax} {test[1]}: reconciled as at ax = 0 (max {max(res or [1]):.2g}, "
+                      f"{typical}/{len(res)} points <= 1e-9)",
+                      len(res) >= 10 and max(res) <= 2e-5 and typical >= len(res) - 2, e)
+
 print(f"1..{len(results)}")
 for i, (name, ok, detail) in enumerate(results, 1):
     print(f"{'ok' if ok else 'not ok'} {i} - {name}" + ("" if ok else f"  # {detail}"))
