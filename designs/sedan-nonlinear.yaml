@@ -74,3 +74,10 @@ steering:
     - {speed: 60 km/h,  torque: [0, 1, 2, 3, 4, 5, 6], pressure: [0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6]}
     - {speed: 120 km/h, torque: [0, 1, 2, 3, 4, 5, 6], pressure: [0, 0.03, 0.18, 0.6, 1.6, 3.6, 6.5]}
   kc_includes_steering_compliance: false
+
+# Front-wheel drive and a front-biased brake balance, as designs/sedan.yaml: the --ax
+# analyses and the g-g diagram, whose pure-ay points are this design's sweep limit.
+drive:
+  layout: FWD
+brakes:
+  front_share: 70 %
