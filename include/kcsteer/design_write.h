@@ -54,7 +54,11 @@ KCS_API int kcs_design_format_double(char *buf, size_t size, double x);
  *  - the CG position as the file gave it (a with wheelbase, b with wheelbase, all
  *    three) when that reproduces a and b exactly, else cg_to_front_axle and
  *    cg_to_rear_axle;
- *  - valve curves by torque (a valve angle was converted to torque on loading).
+ *  - valve curves by torque (a valve angle was converted to torque on loading);
+ *  - a tyre property_file instead of the values it sets, while @p v still has them (the
+ *    reload then has the file's tyre, Mz included): as the design gave it when absolute,
+ *    else absolute (a stream has no folder; kcs_design_write_file() writes it relative to
+ *    the target's folder, or as given when that is the design's folder).
  * @p v is not validated: call kcs_vehicle_validate() first if it may be invalid.
  *
  * The text is built in memory first, so on failure nothing is written to @p f.
