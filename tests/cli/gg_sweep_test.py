@@ -98,7 +98,10 @@ def main():
             for layout in ("FWD", "RWD"):
                 path = os.path.join(tmp, "%s-%s.yaml" % (base, layout))
                 with open(path, "w") as f:
-                    f.write(text + "\ndrive: {layout: %s}\nbrakes: {front_share: 70 %%}\n" % layout)
+                    if "\ndrive:\n  layout: FWD\n" in text:  # the design has the sedan's own
+                        f.write(text.replace("\ndrive:\n  layout: FWD\n", "\ndrive:\n  layout: %s\n" % layout))
+                    else:
+                        f.write(text + "\ndrive: {layout: %s}\nbrakes: {front_share: 70 %%}\n" % layout)
                 name = "%s + %s" % (base, layout)
                 lim0 = compare(name, path)
                 check("%s: the pure-ay limit does not depend on the drive" % name,
