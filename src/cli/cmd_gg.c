@@ -12,13 +12,14 @@ static const char help[] =
     "usage: kcsteer gg FILE [--directions N] [--ax G] [--format text|json|csv] [-o FILE]\n"
     "\n"
     "The g-g diagram: in each of N directions of the (ax, ay) plane, from +ax (full\n"
-    "power) counter-clockwise, the largest combined acceleration at which every wheel\n"
-    "keeps its longitudinal and lateral force inside its friction ellipse, and the axle\n"
-    "that reaches it first (front: plough, limit understeer; rear: spin, limit\n"
-    "oversteer). Loads carry the longitudinal (m ax h / L) and lateral load transfer;\n"
-    "the drive split (drive:) or the brake balance (brakes:) shares Fx between the\n"
-    "axles. Directions the design cannot analyse (power without drive:, braking without\n"
-    "brakes:) are reported as not computed. docs/traction.md has the construction.\n"
+    "power) counter-clockwise, the largest combined acceleration at which the steady\n"
+    "turn of 'kcsteer sweep' still exists (its per-wheel model at that ax, 100 km/h),\n"
+    "and the axle that fails first (front: plough, limit understeer; rear: spin, limit\n"
+    "oversteer). The pure-ay points are the sweep's limit ay. The drive split (drive:)\n"
+    "or the brake balance (brakes:) shares Fx between the axles; each driven or braked\n"
+    "axle's lateral curve shrinks by its friction ellipse. Directions the design cannot\n"
+    "analyse (power without drive:, braking without brakes:, tyres without a grip\n"
+    "limit) are reported as not computed. docs/traction.md has the construction.\n"
     "\n"
     "Options:\n"
     "  --directions N  number of directions, 4 to 3600 (default 72: every 5 deg)\n"
@@ -84,9 +85,12 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
             "limiting axle");
     for (size_t k = 0; k < n; k++) {
         if (!isfinite(p[k].ax_mps2)) {
+            const double c = cos(p[k].direction_rad);
             fprintf(f, "%12.1f %10s %10s %12s  not computed (%s)\n", p[k].direction_rad * RAD2DEG,
-                    "-", "-", "-", cos(p[k].direction_rad) > 0.0 ? "no drive: in the design"
-                                                                 : "no brakes: in the design");
+                    "-", "-", "-",
+                    c > 1e-12 && v->drive.layout == KCS_DRIVE_NONE      ? "no drive: in the design"
+                    : c < -1e-12 && !(v->drive.brake_front_share > 0.0) ? "no brakes: in the design"
+                                                                        : "no grip limit: linear tyres");
             continue;
         }
         fprintf(f, "%12.1f %10.4f %10.4f %12.4f  %s\n", p[k].direction_rad * RAD2DEG,

@@ -161,8 +161,18 @@ with tempfile.TemporaryDirectory() as tmp:
           "front at +0.35 g | rear at +0.35 g |" in md, rc)
     check(f"report --ax 0.35: combined_slip front by hand ({cs:.4g} deg/g)",
           cellv and abs(float(cellv) - cs) <= 1e-3 * abs(cs), f"{cellv!r}")
-    check("report --ax 0.35: the limit ay at that ax is listed",
-          "- at ax = +0.35 g the limit ay is " in md)
+    # The limit ay comes from the g-g, the envelope of the sweep's turns: the linear tyres
+    # have no grip limit, so none is listed; on saturating tyres it is.
+    check("report --ax 0.35, linear tyres: no limit ay listed (they have none)",
+          rc == 0 and "the limit ay is" not in md)
+    tyre = "  tyre: {cornering_stiffness: 0.2 1/deg, magic_formula: {peak_friction: 1, shape: 1.3}}\n"
+    mft = os.path.join(tmp, "fwd-mf.yaml")
+    open(mft, "w").write(open(fwd).read().replace(f"  axle_cornering_stiffness: {CF / 1000} kN/rad\n", tyre)
+                         .replace(f"  axle_cornering_stiffness: {CR / 1000} kN/rad\n", tyre))
+    rc, out, e = run("report", mft, "--ax", "0.35", "-o", os.path.join(tmp, "rep-mf"))
+    md = open(os.path.join(tmp, "rep-mf", "report.md")).read() if rc == 0 else ""
+    check("report --ax 0.35, saturating tyres: the limit ay at that ax is listed",
+          "- at ax = +0.35 g the limit ay is " in md, e)
     rc, out, e = run("report", bare, "--ax", "0.2", "-o", os.path.join(tmp, "rep2"))
     check("report --ax without drive: says what to add, exit 1, nothing written", rc == 1 and e ==
           f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
@@ -223,6 +233,26 @@ j, rc, e = sweep_json("designs/coupe-rwd.yaml", "--ax", "0.2", "--ay-max", "0.6"
 check("coupe (RWD) --ax 0.2: reconciled to rounding at every ay",
       j and j["summary"]["max_residual"] < 1e-9 and len(j["points"]) == 7,
       j and j["summary"]["max_residual"])
+
+# With a front longitudinal force (FWD under power, any front braking) each sweep point's
+# budget is taken at the point's own road-wheel steer (kcs_budget_compute_ax_turn()), so the
+# constant-ax sweep meets the sweep's own standard (docs/sweep.md, "Reconciliation"):
+# typically 1e-12 to 1e-9, at most 2e-5 where a point lies within the difference step of a
+# table or valve-curve knot. (It was of order 1e-3 at ay > 0, 1.6e-2 on the sedan at +0.2 g.)
+with tempfile.TemporaryDirectory() as tmp:
+    rwd_sedan = os.path.join(tmp, "sedan-rwd.yaml")
+    open(rwd_sedan, "w").write(open(os.path.join(ROOT, "designs", "sedan.yaml")).read()
+                               .replace("layout: FWD", "layout: RWD"))
+    for path, what in (("designs/sedan.yaml", "sedan (FWD)"), ("designs/coupe-rwd.yaml", "coupe (RWD)"),
+                       (rwd_sedan, "sedan as RWD")):
+        for ax in ("0.2", "-0.2"):
+            for test in (("--test", "constant-radius"), ("--test", "constant-speed", "--speed", "80km/h")):
+                j, rc, e = sweep_json(path, "--ax", ax, "--ay-max", "0.7", "--step", "0.05", *test)
+                res = [p["residual"] for p in j["points"]] if j else []
+                typical = sum(r <= 1e-9 for r in res)
+                check(f"{what} --ax {ax} {test[1]}: reconciled as at ax = 0 (max {max(res or [1]):.2g}, "
+                      f"{typical}/{len(res)} points <= 1e-9)",
+                      len(res) >= 10 and max(res) <= 2e-5 and typical >= len(res) - 2, e)
 
 print(f"1..{len(results)}")
 for i, (name, ok, detail) in enumerate(results, 1):
