@@ -137,7 +137,7 @@ PyObject *kcs_py_metric(PyObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwl[] = {"name", "ay_mps2", "ax_mps2", "speed", NULL};
     const char *name;
-    kcs_metric_args ma = {0.0, 0.0, 0.0};
+    kcs_metric_args ma = {.ay_mps2 = 0.0};
     PyObject *speed_obj = NULL;
     if (!PyArg_ParseTupleAndKeywords(args, kw, "s|ddO", kwl, &name, &ma.ay_mps2, &ma.ax_mps2, &speed_obj))
         return NULL;
