@@ -9,6 +9,6 @@ kcs_report_sources = files(
   'report_correlation.c',
   'report_tyre.c', 'report_kc.c',
   'report.c',
-  'report_vehicle.c',
+  'report_vehicle.c', 'report_steering.c', 'report_dynamics.c',
   'report_spec.c',
 )

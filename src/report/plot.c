@@ -475,11 +475,12 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
     const char *text[KCS_PLOT_MAX_SERIES], *symbol[KCS_PLOT_MAX_SERIES];
     for (size_t s = 0; s < p->n_series && s < KCS_PLOT_MAX_SERIES; s++) {
         const kcs_plot_series *sr = &p->series[s];
-        PLINT col = series_colour(s);
-        int lines = sr->style != KCS_PLOT_POINTS, points = sr->style >= KCS_PLOT_POINTS;
+        int style = (int)sr->style & KCS_PLOT_STYLE_MASK, colour = (int)sr->style >> 4;
+        PLINT col = series_colour(colour > 0 ? (size_t)(colour - 1) : s);
+        int lines = style != KCS_PLOT_POINTS, points = style >= KCS_PLOT_POINTS;
         plcol0(col);
         plwidth(2.0);
-        pllsty(sr->style == KCS_PLOT_DASHED ? 2 : 1);
+        pllsty(style == KCS_PLOT_DASHED ? 2 : 1);
         /* A non-finite value ends a run of the line. */
         size_t i = 0;
         while (lines && i < sr->n) {
@@ -511,7 +512,7 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
         text[s] = text_buf[s];
         opt[s] = (lines ? PL_LEGEND_LINE : 0) | (points ? PL_LEGEND_SYMBOL : 0);
         cols[s] = tcol[s] = col;
-        sty[s] = sr->style == KCS_PLOT_DASHED ? 2 : 1;
+        sty[s] = style == KCS_PLOT_DASHED ? 2 : 1;
         lw[s] = 2.0;
         syms[s] = 1.0;
         symn[s] = 1;

@@ -11,7 +11,7 @@
 
 #include <kcsteer/error.h>
 
-#define KCS_PLOT_MAX_SERIES 8
+#define KCS_PLOT_MAX_SERIES 12
 #define KCS_PLOT_MAX_VLINES 4
 #define KCS_PLOT_MAX_BAR_GROUPS 3
 
@@ -22,12 +22,18 @@ typedef enum kcs_plot_style {
     KCS_PLOT_LINE_POINTS = 3,
 } kcs_plot_style;
 
+/* A style plus KCS_PLOT_COLOUR(i) draws the series in palette colour i (the designs of an
+ * overlay each keep one colour across their curves); without it a series takes the colour
+ * of its place. */
+#define KCS_PLOT_STYLE_MASK 0xF
+#define KCS_PLOT_COLOUR(i) ((kcs_plot_style)(((i) + 1) << 4))
+
 /** One curve: n points (x[i], y[i]); a non-finite value breaks the line. Borrowed. */
 typedef struct kcs_plot_series {
     const char *label;      ///< legend entry
     const double *x, *y;
     size_t n;
-    kcs_plot_style style;
+    kcs_plot_style style;   ///< a kcs_plot_style, optionally + KCS_PLOT_COLOUR(i)
 } kcs_plot_series;
 
 /** A vertical marker line across the plot (a characteristic speed). */

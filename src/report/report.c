@@ -161,6 +161,7 @@ int kcs_report_design(kcs_report_outcome *out, const char *dir, const kcs_design
     const kcs_vehicle *v = kcs_design_vehicle(design);
     char title[256];
     snprintf(title, sizeof title, "kcsteer report: %s", kcs_design_name(design));
+    char stems[KCS_REPORT_MAX_COMPARE + 1][128]; /* the legend names, to the end */
     if (rdoc_open(&r.doc, tmp.path, title, err) == KCS_OK) {
         r.doc.stop = r.opt->stop;
         report_head(&r);
@@ -170,7 +171,6 @@ int kcs_report_design(kcs_report_outcome *out, const char *dir, const kcs_design
         if (r.opt->n_compare > 0) {
             /* Columns are headed by file names: design names are sentences. */
             const kcs_vehicle *vs[KCS_REPORT_MAX_COMPARE + 1] = {v};
-            char stems[KCS_REPORT_MAX_COMPARE + 1][128];
             const char *names[KCS_REPORT_MAX_COMPARE + 1];
             size_t n = r.opt->n_compare < KCS_REPORT_MAX_COMPARE ? r.opt->n_compare
                                                                  : KCS_REPORT_MAX_COMPARE;
@@ -180,6 +180,12 @@ int kcs_report_design(kcs_report_outcome *out, const char *dir, const kcs_design
                 names[i] = file_stem(stems[i], sizeof stems[i], kcs_design_path(di));
             }
             kcs_report__compare(&r.doc, "compare", "Side by side", n + 1, vs, names);
+            r.n_over = n; /* and on every curve chart below */
+            for (size_t i = 0; i <= n; i++) {
+                if (i)
+                    r.over[i - 1] = vs[i];
+                r.name[i] = names[i];
+            }
         }
         vehicle_sections(&r, v, NULL);
         kcs_report__tyres(&r.doc, design);
@@ -248,6 +254,12 @@ int kcs_report_spec(kcs_report_outcome *out, const char *dir, const kcs_spec *sp
         rdoc_heading(&r.doc, 1, "optimised", "The %s design", what);
         section_summary(&r, best, kcs_design_name(spec->base), spec->design_path,
                         res.optimum ? what : NULL, spec->name, spec->path);
+        if (res.optimum) { /* the baseline beside it on every curve chart */
+            r.n_over = 1;
+            r.over[0] = base;
+            r.name[0] = what;
+            r.name[1] = "baseline";
+        }
         vehicle_sections(&r, best, spec);
     }
     rc = rdoc_close(&r.doc);

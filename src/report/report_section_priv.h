@@ -27,7 +27,32 @@ typedef struct rep {
     rdoc doc;
     const kcs_report_options *opt;
     kcs_error *err;
+    /* The designs a curve chart overlays on the report's own (--compare, or a spec's
+     * baseline under its optimised design): 0 for the report's design alone. */
+    size_t n_over;
+    const kcs_vehicle *over[KCS_REPORT_MAX_COMPARE];
+    const char *name[KCS_REPORT_MAX_COMPARE + 1]; ///< legend names; [0] the report's design
 } rep;
+
+/* Design @p j of a curve chart: 0 the report's @p v, then the overlaid ones. */
+static inline const kcs_vehicle *rep_design(const rep *r, const kcs_vehicle *v, size_t j)
+{
+    return j ? r->over[j - 1] : v;
+}
+
+/* A series label: @p what alone for a design alone; with overlays the design's name, and
+ * @p what after it when given ("sedan: 60 km/h"). */
+static inline const char *rep_label(char *buf, size_t size, const rep *r, size_t j,
+                                    const char *what)
+{
+    if (!r->n_over)
+        return what;
+    if (what)
+        snprintf(buf, size, "%s: %s", r->name[j], what);
+    else
+        snprintf(buf, size, "%s", r->name[j]);
+    return buf;
+}
 
 static inline void progress(rep *r, const char *what)
 {

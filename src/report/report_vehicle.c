@@ -82,361 +82,226 @@ int kcs_report__budget(rep *r, const kcs_vehicle *v, kcs_budget *out)
 
 /* ---- nonlinear steady-state cornering ---- */
 
+/* The constant-radius curves of one design, in report units. */
+enum { SW_AY, SW_KT, SW_KS, SW_KB, SW_SWA, SW_ACK, SW_HD, SW_ROLL, SW_FZ, SW_N = SW_FZ + 4 };
+typedef struct sweep_curves {
+    size_t n;
+    double *c[SW_N];
+    kcs_sweep_summary sum;
+    int has_ratio;
+} sweep_curves;
+
+/* KCS_OK, or the sweep's error (then nothing is left allocated). */
+static int sweep_curves_compute(sweep_curves *out, const kcs_vehicle *v, kcs_error *e)
+{
+    kcs_sweep_options so = KCS_SWEEP_OPTIONS_INIT;
+    size_t cap = kcs_sweep_capacity(v, &so);
+    kcs_sweep_point *pt = cap ? malloc(cap * sizeof *pt) : NULL;
+    double *buf = cap ? malloc(SW_N * cap * sizeof *buf) : NULL;
+    *out = (sweep_curves){0};
+    if (!pt || !buf) {
+        free(pt), free(buf);
+        return kcs_error_set(e, KCS_ENOMEM, NOLOC, "out of memory");
+    }
+    int rc = kcs_sweep_compute(pt, cap, &out->sum, v, &so, e);
+    if (rc != KCS_OK) {
+        free(pt), free(buf);
+        return rc;
+    }
+    for (int k = 0; k < SW_N; k++)
+        out->c[k] = buf + (size_t)k * cap;
+    double ratio = kcs_steering_ratio(&v->steering);
+    out->has_ratio = ratio > 0.0;
+    double N = out->has_ratio ? ratio : 1.0;
+    out->n = out->sum.n_points;
+    for (size_t i = 0; i < out->n; i++) {
+        out->c[SW_AY][i] = pt[i].ay_mps2 / G;
+        out->c[SW_KT][i] = pt[i].k_tangent_rad_per_mps2 * DEG_PER_G;
+        out->c[SW_KS][i] = i ? pt[i].k_secant_rad_per_mps2 * DEG_PER_G : out->c[SW_KT][i];
+        out->c[SW_KB][i] = pt[i].k_rad_per_mps2 * DEG_PER_G;
+        out->c[SW_SWA][i] = N * pt[i].steer_rad * DEG;
+        out->c[SW_ACK][i] = N * pt[i].ackermann_steer_rad * DEG;
+        out->c[SW_HD][i] = pt[i].handling_rad * DEG;
+        out->c[SW_ROLL][i] = pt[i].roll_rad * DEG;
+        for (int w = 0; w < 4; w++)
+            out->c[SW_FZ + w][i] = pt[i].wheel_load_n[w];
+    }
+    free(pt);
+    return KCS_OK;
+}
+
+/* One series per design of curve @p y against @p x ("sedan", "sedan-nonlinear"). */
+static void per_design(kcs_plot *p, const rep *r, const sweep_curves *sc, size_t nd, int x, int y,
+                       kcs_plot_style style)
+{
+    for (size_t j = 0; j < nd && p->n_series < KCS_PLOT_MAX_SERIES; j++)
+        if (sc[j].n)
+            p->series[p->n_series++] = (kcs_plot_series){r->name[j], sc[j].c[x], sc[j].c[y],
+                                                         sc[j].n, style | KCS_PLOT_COLOUR(j)};
+}
+
+static void sweep_charts(rep *r, const sweep_curves *sc, size_t nd)
+{
+    rdoc *d = &r->doc;
+    const sweep_curves *s0 = &sc[0];
+    double *ay = s0->c[SW_AY];
+    size_t n = s0->n;
+    kcs_plot p = {.title = "Understeer gradient vs lateral acceleration",
+                  .xlabel = "lateral acceleration (g)", .ylabel = "understeer gradient K (deg/g)",
+                  .zero_y = 1};
+    if (r->n_over) {
+        per_design(&p, r, sc, nd, SW_AY, SW_KT, KCS_PLOT_LINE);
+    } else {
+        p.n_series = 3;
+        p.series[0] = (kcs_plot_series){"K tangent d(delta - L/R)/d(ay)", ay, s0->c[SW_KT], n, KCS_PLOT_LINE};
+        p.series[1] = (kcs_plot_series){"K secant (delta - L/R)/ay", ay, s0->c[SW_KS], n, KCS_PLOT_DASHED};
+        p.series[2] = (kcs_plot_series){"K from the budget rows", ay, s0->c[SW_KB], n, KCS_PLOT_POINTS};
+    }
+    rdoc_figure(d, "k-vs-ay", &p, r->n_over ? "K tangent d(delta - L/R)/d(ay) of each design "
+                                              "along the constant-radius test."
+                                            : "K along the constant-radius test: tangent, secant, "
+                                              "and the sum of the budget rows at each point.");
+    int ratio = s0->has_ratio;
+    kcs_plot s = {.title = ratio ? "Steering-wheel angle vs lateral acceleration"
+                                 : "Road-wheel steer vs lateral acceleration",
+                  .xlabel = "lateral acceleration (g)",
+                  .ylabel = ratio ? "steering-wheel angle (deg)" : "road-wheel steer (deg)",
+                  .zero_y = 1};
+    if (r->n_over) {
+        per_design(&s, r, sc, nd, SW_AY, SW_SWA, KCS_PLOT_LINE);
+    } else {
+        s.n_series = 2;
+        s.series[0] = (kcs_plot_series){"steady state", ay, s0->c[SW_SWA], n, KCS_PLOT_LINE};
+        s.series[1] = (kcs_plot_series){"Ackermann (L/R)", ay, s0->c[SW_ACK], n, KCS_PLOT_DASHED};
+    }
+    rdoc_figure(d, "swa-vs-ay", &s, r->n_over ? "Constant-radius test, each design with its own "
+                                                "steering ratio (a design without one: road-wheel "
+                                                "steer)."
+                                              : "Constant-radius test: the slope above the "
+                                                "Ackermann line is the understeer (times the "
+                                                "steering ratio).");
+    kcs_plot h = {.title = "Handling diagram", .xlabel = "L/R - delta (deg)",
+                  .ylabel = "lateral acceleration (g)", .zero_y = 1};
+    if (r->n_over)
+        per_design(&h, r, sc, nd, SW_HD, SW_AY, KCS_PLOT_LINE);
+    else
+        h.n_series = 1, h.series[0] = (kcs_plot_series){NULL, s0->c[SW_HD], ay, n, KCS_PLOT_LINE};
+    rdoc_figure(d, "handling-diagram", &h, "Handling diagram (Pacejka ch. 1): lateral acceleration "
+                                           "against L/R - delta; leaning left is understeer.");
+    kcs_plot ro = {.title = "Body roll angle vs lateral acceleration",
+                   .xlabel = "lateral acceleration (g)", .ylabel = "roll angle (deg)", .zero_y = 1};
+    if (r->n_over)
+        per_design(&ro, r, sc, nd, SW_AY, SW_ROLL, KCS_PLOT_LINE);
+    else
+        ro.n_series = 1, ro.series[0] = (kcs_plot_series){NULL, ay, s0->c[SW_ROLL], n, KCS_PLOT_LINE};
+    rdoc_figure(d, "roll-vs-ay", &ro, "Body roll toward the outside of the turn along the "
+                                      "constant-radius test; its slope at 0 g is the roll gradient.");
+    static const char *const wheel[4] = {"front outer", "front inner", "rear outer", "rear inner"};
+    kcs_plot wl = {.title = "Wheel loads vs lateral acceleration", .xlabel = "lateral acceleration (g)",
+                   .ylabel = "vertical wheel load Fz (N)", .zero_y = 1, .n_series = 4};
+    for (int w = 0; w < 4; w++)
+        wl.series[w] = (kcs_plot_series){wheel[w], ay, s0->c[SW_FZ + w], n,
+                                         w % 2 ? KCS_PLOT_DASHED : KCS_PLOT_LINE};
+    char wcap[256];
+    snprintf(wcap, sizeof wcap, "The four wheel loads along the constant-radius test (lateral load "
+                                "transfer from the roll stiffness distribution and roll centres)%s%s.",
+             r->n_over ? ", of " : "", r->n_over ? r->name[0] : "");
+    rdoc_figure(d, "wheel-loads-vs-ay", &wl, wcap);
+}
+
 void kcs_report__sweep(rep *r, const kcs_vehicle *v)
 {
     rdoc *d = &r->doc;
     rdoc_heading(d, 2, "cornering", "Steady-state cornering (ISO 4138 constant radius)");
-    kcs_sweep_options so = KCS_SWEEP_OPTIONS_INIT;
-    size_t cap = kcs_sweep_capacity(v, &so);
-    kcs_sweep_point *pt = cap ? malloc(cap * sizeof *pt) : NULL;
-    double *buf = cap ? malloc(8 * cap * sizeof *buf) : NULL;
-    kcs_sweep_summary sum;
+    sweep_curves sc[KCS_REPORT_MAX_COMPARE + 1];
+    size_t nd = 1 + r->n_over;
     kcs_error e = {0};
-    if (!pt || !buf) {
-        free(pt), free(buf);
+    int rc = sweep_curves_compute(&sc[0], v, &e);
+    if (rc == KCS_ENOMEM) {
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
-    if (kcs_sweep_compute(pt, cap, &sum, v, &so, &e) != KCS_OK) {
+    if (rc != KCS_OK) {
         note_error(r, "The sweep", &e);
-        free(pt), free(buf);
         return;
-    }
-    size_t n = sum.n_points;
-    double *ay = buf, *kt = buf + cap, *ks = buf + 2 * cap, *kb = buf + 3 * cap;
-    double *swa = buf + 4 * cap, *ack = buf + 5 * cap, *hd = buf + 6 * cap;
-    double ratio = kcs_steering_ratio(&v->steering);
-    int has_ratio = ratio > 0.0;
-    double N = has_ratio ? ratio : 1.0;
-    for (size_t i = 0; i < n; i++) {
-        ay[i] = pt[i].ay_mps2 / G;
-        kt[i] = pt[i].k_tangent_rad_per_mps2 * DEG_PER_G;
-        ks[i] = i ? pt[i].k_secant_rad_per_mps2 * DEG_PER_G : kt[i];
-        kb[i] = pt[i].k_rad_per_mps2 * DEG_PER_G;
-        swa[i] = N * pt[i].steer_rad * DEG;
-        ack[i] = N * pt[i].ackermann_steer_rad * DEG;
-        hd[i] = pt[i].handling_rad * DEG;
     }
     rdoc_para(d, "Radius %.4g m, lateral acceleration from 0 g in steps of %.3g g: %s. Largest "
                  "reconciliation residual between the budget rows and the numerical solve: %.2g.",
-              sum.radius_m, sum.ay_step_mps2 / G, sum.message, sum.max_residual);
-    kcs_plot p = {.title = "Understeer gradient vs lateral acceleration",
-                  .xlabel = "lateral acceleration (g)", .ylabel = "understeer gradient K (deg/g)",
-                  .zero_y = 1, .n_series = 3,
-                  .series = {{"K tangent d(delta - L/R)/d(ay)", ay, kt, n, KCS_PLOT_LINE},
-                             {"K secant (delta - L/R)/ay", ay, ks, n, KCS_PLOT_DASHED},
-                             {"K from the budget rows", ay, kb, n, KCS_PLOT_POINTS}}};
-    rdoc_figure(d, "k-vs-ay", &p, "K along the constant-radius test: tangent, secant, and the sum "
-                                  "of the budget rows at each point.");
-    kcs_plot s = {.title = has_ratio ? "Steering-wheel angle vs lateral acceleration"
-                                     : "Road-wheel steer vs lateral acceleration",
-                  .xlabel = "lateral acceleration (g)",
-                  .ylabel = has_ratio ? "steering-wheel angle (deg)" : "road-wheel steer (deg)",
-                  .zero_y = 1, .n_series = 2,
-                  .series = {{"steady state", ay, swa, n, KCS_PLOT_LINE},
-                             {"Ackermann (L/R)", ay, ack, n, KCS_PLOT_DASHED}}};
-    rdoc_figure(d, "swa-vs-ay", &s, "Constant-radius test: the slope above the Ackermann line is "
-                                    "the understeer (times the steering ratio).");
-    kcs_plot h = {.title = "Handling diagram", .xlabel = "L/R - delta (deg)",
-                  .ylabel = "lateral acceleration (g)", .zero_y = 1, .n_series = 1,
-                  .series = {{NULL, hd, ay, n, KCS_PLOT_LINE}}};
-    rdoc_figure(d, "handling-diagram", &h, "Handling diagram (Pacejka ch. 1): lateral acceleration "
-                                           "against L/R - delta; leaning left is understeer.");
-    free(pt), free(buf);
-}
-
-/* ---- the steering system ---- */
-
-void kcs_report__steering(rep *r, const kcs_vehicle *v)
-{
-    rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "steering", "Steering system");
-    if (!(kcs_steering_ratio(&v->steering) > 0.0)) {
-        rdoc_callout(d, "note", "The design gives no steering ratio (`steering.ratio`, or a rack c-factor and steering arm): no steering-system curves.");
-        return;
+              sc[0].sum.radius_m, sc[0].sum.ay_step_mps2 / G, sc[0].sum.message, sc[0].sum.max_residual);
+    for (size_t j = 1; j < nd; j++) {
+        kcs_error ej = {0};
+        if (sweep_curves_compute(&sc[j], r->over[j - 1], &ej) != KCS_OK)
+            rdoc_callout(d, "note", "The sweep of %s could not be computed: %s", r->name[j], ej.message);
     }
-    kcs_steering_curves *c = malloc(sizeof *c);
-    double *buf = malloc(12 * KCS_STEERING_CURVE_MAX * sizeof *buf);
-    kcs_error e = {0};
-    if (!c || !buf) {
-        free(c), free(buf);
-        r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
-        return;
-    }
-    if (kcs_steering_curves_compute(c, v, NULL, &e) != KCS_OK) {
-        note_error(r, "The steering curves", &e);
-        free(c), free(buf);
-        return;
-    }
-    enum { M = KCS_STEERING_CURVE_MAX };
-    double *ay = buf, *tq = buf + M, *tw = buf + 2 * M, *tr = buf + 3 * M, *us = buf + 4 * M,
-           *ust = buf + 5 * M;
-    for (size_t i = 0; i < c->ay_n; i++) {
-        ay[i] = c->ay[i].ay_mps2 / G;
-        tq[i] = c->ay[i].point.steering_wheel_torque_nm;
-        tw[i] = c->ay[i].steering_wheel_torque_winding_nm;
-        tr[i] = c->ay[i].steering_wheel_torque_returning_nm;
-        us[i] = c->ay[i].understeer_rad_per_mps2 * DEG_PER_G;
-        ust[i] = c->ay[i].understeer_total_rad_per_mps2 * DEG_PER_G;
-    }
-    rdoc_para(d, "At %.4g km/h. Steering-wheel torque gradient %.4g N*m/g at 0 g and %.4g N*m/g "
-                 "at 0.1 g (frictionless).",
-              c->speed_mps * KMH, c->torque_gradient_0g_nm_per_mps2 * G,
-              c->torque_gradient_01g_nm_per_mps2 * G);
-    kcs_plot t = {.title = "Steering-wheel torque vs lateral acceleration",
-                  .xlabel = "lateral acceleration (g)", .ylabel = "steering-wheel torque (N*m)",
-                  .zero_y = 1, .n_series = 3,
-                  .series = {{"quasi-static, no friction", ay, tq, c->ay_n, KCS_PLOT_LINE},
-                             {"winding on (with friction)", ay, tw, c->ay_n, KCS_PLOT_DASHED},
-                             {"returning (with friction)", ay, tr, c->ay_n, KCS_PLOT_DASHED}}};
-    rdoc_figure(d, "torque-vs-ay", &t, "Steering-wheel torque; friction splits it into a winding "
-                                       "and a returning branch.");
-    kcs_plot u = {.title = "Steering-system understeer vs lateral acceleration",
-                  .xlabel = "lateral acceleration (g)", .ylabel = "steering-system understeer (deg/g)",
-                  .zero_y = 1, .n_series = 2,
-                  .series = {{"budget row (compliance x m_f)", ay, us, c->ay_n, KCS_PLOT_LINE},
-                             {"whole steer gradient (compliance x F_f)", ay, ust, c->ay_n,
-                              KCS_PLOT_DASHED}}};
-    rdoc_figure(d, "steering-understeer", &u, "Tangent steering-system understeer: it falls as "
-                                              "the assist stiffens the system (docs/steering.md).");
-    if (c->valve_n > 0) {
-        double *vt = buf + 6 * M, *va = buf + 7 * M, *vp = buf + 8 * M;
-        double *ot = buf + 9 * M, *oa = buf + 10 * M, *op = buf + 11 * M;
-        for (size_t i = 0; i < c->valve_n; i++) {
-            vt[i] = c->valve[i].torsion_bar_torque_nm;
-            va[i] = c->valve[i].valve_angle_rad * DEG;
-            vp[i] = c->valve[i].assist_pressure_pa / 1e5;
-        }
-        /* Operating points at 0.1 g steps up to 0.6 g. */
-        size_t no = 0;
-        for (size_t i = 0; i < c->ay_n && no < 6; i++) {
-            double level = 0.1 * (double)(no + 1);
-            if (fabs(ay[i] - level) < 1e-9) {
-                ot[no] = c->ay[i].point.torsion_bar_torque_nm;
-                oa[no] = c->ay[i].point.valve_angle_rad * DEG;
-                op[no] = c->ay[i].point.assist_pressure_pa / 1e5;
-                no++;
-            }
-        }
-        char at_speed[64];
-        snprintf(at_speed, sizeof at_speed, "valve curve at %.4g km/h", c->speed_mps * KMH);
-        kcs_plot vp1 = {.title = "Valve curve: assist pressure vs torsion-bar torque",
-                        .xlabel = "torsion-bar torque (N*m)", .ylabel = "assist pressure (bar)",
-                        .zero_y = 1, .n_series = 2,
-                        .series = {{at_speed, vt, vp, c->valve_n, KCS_PLOT_LINE},
-                                   {"operating points 0.1 g ... 0.6 g", ot, op, no, KCS_PLOT_POINTS}}};
-        /* A speed-indexed family: each of its curves too (up to six), dashed. */
-        enum { FAM = KCS_PLOT_MAX_SERIES - 2 };
-        double *fam = malloc(FAM * c->valve_n * sizeof *fam);
-        char fam_label[FAM][64];
-        const kcs_steering *st = &v->steering;
-        for (size_t k = 0; fam && k < st->valve_family_n && k < FAM; k++) {
-            double uk = st->valve_family_speed_mps[k];
-            for (size_t i = 0; i < c->valve_n; i++)
-                fam[k * c->valve_n + i] = kcs_steering_assist_pressure(st, vt[i], uk, NULL) / 1e5;
-            snprintf(fam_label[k], sizeof fam_label[k], "family curve at %.4g km/h", uk * KMH);
-            vp1.series[vp1.n_series++] =
-                (kcs_plot_series){fam_label[k], vt, fam + k * c->valve_n, c->valve_n, KCS_PLOT_DASHED};
-        }
-        rdoc_figure(d, "valve-torque", &vp1, "Assist pressure against torsion-bar torque, with the "
-                                             "cornering operating points marked.");
-        free(fam);
-        kcs_plot vp2 = {.title = "Valve curve: assist pressure vs valve angle",
-                        .xlabel = "valve angle (deg)", .ylabel = "assist pressure (bar)",
-                        .zero_y = 1, .n_series = 2,
-                        .series = {{at_speed, va, vp, c->valve_n, KCS_PLOT_LINE},
-                                   {"operating points 0.1 g ... 0.6 g", oa, op, no, KCS_PLOT_POINTS}}};
-        rdoc_figure(d, "valve-angle", &vp2, "Assist pressure against valve (torsion-bar) angle, "
-                                            "with the same operating points.");
-    } else {
-        rdoc_para(d, "Manual steering: no valve curve.");
-    }
-    free(c), free(buf);
-}
-
-/* ---- 2-DOF dynamics ---- */
-
-typedef struct dyn_ctx {
-    kcs_budget b;
-    kcs_bicycle bike;
-    double vmax;        ///< highest speed shown, m/s
-} dyn_ctx;
-
-static void speed_marks(kcs_plot *p, const kcs_budget *b, double scale)
-{
-    if (isfinite(b->characteristic_speed_mps)) {
-        p->vline[p->n_vlines++] = (kcs_plot_vline){b->characteristic_speed_mps * scale,
-                                                    "characteristic speed"};
-    }
-    if (isfinite(b->critical_speed_mps))
-        p->vline[p->n_vlines++] = (kcs_plot_vline){b->critical_speed_mps * scale, "critical speed"};
-}
-
-static void section_gains(rep *r, const dyn_ctx *x)
-{
-    rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "gains", "Steady-state gains vs speed");
-    enum { NS = 80 };
-    double u[NS], yaw[NS], lat[NS];
-    for (int i = 0; i < NS; i++) {
-        double U = x->vmax * (double)(i + 1) / NS;
-        kcs_gains gn;
-        kcs_bicycle_gains(&gn, &x->bike, U);
-        u[i] = U * KMH;
-        int beyond = isfinite(x->b.critical_speed_mps) && U > 0.97 * x->b.critical_speed_mps;
-        yaw[i] = beyond ? (double)NAN : gn.yaw_rate_gain_per_s;
-        lat[i] = beyond ? (double)NAN : gn.lateral_acceleration_gain_mps2_per_rad / G / DEG;
-    }
-    rdoc_para(d, "Gains per road-wheel angle of the 2-DOF model with the budget's effective "
-                 "axle stiffnesses; the yaw-rate gain peaks at the characteristic speed. Near "
-                 "and beyond a critical speed the gains are not drawn.");
-    kcs_plot p = {.title = "Yaw-rate gain vs speed", .xlabel = "speed (km/h)",
-                  .ylabel = "yaw-rate gain r/delta (1/s)", .zero_y = 1, .n_series = 1,
-                  .series = {{"r/delta", u, yaw, NS, KCS_PLOT_LINE}}};
-    speed_marks(&p, &x->b, KMH);
-    rdoc_figure(d, "yaw-gain", &p, "Steady-state yaw-rate gain per road-wheel angle.");
-    kcs_plot q = {.title = "Lateral-acceleration gain vs speed", .xlabel = "speed (km/h)",
-                  .ylabel = "lateral-acceleration gain ay/delta (g/deg)", .zero_y = 1,
-                  .n_series = 1, .series = {{"ay/delta", u, lat, NS, KCS_PLOT_LINE}}};
-    speed_marks(&q, &x->b, KMH);
-    rdoc_figure(d, "ay-gain", &q, "Steady-state lateral-acceleration gain per road-wheel angle.");
-}
-
-static void section_modes(rep *r, const dyn_ctx *x)
-{
-    rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "modes", "Eigenvalues vs speed");
-    enum { NS = 60 };
-    double re0[NS], im0[NS], re1[NS], im1[NS];
-    double lo = 20.0 / KMH;
-    for (int i = 0; i < NS; i++) {
-        double U = lo + (x->vmax - lo) * (double)i / (NS - 1);
-        kcs_modes m;
-        kcs_bicycle_modes(&m, &x->bike, U);
-        re0[i] = m.eig_re[0], im0[i] = m.eig_im[0];
-        re1[i] = m.eig_re[1], im1[i] = m.eig_im[1];
-    }
-    kcs_plot p = {.title = "Root locus, 20 km/h to the top speed",
-                  .xlabel = "real part (1/s)", .ylabel = "imaginary part (rad/s)", .n_series = 2,
-                  .series = {{"eigenvalue 1", re0, im0, NS, KCS_PLOT_LINE_POINTS},
-                             {"eigenvalue 2", re1, im1, NS, KCS_PLOT_LINE_POINTS}}};
-    char cap[160];
-    snprintf(cap, sizeof cap, "Eigenvalues of the 2-DOF state matrix from 20 to %.0f km/h; a real "
-                              "part above 0 is unstable.", x->vmax * KMH);
-    rdoc_figure(d, "root-locus", &p, cap);
-    const char *hdr[] = {"speed (km/h)", "eigenvalues (1/s)", "natural frequency (Hz)",
-                         "damping ratio (1)", "stable"};
-    rdoc_table_begin(d, 5, hdr);
-    static const double speeds[] = {40, 80, 120, 160};
-    for (size_t i = 0; i < N_(speeds); i++) {
-        kcs_modes m;
-        kcs_bicycle_modes(&m, &x->bike, speeds[i] / KMH);
-        char s[16], ev[96], fn[32], z[32];
-        snprintf(s, sizeof s, "%.0f", speeds[i]);
-        if (m.oscillatory)
-            snprintf(ev, sizeof ev, "%.4g +/- %.4gj", m.eig_re[0], m.eig_im[0]);
-        else
-            snprintf(ev, sizeof ev, "%.4g, %.4g", m.eig_re[0], m.eig_re[1]);
-        rdoc_table_row(d, (const char *[]){s, ev, rfmt(fn, sizeof fn, m.natural_frequency_hz, 4),
-                                           rfmt(z, sizeof z, m.damping_ratio, 4),
-                                           m.stable ? "yes" : "no"});
-    }
-    rdoc_table_end(d);
-}
-
-static void section_bode(rep *r, const dyn_ctx *x)
-{
-    rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "frequency-response", "Frequency response");
-    double sp[2] = {60.0 / KMH, 120.0 / KMH};
-    if (isfinite(x->b.critical_speed_mps) && x->b.critical_speed_mps < 130.0 / KMH)
-        sp[0] = 0.4 * x->b.critical_speed_mps, sp[1] = 0.8 * x->b.critical_speed_mps;
-    enum { NF = 100 };
-    double f[NF], ym[2][NF], yp[2][NF], am[2][NF], ap[2][NF];
-    for (int i = 0; i < NF; i++)
-        f[i] = 0.05 * pow(100.0, (double)i / (NF - 1)); /* 0.05 to 5 Hz */
-    char lab[2][48];
-    for (int k = 0; k < 2; k++) {
-        kcs_freq_point fp[NF];
-        kcs_bicycle_frequency_response(fp, &x->bike, sp[k], f, NF);
-        for (int i = 0; i < NF; i++) {
-            ym[k][i] = fp[i].yaw_rate_gain_per_s;
-            yp[k][i] = fp[i].yaw_rate_phase_deg;
-            am[k][i] = fp[i].lateral_acceleration_gain_mps2_per_rad / G / DEG;
-            ap[k][i] = fp[i].lateral_acceleration_phase_deg;
-        }
-        snprintf(lab[k], sizeof lab[k], "%.0f km/h", sp[k] * KMH);
-    }
-    rdoc_para(d, "Per road-wheel angle, at %s and %s, 0.05 to 5 Hz.", lab[0], lab[1]);
-    struct { const char *id, *title, *ylabel; double (*y)[NF]; } figs[] = {
-        {"bode-yaw-gain", "Yaw-rate response: gain", "yaw-rate gain |r/delta| (1/s)", ym},
-        {"bode-yaw-phase", "Yaw-rate response: phase", "yaw-rate phase (deg)", yp},
-        {"bode-ay-gain", "Lateral-acceleration response: gain", "lateral-acceleration gain |ay/delta| (g/deg)", am},
-        {"bode-ay-phase", "Lateral-acceleration response: phase", "lateral-acceleration phase (deg)", ap},
-    };
-    for (size_t i = 0; i < N_(figs); i++) {
-        kcs_plot p = {.title = figs[i].title, .xlabel = "frequency (Hz)", .ylabel = figs[i].ylabel,
-                      .log_x = 1, .n_series = 2,
-                      .series = {{lab[0], f, figs[i].y[0], NF, KCS_PLOT_LINE},
-                                 {lab[1], f, figs[i].y[1], NF, KCS_PLOT_DASHED}}};
-        rdoc_figure(d, figs[i].id, &p, figs[i].title);
-    }
-}
-
-static void section_step(rep *r, const dyn_ctx *x)
-{
-    rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "step-steer", "Step-steer response");
-    double U = 100.0 / KMH;
-    if (isfinite(x->b.critical_speed_mps) && x->b.critical_speed_mps < 125.0 / KMH)
-        U = 0.8 * x->b.critical_speed_mps;
-    enum { NT = 301 };
-    double t[NT], yr[NT], ay[NT], nr[NT], na[NT];
-    kcs_step_result s;
-    kcs_error e = {0};
-    double steer = 1.0 / DEG;
-    if (kcs_bicycle_step_response(&s, &x->bike, U, steer, 3.0, 0.01, t, yr, ay, NULL, NT, &e)) {
-        note_error(r, "The step response", &e);
-        return;
-    }
-    for (size_t i = 0; i < s.n; i++) {
-        nr[i] = yr[i] / s.steady_yaw_rate_radps;
-        na[i] = ay[i] / s.steady_lateral_acceleration_mps2;
-    }
-    char a[32], b2[32], c[32], dd[32];
-    rdoc_para(d, "An ideal 1 deg road-wheel step at t = 0 from straight running at %.4g km/h "
-                 "(2-DOF model, GSL rkf45). Steady state: yaw rate %.4g deg/s, lateral "
-                 "acceleration %.4g g. 90 %% response time: yaw rate %s s, lateral acceleration "
-                 "%s s; yaw-rate peak at %s s, overshoot %s %%.",
-              U * KMH, s.steady_yaw_rate_radps * DEG, s.steady_lateral_acceleration_mps2 / G,
-              rfmt(a, sizeof a, s.yaw_rate_response_time_s, 4),
-              rfmt(b2, sizeof b2, s.lateral_acceleration_response_time_s, 4),
-              rfmt(c, sizeof c, s.yaw_rate_peak_time_s, 4),
-              rfmt(dd, sizeof dd, 100.0 * s.yaw_rate_overshoot, 4));
-    kcs_plot p = {.title = "Step-steer response", .xlabel = "time (s)",
-                  .ylabel = "response / steady-state value (1)", .zero_y = 1, .n_series = 2,
-                  .series = {{"yaw rate", t, nr, s.n, KCS_PLOT_LINE},
-                             {"lateral acceleration", t, na, s.n, KCS_PLOT_DASHED}}};
-    rdoc_figure(d, "step", &p, "Yaw rate and lateral acceleration after the step, each over its "
-                               "steady-state value.");
-}
-
-void kcs_report__dynamics(rep *r, const kcs_vehicle *v, const kcs_budget *b)
-{
-    dyn_ctx x = {.b = *b};
-    kcs_budget_bicycle(&x.bike, v, &x.b);
-    x.vmax = 200.0 / KMH;
-    if (isfinite(x.b.critical_speed_mps) && x.b.critical_speed_mps < 0.9 * x.vmax)
-        x.vmax = 1.2 * x.b.critical_speed_mps;
-    progress(r, "gains and eigenvalues");
-    section_gains(r, &x);
-    section_modes(r, &x);
-    progress(r, "frequency and step response");
-    section_bode(r, &x);
-    section_step(r, &x);
+    sweep_charts(r, sc, nd);
+    for (size_t j = 0; j < nd; j++)
+        free(sc[j].c[0]);
 }
 
 /* ---- on-centre ---- */
+
+/* The weave's last cycle in report units: SWA (deg), torque (N*m), ay (g); NULL on no memory. */
+static double *weave_loop(const kcs_oncentre_result *o)
+{
+    size_t n = o->n;
+    double *buf = malloc(3 * (n ? n : 1) * sizeof *buf);
+    for (size_t i = 0; buf && i < n; i++) {
+        buf[i] = o->loop[i].steering_wheel_angle_rad * DEG;
+        buf[n + i] = o->loop[i].steering_wheel_torque_nm;
+        buf[2 * n + i] = o->loop[i].lateral_acceleration_mps2 / G;
+    }
+    return buf;
+}
+
+/* The three loops of @p o0 (the report's design) and of each overlaid design with steering. */
+static void weave_charts(rep *r, const kcs_oncentre_result *o0)
+{
+    rdoc *d = &r->doc;
+    double *loop[KCS_REPORT_MAX_COMPARE + 1] = {weave_loop(o0)};
+    size_t n[KCS_REPORT_MAX_COMPARE + 1] = {o0->n};
+    kcs_oncentre_result *o = r->n_over ? malloc(sizeof *o) : NULL;
+    for (size_t j = 1; o && j <= r->n_over; j++) {
+        kcs_error e = {0};
+        if (!(kcs_steering_ratio(&r->over[j - 1]->steering) > 0.0) ||
+            kcs_oncentre_compute(o, r->over[j - 1], NULL, &e) != KCS_OK) {
+            if (rdoc_stopped(d))
+                break;
+            continue;
+        }
+        loop[j] = weave_loop(o);
+        n[j] = loop[j] ? o->n : 0;
+    }
+    free(o);
+    if (!loop[0] || (r->n_over && !o)) {
+        r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
+    } else {
+        static const struct { const char *id, *title, *xlabel, *ylabel, *caption; int x, y; } fig[3] = {
+            {"weave-torque-ay", "Weave: steering-wheel torque vs lateral acceleration",
+             "lateral acceleration (g)", "steering-wheel torque (N*m)",
+             "Torque against lateral acceleration: the loop width at 0 g is the torque at 0 g, at "
+             "0 N*m the ay deadband.", 2, 1},
+            {"weave-torque-swa", "Weave: steering-wheel torque vs steering-wheel angle",
+             "steering-wheel angle (deg)", "steering-wheel torque (N*m)",
+             "Torque against steering-wheel angle: the loop width at 0 N*m is the torque deadband.",
+             0, 1},
+            {"weave-ay-swa", "Weave: lateral acceleration vs steering-wheel angle",
+             "steering-wheel angle (deg)", "lateral acceleration (g)",
+             "Lateral acceleration against steering-wheel angle: the loop width at 0 g is the "
+             "hysteresis.", 0, 2},
+        };
+        for (int k = 0; k < 3; k++) {
+            kcs_plot p = {.title = fig[k].title, .xlabel = fig[k].xlabel, .ylabel = fig[k].ylabel};
+            for (size_t j = 0; j <= r->n_over; j++)
+                if (loop[j])
+                    p.series[p.n_series++] = (kcs_plot_series){
+                        r->n_over ? r->name[j] : NULL, loop[j] + (size_t)fig[k].x * n[j],
+                        loop[j] + (size_t)fig[k].y * n[j], n[j], KCS_PLOT_LINE | KCS_PLOT_COLOUR(j)};
+            rdoc_figure(d, fig[k].id, &p, fig[k].caption);
+        }
+    }
+    for (size_t j = 0; j <= r->n_over; j++)
+        free(loop[j]);
+}
 
 void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
 {
@@ -511,34 +376,6 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
                      "angle in the weave and opens the loop backward; friction opens it forward, "
                      "and here the lag is the larger (docs/oncentre.md). Signed widths, as "
                      "`kcsteer oncentre` prints them: %s.", reversed);
-    size_t n = o->n;
-    double *buf = malloc(3 * n * sizeof *buf);
-    if (!buf) {
-        free(o);
-        r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
-        return;
-    }
-    double *swa = buf, *tq = buf + n, *ay = buf + 2 * n;
-    for (size_t i = 0; i < n; i++) {
-        swa[i] = o->loop[i].steering_wheel_angle_rad * DEG;
-        tq[i] = o->loop[i].steering_wheel_torque_nm;
-        ay[i] = o->loop[i].lateral_acceleration_mps2 / G;
-    }
-    kcs_plot p1 = {.title = "Weave: steering-wheel torque vs lateral acceleration",
-                   .xlabel = "lateral acceleration (g)", .ylabel = "steering-wheel torque (N*m)",
-                   .n_series = 1, .series = {{NULL, ay, tq, n, KCS_PLOT_LINE}}};
-    rdoc_figure(d, "weave-torque-ay", &p1, "Torque against lateral acceleration: the loop width "
-                                           "at 0 g is the torque at 0 g, at 0 N*m the ay deadband.");
-    kcs_plot p2 = {.title = "Weave: steering-wheel torque vs steering-wheel angle",
-                   .xlabel = "steering-wheel angle (deg)", .ylabel = "steering-wheel torque (N*m)",
-                   .n_series = 1, .series = {{NULL, swa, tq, n, KCS_PLOT_LINE}}};
-    rdoc_figure(d, "weave-torque-swa", &p2, "Torque against steering-wheel angle: the loop width "
-                                            "at 0 N*m is the torque deadband.");
-    kcs_plot p3 = {.title = "Weave: lateral acceleration vs steering-wheel angle",
-                   .xlabel = "steering-wheel angle (deg)", .ylabel = "lateral acceleration (g)",
-                   .n_series = 1, .series = {{NULL, swa, ay, n, KCS_PLOT_LINE}}};
-    rdoc_figure(d, "weave-ay-swa", &p3, "Lateral acceleration against steering-wheel angle: the "
-                                        "loop width at 0 g is the hysteresis.");
-    free(buf);
+    weave_charts(r, o);
     free(o);
 }
