@@ -14,8 +14,9 @@
 #include "values.h"
 
 static const char help[] =
-    "usage: kcsteer report (DESIGN | SPEC) [-o DIR] [--starts N] [--jobs N]\n"
-    "                      [--explore METHOD] [--samples N] [--seed S] [--ax G] [--progress]\n"
+    "usage: kcsteer report (DESIGN | SPEC) [-o DIR] [--compare FILE]... [--test FILE]...\n"
+    "                      [--starts N] [--jobs N] [--explore METHOD] [--samples N]\n"
+    "                      [--seed S] [--ax G] [--progress]\n"
     "\n"
     "Write a target-setting report (docs/report.md) to the directory DIR (default\n"
     "reports/NAME, NAME the file's name without .yaml):\n"

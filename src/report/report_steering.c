@@ -103,8 +103,8 @@ static void ay_charts(rep *r, const steer_curves *sc, size_t nd)
         u.series[0] = (kcs_plot_series){"budget row (compliance x m_f)", ay, s0->y[ST_US], n, KCS_PLOT_LINE};
         u.series[1] = (kcs_plot_series){"whole steer gradient (compliance x F_f)", ay, s0->y[ST_UST], n,
                                         KCS_PLOT_DASHED};
-        static const char *const part[3] = {"rack force (assist + manual)", "assist force A_p P",
-                                            "manual force T/r_p"};
+        static const char *const part[3] = {"rack force", "assist force",
+                                            "manual force"};
         for (int k = 0; k < 3; k++) {
             kcs_plot_style st = k ? KCS_PLOT_DASHED : KCS_PLOT_LINE;
             f.series[f.n_series++] = (kcs_plot_series){part[k], ay, s0->y[ST_RACK + k], n, st};

@@ -88,12 +88,78 @@ static void tyre_axle(rdoc *d, const kcs_design *design, int rear)
     }
 }
 
+/* The design's own tyre (no property file) per tyre at load @p fz, slip @p a (rad): the
+ * linear C(Fz) a, or the saturating curve of docs/design-format.md (magic_formula). */
+static double simple_fy(const kcs_axle *ax, double fz, double a)
+{
+    double c = ax->stiffness_model == KCS_STIFFNESS_AXLE ? 0.5 * ax->axle_cornering_stiffness_n_per_rad
+               : ax->stiffness_model == KCS_STIFFNESS_TYRE
+                   ? ax->tyre_cornering_stiffness_n_per_rad
+                   : ax->cornering_c1_per_rad * fz + ax->cornering_c2_per_rad_n * fz * fz;
+    const kcs_magic_formula *mf = &ax->magic_formula;
+    if (!mf->enabled || !(mf->peak_friction > 0.0))
+        return c * a;
+    double mu = mf->peak_friction * (1.0 + mf->friction_load_sensitivity * (fz - mf->nominal_load_n) /
+                                               mf->nominal_load_n);
+    double D = mu * fz, B = c / (mf->shape * D), x = B * a;
+    return D * sin(mf->shape * atan(x - mf->curvature * (x - atan(x))));
+}
+
+/* Lateral force and trail of both axles' tyres against slip at three loads. */
+static void simple_tyres(rdoc *d, const kcs_vehicle *v)
+{
+    const double L = v->a_m + v->b_m;
+    int mf = v->front.magic_formula.enabled || v->rear.magic_formula.enabled;
+    const double amax = mf ? 15.0 : 6.0;
+    static double a[TYRE_POINTS], fy[2][3][TYRE_POINTS], tr[2][TYRE_POINTS];
+    char lab[2][3][64], tlab[2][64];
+    kcs_plot f = {.title = "Tyre lateral force vs slip angle", .xlabel = "slip angle (deg)",
+                  .ylabel = "lateral force per tyre Fy (N)", .zero_y = 1};
+    kcs_plot t = {.title = "Tyre pneumatic trail vs slip angle", .xlabel = "slip angle (deg)",
+                  .ylabel = "pneumatic trail t (mm)", .zero_y = 1};
+    for (int k = 0; k < TYRE_POINTS; k++)
+        a[k] = amax * k / (TYRE_POINTS - 1);
+    for (int rear = 0; rear < 2; rear++) {
+        const kcs_axle *ax = rear ? &v->rear : &v->front;
+        const double fz0 = 0.5 * v->mass_kg * G_MPS2 * (rear ? v->a_m : v->b_m) / L;
+        for (int i = 0; i < 3; i++) {
+            double fz = fz0 * (0.5 + 0.5 * i);
+            for (int k = 0; k < TYRE_POINTS; k++)
+                fy[rear][i][k] = simple_fy(ax, fz, a[k] / DEG_PER_RAD);
+            snprintf(lab[rear][i], sizeof lab[rear][i], "%s, Fz %.0f N", rear ? "rear" : "front", fz);
+            f.series[f.n_series++] = (kcs_plot_series){lab[rear][i], a, fy[rear][i], TYRE_POINTS,
+                                                       (rear ? KCS_PLOT_DASHED : KCS_PLOT_LINE) |
+                                                           KCS_PLOT_COLOUR(i)};
+        }
+        for (int k = 0; k < TYRE_POINTS; k++)
+            tr[rear][k] = 1e3 * ax->pneumatic_trail_m;
+        snprintf(tlab[rear], sizeof tlab[rear], "%s, every load", rear ? "rear" : "front");
+        t.series[t.n_series++] = (kcs_plot_series){tlab[rear], a, tr[rear], TYRE_POINTS,
+                                                   rear ? KCS_PLOT_DASHED : KCS_PLOT_LINE};
+    }
+    rdoc_heading(d, 2, "tyres", "Tyres");
+    rdoc_para(d, "The design's own tyre description (no property file): per tyre, at half, once "
+                 "and one and a half times each axle's static wheel load. %s",
+              mf ? "The saturating curve (`magic_formula`) where the design gives one, else the "
+                   "linear cornering stiffness C(Fz) times the slip angle."
+                 : "Linear: the cornering stiffness C(Fz) times the slip angle, so the force "
+                   "does not saturate (the design has no `magic_formula`).");
+    rdoc_figure(d, "tyre-fy", &f, "Lateral force per tyre against slip angle at three loads, "
+                                  "front (solid) and rear (dashed).");
+    rdoc_figure(d, "tyre-trail", &t, "Pneumatic trail against slip angle: the design's constant "
+                                     "`pneumatic_trail` at every load and slip (the aligning "
+                                     "moment is trail times force); a property file gives a "
+                                     "trail that falls with slip.");
+}
+
 void kcs_report__tyres(rdoc *d, const kcs_design *design)
 {
     const int front = kcs_design_tyre_mf(design, 0) != NULL;
     const int rear = kcs_design_tyre_mf(design, 1) != NULL;
-    if (!front && !rear)
+    if (!front && !rear) {
+        simple_tyres(d, kcs_design_vehicle(design));
         return;
+    }
     rdoc_heading(d, 2, "tyres", "Tyres: Magic Formula property files");
     if (front)
         tyre_axle(d, design, 0);
