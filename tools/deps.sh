@@ -3,9 +3,9 @@
 # Install the Debian 12 packages kcsteer builds and tests with, if any is missing.
 # Sourced by tools/test.sh and tools/demo.sh; uses sudo when not run as root.
 # Sourced with KCS_TEST=1 (tools/test.sh), it adds what the tests need: headless Chromium
-# renders the HTML reports.
+# renders the HTML reports, python3-pil decodes its screenshots.
 KCS_PACKAGES="build-essential meson ninja-build pkg-config python3 libgsl-dev libyaml-dev coinor-libipopt-dev libplplot-dev fonts-dejavu-core"
-[ "${KCS_TEST:-0}" = 1 ] && KCS_PACKAGES="$KCS_PACKAGES chromium"
+[ "${KCS_TEST:-0}" = 1 ] && KCS_PACKAGES="$KCS_PACKAGES chromium python3-pil"
 kcs_missing=""
 for p in $KCS_PACKAGES; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || kcs_missing="$kcs_missing $p"

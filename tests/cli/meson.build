@@ -61,6 +61,11 @@ test('yaml-suite-spec', python3,
 test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
 
+# kcsteer report's curve charts: overlays of --compare designs and a spec's baseline, the
+# added charts against sweep/steering/dynamics/response, no overlapping text in Chromium.
+test('report-charts', python3, args : [files('report_charts_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
 # What a user reads (README, docs, designs, specs, --help, report text) cites only what a
 # user can find: no path outside the repository, no notes file or seed text kept elsewhere.
 test('user-refs', python3, args : [files('user_refs.py'), kcs_cli, meson.project_source_root()],

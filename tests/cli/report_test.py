@@ -14,12 +14,17 @@ import resource
 import shlex
 import shutil
 import signal
-import struct
 import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
-import zlib
+
+try:
+    from PIL import Image
+except ImportError:  # python3-pil is Debian's: run under Debian's python3 when this one lacks it
+    if os.path.exists("/usr/bin/python3") and os.path.realpath(sys.executable) != "/usr/bin/python3":
+        os.execv("/usr/bin/python3", ["/usr/bin/python3", *sys.argv])
+    Image = None
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 results = []
@@ -62,41 +67,10 @@ def num(cell):
 
 
 def png_pixels(path):
-    """Decode an 8-bit RGB or RGBA PNG (Chromium's screenshots) into rows of bytes."""
-    data = open(path, "rb").read()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat = 8, b""
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b"IHDR":
-            w, h, depth, colour = struct.unpack(">IIBB", body[:10])
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + n
-    assert depth == 8 and colour in (2, 6), (depth, colour)
-    bpp = 3 if colour == 2 else 4
-    raw, stride, prev, rows, i = zlib.decompress(idat), w * bpp, bytearray(w * bpp), [], 0
-    for _ in range(h):
-        f, line = raw[i], bytearray(raw[i + 1:i + 1 + stride])
-        i += 1 + stride
-        for x in range(stride):
-            a = line[x - bpp] if x >= bpp else 0
-            b = prev[x]
-            c = prev[x - bpp] if x >= bpp else 0
-            if f == 1:
-                line[x] = (line[x] + a) & 255
-            elif f == 2:
-                line[x] = (line[x] + b) & 255
-            elif f == 3:
-                line[x] = (line[x] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line))
-        prev = line
-    return w, h, bpp, rows
+    """An RGB screenshot's size and pixels, decoded by Pillow (python3-pil)."""
+    with Image.open(path) as im:
+        rgb = im.convert("RGB")
+        return rgb.size, rgb.load()
 
 
 def svg_texts(path):
@@ -180,14 +154,17 @@ def test_chromium(out, n_figures):
     check("chromium takes a screenshot", p.returncode == 0 and os.path.isfile(shot), p.stderr[-400:])
     if not os.path.isfile(shot):
         return
-    w, h, bpp, rows = png_pixels(shot)
-    colours, inked = set(), 0
-    for row in rows[::4]:
-        for x in range(0, w * bpp, 4 * bpp):
-            px = row[x:x + 3]
-            colours.add(px)
-            inked += px != b"\xff\xff\xff" and px != b"\xfa\xfa\xfa"
-    total = len(rows[::4]) * len(range(0, w * bpp, 4 * bpp))
+    check("python3-pil decodes the screenshot (tools/deps.sh installs it for the tests)", Image)
+    if not Image:
+        return
+    (w, h), px = png_pixels(shot)
+    colours, inked, total = set(), 0, 0
+    for y in range(0, h, 4):
+        for x in range(0, w, 4):
+            c = px[x, y]
+            colours.add(c)
+            inked += c != (255, 255, 255) and c != (250, 250, 250)
+            total += 1
     check("screenshot is not blank", inked > 0.05 * total and len(colours) > 20,
           (inked, total, len(colours)))
 
