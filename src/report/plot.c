@@ -300,6 +300,77 @@ static size_t merge_clip_groups(char *s)
     return k;
 }
 
+/* The lines drawn at DASH_WIDTH become 2 pt dashed lines (a new buffer: it grows). */
+static char *dash_lines(const char *in, size_t len, size_t *out_len)
+{
+    static const char from[] = "stroke-width=\"2.000100e+00\"";
+    static const char to[] = "stroke-width=\"2\" stroke-dasharray=\"6 4\"";
+    size_t n = 0;
+    for (const char *p = in; (p = strstr(p, from)); p += sizeof from - 1)
+        n++;
+    char *out = malloc(len + n * (sizeof to - sizeof from) + 1);
+    if (!out)
+        return NULL;
+    size_t k = 0;
+    for (const char *p = in; *p;) {
+        if (strncmp(p, from, sizeof from - 1) == 0) {
+            memcpy(out + k, to, sizeof to - 1);
+            k += sizeof to - 1, p += sizeof from - 1;
+        } else {
+            out[k++] = *p++;
+        }
+    }
+    out[k] = '\0';
+    *out_len = k;
+    return out;
+}
+
+/* What each text repeats goes: black fill and start anchor (SVG's defaults), the chart's
+ * 15 pt font size (set once on the root), the tspan that wraps all of a text. Lines are
+ * elements; in place: output <= input. */
+static size_t compact_text_attrs(char *s)
+{
+    static const char *const drop[] = {" fill=\"#000000\"", " font-size=\"15\"",
+                                       " text-anchor=\"start\""};
+    size_t k = 0;
+    for (const char *line = s; *line;) {
+        const char *end = strchr(line, '\n');
+        size_t len = end ? (size_t)(end - line) + 1 : strlen(line);
+        const char *open_end = memchr(line, '>', len);
+        static const char close[] = "</tspan></text>\n";
+        if (strncmp(line, "<text ", 6) != 0 || !open_end) {
+            memmove(s + k, line, len);
+            k += len, line += len;
+            continue;
+        }
+        for (const char *p = line; p < open_end;) { /* the open tag less its defaults */
+            size_t n = 0;
+            for (size_t i = 0; i < sizeof drop / sizeof *drop && !n; i++)
+                if (strncmp(p, drop[i], strlen(drop[i])) == 0)
+                    n = strlen(drop[i]);
+            if (n)
+                p += n;
+            else
+                s[k++] = *p++;
+        }
+        const char *body = open_end + 1, *stop = line + len;
+        size_t cl = sizeof close - 1;
+        if (strncmp(body, "<tspan>", 7) == 0 && len >= cl && strncmp(stop - cl, close, cl) == 0) {
+            s[k++] = '>';
+            memmove(s + k, body + 7, (size_t)(stop - cl - body - 7));
+            k += (size_t)(stop - cl - body - 7);
+            memcpy(s + k, "</text>\n", 8);
+            k += 8;
+        } else {
+            memmove(s + k, open_end, (size_t)(stop - open_end));
+            k += (size_t)(stop - open_end);
+        }
+        line = stop;
+    }
+    s[k] = '\0';
+    return k;
+}
+
 /* PLplot's SVG is verbose (one attribute a line, opacities of 1 spelt out): squeeze it
  * to about half, which matters for reports kept in the repository. */
 static int compact(const char *path, kcs_error *err)
@@ -355,14 +426,20 @@ static int compact(const char *path, kcs_error *err)
     /* the font family, dropped from each text, is set once on the root element */
     k = compact_text(in);
     k = merge_clip_groups(in);
+    k = compact_text_attrs(in);
     char *root = strstr(in, "<svg ");
-    static const char font[] = "font-family=\"sans-serif\" ";
+    static const char font[] = "font-family=\"sans-serif\" font-size=\"15\" ";
     if (root && k + sizeof font < (size_t)size) {
         memmove(root + 5 + strlen(font), root + 5, k - (size_t)(root + 5 - in) + 1);
         memcpy(root + 5, font, strlen(font));
     }
     k = merge_segments(in, in);
     k = round_coordinates(in);
+    char *out = dash_lines(in, k, &k);
+    free(in);
+    if (!out)
+        return kcs_error_set(err, KCS_ENOMEM, NOLOC, "out of memory");
+    in = out;
     f = fopen(path, "wb");
     int ok = f && fwrite(in, 1, k, f) == k;
     if (f)
@@ -419,6 +496,54 @@ static void pad_range(double *lo, double *hi, int log)
 static double axis_x(const kcs_plot *p, double x)
 {
     return p->log_x ? (x > 0.0 ? log10(x) : (double)NAN) : x;
+}
+
+/* Drawing tolerance in points: a curve point within it of the line through its kept
+ * neighbours is dropped (Douglas-Peucker). A quarter point under a 2 pt line cannot be
+ * seen; it keeps dense curves (Bode, step, sweeps) to what the chart can show, and the
+ * data files keep every point. */
+#define THIN_TOL_PT 0.25
+
+/* A dashed series is drawn solid at this width, which compact() turns into a 2 pt line
+ * with an SVG dash array: PLplot's own dashes are one path segment per dash. */
+#define DASH_WIDTH 2.0001
+
+/* Keep, in place and in order, the points of the run (xs, ys)[0..m) that Douglas-Peucker
+ * needs at THIN_TOL_PT in page points; the ends are kept. @return the count kept. */
+static PLINT thin(PLFLT *xs, PLFLT *ys, PLINT m)
+{
+    PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
+    plgvpd(&vx0, &vx1, &vy0, &vy1);
+    plgvpw(&wx0, &wx1, &wy0, &wy1);
+    const double sx = (vx1 - vx0) * PAGE_W / (wx1 - wx0), sy = (vy1 - vy0) * PAGE_H / (wy1 - wy0);
+    if (m < 3 || !isfinite(sx) || !isfinite(sy))
+        return m;
+    unsigned char keep[512] = {0};
+    PLINT stack[2 * 512], top = 0;
+    keep[0] = keep[m - 1] = 1;
+    stack[top++] = 0, stack[top++] = m - 1;
+    while (top > 0) {
+        PLINT b = stack[--top], a = stack[--top];
+        double ax = xs[a] * sx, ay = ys[a] * sy, dx = xs[b] * sx - ax, dy = ys[b] * sy - ay;
+        double len = hypot(dx, dy), worst = -1.0;
+        PLINT at = -1;
+        for (PLINT k = a + 1; k < b; k++) {
+            double px = xs[k] * sx - ax, py = ys[k] * sy - ay;
+            double dist = len > 0.0 ? fabs(px * dy - py * dx) / len : hypot(px, py);
+            if (dist > worst)
+                worst = dist, at = k;
+        }
+        if (at >= 0 && worst > THIN_TOL_PT) {
+            keep[at] = 1;
+            stack[top++] = a, stack[top++] = at;
+            stack[top++] = at, stack[top++] = b;
+        }
+    }
+    PLINT n = 0;
+    for (PLINT k = 0; k < m; k++)
+        if (keep[k])
+            xs[n] = xs[k], ys[n] = ys[k], n++;
+    return n;
 }
 
 int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
@@ -479,8 +604,7 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
         PLINT col = series_colour(colour > 0 ? (size_t)(colour - 1) : s);
         int lines = style != KCS_PLOT_POINTS, points = style >= KCS_PLOT_POINTS;
         plcol0(col);
-        plwidth(2.0);
-        pllsty(style == KCS_PLOT_DASHED ? 2 : 1);
+        plwidth(style == KCS_PLOT_DASHED ? DASH_WIDTH : 2.0); /* compact() dashes it */
         /* A non-finite value ends a run of the line. */
         size_t i = 0;
         while (lines && i < sr->n) {
@@ -495,7 +619,7 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
                 xs[m] = x, ys[m] = y, m++, i++;
             }
             if (m > 1)
-                plline(m, xs, ys);
+                plline(thin(xs, ys, m), xs, ys);
             if (m == 512 && i < sr->n)
                 i--; /* overlap one point so the pieces join */
         }
@@ -512,8 +636,8 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
         text[s] = text_buf[s];
         opt[s] = (lines ? PL_LEGEND_LINE : 0) | (points ? PL_LEGEND_SYMBOL : 0);
         cols[s] = tcol[s] = col;
-        sty[s] = style == KCS_PLOT_DASHED ? 2 : 1;
-        lw[s] = 2.0;
+        sty[s] = 1;
+        lw[s] = style == KCS_PLOT_DASHED ? DASH_WIDTH : 2.0;
         syms[s] = 1.0;
         symn[s] = 1;
         symbol[s] = "#(850)";

@@ -361,16 +361,74 @@ static int open_data(rdoc *d, const char *id, FILE **csv, FILE **js)
     return 0;
 }
 
+/* 1 when every series of @p p has the same abscissae (one x column serves them all). */
+static int shared_x(const kcs_plot *p)
+{
+    for (size_t s = 1; s < p->n_series; s++) {
+        const kcs_plot_series *a = &p->series[0], *b = &p->series[s];
+        if (a->n != b->n)
+            return 0;
+        for (size_t i = 0; i < a->n; i++)
+            if (!(a->x[i] == b->x[i]) && !(isnan(a->x[i]) && isnan(b->x[i])))
+                return 0;
+    }
+    return 1;
+}
+
+/* A CSV column header: "LABEL: AXIS", or the axis label alone for an unnamed series. */
+static void csv_head(FILE *csv, const char *label, const char *axis)
+{
+    char col[512];
+    snprintf(col, sizeof col, "%s%s%s", label && *label ? label : "", label && *label ? ": " : "",
+             axis ? axis : "");
+    csv_text(csv, col);
+}
+
+/* The CSV in wide form: the x column and one column per series when the series share
+ * their abscissae, else an x and a y column per series (the shorter ones padded empty). */
+static void write_line_csv(FILE *csv, const kcs_plot *p)
+{
+    int shared = shared_x(p);
+    size_t rows = 0;
+    for (size_t s = 0; s < p->n_series; s++) {
+        rows = p->series[s].n > rows ? p->series[s].n : rows;
+        if (s || !shared) {
+            if (s)
+                fputc(',', csv);
+            if (!shared) {
+                csv_head(csv, p->series[s].label, p->xlabel);
+                fputc(',', csv);
+            }
+        } else {
+            csv_text(csv, p->xlabel);
+            fputc(',', csv);
+        }
+        csv_head(csv, p->series[s].label, p->ylabel);
+    }
+    fputc('\n', csv);
+    for (size_t i = 0; i < rows; i++) {
+        for (size_t s = 0; s < p->n_series; s++) {
+            const kcs_plot_series *sr = &p->series[s];
+            if (s)
+                fputc(',', csv);
+            if (!shared || s == 0) {
+                if (i < sr->n)
+                    csv_num(csv, sr->x[i]);
+                fputc(',', csv);
+            }
+            if (i < sr->n)
+                csv_num(csv, sr->y[i]);
+        }
+        fputc('\n', csv);
+    }
+}
+
 static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
 {
     FILE *csv, *js;
     if (!open_data(d, id, &csv, &js))
         return;
-    fputs("series,", csv);
-    csv_text(csv, p->xlabel);
-    fputc(',', csv);
-    csv_text(csv, p->ylabel);
-    fputc('\n', csv);
+    write_line_csv(csv, p);
     kcs_json j;
     kcs_json_init(&j, js, KCS_JSON_COMPACT, 9);
     kcs_json_begin_object(&j);
@@ -382,20 +440,11 @@ static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
     kcs_json_begin_array_rows(&j);
     for (size_t s = 0; s < p->n_series; s++) {
         const kcs_plot_series *sr = &p->series[s];
-        const char *label = sr->label ? sr->label : "";
         kcs_json_begin_object(&j);
-        kcs_json_kv_str(&j, "label", label);
+        kcs_json_kv_str(&j, "label", sr->label ? sr->label : "");
         kcs_json_kv_num_array(&j, "x", sr->x, sr->n);
         kcs_json_kv_num_array(&j, "y", sr->y, sr->n);
         kcs_json_end_object(&j);
-        for (size_t i = 0; i < sr->n; i++) {
-            csv_text(csv, label);
-            fputc(',', csv);
-            csv_num(csv, sr->x[i]);
-            fputc(',', csv);
-            csv_num(csv, sr->y[i]);
-            fputc('\n', csv);
-        }
     }
     kcs_json_end_array(&j);
     kcs_json_end_object(&j);

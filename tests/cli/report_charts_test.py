@@ -56,12 +56,27 @@ def close(a, b, rel=1e-6, abs_=1e-9):
 
 
 def series(d, fig):
-    """{label: [(x, y), ...]} of a chart's CSV (long form: series, X, Y)."""
-    out = {}
-    with open(os.path.join(d, "data", fig + ".csv")) as f:
+    """{label: [(x, y), ...]} of a chart's CSV, read back from its wide form: the x column
+    and a "LABEL: Y" column per series, or "LABEL: X", "LABEL: Y" pairs (docs/report.md)."""
+    out, path = {}, os.path.join(d, "data", fig + ".csv")
+    if not os.path.isfile(path):
+        return out
+    meta = json.load(open(os.path.join(d, "data", fig + ".json")))
+    with open(path) as f:
         rows = list(csv.reader(f))
-    for label, x, y in rows[1:]:
-        out.setdefault(label, []).append((float(x) if x else math.nan, float(y) if y else math.nan))
+    head, body = rows[0], rows[1:]
+    value = lambda c: float(c) if c else math.nan
+
+    def label(col, axis):
+        return "" if col == axis else col[:-len(": " + axis)] if col.endswith(": " + axis) else None
+
+    if head[0] == meta["xlabel"]:
+        for k in range(1, len(head)):
+            out[label(head[k], meta["ylabel"])] = [(value(r[0]), value(r[k])) for r in body]
+    else:
+        for k in range(0, len(head), 2):
+            out[label(head[k + 1], meta["ylabel"])] = [(value(r[k]), value(r[k + 1])) for r in body
+                                                       if r[k] or r[k + 1]]
     return out
 
 
@@ -73,15 +88,10 @@ def svg_texts(root):
     return ["".join(t.itertext()) for t in root.iter(SVG_NS + "text")]
 
 
-def stroked_points(root, colour):
-    """The largest number of points of one line drawn in @colour (a legend sample has 2)."""
-    best = 0
-    for el in root.iter():
-        if el.get("stroke", "").upper() != colour:
-            continue
-        pts = el.get("points") or el.get("d") or ""
-        best = max(best, len(re.findall(r"-?\d+(?:\.\d+)?,-?\d+(?:\.\d+)?", pts)))
-    return best
+def stroked(root, colour):
+    """How many lines are drawn in @colour at the series width (curves and legend samples)."""
+    return sum(1 for el in root.iter() if el.get("stroke", "").upper() == colour
+               and el.get("stroke-width") == "2" and (el.get("points") or el.get("d")))
 
 
 def test_compare(tmp):
@@ -101,12 +111,12 @@ def test_compare(tmp):
         texts = svg_texts(root)
         legend = [n for n in names if any(t == n or t.startswith(n + ": ") for t in texts)]
         check(f"--compare: {fig}: the legend names each design", legend == want, (legend, texts[-8:]))
-        drawn = [stroked_points(root, PALETTE[j]) for j in range(len(names))]
-        check(f"--compare: {fig}: one curve in each design's colour, none for the others",
-              all(n > 5 for n in drawn[:len(want)]) and all(n <= 2 for n in drawn[len(want):]), drawn)
+        k = 2 if fig in TWO else 1
+        drawn = [stroked(root, PALETTE[j]) for j in range(len(names))]
+        check(f"--compare: {fig}: each design's curves and legend lines in its colour, none for the others",
+              all(n >= k + 1 for n in drawn[:len(want)]) and all(n == 0 for n in drawn[len(want):]), drawn)
         labels = list(series(d, fig))
         per = {n: [l for l in labels if l == n or l.startswith(n + ": ")] for n in names}
-        k = 2 if fig in TWO else 1
         check(f"--compare: {fig}: the data file has {k} series per design",
               all(len(per[n]) == k for n in want) and all(not per[n] for n in names if n not in want)
               and sum(len(v) for v in per.values()) == len(labels), labels)
@@ -120,7 +130,7 @@ def test_compare(tmp):
         check(f"--compare: k-vs-ay of {n} is `kcsteer sweep {n}`'s K tangent",
               got and not bad and len(got) == len(pts), (len(got), len(pts), bad[:3]))
     # The Buick's yaw-rate gain against `kcsteer dynamics` at three of the chart's speeds.
-    s = series(d, "yaw-gain")["buick-1949"]
+    s = series(d, "yaw-gain").get("buick-1949") or [(1.0, math.nan)] * 80
     picks = [s[9], s[39], s[59]]
     speeds = ",".join(f"{x:.9g}km/h" for x, _ in picks)
     j = json.loads(run("dynamics", "designs/buick-1949.yaml", "--speeds", speeds, "--format", "json")[1])
@@ -162,7 +172,7 @@ def test_new_charts(tmp):
     if rc != 0:
         return d
     sw = json.loads(run("sweep", "designs/sedan.yaml", "--format", "json")[1])["points"]
-    roll = series(d, "roll-vs-ay")[""]
+    roll = series(d, "roll-vs-ay").get("", [])
     check("roll-vs-ay is `kcsteer sweep`'s roll_deg at each ay",
           len(roll) == len(sw) and all(close(x, p["ay_g"]) and close(y, p["roll_deg"])
                                        for (x, y), p in zip(roll, sw)), roll[:3])
@@ -173,7 +183,7 @@ def test_new_charts(tmp):
         check(f"wheel-loads-vs-ay: {label} is `kcsteer sweep`'s {key}",
               len(got) == len(sw) and all(close(y, p[key]) for (_, y), p in zip(got, sw)), got[:2])
     # Hand check from designs/sedan.yaml's comment: inner wheels keep 2070 N (f), 1170 N (r) at 0.8 g.
-    fi, ri = dict(loads["front inner"]), dict(loads["rear inner"])
+    fi, ri = dict(loads.get("front inner", [])), dict(loads.get("rear inner", []))
     check("wheel loads at 0.8 g: the design file's hand check (2070 N, 1170 N inner)",
           abs(fi.get(0.8, 0) - 2070) < 10 and abs(ri.get(0.8, 0) - 1170) < 10, (fi.get(0.8), ri.get(0.8)))
     st = json.loads(run("steering", "designs/sedan.yaml", "--format", "json")[1])
@@ -196,7 +206,7 @@ def test_new_charts(tmp):
               close(boost[k][0], va["torsion_bar_torque_Nm"][i], 1e-6, 1e-9) and
               close(boost[k][1] * 1e3, va["total_steering_force_N"][i], 1e-6, 1e-6) for k, i in met),
           boost[:3])
-    park = series(d, "parking-effort")[""]
+    park = series(d, "parking-effort").get("", [])
     pc = st["parking"]["curve"]
     check("parking-effort is `kcsteer steering`'s parking curve",
           len(park) == len(pc["steering_wheel_angle_deg"]) and all(
@@ -204,7 +214,7 @@ def test_new_charts(tmp):
               for i, (x, y) in enumerate(park)), park[:3])
     for fig, key, scale in (("curvature-gain", "curvature_gain_per_m_rad", 1.0),
                             ("sideslip-gain", "sideslip_gain", 1.0)):
-        s = list(series(d, fig).values())[0]
+        s = (list(series(d, fig).values()) or [[(1.0, math.nan)] * 80])[0]
         picks = [s[4], s[29], s[69]]
         j = json.loads(run("dynamics", "designs/sedan.yaml", "--speeds",
                            ",".join(f"{x:.9g}km/h" for x, _ in picks), "--format", "json")[1])
@@ -212,7 +222,7 @@ def test_new_charts(tmp):
         check(f"{fig} is `kcsteer dynamics`' {key}", all(close(y, r) for (_, y), r in zip(picks, ref)),
               (picks, ref))
     # Curvature gain at walking pace is 1/L (L = 2.775 m): the closed form 1/(L + K U^2).
-    s = list(series(d, "curvature-gain").values())[0]
+    s = (list(series(d, "curvature-gain").values()) or [[(0, math.nan)]])[0]
     check("curvature gain at the lowest speed is about 1/L = 0.3604 1/m per rad",
           abs(s[0][1] - 1 / 2.775) < 0.002, s[0])
     # Normalised response at 120 km/h: response's gain over dynamics' steady-state gain.

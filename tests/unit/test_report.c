@@ -46,7 +46,8 @@ static int has_label(const char *svg, const char *text)
     for (const char *p = text; *p && k + 8 < sizeof want; p++)
         k += (size_t)(strchr("<>&", *p) ? snprintf(want + k, sizeof want - k, "&#x%x;", (unsigned char)*p)
                                         : snprintf(want + k, sizeof want - k, "%c", *p));
-    snprintf(want + k, sizeof want - k, "</tspan>");
+    /* the whole text of an element: its tspan wrapper is compacted away */
+    snprintf(want + k, sizeof want - k, "</text>");
     return strstr(svg, want) != NULL;
 }
 
@@ -82,7 +83,8 @@ static void test_line_chart(void)
         CHECK(has_label(svg, "K (deg/g)"));
         CHECK(has_label(svg, "tangent") && has_label(svg, "secant") && has_label(svg, "mark"));
         CHECK(!strstr(svg, "stroke-opacity=\"1.000000\"")); /* compacted */
-        CHECK(strstr(svg, "<path ") != NULL);                /* dashes merged into paths */
+        CHECK(strstr(svg, "<path ") != NULL);                /* ticks merged into paths */
+        CHECK(strstr(svg, "stroke-dasharray=\"6 4\"") != NULL); /* a dashed series, one line */
         /* Text compacted: characters as they are (a markup one escaped), no default
          * attributes, the font once on the root; xml:space only where SVG would squeeze
          * the spaces, so exactly once (the vline label with two spaces). */
