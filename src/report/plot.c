@@ -162,7 +162,7 @@ static int keeps_spaces(const char *p, const char *end)
 }
 
 /* PLplot spells text out: every character as "&#x..;", positions to 1e-6 pt, default
- * attributes. Characters become UTF-8 (the markup ones stay escaped), positions keep 0.01
+ * attributes. Characters become UTF-8 (the markup ones stay escaped), positions keep 0.1
  * pt, defaults go: text is two thirds of a chart otherwise. In place: output <= input. */
 static size_t compact_text(char *s)
 {
@@ -199,7 +199,7 @@ static size_t compact_text(char *s)
                 in_tag = 0;
             if (in_tag && (p[-1] == ' ' || p[-1] == '(' || p[-1] == '"') && (n = fixed6(p))) {
                 char num[64];
-                snprintf(num, sizeof num, "%.2f", strtod(p, NULL));
+                snprintf(num, sizeof num, "%.1f", strtod(p, NULL));
                 size_t m = strlen(num);
                 while (num[m - 1] == '0')
                     m--;
@@ -508,14 +508,25 @@ static double axis_x(const kcs_plot *p, double x)
  * with an SVG dash array: PLplot's own dashes are one path segment per dash. */
 #define DASH_WIDTH 2.0001
 
+/* Markers (about 5 pt across) closer than this to the last one drawn are not drawn. */
+#define MARK_GAP_PT 3.0
+
 /* Keep, in place and in order, the points of the run (xs, ys)[0..m) that Douglas-Peucker
  * needs at THIN_TOL_PT in page points; the ends are kept. @return the count kept. */
-static PLINT thin(PLFLT *xs, PLFLT *ys, PLINT m)
+/* Page points per world unit of the current window, along x and y. */
+static void page_scale(double *sx, double *sy)
 {
     PLFLT vx0, vx1, vy0, vy1, wx0, wx1, wy0, wy1;
     plgvpd(&vx0, &vx1, &vy0, &vy1);
     plgvpw(&wx0, &wx1, &wy0, &wy1);
-    const double sx = (vx1 - vx0) * PAGE_W / (wx1 - wx0), sy = (vy1 - vy0) * PAGE_H / (wy1 - wy0);
+    *sx = (vx1 - vx0) * PAGE_W / (wx1 - wx0);
+    *sy = (vy1 - vy0) * PAGE_H / (wy1 - wy0);
+}
+
+static PLINT thin(PLFLT *xs, PLFLT *ys, PLINT m)
+{
+    double sx, sy;
+    page_scale(&sx, &sy);
     if (m < 3 || !isfinite(sx) || !isfinite(sy))
         return m;
     unsigned char keep[512] = {0};
@@ -626,12 +637,19 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
         pllsty(1);
         plwidth(1.0);
         plssym(0.0, 1.5);
-        if (points)
+        if (points) {
+            /* A marker over the last one drawn (closer than MARK_GAP_PT) cannot be told
+             * apart from it: it is left out of the chart (not of the data). */
+            double sx, sy, lx = (double)NAN, ly = (double)NAN;
+            page_scale(&sx, &sy);
             for (size_t j = 0; j < sr->n; j++) {
                 PLFLT x = axis_x(p, sr->x[j]), y = sr->y[j];
-                if (isfinite(x) && isfinite(y))
-                    plpoin(1, &x, &y, 4);
+                if (!isfinite(x) || !isfinite(y) || hypot((x - lx) * sx, (y - ly) * sy) < MARK_GAP_PT)
+                    continue;
+                plpoin(1, &x, &y, 4);
+                lx = x, ly = y;
             }
+        }
         plain_text(text_buf[s], sizeof text_buf[s], sr->label ? sr->label : "");
         text[s] = text_buf[s];
         opt[s] = (lines ? PL_LEGEND_LINE : 0) | (points ? PL_LEGEND_SYMBOL : 0);
