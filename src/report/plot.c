@@ -663,9 +663,19 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
     if (legend) {
         PLFLT w, h;
         PLINT n = (PLINT)(p->n_series < KCS_PLOT_MAX_SERIES ? p->n_series : KCS_PLOT_MAX_SERIES);
+        /* Long entries ("sedan-nonlinear: 120 km/h" and longer design names) are set
+         * smaller, so that the legend stays on the page: about 24 characters fit at 0.8. */
+        size_t longest = 0;
+        for (PLINT s = 0; s < n; s++) {
+            size_t chars = 0;
+            for (const char *c = text[s]; *c; c++)
+                chars += ((unsigned char)*c & 0xC0) != 0x80;
+            longest = chars > longest ? chars : longest;
+        }
+        PLFLT scale = longest > 24 ? fmax(0.55, 0.8 * 24.0 / (double)longest) : 0.8;
         pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
                  PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.06,
-                 COL_BG, COL_GRID, 1, 0, 0, n, opt, 0.8, 0.8, 2.0, 0.0, tcol, text, NULL, NULL,
+                 COL_BG, COL_GRID, 1, 0, 0, n, opt, 0.8, scale, 2.0, 0.0, tcol, text, NULL, NULL,
                  NULL, NULL, cols, sty, lw, cols, syms, symn, symbol);
     }
     title_and_labels(p->title, p->xlabel, p->ylabel);

@@ -106,7 +106,8 @@ static void section_modes(rep *r, const dyn_ctx *x)
         }
         for (int k = 0; k < 2; k++)
             p.series[p.n_series++] = (kcs_plot_series){
-                rep_label(lab[j][k], sizeof lab[j][k], r, j, k ? "eigenvalue 2" : "eigenvalue 1"),
+                rep_label(lab[j][k], sizeof lab[j][k], r, j,
+                          r->n_over ? (k ? "mode 2" : "mode 1") : k ? "eigenvalue 2" : "eigenvalue 1"),
                 re[j][k], im[j][k], NS,
                 (r->n_over ? (k ? KCS_PLOT_DASHED : KCS_PLOT_LINE) : KCS_PLOT_LINE_POINTS) |
                     (r->n_over ? KCS_PLOT_COLOUR(j) : 0)};
