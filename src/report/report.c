@@ -123,6 +123,9 @@ static void report_head(rep *r)
     else
         rdoc_para(&r->doc, "Made with kcsteer %s; every chart's series are in `data/` as CSV and "
                            "JSON.", KCS_VERSION_STRING);
+    rdoc_para(&r->doc, "The charts draw each curve to within 0.25 pt and leave out a marker closer "
+                       "than 3 pt to the one before, which the eye could not tell apart; the data "
+                       "files keep every point.");
 }
 
 static const kcs_report_options default_opts = KCS_REPORT_OPTIONS_INIT;
