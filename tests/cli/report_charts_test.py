@@ -47,6 +47,15 @@ def run(*args, timeout=300):
     return p.returncode, p.stdout, p.stderr
 
 
+def cli_json(*args):
+    """`kcsteer ARGS`'s JSON output, or {} when the command fails."""
+    rc, out, err = run(*args)
+    try:
+        return json.loads(out) if rc == 0 else {}
+    except ValueError:
+        return {}
+
+
 def check(name, cond, detail="", todo=None):
     results.append((name, bool(cond), detail, todo))
 
@@ -70,13 +79,16 @@ def series(d, fig):
     def label(col, axis):
         return "" if col == axis else col[:-len(": " + axis)] if col.endswith(": " + axis) else None
 
-    if head[0] == meta["xlabel"]:
-        for k in range(1, len(head)):
-            out[label(head[k], meta["ylabel"])] = [(value(r[0]), value(r[k])) for r in body]
-    else:
-        for k in range(0, len(head), 2):
-            out[label(head[k + 1], meta["ylabel"])] = [(value(r[k]), value(r[k + 1])) for r in body
-                                                       if r[k] or r[k + 1]]
+    try:
+        if head[0] == meta["xlabel"]:
+            for k in range(1, len(head)):
+                out[label(head[k], meta["ylabel"])] = [(value(r[0]), value(r[k])) for r in body]
+        else:
+            for k in range(0, len(head), 2):
+                out[label(head[k + 1], meta["ylabel"])] = [(value(r[k]), value(r[k + 1]))
+                                                           for r in body if r[k] or r[k + 1]]
+    except (ValueError, IndexError):  # not the wide form: nothing to compare
+        return {}
     return out
 
 
@@ -123,7 +135,7 @@ def test_compare(tmp):
     # Each design's curve is its own: K tangent against `kcsteer sweep` of that design.
     s = series(d, "k-vs-ay")
     for n in names:
-        pts = json.loads(run("sweep", f"designs/{n}.yaml", "--format", "json")[1])["points"]
+        pts = cli_json("sweep", f"designs/{n}.yaml", "--format", "json").get("points", [])
         ref = {round(p["ay_g"], 6): p["K_tangent_deg_per_g"] for p in pts}
         got = s.get(n, [])
         bad = [(x, y, ref.get(round(x, 6))) for x, y in got if not close(y, ref.get(round(x, 6)), 1e-6)]
@@ -133,10 +145,11 @@ def test_compare(tmp):
     s = series(d, "yaw-gain").get("buick-1949") or [(1.0, math.nan)] * 80
     picks = [s[9], s[39], s[59]]
     speeds = ",".join(f"{x:.9g}km/h" for x, _ in picks)
-    j = json.loads(run("dynamics", "designs/buick-1949.yaml", "--speeds", speeds, "--format", "json")[1])
+    j = cli_json("dynamics", "designs/buick-1949.yaml", "--speeds", speeds, "--format", "json")
     got = [y for _, y in picks]
-    ref = [sp["yaw_rate_gain_per_s"] for sp in j["speeds"]]
-    check("--compare: the Buick's yaw-rate gain is `kcsteer dynamics`'", all(map(close, got, ref)), (got, ref))
+    ref = [sp["yaw_rate_gain_per_s"] for sp in j.get("speeds", [])]
+    check("--compare: the Buick's yaw-rate gain is `kcsteer dynamics`'",
+          len(ref) == 3 and all(map(close, got, ref)), (got, ref))
     return d
 
 
@@ -156,7 +169,7 @@ def test_spec_overlay(tmp):
               both == ["optimised", "baseline"] and all(
                   any(t == n or t.startswith(n + ": ") for t in texts) for n in both), (labels, texts[-6:]))
     # The baseline curve is the spec's base design (specs/sedan-targets.yaml: designs/sedan.yaml).
-    pts = json.loads(run("sweep", "designs/sedan.yaml", "--format", "json")[1])["points"]
+    pts = cli_json("sweep", "designs/sedan.yaml", "--format", "json").get("points", [])
     base = series(d, "k-vs-ay").get("baseline", [])
     check("spec: the baseline's K tangent is `kcsteer sweep designs/sedan.yaml`'",
           base and all(close(y, p["K_tangent_deg_per_g"]) for (x, y), p in zip(base, pts))
@@ -171,23 +184,24 @@ def test_new_charts(tmp):
     check("sedan report exits 0", rc == 0, err)
     if rc != 0:
         return d
-    sw = json.loads(run("sweep", "designs/sedan.yaml", "--format", "json")[1])["points"]
+    sw = cli_json("sweep", "designs/sedan.yaml", "--format", "json").get("points", [])
+    check("`kcsteer sweep` gives the constant-radius points", len(sw) > 50, len(sw))
     roll = series(d, "roll-vs-ay").get("", [])
     check("roll-vs-ay is `kcsteer sweep`'s roll_deg at each ay",
-          len(roll) == len(sw) and all(close(x, p["ay_g"]) and close(y, p["roll_deg"])
+          len(roll) == len(sw) > 50 and all(close(x, p["ay_g"]) and close(y, p["roll_deg"])
                                        for (x, y), p in zip(roll, sw)), roll[:3])
     loads = series(d, "wheel-loads-vs-ay")
     for label, key in (("front outer", "front_outer_load_N"), ("front inner", "front_inner_load_N"),
                        ("rear outer", "rear_outer_load_N"), ("rear inner", "rear_inner_load_N")):
         got = loads.get(label, [])
         check(f"wheel-loads-vs-ay: {label} is `kcsteer sweep`'s {key}",
-              len(got) == len(sw) and all(close(y, p[key]) for (_, y), p in zip(got, sw)), got[:2])
+              len(got) == len(sw) > 50 and all(close(y, p[key]) for (_, y), p in zip(got, sw)), got[:2])
     # Hand check from designs/sedan.yaml's comment: inner wheels keep 2070 N (f), 1170 N (r) at 0.8 g.
     fi, ri = dict(loads.get("front inner", [])), dict(loads.get("rear inner", []))
     check("wheel loads at 0.8 g: the design file's hand check (2070 N, 1170 N inner)",
           abs(fi.get(0.8, 0) - 2070) < 10 and abs(ri.get(0.8, 0) - 1170) < 10, (fi.get(0.8), ri.get(0.8)))
-    st = json.loads(run("steering", "designs/sedan.yaml", "--format", "json")[1])
-    va = st["vs_ay"]
+    st = cli_json("steering", "designs/sedan.yaml", "--format", "json")
+    va = st.get("vs_ay", {"ay_g": []})
     # `steering` steps 0.05 g, the report 0.01 g: compared where the ay grids meet.
     at = {round(x, 6): i for i, x in enumerate(va["ay_g"])}
     rack = series(d, "rack-force-vs-ay")
@@ -199,27 +213,28 @@ def test_new_charts(tmp):
                      ("manual force", "manual_force_N")):
         got = rack.get(lab, [])
         check(f"rack-force-vs-ay: {lab} is `kcsteer steering`'s {key} (kN)",
-              len(got) == len(ay_grid) and all(close(got[k][1] * 1e3, va[key][i], 1e-6, 1e-6) for k, i in met),
+              len(met) == 21 and len(got) == len(ay_grid) and all(close(got[k][1] * 1e3, va[key][i], 1e-6, 1e-6) for k, i in met),
               [(got[k], va[key][i]) for k, i in met[:3]] if got else list(rack))
     check("rack-force-vs-torque: rack force against `steering`'s frictionless torque",
-          len(boost) == len(ay_grid) and all(
+          len(met) == 21 and len(boost) == len(ay_grid) and all(
               close(boost[k][0], va["torsion_bar_torque_Nm"][i], 1e-6, 1e-9) and
               close(boost[k][1] * 1e3, va["total_steering_force_N"][i], 1e-6, 1e-6) for k, i in met),
           boost[:3])
     park = series(d, "parking-effort").get("", [])
-    pc = st["parking"]["curve"]
+    pc = st.get("parking", {}).get("curve", {"steering_wheel_angle_deg": []})
     check("parking-effort is `kcsteer steering`'s parking curve",
-          len(park) == len(pc["steering_wheel_angle_deg"]) and all(
+          len(park) == len(pc["steering_wheel_angle_deg"]) > 10 and all(
               close(x, pc["steering_wheel_angle_deg"][i]) and close(y, pc["steering_wheel_torque_Nm"][i])
               for i, (x, y) in enumerate(park)), park[:3])
     for fig, key, scale in (("curvature-gain", "curvature_gain_per_m_rad", 1.0),
                             ("sideslip-gain", "sideslip_gain", 1.0)):
         s = (list(series(d, fig).values()) or [[(1.0, math.nan)] * 80])[0]
         picks = [s[4], s[29], s[69]]
-        j = json.loads(run("dynamics", "designs/sedan.yaml", "--speeds",
-                           ",".join(f"{x:.9g}km/h" for x, _ in picks), "--format", "json")[1])
-        ref = [sp[key] * scale for sp in j["speeds"]]
-        check(f"{fig} is `kcsteer dynamics`' {key}", all(close(y, r) for (_, y), r in zip(picks, ref)),
+        j = cli_json("dynamics", "designs/sedan.yaml", "--speeds",
+                           ",".join(f"{x:.9g}km/h" for x, _ in picks), "--format", "json")
+        ref = [sp[key] * scale for sp in j.get("speeds", [])]
+        check(f"{fig} is `kcsteer dynamics`' {key}",
+              len(ref) == 3 and all(close(y, r) for (_, y), r in zip(picks, ref)),
               (picks, ref))
     # Curvature gain at walking pace is 1/L (L = 2.775 m): the closed form 1/(L + K U^2).
     s = (list(series(d, "curvature-gain").values()) or [[(0, math.nan)]])[0]
@@ -229,13 +244,14 @@ def test_new_charts(tmp):
     norm = series(d, "bode-normalised")
     yaw = norm.get("yaw rate, 120 km/h", [])
     picks = [yaw[0], yaw[50], yaw[99]] if len(yaw) == 100 else []
-    resp = json.loads(run("response", "designs/sedan.yaml", "--speed", "120km/h", "--frequencies",
+    resp = cli_json("response", "designs/sedan.yaml", "--speed", "120km/h", "--frequencies",
                           ",".join(f"{x:.9g}" for x, _ in picks) or "1", "--table", "frequency",
-                          "--format", "json")[1])["frequency_response"]
-    ss = json.loads(run("dynamics", "designs/sedan.yaml", "--speeds", "120km/h", "--format",
-                        "json")[1])["speeds"][0]["yaw_rate_gain_per_s"]
+                          "--format", "json").get("frequency_response", [])
+    ss = cli_json("dynamics", "designs/sedan.yaml", "--speeds", "120km/h", "--format",
+                        "json").get("speeds", [{}])[0].get("yaw_rate_gain_per_s")
     check("bode-normalised: yaw-rate gain over the steady-state gain (`response`, `dynamics`)",
-          picks and all(close(y, r["yaw_rate_gain_per_s"] / ss) for (_, y), r in zip(picks, resp)),
+          picks and ss and len(resp) == 3 and
+          all(close(y, r["yaw_rate_gain_per_s"] / ss) for (_, y), r in zip(picks, resp)),
           (picks, resp))
     check("bode-normalised: 1 at 0.05 Hz (the steady state)", picks and abs(picks[0][1] - 1) < 0.01, picks)
     # The simple tyre from designs/sedan.yaml's numbers: C(Fz) = c1 Fz + c2 Fz^2 per tyre,
