@@ -167,16 +167,21 @@ static void sweep_charts(rep *r, const sweep_curves *sc, size_t nd)
                   .xlabel = "lateral acceleration (g)",
                   .ylabel = ratio ? "steering-wheel angle (deg)" : "road-wheel steer (deg)",
                   .zero_y = 1};
-    if (r->n_over) {
-        per_design(&s, r, sc, nd, SW_AY, SW_SWA, KCS_PLOT_LINE);
+    if (r->n_over) { /* one axis: steering-wheel angles, or road-wheel steer, not both */
+        sweep_curves same[KCS_REPORT_MAX_COMPARE + 1];
+        for (size_t j = 0; j < nd; j++)
+            same[j] = sc[j], same[j].n = sc[j].has_ratio == ratio ? sc[j].n : 0;
+        per_design(&s, r, same, nd, SW_AY, SW_SWA, KCS_PLOT_LINE);
     } else {
         s.n_series = 2;
         s.series[0] = (kcs_plot_series){"steady state", ay, s0->c[SW_SWA], n, KCS_PLOT_LINE};
         s.series[1] = (kcs_plot_series){"Ackermann (L/R)", ay, s0->c[SW_ACK], n, KCS_PLOT_DASHED};
     }
-    rdoc_figure(d, "swa-vs-ay", &s, r->n_over ? "Constant-radius test, each design with its own "
-                                                "steering ratio (a design without one: road-wheel "
-                                                "steer)."
+    rdoc_figure(d, "swa-vs-ay", &s, r->n_over ? (ratio ? "Constant-radius test, each design "
+                                                         "with its own steering ratio (one without "
+                                                         "a ratio is left out)."
+                                                       : "Constant-radius test: road-wheel steer "
+                                                         "of the designs without a steering ratio.")
                                               : "Constant-radius test: the slope above the "
                                                 "Ackermann line is the understeer (times the "
                                                 "steering ratio).");

@@ -27,11 +27,12 @@ SVG_NS = "{http://www.w3.org/2000/svg}"
 G = 9.80665
 # The chart palette (src/report/plot.c, Okabe-Ito): design j of an overlay draws in colour j.
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#E69F00", "#CC79A7"]
-# Curve charts of every design, and those of the designs with a steering ratio.
-CURVES = ["k-vs-ay", "swa-vs-ay", "handling-diagram", "roll-vs-ay", "yaw-gain", "ay-gain",
+# Curve charts of every design, and those of the designs with a steering ratio (the
+# steering-wheel angle too: one axis does not mix it with a road-wheel steer).
+CURVES = ["k-vs-ay", "handling-diagram", "roll-vs-ay", "yaw-gain", "ay-gain",
           "curvature-gain", "sideslip-gain", "root-locus", "bode-yaw-gain", "bode-yaw-phase",
           "bode-ay-gain", "bode-ay-phase", "bode-normalised", "step"]
-STEER = ["torque-vs-ay", "steering-understeer", "rack-force-vs-ay", "rack-force-vs-torque",
+STEER = ["swa-vs-ay", "torque-vs-ay", "steering-understeer", "rack-force-vs-ay", "rack-force-vs-torque",
          "parking-effort", "weave-torque-ay", "weave-torque-swa", "weave-ay-swa"]
 # Two series per design (two speeds, two quantities or two eigenvalues), else one.
 TWO = {"root-locus", "bode-yaw-gain", "bode-yaw-phase", "bode-ay-gain", "bode-ay-phase",
