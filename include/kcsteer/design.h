@@ -296,7 +296,39 @@ typedef struct kcs_field_ref {
     double lo, hi;             ///< valid range in SI (may be -HUGE_VAL / HUGE_VAL)
     int lo_open, hi_open;      ///< 1: the bound itself is excluded
     const char *range;         ///< the range in words ("> 0", "-1 to 1")
+    int kind;                  ///< kcs_field_kind: 0 the double at @c offset; else a valve-curve parameter
+    int curve;                 ///< valve parameter: -1 steering.valve_curve, i steering.valve_curves[i]
+    size_t knot;               ///< valve parameter: the knot whose interval it sets, 1 to n - 1
 } kcs_field_ref;
+
+/** What a field addresses (kcs_field_ref.kind). */
+typedef enum kcs_field_kind {
+    /** a number of kcs_vehicle (every kcs_vehicle_field_lookup() field) */
+    KCS_FIELD_NUMBER = 0,
+    /** p[k] - p[k-1] of a valve curve's pressures, >= 0 keeps the curve monotone: setting
+     *  it moves knot k and every knot after it by the same amount */
+    KCS_FIELD_VALVE_INCREMENT = 1,
+    /** h[k] (s[k] - s[k-1]) of a valve curve, s[k] = (p[k] - p[k-1])/h[k] the slope of
+     *  interval k (s[0] = 0) and h[k] its torque width: the pressure interval k rises
+     *  above the previous interval's slope; >= 0 keeps the curve monotone and convex */
+    KCS_FIELD_VALVE_CONVEX = 2,
+} kcs_field_kind;
+
+/**
+ * A valve-curve parameter as a field (docs/spec-format.md "Valve curves"): knot @p knot
+ * (1 to n - 1; knot 0 is the curve's (0, 0)) of steering.valve_curve (@p curve -1) or of
+ * steering.valve_curves[curve], as a pressure @p kind (KCS_FIELD_VALVE_INCREMENT or
+ * KCS_FIELD_VALVE_CONVEX) in Pa. kcs_vehicle_field_get() and kcs_vehicle_field_set() then
+ * read and write it, and setting it prepares the curve again (kcs_curve_prepare_odd()).
+ * The field's path is the pressure list's schema path ("steering.valve_curves.pressure").
+ *
+ * @return KCS_OK; KCS_EINVAL (no such curve or knot; the message says what exists)
+ */
+KCS_API int kcs_vehicle_valve_field(kcs_field_ref *out, const kcs_vehicle *v, int curve,
+                                    size_t knot, int kind, kcs_error *err);
+
+/** The valve curve @p curve of @p v (-1: steering.valve_curve), or NULL when it has none. */
+KCS_API const kcs_curve *kcs_vehicle_valve_curve(const kcs_vehicle *v, int curve);
 
 /**
  * Resolve the design path @p path to a numeric field: a number, a K&C gradient (the

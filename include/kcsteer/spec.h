@@ -66,6 +66,10 @@ typedef enum kcs_target_form {
      *  finite across neutral steer, where the speeds stop existing: Ucrit >= X is
      *  q >= -1/X^2 (met by every understeering car), Uchar <= X is q >= 1/X^2. */
     KCS_TARGET_FORM_INVERSE_SPEED2 = 1,
+    /** the last-knot pressure of one valve curve (kcs_spec_target.valve_curve), MPa: the
+     *  relief constraint the loader adds for a freed curve whose bounds could pass
+     *  steering.relief_pressure (docs/spec-format.md "Valve curves") */
+    KCS_TARGET_FORM_VALVE_END = 2,
 } kcs_target_form;
 
 /** One target on a scalar metric: lower <= metric <= upper. */
@@ -85,6 +89,7 @@ typedef struct kcs_spec_target {
     char unit[24];            ///< the unit the limits were written in ("km/h"); "" = the metric's
     double unit_scale;        ///< the metric-unit value of one @c unit (1 when unit is "")
     char conditions[64];      ///< where it is evaluated, as written: "0.3 g, 120 km/h"; "" = none
+    int valve_curve;          ///< KCS_TARGET_FORM_VALVE_END: the curve (-1 steering.valve_curve)
 } kcs_spec_target;
 
 /** A loaded spec. Every member is owned by the spec and valid until kcs_spec_free(). */

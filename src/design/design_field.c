@@ -71,7 +71,7 @@ int kcs_vehicle_field_lookup(kcs_field_ref *out, const char *path, kcs_error *er
         if (why)
             return kcs_error_set(err, KCS_EINVAL, NOLOC, "%s %s", s->path, why);
         *out = (kcs_field_ref){s->path, s->offset, s->si_unit, s->unit, unit_scale(s->unit),
-                               s->lo, s->hi, s->lo_open, s->hi_open, s->range_text};
+                               s->lo, s->hi, s->lo_open, s->hi_open, s->range_text, 0, 0, 0};
         return KCS_OK;
     }
     /* The nearest field path; else a field with the same last component. */
@@ -101,6 +101,8 @@ int kcs_vehicle_field_lookup(kcs_field_ref *out, const char *path, kcs_error *er
 
 double kcs_vehicle_field_get(const kcs_vehicle *v, const kcs_field_ref *f)
 {
+    if (f->kind != KCS_FIELD_NUMBER)
+        return kcs_design__valve_get(v, f);
     double x;
     memcpy(&x, (const char *)v + f->offset, sizeof x);
     return x;
@@ -108,5 +110,9 @@ double kcs_vehicle_field_get(const kcs_vehicle *v, const kcs_field_ref *f)
 
 void kcs_vehicle_field_set(kcs_vehicle *v, const kcs_field_ref *f, double si)
 {
+    if (f->kind != KCS_FIELD_NUMBER) {
+        kcs_design__valve_set(v, f, si);
+        return;
+    }
     memcpy((char *)v + f->offset, &si, sizeof si);
 }

@@ -106,4 +106,8 @@ void kcs_vehicle__defaults(kcs_vehicle *v);
  */
 int kcs_design__validate(const kcs_vehicle *v, const struct kcs_design *d, kcs_diag_list *diags);
 
+/** design_valve.c: a valve-curve parameter field (kcs_vehicle_valve_field()). */
+double kcs_design__valve_get(const kcs_vehicle *v, const kcs_field_ref *f);
+void kcs_design__valve_set(kcs_vehicle *v, const kcs_field_ref *f, double si);
+
 #endif

@@ -12,6 +12,7 @@ kcs_design_sources = files(
   'design_write.c',
   'design_splice.c',
   'design_field.c',
+  'design_valve.c',
   'tir.c',
   'tyre_mf.c',
   'design_tyre.c',

@@ -8,6 +8,7 @@ kcs_study_sources = files(
   'pool.c',
   'spec_yaml.c',
   'spec_free.c',
+  'spec_valve.c',
   'spec_targets.c', 'spec_target.c',
   'target.c',
   'target_grid.c',

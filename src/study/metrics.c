@@ -38,6 +38,7 @@ typedef enum metric_source {
     SRC_SWEEP,     /* the constant-speed sweep's limit: ay (offset 0) or the axle (1) */
     SRC_STEP,      /* kcs_step_result of the budget's 2-DOF model at speed */
     SRC_RATES,     /* front share of the corner spring (offset 0) or wheel (1) rates */
+    SRC_STEER,     /* the steering system directly (steer_value(): offset selects) */
 } metric_source;
 
 typedef struct metric_def {
@@ -150,6 +151,18 @@ static const metric_def defs[] = {
       "2-DOF step steer: peak yaw rate above its steady value, per steady value; 0 without "
       "overshoot, none when unstable"},
      SRC_STEP, offsetof(kcs_step_result, yaw_rate_overshoot), 100.0},
+    {{"torque_gradient_at_ay_Nm_per_g", "N*m/g", AY | SPD,
+      "slope of the frictionless steering-wheel torque vs ay at the reference ay"},
+     SRC_STEER, 0, G},
+    {{"steering_wheel_torque_frictionless_Nm", "N*m", AY | SPD,
+      "steering-wheel torque of the frictionless steady turn at the reference ay"},
+     SRC_STEER, 1, 1.0},
+    {{"parking_effort_Nm", "N*m", 0,
+      "steering-wheel torque at standstill at full lock, winding on (needs front parking_torque)"},
+     SRC_STEER, 2, 1.0},
+    {{"valve_curve_end_pressure_MPa", "MPa", 0,
+      "highest last-knot pressure of the design's valve curves (0 without assist)"},
+     SRC_STEER, 3, 1e-6},
     {{"limit_ay_g", "g", SPD,
       "limit lateral acceleration of the constant-speed sweep, where an axle saturates; none "
       "without a saturating tyre or below 1.5 g"},
@@ -329,6 +342,43 @@ static double rate_value(const metric_def *d, const kcs_vehicle *v)
     return d->scale * k[0] / (k[0] + k[1]);
 }
 
+/* SRC_STEER: the steering system at (ay, speed), without the budget. Kept apart from the
+ * other sources: a steering-wheel torque metric of its own may join it (docs/metrics.md). */
+static int steer_value(double *out, const metric_def *d, const kcs_vehicle *v, double ay,
+                       double speed, kcs_error *err)
+{
+    const kcs_steering *s = &v->steering;
+    if (d->offset == 3) {
+        double p = 0.0;
+        for (int c = -1; c < (int)KCS_VALVE_FAMILY_MAX; c++) {
+            const kcs_curve *cv = kcs_vehicle_valve_curve(v, c);
+            if (cv)
+                p = fmax(p, cv->y[cv->n - 1]);
+        }
+        *out = p * d->scale;
+        return KCS_OK;
+    }
+    if (d->offset == 2) {
+        kcs_parking_point pp;
+        int rc = kcs_steering_parking(&pp, v, kcs_steering_lock(s), err);
+        if (rc == KCS_OK)
+            *out = pp.steering_wheel_torque_nm * d->scale;
+        return rc;
+    }
+    if (d->offset == 0) {
+        double g;
+        int rc = kcs_steering_torque_gradient(&g, v, ay, speed, err);
+        if (rc == KCS_OK)
+            *out = g * d->scale;
+        return rc;
+    }
+    kcs_steering_ay sa;
+    int rc = kcs_steering_at_ay(&sa, v, ay, speed, 0.0, err);
+    if (rc == KCS_OK)
+        *out = sa.point.steering_wheel_torque_nm * d->scale;
+    return rc;
+}
+
 static int from_budget(metric_source s)
 {
     return s == SRC_BUDGET || s == SRC_ROW || s == SRC_ROW_SHARE || s == SRC_LLTD;
@@ -358,6 +408,8 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         *out = rate_value(d, v);
         return KCS_OK;
     }
+    if (d->source == SRC_STEER)
+        return steer_value(out, d, v, ay, speed, err);
     if (d->source == SRC_SWEEP) {
         double lim[2];
         int rc = sweep_limit(lim, v, speed, err);
@@ -452,6 +504,8 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
                 rc = kcs_error_set(e, KCS_EINVAL, NOLOC, "not a metric of kcs_metric_at()");
         } else if (d->source == SRC_RATES) {
             out[k] = rate_value(d, v);
+        } else if (d->source == SRC_STEER) {
+            rc = steer_value(&out[k], d, v, ay, speed, e);
         } else if (d->source == SRC_SWEEP) {
             /* One sweep for both limit metrics of the set. */
             if (have_sw == 0) {

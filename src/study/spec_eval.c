@@ -177,7 +177,8 @@ static size_t eval_groups(double *values, int *status, kcs_spec_evaluator *ev, c
 }
 
 /* A speed target constrains q = K/L, smooth across neutral steer (kcs_spec_target_eval());
- * its value is the speed, HUGE_VAL where it lies beyond every speed. */
+ * its value is the speed, HUGE_VAL where it lies beyond every speed. A valve curve's relief
+ * constraint is read from its curve the same way. */
 static size_t eval_speed_targets(double *q, double *values, int *status, kcs_spec_evaluator *ev,
                                  size_t failed, kcs_error *err)
 {
@@ -187,7 +188,7 @@ static size_t eval_speed_targets(double *q, double *values, int *status, kcs_spe
         const kcs_spec_target *t = &s->targets[j];
         if (q)
             q[j] = values[j];
-        if (t->form != KCS_TARGET_FORM_INVERSE_SPEED2)
+        if (t->form == KCS_TARGET_FORM_METRIC)
             continue;
         int was = status ? status[j] : KCS_OK;
         kcs_error e;

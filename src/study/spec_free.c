@@ -117,6 +117,8 @@ void kcs_spec__free_pair(spec_loader *ld, const char *k, const yaml_node_t *key,
                "more than %d free parameters (at most %d)", KCS_SPEC_MAX_FREE, KCS_SPEC_MAX_FREE);
     if (ld->free_seen > KCS_SPEC_MAX_FREE)
         return;
+    if (kcs_spec__valve_pair(ld, k, key, val))
+        return;
     kcs_error e;
     kcs_field_ref f;
     if (kcs_vehicle_field_lookup(&f, k, &e) != KCS_OK) {

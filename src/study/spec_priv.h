@@ -26,6 +26,9 @@ typedef struct spec_loader {
     kcs_diag_list *design;     ///< the base design's findings, placed after `intro`
     kcs_srcloc intro;          ///< where the finding that introduces them is (line 0: none)
     size_t free_seen;          ///< entries of `free` met so far
+    int relief[KCS_SPEC_MAX_FREE];        ///< freed valve curves that need a relief constraint
+    kcs_srcloc relief_at[KCS_SPEC_MAX_FREE];
+    size_t n_relief;
     const char *buf;
     size_t len;
 } spec_loader;
@@ -88,6 +91,12 @@ int kcs_spec__unknown_key(spec_loader *ld, const char *k, const yaml_node_t *key
 /** spec_free.c: one entry `PATH: {min, max[, typical]}` of `free` (a pair_fn). */
 void kcs_spec__free_pair(spec_loader *ld, const char *k, const yaml_node_t *key,
                          const yaml_node_t *val, void *payload);
+/** spec_valve.c: an entry of `free` that frees a valve curve through a shape; 0 when
+ *  @p k is not such an entry (the field rules then take it). */
+int kcs_spec__valve_pair(spec_loader *ld, const char *k, const yaml_node_t *key,
+                         const yaml_node_t *val);
+/** spec_valve.c: the relief constraints of the freed valve curves, after the targets. */
+void kcs_spec__valve_relief(spec_loader *ld);
 /** spec_targets.c: item @p k of `targets`. */
 void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item);
 

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include <kcsteer/budget.h>
+#include <kcsteer/curve.h>
 #include <kcsteer/spec.h>
 #include <kcsteer/steering.h>
 #include <kcsteer/traction.h>
@@ -70,6 +71,15 @@ int kcs_spec_target_eval(double *q, double *value, const kcs_spec_target *t,
                          const kcs_vehicle *v, kcs_error *err)
 {
     double g;
+    if (t->form == KCS_TARGET_FORM_VALVE_END) {
+        const kcs_curve *c = kcs_vehicle_valve_curve(v, t->valve_curve);
+        g = c ? c->y[c->n - 1] * 1e-6 : (double)NAN;
+        if (q)
+            *q = g;
+        if (value)
+            *value = g;
+        return KCS_OK;
+    }
     if (t->form != KCS_TARGET_FORM_INVERSE_SPEED2) {
         int rc = kcs_metric_eval(&g, t->metric, v, &t->args, err);
         if (rc)
@@ -153,7 +163,7 @@ void kcs_spec_target_speed_outcome(double *margin, double *violation, double *mu
         *violation = met ? 0.0 : HUGE_VAL;
         *margin = met ? HUGE_VAL : -HUGE_VAL;
     }
-    if (*multiplier == 0.0)
+    if (*multiplier == 0.0 || t->form != KCS_TARGET_FORM_INVERSE_SPEED2)
         return;
     /* Per unit of q, to per m/s of the nearer speed limit U: q_lim = +-1/U^2, so
      * d q_lim / dU = -2 q_lim / U. */

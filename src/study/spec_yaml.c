@@ -503,6 +503,7 @@ static void walk_spec(spec_loader *ld, const yaml_node_t *root)
             kcs_spec__load_target(ld, k, item);
         }
     }
+    kcs_spec__valve_relief(ld);
 }
 
 static void load_yaml(spec_loader *ld)
@@ -612,7 +613,7 @@ int kcs_spec_parse(kcs_spec **out, const char *buf, size_t len, const char *name
     }
     kcs_diag_init(&mine[0]);
     kcs_diag_init(&mine[1]);
-    spec_loader ld = {s, NULL, &mine[0], &mine[1], {0}, 0, buf, len};
+    spec_loader ld = {.s = s, .diags = &mine[0], .design = &mine[1], .buf = buf, .len = len};
     if (len > MAX_FILE_BYTES)
         REPORT(&ld, KCS_ESCHEMA, ((kcs_srcloc){name, 0, 0}),
                "file is too large for a spec (%zu bytes; at most %u)", len, MAX_FILE_BYTES);

@@ -227,9 +227,12 @@ static void test_metric_listing(void)
     CHECK(kcs_metric_at(n) == NULL);
     for (size_t i = 0; i < n; i++) {
         const kcs_metric *m = kcs_metric_at(i), *found;
-        /* Only the rate distributions, read from the design, take no argument. */
+        /* Only the rate distributions, read from the design, the parking effort (at
+         * standstill) and the valve curves' end pressure take no argument. */
         CHECK(m && m->name[0] && m->description[0] &&
-              (m->args != 0 || strstr(m->name, "_rate_distribution_front_pct")));
+              (m->args != 0 || strstr(m->name, "_rate_distribution_front_pct") ||
+               strcmp(m->name, "parking_effort_Nm") == 0 ||
+               strcmp(m->name, "valve_curve_end_pressure_MPa") == 0));
         CHECK_OK(kcs_metric_lookup(&found, m->name, NULL), NULL);
         CHECK(found == m);
         for (size_t j = 0; j < i; j++)
