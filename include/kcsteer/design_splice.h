@@ -18,7 +18,9 @@
 
 /** One value to write. */
 typedef struct kcs_splice_value {
-    const kcs_field_ref *field; ///< the field (path, default unit and scale)
+    const kcs_field_ref *field; ///< the field (path, default unit and scale); a list item's
+                                ///< path carries its index: "steering.valve_curves[1].pressure[3]"
+                                ///< (written in place, never added)
     double si;                  ///< the new value, SI
     int digits;                 ///< significant digits of the written number, 1 to 17
 } kcs_splice_value;

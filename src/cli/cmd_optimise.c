@@ -422,6 +422,36 @@ static char *read_design_text(const char *path, size_t *len)
     return b;
 }
 
+/* A freed valve curve is written as its knots' pressures, each knot that moved (its
+ * parameters are increments or rises: several knots move with one), to @p d digits. */
+static size_t valve_knots(kcs_splice_value *v, size_t n, kcs_field_ref *knots, char (*paths)[64],
+                          const kcs_spec *spec, const kcs_target_result *res, int d)
+{
+    size_t nk = 0;
+    for (size_t i = 0; i < res->n; i++) {
+        const kcs_field_ref *f = &spec->free[i].field;
+        int seen = 0;
+        for (size_t j = 0; j < i; j++)
+            seen |= spec->free[j].field.kind != KCS_FIELD_NUMBER && spec->free[j].field.curve == f->curve;
+        if (f->kind == KCS_FIELD_NUMBER || seen)
+            continue;
+        const kcs_curve *a = kcs_vehicle_valve_curve(kcs_design_vehicle(spec->base), f->curve);
+        const kcs_curve *b = kcs_vehicle_valve_curve(res->optimum, f->curve);
+        for (size_t k = 1; a && b && k < b->n && n < 2 * KCS_SPEC_MAX_FREE; k++) {
+            if (round_sig(b->y[k], d) == a->y[k])
+                continue;
+            knots[nk] = *f;
+            if (f->curve < 0)
+                snprintf(paths[nk], sizeof paths[nk], "steering.valve_curve.pressure[%zu]", k);
+            else
+                snprintf(paths[nk], sizeof paths[nk], "steering.valve_curves[%d].pressure[%zu]", f->curve, k);
+            knots[nk].path = paths[nk];
+            v[n++] = (kcs_splice_value){&knots[nk++], round_sig(b->y[k], d), d};
+        }
+    }
+    return n;
+}
+
 /* The user's file with the changed free parameters replaced (docs/optimise.md). */
 static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
                          const kcs_target_result *res, const char *header, kcs_error *e)
@@ -433,14 +463,17 @@ static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
         snprintf(e->message, sizeof e->message, "cannot read '%.200s'", spec->design_path);
         return KCS_EIO;
     }
-    kcs_splice_value v[KCS_SPEC_MAX_FREE];
+    kcs_splice_value v[2 * KCS_SPEC_MAX_FREE];
     size_t n = 0;
     const int d = digits_needed(spec, res);
     for (size_t i = 0; i < res->n; i++)
-        if (res->param[i].optimum != res->param[i].base)
+        if (res->param[i].optimum != res->param[i].base && spec->free[i].field.kind == KCS_FIELD_NUMBER)
             v[n++] = grid.n_grid && (spec->free[i].step > 0.0 || spec->free[i].n_values)
                          ? (kcs_splice_value){&spec->free[i].field, grid.x[i], 15}
                          : (kcs_splice_value){&spec->free[i].field, round_sig(res->param[i].optimum, d), d};
+    kcs_field_ref knots[2 * KCS_SPEC_MAX_FREE];
+    char paths[2 * KCS_SPEC_MAX_FREE][64];
+    n = valve_knots(v, n, knots, paths, spec, res, d);
     int rc = kcs_design_splice(out, out_len, text, len, v, n, header, NULL, e);
     free(text);
     return rc;

@@ -28,6 +28,7 @@ typedef struct frame {
     int want_key;
     char path[PATH_MAX_LEN];   ///< "front.tyre"; "" at the root
     char key[96];              ///< the current key (maps)
+    size_t index;              ///< the current item (lists)
     size_t key_col;            ///< column of the keys of this mapping (block style)
     size_t last_end;           ///< byte offset of the end of the last value
     size_t end;                ///< byte offset of the mapping's end event
@@ -161,6 +162,34 @@ static void keep_comment_column(const splicer *s, edit *x)
     x->cut += sp;
 }
 
+/* The path of list @p f's current item: "steering.valve_curves[1]"; "#" below a path
+ * that is not one. */
+static void item_path(char *out, size_t size, const frame *f)
+{
+    if (f->path[0] == '#' || snprintf(out, size, "%s[%zu]", f->path, f->index) >= (int)size)
+        snprintf(out, size, "#");
+}
+
+/* The edit of the scalar at [b0, b1) when it is the value at @p path of an entry of @p v. */
+static void replace_scalar(const splicer *s, const kcs_splice_value *v, size_t n, int *found, edit *ed,
+                           size_t *n_ed, const char *path, const yaml_event_t *e, size_t b0, size_t b1,
+                           int *rc, kcs_error *err)
+{
+    for (size_t i = 0; i < n && path[0] != '#'; i++) {
+        if (found[i] || strcmp(path, v[i].field->path) != 0)
+            continue;
+        found[i] = 1;
+        edit *x = &ed[(*n_ed)++];
+        x->at = b0;
+        x->cut = b1 - b0;
+        if (value_text(x->text, sizeof x->text, &v[i], (const char *)e->data.scalar.value))
+            *rc = kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "%s: cannot read the unit of '%s'",
+                                path, (const char *)e->data.scalar.value);
+        else
+            keep_comment_column(s, x);
+    }
+}
+
 /* Walk the events: replace the scalars of @p v, note the mappings. found[i] = 1 when the
  * value of v[i] is written in the file. */
 static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edit *ed,
@@ -192,11 +221,11 @@ static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edi
             st[depth].flow = st[depth].is_map ? e.data.mapping_start.style == YAML_FLOW_MAPPING_STYLE
                                               : e.data.sequence_start.style == YAML_FLOW_SEQUENCE_STYLE;
             st[depth].want_key = 1;
-            /* Paths below a list item are not fields: mark them so nothing matches. */
+            /* A list item's path has its index: steering.valve_curves[1].pressure[3]. */
             if (top && top->is_map && top->path[0] != '#')
                 join(st[depth].path, sizeof st[depth].path, top->path, top->key);
             else if (top)
-                snprintf(st[depth].path, sizeof st[depth].path, "#");
+                item_path(st[depth].path, sizeof st[depth].path, top);
             depth++;
             break;
         case YAML_MAPPING_END_EVENT:
@@ -214,13 +243,19 @@ static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edi
             if (depth) {
                 st[depth - 1].last_end = b1;
                 st[depth - 1].want_key = 1;
+                st[depth - 1].index += !st[depth - 1].is_map;
             }
             break;
         }
         case YAML_SCALAR_EVENT:
-            if (!top || !top->is_map) {
-                if (top)
-                    top->last_end = b1;
+            if (!top)
+                break;
+            if (!top->is_map) {
+                top->last_end = b1;
+                char ip[PATH_MAX_LEN];
+                item_path(ip, sizeof ip, top);
+                top->index++;
+                replace_scalar(s, v, n, found, ed, n_ed, ip, &e, b0, b1, &rc, err);
                 break;
             }
             if (top->want_key) {
@@ -237,20 +272,7 @@ static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edi
                 break;
             char path[PATH_MAX_LEN];
             join(path, sizeof path, top->path, top->key);
-            for (size_t i = 0; i < n; i++) {
-                if (found[i] || strcmp(path, v[i].field->path) != 0)
-                    continue;
-                found[i] = 1;
-                edit *x = &ed[(*n_ed)++];
-                x->at = b0;
-                x->cut = b1 - b0;
-                if (value_text(x->text, sizeof x->text, &v[i], (const char *)e.data.scalar.value))
-                    rc = kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
-                                       "%s: cannot read the unit of '%s'", path,
-                                       (const char *)e.data.scalar.value);
-                else
-                    keep_comment_column(s, x);
-            }
+            replace_scalar(s, v, n, found, ed, n_ed, path, &e, b0, b1, &rc, err);
             break;
         case YAML_STREAM_END_EVENT:
             done = 1;

@@ -246,6 +246,83 @@ static void test_derivatives_and_starts(void)
     kcs_spec_free(s);
 }
 
+/* The valve family of designs/sedan-nonlinear.yaml freed through its knot increments (18
+ * parameters), tuned at 60 and 120 km/h at once: Ipopt's derivative checker reports no
+ * error on the on-centre metrics, which are smooth in the knot pressures where the curve
+ * is (the relief constraints are linear in them). */
+static void test_valve_derivatives(void)
+{
+    kcs_spec *s = parse("design: ../designs/sedan-nonlinear.yaml\n"
+                        "free:\n  steering.valve_curves: {shape: increments, min: 0 MPa, max: 4 MPa}\n"
+                        "targets:\n"
+                        "  - {metric: torque_gradient_0g_Nm_per_g, at_speed: 60 km/h, min: 14, max: 16}\n"
+                        "  - {metric: torque_gradient_at_ay_Nm_per_g, at_ay: 0.3 g, at_speed: 120 km/h, min: 8}\n"
+                        "  - {metric: steering_wheel_torque_frictionless_Nm, at_ay: 0.3 g, at_speed: 120 km/h, "
+                        "max: 3.5}\n");
+    if (!s)
+        return;
+    CHECK(s->n_free == 18 && s->n_targets == 3 + 3);
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
+    o.derivative_test = 1;
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r, s, &o, &e), &e);
+    CHECK(r.derivative_errors == 0);
+    /* Monotone by construction, and within relief. */
+    for (int c = 0; c < 3; c++) {
+        const kcs_curve *cv = kcs_vehicle_valve_curve(r.optimum, c);
+        CHECK(cv && cv->n == 7);
+        for (size_t k = 1; cv && k < cv->n; k++)
+            CHECK(cv->y[k] >= cv->y[k - 1]);
+        CHECK(cv && cv->y[cv->n - 1] <= 9.5e6 * (1.0 + 1e-8));
+    }
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+}
+
+/*
+ * A one-knot valve curve, P = k T (two points: the straight line), whose optimum follows by
+ * hand. The rack balance T/r_p + A_p k T = F gives T = r_p F / (1 + c k), c = r_p A_p, so
+ * the frictionless torque gradient is G(k) = G(0) / (1 + c k): G(k*) / G(k0) = (1 + c k0) /
+ * (1 + c k*), whatever the geometry behind G(0). designs/sedan.yaml: rack c-factor 48 mm/rev
+ * (r_p = 0.048 / 2 pi m/rad), piston 804 mm^2. Base k0 = 0.4 MPa / 4 N*m; asking for
+ * G* = G(k0) (1 + c k0) / (1 + c k*) with k* = 0.8 MPa / 4 N*m, the least change is the
+ * knot at 0.8 MPa.
+ */
+static void test_valve_closed_form(void)
+{
+    const double rp = 0.048 / (2.0 * 3.14159265358979323846), ap = 804e-6, c = rp * ap;
+    const double k0 = 0.4e6 / 4.0, ks = 0.8e6 / 4.0;
+    kcs_spec *s0 = parse("design: ../tests/data/valve/one-knot.yaml\n"
+                         "free:\n  steering.valve_curve: {shape: increments, min: 0 bar, max: 40 bar}\n"
+                         "targets:\n  - {metric: torque_gradient_0g_Nm_per_g, min: 1}\n");
+    if (!s0)
+        return;
+    const double g0 = metric(kcs_design_vehicle(s0->base), "torque_gradient_0g_Nm_per_g");
+    const double gs = g0 * (1.0 + c * k0) / (1.0 + c * ks);
+    char yaml[512];
+    snprintf(yaml, sizeof yaml, "design: ../tests/data/valve/one-knot.yaml\n"
+             "free:\n  steering.valve_curve: {shape: increments, min: 0 bar, max: 40 bar}\n"
+             "targets:\n  - {metric: torque_gradient_0g_Nm_per_g, min: %.17g, max: %.17g}\n", gs, gs);
+    kcs_spec *s = parse(yaml);
+    if (!s) {
+        kcs_spec_free(s0);
+        return;
+    }
+    CHECK(s->n_free == 1 && s->n_targets == 1); /* no relief given: no relief constraint */
+    CHECK_ABS(s->free[0].base, 0.4e6, 1e-6);
+    kcs_target_result r;
+    kcs_target_result_init(&r);
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK_REL(r.param[0].optimum, 0.8e6, 1e-6);
+    CHECK_REL(r.target[0].achieved, gs, 1e-7);
+    kcs_target_result_dispose(&r);
+    kcs_spec_free(s);
+    kcs_spec_free(s0);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -258,6 +335,8 @@ int main(void)
         {"a weighted run stopped short says why", test_weighted_stopped},
         {"an equality target is met at its value", test_equality},
         {"derivative checker clean; multi-start agrees", test_derivatives_and_starts},
+        {"valve family freed: derivative checker clean, monotone, within relief", test_valve_derivatives},
+        {"one-knot valve curve: the knot that gives the torque gradient, by hand", test_valve_closed_form},
         {NULL, NULL},
     };
     return kcst_run(cases);
