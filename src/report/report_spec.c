@@ -338,3 +338,99 @@ out:
     free(x), free(pilot), free(st);
     kcs_spec_evaluator_free(ev);
 }
+
+/* The freed valve curves of @p s (kcs_vehicle_valve_field()), at most @p cap, in order. */
+static size_t freed_curves(int *out, size_t cap, const kcs_spec *s)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < s->n_free && n < cap; i++) {
+        const kcs_field_ref *f = &s->free[i].field;
+        if (f->kind == KCS_FIELD_NUMBER || (n && out[n - 1] == f->curve))
+            continue;
+        out[n++] = f->curve;
+    }
+    return n;
+}
+
+static void curve_label(char *buf, size_t size, const kcs_vehicle *v, int c, const char *what)
+{
+    if (c < 0)
+        snprintf(buf, size, "%s", what);
+    else
+        snprintf(buf, size, "%.4g km/h%s%s", v->steering.valve_family_speed_mps[c] * 3.6, what[0] ? " " : "", what);
+}
+
+/* Baseline and optimised valve curves (pressure vs torsion-bar torque), the knots, and the
+ * steering-wheel torque vs ay they give at each freed curve's speed (docs/report.md). */
+void kcs_report__valve(rep *r, const kcs_spec *s, const kcs_target_result *res)
+{
+    int cv[KCS_PLOT_MAX_SERIES / 2];
+    const size_t nc = freed_curves(cv, sizeof cv / sizeof cv[0], s);
+    const kcs_vehicle *base = kcs_design_vehicle(s->base);
+    if (!nc || !res->optimum)
+        return;
+    rdoc *d = &r->doc;
+    rdoc_heading(d, 2, "valve", "Valve curves");
+    rdoc_para(d, "The freed valve curves at their knots, baseline and optimised (assist pressure "
+                 "in MPa against torsion-bar torque in N*m).");
+    enum { NT = 61, NA = 31 };
+    static double x[KCS_PLOT_MAX_SERIES][NT], y[KCS_PLOT_MAX_SERIES][NT];
+    char label[KCS_PLOT_MAX_SERIES][48];
+    kcs_plot p = {.title = "Valve curves, baseline and optimised", .xlabel = "torsion-bar torque (N*m)",
+                  .ylabel = "assist pressure (MPa)", .zero_y = 1};
+    kcs_plot q = {.title = "Steering-wheel torque vs ay, baseline and optimised",
+                  .xlabel = "lateral acceleration (g)", .ylabel = "steering-wheel torque, frictionless (N*m)",
+                  .zero_y = 1};
+    static double qa[KCS_PLOT_MAX_SERIES][NA], qt[KCS_PLOT_MAX_SERIES][NA];
+    char qlabel[KCS_PLOT_MAX_SERIES][48];
+    for (size_t i = 0; i < nc; i++) {
+        const kcs_curve *a = kcs_vehicle_valve_curve(base, cv[i]), *b = kcs_vehicle_valve_curve(res->optimum, cv[i]);
+        if (!a || !b)
+            continue;
+        char name[48];
+        curve_label(name, sizeof name, base, cv[i], "");
+        const char *hdr[] = {"torque (N*m)", "baseline (MPa)", "optimised (MPa)"};
+        rdoc_para(d, "%s%s:", cv[i] < 0 ? "steering.valve_curve" : "steering.valve_curves at ", name);
+        rdoc_table_begin(d, 3, hdr);
+        for (size_t k = 0; k < b->n; k++) {
+            char t0[32], t1[32], t2[32];
+            rdoc_table_row(d, (const char *[]){rfmt(t0, sizeof t0, b->x[k], 4),
+                                               rfmt(t1, sizeof t1, a->y[k] * 1e-6, 5),
+                                               rfmt(t2, sizeof t2, b->y[k] * 1e-6, 5)});
+        }
+        rdoc_table_end(d);
+        for (int o = 0; o < 2; o++) {
+            const kcs_curve *c = o ? b : a;
+            const kcs_vehicle *v = o ? res->optimum : base;
+            size_t j = p.n_series;
+            for (size_t k = 0; k < NT; k++) {
+                x[j][k] = c->x[c->n - 1] * (double)k / (NT - 1);
+                y[j][k] = kcs_curve_eval_odd(c, x[j][k], NULL) * 1e-6;
+            }
+            curve_label(label[j], sizeof label[j], base, cv[i], o ? "optimised" : "baseline");
+            p.series[p.n_series++] = (kcs_plot_series){label[j], x[j], y[j], NT, o ? KCS_PLOT_LINE : KCS_PLOT_DASHED};
+            /* Torque vs ay at the curve's speed; a standstill curve has no turn to show. */
+            const double speed = cv[i] < 0 ? KCS_REFERENCE_SPEED_MPS : v->steering.valve_family_speed_mps[cv[i]];
+            if (!(speed > 0.0))
+                continue;
+            size_t m = q.n_series;
+            for (size_t k = 0; k < NA; k++) {
+                kcs_steering_ay sa;
+                qa[m][k] = 0.6 * (double)k / (NA - 1);
+                qt[m][k] = kcs_steering_at_ay(&sa, v, qa[m][k] * KCS_G_MPS2, speed, 0.0, NULL) == KCS_OK
+                               ? sa.point.steering_wheel_torque_nm : (double)NAN;
+            }
+            if (cv[i] < 0)
+                snprintf(qlabel[m], sizeof qlabel[m], "100 km/h %s", o ? "optimised" : "baseline");
+            else
+                snprintf(qlabel[m], sizeof qlabel[m], "%s", label[j]);
+            q.series[q.n_series++] = (kcs_plot_series){qlabel[m], qa[m], qt[m], NA, o ? KCS_PLOT_LINE : KCS_PLOT_DASHED};
+        }
+    }
+    rdoc_figure(d, "valve-optimised", &p, "Assist pressure against torsion-bar torque: each freed curve, "
+                                       "baseline dashed, optimised solid.");
+    if (q.n_series)
+        rdoc_figure(d, "valve-optimised-torque", &q, "The steering-wheel torque of the frictionless steady turn "
+                                           "against ay that the curves give, at each curve's speed "
+                                           "(a standstill curve has no turn: not drawn).");
+}
