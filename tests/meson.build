@@ -27,7 +27,7 @@ subdir('json')
 # Every public header compiles on its own.
 foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'json.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'bicycle.h', 'roll.h', 'kcdata.h',
              'steering.h', 'steering_curves.h', 'sweep.h', 'oncentre.h',
-             'budget.h', 'reconcile.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h', 'traction.h', 'identify.h', 'tyre_mf.h', 'study.h', 'message.h', 'pool.h', 'design_splice.h', 'target_grid.h']
+             'budget.h', 'reconcile.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h', 'traction.h', 'identify.h', 'tyre_mf.h', 'study.h', 'message.h', 'pool.h', 'design_splice.h', 'target_grid.h', 'target_front.h']
   src = configure_file(input : 'headers/header_test.c.in', output : 'header_' + h + '.c',
                        configuration : {'HEADER' : h})
   exe = executable('header-' + h.replace('.h', ''), src,

@@ -31,6 +31,7 @@
 #include "study.h"
 #include "pool.h"
 #include "target_grid.h"
+#include "target_front.h"
 #include "sensitivity.h"
 #include "compare.h"
 #include "identify.h"

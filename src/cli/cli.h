@@ -161,6 +161,11 @@ int out_open(out_stream *o, const char *path);
  *  Returns an exit status. */
 int out_close(out_stream *o, int ok);
 
+/** optimise --front (cmd_optimise_front.c): the front of two targets of @p spec, written to
+ *  @p output (NULL: stdout) as @p format; returns the exit status. */
+int cli_optimise_front(const kcs_spec *spec, const char *front, double points, double jobs, int format,
+                       const char *output);
+
 /** Writes one output format of a command's result @p ctx to @p f. */
 typedef void (*out_writer)(FILE *f, const void *ctx);
 /** out_open(), @p w, out_close(): returns the exit status (EXIT_IO when not written). */

@@ -18,6 +18,8 @@
 static const char help[] =
     "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--jobs N] [--format text|json]\n"
     "                        [--progress]\n"
+    "       kcsteer optimise SPEC --front METRIC_A,METRIC_B [--points N] [--jobs N]\n"
+    "                        [--format text|json|csv] [-o FRONT]\n"
     "\n"
     "Find the free parameters of SPEC (docs/spec-format.md) that meet its targets with the\n"
     "least change from the base design (each parameter normalised by its bound range, or\n"
@@ -36,7 +38,14 @@ static const char help[] =
     "                report the distinct local optima; the best one is the result\n"
     "  --jobs N      run the starts in N worker processes (Ipopt is not thread-safe);\n"
     "                the result does not depend on N\n"
-    "  --format F    text (default) or json\n"
+    "  --format F    text (default) or json (and csv with --front)\n"
+    "  --front A,B   the trade-off front of two targets by the epsilon-constraint method:\n"
+    "                B held at each of N values across its wanted range (as far as the other\n"
+    "                targets allow), A minimised there (maximised when its target has only a\n"
+    "                min), every other target met; one Ipopt solve per point, warm-started\n"
+    "                from its neighbour, in --jobs processes. A and B are metrics of the\n"
+    "                spec's targets (targets[N] when several share one); -o writes the front\n"
+    "  --points N    points of the front, 2 to 100 (default 20)\n"
     "  --progress    progress on stderr: one line per Ipopt iteration, or with --starts the\n"
     "                starts finished so far (default when stderr is a terminal)\n"
     "\n"
@@ -536,13 +545,16 @@ int cmd_optimise(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int progress = isatty(2);
-    double starts = 1.0, jobs = 1.0;
-    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS };
+    double starts = 1.0, jobs = 1.0, points = 20.0;
+    const char *front = NULL;
+    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS, O_FRONT, O_POINTS };
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
         {"progress", no_argument, NULL, O_PROGRESS},
         {"jobs", required_argument, NULL, O_JOBS},
         {"starts", required_argument, NULL, O_STARTS},
+        {"front", required_argument, NULL, O_FRONT},
+        {"points", required_argument, NULL, O_POINTS},
         {0},
     };
     cli_args args;
@@ -557,6 +569,18 @@ int cmd_optimise(int argc, char **argv)
             if (cli_parse_quantity(&jobs, "--jobs", val, NULL) || !(jobs >= 1.0) ||
                 jobs > (double)KCS_TARGET_JOBS_MAX || jobs != floor(jobs)) {
                 cli_usage_error("optimise", "--jobs is a whole number from 1 to %d", KCS_TARGET_JOBS_MAX);
+                return EXIT_USAGE;
+            }
+            continue;
+        }
+        if (id == O_FRONT) {
+            front = val;
+            continue;
+        }
+        if (id == O_POINTS) {
+            if (cli_parse_quantity(&points, "--points", val, NULL) || !(points >= 2.0) ||
+                points > (double)KCS_FRONT_MAX_POINTS || points != floor(points)) {
+                cli_usage_error("optimise", "--points is a whole number from 2 to %d", KCS_FRONT_MAX_POINTS);
                 return EXIT_USAGE;
             }
             continue;
@@ -577,8 +601,12 @@ int cmd_optimise(int argc, char **argv)
         cli_usage_error("optimise", "missing spec file");
         return EXIT_USAGE;
     }
-    if (c.format == FMT_CSV) {
-        cli_usage_error("optimise", "--format is text or json");
+    if (c.format == FMT_CSV && !front) {
+        cli_usage_error("optimise", "--format is text or json (csv with --front)");
+        return EXIT_USAGE;
+    }
+    if (front && starts > 1.0) {
+        cli_usage_error("optimise", "--front and --starts cannot be combined");
         return EXIT_USAGE;
     }
     static kcs_diag_list diags;
@@ -610,6 +638,11 @@ int cmd_optimise(int argc, char **argv)
     mallopt(M_TRIM_THRESHOLD, 128 << 20);
     mallopt(M_TOP_PAD, 64 << 20);
 #endif
+    if (front) {
+        rc = cli_optimise_front(spec, front, points, jobs, c.format, c.output);
+        kcs_spec_free(spec);
+        return rc;
+    }
     static kcs_target_result res;
     kcs_target_result_init(&res);
     kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;

@@ -12,6 +12,7 @@ kcs_study_sources = files(
   'spec_targets.c', 'spec_target.c',
   'target.c',
   'target_grid.c',
+  'target_front.c',
   'sensitivity.c',
   'compare.c',
   'identify.c',
