@@ -157,3 +157,8 @@ test('targets', python3, args : [files('targets_test.py'), kcs_cli, meson.projec
 # sweep --ax and steering --ax: closed forms by hand, ax = 0 unchanged, the signs.
 test('traction-sweep', python3, args : [files('traction_sweep_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 120)
+
+# Steering-feel synthesis (issue 17): a one-knot valve curve whose optimum and write-back are
+# derived by hand, the sedan-nonlinear valve family tuned and written back, trade-off fronts.
+test('valve', python3, args : [files('valve_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)
