@@ -27,3 +27,7 @@ bench_batch = executable('bench-batch', 'bench_batch.c', dependencies : kcs_core
 benchmark('batch', bench_batch, args : ['4000000', '7'], timeout : 300)
 bench_kcdata = executable('bench-kcdata', 'bench_kcdata.c', dependencies : kcs_core_dep)
 benchmark('kcdata', bench_kcdata, args : ['10', '100000'], timeout : 300)
+# A 20-point trade-off front of specs/sedan-steering-feel.yaml with --jobs 1 and 2 (docs/optimise.md).
+bench_front = executable('bench-front', 'bench_front.c', dependencies : kcs_core_dep,
+  c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
+benchmark('front', bench_front, args : ['20'], timeout : 600)

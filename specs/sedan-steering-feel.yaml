@@ -26,3 +26,6 @@ targets:
   - {metric: steering_wheel_torque_frictionless_Nm, at_ay: 0.5 g, at_speed: 60 km/h, max: 3.6}
   - {metric: parking_effort_Nm, max: 4.5}
   - {metric: budget_front_steering_compliance_deg_per_g, at_speed: 100 km/h, max: 1.3}
+# The report also draws the trade-off front of the 0.5 g steering-wheel torque at 60 km/h
+# (minimised) against the 0 g torque gradient at 60 km/h (held across 22 to 25 N*m/g).
+front: {metrics: ["targets[8]", "targets[0]"], points: 8}

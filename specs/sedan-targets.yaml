@@ -30,8 +30,9 @@ free:                            # bounds around the docs/physics.md 10 design r
   steering.torsion_bar_stiffness: {min: 1.0 N*m/deg, max: 2.5 N*m/deg}  # docs/physics.md 7.5
   # The roll stiffness distribution is free through the two axle stiffnesses: the sedan
   # gives front and rear roll_stiffness, so roll.stiffness_distribution_front is derived
-  # (62.8 %) and is not a field of this design. A valve-curve scale is not a design
-  # field either; the torsion bar scales the assist the same way (assist vs twist).
+  # (62.8 %) and is not a field of this design. The torsion bar scales the assist (assist
+  # vs twist); the valve curve itself can be freed through its knots instead
+  # (specs/sedan-steering-feel.yaml, docs/spec-format.md "Valve curves").
 targets:
   - {metric: K_deg_per_g, at_ay: 0 g, value: 3.0, tolerance: 0.1}
   - {metric: characteristic_speed_mps, min: 70 km/h, max: 95 km/h}

@@ -103,6 +103,8 @@ typedef struct kcs_spec {
     kcs_spec_param free[KCS_SPEC_MAX_FREE];
     size_t n_targets;             ///< 1 to KCS_SPEC_MAX_TARGETS
     kcs_spec_target targets[KCS_SPEC_MAX_TARGETS];
+    size_t front_points;          ///< `front:` its points (2 to 100); 0 = the spec asks for no front
+    size_t front_target[2];       ///< `front:` targets A and B (include/kcsteer/target_front.h)
 } kcs_spec;
 
 /**

@@ -239,6 +239,7 @@ int kcs_report_spec(kcs_report_outcome *out, const char *dir, const kcs_spec *sp
         kcs_report__targets(&r, spec, &res);
         kcs_report__parameters(&r, spec, &res);
         kcs_report__valve(&r, spec, &res);
+        kcs_report__front(&r, spec, &res);
         kcs_report__compare(&r.doc, "compare", "Baseline against optimised", 2,
                             (const kcs_vehicle *const[]){base, best},
                             (const char *const[]){"baseline", "optimised"});

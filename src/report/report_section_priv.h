@@ -64,6 +64,7 @@ void kcs_report__parameters(rep *r, const kcs_spec *s, const kcs_target_result *
 void kcs_report__targets(rep *r, const kcs_spec *s, const kcs_target_result *res);
 void kcs_report__history(rep *r, const kcs_target_result *res);
 void kcs_report__valve(rep *r, const kcs_spec *s, const kcs_target_result *res);
+void kcs_report__front(rep *r, const kcs_spec *s, const kcs_target_result *res);
 void kcs_report__explore(rep *r, const kcs_spec *s);
 
 #endif

@@ -15,6 +15,7 @@
 #include <kcsteer/steering_curves.h>
 #include <kcsteer/study.h>
 #include <kcsteer/sweep.h>
+#include <kcsteer/target_front.h>
 
 #include "report_section_priv.h"
 
@@ -433,4 +434,75 @@ void kcs_report__valve(rep *r, const kcs_spec *s, const kcs_target_result *res)
         rdoc_figure(d, "valve-optimised-torque", &q, "The steering-wheel torque of the frictionless steady turn "
                                            "against ay that the curves give, at each curve's speed "
                                            "(a standstill curve has no turn: not drawn).");
+}
+
+/* The spec's `front:` (docs/optimise.md "Trade-off fronts"): the points, the baseline and the
+ * optimum on one chart of A against B, and a table of the points. */
+void kcs_report__front(rep *r, const kcs_spec *s, const kcs_target_result *res)
+{
+    if (!s->front_points)
+        return;
+    progress(r, "trade-off front");
+    rdoc *d = &r->doc;
+    const kcs_spec_target *ta = &s->targets[s->front_target[0]], *tb = &s->targets[s->front_target[1]];
+    rdoc_heading(d, 2, "front", "Trade-off front");
+    kcs_front_options o = KCS_FRONT_OPTIONS_INIT;
+    o.points = s->front_points;
+    o.jobs = r->opt->jobs > 1 ? r->opt->jobs : 1;
+    o.stop = r->opt->stop;
+    kcs_front_result f;
+    kcs_error e;
+    if (kcs_target_front(&f, s, s->front_target[0], s->front_target[1], &o, &e) != KCS_OK) {
+        note_error(r, "The front", &e);
+        return;
+    }
+    const double sa = ta->unit[0] && ta->unit_scale > 0.0 ? ta->unit_scale : 1.0;
+    const double sb = tb->unit[0] && tb->unit_scale > 0.0 ? tb->unit_scale : 1.0;
+    const char *ua = ta->unit[0] ? ta->unit : ta->metric->unit, *ub = tb->unit[0] ? tb->unit : tb->metric->unit;
+    rdoc_para(d, "%s (%s) against %s, held at %zu values from %.6g to %.6g %s by the epsilon-constraint "
+                 "method, every other target met at each point (`kcsteer optimise --front`).",
+              ta->name, f.maximise_a ? "maximised" : "minimised", tb->name, f.n, f.b_lo / sb, f.b_hi / sb, ub);
+    double *buf = malloc(2 * f.n * sizeof *buf);
+    if (!buf) {
+        kcs_front_result_dispose(&f);
+        r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
+        return;
+    }
+    double *x = buf, *y = buf + f.n, bx = f.base_b / sb, by = f.base_a / sa, ox = NAN, oy = NAN;
+    const char *hdr[] = {"point", "status", "B", "A", "active bounds"};
+    rdoc_table_begin(d, 5, hdr);
+    for (size_t k = 0; k < f.n; k++) {
+        const kcs_front_point *p = &f.point[k];
+        x[k] = p->status == KCS_OK ? p->b / sb : (double)NAN;
+        y[k] = p->status == KCS_OK ? p->a / sa : (double)NAN;
+        char c0[24], c2[48], c3[48], act[512] = "";
+        size_t len = 0;
+        for (size_t i = 0; i < s->n_free && len < sizeof act; i++)
+            if (p->at_lower[i] || p->at_upper[i])
+                len += (size_t)snprintf(act + len, sizeof act - len, "%s%s %s", len ? ", " : "",
+                                        s->free[i].path, p->at_upper[i] ? "upper" : "lower");
+        snprintf(c0, sizeof c0, "%zu", k);
+        snprintf(c2, sizeof c2, "%.6g %s", p->b / sb, ub);
+        snprintf(c3, sizeof c3, "%.6g %s", p->a / sa, ua);
+        rdoc_table_row(d, (const char *[]){c0, p->status == KCS_OK ? "ok" : "not converged", c2, c3,
+                                           act[0] ? act : "none"});
+    }
+    rdoc_table_end(d);
+    if (res->optimum) {
+        double va, vb;
+        if (kcs_spec_target_eval(NULL, &va, ta, res->optimum, NULL) == KCS_OK &&
+            kcs_spec_target_eval(NULL, &vb, tb, res->optimum, NULL) == KCS_OK)
+            ox = vb / sb, oy = va / sa;
+    }
+    char xl[96], yl[96];
+    snprintf(xl, sizeof xl, "%s (%s)", tb->name, ub);
+    snprintf(yl, sizeof yl, "%s (%s)", ta->name, ua);
+    kcs_plot p = {.title = "Trade-off front", .xlabel = xl, .ylabel = yl, .n_series = 3,
+                  .series = {{"front", x, y, f.n, KCS_PLOT_LINE_POINTS},
+                             {"baseline", &bx, &by, 1, KCS_PLOT_POINTS},
+                             {"chosen optimum", &ox, &oy, 1, KCS_PLOT_POINTS}}};
+    rdoc_figure(d, "front", &p, "The front (each point: B held, A optimised, every other target met), "
+                                "the baseline design and the optimum reported above.");
+    free(buf);
+    kcs_front_result_dispose(&f);
 }

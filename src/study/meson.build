@@ -9,6 +9,7 @@ kcs_study_sources = files(
   'spec_yaml.c',
   'spec_free.c',
   'spec_valve.c',
+  'spec_front.c',
   'spec_targets.c', 'spec_target.c',
   'target.c',
   'target_grid.c',

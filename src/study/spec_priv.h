@@ -97,6 +97,8 @@ int kcs_spec__valve_pair(spec_loader *ld, const char *k, const yaml_node_t *key,
                          const yaml_node_t *val);
 /** spec_valve.c: the relief constraints of the freed valve curves, after the targets. */
 void kcs_spec__valve_relief(spec_loader *ld);
+/** spec_front.c: `front: {metrics: [A, B], points: N}`, after the targets. */
+void kcs_spec__load_front(spec_loader *ld, const yaml_node_t *key, const yaml_node_t *val);
 /** spec_targets.c: item @p k of `targets`. */
 void kcs_spec__load_target(spec_loader *ld, size_t k, const yaml_node_t *item);
 

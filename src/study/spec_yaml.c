@@ -412,10 +412,10 @@ static void load_design(spec_loader *ld, const yaml_node_t *key, const yaml_node
 /* The top level. */
 
 static const char *const top_keys[] = {"name",      "description", "design", "objective",
-                                       "free",      "targets",     NULL};
+                                       "free",      "targets",     "front",  NULL};
 
 typedef struct top_state {
-    const yaml_node_t *key[6], *val[6];
+    const yaml_node_t *key[7], *val[7];
 } top_state;
 
 static void top_pair(spec_loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
@@ -504,6 +504,8 @@ static void walk_spec(spec_loader *ld, const yaml_node_t *root)
         }
     }
     kcs_spec__valve_relief(ld);
+    if (t.key[6])
+        kcs_spec__load_front(ld, t.key[6], t.val[6]);
 }
 
 static void load_yaml(spec_loader *ld)
