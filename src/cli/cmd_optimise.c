@@ -331,7 +331,10 @@ static size_t design_header(char *header, size_t size, const char *spec_file, co
         len += (size_t)snprintf(header + len, size - len, "%s; changed:", res->message);
     for (size_t i = 0; i < res->n && len < size; i++) {
         const kcs_spec_param *p = &spec->free[i];
-        if (res->param[i].optimum == res->param[i].base)
+        /* A valve knot moved by round-off of the solve (1e-9 of its range) is not a change. */
+        if (res->param[i].optimum == res->param[i].base ||
+            (p->field.kind != KCS_FIELD_NUMBER &&
+             fabs(res->param[i].optimum - res->param[i].base) < 1e-9 * (p->upper - p->lower)))
             continue;
         /* On a grid, the rounded value is what is written. */
         const int on_grid = grid.n_grid && (p->step > 0.0 || p->n_values);
@@ -541,6 +544,16 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
     return EXIT_OK;
 }
 
+/* A whole-number option from @p lo to @p hi; 1 (reported) when it is not one. */
+static int whole(double *out, const char *opt, const char *val, int lo, int hi)
+{
+    if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= lo) || *out > hi || *out != floor(*out)) {
+        cli_usage_error("optimise", "%s is a whole number from %d to %d", opt, lo, hi);
+        return 1;
+    }
+    return 0;
+}
+
 int cmd_optimise(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -565,32 +578,16 @@ int cmd_optimise(int argc, char **argv)
             progress = 1;
             continue;
         }
-        if (id == O_JOBS) {
-            if (cli_parse_quantity(&jobs, "--jobs", val, NULL) || !(jobs >= 1.0) ||
-                jobs > (double)KCS_TARGET_JOBS_MAX || jobs != floor(jobs)) {
-                cli_usage_error("optimise", "--jobs is a whole number from 1 to %d", KCS_TARGET_JOBS_MAX);
+        if (id == O_JOBS || id == O_POINTS || id == O_STARTS) {
+            if (whole(id == O_JOBS ? &jobs : id == O_POINTS ? &points : &starts,
+                      id == O_JOBS ? "--jobs" : id == O_POINTS ? "--points" : "--starts", val,
+                      id == O_POINTS ? 2 : 1, id == O_JOBS ? KCS_TARGET_JOBS_MAX
+                                              : id == O_POINTS ? KCS_FRONT_MAX_POINTS : 10000))
                 return EXIT_USAGE;
-            }
             continue;
         }
         if (id == O_FRONT) {
             front = val;
-            continue;
-        }
-        if (id == O_POINTS) {
-            if (cli_parse_quantity(&points, "--points", val, NULL) || !(points >= 2.0) ||
-                points > (double)KCS_FRONT_MAX_POINTS || points != floor(points)) {
-                cli_usage_error("optimise", "--points is a whole number from 2 to %d", KCS_FRONT_MAX_POINTS);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id == O_STARTS) {
-            if (cli_parse_quantity(&starts, "--starts", val, NULL) || !(starts >= 1.0) ||
-                starts > 10000.0 || starts != floor(starts)) {
-                cli_usage_error("optimise", "--starts is a whole number from 1 to 10000");
-                return EXIT_USAGE;
-            }
             continue;
         }
         int r = cli_common(&args, id, val, &c);
