@@ -636,9 +636,57 @@ static void test_step_metrics(void)
     CHECK(isnan(metric(&v, "yaw_rate_overshoot_pct", 0.0, 60.0)));
 }
 
+/*
+ * Valve-curve knots as fields, by hand on the curve p = [0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6]
+ * MPa at 0..6 N*m (h = 1 N*m). Increments: knot 2's is 0.25 MPa; setting it to 0.35 raises
+ * knots 2..6 by 0.1. Convex rises: knot 3's is (1.0 - 0.3) - (0.3 - 0.05) = 0.45 MPa; setting
+ * it to 0.65 raises knot j >= 3 by 0.2 (j - 2): 1.2, 3.0, 6.0, 9.4. The others keep their
+ * values whatever the order of setting.
+ */
+static void test_valve_fields(void)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    const double p0[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
+    kcs_curve *c = &v.steering.valve_curve;
+    c->n = 7;
+    for (size_t k = 0; k < 7; k++) {
+        c->x[k] = (double)k;
+        c->y[k] = p0[k] * 1e6;
+    }
+    kcs_curve_prepare_odd(c);
+    kcs_field_ref f2, f3, g3, g5;
+    kcs_error e;
+    CHECK_OK(kcs_vehicle_valve_field(&f2, &v, -1, 2, KCS_FIELD_VALVE_INCREMENT, &e), &e);
+    CHECK_OK(kcs_vehicle_valve_field(&f3, &v, -1, 3, KCS_FIELD_VALVE_INCREMENT, &e), &e);
+    CHECK_OK(kcs_vehicle_valve_field(&g3, &v, -1, 3, KCS_FIELD_VALVE_CONVEX, &e), &e);
+    CHECK_OK(kcs_vehicle_valve_field(&g5, &v, -1, 5, KCS_FIELD_VALVE_CONVEX, &e), &e);
+    CHECK_STR(f2.path, "steering.valve_curve.pressure");
+    CHECK_REL(kcs_vehicle_field_get(&v, &f2), 0.25e6, 1e-12);
+    CHECK_REL(kcs_vehicle_field_get(&v, &g3), 0.45e6, 1e-12);
+    kcs_vehicle w = v;
+    kcs_vehicle_field_set(&w, &f2, 0.35e6);
+    for (size_t k = 0; k < 7; k++)
+        CHECK_ABS(w.steering.valve_curve.y[k], (p0[k] + (k >= 2 ? 0.1 : 0.0)) * 1e6, 1e-6);
+    CHECK_REL(kcs_vehicle_field_get(&w, &f3), 0.7e6, 1e-12);
+    CHECK_REL(kcs_curve_eval_odd(&w.steering.valve_curve, 2.0, NULL), 0.4e6, 1e-12);
+    w = v;
+    const double g5_before = kcs_vehicle_field_get(&w, &g5);
+    kcs_vehicle_field_set(&w, &g3, 0.65e6);
+    const double want[] = {0, 0.05, 0.3, 1.2, 3.0, 6.0, 9.4};
+    for (size_t k = 0; k < 7; k++)
+        CHECK_ABS(w.steering.valve_curve.y[k], want[k] * 1e6, 1e-6);
+    CHECK_REL(kcs_vehicle_field_get(&w, &g5), g5_before, 1e-9);
+    CHECK(kcs_vehicle_valve_field(&f2, &v, -1, 7, KCS_FIELD_VALVE_INCREMENT, &e) == KCS_EINVAL);
+    CHECK_STR(e.message, "knot 7 of a 7-point valve curve does not exist (1 to 6)");
+    CHECK(kcs_vehicle_valve_field(&f2, &v, 0, 1, KCS_FIELD_VALVE_INCREMENT, &e) == KCS_EINVAL);
+    CHECK_STR(e.message, "steering.valve_curves[0] does not exist: the design gives no steering.valve_curves");
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
+        {"valve-curve knots as fields: increments and convex rises, by hand", test_valve_fields},
         {"field lookup: scalar keys, units, scales, ranges", test_field_lookup_good},
         {"field lookup: non-numeric and unknown paths (exact messages)", test_field_lookup_bad},
         {"field get/set: SI round trip, one member each; a keeps b", test_field_round_trip},
