@@ -139,6 +139,12 @@ static int add_curve(spec_loader *ld, const valve_state *b, const yaml_node_t *k
     }
     char name[40];
     curve_name(name, sizeof name, c);
+    for (size_t i = 0; i < s->n_free; i++)
+        if (s->free[i].field.kind != KCS_FIELD_NUMBER && s->free[i].field.curve == c) {
+            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "free: %s is freed twice (first "
+                   "at line %zu)", name, s->free[i].where.line);
+            return 0;
+        }
     const char *what = b->kind == KCS_FIELD_VALVE_INCREMENT ? "increment" : "rise";
     if (s->n_free + cv->n - 1 > KCS_SPEC_MAX_FREE) {
         REPORT(ld, KCS_ERANGE, mark_loc(ld, key->start_mark),
