@@ -64,8 +64,12 @@ static void write_csv(FILE *f, const void *arg)
         const kcs_front_point *pt = &o->r->point[k];
         char act[2048];
         active_text(act, sizeof act, s, pt);
-        fprintf(f, "%zu,%s,%.10g,%.10g,%.10g", k, point_status(pt), shown(tb, pt->held_b), shown(ta, pt->a),
-                shown(tb, pt->b));
+        char a[32] = "", b[32] = "";
+        if (isfinite(pt->a))
+            snprintf(a, sizeof a, "%.10g", shown(ta, pt->a));
+        if (isfinite(pt->b))
+            snprintf(b, sizeof b, "%.10g", shown(tb, pt->b));
+        fprintf(f, "%zu,%s,%.10g,%s,%s", k, point_status(pt), shown(tb, pt->held_b), a, b);
         for (size_t i = 0; i < s->n_free; i++)
             fprintf(f, ",%.10g", in_unit(&s->free[i], pt->x[i]));
         fprintf(f, ",%s\n", act);
@@ -140,8 +144,15 @@ static void write_text(FILE *f, const void *arg)
         const kcs_front_point *pt = &r->point[k];
         char act[2048], a[48], b[48];
         active_text(act, sizeof act, s, pt);
-        snprintf(b, sizeof b, "%.6g %s", shown(tb, pt->b), tunit(tb));
-        snprintf(a, sizeof a, "%.6g %s", shown(ta, pt->a), tunit(ta));
+        /* A point whose metrics could not be evaluated shows none, never nan. */
+        if (isfinite(pt->b))
+            snprintf(b, sizeof b, "%.6g %s", shown(tb, pt->b), tunit(tb));
+        else
+            snprintf(b, sizeof b, "none");
+        if (isfinite(pt->a))
+            snprintf(a, sizeof a, "%.6g %s", shown(ta, pt->a), tunit(ta));
+        else
+            snprintf(a, sizeof a, "none");
         fprintf(f, "%5zu  %-10s  %16s  %16s  %s\n", k, point_status(pt), b, a, act[0] ? act : "none");
     }
     fprintf(f, "\nB: %s held at each point (the epsilon constraint); A: %s optimised there with "

@@ -482,8 +482,8 @@ void kcs_report__front(rep *r, const kcs_spec *s, const kcs_target_result *res)
                 len += (size_t)snprintf(act + len, sizeof act - len, "%s%s %s", len ? ", " : "",
                                         s->free[i].path, p->at_upper[i] ? "upper" : "lower");
         snprintf(c0, sizeof c0, "%zu", k);
-        snprintf(c2, sizeof c2, "%.6g %s", p->b / sb, ub);
-        snprintf(c3, sizeof c3, "%.6g %s", p->a / sa, ua);
+        snprintf(c2, sizeof c2, isfinite(p->b) ? "%.6g %s" : "none", p->b / sb, ub);
+        snprintf(c3, sizeof c3, isfinite(p->a) ? "%.6g %s" : "none", p->a / sa, ua);
         rdoc_table_row(d, (const char *[]){c0, p->status == KCS_OK ? "ok" : "not converged", c2, c3,
                                            act[0] ? act : "none"});
     }
