@@ -436,7 +436,7 @@ static char *read_design_text(const char *path, size_t *len)
 
 /* A freed valve curve is written as its knots' pressures, each knot that moved (its
  * parameters are increments or rises: several knots move with one), to @p d digits. */
-static size_t valve_knots(kcs_splice_value *v, size_t n, kcs_field_ref *knots, char (*paths)[64],
+static size_t valve_knots(kcs_splice_value *v, size_t n, kcs_field_ref *knots, char (*paths)[80],
                           const kcs_spec *spec, const kcs_target_result *res, int d)
 {
     size_t nk = 0;
@@ -484,7 +484,7 @@ static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
                          ? (kcs_splice_value){&spec->free[i].field, grid.x[i], 15}
                          : (kcs_splice_value){&spec->free[i].field, round_sig(res->param[i].optimum, d), d};
     kcs_field_ref knots[2 * KCS_SPEC_MAX_FREE];
-    char paths[2 * KCS_SPEC_MAX_FREE][64];
+    char paths[2 * KCS_SPEC_MAX_FREE][80];
     n = valve_knots(v, n, knots, paths, spec, res, d);
     int rc = kcs_design_splice(out, out_len, text, len, v, n, header, NULL, e);
     free(text);
