@@ -34,3 +34,7 @@ if is_variable('kcs_py_ext')
             env : {'PYTHONPATH' : meson.project_build_root() / 'python'},
             depends : [kcs_py_ext, kcs_py_files], timeout : 600)
 endif
+# A 20-point trade-off front of specs/sedan-steering-feel.yaml with --jobs 1 and 2 (docs/optimise.md).
+bench_front = executable('bench-front', 'bench_front.c', dependencies : kcs_core_dep,
+  c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
+benchmark('front', bench_front, args : ['20'], timeout : 600)

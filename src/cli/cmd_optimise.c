@@ -18,6 +18,8 @@
 static const char help[] =
     "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--jobs N] [--format text|json]\n"
     "                        [--progress]\n"
+    "       kcsteer optimise SPEC --front METRIC_A,METRIC_B [--points N] [--jobs N]\n"
+    "                        [--format text|json|csv] [-o FRONT]\n"
     "\n"
     "Find the free parameters of SPEC (docs/spec-format.md) that meet its targets with the\n"
     "least change from the base design (each parameter normalised by its bound range, or\n"
@@ -36,7 +38,14 @@ static const char help[] =
     "                report the distinct local optima; the best one is the result\n"
     "  --jobs N      run the starts in N worker processes (Ipopt is not thread-safe);\n"
     "                the result does not depend on N\n"
-    "  --format F    text (default) or json\n"
+    "  --format F    text (default) or json (and csv with --front)\n"
+    "  --front A,B   the trade-off front of two targets by the epsilon-constraint method:\n"
+    "                B held at each of N values across its wanted range (as far as the other\n"
+    "                targets allow), A minimised there (maximised when its target has only a\n"
+    "                min), every other target met; one Ipopt solve per point, warm-started\n"
+    "                from its neighbour, in --jobs processes. A and B are metrics of the\n"
+    "                spec's targets (targets[N] when several share one); -o writes the front\n"
+    "  --points N    points of the front, 2 to 100 (default 20)\n"
     "  --progress    progress on stderr: one line per Ipopt iteration, or with --starts the\n"
     "                starts finished so far (default when stderr is a terminal)\n"
     "\n"
@@ -332,7 +341,10 @@ static size_t design_header(char *header, size_t size, const char *spec_file, co
         len += (size_t)snprintf(header + len, size - len, "%s; changed:", res->message);
     for (size_t i = 0; i < res->n && len < size; i++) {
         const kcs_spec_param *p = &spec->free[i];
-        if (res->param[i].optimum == res->param[i].base)
+        /* A valve knot moved by round-off of the solve (1e-9 of its range) is not a change. */
+        if (res->param[i].optimum == res->param[i].base ||
+            (p->field.kind != KCS_FIELD_NUMBER &&
+             fabs(res->param[i].optimum - res->param[i].base) < 1e-9 * (p->upper - p->lower)))
             continue;
         /* On a grid, the rounded value is what is written. */
         const int on_grid = grid.n_grid && (p->step > 0.0 || p->n_values);
@@ -432,6 +444,36 @@ static char *read_design_text(const char *path, size_t *len)
     return b;
 }
 
+/* A freed valve curve is written as its knots' pressures, each knot that moved (its
+ * parameters are increments or rises: several knots move with one), to @p d digits. */
+static size_t valve_knots(kcs_splice_value *v, size_t n, kcs_field_ref *knots, char (*paths)[80],
+                          const kcs_spec *spec, const kcs_target_result *res, int d)
+{
+    size_t nk = 0;
+    for (size_t i = 0; i < res->n; i++) {
+        const kcs_field_ref *f = &spec->free[i].field;
+        int seen = 0;
+        for (size_t j = 0; j < i; j++)
+            seen |= spec->free[j].field.kind != KCS_FIELD_NUMBER && spec->free[j].field.curve == f->curve;
+        if (f->kind == KCS_FIELD_NUMBER || seen)
+            continue;
+        const kcs_curve *a = kcs_vehicle_valve_curve(kcs_design_vehicle(spec->base), f->curve);
+        const kcs_curve *b = kcs_vehicle_valve_curve(res->optimum, f->curve);
+        for (size_t k = 1; a && b && k < b->n && n < 2 * KCS_SPEC_MAX_FREE; k++) {
+            if (round_sig(b->y[k], d) == a->y[k])
+                continue;
+            knots[nk] = *f;
+            if (f->curve < 0)
+                snprintf(paths[nk], sizeof paths[nk], "steering.valve_curve.pressure[%zu]", k);
+            else
+                snprintf(paths[nk], sizeof paths[nk], "steering.valve_curves[%d].pressure[%zu]", f->curve, k);
+            knots[nk].path = paths[nk];
+            v[n++] = (kcs_splice_value){&knots[nk++], round_sig(b->y[k], d), d};
+        }
+    }
+    return n;
+}
+
 /* The user's file with the changed free parameters replaced (docs/optimise.md). */
 static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
                          const kcs_target_result *res, const char *header, kcs_error *e)
@@ -443,14 +485,17 @@ static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
         snprintf(e->message, sizeof e->message, "cannot read '%.200s'", spec->design_path);
         return KCS_EIO;
     }
-    kcs_splice_value v[KCS_SPEC_MAX_FREE];
+    kcs_splice_value v[2 * KCS_SPEC_MAX_FREE];
     size_t n = 0;
     const int d = digits_needed(spec, res);
     for (size_t i = 0; i < res->n; i++)
-        if (res->param[i].optimum != res->param[i].base)
+        if (res->param[i].optimum != res->param[i].base && spec->free[i].field.kind == KCS_FIELD_NUMBER)
             v[n++] = grid.n_grid && (spec->free[i].step > 0.0 || spec->free[i].n_values)
                          ? (kcs_splice_value){&spec->free[i].field, grid.x[i], 15}
                          : (kcs_splice_value){&spec->free[i].field, round_sig(res->param[i].optimum, d), d};
+    kcs_field_ref knots[2 * KCS_SPEC_MAX_FREE];
+    char paths[2 * KCS_SPEC_MAX_FREE][80];
+    n = valve_knots(v, n, knots, paths, spec, res, d);
     int rc = kcs_design_splice(out, out_len, text, len, v, n, header, NULL, e);
     free(text);
     return rc;
@@ -509,17 +554,30 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
     return EXIT_OK;
 }
 
+/* A whole-number option from @p lo to @p hi; 1 (reported) when it is not one. */
+static int whole(double *out, const char *opt, const char *val, int lo, int hi)
+{
+    if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= lo) || *out > hi || *out != floor(*out)) {
+        cli_usage_error("optimise", "%s is a whole number from %d to %d", opt, lo, hi);
+        return 1;
+    }
+    return 0;
+}
+
 int cmd_optimise(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int progress = isatty(2);
-    double starts = 1.0, jobs = 1.0;
-    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS };
+    double starts = 1.0, jobs = 1.0, points = 20.0;
+    const char *front = NULL;
+    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS, O_FRONT, O_POINTS };
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
         {"progress", no_argument, NULL, O_PROGRESS},
         {"jobs", required_argument, NULL, O_JOBS},
         {"starts", required_argument, NULL, O_STARTS},
+        {"front", required_argument, NULL, O_FRONT},
+        {"points", required_argument, NULL, O_POINTS},
         {0},
     };
     cli_args args;
@@ -530,20 +588,16 @@ int cmd_optimise(int argc, char **argv)
             progress = 1;
             continue;
         }
-        if (id == O_JOBS) {
-            if (cli_parse_quantity(&jobs, "--jobs", val, NULL) || !(jobs >= 1.0) ||
-                jobs > (double)KCS_TARGET_JOBS_MAX || jobs != floor(jobs)) {
-                cli_usage_error("optimise", "--jobs is a whole number from 1 to %d", KCS_TARGET_JOBS_MAX);
+        if (id == O_JOBS || id == O_POINTS || id == O_STARTS) {
+            if (whole(id == O_JOBS ? &jobs : id == O_POINTS ? &points : &starts,
+                      id == O_JOBS ? "--jobs" : id == O_POINTS ? "--points" : "--starts", val,
+                      id == O_POINTS ? 2 : 1, id == O_JOBS ? KCS_TARGET_JOBS_MAX
+                                              : id == O_POINTS ? KCS_FRONT_MAX_POINTS : 10000))
                 return EXIT_USAGE;
-            }
             continue;
         }
-        if (id == O_STARTS) {
-            if (cli_parse_quantity(&starts, "--starts", val, NULL) || !(starts >= 1.0) ||
-                starts > 10000.0 || starts != floor(starts)) {
-                cli_usage_error("optimise", "--starts is a whole number from 1 to 10000");
-                return EXIT_USAGE;
-            }
+        if (id == O_FRONT) {
+            front = val;
             continue;
         }
         int r = cli_common(&args, id, val, &c);
@@ -554,8 +608,12 @@ int cmd_optimise(int argc, char **argv)
         cli_usage_error("optimise", "missing spec file");
         return EXIT_USAGE;
     }
-    if (c.format == FMT_CSV) {
-        cli_usage_error("optimise", "--format is text or json");
+    if (c.format == FMT_CSV && !front) {
+        cli_usage_error("optimise", "--format is text or json (csv with --front)");
+        return EXIT_USAGE;
+    }
+    if (front && starts > 1.0) {
+        cli_usage_error("optimise", "--front and --starts cannot be combined");
         return EXIT_USAGE;
     }
     static kcs_diag_list diags;
@@ -587,6 +645,11 @@ int cmd_optimise(int argc, char **argv)
     mallopt(M_TRIM_THRESHOLD, 128 << 20);
     mallopt(M_TOP_PAD, 64 << 20);
 #endif
+    if (front) {
+        rc = cli_optimise_front(spec, front, points, jobs, c.format, c.output);
+        kcs_spec_free(spec);
+        return rc;
+    }
     static kcs_target_result res;
     kcs_target_result_init(&res);
     kcs_target_options opt = KCS_TARGET_OPTIONS_INIT;

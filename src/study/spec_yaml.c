@@ -412,10 +412,10 @@ static void load_design(spec_loader *ld, const yaml_node_t *key, const yaml_node
 /* The top level. */
 
 static const char *const top_keys[] = {"name",      "description", "design", "objective",
-                                       "free",      "targets",     NULL};
+                                       "free",      "targets",     "front",  NULL};
 
 typedef struct top_state {
-    const yaml_node_t *key[6], *val[6];
+    const yaml_node_t *key[7], *val[7];
 } top_state;
 
 static void top_pair(spec_loader *ld, const char *k, const yaml_node_t *key, const yaml_node_t *val,
@@ -503,6 +503,9 @@ static void walk_spec(spec_loader *ld, const yaml_node_t *root)
             kcs_spec__load_target(ld, k, item);
         }
     }
+    kcs_spec__valve_relief(ld);
+    if (t.key[6])
+        kcs_spec__load_front(ld, t.key[6], t.val[6]);
 }
 
 static void load_yaml(spec_loader *ld)
@@ -612,7 +615,7 @@ int kcs_spec_parse(kcs_spec **out, const char *buf, size_t len, const char *name
     }
     kcs_diag_init(&mine[0]);
     kcs_diag_init(&mine[1]);
-    spec_loader ld = {s, NULL, &mine[0], &mine[1], {0}, 0, buf, len};
+    spec_loader ld = {.s = s, .diags = &mine[0], .design = &mine[1], .buf = buf, .len = len};
     if (len > MAX_FILE_BYTES)
         REPORT(&ld, KCS_ESCHEMA, ((kcs_srcloc){name, 0, 0}),
                "file is too large for a spec (%zu bytes; at most %u)", len, MAX_FILE_BYTES);
