@@ -11,4 +11,5 @@ kcs_report_sources = files(
   'report.c',
   'report_vehicle.c',
   'report_spec.c',
+  'report_front.c',
 )

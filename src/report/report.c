@@ -164,23 +164,25 @@ int kcs_report_design(kcs_report_outcome *out, const char *dir, const kcs_design
     if (rdoc_open(&r.doc, tmp.path, title, err) == KCS_OK) {
         r.doc.stop = r.opt->stop;
         report_head(&r);
+        /* Columns are headed by file names: design names are sentences. */
+        const kcs_vehicle *vs[KCS_REPORT_MAX_COMPARE + 1] = {v};
+        char stems[KCS_REPORT_MAX_COMPARE + 1][128];
+        const char *names[KCS_REPORT_MAX_COMPARE + 1];
+        size_t n = r.opt->n_compare < KCS_REPORT_MAX_COMPARE ? r.opt->n_compare
+                                                             : KCS_REPORT_MAX_COMPARE;
+        for (size_t i = 0; i <= n; i++) {
+            const kcs_design *di = i ? r.opt->compare[i - 1] : design;
+            vs[i] = kcs_design_vehicle(di);
+            names[i] = file_stem(stems[i], sizeof stems[i], kcs_design_path(di));
+        }
+        progress(&r, "key figures");
+        kcs_report__key_figures(&r, n + 1, vs, names);
+        rdoc_contents(&r.doc);
         section_summary(&r, v, kcs_design_name(design), kcs_design_path(design), NULL, NULL, NULL);
         section_conventions(&r);
         kcs_report__kc(&r.doc, design);
-        if (r.opt->n_compare > 0) {
-            /* Columns are headed by file names: design names are sentences. */
-            const kcs_vehicle *vs[KCS_REPORT_MAX_COMPARE + 1] = {v};
-            char stems[KCS_REPORT_MAX_COMPARE + 1][128];
-            const char *names[KCS_REPORT_MAX_COMPARE + 1];
-            size_t n = r.opt->n_compare < KCS_REPORT_MAX_COMPARE ? r.opt->n_compare
-                                                                 : KCS_REPORT_MAX_COMPARE;
-            for (size_t i = 0; i <= n; i++) {
-                const kcs_design *di = i ? r.opt->compare[i - 1] : design;
-                vs[i] = kcs_design_vehicle(di);
-                names[i] = file_stem(stems[i], sizeof stems[i], kcs_design_path(di));
-            }
+        if (n > 0)
             kcs_report__compare(&r.doc, "compare", "Side by side", n + 1, vs, names);
-        }
         vehicle_sections(&r, v, NULL);
         kcs_report__tyres(&r.doc, design);
         kcs_report__correlation(&r.doc, v, r.opt->n_tests, r.opt->tests);
@@ -236,7 +238,11 @@ int kcs_report_spec(kcs_report_outcome *out, const char *dir, const kcs_spec *sp
                   spec->path, spec->design_path, spec->n_free, spec->n_targets,
                   kcs_spec_objective_name(spec->objective), res.starts, res.starts == 1 ? "" : "s");
         kcs_report__outcome(&r, spec, &res);
+        progress(&r, "key figures");
+        kcs_report__key_figures(&r, 2, (const kcs_vehicle *const[]){base, best},
+                                (const char *const[]){"baseline", res.status == KCS_OK ? "optimised" : "best compromise"});
         kcs_report__targets(&r, spec, &res);
+        rdoc_contents(&r.doc);
         kcs_report__parameters(&r, spec, &res);
         kcs_report__compare(&r.doc, "compare", "Baseline against optimised", 2,
                             (const kcs_vehicle *const[]){base, best},

@@ -18,7 +18,8 @@
 
 #include "report_priv.h"
 
-/* Names a person reads, for every registered metric (docs/metrics.md). */
+/* Names a person reads, for every registered metric (docs/metrics.md): the one table the
+ * report's tables, charts and front page take them from; the unit is the registry's. */
 static const struct { const char *key, *label; } metric_labels[] = {
     {"K_deg_per_g", "understeer gradient K"},
     {"Df_deg_per_g", "front cornering compliance Df"},
@@ -50,6 +51,14 @@ static const struct { const char *key, *label; } metric_labels[] = {
     {"lateral_acceleration_deadband_g", "lateral-acceleration deadband"},
     {"torque_deadband_deg", "torque deadband"},
     {"steering_hysteresis_deg", "steering hysteresis"},
+    {"load_transfer_distribution_front_pct", "front share of the lateral load transfer"},
+    {"spring_rate_distribution_front_pct", "front share of the spring rates"},
+    {"wheel_rate_distribution_front_pct", "front share of the wheel rates"},
+    {"yaw_rate_response_time_s", "yaw-rate response time (90 %)"},
+    {"lateral_acceleration_response_time_s", "lateral-acceleration response time (90 %)"},
+    {"yaw_rate_overshoot_pct", "yaw-rate overshoot"},
+    {"limit_ay_g", "limit lateral acceleration"},
+    {"limit_axle", "axle that saturates first (0 front, 1 rear)"},
 };
 
 const char *kcs_report__metric_label(const char *name)

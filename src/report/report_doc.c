@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/json.h>
@@ -126,46 +127,168 @@ static void vformat(char *buf, size_t size, const char *fmt, va_list ap)
     vsnprintf(buf, size, fmt, ap);
 }
 
+/* The anchor a git host gives a Markdown heading (GitHub's rule): its rendered text in
+ * lower case, without punctuation but '-' and '_', each space a '-'; a repeated one gets
+ * "-1", "-2", ... in document order. @p h->text is set; this sets h->base and h->slug. */
+static void heading_slug(const rdoc *d, rdoc_heading_ref *h)
+{
+    size_t k = 0;
+    for (const char *p = h->text; *p && k + 1 < sizeof h->base; p++) {
+        unsigned char c = (unsigned char)*p;
+        if (c >= 'A' && c <= 'Z')
+            h->base[k++] = (char)(c - 'A' + 'a');
+        else if (c == ' ')
+            h->base[k++] = '-';
+        else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+                 c >= 0x80)
+            h->base[k++] = (char)c;
+    }
+    h->base[k] = '\0';
+    size_t same = 0;
+    for (size_t i = 0; i < d->n_headings; i++)
+        same += strcmp(d->heading[i].base, h->base) == 0;
+    memcpy(h->slug, h->base, k + 1);
+    if (same && k + 24 < sizeof h->slug)
+        snprintf(h->slug + k, sizeof h->slug - k, "-%u", (unsigned)(same % 100000));
+}
+
+/* Remember a heading for the contents and the Markdown anchors. */
+static void note_heading(rdoc *d, int level, const char *id, const char *text, int listed)
+{
+    if (d->n_headings >= KCS_REPORT_MAX_HEADINGS)
+        return;
+    rdoc_heading_ref *h = &d->heading[d->n_headings];
+    h->level = level;
+    h->listed = listed && level <= 2 && d->toc_html >= 0;
+    snprintf(h->id, sizeof h->id, "%s", id);
+    size_t k = 0;
+    for (const char *p = text; *p && k + 1 < sizeof h->text; p++)
+        if (*p != '`') /* the rendered text */
+            h->text[k++] = *p;
+    h->text[k] = '\0';
+    heading_slug(d, h);
+    d->n_headings++;
+}
+
 int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err)
 {
     memset(d, 0, sizeof *d);
     d->dir = dir;
     d->err = err;
+    d->toc_html = d->toc_md = -1;
     char path[4096];
     snprintf(path, sizeof path, "%s/index.html", dir);
-    d->html = fopen(path, "w");
+    d->html_file = fopen(path, "w");
     snprintf(path, sizeof path, "%s/report.md", dir);
-    d->md = fopen(path, "w");
-    if (!d->html || !d->md) {
+    d->md_file = fopen(path, "w");
+    /* The body is kept in memory: the contents, written before it, list its headings. */
+    d->html = open_memstream(&d->html_buf, &d->html_len);
+    d->md = open_memstream(&d->md_buf, &d->md_len);
+    if (!d->html_file || !d->md_file || !d->html || !d->md) {
         fail(d, KCS_EIO, "cannot write the report in %s", dir);
         return d->status;
     }
+    FILE *h = d->html_file, *m = d->md_file;
     fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
           "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n<title>",
-          d->html);
-    html_escape(d->html, title);
-    fprintf(d->html, "</title>\n<style>\n%s</style>\n</head>\n<body>\n<main>\n", page_style);
-    fputs("<h1>", d->html);
-    html_text(d->html, title);
-    fputs("</h1>\n", d->html);
-    fputs("# ", d->md);
-    md_text(d->md, title, 0);
-    fputs("\n\n", d->md);
+          h);
+    html_escape(h, title);
+    fprintf(h, "</title>\n<style>\n%s</style>\n</head>\n<body>\n<main>\n", page_style);
+    fputs("<h1 id=\"top\">", h);
+    html_text(h, title);
+    fputs("</h1>\n", h);
+    fputs("# ", m);
+    md_text(m, title, 0);
+    fputs("\n\n", m);
+    note_heading(d, 1, "top", title, 0);
     return KCS_OK;
+}
+
+void rdoc_contents(rdoc *d)
+{
+    if (!d->html || !d->md || d->toc_html >= 0)
+        return;
+    fflush(d->html);
+    fflush(d->md);
+    d->toc_html = ftell(d->html);
+    d->toc_md = ftell(d->md);
+    note_heading(d, 2, "contents", "Contents", 0);
+}
+
+/* The contents as HTML: anchors to the ids, the headings of a level-1 part (the spec's
+ * optimised design) in a list under it. */
+static void contents_html(const rdoc *d, FILE *h)
+{
+    fputs("<nav class=\"toc\" id=\"contents\">\n<h2>Contents</h2>\n<ol>\n", h);
+    int nested = 0;
+    for (size_t i = 0; i < d->n_headings; i++) {
+        const rdoc_heading_ref *e = &d->heading[i];
+        if (!e->listed)
+            continue;
+        if (e->level == 1 && nested)
+            fputs("</ol></li>\n", h), nested = 0;
+        fprintf(h, "<li><a href=\"#%s\">", e->id);
+        html_escape(h, e->text);
+        fputs("</a>", h);
+        if (e->level == 1)
+            fputs("\n<ol>\n", h), nested = 1;
+        else
+            fputs("</li>\n", h);
+    }
+    if (nested)
+        fputs("</ol></li>\n", h);
+    fputs("</ol>\n</nav>\n", h);
+}
+
+/* The same in Markdown: links to the anchors a git host makes of the headings. */
+static void contents_md(const rdoc *d, FILE *m)
+{
+    fputs("## Contents\n\n", m);
+    int nested = 0;
+    for (size_t i = 0; i < d->n_headings; i++) {
+        const rdoc_heading_ref *e = &d->heading[i];
+        if (!e->listed)
+            continue;
+        fputs(nested && e->level == 2 ? "    - [" : "- [", m);
+        md_text(m, e->text, 0);
+        fprintf(m, "](#%s)\n", e->slug);
+        nested |= e->level == 1;
+    }
+    fputs("\n", m);
+}
+
+/* A body from memory into @p f, @p toc written at @p mark (-1: none). */
+static void write_body(const rdoc *d, FILE *f, const char *buf, size_t len, long mark,
+                       void (*toc)(const rdoc *, FILE *))
+{
+    size_t at = mark >= 0 && (size_t)mark <= len ? (size_t)mark : len;
+    fwrite(buf, 1, at, f);
+    if (mark >= 0)
+        toc(d, f);
+    fwrite(buf + at, 1, len - at, f);
 }
 
 int rdoc_close(rdoc *d)
 {
-    if (d->html) {
-        fputs("</main>\n</body>\n</html>\n", d->html);
-        if (ferror(d->html) | fclose(d->html))
-            fail(d, KCS_EIO, "cannot write %s/index.html", d->dir);
-    }
-    if (d->md) {
-        if (ferror(d->md) | fclose(d->md))
-            fail(d, KCS_EIO, "cannot write %s/report.md", d->dir);
-    }
+    int have = d->html && d->md && d->html_file && d->md_file;
+    if (d->html && (ferror(d->html) | fclose(d->html)))
+        fail(d, KCS_ENOMEM, "out of memory for the report");
+    if (d->md && (ferror(d->md) | fclose(d->md)))
+        fail(d, KCS_ENOMEM, "out of memory for the report");
     d->html = d->md = NULL;
+    if (have && d->status == KCS_OK) {
+        write_body(d, d->html_file, d->html_buf, d->html_len, d->toc_html, contents_html);
+        write_body(d, d->md_file, d->md_buf, d->md_len, d->toc_md, contents_md);
+        fputs("</main>\n</body>\n</html>\n", d->html_file);
+    }
+    free(d->html_buf);
+    free(d->md_buf);
+    d->html_buf = d->md_buf = NULL;
+    if (d->html_file && (ferror(d->html_file) | fclose(d->html_file)))
+        fail(d, KCS_EIO, "cannot write %s/index.html", d->dir);
+    if (d->md_file && (ferror(d->md_file) | fclose(d->md_file)))
+        fail(d, KCS_EIO, "cannot write %s/report.md", d->dir);
+    d->html_file = d->md_file = NULL;
     return d->status;
 }
 
@@ -185,6 +308,7 @@ void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
     va_start(ap, fmt);
     vformat(text, sizeof text, fmt, ap);
     va_end(ap);
+    note_heading(d, level, id, text, 1);
     fprintf(d->html, "<h%d id=\"%s\">", level, id);
     html_text(d->html, text);
     fprintf(d->html, "</h%d>\n", level);

@@ -16,10 +16,28 @@
 #include "plot_priv.h"
 
 #define KCS_REPORT_MAX_COLS 12
+#define KCS_REPORT_MAX_HEADINGS 96
+
+/** A heading, for the table of contents: its HTML id and its Markdown anchor (the slug a
+ *  git host makes of the heading's text). */
+typedef struct rdoc_heading_ref {
+    int level;
+    int listed;             ///< in the contents (after rdoc_contents(), levels 1 and 2)
+    char id[48];
+    char text[160];
+    char base[160];         ///< the slug before a repeat's "-N"
+    char slug[160];
+} rdoc_heading_ref;
 
 typedef struct rdoc {
     const char *dir;        ///< the (temporary) report directory
-    FILE *html, *md;
+    FILE *html, *md;        ///< the body, in memory until rdoc_close()
+    FILE *html_file, *md_file;
+    char *html_buf, *md_buf;
+    size_t html_len, md_len;
+    long toc_html, toc_md;  ///< where the contents go in the body; -1: nowhere
+    size_t n_headings;
+    rdoc_heading_ref heading[KCS_REPORT_MAX_HEADINGS];
     int status;             ///< first error; later blocks are skipped
     kcs_error *err;
     size_t n_figures;
@@ -32,8 +50,12 @@ typedef struct rdoc {
 int rdoc_stopped(rdoc *d);
 /** Open DIR/index.html and DIR/report.md and write the page head. */
 int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err);
-/** Write the page foot and close the files; @return d->status. */
+/** Write the page (its contents where rdoc_contents() was called) and close the files;
+ *  @return d->status. */
 int rdoc_close(rdoc *d);
+/** Put the table of contents here: every heading of levels 1 and 2 from here on, linked
+ *  (HTML anchors, Markdown links to the headings). */
+void rdoc_contents(rdoc *d);
 
 /* Text is plain; a `span` in backquotes is code. HTML-escaped as needed. */
 void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...) KCS_PRINTF(4, 5);

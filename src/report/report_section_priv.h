@@ -58,6 +58,10 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v);
 void kcs_report__dynamics(rep *r, const kcs_vehicle *v, const kcs_budget *b);
 void kcs_report__oncentre(rep *r, const kcs_vehicle *v);
 
+/* report_front.c: the key figures of @p n designs, one column each headed @p names. */
+void kcs_report__key_figures(rep *r, size_t n, const kcs_vehicle *const *v,
+                             const char *const *names);
+
 /* report_spec.c */
 void kcs_report__outcome(rep *r, const kcs_spec *s, const kcs_target_result *res);
 void kcs_report__parameters(rep *r, const kcs_spec *s, const kcs_target_result *res);

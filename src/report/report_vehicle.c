@@ -147,6 +147,12 @@ void kcs_report__sweep(rep *r, const kcs_vehicle *v)
 
 /* ---- the steering system ---- */
 
+/* Neither column nor rack friction: the friction branches and loops collapse. */
+static int frictionless(const kcs_vehicle *v)
+{
+    return !(v->steering.column_friction_nm > 0.0) && !(v->steering.rack_friction_n > 0.0);
+}
+
 void kcs_report__steering(rep *r, const kcs_vehicle *v)
 {
     rdoc *d = &r->doc;
@@ -189,8 +195,16 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
                   .series = {{"quasi-static, no friction", ay, tq, c->ay_n, KCS_PLOT_LINE},
                              {"winding on (with friction)", ay, tw, c->ay_n, KCS_PLOT_DASHED},
                              {"returning (with friction)", ay, tr, c->ay_n, KCS_PLOT_DASHED}}};
-    rdoc_figure(d, "torque-vs-ay", &t, "Steering-wheel torque; friction splits it into a winding "
-                                       "and a returning branch.");
+    if (frictionless(v)) { /* the three curves are one */
+        t.n_series = 1;
+        t.series[0].label = NULL;
+        rdoc_figure(d, "torque-vs-ay", &t, "Steering-wheel torque, quasi-static. The design has "
+                                           "no steering friction, so the winding and returning "
+                                           "branches are this same line.");
+    } else {
+        rdoc_figure(d, "torque-vs-ay", &t, "Steering-wheel torque; friction splits it into a "
+                                           "winding and a returning branch.");
+    }
     kcs_plot u = {.title = "Steering-system understeer vs lateral acceleration",
                   .xlabel = "lateral acceleration (g)", .ylabel = "steering-system understeer (deg/g)",
                   .zero_y = 1, .n_series = 2,
@@ -464,48 +478,64 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
               o->frequency_hz, o->speed_mps * KMH, o->peak_ay_mps2 / G, o->swa_amplitude_rad * DEG,
               o->cycles);
     const double sens = 100.0 / (G * DEG); /* (m/s^2)/rad -> g/(100 deg) */
-    /* Names a person reads (kcsteer oncentre's JSON and CSV keep the keys); width: a loop
-     * width, where a negative value is a loop opened the other way, not a band. */
-    struct { const char *name, *unit; size_t off; double scale; int width; } rows[] = {
-#define OC(m, n, u, s, w) {n, u, offsetof(kcs_oncentre_metrics, m), s, w}
-        OC(sensitivity_0g_mps2_per_rad, "steering sensitivity at 0 g", "g/100 deg", sens, 0),
-        OC(sensitivity_01g_mps2_per_rad, "steering sensitivity at 0.1 g", "g/100 deg", sens, 0),
-        OC(min_sensitivity_mps2_per_rad, "minimum steering sensitivity", "g/100 deg", sens, 0),
-        OC(torque_gradient_0g_nm_per_mps2, "torque gradient at 0 g", "N*m/g", G, 0),
-        OC(torque_gradient_01g_nm_per_mps2, "torque gradient at 0.1 g", "N*m/g", G, 0),
-        OC(torque_01g_nm, "steering-wheel torque at 0.1 g", "N*m", 1.0, 0),
-        OC(steering_stiffness_nm_per_rad, "steering stiffness", "N*m/deg", 1.0 / DEG, 0),
-        OC(yaw_gain_per_s, "yaw-rate gain", "(deg/s)/deg", 1.0, 0),
-        OC(torque_at_0g_nm, "torque at 0 g", "N*m", 1.0, 1),
-        OC(ay_deadband_mps2, "lateral-acceleration deadband", "g", 1.0 / G, 1),
-        OC(torque_deadband_rad, "torque deadband", "deg", DEG, 1),
-        OC(hysteresis_rad, "steering hysteresis", "deg", DEG, 1),
+    /* Each row a registered metric: its name and unit as every table of the report shows
+     * them (kcsteer oncentre's JSON and CSV keep the keys); width: a loop width, where a
+     * negative value is a loop opened the other way, not a band. */
+    struct { const char *metric; size_t off; double scale; int width; } rows[] = {
+#define OC(m, k, s, w) {k, offsetof(kcs_oncentre_metrics, m), s, w}
+        OC(sensitivity_0g_mps2_per_rad, "steering_sensitivity_0g_g_per_100deg", sens, 0),
+        OC(sensitivity_01g_mps2_per_rad, "steering_sensitivity_0_1g_g_per_100deg", sens, 0),
+        OC(min_sensitivity_mps2_per_rad, "minimum_steering_sensitivity_g_per_100deg", sens, 0),
+        OC(torque_gradient_0g_nm_per_mps2, "torque_gradient_0g_Nm_per_g", G, 0),
+        OC(torque_gradient_01g_nm_per_mps2, "torque_gradient_0_1g_Nm_per_g", G, 0),
+        OC(torque_01g_nm, "torque_at_0_1g_Nm", 1.0, 0),
+        OC(steering_stiffness_nm_per_rad, "steering_stiffness_Nm_per_deg", 1.0 / DEG, 0),
+        OC(yaw_gain_per_s, "yaw_rate_gain_deg_per_s_per_deg", 1.0, 0),
+        OC(torque_at_0g_nm, "torque_at_0g_Nm", 1.0, 1),
+        OC(ay_deadband_mps2, "lateral_acceleration_deadband_g", 1.0 / G, 1),
+        OC(torque_deadband_rad, "torque_deadband_deg", DEG, 1),
+        OC(hysteresis_rad, "steering_hysteresis_deg", DEG, 1),
 #undef OC
     };
+    /* Without friction a negative width is the tyre's lag alone: there is no band. */
+    const int no_friction = frictionless(v);
     const char *hdr[] = {"metric", "unit", "quasi-static", "weave"};
     rdoc_table_begin(d, 4, hdr);
     char reversed[640] = ""; /* at most the 4 widths x 2 columns, ~60 characters each */
     size_t nrev = 0;
     for (size_t i = 0; i < N_(rows); i++) {
+        const kcs_metric *m = NULL;
+        kcs_metric_lookup(&m, rows[i].metric, NULL);
+        const char *name = kcs_report__metric_label(rows[i].metric);
+        const char *unit = kcs_report__unit_label(m ? m->unit : "");
         double v2[2] = {*(const double *)((const char *)&o->quasi_static + rows[i].off) * rows[i].scale,
                         *(const double *)((const char *)&o->weave + rows[i].off) * rows[i].scale};
         char cell[2][48];
         for (int c = 0; c < 2; c++) {
-            if (rows[i].width && v2[c] < 0.0) { /* "none", and the signed value below */
+            if (rows[i].width && v2[c] < 0.0 && no_friction) {
+                snprintf(cell[c], sizeof cell[c], "none (no friction)");
+            } else if (rows[i].width && v2[c] < 0.0) { /* "none", and the signed value below */
                 snprintf(cell[c], sizeof cell[c], "none (see below)");
                 char sv[32];
                 nrev += (size_t)snprintf(reversed + nrev, nrev < sizeof reversed ? sizeof reversed - nrev : 0,
-                                         "%s%s %s %s (%s)", nrev ? "; " : "", rows[i].name,
-                                         rfmt(sv, sizeof sv, v2[c], 4), rows[i].unit,
+                                         "%s%s %s %s (%s)", nrev ? "; " : "", name,
+                                         rfmt(sv, sizeof sv, v2[c], 4), unit,
                                          c ? "weave" : "quasi-static");
             } else {
                 rfmt(cell[c], sizeof cell[c], v2[c], 4);
             }
         }
-        rdoc_table_row(d, (const char *[]){rows[i].name, rows[i].unit, cell[0], cell[1]});
+        rdoc_table_row(d, (const char *[]){name, unit, cell[0], cell[1]});
     }
     rdoc_table_end(d);
-    if (nrev)
+    if (no_friction)
+        rdoc_para(d, "The design has no steering friction (`steering.column_friction` and "
+                     "`steering.rack_friction` are 0): the quasi-static loops close, and a weave "
+                     "loop that opens at all does so because the torque follows the front tyre "
+                     "force, which lags the steering-wheel angle. That lag opens the torque-angle "
+                     "loop the other way round, so it has no deadband: \"none (no friction)\" "
+                     "(docs/oncentre.md).");
+    else if (nrev)
         rdoc_para(d, "none: the loop opens the other way, so it has no band to measure. "
                      "The torque follows the front tyre force, which lags the steering-wheel "
                      "angle in the weave and opens the loop backward; friction opens it forward, "

@@ -275,10 +275,13 @@ def test_labels(tmp, spec_md):
     tdb = oc["weave"]["torque_deadband_deg"]
     r = rows.get("torque deadband")
     check("frictionless sedan: oncentre gives a negative torque deadband", tdb < 0, tdb)
-    check("negative torque deadband reads 'none'", r and r[1] == "deg" and r[3] == "none (see below)", r)
-    check("and the signed value is said in words",
-          f"Signed widths, as `kcsteer oncentre` prints them: torque deadband {tdb:.4g} deg (weave)." in md,
-          re.findall(r"Signed widths[^\n]*", md))
+    check("negative torque deadband of a frictionless design reads 'none (no friction)'",
+          r and r[1] == "deg" and r[3] == "none (no friction)", r)
+    check("and no negative width is printed as a value",
+          f"{tdb:.4g}" not in md and "Signed widths" not in md, re.findall(r"Signed widths[^\n]*", md))
+    check("and the reason is said in words",
+          "The design has no steering friction (`steering.column_friction` and "
+          "`steering.rack_friction` are 0)" in md)
     check("a zero width is still a number", r and r[2] == "0", r)
     # Tornado charts: title, axis and caption name the metric with its unit.
     texts = svg_texts(os.path.join(d, "plots", "tornado-k-deg-per-g.svg"))
