@@ -401,18 +401,139 @@ static void title_and_labels(const char *title, const char *xlabel, const char *
         plmtex("l", 4.6, 0.5, 0.5, y);
 }
 
+/* The range an axis shows: the data's, a twentieth wider each side. A degenerate one (all
+ * values equal to 1e-4 of their size, which would label every tick alike: "24.54", "24.54")
+ * is centred on the value, 10 % of it (or 1) each side, so the ticks are distinct. */
 static void pad_range(double *lo, double *hi, int log)
 {
-    if (!(*hi > *lo)) {
-        double w = log ? 0.5 : (*lo != 0.0 ? fabs(*lo) * 0.1 : 1.0);
-        *lo -= w;
-        *hi += w;
+    double mid = 0.5 * (*lo + *hi), size = fmax(fabs(*lo), fabs(*hi));
+    if (!(*hi - *lo > 1e-4 * size) || !(*hi > *lo)) {
+        double w = log ? 0.5 : (size > 0.0 ? 0.1 * size : 1.0);
+        *lo = mid - w;
+        *hi = mid + w;
         return;
     }
     if (!log) {
         double w = 0.05 * (*hi - *lo);
         *lo -= w;
         *hi += w;
+    }
+}
+
+/* Text sizes at begin()'s character scale, in page points (measured on the SVG as a
+ * browser draws it: sans-serif, about 6.6 pt a character on average). */
+#define CHAR_W_PT 6.9
+#define TEXT_H_PT 12.0
+
+/* The viewport of a line chart: the legend to the right gets the width its longest label
+ * needs (70 pt of sample line and offset before the text), the plot the rest. */
+static double plot_right(const kcs_plot *p, int legend)
+{
+    if (!legend)
+        return 0.96;
+    size_t longest = 0;
+    for (size_t s = 0; s < p->n_series && s < KCS_PLOT_MAX_SERIES; s++)
+        if (p->series[s].label && strlen(p->series[s].label) > longest)
+            longest = strlen(p->series[s].label);
+    double w = (70.0 + CHAR_W_PT * (double)longest + 30.0) / PAGE_W; /* sample, text, air */
+    return fmin(0.80, fmax(0.45, 1.0 - w));
+}
+
+typedef struct box { double x0, x1, y0, y1; } box;
+
+/* Whether the segment (x0, y0)-(x1, y1) meets box @p b (Liang-Barsky clipping). */
+static int segment_hits(double x0, double y0, double x1, double y1, const box *b)
+{
+    double t0 = 0.0, t1 = 1.0, dx = x1 - x0, dy = y1 - y0;
+    const double pq[4][2] = {{-dx, x0 - b->x0}, {dx, b->x1 - x0}, {-dy, y0 - b->y0}, {dy, b->y1 - y0}};
+    for (int i = 0; i < 4; i++) {
+        double pp = pq[i][0], q = pq[i][1];
+        if (pp == 0.0) {
+            if (q < 0.0)
+                return 0;
+            continue;
+        }
+        double t = q / pp;
+        if (pp < 0.0)
+            t0 = fmax(t0, t);
+        else
+            t1 = fmin(t1, t);
+        if (t0 > t1)
+            return 0;
+    }
+    return 1;
+}
+
+static double axis_x(const kcs_plot *p, double x);
+
+/* Whether box @p b is clear of every curve and marker of @p p by @p mx and @p my (axis
+ * units: a marker's radius, a little air), of the marker lines and of @p n_used boxes. */
+static int box_free(const kcs_plot *p, const box *b, double mx, double my, const box *used,
+                    size_t n_used)
+{
+    for (size_t k = 0; k < n_used; k++)
+        if (b->x0 < used[k].x1 && used[k].x0 < b->x1 && b->y0 < used[k].y1 && used[k].y0 < b->y1)
+            return 0;
+    for (size_t k = 0; k < p->n_vlines; k++) { /* nor across a marker line */
+        double x = axis_x(p, p->vline[k].x);
+        if (x > b->x0 - 0.5 * mx && x < b->x1 + 0.5 * mx)
+            return 0;
+    }
+    for (size_t s = 0; s < p->n_series && s < KCS_PLOT_MAX_SERIES; s++) {
+        const kcs_plot_series *sr = &p->series[s];
+        int lines = sr->style != KCS_PLOT_POINTS, points = sr->style >= KCS_PLOT_POINTS;
+        for (size_t i = 0; i < sr->n; i++) {
+            double x = axis_x(p, sr->x[i]), y = sr->y[i];
+            if (!isfinite(x) || !isfinite(y))
+                continue;
+            box grown = {b->x0 - mx, b->x1 + mx, b->y0 - my, b->y1 + my};
+            if (points && x >= grown.x0 && x <= grown.x1 && y >= grown.y0 && y <= grown.y1)
+                return 0;
+            if (lines && i + 1 < sr->n) {
+                double x1 = axis_x(p, sr->x[i + 1]), y1 = sr->y[i + 1];
+                if (isfinite(x1) && isfinite(y1) && segment_hits(x, y, x1, y1, &grown))
+                    return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+/* Draw the marker lines and place each label beside its line where it crosses no curve
+ * and no other label: from the top down, right of the line first, then left. */
+static void draw_vlines(const kcs_plot *p, const double win[4], const double vp[4])
+{
+    const double wx = (win[1] - win[0]) / ((vp[1] - vp[0]) * PAGE_W); /* axis units per pt */
+    const double wy = (win[3] - win[2]) / ((vp[3] - vp[2]) * PAGE_H);
+    box used[KCS_PLOT_MAX_VLINES];
+    size_t n_used = 0;
+    for (size_t k = 0; k < p->n_vlines; k++) {
+        double x = axis_x(p, p->vline[k].x);
+        if (!isfinite(x) || x < win[0] || x > win[1])
+            continue;
+        char label[128];
+        plain_text(label, sizeof label, p->vline[k].label);
+        plcol0(COL_INK);
+        pllsty(3);
+        pljoin(x, win[2], x, win[3]);
+        pllsty(1);
+        double w = CHAR_W_PT * (double)strlen(p->vline[k].label) * wx, h = TEXT_H_PT * wy;
+        double gap = 4.0 * wx, pad = 4.0 * wy;
+        box pick = {x + gap, x + gap + w, win[3] - pad - h, win[3] - pad};
+        int found = 0;
+        for (double top = win[3] - pad; !found && top - h >= win[2] + pad; top -= 0.5 * h)
+            for (int side = 0; side < 2 && !found; side++) {
+                box b = side ? (box){x - gap - w, x - gap, top - h, top}
+                             : (box){x + gap, x + gap + w, top - h, top};
+                if (b.x0 < win[0] || b.x1 > win[1])
+                    continue;
+                if (box_free(p, &b, 5.0 * wx, 5.0 * wy, used, n_used))
+                    pick = b, found = 1;
+            }
+        if (!found && pick.x1 > win[1]) /* no room right of a line near the edge */
+            pick = (box){x - gap - w, x - gap, pick.y0, pick.y1};
+        used[n_used++] = pick;
+        plptex(pick.x0, 0.5 * (pick.y0 + pick.y1), 1.0, 0.0, 0.0, label);
     }
 }
 
@@ -436,6 +557,8 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
         return kcs_error_set(err, KCS_EINVAL, NOLOC, "chart '%s' has no finite points", p->title);
     if (p->zero_y)
         ylo = fmin(ylo, 0.0), yhi = fmax(yhi, 0.0);
+    if (p->clip_y && isfinite(p->y_top) && p->y_top > ylo)
+        yhi = fmin(yhi, p->y_top); /* PLplot cuts what runs above at the frame */
     pad_range(&xlo, &xhi, p->log_x);
     pad_range(&ylo, &yhi, 0);
     if (p->equal_xy) {
@@ -446,7 +569,8 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
     if (rc)
         return rc;
     int legend = p->n_series > 1 || (p->n_series == 1 && p->series[0].label);
-    plvpor(0.09, legend ? 0.68 : 0.96, 0.14, 0.90);
+    const double vp[4] = {0.09, plot_right(p, legend), 0.14, 0.90};
+    plvpor(vp[0], vp[1], vp[2], vp[3]);
     plwind(xlo, xhi, ylo, yhi);
     plcol0(COL_GRID);
     plbox(p->log_x ? "gl" : "g", 0.0, 0, "g", 0.0, 0);
@@ -456,18 +580,7 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
         plcol0(COL_GRID);
         pljoin(xlo, 0.0, xhi, 0.0);
     }
-    for (size_t k = 0; k < p->n_vlines; k++) {
-        double x = axis_x(p, p->vline[k].x);
-        if (!isfinite(x) || x < xlo || x > xhi)
-            continue;
-        char label[128];
-        plain_text(label, sizeof label, p->vline[k].label);
-        plcol0(COL_INK);
-        pllsty(3);
-        pljoin(x, ylo, x, yhi);
-        pllsty(1);
-        plptex(x, yhi - 0.04 * (yhi - ylo) * (double)(k + 1), 1.0, 0.0, -0.03, label);
-    }
+    draw_vlines(p, (const double[4]){xlo, xhi, ylo, yhi}, vp);
     PLINT opt[KCS_PLOT_MAX_SERIES], cols[KCS_PLOT_MAX_SERIES], sty[KCS_PLOT_MAX_SERIES];
     PLINT tcol[KCS_PLOT_MAX_SERIES], symn[KCS_PLOT_MAX_SERIES];
     PLFLT lw[KCS_PLOT_MAX_SERIES], syms[KCS_PLOT_MAX_SERIES];
@@ -520,7 +633,9 @@ int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err)
     if (legend) {
         PLFLT w, h;
         PLINT n = (PLINT)(p->n_series < KCS_PLOT_MAX_SERIES ? p->n_series : KCS_PLOT_MAX_SERIES);
-        pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+        /* No frame: PLplot sizes it by its own (wider) text metrics, so a long label's
+         * frame ran off the page; plot_right() leaves the room the text needs. */
+        pllegend(&w, &h, PL_LEGEND_BACKGROUND,
                  PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.06,
                  COL_BG, COL_GRID, 1, 0, 0, n, opt, 0.8, 0.8, 2.0, 0.0, tcol, text, NULL, NULL,
                  NULL, NULL, cols, sty, lw, cols, syms, symn, symbol);

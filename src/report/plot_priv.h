@@ -48,6 +48,8 @@ typedef struct kcs_plot {
     kcs_plot_series series[KCS_PLOT_MAX_SERIES];
     size_t n_vlines;
     kcs_plot_vline vline[KCS_PLOT_MAX_VLINES];
+    int clip_y;             ///< 1: the ordinate ends at y_top at most; curves above are cut
+    double y_top;           ///< with clip_y (a curve that runs away at a limit)
 } kcs_plot;
 
 /** A horizontal bar chart: per category, one bar per group from start to end. */

@@ -114,10 +114,16 @@ void kcs_report__targets(rep *r, const kcs_spec *s, const kcs_target_result *res
         char name[96], range[96], base[48], ach[48], mar[48], mult[32];
         snprintf(name, sizeof name, "`%s`", t->name);
         target_range_text(range, sizeof range, t);
+        target_value_text(mar, sizeof mar, t, o->margin, (double)NAN, 4);
+        /* A met target on its limit: the optimiser's tolerance, not a shortfall. */
+        if (o->met && isfinite(o->margin) && fabs(o->margin) <= 1e-6 * fmax(1.0, fabs(o->achieved))) {
+            kcs_spec_target_format(mar, sizeof mar - 20, t, 0.0, 4);
+            strcat(mar, " (on the limit)");
+        }
         rdoc_table_row(d, (const char *[]){name, t->conditions[0] ? t->conditions : "-", range,
                                            target_value_text(base, sizeof base, t, o->base_value, o->base_q, 5),
                                            target_value_text(ach, sizeof ach, t, o->achieved, o->achieved_q, 5),
-                                           target_value_text(mar, sizeof mar, t, o->margin, (double)NAN, 4),
+                                           mar,
                                            o->met ? "pass" : "FAIL",
                                            rfmt(mult, sizeof mult, o->multiplier, 4)});
     }
@@ -329,9 +335,11 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
             p.vline[p.n_vlines++] = (kcs_plot_vline){t->min, "target min"};
         if (isfinite(t->max))
             p.vline[p.n_vlines++] = (kcs_plot_vline){t->max, "target max"};
+        int flat = !(st[j].max - st[j].min > 1e-4 * fmax(fabs(st[j].min), fabs(st[j].max)));
         snprintf(cap, sizeof cap, "Histogram of the %s (target `%s`) over the samples, 20 bins "
                                   "(values beyond the range in the edge bins); the dotted lines are "
-                                  "the target's limits.", label, t->name);
+                                  "the target's limits.%s", label, t->name,
+                 flat ? " Every sample is the same to 1e-4: the free parameters do not move it." : "");
         rdoc_figure(d, id, &p, cap);
     }
 out:

@@ -44,9 +44,11 @@ static void rows_table(rdoc *d, const kcs_vehicle *v, const double ax[ROWS_AX], 
     rdoc_table_begin(d, cols, head);
     for (int r = 0; r <= KCS_TROW_COUNT + 1; r++) {
         const char *cell[1 + 2 * ROWS_AX];
-        snprintf(cells[0], sizeof cells[0], "%s",
-                 r < KCS_TROW_COUNT ? kcs_traction_row_name((kcs_traction_row)r)
-                 : r == KCS_TROW_COUNT ? "Df, Dr (all rows)" : "reconciliation residual");
+        if (r < KCS_TROW_COUNT) /* in words; `kcsteer budget --ax` keeps the keys */
+            kcs_report__key_label(cells[0], sizeof cells[0], kcs_traction_row_name((kcs_traction_row)r));
+        else
+            snprintf(cells[0], sizeof cells[0], "%s",
+                     r == KCS_TROW_COUNT ? "Df, Dr (all rows)" : "reconciliation residual");
         cell[0] = cells[0];
         for (int k = 0; k < n; k++) {
             double f = NAN, rr = NAN;
@@ -84,10 +86,11 @@ static void k_vs_ax(rdoc *d, const kcs_vehicle *v)
                           : (double)NAN;
         }
     }
-    kcs_plot p = {"Understeer gradient against longitudinal acceleration",
-                  "longitudinal acceleration ax (g; < 0 braking)", "K (deg/g)", 0, 1, 0, 2,
-                  {{"at 0 g", x, y[0], KAX_N, KCS_PLOT_LINE},
-                   {"at 0.3 g", x, y[1], KAX_N, KCS_PLOT_DASHED}}, 0, {{0, NULL}}};
+    kcs_plot p = {.title = "Understeer gradient against longitudinal acceleration",
+                  .xlabel = "longitudinal acceleration ax (g; < 0 braking)",
+                  .ylabel = "understeer gradient K (deg/g)", .zero_y = 1, .n_series = 2,
+                  .series = {{"at 0 g", x, y[0], KAX_N, KCS_PLOT_LINE},
+                             {"at 0.3 g", x, y[1], KAX_N, KCS_PLOT_DASHED}}};
     rdoc_figure(d, "traction-k-vs-ax", &p,
                 "The budget's K at fixed ay while driving (ax > 0) or braking (ax < 0): the "
                 "curve ends where an axle can no longer transmit its force.");
@@ -106,9 +109,10 @@ static void gg_chart(rdoc *d, const kcs_vehicle *v, double ax_extra)
         ax[k] = pts[k % GG_N].ax_mps2 / KCS_G_MPS2;
         ay[k] = pts[k % GG_N].ay_mps2 / KCS_G_MPS2;
     }
-    kcs_plot p = {"g-g diagram (friction ellipses of the four wheels)",
-                  "longitudinal acceleration ax (g)", "lateral acceleration ay (g)", 0, 0, 1, 1,
-                  {{"envelope", ax, ay, GG_N + 1, KCS_PLOT_LINE}}, 0, {{0, NULL}}};
+    kcs_plot p = {.title = "g-g diagram (friction ellipses of the four wheels)",
+                  .xlabel = "longitudinal acceleration ax (g)",
+                  .ylabel = "lateral acceleration ay (g)", .equal_xy = 1, .n_series = 1,
+                  .series = {{"envelope", ax, ay, GG_N + 1, KCS_PLOT_LINE}}};
     rdoc_figure(d, "traction-gg", &p,
                 "The largest combined acceleration in each direction with every wheel inside "
                 "its friction ellipse; gaps are directions the design cannot analyse "

@@ -126,8 +126,27 @@ void kcs_report__sweep(rep *r, const kcs_vehicle *v)
                   .series = {{"K tangent d(delta - L/R)/d(ay)", ay, kt, n, KCS_PLOT_LINE},
                              {"K secant (delta - L/R)/ay", ay, ks, n, KCS_PLOT_DASHED},
                              {"K from the budget rows", ay, kb, n, KCS_PLOT_POINTS}}};
-    rdoc_figure(d, "k-vs-ay", &p, "K along the constant-radius test: tangent, secant, and the sum "
-                                  "of the budget rows at each point.");
+    char kcap[400] = "K along the constant-radius test: tangent, secant, and the sum of the "
+                     "budget rows at each point.";
+    char limit_label[96];
+    if (sum.stop == KCS_SWEEP_STOP_SATURATION && isfinite(sum.limit_ay_mps2) && n > 1) {
+        /* K runs away as the axle saturates: show the range up to 80 % of the limit with
+         * room above, and mark the limit. */
+        double lim = sum.limit_ay_mps2 / G, kmax = fabs(kt[0]);
+        for (size_t i = 0; i < n && ay[i] <= 0.8 * lim; i++)
+            kmax = fmax(kmax, fmax(fabs(kt[i]), fmax(fabs(ks[i]), fabs(kb[i]))));
+        p.clip_y = 1;
+        p.y_top = 1.5 * kmax;
+        snprintf(limit_label, sizeof limit_label, "limit %.3g g (%s axle)", lim,
+                 sum.limiting_axle == 1 ? "rear" : "front");
+        p.vline[p.n_vlines++] = (kcs_plot_vline){lim, limit_label};
+        char top[32];
+        snprintf(kcap + strlen(kcap), sizeof kcap - strlen(kcap),
+                 " K grows without bound as the %s axle saturates at the limit (%.3g g, marked): "
+                 "the axis stops at %s deg/g, 1.5 times the largest K up to 80 %% of the limit.",
+                 sum.limiting_axle == 1 ? "rear" : "front", lim, rfmt(top, sizeof top, p.y_top, 3));
+    }
+    rdoc_figure(d, "k-vs-ay", &p, kcap);
     kcs_plot s = {.title = has_ratio ? "Steering-wheel angle vs lateral acceleration"
                                      : "Road-wheel steer vs lateral acceleration",
                   .xlabel = "lateral acceleration (g)",
@@ -278,12 +297,15 @@ typedef struct dyn_ctx {
 
 static void speed_marks(kcs_plot *p, const kcs_budget *b, double scale)
 {
+    static char text[2][64]; /* one chart at a time */
     if (isfinite(b->characteristic_speed_mps)) {
-        p->vline[p->n_vlines++] = (kcs_plot_vline){b->characteristic_speed_mps * scale,
-                                                    "characteristic speed"};
+        snprintf(text[0], sizeof text[0], "characteristic speed %.4g km/h", b->characteristic_speed_mps * KMH);
+        p->vline[p->n_vlines++] = (kcs_plot_vline){b->characteristic_speed_mps * scale, text[0]};
     }
-    if (isfinite(b->critical_speed_mps))
-        p->vline[p->n_vlines++] = (kcs_plot_vline){b->critical_speed_mps * scale, "critical speed"};
+    if (isfinite(b->critical_speed_mps)) {
+        snprintf(text[1], sizeof text[1], "critical speed %.4g km/h", b->critical_speed_mps * KMH);
+        p->vline[p->n_vlines++] = (kcs_plot_vline){b->critical_speed_mps * scale, text[1]};
+    }
 }
 
 static void section_gains(rep *r, const dyn_ctx *x)
@@ -382,18 +404,22 @@ static void section_bode(rep *r, const dyn_ctx *x)
         snprintf(lab[k], sizeof lab[k], "%.0f km/h", sp[k] * KMH);
     }
     rdoc_para(d, "Per road-wheel angle, at %s and %s, 0.05 to 5 Hz.", lab[0], lab[1]);
-    struct { const char *id, *title, *ylabel; double (*y)[NF]; } figs[] = {
-        {"bode-yaw-gain", "Yaw-rate response: gain", "yaw-rate gain |r/delta| (1/s)", ym},
-        {"bode-yaw-phase", "Yaw-rate response: phase", "yaw-rate phase (deg)", yp},
-        {"bode-ay-gain", "Lateral-acceleration response: gain", "lateral-acceleration gain |ay/delta| (g/deg)", am},
-        {"bode-ay-phase", "Lateral-acceleration response: phase", "lateral-acceleration phase (deg)", ap},
+    struct { const char *id, *title, *ylabel, *caption; double (*y)[NF]; } figs[] = {
+        {"bode-yaw-gain", "Yaw-rate response: gain", "yaw-rate gain |r/delta| (1/s)",
+         "Yaw-rate response: gain per road-wheel angle against steering frequency.", ym},
+        {"bode-yaw-phase", "Yaw-rate response: phase", "yaw-rate phase (deg)",
+         "Yaw-rate response: phase against steering frequency.", yp},
+        {"bode-ay-gain", "Lateral-acceleration response: gain", "lateral-acceleration gain |ay/delta| (g/deg)",
+         "Lateral-acceleration response: gain per road-wheel angle against steering frequency.", am},
+        {"bode-ay-phase", "Lateral-acceleration response: phase", "lateral-acceleration phase (deg)",
+         "Lateral-acceleration response: phase against steering frequency.", ap},
     };
     for (size_t i = 0; i < N_(figs); i++) {
         kcs_plot p = {.title = figs[i].title, .xlabel = "frequency (Hz)", .ylabel = figs[i].ylabel,
                       .log_x = 1, .n_series = 2,
                       .series = {{lab[0], f, figs[i].y[0], NF, KCS_PLOT_LINE},
                                  {lab[1], f, figs[i].y[1], NF, KCS_PLOT_DASHED}}};
-        rdoc_figure(d, figs[i].id, &p, figs[i].title);
+        rdoc_figure(d, figs[i].id, &p, figs[i].caption);
     }
 }
 
