@@ -29,7 +29,20 @@ static const char page_style[] =
     "figcaption{font-size:0.9em;color:#444}\n"
     ".fail{background:#fdecea;border-left:5px solid #d55e00;padding:0.6em 1em}\n"
     ".pass{background:#eaf6ee;border-left:5px solid #009e73;padding:0.6em 1em}\n"
-    ".note{background:#f3f3f3;border-left:5px solid #999;padding:0.6em 1em}\n";
+    ".note{background:#f3f3f3;border-left:5px solid #999;padding:0.6em 1em}\n"
+    "nav.toc ol{margin:0.3em 0}\n"
+    "td code{overflow-wrap:anywhere}\n"
+    /* Print on A4 or Letter (the printer's paper): wide tables wrap their cells, a chart
+     * and its caption stay on one page, the front page (key figures, contents) is page 1. */
+    "@page{margin:14mm 12mm}\n"
+    "@media print{body{background:#fff;font-size:10pt}main{max-width:none;margin:0;padding:0}\n"
+    "h1,h2,h3{break-after:avoid;page-break-after:avoid}\n"
+    "figure,tr,.pass,.fail,.note{break-inside:avoid;page-break-inside:avoid}\n"
+    "figure svg{max-width:100%;border:0}\n"
+    "table{width:100%;font-size:8pt}th,td{padding:0.15em 0.3em;overflow-wrap:anywhere;"
+    "word-break:break-word}\n"
+    "nav.toc{break-after:page;page-break-after:always}\n"
+    "a{color:inherit;text-decoration:none}}\n";
 
 static void fail(rdoc *d, int code, const char *fmt, ...) KCS_PRINTF(3, 4);
 

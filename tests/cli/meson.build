@@ -61,6 +61,12 @@ test('yaml-suite-spec', python3,
 test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
 
+# kcsteer report as a document: the front page, contents, labels, axes and label placement
+# measured in headless Chromium, and the print layout (A4 widths, a printed PDF).
+test('report-front', python3,
+     args : [files('report_front_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 900)
+
 # What a user reads (README, docs, designs, specs, --help, report text) cites only what a
 # user can find: no path outside the repository, no notes file or seed text kept elsewhere.
 test('user-refs', python3, args : [files('user_refs.py'), kcs_cli, meson.project_source_root()],
