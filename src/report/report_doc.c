@@ -207,7 +207,7 @@ int rdoc_open(rdoc *d, const char *dir, const char *title, kcs_error *err)
           h);
     html_escape(h, title);
     fprintf(h, "</title>\n<style>\n%s</style>\n</head>\n<body>\n<main>\n", page_style);
-    fputs("<h1 id=\"top\">", h);
+    fputs("<h1>", h);
     html_text(h, title);
     fputs("</h1>\n", h);
     fputs("# ", m);
