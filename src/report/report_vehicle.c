@@ -216,7 +216,6 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
                              {"returning (with friction)", ay, tr, c->ay_n, KCS_PLOT_DASHED}}};
     if (frictionless(v)) { /* the three curves are one */
         t.n_series = 1;
-        t.series[0].label = NULL;
         rdoc_figure(d, "torque-vs-ay", &t, "Steering-wheel torque, quasi-static. The design has "
                                            "no steering friction, so the winding and returning "
                                            "branches are this same line.");
