@@ -31,7 +31,6 @@ static const char page_style[] =
     ".pass{background:#eaf6ee;border-left:5px solid #009e73;padding:0.6em 1em}\n"
     ".note{background:#f3f3f3;border-left:5px solid #999;padding:0.6em 1em}\n"
     "nav.toc ol{margin:0.3em 0}\n"
-    "td code{overflow-wrap:anywhere}\n"
     /* Print on A4 or Letter (the printer's paper): wide tables wrap their cells, a chart
      * and its caption stay on one page, the front page (key figures, contents) is page 1. */
     "@page{margin:14mm 12mm}\n"
