@@ -69,6 +69,27 @@ const char *kcs_report__metric_label(const char *name)
     return name;
 }
 
+const char *kcs_report__metric_name(char *buf, size_t size, const char *key)
+{
+    const char *label = kcs_report__metric_label(key);
+    if (label != key)
+        return label;
+    /* the budget rows as metrics: "budget_front_roll_steer_deg_per_g" */
+    static const char *const suffix[] = {"_deg_per_g", "_share_pct"};
+    size_t n = strlen(key);
+    for (int k = 0; k < 2; k++) {
+        size_t m = strlen(suffix[k]);
+        if (strncmp(key, "budget_", 7) == 0 && n > 7 + m && strcmp(key + n - m, suffix[k]) == 0) {
+            char raw[96], row[96];
+            snprintf(raw, sizeof raw, "%.*s", (int)(n - 7 - m), key + 7);
+            kcs_report__key_label(row, sizeof row, raw);
+            snprintf(buf, size, k ? "share of K of the %s row" : "%s budget row", row);
+            return buf;
+        }
+    }
+    return kcs_report__key_label(buf, size, key);
+}
+
 const char *kcs_report__key_label(char *buf, size_t size, const char *key)
 {
     snprintf(buf, size, "%s", key);

@@ -102,6 +102,9 @@ void kcs_report__kc(rdoc *d, const struct kcs_design *design);
  *  report's tables and charts name metrics so, with the unit beside; JSON and CSV keep the
  *  key. The key itself when it has no name here. */
 const char *kcs_report__metric_label(const char *name);
+/** As kcs_report__metric_label(), and for any other metric key a name made of it (the
+ *  budget rows as metrics: "front roll steer budget row"), in @p buf when made. */
+const char *kcs_report__metric_name(char *buf, size_t size, const char *key);
 /** A key written for a person: "front.roll_steer" -> "front roll steer" (dots and
  *  underscores to spaces). */
 const char *kcs_report__key_label(char *buf, size_t size, const char *key);

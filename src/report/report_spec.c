@@ -323,8 +323,10 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
         }
         hx[2 * EXPLORE_BINS + 1] = st[j].hi, hy[2 * EXPLORE_BINS + 1] = 0.0;
         char xl[128], title[160], id[96], cap[256];
+        char name_buf[128];
         const char *label = strcmp(t->name, t->metric->name) == 0
-                                ? kcs_report__metric_label(t->metric->name) : t->name;
+                                ? kcs_report__metric_name(name_buf, sizeof name_buf, t->metric->name)
+                                : t->name;
         snprintf(xl, sizeof xl, "%s (%s)", label, kcs_report__unit_label(t->metric->unit));
         snprintf(title, sizeof title, "Distribution of the %s", label);
         snprintf(id, sizeof id, "hist-%zu", j);

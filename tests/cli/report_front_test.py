@@ -251,6 +251,11 @@ def test_axes(tmp, nmd):
           [c for c in caps if not c.endswith(".")])
     spec = os.path.join(tmp, "spec-explore")
     rc, _, err = run("report", "specs/sedan-targets.yaml", "--samples", "64", "-o", spec)
+    names = [json.load(open(os.path.join(spec, "data", f)))["xlabel"]
+             for f in sorted(os.listdir(os.path.join(spec, "data"))) if f.startswith("hist-") and f.endswith(".json")]
+    check("histograms: each target's metric named in words (a budget row too)",
+          len(names) >= 5 and not any("_" in x for x in names) and
+          "front roll steer budget row (deg/g)" in names, names)
     hist = json.load(open(os.path.join(spec, "data", "hist-2.json")))
     xs = hist["series"][0]["x"]
     ticks = svg_ticks(os.path.join(spec, "plots", "hist-2.svg"), "x")
