@@ -154,7 +154,7 @@ with tempfile.TemporaryDirectory() as tmp:
     md = open(os.path.join(out_dir, "report.md")).read() if rc == 0 else ""
     cf, cr, fxf = hand(0.35, 1.0)
     cs = math.degrees(M * B_ / L / cf - M * B_ / L / CF) * G
-    line = next((ln for ln in md.splitlines() if ln.startswith("| combined_slip |")), "")
+    line = next((ln for ln in md.splitlines() if ln.startswith("| combined slip |")), "")
     cellv = line.split("|")[6].strip() if line.count("|") >= 8 else ""
     check("report --ax 0.35: a column pair at +0.35 g beside +/-0.2 g",
           "| front at +0.20 g | rear at +0.20 g | front at -0.20 g | rear at -0.20 g | "
