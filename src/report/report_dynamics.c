@@ -25,12 +25,15 @@ typedef struct dyn_ctx {
 
 static void speed_marks(kcs_plot *p, const kcs_budget *b, double scale)
 {
+    static char text[2][64]; /* one chart at a time */
     if (isfinite(b->characteristic_speed_mps)) {
-        p->vline[p->n_vlines++] = (kcs_plot_vline){b->characteristic_speed_mps * scale,
-                                                    "characteristic speed"};
+        snprintf(text[0], sizeof text[0], "characteristic speed %.4g km/h", b->characteristic_speed_mps * KMH);
+        p->vline[p->n_vlines++] = (kcs_plot_vline){b->characteristic_speed_mps * scale, text[0]};
     }
-    if (isfinite(b->critical_speed_mps))
-        p->vline[p->n_vlines++] = (kcs_plot_vline){b->critical_speed_mps * scale, "critical speed"};
+    if (isfinite(b->critical_speed_mps)) {
+        snprintf(text[1], sizeof text[1], "critical speed %.4g km/h", b->critical_speed_mps * KMH);
+        p->vline[p->n_vlines++] = (kcs_plot_vline){b->critical_speed_mps * scale, text[1]};
+    }
 }
 
 static void section_gains(rep *r, const dyn_ctx *x)
@@ -225,11 +228,15 @@ static void section_bode(rep *r, const dyn_ctx *x)
     snprintf(l0, sizeof l0, "%.0f km/h", bd->sp[0] * KMH);
     snprintf(l1, sizeof l1, "%.0f km/h", bd->sp[1] * KMH);
     rdoc_para(d, "Per road-wheel angle, at %s and %s (dashed), 0.05 to 5 Hz.", l0, l1);
-    static const struct { const char *id, *title, *ylabel; } figs[] = {
-        {"bode-yaw-gain", "Yaw-rate response: gain", "yaw-rate gain |r/delta| (1/s)"},
-        {"bode-yaw-phase", "Yaw-rate response: phase", "yaw-rate phase (deg)"},
-        {"bode-ay-gain", "Lateral-acceleration response: gain", "lateral-acceleration gain |ay/delta| (g/deg)"},
-        {"bode-ay-phase", "Lateral-acceleration response: phase", "lateral-acceleration phase (deg)"},
+    static const struct { const char *id, *title, *ylabel, *caption; } figs[] = {
+        {"bode-yaw-gain", "Yaw-rate response: gain", "yaw-rate gain |r/delta| (1/s)",
+         "Yaw-rate response: gain per road-wheel angle against steering frequency."},
+        {"bode-yaw-phase", "Yaw-rate response: phase", "yaw-rate phase (deg)",
+         "Yaw-rate response: phase against steering frequency."},
+        {"bode-ay-gain", "Lateral-acceleration response: gain", "lateral-acceleration gain |ay/delta| (g/deg)",
+         "Lateral-acceleration response: gain per road-wheel angle against steering frequency."},
+        {"bode-ay-phase", "Lateral-acceleration response: phase", "lateral-acceleration phase (deg)",
+         "Lateral-acceleration response: phase against steering frequency."},
     };
     for (size_t i = 0; i < N_(figs); i++) {
         kcs_plot p = {.title = figs[i].title, .xlabel = "frequency (Hz)", .ylabel = figs[i].ylabel,
@@ -239,7 +246,7 @@ static void section_bode(rep *r, const dyn_ctx *x)
                 p.series[p.n_series++] = (kcs_plot_series){
                     bd->lab[j][k], bd->f, bd->y[j][k][i], NF,
                     (k ? KCS_PLOT_DASHED : KCS_PLOT_LINE) | (r->n_over ? KCS_PLOT_COLOUR(j) : 0)};
-        rdoc_figure(d, figs[i].id, &p, figs[i].title);
+        rdoc_figure(d, figs[i].id, &p, figs[i].caption);
     }
     bode_normalised(r, x, bd);
     free(bd);

@@ -80,8 +80,14 @@ static inline void field_text(char *buf, size_t size, const kcs_field_ref *f, do
 int kcs_report__budget(rep *r, const kcs_vehicle *v, kcs_budget *out);
 void kcs_report__sweep(rep *r, const kcs_vehicle *v);
 void kcs_report__steering(rep *r, const kcs_vehicle *v);
+/* 1: neither column nor rack friction (the friction branches and loops collapse). */
+int kcs_report__frictionless(const kcs_vehicle *v);
 void kcs_report__dynamics(rep *r, const kcs_vehicle *v, const kcs_budget *b);
 void kcs_report__oncentre(rep *r, const kcs_vehicle *v);
+
+/* report_front.c: the key figures of @p n designs, one column each headed @p names. */
+void kcs_report__key_figures(rep *r, size_t n, const kcs_vehicle *const *v,
+                             const char *const *names);
 
 /* report_spec.c */
 void kcs_report__outcome(rep *r, const kcs_spec *s, const kcs_target_result *res);

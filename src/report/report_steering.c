@@ -20,11 +20,17 @@ enum { ST_AY, ST_TQ, ST_TW, ST_TR, ST_US, ST_UST, ST_RACK, ST_ASSIST, ST_MANUAL,
 typedef struct steer_curves {
     kcs_steering_curves *c;
     double *y[ST_N];
+    int frictionless; /* no column or rack friction: the friction branches are one line */
 } steer_curves;
+
+int kcs_report__frictionless(const kcs_vehicle *v)
+{
+    return !(v->steering.column_friction_nm > 0.0) && !(v->steering.rack_friction_n > 0.0);
+}
 
 static int steer_curves_compute(steer_curves *out, const kcs_vehicle *v, kcs_error *e)
 {
-    *out = (steer_curves){0};
+    *out = (steer_curves){.frictionless = kcs_report__frictionless(v)};
     if (!(kcs_steering_ratio(&v->steering) > 0.0))
         return KCS_OK;
     kcs_steering_curves *c = malloc(sizeof *c);
@@ -95,7 +101,7 @@ static void ay_charts(rep *r, const steer_curves *sc, size_t nd)
         per_design(&f, r, sc, nd, ST_AY, ST_RACK, 0);
         per_design(&b, r, sc, nd, ST_TQ, ST_RACK, 0);
     } else {
-        t.n_series = 3;
+        t.n_series = s0->frictionless ? 1 : 3; /* without friction the three are one line */
         t.series[0] = (kcs_plot_series){"quasi-static, no friction", ay, s0->y[ST_TQ], n, KCS_PLOT_LINE};
         t.series[1] = (kcs_plot_series){"winding on (with friction)", ay, s0->y[ST_TW], n, KCS_PLOT_DASHED};
         t.series[2] = (kcs_plot_series){"returning (with friction)", ay, s0->y[ST_TR], n, KCS_PLOT_DASHED};
@@ -113,6 +119,10 @@ static void ay_charts(rep *r, const steer_curves *sc, size_t nd)
     }
     rdoc_figure(d, "torque-vs-ay", &t, r->n_over ? "Steering-wheel torque of each design, "
                                                    "quasi-static without friction."
+                                                 : s0->frictionless
+                                                 ? "Steering-wheel torque, quasi-static. The design "
+                                                   "has no steering friction, so the winding and "
+                                                   "returning branches are this same line."
                                                  : "Steering-wheel torque; friction splits it "
                                                    "into a winding and a returning branch.");
     rdoc_figure(d, "steering-understeer", &u, r->n_over ? "Tangent steering-system understeer "

@@ -140,6 +140,49 @@ static void per_design(kcs_plot *p, const rep *r, const sweep_curves *sc, size_t
                                                          sc[j].n, style | KCS_PLOT_COLOUR(j)};
 }
 
+/* K runs away as an axle saturates: where a design stops at its limit, show the range up to
+ * 80 % of the limit with room above (1.5 times the largest K there), and mark the limit. */
+static void k_axis_to_limit(kcs_plot *p, char *cap, size_t size, char (*label)[96], const rep *r,
+                            const sweep_curves *sc, size_t nd)
+{
+    double kmax = 0.0, first_lim = (double)NAN;
+    int axle = 0, any = 0;
+    for (size_t j = 0; j < nd; j++) {
+        const sweep_curves *s = &sc[j];
+        int sat = s->sum.stop == KCS_SWEEP_STOP_SATURATION && isfinite(s->sum.limit_ay_mps2) && s->n > 1;
+        double lim = sat ? s->sum.limit_ay_mps2 / G : (double)INFINITY;
+        for (size_t i = 0; i < s->n && s->c[SW_AY][i] <= 0.8 * lim; i++) {
+            kmax = fmax(kmax, fabs(s->c[SW_KT][i]));
+            if (!r->n_over)
+                kmax = fmax(kmax, fmax(fabs(s->c[SW_KS][i]), fabs(s->c[SW_KB][i])));
+        }
+        if (!sat || p->n_vlines >= KCS_PLOT_MAX_VLINES)
+            continue;
+        if (!any)
+            first_lim = lim, axle = s->sum.limiting_axle;
+        any = 1;
+        snprintf(label[j], sizeof label[j], "%s%slimit %.3g g (%s axle)", r->n_over ? r->name[j] : "",
+                 r->n_over ? ": " : "", lim, s->sum.limiting_axle == 1 ? "rear" : "front");
+        p->vline[p->n_vlines++] = (kcs_plot_vline){lim, label[j]};
+    }
+    if (!any || !(kmax > 0.0))
+        return;
+    p->clip_y = 1;
+    p->y_top = 1.5 * kmax;
+    char top[32];
+    size_t len = strlen(cap);
+    if (r->n_over)
+        snprintf(cap + len, size - len, " K grows without bound as an axle saturates at a design's "
+                                        "limit (marked): the axis stops at %s deg/g, 1.5 times the "
+                                        "largest K up to 80 %% of the limits.",
+                 rfmt(top, sizeof top, p->y_top, 3));
+    else
+        snprintf(cap + len, size - len, " K grows without bound as the %s axle saturates at the "
+                                        "limit (%.3g g, marked): the axis stops at %s deg/g, 1.5 "
+                                        "times the largest K up to 80 %% of the limit.",
+                 axle == 1 ? "rear" : "front", first_lim, rfmt(top, sizeof top, p->y_top, 3));
+}
+
 static void sweep_charts(rep *r, const sweep_curves *sc, size_t nd)
 {
     rdoc *d = &r->doc;
@@ -157,10 +200,14 @@ static void sweep_charts(rep *r, const sweep_curves *sc, size_t nd)
         p.series[1] = (kcs_plot_series){"K secant (delta - L/R)/ay", ay, s0->c[SW_KS], n, KCS_PLOT_DASHED};
         p.series[2] = (kcs_plot_series){"K from the budget rows", ay, s0->c[SW_KB], n, KCS_PLOT_POINTS};
     }
-    rdoc_figure(d, "k-vs-ay", &p, r->n_over ? "K tangent d(delta - L/R)/d(ay) of each design "
-                                              "along the constant-radius test."
-                                            : "K along the constant-radius test: tangent, secant, "
-                                              "and the sum of the budget rows at each point.");
+    char kcap[512];
+    snprintf(kcap, sizeof kcap, "%s", r->n_over ? "K tangent d(delta - L/R)/d(ay) of each design "
+                                                  "along the constant-radius test."
+                                                : "K along the constant-radius test: tangent, "
+                                                  "secant, and the sum of the budget rows at each point.");
+    char limit_label[KCS_REPORT_MAX_COMPARE + 1][96];
+    k_axis_to_limit(&p, kcap, sizeof kcap, limit_label, r, sc, nd);
+    rdoc_figure(d, "k-vs-ay", &p, kcap);
     int ratio = s0->has_ratio;
     kcs_plot s = {.title = ratio ? "Steering-wheel angle vs lateral acceleration"
                                  : "Road-wheel steer vs lateral acceleration",
@@ -334,48 +381,64 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
               o->frequency_hz, o->speed_mps * KMH, o->peak_ay_mps2 / G, o->swa_amplitude_rad * DEG,
               o->cycles);
     const double sens = 100.0 / (G * DEG); /* (m/s^2)/rad -> g/(100 deg) */
-    /* Names a person reads (kcsteer oncentre's JSON and CSV keep the keys); width: a loop
-     * width, where a negative value is a loop opened the other way, not a band. */
-    struct { const char *name, *unit; size_t off; double scale; int width; } rows[] = {
-#define OC(m, n, u, s, w) {n, u, offsetof(kcs_oncentre_metrics, m), s, w}
-        OC(sensitivity_0g_mps2_per_rad, "steering sensitivity at 0 g", "g/100 deg", sens, 0),
-        OC(sensitivity_01g_mps2_per_rad, "steering sensitivity at 0.1 g", "g/100 deg", sens, 0),
-        OC(min_sensitivity_mps2_per_rad, "minimum steering sensitivity", "g/100 deg", sens, 0),
-        OC(torque_gradient_0g_nm_per_mps2, "torque gradient at 0 g", "N*m/g", G, 0),
-        OC(torque_gradient_01g_nm_per_mps2, "torque gradient at 0.1 g", "N*m/g", G, 0),
-        OC(torque_01g_nm, "steering-wheel torque at 0.1 g", "N*m", 1.0, 0),
-        OC(steering_stiffness_nm_per_rad, "steering stiffness", "N*m/deg", 1.0 / DEG, 0),
-        OC(yaw_gain_per_s, "yaw-rate gain", "(deg/s)/deg", 1.0, 0),
-        OC(torque_at_0g_nm, "torque at 0 g", "N*m", 1.0, 1),
-        OC(ay_deadband_mps2, "lateral-acceleration deadband", "g", 1.0 / G, 1),
-        OC(torque_deadband_rad, "torque deadband", "deg", DEG, 1),
-        OC(hysteresis_rad, "steering hysteresis", "deg", DEG, 1),
+    /* Each row a registered metric: its name and unit as every table of the report shows
+     * them (kcsteer oncentre's JSON and CSV keep the keys); width: a loop width, where a
+     * negative value is a loop opened the other way, not a band. */
+    struct { const char *metric; size_t off; double scale; int width; } rows[] = {
+#define OC(m, k, s, w) {k, offsetof(kcs_oncentre_metrics, m), s, w}
+        OC(sensitivity_0g_mps2_per_rad, "steering_sensitivity_0g_g_per_100deg", sens, 0),
+        OC(sensitivity_01g_mps2_per_rad, "steering_sensitivity_0_1g_g_per_100deg", sens, 0),
+        OC(min_sensitivity_mps2_per_rad, "minimum_steering_sensitivity_g_per_100deg", sens, 0),
+        OC(torque_gradient_0g_nm_per_mps2, "torque_gradient_0g_Nm_per_g", G, 0),
+        OC(torque_gradient_01g_nm_per_mps2, "torque_gradient_0_1g_Nm_per_g", G, 0),
+        OC(torque_01g_nm, "torque_at_0_1g_Nm", 1.0, 0),
+        OC(steering_stiffness_nm_per_rad, "steering_stiffness_Nm_per_deg", 1.0 / DEG, 0),
+        OC(yaw_gain_per_s, "yaw_rate_gain_deg_per_s_per_deg", 1.0, 0),
+        OC(torque_at_0g_nm, "torque_at_0g_Nm", 1.0, 1),
+        OC(ay_deadband_mps2, "lateral_acceleration_deadband_g", 1.0 / G, 1),
+        OC(torque_deadband_rad, "torque_deadband_deg", DEG, 1),
+        OC(hysteresis_rad, "steering_hysteresis_deg", DEG, 1),
 #undef OC
     };
+    /* Without friction a negative width is the tyre's lag alone: there is no band. */
+    const int no_friction = kcs_report__frictionless(v);
     const char *hdr[] = {"metric", "unit", "quasi-static", "weave"};
     rdoc_table_begin(d, 4, hdr);
     char reversed[640] = ""; /* at most the 4 widths x 2 columns, ~60 characters each */
     size_t nrev = 0;
     for (size_t i = 0; i < N_(rows); i++) {
+        const kcs_metric *m = NULL;
+        kcs_metric_lookup(&m, rows[i].metric, NULL);
+        const char *name = kcs_report__metric_label(rows[i].metric);
+        const char *unit = kcs_report__unit_label(m ? m->unit : "");
         double v2[2] = {*(const double *)((const char *)&o->quasi_static + rows[i].off) * rows[i].scale,
                         *(const double *)((const char *)&o->weave + rows[i].off) * rows[i].scale};
         char cell[2][48];
         for (int c = 0; c < 2; c++) {
-            if (rows[i].width && v2[c] < 0.0) { /* "none", and the signed value below */
+            if (rows[i].width && v2[c] < 0.0 && no_friction) {
+                snprintf(cell[c], sizeof cell[c], "none (no friction)");
+            } else if (rows[i].width && v2[c] < 0.0) { /* "none", and the signed value below */
                 snprintf(cell[c], sizeof cell[c], "none (see below)");
                 char sv[32];
                 nrev += (size_t)snprintf(reversed + nrev, nrev < sizeof reversed ? sizeof reversed - nrev : 0,
-                                         "%s%s %s %s (%s)", nrev ? "; " : "", rows[i].name,
-                                         rfmt(sv, sizeof sv, v2[c], 4), rows[i].unit,
+                                         "%s%s %s %s (%s)", nrev ? "; " : "", name,
+                                         rfmt(sv, sizeof sv, v2[c], 4), unit,
                                          c ? "weave" : "quasi-static");
             } else {
                 rfmt(cell[c], sizeof cell[c], v2[c], 4);
             }
         }
-        rdoc_table_row(d, (const char *[]){rows[i].name, rows[i].unit, cell[0], cell[1]});
+        rdoc_table_row(d, (const char *[]){name, unit, cell[0], cell[1]});
     }
     rdoc_table_end(d);
-    if (nrev)
+    if (no_friction)
+        rdoc_para(d, "The design has no steering friction (`steering.column_friction` and "
+                     "`steering.rack_friction` are 0): the quasi-static loops close, and a weave "
+                     "loop that opens at all does so because the torque follows the front tyre "
+                     "force, which lags the steering-wheel angle. That lag opens the torque-angle "
+                     "loop the other way round, so it has no deadband: \"none (no friction)\" "
+                     "(docs/oncentre.md).");
+    else if (nrev)
         rdoc_para(d, "none: the loop opens the other way, so it has no band to measure. "
                      "The torque follows the front tyre force, which lags the steering-wheel "
                      "angle in the weave and opens the loop backward; friction opens it forward, "

@@ -65,6 +65,11 @@ test('report', python3, args : [files('report_test.py'), kcs_cli, meson.project_
 # added charts against sweep/steering/dynamics/response, no overlapping text in Chromium.
 test('report-charts', python3, args : [files('report_charts_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 300)
+# kcsteer report as a document: the front page, contents, labels, axes and label placement
+# measured in headless Chromium, and the print layout (A4 widths, a printed PDF).
+test('report-front', python3,
+     args : [files('report_front_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 900)
 
 # What a user reads (README, docs, designs, specs, --help, report text) cites only what a
 # user can find: no path outside the repository, no notes file or seed text kept elsewhere.
