@@ -73,6 +73,9 @@ typedef struct kcs_bar_chart {
 /** Draw @p p as an SVG file at @p path. @return KCS_OK, KCS_EINVAL (no finite data), KCS_EIO */
 int kcs_plot_lines_svg(const char *path, const kcs_plot *p, kcs_error *err);
 
+/* Rewrite the SVG PLplot wrote at @p path in compact form (plot_svg.c). */
+int kcs_plot__compact_svg(const char *path, kcs_error *err);
+
 /** Draw @p c as an SVG file at @p path. @return KCS_OK, KCS_EINVAL, KCS_EIO */
 int kcs_plot_bars_svg(const char *path, const kcs_bar_chart *c, kcs_error *err);
 

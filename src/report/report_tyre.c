@@ -90,7 +90,7 @@ static void tyre_axle(rdoc *d, const kcs_design *design, int rear)
 
 /* The design's own tyre (no property file) per tyre at load @p fz, slip @p a (rad): the
  * linear C(Fz) a, or the saturating curve of docs/design-format.md (magic_formula). */
-static double simple_fy(const kcs_axle *ax, double fz, double a)
+static double simple_fy(const kcs_axle *ax, double fz, double fz0, double a)
 {
     double c = ax->stiffness_model == KCS_STIFFNESS_AXLE ? 0.5 * ax->axle_cornering_stiffness_n_per_rad
                : ax->stiffness_model == KCS_STIFFNESS_TYRE
@@ -99,10 +99,12 @@ static double simple_fy(const kcs_axle *ax, double fz, double a)
     const kcs_magic_formula *mf = &ax->magic_formula;
     if (!mf->enabled || !(mf->peak_friction > 0.0))
         return c * a;
-    double mu = mf->peak_friction * (1.0 + mf->friction_load_sensitivity * (fz - mf->nominal_load_n) /
-                                               mf->nominal_load_n);
-    double D = mu * fz, B = c / (mf->shape * D), x = B * a;
-    return D * sin(mf->shape * atan(x - mf->curvature * (x - atan(x))));
+    /* As the sweep takes them: no nominal load given is the static wheel load, no shape 1.3. */
+    const double fzn = mf->nominal_load_n > 0.0 ? mf->nominal_load_n : fz0;
+    const double C = mf->shape > 0.0 ? mf->shape : 1.3;
+    double mu = mf->peak_friction * (1.0 + mf->friction_load_sensitivity * (fz - fzn) / fzn);
+    double D = mu * fz, B = c / (C * D), x = B * a;
+    return D * sin(C * atan(x - mf->curvature * (x - atan(x))));
 }
 
 /* Lateral force and trail of both axles' tyres against slip at three loads. */
@@ -125,7 +127,7 @@ static void simple_tyres(rdoc *d, const kcs_vehicle *v)
         for (int i = 0; i < 3; i++) {
             double fz = fz0 * (0.5 + 0.5 * i);
             for (int k = 0; k < TYRE_POINTS; k++)
-                fy[rear][i][k] = simple_fy(ax, fz, a[k] / DEG_PER_RAD);
+                fy[rear][i][k] = simple_fy(ax, fz, fz0, a[k] / DEG_PER_RAD);
             snprintf(lab[rear][i], sizeof lab[rear][i], "%s, Fz %.0f N", rear ? "rear" : "front", fz);
             f.series[f.n_series++] = (kcs_plot_series){lab[rear][i], a, fy[rear][i], TYRE_POINTS,
                                                        (rear ? KCS_PLOT_DASHED : KCS_PLOT_LINE) |

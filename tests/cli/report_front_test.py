@@ -142,8 +142,8 @@ def test_key_figures_spec(tmp):
           bool(md_table(md, "figure | unit | baseline | optimised")))
     head = md.split("## Contents", 1)[0]
     check("spec: targets, pass/fail and margin before the contents",
-          "| metric | at (ay, speed) | target | baseline | achieved | margin | result |" in head)
-    rows = md_table(md, "metric | at (ay, speed) | target")
+          "| metric | at (ay, speed, frequency) | target | baseline | achieved | margin | result |" in head)
+    rows = md_table(md, "metric | at (ay, speed, frequency) | target")
     k = [r for r in rows if r[0] == "`K_deg_per_g`"]
     # K is held on its lower limit (3 - 0.1 deg/g): the optimiser's ~1e-9 is no shortfall.
     check("spec: a met target on its limit reads margin 0, not a negative number",
