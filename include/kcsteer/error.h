@@ -49,15 +49,28 @@ typedef struct kcs_error {
 /** Maximum findings a kcs_diag_list keeps; later ones are counted in `dropped`. */
 #define KCS_DIAG_MAX 50
 
-/** A caller-owned list of findings, filled by the loaders and validators. */
+/**
+ * A list of findings, filled by the loaders and validators. Small enough for the stack:
+ * the findings live on the heap, grown as they are added. The list owns copies of the
+ * file names its findings point at (where.file, note_where.file), so the findings stay
+ * valid after the design or spec they came from is freed, until kcs_diag_dispose().
+ */
 typedef struct kcs_diag_list {
     size_t count;                  /**< findings stored in items[] */
     size_t dropped;                /**< findings beyond KCS_DIAG_MAX, not stored */
-    kcs_error items[KCS_DIAG_MAX];
+    kcs_error *items;              /**< count findings; owned by the list */
+    size_t capacity;               /**< findings items[] has room for */
+    struct kcs__diag_name *names;  /**< the list's copies of file names (private) */
 } kcs_diag_list;
 
-/** Reset @p list to empty. Owns nothing, so there is no dispose. */
+/** Make @p list empty without freeing anything: call it once on fresh memory. */
 KCS_API void kcs_diag_init(kcs_diag_list *list);
+
+/** Empty @p list, keeping its storage; the findings it held are invalid after this. */
+KCS_API void kcs_diag_clear(kcs_diag_list *list);
+
+/** Free what @p list owns and leave it empty (initialised); NULL is a no-op. */
+KCS_API void kcs_diag_dispose(kcs_diag_list *list);
 
 /**
  * Levenshtein distance between @p a and @p b, for "did you mean" suggestions; with

@@ -40,6 +40,11 @@ void kcs_error_key(kcs_error *err, const char *axle, const char *key0, const cha
 int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fmt, ...)
     KCS_PRINTF(4, 5);
 
+/** Attach a note to the last finding of @p list (nothing when it is empty or NULL); the
+ *  list keeps its own copy of where.file. */
+void kcs_diag_note(kcs_diag_list *list, kcs_srcloc where, const char *fmt, ...)
+    KCS_PRINTF(3, 4);
+
 /** Append a copy of @p e to @p list (may be NULL); return e->code. */
 int kcs_diag_push(kcs_diag_list *list, const kcs_error *e);
 

@@ -3,6 +3,7 @@
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -11,12 +12,77 @@
 
 static const kcs_srcloc no_loc;
 
+/* One file name owned by a diag list; findings point into `text`. */
+struct kcs__diag_name {
+    struct kcs__diag_name *next;
+    char text[];
+};
+
 void kcs_diag_init(kcs_diag_list *list)
+{
+    if (list)
+        *list = (kcs_diag_list){0};
+}
+
+void kcs_diag_clear(kcs_diag_list *list)
 {
     if (list) {
         list->count = 0;
         list->dropped = 0;
     }
+}
+
+void kcs_diag_dispose(kcs_diag_list *list)
+{
+    if (!list)
+        return;
+    free(list->items);
+    for (struct kcs__diag_name *n = list->names, *next; n; n = next) {
+        next = n->next;
+        free(n);
+    }
+    kcs_diag_init(list);
+}
+
+/* The list's copy of @p name (one per distinct name; a list names few files). A name
+ * that cannot be copied becomes "<input>" rather than a borrowed pointer. */
+static const char *own_name(kcs_diag_list *list, const char *name)
+{
+    if (!name)
+        return NULL;
+    for (struct kcs__diag_name *n = list->names; n; n = n->next)
+        if (n->text == name || strcmp(n->text, name) == 0)
+            return n->text;
+    size_t len = strlen(name) + 1;
+    struct kcs__diag_name *n = malloc(sizeof *n + len);
+    if (!n)
+        return "<input>";
+    memcpy(n->text, name, len);
+    n->next = list->names;
+    list->names = n;
+    return n->text;
+}
+
+/* A slot for one more finding, or NULL (counted as dropped) when full or out of memory. */
+static kcs_error *next_slot(kcs_diag_list *list)
+{
+    if (list->count >= KCS_DIAG_MAX) {
+        list->dropped++;
+        return NULL;
+    }
+    if (list->count == list->capacity) {
+        size_t cap = list->capacity ? 2 * list->capacity : 8;
+        if (cap > KCS_DIAG_MAX)
+            cap = KCS_DIAG_MAX;
+        kcs_error *items = realloc(list->items, cap * sizeof *items);
+        if (!items) {
+            list->dropped++;
+            return NULL;
+        }
+        list->items = items;
+        list->capacity = cap;
+    }
+    return &list->items[list->count++];
 }
 
 const char *kcs_strerror(int status)
@@ -92,28 +158,39 @@ void kcs_error_key(kcs_error *err, const char *axle, const char *key0, const cha
 
 int kcs_diag_push(kcs_diag_list *list, const kcs_error *e)
 {
-    if (list) {
-        if (list->count < KCS_DIAG_MAX)
-            list->items[list->count++] = *e;
-        else
-            list->dropped++;
+    kcs_error *slot = list ? next_slot(list) : NULL;
+    if (slot) {
+        *slot = *e;
+        slot->where.file = own_name(list, e->where.file);
+        slot->note_where.file = own_name(list, e->note_where.file);
     }
     return e->code;
 }
 
 int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fmt, ...)
 {
-    if (!list)
+    kcs_error *slot = list ? next_slot(list) : NULL;
+    if (!slot)
         return code;
-    if (list->count >= KCS_DIAG_MAX) {
-        list->dropped++;
-        return code;
-    }
+    where.file = own_name(list, where.file);
     va_list ap;
     va_start(ap, fmt);
-    vset(&list->items[list->count++], code, where, fmt, ap);
+    vset(slot, code, where, fmt, ap);
     va_end(ap);
     return code;
+}
+
+void kcs_diag_note(kcs_diag_list *list, kcs_srcloc where, const char *fmt, ...)
+{
+    if (!list || !list->count)
+        return;
+    kcs_error *last = &list->items[list->count - 1];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(last->note, sizeof last->note, fmt, ap);
+    va_end(ap);
+    where.file = own_name(list, where.file);
+    last->note_where = where;
 }
 
 void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src)

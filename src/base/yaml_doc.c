@@ -74,13 +74,12 @@ static void syntax_error(const kcs_yaml_src *src, yaml_parser_t *p)
         kcs_diag_add(diags, KCS_ESYNTAX, kcs_yaml__loc(src->path, p->problem_mark),
                      "duplicate anchor: an anchor name may be defined only once");
         if (diags->count)
-            kcs_error_note(&diags->items[diags->count - 1],
-                           kcs_yaml__loc(src->path, p->context_mark), "first defined here");
+            kcs_diag_note(diags, kcs_yaml__loc(src->path, p->context_mark), "first defined here");
         return;
     }
     kcs_diag_add(diags, KCS_ESYNTAX, kcs_yaml__loc(src->path, p->problem_mark), "%s", problem);
     if (p->context && diags->count)
-        kcs_error_note(&diags->items[diags->count - 1], kcs_yaml__loc(src->path, p->context_mark),
+        kcs_diag_note(diags, kcs_yaml__loc(src->path, p->context_mark),
                        "%s", p->context);
 }
 

@@ -162,7 +162,7 @@ int cli_exit_for(int status)
 
 size_t cli_print_warnings(const kcs_design *d, int as_errors)
 {
-    static kcs_diag_list w; /* ~30 kB: keep it off the stack */
+    kcs_diag_list w;
     kcs_diag_init(&w);
     size_t n = kcs_design_warnings(&w, d);
     char buf[1400];
@@ -175,12 +175,13 @@ size_t cli_print_warnings(const kcs_design *d, int as_errors)
     }
     if (w.dropped)
         fprintf(stderr, "%s: note: %zu more warnings not shown\n", kcs_design_path(d), w.dropped);
+    kcs_diag_dispose(&w);
     return n;
 }
 
 kcs_design *cli_load_design(const char *path)
 {
-    static kcs_diag_list diags; /* ~30 kB: keep it off the stack */
+    kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_design *d = NULL;
     cli_note_input(path, "input design");
@@ -189,6 +190,7 @@ kcs_design *cli_load_design(const char *path)
         cli_print_error(&diags.items[i]);
     if (diags.dropped)
         fprintf(stderr, "%s: note: %zu more problems not shown\n", path, diags.dropped);
+    kcs_diag_dispose(&diags);
     if (rc != KCS_OK) {
         kcs_design_free(d);
         return NULL;

@@ -45,13 +45,14 @@ int cmd_check(int argc, char **argv)
     }
     if (common_finish(&c, "check"))
         return EXIT_USAGE;
-    static kcs_diag_list diags, warnings;
+    kcs_diag_list diags, warnings;
     kcs_diag_init(&diags);
     kcs_diag_init(&warnings);
     kcs_design *d = NULL;
     int rc = kcs_design_load_file(&d, c.file, &diags);
     if (rc == KCS_EINTR) { /* not a finding: nothing is printed but that */
         kcs_design_free(d);
+        kcs_diag_dispose(&diags);
         return cli_exit_for(rc);
     }
     for (size_t i = 0; i < diags.count; i++)
@@ -68,6 +69,8 @@ int cmd_check(int argc, char **argv)
     out_stream o;
     if (out_open(&o, c.output)) {
         kcs_design_free(d);
+        kcs_diag_dispose(&diags);
+        kcs_diag_dispose(&warnings);
         return EXIT_IO;
     }
     if (c.format == FMT_JSON) {
@@ -81,6 +84,8 @@ int cmd_check(int argc, char **argv)
         cli_kc_sources_text(o.f, d);
     }
     kcs_design_free(d);
+    kcs_diag_dispose(&diags);
+    kcs_diag_dispose(&warnings);
     /* An invalid design in text form has no output: no file is made or replaced. */
     int status = out_close(&o, c.format == FMT_JSON || rc == KCS_OK);
     if (status != EXIT_OK)

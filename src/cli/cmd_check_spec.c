@@ -58,7 +58,7 @@ int cmd_check_spec(int argc, char **argv)
         cli_usage_error("check-spec", "no spec file given");
         return EXIT_USAGE;
     }
-    static kcs_diag_list diags, warnings; /* ~30 kB each: keep them off the stack */
+    kcs_diag_list diags, warnings;
     kcs_diag_init(&diags);
     kcs_diag_init(&warnings);
     kcs_spec *spec = NULL;
@@ -79,6 +79,8 @@ int cmd_check_spec(int argc, char **argv)
     else if (rc == KCS_OK)
         printf("%s: ok: %zu free parameters, %zu targets\n", file, spec->n_free, spec->n_targets);
     kcs_spec_free(spec);
+    kcs_diag_dispose(&diags);
+    kcs_diag_dispose(&warnings);
     if (fflush(stdout) != 0)
         return EXIT_IO;
     return rc == KCS_OK ? EXIT_OK : cli_exit_for(rc);

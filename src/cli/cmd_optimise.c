@@ -548,12 +548,13 @@ int cmd_optimise(int argc, char **argv)
         cli_usage_error("optimise", "--format is text or json");
         return EXIT_USAGE;
     }
-    static kcs_diag_list diags;
+    kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_spec *spec = NULL;
     int rc = kcs_spec_load_file(&spec, c.file, &diags);
     for (size_t i = 0; i < diags.count; i++)
         cli_print_error(&diags.items[i]);
+    kcs_diag_dispose(&diags);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
     /* -o naming the spec, its base design, a dangling link or a directory: refused now,

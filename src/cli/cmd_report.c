@@ -238,12 +238,13 @@ int cmd_report(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (cli_is_spec_file(c.file)) {
-        static kcs_diag_list diags;
+        kcs_diag_list diags;
         kcs_diag_init(&diags);
         kcs_spec *spec = NULL;
         rc = kcs_spec_load_file(&spec, c.file, &diags);
         for (size_t i = 0; i < diags.count; i++)
             cli_print_error(&diags.items[i]);
+        kcs_diag_dispose(&diags);
         if (rc != KCS_OK)
             return cli_exit_for(rc);
         cli_print_warnings(spec->base, 0);

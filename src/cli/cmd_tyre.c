@@ -259,9 +259,7 @@ static int list_opt(const char *val, const char *name, const char *unit, double 
 
 static int load_tyre(kcs_tyre_mf **t, const char *path)
 {
-    kcs_diag_list *diags = malloc(2 * sizeof *diags);
-    if (!diags)
-        return EXIT_INTERNAL;
+    kcs_diag_list diags[2];
     kcs_diag_init(&diags[0]);
     kcs_diag_init(&diags[1]);
     int rc = kcs_tyre_mf_load(t, path, &diags[0], &diags[1]);
@@ -272,7 +270,8 @@ static int load_tyre(kcs_tyre_mf **t, const char *path)
     }
     for (size_t i = 0; i < diags[0].count; i++)
         cli_print_error(&diags[0].items[i]);
-    free(diags);
+    kcs_diag_dispose(&diags[0]);
+    kcs_diag_dispose(&diags[1]);
     return rc == KCS_OK ? EXIT_OK : rc == KCS_ENOMEM ? EXIT_INTERNAL : EXIT_INPUT;
 }
 

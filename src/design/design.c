@@ -475,6 +475,7 @@ int kcs_design__validate(const kcs_vehicle *v, const kcs_design *d, kcs_diag_lis
     kcs_diag_init(mine);
     int rc = validate_into(v, d, mine);
     kcs_diag_merge(diags, mine);
+    kcs_diag_dispose(mine);
     free(mine);
     return rc;
 }
@@ -580,19 +581,6 @@ static void sort_findings(kcs_diag_list *diags, size_t from)
     }
 }
 
-/* Free a design that failed to load. Its findings borrowed the design's copy of the
- * path; point them at the caller's name, which outlives this call. */
-static void design_discard(kcs_design *d, const char *name, kcs_diag_list *diags)
-{
-    for (size_t i = 0; i < diags->count; i++) {
-        if (diags->items[i].where.file == d->path)
-            diags->items[i].where.file = name ? name : "<input>";
-        if (diags->items[i].note_where.file == d->path)
-            diags->items[i].note_where.file = name ? name : "<input>";
-    }
-    kcs_design_free(d);
-}
-
 /* Defaults that depend on what was given: the magic formula is on when its mapping is. */
 static void finish_defaults(kcs_vehicle *v, const kcs_design *d)
 {
@@ -624,7 +612,7 @@ static int parse_into(kcs_design **out, const char *buf, size_t len, const char 
         return kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
     int rc = kcs_design__load_yaml(d, buf, len, diags);
     if (rc == KCS_ESYNTAX || rc == KCS_ENOMEM || d->root_loc.line == 0) {
-        design_discard(d, name, diags);
+        kcs_design_free(d); /* the findings own their file names */
         return rc ? rc : KCS_ESCHEMA;
     }
     finish_tables(d, diags);
@@ -635,7 +623,7 @@ static int parse_into(kcs_design **out, const char *buf, size_t len, const char 
     if (diags->count || diags->dropped) {
         sort_findings(diags, 0);
         rc = diags->count ? diags->items[0].code : KCS_ESCHEMA;
-        design_discard(d, name, diags);
+        kcs_design_free(d); /* the findings own their file names */
         return rc;
     }
     *out = d;
@@ -652,6 +640,7 @@ int kcs_design_parse(kcs_design **out, const char *buf, size_t len, const char *
     kcs_diag_init(mine);
     int rc = parse_into(out, buf, len, name, mine);
     kcs_diag_merge(diags, mine);
+    kcs_diag_dispose(mine);
     free(mine);
     return rc;
 }

@@ -143,6 +143,7 @@ void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags)
         kcs_diag_init(tir);
         if (kcs_tyre_mf_load(&d->tyre_mf[i], path, tir, NULL) != KCS_OK)
             report_file(d, key, tir, diags);
+        kcs_diag_dispose(tir);
         free(tir);
         free(d->tyre_path[i]);
         d->tyre_path[i] = path;

@@ -81,7 +81,7 @@ static kcs_srcloc value_loc(const loader *ld, const yaml_node_t *n)
         size_t n_before_ = (ld)->diags->count;                                                     \
         REPORT(ld, code, value_loc(ld, node), __VA_ARGS__);                                        \
         if ((ld)->aliased && (ld)->diags->count > n_before_)                                       \
-            kcs_error_note(&(ld)->diags->items[(ld)->diags->count - 1], (ld)->anchor_at,            \
+            kcs_diag_note((ld)->diags, (ld)->anchor_at,            \
                            "the value is the anchor defined here");                                \
     } while (0)
 
@@ -171,7 +171,7 @@ static int check_range(loader *ld, const schema_node *s, double v, const char *t
         size_t before = ld->diags->count;
         REPORT(ld, KCS_ERANGE, where, "%s must be %s (got %s)%s", s->path, s->range_text, text, hint);
         if (ld->aliased && ld->diags->count > before)
-            kcs_error_note(&ld->diags->items[ld->diags->count - 1], ld->anchor_at,
+            kcs_diag_note(ld->diags, ld->anchor_at,
                            "the value is the anchor defined here");
         return KCS_ERANGE;
     }
@@ -208,7 +208,7 @@ static int scalar_quantity(loader *ld, const schema_node *s, const yaml_node_t *
         size_t before = ld->diags->count;
         REPORT(ld, rc, where, "%s: %s", s->path, e.message);
         if (ld->aliased && ld->diags->count > before)
-            kcs_error_note(&ld->diags->items[ld->diags->count - 1], ld->anchor_at,
+            kcs_diag_note(ld->diags, ld->anchor_at,
                            "the value is the anchor defined here");
         free(text);
         return rc;
@@ -696,7 +696,7 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, k
             size_t stored = ld->diags->count;
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "duplicate key '%s'", child);
             if (ld->diags->count > stored)
-                kcs_error_note(&ld->diags->items[ld->diags->count - 1], ld->d->key_loc[idx],
+                kcs_diag_note(ld->diags, ld->d->key_loc[idx],
                                "first given here");
         } else {
             seen[idx] = 1;
@@ -723,13 +723,8 @@ size_t kcs_design__max_bytes(void)
     return MAX_FILE_BYTES;
 }
 
-int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags)
+static int load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags)
 {
-    kcs_diag_list local;
-    if (!diags) {
-        kcs_diag_init(&local);
-        diags = &local;
-    }
     loader ld = {d, NULL, diags, buf, len, 0, 0, {0}, {0}};
     if (len > MAX_FILE_BYTES) {
         kcs_diag_add(diags, KCS_ESCHEMA, (kcs_srcloc){d->path, 0, 0},
@@ -750,4 +745,15 @@ int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_l
     d->root_loc = mark_loc(&ld, root->start_mark);
     yaml_document_delete(&doc);
     return kcs_diag_status(diags);
+}
+
+int kcs_design__load_yaml(kcs_design *d, const char *buf, size_t len, kcs_diag_list *diags)
+{
+    if (diags)
+        return load_yaml(d, buf, len, diags);
+    kcs_diag_list local;
+    kcs_diag_init(&local);
+    int rc = load_yaml(d, buf, len, &local);
+    kcs_diag_dispose(&local);
+    return rc;
 }

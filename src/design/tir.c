@@ -481,15 +481,9 @@ static int read_all(const char *path, char **buf, size_t *len, kcs_diag_list *di
     return KCS_OK;
 }
 
-int kcs_tyre_mf_load(kcs_tyre_mf **out, const char *path, kcs_diag_list *diags,
-                     kcs_diag_list *warnings)
+static int load_tir(kcs_tyre_mf **out, const char *path, kcs_diag_list *diags,
+                    kcs_diag_list *warnings)
 {
-    *out = NULL;
-    kcs_diag_list local;
-    if (!diags) {
-        kcs_diag_init(&local);
-        diags = &local;
-    }
     char *buf = NULL;
     size_t len = 0;
     int rc = read_all(path, &buf, &len, diags);
@@ -526,4 +520,17 @@ int kcs_tyre_mf_load(kcs_tyre_mf **out, const char *path, kcs_diag_list *diags,
     free(c);
     free(t);
     return KCS_ESCHEMA;
+}
+
+int kcs_tyre_mf_load(kcs_tyre_mf **out, const char *path, kcs_diag_list *diags,
+                     kcs_diag_list *warnings)
+{
+    *out = NULL;
+    if (diags)
+        return load_tir(out, path, diags, warnings);
+    kcs_diag_list local;
+    kcs_diag_init(&local);
+    int rc = load_tir(out, path, &local, warnings);
+    kcs_diag_dispose(&local);
+    return rc;
 }

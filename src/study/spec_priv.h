@@ -55,7 +55,7 @@ static inline kcs_srcloc value_loc(const spec_loader *ld, const yaml_node_t *key
         size_t n_before_ = (ld)->diags->count;                                                     \
         REPORT(ld, code, value_loc(ld, key, val), __VA_ARGS__);                                    \
         if (aliased(key, val) && (ld)->diags->count > n_before_)                                   \
-            kcs_error_note(&(ld)->diags->items[(ld)->diags->count - 1],                            \
+            kcs_diag_note((ld)->diags, \
                            mark_loc(ld, (val)->start_mark), "the value is the anchor defined here"); \
     } while (0)
 

@@ -37,7 +37,6 @@
 
 #include <errno.h>
 #include <math.h>
-#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -149,7 +148,7 @@ int kcs_spec__get_quantity(spec_loader *ld, const char *label, const yaml_node_t
         size_t before = ld->diags->count;
         REPORT(ld, rc == KCS_EINVAL ? KCS_ESCHEMA : rc, where, "%s: %s", label, e.message);
         if (aliased(key, val) && ld->diags->count > before)
-            kcs_error_note(&ld->diags->items[ld->diags->count - 1], mark_loc(ld, val->start_mark),
+            kcs_diag_note(ld->diags, mark_loc(ld, val->start_mark),
                            "the value is the anchor defined here");
         free(text);
         return rc;
@@ -235,8 +234,7 @@ void kcs_spec__walk_pairs(spec_loader *ld, const char *where, const yaml_node_t 
             else
                 REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "duplicate key '%s'", k);
             if (ld->diags->count > stored)
-                kcs_error_note(&ld->diags->items[ld->diags->count - 1],
-                               mark_loc(ld, first->start_mark), "first given here");
+                kcs_diag_note(ld->diags, mark_loc(ld, first->start_mark), "first given here");
         } else {
             fn(ld, k, key, val, payload);
         }
@@ -261,37 +259,6 @@ int kcs_spec__unknown_key(spec_loader *ld, const char *k, const yaml_node_t *key
 
 /* ------------------------------------------------------------------------------------------ */
 /* The base design. */
-
-/*
- * Findings about the base design name the design file, and a finding only borrows its
- * file name. When the load fails the spec (and its copy of the path) is freed before
- * the caller prints the findings, so the name must outlive it: failed base-design paths
- * are interned for the life of the process. This breaks the "every allocation has an
- * owner" rule on purpose; kcs_diag_list has no string storage, and one copy of each
- * distinct failing path is bounded by the files a process tries to load.
- */
-typedef struct interned {
-    struct interned *next;
-    char text[];
-} interned;
-
-static _Atomic(interned *) intern_head;
-
-static const char *intern(const char *s)
-{
-    for (interned *p = atomic_load(&intern_head); p; p = p->next)
-        if (strcmp(p->text, s) == 0)
-            return p->text;
-    size_t n = strlen(s) + 1;
-    interned *node = malloc(sizeof *node + n);
-    if (!node)
-        return "<base design>";
-    memcpy(node->text, s, n);
-    node->next = atomic_load(&intern_head);
-    while (!atomic_compare_exchange_weak(&intern_head, &node->next, node))
-        ;
-    return node->text;
-}
 
 /* @p rel against the directory of @p spec_path, with "dir/.." folded where dir is a real
  * directory (not a symbolic link, where ".." would lead elsewhere) and "." dropped. */
@@ -369,20 +336,15 @@ static void load_design(spec_loader *ld, const yaml_node_t *key, const yaml_node
         REPORT(ld, KCS_ENOMEM, value_loc(ld, key, val), "out of memory");
         return;
     }
-    kcs_diag_init(ld->design);
+    kcs_diag_clear(ld->design);
     int rc = kcs_design_load_file(&s->base, s->design_path, ld->design);
     if (rc == KCS_OK)
         return;
-    const char *name = intern(s->design_path);
+    /* The findings own their copies of the file name, so they outlive the spec. */
+    const char *name = s->design_path;
     int located = 0;
-    for (size_t i = 0; i < ld->design->count; i++) {
-        kcs_error *e = &ld->design->items[i];
-        if (e->where.file == s->design_path)
-            e->where.file = name;
-        if (e->note_where.file == s->design_path)
-            e->note_where.file = name;
-        located |= e->where.line > 0;
-    }
+    for (size_t i = 0; i < ld->design->count; i++)
+        located |= ld->design->items[i].where.line > 0;
     if (!located) {
         /* Cannot open, cannot read, too large: a problem of the `design:` value itself. */
         /* A path that cannot be opened is a wrong value in the spec: a schema error. */
@@ -392,7 +354,7 @@ static void load_design(spec_loader *ld, const yaml_node_t *key, const yaml_node
                          key, val, "base design '%s': %s", name, ld->design->items[i].message);
         if (!ld->design->count)
             REPORT_VALUE(ld, rc, key, val, "base design '%s' does not load", name);
-        kcs_diag_init(ld->design);
+        kcs_diag_clear(ld->design);
         return;
     }
     ld->intro = value_loc(ld, key, val);
@@ -613,19 +575,13 @@ int kcs_spec_parse(kcs_spec **out, const char *buf, size_t len, const char *name
     if (rc == KCS_OK && mine[0].dropped)
         rc = KCS_ESCHEMA;
     if (rc != KCS_OK) {
-        /* The findings borrowed the spec's copy of its name: point them at the caller's. */
-        for (int l = 0; l < 2; l++)
-            for (size_t i = 0; i < mine[l].count; i++) {
-                if (mine[l].items[i].where.file == s->path)
-                    mine[l].items[i].where.file = name;
-                if (mine[l].items[i].note_where.file == s->path)
-                    mine[l].items[i].note_where.file = name;
-            }
         merge_sorted(diags, &ld);
         kcs_spec_free(s);
     } else {
         *out = s;
     }
+    kcs_diag_dispose(&mine[0]);
+    kcs_diag_dispose(&mine[1]);
     free(mine);
     return rc;
 }

@@ -4,6 +4,7 @@
 #define KCSTEST_H
 
 #include <stddef.h>
+#include <string.h>
 
 #include <kcsteer/design.h>
 #include <kcsteer/error.h>
@@ -57,5 +58,12 @@ kcs_spec *kcst_load_spec(const char *rel);
 /** Value printed in a seed table to @p ulp (e.g. 0.01): |got - printed| <= ulp/2 + slack. */
 #define CHECK_PRINTED(got, printed, ulp, slack) \
     kcst_check_abs((got), (printed), 0.5 * (ulp) + (slack), __FILE__, __LINE__, #got)
+
+/* 1 when a finding's file name @p got is the text @p want (a kcs_diag_list owns copies of
+ * its file names, so the pointers differ). */
+static inline int kcst_same_name(const char *got, const char *want)
+{
+    return got && want && strcmp(got, want) == 0;
+}
 
 #endif

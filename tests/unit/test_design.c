@@ -125,7 +125,7 @@ static void parse_fail_at(const char *yaml, int want, kcs_diag_list *dl, const c
                "the return code is the first finding's");
     kcst_check(sorted(dl), file, line, "findings sorted by line and column");
     for (size_t i = 0; i < dl->count; i++)
-        kcst_check(dl->items[i].where.file == NAME, file, line,
+        kcst_check(kcst_same_name(dl->items[i].where.file, NAME), file, line,
                    "finding points at the caller's name");
 }
 #define parse_fail(yaml, want, dl) parse_fail_at((yaml), (want), (dl), __FILE__, __LINE__)
@@ -1118,7 +1118,7 @@ static void test_diag_format(void)
              l2, c2, l1, c1);
     kcs_error_format(&dl.items[0], got, sizeof got);
     CHECK_STR(got, want);
-    CHECK(dl.items[0].note_where.file == NAME);
+    CHECK(kcst_same_name(dl.items[0].note_where.file, NAME));
 
     /* A file-level finding without a line: "file: error: ...". */
     kcs_error e;
@@ -1150,7 +1150,7 @@ static void test_diag_syntax(void)
     CHECK(dl.items[0].code == KCS_ESYNTAX);
     CHECK(dl.items[0].where.line == line && dl.items[0].where.column == col);
     CHECK(dl.items[0].note_where.line == ql && dl.items[0].note_where.column == qc);
-    CHECK(dl.items[0].note_where.file == NAME);
+    CHECK(kcst_same_name(dl.items[0].note_where.file, NAME));
     kcst_note("syntax: %s (%s)", dl.items[0].message, dl.items[0].note);
 
     /* An unclosed flow sequence: one finding, on or after the line of the '['. */
@@ -1178,7 +1178,7 @@ static void test_diag_io(void)
         return;
     CHECK(dl.items[0].code == KCS_EIO);
     CHECK_STR(dl.items[0].message, "cannot open: No such file or directory");
-    CHECK(dl.items[0].where.file == missing && dl.items[0].where.line == 0);
+    CHECK(kcst_same_name(dl.items[0].where.file, missing) && dl.items[0].where.line == 0);
     char got[512];
     kcs_error_format(&dl.items[0], got, sizeof got);
     CHECK_STR(got, "/nonexistent-kcsteer-dir/missing.yaml: error: cannot open: No such file or "
@@ -1232,8 +1232,8 @@ static void test_diag_null_and_names(void)
         CHECK(dl.count >= 1);
         for (size_t k = 0; k < dl.count; k++) {
             const kcs_error *e = &dl.items[k];
-            kcst_check(e->where.file == name, __FILE__, __LINE__, failures[i]);
-            kcst_check(!e->note[0] || e->note_where.file == name, __FILE__, __LINE__, failures[i]);
+            kcst_check(kcst_same_name(e->where.file, name), __FILE__, __LINE__, failures[i]);
+            kcst_check(!e->note[0] || kcst_same_name(e->note_where.file, name), __FILE__, __LINE__, failures[i]);
             /* Readable (ASan would catch a freed copy here). */
             if (e->where.file)
                 CHECK_STR(e->where.file, "heap-name.yaml");
@@ -1523,6 +1523,29 @@ static void test_locate_error(void)
     kcs_design_free(d);
 }
 
+/* A finding keeps its own copy of the file name: the caller's buffer and the failed design
+ * are gone by the time it is printed. The old list borrowed the caller's name. */
+static void test_diag_owns_names(void)
+{
+    static const char dup[] = "vehicle:\n  mass: 1500\n  yaw_inertia: 2400\n  mass: 1700\n"
+                              "  cg_to_front_axle: 1.3\n  cg_to_rear_axle: 1.4\n" AXLES;
+    char *name = strdup("owned-name.yaml");
+    CHECK(name != NULL);
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_design *d = NULL;
+    CHECK(kcs_design_parse(&d, dup, strlen(dup), name, &dl) == KCS_ESCHEMA);
+    memset(name, 'x', strlen(name));
+    free(name);
+    CHECK(d == NULL && dl.count == 1);
+    if (dl.count == 1) {
+        CHECK_STR(dl.items[0].where.file, "owned-name.yaml");
+        CHECK_STR(dl.items[0].note_where.file, "owned-name.yaml");
+    }
+    kcs_diag_dispose(&dl);
+    CHECK(dl.count == 0 && dl.items == NULL);
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -1546,6 +1569,7 @@ int main(void)
         {"analysis errors located at the keys they name", test_locate_error},
         {"diagnostics: NULL lists, *out on failure, file names", test_diag_null_and_names},
         {"diagnostics: a list reused across loads", test_diag_accumulate},
+        {"diagnostics: findings own their file names", test_diag_owns_names},
         {"schema table: count, docs table, units", test_schema_table},
         {"nonlinear format: tables, springs and bars, magic formula, valve family",
          test_nonlinear_format},

@@ -86,7 +86,7 @@ static void expect_one(const char *yaml, int code, const char *text, size_t line
         CHECK(strstr(dl.items[0].message, text) != NULL);
         CHECK(dl.items[0].where.line == line);
         CHECK(dl.items[0].where.column == col);
-        CHECK(dl.items[0].where.file == inline_name);
+        CHECK(kcst_same_name(dl.items[0].where.file, inline_name));
     }
     if (dl.count != 1 || !strstr(dl.items[0].message, text) || dl.items[0].where.line != line ||
         dl.items[0].where.column != col) {
