@@ -148,6 +148,7 @@ void kcs_design__tyre_files(kcs_design *d, kcs_diag_list *diags)
         const int again = i == 1 && d->tyre_path[0] && strcmp(d->tyre_path[0], path) == 0;
         if (kcs_tyre_mf_load(&d->tyre_mf[i], path, tir, again ? NULL : d->tyre_warn) != KCS_OK)
             report_file(d, key, tir, diags);
+        kcs_diag_dispose(tir);
         free(tir);
         free(d->tyre_path[i]);
         d->tyre_path[i] = path;
