@@ -245,6 +245,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < NMETRIC; k++)
         free(out[k]);
     kcs_batch_free(b);
+    kcs_diag_dispose(diags);
     free(diags);
     kcs_design_free(d);
     return 0;

@@ -138,6 +138,7 @@ int main(int argc, char **argv)
         run(w, L, n, mode, 1);
     }
     free(w);
+    kcs_diag_dispose(diags);
     free(diags);
     kcs_design_free(d);
     return 0;

@@ -41,6 +41,7 @@ int main(int argc, char **argv)
                    "checksum %.12g)\n", count, dt, 1e3 * dt / (double)count,
                    1e3 * dc / (double)count, checksum);
     }
+    kcs_diag_dispose(diags);
     free(diags);
     kcs_design_free(d);
     return 0;

@@ -50,6 +50,7 @@ int main(int argc, char **argv)
            "%.1f us (one core)\n",
            kcs_design_name(d), 1e3 * best, 1e3 * total / runs, runs, 1e6 * qs_best);
     free(r);
+    kcs_diag_dispose(diags);
     free(diags);
     kcs_design_free(d);
     return 0;

@@ -49,6 +49,7 @@ int main(int argc, char **argv)
     kcs_target_result_dispose(r);
     free(r);
     kcs_spec_free(spec);
+    kcs_diag_dispose(diags);
     free(diags);
     return 0;
 }

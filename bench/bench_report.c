@@ -40,6 +40,7 @@ int main(int argc, char **argv)
             return 1;
         }
         kcs_spec_free(spec);
+        kcs_diag_dispose(diags);
         free(diags);
         double t = bench_now() - t0;
         best = fmin(best, t);

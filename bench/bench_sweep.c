@@ -68,10 +68,11 @@ int main(int argc, char **argv)
     kcs_sweep_point *pts = malloc(NPTS * sizeof *pts);
     if (!diags || !pts)
         return 1;
+    kcs_diag_init(diags);
     int rc = 0;
     for (int i = 0; i < np && !rc; i++) {
         kcs_design *d = NULL;
-        kcs_diag_init(diags);
+        kcs_diag_clear(diags);
         if (kcs_design_load_file(&d, paths[i], diags) != KCS_OK) {
             for (size_t k = 0; k < diags->count; k++) {
                 char buf[1024];
@@ -94,6 +95,7 @@ int main(int argc, char **argv)
         kcs_design_free(d);
     }
     free(pts);
+    kcs_diag_dispose(diags);
     free(diags);
     return rc;
 }

@@ -53,7 +53,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         require(kcs_design_name(d) != NULL, "a design has a name");
         require(strcmp(kcs_design_path(d), NAME) == 0, "path is the name given");
         /* Plausibility warnings of a loaded design: located in the file, never fatal. */
-        kcs_diag_init(diags);
+        kcs_diag_clear(diags);
         size_t nw = kcs_design_warnings(diags, d);
         require(nw == diags->count + diags->dropped, "the warning count is what was added");
         for (size_t i = 0; i < diags->count; i++) {
@@ -62,7 +62,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             require(diags->items[i].where.line > 0, "a warning is located");
             require(strstr(buf, ": warning: ") != NULL, "a warning formats as a warning");
         }
-        kcs_diag_init(diags);
+        kcs_diag_clear(diags);
     } else {
         require(d == NULL, "failure returns no design");
         require(rc < 0, "failure is a negative status");
@@ -72,6 +72,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (size_t i = 0; i < diags->count; i++)
         format_finding(&diags->items[i]);
     kcs_design_free(d);
+    kcs_diag_dispose(diags);
     free(diags);
     return 0;
 }

@@ -363,7 +363,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(text + n, b->text + from, b->len - from);
     n += b->len - from;
 
-    static kcs_diag_list diags;
+    kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_design *d = NULL;
     const int debug = getenv("KCS_FUZZ_PHYSICS_DEBUG") != NULL; /* show the design and its fate */
@@ -373,8 +373,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         require(d == NULL && diags.count > 0, "a rejected design has a finding");
         if (debug)
             fprintf(stderr, "fuzz_physics: check refuses it: %s\n", diags.items[0].message);
+        kcs_diag_dispose(&diags);
         return 0; /* `check` refuses it: the loader's own fuzzer covers its messages */
     }
+    kcs_diag_dispose(&diags);
     const kcs_vehicle *v = kcs_design_vehicle(d);
     stage = "budget", stage_strict = 0;
     run_budget(v);

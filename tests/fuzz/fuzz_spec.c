@@ -52,6 +52,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         require(e->where.file != NULL, "a finding names its file");
     }
     kcs_spec_free(s);
+    kcs_diag_dispose(diags);
     free(diags);
     return 0;
 }

@@ -100,8 +100,10 @@ static kcs_design *parse_ok_at(const char *yaml, const char *file, int line)
     if (rc != KCS_OK) {
         show(&dl);
         kcst_check(d == NULL, file, line, "*out is NULL on failure");
+        kcs_diag_dispose(&dl);
         return NULL;
     }
+    kcs_diag_dispose(&dl);
     kcst_check(d != NULL && d != (kcs_design *)(void *)&sentinel, file, line, "*out set");
     return d;
 }
@@ -111,7 +113,7 @@ static kcs_design *parse_ok_at(const char *yaml, const char *file, int line)
 static void parse_fail_at(const char *yaml, int want, kcs_diag_list *dl, const char *file,
                           int line)
 {
-    kcs_diag_init(dl);
+    kcs_diag_clear(dl);
     kcs_design *d = (kcs_design *)(void *)&sentinel;
     int rc = kcs_design_parse(&d, yaml, strlen(yaml), NAME, dl);
     kcst_check_status(rc, want, dl->count ? &dl->items[0] : NULL, file, line, "kcs_design_parse");
@@ -401,6 +403,7 @@ static void test_unit_spellings(void)
                               "front: {axle_cornering_stiffness: 81234}\n"
                               "rear: {axle_cornering_stiffness: 92345}\n";
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(bad, KCS_ESCHEMA, &dl);
     size_t line, col;
     find_loc(bad, "1600 kg/m", 0, &line, &col);
@@ -415,6 +418,7 @@ static void test_unit_spellings(void)
     parse_fail(bad2, KCS_ESCHEMA, &dl);
     find_loc(bad2, "1350 N*m", 0, &line, &col);
     CHECK(dl.count >= 1 && dl.items[0].where.line == line && dl.items[0].where.column == col);
+    kcs_diag_dispose(&dl);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -464,19 +468,23 @@ static void test_geometry(void)
     static const char *const at[] = {"2.7787", "2776.7 mm"};
     for (size_t i = 0; i < 2; i++) {
         kcs_diag_list dl;
+        kcs_diag_init(&dl);
         parse_fail(bad[i], KCS_ERANGE, &dl);
         size_t line, col;
         find_loc(bad[i], at[i], 0, &line, &col);
         CHECK(dl.count == 1);
         CHECK(dl.items[0].where.line == line && dl.items[0].where.column == col);
+        kcs_diag_dispose(&dl);
     }
     /* Only one of the three, and a >= L. */
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail("vehicle: {mass: 1234.5, yaw_inertia: 2345.6, cg_to_front_axle: 1.2345}\n" AXLES,
                KCS_ESCHEMA, &dl);
     parse_fail("vehicle: {mass: 1234.5, yaw_inertia: 2345.6, cg_to_front_axle: 2.8, "
                "wheelbase: 2.7777}\n" AXLES,
                KCS_ERANGE, &dl);
+    kcs_diag_dispose(&dl);
 }
 
 #define VEH                                                                                        \
@@ -551,7 +559,9 @@ static void test_cornering_stiffness(void)
         snprintf(yaml, sizeof yaml, VEH "%s\n" REAR, bad[i].front);
         kcst_note("%s", bad[i].front);
         kcs_diag_list dl;
+        kcs_diag_init(&dl);
         parse_fail(yaml, bad[i].want, &dl);
+        kcs_diag_dispose(&dl);
     }
 }
 
@@ -589,12 +599,14 @@ static void test_camber_stiffness(void)
         kcs_design_free(d);
     }
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(VEH "front: {tyre: {cornering_stiffness: 1359 N/deg, camber_stiffness: 58 N}}\n"
                    REAR,
                KCS_ESCHEMA, &dl);
     /* A camber term needs camber thrust. */
     parse_fail(VEH "front: {axle_cornering_stiffness: 81234, lateral_force_camber: 0.2}\n" REAR,
                KCS_ESCHEMA, &dl);
+    kcs_diag_dispose(&dl);
 }
 
 /* A valve curve's knot slopes, by hand: interior Steffen eq. 11; the ends (3 s - d)/2 from
@@ -656,6 +668,7 @@ static void test_valve_curve(void)
         kcs_design_free(d);
     }
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     /* Lists of different lengths; a pressure list that decreases; a unit on the list. */
     parse_fail(VEH AXLES STEER_HEAD "    torque: [0, 1, 2]\n    pressure: [0, 0.5]\n",
                KCS_ESCHEMA, &dl);
@@ -667,6 +680,7 @@ static void test_valve_curve(void)
     parse_fail(VEH AXLES "steering:\n  ratio: 15.5\n  valve_curve:\n    torque: [0, 1, 2]\n"
                          "    pressure: [0, 0.5, 0.7]\n",
                KCS_ESCHEMA, &dl);
+    kcs_diag_dispose(&dl);
 }
 
 static void test_kc_bool(void)
@@ -691,8 +705,10 @@ static void test_kc_bool(void)
         kcs_design_free(d);
     }
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(VEH AXLES "steering: {kc_includes_steering_compliance: maybe}\n", KCS_ESCHEMA, &dl);
     parse_fail(VEH AXLES "steering: {kc_includes_steering_compliance: 1}\n", KCS_ESCHEMA, &dl);
+    kcs_diag_dispose(&dl);
 }
 
 static void test_roll(void)
@@ -744,6 +760,7 @@ static void test_roll(void)
         kcs_design_free(d);
     }
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     /* A bare 60 is 6000 %; 0 and 1 are excluded. */
     parse_fail(VEH AXLES "roll: {stiffness_distribution_front: 60}\n", KCS_ERANGE, &dl);
     parse_fail(VEH AXLES "roll: {stiffness_distribution_front: 100 %}\n", KCS_ERANGE, &dl);
@@ -759,6 +776,7 @@ static void test_roll(void)
     /* Roll steer needs a roll gradient, given or derivable. */
     parse_fail(VEH "front: {axle_cornering_stiffness: 81234, roll_steer: 4 %}\n" REAR,
                KCS_ESCHEMA, &dl);
+    kcs_diag_dispose(&dl);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -801,6 +819,7 @@ static void test_bundled_designs(void)
                           de->d_name);
         if (rc != KCS_OK) {
             show(&dl);
+            kcs_diag_dispose(&dl);
             continue;
         }
         loaded++;
@@ -808,7 +827,7 @@ static void test_bundled_designs(void)
         CHECK_STR(kcs_design_path(d), path);
         /* Unperturbed, the model passes the model-only validation, which does not modify it. */
         kcs_vehicle v = *kcs_design_vehicle(d);
-        kcs_diag_init(&dl);
+        kcs_diag_clear(&dl);
         kcst_check_status(kcs_vehicle_validate(kcs_design_vehicle(d), &dl), KCS_OK,
                           dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__, de->d_name);
         CHECK(dl.count == 0 && dl.dropped == 0);
@@ -816,6 +835,7 @@ static void test_bundled_designs(void)
         kcst_check_status(kcs_vehicle_validate(&v, NULL), KCS_OK, NULL, __FILE__, __LINE__,
                           de->d_name);
         kcs_design_free(d);
+        kcs_diag_dispose(&dl);
     }
     closedir(dp);
     kcst_note("%zu bundled designs loaded", loaded);
@@ -902,8 +922,10 @@ static void test_validate_corruptions(void)
     kcs_design *d = NULL;
     int rc = kcs_design_load_file(&d, path, &dl);
     CHECK_OK(rc, dl.count ? &dl.items[0] : NULL);
-    if (rc != KCS_OK)
+    if (rc != KCS_OK) {
+        kcs_diag_dispose(&dl);
         return;
+    }
     const kcs_vehicle base = *kcs_design_vehicle(d);
     kcs_design_free(d);
     /* The sedan's shape, which the corruptions below rely on. */
@@ -958,7 +980,7 @@ static void test_validate_corruptions(void)
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         kcs_vehicle v = base;
         cases[i].fn(&v);
-        kcs_diag_init(&dl);
+        kcs_diag_clear(&dl);
         rc = kcs_vehicle_validate(&v, &dl);
         kcst_check_status(rc, cases[i].want, dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__,
                           cases[i].what);
@@ -994,6 +1016,7 @@ static void test_validate_corruptions(void)
                   "inertia, a, b: %s -> %s",
                   unchecked[i].what, kcs_strerror(rc));
     }
+    kcs_diag_dispose(&dl);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -1011,6 +1034,7 @@ static void test_diag_overflow(void)
     for (int i = 0; i < 60; i++)
         n += (size_t)snprintf(yaml + n, sizeof yaml - n, "k%02d: %d\n", i, i);
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(yaml, KCS_ESCHEMA, &dl);
     CHECK(dl.count == KCS_DIAG_MAX);
     CHECK(dl.dropped == 63 - KCS_DIAG_MAX);
@@ -1041,6 +1065,7 @@ static void test_diag_overflow(void)
         if (dl.items[i].note[0])
             kcst_note("finding %zu '%s' carries note '%s'", i, dl.items[i].message,
                       dl.items[i].note);
+    kcs_diag_dispose(&dl);
 }
 
 static void test_diag_sorted(void)
@@ -1058,6 +1083,7 @@ static void test_diag_sorted(void)
         "  axle_cornering_stiffness: 92345\n"
         "  bogus: 1\n";
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(yaml, KCS_ESCHEMA, &dl);
     show(&dl);
     size_t lv, cv, lr, cr, ls, cs, lb, cb;
@@ -1081,6 +1107,7 @@ static void test_diag_sorted(void)
     CHECK(dl.items[0].where.line == lv && dl.items[0].where.column == cv);
     CHECK(dl.items[dl.count - 1].where.line == lb && dl.items[dl.count - 1].where.column == cb);
     CHECK(sorted(&dl));
+    kcs_diag_dispose(&dl);
 }
 
 static void test_diag_format(void)
@@ -1088,6 +1115,7 @@ static void test_diag_format(void)
     /* Unknown key: one finding, no note. */
     static const char unknown[] = GOOD "steering:\n  zzzz: 1\n";
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(unknown, KCS_ESCHEMA, &dl);
     CHECK(dl.count == 1);
     size_t line, col;
@@ -1131,6 +1159,7 @@ static void test_diag_format(void)
     e.where.file = NULL;
     kcs_error_format(&e, got, sizeof got);
     CHECK_STR(got, "error: cannot open: gone");
+    kcs_diag_dispose(&dl);
 }
 
 static void test_diag_syntax(void)
@@ -1142,6 +1171,7 @@ static void test_diag_syntax(void)
                                "name: \"ab\\qc\"\n"
                                "front: {axle_cornering_stiffness: -1}\n";
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(yaml, KCS_ESYNTAX, &dl);
     CHECK(dl.count == 1 && dl.dropped == 0);
     size_t line, col, ql, qc;
@@ -1163,6 +1193,7 @@ static void test_diag_syntax(void)
     kcs_design *d = (kcs_design *)(void *)&sentinel;
     CHECK(kcs_design_parse(&d, yaml, strlen(yaml), NAME, NULL) == KCS_ESYNTAX);
     CHECK(d == NULL);
+    kcs_diag_dispose(&dl);
 }
 
 static void test_diag_io(void)
@@ -1174,8 +1205,10 @@ static void test_diag_io(void)
     CHECK(kcs_design_load_file(&d, missing, &dl) == KCS_EIO);
     CHECK(d == NULL);
     CHECK(dl.count == 1);
-    if (dl.count != 1)
+    if (dl.count != 1) {
+        kcs_diag_dispose(&dl);
         return;
+    }
     CHECK(dl.items[0].code == KCS_EIO);
     CHECK_STR(dl.items[0].message, "cannot open: No such file or directory");
     CHECK(kcst_same_name(dl.items[0].where.file, missing) && dl.items[0].where.line == 0);
@@ -1186,6 +1219,7 @@ static void test_diag_io(void)
     d = (kcs_design *)(void *)&sentinel;
     CHECK(kcs_design_load_file(&d, missing, NULL) == KCS_EIO);
     CHECK(d == NULL);
+    kcs_diag_dispose(&dl);
 }
 
 static void test_diag_null_and_names(void)
@@ -1239,6 +1273,7 @@ static void test_diag_null_and_names(void)
                 CHECK_STR(e->where.file, "heap-name.yaml");
         }
         free(name);
+        kcs_diag_dispose(&dl);
     }
 }
 
@@ -1246,6 +1281,7 @@ static void test_diag_accumulate(void)
 {
     /* A list that already holds findings: a good design still loads and adds nothing. */
     kcs_diag_list dl;
+    kcs_diag_init(&dl);
     parse_fail(GOOD "steering: {zzzz: 1}\n", KCS_ESCHEMA, &dl);
     size_t before = dl.count;
     kcs_design *d = NULL;
@@ -1302,6 +1338,8 @@ static void test_diag_accumulate(void)
     CHECK_STATUS(kcs_vehicle_validate(&v, &full), KCS_ERANGE, NULL);
     v.mass_kg = 1500.0;
     CHECK_OK(kcs_vehicle_validate(&v, &full), NULL);
+    kcs_diag_dispose(&dl);
+    kcs_diag_dispose(&full);
 }
 
 /* ------------------------------------------------------------------------------------------ */

@@ -93,8 +93,10 @@ static kcs_design *reparse_at(const char *text, const char *file, int line)
     if (rc != KCS_OK) {
         show(&dl);
         show_text(text);
+        kcs_diag_dispose(&dl);
         return NULL;
     }
+    kcs_diag_dispose(&dl);
     return d;
 }
 #define reparse(text) reparse_at((text), __FILE__, __LINE__)
@@ -113,6 +115,7 @@ static kcs_design *load_at(const char *rel, const char *file, int line)
     kcs_design *d = NULL;
     int rc = kcs_design_load_file(&d, path, &dl);
     kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, rel);
+    kcs_diag_dispose(&dl);
     return d;
 }
 #define load(rel) load_at((rel), __FILE__, __LINE__)
@@ -543,6 +546,7 @@ static void test_modified_model(void)
     free(t);
     kcs_design_free(d2);
     kcs_design_free(d);
+    kcs_diag_dispose(&dl);
 }
 
 /* Full-entropy values in units with awkward scales: the loader's x = N * scale must give
@@ -926,6 +930,7 @@ static void test_write_file(void)
     remove(path);
     CHECK(rmdir(dir) == 0);
     kcs_design_free(d);
+    kcs_diag_dispose(&dl);
 }
 
 int main(void)

@@ -178,9 +178,11 @@ static void test_probability_one(void)
     const char *root = getenv("KCS_SOURCE_ROOT");
     char path[4096];
     snprintf(path, sizeof path, "%s/specs/sedan-targets.yaml", root ? root : "..");
-    static kcs_diag_list diags;
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
     kcs_spec *spec = NULL;
     CHECK(kcs_spec_load_file(&spec, path, &diags) == KCS_OK);
+    kcs_diag_dispose(&diags);
     if (!spec)
         return;
     /* Target 3, torque_gradient_0g_Nm_per_g 20..28, does not depend on the free parameters. */

@@ -252,6 +252,7 @@ static void test_table_from_file(void)
     int rc = kcs_design_load_file(&d, yaml, &diags);
     for (size_t i = 0; i < diags.count; i++)
         kcst_note("%s", diags.items[i].message);
+    kcs_diag_dispose(&diags);
     CHECK(rc == KCS_OK && d);
     if (d) {
         const kcs_curve *st = &kcs_design_vehicle(d)->front.roll_steer_table;

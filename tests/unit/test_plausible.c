@@ -23,7 +23,8 @@ static const char BASE[] =
     "front: {axle_cornering_stiffness: 120 kN/rad}\n"
     "rear: {axle_cornering_stiffness: 110 kN/rad}\n";
 
-/* Load BASE plus @p extra; the warnings go to @p w. NULL when the design does not load. */
+/* Load BASE plus @p extra; the warnings go to @p w (initialised, cleared here). NULL when
+ * the design does not load. */
 static kcs_design *load(const char *extra, kcs_diag_list *w)
 {
     static char buf[4096];
@@ -35,9 +36,11 @@ static kcs_design *load(const char *extra, kcs_diag_list *w)
     CHECK(rc == KCS_OK);
     if (rc != KCS_OK) {
         kcst_note("%s", diags.count ? diags.items[0].message : "no diagnostic");
+        kcs_diag_dispose(&diags);
         return NULL;
     }
-    kcs_diag_init(w);
+    kcs_diag_dispose(&diags);
+    kcs_diag_clear(w);
     kcs_design_warnings(w, d);
     return d;
 }
@@ -102,6 +105,7 @@ static void test_table(void)
 static void test_bounds_inclusive(void)
 {
     kcs_diag_list w;
+    kcs_diag_init(&w);
     /* 2 kN = 2000 N: the upper end itself is plausible. */
     kcs_design *d = load("steering: {rack_friction: 2 kN}\n", &w);
     CHECK(d && w.count == 0);
@@ -125,6 +129,7 @@ static void test_bounds_inclusive(void)
                  "is outside the range seen on production vehicles (0..2000 N)", line, col);
         CHECK_STR(buf, want);
     }
+    kcs_diag_dispose(&w);
     kcs_design_free(d);
 }
 
@@ -142,6 +147,7 @@ static void test_units_converted(void)
     kcs_diag_list diags;
     kcs_diag_init(&diags);
     CHECK_OK(kcs_design_parse(&d, txt, strlen(txt), NAME, &diags), diags.count ? &diags.items[0] : NULL);
+    kcs_diag_dispose(&diags);
     kcs_diag_init(&w);
     CHECK(d && kcs_design_warnings(&w, d) == 1);
     if (w.count == 1) {
@@ -151,6 +157,7 @@ static void test_units_converted(void)
         find_loc(txt, "-0.31", &line, &col);
         CHECK(w.items[0].where.line == line && w.items[0].where.column == col);
     }
+    kcs_diag_dispose(&w);
     kcs_design_free(d);
 }
 
@@ -176,6 +183,7 @@ static void test_forms(void)
     kcs_diag_list diags;
     kcs_diag_init(&diags);
     CHECK_OK(kcs_design_parse(&d, txt, strlen(txt), NAME, &diags), diags.count ? &diags.items[0] : NULL);
+    kcs_diag_dispose(&diags);
     kcs_diag_init(&w);
     kcs_vehicle before;
     if (d)
@@ -187,6 +195,7 @@ static void test_forms(void)
                                       "seen on production vehicles (0..16 MPa)");
     /* Nothing in the model changed. */
     CHECK(d && memcmp(&before, kcs_design_vehicle(d), sizeof before) == 0);
+    kcs_diag_dispose(&w);
     kcs_design_free(d);
 }
 
@@ -206,6 +215,7 @@ static void test_bundled_designs(void)
         if (n)
             kcst_note("%s: %s", names[i], w.items[0].message);
         CHECK(n == 0);
+        kcs_diag_dispose(&w);
         kcs_design_free(d);
     }
 }

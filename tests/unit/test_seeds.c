@@ -30,12 +30,13 @@ static kcs_vehicle load(const char *name)
     const char *root = getenv("KCS_SOURCE_ROOT");
     snprintf(path, sizeof path, "%s/designs/%s", root ? root : "..", name);
     kcs_design *d = NULL;
-    static kcs_diag_list diags;
+    kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_vehicle v;
     memset(&v, 0, sizeof v);
     int rc = kcs_design_load_file(&d, path, &diags);
     CHECK_OK(rc, diags.count ? &diags.items[0] : NULL);
+    kcs_diag_dispose(&diags);
     if (rc == KCS_OK)
         v = *kcs_design_vehicle(d);
     kcs_design_free(d);

@@ -26,7 +26,9 @@
 #define KMH (1.0 / 3.6)
 #define EPS 1e-12
 
-static kcs_diag_list dl; /* ~30 kB: off the stack */
+/* The findings of the last parse or load, shared by the helpers; cleared before each use
+ * (kcs_diag_clear keeps its storage), disposed once in main(). */
+static kcs_diag_list dl;
 
 static int source_path(char *buf, size_t size, const char *rel)
 {
@@ -64,7 +66,7 @@ static const kcs_spec_param *param(const kcs_spec *s, const char *path)
 static char inline_name[4096];
 static int parse(kcs_spec **out, const char *yaml)
 {
-    kcs_diag_init(&dl);
+    kcs_diag_clear(&dl);
     return kcs_spec_parse(out, yaml, strlen(yaml), inline_name, &dl);
 }
 
@@ -104,7 +106,7 @@ static void test_bundled(void)
     if (!source_path(path, sizeof path, "specs/sedan-targets.yaml"))
         return;
     kcs_spec *s = NULL;
-    kcs_diag_init(&dl);
+    kcs_diag_clear(&dl);
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
     show(&dl);
     if (!s)
@@ -196,7 +198,7 @@ static void test_bundled(void)
     kcs_spec_free(s);
 
     source_path(path, sizeof path, "specs/sedan-infeasible.yaml");
-    kcs_diag_init(&dl);
+    kcs_diag_clear(&dl);
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
     if (!s)
         return;
@@ -275,13 +277,13 @@ static void test_design_paths(void)
     kcs_spec_free(s);
     /* A name without a directory: relative to the current directory. The name of a spec
      * without `name:` is its file name. */
-    kcs_diag_init(&dl);
+    kcs_diag_clear(&dl);
     snprintf(yaml, sizeof yaml, "design: %s\n%s%s", want, FREE1, TGT1);
     CHECK_OK(kcs_spec_parse(&s, yaml, strlen(yaml), "plain.yaml", &dl), NULL);
     if (s)
         CHECK_STR(s->name, "plain.yaml");
     kcs_spec_free(s);
-    kcs_diag_init(&dl);
+    kcs_diag_clear(&dl);
     static const char rel[] = "design: nowhere/x.yaml\n" FREE1 TGT1;
     CHECK(kcs_spec_parse(&s, rel, strlen(rel), "plain.yaml", &dl) == KCS_ESCHEMA);
     CHECK(dl.count == 1 && strstr(dl.items[0].message, "'nowhere/x.yaml': cannot open"));
@@ -409,7 +411,7 @@ static void test_limits(void)
         CHECK(s->n_targets == 32);
     kcs_spec_free(s);
     /* The free-parameter limit is covered by tests/data/bad-spec/too-many-free.yaml. */
-    kcs_diag_init(&dl);
+    kcs_diag_clear(&dl);
     CHECK(kcs_spec_load_file(&s, "/nonexistent/spec.yaml", &dl) == KCS_EIO);
     CHECK(dl.count == 1 && dl.items[0].where.line == 0);
     /* NULL diagnostics list. */
@@ -431,5 +433,7 @@ int main(void)
         {"limits: 32 targets, I/O errors, NULL list", test_limits},
         {NULL, NULL},
     };
-    return kcst_run(cases);
+    int rc = kcst_run(cases);
+    kcs_diag_dispose(&dl);
+    return rc;
 }

@@ -524,6 +524,7 @@ static void test_sedan(void)
     kcs_diag_init(&dl);
     int rc = kcs_design_load_file(&d, path, &dl);
     CHECK_STATUS(rc, KCS_OK, dl.count ? &dl.items[0] : NULL);
+    kcs_diag_dispose(&dl);
     if (rc)
         return;
     static kcs_vehicle v;

@@ -25,12 +25,13 @@ static char inline_name[4096];
 
 static kcs_spec *parse(const char *yaml)
 {
-    static kcs_diag_list dl;
+    kcs_diag_list dl;
     kcs_diag_init(&dl);
     kcs_spec *s = NULL;
     int rc = kcs_spec_parse(&s, yaml, strlen(yaml), inline_name, &dl);
     for (size_t i = 0; i < dl.count; i++)
         kcst_note("finding: %s", dl.items[i].message);
+    kcs_diag_dispose(&dl);
     CHECK(rc == KCS_OK);
     return s;
 }

@@ -21,11 +21,12 @@ static kcs_spec *parse(const char *yaml)
 {
     const char *root = getenv("KCS_SOURCE_ROOT");
     snprintf(spec_name, sizeof spec_name, "%s/specs/inline.yaml", root ? root : "..");
-    static kcs_diag_list dl;
+    kcs_diag_list dl;
     kcs_diag_init(&dl);
     kcs_spec *s = NULL;
     int rc = kcs_spec_parse(&s, yaml, strlen(yaml), spec_name, &dl);
     CHECK_OK(rc, dl.count ? &dl.items[0] : NULL);
+    kcs_diag_dispose(&dl);
     return rc == KCS_OK ? s : NULL;
 }
 
@@ -70,13 +71,14 @@ static void test_closed_form(void)
 
 static void test_bundled_feasible(void)
 {
-    static kcs_diag_list dl;
+    kcs_diag_list dl;
     kcs_diag_init(&dl);
     char path[1024];
     const char *root = getenv("KCS_SOURCE_ROOT");
     snprintf(path, sizeof path, "%s/specs/sedan-targets.yaml", root ? root : "..");
     kcs_spec *s = NULL;
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
+    kcs_diag_dispose(&dl);
     if (!s)
         return;
     CHECK(s->n_free >= 8);
@@ -130,10 +132,11 @@ static void test_conflict(void)
     char path[1024];
     const char *root = getenv("KCS_SOURCE_ROOT");
     snprintf(path, sizeof path, "%s/specs/sedan-infeasible.yaml", root ? root : "..");
-    static kcs_diag_list dl;
+    kcs_diag_list dl;
     kcs_diag_init(&dl);
     kcs_spec *s = NULL;
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
+    kcs_diag_dispose(&dl);
     if (!s)
         return;
     kcs_target_result r;

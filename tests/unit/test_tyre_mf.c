@@ -98,6 +98,8 @@ static void test_api(void)
     kcs_diag_init(&w);
     CHECK(p && kcs_tyre_mf_load(&t, p, &d, &w) == KCS_OK);
     CHECK(d.count == 0 && w.count == 0);
+    kcs_diag_dispose(&d);
+    kcs_diag_dispose(&w);
     free(p);
     if (!t)
         return;
@@ -116,9 +118,9 @@ static void test_api(void)
     kcs_tyre_mf_free(NULL);
     /* A missing file: KCS_EIO, no tyre, one located finding; NULL lists are allowed. */
     t = (kcs_tyre_mf *)&d;
-    kcs_diag_init(&d);
     CHECK(kcs_tyre_mf_load(&t, "no-such-file.tir", &d, NULL) == KCS_EIO);
     CHECK(t == NULL && d.count == 1 && d.items[0].code == KCS_EIO);
+    kcs_diag_dispose(&d);
     CHECK(kcs_tyre_mf_load(&t, "no-such-file.tir", NULL, NULL) == KCS_EIO);
     p = source_path("tests/data/bad-tir/missing-mandatory.tir");
     CHECK(p && kcs_tyre_mf_load(&t, p, NULL, NULL) == KCS_ESCHEMA && t == NULL);
