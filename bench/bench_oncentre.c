@@ -28,7 +28,9 @@ int main(int argc, char **argv)
         return 1;
     }
     const kcs_vehicle *v = kcs_design_vehicle(d);
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
+    if (!r)
+        return 1;
     kcs_error e;
     double best = HUGE_VAL, total = 0.0, qs_best = HUGE_VAL;
     for (int i = 0; i < runs; i++) {
@@ -49,7 +51,7 @@ int main(int argc, char **argv)
     printf("%s: 3-cycle weave best %.2f ms, mean %.2f ms over %d runs; quasi-static metrics best "
            "%.1f us (one core)\n",
            kcs_design_name(d), 1e3 * best, 1e3 * total / runs, runs, 1e6 * qs_best);
-    free(r);
+    kcs_oncentre_result_free(r);
     kcs_diag_dispose(diags);
     free(diags);
     kcs_design_free(d);

@@ -120,8 +120,8 @@ typedef struct kcs_oncentre_sample {
     double steering_wheel_torque_nm;        ///< torsion-bar torque + column friction
 } kcs_oncentre_sample;
 
-/** The on-centre analysis of one design at one speed. */
-typedef struct kcs_oncentre_result {
+/** The scalars of an on-centre analysis of one design at one speed. */
+typedef struct kcs_oncentre_summary {
     double speed_mps;
     double frequency_hz;
     double peak_ay_mps2;                    ///< the target steady-state peak
@@ -139,9 +139,31 @@ typedef struct kcs_oncentre_result {
     int rack_friction_ignored;              ///< 1: rack friction given but no arm to refer it
     size_t rhs_evaluations;                 ///< ODE right-hand-side calls
     size_t max_evaluations;                 ///< the bound they were held to
-    size_t n;                               ///< samples in loop (samples_per_cycle + 1)
-    kcs_oncentre_sample loop[KCS_ONCENTRE_SAMPLES_MAX]; ///< the last cycle, SWA from 0 up
-} kcs_oncentre_result;
+} kcs_oncentre_summary;
+
+/**
+ * The on-centre analysis of one design at one speed: the summary and the loop of the
+ * last weave cycle (about 100 kB, so opaque: kcs_oncentre_result_new(), filled by
+ * kcs_oncentre_compute(), read through the accessors, kcs_oncentre_result_free()).
+ */
+typedef struct kcs_oncentre_result kcs_oncentre_result;
+
+/** A new, empty result (summary zero, no loop samples); NULL when out of memory. */
+KCS_API kcs_oncentre_result *kcs_oncentre_result_new(void);
+
+/** Free @p r; NULL is a no-op. */
+KCS_API void kcs_oncentre_result_free(kcs_oncentre_result *r);
+
+/** The scalars of @p r, owned by @p r. */
+KCS_API const kcs_oncentre_summary *kcs_oncentre_result_summary(const kcs_oncentre_result *r);
+
+/**
+ * The loop of @p r: the last weave cycle, SWA from 0 up, closed (samples_per_cycle + 1
+ * samples, at most KCS_ONCENTRE_SAMPLES_MAX), owned by @p r. @p n receives the count (0
+ * before a successful kcs_oncentre_compute()).
+ */
+KCS_API const kcs_oncentre_sample *kcs_oncentre_result_loop(const kcs_oncentre_result *r,
+                                                            size_t *n);
 
 /**
  * Quasi-static on-centre metrics of @p v: sensitivities from the budget's tangent K(ay)
@@ -162,10 +184,10 @@ KCS_API int kcs_oncentre_quasi_static(kcs_oncentre_metrics *out, const kcs_vehic
 /**
  * The quasi-static metrics and the simulated weave of @p v (docs/oncentre.md). The
  * weave is integrated with GSL's rkf45 from straight running over opts->cycles cycles;
- * the loops and the weave metrics come from the last cycle. The result is large
- * (about 100 kB): allocate it. Allocates only the ODE driver, once.
+ * the loops and the weave metrics come from the last cycle. Allocates only the ODE
+ * driver, once.
  *
- * @param[out] out   the result
+ * @param[out] out   the result, from kcs_oncentre_result_new() (overwritten)
  * @param[in]  v     the vehicle (borrowed for the call)
  * @param[in]  opts  NULL for the defaults
  * @param[out] err   optional

@@ -38,22 +38,46 @@ typedef struct kcs_steering_curve_opts {
                                           ///< (0: none; docs/traction.md "steering --ax")
 } kcs_steering_curve_opts;
 
-/** The power-steering curve set of a design (docs/steering.md "Outputs"). */
-typedef struct kcs_steering_curves {
+/** The scalars of a power-steering curve set. */
+typedef struct kcs_steering_curve_summary {
     double speed_mps;
     int assisted;                         ///< kcs_steering_assisted()
-    size_t valve_n;                       ///< 0 without assist
-    kcs_valve_sample valve[KCS_STEERING_CURVE_MAX]; ///< pressure vs T and valve angle; forces vs T
-    size_t ay_n;
-    kcs_steering_ay ay[KCS_STEERING_CURVE_MAX];     ///< ay = 0, step, ..., ay_max
     double torque_gradient_0g_nm_per_mps2;  ///< dT/d(ay) at 0 g
     double torque_gradient_01g_nm_per_mps2; ///< at 0.1 g
-    size_t parking_n;                     ///< 0 without front parking_torque
-    kcs_parking_point parking[KCS_STEERING_CURVE_MAX];
     double parking_peak_torque_nm;        ///< largest steering-wheel torque, 0 to lock
     double parking_plateau_torque_nm;     ///< mean beyond 3 delta_0 (scrub torque built up)
     double parking_plateau_spread_nm;     ///< max - min over that range
-} kcs_steering_curves;
+} kcs_steering_curve_summary;
+
+/**
+ * The power-steering curve set of a design (docs/steering.md "Outputs"): the summary and
+ * three curves of at most KCS_STEERING_CURVE_MAX points each (about 70 kB, so opaque:
+ * kcs_steering_curves_new(), filled by kcs_steering_curves_compute(), read through the
+ * accessors, kcs_steering_curves_free()).
+ */
+typedef struct kcs_steering_curves kcs_steering_curves;
+
+/** A new, empty curve set (no points); NULL when out of memory. */
+KCS_API kcs_steering_curves *kcs_steering_curves_new(void);
+
+/** Free @p c; NULL is a no-op. */
+KCS_API void kcs_steering_curves_free(kcs_steering_curves *c);
+
+/** The scalars of @p c, owned by @p c. */
+KCS_API const kcs_steering_curve_summary *kcs_steering_curves_summary(const kcs_steering_curves *c);
+
+/** The valve curves of @p c: pressure vs T and valve angle, forces vs T; @p n receives the
+ *  count (0 without assist). Owned by @p c. */
+KCS_API const kcs_valve_sample *kcs_steering_curves_valve(const kcs_steering_curves *c, size_t *n);
+
+/** The vs-ay curves of @p c, ay = 0, step, ..., ay_max; @p n receives the count. Owned by
+ *  @p c. */
+KCS_API const kcs_steering_ay *kcs_steering_curves_ay(const kcs_steering_curves *c, size_t *n);
+
+/** The parking effort of @p c, 0 to lock; @p n receives the count (0 without a front
+ *  parking_torque). Owned by @p c. */
+KCS_API const kcs_parking_point *kcs_steering_curves_parking(const kcs_steering_curves *c,
+                                                             size_t *n);
 
 /**
  * The power-steering curve set of @p v: valve curves (assist pressure vs
@@ -63,8 +87,8 @@ typedef struct kcs_steering_curves {
  * road-wheel angle at each ay is the linear estimate L ay/U^2 + K_rest ay, K_rest the
  * 0 g budget K without its steering share. At ax != 0 K is the budget's at ax and the
  * Ackermann part is L ay/(U^2 (1 + S)), S = Fx_f (k_f c_f + k_r c_r) from its
- * tractive_lateral rows (docs/traction.md). @p opts may be NULL. Allocates nothing
- * (the struct is large: allocate it, do not put it on a small stack).
+ * tractive_lateral rows (docs/traction.md). @p opts may be NULL. @p out comes from
+ * kcs_steering_curves_new() and is overwritten. Allocates nothing.
  *
  * @return KCS_OK; KCS_EINVAL (no steering ratio, bad options); a budget error at 0 g
  */

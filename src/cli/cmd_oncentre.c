@@ -177,7 +177,7 @@ static int check_weave_settles(const kcs_design *d, const kcs_oncentre_opts *o)
     return EXIT_USAGE;
 }
 
-static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_result *r)
+static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_summary *r)
 {
     fprintf(f, "On-centre: %s at %.2f m/s (%.1f km/h)\n", kcs_design_name(d), r->speed_mps,
             r->speed_mps * 3.6);
@@ -232,13 +232,15 @@ static int parse_cycles(unsigned *out, const char *val)
 /* What the writers print. */
 typedef struct oncentre_out {
     const kcs_design *d;
-    const kcs_oncentre_result *r;
+    const kcs_oncentre_summary *r;
+    const kcs_oncentre_sample *loop; /* n samples */
+    size_t n;
 } oncentre_out;
 
 static void write_json(FILE *f, const void *ctx)
 {
     const kcs_design *d = ((const oncentre_out *)ctx)->d;
-    const kcs_oncentre_result *r = ((const oncentre_out *)ctx)->r;
+    const kcs_oncentre_summary *r = ((const oncentre_out *)ctx)->r;
     json j;
     json_init(&j, f);
     json_begin_object(&j);
@@ -264,9 +266,10 @@ static void write_json(FILE *f, const void *ctx)
     json_metrics(&j, "weave", &r->weave);
     json_key(&j, "loop");
     json_begin_array(&j);
-    for (size_t i = 0; i < r->n; i++) {
+    const oncentre_out *x = ctx;
+    for (size_t i = 0; i < x->n; i++) {
         double v[NLOOP];
-        loop_values(v, &r->loop[i]);
+        loop_values(v, &x->loop[i]);
         json_begin_object(&j);
         for (size_t k = 0; k < NLOOP; k++)
             json_kv_num(&j, loop_cols[k], v[k]);
@@ -279,13 +282,13 @@ static void write_json(FILE *f, const void *ctx)
 
 static void write_csv_loops(FILE *f, const void *ctx)
 {
-    const kcs_oncentre_result *r = ((const oncentre_out *)ctx)->r;
     for (size_t k = 0; k < NLOOP; k++)
         fprintf(f, "%s%s", k ? "," : "", loop_cols[k]);
     fputc('\n', f);
-    for (size_t i = 0; i < r->n; i++) {
+    const oncentre_out *x = ctx;
+    for (size_t i = 0; i < x->n; i++) {
         double v[NLOOP];
-        loop_values(v, &r->loop[i]);
+        loop_values(v, &x->loop[i]);
         for (size_t k = 0; k < NLOOP; k++) {
             if (k)
                 fputc(',', f);
@@ -297,7 +300,7 @@ static void write_csv_loops(FILE *f, const void *ctx)
 
 static void write_csv_metrics(FILE *f, const void *ctx)
 {
-    const kcs_oncentre_result *r = ((const oncentre_out *)ctx)->r;
+    const kcs_oncentre_summary *r = ((const oncentre_out *)ctx)->r;
     fputs("metric,unit,quasi_static,weave\n", f);
     for (size_t k = 0; k < NROWS; k++) {
         csv_str(f, rows[k].name);
@@ -385,7 +388,7 @@ int cmd_oncentre(int argc, char **argv)
     int status = EXIT_OK;
     if (check_weave_settles(d, &opts))
         return kcs_design_free(d), EXIT_USAGE;
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     if (!r) {
         fprintf(stderr, "kcsteer oncentre: out of memory\n");
         kcs_design_free(d);
@@ -397,14 +400,15 @@ int cmd_oncentre(int argc, char **argv)
         status = cli_analysis_failed(d, &e);
         goto out;
     }
-    const oncentre_out x = {d, r};
+    oncentre_out x = {d, kcs_oncentre_result_summary(r), NULL, 0};
+    x.loop = kcs_oncentre_result_loop(r, &x.n);
     out_writer w = c.format == FMT_JSON                 ? write_json
                    : c.format == FMT_CSV && table_loops ? write_csv_loops
                    : c.format == FMT_CSV                ? write_csv_metrics
                                                         : write_text_out;
     status = out_write(c.output, w, &x);
 out:
-    free(r);
+    kcs_oncentre_result_free(r);
     kcs_design_free(d);
     return status;
 }

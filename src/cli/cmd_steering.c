@@ -180,7 +180,18 @@ static void json_columns(json *j, const void *rows, size_t n, size_t stride, con
     json_end_object(j);
 }
 
-static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const kcs_steering_curves *c)
+/* The curve set as the writers read it: the summary and the three curves. */
+typedef struct curve_set {
+    const kcs_steering_curve_summary *s;
+    const kcs_valve_sample *valve;
+    size_t valve_n;
+    const kcs_steering_ay *ay;
+    size_t ay_n;
+    const kcs_parking_point *parking;
+    size_t parking_n;
+} curve_set;
+
+static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const curve_set *c)
 {
     const kcs_steering *s = &v->steering;
     json j;
@@ -188,16 +199,16 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
     json_begin_object(&j);
     json_kv_str(&j, "design", kcs_design_name(d));
     json_kv_str(&j, "file", kcs_design_path(d));
-    json_kv_num(&j, "speed_mps", c->speed_mps);
+    json_kv_num(&j, "speed_mps", c->s->speed_mps);
     json_key(&j, "assisted");
-    json_bool(&j, c->assisted);
+    json_bool(&j, c->s->assisted);
     json_kv_num(&j, "ratio", kcs_steering_ratio(s));
     json_kv_num(&j, "steering_arm_m", kcs_steering_arm(s) > 0.0 ? kcs_steering_arm(s) : (double)NAN);
     json_kv_num(&j, "rack_gain_m_per_rad", s->rack_gain_m_per_rad > 0.0 ? s->rack_gain_m_per_rad : (double)NAN);
     json_kv_num(&j, "column_friction_Nm", s->column_friction_nm);
     json_kv_num(&j, "rack_friction_N", s->rack_friction_n);
-    json_kv_num(&j, "torque_gradient_0g_Nm_per_g", c->torque_gradient_0g_nm_per_mps2 * MPS2_PER_G);
-    json_kv_num(&j, "torque_gradient_01g_Nm_per_g", c->torque_gradient_01g_nm_per_mps2 * MPS2_PER_G);
+    json_kv_num(&j, "torque_gradient_0g_Nm_per_g", c->s->torque_gradient_0g_nm_per_mps2 * MPS2_PER_G);
+    json_kv_num(&j, "torque_gradient_01g_Nm_per_g", c->s->torque_gradient_01g_nm_per_mps2 * MPS2_PER_G);
     json_key(&j, "valve");
     if (c->valve_n)
         json_columns(&j, c->valve, c->valve_n, sizeof c->valve[0], valve_cols, N_VALVE_COLS);
@@ -219,12 +230,12 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         json_kv_num(&j, "parking_torque_per_tyre_Nm", v->front.parking_torque_nm);
         json_kv_num(&j, "lock_deg", kcs_steering_lock(s) * RAD2DEG);
         json_kv_num(&j, "buildup_angle_deg", KCS_PARKING_BUILDUP_RAD * RAD2DEG);
-        json_kv_num(&j, "peak_steering_wheel_torque_Nm", c->parking_peak_torque_nm);
-        int plateau = isfinite(c->parking_plateau_torque_nm);
+        json_kv_num(&j, "peak_steering_wheel_torque_Nm", c->s->parking_peak_torque_nm);
+        int plateau = isfinite(c->s->parking_plateau_torque_nm);
         val_json(&j, "plateau_steering_wheel_torque_Nm",
-                 plateau ? cli_val(c->parking_plateau_torque_nm) : cli_none("none", no_plateau(s)));
+                 plateau ? cli_val(c->s->parking_plateau_torque_nm) : cli_none("none", no_plateau(s)));
         val_json(&j, "plateau_spread_Nm",
-                 plateau ? cli_val(c->parking_plateau_spread_nm) : cli_none("none", no_plateau(s)));
+                 plateau ? cli_val(c->s->parking_plateau_spread_nm) : cli_none("none", no_plateau(s)));
         json_key(&j, "curve");
         json_columns(&j, c->parking, c->parking_n, sizeof c->parking[0], parking_cols, N_PARKING_COLS);
         json_end_object(&j);
@@ -235,14 +246,14 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
     json_finish(&j);
 }
 
-static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const kcs_steering_curves *c)
+static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const curve_set *c)
 {
     const kcs_steering *s = &v->steering;
     fprintf(f, "Steering system: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
-    fprintf(f, "speed %.1f km/h; ratio %.3f", c->speed_mps * 3.6, kcs_steering_ratio(s));
+    fprintf(f, "speed %.1f km/h; ratio %.3f", c->s->speed_mps * 3.6, kcs_steering_ratio(s));
     if (kcs_steering_arm(s) > 0.0)
         fprintf(f, "; steering arm %.1f mm", kcs_steering_arm(s) * 1e3);
-    fprintf(f, "; %s\n", c->assisted ? "hydraulic assist" : "manual (no assist)");
+    fprintf(f, "; %s\n", c->s->assisted ? "hydraulic assist" : "manual (no assist)");
     fprintf(f, "friction: column %.2f N*m, rack %.0f N (Tsw+ = winding on); left turn positive\n\n",
             s->column_friction_nm, s->rack_friction_n);
     for (size_t k = 0; k < N_AY_COLS; k++)
@@ -258,9 +269,9 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         fputc('\n', f);
     }
     fprintf(f, "\ntorque gradient (frictionless dT/d(ay))  at 0 g %.2f N*m/g, at 0.1 g %.2f N*m/g\n",
-            c->torque_gradient_0g_nm_per_mps2 * MPS2_PER_G, c->torque_gradient_01g_nm_per_mps2 * MPS2_PER_G);
+            c->s->torque_gradient_0g_nm_per_mps2 * MPS2_PER_G, c->s->torque_gradient_01g_nm_per_mps2 * MPS2_PER_G);
     if (c->valve_n) {
-        fprintf(f, "\nValve curve (speed %.1f km/h)\n%8s %9s %8s %10s %9s %9s\n", c->speed_mps * 3.6,
+        fprintf(f, "\nValve curve (speed %.1f km/h)\n%8s %9s %8s %10s %9s %9s\n", c->s->speed_mps * 3.6,
                 "Ttb N*m", "valve deg", "P MPa", "Fassist N", "Fman N", "Ftotal N");
         size_t every = c->valve_n > 13 ? (c->valve_n - 1) / 12 : 1;
         for (size_t i = 0; i < c->valve_n; i += every) {
@@ -275,10 +286,10 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         fprintf(f, "\nParking effort (standstill, winding on; scrub torque %.0f N*m per tyre, "
                    "build-up %.0f deg)\n",
                 v->front.parking_torque_nm, KCS_PARKING_BUILDUP_RAD * RAD2DEG);
-        fprintf(f, "peak steering-wheel torque %.2f N*m; ", c->parking_peak_torque_nm);
-        if (isfinite(c->parking_plateau_torque_nm))
+        fprintf(f, "peak steering-wheel torque %.2f N*m; ", c->s->parking_peak_torque_nm);
+        if (isfinite(c->s->parking_plateau_torque_nm))
             fprintf(f, "plateau %.2f N*m (spread %.2f N*m beyond %.0f deg)",
-                    c->parking_plateau_torque_nm, c->parking_plateau_spread_nm,
+                    c->s->parking_plateau_torque_nm, c->s->parking_plateau_spread_nm,
                     3.0 * KCS_PARKING_BUILDUP_RAD * RAD2DEG);
         else
             fprintf(f, "plateau none (%s)", no_plateau(s));
@@ -394,8 +405,8 @@ int cmd_steering(int argc, char **argv)
         kcs_design_free(d);
         return st;
     }
-    kcs_steering_curves *curves = malloc(sizeof *curves);
-    if (!curves) {
+    kcs_steering_curves *res = kcs_steering_curves_new();
+    if (!res) {
         fprintf(stderr, "kcsteer steering: out of memory\n");
         kcs_design_free(d);
         return EXIT_INTERNAL;
@@ -406,16 +417,20 @@ int cmd_steering(int argc, char **argv)
     opts.ay_step_mps2 = step;
     opts.ax_mps2 = ax;
     kcs_error e;
-    int rc = kcs_steering_curves_compute(curves, &v, &opts, &e);
+    int rc = kcs_steering_curves_compute(res, &v, &opts, &e);
     if (rc != KCS_OK) {
         rc = cli_analysis_failed(d, &e);
-        free(curves);
+        kcs_steering_curves_free(res);
         kcs_design_free(d);
         return rc;
     }
+    curve_set set = {.s = kcs_steering_curves_summary(res)}, *curves = &set;
+    set.valve = kcs_steering_curves_valve(res, &set.valve_n);
+    set.ay = kcs_steering_curves_ay(res, &set.ay_n);
+    set.parking = kcs_steering_curves_parking(res, &set.parking_n);
     out_stream o;
     if (out_open(&o, c.output)) {
-        free(curves);
+        kcs_steering_curves_free(res);
         kcs_design_free(d);
         return EXIT_IO;
     }
@@ -443,7 +458,7 @@ int cmd_steering(int argc, char **argv)
     } else {
         write_text(o.f, d, &v, curves);
     }
-    free(curves);
+    kcs_steering_curves_free(res);
     kcs_design_free(d);
     return out_close(&o, 1);
 }

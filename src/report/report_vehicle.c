@@ -155,29 +155,33 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
         rdoc_callout(d, "note", "The design gives no steering ratio (`steering.ratio`, or a rack c-factor and steering arm): no steering-system curves.");
         return;
     }
-    kcs_steering_curves *c = malloc(sizeof *c);
+    kcs_steering_curves *res = kcs_steering_curves_new();
     double *buf = malloc(12 * KCS_STEERING_CURVE_MAX * sizeof *buf);
     kcs_error e = {0};
-    if (!c || !buf) {
-        free(c), free(buf);
+    if (!res || !buf) {
+        kcs_steering_curves_free(res), free(buf);
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
-    if (kcs_steering_curves_compute(c, v, NULL, &e) != KCS_OK) {
+    if (kcs_steering_curves_compute(res, v, NULL, &e) != KCS_OK) {
         note_error(r, "The steering curves", &e);
-        free(c), free(buf);
+        kcs_steering_curves_free(res), free(buf);
         return;
     }
+    const kcs_steering_curve_summary *c = kcs_steering_curves_summary(res);
+    size_t nay, nval;
+    const kcs_steering_ay *cay = kcs_steering_curves_ay(res, &nay);
+    const kcs_valve_sample *cval = kcs_steering_curves_valve(res, &nval);
     enum { M = KCS_STEERING_CURVE_MAX };
     double *ay = buf, *tq = buf + M, *tw = buf + 2 * M, *tr = buf + 3 * M, *us = buf + 4 * M,
            *ust = buf + 5 * M;
-    for (size_t i = 0; i < c->ay_n; i++) {
-        ay[i] = c->ay[i].ay_mps2 / G;
-        tq[i] = c->ay[i].point.steering_wheel_torque_nm;
-        tw[i] = c->ay[i].steering_wheel_torque_winding_nm;
-        tr[i] = c->ay[i].steering_wheel_torque_returning_nm;
-        us[i] = c->ay[i].understeer_rad_per_mps2 * DEG_PER_G;
-        ust[i] = c->ay[i].understeer_total_rad_per_mps2 * DEG_PER_G;
+    for (size_t i = 0; i < nay; i++) {
+        ay[i] = cay[i].ay_mps2 / G;
+        tq[i] = cay[i].point.steering_wheel_torque_nm;
+        tw[i] = cay[i].steering_wheel_torque_winding_nm;
+        tr[i] = cay[i].steering_wheel_torque_returning_nm;
+        us[i] = cay[i].understeer_rad_per_mps2 * DEG_PER_G;
+        ust[i] = cay[i].understeer_total_rad_per_mps2 * DEG_PER_G;
     }
     rdoc_para(d, "At %.4g km/h. Steering-wheel torque gradient %.4g N*m/g at 0 g and %.4g N*m/g "
                  "at 0.1 g (frictionless).",
@@ -186,35 +190,35 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
     kcs_plot t = {.title = "Steering-wheel torque vs lateral acceleration",
                   .xlabel = "lateral acceleration (g)", .ylabel = "steering-wheel torque (N*m)",
                   .zero_y = 1, .n_series = 3,
-                  .series = {{"quasi-static, no friction", ay, tq, c->ay_n, KCS_PLOT_LINE},
-                             {"winding on (with friction)", ay, tw, c->ay_n, KCS_PLOT_DASHED},
-                             {"returning (with friction)", ay, tr, c->ay_n, KCS_PLOT_DASHED}}};
+                  .series = {{"quasi-static, no friction", ay, tq, nay, KCS_PLOT_LINE},
+                             {"winding on (with friction)", ay, tw, nay, KCS_PLOT_DASHED},
+                             {"returning (with friction)", ay, tr, nay, KCS_PLOT_DASHED}}};
     rdoc_figure(d, "torque-vs-ay", &t, "Steering-wheel torque; friction splits it into a winding "
                                        "and a returning branch.");
     kcs_plot u = {.title = "Steering-system understeer vs lateral acceleration",
                   .xlabel = "lateral acceleration (g)", .ylabel = "steering-system understeer (deg/g)",
                   .zero_y = 1, .n_series = 2,
-                  .series = {{"budget row (compliance x m_f)", ay, us, c->ay_n, KCS_PLOT_LINE},
-                             {"whole steer gradient (compliance x F_f)", ay, ust, c->ay_n,
+                  .series = {{"budget row (compliance x m_f)", ay, us, nay, KCS_PLOT_LINE},
+                             {"whole steer gradient (compliance x F_f)", ay, ust, nay,
                               KCS_PLOT_DASHED}}};
     rdoc_figure(d, "steering-understeer", &u, "Tangent steering-system understeer: it falls as "
                                               "the assist stiffens the system (docs/steering.md).");
-    if (c->valve_n > 0) {
+    if (nval > 0) {
         double *vt = buf + 6 * M, *va = buf + 7 * M, *vp = buf + 8 * M;
         double *ot = buf + 9 * M, *oa = buf + 10 * M, *op = buf + 11 * M;
-        for (size_t i = 0; i < c->valve_n; i++) {
-            vt[i] = c->valve[i].torsion_bar_torque_nm;
-            va[i] = c->valve[i].valve_angle_rad * DEG;
-            vp[i] = c->valve[i].assist_pressure_pa / 1e5;
+        for (size_t i = 0; i < nval; i++) {
+            vt[i] = cval[i].torsion_bar_torque_nm;
+            va[i] = cval[i].valve_angle_rad * DEG;
+            vp[i] = cval[i].assist_pressure_pa / 1e5;
         }
         /* Operating points at 0.1 g steps up to 0.6 g. */
         size_t no = 0;
-        for (size_t i = 0; i < c->ay_n && no < 6; i++) {
+        for (size_t i = 0; i < nay && no < 6; i++) {
             double level = 0.1 * (double)(no + 1);
             if (fabs(ay[i] - level) < 1e-9) {
-                ot[no] = c->ay[i].point.torsion_bar_torque_nm;
-                oa[no] = c->ay[i].point.valve_angle_rad * DEG;
-                op[no] = c->ay[i].point.assist_pressure_pa / 1e5;
+                ot[no] = cay[i].point.torsion_bar_torque_nm;
+                oa[no] = cay[i].point.valve_angle_rad * DEG;
+                op[no] = cay[i].point.assist_pressure_pa / 1e5;
                 no++;
             }
         }
@@ -223,20 +227,20 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
         kcs_plot vp1 = {.title = "Valve curve: assist pressure vs torsion-bar torque",
                         .xlabel = "torsion-bar torque (N*m)", .ylabel = "assist pressure (bar)",
                         .zero_y = 1, .n_series = 2,
-                        .series = {{at_speed, vt, vp, c->valve_n, KCS_PLOT_LINE},
+                        .series = {{at_speed, vt, vp, nval, KCS_PLOT_LINE},
                                    {"operating points 0.1 g ... 0.6 g", ot, op, no, KCS_PLOT_POINTS}}};
         /* A speed-indexed family: each of its curves too (up to six), dashed. */
         enum { FAM = KCS_PLOT_MAX_SERIES - 2 };
-        double *fam = malloc(FAM * c->valve_n * sizeof *fam);
+        double *fam = malloc(FAM * nval * sizeof *fam);
         char fam_label[FAM][64];
         const kcs_steering *st = &v->steering;
         for (size_t k = 0; fam && k < st->valve_family_n && k < FAM; k++) {
             double uk = st->valve_family_speed_mps[k];
-            for (size_t i = 0; i < c->valve_n; i++)
-                fam[k * c->valve_n + i] = kcs_steering_assist_pressure(st, vt[i], uk, NULL) / 1e5;
+            for (size_t i = 0; i < nval; i++)
+                fam[k * nval + i] = kcs_steering_assist_pressure(st, vt[i], uk, NULL) / 1e5;
             snprintf(fam_label[k], sizeof fam_label[k], "family curve at %.4g km/h", uk * KMH);
             vp1.series[vp1.n_series++] =
-                (kcs_plot_series){fam_label[k], vt, fam + k * c->valve_n, c->valve_n, KCS_PLOT_DASHED};
+                (kcs_plot_series){fam_label[k], vt, fam + k * nval, nval, KCS_PLOT_DASHED};
         }
         rdoc_figure(d, "valve-torque", &vp1, "Assist pressure against torsion-bar torque, with the "
                                              "cornering operating points marked.");
@@ -244,14 +248,14 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
         kcs_plot vp2 = {.title = "Valve curve: assist pressure vs valve angle",
                         .xlabel = "valve angle (deg)", .ylabel = "assist pressure (bar)",
                         .zero_y = 1, .n_series = 2,
-                        .series = {{at_speed, va, vp, c->valve_n, KCS_PLOT_LINE},
+                        .series = {{at_speed, va, vp, nval, KCS_PLOT_LINE},
                                    {"operating points 0.1 g ... 0.6 g", oa, op, no, KCS_PLOT_POINTS}}};
         rdoc_figure(d, "valve-angle", &vp2, "Assist pressure against valve (torsion-bar) angle, "
                                             "with the same operating points.");
     } else {
         rdoc_para(d, "Manual steering: no valve curve.");
     }
-    free(c), free(buf);
+    kcs_steering_curves_free(res), free(buf);
 }
 
 /* ---- 2-DOF dynamics ---- */
@@ -446,18 +450,19 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
         rdoc_callout(d, "note", "The design gives no steering ratio: no on-centre metrics.");
         return;
     }
-    kcs_oncentre_result *o = malloc(sizeof *o);
+    kcs_oncentre_result *res = kcs_oncentre_result_new();
     kcs_error e = {0};
-    if (!o) {
+    if (!res) {
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
-    if (kcs_oncentre_compute(o, v, NULL, &e) != KCS_OK) {
+    if (kcs_oncentre_compute(res, v, NULL, &e) != KCS_OK) {
         if (!rdoc_stopped(d)) /* an interrupted weave abandons the report */
             note_error(r, "The on-centre weave", &e);
-        free(o);
+        kcs_oncentre_result_free(res);
         return;
     }
+    const kcs_oncentre_summary *o = kcs_oncentre_result_summary(res);
     rdoc_para(d, "A %.3g Hz weave at %.4g km/h to %.3g g (steering-wheel amplitude %.4g deg), "
                  "%u cycles; the loops are the last cycle. Quasi-static values are the slopes of "
                  "the steady curves (docs/oncentre.md).",
@@ -511,18 +516,19 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
                      "angle in the weave and opens the loop backward; friction opens it forward, "
                      "and here the lag is the larger (docs/oncentre.md). Signed widths, as "
                      "`kcsteer oncentre` prints them: %s.", reversed);
-    size_t n = o->n;
+    size_t n;
+    const kcs_oncentre_sample *loop = kcs_oncentre_result_loop(res, &n);
     double *buf = malloc(3 * n * sizeof *buf);
     if (!buf) {
-        free(o);
+        kcs_oncentre_result_free(res);
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
     double *swa = buf, *tq = buf + n, *ay = buf + 2 * n;
     for (size_t i = 0; i < n; i++) {
-        swa[i] = o->loop[i].steering_wheel_angle_rad * DEG;
-        tq[i] = o->loop[i].steering_wheel_torque_nm;
-        ay[i] = o->loop[i].lateral_acceleration_mps2 / G;
+        swa[i] = loop[i].steering_wheel_angle_rad * DEG;
+        tq[i] = loop[i].steering_wheel_torque_nm;
+        ay[i] = loop[i].lateral_acceleration_mps2 / G;
     }
     kcs_plot p1 = {.title = "Weave: steering-wheel torque vs lateral acceleration",
                    .xlabel = "lateral acceleration (g)", .ylabel = "steering-wheel torque (N*m)",
@@ -540,5 +546,5 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
     rdoc_figure(d, "weave-ay-swa", &p3, "Lateral acceleration against steering-wheel angle: the "
                                         "loop width at 0 g is the hysteresis.");
     free(buf);
-    free(o);
+    kcs_oncentre_result_free(res);
 }

@@ -25,6 +25,7 @@
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -534,6 +535,33 @@ static int weave_failed(kcs_error *err, const model *m, const settings *s, int s
     return rc;
 }
 
+struct kcs_oncentre_result {
+    kcs_oncentre_summary s;
+    size_t n;                               /* samples in loop (samples_per_cycle + 1) */
+    kcs_oncentre_sample loop[KCS_ONCENTRE_SAMPLES_MAX]; /* the last cycle, SWA from 0 up */
+};
+
+kcs_oncentre_result *kcs_oncentre_result_new(void)
+{
+    return calloc(1, sizeof(kcs_oncentre_result));
+}
+
+void kcs_oncentre_result_free(kcs_oncentre_result *r)
+{
+    free(r);
+}
+
+const kcs_oncentre_summary *kcs_oncentre_result_summary(const kcs_oncentre_result *r)
+{
+    return &r->s;
+}
+
+const kcs_oncentre_sample *kcs_oncentre_result_loop(const kcs_oncentre_result *r, size_t *n)
+{
+    *n = r->n;
+    return r->loop;
+}
+
 /* The weave metrics from the loop samples. */
 static void weave_metrics(kcs_oncentre_metrics *w, const kcs_oncentre_result *r, double h)
 {
@@ -543,8 +571,8 @@ static void weave_metrics(kcs_oncentre_metrics *w, const kcs_oncentre_result *r,
     const double *trq = &L->steering_wheel_torque_nm, *yaw = &L->yaw_rate_radps;
     /* SWA levels: the SWA band of the ay band on the steady curve, so that both columns
      * read the steering stiffness over the same part of the curve. */
-    const double ha = h * r->peak_ay_mps2;
-    const double hs = ha / r->quasi_static.sensitivity_0g_mps2_per_rad;
+    const double ha = h * r->s.peak_ay_mps2;
+    const double hs = ha / r->s.quasi_static.sensitivity_0g_mps2_per_rad;
     const double g01 = KCS_ONCENTRE_AY_01G_MPS2;
     /* Sensitivity as the inverse of the mean SWA-ay slope (levels in ay). */
     w->sensitivity_0g_mps2_per_rad = 1.0 / loop_slope(ay, swa, st, n, 0.0, ha);
@@ -593,30 +621,31 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     gsl_odeiv2_driver *drv = NULL;
     settings s;
     model m;
-    memset(out, 0, offsetof(kcs_oncentre_result, loop));
+    memset(&out->s, 0, sizeof out->s);
+    out->n = 0;
     int rc = read_opts(&s, opts, err);
     if (!rc)
         rc = weave_range(&s, err);
     if (!rc)
         rc = model_setup(&m, v, s.U, err);
     if (!rc)
-        rc = quasi_static(&out->quasi_static, &m, v, s.peak, s.level_step, err);
+        rc = quasi_static(&out->s.quasi_static, &m, v, s.peak, s.level_step, err);
     if (rc)
         return rc;
-    out->speed_mps = s.U;
-    out->frequency_hz = s.f;
-    out->peak_ay_mps2 = s.peak;
-    out->cycles = s.cycles;
-    out->front_stiffness_n_per_rad = m.cf;
-    out->rear_stiffness_n_per_rad = m.cr;
-    out->column_friction_nm = m.col_nm;
-    out->rack_friction_ignored = v->steering.rack_friction_n > 0.0 &&
+    out->s.speed_mps = s.U;
+    out->s.frequency_hz = s.f;
+    out->s.peak_ay_mps2 = s.peak;
+    out->s.cycles = s.cycles;
+    out->s.front_stiffness_n_per_rad = m.cf;
+    out->s.rear_stiffness_n_per_rad = m.cr;
+    out->s.column_friction_nm = m.col_nm;
+    out->s.rack_friction_ignored = v->steering.rack_friction_n > 0.0 &&
                                  !(kcs_steering_arm(&v->steering) > 0.0);
     {
         kcs_steering_point spf, sp0;
         if (steer(&spf, &m, 0.0, 1.0) || steer(&sp0, &m, 0.0, 0.0))
             return kcs_error_set(err, KCS_ENUMERIC, nowhere, "steering solve failed");
-        out->rack_friction_torque_nm =
+        out->s.rack_friction_torque_nm =
             spf.torsion_bar_torque_nm - sp0.torsion_bar_torque_nm + m.rack_torque_nm;
     }
 
@@ -630,7 +659,7 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
                              "critical speed)", s.U);
     const double period = 1.0 / s.f;
     m.max_rhs = s.max_rhs ? s.max_rhs : weave_budget(&s, &modes, period);
-    out->max_evaluations = m.max_rhs;
+    out->s.max_evaluations = m.max_rhs;
 
     /* Amplitude: the weave model's own steady SWA at the peak ay (oncentre.h). */
     double amp;
@@ -641,7 +670,7 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
         return kcs_error_set(err, KCS_ERANGE, nowhere,
                              "the weave's steering-wheel amplitude overflows: the understeer "
                              "gradient is out of range");
-    out->swa_amplitude_rad = amp;
+    out->s.swa_amplitude_rad = amp;
     m.amp = amp;
     m.omega = two_pi * s.f;
     m.omega0 = (m.col_nm > 0.0 || m.rack_equiv_n > 0.0 || m.rack_torque_nm > 0.0)
@@ -674,25 +703,27 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
         fill_sample(&out->loop[k], &m, tk, x, &q);
     }
     gsl_odeiv2_driver_free(drv);
-    out->rhs_evaluations = m.nrhs;
-    if (rc)
+    out->s.rhs_evaluations = m.nrhs;
+    if (rc) {
+        out->n = 0; /* a partial loop is not a result */
         return rc;
+    }
 
     for (size_t k = 0; k < out->n; k++)
-        out->weave_peak_ay_mps2 = fmax(out->weave_peak_ay_mps2,
+        out->s.weave_peak_ay_mps2 = fmax(out->s.weave_peak_ay_mps2,
                                        fabs(out->loop[k].lateral_acceleration_mps2));
     /* ay's upward zero crossing (SWA's is at the window's start). */
-    out->weave_ay_lag_s = (double)NAN;
+    out->s.weave_ay_lag_s = (double)NAN;
     for (size_t k = 0; k + 1 < out->n; k++) {
         const double y0 = out->loop[k].lateral_acceleration_mps2;
         const double y1 = out->loop[k + 1].lateral_acceleration_mps2;
         if (y0 < 0.0 && y1 >= 0.0) {
             const double tc = out->loop[k].t_s +
                               (out->loop[k + 1].t_s - out->loop[k].t_s) * (-y0 / (y1 - y0));
-            out->weave_ay_lag_s = tc - t0;
+            out->s.weave_ay_lag_s = tc - t0;
             break;
         }
     }
-    weave_metrics(&out->weave, out, s.level_step);
+    weave_metrics(&out->s.weave, out, s.level_step);
     return KCS_OK;
 }

@@ -5,6 +5,7 @@
  * effort. It needs the budget as well as the steering statics, so it sits above both.
  */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/budget.h>
@@ -13,6 +14,49 @@
 #include <kcsteer/traction.h>
 
 #include "../base/base.h"
+
+struct kcs_steering_curves {
+    kcs_steering_curve_summary s;
+    size_t valve_n;                       /* 0 without assist */
+    kcs_valve_sample valve[KCS_STEERING_CURVE_MAX];
+    size_t ay_n;
+    kcs_steering_ay ay[KCS_STEERING_CURVE_MAX];
+    size_t parking_n;                     /* 0 without front parking_torque */
+    kcs_parking_point parking[KCS_STEERING_CURVE_MAX];
+};
+
+kcs_steering_curves *kcs_steering_curves_new(void)
+{
+    return calloc(1, sizeof(kcs_steering_curves));
+}
+
+void kcs_steering_curves_free(kcs_steering_curves *c)
+{
+    free(c);
+}
+
+const kcs_steering_curve_summary *kcs_steering_curves_summary(const kcs_steering_curves *c)
+{
+    return &c->s;
+}
+
+const kcs_valve_sample *kcs_steering_curves_valve(const kcs_steering_curves *c, size_t *n)
+{
+    *n = c->valve_n;
+    return c->valve;
+}
+
+const kcs_steering_ay *kcs_steering_curves_ay(const kcs_steering_curves *c, size_t *n)
+{
+    *n = c->ay_n;
+    return c->ay;
+}
+
+const kcs_parking_point *kcs_steering_curves_parking(const kcs_steering_curves *c, size_t *n)
+{
+    *n = c->parking_n;
+    return c->parking;
+}
 
 static void valve_sample(kcs_valve_sample *o, const kcs_steering *s, double t, double speed)
 {
@@ -90,11 +134,12 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
     if (psteps + 1.0 > KCS_STEERING_CURVE_MAX)
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "steering curves: parking step too small for the lock angle");
-    memset(out, 0, sizeof *out);
-    out->speed_mps = o.speed_mps;
-    out->assisted = kcs_steering_assisted(s);
+    memset(&out->s, 0, sizeof out->s);
+    out->valve_n = out->ay_n = out->parking_n = 0;
+    out->s.speed_mps = o.speed_mps;
+    out->s.assisted = kcs_steering_assisted(s);
 
-    if (out->assisted) {
+    if (out->s.assisted) {
         const double tend = valve_end_torque(s);
         out->valve_n = o.valve_n;
         for (size_t i = 0; i < o.valve_n; i++)
@@ -141,9 +186,9 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                                  "%g N, steering.column_friction %g N*m)", ay / KCS_G_MPS2,
                                  s->rack_friction_n, s->column_friction_nm);
     }
-    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
+    rc = kcs_steering_torque_gradient(&out->s.torque_gradient_0g_nm_per_mps2, v, 0.0, o.speed_mps, err);
     if (!rc)
-        rc = kcs_steering_torque_gradient(&out->torque_gradient_01g_nm_per_mps2, v,
+        rc = kcs_steering_torque_gradient(&out->s.torque_gradient_01g_nm_per_mps2, v,
                                           0.1 * KCS_G_MPS2, o.speed_mps, err);
     if (rc)
         return rc;
@@ -163,8 +208,8 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                                      "the parking effort overflows at %.1f deg road-wheel angle "
                                      "(front.tyre.parking_torque %g N*m)",
                                      pp->road_wheel_angle_rad * KCS_DEG_PER_RAD, v->front.parking_torque_nm);
-            if (pp->steering_wheel_torque_nm > out->parking_peak_torque_nm)
-                out->parking_peak_torque_nm = pp->steering_wheel_torque_nm;
+            if (pp->steering_wheel_torque_nm > out->s.parking_peak_torque_nm)
+                out->s.parking_peak_torque_nm = pp->steering_wheel_torque_nm;
             if (pp->road_wheel_angle_rad >= 3.0 * KCS_PARKING_BUILDUP_RAD) {
                 sum += pp->steering_wheel_torque_nm;
                 lo = fmin(lo, pp->steering_wheel_torque_nm);
@@ -172,8 +217,8 @@ int kcs_steering_curves_compute(kcs_steering_curves *out, const kcs_vehicle *v,
                 n++;
             }
         }
-        out->parking_plateau_torque_nm = n ? sum / (double)n : (double)NAN;
-        out->parking_plateau_spread_nm = n ? hi - lo : (double)NAN;
+        out->s.parking_plateau_torque_nm = n ? sum / (double)n : (double)NAN;
+        out->s.parking_plateau_spread_nm = n ? hi - lo : (double)NAN;
     }
     return KCS_OK;
 }

@@ -268,50 +268,64 @@ static void run_sweep(const kcs_vehicle *v)
 
 static void run_steering(const kcs_vehicle *v)
 {
-    static kcs_steering_curves c;
+    kcs_steering_curves *res = kcs_steering_curves_new();
+    require(res != NULL, "the curve set is allocated");
     kcs_error e;
     memset(&e, 0, sizeof e);
-    int rc = kcs_steering_curves_compute(&c, v, NULL, &e);
+    int rc = kcs_steering_curves_compute(res, v, NULL, &e);
     if (rc != KCS_OK) {
+        kcs_steering_curves_free(res);
         failed("steering", rc, &e);
         return;
     }
-    FINITE(c.torque_gradient_0g_nm_per_mps2, "the 0 g torque gradient");
-    FINITE(c.torque_gradient_01g_nm_per_mps2, "the 0.1 g torque gradient");
-    for (size_t i = 0; i < c.ay_n; i++) {
-        const kcs_steering_ay *a = &c.ay[i];
+    const kcs_steering_curve_summary *c = kcs_steering_curves_summary(res);
+    size_t n_ay, n_valve, n_parking;
+    const kcs_steering_ay *ay = kcs_steering_curves_ay(res, &n_ay);
+    const kcs_valve_sample *valve = kcs_steering_curves_valve(res, &n_valve);
+    const kcs_parking_point *parking = kcs_steering_curves_parking(res, &n_parking);
+    FINITE(c->torque_gradient_0g_nm_per_mps2, "the 0 g torque gradient");
+    FINITE(c->torque_gradient_01g_nm_per_mps2, "the 0.1 g torque gradient");
+    for (size_t i = 0; i < n_ay; i++) {
+        const kcs_steering_ay *a = &ay[i];
         FINITE(a->point.steering_wheel_torque_nm, "a steering-wheel torque");
         FINITE(a->point.assist_pressure_pa, "an assist pressure");
         FINITE(a->steering_wheel_angle_rad, "a steering-wheel angle");
         FINITE(a->understeer_rad_per_mps2, "a steering understeer");
     }
-    for (size_t i = 0; i < c.valve_n; i++)
-        FINITE(c.valve[i].assist_pressure_pa, "a valve-curve pressure");
-    for (size_t i = 0; i < c.parking_n; i++)
-        FINITE(c.parking[i].steering_wheel_torque_nm, "a parking torque");
+    for (size_t i = 0; i < n_valve; i++)
+        FINITE(valve[i].assist_pressure_pa, "a valve-curve pressure");
+    for (size_t i = 0; i < n_parking; i++)
+        FINITE(parking[i].steering_wheel_torque_nm, "a parking torque");
+    kcs_steering_curves_free(res);
 }
 
 static void run_oncentre(const kcs_vehicle *v)
 {
-    static kcs_oncentre_result r;
+    kcs_oncentre_result *res = kcs_oncentre_result_new();
+    require(res != NULL, "the result is allocated");
     kcs_error e;
     memset(&e, 0, sizeof e);
-    int rc = kcs_oncentre_compute(&r, v, NULL, &e);
+    int rc = kcs_oncentre_compute(res, v, NULL, &e);
     if (rc != KCS_OK) {
+        kcs_oncentre_result_free(res);
         failed("oncentre", rc, &e);
         return;
     }
-    const kcs_oncentre_metrics *q = &r.quasi_static;
+    const kcs_oncentre_summary *r = kcs_oncentre_result_summary(res);
+    size_t n;
+    const kcs_oncentre_sample *loop = kcs_oncentre_result_loop(res, &n);
+    const kcs_oncentre_metrics *q = &r->quasi_static;
     FINITE(q->sensitivity_0g_mps2_per_rad, "the 0 g sensitivity");
     FINITE(q->torque_gradient_0g_nm_per_mps2, "the on-centre torque gradient");
     FINITE(q->steering_stiffness_nm_per_rad, "the steering stiffness");
     FINITE(q->yaw_gain_per_s, "the yaw-rate gain");
-    FINITE(r.swa_amplitude_rad, "the weave amplitude");
-    require(r.n <= KCS_ONCENTRE_SAMPLES_MAX, "the loop stays in its buffer");
-    for (size_t i = 0; i < r.n; i++) {
-        FINITE(r.loop[i].lateral_acceleration_mps2, "a weave ay");
-        FINITE(r.loop[i].steering_wheel_torque_nm, "a weave torque");
+    FINITE(r->swa_amplitude_rad, "the weave amplitude");
+    require(n <= KCS_ONCENTRE_SAMPLES_MAX, "the loop stays in its buffer");
+    for (size_t i = 0; i < n; i++) {
+        FINITE(loop[i].lateral_acceleration_mps2, "a weave ay");
+        FINITE(loop[i].steering_wheel_torque_nm, "a weave torque");
     }
+    kcs_oncentre_result_free(res);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

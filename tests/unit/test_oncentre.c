@@ -88,9 +88,15 @@ static kcs_vehicle assisted_vehicle(void)
     return v;
 }
 
+/* The scalars of @p r. */
+static const kcs_oncentre_summary *summ(const kcs_oncentre_result *r)
+{
+    return kcs_oncentre_result_summary(r);
+}
+
 static kcs_oncentre_result *run(const kcs_vehicle *v, const kcs_oncentre_opts *o)
 {
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     CHECK(r != NULL);
     if (r)
@@ -196,15 +202,15 @@ static void check_weave_linear(const kcs_vehicle *v, double U, double f)
     if (!r)
         return;
     const predicted p = predict(v, U, f, peak);
-    const kcs_oncentre_metrics *w = &r->weave;
+    const kcs_oncentre_metrics *w = &summ(r)->weave;
     /* Sampling 360 per cycle with linear interpolation: the chord error at a crossing
      * or at the sampled peak is ~ (2 pi/360)^2/8 = 4e-5 of the amplitude (observed
      * 3e-5 on the peak and the widths, 1e-4 on a slope read across +-0.01 g at 0.1 g,
      * where the samples are sparser in ay); the ODE tolerance (1e-9) is far below. */
     const double tol = 2e-4;
-    CHECK_REL(r->swa_amplitude_rad, p.amp_swa, 1e-12);
-    CHECK_REL(r->weave_peak_ay_mps2, p.peak_ay, tol);
-    CHECK_REL(r->weave_ay_lag_s, p.lag_s, tol);
+    CHECK_REL(summ(r)->swa_amplitude_rad, p.amp_swa, 1e-12);
+    CHECK_REL(summ(r)->weave_peak_ay_mps2, p.peak_ay, tol);
+    CHECK_REL(summ(r)->weave_ay_lag_s, p.lag_s, tol);
     CHECK_REL(w->sensitivity_0g_mps2_per_rad, p.sens, tol);
     CHECK_REL(w->sensitivity_01g_mps2_per_rad, p.sens, tol);
     CHECK_REL(w->torque_gradient_0g_nm_per_mps2, p.tg, tol);
@@ -217,10 +223,10 @@ static void check_weave_linear(const kcs_vehicle *v, double U, double f)
     CHECK_REL(w->steering_stiffness_nm_per_rad, p.stiff, tol);
     CHECK_REL(w->yaw_gain_per_s, p.yaw, tol);
     kcst_note("f %.3g Hz: lag %.4f s, hysteresis %.3f deg, SS %.4f vs steady %.4f g/100deg",
-              f, r->weave_ay_lag_s, w->hysteresis_rad / DEG,
+              f, summ(r)->weave_ay_lag_s, w->hysteresis_rad / DEG,
               w->sensitivity_0g_mps2_per_rad * DEG / G * 100.0,
-              r->quasi_static.sensitivity_0g_mps2_per_rad * DEG / G * 100.0);
-    free(r);
+              summ(r)->quasi_static.sensitivity_0g_mps2_per_rad * DEG / G * 100.0);
+    kcs_oncentre_result_free(r);
 }
 
 static void test_weave_rigid(void)
@@ -268,7 +274,7 @@ static void test_weave_equals_quasi_static(void)
      * valve curve's straight centre (curve.h) it is the band slope. */
     const double tol = dyn + 2e-3;
     kcst_note("dynamic part at %.3g Hz: %.2e; phase %.3f deg", f, dyn, phi / DEG);
-    const kcs_oncentre_metrics *q = &r->quasi_static, *w = &r->weave;
+    const kcs_oncentre_metrics *q = &summ(r)->quasi_static, *w = &summ(r)->weave;
     CHECK(q->torque_gradient_0g_nm_per_mps2 > q->torque_gradient_01g_nm_per_mps2);
     CHECK_REL(w->sensitivity_0g_mps2_per_rad, q->sensitivity_0g_mps2_per_rad, tol);
     CHECK_REL(w->sensitivity_01g_mps2_per_rad, q->sensitivity_01g_mps2_per_rad, tol);
@@ -283,15 +289,15 @@ static void test_weave_equals_quasi_static(void)
     kcs_oncentre_opts o2 = {.speed_mps = U, .frequency_hz = 0.2};
     kcs_oncentre_result *r2 = run(&v, &o2);
     if (r2) {
-        const kcs_oncentre_metrics *w2 = &r2->weave;
+        const kcs_oncentre_metrics *w2 = &summ(r2)->weave;
         CHECK(fabs(w->hysteresis_rad) < 0.15 * fabs(w2->hysteresis_rad));
         CHECK(fabs(w->torque_at_0g_nm) < 0.15 * fabs(w2->torque_at_0g_nm));
         CHECK(fabs(w->ay_deadband_mps2) < 0.15 * fabs(w2->ay_deadband_mps2));
         CHECK(fabs(w->torque_deadband_rad) < 0.15 * fabs(w2->torque_deadband_rad));
-        CHECK(w->hysteresis_rad < 1.05 * 2.0 * r->swa_amplitude_rad * sin(phi));
-        free(r2);
+        CHECK(w->hysteresis_rad < 1.05 * 2.0 * summ(r)->swa_amplitude_rad * sin(phi));
+        kcs_oncentre_result_free(r2);
     }
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 /* Column friction does not move the vehicle: it adds exactly T_col to the half-width. */
@@ -305,23 +311,23 @@ static void test_column_friction(void)
     kcs_oncentre_result *r1 = run(&v, &o);
     if (!r0 || !r1)
         goto out;
-    CHECK_REL(r1->quasi_static.torque_at_0g_nm, 0.6173, 1e-12);
-    CHECK_ABS(r1->quasi_static.hysteresis_rad, 0.0, 1e-15);
+    CHECK_REL(summ(r1)->quasi_static.torque_at_0g_nm, 0.6173, 1e-12);
+    CHECK_ABS(summ(r1)->quasi_static.hysteresis_rad, 0.0, 1e-15);
     /* Frictionless weave: T leads ay (the yaw-acceleration share of the front force),
      * the way friction opens the loop, so friction adds to the half-width. */
-    CHECK(r0->weave.torque_at_0g_nm > 0.0);
-    CHECK_ABS(r1->weave.torque_at_0g_nm, r0->weave.torque_at_0g_nm + 0.6173, 1e-9);
-    CHECK_REL(r1->weave.hysteresis_rad, r0->weave.hysteresis_rad, 1e-9);
-    CHECK_REL(r1->weave.sensitivity_0g_mps2_per_rad, r0->weave.sensitivity_0g_mps2_per_rad,
+    CHECK(summ(r0)->weave.torque_at_0g_nm > 0.0);
+    CHECK_ABS(summ(r1)->weave.torque_at_0g_nm, summ(r0)->weave.torque_at_0g_nm + 0.6173, 1e-9);
+    CHECK_REL(summ(r1)->weave.hysteresis_rad, summ(r0)->weave.hysteresis_rad, 1e-9);
+    CHECK_REL(summ(r1)->weave.sensitivity_0g_mps2_per_rad, summ(r0)->weave.sensitivity_0g_mps2_per_rad,
               1e-9);
-    CHECK_REL(r1->weave.torque_gradient_0g_nm_per_mps2,
-              r0->weave.torque_gradient_0g_nm_per_mps2, 1e-6);
+    CHECK_REL(summ(r1)->weave.torque_gradient_0g_nm_per_mps2,
+              summ(r0)->weave.torque_gradient_0g_nm_per_mps2, 1e-6);
     /* ay deadband: the two branches, T_0 apart, cross zero 2 T_0 / (dT/day) apart. */
-    const double tg = r1->quasi_static.torque_gradient_0g_nm_per_mps2;
-    CHECK_REL(r1->quasi_static.ay_deadband_mps2, 2.0 * 0.6173 / tg, 1e-9);
+    const double tg = summ(r1)->quasi_static.torque_gradient_0g_nm_per_mps2;
+    CHECK_REL(summ(r1)->quasi_static.ay_deadband_mps2, 2.0 * 0.6173 / tg, 1e-9);
 out:
-    free(r0);
-    free(r1);
+    kcs_oncentre_result_free(r0);
+    kcs_oncentre_result_free(r1);
 }
 
 /* Rack friction through a manual compliant steering, by hand. */
@@ -339,25 +345,25 @@ static void test_rack_friction(void)
     if (!r0 || !r1)
         goto out;
     /* At the wheel, manual: F r_p (arm = N r_p, T = F arm / N). */
-    CHECK_REL(r1->rack_friction_torque_nm, F * rp, 1e-12);
-    CHECK_REL(r1->quasi_static.torque_at_0g_nm, F * rp, 1e-12);
+    CHECK_REL(summ(r1)->rack_friction_torque_nm, F * rp, 1e-12);
+    CHECK_REL(summ(r1)->quasi_static.torque_at_0g_nm, F * rp, 1e-12);
     /* Hysteresis: the friction torque twists bar and column, its rack force the gear. */
     const double twist = F * rp * (DEG / 1.513 + DEG / 7.37 + DEG / 11.9);
-    CHECK_REL(r1->quasi_static.hysteresis_rad, 2.0 * twist, 1e-9);
+    CHECK_REL(summ(r1)->quasi_static.hysteresis_rad, 2.0 * twist, 1e-9);
     /* ay deadband: zero torque where F_f ay t_c = -F arm, F_f = m b / L. */
     const double ay0 = F * N * rp / (m * b / L * tc);
-    CHECK_REL(r1->quasi_static.ay_deadband_mps2, 2.0 * ay0, 1e-9);
+    CHECK_REL(summ(r1)->quasi_static.ay_deadband_mps2, 2.0 * ay0, 1e-9);
     /* There the equivalent force and the compliance steer vanish: SWA = N k_rest ay0. */
     const double k_rest = L / (U * U) + m * b / L / cf - m * a / L / cr;
-    CHECK_REL(r1->quasi_static.torque_deadband_rad, 2.0 * N * k_rest * ay0, 1e-9);
+    CHECK_REL(summ(r1)->quasi_static.torque_deadband_rad, 2.0 * N * k_rest * ay0, 1e-9);
     /* The weave adds its dynamic lag. Both effects are lags and add; the friction's
      * square wave excites a transient at each reversal that has decayed by the ay = 0
      * crossing a quarter cycle later (e^{-zeta wn 1.25 s} < 1e-2 here): 2 %. */
-    CHECK_REL(r1->weave.hysteresis_rad, r0->weave.hysteresis_rad + 2.0 * twist, 0.02);
-    CHECK_REL(r1->weave.torque_at_0g_nm, r0->weave.torque_at_0g_nm + F * rp, 0.02);
+    CHECK_REL(summ(r1)->weave.hysteresis_rad, summ(r0)->weave.hysteresis_rad + 2.0 * twist, 0.02);
+    CHECK_REL(summ(r1)->weave.torque_at_0g_nm, summ(r0)->weave.torque_at_0g_nm + F * rp, 0.02);
 out:
-    free(r0);
-    free(r1);
+    kcs_oncentre_result_free(r0);
+    kcs_oncentre_result_free(r1);
 }
 
 /* The loops widen as the friction grows. */
@@ -372,8 +378,8 @@ static void test_friction_monotone(void)
         kcs_oncentre_result *r = run(&v, NULL);
         if (!r)
             return;
-        const double now[4] = {r->weave.torque_at_0g_nm, r->weave.ay_deadband_mps2,
-                               r->weave.torque_deadband_rad, r->weave.hysteresis_rad};
+        const double now[4] = {summ(r)->weave.torque_at_0g_nm, summ(r)->weave.ay_deadband_mps2,
+                               summ(r)->weave.torque_deadband_rad, summ(r)->weave.hysteresis_rad};
         kcst_note("friction x%.1f: T0 %.4f N*m, ay deadband %.4f g, torque deadband %.3f deg, "
                   "hysteresis %.3f deg", scale[k], now[0], now[1] / G, now[2] / DEG, now[3] / DEG);
         for (size_t i = 0; i < 4; i++)
@@ -382,10 +388,10 @@ static void test_friction_monotone(void)
         if (k == 2) {
             /* Torque at 0 g: the friction at the wheel plus the frictionless weave's
              * dynamic half-width, within the assist's change over the branches. */
-            CHECK(r->weave.torque_at_0g_nm > 0.41 + r->rack_friction_torque_nm);
-            CHECK(r->quasi_static.torque_at_0g_nm > 0.41);
+            CHECK(summ(r)->weave.torque_at_0g_nm > 0.41 + summ(r)->rack_friction_torque_nm);
+            CHECK(summ(r)->quasi_static.torque_at_0g_nm > 0.41);
         }
-        free(r);
+        kcs_oncentre_result_free(r);
     }
 }
 
@@ -410,7 +416,7 @@ static void test_loop_cross(void)
 static void test_errors(void)
 {
     kcs_vehicle v = linear_vehicle();
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
@@ -428,7 +434,7 @@ static void test_errors(void)
     v.rear.axle_cornering_stiffness_n_per_rad = 1100.0 / DEG;
     o = (kcs_oncentre_opts){.speed_mps = 60.0};
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 /* The weave's default evaluation budget (oncentre.h), by hand: 20000 + 20 x cycles x
@@ -447,29 +453,29 @@ static void test_budget_default(void)
     /* A complex pair has |lambda| = sqrt(det); real roots the larger magnitude. */
     const double lambda = disc < 0.0 ? sqrt(det) : (fabs(tr) + sqrt(disc)) / 2.0;
     const double want = 20000.0 + 20.0 * 3.0 * 360.0 + 200.0 * 3.0 * 5.0 * lambda;
-    kcst_note("budget %zu evaluations for %zu used (|lambda| %.4f 1/s)", r->max_evaluations,
-              r->rhs_evaluations, lambda);
-    CHECK_ABS((double)r->max_evaluations, floor(want), 1.0);
-    CHECK(r->rhs_evaluations < r->max_evaluations / 4);
-    free(r);
+    kcst_note("budget %zu evaluations for %zu used (|lambda| %.4f 1/s)", summ(r)->max_evaluations,
+              summ(r)->rhs_evaluations, lambda);
+    CHECK_ABS((double)summ(r)->max_evaluations, floor(want), 1.0);
+    CHECK(summ(r)->rhs_evaluations < summ(r)->max_evaluations / 4);
+    kcs_oncentre_result_free(r);
 }
 
 /* The evaluation bound: a weave held to 500 evaluations stops at exactly 500. */
 static void test_step_limit(void)
 {
     kcs_vehicle v = assisted_vehicle();
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
     kcs_oncentre_opts o = {.max_evaluations = 500};
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
-    CHECK(r->rhs_evaluations == 500);
+    CHECK(summ(r)->rhs_evaluations == 500);
     CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
     CHECK(strstr(e.message, " s of 15 s: it needs more than 500 evaluations (its dynamics are "
                             "too fast for the weave: check the steering's frictions and "
                             "stiffnesses and the vehicle's inertia)"));
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 /* An absurd rack friction makes the weave stiff beyond any step (the friction force
@@ -479,7 +485,7 @@ static void test_min_step(void)
 {
     kcs_vehicle v = compliant_vehicle();
     v.steering.rack_friction_n = 1e20;
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
@@ -487,9 +493,9 @@ static void test_min_step(void)
     CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
     CHECK(strstr(e.message, " s of 15 s: its step fell below 5e-09 s (the steering makes it "
                             "too stiff to integrate; check its frictions and stiffnesses)"));
-    CHECK(r->rhs_evaluations < r->max_evaluations);
-    kcst_note("%s (%zu evaluations)", e.message, r->rhs_evaluations);
-    free(r);
+    CHECK(summ(r)->rhs_evaluations < summ(r)->max_evaluations);
+    kcst_note("%s (%zu evaluations)", e.message, summ(r)->rhs_evaluations);
+    kcs_oncentre_result_free(r);
 }
 
 /* Without a least step the same weave is held by its evaluation budget instead. */
@@ -497,24 +503,24 @@ static void test_huge_friction(void)
 {
     kcs_vehicle v = compliant_vehicle();
     v.steering.rack_friction_n = 1e20;
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
     kcs_oncentre_opts o = {.min_step_s = 1e-300};
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
-    CHECK(r->max_evaluations > 20000 && r->rhs_evaluations == r->max_evaluations);
+    CHECK(summ(r)->max_evaluations > 20000 && summ(r)->rhs_evaluations == summ(r)->max_evaluations);
     char want[128];
-    snprintf(want, sizeof want, "it needs more than %zu evaluations", r->max_evaluations);
+    snprintf(want, sizeof want, "it needs more than %zu evaluations", summ(r)->max_evaluations);
     CHECK(strstr(e.message, want));
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 /* The stop flag abandons the weave at its first evaluation, and only while it is set. */
 static void test_stop_flag(void)
 {
     kcs_vehicle v = assisted_vehicle();
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     static volatile sig_atomic_t flag;
     if (!r)
@@ -524,20 +530,20 @@ static void test_stop_flag(void)
     CHECK(kcs_stop_requested() == 1);
     CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_EINTR, &e);
     CHECK_STR(e.message, "interrupted");
-    CHECK(r->rhs_evaluations == 0);
+    CHECK(summ(r)->rhs_evaluations == 0);
     flag = 0;
     CHECK_OK(kcs_oncentre_compute(r, &v, NULL, &e), &e);
     kcs_stop_flag_set(NULL);
     flag = 1;
     CHECK(kcs_stop_requested() == 0);
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 /* The weave's frequency and speed ranges (oncentre.h), with the value in the message. */
 static void test_ranges(void)
 {
     kcs_vehicle v = linear_vehicle();
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
@@ -554,7 +560,7 @@ static void test_ranges(void)
     CHECK_OK(kcs_oncentre_quasi_static(&q, &v, &o, &e), &e); /* no integration: no range */
     o = (kcs_oncentre_opts){.frequency_hz = 0.01, .speed_mps = 1.0};
     CHECK_OK(kcs_oncentre_compute(r, &v, &o, &e), &e); /* the range's ends are in it */
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 /* A design whose dynamics are far faster than the weave (found by fuzz_physics: the sedan
@@ -565,13 +571,13 @@ static void test_weave_work_bound(void)
 {
     kcs_vehicle v = assisted_vehicle();
     v.yaw_inertia_kgm2 = 0.5;
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     CHECK(r != NULL);
     if (!r)
         return;
     kcs_error e;
     CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENOCONVERGE, &e);
-    CHECK(r->max_evaluations == 191600 && r->rhs_evaluations == 191600);
+    CHECK(summ(r)->max_evaluations == 191600 && summ(r)->rhs_evaluations == 191600);
     CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
     CHECK(strstr(e.message, " s of 15 s: it needs more than 191600 evaluations (its dynamics are "
                             "too fast for the weave: check the steering's frictions and "
@@ -579,7 +585,7 @@ static void test_weave_work_bound(void)
     kcst_note("%s", e.message);
     kcs_oncentre_metrics q;
     CHECK_OK(kcs_oncentre_quasi_static(&q, &v, NULL, &e), &e);
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 /* A finite but absurd understeer gradient (fuzz_physics: lateral_force_steer 1.7e308 deg/kN)
@@ -588,14 +594,14 @@ static void test_amplitude_overflow(void)
 {
     kcs_vehicle v = assisted_vehicle();
     v.front.lateral_force_steer_rad_per_n = 3e303;
-    kcs_oncentre_result *r = malloc(sizeof *r);
+    kcs_oncentre_result *r = kcs_oncentre_result_new();
     CHECK(r != NULL);
     if (!r)
         return;
     kcs_error e;
     CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ERANGE, &e);
     CHECK_STR(e.message, "the weave's steering-wheel amplitude overflows: the understeer gradient is out of range");
-    free(r);
+    kcs_oncentre_result_free(r);
 }
 
 int main(void)

@@ -23,6 +23,31 @@
 #define MPA 1e6
 
 /* test_budget.c's sedan-like vehicle: the same "high-entropy" values, set in SI. */
+/* A curve set read through its accessors, under the names the checks below use. */
+typedef struct curve_view {
+    size_t valve_n, ay_n, parking_n;
+    const kcs_valve_sample *valve;
+    const kcs_steering_ay *ay;
+    const kcs_parking_point *parking;
+    double torque_gradient_0g_nm_per_mps2, torque_gradient_01g_nm_per_mps2;
+    double parking_peak_torque_nm, parking_plateau_torque_nm, parking_plateau_spread_nm;
+} curve_view;
+
+static curve_view view(const kcs_steering_curves *r)
+{
+    const kcs_steering_curve_summary *s = kcs_steering_curves_summary(r);
+    curve_view c = {0};
+    c.valve = kcs_steering_curves_valve(r, &c.valve_n);
+    c.ay = kcs_steering_curves_ay(r, &c.ay_n);
+    c.parking = kcs_steering_curves_parking(r, &c.parking_n);
+    c.torque_gradient_0g_nm_per_mps2 = s->torque_gradient_0g_nm_per_mps2;
+    c.torque_gradient_01g_nm_per_mps2 = s->torque_gradient_01g_nm_per_mps2;
+    c.parking_peak_torque_nm = s->parking_peak_torque_nm;
+    c.parking_plateau_torque_nm = s->parking_plateau_torque_nm;
+    c.parking_plateau_spread_nm = s->parking_plateau_spread_nm;
+    return c;
+}
+
 static kcs_vehicle test_vehicle(void)
 {
     kcs_vehicle v;
@@ -159,9 +184,11 @@ static void test_assist_monotone(void)
     CHECK_REL(kcs_steering_assist_pressure(&v.steering, 4.0, 25.0, NULL), 2.6 * MPA, 1e-15);
     CHECK_REL(kcs_steering_assist_pressure(&v.steering, 7.5, 25.0, NULL), 8.6 * MPA, 1e-15);
     /* The curve set's valve samples rise too, and total = manual + assist. */
-    static kcs_steering_curves c;
+    kcs_steering_curves *res = kcs_steering_curves_new();
+    curve_view c = {0};
     kcs_error e;
-    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+    CHECK_OK(kcs_steering_curves_compute(res, &v, NULL, &e), &e);
+    c = view(res);
     CHECK(c.valve_n == 61);
     ok = 1;
     for (size_t i = 1; i < c.valve_n; i++) {
@@ -173,6 +200,7 @@ static void test_assist_monotone(void)
     CHECK_REL(c.valve[60].valve_angle_rad, 6.0 / KTB, 1e-15);
     CHECK_REL(c.valve[60].assist_force_n, AP * 8.6 * MPA, 1e-15);
     CHECK_REL(c.valve[60].manual_force_n, 6.0 / RP, 1e-15);
+    kcs_steering_curves_free(res);
 }
 
 static void test_torque_gradient_falls(void)
@@ -195,8 +223,10 @@ static void test_torque_gradient_falls(void)
               a3.torque_gradient_nm_per_mps2 * G);
     /* Seed 002 shapes over the sweep: torque and force rise, the gradient and the steering
      * understeer fall from 0.1 g on (the valve gain grows with torque). */
-    static kcs_steering_curves c;
-    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+    kcs_steering_curves *res = kcs_steering_curves_new();
+    curve_view c = {0};
+    CHECK_OK(kcs_steering_curves_compute(res, &v, NULL, &e), &e);
+    c = view(res);
     CHECK(c.ay_n == 101);
     CHECK_REL(c.ay[100].ay_mps2, G, 1e-15);
     int ok = 1;
@@ -212,6 +242,7 @@ static void test_torque_gradient_falls(void)
     CHECK(ok);
     CHECK_REL(c.torque_gradient_0g_nm_per_mps2, g0, 1e-13);
     CHECK_REL(c.torque_gradient_01g_nm_per_mps2, a1.torque_gradient_nm_per_mps2, 1e-15);
+    kcs_steering_curves_free(res);
 }
 
 static void test_relief_clamp(void)
@@ -373,8 +404,10 @@ static void test_parking(void)
     CHECK_REL(p.steering_wheel_angle_rad, ARM * sin(1.0 * DEG) / RP + p.torsion_bar_torque_nm / KTB, 1e-13);
     /* With assist: a plateau. Beyond 3 build-up angles the torque stays within 2-5 N*m
      * (seed 002) and varies by less than 15 %. */
-    static kcs_steering_curves c;
-    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+    kcs_steering_curves *res = kcs_steering_curves_new();
+    curve_view c = {0};
+    CHECK_OK(kcs_steering_curves_compute(res, &v, NULL, &e), &e);
+    c = view(res);
     CHECK(c.parking_n == 81);
     CHECK_REL(c.parking[80].road_wheel_angle_rad, 40.0 * DEG, 1e-14);
     CHECK(c.parking_plateau_torque_nm > 2.0 && c.parking_peak_torque_nm < 5.0);
@@ -384,7 +417,8 @@ static void test_parking(void)
     /* Manual: rises all the way to lock, T = 2 M_p tanh(delta/delta_0) / (N cos delta). */
     v.steering.valve_curve.n = 0;
     v.steering.rack_piston_area_m2 = 0.0;
-    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+    CHECK_OK(kcs_steering_curves_compute(res, &v, NULL, &e), &e);
+    c = view(res);
     int ok = 1;
     for (size_t i = 1; i < c.parking_n; i++)
         ok &= c.parking[i].steering_wheel_torque_nm > c.parking[i - 1].steering_wheel_torque_nm;
@@ -408,7 +442,8 @@ static void test_parking(void)
     CHECK_STATUS(kcs_steering_parking(&p, &v, -0.1, &e), KCS_EINVAL, &e);
     kcs_steering_curve_opts o = {0};
     o.parking_step_rad = 0.01 * DEG;
-    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, &o, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_steering_curves_compute(res, &v, &o, &e), KCS_EINVAL, &e);
+    kcs_steering_curves_free(res);
 }
 
 /* A parking torque the loader accepts but no arithmetic survives (fuzz_physics: 1.7e308 N*m
@@ -417,13 +452,14 @@ static void test_parking_overflow(void)
 {
     kcs_vehicle v = test_vehicle();
     v.front.parking_torque_nm = 1.7e308;
-    static kcs_steering_curves c;
+    kcs_steering_curves *res = kcs_steering_curves_new();
     kcs_error e;
-    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STATUS(kcs_steering_curves_compute(res, &v, NULL, &e), KCS_ERANGE, &e);
     CHECK_STR(e.message, "the parking effort overflows at 0.0 deg road-wheel angle "
                          "(front.tyre.parking_torque 1.7e+308 N*m)");
     v.front.parking_torque_nm = 200.0;
-    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+    CHECK_OK(kcs_steering_curves_compute(res, &v, NULL, &e), &e);
+    kcs_steering_curves_free(res);
 }
 
 /* A ratio the loader accepts (> 0) but whose steering arm underflows (fuzz_physics: 2.4e-306
@@ -451,19 +487,20 @@ static void test_swa_overflow(void)
 {
     kcs_vehicle v = test_vehicle();
     v.front.lateral_force_steer_rad_per_n = 1e305;
-    static kcs_steering_curves c;
+    kcs_steering_curves *res = kcs_steering_curves_new();
     kcs_error e;
-    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STATUS(kcs_steering_curves_compute(res, &v, NULL, &e), KCS_ERANGE, &e);
     CHECK(strncmp(e.message, "the steering-wheel angle overflows at ", 38) == 0);
     CHECK(strstr(e.message, " g: the understeer gradient is out of range") != NULL);
     kcst_note("%s", e.message);
     /* Larger: the budget's lateral_force_steer row itself is not finite, and the budget says
      * so at that key before any steering-wheel angle is formed (inf x 0 at 0 g). */
     v.front.lateral_force_steer_rad_per_n = 1e306;
-    CHECK(kcs_steering_curves_compute(&c, &v, NULL, &e) != KCS_OK);
+    CHECK(kcs_steering_curves_compute(res, &v, NULL, &e) != KCS_OK);
     CHECK_STR(e.message, "front cornering compliance cannot be computed: its lateral_force_steer "
                          "row is not a finite number (a value far outside the range of road vehicles)");
     CHECK_STR(e.key[0], "front.lateral_force_steer");
+    kcs_steering_curves_free(res);
 }
 
 /* A lock the loader accepts (> 0) but the parking table cannot reach in its default 0.5 deg
@@ -473,12 +510,13 @@ static void test_lock_beyond_table(void)
     kcs_vehicle v = test_vehicle();
     v.front.parking_torque_nm = 200.0;
     v.steering.lock_rad = 120.0 * DEG;
-    static kcs_steering_curves c;
+    kcs_steering_curves *res = kcs_steering_curves_new();
     kcs_error e;
-    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STATUS(kcs_steering_curves_compute(res, &v, NULL, &e), KCS_ERANGE, &e);
     CHECK_STR(e.message, "steering.lock (120 deg) is beyond the parking table: at most 100 deg in 0.5 deg steps");
     v.steering.lock_rad = 100.0 * DEG;
-    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+    CHECK_OK(kcs_steering_curves_compute(res, &v, NULL, &e), &e);
+    kcs_steering_curves_free(res);
 }
 
 /* A rack friction the loader accepts (1.7e308 N, fuzz_physics) gives torques that are finite
@@ -487,13 +525,14 @@ static void test_friction_overflow(void)
 {
     kcs_vehicle v = test_vehicle();
     v.steering.rack_friction_n = 1.7e308;
-    static kcs_steering_curves c;
+    kcs_steering_curves *res = kcs_steering_curves_new();
     kcs_error e;
-    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_ERANGE, &e);
+    CHECK_STATUS(kcs_steering_curves_compute(res, &v, NULL, &e), KCS_ERANGE, &e);
     char want[160];
     snprintf(want, sizeof want, "the steering-wheel torque overflows at 0.00 g (steering.rack_friction "
              "1.7e+308 N, steering.column_friction %g N*m)", v.steering.column_friction_nm);
     CHECK_STR(e.message, want);
+    kcs_steering_curves_free(res);
 }
 
 static void test_no_ratio(void)
@@ -501,13 +540,14 @@ static void test_no_ratio(void)
     kcs_vehicle v = test_vehicle();
     v.steering.ratio = 0.0;
     v.steering.steering_arm_m = 0.0;
-    static kcs_steering_curves c;
+    kcs_steering_curves *res = kcs_steering_curves_new();
     kcs_error e;
-    CHECK_STATUS(kcs_steering_curves_compute(&c, &v, NULL, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_steering_curves_compute(res, &v, NULL, &e), KCS_EINVAL, &e);
     CHECK(strstr(e.message, "steering ratio") != NULL);
     /* A steering arm with the rack gain gives the ratio. */
     v.steering.steering_arm_m = 0.12;
     CHECK_REL(kcs_steering_ratio(&v.steering), 0.12 / RP, 1e-15);
+    kcs_steering_curves_free(res);
 }
 
 static void test_sedan(void)
@@ -556,10 +596,13 @@ static void test_sedan(void)
     CHECK_ABS(a.understeer_rad_per_mps2 * G / DEG, 1.126, 0.0005);
     /* The proposed parking torque (200 N*m per tyre, docs/steering.md) gives the seed plateau. */
     v.front.parking_torque_nm = 200.0;
-    static kcs_steering_curves c;
-    CHECK_OK(kcs_steering_curves_compute(&c, &v, NULL, &e), &e);
+    kcs_steering_curves *res = kcs_steering_curves_new();
+    curve_view c = {0};
+    CHECK_OK(kcs_steering_curves_compute(res, &v, NULL, &e), &e);
+    c = view(res);
     CHECK(c.parking_plateau_torque_nm > 2.0 && c.parking_peak_torque_nm < 5.0);
     CHECK(c.torque_gradient_0g_nm_per_mps2 > c.torque_gradient_01g_nm_per_mps2);
+    kcs_steering_curves_free(res);
 }
 
 /* A valve curve that is not a function (a NaN pressure, which validation rejects in a
@@ -617,11 +660,13 @@ static void test_torque_gradient_shared(void)
         if (!d)
             continue;
         const kcs_vehicle *v = kcs_design_vehicle(d);
-        static kcs_steering_curves c;
+        kcs_steering_curves *res = kcs_steering_curves_new();
+        curve_view c = {0};
         kcs_oncentre_metrics q;
         kcs_error e;
         double g = NAN;
-        CHECK_OK(kcs_steering_curves_compute(&c, v, NULL, &e), &e);
+        CHECK_OK(kcs_steering_curves_compute(res, v, NULL, &e), &e);
+        c = view(res);
         CHECK_OK(kcs_oncentre_quasi_static(&q, v, NULL, &e), &e);
         CHECK_OK(kcs_steering_torque_gradient(&g, v, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
         CHECK(c.torque_gradient_0g_nm_per_mps2 == q.torque_gradient_0g_nm_per_mps2);
@@ -636,6 +681,7 @@ static void test_torque_gradient_shared(void)
         CHECK_OK(kcs_steering_at_ay(&hi, v, 0.01 * G, KCS_REFERENCE_SPEED_MPS, 0.0, &e), &e);
         CHECK_REL((hi.point.steering_wheel_torque_nm - lo.point.steering_wheel_torque_nm) / (0.02 * G), g,
                   1e-9);
+        kcs_steering_curves_free(res);
         kcs_design_free(d);
     }
 }
