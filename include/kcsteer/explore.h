@@ -77,20 +77,32 @@ KCS_API int kcs_explore_plan_init(kcs_explore_plan *plan, const kcs_spec *spec,
 KCS_API int kcs_explore_samples(const kcs_explore_plan *plan, uint64_t first, size_t count,
                                 double *out, kcs_error *err);
 
-/** Running statistics of one scalar, constant memory. */
-typedef struct kcs_explore_stat {
+/** What a kcs_explore_stat has seen so far. */
+typedef struct kcs_explore_summary {
     uint64_t n;             ///< finite values seen
     uint64_t n_nan;         ///< non-finite values (a metric that does not exist, failures)
-    double mean, m2;        ///< Welford: m2 = sum of squared deviations
-    double min, max;
+    double mean;            ///< of the finite values (Welford); 0 when n is 0
+    double min, max;        ///< of the finite values; +HUGE_VAL, -HUGE_VAL when n is 0
     double lo, hi;          ///< histogram range, fixed before the run
     unsigned bins;          ///< histogram bins, 1 to KCS_EXPLORE_MAX_BINS
     uint64_t below, above;  ///< values outside [lo, hi], counted in the edge bins too
-    uint64_t fine[KCS_EXPLORE_MAX_BINS * KCS_EXPLORE_FINE]; ///< bins * KCS_EXPLORE_FINE used
-} kcs_explore_stat;
+} kcs_explore_summary;
 
-/** Reset @p s with a histogram of @p bins bins over [lo, hi] (widened when lo == hi). */
-KCS_API void kcs_explore_stat_init(kcs_explore_stat *s, double lo, double hi, unsigned bins);
+/**
+ * Running statistics of one scalar, constant memory: Welford's mean and sum of squared
+ * deviations, mergeable (Chan et al.), and a fine histogram of bins * KCS_EXPLORE_FINE
+ * cells for the quantiles (about 40 kB, so opaque: kcs_explore_stat_new(),
+ * kcs_explore_stat_free()).
+ */
+typedef struct kcs_explore_stat kcs_explore_stat;
+
+/** New statistics with a histogram of @p bins bins (clamped to 1..KCS_EXPLORE_MAX_BINS)
+ *  over [lo, hi] (widened when lo == hi, 0..1 when not finite); NULL when out of memory. */
+KCS_API kcs_explore_stat *kcs_explore_stat_new(double lo, double hi, unsigned bins);
+/** Free @p s; NULL is a no-op. */
+KCS_API void kcs_explore_stat_free(kcs_explore_stat *s);
+/** The counts, moments and range of @p s, owned by @p s (updated as values are added). */
+KCS_API const kcs_explore_summary *kcs_explore_stat_summary(const kcs_explore_stat *s);
 /** Add one value. */
 KCS_API void kcs_explore_stat_add(kcs_explore_stat *s, double x);
 /** Merge @p b into @p a (Chan et al. for mean and m2; same histogram range required). */

@@ -291,6 +291,8 @@ int cmd_explore(int argc, char **argv)
     }
     status = explore_run_explore(&c, &s, co.output, summary_path, jobs, progress);
 out:
+    for (size_t t = 0; s.stat && t < c.m; t++)
+        kcs_explore_stat_free(s.stat[t]);
     free(s.stat);
     kcs_spec_evaluator_free(c.ev);
     kcs_spec_free(spec);

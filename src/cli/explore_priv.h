@@ -32,7 +32,7 @@ typedef struct ctx {
 } ctx;
 
 typedef struct summary {
-    kcs_explore_stat *stat; /* m of them */
+    kcs_explore_stat **stat; /* m of them */
     uint64_t met[KCS_SPEC_MAX_TARGETS], met_all;
     double worst_margin[KCS_SPEC_MAX_TARGETS];
     uint64_t worst_index[KCS_SPEC_MAX_TARGETS];

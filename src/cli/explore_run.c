@@ -174,7 +174,7 @@ static void sink_add(sink *k, const char *row, size_t len, const double *val)
     fwrite(row, 1, len, k->out);
     int all = 1;
     for (size_t t = 0; t < c->m; t++) {
-        kcs_explore_stat_add(&s->stat[t], val[t]);
+        kcs_explore_stat_add(s->stat[t], val[t]);
         double mg = kcs_explore_margin(&c->spec->targets[t], val[t]);
         if (mg >= 0.0)
             s->met[t]++;
@@ -539,7 +539,8 @@ int explore_init_summary(summary *s, const ctx *c, unsigned bins)
     }
     for (size_t t = 0; t < c->m; t++) {
         double w = 0.1 * (hi[t] - lo[t]);
-        kcs_explore_stat_init(&s->stat[t], lo[t] - w, hi[t] + w, bins);
+        if (!(s->stat[t] = kcs_explore_stat_new(lo[t] - w, hi[t] + w, bins)))
+            return -1;
         s->worst_margin[t] = HUGE_VAL;
         s->worst_value[t] = (double)NAN;
     }

@@ -95,7 +95,8 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
     json_key(&j, "targets");
     json_begin_array(&j);
     for (size_t t = 0; t < c->m; t++) {
-        const kcs_explore_stat *st = &s->stat[t];
+        const kcs_explore_stat *st = s->stat[t];
+        const kcs_explore_summary *sm = kcs_explore_stat_summary(st);
         const kcs_spec_target *tg = &c->spec->targets[t];
         json_begin_object(&j);
         json_kv_str(&j, "metric", c->names[1][t]);
@@ -104,27 +105,27 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
         json_kv_num(&j, "max_wanted", tg->max);
         json_kv_num(&j, "probability", done ? (double)s->met[t] / (double)done : (double)NAN);
         json_key(&j, "count");
-        json_int(&j, (long)st->n);
+        json_int(&j, (long)sm->n);
         json_key(&j, "non_finite");
-        json_int(&j, (long)st->n_nan);
-        json_kv_num(&j, "min", st->min);
-        json_kv_num(&j, "max", st->max);
-        json_kv_num(&j, "mean", st->n ? st->mean : (double)NAN);
+        json_int(&j, (long)sm->n_nan);
+        json_kv_num(&j, "min", sm->min);
+        json_kv_num(&j, "max", sm->max);
+        json_kv_num(&j, "mean", sm->n ? sm->mean : (double)NAN);
         json_kv_num(&j, "stddev", kcs_explore_stat_stddev(st));
         for (size_t p = 0; p < 5; p++)
             json_kv_num(&j, pct_names[p], kcs_explore_stat_quantile(st, pcts[p]));
-        json_kv_num(&j, "percentile_resolution", (st->hi - st->lo) / (double)(st->bins * KCS_EXPLORE_FINE));
+        json_kv_num(&j, "percentile_resolution", (sm->hi - sm->lo) / (double)(sm->bins * KCS_EXPLORE_FINE));
         json_key(&j, "histogram");
         json_begin_object(&j);
-        json_kv_num(&j, "lo", st->lo);
-        json_kv_num(&j, "hi", st->hi);
+        json_kv_num(&j, "lo", sm->lo);
+        json_kv_num(&j, "hi", sm->hi);
         json_key(&j, "below");
-        json_int(&j, (long)st->below);
+        json_int(&j, (long)sm->below);
         json_key(&j, "above");
-        json_int(&j, (long)st->above);
+        json_int(&j, (long)sm->above);
         json_key(&j, "counts");
         json_begin_array(&j);
-        for (unsigned b = 0; b < st->bins; b++)
+        for (unsigned b = 0; b < sm->bins; b++)
             json_int(&j, (long)kcs_explore_stat_bin(st, b));
         json_end_array(&j);
         json_end_object(&j);
@@ -161,14 +162,15 @@ void explore_write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_
             "stddev", "P(met)");
     int none = 0;
     for (size_t t = 0; t < c->m; t++) {
-        const kcs_explore_stat *st = &s->stat[t];
-        const double v[6] = {st->min, kcs_explore_stat_quantile(st, 0.05),
+        const kcs_explore_stat *st = s->stat[t];
+        const kcs_explore_summary *sm = kcs_explore_stat_summary(st);
+        const double v[6] = {sm->min, kcs_explore_stat_quantile(st, 0.05),
                              kcs_explore_stat_quantile(st, 0.5), kcs_explore_stat_quantile(st, 0.95),
-                             st->max, kcs_explore_stat_stddev(st)};
+                             sm->max, kcs_explore_stat_stddev(st)};
         fprintf(f, "%-40s", c->names[1][t]);
         for (int q = 0; q < 6; q++) {
             /* No sample gave a finite value: say none, never nan or inf. */
-            if (isfinite(v[q]) && isfinite(st->min))
+            if (isfinite(v[q]) && isfinite(sm->min))
                 fprintf(f, " %11.*g", q == 5 ? 4 : 5, v[q]);
             else
                 fprintf(f, " %11s", "none"), none = 1;

@@ -201,7 +201,7 @@ static const char *method_name(kcs_explore_method m)
  * beyond it counted at the edges), then every sample is added in constant memory. */
 enum { EXPLORE_PILOT = 1000, EXPLORE_BINS = 20 };
 
-static void stats_from_pilot(kcs_explore_stat *st, size_t m, const double *pilot, size_t n0)
+static int stats_from_pilot(kcs_explore_stat **st, size_t m, const double *pilot, size_t n0)
 {
     for (size_t j = 0; j < m; j++) {
         double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -209,10 +209,12 @@ static void stats_from_pilot(kcs_explore_stat *st, size_t m, const double *pilot
             if (isfinite(pilot[k * m + j]))
                 lo = fmin(lo, pilot[k * m + j]), hi = fmax(hi, pilot[k * m + j]);
         double w = 0.1 * (hi - lo);
-        kcs_explore_stat_init(&st[j], lo - w, hi + w, EXPLORE_BINS);
+        if (!(st[j] = kcs_explore_stat_new(lo - w, hi + w, EXPLORE_BINS)))
+            return -1;
         for (size_t k = 0; k < n0; k++)
-            kcs_explore_stat_add(&st[j], pilot[k * m + j]);
+            kcs_explore_stat_add(st[j], pilot[k * m + j]);
     }
+    return 0;
 }
 
 void kcs_report__explore(rep *r, const kcs_spec *s)
@@ -233,7 +235,7 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
     size_t n0 = n < EXPLORE_PILOT ? n : EXPLORE_PILOT;
     double *x = malloc(KCS_EXPLORE_BLOCK * nf * sizeof *x);
     double *pilot = malloc(n0 * m * sizeof *pilot);
-    kcs_explore_stat *st = malloc(m * sizeof *st);
+    kcs_explore_stat **st = calloc(m, sizeof *st);
     kcs_spec_evaluator *ev = NULL;
     if (!x || !pilot || !st || kcs_spec_evaluator_new(&ev, s, NULL, NULL)) {
         free(x), free(pilot), free(st);
@@ -268,11 +270,13 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
                 if (i < n0)
                     pilot[i * m + j] = y;
                 else
-                    kcs_explore_stat_add(&st[j], y);
+                    kcs_explore_stat_add(st[j], y);
             }
             all_met += (size_t)all;
-            if (i + 1 == n0)
-                stats_from_pilot(st, m, pilot, n0);
+            if (i + 1 == n0 && stats_from_pilot(st, m, pilot, n0)) {
+                r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
+                goto out;
+            }
         }
     }
     if (o->explore == KCS_EXPLORE_MONTECARLO)
@@ -289,33 +293,35 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
     rdoc_table_begin(d, 8, hdr);
     for (size_t j = 0; j < m; j++) {
         const kcs_spec_target *t = &s->targets[j];
+        const kcs_explore_summary *sj = kcs_explore_stat_summary(st[j]);
         char name[96], range[96], pm[32], q[5][32];
         snprintf(name, sizeof name, "`%s`", t->name);
         target_range_text(range, sizeof range, t);
         snprintf(pm, sizeof pm, "%.4g %%", 100.0 * (double)met[j] / (double)n);
-        int any = st[j].n > 0;
-        rfmt(q[0], sizeof q[0], any ? st[j].min : (double)NAN, 5);
-        rfmt(q[1], sizeof q[1], any ? kcs_explore_stat_quantile(&st[j], 0.05) : (double)NAN, 5);
-        rfmt(q[2], sizeof q[2], any ? kcs_explore_stat_quantile(&st[j], 0.50) : (double)NAN, 5);
-        rfmt(q[3], sizeof q[3], any ? kcs_explore_stat_quantile(&st[j], 0.95) : (double)NAN, 5);
-        rfmt(q[4], sizeof q[4], any ? st[j].max : (double)NAN, 5);
+        int any = sj->n > 0;
+        rfmt(q[0], sizeof q[0], any ? sj->min : (double)NAN, 5);
+        rfmt(q[1], sizeof q[1], any ? kcs_explore_stat_quantile(st[j], 0.05) : (double)NAN, 5);
+        rfmt(q[2], sizeof q[2], any ? kcs_explore_stat_quantile(st[j], 0.50) : (double)NAN, 5);
+        rfmt(q[3], sizeof q[3], any ? kcs_explore_stat_quantile(st[j], 0.95) : (double)NAN, 5);
+        rfmt(q[4], sizeof q[4], any ? sj->max : (double)NAN, 5);
         rdoc_table_row(d, (const char *[]){name, range, pm, q[0], q[1], q[2], q[3], q[4]});
     }
     rdoc_table_end(d);
     /* Histograms drawn as steps, the target's limits marked. */
     for (size_t j = 0; j < m && d->status == KCS_OK; j++) {
         const kcs_spec_target *t = &s->targets[j];
-        if (st[j].n == 0)
+        const kcs_explore_summary *sj = kcs_explore_stat_summary(st[j]);
+        if (sj->n == 0)
             continue;
         double hx[2 * EXPLORE_BINS + 2], hy[2 * EXPLORE_BINS + 2];
-        double lo = st[j].lo, bw = (st[j].hi - st[j].lo) / EXPLORE_BINS;
+        double lo = sj->lo, bw = (sj->hi - sj->lo) / EXPLORE_BINS;
         hx[0] = lo, hy[0] = 0.0;
         for (unsigned b = 0; b < EXPLORE_BINS; b++) {
-            double share = 100.0 * (double)kcs_explore_stat_bin(&st[j], b) / (double)n;
+            double share = 100.0 * (double)kcs_explore_stat_bin(st[j], b) / (double)n;
             hx[1 + 2 * b] = lo + bw * b, hy[1 + 2 * b] = share;
             hx[2 + 2 * b] = lo + bw * (b + 1), hy[2 + 2 * b] = share;
         }
-        hx[2 * EXPLORE_BINS + 1] = st[j].hi, hy[2 * EXPLORE_BINS + 1] = 0.0;
+        hx[2 * EXPLORE_BINS + 1] = sj->hi, hy[2 * EXPLORE_BINS + 1] = 0.0;
         char xl[128], title[160], id[96], cap[256];
         const char *label = strcmp(t->name, t->metric->name) == 0
                                 ? kcs_report__metric_label(t->metric->name) : t->name;
@@ -335,6 +341,8 @@ void kcs_report__explore(rep *r, const kcs_spec *s)
         rdoc_figure(d, id, &p, cap);
     }
 out:
+    for (size_t j = 0; j < m; j++)
+        kcs_explore_stat_free(st[j]);
     free(x), free(pilot), free(st);
     kcs_spec_evaluator_free(ev);
 }

@@ -205,9 +205,17 @@ int kcs_explore_samples(const kcs_explore_plan *p, uint64_t first, size_t count,
     return KCS_OK;
 }
 
-void kcs_explore_stat_init(kcs_explore_stat *s, double lo, double hi, unsigned bins)
+struct kcs_explore_stat {
+    kcs_explore_summary s;
+    double m2;              /* Welford: the sum of squared deviations from the mean */
+    uint64_t fine[KCS_EXPLORE_MAX_BINS * KCS_EXPLORE_FINE]; /* bins * KCS_EXPLORE_FINE used */
+};
+
+kcs_explore_stat *kcs_explore_stat_new(double lo, double hi, unsigned bins)
 {
-    memset(s, 0, sizeof *s);
+    kcs_explore_stat *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
     if (bins < 1)
         bins = 1;
     if (bins > KCS_EXPLORE_MAX_BINS)
@@ -226,36 +234,47 @@ void kcs_explore_stat_init(kcs_explore_stat *s, double lo, double hi, unsigned b
         lo -= w;
         hi += w;
     }
-    s->lo = lo;
-    s->hi = hi;
-    s->bins = bins;
-    s->min = HUGE_VAL;
-    s->max = -HUGE_VAL;
+    s->s.lo = lo;
+    s->s.hi = hi;
+    s->s.bins = bins;
+    s->s.min = HUGE_VAL;
+    s->s.max = -HUGE_VAL;
+    return s;
+}
+
+void kcs_explore_stat_free(kcs_explore_stat *s)
+{
+    free(s);
+}
+
+const kcs_explore_summary *kcs_explore_stat_summary(const kcs_explore_stat *s)
+{
+    return &s->s;
 }
 
 void kcs_explore_stat_add(kcs_explore_stat *s, double x)
 {
     if (!isfinite(x)) {
-        s->n_nan++;
+        s->s.n_nan++;
         return;
     }
-    s->n++;
-    double delta = x - s->mean;
-    s->mean += delta / (double)s->n;
-    s->m2 += delta * (x - s->mean);
-    if (x < s->min)
-        s->min = x;
-    if (x > s->max)
-        s->max = x;
-    unsigned nf = s->bins * KCS_EXPLORE_FINE;
-    double pos = (x - s->lo) / (s->hi - s->lo) * (double)nf;
+    s->s.n++;
+    double delta = x - s->s.mean;
+    s->s.mean += delta / (double)s->s.n;
+    s->m2 += delta * (x - s->s.mean);
+    if (x < s->s.min)
+        s->s.min = x;
+    if (x > s->s.max)
+        s->s.max = x;
+    unsigned nf = s->s.bins * KCS_EXPLORE_FINE;
+    double pos = (x - s->s.lo) / (s->s.hi - s->s.lo) * (double)nf;
     unsigned i;
     if (pos < 0.0) {
         i = 0;
-        s->below += x < s->lo;
+        s->s.below += x < s->s.lo;
     } else if (pos >= (double)nf) {
         i = nf - 1;
-        s->above += x > s->hi;
+        s->s.above += x > s->s.hi;
     } else {
         i = (unsigned)pos;
     }
@@ -264,39 +283,39 @@ void kcs_explore_stat_add(kcs_explore_stat *s, double x)
 
 void kcs_explore_stat_merge(kcs_explore_stat *a, const kcs_explore_stat *b)
 {
-    if (b->n > 0) {
-        if (a->n == 0) {
-            a->mean = b->mean;
+    if (b->s.n > 0) {
+        if (a->s.n == 0) {
+            a->s.mean = b->s.mean;
             a->m2 = b->m2;
         } else {
-            double na = (double)a->n, nb = (double)b->n, n = na + nb;
-            double delta = b->mean - a->mean;
-            a->mean += delta * nb / n;
+            double na = (double)a->s.n, nb = (double)b->s.n, n = na + nb;
+            double delta = b->s.mean - a->s.mean;
+            a->s.mean += delta * nb / n;
             a->m2 += b->m2 + delta * delta * na * nb / n;
         }
-        a->n += b->n;
+        a->s.n += b->s.n;
     }
-    a->n_nan += b->n_nan;
-    if (b->min < a->min)
-        a->min = b->min;
-    if (b->max > a->max)
-        a->max = b->max;
-    a->below += b->below;
-    a->above += b->above;
-    unsigned nf = a->bins * KCS_EXPLORE_FINE;
+    a->s.n_nan += b->s.n_nan;
+    if (b->s.min < a->s.min)
+        a->s.min = b->s.min;
+    if (b->s.max > a->s.max)
+        a->s.max = b->s.max;
+    a->s.below += b->s.below;
+    a->s.above += b->s.above;
+    unsigned nf = a->s.bins * KCS_EXPLORE_FINE;
     for (unsigned i = 0; i < nf; i++)
         a->fine[i] += b->fine[i];
 }
 
 double kcs_explore_stat_stddev(const kcs_explore_stat *s)
 {
-    return s->n < 2 ? (double)NAN : sqrt(s->m2 / (double)(s->n - 1));
+    return s->s.n < 2 ? (double)NAN : sqrt(s->m2 / (double)(s->s.n - 1));
 }
 
 uint64_t kcs_explore_stat_bin(const kcs_explore_stat *s, unsigned i)
 {
     uint64_t c = 0;
-    if (i >= s->bins)
+    if (i >= s->s.bins)
         return 0;
     for (unsigned j = 0; j < KCS_EXPLORE_FINE; j++)
         c += s->fine[i * KCS_EXPLORE_FINE + j];
@@ -305,23 +324,23 @@ uint64_t kcs_explore_stat_bin(const kcs_explore_stat *s, unsigned i)
 
 double kcs_explore_stat_quantile(const kcs_explore_stat *s, double p)
 {
-    if (s->n == 0 || !(p >= 0.0 && p <= 1.0))
+    if (s->s.n == 0 || !(p >= 0.0 && p <= 1.0))
         return (double)NAN;
     if (p == 0.0)
-        return s->min;
+        return s->s.min;
     if (p == 1.0)
-        return s->max;
-    unsigned nf = s->bins * KCS_EXPLORE_FINE;
-    double w = (s->hi - s->lo) / (double)nf, target = p * (double)s->n, cum = 0.0;
+        return s->s.max;
+    unsigned nf = s->s.bins * KCS_EXPLORE_FINE;
+    double w = (s->s.hi - s->s.lo) / (double)nf, target = p * (double)s->s.n, cum = 0.0;
     for (unsigned i = 0; i < nf; i++) {
         double c = (double)s->fine[i];
         if (c > 0.0 && cum + c >= target) {
-            double x = s->lo + ((double)i + (target - cum) / c) * w;
-            return x < s->min ? s->min : x > s->max ? s->max : x;
+            double x = s->s.lo + ((double)i + (target - cum) / c) * w;
+            return x < s->s.min ? s->s.min : x > s->s.max ? s->s.max : x;
         }
         cum += c;
     }
-    return s->max;
+    return s->s.max;
 }
 
 double kcs_explore_margin(const kcs_spec_target *t, double value)

@@ -104,18 +104,22 @@ static void test_montecarlo_moments(void)
         CHECK_OK(kcs_explore_plan_init(&p, box(2), KCS_EXPLORE_MONTECARLO, (kcs_explore_dist)dist, N, 7, &e), &e);
         CHECK_OK(kcs_explore_samples(&p, 0, N, x, &e), &e);
         for (size_t d = 0; d < 2; d++) {
-            kcs_explore_stat s;
-            kcs_explore_stat_init(&s, -10.0, 10.0, 20);
+            kcs_explore_stat *st = kcs_explore_stat_new(-10.0, 10.0, 20);
+            CHECK(st != NULL);
+            if (!st)
+                continue;
+            const kcs_explore_summary *sm = kcs_explore_stat_summary(st);
             for (size_t k = 0; k < N; k++)
-                kcs_explore_stat_add(&s, x[k * 2 + d]);
+                kcs_explore_stat_add(st, x[k * 2 + d]);
             double w = p.upper[d] - p.lower[d];
             double mean = dist == KCS_EXPLORE_NORMAL ? 0.5 : 0.5 * (p.lower[d] + p.upper[d]);
             double sigma = dist == KCS_EXPLORE_NORMAL ? w / 6.0 : w / sqrt(12.0);
             /* 5 standard errors of the mean; sigma within 2 % (SE of s ~ sigma/sqrt(2N) = 0.2 %). */
-            CHECK_ABS(s.mean, mean, 5.0 * sigma / sqrt((double)N));
-            CHECK_REL(kcs_explore_stat_stddev(&s), sigma, 0.02);
+            CHECK_ABS(sm->mean, mean, 5.0 * sigma / sqrt((double)N));
+            CHECK_REL(kcs_explore_stat_stddev(st), sigma, 0.02);
             if (dist == KCS_EXPLORE_NORMAL)
-                CHECK_ABS(kcs_explore_stat_quantile(&s, 0.5), 0.5, 0.05);
+                CHECK_ABS(kcs_explore_stat_quantile(st, 0.5), 0.5, 0.05);
+            kcs_explore_stat_free(st);
         }
     }
     free(x);
@@ -153,24 +157,31 @@ static void test_determinism_and_blocks(void)
 
 static void test_welford_merge(void)
 {
-    static kcs_explore_stat all, p1, p2;
-    kcs_explore_stat_init(&all, 0.0, 100.0, 20);
-    kcs_explore_stat_init(&p1, 0.0, 100.0, 20);
-    kcs_explore_stat_init(&p2, 0.0, 100.0, 20);
+    kcs_explore_stat *all = kcs_explore_stat_new(0.0, 100.0, 20);
+    kcs_explore_stat *p1 = kcs_explore_stat_new(0.0, 100.0, 20);
+    kcs_explore_stat *p2 = kcs_explore_stat_new(0.0, 100.0, 20);
+    CHECK(all && p1 && p2);
+    if (!all || !p1 || !p2) {
+        kcs_explore_stat_free(all), kcs_explore_stat_free(p1), kcs_explore_stat_free(p2);
+        return;
+    }
     for (int i = 0; i < 10000; i++) {
         double x = 50.0 + 30.0 * sin((double)i * 0.37) + (double)(i % 7);
-        kcs_explore_stat_add(&all, x);
-        kcs_explore_stat_add(i < 3333 ? &p1 : &p2, x);
+        kcs_explore_stat_add(all, x);
+        kcs_explore_stat_add(i < 3333 ? p1 : p2, x);
     }
-    kcs_explore_stat_add(&p2, (double)NAN);
-    kcs_explore_stat_merge(&p1, &p2);
-    CHECK(p1.n == all.n && p1.n_nan == 1);
-    CHECK_REL(p1.mean, all.mean, 1e-13);
-    CHECK_REL(kcs_explore_stat_stddev(&p1), kcs_explore_stat_stddev(&all), 1e-12);
-    CHECK(p1.min == all.min && p1.max == all.max);
+    kcs_explore_stat_add(p2, (double)NAN);
+    kcs_explore_stat_merge(p1, p2);
+    const kcs_explore_summary *s1 = kcs_explore_stat_summary(p1);
+    const kcs_explore_summary *sa = kcs_explore_stat_summary(all);
+    CHECK(s1->n == sa->n && s1->n_nan == 1);
+    CHECK_REL(s1->mean, sa->mean, 1e-13);
+    CHECK_REL(kcs_explore_stat_stddev(p1), kcs_explore_stat_stddev(all), 1e-12);
+    CHECK(s1->min == sa->min && s1->max == sa->max);
     for (unsigned b = 0; b < 20; b++)
-        CHECK(kcs_explore_stat_bin(&p1, b) == kcs_explore_stat_bin(&all, b));
-    CHECK(kcs_explore_stat_quantile(&p1, 0.95) == kcs_explore_stat_quantile(&all, 0.95));
+        CHECK(kcs_explore_stat_bin(p1, b) == kcs_explore_stat_bin(all, b));
+    CHECK(kcs_explore_stat_quantile(p1, 0.95) == kcs_explore_stat_quantile(all, 0.95));
+    kcs_explore_stat_free(all), kcs_explore_stat_free(p1), kcs_explore_stat_free(p2);
 }
 
 static void test_probability_one(void)
