@@ -186,6 +186,8 @@ static inline void json_kv_str(json *j, const char *key, const char *s)
     kcs_json_kv_str(j, key, s);
 }
 static inline void json_finish(json *j) { kcs_json_finish(j); }
+/** Start @p f's JSON object with the design's name and file, as every design command's does. */
+void json_begin_design(json *j, FILE *f, const kcs_design *d);
 /** "key": [numbers] (null where not finite) and "key": [strings]. */
 static inline void json_kv_num_array(json *j, const char *key, const double *v, size_t n)
 {
@@ -248,6 +250,11 @@ kcs_messenger cli_messenger(void);
 int opt_is_help(const char *arg);
 /** Check that the design file was given. */
 int common_finish(const common_opts *c, const char *cmd);
+/**
+ * common_finish(), then load the design file, printing any problem. Returns 0 with *@p d
+ * set, or the exit status to return (EXIT_USAGE, EXIT_INPUT).
+ */
+int cli_finish_load(kcs_design **d, const common_opts *c, const char *cmd);
 /**
  * Load @p file and build its 2-DOF model (effective stiffnesses of the 0 g budget),
  * printing any problem. Returns 0, or the exit status to return (the design is freed).

@@ -99,10 +99,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
 {
     const kcs_vehicle *v = kcs_design_vehicle(d);
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
-    json_kv_str(&j, "design", kcs_design_name(d));
-    json_kv_str(&j, "file", kcs_design_path(d));
+    json_begin_design(&j, f, d);
     json_kv_num(&j, "reference_ay_g", b->reference_ay_mps2 / MPS2_PER_G);
     json_kv_num(&j, "K_deg_per_g", DEG_PER_G(b->k_rad_per_mps2));
     json_kv_num(&j, "K_rad_per_mps2", b->k_rad_per_mps2);
@@ -201,6 +198,25 @@ static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
     fputs(",N/rad\n", f);
 }
 
+/* What the output shows, in the format asked for. */
+typedef struct budget_out {
+    out_format format;
+    const kcs_design *d;
+    const kcs_budget *b;
+    const kcs_reconcile *rc;
+} budget_out;
+
+static void write_out(FILE *f, const void *ctx)
+{
+    const budget_out *x = ctx;
+    if (x->format == FMT_JSON)
+        write_json(f, x->d, x->b, x->rc);
+    else if (x->format == FMT_CSV)
+        write_csv(f, x->b, x->rc);
+    else
+        write_text(f, x->d, x->b, x->rc);
+}
+
 int cmd_budget(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -241,16 +257,15 @@ int cmd_budget(int argc, char **argv)
         if (r >= 0)
             return r;
     }
-    if (common_finish(&c, "budget"))
-        return EXIT_USAGE;
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
+    kcs_design *d;
+    int status = cli_finish_load(&d, &c, "budget");
+    if (status)
+        return status;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     kcs_budget b;
     kcs_reconcile rc;
     kcs_error e;
-    int status = kcs_budget_compute_ax(&b, v, ay, ax, speed, &e);
+    status = kcs_budget_compute_ax(&b, v, ay, ax, speed, &e);
     if (status == KCS_OK && ax != 0.0) {
         /* The rows at the reconciliation turn's own front force (docs/traction.md). */
         kcs_reconcile_turn t;
@@ -261,22 +276,8 @@ int cmd_budget(int argc, char **argv)
     if (status == KCS_OK)
         status = kcs_reconcile_budget(&rc, v, &b, ax != 0.0 ? TRACTION_RECONCILE_RADIUS_M
                                                              : RECONCILE_RADIUS_M, &e);
-    if (status != KCS_OK) {
-        status = cli_analysis_failed(d, &e);
-        kcs_design_free(d);
-        return status;
-    }
-    out_stream o;
-    if (out_open(&o, c.output)) {
-        kcs_design_free(d);
-        return EXIT_IO;
-    }
-    if (c.format == FMT_JSON)
-        write_json(o.f, d, &b, &rc);
-    else if (c.format == FMT_CSV)
-        write_csv(o.f, &b, &rc);
-    else
-        write_text(o.f, d, &b, &rc);
+    const budget_out x = {c.format, d, &b, &rc};
+    status = status != KCS_OK ? cli_analysis_failed(d, &e) : out_write(c.output, write_out, &x);
     kcs_design_free(d);
-    return out_close(&o, 1);
+    return status;
 }

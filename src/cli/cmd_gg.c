@@ -104,10 +104,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
 {
     const kcs_vehicle *v = kcs_design_vehicle(d);
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
-    json_kv_str(&j, "design", kcs_design_name(d));
-    json_kv_str(&j, "file", kcs_design_path(d));
+    json_begin_design(&j, f, d);
     json_kv_str(&j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
     json_key(&j, "points");
     json_begin_array(&j);
@@ -148,6 +145,26 @@ static void write_csv(FILE *f, const kcs_gg_point *p, size_t n)
     }
 }
 
+/* What the output shows, in the format asked for. */
+typedef struct gg_out {
+    out_format format;
+    const kcs_design *d;
+    const kcs_gg_point *p;
+    size_t n;
+    const gg_limit *lim;
+} gg_out;
+
+static void write_out(FILE *f, const void *ctx)
+{
+    const gg_out *x = ctx;
+    if (x->format == FMT_JSON)
+        write_json(f, x->d, x->p, x->n, x->lim);
+    else if (x->format == FMT_CSV)
+        write_csv(f, x->p, x->n);
+    else
+        write_text(f, x->d, x->p, x->n, x->lim);
+}
+
 int cmd_gg(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -183,11 +200,10 @@ int cmd_gg(int argc, char **argv)
         if (r >= 0)
             return r;
     }
-    if (common_finish(&c, "gg"))
-        return EXIT_USAGE;
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
+    kcs_design *d;
+    int status = cli_finish_load(&d, &c, "gg");
+    if (status)
+        return status;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     const size_t n = (size_t)dirs;
     kcs_gg_point *p = malloc(n * sizeof *p);
@@ -197,28 +213,12 @@ int cmd_gg(int argc, char **argv)
         return EXIT_INTERNAL;
     }
     kcs_error e;
-    int status = kcs_gg_compute(p, n, v, &e);
+    status = kcs_gg_compute(p, n, v, &e);
     if (status == KCS_OK && lim.asked)
         status = kcs_gg_limit_ay(&lim.ay, &lim.axle, v, lim.ax, &e);
-    if (status != KCS_OK) {
-        status = cli_analysis_failed(d, &e);
-        free(p);
-        kcs_design_free(d);
-        return status;
-    }
-    out_stream o;
-    if (out_open(&o, c.output)) {
-        free(p);
-        kcs_design_free(d);
-        return EXIT_IO;
-    }
-    if (c.format == FMT_JSON)
-        write_json(o.f, d, p, n, &lim);
-    else if (c.format == FMT_CSV)
-        write_csv(o.f, p, n);
-    else
-        write_text(o.f, d, p, n, &lim);
+    const gg_out x = {c.format, d, p, n, &lim};
+    status = status != KCS_OK ? cli_analysis_failed(d, &e) : out_write(c.output, write_out, &x);
     free(p);
     kcs_design_free(d);
-    return out_close(&o, 1);
+    return status;
 }

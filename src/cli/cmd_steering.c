@@ -195,10 +195,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
 {
     const kcs_steering *s = &v->steering;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
-    json_kv_str(&j, "design", kcs_design_name(d));
-    json_kv_str(&j, "file", kcs_design_path(d));
+    json_begin_design(&j, f, d);
     json_kv_num(&j, "speed_mps", c->s->speed_mps);
     json_key(&j, "assisted");
     json_bool(&j, c->s->assisted);

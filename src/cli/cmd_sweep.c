@@ -301,10 +301,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
 {
     const kcs_vehicle *v = kcs_design_vehicle(d);
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
-    json_kv_str(&j, "design", kcs_design_name(d));
-    json_kv_str(&j, "file", kcs_design_path(d));
+    json_begin_design(&j, f, d);
     json_kv_str(&j, "test", kcs_sweep_test_name(s->test));
     json_kv_str(&j, "tyre_model", tyre_model(v));
     json_kv_str(&j, "convention",
@@ -404,6 +401,27 @@ static void write_csv(FILE *f, const kcs_sweep_point *pts, const kcs_sweep_summa
                 csv_num(f, DEG_PER_G((a ? p->traction_rear : p->traction_front)[r]));
             }
         fputc('\n', f);
+    }
+}
+
+/* What the output shows, in the format asked for. */
+typedef struct sweep_out {
+    out_format format;
+    const kcs_design *d;
+    const kcs_sweep_point *pts;
+    const kcs_sweep_summary *s;
+} sweep_out;
+
+static void write_out(FILE *f, const void *ctx)
+{
+    const sweep_out *x = ctx;
+    if (x->format == FMT_JSON) {
+        write_json(f, x->d, x->pts, x->s);
+    } else if (x->format == FMT_CSV) {
+        write_csv(f, x->pts, x->s); /* why it stopped has no column: stderr */
+        fprintf(stderr, "kcsteer sweep: %s: %s\n", kcs_sweep_stop_name(x->s->stop), x->s->message);
+    } else {
+        write_text(f, x->d, x->pts, x->s);
     }
 }
 
@@ -525,32 +543,16 @@ int cmd_sweep(int argc, char **argv)
     kcs_sweep_summary s;
     kcs_error e;
     int status = kcs_sweep_compute(pts, cap, &s, v, &o, &e);
-    if (status != KCS_OK) {
-        if (status == KCS_EINVAL && !e.key[0][0]) {
-            cli_usage_error("sweep", "%s", e.message);
-            status = EXIT_USAGE;
-        } else {
-            status = status == KCS_EINTR ? cli_interrupted() : cli_analysis_failed(d, &e);
-        }
-        free(pts);
-        kcs_design_free(d);
-        return status;
+    if (status == KCS_EINVAL && !e.key[0][0]) {
+        cli_usage_error("sweep", "%s", e.message);
+        status = EXIT_USAGE;
+    } else if (status != KCS_OK) {
+        status = status == KCS_EINTR ? cli_interrupted() : cli_analysis_failed(d, &e);
+    } else {
+        const sweep_out x = {c.format, d, pts, &s};
+        status = out_write(c.output, write_out, &x);
     }
-    out_stream out;
-    if (out_open(&out, c.output)) {
-        free(pts);
-        kcs_design_free(d);
-        return EXIT_IO;
-    }
-    if (c.format == FMT_JSON)
-        write_json(out.f, d, pts, &s);
-    else if (c.format == FMT_CSV)
-        write_csv(out.f, pts, &s);
-    else
-        write_text(out.f, d, pts, &s);
-    if (c.format == FMT_CSV)
-        fprintf(stderr, "kcsteer sweep: %s: %s\n", kcs_sweep_stop_name(s.stop), s.message);
     free(pts);
     kcs_design_free(d);
-    return out_close(&out, 1);
+    return status;
 }

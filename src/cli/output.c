@@ -211,6 +211,14 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
     json_finish(&j);
 }
 
+void json_begin_design(json *j, FILE *f, const kcs_design *d)
+{
+    json_init(j, f);
+    json_begin_object(j);
+    json_kv_str(j, "design", kcs_design_name(d));
+    json_kv_str(j, "file", kcs_design_path(d));
+}
+
 int out_write(const char *path, out_writer w, const void *ctx)
 {
     out_stream o;
