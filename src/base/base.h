@@ -64,6 +64,10 @@ int kcs__check_stop(kcs_error *err);
  */
 void kcs_units__mismatch(char *buf, size_t size, kcs_dim want, const char *example, kcs_dim got);
 
+/** @p t past the number it starts with (digits, point, a sign, an exponent): " mm" of
+ *  "460 mm". Leading spaces and tabs are skipped first. */
+const char *kcs_units__skip_number(const char *t);
+
 /* roots.c: the one bracketed root finder of the model (steering balance, tyre inversion). */
 
 /** f(x) and its slope *df at @p x. */

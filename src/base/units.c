@@ -528,6 +528,24 @@ int kcs_quantity_parse_as(double *si_out, const char *text, const char *default_
     return KCS_OK;
 }
 
+const char *kcs_units__skip_number(const char *t)
+{
+    const char *p = t;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    if (*p == '+' || *p == '-')
+        p++;
+    while ((*p >= '0' && *p <= '9') || *p == '.')
+        p++;
+    if ((*p == 'e' || *p == 'E') && ((p[1] >= '0' && p[1] <= '9') ||
+                                     ((p[1] == '+' || p[1] == '-') && p[2] >= '0' && p[2] <= '9'))) {
+        p += 2;
+        while (*p >= '0' && *p <= '9')
+            p++;
+    }
+    return p;
+}
+
 void kcs_units__mismatch(char *buf, size_t size, kcs_dim want, const char *example, kcs_dim got)
 {
     char w[64], g[64];

@@ -22,6 +22,26 @@ const char *kcs_yaml__node_kind(const yaml_node_t *n, int empty_is_nothing)
     }
 }
 
+int kcs_yaml__pair(kcs_yaml_pair *out, yaml_document_t *doc, const yaml_node_pair_t *p,
+                   const char *path, int empty_is_nothing, kcs_diag_list *diags)
+{
+    out->key = yaml_document_get_node(doc, p->key);
+    out->val = yaml_document_get_node(doc, p->value);
+    out->text = NULL;
+    out->has_nul = 0;
+    if (!out->key || !out->val)
+        return 0;
+    if (out->key->type != YAML_SCALAR_NODE)
+        return kcs_diag_add(diags, KCS_ESCHEMA, kcs_yaml__loc(path, out->key->start_mark),
+                            "expected a key name, got %s",
+                            kcs_yaml__node_kind(out->key, empty_is_nothing));
+    out->text = kcs_yaml__scalar_text(out->key, &out->has_nul);
+    if (!out->text)
+        return kcs_diag_add(diags, KCS_ENOMEM, kcs_yaml__loc(path, out->key->start_mark),
+                            "out of memory");
+    return 1;
+}
+
 char *kcs_yaml__scalar_text(const yaml_node_t *n, int *has_nul)
 {
     size_t len = n->data.scalar.length;

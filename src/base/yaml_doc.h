@@ -16,7 +16,7 @@
 
 /** One YAML input and how it is guarded. */
 typedef struct kcs_yaml_src {
-    const char *path;    ///< for locations (borrowed: lives as long as the findings)
+    const char *path;    ///< for locations (borrowed for the call; the findings copy it)
     const char *buf;     ///< the whole file
     size_t len;
     kcs_diag_list *diags;
@@ -41,6 +41,24 @@ const char *kcs_yaml__node_kind(const yaml_node_t *n, int empty_is_nothing);
 /** A NUL-terminated copy of a scalar's value (malloc; NULL when out of memory); *has_nul
  *  is 1 when the value holds a NUL byte (a "\0" escape). */
 char *kcs_yaml__scalar_text(const yaml_node_t *n, int *has_nul);
+
+/** One pair of a mapping: its nodes and its key's text. */
+typedef struct kcs_yaml_pair {
+    const yaml_node_t *key, *val;
+    char *text;          ///< the key's text (malloc: the caller frees it)
+    int has_nul;         ///< the key holds a NUL byte (a "\0" escape)
+} kcs_yaml_pair;
+
+/**
+ * Read pair @p p of a mapping of @p doc into @p out. A key that is not a scalar ("expected
+ * a key name, got ...", in kcs_yaml__node_kind()'s words with @p empty_is_nothing) and out
+ * of memory are reported to @p diags, located in @p path.
+ *
+ * @return 1: use the pair (and free out->text); 0: skip it, nothing reported (a node is
+ *         missing); KCS_ESCHEMA: skip it, reported; KCS_ENOMEM: reported, stop the walk
+ */
+int kcs_yaml__pair(kcs_yaml_pair *out, yaml_document_t *doc, const yaml_node_pair_t *p,
+                   const char *path, int empty_is_nothing, kcs_diag_list *diags);
 
 /**
  * Parse @p src into @p doc, whose root is then a mapping: KCS_OK, and the caller deletes

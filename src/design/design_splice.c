@@ -70,20 +70,9 @@ static size_t byte_at(const splicer *s, yaml_mark_t m)
 /* The unit part of a quantity's text, with the spaces before it (" mm" of "460 mm"). */
 static const char *unit_tail(const char *t)
 {
-    const char *p = t;
-    while (*p == ' ')
-        p++;
-    if (*p == '+' || *p == '-')
-        p++;
-    while ((*p >= '0' && *p <= '9') || *p == '.')
-        p++;
-    if ((*p == 'e' || *p == 'E') && ((p[1] >= '0' && p[1] <= '9') ||
-                                     ((p[1] == '+' || p[1] == '-') && p[2] >= '0' && p[2] <= '9'))) {
-        p += 2;
-        while (*p >= '0' && *p <= '9')
-            p++;
-    }
-    return p;
+    while (*t == ' ')
+        t++; /* spaces only: a tab stops the scan (the written text has none) */
+    return *t == '\t' ? t : kcs_units__skip_number(t);
 }
 
 /* x with @p digits significant digits, in positional notation, trailing zeros dropped. */

@@ -664,21 +664,16 @@ static void walk_mapping(loader *ld, const char *path, const yaml_node_t *map, k
     unsigned char suggested[KCS_SCHEMA_MAX] = {0}; /* a misspelling of it was reported */
     char child[160];
     for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
-        const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);
-        const yaml_node_t *val = yaml_document_get_node(ld->doc, p->value);
-        if (!key || !val)
-            continue;
-        if (key->type != YAML_SCALAR_NODE) {
-            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "expected a key name, got %s",
-                   kcs_yaml__node_kind(key, 0));
-            continue;
-        }
-        int has_nul;
-        char *k = kcs_yaml__scalar_text(key, &has_nul);
-        if (!k) {
-            REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
+        kcs_yaml_pair pr;
+        int got = kcs_yaml__pair(&pr, ld->doc, p, ld->d->path, 0, ld->diags);
+        ld->failed |= got < 0;
+        if (got == KCS_ENOMEM)
             return;
-        }
+        if (got != 1)
+            continue;
+        const yaml_node_t *key = pr.key, *val = pr.val;
+        const int has_nul = pr.has_nul;
+        char *k = pr.text;
         int n = path[0] ? snprintf(child, sizeof child, "%s.%s", path, k)
                         : snprintf(child, sizeof child, "%s", k);
         size_t idx = (n > 0 && (size_t)n < sizeof child && !has_nul)

@@ -169,19 +169,7 @@ double kcs_spec__unit_scale(const char *unit)
 
 void kcs_spec__written_unit(char *buf, size_t size, const char *text)
 {
-    const char *p = text;
-    while (*p == ' ' || *p == '\t')
-        p++;
-    if (*p == '+' || *p == '-')
-        p++;
-    while ((*p >= '0' && *p <= '9') || *p == '.')
-        p++;
-    if ((*p == 'e' || *p == 'E') && ((p[1] >= '0' && p[1] <= '9') ||
-                                     ((p[1] == '+' || p[1] == '-') && p[2] >= '0' && p[2] <= '9'))) {
-        p += 2;
-        while (*p >= '0' && *p <= '9')
-            p++;
-    }
+    const char *p = kcs_units__skip_number(text);
     while (*p == ' ' || *p == '\t')
         p++;
     size_t n = strlen(p);
@@ -200,22 +188,15 @@ void kcs_spec__walk_pairs(spec_loader *ld, const char *where, const yaml_node_t 
 {
     yaml_node_pair_t *start = map->data.mapping.pairs.start;
     for (yaml_node_pair_t *p = start; p < map->data.mapping.pairs.top; p++) {
-        const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);
-        const yaml_node_t *val = yaml_document_get_node(ld->doc, p->value);
-        if (!key || !val)
-            continue;
-        if (key->type != YAML_SCALAR_NODE) {
-            REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "expected a key name, got %s",
-                   kcs_yaml__node_kind(key, 1));
-            continue;
-        }
-        int has_nul;
-        char *k = kcs_yaml__scalar_text(key, &has_nul);
-        if (!k) {
-            REPORT(ld, KCS_ENOMEM, mark_loc(ld, key->start_mark), "out of memory");
+        kcs_yaml_pair pr;
+        int got = kcs_yaml__pair(&pr, ld->doc, p, ld->s->path, 1, ld->diags);
+        if (got == KCS_ENOMEM)
             return;
-        }
-        if (has_nul) {
+        if (got != 1)
+            continue;
+        const yaml_node_t *key = pr.key, *val = pr.val;
+        char *k = pr.text;
+        if (pr.has_nul) {
             REPORT(ld, KCS_ESCHEMA, mark_loc(ld, key->start_mark), "key contains a NUL byte");
             free(k);
             continue;
