@@ -2,12 +2,13 @@
 /*
  * kcsteer internal: the base layer's interface for the layers above (docs/architecture.md):
  * setting error records, adding findings to lists, the wording of unit mismatches, the
- * bracketed root finder. (The libyaml front end of the two loaders is yaml_doc.h.)
+ * bracketed root finder, reading a whole input. (The libyaml front end of the two loaders is yaml_doc.h.)
  */
 #ifndef KCS_BASE_H
 #define KCS_BASE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include <kcsteer/error.h>
 #include <kcsteer/units.h>
@@ -67,6 +68,14 @@ void kcs_units__mismatch(char *buf, size_t size, kcs_dim want, const char *examp
 /** @p t past the number it starts with (digits, point, a sign, an exponent): " mm" of
  *  "460 mm". Leading spaces and tabs are skipped first. */
 const char *kcs_units__skip_number(const char *t);
+
+/**
+ * fileio.c: the whole of the input @p f, at most @p limit bytes (a longer input gives
+ * exactly @p limit of them: the caller refuses it in its own words). KCS_OK with *@p buf
+ * (malloc: the caller frees it) and *@p len; KCS_ENOMEM; KCS_EIO, a read error, with errno
+ * as fread left it. Nothing to free unless KCS_OK.
+ */
+int kcs_fileio__read_all(char **buf, size_t *len, FILE *f, size_t limit);
 
 /* roots.c: the one bracketed root finder of the model (steering balance, tyre inversion). */
 

@@ -508,3 +508,37 @@ void kcs_fileio_abandon(kcs_fileio_out *o)
         unlink(o->tmp);
     release(o);
 }
+
+int kcs_fileio__read_all(char **buf, size_t *len, FILE *f, size_t limit)
+{
+    size_t cap = limit < ((size_t)1 << 16) ? limit + 1 : (size_t)1 << 16, n = 0;
+    char *b = malloc(cap);
+    while (b && n < limit) {
+        size_t want = cap - n < limit - n ? cap - n : limit - n;
+        size_t got = fread(b + n, 1, want, f);
+        n += got;
+        if (got == 0)
+            break;
+        if (n == cap && n < limit) {
+            char *nb = realloc(b, cap * 2);
+            if (!nb) {
+                free(b);
+                b = NULL;
+                break;
+            }
+            b = nb;
+            cap *= 2;
+        }
+    }
+    if (!b)
+        return KCS_ENOMEM;
+    if (ferror(f)) {
+        const int saved = errno;
+        free(b);
+        errno = saved;
+        return KCS_EIO;
+    }
+    *buf = b;
+    *len = n;
+    return KCS_OK;
+}

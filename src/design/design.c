@@ -680,31 +680,13 @@ int kcs_design_load_file(kcs_design **out, const char *path, kcs_diag_list *diag
                             "file is too large for a design (%ju bytes; at most %zu)",
                             (uintmax_t)st.st_size, limit - 1);
     }
-    size_t cap = 1 << 16, len = 0;
-    char *buf = malloc(cap);
-    int rc = KCS_OK;
-    while (buf && len < limit) {
-        size_t want = cap - len < limit - len ? cap - len : limit - len;
-        size_t got = fread(buf + len, 1, want, f);
-        len += got;
-        if (got == 0)
-            break;
-        if (len == cap && len < limit) {
-            char *nb = realloc(buf, cap * 2);
-            if (!nb) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = nb;
-            cap *= 2;
-        }
-    }
-    if (!buf)
-        rc = kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){path, 0, 0}, "out of memory");
-    else if (ferror(f))
-        rc = kcs_diag_add(diags, KCS_EIO, (kcs_srcloc){path, 0, 0}, "cannot read: %s",
-                          strerror(errno));
+    char *buf = NULL;
+    size_t len = 0;
+    int rc = kcs_fileio__read_all(&buf, &len, f, limit);
+    if (rc == KCS_ENOMEM)
+        kcs_diag_add(diags, KCS_ENOMEM, (kcs_srcloc){path, 0, 0}, "out of memory");
+    else if (rc == KCS_EIO)
+        kcs_diag_add(diags, KCS_EIO, (kcs_srcloc){path, 0, 0}, "cannot read: %s", strerror(errno));
     fclose(f);
     if (rc == KCS_OK)
         rc = kcs_design_parse(out, buf, len, path, diags);

@@ -462,36 +462,18 @@ int kcs_kcdata_load_file(kcs_kcdata **out, const char *path, kcs_error *err)
     /* A FIFO or a device is refused without blocking: reading never hangs. */
     if (kcs_fileio_open_input(&f, path, err) != KCS_OK)
         return KCS_EIO;
-    size_t cap = 1 << 16, len = 0;
-    char *buf = malloc(cap);
-    int rc = KCS_OK;
-    while (buf) {
-        if (len == cap) {
-            if (cap >= MAX_FILE_BYTES) {
-                rc = kcs_error_set(err, KCS_EIO, at, "file larger than %u MB", MAX_FILE_BYTES >> 20);
-                break;
-            }
-            char *nb = realloc(buf, cap * 2);
-            if (!nb) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = nb;
-            cap *= 2;
-        }
-        size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
-        if (got == 0) {
-            if (ferror(f))
-                rc = kcs_error_set(err, KCS_EIO, at, "cannot read: %s", strerror(errno));
-            break;
-        }
-    }
+    char *buf = NULL;
+    size_t len = 0;
+    int rc = kcs_fileio__read_all(&buf, &len, f, MAX_FILE_BYTES);
+    const int read_errno = errno;
     fclose(f);
-    if (!buf)
+    if (rc == KCS_ENOMEM)
         return kcs_error_set(err, KCS_ENOMEM, at, "out of memory");
-    if (rc == KCS_OK)
+    if (rc == KCS_EIO)
+        return kcs_error_set(err, KCS_EIO, at, "cannot read: %s", strerror(read_errno));
+    if (len == MAX_FILE_BYTES)
+        rc = kcs_error_set(err, KCS_EIO, at, "file larger than %u MB", MAX_FILE_BYTES >> 20);
+    else
         rc = kcs_kcdata_parse(out, buf, len, path, err);
     free(buf);
     return rc;

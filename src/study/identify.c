@@ -452,39 +452,18 @@ int kcs_identify_load_file(kcs_identify_result *out, const char *path,
     int rc = kcs_fileio_open_input(&f, path, err);
     if (rc != KCS_OK)
         return rc;
-    size_t cap = 1 << 16, len = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        if (len == cap) {
-            if (cap >= MAX_FILE_BYTES) {
-                free(buf);
-                fclose(f);
-                return kcs_error_set(err, KCS_EIO, at(path, 0, 0), "larger than %zu MiB",
-                                     MAX_FILE_BYTES >> 20);
-            }
-            char *nb = realloc(buf, 2 * cap);
-            if (!nb) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = nb;
-            cap *= 2;
-        }
-        size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
-        if (got == 0)
-            break;
-    }
-    int bad = ferror(f);
+    char *buf = NULL;
+    size_t len = 0;
+    rc = kcs_fileio__read_all(&buf, &len, f, MAX_FILE_BYTES);
     fclose(f);
-    if (!buf)
+    if (rc == KCS_ENOMEM)
         return kcs_error_set(err, KCS_ENOMEM, at(path, 0, 0), "out of memory");
-    if (bad) {
-        free(buf);
+    if (rc == KCS_EIO)
         return kcs_error_set(err, KCS_EIO, at(path, 0, 0), "cannot read: %s", strerror(EIO));
-    }
-    rc = kcs_identify_parse(out, buf, len, path, opts, err);
+    if (len == MAX_FILE_BYTES)
+        rc = kcs_error_set(err, KCS_EIO, at(path, 0, 0), "larger than %zu MiB", MAX_FILE_BYTES >> 20);
+    else
+        rc = kcs_identify_parse(out, buf, len, path, opts, err);
     free(buf);
     return rc;
 }
