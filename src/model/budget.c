@@ -351,22 +351,15 @@ static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_
 static void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2],
                    const double sums[2])
 {
-    const double L = v->a_m + v->b_m;
     kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
     for (int i = 0; i < 2; i++) {
         const axle_work *w = ws[i];
         *props[i] = (kcs_axle_props){w->m, w->F, w->c0, w->ca, w->cgam, w->cg, w->lambda,
                                      w->m / sums[i]};
     }
-    const double cf = out->front_axle.effective_stiffness_n_per_rad;
-    const double cr = out->rear_axle.effective_stiffness_n_per_rad;
-    out->stability_margin_nm_per_rad = v->b_m * cr - v->a_m * cf;
-    out->static_margin = out->stability_margin_nm_per_rad / (L * (cf + cr));
-    out->neutral_steer_point_m = L * cr / (cf + cr);
-    const double k = out->k_rad_per_mps2;
-    out->characteristic_speed_mps = k > 0.0 ? sqrt(L / k) : (double)NAN;
-    out->critical_speed_mps = k < 0.0 ? sqrt(-L / k) : (double)NAN;
+    kcs_budget__margins(out, v);
 }
+
 
 /*
  * The one row builder of the linear (ct NULL) and the tangent budget, on the state @p st0:

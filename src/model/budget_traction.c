@@ -249,14 +249,7 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
     out->k_rad_per_mps2 = sums[0] - sums[1];
     out->front_axle.effective_stiffness_n_per_rad = out->front_axle.mass_kg / sums[0];
     out->rear_axle.effective_stiffness_n_per_rad = out->rear_axle.mass_kg / sums[1];
-    const double cf = out->front_axle.effective_stiffness_n_per_rad;
-    const double cr = out->rear_axle.effective_stiffness_n_per_rad;
-    out->stability_margin_nm_per_rad = v->b_m * cr - v->a_m * cf;
-    out->static_margin = out->stability_margin_nm_per_rad / (L * (cf + cr));
-    out->neutral_steer_point_m = L * cr / (cf + cr);
-    const double kk = out->k_rad_per_mps2;
-    out->characteristic_speed_mps = kk > 0.0 ? sqrt(L / kk) : (double)NAN;
-    out->critical_speed_mps = kk < 0.0 ? sqrt(-L / kk) : (double)NAN;
+    kcs_budget__margins(out, v);
     return KCS_OK;
 }
 

@@ -7,6 +7,8 @@
 #ifndef KCS_MODEL_H
 #define KCS_MODEL_H
 
+#include <math.h>
+
 #include <gsl/gsl_odeiv2.h>
 
 #include <kcsteer/bicycle.h>
@@ -34,6 +36,21 @@ int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F,
 int kcs_budget__roll(double *kp, double lambda[2], const kcs_vehicle *v, kcs_error *err);
 /** A K&C term: the table (odd-extended) when it has points, else gradient * x; *slope set. */
 double kcs_budget__kc(double gradient, const kcs_curve *table, double x, double *slope);
+/** The 2-DOF figures of a budget whose effective stiffnesses and K are set: stability
+ *  margin, static margin, neutral steer point, characteristic and critical speeds (inline:
+ *  the budget benchmark's inner loop). */
+static inline void kcs_budget__margins(kcs_budget *out, const kcs_vehicle *v)
+{
+    const double L = v->a_m + v->b_m;
+    const double cf = out->front_axle.effective_stiffness_n_per_rad;
+    const double cr = out->rear_axle.effective_stiffness_n_per_rad;
+    out->stability_margin_nm_per_rad = v->b_m * cr - v->a_m * cf;
+    out->static_margin = out->stability_margin_nm_per_rad / (L * (cf + cr));
+    out->neutral_steer_point_m = L * cr / (cf + cr);
+    const double k = out->k_rad_per_mps2;
+    out->characteristic_speed_mps = k > 0.0 ? sqrt(L / k) : (double)NAN;
+    out->critical_speed_mps = k < 0.0 ? sqrt(-L / k) : (double)NAN;
+}
 
 /**
  * The budget at @p A with each axle's tyre state given instead of the linear C(Fz): the
