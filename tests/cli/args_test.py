@@ -6,28 +6,24 @@
 # suite's skip says where it looked.
 # usage: args_test.py KCSTEER SOURCE_ROOT       (TAP output)
 import os
-import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 
 
 def kcs_command(*args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+    """The kcsteer command line, behind $KCS_WRAP when it is set."""
+    return tap.kcs_command(KCS, *args)
 
 
 def run(*args):
     p = subprocess.run(kcs_command(*args), cwd=ROOT, capture_output=True, text=True,
                        stdin=subprocess.DEVNULL, timeout=120)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def expect(name, args, status, stderr, stdout=""):
@@ -169,12 +165,7 @@ def main():
     test_bare_speed()
     test_did_you_mean()
     test_yaml_suite_skip()
-    print("1..%d" % len(results))
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        if not ok and detail:
-            for line in str(detail).splitlines():
-                print("# " + line)
+    tap.emit()
     return 0
 
 

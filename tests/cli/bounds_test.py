@@ -6,30 +6,26 @@
 # Every run has a 60 s hang guard; nothing here is timed more tightly than that.
 # usage: bounds_test.py KCSTEER SOURCE_ROOT       (TAP output)
 import os
-import shlex
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 GUARD = 60
-results = []
 
 
 def kcs_command(*args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+    """The kcsteer command line, behind $KCS_WRAP when it is set."""
+    return tap.kcs_command(KCS, *args)
 
 
 def run(*args, cwd=ROOT):
     p = subprocess.run(kcs_command(*args), cwd=cwd, capture_output=True, text=True, timeout=GUARD)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def try_(cmd):
@@ -226,15 +222,6 @@ def test_interrupt_loading():
                   (rc, out[-200:], err[-300:]))
 
 
-for t in (test_ranges, test_stiff_weave, test_interrupts, test_interrupt_loading):
-    try:
-        t()
-    except Exception as e:  # a crash or a hang is a failure, not a test-runner error
-        results.append((t.__name__, False, repr(e)))
+tap.run_tests(test_ranges, test_stiff_weave, test_interrupts, test_interrupt_loading)
 
-print(f"1..{len(results)}")
-for i, (name, ok, detail) in enumerate(results, 1):
-    print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-    if not ok and detail != "":
-        for line in str(detail).splitlines()[:10]:
-            print(f"# {line}")
+tap.emit(max_lines=10)

@@ -11,21 +11,15 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check, kcs_command, results
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 
-
-def kcs_command(exe, *args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
 
 def run(*args, cwd=ROOT):
     p = subprocess.run(kcs_command(KCS, *args), cwd=cwd, capture_output=True, text=True, timeout=60)
     return p.returncode, p.stdout, p.stderr
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 def near(got, printed, ulp, slack=0.0):
     return got is not None and abs(got - printed) <= 0.5 * ulp + slack
@@ -537,16 +531,7 @@ def test_sensitivity_compare_usage():
         check(f"usage: kcsteer {' '.join(args)} -> exit {want_rc}", rc == want_rc and err == want_err and out == "",
               (rc, err))
 
-for t in (test_sensitivity, test_compare, test_sensitivity_compare_usage, test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_oncentre_work_bound, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
-          test_csv, test_usage_and_status, test_output_files):
-    try:
-        t()
-    except Exception as e:  # a crash or bad JSON is a failure, not a test-runner error
-        results.append((t.__name__, False, repr(e)))
+tap.run_tests(test_sensitivity, test_compare, test_sensitivity_compare_usage, test_explore, test_budget_json, test_budget_ay, test_roll_json, test_sweep_json, test_oncentre_json, test_oncentre_work_bound, test_optimise, test_trim_json, test_dynamics_json, test_response_json,
+              test_csv, test_usage_and_status, test_output_files)
 
-print(f"1..{len(results)}")
-for i, (name, ok, detail) in enumerate(results, 1):
-    print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-    if not ok and detail != "":
-        for line in str(detail).splitlines()[:10]:
-            print(f"# {line}")
+tap.emit(max_lines=10)

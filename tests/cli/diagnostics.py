@@ -11,16 +11,12 @@ needs a .err and every .err a .yaml.
 """
 import difflib
 import os
-import shlex
 import subprocess
 import sys
+import tap
+from tap import check, kcs_command
 
 BAD = os.path.join("tests", "data", "bad")
-
-
-def kcs_command(exe, *args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
 
 
 def main():
@@ -36,14 +32,13 @@ def main():
     stems_yaml = {n[:-5] for n in names if n.endswith(".yaml")}
     stems_err = {n[:-4] for n in names if n.endswith(".err")}
 
-    results = []  # (ok, name, diag lines)
     for stem in sorted(stems_yaml | stems_err):
         rel = os.path.join(bad, stem + ".yaml")
         if stem not in stems_err:
-            results.append((False, rel, ["missing expected-output file %s.err" % stem]))
+            check(rel, False, "missing expected-output file %s.err" % stem)
             continue
         if stem not in stems_yaml:
-            results.append((False, rel, ["%s.err has no %s.yaml" % (stem, stem)]))
+            check(rel, False, "%s.err has no %s.yaml" % (stem, stem))
             continue
         with open(os.path.join(bad_dir, stem + ".err"), "rb") as f:
             want = f.read()
@@ -52,7 +47,7 @@ def main():
             r = subprocess.run(kcs_command(exe, *command.split(), rel), cwd=root, stdin=subprocess.DEVNULL,
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=30)
         except subprocess.TimeoutExpired:
-            results.append((False, rel, ["timed out after 30 s"]))
+            check(rel, False, "timed out after 30 s")
             continue
         got = r.stderr
         if r.returncode != 1:
@@ -67,13 +62,9 @@ def main():
             diag.extend(difflib.unified_diff(w, g, "expected", "actual", lineterm=""))
             if w == g:
                 diag.append("(differs only in the final newline or line endings)")
-        results.append((not diag, rel, diag))
+        check(rel, not diag, "\n".join(diag))
 
-    print("1..%d" % len(results))
-    for i, (ok, name, diag) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        for line in diag:
-            print("# " + line)
+    tap.emit(max_lines=100000)
     sys.stdout.flush()
     return 0
 

@@ -12,9 +12,10 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 BAD = "tests/data/bad/magnitude-mass-tiny.yaml"          # refused by the loader
 UNANALYSABLE = "tests/data/unanalysable/rear-compliance-negative.yaml"  # passes check
 BAD_SPEC = "tests/data/bad-spec/design-invalid.yaml"
@@ -41,8 +42,8 @@ def expect(name, args, status, err=None, err_re=None, out_re=None):
         ok = ok and re.search(err_re, e) is not None
     if out_re is not None:
         ok = ok and re.search(out_re, out) is not None
-    results.append((ok, "%s: exit %d" % (name, status),
-                    "got exit %d\nargs %s\nstderr:\n%s" % (rc, " ".join(args), e)))
+    check("%s: exit %d" % (name, status), ok,
+          "got exit %d\nargs %s\nstderr:\n%s" % (rc, " ".join(args), e))
 
 
 def usage(cmd):
@@ -174,13 +175,7 @@ def main():
     for t in [test_check_and_schema, test_design_commands, test_spec_commands,
               test_compare_and_report]:
         t()
-    print("1..%d" % len(results))
-    for i, (ok, name, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        if not ok:
-            for line in detail.splitlines()[:12]:
-                print("#   " + line)
-    return 0 if all(r[0] for r in results) else 1
+    return 1 if tap.emit(max_lines=12) else 0
 
 
 if __name__ == "__main__":

@@ -18,17 +18,18 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import identify_gen as gen  # noqa: E402
+import tap
+from tap import check
 
 G = gen.G
 DEG = gen.DEG
 DEG_PER_G = 1.0 / DEG * G  # rad/(m/s^2) -> deg/g
 
 EXE = ROOT = TMP = None
-results = []
 
 
 def ok(cond, name, *diag):
-    results.append((bool(cond), name, [str(d) for d in diag]))
+    check(name, cond, "\n".join(str(d) for d in diag))
 
 
 def run(*args, cwd=None):
@@ -308,11 +309,7 @@ def main():
                   test_methods_agree, test_linear_range, test_correlation, test_bad_files,
                   test_usage, test_report, test_extra_columns, test_no_nan_printed, test_coverage):
             t()
-    print("1..%d" % len(results))
-    for i, (good, name, diag) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if good else "not ok", i, name))
-        for d in diag if not good else []:
-            print("# " + d)
+    tap.emit(max_lines=1000)
     return 0
 
 

@@ -19,10 +19,11 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 DEG = math.pi / 180.0
-results = []
 
 
 def run(*args, cwd=ROOT):
@@ -30,10 +31,6 @@ def run(*args, cwd=ROOT):
     p = subprocess.run(cmd, cwd=cwd, stdin=subprocess.DEVNULL, capture_output=True, text=True,
                        timeout=120)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, ok, diag=""):
-    results.append((bool(ok), name, diag))
 
 
 def rel(a, b):
@@ -310,9 +307,4 @@ with tempfile.TemporaryDirectory() as tmp:
     check("-o onto the data file: refused (exit 4), the file unchanged",
           rc == 4 and open(copy).read() == before, err)
 
-print("1..%d" % len(results))
-for i, (ok, name, diag) in enumerate(results, 1):
-    print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-    if not ok:
-        for l in diag.splitlines()[:20]:
-            print("# " + l)
+tap.emit(max_lines=20)

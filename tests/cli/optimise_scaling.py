@@ -14,22 +14,19 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 DESIGN = os.path.join(ROOT, "designs", "arbitrary-oversteer.yaml")
 G = 9.80665                      # the project's g
 M, C, A, B = 1000.0, 53000.0, 1.35, 1.15
-results = []
 
 
 def run(*args, cwd=None):
     cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
     p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=300)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def no_duplicates(pairs):
@@ -233,9 +230,5 @@ with tempfile.TemporaryDirectory() as tmp:
         except Exception as e:  # a crash of the test is a failure, not a pass
             check(f"{t.__name__} ran", False, repr(e))
 
-print(f"1..{len(results)}")
-for i, (name, ok, detail) in enumerate(results, 1):
-    print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-    if not ok and detail:
-        print("# " + str(detail).replace("\n", "\n# "))
+tap.emit()
 sys.exit(0)

@@ -8,23 +8,23 @@
 # is refused without blocking. Every case runs in a fresh temporary directory.
 # usage: output_test.py KCSTEER SOURCE_ROOT       (TAP output)
 import os
-import shlex
 import shutil
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 SEDAN = os.path.join(ROOT, "designs", "sedan.yaml")
 BUICK = os.path.join(ROOT, "designs", "buick-1949.yaml")
 SPEC = os.path.join(ROOT, "specs", "sedan-targets.yaml")
-results = []
 ENOSPC = os.strerror(28)  # "No space left on device"
 
 
 def kcs_command(*args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+    """The kcsteer command line, behind $KCS_WRAP when it is set."""
+    return tap.kcs_command(KCS, *args)
 
 
 def run(*args, cwd=ROOT, stdout=subprocess.PIPE):
@@ -32,10 +32,6 @@ def run(*args, cwd=ROOT, stdout=subprocess.PIPE):
     p = subprocess.run(kcs_command(*args), cwd=cwd, stdout=stdout, stderr=subprocess.PIPE,
                        stdin=subprocess.DEVNULL, text=True, timeout=60)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def snapshot(d):
@@ -298,19 +294,7 @@ def test_fifo_input():
         check("explore -o FIFO: written in place to its reader", rc == 0 and got.startswith("sample,"), (rc, se))
 
 
-for t in (test_output_is_the_input, test_spec_inputs, test_refused_up_front, test_check_output, test_symlinks, test_stdout_in_place, test_full_device,
-          test_long_names, test_fifo_input):
-    try:
-        t()
-    except Exception as e:  # a hang or crash is a failure, not a test-runner error
-        results.append((t.__name__, False, repr(e)))
+tap.run_tests(test_output_is_the_input, test_spec_inputs, test_refused_up_front, test_check_output, test_symlinks, test_stdout_in_place, test_full_device,
+              test_long_names, test_fifo_input)
 
-print(f"1..{len(results)}")
-for i, (name, ok, detail) in enumerate(results, 1):
-    if name.startswith("# SKIP"):
-        print(f"ok {i} {name}")
-        continue
-    print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-    if not ok and detail != "":
-        for line in str(detail).splitlines()[:10]:
-            print(f"# {line}")
+tap.emit(max_lines=10)

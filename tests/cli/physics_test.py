@@ -12,9 +12,10 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 NONLIN = "designs/sedan-nonlinear.yaml"
 # Hand derivation: designs/sedan-nonlinear.yaml gives steering_arm 118.4 mm and
 # rack_c_factor 48 mm/rev, so the ratio is 0.1184 m / (0.048 m / 2 pi) = 15.4985.
@@ -26,10 +27,6 @@ def run(*args, cwd=ROOT):
     cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
     p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=120)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def test_derived_ratio():
@@ -282,13 +279,7 @@ def test_no_nan_anywhere():
 def main():
     for t in [v for k, v in sorted(globals().items()) if k.startswith("test_")]:
         t()
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok and detail:
-            for line in str(detail).splitlines()[:30]:
-                print("#   " + line)
-    return 0 if all(ok for _, ok, _ in results) else 1
+    return 1 if tap.emit(max_lines=30) else 0
 
 
 if __name__ == "__main__":

@@ -8,11 +8,8 @@ import re
 import shlex
 import subprocess
 import sys
+from tap import kcs_command
 
-
-def kcs_command(exe, *args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
 
 def main():
     kcs, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])

@@ -12,9 +12,10 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 BUICK = os.path.join(ROOT, "designs", "buick-1949.yaml")
 SEDAN = os.path.join(ROOT, "designs", "sedan.yaml")
 
@@ -23,10 +24,6 @@ def run(*args, cwd):
     cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
     p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=120)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def tree(path):
@@ -380,12 +377,7 @@ def main():
                 t(d)
             except OSError as e:  # what an earlier step should have kept is gone
                 check(f"{t.__name__}: ran to the end", False, repr(e))
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok and detail != "":
-            print(f"# {detail!r}"[:2000])
-    return 0 if all(ok for _, ok, _ in results) else 1
+    return 1 if tap.emit() else 0
 
 
 sys.exit(main())

@@ -16,17 +16,14 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 # Made from the same run, not kept in reports/ (tools/reports.sh removes them).
 GENERATED_ONLY = re.compile(r"^(index\.html|data/[^/]+\.json)$")
 SIZE_LIMIT = 4_000_000  # bytes of reports/, the target
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def ulp(token):
@@ -111,12 +108,7 @@ def main():
             if not GENERATED_ONLY.match(rel.split(os.sep, 1)[-1]):
                 kept_bytes += os.path.getsize(os.path.join(d, f))
     check(f"reports/ is at most {SIZE_LIMIT} bytes", kept_bytes <= SIZE_LIMIT, kept_bytes)
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok and detail != "":
-            print(f"# {detail!r}"[:2000])
-    return 0 if all(ok for _, ok, _ in results) else 1
+    return 1 if tap.emit() else 0
 
 
 sys.exit(main())

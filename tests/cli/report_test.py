@@ -20,9 +20,10 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 import zlib
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 SVG_NS = "{http://www.w3.org/2000/svg}"
 
 
@@ -31,10 +32,6 @@ def run(*args, cwd=ROOT, preexec=None, timeout=120):
     p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
                        preexec_fn=preexec)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def close(a, b, rel=1e-6, abs_=1e-9):
@@ -475,12 +472,7 @@ def main():
         test_compare_section(tmp)
         test_valve_family(tmp)
         test_usage(tmp)
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok and detail != "":
-            print(f"# {detail!r}"[:2000])
-    return 0 if all(ok for _, ok, _ in results) else 1
+    return 1 if tap.emit() else 0
 
 
 sys.exit(main())

@@ -14,9 +14,10 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 
 # designs/arbitrary-oversteer.yaml, read by hand: m = 1000 kg, a = 1.35 m, b = 1.15 m,
 # Cf = Cr = 53 kN/rad, L = 2.5 m. K = m (b Cr - a Cf) / (L Cf Cr) = -1.509e-3 rad/(m/s^2),
@@ -38,10 +39,6 @@ def run(*args):
     p = subprocess.run(kcs_command(*args), cwd=ROOT, capture_output=True, text=True,
                        stdin=subprocess.DEVNULL, timeout=300)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def spec(d, name, text):
@@ -294,12 +291,7 @@ def main():
         test_splice(d)
         test_buildable(d)
         test_conflict_writes_compromise(d)
-    print("1..%d" % len(results))
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        if not ok and detail:
-            for line in str(detail).splitlines():
-                print("# " + line)
+    tap.emit()
     return 0
 
 

@@ -13,10 +13,11 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 G = 9.80665
-results = []
 
 
 def run(*args):
@@ -24,10 +25,6 @@ def run(*args):
     p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
                        timeout=300)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, ok, detail=""):
-    results.append((name, bool(ok), detail))
 
 
 def close(a, b, rel=1e-9, abs_=1e-12):
@@ -224,7 +221,4 @@ check("coupe (RWD) --ax 0.2: reconciled to rounding at every ay",
       j and j["summary"]["max_residual"] < 1e-9 and len(j["points"]) == 7,
       j and j["summary"]["max_residual"])
 
-print(f"1..{len(results)}")
-for i, (name, ok, detail) in enumerate(results, 1):
-    print(f"{'ok' if ok else 'not ok'} {i} - {name}" + ("" if ok else f"  # {detail}"))
-sys.exit(0 if all(r[1] for r in results) else 1)
+sys.exit(1 if tap.emit() else 0)

@@ -11,10 +11,11 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 G = 9.80665
-results = []
 
 
 def run(*args):
@@ -22,10 +23,6 @@ def run(*args):
     p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
                        timeout=300)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, ok, detail=""):
-    results.append((name, bool(ok), detail))
 
 
 def expect(name, args, status, err):
@@ -158,8 +155,4 @@ with tempfile.TemporaryDirectory() as tmp:
           and abs(rows.get("combined_slip", {}).get("rear_deg_per_g", 0)
                   - (m * a / L) * (1 / (60000.0 * gr) - 1 / 60000.0) * u) < 1e-9, out + e)
 
-print(f"1..{len(results)}")
-for i, (name, ok, detail) in enumerate(results, 1):
-    print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-    if not ok and detail:
-        print("# " + detail.replace("\n", "\n# "))
+tap.emit()

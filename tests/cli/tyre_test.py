@@ -23,14 +23,15 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 EXE = None
 ROOT = None
-RESULTS = []
 
 
 def ok(cond, name, diag=""):
-    RESULTS.append((bool(cond), name, diag))
+    check(name, cond, diag)
 
 
 def run(*args, cwd=None):
@@ -594,16 +595,7 @@ def main():
         public_values(tir)
     else:
         skip = "the public .tir files are not in %s (shared/ beside the clone)" % tir
-    print("1..%d" % (len(RESULTS) + (1 if skip else 0)))
-    n = 0
-    for good, name, diag in RESULTS:
-        n += 1
-        print("%s %d - %s" % ("ok" if good else "not ok", n, name))
-        if not good and diag:
-            for line in diag.splitlines():
-                print("# " + line)
-    if skip:
-        print("ok %d - public .tir files # SKIP %s" % (n + 1, skip))
+    tap.emit(max_lines=1000, skips=[("public .tir files", skip)] if skip else ())
     return 0
 
 

@@ -16,6 +16,8 @@ import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 DIR = os.path.join("tests", "data", "unanalysable")
 COMMANDS = [["budget"], ["trim", "--speed", "20m/s", "--ay", "0.3"], ["dynamics", "--speeds", "20m/s"],
@@ -34,42 +36,34 @@ def run(exe, root, args):
 def main():
     exe, root = os.path.abspath(sys.argv[1]), sys.argv[2]
     names = sorted(f[:-5] for f in os.listdir(os.path.join(root, DIR)) if f.endswith(".yaml"))
-    results = []
     for stem in names:
         rel = os.path.join(DIR, stem + ".yaml")
         want = open(os.path.join(root, DIR, stem + ".err"), encoding="utf-8").read()
         rc, out, err = run(exe, root, ["check", rel])
-        results.append((rc == 0, "%s passes check" % stem, err))
+        check("%s passes check" % stem, rc == 0, err)
         # The plausibility warnings of the design's values (docs/design-format.md) come
         # first, then the located error.
         lines = want.splitlines()
         warnings = [l for l in lines if re.match(re.escape(rel) + r":\d+:\d+: warning: ", l)]
         error = lines[len(warnings)] if len(lines) > len(warnings) else ""
-        results.append((re.match(re.escape(rel) + r":\d+:\d+: error: ", error) is not None
-                        and lines[:len(warnings)] == warnings
-                        and not BADNUM.search(want), "%s.err is located, no nan/inf" % stem, want))
+        check("%s.err is located, no nan/inf" % stem,
+              re.match(re.escape(rel) + r":\d+:\d+: error: ", error) is not None
+              and lines[:len(warnings)] == warnings and not BADNUM.search(want), want)
         for c in COMMANDS:
             args = [c[0].split()[-1], rel] + c[1:]
             rc, out, err = run(exe, root, args)
-            results.append((rc == 1 and err == want and not BADNUM.search(out),
-                            "%s: %s exits 1 with the located message" % (stem, args[0]),
-                            "exit %d\n%s" % (rc, err)))
+            check("%s: %s exits 1 with the located message" % (stem, args[0]),
+                  rc == 1 and err == want and not BADNUM.search(out), "exit %d\n%s" % (rc, err))
         rc, out, err = run(exe, root, ["compare", rel, "designs/sedan.yaml"])
         first = "".join(w + "\n" for w in warnings) + error + "\nnote: in vehicle 1 of the comparison\n"
-        results.append((rc == 1 and err == first, "%s: compare exits 1 naming the vehicle" % stem,
-                        "exit %d\n%s" % (rc, err)))
+        check("%s: compare exits 1 naming the vehicle" % stem, rc == 1 and err == first,
+              "exit %d\n%s" % (rc, err))
         with tempfile.TemporaryDirectory() as d:
             dest = os.path.join(d, "r")
             rc, out, err = run(exe, root, ["report", rel, "-o", dest])
-            results.append((rc == 1 and err == want and not os.path.exists(dest),
-                            "%s: report exits 1, writes nothing" % stem, "exit %d\n%s" % (rc, err)))
-    print("1..%d" % len(results))
-    for i, (ok, name, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        if not ok:
-            for line in str(detail).splitlines()[:8]:
-                print("#   " + line)
-    return 0 if all(r[0] for r in results) else 1
+            check("%s: report exits 1, writes nothing" % stem,
+                  rc == 1 and err == want and not os.path.exists(dest), "exit %d\n%s" % (rc, err))
+    return 1 if tap.emit(max_lines=8) else 0
 
 
 if __name__ == "__main__":

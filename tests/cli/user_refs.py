@@ -14,9 +14,10 @@ import os
 import re
 import subprocess
 import sys
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 
 SEED = re.compile(r"\bseed[ -]?0\d\d|\bseed[- ](?:style|designs?|texts?|tables?|plots?|curves?|notes?)\b"
                   r"|\bthe seeds?\b(?!\s+(?:S\b|of the random))|\bseeds/|\[S[0-2]\]", re.I)
@@ -27,10 +28,6 @@ OUTPUT_MD = {"report.md"}
 # The one test-environment path allowed: the README says where the yaml-suite tests look
 # for the YAML test suite by default (a checkout beside the source tree, not a citation).
 ALLOWED = [("README.md", "../shared/yaml-test-suite")]
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def problems(text, where, base_dir):
@@ -107,12 +104,7 @@ def main():
         check(f"{name} cites only what a user can find", p.returncode == 0 and not found,
               (p.returncode, found[:8]))
 
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok and detail != "":
-            print(f"# {detail!r}"[:2000])
-    return 0 if all(ok for _, ok, _ in results) else 1
+    return 1 if tap.emit() else 0
 
 
 sys.exit(main())

@@ -11,29 +11,25 @@ import json
 import math
 import os
 import re
-import shlex
 import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 WARN = os.path.join("tests", "data", "warn")
-results = []
 
 
 def kcs_command(*args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
+    """The kcsteer command line, behind $KCS_WRAP when it is set."""
+    return tap.kcs_command(KCS, *args)
 
 
 def run(*args, cwd=ROOT):
     p = subprocess.run(kcs_command(*args), cwd=cwd, capture_output=True, text=True,
                        stdin=subprocess.DEVNULL, timeout=300)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def warnings_of(stem):
@@ -187,12 +183,7 @@ def main():
     test_spec_base_design()
     test_json()
     test_doc_table()
-    print("1..%d" % len(results))
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        if not ok and detail:
-            for line in str(detail).splitlines()[:40]:
-                print("# " + line)
+    tap.emit(max_lines=40)
     return 0
 
 

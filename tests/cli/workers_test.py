@@ -15,17 +15,14 @@ import sys
 import tempfile
 import threading
 import time
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 
 # Generous hang guard, not a speed limit: a worker that outlives its parent by this long
 # is an orphan on any machine.
 ORPHAN_GUARD_S = 60
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def kcs_command(*args):
@@ -298,12 +295,7 @@ def main():
                 t(sub)
             except Exception as e:  # a crash in one test is a failure, not the end of the run
                 check(t.__name__, False, repr(e))
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok and detail != "":
-            for line in str(detail).splitlines()[-8:]:
-                print(f"# {line}")
+    tap.emit(max_lines=8, last_lines=True)
     return 0
 
 

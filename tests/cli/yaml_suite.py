@@ -25,9 +25,9 @@ import concurrent.futures
 import json
 import os
 import re
-import shlex
 import subprocess
 import sys
+from tap import kcs_command
 
 TIMEOUT = 60  # a hang guard, not a speed limit: a busy machine stretches the clock
 SANITIZER = ("ERROR: AddressSanitizer", "runtime error:", "LeakSanitizer")
@@ -36,11 +36,6 @@ KNOWN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "yaml_suite_kno
 # Deviation classes in yaml_suite_known.txt.
 ACCEPTS_INVALID = "accepts-invalid"   # suite says `error`, kcsteer reports no syntax error
 REJECTS_VALID = "rejects-valid"       # suite says valid, kcsteer reports a syntax error
-
-
-def kcs_command(exe, *args):
-    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
 
 
 def find_cases(suite):

@@ -1,0 +1,61 @@
+"""The TAP side of the tests in tests/cli: test points recorded as they are checked, the
+kcsteer command line (behind $KCS_WRAP), and the plan and points printed at the end.
+
+    from tap import check, results
+    check("budget exits 0", rc == 0, err)   # the detail is printed when the point fails
+    ...
+    tap.emit()                              # 1..N, ok/not ok lines, # detail lines
+"""
+import os
+import shlex
+
+results = []  # (name, ok, detail), in the order checked
+
+
+def check(name, cond, detail=""):
+    """Record one test point; @p detail (any value) is shown under it when it fails."""
+    results.append((name, bool(cond), detail))
+    return bool(cond)
+
+
+def kcs_command(exe, *args):
+    """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
+    return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
+
+
+def run_tests(*tests):
+    """Call each test function; an exception (a crash, a hang, bad JSON) is a failed point
+    named after the function, not a test-runner error."""
+    for t in tests:
+        try:
+            t()
+        except Exception as e:  # noqa: BLE001 - any failure of the test is reported
+            results.append((t.__name__, False, repr(e)))
+
+
+def failed():
+    """The number of points that failed."""
+    return sum(1 for _, ok, _ in results if not ok)
+
+
+def emit(max_lines=40, last_lines=False, skips=()):
+    """Print the plan and every point: the detail of a failed one as # lines, at most
+    @p max_lines of them (its last ones with @p last_lines); then each (name, reason) of
+    @p skips as a skipped point. Returns the number of points that failed."""
+    print(f"1..{len(results) + len(skips)}")
+    n = 0
+    for name, ok, detail in results:
+        n += 1
+        if name.startswith("# SKIP"):  # a point recorded as skipped, reason in its name
+            print(f"ok {n} {name}")
+            continue
+        print(f"{'ok' if ok else 'not ok'} {n} - {name}")
+        if ok or detail is None or detail == "":
+            continue
+        lines = str(detail).splitlines()
+        for line in lines[-max_lines:] if last_lines else lines[:max_lines]:
+            print(f"# {line}")
+    for name, reason in skips:
+        n += 1
+        print(f"ok {n} - {name} # SKIP {reason}")
+    return failed()
