@@ -8,6 +8,7 @@ kcsteer command line (behind $KCS_WRAP), and the plan and points printed at the 
 """
 import os
 import shlex
+import subprocess
 
 results = []  # (name, ok, detail), in the order checked
 
@@ -21,6 +22,14 @@ def check(name, cond, detail=""):
 def kcs_command(exe, *args):
     """The kcsteer command line, behind $KCS_WRAP (e.g. valgrind) when it is set."""
     return shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args]
+
+
+def run(exe, *args, cwd=None, timeout=300):
+    """Run kcsteer @p exe with @p args, stdin empty: (exit status, stdout, stderr) as text.
+    The timeout is a hang guard, not a limit on speed."""
+    p = subprocess.run(kcs_command(exe, *args), cwd=cwd, stdin=subprocess.DEVNULL,
+                       capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout, p.stderr
 
 
 def run_tests(*tests):

@@ -9,8 +9,6 @@
 import json
 import math
 import os
-import shlex
-import subprocess
 import sys
 import tempfile
 import tap
@@ -21,10 +19,7 @@ G = 9.80665
 
 
 def run(*args):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                       timeout=300)
-    return p.returncode, p.stdout, p.stderr
+    return tap.run(KCS, *args, cwd=ROOT)
 
 
 def close(a, b, rel=1e-9, abs_=1e-12):

@@ -7,8 +7,6 @@
 import json
 import math
 import os
-import shlex
-import subprocess
 import sys
 import tempfile
 import tap
@@ -19,10 +17,7 @@ G = 9.80665
 
 
 def run(*args):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                       timeout=300)
-    return p.returncode, p.stdout, p.stderr
+    return tap.run(KCS, *args, cwd=ROOT)
 
 
 def expect(name, args, status, err):
