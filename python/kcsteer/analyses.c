@@ -257,7 +257,7 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
         PyErr_SetString(kcs_py_error, "ay_max and ay_step must be finite and >= 0");
         return NULL;
     }
-    kcs_steering_curves *c = malloc(sizeof *c);
+    kcs_steering_curves *c = kcs_steering_curves_new();
     if (!c)
         return PyErr_NoMemory();
     kcs_py_design *o = (kcs_py_design *)self;
@@ -265,9 +265,14 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
     memset(&e, 0, sizeof e);
     int rc = kcs_steering_curves_compute(c, o->vehicle, &opt, &e);
     if (rc != KCS_OK) {
-        free(c);
+        kcs_steering_curves_free(c);
         return kcs_py_raise(&e, o->design);
     }
+    const kcs_steering_curve_summary *sum = kcs_steering_curves_summary(c);
+    size_t ay_n, valve_n, parking_n;
+    const kcs_steering_ay *ays = kcs_steering_curves_ay(c, &ay_n);
+    const kcs_valve_sample *vs = kcs_steering_curves_valve(c, &valve_n);
+    const kcs_parking_point *ps = kcs_steering_curves_parking(c, &parking_n);
     static const column ay_cols[] = {
         {"ay_mps2", offsetof(kcs_steering_ay, ay_mps2)},
         {"torsion_bar_torque_nm", offsetof(kcs_steering_ay, point.torsion_bar_torque_nm)},
@@ -298,22 +303,22 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
     };
     PyObject *res = PyDict_New(), *ay = PyDict_New(), *valve = PyDict_New(), *park = PyDict_New();
     int bad = !res || !ay || !valve || !park ||
-              put_columns(ay, c->ay, sizeof c->ay[0], c->ay_n, ay_cols, sizeof ay_cols / sizeof ay_cols[0]) ||
-              put_columns(valve, c->valve, sizeof c->valve[0], c->valve_n, valve_cols,
+              put_columns(ay, ays, sizeof ays[0], ay_n, ay_cols, sizeof ay_cols / sizeof ay_cols[0]) ||
+              put_columns(valve, vs, sizeof vs[0], valve_n, valve_cols,
                           sizeof valve_cols / sizeof valve_cols[0]) ||
-              put_columns(park, c->parking, sizeof c->parking[0], c->parking_n, park_cols,
+              put_columns(park, ps, sizeof ps[0], parking_n, park_cols,
                           sizeof park_cols / sizeof park_cols[0]) ||
-              kcs_py_set_num(res, "speed_mps", c->speed_mps) ||
-              kcs_py_set(res, "assisted", PyBool_FromLong(c->assisted)) ||
-              kcs_py_set_num(res, "torque_gradient_0g_nm_per_mps2", c->torque_gradient_0g_nm_per_mps2) ||
-              kcs_py_set_num(res, "torque_gradient_01g_nm_per_mps2", c->torque_gradient_01g_nm_per_mps2) ||
-              kcs_py_set_num(res, "parking_peak_torque_nm", c->parking_peak_torque_nm) ||
+              kcs_py_set_num(res, "speed_mps", sum->speed_mps) ||
+              kcs_py_set(res, "assisted", PyBool_FromLong(sum->assisted)) ||
+              kcs_py_set_num(res, "torque_gradient_0g_nm_per_mps2", sum->torque_gradient_0g_nm_per_mps2) ||
+              kcs_py_set_num(res, "torque_gradient_01g_nm_per_mps2", sum->torque_gradient_01g_nm_per_mps2) ||
+              kcs_py_set_num(res, "parking_peak_torque_nm", sum->parking_peak_torque_nm) ||
               PyDict_SetItemString(res, "vs_ay", ay) || PyDict_SetItemString(res, "valve", valve) ||
               PyDict_SetItemString(res, "parking", park);
     Py_XDECREF(ay);
     Py_XDECREF(valve);
     Py_XDECREF(park);
-    free(c);
+    kcs_steering_curves_free(c);
     if (bad)
         Py_CLEAR(res);
     return res;

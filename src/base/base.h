@@ -2,12 +2,13 @@
 /*
  * kcsteer internal: the base layer's interface for the layers above (docs/architecture.md):
  * setting error records, adding findings to lists, the wording of unit mismatches, the
- * bracketed root finder. (The libyaml front end of the two loaders is yaml_doc.h.)
+ * bracketed root finder, reading a whole input. (The libyaml front end of the two loaders is yaml_doc.h.)
  */
 #ifndef KCS_BASE_H
 #define KCS_BASE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include <kcsteer/error.h>
 #include <kcsteer/units.h>
@@ -40,6 +41,11 @@ void kcs_error_key(kcs_error *err, const char *axle, const char *key0, const cha
 int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fmt, ...)
     KCS_PRINTF(4, 5);
 
+/** Attach a note to the last finding of @p list (nothing when it is empty or NULL); the
+ *  list keeps its own copy of where.file. */
+void kcs_diag_note(kcs_diag_list *list, kcs_srcloc where, const char *fmt, ...)
+    KCS_PRINTF(3, 4);
+
 /** Append a copy of @p e to @p list (may be NULL); return e->code. */
 int kcs_diag_push(kcs_diag_list *list, const kcs_error *e);
 
@@ -58,6 +64,18 @@ int kcs__check_stop(kcs_error *err);
  * already the SI spelling of @p want.
  */
 void kcs_units__mismatch(char *buf, size_t size, kcs_dim want, const char *example, kcs_dim got);
+
+/** @p t past the number it starts with (digits, point, a sign, an exponent): " mm" of
+ *  "460 mm". Leading spaces and tabs are skipped first. */
+const char *kcs_units__skip_number(const char *t);
+
+/**
+ * fileio.c: the whole of the input @p f, at most @p limit bytes (a longer input gives
+ * exactly @p limit of them: the caller refuses it in its own words). KCS_OK with *@p buf
+ * (malloc: the caller frees it) and *@p len; KCS_ENOMEM; KCS_EIO, a read error, with errno
+ * as fread left it. Nothing to free unless KCS_OK.
+ */
+int kcs_fileio__read_all(char **buf, size_t *len, FILE *f, size_t limit);
 
 /* roots.c: the one bracketed root finder of the model (steering balance, tyre inversion). */
 

@@ -17,8 +17,26 @@ enum { M = KCS_STEERING_CURVE_MAX };
 /* The vs-ay and parking curves of one design in report units (NULL c: no steering). */
 enum { ST_AY, ST_TQ, ST_TW, ST_TR, ST_US, ST_UST, ST_RACK, ST_ASSIST, ST_MANUAL, ST_PSWA,
        ST_PTQ, ST_N };
+/* The opaque curves and what this file reads of them, through the accessors. */
+typedef struct curves_view {
+    kcs_steering_curves *h;
+    const kcs_steering_ay *ay;
+    const kcs_valve_sample *valve;
+    const kcs_parking_point *parking;
+    size_t ay_n, valve_n, parking_n;
+    double speed_mps, torque_gradient_0g_nm_per_mps2, torque_gradient_01g_nm_per_mps2;
+    double parking_peak_torque_nm;
+} curves_view;
+
+static void view_free(curves_view *c)
+{
+    if (c)
+        kcs_steering_curves_free(c->h);
+    free(c);
+}
+
 typedef struct steer_curves {
-    kcs_steering_curves *c;
+    curves_view *c;
     double *y[ST_N];
     int frictionless; /* no column or rack friction: the friction branches are one line */
 } steer_curves;
@@ -33,17 +51,27 @@ static int steer_curves_compute(steer_curves *out, const kcs_vehicle *v, kcs_err
     *out = (steer_curves){.frictionless = kcs_report__frictionless(v)};
     if (!(kcs_steering_ratio(&v->steering) > 0.0))
         return KCS_OK;
-    kcs_steering_curves *c = malloc(sizeof *c);
+    curves_view *c = calloc(1, sizeof *c);
     double *buf = malloc(ST_N * M * sizeof *buf);
-    if (!c || !buf) {
-        free(c), free(buf);
+    if (c)
+        c->h = kcs_steering_curves_new();
+    if (!c || !c->h || !buf) {
+        view_free(c), free(buf);
         return kcs_error_set(e, KCS_ENOMEM, NOLOC, "out of memory");
     }
-    int rc = kcs_steering_curves_compute(c, v, NULL, e);
+    int rc = kcs_steering_curves_compute(c->h, v, NULL, e);
     if (rc != KCS_OK) {
-        free(c), free(buf);
+        view_free(c), free(buf);
         return rc;
     }
+    const kcs_steering_curve_summary *sum = kcs_steering_curves_summary(c->h);
+    c->ay = kcs_steering_curves_ay(c->h, &c->ay_n);
+    c->valve = kcs_steering_curves_valve(c->h, &c->valve_n);
+    c->parking = kcs_steering_curves_parking(c->h, &c->parking_n);
+    c->speed_mps = sum->speed_mps;
+    c->torque_gradient_0g_nm_per_mps2 = sum->torque_gradient_0g_nm_per_mps2;
+    c->torque_gradient_01g_nm_per_mps2 = sum->torque_gradient_01g_nm_per_mps2;
+    c->parking_peak_torque_nm = sum->parking_peak_torque_nm;
     for (int k = 0; k < ST_N; k++)
         out->y[k] = buf + (size_t)k * M;
     for (size_t i = 0; i < c->ay_n; i++) {
@@ -141,7 +169,7 @@ static void ay_charts(rep *r, const steer_curves *sc, size_t nd)
 }
 
 /* The valve curves of design @p v (curves @p c), with the cornering operating points. */
-static void valve_charts(rdoc *d, const kcs_vehicle *v, const kcs_steering_curves *c, double *buf)
+static void valve_charts(rdoc *d, const kcs_vehicle *v, const curves_view *c, double *buf)
 {
     double *vt = buf, *va = buf + M, *vp = buf + 2 * M;
     double *ot = buf + 3 * M, *oa = buf + 4 * M, *op = buf + 5 * M;
@@ -227,7 +255,7 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
     int rc = steer_curves_compute(&sc[0], v, &e);
     double *buf = rc == KCS_OK ? malloc(6 * M * sizeof *buf) : NULL;
     if (rc == KCS_ENOMEM || (rc == KCS_OK && !buf)) {
-        free(sc[0].c), free(sc[0].y[0]);
+        view_free(sc[0].c), free(sc[0].y[0]);
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
@@ -235,7 +263,7 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
         note_error(r, "The steering curves", &e);
         return;
     }
-    const kcs_steering_curves *c = sc[0].c;
+    const curves_view *c = sc[0].c;
     rdoc_para(d, "At %.4g km/h. Steering-wheel torque gradient %.4g N*m/g at 0 g and %.4g N*m/g "
                  "at 0.1 g (frictionless).",
               c->speed_mps * KMH, c->torque_gradient_0g_nm_per_mps2 * G,
@@ -256,6 +284,6 @@ void kcs_report__steering(rep *r, const kcs_vehicle *v)
     else
         rdoc_para(d, "No parking effort: the design gives no front `parking_torque`.");
     for (size_t j = 0; j < nd; j++)
-        free(sc[j].c), free(sc[j].y[0]);
+        view_free(sc[j].c), free(sc[j].y[0]);
     free(buf);
 }

@@ -293,15 +293,17 @@ void kcs_report__sweep(rep *r, const kcs_vehicle *v)
 /* ---- on-centre ---- */
 
 /* The weave's last cycle in report units: SWA (deg), torque (N*m), ay (g); NULL on no memory. */
-static double *weave_loop(const kcs_oncentre_result *o)
+static double *weave_loop(const kcs_oncentre_result *o, size_t *count)
 {
-    size_t n = o->n;
+    size_t n = 0;
+    const kcs_oncentre_sample *loop = kcs_oncentre_result_loop(o, &n);
     double *buf = malloc(3 * (n ? n : 1) * sizeof *buf);
     for (size_t i = 0; buf && i < n; i++) {
-        buf[i] = o->loop[i].steering_wheel_angle_rad * DEG;
-        buf[n + i] = o->loop[i].steering_wheel_torque_nm;
-        buf[2 * n + i] = o->loop[i].lateral_acceleration_mps2 / G;
+        buf[i] = loop[i].steering_wheel_angle_rad * DEG;
+        buf[n + i] = loop[i].steering_wheel_torque_nm;
+        buf[2 * n + i] = loop[i].lateral_acceleration_mps2 / G;
     }
+    *count = buf ? n : 0;
     return buf;
 }
 
@@ -309,9 +311,9 @@ static double *weave_loop(const kcs_oncentre_result *o)
 static void weave_charts(rep *r, const kcs_oncentre_result *o0)
 {
     rdoc *d = &r->doc;
-    double *loop[KCS_REPORT_MAX_COMPARE + 1] = {weave_loop(o0)};
-    size_t n[KCS_REPORT_MAX_COMPARE + 1] = {o0->n};
-    kcs_oncentre_result *o = r->n_over ? malloc(sizeof *o) : NULL;
+    size_t n[KCS_REPORT_MAX_COMPARE + 1] = {0};
+    double *loop[KCS_REPORT_MAX_COMPARE + 1] = {weave_loop(o0, &n[0])};
+    kcs_oncentre_result *o = r->n_over ? kcs_oncentre_result_new() : NULL;
     for (size_t j = 1; o && j <= r->n_over; j++) {
         kcs_error e = {0};
         if (!(kcs_steering_ratio(&r->over[j - 1]->steering) > 0.0) ||
@@ -320,10 +322,9 @@ static void weave_charts(rep *r, const kcs_oncentre_result *o0)
                 break;
             continue;
         }
-        loop[j] = weave_loop(o);
-        n[j] = loop[j] ? o->n : 0;
+        loop[j] = weave_loop(o, &n[j]);
     }
-    free(o);
+    kcs_oncentre_result_free(o);
     if (!loop[0] || (r->n_over && !o)) {
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
     } else {
@@ -363,18 +364,19 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
         rdoc_callout(d, "note", "The design gives no steering ratio: no on-centre metrics.");
         return;
     }
-    kcs_oncentre_result *o = malloc(sizeof *o);
+    kcs_oncentre_result *res = kcs_oncentre_result_new();
     kcs_error e = {0};
-    if (!o) {
+    if (!res) {
         r->doc.status = kcs_error_set(r->err, KCS_ENOMEM, NOLOC, "out of memory");
         return;
     }
-    if (kcs_oncentre_compute(o, v, NULL, &e) != KCS_OK) {
+    if (kcs_oncentre_compute(res, v, NULL, &e) != KCS_OK) {
         if (!rdoc_stopped(d)) /* an interrupted weave abandons the report */
             note_error(r, "The on-centre weave", &e);
-        free(o);
+        kcs_oncentre_result_free(res);
         return;
     }
+    const kcs_oncentre_summary *o = kcs_oncentre_result_summary(res);
     rdoc_para(d, "A %.3g Hz weave at %.4g km/h to %.3g g (steering-wheel amplitude %.4g deg), "
                  "%u cycles; the loops are the last cycle. Quasi-static values are the slopes of "
                  "the steady curves (docs/oncentre.md).",
@@ -444,6 +446,6 @@ void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
                      "angle in the weave and opens the loop backward; friction opens it forward, "
                      "and here the lag is the larger (docs/oncentre.md). Signed widths, as "
                      "`kcsteer oncentre` prints them: %s.", reversed);
-    weave_charts(r, o);
-    free(o);
+    weave_charts(r, res);
+    kcs_oncentre_result_free(res);
 }

@@ -9,25 +9,17 @@
 import json
 import math
 import os
-import shlex
-import subprocess
 import sys
 import tempfile
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 G = 9.80665
-results = []
 
 
 def run(*args):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                       timeout=300)
-    return p.returncode, p.stdout, p.stderr
-
-
-def check(name, ok, detail=""):
-    results.append((name, bool(ok), detail))
+    return tap.run(KCS, *args, cwd=ROOT)
 
 
 def close(a, b, rel=1e-9, abs_=1e-12):
@@ -254,7 +246,4 @@ with tempfile.TemporaryDirectory() as tmp:
                       f"{typical}/{len(res)} points <= 1e-9)",
                       len(res) >= 10 and max(res) <= 2e-5 and typical >= len(res) - 2, e)
 
-print(f"1..{len(results)}")
-for i, (name, ok, detail) in enumerate(results, 1):
-    print(f"{'ok' if ok else 'not ok'} {i} - {name}" + ("" if ok else f"  # {detail}"))
-sys.exit(0 if all(r[1] for r in results) else 1)
+sys.exit(1 if tap.emit() else 0)
