@@ -24,6 +24,12 @@ foreach l : kcs_layers
 endforeach
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, plplot_dep, m_dep]
+# -Dmpi=true: the worker pool (src/study/pool_stream.c) gains its MPI backend.
+kcs_layer_args = ['-fvisibility=hidden']
+if get_option('mpi')
+  kcs_deps += dependency('mpi', language : 'c')
+  kcs_layer_args += '-DKCS_WITH_MPI'
+endif
 
 # The batch kernel is built apart: -O3 vectorises its loops (the project builds -O2) and
 # -fno-math-errno and -fno-trapping-math let sqrt and the selects vectorise (no FP traps or
@@ -38,7 +44,7 @@ foreach l : kcs_layers
   kcs_layer_libs += static_library('kcs_' + l[0], l[1],
     include_directories : [kcs_public_inc, include_directories(l[0])],
     implicit_include_directories : false,
-    c_args : ['-fvisibility=hidden'],
+    c_args : kcs_layer_args,
     dependencies : kcs_deps)
 endforeach
 

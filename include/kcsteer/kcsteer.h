@@ -8,6 +8,7 @@
 #include "message.h"
 #include "fileio.h"
 #include "json.h"
+#include "numfmt.h"
 #include "units.h"
 #include "curve.h"
 #include "tyre_mf.h"

@@ -7,6 +7,7 @@ kcs_base_sources = files(
   'units.c',
   'curve.c',
   'json.c',
+  'numfmt.c',
   'yaml_doc.c',
   'roots.c',
 )

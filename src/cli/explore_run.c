@@ -1,40 +1,26 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * kcsteer explore: the run — every sample evaluated with kcs_spec_eval(), in this
- * process, in forked workers or in MPI ranks, merged in sample order (docs/explore.md).
+ * kcsteer explore: the run — every sample evaluated with kcs_spec_eval(), by the workers
+ * of one kcs_pool (include/kcsteer/pool.h: in this process, forked, or MPI ranks), merged
+ * in sample order (docs/explore.md).
  *
- * Workers are fork()ed processes (Ipopt/MUMPS are not thread-safe; see docs/explore.md).
- * Worker w evaluates blocks w, w + J, w + 2J, ... of KCS_EXPLORE_BLOCK samples and sends
- * one record per sample (the text row and the raw metric values) through a pipe; the
- * parent merges the records in sample order, writes the rows and accumulates the
- * statistics, so the output and the summary are the same bytes for any --jobs. Nothing
- * goes to temporary files: the parent holds at most a window of bytes per worker ahead
- * of the merge, and a worker further ahead waits on its full pipe.
- *
- * Built with -Dmpi=true and run under `mpirun -np P`, rank r is worker r of P (no fork):
- * ranks 1..P-1 send each block's records to rank 0 as messages, and rank 0 evaluates its
- * own blocks and merges exactly as above, so the output is the same bytes as `--jobs P`.
+ * Worker w of J evaluates blocks w, w + J, w + 2J, ... of KCS_EXPLORE_BLOCK samples, one
+ * block per pool step, into one record per sample (the text row and the raw metric
+ * values); the parent takes the blocks in order, writes the rows and accumulates the
+ * statistics, so the output and the summary are the same bytes for any --jobs and any
+ * backend. Nothing goes to temporary files (the pool bounds what is read ahead).
  */
-#include <errno.h>
 #include <math.h>
-#include <poll.h>
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <time.h>
-#include <unistd.h>
 
 #include <kcsteer/pool.h>
 
 #include "explore_priv.h"
-
-#ifdef KCS_WITH_MPI
-#include <mpi.h>
-#endif
 
 volatile sig_atomic_t explore_interrupted;
 
@@ -56,32 +42,10 @@ static void evaluate(const ctx *c, const double *x, double *val)
     kcs_spec_eval(val, NULL, c->ev, x, NULL);
 }
 
-/* A growable byte buffer: a worker's block of records, or what the parent has read of a
- * worker's stream and not merged yet. */
-typedef struct bytes {
-    char *p;
-    size_t len, cap;
-} bytes;
-
-static int bytes_reserve(bytes *b, size_t extra)
-{
-    if (b->len + extra <= b->cap)
-        return 0;
-    size_t cap = b->cap ? b->cap : (size_t)1 << 16;
-    while (cap < b->len + extra)
-        cap *= 2;
-    char *p = realloc(b->p, cap);
-    if (!p)
-        return -1;
-    b->p = p;
-    b->cap = cap;
-    return 0;
-}
-
 /* Appends sample k's record to @p b. */
-static int put_record(bytes *b, const ctx *c, uint64_t k, const double *x, const double *val)
+static int put_record(kcs_pool_buf *b, const ctx *c, uint64_t k, const double *x, const double *val)
 {
-    if (bytes_reserve(b, REC_HEAD + ROW_MAX + c->m * sizeof(double)))
+    if (kcs_pool_buf_reserve(b, REC_HEAD + ROW_MAX + c->m * sizeof(double)))
         return -1;
     char *rec = b->p + b->len;
     uint32_t len = (uint32_t)explore_format_row(c, rec + REC_HEAD, k, x, val);
@@ -92,12 +56,10 @@ static int put_record(bytes *b, const ctx *c, uint64_t k, const double *x, const
     return 0;
 }
 
-/* Asked by a worker every 64 samples: has the run been stopped from elsewhere? */
-typedef int (*stop_fn)(void *arg);
-
 /* Evaluates block @p blk into records appended to @p out. Returns 0; 130 when stopped
- * (interrupt, or @p stop), the records done so far being in @p out; or an exit status. */
-static int eval_block(bytes *out, const ctx *c, uint64_t blk, stop_fn stop, void *arg)
+ * (interrupt, or the pool stopping), the records done so far being in @p out; or an exit
+ * status. */
+static int eval_block(kcs_pool_buf *out, const ctx *c, uint64_t blk, kcs_pool *pool)
 {
     static double x[KCS_EXPLORE_BLOCK * KCS_SPEC_MAX_FREE];
     double val[KCS_SPEC_MAX_TARGETS];
@@ -108,7 +70,7 @@ static int eval_block(bytes *out, const ctx *c, uint64_t blk, stop_fn stop, void
         return EXIT_COMPUTE;
     }
     for (size_t i = 0; i < s; i++) {
-        if (explore_interrupted || (stop && i % 64 == 0 && stop(arg)))
+        if (explore_interrupted || (i % 64 == 0 && kcs_pool_stopping(pool)))
             return 130;
         evaluate(c, x + i * c->n, val);
         if (put_record(out, c, blk * KCS_EXPLORE_BLOCK + i, x + i * c->n, val)) {
@@ -119,39 +81,16 @@ static int eval_block(bytes *out, const ctx *c, uint64_t blk, stop_fn stop, void
     return 0;
 }
 
-static int write_all(int fd, const char *p, size_t n)
+/* Step @p step of worker w (a kcs_pool_step_fn): block w + step * J. */
+static int explore_step(void *arg, kcs_pool *pool, unsigned w, uint64_t step, kcs_pool_buf *out)
 {
-    while (n > 0) {
-        ssize_t got = write(fd, p, n);
-        if (got < 0 && errno == EINTR)
-            continue;
-        if (got <= 0)
-            return -1;
-        p += got;
-        n -= (size_t)got;
-    }
-    return 0;
+    const ctx *c = arg;
+    uint64_t blk = w + step * kcs_pool_jobs(pool);
+    if (blk >= block_count(c))
+        return KCS_POOL_END;
+    return eval_block(out, c, blk, pool);
 }
 
-/* Worker w of J: sends its blocks' records to @p fd; returns the worker's exit status. */
-static int run_worker(const ctx *c, unsigned w, unsigned jobs, int fd, pid_t parent)
-{
-    static bytes b;
-    int status = 0;
-    for (uint64_t blk = w; blk < block_count(c) && !status; blk += jobs) {
-        if (getppid() != parent)
-            return EXIT_INTERNAL; /* orphaned where PR_SET_PDEATHSIG does not exist */
-        b.len = 0;
-        status = eval_block(&b, c, blk, NULL, NULL);
-        if (write_all(fd, b.p, b.len) != 0) {
-            if (explore_interrupted)
-                return 130; /* the parent has what it needs and closed the pipe */
-            fprintf(stderr, "kcsteer explore: worker %u cannot send its rows: %s\n", w, strerror(errno));
-            return EXIT_IO;
-        }
-    }
-    return status;
-}
 static double now_s(void)
 {
     struct timespec ts;
@@ -190,36 +129,26 @@ static void sink_add(sink *k, const char *row, size_t len, const double *val)
     k->done++;
 }
 
-/* Merges the record at @p p (@p avail bytes): 1 when taken (*used bytes), 0 when it is
- * not complete yet, -1 when it is not the next sample (a corrupt stream). */
-static int take_record(sink *k, const char *p, size_t avail, size_t *used)
+/* Merges the records of one block (@p n bytes at @p p); -1 when one is corrupt or cut. */
+static int take_all(sink *k, const char *p, size_t n)
 {
-    uint64_t index;
-    uint32_t len;
-    if (avail < REC_HEAD)
-        return 0;
-    memcpy(&index, p, 8);
-    memcpy(&len, p + 8, 4);
-    if (index != k->done || len == 0 || len > ROW_MAX)
-        return -1;
-    size_t n = REC_HEAD + len + k->c->m * sizeof(double);
-    if (avail < n)
-        return 0;
-    double val[KCS_SPEC_MAX_TARGETS];
-    memcpy(val, p + REC_HEAD + len, k->c->m * sizeof(double));
-    sink_add(k, p + REC_HEAD, len, val);
-    *used = n;
-    return 1;
-}
-
-/* Merges every record of @p b; -1 when one is corrupt or cut. */
-static int take_all(sink *k, const bytes *b)
-{
-    size_t off = 0, used;
-    int r = 1;
-    while (off < b->len && (r = take_record(k, b->p + off, b->len - off, &used)) > 0)
-        off += used;
-    return off == b->len ? 0 : -1;
+    size_t off = 0;
+    while (off < n) {
+        uint64_t index;
+        uint32_t len;
+        if (n - off < REC_HEAD)
+            return -1;
+        memcpy(&index, p + off, 8);
+        memcpy(&len, p + off + 8, 4);
+        size_t size = REC_HEAD + len + k->c->m * sizeof(double);
+        if (index != k->done || len == 0 || len > ROW_MAX || n - off < size)
+            return -1;
+        double val[KCS_SPEC_MAX_TARGETS];
+        memcpy(val, p + off + REC_HEAD + len, k->c->m * sizeof(double));
+        sink_add(k, p + off + REC_HEAD, len, val);
+        off += size;
+    }
+    return 0;
 }
 
 static void show_progress(const sink *k, double t0, double *last)
@@ -234,286 +163,56 @@ static void show_progress(const sink *k, double t0, double *last)
     *last = t;
 }
 
-/* One process, no fork (--jobs 1). Returns 0, 130 when interrupted, or an exit status. */
-static int run_local(sink *k, int progress)
+/* Why worker @p w's stream stopped short: 130 interrupted, else a failure (said). */
+static int short_status(unsigned w, int st, const kcs_error *e)
 {
-    static bytes b;
+    if (st == 130)
+        return 130;
+    if (st == KCS_POOL_DIED)
+        fprintf(stderr, "kcsteer explore: %s\n", e->message);
+    else if (st == 0)
+        fprintf(stderr, "kcsteer explore: worker %u ended before its last block\n", w);
+    else
+        fprintf(stderr, "kcsteer explore: worker %u failed (exit %d)\n", w, st);
+    return st == 0 ? EXIT_INTERNAL : EXIT_COMPUTE;
+}
+
+/* Takes the blocks in order from their workers until all are in or one comes short (its
+ * worker stopped). Returns 0, 130 when interrupted, or an exit status. */
+static int merge(sink *k, kcs_pool *pool, int progress)
+{
+    const ctx *c = k->c;
+    const unsigned J = kcs_pool_jobs(pool);
     double t0 = now_s(), last = 0.0;
-    int status = 0;
-    for (uint64_t blk = 0; blk < block_count(k->c) && !status; blk++) {
-        b.len = 0;
-        status = eval_block(&b, k->c, blk, NULL, NULL);
-        if (take_all(k, &b))
-            status = EXIT_INTERNAL;
-        else if (ferror(k->out))
-            status = EXIT_IO; /* a full disk: stop now, not after the last sample */
-        if (progress)
-            show_progress(k, t0, &last);
-    }
-    return status;
-}
-
-/* What pool_worker() needs to be worker w of J. */
-typedef struct worker_job {
-    const ctx *c;
-    unsigned jobs;
-    pid_t parent;
-} worker_job;
-
-/* run_worker() as a kcs_pool_worker_fn. */
-static int pool_worker(void *arg, unsigned w, int fd)
-{
-    const worker_job *j = arg;
-    return run_worker(j->c, w, j->jobs, fd, j->parent);
-}
-
-/* The fork pool: worker w's pid, the read end of its pipe, and what was read of it. */
-typedef struct pool {
-    unsigned J;
-    pid_t pid[256];
-    int fd[256];
-    bytes in[256];
-    size_t off[256];
-    int eof[256];
-} pool;
-
-static int pool_start(pool *pl, const ctx *c, unsigned J)
-{
-    worker_job job = {c, J, getpid()};
-    if (kcs_pool_start(pl->pid, pl->fd, J, pool_worker, &job) != 0) {
-        fprintf(stderr, "kcsteer explore: cannot start a worker: %s\n", strerror(errno));
-        return -1;
-    }
-    pl->J = J;
-    return 0;
-}
-
-/* Reads what the workers sent: worker @p need always, the others while less than @p window
- * bytes ahead (beyond that they wait on their full pipes). -1 on a poll error. */
-static int pool_read(pool *pl, unsigned need, size_t window)
-{
-    struct pollfd pfd[256];
-    unsigned who[256], n = 0;
-    for (unsigned w = 0; w < pl->J; w++)
-        if (!pl->eof[w] && (w == need || pl->in[w].len - pl->off[w] < window)) {
-            pfd[n] = (struct pollfd){.fd = pl->fd[w], .events = POLLIN};
-            who[n++] = w;
+    for (uint64_t blk = 0; blk < block_count(c); blk++) {
+        const unsigned w = (unsigned)(blk % J);
+        const char *data;
+        size_t len;
+        int st, r;
+        kcs_error e;
+        while ((r = kcs_pool_next(&data, &len, &st, pool, w, &e)) == KCS_POOL_AGAIN) {
+            if (explore_interrupted)
+                kcs_pool_stop(pool);
+            if (progress)
+                show_progress(k, t0, &last);
         }
-    int ready = poll(pfd, n, 100);
-    if (ready < 0)
-        return errno == EINTR ? 0 : -1;
-    for (unsigned i = 0; i < n; i++) {
-        if (!(pfd[i].revents & (POLLIN | POLLHUP | POLLERR)))
-            continue;
-        unsigned w = who[i];
-        bytes *b = &pl->in[w];
-        if (pl->off[w] > 0 && pl->off[w] >= b->len - pl->off[w]) {
-            memmove(b->p, b->p + pl->off[w], b->len - pl->off[w]);
-            b->len -= pl->off[w];
-            pl->off[w] = 0;
-        }
-        if (bytes_reserve(b, (size_t)1 << 16))
-            return -1;
-        ssize_t got = read(pl->fd[w], b->p + b->len, (size_t)1 << 16);
-        if (got > 0)
-            b->len += (size_t)got;
-        else if (got == 0 || errno != EINTR)
-            pl->eof[w] = 1;
-    }
-    return 0;
-}
-
-/* Merges the workers' records in sample order until all are in or the worker of the next
- * sample has stopped (interrupted or failed; pool_finish says which). */
-static int pool_merge(pool *pl, sink *k, int progress)
-{
-    const size_t window = pl->J <= 32 ? (size_t)1 << 20 : ((size_t)32 << 20) / pl->J;
-    double t0 = now_s(), last = 0.0;
-    int forwarded = 0;
-    while (k->done < k->c->plan.n_samples) {
-        unsigned need = (unsigned)((k->done / KCS_EXPLORE_BLOCK) % pl->J);
-        bytes *b = &pl->in[need];
-        size_t used;
-        int r = take_record(k, b->p ? b->p + pl->off[need] : NULL, b->len - pl->off[need], &used);
         if (r < 0) {
-            fprintf(stderr, "kcsteer explore: worker %u sent a corrupt record\n", need);
+            fprintf(stderr, "kcsteer explore: %s\n", e.message);
             return EXIT_INTERNAL;
         }
-        if (r > 0) {
-            pl->off[need] += used;
-            if (k->done % KCS_EXPLORE_BLOCK == 0 && ferror(k->out))
-                return EXIT_IO;
-            continue;
+        if (r == KCS_POOL_CHUNK && take_all(k, data, len)) {
+            fprintf(stderr, "kcsteer explore: worker %u sent a corrupt record\n", w);
+            return EXIT_INTERNAL;
         }
-        if (pl->eof[need])
-            break;
-        if (explore_interrupted && !forwarded) {
-            for (unsigned w = 0; w < pl->J; w++)
-                kill(pl->pid[w], SIGINT);
-            forwarded = 1;
-        }
+        if (ferror(k->out))
+            return EXIT_IO; /* a full disk: stop now, not after the last sample */
         if (progress)
             show_progress(k, t0, &last);
-        if (pool_read(pl, need, window)) {
-            fprintf(stderr, "kcsteer explore: cannot read the workers' rows: %s\n", strerror(errno));
-            return EXIT_INTERNAL;
-        }
+        if (r != KCS_POOL_CHUNK || k->done < blk * KCS_EXPLORE_BLOCK + block_size(c, blk))
+            return short_status(w, st, &e);
     }
     return 0;
 }
-
-/* Stops the workers (when the merge ended early), closes the pipes and reaps them. Returns
- * 0; 130 when one stopped on an interrupt; EXIT_COMPUTE when one failed. */
-static int pool_finish(pool *pl, int early)
-{
-    int status = 0;
-    for (unsigned w = 0; w < pl->J; w++) {
-        if (early)
-            kill(pl->pid[w], SIGINT);
-        close(pl->fd[w]); /* a worker blocked on its full pipe gets EPIPE */
-        free(pl->in[w].p);
-    }
-    for (unsigned w = 0; w < pl->J; w++) {
-        int ws;
-        while (waitpid(pl->pid[w], &ws, 0) < 0)
-            if (errno != EINTR) {
-                ws = 0;
-                break;
-            }
-        if (WIFEXITED(ws) && WEXITSTATUS(ws) == 0)
-            continue;
-        if (WIFEXITED(ws) && WEXITSTATUS(ws) == 130) {
-            if (!status)
-                status = 130;
-            continue;
-        }
-        if (WIFSIGNALED(ws))
-            fprintf(stderr, "kcsteer explore: worker %u killed by signal %d\n", w, WTERMSIG(ws));
-        else
-            fprintf(stderr, "kcsteer explore: worker %u failed (exit %d)\n", w, WEXITSTATUS(ws));
-        status = EXIT_COMPUTE;
-    }
-    return status;
-}
-
-/* --jobs J >= 2: returns 0, 130 when interrupted, or an exit status. */
-static int run_pool(sink *k, unsigned J, int progress)
-{
-    static pool pl;
-    memset(&pl, 0, sizeof pl);
-    int status = pool_start(&pl, k->c, J) ? EXIT_INTERNAL : pool_merge(&pl, k, progress);
-    int ws = pool_finish(&pl, status != 0 || k->done < k->c->plan.n_samples);
-    if (status == 0 || (status == 130 && ws == EXIT_COMPUTE))
-        status = ws;
-    return status;
-}
-
-#ifdef KCS_WITH_MPI
-enum { TAG_ROWS = 1, TAG_STOP = 2 };
-#define MPI_END UINT64_MAX
-
-/* A worker rank's stop_fn: has rank 0 sent its (only) stop message? */
-static int mpi_stopped(void *arg)
-{
-    int *got = arg, flag = 0;
-    if (!*got) {
-        MPI_Iprobe(0, TAG_STOP, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
-        if (flag) {
-            MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            *got = 1;
-        }
-    }
-    return *got;
-}
-
-/* Rank r > 0 of P: each block of r, r + P, ... goes to rank 0 as {bytes, 0} and the
- * records; then {MPI_END, status}. Rank 0 sends every rank one stop message, read while
- * working or at the end. A failure is reported to rank 0, so the exit status is 0. */
-static int mpi_worker(const ctx *c, unsigned r, unsigned P)
-{
-    static bytes b;
-    int stopped = 0, status = 0;
-    for (uint64_t blk = r; blk < block_count(c) && !status && !stopped; blk += P) {
-        b.len = 0;
-        status = eval_block(&b, c, blk, mpi_stopped, &stopped);
-        uint64_t head[2] = {b.len, 0};
-        MPI_Send(head, 2, MPI_UINT64_T, 0, TAG_ROWS, MPI_COMM_WORLD);
-        if (b.len > 0)
-            MPI_Send(b.p, (int)b.len, MPI_BYTE, 0, TAG_ROWS, MPI_COMM_WORLD);
-    }
-    uint64_t end[2] = {MPI_END, (uint64_t)status};
-    MPI_Send(end, 2, MPI_UINT64_T, 0, TAG_ROWS, MPI_COMM_WORLD);
-    if (!stopped)
-        MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    return EXIT_OK;
-}
-
-/* Rank 0: the next message of rank @p r into @p b; returns MPI_END's status + 1 at the
- * end, else 0. Waits with MPI_Iprobe, so an interrupt is passed on while waiting. */
-static int mpi_next(bytes *b, unsigned r, unsigned P, int *stop_sent)
-{
-    for (;;) {
-        int flag = 0;
-        MPI_Iprobe((int)r, TAG_ROWS, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
-        if (flag)
-            break;
-        if (explore_interrupted && !*stop_sent) {
-            for (unsigned q = 1; q < P; q++)
-                MPI_Send(NULL, 0, MPI_BYTE, (int)q, TAG_STOP, MPI_COMM_WORLD);
-            *stop_sent = 1;
-        }
-        struct timespec ts = {0, 1000000};
-        nanosleep(&ts, NULL);
-    }
-    uint64_t head[2];
-    MPI_Recv(head, 2, MPI_UINT64_T, (int)r, TAG_ROWS, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    b->len = 0;
-    if (head[0] == MPI_END)
-        return (int)head[1] + 1;
-    if (head[0] == 0)
-        return 0; /* stopped before its block's first sample: no records follow */
-    if (bytes_reserve(b, (size_t)head[0]))
-        MPI_Abort(MPI_COMM_WORLD, EXIT_INTERNAL); /* the sender would wait forever */
-    MPI_Recv(b->p, (int)head[0], MPI_BYTE, (int)r, TAG_ROWS, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    b->len = (size_t)head[0];
-    return 0;
-}
-
-/* Rank 0 of P: evaluates blocks 0, P, 2P, ... itself and takes the others from their
- * ranks, in block order, until all are in or a block comes short (its rank stopped);
- * then stops the ranks and drains them. @p k NULL: only stop and drain (no output). */
-static int run_mpi(sink *k, const ctx *c, unsigned P, int progress)
-{
-    static bytes b;
-    static int ended[4096];
-    int status = k ? 0 : EXIT_IO, stop_sent = 0;
-    double t0 = now_s(), last = 0.0;
-    for (uint64_t blk = 0; blk < block_count(c) && !status; blk++) {
-        unsigned r = (unsigned)(blk % P);
-        b.len = 0;
-        if (r == 0)
-            status = eval_block(&b, c, blk, NULL, NULL);
-        else if ((ended[r] = mpi_next(&b, r, P, &stop_sent)) != 0)
-            status = ended[r] - 1 ? ended[r] - 1 : 130;
-        if (take_all(k, &b))
-            status = EXIT_INTERNAL;
-        else if (ferror(k->out))
-            status = EXIT_IO;
-        else if (!status && k->done < blk * KCS_EXPLORE_BLOCK + block_size(c, blk))
-            status = 130; /* rank r was interrupted inside the block */
-        if (progress)
-            show_progress(k, t0, &last);
-    }
-    if (!stop_sent)
-        for (unsigned q = 1; q < P; q++)
-            MPI_Send(NULL, 0, MPI_BYTE, (int)q, TAG_STOP, MPI_COMM_WORLD);
-    for (unsigned q = 1; q < P; q++)
-        while (!ended[q])
-            if ((ended[q] = mpi_next(&b, q, P, &stop_sent)) > 1 && ended[q] != 131)
-                status = EXIT_COMPUTE;
-    return status;
-}
-#endif
 
 /* Histogram ranges: the first min(1000, N) samples, widened by 10 % of their span. */
 int explore_init_summary(summary *s, const ctx *c, unsigned bins)
@@ -546,37 +245,32 @@ int explore_init_summary(summary *s, const ctx *c, unsigned bins)
     return 0;
 }
 
-/* Evaluate every sample (in this process, forked workers or MPI ranks), write the rows,
- * the trailer when partial, and the statistics. Returns the exit status. */
-static int run_and_write(const ctx *c, summary *s, const char *output, const char *summary_path,
-                         uint64_t jobs, int progress, int mpi_size, int mpi_rank)
+/* Evaluate every sample (the workers of one pool), write the rows, the trailer when
+ * partial, and the statistics. Returns the exit status. */
+int explore_run_explore(const ctx *c, summary *s, const char *output, const char *summary_path, uint64_t jobs,
+                       int progress)
 {
-    (void)mpi_size;
-    (void)mpi_rank;
-#ifdef KCS_WITH_MPI
-    if (mpi_size > 1 && mpi_rank > 0)
-        return mpi_worker(c, (unsigned)mpi_rank, (unsigned)mpi_size);
-#endif
+    uint64_t nblocks = block_count(c);
+    kcs_pool *pool;
+    int worker_status;
+    kcs_error e;
+    if (kcs_pool_open(&pool, &worker_status, (unsigned)(jobs < nblocks ? jobs : nblocks), explore_step,
+                      (void *)c, &e) != KCS_OK) {
+        fprintf(stderr, "kcsteer explore: %s\n", e.message);
+        return e.code == KCS_EINVAL ? EXIT_USAGE : EXIT_INTERNAL;
+    }
+    if (!pool)
+        return worker_status; /* an MPI rank other than 0: its blocks went to rank 0 */
     out_stream o;
     int direct;
     if (explore_open_output(&o, &direct, output)) {
-#ifdef KCS_WITH_MPI
-        if (mpi_size > 1)
-            run_mpi(NULL, c, (unsigned)mpi_size, 0); /* stop the other ranks */
-#endif
+        kcs_pool_close(pool); /* stops the workers */
         return EXIT_IO;
     }
     explore_write_header(o.f, c);
     sink k = {c, o.f, s, 0};
-    uint64_t nblocks = block_count(c);
-    unsigned J = (unsigned)(jobs < nblocks ? jobs : nblocks);
-    int run;
-#ifdef KCS_WITH_MPI
-    if (mpi_size > 1)
-        run = run_mpi(&k, c, (unsigned)mpi_size, progress);
-    else
-#endif
-        run = J > 1 ? run_pool(&k, J, progress) : run_local(&k, progress);
+    int run = merge(&k, pool, progress);
+    kcs_pool_close(pool);
     if (progress)
         fputc('\n', stderr);
     int partial = k.done < c->plan.n_samples;
@@ -617,30 +311,3 @@ static int run_and_write(const ctx *c, summary *s, const char *output, const cha
     }
     return status;
 }
-
-/* run_and_write() as MPI rank (MPI_Init/MPI_Finalize around it), or alone. */
-int explore_run_explore(const ctx *c, summary *s, const char *output, const char *summary_path, uint64_t jobs,
-                       int progress)
-{
-    int mpi_size = 1, mpi_rank = 0;
-#ifdef KCS_WITH_MPI
-    int inited = 0;
-    MPI_Initialized(&inited);
-    if (!inited)
-        MPI_Init(NULL, NULL);
-    MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
-    MPI_Comm_rank(MPI_COMM_WORLD, &mpi_rank);
-    if (mpi_size > 4096) {
-        if (mpi_rank == 0)
-            fprintf(stderr, "kcsteer explore: at most 4096 MPI ranks\n");
-        MPI_Finalize();
-        return EXIT_USAGE;
-    }
-#endif
-    int status = run_and_write(c, s, output, summary_path, jobs, progress, mpi_size, mpi_rank);
-#ifdef KCS_WITH_MPI
-    MPI_Finalize(); /* on every path, or mpirun reports an abnormal end (also with -np 1) */
-#endif
-    return status;
-}
-

@@ -1,9 +1,5 @@
 kcs_cli_deps = [gsl_dep, m_dep]
 kcs_cli_args = []
-if get_option('mpi')
-  kcs_cli_deps += dependency('mpi', language : 'c')
-  kcs_cli_args += '-DKCS_WITH_MPI'
-endif
 
 kcs_cli = executable('kcsteer',
   'main.c', 'output.c', 'args.c', 'options.c', 'cmd_check.c', 'cmd_budget.c', 'cmd_trim.c', 'cmd_dynamics.c',

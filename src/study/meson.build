@@ -6,6 +6,7 @@ kcs_study_sources = files(
   'metrics.c',
   'spec_eval.c',
   'pool.c',
+  'pool_stream.c',
   'spec_yaml.c',
   'spec_free.c',
   'spec_targets.c', 'spec_target.c',

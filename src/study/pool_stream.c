@@ -1,0 +1,525 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * kcsteer: the streaming pool (include/kcsteer/pool.h) — in-process, forked and MPI
+ * workers behind one interface.
+ *
+ * A worker's stream is a sequence of frames {length, status, last} + the chunk. A forked
+ * worker writes them to its pipe; the parent reads ahead at most a window of bytes per
+ * worker (a worker further ahead waits on its full pipe), so memory is bounded and
+ * nothing goes to disk. An MPI rank sends each frame as two messages (the header, then
+ * the chunk) and waits in its send until rank 0 takes it. Rank 0 sends every other rank
+ * exactly one stop message (on kcs_pool_stop() or at the close); a rank that has ended
+ * waits for it, so no message is left in flight at MPI_Finalize.
+ */
+#include <errno.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
+#include <sys/wait.h>
+
+#include <kcsteer/pool.h>
+
+#include "../base/base.h"
+
+#ifdef KCS_WITH_MPI
+#include <mpi.h>
+#endif
+
+#define MAX_JOBS 4096
+#define FRAME_HEAD 24
+
+typedef struct worker {
+    pid_t pid;
+    int fd;
+    kcs_pool_buf in; /* FORK: bytes read and not taken yet, from off */
+    size_t off;
+    int eof, ended, end_status;
+    uint64_t step; /* LOCAL: the next step to run */
+    kcs_pool_buf out; /* LOCAL and MPI: the last chunk */
+} worker;
+
+struct kcs_pool {
+    kcs_pool_backend be;
+    unsigned jobs;
+    kcs_pool_step_fn fn;
+    void *arg;
+    pid_t parent;
+    int stop_sent, stop_got, mpi_inited;
+    worker *w;
+};
+
+int kcs_pool_buf_reserve(kcs_pool_buf *b, size_t extra)
+{
+    if (b->len + extra <= b->cap)
+        return 0;
+    size_t cap = b->cap ? b->cap : (size_t)1 << 16;
+    while (cap < b->len + extra)
+        cap *= 2;
+    char *p = realloc(b->p, cap);
+    if (!p)
+        return -1;
+    b->p = p;
+    b->cap = cap;
+    return 0;
+}
+
+kcs_pool_backend kcs_pool_backend_of(const kcs_pool *p)
+{
+    return p->be;
+}
+
+unsigned kcs_pool_jobs(const kcs_pool *p)
+{
+    return p->jobs;
+}
+
+static void put_head(char *h, uint64_t len, int status, int last)
+{
+    int64_t st = status;
+    uint64_t l = (uint64_t)last;
+    memcpy(h, &len, 8);
+    memcpy(h + 8, &st, 8);
+    memcpy(h + 16, &l, 8);
+}
+
+static void get_head(const char *h, uint64_t *len, int *status, int *last)
+{
+    int64_t st;
+    uint64_t l;
+    memcpy(len, h, 8);
+    memcpy(&st, h + 8, 8);
+    memcpy(&l, h + 16, 8);
+    *status = (int)st;
+    *last = l != 0;
+}
+
+static int write_all(int fd, const char *p, size_t n)
+{
+    while (n > 0) {
+        ssize_t got = write(fd, p, n);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got <= 0)
+            return -1;
+        p += got;
+        n -= (size_t)got;
+    }
+    return 0;
+}
+
+/* Runs one step of worker @p w into @p b: the step's return, KCS_POOL_END included. */
+static int run_step(kcs_pool *p, unsigned w, uint64_t step, kcs_pool_buf *b)
+{
+    b->len = 0;
+    if (kcs_pool_buf_reserve(b, FRAME_HEAD))
+        return 70;
+    b->len = FRAME_HEAD; /* room for the frame's head */
+    int st = p->fn(p->arg, p, w, step, b);
+    put_head(b->p, b->len - FRAME_HEAD, st == KCS_POOL_END ? 0 : st, st != 0);
+    return st;
+}
+
+/* A forked worker: frames to @p fd until its last; returns its exit status. */
+static int fork_worker(kcs_pool *p, unsigned w, int fd)
+{
+    kcs_pool_buf b = {0};
+    int st = 0;
+    for (uint64_t step = 0; st == 0; step++) {
+        if (getppid() != p->parent)
+            return 70; /* orphaned where PR_SET_PDEATHSIG does not exist */
+        st = run_step(p, w, step, &b);
+        if (write_all(fd, b.p, b.len) != 0)
+            return st > 0 ? st : 4; /* the parent has closed the pipe: it does not wait */
+    }
+    return st == KCS_POOL_END ? 0 : st;
+}
+
+static void die_with_parent(pid_t parent)
+{
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+    if (getppid() != parent)
+        _exit(KCS_POOL_ORPHANED);
+}
+
+static int fork_start(kcs_pool *p, kcs_error *err)
+{
+    fflush(NULL); /* or a child writes the parent's buffered output again */
+    for (unsigned w = 0; w < p->jobs; w++) {
+        int fds[2];
+        pid_t child = -1;
+        if (pipe(fds) == 0 && (child = fork()) < 0) {
+            close(fds[0]);
+            close(fds[1]);
+        }
+        if (child < 0) {
+            const int e = errno;
+            p->jobs = w; /* kcs_pool_close() reaps the ones started */
+            return kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(e));
+        }
+        if (child == 0) {
+            die_with_parent(p->parent);
+            signal(SIGPIPE, SIG_IGN);
+            close(fds[0]);
+            for (unsigned u = 0; u < w; u++)
+                close(p->w[u].fd); /* the parent's, or the parent could not close them */
+            _exit(fork_worker(p, w, fds[1]));
+        }
+        close(fds[1]);
+        p->w[w].fd = fds[0];
+        p->w[w].pid = child;
+    }
+    return KCS_OK;
+}
+
+#ifdef KCS_WITH_MPI
+enum { TAG_FRAME = 1, TAG_STOP = 2 };
+
+/* Rank r > 0: every frame to rank 0, then the stop message (read here if not yet). */
+static int mpi_worker(kcs_pool *p, unsigned r)
+{
+    kcs_pool_buf b = {0};
+    int st = 0;
+    for (uint64_t step = 0; st == 0; step++) {
+        st = run_step(p, r, step, &b);
+        if (st == 70 && b.len < FRAME_HEAD)
+            MPI_Abort(MPI_COMM_WORLD, 70); /* out of memory: rank 0 would wait forever */
+        MPI_Send(b.p, FRAME_HEAD, MPI_BYTE, 0, TAG_FRAME, MPI_COMM_WORLD);
+        if (b.len > FRAME_HEAD)
+            MPI_Send(b.p + FRAME_HEAD, (int)(b.len - FRAME_HEAD), MPI_BYTE, 0, TAG_FRAME, MPI_COMM_WORLD);
+    }
+    if (!p->stop_got)
+        MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    free(b.p);
+    return 0;
+}
+
+/* MPI under mpirun with more than one rank: 1 (and the pool set up), else 0; -1 with
+ * more ranks than a pool holds. */
+static int mpi_setup(kcs_pool *p)
+{
+    int inited = 0, size = 1;
+    MPI_Initialized(&inited);
+    if (!inited) {
+        MPI_Init(NULL, NULL);
+        p->mpi_inited = 1;
+    }
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (size <= 1)
+        return 0;
+    if (size > MAX_JOBS)
+        return -1;
+    p->be = KCS_POOL_MPI;
+    p->jobs = (unsigned)size;
+    return 1;
+}
+#endif
+
+int kcs_pool_open(kcs_pool **out, int *worker_status, unsigned jobs, kcs_pool_step_fn fn, void *arg,
+                  kcs_error *err)
+{
+    *out = NULL;
+    *worker_status = 0;
+    kcs_pool *p = calloc(1, sizeof *p);
+    if (!p)
+        return kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    p->fn = fn;
+    p->arg = arg;
+    p->parent = getpid();
+    p->jobs = jobs < 1 ? 1 : jobs > MAX_JOBS ? MAX_JOBS : jobs;
+    p->be = p->jobs > 1 ? KCS_POOL_FORK : KCS_POOL_LOCAL;
+#ifdef KCS_WITH_MPI
+    const int mpi = mpi_setup(p);
+    if (mpi < 0) {
+        MPI_Finalize();
+        free(p);
+        return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "at most %d MPI ranks", MAX_JOBS);
+    }
+    if (mpi) {
+        int rank = 0;
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+        if (rank > 0) {
+            *worker_status = mpi_worker(p, (unsigned)rank);
+            MPI_Finalize();
+            free(p);
+            return KCS_OK;
+        }
+    }
+#endif
+    p->w = calloc(p->jobs, sizeof *p->w);
+    if (!p->w) {
+        p->jobs = 0;
+        kcs_pool_close(p);
+        return kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    }
+    for (unsigned w = 0; w < p->jobs; w++)
+        p->w[w].fd = -1;
+    if (p->be == KCS_POOL_FORK && fork_start(p, err) != KCS_OK) {
+        kcs_pool_close(p);
+        return KCS_ERROR;
+    }
+    *out = p;
+    return KCS_OK;
+}
+
+/* LOCAL (and MPI's worker 0): run the next step here. */
+static int next_local(const char **data, size_t *len, int *status, kcs_pool *p, worker *wk, unsigned w)
+{
+    int st = run_step(p, w, wk->step++, &wk->out);
+    if (st == 70 && wk->out.len < FRAME_HEAD) {
+        wk->ended = 1;
+        wk->end_status = *status = 70;
+        return KCS_POOL_ENDED;
+    }
+    *data = wk->out.p + FRAME_HEAD;
+    *len = wk->out.len - FRAME_HEAD;
+    *status = st == KCS_POOL_END ? 0 : st;
+    if (st != 0) {
+        wk->ended = 1;
+        wk->end_status = *status;
+        if (st == KCS_POOL_END)
+            return KCS_POOL_ENDED;
+    }
+    return KCS_POOL_CHUNK;
+}
+
+/* FORK: how a worker whose pipe ended without its last frame died. */
+static int reap_died(kcs_pool *p, worker *wk, unsigned w, kcs_error *err)
+{
+    int ws = 0;
+    while (waitpid(wk->pid, &ws, 0) < 0)
+        if (errno != EINTR) {
+            ws = 0;
+            break;
+        }
+    wk->pid = -1;
+    wk->ended = 1;
+    wk->end_status = KCS_POOL_DIED;
+    if (WIFSIGNALED(ws))
+        kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "worker %u killed by signal %d", w, WTERMSIG(ws));
+    else
+        kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "worker %u failed (exit %d)", w, WEXITSTATUS(ws));
+    (void)p;
+    return KCS_POOL_DIED;
+}
+
+/* FORK: reads what the workers sent: worker @p need always, the others while less than a
+ * window ahead. -1 on a poll error. */
+static int fork_read(kcs_pool *p, unsigned need)
+{
+    const size_t window = p->jobs <= 32 ? (size_t)1 << 20 : ((size_t)32 << 20) / p->jobs;
+    struct pollfd *pfd = malloc(p->jobs * sizeof *pfd);
+    unsigned *who = malloc(p->jobs * sizeof *who), n = 0;
+    if (!pfd || !who) {
+        free(pfd);
+        free(who);
+        return -1;
+    }
+    for (unsigned w = 0; w < p->jobs; w++) {
+        const worker *wk = &p->w[w];
+        if (!wk->eof && (w == need || wk->in.len - wk->off < window)) {
+            pfd[n] = (struct pollfd){.fd = wk->fd, .events = POLLIN};
+            who[n++] = w;
+        }
+    }
+    int ready = poll(pfd, n, 100), rc = 0;
+    if (ready < 0 && errno != EINTR)
+        rc = -1;
+    for (unsigned i = 0; ready > 0 && i < n && rc == 0; i++) {
+        if (!(pfd[i].revents & (POLLIN | POLLHUP | POLLERR)))
+            continue;
+        worker *wk = &p->w[who[i]];
+        kcs_pool_buf *b = &wk->in;
+        if (wk->off > 0 && wk->off >= b->len - wk->off) {
+            memmove(b->p, b->p + wk->off, b->len - wk->off);
+            b->len -= wk->off;
+            wk->off = 0;
+        }
+        if (kcs_pool_buf_reserve(b, (size_t)1 << 16)) {
+            rc = -1;
+            break;
+        }
+        ssize_t got = read(wk->fd, b->p + b->len, (size_t)1 << 16);
+        if (got > 0)
+            b->len += (size_t)got;
+        else if (got == 0 || errno != EINTR)
+            wk->eof = 1;
+    }
+    free(pfd);
+    free(who);
+    return rc;
+}
+
+/* FORK: worker @p w's next frame, if it is in. */
+static int next_fork(const char **data, size_t *len, int *status, kcs_pool *p, worker *wk, unsigned w,
+                     kcs_error *err)
+{
+    for (int round = 0;; round++) {
+        size_t avail = wk->in.len - wk->off;
+        if (avail >= FRAME_HEAD) {
+            uint64_t n;
+            int st, last;
+            get_head(wk->in.p + wk->off, &n, &st, &last);
+            if (n > ((size_t)1 << 40))
+                return kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "worker %u sent a corrupt stream", w), -1;
+            if (avail - FRAME_HEAD >= n) {
+                *data = wk->in.p + wk->off + FRAME_HEAD;
+                *len = (size_t)n;
+                *status = st;
+                wk->off += FRAME_HEAD + (size_t)n;
+                if (last) {
+                    wk->ended = 1;
+                    wk->end_status = st;
+                    if (n == 0)
+                        return KCS_POOL_ENDED;
+                }
+                return KCS_POOL_CHUNK;
+            }
+        }
+        if (wk->eof) {
+            *status = reap_died(p, wk, w, err);
+            return KCS_POOL_ENDED;
+        }
+        if (round > 0)
+            return KCS_POOL_AGAIN;
+        if (fork_read(p, w))
+            return kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "cannot read the workers' results: %s",
+                                 strerror(errno)), -1;
+    }
+}
+
+#ifdef KCS_WITH_MPI
+/* MPI: rank @p w's next frame, if it has come within about 0.1 s. */
+static int next_mpi(const char **data, size_t *len, int *status, kcs_pool *p, worker *wk, unsigned w,
+                    kcs_error *err)
+{
+    for (int i = 0;; i++) {
+        int flag = 0;
+        MPI_Iprobe((int)w, TAG_FRAME, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+        if (flag)
+            break;
+        if (i >= 100)
+            return KCS_POOL_AGAIN;
+        struct timespec ts = {0, 1000000};
+        nanosleep(&ts, NULL);
+    }
+    char head[FRAME_HEAD];
+    uint64_t n;
+    int st, last;
+    MPI_Recv(head, FRAME_HEAD, MPI_BYTE, (int)w, TAG_FRAME, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    get_head(head, &n, &st, &last);
+    wk->out.len = 0;
+    if (n > 0 && (n > INT32_MAX || kcs_pool_buf_reserve(&wk->out, (size_t)n)))
+        MPI_Abort(MPI_COMM_WORLD, 70); /* the sender would wait forever */
+    if (n > 0)
+        MPI_Recv(wk->out.p, (int)n, MPI_BYTE, (int)w, TAG_FRAME, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    *data = wk->out.p;
+    *len = (size_t)n;
+    *status = st;
+    (void)p;
+    (void)err;
+    if (last) {
+        wk->ended = 1;
+        wk->end_status = st;
+        if (n == 0)
+            return KCS_POOL_ENDED;
+    }
+    return KCS_POOL_CHUNK;
+}
+#endif
+
+int kcs_pool_next(const char **data, size_t *len, int *status, kcs_pool *p, unsigned w, kcs_error *err)
+{
+    *data = NULL;
+    *len = 0;
+    worker *wk = &p->w[w];
+    if (wk->ended) {
+        *status = wk->end_status;
+        return KCS_POOL_ENDED;
+    }
+    if (p->be == KCS_POOL_LOCAL || (p->be == KCS_POOL_MPI && w == 0))
+        return next_local(data, len, status, p, wk, w);
+#ifdef KCS_WITH_MPI
+    if (p->be == KCS_POOL_MPI)
+        return next_mpi(data, len, status, p, wk, w, err);
+#endif
+    return next_fork(data, len, status, p, wk, w, err);
+}
+
+int kcs_pool_stopping(kcs_pool *p)
+{
+#ifdef KCS_WITH_MPI
+    if (p->be == KCS_POOL_MPI && !p->stop_got && p->parent == getpid()) {
+        int rank = 0, flag = 0;
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+        if (rank == 0)
+            return p->stop_sent;
+        MPI_Iprobe(0, TAG_STOP, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+        if (flag) {
+            MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            p->stop_got = 1;
+        }
+    }
+#endif
+    return p->stop_got || p->stop_sent;
+}
+
+void kcs_pool_stop(kcs_pool *p)
+{
+    if (p->stop_sent)
+        return;
+    p->stop_sent = 1;
+    for (unsigned w = 0; w < p->jobs; w++) {
+        if (p->be == KCS_POOL_FORK && p->w[w].pid > 0)
+            kill(p->w[w].pid, SIGINT);
+#ifdef KCS_WITH_MPI
+        if (p->be == KCS_POOL_MPI && w > 0)
+            MPI_Send(NULL, 0, MPI_BYTE, (int)w, TAG_STOP, MPI_COMM_WORLD);
+#endif
+    }
+}
+
+void kcs_pool_close(kcs_pool *p)
+{
+    if (!p)
+        return;
+    for (unsigned w = 0; w < p->jobs && p->be == KCS_POOL_FORK; w++) {
+        worker *wk = &p->w[w];
+        if (wk->pid > 0 && !wk->ended)
+            kill(wk->pid, SIGKILL);
+        if (wk->fd >= 0)
+            close(wk->fd);
+    }
+    for (unsigned w = 0; w < p->jobs && p->be == KCS_POOL_FORK; w++)
+        if (p->w[w].pid > 0)
+            while (waitpid(p->w[w].pid, NULL, 0) < 0 && errno == EINTR)
+                ;
+#ifdef KCS_WITH_MPI
+    if (p->be == KCS_POOL_MPI) {
+        kcs_pool_stop(p);
+        for (unsigned w = 1; w < p->jobs; w++) {
+            const char *d;
+            size_t n;
+            int st;
+            while (!p->w[w].ended)
+                (void)next_mpi(&d, &n, &st, p, &p->w[w], w, NULL);
+        }
+    }
+    if (p->mpi_inited)
+        MPI_Finalize();
+#endif
+    for (unsigned w = 0; w < p->jobs; w++) {
+        free(p->w[w].in.p);
+        free(p->w[w].out.p);
+    }
+    free(p->w);
+    free(p);
+}
