@@ -12,11 +12,10 @@
 static const double pcts[] = {0.01, 0.05, 0.50, 0.95, 0.99};
 static const char *pct_names[] = {"P1", "P5", "P50", "P95", "P99"};
 
+/* The shortest decimal that reads back to v (-0 as 0); nothing when v is not finite. */
 static char *put_num(char *p, double v)
 {
-    if (isfinite(v))
-        p += sprintf(p, "%.12g", v == 0.0 ? 0.0 : v);
-    return p;
+    return p + kcs_format_double(p, v == 0.0 ? 0.0 : v);
 }
 
 /* Writes sample k's row to @p buf (at most ROW_MAX bytes); returns its length. */
