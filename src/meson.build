@@ -24,10 +24,12 @@ foreach l : kcs_layers
 endforeach
 
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, plplot_dep, m_dep]
-# -Dmpi=true: the worker pool (src/study/pool_stream.c) gains its MPI backend.
+# -Dmpi=true: the worker pool (src/study/pool_stream.c) gains its MPI backend. Open MPI
+# comes first: the sequential MUMPS under Ipopt carries MPI_Init stubs of its own, and the
+# first library in the search order provides the symbol.
 kcs_layer_args = ['-fvisibility=hidden']
 if get_option('mpi')
-  kcs_deps += dependency('mpi', language : 'c')
+  kcs_deps = [dependency('mpi', language : 'c')] + kcs_deps
   kcs_layer_args += '-DKCS_WITH_MPI'
 endif
 

@@ -31,7 +31,7 @@
 static const char help[] =
     "usage: kcsteer explore SPEC [--samples N] [--method grid|sobol|lhs|montecarlo] [--jobs N]\n"
     "                            [--seed S] [--distribution normal|uniform] [--bins B]\n"
-    "                            [--format csv|json] [-o OUT] [--summary FILE.json]\n"
+    "                            [--format csv|json] [-o OUT] [--summary FILE.json] [--no-rows]\n"
     "\n"
     "Sample the free parameters of SPEC (docs/spec-format.md) and evaluate every target\n"
     "metric: one row per sample (index, parameters in their design-file units, metrics,\n"
@@ -52,6 +52,7 @@ static const char help[] =
     "  --format F        csv (default) or json (JSON lines)\n"
     "  -o OUT            write the rows to OUT (atomically) instead of standard output\n"
     "  --summary FILE    write the statistics as JSON to FILE\n"
+    "  --no-rows         write no rows, only the statistics (stderr and --summary)\n"
     "  --progress        progress on stderr (default when stderr is a terminal)\n"
     "\n"
     "Ctrl-C stops the run: the samples done so far (the complete prefix) are written, the\n"
@@ -90,12 +91,12 @@ typedef struct explore_args {
     kcs_explore_method method;
     kcs_explore_dist dist;
     const char *summary_path;
-    int progress;
+    int progress, no_rows;
 } explore_args;
 
 /* Parses the options into @p a: -1 when the run goes on, else the exit status. */
 enum { O_PROGRESS = CLI_OPT_OWN, O_SAMPLES, O_SEED, O_JOBS, O_BINS, O_SUMMARY, O_METHOD,
-       O_DISTRIBUTION };
+       O_DISTRIBUTION, O_NO_ROWS };
 static const struct option options[] = {
     CLI_COMMON_OPTIONS,
     {"progress", no_argument, NULL, O_PROGRESS},
@@ -106,19 +107,24 @@ static const struct option options[] = {
     {"summary", required_argument, NULL, O_SUMMARY},
     {"method", required_argument, NULL, O_METHOD},
     {"distribution", required_argument, NULL, O_DISTRIBUTION},
+    {"no-rows", no_argument, NULL, O_NO_ROWS},
     {0},
 };
 
 static int parse_args(explore_args *a, int argc, char **argv)
 {
     *a = (explore_args){{FMT_CSV, NULL, NULL}, 1000, 1, 1, 20, KCS_EXPLORE_MONTECARLO,
-                        KCS_EXPLORE_NORMAL, NULL, isatty(2)};
+                        KCS_EXPLORE_NORMAL, NULL, isatty(2), 0};
     cli_args args;
     cli_args_init(&args, "explore", argc, argv, options, help);
     const char *val;
     for (int id, r; (id = cli_next(&args, &val)) != 0;) {
         if (id == O_PROGRESS) {
             a->progress = 1;
+            continue;
+        }
+        if (id == O_NO_ROWS) {
+            a->no_rows = 1;
             continue;
         }
         if (id == O_SAMPLES) {
@@ -194,6 +200,10 @@ static int parse_args(explore_args *a, int argc, char **argv)
         cli_usage_error("explore", "missing spec file");
         return EXIT_USAGE;
     }
+    if (a->no_rows && a->co.output) {
+        cli_usage_error("explore", "--no-rows writes no rows: -o '%s' has nothing to hold", a->co.output);
+        return EXIT_USAGE;
+    }
     if (a->co.format != FMT_CSV && a->co.format != FMT_JSON) {
         cli_usage_error("explore", "--format is csv or json");
         return EXIT_USAGE;
@@ -246,6 +256,7 @@ int cmd_explore(int argc, char **argv)
     c.n = spec->n_free;
     c.m = spec->n_targets;
     c.json = co.format == FMT_JSON;
+    c.no_rows = args.no_rows;
     kcs_error e;
     int status = EXIT_OK;
     summary s;
@@ -282,6 +293,9 @@ int cmd_explore(int argc, char **argv)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    char why[256];
+    if (!explore_batch_setup(&c, why, sizeof why) && getenv("KCSTEER_EXPLORE_SHOW_PATH"))
+        fprintf(stderr, "kcsteer explore: the scalar path: %s\n", why);
     if (kcs_spec_evaluator_new(&c.ev, spec, NULL, &e) != KCS_OK ||
         explore_init_summary(&s, &c, (unsigned)bins)) {
         fprintf(stderr, "kcsteer explore: out of memory\n");
@@ -291,6 +305,7 @@ int cmd_explore(int argc, char **argv)
     status = explore_run_explore(&c, &s, co.output, summary_path, jobs, progress);
 out:
     free(s.stat);
+    explore_batch_free(&c);
     kcs_spec_evaluator_free(c.ev);
     kcs_spec_free(spec);
     return status;

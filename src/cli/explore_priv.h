@@ -22,12 +22,26 @@
 /* Set by the SIGINT/SIGTERM handler: the run stops and writes what it has (partial). */
 extern volatile sig_atomic_t explore_interrupted;
 
+/* Samples per batch call (explore_evaluate()), and between two checks for a stop. */
+#define EXPLORE_CHUNK 64
+
+/* A batch plan for the targets at one speed. */
+typedef struct explore_plan {
+    kcs_batch *b;
+    size_t n_out;
+} explore_plan;
+
 typedef struct ctx {
     const kcs_spec *spec;
     kcs_explore_plan plan;
     size_t n, m;
     int json;
     kcs_spec_evaluator *ev; /* each process evaluates on its own copy (fork, MPI rank) */
+    int no_rows;            /* --no-rows: statistics only */
+    size_t n_bplan;         /* batch plans, one per target speed; 0: the scalar path */
+    explore_plan bplan[KCS_SPEC_MAX_TARGETS];
+    int bslot[KCS_SPEC_MAX_TARGETS], bcol[KCS_SPEC_MAX_TARGETS]; /* target t: plan, column */
+    int bkcol[KCS_SPEC_MAX_TARGETS]; /* a speed target's K column (its value's kind), else -1 */
     char names[3][KCS_SPEC_MAX_FREE + KCS_SPEC_MAX_TARGETS][128]; /* param, metric, met */
 } ctx;
 
@@ -48,6 +62,12 @@ int explore_open_output(out_stream *o, int *direct, const char *path);
 int explore_was_partial(const char *path);
 void explore_write_header(FILE *f, const ctx *c);
 void explore_write_trailer(FILE *f, const ctx *c, uint64_t done, const char *why);
+/* The batch path when every target allows it: 1; else 0 and @p why says what refused it. */
+int explore_batch_setup(ctx *c, char *why, size_t size);
+void explore_batch_free(ctx *c);
+/* The targets of @p count samples (row-major x) into @p val (count x m; NaN where a metric
+ * fails or does not exist), by the batch path or kcs_spec_eval(). */
+void explore_evaluate(const ctx *c, const double *x, size_t count, double *val);
 /* Histogram ranges from the first samples; -1 when out of memory. */
 int explore_init_summary(summary *s, const ctx *c, unsigned bins);
 /* Every sample evaluated (here, forked workers or MPI ranks), the rows and statistics

@@ -36,19 +36,13 @@ static size_t block_size(const ctx *c, uint64_t b)
     return left < KCS_EXPLORE_BLOCK ? (size_t)left : KCS_EXPLORE_BLOCK;
 }
 
-/* Evaluate the targets of one sample (NaN where a metric fails). */
-static void evaluate(const ctx *c, const double *x, double *val)
-{
-    kcs_spec_eval(val, NULL, c->ev, x, NULL);
-}
-
 /* Appends sample k's record to @p b. */
 static int put_record(kcs_pool_buf *b, const ctx *c, uint64_t k, const double *x, const double *val)
 {
     if (kcs_pool_buf_reserve(b, REC_HEAD + ROW_MAX + c->m * sizeof(double)))
         return -1;
     char *rec = b->p + b->len;
-    uint32_t len = (uint32_t)explore_format_row(c, rec + REC_HEAD, k, x, val);
+    uint32_t len = c->no_rows ? 0 : (uint32_t)explore_format_row(c, rec + REC_HEAD, k, x, val);
     memcpy(rec, &k, 8);
     memcpy(rec + 8, &len, 4);
     memcpy(rec + REC_HEAD + len, val, c->m * sizeof(double));
@@ -62,21 +56,23 @@ static int put_record(kcs_pool_buf *b, const ctx *c, uint64_t k, const double *x
 static int eval_block(kcs_pool_buf *out, const ctx *c, uint64_t blk, kcs_pool *pool)
 {
     static double x[KCS_EXPLORE_BLOCK * KCS_SPEC_MAX_FREE];
-    double val[KCS_SPEC_MAX_TARGETS];
+    static double val[EXPLORE_CHUNK * KCS_SPEC_MAX_TARGETS];
     size_t s = block_size(c, blk);
     kcs_error e;
     if (kcs_explore_samples(&c->plan, blk * KCS_EXPLORE_BLOCK, s, x, &e) != KCS_OK) {
         fprintf(stderr, "kcsteer explore: %s\n", e.message);
         return EXIT_COMPUTE;
     }
-    for (size_t i = 0; i < s; i++) {
-        if (explore_interrupted || (i % 64 == 0 && kcs_pool_stopping(pool)))
+    for (size_t i = 0; i < s; i += EXPLORE_CHUNK) {
+        if (explore_interrupted || kcs_pool_stopping(pool))
             return 130;
-        evaluate(c, x + i * c->n, val);
-        if (put_record(out, c, blk * KCS_EXPLORE_BLOCK + i, x + i * c->n, val)) {
-            fprintf(stderr, "kcsteer explore: out of memory\n");
-            return EXIT_INTERNAL;
-        }
+        const size_t n = s - i < EXPLORE_CHUNK ? s - i : EXPLORE_CHUNK;
+        explore_evaluate(c, x + i * c->n, n, val);
+        for (size_t j = 0; j < n; j++)
+            if (put_record(out, c, blk * KCS_EXPLORE_BLOCK + i + j, x + (i + j) * c->n, val + j * c->m)) {
+                fprintf(stderr, "kcsteer explore: out of memory\n");
+                return EXIT_INTERNAL;
+            }
     }
     return 0;
 }
@@ -110,7 +106,8 @@ static void sink_add(sink *k, const char *row, size_t len, const double *val)
 {
     const ctx *c = k->c;
     summary *s = k->s;
-    fwrite(row, 1, len, k->out);
+    if (len)
+        fwrite(row, 1, len, k->out);
     int all = 1;
     for (size_t t = 0; t < c->m; t++) {
         kcs_explore_stat_add(&s->stat[t], val[t]);
@@ -141,7 +138,7 @@ static int take_all(sink *k, const char *p, size_t n)
         memcpy(&index, p + off, 8);
         memcpy(&len, p + off + 8, 4);
         size_t size = REC_HEAD + len + k->c->m * sizeof(double);
-        if (index != k->done || len == 0 || len > ROW_MAX || n - off < size)
+        if (index != k->done || (len == 0) != k->c->no_rows || len > ROW_MAX || n - off < size)
             return -1;
         double val[KCS_SPEC_MAX_TARGETS];
         memcpy(val, p + off + REC_HEAD + len, k->c->m * sizeof(double));
@@ -221,15 +218,16 @@ int explore_init_summary(summary *s, const ctx *c, unsigned bins)
     if (!s->stat)
         return -1;
     size_t n0 = c->plan.n_samples < 1000 ? (size_t)c->plan.n_samples : 1000;
-    static double x0[1000 * KCS_SPEC_MAX_FREE];
-    double lo[KCS_SPEC_MAX_TARGETS], hi[KCS_SPEC_MAX_TARGETS], val[KCS_SPEC_MAX_TARGETS];
+    static double x0[1000 * KCS_SPEC_MAX_FREE], v0[1000 * KCS_SPEC_MAX_TARGETS];
+    double lo[KCS_SPEC_MAX_TARGETS], hi[KCS_SPEC_MAX_TARGETS];
     for (size_t t = 0; t < c->m; t++) {
         lo[t] = HUGE_VAL;
         hi[t] = -HUGE_VAL;
     }
     kcs_explore_samples(&c->plan, 0, n0, x0, NULL);
+    explore_evaluate(c, x0, n0, v0);
     for (size_t k = 0; k < n0; k++) {
-        evaluate(c, x0 + k * c->n, val);
+        const double *val = v0 + k * c->m;
         for (size_t t = 0; t < c->m; t++)
             if (isfinite(val[t])) {
                 lo[t] = fmin(lo[t], val[t]);
@@ -263,6 +261,8 @@ int explore_run_explore(const ctx *c, summary *s, const char *output, const char
         return worker_status; /* an MPI rank other than 0: its blocks went to rank 0 */
     out_stream o;
     int direct;
+    if (c->no_rows)
+        output = "/dev/null"; /* the rows' text is not even made (put_record) */
     if (explore_open_output(&o, &direct, output)) {
         kcs_pool_close(pool); /* stops the workers */
         return EXIT_IO;

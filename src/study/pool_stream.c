@@ -206,6 +206,14 @@ static int mpi_worker(kcs_pool *p, unsigned r)
  * more ranks than a pool holds. */
 static int mpi_setup(kcs_pool *p)
 {
+    /* Started by mpirun with more than one rank? (Open MPI, then MPICH and Hydra.) A
+     * process not started so (or a single rank) never initialises MPI: a singleton's
+     * MPI_Init starts helper processes of its own beside the forked workers. */
+    const char *env = getenv("OMPI_COMM_WORLD_SIZE");
+    if (!env)
+        env = getenv("PMI_SIZE");
+    if (!env || atol(env) <= 1)
+        return 0;
     int inited = 0, size = 1;
     MPI_Initialized(&inited);
     if (!inited) {

@@ -103,6 +103,11 @@ test('bounds', python3, args : [files('bounds_test.py'), kcs_cli, meson.project_
 test('workers', python3, args : [files('workers_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
 
+# explore's batch and scalar paths give the same bytes for any --jobs; rows hold the shortest
+# round-trip numbers; --no-rows; the output directory and TMPDIR hold no more than the output.
+test('explore-paths', python3, args : [files('explore_paths_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 600)
+
 # Item: one steering-ratio accessor. No source outside kcs_steering_ratio() reads the field.
 test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_source_root()],
      protocol : 'tap', suite : 'cli')
