@@ -138,14 +138,11 @@ __extension__ typedef unsigned __int128 u128; /* GCC and Clang; -Wpedantic */
 /* Exact for 10^k, k in [0, 27] (5^27 < 2^63): v in about [1e-11, 1e17), normal. v = m 2^q,
  * and every quantity times 4 is an integer times 2^(q + k - 2): x = 4m 5^k, the bounds
  * (4m +- 2) 5^k, or (4m - 1) 5^k below a power of 2. 0 when v is outside that range. */
-static size_t exact(char *buf, double v, int k)
+static size_t exact(char *buf, double v, int k, uint64_t m, int e2)
 {
     const double a = fabs(v);
     if (k < 0 || k > 27 || a < DBL_MIN)
         return 0;
-    int e2;
-    const double f = frexp(a, &e2);
-    const uint64_t m = (uint64_t)ldexp(f, 53);
     const int q = e2 - 53, sh = -(q + k - 2);
     const uint64_t p5 = pow5[k];
     const int pow2 = m == (UINT64_C(1) << 52) && a >= 2 * DBL_MIN;
@@ -170,9 +167,11 @@ static size_t exact(char *buf, double v, int k)
     const int j = trim(&vl, &vh);
     /* c = x / 10^j rounded to nearest, ties to even: x = xi + frac, xi = c 10^j + r. */
     const uint64_t p10j = pow10u[j];
-    const uint64_t xi = (uint64_t)(X >> s), r = xi % p10j;
+    const uint64_t xi = (uint64_t)(X >> s);
     const int frac = (X & mask) != 0;
-    uint64_t c = xi / p10j;
+    /* j is 0 or 1 for most values (16 or 17 digits): no division by a variable then */
+    uint64_t c = j == 0 ? xi : j == 1 ? xi / 10 : xi / p10j;
+    const uint64_t r = xi - c * p10j;
     if (j == 0 ? (X & mask) > (one >> 1) || ((X & mask) == (one >> 1) && s > 0 && (c & 1))
                : 2 * r > p10j || (2 * r == p10j && (frac || (c & 1))))
         c++;
@@ -274,18 +273,21 @@ size_t kcs_format_double(char *buf, double v)
         tables_init();
     /* floor(log10 |v|): from the binary exponent, then one comparison (an estimate: a
      * wrong one is caught by the paths below, which check where v lands) */
-    int e2;
     const double a = fabs(v);
-    (void)frexp(a, &e2);
+    uint64_t bits;
+    memcpy(&bits, &a, 8);
+    const int be = (int)(bits >> 52);
+    const uint64_t m = (bits & ((UINT64_C(1) << 52) - 1)) | (be ? UINT64_C(1) << 52 : 0);
+    const int e2 = be ? be - 1022 : -1021; /* a = m 2^(e2 - 53), as frexp gives e2 for normals */
     int x10 = (int)floor((double)(e2 - 1) * 0.30102999566398120);
     if (x10 + 1 >= P10_MIN && x10 + 1 <= P10_MAX && a >= pow10d[x10 + 1 - P10_MIN])
         x10++;
     const int k = 16 - x10;
     size_t n = 0;
 #if defined(__SIZEOF_INT128__)
-    n = exact(buf, v, k);
+    n = exact(buf, v, k, m, e2);
     if (!n)
-        n = exact(buf, v, k + 1); /* log10 rounded up to the next power of 10 */
+        n = exact(buf, v, k + 1, m, e2); /* log10 rounded up to the next power of 10 */
 #endif
 #if LDBL_MANT_DIG == 64
     if (!n)

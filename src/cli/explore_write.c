@@ -18,6 +18,20 @@ static char *put_num(char *p, double v)
     return p + kcs_format_double(p, v == 0.0 ? 0.0 : v);
 }
 
+/* The decimal digits of @p k (printf is a tenth of the row's time). */
+static char *put_index(char *p, uint64_t k)
+{
+    char t[24];
+    int n = 0;
+    do {
+        t[n++] = (char)('0' + k % 10);
+        k /= 10;
+    } while (k);
+    while (n)
+        *p++ = t[--n];
+    return p;
+}
+
 /* Writes sample k's row to @p buf (at most ROW_MAX bytes); returns its length. */
 size_t explore_format_row(const ctx *c, char *buf, uint64_t k, const double *x, const double *val)
 {
@@ -44,7 +58,7 @@ size_t explore_format_row(const ctx *c, char *buf, uint64_t k, const double *x, 
         p += sprintf(p, ",\"met_all\":%s}\n", all ? "true" : "false");
         return (size_t)(p - buf);
     }
-    p += sprintf(p, "%llu", (unsigned long long)k);
+    p = put_index(p, k);
     for (size_t i = 0; i < c->n; i++) {
         *p++ = ',';
         p = put_num(p, x[i] / c->spec->free[i].field.default_scale);
@@ -59,7 +73,9 @@ size_t explore_format_row(const ctx *c, char *buf, uint64_t k, const double *x, 
         *p++ = ',';
         *p++ = met ? '1' : '0';
     }
-    p += sprintf(p, ",%d\n", all);
+    *p++ = ',';
+    *p++ = all ? '1' : '0';
+    *p++ = '\n';
     return (size_t)(p - buf);
 }
 
