@@ -81,13 +81,13 @@ enum { KCS_POOL_ENDED = 0, KCS_POOL_CHUNK = 1, KCS_POOL_AGAIN = 2 };
 
 /**
  * Open a pool of @p jobs workers running @p fn. In a build with MPI run under mpirun with
- * P > 1 ranks the backend is MPI with P workers whatever @p jobs (MPI_Init is called here
- * if it was not), else FORK for @p jobs > 1, else LOCAL. A forked worker dies with this
+ * P > 1 ranks the backend is MPI with P workers whatever @p jobs, else FORK for @p jobs > 1, else LOCAL. A forked worker dies with this
  * process (as kcs_pool_start()); stdio is flushed first.
  *
- * On an MPI rank other than 0 this runs that rank's worker to its end, then finalizes MPI
- * and returns KCS_OK with *out NULL and *worker_status its status (0: a failure has been
- * reported to rank 0). The caller then returns without output.
+ * MPI is initialised only when mpirun started more than one rank (OMPI_COMM_WORLD_SIZE or
+ * PMI_SIZE > 1), and then finalized at exit (atexit). On an MPI rank other than 0 this runs
+ * that rank's worker to its end and returns KCS_OK with *out NULL and *worker_status its
+ * status (0: a failure has been reported to rank 0). The caller then returns without output.
  *
  * @return KCS_OK; KCS_ENOMEM; KCS_ERROR (a worker could not be started: err says why)
  */
@@ -121,7 +121,7 @@ KCS_API void kcs_pool_stop(kcs_pool *p);
 
 /**
  * Stop the workers that have not ended (forked: killed), reap them (MPI: drain the ranks'
- * streams and finalize MPI when kcs_pool_open() initialised it) and free @p p; NULL is a no-op.
+ * streams) and free @p p; NULL is a no-op.
  */
 KCS_API void kcs_pool_close(kcs_pool *p);
 

@@ -63,10 +63,13 @@ static int eval_block(kcs_pool_buf *out, const ctx *c, uint64_t blk, kcs_pool *p
         fprintf(stderr, "kcsteer explore: %s\n", e.message);
         return EXIT_COMPUTE;
     }
-    for (size_t i = 0; i < s; i += EXPLORE_CHUNK) {
-        if (explore_interrupted || kcs_pool_stopping(pool))
+    /* The scalar path goes one sample at a time, so an interrupt is seen at the next
+     * sample (a sample with on-centre targets takes about a millisecond). */
+    const size_t chunk = c->n_bplan ? EXPLORE_CHUNK : 1;
+    for (size_t i = 0; i < s; i += chunk) {
+        if (explore_interrupted || (i % EXPLORE_CHUNK == 0 && kcs_pool_stopping(pool)))
             return 130;
-        const size_t n = s - i < EXPLORE_CHUNK ? s - i : EXPLORE_CHUNK;
+        const size_t n = s - i < chunk ? s - i : chunk;
         explore_evaluate(c, x + i * c->n, n, val);
         for (size_t j = 0; j < n; j++)
             if (put_record(out, c, blk * KCS_EXPLORE_BLOCK + i + j, x + (i + j) * c->n, val + j * c->m)) {

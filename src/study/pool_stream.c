@@ -51,7 +51,7 @@ struct kcs_pool {
     kcs_pool_step_fn fn;
     void *arg;
     pid_t parent;
-    int stop_sent, stop_got, mpi_inited;
+    int stop_sent, stop_got;
     worker *w;
 };
 
@@ -202,6 +202,14 @@ static int mpi_worker(kcs_pool *p, unsigned r)
     return 0;
 }
 
+static void finalize_mpi(void)
+{
+    int done = 0;
+    MPI_Finalized(&done);
+    if (!done)
+        MPI_Finalize();
+}
+
 /* MPI under mpirun with more than one rank: 1 (and the pool set up), else 0; -1 with
  * more ranks than a pool holds. */
 static int mpi_setup(kcs_pool *p)
@@ -217,8 +225,10 @@ static int mpi_setup(kcs_pool *p)
     int inited = 0, size = 1;
     MPI_Initialized(&inited);
     if (!inited) {
+        /* Finalized at exit, after the caller has written its output: under a terminating
+         * mpirun MPI_Finalize may not return before the ranks are killed. */
         MPI_Init(NULL, NULL);
-        p->mpi_inited = 1;
+        atexit(finalize_mpi);
     }
     MPI_Comm_size(MPI_COMM_WORLD, &size);
     if (size <= 1)
@@ -247,7 +257,6 @@ int kcs_pool_open(kcs_pool **out, int *worker_status, unsigned jobs, kcs_pool_st
 #ifdef KCS_WITH_MPI
     const int mpi = mpi_setup(p);
     if (mpi < 0) {
-        MPI_Finalize();
         free(p);
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "at most %d MPI ranks", MAX_JOBS);
     }
@@ -256,7 +265,6 @@ int kcs_pool_open(kcs_pool **out, int *worker_status, unsigned jobs, kcs_pool_st
         MPI_Comm_rank(MPI_COMM_WORLD, &rank);
         if (rank > 0) {
             *worker_status = mpi_worker(p, (unsigned)rank);
-            MPI_Finalize();
             free(p);
             return KCS_OK;
         }
@@ -521,8 +529,6 @@ void kcs_pool_close(kcs_pool *p)
                 (void)next_mpi(&d, &n, &st, p, &p->w[w], w, NULL);
         }
     }
-    if (p->mpi_inited)
-        MPI_Finalize();
 #endif
     for (unsigned w = 0; w < p->jobs; w++) {
         free(p->w[w].in.p);
