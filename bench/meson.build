@@ -27,3 +27,8 @@ bench_batch = executable('bench-batch', 'bench_batch.c', dependencies : kcs_core
 benchmark('batch', bench_batch, args : ['4000000', '7'], timeout : 300)
 bench_kcdata = executable('bench-kcdata', 'bench_kcdata.c', dependencies : kcs_core_dep)
 benchmark('kcdata', bench_kcdata, args : ['10', '100000'], timeout : 300)
+bench_numfmt = executable('bench-numfmt', 'bench_numfmt.c', dependencies : kcs_core_dep)
+benchmark('numfmt', bench_numfmt, args : ['2000000'], timeout : 300)
+# explore at 1e6 samples (docs/explore.md "Speed"): statistics only, every row, --jobs 2.
+benchmark('explore', find_program('python3'), args : [files('bench_explore.py'), kcs_cli, meson.project_source_root()],
+          timeout : 600)

@@ -279,7 +279,7 @@ size_t kcs_format_double(char *buf, double v)
     const int be = (int)(bits >> 52);
     const uint64_t m = (bits & ((UINT64_C(1) << 52) - 1)) | (be ? UINT64_C(1) << 52 : 0);
     const int e2 = be ? be - 1022 : -1021; /* a = m 2^(e2 - 53), as frexp gives e2 for normals */
-    int x10 = (int)floor((double)(e2 - 1) * 0.30102999566398120);
+    int x10 = ((e2 - 1) * 78913) >> 18; /* floor((e2 - 1) log10 2), exact for |e2| < 1650 */
     if (x10 + 1 >= P10_MIN && x10 + 1 <= P10_MAX && a >= pow10d[x10 + 1 - P10_MIN])
         x10++;
     const int k = 16 - x10;
