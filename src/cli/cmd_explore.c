@@ -6,17 +6,10 @@
  * This file parses the command line; explore_run.c runs the samples and explore_write.c
  * writes the results.
  *
- * Workers are fork()ed processes (Ipopt/MUMPS are not thread-safe; see docs/explore.md).
- * Worker w evaluates blocks w, w + J, w + 2J, ... of KCS_EXPLORE_BLOCK samples and sends
- * one record per sample (the text row and the raw metric values) through a pipe; the
- * parent merges the records in sample order, writes the rows and accumulates the
- * statistics, so the output and the summary are the same bytes for any --jobs. Nothing
- * goes to temporary files: the parent holds at most a window of bytes per worker ahead
- * of the merge, and a worker further ahead waits on its full pipe.
- *
- * Built with -Dmpi=true and run under `mpirun -np P`, rank r is worker r of P (no fork):
- * ranks 1..P-1 send each block's records to rank 0 as messages, and rank 0 evaluates its
- * own blocks and merges exactly as above, so the output is the same bytes as `--jobs P`.
+ * Every sample is evaluated by the workers of one kcs_pool (include/kcsteer/pool.h: in this
+ * process for --jobs 1, forked processes, or MPI ranks under mpirun), on the batch path
+ * where the spec allows it (explore_eval.c), and merged in sample order, so the output and
+ * the summary are the same bytes for any --jobs and either path.
  */
 #include <errno.h>
 #include <signal.h>
