@@ -19,9 +19,6 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-#ifdef __linux__
-#include <sys/prctl.h>
-#endif
 #include <sys/wait.h>
 
 #include <kcsteer/pool.h>
@@ -141,43 +138,35 @@ static int fork_worker(kcs_pool *p, unsigned w, int fd)
     return st == KCS_POOL_END ? 0 : st;
 }
 
-static void die_with_parent(pid_t parent)
+/* fork_worker() as a kcs_pool_worker_fn. */
+static int fork_body(void *arg, unsigned w, int fd)
 {
-#ifdef __linux__
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-#endif
-    if (getppid() != parent)
-        _exit(KCS_POOL_ORPHANED);
+    return fork_worker(arg, w, fd);
 }
 
+/* The forked workers, through kcs_pool_start() (pool.c): the same spawning, tie to the
+ * parent's life and cleanup as optimise's pool. */
 static int fork_start(kcs_pool *p, kcs_error *err)
 {
-    fflush(NULL); /* or a child writes the parent's buffered output again */
-    for (unsigned w = 0; w < p->jobs; w++) {
-        int fds[2];
-        pid_t child = -1;
-        if (pipe(fds) == 0 && (child = fork()) < 0) {
-            close(fds[0]);
-            close(fds[1]);
+    pid_t *pid = malloc(p->jobs * sizeof *pid);
+    int *fd = malloc(p->jobs * sizeof *fd);
+    int rc = KCS_OK;
+    if (!pid || !fd) {
+        p->jobs = 0;
+        rc = kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    } else if (kcs_pool_start(pid, fd, p->jobs, fork_body, p) != 0) {
+        const int e = errno;
+        p->jobs = 0; /* the ones started are reaped already */
+        rc = kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(e));
+    } else {
+        for (unsigned w = 0; w < p->jobs; w++) {
+            p->w[w].pid = pid[w];
+            p->w[w].fd = fd[w];
         }
-        if (child < 0) {
-            const int e = errno;
-            p->jobs = w; /* kcs_pool_close() reaps the ones started */
-            return kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(e));
-        }
-        if (child == 0) {
-            die_with_parent(p->parent);
-            signal(SIGPIPE, SIG_IGN);
-            close(fds[0]);
-            for (unsigned u = 0; u < w; u++)
-                close(p->w[u].fd); /* the parent's, or the parent could not close them */
-            _exit(fork_worker(p, w, fds[1]));
-        }
-        close(fds[1]);
-        p->w[w].fd = fds[0];
-        p->w[w].pid = child;
     }
-    return KCS_OK;
+    free(pid);
+    free(fd);
+    return rc;
 }
 
 #ifdef KCS_WITH_MPI
