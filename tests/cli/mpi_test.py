@@ -72,11 +72,12 @@ def main():
                OMPI_MCA_rmaps_base_oversubscribe="1")
     results = []
     with tempfile.TemporaryDirectory() as d:
-        def run(prefix, tag, extra=()):
+        def run(prefix, tag, extra=(), more_env=None):
             out, summ = os.path.join(d, tag + ".csv"), os.path.join(d, tag + ".json")
             cmd = prefix + [kcs, "explore", "specs/sedan-tolerance.yaml", "--samples", "5000",
                             "--method", "lhs", "--seed", "7", "-o", out, "--summary", summ, *extra]
-            p = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True, timeout=300)
+            p = subprocess.run(cmd, cwd=root, env=dict(env, **(more_env or {})), capture_output=True, text=True,
+                               timeout=300)
             return p.returncode, (open(out).read() if os.path.exists(out) else ""), \
                 (open(summ).read() if os.path.exists(summ) else ""), p.stderr
         rc1, r1, s1, e1 = run([], "one")
@@ -93,6 +94,10 @@ def main():
         rc5, r5, s5, e5 = run([mpirun, "-np", "1"], "mpi1jobs2", ("--jobs", "2"))
         results.append(("mpirun -np 1 --jobs 2 (forked workers in a rank): exit 0, identical rows and summary",
                          rc5 == 0 and r5 == r1 and s5 == s1, e5[-500:]))
+        # sedan-tolerance takes the batch path; the scalar path under 3 ranks gives the same bytes.
+        rc6, r6, s6, e6 = run([mpirun, "-np", "3"], "mpi3scalar", more_env={"KCSTEER_EXPLORE_SCALAR": "1"})
+        results.append(("mpirun -np 3, the scalar path: identical rows and summary",
+                         rc6 == 0 and r6 == r1 and s6 == s1 and r1 != "", e6[-500:]))
         results += interrupted(mpirun, kcs, root, env, d, "ranks")
         results += interrupted(mpirun, kcs, root, env, d, "mpirun")
     print(f"1..{len(results)}")
