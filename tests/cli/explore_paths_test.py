@@ -105,9 +105,11 @@ def digits(s):
 
 
 def test_shortest(d):
-    """Every number in the rows reads back exactly and has no more digits than Python's
-    shortest round trip (repr), for values of both specs."""
-    bad, count = [], 0
+    """Every number in the rows is as short as Python's shortest round trip (repr) of the
+    value it reads as, and the rows carry the digits a round trip needs: a random double
+    wants 15 to 17 significant digits, so most cells have more than 12 (%.12g, which does not
+    round-trip, never had more). The formatter's round trip itself is test_numfmt.c's."""
+    bad, count, long_cells = [], 0, 0
     for spec in ("specs/sedan-tolerance.yaml", WIDE):
         rc, out, err = run("explore", spec, "--samples", "3000", "--method", "lhs")
         for row in out.decode().splitlines()[1:]:
@@ -116,9 +118,12 @@ def test_shortest(d):
                     continue
                 count += 1
                 v = float(cell)
+                long_cells += len(digits(cell)) > 12
                 if digits(cell) != digits(repr(v)) and len(bad) < 5:
                     bad.append((cell, repr(v)))
     check("rows: every number is the shortest round trip (as repr)", count > 30000 and not bad, (count, bad))
+    check("rows: most numbers need more than 12 significant digits to read back", long_cells > count // 2,
+          (long_cells, count))
 
 
 def test_no_rows(d):
