@@ -38,3 +38,8 @@ endif
 bench_front = executable('bench-front', 'bench_front.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('front', bench_front, args : ['20'], timeout : 600)
+bench_numfmt = executable('bench-numfmt', 'bench_numfmt.c', dependencies : kcs_core_dep)
+benchmark('numfmt', bench_numfmt, args : ['2000000'], timeout : 300)
+# explore at 1e6 samples (docs/explore.md "Speed"): statistics only, every row, --jobs 2.
+benchmark('explore', find_program('python3'), args : [files('bench_explore.py'), kcs_cli, meson.project_source_root()],
+          timeout : 600)

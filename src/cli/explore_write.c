@@ -12,10 +12,23 @@
 static const double pcts[] = {0.01, 0.05, 0.50, 0.95, 0.99};
 static const char *pct_names[] = {"P1", "P5", "P50", "P95", "P99"};
 
+/* The shortest decimal that reads back to v (-0 as 0); nothing when v is not finite. */
 static char *put_num(char *p, double v)
 {
-    if (isfinite(v))
-        p += sprintf(p, "%.12g", v == 0.0 ? 0.0 : v);
+    return p + kcs_format_double(p, v == 0.0 ? 0.0 : v);
+}
+
+/* The decimal digits of @p k (printf is a tenth of the row's time). */
+static char *put_index(char *p, uint64_t k)
+{
+    char t[24];
+    int n = 0;
+    do {
+        t[n++] = (char)('0' + k % 10);
+        k /= 10;
+    } while (k);
+    while (n)
+        *p++ = t[--n];
     return p;
 }
 
@@ -45,7 +58,7 @@ size_t explore_format_row(const ctx *c, char *buf, uint64_t k, const double *x, 
         p += sprintf(p, ",\"met_all\":%s}\n", all ? "true" : "false");
         return (size_t)(p - buf);
     }
-    p += sprintf(p, "%llu", (unsigned long long)k);
+    p = put_index(p, k);
     for (size_t i = 0; i < c->n; i++) {
         *p++ = ',';
         p = put_num(p, x[i] / c->spec->free[i].field.default_scale);
@@ -60,7 +73,9 @@ size_t explore_format_row(const ctx *c, char *buf, uint64_t k, const double *x, 
         *p++ = ',';
         *p++ = met ? '1' : '0';
     }
-    p += sprintf(p, ",%d\n", all);
+    *p++ = ',';
+    *p++ = all ? '1' : '0';
+    *p++ = '\n';
     return (size_t)(p - buf);
 }
 
