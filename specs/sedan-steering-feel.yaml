@@ -22,8 +22,8 @@ targets:
   - {metric: steering_sensitivity_0_1g_g_per_100deg, at_speed: 100 km/h, min: 1.5, max: 1.8}
   - {metric: torque_deadband_deg, at_speed: 100 km/h, max: 6.5}
   - {metric: steering_hysteresis_deg, at_speed: 100 km/h, max: 1.5}
-  - {metric: steering_wheel_torque_frictionless_Nm, at_ay: 0.3 g, at_speed: 100 km/h, min: 3, max: 3.6}
-  - {metric: steering_wheel_torque_frictionless_Nm, at_ay: 0.5 g, at_speed: 60 km/h, max: 3.6}
+  - {metric: steering_wheel_torque_Nm, at_ay: 0.3 g, at_speed: 100 km/h, min: 3, max: 3.6}
+  - {metric: steering_wheel_torque_Nm, at_ay: 0.5 g, at_speed: 60 km/h, max: 3.6}
   - {metric: parking_effort_Nm, max: 4.5}
   - {metric: budget_front_steering_compliance_deg_per_g, at_speed: 100 km/h, max: 1.3}
 # The report also draws the trade-off front of the 0.5 g steering-wheel torque at 60 km/h

@@ -59,6 +59,13 @@ static const struct { const char *key, *label; } metric_labels[] = {
     {"yaw_rate_overshoot_pct", "yaw-rate overshoot"},
     {"limit_ay_g", "limit lateral acceleration"},
     {"limit_axle", "axle that saturates first (0 front, 1 rear)"},
+    {"torque_gradient_at_ay_Nm_per_g", "torque gradient at the reference ay"},
+    {"parking_effort_Nm", "parking effort (full lock, standstill)"},
+    {"valve_curve_end_pressure_MPa", "valve-curve end pressure"},
+    {"swa_gradient_deg_per_g", "steering-wheel angle gradient"},
+    {"steering_wheel_torque_Nm", "steering-wheel torque at the reference ay"},
+    {"yaw_rate_phase_lag_deg", "yaw-rate phase lag"},
+    {"lateral_acceleration_phase_lag_deg", "lateral-acceleration phase lag"},
 };
 
 const char *kcs_report__metric_label(const char *name)

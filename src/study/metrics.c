@@ -158,9 +158,6 @@ static const metric_def defs[] = {
     {{"torque_gradient_at_ay_Nm_per_g", "N*m/g", AY | SPD,
       "slope of the frictionless steering-wheel torque vs ay at the reference ay"},
      SRC_STEER, 0, G},
-    {{"steering_wheel_torque_frictionless_Nm", "N*m", AY | SPD,
-      "steering-wheel torque of the frictionless steady turn at the reference ay"},
-     SRC_STEER, 1, 1.0},
     {{"parking_effort_Nm", "N*m", 0,
       "steering-wheel torque at standstill at full lock, winding on (needs front parking_torque)"},
      SRC_STEER, 2, 1.0},
@@ -421,8 +418,9 @@ static double frequency_of(const kcs_metric_args *args)
     return f == 0.0 ? KCS_METRIC_DEFAULT_FREQUENCY_HZ : isnan(f) || f < 0.0 ? -1.0 : f;
 }
 
-/* SRC_STEER: the steering system at (ay, speed), without the budget. Kept apart from the
- * other sources: a steering-wheel torque metric of its own may join it (docs/metrics.md). */
+/* SRC_STEER: the steering system at (ay, speed), without the budget: the torque gradient
+ * (offset 0), parking effort (2), the valve curves' end pressure (3). The torque itself is
+ * SRC_SW_TORQUE. */
 static int steer_value(double *out, const metric_def *d, const kcs_vehicle *v, double ay,
                        double speed, kcs_error *err)
 {
@@ -444,17 +442,10 @@ static int steer_value(double *out, const metric_def *d, const kcs_vehicle *v, d
             *out = pp.steering_wheel_torque_nm * d->scale;
         return rc;
     }
-    if (d->offset == 0) {
-        double g;
-        int rc = kcs_steering_torque_gradient(&g, v, ay, speed, err);
-        if (rc == KCS_OK)
-            *out = g * d->scale;
-        return rc;
-    }
-    kcs_steering_ay sa;
-    int rc = kcs_steering_at_ay(&sa, v, ay, speed, 0.0, err);
+    double g;
+    int rc = kcs_steering_torque_gradient(&g, v, ay, speed, err);
     if (rc == KCS_OK)
-        *out = sa.point.steering_wheel_torque_nm * d->scale;
+        *out = g * d->scale;
     return rc;
 }
 

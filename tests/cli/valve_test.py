@@ -106,11 +106,11 @@ def test_front(d, g0):
     lo, hi = g0 * (1 + C * K0) / (1 + C * 1.2e6 / 4), g0 * (1 + C * K0) / (1 + C * 0.2e6 / 4)
     s = write(d, "front.yaml", spec_text(
         "  - {metric: torque_gradient_0g_Nm_per_g, min: %.12g, max: %.12g}\n"
-        "  - {metric: steering_wheel_torque_frictionless_Nm, at_ay: 0.3 g, max: 100}\n" % (lo, hi)))
+        "  - {metric: steering_wheel_torque_Nm, at_ay: 0.3 g, max: 100}\n" % (lo, hi)))
     fronts = []
     for jobs in ("1", "2"):
         rc, out, err = run("optimise", s, "--front",
-                           "steering_wheel_torque_frictionless_Nm,torque_gradient_0g_Nm_per_g",
+                           "steering_wheel_torque_Nm,torque_gradient_0g_Nm_per_g",
                            "--points", "5", "--jobs", jobs, "--format", "json")
         fronts.append(json.loads(out) if rc == 0 else None)
         check("front --jobs %s: exit 0" % jobs, rc == 0, err)
@@ -127,14 +127,14 @@ def test_front(d, g0):
     g = fronts[1] or {"points": []}
     check("front: --jobs 2 gives the same points", len(g["points"]) == 5 and all(
         abs(a["a"] - b["a"]) < 1e-6 * abs(a["a"]) for a, b in zip(pts, g["points"])), g)
-    rc, out, err = run("optimise", s, "--front", "steering_wheel_torque_frictionless_Nm", "--points", "3",
+    rc, out, err = run("optimise", s, "--front", "steering_wheel_torque_Nm", "--points", "3",
                        "--format", "csv")
     check("front: one metric is a usage error", rc == 2 and err.startswith(
         "kcsteer optimise: --front takes two metrics: --front METRIC_A,METRIC_B\n"), err)
     rc, out, err = run("optimise", s, "--front", "K_deg_per_g,torque_gradient_0g_Nm_per_g")
     check("front: a metric not in the targets is refused (exact message, exit 2)", rc == 2 and err.startswith(
         "kcsteer optimise: --front: K_deg_per_g is not a metric of the spec's targets\n"), err)
-    rc, out, err = run("optimise", s, "--front", "steering_wheel_torque_frictionless_Nm,torque_gradient_0g_Nm_per_g",
+    rc, out, err = run("optimise", s, "--front", "steering_wheel_torque_Nm,torque_gradient_0g_Nm_per_g",
                        "--points", "3", "--format", "csv")
     rows = out.splitlines()
     check("front: CSV has a header and one row per point, with the parameter and active bounds",

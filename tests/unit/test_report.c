@@ -17,6 +17,7 @@
 
 #include "kcstest.h"
 #include "plot_priv.h"
+#include "report_priv.h"
 
 static char *slurp(const char *path)
 {
@@ -243,7 +244,22 @@ static void test_report_dir_refusals(void)
     kcs_design_free(d);
 }
 
+/* Every registered metric has a name a person reads in the report's tables (not its key). */
+static void test_metric_labels(void)
+{
+    size_t n = kcs_metric_count();
+    CHECK(n > 40);
+    for (size_t i = 0; i < n; i++) {
+        const char *key = kcs_metric_at(i)->name;
+        const char *label = kcs_report__metric_label(key);
+        if (label == key)
+            fprintf(stderr, "metric %s has no label\n", key);
+        CHECK(label != key && strchr(label, '_') == NULL);
+    }
+}
+
 static const kcst_case cases[] = {
+    {"every registered metric has a human name", test_metric_labels},
     {"a line chart: labels as text, compacted, gaps and dashes", test_line_chart},
     {"a bar chart: categories, legend, one bar per value", test_bar_chart},
     {"report directories: refused, interrupted, written, replaced", test_report_dir},

@@ -260,7 +260,7 @@ static void test_valve_derivatives(void)
                         "targets:\n"
                         "  - {metric: torque_gradient_0g_Nm_per_g, at_speed: 60 km/h, min: 14, max: 16}\n"
                         "  - {metric: torque_gradient_at_ay_Nm_per_g, at_ay: 0.3 g, at_speed: 120 km/h, min: 8}\n"
-                        "  - {metric: steering_wheel_torque_frictionless_Nm, at_ay: 0.3 g, at_speed: 120 km/h, "
+                        "  - {metric: steering_wheel_torque_Nm, at_ay: 0.3 g, at_speed: 120 km/h, "
                         "max: 3.5}\n");
     if (!s)
         return;
