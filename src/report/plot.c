@@ -139,8 +139,9 @@ static double axis_x(const kcs_plot *p, double x);
 static int box_free(const kcs_plot *p, const box *b, double mx, double my, const box *used,
                     size_t n_used)
 {
-    for (size_t k = 0; k < n_used; k++)
-        if (b->x0 < used[k].x1 && used[k].x0 < b->x1 && b->y0 < used[k].y1 && used[k].y0 < b->y1)
+    for (size_t k = 0; k < n_used; k++) /* another label, with the same margin as a curve */
+        if (b->x0 - mx < used[k].x1 && used[k].x0 < b->x1 + mx && b->y0 - my < used[k].y1 &&
+            used[k].y0 < b->y1 + my)
             return 0;
     for (size_t k = 0; k < p->n_vlines; k++) { /* nor across a marker line */
         double x = axis_x(p, p->vline[k].x);
@@ -149,7 +150,8 @@ static int box_free(const kcs_plot *p, const box *b, double mx, double my, const
     }
     for (size_t s = 0; s < p->n_series && s < KCS_PLOT_MAX_SERIES; s++) {
         const kcs_plot_series *sr = &p->series[s];
-        int lines = sr->style != KCS_PLOT_POINTS, points = sr->style >= KCS_PLOT_POINTS;
+        const int style = (int)sr->style & KCS_PLOT_STYLE_MASK; /* without the colour bits */
+        int lines = style != KCS_PLOT_POINTS, points = style >= KCS_PLOT_POINTS;
         for (size_t i = 0; i < sr->n; i++) {
             double x = axis_x(p, sr->x[i]), y = sr->y[i];
             if (!isfinite(x) || !isfinite(y))
