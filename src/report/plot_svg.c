@@ -346,6 +346,141 @@ static size_t compact_text_attrs(char *s)
 
 /* PLplot's SVG is verbose (one attribute a line, opacities of 1 spelt out): squeeze it
  * to about half, which matters for reports kept in the repository. */
+/* @p t tenths of a point as the shortest decimal ("-12.5", "40"). */
+static int tenths_text(char *out, long t)
+{
+    long a = t < 0 ? -t : t;
+    if (a % 10)
+        return sprintf(out, "%s%ld.%ld", t < 0 ? "-" : "", a / 10, a % 10);
+    return sprintf(out, "%ld", t / 10);
+}
+
+/* One step of a path from (px, py) to (x, y), tenths: "h..", "v..", "l..", or the absolute
+ * "L.." where that is shorter. */
+static int path_step(char *out, long px, long py, long x, long y)
+{
+    char a[64], b[64], rel[130], abs_[130];
+    int n;
+    if (y == py) {
+        tenths_text(a, x - px);
+        n = sprintf(rel, "h%s", a);
+    } else if (x == px) {
+        tenths_text(a, y - py);
+        n = sprintf(rel, "v%s", a);
+    } else {
+        tenths_text(a, x - px);
+        tenths_text(b, y - py);
+        n = sprintf(rel, "l%s%s%s", a, b[0] == '-' ? "" : ",", b);
+    }
+    tenths_text(a, x);
+    tenths_text(b, y);
+    int m = sprintf(abs_, "L%s,%s", a, b);
+    memcpy(out, m < n ? abs_ : rel, (size_t)(m < n ? m : n));
+    return m < n ? m : n;
+}
+
+/* Parse "x,y" at @p p into tenths; the end, or NULL when it is not a coordinate pair. */
+static const char *pair_tenths(const char *p, long *x, long *y)
+{
+    char *q;
+    double vx = strtod(p, &q);
+    if (q == p || *q != ',')
+        return NULL;
+    const char *r = q + 1;
+    double vy = strtod(r, &q);
+    if (q == r)
+        return NULL;
+    *x = lround(vx * 10.0), *y = lround(vy * 10.0);
+    return q;
+}
+
+/* Paths and unfilled polylines in relative form: after the first point each step is h, v
+ * or l by its difference (or the absolute L where that is shorter), exact to the 0.1 pt
+ * the coordinates were rounded to; a polyline becomes the path it draws. An element that
+ * does not parse as plain M/L steps is copied as it is. @p out has room for @p in: the
+ * result is never longer. */
+static size_t relative_paths(char *out, const char *in)
+{
+    size_t k = 0;
+    const char *p = in;
+    while (*p) {
+        const char *d = NULL, *attr = NULL, *gt = NULL;
+        int poly = 0;
+        if (*p == '<') {
+            gt = strchr(p, '>');
+            if (strncmp(p, "<path ", 6) == 0)
+                d = strstr(p, " d=\""), attr = d ? d + 4 : NULL;
+            else if (strncmp(p, "<polyline ", 10) == 0 && (d = strstr(p, " points=\"")))
+                attr = d + 9, poly = 1;
+            const char *fill = poly ? strstr(p, "fill=\"none\"") : NULL;
+            if (!gt || !attr || attr > gt || (poly && (!fill || fill > gt)))
+                attr = NULL;
+        }
+        if (!attr) {
+            out[k++] = *p++;
+            continue;
+        }
+        size_t k0 = k;
+        if (poly) {
+            memcpy(out + k, "<path ", 6);
+            k += 6;
+            memcpy(out + k, p + 10, (size_t)(d - (p + 10)));
+            k += (size_t)(d - (p + 10));
+            memcpy(out + k, " d=\"", 4);
+            k += 4;
+        } else {
+            memcpy(out + k, p, (size_t)(attr - p));
+            k += (size_t)(attr - p);
+        }
+        const char *q = attr;
+        long px = 0, py = 0;
+        int ok = 1, first = 1;
+        while (ok && *q && *q != '"') {
+            char cmd = poly ? (first ? 'M' : 'L') : *q;
+            if (!poly) {
+                ok = cmd == 'M' || cmd == 'L';
+                q++;
+            } else {
+                while (*q == ' ')
+                    q++;
+                if (*q == '"') /* PLplot ends the list with a space */
+                    break;
+            }
+            long x, y;
+            const char *e = ok ? pair_tenths(q, &x, &y) : NULL;
+            char buf[160];
+            int n = 0;
+            if (!e) {
+                ok = 0;
+            } else if (cmd == 'M') {
+                char a[64], b[64];
+                tenths_text(a, x), tenths_text(b, y);
+                n = sprintf(buf, "M%s,%s", a, b);
+            } else {
+                n = path_step(buf, px, py, x, y);
+            }
+            if (ok && k + (size_t)n > (size_t)(e - in)) /* never longer than the input */
+                ok = 0;
+            if (ok) {
+                memcpy(out + k, buf, (size_t)n);
+                k += (size_t)n;
+                px = x, py = y, first = 0;
+                q = e;
+            }
+        }
+        if (!ok || *q != '"') {
+            k = k0;
+            memcpy(out + k, p, (size_t)(gt + 1 - p));
+            k += (size_t)(gt + 1 - p);
+            p = gt + 1;
+            continue;
+        }
+        p = q; /* the closing quote and the rest are copied as they are */
+    }
+    out[k] = '\0';
+    return k;
+}
+
 int kcs_plot__compact_svg(const char *path, kcs_error *err)
 {
     FILE *f = fopen(path, "rb");
@@ -413,6 +548,22 @@ int kcs_plot__compact_svg(const char *path, kcs_error *err)
     if (!out)
         return kcs_error_set(err, KCS_ENOMEM, NOLOC, "out of memory");
     in = out;
+    out = malloc(k + 1);
+    if (!out) {
+        free(in);
+        return kcs_error_set(err, KCS_ENOMEM, NOLOC, "out of memory");
+    }
+    k = relative_paths(out, in);
+    free(in);
+    in = out;
+    /* No DOCTYPE: SVG needs none, and it is a tenth of a small chart's file. */
+    char *dt = strstr(in, "<!DOCTYPE svg");
+    char *dt_end = dt ? strchr(dt, '>') : NULL;
+    if (dt_end) {
+        dt_end += dt_end[1] == '\n' ? 2 : 1;
+        memmove(dt, dt_end, k - (size_t)(dt_end - in) + 1);
+        k -= (size_t)(dt_end - dt);
+    }
     f = fopen(path, "wb");
     int ok = f && fwrite(in, 1, k, f) == k;
     if (f)

@@ -464,7 +464,7 @@ static void csv_text(FILE *f, const char *s)
 static void csv_num(FILE *f, double v)
 {
     if (isfinite(v))
-        fprintf(f, "%.9g", v);
+        fprintf(f, "%.7g", v);
 }
 
 static FILE *data_file(rdoc *d, const char *id, const char *ext)
