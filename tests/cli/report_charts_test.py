@@ -362,6 +362,49 @@ def test_overlaps(tmp, reports):
                   [o for o in known if o["chart"] == chart][:3], todo=KNOWN_OVERLAPS[chart])
 
 
+def decode_path(d):
+    """Absolute points of an SVG path of M, L, l, h and v steps (the report's relative form)."""
+    pts, x, y = [], 0.0, 0.0
+    for cmd, args in re.findall(r"([MLlhv])([^MLlhv]*)", d):
+        v = [float(t) for t in re.findall(r"-?[0-9.]+", args)]
+        if cmd in "ML":
+            x, y = v[0], v[1]
+        elif cmd == "l":
+            x, y = x + v[0], y + v[1]
+        elif cmd == "h":
+            x += v[0]
+        else:
+            y += v[0]
+        pts.append((x, y))
+    return pts
+
+
+def test_relative_paths(sedan_dir):
+    """Chart paths are written as relative steps: decoded, every point stays on the page, and
+    the K tangent curve of the sedan runs left to right inside the plot frame, one point per
+    drawn sample (the frame is the axis box path, 'M81,70h512' and its sides)."""
+    outside, bad_cmd = [], []
+    for f in sorted(os.listdir(os.path.join(sedan_dir, "plots"))):
+        svg = open(os.path.join(sedan_dir, "plots", f)).read()
+        for d in re.findall(r' d="([^"]*)"', svg):
+            if re.search(r"[^MLlhv0-9.,\- ]", d):
+                bad_cmd.append((f, d[:40]))
+                continue
+            outside += [(f, p) for p in decode_path(d) if not (-0.05 <= p[0] <= 900.05 and -0.05 <= p[1] <= 500.05)]
+    check("chart paths: only M, L, l, h, v steps", not bad_cmd, bad_cmd[:3])
+    check("chart paths decoded: every point on the 900 x 500 pt page", not outside, outside[:3])
+    svg = open(os.path.join(sedan_dir, "plots", "k-vs-ay.svg")).read()
+    frame = [decode_path(d) for d in re.findall(r'stroke="#000000" fill="none" d="([^"]*)"', svg)]
+    xs = [p[0] for pts in frame for p in pts]
+    ys = [p[1] for pts in frame for p in pts]
+    curve = [decode_path(d) for d in re.findall(r'stroke-width="2" stroke="#0072B2" fill="none" d="([^"]*)"', svg)]
+    pts = curve[0] if curve else []
+    check("k-vs-ay: the K tangent curve decodes left to right inside the frame",
+          len(pts) > 10 and all(b[0] > a[0] for a, b in zip(pts, pts[1:])) and
+          all(min(xs) - 0.05 <= x <= max(xs) + 0.05 and min(ys) - 0.05 <= y <= max(ys) + 0.05 for x, y in pts),
+          (len(pts), pts[:3], pts[-3:]))
+
+
 def test_usage():
     rc, out, _ = run("report", "--help")
     check("--compare is in the usage line", rc == 0 and re.match(
@@ -374,6 +417,7 @@ def main():
         cmp_dir = test_compare(tmp)
         spec_dir = test_spec_overlay(tmp)
         sedan_dir = test_new_charts(tmp)
+        test_relative_paths(sedan_dir)
         nl = os.path.join(tmp, "nl")
         rc, _, err = run("report", "designs/sedan-nonlinear.yaml", "-o", nl)
         check("sedan-nonlinear report exits 0", rc == 0, err)
