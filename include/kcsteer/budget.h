@@ -93,6 +93,12 @@ typedef struct kcs_budget {
     double longitudinal_accel_mps2;        ///< ax of the traction rows (0: none, all rows 0)
     double traction_front[KCS_TROW_COUNT]; ///< rows of Df from longitudinal force, in df
     double traction_rear[KCS_TROW_COUNT];  ///< rows of Dr, in dr
+    /* FWD torque steer (drive.driveshaft given and ax > 0 on a driven front axle;
+     * docs/traction.md "Torque steer"); all 0 otherwise. */
+    int torque_steer_given;                ///< 1 when the row and the pull were computed
+    double torque_steer_rad_per_mps2;      ///< d(steer out of the turn)/d ay, in df
+    double torque_steer_pull_rad;          ///< road-wheel angle at ay = 0, wheel held; + left
+    double torque_steer_pull_torque_nm;    ///< steering-wheel torque holding it; NaN if unknown
 } kcs_budget;
 
 /** The parts of a kcs_budget_state (flags). */

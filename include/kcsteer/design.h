@@ -153,6 +153,11 @@ typedef struct kcs_drive {
     kcs_drive_layout layout;
     double front_torque_share;             ///< front share of the tractive force (AWD); FWD 1, RWD 0
     double brake_front_share;              ///< front share of the braking force; 0 = not given
+    /* drive.driveshaft (FWD/AWD front axle; docs/traction.md "Torque steer"): static joint
+     * angles in front view, positive wheel end down; lengths joint to joint. */
+    double shaft_angle_left_rad, shaft_angle_right_rad;
+    double shaft_length_left_m, shaft_length_right_m; ///< 0 = driveshaft not given
+    double drive_wheel_radius_m;           ///< loaded radius: drive torque = Fx r
 } kcs_drive;
 
 /** The physical model of a vehicle, SI units, angles in radians. */

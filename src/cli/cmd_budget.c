@@ -40,6 +40,19 @@ static const char help[] =
  * small (docs/traction.md). */
 #define TRACTION_RECONCILE_RADIUS_M 10000.0
 
+/* The steady torque-steer pull at ay = 0 (docs/traction.md "Torque steer"). */
+static void write_pull_text(FILE *f, const kcs_budget *b)
+{
+    const double a = b->torque_steer_pull_rad * RAD2DEG;
+    const char *side = a > 0.0 ? "left" : a < 0.0 ? "right" : "neither side";
+    fprintf(f, "torque-steer pull            %.4f deg road-wheel angle to the %s with the "
+               "steering wheel held straight", fabs(a), side);
+    if (isfinite(b->torque_steer_pull_torque_nm))
+        fprintf(f, "; holding torque %.3f N*m\n", b->torque_steer_pull_torque_nm);
+    else
+        fputs("; holding torque not known (needs steering.ratio and a trail)\n", f);
+}
+
 static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const kcs_reconcile *rc)
 {
     const kcs_vehicle *v = kcs_design_vehicle(d);
@@ -66,6 +79,9 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     }
     if (b->longitudinal_accel_mps2 != 0.0)
         cli_traction_rows_text(f, b);
+    if (b->torque_steer_given)
+        fprintf(f, "%-24s %12.4f %12.4f %14.4f\n", "torque_steer",
+                DEG_PER_G(b->torque_steer_rad_per_mps2), 0.0, DEG_PER_G(b->torque_steer_rad_per_mps2));
     fprintf(f, "%-24s %12.4f %12.4f %14.4f\n\n", "total (Df, Dr, K)", DEG_PER_G(b->df_rad_per_mps2),
             DEG_PER_G(b->dr_rad_per_mps2), DEG_PER_G(b->k_rad_per_mps2));
     double L = kcs_vehicle_wheelbase(v);
@@ -88,6 +104,8 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
         fprintf(f, "neutral steer: no characteristic or critical speed\n");
     (void)L;
     fprintf(f, "roll gradient                %.3f deg/g\n", DEG_PER_G(b->roll_gradient_rad_per_mps2));
+    if (b->torque_steer_given)
+        write_pull_text(f, b);
     fprintf(f, "reconciliation               K = %.6f deg/g from a numerical steady-state solve\n"
                "                             (constant radius %.0f m); residual %.2e relative to "
                "max(Df, Dr)\n",
@@ -139,6 +157,17 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_end_array(&j);
     if (b->longitudinal_accel_mps2 != 0.0)
         cli_traction_rows_json(&j, kcs_design_vehicle(d), b);
+    if (b->torque_steer_given) {
+        json_key(&j, "torque_steer");
+        json_begin_object(&j);
+        json_kv_num(&j, "front_deg_per_g", DEG_PER_G(b->torque_steer_rad_per_mps2));
+        json_kv_num(&j, "pull_road_wheel_angle_deg", b->torque_steer_pull_rad * RAD2DEG);
+        val_json(&j, "pull_steering_wheel_torque_Nm",
+                 isfinite(b->torque_steer_pull_torque_nm)
+                     ? cli_val(b->torque_steer_pull_torque_nm)
+                     : cli_none("not known", "needs steering.ratio and a trail"));
+        json_end_object(&j);
+    }
     json_key(&j, "reconciliation");
     json_begin_object(&j);
     json_kv_num(&j, "radius_m", rc->radius_m);
@@ -168,6 +197,11 @@ static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
         fputc(',', f);
         csv_num(f, DEG_PER_G(b->traction_rear[r]));
         fputs(",deg/g\n", f);
+    }
+    if (b->torque_steer_given) {
+        fputs("torque_steer,", f);
+        csv_num(f, DEG_PER_G(b->torque_steer_rad_per_mps2));
+        fputs(",0,deg/g\n", f);
     }
     fputs("total,", f);
     csv_num(f, DEG_PER_G(b->df_rad_per_mps2));

@@ -465,6 +465,9 @@ static void validate_systems(const kcs_vehicle *v, const kcs_design *d, kcs_diag
         kcs_diag_add(diags, KCS_ESCHEMA, loc_of(d, "drive.front_torque_share"),
                      "drive.front_torque_share is for layout AWD only (FWD drives the front "
                      "axle alone, RWD the rear)");
+    NEED(!(dr->shaft_length_left_m > 0.0) || dr->layout == KCS_DRIVE_FWD ||
+         dr->layout == KCS_DRIVE_AWD || dr->layout == KCS_DRIVE_NONE,
+         "drive.driveshaft", "drive.driveshaft is for a driven front axle (layout FWD or AWD)");
 }
 
 static int validate_into(const kcs_vehicle *v, const kcs_design *d, kcs_diag_list *diags);

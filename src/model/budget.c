@@ -254,7 +254,7 @@ int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F,
     w->F = F;
     w->lambda = lambda;
     w->dca = 0.0;
-    w->yoff = w->dmz = 0.0;
+    w->yoff = w->dmz = w->mzoff = 0.0;
     switch (ax->stiffness_model) {
     case KCS_STIFFNESS_AXLE: w->c0 = ax->axle_cornering_stiffness_n_per_rad; break;
     case KCS_STIFFNESS_TYRE: w->c0 = 2.0 * ax->tyre_cornering_stiffness_n_per_rad; break;
@@ -315,7 +315,7 @@ static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_
 {
     const double p = ax->pneumatic_trail_m;
     /* K&C terms: local slopes at this ay's roll angle, wheel force and wheel moment. */
-    const double phi = kp * A, fw = 0.5 * (w->F * A + w->yoff), mz = p * fw + w->dmz * 2.0 * fw;
+    const double phi = kp * A, fw = 0.5 * (w->F * A + w->yoff), mz = p * fw + w->dmz * 2.0 * fw + w->mzoff;
     double eps, gp, ey, gy, en, gn;
     kcs_budget__kc(ax->roll_steer, &ax->roll_steer_table, phi, &eps);
     double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
@@ -367,7 +367,7 @@ static void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2]
  * parts of the state already solved are not solved again.
  */
 static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0,
-                 const double ct[2], const double xlt[2], const double sh[4], kcs_error *err)
+                 const double ct[2], const double xlt[2], const double sh[5], kcs_error *err)
 {
     const double A = st0->reference_ay_mps2;
     if (!(A >= 0.0) || !isfinite(A))
@@ -398,10 +398,10 @@ static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *
         if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
             return tangent_error(err, v, i, A);
     if (sh) {
-        wf.yoff = sh[0], wr.yoff = sh[1], wf.dmz = sh[2], wr.dmz = sh[3];
+        wf.yoff = sh[0], wr.yoff = sh[1], wf.dmz = sh[2], wr.dmz = sh[3], wf.mzoff = sh[4];
         /* As the solve: the moment of Fx as an equivalent force at the steering arm. */
         const double arm = pf + v->steering.caster_trail_m, yf = Ff * A + sh[0];
-        if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * sh[2] * yf / arm : 0.0), err)))
+        if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * (sh[2] * yf + sh[4]) / arm : 0.0), err)))
             return rc;
     } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering(&st, v, Ff, err)))
         return rc;
@@ -450,11 +450,12 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
 }
 
 int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
-                                const double yoff[2], const double dmz[2], kcs_error *err)
+                                const double yoff[2], const double dmz[2], double mz_front,
+                                kcs_error *err)
 {
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
-    const double sh[4] = {yoff[0], yoff[1], dmz[0], dmz[1]};
+    const double sh[5] = {yoff[0], yoff[1], dmz[0], dmz[1], mz_front};
     return build(out, v, &st, NULL, NULL, sh, err);
 }
 

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <string.h>
 
+#include <kcsteer/steering.h>
 #include <kcsteer/traction.h>
 
 #include "../base/base.h"
@@ -142,7 +143,7 @@ static double stiff_part(const trac_axle *t, double A, double c, double dc)
 /* From the budget just computed: its roll gradient, load transfer, stiffnesses and steering
  * stiffness, so the rows cost no second roll or steering solve (the benchmark's 1.5x). */
 static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b,
-                       const double yoff[2], const double dmz[2])
+                       const double yoff[2], const double dmz[2], double mz_front)
 {
     const double A = b->reference_ay_mps2, kp = b->roll_gradient_rad_per_mps2;
     const double arm = v->front.pneumatic_trail_m + v->steering.caster_trail_m;
@@ -165,7 +166,7 @@ static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b
         w->dca = ax->stiffness_model == KCS_STIFFNESS_COEFF
                      ? 4.0 * ax->cornering_c2_per_rad_n * w->lambda * w->lambda * A : 0.0;
         const double p = ax->pneumatic_trail_m, phi = kp * A, fw = 0.5 * (w->F * A + w->yoff);
-        const double mz = p * fw + w->dmz * 2.0 * fw;
+        const double mz = p * fw + w->dmz * 2.0 * fw + (i == 0 ? mz_front : 0.0);
         double d_, gp, ey, gy, en, gn;
         double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
         kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
@@ -194,8 +195,56 @@ static void patch_moment(double dmz[2], const kcs_vehicle *v, const kcs_traction
     }
 }
 
+double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double phi)
+{
+    const kcs_drive *d = &v->drive;
+    if (!(d->shaft_length_left_m > 0.0) || fx_front == 0.0)
+        return 0.0;
+    const double t = 0.5 * fx_front * d->drive_wheel_radius_m, z = 0.5 * phi * v->front.track_m;
+    return 0.5 * t * (sin(d->shaft_angle_right_rad - z / d->shaft_length_right_m) -
+                      sin(d->shaft_angle_left_rad + z / d->shaft_length_left_m));
+}
+
+/* Torque steer: the row (the ay-slope of the shaft moment through the path of the
+ * tractive_aligning row) and the pull at ay = 0 with the steering wheel held. */
+static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axle *tf,
+                           double cc, double fx_front)
+{
+    const kcs_drive *d = &v->drive;
+    if (!(d->shaft_length_left_m > 0.0) || !(fx_front > 0.0))
+        return 0.0;
+    const double A = out->reference_ay_mps2, kp = out->roll_gradient_rad_per_mps2;
+    const double t = 0.5 * fx_front * d->drive_wheel_radius_m, z = 0.5 * kp * A * v->front.track_m;
+    const double lr = d->shaft_length_right_m, ll = d->shaft_length_left_m;
+    /* d/dA of M = (t/2)(sin(thR - z/lR) - sin(thL + z/lL)), z = kp A track/2 */
+    const double dm = -0.25 * t * kp * v->front.track_m *
+                      (cos(d->shaft_angle_right_rad - z / lr) / lr +
+                       cos(d->shaft_angle_left_rad + z / ll) / ll);
+    const double m0 = kcs_traction__shaft_moment(v, fx_front, 0.0);
+    out->torque_steer_given = 1;
+    /* The pull: the straight-running state (ay = 0), so the K&C value and the steering
+     * solve at m0, not the slopes of the reference ay. */
+    const kcs_axle *f = &v->front;
+    double slope, steer = kcs_budget__kc(f->aligning_torque_steer_rad_per_nm,
+                                         &f->aligning_torque_steer_table, m0, &slope);
+    out->torque_steer_pull_torque_nm = NAN;
+    const double arm = f->pneumatic_trail_m + v->steering.caster_trail_m;
+    kcs_steering_point sp;
+    if (arm > 0.0 && !v->steering.kc_includes_steering_compliance &&
+        kcs_steering_solve(&sp, v, 2.0 * m0 / arm, out->speed_mps, NULL) == KCS_OK) {
+        steer += sp.compliance_steer_rad;
+        if (kcs_steering_ratio(&v->steering) > 0.0)
+            out->torque_steer_pull_torque_nm = fabs(sp.torsion_bar_torque_nm);
+    }
+    out->torque_steer_given = 1;
+    out->torque_steer_pull_rad = -steer; /* + left: m0 > 0 steers to the right */
+    const double row = dm * (tf->mz_steer + tf->w.cgam * tf->mz_camber / cc);
+    out->torque_steer_rad_per_mps2 = row;
+    return row;
+}
+
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
-                       kcs_error *err)
+                       double mz_front, kcs_error *err)
 {
     kcs_traction_state ts;
     int rc = kcs_traction_state_compute(&ts, v, ax, err);
@@ -205,14 +254,14 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
     trac_axle t[2];
     double dmzs[2];
     patch_moment(dmzs, v, &ts);
-    trac_setup(t, v, out, yoff, dmzs);
+    trac_setup(t, v, out, yoff, dmzs, mz_front);
     out->longitudinal_accel_mps2 = ax;
     const double L = v->a_m + v->b_m, m = v->mass_kg, g = KCS_G_MPS2;
     const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
     const double w0[2] = {m * g * v->b_m / L, m * g * v->a_m / L};
     const kcs_axle *axes[2] = {&v->front, &v->rear};
     double *rows[2] = {out->traction_front, out->traction_rear};
-    double d[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2}, c[2];
+    double d[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2}, c[2], ts_row = 0.0;
     for (int i = 0; i < 2; i++) {
         const axle_work *w = &t[i].w;
         double *r = rows[i];
@@ -228,14 +277,17 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
         c[i] = (1.0 + w->cgam * t[i].hy) / cc + t[i].rest + dc;
         for (int k = 0; k < KCS_TROW_TRACTIVE_LATERAL; k++)
             d[i] += r[k];
+        if (i == 0)
+            ts_row = torque_steer(out, v, &t[0], cc, ts.fx_n[0]);
     }
+    d[0] += ts_row;
     /* Fx_f delta acts at the front axle: the tyres give F_f A - kf T, the rear F_r A + kr T. */
     const double kf = (L + pr) / (L + pr - pf), kr = pf / (L + pr - pf);
     const double fxf = ts.fx_n[0];
     const double k = (d[0] - d[1]) / (1.0 + fxf * (kf * c[0] + kr * c[1]));
     out->traction_front[KCS_TROW_TRACTIVE_LATERAL] = -c[0] * kf * fxf * k;
     out->traction_rear[KCS_TROW_TRACTIVE_LATERAL] = c[1] * kr * fxf * k;
-    double sums[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2};
+    double sums[2] = {out->df_rad_per_mps2 + ts_row, out->dr_rad_per_mps2};
     for (int i = 0; i < 2; i++)
         for (int r = 0; r < KCS_TROW_COUNT; r++)
             sums[i] += rows[i][r];
@@ -259,7 +311,7 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     int rc = kcs_budget_compute_at(out, v, A, speed, err);
     if (rc || ax == 0.0)
         return rc;
-    return kcs_traction__rows(out, v, ax, NULL, err);
+    return kcs_traction__rows(out, v, ax, NULL, 0.0, err);
 }
 
 int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
@@ -277,6 +329,13 @@ int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, 
     const double yoff[2] = {-(L + pr) / (L + pr - pf) * t, pf / (L + pr - pf) * t};
     double dmz[2];
     patch_moment(dmz, v, &ts);
-    rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, err);
-    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, err);
+    /* The driveshaft moment at A moves the K&C and steering operating point too. */
+    double kp = 0.0, lambda[2], mz_front = 0.0;
+    if (v->drive.shaft_length_left_m > 0.0 && ts.fx_n[0] > 0.0) {
+        if ((rc = kcs_budget__roll(&kp, lambda, v, err)))
+            return rc;
+        mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A);
+    }
+    rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, err);
+    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, err);
 }

@@ -27,6 +27,7 @@ typedef struct axle_work {
     double lambda; ///< per-wheel load transfer per unit ay, N/(m/s^2)
     double yoff;   ///< axle force at A minus F A (the tractive force's lateral part), N
     double dmz;    ///< wheel aligning moment per N of axle force from Fx (m)
+    double mzoff;  ///< wheel moment at A not from the tyre force: the driveshafts', N*m
 } axle_work;
 
 int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
@@ -84,13 +85,20 @@ double kcs_traction__friction(const kcs_axle *ax, double fz, double fz_static);
  *  @p w_static to @p w (N): 0 unless C(Fz) = c1 Fz + c2 Fz^2. */
 double kcs_traction__stiffness_shift(const kcs_axle *ax, double w_static, double w);
 
+/* FWD torque steer: the driveshaft moment per front wheel, toward the right (out of a
+ * left turn), at axle tractive force fx_front and body roll phi (docs/traction.md). */
+double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double phi);
+
 /** Add the traction rows at @p ax to @p out, a budget of kcs_budget_compute_at() or of
- *  kcs_budget__compute_shifted() with the same @p yoff (axle force offsets, or NULL). */
+ *  kcs_budget__compute_shifted() with the same @p yoff (axle force offsets, or NULL) and
+ *  front wheel moment @p mz_front (0 with NULL yoff). */
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
-                       kcs_error *err);
-/** kcs_budget_compute_at() with each axle's force F A + yoff[i] and the wheel moment
- *  (p/2 + dmz[i]) times it: the rows at the numerical solve's operating point. */
+                       double mz_front, kcs_error *err);
+/** kcs_budget_compute_at() with each axle's force F A + yoff[i], the wheel moment
+ *  (p/2 + dmz[i]) times it, plus @p mz_front on each front wheel (torque steer): the rows
+ *  at the numerical solve's operating point. */
 int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
-                                const double yoff[2], const double dmz[2], kcs_error *err);
+                                const double yoff[2], const double dmz[2], double mz_front,
+                                kcs_error *err);
 
 #endif

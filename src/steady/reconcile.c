@@ -42,14 +42,16 @@ static int equations(const gsl_vector *x, void *params, gsl_vector *res)
     /* Steering compliance with the wheel held, at this front force (steering.h). */
     kcs_steering_point sp;
     const double arm = pf + v->steering.caster_trail_m; /* Fx's moment as an equivalent force */
-    const double fsteer = fyf + (arm > 0.0 ? 2.0 * pb->dmz[0] * fyf / arm : 0.0);
+    /* The driveshaft moment (torque steer) acts on both wheels and on the rack like Mz. */
+    const double mts = pb->fxf > 0.0 ? kcs_traction__shaft_moment(v, pb->fxf, phi) : 0.0;
+    const double fsteer = fyf + (arm > 0.0 ? 2.0 * (pb->dmz[0] * fyf + mts) / arm : 0.0);
     if (kcs_steering_solve(&sp, v, fsteer, pb->speed, NULL) != KCS_OK)
         return GSL_EBADFUNC;
     const double steer_comp = sp.compliance_steer_rad;
     /* Steer and camber out of the turn, per axle (per-wheel compliances, half the axle force). */
     double d_;
     const double fwf = 0.5 * fyf, fwr = 0.5 * fyr;
-    const double mzf = pf * fwf + pb->dmz[0] * fyf, mzr = pr * fwr + pb->dmz[1] * fyr;
+    const double mzf = pf * fwf + pb->dmz[0] * fyf + mts, mzr = pr * fwr + pb->dmz[1] * fyr;
     double sf = kcs_budget__kc(F->roll_steer, &F->roll_steer_table, phi, &d_) +
                 kcs_budget__kc(F->lateral_force_steer_rad_per_n, &F->lateral_force_steer_table, fwf, &d_) +
                 kcs_budget__kc(F->aligning_torque_steer_rad_per_nm, &F->aligning_torque_steer_table,
