@@ -370,6 +370,129 @@ static void test_gg_matches_sweep(void)
     CHECK(p[2].limiting_axle == sum.limiting_axle);
 }
 
+/* The simple FWD vehicle with driveshafts 3 deg left, 7 deg right (450, 650 mm), a 300 mm
+ * wheel radius, a 1.5 m front track, a given roll gradient of 4 deg/g and a steering of
+ * 416 N*m/deg (ratio 16, 20 mm caster trail, no assist, no K&C). */
+static kcs_vehicle shaft_vehicle(double left_deg, double right_deg)
+{
+    kcs_vehicle v = simple_vehicle(KCS_DRIVE_FWD);
+    v.front.track_m = 1.5;
+    v.roll.gradient_rad_per_mps2 = 4.0 * DEG / G;
+    v.steering.stiffness_nm_per_rad = 416.0 / DEG;
+    v.steering.caster_trail_m = 0.02;
+    v.steering.ratio = 16.0;
+    v.drive.shaft_angle_left_rad = left_deg * DEG;
+    v.drive.shaft_angle_right_rad = right_deg * DEG;
+    v.drive.shaft_length_left_m = 0.45;
+    v.drive.shaft_length_right_m = 0.65;
+    v.drive.drive_wheel_radius_m = 0.30;
+    return v;
+}
+
+/*
+ * Torque steer by hand, FWD at 0.2 g, reference ay 0. Fx_f = m ax = 1961.33 N, so the
+ * drive torque per wheel is T = (Fx_f/2) r = 294.1995 N*m. Each shaft at theta gives
+ * T sin(theta) about its kingpin; the open differential makes the torques equal, so the
+ * rack sees M = T (sin 7 - sin 3) = 294.1995 (0.1218693 - 0.0523360) = 20.4566 N*m toward
+ * the right (the larger angle). With the wheel held the road wheels turn M / K_ss =
+ * 20.4566 / 23835.5 = 8.5824e-4 rad = 0.04917 deg to the right, and the driver holds
+ * M / ratio = 1.2785 N*m (manual steering). In a left turn the body rolls phi = kp ay to
+ * the right: the right wheel end rises z = phi t/2 (its angle falls by z/l_R), the left
+ * falls (its angle grows by z/l_L), so dM/day = -T kp (t/2) (cos 7/0.65 + cos 3/0.45),
+ * and the steer out of the turn is dM/day / K_ss (negative: into the turn, oversteer):
+ * kp = 4 deg/g = 7.1190e-3 rad/(m/s^2), dM/day = -294.2 * 7.1190e-3 * 0.75 * (1.52700 +
+ * 2.21918) = -5.8845 N*m per m/s^2, row = -5.8845 / 23835.5 = -2.4688e-4 rad/(m/s^2)
+ * = -0.13872 deg/g.
+ */
+static void test_torque_steer_by_hand(void)
+{
+    kcs_vehicle v = shaft_vehicle(3.0, 7.0);
+    const double ax = 0.2 * G, fx = 1000.0 * ax, T = 0.5 * fx * 0.30, kss = 416.0 / DEG;
+    CHECK_REL(T, 294.1995, 1e-6);
+    const double m0 = T * (sin(7.0 * DEG) - sin(3.0 * DEG));
+    CHECK_REL(m0, 20.4566, 1e-5);
+    const double kp = 4.0 * DEG / G;
+    const double dm = -T * kp * 0.75 * (cos(7.0 * DEG) / 0.65 + cos(3.0 * DEG) / 0.45);
+    const double row = dm / kss;
+    kcs_budget b, b0;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK(b.torque_steer_given);
+    CHECK_REL(b.torque_steer_rad_per_mps2, row, 1e-12);
+    CHECK_REL(b.torque_steer_rad_per_mps2 * U_DEG_G, -0.13872, 1e-4); /* the numbers above */
+    CHECK_REL(b.torque_steer_pull_rad, -m0 / kss, 1e-9);
+    CHECK_REL(b.torque_steer_pull_rad / DEG, -0.04917, 1e-3);
+    CHECK_REL(b.torque_steer_pull_torque_nm, m0 / 16.0, 1e-9);
+    /* The row joins Df before the tractive-lateral division: K (1 + S) grows by the row,
+     * S = Fx_f (1/(g_f C_f) + arm/K_ss) (the steering compliance per N of front force). */
+    kcs_vehicle plain = v;
+    plain.drive.shaft_length_left_m = plain.drive.shaft_length_right_m = 0.0;
+    CHECK_OK(kcs_budget_compute_ax(&b0, &plain, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK(!b0.torque_steer_given && b0.torque_steer_rad_per_mps2 == 0.0);
+    const double wf = 1000.0 * G * 1.15 / 2.5 - 1000.0 * ax * 0.5 / 2.5;
+    const double gf = sqrt(1.0 - (fx / wf) * (fx / wf));
+    const double S = fx * (1.0 / (53000.0 * gf) + 0.02 / kss);
+    CHECK_REL((b.k_rad_per_mps2 - b0.k_rad_per_mps2) * (1.0 + S), row, 1e-9);
+    /* The same model solved numerically agrees. */
+    kcs_reconcile rc;
+    CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
+    kcst_note("torque steer %.5f deg/g, pull %.5f deg, residual %.3g", row * U_DEG_G,
+              b.torque_steer_pull_rad / DEG, rc.residual);
+    CHECK(rc.residual < 1e-9);
+}
+
+/* Signs and absences: the pull goes to the side of the larger joint angle; equal angles
+ * and equal lengths give no pull and no row; ax = 0 and braking give neither. */
+static void test_torque_steer_signs(void)
+{
+    kcs_budget b;
+    kcs_error e;
+    kcs_vehicle v = shaft_vehicle(7.0, 3.0); /* mirror: the left angle is the larger */
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK(b.torque_steer_pull_rad > 0.0); /* to the left */
+    v = shaft_vehicle(5.0, 5.0);
+    v.drive.shaft_length_right_m = 0.45;
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK_ABS(b.torque_steer_pull_rad, 0.0, 1e-15);
+    /* Equal shafts still steer in roll: both angles move the same way in the moment. */
+    CHECK(b.torque_steer_rad_per_mps2 < 0.0);
+    v = shaft_vehicle(3.0, 7.0);
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK(!b.torque_steer_given && b.torque_steer_rad_per_mps2 == 0.0 && b.torque_steer_pull_rad == 0.0);
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, -0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK(!b.torque_steer_given && b.torque_steer_rad_per_mps2 == 0.0);
+}
+
+/* The sedan with driveshafts, in the turn: the rows at the solve's operating point (the
+ * shaft moment at A moves the assist's operating point) reconcile to the ax = 0 standard. */
+static void test_torque_steer_reconcile_sedan(void)
+{
+    LOAD_OR_RETURN(d, v0, "designs/sedan.yaml");
+    kcs_vehicle vv = *v0;
+    kcs_vehicle *v = &vv;
+    v->drive.shaft_angle_left_rad = 3.0 * DEG;
+    v->drive.shaft_angle_right_rad = 7.0 * DEG;
+    v->drive.shaft_length_left_m = 0.45;
+    v->drive.shaft_length_right_m = 0.65;
+    v->drive.drive_wheel_radius_m = 0.31;
+    const double R = 1e4;
+    for (int k = 0; k <= 5; k++) {
+        const double ay = 0.1 * k * G;
+        kcs_reconcile_turn t;
+        kcs_budget b;
+        kcs_reconcile rc;
+        kcs_error e;
+        CHECK_OK(kcs_reconcile_solve_turn_ax(&t, v, ay, 0.2 * G, R, KCS_REFERENCE_SPEED_MPS, &e), &e);
+        CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, 0.2 * G, t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
+        CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
+        kcst_note("ay %.1f g: torque steer %.4f deg/g, residual %.3g", ay / G,
+                  b.torque_steer_rad_per_mps2 * U_DEG_G, rc.residual);
+        CHECK(b.torque_steer_rad_per_mps2 < 0.0);
+        CHECK(rc.residual < 1e-9);
+    }
+    kcs_design_free(d);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -384,6 +507,9 @@ int main(void)
         {"missing drive, brakes, cg height; traction limit", test_missing_inputs},
         {"g-g diagram by hand", test_gg_by_hand},
         {"g-g pure-ay point equals the sweep's limit", test_gg_matches_sweep},
+        {"torque steer row and pull by hand", test_torque_steer_by_hand},
+        {"torque steer signs; none at ax <= 0", test_torque_steer_signs},
+        {"torque steer reconciles on the sedan, 0..0.5 g", test_torque_steer_reconcile_sedan},
         {NULL, NULL},
     };
     return kcst_run(cases);
