@@ -164,4 +164,40 @@ with tempfile.TemporaryDirectory() as tmp:
           and abs(rows.get("combined_slip", {}).get("rear_deg_per_g", 0)
                   - (m * a / L) * (1 / (60000.0 * gr) - 1 / 60000.0) * u) < 1e-9, out + e)
 
+    # Torque steer (docs/traction.md "Torque steer"), re-derived here: T = (Fx_f/2) r per
+    # wheel, the rack moment M = T (sin thR - sin thL), the road wheels turn M/K_ss with the
+    # wheel held (to the right: the larger angle) and the driver holds M/ratio; in roll
+    # the right end rises z = phi t/2, dM/day = -T kp (t/2) (cos thR/lR + cos thL/lL),
+    # steer out of the turn dM/day / K_ss.
+    shaft = os.path.join(tmp, "shaft.yaml")
+    open(shaft, "w").write(
+        SIMPLE.replace("front:\n", "front:\n  track: 1.5 m\n")
+        + "roll: {gradient: 4 deg/g}\n"
+        + "steering: {stiffness: 416 N*m/deg, caster_trail: 20 mm, ratio: 16}\n"
+        + "drive:\n  layout: FWD\n  driveshaft: {angle_left: 3 deg, angle_right: 7 deg, "
+          "length_left: 450 mm, length_right: 650 mm, wheel_radius: 300 mm}\n"
+        + "brakes: {front_share: 70 %}\n")
+    D = math.pi / 180
+    T = 0.5 * 1000 * 0.2 * G * 0.3
+    kss = 416 / D
+    M = T * (math.sin(7 * D) - math.sin(3 * D))
+    kp = 4 * D / G
+    dm = -T * kp * 0.75 * (math.cos(7 * D) / 0.65 + math.cos(3 * D) / 0.45)
+    rc, out, e = run("budget", shaft, "--ax", "0.2", "--format", "json")
+    ts = json.loads(out).get("torque_steer", {}) if rc == 0 else {}
+    check("torque steer row and pull by hand (JSON)",
+          abs(ts.get("front_deg_per_g", 0) - dm / kss / D * G) < 1e-9
+          and abs(ts.get("pull_road_wheel_angle_deg", 0) + M / kss / D) < 1e-9
+          and abs(ts.get("pull_steering_wheel_torque_Nm", 0) - M / 16) < 1e-9, out + e)
+    rc, out, e = run("budget", shaft, "--ax", "0.2")
+    line = [l for l in out.splitlines() if l.startswith("torque-steer pull")]
+    check("torque steer pull in the text, with its side and units",
+          rc == 0 and line == [f"torque-steer pull            {M / kss / D:.4f} deg road-wheel "
+                               "angle to the right with the steering wheel held straight; "
+                               f"holding torque {M / 16:.3f} N*m"], out + e)
+    for args in (["--ax", "0"], ["--ax", "-0.2"], []):
+        rc, out, e = run("budget", shaft, *args)
+        check(f"no torque steer row or pull at {args or 'no --ax'}",
+              rc == 0 and not [l for l in out.splitlines() if l.startswith("torque")], out + e)
+
 tap.emit()
