@@ -317,6 +317,12 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
 int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
                                double steer_rad, double speed, kcs_error *err)
 {
+    return kcs_budget__compute_ax_turn(out, v, A, ax, steer_rad, speed, 1, err);
+}
+
+int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                                double steer_rad, double speed, int with_pull, kcs_error *err)
+{
     if (ax == 0.0)
         return kcs_budget_compute_at(out, v, A, speed, err);
     kcs_traction_state ts;
@@ -334,7 +340,8 @@ int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, 
     if (v->drive.shaft_length_left_m > 0.0 && ts.fx_n[0] > 0.0) {
         if ((rc = kcs_budget__roll(&kp, lambda, v, err)))
             return rc;
-        mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A);
+        mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A) -
+                   (with_pull ? 0.0 : kcs_traction__shaft_moment(v, ts.fx_n[0], 0.0));
     }
     rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, err);
     return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, err);

@@ -94,6 +94,10 @@ double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double 
  *  front wheel moment @p mz_front (0 with NULL yoff). */
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
                        double mz_front, kcs_error *err);
+/** kcs_budget_compute_ax_turn(); without @p with_pull the operating point has only the
+ *  driveshaft moment's change with roll (the sweep, which mirrors the turn in |ay|). */
+int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                                double steer_rad, double speed, int with_pull, kcs_error *err);
 /** kcs_budget_compute_at() with each axle's force F A + yoff[i], the wheel moment
  *  (p/2 + dmz[i]) times it, plus @p mz_front on each front wheel (torque steer): the rows
  *  at the numerical solve's operating point. */

@@ -126,19 +126,25 @@ static int eval_forces(state *st, const model *md, double A, double U, int want_
     const kcs_vehicle *v = md->v;
     const double a = fabs(A), sg = A < 0.0 ? -1.0 : 1.0;
     st->roll = md->kp * a;
+    /* The driveshafts' moment on each front wheel (torque steer, docs/traction.md): its
+     * change with roll only; the straight-running pull is not mirrored in |ay|. */
+    const double mts = md->tx.fxf > 0.0 ? kcs_traction__shaft_moment(v, md->tx.fxf, st->roll) -
+                                              kcs_traction__shaft_moment(v, md->tx.fxf, 0.0)
+                                        : 0.0;
     int rc = KCS_OK;
     for (int i = 0; i < 2; i++) {
         const kcs_axle *ax = i ? &v->rear : &v->front;
         axle_state *s = &st->ax[i];
         const axle_state *h = hint ? &hint->ax[i] : NULL;
         const double mz0 = (ax->pneumatic_trail_m + md->tx.dmz[i]) * (0.5 * (md->F[i] * a + dforce[i]));
-        double mz[2] = {mz0, mz0};
+        const double mzs = i == 0 ? mts : 0.0;
+        double mz[2] = {mz0 + mzs, mz0 + mzs};
         int r = axle_at(s, md, i, a, dforce[i], st->roll, mz, want_peak, h);
         for (int it = 0; ax->tyre_mf && !r && it < 50; it++) {
             double nz[2], dz = 0.0;
             for (int w = 0; w < 2; w++) {
                 nz[w] = kcs_sweep__mf_mz(ax->tyre_mf, s->fz[w], s->slip) +
-                        md->tx.dmz[i] * (0.5 * s->force);
+                        md->tx.dmz[i] * (0.5 * s->force) + mzs;
                 dz = fmax(dz, fabs(nz[w] - mz[w]));
             }
             if (dz <= 1e-12 * (1.0 + fabs(nz[0]) + fabs(nz[1])))
@@ -153,8 +159,8 @@ static int eval_forces(state *st, const model *md, double A, double U, int want_
     /* The kingpin moment M = Mz_f + Fyf t_c; kcs_steering_solve() forms it as F (p_f + t_c),
      * so with the file's moments it gets the force that gives the same M. */
     const double yf = md->F[0] * a + dforce[0];
-    double rack = kcs_sweep__ax_rack_force(&md->tx, yf);
     const double arm = v->front.pneumatic_trail_m + v->steering.caster_trail_m;
+    double rack = kcs_sweep__ax_rack_force(&md->tx, yf) + (arm > 0.0 ? 2.0 * mts / arm : 0.0);
     if (v->front.tyre_mf && st->ax[0].fail == AXLE_OK && arm != 0.0)
         rack = (st->ax[0].mz[0] + st->ax[0].mz[1] + yf * v->steering.caster_trail_m) / arm;
     if (kcs_steering_solve(&st->sp, v, rack, U, NULL) != KCS_OK)
@@ -418,7 +424,7 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
         }
     } else {
         /* at the point's own steer: the front force F_f A - k_f Fx_f delta (docs/traction.md) */
-        rc = kcs_budget_compute_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, err);
+        rc = kcs_budget__compute_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, 0, err);
         if (rc)
             return rc;
         if (md->tx.ax != 0.0) {
