@@ -300,6 +300,8 @@ static int wanted(const writer *w, size_t i)
             return w->write_b;
         if (strcmp(s->path, "vehicle.wheelbase") == 0)
             return w->write_l;
+        if (strncmp(s->path, "drive.driveshaft.", 17) == 0) /* all five: 0 deg is required too */
+            return v->drive.shaft_length_left_m > 0.0;
         if (ax && ends_with(s->path, ".axle_cornering_stiffness") &&
             ax->stiffness_model != KCS_STIFFNESS_AXLE)
             return 0;

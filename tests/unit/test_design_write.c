@@ -582,6 +582,34 @@ static void test_modified_model(void)
     kcs_diag_dispose(&dl);
 }
 
+/* drive.driveshaft written from a changed model: all five keys, a 0 deg angle included
+ * (the loader requires every key of the mapping), read back exactly. */
+static void test_driveshaft(void)
+{
+    kcs_design *d = load("designs/sedan.yaml");
+    if (!d)
+        return;
+    kcs_vehicle v = *kcs_design_vehicle(d);
+    v.drive.shaft_angle_left_rad = 0.0;
+    v.drive.shaft_angle_right_rad = 4.0 * DEG;
+    v.drive.shaft_length_left_m = 0.45;
+    v.drive.shaft_length_right_m = 0.65;
+    v.drive.drive_wheel_radius_m = 0.31;
+    char *t = write_text(d, &v, "driveshafts added");
+    kcs_design *d2 = t ? reparse(t) : NULL;
+    CHECK(d2 != NULL);
+    if (d2) {
+        const kcs_drive *g = &kcs_design_vehicle(d2)->drive;
+        CHECK(g->shaft_angle_left_rad == 0.0 && g->shaft_angle_right_rad == v.drive.shaft_angle_right_rad);
+        CHECK(g->shaft_length_left_m == 0.45 && g->shaft_length_right_m == 0.65);
+        CHECK(g->drive_wheel_radius_m == 0.31);
+        CHECK(find_key(t, "angle_left") != NULL);
+    }
+    free(t);
+    kcs_design_free(d2);
+    kcs_design_free(d);
+}
+
 /* Full-entropy values in units with awkward scales: the loader's x = N * scale must give
  * back exactly the double that was written, whatever its low bits. */
 static void test_random_values(void)
@@ -1104,6 +1132,7 @@ int main(void)
          test_bundled_round_trip},
         {"forms: units, alternatives and CG keys as the files give them", test_written_forms},
         {"round trip: a changed model, with keys the file did not give", test_modified_model},
+        {"round trip: drive.driveshaft, a 0 deg angle included", test_driveshaft},
         {"round trip: full-entropy values in scaled units", test_random_values},
         {"round trip: SI unit when the default unit cannot hold a value", test_si_fallback},
         {"alternatives: never two keys the loader refuses together", test_alternatives},
