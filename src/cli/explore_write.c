@@ -116,6 +116,7 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
         json_begin_object(&j);
         json_kv_str(&j, "metric", c->names[1][t]);
         json_kv_str(&j, "unit", tg->metric->unit);
+        json_kv_str(&j, "conditions", tg->conditions); /* as written; "" = none */
         json_kv_num(&j, "min_wanted", tg->min);
         json_kv_num(&j, "max_wanted", tg->max);
         json_kv_num(&j, "probability", done ? (double)s->met[t] / (double)done : (double)NAN);
@@ -173,8 +174,8 @@ void explore_write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_
             (unsigned long long)done, (unsigned long long)c->plan.n_samples, partial ? " (PARTIAL)" : "");
     if (c->plan.levels)
         fprintf(f, "grid: %u levels per parameter\n", c->plan.levels);
-    fprintf(f, "%-40s %11s %11s %11s %11s %11s %11s %9s\n", "metric", "min", "P5", "P50", "P95", "max",
-            "stddev", "P(met)");
+    fprintf(f, "%-40s %-20s %11s %11s %11s %11s %11s %11s %9s\n", "metric", "at", "min", "P5", "P50", "P95",
+            "max", "stddev", "P(met)");
     int none = 0;
     for (size_t t = 0; t < c->m; t++) {
         const kcs_explore_stat *st = s->stat[t];
@@ -182,7 +183,9 @@ void explore_write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_
         const double v[6] = {sm->min, kcs_explore_stat_quantile(st, 0.05),
                              kcs_explore_stat_quantile(st, 0.5), kcs_explore_stat_quantile(st, 0.95),
                              sm->max, kcs_explore_stat_stddev(st)};
-        fprintf(f, "%-40s", c->names[1][t]);
+        /* Where the target is evaluated, as the optimise table and the report show it. */
+        const char *at = c->spec->targets[t].conditions;
+        fprintf(f, "%-40s %-20s", c->names[1][t], at[0] ? at : "-");
         for (int q = 0; q < 6; q++) {
             /* No sample gave a finite value: say none, never nan or inf. */
             if (isfinite(v[q]) && isfinite(sm->min))

@@ -118,6 +118,11 @@ test('workers', python3, args : [files('workers_test.py'), kcs_cli, meson.projec
 test('explore-paths', python3, args : [files('explore_paths_test.py'), kcs_cli, meson.project_source_root()],
      protocol : 'tap', suite : 'cli', timeout : 600)
 
+# explore's statistics show each target's conditions: the text table's at column, JSON
+# "conditions".
+test('explore-at', python3, args : [files('explore_at_test.py'), kcs_cli, meson.project_source_root()],
+     protocol : 'tap', suite : 'cli', timeout : 300)
+
 # Item: one steering-ratio accessor. No source outside kcs_steering_ratio() reads the field.
 test('ratio-access', python3, args : [files('ratio_access.py'), meson.project_source_root()],
      protocol : 'tap', suite : 'cli')
