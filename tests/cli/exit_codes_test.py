@@ -135,7 +135,7 @@ def test_spec_commands():
     # explore studies the samples: every one fails, so no statistic exists.
     expect("explore unanalysable base: runs, no statistic",
            ["explore", una_spec, "--method", "montecarlo", "--samples", "5"], 0,
-           err_re=r"K_deg_per_g +none +none +none +none +none +none +0\.0000\n"
+           err_re=r"K_deg_per_g +0 g, 100 km/h +none +none +none +none +none +none +0\.0000\n"
                   r"all targets met: 0\.0000\nnone: no sample gave a finite value \(the metric "
                   r"does not exist for these designs, or they could not be analysed\)\n$")
     expect("sensitivity of a spec ok", ["sensitivity", "specs/sedan-tolerance.yaml"], 0)

@@ -148,7 +148,7 @@ def test_no_nan(d):
           and all(r.split(",")[2] == "" for r in rows), (rc, err))
     line = [l for l in err.splitlines() if l.startswith("characteristic_speed_mps")]
     check("explore summary: 'none' for statistics that do not exist, never nan or inf",
-          line and line[0].split()[1:] == ["none"] * 6 + ["0.0000"] and not re.search(r"nan|inf", err), err)
+          line and line[0].split()[1:] == ["0", "g,", "100", "km/h"] + ["none"] * 6 + ["0.0000"] and not re.search(r"nan|inf", err), err)
 
 
 def open_file_bytes(pids, skip):
