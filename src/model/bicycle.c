@@ -25,6 +25,7 @@
 #include <kcsteer/bicycle.h>
 
 #include "../base/base.h"
+#include "bicycle_priv.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
 
@@ -174,6 +175,11 @@ void kcs_bicycle_modes(kcs_modes *out, const kcs_bicycle *v, double speed_mps)
         out->eig_im[0] = out->eig_im[1] = 0.0;
     }
     out->oscillatory = disc < 0;
+    kcs_bicycle__derive_modes(out, wn2, two_zeta_wn);
+}
+
+void kcs_bicycle__derive_modes(kcs_modes *out, double wn2, double two_zeta_wn)
+{
     out->stable = out->eig_re[0] < 0 && out->eig_re[1] < 0;
     if (wn2 > 0) {
         const double wn = sqrt(wn2);

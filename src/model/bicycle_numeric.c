@@ -69,16 +69,7 @@ static void derive_modes(kcs_modes *out)
     const double two_zeta_wn = -(out->eig_re[0] + out->eig_re[1]);
 
     out->oscillatory = out->eig_im[0] != 0;
-    out->stable = out->eig_re[0] < 0 && out->eig_re[1] < 0;
-    if (wn2 > 0) {
-        const double wn = sqrt(wn2);
-        out->natural_frequency_hz = wn / two_pi;
-        out->damping_ratio = two_zeta_wn / (2 * wn);
-    } else {
-        out->natural_frequency_hz = (double)NAN;
-        out->damping_ratio = (double)NAN;
-    }
-    out->damped_frequency_hz = out->oscillatory ? out->eig_im[0] / two_pi : 0.0;
+    kcs_bicycle__derive_modes(out, wn2, two_zeta_wn);
 }
 
 int kcs_bicycle_modes_numeric(kcs_modes *out, const kcs_bicycle *v, double speed_mps,
