@@ -114,8 +114,6 @@ typedef struct dyn_out {
 
 static void write_json(FILE *f, const dyn_out *o)
 {
-    const kcs_design *d = o->d;
-    const kcs_budget *bp = o->b;
     const row *rows = o->rows;
     const double *speeds = o->speeds;
     const size_t n = o->n;
@@ -124,10 +122,10 @@ static void write_json(FILE *f, const dyn_out *o)
     json j;
     json_init(&j, f);
     json_begin_object(&j);
-    json_kv_str(&j, "design", kcs_design_name(d));
-    json_kv_num(&j, "K_deg_per_g", DEG_PER_G(bp->k_rad_per_mps2));
-    json_kv_num(&j, "characteristic_speed_mps", bp->characteristic_speed_mps);
-    json_kv_num(&j, "critical_speed_mps", bp->critical_speed_mps);
+    json_kv_str(&j, "design", kcs_design_name(o->d));
+    json_kv_num(&j, "K_deg_per_g", DEG_PER_G(o->b->k_rad_per_mps2));
+    json_kv_num(&j, "characteristic_speed_mps", o->b->characteristic_speed_mps);
+    json_kv_num(&j, "critical_speed_mps", o->b->critical_speed_mps);
     json_key(&j, "speeds");
     json_begin_array(&j);
     for (size_t k = 0; k < n; k++) {
@@ -189,15 +187,13 @@ static void write_csv(FILE *f, const dyn_out *o)
 
 static void write_text(FILE *f, const dyn_out *o)
 {
-    const kcs_design *d = o->d;
-    const kcs_budget *bp = o->b;
     const row *rows = o->rows;
     const double *speeds = o->speeds;
     const size_t n = o->n;
     const double ratio = o->ratio;
     reasons *why = o->why;
-    fprintf(f, "2-DOF dynamics: %s (K = %.3f deg/g)\n\n", kcs_design_name(d),
-            DEG_PER_G(bp->k_rad_per_mps2));
+    fprintf(f, "2-DOF dynamics: %s (K = %.3f deg/g)\n\n", kcs_design_name(o->d),
+            DEG_PER_G(o->b->k_rad_per_mps2));
     fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "speed", "eigenvalues", "f_d", "f_n",
             "zeta", "r/delta", "ay/delta", "SS");
     fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "m/s", "1/s", "Hz", "Hz", "",
