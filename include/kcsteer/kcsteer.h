@@ -8,6 +8,7 @@
 #include "message.h"
 #include "fileio.h"
 #include "json.h"
+#include "csv.h"
 #include "numfmt.h"
 #include "units.h"
 #include "curve.h"

@@ -1,4 +1,4 @@
-# The base layer: error records, file output, units, curves, the JSON writer, the libyaml
+# The base layer: error records, file output, units, curves, the JSON and CSV writers, the libyaml
 # front end of the loaders, the root finder (docs/architecture.md).
 kcs_base_sources = files(
   'error.c',
@@ -7,6 +7,7 @@ kcs_base_sources = files(
   'units.c',
   'curve.c',
   'json.c',
+  'csv.c',
   'numfmt.c',
   'yaml_doc.c',
   'roots.c',

@@ -158,17 +158,7 @@ int out_close(out_stream *o, int ok)
 
 void csv_str(FILE *f, const char *s)
 {
-    if (strpbrk(s, ",\"\n")) {
-        fputc('"', f);
-        for (; *s; s++) {
-            if (*s == '"')
-                fputc('"', f);
-            fputc(*s, f);
-        }
-        fputc('"', f);
-    } else {
-        fputs(s, f);
-    }
+    kcs_csv_str(f, s);
 }
 
 void csv_num(FILE *f, double v)

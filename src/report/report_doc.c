@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <kcsteer/csv.h>
 #include <kcsteer/json.h>
 
 #include "report_priv.h"
@@ -446,21 +447,6 @@ const char *rdiff(char *buf, size_t size, double x0, double x1)
     return rfmt(buf, size, d, 4);
 }
 
-static void csv_text(FILE *f, const char *s)
-{
-    if (strpbrk(s, ",\"\n")) {
-        fputc('"', f);
-        for (; *s; s++) {
-            if (*s == '"')
-                fputc('"', f);
-            fputc(*s, f);
-        }
-        fputc('"', f);
-    } else {
-        fputs(s, f);
-    }
-}
-
 static void csv_num(FILE *f, double v)
 {
     if (isfinite(v))
@@ -517,7 +503,7 @@ static void csv_head(FILE *csv, const char *label, const char *axis)
     char col[512];
     snprintf(col, sizeof col, "%s%s%s", label && *label ? label : "", label && *label ? ": " : "",
              axis ? axis : "");
-    csv_text(csv, col);
+    kcs_csv_str(csv, col);
 }
 
 /* The CSV in wide form: the x column and one column per series when the series share
@@ -536,7 +522,7 @@ static void write_line_csv(FILE *csv, const kcs_plot *p)
                 fputc(',', csv);
             }
         } else {
-            csv_text(csv, p->xlabel);
+            kcs_csv_str(csv, p->xlabel);
             fputc(',', csv);
         }
         csv_head(csv, p->series[s].label, p->ylabel);
@@ -600,16 +586,16 @@ static void write_bar_series(rdoc *d, const char *id, const kcs_bar_chart *c)
         if (c->start[g]) {
             snprintf(col, sizeof col, "%s start (%s)", c->group_label[g], c->xlabel);
             fputc(',', csv);
-            csv_text(csv, col);
+            kcs_csv_str(csv, col);
         }
         snprintf(col, sizeof col, "%s%s (%s)", c->group_label[g], c->start[g] ? " end" : "",
                  c->xlabel);
         fputc(',', csv);
-        csv_text(csv, col);
+        kcs_csv_str(csv, col);
     }
     fputc('\n', csv);
     for (size_t i = 0; i < c->n_cats; i++) {
-        csv_text(csv, c->cats[i]);
+        kcs_csv_str(csv, c->cats[i]);
         for (size_t g = 0; g < c->n_groups; g++) {
             if (c->start[g]) {
                 fputc(',', csv);
