@@ -86,6 +86,13 @@ typedef struct kcs_identify_result {
 } kcs_identify_result;
 
 /**
+ * Fill the fallbacks of @p opts from the design a test is correlated with: its wheelbase,
+ * its CG-to-rear-axle distance and its overall steering ratio (left NaN when the design
+ * gives none). The other options are left as they are.
+ */
+KCS_API void kcs_identify_options_from_vehicle(kcs_identify_options *opts, const kcs_vehicle *v);
+
+/**
  * Read a test file (CSV, docs/identify.md), filter it, keep the quasi-steady samples and fit.
  *
  * @param[out] out   the result

@@ -307,11 +307,7 @@ int cmd_identify(int argc, char **argv)
             kcs_design_free(d);
             return status;
         }
-        o.wheelbase_m = kcs_vehicle_wheelbase(v);
-        o.cg_to_rear_axle_m = v->b_m;
-        double ratio = kcs_steering_ratio(&v->steering);
-        if (ratio > 0.0)
-            o.steering_ratio = ratio;
+        kcs_identify_options_from_vehicle(&o, v);
     }
     kcs_identify_result r;
     kcs_error e;

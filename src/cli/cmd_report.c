@@ -297,11 +297,7 @@ int cmd_report(int argc, char **argv)
         /* A test file that cannot be identified is a located input error, before any report. */
         for (size_t i = 0; loaded && i < n_tests; i++) {
             kcs_identify_options io = KCS_IDENTIFY_OPTIONS_INIT;
-            const kcs_vehicle *v = kcs_design_vehicle(d);
-            io.wheelbase_m = kcs_vehicle_wheelbase(v);
-            io.cg_to_rear_axle_m = v->b_m;
-            if (kcs_steering_ratio(&v->steering) > 0.0)
-                io.steering_ratio = kcs_steering_ratio(&v->steering);
+            kcs_identify_options_from_vehicle(&io, kcs_design_vehicle(d));
             kcs_identify_result ir;
             kcs_error ie;
             if ((rc = kcs_identify_load_file(&ir, test_files[i], &io, &ie)) != KCS_OK) {

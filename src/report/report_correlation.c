@@ -31,11 +31,7 @@ static void one_test(rdoc *d, const kcs_vehicle *v, const kcs_budget *b, const c
                      size_t index)
 {
     kcs_identify_options o = KCS_IDENTIFY_OPTIONS_INIT;
-    o.wheelbase_m = kcs_vehicle_wheelbase(v);
-    o.cg_to_rear_axle_m = v->b_m;
-    double ratio = kcs_steering_ratio(&v->steering);
-    if (ratio > 0.0)
-        o.steering_ratio = ratio;
+    kcs_identify_options_from_vehicle(&o, v);
     kcs_identify_result r;
     kcs_error e;
     char id[32];

@@ -14,6 +14,7 @@
 
 #include <kcsteer/fileio.h>
 #include <kcsteer/identify.h>
+#include <kcsteer/steering.h>
 #include <kcsteer/units.h>
 
 #include "../base/base.h"
@@ -466,4 +467,13 @@ int kcs_identify_load_file(kcs_identify_result *out, const char *path,
         rc = kcs_identify_parse(out, buf, len, path, opts, err);
     free(buf);
     return rc;
+}
+
+void kcs_identify_options_from_vehicle(kcs_identify_options *opts, const kcs_vehicle *v)
+{
+    opts->wheelbase_m = kcs_vehicle_wheelbase(v);
+    opts->cg_to_rear_axle_m = v->b_m;
+    const double ratio = kcs_steering_ratio(&v->steering);
+    if (ratio > 0.0)
+        opts->steering_ratio = ratio;
 }
