@@ -9,10 +9,8 @@ import json
 import os
 import sys
 import tempfile
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import tap  # noqa: E402
-from tap import check  # noqa: E402
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 SPEC = "tests/data/explore/conditions.yaml"

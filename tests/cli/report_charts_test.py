@@ -14,15 +14,15 @@ import json
 import math
 import os
 import re
-import shlex
 import shutil
 import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []  # (name, ok, detail, todo)
 SVG_NS = "{http://www.w3.org/2000/svg}"
 G = 9.80665
 # The chart palette (src/report/plot.c, Okabe-Ito): design j of an overlay draws in colour j.
@@ -43,9 +43,7 @@ KNOWN_OVERLAPS = {"fig-hist-0": "target-line labels on histograms (label placeme
 
 
 def run(*args, timeout=300):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
-    return p.returncode, p.stdout, p.stderr
+    return tap.run(KCS, *args, cwd=ROOT, timeout=timeout)
 
 
 def cli_json(*args):
@@ -55,10 +53,6 @@ def cli_json(*args):
         return json.loads(out) if rc == 0 else {}
     except ValueError:
         return {}
-
-
-def check(name, cond, detail="", todo=None):
-    results.append((name, bool(cond), detail, todo))
 
 
 def close(a, b, rel=1e-6, abs_=1e-9):
@@ -379,12 +373,7 @@ def main():
         check("sedan-nonlinear report exits 0", rc == 0, err)
         test_overlaps(tmp, [("sedan", sedan_dir), ("sedan-nonlinear", nl), ("sedan-targets", spec_dir),
                             ("--compare", cmp_dir)])
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail, todo) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}" + (f" # TODO {todo}" if todo else ""))
-        if (not ok or todo) and detail != "":
-            print(f"# {detail!r}"[:2000])
-    return 0 if all(ok or todo for name, ok, detail, todo in results) else 1
+    return 1 if tap.emit() else 0
 
 
 sys.exit(main())

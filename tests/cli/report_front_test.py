@@ -11,26 +11,20 @@ import json
 import math
 import os
 import re
-import shlex
 import shutil
 import subprocess
 import sys
 import tempfile
 import zlib
+import tap
+from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
 
 def run(*args, timeout=300):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
-    return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
+    return tap.run(KCS, *args, cwd=ROOT, timeout=timeout)
 
 
 def close(a, b, rel):
@@ -393,12 +387,7 @@ def main():
             check("# SKIP chromium not installed: chart text and print checks", True)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok:
-            print("# " + str(detail)[:1500].replace("\n", "\n# "))
-    return 0 if all(ok for _, ok, _ in results) else 1
+    return 1 if tap.emit() else 0
 
 
 if __name__ == "__main__":

@@ -11,10 +11,15 @@ import shlex
 import subprocess
 
 results = []  # (name, ok, detail), in the order checked
+todos = {}    # index in results -> reason: a point marked TODO (known, not yet fixed)
 
 
-def check(name, cond, detail=""):
-    """Record one test point; @p detail (any value) is shown under it when it fails."""
+def check(name, cond, detail="", todo=None):
+    """Record one test point; @p detail (any value) is shown under it when it fails. With
+    @p todo (the reason) the point is a TAP TODO: its failure does not fail the test and
+    its detail is shown either way."""
+    if todo:
+        todos[len(results)] = todo
     results.append((name, bool(cond), detail))
     return bool(cond)
 
@@ -43,8 +48,8 @@ def run_tests(*tests):
 
 
 def failed():
-    """The number of points that failed."""
-    return sum(1 for _, ok, _ in results if not ok)
+    """The number of points that failed (a TODO point's failure does not count)."""
+    return sum(1 for i, (_, ok, _) in enumerate(results) if not ok and i not in todos)
 
 
 def emit(max_lines=40, last_lines=False, skips=()):
@@ -58,8 +63,9 @@ def emit(max_lines=40, last_lines=False, skips=()):
         if name.startswith("# SKIP"):  # a point recorded as skipped, reason in its name
             print(f"ok {n} {name}")
             continue
-        print(f"{'ok' if ok else 'not ok'} {n} - {name}")
-        if ok or detail is None or detail == "":
+        todo = todos.get(n - 1)
+        print(f"{'ok' if ok else 'not ok'} {n} - {name}" + (f" # TODO {todo}" if todo else ""))
+        if (ok and not todo) or detail is None or detail == "":
             continue
         lines = str(detail).splitlines()
         for line in lines[-max_lines:] if last_lines else lines[:max_lines]:
