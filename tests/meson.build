@@ -10,7 +10,7 @@ harness_dep = declare_dependency(link_with : harness, include_directories : [inc
 kcs_unit_tests = []
 foreach n : ['fileio', 'units', 'curve', 'design', 'design_write', 'budget', 'bicycle', 'seeds', 'roll', 'steering', 'steady',
              'oncentre', 'optim', 'metrics', 'spec', 'target', 'explore', 'sensitivity', 'compare', 'report',
-             'plausible', 'batch', 'traction', 'identify', 'json', 'error', 'roots', 'tyre_mf', 'kcdata', 'study', 'splice', 'numfmt']
+             'plausible', 'batch', 'traction', 'identify', 'json', 'error', 'roots', 'tyre_mf', 'kcdata', 'study', 'splice', 'numfmt', 'csv']
   if import('fs').exists('unit/test_' + n + '.c')
     kcs_unit_tests += n
   endif
@@ -25,7 +25,7 @@ subdir('cli')
 subdir('json')
 
 # Every public header compiles on its own.
-foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'json.h', 'numfmt.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'bicycle.h', 'roll.h', 'kcdata.h',
+foreach h : ['kcsteer.h', 'common.h', 'error.h', 'fileio.h', 'json.h', 'csv.h', 'numfmt.h', 'units.h', 'curve.h', 'design.h', 'design_write.h', 'bicycle.h', 'roll.h', 'kcdata.h',
              'steering.h', 'steering_curves.h', 'sweep.h', 'oncentre.h',
              'budget.h', 'reconcile.h', 'optim.h', 'metrics.h', 'spec.h', 'target.h', 'explore.h', 'sensitivity.h', 'compare.h', 'report.h', 'batch.h', 'traction.h', 'identify.h', 'tyre_mf.h', 'study.h', 'message.h', 'pool.h', 'design_splice.h', 'target_grid.h', 'target_front.h']
   src = configure_file(input : 'headers/header_test.c.in', output : 'header_' + h + '.c',
