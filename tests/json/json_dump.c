@@ -4,11 +4,15 @@
  * tests/json/json_escape.py to parse with Python's json module. The document is
  *   {"pretty": [ARGS...], "quoted": [ARGS...], "numbers": [...]}  (pretty layout)
  * followed by a second, compact document {"compact": [ARGS...] (rows), "numbers": [...]}.
- * "quoted" is built from kcs_json_quote() strings spliced in by hand.
+ * "quoted" is built from kcs_json_quote() strings spliced in by hand. The driver itself
+ * asserts what holds of every quoted string whatever its input: the length
+ * kcs_json_quote() reports is the length it writes, the text is one JSON string (quotes at
+ * both ends), and no control byte is left unescaped; it exits 1 naming the argument if not.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <kcsteer/json.h>
 
@@ -43,8 +47,17 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         size_t n = kcs_json_quote(NULL, 0, argv[i]);
         char *buf = malloc(n + 1);
-        if (!buf || kcs_json_quote(buf, n + 1, argv[i]) != n)
+        if (!buf || kcs_json_quote(buf, n + 1, argv[i]) != n || strlen(buf) != n) {
+            fprintf(stderr, "json-dump: argument %d: kcs_json_quote() length is not what it wrote\n", i);
             return 1;
+        }
+        int raw_control = 0;
+        for (size_t k = 0; k < n; k++)
+            raw_control |= (unsigned char)buf[k] < 0x20;
+        if (n < 2 || buf[0] != '"' || buf[n - 1] != '"' || raw_control) {
+            fprintf(stderr, "json-dump: argument %d: not one JSON string: %s\n", i, buf);
+            return 1;
+        }
         printf("%s%s", i > 1 ? ", " : "", buf);
         free(buf);
     }
