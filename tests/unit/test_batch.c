@@ -133,8 +133,20 @@ typedef struct tally {
 /* A value for field @p f near @p base: K&C terms may change sign (some designs then fail),
  * "not given" markers (0, roll.gradient < 0) are kept half of the time, and a roll stiffness
  * may be too small to hold the body (the scalar path then fails unless a gradient is given). */
+static int draw_extremes; /* per mille of the values drawn from extremes[] */
+static const double extremes[] = {
+    0.0, -0.0, 1e-320, -1e-320, 1e-170, 1e-160, 1e-40, 1e19, 1e21, -1e21, 1e40, 1e100,
+    1e155, -1e155, 1e200, 1e300, -1e300, 1.7e308, HUGE_VAL, -HUGE_VAL, NAN,
+};
+
 static double draw(const char *f, double base)
 {
+    if (draw_extremes && uniform(0, 1000) < draw_extremes) {
+        const size_t k = (size_t)uniform(0, (double)(sizeof extremes / sizeof extremes[0]));
+        const double x = extremes[k < sizeof extremes / sizeof extremes[0] ? k : 0];
+        /* Alone, or scaling the base value (a huge or tiny mass, stiffness, ...). */
+        return uniform(0, 1) < 0.5 || base == 0.0 ? x : base * x;
+    }
     const int kc = strstr(f, "steer") || strstr(f, "camber") || strstr(f, "centre");
     if (strcmp(f, "roll.gradient") == 0)
         return uniform(0, 1) < 0.5 ? base : uniform(0.0, 8.0) * DEG / G;
@@ -342,6 +354,33 @@ static void test_variants(void)
     kcs_design_free(d);
 }
 
+/* Values at the edges of the double range (0, -0, subnormal, tiny, huge, inf, NaN), a few
+ * per block among ordinary ones: the designs they touch must get the scalar path's status
+ * and values whichever way the kernel takes (docs/batch.md "Speed"), and the ordinary
+ * designs of the same block theirs. */
+static void test_extremes(void)
+{
+    static const char *const files[] = {"designs/sedan.yaml", "designs/buick-1949.yaml",
+                                        "designs/arbitrary-oversteer.yaml"};
+    for (size_t f = 0; f < sizeof files / sizeof files[0]; f++) {
+        kcs_design *d = kcst_load_design(files[f]);
+        CHECK(d != NULL);
+        if (!d)
+            continue;
+        tally t = {0};
+        for (int pm = 2; pm <= 50; pm *= 5) {
+            draw_extremes = pm;
+            for (size_t nf = 1; nf <= N_CAND; nf += 5)
+                compare_batch(&t, kcs_design_vehicle(d), 640, nf, nf % 2 ? 40.0 : 0.0);
+            compare_batch(&t, kcs_design_vehicle(d), 640, N_CAND, 0.0);
+        }
+        draw_extremes = 0;
+        report(&t, files[f]);
+        CHECK(t.failed > 0 && t.failed < t.designs);
+        kcs_design_free(d);
+    }
+}
+
 /* The statuses of designs the scalar path refuses, one of each. */
 static void test_statuses(void)
 {
@@ -481,6 +520,7 @@ int main(void)
         {"closed_form", test_closed_form},
         {"bundled_designs", test_bundled_designs},
         {"variants", test_variants},
+        {"extremes", test_extremes},
         {"statuses", test_statuses},
         {"refusals", test_refusals},
         {NULL, NULL},
