@@ -356,6 +356,21 @@ static int plan_constants(batch_plan *p, const kcs_vehicle *v, double speed, kcs
     return KCS_OK;
 }
 
+/* Whether the fast path's bounds hold for this plan (batch_kernel.c stage_roll): 1/t <= R for
+ * a track that is used, |rsd0| <= R, and a fixed load transfer within the bound the fast roll
+ * stage proves for a computed one, on a fixed roll solve that succeeded. */
+static int fast_allowed(const batch_plan *p)
+{
+    const double r = KCS_BATCH_FAST_RANGE;
+    for (int ax = 0; ax < 2; ax++) {
+        if (p->track[ax] > 0.0 && !(p->track[ax] >= 1.0 / r))
+            return 0;
+        if (!p->run_roll && !(fabs(p->fixed.lt[ax][0]) <= 1e83))
+            return 0;
+    }
+    return fabs(p->rsd_default) <= r && (p->run_roll || p->fixed.rst[0] == 0.0);
+}
+
 int kcs_batch_create(kcs_batch **out, const kcs_vehicle *base, const char *const *fields,
                      size_t nfields, const kcs_metric *const *metrics, size_t nmetrics,
                      const kcs_metric_args *args, kcs_error *err)
@@ -403,6 +418,7 @@ int kcs_batch_create(kcs_batch **out, const kcs_vehicle *base, const char *const
         for (int s = 0; s < SL_COUNT; s++)
             in[s] = p->konst[s];
         kcs_batch__intermediates(&p->fixed, p, in);
+        p->fast = fast_allowed(p);
         rc = kcs_batch_set_isa(b, KCS_BATCH_ISA_AUTO, err);
     }
     if (rc) {

@@ -13,6 +13,14 @@
  *
  * The same body is compiled three times: baseline, AVX2 and AVX-512 (target attributes,
  * chosen at run time by batch.c), so a baseline build still runs on any x86-64.
+ *
+ * Each block first goes through the fast path (fast = 1 below): the same operations for every
+ * result, without the work that only decides a status (the load transfer, the load-transfer
+ * row, the status selects), and one test over the block that holds only if every design in
+ * it passes every check of the scalar path (each skipped check is proved in a comment where
+ * it is skipped). A block that fails the test is evaluated again by the checked path
+ * (fast = 0), which gives each design its status. Both paths give a passing design the same
+ * bits.
  */
 #include <float.h>
 #include <math.h>
@@ -45,9 +53,17 @@ INLINE void stage_geometry(batch_inter *restrict w, const double *const *in)
 /* The roll gradient and load transfer as kcs_budget_compute() takes them from
  * kcs_roll_compute() (roll.c, same operations): given or derived, and the roll solve's
  * status: KCS_ERANGE when the body would roll over and no gradient is given, or when a
- * roll stiffness, the gradient or a load transfer is not a finite number. */
-INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const batch_plan *p,
-                       const double *const *in)
+ * roll stiffness, the gradient or a load transfer is not a finite number. The axle loads
+ * mf, mr are the geometry stage's (the same m b / L, m a / L).
+ *
+ * Fast (the load transfer is not computed): KCS_ERANGE also when a term of the load transfer
+ * is outside the range R = KCS_BATCH_FAST_RANGE (or NaN). Inside it, with the plan's
+ * 1/t <= R and |rsd| <= max(1, |rsd0|) <= R (batch.c; kf/(kf + kr) <= 1 for positive kf, kr):
+ * |m_i h_i / t| <= R^3, |mh1 (1 + g kp)| <= R (1 + 9.81 R) < 1e42, |rsd moment / t| <= 1e82,
+ * so |lt| < 1e83 (KCS_BATCH_FAST_LT): finite, as the checked path requires. */
+INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const double *restrict mfi,
+                       const double *restrict mri, const batch_plan *p, const double *const *in,
+                       const int fast)
 {
     const double *restrict m = in[SL_M], *restrict a = in[SL_A], *restrict b = in[SL_B];
     const double *restrict h = in[SL_H], *restrict rg = in[SL_RG];
@@ -56,7 +72,7 @@ INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const 
     const double tf = p->track[0], tr = p->track[1], rsd0 = p->rsd_default;
     const int has_tf = tf > 0.0, has_tr = tr > 0.0;
     for (int i = 0; i < B; i++) {
-        const double mf = m[i] * b[i] / L[i], mr = m[i] * a[i] / L[i];
+        const double mf = mfi[i], mr = mri[i];
         const int known = kf[i] > 0.0 && kr[i] > 0.0;
         const double axis = (b[i] * hf[i] + a[i] * hr[i]) / L[i];
         const double h1 = h[i] > 0.0 ? h[i] - axis : 0.0;
@@ -67,6 +83,16 @@ INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const 
         const int given = rg[i] >= 0.0;
         const double derived = solve && denom > 0.0 ? quot : (double)NAN;
         const double kp = given ? rg[i] : (fabs(derived) <= DBL_MAX ? derived : 0.0);
+        double s = solve && !(denom > 0.0) && !given ? (double)KCS_ERANGE : 0.0;
+        if (fast) {
+            const double r = KCS_BATCH_FAST_RANGE;
+            const int in_range = fabs(mf) <= r && fabs(mr) <= r && fabs(hf[i]) <= r &&
+                                 fabs(hr[i]) <= r && fabs(mh1) <= r && fabs(kp) <= r &&
+                                 fabs(kf[i]) <= DBL_MAX && fabs(kr[i]) <= DBL_MAX;
+            w->kp[i] = kp;
+            w->rst[i] = in_range ? s : (double)KCS_ERANGE;
+            continue;
+        }
         /* Load transfer per unit ay (zero without a CG height or a track). */
         const double rsd = known ? kf[i] / (kf[i] + kr[i]) : rsd0;
         const double moment = mh1 * (1.0 + KCS_G_MPS2 * kp);
@@ -75,7 +101,6 @@ INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const 
         const int ch = h[i] > 0.0;
         const double ltf = (ch && has_tf ? gf : 0.0) + (ch && has_tf ? ef : 0.0);
         const double ltr = (ch && has_tr ? gr : 0.0) + (ch && has_tr ? er : 0.0);
-        double s = solve && !(denom > 0.0) && !given ? (double)KCS_ERANGE : 0.0;
         const int finite = fabs(kf[i]) <= DBL_MAX && fabs(kr[i]) <= DBL_MAX &&
                            fabs(kp) <= DBL_MAX && fabs(ltf) <= DBL_MAX && fabs(ltr) <= DBL_MAX;
         s = finite ? s : (double)KCS_ERANGE;
@@ -171,18 +196,28 @@ INLINE void stage_steer(batch_inter *restrict w, const batch_plan *p, const doub
  * C(A) = C0 and C'(A) = 0, so it is +-0 (no sum changes) or NaN where the scalar path's is
  * (1/C0 or C0^2 out of range, a camber term that is not finite): computed as budget.c
  * does, with the camber at 0 from the slopes (0, or NaN where the scalar's is not finite). */
-INLINE double axle_sum(double m, double F, double inv, double tyre, double cg, double cgam,
-                       double c0, double sc, double p, double kp, double eps, double gp, double ey,
-                       double gy, double en, double gn)
+INLINE double axle_sum(double *ltbad, double m, double F, double inv, double tyre, double cg,
+                       double cgam, double c0, double sc, double p, double kp, double eps, double gp,
+                       double ey, double gy, double en, double gn, const int fast)
 {
     const double c = inv + 0.5 * (ey + cg * gy) + 0.5 * p * (en + cg * gn) + sc;
     const double phi = kp * 0.0, fw = 0.5 * F * 0.0, mz = p * fw;
     const double gam = gp * phi + gy * fw + gn * mz;
     const double dgam = gp * kp + 0.5 * F * (gy + p * gn);
     const double dca = 0.0;
-    const double lt = (F + cgam * dgam) * (inv - inv) - (F * 0.0 + cgam * gam) * dca / (c0 * c0);
+    const double t1 = (F + cgam * dgam) * (inv - inv), t2 = (F * 0.0 + cgam * gam) * dca;
     double s = tyre;
-    s += lt;
+    if (fast) {
+        /* lt = t1 - t2 / (c0 c0), t1 and t2 each +-0 or NaN (x (inv - inv), x 0): lt is NaN
+         * when t1 or t2 is, or c0 c0 = 0 (0/0); c0 c0 is not NaN for the positive finite C0 a
+         * passing design has. Else lt is +-0 and s + lt is s unless s is +-0; a zero's sign
+         * then survives the later sums only while they stay zero, so leaving lt out changes
+         * at most the sign of a zero D_i, which fails the check D_i > 0 in both paths. */
+        *ltbad = !(t1 - t2 == 0.0) || c0 * c0 == 0.0 ? 1.0 : 0.0;
+    } else {
+        const double lt = t1 - t2 / (c0 * c0);
+        s += lt;
+    }
     s += eps * kp;
     s += cg * gp * kp;
     s += 0.5 * ey * m;
@@ -199,10 +234,11 @@ typedef struct block_ptrs {
     const double *inv[2], *tyre[2], *cg[2], *cgam[2], *c0[2], *st[2], *sc[2], *sst;
 } block_ptrs;
 
-/* The budget sums, the status, K, Df, Dr and the speeds; cf, cr for the later stages. */
-INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *restrict ok,
-                         double *restrict cfo, double *restrict cro, const block_ptrs *w,
-                         const batch_plan *p, const double *const *in)
+/* The budget sums, the status, K, Df, Dr and the speeds; cf, cr for the later stages.
+ * Fast: no status; returns nonzero unless every design of the block passes every check. */
+INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *restrict ok,
+                        double *restrict cfo, double *restrict cro, const block_ptrs *w,
+                        const batch_plan *p, const double *const *in, const int fast)
 {
     const double *restrict L = w->L, *restrict mf = w->mf, *restrict mr = w->mr;
     const double *restrict ff = w->ff, *restrict fr = w->fr, *restrict kp = w->kp;
@@ -222,11 +258,34 @@ INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *r
     const double *restrict c20 = in[batch_slot_axle(0, AX_C2)], *restrict c21 = in[batch_slot_axle(1, AX_C2)];
     const int coeff0 = p->stiffness_model[0] == KCS_STIFFNESS_COEFF;
     const int coeff1 = p->stiffness_model[1] == KCS_STIFFNESS_COEFF;
+    long bad = 0;
     for (int i = 0; i < B; i++) {
-        const double df = axle_sum(mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i], P0[i], kp[i],
-                                   EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i]);
-        const double dr = axle_sum(mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i], P1[i], kp[i],
-                                   EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i]);
+        double lb0 = 0.0, lb1 = 0.0;
+        const double df = axle_sum(&lb0, mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i],
+                                   P0[i], kp[i], EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i], fast);
+        const double dr = axle_sum(&lb1, mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i],
+                                   P1[i], kp[i], EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i], fast);
+        const double k = df - dr;
+        const double q = sqrt(L[i] / fabs(k)); /* L/|k| is L/k or -L/k exactly */
+        o[OUT_K][i] = k;
+        o[OUT_DF][i] = df;
+        o[OUT_DR][i] = dr;
+        o[OUT_CHAR][i] = k > 0.0 ? q : (double)NAN;
+        o[OUT_CRIT][i] = k < 0.0 ? q : (double)NAN;
+        o[OUT_KP][i] = kp[i];
+        cfo[i] = mf[i] / df;
+        cro[i] = mr[i] / dr;
+        if (fast) {
+            /* Every check below but k = 2 c2 lambda^2: with |lambda| < 1e83 (stage_roll), a
+             * |c2| <= 1e100 keeps |k| < 1e267 finite. */
+            const double r = KCS_BATCH_FAST_C2;
+            const int pass = rst[i] == 0.0 && st0[i] == 0.0 && st1[i] == 0.0 && sst[i] == 0.0 &&
+                             lb0 == 0.0 && lb1 == 0.0 && fabs(ff[i]) <= DBL_MAX &&
+                             (!coeff0 || fabs(c20[i]) <= r) && (!coeff1 || fabs(c21[i]) <= r) &&
+                             df > 0.0 && df <= DBL_MAX && dr > 0.0 && dr <= DBL_MAX;
+            bad |= !pass;
+            continue;
+        }
         /* C(A) = C0 + k A A at A = 0 is C0 only while k = 2 c2 lambda^2 is finite. */
         const double k0 = 2.0 * c20[i] * lt0[i] * lt0[i], k1 = 2.0 * c21[i] * lt1[i] * lt1[i];
         const double sa0 = coeff0 && c20[i] != 0.0 && !(fabs(k0) <= DBL_MAX) ? (double)KCS_ERANGE : st0[i];
@@ -240,19 +299,12 @@ INLINE void stage_budget(double (*restrict o)[B], double *restrict st, double *r
         s = sa1 != 0.0 ? sa1 : s;
         s = sa0 != 0.0 ? sa0 : s;
         st[i] = rst[i] != 0.0 ? rst[i] : s;
-        const double k = df - dr;
-        const double q = sqrt(L[i] / fabs(k)); /* L/|k| is L/k or -L/k exactly */
-        o[OUT_K][i] = k;
-        o[OUT_DF][i] = df;
-        o[OUT_DR][i] = dr;
-        o[OUT_CHAR][i] = k > 0.0 ? q : (double)NAN;
-        o[OUT_CRIT][i] = k < 0.0 ? q : (double)NAN;
-        o[OUT_KP][i] = kp[i];
-        cfo[i] = mf[i] / df;
-        cro[i] = mr[i] / dr;
     }
+    if (fast)
+        return bad != 0;
     for (int i = 0; i < B; i++)
         ok[i] = st[i] == 0.0 ? 1.0 : (double)NAN; /* x * ok: x itself, or NaN */
+    return 0;
 }
 
 /* Stability margin, static margin and neutral steer point (budget.c). */
@@ -340,8 +392,10 @@ INLINE void set_fixed(block_ptrs *bp, const batch_inter *f, int geometry, int ro
     }
 }
 
-INLINE void block_body(const batch_plan *p, const double *const *in, double *const *out, int *status,
-                       size_t start, size_t count)
+/* One pass over the block; fast: returns nonzero, having written nothing, unless every design
+ * passes (stage_budget), and then writes the status KCS_OK. */
+INLINE int block_pass(const batch_plan *p, const double *const *in, double *const *out, int *status,
+                      size_t start, size_t count, const int fast)
 {
     batch_inter loc;
     block_ptrs bp;
@@ -352,14 +406,15 @@ INLINE void block_body(const batch_plan *p, const double *const *in, double *con
     if (p->run_geometry)
         stage_geometry(&loc, in);
     if (p->run_roll)
-        stage_roll(&loc, bp.L, p, in);
+        stage_roll(&loc, bp.L, bp.mf, bp.mr, p, in, fast);
     for (int ax = 0; ax < 2; ax++)
         if (p->run_axle[ax])
             stage_axle(&loc, ax, ax ? bp.mr : bp.mf, p, in);
     if (p->run_steer)
         stage_steer(&loc, p, in);
     double o[OUT_COUNT][B], st[B], ok[B], cf[B], cr[B];
-    stage_budget(o, st, ok, cf, cr, &bp, p, in);
+    if (stage_budget(o, st, ok, cf, cr, &bp, p, in, fast))
+        return 1;
     if (p->run_margins)
         stage_margins(o, cf, cr, bp.L, in);
     if (p->run_modes)
@@ -370,8 +425,15 @@ INLINE void block_body(const batch_plan *p, const double *const *in, double *con
         const double *restrict x = o[p->metric_out[k]];
         const double scale = p->metric_scale[k], div = p->metric_div[k];
         double *restrict y = out[k] + start;
-        /* Multiplying by 1.0 changes no value (not even -0): no branch, no select. */
-        if (div != 0.0)
+        /* Multiplying by 1.0 changes no value (not even -0): no branch, no select. Fast: every
+         * ok is 1.0. */
+        if (fast && div != 0.0)
+            for (size_t i = 0; i < count; i++)
+                y[i] = x[i] * scale / div;
+        else if (fast)
+            for (size_t i = 0; i < count; i++)
+                y[i] = x[i] * scale;
+        else if (div != 0.0)
             for (size_t i = 0; i < count; i++)
                 y[i] = x[i] * scale / div * ok[i];
         else
@@ -380,7 +442,15 @@ INLINE void block_body(const batch_plan *p, const double *const *in, double *con
     }
     if (status)
         for (size_t i = 0; i < count; i++)
-            status[start + i] = (int)st[i];
+            status[start + i] = fast ? KCS_OK : (int)st[i];
+    return 0;
+}
+
+INLINE void block_body(const batch_plan *p, const double *const *in, double *const *out, int *status,
+                       size_t start, size_t count)
+{
+    if (!p->fast || block_pass(p, in, out, status, start, count, 1))
+        block_pass(p, in, out, status, start, count, 0);
 }
 
 void kcs_batch__block_baseline(const batch_plan *p, const double *const *in, double *const *out,
@@ -408,7 +478,7 @@ void kcs_batch__block_avx512(const batch_plan *p, const double *const *in, doubl
 void kcs_batch__intermediates(batch_inter *w, const batch_plan *p, const double *const *in)
 {
     stage_geometry(w, in);
-    stage_roll(w, w->L, p, in);
+    stage_roll(w, w->L, w->mf, w->mr, p, in, 0);
     stage_axle(w, 0, w->mf, p, in);
     stage_axle(w, 1, w->mr, p, in);
     stage_steer(w, p, in);

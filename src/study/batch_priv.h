@@ -10,6 +10,11 @@
 /* Designs per block: the block's inputs and intermediates stay in L1. */
 #define KCS_BATCH_BLOCK 64
 
+/* The fast path's ranges (batch_kernel.c stage_roll, stage_budget): a design whose load-transfer
+ * terms or c2 lie outside goes through the checked path. */
+#define KCS_BATCH_FAST_RANGE 1e20
+#define KCS_BATCH_FAST_C2 1e100
+
 /* Kernel inputs. Per axle: the slot AX_* at batch_slot_axle(axle, AX_*). */
 enum {
     SL_M = 0, SL_IZ, SL_A, SL_B, SL_H, SL_RG, SL_KSS,
@@ -61,6 +66,7 @@ typedef struct batch_plan {
     int has_springs[2];                   /* roll stiffness from springs/bar: KPHI fixed */
     int run_geometry, run_roll, run_axle[2], run_steer;
     int run_margins, run_modes, run_damped, run_gains; /* optional outputs asked for */
+    int fast;                             /* blocks try the fast path first (batch_kernel.c) */
     double konst[SL_COUNT][KCS_BATCH_BLOCK]; /* the base value of every input, broadcast */
     batch_inter fixed;                    /* every intermediate of the base vehicle */
     /* Requested metrics: kernel output, scale, divisor (the steering ratio or 0). */

@@ -381,6 +381,85 @@ static void test_extremes(void)
     }
 }
 
+/* Designs that pass every check of the scalar path but one, each in a block of ordinary
+ * designs (one such design per block of 64): the kernel's fast test must send the block to the checked path and so give each
+ * design its status (docs/batch.md "Speed"). The seed-style Buick with a CG height, derived
+ * roll gradient and c1/c2 tyres in front; tracks of 1 mm, so the load transfer per unit ay
+ * is about m_f h_rc / t = 1000 x 0.1 / 1e-3 = 1e5 N/(m/s^2), far above F_z0 = m_f g / 2
+ * (about 5e3 N). No trails: F_f = m_f, and Df = m_f / C0 (no K&C terms).
+ *  0: the base, KCS_OK;
+ *  1: c1 = 1e-172: C0 = 2 c1 F_z0 ~ 1e-168, Df ~ 1e171 finite and positive, but C0^2
+ *     underflows to 0 and the load-transfer row is 0/0: KCS_ERANGE;
+ *  2: c2 = 1e299: C0 = 2 c2 F_z0^2 ~ 5e306 finite, but k = 2 c2 lambda^2 ~ 2e309 is not:
+ *     KCS_ERANGE;
+ *  3: h_rc = 1e307 in front: m_f h_rc / t overflows, the load transfer is not finite:
+ *     KCS_ERANGE;
+ *  4: h_rc = 1e25 in front: outside the fast path's range, every result finite: KCS_OK. */
+static void test_fast_fallback(void)
+{
+    kcs_vehicle v = kcst_buick();
+    v.cg_height_m = 0.5;
+    v.front.track_m = v.rear.track_m = 1e-3;
+    v.front.roll_stiffness_nm_per_rad = v.rear.roll_stiffness_nm_per_rad = 5e4;
+    v.front.roll_centre_height_m = 0.1;
+    v.front.stiffness_model = KCS_STIFFNESS_COEFF;
+    v.front.cornering_c1_per_rad = 7.8;
+    const char *fields[] = {"front.tyre.cornering_stiffness.c1", "front.tyre.cornering_stiffness.c2",
+                            "front.roll_centre_height"};
+    const kcs_metric *ms[] = {metric("K_deg_per_g"), metric("Df_deg_per_g"),
+                              metric("yaw_natural_frequency_hz"), metric("critical_speed_mps")};
+    kcs_batch *b = NULL;
+    kcs_error err;
+    CHECK_OK(kcs_batch_create(&b, &v, fields, 3, ms, 4, NULL, &err), &err);
+    if (!b)
+        return;
+    enum { N = 7 * 64 };
+    double c1[N], c2[N], hrc[N], o[4][N];
+    double *out[4] = {o[0], o[1], o[2], o[3]};
+    int st[N];
+    const double sc1[5] = {7.8, 1e-172, 7.8, 7.8, 7.8}, sc2[5] = {0.0, 0.0, 1e299, 0.0, 0.0};
+    const double shrc[5] = {0.1, 0.1, 0.1, 1e307, 1e25};
+    const int want[5] = {KCS_OK, KCS_ERANGE, KCS_ERANGE, KCS_ERANGE, KCS_OK};
+    for (int i = 0; i < N; i++) {
+        c1[i] = 7.8 * uniform(0.9, 1.1);
+        c2[i] = 0.0;
+        hrc[i] = uniform(0.0, 0.2);
+    }
+    /* Special design k alone among ordinary ones in block k + 1 (64 designs); blocks 0 and 6
+     * are all ordinary. */
+    for (int k = 0; k < 5; k++) {
+        c1[64 * (k + 1) + 7] = sc1[k];
+        c2[64 * (k + 1) + 7] = sc2[k];
+        hrc[64 * (k + 1) + 7] = shrc[k];
+    }
+    const double *in[3] = {c1, c2, hrc};
+    kcs_field_ref refs[3];
+    for (int j = 0; j < 3; j++)
+        CHECK_OK(kcs_vehicle_field_lookup(&refs[j], fields[j], NULL), NULL);
+    for (int isa = KCS_BATCH_ISA_BASELINE; isa <= KCS_BATCH_ISA_AVX512; isa++) {
+        if (!kcs_batch_isa_supported((kcs_batch_isa)isa))
+            continue;
+        CHECK_OK(kcs_batch_set_isa(b, (kcs_batch_isa)isa, &err), &err);
+        CHECK_OK(kcs_batch_eval(out, st, b, in, N, &err), &err);
+        for (int i = 0; i < N; i++) {
+            kcs_vehicle w = v;
+            for (int j = 0; j < 3; j++)
+                kcs_vehicle_field_set(&w, &refs[j], in[j][i]);
+            const int k = i / 64 - 1, wst = i % 64 == 7 && k >= 0 && k < 5 ? want[k] : KCS_OK;
+            CHECK(st[i] == wst);
+            for (int j = 0; j < 4; j++) {
+                double x;
+                CHECK(kcs_metric_eval(&x, ms[j], &w, NULL, NULL) == wst);
+                if (wst != KCS_OK || isnan(x))
+                    CHECK(isnan(o[j][i]));
+                else
+                    CHECK(o[j][i] == x);
+            }
+        }
+    }
+    kcs_batch_free(b);
+}
+
 /* The statuses of designs the scalar path refuses, one of each. */
 static void test_statuses(void)
 {
@@ -521,6 +600,7 @@ int main(void)
         {"bundled_designs", test_bundled_designs},
         {"variants", test_variants},
         {"extremes", test_extremes},
+        {"fast_fallback", test_fast_fallback},
         {"statuses", test_statuses},
         {"refusals", test_refusals},
         {NULL, NULL},
