@@ -24,6 +24,8 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include <kcsteer/common.h>
 #include <kcsteer/design.h>
@@ -71,40 +73,50 @@ INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const 
     const double *restrict kf = in[batch_slot_axle(0, AX_KPHI)], *restrict kr = in[batch_slot_axle(1, AX_KPHI)];
     const double tf = p->track[0], tr = p->track[1], rsd0 = p->rsd_default;
     const int has_tf = tf > 0.0, has_tr = tr > 0.0;
+    const double erange = (double)KCS_ERANGE, r = KCS_BATCH_FAST_RANGE;
+    /* The conditions are selects between doubles only (no int or bool variables, whose
+     * mixed widths keep GCC from vectorising the loop); "known" is kf > 0 and kr > 0,
+     * "solve" known and h > 0, "given" rg >= 0. */
     for (int i = 0; i < B; i++) {
-        const double mf = mfi[i], mr = mri[i];
-        const int known = kf[i] > 0.0 && kr[i] > 0.0;
+        const double mf = mfi[i], mr = mri[i], kfi = kf[i], kri = kr[i], hi = h[i], rgi = rg[i];
         const double axis = (b[i] * hf[i] + a[i] * hr[i]) / L[i];
-        const double h1 = h[i] > 0.0 ? h[i] - axis : 0.0;
+        const double h1 = hi > 0.0 ? hi - axis : 0.0;
         const double mh1 = m[i] * h1;
-        const double denom = kf[i] + kr[i] - mh1 * KCS_G_MPS2;
+        const double denom = kfi + kri - mh1 * KCS_G_MPS2;
         const double quot = mh1 / denom; /* unconditional: a select vectorises */
-        const int solve = known && h[i] > 0.0;
-        const int given = rg[i] >= 0.0;
-        const double derived = solve && denom > 0.0 ? quot : (double)NAN;
-        const double kp = given ? rg[i] : (fabs(derived) <= DBL_MAX ? derived : 0.0);
-        double s = solve && !(denom > 0.0) && !given ? (double)KCS_ERANGE : 0.0;
+        const double q1 = denom > 0.0 ? quot : (double)NAN;
+        const double derived = kfi > 0.0 ? (kri > 0.0 ? (hi > 0.0 ? q1 : (double)NAN) : (double)NAN)
+                                         : (double)NAN;
+        const double kp = rgi >= 0.0 ? rgi : (fabs(derived) <= DBL_MAX ? derived : 0.0);
+        /* KCS_ERANGE when solve, denom <= 0 (or NaN) and not given */
+        const double s1 = denom > 0.0 ? 0.0 : (rgi >= 0.0 ? 0.0 : erange);
+        double s = kfi > 0.0 ? (kri > 0.0 ? (hi > 0.0 ? s1 : 0.0) : 0.0) : 0.0;
+        s = fabs(kfi) <= DBL_MAX ? s : erange;
+        s = fabs(kri) <= DBL_MAX ? s : erange;
+        s = fabs(kp) <= DBL_MAX ? s : erange;
+        w->kp[i] = kp;
         if (fast) {
-            const double r = KCS_BATCH_FAST_RANGE;
-            const int in_range = fabs(mf) <= r && fabs(mr) <= r && fabs(hf[i]) <= r &&
-                                 fabs(hr[i]) <= r && fabs(mh1) <= r && fabs(kp) <= r &&
-                                 fabs(kf[i]) <= DBL_MAX && fabs(kr[i]) <= DBL_MAX;
-            w->kp[i] = kp;
-            w->rst[i] = in_range ? s : (double)KCS_ERANGE;
+            s = fabs(mf) <= r ? s : erange;
+            s = fabs(mr) <= r ? s : erange;
+            s = fabs(hf[i]) <= r ? s : erange;
+            s = fabs(hr[i]) <= r ? s : erange;
+            s = fabs(mh1) <= r ? s : erange;
+            s = fabs(kp) <= r ? s : erange;
+            w->rst[i] = s;
             continue;
         }
         /* Load transfer per unit ay (zero without a CG height or a track). */
-        const double rsd = known ? kf[i] / (kf[i] + kr[i]) : rsd0;
+        const double rsdq = kfi / (kfi + kri);
+        const double rsd = kfi > 0.0 ? (kri > 0.0 ? rsdq : rsd0) : rsd0;
         const double moment = mh1 * (1.0 + KCS_G_MPS2 * kp);
         const double gf = mf * hf[i] / tf, ef = rsd * moment / tf;
         const double gr = mr * hr[i] / tr, er = (1.0 - rsd) * moment / tr;
-        const int ch = h[i] > 0.0;
-        const double ltf = (ch && has_tf ? gf : 0.0) + (ch && has_tf ? ef : 0.0);
-        const double ltr = (ch && has_tr ? gr : 0.0) + (ch && has_tr ? er : 0.0);
-        const int finite = fabs(kf[i]) <= DBL_MAX && fabs(kr[i]) <= DBL_MAX &&
-                           fabs(kp) <= DBL_MAX && fabs(ltf) <= DBL_MAX && fabs(ltr) <= DBL_MAX;
-        s = finite ? s : (double)KCS_ERANGE;
-        w->kp[i] = kp;
+        const double gf0 = has_tf ? gf : 0.0, ef0 = has_tf ? ef : 0.0;
+        const double gr0 = has_tr ? gr : 0.0, er0 = has_tr ? er : 0.0;
+        const double ltf = (hi > 0.0 ? gf0 : 0.0) + (hi > 0.0 ? ef0 : 0.0);
+        const double ltr = (hi > 0.0 ? gr0 : 0.0) + (hi > 0.0 ? er0 : 0.0);
+        s = fabs(ltf) <= DBL_MAX ? s : erange;
+        s = fabs(ltr) <= DBL_MAX ? s : erange;
         w->lt[0][i] = ltf;
         w->lt[1][i] = ltr;
         w->rst[i] = s;
@@ -213,7 +225,7 @@ INLINE double axle_sum(double *ltbad, double m, double F, double inv, double tyr
          * passing design has. Else lt is +-0 and s + lt is s unless s is +-0; a zero's sign
          * then survives the later sums only while they stay zero, so leaving lt out changes
          * at most the sign of a zero D_i, which fails the check D_i > 0 in both paths. */
-        *ltbad = !(t1 - t2 == 0.0) || c0 * c0 == 0.0 ? 1.0 : 0.0;
+        *ltbad = t1 - t2 == 0.0 ? (c0 * c0 == 0.0 ? 1.0 : 0.0) : 1.0;
     } else {
         const double lt = t1 - t2 / (c0 * c0);
         s += lt;
@@ -258,7 +270,7 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
     const double *restrict c20 = in[batch_slot_axle(0, AX_C2)], *restrict c21 = in[batch_slot_axle(1, AX_C2)];
     const int coeff0 = p->stiffness_model[0] == KCS_STIFFNESS_COEFF;
     const int coeff1 = p->stiffness_model[1] == KCS_STIFFNESS_COEFF;
-    long bad = 0;
+    double fail[B]; /* fast: 0.0 for a design that passes every check, else 1.0 */
     for (int i = 0; i < B; i++) {
         double lb0 = 0.0, lb1 = 0.0;
         const double df = axle_sum(&lb0, mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i],
@@ -279,11 +291,21 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
             /* Every check below but k = 2 c2 lambda^2: with |lambda| < 1e83 (stage_roll), a
              * |c2| <= 1e100 keeps |k| < 1e267 finite. */
             const double r = KCS_BATCH_FAST_C2;
-            const int pass = rst[i] == 0.0 && st0[i] == 0.0 && st1[i] == 0.0 && sst[i] == 0.0 &&
-                             lb0 == 0.0 && lb1 == 0.0 && fabs(ff[i]) <= DBL_MAX &&
-                             (!coeff0 || fabs(c20[i]) <= r) && (!coeff1 || fabs(c21[i]) <= r) &&
-                             df > 0.0 && df <= DBL_MAX && dr > 0.0 && dr <= DBL_MAX;
-            bad |= !pass;
+            /* Selects between doubles only, as in stage_roll. */
+            double f = rst[i] == 0.0 ? 0.0 : 1.0;
+            f = st0[i] == 0.0 ? f : 1.0;
+            f = st1[i] == 0.0 ? f : 1.0;
+            f = sst[i] == 0.0 ? f : 1.0;
+            f = lb0 == 0.0 ? f : 1.0;
+            f = lb1 == 0.0 ? f : 1.0;
+            f = fabs(ff[i]) <= DBL_MAX ? f : 1.0;
+            f = fabs(c20[i]) <= r ? f : (coeff0 ? 1.0 : f);
+            f = fabs(c21[i]) <= r ? f : (coeff1 ? 1.0 : f);
+            f = df > 0.0 ? f : 1.0;
+            f = df <= DBL_MAX ? f : 1.0;
+            f = dr > 0.0 ? f : 1.0;
+            f = dr <= DBL_MAX ? f : 1.0;
+            fail[i] = f;
             continue;
         }
         /* C(A) = C0 + k A A at A = 0 is C0 only while k = 2 c2 lambda^2 is finite. */
@@ -300,8 +322,16 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
         s = sa0 != 0.0 ? sa0 : s;
         st[i] = rst[i] != 0.0 ? rst[i] : s;
     }
-    if (fast)
-        return bad != 0;
+    if (fast) {
+        /* OR of the bit patterns: integer lanes, so the reduction vectorises. */
+        uint64_t any = 0;
+        for (int i = 0; i < B; i++) {
+            uint64_t u;
+            memcpy(&u, &fail[i], sizeof u);
+            any |= u;
+        }
+        return any != 0;
+    }
     for (int i = 0; i < B; i++)
         ok[i] = st[i] == 0.0 ? 1.0 : (double)NAN; /* x * ok: x itself, or NaN */
     return 0;
