@@ -13,7 +13,17 @@
  *    in L2): the arithmetic rate, by the wall clock and by this thread's CPU time (which
  *    leaves out the time other processes had the core);
  *  - "streamed": one pass over 1e6 designs (36 MB in, 56 MB out): with memory traffic;
- *  - the divider's and square root's throughput, the kernel's limit (docs/batch.md).
+ *  - the divider's and square root's throughput, the kernel's limit (docs/batch.md), and the
+ *    issue's target per instruction set against the best cached CPU-time figure.
+ *
+ * The limit. For this problem the kernel's fast path (every design passes) takes, per design,
+ * counted in batch_kernel.c: 21 divisions (axle loads and forces 4, roll axis and gradient 2,
+ * 1/C0, m_i/C0 and Cgam/C0 per axle 6, L/|K| 1, C_i = m_i/D_i 2, the 2-DOF modes 6) and 2
+ * square roots (the speeds, omega_n), and about 190 additions and multiplications and 100
+ * comparisons, absolute values and selects. The divider is the one unit that is not fully
+ * pipelined: 21 t_div + 2 t_sqrt per design is the floor, with t_div and t_sqrt the measured
+ * throughput per vector lane. The other operations issue on several pipes per cycle and
+ * overlap with the divider.
  */
 #include <math.h>
 #include <stdio.h>
@@ -30,6 +40,10 @@
 #define NFIELD 11
 #define NMETRIC 7
 #define MAX_REPS 101
+#define DIVS_PER_DESIGN 21
+#define SQRTS_PER_DESIGN 2
+#define ADDMUL_PER_DESIGN 190
+#define SELECT_PER_DESIGN 100
 
 /* This thread's CPU time: on a shared machine, the time the core actually ran it. */
 static int cmp_double(const void *a, const void *b)
@@ -186,6 +200,7 @@ int main(int argc, char **argv)
 
     printf("bench-batch: %s, %d free fields, %d metrics, %d repetitions\n", path, NFIELD, NMETRIC,
            reps);
+    double best_cpu[KCS_BATCH_ISA_AVX512 + 1] = {0};
     for (int isa = KCS_BATCH_ISA_BASELINE; isa <= KCS_BATCH_ISA_AVX512; isa++) {
         if (!kcs_batch_isa_supported((kcs_batch_isa)isa) ||
             kcs_batch_set_isa(b, (kcs_batch_isa)isa, NULL) != KCS_OK)
@@ -207,6 +222,7 @@ int main(int argc, char **argv)
                kcs_batch_isa_name((kcs_batch_isa)isa), chunks * CHUNK, reps, 1e-6 / best, 1e9 * best,
                1e-6 / median, 1e9 * median, sum_cached);
         best_median(tcpu, reps, &best, &median);
+        best_cpu[isa] = best;
         printf("%-8s cached, CPU time:                 best %6.1f M designs/s (%5.2f ns), median %6.1f M/s "
                "(%5.2f ns)\n",
                kcs_batch_isa_name((kcs_batch_isa)isa), 1e-6 / best, 1e9 * best, 1e-6 / median,
@@ -236,9 +252,26 @@ int main(int argc, char **argv)
     for (size_t k = 0; k < sizeof ops / sizeof ops[0]; k++) {
         if (!kcs_batch_isa_supported(ops[k].isa))
             continue;
-        printf("%-8s divider: %.3f ns per division, %.3f ns per square root (best of %d)\n",
-               kcs_batch_isa_name(ops[k].isa), ops_ns(ops[k].div, reps), ops_ns(ops[k].sq, reps),
-               reps);
+        const double tdiv = ops_ns(ops[k].div, reps), tsq = ops_ns(ops[k].sq, reps);
+        const double floor_ns = DIVS_PER_DESIGN * tdiv + SQRTS_PER_DESIGN * tsq;
+        const char *name = kcs_batch_isa_name(ops[k].isa);
+        printf("%-8s divider: %.3f ns per division, %.3f ns per square root (best of %d)\n", name,
+               tdiv, tsq, reps);
+        printf("%-8s limit: %d divisions + %d square roots per design (and about %d additions and "
+               "multiplications, %d comparisons and selects): %.2f ns, %.0f M designs/s; the "
+               "kernel's best %.2f ns is %.0f %% of it\n",
+               name, DIVS_PER_DESIGN, SQRTS_PER_DESIGN, ADDMUL_PER_DESIGN, SELECT_PER_DESIGN, floor_ns,
+               1e3 / floor_ns, 1e9 * best_cpu[ops[k].isa], 100.0 * floor_ns / (1e9 * best_cpu[ops[k].isa]));
+    }
+    /* The issue's targets: one core, CPU time, cached. */
+    for (int isa = KCS_BATCH_ISA_BASELINE; isa <= KCS_BATCH_ISA_AVX512; isa++) {
+        if (!(best_cpu[isa] > 0.0))
+            continue;
+        const double target = isa == KCS_BATCH_ISA_BASELINE ? 25.0 : 80.0;
+        printf("%-8s target >= %.0f M designs/s on one core (CPU time, cached): best %.1f M designs/s, "
+               "%s\n",
+               kcs_batch_isa_name((kcs_batch_isa)isa), target, 1e-6 / best_cpu[isa],
+               1e-6 / best_cpu[isa] >= target ? "met" : "not met");
     }
     for (int j = 0; j < NFIELD; j++)
         free(par[j]);
