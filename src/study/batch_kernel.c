@@ -277,16 +277,8 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
                                    P0[i], kp[i], EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i], fast);
         const double dr = axle_sum(&lb1, mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i],
                                    P1[i], kp[i], EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i], fast);
-        const double k = df - dr;
-        const double q = sqrt(L[i] / fabs(k)); /* L/|k| is L/k or -L/k exactly */
-        o[OUT_K][i] = k;
         o[OUT_DF][i] = df;
         o[OUT_DR][i] = dr;
-        o[OUT_CHAR][i] = k > 0.0 ? q : (double)NAN;
-        o[OUT_CRIT][i] = k < 0.0 ? q : (double)NAN;
-        o[OUT_KP][i] = kp[i];
-        cfo[i] = mf[i] / df;
-        cro[i] = mr[i] / dr;
         if (fast) {
             /* Every check below but k = 2 c2 lambda^2: with |lambda| < 1e83 (stage_roll), a
              * |c2| <= 1e100 keeps |k| < 1e267 finite. */
@@ -321,6 +313,19 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
         s = sa1 != 0.0 ? sa1 : s;
         s = sa0 != 0.0 ? sa0 : s;
         st[i] = rst[i] != 0.0 ? rst[i] : s;
+    }
+    /* A loop of its own: the division and square root after the long sums above would make
+     * one iteration's latency too long for the core to overlap iterations. */
+    for (int i = 0; i < B; i++) {
+        const double df = o[OUT_DF][i], dr = o[OUT_DR][i];
+        const double k = df - dr;
+        const double q = sqrt(L[i] / fabs(k)); /* L/|k| is L/k or -L/k exactly */
+        o[OUT_K][i] = k;
+        o[OUT_CHAR][i] = k > 0.0 ? q : (double)NAN;
+        o[OUT_CRIT][i] = k < 0.0 ? q : (double)NAN;
+        o[OUT_KP][i] = kp[i];
+        cfo[i] = mf[i] / df;
+        cro[i] = mr[i] / dr;
     }
     if (fast) {
         /* OR of the bit patterns: integer lanes, so the reduction vectorises. */
