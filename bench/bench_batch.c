@@ -12,7 +12,8 @@
  *  - "cached": one 4096-design batch, evaluated again and again (inputs and outputs stay
  *    in L2): the arithmetic rate, by the wall clock and by this thread's CPU time (which
  *    leaves out the time other processes had the core);
- *  - "streamed": one pass over 1e6 designs (36 MB in, 56 MB out): with memory traffic;
+ *  - "streamed": one pass over 1e6 designs (36 MB in, 56 MB out): with memory traffic, by
+ *    the wall clock and by the CPU time;
  *  - the divider's and square root's throughput, the kernel's limit (docs/batch.md), and the
  *    issue's target per instruction set against the best cached CPU-time figure.
  *
@@ -206,7 +207,7 @@ int main(int argc, char **argv)
             kcs_batch_set_isa(b, (kcs_batch_isa)isa, NULL) != KCS_OK)
             continue;
         const long chunks = per_rep / CHUNK;
-        double tc[MAX_REPS], tcpu[MAX_REPS], ts[MAX_REPS], best, median;
+        double tc[MAX_REPS], tcpu[MAX_REPS], ts[MAX_REPS], tscpu[MAX_REPS], best, median;
         kcs_batch_eval(out, NULL, b, in, CHUNK, NULL); /* warm-up */
         for (int r = 0; r < reps; r++) {
             double t0 = bench_now(), c0 = bench_cpu_now();
@@ -228,8 +229,9 @@ int main(int argc, char **argv)
                kcs_batch_isa_name((kcs_batch_isa)isa), 1e-6 / best, 1e9 * best, 1e-6 / median,
                1e9 * median);
         for (int r = 0; r < reps; r++) {
-            double t0 = bench_now();
+            double t0 = bench_now(), c0 = bench_cpu_now();
             kcs_batch_eval(out, NULL, b, in, STREAM, NULL);
+            tscpu[r] = (bench_cpu_now() - c0) / (double)STREAM;
             ts[r] = (bench_now() - t0) / (double)STREAM;
         }
         best_median(ts, reps, &best, &median);
@@ -237,6 +239,11 @@ int main(int argc, char **argv)
                "(%5.2f ns); checksum %.12g\n",
                kcs_batch_isa_name((kcs_batch_isa)isa), STREAM, reps, 1e-6 / best, 1e9 * best,
                1e-6 / median, 1e9 * median, checksum(out, STREAM));
+        best_median(tscpu, reps, &best, &median);
+        printf("%-8s streamed, CPU time:               best %6.1f M designs/s (%5.2f ns), median %6.1f M/s "
+               "(%5.2f ns)\n",
+               kcs_batch_isa_name((kcs_batch_isa)isa), 1e-6 / best, 1e9 * best, 1e-6 / median,
+               1e9 * median);
     }
     /* The kernel's limit: its divisions and square roots, one after another per lane. */
     struct {
