@@ -62,7 +62,8 @@ INLINE void stage_geometry(batch_inter *restrict w, const double *const *in)
  * is outside the range R = KCS_BATCH_FAST_RANGE (or NaN). Inside it, with the plan's
  * 1/t <= R and |rsd| <= max(1, |rsd0|) <= R (batch.c; kf/(kf + kr) <= 1 for positive kf, kr):
  * |m_i h_i / t| <= R^3, |mh1 (1 + g kp)| <= R (1 + 9.81 R) < 1e42, |rsd moment / t| <= 1e82,
- * so |lt| < 1e83 (KCS_BATCH_FAST_LT): finite, as the checked path requires. */
+ * so |lt| < 1e83: finite, as the checked path requires (and batch.c asks the same of a fixed
+ * load transfer). */
 INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const double *restrict mfi,
                        const double *restrict mri, const batch_plan *p, const double *const *in,
                        const int fast)
