@@ -96,6 +96,7 @@ static int axle_at(axle_state *s, const model *md, int i, double a, double dforc
     s->fz[0] = md->fz0[i] + md->tx.dfz[i] + md->lambda[i] * a;
     s->fz[1] = md->fz0[i] + md->tx.dfz[i] - md->lambda[i] * a;
     s->peak = (double)INFINITY;
+    s->peak_slip = (double)NAN;
     s->mz[0] = mz[0];
     s->mz[1] = mz[1];
     if (!(s->fz[1] > 0.0)) {
@@ -120,8 +121,8 @@ static int axle_at(axle_state *s, const model *md, int i, double a, double dforc
  * and so the slip: a fixed point, a contraction by the small aligning-torque camber
  * gradient, iterated to 1e-12 N*m.
  */
-static int eval_forces(state *st, const model *md, double A, double U, int want_peak,
-                       const state *hint, const double dforce[2])
+int kcs_sweep__eval_forces(state *st, const model *md, double A, double U, int want_peak,
+                           const state *hint, const double dforce[2])
 {
     const kcs_vehicle *v = md->v;
     const double a = fabs(A), sg = A < 0.0 ? -1.0 : 1.0;
@@ -189,33 +190,9 @@ static int eval_forces(state *st, const model *md, double A, double U, int want_
     return rc;
 }
 
-/* The state with Fx_f delta: a fixed point in delta (contraction Fx_f dE/dY, a few %). */
-static int eval_near(state *st, const model *md, double A, double U, int want_peak,
-                     const state *hint)
-{
-    double df[2] = {0.0, 0.0};
-    int rc = eval_forces(st, md, A, U, want_peak, hint, df);
-    if (md->tx.fxf == 0.0)
-        return rc;
-    const double a = fabs(A), sg = A < 0.0 ? -1.0 : 1.0;
-    /* delta toward the turn of A; a held (left-turn) curvature keeps its sign through A = 0 */
-    const double lk = md->tx.kappa_hold >= 0.0 ? sg * md->L * md->tx.kappa_hold
-                      : U > 0.0 ? md->L * a / (U * U) : 0.0;
-    double delta = 0.0;
-    for (int it = 0; it < 60 && rc == KCS_OK; it++) {
-        const double dn = lk + sg * (st->ax[0].eff - st->ax[1].eff);
-        if (it > 0 && fabs(dn - delta) <= 1e-15 * fabs(dn) + 1e-300)
-            break;
-        delta = dn;
-        kcs_sweep__ax_forces(df, &md->tx, delta);
-        rc = eval_forces(st, md, A, U, want_peak, hint, df);
-    }
-    return rc;
-}
-
 static int eval(state *st, const model *md, double A, double U, int want_peak)
 {
-    return eval_near(st, md, A, U, want_peak, NULL);
+    return kcs_sweep__eval_near(st, md, A, U, want_peak, NULL);
 }
 
 void kcs_sweep__setup(model *md, const kcs_vehicle *v)
@@ -325,7 +302,7 @@ static int eff_diff(double *out, double ef_er[2], const model *md, const path *p
         if (rc)
             return rc;
     }
-    rc = eval_near(&st, md, A, U, 0, hint);
+    rc = kcs_sweep__eval_near(&st, md, A, U, 0, hint);
     if (rc)
         return rc;
     if (ef_er) {
@@ -443,7 +420,7 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
      * of the distance d to it, so the differences converge only for h << d: the step
      * shrinks until A + 16 h exists (h <= d/16). */
     state probe;
-    for (int k = 0; k < 30 && eval_near(&probe, &held, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
+    for (int k = 0; k < 30 && kcs_sweep__eval_near(&probe, &held, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
         h *= 0.25;
     double num[3];
     rc = slopes(num, &held, p, A, U, h, U, &st);

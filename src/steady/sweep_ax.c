@@ -54,3 +54,165 @@ double kcs_sweep__ax_rack_force(const sweep_ax *s, double yf)
     /* Both front wheels' moments dmz yf/2 on the rack, as a force at the trail arm. */
     return s->arm > 0.0 ? yf + s->dmz[0] * yf / s->arm : yf;
 }
+
+/*
+ * The steer delta of Fx_f delta is a fixed point, delta = G(delta) = L kappa + e_f - e_r at
+ * the axle forces it leaves. Under power (Fx_f > 0) a larger delta takes force off the
+ * front tyres and puts it on the rear, so e_f falls and e_r rises: h(delta) = delta -
+ * G(delta) increases, and the turn exists exactly when h has a root on the steers where
+ * both axles can give their force. Below that range the front saturates, above it the
+ * rear. Close to the limit G falls steeply (the front slip grows without bound toward the
+ * peak), so the plain iteration from delta = 0 leaves the range or oscillates: there the
+ * root is bracketed and found by regula falsi (Illinois), bisecting next to a saturated
+ * end. Braking (Fx_f < 0) raises G with delta and the iteration from 0 climbs to the
+ * first root from below, so it alone is used.
+ */
+typedef struct ax_end {
+    double d, h;            ///< steer, h(delta) (-inf/+inf: the front/rear saturates)
+    int given;
+} ax_end;
+
+typedef struct ax_solve {
+    state *st;
+    const model *md;
+    double A, U, lk, sg;
+    int want_peak;
+    const state *hint;
+    int rc;                 ///< of the last trial
+    double g;               ///< G(delta) of the last feasible trial
+} ax_solve;
+
+/* The state at @p d: 0 with *h set, -1 (front saturated), +1 (rear saturated), 2 no turn
+ * at any delta (a wheel lifts, a tyre or the steering fails). */
+static int ax_trial(ax_solve *q, double d, double *h)
+{
+    double df[2];
+    kcs_sweep__ax_forces(df, &q->md->tx, d);
+    q->rc = kcs_sweep__eval_forces(q->st, q->md, q->A, q->U, q->want_peak, q->hint, df);
+    q->st->delta = d;
+    if (q->rc == KCS_OK) {
+        q->g = q->lk + q->sg * (q->st->ax[0].eff - q->st->ax[1].eff);
+        *h = d - q->g;
+        return 0;
+    }
+    const int f = q->st->ax[0].fail, r = q->st->ax[1].fail;
+    if (q->rc != KCS_EINFEASIBLE || q->md->tx.fxf <= 0.0)
+        return 2;
+    if (f == AXLE_SATURATED && r == AXLE_OK)
+        return -1;
+    if (r == AXLE_SATURATED && f == AXLE_OK && q->md->tx.kr > 0.0)
+        return 1;
+    return 2;
+}
+
+static void ax_keep(ax_end *lo, ax_end *hi, double d, double h, int side)
+{
+    ax_end *e = side < 0 || (side == 0 && h < 0.0) ? lo : hi;
+    e->d = d;
+    e->h = side < 0 ? -(double)INFINITY : side > 0 ? (double)INFINITY : h;
+    e->given = 1;
+}
+
+static int ax_converged(double d, double h)
+{
+    return fabs(h) <= 1e-15 * fabs(d - h) + 1e-300; /* today's |G(d) - d| <= 1e-15 |G(d)| */
+}
+
+/* Bracket and solve h(delta) = 0 from what the iteration found (Fx_f > 0). */
+static int ax_bracket(ax_solve *q, ax_end lo, ax_end hi)
+{
+    double h;
+    for (int k = 0, side; !lo.given && k < 60; k++) {
+        const double d = hi.d - 1e-3 * (1.0 + fabs(hi.d)) * ldexp(1.0, k);
+        if ((side = ax_trial(q, d, &h)) == 2)
+            return q->rc;
+        if (side == 0 && ax_converged(d, h))
+            return KCS_OK;
+        ax_keep(&lo, &hi, d, h, side);
+    }
+    for (int k = 0, side; !hi.given && k < 60; k++) {
+        const double d = lo.d + 1e-3 * (1.0 + fabs(lo.d)) * ldexp(1.0, k);
+        if ((side = ax_trial(q, d, &h)) == 2)
+            return q->rc;
+        if (side == 0 && ax_converged(d, h))
+            return KCS_OK;
+        ax_keep(&lo, &hi, d, h, side);
+    }
+    if (!lo.given || !hi.given)
+        return KCS_EINFEASIBLE;
+    int last = 0;
+    for (int it = 0; it < 400; it++) {
+        if (!(hi.d - lo.d > 1e-15 * fmax(fabs(lo.d), fabs(hi.d)) + 1e-300))
+            break;
+        double d = 0.5 * (lo.d + hi.d);
+        if (isfinite(lo.h) && isfinite(hi.h)) {
+            const double rf = lo.d - lo.h * (hi.d - lo.d) / (hi.h - lo.h);
+            if (rf > lo.d && rf < hi.d)
+                d = rf;
+        }
+        const int side = ax_trial(q, d, &h);
+        if (side == 2)
+            return q->rc;
+        if (side == 0 && ax_converged(d, h))
+            return KCS_OK;
+        const int now = side < 0 || (side == 0 && h < 0.0) ? -1 : 1;
+        ax_keep(&lo, &hi, d, h, side);
+        /* Illinois: the end kept twice in a row has its h halved */
+        if (now == last && now < 0 && isfinite(hi.h))
+            hi.h *= 0.5;
+        else if (now == last && now > 0 && isfinite(lo.h))
+            lo.h *= 0.5;
+        last = now;
+    }
+    /* Collapsed next to the front's saturation: the slip there grows like the root of the
+     * distance to it, so h of the state beside it is known to sqrt(eps) only. The turn
+     * exists when h <= 0 at the boundary itself, with the front slip at its peak (the
+     * failed front is not mirrored: magnitudes). */
+    if (!isfinite(lo.h) && isfinite(hi.h)) {
+        ax_trial(q, lo.d, &h);
+        const axle_state *f = &q->st->ax[0];
+        const double gb = q->lk + (f->peak_slip + f->steer) - q->sg * q->st->ax[1].eff;
+        if (!(lo.d - gb <= 0.0))
+            return KCS_EINFEASIBLE;
+        return ax_trial(q, hi.d, &h) == 0 ? KCS_OK : q->rc;
+    }
+    /* Onto the rear's saturation: no steer gives the turn, the state there says so. Onto a
+     * sign change between two states: the root, to rounding. */
+    const ax_end *e = !isfinite(hi.h) ? &hi : fabs(lo.h) <= fabs(hi.h) ? &lo : &hi;
+    const int side = ax_trial(q, e->d, &h);
+    return side == 0 ? KCS_OK : side == 2 ? q->rc : KCS_EINFEASIBLE;
+}
+
+int kcs_sweep__eval_near(state *st, const model *md, double A, double U, int want_peak,
+                         const state *hint)
+{
+    if (md->tx.fxf == 0.0) {
+        const double df[2] = {0.0, 0.0};
+        st->delta = 0.0;
+        return kcs_sweep__eval_forces(st, md, A, U, want_peak, hint, df);
+    }
+    const double a = fabs(A), sg = A < 0.0 ? -1.0 : 1.0;
+    /* delta toward the turn of A; a held (left-turn) curvature keeps its sign through A = 0 */
+    const double lk = md->tx.kappa_hold >= 0.0 ? sg * md->L * md->tx.kappa_hold
+                      : U > 0.0 ? md->L * a / (U * U) : 0.0;
+    ax_solve q = {st, md, A, U, lk, sg, want_peak, hint, KCS_OK, 0.0};
+    ax_end lo = {0.0, 0.0, 0}, hi = {0.0, 0.0, 0};
+    /* The iteration from delta = 0: where it converges, the root (h is monotone). */
+    double delta = 0.0, h;
+    int side = ax_trial(&q, 0.0, &h);
+    for (int it = 0; it < 60; it++) {
+        if (side != 0)
+            break;
+        ax_keep(&lo, &hi, delta, h, 0);
+        const double dn = q.g;
+        if (it > 0 && fabs(dn - delta) <= 1e-15 * fabs(dn) + 1e-300)
+            return KCS_OK;
+        delta = dn;
+        side = ax_trial(&q, delta, &h);
+    }
+    if (md->tx.fxf < 0.0 || side == 2)
+        return q.rc; /* braking: the iteration's own result, as before */
+    if (side != 0)
+        ax_keep(&lo, &hi, delta, h, side);
+    return ax_bracket(&q, lo, hi);
+}

@@ -64,6 +64,7 @@ typedef struct axle_state {
     double mz[2];           ///< aligning moment per wheel (kcsteer sign: resists the turn)
     double steer, camber, slip, eff;
     double ct, xlt, peak;
+    double peak_slip;       ///< |slip| at the axle's peak, set when it saturates
     double target;          ///< |F A + camber thrust|: what the tyres must give
     double a_abs;           ///< |A| of this state
     int fail;               ///< AXLE_*
@@ -71,6 +72,7 @@ typedef struct axle_state {
 
 typedef struct state {
     double roll;
+    double delta;           ///< road-wheel steer of Fx_f delta (magnitude toward the turn), rad
     axle_state ax[2];
     kcs_steering_point sp;
 } state;
@@ -81,6 +83,15 @@ void kcs_sweep__setup(model *md, const kcs_vehicle *v);
 /** The steady state at ay @p A and speed @p U: KCS_OK, KCS_EINFEASIBLE (an axle's fail
  *  is set) or KCS_ENUMERIC. */
 int kcs_sweep__eval(state *st, const model *md, double A, double U);
+
+/** The state at @p A and @p U with axle-force offsets @p dforce (no Fx_f delta fixed point):
+ *  KCS_OK, KCS_EINFEASIBLE (an axle's fail is set) or KCS_ENUMERIC (sweep.c). */
+int kcs_sweep__eval_forces(state *st, const model *md, double A, double U, int want_peak,
+                           const state *hint, const double dforce[2]);
+/** The state with Fx_f delta at its converged steer (sweep_ax.c): the codes of
+ *  kcs_sweep__eval_forces(); KCS_EINFEASIBLE when no steer gives a steady turn. */
+int kcs_sweep__eval_near(state *st, const model *md, double A, double U, int want_peak,
+                         const state *hint);
 
 /* sweep_tyres.c */
 /** Camber stiffness of one tyre at load @p fz. */

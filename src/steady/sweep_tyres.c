@@ -228,6 +228,7 @@ void kcs_sweep__axle_tyres(axle_state *s, const tyre_model *t, double lambda, in
             double apeak = mf_axle_peak(w, plo, phi);
             if (target > mf_sum(w, apeak, &d)) {
                 s->fail = AXLE_SATURATED;
+                s->peak_slip = apeak;
                 return;
             }
             lo = plo;

@@ -135,20 +135,64 @@ with tempfile.TemporaryDirectory() as tmp:
            f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
            "drive: {layout: FWD, RWD or AWD} to the design\n")
 
-    # gg --ax: the limit ay at ax = 0.2 g, FWD: the front needs m_f ay and has the peak of
-    # its curve scaled by the ellipse, g_f mu W_f' = sqrt((mu W_f')^2 - Fx^2) with
-    # W_f' = m g b/L - m ax h/L (mu 1, no lateral transfer without tracks). The limit is
-    # where the turn exists before the tractive force's lateral part Fx_f delta is added
-    # (docs/traction.md, "The g-g diagram").
+    # gg --ax: the limit ay at ax = 0.2 g, FWD, with the tractive force's lateral part
+    # counted at the converged steer. No trails, so k_f = 1, k_r = 0: the front tyres give
+    # m_f ay - Fx delta and have at most the peak of their curve scaled by the ellipse,
+    # g_f mu W_f' = sqrt((mu W_f')^2 - Fx^2), W_f' = m g b/L - m ax h/L (mu 1, no lateral
+    # transfer without tracks), reached at the peak slip tan(pi/(2C))/B of the Magic
+    # Formula D sin(C atan(B alpha)), B = C_alpha/(C D) = (0.2/deg)/1.3. At 100 km/h delta
+    # = L ay/U^2 + alpha_f - alpha_r, alpha_r from m_r ay = mu W_r' sin(C atan(B alpha_r)).
+    # The limit solves m_f ay - Fx (L ay/U^2 + alpha_peak - alpha_r(ay)) = g_f mu W_f'
+    # (bisected here); the rear would hold up to mu W_r'/m_r. Without the lateral part
+    # (delta = 0: the model before) it was sqrt(W_f'^2 - Fx^2)/m_f = 0.8029 g.
+    wf2 = m * G * b / L - m * ax * h / L
+    wr2 = m * G * a / L + m * ax * h / L
+    gf2 = math.sqrt(1 - (m * ax / wf2) ** 2)
+    bmf = 0.2 * 180 / math.pi / 1.3
+    apk = math.tan(math.pi / 2.6) / bmf
+    U = 100 / 3.6
+
+    def front_margin(ay):
+        alpha_r = math.tan(math.asin((m * a / L) * ay / wr2) / 1.3) / bmf
+        return (m * b / L) * ay - m * ax * (L * ay / U ** 2 + apk - alpha_r) - gf2 * wf2
+
+    lo_ay, hi_ay = 0.5 * G, wr2 / (m * a / L)
+    for _ in range(200):
+        mid = 0.5 * (lo_ay + hi_ay)
+        lo_ay, hi_ay = (mid, hi_ay) if front_margin(mid) < 0 else (lo_ay, mid)
+    want_lim = lo_ay / G
     rc, out, e = run("gg", mft, "--directions", "4", "--ax", "0.2", "--format", "json")
     lim = json.loads(out).get("limit", {}) if rc == 0 else {}
-    wf2 = m * G * b / L - m * ax * h / L
-    ay_front = math.sqrt(wf2 ** 2 - (m * ax) ** 2) / (m * b / L) / G
-    ay_rear = (m * G * a / L + m * ax * h / L) / (m * a / L) / G
-    check("gg --ax: limit ay by hand, the driven front saturates",
-          abs(lim.get("ay_g", 0) - min(ay_front, ay_rear)) < 1e-9
+    check("gg --ax: limit ay with Fx_f delta at the converged steer, by an independent solve",
+          abs(lim.get("ay_g", 0) - want_lim) < 1e-9 and want_lim > 0.85
           and lim.get("limiting_axle") == "front" and lim.get("limit_behaviour") == "plough",
-          f"{lim} vs {ay_front}, {ay_rear}")
+          f"{lim} vs {want_lim}")
+    rc, out, e = run("sweep", mft, "--ax", "0.2", "--test", "constant-speed", "--speed", "100km/h",
+                     "--step", "0.05", "--ay-max", "1.5", "--format", "json")
+    sw = json.loads(out) if rc == 0 else {}
+    pts = sw.get("points", [])
+    check("sweep --ax: the same limit and axle", rc == 0
+          and abs(sw["summary"].get("limit_ay_g", 0) - want_lim) < 1e-9
+          and sw["summary"].get("limiting_axle") == "front", out[-400:] + e)
+    # The last point before the limit (0.85 g) is past where the turn exists with delta = 0
+    # (0.8029 g): its steer solves delta = L ay/U^2 + alpha_f - alpha_r with the front
+    # giving m_f ay - Fx delta (alpha_f on the rising branch, bisected here).
+    ay85 = 0.85 * G
+    alpha_r85 = math.tan(math.asin((m * a / L) * ay85 / wr2) / 1.3) / bmf
+
+    def steer_gap(d):
+        y = ((m * b / L) * ay85 - m * ax * d) / (gf2 * wf2)
+        alpha_f = math.tan(math.asin(y) / 1.3) / bmf if y < 1 else apk
+        return d - (L * ay85 / U ** 2 + alpha_f - alpha_r85)
+
+    dlo, dhi = ((m * b / L) * ay85 - gf2 * wf2) / (m * ax), 0.5
+    for _ in range(200):
+        mid = 0.5 * (dlo + dhi)
+        dlo, dhi = (mid, dhi) if steer_gap(mid) < 0 else (dlo, mid)
+    p85 = [p for p in pts if abs(p.get("ay_g", 0) - 0.85) < 1e-12]
+    check("sweep --ax 0.2 at 0.85 g (beyond the old limit): the steer of an independent solve",
+          len(p85) == 1 and abs(p85[0]["steer_deg"] - math.degrees(dlo)) < 1e-7,
+          f"{p85} vs {math.degrees(dlo)}")
 
     # AWD: the split shares Fx; with 40 % front the combined_slip row is in both axles.
     awd = os.path.join(tmp, "awd.yaml")
