@@ -53,6 +53,9 @@ typedef enum kcs_traction_row {
     KCS_TROW_COMBINED_SLIP,                  ///< friction-ellipse loss of cornering stiffness
     KCS_TROW_TRACTIVE_ALIGNING,              ///< Fx on the laterally displaced contact patch
     KCS_TROW_TRACTIVE_LATERAL,               ///< Fx delta: lateral component on steered wheels
+    KCS_TROW_TORQUE_STEER,                   ///< FWD torque steer from unequal driveshafts (front;
+                                             ///< listed only where it applies:
+                                             ///< kcs_traction_row_count())
     KCS_TROW_COUNT
 } kcs_traction_row;
 
@@ -95,8 +98,8 @@ typedef struct kcs_budget {
     double traction_rear[KCS_TROW_COUNT];  ///< rows of Dr, in dr
     /* FWD torque steer (drive.driveshaft given and ax > 0 on a driven front axle;
      * docs/traction.md "Torque steer"); all 0 otherwise. */
-    int torque_steer_given;                ///< 1 when the row and the pull were computed
-    double torque_steer_rad_per_mps2;      ///< d(steer out of the turn)/d ay, in df
+    int torque_steer_given;                ///< 1 when the row (traction_front[KCS_TROW_TORQUE_STEER])
+                                           ///< and the pull were computed
     double torque_steer_pull_rad;          ///< road-wheel angle at ay = 0, wheel held; + left
     double torque_steer_pull_torque_nm;    ///< steering-wheel torque holding it; NaN if unknown
 } kcs_budget;

@@ -12,6 +12,8 @@
  *                               aligning-torque compliances (and the steering, front)
  *   tractive_lateral            Fx_f delta adds to the front lateral force: at constant
  *                               radius K = K''/(1 + Fx_f (k_f c_f + k_r c_r))
+ *   torque_steer                (front) the driveshafts' moment about the kingpins as it
+ *                               changes with roll: joins Df before the division above
  */
 #ifndef KCSTEER_TRACTION_H
 #define KCSTEER_TRACTION_H
@@ -25,6 +27,13 @@
 
 /** Row name as used in JSON ("combined_slip"); static storage. */
 KCS_API const char *kcs_traction_row_name(kcs_traction_row row);
+
+/**
+ * The number of traction rows a budget of @p v at @p ax_mps2 lists: KCS_TROW_COUNT when the
+ * torque-steer row applies (drive.driveshaft given and ax > 0 with a driven front axle),
+ * else KCS_TROW_TORQUE_STEER (the row is then 0). 0 at ax = 0 (no traction rows).
+ */
+KCS_API int kcs_traction_row_count(const kcs_vehicle *v, double ax_mps2);
 
 /** "FWD", "RWD", "AWD" or "none"; static storage. */
 KCS_API const char *kcs_drive_layout_name(kcs_drive_layout layout);

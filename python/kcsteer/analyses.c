@@ -95,7 +95,9 @@ static PyObject *budget_dict(const kcs_budget *b, const kcs_vehicle *v)
               kcs_py_set(d, "terms", terms_list(b->front, b->rear, KCS_ROW_COUNT, row_name)) ||
               kcs_py_set(d, "traction_terms",
                          b->longitudinal_accel_mps2 != 0.0
-                             ? terms_list(b->traction_front, b->traction_rear, KCS_TROW_COUNT, trow_name)
+                             ? terms_list(b->traction_front, b->traction_rear,
+                                          kcs_traction_row_count(v, b->longitudinal_accel_mps2),
+                                          trow_name)
                              : PyList_New(0));
     if (bad)
         Py_CLEAR(d);

@@ -236,7 +236,7 @@ int cmd_gg(int argc, char **argv);
 /** Parse --ax VAL (g by default, -1.5 g to 1.5 g) into *ax (m/s^2); -1 on a usage error. */
 int cli_parse_ax(double *ax_mps2, const char *cmd, const char *val);
 /** The traction rows of @p b (ax != 0) as text rows of the budget table. */
-void cli_traction_rows_text(FILE *f, const kcs_budget *b);
+void cli_traction_rows_text(FILE *f, const kcs_vehicle *v, const kcs_budget *b);
 /** The traction rows and the drive state as JSON members of the budget object. */
 void cli_traction_rows_json(json *j, const kcs_vehicle *v, const kcs_budget *b);
 int cmd_identify(int argc, char **argv);

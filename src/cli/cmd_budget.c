@@ -78,10 +78,7 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
                 fr - rr);
     }
     if (b->longitudinal_accel_mps2 != 0.0)
-        cli_traction_rows_text(f, b);
-    if (b->torque_steer_given)
-        fprintf(f, "%-24s %12.4f %12.4f %14.4f\n", "torque_steer",
-                DEG_PER_G(b->torque_steer_rad_per_mps2), 0.0, DEG_PER_G(b->torque_steer_rad_per_mps2));
+        cli_traction_rows_text(f, v, b);
     fprintf(f, "%-24s %12.4f %12.4f %14.4f\n\n", "total (Df, Dr, K)", DEG_PER_G(b->df_rad_per_mps2),
             DEG_PER_G(b->dr_rad_per_mps2), DEG_PER_G(b->k_rad_per_mps2));
     double L = kcs_vehicle_wheelbase(v);
@@ -160,7 +157,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     if (b->torque_steer_given) {
         json_key(&j, "torque_steer");
         json_begin_object(&j);
-        json_kv_num(&j, "front_deg_per_g", DEG_PER_G(b->torque_steer_rad_per_mps2));
+        json_kv_num(&j, "front_deg_per_g", DEG_PER_G(b->traction_front[KCS_TROW_TORQUE_STEER]));
         json_kv_num(&j, "pull_road_wheel_angle_deg", b->torque_steer_pull_rad * RAD2DEG);
         val_json(&j, "pull_steering_wheel_torque_Nm",
                  isfinite(b->torque_steer_pull_torque_nm)
@@ -181,7 +178,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_finish(&j);
 }
 
-static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
+static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_budget *b, const kcs_reconcile *rc)
 {
     fputs("quantity,front,rear,unit\n", f);
     for (int r = 0; r < KCS_ROW_COUNT; r++) {
@@ -191,17 +188,12 @@ static void write_csv(FILE *f, const kcs_budget *b, const kcs_reconcile *rc)
         csv_num(f, DEG_PER_G(b->rear[r]));
         fputs(",deg/g\n", f);
     }
-    for (int r = 0; b->longitudinal_accel_mps2 != 0.0 && r < KCS_TROW_COUNT; r++) {
+    for (int r = 0; r < kcs_traction_row_count(v, b->longitudinal_accel_mps2); r++) {
         fprintf(f, "%s,", kcs_traction_row_name((kcs_traction_row)r));
         csv_num(f, DEG_PER_G(b->traction_front[r]));
         fputc(',', f);
         csv_num(f, DEG_PER_G(b->traction_rear[r]));
         fputs(",deg/g\n", f);
-    }
-    if (b->torque_steer_given) {
-        fputs("torque_steer,", f);
-        csv_num(f, DEG_PER_G(b->torque_steer_rad_per_mps2));
-        fputs(",0,deg/g\n", f);
     }
     fputs("total,", f);
     csv_num(f, DEG_PER_G(b->df_rad_per_mps2));
@@ -246,7 +238,7 @@ static void write_out(FILE *f, const void *ctx)
     if (x->format == FMT_JSON)
         write_json(f, x->d, x->b, x->rc);
     else if (x->format == FMT_CSV)
-        write_csv(f, x->b, x->rc);
+        write_csv(f, kcs_design_vehicle(x->d), x->b, x->rc);
     else
         write_text(f, x->d, x->b, x->rc);
 }

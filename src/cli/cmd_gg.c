@@ -36,9 +36,10 @@ int cli_parse_ax(double *ax, const char *cmd, const char *val)
                            "g", "the range of road-vehicle traction and braking");
 }
 
-void cli_traction_rows_text(FILE *f, const kcs_budget *b)
+void cli_traction_rows_text(FILE *f, const kcs_vehicle *v, const kcs_budget *b)
 {
-    for (int r = 0; r < KCS_TROW_COUNT; r++) {
+    const int n = kcs_traction_row_count(v, b->longitudinal_accel_mps2);
+    for (int r = 0; r < n; r++) {
         double fr = DEG_PER_G(b->traction_front[r]), rr = DEG_PER_G(b->traction_rear[r]);
         fprintf(f, "%-24s %12.4f %12.4f %14.4f\n", kcs_traction_row_name((kcs_traction_row)r),
                 fr, rr, fr - rr);
@@ -51,7 +52,8 @@ void cli_traction_rows_json(json *j, const kcs_vehicle *v, const kcs_budget *b)
     json_kv_str(j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
     json_key(j, "traction_terms");
     json_begin_array(j);
-    for (int r = 0; r < KCS_TROW_COUNT; r++) {
+    const int n = kcs_traction_row_count(v, b->longitudinal_accel_mps2);
+    for (int r = 0; r < n; r++) {
         json_begin_object(j);
         json_kv_str(j, "name", kcs_traction_row_name((kcs_traction_row)r));
         json_kv_num(j, "front_deg_per_g", DEG_PER_G(b->traction_front[r]));

@@ -165,15 +165,19 @@ static void write_traction_text(FILE *f, const kcs_vehicle *v, const kcs_sweep_p
                    "tractive_aligning and tractive_lateral effects are in the residual.\n");
         return;
     }
+    /* torque_steer is a front row: its column follows the front ones where it applies */
+    const int ts = s->n_points && kcs_traction_row_count(v, pts[0].ax_mps2) > KCS_TROW_TORQUE_STEER;
     fprintf(f, "\nTraction rows (deg/g): longitudinal_transfer, combined_slip, tractive_aligning,\n"
-               "tractive_lateral; front then rear\n");
-    fprintf(f, "%6s %8s %8s %8s %8s %8s %8s %8s %8s\n", "ay g", "f lg_tr", "f cb_sl", "f tr_al",
-            "f tr_lt", "r lg_tr", "r cb_sl", "r tr_al", "r tr_lt");
+               "tractive_lateral%s; front then rear\n", ts ? ", torque_steer (front only)" : "");
+    fprintf(f, "%6s %8s %8s %8s %8s", "ay g", "f lg_tr", "f cb_sl", "f tr_al", "f tr_lt");
+    if (ts)
+        fprintf(f, " %8s", "f tq_st");
+    fprintf(f, " %8s %8s %8s %8s\n", "r lg_tr", "r cb_sl", "r tr_al", "r tr_lt");
     for (size_t i = 0; i < s->n_points; i++) {
         const kcs_sweep_point *p = &pts[i];
         fprintf(f, "%6.3f", p->ay_mps2 / MPS2_PER_G);
         for (int a = 0; a < 2; a++)
-            for (int r = 0; r < KCS_TROW_COUNT; r++)
+            for (int r = 0; r < KCS_TROW_TORQUE_STEER + (ts && !a); r++)
                 fprintf(f, " %8.4f", DEG_PER_G((a ? p->traction_rear : p->traction_front)[r]));
         fputc('\n', f);
     }
@@ -313,6 +317,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
     json_kv_num(&j, "ay_max_g", s->ay_max_mps2 / MPS2_PER_G);
     json_kv_num(&j, "ay_step_g", s->ay_step_mps2 / MPS2_PER_G);
     const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
+    const int nt = kcs_traction_row_count(kcs_design_vehicle(d), ax); /* torque_steer: front */
     if (ax != 0.0) {
         json_kv_num(&j, "ax_g", ax / MPS2_PER_G);
         json_kv_str(&j, "drive", kcs_drive_layout_name(kcs_design_vehicle(d)->drive.layout));
@@ -355,7 +360,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
                 snprintf(key, sizeof key, "%s_deg_per_g", kcs_budget_row_name((kcs_budget_row)r));
                 json_kv_num(&j, key, DEG_PER_G(row[r]));
             }
-            for (int r = 0; ax != 0.0 && r < KCS_TROW_COUNT; r++) {
+            for (int r = 0; r < (a ? KCS_TROW_TORQUE_STEER : nt) && ax != 0.0; r++) {
                 char key[64];
                 snprintf(key, sizeof key, "%s_deg_per_g", kcs_traction_row_name((kcs_traction_row)r));
                 json_kv_num(&j, key, DEG_PER_G((a ? p->traction_rear : p->traction_front)[r]));
@@ -370,7 +375,8 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
     json_finish(&j);
 }
 
-static void write_csv(FILE *f, const kcs_sweep_point *pts, const kcs_sweep_summary *s)
+static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_sweep_point *pts,
+                      const kcs_sweep_summary *s)
 {
     for (size_t c = 0; c < NCOLS; c++)
         fprintf(f, "%s%s", c ? "," : "", columns[c].name);
@@ -378,8 +384,9 @@ static void write_csv(FILE *f, const kcs_sweep_point *pts, const kcs_sweep_summa
         for (int r = 0; r < KCS_ROW_COUNT; r++)
             fprintf(f, ",%s_%s_deg_per_g", a ? "rear" : "front", kcs_budget_row_name((kcs_budget_row)r));
     const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
+    const int nt = kcs_traction_row_count(v, ax); /* torque_steer: a front column */
     for (int a = 0; ax != 0.0 && a < 2; a++)
-        for (int r = 0; r < KCS_TROW_COUNT; r++)
+        for (int r = 0; r < (a ? KCS_TROW_TORQUE_STEER : nt); r++)
             fprintf(f, ",%s_%s_deg_per_g", a ? "rear" : "front",
                     kcs_traction_row_name((kcs_traction_row)r));
     fputc('\n', f);
@@ -396,7 +403,7 @@ static void write_csv(FILE *f, const kcs_sweep_point *pts, const kcs_sweep_summa
                 csv_num(f, DEG_PER_G((a ? p->rear : p->front)[r]));
             }
         for (int a = 0; ax != 0.0 && a < 2; a++)
-            for (int r = 0; r < KCS_TROW_COUNT; r++) {
+            for (int r = 0; r < (a ? KCS_TROW_TORQUE_STEER : nt); r++) {
                 fputc(',', f);
                 csv_num(f, DEG_PER_G((a ? p->traction_rear : p->traction_front)[r]));
             }
@@ -418,7 +425,7 @@ static void write_out(FILE *f, const void *ctx)
     if (x->format == FMT_JSON) {
         write_json(f, x->d, x->pts, x->s);
     } else if (x->format == FMT_CSV) {
-        write_csv(f, x->pts, x->s); /* why it stopped has no column: stderr */
+        write_csv(f, kcs_design_vehicle(x->d), x->pts, x->s); /* why it stopped has no column: stderr */
         fprintf(stderr, "kcsteer sweep: %s: %s\n", kcs_sweep_stop_name(x->s->stop), x->s->message);
     } else {
         write_text(f, x->d, x->pts, x->s);

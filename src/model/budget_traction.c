@@ -20,11 +20,23 @@ static const char *const trow_names[KCS_TROW_COUNT] = {
     "combined_slip",
     "tractive_aligning",
     "tractive_lateral",
+    "torque_steer",
 };
 
 const char *kcs_traction_row_name(kcs_traction_row row)
 {
     return (unsigned)row < KCS_TROW_COUNT ? trow_names[row] : "unknown";
+}
+
+int kcs_traction_row_count(const kcs_vehicle *v, double ax)
+{
+    if (ax == 0.0)
+        return 0;
+    const kcs_drive *d = &v->drive;
+    const int front_driven = d->layout == KCS_DRIVE_FWD ||
+                             (d->layout == KCS_DRIVE_AWD && d->front_torque_share > 0.0);
+    return ax > 0.0 && front_driven && d->shaft_length_left_m > 0.0 ? KCS_TROW_COUNT
+                                                                    : KCS_TROW_TORQUE_STEER;
 }
 
 const char *kcs_drive_layout_name(kcs_drive_layout layout)
@@ -238,9 +250,7 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
     }
     out->torque_steer_given = 1;
     out->torque_steer_pull_rad = -steer; /* + left: m0 > 0 steers to the right */
-    const double row = dm * (tf->mz_steer + tf->w.cgam * tf->mz_camber / cc);
-    out->torque_steer_rad_per_mps2 = row;
-    return row;
+    return dm * (tf->mz_steer + tf->w.cgam * tf->mz_camber / cc);
 }
 
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
@@ -261,7 +271,7 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
     const double w0[2] = {m * g * v->b_m / L, m * g * v->a_m / L};
     const kcs_axle *axes[2] = {&v->front, &v->rear};
     double *rows[2] = {out->traction_front, out->traction_rear};
-    double d[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2}, c[2], ts_row = 0.0;
+    double d[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2}, c[2];
     for (int i = 0; i < 2; i++) {
         const axle_work *w = &t[i].w;
         double *r = rows[i];
@@ -278,16 +288,15 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
         for (int k = 0; k < KCS_TROW_TRACTIVE_LATERAL; k++)
             d[i] += r[k];
         if (i == 0)
-            ts_row = torque_steer(out, v, &t[0], cc, ts.fx_n[0]);
+            d[0] += r[KCS_TROW_TORQUE_STEER] = torque_steer(out, v, &t[0], cc, ts.fx_n[0]);
     }
-    d[0] += ts_row;
     /* Fx_f delta acts at the front axle: the tyres give F_f A - kf T, the rear F_r A + kr T. */
     const double kf = (L + pr) / (L + pr - pf), kr = pf / (L + pr - pf);
     const double fxf = ts.fx_n[0];
     const double k = (d[0] - d[1]) / (1.0 + fxf * (kf * c[0] + kr * c[1]));
     out->traction_front[KCS_TROW_TRACTIVE_LATERAL] = -c[0] * kf * fxf * k;
     out->traction_rear[KCS_TROW_TRACTIVE_LATERAL] = c[1] * kr * fxf * k;
-    double sums[2] = {out->df_rad_per_mps2 + ts_row, out->dr_rad_per_mps2};
+    double sums[2] = {out->df_rad_per_mps2, out->dr_rad_per_mps2};
     for (int i = 0; i < 2; i++)
         for (int r = 0; r < KCS_TROW_COUNT; r++)
             sums[i] += rows[i][r];

@@ -43,20 +43,24 @@ static void rows_table(rdoc *d, const kcs_vehicle *v, const double ax[ROWS_AX], 
     }
     const int cols = 1 + 2 * n;
     rdoc_table_begin(d, cols, head);
-    for (int r = 0; r <= KCS_TROW_COUNT + 1; r++) {
+    int nr = 0; /* the torque-steer row where any column has it */
+    for (int k = 0; k < n; k++)
+        if (kcs_traction_row_count(v, ax[k]) > nr)
+            nr = kcs_traction_row_count(v, ax[k]);
+    for (int r = 0; r <= nr + 1; r++) {
         const char *cell[1 + 2 * ROWS_AX];
-        if (r < KCS_TROW_COUNT) /* in words; `kcsteer budget --ax` keeps the keys */
+        if (r < nr) /* in words; `kcsteer budget --ax` keeps the keys */
             kcs_report__key_label(cells[0], sizeof cells[0], kcs_traction_row_name((kcs_traction_row)r));
         else
             snprintf(cells[0], sizeof cells[0], "%s",
-                     r == KCS_TROW_COUNT ? "Df, Dr (all rows)" : "reconciliation residual");
+                     r == nr ? "Df, Dr (all rows)" : "reconciliation residual");
         cell[0] = cells[0];
         for (int k = 0; k < n; k++) {
             double f = NAN, rr = NAN;
-            if (ok[k] && r < KCS_TROW_COUNT) {
+            if (ok[k] && r < nr) {
                 f = b[k].traction_front[r] * U_DEG_G;
                 rr = b[k].traction_rear[r] * U_DEG_G;
-            } else if (ok[k] && r == KCS_TROW_COUNT) {
+            } else if (ok[k] && r == nr) {
                 f = b[k].df_rad_per_mps2 * U_DEG_G;
                 rr = b[k].dr_rad_per_mps2 * U_DEG_G;
             } else if (ok[k]) {

@@ -239,6 +239,43 @@ with tempfile.TemporaryDirectory() as tmp:
           rc == 0 and line == [f"torque-steer pull            {M / kss / D:.4f} deg road-wheel "
                                "angle to the right with the steering wheel held straight; "
                                f"holding torque {M / 16:.3f} N*m"], out + e)
+    # torque_steer is a listed front row: the JSON terms and traction terms then sum to Df
+    # and Dr, as every other row does (it was in Df without being listed).
+    rc, out, e = run("budget", shaft, "--ax", "0.2", "--format", "json")
+    j = json.loads(out) if rc == 0 else {}
+    rows = j.get("terms", []) + j.get("traction_terms", [])
+    tsr = [t for t in j.get("traction_terms", []) if t["name"] == "torque_steer"]
+    check("torque_steer listed in the budget's traction terms (JSON), front only, by hand",
+          len(tsr) == 1 and abs(tsr[0]["front_deg_per_g"] - dm / kss / D * G) < 1e-9
+          and tsr[0]["rear_deg_per_g"] == 0, out + e)
+    check("the listed rows sum to Df and Dr with torque steer (JSON)", rc == 0
+          and abs(sum(t["front_deg_per_g"] for t in rows) - j["Df_deg_per_g"]) < 1e-9
+          and abs(sum(t["rear_deg_per_g"] for t in rows) - j["Dr_deg_per_g"]) < 1e-9, out + e)
+    rc, out, e = run("budget", shaft, "--ax", "0.2", "--format", "csv")
+    csvrows = {l.split(",")[0]: l.split(",") for l in out.splitlines()}
+    check("torque_steer row in the budget CSV with its unit",
+          rc == 0 and csvrows.get("torque_steer", [""])[-1] == "deg/g"
+          and abs(float(csvrows["torque_steer"][1]) - dm / kss / D * G) < 1e-9, out + e)
+    rc, out, e = run("sweep", shaft, "--ax", "0.2", "--step", "0.1", "--ay-max", "0.3",
+                     "--format", "json")
+    pts = json.loads(out)["points"] if rc == 0 else []
+    sums_ok = len(pts) == 4
+    for p in pts:
+        fr, rr = p["budget"]["front"], p["budget"]["rear"]
+        sums_ok = sums_ok and "torque_steer_deg_per_g" in fr and "torque_steer_deg_per_g" not in rr \
+            and abs(sum(fr.values()) - p["Df_deg_per_g"]) < 1e-9 \
+            and abs(sum(rr.values()) - p["Dr_deg_per_g"]) < 1e-9
+    check("sweep --ax: torque_steer listed at each point (front), rows sum to Df and Dr",
+          sums_ok and pts[0]["budget"]["front"]["torque_steer_deg_per_g"] < 0, out[-300:] + e)
+    rc, out, e = run("sweep", shaft, "--ax", "0.2", "--step", "0.1", "--ay-max", "0.3",
+                     "--format", "csv")
+    head = out.splitlines()[0].split(",") if rc == 0 else []
+    check("sweep --ax CSV: a front_torque_steer_deg_per_g column, no rear one",
+          "front_torque_steer_deg_per_g" in head and "rear_torque_steer_deg_per_g" not in head, e)
+    rc, out, e = run("sweep", shaft, "--ax", "-0.2", "--step", "0.1", "--ay-max", "0.3",
+                     "--format", "csv")
+    check("sweep braking: no torque_steer column (the row applies under power only)",
+          rc == 0 and "front_torque_steer_deg_per_g" not in out.splitlines()[0].split(","), e)
     for args in (["--ax", "0"], ["--ax", "-0.2"], []):
         rc, out, e = run("budget", shaft, *args)
         check(f"no torque steer row or pull at {args or 'no --ax'}",

@@ -418,8 +418,8 @@ static void test_torque_steer_by_hand(void)
     kcs_error e;
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
     CHECK(b.torque_steer_given);
-    CHECK_REL(b.torque_steer_rad_per_mps2, row, 1e-12);
-    CHECK_REL(b.torque_steer_rad_per_mps2 * U_DEG_G, -0.13872, 1e-4); /* the numbers above */
+    CHECK_REL(b.traction_front[KCS_TROW_TORQUE_STEER], row, 1e-12);
+    CHECK_REL(b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, -0.13872, 1e-4); /* the numbers above */
     CHECK_REL(b.torque_steer_pull_rad, -m0 / kss, 1e-9);
     CHECK_REL(b.torque_steer_pull_rad / DEG, -0.04917, 1e-3);
     CHECK_REL(b.torque_steer_pull_torque_nm, m0 / 16.0, 1e-9);
@@ -428,7 +428,7 @@ static void test_torque_steer_by_hand(void)
     kcs_vehicle plain = v;
     plain.drive.shaft_length_left_m = plain.drive.shaft_length_right_m = 0.0;
     CHECK_OK(kcs_budget_compute_ax(&b0, &plain, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
-    CHECK(!b0.torque_steer_given && b0.torque_steer_rad_per_mps2 == 0.0);
+    CHECK(!b0.torque_steer_given && b0.traction_front[KCS_TROW_TORQUE_STEER] == 0.0);
     const double wf = 1000.0 * G * 1.15 / 2.5 - 1000.0 * ax * 0.5 / 2.5;
     const double gf = sqrt(1.0 - (fx / wf) * (fx / wf));
     const double S = fx * (1.0 / (53000.0 * gf) + 0.02 / kss);
@@ -455,12 +455,12 @@ static void test_torque_steer_signs(void)
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
     CHECK_ABS(b.torque_steer_pull_rad, 0.0, 1e-15);
     /* Equal shafts still steer in roll: both angles move the same way in the moment. */
-    CHECK(b.torque_steer_rad_per_mps2 < 0.0);
+    CHECK(b.traction_front[KCS_TROW_TORQUE_STEER] < 0.0);
     v = shaft_vehicle(3.0, 7.0);
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
-    CHECK(!b.torque_steer_given && b.torque_steer_rad_per_mps2 == 0.0 && b.torque_steer_pull_rad == 0.0);
+    CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0 && b.torque_steer_pull_rad == 0.0);
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, -0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
-    CHECK(!b.torque_steer_given && b.torque_steer_rad_per_mps2 == 0.0);
+    CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0);
 }
 
 /* The sedan with driveshafts, in the turn: the rows at the solve's operating point (the
@@ -486,8 +486,8 @@ static void test_torque_steer_reconcile_sedan(void)
         CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, 0.2 * G, t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
         CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
         kcst_note("ay %.1f g: torque steer %.4f deg/g, residual %.3g", ay / G,
-                  b.torque_steer_rad_per_mps2 * U_DEG_G, rc.residual);
-        CHECK(b.torque_steer_rad_per_mps2 < 0.0);
+                  b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, rc.residual);
+        CHECK(b.traction_front[KCS_TROW_TORQUE_STEER] < 0.0);
         CHECK(rc.residual < 1e-9);
     }
     kcs_design_free(d);
