@@ -59,16 +59,18 @@ double kcs_sweep__ax_rack_force(const sweep_ax *s, double yf)
  * The steer delta of Fx_f delta is a fixed point, delta = G(delta) = L kappa + e_f - e_r at
  * the axle forces it leaves. Under power (Fx_f > 0) a larger delta takes force off the
  * front tyres and puts it on the rear, so e_f falls and e_r rises: h(delta) = delta -
- * G(delta) increases, and the turn exists exactly when h has a root on the steers where
- * both axles can give their force. Below that range the front saturates, above it the
- * rear. Close to the limit G falls steeply (the front slip grows without bound toward the
- * peak), so the plain iteration from delta = 0 leaves the range or oscillates: there the
- * root is bracketed and found by regula falsi (Illinois), bisecting next to a saturated
- * end. Braking (Fx_f < 0) raises G with delta and the iteration from 0 climbs to the
- * first root from below, so it alone is used.
+ * G(delta) increases. Below some steer the front cannot give its share; there h is
+ * continued with the front slip held at its peak (continuous at that boundary, still
+ * increasing), so the root of the continued h exists and the turn exists exactly when the
+ * root lies where the front holds. Above some steer the rear saturates (h = +inf there).
+ * Close to the limit G falls steeply (the front slip grows like the root of the distance
+ * to the peak), so the plain iteration from delta = 0 leaves the range or oscillates:
+ * there the root is bracketed and found by regula falsi (Illinois). Braking (Fx_f < 0)
+ * raises G with delta and the iteration from 0 climbs to the first root from below, so it
+ * alone is used.
  */
 typedef struct ax_end {
-    double d, h;            ///< steer, h(delta) (-inf/+inf: the front/rear saturates)
+    double d, h;            ///< steer, h(delta) (+inf: the rear saturates)
     int given;
 } ax_end;
 
@@ -82,8 +84,9 @@ typedef struct ax_solve {
     double g;               ///< G(delta) of the last feasible trial
 } ax_solve;
 
-/* The state at @p d: 0 with *h set, -1 (front saturated), +1 (rear saturated), 2 no turn
- * at any delta (a wheel lifts, a tyre or the steering fails). */
+/* The state at @p d with *h set: 0 (a steady state), -1 (the front saturates: h continued
+ * with its peak slip; the failed front is not mirrored, so magnitudes), +1 (the rear
+ * saturates, h = +inf), 2 no turn at any delta (a wheel lifts, a tyre or the steering). */
 static int ax_trial(ax_solve *q, double d, double *h)
 {
     double df[2];
@@ -95,48 +98,56 @@ static int ax_trial(ax_solve *q, double d, double *h)
         *h = d - q->g;
         return 0;
     }
-    const int f = q->st->ax[0].fail, r = q->st->ax[1].fail;
+    const axle_state *f = &q->st->ax[0];
+    const int r = q->st->ax[1].fail;
     if (q->rc != KCS_EINFEASIBLE || q->md->tx.fxf <= 0.0)
         return 2;
-    if (f == AXLE_SATURATED && r == AXLE_OK)
+    if (f->fail == AXLE_SATURATED && r == AXLE_OK && isfinite(f->peak_slip)) {
+        *h = d - (q->lk + (f->peak_slip + f->steer) - q->sg * q->st->ax[1].eff);
         return -1;
-    if (r == AXLE_SATURATED && f == AXLE_OK && q->md->tx.kr > 0.0)
+    }
+    if (r == AXLE_SATURATED && f->fail == AXLE_OK && q->md->tx.kr > 0.0) {
+        *h = (double)INFINITY;
         return 1;
+    }
     return 2;
 }
 
-static void ax_keep(ax_end *lo, ax_end *hi, double d, double h, int side)
+static void ax_keep(ax_end *lo, ax_end *hi, double d, double h)
 {
-    ax_end *e = side < 0 || (side == 0 && h < 0.0) ? lo : hi;
+    ax_end *e = h < 0.0 ? lo : hi;
     e->d = d;
-    e->h = side < 0 ? -(double)INFINITY : side > 0 ? (double)INFINITY : h;
+    e->h = h;
     e->given = 1;
+}
+
+/* The end of a solve at a trial with *h ~ 0: the turn when the front holds there. */
+static int ax_done(const ax_solve *q, int side)
+{
+    return side == 0 ? KCS_OK : side == 2 ? q->rc : KCS_EINFEASIBLE;
 }
 
 static int ax_converged(double d, double h)
 {
-    return fabs(h) <= 1e-15 * fabs(d - h) + 1e-300; /* today's |G(d) - d| <= 1e-15 |G(d)| */
+    return fabs(h) <= 1e-15 * fabs(d - h) + 1e-300; /* the iteration's |G - d| <= 1e-15 |G| */
 }
 
 /* Bracket and solve h(delta) = 0 from what the iteration found (Fx_f > 0). */
 static int ax_bracket(ax_solve *q, ax_end lo, ax_end hi)
 {
     double h;
-    for (int k = 0, side; !lo.given && k < 60; k++) {
-        const double d = hi.d - 1e-3 * (1.0 + fabs(hi.d)) * ldexp(1.0, k);
-        if ((side = ax_trial(q, d, &h)) == 2)
-            return q->rc;
-        if (side == 0 && ax_converged(d, h))
-            return KCS_OK;
-        ax_keep(&lo, &hi, d, h, side);
+    int side;
+    for (int k = 0; !lo.given && k < 60; k++) {
+        const double d = hi.d - 1e-2 * (1.0 + fabs(hi.d)) * ldexp(1.0, k);
+        if ((side = ax_trial(q, d, &h)) == 2 || (side != 1 && ax_converged(d, h)))
+            return ax_done(q, side);
+        ax_keep(&lo, &hi, d, h);
     }
-    for (int k = 0, side; !hi.given && k < 60; k++) {
-        const double d = lo.d + 1e-3 * (1.0 + fabs(lo.d)) * ldexp(1.0, k);
-        if ((side = ax_trial(q, d, &h)) == 2)
-            return q->rc;
-        if (side == 0 && ax_converged(d, h))
-            return KCS_OK;
-        ax_keep(&lo, &hi, d, h, side);
+    for (int k = 0; !hi.given && k < 60; k++) {
+        const double d = lo.d + 1e-2 * (1.0 + fabs(lo.d)) * ldexp(1.0, k);
+        if ((side = ax_trial(q, d, &h)) == 2 || (side != 1 && ax_converged(d, h)))
+            return ax_done(q, side);
+        ax_keep(&lo, &hi, d, h);
     }
     if (!lo.given || !hi.given)
         return KCS_EINFEASIBLE;
@@ -145,42 +156,28 @@ static int ax_bracket(ax_solve *q, ax_end lo, ax_end hi)
         if (!(hi.d - lo.d > 1e-15 * fmax(fabs(lo.d), fabs(hi.d)) + 1e-300))
             break;
         double d = 0.5 * (lo.d + hi.d);
-        if (isfinite(lo.h) && isfinite(hi.h)) {
+        if (isfinite(hi.h)) {
             const double rf = lo.d - lo.h * (hi.d - lo.d) / (hi.h - lo.h);
             if (rf > lo.d && rf < hi.d)
                 d = rf;
         }
-        const int side = ax_trial(q, d, &h);
-        if (side == 2)
-            return q->rc;
-        if (side == 0 && ax_converged(d, h))
-            return KCS_OK;
-        const int now = side < 0 || (side == 0 && h < 0.0) ? -1 : 1;
-        ax_keep(&lo, &hi, d, h, side);
+        if ((side = ax_trial(q, d, &h)) == 2 || (side != 1 && ax_converged(d, h)))
+            return ax_done(q, side);
+        const int now = h < 0.0 ? -1 : 1;
+        ax_keep(&lo, &hi, d, h);
         /* Illinois: the end kept twice in a row has its h halved */
         if (now == last && now < 0 && isfinite(hi.h))
             hi.h *= 0.5;
-        else if (now == last && now > 0 && isfinite(lo.h))
+        else if (now == last && now > 0)
             lo.h *= 0.5;
         last = now;
     }
-    /* Collapsed next to the front's saturation: the slip there grows like the root of the
-     * distance to it, so h of the state beside it is known to sqrt(eps) only. The turn
-     * exists when h <= 0 at the boundary itself, with the front slip at its peak (the
-     * failed front is not mirrored: magnitudes). */
-    if (!isfinite(lo.h) && isfinite(hi.h)) {
-        ax_trial(q, lo.d, &h);
-        const axle_state *f = &q->st->ax[0];
-        const double gb = q->lk + (f->peak_slip + f->steer) - q->sg * q->st->ax[1].eff;
-        if (!(lo.d - gb <= 0.0))
-            return KCS_EINFEASIBLE;
-        return ax_trial(q, hi.d, &h) == 0 ? KCS_OK : q->rc;
-    }
-    /* Onto the rear's saturation: no steer gives the turn, the state there says so. Onto a
-     * sign change between two states: the root, to rounding. */
-    const ax_end *e = !isfinite(hi.h) ? &hi : fabs(lo.h) <= fabs(hi.h) ? &lo : &hi;
-    const int side = ax_trial(q, e->d, &h);
-    return side == 0 ? KCS_OK : side == 2 ? q->rc : KCS_EINFEASIBLE;
+    /* Collapsed to rounding. Next to the front's boundary the feasible h rises like the root
+     * of the distance to it, so the interval ends there with h(lo) < 0 on the continued side
+     * and h(hi) > 0 by sqrt(eps) on the other: h at the boundary is h(lo) < 0, the root on
+     * the side where the front holds, so hi's state is the turn. With hi on the continued
+     * side the root is too: no turn. */
+    return ax_done(q, ax_trial(q, isfinite(hi.h) ? hi.d : lo.d, &h));
 }
 
 int kcs_sweep__eval_near(state *st, const model *md, double A, double U, int want_peak,
@@ -200,10 +197,8 @@ int kcs_sweep__eval_near(state *st, const model *md, double A, double U, int wan
     /* The iteration from delta = 0: where it converges, the root (h is monotone). */
     double delta = 0.0, h;
     int side = ax_trial(&q, 0.0, &h);
-    for (int it = 0; it < 60; it++) {
-        if (side != 0)
-            break;
-        ax_keep(&lo, &hi, delta, h, 0);
+    for (int it = 0; it < 60 && side == 0; it++) {
+        ax_keep(&lo, &hi, delta, h);
         const double dn = q.g;
         if (it > 0 && fabs(dn - delta) <= 1e-15 * fabs(dn) + 1e-300)
             return KCS_OK;
@@ -213,6 +208,6 @@ int kcs_sweep__eval_near(state *st, const model *md, double A, double U, int wan
     if (md->tx.fxf < 0.0 || side == 2)
         return q.rc; /* braking: the iteration's own result, as before */
     if (side != 0)
-        ax_keep(&lo, &hi, delta, h, side);
+        ax_keep(&lo, &hi, delta, h);
     return ax_bracket(&q, lo, hi);
 }
