@@ -317,10 +317,22 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
 int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
                           double speed, kcs_error *err)
 {
-    int rc = kcs_budget_compute_at(out, v, A, speed, err);
-    if (rc || ax == 0.0)
+    if (ax == 0.0 || kcs_traction_row_count(v, ax) < KCS_TROW_COUNT) {
+        int rc = kcs_budget_compute_at(out, v, A, speed, err);
+        return rc || ax == 0.0 ? rc : kcs_traction__rows(out, v, ax, NULL, 0.0, err);
+    }
+    /* The driveshafts' moment at A (with the pull: the wheels' real moment) is part of the
+     * front wheels' aligning moment, so the K&C slopes and the steering compliance are
+     * taken there, as kcs_budget_compute_ax_turn() does. */
+    kcs_traction_state ts;
+    int rc = kcs_traction_state_compute(&ts, v, ax, err);
+    double kp = 0.0, lambda[2];
+    if (rc || (rc = kcs_budget__roll(&kp, lambda, v, err)))
         return rc;
-    return kcs_traction__rows(out, v, ax, NULL, 0.0, err);
+    const double zero[2] = {0.0, 0.0};
+    const double mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A);
+    rc = kcs_budget__compute_shifted(out, v, A, speed, zero, zero, mz_front, err);
+    return rc ? rc : kcs_traction__rows(out, v, ax, NULL, mz_front, err);
 }
 
 int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,

@@ -463,6 +463,44 @@ static void test_torque_steer_signs(void)
     CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0);
 }
 
+/*
+ * kcs_budget_compute_ax() takes the K&C slopes at the front wheels' real aligning moment,
+ * the driveshafts' moment included. By hand, FWD at ax 0.2 g, reference ay A = 0.3 g, front
+ * pneumatic trail p = 10 mm: F_f = m (b + p_r)/(L + p_r - p_f) = 1000 1.15/2.49 kg, each
+ * wheel carries F_f A / 2 and the moment p F_f A/2 + M_w, with M_w = (T/2)(sin(7 deg -
+ * z/0.65) - sin(3 deg + z/0.45)), T = (Fx_f/2) r, z = kp A t/2 (the wheel ends in roll).
+ * A tabulated aligning-torque steer (curved: its slope changes with the moment) makes the
+ * aligning_torque_steer row En(mz) p m_f / 2 with En the table's slope at that moment.
+ */
+static void test_budget_ax_shaft_operating_point(void)
+{
+    kcs_vehicle v = shaft_vehicle(3.0, 7.0);
+    v.front.pneumatic_trail_m = 0.01;
+    kcs_curve *c = &v.front.aligning_torque_steer_table;
+    const double xs[4] = {0.0, 4.0, 10.0, 40.0}, ys[4] = {0.0, 0.01, 0.07, 0.5};
+    c->n = 4;
+    for (int k = 0; k < 4; k++) {
+        c->x[k] = xs[k];
+        c->y[k] = ys[k] * DEG;
+    }
+    kcs_curve_prepare(c);
+    const double ax = 0.2 * G, A = 0.3 * G, fx = 1000.0 * ax, T = 0.5 * fx * 0.30;
+    const double kp = 4.0 * DEG / G, z = 0.5 * kp * A * 1.5;
+    const double mw = 0.5 * T * (sin(7.0 * DEG - z / 0.65) - sin(3.0 * DEG + z / 0.45));
+    const double ff = 1000.0 * 1.15 / 2.49, mf = 1000.0 * 1.15 / 2.5;
+    const double mz = 0.01 * 0.5 * ff * A + mw;
+    double en, en_old;
+    kcs_curve_eval_odd(c, mz, &en);
+    kcs_curve_eval_odd(c, 0.01 * 0.5 * ff * A, &en_old);
+    kcst_note("wheel moment %.3f N*m (shaft %.3f N*m): slope %.5g against %.5g rad/(N*m)", mz,
+              mw, en, en_old);
+    CHECK(fabs(en - en_old) > 0.05 * fabs(en)); /* the test can tell the two apart */
+    kcs_budget b;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, A, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK_REL(b.front[KCS_ROW_ALIGNING_TORQUE_STEER], 0.5 * en * 0.01 * mf, 1e-12);
+}
+
 /* The sedan with driveshafts, in the turn: the rows at the solve's operating point (the
  * shaft moment at A moves the assist's operating point) reconcile to the ax = 0 standard. */
 static void test_torque_steer_reconcile_sedan(void)
@@ -510,6 +548,8 @@ int main(void)
         {"torque steer row and pull by hand", test_torque_steer_by_hand},
         {"torque steer signs; none at ax <= 0", test_torque_steer_signs},
         {"torque steer reconciles on the sedan, 0..0.5 g", test_torque_steer_reconcile_sedan},
+        {"the budget at ax takes the shaft moment in its operating point",
+         test_budget_ax_shaft_operating_point},
         {NULL, NULL},
     };
     return kcst_run(cases);
