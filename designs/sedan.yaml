@@ -114,5 +114,14 @@ steering:
 # g-g diagram. A typical front-biased brake balance for a 62 % front-weight car.
 drive:
   layout: FWD
+  # Unequal half-shafts of a transverse engine with the gearbox on the left and no
+  # intermediate shaft (the classic torque-steer layout; Milliken & Milliken, Race Car
+  # Vehicle Dynamics, and Gillespie, Fundamentals of Vehicle Dynamics, ch. 8): the short
+  # left shaft and the long right one drop the same ~30 mm from the differential to the
+  # hubs at design ride height, atan(30/430) = 4.0 deg and atan(30/690) = 2.5 deg; the
+  # wheel radius is the loaded radius of the 215/55 R17 (334 mm free). Under power the
+  # car pulls toward the larger angle (left); docs/traction.md "Torque steer".
+  driveshaft: {angle_left: 4.0 deg, angle_right: 2.5 deg, length_left: 430 mm,
+               length_right: 690 mm, wheel_radius: 315 mm}
 brakes:
   front_share: 70 %

@@ -53,11 +53,11 @@ def test_budget_with_traction_rows_matches_cli():
     b = design("sedan").budget(ax=0.2)
     assert close(b.K_deg_per_g, want["K_deg_per_g"])
     assert close(b.summary["longitudinal_accel_g"], 0.2)
-    assert len(want["traction_terms"]) == 4
+    assert len(want["traction_terms"]) == 5  # the sedan's driveshafts: torque_steer listed
     for t in want["terms"] + want["traction_terms"]:
         assert close(b[t["name"]]["front_deg_per_g"], t["front_deg_per_g"]), t
         assert close(b[t["name"]]["rear_deg_per_g"], t["rear_deg_per_g"]), t
-    assert len(b) == 10 + 4 + 1
+    assert len(b) == 10 + 5 + 1
 
 
 def test_metric_agrees_with_budget():

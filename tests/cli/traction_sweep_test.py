@@ -9,6 +9,7 @@
 import json
 import math
 import os
+import re
 import sys
 import tempfile
 import tap
@@ -233,7 +234,9 @@ check("coupe (RWD) --ax 0.2: reconciled to rounding at every ay",
 # table or valve-curve knot. (It was of order 1e-3 at ay > 0, 1.6e-2 on the sedan at +0.2 g.)
 with tempfile.TemporaryDirectory() as tmp:
     rwd_sedan = os.path.join(tmp, "sedan-rwd.yaml")
-    open(rwd_sedan, "w").write(open(os.path.join(ROOT, "designs", "sedan.yaml")).read()
+    # as RWD the sedan's driveshafts (a driven front axle's) go
+    open(rwd_sedan, "w").write(re.sub(r"\n  driveshaft: \{[^}]*\}", "",
+                                      open(os.path.join(ROOT, "designs", "sedan.yaml")).read())
                                .replace("layout: FWD", "layout: RWD"))
     for path, what in (("designs/sedan.yaml", "sedan (FWD)"), ("designs/coupe-rwd.yaml", "coupe (RWD)"),
                        (rwd_sedan, "sedan as RWD")):

@@ -169,12 +169,19 @@ static void test_ax_zero_is_today(void)
     }
 }
 
-/* Against the numerical solve at A = 0 on a long radius (docs/traction.md), both signs. */
+/* Against the numerical solve at A = 0 on a long radius (docs/traction.md), both signs.
+ * kcs_budget_compute_ax() evaluates at F_i A, steer 0: the sedan's driveshafts pull the
+ * straight-running state off it (the assist is steep about zero torque), so here the sedan
+ * runs without them; with them the rows at the solve's steer reconcile
+ * (test_torque_steer_reconcile_sedan). */
 static void test_reconcile_designs(void)
 {
     const char *files[] = {"designs/sedan.yaml", "designs/coupe-rwd.yaml"};
     for (size_t i = 0; i < 2; i++) {
-        LOAD_OR_RETURN(d, v, files[i]);
+        LOAD_OR_RETURN(d, v0, files[i]);
+        kcs_vehicle plain = *v0;
+        plain.drive.shaft_length_left_m = plain.drive.shaft_length_right_m = 0.0;
+        const kcs_vehicle *v = &plain;
         for (int k = -3; k <= 3; k++) {
             if (k == 0)
                 continue;
@@ -221,11 +228,12 @@ static double k_at(const kcs_vehicle *v, double ax, kcs_budget *b)
     return b->k_rad_per_mps2;
 }
 
-/* The layout's own rows: everything but the longitudinal load transfer (all layouts). */
+/* The layout's own rows: everything but the longitudinal load transfer (all layouts) and
+ * the driveshafts' torque steer (a row of the shafts, not of the layout). */
 static double layout_share(const kcs_budget *b)
 {
     double s = 0.0;
-    for (int r = KCS_TROW_COMBINED_SLIP; r < KCS_TROW_COUNT; r++)
+    for (int r = KCS_TROW_COMBINED_SLIP; r < KCS_TROW_TORQUE_STEER; r++)
         s += b->traction_front[r] - b->traction_rear[r];
     return s;
 }
