@@ -6,7 +6,9 @@
  *
  * usage: bench-budget [EVALUATIONS] [DESIGN.yaml] [AX_G]
  * AX_G: the budget at that longitudinal acceleration (g; docs/traction.md), default 0
- * (the hoisted mode stays at ax = 0).
+ * (the hoisted mode stays at ax = 0); then the three loops are followed by the issue's
+ * figure, the budget at AX_G against ax = 0 in CPU time (target: within 1.5x), from 7 runs
+ * of each alternated.
  * The design (default: the sedan) is perturbed into 1024 variants (mass, CG,
  * stiffnesses, K&C gradients +/- up to 10 %) so the loop is not one cached answer. The
  * variants are parameter arrays applied to one working copy of the model before each
@@ -41,7 +43,7 @@ enum { ALL_FREE, KC_FREE, KC_FREE_HOISTED };
 /* One timed loop of @p count evaluations in @p mode on the working copy @p w. */
 static double bench_ax; /* m/s^2 */
 
-static void run(kcs_vehicle *w, double L, long count, int mode, int print)
+static double run(kcs_vehicle *w, double L, long count, int mode, int print)
 {
     const double speed = 27.0;
     double checksum = 0.0;
@@ -95,6 +97,34 @@ static void run(kcs_vehicle *w, double L, long count, int mode, int print)
                "(%.0f designs/s wall; one core; checksum %.12g, %ld outside the model's domain)\n",
                names[mode], count, cpu, dt, (double)count / cpu, 1e9 * cpu / (double)count,
                (double)count / dt, checksum, failures);
+    return cpu / (double)count;
+}
+
+/* The issue's figure: the budget at ax (from scratch, all inputs free) against ax = 0 in
+ * CPU time, alternated run by run so that other load falls on both alike. */
+static void paired_ratio(kcs_vehicle *w, const kcs_vehicle *base, double L, long n, double ax)
+{
+    double best[2] = {INFINITY, INFINITY}, r[7];
+    for (int k = 0; k < 7; k++) {
+        double t[2];
+        for (int j = 0; j < 2; j++) {
+            bench_ax = j ? ax : 0.0;
+            *w = *base;
+            t[j] = run(w, L, n, ALL_FREE, 0);
+            best[j] = fmin(best[j], t[j]);
+        }
+        r[k] = t[1] / t[0];
+    }
+    for (int i = 1; i < 7; i++) /* insertion sort for the median */
+        for (int j = i; j > 0 && r[j] < r[j - 1]; j--) {
+            const double x = r[j];
+            r[j] = r[j - 1];
+            r[j - 1] = x;
+        }
+    printf("budget at ax = %.2f g against ax = 0 (all inputs free, CPU): %.1f ns against %.1f ns "
+           "(best of 7): %.2fx; median of 7 paired ratios %.2fx (target <= 1.5x)\n",
+           ax / KCS_G_MPS2, 1e9 * best[1], 1e9 * best[0], best[1] / best[0], r[3]);
+    bench_ax = ax;
 }
 
 int main(int argc, char **argv)
@@ -137,6 +167,8 @@ int main(int argc, char **argv)
         *w = *base;
         run(w, L, n, mode, 1);
     }
+    if (bench_ax != 0.0)
+        paired_ratio(w, base, L, n / 5 + 1, bench_ax);
     free(w);
     kcs_diag_dispose(diags);
     free(diags);

@@ -1,12 +1,16 @@
 bench_budget = executable('bench-budget', 'bench_budget.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('budget', bench_budget, args : ['5000000'], timeout : 300)
-# The same loop at ax = 0.2 g (the traction rows): within 1.5x of the line above.
+# The same loops at ax = 0.2 g (the traction rows), then the ratio to ax = 0 in CPU time,
+# alternated (the issue's target: within 1.5x).
 benchmark('budget-ax', bench_budget, args : ['5000000', meson.project_source_root() / 'designs/sedan.yaml',
                                             '0.2'], timeout : 300)
 bench_gg = executable('bench-gg', 'bench_gg.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('gg', bench_gg, args : ['200'], timeout : 300)
+# On saturating tyres (the Magic Formula): the tyre inversions at every trial.
+benchmark('gg-nonlinear', bench_gg, args : ['20', meson.project_source_root() / 'designs/sedan-nonlinear.yaml'],
+          timeout : 600)
 bench_sweep = executable('bench-sweep', 'bench_sweep.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('sweep', bench_sweep, args : ['2000'], timeout : 300)

@@ -326,8 +326,8 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
      * taken there, as kcs_budget_compute_ax_turn() does. */
     kcs_traction_state ts;
     int rc = kcs_traction_state_compute(&ts, v, ax, err);
-    double kp = 0.0, lambda[2];
-    if (rc || (rc = kcs_budget__roll(&kp, lambda, v, err)))
+    double kp = 0.0, lambda[2]; /* the roll moves the shaft angles only at A > 0 */
+    if (rc || (A != 0.0 && (rc = kcs_budget__roll(&kp, lambda, v, err))))
         return rc;
     const double zero[2] = {0.0, 0.0};
     const double mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A);
