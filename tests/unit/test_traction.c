@@ -169,12 +169,19 @@ static void test_ax_zero_is_today(void)
     }
 }
 
-/* Against the numerical solve at A = 0 on a long radius (docs/traction.md), both signs. */
+/* Against the numerical solve at A = 0 on a long radius (docs/traction.md), both signs.
+ * kcs_budget_compute_ax() evaluates at F_i A, steer 0: the sedan's driveshafts pull the
+ * straight-running state off it (the assist is steep about zero torque), so here the sedan
+ * runs without them; with them the rows at the solve's steer reconcile
+ * (test_torque_steer_reconcile_sedan). */
 static void test_reconcile_designs(void)
 {
     const char *files[] = {"designs/sedan.yaml", "designs/coupe-rwd.yaml"};
     for (size_t i = 0; i < 2; i++) {
-        LOAD_OR_RETURN(d, v, files[i]);
+        LOAD_OR_RETURN(d, v0, files[i]);
+        kcs_vehicle plain = *v0;
+        plain.drive.shaft_length_left_m = plain.drive.shaft_length_right_m = 0.0;
+        const kcs_vehicle *v = &plain;
         for (int k = -3; k <= 3; k++) {
             if (k == 0)
                 continue;
@@ -221,11 +228,12 @@ static double k_at(const kcs_vehicle *v, double ax, kcs_budget *b)
     return b->k_rad_per_mps2;
 }
 
-/* The layout's own rows: everything but the longitudinal load transfer (all layouts). */
+/* The layout's own rows: everything but the longitudinal load transfer (all layouts) and
+ * the driveshafts' torque steer (a row of the shafts, not of the layout). */
 static double layout_share(const kcs_budget *b)
 {
     double s = 0.0;
-    for (int r = KCS_TROW_COMBINED_SLIP; r < KCS_TROW_COUNT; r++)
+    for (int r = KCS_TROW_COMBINED_SLIP; r < KCS_TROW_TORQUE_STEER; r++)
         s += b->traction_front[r] - b->traction_rear[r];
     return s;
 }
@@ -418,8 +426,8 @@ static void test_torque_steer_by_hand(void)
     kcs_error e;
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
     CHECK(b.torque_steer_given);
-    CHECK_REL(b.torque_steer_rad_per_mps2, row, 1e-12);
-    CHECK_REL(b.torque_steer_rad_per_mps2 * U_DEG_G, -0.13872, 1e-4); /* the numbers above */
+    CHECK_REL(b.traction_front[KCS_TROW_TORQUE_STEER], row, 1e-12);
+    CHECK_REL(b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, -0.13872, 1e-4); /* the numbers above */
     CHECK_REL(b.torque_steer_pull_rad, -m0 / kss, 1e-9);
     CHECK_REL(b.torque_steer_pull_rad / DEG, -0.04917, 1e-3);
     CHECK_REL(b.torque_steer_pull_torque_nm, m0 / 16.0, 1e-9);
@@ -428,7 +436,7 @@ static void test_torque_steer_by_hand(void)
     kcs_vehicle plain = v;
     plain.drive.shaft_length_left_m = plain.drive.shaft_length_right_m = 0.0;
     CHECK_OK(kcs_budget_compute_ax(&b0, &plain, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
-    CHECK(!b0.torque_steer_given && b0.torque_steer_rad_per_mps2 == 0.0);
+    CHECK(!b0.torque_steer_given && b0.traction_front[KCS_TROW_TORQUE_STEER] == 0.0);
     const double wf = 1000.0 * G * 1.15 / 2.5 - 1000.0 * ax * 0.5 / 2.5;
     const double gf = sqrt(1.0 - (fx / wf) * (fx / wf));
     const double S = fx * (1.0 / (53000.0 * gf) + 0.02 / kss);
@@ -455,12 +463,50 @@ static void test_torque_steer_signs(void)
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
     CHECK_ABS(b.torque_steer_pull_rad, 0.0, 1e-15);
     /* Equal shafts still steer in roll: both angles move the same way in the moment. */
-    CHECK(b.torque_steer_rad_per_mps2 < 0.0);
+    CHECK(b.traction_front[KCS_TROW_TORQUE_STEER] < 0.0);
     v = shaft_vehicle(3.0, 7.0);
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
-    CHECK(!b.torque_steer_given && b.torque_steer_rad_per_mps2 == 0.0 && b.torque_steer_pull_rad == 0.0);
+    CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0 && b.torque_steer_pull_rad == 0.0);
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, -0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
-    CHECK(!b.torque_steer_given && b.torque_steer_rad_per_mps2 == 0.0);
+    CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0);
+}
+
+/*
+ * kcs_budget_compute_ax() takes the K&C slopes at the front wheels' real aligning moment,
+ * the driveshafts' moment included. By hand, FWD at ax 0.2 g, reference ay A = 0.3 g, front
+ * pneumatic trail p = 10 mm: F_f = m (b + p_r)/(L + p_r - p_f) = 1000 1.15/2.49 kg, each
+ * wheel carries F_f A / 2 and the moment p F_f A/2 + M_w, with M_w = (T/2)(sin(7 deg -
+ * z/0.65) - sin(3 deg + z/0.45)), T = (Fx_f/2) r, z = kp A t/2 (the wheel ends in roll).
+ * A tabulated aligning-torque steer (curved: its slope changes with the moment) makes the
+ * aligning_torque_steer row En(mz) p m_f / 2 with En the table's slope at that moment.
+ */
+static void test_budget_ax_shaft_operating_point(void)
+{
+    kcs_vehicle v = shaft_vehicle(3.0, 7.0);
+    v.front.pneumatic_trail_m = 0.01;
+    kcs_curve *c = &v.front.aligning_torque_steer_table;
+    const double xs[4] = {0.0, 4.0, 10.0, 40.0}, ys[4] = {0.0, 0.01, 0.07, 0.5};
+    c->n = 4;
+    for (int k = 0; k < 4; k++) {
+        c->x[k] = xs[k];
+        c->y[k] = ys[k] * DEG;
+    }
+    kcs_curve_prepare(c);
+    const double ax = 0.2 * G, A = 0.3 * G, fx = 1000.0 * ax, T = 0.5 * fx * 0.30;
+    const double kp = 4.0 * DEG / G, z = 0.5 * kp * A * 1.5;
+    const double mw = 0.5 * T * (sin(7.0 * DEG - z / 0.65) - sin(3.0 * DEG + z / 0.45));
+    const double ff = 1000.0 * 1.15 / 2.49, mf = 1000.0 * 1.15 / 2.5;
+    const double mz = 0.01 * 0.5 * ff * A + mw;
+    double en, en_old;
+    kcs_curve_eval_odd(c, mz, &en);
+    kcs_curve_eval_odd(c, 0.01 * 0.5 * ff * A, &en_old);
+    kcst_note("wheel moment %.3f N*m (shaft %.3f N*m): slope %.5g against %.5g rad/(N*m)", mz,
+              mw, en, en_old);
+    CHECK(fabs(en - en_old) > 0.05 * fabs(en)); /* the test can tell the two apart */
+    kcs_budget b;
+    kcs_error e;
+    CHECK_OK(kcs_budget_compute_ax(&b, &v, A, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
+    CHECK_REL(b.front[KCS_ROW_ALIGNING_TORQUE_STEER], 0.5 * en * 0.01 * mf, 1e-12);
 }
 
 /* The sedan with driveshafts, in the turn: the rows at the solve's operating point (the
@@ -486,8 +532,8 @@ static void test_torque_steer_reconcile_sedan(void)
         CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, 0.2 * G, t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
         CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
         kcst_note("ay %.1f g: torque steer %.4f deg/g, residual %.3g", ay / G,
-                  b.torque_steer_rad_per_mps2 * U_DEG_G, rc.residual);
-        CHECK(b.torque_steer_rad_per_mps2 < 0.0);
+                  b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, rc.residual);
+        CHECK(b.traction_front[KCS_TROW_TORQUE_STEER] < 0.0);
         CHECK(rc.residual < 1e-9);
     }
     kcs_design_free(d);
@@ -510,6 +556,8 @@ int main(void)
         {"torque steer row and pull by hand", test_torque_steer_by_hand},
         {"torque steer signs; none at ax <= 0", test_torque_steer_signs},
         {"torque steer reconciles on the sedan, 0..0.5 g", test_torque_steer_reconcile_sedan},
+        {"the budget at ax takes the shaft moment in its operating point",
+         test_budget_ax_shaft_operating_point},
         {NULL, NULL},
     };
     return kcst_run(cases);
