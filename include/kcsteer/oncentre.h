@@ -71,7 +71,19 @@ typedef struct kcs_oncentre_opts {
                                ///< would be evaluated more often
     double min_step_s;         ///< 0: 1e-9 of the period; the weave fails with
                                ///< KCS_ENOCONVERGE when the ODE step falls below it
+    unsigned quasi_static_parts; ///< kcs_oncentre_quasi_static() only: 0 = every metric;
+                               ///< otherwise the KCS_ONCENTRE_QS_* parts to compute (the
+                               ///< others are NaN; each computed value is the same)
 } kcs_oncentre_opts;
+
+/** Parts of the quasi-static metrics (kcs_oncentre_opts.quasi_static_parts). */
+enum {
+    KCS_ONCENTRE_QS_SENSITIVITY = 1u,     ///< sensitivities at 0 g and 0.1 g, yaw-rate gain
+    KCS_ONCENTRE_QS_MIN_SENSITIVITY = 2u, ///< the least sensitivity and where (16 bands)
+    KCS_ONCENTRE_QS_TORQUE = 4u,          ///< torque gradients, torque at 0.1 g, steering
+                                          ///< stiffness (with the 0 g sensitivity)
+    KCS_ONCENTRE_QS_FRICTION = 8u,        ///< torque at 0 g, hysteresis, deadbands
+};
 
 /**
  * The on-centre metrics. kcs_oncentre_result holds two sets: the quasi-static one
@@ -169,11 +181,13 @@ KCS_API const kcs_oncentre_sample *kcs_oncentre_result_loop(const kcs_oncentre_r
  * Quasi-static on-centre metrics of @p v: sensitivities from the budget's tangent K(ay)
  * averaged over each +-h band (Simpson), torque from kcs_steering_solve() at F_f ay,
  * friction metrics from the two steady branches (winding and returning). Allocates
- * nothing; about 40 us, fast enough for an optimiser objective.
+ * nothing; about 40 us for every metric, a few us for the sensitivities or the torque
+ * part alone (opts->quasi_static_parts), fast enough for an optimiser objective.
  *
  * @param[out] out   the metrics
  * @param[in]  v     the vehicle; must have a steering ratio
- * @param[in]  opts  NULL for the defaults (only speed and peak ay are used)
+ * @param[in]  opts  NULL for the defaults (only speed, peak ay and quasi_static_parts are
+ *                   used)
  * @param[out] err   optional
  * @return KCS_OK; KCS_EINVAL (bad options, no steering ratio); KCS_ERANGE (the budget
  *         leaves its domain within the peak ay)

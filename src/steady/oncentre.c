@@ -403,46 +403,14 @@ static void metrics_nan(kcs_oncentre_metrics *o)
     *o = (kcs_oncentre_metrics){nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan};
 }
 
-/*
- * Quasi-static metrics: the slopes are central differences over +-h of the steady
- * curves, the same band the weave's mean curves are read over (docs/oncentre.md
- * "Gradients"), so the two columns compare like with like.
- */
-static int quasi_static(kcs_oncentre_metrics *out, const model *m, const kcs_vehicle *v,
-                        double peak, double level_step, kcs_error *err)
+/* Every part of the quasi-static metrics. */
+#define QS_ALL (KCS_ONCENTRE_QS_SENSITIVITY | KCS_ONCENTRE_QS_MIN_SENSITIVITY | \
+                KCS_ONCENTRE_QS_TORQUE | KCS_ONCENTRE_QS_FRICTION)
+
+/* The friction metrics: the winding (sigma = +1) and returning (-1) steady branches, odd
+ * in ay. */
+static int qs_friction(kcs_oncentre_metrics *out, const model *m, double peak, kcs_error *err)
 {
-    const double g01 = KCS_ONCENTRE_AY_01G_MPS2, h = level_step * peak;
-    metrics_nan(out);
-    int rc = qs_sensitivity(&out->sensitivity_0g_mps2_per_rad, m, v, 0.0, h, err);
-    if (!rc)
-        rc = qs_sensitivity(&out->sensitivity_01g_mps2_per_rad, m, v, g01, h, err);
-    const size_t nlev = (size_t)floor(MIN_SENSITIVITY_SPAN / level_step + 1e-9);
-    double smin = HUGE_VAL, amin = 0.0;
-    for (size_t k = 0; k <= nlev && !rc; k++) {
-        const double A = (double)k * h;
-        double sk;
-        rc = qs_sensitivity(&sk, m, v, A, h, err);
-        if (!rc && sk < smin) {
-            smin = sk;
-            amin = A;
-        }
-    }
-    if (rc)
-        return rc;
-    out->min_sensitivity_mps2_per_rad = smin;
-    out->min_sensitivity_ay_mps2 = amin;
-    out->yaw_gain_per_s = out->sensitivity_0g_mps2_per_rad / m->U; /* steady r = ay/U */
-    /* At 0 g the steering command's tangent (one definition of the on-centre gradient); on
-     * the valve curve's straight centre (curve.h) it is also the band slope. */
-    rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, m->U, err);
-    if (rc)
-        return rc;
-    out->torque_gradient_01g_nm_per_mps2 =
-        (qs_torque(m, g01 + h) - qs_torque(m, g01 - h)) / (2.0 * h);
-    out->torque_01g_nm = qs_torque(m, g01);
-    out->steering_stiffness_nm_per_rad =
-        out->torque_gradient_0g_nm_per_mps2 * out->sensitivity_0g_mps2_per_rad;
-    /* Friction: the winding (sigma = +1) and returning (-1) steady branches, odd in ay. */
     double swa_p, t_p, swa_m, t_m;
     if (branch(m, 0.0, 1.0, &swa_p, &t_p) || branch(m, 0.0, -1.0, &swa_m, &t_m))
         return kcs_error_set(err, KCS_ENUMERIC, (kcs_srcloc){0}, "steering solve failed");
@@ -462,6 +430,57 @@ static int quasi_static(kcs_oncentre_metrics *out, const model *m, const kcs_veh
     return KCS_OK;
 }
 
+/*
+ * Quasi-static metrics: the slopes are central differences over +-h of the steady
+ * curves, the same band the weave's mean curves are read over (docs/oncentre.md
+ * "Gradients"), so the two columns compare like with like. Only the @p parts asked for
+ * are computed (an optimiser that needs one sensitivity skips the 16 bands of the least
+ * one and the deadband's bisection); each part's values do not depend on the others.
+ */
+static int quasi_static(kcs_oncentre_metrics *out, const model *m, const kcs_vehicle *v,
+                        double peak, double level_step, unsigned parts, kcs_error *err)
+{
+    const double g01 = KCS_ONCENTRE_AY_01G_MPS2, h = level_step * peak;
+    metrics_nan(out);
+    int rc = KCS_OK;
+    if (parts & (KCS_ONCENTRE_QS_SENSITIVITY | KCS_ONCENTRE_QS_TORQUE))
+        rc = qs_sensitivity(&out->sensitivity_0g_mps2_per_rad, m, v, 0.0, h, err);
+    if (!rc && (parts & KCS_ONCENTRE_QS_SENSITIVITY)) {
+        rc = qs_sensitivity(&out->sensitivity_01g_mps2_per_rad, m, v, g01, h, err);
+        out->yaw_gain_per_s = out->sensitivity_0g_mps2_per_rad / m->U; /* steady r = ay/U */
+    }
+    const size_t nlev = (size_t)floor(MIN_SENSITIVITY_SPAN / level_step + 1e-9);
+    double smin = HUGE_VAL, amin = 0.0;
+    for (size_t k = 0; k <= nlev && !rc && (parts & KCS_ONCENTRE_QS_MIN_SENSITIVITY); k++) {
+        const double A = (double)k * h;
+        double sk;
+        rc = qs_sensitivity(&sk, m, v, A, h, err);
+        if (!rc && sk < smin) {
+            smin = sk;
+            amin = A;
+        }
+    }
+    if (rc)
+        return rc;
+    if (parts & KCS_ONCENTRE_QS_MIN_SENSITIVITY) {
+        out->min_sensitivity_mps2_per_rad = smin;
+        out->min_sensitivity_ay_mps2 = amin;
+    }
+    if (parts & KCS_ONCENTRE_QS_TORQUE) {
+        /* At 0 g the steering command's tangent (one definition of the on-centre gradient);
+         * on the valve curve's straight centre (curve.h) it is also the band slope. */
+        rc = kcs_steering_torque_gradient(&out->torque_gradient_0g_nm_per_mps2, v, 0.0, m->U, err);
+        if (rc)
+            return rc;
+        out->torque_gradient_01g_nm_per_mps2 =
+            (qs_torque(m, g01 + h) - qs_torque(m, g01 - h)) / (2.0 * h);
+        out->torque_01g_nm = qs_torque(m, g01);
+        out->steering_stiffness_nm_per_rad =
+            out->torque_gradient_0g_nm_per_mps2 * out->sensitivity_0g_mps2_per_rad;
+    }
+    return parts & KCS_ONCENTRE_QS_FRICTION ? qs_friction(out, m, peak, err) : KCS_OK;
+}
+
 int kcs_oncentre_quasi_static(kcs_oncentre_metrics *out, const kcs_vehicle *v,
                               const kcs_oncentre_opts *opts, kcs_error *err)
 {
@@ -471,7 +490,9 @@ int kcs_oncentre_quasi_static(kcs_oncentre_metrics *out, const kcs_vehicle *v,
     if (!rc)
         rc = model_setup(&m, v, s.U, err);
     if (!rc)
-        rc = quasi_static(out, &m, v, s.peak, s.level_step, err);
+        rc = quasi_static(out, &m, v, s.peak, s.level_step,
+                          opts && opts->quasi_static_parts ? opts->quasi_static_parts : QS_ALL,
+                          err);
     return rc;
 }
 
@@ -629,7 +650,7 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
     if (!rc)
         rc = model_setup(&m, v, s.U, err);
     if (!rc)
-        rc = quasi_static(&out->s.quasi_static, &m, v, s.peak, s.level_step, err);
+        rc = quasi_static(&out->s.quasi_static, &m, v, s.peak, s.level_step, QS_ALL, err);
     if (rc)
         return rc;
     out->s.speed_mps = s.U;

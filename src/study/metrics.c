@@ -241,6 +241,46 @@ static const metric_def *find_def(const kcs_metric *m)
     return NULL;
 }
 
+/* The quasi-static part (oncentre.h) an on-centre metric is computed in; 0 (all) for a
+ * member not listed, so a new one is never left NaN. */
+static unsigned oc_part(size_t offset)
+{
+#define OCP(member, part) \
+    if (offset == offsetof(kcs_oncentre_metrics, member)) \
+        return part;
+    OCP(sensitivity_0g_mps2_per_rad, KCS_ONCENTRE_QS_SENSITIVITY)
+    OCP(sensitivity_01g_mps2_per_rad, KCS_ONCENTRE_QS_SENSITIVITY)
+    OCP(yaw_gain_per_s, KCS_ONCENTRE_QS_SENSITIVITY)
+    OCP(min_sensitivity_mps2_per_rad, KCS_ONCENTRE_QS_MIN_SENSITIVITY)
+    OCP(min_sensitivity_ay_mps2, KCS_ONCENTRE_QS_MIN_SENSITIVITY)
+    OCP(torque_gradient_0g_nm_per_mps2, KCS_ONCENTRE_QS_TORQUE)
+    OCP(torque_gradient_01g_nm_per_mps2, KCS_ONCENTRE_QS_TORQUE)
+    OCP(torque_01g_nm, KCS_ONCENTRE_QS_TORQUE)
+    OCP(steering_stiffness_nm_per_rad, KCS_ONCENTRE_QS_TORQUE)
+    OCP(torque_at_0g_nm, KCS_ONCENTRE_QS_FRICTION)
+    OCP(ay_deadband_mps2, KCS_ONCENTRE_QS_FRICTION)
+    OCP(torque_deadband_rad, KCS_ONCENTRE_QS_FRICTION)
+    OCP(hysteresis_rad, KCS_ONCENTRE_QS_FRICTION)
+#undef OCP
+    return 0;
+}
+
+/* The quasi-static parts the on-centre metrics of a set need (0: none or all). */
+static unsigned oc_parts(const kcs_metric *const *ms, size_t n)
+{
+    unsigned parts = 0;
+    for (size_t k = 0; k < n; k++) {
+        const metric_def *d = find_def(ms[k]);
+        if (d && d->source == SRC_ONCENTRE) {
+            const unsigned p = oc_part(d->offset);
+            if (!p)
+                return 0;
+            parts |= p;
+        }
+    }
+    return parts;
+}
+
 int kcs_metric__known(const kcs_metric *m)
 {
     return m && find_def(m) != NULL;
@@ -492,7 +532,7 @@ int kcs_metric_eval(double *out, const kcs_metric *m, const kcs_vehicle *v,
         return rc;
     }
     if (d->source == SRC_ONCENTRE) {
-        kcs_oncentre_opts o = {.speed_mps = speed};
+        kcs_oncentre_opts o = {.speed_mps = speed, .quasi_static_parts = oc_part(d->offset)};
         kcs_oncentre_metrics om;
         int rc = kcs_oncentre_quasi_static(&om, v, &o, err);
         if (rc != KCS_OK)
@@ -599,7 +639,7 @@ size_t kcs_metric__eval_state(double *out, int *status, const kcs_metric *const 
                 out[k] = lim[d->offset] * d->scale;
         } else if (d->source == SRC_ONCENTRE) {
             if (have_oc == 0) {
-                kcs_oncentre_opts o = {.speed_mps = speed};
+                kcs_oncentre_opts o = {.speed_mps = speed, .quasi_static_parts = oc_parts(ms, n)};
                 have_oc = kcs_oncentre_quasi_static(&om, v, &o, e) == KCS_OK ? 1 : -1;
                 rc = have_oc > 0 ? KCS_OK : e->code;
             } else if (have_oc < 0) {

@@ -604,6 +604,45 @@ static void test_amplitude_overflow(void)
     kcs_oncentre_result_free(r);
 }
 
+/* A quasi-static part alone gives exactly what the whole computation gives for its metrics
+ * (the same operations), and NaN for the rest; column friction makes the friction part
+ * non-zero. */
+static void test_quasi_static_parts(void)
+{
+    kcs_vehicle v = compliant_vehicle();
+    v.steering.column_friction_nm = 0.6173;
+    kcs_oncentre_opts o = {.speed_mps = 100.0 / 3.6};
+    kcs_oncentre_metrics all, part;
+    kcs_error e;
+    CHECK_OK(kcs_oncentre_quasi_static(&all, &v, &o, &e), &e);
+    const double *pa = &all.sensitivity_0g_mps2_per_rad, *pp = &part.sensitivity_0g_mps2_per_rad;
+    const size_t nm = sizeof all / sizeof(double);
+    for (size_t i = 0; i < nm; i++)
+        CHECK(isfinite(pa[i]));
+    /* Members of each part, in struct order (oncentre.h). */
+    static const unsigned member_part[13] = {
+        KCS_ONCENTRE_QS_SENSITIVITY, KCS_ONCENTRE_QS_SENSITIVITY,
+        KCS_ONCENTRE_QS_MIN_SENSITIVITY, KCS_ONCENTRE_QS_MIN_SENSITIVITY,
+        KCS_ONCENTRE_QS_TORQUE, KCS_ONCENTRE_QS_TORQUE, KCS_ONCENTRE_QS_TORQUE,
+        KCS_ONCENTRE_QS_TORQUE, KCS_ONCENTRE_QS_SENSITIVITY, KCS_ONCENTRE_QS_FRICTION,
+        KCS_ONCENTRE_QS_FRICTION, KCS_ONCENTRE_QS_FRICTION, KCS_ONCENTRE_QS_FRICTION,
+    };
+    CHECK(nm == 13);
+    for (unsigned parts = 1; parts < 16 && nm == 13; parts++) {
+        o.quasi_static_parts = parts;
+        CHECK_OK(kcs_oncentre_quasi_static(&part, &v, &o, &e), &e);
+        for (size_t i = 0; i < nm; i++) {
+            /* The torque part needs the 0 g sensitivity, so it comes with it. */
+            const int wanted = (member_part[i] & parts) ||
+                               (i == 0 && (parts & KCS_ONCENTRE_QS_TORQUE));
+            if (wanted)
+                CHECK(pp[i] == pa[i]);
+            else
+                CHECK(isnan(pp[i]));
+        }
+    }
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -626,6 +665,7 @@ int main(void)
         {"frequency and speed ranges", test_ranges},
         {"a weave too stiff to integrate stops at the work bound", test_weave_work_bound},
         {"a weave amplitude that overflows is an error", test_amplitude_overflow},
+        {"quasi-static parts equal the whole", test_quasi_static_parts},
         {NULL, NULL},
     };
     return kcst_run(cases);
