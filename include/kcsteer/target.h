@@ -29,6 +29,14 @@
 #include "optim.h"
 #include "spec.h"
 
+/** How a multi-start run screens its start points (kcs_target_options.screen). */
+typedef enum kcs_target_screen_path {
+    KCS_TARGET_SCREEN_AUTO = 0, ///< the batch path (batch.h) where the spec's free fields and
+                                ///< metrics allow it, kcs_spec_eval_targets() otherwise
+    KCS_TARGET_SCREEN_SCALAR,   ///< kcs_spec_eval_targets() at each point
+    KCS_TARGET_SCREEN_BATCH,    ///< the batch path; KCS_EINVAL when the spec does not allow it
+} kcs_target_screen_path;
+
 /** Options of kcs_target_optimise(). */
 typedef struct kcs_target_options {
     int version;       ///< KCS_TARGET_OPTIONS_VERSION
@@ -41,10 +49,18 @@ typedef struct kcs_target_options {
     const volatile sig_atomic_t *stop; ///< optional: set by a signal handler to stop the run
                        ///< after the current iteration (result.interrupted); NULL = never
     kcs_messenger message; ///< where progress goes (see progress); default none (dropped)
+    size_t solve;      ///< with starts > 1: Ipopt runs from the base design and the solve - 1
+                       ///< best-screened Sobol points (kcs_target_screen()); 0: the default
+                       ///< KCS_TARGET_SOLVE_DEFAULT(starts); more than starts: all of them
+    kcs_target_screen_path screen; ///< how the starts are screened; results do not depend on it
 } kcs_target_options;
 
 #define KCS_TARGET_OPTIONS_VERSION 1
-#define KCS_TARGET_OPTIONS_INIT {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0, 1, NULL, {NULL, NULL}}
+#define KCS_TARGET_OPTIONS_INIT \
+    {KCS_TARGET_OPTIONS_VERSION, 0, 100, 1e-7, 1, 0, 1, NULL, {NULL, NULL}, 0, KCS_TARGET_SCREEN_AUTO}
+
+/** Starts Ipopt runs from by default out of @p n screened: min(n, 8 + n/100). */
+#define KCS_TARGET_SOLVE_DEFAULT(n) ((n) < 8 + (n) / 100 ? (n) : 8 + (n) / 100)
 
 /** Most worker processes of a multi-start run (Ipopt and MUMPS are not thread-safe, so
  *  parallel starts run in forked processes; results do not depend on the count). */
@@ -97,7 +113,9 @@ typedef struct kcs_target_result {
     kcs_target_param param[KCS_SPEC_MAX_FREE];
     kcs_target_outcome target[KCS_SPEC_MAX_TARGETS];
     kcs_vehicle *optimum;     ///< the optimised model (owned; NULL before a result)
-    size_t starts;            ///< starts run
+    size_t starts;            ///< starts screened (1: the base design alone)
+    size_t solved;            ///< starts Ipopt ran from (the base and the best-screened)
+    int screened_batch;       ///< 1: the starts were screened through the batch path
     size_t n_optima;          ///< distinct feasible local optima found (multi-start)
     kcs_target_optimum optima[KCS_TARGET_OPTIMA_MAX]; ///< sorted by objective
     int derivative_errors;    ///< with derivative_test: errors reported by Ipopt's checker
@@ -120,5 +138,23 @@ KCS_API void kcs_target_result_dispose(kcs_target_result *r);
  */
 KCS_API int kcs_target_optimise(kcs_target_result *out, const kcs_spec *spec,
                                 const kcs_target_options *opts, kcs_error *err);
+
+/**
+ * The screening merit of @p count candidate start points of @p spec (row-major,
+ * spec->n_free values each, SI, within the bounds): the least-change objective
+ * sum ((x_i - base_i)/s_i)^2 plus the scaled violation sum_j excess_j / scale_j (the
+ * parameter and target scales of the optimiser, target.h: an l1 penalty of unit weight in
+ * the scaled problem Ipopt sees), HUGE_VAL where a target cannot be evaluated. A
+ * multi-start run solves from the lowest merits (ties: the lower index).
+ *
+ * @param[out] merit    @p count values
+ * @param[out] batched  optional: 1 when the batch path evaluated them
+ * @param[in]  path     KCS_TARGET_SCREEN_AUTO, _SCALAR or _BATCH (the values agree to
+ *                      about 1e-12 relative)
+ * @return KCS_OK; KCS_EINVAL (no spec or points; _BATCH where the spec's fields or metrics
+ *         need the scalar path); the base design's evaluation error; KCS_ENOMEM
+ */
+KCS_API int kcs_target_screen(double *merit, int *batched, const kcs_spec *spec, const double *x,
+                              size_t count, kcs_target_screen_path path, kcs_error *err);
 
 #endif /* KCSTEER_TARGET_H */

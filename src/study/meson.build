@@ -12,7 +12,7 @@ kcs_study_sources = files(
   'spec_valve.c',
   'spec_front.c',
   'spec_targets.c', 'spec_target.c',
-  'target.c',
+  'target.c', 'target_screen.c',
   'target_grid.c',
   'target_front.c',
   'sensitivity.c',

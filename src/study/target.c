@@ -24,6 +24,7 @@
 #include <kcsteer/target.h>
 
 #include "../base/base.h"
+#include "target_priv.h"
 
 typedef struct ctx {
     const kcs_spec *spec;
@@ -44,45 +45,6 @@ enum { MODE_LEAST_CHANGE, MODE_WEIGHTED, MODE_ELASTIC };
 /* The weight of a least-change term in the elastic objective: the violations come first. */
 #define ELASTIC_CHANGE_WEIGHT 1e-4
 
-/* How many parameter magnitudes a bound span may cover before the magnitude, not the
- * span, scales the parameter (docs/optimiser.md, "Scaling of a spec"). */
-#define PARAM_SPAN_MAX 100.0
-
-/*
- * A free parameter's scale: its bound span, unless the span is more than PARAM_SPAN_MAX
- * times the parameter's magnitude (the largest of |base|, `typical` and one default
- * unit), in which case that many magnitudes. A span of 1e15 N/rad around 53 kN/rad (or bounds
- * 1e-300..1e300) would otherwise make every change that matters a rounding error of
- * the normalised variable and of the least-change objective.
- */
-static double param_scale(const kcs_spec_param *p)
-{
-    const double span = p->upper - p->lower;
-    const double unit = p->field.default_scale > 0.0 && isfinite(p->field.default_scale)
-                            ? p->field.default_scale : 1.0;
-    const double mag = fmax(fmax(fabs(p->base), unit), p->typical > 0.0 ? p->typical : 0.0);
-    const double cap = PARAM_SPAN_MAX * mag;
-    return isfinite(span) && span > 0.0 && span <= cap ? span : cap;
-}
-
-/*
- * The size against which a target's excess is measured: the tolerance, the half-width
- * of a range, or (one limit, or min = max) 5 % of the larger of the limit's and the base
- * design's magnitude, never less than 1e-6 of the metric's unit: never 0. All in the
- * quantity the target constrains (q = K/L for a speed: kcs_spec_target_eval()), whose
- * limits are q_min, q_max.
- */
-static double target_scale(const kcs_spec_target *t, double base_value)
-{
-    if (t->has_value && t->form == KCS_TARGET_FORM_METRIC)
-        return t->tolerance;
-    if (isfinite(t->q_min) && isfinite(t->q_max) && t->q_max > t->q_min)
-        return 0.5 * t->q_max - 0.5 * t->q_min; /* no overflow for limits near DBL_MAX */
-    const double b = isfinite(t->q_min) ? t->q_min : t->q_max;
-    const double mag = fmax(fabs(b), isfinite(base_value) ? fabs(base_value) : 0.0);
-    return t->form == KCS_TARGET_FORM_METRIC ? fmax(0.05 * mag, 1e-6) : 0.05 * mag + 1e-12;
-}
-
 /* The reference value of a target: the middle of its range, or its one limit. */
 static double target_ref(const kcs_spec_target *t)
 {
@@ -91,15 +53,6 @@ static double target_ref(const kcs_spec_target *t)
     if (isfinite(t->q_min) && isfinite(t->q_max))
         return 0.5 * t->q_min + 0.5 * t->q_max;
     return isfinite(t->q_min) ? t->q_min : t->q_max;
-}
-
-static double excess(const kcs_spec_target *t, double g)
-{
-    if (g < t->q_min)
-        return t->q_min - g;
-    if (g > t->q_max)
-        return g - t->q_max;
-    return 0.0;
 }
 
 static int apply_and_eval(ctx *c, const double *x, double *g)
@@ -145,7 +98,7 @@ static int cb_f(const double *x, double *obj, void *payload)
             return rc;
         double f = 0.0;
         for (size_t j = 0; j < c->m; j++) {
-            double e = excess(&c->spec->targets[j], g[j]) / c->scale[j];
+            double e = kcs_target__excess(&c->spec->targets[j], g[j]) / c->scale[j];
             f += c->spec->targets[j].weight * e * e;
         }
         *obj = f;
@@ -326,9 +279,9 @@ static void fill_outcome(kcs_target_result *out, ctx *c, const double *x, const 
         o->achieved_q = g[j];
         o->base_q = base_g[j];
         /* Ipopt meets constraints to ~1e-8 of their scale; allow that, nothing more. */
-        o->met = excess(t, g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
+        o->met = kcs_target__excess(t, g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
         if (t->form == KCS_TARGET_FORM_METRIC) {
-            o->violation = excess(t, g[j]);
+            o->violation = kcs_target__excess(t, g[j]);
             o->margin = o->violation > 0.0 ? -o->violation : fmin(g[j] - t->min, t->max - g[j]);
         }
         /* Ipopt's multiplier is per unit of the scaled target: per unit of the metric. */
@@ -414,7 +367,7 @@ static void solve_start(start_record *rec, ctx *c, const double *start, const kc
         if (!apply_and_eval(c, run.x, g)) {
             int met = 1;
             for (size_t j = 0; j < c->m; j++)
-                met &= excess(&c->spec->targets[j], g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
+                met &= kcs_target__excess(&c->spec->targets[j], g[j]) <= 1e-6 * c->scale[j] + 1e-12 * fabs(g[j]);
             rec->met = met;
             rec->objective = run.objective;
             memcpy(rec->x, run.x, c->n * sizeof *run.x);
@@ -531,6 +484,33 @@ static int solve_starts(start_record *rec, ctx *c, const double *starts, size_t 
     return rc;
 }
 
+/* Screen @p count starts (kcs_target_screen()) and keep the base and the best others: their
+ * indices into @p sel (ascending), their points moved to the front of @p starts. */
+static int screen_starts(kcs_target_result *out, size_t *sel, size_t *nsel, ctx *c, double *starts,
+                         size_t count, const kcs_target_options *o, kcs_error *e)
+{
+    double *merit = malloc(count * sizeof *merit);
+    if (!merit)
+        return kcs_error_set(e, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    int rc = kcs_target__merits(merit, &out->screened_batch, c->spec, c->ev, c->pscale, c->scale,
+                                starts, count, o->screen, e);
+    const size_t keep = o->solve ? o->solve : KCS_TARGET_SOLVE_DEFAULT(count);
+    *nsel = rc ? 0 : kcs_target__select(sel, merit, count, keep);
+    free(merit);
+    if (rc)
+        return rc;
+    if (!*nsel)
+        return kcs_error_set(e, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+    for (size_t k = 0; k < *nsel; k++) /* sel ascends: a point never moves onto one still to move */
+        memmove(starts + k * c->n, starts + sel[k] * c->n, c->n * sizeof *starts);
+    out->solved = *nsel;
+    if (o->progress)
+        kcs_message(&o->message, "optimise: %zu starts screened (%s), Ipopt runs from the %zu most "
+                    "promising\n", count, out->screened_batch ? "batch path" : "scalar evaluation",
+                    *nsel);
+    return KCS_OK;
+}
+
 /* Multi-start: least-change runs from the base and from Sobol points of the box; the
  * feasible end points are grouped, in start order, into distinct optima (two points are
  * the same optimum when every parameter agrees within 1e-4 of its range). On return x0
@@ -546,8 +526,9 @@ static int multi_start(kcs_target_result *out, ctx *c, double *x0, const kcs_tar
     const size_t count = o->starts;
     double *starts = malloc(count * c->n * sizeof *starts);
     start_record *rec = malloc(count * sizeof *rec);
+    size_t *sel = malloc(count * sizeof *sel);
     int rc = KCS_OK;
-    if (!starts || !rec) {
+    if (!starts || !rec || !sel) {
         rc = kcs_error_set(e, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
         goto done;
     }
@@ -567,18 +548,22 @@ static int multi_start(kcs_target_result *out, ctx *c, double *x0, const kcs_tar
             sp[i] = lo + u[i] * (hi - lo);
         }
     }
-    rc = solve_starts(rec, c, starts, count, o, e);
+    size_t nsel = 0;
+    rc = screen_starts(out, sel, &nsel, c, starts, count, o, e);
+    if (!rc)
+        rc = solve_starts(rec, c, starts, nsel, o, e);
     if (rc)
         goto done;
     double best = HUGE_VAL;
-    for (size_t k = 0; k < count; k++) {
-        if (!rec[k].met)
+    for (size_t ks = 0; ks < nsel; ks++) {
+        const size_t k = sel[ks]; /* the start's index among those screened */
+        if (!rec[ks].met)
             continue;
         size_t qi = 0;
         for (; qi < out->n_optima; qi++) {
             double d = 0.0;
             for (size_t i = 0; i < c->n; i++)
-                d = fmax(d, fabs(out->optima[qi].x[i] - rec[k].x[i]) / c->pscale[i]);
+                d = fmax(d, fabs(out->optima[qi].x[i] - rec[ks].x[i]) / c->pscale[i]);
             if (d < 1e-4)
                 break;
         }
@@ -587,13 +572,13 @@ static int multi_start(kcs_target_result *out, ctx *c, double *x0, const kcs_tar
         } else if (out->n_optima < KCS_TARGET_OPTIMA_MAX) {
             kcs_target_optimum *opt = &out->optima[out->n_optima++];
             opt->start = k;
-            opt->objective = rec[k].objective;
+            opt->objective = rec[ks].objective;
             opt->times_found = 1;
-            memcpy(opt->x, rec[k].x, c->n * sizeof *rec[k].x);
+            memcpy(opt->x, rec[ks].x, c->n * sizeof *rec[ks].x);
         }
-        if (rec[k].objective < best) {
-            best = rec[k].objective;
-            memcpy(x0, rec[k].x, c->n * sizeof *x0);
+        if (rec[ks].objective < best) {
+            best = rec[ks].objective;
+            memcpy(x0, rec[ks].x, c->n * sizeof *x0);
         }
     }
     /* Sort the optima by objective (few: insertion sort, stable). */
@@ -609,6 +594,7 @@ static int multi_start(kcs_target_result *out, ctx *c, double *x0, const kcs_tar
 done:
     free(starts);
     free(rec);
+    free(sel);
     gsl_qrng_free(q);
     return rc;
 }
@@ -629,7 +615,7 @@ static int optimise(kcs_target_result *out, const kcs_spec *spec, const kcs_targ
         return kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
     *c.w = *kcs_design_vehicle(spec->base);
     for (size_t i = 0; i < c.n; i++)
-        c.pscale[i] = param_scale(&spec->free[i]);
+        c.pscale[i] = kcs_target__param_scale(&spec->free[i]);
 
     double x0[KCS_SPEC_MAX_FREE + 2 * KCS_SPEC_MAX_TARGETS], base_g[KCS_SPEC_MAX_TARGETS];
     for (size_t i = 0; i < c.n; i++)
@@ -642,7 +628,7 @@ static int optimise(kcs_target_result *out, const kcs_spec *spec, const kcs_targ
         return rc;
     }
     for (size_t j = 0; j < c.m; j++) {
-        c.scale[j] = target_scale(&spec->targets[j], base_g[j]);
+        c.scale[j] = kcs_target__target_scale(&spec->targets[j], base_g[j]);
         c.gref[j] = target_ref(&spec->targets[j]);
         c.base_val[j] = base_g[j];
         if (spec->targets[j].form != KCS_TARGET_FORM_METRIC)
@@ -659,6 +645,8 @@ static int optimise(kcs_target_result *out, const kcs_spec *spec, const kcs_targ
     }
     rc = o->stop && *o->stop ? KCS_ENOCONVERGE : run_mode(&out->run, &c, mode, x0, o, &e);
     out->starts = o->starts > 1 ? o->starts : 1;
+    if (!out->solved)
+        out->solved = 1;
     if (o->stop && *o->stop) {
         /* Interrupted: report the last iterate as what it is, and nothing else. */
         out->interrupted = 1;
@@ -710,9 +698,9 @@ static int optimise(kcs_target_result *out, const kcs_spec *spec, const kcs_targ
     } else if (rc == KCS_OK || rc == KCS_EINFEASIBLE || rc == KCS_ENOCONVERGE) {
         /* The targets cannot all be met (or Ipopt could not tell): measure by how much. */
         for (size_t j = 0; j < c.m; j++) {
-            x0[c.n + j] = excess(&spec->targets[j], base_g[j]) / c.scale[j] *
+            x0[c.n + j] = kcs_target__excess(&spec->targets[j], base_g[j]) / c.scale[j] *
                           (base_g[j] > spec->targets[j].q_max ? 1.0 : 0.0);
-            x0[c.n + c.m + j] = excess(&spec->targets[j], base_g[j]) / c.scale[j] *
+            x0[c.n + c.m + j] = kcs_target__excess(&spec->targets[j], base_g[j]) / c.scale[j] *
                                 (base_g[j] < spec->targets[j].q_min ? 1.0 : 0.0);
         }
         kcs_error e2;
