@@ -16,8 +16,8 @@
 #include "values.h"
 
 static const char help[] =
-    "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N] [--jobs N] [--format text|json]\n"
-    "                        [--progress]\n"
+    "usage: kcsteer optimise SPEC [-o OUT.yaml] [--starts N [--solve K]] [--jobs N]\n"
+    "                        [--format text|json] [--progress]\n"
     "       kcsteer optimise SPEC --front METRIC_A,METRIC_B [--points N] [--jobs N]\n"
     "                        [--format text|json|csv] [-o FRONT]\n"
     "\n"
@@ -34,8 +34,12 @@ static const char help[] =
     "                changed values replaced, in the units written, and a header saying\n"
     "                what changed; when the targets conflict, the best compromise, its\n"
     "                header marked 'does NOT meet every target' with the violations (exit 3)\n"
-    "  --starts N    also start from N - 1 Sobol points of the free parameters' box and\n"
-    "                report the distinct local optima; the best one is the result\n"
+    "  --starts N    screen N start points, the base design and N - 1 Sobol points of the\n"
+    "                free parameters' box, by least change plus scaled target violation\n"
+    "                (batch evaluation where the spec's fields and metrics allow it), run\n"
+    "                Ipopt from the base and the best-screened others, and report the\n"
+    "                distinct local optima; the best one is the result\n"
+    "  --solve K     run Ipopt from K of the N starts (default min(N, 8 + N/100))\n"
     "  --jobs N      run the starts in N worker processes (Ipopt is not thread-safe);\n"
     "                the result does not depend on N\n"
     "  --format F    text (default) or json (and csv with --front)\n"
@@ -190,8 +194,9 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     }
     write_grid(f, spec, r);
     if (r->starts > 1) {
-        fprintf(f, "\nMulti-start: %zu starts, %zu distinct feasible local optima (best first)\n",
-                r->starts, r->n_optima);
+        fprintf(f, "\nMulti-start: %zu starts screened (%s), Ipopt run from %zu, %zu distinct "
+                "feasible local optima (best first)\n", r->starts,
+                r->screened_batch ? "batch evaluation" : "scalar evaluation", r->solved, r->n_optima);
         for (size_t k = 0; k < r->n_optima; k++)
             fprintf(f, "  objective %.6g  found %zu time%s, first from start %zu\n",
                     r->optima[k].objective, r->optima[k].times_found,
@@ -300,6 +305,9 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     }
     json_key(&j, "starts");
     json_int(&j, (long)r->starts);
+    json_key(&j, "starts_solved");
+    json_int(&j, (long)r->solved);
+    json_kv_str(&j, "screening", r->starts < 2 ? "none" : r->screened_batch ? "batch" : "scalar");
     json_key(&j, "local_optima");
     json_begin_array(&j);
     for (size_t k = 0; k < r->n_optima; k++) {
@@ -568,9 +576,9 @@ int cmd_optimise(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int progress = isatty(2);
-    double starts = 1.0, jobs = 1.0, points = 20.0;
+    double starts = 1.0, jobs = 1.0, points = 20.0, solve = 0.0;
     const char *front = NULL;
-    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS, O_FRONT, O_POINTS };
+    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS, O_FRONT, O_POINTS, O_SOLVE };
     static const struct option options[] = {
         CLI_COMMON_OPTIONS,
         {"progress", no_argument, NULL, O_PROGRESS},
@@ -578,6 +586,7 @@ int cmd_optimise(int argc, char **argv)
         {"starts", required_argument, NULL, O_STARTS},
         {"front", required_argument, NULL, O_FRONT},
         {"points", required_argument, NULL, O_POINTS},
+        {"solve", required_argument, NULL, O_SOLVE},
         {0},
     };
     cli_args args;
@@ -600,6 +609,11 @@ int cmd_optimise(int argc, char **argv)
             front = val;
             continue;
         }
+        if (id == O_SOLVE) {
+            if (whole(&solve, "--solve", val, 1, 10000))
+                return EXIT_USAGE;
+            continue;
+        }
         int r = cli_common(&args, id, val, &c);
         if (r >= 0)
             return r;
@@ -610,6 +624,10 @@ int cmd_optimise(int argc, char **argv)
     }
     if (c.format == FMT_CSV && !front) {
         cli_usage_error("optimise", "--format is text or json (csv with --front)");
+        return EXIT_USAGE;
+    }
+    if (solve > 0.0 && !(starts > 1.0)) {
+        cli_usage_error("optimise", "--solve needs --starts N with N > 1");
         return EXIT_USAGE;
     }
     if (front && starts > 1.0) {
@@ -657,6 +675,7 @@ int cmd_optimise(int argc, char **argv)
     opt.progress = progress;
     opt.message = cli_messenger();
     opt.starts = (size_t)starts;
+    opt.solve = (size_t)solve;
     /* Ctrl-C or SIGTERM: finish the current iteration and report it, marked as such. */
     cli_catch_stop();
     opt.stop = &cli_stop_requested;

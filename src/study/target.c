@@ -505,9 +505,10 @@ static int screen_starts(kcs_target_result *out, size_t *sel, size_t *nsel, ctx 
         memmove(starts + k * c->n, starts + sel[k] * c->n, c->n * sizeof *starts);
     out->solved = *nsel;
     if (o->progress)
-        kcs_message(&o->message, "optimise: %zu starts screened (%s), Ipopt runs from the %zu most "
-                    "promising\n", count, out->screened_batch ? "batch path" : "scalar evaluation",
-                    *nsel);
+        kcs_message(&o->message,
+                    "optimise: %zu starts screened (%s); Ipopt runs from %zu: the base and the "
+                    "best-screened\n",
+                    count, out->screened_batch ? "batch path" : "scalar evaluation", *nsel);
     return KCS_OK;
 }
 

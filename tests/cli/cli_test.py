@@ -262,7 +262,7 @@ def test_optimise():
         check("multi-start reports its local optima", rc1 == 0 and len(json.loads(o1)["local_optima"]) >= 1)
         import signal, time
         partial = os.path.join(d, "partial.yaml")
-        p = subprocess.Popen(kcs_command(KCS, "optimise", "specs/sedan-targets.yaml", "--starts", "500",
+        p = subprocess.Popen(kcs_command(KCS, "optimise", "specs/sedan-targets.yaml", "--starts", "500", "--solve", "500",
                                          "--jobs", "2", "-o", partial, "--progress"),
                              cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         seen = wait_for_progress(p, r"optimise: start [1-9][0-9]*/500 finished, [1-9]")

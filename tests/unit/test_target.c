@@ -326,6 +326,128 @@ static void test_valve_closed_form(void)
     kcs_spec_free(s0);
 }
 
+/* Screening (kcs_target_screen()) on the closed-form case of test_closed_form: K is linear in
+ * the front roll steer, K(eps) = K0 + (eps - eps0) Kp, so a candidate's merit is by hand
+ * ((eps - eps0)/0.2)^2 (the bound span scales the parameter) plus its K's distance outside
+ * [2.75, 2.85] over the tolerance 0.05. On the grid eps = 0, 1 %, ..., 20 % the least merit is
+ * the first point inside the window (it is outside at eps0 = 4 %, and the change grows from
+ * there). Batch and scalar screening give the same merits and the same ranking. */
+static void test_screen_closed_form(void)
+{
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n");
+    if (!s)
+        return;
+    const kcs_vehicle *v = kcs_design_vehicle(s->base);
+    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
+    enum { NP = 21 };
+    double x[NP], want[NP], mb[NP], ms[NP];
+    size_t first_in = NP;
+    for (size_t k = 0; k < NP; k++) {
+        x[k] = 0.01 * (double)k;
+        const double K = K0 + (x[k] - 0.04) * Kp, d = (x[k] - 0.04) / 0.2;
+        const double out = K < 2.75 ? 2.75 - K : K > 2.85 ? K - 2.85 : 0.0;
+        want[k] = d * d + out / 0.05;
+        if (out == 0.0 && first_in == NP)
+            first_in = k;
+    }
+    CHECK(first_in > 4 && first_in < NP); /* the base misses K; a point of the grid meets it */
+    int batched = -1;
+    kcs_error e;
+    CHECK_OK(kcs_target_screen(mb, &batched, s, x, NP, KCS_TARGET_SCREEN_AUTO, &e), &e);
+    CHECK(batched == 1);
+    CHECK_OK(kcs_target_screen(ms, &batched, s, x, NP, KCS_TARGET_SCREEN_SCALAR, &e), &e);
+    CHECK(batched == 0);
+    size_t best_b = 0, best_s = 0;
+    for (size_t k = 0; k < NP; k++) {
+        CHECK_ABS(mb[k], want[k], 1e-9 * (1.0 + want[k]));
+        CHECK_ABS(ms[k], mb[k], 1e-12 * (1.0 + mb[k]));
+        best_b = mb[k] < mb[best_b] ? k : best_b;
+        best_s = ms[k] < ms[best_s] ? k : best_s;
+        for (size_t j = 0; j < k; j++) /* the same order of every pair */
+            CHECK((mb[j] < mb[k]) == (ms[j] < ms[k]));
+    }
+    CHECK(best_b == first_in && best_s == first_in);
+    kcs_spec_free(s);
+}
+
+/* A spec the batch path does not cover (speed targets, on-centre metrics, ay > 0): the batch
+ * screening is refused with the reason, automatic screening evaluates each point. */
+static void test_screen_scalar_only(void)
+{
+    kcs_spec *s = NULL;
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    char path[1024];
+    snprintf(path, sizeof path, "%s/specs/sedan-targets.yaml", root ? root : "..");
+    CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
+    kcs_diag_dispose(&dl);
+    if (!s)
+        return;
+    double x[KCS_SPEC_MAX_FREE], m[1];
+    for (size_t i = 0; i < s->n_free; i++)
+        x[i] = s->free[i].base;
+    kcs_error e;
+    CHECK(kcs_target_screen(m, NULL, s, x, 1, KCS_TARGET_SCREEN_BATCH, &e) == KCS_EINVAL);
+    CHECK_STR(e.message, "target characteristic_speed_mps is a speed, which the batch path does "
+                         "not cover");
+    int batched = -1;
+    CHECK_OK(kcs_target_screen(m, &batched, s, x, 1, KCS_TARGET_SCREEN_AUTO, &e), &e);
+    /* At the base (no change) the merit is the excess of the two targets it misses over
+     * their scales: K (2.64 under 3 +/- 0.1 deg/g) and the 0.1 g sensitivity (1.62 over
+     * 1.45..1.6 g/100deg, half-range 0.075); the others hold (the spec's header table). */
+    CHECK(batched == 0);
+    const kcs_vehicle *v = kcs_design_vehicle(s->base);
+    const kcs_metric *sm;
+    CHECK_OK(kcs_metric_lookup(&sm, "steering_sensitivity_0_1g_g_per_100deg", &e), &e);
+    kcs_metric_args a = {.speed_mps = 100.0 / 3.6};
+    double sens = NAN;
+    CHECK_OK(kcs_metric_eval(&sens, sm, v, &a, &e), &e);
+    const double K = metric(v, "K_deg_per_g");
+    CHECK(sens > 1.6 && K < 2.9);
+    CHECK_REL(m[0], (2.9 - K) / 0.1 + (sens - 1.6) / 0.075, 1e-9);
+    kcs_spec_free(s);
+}
+
+/* A multi-start screened by either path solves the same starts to the same optimum, the
+ * single-start one (the problem is convex in eps): 40 screened, 8 + 40/100 = 8 solved. */
+static void test_screen_multistart(void)
+{
+    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
+                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                        "  rear.lateral_force_steer: {min: -0.1 deg/kN, max: 0.1 deg/kN}\n"
+                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n"
+                        "  - {metric: Df_deg_per_g, max: 10}\n");
+    if (!s)
+        return;
+    kcs_target_result r1, rb, rs;
+    kcs_target_result_init(&r1);
+    kcs_target_result_init(&rb);
+    kcs_target_result_init(&rs);
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
+    kcs_error e;
+    CHECK_OK(kcs_target_optimise(&r1, s, &o, &e), &e);
+    CHECK(r1.starts == 1 && r1.solved == 1);
+    o.starts = 40;
+    CHECK_OK(kcs_target_optimise(&rb, s, &o, &e), &e);
+    CHECK(rb.starts == 40 && rb.solved == 8 && rb.screened_batch == 1);
+    o.screen = KCS_TARGET_SCREEN_SCALAR;
+    o.solve = 3;
+    CHECK_OK(kcs_target_optimise(&rs, s, &o, &e), &e);
+    CHECK(rs.starts == 40 && rs.solved == 3 && rs.screened_batch == 0);
+    for (size_t i = 0; i < 2; i++) {
+        const double tol = 1e-6 * (i == 0 ? 0.2 : 2e-4 * 3.14159265358979 / 180.0 * 1e3);
+        CHECK_ABS(rb.param[i].optimum, r1.param[i].optimum, tol);
+        CHECK_ABS(rs.param[i].optimum, r1.param[i].optimum, tol);
+    }
+    kcs_target_result_dispose(&r1);
+    kcs_target_result_dispose(&rb);
+    kcs_target_result_dispose(&rs);
+    kcs_spec_free(s);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -340,6 +462,9 @@ int main(void)
         {"derivative checker clean; multi-start agrees", test_derivatives_and_starts},
         {"valve family freed: derivative checker clean, monotone, within relief", test_valve_derivatives},
         {"one-knot valve curve: the knot that gives the torque gradient, by hand", test_valve_closed_form},
+        {"screening: closed-form merits, batch and scalar rank alike", test_screen_closed_form},
+        {"screening: a spec the batch path does not cover", test_screen_scalar_only},
+        {"screened multi-start: the same optimum by either path", test_screen_multistart},
         {NULL, NULL},
     };
     return kcst_run(cases);
