@@ -260,6 +260,29 @@ def test_optimise():
         rc2, o2, _ = run("optimise", "specs/sedan-targets.yaml", "--starts", "6", "--jobs", "2", "--format", "json")
         check("optimise --jobs 1 and --jobs 2 give identical results", rc1 == 0 and rc2 == 0 and o1 == o2)
         check("multi-start reports its local optima", rc1 == 0 and len(json.loads(o1)["local_optima"]) >= 1)
+        j1 = json.loads(o1) if rc1 == 0 else {}
+        # Six starts: all solved (the default is min(N, 8 + N/100)); speeds and on-centre
+        # metrics are beyond the batch path, so each start is evaluated on its own.
+        check("multi-start: screened and solved counts, scalar screening",
+              (j1.get("starts"), j1.get("starts_solved"), j1.get("screening")) == (6, 6, "scalar"), o1[:300])
+        rc, o3, err = run("optimise", "specs/sedan-targets.yaml", "--starts", "1000")
+        check("--starts 1000: 1000 screened, Ipopt from 8 + 1000/100 = 18",
+              rc == 0 and "Multi-start: 1000 starts screened (scalar evaluation), Ipopt run from 18, " in o3, err)
+        rc, _, err = run("optimise", "specs/sedan-targets.yaml", "--solve", "3")
+        check("--solve without --starts: exit 2, exact message",
+              rc == 2 and err.startswith("kcsteer optimise: --solve needs --starts N with N > 1\n"), err)
+        lin = os.path.join(d, "linear.yaml")
+        with open(lin, "w") as f:
+            f.write("design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 20 %%}\n"
+                    "  rear.lateral_force_steer: {min: -0.1 deg/kN, max: 0.1 deg/kN}\n"
+                    "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n"
+                    % os.path.join(ROOT, "designs", "sedan.yaml"))
+        rc1, o1, err = run("optimise", lin, "--starts", "300", "--solve", "5", "--format", "json")
+        rc2, o2, _ = run("optimise", lin, "--starts", "300", "--solve", "5", "--jobs", "2", "--format", "json")
+        j1 = json.loads(o1) if rc1 == 0 else {}
+        check("a budget-only spec is screened through the batch path, --solve honoured",
+              (j1.get("starts"), j1.get("starts_solved"), j1.get("screening")) == (300, 5, "batch"), err)
+        check("batch-screened multi-start: --jobs 1 and 2 identical", rc2 == 0 and o1 == o2)
         import signal, time
         partial = os.path.join(d, "partial.yaml")
         p = subprocess.Popen(kcs_command(KCS, "optimise", "specs/sedan-targets.yaml", "--starts", "500", "--solve", "500",
