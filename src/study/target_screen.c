@@ -203,6 +203,8 @@ int kcs_target__merits(double *merit, int *batched, const kcs_spec *spec, kcs_sp
 {
     if (batched)
         *batched = 0;
+    if (count == 0)
+        return KCS_OK;
     if (path != KCS_TARGET_SCREEN_SCALAR) {
         plans p;
         kcs_error why;
