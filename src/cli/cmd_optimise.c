@@ -572,6 +572,19 @@ static int whole(double *out, const char *opt, const char *val, int lo, int hi)
     return 0;
 }
 
+/* The option combinations refused after parsing; 1 when one was (and said so). */
+static int usage_conflict(const common_opts *c, const char *front, double starts, double solve)
+{
+    const char *why = !c->file                             ? "missing spec file"
+                      : c->format == FMT_CSV && !front     ? "--format is text or json (csv with --front)"
+                      : solve > 0.0 && !(starts > 1.0)     ? "--solve needs --starts N with N > 1"
+                      : front && starts > 1.0              ? "--front and --starts cannot be combined"
+                                                           : NULL;
+    if (why)
+        cli_usage_error("optimise", "%s", why);
+    return why != NULL;
+}
+
 int cmd_optimise(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -618,22 +631,8 @@ int cmd_optimise(int argc, char **argv)
         if (r >= 0)
             return r;
     }
-    if (!c.file) {
-        cli_usage_error("optimise", "missing spec file");
+    if (usage_conflict(&c, front, starts, solve))
         return EXIT_USAGE;
-    }
-    if (c.format == FMT_CSV && !front) {
-        cli_usage_error("optimise", "--format is text or json (csv with --front)");
-        return EXIT_USAGE;
-    }
-    if (solve > 0.0 && !(starts > 1.0)) {
-        cli_usage_error("optimise", "--solve needs --starts N with N > 1");
-        return EXIT_USAGE;
-    }
-    if (front && starts > 1.0) {
-        cli_usage_error("optimise", "--front and --starts cannot be combined");
-        return EXIT_USAGE;
-    }
     kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_spec *spec = NULL;

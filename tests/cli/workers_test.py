@@ -107,9 +107,11 @@ def test_orphans(d):
                  ["explore", "specs/sedan-targets.yaml", "--samples", "100000000", "--jobs", "2",
                   "-o", os.path.join(d, "orphan.csv"), "--progress"],
                  r"explore: [1-9][0-9]*/")
-    # 200 starts: the workers are still busy when they are stopped (8 take about 0.4 s).
+    # 200 starts, all solved: the workers are still busy when they are stopped (8 take
+    # about 0.4 s; by default only 8 + 200/100 of the screened starts would be solved).
     kill9_parent("optimise --starts 200 --jobs 2 (workers stopped)",
-                 ["optimise", "specs/sedan-targets.yaml", "--starts", "200", "--jobs", "2", "--progress"],
+                 ["optimise", "specs/sedan-targets.yaml", "--starts", "200", "--solve", "200",
+                  "--jobs", "2", "--progress"],
                  r"optimise: start [1-9][0-9]*/200 finished", stop_workers=True)
     kill9_parent("explore --jobs 2 (workers stopped)",
                  ["explore", "specs/sedan-targets.yaml", "--samples", "100000000", "--jobs", "2",
