@@ -107,6 +107,21 @@ KCS_API const kcs_explore_summary *kcs_explore_stat_summary(const kcs_explore_st
 KCS_API void kcs_explore_stat_add(kcs_explore_stat *s, double x);
 /** Merge @p b into @p a (Chan et al. for mean and m2; same histogram range required). */
 KCS_API void kcs_explore_stat_merge(kcs_explore_stat *a, const kcs_explore_stat *b);
+/** Forget every value of @p s (its histogram range stays). */
+KCS_API void kcs_explore_stat_clear(kcs_explore_stat *s);
+/** The most bytes kcs_explore_stat_pack() writes for @p s. */
+KCS_API size_t kcs_explore_stat_packed_max(const kcs_explore_stat *s);
+/**
+ * Pack @p s into @p buf (a worker sends its partial statistics so): the counts, moments and
+ * range, and only the fine cells that are not empty. Returns the bytes written.
+ */
+KCS_API size_t kcs_explore_stat_pack(void *buf, const kcs_explore_stat *s);
+/**
+ * Merge the packed statistics at @p buf (at most @p len bytes, packed from statistics of
+ * the same range and bins) into @p a, as kcs_explore_stat_merge() does. Returns the bytes
+ * read; 0 when they are cut short or do not fit @p a (then @p a is unchanged).
+ */
+KCS_API size_t kcs_explore_stat_merge_packed(kcs_explore_stat *a, const void *buf, size_t len);
 /** Sample standard deviation (n - 1); NaN below 2 values. */
 KCS_API double kcs_explore_stat_stddev(const kcs_explore_stat *s);
 /** Count of histogram bin @p i (< bins). */

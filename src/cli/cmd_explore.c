@@ -298,9 +298,9 @@ int cmd_explore(int argc, char **argv)
     }
     status = explore_run_explore(&c, &s, co.output, summary_path, jobs, progress);
 out:
-    for (size_t t = 0; s.stat && t < c.m; t++)
-        kcs_explore_stat_free(s.stat[t]);
-    free(s.stat);
+    explore_free_summary(&s, &c);
+    if (c.blk)
+        explore_free_summary(c.blk, &c);
     explore_batch_free(&c);
     kcs_spec_evaluator_free(c.ev);
     kcs_spec_free(spec);

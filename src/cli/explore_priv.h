@@ -15,8 +15,10 @@
 #define MAX_SAMPLES (UINT64_C(1) << 53)
 /* The longest row: 32 parameters and 2 x 32 target columns, names under 128 bytes. */
 #define ROW_MAX 32768
-/* A record: sample index (8 bytes), row length (4), the row, then m doubles. */
-#define REC_HEAD 12
+/* A block's chunk from a worker: {first sample, samples, row bytes} (3 x 8 bytes), the rows,
+ * then per target {met, worst margin, index, value} (4 x 8) and its packed statistics. */
+#define BLK_HEAD 24
+#define BLK_TARGET 32
 
 
 /* Set by the SIGINT/SIGTERM handler: the run stops and writes what it has (partial). */
@@ -31,6 +33,8 @@ typedef struct explore_plan {
     size_t n_out;
 } explore_plan;
 
+struct summary;
+
 typedef struct ctx {
     const kcs_spec *spec;
     kcs_explore_plan plan;
@@ -43,6 +47,7 @@ typedef struct ctx {
     int bslot[KCS_SPEC_MAX_TARGETS], bcol[KCS_SPEC_MAX_TARGETS]; /* target t: plan, column */
     int bkcol[KCS_SPEC_MAX_TARGETS]; /* a speed target's K column (its value's kind), else -1 */
     char names[3][KCS_SPEC_MAX_FREE + KCS_SPEC_MAX_TARGETS][128]; /* param, metric, met */
+    struct summary *blk; /* the statistics of the block being evaluated (each process its own) */
 } ctx;
 
 typedef struct summary {
@@ -68,8 +73,10 @@ void explore_batch_free(ctx *c);
 /* The targets of @p count samples (row-major x) into @p val (count x m; NaN where a metric
  * fails or does not exist), by the batch path or kcs_spec_eval(). */
 void explore_evaluate(const ctx *c, const double *x, size_t count, double *val);
-/* Histogram ranges from the first samples; -1 when out of memory. */
-int explore_init_summary(summary *s, const ctx *c, unsigned bins);
+/* Histogram ranges from the first samples, and c->blk; -1 when out of memory. */
+int explore_init_summary(summary *s, ctx *c, unsigned bins);
+/* Frees the statistics of @p s (NULL-safe). */
+void explore_free_summary(summary *s, const ctx *c);
 /* Every sample evaluated (here, forked workers or MPI ranks), the rows and statistics
  * written; the exit status. */
 int explore_run_explore(const ctx *c, summary *s, const char *output, const char *summary_path,

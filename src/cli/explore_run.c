@@ -36,48 +36,111 @@ static size_t block_size(const ctx *c, uint64_t b)
     return left < KCS_EXPLORE_BLOCK ? (size_t)left : KCS_EXPLORE_BLOCK;
 }
 
-/* Appends sample k's record to @p b. */
-static int put_record(kcs_pool_buf *b, const ctx *c, uint64_t k, const double *x, const double *val)
+/* Sample k (values @p val) into the statistics @p s: its @p done-th sample. */
+static void summary_add(summary *s, const ctx *c, uint64_t k, const double *val)
 {
-    if (kcs_pool_buf_reserve(b, REC_HEAD + ROW_MAX + c->m * sizeof(double)))
-        return -1;
-    char *rec = b->p + b->len;
-    uint32_t len = c->no_rows ? 0 : (uint32_t)explore_format_row(c, rec + REC_HEAD, k, x, val);
-    memcpy(rec, &k, 8);
-    memcpy(rec + 8, &len, 4);
-    memcpy(rec + REC_HEAD + len, val, c->m * sizeof(double));
-    b->len += REC_HEAD + len + c->m * sizeof(double);
-    return 0;
+    int all = 1;
+    for (size_t t = 0; t < c->m; t++) {
+        kcs_explore_stat_add(s->stat[t], val[t]);
+        double mg = kcs_explore_margin(&c->spec->targets[t], val[t]);
+        if (mg >= 0.0)
+            s->met[t]++;
+        else
+            all = 0;
+        if (mg < s->worst_margin[t]) {
+            s->worst_margin[t] = mg;
+            s->worst_index[t] = k;
+            s->worst_value[t] = val[t];
+        }
+    }
+    s->met_all += (uint64_t)all;
 }
 
-/* Evaluates block @p blk into records appended to @p out. Returns 0; 130 when stopped
- * (interrupt, or the pool stopping), the records done so far being in @p out; or an exit
- * status. */
+static void summary_clear(summary *s, const ctx *c)
+{
+    for (size_t t = 0; t < c->m; t++) {
+        kcs_explore_stat_clear(s->stat[t]);
+        s->met[t] = 0;
+        s->worst_margin[t] = HUGE_VAL;
+        s->worst_index[t] = 0;
+        s->worst_value[t] = (double)NAN;
+    }
+    s->met_all = 0;
+}
+
+/* The bytes of a block's statistics (blk_tail()) at most. */
+static size_t tail_max(const ctx *c)
+{
+    return c->m * (BLK_TARGET + kcs_explore_stat_packed_max(c->blk->stat[0])) + 8;
+}
+
+/* Appends the block's statistics @p s: per target {met, worst margin, index, value} and
+ * the packed kcs_explore_stat, then met_all. Room is reserved (tail_max()). */
+static void put_tail(kcs_pool_buf *b, const ctx *c, const summary *s)
+{
+    char *p = b->p + b->len;
+    for (size_t t = 0; t < c->m; t++) {
+        memcpy(p, &s->met[t], 8);
+        memcpy(p + 8, &s->worst_margin[t], 8);
+        memcpy(p + 16, &s->worst_index[t], 8);
+        memcpy(p + 24, &s->worst_value[t], 8);
+        p += BLK_TARGET;
+        p += kcs_explore_stat_pack(p, s->stat[t]);
+    }
+    memcpy(p, &s->met_all, 8);
+    b->len = (size_t)(p + 8 - b->p);
+}
+
+/* Evaluates block @p blk into one chunk appended to @p out: a head {first sample, samples,
+ * row bytes}, the rows, and the block's statistics (put_tail()), so the parent only
+ * concatenates rows and merges statistics. Returns 0; 130 when stopped (interrupt, or the
+ * pool stopping: the chunk holds the samples done so far); or an exit status. */
 static int eval_block(kcs_pool_buf *out, const ctx *c, uint64_t blk, kcs_pool *pool)
 {
     static double x[KCS_EXPLORE_BLOCK * KCS_SPEC_MAX_FREE];
     static double val[EXPLORE_CHUNK * KCS_SPEC_MAX_TARGETS];
-    size_t s = block_size(c, blk);
+    const uint64_t first = blk * KCS_EXPLORE_BLOCK;
+    const size_t s = block_size(c, blk), at = out->len;
     kcs_error e;
-    if (kcs_explore_samples(&c->plan, blk * KCS_EXPLORE_BLOCK, s, x, &e) != KCS_OK) {
+    if (kcs_explore_samples(&c->plan, first, s, x, &e) != KCS_OK) {
         fprintf(stderr, "kcsteer explore: %s\n", e.message);
         return EXIT_COMPUTE;
     }
+    if (kcs_pool_buf_reserve(out, BLK_HEAD + tail_max(c)))
+        goto oom;
+    out->len += BLK_HEAD;
+    summary_clear(c->blk, c);
     /* The scalar path goes one sample at a time, so an interrupt is seen at the next
      * sample (a sample with on-centre targets takes about a millisecond). */
     const size_t chunk = c->n_bplan ? EXPLORE_CHUNK : 1;
-    for (size_t i = 0; i < s; i += chunk) {
-        if (explore_interrupted || (i % EXPLORE_CHUNK == 0 && kcs_pool_stopping(pool)))
-            return 130;
+    uint64_t done = 0;
+    int rc = 0;
+    for (size_t i = 0; i < s && rc == 0; i += chunk) {
+        if (explore_interrupted || (i % EXPLORE_CHUNK == 0 && kcs_pool_stopping(pool))) {
+            rc = 130;
+            break;
+        }
         const size_t n = s - i < chunk ? s - i : chunk;
         explore_evaluate(c, x + i * c->n, n, val);
-        for (size_t j = 0; j < n; j++)
-            if (put_record(out, c, blk * KCS_EXPLORE_BLOCK + i + j, x + (i + j) * c->n, val + j * c->m)) {
-                fprintf(stderr, "kcsteer explore: out of memory\n");
-                return EXIT_INTERNAL;
+        for (size_t j = 0; j < n; j++) {
+            const uint64_t k = first + i + j;
+            if (!c->no_rows) {
+                if (kcs_pool_buf_reserve(out, ROW_MAX + tail_max(c)))
+                    goto oom;
+                out->len += explore_format_row(c, out->p + out->len, k, x + (i + j) * c->n, val + j * c->m);
             }
+            summary_add(c->blk, c, k, val + j * c->m);
+        }
+        done += n;
     }
-    return 0;
+    const uint64_t head[3] = {first, done, out->len - at - BLK_HEAD};
+    memcpy(out->p + at, head, sizeof head);
+    put_tail(out, c, c->blk);
+    return rc;
+oom:
+    out->len = at;
+    fprintf(stderr, "kcsteer explore: out of memory\n");
+    return EXIT_INTERNAL;
 }
 
 /* Step @p step of worker w (a kcs_pool_step_fn): block w + step * J. */
@@ -105,49 +168,51 @@ typedef struct sink {
     uint64_t done;
 } sink;
 
-static void sink_add(sink *k, const char *row, size_t len, const double *val)
+/* Merges one block's chunk (@p n bytes at @p p, eval_block()): its rows to the output, its
+ * statistics into the summary; -1 when it is corrupt, cut or out of order. */
+static int take_block(sink *k, const char *p, size_t n)
 {
     const ctx *c = k->c;
     summary *s = k->s;
-    if (len)
-        fwrite(row, 1, len, k->out);
-    int all = 1;
+    uint64_t head[3];
+    if (n == 0)
+        return 0; /* a worker that failed before its block's first sample */
+    if (n < BLK_HEAD)
+        return -1;
+    memcpy(head, p, sizeof head);
+    if (head[0] != k->done || head[1] > KCS_EXPLORE_BLOCK || head[2] > n - BLK_HEAD ||
+        (head[2] == 0) != (c->no_rows || head[1] == 0))
+        return -1;
+    const char *q = p + BLK_HEAD + head[2], *end = p + n;
     for (size_t t = 0; t < c->m; t++) {
-        kcs_explore_stat_add(s->stat[t], val[t]);
-        double mg = kcs_explore_margin(&c->spec->targets[t], val[t]);
-        if (mg >= 0.0)
-            s->met[t]++;
-        else
-            all = 0;
-        if (mg < s->worst_margin[t]) {
-            s->worst_margin[t] = mg;
-            s->worst_index[t] = k->done;
-            s->worst_value[t] = val[t];
+        uint64_t met, index;
+        double margin, value;
+        if (end - q < BLK_TARGET)
+            return -1;
+        memcpy(&met, q, 8);
+        memcpy(&margin, q + 8, 8);
+        memcpy(&index, q + 16, 8);
+        memcpy(&value, q + 24, 8);
+        q += BLK_TARGET;
+        size_t used = kcs_explore_stat_merge_packed(s->stat[t], q, (size_t)(end - q));
+        if (!used)
+            return -1;
+        q += used;
+        s->met[t] += met;
+        if (margin < s->worst_margin[t]) { /* blocks in order: ties stay with the lowest index */
+            s->worst_margin[t] = margin;
+            s->worst_index[t] = index;
+            s->worst_value[t] = value;
         }
     }
-    s->met_all += (uint64_t)all;
-    k->done++;
-}
-
-/* Merges the records of one block (@p n bytes at @p p); -1 when one is corrupt or cut. */
-static int take_all(sink *k, const char *p, size_t n)
-{
-    size_t off = 0;
-    while (off < n) {
-        uint64_t index;
-        uint32_t len;
-        if (n - off < REC_HEAD)
-            return -1;
-        memcpy(&index, p + off, 8);
-        memcpy(&len, p + off + 8, 4);
-        size_t size = REC_HEAD + len + k->c->m * sizeof(double);
-        if (index != k->done || (len == 0) != k->c->no_rows || len > ROW_MAX || n - off < size)
-            return -1;
-        double val[KCS_SPEC_MAX_TARGETS];
-        memcpy(val, p + off + REC_HEAD + len, k->c->m * sizeof(double));
-        sink_add(k, p + off + REC_HEAD, len, val);
-        off += size;
-    }
+    uint64_t met_all;
+    if (end - q != 8)
+        return -1;
+    memcpy(&met_all, q, 8);
+    s->met_all += met_all;
+    if (head[2])
+        fwrite(p + BLK_HEAD, 1, head[2], k->out);
+    k->done += head[1];
     return 0;
 }
 
@@ -200,7 +265,7 @@ static int merge(sink *k, kcs_pool *pool, int progress)
             fprintf(stderr, "kcsteer explore: %s\n", e.message);
             return EXIT_INTERNAL;
         }
-        if (r == KCS_POOL_CHUNK && take_all(k, data, len)) {
+        if (r == KCS_POOL_CHUNK && take_block(k, data, len)) {
             fprintf(stderr, "kcsteer explore: worker %u sent a corrupt record\n", w);
             return EXIT_INTERNAL;
         }
@@ -214,11 +279,16 @@ static int merge(sink *k, kcs_pool *pool, int progress)
     return 0;
 }
 
-/* Histogram ranges: the first min(1000, N) samples, widened by 10 % of their span. */
-int explore_init_summary(summary *s, const ctx *c, unsigned bins)
+/* Histogram ranges: the first min(1000, N) samples, widened by 10 % of their span; the
+ * block statistics (c->blk) over the same ranges. */
+int explore_init_summary(summary *s, ctx *c, unsigned bins)
 {
+    static summary blk;
+    memset(&blk, 0, sizeof blk);
+    c->blk = &blk;
     s->stat = calloc(c->m, sizeof *s->stat);
-    if (!s->stat)
+    blk.stat = calloc(c->m, sizeof *blk.stat);
+    if (!s->stat || !blk.stat)
         return -1;
     size_t n0 = c->plan.n_samples < 1000 ? (size_t)c->plan.n_samples : 1000;
     static double x0[1000 * KCS_SPEC_MAX_FREE], v0[1000 * KCS_SPEC_MAX_TARGETS];
@@ -241,10 +311,21 @@ int explore_init_summary(summary *s, const ctx *c, unsigned bins)
         double w = 0.1 * (hi[t] - lo[t]);
         if (!(s->stat[t] = kcs_explore_stat_new(lo[t] - w, hi[t] + w, bins)))
             return -1;
+        const kcs_explore_summary *sm = kcs_explore_stat_summary(s->stat[t]);
+        if (!(blk.stat[t] = kcs_explore_stat_new(sm->lo, sm->hi, sm->bins)))
+            return -1;
         s->worst_margin[t] = HUGE_VAL;
         s->worst_value[t] = (double)NAN;
     }
     return 0;
+}
+
+void explore_free_summary(summary *s, const ctx *c)
+{
+    for (size_t t = 0; s->stat && t < c->m; t++)
+        kcs_explore_stat_free(s->stat[t]);
+    free(s->stat);
+    s->stat = NULL;
 }
 
 /* Evaluate every sample (the workers of one pool), write the rows, the trailer when

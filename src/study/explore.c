@@ -281,30 +281,107 @@ void kcs_explore_stat_add(kcs_explore_stat *s, double x)
     s->fine[i]++;
 }
 
+/* Chan et al.: the moments, counts and range of @p b (with its m2 @p m2b) into @p a. */
+static void merge_moments(kcs_explore_stat *a, const kcs_explore_summary *b, double m2b)
+{
+    if (b->n > 0) {
+        if (a->s.n == 0) {
+            a->s.mean = b->mean;
+            a->m2 = m2b;
+        } else {
+            double na = (double)a->s.n, nb = (double)b->n, n = na + nb;
+            double delta = b->mean - a->s.mean;
+            a->s.mean += delta * nb / n;
+            a->m2 += m2b + delta * delta * na * nb / n;
+        }
+        a->s.n += b->n;
+    }
+    a->s.n_nan += b->n_nan;
+    if (b->min < a->s.min)
+        a->s.min = b->min;
+    if (b->max > a->s.max)
+        a->s.max = b->max;
+    a->s.below += b->below;
+    a->s.above += b->above;
+}
+
 void kcs_explore_stat_merge(kcs_explore_stat *a, const kcs_explore_stat *b)
 {
-    if (b->s.n > 0) {
-        if (a->s.n == 0) {
-            a->s.mean = b->s.mean;
-            a->m2 = b->m2;
-        } else {
-            double na = (double)a->s.n, nb = (double)b->s.n, n = na + nb;
-            double delta = b->s.mean - a->s.mean;
-            a->s.mean += delta * nb / n;
-            a->m2 += b->m2 + delta * delta * na * nb / n;
-        }
-        a->s.n += b->s.n;
-    }
-    a->s.n_nan += b->s.n_nan;
-    if (b->s.min < a->s.min)
-        a->s.min = b->s.min;
-    if (b->s.max > a->s.max)
-        a->s.max = b->s.max;
-    a->s.below += b->s.below;
-    a->s.above += b->s.above;
+    merge_moments(a, &b->s, b->m2);
     unsigned nf = a->s.bins * KCS_EXPLORE_FINE;
     for (unsigned i = 0; i < nf; i++)
         a->fine[i] += b->fine[i];
+}
+
+void kcs_explore_stat_clear(kcs_explore_stat *s)
+{
+    memset(s->fine, 0, s->s.bins * KCS_EXPLORE_FINE * sizeof s->fine[0]);
+    s->s.n = s->s.n_nan = s->s.below = s->s.above = 0;
+    s->s.mean = s->m2 = 0.0;
+    s->s.min = HUGE_VAL;
+    s->s.max = -HUGE_VAL;
+}
+
+/* The packed form: the head below, then `cells` pairs {u32 cell, u64 count}, the cells
+ * that are not empty in increasing order. */
+typedef struct packed_head {
+    uint64_t n, n_nan, below, above;
+    double mean, m2, min, max;
+    uint32_t bins, cells;
+} packed_head;
+
+#define CELL_SIZE 12
+
+size_t kcs_explore_stat_packed_max(const kcs_explore_stat *s)
+{
+    return sizeof(packed_head) + (size_t)s->s.bins * KCS_EXPLORE_FINE * CELL_SIZE;
+}
+
+size_t kcs_explore_stat_pack(void *buf, const kcs_explore_stat *s)
+{
+    packed_head h = {s->s.n, s->s.n_nan, s->s.below, s->s.above, s->s.mean, s->m2, s->s.min, s->s.max,
+                     s->s.bins, 0};
+    char *p = (char *)buf + sizeof h;
+    const uint32_t nf = s->s.bins * KCS_EXPLORE_FINE;
+    for (uint32_t i = 0; i < nf; i++)
+        if (s->fine[i]) {
+            memcpy(p, &i, 4);
+            memcpy(p + 4, &s->fine[i], 8);
+            p += CELL_SIZE;
+            h.cells++;
+        }
+    memcpy(buf, &h, sizeof h);
+    return (size_t)(p - (char *)buf);
+}
+
+size_t kcs_explore_stat_merge_packed(kcs_explore_stat *a, const void *buf, size_t len)
+{
+    packed_head h;
+    if (len < sizeof h)
+        return 0;
+    memcpy(&h, buf, sizeof h);
+    const uint32_t nf = a->s.bins * KCS_EXPLORE_FINE;
+    const size_t size = sizeof h + (size_t)h.cells * CELL_SIZE;
+    if (h.bins != a->s.bins || h.cells > nf || len < size)
+        return 0;
+    const char *p = (const char *)buf + sizeof h;
+    for (uint32_t i = 0; i < h.cells; i++) {
+        uint32_t cell;
+        memcpy(&cell, p + CELL_SIZE * (size_t)i, 4);
+        if (cell >= nf)
+            return 0;
+    }
+    for (uint32_t i = 0; i < h.cells; i++) {
+        uint32_t cell;
+        uint64_t count;
+        memcpy(&cell, p + CELL_SIZE * (size_t)i, 4);
+        memcpy(&count, p + CELL_SIZE * (size_t)i + 4, 8);
+        a->fine[cell] += count;
+    }
+    const kcs_explore_summary b = {.n = h.n, .n_nan = h.n_nan, .mean = h.mean, .min = h.min, .max = h.max,
+                                   .below = h.below, .above = h.above};
+    merge_moments(a, &b, h.m2);
+    return size;
 }
 
 double kcs_explore_stat_stddev(const kcs_explore_stat *s)
