@@ -11,7 +11,9 @@
  * exactly one stop message (on kcs_pool_stop() or at the close); a rank that has ended
  * waits for it, so no message is left in flight at MPI_Finalize.
  */
+#define _GNU_SOURCE /* F_SETPIPE_SZ */
 #include <errno.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <stdio.h>
@@ -144,6 +146,13 @@ static int fork_body(void *arg, unsigned w, int fd)
     return fork_worker(arg, w, fd);
 }
 
+/* FORK: the bytes the parent reads ahead per worker at most (a worker further ahead waits
+ * on its full pipe): 1 MiB, 32 MiB over all workers beyond 32 of them. */
+static size_t read_window(const kcs_pool *p)
+{
+    return p->jobs <= 32 ? (size_t)1 << 20 : ((size_t)32 << 20) / p->jobs;
+}
+
 /* The forked workers, through kcs_pool_start() (pool.c): the same spawning, tie to the
  * parent's life and cleanup as optimise's pool. */
 static int fork_start(kcs_pool *p, kcs_error *err)
@@ -162,6 +171,9 @@ static int fork_start(kcs_pool *p, kcs_error *err)
         for (unsigned w = 0; w < p->jobs; w++) {
             p->w[w].pid = pid[w];
             p->w[w].fd = fd[w];
+            /* A pipe of a window's size: a worker writes a whole block's chunk in one call
+             * and the parent reads it in a few (best effort: the system may cap the size). */
+            (void)fcntl(fd[w], F_SETPIPE_SZ, (int)read_window(p));
         }
     }
     free(pid);
@@ -320,7 +332,7 @@ static int reap_died(kcs_pool *p, worker *wk, unsigned w, kcs_error *err)
  * window ahead. -1 on a poll error. */
 static int fork_read(kcs_pool *p, unsigned need)
 {
-    const size_t window = p->jobs <= 32 ? (size_t)1 << 20 : ((size_t)32 << 20) / p->jobs;
+    const size_t window = read_window(p);
     struct pollfd *pfd = malloc(p->jobs * sizeof *pfd);
     unsigned *who = malloc(p->jobs * sizeof *who), n = 0;
     if (!pfd || !who) {
@@ -343,16 +355,19 @@ static int fork_read(kcs_pool *p, unsigned need)
             continue;
         worker *wk = &p->w[who[i]];
         kcs_pool_buf *b = &wk->in;
-        if (wk->off > 0 && wk->off >= b->len - wk->off) {
+        if (wk->off == b->len) {
+            b->len = wk->off = 0; /* all taken: nothing to move */
+        } else if (wk->off > 0 && wk->off >= b->len - wk->off) {
             memmove(b->p, b->p + wk->off, b->len - wk->off);
             b->len -= wk->off;
             wk->off = 0;
         }
-        if (kcs_pool_buf_reserve(b, (size_t)1 << 16)) {
+        /* What the pipe holds, up to a window: one read per block's chunk, not one per 64 kB. */
+        if (kcs_pool_buf_reserve(b, window)) {
             rc = -1;
             break;
         }
-        ssize_t got = read(wk->fd, b->p + b->len, (size_t)1 << 16);
+        ssize_t got = read(wk->fd, b->p + b->len, window);
         if (got > 0)
             b->len += (size_t)got;
         else if (got == 0 || errno != EINTR)
@@ -361,6 +376,23 @@ static int fork_read(kcs_pool *p, unsigned need)
     free(pfd);
     free(who);
     return rc;
+}
+
+/* FORK and MPI: a frame of @p n bytes at @p at (status @p st, the worker's last or not) is
+ * the caller's chunk: CHUNK, or ENDED for an empty last frame. */
+static int take_frame(const char **data, size_t *len, int *status, worker *wk, const char *at, uint64_t n,
+                      int st, int last)
+{
+    *data = at;
+    *len = (size_t)n;
+    *status = st;
+    if (last) {
+        wk->ended = 1;
+        wk->end_status = st;
+        if (n == 0)
+            return KCS_POOL_ENDED;
+    }
+    return KCS_POOL_CHUNK;
 }
 
 /* FORK: worker @p w's next frame, if it is in. */
@@ -376,17 +408,8 @@ static int next_fork(const char **data, size_t *len, int *status, kcs_pool *p, w
             if (n > ((size_t)1 << 40))
                 return kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "worker %u sent a corrupt stream", w), -1;
             if (avail - FRAME_HEAD >= n) {
-                *data = wk->in.p + wk->off + FRAME_HEAD;
-                *len = (size_t)n;
-                *status = st;
                 wk->off += FRAME_HEAD + (size_t)n;
-                if (last) {
-                    wk->ended = 1;
-                    wk->end_status = st;
-                    if (n == 0)
-                        return KCS_POOL_ENDED;
-                }
-                return KCS_POOL_CHUNK;
+                return take_frame(data, len, status, wk, wk->in.p + wk->off - n, n, st, last);
             }
         }
         if (wk->eof) {
@@ -426,18 +449,9 @@ static int next_mpi(const char **data, size_t *len, int *status, kcs_pool *p, wo
         MPI_Abort(MPI_COMM_WORLD, 70); /* the sender would wait forever */
     if (n > 0)
         MPI_Recv(wk->out.p, (int)n, MPI_BYTE, (int)w, TAG_FRAME, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    *data = wk->out.p;
-    *len = (size_t)n;
-    *status = st;
     (void)p;
     (void)err;
-    if (last) {
-        wk->ended = 1;
-        wk->end_status = st;
-        if (n == 0)
-            return KCS_POOL_ENDED;
-    }
-    return KCS_POOL_CHUNK;
+    return take_frame(data, len, status, wk, wk->out.p, n, st, last);
 }
 #endif
 
