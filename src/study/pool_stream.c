@@ -21,7 +21,13 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#include <stdatomic.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
+#ifdef __linux__
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#endif
 
 #include <kcsteer/pool.h>
 
@@ -33,6 +39,21 @@
 
 #define MAX_JOBS 4096
 #define FRAME_HEAD 24
+/* A frame head's third word: the worker's last frame; the chunk is in the worker's next
+ * shared slot, not in the pipe. */
+#define HEAD_LAST 1u
+#define HEAD_SLOT 2u
+/* FORK: each worker has SLOTS shared slots (memory mapped before the fork) for its chunks,
+ * so a chunk is copied once (into the slot) instead of through the pipe twice; 1 MiB each,
+ * 64 MiB over all workers beyond 16 of them. A larger chunk goes through the pipe. */
+#define SLOTS 4u
+#define SLOT_AT 64 /* the slots follow the released count */
+
+/* The head of a worker's shared slots: the slots the parent has released (it takes a
+ * worker's chunks in order, so slot k % SLOTS is free once k < released + SLOTS). */
+typedef struct slot_head {
+    atomic_uint released;
+} slot_head;
 
 typedef struct worker {
     pid_t pid;
@@ -42,6 +63,10 @@ typedef struct worker {
     int eof, ended, end_status;
     uint64_t step; /* LOCAL: the next step to run */
     kcs_pool_buf out; /* LOCAL and MPI: the last chunk */
+    char *slots;       /* FORK: the shared slots (SLOT_AT + SLOTS * slot_size), or NULL */
+    unsigned sent;     /* the worker: chunks put in slots */
+    unsigned taken;    /* the parent: chunks taken from slots */
+    int held;          /* the parent: the last chunk taken is in a slot, not released yet */
 } worker;
 
 struct kcs_pool {
@@ -51,6 +76,7 @@ struct kcs_pool {
     void *arg;
     pid_t parent;
     int stop_sent, stop_got;
+    size_t slot_size; /* FORK: of each shared slot */
     worker *w;
 };
 
@@ -79,16 +105,16 @@ unsigned kcs_pool_jobs(const kcs_pool *p)
     return p->jobs;
 }
 
-static void put_head(char *h, uint64_t len, int status, int last)
+static void put_head(char *h, uint64_t len, int status, unsigned flags)
 {
     int64_t st = status;
-    uint64_t l = (uint64_t)last;
+    uint64_t l = flags;
     memcpy(h, &len, 8);
     memcpy(h + 8, &st, 8);
     memcpy(h + 16, &l, 8);
 }
 
-static void get_head(const char *h, uint64_t *len, int *status, int *last)
+static void get_head(const char *h, uint64_t *len, int *status, unsigned *flags)
 {
     int64_t st;
     uint64_t l;
@@ -96,7 +122,7 @@ static void get_head(const char *h, uint64_t *len, int *status, int *last)
     memcpy(&st, h + 8, 8);
     memcpy(&l, h + 16, 8);
     *status = (int)st;
-    *last = l != 0;
+    *flags = (unsigned)(l & (HEAD_LAST | HEAD_SLOT));
 }
 
 static int write_all(int fd, const char *p, size_t n)
@@ -121,20 +147,64 @@ static int run_step(kcs_pool *p, unsigned w, uint64_t step, kcs_pool_buf *b)
         return 70;
     b->len = FRAME_HEAD; /* room for the frame's head */
     int st = p->fn(p->arg, p, w, step, b);
-    put_head(b->p, b->len - FRAME_HEAD, st == KCS_POOL_END ? 0 : st, st != 0);
+    put_head(b->p, b->len - FRAME_HEAD, st == KCS_POOL_END ? 0 : st, st != 0 ? HEAD_LAST : 0);
     return st;
 }
 
-/* A forked worker: frames to @p fd until its last; returns its exit status. */
+/* The worker: waits (checking that its parent lives) until slot @p k is free; -1 orphaned. */
+static int slot_wait(kcs_pool *p, slot_head *h, unsigned k)
+{
+    for (;;) {
+        const unsigned r = atomic_load(&h->released);
+        if (k - r < SLOTS)
+            return 0;
+        if (getppid() != p->parent)
+            return -1;
+#ifdef __linux__
+        struct timespec ts = {0, 100000000};
+        syscall(SYS_futex, &h->released, FUTEX_WAIT, r, &ts, NULL, 0);
+#else
+        struct timespec ts = {0, 200000};
+        nanosleep(&ts, NULL);
+#endif
+    }
+}
+
+/* The parent: worker @p wk's chunk taken last is done with; its slot is free again. */
+static void slot_release(worker *wk)
+{
+    if (!wk->held)
+        return;
+    slot_head *h = (slot_head *)wk->slots;
+    atomic_fetch_add(&h->released, 1u);
+#ifdef __linux__
+    syscall(SYS_futex, &h->released, FUTEX_WAKE, 1, NULL, NULL, 0);
+#endif
+    wk->held = 0;
+}
+
+/* A forked worker: frames to @p fd until its last (a chunk that fits in its next shared
+ * slot there, the head alone in the pipe); returns its exit status. */
 static int fork_worker(kcs_pool *p, unsigned w, int fd)
 {
+    worker *wk = &p->w[w];
     kcs_pool_buf b = {0};
     int st = 0;
     for (uint64_t step = 0; st == 0; step++) {
         if (getppid() != p->parent)
             return 70; /* orphaned where PR_SET_PDEATHSIG does not exist */
         st = run_step(p, w, step, &b);
-        if (write_all(fd, b.p, b.len) != 0)
+        size_t n = b.len;
+        if (wk->slots && b.len > FRAME_HEAD && b.len - FRAME_HEAD <= p->slot_size) {
+            if (slot_wait(p, (slot_head *)wk->slots, wk->sent))
+                return 70;
+            memcpy(wk->slots + SLOT_AT + (wk->sent++ % SLOTS) * p->slot_size, b.p + FRAME_HEAD,
+                   b.len - FRAME_HEAD);
+            put_head(b.p, b.len - FRAME_HEAD, st == KCS_POOL_END ? 0 : st,
+                     (st != 0 ? HEAD_LAST : 0) | HEAD_SLOT);
+            n = FRAME_HEAD;
+        }
+        if (write_all(fd, b.p, n) != 0)
             return st > 0 ? st : 4; /* the parent has closed the pipe: it does not wait */
     }
     return st == KCS_POOL_END ? 0 : st;
@@ -157,6 +227,12 @@ static size_t read_window(const kcs_pool *p)
  * parent's life and cleanup as optimise's pool. */
 static int fork_start(kcs_pool *p, kcs_error *err)
 {
+    p->slot_size = p->jobs <= 16 ? (size_t)1 << 20 : ((size_t)16 << 20) / p->jobs;
+    for (unsigned w = 0; w < p->jobs; w++) {
+        void *m = mmap(NULL, SLOT_AT + SLOTS * p->slot_size, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
+                       -1, 0);
+        p->w[w].slots = m == MAP_FAILED ? NULL : m; /* none: every chunk through the pipe */
+    }
     pid_t *pid = malloc(p->jobs * sizeof *pid);
     int *fd = malloc(p->jobs * sizeof *fd);
     int rc = KCS_OK;
@@ -165,6 +241,9 @@ static int fork_start(kcs_pool *p, kcs_error *err)
         rc = kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
     } else if (kcs_pool_start(pid, fd, p->jobs, fork_body, p) != 0) {
         const int e = errno;
+        for (unsigned w = 0; w < p->jobs; w++)
+            if (p->w[w].slots)
+                munmap(p->w[w].slots, SLOT_AT + SLOTS * p->slot_size);
         p->jobs = 0; /* the ones started are reaped already */
         rc = kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(e));
     } else {
@@ -381,8 +460,9 @@ static int fork_read(kcs_pool *p, unsigned need)
 /* FORK and MPI: a frame of @p n bytes at @p at (status @p st, the worker's last or not) is
  * the caller's chunk: CHUNK, or ENDED for an empty last frame. */
 static int take_frame(const char **data, size_t *len, int *status, worker *wk, const char *at, uint64_t n,
-                      int st, int last)
+                      int st, unsigned flags)
 {
+    const int last = (flags & HEAD_LAST) != 0;
     *data = at;
     *len = (size_t)n;
     *status = st;
@@ -399,17 +479,25 @@ static int take_frame(const char **data, size_t *len, int *status, worker *wk, c
 static int next_fork(const char **data, size_t *len, int *status, kcs_pool *p, worker *wk, unsigned w,
                      kcs_error *err)
 {
+    slot_release(wk); /* the chunk taken before is done with */
     for (int round = 0;; round++) {
         size_t avail = wk->in.len - wk->off;
         if (avail >= FRAME_HEAD) {
             uint64_t n;
-            int st, last;
-            get_head(wk->in.p + wk->off, &n, &st, &last);
-            if (n > ((size_t)1 << 40))
+            int st;
+            unsigned flags;
+            get_head(wk->in.p + wk->off, &n, &st, &flags);
+            if (n > ((size_t)1 << 40) || ((flags & HEAD_SLOT) && (!wk->slots || n > p->slot_size)))
                 return kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "worker %u sent a corrupt stream", w), -1;
+            if (flags & HEAD_SLOT) {
+                wk->off += FRAME_HEAD;
+                wk->held = 1;
+                const char *at = wk->slots + SLOT_AT + (wk->taken++ % SLOTS) * p->slot_size;
+                return take_frame(data, len, status, wk, at, n, st, flags);
+            }
             if (avail - FRAME_HEAD >= n) {
                 wk->off += FRAME_HEAD + (size_t)n;
-                return take_frame(data, len, status, wk, wk->in.p + wk->off - n, n, st, last);
+                return take_frame(data, len, status, wk, wk->in.p + wk->off - n, n, st, flags);
             }
         }
         if (wk->eof) {
@@ -441,9 +529,10 @@ static int next_mpi(const char **data, size_t *len, int *status, kcs_pool *p, wo
     }
     char head[FRAME_HEAD];
     uint64_t n;
-    int st, last;
+    int st;
+    unsigned flags;
     MPI_Recv(head, FRAME_HEAD, MPI_BYTE, (int)w, TAG_FRAME, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    get_head(head, &n, &st, &last);
+    get_head(head, &n, &st, &flags);
     wk->out.len = 0;
     if (n > 0 && (n > INT32_MAX || kcs_pool_buf_reserve(&wk->out, (size_t)n)))
         MPI_Abort(MPI_COMM_WORLD, 70); /* the sender would wait forever */
@@ -451,7 +540,7 @@ static int next_mpi(const char **data, size_t *len, int *status, kcs_pool *p, wo
         MPI_Recv(wk->out.p, (int)n, MPI_BYTE, (int)w, TAG_FRAME, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     (void)p;
     (void)err;
-    return take_frame(data, len, status, wk, wk->out.p, n, st, last);
+    return take_frame(data, len, status, wk, wk->out.p, n, st, flags);
 }
 #endif
 
@@ -536,6 +625,8 @@ void kcs_pool_close(kcs_pool *p)
     for (unsigned w = 0; w < p->jobs; w++) {
         free(p->w[w].in.p);
         free(p->w[w].out.p);
+        if (p->w[w].slots)
+            munmap(p->w[w].slots, SLOT_AT + SLOTS * p->slot_size);
     }
     free(p->w);
     free(p);
