@@ -48,6 +48,7 @@ typedef struct ctx {
     int bkcol[KCS_SPEC_MAX_TARGETS]; /* a speed target's K column (its value's kind), else -1 */
     char names[3][KCS_SPEC_MAX_FREE + KCS_SPEC_MAX_TARGETS][128]; /* param, metric, met */
     struct summary *blk; /* the statistics of the block being evaluated (each process its own) */
+    unsigned group;      /* blocks per pool step (a chunk of about 1 MiB) */
 } ctx;
 
 typedef struct summary {

@@ -30,6 +30,19 @@ static uint64_t block_count(const ctx *c)
     return (c->plan.n_samples + KCS_EXPLORE_BLOCK - 1) / KCS_EXPLORE_BLOCK;
 }
 
+/* Groups of c->group blocks: one pool step each. */
+static uint64_t group_count(const ctx *c)
+{
+    return (block_count(c) + c->group - 1) / c->group;
+}
+
+/* The samples of groups 0..g. */
+static uint64_t group_end(const ctx *c, uint64_t g)
+{
+    uint64_t end = (g + 1) * c->group * KCS_EXPLORE_BLOCK;
+    return end < c->plan.n_samples ? end : c->plan.n_samples;
+}
+
 static size_t block_size(const ctx *c, uint64_t b)
 {
     uint64_t left = c->plan.n_samples - b * KCS_EXPLORE_BLOCK;
@@ -71,7 +84,7 @@ static void summary_clear(summary *s, const ctx *c)
 /* The bytes of a block's statistics (blk_tail()) at most. */
 static size_t tail_max(const ctx *c)
 {
-    return c->m * (BLK_TARGET + kcs_explore_stat_packed_max(c->blk->stat[0])) + 8;
+    return c->m ? c->m * (BLK_TARGET + kcs_explore_stat_packed_max(c->blk->stat[0])) + 8 : 8;
 }
 
 /* Appends the block's statistics @p s: per target {met, worst margin, index, value} and
@@ -143,14 +156,18 @@ oom:
     return EXIT_INTERNAL;
 }
 
-/* Step @p step of worker w (a kcs_pool_step_fn): block w + step * J. */
+/* Step @p step of worker w (a kcs_pool_step_fn): group w + step * J, its blocks' chunks
+ * one after the other. */
 static int explore_step(void *arg, kcs_pool *pool, unsigned w, uint64_t step, kcs_pool_buf *out)
 {
     const ctx *c = arg;
-    uint64_t blk = w + step * kcs_pool_jobs(pool);
-    if (blk >= block_count(c))
+    const uint64_t g = w + step * kcs_pool_jobs(pool), nb = block_count(c);
+    if (g >= group_count(c))
         return KCS_POOL_END;
-    return eval_block(out, c, blk, pool);
+    int rc = 0;
+    for (uint64_t blk = g * c->group; rc == 0 && blk < (g + 1) * c->group && blk < nb; blk++)
+        rc = eval_block(out, c, blk, pool);
+    return rc;
 }
 
 static double now_s(void)
@@ -168,27 +185,26 @@ typedef struct sink {
     uint64_t done;
 } sink;
 
-/* Merges one block's chunk (@p n bytes at @p p, eval_block()): its rows to the output, its
- * statistics into the summary; -1 when it is corrupt, cut or out of order. */
-static int take_block(sink *k, const char *p, size_t n)
+/* Merges the block's chunk at @p p (of at most @p n bytes, eval_block()): its rows to the
+ * output, its statistics into the summary. Returns the bytes taken; 0 when it is corrupt,
+ * cut or out of order. */
+static size_t take_block(sink *k, const char *p, size_t n)
 {
     const ctx *c = k->c;
     summary *s = k->s;
     uint64_t head[3];
-    if (n == 0)
-        return 0; /* a worker that failed before its block's first sample */
     if (n < BLK_HEAD)
-        return -1;
+        return 0;
     memcpy(head, p, sizeof head);
     if (head[0] != k->done || head[1] > KCS_EXPLORE_BLOCK || head[2] > n - BLK_HEAD ||
         (head[2] == 0) != (c->no_rows || head[1] == 0))
-        return -1;
+        return 0;
     const char *q = p + BLK_HEAD + head[2], *end = p + n;
     for (size_t t = 0; t < c->m; t++) {
         uint64_t met, index;
         double margin, value;
         if (end - q < BLK_TARGET)
-            return -1;
+            return 0;
         memcpy(&met, q, 8);
         memcpy(&margin, q + 8, 8);
         memcpy(&index, q + 16, 8);
@@ -196,7 +212,7 @@ static int take_block(sink *k, const char *p, size_t n)
         q += BLK_TARGET;
         size_t used = kcs_explore_stat_merge_packed(s->stat[t], q, (size_t)(end - q));
         if (!used)
-            return -1;
+            return 0;
         q += used;
         s->met[t] += met;
         if (margin < s->worst_margin[t]) { /* blocks in order: ties stay with the lowest index */
@@ -206,14 +222,14 @@ static int take_block(sink *k, const char *p, size_t n)
         }
     }
     uint64_t met_all;
-    if (end - q != 8)
-        return -1;
+    if (end - q < 8)
+        return 0;
     memcpy(&met_all, q, 8);
     s->met_all += met_all;
     if (head[2])
         fwrite(p + BLK_HEAD, 1, head[2], k->out);
     k->done += head[1];
-    return 0;
+    return (size_t)(q + 8 - p);
 }
 
 static void show_progress(const sink *k, double t0, double *last)
@@ -249,8 +265,8 @@ static int merge(sink *k, kcs_pool *pool, int progress)
     const ctx *c = k->c;
     const unsigned J = kcs_pool_jobs(pool);
     double t0 = now_s(), last = 0.0;
-    for (uint64_t blk = 0; blk < block_count(c); blk++) {
-        const unsigned w = (unsigned)(blk % J);
+    for (uint64_t g = 0; g < group_count(c); g++) {
+        const unsigned w = (unsigned)(g % J);
         const char *data;
         size_t len;
         int st, r;
@@ -265,18 +281,34 @@ static int merge(sink *k, kcs_pool *pool, int progress)
             fprintf(stderr, "kcsteer explore: %s\n", e.message);
             return EXIT_INTERNAL;
         }
-        if (r == KCS_POOL_CHUNK && take_block(k, data, len)) {
-            fprintf(stderr, "kcsteer explore: worker %u sent a corrupt record\n", w);
-            return EXIT_INTERNAL;
-        }
+        for (size_t off = 0, used; r == KCS_POOL_CHUNK && off < len; off += used)
+            if (!(used = take_block(k, data + off, len - off))) {
+                fprintf(stderr, "kcsteer explore: worker %u sent a corrupt record\n", w);
+                return EXIT_INTERNAL;
+            }
         if (ferror(k->out))
             return EXIT_IO; /* a full disk: stop now, not after the last sample */
         if (progress)
             show_progress(k, t0, &last);
-        if (r != KCS_POOL_CHUNK || k->done < blk * KCS_EXPLORE_BLOCK + block_size(c, blk))
+        if (r != KCS_POOL_CHUNK || k->done < group_end(c, g))
             return short_status(w, st, &e);
     }
     return 0;
+}
+
+/* Blocks per pool step: a chunk of the rows and the blocks' statistics of at most about
+ * 1 MiB (a row's numbers are 24 characters at most), so that the parent wakes once for
+ * several blocks and a chunk fits a worker's shared slot (pool_stream.c). */
+static unsigned group_of(const ctx *c)
+{
+    size_t row = 0;
+    if (!c->no_rows) {
+        row = 25 * (c->n + c->m) + 2 * c->m + 24;
+        for (size_t i = 0; c->json && i < c->n + 2 * c->m; i++)
+            row += strlen(i < c->n ? c->names[0][i] : c->names[1 + (i - c->n) / c->m][(i - c->n) % c->m]) + 8;
+    }
+    const size_t g = ((size_t)1 << 20) / (KCS_EXPLORE_BLOCK * row + tail_max(c));
+    return g < 1 ? 1 : g > 16 ? 16 : (unsigned)g;
 }
 
 /* Histogram ranges: the first min(1000, N) samples, widened by 10 % of their span; the
@@ -317,6 +349,7 @@ int explore_init_summary(summary *s, ctx *c, unsigned bins)
         s->worst_margin[t] = HUGE_VAL;
         s->worst_value[t] = (double)NAN;
     }
+    c->group = group_of(c);
     return 0;
 }
 
@@ -333,7 +366,7 @@ void explore_free_summary(summary *s, const ctx *c)
 int explore_run_explore(const ctx *c, summary *s, const char *output, const char *summary_path, uint64_t jobs,
                        int progress)
 {
-    uint64_t nblocks = block_count(c);
+    uint64_t nblocks = group_count(c);
     kcs_pool *pool;
     int worker_status;
     kcs_error e;
