@@ -184,6 +184,68 @@ static void test_welford_merge(void)
     kcs_explore_stat_free(all), kcs_explore_stat_free(p1), kcs_explore_stat_free(p2);
 }
 
+/* What explore's workers do: statistics of each block packed, cleared, and merged in block
+ * order into the total, against one pass over every value (and a two-pass mean here). */
+static void test_packed_blocks(void)
+{
+    kcs_explore_stat *all = kcs_explore_stat_new(0.0, 100.0, 20);
+    kcs_explore_stat *blk = kcs_explore_stat_new(0.0, 100.0, 20);
+    kcs_explore_stat *tot = kcs_explore_stat_new(0.0, 100.0, 20);
+    kcs_explore_stat *other = kcs_explore_stat_new(0.0, 100.0, 10);
+    static char buf[1 << 16];
+    CHECK(all && blk && tot && other);
+    if (!all || !blk || !tot || !other || kcs_explore_stat_packed_max(blk) > sizeof buf) {
+        kcs_explore_stat_free(all), kcs_explore_stat_free(blk), kcs_explore_stat_free(tot);
+        kcs_explore_stat_free(other);
+        return;
+    }
+    double sum = 0.0;
+    int n = 0;
+    for (int b = 0; b < 10; b++) {
+        kcs_explore_stat_clear(blk);
+        for (int i = 0; i < 1024; i++) {
+            /* -10..110: values below and above the range land in the edge bins */
+            double x = 50.0 + 60.0 * sin((double)(b * 1024 + i) * 0.37);
+            if (i == 5)
+                x = (double)NAN;
+            kcs_explore_stat_add(all, x);
+            kcs_explore_stat_add(blk, x);
+            if (isfinite(x))
+                sum += x, n++;
+        }
+        size_t len = kcs_explore_stat_pack(buf, blk);
+        CHECK(len > 0 && len <= kcs_explore_stat_packed_max(blk));
+        CHECK(kcs_explore_stat_merge_packed(tot, buf, len) == len);
+    }
+    const kcs_explore_summary *st = kcs_explore_stat_summary(tot), *sa = kcs_explore_stat_summary(all);
+    CHECK(st->n == 10230 && sa->n == 10230 && st->n_nan == 10);
+    CHECK(st->below == sa->below && st->above == sa->above && st->below > 0 && st->above > 0);
+    CHECK(st->min == sa->min && st->max == sa->max);
+    CHECK_REL(st->mean, sum / n, 1e-13);
+    CHECK_REL(kcs_explore_stat_stddev(tot), kcs_explore_stat_stddev(all), 1e-12);
+    for (unsigned b = 0; b < 20; b++)
+        CHECK(kcs_explore_stat_bin(tot, b) == kcs_explore_stat_bin(all, b));
+    for (double p = 0.01; p < 1.0; p += 0.07)
+        CHECK(kcs_explore_stat_quantile(tot, p) == kcs_explore_stat_quantile(all, p));
+
+    /* Only the cells that are not empty: three values in two cells take two of the
+     * 20 x KCS_EXPLORE_FINE cells' room. */
+    kcs_explore_stat_clear(blk);
+    kcs_explore_stat_add(blk, 1.0);
+    kcs_explore_stat_add(blk, 1.01);
+    kcs_explore_stat_add(blk, 99.0);
+    size_t len = kcs_explore_stat_pack(buf, blk);
+    CHECK(len == kcs_explore_stat_packed_max(blk) - (20 * KCS_EXPLORE_FINE - 2) * 12);
+    /* Cut short or of other bins: refused, the target unchanged. */
+    CHECK(kcs_explore_stat_merge_packed(tot, buf, len - 1) == 0);
+    CHECK(kcs_explore_stat_merge_packed(other, buf, len) == 0);
+    CHECK(kcs_explore_stat_summary(tot)->n == 10230 && kcs_explore_stat_summary(other)->n == 0);
+    CHECK(kcs_explore_stat_merge_packed(tot, buf, len) == len);
+    CHECK(kcs_explore_stat_summary(tot)->n == 10233 && kcs_explore_stat_summary(tot)->max == sa->max);
+    kcs_explore_stat_free(all), kcs_explore_stat_free(blk), kcs_explore_stat_free(tot);
+    kcs_explore_stat_free(other);
+}
+
 static void test_probability_one(void)
 {
     const char *root = getenv("KCS_SOURCE_ROOT");
@@ -229,6 +291,7 @@ int main(void)
         {"montecarlo: mean and sigma of 100000 samples (normal, uniform)", test_montecarlo_moments},
         {"determinism for a seed; ranges equal a full run's", test_determinism_and_blocks},
         {"welford merge equals one pass; histograms add", test_welford_merge},
+        {"packed block statistics merged in order equal one pass", test_packed_blocks},
         {"probability 1 for a target independent of the free parameters", test_probability_one},
         {NULL, NULL},
     };
