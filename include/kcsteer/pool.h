@@ -53,13 +53,18 @@ typedef enum kcs_pool_backend {
     KCS_POOL_MPI = 2,   ///< MPI ranks: rank 0 is the parent and worker 0 (run as LOCAL)
 } kcs_pool_backend;
 
-/** A growable byte buffer: a step appends its chunk to it. */
+/**
+ * A growable byte buffer: a step appends its chunk to it. A fixed buffer (a forked
+ * worker's shared slot) is not the buffer's to grow: beyond cap its bytes move to the heap
+ * and it is fixed no more.
+ */
 typedef struct kcs_pool_buf {
     char *p;
     size_t len, cap;
+    int fixed;
 } kcs_pool_buf;
 
-/** Make room for @p extra more bytes; 0, or -1 when out of memory. */
+/** Make room for @p extra more bytes (p may move); 0, or -1 when out of memory. */
 KCS_API int kcs_pool_buf_reserve(kcs_pool_buf *b, size_t extra);
 
 /** A step's return: worker w has no step @p step (it is done; nothing appended). */

@@ -63,7 +63,7 @@ typedef struct worker {
     int eof, ended, end_status;
     uint64_t step; /* LOCAL: the next step to run */
     kcs_pool_buf out; /* LOCAL and MPI: the last chunk */
-    char *slots;       /* FORK: the shared slots (SLOT_AT + SLOTS * slot_size), or NULL */
+    char *slots;       /* FORK: the shared slots (map_size()), or NULL */
     unsigned sent;     /* the worker: chunks put in slots */
     unsigned taken;    /* the parent: chunks taken from slots */
     int held;          /* the parent: the last chunk taken is in a slot, not released yet */
@@ -76,7 +76,7 @@ struct kcs_pool {
     void *arg;
     pid_t parent;
     int stop_sent, stop_got;
-    size_t slot_size; /* FORK: of each shared slot */
+    size_t slot_size; /* FORK: of each shared slot: a frame's head and its chunk */
     worker *w;
 };
 
@@ -87,6 +87,16 @@ int kcs_pool_buf_reserve(kcs_pool_buf *b, size_t extra)
     size_t cap = b->cap ? b->cap : (size_t)1 << 16;
     while (cap < b->len + extra)
         cap *= 2;
+    if (b->fixed) { /* not ours to grow: move to the heap */
+        char *q = malloc(cap);
+        if (!q)
+            return -1;
+        memcpy(q, b->p, b->len);
+        b->p = q;
+        b->cap = cap;
+        b->fixed = 0;
+        return 0;
+    }
     char *p = realloc(b->p, cap);
     if (!p)
         return -1;
@@ -183,28 +193,51 @@ static void slot_release(worker *wk)
     wk->held = 0;
 }
 
-/* A forked worker: frames to @p fd until its last (a chunk that fits in its next shared
- * slot there, the head alone in the pipe); returns its exit status. */
+/* The shared slot @p k % SLOTS of @p wk. */
+static char *slot_at(const kcs_pool *p, const worker *wk, unsigned k)
+{
+    return wk->slots + SLOT_AT + (size_t)(k % SLOTS) * p->slot_size;
+}
+
+static size_t map_size(const kcs_pool *p)
+{
+    return SLOT_AT + SLOTS * p->slot_size;
+}
+
+/* A forked worker: frames to @p fd until its last; returns its exit status. A step writes
+ * its frame straight into the worker's next free shared slot and only the head goes
+ * through the pipe; a chunk that outgrows the slot moves to the heap (kcs_pool_buf.fixed)
+ * and goes through the pipe whole. */
 static int fork_worker(kcs_pool *p, unsigned w, int fd)
 {
     worker *wk = &p->w[w];
-    kcs_pool_buf b = {0};
+    kcs_pool_buf heap = {0};
     int st = 0;
     for (uint64_t step = 0; st == 0; step++) {
         if (getppid() != p->parent)
             return 70; /* orphaned where PR_SET_PDEATHSIG does not exist */
-        st = run_step(p, w, step, &b);
-        size_t n = b.len;
-        if (wk->slots && b.len > FRAME_HEAD && b.len - FRAME_HEAD <= p->slot_size) {
+        kcs_pool_buf slot = {0}, *b = &heap;
+        if (wk->slots) {
             if (slot_wait(p, (slot_head *)wk->slots, wk->sent))
                 return 70;
-            memcpy(wk->slots + SLOT_AT + (wk->sent++ % SLOTS) * p->slot_size, b.p + FRAME_HEAD,
-                   b.len - FRAME_HEAD);
-            put_head(b.p, b.len - FRAME_HEAD, st == KCS_POOL_END ? 0 : st,
-                     (st != 0 ? HEAD_LAST : 0) | HEAD_SLOT);
+            slot = (kcs_pool_buf){.p = slot_at(p, wk, wk->sent), .cap = p->slot_size, .fixed = 1};
+            b = &slot;
+        }
+        st = run_step(p, w, step, b);
+        size_t n = b->len;
+        if (b == &slot && slot.fixed) {
+            uint64_t len;
+            int status;
+            unsigned flags;
+            get_head(slot.p, &len, &status, &flags);
+            put_head(slot.p, len, status, flags | HEAD_SLOT);
+            wk->sent++;
             n = FRAME_HEAD;
         }
-        if (write_all(fd, b.p, n) != 0)
+        const int wrote = write_all(fd, b->p, n);
+        if (b == &slot && !slot.fixed)
+            free(slot.p); /* outgrew the slot */
+        if (wrote != 0)
             return st > 0 ? st : 4; /* the parent has closed the pipe: it does not wait */
     }
     return st == KCS_POOL_END ? 0 : st;
@@ -227,9 +260,9 @@ static size_t read_window(const kcs_pool *p)
  * parent's life and cleanup as optimise's pool. */
 static int fork_start(kcs_pool *p, kcs_error *err)
 {
-    p->slot_size = p->jobs <= 16 ? (size_t)1 << 20 : ((size_t)16 << 20) / p->jobs;
+    p->slot_size = FRAME_HEAD + (p->jobs <= 16 ? (size_t)1 << 20 : ((size_t)16 << 20) / p->jobs);
     for (unsigned w = 0; w < p->jobs; w++) {
-        void *m = mmap(NULL, SLOT_AT + SLOTS * p->slot_size, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
+        void *m = mmap(NULL, map_size(p), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
                        -1, 0);
         p->w[w].slots = m == MAP_FAILED ? NULL : m; /* none: every chunk through the pipe */
     }
@@ -243,7 +276,7 @@ static int fork_start(kcs_pool *p, kcs_error *err)
         const int e = errno;
         for (unsigned w = 0; w < p->jobs; w++)
             if (p->w[w].slots)
-                munmap(p->w[w].slots, SLOT_AT + SLOTS * p->slot_size);
+                munmap(p->w[w].slots, map_size(p));
         p->jobs = 0; /* the ones started are reaped already */
         rc = kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "cannot start a worker: %s", strerror(e));
     } else {
@@ -487,12 +520,12 @@ static int next_fork(const char **data, size_t *len, int *status, kcs_pool *p, w
             int st;
             unsigned flags;
             get_head(wk->in.p + wk->off, &n, &st, &flags);
-            if (n > ((size_t)1 << 40) || ((flags & HEAD_SLOT) && (!wk->slots || n > p->slot_size)))
+            if (n > ((size_t)1 << 40) || ((flags & HEAD_SLOT) && (!wk->slots || n > p->slot_size - FRAME_HEAD)))
                 return kcs_error_set(err, KCS_ERROR, (kcs_srcloc){0}, "worker %u sent a corrupt stream", w), -1;
             if (flags & HEAD_SLOT) {
                 wk->off += FRAME_HEAD;
                 wk->held = 1;
-                const char *at = wk->slots + SLOT_AT + (wk->taken++ % SLOTS) * p->slot_size;
+                const char *at = slot_at(p, wk, wk->taken++) + FRAME_HEAD;
                 return take_frame(data, len, status, wk, at, n, st, flags);
             }
             if (avail - FRAME_HEAD >= n) {
@@ -626,7 +659,7 @@ void kcs_pool_close(kcs_pool *p)
         free(p->w[w].in.p);
         free(p->w[w].out.p);
         if (p->w[w].slots)
-            munmap(p->w[w].slots, SLOT_AT + SLOTS * p->slot_size);
+            munmap(p->w[w].slots, map_size(p));
     }
     free(p->w);
     free(p);

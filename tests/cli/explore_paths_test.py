@@ -98,6 +98,25 @@ def test_jobs(d):
               got[0][0] and got[0] == got[1] == got[2])
 
 
+def test_jobs_through_pipes(d):
+    """With 40 workers a worker's shared slots (16 MiB over all of them) are smaller than its
+    chunk of three blocks' rows, so the chunks go through the pipes instead: the same bytes
+    as --jobs 1, and so for the statistics alone (--no-rows: chunks of 16 blocks)."""
+    one = outputs(d, "p1", ("explore", "specs/sedan-tolerance.yaml", "--samples", "150000", "--jobs", "1"))[:2]
+    many = outputs(d, "p40", ("explore", "specs/sedan-tolerance.yaml", "--samples", "150000", "--jobs", "40"))[:2]
+    check("sedan-tolerance: --jobs 40 (chunks through the pipes) gives the rows and summary of --jobs 1",
+          one[0] and one == many)
+    got = []
+    for jobs in ("1", "2", "7"):
+        summ = os.path.join(d, f"nr{jobs}.json")
+        rc, _, err = run("explore", "specs/sedan-tolerance.yaml", "--samples", "70001", "--no-rows", "--summary", summ,
+                         "--jobs", jobs)
+        with open(summ, "rb") as f:
+            got.append((rc, f.read(), err))
+    check("--no-rows: --jobs 1, 2, 7 give the same summary (70001 samples: a short last group)",
+          got[0][0] == 0 and b'"done": 70001' in got[0][1] and got[0] == got[1] == got[2], got[0][2][-300:])
+
+
 def digits(s):
     """Significant digits of a decimal string."""
     m = s.lstrip("-").split("e")[0].replace(".", "").lstrip("0").rstrip("0")
@@ -167,7 +186,7 @@ def test_file_count(d):
 
 def main():
     with tempfile.TemporaryDirectory() as d:
-        for t in (test_paths, test_wide_covers_both_sides, test_which_path, test_jobs, test_shortest, test_no_rows,
+        for t in (test_paths, test_wide_covers_both_sides, test_which_path, test_jobs, test_jobs_through_pipes, test_shortest, test_no_rows,
                   test_file_count):
             sub = os.path.join(d, t.__name__)
             os.mkdir(sub)
