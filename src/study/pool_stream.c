@@ -296,22 +296,45 @@ static int fork_start(kcs_pool *p, kcs_error *err)
 #ifdef KCS_WITH_MPI
 enum { TAG_FRAME = 1, TAG_STOP = 2 };
 
-/* Rank r > 0: every frame to rank 0, then the stop message (read here if not yet). */
+/* Waits, sleeping rather than spinning in MPI's progress loop, until both sends of @p rq
+ * are done. */
+static void mpi_wait_sent(MPI_Request *rq)
+{
+    for (;;) {
+        int done = 0;
+        MPI_Testall(2, rq, &done, MPI_STATUSES_IGNORE);
+        if (done)
+            return;
+        struct timespec ts = {0, 100000};
+        nanosleep(&ts, NULL);
+    }
+}
+
+/* Rank r > 0: every frame to rank 0, then the stop message (read here if not yet). Two
+ * buffers: the rank evaluates its next step while rank 0 has not taken the last one yet
+ * (messages from one rank arrive in the order they were sent). */
 static int mpi_worker(kcs_pool *p, unsigned r)
 {
-    kcs_pool_buf b = {0};
+    kcs_pool_buf b[2] = {{0}, {0}};
+    MPI_Request rq[2][2] = {{MPI_REQUEST_NULL, MPI_REQUEST_NULL}, {MPI_REQUEST_NULL, MPI_REQUEST_NULL}};
     int st = 0;
     for (uint64_t step = 0; st == 0; step++) {
-        st = run_step(p, r, step, &b);
-        if (st == 70 && b.len < FRAME_HEAD)
+        const int i = (int)(step & 1);
+        mpi_wait_sent(rq[i]);
+        st = run_step(p, r, step, &b[i]);
+        if (st == 70 && b[i].len < FRAME_HEAD)
             MPI_Abort(MPI_COMM_WORLD, 70); /* out of memory: rank 0 would wait forever */
-        MPI_Send(b.p, FRAME_HEAD, MPI_BYTE, 0, TAG_FRAME, MPI_COMM_WORLD);
-        if (b.len > FRAME_HEAD)
-            MPI_Send(b.p + FRAME_HEAD, (int)(b.len - FRAME_HEAD), MPI_BYTE, 0, TAG_FRAME, MPI_COMM_WORLD);
+        MPI_Isend(b[i].p, FRAME_HEAD, MPI_BYTE, 0, TAG_FRAME, MPI_COMM_WORLD, &rq[i][0]);
+        if (b[i].len > FRAME_HEAD)
+            MPI_Isend(b[i].p + FRAME_HEAD, (int)(b[i].len - FRAME_HEAD), MPI_BYTE, 0, TAG_FRAME, MPI_COMM_WORLD,
+                      &rq[i][1]);
     }
+    mpi_wait_sent(rq[0]);
+    mpi_wait_sent(rq[1]);
     if (!p->stop_got)
         MPI_Recv(NULL, 0, MPI_BYTE, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    free(b.p);
+    free(b[0].p);
+    free(b[1].p);
     return 0;
 }
 
@@ -555,9 +578,9 @@ static int next_mpi(const char **data, size_t *len, int *status, kcs_pool *p, wo
         MPI_Iprobe((int)w, TAG_FRAME, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
         if (flag)
             break;
-        if (i >= 100)
+        if (i >= 500)
             return KCS_POOL_AGAIN;
-        struct timespec ts = {0, 1000000};
+        struct timespec ts = {0, 200000};
         nanosleep(&ts, NULL);
     }
     char head[FRAME_HEAD];
