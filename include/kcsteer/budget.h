@@ -112,8 +112,11 @@ typedef enum kcs_budget_part {
  * and passed down. A study whose free parameters touch none of a part's inputs solves
  * that part once for the whole run (the roll reads the mass, the axle positions, the CG
  * height, the roll centres, tracks, springs, bars and the roll block; the steering reads
- * the steering block and, above 0 g, the front force per ay: mass, axle positions and
- * pneumatic trails). A part not in @c solved is solved by kcs_budget_compute_state().
+ * the steering block, the front pneumatic trail and the axle forces per ay: mass, axle
+ * positions and pneumatic trails). A part not in @c solved is solved by
+ * kcs_budget_compute_state(). Each part also keeps the divisions of the budget that only
+ * its inputs feed (the axle mass shares, the axle forces per ay, the steering stiffness),
+ * so that a hoisted part leaves a sample the rows that its free parameters move.
  */
 typedef struct kcs_budget_state {
     double reference_ay_mps2;         ///< A, >= 0
@@ -123,6 +126,9 @@ typedef struct kcs_budget_state {
     double load_transfer_n_per_mps2[2]; ///< per wheel, front and rear
     double steer_per_force_rad_per_n; ///< front compliance steer per N of front force at A
     double torsion_bar_torque_nm;     ///< at the front force of A
+    double axle_mass_kg[2];           ///< roll part: m b/L, m a/L (front, rear)
+    double lateral_force_per_ay_kg[2]; ///< steering part: F_f, F_r (kcs_axle_props)
+    double steering_stiffness_nm_per_rad; ///< steering part: (p_f + t_c) / steer per force
 } kcs_budget_state;
 
 /** A state at @p ay_mps2 and @p speed_mps with no part solved yet. */

@@ -141,12 +141,29 @@ void kcs_bicycle_gains(kcs_gains *out, const kcs_bicycle *v, double speed_mps)
 }
 
 /* Coefficients of D(s) = s^2 + c1 s + c0 (docs/physics.md 3.4). */
-static void char_poly(const kcs_bicycle *v, double U, double *c1, double *c0)
+static inline void char_poly(const kcs_bicycle *v, double U, double *c1, double *c0)
 {
     const double m = v->mass_kg, iz = v->yaw_inertia_kgm2, a = v->a_m, b = v->b_m;
     const double cf = v->cf_n_per_rad, cr = v->cr_n_per_rad, L = a + b;
     *c1 = (cf + cr) / (m * U) + (a * a * cf + b * b * cr) / (iz * U);
     *c0 = (cf * cr * L * L / (m * U * U) + (b * cr - a * cf)) / iz;
+}
+
+/* Inline in kcs_bicycle_modes(): at -O2 the call would keep its two square roots from
+ * overlapping the eigenvalues' (the budget benchmark's inner loop). */
+static inline void derive_modes(kcs_modes *out, double wn2, double two_zeta_wn)
+{
+    out->stable = out->eig_re[0] < 0 && out->eig_re[1] < 0;
+    if (wn2 > 0) {
+        const double wn = sqrt(wn2);
+        out->natural_frequency_hz = wn / two_pi;
+        out->damping_ratio = two_zeta_wn / (2 * wn);
+    } else {
+        out->natural_frequency_hz = (double)NAN;
+        out->damping_ratio = (double)NAN;
+    }
+    /* For a complex pair wn sqrt(1 - zeta^2) is the imaginary part itself. */
+    out->damped_frequency_hz = out->oscillatory ? out->eig_im[0] / two_pi : 0.0;
 }
 
 void kcs_bicycle_modes(kcs_modes *out, const kcs_bicycle *v, double speed_mps)
@@ -175,22 +192,12 @@ void kcs_bicycle_modes(kcs_modes *out, const kcs_bicycle *v, double speed_mps)
         out->eig_im[0] = out->eig_im[1] = 0.0;
     }
     out->oscillatory = disc < 0;
-    kcs_bicycle__derive_modes(out, wn2, two_zeta_wn);
+    derive_modes(out, wn2, two_zeta_wn);
 }
 
 void kcs_bicycle__derive_modes(kcs_modes *out, double wn2, double two_zeta_wn)
 {
-    out->stable = out->eig_re[0] < 0 && out->eig_re[1] < 0;
-    if (wn2 > 0) {
-        const double wn = sqrt(wn2);
-        out->natural_frequency_hz = wn / two_pi;
-        out->damping_ratio = two_zeta_wn / (2 * wn);
-    } else {
-        out->natural_frequency_hz = (double)NAN;
-        out->damping_ratio = (double)NAN;
-    }
-    /* For a complex pair wn sqrt(1 - zeta^2) is the imaginary part itself. */
-    out->damped_frequency_hz = out->oscillatory ? out->eig_im[0] / two_pi : 0.0;
+    derive_modes(out, wn2, two_zeta_wn);
 }
 
 /*

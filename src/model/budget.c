@@ -136,8 +136,21 @@ static int solve_roll(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err
     st->roll_gradient_rad_per_mps2 = rp.gradient_rad_per_mps2;
     st->load_transfer_n_per_mps2[0] = rp.front.load_transfer_n_per_mps2;
     st->load_transfer_n_per_mps2[1] = rp.rear.load_transfer_n_per_mps2;
+    const double L = v->a_m + v->b_m, m = v->mass_kg;
+    st->axle_mass_kg[0] = m * v->b_m / L;
+    st->axle_mass_kg[1] = m * v->a_m / L;
     st->solved |= KCS_BUDGET_ROLL;
     return KCS_OK;
+}
+
+/* The axle forces per unit ay with the tyre forces a pneumatic trail behind each axle
+ * (F_f is kcs_steering_front_force_per_ay()). */
+static void axle_forces(double F[2], const kcs_vehicle *v)
+{
+    const double L = v->a_m + v->b_m, m = v->mass_kg;
+    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
+    F[0] = m * (v->b_m + pr) / (L + pr - pf);
+    F[1] = m * (v->a_m - pf) / (L + pr - pf);
 }
 
 /* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
@@ -148,15 +161,19 @@ static int solve_steering_at(kcs_budget_state *st, const kcs_vehicle *v, double 
     int rc = kcs_steering_solve(&sp, v, force, st->speed_mps, err);
     if (rc)
         return rc;
-    st->steer_per_force_rad_per_n = sp.compliance_per_force_rad_per_n;
+    const double spf = sp.compliance_per_force_rad_per_n;
+    st->steer_per_force_rad_per_n = spf;
     st->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
+    st->steering_stiffness_nm_per_rad =
+        spf > 0.0 ? (v->front.pneumatic_trail_m + v->steering.caster_trail_m) / spf : 0.0;
     st->solved |= KCS_BUDGET_STEERING;
     return KCS_OK;
 }
 
-static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, double ff, kcs_error *err)
+static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err)
 {
-    return solve_steering_at(st, v, ff * st->reference_ay_mps2, err);
+    axle_forces(st->lateral_force_per_ay_kg, v);
+    return solve_steering_at(st, v, st->lateral_force_per_ay_kg[0] * st->reference_ay_mps2, err);
 }
 
 int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned parts,
@@ -166,7 +183,7 @@ int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned 
     if (parts & KCS_BUDGET_ROLL)
         rc = solve_roll(st, v, err);
     if (!rc && (parts & KCS_BUDGET_STEERING))
-        rc = solve_steering(st, v, kcs_steering_front_force_per_ay(v), err);
+        rc = solve_steering(st, v, err);
     return rc;
 }
 
@@ -246,8 +263,9 @@ static int beyond_reference(int rc, double A, kcs_error *err)
     return rc;
 }
 
-int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
-                      double A, const char *name, kcs_error *err)
+/* kcs_budget__axle_setup(), inline in the row builder (its hot path). */
+static inline int axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
+                             double A, const char *name, kcs_error *err)
 {
     double fz0 = 0.5 * m * KCS_G_MPS2;
     w->m = m;
@@ -282,6 +300,12 @@ int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F,
     }
     w->cg = w->cgam / w->c0;
     return KCS_OK;
+}
+
+int kcs_budget__axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
+                           double A, const char *name, kcs_error *err)
+{
+    return axle_setup(w, ax, m, F, lambda, A, name, err);
 }
 
 double kcs_budget__kc(double gradient, const kcs_curve *table, double x, double *slope)
@@ -327,23 +351,31 @@ static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_
     const double c = 1.0 / w->c0 + 0.5 * (ey + w->cg * gy) + 0.5 * p * (en + w->cg * gn) + steer_c;
     /* Camber (leaning out) at A and its slope: the load-transfer row needs both. */
     const double dgam = gp * kp + 0.5 * w->F * (gy + p * gn);
-    r[KCS_ROW_TYRE] = w->m / w->c0;
+    double lt;
     if (ct)
-        r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / *ct - 1.0 / w->c0) - *xlt / *ct;
+        lt = (w->F + w->cgam * dgam) * (1.0 / *ct - 1.0 / w->c0) - *xlt / *ct;
     else
-        r[KCS_ROW_LOAD_TRANSFER] = (w->F + w->cgam * dgam) * (1.0 / w->ca - 1.0 / w->c0) -
-                                   (w->F * A + w->yoff + w->cgam * gam) * w->dca / (w->ca * w->ca);
-    r[KCS_ROW_ROLL_STEER] = eps * kp;
-    r[KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp;
-    r[KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m;
-    r[KCS_ROW_LATERAL_FORCE_CAMBER] = 0.5 * w->cg * gy * w->m;
-    r[KCS_ROW_ALIGNING_TORQUE_SHIFT] = (w->F - w->m) * c;
-    r[KCS_ROW_ALIGNING_TORQUE_STEER] = 0.5 * en * p * w->m;
-    r[KCS_ROW_ALIGNING_TORQUE_CAMBER] = 0.5 * w->cg * gn * p * w->m;
-    r[KCS_ROW_STEERING_COMPLIANCE] = steer_c * w->m;
+        lt = (w->F + w->cgam * dgam) * (1.0 / w->ca - 1.0 / w->c0) -
+             (w->F * A + w->yoff + w->cgam * gam) * w->dca / (w->ca * w->ca);
+    const double row[KCS_ROW_COUNT] = {
+        [KCS_ROW_TYRE] = w->m / w->c0,
+        [KCS_ROW_LOAD_TRANSFER] = lt,
+        [KCS_ROW_ROLL_STEER] = eps * kp,
+        [KCS_ROW_ROLL_CAMBER] = w->cg * gp * kp,
+        [KCS_ROW_LATERAL_FORCE_STEER] = 0.5 * ey * w->m,
+        [KCS_ROW_LATERAL_FORCE_CAMBER] = 0.5 * w->cg * gy * w->m,
+        [KCS_ROW_ALIGNING_TORQUE_SHIFT] = (w->F - w->m) * c,
+        [KCS_ROW_ALIGNING_TORQUE_STEER] = 0.5 * en * p * w->m,
+        [KCS_ROW_ALIGNING_TORQUE_CAMBER] = 0.5 * w->cg * gn * p * w->m,
+        [KCS_ROW_STEERING_COMPLIANCE] = steer_c * w->m,
+    };
+    /* Summed in row order from the registers (not read back from @p r): the chain of ten
+     * additions is the latency of the hot path. */
     double sum = 0.0;
-    for (int k = 0; k < KCS_ROW_COUNT; k++)
-        sum += r[k];
+    for (int k = 0; k < KCS_ROW_COUNT; k++) {
+        r[k] = row[k];
+        sum += row[k];
+    }
     return sum;
 }
 
@@ -366,8 +398,9 @@ static void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2]
  * the roll solve, the axle set-up, the tangent check, the steering solve, the rows. The
  * parts of the state already solved are not solved again.
  */
-static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0,
-                 const double ct[2], const double xlt[2], const double sh[5], kcs_error *err)
+static inline __attribute__((always_inline)) int
+build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0, const double ct[2],
+      const double xlt[2], const double sh[5], kcs_error *err)
 {
     const double A = st0->reference_ay_mps2;
     if (!(A >= 0.0) || !isfinite(A))
@@ -380,18 +413,18 @@ static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *
     int rc = st.solved & KCS_BUDGET_ROLL ? KCS_OK : solve_roll(&st, v, err);
     if (rc)
         return rc;
-    const double L = v->a_m + v->b_m, m = v->mass_kg;
-    const double pf = v->front.pneumatic_trail_m, pr = v->rear.pneumatic_trail_m;
-    const double mf = m * v->b_m / L, mr = m * v->a_m / L;
-    const double Ff = m * (v->b_m + pr) / (L + pr - pf), Fr = m * (v->a_m - pf) / (L + pr - pf);
+    const double pf = v->front.pneumatic_trail_m;
+    const double mf = st.axle_mass_kg[0], mr = st.axle_mass_kg[1];
+    /* A solved steering part holds the forces (the shifted budget's state never has it). */
+    if (!(st.solved & KCS_BUDGET_STEERING))
+        axle_forces(st.lateral_force_per_ay_kg, v);
+    const double Ff = st.lateral_force_per_ay_kg[0], Fr = st.lateral_force_per_ay_kg[1];
     const double kp = st.roll_gradient_rad_per_mps2;
     out->roll_gradient_rad_per_mps2 = kp;
     axle_work wf, wr;
-    rc = kcs_budget__axle_setup(&wf, &v->front, mf, Ff, st.load_transfer_n_per_mps2[0], A,
-                                "front", err);
+    rc = axle_setup(&wf, &v->front, mf, Ff, st.load_transfer_n_per_mps2[0], A, "front", err);
     if (!rc)
-        rc = kcs_budget__axle_setup(&wr, &v->rear, mr, Fr, st.load_transfer_n_per_mps2[1], A,
-                                    "rear", err);
+        rc = axle_setup(&wr, &v->rear, mr, Fr, st.load_transfer_n_per_mps2[1], A, "rear", err);
     if (rc)
         return rc;
     for (int i = 0; ct && i < 2; i++)
@@ -403,14 +436,12 @@ static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *
         const double arm = pf + v->steering.caster_trail_m, yf = Ff * A + sh[0];
         if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * (sh[2] * yf + sh[4]) / arm : 0.0), err)))
             return rc;
-    } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering(&st, v, Ff, err)))
+    } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering_at(&st, v, Ff * A, err)))
         return rc;
-    const kcs_steering *s = &v->steering;
-    out->steering_compliance_skipped = s->kc_includes_steering_compliance;
+    out->steering_compliance_skipped = v->steering.kc_includes_steering_compliance;
     out->torsion_bar_torque_nm = st.torsion_bar_torque_nm;
     const double steer_per_force = st.steer_per_force_rad_per_n;
-    out->steering_stiffness_nm_per_rad =
-        steer_per_force > 0.0 ? (pf + s->caster_trail_m) / steer_per_force : 0.0;
+    out->steering_stiffness_nm_per_rad = st.steering_stiffness_nm_per_rad;
 
     const kcs_axle *axes[2] = {&v->front, &v->rear};
     axle_work *const ws[2] = {&wf, &wr};
@@ -435,10 +466,25 @@ static int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *
     return KCS_OK;
 }
 
+/* The linear budget (no tangent, no shift): build() specialised, the hot path. */
+static int build_linear(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
+                        kcs_error *err)
+{
+    return build(out, v, st, NULL, NULL, NULL, err);
+}
+
+/* The tangent and the shifted budgets. */
+static int build_general(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
+                         const double ct[2], const double xlt[2], const double sh[5],
+                         kcs_error *err)
+{
+    return build(out, v, st, ct, xlt, sh, err);
+}
+
 int kcs_budget_compute_state(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
                              kcs_error *err)
 {
-    return build(out, v, st, NULL, NULL, NULL, err);
+    return build_linear(out, v, st, err);
 }
 
 int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
@@ -446,7 +492,7 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
 {
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
-    return build(out, v, &st, NULL, NULL, NULL, err);
+    return build_linear(out, v, &st, err);
 }
 
 int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
@@ -456,7 +502,7 @@ int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A,
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
     const double sh[5] = {yoff[0], yoff[1], dmz[0], dmz[1], mz_front};
-    return build(out, v, &st, NULL, NULL, sh, err);
+    return build_general(out, v, &st, NULL, NULL, sh, err);
 }
 
 void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget *b)
@@ -474,5 +520,5 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
 {
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
-    return build(out, v, &st, ct, xlt, NULL, err);
+    return build_general(out, v, &st, ct, xlt, NULL, err);
 }

@@ -5,8 +5,10 @@
  * deg, N/deg, deg/kN) from the formulas of DESIGN.md and PHYSICS.md 5, so a slip of
  * radians, a factor 2 between wheel and axle, or a dropped term cannot pass.
  */
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -385,6 +387,108 @@ static void test_state_reuse(void)
     CHECK(memcmp(&fresh, &stale, sizeof fresh) == 0);
 }
 
+/* One budget from scratch and one on a state with @p parts solved on @p base: the same
+ * status, and the same bytes (or the same error). Counts the budgets compared. */
+static size_t same_budget(const kcs_vehicle *base, const kcs_vehicle *v, double A, double speed,
+                          unsigned parts, const char *what)
+{
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, A, speed);
+    kcs_error e0, e1;
+    if (kcs_budget_state_solve(&st, base, parts, &e0) != KCS_OK)
+        return 0; /* a part that fails on the base is not hoisted (src/study/spec_eval.c) */
+    kcs_budget fresh, hoisted;
+    memset(&e0, 0, sizeof e0);
+    memset(&e1, 0, sizeof e1);
+    const int rc0 = kcs_budget_compute_at(&fresh, v, A, speed, &e0);
+    const int rc1 = kcs_budget_compute_state(&hoisted, v, &st, &e1);
+    if (rc0 != rc1 || (rc0 == KCS_OK && memcmp(&fresh, &hoisted, sizeof fresh) != 0) ||
+        (rc0 != KCS_OK && (strcmp(e0.message, e1.message) != 0 ||
+                           strcmp(e0.key[0], e1.key[0]) != 0 || strcmp(e0.key[1], e1.key[1]) != 0)))
+        kcst_note("differs: %s at %.2f g, %.1f m/s, parts %u (status %d, %d)", what, A / G,
+                  speed, parts, rc0, rc1);
+    CHECK(rc0 == rc1);
+    if (rc0 == KCS_OK)
+        CHECK(memcmp(&fresh, &hoisted, sizeof fresh) == 0);
+    else {
+        CHECK_STR(e1.message, e0.message);
+        CHECK_STR(e1.key[0], e0.key[0]);
+        CHECK_STR(e1.key[1], e0.key[1]);
+    }
+    return 1;
+}
+
+/*
+ * Every bundled design, at 0, 0.3 and 0.9 g (beyond some designs' reference domain), at
+ * two speeds (the speed-indexed valve curves), with each combination of hoisted parts and
+ * the inputs no part reads (tyres, K&C, inertia) scaled as a study's free parameters
+ * would: the budget on the hoisted state is the budget from scratch, to the bit, and so
+ * are its errors. The state's cached divisions (axle shares, forces, steering stiffness)
+ * must not change a digit.
+ */
+static void test_state_bundled_designs(void)
+{
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    if (!root) {
+        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
+        return;
+    }
+    char dir[1024];
+    snprintf(dir, sizeof dir, "%s/designs", root);
+    DIR *dp = opendir(dir);
+    CHECK(dp != NULL);
+    if (!dp)
+        return;
+    size_t designs = 0, compared = 0;
+    struct dirent *de;
+    while ((de = readdir(dp)) != NULL) {
+        size_t len = strlen(de->d_name);
+        if (len < 6 || strcmp(de->d_name + len - 5, ".yaml") != 0)
+            continue;
+        char path[2048];
+        snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
+        kcs_diag_list dl;
+        kcs_diag_init(&dl);
+        kcs_design *d = NULL;
+        int rc = kcs_design_load_file(&d, path, &dl);
+        CHECK_STATUS(rc, KCS_OK, dl.count ? &dl.items[0] : NULL);
+        kcs_diag_dispose(&dl);
+        if (rc != KCS_OK)
+            continue;
+        designs++;
+        const kcs_vehicle *base = kcs_design_vehicle(d);
+        kcs_vehicle *v = malloc(sizeof *v);
+        const double As[] = {0.0, 0.3 * G, 0.9 * G}, speeds[] = {KCS_REFERENCE_SPEED_MPS, 33.0};
+        const double scales[] = {1.0, 0.9, 1.1};
+        for (size_t k = 0; k < 3; k++) {
+            *v = *base;
+            const double f = scales[k], g = scales[2 - k];
+            kcs_axle *ax[2] = {&v->front, &v->rear};
+            for (int i = 0; i < 2; i++) {
+                ax[i]->cornering_c1_per_rad *= i ? g : f;
+                ax[i]->axle_cornering_stiffness_n_per_rad *= i ? g : f;
+                ax[i]->tyre_cornering_stiffness_n_per_rad *= i ? g : f;
+                ax[i]->camber_stiffness_n_per_rad *= f;
+                ax[i]->roll_steer *= i ? f : g;
+                ax[i]->roll_camber *= g;
+                ax[i]->lateral_force_steer_rad_per_n *= f;
+                ax[i]->aligning_torque_steer_rad_per_nm *= g;
+            }
+            v->yaw_inertia_kgm2 *= f;
+            for (size_t a = 0; a < 3; a++)
+                for (size_t u = 0; u < 2; u++)
+                    for (unsigned parts = 1; parts <= 3; parts++)
+                        compared += same_budget(base, v, As[a], speeds[u], parts, de->d_name);
+        }
+        free(v);
+        kcs_design_free(d);
+    }
+    closedir(dp);
+    kcst_note("%zu designs, %zu budget pairs compared", designs, compared);
+    CHECK(designs >= 9);
+    CHECK(compared >= 9 * 3 * 2 * 3 * 2); /* the 0 g states solve on every design */
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -398,6 +502,8 @@ int main(void)
         {"seed-style axle stiffnesses", test_seed_style},
         {"a roll solve that fails is an error at its key", test_roll_failure},
         {"a solved state reused gives the budget from scratch", test_state_reuse},
+        {"hoisted and from-scratch budgets agree to the bit on the bundled designs",
+         test_state_bundled_designs},
         {NULL, NULL},
     };
     return kcst_run(cases);
