@@ -4,9 +4,11 @@
  * characteristic/critical speed, eigenvalues at one speed) of many designs through
  * the public API, allocating nothing per evaluation.
  *
- * usage: bench-budget [EVALUATIONS] [DESIGN.yaml] [AX_G]
+ * usage: bench-budget [EVALUATIONS] [DESIGN.yaml] [AX_G] [REPETITIONS]
  * AX_G: the budget at that longitudinal acceleration (g; docs/traction.md), default 0
- * (the hoisted mode stays at ax = 0).
+ * (the hoisted mode stays at ax = 0). REPETITIONS (default 7): each loop is timed that
+ * many times; its last line gives the best and the median rate by CPU time (a shared
+ * machine stretches some repetitions, never shortens one).
  * The design (default: the sedan) is perturbed into 1024 variants (mass, CG,
  * stiffnesses, K&C gradients +/- up to 10 %) so the loop is not one cached answer. The
  * variants are parameter arrays applied to one working copy of the model before each
@@ -19,7 +21,8 @@
  * tyre and K&C inputs free, still from scratch; (3) as (2) with the roll and steering
  * state (kcs_budget_state) solved once and hoisted out of the loop, as the study engine
  * does when no free parameter feeds it. The rates are per CPU second of this thread
- * (what other load on the machine does not stretch) and per wall-clock second.
+ * (what other load on the machine does not stretch) and per wall-clock second; each loop
+ * is repeated and summed up as its best and median rate by CPU time.
  */
 #include <math.h>
 #include <stdio.h>
@@ -41,7 +44,7 @@ enum { ALL_FREE, KC_FREE, KC_FREE_HOISTED };
 /* One timed loop of @p count evaluations in @p mode on the working copy @p w. */
 static double bench_ax; /* m/s^2 */
 
-static void run(kcs_vehicle *w, double L, long count, int mode, int print)
+static double run(kcs_vehicle *w, double L, long count, int mode, int print)
 {
     const double speed = 27.0;
     double checksum = 0.0;
@@ -95,6 +98,36 @@ static void run(kcs_vehicle *w, double L, long count, int mode, int print)
                "(%.0f designs/s wall; one core; checksum %.12g, %ld outside the model's domain)\n",
                names[mode], count, cpu, dt, (double)count / cpu, 1e9 * cpu / (double)count,
                (double)count / dt, checksum, failures);
+    return cpu;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* @p reps timed loops of @p n evaluations in @p mode (after a warm-up), from @p base each
+ * time; prints the last loop's line and the best and median designs per CPU second. */
+static void repeat(kcs_vehicle *w, const kcs_vehicle *base, double L, long n, int mode, int reps)
+{
+    static const char *const names[] = {"all inputs free", "K&C and tyres free",
+                                        "K&C and tyres free, state hoisted"};
+    double rate[64];
+    if (reps < 1)
+        reps = 1;
+    if (reps > 64)
+        reps = 64;
+    *w = *base;
+    run(w, L, n / 10 + 1, mode, 0); /* warm-up */
+    for (int r = 0; r < reps; r++) {
+        *w = *base;
+        rate[r] = (double)n / run(w, L, n, mode, r == reps - 1);
+    }
+    qsort(rate, (size_t)reps, sizeof rate[0], cmp_double);
+    const double median = reps % 2 ? rate[reps / 2] : 0.5 * (rate[reps / 2 - 1] + rate[reps / 2]);
+    printf("%s: best %.2f M designs/s, median %.2f M designs/s (CPU time, %d repetitions of "
+           "%ld)\n", names[mode], 1e-6 * rate[reps - 1], 1e-6 * median, reps, n);
 }
 
 int main(int argc, char **argv)
@@ -103,6 +136,7 @@ int main(int argc, char **argv)
     long n = argc > 1 ? atol(argv[1]) : 2000000;
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
     bench_ax = argc > 3 ? atof(argv[3]) * KCS_G_MPS2 : 0.0;
+    const int reps = argc > 4 ? atoi(argv[4]) : 7;
     kcs_design *d = NULL;
     kcs_diag_list *diags = malloc(sizeof *diags);
     kcs_diag_init(diags);
@@ -131,12 +165,8 @@ int main(int argc, char **argv)
         par[EYR][i] = base->rear.lateral_force_steer_rad_per_n * bench_jitter(&seed);
     }
     kcs_vehicle *w = malloc(sizeof *w);
-    for (int mode = ALL_FREE; mode <= KC_FREE_HOISTED; mode++) {
-        *w = *base;
-        run(w, L, n / 10 + 1, mode, 0); /* warm-up */
-        *w = *base;
-        run(w, L, n, mode, 1);
-    }
+    for (int mode = ALL_FREE; mode <= KC_FREE_HOISTED; mode++)
+        repeat(w, base, L, n, mode, reps);
     free(w);
     kcs_diag_dispose(diags);
     free(diags);

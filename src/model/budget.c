@@ -23,6 +23,9 @@
 #include "../base/base.h"
 #include "model.h"
 
+/* The row builder's pieces, inlined at -O2 too: the budget benchmark's inner loop. */
+#define HOT static inline __attribute__((always_inline))
+
 static const char *const row_names[KCS_ROW_COUNT] = {
     "tyre",
     "load_transfer",
@@ -264,8 +267,8 @@ static int beyond_reference(int rc, double A, kcs_error *err)
 }
 
 /* kcs_budget__axle_setup(), inline in the row builder (its hot path). */
-static inline int axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
-                             double A, const char *name, kcs_error *err)
+HOT int axle_setup(axle_work *w, const kcs_axle *ax, double m, double F, double lambda,
+                    double A, const char *name, kcs_error *err)
 {
     double fz0 = 0.5 * m * KCS_G_MPS2;
     w->m = m;
@@ -334,8 +337,8 @@ static int tangent_error(kcs_error *err, const kcs_vehicle *v, int i, double A)
 
 /* The rows of one axle (docs/conventions.md); the load-transfer row takes the linear C(A)
  * (ct NULL) or the given tangent stiffness and load-transfer sensitivity. */
-static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_work *w,
-                        double kp, double A, double steer_c, const double *ct, const double *xlt)
+HOT double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_work *w,
+                     double kp, double A, double steer_c, const double *ct, const double *xlt)
 {
     const double p = ax->pneumatic_trail_m;
     /* K&C terms: local slopes at this ay's roll angle, wheel force and wheel moment. */
@@ -380,8 +383,8 @@ static double axle_rows(double r[KCS_ROW_COUNT], const kcs_axle *ax, const axle_
 }
 
 /* The 2-DOF consequences of the compliances: effective stiffnesses, margins, speeds. */
-static void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2],
-                   const double sums[2])
+HOT void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2],
+                const double sums[2])
 {
     kcs_axle_props *props[2] = {&out->front_axle, &out->rear_axle};
     for (int i = 0; i < 2; i++) {
@@ -398,9 +401,8 @@ static void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2]
  * the roll solve, the axle set-up, the tangent check, the steering solve, the rows. The
  * parts of the state already solved are not solved again.
  */
-static inline __attribute__((always_inline)) int
-build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0, const double ct[2],
-      const double xlt[2], const double sh[5], kcs_error *err)
+HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0,
+              const double ct[2], const double xlt[2], const double sh[5], kcs_error *err)
 {
     const double A = st0->reference_ay_mps2;
     if (!(A >= 0.0) || !isfinite(A))
