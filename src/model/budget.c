@@ -13,6 +13,7 @@
  * no allocation: this is the hot path of the benchmark and the optimiser.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -397,6 +398,35 @@ HOT void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2],
 
 
 /*
+ * build() writes every field of the budget but the traction and torque-steer ones (from
+ * longitudinal_accel_mps2 on) and the padding after steering_compliance_skipped: those it
+ * zeroes, as a memset of the whole would (budgets compare by their bytes), without that
+ * memset per budget (a rep stos: a tenth of the hoisted budget's time). A new field must
+ * be written or zeroed there: the size below is the reminder.
+ */
+_Static_assert(sizeof(kcs_budget) == 8 * (2 + 2 * KCS_ROW_COUNT + 1 + 6 + 16 + 5 + 1 +
+                                          2 * KCS_TROW_COUNT + 1 + 3) &&
+                   offsetof(kcs_budget, longitudinal_accel_mps2) ==
+                       offsetof(kcs_budget, critical_speed_mps) + sizeof(double),
+               "a new kcs_budget field: write it or zero it in build()");
+
+static void zero_from(kcs_budget *out, size_t off)
+{
+    memset((char *)out + off, 0, sizeof *out - off);
+}
+
+/* A failure before the rows: the budget as zeroes with the reference, speed and (once the
+ * roll is solved) its gradient, as build() has always left it. */
+static int failed_early(kcs_budget *out, double A, double speed, double kp, int rc)
+{
+    memset(out, 0, sizeof *out);
+    out->reference_ay_mps2 = A;
+    out->speed_mps = speed;
+    out->roll_gradient_rad_per_mps2 = kp;
+    return rc;
+}
+
+/*
  * The one row builder of the linear (ct NULL) and the tangent budget, on the state @p st0:
  * the roll solve, the axle set-up, the tangent check, the steering solve, the rows. The
  * parts of the state already solved are not solved again.
@@ -408,13 +438,10 @@ HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0
     if (!(A >= 0.0) || !isfinite(A))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0},
                              "reference lateral acceleration must be >= 0");
-    memset(out, 0, sizeof *out);
-    out->reference_ay_mps2 = A;
-    out->speed_mps = st0->speed_mps;
     kcs_budget_state st = *st0;
     int rc = st.solved & KCS_BUDGET_ROLL ? KCS_OK : solve_roll(&st, v, err);
     if (rc)
-        return rc;
+        return failed_early(out, A, st0->speed_mps, 0.0, rc);
     const double pf = v->front.pneumatic_trail_m;
     const double mf = st.axle_mass_kg[0], mr = st.axle_mass_kg[1];
     /* A solved steering part holds the forces (the shifted budget's state never has it). */
@@ -422,24 +449,28 @@ HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0
         axle_forces(st.lateral_force_per_ay_kg, v);
     const double Ff = st.lateral_force_per_ay_kg[0], Fr = st.lateral_force_per_ay_kg[1];
     const double kp = st.roll_gradient_rad_per_mps2;
-    out->roll_gradient_rad_per_mps2 = kp;
     axle_work wf, wr;
     rc = axle_setup(&wf, &v->front, mf, Ff, st.load_transfer_n_per_mps2[0], A, "front", err);
     if (!rc)
         rc = axle_setup(&wr, &v->rear, mr, Fr, st.load_transfer_n_per_mps2[1], A, "rear", err);
     if (rc)
-        return rc;
+        return failed_early(out, A, st0->speed_mps, kp, rc);
     for (int i = 0; ct && i < 2; i++)
         if (!(ct[i] > 0.0) || !isfinite(xlt[i]))
-            return tangent_error(err, v, i, A);
+            return failed_early(out, A, st0->speed_mps, kp, tangent_error(err, v, i, A));
     if (sh) {
         wf.yoff = sh[0], wr.yoff = sh[1], wf.dmz = sh[2], wr.dmz = sh[3], wf.mzoff = sh[4];
         /* As the solve: the moment of Fx as an equivalent force at the steering arm. */
         const double arm = pf + v->steering.caster_trail_m, yf = Ff * A + sh[0];
         if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * (sh[2] * yf + sh[4]) / arm : 0.0), err)))
-            return rc;
+            return failed_early(out, A, st0->speed_mps, kp, rc);
     } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering_at(&st, v, Ff * A, err)))
-        return rc;
+        return failed_early(out, A, st0->speed_mps, kp, rc);
+    out->reference_ay_mps2 = A;
+    out->speed_mps = st0->speed_mps;
+    out->roll_gradient_rad_per_mps2 = kp;
+    memset(&out->steering_compliance_skipped, 0,
+           offsetof(kcs_budget, df_rad_per_mps2) - offsetof(kcs_budget, steering_compliance_skipped));
     out->steering_compliance_skipped = v->steering.kc_includes_steering_compliance;
     out->torsion_bar_torque_nm = st.torsion_bar_torque_nm;
     const double steer_per_force = st.steer_per_force_rad_per_n;
@@ -459,12 +490,15 @@ HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0
     out->dr_rad_per_mps2 = sums[1];
     out->k_rad_per_mps2 = sums[0] - sums[1];
     for (int i = 0; i < 2; i++)
-        if (!(sums[i] > 0.0) || !isfinite(sums[i]))
+        if (!(sums[i] > 0.0) || !isfinite(sums[i])) {
+            zero_from(out, offsetof(kcs_budget, front_axle));
             return beyond_reference(
                 compliance_error(err, axes[i], i ? "rear" : "front", rows[i], sums[i], A,
                                  v->roll.gradient_rad_per_mps2 >= 0.0),
                 A, err);
+        }
     finish(out, v, ws, sums);
+    zero_from(out, offsetof(kcs_budget, longitudinal_accel_mps2));
     return KCS_OK;
 }
 
