@@ -7,6 +7,7 @@
 #ifndef KCS_BASE_H
 #define KCS_BASE_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -18,6 +19,16 @@
 #else
 #define KCS_PRINTF(f, a)
 #endif
+
+/** vsnprintf into @p buf (@p size bytes) of the enclosing variadic function's arguments
+ *  after its last named parameter @p fmt: the one va_start/va_end dance of the library. */
+#define KCS_FORMAT_ARGS(buf, size, fmt)                                                      \
+    do {                                                                                     \
+        va_list ap_;                                                                         \
+        va_start(ap_, fmt);                                                                  \
+        vsnprintf(buf, size, fmt, ap_);                                                      \
+        va_end(ap_);                                                                         \
+    } while (0)
 
 /** No source location: a problem that is not at a place in an input file. */
 #define NOLOC ((kcs_srcloc){0})

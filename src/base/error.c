@@ -104,14 +104,11 @@ const char *kcs_strerror(int status)
     }
 }
 
-static void vset(kcs_error *err, int code, kcs_srcloc where, const char *fmt, va_list ap)
-    KCS_PRINTF(4, 0);
-
-static void vset(kcs_error *err, int code, kcs_srcloc where, const char *fmt, va_list ap)
+/* @p err as a fresh record of @p code at @p where; the caller writes the message. */
+static void reset(kcs_error *err, int code, kcs_srcloc where)
 {
     err->code = code;
     err->where = where;
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
     err->note[0] = '\0';
     err->note_where = no_loc;
     err->backend_status = 0;
@@ -121,10 +118,8 @@ static void vset(kcs_error *err, int code, kcs_srcloc where, const char *fmt, va
 int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, ...)
 {
     if (err) {
-        va_list ap;
-        va_start(ap, fmt);
-        vset(err, code, where, fmt, ap);
-        va_end(ap);
+        reset(err, code, where);
+        KCS_FORMAT_ARGS(err->message, sizeof err->message, fmt);
     }
     return code;
 }
@@ -132,10 +127,7 @@ int kcs_error_set(kcs_error *err, int code, kcs_srcloc where, const char *fmt, .
 void kcs_error_note(kcs_error *err, kcs_srcloc where, const char *fmt, ...)
 {
     if (err) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err->note, sizeof err->note, fmt, ap);
-        va_end(ap);
+        KCS_FORMAT_ARGS(err->note, sizeof err->note, fmt);
         err->note_where = where;
     }
 }
@@ -173,10 +165,8 @@ int kcs_diag_add(kcs_diag_list *list, int code, kcs_srcloc where, const char *fm
     if (!slot)
         return code;
     where.file = own_name(list, where.file);
-    va_list ap;
-    va_start(ap, fmt);
-    vset(slot, code, where, fmt, ap);
-    va_end(ap);
+    reset(slot, code, where);
+    KCS_FORMAT_ARGS(slot->message, sizeof slot->message, fmt);
     return code;
 }
 
@@ -185,10 +175,7 @@ void kcs_diag_note(kcs_diag_list *list, kcs_srcloc where, const char *fmt, ...)
     if (!list || !list->count)
         return;
     kcs_error *last = &list->items[list->count - 1];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(last->note, sizeof last->note, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(last->note, sizeof last->note, fmt);
     where.file = own_name(list, where.file);
     last->note_where = where;
 }

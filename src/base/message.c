@@ -5,14 +5,13 @@
 
 #include <kcsteer/message.h>
 
+#include "base.h"
+
 void kcs_message(const kcs_messenger *m, const char *fmt, ...)
 {
     if (!m || !m->fn)
         return;
     char buf[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(buf, sizeof buf, fmt);
     m->fn(m->cookie, buf);
 }

@@ -97,7 +97,7 @@ enum {
     {"format", required_argument, NULL, CLI_OPT_FORMAT},                                   \
     {"output", required_argument, NULL, 'o'},                                              \
     {"help", no_argument, NULL, 'h'}
-/** The table entries of --speed and --ay (cli_ay_speed() reads them). */
+/** The table entries of --speed and --ay (read by cli_next() after cli_args_ay_speed()). */
 #define CLI_AY_SPEED_OPTIONS                                                                 \
     {"speed", required_argument, NULL, CLI_OPT_SPEED},                                     \
     {"ay", required_argument, NULL, CLI_OPT_AY}
@@ -110,6 +110,7 @@ typedef struct cli_args {
     const char *help;
     const char *token;         ///< the argv element last returned (for messages)
     unsigned char seen[CLI_MAX_OPTIONS];
+    double *ay_mps2, *speed_mps; ///< where cli_next() puts --ay and --speed, when set
 } cli_args;
 /** Start reading @p argv (argv[0] is the command) against @p opts. */
 void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
@@ -127,10 +128,11 @@ int cli_next(cli_args *a, const char **val);
  */
 int cli_common(cli_args *a, int id, const char *val, common_opts *c);
 /**
- * --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100) in SI: 1 when @p id
- * is one of them, 0 when not, -1 on a usage error (printed).
+ * Let cli_next() read --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100)
+ * itself, in SI into @p ay_mps2 and @p speed_mps: it then returns neither id, and -1 on a
+ * bad value (printed).
  */
-int cli_ay_speed(const cli_args *a, int id, const char *val, double *ay_mps2, double *speed_mps);
+void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */

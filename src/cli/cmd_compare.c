@@ -219,13 +219,9 @@ int cmd_compare(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, cmd, argc, argv, options, help);
+    cli_args_ay_speed(&a, &opt.ay_mps2, &opt.speed_mps);
     const char *val;
     for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int m = cli_ay_speed(&a, id, val, &opt.ay_mps2, &opt.speed_mps);
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0)
-            continue;
         /* --format here for md; the positional files here, as cli_common takes one. */
         if (id == CLI_OPT_FORMAT) {
             if (cli_parse_format(&co.format, val, 1)) {

@@ -315,13 +315,9 @@ int cmd_sensitivity(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, cmd, argc, argv, options, help);
+    cli_args_ay_speed(&a, &opt.ay_mps2, &opt.speed_mps);
     const char *val;
     for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int m = cli_ay_speed(&a, id, val, &opt.ay_mps2, &opt.speed_mps);
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0)
-            continue;
         if (id == O_SWING) {
             /* Per cent by default: "10" and "10%" are both 0.1. */
             double frac;

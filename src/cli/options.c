@@ -81,6 +81,34 @@ static int entry_of(const cli_args *a, const char *t)
     return -1;
 }
 
+/* --speed or --ay @p id: 1 when read, 0 when @p id is neither, -1 on a bad value (printed). */
+static int ay_speed(const cli_args *a, int id, const char *val)
+{
+    if (id == CLI_OPT_SPEED && a->speed_mps) {
+        if (cli_parse_quantity(a->speed_mps, "--speed", val, "m/s") ||
+            cli_check_range(a->cmd, "--speed", val, *a->speed_mps, CLI_SPEED_MIN_MPS,
+                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
+            return -1;
+        return 1;
+    }
+    if (id == CLI_OPT_AY && a->ay_mps2) {
+        if (cli_parse_quantity(a->ay_mps2, "--ay", val, "g"))
+            return -1;
+        if (*a->ay_mps2 < 0.0) {
+            cli_usage_error(a->cmd, "--ay must be >= 0 (the budget is symmetric)");
+            return -1;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps)
+{
+    a->ay_mps2 = ay_mps2;
+    a->speed_mps = speed_mps;
+}
+
 int cli_next(cli_args *a, const char **val)
 {
     int at = optind ? optind : 1;
@@ -113,6 +141,9 @@ int cli_next(cli_args *a, const char **val)
     *val = optarg;
     if (c == 'o' && t[1] == 'o' && t[2] == '=')
         *val = t + 3;
+    int m = ay_speed(a, c, optarg);
+    if (m != 0)
+        return m < 0 ? -1 : cli_next(a, val);
     return c;
 }
 
@@ -144,25 +175,4 @@ int cli_common(cli_args *a, int id, const char *val, common_opts *c)
         cli_usage_error(a->cmd, "unknown option '%s'", a->token);
         return EXIT_USAGE;
     }
-}
-
-int cli_ay_speed(const cli_args *a, int id, const char *val, double *ay_mps2, double *speed_mps)
-{
-    if (id == CLI_OPT_SPEED) {
-        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s") ||
-            cli_check_range(a->cmd, "--speed", val, *speed_mps, CLI_SPEED_MIN_MPS,
-                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
-            return -1;
-        return 1;
-    }
-    if (id == CLI_OPT_AY) {
-        if (cli_parse_quantity(ay_mps2, "--ay", val, "g"))
-            return -1;
-        if (*ay_mps2 < 0.0) {
-            cli_usage_error(a->cmd, "--ay must be >= 0 (the budget is symmetric)");
-            return -1;
-        }
-        return 1;
-    }
-    return 0;
 }

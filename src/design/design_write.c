@@ -115,10 +115,7 @@ static void fail(writer *w, int code, const char *fmt, ...)
     if (w->rc)
         return;
     char msg[256];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(msg, sizeof msg, fmt);
     w->rc = kcs_error_set(w->err, code, (kcs_srcloc){0}, "%s", msg);
 }
 

@@ -51,10 +51,7 @@ static void fail(rdoc *d, int code, const char *fmt, ...)
     if (d->status != KCS_OK)
         return;
     char msg[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(msg, sizeof msg, fmt);
     d->status = kcs_error_set(d->err, code, NOLOC, "%s", msg);
 }
 
@@ -133,11 +130,6 @@ static void md_text(FILE *f, const char *s, int cell)
 static void md_cell(FILE *f, const char *s)
 {
     md_text(f, s, 1);
-}
-
-static void vformat(char *buf, size_t size, const char *fmt, va_list ap)
-{
-    vsnprintf(buf, size, fmt, ap);
 }
 
 /* The anchor a git host gives a Markdown heading (GitHub's rule): its rendered text in
@@ -317,10 +309,7 @@ void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
 {
     rdoc_stopped(d);
     char text[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     note_heading(d, level, id, text, 1);
     fprintf(d->html, "<h%d id=\"%s\">", level, id);
     html_text(d->html, text);
@@ -333,10 +322,7 @@ void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
 void rdoc_para(rdoc *d, const char *fmt, ...)
 {
     char text[4096];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     fputs("<p>", d->html);
     html_text(d->html, text);
     fputs("</p>\n", d->html);
@@ -347,10 +333,7 @@ void rdoc_para(rdoc *d, const char *fmt, ...)
 void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...)
 {
     char text[4096];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     fprintf(d->html, "<p class=\"%s\">", kind);
     html_text(d->html, text);
     fputs("</p>\n", d->html);
@@ -363,10 +346,7 @@ void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...)
 void rdoc_list_item(rdoc *d, const char *fmt, ...)
 {
     char text[2048];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     if (!d->in_list)
         fputs("<ul>\n", d->html);
     d->in_list = 1;

@@ -197,10 +197,7 @@ static void fail(ctx *c, int code, const char *what, const double *x, const char
         return;
     c->failed = 1;
     char detail[160];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(detail, sizeof detail, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(detail, sizeof detail, fmt);
     kcs_error_set(&c->first, code, nowhere, "%s %s", what, detail);
     if (x) {
         char at[160];
