@@ -1,9 +1,14 @@
 /* SPDX-License-Identifier: MIT */
-/* kcsteer benchmarks: the clocks and the perturbation every bench program shares. */
+/* kcsteer benchmarks: the clocks, the input loading and the perturbation the bench programs
+ * share. */
 #ifndef KCS_BENCH_H
 #define KCS_BENCH_H
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <time.h>
+
+#include <kcsteer/kcsteer.h>
 
 /** Wall-clock seconds (CLOCK_MONOTONIC). */
 static inline double bench_now(void)
@@ -19,6 +24,36 @@ static inline double bench_cpu_now(void)
     struct timespec ts;
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/** The spec at @p path, or exit(1) with "PATH: cannot load" (a bench has no caller to tell). */
+static inline kcs_spec *bench_load_spec(const char *path)
+{
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_spec *spec = NULL;
+    int rc = kcs_spec_load_file(&spec, path, &diags);
+    kcs_diag_dispose(&diags);
+    if (rc != KCS_OK) {
+        fprintf(stderr, "%s: cannot load\n", path);
+        exit(1);
+    }
+    return spec;
+}
+
+/** The design at @p path, or exit(1) as bench_load_spec(). */
+static inline kcs_design *bench_load_design(const char *path)
+{
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_design *d = NULL;
+    int rc = kcs_design_load_file(&d, path, &diags);
+    kcs_diag_dispose(&diags);
+    if (rc != KCS_OK) {
+        fprintf(stderr, "%s: cannot load\n", path);
+        exit(1);
+    }
+    return d;
 }
 
 /** A factor in [0.9, 1.1) from a linear congruential generator (reproducible variants). */

@@ -20,13 +20,7 @@ int main(int argc, char **argv)
     const size_t points = argc > 1 ? (size_t)atoi(argv[1]) : 20;
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/specs/sedan-steering-feel.yaml";
     const char *na = argc > 4 ? argv[3] : "targets[8]", *nb = argc > 4 ? argv[4] : "targets[0]";
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    kcs_diag_init(diags);
-    kcs_spec *spec = NULL;
-    if (kcs_spec_load_file(&spec, path, diags) != KCS_OK) {
-        fprintf(stderr, "%s: cannot load\n", path);
-        return 1;
-    }
+    kcs_spec *spec = bench_load_spec(path);
     size_t ia, ib;
     kcs_error e;
     if (kcs_target_front_find(&ia, spec, na, &e) || kcs_target_front_find(&ib, spec, nb, &e)) {
@@ -55,6 +49,5 @@ int main(int argc, char **argv)
         kcs_front_result_dispose(&r);
     }
     kcs_spec_free(spec);
-    free(diags);
     return 0;
 }

@@ -20,13 +20,7 @@ int main(int argc, char **argv)
     kcs_gsl_handler_install();
     int runs = argc > 1 ? atoi(argv[1]) : 20;
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan-nonlinear.yaml";
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    kcs_diag_init(diags);
-    kcs_design *d = NULL;
-    if (kcs_design_load_file(&d, path, diags) != KCS_OK) {
-        fprintf(stderr, "%s: cannot load\n", path);
-        return 1;
-    }
+    kcs_design *d = bench_load_design(path);
     const kcs_vehicle *v = kcs_design_vehicle(d);
     kcs_oncentre_result *r = kcs_oncentre_result_new();
     if (!r)
@@ -52,8 +46,6 @@ int main(int argc, char **argv)
            "%.1f us (one core)\n",
            kcs_design_name(d), 1e3 * best, 1e3 * total / runs, runs, 1e6 * qs_best);
     kcs_oncentre_result_free(r);
-    kcs_diag_dispose(diags);
-    free(diags);
     kcs_design_free(d);
     return 0;
 }

@@ -19,13 +19,7 @@ int main(int argc, char **argv)
     kcs_gsl_handler_install();
     int runs = argc > 1 ? atoi(argv[1]) : 10;
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/specs/sedan-targets.yaml";
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    kcs_diag_init(diags);
-    kcs_spec *spec = NULL;
-    if (kcs_spec_load_file(&spec, path, diags) != KCS_OK) {
-        fprintf(stderr, "%s: cannot load\n", path);
-        return 1;
-    }
+    kcs_spec *spec = bench_load_spec(path);
     kcs_target_result *r = malloc(sizeof *r);
     kcs_target_result_init(r);
     double best = HUGE_VAL, total = 0.0;
@@ -49,7 +43,5 @@ int main(int argc, char **argv)
     kcs_target_result_dispose(r);
     free(r);
     kcs_spec_free(spec);
-    kcs_diag_dispose(diags);
-    free(diags);
     return 0;
 }

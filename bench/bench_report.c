@@ -25,13 +25,7 @@ int main(int argc, char **argv)
     size_t figures = 0;
     for (int i = 0; i < runs; i++) {
         double t0 = bench_now();
-        kcs_diag_list *diags = malloc(sizeof *diags);
-        kcs_diag_init(diags);
-        kcs_spec *spec = NULL;
-        if (kcs_spec_load_file(&spec, path, diags) != KCS_OK) {
-            fprintf(stderr, "%s: cannot load\n", path);
-            return 1;
-        }
+        kcs_spec *spec = bench_load_spec(path);
         kcs_report_options o = KCS_REPORT_OPTIONS_INIT;
         kcs_report_outcome res;
         kcs_error e;
@@ -40,8 +34,6 @@ int main(int argc, char **argv)
             return 1;
         }
         kcs_spec_free(spec);
-        kcs_diag_dispose(diags);
-        free(diags);
         double t = bench_now() - t0;
         best = fmin(best, t);
         total += t;

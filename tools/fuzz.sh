@@ -23,17 +23,7 @@ fuzz_ok=0
 trap 'if [ "$fuzz_ok" = 1 ]; then r=OK; else r=FAIL; fi
       printf "{\"name\": \"fuzz\", \"result\": \"%s\"}\n" "$r" > "$result"' EXIT
 
-. tools/deps.sh
-kcs_missing=""
-for p in clang libclang-rt-14-dev; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || kcs_missing="$kcs_missing $p"
-done
-if [ -n "$kcs_missing" ]; then
-    if [ "$(id -u)" -eq 0 ]; then kcs_sudo=""; else kcs_sudo="sudo"; fi
-    echo "kcsteer: installing:$kcs_missing" >&2
-    $kcs_sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $kcs_sudo apt-get install -y -qq $kcs_missing >/dev/null
-fi
+KCS_EXTRA_PACKAGES="clang libclang-rt-14-dev" . tools/deps.sh
 
 opts="-Dfuzzing=true -Db_sanitize=address,undefined -Db_lundef=false"
 if [ -f "$dir/build.ninja" ]; then
