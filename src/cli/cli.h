@@ -209,6 +209,16 @@ void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */
 void csv_num(FILE *f, double v);
 
+/** One quantity of a command that prints a list of them (roll, trim). */
+typedef struct cli_quantity {
+    const char *key, *label, *unit;
+    double v;
+} cli_quantity;
+/** "key": value for each of @p q[0..n). */
+void cli_quantities_json(json *j, const cli_quantity *q, size_t n);
+/** A "key,value,unit" line for each of @p q[0..n), no header. */
+void cli_quantities_csv(FILE *f, const cli_quantity *q, size_t n);
+
 /* kc_sources.c: where a design's K&C values from rig files came from. */
 /** "kc_sources": [{key, file, test, channel, window, value, unit, residual_deg, ...}]. */
 void cli_kc_sources_json(json *j, const kcs_design *d);

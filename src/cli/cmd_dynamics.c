@@ -112,13 +112,15 @@ typedef struct dyn_out {
     reasons *why;
 } dyn_out;
 
+/* The columns @p x of row @p k of @p o; its modes. */
+static const kcs_modes *row_columns(cli_value x[NCOLS], const dyn_out *o, size_t k)
+{
+    columns_of(x, &o->rows[k], o->ratio, o->why);
+    return &o->rows[k].modes;
+}
+
 static void write_json(FILE *f, const dyn_out *o)
 {
-    const row *rows = o->rows;
-    const double *speeds = o->speeds;
-    const size_t n = o->n;
-    const double ratio = o->ratio;
-    reasons *why = o->why;
     json j;
     json_init(&j, f);
     json_begin_object(&j);
@@ -128,12 +130,11 @@ static void write_json(FILE *f, const dyn_out *o)
     json_kv_num(&j, "critical_speed_mps", o->b->critical_speed_mps);
     json_key(&j, "speeds");
     json_begin_array(&j);
-    for (size_t k = 0; k < n; k++) {
-        const kcs_modes *md = &rows[k].modes;
+    for (size_t k = 0; k < o->n; k++) {
         cli_value x[NCOLS];
-        columns_of(x, &rows[k], ratio, why);
+        const kcs_modes *md = row_columns(x, o, k);
         json_begin_object(&j);
-        json_kv_num(&j, "speed_mps", speeds[k]);
+        json_kv_num(&j, "speed_mps", o->speeds[k]);
         json_key(&j, "eigenvalues");
         json_begin_array(&j);
         for (int q = 0; q < 2; q++) {
@@ -147,7 +148,7 @@ static void write_json(FILE *f, const dyn_out *o)
         json_bool(&j, md->stable);
         for (int q = 0; q < NCOLS; q++)
             val_json(&j, col_json[q], x[q]);
-        json_kv_num(&j, "eigenvalue_check_rel", rows[k].check);
+        json_kv_num(&j, "eigenvalue_check_rel", o->rows[k].check);
         json_end_object(&j);
     }
     json_end_array(&j);
@@ -157,20 +158,14 @@ static void write_json(FILE *f, const dyn_out *o)
 
 static void write_csv(FILE *f, const dyn_out *o)
 {
-    const row *rows = o->rows;
-    const double *speeds = o->speeds;
-    const size_t n = o->n;
-    const double ratio = o->ratio;
-    reasons *why = o->why;
     fputs("speed_mps,eig1_re,eig1_im,eig2_re,eig2_im,damped_frequency_hz,natural_frequency_hz,"
           "damping_ratio,yaw_rate_gain_per_s,lateral_acceleration_gain_mps2_per_rad,"
           "curvature_gain_per_m_rad,sideslip_gain,steering_sensitivity_g_per_100deg_swa\n",
           f);
-    for (size_t k = 0; k < n; k++) {
-        const kcs_modes *md = &rows[k].modes;
+    for (size_t k = 0; k < o->n; k++) {
         cli_value x[NCOLS];
-        columns_of(x, &rows[k], ratio, why);
-        double v[] = {speeds[k], md->eig_re[0], md->eig_im[0], md->eig_re[1], md->eig_im[1]};
+        const kcs_modes *md = row_columns(x, o, k);
+        double v[] = {o->speeds[k], md->eig_re[0], md->eig_im[0], md->eig_re[1], md->eig_im[1]};
         for (size_t q = 0; q < sizeof v / sizeof v[0]; q++) {
             if (q)
                 fputc(',', f);
@@ -187,27 +182,21 @@ static void write_csv(FILE *f, const dyn_out *o)
 
 static void write_text(FILE *f, const dyn_out *o)
 {
-    const row *rows = o->rows;
-    const double *speeds = o->speeds;
-    const size_t n = o->n;
-    const double ratio = o->ratio;
-    reasons *why = o->why;
     fprintf(f, "2-DOF dynamics: %s (K = %.3f deg/g)\n\n", kcs_design_name(o->d),
             DEG_PER_G(o->b->k_rad_per_mps2));
     fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "speed", "eigenvalues", "f_d", "f_n",
             "zeta", "r/delta", "ay/delta", "SS");
     fprintf(f, "%8s  %-24s %8s %8s %7s  %10s %12s %8s\n", "m/s", "1/s", "Hz", "Hz", "",
             "1/s", "g/deg", "g/100deg");
-    for (size_t k = 0; k < n; k++) {
-        const kcs_modes *md = &rows[k].modes;
+    for (size_t k = 0; k < o->n; k++) {
         cli_value x[NCOLS];
-        columns_of(x, &rows[k], ratio, why);
+        const kcs_modes *md = row_columns(x, o, k);
         char eig[64];
         if (md->oscillatory)
             snprintf(eig, sizeof eig, "%.3f +/- %.3fi", md->eig_re[0], md->eig_im[0]);
         else
             snprintf(eig, sizeof eig, "%.3f, %.3f", md->eig_re[0], md->eig_re[1]);
-        fprintf(f, "%8.2f  %-24s ", speeds[k], eig);
+        fprintf(f, "%8.2f  %-24s ", o->speeds[k], eig);
         val_text(f, 8, 3, x[C_FD]);
         fputc(' ', f);
         val_text(f, 8, 3, x[C_FN]);
@@ -225,8 +214,8 @@ static void write_text(FILE *f, const dyn_out *o)
         fprintf(f, "%s\n", md->stable ? "" : "  UNSTABLE");
     }
     double worst = 0.0;
-    for (size_t k = 0; k < n; k++)
-        worst = fmax(worst, rows[k].check);
+    for (size_t k = 0; k < o->n; k++)
+        worst = fmax(worst, o->rows[k].check);
     fprintf(f, "\nf_d damped frequency, f_n natural frequency, zeta damping ratio;\nSS steering "
                "sensitivity per steering-wheel angle. Closed form vs GSL eigenvalues: max rel. "
                "difference %.1e\n",
@@ -234,9 +223,9 @@ static void write_text(FILE *f, const dyn_out *o)
     for (int q = 0; q < NREASONS; q++) {
         int shown = 0; /* one line per token: the first reason that used it */
         for (int p = 0; p < q; p++)
-            shown |= why->used[p] && strcmp(why->token[p], why->token[q]) == 0;
-        if (why->used[q] && !shown)
-            fprintf(f, "%s: %s\n", why->token[q], why->text[q]);
+            shown |= o->why->used[p] && strcmp(o->why->token[p], o->why->token[q]) == 0;
+        if (o->why->used[q] && !shown)
+            fprintf(f, "%s: %s\n", o->why->token[q], o->why->text[q]);
     }
 }
 

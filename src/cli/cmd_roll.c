@@ -58,7 +58,7 @@ int cmd_roll(int argc, char **argv)
     }
     const double per_deg = 1.0 / KCS_DEG_PER_RAD; /* N*m/rad -> N*m/deg */
     const double g = MPS2_PER_G;
-    struct { const char *key, *label, *unit; double v; } rows[] = {
+    const cli_quantity rows[] = {
         {"front_roll_stiffness_Nm_per_deg", "front roll stiffness", "N*m/deg", rp.front.stiffness_nm_per_rad * per_deg},
         {"front_spring_roll_stiffness_Nm_per_deg", "  from springs", "N*m/deg", rp.front.spring_stiffness_nm_per_rad * per_deg},
         {"front_bar_roll_stiffness_Nm_per_deg", "  from anti-roll bar", "N*m/deg", rp.front.bar_stiffness_nm_per_rad * per_deg},
@@ -99,17 +99,12 @@ int cmd_roll(int argc, char **argv)
         json_kv_str(&j, "design", kcs_design_name(d));
         json_key(&j, "roll_gradient_given");
         json_bool(&j, rp.gradient_given);
-        for (size_t k = 0; k < n; k++)
-            json_kv_num(&j, rows[k].key, rows[k].v);
+        cli_quantities_json(&j, rows, n);
         json_end_object(&j);
         json_finish(&j);
     } else if (c.format == FMT_CSV) {
         fputs("quantity,value,unit\n", o.f);
-        for (size_t k = 0; k < n; k++) {
-            fprintf(o.f, "%s,", rows[k].key);
-            csv_num(o.f, rows[k].v);
-            fprintf(o.f, ",%s\n", rows[k].unit);
-        }
+        cli_quantities_csv(o.f, rows, n);
     } else {
         fprintf(o.f, "Roll and load transfer: %s\n", kcs_design_name(d));
         if (rp.total_stiffness_nm_per_rad <= 0.0)

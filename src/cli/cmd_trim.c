@@ -60,7 +60,7 @@ static int write_trim(const common_opts *c, const kcs_design *d, const kcs_trim 
 {
     const double ratio = kcs_steering_ratio(&kcs_design_vehicle(d)->steering);
     const double swa = ratio > 0.0 ? t->steer_rad * ratio * RAD2DEG : (double)NAN;
-    struct { const char *key, *label, *unit; double v; } rows[] = {
+    const cli_quantity rows[] = {
         {"speed_mps", "speed", "m/s", t->speed_mps},
         {"lateral_acceleration_g", "lateral acceleration", "g", t->lateral_acceleration_mps2 / MPS2_PER_G},
         {"radius_m", "turn radius", "m", t->radius_m},
@@ -85,8 +85,7 @@ static int write_trim(const common_opts *c, const kcs_design *d, const kcs_trim 
         json_kv_str(&j, "design", kcs_design_name(d));
         if (ax != 0.0)
             json_kv_num(&j, "longitudinal_acceleration_g", ax / MPS2_PER_G);
-        for (size_t k = 0; k < nrows; k++)
-            json_kv_num(&j, rows[k].key, rows[k].v);
+        cli_quantities_json(&j, rows, nrows);
         json_end_object(&j);
         json_finish(&j);
     } else if (c->format == FMT_CSV) {
@@ -96,11 +95,7 @@ static int write_trim(const common_opts *c, const kcs_design *d, const kcs_trim 
             csv_num(o.f, ax / MPS2_PER_G);
             fputs(",g\n", o.f);
         }
-        for (size_t k = 0; k < nrows; k++) {
-            fprintf(o.f, "%s,", rows[k].key);
-            csv_num(o.f, rows[k].v);
-            fprintf(o.f, ",%s\n", rows[k].unit);
-        }
+        cli_quantities_csv(o.f, rows, nrows);
     } else {
         fprintf(o.f, "Steady-state turn: %s (2-DOF model, ISO 8855 axes, left turn positive)\n\n",
                 kcs_design_name(d));

@@ -167,6 +167,21 @@ void csv_num(FILE *f, double v)
         fprintf(f, "%.12g", v == 0.0 ? 0.0 : v);
 }
 
+void cli_quantities_json(json *j, const cli_quantity *q, size_t n)
+{
+    for (size_t k = 0; k < n; k++)
+        json_kv_num(j, q[k].key, q[k].v);
+}
+
+void cli_quantities_csv(FILE *f, const cli_quantity *q, size_t n)
+{
+    for (size_t k = 0; k < n; k++) {
+        fprintf(f, "%s,", q[k].key);
+        csv_num(f, q[k].v);
+        fprintf(f, ",%s\n", q[k].unit);
+    }
+}
+
 static void diag_array(json *j, const char *key, const char *file, const kcs_diag_list *diags)
 {
     json_key(j, key);
