@@ -63,6 +63,10 @@ int kcs_diag_push(kcs_diag_list *list, const kcs_error *e);
 /** Append every finding of @p src to @p dst (may be NULL), with src's dropped count. */
 void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src);
 
+/** Order the findings of @p list from index @p from on by their line and column in the
+ *  file, stably (equal positions keep their order), as a compiler lists them. */
+void kcs_diag_sort(kcs_diag_list *list, size_t from);
+
 /** First error code in @p list, or KCS_OK. */
 int kcs_diag_status(const kcs_diag_list *list);
 

@@ -189,6 +189,23 @@ void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src)
     dst->dropped += src->dropped;
 }
 
+/* Order a load's findings by position in the file (stable: equal positions keep the
+ * order they were found in), so they read top to bottom like a compiler's. */
+void kcs_diag_sort(kcs_diag_list *diags, size_t from)
+{
+    for (size_t i = from + 1; i < diags->count; i++) {
+        kcs_error e = diags->items[i];
+        size_t j = i;
+        while (j > from && (diags->items[j - 1].where.line > e.where.line ||
+                            (diags->items[j - 1].where.line == e.where.line &&
+                             diags->items[j - 1].where.column > e.where.column))) {
+            diags->items[j] = diags->items[j - 1];
+            j--;
+        }
+        diags->items[j] = e;
+    }
+}
+
 int kcs_diag_status(const kcs_diag_list *list)
 {
     if (!list)

@@ -120,6 +120,17 @@ static size_t put_scaled(char *buf, int neg, uint64_t c, int e10)
     return layout(buf, neg, d, n, x10);
 }
 
+/* put_scaled() of @p c held to the interval [@p vl, @p vh] of digit strings that read back
+ * as the value (rounding may step just outside it). */
+static size_t put_clamped(char *buf, int neg, uint64_t c, uint64_t vl, uint64_t vh, int e10)
+{
+    if (c < vl)
+        c = vl;
+    if (c > vh)
+        c = vh;
+    return put_scaled(buf, neg, c, e10);
+}
+
 /* Removes the trailing digits while a multiple of 10 stays in [*vl, *vh]; the count. */
 static int trim(uint64_t *vl, uint64_t *vh)
 {
@@ -175,11 +186,7 @@ static size_t exact(char *buf, double v, int k, uint64_t m, int e2)
     if (j == 0 ? (X & mask) > (one >> 1) || ((X & mask) == (one >> 1) && s > 0 && (c & 1))
                : 2 * r > p10j || (2 * r == p10j && (frac || (c & 1))))
         c++;
-    if (c < vl)
-        c = vl;
-    if (c > vh)
-        c = vh;
-    return put_scaled(buf, v < 0, c, j - k);
+    return put_clamped(buf, v < 0, c, vl, vh, j - k);
 }
 #endif
 
@@ -252,11 +259,7 @@ static size_t fast(char *buf, double v, int k)
     if (f > 0.4375L && f < 0.5625L)
         return 0;
     uint64_t c = (uint64_t)floorl(r) + (f >= 0.5L);
-    if (c < vl)
-        c = vl;
-    if (c > vh)
-        c = vh;
-    return put_scaled(buf, v < 0, c, j - k);
+    return put_clamped(buf, v < 0, c, vl, vh, j - k);
 }
 #endif
 

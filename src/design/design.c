@@ -586,23 +586,6 @@ void kcs_design_free(kcs_design *d)
     free(d);
 }
 
-/* Order this load's findings by position in the file (stable: equal positions keep the
- * order they were found in), so they read top to bottom like a compiler's. */
-static void sort_findings(kcs_diag_list *diags, size_t from)
-{
-    for (size_t i = from + 1; i < diags->count; i++) {
-        kcs_error e = diags->items[i];
-        size_t j = i;
-        while (j > from && (diags->items[j - 1].where.line > e.where.line ||
-                            (diags->items[j - 1].where.line == e.where.line &&
-                             diags->items[j - 1].where.column > e.where.column))) {
-            diags->items[j] = diags->items[j - 1];
-            j--;
-        }
-        diags->items[j] = e;
-    }
-}
-
 /* Defaults that depend on what was given: the magic formula is on when its mapping is. */
 static void finish_defaults(kcs_vehicle *v, const kcs_design *d)
 {
@@ -643,7 +626,7 @@ static int parse_into(kcs_design **out, const char *buf, size_t len, const char 
     kcs_design__tyre_files(d, diags);
     kcs_design__validate(&d->v, d, diags);
     if (diags->count || diags->dropped) {
-        sort_findings(diags, 0);
+        kcs_diag_sort(diags, 0);
         rc = diags->count ? diags->items[0].code : KCS_ESCHEMA;
         kcs_design_free(d); /* the findings own their file names */
         return rc;

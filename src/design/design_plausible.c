@@ -267,17 +267,7 @@ size_t kcs_design_warnings(kcs_diag_list *out, const kcs_design *d)
         }
     }
     /* In file order, like the errors. */
-    for (size_t i = before + 1; i < out->count; i++) {
-        kcs_error w = out->items[i];
-        size_t j = i;
-        while (j > before && (out->items[j - 1].where.line > w.where.line ||
-                              (out->items[j - 1].where.line == w.where.line &&
-                               out->items[j - 1].where.column > w.where.column))) {
-            out->items[j] = out->items[j - 1];
-            j--;
-        }
-        out->items[j] = w;
-    }
+    kcs_diag_sort(out, before);
     /* The property files' own warnings, located in those files, after the design's. */
     for (size_t i = 0; d->tyre_warn && i < d->tyre_warn->count + d->tyre_warn->dropped; i++) {
         if (i < d->tyre_warn->count)

@@ -126,20 +126,12 @@ int kcs_identify_correlate(kcs_correlation *out, const kcs_budget *model,
         hi[i] = 1e3;
         x0[i] = 0.0;
     }
-    kcs_optim_nlp nlp;
-    memset(&nlp, 0, sizeof nlp);
-    nlp.n = c.n;
-    nlp.m = c.m;
-    nlp.x_lower = lo;
-    nlp.x_upper = hi;
-    nlp.x_start = x0;
-    nlp.g_lower = target;
-    nlp.g_upper = target;
-    nlp.cb.f = cb_f;
-    nlp.cb.g = cb_g;
-    nlp.cb.grad_f = cb_grad;
-    nlp.cb.jac_g = cb_jac;
-    nlp.payload = &c;
+    /* The row shifts x: equality constraints g(x) = target, loose bounds. */
+    kcs_optim_nlp nlp = {
+        .n = c.n, .m = c.m, .x_lower = lo, .x_upper = hi, .x_start = x0,
+        .g_lower = target, .g_upper = target, .payload = &c,
+        .cb = {.f = cb_f, .g = cb_g, .grad_f = cb_grad, .jac_g = cb_jac},
+    };
     kcs_optim_options oo = KCS_OPTIM_OPTIONS_INIT;
     oo.scale_bounds = 0;
     oo.tol = 1e-10;
