@@ -111,6 +111,8 @@ typedef struct cli_args {
     const char *token;         ///< the argv element last returned (for messages)
     unsigned char seen[CLI_MAX_OPTIONS];
     double *ay_mps2, *speed_mps; ///< where cli_next() puts --ay and --speed, when set
+    common_opts *common;         ///< what cli_next() hands to cli_common(), when set
+    int status;                  ///< after cli_next() returned -1: the exit status; else -1
 } cli_args;
 /** Start reading @p argv (argv[0] is the command) against @p opts. */
 void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
@@ -119,7 +121,8 @@ void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
  * The next option or argument, in command-line order: its id (the table's val) with *val
  * its value (NULL for a flag), CLI_ARG with *val the argument, 0 at the end, '?' for an
  * unknown option (a->token; nothing printed), -1 for a usage error already printed (a
- * missing value, a repeated option). Long options match by their whole name only.
+ * missing value, a repeated option; a->status is then the exit status). Long options match
+ * by their whole name only.
  */
 int cli_next(cli_args *a, const char **val);
 /**
@@ -133,6 +136,14 @@ int cli_common(cli_args *a, int id, const char *val, common_opts *c);
  * bad value (printed).
  */
 void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps);
+/**
+ * Let cli_next() hand the common ids (--format, -o, --help, the one positional file, an
+ * unknown option) to cli_common() with @p c itself: it then returns only the command's own
+ * ids, and -1 when the command is to exit with a->status (0 after --help). A command's loop
+ * reads `for (...; (id = cli_next(&a, &val)) > 0;)`, then `if (a.status >= 0) return
+ * a.status;`.
+ */
+void cli_args_common(cli_args *a, common_opts *c);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */

@@ -33,16 +33,16 @@ int cmd_check(int argc, char **argv)
     int strict = 0;
     cli_args a;
     cli_args_init(&a, "check", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == O_STRICT) {
             strict = 1;
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "check"))
         return EXIT_USAGE;
     kcs_diag_list diags, warnings;

@@ -242,17 +242,17 @@ int cmd_dynamics(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "dynamics", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == O_SPEEDS) {
             if (cli_parse_list(speeds, MAX_SPEEDS, &n, "--speeds", val, "m/s"))
                 return EXIT_USAGE;
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "dynamics"))
         return EXIT_USAGE;
     if (n == 0) {

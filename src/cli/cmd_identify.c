@@ -238,8 +238,9 @@ static int parse_args(int argc, char **argv, common_opts *c, const char **design
     };
     cli_args a;
     cli_args_init(&a, "identify", argc, argv, options, help);
+    cli_args_common(&a, c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == O_DESIGN) {
             *design = val;
             continue;
@@ -271,10 +272,9 @@ static int parse_args(int argc, char **argv, common_opts *c, const char **design
                 return EXIT_USAGE;
             continue;
         }
-        int r = cli_common(&a, id, val, c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (!c->file) {
         cli_usage_error("identify", "missing test file (TEST.csv)");
         return EXIT_USAGE;

@@ -267,16 +267,16 @@ int cmd_kc(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "kc", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == CLI_OPT_OWN) {
             snippet = 1;
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "kc"))
         return EXIT_USAGE;
     if (snippet && c.format != FMT_TEXT) {

@@ -341,8 +341,9 @@ int cmd_oncentre(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "oncentre", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == CLI_OPT_SPEED) {
             if (cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s") ||
                 cli_check_range("oncentre", "--speed", val, opts.speed_mps,
@@ -374,12 +375,10 @@ int cmd_oncentre(int argc, char **argv)
                 cli_usage_error("oncentre", "--table is metrics or loops, not '%s'", val);
                 return EXIT_USAGE;
             }
-        } else {
-            int r = cli_common(&a, id, val, &c);
-            if (r >= 0)
-                return r;
         }
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "oncentre"))
         return EXIT_USAGE;
     kcs_design *d = cli_load_design(c.file);

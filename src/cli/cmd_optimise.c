@@ -582,8 +582,9 @@ int cmd_optimise(int argc, char **argv)
     };
     cli_args args;
     cli_args_init(&args, "optimise", argc, argv, options, help);
+    cli_args_common(&args, &c);
     const char *val;
-    for (int id; (id = cli_next(&args, &val)) != 0;) {
+    for (int id; (id = cli_next(&args, &val)) > 0;) {
         if (id == O_PROGRESS) {
             progress = 1;
             continue;
@@ -600,10 +601,9 @@ int cmd_optimise(int argc, char **argv)
             front = val;
             continue;
         }
-        int r = cli_common(&args, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (args.status >= 0)
+        return args.status;
     if (!c.file) {
         cli_usage_error("optimise", "missing spec file");
         return EXIT_USAGE;

@@ -104,8 +104,9 @@ static int parse_options(report_args *x, int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "report", argc, argv, options, help);
+    cli_args_common(&a, &x->c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == O_PROGRESS) {
             x->ro.progress = 1;
             continue;
@@ -167,10 +168,9 @@ static int parse_options(report_args *x, int argc, char **argv)
             }
             continue;
         }
-        int r = cli_common(&a, id, val, &x->c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     return -1;
 }
 

@@ -37,12 +37,12 @@ int cmd_roll(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     cli_args a;
     cli_args_init(&a, "roll", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "roll"))
         return EXIT_USAGE;
     kcs_design *d = cli_load_design(c.file);

@@ -315,9 +315,10 @@ int cmd_sensitivity(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, cmd, argc, argv, options, help);
+    cli_args_common(&a, &c);
     cli_args_ay_speed(&a, &opt.ay_mps2, &opt.speed_mps);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == O_SWING) {
             /* Per cent by default: "10" and "10%" are both 0.1. */
             double frac;
@@ -349,10 +350,9 @@ int cmd_sensitivity(int argc, char **argv)
             metrics[n_metrics++] = mt;
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (c.file == NULL) {
         cli_usage_error(cmd, "missing design or spec file");
         return EXIT_USAGE;

@@ -336,9 +336,10 @@ int cmd_steering(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "steering", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
     double ax = 0.0;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == O_AX) {
             if (cli_parse_ax(&ax, "steering", val))
                 return EXIT_USAGE;
@@ -371,10 +372,9 @@ int cmd_steering(int argc, char **argv)
             }
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "steering"))
         return EXIT_USAGE;
     if (ay_max / step + 1.0 > KCS_STEERING_CURVE_MAX + 1e-9) {

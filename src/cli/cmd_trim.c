@@ -137,8 +137,9 @@ int cmd_trim(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "trim", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == CLI_OPT_SPEED) {
             if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
                 cli_check_range("trim", "--speed", val, speed, CLI_SPEED_MIN_MPS,
@@ -160,10 +161,9 @@ int cmd_trim(int argc, char **argv)
             inputs++;
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "trim"))
         return EXIT_USAGE;
     if (!have_speed || !(speed > 0.0)) {

@@ -25,6 +25,7 @@ void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
     a->argv = argv;
     a->opts = opts;
     a->help = help;
+    a->status = -1;
     opterr = 0;
     optind = 0; /* glibc: start over */
 }
@@ -109,7 +110,8 @@ void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps)
     a->speed_mps = speed_mps;
 }
 
-int cli_next(cli_args *a, const char **val)
+/* The next token as the table reads it, before any handler registered on @p a. */
+static int next_raw(cli_args *a, const char **val)
 {
     int at = optind ? optind : 1;
     *val = NULL;
@@ -141,10 +143,41 @@ int cli_next(cli_args *a, const char **val)
     *val = optarg;
     if (c == 'o' && t[1] == 'o' && t[2] == '=')
         *val = t + 3;
-    int m = ay_speed(a, c, optarg);
-    if (m != 0)
-        return m < 0 ? -1 : cli_next(a, val);
     return c;
+}
+
+void cli_args_common(cli_args *a, common_opts *c)
+{
+    a->common = c;
+}
+
+/* An id cli_common() handles (with '?', which it reports as an unknown option). */
+static int is_common(int id)
+{
+    return id == 'h' || id == CLI_OPT_FORMAT || id == 'o' || id == CLI_ARG || id == '?';
+}
+
+int cli_next(cli_args *a, const char **val)
+{
+    for (;;) {
+        int id = next_raw(a, val);
+        int m = id == -1 ? -1 : ay_speed(a, id, *val);
+        if (m < 0) {
+            a->status = EXIT_USAGE;
+            return -1;
+        }
+        if (m > 0)
+            continue;
+        if (a->common && is_common(id)) {
+            int r = cli_common(a, id, *val, a->common);
+            if (r >= 0) {
+                a->status = r;
+                return -1;
+            }
+            continue;
+        }
+        return id;
+    }
 }
 
 int cli_common(cli_args *a, int id, const char *val, common_opts *c)

@@ -211,6 +211,23 @@ static void join(char *buf, size_t size, const char *a, const char *b)
     snprintf(buf, size, "%s%s%s", a, a[0] && b[0] ? "/" : "", b);
 }
 
+
+/* Sizes of an entry's path under the report directory and of its full path. */
+#define SUB_MAX 4200
+#define FULL_MAX 8448
+
+/* Entry @p name of @p root/@p rel as @p sub (relative to @p root) and @p full; 0 for ".",
+ * "..", and the marker file at the top, which no walk of the directory visits. */
+static int entry_paths(char sub[SUB_MAX], char full[FULL_MAX], const char *root, const char *rel,
+                       const char *name)
+{
+    if (strcmp(name, ".") == 0 || strcmp(name, "..") == 0 ||
+        (!rel[0] && strcmp(name, KCS_REPORT_MARKER) == 0))
+        return 0;
+    join(sub, SUB_MAX, rel, name);
+    join(full, FULL_MAX, root, sub);
+    return 1;
+}
 /*
  * Walk @p root/@p rel in name order. Checking (@p rm 0): stop at the first entry @p o does
  * not own, name it in @p first and return 1. Removing (@p rm 1): remove what @p o owns,
@@ -230,13 +247,9 @@ static int walk(const char *root, const char *rel, int depth, const owner *o, in
     }
     int kept = 0;
     for (int i = 0; i < n; i++) {
-        const char *name = ents[i]->d_name;
-        if (strcmp(name, ".") == 0 || strcmp(name, "..") == 0 || (kept && !rm) ||
-            (!rel[0] && strcmp(name, KCS_REPORT_MARKER) == 0))
+        char sub[SUB_MAX], full[FULL_MAX];
+        if ((kept && !rm) || !entry_paths(sub, full, root, rel, ents[i]->d_name))
             continue;
-        char sub[4200], full[8448];
-        join(sub, sizeof sub, rel, name);
-        join(full, sizeof full, root, sub);
         struct stat st;
         if (lstat(full, &st) != 0)
             st.st_mode = 0;
@@ -453,13 +466,9 @@ static int list_tree(FILE *f, const char *root, const char *rel, int depth)
         return -1;
     int rc = 0;
     for (int i = 0; i < n; i++) {
-        const char *name = ents[i]->d_name;
-        if (rc || strcmp(name, ".") == 0 || strcmp(name, "..") == 0 ||
-            (!rel[0] && strcmp(name, KCS_REPORT_MARKER) == 0))
+        char sub[SUB_MAX], full[FULL_MAX];
+        if (rc || !entry_paths(sub, full, root, rel, ents[i]->d_name))
             continue;
-        char sub[4200], full[8448];
-        join(sub, sizeof sub, rel, name);
-        join(full, sizeof full, root, sub);
         struct stat st;
         if (lstat(full, &st) != 0 || strchr(sub, '\n')) {
             rc = -1;

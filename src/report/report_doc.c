@@ -366,19 +366,25 @@ void rdoc_list_end(rdoc *d)
     fputs("\n", d->md);
 }
 
+/* One table row's @p n cells in both documents: <@p tag> in HTML, "| a | b |" in Markdown. */
+static void cells_of(rdoc *d, const char *tag, const char *const *cells, int n)
+{
+    fputs("|", d->md);
+    for (int i = 0; i < n; i++) {
+        fprintf(d->html, "<%s>", tag);
+        html_text(d->html, cells[i]);
+        fprintf(d->html, "</%s>", tag);
+        fputc(' ', d->md);
+        md_cell(d->md, cells[i]);
+        fputs(" |", d->md);
+    }
+}
+
 void rdoc_table_begin(rdoc *d, int ncols, const char *const *header)
 {
     d->table_cols = ncols;
     fputs("<table>\n<thead><tr>", d->html);
-    fputs("|", d->md);
-    for (int i = 0; i < ncols; i++) {
-        fputs("<th>", d->html);
-        html_text(d->html, header[i]);
-        fputs("</th>", d->html);
-        fputc(' ', d->md);
-        md_cell(d->md, header[i]);
-        fputs(" |", d->md);
-    }
+    cells_of(d, "th", header, ncols);
     fputs("</tr></thead>\n<tbody>\n", d->html);
     fputs("\n|", d->md);
     for (int i = 0; i < ncols; i++)
@@ -389,15 +395,7 @@ void rdoc_table_begin(rdoc *d, int ncols, const char *const *header)
 void rdoc_table_row(rdoc *d, const char *const *cells)
 {
     fputs("<tr>", d->html);
-    fputs("|", d->md);
-    for (int i = 0; i < d->table_cols; i++) {
-        fputs("<td>", d->html);
-        html_text(d->html, cells[i]);
-        fputs("</td>", d->html);
-        fputc(' ', d->md);
-        md_cell(d->md, cells[i]);
-        fputs(" |", d->md);
-    }
+    cells_of(d, "td", cells, d->table_cols);
     fputs("</tr>\n", d->html);
     fputs("\n", d->md);
 }
