@@ -26,33 +26,34 @@ static inline double bench_cpu_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/** The spec at @p path, or exit(1) with "PATH: cannot load" (a bench has no caller to tell). */
+/* The end of a bench's load of @p path: its findings freed; on failure "PATH: cannot load"
+ * and exit(1) (a bench has no caller to tell). */
+static inline void bench_loaded(int rc, kcs_diag_list *diags, const char *path)
+{
+    kcs_diag_dispose(diags);
+    if (rc != KCS_OK) {
+        fprintf(stderr, "%s: cannot load\n", path);
+        exit(1);
+    }
+}
+
+/** The spec at @p path, or exit(1). */
 static inline kcs_spec *bench_load_spec(const char *path)
 {
     kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_spec *spec = NULL;
-    int rc = kcs_spec_load_file(&spec, path, &diags);
-    kcs_diag_dispose(&diags);
-    if (rc != KCS_OK) {
-        fprintf(stderr, "%s: cannot load\n", path);
-        exit(1);
-    }
+    bench_loaded(kcs_spec_load_file(&spec, path, &diags), &diags, path);
     return spec;
 }
 
-/** The design at @p path, or exit(1) as bench_load_spec(). */
+/** The design at @p path, or exit(1). */
 static inline kcs_design *bench_load_design(const char *path)
 {
     kcs_diag_list diags;
     kcs_diag_init(&diags);
     kcs_design *d = NULL;
-    int rc = kcs_design_load_file(&d, path, &diags);
-    kcs_diag_dispose(&diags);
-    if (rc != KCS_OK) {
-        fprintf(stderr, "%s: cannot load\n", path);
-        exit(1);
-    }
+    bench_loaded(kcs_design_load_file(&d, path, &diags), &diags, path);
     return d;
 }
 

@@ -220,16 +220,22 @@ void rdoc_contents(rdoc *d)
     note_heading(d, 2, "contents", "Contents", 0);
 }
 
+/* The heading after @p e (NULL: the first) that the contents list; NULL after the last. */
+static const rdoc_heading_ref *next_listed(const rdoc *d, const rdoc_heading_ref *e)
+{
+    for (e = e ? e + 1 : d->heading; e < d->heading + d->n_headings; e++)
+        if (e->listed)
+            return e;
+    return NULL;
+}
+
 /* The contents as HTML: anchors to the ids, the headings of a level-1 part (the spec's
  * optimised design) in a list under it. */
 static void contents_html(const rdoc *d, FILE *h)
 {
     fputs("<nav class=\"toc\" id=\"contents\">\n<h2>Contents</h2>\n<ol>\n", h);
     int nested = 0;
-    for (size_t i = 0; i < d->n_headings; i++) {
-        const rdoc_heading_ref *e = &d->heading[i];
-        if (!e->listed)
-            continue;
+    for (const rdoc_heading_ref *e = NULL; (e = next_listed(d, e)) != NULL;) {
         if (e->level == 1 && nested)
             fputs("</ol></li>\n", h), nested = 0;
         fprintf(h, "<li><a href=\"#%s\">", e->id);
@@ -250,10 +256,7 @@ static void contents_md(const rdoc *d, FILE *m)
 {
     fputs("## Contents\n\n", m);
     int nested = 0;
-    for (size_t i = 0; i < d->n_headings; i++) {
-        const rdoc_heading_ref *e = &d->heading[i];
-        if (!e->listed)
-            continue;
+    for (const rdoc_heading_ref *e = NULL; (e = next_listed(d, e)) != NULL;) {
         fputs(nested && e->level == 2 ? "    - [" : "- [", m);
         md_text(m, e->text, 0);
         fprintf(m, "](#%s)\n", e->slug);
