@@ -68,15 +68,9 @@ static void bound_pair(spec_loader *ld, const char *k, const yaml_node_t *key, c
                        void *payload)
 {
     bounds_state *b = payload;
-    int i = 0;
-    while (bound_keys[i] && strcmp(bound_keys[i], k) != 0)
-        i++;
-    if (!bound_keys[i]) {
-        int near = kcs_spec__unknown_key(ld, k, key, b->label, bound_keys);
-        if (near >= 0)
-            b->suggested[near] = 1;
+    int i = kcs_spec__key_index(ld, k, key, b->label, bound_keys, b->suggested);
+    if (i < 0)
         return;
-    }
     char label[200];
     snprintf(label, sizeof label, "%s.%s", b->label, k);
     b->key[i] = key;

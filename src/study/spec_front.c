@@ -25,15 +25,9 @@ static void front_key(spec_loader *ld, const char *k, const yaml_node_t *key, co
                       void *payload)
 {
     front_state *f = payload;
-    int i = 0;
-    while (front_keys[i] && strcmp(front_keys[i], k) != 0)
-        i++;
-    if (!front_keys[i]) {
-        int near = kcs_spec__unknown_key(ld, k, key, "front", front_keys);
-        if (near >= 0)
-            f->suggested[near] = 1;
+    int i = kcs_spec__key_index(ld, k, key, "front", front_keys, f->suggested);
+    if (i < 0)
         return;
-    }
     f->key[i] = key;
     f->val[i] = val;
 }

@@ -28,15 +28,9 @@ static void target_pair(spec_loader *ld, const char *k, const yaml_node_t *key, 
                         void *payload)
 {
     target_state *t = payload;
-    int i = 0;
-    while (target_keys[i] && strcmp(target_keys[i], k) != 0)
-        i++;
-    if (!target_keys[i]) {
-        int near = kcs_spec__unknown_key(ld, k, key, t->label, target_keys);
-        if (near >= 0)
-            t->suggested[near] = 1;
+    int i = kcs_spec__key_index(ld, k, key, t->label, target_keys, t->suggested);
+    if (i < 0)
         return;
-    }
     t->key[i] = key;
     t->val[i] = val;
 }

@@ -37,15 +37,9 @@ static void valve_key(spec_loader *ld, const char *k, const yaml_node_t *key, co
                       void *payload)
 {
     valve_state *b = payload;
-    int i = 0;
-    while (valve_keys[i] && strcmp(valve_keys[i], k) != 0)
-        i++;
-    if (!valve_keys[i]) {
-        int near = kcs_spec__unknown_key(ld, k, key, b->label, valve_keys);
-        if (near >= 0)
-            b->suggested[near] = 1;
+    int i = kcs_spec__key_index(ld, k, key, b->label, valve_keys, b->suggested);
+    if (i < 0)
         return;
-    }
     b->key[i] = key;
     b->val[i] = val;
     char label[128];

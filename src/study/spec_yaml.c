@@ -239,6 +239,18 @@ int kcs_spec__unknown_key(spec_loader *ld, const char *k, const yaml_node_t *key
     return near;
 }
 
+int kcs_spec__key_index(spec_loader *ld, const char *k, const yaml_node_t *key, const char *where,
+                        const char *const *choices, int *suggested)
+{
+    for (int i = 0; choices[i]; i++)
+        if (strcmp(choices[i], k) == 0)
+            return i;
+    int near = kcs_spec__unknown_key(ld, k, key, where, choices);
+    if (near >= 0 && suggested)
+        suggested[near] = 1;
+    return -1;
+}
+
 /* ------------------------------------------------------------------------------------------ */
 /* The base design. */
 
@@ -365,13 +377,9 @@ static void top_pair(spec_loader *ld, const char *k, const yaml_node_t *key, con
                      void *payload)
 {
     top_state *t = payload;
-    int i = 0;
-    while (top_keys[i] && strcmp(top_keys[i], k) != 0)
-        i++;
-    if (!top_keys[i]) {
-        kcs_spec__unknown_key(ld, k, key, "", top_keys);
+    int i = kcs_spec__key_index(ld, k, key, "", top_keys, NULL);
+    if (i < 0)
         return;
-    }
     t->key[i] = key;
     t->val[i] = val;
 }
