@@ -215,15 +215,20 @@ static void fail(ctx *c, int code, const char *what, const double *x, const char
     }
 }
 
+/* 1 when a user callback returned KCS_OK; else its failure recorded as @p what's, and 0. */
+static int callback_ok(ctx *c, int rc, const char *what, const double *x)
+{
+    if (rc == KCS_OK)
+        return 1;
+    fail(c, rc < 0 ? rc : KCS_ERROR, what, x, "failed with status %d (%s)", rc, kcs_strerror(rc));
+    return 0;
+}
+
 static int call_f(ctx *c, const double *x, double *obj)
 {
     c->f_evals++;
-    int rc = c->nlp->cb.f(x, obj, c->nlp->payload);
-    if (rc != KCS_OK) {
-        fail(c, rc < 0 ? rc : KCS_ERROR, "objective callback", x, "failed with status %d (%s)",
-             rc, kcs_strerror(rc));
+    if (!callback_ok(c, c->nlp->cb.f(x, obj, c->nlp->payload), "objective callback", x))
         return 0;
-    }
     if (!isfinite(*obj)) {
         fail(c, KCS_ENUMERIC, "objective callback", x, "returned a non-finite value (%g)", *obj);
         return 0;
@@ -234,12 +239,8 @@ static int call_f(ctx *c, const double *x, double *obj)
 static int call_g(ctx *c, const double *x, double *gx)
 {
     c->g_evals++;
-    int rc = c->nlp->cb.g(x, gx, c->nlp->payload);
-    if (rc != KCS_OK) {
-        fail(c, rc < 0 ? rc : KCS_ERROR, "constraint callback", x, "failed with status %d (%s)",
-             rc, kcs_strerror(rc));
+    if (!callback_ok(c, c->nlp->cb.g(x, gx, c->nlp->payload), "constraint callback", x))
         return 0;
-    }
     for (size_t j = 0; j < c->m; j++)
         if (!isfinite(gx[j])) {
             fail(c, KCS_ENUMERIC, "constraint callback", x,
@@ -361,11 +362,8 @@ static Bool eval_grad_f(Index n, Number *y, Bool new_x, Number *grad, UserDataPt
     to_x(c, y, c->x);
     if (c->nlp->cb.grad_f) {
         int rc = c->nlp->cb.grad_f(c->x, grad, c->nlp->payload);
-        if (rc != KCS_OK) {
-            fail(c, rc < 0 ? rc : KCS_ERROR, "gradient callback", c->x,
-                 "failed with status %d (%s)", rc, kcs_strerror(rc));
+        if (!callback_ok(c, rc, "gradient callback", c->x))
             return FALSE;
-        }
     } else if (!fd_grad(c, grad)) {
         return FALSE;
     }
@@ -404,11 +402,8 @@ static Bool eval_jac_g(Index n, Number *y, Bool new_x, Index m, Index nele, Inde
     to_x(c, y, c->x);
     if (c->nlp->cb.jac_g) {
         int rc = c->nlp->cb.jac_g(c->x, values, c->nlp->payload);
-        if (rc != KCS_OK) {
-            fail(c, rc < 0 ? rc : KCS_ERROR, "Jacobian callback", c->x,
-                 "failed with status %d (%s)", rc, kcs_strerror(rc));
+        if (!callback_ok(c, rc, "Jacobian callback", c->x))
             return FALSE;
-        }
     } else if (!fd_jac(c, values)) {
         return FALSE;
     }
