@@ -152,6 +152,22 @@ PyObject *kcs_py_vector(npy_intp n, double **data)
     return a;
 }
 
+int kcs_py_put_columns(PyObject *dict, const void *records, size_t stride, size_t n,
+                       const kcs_py_column *cols, size_t ncols)
+{
+    for (size_t c = 0; c < ncols; c++) {
+        double *a;
+        PyObject *arr = kcs_py_vector((npy_intp)n, &a);
+        if (!arr)
+            return -1;
+        for (size_t i = 0; i < n; i++)
+            memcpy(&a[i], (const char *)records + i * stride + cols[c].offset, sizeof(double));
+        if (kcs_py_set(dict, cols[c].name, arr) < 0)
+            return -1;
+    }
+    return 0;
+}
+
 PyObject *kcs_py_matrix(npy_intp rows, npy_intp cols, double **data)
 {
     npy_intp dims[2] = {rows, cols};

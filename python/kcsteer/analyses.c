@@ -12,28 +12,6 @@
 
 #define DEG_PER_G(x) ((x) * KCS_DEG_PER_RAD * KCS_G_MPS2)
 
-typedef struct column {
-    const char *name;
-    size_t offset; ///< of a double in the record
-} column;
-
-/* dict[name] = array of records[i].member, for each column. */
-static int put_columns(PyObject *dict, const void *records, size_t stride, size_t n,
-                       const column *cols, size_t ncols)
-{
-    for (size_t c = 0; c < ncols; c++) {
-        double *a;
-        PyObject *arr = kcs_py_vector((npy_intp)n, &a);
-        if (!arr)
-            return -1;
-        for (size_t i = 0; i < n; i++)
-            memcpy(&a[i], (const char *)records + i * stride + cols[c].offset, sizeof(double));
-        if (kcs_py_set(dict, cols[c].name, arr) < 0)
-            return -1;
-    }
-    return 0;
-}
-
 /* A value that may not exist: None rather than NaN in a dict of scalars. */
 static int put_maybe(PyObject *dict, const char *key, double v)
 {
@@ -216,7 +194,7 @@ PyObject *kcs_py_dynamics(PyObject *self, PyObject *args, PyObject *kw)
         r->beta = g.sideslip_gain;
         r->stable = md.stable;
     }
-    static const column cols[] = {
+    static const kcs_py_column cols[] = {
         {"speed_mps", offsetof(dyn_row, speed)},
         {"eigenvalue_1_re_per_s", offsetof(dyn_row, re0)},
         {"eigenvalue_1_im_per_s", offsetof(dyn_row, im0)},
@@ -232,7 +210,7 @@ PyObject *kcs_py_dynamics(PyObject *self, PyObject *args, PyObject *kw)
         {"stable", offsetof(dyn_row, stable)},
     };
     result = PyDict_New();
-    if (result && put_columns(result, rows, sizeof *rows, (size_t)n, cols, sizeof cols / sizeof cols[0]) < 0)
+    if (result && kcs_py_put_columns(result, rows, sizeof *rows, (size_t)n, cols, sizeof cols / sizeof cols[0]) < 0)
         Py_CLEAR(result);
 done:
     free(rows);
@@ -273,7 +251,7 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
     const kcs_steering_ay *ays = kcs_steering_curves_ay(c, &ay_n);
     const kcs_valve_sample *vs = kcs_steering_curves_valve(c, &valve_n);
     const kcs_parking_point *ps = kcs_steering_curves_parking(c, &parking_n);
-    static const column ay_cols[] = {
+    static const kcs_py_column ay_cols[] = {
         {"ay_mps2", offsetof(kcs_steering_ay, ay_mps2)},
         {"torsion_bar_torque_nm", offsetof(kcs_steering_ay, point.torsion_bar_torque_nm)},
         {"steering_wheel_torque_winding_nm", offsetof(kcs_steering_ay, steering_wheel_torque_winding_nm)},
@@ -285,7 +263,7 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
         {"torque_gradient_nm_per_mps2", offsetof(kcs_steering_ay, torque_gradient_nm_per_mps2)},
         {"understeer_rad_per_mps2", offsetof(kcs_steering_ay, understeer_rad_per_mps2)},
     };
-    static const column valve_cols[] = {
+    static const kcs_py_column valve_cols[] = {
         {"torsion_bar_torque_nm", offsetof(kcs_valve_sample, torsion_bar_torque_nm)},
         {"valve_angle_rad", offsetof(kcs_valve_sample, valve_angle_rad)},
         {"assist_pressure_pa", offsetof(kcs_valve_sample, assist_pressure_pa)},
@@ -293,7 +271,7 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
         {"manual_force_n", offsetof(kcs_valve_sample, manual_force_n)},
         {"total_force_n", offsetof(kcs_valve_sample, total_force_n)},
     };
-    static const column park_cols[] = {
+    static const kcs_py_column park_cols[] = {
         {"road_wheel_angle_rad", offsetof(kcs_parking_point, road_wheel_angle_rad)},
         {"steering_wheel_angle_rad", offsetof(kcs_parking_point, steering_wheel_angle_rad)},
         {"kingpin_moment_nm", offsetof(kcs_parking_point, kingpin_moment_nm)},
@@ -303,10 +281,10 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
     };
     PyObject *res = PyDict_New(), *ay = PyDict_New(), *valve = PyDict_New(), *park = PyDict_New();
     int bad = !res || !ay || !valve || !park ||
-              put_columns(ay, ays, sizeof ays[0], ay_n, ay_cols, sizeof ay_cols / sizeof ay_cols[0]) ||
-              put_columns(valve, vs, sizeof vs[0], valve_n, valve_cols,
+              kcs_py_put_columns(ay, ays, sizeof ays[0], ay_n, ay_cols, sizeof ay_cols / sizeof ay_cols[0]) ||
+              kcs_py_put_columns(valve, vs, sizeof vs[0], valve_n, valve_cols,
                           sizeof valve_cols / sizeof valve_cols[0]) ||
-              put_columns(park, ps, sizeof ps[0], parking_n, park_cols,
+              kcs_py_put_columns(park, ps, sizeof ps[0], parking_n, park_cols,
                           sizeof park_cols / sizeof park_cols[0]) ||
               kcs_py_set_num(res, "speed_mps", sum->speed_mps) ||
               kcs_py_set(res, "assisted", PyBool_FromLong(sum->assisted)) ||

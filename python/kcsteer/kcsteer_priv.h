@@ -59,6 +59,15 @@ int kcs_py_set_num(PyObject *dict, const char *key, double v);
 /** Set d[key] = obj, stealing obj; -1 on failure (obj NULL is a failure). */
 int kcs_py_set(PyObject *dict, const char *key, PyObject *obj);
 
+/** A column of a result table: a double member of a record struct. */
+typedef struct kcs_py_column {
+    const char *name;
+    size_t offset; ///< of the double in the record
+} kcs_py_column;
+/** dict[name] = array of records[i].member, for each of @p cols; -1 on failure. */
+int kcs_py_put_columns(PyObject *dict, const void *records, size_t stride, size_t n,
+                       const kcs_py_column *cols, size_t ncols);
+
 /** Resolve a design field path; KeyError with the library's did-you-mean text. */
 int kcs_py_field(kcs_field_ref *out, PyObject *path);
 /** A speed in m/s from a number (m/s) or text with a unit ("100 km/h"); -1 on failure. */

@@ -12,12 +12,7 @@
 
 /* ---- sweep --------------------------------------------------------------------------------- */
 
-typedef struct column {
-    const char *name;
-    size_t offset;
-} column;
-
-static const column sweep_cols[] = {
+static const kcs_py_column sweep_cols[] = {
     {"ay_mps2", offsetof(kcs_sweep_point, ay_mps2)},
     {"speed_mps", offsetof(kcs_sweep_point, speed_mps)},
     {"radius_m", offsetof(kcs_sweep_point, radius_m)},
@@ -60,19 +55,10 @@ static PyObject *sweep_result(const kcs_sweep_point *pts, const kcs_sweep_summar
     PyObject *d = PyDict_New();
     if (!d)
         return NULL;
-    for (size_t c = 0; c < sizeof sweep_cols / sizeof sweep_cols[0]; c++) {
-        double *a;
-        PyObject *arr = kcs_py_vector((npy_intp)s->n_points, &a);
-        if (!arr) {
-            Py_DECREF(d);
-            return NULL;
-        }
-        for (size_t i = 0; i < s->n_points; i++)
-            memcpy(&a[i], (const char *)&pts[i] + sweep_cols[c].offset, sizeof(double));
-        if (kcs_py_set(d, sweep_cols[c].name, arr) < 0) {
-            Py_DECREF(d);
-            return NULL;
-        }
+    if (kcs_py_put_columns(d, pts, sizeof pts[0], s->n_points, sweep_cols,
+                           sizeof sweep_cols / sizeof sweep_cols[0]) < 0) {
+        Py_DECREF(d);
+        return NULL;
     }
     PyObject *sum = Py_BuildValue("{s:s,s:s,s:i,s:d,s:d,s:s}", "test", kcs_sweep_test_name(s->test),
                                   "stop", kcs_sweep_stop_name(s->stop), "limiting_axle", s->limiting_axle,
