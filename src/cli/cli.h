@@ -204,6 +204,15 @@ static inline void json_kv_str(json *j, const char *key, const char *s)
     kcs_json_kv_str(j, key, s);
 }
 static inline void json_finish(json *j) { kcs_json_finish(j); }
+/** "key": the string @p s, or null when @p s is NULL. */
+static inline void json_kv_str_or_null(json *j, const char *key, const char *s)
+{
+    json_key(j, key);
+    if (s)
+        json_str(j, s);
+    else
+        json_null(j);
+}
 /** Start @p f's JSON object with the design's name and file, as every design command's does. */
 void json_begin_design(json *j, FILE *f, const kcs_design *d);
 /** "key": [numbers] (null where not finite) and "key": [strings]. */
@@ -219,6 +228,8 @@ static inline void json_kv_str_array(json *j, const char *key, const char *const
 void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */
 void csv_num(FILE *f, double v);
+/** @p v[0..n) as CSV fields, comma-separated (no line end). */
+void csv_nums(FILE *f, const double *v, size_t n);
 
 /** One quantity of a command that prints a list of them (roll, trim). */
 typedef struct cli_quantity {

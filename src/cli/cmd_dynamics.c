@@ -166,11 +166,7 @@ static void write_csv(FILE *f, const dyn_out *o)
         cli_value x[NCOLS];
         const kcs_modes *md = row_columns(x, o, k);
         double v[] = {o->speeds[k], md->eig_re[0], md->eig_im[0], md->eig_re[1], md->eig_im[1]};
-        for (size_t q = 0; q < sizeof v / sizeof v[0]; q++) {
-            if (q)
-                fputc(',', f);
-            csv_num(f, v[q]);
-        }
+        csv_nums(f, v, sizeof v / sizeof v[0]);
         static const int csv_cols[] = {C_FD, C_FN, C_ZETA, C_R, C_AY, C_CURV, C_BETA, C_SS};
         for (size_t q = 0; q < sizeof csv_cols / sizeof csv_cols[0]; q++) {
             fputc(',', f);

@@ -168,11 +168,7 @@ static void write_json(FILE *f, const void *p)
         json_kv_str(&j, "test_kind", kcs_kc_test_name(r->kind));
         json_kv_str(&j, "axle", r->axle);
         json_kv_str(&j, "quantity", r->quantity);
-        json_key(&j, "design_key");
-        if (r->key)
-            json_str(&j, r->key);
-        else
-            json_null(&j);
+        json_kv_str_or_null(&j, "design_key", r->key);
         json_kv_str(&j, "channel", r->channel);
         json_kv_num(&j, "left", kcs_kc_display(r->v.value_left, r->kind, r->q, &u));
         json_kv_num(&j, "right", kcs_kc_display(r->v.value_right, r->kind, r->q, &u));

@@ -289,11 +289,7 @@ static void write_csv_loops(FILE *f, const void *ctx)
     for (size_t i = 0; i < x->n; i++) {
         double v[NLOOP];
         loop_values(v, &x->loop[i]);
-        for (size_t k = 0; k < NLOOP; k++) {
-            if (k)
-                fputc(',', f);
-            csv_num(f, v[k]);
-        }
+        csv_nums(f, v, NLOOP);
         fputc('\n', f);
     }
 }

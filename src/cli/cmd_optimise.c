@@ -269,10 +269,8 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         if (kcs_spec_target_word(t, 0.0)) {
             const char *wb = kcs_spec_target_word(t, o->base_value);
             const char *wg = kcs_spec_target_word(t, o->achieved);
-            json_key(&j, "base_word");
-            wb ? json_str(&j, wb) : json_null(&j);
-            json_key(&j, "achieved_word");
-            wg ? json_str(&j, wg) : json_null(&j);
+            json_kv_str_or_null(&j, "base_word", wb);
+            json_kv_str_or_null(&j, "achieved_word", wg);
         }
         json_kv_num(&j, "multiplier", o->multiplier);
         json_key(&j, "met");

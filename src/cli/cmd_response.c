@@ -143,11 +143,7 @@ static void write_csv_frequency(FILE *f, const void *ctx)
         double v[] = {x->fr[k].frequency_hz, x->fr[k].yaw_rate_gain_per_s, x->fr[k].yaw_rate_phase_deg,
                       x->fr[k].lateral_acceleration_gain_mps2_per_rad,
                       x->fr[k].lateral_acceleration_phase_deg};
-        for (size_t q = 0; q < 5; q++) {
-            if (q)
-                fputc(',', f);
-            csv_num(f, v[q]);
-        }
+        csv_nums(f, v, 5);
         fputc('\n', f);
     }
 }

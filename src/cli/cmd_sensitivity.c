@@ -183,11 +183,7 @@ static void write_json(FILE *f, const void *arg)
     json_begin_object(&j);
     json_kv_str(&j, "design", c->name);
     json_kv_str(&j, "file", c->file);
-    json_key(&j, "spec");
-    if (c->spec_path)
-        json_str(&j, c->spec_path);
-    else
-        json_null(&j);
+    json_kv_str_or_null(&j, "spec", c->spec_path);
     json_kv_num(&j, "reference_ay_g", r->ay_mps2 / MPS2_PER_G);
     json_kv_num(&j, "speed_mps", r->speed_mps);
     json_key(&j, "swing_fraction");

@@ -108,11 +108,7 @@ static void grid_csv(const grid_point *p, void *ctx)
     FILE *f = ctx;
     const double v[] = {p->fz, p->a * RAD2DEG, p->g * RAD2DEG, p->k, p->fy, p->mz, p->tr * 1e3,
                         p->mzr, p->fx, p->gxa, p->gyk};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
-        if (i)
-            fputc(',', f);
-        csv_num(f, v[i]);
-    }
+    csv_nums(f, v, sizeof v / sizeof v[0]);
     fputc('\n', f);
 }
 
@@ -187,11 +183,7 @@ static void write_csv(FILE *f, const void *vctx)
         char_at(&r, o->t, o->load[i]);
         const double v[] = {o->load[i], r.ca / RAD2DEG, r.ca / RAD2DEG / o->load[i],
                             r.dca / RAD2DEG, r.cg / RAD2DEG, r.muy, r.mux, r.t0 * 1e3, r.kxk};
-        for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
-            if (k)
-                fputc(',', f);
-            csv_num(f, v[k]);
-        }
+        csv_nums(f, v, sizeof v / sizeof v[0]);
         fputc('\n', f);
     }
 }

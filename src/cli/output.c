@@ -167,6 +167,15 @@ void csv_num(FILE *f, double v)
         fprintf(f, "%.12g", v == 0.0 ? 0.0 : v);
 }
 
+void csv_nums(FILE *f, const double *v, size_t n)
+{
+    for (size_t k = 0; k < n; k++) {
+        if (k)
+            fputc(',', f);
+        csv_num(f, v[k]);
+    }
+}
+
 void cli_quantities_json(json *j, const cli_quantity *q, size_t n)
 {
     for (size_t k = 0; k < n; k++)
