@@ -1,9 +1,14 @@
 /* SPDX-License-Identifier: MIT */
-/* kcsteer benchmarks: the clocks and the perturbation every bench program shares. */
+/* kcsteer benchmarks: the clocks, the input loading and the perturbation the bench programs
+ * share. */
 #ifndef KCS_BENCH_H
 #define KCS_BENCH_H
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <time.h>
+
+#include <kcsteer/kcsteer.h>
 
 /** Wall-clock seconds (CLOCK_MONOTONIC). */
 static inline double bench_now(void)
@@ -19,6 +24,37 @@ static inline double bench_cpu_now(void)
     struct timespec ts;
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The end of a bench's load of @p path: its findings freed; on failure "PATH: cannot load"
+ * and exit(1) (a bench has no caller to tell). */
+static inline void bench_loaded(int rc, kcs_diag_list *diags, const char *path)
+{
+    kcs_diag_dispose(diags);
+    if (rc != KCS_OK) {
+        fprintf(stderr, "%s: cannot load\n", path);
+        exit(1);
+    }
+}
+
+/** The spec at @p path, or exit(1). */
+static inline kcs_spec *bench_load_spec(const char *path)
+{
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_spec *spec = NULL;
+    bench_loaded(kcs_spec_load_file(&spec, path, &diags), &diags, path);
+    return spec;
+}
+
+/** The design at @p path, or exit(1). */
+static inline kcs_design *bench_load_design(const char *path)
+{
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_design *d = NULL;
+    bench_loaded(kcs_design_load_file(&d, path, &diags), &diags, path);
+    return d;
 }
 
 /** A factor in [0.9, 1.1) from a linear congruential generator (reproducible variants). */

@@ -109,13 +109,7 @@ int main(int argc, char **argv)
     if (runs < 1)
         runs = 1;
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/specs/sedan-targets.yaml";
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    kcs_diag_init(diags);
-    kcs_spec *spec = NULL;
-    if (kcs_spec_load_file(&spec, path, diags) != KCS_OK) {
-        fprintf(stderr, "%s: cannot load\n", path);
-        return 1;
-    }
+    kcs_spec *spec = bench_load_spec(path);
     kcs_target_result *r = malloc(sizeof *r);
     double *ts = malloc((size_t)runs * sizeof *ts), *th = malloc((size_t)runs * sizeof *th);
     if (!r || !ts || !th)
@@ -156,7 +150,5 @@ int main(int argc, char **argv)
     kcs_target_result_dispose(r);
     free(r);
     kcs_spec_free(spec);
-    kcs_diag_dispose(diags);
-    free(diags);
     return 0;
 }

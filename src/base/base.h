@@ -7,6 +7,7 @@
 #ifndef KCS_BASE_H
 #define KCS_BASE_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -18,6 +19,16 @@
 #else
 #define KCS_PRINTF(f, a)
 #endif
+
+/** vsnprintf into @p buf (@p size bytes) of the enclosing variadic function's arguments
+ *  after its last named parameter @p fmt: the one va_start/va_end dance of the library. */
+#define KCS_FORMAT_ARGS(buf, size, fmt)                                                      \
+    do {                                                                                     \
+        va_list ap_;                                                                         \
+        va_start(ap_, fmt);                                                                  \
+        vsnprintf(buf, size, fmt, ap_);                                                      \
+        va_end(ap_);                                                                         \
+    } while (0)
 
 /** No source location: a problem that is not at a place in an input file. */
 #define NOLOC ((kcs_srcloc){0})
@@ -51,6 +62,10 @@ int kcs_diag_push(kcs_diag_list *list, const kcs_error *e);
 
 /** Append every finding of @p src to @p dst (may be NULL), with src's dropped count. */
 void kcs_diag_merge(kcs_diag_list *dst, const kcs_diag_list *src);
+
+/** Order the findings of @p list from index @p from on by their line and column in the
+ *  file, stably (equal positions keep their order), as a compiler lists them. */
+void kcs_diag_sort(kcs_diag_list *list, size_t from);
 
 /** First error code in @p list, or KCS_OK. */
 int kcs_diag_status(const kcs_diag_list *list);

@@ -97,7 +97,7 @@ enum {
     {"format", required_argument, NULL, CLI_OPT_FORMAT},                                   \
     {"output", required_argument, NULL, 'o'},                                              \
     {"help", no_argument, NULL, 'h'}
-/** The table entries of --speed and --ay (cli_ay_speed() reads them). */
+/** The table entries of --speed and --ay (read by cli_next() after cli_args_ay_speed()). */
 #define CLI_AY_SPEED_OPTIONS                                                                 \
     {"speed", required_argument, NULL, CLI_OPT_SPEED},                                     \
     {"ay", required_argument, NULL, CLI_OPT_AY}
@@ -110,6 +110,9 @@ typedef struct cli_args {
     const char *help;
     const char *token;         ///< the argv element last returned (for messages)
     unsigned char seen[CLI_MAX_OPTIONS];
+    double *ay_mps2, *speed_mps; ///< where cli_next() puts --ay and --speed, when set
+    common_opts *common;         ///< what cli_next() hands to cli_common(), when set
+    int status;                  ///< after cli_next() returned -1: the exit status; else -1
 } cli_args;
 /** Start reading @p argv (argv[0] is the command) against @p opts. */
 void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
@@ -118,7 +121,8 @@ void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
  * The next option or argument, in command-line order: its id (the table's val) with *val
  * its value (NULL for a flag), CLI_ARG with *val the argument, 0 at the end, '?' for an
  * unknown option (a->token; nothing printed), -1 for a usage error already printed (a
- * missing value, a repeated option). Long options match by their whole name only.
+ * missing value, a repeated option; a->status is then the exit status). Long options match
+ * by their whole name only.
  */
 int cli_next(cli_args *a, const char **val);
 /**
@@ -127,10 +131,19 @@ int cli_next(cli_args *a, const char **val);
  */
 int cli_common(cli_args *a, int id, const char *val, common_opts *c);
 /**
- * --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100) in SI: 1 when @p id
- * is one of them, 0 when not, -1 on a usage error (printed).
+ * Let cli_next() read --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100)
+ * itself, in SI into @p ay_mps2 and @p speed_mps: it then returns neither id, and -1 on a
+ * bad value (printed).
  */
-int cli_ay_speed(const cli_args *a, int id, const char *val, double *ay_mps2, double *speed_mps);
+void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps);
+/**
+ * Let cli_next() hand the common ids (--format, -o, --help, the one positional file, an
+ * unknown option) to cli_common() with @p c itself: it then returns only the command's own
+ * ids, and -1 when the command is to exit with a->status (0 after --help). A command's loop
+ * reads `for (...; (id = cli_next(&a, &val)) > 0;)`, then `if (a.status >= 0) return
+ * a.status;`.
+ */
+void cli_args_common(cli_args *a, common_opts *c);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */
@@ -191,6 +204,15 @@ static inline void json_kv_str(json *j, const char *key, const char *s)
     kcs_json_kv_str(j, key, s);
 }
 static inline void json_finish(json *j) { kcs_json_finish(j); }
+/** "key": the string @p s, or null when @p s is NULL. */
+static inline void json_kv_str_or_null(json *j, const char *key, const char *s)
+{
+    json_key(j, key);
+    if (s)
+        json_str(j, s);
+    else
+        json_null(j);
+}
 /** Start @p f's JSON object with the design's name and file, as every design command's does. */
 void json_begin_design(json *j, FILE *f, const kcs_design *d);
 /** "key": [numbers] (null where not finite) and "key": [strings]. */
@@ -206,6 +228,18 @@ static inline void json_kv_str_array(json *j, const char *key, const char *const
 void csv_str(FILE *f, const char *s);
 /** A number for CSV: %.12g, empty when not finite. */
 void csv_num(FILE *f, double v);
+/** @p v[0..n) as CSV fields, comma-separated (no line end). */
+void csv_nums(FILE *f, const double *v, size_t n);
+
+/** One quantity of a command that prints a list of them (roll, trim). */
+typedef struct cli_quantity {
+    const char *key, *label, *unit;
+    double v;
+} cli_quantity;
+/** "key": value for each of @p q[0..n). */
+void cli_quantities_json(json *j, const cli_quantity *q, size_t n);
+/** A "key,value,unit" line for each of @p q[0..n), no header. */
+void cli_quantities_csv(FILE *f, const cli_quantity *q, size_t n);
 
 /* kc_sources.c: where a design's K&C values from rig files came from. */
 /** "kc_sources": [{key, file, test, channel, window, value, unit, residual_deg, ...}]. */

@@ -168,11 +168,7 @@ static void write_json(FILE *f, const void *p)
         json_kv_str(&j, "test_kind", kcs_kc_test_name(r->kind));
         json_kv_str(&j, "axle", r->axle);
         json_kv_str(&j, "quantity", r->quantity);
-        json_key(&j, "design_key");
-        if (r->key)
-            json_str(&j, r->key);
-        else
-            json_null(&j);
+        json_kv_str_or_null(&j, "design_key", r->key);
         json_kv_str(&j, "channel", r->channel);
         json_kv_num(&j, "left", kcs_kc_display(r->v.value_left, r->kind, r->q, &u));
         json_kv_num(&j, "right", kcs_kc_display(r->v.value_right, r->kind, r->q, &u));
@@ -267,16 +263,16 @@ int cmd_kc(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "kc", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == CLI_OPT_OWN) {
             snippet = 1;
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "kc"))
         return EXIT_USAGE;
     if (snippet && c.format != FMT_TEXT) {

@@ -289,11 +289,7 @@ static void write_csv_loops(FILE *f, const void *ctx)
     for (size_t i = 0; i < x->n; i++) {
         double v[NLOOP];
         loop_values(v, &x->loop[i]);
-        for (size_t k = 0; k < NLOOP; k++) {
-            if (k)
-                fputc(',', f);
-            csv_num(f, v[k]);
-        }
+        csv_nums(f, v, NLOOP);
         fputc('\n', f);
     }
 }
@@ -341,8 +337,9 @@ int cmd_oncentre(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, "oncentre", argc, argv, options, help);
+    cli_args_common(&a, &c);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == CLI_OPT_SPEED) {
             if (cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s") ||
                 cli_check_range("oncentre", "--speed", val, opts.speed_mps,
@@ -374,12 +371,10 @@ int cmd_oncentre(int argc, char **argv)
                 cli_usage_error("oncentre", "--table is metrics or loops, not '%s'", val);
                 return EXIT_USAGE;
             }
-        } else {
-            int r = cli_common(&a, id, val, &c);
-            if (r >= 0)
-                return r;
         }
     }
+    if (a.status >= 0)
+        return a.status;
     if (common_finish(&c, "oncentre"))
         return EXIT_USAGE;
     kcs_design *d = cli_load_design(c.file);

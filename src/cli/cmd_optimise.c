@@ -274,10 +274,8 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         if (kcs_spec_target_word(t, 0.0)) {
             const char *wb = kcs_spec_target_word(t, o->base_value);
             const char *wg = kcs_spec_target_word(t, o->achieved);
-            json_key(&j, "base_word");
-            wb ? json_str(&j, wb) : json_null(&j);
-            json_key(&j, "achieved_word");
-            wg ? json_str(&j, wg) : json_null(&j);
+            json_kv_str_or_null(&j, "base_word", wb);
+            json_kv_str_or_null(&j, "achieved_word", wg);
         }
         json_kv_num(&j, "multiplier", o->multiplier);
         json_key(&j, "met");
@@ -604,8 +602,9 @@ int cmd_optimise(int argc, char **argv)
     };
     cli_args args;
     cli_args_init(&args, "optimise", argc, argv, options, help);
+    cli_args_common(&args, &c);
     const char *val;
-    for (int id; (id = cli_next(&args, &val)) != 0;) {
+    for (int id; (id = cli_next(&args, &val)) > 0;) {
         if (id == O_PROGRESS) {
             progress = 1;
             continue;
@@ -627,10 +626,9 @@ int cmd_optimise(int argc, char **argv)
                 return EXIT_USAGE;
             continue;
         }
-        int r = cli_common(&args, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (args.status >= 0)
+        return args.status;
     if (usage_conflict(&c, front, starts, solve))
         return EXIT_USAGE;
     kcs_diag_list diags;

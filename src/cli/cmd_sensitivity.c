@@ -183,11 +183,7 @@ static void write_json(FILE *f, const void *arg)
     json_begin_object(&j);
     json_kv_str(&j, "design", c->name);
     json_kv_str(&j, "file", c->file);
-    json_key(&j, "spec");
-    if (c->spec_path)
-        json_str(&j, c->spec_path);
-    else
-        json_null(&j);
+    json_kv_str_or_null(&j, "spec", c->spec_path);
     json_kv_num(&j, "reference_ay_g", r->ay_mps2 / MPS2_PER_G);
     json_kv_num(&j, "speed_mps", r->speed_mps);
     json_key(&j, "swing_fraction");
@@ -315,13 +311,10 @@ int cmd_sensitivity(int argc, char **argv)
     };
     cli_args a;
     cli_args_init(&a, cmd, argc, argv, options, help);
+    cli_args_common(&a, &c);
+    cli_args_ay_speed(&a, &opt.ay_mps2, &opt.speed_mps);
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int m = cli_ay_speed(&a, id, val, &opt.ay_mps2, &opt.speed_mps);
-        if (m < 0)
-            return EXIT_USAGE;
-        if (m > 0)
-            continue;
+    for (int id; (id = cli_next(&a, &val)) > 0;) {
         if (id == O_SWING) {
             /* Per cent by default: "10" and "10%" are both 0.1. */
             double frac;
@@ -353,10 +346,9 @@ int cmd_sensitivity(int argc, char **argv)
             metrics[n_metrics++] = mt;
             continue;
         }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
     }
+    if (a.status >= 0)
+        return a.status;
     if (c.file == NULL) {
         cli_usage_error(cmd, "missing design or spec file");
         return EXIT_USAGE;

@@ -25,6 +25,7 @@ void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
     a->argv = argv;
     a->opts = opts;
     a->help = help;
+    a->status = -1;
     opterr = 0;
     optind = 0; /* glibc: start over */
 }
@@ -81,7 +82,36 @@ static int entry_of(const cli_args *a, const char *t)
     return -1;
 }
 
-int cli_next(cli_args *a, const char **val)
+/* --speed or --ay @p id: 1 when read, 0 when @p id is neither, -1 on a bad value (printed). */
+static int ay_speed(const cli_args *a, int id, const char *val)
+{
+    if (id == CLI_OPT_SPEED && a->speed_mps) {
+        if (cli_parse_quantity(a->speed_mps, "--speed", val, "m/s") ||
+            cli_check_range(a->cmd, "--speed", val, *a->speed_mps, CLI_SPEED_MIN_MPS,
+                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
+            return -1;
+        return 1;
+    }
+    if (id == CLI_OPT_AY && a->ay_mps2) {
+        if (cli_parse_quantity(a->ay_mps2, "--ay", val, "g"))
+            return -1;
+        if (*a->ay_mps2 < 0.0) {
+            cli_usage_error(a->cmd, "--ay must be >= 0 (the budget is symmetric)");
+            return -1;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps)
+{
+    a->ay_mps2 = ay_mps2;
+    a->speed_mps = speed_mps;
+}
+
+/* The next token as the table reads it, before any handler registered on @p a. */
+static int next_raw(cli_args *a, const char **val)
 {
     int at = optind ? optind : 1;
     *val = NULL;
@@ -116,6 +146,40 @@ int cli_next(cli_args *a, const char **val)
     return c;
 }
 
+void cli_args_common(cli_args *a, common_opts *c)
+{
+    a->common = c;
+}
+
+/* An id cli_common() handles (with '?', which it reports as an unknown option). */
+static int is_common(int id)
+{
+    return id == 'h' || id == CLI_OPT_FORMAT || id == 'o' || id == CLI_ARG || id == '?';
+}
+
+int cli_next(cli_args *a, const char **val)
+{
+    for (;;) {
+        int id = next_raw(a, val);
+        int m = id == -1 ? -1 : ay_speed(a, id, *val);
+        if (m < 0) {
+            a->status = EXIT_USAGE;
+            return -1;
+        }
+        if (m > 0)
+            continue;
+        if (a->common && is_common(id)) {
+            int r = cli_common(a, id, *val, a->common);
+            if (r >= 0) {
+                a->status = r;
+                return -1;
+            }
+            continue;
+        }
+        return id;
+    }
+}
+
 int cli_common(cli_args *a, int id, const char *val, common_opts *c)
 {
     switch (id) {
@@ -144,25 +208,4 @@ int cli_common(cli_args *a, int id, const char *val, common_opts *c)
         cli_usage_error(a->cmd, "unknown option '%s'", a->token);
         return EXIT_USAGE;
     }
-}
-
-int cli_ay_speed(const cli_args *a, int id, const char *val, double *ay_mps2, double *speed_mps)
-{
-    if (id == CLI_OPT_SPEED) {
-        if (cli_parse_quantity(speed_mps, "--speed", val, "m/s") ||
-            cli_check_range(a->cmd, "--speed", val, *speed_mps, CLI_SPEED_MIN_MPS,
-                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
-            return -1;
-        return 1;
-    }
-    if (id == CLI_OPT_AY) {
-        if (cli_parse_quantity(ay_mps2, "--ay", val, "g"))
-            return -1;
-        if (*ay_mps2 < 0.0) {
-            cli_usage_error(a->cmd, "--ay must be >= 0 (the budget is symmetric)");
-            return -1;
-        }
-        return 1;
-    }
-    return 0;
 }

@@ -51,10 +51,7 @@ static void fail(rdoc *d, int code, const char *fmt, ...)
     if (d->status != KCS_OK)
         return;
     char msg[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(msg, sizeof msg, fmt);
     d->status = kcs_error_set(d->err, code, NOLOC, "%s", msg);
 }
 
@@ -133,11 +130,6 @@ static void md_text(FILE *f, const char *s, int cell)
 static void md_cell(FILE *f, const char *s)
 {
     md_text(f, s, 1);
-}
-
-static void vformat(char *buf, size_t size, const char *fmt, va_list ap)
-{
-    vsnprintf(buf, size, fmt, ap);
 }
 
 /* The anchor a git host gives a Markdown heading (GitHub's rule): its rendered text in
@@ -228,16 +220,22 @@ void rdoc_contents(rdoc *d)
     note_heading(d, 2, "contents", "Contents", 0);
 }
 
+/* The heading after @p e (NULL: the first) that the contents list; NULL after the last. */
+static const rdoc_heading_ref *next_listed(const rdoc *d, const rdoc_heading_ref *e)
+{
+    for (e = e ? e + 1 : d->heading; e < d->heading + d->n_headings; e++)
+        if (e->listed)
+            return e;
+    return NULL;
+}
+
 /* The contents as HTML: anchors to the ids, the headings of a level-1 part (the spec's
  * optimised design) in a list under it. */
 static void contents_html(const rdoc *d, FILE *h)
 {
     fputs("<nav class=\"toc\" id=\"contents\">\n<h2>Contents</h2>\n<ol>\n", h);
     int nested = 0;
-    for (size_t i = 0; i < d->n_headings; i++) {
-        const rdoc_heading_ref *e = &d->heading[i];
-        if (!e->listed)
-            continue;
+    for (const rdoc_heading_ref *e = NULL; (e = next_listed(d, e)) != NULL;) {
         if (e->level == 1 && nested)
             fputs("</ol></li>\n", h), nested = 0;
         fprintf(h, "<li><a href=\"#%s\">", e->id);
@@ -258,10 +256,7 @@ static void contents_md(const rdoc *d, FILE *m)
 {
     fputs("## Contents\n\n", m);
     int nested = 0;
-    for (size_t i = 0; i < d->n_headings; i++) {
-        const rdoc_heading_ref *e = &d->heading[i];
-        if (!e->listed)
-            continue;
+    for (const rdoc_heading_ref *e = NULL; (e = next_listed(d, e)) != NULL;) {
         fputs(nested && e->level == 2 ? "    - [" : "- [", m);
         md_text(m, e->text, 0);
         fprintf(m, "](#%s)\n", e->slug);
@@ -317,10 +312,7 @@ void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
 {
     rdoc_stopped(d);
     char text[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     note_heading(d, level, id, text, 1);
     fprintf(d->html, "<h%d id=\"%s\">", level, id);
     html_text(d->html, text);
@@ -333,10 +325,7 @@ void rdoc_heading(rdoc *d, int level, const char *id, const char *fmt, ...)
 void rdoc_para(rdoc *d, const char *fmt, ...)
 {
     char text[4096];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     fputs("<p>", d->html);
     html_text(d->html, text);
     fputs("</p>\n", d->html);
@@ -347,10 +336,7 @@ void rdoc_para(rdoc *d, const char *fmt, ...)
 void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...)
 {
     char text[4096];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     fprintf(d->html, "<p class=\"%s\">", kind);
     html_text(d->html, text);
     fputs("</p>\n", d->html);
@@ -363,10 +349,7 @@ void rdoc_callout(rdoc *d, const char *kind, const char *fmt, ...)
 void rdoc_list_item(rdoc *d, const char *fmt, ...)
 {
     char text[2048];
-    va_list ap;
-    va_start(ap, fmt);
-    vformat(text, sizeof text, fmt, ap);
-    va_end(ap);
+    KCS_FORMAT_ARGS(text, sizeof text, fmt);
     if (!d->in_list)
         fputs("<ul>\n", d->html);
     d->in_list = 1;
@@ -386,19 +369,25 @@ void rdoc_list_end(rdoc *d)
     fputs("\n", d->md);
 }
 
+/* One table row's @p n cells in both documents: <@p tag> in HTML, "| a | b |" in Markdown. */
+static void cells_of(rdoc *d, const char *tag, const char *const *cells, int n)
+{
+    fputs("|", d->md);
+    for (int i = 0; i < n; i++) {
+        fprintf(d->html, "<%s>", tag);
+        html_text(d->html, cells[i]);
+        fprintf(d->html, "</%s>", tag);
+        fputc(' ', d->md);
+        md_cell(d->md, cells[i]);
+        fputs(" |", d->md);
+    }
+}
+
 void rdoc_table_begin(rdoc *d, int ncols, const char *const *header)
 {
     d->table_cols = ncols;
     fputs("<table>\n<thead><tr>", d->html);
-    fputs("|", d->md);
-    for (int i = 0; i < ncols; i++) {
-        fputs("<th>", d->html);
-        html_text(d->html, header[i]);
-        fputs("</th>", d->html);
-        fputc(' ', d->md);
-        md_cell(d->md, header[i]);
-        fputs(" |", d->md);
-    }
+    cells_of(d, "th", header, ncols);
     fputs("</tr></thead>\n<tbody>\n", d->html);
     fputs("\n|", d->md);
     for (int i = 0; i < ncols; i++)
@@ -409,15 +398,7 @@ void rdoc_table_begin(rdoc *d, int ncols, const char *const *header)
 void rdoc_table_row(rdoc *d, const char *const *cells)
 {
     fputs("<tr>", d->html);
-    fputs("|", d->md);
-    for (int i = 0; i < d->table_cols; i++) {
-        fputs("<td>", d->html);
-        html_text(d->html, cells[i]);
-        fputs("</td>", d->html);
-        fputc(' ', d->md);
-        md_cell(d->md, cells[i]);
-        fputs(" |", d->md);
-    }
+    cells_of(d, "td", cells, d->table_cols);
     fputs("</tr>\n", d->html);
     fputs("\n", d->md);
 }
