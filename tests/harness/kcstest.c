@@ -9,6 +9,9 @@
 #include "kcstest.h"
 
 static int case_failed;
+/* Checks made so far: with KCST_COUNT_CHECKS set, each case's count is noted, so a
+ * refactoring of the tests can show it kept every check. */
+static unsigned long n_checks;
 
 void kcst_note(const char *fmt, ...)
 {
@@ -22,6 +25,7 @@ void kcst_note(const char *fmt, ...)
 
 void kcst_check(int ok, const char *file, int line, const char *what)
 {
+    n_checks++;
     if (!ok) {
         case_failed = 1;
         printf("# %s:%d: check failed: %s\n", file, line, what);
@@ -31,6 +35,7 @@ void kcst_check(int ok, const char *file, int line, const char *what)
 void kcst_check_rel(double got, double want, double epsrel, const char *file, int line,
                     const char *what)
 {
+    n_checks++;
     int ok;
     if (isnan(want))
         ok = isnan(got);
@@ -48,6 +53,7 @@ void kcst_check_rel(double got, double want, double epsrel, const char *file, in
 void kcst_check_abs(double got, double want, double epsabs, const char *file, int line,
                     const char *what)
 {
+    n_checks++;
     int ok = isfinite(got) && fabs(got - want) <= epsabs;
     if (!ok) {
         case_failed = 1;
@@ -59,6 +65,7 @@ void kcst_check_abs(double got, double want, double epsabs, const char *file, in
 void kcst_check_status(int got, int want, const kcs_error *err, const char *file, int line,
                        const char *what)
 {
+    n_checks++;
     if (got != want) {
         char buf[1024] = "";
         if (err && got != KCS_OK)
@@ -72,6 +79,7 @@ void kcst_check_status(int got, int want, const kcs_error *err, const char *file
 void kcst_check_str(const char *got, const char *want, const char *file, int line,
                     const char *what)
 {
+    n_checks++;
     if (!got || strcmp(got, want) != 0) {
         case_failed = 1;
         printf("# %s:%d: %s =\n#   \"%s\"\n# want\n#   \"%s\"\n", file, line, what,
@@ -85,9 +93,13 @@ int kcst_run(const kcst_case *cases)
     while (cases[n].name)
         n++;
     printf("1..%zu\n", n);
+    const int count = getenv("KCST_COUNT_CHECKS") != NULL;
     for (size_t i = 0; i < n; i++) {
         case_failed = 0;
+        n_checks = 0;
         cases[i].fn();
+        if (count)
+            printf("# %lu checks\n", n_checks);
         printf("%s %zu - %s\n", case_failed ? "not ok" : "ok", i + 1, cases[i].name);
         fflush(stdout);
     }
