@@ -39,6 +39,10 @@ kcs_design *kcst_load_design(const char *rel);
 /** The 1949 Buick of the handling acceptance tables, the 2-DOF parameters only. */
 kcs_vehicle kcst_buick(void);
 kcs_spec *kcst_load_spec(const char *rel);
+/** The sedan of the budget, sweep, steering and metric tests: every K&C term, load-sensitive
+ *  tyres (front camber by coefficient, rear per tyre), assisted steering with a 7-point
+ *  valve curve (0..6 N*m -> 0..8.6 MPa); the roll gradient and distribution derived. */
+kcs_vehicle kcst_sedan(void);
 
 /** Load a bundled design into @p d and its vehicle into @p v, or end the test case. */
 #define LOAD_OR_RETURN(d, v, rel)          \

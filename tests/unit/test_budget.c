@@ -19,65 +19,6 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 
-/* A sedan-like vehicle with "high-entropy" values, set in SI as the loader would. */
-static kcs_vehicle test_vehicle(void)
-{
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1587.3;
-    v.yaw_inertia_kgm2 = 2611.9;
-    v.a_m = 1.0731;
-    v.b_m = 1.6842;
-    v.cg_height_m = 0.5437;
-    v.roll.gradient_rad_per_mps2 = -1.0; /* derive from the roll stiffnesses */
-    v.roll.stiffness_distribution_front = -1.0;
-    kcs_axle *f = &v.front, *r = &v.rear;
-    f->track_m = 1.5619;
-    f->roll_centre_height_m = 0.0713;
-    f->roll_stiffness_nm_per_rad = 1323.7 / DEG;
-    f->stiffness_model = KCS_STIFFNESS_COEFF;
-    f->cornering_c1_per_rad = 0.2713 / DEG;
-    f->cornering_c2_per_rad_n = -1.137e-5 / DEG;
-    f->camber_model = KCS_CAMBER_COEFF;
-    f->camber_coefficient_per_rad = 0.0117 / DEG;
-    f->pneumatic_trail_m = 0.0271;
-    f->roll_steer = 0.0417;
-    f->roll_camber = 0.8312;
-    f->lateral_force_steer_rad_per_n = 0.0337 * DEG / 1000.0;
-    f->lateral_force_camber_rad_per_n = 0.2417 * DEG / 1000.0;
-    f->aligning_torque_steer_rad_per_nm = 0.2683 * DEG / 100.0;
-    f->aligning_torque_camber_rad_per_nm = 0.0471 * DEG / 100.0;
-    r->track_m = 1.5583;
-    r->roll_centre_height_m = 0.1137;
-    r->roll_stiffness_nm_per_rad = 781.3 / DEG;
-    r->stiffness_model = KCS_STIFFNESS_COEFF;
-    r->cornering_c1_per_rad = 0.2789 / DEG;
-    r->cornering_c2_per_rad_n = -1.213e-5 / DEG;
-    r->camber_model = KCS_CAMBER_TYRE;
-    r->camber_stiffness_n_per_rad = 43.7 / DEG;
-    r->pneumatic_trail_m = 0.0243;
-    r->roll_steer = -0.0483;
-    r->roll_camber = 0.6117;
-    r->lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0;
-    r->lateral_force_camber_rad_per_n = 0.1913 * DEG / 1000.0;
-    r->aligning_torque_steer_rad_per_nm = 0.0817 * DEG / 100.0;
-    r->aligning_torque_camber_rad_per_nm = 0.0291 * DEG / 100.0;
-    kcs_steering *s = &v.steering;
-    s->ratio = 15.37;
-    s->caster_trail_m = 0.0213;
-    s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
-    s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
-    s->rack_piston_area_m2 = 797e-6;
-    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
-    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
-    s->valve_curve.n = 7;
-    for (int i = 0; i < 7; i++) {
-        s->valve_curve.x[i] = t[i];
-        s->valve_curve.y[i] = p[i] * 1e6;
-    }
-    kcs_curve_prepare(&s->valve_curve);
-    return v;
-}
 
 /* rad/(m/s^2) -> deg/g */
 static double dg(double x)
@@ -121,7 +62,7 @@ static hand hand_values(const kcs_vehicle *v)
 
 static void test_rows_by_hand(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     kcs_budget b;
     kcs_error e;
     CHECK_OK(kcs_budget_compute(&b, &v, 0.0, &e), &e);
@@ -166,7 +107,7 @@ static void test_rows_by_hand(void)
 
 static void test_rows_sum(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     const double ays[] = {0.0, 0.1 * G, 0.37 * G, 0.6 * G};
     for (size_t k = 0; k < sizeof ays / sizeof ays[0]; k++) {
         kcs_budget b;
@@ -197,7 +138,7 @@ static void test_rows_sum(void)
  * numerical tangent of the hand-written tyre slip and its static-stiffness part. */
 static void test_load_transfer(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     hand h = hand_values(&v);
     const double A = 0.43; /* g */
     kcs_budget b;
@@ -232,7 +173,7 @@ static void test_load_transfer(void)
 
 static void test_reconciliation(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     const double ays[] = {0.0, 0.05 * G, 0.3 * G, 0.55 * G};
     for (size_t k = 0; k < sizeof ays / sizeof ays[0]; k++) {
         kcs_budget b;
@@ -250,7 +191,7 @@ static void test_reconciliation(void)
 
 static void test_steering_variants(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     hand h = hand_values(&v);
     kcs_budget b;
     kcs_error e;
@@ -268,7 +209,7 @@ static void test_steering_variants(void)
     CHECK_OK(kcs_budget_compute(&b, &v, 0.0, &e), &e);
     CHECK_ABS(b.front[KCS_ROW_STEERING_COMPLIANCE], 0.0, 0.0);
     /* Assist stiffens the system: with more assist the row falls as ay grows. */
-    v = test_vehicle();
+    v = kcst_sedan();
     kcs_budget b0, b4;
     CHECK_OK(kcs_budget_compute(&b0, &v, 0.0, &e), &e);
     CHECK_OK(kcs_budget_compute(&b4, &v, 0.4 * G, &e), &e);
@@ -278,7 +219,7 @@ static void test_steering_variants(void)
 
 static void test_domain_errors(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     kcs_budget b;
     kcs_error e;
     CHECK_STATUS(kcs_budget_compute(&b, &v, -1.0, &e), KCS_EINVAL, &e);
@@ -323,7 +264,7 @@ static void test_seed_style(void)
  * message at vehicle.cg_height (not a silent roll gradient of 0). */
 static void test_roll_failure(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     v.front.roll_stiffness_nm_per_rad = 50.0 / DEG;
     v.rear.roll_stiffness_nm_per_rad = 40.0 / DEG;
     /* m g h1 by hand, N*m/deg: h1 = h - (b z_f + a z_r)/L. */
@@ -355,7 +296,7 @@ static void test_roll_failure(void)
  * the budget on it is the budget computed from scratch, to the bit. */
 static void test_state_reuse(void)
 {
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     hand h = hand_values(&v);
     const double A = 0.3 * G;
     kcs_budget_state st;

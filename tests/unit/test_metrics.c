@@ -26,59 +26,17 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 
-/* test_budget.c's sedan: load-sensitive tyres, K&C gradients, assisted steering. */
+/* The harness sedan less the camber compliances and the rear aligning-torque steer, with
+ * column friction. */
 static kcs_vehicle sedan(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1587.3;
-    v.yaw_inertia_kgm2 = 2611.9;
-    v.a_m = 1.0731;
-    v.b_m = 1.6842;
-    v.cg_height_m = 0.5437;
-    v.roll.gradient_rad_per_mps2 = -1.0;
-    v.roll.stiffness_distribution_front = -1.0;
-    kcs_axle *f = &v.front, *r = &v.rear;
-    f->track_m = 1.5619;
-    f->roll_centre_height_m = 0.0713;
-    f->roll_stiffness_nm_per_rad = 1323.7 / DEG;
-    f->stiffness_model = KCS_STIFFNESS_COEFF;
-    f->cornering_c1_per_rad = 0.2713 / DEG;
-    f->cornering_c2_per_rad_n = -1.137e-5 / DEG;
-    f->camber_model = KCS_CAMBER_COEFF;
-    f->camber_coefficient_per_rad = 0.0117 / DEG;
-    f->pneumatic_trail_m = 0.0271;
-    f->roll_steer = 0.0417;
-    f->roll_camber = 0.8312;
-    f->lateral_force_steer_rad_per_n = 0.0337 * DEG / 1000.0;
-    f->aligning_torque_steer_rad_per_nm = 0.2683 * DEG / 100.0;
-    r->track_m = 1.5583;
-    r->roll_centre_height_m = 0.1137;
-    r->roll_stiffness_nm_per_rad = 781.3 / DEG;
-    r->stiffness_model = KCS_STIFFNESS_COEFF;
-    r->cornering_c1_per_rad = 0.2789 / DEG;
-    r->cornering_c2_per_rad_n = -1.213e-5 / DEG;
-    r->camber_model = KCS_CAMBER_TYRE;
-    r->camber_stiffness_n_per_rad = 43.7 / DEG;
-    r->pneumatic_trail_m = 0.0243;
-    r->roll_steer = -0.0483;
-    r->roll_camber = 0.6117;
-    r->lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0;
-    kcs_steering *s = &v.steering;
-    s->ratio = 15.37;
-    s->caster_trail_m = 0.0213;
-    s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
-    s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
-    s->rack_piston_area_m2 = 797e-6;
-    s->column_friction_nm = 0.31;
-    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
-    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
-    s->valve_curve.n = 7;
-    for (int i = 0; i < 7; i++) {
-        s->valve_curve.x[i] = t[i];
-        s->valve_curve.y[i] = p[i] * 1e6;
-    }
-    kcs_curve_prepare(&s->valve_curve);
+    kcs_vehicle v = kcst_sedan();
+    v.front.lateral_force_camber_rad_per_n = 0.0;
+    v.front.aligning_torque_camber_rad_per_nm = 0.0;
+    v.rear.lateral_force_camber_rad_per_n = 0.0;
+    v.rear.aligning_torque_steer_rad_per_nm = 0.0;
+    v.rear.aligning_torque_camber_rad_per_nm = 0.0;
+    v.steering.column_friction_nm = 0.31;
     return v;
 }
 

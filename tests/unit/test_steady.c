@@ -26,65 +26,6 @@
 
 static kcs_sweep_point pts[NPTS];
 
-/* The sedan-like vehicle of test_budget.c: every K&C term, load-sensitive tyres, assist. */
-static kcs_vehicle full_vehicle(void)
-{
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1587.3;
-    v.yaw_inertia_kgm2 = 2611.9;
-    v.a_m = 1.0731;
-    v.b_m = 1.6842;
-    v.cg_height_m = 0.5437;
-    v.roll.gradient_rad_per_mps2 = -1.0;
-    v.roll.stiffness_distribution_front = -1.0;
-    kcs_axle *f = &v.front, *r = &v.rear;
-    f->track_m = 1.5619;
-    f->roll_centre_height_m = 0.0713;
-    f->roll_stiffness_nm_per_rad = 1323.7 / DEG;
-    f->stiffness_model = KCS_STIFFNESS_COEFF;
-    f->cornering_c1_per_rad = 0.2713 / DEG;
-    f->cornering_c2_per_rad_n = -1.137e-5 / DEG;
-    f->camber_model = KCS_CAMBER_COEFF;
-    f->camber_coefficient_per_rad = 0.0117 / DEG;
-    f->pneumatic_trail_m = 0.0271;
-    f->roll_steer = 0.0417;
-    f->roll_camber = 0.8312;
-    f->lateral_force_steer_rad_per_n = 0.0337 * DEG / 1000.0;
-    f->lateral_force_camber_rad_per_n = 0.2417 * DEG / 1000.0;
-    f->aligning_torque_steer_rad_per_nm = 0.2683 * DEG / 100.0;
-    f->aligning_torque_camber_rad_per_nm = 0.0471 * DEG / 100.0;
-    r->track_m = 1.5583;
-    r->roll_centre_height_m = 0.1137;
-    r->roll_stiffness_nm_per_rad = 781.3 / DEG;
-    r->stiffness_model = KCS_STIFFNESS_COEFF;
-    r->cornering_c1_per_rad = 0.2789 / DEG;
-    r->cornering_c2_per_rad_n = -1.213e-5 / DEG;
-    r->camber_model = KCS_CAMBER_TYRE;
-    r->camber_stiffness_n_per_rad = 43.7 / DEG;
-    r->pneumatic_trail_m = 0.0243;
-    r->roll_steer = -0.0483;
-    r->roll_camber = 0.6117;
-    r->lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0;
-    r->lateral_force_camber_rad_per_n = 0.1913 * DEG / 1000.0;
-    r->aligning_torque_steer_rad_per_nm = 0.0817 * DEG / 100.0;
-    r->aligning_torque_camber_rad_per_nm = 0.0291 * DEG / 100.0;
-    kcs_steering *s = &v.steering;
-    s->ratio = 15.37;
-    s->caster_trail_m = 0.0213;
-    s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
-    s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
-    s->rack_piston_area_m2 = 797e-6;
-    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
-    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
-    s->valve_curve.n = 7;
-    for (int i = 0; i < 7; i++) {
-        s->valve_curve.x[i] = t[i];
-        s->valve_curve.y[i] = p[i] * 1e6;
-    }
-    kcs_curve_prepare(&s->valve_curve);
-    return v;
-}
 
 /* A plain vehicle: axle stiffnesses, no trails, no K&C, rigid steering; roll given. */
 static kcs_vehicle plain_vehicle(void)
@@ -272,7 +213,7 @@ static void test_constant_steer(void)
 /* The sweep against the core calculator and the GSL hybrids solve, linear tyres. */
 static void test_linear_matches_core(void)
 {
-    kcs_vehicle v = full_vehicle();
+    kcs_vehicle v = kcst_sedan();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.ay_max_mps2 = 0.6 * G;
     kcs_sweep_summary s;
@@ -321,7 +262,7 @@ static void test_linear_matches_core(void)
 /* kcs_budget__compute_tangent() with the linear tyre's tangent is kcs_budget_compute_at(). */
 static void test_tangent_budget_is_linear_budget(void)
 {
-    kcs_vehicle v = full_vehicle();
+    kcs_vehicle v = kcst_sedan();
     const double A = 0.47 * G, U = 21.3;
     kcs_budget b, t;
     kcs_error e;
