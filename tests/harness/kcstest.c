@@ -140,6 +140,43 @@ kcs_spec *kcst_load_spec(const char *rel)
 
 #define KCST_PI 3.14159265358979323846
 #define DEG (KCST_PI / 180.0)
+#define KCST_G 9.80665
+
+/* An axle of the sedan, from engineering units: roll stiffness in N*m/deg, c1 in 1/deg, c2
+ * in 1/(deg N), compliances in deg/kN and deg/(100 N*m). */
+static kcs_axle sedan_axle(const double track_m, const double rc_m, const double roll_nm_deg,
+                           const double c1, const double c2, const double trail_m,
+                           const double roll_steer, const double roll_camber, const double lfs,
+                           const double lfc, const double ats, const double atc)
+{
+    kcs_axle a;
+    memset(&a, 0, sizeof a);
+    a.track_m = track_m;
+    a.roll_centre_height_m = rc_m;
+    a.roll_stiffness_nm_per_rad = roll_nm_deg / DEG;
+    a.stiffness_model = KCS_STIFFNESS_COEFF;
+    a.cornering_c1_per_rad = c1 / DEG;
+    a.cornering_c2_per_rad_n = c2 / DEG;
+    a.pneumatic_trail_m = trail_m;
+    a.roll_steer = roll_steer;
+    a.roll_camber = roll_camber;
+    a.lateral_force_steer_rad_per_n = lfs * DEG / 1000.0;
+    a.lateral_force_camber_rad_per_n = lfc * DEG / 1000.0;
+    a.aligning_torque_steer_rad_per_nm = ats * DEG / 100.0;
+    a.aligning_torque_camber_rad_per_nm = atc * DEG / 100.0;
+    return a;
+}
+
+void kcst_sedan_valve(kcs_curve *c)
+{
+    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
+    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
+    c->n = 7;
+    for (int i = 0; i < 7; i++) {
+        c->x[i] = t[i];
+        c->y[i] = p[i] * 1e6;
+    }
+}
 
 /* The sedan: "high-entropy" values (so a swapped or dropped term shows), set in SI as the
  * loader would; the unit tests' hand derivations use these numbers. */
@@ -154,51 +191,64 @@ kcs_vehicle kcst_sedan(void)
     v.cg_height_m = 0.5437;
     v.roll.gradient_rad_per_mps2 = -1.0; /* derive from the roll stiffnesses */
     v.roll.stiffness_distribution_front = -1.0;
-    kcs_axle *f = &v.front, *r = &v.rear;
-    f->track_m = 1.5619;
-    f->roll_centre_height_m = 0.0713;
-    f->roll_stiffness_nm_per_rad = 1323.7 / DEG;
-    f->stiffness_model = KCS_STIFFNESS_COEFF;
-    f->cornering_c1_per_rad = 0.2713 / DEG;
-    f->cornering_c2_per_rad_n = -1.137e-5 / DEG;
-    f->camber_model = KCS_CAMBER_COEFF;
-    f->camber_coefficient_per_rad = 0.0117 / DEG;
-    f->pneumatic_trail_m = 0.0271;
-    f->roll_steer = 0.0417;
-    f->roll_camber = 0.8312;
-    f->lateral_force_steer_rad_per_n = 0.0337 * DEG / 1000.0;
-    f->lateral_force_camber_rad_per_n = 0.2417 * DEG / 1000.0;
-    f->aligning_torque_steer_rad_per_nm = 0.2683 * DEG / 100.0;
-    f->aligning_torque_camber_rad_per_nm = 0.0471 * DEG / 100.0;
-    r->track_m = 1.5583;
-    r->roll_centre_height_m = 0.1137;
-    r->roll_stiffness_nm_per_rad = 781.3 / DEG;
-    r->stiffness_model = KCS_STIFFNESS_COEFF;
-    r->cornering_c1_per_rad = 0.2789 / DEG;
-    r->cornering_c2_per_rad_n = -1.213e-5 / DEG;
-    r->camber_model = KCS_CAMBER_TYRE;
-    r->camber_stiffness_n_per_rad = 43.7 / DEG;
-    r->pneumatic_trail_m = 0.0243;
-    r->roll_steer = -0.0483;
-    r->roll_camber = 0.6117;
-    r->lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0;
-    r->lateral_force_camber_rad_per_n = 0.1913 * DEG / 1000.0;
-    r->aligning_torque_steer_rad_per_nm = 0.0817 * DEG / 100.0;
-    r->aligning_torque_camber_rad_per_nm = 0.0291 * DEG / 100.0;
+    v.front = sedan_axle(1.5619, 0.0713, 1323.7, 0.2713, -1.137e-5, 0.0271, 0.0417, 0.8312,
+                         0.0337, 0.2417, 0.2683, 0.0471);
+    v.front.camber_model = KCS_CAMBER_COEFF;
+    v.front.camber_coefficient_per_rad = 0.0117 / DEG;
+    v.rear = sedan_axle(1.5583, 0.1137, 781.3, 0.2789, -1.213e-5, 0.0243, -0.0483, 0.6117,
+                        -0.0231, 0.1913, 0.0817, 0.0291);
+    v.rear.camber_model = KCS_CAMBER_TYRE;
+    v.rear.camber_stiffness_n_per_rad = 43.7 / DEG;
     kcs_steering *s = &v.steering;
     s->ratio = 15.37;
     s->caster_trail_m = 0.0213;
     s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
     s->rack_gain_m_per_rad = 0.0487 / (2.0 * KCST_PI);
     s->rack_piston_area_m2 = 797e-6;
-    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
-    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
-    s->valve_curve.n = 7;
-    for (int i = 0; i < 7; i++) {
-        s->valve_curve.x[i] = t[i];
-        s->valve_curve.y[i] = p[i] * 1e6;
-    }
+    kcst_sedan_valve(&s->valve_curve);
     kcs_curve_prepare(&s->valve_curve);
+    return v;
+}
+
+/* A plain vehicle: axle stiffnesses, no trails, no K&C, rigid steering; roll given. */
+kcs_vehicle kcst_plain(void)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = 1493.7;
+    v.yaw_inertia_kgm2 = 2417.3;
+    v.a_m = 1.1273;
+    v.b_m = 1.5819;
+    v.cg_height_m = 0.5317;
+    v.roll.gradient_rad_per_mps2 = 3.71 * DEG / KCST_G;
+    v.roll.stiffness_distribution_front = 0.6137;
+    v.front.track_m = 1.5531;
+    v.rear.track_m = 1.5467;
+    v.front.roll_centre_height_m = 0.0617;
+    v.rear.roll_centre_height_m = 0.1043;
+    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.front.axle_cornering_stiffness_n_per_rad = 101300.0;
+    v.rear.axle_cornering_stiffness_n_per_rad = 93700.0;
+    v.steering.ratio = 15.7;
+    return v;
+}
+
+/* Magic Formula with C(Fz) = c1 Fz and load-independent mu: both wheels have the same B,
+ * peak at the same slip, so the axle gives exactly mu (Fz_outer + Fz_inner) = mu m_i g. */
+kcs_vehicle kcst_mf_plain(double mu_f, double mu_r)
+{
+    kcs_vehicle v = kcst_plain();
+    v.cg_height_m = 0.43;
+    v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
+    v.front.cornering_c1_per_rad = 0.2391 / DEG;
+    v.rear.cornering_c1_per_rad = 0.2573 / DEG;
+    kcs_magic_formula mf = {1, mu_f, 0.0, 0.0, 1.37, -0.31};
+    v.front.magic_formula = mf;
+    mf.peak_friction = mu_r;
+    mf.shape = 1.29;
+    mf.curvature = 0.27;
+    v.rear.magic_formula = mf;
     return v;
 }
 

@@ -43,6 +43,14 @@ kcs_spec *kcst_load_spec(const char *rel);
  *  tyres (front camber by coefficient, rear per tyre), assisted steering with a 7-point
  *  valve curve (0..6 N*m -> 0..8.6 MPa); the roll gradient and distribution derived. */
 kcs_vehicle kcst_sedan(void);
+/** A plain vehicle: axle stiffnesses (101300 and 93700 N/rad), no trails, no K&C, rigid
+ *  steering, ratio 15.7; roll gradient 3.71 deg/g, distribution 0.6137. */
+kcs_vehicle kcst_plain(void);
+/** kcst_plain() on Magic-Formula tyres, C = c1 Fz and load-independent peak friction
+ *  @p mu_f, @p mu_r (so the limit ay is min(mu_f, mu_r) g); CG 0.43 m high. */
+kcs_vehicle kcst_mf_plain(double mu_f, double mu_r);
+/** The sedan's valve curve (0..6 N*m -> 0..8.6 MPa, 7 points) into @p c, not prepared. */
+void kcst_sedan_valve(kcs_curve *c);
 
 /** Load a bundled design into @p d and its vehicle into @p v, or end the test case. */
 #define LOAD_OR_RETURN(d, v, rel)          \

@@ -483,34 +483,15 @@ static void test_load_transfer_distribution(void)
     CHECK(isnan(metric(&b, "load_transfer_distribution_front_pct", 0.0, 0.0)));
 }
 
-/* A Magic-Formula vehicle (test_steady.c's mf_plain): axle stiffness C = c1 Fz and a
- * load-independent mu, so both wheels of an axle peak at the same slip and the axle gives
- * exactly mu m_i g: the limit ay is min(mu_f, mu_r) g, on the axle with the lower mu. */
+/* The harness's Magic-Formula vehicle: axle stiffness C = c1 Fz and a load-independent
+ * mu, so both wheels of an axle peak at the same slip and the axle gives exactly mu m_i g:
+ * the limit ay is min(mu_f, mu_r) g, on the axle with the lower mu. The axle stiffnesses
+ * of the plain vehicle are cleared, as this test has always had them. */
 static kcs_vehicle mf_plain(double mu_f, double mu_r)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1493.7;
-    v.yaw_inertia_kgm2 = 2417.3;
-    v.a_m = 1.1273;
-    v.b_m = 1.5819;
-    v.cg_height_m = 0.43;
-    v.roll.gradient_rad_per_mps2 = 3.71 * DEG / G;
-    v.roll.stiffness_distribution_front = 0.6137;
-    v.front.track_m = 1.5531;
-    v.rear.track_m = 1.5467;
-    v.front.roll_centre_height_m = 0.0617;
-    v.rear.roll_centre_height_m = 0.1043;
-    v.steering.ratio = 15.7;
-    v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
-    v.front.cornering_c1_per_rad = 0.2391 / DEG;
-    v.rear.cornering_c1_per_rad = 0.2573 / DEG;
-    kcs_magic_formula mf = {1, mu_f, 0.0, 0.0, 1.37, -0.31};
-    v.front.magic_formula = mf;
-    mf.peak_friction = mu_r;
-    mf.shape = 1.29;
-    mf.curvature = 0.27;
-    v.rear.magic_formula = mf;
+    kcs_vehicle v = kcst_mf_plain(mu_f, mu_r);
+    v.front.axle_cornering_stiffness_n_per_rad = 0.0;
+    v.rear.axle_cornering_stiffness_n_per_rad = 0.0;
     return v;
 }
 

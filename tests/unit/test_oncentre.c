@@ -77,13 +77,7 @@ static kcs_vehicle assisted_vehicle(void)
     s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
     s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
     s->rack_piston_area_m2 = 797e-6;
-    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
-    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
-    s->valve_curve.n = 7;
-    for (int i = 0; i < 7; i++) {
-        s->valve_curve.x[i] = t[i];
-        s->valve_curve.y[i] = p[i] * 1e6;
-    }
+    kcst_sedan_valve(&s->valve_curve);
     kcs_curve_prepare_odd(&s->valve_curve); /* as the loader prepares a valve curve */
     return v;
 }

@@ -27,29 +27,6 @@
 static kcs_sweep_point pts[NPTS];
 
 
-/* A plain vehicle: axle stiffnesses, no trails, no K&C, rigid steering; roll given. */
-static kcs_vehicle plain_vehicle(void)
-{
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1493.7;
-    v.yaw_inertia_kgm2 = 2417.3;
-    v.a_m = 1.1273;
-    v.b_m = 1.5819;
-    v.cg_height_m = 0.5317;
-    v.roll.gradient_rad_per_mps2 = 3.71 * DEG / G;
-    v.roll.stiffness_distribution_front = 0.6137;
-    v.front.track_m = 1.5531;
-    v.rear.track_m = 1.5467;
-    v.front.roll_centre_height_m = 0.0617;
-    v.rear.roll_centre_height_m = 0.1043;
-    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.front.axle_cornering_stiffness_n_per_rad = 101300.0;
-    v.rear.axle_cornering_stiffness_n_per_rad = 93700.0;
-    v.steering.ratio = 15.7;
-    return v;
-}
 
 /* Per-wheel load transfer per unit ay (PHYSICS.md 5.2) of the plain vehicle, by hand. */
 static void plain_lambda(const kcs_vehicle *v, double lam[2], double fz0[2])
@@ -68,7 +45,7 @@ static void plain_lambda(const kcs_vehicle *v, double lam[2], double fz0[2])
 
 static void test_closed_form_constant_radius(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.radius_m = 87.3;
     o.ay_max_mps2 = 0.6 * G;
@@ -112,7 +89,7 @@ static void test_closed_form_constant_radius(void)
 /* Load-sensitive tyres: the axle stiffness C(Fz0 + dFz) + C(Fz0 - dFz) per wheel by hand. */
 static void test_load_sensitive_secant_tangent(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     const double c1f = 0.2731 / DEG, c2f = -1.173e-5 / DEG, c1r = 0.2857 / DEG, c2r = -1.291e-5 / DEG;
     v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
     v.front.cornering_c1_per_rad = c1f;
@@ -159,7 +136,7 @@ static void test_load_sensitive_secant_tangent(void)
 /* Seed 001 handling diagram: d(ay/g)/d(L/R - delta) = -1/K2 with K2 in rad/g. */
 static void test_handling_diagram(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.test = KCS_TEST_CONSTANT_SPEED;
     o.speed_mps = 31.3;
@@ -180,7 +157,7 @@ static void test_handling_diagram(void)
 
 static void test_constant_steer(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.test = KCS_TEST_CONSTANT_STEER;
     o.steering_wheel_angle_rad = 15.0 * DEG;
@@ -284,23 +261,6 @@ static void test_tangent_budget_is_linear_budget(void)
     CHECK_REL(p.tangent_stiffness_n_per_rad[0], ct[0], 1e-13);
 }
 
-/* Magic Formula with C(Fz) = c1 Fz and load-independent mu: both wheels have the same B,
- * peak at the same slip, so the axle gives exactly mu (Fz_outer + Fz_inner) = mu m_i g. */
-static kcs_vehicle mf_plain(double mu_f, double mu_r)
-{
-    kcs_vehicle v = plain_vehicle();
-    v.cg_height_m = 0.43;
-    v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
-    v.front.cornering_c1_per_rad = 0.2391 / DEG;
-    v.rear.cornering_c1_per_rad = 0.2573 / DEG;
-    kcs_magic_formula mf = {1, mu_f, 0.0, 0.0, 1.37, -0.31};
-    v.front.magic_formula = mf;
-    mf.peak_friction = mu_r;
-    mf.shape = 1.29;
-    mf.curvature = 0.27;
-    v.rear.magic_formula = mf;
-    return v;
-}
 
 static void test_mf_limit_closed_form(void)
 {
@@ -308,7 +268,7 @@ static void test_mf_limit_closed_form(void)
     kcs_sweep_summary s;
     kcs_error e;
     const double L = 1.1273 + 1.5819, m = 1493.7, mf = m * 1.5819 / L;
-    kcs_vehicle v = mf_plain(0.873, 0.931);
+    kcs_vehicle v = kcst_mf_plain(0.873, 0.931);
     CHECK(kcs_sweep_saturating(&v));
     CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
     CHECK(s.stop == KCS_SWEEP_STOP_SATURATION);
@@ -317,7 +277,7 @@ static void test_mf_limit_closed_form(void)
     CHECK(s.n_points == 88);     /* 0 ... 0.87 g */
     CHECK_REL(pts[50].peak_force_n[0], 0.873 * mf * G, 1e-9);
     CHECK(s.max_residual < 1e-6);
-    v = mf_plain(0.947, 0.911);
+    v = kcst_mf_plain(0.947, 0.911);
     CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
     CHECK(s.stop == KCS_SWEEP_STOP_SATURATION);
     CHECK(s.limiting_axle == 1); /* spin */
@@ -382,7 +342,7 @@ static double margin(const mf_axle_case *c, double A, double kp)
 
 static void test_mf_limit_brute_force(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     v.cg_height_m = 0.47;
     const double c1[2] = {0.2713 / DEG, 0.2789 / DEG}, c2[2] = {-1.137e-5 / DEG, -1.213e-5 / DEG};
     const double mu[2] = {0.983, 1.017}, sens[2] = {-0.137, -0.113}, C[2] = {1.33, 1.41};
@@ -505,7 +465,7 @@ static void test_residual_bound(void)
 
 static void test_tables(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_curve *c = &v.front.roll_steer_table;
     static const double roll[] = {0, 1, 2, 3, 4.5, 6};
     static const double steer[] = {0, 0.041, 0.087, 0.139, 0.229, 0.337};
@@ -531,7 +491,7 @@ static void test_tables(void)
 
 static void test_wheel_lift(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     v.cg_height_m = 0.93;
     double lam[2], fz0[2];
     plain_lambda(&v, lam, fz0);
@@ -550,7 +510,7 @@ static void test_wheel_lift(void)
 
 static void test_errors(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     kcs_sweep_summary s;
     kcs_error e;
@@ -569,7 +529,7 @@ static void test_errors(void)
     v.steering.ratio = 0.0;
     CHECK_STATUS(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), KCS_EINVAL, &e);
     CHECK(strstr(e.message, "steering ratio") != NULL);
-    v = plain_vehicle();
+    v = kcst_plain();
     /* A full array is a stop, not an error. */
     o = (kcs_sweep_options)KCS_SWEEP_OPTIONS_INIT;
     CHECK_OK(kcs_sweep_compute(pts, 7, &s, &v, &o, &e), &e);
@@ -591,7 +551,7 @@ static void test_errors(void)
 /* The stop flag abandons a sweep (KCS_EINTR), and a cleared flag lets it run. */
 static void test_stop_flag(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.radius_m = 87.3;
     kcs_sweep_summary s;
