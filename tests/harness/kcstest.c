@@ -142,6 +142,21 @@ kcs_spec *kcst_load_spec(const char *rel)
 #define DEG (KCST_PI / 180.0)
 #define KCST_G 9.80665
 
+kcs_vehicle kcst_chassis(const double mass_kg, const double yaw_inertia_kgm2, const double a_m,
+                         const double b_m, const double cg_height_m)
+{
+    kcs_vehicle v;
+    memset(&v, 0, sizeof v);
+    v.mass_kg = mass_kg;
+    v.yaw_inertia_kgm2 = yaw_inertia_kgm2;
+    v.a_m = a_m;
+    v.b_m = b_m;
+    v.cg_height_m = cg_height_m;
+    v.roll.gradient_rad_per_mps2 = -1.0; /* derive from the roll stiffnesses */
+    v.roll.stiffness_distribution_front = -1.0;
+    return v;
+}
+
 /* An axle of the sedan, from engineering units: roll stiffness in N*m/deg, c1 in 1/deg, c2
  * in 1/(deg N), compliances in deg/kN and deg/(100 N*m). */
 static kcs_axle sedan_axle(const double track_m, const double rc_m, const double roll_nm_deg,
@@ -182,15 +197,7 @@ void kcst_sedan_valve(kcs_curve *c)
  * loader would; the unit tests' hand derivations use these numbers. */
 kcs_vehicle kcst_sedan(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1587.3;
-    v.yaw_inertia_kgm2 = 2611.9;
-    v.a_m = 1.0731;
-    v.b_m = 1.6842;
-    v.cg_height_m = 0.5437;
-    v.roll.gradient_rad_per_mps2 = -1.0; /* derive from the roll stiffnesses */
-    v.roll.stiffness_distribution_front = -1.0;
+    kcs_vehicle v = kcst_chassis(1587.3, 2611.9, 1.0731, 1.6842, 0.5437);
     v.front = sedan_axle(1.5619, 0.0713, 1323.7, 0.2713, -1.137e-5, 0.0271, 0.0417, 0.8312,
                          0.0337, 0.2417, 0.2683, 0.0471);
     v.front.camber_model = KCS_CAMBER_COEFF;
@@ -213,13 +220,7 @@ kcs_vehicle kcst_sedan(void)
 /* A plain vehicle: axle stiffnesses, no trails, no K&C, rigid steering; roll given. */
 kcs_vehicle kcst_plain(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1493.7;
-    v.yaw_inertia_kgm2 = 2417.3;
-    v.a_m = 1.1273;
-    v.b_m = 1.5819;
-    v.cg_height_m = 0.5317;
+    kcs_vehicle v = kcst_chassis(1493.7, 2417.3, 1.1273, 1.5819, 0.5317);
     v.roll.gradient_rad_per_mps2 = 3.71 * DEG / KCST_G;
     v.roll.stiffness_distribution_front = 0.6137;
     v.front.track_m = 1.5531;
@@ -254,12 +255,7 @@ kcs_vehicle kcst_mf_plain(double mu_f, double mu_r)
 
 kcs_vehicle kcst_buick(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 2045.0;
-    v.yaw_inertia_kgm2 = 5428.0;
-    v.a_m = 1.488;
-    v.b_m = 1.712;
+    kcs_vehicle v = kcst_chassis(2045.0, 5428.0, 1.488, 1.712, 0.0);
     v.roll.gradient_rad_per_mps2 = 0.0;
     v.roll.stiffness_distribution_front = 0.5;
     v.front.stiffness_model = KCS_STIFFNESS_AXLE;

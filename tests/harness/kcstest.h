@@ -36,6 +36,10 @@ void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /** Load a bundled file by its path from the source root ($KCS_SOURCE_ROOT, else ../..);
  *  NULL (noted) on failure. Free with kcs_design_free() / kcs_spec_free(). */
 kcs_design *kcst_load_design(const char *rel);
+/** A vehicle with only its mass, yaw inertia, axle distances and CG height set (SI); the
+ *  roll gradient and distribution are -1 (derived from the roll stiffnesses), all else 0. */
+kcs_vehicle kcst_chassis(double mass_kg, double yaw_inertia_kgm2, double a_m, double b_m,
+                         double cg_height_m);
 /** The 1949 Buick of the handling acceptance tables, the 2-DOF parameters only. */
 kcs_vehicle kcst_buick(void);
 kcs_spec *kcst_load_spec(const char *rel);

@@ -240,14 +240,7 @@ static void test_domain_errors(void)
 static void test_seed_style(void)
 {
     /* Axle stiffnesses only: Df = W_f/C_f, K equals seed 000's formula. */
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1000.0;
-    v.yaw_inertia_kgm2 = 1500.0;
-    v.a_m = 1.35;
-    v.b_m = 1.15;
-    v.roll.gradient_rad_per_mps2 = -1.0;
-    v.roll.stiffness_distribution_front = -1.0;
+    kcs_vehicle v = kcst_chassis(1000.0, 1500.0, 1.35, 1.15, 0.0);
     v.front.axle_cornering_stiffness_n_per_rad = 53000.0;
     v.rear.axle_cornering_stiffness_n_per_rad = 53000.0;
     kcs_budget b;

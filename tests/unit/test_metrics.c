@@ -31,11 +31,9 @@
 static kcs_vehicle sedan(void)
 {
     kcs_vehicle v = kcst_sedan();
-    v.front.lateral_force_camber_rad_per_n = 0.0;
-    v.front.aligning_torque_camber_rad_per_nm = 0.0;
-    v.rear.lateral_force_camber_rad_per_n = 0.0;
+    v.front.lateral_force_camber_rad_per_n = v.front.aligning_torque_camber_rad_per_nm = 0.0;
+    v.rear.lateral_force_camber_rad_per_n = v.rear.aligning_torque_camber_rad_per_nm = 0.0;
     v.rear.aligning_torque_steer_rad_per_nm = 0.0;
-    v.rear.aligning_torque_camber_rad_per_nm = 0.0;
     v.steering.column_friction_nm = 0.31;
     return v;
 }

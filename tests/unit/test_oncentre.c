@@ -34,13 +34,7 @@
  * (then the tyre force is the 2-DOF axle force, so the folded 2-DOF is exact). */
 static kcs_vehicle linear_vehicle(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1587.3;
-    v.yaw_inertia_kgm2 = 2611.9;
-    v.a_m = 1.0731;
-    v.b_m = 1.6842;
-    v.cg_height_m = 0.5437;
+    kcs_vehicle v = kcst_chassis(1587.3, 2611.9, 1.0731, 1.6842, 0.5437);
     v.roll.gradient_rad_per_mps2 = 0.0;
     v.roll.stiffness_distribution_front = 0.5;
     v.front.stiffness_model = KCS_STIFFNESS_AXLE;

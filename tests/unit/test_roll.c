@@ -19,15 +19,7 @@
 
 static kcs_vehicle base(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1612.7;
-    v.yaw_inertia_kgm2 = 2703.1;
-    v.a_m = 1.0813;
-    v.b_m = 1.7022;
-    v.cg_height_m = 0.5571;
-    v.roll.gradient_rad_per_mps2 = -1.0;
-    v.roll.stiffness_distribution_front = -1.0;
+    kcs_vehicle v = kcst_chassis(1612.7, 2703.1, 1.0813, 1.7022, 0.5571);
     v.front.track_m = 1.5731;
     v.rear.track_m = 1.5492;
     v.front.roll_centre_height_m = 0.0617;

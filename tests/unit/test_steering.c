@@ -51,14 +51,11 @@ static curve_view view(const kcs_steering_curves *r)
 static kcs_vehicle test_vehicle(void)
 {
     kcs_vehicle v = kcst_sedan();
-    v.front.lateral_force_camber_rad_per_n = 0.0;
-    v.front.aligning_torque_camber_rad_per_nm = 0.0;
+    v.front.lateral_force_camber_rad_per_n = v.front.aligning_torque_camber_rad_per_nm = 0.0;
     v.rear.camber_model = KCS_CAMBER_NONE;
     v.rear.camber_stiffness_n_per_rad = 0.0;
-    v.rear.lateral_force_steer_rad_per_n = 0.0;
-    v.rear.lateral_force_camber_rad_per_n = 0.0;
-    v.rear.aligning_torque_steer_rad_per_nm = 0.0;
-    v.rear.aligning_torque_camber_rad_per_nm = 0.0;
+    v.rear.lateral_force_steer_rad_per_n = v.rear.lateral_force_camber_rad_per_n = 0.0;
+    v.rear.aligning_torque_steer_rad_per_nm = v.rear.aligning_torque_camber_rad_per_nm = 0.0;
     return v;
 }
 
