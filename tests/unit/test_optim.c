@@ -182,17 +182,26 @@ static int rb_grad(const double *x, double *d, void *payload)
 static const double rb_lb[2] = {-HUGE_VAL, -HUGE_VAL}, rb_ub[2] = {HUGE_VAL, HUGE_VAL};
 static const double rb_x0[2] = {-1.2, 1.0};
 
-static kcs_optim_nlp rosenbrock(void)
+/* An n-variable problem in the box [lb, ub] from x0, objective f (gradient g, or NULL for
+ * finite differences), no constraints. */
+static kcs_optim_nlp box_nlp(size_t n, const double *lb, const double *ub, const double *x0,
+                             int (*f)(const double *, double *, void *),
+                             int (*g)(const double *, double *, void *))
 {
     kcs_optim_nlp p;
     memset(&p, 0, sizeof p);
-    p.n = 2;
-    p.x_lower = rb_lb;
-    p.x_upper = rb_ub;
-    p.x_start = rb_x0;
-    p.cb.f = rb_f;
-    p.cb.grad_f = rb_grad;
+    p.n = n;
+    p.x_lower = lb;
+    p.x_upper = ub;
+    p.x_start = x0;
+    p.cb.f = f;
+    p.cb.grad_f = g;
     return p;
+}
+
+static kcs_optim_nlp rosenbrock(void)
+{
+    return box_nlp(2, rb_lb, rb_ub, rb_x0, rb_f, rb_grad);
 }
 
 static void test_rosenbrock(void)
@@ -341,14 +350,7 @@ static int bq_grad(const double *x, double *d, void *payload)
 
 static void bq_run(int scale)
 {
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 2;
-    p.x_lower = bq_lb;
-    p.x_upper = bq_ub;
-    p.x_start = bq_x0;
-    p.cb.f = bq_f;
-    p.cb.grad_f = bq_grad;
+    kcs_optim_nlp p = box_nlp(2, bq_lb, bq_ub, bq_x0, bq_f, bq_grad);
     kcs_optim_options o = KCS_OPTIM_OPTIONS_INIT;
     o.scale_bounds = scale;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
@@ -397,16 +399,10 @@ static void test_infeasible(void)
 {
     static const double lb[2] = {0, 0}, ub[2] = {1, 1}, x0[2] = {0.5, 0.5};
     static const double gl[1] = {3}, gu[1] = {HUGE_VAL};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 2;
+    kcs_optim_nlp p = box_nlp(2, lb, ub, x0, inf_f, NULL);
     p.m = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
     p.g_lower = gl;
     p.g_upper = gu;
-    p.cb.f = inf_f;
     p.cb.g = inf_g;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
@@ -495,14 +491,7 @@ static int wall_grad(const double *x, double *d, void *payload)
 static void test_nan_recovered(void)
 {
     static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL}, x0[1] = {-3.7};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
-    p.cb.f = wall_f;
-    p.cb.grad_f = wall_grad;
+    kcs_optim_nlp p = box_nlp(1, lb, ub, x0, wall_f, wall_grad);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
     CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
@@ -527,13 +516,7 @@ static int edge_f(const double *x, double *obj, void *payload)
 static void test_fd_edge(void)
 {
     static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL}, x0[1] = {-0.37};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
-    p.cb.f = edge_f;
+    kcs_optim_nlp p = box_nlp(1, lb, ub, x0, edge_f, NULL);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
     CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
@@ -560,15 +543,9 @@ static int wide_f(const double *x, double *obj, void *payload)
 static void test_x_scale(void)
 {
     static const double lb[1] = {1e4}, ub[1] = {1e15}, x0[1] = {53000.0}, sc[1] = {5.3e4};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
+    kcs_optim_nlp p = box_nlp(1, lb, ub, x0, wide_f, NULL);
     p.x_typical = x0;
     p.x_scale = sc;
-    p.cb.f = wide_f;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
     CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
