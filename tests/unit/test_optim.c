@@ -488,15 +488,24 @@ static int wall_grad(const double *x, double *d, void *payload)
     return KCS_OK;
 }
 
+/* Minimise the one-variable @p f (gradient @p g, or NULL) from @p x0 with no bounds into
+ * @p r, which must succeed; noted under @p label. */
+static void run_free_1d(kcs_optim_result *r, double x0, int (*f)(const double *, double *, void *),
+                        int (*g)(const double *, double *, void *), const char *label)
+{
+    static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL};
+    const double start[1] = {x0};
+    const kcs_optim_nlp p = box_nlp(1, lb, ub, start, f, g);
+    kcs_error err;
+    CHECK_OK(kcs_optim_nlp_run(r, &p, NULL, &err), &err);
+    kcst_note("%s: %zu failed evaluations, %zu iterations", label, r->eval_failures,
+              r->iterations);
+}
+
 static void test_nan_recovered(void)
 {
-    static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL}, x0[1] = {-3.7};
-    kcs_optim_nlp p = box_nlp(1, lb, ub, x0, wall_f, wall_grad);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
-    kcs_error err;
-    CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
-    kcst_note("recovered: %zu failed evaluations, %zu iterations", r.eval_failures,
-              r.iterations);
+    run_free_1d(&r, -3.7, wall_f, wall_grad, "recovered");
     if (r.x)
         CHECK_ABS(r.x[0], 1.9, 1e-7);
     kcs_optim_result_dispose(&r);
@@ -515,12 +524,8 @@ static int edge_f(const double *x, double *obj, void *payload)
 
 static void test_fd_edge(void)
 {
-    static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL}, x0[1] = {-0.37};
-    kcs_optim_nlp p = box_nlp(1, lb, ub, x0, edge_f, NULL);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
-    kcs_error err;
-    CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
-    kcst_note("edge: %zu failed evaluations, %zu iterations", r.eval_failures, r.iterations);
+    run_free_1d(&r, -0.37, edge_f, NULL, "edge");
     CHECK(r.eval_failures > 0); /* the central step did cross the edge */
     if (r.x)
         CHECK_ABS(r.x[0], 0.999998, 1e-8);
