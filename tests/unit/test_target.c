@@ -30,6 +30,20 @@ static kcs_spec *parse(const char *yaml)
     return rc == KCS_OK ? s : NULL;
 }
 
+/* The bundled spec specs/@p name, or NULL (a failed check). */
+static kcs_spec *load(const char *name)
+{
+    char path[1024];
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    snprintf(path, sizeof path, "%s/specs/%s", root ? root : "..", name);
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_spec *s = NULL;
+    CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
+    kcs_diag_dispose(&dl);
+    return s;
+}
+
 static double metric(const kcs_vehicle *v, const char *name)
 {
     const kcs_metric *m;
@@ -40,23 +54,44 @@ static double metric(const kcs_vehicle *v, const char *name)
     return x;
 }
 
+/* @p name of the spec's base design. */
+static double base_metric(const kcs_spec *s, const char *name)
+{
+    return metric(kcs_design_vehicle(s->base), name);
+}
+
+/* Run kcs_target_optimise() into a fresh @p r. */
+static int optimise(kcs_target_result *r, const kcs_spec *s, const kcs_target_options *o,
+                    kcs_error *e)
+{
+    kcs_target_result_init(r);
+    return kcs_target_optimise(r, s, o, e);
+}
+
+/* The sedan with the front roll steer free in [0, 20] %, the head of most specs here. */
+#define ROLL_STEER_FREE \
+    "design: ../designs/sedan.yaml\nfree:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+/* Soft targets on it that can be met. */
+#define WEIGHTED_SPEC                                                  \
+    "design: ../designs/sedan.yaml\nobjective: weighted_errors\n"     \
+    "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"              \
+    "targets:\n  - {metric: K_deg_per_g, min: 3.0, max: 3.4}\n"
+
 /* K is linear in the front roll steer: K(eps) = K0 + (eps - eps0) Kp (the roll_steer row is
  * eps Kp), so the least change that brings K from below into [K* - tol, K* + tol] stops at
  * K* - tol: eps = eps0 + (K* - tol - K0)/Kp, with Kp in deg/g per unit of eps. */
 static void test_closed_form(void)
 {
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+    kcs_spec *s = parse(ROLL_STEER_FREE
                         "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n");
     if (!s)
         return;
-    const kcs_vehicle *v = kcs_design_vehicle(s->base);
-    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
+    const double K0 = base_metric(s, "K_deg_per_g");
+    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
     const double eps_want = 0.04 + (2.8 - 0.05 - K0) / Kp;
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_error e;
-    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK_OK(optimise(&r, s, NULL, &e), &e);
     CHECK(r.status == KCS_OK && r.target[0].met);
     CHECK_REL(r.param[0].optimum, eps_want, 1e-6);
     CHECK_ABS(r.target[0].achieved, 2.75, 1e-6);
@@ -71,21 +106,13 @@ static void test_closed_form(void)
 
 static void test_bundled_feasible(void)
 {
-    kcs_diag_list dl;
-    kcs_diag_init(&dl);
-    char path[1024];
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    snprintf(path, sizeof path, "%s/specs/sedan-targets.yaml", root ? root : "..");
-    kcs_spec *s = NULL;
-    CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
-    kcs_diag_dispose(&dl);
+    kcs_spec *s = load("sedan-targets.yaml");
     if (!s)
         return;
     CHECK(s->n_free >= 8);
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_error e;
-    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK_OK(optimise(&r, s, NULL, &e), &e);
     for (size_t i = 0; i < r.n; i++)
         CHECK(r.param[i].optimum >= s->free[i].lower && r.param[i].optimum <= s->free[i].upper);
     for (size_t j = 0; j < r.m; j++) {
@@ -111,12 +138,11 @@ static void test_bound_limits(void)
                         "targets:\n  - {metric: K_deg_per_g, min: 4}\n");
     if (!s)
         return;
-    const kcs_vehicle *v = kcs_design_vehicle(s->base);
-    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
+    const double K0 = base_metric(s, "K_deg_per_g");
+    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_error e;
-    CHECK_STATUS(kcs_target_optimise(&r, s, NULL, &e), KCS_EINFEASIBLE, &e);
+    CHECK_STATUS(optimise(&r, s, NULL, &e), KCS_EINFEASIBLE, &e);
     CHECK(r.elastic && r.param[0].at_upper && !r.target[0].met);
     /* The best K at the bound, by hand: K0 + (0.05 - 0.04) Kp. */
     CHECK_REL(r.target[0].achieved, K0 + 0.01 * Kp, 1e-6);
@@ -129,20 +155,12 @@ static void test_bound_limits(void)
 
 static void test_conflict(void)
 {
-    char path[1024];
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    snprintf(path, sizeof path, "%s/specs/sedan-infeasible.yaml", root ? root : "..");
-    kcs_diag_list dl;
-    kcs_diag_init(&dl);
-    kcs_spec *s = NULL;
-    CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
-    kcs_diag_dispose(&dl);
+    kcs_spec *s = load("sedan-infeasible.yaml");
     if (!s)
         return;
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_error e;
-    int rc = kcs_target_optimise(&r, s, NULL, &e);
+    int rc = optimise(&r, s, NULL, &e);
     CHECK(rc == KCS_EINFEASIBLE);
     CHECK(r.status != KCS_OK);
     int violated = 0;
@@ -156,15 +174,12 @@ static void test_conflict(void)
 static void test_weighted(void)
 {
     /* Soft targets that can be met: the weighted-error optimum meets them (objective 0). */
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\nobjective: weighted_errors\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
-                        "targets:\n  - {metric: K_deg_per_g, min: 3.0, max: 3.4}\n");
+    kcs_spec *s = parse(WEIGHTED_SPEC);
     if (!s)
         return;
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_error e;
-    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK_OK(optimise(&r, s, NULL, &e), &e);
     CHECK(r.target[0].met);
     kcs_target_result_dispose(&r);
     kcs_spec_free(s);
@@ -174,18 +189,15 @@ static void test_weighted(void)
  * the error are set, never blank. */
 static void test_weighted_stopped(void)
 {
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\nobjective: weighted_errors\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
-                        "targets:\n  - {metric: K_deg_per_g, min: 3.0, max: 3.4}\n");
+    kcs_spec *s = parse(WEIGHTED_SPEC);
     if (!s)
         return;
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
     o.max_iter = 1;
     kcs_error e;
     memset(&e, 0, sizeof e);
-    CHECK_STATUS(kcs_target_optimise(&r, s, &o, &e), KCS_ENOCONVERGE, &e);
+    CHECK_STATUS(optimise(&r, s, &o, &e), KCS_ENOCONVERGE, &e);
     CHECK(r.status == KCS_ENOCONVERGE);
     CHECK_STR(r.message, "the weighted-errors solve did not converge: ipopt: the iteration limit "
                          "was reached before convergence (Maximum_Iterations_Exceeded, -1)");
@@ -199,17 +211,15 @@ static void test_weighted_stopped(void)
  * test_closed_form, so eps = eps0 + (2.9 - K0)/Kp. Its scale used to be 0. */
 static void test_equality(void)
 {
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+    kcs_spec *s = parse(ROLL_STEER_FREE
                         "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n");
     if (!s)
         return;
-    const kcs_vehicle *v = kcs_design_vehicle(s->base);
-    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
+    const double K0 = base_metric(s, "K_deg_per_g");
+    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_error e;
-    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK_OK(optimise(&r, s, NULL, &e), &e);
     CHECK(r.status == KCS_OK && r.target[0].met && !r.elastic);
     CHECK_REL(r.param[0].optimum, 0.04 + (2.9 - K0) / Kp, 1e-6);
     CHECK_ABS(r.target[0].achieved, 2.9, 1e-7);
@@ -222,19 +232,17 @@ static void test_equality(void)
  * the same least-change optimum (the problem is nearly convex). */
 static void test_derivatives_and_starts(void)
 {
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+    kcs_spec *s = parse(ROLL_STEER_FREE
                         "  rear.lateral_force_steer: {min: -0.1 deg/kN, max: 0.1 deg/kN}\n"
                         "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n"
                         "  - {metric: characteristic_speed_mps, min: 70 km/h}\n");
     if (!s)
         return;
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
     o.derivative_test = 1;
     kcs_error e;
-    CHECK_OK(kcs_target_optimise(&r, s, &o, &e), &e);
+    CHECK_OK(optimise(&r, s, &o, &e), &e);
     CHECK(r.derivative_errors == 0);
     double x1[2] = {r.param[0].optimum, r.param[1].optimum};
     kcs_target_result_dispose(&r);
@@ -266,11 +274,10 @@ static void test_valve_derivatives(void)
         return;
     CHECK(s->n_free == 18 && s->n_targets == 3 + 3);
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
     o.derivative_test = 1;
     kcs_error e;
-    CHECK_OK(kcs_target_optimise(&r, s, &o, &e), &e);
+    CHECK_OK(optimise(&r, s, &o, &e), &e);
     CHECK(r.derivative_errors == 0);
     /* Monotone by construction, and within relief. */
     for (int c = 0; c < 3; c++) {
@@ -316,9 +323,8 @@ static void test_valve_closed_form(void)
     CHECK(s->n_free == 1 && s->n_targets == 1); /* no relief given: no relief constraint */
     CHECK_ABS(s->free[0].base, 0.4e6, 1e-6);
     kcs_target_result r;
-    kcs_target_result_init(&r);
     kcs_error e;
-    CHECK_OK(kcs_target_optimise(&r, s, NULL, &e), &e);
+    CHECK_OK(optimise(&r, s, NULL, &e), &e);
     CHECK_REL(r.param[0].optimum, 0.8e6, 1e-6);
     CHECK_REL(r.target[0].achieved, gs, 1e-7);
     kcs_target_result_dispose(&r);
