@@ -13,26 +13,20 @@
 import glob
 import json
 import os
-import shlex
-import subprocess
 import sys
 import tempfile
 
+import tap
+from tap import check
+
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 # Both limits are bisected to 1e-13 relative; the JSON has 12 significant digits.
 REL = 1e-10
 
 
 def run(*args):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args, "--format", "json"]
-    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                       timeout=300)
-    return p.returncode, (json.loads(p.stdout) if p.returncode == 0 else None), p.stderr
-
-
-def check(name, ok, detail=""):
-    results.append((name, bool(ok), detail))
+    rc, out, err = tap.run(KCS, *args, "--format", "json", cwd=ROOT)
+    return rc, (json.loads(out) if rc == 0 else None), err
 
 
 def close(a, b):
@@ -74,20 +68,17 @@ def main():
             with_limit += 1
     check("at least three bundled designs have a limit (%d)" % with_limit, with_limit >= 3)
     # Without a limit: the text says why, and a limit asked for is not reached (exit 3).
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, "gg", "designs/buick-1949.yaml",
-                                                         "--directions", "4"]
-    p = subprocess.run(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                       timeout=300)
+    cmd = ["gg", "designs/buick-1949.yaml", "--directions", "4"]
+    _, out, _ = tap.run(KCS, *cmd, cwd=ROOT)
     check("no limit: the text names the reason",
           "        90.0          -          -            -  not computed (no grip limit: linear "
-          "tyres)\n" in p.stdout, p.stdout)
-    p = subprocess.run(cmd + ["--ax", "0"], cwd=ROOT, stdin=subprocess.DEVNULL,
-                       capture_output=True, text=True, timeout=300)
+          "tyres)\n" in out, out)
+    rc, out, err = tap.run(KCS, *cmd, "--ax", "0", cwd=ROOT)
     check("no limit: gg --ax 0 exits 3 with the exact message",
-          p.returncode == 3 and p.stdout == "" and p.stderr ==
+          rc == 3 and out == "" and err ==
           "designs/buick-1949.yaml: error: no limit ay at ax = 0.000 g: the tyres have no grip "
           "limit (linear, no magic_formula) and no inner wheel unloads below 10 g\n",
-          "%d %r" % (p.returncode, p.stderr))
+          "%d %r" % (rc, err))
 
     # A drive and brakes added: the pure-ay point stays the sweep's limit; at ax = +-0.2 g
     # the g-g limit is the constant-speed (100 km/h) sweep's at that ax.
@@ -117,12 +108,7 @@ def main():
                           % (name, ax, lim), ok and close(g, lim) and
                           gg["limit"]["limiting_axle"] == sw["summary"]["limiting_axle"],
                           "%s%s g-g %s sweep %s" % (e, e2, g, lim))
-    print("1..%d" % len(results))
-    for n, (name, good, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if good else "not ok", n, name))
-        if not good and detail:
-            for line in str(detail).splitlines():
-                print("# " + line)
+    tap.emit(max_lines=1000)
     return 0
 
 

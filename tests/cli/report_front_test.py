@@ -18,6 +18,7 @@ import tempfile
 import zlib
 import tap
 from tap import check
+from fixtures import md_table, read_text
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -31,19 +32,6 @@ def close(a, b, rel):
     return a is not None and b is not None and abs(a - b) <= rel * max(abs(a), abs(b))
 
 
-def md_table(md, header):
-    lines = md.splitlines()
-    for i, line in enumerate(lines):
-        if line.startswith("| " + header + " |"):
-            rows = []
-            for row in lines[i + 2:]:
-                if not row.startswith("|"):
-                    break
-                rows.append([c.strip() for c in row.strip("|").split(" | ")])
-            return rows
-    return []
-
-
 def num(cell):
     m = re.match(r"^[-+]?[0-9.]+(e[-+]?[0-9]+)?", cell or "")
     return float(m.group(0)) if m else None
@@ -53,8 +41,8 @@ def report(tmp, name, *args):
     out = os.path.join(tmp, name)
     rc, _, err = run("report", *args, "-o", out)
     check(f"{name}: report written", rc in (0, 3) and os.path.isfile(os.path.join(out, "report.md")), err)
-    md = open(os.path.join(out, "report.md")).read() if os.path.isfile(os.path.join(out, "report.md")) else ""
-    page = open(os.path.join(out, "index.html")).read() if os.path.isfile(os.path.join(out, "index.html")) else ""
+    md = read_text(os.path.join(out, "report.md"))
+    page = read_text(os.path.join(out, "index.html"))
     return out, md, page
 
 

@@ -20,6 +20,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 import tap
 from tap import check
+from fixtures import md_table
 
 try:
     from PIL import Image
@@ -41,21 +42,6 @@ def run(*args, cwd=ROOT, preexec=None, timeout=120):
 
 def close(a, b, rel=1e-6, abs_=1e-9):
     return a is not None and b is not None and abs(a - b) <= abs_ + rel * max(abs(a), abs(b))
-
-
-def md_table(md, header):
-    """Rows (lists of cells) of the first Markdown table whose header starts with @header
-    (the cells as written, "metric | target | P(met)")."""
-    lines = md.splitlines()
-    for i, line in enumerate(lines):
-        if line.startswith("| " + header + " |"):
-            rows = []
-            for row in lines[i + 2:]:
-                if not row.startswith("|"):
-                    break
-                rows.append([c.strip() for c in row.strip("|").split(" | ")])
-            return rows
-    return []
 
 
 def num(cell):

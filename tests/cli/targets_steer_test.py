@@ -17,13 +17,14 @@ import cmath
 import json
 import math
 import os
-import shlex
-import subprocess
 import sys
 import tempfile
 
+import tap
+from tap import check
+from fixtures import read_text, write
+
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 G = 9.80665
 DEG_PER_G = 180.0 / math.pi * G
 
@@ -48,25 +49,8 @@ steering:
 """
 
 
-def kcs_command(*args):
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-
-
 def run(*args):
-    p = subprocess.run(kcs_command(*args), cwd=ROOT, capture_output=True, text=True,
-                       stdin=subprocess.DEVNULL, timeout=300)
-    return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
-
-
-def write(d, name, text):
-    path = os.path.join(d, name)
-    with open(path, "w") as f:
-        f.write(text)
-    return path
+    return tap.run(KCS, *args, cwd=ROOT)
 
 
 def spec_json(d, name, design, targets, free="vehicle.mass: {min: 900 kg, max: 1100 kg}"):
@@ -229,7 +213,7 @@ def test_report_words(d):
               "  - {metric: yaw_rate_phase_lag_deg, at_frequency: 1 Hz, max: 60 deg}\n" % nonlin)
     rc, out, err = run("report", p, "-o", os.path.join(d, "rep"))
     md = os.path.join(d, "rep", "report.md")
-    text = open(md).read() if os.path.exists(md) else ""
+    text = read_text(md)
     check("report: limit_axle as words, the phase lag's frequency in the at column",
           rc == 0 and "| metric | at (ay, speed, frequency) | target |" in text
           and "| `limit_axle` | 100 km/h | front (plough) | front | front | 0.5 | pass |" in text
@@ -279,12 +263,7 @@ def main():
         test_limit_axle_word(d)
         test_report_words(d)
         test_sensitivity_none(d)
-    print("1..%d" % len(results))
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        if not ok and detail:
-            for line in str(detail).splitlines():
-                print("# " + line)
+    tap.emit(max_lines=1000)
     return 0
 
 

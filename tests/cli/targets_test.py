@@ -10,12 +10,11 @@
 # usage: targets_test.py KCSTEER SOURCE_ROOT       (TAP output)
 import json
 import os
-import shlex
-import subprocess
 import sys
 import tempfile
 import tap
 from tap import check
+from fixtures import read_text, write
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 
@@ -31,21 +30,8 @@ def cf_for_k(k):
     return M * B / (L * (k + M * A / (L * CR)))
 
 
-def kcs_command(*args):
-    return shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-
-
 def run(*args):
-    p = subprocess.run(kcs_command(*args), cwd=ROOT, capture_output=True, text=True,
-                       stdin=subprocess.DEVNULL, timeout=300)
-    return p.returncode, p.stdout, p.stderr
-
-
-def spec(d, name, text):
-    path = os.path.join(d, name)
-    with open(path, "w") as f:
-        f.write(text)
-    return path
+    return tap.run(KCS, *args, cwd=ROOT)
 
 
 def target(doc, metric):
@@ -55,7 +41,7 @@ def target(doc, metric):
 def test_ucrit_understeer(d):
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
     for objective in ("least_change", "weighted_errors"):
-        p = spec(d, "ucrit-%s.yaml" % objective,
+        p = write(d, "ucrit-%s.yaml" % objective,
                  "design: %s\nobjective: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
                  "targets:\n  - {metric: critical_speed_mps, min: 60 m/s}\n" % (sedan, objective))
         rc, out, err = run("optimise", p)
@@ -71,7 +57,7 @@ def test_ucrit_understeer(d):
               t.get("achieved", 0) is None and t.get("achieved_reason") == "none: understeer"
               and t.get("met") is True and t.get("wanted") == ">= 60 m/s", (rc, err, t))
     # Near neutral steer: Ucrit >= 2000 m/s is K >= -L/2000^2, met by every understeering car.
-    p = spec(d, "ucrit-2000.yaml",
+    p = write(d, "ucrit-2000.yaml",
              "design: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
              "targets:\n  - {metric: critical_speed_mps, min: 2000 m/s}\n" % sedan)
     rc, out, err = run("optimise", p)
@@ -81,7 +67,7 @@ def test_ucrit_understeer(d):
 def test_new_metrics(d):
     """Budget row, LLTD, rate distribution and limit targets, values by hand or by identity."""
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
-    p = spec(d, "row.yaml",
+    p = write(d, "row.yaml",
              "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\ntargets:\n"
              "  - {metric: budget_front_roll_steer_deg_per_g, max: 0.3 deg/g}\n"
              "  - {metric: budget_rear_roll_steer_share_pct, max: 50 %%}\n" % sedan)
@@ -94,7 +80,7 @@ def test_new_metrics(d):
     check("budget row target: base = 0.04 x roll gradient", rc == 0 and t.get("base") is not None
           and abs(t["base"] - 0.04 * kp) < 1e-9, (rc, err, t, kp))
     nonlin = os.path.join(ROOT, "designs", "sedan-nonlinear.yaml")
-    p = spec(d, "lim.yaml",
+    p = write(d, "lim.yaml",
              "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\ntargets:\n"
              "  - {metric: limit_ay_g, at_speed: 100 km/h, min: 0.85 g}\n"
              "  - {metric: limit_axle, value: 0, tolerance: 0.5}\n"
@@ -116,12 +102,12 @@ def test_new_metrics(d):
 
 def test_report_table(d):
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
-    p = spec(d, "rep.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
+    p = write(d, "rep.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
              "targets:\n  - {metric: critical_speed_mps, min: 60 m/s}\n"
              "  - {metric: characteristic_speed_mps, at_ay: 0.1 g, min: 70 km/h, max: 95 km/h}\n" % sedan)
     rc, out, err = run("report", p, "-o", os.path.join(d, "rep"))
     md = os.path.join(d, "rep", "report.md")
-    text = open(md).read() if os.path.exists(md) else ""
+    text = read_text(md)
     check("report: the targets table shows the conditions and the units as written",
           rc == 0 and "| metric | at (ay, speed, frequency) | target |" in text
           and "| `critical_speed_mps` | 0 g, 100 km/h | >= 60 m/s | none: understeer | none: understeer | unbounded | pass |" in text
@@ -140,7 +126,7 @@ def test_oversteer_moved(d):
     over = os.path.join(ROOT, "designs", "arbitrary-oversteer.yaml")
     free = "free:\n  front.axle_cornering_stiffness: {min: 30 kN/rad, max: 53 kN/rad}\n"
     # Ucrit >= 216 km/h = 60 m/s: the constraint is active, K = -L/60^2.
-    p = spec(d, "over-ucrit.yaml", "design: %s\n%stargets:\n"
+    p = write(d, "over-ucrit.yaml", "design: %s\n%stargets:\n"
              "  - {metric: critical_speed_mps, min: 216 km/h}\n" % (over, free))
     rc, out, err = run("optimise", p, "--format", "json")
     want = cf_for_k(-L / 60.0 ** 2)  # 48451 N/rad
@@ -158,7 +144,7 @@ def test_oversteer_moved(d):
           "146.51 km/h" in line and " 216 km/h" in line and "0 g, 100 km/h" in line, line)
 
     # From the other side of neutral steer: Uchar <= 30 m/s is K >= L/30^2 > 0.
-    p = spec(d, "over-uchar.yaml", "design: %s\n%stargets:\n"
+    p = write(d, "over-uchar.yaml", "design: %s\n%stargets:\n"
              "  - {metric: characteristic_speed_mps, max: 30 m/s}\n" % (over, free))
     rc, out, err = run("optimise", p, "--format", "json")
     want = cf_for_k(L / 30.0 ** 2)  # 35477 N/rad
@@ -170,7 +156,7 @@ def test_oversteer_moved(d):
           t.get("base", 0) is None and t.get("base_reason") == "none: oversteer", t)
 
     # weighted_errors, Ucrit >= 300 m/s met: a result line and exit 0.
-    p = spec(d, "over-weighted.yaml", "design: %s\nobjective: weighted_errors\n%stargets:\n"
+    p = write(d, "over-weighted.yaml", "design: %s\nobjective: weighted_errors\n%stargets:\n"
              "  - {metric: critical_speed_mps, min: 300 m/s}\n" % (over, free))
     rc, out, err = run("optimise", p)
     check("weighted_errors with a met Ucrit target: result printed, exit 0",
@@ -179,7 +165,7 @@ def test_oversteer_moved(d):
 
 def test_explore_all_understeer(d):
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
-    p = spec(d, "ex.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\n"
+    p = write(d, "ex.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\n"
              "targets:\n  - {metric: critical_speed_mps, min: 60 m/s}\n" % sedan)
     summ = os.path.join(d, "summary.json")
     rc, out, err = run("explore", p, "--samples", "64", "--method", "sobol", "-o",
@@ -194,7 +180,7 @@ def test_explore_all_understeer(d):
 def test_conflict_writes_compromise(d):
     out_path = os.path.join(d, "compromise.yaml")
     rc, out, err = run("optimise", "specs/sedan-infeasible.yaml", "-o", out_path)
-    text = open(out_path).read() if os.path.exists(out_path) else ""
+    text = read_text(out_path)
     head = "".join(l for l in text.splitlines(True) if l.startswith("#"))
     check("conflicting targets: exit 3 and the compromise written",
           rc == 3 and text and "best compromise (does NOT meet every target) written to" in err,
@@ -232,7 +218,7 @@ def test_splice(d):
           round(cf_of(cr)) == 49153 and round(cr / 1000, 3) == 53.715, (cf_of(cr), cr))
     out = os.path.join(d, "car-out.yaml")
     rc, _, err = run("optimise", "tests/data/splice/car-spec.yaml", "-o", out)
-    got = open(out).read() if os.path.exists(out) else ""
+    got = read_text(out)
     want = open(os.path.join(ROOT, "tests", "data", "splice", "car-expected.yaml")).read()
     check("splice: the whole output file equals tests/data/splice/car-expected.yaml",
           rc == 0 and got == want, (rc, err, got))
@@ -258,7 +244,7 @@ def test_buildable(d):
         ("values: [49 kN/rad, 50 kN/rad]", 3, "49 kN/rad", False, (60.0 - ucrit(49e3)) * 3.6),
     )
     for k, (grid, status, value, met, margin_kmh) in enumerate(cases):
-        p = spec(d, "grid%d.yaml" % k, "design: %s\nfree:\n  front.axle_cornering_stiffness: "
+        p = write(d, "grid%d.yaml" % k, "design: %s\nfree:\n  front.axle_cornering_stiffness: "
                  "{min: 30 kN/rad, max: 53 kN/rad, %s}\ntargets:\n"
                  "  - {metric: critical_speed_mps, min: 216 km/h}\n" % (over, grid))
         out_path = os.path.join(d, "grid%d-out.yaml" % k)
@@ -275,7 +261,7 @@ def test_buildable(d):
         kn = float(value.split()[0])
         check("%s json: rounded x and met" % grid,
               r.get("met") is met and abs(r.get("x", [0])[0] - kn * 1000) < 1e-6, r)
-        text = open(out_path).read() if os.path.exists(out_path) else ""
+        text = read_text(out_path)
         check("%s: the written design holds the grid value" % grid,
               "axle_cornering_stiffness: %g kN/rad" % kn in text and
               (met or "does NOT meet every target" in text), text[:900])

@@ -12,13 +12,14 @@
 import json
 import math
 import os
-import shlex
-import subprocess
 import sys
 import tempfile
 
+import tap
+from tap import check
+from fixtures import write
+
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 RP, AP = 0.048 / (2 * math.pi), 804e-6
 C = RP * AP
 K0 = 0.4e6 / 4.0
@@ -31,21 +32,7 @@ def k_for(g, g0):
 
 
 def run(*args):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [KCS, *args]
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL,
-                       timeout=600)
-    return p.returncode, p.stdout, p.stderr
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
-
-
-def write(d, name, text):
-    path = os.path.join(d, name)
-    with open(path, "w") as f:
-        f.write(text)
-    return path
+    return tap.run(KCS, *args, cwd=ROOT, timeout=600)
 
 
 def spec_text(targets):
@@ -149,12 +136,7 @@ def main():
         test_write_back(d, g0)
         test_family(d)
         test_front(d, g0)
-    print("1..%d" % len(results))
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-        if not ok and detail:
-            for line in str(detail).splitlines()[:30]:
-                print("# " + line)
+    tap.emit(max_lines=30)
     return 0
 
 

@@ -1,0 +1,39 @@
+"""Files the tests in tests/cli write and read: inputs written into a temporary folder, the
+text of an output that may be missing, the rows of a Markdown table in a report.
+
+    from fixtures import write, read_text, md_table
+    spec = write(d, "s.yaml", "design: ...")     # the path written
+    rows = md_table(read_text(md), "metric")     # [] when the file or the table is absent
+"""
+import os
+
+
+def write(d, name, text):
+    """Write @p text to @p d / @p name; the path."""
+    path = os.path.join(d, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def read_text(path):
+    """The text of the file at @p path, or "" when there is none (an output not written)."""
+    if not os.path.isfile(path):
+        return ""
+    with open(path) as f:
+        return f.read()
+
+
+def md_table(md, header):
+    """Rows (lists of cells) of the first Markdown table whose header starts with @p header
+    (the cells as written, "metric | target | P(met)")."""
+    lines = md.splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("| " + header + " |"):
+            rows = []
+            for row in lines[i + 2:]:
+                if not row.startswith("|"):
+                    break
+                rows.append([c.strip() for c in row.strip("|").split(" | ")])
+            return rows
+    return []
