@@ -102,30 +102,31 @@ def test_every_bad_spec_gives_the_diagnostics_of_check_spec(monkeypatch):
     assert not wrong, "\n".join(wrong)
 
 
-def test_ctrl_c_stops_a_long_explore():
-    """SIGINT during 1e6 Monte Carlo samples (several seconds): the library's stop flag ends
-    the run and KeyboardInterrupt is raised; SIGINT is Python's again afterwards."""
-    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+def interrupted_after(delay, study, *args, **kwargs):
+    """SIGINT to this process @p delay s into study(*args, **kwargs): KeyboardInterrupt is
+    raised, and SIGINT is Python's again afterwards."""
+    timer = threading.Timer(delay, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            kcsteer.explore(os.path.join(ROOT, "specs", "sedan-tolerance.yaml"), samples=1_000_000)
+            study(*args, **kwargs)
     finally:
         timer.cancel()
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_ctrl_c_stops_a_long_explore():
+    """SIGINT during 1e6 Monte Carlo samples (several seconds): the library's stop flag ends
+    the run and KeyboardInterrupt is raised; SIGINT is Python's again afterwards."""
+    interrupted_after(0.3, kcsteer.explore, os.path.join(ROOT, "specs", "sedan-tolerance.yaml"),
+                      samples=1_000_000)
 
 
 def test_ctrl_c_stops_a_long_optimise():
     """SIGINT during a 2000-start optimisation (about a minute): the solver's stop pointer
     ends it after the current iteration, and KeyboardInterrupt is raised, no partial result."""
-    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            kcsteer.optimise(os.path.join(ROOT, "specs", "sedan-targets.yaml"), starts=2000)
-    finally:
-        timer.cancel()
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    interrupted_after(0.5, kcsteer.optimise, os.path.join(ROOT, "specs", "sedan-targets.yaml"),
+                      starts=2000)
     # The next run is whole again.
     assert kcsteer.optimise(os.path.join(ROOT, "specs", "sedan-targets.yaml")).met
 

@@ -41,18 +41,15 @@ def test_ranges():
     """Each range rule: exit 2 and the exact message with its reason."""
     sedan = "designs/sedan.yaml"
     cases = [
-        (("oncentre", sedan, "--frequency", "1e-12"),
-         f"kcsteer oncentre: --frequency 1e-12: must be between 0.01 and 10 Hz ({FREQ_WHY})\n"),
-        (("oncentre", sedan, "--frequency", "1e-6"),
-         f"kcsteer oncentre: --frequency 1e-6: must be between 0.01 and 10 Hz ({FREQ_WHY})\n"),
-        (("oncentre", sedan, "--frequency", "20"),
-         f"kcsteer oncentre: --frequency 20: must be between 0.01 and 10 Hz ({FREQ_WHY})\n"),
-        (("oncentre", sedan, "--speed", "0.5m/s"),
-         "kcsteer oncentre: --speed 0.5m/s: must be between 1 and 100 m/s (on-centre feel is a "
-         "road-speed test; slower, the weave is too stiff to integrate)\n"),
-        (("oncentre", sedan, "--speed", "400km/h"),
-         "kcsteer oncentre: --speed 400km/h: must be between 1 and 100 m/s (on-centre feel is a "
-         "road-speed test; slower, the weave is too stiff to integrate)\n"),
+        (("oncentre", sedan, "--frequency", f),
+         f"kcsteer oncentre: --frequency {f}: must be between 0.01 and 10 Hz ({FREQ_WHY})\n")
+        for f in ("1e-12", "1e-6", "20")
+    ] + [
+        (("oncentre", sedan, "--speed", u),
+         f"kcsteer oncentre: --speed {u}: must be between 1 and 100 m/s (on-centre feel is a "
+         "road-speed test; slower, the weave is too stiff to integrate)\n")
+        for u in ("0.5m/s", "400km/h")
+    ] + [
         (("oncentre", sedan, "--peak-ay", "2"),
          "kcsteer oncentre: --peak-ay 2: must be between 0.01 and 1 g (on-centre is the linear "
          "range; no tyre holds more than 1 g)\n"),

@@ -37,3 +37,10 @@ def md_table(md, header):
                 rows.append([c.strip() for c in row.strip("|").split(" | ")])
             return rows
     return []
+
+
+def report_md(run, spec, out_dir):
+    """`kcsteer report SPEC -o OUT_DIR` through the test's @p run: (exit status, stderr, the
+    text of OUT_DIR/report.md or "")."""
+    rc, _, err = run("report", spec, "-o", out_dir)
+    return rc, err, read_text(os.path.join(out_dir, "report.md"))

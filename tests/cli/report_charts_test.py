@@ -101,6 +101,13 @@ def stroked(root, colour):
                and el.get("stroke-width") == "2" and (el.get("points") or el.get("d")))
 
 
+def report(d, what, *args):
+    """`kcsteer report ARGS -o D`, checked as "WHAT report exits 0"; 1 when it did."""
+    rc, _, err = run("report", *args, "-o", d)
+    check(f"{what} report exits 0", rc == 0, err)
+    return rc == 0
+
+
 def test_compare(tmp):
     d = os.path.join(tmp, "cmp")
     names = ["sedan", "sedan-nonlinear", "buick-1949"]
@@ -150,9 +157,7 @@ def test_compare(tmp):
 
 def test_spec_overlay(tmp):
     d = os.path.join(tmp, "spec")
-    rc, _, err = run("report", "specs/sedan-targets.yaml", "-o", d)
-    check("spec report exits 0", rc == 0, err)
-    if rc != 0:
+    if not report(d, "spec", "specs/sedan-targets.yaml"):
         return d
     for fig in ("k-vs-ay", "torque-vs-ay", "handling-diagram", "yaw-gain", "bode-yaw-gain", "step",
                 "weave-torque-swa"):
@@ -175,9 +180,7 @@ def test_spec_overlay(tmp):
 def test_new_charts(tmp):
     """A design report's charts against the commands that compute the same quantities."""
     d = os.path.join(tmp, "sedan")
-    rc, _, err = run("report", "designs/sedan.yaml", "-o", d)
-    check("sedan report exits 0", rc == 0, err)
-    if rc != 0:
+    if not report(d, "sedan", "designs/sedan.yaml"):
         return d
     sw = cli_json("sweep", "designs/sedan.yaml", "--format", "json").get("points", [])
     check("`kcsteer sweep` gives the constant-radius points", len(sw) > 50, len(sw))
@@ -413,8 +416,7 @@ def main():
         sedan_dir = test_new_charts(tmp)
         test_relative_paths(sedan_dir)
         nl = os.path.join(tmp, "nl")
-        rc, _, err = run("report", "designs/sedan-nonlinear.yaml", "-o", nl)
-        check("sedan-nonlinear report exits 0", rc == 0, err)
+        report(nl, "sedan-nonlinear", "designs/sedan-nonlinear.yaml")
         test_overlaps(tmp, [("sedan", sedan_dir), ("sedan-nonlinear", nl), ("sedan-targets", spec_dir),
                             ("--compare", cmp_dir)])
     return 1 if tap.emit() else 0

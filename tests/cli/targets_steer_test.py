@@ -22,7 +22,7 @@ import tempfile
 
 import tap
 from tap import check
-from fixtures import read_text, write
+from fixtures import report_md, write
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 G = 9.80665
@@ -211,9 +211,7 @@ def test_report_words(d):
     p = write(d, "rep.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0 %%, max: 8 %%}\n"
               "targets:\n  - {metric: limit_axle, value: plough}\n"
               "  - {metric: yaw_rate_phase_lag_deg, at_frequency: 1 Hz, max: 60 deg}\n" % nonlin)
-    rc, out, err = run("report", p, "-o", os.path.join(d, "rep"))
-    md = os.path.join(d, "rep", "report.md")
-    text = read_text(md)
+    rc, err, text = report_md(run, p, os.path.join(d, "rep"))
     check("report: limit_axle as words, the phase lag's frequency in the at column",
           rc == 0 and "| metric | at (ay, speed, frequency) | target |" in text
           and "| `limit_axle` | 100 km/h | front (plough) | front | front | 0.5 | pass |" in text
