@@ -466,18 +466,25 @@ static void test_step_limit(void)
     kcs_oncentre_result_free(r);
 }
 
+/* The compliant design with a 1e20 N rack friction through the weave under @p o: it must
+ * stop short (KCS_ENOCONVERGE). */
+static void stiff_weave(kcs_oncentre_result *r, const kcs_oncentre_opts *o, kcs_error *e)
+{
+    kcs_vehicle v = compliant_vehicle();
+    v.steering.rack_friction_n = 1e20;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, o, e), KCS_ENOCONVERGE, e);
+}
+
 /* An absurd rack friction makes the weave stiff beyond any step (the friction force
  * swings by 2e20 N within the tanh's smoothing): the step collapses at once and the
  * default least step, 1e-9 of the 5 s period, ends the run instead of hours of work. */
 static void test_min_step(void)
 {
-    kcs_vehicle v = compliant_vehicle();
-    v.steering.rack_friction_n = 1e20;
     kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENOCONVERGE, &e);
+    stiff_weave(r, NULL, &e);
     CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
     CHECK(strstr(e.message, " s of 15 s: its step fell below 5e-09 s (the steering makes it "
                             "too stiff to integrate; check its frictions and stiffnesses)"));
@@ -489,14 +496,12 @@ static void test_min_step(void)
 /* Without a least step the same weave is held by its evaluation budget instead. */
 static void test_huge_friction(void)
 {
-    kcs_vehicle v = compliant_vehicle();
-    v.steering.rack_friction_n = 1e20;
     kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
-    kcs_oncentre_opts o = {.min_step_s = 1e-300};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
+    const kcs_oncentre_opts o = {.min_step_s = 1e-300};
+    stiff_weave(r, &o, &e);
     CHECK(summ(r)->max_evaluations > 20000 && summ(r)->rhs_evaluations == summ(r)->max_evaluations);
     char want[128];
     snprintf(want, sizeof want, "it needs more than %zu evaluations", summ(r)->max_evaluations);

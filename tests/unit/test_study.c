@@ -96,14 +96,25 @@ static void check_point(kcs_spec_evaluator *ev, const kcs_spec *s, const double 
     free(v);
 }
 
+/* SPEC parsed into *@p s and its evaluator; NULL (a failed check) when either fails. */
+static kcs_spec_evaluator *evaluator(kcs_spec **s, kcs_error *e)
+{
+    kcs_spec_evaluator *ev = NULL;
+    *s = parse(SPEC);
+    if (*s)
+        CHECK_OK(kcs_spec_evaluator_new(&ev, *s, NULL, e), e);
+    return ev;
+}
+
 static void test_against_metric_eval(void)
 {
-    kcs_spec *s = parse(SPEC);
-    if (!s)
-        return;
-    kcs_spec_evaluator *ev;
+    kcs_spec *s;
     kcs_error e;
-    CHECK_OK(kcs_spec_evaluator_new(&ev, s, NULL, &e), &e);
+    kcs_spec_evaluator *ev = evaluator(&s, &e);
+    if (!ev) {
+        kcs_spec_free(s);
+        return;
+    }
     const double pts[][2] = {{0.55, 0.04}, {0.65, 0.02}, {0.45, 0.07}, {0.55, 0.04}};
     for (size_t k = 0; k < 4; k++)
         check_point(ev, s, pts[k]);
@@ -114,12 +125,13 @@ static void test_against_metric_eval(void)
 /* The CG height feeds the roll solve: the roll gradient follows it, by hand. */
 static void test_roll_by_hand(void)
 {
-    kcs_spec *s = parse(SPEC);
-    if (!s)
-        return;
-    kcs_spec_evaluator *ev;
+    kcs_spec *s;
     kcs_error e;
-    CHECK_OK(kcs_spec_evaluator_new(&ev, s, NULL, &e), &e);
+    kcs_spec_evaluator *ev = evaluator(&s, &e);
+    if (!ev) {
+        kcs_spec_free(s);
+        return;
+    }
     const double L = 2.775, a = 1.050, b = L - a;
     const double axis = (b * 0.070 + a * 0.110) / L;
     const double K = 2150.0 / DEG, m = 1600.0;
@@ -140,12 +152,13 @@ static void test_roll_by_hand(void)
  * message, in the spec's order, is the error. */
 static void test_roll_over(void)
 {
-    kcs_spec *s = parse(SPEC);
-    if (!s)
-        return;
-    kcs_spec_evaluator *ev;
+    kcs_spec *s;
     kcs_error e;
-    CHECK_OK(kcs_spec_evaluator_new(&ev, s, NULL, &e), &e);
+    kcs_spec_evaluator *ev = evaluator(&s, &e);
+    if (!ev) {
+        kcs_spec_free(s);
+        return;
+    }
     const double x[2] = {9.0, 0.04};
     double val[KCS_SPEC_MAX_TARGETS];
     int st[KCS_SPEC_MAX_TARGETS];
