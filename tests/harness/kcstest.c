@@ -106,6 +106,20 @@ int kcst_run(const kcst_case *cases)
     return 0;
 }
 
+void kcst_show_diags(const kcs_diag_list *dl)
+{
+    for (size_t i = 0; i < dl->count; i++) {
+        char buf[1024];
+        kcs_error_format(&dl->items[i], buf, sizeof buf);
+        for (char *c = buf; *c; c++)
+            if (*c == '\n')
+                *c = '|';
+        kcst_note("  finding %zu: %s", i, buf);
+    }
+    if (dl->dropped)
+        kcst_note("  (%zu dropped)", dl->dropped);
+}
+
 /* The path of @p rel under the source root, in @p buf. */
 static const char *source_path(char *buf, size_t size, const char *rel)
 {

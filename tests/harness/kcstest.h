@@ -33,6 +33,9 @@ void kcst_check_str(const char *got, const char *want, const char *file, int lin
 /** Print a TAP diagnostic line ("# ..."). */
 void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/** Print the findings of @p dl as TAP comments, one line each (newlines as '|'). */
+void kcst_show_diags(const kcs_diag_list *dl);
+
 /** Load a bundled file by its path from the source root ($KCS_SOURCE_ROOT, else ../..);
  *  NULL (noted) on failure. Free with kcs_design_free() / kcs_spec_free(). */
 kcs_design *kcst_load_design(const char *rel);

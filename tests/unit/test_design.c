@@ -60,21 +60,6 @@ static void find_loc(const char *buf, const char *needle, int nth, size_t *line,
     *col = (size_t)(p - bol) + 1;
 }
 
-/* Print the findings as TAP comments, one line each. */
-static void show(const kcs_diag_list *dl)
-{
-    for (size_t i = 0; i < dl->count; i++) {
-        char buf[1024];
-        kcs_error_format(&dl->items[i], buf, sizeof buf);
-        for (char *c = buf; *c; c++)
-            if (*c == '\n')
-                *c = '|';
-        kcst_note("  finding %zu: %s", i, buf);
-    }
-    if (dl->dropped)
-        kcst_note("  (%zu dropped)", dl->dropped);
-}
-
 /* The findings are in file order: line, then column. */
 static int sorted(const kcs_diag_list *dl)
 {
@@ -98,7 +83,7 @@ static kcs_design *parse_ok_at(const char *yaml, const char *file, int line)
     kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, "kcs_design_parse");
     kcst_check(dl.count == 0 && dl.dropped == 0, file, line, "no findings on success");
     if (rc != KCS_OK) {
-        show(&dl);
+        kcst_show_diags(&dl);
         kcst_check(d == NULL, file, line, "*out is NULL on failure");
         kcs_diag_dispose(&dl);
         return NULL;
@@ -118,7 +103,7 @@ static void parse_fail_at(const char *yaml, int want, kcs_diag_list *dl, const c
     int rc = kcs_design_parse(&d, yaml, strlen(yaml), NAME, dl);
     kcst_check_status(rc, want, dl->count ? &dl->items[0] : NULL, file, line, "kcs_design_parse");
     if (rc != want)
-        show(dl);
+        kcst_show_diags(dl);
     kcst_check(d == NULL, file, line, "*out is NULL on failure");
     if (d && d != (kcs_design *)(void *)&sentinel)
         kcs_design_free(d);
@@ -818,7 +803,7 @@ static void test_bundled_designs(void)
         kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__,
                           de->d_name);
         if (rc != KCS_OK) {
-            show(&dl);
+            kcst_show_diags(&dl);
             kcs_diag_dispose(&dl);
             continue;
         }
@@ -1085,7 +1070,7 @@ static void test_diag_sorted(void)
     kcs_diag_list dl;
     kcs_diag_init(&dl);
     parse_fail(yaml, KCS_ESCHEMA, &dl);
-    show(&dl);
+    kcst_show_diags(&dl);
     size_t lv, cv, lr, cr, ls, cs, lb, cb;
     find_loc(yaml, "vehicle", 0, &lv, &cv);
     find_loc(yaml, "50 %", 0, &lr, &cr);

@@ -38,18 +38,6 @@
 /* ------------------------------------------------------------------------------------------ */
 /* Helpers. */
 
-static void show(const kcs_diag_list *dl)
-{
-    for (size_t i = 0; i < dl->count; i++) {
-        char buf[1024];
-        kcs_error_format(&dl->items[i], buf, sizeof buf);
-        for (char *c = buf; *c; c++)
-            if (*c == '\n')
-                *c = '|';
-        kcst_note("  finding %zu: %s", i, buf);
-    }
-}
-
 /* The text as TAP comments, for a failing case. */
 static void show_text(const char *text)
 {
@@ -93,7 +81,7 @@ static kcs_design *reparse_at(const char *text, const char *file, int line)
     kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, "reload");
     kcst_check(dl.count == 0 && dl.dropped == 0, file, line, "the written design has no finding");
     if (rc != KCS_OK) {
-        show(&dl);
+        kcst_show_diags(&dl);
         show_text(text);
         kcs_diag_dispose(&dl);
         return NULL;

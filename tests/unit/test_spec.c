@@ -41,18 +41,6 @@ static int source_path(char *buf, size_t size, const char *rel)
     return 1;
 }
 
-static void show(const kcs_diag_list *d)
-{
-    for (size_t i = 0; i < d->count; i++) {
-        char buf[1024];
-        kcs_error_format(&d->items[i], buf, sizeof buf);
-        for (char *c = buf; *c; c++)
-            if (*c == '\n')
-                *c = '|';
-        kcst_note("  finding %zu: %s", i, buf);
-    }
-}
-
 static const kcs_spec_param *param(const kcs_spec *s, const char *path)
 {
     for (size_t i = 0; i < s->n_free; i++)
@@ -93,7 +81,7 @@ static void expect_one(const char *yaml, int code, const char *text, size_t line
     if (dl.count != 1 || !strstr(dl.items[0].message, text) || dl.items[0].where.line != line ||
         dl.items[0].where.column != col) {
         kcst_note("expected '%s' at %zu:%zu", text, line, col);
-        show(&dl);
+        kcst_show_diags(&dl);
     }
     kcs_spec_free(s);
 }
@@ -108,7 +96,7 @@ static void test_bundled(void)
     kcs_spec *s = NULL;
     kcs_diag_clear(&dl);
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
-    show(&dl);
+    kcst_show_diags(&dl);
     if (!s)
         return;
     CHECK(s->n_free >= 8);
@@ -227,7 +215,7 @@ static void test_units_and_defaults(void)
                    "  - {metric: yaw_natural_frequency_hz, at_speed: 27.78 m/s, max: 1.5}\n"
                    "  - {metric: characteristic_speed_mps, max: 90 km/h, weight: 0.5}\n"),
              dl.count ? &dl.items[0] : NULL);
-    show(&dl);
+    kcst_show_diags(&dl);
     if (!s)
         return;
     CHECK(s->objective == KCS_SPEC_LEAST_CHANGE);
@@ -297,7 +285,7 @@ static void test_design_diagnostics(void)
     kcs_spec *s = NULL;
     CHECK(parse(&s, "targets: []\ndesign: ../data/bad/unknown-key-suggestion.yaml\n" FREE1) ==
           KCS_ESCHEMA);
-    show(&dl);
+    kcst_show_diags(&dl);
     CHECK(dl.count == 3);
     if (dl.count == 3) {
         CHECK(strstr(dl.items[0].message, "no targets") && dl.items[0].where.line == 1);
