@@ -128,6 +128,17 @@ static const char *source_path(char *buf, size_t size, const char *rel)
     return buf;
 }
 
+int kcst_source_path(char *buf, size_t size, const char *rel)
+{
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    if (!root) {
+        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
+        return 0;
+    }
+    snprintf(buf, size, "%s/%s", root, rel);
+    return 1;
+}
+
 /* 1 when @p rc is KCS_OK; else notes the file that did not load. */
 static int loaded(int rc, const char *path)
 {

@@ -36,6 +36,9 @@ void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /** Print the findings of @p dl as TAP comments, one line each (newlines as '|'). */
 void kcst_show_diags(const kcs_diag_list *dl);
 
+/** @p rel under $KCS_SOURCE_ROOT into @p buf: 1, or 0 (noted: the case is skipped) when the
+ *  variable is not set. */
+int kcst_source_path(char *buf, size_t size, const char *rel);
 /** Load a bundled file by its path from the source root ($KCS_SOURCE_ROOT, else ../..);
  *  NULL (noted) on failure. Free with kcs_design_free() / kcs_spec_free(). */
 kcs_design *kcst_load_design(const char *rel);

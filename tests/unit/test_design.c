@@ -767,21 +767,10 @@ static void test_roll(void)
 /* ------------------------------------------------------------------------------------------ */
 /* 3. Bundled designs and kcs_vehicle_validate. */
 
-static int source_path(char *buf, size_t size, const char *rel)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    if (!root) {
-        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
-        return 0;
-    }
-    snprintf(buf, size, "%s/%s", root, rel);
-    return 1;
-}
-
 static void test_bundled_designs(void)
 {
     char dir[1024];
-    if (!source_path(dir, sizeof dir, "designs"))
+    if (!kcst_source_path(dir, sizeof dir, "designs"))
         return;
     DIR *dp = opendir(dir);
     CHECK(dp != NULL);
@@ -900,7 +889,7 @@ static void c_dist_15(kcs_vehicle *v)
 static void test_validate_corruptions(void)
 {
     char path[1024];
-    if (!source_path(path, sizeof path, "designs/sedan.yaml"))
+    if (!kcst_source_path(path, sizeof path, "designs/sedan.yaml"))
         return;
     kcs_diag_list dl;
     kcs_diag_init(&dl);
@@ -1463,7 +1452,7 @@ static void test_schema_table(void)
 
     char path[1024];
     char *doc = NULL;
-    if (source_path(path, sizeof path, "docs/design-format.md")) {
+    if (kcst_source_path(path, sizeof path, "docs/design-format.md")) {
         doc = read_file(path);
         CHECK(doc != NULL);
     }

@@ -30,17 +30,6 @@
  * (kcs_diag_clear keeps its storage), disposed once in main(). */
 static kcs_diag_list dl;
 
-static int source_path(char *buf, size_t size, const char *rel)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    if (!root) {
-        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
-        return 0;
-    }
-    snprintf(buf, size, "%s/%s", root, rel);
-    return 1;
-}
-
 static const kcs_spec_param *param(const kcs_spec *s, const char *path)
 {
     for (size_t i = 0; i < s->n_free; i++)
@@ -91,7 +80,7 @@ static void expect_one(const char *yaml, int code, const char *text, size_t line
 static void test_bundled(void)
 {
     char path[4096];
-    if (!source_path(path, sizeof path, "specs/sedan-targets.yaml"))
+    if (!kcst_source_path(path, sizeof path, "specs/sedan-targets.yaml"))
         return;
     kcs_spec *s = NULL;
     kcs_diag_clear(&dl);
@@ -106,7 +95,7 @@ static void test_bundled(void)
     CHECK_STR(s->name, "Sedan understeer and on-centre targets");
     /* The design path is resolved against specs/ and "specs/.." folded. */
     char want[4096];
-    source_path(want, sizeof want, "designs/sedan.yaml");
+    kcst_source_path(want, sizeof want, "designs/sedan.yaml");
     CHECK_STR(s->design_path, want);
     CHECK_STR(kcs_design_path(s->base), want);
 
@@ -185,7 +174,7 @@ static void test_bundled(void)
     }
     kcs_spec_free(s);
 
-    source_path(path, sizeof path, "specs/sedan-infeasible.yaml");
+    kcst_source_path(path, sizeof path, "specs/sedan-infeasible.yaml");
     kcs_diag_clear(&dl);
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
     if (!s)
