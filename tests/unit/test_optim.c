@@ -241,6 +241,23 @@ static void capture(void *cookie, const char *text)
     strncat(c->text, text, sizeof c->text - strlen(c->text) - 1);
 }
 
+/* kcs_optim_nlp_run() with stderr sent to a new file made from the template @p path; the
+ * file stays open in *@p fd (for the caller to read and close) and on disk at @p path. */
+static int run_to_file(kcs_optim_result *r, int *fd, char *path, const kcs_optim_nlp *p,
+                       const kcs_optim_options *o, kcs_error *err)
+{
+    *fd = mkstemp(path);
+    CHECK(*fd >= 0);
+    fflush(stderr);
+    const int saved = dup(2);
+    dup2(*fd, 2);
+    const int rc = kcs_optim_nlp_run(r, p, o, err);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    return rc;
+}
+
 /* Max-iteration stop: not a success, the last iterate kept for diagnosis; the progress
  * lines (one per iteration, 0..max_iter) go to the messenger, here to stderr. */
 static void test_max_iter_and_progress(void)
@@ -251,17 +268,10 @@ static void test_max_iter_and_progress(void)
     o.progress = 1;
     o.message = (kcs_messenger){to_stderr, NULL};
     char path[] = "optim-progress-XXXXXX";
-    const int fd = mkstemp(path);
-    CHECK(fd >= 0);
-    fflush(stderr);
-    const int saved = dup(2);
-    dup2(fd, 2);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
-    const int rc = kcs_optim_nlp_run(&r, &p, &o, &err);
-    fflush(stderr);
-    dup2(saved, 2);
-    close(saved);
+    int fd;
+    const int rc = run_to_file(&r, &fd, path, &p, &o, &err);
     close(fd);
     CHECK_STATUS(rc, KCS_ENOCONVERGE, &err);
     CHECK(r.status == KCS_ENOCONVERGE);
@@ -293,17 +303,10 @@ static void test_messenger(void)
     o.max_iter = 3;
     o.progress = 1;
     char path[] = "optim-quiet-XXXXXX";
-    const int fd = mkstemp(path);
-    CHECK(fd >= 0);
-    fflush(stderr);
-    const int saved = dup(2);
-    dup2(fd, 2);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
-    int rc = kcs_optim_nlp_run(&r, &p, &o, &err);
-    fflush(stderr);
-    dup2(saved, 2);
-    close(saved);
+    int fd;
+    int rc = run_to_file(&r, &fd, path, &p, &o, &err);
     CHECK(lseek(fd, 0, SEEK_END) == 0);
     close(fd);
     unlink(path);
