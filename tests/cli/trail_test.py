@@ -21,19 +21,17 @@ On tests/data/tyre/sedan-mf.yaml (manual steering, no assist) at every sweep poi
 import json
 import math
 import os
-import shlex
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tap  # noqa: E402
 import tyre_test as mfpy  # noqa: E402  the independent MF equations
 
-RESULTS = []
 G = 9.80665
 
 
 def ok(cond, name, diag=""):
-    RESULTS.append((bool(cond), name, diag))
+    tap.check(name, cond, diag)
 
 
 def close(got, want, rel, floor):
@@ -53,10 +51,9 @@ def zero_trail(t, fz):
 
 
 def run_json(exe, root, *args):
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [exe, *args, "--format", "json"]
-    r = subprocess.run(cmd, cwd=root, stdin=subprocess.DEVNULL, capture_output=True, timeout=120)
-    ok(r.returncode == 0, " ".join(args[:2]) + " runs", r.stderr.decode())
-    return json.loads(r.stdout) if r.returncode == 0 else None
+    rc, out, err = tap.run(exe, *args, "--format", "json", cwd=root, timeout=120)
+    ok(rc == 0, " ".join(args[:2]) + " runs", err)
+    return json.loads(out) if rc == 0 else None
 
 
 def steering_check(exe, root):
@@ -95,11 +92,10 @@ def main():
     fzf0, fzr0 = 0.5 * m * G * b / L, 0.5 * m * G * a / L
     pf, pr = zero_trail(front, fzf0), zero_trail(rear, fzr0)
     Ff = m * (b + pr) / (L + pr - pf)
-    cmd = shlex.split(os.environ.get("KCS_WRAP", "")) + [
-        exe, "sweep", "tests/data/tyre/sedan-mf.yaml", "--step", "0.05", "--format", "json"]
-    r = subprocess.run(cmd, cwd=root, stdin=subprocess.DEVNULL, capture_output=True, timeout=120)
-    ok(r.returncode == 0, "sweep runs", r.stderr.decode())
-    d = json.loads(r.stdout) if r.returncode == 0 else {"points": [], "summary": {}}
+    rc, out, err = tap.run(exe, "sweep", "tests/data/tyre/sedan-mf.yaml", "--step", "0.05",
+                           "--format", "json", cwd=root, timeout=120)
+    ok(rc == 0, "sweep runs", err)
+    d = json.loads(out) if rc == 0 else {"points": [], "summary": {}}
     pts = d["points"]
     ok(len(pts) >= 10, "the sweep has points to the limit (%d)" % len(pts))
     bad_t, bad_kc = [], []
@@ -135,12 +131,7 @@ def main():
         ok(kmax < len(tq) - 1 and ay[kmax] < lim, "the peak torque (%.2f N*m at %.2f g) comes "
            "before the limit (%.4f g)" % (tq[kmax], ay[kmax], lim))
     steering_check(exe, root)
-    print("1..%d" % len(RESULTS))
-    for n, (good, name, diag) in enumerate(RESULTS, 1):
-        print("%s %d - %s" % ("ok" if good else "not ok", n, name))
-        if not good and diag:
-            for line in diag.splitlines():
-                print("# " + line)
+    tap.emit(max_lines=1000)
     return 0
 
 

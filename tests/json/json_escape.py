@@ -6,15 +6,15 @@
 # layouts are the documented ones; numbers that are not finite are null and -0 is 0.
 # usage: json_escape.py JSON_DUMP        (TAP output)
 import json
+import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cli"))
+import tap  # noqa: E402  the TAP points of tests/cli
+from tap import check  # noqa: E402
+
 DUMP = sys.argv[1]
-results = []
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 STRINGS = [
@@ -72,10 +72,5 @@ if docs:
           nums == [0.1, 0, 1e300, 1.23456789012e14, 0.333333333333, None, None, None]
           and str(nums[1]) == "0", repr(nums))
 
-print("1..%d" % len(results))
-for i, (name, ok, detail) in enumerate(results, 1):
-    print("%s %d - %s" % ("ok" if ok else "not ok", i, name))
-    if not ok and detail:
-        for line in detail.splitlines():
-            print("# " + line)
+tap.emit(max_lines=1000)
 sys.exit(0)
