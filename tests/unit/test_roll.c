@@ -29,6 +29,15 @@ static kcs_vehicle base(void)
     return v;
 }
 
+/* base() with the axles' roll stiffnesses given in N*m/deg. */
+static kcs_vehicle base_with_roll(double front_nm_per_deg, double rear_nm_per_deg)
+{
+    kcs_vehicle v = base();
+    v.front.roll_stiffness_nm_per_rad = front_nm_per_deg / DEG;
+    v.rear.roll_stiffness_nm_per_rad = rear_nm_per_deg / DEG;
+    return v;
+}
+
 /* Springs: each wheel moves t/2 phi, the spring MR t/2 phi; the force at the wheel is
  * k MR^2 (t/2 phi) and the two wheels' forces make a couple of arm t. Bar: the ends
  * rotate MR (t/2 phi)/lever each, in opposite senses, so the twist is MR t phi/lever;
@@ -78,9 +87,7 @@ static void test_springs_and_bars(void)
 
 static void test_gradient_and_transfer(void)
 {
-    kcs_vehicle v = base();
-    v.front.roll_stiffness_nm_per_rad = 1287.3 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 771.9 / DEG;
+    kcs_vehicle v = base_with_roll(1287.3, 771.9);
     kcs_roll_props rp;
     kcs_error e;
     CHECK_OK(kcs_roll_compute(&rp, &v, &e), &e);
@@ -142,9 +149,7 @@ static void test_given_equals_built(void)
 
 static void test_roll_over(void)
 {
-    kcs_vehicle v = base();
-    v.front.roll_stiffness_nm_per_rad = 40.0 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 30.0 / DEG;
+    kcs_vehicle v = base_with_roll(40.0, 30.0);
     kcs_roll_props rp;
     kcs_error e;
     CHECK_STATUS(kcs_roll_compute(&rp, &v, &e), KCS_ERANGE, &e);
