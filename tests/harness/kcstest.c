@@ -9,6 +9,9 @@
 #include "kcstest.h"
 
 static int case_failed;
+/* Checks made so far: with KCST_COUNT_CHECKS set, each case's count is noted, so a
+ * refactoring of the tests can show it kept every check. */
+static unsigned long n_checks;
 
 void kcst_note(const char *fmt, ...)
 {
@@ -22,6 +25,7 @@ void kcst_note(const char *fmt, ...)
 
 void kcst_check(int ok, const char *file, int line, const char *what)
 {
+    n_checks++;
     if (!ok) {
         case_failed = 1;
         printf("# %s:%d: check failed: %s\n", file, line, what);
@@ -31,6 +35,7 @@ void kcst_check(int ok, const char *file, int line, const char *what)
 void kcst_check_rel(double got, double want, double epsrel, const char *file, int line,
                     const char *what)
 {
+    n_checks++;
     int ok;
     if (isnan(want))
         ok = isnan(got);
@@ -48,6 +53,7 @@ void kcst_check_rel(double got, double want, double epsrel, const char *file, in
 void kcst_check_abs(double got, double want, double epsabs, const char *file, int line,
                     const char *what)
 {
+    n_checks++;
     int ok = isfinite(got) && fabs(got - want) <= epsabs;
     if (!ok) {
         case_failed = 1;
@@ -59,6 +65,7 @@ void kcst_check_abs(double got, double want, double epsabs, const char *file, in
 void kcst_check_status(int got, int want, const kcs_error *err, const char *file, int line,
                        const char *what)
 {
+    n_checks++;
     if (got != want) {
         char buf[1024] = "";
         if (err && got != KCS_OK)
@@ -72,6 +79,7 @@ void kcst_check_status(int got, int want, const kcs_error *err, const char *file
 void kcst_check_str(const char *got, const char *want, const char *file, int line,
                     const char *what)
 {
+    n_checks++;
     if (!got || strcmp(got, want) != 0) {
         case_failed = 1;
         printf("# %s:%d: %s =\n#   \"%s\"\n# want\n#   \"%s\"\n", file, line, what,
@@ -85,13 +93,31 @@ int kcst_run(const kcst_case *cases)
     while (cases[n].name)
         n++;
     printf("1..%zu\n", n);
+    const int count = getenv("KCST_COUNT_CHECKS") != NULL;
     for (size_t i = 0; i < n; i++) {
         case_failed = 0;
+        n_checks = 0;
         cases[i].fn();
+        if (count)
+            printf("# %lu checks\n", n_checks);
         printf("%s %zu - %s\n", case_failed ? "not ok" : "ok", i + 1, cases[i].name);
         fflush(stdout);
     }
     return 0;
+}
+
+void kcst_show_diags(const kcs_diag_list *dl)
+{
+    for (size_t i = 0; i < dl->count; i++) {
+        char buf[1024];
+        kcs_error_format(&dl->items[i], buf, sizeof buf);
+        for (char *c = buf; *c; c++)
+            if (*c == '\n')
+                *c = '|';
+        kcst_note("  finding %zu: %s", i, buf);
+    }
+    if (dl->dropped)
+        kcst_note("  (%zu dropped)", dl->dropped);
 }
 
 /* The path of @p rel under the source root, in @p buf. */
@@ -100,6 +126,17 @@ static const char *source_path(char *buf, size_t size, const char *rel)
     const char *root = getenv("KCS_SOURCE_ROOT");
     snprintf(buf, size, "%s/%s", root ? root : "../..", rel);
     return buf;
+}
+
+int kcst_source_path(char *buf, size_t size, const char *rel)
+{
+    const char *root = getenv("KCS_SOURCE_ROOT");
+    if (!root) {
+        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
+        return 0;
+    }
+    snprintf(buf, size, "%s/%s", root, rel);
+    return 1;
 }
 
 /* 1 when @p rc is KCS_OK; else notes the file that did not load. */
@@ -126,14 +163,124 @@ kcs_spec *kcst_load_spec(const char *rel)
     return s;
 }
 
-kcs_vehicle kcst_buick(void)
+#define KCST_PI 3.14159265358979323846
+#define DEG (KCST_PI / 180.0)
+#define KCST_G 9.80665
+
+kcs_vehicle kcst_chassis(const double mass_kg, const double yaw_inertia_kgm2, const double a_m,
+                         const double b_m, const double cg_height_m)
 {
     kcs_vehicle v;
     memset(&v, 0, sizeof v);
-    v.mass_kg = 2045.0;
-    v.yaw_inertia_kgm2 = 5428.0;
-    v.a_m = 1.488;
-    v.b_m = 1.712;
+    v.mass_kg = mass_kg;
+    v.yaw_inertia_kgm2 = yaw_inertia_kgm2;
+    v.a_m = a_m;
+    v.b_m = b_m;
+    v.cg_height_m = cg_height_m;
+    v.roll.gradient_rad_per_mps2 = -1.0; /* derive from the roll stiffnesses */
+    v.roll.stiffness_distribution_front = -1.0;
+    return v;
+}
+
+/* An axle of the sedan, from engineering units: roll stiffness in N*m/deg, c1 in 1/deg, c2
+ * in 1/(deg N), compliances in deg/kN and deg/(100 N*m). */
+static kcs_axle sedan_axle(const double track_m, const double rc_m, const double roll_nm_deg,
+                           const double c1, const double c2, const double trail_m,
+                           const double roll_steer, const double roll_camber, const double lfs,
+                           const double lfc, const double ats, const double atc)
+{
+    kcs_axle a;
+    memset(&a, 0, sizeof a);
+    a.track_m = track_m;
+    a.roll_centre_height_m = rc_m;
+    a.roll_stiffness_nm_per_rad = roll_nm_deg / DEG;
+    a.stiffness_model = KCS_STIFFNESS_COEFF;
+    a.cornering_c1_per_rad = c1 / DEG;
+    a.cornering_c2_per_rad_n = c2 / DEG;
+    a.pneumatic_trail_m = trail_m;
+    a.roll_steer = roll_steer;
+    a.roll_camber = roll_camber;
+    a.lateral_force_steer_rad_per_n = lfs * DEG / 1000.0;
+    a.lateral_force_camber_rad_per_n = lfc * DEG / 1000.0;
+    a.aligning_torque_steer_rad_per_nm = ats * DEG / 100.0;
+    a.aligning_torque_camber_rad_per_nm = atc * DEG / 100.0;
+    return a;
+}
+
+void kcst_sedan_valve(kcs_curve *c)
+{
+    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
+    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
+    c->n = 7;
+    for (int i = 0; i < 7; i++) {
+        c->x[i] = t[i];
+        c->y[i] = p[i] * 1e6;
+    }
+}
+
+/* The sedan: "high-entropy" values (so a swapped or dropped term shows), set in SI as the
+ * loader would; the unit tests' hand derivations use these numbers. */
+kcs_vehicle kcst_sedan(void)
+{
+    kcs_vehicle v = kcst_chassis(1587.3, 2611.9, 1.0731, 1.6842, 0.5437);
+    v.front = sedan_axle(1.5619, 0.0713, 1323.7, 0.2713, -1.137e-5, 0.0271, 0.0417, 0.8312,
+                         0.0337, 0.2417, 0.2683, 0.0471);
+    v.front.camber_model = KCS_CAMBER_COEFF;
+    v.front.camber_coefficient_per_rad = 0.0117 / DEG;
+    v.rear = sedan_axle(1.5583, 0.1137, 781.3, 0.2789, -1.213e-5, 0.0243, -0.0483, 0.6117,
+                        -0.0231, 0.1913, 0.0817, 0.0291);
+    v.rear.camber_model = KCS_CAMBER_TYRE;
+    v.rear.camber_stiffness_n_per_rad = 43.7 / DEG;
+    kcs_steering *s = &v.steering;
+    s->ratio = 15.37;
+    s->caster_trail_m = 0.0213;
+    s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
+    s->rack_gain_m_per_rad = 0.0487 / (2.0 * KCST_PI);
+    s->rack_piston_area_m2 = 797e-6;
+    kcst_sedan_valve(&s->valve_curve);
+    kcs_curve_prepare(&s->valve_curve);
+    return v;
+}
+
+/* A plain vehicle: axle stiffnesses, no trails, no K&C, rigid steering; roll given. */
+kcs_vehicle kcst_plain(void)
+{
+    kcs_vehicle v = kcst_chassis(1493.7, 2417.3, 1.1273, 1.5819, 0.5317);
+    v.roll.gradient_rad_per_mps2 = 3.71 * DEG / KCST_G;
+    v.roll.stiffness_distribution_front = 0.6137;
+    v.front.track_m = 1.5531;
+    v.rear.track_m = 1.5467;
+    v.front.roll_centre_height_m = 0.0617;
+    v.rear.roll_centre_height_m = 0.1043;
+    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
+    v.front.axle_cornering_stiffness_n_per_rad = 101300.0;
+    v.rear.axle_cornering_stiffness_n_per_rad = 93700.0;
+    v.steering.ratio = 15.7;
+    return v;
+}
+
+/* Magic Formula with C(Fz) = c1 Fz and load-independent mu: both wheels have the same B,
+ * peak at the same slip, so the axle gives exactly mu (Fz_outer + Fz_inner) = mu m_i g. */
+kcs_vehicle kcst_mf_plain(double mu_f, double mu_r)
+{
+    kcs_vehicle v = kcst_plain();
+    v.cg_height_m = 0.43;
+    v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
+    v.front.cornering_c1_per_rad = 0.2391 / DEG;
+    v.rear.cornering_c1_per_rad = 0.2573 / DEG;
+    kcs_magic_formula mf = {1, mu_f, 0.0, 0.0, 1.37, -0.31};
+    v.front.magic_formula = mf;
+    mf.peak_friction = mu_r;
+    mf.shape = 1.29;
+    mf.curvature = 0.27;
+    v.rear.magic_formula = mf;
+    return v;
+}
+
+kcs_vehicle kcst_buick(void)
+{
+    kcs_vehicle v = kcst_chassis(2045.0, 5428.0, 1.488, 1.712, 0.0);
     v.roll.gradient_rad_per_mps2 = 0.0;
     v.roll.stiffness_distribution_front = 0.5;
     v.front.stiffness_model = KCS_STIFFNESS_AXLE;

@@ -33,12 +33,34 @@ void kcst_check_str(const char *got, const char *want, const char *file, int lin
 /** Print a TAP diagnostic line ("# ..."). */
 void kcst_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/** Print the findings of @p dl as TAP comments, one line each (newlines as '|'). */
+void kcst_show_diags(const kcs_diag_list *dl);
+
+/** @p rel under $KCS_SOURCE_ROOT into @p buf: 1, or 0 (noted: the case is skipped) when the
+ *  variable is not set. */
+int kcst_source_path(char *buf, size_t size, const char *rel);
 /** Load a bundled file by its path from the source root ($KCS_SOURCE_ROOT, else ../..);
  *  NULL (noted) on failure. Free with kcs_design_free() / kcs_spec_free(). */
 kcs_design *kcst_load_design(const char *rel);
+/** A vehicle with only its mass, yaw inertia, axle distances and CG height set (SI); the
+ *  roll gradient and distribution are -1 (derived from the roll stiffnesses), all else 0. */
+kcs_vehicle kcst_chassis(double mass_kg, double yaw_inertia_kgm2, double a_m, double b_m,
+                         double cg_height_m);
 /** The 1949 Buick of the handling acceptance tables, the 2-DOF parameters only. */
 kcs_vehicle kcst_buick(void);
 kcs_spec *kcst_load_spec(const char *rel);
+/** The sedan of the budget, sweep, steering and metric tests: every K&C term, load-sensitive
+ *  tyres (front camber by coefficient, rear per tyre), assisted steering with a 7-point
+ *  valve curve (0..6 N*m -> 0..8.6 MPa); the roll gradient and distribution derived. */
+kcs_vehicle kcst_sedan(void);
+/** A plain vehicle: axle stiffnesses (101300 and 93700 N/rad), no trails, no K&C, rigid
+ *  steering, ratio 15.7; roll gradient 3.71 deg/g, distribution 0.6137. */
+kcs_vehicle kcst_plain(void);
+/** kcst_plain() on Magic-Formula tyres, C = c1 Fz and load-independent peak friction
+ *  @p mu_f, @p mu_r (so the limit ay is min(mu_f, mu_r) g); CG 0.43 m high. */
+kcs_vehicle kcst_mf_plain(double mu_f, double mu_r);
+/** The sedan's valve curve (0..6 N*m -> 0..8.6 MPa, 7 points) into @p c, not prepared. */
+void kcst_sedan_valve(kcs_curve *c);
 
 /** Load a bundled design into @p d and its vehicle into @p v, or end the test case. */
 #define LOAD_OR_RETURN(d, v, rel)          \

@@ -34,13 +34,7 @@
  * (then the tyre force is the 2-DOF axle force, so the folded 2-DOF is exact). */
 static kcs_vehicle linear_vehicle(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1587.3;
-    v.yaw_inertia_kgm2 = 2611.9;
-    v.a_m = 1.0731;
-    v.b_m = 1.6842;
-    v.cg_height_m = 0.5437;
+    kcs_vehicle v = kcst_chassis(1587.3, 2611.9, 1.0731, 1.6842, 0.5437);
     v.roll.gradient_rad_per_mps2 = 0.0;
     v.roll.stiffness_distribution_front = 0.5;
     v.front.stiffness_model = KCS_STIFFNESS_AXLE;
@@ -77,13 +71,7 @@ static kcs_vehicle assisted_vehicle(void)
     s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
     s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
     s->rack_piston_area_m2 = 797e-6;
-    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
-    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
-    s->valve_curve.n = 7;
-    for (int i = 0; i < 7; i++) {
-        s->valve_curve.x[i] = t[i];
-        s->valve_curve.y[i] = p[i] * 1e6;
-    }
+    kcst_sedan_valve(&s->valve_curve);
     kcs_curve_prepare_odd(&s->valve_curve); /* as the loader prepares a valve curve */
     return v;
 }
@@ -478,18 +466,25 @@ static void test_step_limit(void)
     kcs_oncentre_result_free(r);
 }
 
+/* The compliant design with a 1e20 N rack friction through the weave under @p o: it must
+ * stop short (KCS_ENOCONVERGE). */
+static void stiff_weave(kcs_oncentre_result *r, const kcs_oncentre_opts *o, kcs_error *e)
+{
+    kcs_vehicle v = compliant_vehicle();
+    v.steering.rack_friction_n = 1e20;
+    CHECK_STATUS(kcs_oncentre_compute(r, &v, o, e), KCS_ENOCONVERGE, e);
+}
+
 /* An absurd rack friction makes the weave stiff beyond any step (the friction force
  * swings by 2e20 N within the tanh's smoothing): the step collapses at once and the
  * default least step, 1e-9 of the 5 s period, ends the run instead of hours of work. */
 static void test_min_step(void)
 {
-    kcs_vehicle v = compliant_vehicle();
-    v.steering.rack_friction_n = 1e20;
     kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENOCONVERGE, &e);
+    stiff_weave(r, NULL, &e);
     CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
     CHECK(strstr(e.message, " s of 15 s: its step fell below 5e-09 s (the steering makes it "
                             "too stiff to integrate; check its frictions and stiffnesses)"));
@@ -501,14 +496,12 @@ static void test_min_step(void)
 /* Without a least step the same weave is held by its evaluation budget instead. */
 static void test_huge_friction(void)
 {
-    kcs_vehicle v = compliant_vehicle();
-    v.steering.rack_friction_n = 1e20;
     kcs_oncentre_result *r = kcs_oncentre_result_new();
     kcs_error e;
     if (!r)
         return;
-    kcs_oncentre_opts o = {.min_step_s = 1e-300};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
+    const kcs_oncentre_opts o = {.min_step_s = 1e-300};
+    stiff_weave(r, &o, &e);
     CHECK(summ(r)->max_evaluations > 20000 && summ(r)->rhs_evaluations == summ(r)->max_evaluations);
     char want[128];
     snprintf(want, sizeof want, "it needs more than %zu evaluations", summ(r)->max_evaluations);

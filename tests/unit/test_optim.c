@@ -182,17 +182,26 @@ static int rb_grad(const double *x, double *d, void *payload)
 static const double rb_lb[2] = {-HUGE_VAL, -HUGE_VAL}, rb_ub[2] = {HUGE_VAL, HUGE_VAL};
 static const double rb_x0[2] = {-1.2, 1.0};
 
-static kcs_optim_nlp rosenbrock(void)
+/* An n-variable problem in the box [lb, ub] from x0, objective f (gradient g, or NULL for
+ * finite differences), no constraints. */
+static kcs_optim_nlp box_nlp(size_t n, const double *lb, const double *ub, const double *x0,
+                             int (*f)(const double *, double *, void *),
+                             int (*g)(const double *, double *, void *))
 {
     kcs_optim_nlp p;
     memset(&p, 0, sizeof p);
-    p.n = 2;
-    p.x_lower = rb_lb;
-    p.x_upper = rb_ub;
-    p.x_start = rb_x0;
-    p.cb.f = rb_f;
-    p.cb.grad_f = rb_grad;
+    p.n = n;
+    p.x_lower = lb;
+    p.x_upper = ub;
+    p.x_start = x0;
+    p.cb.f = f;
+    p.cb.grad_f = g;
     return p;
+}
+
+static kcs_optim_nlp rosenbrock(void)
+{
+    return box_nlp(2, rb_lb, rb_ub, rb_x0, rb_f, rb_grad);
 }
 
 static void test_rosenbrock(void)
@@ -232,6 +241,23 @@ static void capture(void *cookie, const char *text)
     strncat(c->text, text, sizeof c->text - strlen(c->text) - 1);
 }
 
+/* kcs_optim_nlp_run() with stderr sent to a new file made from the template @p path; the
+ * file stays open in *@p fd (for the caller to read and close) and on disk at @p path. */
+static int run_to_file(kcs_optim_result *r, int *fd, char *path, const kcs_optim_nlp *p,
+                       const kcs_optim_options *o, kcs_error *err)
+{
+    *fd = mkstemp(path);
+    CHECK(*fd >= 0);
+    fflush(stderr);
+    const int saved = dup(2);
+    dup2(*fd, 2);
+    const int rc = kcs_optim_nlp_run(r, p, o, err);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    return rc;
+}
+
 /* Max-iteration stop: not a success, the last iterate kept for diagnosis; the progress
  * lines (one per iteration, 0..max_iter) go to the messenger, here to stderr. */
 static void test_max_iter_and_progress(void)
@@ -242,17 +268,10 @@ static void test_max_iter_and_progress(void)
     o.progress = 1;
     o.message = (kcs_messenger){to_stderr, NULL};
     char path[] = "optim-progress-XXXXXX";
-    const int fd = mkstemp(path);
-    CHECK(fd >= 0);
-    fflush(stderr);
-    const int saved = dup(2);
-    dup2(fd, 2);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
-    const int rc = kcs_optim_nlp_run(&r, &p, &o, &err);
-    fflush(stderr);
-    dup2(saved, 2);
-    close(saved);
+    int fd;
+    const int rc = run_to_file(&r, &fd, path, &p, &o, &err);
     close(fd);
     CHECK_STATUS(rc, KCS_ENOCONVERGE, &err);
     CHECK(r.status == KCS_ENOCONVERGE);
@@ -284,17 +303,10 @@ static void test_messenger(void)
     o.max_iter = 3;
     o.progress = 1;
     char path[] = "optim-quiet-XXXXXX";
-    const int fd = mkstemp(path);
-    CHECK(fd >= 0);
-    fflush(stderr);
-    const int saved = dup(2);
-    dup2(fd, 2);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
-    int rc = kcs_optim_nlp_run(&r, &p, &o, &err);
-    fflush(stderr);
-    dup2(saved, 2);
-    close(saved);
+    int fd;
+    int rc = run_to_file(&r, &fd, path, &p, &o, &err);
     CHECK(lseek(fd, 0, SEEK_END) == 0);
     close(fd);
     unlink(path);
@@ -341,14 +353,7 @@ static int bq_grad(const double *x, double *d, void *payload)
 
 static void bq_run(int scale)
 {
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 2;
-    p.x_lower = bq_lb;
-    p.x_upper = bq_ub;
-    p.x_start = bq_x0;
-    p.cb.f = bq_f;
-    p.cb.grad_f = bq_grad;
+    kcs_optim_nlp p = box_nlp(2, bq_lb, bq_ub, bq_x0, bq_f, bq_grad);
     kcs_optim_options o = KCS_OPTIM_OPTIONS_INIT;
     o.scale_bounds = scale;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
@@ -397,16 +402,10 @@ static void test_infeasible(void)
 {
     static const double lb[2] = {0, 0}, ub[2] = {1, 1}, x0[2] = {0.5, 0.5};
     static const double gl[1] = {3}, gu[1] = {HUGE_VAL};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 2;
+    kcs_optim_nlp p = box_nlp(2, lb, ub, x0, inf_f, NULL);
     p.m = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
     p.g_lower = gl;
     p.g_upper = gu;
-    p.cb.f = inf_f;
     p.cb.g = inf_g;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
@@ -492,22 +491,24 @@ static int wall_grad(const double *x, double *d, void *payload)
     return KCS_OK;
 }
 
+/* Minimise the one-variable @p f (gradient @p g, or NULL) from @p x0 with no bounds into
+ * @p r, which must succeed; noted under @p label. */
+static void run_free_1d(kcs_optim_result *r, double x0, int (*f)(const double *, double *, void *),
+                        int (*g)(const double *, double *, void *), const char *label)
+{
+    static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL};
+    const double start[1] = {x0};
+    const kcs_optim_nlp p = box_nlp(1, lb, ub, start, f, g);
+    kcs_error err;
+    CHECK_OK(kcs_optim_nlp_run(r, &p, NULL, &err), &err);
+    kcst_note("%s: %zu failed evaluations, %zu iterations", label, r->eval_failures,
+              r->iterations);
+}
+
 static void test_nan_recovered(void)
 {
-    static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL}, x0[1] = {-3.7};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
-    p.cb.f = wall_f;
-    p.cb.grad_f = wall_grad;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
-    kcs_error err;
-    CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
-    kcst_note("recovered: %zu failed evaluations, %zu iterations", r.eval_failures,
-              r.iterations);
+    run_free_1d(&r, -3.7, wall_f, wall_grad, "recovered");
     if (r.x)
         CHECK_ABS(r.x[0], 1.9, 1e-7);
     kcs_optim_result_dispose(&r);
@@ -526,18 +527,8 @@ static int edge_f(const double *x, double *obj, void *payload)
 
 static void test_fd_edge(void)
 {
-    static const double lb[1] = {-HUGE_VAL}, ub[1] = {HUGE_VAL}, x0[1] = {-0.37};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
-    p.cb.f = edge_f;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
-    kcs_error err;
-    CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);
-    kcst_note("edge: %zu failed evaluations, %zu iterations", r.eval_failures, r.iterations);
+    run_free_1d(&r, -0.37, edge_f, NULL, "edge");
     CHECK(r.eval_failures > 0); /* the central step did cross the edge */
     if (r.x)
         CHECK_ABS(r.x[0], 0.999998, 1e-8);
@@ -560,15 +551,9 @@ static int wide_f(const double *x, double *obj, void *payload)
 static void test_x_scale(void)
 {
     static const double lb[1] = {1e4}, ub[1] = {1e15}, x0[1] = {53000.0}, sc[1] = {5.3e4};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 1;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
+    kcs_optim_nlp p = box_nlp(1, lb, ub, x0, wide_f, NULL);
     p.x_typical = x0;
     p.x_scale = sc;
-    p.cb.f = wide_f;
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error err;
     CHECK_OK(kcs_optim_nlp_run(&r, &p, NULL, &err), &err);

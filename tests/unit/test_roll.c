@@ -19,21 +19,22 @@
 
 static kcs_vehicle base(void)
 {
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1612.7;
-    v.yaw_inertia_kgm2 = 2703.1;
-    v.a_m = 1.0813;
-    v.b_m = 1.7022;
-    v.cg_height_m = 0.5571;
-    v.roll.gradient_rad_per_mps2 = -1.0;
-    v.roll.stiffness_distribution_front = -1.0;
+    kcs_vehicle v = kcst_chassis(1612.7, 2703.1, 1.0813, 1.7022, 0.5571);
     v.front.track_m = 1.5731;
     v.rear.track_m = 1.5492;
     v.front.roll_centre_height_m = 0.0617;
     v.rear.roll_centre_height_m = -0.0213; /* below ground: valid */
     v.front.axle_cornering_stiffness_n_per_rad = 160000.0;
     v.rear.axle_cornering_stiffness_n_per_rad = 150000.0;
+    return v;
+}
+
+/* base() with the axles' roll stiffnesses given in N*m/deg. */
+static kcs_vehicle base_with_roll(double front_nm_per_deg, double rear_nm_per_deg)
+{
+    kcs_vehicle v = base();
+    v.front.roll_stiffness_nm_per_rad = front_nm_per_deg / DEG;
+    v.rear.roll_stiffness_nm_per_rad = rear_nm_per_deg / DEG;
     return v;
 }
 
@@ -86,9 +87,7 @@ static void test_springs_and_bars(void)
 
 static void test_gradient_and_transfer(void)
 {
-    kcs_vehicle v = base();
-    v.front.roll_stiffness_nm_per_rad = 1287.3 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 771.9 / DEG;
+    kcs_vehicle v = base_with_roll(1287.3, 771.9);
     kcs_roll_props rp;
     kcs_error e;
     CHECK_OK(kcs_roll_compute(&rp, &v, &e), &e);
@@ -150,9 +149,7 @@ static void test_given_equals_built(void)
 
 static void test_roll_over(void)
 {
-    kcs_vehicle v = base();
-    v.front.roll_stiffness_nm_per_rad = 40.0 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 30.0 / DEG;
+    kcs_vehicle v = base_with_roll(40.0, 30.0);
     kcs_roll_props rp;
     kcs_error e;
     CHECK_STATUS(kcs_roll_compute(&rp, &v, &e), KCS_ERANGE, &e);

@@ -30,29 +30,6 @@
  * (kcs_diag_clear keeps its storage), disposed once in main(). */
 static kcs_diag_list dl;
 
-static int source_path(char *buf, size_t size, const char *rel)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    if (!root) {
-        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
-        return 0;
-    }
-    snprintf(buf, size, "%s/%s", root, rel);
-    return 1;
-}
-
-static void show(const kcs_diag_list *d)
-{
-    for (size_t i = 0; i < d->count; i++) {
-        char buf[1024];
-        kcs_error_format(&d->items[i], buf, sizeof buf);
-        for (char *c = buf; *c; c++)
-            if (*c == '\n')
-                *c = '|';
-        kcst_note("  finding %zu: %s", i, buf);
-    }
-}
-
 static const kcs_spec_param *param(const kcs_spec *s, const char *path)
 {
     for (size_t i = 0; i < s->n_free; i++)
@@ -93,7 +70,7 @@ static void expect_one(const char *yaml, int code, const char *text, size_t line
     if (dl.count != 1 || !strstr(dl.items[0].message, text) || dl.items[0].where.line != line ||
         dl.items[0].where.column != col) {
         kcst_note("expected '%s' at %zu:%zu", text, line, col);
-        show(&dl);
+        kcst_show_diags(&dl);
     }
     kcs_spec_free(s);
 }
@@ -103,12 +80,12 @@ static void expect_one(const char *yaml, int code, const char *text, size_t line
 static void test_bundled(void)
 {
     char path[4096];
-    if (!source_path(path, sizeof path, "specs/sedan-targets.yaml"))
+    if (!kcst_source_path(path, sizeof path, "specs/sedan-targets.yaml"))
         return;
     kcs_spec *s = NULL;
     kcs_diag_clear(&dl);
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
-    show(&dl);
+    kcst_show_diags(&dl);
     if (!s)
         return;
     CHECK(s->n_free >= 8);
@@ -118,7 +95,7 @@ static void test_bundled(void)
     CHECK_STR(s->name, "Sedan understeer and on-centre targets");
     /* The design path is resolved against specs/ and "specs/.." folded. */
     char want[4096];
-    source_path(want, sizeof want, "designs/sedan.yaml");
+    kcst_source_path(want, sizeof want, "designs/sedan.yaml");
     CHECK_STR(s->design_path, want);
     CHECK_STR(kcs_design_path(s->base), want);
 
@@ -197,7 +174,7 @@ static void test_bundled(void)
     }
     kcs_spec_free(s);
 
-    source_path(path, sizeof path, "specs/sedan-infeasible.yaml");
+    kcst_source_path(path, sizeof path, "specs/sedan-infeasible.yaml");
     kcs_diag_clear(&dl);
     CHECK_OK(kcs_spec_load_file(&s, path, &dl), dl.count ? &dl.items[0] : NULL);
     if (!s)
@@ -227,7 +204,7 @@ static void test_units_and_defaults(void)
                    "  - {metric: yaw_natural_frequency_hz, at_speed: 27.78 m/s, max: 1.5}\n"
                    "  - {metric: characteristic_speed_mps, max: 90 km/h, weight: 0.5}\n"),
              dl.count ? &dl.items[0] : NULL);
-    show(&dl);
+    kcst_show_diags(&dl);
     if (!s)
         return;
     CHECK(s->objective == KCS_SPEC_LEAST_CHANGE);
@@ -297,7 +274,7 @@ static void test_design_diagnostics(void)
     kcs_spec *s = NULL;
     CHECK(parse(&s, "targets: []\ndesign: ../data/bad/unknown-key-suggestion.yaml\n" FREE1) ==
           KCS_ESCHEMA);
-    show(&dl);
+    kcst_show_diags(&dl);
     CHECK(dl.count == 3);
     if (dl.count == 3) {
         CHECK(strstr(dl.items[0].message, "no targets") && dl.items[0].where.line == 1);

@@ -26,89 +26,7 @@
 
 static kcs_sweep_point pts[NPTS];
 
-/* The sedan-like vehicle of test_budget.c: every K&C term, load-sensitive tyres, assist. */
-static kcs_vehicle full_vehicle(void)
-{
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1587.3;
-    v.yaw_inertia_kgm2 = 2611.9;
-    v.a_m = 1.0731;
-    v.b_m = 1.6842;
-    v.cg_height_m = 0.5437;
-    v.roll.gradient_rad_per_mps2 = -1.0;
-    v.roll.stiffness_distribution_front = -1.0;
-    kcs_axle *f = &v.front, *r = &v.rear;
-    f->track_m = 1.5619;
-    f->roll_centre_height_m = 0.0713;
-    f->roll_stiffness_nm_per_rad = 1323.7 / DEG;
-    f->stiffness_model = KCS_STIFFNESS_COEFF;
-    f->cornering_c1_per_rad = 0.2713 / DEG;
-    f->cornering_c2_per_rad_n = -1.137e-5 / DEG;
-    f->camber_model = KCS_CAMBER_COEFF;
-    f->camber_coefficient_per_rad = 0.0117 / DEG;
-    f->pneumatic_trail_m = 0.0271;
-    f->roll_steer = 0.0417;
-    f->roll_camber = 0.8312;
-    f->lateral_force_steer_rad_per_n = 0.0337 * DEG / 1000.0;
-    f->lateral_force_camber_rad_per_n = 0.2417 * DEG / 1000.0;
-    f->aligning_torque_steer_rad_per_nm = 0.2683 * DEG / 100.0;
-    f->aligning_torque_camber_rad_per_nm = 0.0471 * DEG / 100.0;
-    r->track_m = 1.5583;
-    r->roll_centre_height_m = 0.1137;
-    r->roll_stiffness_nm_per_rad = 781.3 / DEG;
-    r->stiffness_model = KCS_STIFFNESS_COEFF;
-    r->cornering_c1_per_rad = 0.2789 / DEG;
-    r->cornering_c2_per_rad_n = -1.213e-5 / DEG;
-    r->camber_model = KCS_CAMBER_TYRE;
-    r->camber_stiffness_n_per_rad = 43.7 / DEG;
-    r->pneumatic_trail_m = 0.0243;
-    r->roll_steer = -0.0483;
-    r->roll_camber = 0.6117;
-    r->lateral_force_steer_rad_per_n = -0.0231 * DEG / 1000.0;
-    r->lateral_force_camber_rad_per_n = 0.1913 * DEG / 1000.0;
-    r->aligning_torque_steer_rad_per_nm = 0.0817 * DEG / 100.0;
-    r->aligning_torque_camber_rad_per_nm = 0.0291 * DEG / 100.0;
-    kcs_steering *s = &v.steering;
-    s->ratio = 15.37;
-    s->caster_trail_m = 0.0213;
-    s->torsion_bar_stiffness_nm_per_rad = 1.513 / DEG;
-    s->rack_gain_m_per_rad = 0.0487 / (2.0 * PI);
-    s->rack_piston_area_m2 = 797e-6;
-    static const double t[] = {0, 1, 2, 3, 4, 5, 6};
-    static const double p[] = {0, 0.05, 0.3, 1.0, 2.6, 5.4, 8.6};
-    s->valve_curve.n = 7;
-    for (int i = 0; i < 7; i++) {
-        s->valve_curve.x[i] = t[i];
-        s->valve_curve.y[i] = p[i] * 1e6;
-    }
-    kcs_curve_prepare(&s->valve_curve);
-    return v;
-}
 
-/* A plain vehicle: axle stiffnesses, no trails, no K&C, rigid steering; roll given. */
-static kcs_vehicle plain_vehicle(void)
-{
-    kcs_vehicle v;
-    memset(&v, 0, sizeof v);
-    v.mass_kg = 1493.7;
-    v.yaw_inertia_kgm2 = 2417.3;
-    v.a_m = 1.1273;
-    v.b_m = 1.5819;
-    v.cg_height_m = 0.5317;
-    v.roll.gradient_rad_per_mps2 = 3.71 * DEG / G;
-    v.roll.stiffness_distribution_front = 0.6137;
-    v.front.track_m = 1.5531;
-    v.rear.track_m = 1.5467;
-    v.front.roll_centre_height_m = 0.0617;
-    v.rear.roll_centre_height_m = 0.1043;
-    v.front.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
-    v.front.axle_cornering_stiffness_n_per_rad = 101300.0;
-    v.rear.axle_cornering_stiffness_n_per_rad = 93700.0;
-    v.steering.ratio = 15.7;
-    return v;
-}
 
 /* Per-wheel load transfer per unit ay (PHYSICS.md 5.2) of the plain vehicle, by hand. */
 static void plain_lambda(const kcs_vehicle *v, double lam[2], double fz0[2])
@@ -127,7 +45,7 @@ static void plain_lambda(const kcs_vehicle *v, double lam[2], double fz0[2])
 
 static void test_closed_form_constant_radius(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.radius_m = 87.3;
     o.ay_max_mps2 = 0.6 * G;
@@ -171,7 +89,7 @@ static void test_closed_form_constant_radius(void)
 /* Load-sensitive tyres: the axle stiffness C(Fz0 + dFz) + C(Fz0 - dFz) per wheel by hand. */
 static void test_load_sensitive_secant_tangent(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     const double c1f = 0.2731 / DEG, c2f = -1.173e-5 / DEG, c1r = 0.2857 / DEG, c2r = -1.291e-5 / DEG;
     v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
     v.front.cornering_c1_per_rad = c1f;
@@ -218,7 +136,7 @@ static void test_load_sensitive_secant_tangent(void)
 /* Seed 001 handling diagram: d(ay/g)/d(L/R - delta) = -1/K2 with K2 in rad/g. */
 static void test_handling_diagram(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.test = KCS_TEST_CONSTANT_SPEED;
     o.speed_mps = 31.3;
@@ -239,7 +157,7 @@ static void test_handling_diagram(void)
 
 static void test_constant_steer(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.test = KCS_TEST_CONSTANT_STEER;
     o.steering_wheel_angle_rad = 15.0 * DEG;
@@ -272,7 +190,7 @@ static void test_constant_steer(void)
 /* The sweep against the core calculator and the GSL hybrids solve, linear tyres. */
 static void test_linear_matches_core(void)
 {
-    kcs_vehicle v = full_vehicle();
+    kcs_vehicle v = kcst_sedan();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.ay_max_mps2 = 0.6 * G;
     kcs_sweep_summary s;
@@ -321,7 +239,7 @@ static void test_linear_matches_core(void)
 /* kcs_budget__compute_tangent() with the linear tyre's tangent is kcs_budget_compute_at(). */
 static void test_tangent_budget_is_linear_budget(void)
 {
-    kcs_vehicle v = full_vehicle();
+    kcs_vehicle v = kcst_sedan();
     const double A = 0.47 * G, U = 21.3;
     kcs_budget b, t;
     kcs_error e;
@@ -343,23 +261,6 @@ static void test_tangent_budget_is_linear_budget(void)
     CHECK_REL(p.tangent_stiffness_n_per_rad[0], ct[0], 1e-13);
 }
 
-/* Magic Formula with C(Fz) = c1 Fz and load-independent mu: both wheels have the same B,
- * peak at the same slip, so the axle gives exactly mu (Fz_outer + Fz_inner) = mu m_i g. */
-static kcs_vehicle mf_plain(double mu_f, double mu_r)
-{
-    kcs_vehicle v = plain_vehicle();
-    v.cg_height_m = 0.43;
-    v.front.stiffness_model = v.rear.stiffness_model = KCS_STIFFNESS_COEFF;
-    v.front.cornering_c1_per_rad = 0.2391 / DEG;
-    v.rear.cornering_c1_per_rad = 0.2573 / DEG;
-    kcs_magic_formula mf = {1, mu_f, 0.0, 0.0, 1.37, -0.31};
-    v.front.magic_formula = mf;
-    mf.peak_friction = mu_r;
-    mf.shape = 1.29;
-    mf.curvature = 0.27;
-    v.rear.magic_formula = mf;
-    return v;
-}
 
 static void test_mf_limit_closed_form(void)
 {
@@ -367,7 +268,7 @@ static void test_mf_limit_closed_form(void)
     kcs_sweep_summary s;
     kcs_error e;
     const double L = 1.1273 + 1.5819, m = 1493.7, mf = m * 1.5819 / L;
-    kcs_vehicle v = mf_plain(0.873, 0.931);
+    kcs_vehicle v = kcst_mf_plain(0.873, 0.931);
     CHECK(kcs_sweep_saturating(&v));
     CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
     CHECK(s.stop == KCS_SWEEP_STOP_SATURATION);
@@ -376,7 +277,7 @@ static void test_mf_limit_closed_form(void)
     CHECK(s.n_points == 88);     /* 0 ... 0.87 g */
     CHECK_REL(pts[50].peak_force_n[0], 0.873 * mf * G, 1e-9);
     CHECK(s.max_residual < 1e-6);
-    v = mf_plain(0.947, 0.911);
+    v = kcst_mf_plain(0.947, 0.911);
     CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
     CHECK(s.stop == KCS_SWEEP_STOP_SATURATION);
     CHECK(s.limiting_axle == 1); /* spin */
@@ -441,7 +342,7 @@ static double margin(const mf_axle_case *c, double A, double kp)
 
 static void test_mf_limit_brute_force(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     v.cg_height_m = 0.47;
     const double c1[2] = {0.2713 / DEG, 0.2789 / DEG}, c2[2] = {-1.137e-5 / DEG, -1.213e-5 / DEG};
     const double mu[2] = {0.983, 1.017}, sens[2] = {-0.137, -0.113}, C[2] = {1.33, 1.41};
@@ -564,7 +465,7 @@ static void test_residual_bound(void)
 
 static void test_tables(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_curve *c = &v.front.roll_steer_table;
     static const double roll[] = {0, 1, 2, 3, 4.5, 6};
     static const double steer[] = {0, 0.041, 0.087, 0.139, 0.229, 0.337};
@@ -590,7 +491,7 @@ static void test_tables(void)
 
 static void test_wheel_lift(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     v.cg_height_m = 0.93;
     double lam[2], fz0[2];
     plain_lambda(&v, lam, fz0);
@@ -609,7 +510,7 @@ static void test_wheel_lift(void)
 
 static void test_errors(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     kcs_sweep_summary s;
     kcs_error e;
@@ -628,7 +529,7 @@ static void test_errors(void)
     v.steering.ratio = 0.0;
     CHECK_STATUS(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), KCS_EINVAL, &e);
     CHECK(strstr(e.message, "steering ratio") != NULL);
-    v = plain_vehicle();
+    v = kcst_plain();
     /* A full array is a stop, not an error. */
     o = (kcs_sweep_options)KCS_SWEEP_OPTIONS_INIT;
     CHECK_OK(kcs_sweep_compute(pts, 7, &s, &v, &o, &e), &e);
@@ -650,7 +551,7 @@ static void test_errors(void)
 /* The stop flag abandons a sweep (KCS_EINTR), and a cleared flag lets it run. */
 static void test_stop_flag(void)
 {
-    kcs_vehicle v = plain_vehicle();
+    kcs_vehicle v = kcst_plain();
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
     o.radius_m = 87.3;
     kcs_sweep_summary s;
