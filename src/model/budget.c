@@ -405,7 +405,7 @@ HOT void finish(kcs_budget *out, const kcs_vehicle *v, axle_work *const ws[2],
  * be written or zeroed there: the size below is the reminder.
  */
 _Static_assert(sizeof(kcs_budget) == 8 * (2 + 2 * KCS_ROW_COUNT + 1 + 6 + 16 + 5 + 1 +
-                                          2 * KCS_TROW_COUNT + 1 + 3) &&
+                                          2 * KCS_TROW_COUNT + 1 + 2) &&
                    offsetof(kcs_budget, longitudinal_accel_mps2) ==
                        offsetof(kcs_budget, critical_speed_mps) + sizeof(double),
                "a new kcs_budget field: write it or zero it in build()");
