@@ -4,11 +4,12 @@
  * of one kcs_pool (include/kcsteer/pool.h: in this process, forked, or MPI ranks), merged
  * in sample order (docs/explore.md).
  *
- * Worker w of J evaluates blocks w, w + J, w + 2J, ... of KCS_EXPLORE_BLOCK samples, one
- * block per pool step, into one record per sample (the text row and the raw metric
- * values); the parent takes the blocks in order, writes the rows and accumulates the
- * statistics, so the output and the summary are the same bytes for any --jobs and any
- * backend. Nothing goes to temporary files (the pool bounds what is read ahead).
+ * The blocks of KCS_EXPLORE_BLOCK samples go in groups of c->group, one pool step each;
+ * worker w of J evaluates groups w, w + J, w + 2J, ..., and for each block formats its rows
+ * and keeps its statistics (eval_block()). The parent takes the groups in order, writes each
+ * block's rows and merges its statistics in block order (take_block()): the serial part is
+ * small, and the output and the summary are the same bytes for any --jobs and any backend.
+ * Nothing goes to temporary files (the pool bounds what a worker is ahead).
  */
 #include <math.h>
 #include <signal.h>

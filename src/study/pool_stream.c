@@ -3,10 +3,12 @@
  * kcsteer: the streaming pool (include/kcsteer/pool.h) — in-process, forked and MPI
  * workers behind one interface.
  *
- * A worker's stream is a sequence of frames {length, status, last} + the chunk. A forked
- * worker writes them to its pipe; the parent reads ahead at most a window of bytes per
- * worker (a worker further ahead waits on its full pipe), so memory is bounded and
- * nothing goes to disk. An MPI rank sends each frame as two messages (the header, then
+ * A worker's stream is a sequence of frames {length, status, flags} + the chunk. A forked
+ * worker writes each frame into the next of its shared slots and only the head to its
+ * pipe (a chunk larger than a slot goes whole through the pipe); it is at most its slots
+ * ahead, and the parent reads ahead at most a window of bytes per worker from the pipes
+ * (a worker further ahead waits on its full pipe), so memory is bounded and nothing goes
+ * to disk. An MPI rank sends each frame as two messages (the header, then
  * the chunk) and waits in its send until rank 0 takes it. Rank 0 sends every other rank
  * exactly one stop message (on kcs_pool_stop() or at the close); a rank that has ended
  * waits for it, so no message is left in flight at MPI_Finalize.
