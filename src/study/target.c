@@ -493,7 +493,7 @@ static int screen_starts(kcs_target_result *out, size_t *sel, size_t *nsel, ctx 
     if (!merit)
         return kcs_error_set(e, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
     int rc = kcs_target__merits(merit, &out->screened_batch, c->spec, c->ev, c->pscale, c->scale,
-                                starts, count, o->screen, e);
+                                starts, count, o->screen, o->stop, e);
     const size_t keep = o->solve ? o->solve : KCS_TARGET_SOLVE_DEFAULT(count);
     *nsel = rc ? 0 : kcs_target__select(sel, merit, count, keep);
     free(merit);

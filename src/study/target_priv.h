@@ -3,6 +3,7 @@
 #ifndef KCS_TARGET_PRIV_H
 #define KCS_TARGET_PRIV_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include <kcsteer/study.h>
@@ -22,11 +23,13 @@ double kcs_target__excess(const kcs_spec_target *t, double q);
  * sum ((x - base)/pscale)^2 plus the scaled violation sum excess_j / tscale_j, HUGE_VAL
  * where a target cannot be evaluated. The batch path (kcs_batch_eval()) where @p path
  * allows and the spec's fields and metrics do, kcs_spec_eval_targets() on @p ev otherwise.
- * @p batched says which was used.
+ * @p batched says which was used. Once @p stop (optional) is set, the points left to
+ * evaluate one by one get HUGE_VAL.
  */
 int kcs_target__merits(double *merit, int *batched, const kcs_spec *spec, kcs_spec_evaluator *ev,
                        const double *pscale, const double *tscale, const double *x, size_t count,
-                       kcs_target_screen_path path, kcs_error *err);
+                       kcs_target_screen_path path, const volatile sig_atomic_t *stop,
+                       kcs_error *err);
 
 /**
  * The starts a multi-start run solves: the base (index 0) and the @p keep - 1 Sobol points

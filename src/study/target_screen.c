@@ -7,6 +7,7 @@
  * promising points.
  */
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -199,7 +200,8 @@ static int batch_merits(double *merit, const plans *p, const kcs_spec *s, const 
 
 int kcs_target__merits(double *merit, int *batched, const kcs_spec *spec, kcs_spec_evaluator *ev,
                        const double *pscale, const double *tscale, const double *x, size_t count,
-                       kcs_target_screen_path path, kcs_error *err)
+                       kcs_target_screen_path path, const volatile sig_atomic_t *stop,
+                       kcs_error *err)
 {
     if (batched)
         *batched = 0;
@@ -224,6 +226,10 @@ int kcs_target__merits(double *merit, int *batched, const kcs_spec *spec, kcs_sp
     }
     const size_t n = spec->n_free;
     for (size_t k = 0; k < count; k++) {
+        if (stop && *stop) { /* the rest rank last; the run stops before solving them */
+            merit[k] = HUGE_VAL;
+            continue;
+        }
         double q[KCS_SPEC_MAX_TARGETS], val[KCS_SPEC_MAX_TARGETS];
         size_t failed = kcs_spec_eval_targets(q, val, NULL, ev, x + k * n, NULL);
         merit[k] = failed ? HUGE_VAL : merit_of(spec, tscale, q, least_change(spec, pscale, x + k * n));
@@ -257,7 +263,7 @@ int kcs_target_screen(double *merit, int *batched, const kcs_spec *spec, const d
     }
     for (size_t j = 0; j < spec->n_targets; j++)
         tscale[j] = kcs_target__target_scale(&spec->targets[j], q[j]);
-    rc = kcs_target__merits(merit, batched, spec, ev, pscale, tscale, x, count, path, err);
+    rc = kcs_target__merits(merit, batched, spec, ev, pscale, tscale, x, count, path, NULL, err);
     kcs_spec_evaluator_free(ev);
     return rc;
 }
