@@ -6,6 +6,7 @@
  * mass and tyre vertical compliance neglected).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -61,9 +62,19 @@ static int finite_or_blame(const kcs_roll_props *p, const kcs_vehicle *v, kcs_er
     return KCS_OK;
 }
 
+/* kcs_roll_compute() writes every field but the transfers it splits only with a CG
+ * height and a track, and the padding after gradient_given: those it zeroes, as a memset
+ * of the whole would (a rep stos: a quarter of the roll solve's time in the budget
+ * benchmark). A new field must be written or zeroed there: the size below is the reminder. */
+_Static_assert(sizeof(kcs_roll_props) == 8 * (2 * 7 + 5 + 1 + 2),
+               "a new kcs_roll_props field: write it or zero it in kcs_roll_compute()");
+
 int kcs_roll_compute(kcs_roll_props *out, const kcs_vehicle *v, kcs_error *err)
 {
-    memset(out, 0, sizeof *out);
+    out->front.geometric_transfer_n_per_mps2 = out->front.elastic_transfer_n_per_mps2 = 0.0;
+    out->rear.geometric_transfer_n_per_mps2 = out->rear.elastic_transfer_n_per_mps2 = 0.0;
+    memset(&out->gradient_given, 0, offsetof(kcs_roll_props, gradient_derived_rad_per_mps2) -
+                                        offsetof(kcs_roll_props, gradient_given));
     const double L = v->a_m + v->b_m, m = v->mass_kg;
     const double mf = m * v->b_m / L, mr = m * v->a_m / L;
     double kf = kcs_roll_axle_stiffness(&v->front, &out->front.spring_stiffness_nm_per_rad,
@@ -98,6 +109,9 @@ int kcs_roll_compute(kcs_roll_props *out, const kcs_vehicle *v, kcs_error *err)
                               "roll moment m g h1 (%.1f N*m/deg): the body would roll over",
                               (kf + kr) / KCS_DEG_PER_RAD, mh1 * KCS_G_MPS2 / KCS_DEG_PER_RAD);
             kcs_error_key(err, NULL, "vehicle.cg_height", stiffness_key(v, kf <= kr));
+            /* What the solve did not reach is 0, as it always was. */
+            out->gradient_rad_per_mps2 = out->lltd_front = 0.0;
+            out->front.load_transfer_n_per_mps2 = out->rear.load_transfer_n_per_mps2 = 0.0;
             return KCS_ERANGE;
         }
         /* A given gradient stands; the derived one exists only with a positive margin. */

@@ -7,6 +7,7 @@
  */
 #include <dirent.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -489,6 +490,66 @@ static void test_state_bundled_designs(void)
     CHECK(compared >= 9 * 3 * 2 * 3 * 2); /* the 0 g states solve on every design */
 }
 
+/* Bytes of @p b that are not zero, the doubles at the offsets @p keep left out. */
+static size_t nonzero_bytes(const kcs_budget *b, const size_t *keep, size_t nkeep)
+{
+    const unsigned char *p = (const unsigned char *)b;
+    size_t n = 0;
+    for (size_t i = 0; i < sizeof *b; i++) {
+        int kept = 0;
+        for (size_t k = 0; k < nkeep; k++)
+            kept |= i >= keep[k] && i < keep[k] + sizeof(double);
+        n += !kept && p[i] != 0;
+    }
+    return n;
+}
+
+/*
+ * A budget that fails is zero but for what the builder reached: the reference ay and
+ * speed, then the roll gradient, then the rows and their sums; a budget that succeeds has
+ * zero traction and torque-steer fields and zero padding (budgets compare by their bytes),
+ * whatever the memory held before.
+ */
+static void test_failed_budget_bytes(void)
+{
+    const size_t head[] = {offsetof(kcs_budget, reference_ay_mps2), offsetof(kcs_budget, speed_mps),
+                           offsetof(kcs_budget, roll_gradient_rad_per_mps2)};
+    kcs_error e;
+    kcs_budget b;
+    /* The roll fails: the body would roll over (test_roll_failure). */
+    kcs_vehicle v = test_vehicle();
+    v.front.roll_stiffness_nm_per_rad = 50.0 / DEG;
+    v.rear.roll_stiffness_nm_per_rad = 40.0 / DEG;
+    memset(&b, 0xAB, sizeof b);
+    CHECK_STATUS(kcs_budget_compute_at(&b, &v, 0.2 * G, 20.0, &e), KCS_ERANGE, &e);
+    CHECK(b.reference_ay_mps2 == 0.2 * G && b.speed_mps == 20.0);
+    CHECK(nonzero_bytes(&b, head, 2) == 0);
+    /* An inner wheel unloaded at 1.5 g: past the roll solve. */
+    v = test_vehicle();
+    memset(&b, 0xAB, sizeof b);
+    CHECK_STATUS(kcs_budget_compute_at(&b, &v, 1.5 * G, 20.0, &e), KCS_EINFEASIBLE, &e);
+    CHECK(b.roll_gradient_rad_per_mps2 > 0.0);
+    CHECK(nonzero_bytes(&b, head, 3) == 0);
+    /* A front compliance that is not positive: the rows are there, the rest is zero. */
+    v.front.roll_steer = -5.0;
+    memset(&b, 0xAB, sizeof b);
+    CHECK_STATUS(kcs_budget_compute_at(&b, &v, 0.0, 20.0, &e), KCS_ERANGE, &e);
+    CHECK(b.front[KCS_ROW_ROLL_STEER] < 0.0 && b.df_rad_per_mps2 < 0.0);
+    const unsigned char *p = (const unsigned char *)&b;
+    size_t tail = 0;
+    for (size_t i = offsetof(kcs_budget, front_axle); i < sizeof b; i++)
+        tail += p[i] != 0;
+    CHECK(tail == 0);
+    /* A budget that succeeds over garbage: the same bytes as over zeroes. */
+    v = test_vehicle();
+    kcs_budget z;
+    memset(&z, 0, sizeof z);
+    memset(&b, 0xAB, sizeof b);
+    CHECK_OK(kcs_budget_compute_at(&z, &v, 0.3 * G, 20.0, &e), &e);
+    CHECK_OK(kcs_budget_compute_at(&b, &v, 0.3 * G, 20.0, &e), &e);
+    CHECK(memcmp(&z, &b, sizeof b) == 0);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -504,6 +565,7 @@ int main(void)
         {"a solved state reused gives the budget from scratch", test_state_reuse},
         {"hoisted and from-scratch budgets agree to the bit on the bundled designs",
          test_state_bundled_designs},
+        {"a failed budget is zero beyond what the builder reached", test_failed_budget_bytes},
         {NULL, NULL},
     };
     return kcst_run(cases);
