@@ -26,11 +26,14 @@ static inline double bench_cpu_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* The end of a bench's load of @p path: its findings freed; on failure "PATH: cannot load"
- * and exit(1) (a bench has no caller to tell). */
-static inline void bench_loaded(int rc, kcs_diag_list *diags, const char *path)
+/* The design (@p d non-NULL) or the spec at @p path, its findings freed; on failure
+ * "PATH: cannot load" and exit(1) (a bench has no caller to tell). */
+static inline void bench_load(const char *path, kcs_design **d, kcs_spec **spec)
 {
-    kcs_diag_dispose(diags);
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    int rc = d ? kcs_design_load_file(d, path, &diags) : kcs_spec_load_file(spec, path, &diags);
+    kcs_diag_dispose(&diags);
     if (rc != KCS_OK) {
         fprintf(stderr, "%s: cannot load\n", path);
         exit(1);
@@ -40,20 +43,16 @@ static inline void bench_loaded(int rc, kcs_diag_list *diags, const char *path)
 /** The spec at @p path, or exit(1). */
 static inline kcs_spec *bench_load_spec(const char *path)
 {
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
     kcs_spec *spec = NULL;
-    bench_loaded(kcs_spec_load_file(&spec, path, &diags), &diags, path);
+    bench_load(path, NULL, &spec);
     return spec;
 }
 
 /** The design at @p path, or exit(1). */
 static inline kcs_design *bench_load_design(const char *path)
 {
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
     kcs_design *d = NULL;
-    bench_loaded(kcs_design_load_file(&d, path, &diags), &diags, path);
+    bench_load(path, &d, NULL);
     return d;
 }
 

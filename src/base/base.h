@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * kcsteer internal: the base layer's interface for the layers above (docs/architecture.md):
- * setting error records, adding findings to lists, the wording of unit mismatches, the
- * bracketed root finder, reading a whole input. (The libyaml front end of the two loaders is yaml_doc.h.)
+ * setting error records, adding findings to lists and ordering them, the one variadic
+ * format (KCS_FORMAT_ARGS), the wording of unit mismatches, the bracketed root finder,
+ * reading a whole input. (The libyaml front end of the two loaders is yaml_doc.h.)
  */
 #ifndef KCS_BASE_H
 #define KCS_BASE_H

@@ -450,6 +450,16 @@ static void close_data(rdoc *d, FILE *f, const char *id)
         fail(d, KCS_EIO, "cannot write the data of figure %s", id);
 }
 
+/* The end of a figure's data: the JSON's series array and object, then both files. */
+static void close_series(rdoc *d, kcs_json *j, FILE *csv, FILE *js, const char *id)
+{
+    kcs_json_end_array(j);
+    kcs_json_end_object(j);
+    kcs_json_finish(j);
+    close_data(d, csv, id);
+    close_data(d, js, id);
+}
+
 /* Both data files of a figure, or neither (1 when open). */
 static int open_data(rdoc *d, const char *id, FILE **csv, FILE **js)
 {
@@ -549,11 +559,7 @@ static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
         kcs_json_kv_num_array(&j, "y", sr->y, sr->n);
         kcs_json_end_object(&j);
     }
-    kcs_json_end_array(&j);
-    kcs_json_end_object(&j);
-    kcs_json_finish(&j);
-    close_data(d, csv, id);
-    close_data(d, js, id);
+    close_series(d, &j, csv, js, id);
 }
 
 static void write_bar_series(rdoc *d, const char *id, const kcs_bar_chart *c)
@@ -604,11 +610,7 @@ static void write_bar_series(rdoc *d, const char *id, const kcs_bar_chart *c)
         kcs_json_kv_num_array(&j, "end", c->end[g], c->n_cats);
         kcs_json_end_object(&j);
     }
-    kcs_json_end_array(&j);
-    kcs_json_end_object(&j);
-    kcs_json_finish(&j);
-    close_data(d, csv, id);
-    close_data(d, js, id);
+    close_series(d, &j, csv, js, id);
 }
 
 /* Copy plots/ID.svg into the page from its <svg> element on. */
