@@ -451,7 +451,7 @@ static void test_failed_budget_bytes(void)
     kcs_error e;
     kcs_budget b;
     /* The roll fails: the body would roll over (test_roll_failure). */
-    kcs_vehicle v = test_vehicle();
+    kcs_vehicle v = kcst_sedan();
     v.front.roll_stiffness_nm_per_rad = 50.0 / DEG;
     v.rear.roll_stiffness_nm_per_rad = 40.0 / DEG;
     memset(&b, 0xAB, sizeof b);
@@ -459,7 +459,7 @@ static void test_failed_budget_bytes(void)
     CHECK(b.reference_ay_mps2 == 0.2 * G && b.speed_mps == 20.0);
     CHECK(nonzero_bytes(&b, head, 2) == 0);
     /* An inner wheel unloaded at 1.5 g: past the roll solve. */
-    v = test_vehicle();
+    v = kcst_sedan();
     memset(&b, 0xAB, sizeof b);
     CHECK_STATUS(kcs_budget_compute_at(&b, &v, 1.5 * G, 20.0, &e), KCS_EINFEASIBLE, &e);
     CHECK(b.roll_gradient_rad_per_mps2 > 0.0);
@@ -475,7 +475,7 @@ static void test_failed_budget_bytes(void)
         tail += p[i] != 0;
     CHECK(tail == 0);
     /* A budget that succeeds over garbage: the same bytes as over zeroes. */
-    v = test_vehicle();
+    v = kcst_sedan();
     kcs_budget z;
     memset(&z, 0, sizeof z);
     memset(&b, 0xAB, sizeof b);
