@@ -9,8 +9,8 @@ bench_gg = executable('bench-gg', 'bench_gg.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('gg', bench_gg, args : ['200'], timeout : 300)
 # On saturating tyres (the Magic Formula): the tyre inversions at every trial.
-benchmark('gg-nonlinear', bench_gg, args : ['20', meson.project_source_root() / 'designs/sedan-nonlinear.yaml'],
-          timeout : 600)
+benchmark('gg-nonlinear', bench_gg,
+          args : ['20', meson.project_source_root() / 'designs/sedan-nonlinear.yaml'], timeout : 600)
 bench_sweep = executable('bench-sweep', 'bench_sweep.c', dependencies : kcs_core_dep,
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('sweep', bench_sweep, args : ['2000'], timeout : 300)

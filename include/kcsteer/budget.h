@@ -98,7 +98,7 @@ typedef struct kcs_budget {
     double traction_rear[KCS_TROW_COUNT];  ///< rows of Dr, in dr
     /* FWD torque steer (drive.driveshaft given and ax > 0 on a driven front axle;
      * docs/traction.md "Torque steer"); all 0 otherwise. */
-    int torque_steer_given;                ///< 1 when the row (traction_front[KCS_TROW_TORQUE_STEER])
+    int torque_steer_given;                ///< 1 when the torque-steer row (in traction_front)
                                            ///< and the pull were computed
     double torque_steer_pull_rad;          ///< road-wheel angle at ay = 0, wheel held; + left
     double torque_steer_pull_torque_nm;    ///< steering-wheel torque holding it; NaN if unknown

@@ -425,7 +425,8 @@ static void write_out(FILE *f, const void *ctx)
     if (x->format == FMT_JSON) {
         write_json(f, x->d, x->pts, x->s);
     } else if (x->format == FMT_CSV) {
-        write_csv(f, kcs_design_vehicle(x->d), x->pts, x->s); /* why it stopped has no column: stderr */
+        /* why it stopped has no column: stderr */
+        write_csv(f, kcs_design_vehicle(x->d), x->pts, x->s);
         fprintf(stderr, "kcsteer sweep: %s: %s\n", kcs_sweep_stop_name(x->s->stop), x->s->message);
     } else {
         write_text(f, x->d, x->pts, x->s);

@@ -420,7 +420,8 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
      * of the distance d to it, so the differences converge only for h << d: the step
      * shrinks until A + 16 h exists (h <= d/16). */
     state probe;
-    for (int k = 0; k < 30 && kcs_sweep__eval_near(&probe, &held, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
+    for (int k = 0;
+         k < 30 && kcs_sweep__eval_near(&probe, &held, A + 16.0 * h, U, 0, &st) != KCS_OK; k++)
         h *= 0.25;
     double num[3];
     rc = slopes(num, &held, p, A, U, h, U, &st);

@@ -427,7 +427,8 @@ static void test_torque_steer_by_hand(void)
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, ax, KCS_REFERENCE_SPEED_MPS, &e), &e);
     CHECK(b.torque_steer_given);
     CHECK_REL(b.traction_front[KCS_TROW_TORQUE_STEER], row, 1e-12);
-    CHECK_REL(b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, -0.13872, 1e-4); /* the numbers above */
+    /* the numbers above */
+    CHECK_REL(b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, -0.13872, 1e-4);
     CHECK_REL(b.torque_steer_pull_rad, -m0 / kss, 1e-9);
     CHECK_REL(b.torque_steer_pull_rad / DEG, -0.04917, 1e-3);
     CHECK_REL(b.torque_steer_pull_torque_nm, m0 / 16.0, 1e-9);
@@ -466,7 +467,8 @@ static void test_torque_steer_signs(void)
     CHECK(b.traction_front[KCS_TROW_TORQUE_STEER] < 0.0);
     v = shaft_vehicle(3.0, 7.0);
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, 0.0, KCS_REFERENCE_SPEED_MPS, &e), &e);
-    CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0 && b.torque_steer_pull_rad == 0.0);
+    CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0 &&
+          b.torque_steer_pull_rad == 0.0);
     CHECK_OK(kcs_budget_compute_ax(&b, &v, 0.0, -0.2 * G, KCS_REFERENCE_SPEED_MPS, &e), &e);
     CHECK(!b.torque_steer_given && b.traction_front[KCS_TROW_TORQUE_STEER] == 0.0);
 }
