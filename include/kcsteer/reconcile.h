@@ -74,4 +74,17 @@ typedef struct kcs_reconcile {
 KCS_API int kcs_reconcile_budget(kcs_reconcile *out, const kcs_vehicle *v, const kcs_budget *b,
                                  double radius_m, kcs_error *err);
 
+/** The radius of the turn a budget at ax != 0 is taken and reconciled on (docs/traction.md,
+ * "Reconciliation"): large, so that the turn is nearly straight-running. */
+#define KCS_RECONCILE_TRACTION_RADIUS_M 1e4
+
+/**
+ * The budget at (@p ay_mps2, @p ax_mps2) as `kcsteer budget --ax` gives it: kcs_budget_compute_ax(),
+ * and with ax != 0 its rows taken again at the steer of the turn solved on
+ * KCS_RECONCILE_TRACTION_RADIUS_M (kcs_budget_compute_ax_turn()), so that the driveshafts'
+ * pull and the tractive force's lateral component act at the steer they would have.
+ */
+KCS_API int kcs_reconcile_budget_ax(kcs_budget *out, const kcs_vehicle *v, double ay_mps2,
+                                    double ax_mps2, double speed_mps, kcs_error *err);
+
 #endif /* KCSTEER_RECONCILE_H */

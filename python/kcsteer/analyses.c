@@ -108,15 +108,8 @@ PyObject *kcs_py_budget(PyObject *self, PyObject *args, PyObject *kw)
     kcs_budget b;
     kcs_error e;
     memset(&e, 0, sizeof e);
-    int rc = kcs_budget_compute_ax(&b, o->vehicle, ay, ax, speed, &e);
-    if (rc == KCS_OK && ax != 0.0) {
-        /* As `kcsteer budget --ax`: the rows at the steer of the turn on a 10 km radius
-         * (docs/traction.md, "Reconciliation"). */
-        kcs_reconcile_turn t;
-        rc = kcs_reconcile_solve_turn_ax(&t, o->vehicle, ay, ax, 1e4, speed, &e);
-        if (rc == KCS_OK)
-            rc = kcs_budget_compute_ax_turn(&b, o->vehicle, ay, ax, t.steer_rad, speed, &e);
-    }
+    /* As `kcsteer budget --ax` (docs/traction.md, "Reconciliation"). */
+    int rc = kcs_reconcile_budget_ax(&b, o->vehicle, ay, ax, speed, &e);
     if (rc != KCS_OK)
         return kcs_py_raise(&e, o->design);
     return budget_dict(&b, o->vehicle);

@@ -34,11 +34,10 @@ static const char help[] =
     "  --format F    text (default), json or csv\n"
     "  -o FILE       write to FILE (atomically) instead of standard output\n";
 
-#define RECONCILE_RADIUS_M 100.0
 /* At ax != 0 the front tractive force's lateral part Fx L/R moves the front tyre force off
  * the budget's operating point (F A, the straight-running limit): reconcile where L/R is
- * small (docs/traction.md). */
-#define TRACTION_RECONCILE_RADIUS_M 10000.0
+ * small, KCS_RECONCILE_TRACTION_RADIUS_M (docs/traction.md). */
+#define RECONCILE_RADIUS_M 100.0
 
 /* The steady torque-steer pull at ay = 0 (docs/traction.md "Torque steer"). */
 static void write_pull_text(FILE *f, const kcs_budget *b)
@@ -291,17 +290,10 @@ int cmd_budget(int argc, char **argv)
     kcs_budget b;
     kcs_reconcile rc;
     kcs_error e;
-    status = kcs_budget_compute_ax(&b, v, ay, ax, speed, &e);
-    if (status == KCS_OK && ax != 0.0) {
-        /* The rows at the reconciliation turn's own front force (docs/traction.md). */
-        kcs_reconcile_turn t;
-        status = kcs_reconcile_solve_turn_ax(&t, v, ay, ax, TRACTION_RECONCILE_RADIUS_M, speed, &e);
-        if (status == KCS_OK)
-            status = kcs_budget_compute_ax_turn(&b, v, ay, ax, t.steer_rad, speed, &e);
-    }
+    status = kcs_reconcile_budget_ax(&b, v, ay, ax, speed, &e);
     if (status == KCS_OK)
-        status = kcs_reconcile_budget(&rc, v, &b, ax != 0.0 ? TRACTION_RECONCILE_RADIUS_M
-                                                             : RECONCILE_RADIUS_M, &e);
+        status = kcs_reconcile_budget(
+            &rc, v, &b, ax != 0.0 ? KCS_RECONCILE_TRACTION_RADIUS_M : RECONCILE_RADIUS_M, &e);
     const budget_out x = {c.format, d, &b, &rc};
     status = status != KCS_OK ? cli_analysis_failed(d, &e) : out_write(c.output, write_out, &x);
     kcs_design_free(d);

@@ -28,8 +28,8 @@ static void rows_table(rdoc *d, const kcs_vehicle *v, const double ax[ROWS_AX], 
     char hd[2 * ROWS_AX][64], cells[1 + 2 * ROWS_AX][64];
     for (int k = 0; k < n; k++) {
         kcs_error e;
-        ok[k] = kcs_budget_compute_ax(&b[k], v, 0.0, ax[k], KCS_REFERENCE_SPEED_MPS, &e) == KCS_OK &&
-                kcs_reconcile_budget(&rc[k], v, &b[k], 1e4, &e) == KCS_OK;
+        ok[k] = kcs_reconcile_budget_ax(&b[k], v, 0.0, ax[k], KCS_REFERENCE_SPEED_MPS, &e) == KCS_OK &&
+                kcs_reconcile_budget(&rc[k], v, &b[k], KCS_RECONCILE_TRACTION_RADIUS_M, &e) == KCS_OK;
         if (!ok[k])
             rdoc_callout(d, "note", "At ax = %.2f g the budget has no result: %s", ax[k] / KCS_G_MPS2,
                          e.message);
@@ -142,9 +142,12 @@ void kcs_report__traction(rdoc *d, const kcs_vehicle *v, double ax_extra)
     rdoc_para(d, "Drive `%s`%s. The budget at a longitudinal acceleration adds four rows per "
                  "axle (docs/traction.md): the longitudinal load transfer through C(Fz), the "
                  "friction-ellipse loss of cornering stiffness, the tractive force on the "
-                 "displaced contact patch, and its lateral component on the steered wheels. "
+                 "displaced contact patch, and its lateral component on the steered wheels%s. "
                  "Each is reconciled against the numerical steady-state solve.",
-              kcs_drive_layout_name(v->drive.layout), brakes ? ", brake balance given" : "");
+              kcs_drive_layout_name(v->drive.layout), brakes ? ", brake balance given" : "",
+              v->drive.shaft_length_left_m > 0.0 ? "; with the driveshafts given, a fifth front row: "
+                                          "the torque steer under power"
+                                        : "");
     double ax[ROWS_AX];
     int n = 0;
     if (power)

@@ -253,3 +253,14 @@ int kcs_reconcile_budget(kcs_reconcile *out, const kcs_vehicle *v, const kcs_bud
     out->residual_dr = fabs(e[2] - b->dr_rad_per_mps2) / b->dr_rad_per_mps2;
     return KCS_OK;
 }
+
+int kcs_reconcile_budget_ax(kcs_budget *out, const kcs_vehicle *v, double A, double ax, double speed,
+                            kcs_error *err)
+{
+    int rc = kcs_budget_compute_ax(out, v, A, ax, speed, err);
+    if (rc != KCS_OK || ax == 0.0)
+        return rc;
+    kcs_reconcile_turn t;
+    rc = kcs_reconcile_solve_turn_ax(&t, v, A, ax, KCS_RECONCILE_TRACTION_RADIUS_M, speed, err);
+    return rc != KCS_OK ? rc : kcs_budget_compute_ax_turn(out, v, A, ax, t.steer_rad, speed, err);
+}

@@ -281,4 +281,24 @@ with tempfile.TemporaryDirectory() as tmp:
         check(f"no torque steer row or pull at {args or 'no --ax'}",
               rc == 0 and not [l for l in out.splitlines() if l.startswith("torque")], out + e)
 
+    # The report's traction table is the budget of `budget --ax` (the rows at the turn's own
+    # steer), so its torque-steer row and Df equal the CLI's JSON and its reconciliation
+    # residual is as small (it was 1.9e-4 when the report took the straight-running point).
+    import fixtures
+    rdir = os.path.join(tmp, "sedan-report")
+    rc, out, e = run("report", "designs/sedan.yaml", "-o", rdir)
+    rows = {r[0]: r for r in fixtures.md_table(fixtures.read_text(os.path.join(rdir, "report.md")),
+                                               "row (deg/g)")}
+    rc2, out2, e2 = run("budget", "designs/sedan.yaml", "--ax", "0.2", "--format", "json")
+    j = json.loads(out2) if rc2 == 0 else {}
+    ts = {t["name"]: t["front_deg_per_g"] for t in j.get("traction_terms", [])}.get("torque_steer")
+    ok = rc == 0 and rc2 == 0 and "torque steer" in rows and ts is not None
+    check("report traction table: torque steer and Df at +0.2 g as budget --ax",
+          ok and abs(float(rows["torque steer"][1]) - ts) <= 5e-4 * abs(ts)
+          and abs(float(rows["Df, Dr (all rows)"][1]) - j["Df_deg_per_g"]) <= 5e-4 * j["Df_deg_per_g"],
+          f"{rows.get('torque steer')} {ts} {e}{e2}")
+    check("report traction table: reconciliation residual at +0.2 g below 1e-6",
+          ok and float(rows["reconciliation residual"][1]) < 1e-6
+          and float(rows["reconciliation residual"][2]) < 1e-6, str(rows.get("reconciliation residual")))
+
 tap.emit()
