@@ -315,7 +315,11 @@ def pdf_pages(path):
         m = re.search(rb"stream\r?\n(.*?)\r?\nendstream", body, re.S)
         if not m:
             return b""
-        return zlib.decompress(m.group(1)) if b"/FlateDecode" in body[:m.start()] else m.group(1)
+        # The dictionary's /Length, where it is a number, bounds the data: compressed bytes
+        # may end in a CR, which the end-of-line pattern above would take away.
+        n = re.search(rb"/Length\s+(\d+)(?!\s+\d+\s+R)", body[:m.start()])
+        data = body[m.start(1):m.start(1) + int(n.group(1))] if n else m.group(1)
+        return zlib.decompress(data) if b"/FlateDecode" in body[:m.start()] else data
     pages = []
     for n, body in sorted(objs.items()):
         if re.search(rb"/Type\s*/Page(?!s)", body):
