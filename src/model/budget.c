@@ -158,16 +158,17 @@ static void axle_forces(double F[2], const kcs_vehicle *v)
 }
 
 /* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
+/* The solve's point goes to @p keep when given (the torque-steer pull reuses it). */
 static int solve_steering_at(kcs_budget_state *st, const kcs_vehicle *v, double force,
-                             kcs_error *err)
+                             kcs_steering_point *keep, kcs_error *err)
 {
-    kcs_steering_point sp;
-    int rc = kcs_steering_solve(&sp, v, force, st->speed_mps, err);
+    kcs_steering_point local, *sp = keep ? keep : &local;
+    int rc = kcs_steering_solve(sp, v, force, st->speed_mps, err);
     if (rc)
         return rc;
-    const double spf = sp.compliance_per_force_rad_per_n;
+    const double spf = sp->compliance_per_force_rad_per_n;
     st->steer_per_force_rad_per_n = spf;
-    st->torsion_bar_torque_nm = sp.torsion_bar_torque_nm;
+    st->torsion_bar_torque_nm = sp->torsion_bar_torque_nm;
     st->steering_stiffness_nm_per_rad =
         spf > 0.0 ? (v->front.pneumatic_trail_m + v->steering.caster_trail_m) / spf : 0.0;
     st->solved |= KCS_BUDGET_STEERING;
@@ -177,7 +178,8 @@ static int solve_steering_at(kcs_budget_state *st, const kcs_vehicle *v, double 
 static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, kcs_error *err)
 {
     axle_forces(st->lateral_force_per_ay_kg, v);
-    return solve_steering_at(st, v, st->lateral_force_per_ay_kg[0] * st->reference_ay_mps2, err);
+    return solve_steering_at(st, v, st->lateral_force_per_ay_kg[0] * st->reference_ay_mps2, NULL,
+                             err);
 }
 
 int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned parts,
@@ -432,7 +434,8 @@ static int failed_early(kcs_budget *out, double A, double speed, double kp, int 
  * parts of the state already solved are not solved again.
  */
 HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0,
-              const double ct[2], const double xlt[2], const double sh[5], kcs_error *err)
+              const double ct[2], const double xlt[2], const double sh[5],
+              kcs_steering_point *sp, kcs_error *err)
 {
     const double A = st0->reference_ay_mps2;
     if (!(A >= 0.0) || !isfinite(A))
@@ -462,9 +465,9 @@ HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0
         wf.yoff = sh[0], wr.yoff = sh[1], wf.dmz = sh[2], wr.dmz = sh[3], wf.mzoff = sh[4];
         /* As the solve: the moment of Fx as an equivalent force at the steering arm. */
         const double arm = pf + v->steering.caster_trail_m, yf = Ff * A + sh[0];
-        if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * (sh[2] * yf + sh[4]) / arm : 0.0), err)))
+        if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * (sh[2] * yf + sh[4]) / arm : 0.0), sp, err)))
             return failed_early(out, A, st0->speed_mps, kp, rc);
-    } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering_at(&st, v, Ff * A, err)))
+    } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering_at(&st, v, Ff * A, NULL, err)))
         return failed_early(out, A, st0->speed_mps, kp, rc);
     out->reference_ay_mps2 = A;
     out->speed_mps = st0->speed_mps;
@@ -506,15 +509,15 @@ HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0
 static int build_linear(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
                         kcs_error *err)
 {
-    return build(out, v, st, NULL, NULL, NULL, err);
+    return build(out, v, st, NULL, NULL, NULL, NULL, err);
 }
 
 /* The tangent and the shifted budgets. */
 static int build_general(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
                          const double ct[2], const double xlt[2], const double sh[5],
-                         kcs_error *err)
+                         kcs_steering_point *sp, kcs_error *err)
 {
-    return build(out, v, st, ct, xlt, sh, err);
+    return build(out, v, st, ct, xlt, sh, sp, err);
 }
 
 int kcs_budget_compute_state(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st,
@@ -533,12 +536,12 @@ int kcs_budget_compute_at(kcs_budget *out, const kcs_vehicle *v, double A, doubl
 
 int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
                                 const double yoff[2], const double dmz[2], double mz_front,
-                                kcs_error *err)
+                                kcs_steering_point *sp, kcs_error *err)
 {
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
     const double sh[5] = {yoff[0], yoff[1], dmz[0], dmz[1], mz_front};
-    return build_general(out, v, &st, NULL, NULL, sh, err);
+    return build_general(out, v, &st, NULL, NULL, sh, sp, err);
 }
 
 void kcs_budget_bicycle(kcs_bicycle *out, const kcs_vehicle *v, const kcs_budget *b)
@@ -556,5 +559,5 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
 {
     kcs_budget_state st;
     kcs_budget_state_init(&st, A, speed);
-    return build_general(out, v, &st, ct, xlt, NULL, err);
+    return build_general(out, v, &st, ct, xlt, NULL, NULL, err);
 }

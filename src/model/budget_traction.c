@@ -220,7 +220,7 @@ double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double 
 /* Torque steer: the row (the ay-slope of the shaft moment through the path of the
  * tractive_aligning row) and the pull at ay = 0 with the steering wheel held. */
 static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axle *tf,
-                           double cc, double fx_front)
+                           double cc, double fx_front, const kcs_steering_point *solved)
 {
     const kcs_drive *d = &v->drive;
     if (!(d->shaft_length_left_m > 0.0) || !(fx_front > 0.0))
@@ -241,12 +241,24 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
                                          &f->aligning_torque_steer_table, m0, &slope);
     out->torque_steer_pull_torque_nm = NAN;
     const double arm = f->pneumatic_trail_m + v->steering.caster_trail_m;
-    kcs_steering_point sp;
-    if (arm > 0.0 && !v->steering.kc_includes_steering_compliance &&
-        kcs_steering_solve(&sp, v, 2.0 * m0 / arm, out->speed_mps, NULL) == KCS_OK) {
-        steer += sp.compliance_steer_rad;
+    kcs_steering_point own;
+    const kcs_steering_point *sp = &own;
+    int rc = KCS_ENOCONVERGE;
+    if (arm > 0.0 && !v->steering.kc_includes_steering_compliance) {
+        /* At A = 0 the budget's operating point is this very solve (same force, same
+         * speed, bit for bit): reuse it, a Newton solve on the valve curve the fewer. */
+        const double force = 2.0 * m0 / arm;
+        if (solved && memcmp(&solved->front_force_n, &force, sizeof force) == 0 &&
+            memcmp(&solved->speed_mps, &out->speed_mps, sizeof force) == 0 &&
+            solved->direction == KCS_STEER_QUASI_STATIC)
+            sp = solved, rc = KCS_OK;
+        else
+            rc = kcs_steering_solve(&own, v, force, out->speed_mps, NULL);
+    }
+    if (rc == KCS_OK) {
+        steer += sp->compliance_steer_rad;
         if (kcs_steering_ratio(&v->steering) > 0.0)
-            out->torque_steer_pull_torque_nm = fabs(sp.torsion_bar_torque_nm);
+            out->torque_steer_pull_torque_nm = fabs(sp->torsion_bar_torque_nm);
     }
     out->torque_steer_given = 1;
     out->torque_steer_pull_rad = -steer; /* + left: m0 > 0 steers to the right */
@@ -254,12 +266,15 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
 }
 
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
-                       double mz_front, kcs_error *err)
+                       double mz_front, const kcs_traction_state *given,
+                       const kcs_steering_point *solved, kcs_error *err)
 {
     kcs_traction_state ts;
-    int rc = kcs_traction_state_compute(&ts, v, ax, err);
+    int rc = given ? KCS_OK : kcs_traction_state_compute(&ts, v, ax, err);
     if (rc)
         return rc;
+    if (given)
+        ts = *given;
     const double A = out->reference_ay_mps2;
     trac_axle t[2];
     double dmzs[2];
@@ -288,7 +303,7 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
         for (int k = 0; k < KCS_TROW_TRACTIVE_LATERAL; k++)
             d[i] += r[k];
         if (i == 0)
-            d[0] += r[KCS_TROW_TORQUE_STEER] = torque_steer(out, v, &t[0], cc, ts.fx_n[0]);
+            d[0] += r[KCS_TROW_TORQUE_STEER] = torque_steer(out, v, &t[0], cc, ts.fx_n[0], solved);
     }
     /* Fx_f delta acts at the front axle: the tyres give F_f A - kf T, the rear F_r A + kr T. */
     const double kf = (L + pr) / (L + pr - pf), kr = pf / (L + pr - pf);
@@ -319,7 +334,7 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
 {
     if (ax == 0.0 || kcs_traction_row_count(v, ax) < KCS_TROW_COUNT) {
         int rc = kcs_budget_compute_at(out, v, A, speed, err);
-        return rc || ax == 0.0 ? rc : kcs_traction__rows(out, v, ax, NULL, 0.0, err);
+        return rc || ax == 0.0 ? rc : kcs_traction__rows(out, v, ax, NULL, 0.0, NULL, NULL, err);
     }
     /* The driveshafts' moment at A (with the pull: the wheels' real moment) is part of the
      * front wheels' aligning moment, so the K&C slopes and the steering compliance are
@@ -331,8 +346,9 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
         return rc;
     const double zero[2] = {0.0, 0.0};
     const double mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A);
-    rc = kcs_budget__compute_shifted(out, v, A, speed, zero, zero, mz_front, err);
-    return rc ? rc : kcs_traction__rows(out, v, ax, NULL, mz_front, err);
+    kcs_steering_point sp;
+    rc = kcs_budget__compute_shifted(out, v, A, speed, zero, zero, mz_front, &sp, err);
+    return rc ? rc : kcs_traction__rows(out, v, ax, NULL, mz_front, &ts, &sp, err);
 }
 
 int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
@@ -364,6 +380,7 @@ int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A,
         mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A) -
                    (with_pull ? 0.0 : kcs_traction__shaft_moment(v, ts.fx_n[0], 0.0));
     }
-    rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, err);
-    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, err);
+    kcs_steering_point sp;
+    rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, &sp, err);
+    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, &ts, &sp, err);
 }

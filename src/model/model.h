@@ -13,6 +13,7 @@
 
 #include <kcsteer/bicycle.h>
 #include <kcsteer/budget.h>
+#include <kcsteer/steering.h>
 #include <kcsteer/traction.h>
 
 /** One axle at a lateral acceleration A (both tyres). */
@@ -91,18 +92,22 @@ double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double 
 
 /** Add the traction rows at @p ax to @p out, a budget of kcs_budget_compute_at() or of
  *  kcs_budget__compute_shifted() with the same @p yoff (axle force offsets, or NULL) and
- *  front wheel moment @p mz_front (0 with NULL yoff). */
+ *  front wheel moment @p mz_front (0 with NULL yoff). @p ts: the traction state at @p ax
+ *  when already computed, else NULL; @p sp: the steering point that budget solved (or
+ *  NULL), reused by the torque-steer pull when its front force is the same. */
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
-                       double mz_front, kcs_error *err);
+                       double mz_front, const kcs_traction_state *ts,
+                       const kcs_steering_point *sp, kcs_error *err);
 /** kcs_budget_compute_ax_turn(); without @p with_pull the operating point has only the
  *  driveshaft moment's change with roll (the sweep, which mirrors the turn in |ay|). */
 int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
                                 double steer_rad, double speed, int with_pull, kcs_error *err);
 /** kcs_budget_compute_at() with each axle's force F A + yoff[i], the wheel moment
  *  (p/2 + dmz[i]) times it, plus @p mz_front on each front wheel (torque steer): the rows
- *  at the numerical solve's operating point. */
+ *  at the numerical solve's operating point. @p sp (or NULL) receives the steering point
+ *  solved there. */
 int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
                                 const double yoff[2], const double dmz[2], double mz_front,
-                                kcs_error *err);
+                                kcs_steering_point *sp, kcs_error *err);
 
 #endif
