@@ -220,7 +220,8 @@ double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double 
 /* Torque steer: the row (the ay-slope of the shaft moment through the path of the
  * tractive_aligning row) and the pull at ay = 0 with the steering wheel held. */
 static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axle *tf,
-                           double cc, double fx_front, const kcs_steering_point *solved)
+                           double cc, double fx_front, double m0_known,
+                           const kcs_steering_point *solved)
 {
     const kcs_drive *d = &v->drive;
     if (!(d->shaft_length_left_m > 0.0) || !(fx_front > 0.0))
@@ -232,7 +233,7 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
     const double dm = -0.25 * t * kp * v->front.track_m *
                       (cos(d->shaft_angle_right_rad - z / lr) / lr +
                        cos(d->shaft_angle_left_rad + z / ll) / ll);
-    const double m0 = kcs_traction__shaft_moment(v, fx_front, 0.0);
+    const double m0 = isnan(m0_known) ? kcs_traction__shaft_moment(v, fx_front, 0.0) : m0_known;
     out->torque_steer_given = 1;
     /* The pull: the straight-running state (ay = 0), so the K&C value and the steering
      * solve at m0, not the slopes of the reference ay. */
@@ -266,7 +267,7 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
 }
 
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
-                       double mz_front, const kcs_traction_state *given,
+                       double mz_front, double m0_known, const kcs_traction_state *given,
                        const kcs_steering_point *solved, kcs_error *err)
 {
     kcs_traction_state ts;
@@ -303,7 +304,8 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
         for (int k = 0; k < KCS_TROW_TRACTIVE_LATERAL; k++)
             d[i] += r[k];
         if (i == 0)
-            d[0] += r[KCS_TROW_TORQUE_STEER] = torque_steer(out, v, &t[0], cc, ts.fx_n[0], solved);
+            d[0] += r[KCS_TROW_TORQUE_STEER] = torque_steer(out, v, &t[0], cc, ts.fx_n[0], m0_known,
+                                                               solved);
     }
     /* Fx_f delta acts at the front axle: the tyres give F_f A - kf T, the rear F_r A + kr T. */
     const double kf = (L + pr) / (L + pr - pf), kr = pf / (L + pr - pf);
@@ -334,7 +336,9 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
 {
     if (ax == 0.0 || kcs_traction_row_count(v, ax) < KCS_TROW_COUNT) {
         int rc = kcs_budget_compute_at(out, v, A, speed, err);
-        return rc || ax == 0.0 ? rc : kcs_traction__rows(out, v, ax, NULL, 0.0, NULL, NULL, err);
+        return rc || ax == 0.0 ? rc
+                               : kcs_traction__rows(out, v, ax, NULL, 0.0, (double)NAN, NULL,
+                                                    NULL, err);
     }
     /* The driveshafts' moment at A (with the pull: the wheels' real moment) is part of the
      * front wheels' aligning moment, so the K&C slopes and the steering compliance are
@@ -348,7 +352,9 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     const double mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A);
     kcs_steering_point sp;
     rc = kcs_budget__compute_shifted(out, v, A, speed, zero, zero, mz_front, &sp, err);
-    return rc ? rc : kcs_traction__rows(out, v, ax, NULL, mz_front, &ts, &sp, err);
+    /* At A = 0 (no roll) the moment at A is the pull's moment at ay = 0, bit for bit. */
+    const double m0 = A == 0.0 ? mz_front : (double)NAN;
+    return rc ? rc : kcs_traction__rows(out, v, ax, NULL, mz_front, m0, &ts, &sp, err);
 }
 
 int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
@@ -382,5 +388,6 @@ int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A,
     }
     kcs_steering_point sp;
     rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, &sp, err);
-    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, &ts, &sp, err);
+    const double m0 = with_pull && A == 0.0 && mz_front != 0.0 ? mz_front : (double)NAN;
+    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, m0, &ts, &sp, err);
 }
