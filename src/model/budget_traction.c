@@ -134,6 +134,15 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
     return KCS_OK;
 }
 
+/* kc() inline: ten of them per budget at ax, on the benchmark's path. */
+static inline double kc(double gradient, const kcs_curve *table, double x, double *slope)
+{
+    if (table->n >= 2)
+        return kcs_curve_eval_odd(table, x, slope);
+    *slope = gradient;
+    return gradient * x;
+}
+
 /* The parts of an axle's effective slip E(Y, A) that the traction rows change:
  * S = (F + Cgam gamma')/C - (F A + Cgam gamma) C'/C^2 (the stiffness part of D_i) and
  * dE/dY = (1 + Cgam hy)/C + rest. */
@@ -180,11 +189,11 @@ static void trac_setup(trac_axle t[2], const kcs_vehicle *v, const kcs_budget *b
         const double p = ax->pneumatic_trail_m, phi = kp * A, fw = 0.5 * (w->F * A + w->yoff);
         const double mz = p * fw + w->dmz * 2.0 * fw + (i == 0 ? mz_front : 0.0);
         double d_, gp, ey, gy, en, gn;
-        double gam = kcs_budget__kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
-        kcs_budget__kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
-        gam += kcs_budget__kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
-        kcs_budget__kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
-        gam += kcs_budget__kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
+        double gam = kc(ax->roll_camber, &ax->roll_camber_table, phi, &gp);
+        kc(ax->lateral_force_steer_rad_per_n, &ax->lateral_force_steer_table, fw, &ey);
+        gam += kc(ax->lateral_force_camber_rad_per_n, &ax->lateral_force_camber_table, fw, &gy);
+        kc(ax->aligning_torque_steer_rad_per_nm, &ax->aligning_torque_steer_table, mz, &en);
+        gam += kc(ax->aligning_torque_camber_rad_per_nm, &ax->aligning_torque_camber_table, mz, &gn);
         (void)d_;
         const double steer_c = i == 0 ? spf : 0.0;
         t[i].gam = gam;
@@ -238,7 +247,7 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
     /* The pull: the straight-running state (ay = 0), so the K&C value and the steering
      * solve at m0, not the slopes of the reference ay. */
     const kcs_axle *f = &v->front;
-    double slope, steer = kcs_budget__kc(f->aligning_torque_steer_rad_per_nm,
+    double slope, steer = kc(f->aligning_torque_steer_rad_per_nm,
                                          &f->aligning_torque_steer_table, m0, &slope);
     out->torque_steer_pull_torque_nm = NAN;
     const double arm = f->pneumatic_trail_m + v->steering.caster_trail_m;
