@@ -9,7 +9,9 @@ Problems, each timed as the best and the median of the repetitions, by the wall 
 by this thread's CPU time (which leaves out the time other processes had the core):
   A  bench-batch's: the sedan with mass, CG position, tyre c1, axle stiffness, roll steer and
      lateral-force steer free (+/- 10 %); K, Df, Dr, characteristic and critical speed, yaw
-     natural frequency and damping out (compare `meson benchmark -C build batch`);
+     natural frequency and damping out (compare `meson benchmark -C build batch`); once
+     into fresh output arrays per call, once into preallocated ones (out=), whose pages
+     are not faulted in again on every call;
   B  the tolerance study of specs/sedan-tolerance.yaml: the eight K&C gradients free; K, Df,
      Dr, characteristic speed, yaw natural frequency and damping out. The numpy peer: with
      the gradients' tables empty, Df and Dr are affine in them (the budget's rows,
@@ -109,6 +111,11 @@ def main():
     r, t = timed(lambda: d.evaluate(pa, METRICS_A, chunk=n), reps)
     assert r.path == "batch"
     report("A: evaluate, 11 fields, 7 metrics", n, t)
+    fresh = r
+    out = {m: np.empty(n) for m in METRICS_A}
+    r, t = timed(lambda: d.evaluate(pa, METRICS_A, chunk=n, out=out), reps)
+    assert all(np.array_equal(r[m], fresh[m], equal_nan=True) for m in METRICS_A)
+    report("A: the same into out= (preallocated arrays)", n, t)
     r, t = timed(lambda: d.evaluate(pa, METRICS_A), reps)
     report("A: the same in 65536-design chunks (Ctrl-C)", n, t)
 

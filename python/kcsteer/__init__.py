@@ -123,7 +123,7 @@ class Design:
                               0.0 if ay_max is None else _mps2(ay_max, "ay_max"),
                               _mps2(ay_step, "ay_step"))
 
-    def evaluate(self, params, metrics, ay=0.0, ax=0.0, speed=None, path="auto", chunk=65536):
+    def evaluate(self, params, metrics, ay=0.0, ax=0.0, speed=None, path="auto", chunk=65536, out=None):
         """Evaluate many variants of this design at once.
 
         params   {field path: array (SI) or scalar}: one design per index; arrays of equal
@@ -131,6 +131,13 @@ class Design:
         metrics  metric names (kcsteer.metrics()).
         path     "auto": the batch API where it covers the metrics and fields, else the
                  scalar path (the same values); "batch" or "scalar" to insist.
+        out      None, or {metric: array} with one preallocated array per metric (writeable,
+                 contiguous float64, one value per design, sharing no memory with an input
+                 or another output): written in place and returned in the result, so a
+                 loop that evaluates batch after batch allocates (and first-touches) no
+                 output memory. TypeError for a non-dict, non-array or non-float64 entry,
+                 ValueError for a wrong shape, a non-contiguous or read-only array, an
+                 overlap, a missing metric or an extra key.
         Returns an EvalResult: metric -> numpy array, .status (0 = ok per design), .path.
         The GIL is released while it computes; Ctrl-C stops it between chunks."""
         if isinstance(metrics, str):
@@ -138,7 +145,7 @@ class Design:
         fields = tuple(params.keys())
         values, status, used = self._c._evaluate(fields, tuple(params[f] for f in fields),
                                                  tuple(metrics), _mps2(ay, "ay"), _mps2(ax, "ax"),
-                                                 speed, chunk, path)
+                                                 speed, chunk, path, out)
         return EvalResult(values, status, used)
 
 

@@ -26,6 +26,7 @@ typedef struct eval_job {
     kcs_field_ref fref[KCS_SPEC_MAX_FREE];
     const char *fname[KCS_SPEC_MAX_FREE];
     const kcs_metric *metric[64];
+    const char *metric_name[64];
     PyArrayObject *in_arr[KCS_SPEC_MAX_FREE];
     const double *in[KCS_SPEC_MAX_FREE];
     double *out[64];
@@ -59,6 +60,7 @@ static int resolve(eval_job *j, PyObject *fields, PyObject *metrics)
         memset(&e, 0, sizeof e);
         if (!name)
             return -1;
+        j->metric_name[i] = name;
         if (kcs_metric_lookup(&j->metric[i], name, &e) != KCS_OK) {
             PyErr_SetString(PyExc_KeyError, e.message);
             return -1;
@@ -180,8 +182,80 @@ static int run(eval_job *j, const kcs_batch *b, const kcs_vehicle *base, size_t 
     return 0;
 }
 
-static PyObject *outputs(eval_job *j, PyObject *metrics, PyObject **status)
+/* True when [a, a + an) and [b, b + bn) share a byte. */
+static int overlap(const void *a, size_t an, const void *b, size_t bn)
 {
+    const char *p = a, *q = b;
+    return p < q + bn && q < p + an;
+}
+
+/* out[name] checked: a writeable C-contiguous float64 vector of n values that shares no
+ * memory with an input or another output (the kernels read and write chunk by chunk). */
+static int out_array(eval_job *j, size_t m, PyObject *name, PyObject *obj)
+{
+    const char *nm = PyUnicode_AsUTF8(name);
+    if (!nm)
+        return -1;
+    if (!PyArray_Check(obj)) {
+        PyErr_Format(PyExc_TypeError, "out['%s'] must be a numpy array, not %.100s", nm, Py_TYPE(obj)->tp_name);
+        return -1;
+    }
+    PyArrayObject *a = (PyArrayObject *)obj;
+    if (PyArray_TYPE(a) != NPY_DOUBLE || !PyArray_ISNOTSWAPPED(a)) {
+        PyErr_Format(PyExc_TypeError, "out['%s'] must have dtype float64 (native byte order), not %S", nm,
+                     (PyObject *)PyArray_DESCR(a));
+        return -1;
+    }
+    if (PyArray_NDIM(a) != 1 || PyArray_DIM(a, 0) != (npy_intp)j->n) {
+        PyErr_Format(PyExc_ValueError, "out['%s'] must have shape (%zu,), one value per design", nm, j->n);
+        return -1;
+    }
+    if (!PyArray_IS_C_CONTIGUOUS(a)) {
+        PyErr_Format(PyExc_ValueError, "out['%s'] must be contiguous", nm);
+        return -1;
+    }
+    if (!PyArray_ISWRITEABLE(a)) {
+        PyErr_Format(PyExc_ValueError, "out['%s'] is read-only", nm);
+        return -1;
+    }
+    double *d = (double *)PyArray_DATA(a);
+    size_t bytes = j->n * sizeof(double);
+    for (size_t f = 0; f < j->nf; f++)
+        if (overlap(d, bytes, j->in[f], bytes)) {
+            PyErr_Format(PyExc_ValueError, "out['%s'] shares memory with the input '%s'", nm, j->fname[f]);
+            return -1;
+        }
+    for (size_t k = 0; k < m; k++)
+        if (overlap(d, bytes, j->out[k], bytes)) {
+            PyErr_Format(PyExc_ValueError, "out['%s'] shares memory with out['%s']", nm,
+                         j->metric_name[k]);
+            return -1;
+        }
+    j->out[m] = d;
+    return 0;
+}
+
+/* The result dict: out's arrays (checked, written in place) or fresh ones. */
+static PyObject *outputs(eval_job *j, PyObject *metrics, PyObject *out, PyObject **status)
+{
+    if (out && !PyDict_Check(out)) {
+        PyErr_Format(PyExc_TypeError, "out must be a dict of numpy arrays, one per metric, not %.100s",
+                     Py_TYPE(out)->tp_name);
+        return NULL;
+    }
+    if (out) {
+        PyObject *key, *val;
+        Py_ssize_t pos = 0;
+        while (PyDict_Next(out, &pos, &key, &val)) {
+            int found = PySequence_Contains(metrics, key);
+            if (found < 0)
+                return NULL;
+            if (!found) {
+                PyErr_Format(PyExc_ValueError, "out has %R, which is not one of the metrics", key);
+                return NULL;
+            }
+        }
+    }
     PyObject *d = PyDict_New();
     npy_intp n = (npy_intp)j->n;
     *status = PyArray_SimpleNew(1, &n, NPY_INT);
@@ -191,8 +265,24 @@ static PyObject *outputs(eval_job *j, PyObject *metrics, PyObject **status)
     }
     j->status = (int *)PyArray_DATA((PyArrayObject *)*status);
     for (size_t m = 0; m < j->nm; m++) {
-        PyObject *a = kcs_py_vector(n, &j->out[m]);
-        if (!a || PyDict_SetItem(d, PyTuple_GET_ITEM(metrics, m), a) < 0) {
+        PyObject *name = PyTuple_GET_ITEM(metrics, m), *a;
+        if (out) {
+            a = PyDict_GetItemWithError(out, name);
+            if (!a) {
+                if (!PyErr_Occurred())
+                    PyErr_Format(PyExc_ValueError, "out has no array for the metric '%s'", j->metric_name[m]);
+                Py_DECREF(d);
+                return NULL;
+            }
+            if (out_array(j, m, name, a) < 0) {
+                Py_DECREF(d);
+                return NULL;
+            }
+            Py_INCREF(a);
+        } else {
+            a = kcs_py_vector(n, &j->out[m]);
+        }
+        if (!a || PyDict_SetItem(d, name, a) < 0) {
             Py_XDECREF(a);
             Py_DECREF(d);
             return NULL;
@@ -204,8 +294,8 @@ static PyObject *outputs(eval_job *j, PyObject *metrics, PyObject **status)
 
 PyObject *kcs_py_evaluate(PyObject *self, PyObject *args, PyObject *kw)
 {
-    static char *kwl[] = {"fields", "arrays", "metrics", "ay_mps2", "ax_mps2", "speed", "chunk", "path", NULL};
-    PyObject *fields, *arrays, *metrics, *speed_obj = NULL;
+    static char *kwl[] = {"fields", "arrays", "metrics", "ay_mps2", "ax_mps2", "speed", "chunk", "path", "out", NULL};
+    PyObject *fields, *arrays, *metrics, *speed_obj = NULL, *out_obj = NULL;
     Py_ssize_t chunk = 65536;
     const char *path = "auto";
     eval_job *j = calloc(1, sizeof *j);
@@ -213,9 +303,9 @@ PyObject *kcs_py_evaluate(PyObject *self, PyObject *args, PyObject *kw)
         return PyErr_NoMemory();
     PyObject *res = NULL, *dict = NULL, *status = NULL;
     kcs_batch *b = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "O!O!O!|ddOns", kwl, &PyTuple_Type, &fields, &PyTuple_Type,
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "O!O!O!|ddOnsO", kwl, &PyTuple_Type, &fields, &PyTuple_Type,
                                      &arrays, &PyTuple_Type, &metrics, &j->margs.ay_mps2, &j->margs.ax_mps2,
-                                     &speed_obj, &chunk, &path))
+                                     &speed_obj, &chunk, &path, &out_obj))
         goto out;
     if (speed_obj && speed_obj != Py_None && kcs_py_speed(&j->margs.speed_mps, speed_obj, "speed") < 0)
         goto out;
@@ -239,7 +329,7 @@ PyObject *kcs_py_evaluate(PyObject *self, PyObject *args, PyObject *kw)
             b = NULL; /* not covered by the batch path: the scalar path gives the same values */
         }
     }
-    dict = outputs(j, metrics, &status);
+    dict = outputs(j, metrics, out_obj == Py_None ? NULL : out_obj, &status);
     if (!dict || run(j, b, base, (size_t)chunk) < 0)
         goto out;
     res = Py_BuildValue("(OOs)", dict, status, b ? "batch" : "scalar");

@@ -202,3 +202,69 @@ def test_ctrl_c_stops_a_long_evaluate():
     frames = traceback.extract_tb(e.value.__traceback__)
     assert frames[-1].name == "evaluate" and frames[-1].filename.endswith(
         os.path.join("kcsteer", "__init__.py"))
+
+
+def test_out_arrays_are_written_in_place_with_the_fresh_and_scalar_values():
+    d = sedan()
+    p = random_params(d, 2000, 11)
+    fresh = d.evaluate(p, METRICS)
+    scalar = d.evaluate(p, METRICS, path="scalar")
+    out = {m: np.full(2000, 123.0) for m in METRICS}
+    for _ in range(2):  # the second call reuses the arrays the first one filled
+        r = d.evaluate(p, METRICS, out=out, chunk=512)
+        assert r.path == "batch"
+        for m in METRICS:
+            assert r[m] is out[m]
+            assert np.array_equal(out[m], fresh[m], equal_nan=True), m
+            assert same(out[m], scalar[m]), m
+        assert np.array_equal(r.status, scalar.status)
+    # The scalar path writes into out= too.
+    out2 = {m: np.zeros(2000) for m in METRICS}
+    r = d.evaluate(p, METRICS, out=out2, path="scalar")
+    for m in METRICS:
+        assert r[m] is out2[m] and np.array_equal(out2[m], scalar[m], equal_nan=True), m
+
+
+def test_out_is_checked_with_exact_messages():
+    d = sedan()
+    p = {"front.roll_steer": np.linspace(0.0, 0.2, 10)}
+    ms = ["K_deg_per_g", "Df_deg_per_g"]
+
+    def err(exc, out):
+        with pytest.raises(exc) as e:
+            d.evaluate(p, ms, out=out)
+        return str(e.value)
+
+    ok = lambda: np.zeros(10)  # noqa: E731
+    assert err(TypeError, [ok(), ok()]) == "out must be a dict of numpy arrays, one per metric, not list"
+    assert err(ValueError, {"K_deg_per_g": ok()}) == "out has no array for the metric 'Df_deg_per_g'"
+    assert err(ValueError, {"K_deg_per_g": ok(), "Df_deg_per_g": ok(), "x": ok()}) == \
+        "out has 'x', which is not one of the metrics"
+    assert err(TypeError, {"K_deg_per_g": [0.0] * 10, "Df_deg_per_g": ok()}) == \
+        "out['K_deg_per_g'] must be a numpy array, not list"
+    assert err(TypeError, {"K_deg_per_g": np.zeros(10, np.float32), "Df_deg_per_g": ok()}) == \
+        "out['K_deg_per_g'] must have dtype float64 (native byte order), not float32"
+    assert err(TypeError, {"K_deg_per_g": ok(), "Df_deg_per_g": np.zeros(10, ">f8")}) == \
+        "out['Df_deg_per_g'] must have dtype float64 (native byte order), not >f8"
+    assert err(ValueError, {"K_deg_per_g": np.zeros(9), "Df_deg_per_g": ok()}) == \
+        "out['K_deg_per_g'] must have shape (10,), one value per design"
+    assert err(ValueError, {"K_deg_per_g": np.zeros((10, 1)), "Df_deg_per_g": ok()}) == \
+        "out['K_deg_per_g'] must have shape (10,), one value per design"
+    assert err(ValueError, {"K_deg_per_g": np.zeros(20)[::2], "Df_deg_per_g": ok()}) == \
+        "out['K_deg_per_g'] must be contiguous"
+    ro = ok()
+    ro.flags.writeable = False
+    assert err(ValueError, {"K_deg_per_g": ok(), "Df_deg_per_g": ro}) == "out['Df_deg_per_g'] is read-only"
+    both = ok()
+    assert err(ValueError, {"K_deg_per_g": both, "Df_deg_per_g": both}) == \
+        "out['Df_deg_per_g'] shares memory with out['K_deg_per_g']"
+    assert err(ValueError, {"K_deg_per_g": p["front.roll_steer"], "Df_deg_per_g": ok()}) == \
+        "out['K_deg_per_g'] shares memory with the input 'front.roll_steer'"
+    block = np.zeros(19)
+    assert err(ValueError, {"K_deg_per_g": block[:10], "Df_deg_per_g": block[9:]}) == \
+        "out['Df_deg_per_g'] shares memory with out['K_deg_per_g']"
+    # A refused out= leaves the arrays untouched; out=None is the fresh-array path.
+    keep = {"K_deg_per_g": np.full(10, 5.0), "Df_deg_per_g": np.zeros(9)}
+    err(ValueError, keep)
+    assert (keep["K_deg_per_g"] == 5.0).all()
+    assert d.evaluate(p, ms, out=None)["K_deg_per_g"].shape == (10,)
