@@ -264,6 +264,18 @@ static PyObject *outputs(eval_job *j, PyObject *metrics, PyObject *out, PyObject
         return NULL;
     }
     j->status = (int *)PyArray_DATA((PyArrayObject *)*status);
+    /* Without out=, one (metrics, designs) block whose rows are the results: one large
+     * mapping (numpy asks for huge pages) costs the same page faults on every call, where
+     * one array per metric was fast or several times slower by the heap's state. */
+    PyObject *block = NULL;
+    if (!out) {
+        npy_intp dims[2] = {(npy_intp)j->nm, n};
+        block = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+        if (!block) {
+            Py_DECREF(d);
+            return NULL;
+        }
+    }
     for (size_t m = 0; m < j->nm; m++) {
         PyObject *name = PyTuple_GET_ITEM(metrics, m), *a;
         if (out) {
@@ -280,15 +292,19 @@ static PyObject *outputs(eval_job *j, PyObject *metrics, PyObject *out, PyObject
             }
             Py_INCREF(a);
         } else {
-            a = kcs_py_vector(n, &j->out[m]);
+            a = PySequence_GetItem(block, (Py_ssize_t)m); /* a view of row m */
+            if (a)
+                j->out[m] = (double *)PyArray_DATA((PyArrayObject *)a);
         }
         if (!a || PyDict_SetItem(d, name, a) < 0) {
             Py_XDECREF(a);
+            Py_XDECREF(block);
             Py_DECREF(d);
             return NULL;
         }
         Py_DECREF(a);
     }
+    Py_XDECREF(block);
     return d;
 }
 
