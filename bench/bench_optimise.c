@@ -18,6 +18,7 @@
 #include <kcsteer/kcsteer.h>
 
 #include "bench.h"
+#include "hs071.h"
 
 static double cpu_now(void)
 {
@@ -26,62 +27,10 @@ static double cpu_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* HS071: min x1 x4 (x1 + x2 + x3) + x3  s.t. x1 x2 x3 x4 >= 25, sum x^2 = 40, 1 <= x <= 5. */
-static int hs_f(const double *x, double *obj, void *payload)
+/* One HS071 solve (exact derivatives); its iteration count in @p iters. */
+static int hs071_solve(size_t *iters)
 {
-    (void)payload;
-    *obj = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
-    return KCS_OK;
-}
-
-static int hs_g(const double *x, double *g, void *payload)
-{
-    (void)payload;
-    g[0] = x[0] * x[1] * x[2] * x[3];
-    g[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
-    return KCS_OK;
-}
-
-static int hs_grad(const double *x, double *d, void *payload)
-{
-    (void)payload;
-    d[0] = x[3] * (2 * x[0] + x[1] + x[2]);
-    d[1] = x[0] * x[3];
-    d[2] = x[0] * x[3] + 1;
-    d[3] = x[0] * (x[0] + x[1] + x[2]);
-    return KCS_OK;
-}
-
-static int hs_jac(const double *x, double *j, void *payload)
-{
-    (void)payload;
-    j[0] = x[1] * x[2] * x[3];
-    j[1] = x[0] * x[2] * x[3];
-    j[2] = x[0] * x[1] * x[3];
-    j[3] = x[0] * x[1] * x[2];
-    for (int i = 0; i < 4; i++)
-        j[4 + i] = 2 * x[i];
-    return KCS_OK;
-}
-
-/* One HS071 solve; its iteration count in @p iters. */
-static int hs071(size_t *iters)
-{
-    static const double lb[4] = {1, 1, 1, 1}, ub[4] = {5, 5, 5, 5}, x0[4] = {1, 5, 5, 1};
-    static const double gl[2] = {25, 40}, gu[2] = {HUGE_VAL, 40};
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 4;
-    p.m = 2;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
-    p.g_lower = gl;
-    p.g_upper = gu;
-    p.cb.f = hs_f;
-    p.cb.g = hs_g;
-    p.cb.grad_f = hs_grad;
-    p.cb.jac_g = hs_jac;
+    const kcs_optim_nlp p = hs071(1);
     kcs_optim_result r = KCS_OPTIM_RESULT_INIT;
     kcs_error e;
     int rc = kcs_optim_nlp_run(&r, &p, NULL, &e);
@@ -125,7 +74,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "optimise: %s\n", r->message);
             return 1;
         }
-        if (hs071(&hs_iters) != KCS_OK) {
+        if (hs071_solve(&hs_iters) != KCS_OK) {
             fprintf(stderr, "hs071: did not solve\n");
             return 1;
         }

@@ -18,6 +18,7 @@ bench_oncentre = executable('bench-oncentre', 'bench_oncentre.c', dependencies :
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('oncentre', bench_oncentre, args : ['20'], timeout : 300)
 bench_optimise = executable('bench-optimise', 'bench_optimise.c', dependencies : kcs_core_dep,
+  include_directories : include_directories('../tests/harness'),
   c_args : ['-DSOURCE_ROOT="' + meson.project_source_root() + '"'])
 benchmark('optimise', bench_optimise, args : ['10'], timeout : 300)
 bench_report = executable('bench-report', 'bench_report.c', dependencies : kcs_core_dep,

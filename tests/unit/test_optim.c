@@ -17,42 +17,12 @@
 
 #include <kcsteer/kcsteer.h>
 
+#include "hs071.h"
 #include "kcstest.h"
 
-/* ---- HS071 ---------------------------------------------------------------------
- * min x1 x4 (x1 + x2 + x3) + x3
- * s.t. x1 x2 x3 x4 >= 25,  x1^2 + x2^2 + x3^2 + x4^2 = 40,  1 <= x <= 5
- */
+/* ---- HS071 (tests/harness/hs071.h) ----------------------------------------------- */
 static const double hs_fstar = 17.0140172891563;
 static const double hs_xstar[4] = {1.0, 4.742999637, 3.821149984, 1.379408291};
-static const double hs_lb[4] = {1, 1, 1, 1}, hs_ub[4] = {5, 5, 5, 5};
-static const double hs_x0[4] = {1, 5, 5, 1};
-static const double hs_gl[2] = {25, 40}, hs_gu[2] = {HUGE_VAL, 40};
-
-static int hs_f(const double *x, double *obj, void *payload)
-{
-    (void)payload;
-    *obj = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
-    return KCS_OK;
-}
-
-static int hs_g(const double *x, double *g, void *payload)
-{
-    (void)payload;
-    g[0] = x[0] * x[1] * x[2] * x[3];
-    g[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
-    return KCS_OK;
-}
-
-static int hs_grad(const double *x, double *d, void *payload)
-{
-    (void)payload;
-    d[0] = x[3] * (2 * x[0] + x[1] + x[2]);
-    d[1] = x[0] * x[3];
-    d[2] = x[0] * x[3] + 1;
-    d[3] = x[0] * (x[0] + x[1] + x[2]);
-    return KCS_OK;
-}
 
 /* Deliberately wrong in one entry: df/dx2 doubled. */
 static int hs_grad_wrong(const double *x, double *d, void *payload)
@@ -60,38 +30,6 @@ static int hs_grad_wrong(const double *x, double *d, void *payload)
     hs_grad(x, d, payload);
     d[1] *= 2.0;
     return KCS_OK;
-}
-
-static int hs_jac(const double *x, double *j, void *payload)
-{
-    (void)payload;
-    j[0] = x[1] * x[2] * x[3];
-    j[1] = x[0] * x[2] * x[3];
-    j[2] = x[0] * x[1] * x[3];
-    j[3] = x[0] * x[1] * x[2];
-    for (int i = 0; i < 4; i++)
-        j[4 + i] = 2 * x[i];
-    return KCS_OK;
-}
-
-static kcs_optim_nlp hs071(int exact)
-{
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 4;
-    p.m = 2;
-    p.x_lower = hs_lb;
-    p.x_upper = hs_ub;
-    p.x_start = hs_x0;
-    p.g_lower = hs_gl;
-    p.g_upper = hs_gu;
-    p.cb.f = hs_f;
-    p.cb.g = hs_g;
-    if (exact) {
-        p.cb.grad_f = hs_grad;
-        p.cb.jac_g = hs_jac;
-    }
-    return p;
 }
 
 /* Optimum, bounds, history and KKT stationarity of an HS071 result. */
