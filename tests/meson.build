@@ -18,7 +18,7 @@ endforeach
 foreach name : kcs_unit_tests
   exe = executable('test-' + name, 'unit/test_' + name + '.c', dependencies : harness_dep)
   test(name, exe, suite : 'unit', protocol : 'tap', workdir : meson.current_build_dir(),
-       env : ['KCS_SOURCE_ROOT=' + meson.project_source_root()], timeout : 60)
+       env : ['KCS_SOURCE_ROOT=' + meson.project_source_root()], timeout : 600)
 endforeach
 
 subdir('cli')

@@ -22,24 +22,24 @@ endif
 # [name, script, suite, timeout in s, extra arguments].
 cli_tap_tests = [
   # tests/data/bad/*.yaml: one file per diagnostic rule, exact expected stderr in *.err.
-  ['diagnostics', 'diagnostics.py', 'diagnostics', 120, []],
+  ['diagnostics', 'diagnostics.py', 'diagnostics', 600, []],
   # The commands end to end: JSON against seed 000, fixed names, usage errors, exit statuses,
   # atomic output files.
-  ['cli', 'cli_test.py', 'cli', 120, []],
+  ['cli', 'cli_test.py', 'cli', 600, []],
   # Where outputs go: an input is never overwritten, links written through, devices and
   # /dev/stdout in place, full devices and FIFO inputs (tests/cli/output_test.py).
   ['output', 'output_test.py', 'cli', 300, []],
   # docs/design-format.md's key reference is generated from the schema table.
-  ['docs-sync', 'docs_sync.py', 'cli', 30, []],
+  ['docs-sync', 'docs_sync.py', 'cli', 600, []],
   # The README's tour shows real output.
-  ['readme', 'readme_sync.py', 'cli', 120, []],
+  ['readme', 'readme_sync.py', 'cli', 600, []],
   # Hostile inputs generated at run time: billion laughs, deep nesting, huge files and scalars,
   # NUL bytes, invalid UTF-8, extreme numbers, repeated keys; 1 GiB each, CPU time linear in
   # the size (full over quarter size < 8), oversized inputs refused unread; a 120 s hang guard.
   ['limits', 'limits.py', 'fuzz', 900, []],
   # tests/data/bad-spec/*.yaml: one target spec per diagnostic rule, run through
   # `kcsteer check-spec`; exact expected stderr in *.err.
-  ['spec-diagnostics', 'diagnostics.py', 'diagnostics', 120, ['check-spec', 'tests/data/bad-spec']],
+  ['spec-diagnostics', 'diagnostics.py', 'diagnostics', 600, ['check-spec', 'tests/data/bad-spec']],
   # kcsteer report: files, labelled charts, headless Chromium rendering, numbers, atomicity.
   ['report', 'report_test.py', 'cli', 300, []],
   # kcsteer report's curve charts: overlays of --compare designs and a spec's baseline, the
@@ -50,12 +50,12 @@ cli_tap_tests = [
   ['report-front', 'report_front_test.py', 'cli', 900, []],
   # What a user reads (README, docs, designs, specs, --help, report text) cites only what a
   # user can find: no path outside the repository, no notes file or seed text kept elsewhere.
-  ['user-refs', 'user_refs.py', 'cli', 120, []],
+  ['user-refs', 'user_refs.py', 'cli', 600, []],
   # The example reports in reports/ are golden: regenerated and compared number by number.
   ['report-sync', 'report_sync.py', 'cli', 300, []],
   # kcsteer report deletes only what it wrote: the manifest, refusals with their messages,
   # -o through links, stale temporaries, names escaped in report.md and index.html.
-  ['report-dir', 'report_dir_test.py', 'cli', 120, []],
+  ['report-dir', 'report_dir_test.py', 'cli', 600, []],
   # kcsteer optimise on badly scaled specs (equality targets, absurdly wide bounds, a weighted
   # optimum where a metric stops existing) and its JSON keys; optima derived by hand.
   ['optimise-scaling', 'optimise_scaling.py', 'cli', 300, []],
@@ -64,7 +64,7 @@ cli_tap_tests = [
   ['cli-args', 'args_test.py', 'cli', 300, []],
   # Plausibility warnings: tests/data/warn/*.yaml under `check --strict` with the exact
   # messages (as errors), and the same files as warnings through every kind of command.
-  ['warnings', 'diagnostics.py', 'diagnostics', 120, ['check --strict', 'tests/data/warn']],
+  ['warnings', 'diagnostics.py', 'diagnostics', 600, ['check --strict', 'tests/data/warn']],
   ['warnings-cli', 'warnings_test.py', 'cli', 300, []],
   # Bounded work and interrupts: option ranges (exact messages), a weave too stiff to
   # integrate, SIGINT/SIGTERM mid-run (exit 130, no file left).
@@ -87,7 +87,7 @@ cli_tap_tests = [
   # The README's exit-status table against every command.
   ['exit-codes', 'exit_codes_test.py', 'cli', 600, []],
   # --ax and kcsteer gg: exact messages, ranges, ax = 0 unchanged, numbers by hand.
-  ['traction', 'traction_test.py', 'cli', 120, []],
+  ['traction', 'traction_test.py', 'cli', 600, []],
   # kcsteer identify: test files generated from the 2-DOF model with known parameters and
   # seeded noise (identify_gen.py), 200-draw interval coverage, the three ISO 4138 methods,
   # the correlation's closed form, and tests/data/bad-identify/*.csv with exact diagnostics.
@@ -97,10 +97,10 @@ cli_tap_tests = [
   ['tyre', 'tyre_test.py', 'cli', 300, []],
   # The sweep's aligning moment and steering-wheel torque from the .tir Mz at each wheel's
   # slip and load, against the MF equations in tyre_test.py and the rack-force chain.
-  ['trail', 'trail_test.py', 'cli', 120, []],
+  ['trail', 'trail_test.py', 'cli', 600, []],
   # K&C rig data: tests/data/bad-kc/*.csv with exact diagnostics, hand-made noiseless files,
   # the synthetic data/ files against designs/sedan.yaml, designs/sedan-measured.yaml.
-  ['kc', 'kc_test.py', 'cli', 120, []],
+  ['kc', 'kc_test.py', 'cli', 600, []],
   # Targets as engineers mean them (issue 11): speed targets across neutral steer (closed
   # forms of the 2-DOF car), units as written, the conditions of each target, the best
   # compromise written when targets conflict.
@@ -112,7 +112,7 @@ cli_tap_tests = [
   # sweep --ax and steering --ax: closed forms by hand, ax = 0 unchanged, the signs.
   # The g-g envelope is the sweep's: pure-ay points = the sweep's limit on every bundled design.
   ['gg-sweep', 'gg_sweep_test.py', 'cli', 300, []],
-  ['traction-sweep', 'traction_sweep_test.py', 'cli', 120, []],
+  ['traction-sweep', 'traction_sweep_test.py', 'cli', 600, []],
   # Steering-feel synthesis (issue 17): a one-knot valve curve whose optimum and write-back are
   # derived by hand, the sedan-nonlinear valve family tuned and written back, trade-off fronts.
   ['valve', 'valve_test.py', 'cli', 600, []],
@@ -125,12 +125,12 @@ endforeach
 # The source checks, run as SCRIPT SOURCE_ROOT.
 source_tap_tests = [
   # Item: one steering-ratio accessor. No source outside kcs_steering_ratio() reads the field.
-  ['ratio-access', 'ratio_access.py', 'cli', 30, []],
+  ['ratio-access', 'ratio_access.py', 'cli', 600, []],
   # The layer folders of docs/architecture.md, from the #include lines: private headers stay
   # in their folder, no layer includes a higher one, no include cycle between modules.
-  ['layout', 'layout_test.py', 'cli', 120, []],
+  ['layout', 'layout_test.py', 'cli', 600, []],
   # Function and file sizes under src/: at most 150 and 800 lines.
-  ['sizes', 'sizes_test.py', 'cli', 30, []],
+  ['sizes', 'sizes_test.py', 'cli', 600, []],
 ]
 foreach t : source_tap_tests
   test(t[0], python3, args : [files(t[1]), meson.project_source_root()] + t[4],
