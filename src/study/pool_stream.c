@@ -215,6 +215,12 @@ static int fork_worker(kcs_pool *p, unsigned w, int fd)
     worker *wk = &p->w[w];
     kcs_pool_buf heap = {0};
     int st = 0;
+#ifdef MADV_POPULATE_WRITE
+    /* Map the slots in one call, not in a write fault per page: faults are this loop's
+     * dearest system calls where the kernel runs virtualised (best effort). */
+    if (wk->slots)
+        (void)madvise(wk->slots, map_size(p), MADV_POPULATE_WRITE);
+#endif
     for (uint64_t step = 0; st == 0; step++) {
         if (getppid() != p->parent)
             return 70; /* orphaned where PR_SET_PDEATHSIG does not exist */
