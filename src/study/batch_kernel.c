@@ -272,14 +272,23 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
     const int coeff0 = p->stiffness_model[0] == KCS_STIFFNESS_COEFF;
     const int coeff1 = p->stiffness_model[1] == KCS_STIFFNESS_COEFF;
     double fail[B]; /* fast: 0.0 for a design that passes every check, else 1.0 */
+    double lbf[B], lbr[B];
+    /* One loop per axle: each reads 15 streams, and both in one loop run out of AVX2's 16
+     * vector registers (constants and pointers spilled in every iteration). */
     for (int i = 0; i < B; i++) {
-        double lb0 = 0.0, lb1 = 0.0;
-        const double df = axle_sum(&lb0, mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i],
-                                   P0[i], kp[i], EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i], fast);
-        const double dr = axle_sum(&lb1, mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i],
-                                   P1[i], kp[i], EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i], fast);
-        o[OUT_DF][i] = df;
-        o[OUT_DR][i] = dr;
+        double lb = 0.0;
+        o[OUT_DF][i] = axle_sum(&lb, mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i],
+                                P0[i], kp[i], EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i], fast);
+        lbf[i] = lb;
+    }
+    for (int i = 0; i < B; i++) {
+        double lb = 0.0;
+        o[OUT_DR][i] = axle_sum(&lb, mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i],
+                                P1[i], kp[i], EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i], fast);
+        lbr[i] = lb;
+    }
+    for (int i = 0; i < B; i++) {
+        const double df = o[OUT_DF][i], dr = o[OUT_DR][i], lb0 = lbf[i], lb1 = lbr[i];
         if (fast) {
             /* Every check below but k = 2 c2 lambda^2: with |lambda| < 1e83 (stage_roll), a
              * |c2| <= 1e100 keeps |k| < 1e267 finite. */
