@@ -58,8 +58,8 @@ INLINE void stage_geometry(batch_inter *restrict w, const double *const *in)
  * roll stiffness, the gradient or a load transfer is not a finite number. The axle loads
  * mf, mr are the geometry stage's (the same m b / L, m a / L).
  *
- * Fast (the load transfer is not computed): KCS_ERANGE also when a term of the load transfer
- * is outside the range R = KCS_BATCH_FAST_RANGE (or NaN). Inside it, with the plan's
+ * Fast (the load transfer is not computed): KCS_ERANGE also when the sum of the magnitudes of
+ * the load transfer's terms is above R = KCS_BATCH_FAST_RANGE (or NaN). Below it each term is, with the plan's
  * 1/t <= R and |rsd| <= max(1, |rsd0|) <= R (batch.c; kf/(kf + kr) <= 1 for positive kf, kr):
  * |m_i h_i / t| <= R^3, |mh1 (1 + g kp)| <= R (1 + 9.81 R) < 1e42, |rsd moment / t| <= 1e82,
  * so |lt| < 1e83: finite, as the checked path requires (and batch.c asks the same of a fixed
@@ -97,12 +97,10 @@ INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const 
         s = fabs(kp) <= DBL_MAX ? s : erange;
         w->kp[i] = kp;
         if (fast) {
-            s = fabs(mf) <= r ? s : erange;
-            s = fabs(mr) <= r ? s : erange;
-            s = fabs(hf[i]) <= r ? s : erange;
-            s = fabs(hr[i]) <= r ? s : erange;
-            s = fabs(mh1) <= r ? s : erange;
-            s = fabs(kp) <= r ? s : erange;
+            /* A sum of magnitudes is at least each of them (rounding is monotone) and NaN if
+             * one is: one test, stricter than the six (a design it turns away is checked). */
+            const double size = fabs(mf) + fabs(mr) + fabs(hf[i]) + fabs(hr[i]) + fabs(mh1) + fabs(kp);
+            s = size <= r ? s : erange;
             w->rst[i] = s;
             continue;
         }
@@ -294,12 +292,9 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
              * |c2| <= 1e100 keeps |k| < 1e267 finite. */
             const double r = KCS_BATCH_FAST_C2;
             /* Selects between doubles only, as in stage_roll. */
-            double f = rst[i] == 0.0 ? 0.0 : 1.0;
-            f = st0[i] == 0.0 ? f : 1.0;
-            f = st1[i] == 0.0 ? f : 1.0;
-            f = sst[i] == 0.0 ? f : 1.0;
-            f = lb0 == 0.0 ? f : 1.0;
-            f = lb1 == 0.0 ? f : 1.0;
+            /* The statuses are integers, lb0 and lb1 0 or 1: the sum is exact, 0 only if each is. */
+            const double flags = fabs(rst[i]) + fabs(st0[i]) + fabs(st1[i]) + fabs(sst[i]) + lb0 + lb1;
+            double f = flags == 0.0 ? 0.0 : 1.0;
             f = fabs(ff[i]) <= DBL_MAX ? f : 1.0;
             f = fabs(c20[i]) <= r ? f : (coeff0 ? 1.0 : f);
             f = fabs(c21[i]) <= r ? f : (coeff1 ? 1.0 : f);
