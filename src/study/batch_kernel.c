@@ -58,9 +58,9 @@ INLINE void stage_geometry(batch_inter *restrict w, const double *const *in)
  * roll stiffness, the gradient or a load transfer is not a finite number. The axle loads
  * mf, mr are the geometry stage's (the same m b / L, m a / L).
  *
- * Fast (the load transfer is not computed): KCS_ERANGE also when the sum of the magnitudes of
- * the load transfer's terms is above R = KCS_BATCH_FAST_RANGE (or NaN). Below it each term is, with the plan's
- * 1/t <= R and |rsd| <= max(1, |rsd0|) <= R (batch.c; kf/(kf + kr) <= 1 for positive kf, kr):
+ * Fast (the load transfer is not computed): KCS_ERANGE also when the sum of the magnitudes
+ * of the load transfer's terms is above R = KCS_BATCH_FAST_RANGE (or NaN). Below it each
+ * term is within R, and with the plan's 1/t <= R and |rsd| <= max(1, |rsd0|) <= R (batch.c; kf/(kf + kr) <= 1 for positive kf, kr):
  * |m_i h_i / t| <= R^3, |mh1 (1 + g kp)| <= R (1 + 9.81 R) < 1e42, |rsd moment / t| <= 1e82,
  * so |lt| < 1e83: finite, as the checked path requires (and batch.c asks the same of a fixed
  * load transfer). */
