@@ -58,9 +58,9 @@ INLINE void stage_geometry(batch_inter *restrict w, const double *const *in)
  * roll stiffness, the gradient or a load transfer is not a finite number. The axle loads
  * mf, mr are the geometry stage's (the same m b / L, m a / L).
  *
- * Fast (the load transfer is not computed): KCS_ERANGE also when a term of the load transfer
- * is outside the range R = KCS_BATCH_FAST_RANGE (or NaN). Inside it, with the plan's
- * 1/t <= R and |rsd| <= max(1, |rsd0|) <= R (batch.c; kf/(kf + kr) <= 1 for positive kf, kr):
+ * Fast (the load transfer is not computed): KCS_ERANGE also when the sum of the magnitudes
+ * of the load transfer's terms is above R = KCS_BATCH_FAST_RANGE (or NaN). Below it each
+ * term is within R, and with the plan's 1/t <= R and |rsd| <= max(1, |rsd0|) <= R (batch.c; kf/(kf + kr) <= 1 for positive kf, kr):
  * |m_i h_i / t| <= R^3, |mh1 (1 + g kp)| <= R (1 + 9.81 R) < 1e42, |rsd moment / t| <= 1e82,
  * so |lt| < 1e83: finite, as the checked path requires (and batch.c asks the same of a fixed
  * load transfer). */
@@ -97,12 +97,10 @@ INLINE void stage_roll(batch_inter *restrict w, const double *restrict L, const 
         s = fabs(kp) <= DBL_MAX ? s : erange;
         w->kp[i] = kp;
         if (fast) {
-            s = fabs(mf) <= r ? s : erange;
-            s = fabs(mr) <= r ? s : erange;
-            s = fabs(hf[i]) <= r ? s : erange;
-            s = fabs(hr[i]) <= r ? s : erange;
-            s = fabs(mh1) <= r ? s : erange;
-            s = fabs(kp) <= r ? s : erange;
+            /* A sum of magnitudes is at least each of them (rounding is monotone) and NaN if
+             * one is: one test, stricter than the six (a design it turns away is checked). */
+            const double size = fabs(mf) + fabs(mr) + fabs(hf[i]) + fabs(hr[i]) + fabs(mh1) + fabs(kp);
+            s = size <= r ? s : erange;
             w->rst[i] = s;
             continue;
         }
@@ -272,25 +270,31 @@ INLINE int stage_budget(double (*restrict o)[B], double *restrict st, double *re
     const int coeff0 = p->stiffness_model[0] == KCS_STIFFNESS_COEFF;
     const int coeff1 = p->stiffness_model[1] == KCS_STIFFNESS_COEFF;
     double fail[B]; /* fast: 0.0 for a design that passes every check, else 1.0 */
+    double lbf[B], lbr[B];
+    /* One loop per axle: each reads 15 streams, and both in one loop run out of AVX2's 16
+     * vector registers (constants and pointers spilled in every iteration). */
     for (int i = 0; i < B; i++) {
-        double lb0 = 0.0, lb1 = 0.0;
-        const double df = axle_sum(&lb0, mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i],
-                                   P0[i], kp[i], EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i], fast);
-        const double dr = axle_sum(&lb1, mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i],
-                                   P1[i], kp[i], EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i], fast);
-        o[OUT_DF][i] = df;
-        o[OUT_DR][i] = dr;
+        double lb = 0.0;
+        o[OUT_DF][i] = axle_sum(&lb, mf[i], ff[i], inv0[i], ty0[i], cg0[i], cgam0[i], c00[i], sc0[i],
+                                P0[i], kp[i], EPS0[i], GP0[i], EY0[i], GY0[i], EN0[i], GN0[i], fast);
+        lbf[i] = lb;
+    }
+    for (int i = 0; i < B; i++) {
+        double lb = 0.0;
+        o[OUT_DR][i] = axle_sum(&lb, mr[i], fr[i], inv1[i], ty1[i], cg1[i], cgam1[i], c01[i], sc1[i],
+                                P1[i], kp[i], EPS1[i], GP1[i], EY1[i], GY1[i], EN1[i], GN1[i], fast);
+        lbr[i] = lb;
+    }
+    for (int i = 0; i < B; i++) {
+        const double df = o[OUT_DF][i], dr = o[OUT_DR][i], lb0 = lbf[i], lb1 = lbr[i];
         if (fast) {
             /* Every check below but k = 2 c2 lambda^2: with |lambda| < 1e83 (stage_roll), a
              * |c2| <= 1e100 keeps |k| < 1e267 finite. */
             const double r = KCS_BATCH_FAST_C2;
             /* Selects between doubles only, as in stage_roll. */
-            double f = rst[i] == 0.0 ? 0.0 : 1.0;
-            f = st0[i] == 0.0 ? f : 1.0;
-            f = st1[i] == 0.0 ? f : 1.0;
-            f = sst[i] == 0.0 ? f : 1.0;
-            f = lb0 == 0.0 ? f : 1.0;
-            f = lb1 == 0.0 ? f : 1.0;
+            /* The statuses are integers, lb0 and lb1 0 or 1: the sum is exact, 0 only if each is. */
+            const double flags = fabs(rst[i]) + fabs(st0[i]) + fabs(st1[i]) + fabs(sst[i]) + lb0 + lb1;
+            double f = flags == 0.0 ? 0.0 : 1.0;
             f = fabs(ff[i]) <= DBL_MAX ? f : 1.0;
             f = fabs(c20[i]) <= r ? f : (coeff0 ? 1.0 : f);
             f = fabs(c21[i]) <= r ? f : (coeff1 ? 1.0 : f);
