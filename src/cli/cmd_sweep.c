@@ -147,6 +147,9 @@ static const char *tyre_model(const kcs_vehicle *v)
 }
 
 /* A number in a fixed-width column, '-' when it does not exist. */
+/* Why (delta - L/R)/ay has no value at a 0 g point under a longitudinal force. */
+#define NO_SECANT "at 0 g delta differs from L/R (the front force balances Fx_f delta), so (delta - L/R)/ay has no value"
+
 static void num(FILE *f, int width, int prec, double x)
 {
     if (isfinite(x) || isinf(x))
@@ -210,7 +213,7 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
             "delta", "SWA", "beta", "roll", "alpha_f", "alpha_r", "L/R-dlt", "Ktan", "Ksec", "T_tbar");
     fprintf(f, "%6s %7s %8s %8s %8s %7s %6s %7s %7s %8s %7s %7s %9s\n", "g", "km/h", "m", "deg",
             "deg", "deg", "deg", "deg", "deg", "deg", "deg/g", "deg/g", "N*m");
-    int unstable = 0;
+    int unstable = 0, no_secant = 0;
     for (size_t i = 0; i < s->n_points; i++) {
         const kcs_sweep_point *p = &pts[i];
         fprintf(f, "%6.3f", p->ay_mps2 / MPS2_PER_G);
@@ -224,7 +227,11 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
         num(f, 7, 3, DEG(p->slip_rad[1]));
         num(f, 8, 4, DEG(p->handling_rad));
         num(f, 7, 3, DEG_PER_G(p->k_tangent_rad_per_mps2));
-        num(f, 7, 3, DEG_PER_G(p->k_secant_rad_per_mps2));
+        if (isnan(p->k_secant_rad_per_mps2)) {
+            fprintf(f, " %7s", "none");
+            no_secant = 1;
+        } else
+            num(f, 7, 3, DEG_PER_G(p->k_secant_rad_per_mps2));
         num(f, 9, 3, p->torsion_bar_torque_nm);
         if (p->speed_gradient_rad_per_mps2 < 0.0) {
             fputs(" !", f);
@@ -232,6 +239,8 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
         }
         fputc('\n', f);
     }
+    if (no_secant)
+        fprintf(f, "Ksec none: %s\n", NO_SECANT);
     if (unstable)
         fprintf(f, "! beyond the critical speed: d(delta)/d(ay) at constant speed (L/U^2 + K) < 0,\n"
                    "  the steady state exists but is unstable\n");
@@ -349,6 +358,8 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
         json_begin_object(&j);
         for (size_t c = 0; c < NCOLS; c++)
             json_kv_num(&j, columns[c].name, col_value(p, &columns[c]));
+        if (isnan(p->k_secant_rad_per_mps2))
+            json_kv_str(&j, "K_secant_none", NO_SECANT);
         json_key(&j, "budget");
         json_begin_object(&j);
         for (int a = 0; a < 2; a++) {

@@ -438,11 +438,20 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     out->k_tangent_rad_per_mps2 = num[2];
     if (p && ((md->speed_sensitive && p->test != KCS_TEST_CONSTANT_SPEED) ||
               (md->tx.fxf != 0.0 && p->test != KCS_TEST_CONSTANT_RADIUS))) {
+        /* On the constant-radius path the curvature is held too: with L/R free to follow
+         * A/U^2, delta at A - h < 0 is the mirrored turn, whose e = e_f - e_r is not the
+         * continuation of e(A) when e(0) != 0 under power (Fx_f delta), and the difference
+         * about 0 g blew up. Held, delta stays L/R through A = 0 as in `held`. */
+        const model *pm = p->test == KCS_TEST_CONSTANT_RADIUS ? &held : md;
         double pathk[3];
-        if (slopes(pathk, md, p, A, p->test == KCS_TEST_CONSTANT_SPEED ? U : -1.0, h, U, &st) == KCS_OK)
+        if (slopes(pathk, pm, p, A, p->test == KCS_TEST_CONSTANT_SPEED ? U : -1.0, h, U, &st) == KCS_OK)
             out->k_tangent_rad_per_mps2 = pathk[2];
     }
-    out->k_secant_rad_per_mps2 = A > 0.0 ? (ef - er) / A : out->k_tangent_rad_per_mps2;
+    /* (delta - L/R)/ay has no value at 0 g when delta(0) != L/R (under power: Fx_f delta
+     * needs a front slip with no ay): NaN, printed as undefined. */
+    out->k_secant_rad_per_mps2 = A > 0.0          ? (ef - er) / A
+                                 : ef - er == 0.0 ? out->k_tangent_rad_per_mps2
+                                                  : (double)NAN;
     out->speed_gradient_rad_per_mps2 =
         U > 0.0 ? md->L / (U * U) + out->k_tangent_rad_per_mps2 : (double)INFINITY;
     return KCS_OK;

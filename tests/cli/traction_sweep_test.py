@@ -249,4 +249,40 @@ with tempfile.TemporaryDirectory() as tmp:
                       f"{typical}/{len(res)} points <= 1e-9)",
                       len(res) >= 10 and max(res) <= 2e-5 and typical >= len(res) - 2, e)
 
+# The 0 g point of a constant-radius sweep under power (issue 13): K tangent is the limit
+# of the tangents from the right, checked against an independent one-sided difference of
+# the printed steer, the second-order forward formula on three points 0, h, 2h:
+#   e'(0) ~ (-3 e(0) + 4 e(h) - e(2h)) / (2 h),  e = delta - L/R.
+# (The path difference about 0 g took the mirrored turn at -h, whose e is not the
+# continuation when e(0) != 0 under power: -2003 deg/g on the nonlinear sedan.) At 0 g the
+# secant (delta - L/R)/ay has no value there: null with the reason.
+NO_SECANT = ("at 0 g delta differs from L/R (the front force balances Fx_f delta), "
+             "so (delta - L/R)/ay has no value")
+for path, ax, hg in (("designs/sedan-nonlinear.yaml", "0.2", 0.005),
+                     ("designs/sedan.yaml", "0.2", 0.005),
+                     ("designs/sedan.yaml", "-0.2", 0.005)):
+    j, rc, e = sweep_json(path, "--ax", ax, "--step", str(hg), "--ay-max", str(2 * hg))
+    P = j["points"] if j else []
+    ok = len(P) == 3
+    if ok:
+        ee = [p["steer_deg"] - p["ackermann_steer_deg"] for p in P]
+        fwd = (-3 * ee[0] + 4 * ee[1] - ee[2]) / (2 * hg)
+        k0 = P[0]["K_tangent_deg_per_g"]
+        ok = k0 is not None and abs(k0 - fwd) <= 0.01 * abs(fwd)
+    check(f"{path} --ax {ax}: K tangent at 0 g within 1 % of the one-sided difference",
+          ok, P and (P[0]["K_tangent_deg_per_g"], fwd if len(P) == 3 else None, e))
+    check(f"{path} --ax {ax}: K secant at 0 g is null with the reason, defined beyond",
+          len(P) == 3 and P[0]["K_secant_deg_per_g"] is None and P[0].get("K_secant_none") == NO_SECANT
+          and P[1]["K_secant_deg_per_g"] is not None and "K_secant_none" not in P[1], e)
+rc, out, e = run("sweep", "designs/sedan-nonlinear.yaml", "--ax", "0.2", "--step", "0.01", "--ay-max", "0.01")
+rows = [l.split() for l in out.splitlines() if re.match(r"^ 0\.0[01]0 ", l)]
+check("sweep text --ax 0.2: Ksec 'none' at 0 g with the reason, a number at 0.01 g",
+      rc == 0 and len(rows) >= 2 and rows[0][11] == "none" and rows[1][11] != "none"
+      and f"Ksec none: {NO_SECANT}" in out.splitlines(), out[-400:] + e)
+# RWD under power has no front force, so delta(0) = L/R and the secant at 0 g is the tangent.
+j, rc, e = sweep_json("designs/coupe-rwd.yaml", "--ax", "0.2", "--step", "0.01", "--ay-max", "0.01")
+check("coupe (RWD) --ax 0.2: K secant at 0 g = K tangent (delta(0) = L/R)",
+      j and j["points"][0]["K_secant_deg_per_g"] == j["points"][0]["K_tangent_deg_per_g"]
+      and abs(j["points"][0]["handling_L_over_R_minus_steer_deg"]) < 1e-12, e)
+
 sys.exit(1 if tap.emit() else 0)
