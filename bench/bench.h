@@ -26,18 +26,23 @@ static inline double bench_cpu_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* The design (@p d non-NULL) or the spec at @p path, its findings freed; on failure
- * "PATH: cannot load" and exit(1) (a bench has no caller to tell). */
+/* The design (@p d non-NULL) or the spec at @p path, its findings freed; on failure the
+ * findings, "PATH: cannot load" and exit(1) (a bench has no caller to tell). */
 static inline void bench_load(const char *path, kcs_design **d, kcs_spec **spec)
 {
     kcs_diag_list diags;
     kcs_diag_init(&diags);
     int rc = d ? kcs_design_load_file(d, path, &diags) : kcs_spec_load_file(spec, path, &diags);
-    kcs_diag_dispose(&diags);
     if (rc != KCS_OK) {
+        for (size_t i = 0; i < diags.count; i++) {
+            char buf[1024];
+            kcs_error_format(&diags.items[i], buf, sizeof buf);
+            fprintf(stderr, "%s\n", buf);
+        }
         fprintf(stderr, "%s: cannot load\n", path);
         exit(1);
     }
+    kcs_diag_dispose(&diags);
 }
 
 /** The spec at @p path, or exit(1). */

@@ -158,17 +158,7 @@ int main(int argc, char **argv)
     }
     if (reps > MAX_REPS)
         reps = MAX_REPS;
-    kcs_design *d = NULL;
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    kcs_diag_init(diags);
-    if (kcs_design_load_file(&d, path, diags) != KCS_OK) {
-        for (size_t i = 0; i < diags->count; i++) {
-            char buf[1024];
-            kcs_error_format(&diags->items[i], buf, sizeof buf);
-            fprintf(stderr, "%s\n", buf);
-        }
-        return 1;
-    }
+    kcs_design *d = bench_load_design(path);
     const kcs_vehicle *base = kcs_design_vehicle(d);
     const char *fields[NFIELD] = {
         "vehicle.mass", "vehicle.cg_to_front_axle", "vehicle.cg_to_rear_axle",
@@ -285,8 +275,6 @@ int main(int argc, char **argv)
     for (int k = 0; k < NMETRIC; k++)
         free(out[k]);
     kcs_batch_free(b);
-    kcs_diag_dispose(diags);
-    free(diags);
     kcs_design_free(d);
     return 0;
 }

@@ -161,17 +161,7 @@ int main(int argc, char **argv)
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
     bench_ax = argc > 3 ? atof(argv[3]) * KCS_G_MPS2 : 0.0;
     const int reps = argc > 4 ? atoi(argv[4]) : 7;
-    kcs_design *d = NULL;
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    kcs_diag_init(diags);
-    if (kcs_design_load_file(&d, path, diags) != KCS_OK) {
-        for (size_t i = 0; i < diags->count; i++) {
-            char buf[1024];
-            kcs_error_format(&diags->items[i], buf, sizeof buf);
-            fprintf(stderr, "%s\n", buf);
-        }
-        return 1;
-    }
+    kcs_design *d = bench_load_design(path);
     const kcs_vehicle *base = kcs_design_vehicle(d);
     const double L = base->a_m + base->b_m;
     unsigned seed = 12345;
@@ -194,8 +184,6 @@ int main(int argc, char **argv)
     if (bench_ax != 0.0)
         paired_ratio(w, base, L, n / 5 + 1, bench_ax);
     free(w);
-    kcs_diag_dispose(diags);
-    free(diags);
     kcs_design_free(d);
     return 0;
 }

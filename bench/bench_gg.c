@@ -19,13 +19,7 @@ int main(int argc, char **argv)
     kcs_gsl_handler_install();
     long n = argc > 1 ? atol(argv[1]) : 200;
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
-    kcs_design *d = NULL;
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    kcs_diag_init(diags);
-    if (kcs_design_load_file(&d, path, diags) != KCS_OK) {
-        fprintf(stderr, "cannot load %s\n", path);
-        return 1;
-    }
+    kcs_design *d = bench_load_design(path);
     const kcs_vehicle *v = kcs_design_vehicle(d);
     kcs_gg_point p[72];
     double checksum = 0.0, cpu[5];
@@ -59,8 +53,6 @@ int main(int argc, char **argv)
     }
     printf("g-g diagram of 72 directions (%s): %.2f ms CPU (best of 5), median %.2f ms "
            "(target < 50 ms)\n", path, 1e3 * cpu[0], 1e3 * cpu[2]);
-    kcs_diag_dispose(diags);
-    free(diags);
     kcs_design_free(d);
     return 0;
 }

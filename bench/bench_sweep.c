@@ -64,24 +64,12 @@ int main(int argc, char **argv)
     };
     const char **paths = argc > 2 ? (const char **)(argv + 2) : defaults;
     int np = argc > 2 ? argc - 2 : (int)(sizeof defaults / sizeof defaults[0]);
-    kcs_diag_list *diags = malloc(sizeof *diags);
     kcs_sweep_point *pts = malloc(NPTS * sizeof *pts);
-    if (!diags || !pts)
+    if (!pts)
         return 1;
-    kcs_diag_init(diags);
     int rc = 0;
     for (int i = 0; i < np && !rc; i++) {
-        kcs_design *d = NULL;
-        kcs_diag_clear(diags);
-        if (kcs_design_load_file(&d, paths[i], diags) != KCS_OK) {
-            for (size_t k = 0; k < diags->count; k++) {
-                char buf[1024];
-                kcs_error_format(&diags->items[k], buf, sizeof buf);
-                fprintf(stderr, "%s\n", buf);
-            }
-            rc = 1;
-            break;
-        }
+        kcs_design *d = bench_load_design(paths[i]);
         const char *base = strrchr(paths[i], '/') ? strrchr(paths[i], '/') + 1 : paths[i];
         kcs_vehicle v = *kcs_design_vehicle(d);
         char label[128];
@@ -95,7 +83,5 @@ int main(int argc, char **argv)
         kcs_design_free(d);
     }
     free(pts);
-    kcs_diag_dispose(diags);
-    free(diags);
     return rc;
 }
