@@ -62,35 +62,30 @@ static const signed char conv_sign[KCS_KC_TEST_COUNT][3][2] = {
     [KCS_KC_ALIGNING_OPPOSED] = {{-1, -1}, {1, 1}, {0, 0}},
 };
 
-/* kcsteer = sign * rig + offset: roll camber to the ground adds the body's own roll. */
-static int conv(double *sign, double *offset, kcs_kc_test t, kcs_kc_quantity q, kcs_kc_side s)
+/* kcsteer = sign * rig + offset, to the rig's convention when @p to_rig: roll camber to
+ * the ground adds the body's own roll. */
+static int convert(double *out, kcs_kc_test t, kcs_kc_quantity q, kcs_kc_side s, double x,
+                   int to_rig)
 {
     if ((unsigned)t >= KCS_KC_TEST_COUNT || (unsigned)q > KCS_KC_LATERAL_DISP || (unsigned)s > 1 ||
         conv_sign[t][q][s] == 0)
         return KCS_EINVAL;
-    *sign = conv_sign[t][q][s];
-    *offset = (t == KCS_KC_ROLL && q == KCS_KC_CAMBER) ? 1.0 : 0.0;
+    const double sign = conv_sign[t][q][s];
+    const double offset = (t == KCS_KC_ROLL && q == KCS_KC_CAMBER) ? 1.0 : 0.0;
+    *out = to_rig ? (x - offset) / sign : sign * x + offset;
     return KCS_OK;
 }
 
 int kcs_kc_to_kcsteer(double *out, kcs_kc_test test, kcs_kc_quantity q, kcs_kc_side side,
                       double rig_gradient)
 {
-    double s, o;
-    if (conv(&s, &o, test, q, side))
-        return KCS_EINVAL;
-    *out = s * rig_gradient + o;
-    return KCS_OK;
+    return convert(out, test, q, side, rig_gradient, 0);
 }
 
 int kcs_kc_to_rig(double *out, kcs_kc_test test, kcs_kc_quantity q, kcs_kc_side side,
                   double kcsteer_value)
 {
-    double s, o;
-    if (conv(&s, &o, test, q, side))
-        return KCS_EINVAL;
-    *out = (kcsteer_value - o) / s;
-    return KCS_OK;
+    return convert(out, test, q, side, kcsteer_value, 1);
 }
 
 const char *kcs_kc_test_name(kcs_kc_test test)
