@@ -460,6 +460,17 @@ static void close_series(rdoc *d, kcs_json *j, FILE *csv, FILE *js, const char *
     close_data(d, js, id);
 }
 
+/* The start of a figure's JSON: its id, title and x label. */
+static void begin_series(kcs_json *j, FILE *js, const char *id, const char *title,
+                         const char *xlabel)
+{
+    kcs_json_init(j, js, KCS_JSON_COMPACT, 9);
+    kcs_json_begin_object(j);
+    kcs_json_kv_str(j, "id", id);
+    kcs_json_kv_str(j, "title", title);
+    kcs_json_kv_str(j, "xlabel", xlabel);
+}
+
 /* Both data files of a figure, or neither (1 when open). */
 static int open_data(rdoc *d, const char *id, FILE **csv, FILE **js)
 {
@@ -543,11 +554,7 @@ static void write_line_series(rdoc *d, const char *id, const kcs_plot *p)
         return;
     write_line_csv(csv, p);
     kcs_json j;
-    kcs_json_init(&j, js, KCS_JSON_COMPACT, 9);
-    kcs_json_begin_object(&j);
-    kcs_json_kv_str(&j, "id", id);
-    kcs_json_kv_str(&j, "title", p->title);
-    kcs_json_kv_str(&j, "xlabel", p->xlabel);
+    begin_series(&j, js, id, p->title, p->xlabel);
     kcs_json_kv_str(&j, "ylabel", p->ylabel);
     kcs_json_key(&j, "series");
     kcs_json_begin_array_rows(&j);
@@ -594,11 +601,7 @@ static void write_bar_series(rdoc *d, const char *id, const kcs_bar_chart *c)
         fputc('\n', csv);
     }
     kcs_json j;
-    kcs_json_init(&j, js, KCS_JSON_COMPACT, 9);
-    kcs_json_begin_object(&j);
-    kcs_json_kv_str(&j, "id", id);
-    kcs_json_kv_str(&j, "title", c->title);
-    kcs_json_kv_str(&j, "xlabel", c->xlabel);
+    begin_series(&j, js, id, c->title, c->xlabel);
     kcs_json_kv_str_array(&j, "categories", c->cats, c->n_cats);
     kcs_json_key(&j, "groups");
     kcs_json_begin_array_rows(&j);
