@@ -199,8 +199,7 @@ int kcs_py_field(kcs_field_ref *out, PyObject *path)
             PyErr_SetString(PyExc_TypeError, "a design field path is a str such as 'front.roll_steer'");
         return -1;
     }
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     if (kcs_vehicle_field_lookup(out, p, &e) != KCS_OK) {
         PyErr_SetString(PyExc_KeyError, e.message);
         return -1;
@@ -212,8 +211,7 @@ int kcs_py_speed(double *out, PyObject *obj, const char *what)
 {
     if (PyUnicode_Check(obj)) {
         const char *t = PyUnicode_AsUTF8(obj);
-        kcs_error e;
-        memset(&e, 0, sizeof e);
+        kcs_error e = {0};
         if (!t)
             return -1;
         if (kcs_quantity_parse_as(out, t, "m/s", NULL, &e) != KCS_OK) {

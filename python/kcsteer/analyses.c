@@ -106,8 +106,7 @@ PyObject *kcs_py_budget(PyObject *self, PyObject *args, PyObject *kw)
     }
     kcs_py_design *o = (kcs_py_design *)self;
     kcs_budget b;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     /* As `kcsteer budget --ax` (docs/traction.md, "Reconciliation"). */
     int rc = kcs_reconcile_budget_ax(&b, o->vehicle, ay, ax, speed, &e);
     if (rc != KCS_OK)
@@ -126,8 +125,7 @@ PyObject *kcs_py_metric(PyObject *self, PyObject *args, PyObject *kw)
     if (speed_obj && speed_obj != Py_None && kcs_py_speed(&ma.speed_mps, speed_obj, "speed") < 0)
         return NULL;
     const kcs_metric *m;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     if (kcs_metric_lookup(&m, name, &e) != KCS_OK) {
         PyErr_SetString(PyExc_KeyError, e.message);
         return NULL;
@@ -172,8 +170,7 @@ PyObject *kcs_py_dynamics(PyObject *self, PyObject *args, PyObject *kw)
     kcs_py_design *o = (kcs_py_design *)self;
     kcs_budget b;
     kcs_bicycle bike;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     if (kcs_budget_compute(&b, o->vehicle, 0.0, &e) != KCS_OK) {
         kcs_py_raise(&e, o->design);
         goto done;
@@ -243,8 +240,7 @@ PyObject *kcs_py_steering(PyObject *self, PyObject *args, PyObject *kw)
     if (!c)
         return PyErr_NoMemory();
     kcs_py_design *o = (kcs_py_design *)self;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     int rc = kcs_steering_curves_compute(c, o->vehicle, &opt, &e);
     if (rc != KCS_OK) {
         kcs_steering_curves_free(c);

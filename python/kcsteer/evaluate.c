@@ -56,8 +56,7 @@ static int resolve(eval_job *j, PyObject *fields, PyObject *metrics)
     }
     for (size_t i = 0; i < j->nm; i++) {
         const char *name = PyUnicode_AsUTF8(PyTuple_GET_ITEM(metrics, i));
-        kcs_error e;
-        memset(&e, 0, sizeof e);
+        kcs_error e = {0};
         if (!name)
             return -1;
         j->metric_name[i] = name;
@@ -153,8 +152,7 @@ static int run(eval_job *j, const kcs_batch *b, const kcs_vehicle *base, size_t 
         *work = *base;
     }
     int rc = KCS_OK;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     /* Ctrl-C sets the library's flag: the scalar path sees it at the next design (and an
      * on-centre metric inside its ODE), the batch path at the next chunk. */
     kcs_py_stop stop;
@@ -335,8 +333,7 @@ PyObject *kcs_py_evaluate(PyObject *self, PyObject *args, PyObject *kw)
         goto out;
     const kcs_vehicle *base = ((kcs_py_design *)self)->vehicle;
     if (!want_scalar) {
-        kcs_error e;
-        memset(&e, 0, sizeof e);
+        kcs_error e = {0};
         if (kcs_batch_create(&b, base, j->fname, j->nf, j->metric, j->nm, &j->margs, &e) != KCS_OK) {
             if (want_batch || e.code != KCS_EINVAL) {
                 kcs_py_raise(&e, NULL); /* about the call, not a place in the design */

@@ -93,8 +93,7 @@ PyObject *kcs_py_sweep(PyObject *self, PyObject *args, PyObject *kw)
     if (!pts)
         return PyErr_NoMemory();
     kcs_sweep_summary sum;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     kcs_py_stop stop;
     kcs_py_stop_begin(&stop);
     int rc;
@@ -136,8 +135,7 @@ static kcs_spec *spec_load(PyObject *path_obj)
         spec = NULL;
     } else {
         kcs_budget b;
-        kcs_error e;
-        memset(&e, 0, sizeof e);
+        kcs_error e = {0};
         if (kcs_budget_compute(&b, kcs_design_vehicle(spec->base), 0.0, &e) != KCS_OK) {
             kcs_py_raise(&e, spec->base);
             kcs_spec_free(spec);
@@ -221,8 +219,7 @@ PyObject *kcs_py_optimise(PyObject *self, PyObject *args, PyObject *kw)
     opt.starts = (size_t)starts;
     opt.max_iter = max_iter;
     opt.stop = &kcs_py_stop_flag;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
+    kcs_error e = {0};
     kcs_py_stop stop;
     kcs_py_stop_begin(&stop);
     /* Ipopt 3.11 is not thread-safe: one solve at a time in the process, other Python
