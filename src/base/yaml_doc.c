@@ -8,6 +8,18 @@
 #include "base.h"
 #include "yaml_doc.h"
 
+int kcs_yaml__has_key(yaml_document_t *doc, const yaml_node_t *map, const char *name)
+{
+    const size_t len = strlen(name);
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+        const yaml_node_t *k = yaml_document_get_node(doc, p->key);
+        if (k && k->type == YAML_SCALAR_NODE && k->data.scalar.length == len &&
+            memcmp(k->data.scalar.value, name, len) == 0)
+            return 1;
+    }
+    return 0;
+}
+
 const char *kcs_yaml__node_kind(const yaml_node_t *n, int empty_is_nothing)
 {
     switch (n->type) {

@@ -42,6 +42,9 @@ const char *kcs_yaml__node_kind(const yaml_node_t *n, int empty_is_nothing);
  *  is 1 when the value holds a NUL byte (a "\0" escape). */
 char *kcs_yaml__scalar_text(const yaml_node_t *n, int *has_nul);
 
+/** 1 when the mapping @p map of @p doc has the scalar key @p name. */
+int kcs_yaml__has_key(yaml_document_t *doc, const yaml_node_t *map, const char *name);
+
 /** One pair of a mapping: its nodes and its key's text. */
 typedef struct kcs_yaml_pair {
     const yaml_node_t *key, *val;

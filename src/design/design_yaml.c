@@ -552,17 +552,6 @@ static void load_value(loader *ld, size_t idx, const yaml_node_t *key, const yam
         ld->d->rejected[idx] = 1;
 }
 
-static int has_key(const loader *ld, const yaml_node_t *map, const char *name)
-{
-    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
-        const yaml_node_t *k = yaml_document_get_node(ld->doc, p->key);
-        if (k && k->type == YAML_SCALAR_NODE && k->data.scalar.length == strlen(name) &&
-            memcmp(k->data.scalar.value, name, k->data.scalar.length) == 0)
-            return 1;
-    }
-    return 0;
-}
-
 /* A K&C value measured on a rig: {from: FILE, test: NAME, channel: NAME, window: QUANTITY,
  * as: gradient | table} (docs/kc-data.md); design_kc.c reads and fits the file. */
 static void load_kc_ref(loader *ld, size_t idx, const yaml_node_t *map)
@@ -639,7 +628,7 @@ static void load_leaf(loader *ld, size_t idx, const yaml_node_t *key, const yaml
         return;
     case SK_NUMBER: load_number(ld, idx, val); return;
     case SK_TABLE:
-        if (val->type == YAML_MAPPING_NODE && has_key(ld, val, "from"))
+        if (val->type == YAML_MAPPING_NODE && kcs_yaml__has_key(ld->doc, val, "from"))
             load_kc_ref(ld, idx, val);
         else if (val->type == YAML_MAPPING_NODE)
             walk_mapping(ld, s->path, val, mark_loc(ld, key->start_mark));

@@ -88,17 +88,6 @@ static int valve_path(const char *k, int *curve, int *all)
     return 1;
 }
 
-static int has_key(const spec_loader *ld, const yaml_node_t *map, const char *name)
-{
-    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
-        const yaml_node_t *key = yaml_document_get_node(ld->doc, p->key);
-        if (key && key->type == YAML_SCALAR_NODE && key->data.scalar.length == strlen(name) &&
-            memcmp(key->data.scalar.value, name, key->data.scalar.length) == 0)
-            return 1;
-    }
-    return 0;
-}
-
 /* The last-knot pressure of curve @p c with every parameter at @p x. */
 static double end_with(const kcs_vehicle *base, int c, int kind, double x)
 {
@@ -197,7 +186,7 @@ int kcs_spec__valve_pair(spec_loader *ld, const char *k, const yaml_node_t *key,
     if (!valve_path(k, &curve, &all))
         return 0;
     const int indexed = !all && curve >= 0;
-    if (!indexed && (val->type != YAML_MAPPING_NODE || !has_key(ld, val, "shape")))
+    if (!indexed && (val->type != YAML_MAPPING_NODE || !kcs_yaml__has_key(ld->doc, val, "shape")))
         return 0; /* the field rules say it names a table */
     valve_state b = {0};
     snprintf(b.label, sizeof b.label, "free.%s", k);
