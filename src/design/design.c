@@ -115,21 +115,16 @@ static void resolve_geometry(kcs_design *d, kcs_diag_list *diags)
                          L, sum);
         return;
     }
-    if (ga && gl) {
-        if (!(d->v.a_m < L))
-            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "vehicle.cg_to_front_axle"),
-                         "vehicle.cg_to_front_axle (%g m) must be less than the wheelbase (%g m)",
-                         d->v.a_m, L);
-        else
-            d->v.b_m = L - d->v.a_m;
-    } else if (gb && gl) {
-        if (!(d->v.b_m < L))
-            kcs_diag_add(diags, KCS_ERANGE, loc_of(d, "vehicle.cg_to_rear_axle"),
-                         "vehicle.cg_to_rear_axle (%g m) must be less than the wheelbase (%g m)",
-                         d->v.b_m, L);
-        else
-            d->v.a_m = L - d->v.b_m;
-    }
+    if (!gl)
+        return; /* a and b given: nothing to derive */
+    /* The wheelbase and one of a and b: the other is the rest. */
+    double *given_m = ga ? &d->v.a_m : &d->v.b_m, *rest_m = ga ? &d->v.b_m : &d->v.a_m;
+    const char *key = ga ? "vehicle.cg_to_front_axle" : "vehicle.cg_to_rear_axle";
+    if (!(*given_m < L))
+        kcs_diag_add(diags, KCS_ERANGE, loc_of(d, key), "%s (%g m) must be less than the wheelbase (%g m)",
+                     key, *given_m, L);
+    else
+        *rest_m = L - *given_m;
 }
 
 #define NEED(cond, at, ...)                                                                        \
