@@ -14,6 +14,7 @@
 #include <kcsteer/design.h>
 #include <kcsteer/report.h>
 #include <kcsteer/spec.h>
+#include <kcsteer/steering.h>
 #include <kcsteer/target.h>
 
 #include "report_priv.h"
@@ -63,6 +64,18 @@ static inline void progress(rep *r, const char *what)
 static inline void note_error(rep *r, const char *what, const kcs_error *e)
 {
     rdoc_callout(&r->doc, "note", "%s could not be computed: %s", what, e->message);
+}
+
+/* The heading of a section that needs the steering ratio; 1 (and @p note in its place)
+ * when the design gives none. */
+static inline int steering_section(rep *r, const kcs_vehicle *v, const char *id, const char *title,
+                                   const char *note)
+{
+    rdoc_heading(&r->doc, 2, id, "%s", title);
+    if (kcs_steering_ratio(&v->steering) > 0.0)
+        return 0;
+    rdoc_callout(&r->doc, "note", "%s", note);
+    return 1;
 }
 
 #define N_(a) (sizeof(a) / sizeof((a)[0]))

@@ -244,11 +244,10 @@ static void parking_chart(rep *r, const steer_curves *sc, size_t nd)
 void kcs_report__steering(rep *r, const kcs_vehicle *v)
 {
     rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "steering", "Steering system");
-    if (!(kcs_steering_ratio(&v->steering) > 0.0)) {
-        rdoc_callout(d, "note", "The design gives no steering ratio (`steering.ratio`, or a rack c-factor and steering arm): no steering-system curves.");
+    if (steering_section(r, v, "steering", "Steering system",
+                         "The design gives no steering ratio (`steering.ratio`, or a rack "
+                         "c-factor and steering arm): no steering-system curves."))
         return;
-    }
     steer_curves sc[KCS_REPORT_MAX_COMPARE + 1];
     size_t nd = 1 + r->n_over;
     kcs_error e = {0};

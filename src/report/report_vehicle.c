@@ -359,11 +359,9 @@ static void weave_charts(rep *r, const kcs_oncentre_result *o0)
 void kcs_report__oncentre(rep *r, const kcs_vehicle *v)
 {
     rdoc *d = &r->doc;
-    rdoc_heading(d, 2, "oncentre", "On-centre steering");
-    if (!(kcs_steering_ratio(&v->steering) > 0.0)) {
-        rdoc_callout(d, "note", "The design gives no steering ratio: no on-centre metrics.");
+    if (steering_section(r, v, "oncentre", "On-centre steering",
+                         "The design gives no steering ratio: no on-centre metrics."))
         return;
-    }
     kcs_oncentre_result *res = kcs_oncentre_result_new();
     kcs_error e = {0};
     if (!res) {
