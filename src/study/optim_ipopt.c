@@ -323,16 +323,6 @@ static int fd_derivative(ctx *c, int is_g, double *out)
     return 1;
 }
 
-static int fd_grad(ctx *c, double *grad)
-{
-    return fd_derivative(c, 0, grad);
-}
-
-static int fd_jac(ctx *c, double *jac)
-{
-    return fd_derivative(c, 1, jac);
-}
-
 static Bool eval_f(Index n, Number *y, Bool new_x, Number *obj, UserDataPtr ud)
 {
     ctx *c = ud;
@@ -354,29 +344,44 @@ static Bool eval_g(Index n, Number *y, Bool new_x, Index m, Number *g, UserDataP
     return call_g(c, c->x, g) ? TRUE : FALSE;
 }
 
-static Bool eval_grad_f(Index n, Number *y, Bool new_x, Number *grad, UserDataPtr ud)
+/* The gradient (the Jacobian when @p is_g) at @p y: the caller's callback when it gives
+ * one, else finite differences; then each entry checked finite and weighted like its
+ * variable. */
+static Bool derivative(ctx *c, const Number *y, int is_g, Number *out)
 {
-    ctx *c = ud;
-    (void)n;
-    (void)new_x;
     to_x(c, y, c->x);
-    if (c->nlp->cb.grad_f) {
-        int rc = c->nlp->cb.grad_f(c->x, grad, c->nlp->payload);
-        if (!callback_ok(c, rc, "gradient callback", c->x))
+    int (*cb)(const double *, double *, void *) = is_g ? c->nlp->cb.jac_g : c->nlp->cb.grad_f;
+    if (cb) {
+        int rc = cb(c->x, out, c->nlp->payload);
+        if (!callback_ok(c, rc, is_g ? "Jacobian callback" : "gradient callback", c->x))
             return FALSE;
-    } else if (!fd_grad(c, grad)) {
+    } else if (!fd_derivative(c, is_g, out)) {
         return FALSE;
     }
-    for (size_t i = 0; i < c->n; i++) {
-        if (!isfinite(grad[i])) {
-            fail(c, KCS_ENUMERIC, "gradient", c->x, "has a non-finite entry grad[%zu] = %g", i,
-                 grad[i]);
-            return FALSE;
+    const size_t rows = is_g ? c->m : 1;
+    for (size_t j = 0; j < rows; j++)
+        for (size_t i = 0; i < c->n; i++) {
+            double *v = &out[j * c->n + i];
+            if (!isfinite(*v)) {
+                if (is_g)
+                    fail(c, KCS_ENUMERIC, "Jacobian", c->x,
+                         "has a non-finite entry dg[%zu]/dx[%zu] = %g", j, i, *v);
+                else
+                    fail(c, KCS_ENUMERIC, "gradient", c->x,
+                         "has a non-finite entry grad[%zu] = %g", i, *v);
+                return FALSE;
+            }
+            if (c->w[i] > 0)
+                *v *= c->w[i];
         }
-        if (c->w[i] > 0)
-            grad[i] *= c->w[i];
-    }
     return TRUE;
+}
+
+static Bool eval_grad_f(Index n, Number *y, Bool new_x, Number *grad, UserDataPtr ud)
+{
+    (void)n;
+    (void)new_x;
+    return derivative(ud, y, 0, grad);
 }
 
 static Bool eval_jac_g(Index n, Number *y, Bool new_x, Index m, Index nele, Index *irow,
@@ -399,26 +404,7 @@ static Bool eval_jac_g(Index n, Number *y, Bool new_x, Index m, Index nele, Inde
             }
         return TRUE;
     }
-    to_x(c, y, c->x);
-    if (c->nlp->cb.jac_g) {
-        int rc = c->nlp->cb.jac_g(c->x, values, c->nlp->payload);
-        if (!callback_ok(c, rc, "Jacobian callback", c->x))
-            return FALSE;
-    } else if (!fd_jac(c, values)) {
-        return FALSE;
-    }
-    for (size_t j = 0; j < c->m; j++)
-        for (size_t i = 0; i < c->n; i++) {
-            double *v = &values[j * c->n + i];
-            if (!isfinite(*v)) {
-                fail(c, KCS_ENUMERIC, "Jacobian", c->x,
-                     "has a non-finite entry dg[%zu]/dx[%zu] = %g", j, i, *v);
-                return FALSE;
-            }
-            if (c->w[i] > 0)
-                *v *= c->w[i];
-        }
-    return TRUE;
+    return derivative(c, y, 1, values);
 }
 
 /*
