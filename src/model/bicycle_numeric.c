@@ -269,26 +269,26 @@ int kcs_bicycle__ode_advance(gsl_odeiv2_driver *d, double *t, double t1, double 
     return GSL_SUCCESS;
 }
 
-/* Why the integration stopped at t: a bound, the stop flag or GSL. */
-static int step_failed(kcs_error *err, const step_params *p, int st, double t, double t_end,
-                       double hmin)
+static const kcs_ode_words step_words = {"step-response", "", "", 6};
+
+int kcs_bicycle__ode_failed(kcs_error *err, const kcs_ode_words *w, int status, int st, double t,
+                            double t_end, size_t max_rhs, double hmin, const char *why)
 {
     const kcs_srcloc nowhere = {0};
     int rc;
-    if (p->status == KCS_EINTR)
+    if (status == KCS_EINTR)
         return kcs_error_set(err, KCS_EINTR, nowhere, "interrupted");
-    if (p->status == KCS_ENOCONVERGE)
+    if (status == KCS_ENOCONVERGE)
         rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
-                           "step-response integration stopped at t = %.4g s of %.4g s: it "
-                           "needs more than %zu evaluations", t, t_end, p->max_rhs);
+                           "%s integration stopped at t = %.4g s of %.4g s: it needs more than "
+                           "%zu evaluations%s", w->name, t, t_end, max_rhs, w->rhs_hint);
     else if (st == GSL_ENOPROG)
         rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
-                           "step-response integration stopped at t = %.4g s of %.4g s: its "
-                           "step fell below %.3g s", t, t_end, hmin);
+                           "%s integration stopped at t = %.4g s of %.4g s: its step fell below "
+                           "%.3g s%s", w->name, t, t_end, hmin, w->step_hint);
     else
-        rc = kcs_error_set(err, KCS_ENUMERIC, nowhere,
-                           "step-response integration failed at t = %g s: %s", t,
-                           gsl_strerror(st));
+        rc = kcs_error_set(err, KCS_ENUMERIC, nowhere, "%s integration failed at t = %.*g s: %s",
+                           w->name, w->t_digits, t, why ? why : gsl_strerror(st));
     if (err)
         err->backend_status = st;
     return rc;
@@ -403,7 +403,8 @@ int kcs_bicycle__step_response_bounded(kcs_step_result *out, const kcs_bicycle *
         if (i > 0 && drv) {
             const int st = kcs_bicycle__ode_advance(drv, &t, ti, x, hmin);
             if (st != GSL_SUCCESS) {
-                rc = step_failed(err, &p, st, t, t_end_s, hmin);
+                rc = kcs_bicycle__ode_failed(err, &step_words, p.status, st, t, t_end_s, p.max_rhs,
+                                             hmin, NULL);
                 goto out;
             }
         }

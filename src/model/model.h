@@ -76,6 +76,24 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
 int kcs_bicycle__ode_advance(gsl_odeiv2_driver *d, double *t, double t1, double y[],
                              double hmin);
 
+/** The words of an integration's failure (kcs_bicycle__ode_failed()). */
+typedef struct kcs_ode_words {
+    const char *name;      ///< "weave", "step-response"
+    const char *rhs_hint;  ///< after "it needs more than N evaluations" ("" or " (...)")
+    const char *step_hint; ///< after "its step fell below H s"
+    int t_digits;          ///< significant digits of t in "failed at t = ... s"
+} kcs_ode_words;
+
+/**
+ * Why kcs_bicycle__ode_advance() stopped at @p t of @p t_end, set in @p err: @p status is
+ * the right-hand side's (KCS_EINTR: the stop flag; KCS_ENOCONVERGE: past @p max_rhs
+ * evaluations), else @p st is GSL's (GSL_ENOPROG: a step below @p hmin; else a failure,
+ * told by @p why, or gsl_strerror(st) when @p why is NULL). err->backend_status is @p st
+ * unless interrupted. @return the status set.
+ */
+int kcs_bicycle__ode_failed(kcs_error *err, const kcs_ode_words *w, int status, int st, double t,
+                            double t_end, size_t max_rhs, double hmin, const char *why);
+
 /* The traction model (budget_traction.c, docs/traction.md), shared by the budget rows, the
  * reconciliation's solve and the g-g diagram. */
 /** mu of @p ax's tyre at wheel load @p fz (drive/tyre.friction, else the Magic Formula's

@@ -526,35 +526,12 @@ static size_t weave_budget(const settings *s, const kcs_modes *modes, double per
     return (size_t)n;
 }
 
-/* Why the integration stopped, at time t of t_end: a bound, the stop flag, the steering
- * loop or GSL. */
-static int weave_failed(kcs_error *err, const model *m, const settings *s, int st, double t,
-                        double t_end)
-{
-    const kcs_srcloc nowhere = {0};
-    int rc;
-    if (m->status == KCS_EINTR)
-        return kcs_error_set(err, KCS_EINTR, nowhere, "interrupted");
-    if (m->status == KCS_ENOCONVERGE)
-        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
-                           "weave integration stopped at t = %.4g s of %.4g s: it needs more "
-                           "than %zu evaluations (its dynamics are too fast for the weave: "
-                           "check the steering's frictions and stiffnesses and the vehicle's "
-                           "inertia)",
-                           t, t_end, m->max_rhs);
-    else if (st == GSL_ENOPROG)
-        rc = kcs_error_set(err, KCS_ENOCONVERGE, nowhere,
-                           "weave integration stopped at t = %.4g s of %.4g s: its step fell "
-                           "below %.3g s (the steering makes it too stiff to integrate; "
-                           "check its frictions and stiffnesses)", t, t_end, s->min_step);
-    else
-        rc = kcs_error_set(err, KCS_ENUMERIC, nowhere, "weave integration failed at t = %.4g s: %s",
-                           t, m->status != KCS_OK ? "the steering loop did not converge"
-                                                  : gsl_strerror(st));
-    if (err)
-        err->backend_status = st;
-    return rc;
-}
+/* The hints of a weave that stops on a bound name what makes it stiff. */
+static const kcs_ode_words weave_words = {
+    "weave",
+    " (its dynamics are too fast for the weave: check the steering's frictions and stiffnesses "
+    "and the vehicle's inertia)",
+    " (the steering makes it too stiff to integrate; check its frictions and stiffnesses)", 4};
 
 struct kcs_oncentre_result {
     kcs_oncentre_summary s;
@@ -713,7 +690,10 @@ int kcs_oncentre_compute(kcs_oncentre_result *out, const kcs_vehicle *v,
         const double tk = t0 + period * (double)k / (double)s.spc;
         const int st = kcs_bicycle__ode_advance(drv, &t, tk, x, s.min_step);
         if (st != GSL_SUCCESS || m.status != KCS_OK) {
-            rc = weave_failed(err, &m, &s, st, t, t0 + period);
+            rc = kcs_bicycle__ode_failed(err, &weave_words, m.status, st, t, t0 + period,
+                                         m.max_rhs, s.min_step,
+                                         m.status != KCS_OK ? "the steering loop did not converge"
+                                                            : NULL);
             break;
         }
         instant q;
