@@ -68,13 +68,11 @@ static void bound_pair(spec_loader *ld, const char *k, const yaml_node_t *key, c
                        void *payload)
 {
     bounds_state *b = payload;
-    int i = kcs_spec__key_index(ld, k, key, b->label, bound_keys, b->suggested);
+    int i = kcs_spec__key_index(ld, k, key, val, b->label, bound_keys, b->suggested, b->key, b->val);
     if (i < 0)
         return;
     char label[200];
     snprintf(label, sizeof label, "%s.%s", b->label, k);
-    b->key[i] = key;
-    b->val[i] = val;
     if (i == 4) {
         values_list(ld, b, label, key, val);
         return;

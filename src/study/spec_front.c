@@ -25,11 +25,7 @@ static void front_key(spec_loader *ld, const char *k, const yaml_node_t *key, co
                       void *payload)
 {
     front_state *f = payload;
-    int i = kcs_spec__key_index(ld, k, key, "front", front_keys, f->suggested);
-    if (i < 0)
-        return;
-    f->key[i] = key;
-    f->val[i] = val;
+    kcs_spec__key_index(ld, k, key, val, "front", front_keys, f->suggested, f->key, f->val);
 }
 
 void kcs_spec__load_front(spec_loader *ld, const yaml_node_t *key, const yaml_node_t *val)

@@ -87,10 +87,12 @@ void kcs_spec__walk_pairs(spec_loader *ld, const char *where, const yaml_node_t 
  *  reported missing), or -1. */
 int kcs_spec__unknown_key(spec_loader *ld, const char *k, const yaml_node_t *key,
                           const char *where, const char *const *choices);
-/** The index of @p k in the NULL-ended @p choices; else -1, @p k reported as an unknown key
- *  in @p where, and the suggested key, if any, marked in @p suggested (may be NULL). */
-int kcs_spec__key_index(spec_loader *ld, const char *k, const yaml_node_t *key, const char *where,
-                        const char *const *choices, int *suggested);
+/** The index i of @p k in the NULL-ended @p choices, its pair kept in keys[i] and vals[i];
+ *  else -1, @p k reported as an unknown key in @p where, and the suggested key, if any,
+ *  marked in @p suggested (may be NULL). */
+int kcs_spec__key_index(spec_loader *ld, const char *k, const yaml_node_t *key,
+                        const yaml_node_t *val, const char *where, const char *const *choices,
+                        int *suggested, const yaml_node_t *keys[], const yaml_node_t *vals[]);
 
 /** spec_free.c: one entry `PATH: {min, max[, typical]}` of `free` (a pair_fn). */
 void kcs_spec__free_pair(spec_loader *ld, const char *k, const yaml_node_t *key,

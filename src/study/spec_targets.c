@@ -28,11 +28,7 @@ static void target_pair(spec_loader *ld, const char *k, const yaml_node_t *key, 
                         void *payload)
 {
     target_state *t = payload;
-    int i = kcs_spec__key_index(ld, k, key, t->label, target_keys, t->suggested);
-    if (i < 0)
-        return;
-    t->key[i] = key;
-    t->val[i] = val;
+    kcs_spec__key_index(ld, k, key, val, t->label, target_keys, t->suggested, t->key, t->val);
 }
 
 /* The rules on which limits a target gives, once its values are parsed. */

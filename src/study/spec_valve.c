@@ -37,11 +37,9 @@ static void valve_key(spec_loader *ld, const char *k, const yaml_node_t *key, co
                       void *payload)
 {
     valve_state *b = payload;
-    int i = kcs_spec__key_index(ld, k, key, b->label, valve_keys, b->suggested);
+    int i = kcs_spec__key_index(ld, k, key, val, b->label, valve_keys, b->suggested, b->key, b->val);
     if (i < 0)
         return;
-    b->key[i] = key;
-    b->val[i] = val;
     char label[128];
     snprintf(label, sizeof label, "%s.%s", b->label, k);
     if (i == V_SHAPE) {

@@ -239,12 +239,16 @@ int kcs_spec__unknown_key(spec_loader *ld, const char *k, const yaml_node_t *key
     return near;
 }
 
-int kcs_spec__key_index(spec_loader *ld, const char *k, const yaml_node_t *key, const char *where,
-                        const char *const *choices, int *suggested)
+int kcs_spec__key_index(spec_loader *ld, const char *k, const yaml_node_t *key,
+                        const yaml_node_t *val, const char *where, const char *const *choices,
+                        int *suggested, const yaml_node_t *keys[], const yaml_node_t *vals[])
 {
     for (int i = 0; choices[i]; i++)
-        if (strcmp(choices[i], k) == 0)
+        if (strcmp(choices[i], k) == 0) {
+            keys[i] = key;
+            vals[i] = val;
             return i;
+        }
     int near = kcs_spec__unknown_key(ld, k, key, where, choices);
     if (near >= 0 && suggested)
         suggested[near] = 1;
@@ -377,11 +381,7 @@ static void top_pair(spec_loader *ld, const char *k, const yaml_node_t *key, con
                      void *payload)
 {
     top_state *t = payload;
-    int i = kcs_spec__key_index(ld, k, key, "", top_keys, NULL);
-    if (i < 0)
-        return;
-    t->key[i] = key;
-    t->val[i] = val;
+    kcs_spec__key_index(ld, k, key, val, "", top_keys, NULL, t->key, t->val);
 }
 
 static void walk_spec(spec_loader *ld, const yaml_node_t *root)
