@@ -272,19 +272,15 @@ static PyObject *py_load_file(PyObject *self, PyObject *arg)
     PyObject *bytes = NULL;
     if (!PyUnicode_FSConverter(arg, &bytes))
         return NULL;
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    if (!diags) {
-        Py_DECREF(bytes);
-        return PyErr_NoMemory();
-    }
-    kcs_diag_init(diags);
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
     kcs_design *d = NULL;
     int rc;
     Py_BEGIN_ALLOW_THREADS
-    rc = kcs_design_load_file(&d, PyBytes_AS_STRING(bytes), diags);
+    rc = kcs_design_load_file(&d, PyBytes_AS_STRING(bytes), &diags);
     Py_END_ALLOW_THREADS
-    PyObject *r = load_common(rc, d, NULL, diags);
-    free(diags);
+    PyObject *r = load_common(rc, d, NULL, &diags);
+    kcs_diag_dispose(&diags);
     Py_DECREF(bytes);
     return r;
 }
@@ -297,17 +293,14 @@ static PyObject *py_parse(PyObject *self, PyObject *args)
     if (!PyArg_ParseTuple(args, "s#s", &text, &len, &name))
         return NULL;
     char *own = strdup(name);
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    if (!own || !diags) {
-        free(own);
-        free(diags);
+    if (!own)
         return PyErr_NoMemory();
-    }
-    kcs_diag_init(diags);
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
     kcs_design *d = NULL;
-    int rc = kcs_design_parse(&d, text, (size_t)len, own, diags);
-    PyObject *r = load_common(rc, d, own, diags);
-    free(diags);
+    int rc = kcs_design_parse(&d, text, (size_t)len, own, &diags);
+    PyObject *r = load_common(rc, d, own, &diags);
+    kcs_diag_dispose(&diags);
     return r;
 }
 

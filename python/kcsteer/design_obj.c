@@ -96,21 +96,19 @@ static PyObject *design_fields(PyObject *self, PyObject *unused)
 static PyObject *design_warnings(PyObject *self, PyObject *unused)
 {
     (void)unused;
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    if (!diags)
-        return PyErr_NoMemory();
-    kcs_diag_init(diags);
-    kcs_design_warnings(diags, ((kcs_py_design *)self)->design);
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    kcs_design_warnings(&diags, ((kcs_py_design *)self)->design);
     PyObject *list = PyList_New(0);
-    for (size_t i = 0; list && i < diags->count; i++) {
+    for (size_t i = 0; list && i < diags.count; i++) {
         char buf[1024];
-        kcs_warning_format(&diags->items[i], buf, sizeof buf);
+        kcs_warning_format(&diags.items[i], buf, sizeof buf);
         PyObject *s = PyUnicode_FromString(buf);
         if (!s || PyList_Append(list, s) < 0)
             Py_CLEAR(list);
         Py_XDECREF(s);
     }
-    free(diags);
+    kcs_diag_dispose(&diags);
     return list;
 }
 

@@ -119,18 +119,12 @@ static kcs_spec *spec_load(PyObject *path_obj)
     PyObject *bytes = NULL;
     if (!PyUnicode_FSConverter(path_obj, &bytes))
         return NULL;
-    kcs_diag_list *diags = malloc(sizeof *diags);
-    if (!diags) {
-        Py_DECREF(bytes);
-        PyErr_NoMemory();
-        return NULL;
-    }
-    kcs_diag_init(diags);
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
     kcs_spec *spec = NULL;
-    /* The findings borrow the path: keep the bytes until they are formatted. */
-    int rc = kcs_spec_load_file(&spec, PyBytes_AS_STRING(bytes), diags);
+    int rc = kcs_spec_load_file(&spec, PyBytes_AS_STRING(bytes), &diags);
     if (rc != KCS_OK) {
-        kcs_py_raise_diags(rc, diags);
+        kcs_py_raise_diags(rc, &diags);
         kcs_spec_free(spec);
         spec = NULL;
     } else {
@@ -142,7 +136,7 @@ static kcs_spec *spec_load(PyObject *path_obj)
             spec = NULL;
         }
     }
-    free(diags);
+    kcs_diag_dispose(&diags);
     Py_DECREF(bytes);
     return spec;
 }
