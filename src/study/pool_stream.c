@@ -206,6 +206,27 @@ static size_t map_size(const kcs_pool *p)
     return SLOT_AT + SLOTS * p->slot_size;
 }
 
+/* A forked worker, after its first chunk (@p used bytes, faulted in slot 0): map the other
+ * slots as far as a chunk like it reaches, in one call rather than a write fault per page
+ * (faults are this loop's dearest system calls where the kernel runs virtualised). A
+ * statistics-only chunk of a few kB does not map the slots' MiBs. Best effort. */
+static void populate_slots(const kcs_pool *p, const worker *wk, size_t used)
+{
+#ifdef MADV_POPULATE_WRITE
+    const size_t page = 4096, reach = (used + used / 4 + page - 1) / page * page;
+    for (unsigned k = 1; k < SLOTS; k++) {
+        char *at = slot_at(p, wk, k);
+        const uintptr_t a = (uintptr_t)at / page * page;
+        const size_t len = reach < p->slot_size ? reach : p->slot_size;
+        (void)madvise((void *)a, (size_t)((uintptr_t)at + len - a), MADV_POPULATE_WRITE);
+    }
+#else
+    (void)p;
+    (void)wk;
+    (void)used;
+#endif
+}
+
 /* A forked worker: frames to @p fd until its last; returns its exit status. A step writes
  * its frame straight into the worker's next free shared slot and only the head goes
  * through the pipe; a chunk that outgrows the slot moves to the heap (kcs_pool_buf.fixed)
@@ -215,12 +236,6 @@ static int fork_worker(kcs_pool *p, unsigned w, int fd)
     worker *wk = &p->w[w];
     kcs_pool_buf heap = {0};
     int st = 0;
-#ifdef MADV_POPULATE_WRITE
-    /* Map the slots in one call, not in a write fault per page: faults are this loop's
-     * dearest system calls where the kernel runs virtualised (best effort). */
-    if (wk->slots)
-        (void)madvise(wk->slots, map_size(p), MADV_POPULATE_WRITE);
-#endif
     for (uint64_t step = 0; st == 0; step++) {
         if (getppid() != p->parent)
             return 70; /* orphaned where PR_SET_PDEATHSIG does not exist */
@@ -233,6 +248,8 @@ static int fork_worker(kcs_pool *p, unsigned w, int fd)
         }
         st = run_step(p, w, step, b);
         size_t n = b->len;
+        if (step == 0 && b == &slot && slot.fixed)
+            populate_slots(p, wk, n);
         if (b == &slot && slot.fixed) {
             uint64_t len;
             int status;
@@ -505,12 +522,15 @@ static int fork_read(kcs_pool *p, unsigned need)
             b->len -= wk->off;
             wk->off = 0;
         }
-        /* What the pipe holds, up to a window: one read per block's chunk, not one per 64 kB. */
-        if (kcs_pool_buf_reserve(b, window)) {
+        /* What the pipe holds, up to a window: one read per block's chunk, not one per 64 kB.
+         * With shared slots the pipe carries the frames' heads only (a chunk too large for
+         * a slot is rare): 64 kB, not a window of fresh heap pages to fault in. */
+        const size_t want = wk->slots ? (size_t)1 << 16 : window;
+        if (kcs_pool_buf_reserve(b, want)) {
             rc = -1;
             break;
         }
-        ssize_t got = read(wk->fd, b->p + b->len, window);
+        ssize_t got = read(wk->fd, b->p + b->len, want);
         if (got > 0)
             b->len += (size_t)got;
         else if (got == 0 || errno != EINTR)
