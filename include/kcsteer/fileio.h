@@ -123,6 +123,7 @@ typedef struct kcs_fileio_out {
     kcs_fileio_target t; ///< where it goes
     char *tmp;           ///< the temporary file (REPLACE), else NULL
     char *path;          ///< the path as given, for messages; owned
+    void *sync;          ///< REPLACE on Linux: the temporary stream's background sync (private)
 } kcs_fileio_out;
 
 /**

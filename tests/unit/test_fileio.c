@@ -262,6 +262,53 @@ static void test_replace_keeps_mode(void)
     CHECK_STR(e.message, "cannot write '/dev/full': No space left on device");
 }
 
+/* A file beyond the background sync's step (32 MiB, fileio.c): 72 MiB in 1 MiB blocks,
+ * each starting with its number, then a short tail through fprintf. The position stays
+ * right (ftell), the commit puts every byte in place and leaves no temporary file; an
+ * abandoned one of the same size leaves nothing. */
+static void test_large_output_synced(void)
+{
+    fresh_dir();
+    enum { MIB = 1 << 20, BLOCKS = 72 };
+    static char block[MIB];
+    kcs_error e = {0};
+    kcs_fileio_out o;
+    CHECK_OK(kcs_fileio_open(&o, at(0, "big.csv"), NULL, 0, &e), &e);
+    int wrote = 1;
+    for (int i = 0; i < BLOCKS; i++) {
+        memset(block, 'a' + i % 26, sizeof block);
+        snprintf(block, 16, "%08d", i);
+        wrote &= fwrite(block, 1, sizeof block, o.f) == sizeof block;
+    }
+    CHECK(wrote);
+    CHECK(ftell(o.f) == (long)BLOCKS * MIB);
+    fprintf(o.f, "tail %d\n", BLOCKS);
+    CHECK_OK(kcs_fileio_commit(&o, &e), &e);
+    struct stat st;
+    CHECK(stat(buf[0], &st) == 0 && st.st_size == (off_t)BLOCKS * MIB + 8);
+    FILE *f = fopen(buf[0], "rb");
+    int good = f != NULL;
+    for (int i = 0; good && i < BLOCKS; i += 23) {
+        char head[16], want[16];
+        snprintf(want, sizeof want, "%08d", i);
+        good = fseek(f, (long)i * MIB, SEEK_SET) == 0 && fread(head, 1, 9, f) == 9 &&
+               memcmp(head, want, 9) == 0;
+    }
+    char tail[16] = {0};
+    good = good && fseek(f, (long)BLOCKS * MIB, SEEK_SET) == 0 && fread(tail, 1, 8, f) == 8;
+    if (f)
+        fclose(f);
+    CHECK(good);
+    CHECK_STR(tail, "tail 72\n");
+    CHECK(entries() == 1);
+    CHECK_OK(kcs_fileio_open(&o, at(1, "gone.csv"), NULL, 0, &e), &e);
+    for (int i = 0; i < 40; i++)
+        fwrite(block, 1, sizeof block, o.f);
+    kcs_fileio_abandon(&o);
+    CHECK(access(buf[1], F_OK) != 0);
+    CHECK(entries() == 1);
+}
+
 int main(void)
 {
     static const kcst_case cases[] = {
@@ -273,6 +320,7 @@ int main(void)
         {"temporary names stay within NAME_MAX", test_temp_name_within_name_max},
         {"a FIFO or directory is refused as input", test_fifo_input_refused},
         {"a replaced file keeps its mode; /dev/full fails cleanly", test_replace_keeps_mode},
+        {"a 72 MiB output (synced as it grows) is whole; abandoned, nothing left", test_large_output_synced},
         {NULL, NULL},
     };
     int status = kcst_run(cases);
