@@ -23,11 +23,30 @@ foreach l : kcs_layers
   kcs_sources += l[1]
 endforeach
 
-kcs_deps = [gsl_dep, yaml_dep, ipopt_dep, plplot_dep, m_dep]
+# Ipopt and PLplot are not linked: src/study/ipopt_lazy.c and src/report/plplot_lazy.c load
+# them (dlopen, by the sonames read from the libraries here) on first use, so a command that
+# neither optimises nor plots does not load them and their 25 libraries (MUMPS, BLAS,
+# LAPACK, the Fortran and C++ runtimes, fonts, PNG, ...) at start: about 9 ms of the 15 ms
+# an explore run's start took on the project's machine.
+soname_of = 'objdump -p "$1" 2>/dev/null | sed -n "s/^ *SONAME *//p"'
+ipopt_soname = run_command('sh', '-c', soname_of, 'sh',
+  ipopt_dep.get_variable(pkgconfig : 'libdir') / 'libipopt.so', check : false).stdout().strip()
+if ipopt_soname == ''
+  ipopt_soname = 'libipopt.so.1'
+endif
+plplot_soname = run_command('sh', '-c', soname_of, 'sh',
+  plplot_dep.get_variable(pkgconfig : 'libdir') / 'libplplot.so', check : false).stdout().strip()
+if plplot_soname == ''
+  plplot_soname = 'libplplot.so.17'
+endif
+dl_dep = cc.find_library('dl', required : false)
+kcs_deps = [gsl_dep, yaml_dep, ipopt_dep.partial_dependency(compile_args : true, includes : true),
+  plplot_dep.partial_dependency(compile_args : true, includes : true), m_dep, dl_dep]
 # -Dmpi=true: the worker pool (src/study/pool_stream.c) gains its MPI backend. Open MPI
 # comes first: the sequential MUMPS under Ipopt carries MPI_Init stubs of its own, and the
 # first library in the search order provides the symbol.
-kcs_layer_args = ['-fvisibility=hidden']
+kcs_layer_args = ['-fvisibility=hidden', '-DKCS_IPOPT_SONAME="' + ipopt_soname + '"',
+  '-DKCS_PLPLOT_SONAME="' + plplot_soname + '"']
 if get_option('mpi')
   kcs_deps = [dependency('mpi', language : 'c')] + kcs_deps
   kcs_layer_args += '-DKCS_WITH_MPI'

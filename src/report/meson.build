@@ -1,7 +1,7 @@
 # The report layer: plots, the report document and its sections, the report directory
 # (docs/architecture.md).
 kcs_report_sources = files(
-  'plot.c', 'plot_svg.c',
+  'plot.c', 'plot_svg.c', 'plplot_lazy.c',
   'report_doc.c',
   'report_dir.c',
   'report_contrib.c',

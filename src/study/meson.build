@@ -3,6 +3,7 @@
 kcs_study_sources = files(
   'optim.c',
   'optim_ipopt.c',
+  'ipopt_lazy.c',
   'metrics.c',
   'spec_eval.c',
   'pool.c',

@@ -78,6 +78,9 @@ cli_tap_tests = [
   # explore's statistics show each target's conditions: the text table's at column, JSON
   # "conditions".
   ['explore-at', 'explore_at_test.py', 'cli', 300, []],
+  # Ipopt and PLplot are loaded only by the commands that use them (the dynamic loader's
+  # trace): budget, check and explore start without them; optimise and report load them.
+  ['startup', 'startup_test.py', 'cli', 600, []],
   # Derived steering ratio everywhere; values that do not exist printed with their reason;
   # inputs outside the model's range refused.
   ['physics', 'physics_test.py', 'cli', 300, []],
