@@ -113,6 +113,7 @@ typedef struct cli_args {
     double *ay_mps2, *speed_mps; ///< where cli_next() puts --ay and --speed, when set
     common_opts *common;         ///< what cli_next() hands to cli_common(), when set
     int status;                  ///< after cli_next() returned -1: the exit status; else -1
+    const struct cli_opt *decl;  ///< cli_parse(): the entries behind ids CLI_OPT_OWN + k
 } cli_args;
 /** Start reading @p argv (argv[0] is the command) against @p opts. */
 void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
@@ -144,6 +145,69 @@ void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps);
  * a.status;`.
  */
 void cli_args_common(cli_args *a, common_opts *c);
+
+/* options.c: a command's options declared as a table, read by cli_parse(). */
+/** What an option's value is and how it is read into cli_opt.dest. */
+typedef enum cli_kind {
+    CLI_FLAG = 1,  ///< int: set to 1; the option takes no value
+    CLI_STRING,    ///< const char *: the value as given
+    CLI_STRINGS,   ///< const char *[cap], count: the values (repeatable; .why is said past cap)
+    CLI_QUANTITY,  ///< double, SI, from .unit by default; .positive, then the range if .per_unit
+    CLI_WHOLE,     ///< double: "--NAME is a whole number from MIN to MAX"
+    CLI_LIST,      ///< double[cap], count: a comma-separated list, each in the range if .per_unit
+    CLI_NAME,      ///< int: the index of the value in .names (NULL-ended); else .why is said
+    CLI_CALL,      ///< .call reads it
+    CLI_ARGS,      ///< the positional arguments: .call each (NULL: .why for them and unknown options)
+} cli_kind;
+/**
+ * One option of a command. A message "template" (.why of CLI_STRINGS, CLI_NAME, CLI_ARGS) has
+ * one "%s", replaced by the value (CLI_STRINGS: the cap); a range is shown as
+ * "--NAME VALUE: must be between MIN and MAX RANGE_UNIT (WHY)" with the bounds over .per_unit.
+ */
+typedef struct cli_opt {
+    const char *name;        ///< the long name, without "--"; NULL ends the table
+    cli_kind kind;
+    void *dest;              ///< where the value goes (the kind says the type)
+    const char *unit;        ///< default unit of a quantity or list
+    double min, max;         ///< the range (SI), checked when per_unit != 0; CLI_WHOLE's bounds
+    double per_unit;         ///< the range shown in units of per_unit (1.0: SI)
+    const char *range_unit;  ///< the unit the range is shown in
+    const char *why;         ///< the range's reason, or a message template (see above)
+    int positive;            ///< a quantity must be > 0 ("--NAME must be > 0"), before the range
+    int many;                ///< may be given more than once (CLI_STRINGS always may)
+    int *given;              ///< set to 1 when the option is given
+    const char **arg;        ///< the value's text, when wanted for later messages
+    size_t cap, *count;      ///< CLI_STRINGS, CLI_LIST: room in dest, and how many are there
+    const char *const *names; ///< CLI_NAME: the accepted values
+    /** CLI_CALL, CLI_ARGS: read @p val for command @p cmd; 0, or -1 after a usage error. */
+    int (*call)(const char *cmd, const struct cli_opt *o, const char *val);
+} cli_opt;
+/** --speed V in m/s by default, 1 to 100 m/s (the vehicle models' range), into double *dst. */
+#define CLI_OPT_SPEED(dst)                                                                   \
+    {.name = "speed", .kind = CLI_QUANTITY, .dest = (dst), .unit = "m/s",                   \
+     .min = CLI_SPEED_MIN_MPS, .max = CLI_SPEED_MAX_MPS, .per_unit = 1.0, .range_unit = "m/s", \
+     .why = CLI_SPEED_WHY}
+/** --ay G in g by default, >= 0 (the budget is symmetric), into double *dst. */
+#define CLI_OPT_AY(dst) {.name = "ay", .kind = CLI_CALL, .dest = (dst), .call = cli_read_ay}
+/** --ax G in g by default, -1.5 g to 1.5 g, into double *dst (m/s^2). */
+#define CLI_OPT_AX(dst)                                                                      \
+    {.name = "ax", .kind = CLI_QUANTITY, .dest = (dst), .unit = "g", .min = -1.5 * MPS2_PER_G, \
+     .max = 1.5 * MPS2_PER_G, .per_unit = MPS2_PER_G, .range_unit = "g",                  \
+     .why = "the range of road-vehicle traction and braking"}
+/** CLI_OPT_AY's reader. */
+int cli_read_ay(const char *cmd, const cli_opt *o, const char *val);
+/** cli_usage_error() of the template @p tmpl with its "%s" replaced by @p val. */
+void cli_usage_template(const char *cmd, const char *tmpl, const char *val);
+/**
+ * Read the options of command @p cmd from @p argv (argv[0] is the command) by the table
+ * @p opts (ending with {0}), in command-line order and by the rules at the top of options.c.
+ * --help prints @p help. With @p c, also --format (text, json or csv; a "format" entry of
+ * @p opts replaces it), -o/--output and, without a CLI_ARGS entry, the one design file.
+ * Returns -1 to go on, or the exit status to return now (0 after --help; a usage error
+ * printed).
+ */
+int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const char *help,
+              common_opts *c);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */

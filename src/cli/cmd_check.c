@@ -20,29 +20,14 @@ static const char help[] =
     "Exit status 0 when the design is valid, 1 when it is not (or, with --strict, when\n"
     "it has a warning).\n";
 
-enum { O_STRICT = CLI_OPT_OWN };
-static const struct option options[] = {
-    CLI_COMMON_OPTIONS,
-    {"strict", no_argument, NULL, O_STRICT},
-    {0},
-};
-
 int cmd_check(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int strict = 0;
-    cli_args a;
-    cli_args_init(&a, "check", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_STRICT) {
-            strict = 1;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    const cli_opt opts[] = {{.name = "strict", .kind = CLI_FLAG, .dest = &strict}, {0}};
+    int st = cli_parse("check", argc, argv, opts, help, &c);
+    if (st >= 0)
+        return st;
     if (common_finish(&c, "check"))
         return EXIT_USAGE;
     kcs_diag_list diags, warnings;

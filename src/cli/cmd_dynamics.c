@@ -230,25 +230,14 @@ int cmd_dynamics(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     static double speeds[MAX_SPEEDS];
     size_t n = 0;
-    enum { O_SPEEDS = CLI_OPT_OWN };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"speeds", required_argument, NULL, O_SPEEDS},
+    const cli_opt opts[] = {
+        {.name = "speeds", .kind = CLI_LIST, .dest = speeds, .unit = "m/s", .cap = MAX_SPEEDS,
+         .count = &n},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "dynamics", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_SPEEDS) {
-            if (cli_parse_list(speeds, MAX_SPEEDS, &n, "--speeds", val, "m/s"))
-                return EXIT_USAGE;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    int st = cli_parse("dynamics", argc, argv, opts, help, &c);
+    if (st >= 0)
+        return st;
     if (common_finish(&c, "dynamics"))
         return EXIT_USAGE;
     if (n == 0) {

@@ -256,23 +256,10 @@ int cmd_kc(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int snippet = 0;
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"design-snippet", no_argument, NULL, CLI_OPT_OWN},
-        {0},
-    };
-    cli_args a;
-    cli_args_init(&a, "kc", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == CLI_OPT_OWN) {
-            snippet = 1;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    const cli_opt opts[] = {{.name = "design-snippet", .kind = CLI_FLAG, .dest = &snippet}, {0}};
+    int st = cli_parse("kc", argc, argv, opts, help, &c);
+    if (st >= 0)
+        return st;
     if (common_finish(&c, "kc"))
         return EXIT_USAGE;
     if (snippet && c.format != FMT_TEXT) {

@@ -20,8 +20,6 @@ static const char help[] =
     "corner springs.\n"
     "A negative roll-centre height (below ground) is valid.\n";
 
-static const struct option options[] = {CLI_COMMON_OPTIONS, {0}};
-
 /* Front (rear = 0) or rear share in % of the metric @p name; NaN when it does not exist. */
 static double rate_share(const char *name, const kcs_vehicle *v, int rear)
 {
@@ -35,14 +33,10 @@ static double rate_share(const char *name, const kcs_vehicle *v, int rear)
 int cmd_roll(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    cli_args a;
-    cli_args_init(&a, "roll", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-    }
-    if (a.status >= 0)
-        return a.status;
+    const cli_opt opts[] = {{0}};
+    int st = cli_parse("roll", argc, argv, opts, help, &c);
+    if (st >= 0)
+        return st;
     if (common_finish(&c, "roll"))
         return EXIT_USAGE;
     kcs_design *d = cli_load_design(c.file);

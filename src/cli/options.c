@@ -11,6 +11,7 @@
  * Options and arguments are returned in command-line order (optstring "-").
  */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -49,8 +50,13 @@ static int find_val(const cli_args *a, int val)
     return -1;
 }
 
-static int repeatable(const cli_args *a, const char *name)
+static int repeatable(const cli_args *a, const struct option *o)
 {
+    const char *name = o->name;
+    if (a->decl) {
+        const cli_opt *d = o->val >= CLI_OPT_OWN ? &a->decl[o->val - CLI_OPT_OWN] : NULL;
+        return d && (d->many || d->kind == CLI_STRINGS);
+    }
     return strcmp(name, "compare") == 0 || strcmp(name, "metric") == 0 ||
            (strcmp(name, "test") == 0 && strcmp(a->cmd, "report") == 0); /* report --test */
 }
@@ -59,7 +65,7 @@ static int repeatable(const cli_args *a, const char *name)
 static int first_time(cli_args *a, int k)
 {
     const struct option *o = &a->opts[k];
-    if (o->has_arg == no_argument || repeatable(a, o->name))
+    if (o->has_arg == no_argument || repeatable(a, o))
         return 1;
     int id = find_val(a, o->val); /* -o and --output share one entry's flag */
     if (id >= 0 && id < CLI_MAX_OPTIONS) {
@@ -208,4 +214,146 @@ int cli_common(cli_args *a, int id, const char *val, common_opts *c)
         cli_usage_error(a->cmd, "unknown option '%s'", a->token);
         return EXIT_USAGE;
     }
+}
+
+void cli_usage_template(const char *cmd, const char *tmpl, const char *val)
+{
+    const char *at = strstr(tmpl, "%s");
+    if (!at) {
+        cli_usage_error(cmd, "%s", tmpl);
+        return;
+    }
+    cli_usage_error(cmd, "%.*s%s%s", (int)(at - tmpl), tmpl, val, at + 2);
+}
+
+int cli_read_ay(const char *cmd, const cli_opt *o, const char *val)
+{
+    double *ay = o->dest;
+    if (cli_parse_quantity(ay, "--ay", val, "g"))
+        return -1;
+    if (*ay < 0.0) {
+        cli_usage_error(cmd, "--ay must be >= 0 (the budget is symmetric)");
+        return -1;
+    }
+    return 0;
+}
+
+/* A quantity or each element of a list, @p x[0..n): > 0 when asked, then in the range. */
+static int check_values(const char *cmd, const cli_opt *o, const char *opt, const char *val,
+                        const double *x, size_t n)
+{
+    for (size_t k = 0; k < n; k++) {
+        if (o->positive && !(x[k] > 0.0)) {
+            cli_usage_error(cmd, "%s must be > 0", opt);
+            return -1;
+        }
+        if (o->per_unit != 0.0 && cli_check_range(cmd, opt, val, x[k], o->min, o->max,
+                                                  o->per_unit, o->range_unit, o->why))
+            return -1;
+    }
+    return 0;
+}
+
+/* The value @p val of option @p o, by its kind; 0, or -1 after a usage error. */
+static int read_value(const char *cmd, const cli_opt *o, const char *val)
+{
+    char opt[64];
+    snprintf(opt, sizeof opt, "--%s", o->name);
+    double *x = o->dest;
+    switch (o->kind) {
+    case CLI_FLAG: *(int *)o->dest = 1; return 0;
+    case CLI_STRING: *(const char **)o->dest = val; return 0;
+    case CLI_STRINGS:
+        if (*o->count == o->cap) {
+            char cap[24];
+            snprintf(cap, sizeof cap, "%zu", o->cap);
+            cli_usage_template(cmd, o->why, cap);
+            return -1;
+        }
+        ((const char **)o->dest)[(*o->count)++] = val;
+        return 0;
+    case CLI_QUANTITY:
+        return cli_parse_quantity(x, opt, val, o->unit) ? -1 : check_values(cmd, o, opt, val, x, 1);
+    case CLI_WHOLE:
+        if (cli_parse_quantity(x, opt, val, NULL) || !(*x >= o->min) || *x > o->max ||
+            *x != floor(*x)) {
+            cli_usage_error(cmd, "%s is a whole number from %.0f to %.0f", opt, o->min, o->max);
+            return -1;
+        }
+        return 0;
+    case CLI_LIST:
+        return cli_parse_list(x, o->cap, o->count, opt, val, o->unit)
+                   ? -1 : check_values(cmd, o, opt, val, x, *o->count);
+    case CLI_NAME:
+        for (int k = 0; o->names[k]; k++)
+            if (strcmp(val, o->names[k]) == 0) {
+                *(int *)o->dest = k;
+                return 0;
+            }
+        cli_usage_template(cmd, o->why, val);
+        return -1;
+    case CLI_CALL:
+    case CLI_ARGS: return o->call(cmd, o, val);
+    }
+    return -1;
+}
+
+/* What cli_parse() does with option or argument @p id of @p a: -1 to go on, or the exit
+ * status to return now. */
+static int take(cli_args *a, const cli_opt *args, common_opts *c, int id, const char *val)
+{
+    if (id >= CLI_OPT_OWN) {
+        const cli_opt *o = &a->decl[id - CLI_OPT_OWN];
+        if (read_value(a->cmd, o, val))
+            return EXIT_USAGE;
+        if (o->given)
+            *o->given = 1;
+        if (o->arg)
+            *o->arg = val;
+        return -1;
+    }
+    if (args && (id == '?' || id == CLI_ARG) && !(id == CLI_ARG && args->call)) {
+        cli_usage_template(a->cmd, args->why, a->token); /* schema: no argument at all */
+        return EXIT_USAGE;
+    }
+    if (args && id == CLI_ARG)
+        return args->call(a->cmd, args, val) ? EXIT_USAGE : -1;
+    if (!c && id == CLI_ARG) /* a command without a design file, and no CLI_ARGS entry */
+        id = '?';
+    return cli_common(a, id, val, c);
+}
+
+int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const char *help,
+              common_opts *c)
+{
+    struct option table[CLI_MAX_OPTIONS];
+    size_t n = 0;
+    int own_format = 0;
+    const cli_opt *args = NULL;
+    for (int k = 0; opts[k].name || opts[k].kind; k++) {
+        if (opts[k].kind == CLI_ARGS) {
+            args = &opts[k];
+            continue;
+        }
+        own_format |= strcmp(opts[k].name, "format") == 0;
+        table[n++] = (struct option){opts[k].name,
+                                     opts[k].kind == CLI_FLAG ? no_argument : required_argument,
+                                     NULL, CLI_OPT_OWN + k};
+    }
+    if (c && !own_format)
+        table[n++] = (struct option){"format", required_argument, NULL, CLI_OPT_FORMAT};
+    if (c)
+        table[n++] = (struct option){"output", required_argument, NULL, 'o'};
+    table[n++] = (struct option){"help", no_argument, NULL, 'h'};
+    table[n] = (struct option){0};
+    cli_args a;
+    cli_args_init(&a, cmd, argc, argv, table, help);
+    a.decl = opts;
+    const char *val;
+    for (int id; (id = cli_next(&a, &val)) != 0;) {
+        int r = take(&a, args, c, id, val);
+        if (r >= 0)
+            return r;
+    }
+    return -1;
 }
