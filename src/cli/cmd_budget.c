@@ -246,42 +246,17 @@ int cmd_budget(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     double ay = 0.0, ax = 0.0, speed = KCS_REFERENCE_SPEED_MPS;
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        CLI_AY_SPEED_OPTIONS,
-        {"ax", required_argument, NULL, CLI_OPT_OWN},
+    const cli_opt opts[] = {
+        /* 0 allowed here: the assist's speed, parking */
+        {.name = "speed", .kind = CLI_QUANTITY, .dest = &speed, .unit = "m/s", .max = CLI_SPEED_MAX_MPS,
+         .per_unit = 1.0, .range_unit = "m/s", .why = CLI_ASSIST_SPEED_WHY},
+        CLI_OPT_AY(&ay),
+        CLI_OPT_AX(&ax),
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "budget", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        if (id == CLI_OPT_SPEED) {
-            /* 0 allowed here: the assist's speed, parking */
-            if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
-                cli_check_range("budget", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS, 1.0,
-                                "m/s", CLI_ASSIST_SPEED_WHY))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == CLI_OPT_OWN) {
-            if (cli_parse_ax(&ax, "budget", val))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == CLI_OPT_AY) {
-            if (cli_parse_quantity(&ay, "--ay", val, "g"))
-                return EXIT_USAGE;
-            if (ay < 0.0) {
-                cli_usage_error("budget", "--ay must be >= 0 (the budget is symmetric)");
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
-    }
+    int parsed = cli_parse("budget", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     kcs_design *d;
     int status = cli_finish_load(&d, &c, "budget");
     if (status)

@@ -25,9 +25,9 @@ int cmd_check(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     int strict = 0;
     const cli_opt opts[] = {{.name = "strict", .kind = CLI_FLAG, .dest = &strict}, {0}};
-    int st = cli_parse("check", argc, argv, opts, help, &c);
-    if (st >= 0)
-        return st;
+    int parsed = cli_parse("check", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (common_finish(&c, "check"))
         return EXIT_USAGE;
     kcs_diag_list diags, warnings;

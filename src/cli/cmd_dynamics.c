@@ -235,9 +235,9 @@ int cmd_dynamics(int argc, char **argv)
          .count = &n},
         {0},
     };
-    int st = cli_parse("dynamics", argc, argv, opts, help, &c);
-    if (st >= 0)
-        return st;
+    int parsed = cli_parse("dynamics", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (common_finish(&c, "dynamics"))
         return EXIT_USAGE;
     if (n == 0) {

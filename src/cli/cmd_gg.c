@@ -171,41 +171,32 @@ static void write_out(FILE *f, const void *ctx)
         write_text(f, x->d, x->p, x->n, x->lim);
 }
 
+static int read_directions(const char *cmd, const cli_opt *o, const char *val)
+{
+    char *end;
+    double *dirs = o->dest;
+    *dirs = strtod(val, &end);
+    if (*end || *dirs != floor(*dirs) || !(*dirs >= 4.0 && *dirs <= 3600.0)) {
+        cli_usage_error(cmd, "--directions %s: must be a whole number from 4 to 3600", val);
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_gg(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     double dirs = 72.0;
     gg_limit lim = {0, 0.0, 0.0, -1};
-    enum { O_AX = CLI_OPT_OWN, O_DIRECTIONS };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"ax", required_argument, NULL, O_AX},
-        {"directions", required_argument, NULL, O_DIRECTIONS},
+    cli_opt opts[] = {
+        CLI_OPT_AX(&lim.ax),
+        {.name = "directions", .kind = CLI_CALL, .dest = &dirs, .call = read_directions},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "gg", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        if (id == O_AX) {
-            if (cli_parse_ax(&lim.ax, "gg", val))
-                return EXIT_USAGE;
-            lim.asked = 1;
-            continue;
-        }
-        if (id == O_DIRECTIONS) {
-            char *end;
-            dirs = strtod(val, &end);
-            if (*end || dirs != floor(dirs) || !(dirs >= 4.0 && dirs <= 3600.0)) {
-                cli_usage_error("gg", "--directions %s: must be a whole number from 4 to 3600", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
-    }
+    opts[0].given = &lim.asked;
+    int parsed = cli_parse("gg", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     kcs_design *d;
     int status = cli_finish_load(&d, &c, "gg");
     if (status)

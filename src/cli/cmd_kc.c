@@ -257,9 +257,9 @@ int cmd_kc(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     int snippet = 0;
     const cli_opt opts[] = {{.name = "design-snippet", .kind = CLI_FLAG, .dest = &snippet}, {0}};
-    int st = cli_parse("kc", argc, argv, opts, help, &c);
-    if (st >= 0)
-        return st;
+    int parsed = cli_parse("kc", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (common_finish(&c, "kc"))
         return EXIT_USAGE;
     if (snippet && c.format != FMT_TEXT) {

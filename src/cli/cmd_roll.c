@@ -34,9 +34,9 @@ int cmd_roll(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     const cli_opt opts[] = {{0}};
-    int st = cli_parse("roll", argc, argv, opts, help, &c);
-    if (st >= 0)
-        return st;
+    int parsed = cli_parse("roll", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (common_finish(&c, "roll"))
         return EXIT_USAGE;
     kcs_design *d = cli_load_design(c.file);

@@ -315,66 +315,25 @@ int cmd_steering(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     /* SI throughout: cli_parse_quantity converts "0.05" (g by default) to m/s^2. */
     double speed = KCS_REFERENCE_SPEED_MPS, ay_max = MPS2_PER_G, step = 0.05 * MPS2_PER_G, parking = (double)NAN;
-    table_kind table = TABLE_AY;
-    /* The quantities, option ids CLI_OPT_OWN + k. */
-    const struct { const char *name, *unit; double *dst; } q[] = {
-        {"--speed", "m/s", &speed},
-        {"--ay-max", "g", &ay_max},
-        {"--step", "g", &step},
-        {"--parking-torque", "N*m", &parking},
-    };
-    enum { O_TABLE = CLI_OPT_OWN + 4, O_AX };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"speed", required_argument, NULL, CLI_OPT_OWN},
-        {"ay-max", required_argument, NULL, CLI_OPT_OWN + 1},
-        {"step", required_argument, NULL, CLI_OPT_OWN + 2},
-        {"parking-torque", required_argument, NULL, CLI_OPT_OWN + 3},
-        {"table", required_argument, NULL, O_TABLE},
-        {"ax", required_argument, NULL, O_AX},
+    int table = TABLE_AY;
+    double ax = 0.0;
+    const char *const tables[] = {"vs-ay", "valve", "parking", NULL}; /* table_kind's order */
+    const cli_opt options[] = {
+        {.name = "speed", .kind = CLI_QUANTITY, .dest = &speed, .unit = "m/s", .positive = 1,
+         .max = CLI_SPEED_MAX_MPS, .per_unit = 1.0, .range_unit = "m/s",
+         .why = CLI_ASSIST_SPEED_WHY},
+        {.name = "ay-max", .kind = CLI_QUANTITY, .dest = &ay_max, .unit = "g", .positive = 1},
+        {.name = "step", .kind = CLI_QUANTITY, .dest = &step, .unit = "g", .positive = 1},
+        {.name = "parking-torque", .kind = CLI_QUANTITY, .dest = &parking, .unit = "N*m",
+         .positive = 1},
+        {.name = "table", .kind = CLI_NAME, .dest = &table, .names = tables,
+         .why = "--table must be vs-ay, valve or parking (got '%s')"},
+        CLI_OPT_AX(&ax),
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "steering", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    double ax = 0.0;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_AX) {
-            if (cli_parse_ax(&ax, "steering", val))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id >= CLI_OPT_OWN && id < O_TABLE) {
-            size_t k = (size_t)(id - CLI_OPT_OWN);
-            if (cli_parse_quantity(q[k].dst, q[k].name, val, q[k].unit))
-                return EXIT_USAGE;
-            if (!(*q[k].dst > 0.0)) {
-                cli_usage_error("steering", "%s must be > 0", q[k].name);
-                return EXIT_USAGE;
-            }
-            if (q[k].dst == &speed &&
-                cli_check_range("steering", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS, 1.0,
-                                "m/s", CLI_ASSIST_SPEED_WHY))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_TABLE) {
-            if (strcmp(val, "vs-ay") == 0)
-                table = TABLE_AY;
-            else if (strcmp(val, "valve") == 0)
-                table = TABLE_VALVE;
-            else if (strcmp(val, "parking") == 0)
-                table = TABLE_PARKING;
-            else {
-                cli_usage_error("steering", "--table must be vs-ay, valve or parking (got '%s')", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    int parsed = cli_parse("steering", argc, argv, options, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (common_finish(&c, "steering"))
         return EXIT_USAGE;
     if (ay_max / step + 1.0 > KCS_STEERING_CURVE_MAX + 1e-9) {

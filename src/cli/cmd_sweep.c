@@ -444,80 +444,33 @@ static void write_out(FILE *f, const void *ctx)
     }
 }
 
-static int parse_test(kcs_sweep_test *out, const char *arg)
-{
-    static const kcs_sweep_test tests[] = {KCS_TEST_CONSTANT_RADIUS, KCS_TEST_CONSTANT_SPEED,
-                                           KCS_TEST_CONSTANT_STEER};
-    for (size_t i = 0; i < 3; i++)
-        if (strcmp(arg, kcs_sweep_test_name(tests[i])) == 0) {
-            *out = tests[i];
-            return 0;
-        }
-    return -1;
-}
-
 int cmd_sweep(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
-    int have_radius = 0, have_speed = 0, have_swa = 0;
-    /* The quantities, option ids CLI_OPT_OWN + k. */
-    const struct { const char *name; const char *unit; double *dst; int *flag; } q[] = {
-        {"--radius", "m", &o.radius_m, &have_radius},
-        {"--speed", "m/s", &o.speed_mps, &have_speed},
-        {"--swa", "deg", &o.steering_wheel_angle_rad, &have_swa},
-        {"--ay-max", "g", &o.ay_max_mps2, NULL},
-        {"--step", "g", &o.ay_step_mps2, NULL},
-    };
-    enum { O_TEST = CLI_OPT_OWN + 5, O_AX };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"test", required_argument, NULL, O_TEST},
-        {"radius", required_argument, NULL, CLI_OPT_OWN},
-        {"speed", required_argument, NULL, CLI_OPT_OWN + 1},
-        {"swa", required_argument, NULL, CLI_OPT_OWN + 2},
-        {"ay-max", required_argument, NULL, CLI_OPT_OWN + 3},
-        {"step", required_argument, NULL, CLI_OPT_OWN + 4},
-        {"ax", required_argument, NULL, O_AX},
+    int have_radius = 0, have_speed = 0, have_swa = 0, test = (int)o.test;
+    const char *const tests[] = {kcs_sweep_test_name(KCS_TEST_CONSTANT_RADIUS),
+                                 kcs_sweep_test_name(KCS_TEST_CONSTANT_SPEED),
+                                 kcs_sweep_test_name(KCS_TEST_CONSTANT_STEER), NULL};
+    cli_opt opts[] = {
+        {.name = "test", .kind = CLI_NAME, .dest = &test, .names = tests,
+         .why = "unknown test '%s' (constant-radius, constant-speed or constant-steer)"},
+        {.name = "radius", .kind = CLI_QUANTITY, .dest = &o.radius_m, .unit = "m", .positive = 1,
+         .given = &have_radius},
+        CLI_OPT_SPEED(&o.speed_mps),
+        {.name = "swa", .kind = CLI_QUANTITY, .dest = &o.steering_wheel_angle_rad, .unit = "deg",
+         .positive = 1, .given = &have_swa},
+        {.name = "ay-max", .kind = CLI_QUANTITY, .dest = &o.ay_max_mps2, .unit = "g", .positive = 1},
+        {.name = "step", .kind = CLI_QUANTITY, .dest = &o.ay_step_mps2, .unit = "g", .positive = 1},
+        CLI_OPT_AX(&o.ax_mps2),
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "sweep", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        if (id == O_AX) {
-            if (cli_parse_ax(&o.ax_mps2, "sweep", val))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_TEST) {
-            if (parse_test(&o.test, val)) {
-                cli_usage_error("sweep", "unknown test '%s' (constant-radius, constant-speed or "
-                                         "constant-steer)", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id >= CLI_OPT_OWN && id < O_TEST) {
-            size_t k = (size_t)(id - CLI_OPT_OWN);
-            if (cli_parse_quantity(q[k].dst, q[k].name, val, q[k].unit))
-                return EXIT_USAGE;
-            if (!(*q[k].dst > 0.0)) {
-                cli_usage_error("sweep", "%s must be > 0", q[k].name);
-                return EXIT_USAGE;
-            }
-            if (q[k].dst == &o.speed_mps &&
-                cli_check_range("sweep", "--speed", val, o.speed_mps, CLI_SPEED_MIN_MPS,
-                                CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
-                return EXIT_USAGE;
-            if (q[k].flag)
-                *q[k].flag = 1;
-            continue;
-        }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
-    }
+    opts[2].positive = 1;
+    opts[2].given = &have_speed;
+    int parsed = cli_parse("sweep", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
+    o.test = (kcs_sweep_test)test;
     if (common_finish(&c, "sweep"))
         return EXIT_USAGE;
     if (have_speed && o.test != KCS_TEST_CONSTANT_SPEED) {

@@ -117,53 +117,29 @@ static int write_trim(const common_opts *c, const kcs_design *d, const kcs_trim 
 int cmd_trim(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    double speed = (double)NAN, value = (double)NAN, ax = 0.0;
-    int have_speed = 0, inputs = 0;
-    kcs_trim_input kind = KCS_TRIM_LATERAL_ACCELERATION;
-    /* The three ways to give the trim condition: option ids CLI_OPT_OWN + k. */
-    static const struct { const char *name; const char *unit; kcs_trim_input kind; } in[] = {
-        {"--ay", "g", KCS_TRIM_LATERAL_ACCELERATION},
-        {"--radius", "m", KCS_TRIM_RADIUS},
-        {"--steer", "deg", KCS_TRIM_STEER},
-    };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"speed", required_argument, NULL, CLI_OPT_SPEED},
-        {"ay", required_argument, NULL, CLI_OPT_OWN},
-        {"radius", required_argument, NULL, CLI_OPT_OWN + 1},
-        {"steer", required_argument, NULL, CLI_OPT_OWN + 2},
-        {"ax", required_argument, NULL, CLI_OPT_OWN + 3},
+    double speed = (double)NAN, ax = 0.0;
+    int have_speed = 0;
+    /* The three ways to give the trim condition, one of which is given. */
+    double in_value[3] = {NAN, NAN, NAN};
+    int in_given[3] = {0, 0, 0};
+    static const kcs_trim_input kinds[] = {KCS_TRIM_LATERAL_ACCELERATION, KCS_TRIM_RADIUS,
+                                           KCS_TRIM_STEER};
+    cli_opt opts[] = {
+        CLI_OPT_SPEED(&speed),
+        {.name = "ay", .kind = CLI_QUANTITY, .dest = &in_value[0], .unit = "g", .given = &in_given[0]},
+        {.name = "radius", .kind = CLI_QUANTITY, .dest = &in_value[1], .unit = "m", .given = &in_given[1]},
+        {.name = "steer", .kind = CLI_QUANTITY, .dest = &in_value[2], .unit = "deg", .given = &in_given[2]},
+        CLI_OPT_AX(&ax),
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "trim", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == CLI_OPT_SPEED) {
-            if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
-                cli_check_range("trim", "--speed", val, speed, CLI_SPEED_MIN_MPS,
-                                CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
-                return EXIT_USAGE;
-            have_speed = 1;
-            continue;
-        }
-        if (id == CLI_OPT_OWN + 3) {
-            if (cli_parse_ax(&ax, "trim", val))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id >= CLI_OPT_OWN && id < CLI_OPT_OWN + 3) {
-            size_t k = (size_t)(id - CLI_OPT_OWN);
-            if (cli_parse_quantity(&value, in[k].name, val, in[k].unit))
-                return EXIT_USAGE;
-            kind = in[k].kind;
-            inputs++;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    opts[0].given = &have_speed;
+    int parsed = cli_parse("trim", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
+    int inputs = in_given[0] + in_given[1] + in_given[2];
+    size_t k = in_given[0] ? 0 : in_given[1] ? 1 : 2;
+    const kcs_trim_input kind = kinds[k];
+    const double value = in_value[k];
     if (common_finish(&c, "trim"))
         return EXIT_USAGE;
     if (!have_speed || !(speed > 0.0)) {
