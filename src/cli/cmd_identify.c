@@ -227,54 +227,26 @@ static void write_csv(FILE *f, const void *vp)
 static int parse_args(int argc, char **argv, common_opts *c, const char **design,
                       kcs_identify_options *o)
 {
-    enum { O_DESIGN = CLI_OPT_OWN, O_METHOD, O_WINDOW, O_CUTOFF };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"design", required_argument, NULL, O_DESIGN},
-        {"method", required_argument, NULL, O_METHOD},
-        {"window", required_argument, NULL, O_WINDOW},
-        {"cutoff", required_argument, NULL, O_CUTOFF},
+    int method = (int)o->method;
+    const char *const methods[] = {kcs_test_method_name((kcs_test_method)0),
+                                   kcs_test_method_name((kcs_test_method)1),
+                                   kcs_test_method_name((kcs_test_method)2), NULL};
+    const cli_opt opts[] = {
+        {.name = "design", .kind = CLI_STRING, .dest = design},
+        {.name = "method", .kind = CLI_NAME, .dest = &method, .names = methods,
+         .why = "unknown method '%s' (constant_radius, constant_speed or constant_steer)"},
+        {.name = "window", .kind = CLI_QUANTITY, .dest = &o->window_mps2, .unit = "g",
+         .min = 0.02 * MPS2_PER_G, .max = 2.0 * MPS2_PER_G, .per_unit = MPS2_PER_G,
+         .range_unit = "g", .why = "a fit needs 0.02 g of spread; 2 g is beyond any tyre"},
+        {.name = "cutoff", .kind = CLI_QUANTITY, .dest = &o->cutoff_hz, .unit = "Hz", .min = 0.1,
+         .max = 50.0, .per_unit = 1.0, .range_unit = "Hz",
+         .why = "steady-state content is below 2 Hz"},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "identify", argc, argv, options, help);
-    cli_args_common(&a, c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_DESIGN) {
-            *design = val;
-            continue;
-        }
-        if (id == O_METHOD) {
-            o->method = KCS_TEST_METHOD_UNKNOWN;
-            for (int k = 0; k <= 2; k++)
-                if (strcmp(val, kcs_test_method_name((kcs_test_method)k)) == 0)
-                    o->method = (kcs_test_method)k;
-            if (o->method == KCS_TEST_METHOD_UNKNOWN) {
-                cli_usage_error("identify", "unknown method '%s' (constant_radius, "
-                                "constant_speed or constant_steer)", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id == O_WINDOW) {
-            if (cli_parse_quantity(&o->window_mps2, "--window", val, "g") ||
-                cli_check_range("identify", "--window", val, o->window_mps2, 0.02 * MPS2_PER_G,
-                                2.0 * MPS2_PER_G, MPS2_PER_G, "g",
-                                "a fit needs 0.02 g of spread; 2 g is beyond any tyre"))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_CUTOFF) {
-            if (cli_parse_quantity(&o->cutoff_hz, "--cutoff", val, "Hz") ||
-                cli_check_range("identify", "--cutoff", val, o->cutoff_hz, 0.1, 50.0, 1.0, "Hz",
-                                "steady-state content is below 2 Hz"))
-                return EXIT_USAGE;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    int parsed = cli_parse("identify", argc, argv, opts, help, c);
+    if (parsed >= 0)
+        return parsed;
+    o->method = (kcs_test_method)method;
     if (!c->file) {
         cli_usage_error("identify", "missing test file (TEST.csv)");
         return EXIT_USAGE;

@@ -235,20 +235,6 @@ static void write_text(FILE *f, const void *vctx)
     }
 }
 
-/* Parse the list option @p name's value @p val into @p out (SI), range-checked by @p lo/@p hi
- * in SI; -1 on a usage error. */
-static int list_opt(const char *val, const char *name, const char *unit, double lo, double hi,
-                    double per_unit, const char *shown_unit, const char *why, double *out,
-                    size_t *n)
-{
-    if (cli_parse_list(out, TYRE_LIST_MAX, n, name, val, unit))
-        return -1;
-    for (size_t k = 0; k < *n; k++)
-        if (cli_check_range("tyre", name, val, out[k], lo, hi, per_unit, shown_unit, why))
-            return -1;
-    return 0;
-}
-
 static int load_tyre(kcs_tyre_mf **t, const char *path)
 {
     kcs_diag_list diags[2];
@@ -273,43 +259,25 @@ int cmd_tyre(int argc, char **argv)
     static tyre_out o;
     memset(&o, 0, sizeof o);
     const double d = 1.0 / RAD2DEG;
-    enum { O_LOAD = CLI_OPT_OWN, O_SLIP, O_CAMBER, O_KAPPA };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"load", required_argument, NULL, O_LOAD},
-        {"slip", required_argument, NULL, O_SLIP},
-        {"camber", required_argument, NULL, O_CAMBER},
-        {"kappa", required_argument, NULL, O_KAPPA},
+    const cli_opt opts[] = {
+        {.name = "load", .kind = CLI_LIST, .dest = o.load, .unit = "N", .cap = TYRE_LIST_MAX,
+         .count = &o.nload, .min = 1.0, .max = 1e6, .per_unit = 1.0, .range_unit = "N",
+         .why = "a wheel load"},
+        {.name = "slip", .kind = CLI_LIST, .dest = o.slip, .unit = "deg", .cap = TYRE_LIST_MAX,
+         .count = &o.nslip, .min = -60 * d, .max = 60 * d, .per_unit = d, .range_unit = "deg",
+         .why = "slip angles beyond 60 deg are outside any fitted range"},
+        {.name = "camber", .kind = CLI_LIST, .dest = o.camber, .unit = "deg",
+         .cap = TYRE_LIST_MAX, .count = &o.ncamber, .min = -30 * d, .max = 30 * d,
+         .per_unit = d, .range_unit = "deg",
+         .why = "inclination angles beyond 30 deg are outside any fitted range"},
+        {.name = "kappa", .kind = CLI_LIST, .dest = o.kappa, .unit = "1", .cap = TYRE_LIST_MAX,
+         .count = &o.nkappa, .min = -1.0, .max = 1.0, .per_unit = 1.0, .range_unit = "",
+         .why = "longitudinal slip from -1 (locked) to 1"},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "tyre", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int r = 0;
-        if (id == O_LOAD)
-            r = list_opt(val, "--load", "N", 1.0, 1e6, 1.0, "N", "a wheel load", o.load,
-                         &o.nload);
-        else if (id == O_SLIP)
-            r = list_opt(val, "--slip", "deg", -60 * d, 60 * d, d, "deg",
-                         "slip angles beyond 60 deg are outside any fitted range", o.slip,
-                         &o.nslip);
-        else if (id == O_CAMBER)
-            r = list_opt(val, "--camber", "deg", -30 * d, 30 * d, d, "deg",
-                         "inclination angles beyond 30 deg are outside any fitted range",
-                         o.camber, &o.ncamber);
-        else if (id == O_KAPPA)
-            r = list_opt(val, "--kappa", "1", -1.0, 1.0, 1.0, "",
-                         "longitudinal slip from -1 (locked) to 1", o.kappa, &o.nkappa);
-        else {
-            r = cli_common(&a, id, val, &c);
-            if (r >= 0)
-                return r;
-            continue;
-        }
-        if (r < 0)
-            return EXIT_USAGE;
-    }
+    int parsed = cli_parse("tyre", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (common_finish(&c, "tyre"))
         return EXIT_USAGE;
     o.grid = o.nslip || o.ncamber || o.nkappa;
