@@ -157,7 +157,8 @@ typedef enum cli_kind {
     CLI_LIST,      ///< double[cap], count: a comma-separated list, each in the range if .per_unit
     CLI_NAME,      ///< int: the index of the value in .names (NULL-ended); else .why is said
     CLI_CALL,      ///< .call reads it
-    CLI_ARGS,      ///< the positional arguments: .call each (NULL: .why for them and unknown options)
+    CLI_ARGS,      ///< the positional arguments: .call each, or collected as CLI_STRINGS when
+                   ///< .count; else refused, as unknown options are, by the template .why
 } cli_kind;
 /**
  * One option of a command. A message "template" (.why of CLI_STRINGS, CLI_NAME, CLI_ARGS) has

@@ -212,36 +212,21 @@ int cmd_compare(int argc, char **argv)
     const char *files[MAX_FILES];
     size_t n = 0;
     kcs_compare_options opt = KCS_COMPARE_OPTIONS_INIT;
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        CLI_AY_SPEED_OPTIONS,
+    int format = FMT_TEXT;
+    const char *const formats[] = {"text", "json", "csv", "md", NULL}; /* out_format's order */
+    const cli_opt opts[] = {
+        CLI_OPT_AY(&opt.ay_mps2),
+        CLI_OPT_SPEED(&opt.speed_mps),
+        {.name = "format", .kind = CLI_NAME, .dest = &format, .names = formats,
+         .why = "unknown format '%s' (text, json, csv or md)"},
+        {.kind = CLI_ARGS, .dest = files, .cap = MAX_FILES, .count = &n,
+         .why = "at most %s design files"},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, cmd, argc, argv, options, help);
-    cli_args_ay_speed(&a, &opt.ay_mps2, &opt.speed_mps);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        /* --format here for md; the positional files here, as cli_common takes one. */
-        if (id == CLI_OPT_FORMAT) {
-            if (cli_parse_format(&co.format, val, 1)) {
-                cli_usage_error(cmd, "unknown format '%s' (text, json, csv or md)", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id == CLI_ARG) {
-            if (n == MAX_FILES) {
-                cli_usage_error(cmd, "at most %d design files", MAX_FILES);
-                return EXIT_USAGE;
-            }
-            files[n++] = val;
-            continue;
-        }
-        int r = cli_common(&a, id, val, &co);
-        if (r >= 0)
-            return r;
-    }
+    int parsed = cli_parse(cmd, argc, argv, opts, help, &co);
+    if (parsed >= 0)
+        return parsed;
+    co.format = (out_format)format;
     if (n < 2) {
         cli_usage_error(cmd, n ? "needs at least two design files (got one)"
                                : "missing design files (at least two)");

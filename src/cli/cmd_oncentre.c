@@ -214,13 +214,14 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_oncentre_summary 
             r->frequency_hz);
 }
 
-static int parse_cycles(unsigned *out, const char *val)
+static int read_cycles(const char *cmd, const cli_opt *o, const char *val)
 {
+    unsigned *out = o->dest;
     char *end;
     errno = 0;
     unsigned long n = strtoul(val, &end, 10);
     if (errno || end == val || *end != '\0' || val[0] == '-' || n < 2 || n > 1000) {
-        cli_usage_error("oncentre", "--cycles %s: must be a whole number from 2 to 1000 (the "
+        cli_usage_error(cmd, "--cycles %s: must be a whole number from 2 to 1000 (the "
                                     "loops are the last cycle, after one or more to settle)",
                         val);
         return -1;
@@ -325,56 +326,28 @@ int cmd_oncentre(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     kcs_oncentre_opts opts = {0};
     int table_loops = 0;
-    enum { O_FREQUENCY = CLI_OPT_OWN, O_PEAK_AY, O_CYCLES, O_TABLE };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"speed", required_argument, NULL, CLI_OPT_SPEED},
-        {"frequency", required_argument, NULL, O_FREQUENCY},
-        {"peak-ay", required_argument, NULL, O_PEAK_AY},
-        {"cycles", required_argument, NULL, O_CYCLES},
-        {"table", required_argument, NULL, O_TABLE},
+    const char *const tables[] = {"metrics", "loops", NULL};
+    const cli_opt options[] = {
+        {.name = "speed", .kind = CLI_QUANTITY, .dest = &opts.speed_mps, .unit = "m/s",
+         .min = KCS_ONCENTRE_SPEED_MIN_MPS, .max = KCS_ONCENTRE_SPEED_MAX_MPS, .per_unit = 1.0,
+         .range_unit = "m/s", .why = "on-centre feel is a road-speed test; slower, the weave is "
+                                     "too stiff to integrate"},
+        {.name = "frequency", .kind = CLI_QUANTITY, .dest = &opts.frequency_hz, .unit = "Hz",
+         .min = KCS_ONCENTRE_FREQUENCY_MIN_HZ, .max = KCS_ONCENTRE_FREQUENCY_MAX_HZ,
+         .per_unit = 1.0, .range_unit = "Hz",
+         .why = "slower weaves are the quasi-static column and cost work in proportion to their "
+                "period; faster ones are beyond the 2-DOF model"},
+        {.name = "peak-ay", .kind = CLI_QUANTITY, .dest = &opts.peak_ay_mps2, .unit = "g",
+         .min = 0.01 * MPS2_PER_G, .max = MPS2_PER_G, .per_unit = MPS2_PER_G, .range_unit = "g",
+         .why = "on-centre is the linear range; no tyre holds more than 1 g"},
+        {.name = "cycles", .kind = CLI_CALL, .dest = &opts.cycles, .call = read_cycles},
+        {.name = "table", .kind = CLI_NAME, .dest = &table_loops, .names = tables,
+         .why = "--table is metrics or loops, not '%s'"},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "oncentre", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == CLI_OPT_SPEED) {
-            if (cli_parse_quantity(&opts.speed_mps, "--speed", val, "m/s") ||
-                cli_check_range("oncentre", "--speed", val, opts.speed_mps,
-                                KCS_ONCENTRE_SPEED_MIN_MPS, KCS_ONCENTRE_SPEED_MAX_MPS, 1.0,
-                                "m/s", "on-centre feel is a road-speed test; slower, the "
-                                "weave is too stiff to integrate"))
-                return EXIT_USAGE;
-        } else if (id == O_FREQUENCY) {
-            if (cli_parse_quantity(&opts.frequency_hz, "--frequency", val, "Hz") ||
-                cli_check_range("oncentre", "--frequency", val, opts.frequency_hz,
-                                KCS_ONCENTRE_FREQUENCY_MIN_HZ, KCS_ONCENTRE_FREQUENCY_MAX_HZ,
-                                1.0, "Hz", "slower weaves are the quasi-static column and cost "
-                                "work in proportion to their period; faster ones are beyond "
-                                "the 2-DOF model"))
-                return EXIT_USAGE;
-        } else if (id == O_PEAK_AY) {
-            if (cli_parse_quantity(&opts.peak_ay_mps2, "--peak-ay", val, "g") ||
-                cli_check_range("oncentre", "--peak-ay", val, opts.peak_ay_mps2,
-                                0.01 * MPS2_PER_G, MPS2_PER_G, MPS2_PER_G, "g",
-                                "on-centre is the linear range; no tyre holds more than 1 g"))
-                return EXIT_USAGE;
-        } else if (id == O_CYCLES) {
-            if (parse_cycles(&opts.cycles, val))
-                return EXIT_USAGE;
-        } else if (id == O_TABLE) {
-            if (strcmp(val, "loops") == 0)
-                table_loops = 1;
-            else if (strcmp(val, "metrics") != 0) {
-                cli_usage_error("oncentre", "--table is metrics or loops, not '%s'", val);
-                return EXIT_USAGE;
-            }
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    int parsed = cli_parse("oncentre", argc, argv, options, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (common_finish(&c, "oncentre"))
         return EXIT_USAGE;
     kcs_design *d = cli_load_design(c.file);

@@ -183,50 +183,6 @@ typedef struct response_opts {
     const char *speed_val, *duration_val, *dt_val;
 } response_opts;
 
-enum { O_STEP_AY = CLI_OPT_OWN, O_STEER, O_DURATION, O_DT, O_FREQUENCIES, O_TABLE };
-
-static const struct option options[] = {
-    CLI_COMMON_OPTIONS,
-    {"speed", required_argument, NULL, CLI_OPT_SPEED},
-    {"step-ay", required_argument, NULL, O_STEP_AY},
-    {"steer", required_argument, NULL, O_STEER},
-    {"duration", required_argument, NULL, O_DURATION},
-    {"dt", required_argument, NULL, O_DT},
-    {"frequencies", required_argument, NULL, O_FREQUENCIES},
-    {"table", required_argument, NULL, O_TABLE},
-    {0},
-};
-
-/* One option of @p o; returns -1 when taken, else the exit status to return now. */
-static int take_option(response_opts *o, cli_args *a, int id, const char *val)
-{
-    switch (id) {
-    case CLI_OPT_SPEED:
-        o->speed_val = val;
-        return cli_parse_quantity(&o->speed, "--speed", val, "m/s") ? EXIT_USAGE : -1;
-    case O_STEP_AY: return cli_parse_quantity(&o->step_ay, "--step-ay", val, "g") ? EXIT_USAGE : -1;
-    case O_STEER: return cli_parse_quantity(&o->steer, "--steer", val, "deg") ? EXIT_USAGE : -1;
-    case O_DURATION:
-        o->duration_val = val;
-        return cli_parse_quantity(&o->duration, "--duration", val, "s") ? EXIT_USAGE : -1;
-    case O_DT:
-        o->dt_val = val;
-        return cli_parse_quantity(&o->dt, "--dt", val, "s") ? EXIT_USAGE : -1;
-    case O_FREQUENCIES:
-        return cli_parse_list(o->freqs, MAX_FREQ, &o->nf, "--frequencies", val, "Hz") ? EXIT_USAGE
-                                                                                       : -1;
-    case O_TABLE:
-        if (strcmp(val, "step") == 0)
-            o->table_step = 1;
-        else if (strcmp(val, "frequency") != 0) {
-            cli_usage_error("response", "--table is frequency or step, not '%s'", val);
-            return EXIT_USAGE;
-        }
-        return -1;
-    default: return cli_common(a, id, val, &o->c);
-    }
-}
-
 /* The ranges of the options, and the default frequencies. The work of the step response
  * grows with the duration over the fastest mode's time constant, which shrinks with the
  * speed: both are bounded here. */
@@ -322,14 +278,23 @@ int cmd_response(int argc, char **argv)
     o = (response_opts){.c = {FMT_TEXT, NULL, NULL}, .speed = (double)NAN,
                         .step_ay = 0.3 * MPS2_PER_G, .steer = (double)NAN, .duration = 5.0,
                         .dt = 0.01, .speed_val = "", .duration_val = "5", .dt_val = "0.01"};
-    cli_args a;
-    cli_args_init(&a, "response", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int r = take_option(&o, &a, id, val);
-        if (r >= 0)
-            return r;
-    }
+    const char *const tables[] = {"frequency", "step", NULL};
+    const cli_opt opts[] = {
+        {.name = "speed", .kind = CLI_QUANTITY, .dest = &o.speed, .unit = "m/s", .arg = &o.speed_val},
+        {.name = "step-ay", .kind = CLI_QUANTITY, .dest = &o.step_ay, .unit = "g"},
+        {.name = "steer", .kind = CLI_QUANTITY, .dest = &o.steer, .unit = "deg"},
+        {.name = "duration", .kind = CLI_QUANTITY, .dest = &o.duration, .unit = "s",
+         .arg = &o.duration_val},
+        {.name = "dt", .kind = CLI_QUANTITY, .dest = &o.dt, .unit = "s", .arg = &o.dt_val},
+        {.name = "frequencies", .kind = CLI_LIST, .dest = o.freqs, .unit = "Hz", .cap = MAX_FREQ,
+         .count = &o.nf},
+        {.name = "table", .kind = CLI_NAME, .dest = &o.table_step, .names = tables,
+         .why = "--table is frequency or step, not '%s'"},
+        {0},
+    };
+    int parsed = cli_parse("response", argc, argv, opts, help, &o.c);
+    if (parsed >= 0)
+        return parsed;
     int status = check_options(&o);
     if (status)
         return status;

@@ -294,6 +294,41 @@ static void write_csv(FILE *f, const void *arg)
     }
 }
 
+/* --swing: per cent by default, "10" and "10%" are both 0.1. */
+static int read_swing(const char *cmd, const cli_opt *o, const char *val)
+{
+    double frac;
+    if (cli_parse_quantity(&frac, "--swing", val, "%"))
+        return -1;
+    if (!(frac > 0.0 && frac <= 10.0)) {
+        cli_usage_error(cmd, "--swing must be > 0 and <= 1000 (per cent)");
+        return -1;
+    }
+    *(double *)o->dest = frac;
+    return 0;
+}
+
+/* --metric NAME, repeatable: a metric named twice is kept once. */
+static int read_metric(const char *cmd, const cli_opt *o, const char *val)
+{
+    const kcs_metric **metrics = o->dest;
+    kcs_error e;
+    const kcs_metric *mt;
+    if (kcs_metric_lookup(&mt, val, &e) != KCS_OK) {
+        cli_usage_error(cmd, "%s", e.message);
+        return -1;
+    }
+    for (size_t k = 0; k < *o->count; k++)
+        if (metrics[k] == mt)
+            return 0;
+    if (*o->count == o->cap) {
+        cli_usage_error(cmd, "at most %d metrics", MAX_METRICS);
+        return -1;
+    }
+    metrics[(*o->count)++] = mt;
+    return 0;
+}
+
 int cmd_sensitivity(int argc, char **argv)
 {
     static const char cmd[] = "sensitivity";
@@ -301,54 +336,17 @@ int cmd_sensitivity(int argc, char **argv)
     kcs_sensitivity_options opt = KCS_SENSITIVITY_OPTIONS_INIT;
     const kcs_metric *metrics[MAX_METRICS];
     size_t n_metrics = 0;
-    enum { O_SWING = CLI_OPT_OWN, O_METRIC };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        CLI_AY_SPEED_OPTIONS,
-        {"swing", required_argument, NULL, O_SWING},
-        {"metric", required_argument, NULL, O_METRIC},
+    const cli_opt opts[] = {
+        CLI_OPT_AY(&opt.ay_mps2),
+        CLI_OPT_SPEED(&opt.speed_mps),
+        {.name = "swing", .kind = CLI_CALL, .dest = &opt.swing_fraction, .call = read_swing},
+        {.name = "metric", .kind = CLI_CALL, .dest = metrics, .cap = MAX_METRICS,
+         .count = &n_metrics, .many = 1, .call = read_metric},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, cmd, argc, argv, options, help);
-    cli_args_common(&a, &c);
-    cli_args_ay_speed(&a, &opt.ay_mps2, &opt.speed_mps);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_SWING) {
-            /* Per cent by default: "10" and "10%" are both 0.1. */
-            double frac;
-            if (cli_parse_quantity(&frac, "--swing", val, "%"))
-                return EXIT_USAGE;
-            if (!(frac > 0.0 && frac <= 10.0)) {
-                cli_usage_error(cmd, "--swing must be > 0 and <= 1000 (per cent)");
-                return EXIT_USAGE;
-            }
-            opt.swing_fraction = frac;
-            continue;
-        }
-        if (id == O_METRIC) {
-            kcs_error e;
-            const kcs_metric *mt;
-            if (kcs_metric_lookup(&mt, val, &e) != KCS_OK) {
-                cli_usage_error(cmd, "%s", e.message);
-                return EXIT_USAGE;
-            }
-            int dup = 0;
-            for (size_t k = 0; k < n_metrics; k++)
-                dup |= metrics[k] == mt;
-            if (dup)
-                continue;
-            if (n_metrics == MAX_METRICS) {
-                cli_usage_error(cmd, "at most %d metrics", MAX_METRICS);
-                return EXIT_USAGE;
-            }
-            metrics[n_metrics++] = mt;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    int parsed = cli_parse(cmd, argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (c.file == NULL) {
         cli_usage_error(cmd, "missing design or spec file");
         return EXIT_USAGE;

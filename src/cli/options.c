@@ -263,6 +263,10 @@ static int read_value(const char *cmd, const cli_opt *o, const char *val)
     switch (o->kind) {
     case CLI_FLAG: *(int *)o->dest = 1; return 0;
     case CLI_STRING: *(const char **)o->dest = val; return 0;
+    case CLI_ARGS:
+        if (o->call)
+            return o->call(cmd, o, val);
+        /* fall through - the arguments are collected as strings */
     case CLI_STRINGS:
         if (*o->count == o->cap) {
             char cap[24];
@@ -292,8 +296,7 @@ static int read_value(const char *cmd, const cli_opt *o, const char *val)
             }
         cli_usage_template(cmd, o->why, val);
         return -1;
-    case CLI_CALL:
-    case CLI_ARGS: return o->call(cmd, o, val);
+    case CLI_CALL: return o->call(cmd, o, val);
     }
     return -1;
 }
@@ -312,12 +315,12 @@ static int take(cli_args *a, const cli_opt *args, common_opts *c, int id, const 
             *o->arg = val;
         return -1;
     }
-    if (args && (id == '?' || id == CLI_ARG) && !(id == CLI_ARG && args->call)) {
+    if (args && !args->call && !args->count && (id == '?' || id == CLI_ARG)) {
         cli_usage_template(a->cmd, args->why, a->token); /* schema: no argument at all */
         return EXIT_USAGE;
     }
     if (args && id == CLI_ARG)
-        return args->call(a->cmd, args, val) ? EXIT_USAGE : -1;
+        return read_value(a->cmd, args, val) ? EXIT_USAGE : -1;
     if (!c && id == CLI_ARG) /* a command without a design file, and no CLI_ARGS entry */
         id = '?';
     return cli_common(a, id, val, c);
