@@ -18,42 +18,33 @@ static const char help[] =
     "Exit status 0 when the spec is valid, 1 when it is not (or, with --strict, when its\n"
     "base design has a warning).\n";
 
+/* The one spec file. */
+static int read_file(const char *cmd, const cli_opt *o, const char *val)
+{
+    const char **file = o->dest;
+    if (*file) {
+        cli_usage_error(cmd, "more than one spec file ('%s', '%s')", *file, val);
+        return -1;
+    }
+    *file = val;
+    return 0;
+}
+
 int cmd_check_spec(int argc, char **argv)
 {
     const char *file = NULL;
     int as_json = 0, strict = 0;
-    enum { O_STRICT = CLI_OPT_OWN };
-    static const struct option options[] = {
-        {"help", no_argument, NULL, 'h'},
-        {"strict", no_argument, NULL, O_STRICT},
-        {"format", required_argument, NULL, CLI_OPT_FORMAT},
+    const char *const formats[] = {"text", "json", NULL};
+    const cli_opt opts[] = {
+        {.name = "strict", .kind = CLI_FLAG, .dest = &strict},
+        {.name = "format", .kind = CLI_NAME, .dest = &as_json, .names = formats,
+         .why = "unknown format '%s' (text or json)"},
+        {.kind = CLI_ARGS, .dest = &file, .call = read_file},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "check-spec", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        switch (id) {
-        case 'h': fputs(help, stdout); return EXIT_OK;
-        case O_STRICT: strict = 1; break;
-        case CLI_OPT_FORMAT:
-            if (strcmp(val, "json") != 0 && strcmp(val, "text") != 0) {
-                cli_usage_error("check-spec", "unknown format '%s' (text or json)", val);
-                return EXIT_USAGE;
-            }
-            as_json = strcmp(val, "json") == 0;
-            break;
-        case CLI_ARG:
-            if (file) {
-                cli_usage_error("check-spec", "more than one spec file ('%s', '%s')", file, val);
-                return EXIT_USAGE;
-            }
-            file = val;
-            break;
-        case '?': cli_usage_error("check-spec", "unknown option '%s'", a.token); return EXIT_USAGE;
-        default: return EXIT_USAGE;
-        }
-    }
+    int parsed = cli_parse("check-spec", argc, argv, opts, help, NULL);
+    if (parsed >= 0)
+        return parsed;
     if (!file) {
         cli_usage_error("check-spec", "no spec file given");
         return EXIT_USAGE;

@@ -91,30 +91,20 @@ int cmd_schema(int argc, char **argv)
 {
     out_format fmt = FMT_TEXT;
     int plausible = 0;
-    enum { O_PLAUSIBLE = CLI_OPT_OWN };
-    static const struct option options[] = {
-        {"help", no_argument, NULL, 'h'},
-        {"plausible", no_argument, NULL, O_PLAUSIBLE},
-        {"format", required_argument, NULL, CLI_OPT_FORMAT},
+    int format = 0;
+    const char *const formats[] = {"text", "json", "md", NULL};
+    const out_format fmts[] = {FMT_TEXT, FMT_JSON, FMT_MD};
+    const cli_opt opts[] = {
+        {.name = "plausible", .kind = CLI_FLAG, .dest = &plausible},
+        {.name = "format", .kind = CLI_NAME, .dest = &format, .names = formats,
+         .why = "unknown format '%s' (text, json or md)"},
+        {.kind = CLI_ARGS, .why = "unknown argument '%s'"},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "schema", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        switch (id) {
-        case 'h': fputs(help, stdout); return EXIT_OK;
-        case O_PLAUSIBLE: plausible = 1; break;
-        case CLI_OPT_FORMAT:
-            if (cli_parse_format(&fmt, val, 1) || fmt == FMT_CSV) {
-                cli_usage_error("schema", "unknown format '%s' (text, json or md)", val);
-                return EXIT_USAGE;
-            }
-            break;
-        case -1: return EXIT_USAGE;
-        default: cli_usage_error("schema", "unknown argument '%s'", a.token); return EXIT_USAGE;
-        }
-    }
+    int parsed = cli_parse("schema", argc, argv, opts, help, NULL);
+    if (parsed >= 0)
+        return parsed;
+    fmt = fmts[format];
     if (plausible)
         return print_plausible(fmt);
     size_t n = kcs_design_field_count();
