@@ -90,105 +90,56 @@ typedef struct explore_args {
 /* Parses the options into @p a: -1 when the run goes on, else the exit status. */
 enum { O_PROGRESS = CLI_OPT_OWN, O_SAMPLES, O_SEED, O_JOBS, O_BINS, O_SUMMARY, O_METHOD,
        O_DISTRIBUTION, O_NO_ROWS };
-static const struct option options[] = {
-    CLI_COMMON_OPTIONS,
-    {"progress", no_argument, NULL, O_PROGRESS},
-    {"samples", required_argument, NULL, O_SAMPLES},
-    {"seed", required_argument, NULL, O_SEED},
-    {"jobs", required_argument, NULL, O_JOBS},
-    {"bins", required_argument, NULL, O_BINS},
-    {"summary", required_argument, NULL, O_SUMMARY},
-    {"method", required_argument, NULL, O_METHOD},
-    {"distribution", required_argument, NULL, O_DISTRIBUTION},
-    {"no-rows", no_argument, NULL, O_NO_ROWS},
-    {0},
-};
+/* --samples, --seed, --jobs, --bins: at least .min; at most .max, or .why when set. */
+static int read_count(const char *cmd, const cli_opt *o, const char *val)
+{
+    char opt[32];
+    snprintf(opt, sizeof opt, "--%s", o->name);
+    uint64_t *out = o->dest;
+    if (parse_u64(out, opt, val, (uint64_t)o->min))
+        return -1;
+    if (*out > (uint64_t)o->max) {
+        if (o->why)
+            cli_usage_error(cmd, "%s is at most %s, not %s", opt, o->why, val);
+        else
+            cli_usage_error(cmd, "%s is at most %.0f", opt, o->max);
+        return -1;
+    }
+    return 0;
+}
 
 static int parse_args(explore_args *a, int argc, char **argv)
 {
     *a = (explore_args){{FMT_CSV, NULL, NULL}, 1000, 1, 1, 20, KCS_EXPLORE_MONTECARLO,
                         KCS_EXPLORE_NORMAL, NULL, isatty(2), 0};
-    cli_args args;
-    cli_args_init(&args, "explore", argc, argv, options, help);
-    const char *val;
-    for (int id, r; (id = cli_next(&args, &val)) != 0;) {
-        if (id == O_PROGRESS) {
-            a->progress = 1;
-            continue;
-        }
-        if (id == O_NO_ROWS) {
-            a->no_rows = 1;
-            continue;
-        }
-        if (id == O_SAMPLES) {
-            if (parse_u64(&a->samples, "--samples", val, 1))
-                return EXIT_USAGE;
-            if (a->samples > MAX_SAMPLES) {
-                cli_usage_error("explore", "--samples is at most 2^53 = 9007199254740992 (sample "
-                                           "indices must stay exact as JSON numbers), not %s", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id == O_SEED) {
-            if (parse_u64(&a->seed, "--seed", val, 0))
-                return EXIT_USAGE;
-            if (a->seed > MAX_SAMPLES) { /* the summary writes it as a JSON number too */
-                cli_usage_error("explore", "--seed is at most 2^53 = 9007199254740992 (it must stay exact "
-                                           "as a JSON number), not %s", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id == O_JOBS) {
-            if (parse_u64(&a->jobs, "--jobs", val, 1))
-                return EXIT_USAGE;
-            if (a->jobs > 256) {
-                cli_usage_error("explore", "--jobs is at most 256");
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id == O_BINS) {
-            if (parse_u64(&a->bins, "--bins", val, 1))
-                return EXIT_USAGE;
-            if (a->bins > KCS_EXPLORE_MAX_BINS) {
-                cli_usage_error("explore", "--bins is at most %d", KCS_EXPLORE_MAX_BINS);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        if (id == O_SUMMARY) {
-            a->summary_path = val;
-            continue;
-        }
-        if (id == O_METHOD) {
-            const char *names[] = {"grid", "sobol", "lhs", "montecarlo"};
-            size_t k = 0;
-            while (k < 4 && strcmp(val, names[k]) != 0)
-                k++;
-            if (k == 4) {
-                cli_usage_error("explore", "--method is grid, sobol, lhs or montecarlo, not '%s'", val);
-                return EXIT_USAGE;
-            }
-            a->method = (kcs_explore_method)k;
-            continue;
-        }
-        if (id == O_DISTRIBUTION) {
-            if (strcmp(val, "normal") == 0)
-                a->dist = KCS_EXPLORE_NORMAL;
-            else if (strcmp(val, "uniform") == 0)
-                a->dist = KCS_EXPLORE_UNIFORM;
-            else {
-                cli_usage_error("explore", "--distribution is normal or uniform, not '%s'", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        r = cli_common(&args, id, val, &a->co);
-        if (r >= 0)
-            return r;
-    }
+    int method = (int)a->method, dist = (int)a->dist;
+    const char *const methods[] = {"grid", "sobol", "lhs", "montecarlo", NULL}; /* in order */
+    const char *const dists[] = {"normal", "uniform", NULL};
+    const cli_opt opts[] = {
+        {.name = "progress", .kind = CLI_FLAG, .dest = &a->progress},
+        {.name = "samples", .kind = CLI_CALL, .dest = &a->samples, .call = read_count, .min = 1,
+         .max = MAX_SAMPLES,
+         .why = "2^53 = 9007199254740992 (sample indices must stay exact as JSON numbers)"},
+        /* the summary writes the seed as a JSON number too */
+        {.name = "seed", .kind = CLI_CALL, .dest = &a->seed, .call = read_count, .min = 0,
+         .max = MAX_SAMPLES, .why = "2^53 = 9007199254740992 (it must stay exact as a JSON number)"},
+        {.name = "jobs", .kind = CLI_CALL, .dest = &a->jobs, .call = read_count, .min = 1,
+         .max = 256},
+        {.name = "bins", .kind = CLI_CALL, .dest = &a->bins, .call = read_count, .min = 1,
+         .max = KCS_EXPLORE_MAX_BINS},
+        {.name = "summary", .kind = CLI_STRING, .dest = &a->summary_path},
+        {.name = "method", .kind = CLI_NAME, .dest = &method, .names = methods,
+         .why = "--method is grid, sobol, lhs or montecarlo, not '%s'"},
+        {.name = "distribution", .kind = CLI_NAME, .dest = &dist, .names = dists,
+         .why = "--distribution is normal or uniform, not '%s'"},
+        {.name = "no-rows", .kind = CLI_FLAG, .dest = &a->no_rows},
+        {0},
+    };
+    int parsed = cli_parse("explore", argc, argv, opts, help, &a->co);
+    if (parsed >= 0)
+        return parsed;
+    a->method = (kcs_explore_method)method;
+    a->dist = dist ? KCS_EXPLORE_UNIFORM : KCS_EXPLORE_NORMAL;
     if (!a->co.file) {
         cli_usage_error("explore", "missing spec file");
         return EXIT_USAGE;
