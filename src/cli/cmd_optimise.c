@@ -560,16 +560,6 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
     return EXIT_OK;
 }
 
-/* A whole-number option from @p lo to @p hi; 1 (reported) when it is not one. */
-static int whole(double *out, const char *opt, const char *val, int lo, int hi)
-{
-    if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= lo) || *out > hi || *out != floor(*out)) {
-        cli_usage_error("optimise", "%s is a whole number from %d to %d", opt, lo, hi);
-        return 1;
-    }
-    return 0;
-}
-
 /* The option combinations refused after parsing; 1 when one was (and said so). */
 static int usage_conflict(const common_opts *c, const char *front, double starts, double solve)
 {
@@ -589,46 +579,18 @@ int cmd_optimise(int argc, char **argv)
     int progress = isatty(2);
     double starts = 1.0, jobs = 1.0, points = 20.0, solve = 0.0;
     const char *front = NULL;
-    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS, O_FRONT, O_POINTS, O_SOLVE };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"progress", no_argument, NULL, O_PROGRESS},
-        {"jobs", required_argument, NULL, O_JOBS},
-        {"starts", required_argument, NULL, O_STARTS},
-        {"front", required_argument, NULL, O_FRONT},
-        {"points", required_argument, NULL, O_POINTS},
-        {"solve", required_argument, NULL, O_SOLVE},
+    const cli_opt opts[] = {
+        {.name = "progress", .kind = CLI_FLAG, .dest = &progress},
+        {.name = "jobs", .kind = CLI_WHOLE, .dest = &jobs, .min = 1, .max = KCS_TARGET_JOBS_MAX},
+        {.name = "starts", .kind = CLI_WHOLE, .dest = &starts, .min = 1, .max = 10000},
+        {.name = "front", .kind = CLI_STRING, .dest = &front},
+        {.name = "points", .kind = CLI_WHOLE, .dest = &points, .min = 2, .max = KCS_FRONT_MAX_POINTS},
+        {.name = "solve", .kind = CLI_WHOLE, .dest = &solve, .min = 1, .max = 10000},
         {0},
     };
-    cli_args args;
-    cli_args_init(&args, "optimise", argc, argv, options, help);
-    cli_args_common(&args, &c);
-    const char *val;
-    for (int id; (id = cli_next(&args, &val)) > 0;) {
-        if (id == O_PROGRESS) {
-            progress = 1;
-            continue;
-        }
-        if (id == O_JOBS || id == O_POINTS || id == O_STARTS) {
-            if (whole(id == O_JOBS ? &jobs : id == O_POINTS ? &points : &starts,
-                      id == O_JOBS ? "--jobs" : id == O_POINTS ? "--points" : "--starts", val,
-                      id == O_POINTS ? 2 : 1, id == O_JOBS ? KCS_TARGET_JOBS_MAX
-                                              : id == O_POINTS ? KCS_FRONT_MAX_POINTS : 10000))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_FRONT) {
-            front = val;
-            continue;
-        }
-        if (id == O_SOLVE) {
-            if (whole(&solve, "--solve", val, 1, 10000))
-                return EXIT_USAGE;
-            continue;
-        }
-    }
-    if (args.status >= 0)
-        return args.status;
+    int parsed = cli_parse("optimise", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (usage_conflict(&c, front, starts, solve))
         return EXIT_USAGE;
     kcs_diag_list diags;

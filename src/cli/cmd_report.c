@@ -63,16 +63,6 @@ static const char help[] =
     "\n"
     "Example: kcsteer report specs/sedan-targets.yaml -o reports/sedan-targets\n";
 
-static int parse_count(double *out, const char *opt, const char *val, double max)
-{
-    if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= 1.0) || *out > max ||
-        *out != floor(*out)) {
-        cli_usage_error("report", "%s is a whole number from 1 to %.0f", opt, max);
-        return -1;
-    }
-    return 0;
-}
-
 /* The command line of a report run. */
 typedef struct report_args {
     common_opts c;
@@ -84,93 +74,47 @@ typedef struct report_args {
     size_t n_tests;
 } report_args;
 
+/* --explore METHOD, or none: no exploration (--samples 0). */
+static int read_explore(const char *cmd, const cli_opt *o, const char *val)
+{
+    report_args *x = o->dest;
+    if (strcmp(val, "sobol") == 0)
+        x->ro.explore = KCS_EXPLORE_SOBOL;
+    else if (strcmp(val, "lhs") == 0)
+        x->ro.explore = KCS_EXPLORE_LHS;
+    else if (strcmp(val, "montecarlo") == 0)
+        x->ro.explore = KCS_EXPLORE_MONTECARLO;
+    else if (strcmp(val, "none") == 0)
+        x->samples = 0;
+    else {
+        cli_usage_template(cmd, "unknown --explore method '%s' (sobol, lhs, montecarlo or none)",
+                           val);
+        return -1;
+    }
+    return 0;
+}
+
 /* Read the options into @p x; returns -1, or the exit status to return now. */
 static int parse_options(report_args *x, int argc, char **argv)
 {
-    enum { O_PROGRESS = CLI_OPT_OWN, O_STARTS, O_JOBS, O_SAMPLES, O_SEED, O_COMPARE, O_EXPLORE, O_TEST,
-           O_AX };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"progress", no_argument, NULL, O_PROGRESS},
-        {"starts", required_argument, NULL, O_STARTS},
-        {"jobs", required_argument, NULL, O_JOBS},
-        {"samples", required_argument, NULL, O_SAMPLES},
-        {"seed", required_argument, NULL, O_SEED},
-        {"compare", required_argument, NULL, O_COMPARE},
-        {"explore", required_argument, NULL, O_EXPLORE},
-        {"test", required_argument, NULL, O_TEST},
-        {"ax", required_argument, NULL, O_AX},
+    const cli_opt opts[] = {
+        {.name = "progress", .kind = CLI_FLAG, .dest = &x->ro.progress},
+        {.name = "starts", .kind = CLI_WHOLE, .dest = &x->starts, .min = 1, .max = 10000},
+        {.name = "jobs", .kind = CLI_WHOLE, .dest = &x->jobs, .min = 1, .max = KCS_TARGET_JOBS_MAX},
+        {.name = "samples", .kind = CLI_WHOLE, .dest = &x->samples, .min = 1, .max = 1e6},
+        {.name = "seed", .kind = CLI_WHOLE, .dest = &x->seed, .min = 1, .max = 4294967295.0},
+        {.name = "compare", .kind = CLI_STRINGS, .dest = x->compare_files,
+         .cap = KCS_REPORT_MAX_COMPARE, .count = &x->n_compare,
+         .why = "--compare is given at most %s times"},
+        {.name = "explore", .kind = CLI_CALL, .dest = x, .call = read_explore},
+        {.name = "test", .kind = CLI_STRINGS, .dest = x->test_files, .cap = KCS_REPORT_MAX_TESTS,
+         .count = &x->n_tests, .why = "--test is given at most %s times"},
+        CLI_OPT_AX(&x->ro.ax_mps2),
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "report", argc, argv, options, help);
-    cli_args_common(&a, &x->c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_PROGRESS) {
-            x->ro.progress = 1;
-            continue;
-        }
-        if (id == O_STARTS) {
-            if (parse_count(&x->starts, "--starts", val, 10000))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_JOBS) {
-            if (parse_count(&x->jobs, "--jobs", val, KCS_TARGET_JOBS_MAX))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_SAMPLES) {
-            if (parse_count(&x->samples, "--samples", val, 1e6))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_SEED) {
-            if (parse_count(&x->seed, "--seed", val, 4294967295.0))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_COMPARE) {
-            if (x->n_compare == KCS_REPORT_MAX_COMPARE) {
-                cli_usage_error("report", "--compare is given at most %d times", KCS_REPORT_MAX_COMPARE);
-                return EXIT_USAGE;
-            }
-            x->compare_files[x->n_compare++] = val;
-            continue;
-        }
-        if (id == O_AX) {
-            if (cli_parse_ax(&x->ro.ax_mps2, "report", val))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_TEST) {
-            if (x->n_tests == KCS_REPORT_MAX_TESTS) {
-                cli_usage_error("report", "--test is given at most %d times", KCS_REPORT_MAX_TESTS);
-                return EXIT_USAGE;
-            }
-            x->test_files[x->n_tests++] = val;
-            continue;
-        }
-        if (id == O_EXPLORE) {
-            if (strcmp(val, "sobol") == 0)
-                x->ro.explore = KCS_EXPLORE_SOBOL;
-            else if (strcmp(val, "lhs") == 0)
-                x->ro.explore = KCS_EXPLORE_LHS;
-            else if (strcmp(val, "montecarlo") == 0)
-                x->ro.explore = KCS_EXPLORE_MONTECARLO;
-            else if (strcmp(val, "none") == 0)
-                x->samples = 0;
-            else {
-                cli_usage_error("report", "unknown --explore method '%s' (sobol, lhs, montecarlo "
-                                          "or none)", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    int parsed = cli_parse("report", argc, argv, opts, help, &x->c);
+    if (parsed >= 0)
+        return parsed;
     return -1;
 }
 
