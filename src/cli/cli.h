@@ -81,72 +81,10 @@ void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */
 int cli_exit_for(int status);
 
-/* options.c: a command's options from its getopt_long table, with kcsteer's messages. */
-#include <getopt.h>
-/** Option ids (struct option.val) shared by the commands; a command's own start at
- *  CLI_OPT_OWN. -o and -h are 'o' and 'h'. */
-enum {
-    CLI_ARG = 1, ///< cli_next(): a positional argument
-    CLI_OPT_FORMAT = 256,
-    CLI_OPT_SPEED,
-    CLI_OPT_AY,
-    CLI_OPT_OWN = 300,
-};
-/** The table entries of --format, -o/--output and -h/--help (cli_common() handles them). */
-#define CLI_COMMON_OPTIONS                                                                   \
-    {"format", required_argument, NULL, CLI_OPT_FORMAT},                                   \
-    {"output", required_argument, NULL, 'o'},                                              \
-    {"help", no_argument, NULL, 'h'}
-/** The table entries of --speed and --ay (read by cli_next() after cli_args_ay_speed()). */
-#define CLI_AY_SPEED_OPTIONS                                                                 \
-    {"speed", required_argument, NULL, CLI_OPT_SPEED},                                     \
-    {"ay", required_argument, NULL, CLI_OPT_AY}
-#define CLI_MAX_OPTIONS 64
-typedef struct cli_args {
-    const char *cmd;
-    int argc;
-    char **argv;
-    const struct option *opts; ///< the command's table, ending with {0}
-    const char *help;
-    const char *token;         ///< the argv element last returned (for messages)
-    unsigned char seen[CLI_MAX_OPTIONS];
-    double *ay_mps2, *speed_mps; ///< where cli_next() puts --ay and --speed, when set
-    common_opts *common;         ///< what cli_next() hands to cli_common(), when set
-    int status;                  ///< after cli_next() returned -1: the exit status; else -1
-    const struct cli_opt *decl;  ///< cli_parse(): the entries behind ids CLI_OPT_OWN + k
-} cli_args;
-/** Start reading @p argv (argv[0] is the command) against @p opts. */
-void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
-                   const struct option *opts, const char *help);
-/**
- * The next option or argument, in command-line order: its id (the table's val) with *val
- * its value (NULL for a flag), CLI_ARG with *val the argument, 0 at the end, '?' for an
- * unknown option (a->token; nothing printed), -1 for a usage error already printed (a
- * missing value, a repeated option; a->status is then the exit status). Long options match
- * by their whole name only.
- */
-int cli_next(cli_args *a, const char **val);
-/**
- * The common ids: --format, -o, --help (printed), the one positional design file, '?'
- * ("unknown option"), -1. Returns -1 when handled, else the exit status to return now.
- */
-int cli_common(cli_args *a, int id, const char *val, common_opts *c);
-/**
- * Let cli_next() read --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100)
- * itself, in SI into @p ay_mps2 and @p speed_mps: it then returns neither id, and -1 on a
- * bad value (printed).
- */
-void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps);
-/**
- * Let cli_next() hand the common ids (--format, -o, --help, the one positional file, an
- * unknown option) to cli_common() with @p c itself: it then returns only the command's own
- * ids, and -1 when the command is to exit with a->status (0 after --help). A command's loop
- * reads `for (...; (id = cli_next(&a, &val)) > 0;)`, then `if (a.status >= 0) return
- * a.status;`.
- */
-void cli_args_common(cli_args *a, common_opts *c);
-
-/* options.c: a command's options declared as a table, read by cli_parse(). */
+/* options.c: a command's options declared as a table, read by cli_parse() with getopt_long
+ * by kcsteer's rules (whole names only, repeats refused: see options.c). */
+/** The most entries a command's table may have, --format, --output and --help included. */
+#define CLI_MAX_OPTIONS 63
 /** What an option's value is and how it is read into cli_opt.dest. */
 typedef enum cli_kind {
     CLI_FLAG = 1,  ///< int: set to 1; the option takes no value
@@ -331,9 +269,7 @@ int cmd_explore(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_gg(int argc, char **argv);
 
-/* Longitudinal acceleration (cmd_gg.c, docs/traction.md). */
-/** Parse --ax VAL (g by default, -1.5 g to 1.5 g) into *ax (m/s^2); -1 on a usage error. */
-int cli_parse_ax(double *ax_mps2, const char *cmd, const char *val);
+/* Longitudinal acceleration (cmd_gg.c, docs/traction.md; --ax is CLI_OPT_AX). */
 /** The traction rows of @p b (ax != 0) as text rows of the budget table. */
 void cli_traction_rows_text(FILE *f, const kcs_vehicle *v, const kcs_budget *b);
 /** The traction rows and the drive state as JSON members of the budget object. */

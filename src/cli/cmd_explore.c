@@ -87,9 +87,6 @@ typedef struct explore_args {
     int progress, no_rows;
 } explore_args;
 
-/* Parses the options into @p a: -1 when the run goes on, else the exit status. */
-enum { O_PROGRESS = CLI_OPT_OWN, O_SAMPLES, O_SEED, O_JOBS, O_BINS, O_SUMMARY, O_METHOD,
-       O_DISTRIBUTION, O_NO_ROWS };
 /* --samples, --seed, --jobs, --bins: at least .min; at most .max, or .why when set. */
 static int read_count(const char *cmd, const cli_opt *o, const char *val)
 {
@@ -108,6 +105,7 @@ static int read_count(const char *cmd, const cli_opt *o, const char *val)
     return 0;
 }
 
+/* Parses the options into @p a: -1 when the run goes on, else the exit status. */
 static int parse_args(explore_args *a, int argc, char **argv)
 {
     *a = (explore_args){{FMT_CSV, NULL, NULL}, 1000, 1, 1, 20, KCS_EXPLORE_MONTECARLO,

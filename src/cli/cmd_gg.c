@@ -28,14 +28,6 @@ static const char help[] =
     "  --format F      text (default), json or csv\n"
     "  -o FILE         write to FILE (atomically) instead of standard output\n";
 
-int cli_parse_ax(double *ax, const char *cmd, const char *val)
-{
-    if (cli_parse_quantity(ax, "--ax", val, "g"))
-        return -1;
-    return cli_check_range(cmd, "--ax", val, *ax, -1.5 * MPS2_PER_G, 1.5 * MPS2_PER_G, MPS2_PER_G,
-                           "g", "the range of road-vehicle traction and braking");
-}
-
 void cli_traction_rows_text(FILE *f, const kcs_vehicle *v, const kcs_budget *b)
 {
     const int n = kcs_traction_row_count(v, b->longitudinal_accel_mps2);

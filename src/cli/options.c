@@ -1,14 +1,16 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * kcsteer command line: the options of a command from its getopt_long table, with
- * kcsteer's rules and messages instead of getopt's (opterr = 0):
+ * kcsteer command line: the options of a command from its table of cli_opt entries, read
+ * with getopt_long by kcsteer's rules and messages instead of getopt's (opterr = 0):
  *  - a long option is matched by its whole name only (getopt_long would take "--spe"
  *    for --speed): anything else is "unknown option 'TOKEN'";
  *  - the short options are -o (also -o=FILE) and -h, each alone;
  *  - a valued option is given at most once (a repeat would silently keep the last
- *    value), except --compare and --metric, which collect a list; -o is --output;
+ *    value), except those that collect a list (CLI_STRINGS, .many: report --compare and
+ *    --test, sensitivity --metric); -o is --output;
  *  - "--" is not an end-of-options marker (no command takes a file named "-x").
- * Options and arguments are returned in command-line order (optstring "-").
+ * Options and arguments are read in command-line order (optstring "-"), each as it comes:
+ * the first bad one is the one reported.
  */
 #include <getopt.h>
 #include <math.h>
@@ -17,22 +19,27 @@
 
 #include "cli.h"
 
-void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
-                   const struct option *opts, const char *help)
-{
-    memset(a, 0, sizeof *a);
-    a->cmd = cmd;
-    a->argc = argc;
-    a->argv = argv;
-    a->opts = opts;
-    a->help = help;
-    a->status = -1;
-    opterr = 0;
-    optind = 0; /* glibc: start over */
-}
+/* The ids (struct option.val) of the getopt_long table cli_parse() builds: -o and -h are
+ * 'o' and 'h', entry k of the command's table is OPT_OWN + k. */
+enum {
+    ARG = 1, /* a positional argument */
+    OPT_FORMAT = 256,
+    OPT_OWN = 300,
+};
+
+/* Reading argv against a getopt_long table. */
+typedef struct reader {
+    const char *cmd;
+    int argc;
+    char **argv;
+    const struct option *opts; /* ending with {0} */
+    const cli_opt *decl;       /* the entries behind ids OPT_OWN + k */
+    const char *token;         /* the argv element last returned (for messages) */
+    unsigned char seen[CLI_MAX_OPTIONS + 1];
+} reader;
 
 /* The table entry of long option token @p t ("--name" or "--name=value"), or -1. */
-static int find_long(const cli_args *a, const char *t)
+static int find_long(const reader *a, const char *t)
 {
     const char *name = t + 2;
     size_t n = strcspn(name, "=");
@@ -42,7 +49,7 @@ static int find_long(const cli_args *a, const char *t)
     return -1;
 }
 
-static int find_val(const cli_args *a, int val)
+static int find_val(const reader *a, int val)
 {
     for (int k = 0; a->opts[k].name; k++)
         if (a->opts[k].val == val)
@@ -50,36 +57,24 @@ static int find_val(const cli_args *a, int val)
     return -1;
 }
 
-static int repeatable(const cli_args *a, const struct option *o)
-{
-    const char *name = o->name;
-    if (a->decl) {
-        const cli_opt *d = o->val >= CLI_OPT_OWN ? &a->decl[o->val - CLI_OPT_OWN] : NULL;
-        return d && (d->many || d->kind == CLI_STRINGS);
-    }
-    return strcmp(name, "compare") == 0 || strcmp(name, "metric") == 0 ||
-           (strcmp(name, "test") == 0 && strcmp(a->cmd, "report") == 0); /* report --test */
-}
-
 /* The option at table entry @p k is met: refuse a repeat of a valued one. */
-static int first_time(cli_args *a, int k)
+static int first_time(reader *a, int k)
 {
     const struct option *o = &a->opts[k];
-    if (o->has_arg == no_argument || repeatable(a, o))
+    const cli_opt *d = o->val >= OPT_OWN ? &a->decl[o->val - OPT_OWN] : NULL;
+    if (o->has_arg == no_argument || (d && (d->many || d->kind == CLI_STRINGS)))
         return 1;
     int id = find_val(a, o->val); /* -o and --output share one entry's flag */
-    if (id >= 0 && id < CLI_MAX_OPTIONS) {
-        if (a->seen[id]) {
-            cli_usage_error(a->cmd, "option '--%s' given more than once", a->opts[id].name);
-            return 0;
-        }
-        a->seen[id] = 1;
+    if (a->seen[id]) {
+        cli_usage_error(a->cmd, "option '--%s' given more than once", a->opts[id].name);
+        return 0;
     }
+    a->seen[id] = 1;
     return 1;
 }
 
 /* Which table entry the token @p t names, by kcsteer's rules; -1 when none. */
-static int entry_of(const cli_args *a, const char *t)
+static int entry_of(const reader *a, const char *t)
 {
     if (t[1] == '-')
         return t[2] ? find_long(a, t) : -1;
@@ -88,36 +83,12 @@ static int entry_of(const cli_args *a, const char *t)
     return -1;
 }
 
-/* --speed or --ay @p id: 1 when read, 0 when @p id is neither, -1 on a bad value (printed). */
-static int ay_speed(const cli_args *a, int id, const char *val)
-{
-    if (id == CLI_OPT_SPEED && a->speed_mps) {
-        if (cli_parse_quantity(a->speed_mps, "--speed", val, "m/s") ||
-            cli_check_range(a->cmd, "--speed", val, *a->speed_mps, CLI_SPEED_MIN_MPS,
-                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
-            return -1;
-        return 1;
-    }
-    if (id == CLI_OPT_AY && a->ay_mps2) {
-        if (cli_parse_quantity(a->ay_mps2, "--ay", val, "g"))
-            return -1;
-        if (*a->ay_mps2 < 0.0) {
-            cli_usage_error(a->cmd, "--ay must be >= 0 (the budget is symmetric)");
-            return -1;
-        }
-        return 1;
-    }
-    return 0;
-}
-
-void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps)
-{
-    a->ay_mps2 = ay_mps2;
-    a->speed_mps = speed_mps;
-}
-
-/* The next token as the table reads it, before any handler registered on @p a. */
-static int next_raw(cli_args *a, const char **val)
+/*
+ * The next option or argument, in command-line order: its id with *val its value (NULL for
+ * a flag), ARG with *val the argument, 0 at the end, '?' for an unknown option (a->token;
+ * nothing printed), -1 for a usage error already printed (a missing value, a repeat).
+ */
+static int next(reader *a, const char **val)
 {
     int at = optind ? optind : 1;
     *val = NULL;
@@ -125,9 +96,8 @@ static int next_raw(cli_args *a, const char **val)
         return 0;
     const char *t = a->argv[at];
     a->token = t;
-    int k = -1;
     if (t[0] == '-' && t[1] != '\0') {
-        k = entry_of(a, t);
+        int k = entry_of(a, t);
         if (k < 0) {
             optind = at + 1;
             return '?';
@@ -149,71 +119,7 @@ static int next_raw(cli_args *a, const char **val)
     *val = optarg;
     if (c == 'o' && t[1] == 'o' && t[2] == '=')
         *val = t + 3;
-    return c;
-}
-
-void cli_args_common(cli_args *a, common_opts *c)
-{
-    a->common = c;
-}
-
-/* An id cli_common() handles (with '?', which it reports as an unknown option). */
-static int is_common(int id)
-{
-    return id == 'h' || id == CLI_OPT_FORMAT || id == 'o' || id == CLI_ARG || id == '?';
-}
-
-int cli_next(cli_args *a, const char **val)
-{
-    for (;;) {
-        int id = next_raw(a, val);
-        int m = id == -1 ? -1 : ay_speed(a, id, *val);
-        if (m < 0) {
-            a->status = EXIT_USAGE;
-            return -1;
-        }
-        if (m > 0)
-            continue;
-        if (a->common && is_common(id)) {
-            int r = cli_common(a, id, *val, a->common);
-            if (r >= 0) {
-                a->status = r;
-                return -1;
-            }
-            continue;
-        }
-        return id;
-    }
-}
-
-int cli_common(cli_args *a, int id, const char *val, common_opts *c)
-{
-    switch (id) {
-    case 'h':
-        fputs(a->help, stdout);
-        return EXIT_OK;
-    case CLI_OPT_FORMAT:
-        if (cli_parse_format(&c->format, val, 0)) {
-            cli_usage_error(a->cmd, "unknown format '%s' (text, json or csv)", val);
-            return EXIT_USAGE;
-        }
-        return -1;
-    case 'o':
-        c->output = val;
-        return -1;
-    case CLI_ARG:
-        if (c->file) {
-            cli_usage_error(a->cmd, "unexpected argument '%s' (one design file only)", val);
-            return EXIT_USAGE;
-        }
-        c->file = val;
-        return -1;
-    case -1:
-        return EXIT_USAGE;
-    default:
-        cli_usage_error(a->cmd, "unknown option '%s'", a->token);
-        return EXIT_USAGE;
-    }
+    return c == 1 ? ARG : c;
 }
 
 void cli_usage_template(const char *cmd, const char *tmpl, const char *val)
@@ -301,12 +207,47 @@ static int read_value(const char *cmd, const cli_opt *o, const char *val)
     return -1;
 }
 
-/* What cli_parse() does with option or argument @p id of @p a: -1 to go on, or the exit
- * status to return now. */
-static int take(cli_args *a, const cli_opt *args, common_opts *c, int id, const char *val)
+/* The common options and arguments: --help, --format, -o, the one design file. */
+static int common(reader *a, const char *help, common_opts *c, int id, const char *val)
 {
-    if (id >= CLI_OPT_OWN) {
-        const cli_opt *o = &a->decl[id - CLI_OPT_OWN];
+    switch (id) {
+    case 'h':
+        fputs(help, stdout);
+        return EXIT_OK;
+    case OPT_FORMAT:
+        if (cli_parse_format(&c->format, val, 0)) {
+            cli_usage_error(a->cmd, "unknown format '%s' (text, json or csv)", val);
+            return EXIT_USAGE;
+        }
+        return -1;
+    case 'o':
+        c->output = val;
+        return -1;
+    case ARG:
+        if (!c)
+            break;
+        if (c->file) {
+            cli_usage_error(a->cmd, "unexpected argument '%s' (one design file only)", val);
+            return EXIT_USAGE;
+        }
+        c->file = val;
+        return -1;
+    case -1:
+        return EXIT_USAGE;
+    default:
+        break;
+    }
+    cli_usage_error(a->cmd, "unknown option '%s'", a->token);
+    return EXIT_USAGE;
+}
+
+/* What cli_parse() does with option or argument @p id: -1 to go on, or the exit status to
+ * return now. @p args is the table's CLI_ARGS entry, or NULL. */
+static int take(reader *a, const char *help, const cli_opt *args, common_opts *c, int id,
+                const char *val)
+{
+    if (id >= OPT_OWN) {
+        const cli_opt *o = &a->decl[id - OPT_OWN];
         if (read_value(a->cmd, o, val))
             return EXIT_USAGE;
         if (o->given)
@@ -315,21 +256,19 @@ static int take(cli_args *a, const cli_opt *args, common_opts *c, int id, const 
             *o->arg = val;
         return -1;
     }
-    if (args && !args->call && !args->count && (id == '?' || id == CLI_ARG)) {
+    if (args && !args->call && !args->count && (id == '?' || id == ARG)) {
         cli_usage_template(a->cmd, args->why, a->token); /* schema: no argument at all */
         return EXIT_USAGE;
     }
-    if (args && id == CLI_ARG)
+    if (args && id == ARG)
         return read_value(a->cmd, args, val) ? EXIT_USAGE : -1;
-    if (!c && id == CLI_ARG) /* a command without a design file, and no CLI_ARGS entry */
-        id = '?';
-    return cli_common(a, id, val, c);
+    return common(a, help, c, id, val);
 }
 
 int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const char *help,
               common_opts *c)
 {
-    struct option table[CLI_MAX_OPTIONS];
+    struct option table[CLI_MAX_OPTIONS + 1];
     size_t n = 0;
     int own_format = 0;
     const cli_opt *args = NULL;
@@ -341,20 +280,20 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const
         own_format |= strcmp(opts[k].name, "format") == 0;
         table[n++] = (struct option){opts[k].name,
                                      opts[k].kind == CLI_FLAG ? no_argument : required_argument,
-                                     NULL, CLI_OPT_OWN + k};
+                                     NULL, OPT_OWN + k};
     }
     if (c && !own_format)
-        table[n++] = (struct option){"format", required_argument, NULL, CLI_OPT_FORMAT};
+        table[n++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
     if (c)
         table[n++] = (struct option){"output", required_argument, NULL, 'o'};
     table[n++] = (struct option){"help", no_argument, NULL, 'h'};
     table[n] = (struct option){0};
-    cli_args a;
-    cli_args_init(&a, cmd, argc, argv, table, help);
-    a.decl = opts;
+    reader a = {cmd, argc, argv, table, opts, NULL, {0}};
+    opterr = 0;
+    optind = 0; /* glibc: start over */
     const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int r = take(&a, args, c, id, val);
+    for (int id; (id = next(&a, &val)) != 0;) {
+        int r = take(&a, help, args, c, id, val);
         if (r >= 0)
             return r;
     }
