@@ -208,24 +208,6 @@ int opt_is_help(const char *arg)
     return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
 }
 
-int common_finish(const common_opts *c, const char *cmd)
-{
-    if (!c->file) {
-        cli_usage_error(cmd, "missing design file");
-        return -1;
-    }
-    return 0;
-}
-
-int cli_finish_load(kcs_design **d, const common_opts *c, const char *cmd)
-{
-    *d = NULL;
-    if (common_finish(c, cmd))
-        return EXIT_USAGE;
-    *d = cli_load_design(c->file);
-    return *d ? 0 : EXIT_INPUT;
-}
-
 int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, const char *file)
 {
     *d = cli_load_design(file);

@@ -147,6 +147,13 @@ void cli_usage_template(const char *cmd, const char *tmpl, const char *val);
  */
 int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const char *help,
               common_opts *c);
+/** cli_parse(), then "missing design file" (EXIT_USAGE) when @p c has no file. */
+int cli_parse_design(const char *cmd, int argc, char **argv, const cli_opt *opts,
+                     const char *help, common_opts *c);
+/** cli_parse_design(), then load the design into *@p d (cli_load_design(); EXIT_INPUT when
+ *  it fails). Returns -1 with *@p d set, or the exit status to return now (*@p d NULL). */
+int cli_parse_load(kcs_design **d, const char *cmd, int argc, char **argv, const cli_opt *opts,
+                   const char *help, common_opts *c);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */
@@ -288,13 +295,6 @@ kcs_messenger cli_messenger(void);
 
 /** 1 if @p arg is --help or -h. */
 int opt_is_help(const char *arg);
-/** Check that the design file was given. */
-int common_finish(const common_opts *c, const char *cmd);
-/**
- * common_finish(), then load the design file, printing any problem. Returns 0 with *@p d
- * set, or the exit status to return (EXIT_USAGE, EXIT_INPUT).
- */
-int cli_finish_load(kcs_design **d, const common_opts *c, const char *cmd);
 /**
  * Load @p file and build its 2-DOF model (effective stiffnesses of the 0 g budget),
  * printing any problem. Returns 0, or the exit status to return (the design is freed).

@@ -254,12 +254,9 @@ int cmd_budget(int argc, char **argv)
         CLI_OPT_AX(&ax),
         {0},
     };
-    int parsed = cli_parse("budget", argc, argv, opts, help, &c);
-    if (parsed >= 0)
-        return parsed;
     kcs_design *d;
-    int status = cli_finish_load(&d, &c, "budget");
-    if (status)
+    int status = cli_parse_load(&d, "budget", argc, argv, opts, help, &c);
+    if (status >= 0)
         return status;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     kcs_budget b;

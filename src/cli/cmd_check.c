@@ -25,11 +25,9 @@ int cmd_check(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     int strict = 0;
     const cli_opt opts[] = {{.name = "strict", .kind = CLI_FLAG, .dest = &strict}, {0}};
-    int parsed = cli_parse("check", argc, argv, opts, help, &c);
+    int parsed = cli_parse_design("check", argc, argv, opts, help, &c);
     if (parsed >= 0)
         return parsed;
-    if (common_finish(&c, "check"))
-        return EXIT_USAGE;
     kcs_diag_list diags, warnings;
     kcs_diag_init(&diags);
     kcs_diag_init(&warnings);

@@ -235,11 +235,9 @@ int cmd_dynamics(int argc, char **argv)
          .count = &n},
         {0},
     };
-    int parsed = cli_parse("dynamics", argc, argv, opts, help, &c);
+    int parsed = cli_parse_design("dynamics", argc, argv, opts, help, &c);
     if (parsed >= 0)
         return parsed;
-    if (common_finish(&c, "dynamics"))
-        return EXIT_USAGE;
     if (n == 0) {
         cli_usage_error("dynamics", "missing --speeds");
         return EXIT_USAGE;

@@ -118,7 +118,7 @@ static int parse_args(explore_args *a, int argc, char **argv)
         {.name = "samples", .kind = CLI_CALL, .dest = &a->samples, .call = read_count, .min = 1,
          .max = MAX_SAMPLES,
          .why = "2^53 = 9007199254740992 (sample indices must stay exact as JSON numbers)"},
-        /* the summary writes the seed as a JSON number too */
+        /* the summary writes --seed as a JSON number too */
         {.name = "seed", .kind = CLI_CALL, .dest = &a->seed, .call = read_count, .min = 0,
          .max = MAX_SAMPLES, .why = "2^53 = 9007199254740992 (it must stay exact as a JSON number)"},
         {.name = "jobs", .kind = CLI_CALL, .dest = &a->jobs, .call = read_count, .min = 1,

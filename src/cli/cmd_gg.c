@@ -186,12 +186,9 @@ int cmd_gg(int argc, char **argv)
         {0},
     };
     opts[0].given = &lim.asked;
-    int parsed = cli_parse("gg", argc, argv, opts, help, &c);
-    if (parsed >= 0)
-        return parsed;
     kcs_design *d;
-    int status = cli_finish_load(&d, &c, "gg");
-    if (status)
+    int status = cli_parse_load(&d, "gg", argc, argv, opts, help, &c);
+    if (status >= 0)
         return status;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     const size_t n = (size_t)dirs;

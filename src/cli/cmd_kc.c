@@ -257,11 +257,9 @@ int cmd_kc(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     int snippet = 0;
     const cli_opt opts[] = {{.name = "design-snippet", .kind = CLI_FLAG, .dest = &snippet}, {0}};
-    int parsed = cli_parse("kc", argc, argv, opts, help, &c);
+    int parsed = cli_parse_design("kc", argc, argv, opts, help, &c);
     if (parsed >= 0)
         return parsed;
-    if (common_finish(&c, "kc"))
-        return EXIT_USAGE;
     if (snippet && c.format != FMT_TEXT) {
         cli_usage_error("kc", "--design-snippet prints YAML: it takes no --format");
         return EXIT_USAGE;

@@ -345,14 +345,10 @@ int cmd_oncentre(int argc, char **argv)
          .why = "--table is metrics or loops, not '%s'"},
         {0},
     };
-    int parsed = cli_parse("oncentre", argc, argv, options, help, &c);
+    kcs_design *d;
+    int parsed = cli_parse_load(&d, "oncentre", argc, argv, options, help, &c);
     if (parsed >= 0)
         return parsed;
-    if (common_finish(&c, "oncentre"))
-        return EXIT_USAGE;
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
     int status = EXIT_OK;
     if (check_weave_settles(d, &opts))
         return kcs_design_free(d), EXIT_USAGE;

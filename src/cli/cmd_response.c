@@ -188,8 +188,6 @@ typedef struct response_opts {
  * speed: both are bounded here. */
 static int check_options(response_opts *o)
 {
-    if (common_finish(&o->c, "response"))
-        return EXIT_USAGE;
     if (isnan(o->speed)) {
         cli_usage_error("response", "missing --speed");
         return EXIT_USAGE;
@@ -292,7 +290,7 @@ int cmd_response(int argc, char **argv)
          .why = "--table is frequency or step, not '%s'"},
         {0},
     };
-    int parsed = cli_parse("response", argc, argv, opts, help, &o.c);
+    int parsed = cli_parse_design("response", argc, argv, opts, help, &o.c);
     if (parsed >= 0)
         return parsed;
     int status = check_options(&o);

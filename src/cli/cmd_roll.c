@@ -34,14 +34,10 @@ int cmd_roll(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     const cli_opt opts[] = {{0}};
-    int parsed = cli_parse("roll", argc, argv, opts, help, &c);
+    kcs_design *d;
+    int parsed = cli_parse_load(&d, "roll", argc, argv, opts, help, &c);
     if (parsed >= 0)
         return parsed;
-    if (common_finish(&c, "roll"))
-        return EXIT_USAGE;
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     kcs_roll_props rp;
     kcs_error e;

@@ -331,11 +331,9 @@ int cmd_steering(int argc, char **argv)
         CLI_OPT_AX(&ax),
         {0},
     };
-    int parsed = cli_parse("steering", argc, argv, options, help, &c);
+    int parsed = cli_parse_design("steering", argc, argv, options, help, &c);
     if (parsed >= 0)
         return parsed;
-    if (common_finish(&c, "steering"))
-        return EXIT_USAGE;
     if (ay_max / step + 1.0 > KCS_STEERING_CURVE_MAX + 1e-9) {
         cli_usage_error("steering", "--ay-max / --step gives more than %d points", KCS_STEERING_CURVE_MAX);
         return EXIT_USAGE;

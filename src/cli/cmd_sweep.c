@@ -467,12 +467,10 @@ int cmd_sweep(int argc, char **argv)
     };
     opts[2].positive = 1;
     opts[2].given = &have_speed;
-    int parsed = cli_parse("sweep", argc, argv, opts, help, &c);
+    int parsed = cli_parse_design("sweep", argc, argv, opts, help, &c);
     if (parsed >= 0)
         return parsed;
     o.test = (kcs_sweep_test)test;
-    if (common_finish(&c, "sweep"))
-        return EXIT_USAGE;
     if (have_speed && o.test != KCS_TEST_CONSTANT_SPEED) {
         cli_usage_error("sweep", "--speed is for --test constant-speed (the %s test sets the speed)",
                         kcs_sweep_test_name(o.test));

@@ -133,15 +133,13 @@ int cmd_trim(int argc, char **argv)
         {0},
     };
     opts[0].given = &have_speed;
-    int parsed = cli_parse("trim", argc, argv, opts, help, &c);
+    int parsed = cli_parse_design("trim", argc, argv, opts, help, &c);
     if (parsed >= 0)
         return parsed;
     int inputs = in_given[0] + in_given[1] + in_given[2];
     size_t k = in_given[0] ? 0 : in_given[1] ? 1 : 2;
     const kcs_trim_input kind = kinds[k];
     const double value = in_value[k];
-    if (common_finish(&c, "trim"))
-        return EXIT_USAGE;
     if (!have_speed || !(speed > 0.0)) {
         cli_usage_error("trim", have_speed ? "--speed must be > 0" : "missing --speed");
         return EXIT_USAGE;

@@ -275,11 +275,9 @@ int cmd_tyre(int argc, char **argv)
          .why = "longitudinal slip from -1 (locked) to 1"},
         {0},
     };
-    int parsed = cli_parse("tyre", argc, argv, opts, help, &c);
+    int parsed = cli_parse_design("tyre", argc, argv, opts, help, &c);
     if (parsed >= 0)
         return parsed;
-    if (common_finish(&c, "tyre"))
-        return EXIT_USAGE;
     o.grid = o.nslip || o.ncamber || o.nkappa;
     if (!o.nslip)
         o.slip[o.nslip++] = 0.0;

@@ -299,3 +299,25 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const
     }
     return -1;
 }
+
+int cli_parse_design(const char *cmd, int argc, char **argv, const cli_opt *opts,
+                     const char *help, common_opts *c)
+{
+    int parsed = cli_parse(cmd, argc, argv, opts, help, c);
+    if (parsed < 0 && !c->file) {
+        cli_usage_error(cmd, "missing design file");
+        return EXIT_USAGE;
+    }
+    return parsed;
+}
+
+int cli_parse_load(kcs_design **d, const char *cmd, int argc, char **argv, const cli_opt *opts,
+                   const char *help, common_opts *c)
+{
+    *d = NULL;
+    int parsed = cli_parse_design(cmd, argc, argv, opts, help, c);
+    if (parsed >= 0)
+        return parsed;
+    *d = cli_load_design(c->file);
+    return *d ? -1 : EXIT_INPUT;
+}
