@@ -203,6 +203,24 @@ kcs_design *cli_load_design(const char *path)
     return d;
 }
 
+int cli_load_spec(kcs_spec **spec, const char *path)
+{
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    *spec = NULL;
+    int rc = kcs_spec_load_file(spec, path, &diags);
+    for (size_t i = 0; i < diags.count; i++)
+        cli_print_error(&diags.items[i]);
+    kcs_diag_dispose(&diags);
+    return rc;
+}
+
+int cli_check_spec_base(const kcs_spec *spec)
+{
+    cli_print_warnings(spec->base, 0);
+    return cli_check_analysable(spec->base);
+}
+
 int opt_is_help(const char *arg)
 {
     return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;

@@ -72,6 +72,12 @@ int cli_is_spec_file(const char *path);
 size_t cli_print_warnings(const kcs_design *d, int as_errors);
 /** Load a design, printing every diagnostic and warning to stderr; NULL on failure. */
 kcs_design *cli_load_design(const char *path);
+/** Load the spec @p path into *@p spec (NULL on failure), printing its diagnostics to
+ *  stderr; returns the library's status (cli_exit_for() maps it). */
+int cli_load_spec(kcs_spec **spec, const char *path);
+/** Print the warnings of @p spec's base design, then cli_check_analysable() it: 0, or the
+ *  exit status (printed). */
+int cli_check_spec_base(const kcs_spec *spec);
 /** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...],
  *  "warnings": [...]} (@p warnings may be NULL: an empty list). */
 void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags,

@@ -170,13 +170,8 @@ int cmd_explore(int argc, char **argv)
         fprintf(stderr, "kcsteer explore: %s is the partial output of an interrupted run; this "
                         "run starts clean (explore does not resume)\n",
                 co.output);
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
-    kcs_spec *spec = NULL;
-    int rc = kcs_spec_load_file(&spec, co.file, &diags);
-    for (size_t i = 0; i < diags.count; i++)
-        cli_print_error(&diags.items[i]);
-    kcs_diag_dispose(&diags);
+    kcs_spec *spec;
+    int rc = cli_load_spec(&spec, co.file);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
     /* An output that is an input, a dangling link or a directory: refused before the run. */

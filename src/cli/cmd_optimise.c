@@ -593,13 +593,8 @@ int cmd_optimise(int argc, char **argv)
         return parsed;
     if (usage_conflict(&c, front, starts, solve))
         return EXIT_USAGE;
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
-    kcs_spec *spec = NULL;
-    int rc = kcs_spec_load_file(&spec, c.file, &diags);
-    for (size_t i = 0; i < diags.count; i++)
-        cli_print_error(&diags.items[i]);
-    kcs_diag_dispose(&diags);
+    kcs_spec *spec;
+    int rc = cli_load_spec(&spec, c.file);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
     /* -o naming the spec, its base design, a dangling link or a directory: refused now,
@@ -609,8 +604,7 @@ int cmd_optimise(int argc, char **argv)
         kcs_spec_free(spec);
         return EXIT_IO;
     }
-    cli_print_warnings(spec->base, 0);
-    int bad = cli_check_analysable(spec->base);
+    int bad = cli_check_spec_base(spec);
     if (bad) {
         kcs_spec_free(spec);
         return bad;

@@ -206,17 +206,11 @@ int cmd_report(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (cli_is_spec_file(c.file)) {
-        kcs_diag_list diags;
-        kcs_diag_init(&diags);
-        kcs_spec *spec = NULL;
-        rc = kcs_spec_load_file(&spec, c.file, &diags);
-        for (size_t i = 0; i < diags.count; i++)
-            cli_print_error(&diags.items[i]);
-        kcs_diag_dispose(&diags);
+        kcs_spec *spec;
+        rc = cli_load_spec(&spec, c.file);
         if (rc != KCS_OK)
             return cli_exit_for(rc);
-        cli_print_warnings(spec->base, 0);
-        int bad = cli_check_analysable(spec->base);
+        int bad = cli_check_spec_base(spec);
         if (bad) {
             kcs_spec_free(spec);
             return bad;

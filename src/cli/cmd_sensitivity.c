@@ -363,12 +363,7 @@ int cmd_sensitivity(int argc, char **argv)
     x.file = c.file;
     x.swing_fraction = opt.swing_fraction;
     if (cli_is_spec_file(c.file)) {
-        kcs_diag_list diags;
-        kcs_diag_init(&diags);
-        int rc = kcs_spec_load_file(&spec, c.file, &diags);
-        for (size_t i = 0; i < diags.count; i++)
-            cli_print_error(&diags.items[i]);
-        kcs_diag_dispose(&diags);
+        int rc = cli_load_spec(&spec, c.file);
         if (rc != KCS_OK)
             return rc == KCS_ENOMEM ? EXIT_INTERNAL : EXIT_INPUT;
         cli_note_spec(spec, c.file);
