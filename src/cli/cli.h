@@ -220,6 +220,24 @@ static inline void json_kv_str(json *j, const char *key, const char *s)
     kcs_json_kv_str(j, key, s);
 }
 static inline void json_finish(json *j) { kcs_json_finish(j); }
+/** "key": true or false. */
+static inline void json_kv_bool(json *j, const char *key, int v)
+{
+    json_key(j, key);
+    json_bool(j, v);
+}
+/** End the containers still open, as @p closers spells them ("]}": the array, then the
+ *  object around it), then json_finish(). */
+static inline void json_close(json *j, const char *closers)
+{
+    for (; *closers; closers++) {
+        if (*closers == ']')
+            json_end_array(j);
+        else
+            json_end_object(j);
+    }
+    json_finish(j);
+}
 /** "key": the string @p s, or null when @p s is NULL. */
 static inline void json_kv_str_or_null(json *j, const char *key, const char *s)
 {

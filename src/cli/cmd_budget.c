@@ -138,8 +138,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
                 b->rear_axle.effective_stiffness_n_per_rad);
     json_kv_num(&j, "roll_gradient_deg_per_g", DEG_PER_G(b->roll_gradient_rad_per_mps2));
     json_kv_num(&j, "steering_stiffness_Nm_per_rad", b->steering_stiffness_nm_per_rad);
-    json_key(&j, "steering_compliance_in_kc");
-    json_bool(&j, b->steering_compliance_skipped);
+    json_kv_bool(&j, "steering_compliance_in_kc", b->steering_compliance_skipped);
     json_kv_num(&j, "speed_mps", b->speed_mps);
     json_key(&j, "terms");
     json_begin_array(&j);
@@ -173,8 +172,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_num(&j, "residual", rc->residual);
     json_end_object(&j);
     cli_kc_sources_json(&j, d);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_budget *b, const kcs_reconcile *rc)

@@ -167,9 +167,7 @@ static void write_json(FILE *f, const void *p)
         json_kv_num_array(&j, "differences", row->diffs, c->n);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_csv(FILE *f, const void *p)

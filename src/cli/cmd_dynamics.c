@@ -144,16 +144,13 @@ static void write_json(FILE *f, const dyn_out *o)
             json_end_object(&j);
         }
         json_end_array(&j);
-        json_key(&j, "stable");
-        json_bool(&j, md->stable);
+        json_kv_bool(&j, "stable", md->stable);
         for (int q = 0; q < NCOLS; q++)
             val_json(&j, col_json[q], x[q]);
         json_kv_num(&j, "eigenvalue_check_rel", o->rows[k].check);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_csv(FILE *f, const dyn_out *o)

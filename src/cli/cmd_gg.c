@@ -126,8 +126,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
         json_kv_str(&j, "limit_behaviour", lim->axle ? "spin" : "plough");
         json_end_object(&j);
     }
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const kcs_gg_point *p, size_t n)

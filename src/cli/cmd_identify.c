@@ -178,8 +178,7 @@ static void write_json(FILE *f, const void *vp)
         json_key(&j, "correlation");
         json_begin_object(&j);
         json_kv_str(&j, "design", c->design_file);
-        json_key(&j, "uses_sideslip");
-        json_bool(&j, k->uses_sideslip);
+        json_kv_bool(&j, "uses_sideslip", k->uses_sideslip);
         json_kv_num(&j, "K_model_deg_per_g", DEG_PER_G(k->k_model));
         json_kv_num(&j, "Df_model_deg_per_g", DEG_PER_G(k->df_model));
         json_kv_num(&j, "Dr_model_deg_per_g", DEG_PER_G(k->dr_model));
@@ -198,8 +197,7 @@ static void write_json(FILE *f, const void *vp)
         json_end_array(&j);
         json_end_object(&j);
     }
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const void *vp)

@@ -186,9 +186,7 @@ static void write_json(FILE *f, const void *p)
         json_kv_str(&j, "residual_unit", ru);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_csv(FILE *f, const void *p)

@@ -258,8 +258,7 @@ static void write_json(FILE *f, const void *ctx)
     json_kv_num(&j, "column_friction_Nm", r->column_friction_nm);
     json_kv_num(&j, "rack_friction_N", kcs_design_vehicle(d)->steering.rack_friction_n);
     json_kv_num(&j, "rack_friction_torque_Nm", r->rack_friction_torque_nm);
-    json_key(&j, "rack_friction_ignored");
-    json_bool(&j, r->rack_friction_ignored);
+    json_kv_bool(&j, "rack_friction_ignored", r->rack_friction_ignored);
     json_kv_num(&j, "front_stiffness_without_steering_N_per_deg",
                 r->front_stiffness_n_per_rad / RAD2DEG);
     json_kv_num(&j, "rear_stiffness_N_per_deg", r->rear_stiffness_n_per_rad / RAD2DEG);
@@ -276,9 +275,7 @@ static void write_json(FILE *f, const void *ctx)
             json_kv_num(&j, loop_cols[k], v[k]);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_csv_loops(FILE *f, const void *ctx)

@@ -218,15 +218,13 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_kv_str(&j, "objective", kcs_spec_objective_name(spec->objective));
     json_kv_str(&j, "status", r->interrupted ? "interrupted" : r->status == KCS_OK ? "met"
                               : r->status == KCS_EINFEASIBLE ? "infeasible" : "failed");
-    json_key(&j, "partial");
-    json_bool(&j, r->interrupted);
+    json_kv_bool(&j, "partial", r->interrupted);
     json_kv_str(&j, "message", r->message);
     json_kv_str(&j, "ipopt_status", r->run.backend_status_name);
     json_key(&j, "iterations");
     json_int(&j, (long)r->run.iterations);
     json_kv_num(&j, "objective_value", r->run.objective); /* "objective" names it above */
-    json_key(&j, "elastic");
-    json_bool(&j, r->elastic);
+    json_kv_bool(&j, "elastic", r->elastic);
     json_key(&j, "free");
     json_begin_array(&j);
     for (size_t i = 0; i < r->n; i++) {
@@ -278,8 +276,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
             json_kv_str_or_null(&j, "achieved_word", wg);
         }
         json_kv_num(&j, "multiplier", o->multiplier);
-        json_key(&j, "met");
-        json_bool(&j, o->met);
+        json_kv_bool(&j, "met", o->met);
         json_kv_str(&j, "limited_by", o->limited_by);
         json_end_object(&j);
     }
@@ -288,8 +285,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         /* Buildable values: the rounded design, in the free parameters' design-file units. */
         json_key(&j, "rounded");
         json_begin_object(&j);
-        json_key(&j, "met");
-        json_bool(&j, grid.met);
+        json_kv_bool(&j, "met", grid.met);
         json_key(&j, "x");
         json_begin_array(&j);
         for (size_t i = 0; i < r->n; i++)
@@ -329,9 +325,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_kv_num(&j, "infeasibility", r->run.history[k].infeasibility);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 /* The header of a written design: what changed, and for a compromise the violations. */

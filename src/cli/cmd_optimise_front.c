@@ -96,8 +96,7 @@ static void write_json(FILE *f, const void *arg)
     json_kv_num(&j, "b_to", shown(tb, r->b_hi));
     json_kv_num(&j, "base_a", shown(ta, r->base_a));
     json_kv_num(&j, "base_b", shown(tb, r->base_b));
-    json_key(&j, "partial");
-    json_bool(&j, r->interrupted);
+    json_kv_bool(&j, "partial", r->interrupted);
     json_key(&j, "points");
     json_begin_array(&j);
     for (size_t k = 0; k < r->n; k++) {
@@ -122,9 +121,7 @@ static void write_json(FILE *f, const void *arg)
         json_end_array(&j);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_text(FILE *f, const void *arg)

@@ -111,10 +111,7 @@ static void write_json(FILE *f, const void *ctx)
         json_kv_num(&j, "sideslip_deg", x->beta[k] * RAD2DEG);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}}");
 }
 
 static void write_csv_step(FILE *f, const void *ctx)

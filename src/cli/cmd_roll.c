@@ -87,11 +87,9 @@ int cmd_roll(int argc, char **argv)
         json_init(&j, o.f);
         json_begin_object(&j);
         json_kv_str(&j, "design", kcs_design_name(d));
-        json_key(&j, "roll_gradient_given");
-        json_bool(&j, rp.gradient_given);
+        json_kv_bool(&j, "roll_gradient_given", rp.gradient_given);
         cli_quantities_json(&j, rows, n);
-        json_end_object(&j);
-        json_finish(&j);
+        json_close(&j, "}");
     } else if (c.format == FMT_CSV) {
         fputs("quantity,value,unit\n", o.f);
         cli_quantities_csv(o.f, rows, n);

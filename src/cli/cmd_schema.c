@@ -43,8 +43,7 @@ static void plausible_row(out_format fmt, json *j, size_t i)
     if (fmt == FMT_JSON) {
         json_begin_object(j);
         json_kv_str(j, "key", p.key);
-        json_key(j, "per_axle");
-        json_bool(j, p.per_axle);
+        json_kv_bool(j, "per_axle", p.per_axle);
         json_kv_str(j, "form", p.form);
         json_kv_str(j, "unit", p.unit);
         json_kv_num(j, "low", p.lo);
@@ -127,8 +126,7 @@ static int print_rows(out_format fmt, size_t n, const char *md_head, const char 
     for (size_t i = 0; i < n; i++)
         row(fmt, &j, i);
     if (fmt == FMT_JSON) {
-        json_end_array(&j);
-        json_finish(&j);
+        json_close(&j, "]");
     }
     return fflush(stdout) == 0 ? EXIT_OK : EXIT_IO;
 }

@@ -246,8 +246,7 @@ static void write_json(FILE *f, const void *arg)
     json_kv_str_array(&j, "not_set", r->unset, r->n_unset);
     json_key(&j, "failed_evaluations");
     json_int(&j, (long)r->n_failed);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const void *arg)

@@ -197,8 +197,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
     json j;
     json_begin_design(&j, f, d);
     json_kv_num(&j, "speed_mps", c->s->speed_mps);
-    json_key(&j, "assisted");
-    json_bool(&j, c->s->assisted);
+    json_kv_bool(&j, "assisted", c->s->assisted);
     json_kv_num(&j, "ratio", kcs_steering_ratio(s));
     json_kv_num(&j, "steering_arm_m", kcs_steering_arm(s) > 0.0 ? kcs_steering_arm(s) : (double)NAN);
     json_kv_num(&j, "rack_gain_m_per_rad", s->rack_gain_m_per_rad > 0.0 ? s->rack_gain_m_per_rad : (double)NAN);
@@ -239,8 +238,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
     } else {
         json_null(&j);
     }
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const curve_set *c)

@@ -381,9 +381,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
         json_end_object(&j);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_sweep_point *pts,

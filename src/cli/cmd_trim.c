@@ -86,8 +86,7 @@ static int write_trim(const common_opts *c, const kcs_design *d, const kcs_trim 
         if (ax != 0.0)
             json_kv_num(&j, "longitudinal_acceleration_g", ax / MPS2_PER_G);
         cli_quantities_json(&j, rows, nrows);
-        json_end_object(&j);
-        json_finish(&j);
+        json_close(&j, "}");
     } else if (c->format == FMT_CSV) {
         fputs("quantity,value,unit\n", o.f);
         if (ax != 0.0) {

@@ -162,8 +162,7 @@ static void write_json(FILE *f, const void *vctx)
         grid_walk(o, grid_json, &j);
         json_end_array(&j);
     }
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const void *vctx)

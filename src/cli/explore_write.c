@@ -100,8 +100,7 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
     json_int(&j, (long)c->plan.n_samples);
     json_key(&j, "done");
     json_int(&j, (long)done);
-    json_key(&j, "partial");
-    json_bool(&j, partial);
+    json_kv_bool(&j, "partial", partial);
     if (c->plan.levels) {
         json_key(&j, "levels");
         json_int(&j, (long)c->plan.levels);
@@ -163,9 +162,7 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
         json_end_object(&j);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 void explore_write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial)

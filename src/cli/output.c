@@ -217,12 +217,10 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
     json_init(&j, f);
     json_begin_object(&j);
     json_kv_str(&j, "file", file);
-    json_key(&j, "valid");
-    json_bool(&j, valid);
+    json_kv_bool(&j, "valid", valid);
     diag_array(&j, "diagnostics", file, diags);
     diag_array(&j, "warnings", file, warnings);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 void json_begin_design(json *j, FILE *f, const kcs_design *d)
