@@ -221,6 +221,13 @@ int cli_check_spec_base(const kcs_spec *spec)
     return cli_check_analysable(spec->base);
 }
 
+int cli_out_of_memory(const char *cmd, kcs_design *d)
+{
+    fprintf(stderr, "kcsteer %s: out of memory\n", cmd);
+    kcs_design_free(d);
+    return EXIT_INTERNAL;
+}
+
 int opt_is_help(const char *arg)
 {
     return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;

@@ -82,6 +82,8 @@ int cli_check_spec_base(const kcs_spec *spec);
  *  "warnings": [...]} (@p warnings may be NULL: an empty list). */
 void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags,
                          const kcs_diag_list *warnings);
+/** Print "kcsteer CMD: out of memory", free @p d (may be NULL) and return EXIT_INTERNAL. */
+int cli_out_of_memory(const char *cmd, kcs_design *d);
 /** Print one kcs_error to stderr in GNU format (KCS_EINTR: cli_interrupted()). */
 void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */

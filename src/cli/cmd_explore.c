@@ -236,8 +236,7 @@ int cmd_explore(int argc, char **argv)
         fprintf(stderr, "kcsteer explore: the scalar path: %s\n", why);
     if (kcs_spec_evaluator_new(&c.ev, spec, NULL, &e) != KCS_OK ||
         explore_init_summary(&s, &c, (unsigned)bins)) {
-        fprintf(stderr, "kcsteer explore: out of memory\n");
-        status = EXIT_INTERNAL;
+        status = cli_out_of_memory("explore", NULL);
         goto out;
     }
     status = explore_run_explore(&c, &s, co.output, summary_path, jobs, progress);

@@ -192,11 +192,8 @@ int cmd_gg(int argc, char **argv)
     const kcs_vehicle *v = kcs_design_vehicle(d);
     const size_t n = (size_t)dirs;
     kcs_gg_point *p = malloc(n * sizeof *p);
-    if (!p) {
-        fprintf(stderr, "kcsteer gg: out of memory\n");
-        kcs_design_free(d);
-        return EXIT_INTERNAL;
-    }
+    if (!p)
+        return cli_out_of_memory("gg", d);
     kcs_error e;
     status = kcs_gg_compute(p, n, v, &e);
     if (status == KCS_OK && lim.asked)

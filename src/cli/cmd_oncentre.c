@@ -350,11 +350,8 @@ int cmd_oncentre(int argc, char **argv)
     if (check_weave_settles(d, &opts))
         return kcs_design_free(d), EXIT_USAGE;
     kcs_oncentre_result *r = kcs_oncentre_result_new();
-    if (!r) {
-        fprintf(stderr, "kcsteer oncentre: out of memory\n");
-        kcs_design_free(d);
-        return EXIT_INTERNAL;
-    }
+    if (!r)
+        return cli_out_of_memory("oncentre", d);
     kcs_error e;
     int rc = kcs_oncentre_compute(r, kcs_design_vehicle(d), &opts, &e);
     if (rc != KCS_OK) {

@@ -235,8 +235,7 @@ static int run(const response_opts *o, const kcs_design *d, const kcs_bicycle *b
     int status = EXIT_OK;
     kcs_error e;
     if (!t || !r || !ay || !beta) {
-        fprintf(stderr, "kcsteer response: out of memory\n");
-        status = EXIT_INTERNAL;
+        status = cli_out_of_memory("response", NULL);
         goto out;
     }
     int rc = kcs_bicycle_step_response(&x.st, bike, o->speed, steer, o->duration, o->dt, t, r, ay,

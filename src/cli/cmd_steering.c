@@ -358,11 +358,8 @@ int cmd_steering(int argc, char **argv)
         return st;
     }
     kcs_steering_curves *res = kcs_steering_curves_new();
-    if (!res) {
-        fprintf(stderr, "kcsteer steering: out of memory\n");
-        kcs_design_free(d);
-        return EXIT_INTERNAL;
-    }
+    if (!res)
+        return cli_out_of_memory("steering", d);
     kcs_steering_curve_opts opts = {0};
     opts.speed_mps = speed;
     opts.ay_max_mps2 = ay_max;

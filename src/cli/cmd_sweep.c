@@ -503,11 +503,8 @@ int cmd_sweep(int argc, char **argv)
         return EXIT_USAGE;
     }
     kcs_sweep_point *pts = malloc(cap * sizeof *pts);
-    if (!pts) {
-        fprintf(stderr, "kcsteer sweep: out of memory\n");
-        kcs_design_free(d);
-        return EXIT_INTERNAL;
-    }
+    if (!pts)
+        return cli_out_of_memory("sweep", d);
     kcs_sweep_summary s;
     kcs_error e;
     int status = kcs_sweep_compute(pts, cap, &s, v, &o, &e);

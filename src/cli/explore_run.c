@@ -153,8 +153,7 @@ static int eval_block(kcs_pool_buf *out, const ctx *c, uint64_t blk, kcs_pool *p
     return rc;
 oom:
     out->len = at;
-    fprintf(stderr, "kcsteer explore: out of memory\n");
-    return EXIT_INTERNAL;
+    return cli_out_of_memory("explore", NULL);
 }
 
 /* Step @p step of worker w (a kcs_pool_step_fn): group w + step * J, its blocks' chunks
