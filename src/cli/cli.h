@@ -222,6 +222,12 @@ static inline void json_kv_str(json *j, const char *key, const char *s)
     kcs_json_kv_str(j, key, s);
 }
 static inline void json_finish(json *j) { kcs_json_finish(j); }
+/** Start writing JSON to @p f with its top-level object. */
+static inline void json_open(json *j, FILE *f)
+{
+    json_init(j, f);
+    json_begin_object(j);
+}
 /** "key": true or false. */
 static inline void json_kv_bool(json *j, const char *key, int v)
 {

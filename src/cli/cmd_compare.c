@@ -141,8 +141,7 @@ static void write_json(FILE *f, const void *p)
     const ctx *c = p;
     const kcs_compare_result *r = c->r;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_num(&j, "reference_ay_g", r->ay_mps2 / MPS2_PER_G);
     json_kv_num(&j, "speed_mps", r->speed_mps);
     json_key(&j, "designs");

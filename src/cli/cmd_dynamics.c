@@ -122,8 +122,7 @@ static const kcs_modes *row_columns(cli_value x[NCOLS], const dyn_out *o, size_t
 static void write_json(FILE *f, const dyn_out *o)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "design", kcs_design_name(o->d));
     json_kv_num(&j, "K_deg_per_g", DEG_PER_G(o->b->k_rad_per_mps2));
     json_kv_num(&j, "characteristic_speed_mps", o->b->characteristic_speed_mps);

@@ -146,8 +146,7 @@ static void write_json(FILE *f, const void *vp)
     const ident_ctx *c = vp;
     const kcs_identify_result *r = c->r;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "test_file", c->test_file);
     json_kv_str(&j, "method", kcs_test_method_name(r->method));
     json_kv_num(&j, "rows", (double)r->rows);

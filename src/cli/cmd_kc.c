@@ -155,8 +155,7 @@ static void write_json(FILE *f, const void *p)
 {
     const kc_ctx *c = p;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "file", c->file);
     json_key(&j, "gradients");
     json_begin_array(&j);

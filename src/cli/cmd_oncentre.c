@@ -243,8 +243,7 @@ static void write_json(FILE *f, const void *ctx)
     const kcs_design *d = ((const oncentre_out *)ctx)->d;
     const kcs_oncentre_summary *r = ((const oncentre_out *)ctx)->r;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "design", kcs_design_name(d));
     json_kv_num(&j, "speed_mps", r->speed_mps);
     json_kv_num(&j, "speed_kmh", r->speed_mps * 3.6);

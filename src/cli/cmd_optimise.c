@@ -211,8 +211,7 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
 static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "spec", spec->path);
     json_kv_str(&j, "design", spec->design_path);
     json_kv_str(&j, "objective", kcs_spec_objective_name(spec->objective));

@@ -83,8 +83,7 @@ static void write_json(FILE *f, const void *arg)
     const kcs_front_result *r = o->r;
     const kcs_spec_target *ta = &s->targets[r->target_a], *tb = &s->targets[r->target_b];
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "spec", s->path);
     json_kv_str(&j, "method", "epsilon-constraint");
     json_kv_str(&j, "metric_a", ta->name);

@@ -73,8 +73,7 @@ static void write_json(FILE *f, const void *ctx)
 {
     const response *x = ctx;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "design", kcs_design_name(x->d));
     json_kv_num(&j, "speed_mps", x->speed);
     json_key(&j, "frequency_response");

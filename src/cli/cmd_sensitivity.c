@@ -179,8 +179,7 @@ static void write_json(FILE *f, const void *arg)
     const ctx *c = arg;
     const kcs_sensitivity_result *r = c->r;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "design", c->name);
     json_kv_str(&j, "file", c->file);
     json_kv_str_or_null(&j, "spec", c->spec_path);

@@ -123,8 +123,7 @@ static void write_json(FILE *f, const void *vctx)
 {
     const tyre_out *o = vctx;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "file", o->file);
     json_kv_str(&j, "version", version_text(o->t));
     json_key(&j, "fittyp");

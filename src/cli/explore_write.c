@@ -88,8 +88,7 @@ const char *explore_method_name(kcs_explore_method m)
 void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "spec", c->spec->path);
     json_kv_str(&j, "method", explore_method_name(c->plan.method));
     if (c->plan.method == KCS_EXPLORE_MONTECARLO)

@@ -214,8 +214,7 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
                          const kcs_diag_list *warnings)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "file", file);
     json_kv_bool(&j, "valid", valid);
     diag_array(&j, "diagnostics", file, diags);
@@ -225,8 +224,7 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
 
 void json_begin_design(json *j, FILE *f, const kcs_design *d)
 {
-    json_init(j, f);
-    json_begin_object(j);
+    json_open(j, f);
     json_kv_str(j, "design", kcs_design_name(d));
     json_kv_str(j, "file", kcs_design_path(d));
 }
