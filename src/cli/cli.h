@@ -228,6 +228,17 @@ static inline void json_open(json *j, FILE *f)
     json_init(j, f);
     json_begin_object(j);
 }
+/** "key": [ and "key": {, to be ended by json_end_array() and json_end_object(). */
+static inline void json_kv_begin_array(json *j, const char *key)
+{
+    json_key(j, key);
+    json_begin_array(j);
+}
+static inline void json_kv_begin_object(json *j, const char *key)
+{
+    json_key(j, key);
+    json_begin_object(j);
+}
 /** "key": true or false. */
 static inline void json_kv_bool(json *j, const char *key, int v)
 {

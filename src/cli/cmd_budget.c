@@ -140,8 +140,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_num(&j, "steering_stiffness_Nm_per_rad", b->steering_stiffness_nm_per_rad);
     json_kv_bool(&j, "steering_compliance_in_kc", b->steering_compliance_skipped);
     json_kv_num(&j, "speed_mps", b->speed_mps);
-    json_key(&j, "terms");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "terms");
     for (int r = 0; r < KCS_ROW_COUNT; r++) {
         json_begin_object(&j);
         json_kv_str(&j, "name", kcs_budget_row_name((kcs_budget_row)r));
@@ -153,8 +152,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     if (b->longitudinal_accel_mps2 != 0.0)
         cli_traction_rows_json(&j, kcs_design_vehicle(d), b);
     if (b->torque_steer_given) {
-        json_key(&j, "torque_steer");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "torque_steer");
         json_kv_num(&j, "front_deg_per_g", DEG_PER_G(b->traction_front[KCS_TROW_TORQUE_STEER]));
         json_kv_num(&j, "pull_road_wheel_angle_deg", b->torque_steer_pull_rad * RAD2DEG);
         val_json(&j, "pull_steering_wheel_torque_Nm",
@@ -163,8 +161,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
                      : cli_none("not known", "needs steering.ratio and a trail"));
         json_end_object(&j);
     }
-    json_key(&j, "reconciliation");
-    json_begin_object(&j);
+    json_kv_begin_object(&j, "reconciliation");
     json_kv_num(&j, "radius_m", rc->radius_m);
     json_kv_num(&j, "K_numeric_deg_per_g", DEG_PER_G(rc->k_numeric_rad_per_mps2));
     json_kv_num(&j, "Df_numeric_deg_per_g", DEG_PER_G(rc->df_numeric_rad_per_mps2));

@@ -144,8 +144,7 @@ static void write_json(FILE *f, const void *p)
     json_open(&j, f);
     json_kv_num(&j, "reference_ay_g", r->ay_mps2 / MPS2_PER_G);
     json_kv_num(&j, "speed_mps", r->speed_mps);
-    json_key(&j, "designs");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "designs");
     for (size_t i = 0; i < c->n; i++) {
         json_begin_object(&j);
         json_kv_str(&j, "design", kcs_design_name(c->d[i]));
@@ -154,8 +153,7 @@ static void write_json(FILE *f, const void *p)
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "rows");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "rows");
     for (size_t k = 0; k < r->n_rows; k++) {
         const kcs_compare_row *row = &r->rows[k];
         json_begin_object(&j);

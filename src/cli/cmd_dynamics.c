@@ -127,15 +127,13 @@ static void write_json(FILE *f, const dyn_out *o)
     json_kv_num(&j, "K_deg_per_g", DEG_PER_G(o->b->k_rad_per_mps2));
     json_kv_num(&j, "characteristic_speed_mps", o->b->characteristic_speed_mps);
     json_kv_num(&j, "critical_speed_mps", o->b->critical_speed_mps);
-    json_key(&j, "speeds");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "speeds");
     for (size_t k = 0; k < o->n; k++) {
         cli_value x[NCOLS];
         const kcs_modes *md = row_columns(x, o, k);
         json_begin_object(&j);
         json_kv_num(&j, "speed_mps", o->speeds[k]);
-        json_key(&j, "eigenvalues");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "eigenvalues");
         for (int q = 0; q < 2; q++) {
             json_begin_object(&j);
             json_kv_num(&j, "re", md->eig_re[q]);

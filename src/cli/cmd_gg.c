@@ -42,8 +42,7 @@ void cli_traction_rows_json(json *j, const kcs_vehicle *v, const kcs_budget *b)
 {
     json_kv_num(j, "longitudinal_accel_g", b->longitudinal_accel_mps2 / MPS2_PER_G);
     json_kv_str(j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
-    json_key(j, "traction_terms");
-    json_begin_array(j);
+    json_kv_begin_array(j, "traction_terms");
     const int n = kcs_traction_row_count(v, b->longitudinal_accel_mps2);
     for (int r = 0; r < n; r++) {
         json_begin_object(j);
@@ -104,8 +103,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
     json j;
     json_begin_design(&j, f, d);
     json_kv_str(&j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
-    json_key(&j, "points");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "points");
     for (size_t k = 0; k < n; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "direction_deg", p[k].direction_rad * RAD2DEG);
@@ -118,8 +116,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
     }
     json_end_array(&j);
     if (lim->asked) {
-        json_key(&j, "limit");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "limit");
         json_kv_num(&j, "ax_g", lim->ax / MPS2_PER_G);
         json_kv_num(&j, "ay_g", lim->ay / MPS2_PER_G);
         json_kv_str(&j, "limiting_axle", lim->axle ? "rear" : "front");

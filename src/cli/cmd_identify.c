@@ -174,16 +174,14 @@ static void write_json(FILE *f, const void *vp)
     json_kv_num(&j, "autocorrelation_time", r->autocorrelation_time);
     if (c->corr) {
         const kcs_correlation *k = c->corr;
-        json_key(&j, "correlation");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "correlation");
         json_kv_str(&j, "design", c->design_file);
         json_kv_bool(&j, "uses_sideslip", k->uses_sideslip);
         json_kv_num(&j, "K_model_deg_per_g", DEG_PER_G(k->k_model));
         json_kv_num(&j, "Df_model_deg_per_g", DEG_PER_G(k->df_model));
         json_kv_num(&j, "Dr_model_deg_per_g", DEG_PER_G(k->dr_model));
         json_kv_str(&j, "solver_status", k->solver_status);
-        json_key(&j, "rows");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "rows");
         for (size_t i = 0; i < k->n; i++) {
             char name[64];
             row_name(name, sizeof name, &k->rows[i]);

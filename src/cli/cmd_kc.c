@@ -157,8 +157,7 @@ static void write_json(FILE *f, const void *p)
     json j;
     json_open(&j, f);
     json_kv_str(&j, "file", c->file);
-    json_key(&j, "gradients");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "gradients");
     for (size_t i = 0; i < c->n; i++) {
         const kc_row *r = &c->rows[i];
         const char *u, *ru = "";

@@ -106,8 +106,7 @@ static double ratio(const kcs_oncentre_metrics *m)
 
 static void json_metrics(json *j, const char *key, const kcs_oncentre_metrics *m)
 {
-    json_key(j, key);
-    json_begin_object(j);
+    json_kv_begin_object(j, key);
     for (size_t k = 0; k < NROWS; k++)
         json_kv_num(j, rows[k].name, metric(m, &rows[k]));
     json_kv_num(j, "sensitivity_ratio_minimum_to_0_1g", ratio(m));
@@ -263,8 +262,7 @@ static void write_json(FILE *f, const void *ctx)
     json_kv_num(&j, "rear_stiffness_N_per_deg", r->rear_stiffness_n_per_rad / RAD2DEG);
     json_metrics(&j, "quasi_static", &r->quasi_static);
     json_metrics(&j, "weave", &r->weave);
-    json_key(&j, "loop");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "loop");
     const oncentre_out *x = ctx;
     for (size_t i = 0; i < x->n; i++) {
         double v[NLOOP];

@@ -224,8 +224,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_int(&j, (long)r->run.iterations);
     json_kv_num(&j, "objective_value", r->run.objective); /* "objective" names it above */
     json_kv_bool(&j, "elastic", r->elastic);
-    json_key(&j, "free");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "free");
     for (size_t i = 0; i < r->n; i++) {
         const kcs_spec_param *p = &spec->free[i];
         json_begin_object(&j);
@@ -240,8 +239,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "targets");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "targets");
     for (size_t k = 0; k < r->m; k++) {
         const kcs_spec_target *t = &spec->targets[k];
         const kcs_target_outcome *o = &r->target[k];
@@ -282,11 +280,9 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_end_array(&j);
     if (grid.n_grid) {
         /* Buildable values: the rounded design, in the free parameters' design-file units. */
-        json_key(&j, "rounded");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "rounded");
         json_kv_bool(&j, "met", grid.met);
-        json_key(&j, "x");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "x");
         for (size_t i = 0; i < r->n; i++)
             json_num(&j, grid.x[i] / spec->free[i].field.default_scale);
         json_end_array(&j);
@@ -301,23 +297,20 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_key(&j, "starts_solved");
     json_int(&j, (long)r->solved);
     json_kv_str(&j, "screening", r->starts < 2 ? "none" : r->screened_batch ? "batch" : "scalar");
-    json_key(&j, "local_optima");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "local_optima");
     for (size_t k = 0; k < r->n_optima; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "objective", r->optima[k].objective);
         json_key(&j, "times_found");
         json_int(&j, (long)r->optima[k].times_found);
-        json_key(&j, "x");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "x");
         for (size_t i = 0; i < r->n; i++)
             json_num(&j, r->optima[k].x[i] / spec->free[i].field.default_scale);
         json_end_array(&j);
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "history");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "history");
     for (size_t k = 0; k < r->run.history_len; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "objective", r->run.history[k].objective);

@@ -96,8 +96,7 @@ static void write_json(FILE *f, const void *arg)
     json_kv_num(&j, "base_a", shown(ta, r->base_a));
     json_kv_num(&j, "base_b", shown(tb, r->base_b));
     json_kv_bool(&j, "partial", r->interrupted);
-    json_key(&j, "points");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "points");
     for (size_t k = 0; k < r->n; k++) {
         const kcs_front_point *pt = &r->point[k];
         json_begin_object(&j);
@@ -107,8 +106,7 @@ static void write_json(FILE *f, const void *arg)
         json_kv_num(&j, "b", shown(tb, pt->b));
         json_key(&j, "iterations");
         json_int(&j, (long)pt->iterations);
-        json_key(&j, "parameters");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "parameters");
         for (size_t i = 0; i < s->n_free; i++) {
             json_begin_object(&j);
             json_kv_str(&j, "path", s->free[i].path);

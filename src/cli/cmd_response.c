@@ -76,8 +76,7 @@ static void write_json(FILE *f, const void *ctx)
     json_open(&j, f);
     json_kv_str(&j, "design", kcs_design_name(x->d));
     json_kv_num(&j, "speed_mps", x->speed);
-    json_key(&j, "frequency_response");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "frequency_response");
     for (size_t k = 0; k < x->nf; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "frequency_hz", x->fr[k].frequency_hz);
@@ -89,8 +88,7 @@ static void write_json(FILE *f, const void *ctx)
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "step");
-    json_begin_object(&j);
+    json_kv_begin_object(&j, "step");
     json_kv_str(&j, "definition", "idealised step at t = 0; response time to 90 % of steady state");
     json_kv_num(&j, "steer_deg", x->st.steer_rad * RAD2DEG);
     json_kv_num(&j, "steady_yaw_rate_deg_per_s", x->st.steady_yaw_rate_radps * RAD2DEG);
@@ -100,8 +98,7 @@ static void write_json(FILE *f, const void *ctx)
     json_kv_num(&j, "yaw_rate_overshoot_percent", 100.0 * x->st.yaw_rate_overshoot);
     val_json(&j, "lateral_acceleration_response_time_s",
              reached(x->st.lateral_acceleration_response_time_s, x->duration));
-    json_key(&j, "time_history");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "time_history");
     for (size_t k = 0; k < x->st.n; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "t_s", x->t[k]);

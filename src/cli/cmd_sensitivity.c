@@ -190,8 +190,7 @@ static void write_json(FILE *f, const void *arg)
         json_null(&j);
     else
         json_num(&j, c->swing_fraction);
-    json_key(&j, "parameters");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "parameters");
     for (size_t i = 0; i < r->n_params; i++) {
         const kcs_sensitivity_param *p = &r->params[i];
         json_begin_object(&j);
@@ -209,8 +208,7 @@ static void write_json(FILE *f, const void *arg)
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "metrics");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "metrics");
     for (size_t m = 0; m < r->n_metrics; m++) {
         const kcs_metric *mt = r->metrics[m];
         json_begin_object(&j);
@@ -219,8 +217,7 @@ static void write_json(FILE *f, const void *arg)
         const char *why = none_reason(r, mt, r->base[m], c->v);
         val_json(&j, "base", why ? cli_none("none", why) : cli_val(r->base[m]));
         kcs_sensitivity_order(c->order, r, m);
-        json_key(&j, "tornado");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "tornado");
         for (size_t k = 0; k < r->n_params; k++) {
             const kcs_sensitivity_param *p = &r->params[c->order[k]];
             const kcs_sensitivity_entry *e = kcs_sensitivity_at(r, c->order[k], m);

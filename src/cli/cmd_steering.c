@@ -210,8 +210,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
         json_columns(&j, c->valve, c->valve_n, sizeof c->valve[0], valve_cols, N_VALVE_COLS);
     else
         json_null(&j);
-    json_key(&j, "vs_ay");
-    json_begin_object(&j);
+    json_kv_begin_object(&j, "vs_ay");
     for (size_t k = 0; k < N_AY_COLS; k++) {
         json_key(&j, ay_cols[k].key);
         json_begin_array(&j);

@@ -331,8 +331,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
         json_kv_num(&j, "ax_g", ax / MPS2_PER_G);
         json_kv_str(&j, "drive", kcs_drive_layout_name(kcs_design_vehicle(d)->drive.layout));
     }
-    json_key(&j, "summary");
-    json_begin_object(&j);
+    json_kv_begin_object(&j, "summary");
     json_kv_str(&j, "stop", kcs_sweep_stop_name(s->stop));
     json_kv_str(&j, "message", s->message);
     json_kv_num(&j, "limit_ay_g", s->limit_ay_mps2 / MPS2_PER_G);
@@ -351,8 +350,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
     json_int(&j, (long)s->n_points);
     json_kv_num(&j, "max_residual", s->max_residual);
     json_end_object(&j);
-    json_key(&j, "points");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "points");
     for (size_t i = 0; i < s->n_points; i++) {
         const kcs_sweep_point *p = &pts[i];
         json_begin_object(&j);
@@ -360,8 +358,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
             json_kv_num(&j, columns[c].name, col_value(p, &columns[c]));
         if (isnan(p->k_secant_rad_per_mps2))
             json_kv_str(&j, "K_secant_none", NO_SECANT);
-        json_key(&j, "budget");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "budget");
         for (int a = 0; a < 2; a++) {
             json_key(&j, a ? "rear" : "front");
             json_begin_object(&j);

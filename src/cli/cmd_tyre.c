@@ -135,8 +135,7 @@ static void write_json(FILE *f, const void *vctx)
     json_kv_num(&j, "nominal_load_N", kcs_tyre_mf_nominal_load(o->t));
     json_kv_num(&j, "unloaded_radius_m", kcs_tyre_mf_unloaded_radius(o->t));
     json_kv_num(&j, "pressure_Pa", kcs_tyre_mf_pressure(o->t));
-    json_key(&j, "loads");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "loads");
     for (size_t i = 0; i < o->nload; i++) {
         char_row r;
         char_at(&r, o->t, o->load[i]);
@@ -156,8 +155,7 @@ static void write_json(FILE *f, const void *vctx)
     }
     json_end_array(&j);
     if (o->grid) {
-        json_key(&j, "grid");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "grid");
         grid_walk(o, grid_json, &j);
         json_end_array(&j);
     }

@@ -105,8 +105,7 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
         json_int(&j, (long)c->plan.levels);
     }
     json_kv_num(&j, "probability_all", done ? (double)s->met_all / (double)done : (double)NAN);
-    json_key(&j, "targets");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "targets");
     for (size_t t = 0; t < c->m; t++) {
         const kcs_explore_stat *st = s->stat[t];
         const kcs_explore_summary *sm = kcs_explore_stat_summary(st);
@@ -129,22 +128,19 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
         for (size_t p = 0; p < 5; p++)
             json_kv_num(&j, pct_names[p], kcs_explore_stat_quantile(st, pcts[p]));
         json_kv_num(&j, "percentile_resolution", (sm->hi - sm->lo) / (double)(sm->bins * KCS_EXPLORE_FINE));
-        json_key(&j, "histogram");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "histogram");
         json_kv_num(&j, "lo", sm->lo);
         json_kv_num(&j, "hi", sm->hi);
         json_key(&j, "below");
         json_int(&j, (long)sm->below);
         json_key(&j, "above");
         json_int(&j, (long)sm->above);
-        json_key(&j, "counts");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "counts");
         for (unsigned b = 0; b < sm->bins; b++)
             json_int(&j, (long)kcs_explore_stat_bin(st, b));
         json_end_array(&j);
         json_end_object(&j);
-        json_key(&j, "worst");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "worst");
         if (done) {
             double x[KCS_SPEC_MAX_FREE];
             kcs_explore_samples(&c->plan, s->worst_index[t], 1, x, NULL);
@@ -152,8 +148,7 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
             json_int(&j, (long)s->worst_index[t]);
             json_kv_num(&j, "value", s->worst_value[t]);
             json_kv_num(&j, "margin", s->worst_margin[t]);
-            json_key(&j, "params");
-            json_begin_object(&j);
+            json_kv_begin_object(&j, "params");
             for (size_t i = 0; i < c->n; i++)
                 json_kv_num(&j, c->names[0][i], x[i] / c->spec->free[i].field.default_scale);
             json_end_object(&j);

@@ -25,8 +25,7 @@ static void window_text(char *buf, size_t size, const kcs_kc_source *s)
 
 void cli_kc_sources_json(json *j, const kcs_design *d)
 {
-    json_key(j, "kc_sources");
-    json_begin_array(j);
+    json_kv_begin_array(j, "kc_sources");
     for (size_t i = 0; i < kcs_design_kc_source_count(d); i++) {
         const kcs_kc_source *s = kcs_design_kc_source(d, i);
         const char *u;

@@ -193,8 +193,7 @@ void cli_quantities_csv(FILE *f, const cli_quantity *q, size_t n)
 
 static void diag_array(json *j, const char *key, const char *file, const kcs_diag_list *diags)
 {
-    json_key(j, key);
-    json_begin_array(j);
+    json_kv_begin_array(j, key);
     for (size_t i = 0; diags && i < diags->count; i++) {
         const kcs_error *e = &diags->items[i];
         json_begin_object(j);
