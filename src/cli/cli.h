@@ -112,7 +112,7 @@ typedef enum cli_kind {
  * "--NAME VALUE: must be between MIN and MAX RANGE_UNIT (WHY)" with the bounds over .per_unit.
  */
 typedef struct cli_opt {
-    const char *name;        ///< the long name, without "--"; NULL ends the table
+    const char *name;        ///< the long name, without "--" (none for CLI_ARGS); {0} ends the table
     cli_kind kind;
     void *dest;              ///< where the value goes (the kind says the type)
     const char *unit;        ///< default unit of a quantity or list

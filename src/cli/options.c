@@ -164,7 +164,7 @@ static int check_values(const char *cmd, const cli_opt *o, const char *opt, cons
 static int read_value(const char *cmd, const cli_opt *o, const char *val)
 {
     char opt[64];
-    snprintf(opt, sizeof opt, "--%s", o->name);
+    snprintf(opt, sizeof opt, "--%s", o->name ? o->name : "");
     double *x = o->dest;
     switch (o->kind) {
     case CLI_FLAG: *(int *)o->dest = 1; return 0;
@@ -273,6 +273,11 @@ int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const
     int own_format = 0;
     const cli_opt *args = NULL;
     for (int k = 0; opts[k].name || opts[k].kind; k++) {
+        if (n + 3 > CLI_MAX_OPTIONS) { /* a table that cannot be read: a defect of the command */
+            fprintf(stderr, "kcsteer %s: internal error: more than %d options\n", cmd,
+                    CLI_MAX_OPTIONS - 3);
+            return EXIT_INTERNAL;
+        }
         if (opts[k].kind == CLI_ARGS) {
             args = &opts[k];
             continue;
