@@ -203,27 +203,34 @@ kcs_design *cli_load_design(const char *path)
     return d;
 }
 
+int cli_load_spec(kcs_spec **spec, const char *path)
+{
+    kcs_diag_list diags;
+    kcs_diag_init(&diags);
+    *spec = NULL;
+    int rc = kcs_spec_load_file(spec, path, &diags);
+    for (size_t i = 0; i < diags.count; i++)
+        cli_print_error(&diags.items[i]);
+    kcs_diag_dispose(&diags);
+    return rc;
+}
+
+int cli_check_spec_base(const kcs_spec *spec)
+{
+    cli_print_warnings(spec->base, 0);
+    return cli_check_analysable(spec->base);
+}
+
+int cli_out_of_memory(const char *cmd, kcs_design *d)
+{
+    fprintf(stderr, "kcsteer %s: out of memory\n", cmd);
+    kcs_design_free(d);
+    return EXIT_INTERNAL;
+}
+
 int opt_is_help(const char *arg)
 {
     return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
-}
-
-int common_finish(const common_opts *c, const char *cmd)
-{
-    if (!c->file) {
-        cli_usage_error(cmd, "missing design file");
-        return -1;
-    }
-    return 0;
-}
-
-int cli_finish_load(kcs_design **d, const common_opts *c, const char *cmd)
-{
-    *d = NULL;
-    if (common_finish(c, cmd))
-        return EXIT_USAGE;
-    *d = cli_load_design(c->file);
-    return *d ? 0 : EXIT_INPUT;
 }
 
 int cli_load_bicycle(kcs_design **d, kcs_bicycle *bike, kcs_budget *budget, const char *file)

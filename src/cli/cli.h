@@ -72,78 +72,96 @@ int cli_is_spec_file(const char *path);
 size_t cli_print_warnings(const kcs_design *d, int as_errors);
 /** Load a design, printing every diagnostic and warning to stderr; NULL on failure. */
 kcs_design *cli_load_design(const char *path);
+/** Load the spec @p path into *@p spec (NULL on failure), printing its diagnostics to
+ *  stderr; returns the library's status (cli_exit_for() maps it). */
+int cli_load_spec(kcs_spec **spec, const char *path);
+/** Print the warnings of @p spec's base design, then cli_check_analysable() it: 0, or the
+ *  exit status (printed). */
+int cli_check_spec_base(const kcs_spec *spec);
 /** The findings of a check as JSON on @p f: {"file", "valid", "diagnostics": [...],
  *  "warnings": [...]} (@p warnings may be NULL: an empty list). */
 void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_list *diags,
                          const kcs_diag_list *warnings);
+/** Print "kcsteer CMD: out of memory", free @p d (may be NULL) and return EXIT_INTERNAL. */
+int cli_out_of_memory(const char *cmd, kcs_design *d);
 /** Print one kcs_error to stderr in GNU format (KCS_EINTR: cli_interrupted()). */
 void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */
 int cli_exit_for(int status);
 
-/* options.c: a command's options from its getopt_long table, with kcsteer's messages. */
-#include <getopt.h>
-/** Option ids (struct option.val) shared by the commands; a command's own start at
- *  CLI_OPT_OWN. -o and -h are 'o' and 'h'. */
-enum {
-    CLI_ARG = 1, ///< cli_next(): a positional argument
-    CLI_OPT_FORMAT = 256,
-    CLI_OPT_SPEED,
-    CLI_OPT_AY,
-    CLI_OPT_OWN = 300,
-};
-/** The table entries of --format, -o/--output and -h/--help (cli_common() handles them). */
-#define CLI_COMMON_OPTIONS                                                                   \
-    {"format", required_argument, NULL, CLI_OPT_FORMAT},                                   \
-    {"output", required_argument, NULL, 'o'},                                              \
-    {"help", no_argument, NULL, 'h'}
-/** The table entries of --speed and --ay (read by cli_next() after cli_args_ay_speed()). */
-#define CLI_AY_SPEED_OPTIONS                                                                 \
-    {"speed", required_argument, NULL, CLI_OPT_SPEED},                                     \
-    {"ay", required_argument, NULL, CLI_OPT_AY}
-#define CLI_MAX_OPTIONS 64
-typedef struct cli_args {
-    const char *cmd;
-    int argc;
-    char **argv;
-    const struct option *opts; ///< the command's table, ending with {0}
-    const char *help;
-    const char *token;         ///< the argv element last returned (for messages)
-    unsigned char seen[CLI_MAX_OPTIONS];
-    double *ay_mps2, *speed_mps; ///< where cli_next() puts --ay and --speed, when set
-    common_opts *common;         ///< what cli_next() hands to cli_common(), when set
-    int status;                  ///< after cli_next() returned -1: the exit status; else -1
-} cli_args;
-/** Start reading @p argv (argv[0] is the command) against @p opts. */
-void cli_args_init(cli_args *a, const char *cmd, int argc, char **argv,
-                   const struct option *opts, const char *help);
+/* options.c: a command's options declared as a table, read by cli_parse() with getopt_long
+ * by kcsteer's rules (whole names only, repeats refused: see options.c). */
+/** The most entries a command's table may have, --format, --output and --help included. */
+#define CLI_MAX_OPTIONS 63
+/** What an option's value is and how it is read into cli_opt.dest. */
+typedef enum cli_kind {
+    CLI_FLAG = 1,  ///< int: set to 1; the option takes no value
+    CLI_STRING,    ///< const char *: the value as given
+    CLI_STRINGS,   ///< const char *[cap], count: the values (repeatable; .why is said past cap)
+    CLI_QUANTITY,  ///< double, SI, from .unit by default; .positive, then the range if .per_unit
+    CLI_WHOLE,     ///< double: "--NAME is a whole number from MIN to MAX"
+    CLI_LIST,      ///< double[cap], count: a comma-separated list, each in the range if .per_unit
+    CLI_NAME,      ///< int: the index of the value in .names (NULL-ended); else .why is said
+    CLI_CALL,      ///< .call reads it
+    CLI_ARGS,      ///< the positional arguments: .call each, or collected as CLI_STRINGS when
+                   ///< .count; else refused, as unknown options are, by the template .why
+} cli_kind;
 /**
- * The next option or argument, in command-line order: its id (the table's val) with *val
- * its value (NULL for a flag), CLI_ARG with *val the argument, 0 at the end, '?' for an
- * unknown option (a->token; nothing printed), -1 for a usage error already printed (a
- * missing value, a repeated option; a->status is then the exit status). Long options match
- * by their whole name only.
+ * One option of a command. A message "template" (.why of CLI_STRINGS, CLI_NAME, CLI_ARGS) has
+ * one "%s", replaced by the value (CLI_STRINGS: the cap); a range is shown as
+ * "--NAME VALUE: must be between MIN and MAX RANGE_UNIT (WHY)" with the bounds over .per_unit.
  */
-int cli_next(cli_args *a, const char **val);
+typedef struct cli_opt {
+    const char *name;        ///< the long name, without "--" (none for CLI_ARGS); {0} ends the table
+    cli_kind kind;
+    void *dest;              ///< where the value goes (the kind says the type)
+    const char *unit;        ///< default unit of a quantity or list
+    double min, max;         ///< the range (SI), checked when per_unit != 0; CLI_WHOLE's bounds
+    double per_unit;         ///< the range shown in units of per_unit (1.0: SI)
+    const char *range_unit;  ///< the unit the range is shown in
+    const char *why;         ///< the range's reason, or a message template (see above)
+    int positive;            ///< a quantity must be > 0 ("--NAME must be > 0"), before the range
+    int many;                ///< may be given more than once (CLI_STRINGS always may)
+    int *given;              ///< set to 1 when the option is given
+    const char **arg;        ///< the value's text, when wanted for later messages
+    size_t cap, *count;      ///< CLI_STRINGS, CLI_LIST: room in dest, and how many are there
+    const char *const *names; ///< CLI_NAME: the accepted values
+    /** CLI_CALL, CLI_ARGS: read @p val for command @p cmd; 0, or -1 after a usage error. */
+    int (*call)(const char *cmd, const struct cli_opt *o, const char *val);
+} cli_opt;
+/** --speed V in m/s by default, 1 to 100 m/s (the vehicle models' range), into double *dst. */
+#define CLI_OPT_SPEED(dst)                                                                   \
+    {.name = "speed", .kind = CLI_QUANTITY, .dest = (dst), .unit = "m/s",                   \
+     .min = CLI_SPEED_MIN_MPS, .max = CLI_SPEED_MAX_MPS, .per_unit = 1.0, .range_unit = "m/s", \
+     .why = CLI_SPEED_WHY}
+/** --ay G in g by default, >= 0 (the budget is symmetric), into double *dst. */
+#define CLI_OPT_AY(dst) {.name = "ay", .kind = CLI_CALL, .dest = (dst), .call = cli_read_ay}
+/** --ax G in g by default, -1.5 g to 1.5 g, into double *dst (m/s^2). */
+#define CLI_OPT_AX(dst)                                                                      \
+    {.name = "ax", .kind = CLI_QUANTITY, .dest = (dst), .unit = "g", .min = -1.5 * MPS2_PER_G, \
+     .max = 1.5 * MPS2_PER_G, .per_unit = MPS2_PER_G, .range_unit = "g",                  \
+     .why = "the range of road-vehicle traction and braking"}
+/** CLI_OPT_AY's reader. */
+int cli_read_ay(const char *cmd, const cli_opt *o, const char *val);
+/** cli_usage_error() of the template @p tmpl with its "%s" replaced by @p val. */
+void cli_usage_template(const char *cmd, const char *tmpl, const char *val);
 /**
- * The common ids: --format, -o, --help (printed), the one positional design file, '?'
- * ("unknown option"), -1. Returns -1 when handled, else the exit status to return now.
+ * Read the options of command @p cmd from @p argv (argv[0] is the command) by the table
+ * @p opts (ending with {0}), in command-line order and by the rules at the top of options.c.
+ * --help prints @p help. With @p c, also --format (text, json or csv; a "format" entry of
+ * @p opts replaces it), -o/--output and, without a CLI_ARGS entry, the one design file.
+ * Returns -1 to go on, or the exit status to return now (0 after --help; a usage error
+ * printed).
  */
-int cli_common(cli_args *a, int id, const char *val, common_opts *c);
-/**
- * Let cli_next() read --ay G (g by default, >= 0) and --speed V (m/s by default, 1 to 100)
- * itself, in SI into @p ay_mps2 and @p speed_mps: it then returns neither id, and -1 on a
- * bad value (printed).
- */
-void cli_args_ay_speed(cli_args *a, double *ay_mps2, double *speed_mps);
-/**
- * Let cli_next() hand the common ids (--format, -o, --help, the one positional file, an
- * unknown option) to cli_common() with @p c itself: it then returns only the command's own
- * ids, and -1 when the command is to exit with a->status (0 after --help). A command's loop
- * reads `for (...; (id = cli_next(&a, &val)) > 0;)`, then `if (a.status >= 0) return
- * a.status;`.
- */
-void cli_args_common(cli_args *a, common_opts *c);
+int cli_parse(const char *cmd, int argc, char **argv, const cli_opt *opts, const char *help,
+              common_opts *c);
+/** cli_parse(), then "missing design file" (EXIT_USAGE) when @p c has no file. */
+int cli_parse_design(const char *cmd, int argc, char **argv, const cli_opt *opts,
+                     const char *help, common_opts *c);
+/** cli_parse_design(), then load the design into *@p d (cli_load_design(); EXIT_INPUT when
+ *  it fails). Returns -1 with *@p d set, or the exit status to return now (*@p d NULL). */
+int cli_parse_load(kcs_design **d, const char *cmd, int argc, char **argv, const cli_opt *opts,
+                   const char *help, common_opts *c);
 
 /* output.c: output to stdout or atomically to a file (temporary file, then rename), by the
  * policy of kcsteer/fileio.h. */
@@ -204,6 +222,41 @@ static inline void json_kv_str(json *j, const char *key, const char *s)
     kcs_json_kv_str(j, key, s);
 }
 static inline void json_finish(json *j) { kcs_json_finish(j); }
+/** Start writing JSON to @p f with its top-level object. */
+static inline void json_open(json *j, FILE *f)
+{
+    json_init(j, f);
+    json_begin_object(j);
+}
+/** "key": [ and "key": {, to be ended by json_end_array() and json_end_object(). */
+static inline void json_kv_begin_array(json *j, const char *key)
+{
+    json_key(j, key);
+    json_begin_array(j);
+}
+static inline void json_kv_begin_object(json *j, const char *key)
+{
+    json_key(j, key);
+    json_begin_object(j);
+}
+/** "key": true or false. */
+static inline void json_kv_bool(json *j, const char *key, int v)
+{
+    json_key(j, key);
+    json_bool(j, v);
+}
+/** End the containers still open, as @p closers spells them ("]}": the array, then the
+ *  object around it), then json_finish(). */
+static inline void json_close(json *j, const char *closers)
+{
+    for (; *closers; closers++) {
+        if (*closers == ']')
+            json_end_array(j);
+        else
+            json_end_object(j);
+    }
+    json_finish(j);
+}
 /** "key": the string @p s, or null when @p s is NULL. */
 static inline void json_kv_str_or_null(json *j, const char *key, const char *s)
 {
@@ -266,9 +319,7 @@ int cmd_explore(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_gg(int argc, char **argv);
 
-/* Longitudinal acceleration (cmd_gg.c, docs/traction.md). */
-/** Parse --ax VAL (g by default, -1.5 g to 1.5 g) into *ax (m/s^2); -1 on a usage error. */
-int cli_parse_ax(double *ax_mps2, const char *cmd, const char *val);
+/* Longitudinal acceleration (cmd_gg.c, docs/traction.md; --ax is CLI_OPT_AX). */
 /** The traction rows of @p b (ax != 0) as text rows of the budget table. */
 void cli_traction_rows_text(FILE *f, const kcs_vehicle *v, const kcs_budget *b);
 /** The traction rows and the drive state as JSON members of the budget object. */
@@ -287,13 +338,6 @@ kcs_messenger cli_messenger(void);
 
 /** 1 if @p arg is --help or -h. */
 int opt_is_help(const char *arg);
-/** Check that the design file was given. */
-int common_finish(const common_opts *c, const char *cmd);
-/**
- * common_finish(), then load the design file, printing any problem. Returns 0 with *@p d
- * set, or the exit status to return (EXIT_USAGE, EXIT_INPUT).
- */
-int cli_finish_load(kcs_design **d, const common_opts *c, const char *cmd);
 /**
  * Load @p file and build its 2-DOF model (effective stiffnesses of the 0 g budget),
  * printing any problem. Returns 0, or the exit status to return (the design is freed).

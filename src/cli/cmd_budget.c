@@ -138,11 +138,9 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
                 b->rear_axle.effective_stiffness_n_per_rad);
     json_kv_num(&j, "roll_gradient_deg_per_g", DEG_PER_G(b->roll_gradient_rad_per_mps2));
     json_kv_num(&j, "steering_stiffness_Nm_per_rad", b->steering_stiffness_nm_per_rad);
-    json_key(&j, "steering_compliance_in_kc");
-    json_bool(&j, b->steering_compliance_skipped);
+    json_kv_bool(&j, "steering_compliance_in_kc", b->steering_compliance_skipped);
     json_kv_num(&j, "speed_mps", b->speed_mps);
-    json_key(&j, "terms");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "terms");
     for (int r = 0; r < KCS_ROW_COUNT; r++) {
         json_begin_object(&j);
         json_kv_str(&j, "name", kcs_budget_row_name((kcs_budget_row)r));
@@ -154,8 +152,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     if (b->longitudinal_accel_mps2 != 0.0)
         cli_traction_rows_json(&j, kcs_design_vehicle(d), b);
     if (b->torque_steer_given) {
-        json_key(&j, "torque_steer");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "torque_steer");
         json_kv_num(&j, "front_deg_per_g", DEG_PER_G(b->traction_front[KCS_TROW_TORQUE_STEER]));
         json_kv_num(&j, "pull_road_wheel_angle_deg", b->torque_steer_pull_rad * RAD2DEG);
         val_json(&j, "pull_steering_wheel_torque_Nm",
@@ -164,8 +161,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
                      : cli_none("not known", "needs steering.ratio and a trail"));
         json_end_object(&j);
     }
-    json_key(&j, "reconciliation");
-    json_begin_object(&j);
+    json_kv_begin_object(&j, "reconciliation");
     json_kv_num(&j, "radius_m", rc->radius_m);
     json_kv_num(&j, "K_numeric_deg_per_g", DEG_PER_G(rc->k_numeric_rad_per_mps2));
     json_kv_num(&j, "Df_numeric_deg_per_g", DEG_PER_G(rc->df_numeric_rad_per_mps2));
@@ -173,8 +169,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_kv_num(&j, "residual", rc->residual);
     json_end_object(&j);
     cli_kc_sources_json(&j, d);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_budget *b, const kcs_reconcile *rc)
@@ -246,45 +241,17 @@ int cmd_budget(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     double ay = 0.0, ax = 0.0, speed = KCS_REFERENCE_SPEED_MPS;
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        CLI_AY_SPEED_OPTIONS,
-        {"ax", required_argument, NULL, CLI_OPT_OWN},
+    const cli_opt opts[] = {
+        /* 0 allowed here: the assist's speed, parking */
+        {.name = "speed", .kind = CLI_QUANTITY, .dest = &speed, .unit = "m/s", .max = CLI_SPEED_MAX_MPS,
+         .per_unit = 1.0, .range_unit = "m/s", .why = CLI_ASSIST_SPEED_WHY},
+        CLI_OPT_AY(&ay),
+        CLI_OPT_AX(&ax),
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "budget", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        if (id == CLI_OPT_SPEED) {
-            /* 0 allowed here: the assist's speed, parking */
-            if (cli_parse_quantity(&speed, "--speed", val, "m/s") ||
-                cli_check_range("budget", "--speed", val, speed, 0.0, CLI_SPEED_MAX_MPS, 1.0,
-                                "m/s", CLI_ASSIST_SPEED_WHY))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == CLI_OPT_OWN) {
-            if (cli_parse_ax(&ax, "budget", val))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == CLI_OPT_AY) {
-            if (cli_parse_quantity(&ay, "--ay", val, "g"))
-                return EXIT_USAGE;
-            if (ay < 0.0) {
-                cli_usage_error("budget", "--ay must be >= 0 (the budget is symmetric)");
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
-    }
     kcs_design *d;
-    int status = cli_finish_load(&d, &c, "budget");
-    if (status)
+    int status = cli_parse_load(&d, "budget", argc, argv, opts, help, &c);
+    if (status >= 0)
         return status;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     kcs_budget b;

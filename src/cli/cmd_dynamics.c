@@ -122,21 +122,18 @@ static const kcs_modes *row_columns(cli_value x[NCOLS], const dyn_out *o, size_t
 static void write_json(FILE *f, const dyn_out *o)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "design", kcs_design_name(o->d));
     json_kv_num(&j, "K_deg_per_g", DEG_PER_G(o->b->k_rad_per_mps2));
     json_kv_num(&j, "characteristic_speed_mps", o->b->characteristic_speed_mps);
     json_kv_num(&j, "critical_speed_mps", o->b->critical_speed_mps);
-    json_key(&j, "speeds");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "speeds");
     for (size_t k = 0; k < o->n; k++) {
         cli_value x[NCOLS];
         const kcs_modes *md = row_columns(x, o, k);
         json_begin_object(&j);
         json_kv_num(&j, "speed_mps", o->speeds[k]);
-        json_key(&j, "eigenvalues");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "eigenvalues");
         for (int q = 0; q < 2; q++) {
             json_begin_object(&j);
             json_kv_num(&j, "re", md->eig_re[q]);
@@ -144,16 +141,13 @@ static void write_json(FILE *f, const dyn_out *o)
             json_end_object(&j);
         }
         json_end_array(&j);
-        json_key(&j, "stable");
-        json_bool(&j, md->stable);
+        json_kv_bool(&j, "stable", md->stable);
         for (int q = 0; q < NCOLS; q++)
             val_json(&j, col_json[q], x[q]);
         json_kv_num(&j, "eigenvalue_check_rel", o->rows[k].check);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_csv(FILE *f, const dyn_out *o)
@@ -230,27 +224,14 @@ int cmd_dynamics(int argc, char **argv)
     common_opts c = {FMT_TEXT, NULL, NULL};
     static double speeds[MAX_SPEEDS];
     size_t n = 0;
-    enum { O_SPEEDS = CLI_OPT_OWN };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"speeds", required_argument, NULL, O_SPEEDS},
+    const cli_opt opts[] = {
+        {.name = "speeds", .kind = CLI_LIST, .dest = speeds, .unit = "m/s", .cap = MAX_SPEEDS,
+         .count = &n},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "dynamics", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_SPEEDS) {
-            if (cli_parse_list(speeds, MAX_SPEEDS, &n, "--speeds", val, "m/s"))
-                return EXIT_USAGE;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
-    if (common_finish(&c, "dynamics"))
-        return EXIT_USAGE;
+    int parsed = cli_parse_design("dynamics", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (n == 0) {
         cli_usage_error("dynamics", "missing --speeds");
         return EXIT_USAGE;

@@ -28,14 +28,6 @@ static const char help[] =
     "  --format F      text (default), json or csv\n"
     "  -o FILE         write to FILE (atomically) instead of standard output\n";
 
-int cli_parse_ax(double *ax, const char *cmd, const char *val)
-{
-    if (cli_parse_quantity(ax, "--ax", val, "g"))
-        return -1;
-    return cli_check_range(cmd, "--ax", val, *ax, -1.5 * MPS2_PER_G, 1.5 * MPS2_PER_G, MPS2_PER_G,
-                           "g", "the range of road-vehicle traction and braking");
-}
-
 void cli_traction_rows_text(FILE *f, const kcs_vehicle *v, const kcs_budget *b)
 {
     const int n = kcs_traction_row_count(v, b->longitudinal_accel_mps2);
@@ -50,8 +42,7 @@ void cli_traction_rows_json(json *j, const kcs_vehicle *v, const kcs_budget *b)
 {
     json_kv_num(j, "longitudinal_accel_g", b->longitudinal_accel_mps2 / MPS2_PER_G);
     json_kv_str(j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
-    json_key(j, "traction_terms");
-    json_begin_array(j);
+    json_kv_begin_array(j, "traction_terms");
     const int n = kcs_traction_row_count(v, b->longitudinal_accel_mps2);
     for (int r = 0; r < n; r++) {
         json_begin_object(j);
@@ -112,8 +103,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
     json j;
     json_begin_design(&j, f, d);
     json_kv_str(&j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
-    json_key(&j, "points");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "points");
     for (size_t k = 0; k < n; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "direction_deg", p[k].direction_rad * RAD2DEG);
@@ -126,16 +116,14 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
     }
     json_end_array(&j);
     if (lim->asked) {
-        json_key(&j, "limit");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "limit");
         json_kv_num(&j, "ax_g", lim->ax / MPS2_PER_G);
         json_kv_num(&j, "ay_g", lim->ay / MPS2_PER_G);
         json_kv_str(&j, "limiting_axle", lim->axle ? "rear" : "front");
         json_kv_str(&j, "limit_behaviour", lim->axle ? "spin" : "plough");
         json_end_object(&j);
     }
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const kcs_gg_point *p, size_t n)
@@ -171,53 +159,38 @@ static void write_out(FILE *f, const void *ctx)
         write_text(f, x->d, x->p, x->n, x->lim);
 }
 
+static int read_directions(const char *cmd, const cli_opt *o, const char *val)
+{
+    char *end;
+    double *dirs = o->dest;
+    *dirs = strtod(val, &end);
+    if (*end || *dirs != floor(*dirs) || !(*dirs >= 4.0 && *dirs <= 3600.0)) {
+        cli_usage_error(cmd, "--directions %s: must be a whole number from 4 to 3600", val);
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_gg(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     double dirs = 72.0;
     gg_limit lim = {0, 0.0, 0.0, -1};
-    enum { O_AX = CLI_OPT_OWN, O_DIRECTIONS };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"ax", required_argument, NULL, O_AX},
-        {"directions", required_argument, NULL, O_DIRECTIONS},
+    cli_opt opts[] = {
+        CLI_OPT_AX(&lim.ax),
+        {.name = "directions", .kind = CLI_CALL, .dest = &dirs, .call = read_directions},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "gg", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        if (id == O_AX) {
-            if (cli_parse_ax(&lim.ax, "gg", val))
-                return EXIT_USAGE;
-            lim.asked = 1;
-            continue;
-        }
-        if (id == O_DIRECTIONS) {
-            char *end;
-            dirs = strtod(val, &end);
-            if (*end || dirs != floor(dirs) || !(dirs >= 4.0 && dirs <= 3600.0)) {
-                cli_usage_error("gg", "--directions %s: must be a whole number from 4 to 3600", val);
-                return EXIT_USAGE;
-            }
-            continue;
-        }
-        int r = cli_common(&a, id, val, &c);
-        if (r >= 0)
-            return r;
-    }
+    opts[0].given = &lim.asked;
     kcs_design *d;
-    int status = cli_finish_load(&d, &c, "gg");
-    if (status)
+    int status = cli_parse_load(&d, "gg", argc, argv, opts, help, &c);
+    if (status >= 0)
         return status;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     const size_t n = (size_t)dirs;
     kcs_gg_point *p = malloc(n * sizeof *p);
-    if (!p) {
-        fprintf(stderr, "kcsteer gg: out of memory\n");
-        kcs_design_free(d);
-        return EXIT_INTERNAL;
-    }
+    if (!p)
+        return cli_out_of_memory("gg", d);
     kcs_error e;
     status = kcs_gg_compute(p, n, v, &e);
     if (status == KCS_OK && lim.asked)

@@ -155,11 +155,9 @@ static void write_json(FILE *f, const void *p)
 {
     const kc_ctx *c = p;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "file", c->file);
-    json_key(&j, "gradients");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "gradients");
     for (size_t i = 0; i < c->n; i++) {
         const kc_row *r = &c->rows[i];
         const char *u, *ru = "";
@@ -186,9 +184,7 @@ static void write_json(FILE *f, const void *p)
         json_kv_str(&j, "residual_unit", ru);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_csv(FILE *f, const void *p)
@@ -256,25 +252,10 @@ int cmd_kc(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
     int snippet = 0;
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"design-snippet", no_argument, NULL, CLI_OPT_OWN},
-        {0},
-    };
-    cli_args a;
-    cli_args_init(&a, "kc", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == CLI_OPT_OWN) {
-            snippet = 1;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
-    if (common_finish(&c, "kc"))
-        return EXIT_USAGE;
+    const cli_opt opts[] = {{.name = "design-snippet", .kind = CLI_FLAG, .dest = &snippet}, {0}};
+    int parsed = cli_parse_design("kc", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (snippet && c.format != FMT_TEXT) {
         cli_usage_error("kc", "--design-snippet prints YAML: it takes no --format");
         return EXIT_USAGE;

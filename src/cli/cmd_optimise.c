@@ -211,24 +211,20 @@ static void write_text(FILE *f, const kcs_spec *spec, const kcs_target_result *r
 static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "spec", spec->path);
     json_kv_str(&j, "design", spec->design_path);
     json_kv_str(&j, "objective", kcs_spec_objective_name(spec->objective));
     json_kv_str(&j, "status", r->interrupted ? "interrupted" : r->status == KCS_OK ? "met"
                               : r->status == KCS_EINFEASIBLE ? "infeasible" : "failed");
-    json_key(&j, "partial");
-    json_bool(&j, r->interrupted);
+    json_kv_bool(&j, "partial", r->interrupted);
     json_kv_str(&j, "message", r->message);
     json_kv_str(&j, "ipopt_status", r->run.backend_status_name);
     json_key(&j, "iterations");
     json_int(&j, (long)r->run.iterations);
     json_kv_num(&j, "objective_value", r->run.objective); /* "objective" names it above */
-    json_key(&j, "elastic");
-    json_bool(&j, r->elastic);
-    json_key(&j, "free");
-    json_begin_array(&j);
+    json_kv_bool(&j, "elastic", r->elastic);
+    json_kv_begin_array(&j, "free");
     for (size_t i = 0; i < r->n; i++) {
         const kcs_spec_param *p = &spec->free[i];
         json_begin_object(&j);
@@ -243,8 +239,7 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "targets");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "targets");
     for (size_t k = 0; k < r->m; k++) {
         const kcs_spec_target *t = &spec->targets[k];
         const kcs_target_outcome *o = &r->target[k];
@@ -278,20 +273,16 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
             json_kv_str_or_null(&j, "achieved_word", wg);
         }
         json_kv_num(&j, "multiplier", o->multiplier);
-        json_key(&j, "met");
-        json_bool(&j, o->met);
+        json_kv_bool(&j, "met", o->met);
         json_kv_str(&j, "limited_by", o->limited_by);
         json_end_object(&j);
     }
     json_end_array(&j);
     if (grid.n_grid) {
         /* Buildable values: the rounded design, in the free parameters' design-file units. */
-        json_key(&j, "rounded");
-        json_begin_object(&j);
-        json_key(&j, "met");
-        json_bool(&j, grid.met);
-        json_key(&j, "x");
-        json_begin_array(&j);
+        json_kv_begin_object(&j, "rounded");
+        json_kv_bool(&j, "met", grid.met);
+        json_kv_begin_array(&j, "x");
         for (size_t i = 0; i < r->n; i++)
             json_num(&j, grid.x[i] / spec->free[i].field.default_scale);
         json_end_array(&j);
@@ -306,32 +297,27 @@ static void write_json(FILE *f, const kcs_spec *spec, const kcs_target_result *r
     json_key(&j, "starts_solved");
     json_int(&j, (long)r->solved);
     json_kv_str(&j, "screening", r->starts < 2 ? "none" : r->screened_batch ? "batch" : "scalar");
-    json_key(&j, "local_optima");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "local_optima");
     for (size_t k = 0; k < r->n_optima; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "objective", r->optima[k].objective);
         json_key(&j, "times_found");
         json_int(&j, (long)r->optima[k].times_found);
-        json_key(&j, "x");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "x");
         for (size_t i = 0; i < r->n; i++)
             json_num(&j, r->optima[k].x[i] / spec->free[i].field.default_scale);
         json_end_array(&j);
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "history");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "history");
     for (size_t k = 0; k < r->run.history_len; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "objective", r->run.history[k].objective);
         json_kv_num(&j, "infeasibility", r->run.history[k].infeasibility);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 /* The header of a written design: what changed, and for a compromise the violations. */
@@ -560,16 +546,6 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
     return EXIT_OK;
 }
 
-/* A whole-number option from @p lo to @p hi; 1 (reported) when it is not one. */
-static int whole(double *out, const char *opt, const char *val, int lo, int hi)
-{
-    if (cli_parse_quantity(out, opt, val, NULL) || !(*out >= lo) || *out > hi || *out != floor(*out)) {
-        cli_usage_error("optimise", "%s is a whole number from %d to %d", opt, lo, hi);
-        return 1;
-    }
-    return 0;
-}
-
 /* The option combinations refused after parsing; 1 when one was (and said so). */
 static int usage_conflict(const common_opts *c, const char *front, double starts, double solve)
 {
@@ -589,55 +565,22 @@ int cmd_optimise(int argc, char **argv)
     int progress = isatty(2);
     double starts = 1.0, jobs = 1.0, points = 20.0, solve = 0.0;
     const char *front = NULL;
-    enum { O_PROGRESS = CLI_OPT_OWN, O_JOBS, O_STARTS, O_FRONT, O_POINTS, O_SOLVE };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"progress", no_argument, NULL, O_PROGRESS},
-        {"jobs", required_argument, NULL, O_JOBS},
-        {"starts", required_argument, NULL, O_STARTS},
-        {"front", required_argument, NULL, O_FRONT},
-        {"points", required_argument, NULL, O_POINTS},
-        {"solve", required_argument, NULL, O_SOLVE},
+    const cli_opt opts[] = {
+        {.name = "progress", .kind = CLI_FLAG, .dest = &progress},
+        {.name = "jobs", .kind = CLI_WHOLE, .dest = &jobs, .min = 1, .max = KCS_TARGET_JOBS_MAX},
+        {.name = "starts", .kind = CLI_WHOLE, .dest = &starts, .min = 1, .max = 10000},
+        {.name = "front", .kind = CLI_STRING, .dest = &front},
+        {.name = "points", .kind = CLI_WHOLE, .dest = &points, .min = 2, .max = KCS_FRONT_MAX_POINTS},
+        {.name = "solve", .kind = CLI_WHOLE, .dest = &solve, .min = 1, .max = 10000},
         {0},
     };
-    cli_args args;
-    cli_args_init(&args, "optimise", argc, argv, options, help);
-    cli_args_common(&args, &c);
-    const char *val;
-    for (int id; (id = cli_next(&args, &val)) > 0;) {
-        if (id == O_PROGRESS) {
-            progress = 1;
-            continue;
-        }
-        if (id == O_JOBS || id == O_POINTS || id == O_STARTS) {
-            if (whole(id == O_JOBS ? &jobs : id == O_POINTS ? &points : &starts,
-                      id == O_JOBS ? "--jobs" : id == O_POINTS ? "--points" : "--starts", val,
-                      id == O_POINTS ? 2 : 1, id == O_JOBS ? KCS_TARGET_JOBS_MAX
-                                              : id == O_POINTS ? KCS_FRONT_MAX_POINTS : 10000))
-                return EXIT_USAGE;
-            continue;
-        }
-        if (id == O_FRONT) {
-            front = val;
-            continue;
-        }
-        if (id == O_SOLVE) {
-            if (whole(&solve, "--solve", val, 1, 10000))
-                return EXIT_USAGE;
-            continue;
-        }
-    }
-    if (args.status >= 0)
-        return args.status;
+    int parsed = cli_parse("optimise", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (usage_conflict(&c, front, starts, solve))
         return EXIT_USAGE;
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
-    kcs_spec *spec = NULL;
-    int rc = kcs_spec_load_file(&spec, c.file, &diags);
-    for (size_t i = 0; i < diags.count; i++)
-        cli_print_error(&diags.items[i]);
-    kcs_diag_dispose(&diags);
+    kcs_spec *spec;
+    int rc = cli_load_spec(&spec, c.file);
     if (rc != KCS_OK)
         return cli_exit_for(rc);
     /* -o naming the spec, its base design, a dangling link or a directory: refused now,
@@ -647,8 +590,7 @@ int cmd_optimise(int argc, char **argv)
         kcs_spec_free(spec);
         return EXIT_IO;
     }
-    cli_print_warnings(spec->base, 0);
-    int bad = cli_check_analysable(spec->base);
+    int bad = cli_check_spec_base(spec);
     if (bad) {
         kcs_spec_free(spec);
         return bad;

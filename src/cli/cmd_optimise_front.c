@@ -83,8 +83,7 @@ static void write_json(FILE *f, const void *arg)
     const kcs_front_result *r = o->r;
     const kcs_spec_target *ta = &s->targets[r->target_a], *tb = &s->targets[r->target_b];
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "spec", s->path);
     json_kv_str(&j, "method", "epsilon-constraint");
     json_kv_str(&j, "metric_a", ta->name);
@@ -96,10 +95,8 @@ static void write_json(FILE *f, const void *arg)
     json_kv_num(&j, "b_to", shown(tb, r->b_hi));
     json_kv_num(&j, "base_a", shown(ta, r->base_a));
     json_kv_num(&j, "base_b", shown(tb, r->base_b));
-    json_key(&j, "partial");
-    json_bool(&j, r->interrupted);
-    json_key(&j, "points");
-    json_begin_array(&j);
+    json_kv_bool(&j, "partial", r->interrupted);
+    json_kv_begin_array(&j, "points");
     for (size_t k = 0; k < r->n; k++) {
         const kcs_front_point *pt = &r->point[k];
         json_begin_object(&j);
@@ -109,8 +106,7 @@ static void write_json(FILE *f, const void *arg)
         json_kv_num(&j, "b", shown(tb, pt->b));
         json_key(&j, "iterations");
         json_int(&j, (long)pt->iterations);
-        json_key(&j, "parameters");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "parameters");
         for (size_t i = 0; i < s->n_free; i++) {
             json_begin_object(&j);
             json_kv_str(&j, "path", s->free[i].path);
@@ -122,9 +118,7 @@ static void write_json(FILE *f, const void *arg)
         json_end_array(&j);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 static void write_text(FILE *f, const void *arg)

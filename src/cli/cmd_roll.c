@@ -20,8 +20,6 @@ static const char help[] =
     "corner springs.\n"
     "A negative roll-centre height (below ground) is valid.\n";
 
-static const struct option options[] = {CLI_COMMON_OPTIONS, {0}};
-
 /* Front (rear = 0) or rear share in % of the metric @p name; NaN when it does not exist. */
 static double rate_share(const char *name, const kcs_vehicle *v, int rear)
 {
@@ -35,19 +33,11 @@ static double rate_share(const char *name, const kcs_vehicle *v, int rear)
 int cmd_roll(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
-    cli_args a;
-    cli_args_init(&a, "roll", argc, argv, options, help);
-    cli_args_common(&a, &c);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-    }
-    if (a.status >= 0)
-        return a.status;
-    if (common_finish(&c, "roll"))
-        return EXIT_USAGE;
-    kcs_design *d = cli_load_design(c.file);
-    if (!d)
-        return EXIT_INPUT;
+    const cli_opt opts[] = {{0}};
+    kcs_design *d;
+    int parsed = cli_parse_load(&d, "roll", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     kcs_roll_props rp;
     kcs_error e;
@@ -97,11 +87,9 @@ int cmd_roll(int argc, char **argv)
         json_init(&j, o.f);
         json_begin_object(&j);
         json_kv_str(&j, "design", kcs_design_name(d));
-        json_key(&j, "roll_gradient_given");
-        json_bool(&j, rp.gradient_given);
+        json_kv_bool(&j, "roll_gradient_given", rp.gradient_given);
         cli_quantities_json(&j, rows, n);
-        json_end_object(&j);
-        json_finish(&j);
+        json_close(&j, "}");
     } else if (c.format == FMT_CSV) {
         fputs("quantity,value,unit\n", o.f);
         cli_quantities_csv(o.f, rows, n);

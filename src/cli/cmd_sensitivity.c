@@ -179,8 +179,7 @@ static void write_json(FILE *f, const void *arg)
     const ctx *c = arg;
     const kcs_sensitivity_result *r = c->r;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "design", c->name);
     json_kv_str(&j, "file", c->file);
     json_kv_str_or_null(&j, "spec", c->spec_path);
@@ -191,8 +190,7 @@ static void write_json(FILE *f, const void *arg)
         json_null(&j);
     else
         json_num(&j, c->swing_fraction);
-    json_key(&j, "parameters");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "parameters");
     for (size_t i = 0; i < r->n_params; i++) {
         const kcs_sensitivity_param *p = &r->params[i];
         json_begin_object(&j);
@@ -210,8 +208,7 @@ static void write_json(FILE *f, const void *arg)
         json_end_object(&j);
     }
     json_end_array(&j);
-    json_key(&j, "metrics");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "metrics");
     for (size_t m = 0; m < r->n_metrics; m++) {
         const kcs_metric *mt = r->metrics[m];
         json_begin_object(&j);
@@ -220,8 +217,7 @@ static void write_json(FILE *f, const void *arg)
         const char *why = none_reason(r, mt, r->base[m], c->v);
         val_json(&j, "base", why ? cli_none("none", why) : cli_val(r->base[m]));
         kcs_sensitivity_order(c->order, r, m);
-        json_key(&j, "tornado");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "tornado");
         for (size_t k = 0; k < r->n_params; k++) {
             const kcs_sensitivity_param *p = &r->params[c->order[k]];
             const kcs_sensitivity_entry *e = kcs_sensitivity_at(r, c->order[k], m);
@@ -246,8 +242,7 @@ static void write_json(FILE *f, const void *arg)
     json_kv_str_array(&j, "not_set", r->unset, r->n_unset);
     json_key(&j, "failed_evaluations");
     json_int(&j, (long)r->n_failed);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const void *arg)
@@ -294,6 +289,41 @@ static void write_csv(FILE *f, const void *arg)
     }
 }
 
+/* --swing: per cent by default, "10" and "10%" are both 0.1. */
+static int read_swing(const char *cmd, const cli_opt *o, const char *val)
+{
+    double frac;
+    if (cli_parse_quantity(&frac, "--swing", val, "%"))
+        return -1;
+    if (!(frac > 0.0 && frac <= 10.0)) {
+        cli_usage_error(cmd, "--swing must be > 0 and <= 1000 (per cent)");
+        return -1;
+    }
+    *(double *)o->dest = frac;
+    return 0;
+}
+
+/* --metric NAME, repeatable: a metric named twice is kept once. */
+static int read_metric(const char *cmd, const cli_opt *o, const char *val)
+{
+    const kcs_metric **metrics = o->dest;
+    kcs_error e;
+    const kcs_metric *mt;
+    if (kcs_metric_lookup(&mt, val, &e) != KCS_OK) {
+        cli_usage_error(cmd, "%s", e.message);
+        return -1;
+    }
+    for (size_t k = 0; k < *o->count; k++)
+        if (metrics[k] == mt)
+            return 0;
+    if (*o->count == o->cap) {
+        cli_usage_error(cmd, "at most %d metrics", MAX_METRICS);
+        return -1;
+    }
+    metrics[(*o->count)++] = mt;
+    return 0;
+}
+
 int cmd_sensitivity(int argc, char **argv)
 {
     static const char cmd[] = "sensitivity";
@@ -301,54 +331,17 @@ int cmd_sensitivity(int argc, char **argv)
     kcs_sensitivity_options opt = KCS_SENSITIVITY_OPTIONS_INIT;
     const kcs_metric *metrics[MAX_METRICS];
     size_t n_metrics = 0;
-    enum { O_SWING = CLI_OPT_OWN, O_METRIC };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        CLI_AY_SPEED_OPTIONS,
-        {"swing", required_argument, NULL, O_SWING},
-        {"metric", required_argument, NULL, O_METRIC},
+    const cli_opt opts[] = {
+        CLI_OPT_AY(&opt.ay_mps2),
+        CLI_OPT_SPEED(&opt.speed_mps),
+        {.name = "swing", .kind = CLI_CALL, .dest = &opt.swing_fraction, .call = read_swing},
+        {.name = "metric", .kind = CLI_CALL, .dest = metrics, .cap = MAX_METRICS,
+         .count = &n_metrics, .many = 1, .call = read_metric},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, cmd, argc, argv, options, help);
-    cli_args_common(&a, &c);
-    cli_args_ay_speed(&a, &opt.ay_mps2, &opt.speed_mps);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) > 0;) {
-        if (id == O_SWING) {
-            /* Per cent by default: "10" and "10%" are both 0.1. */
-            double frac;
-            if (cli_parse_quantity(&frac, "--swing", val, "%"))
-                return EXIT_USAGE;
-            if (!(frac > 0.0 && frac <= 10.0)) {
-                cli_usage_error(cmd, "--swing must be > 0 and <= 1000 (per cent)");
-                return EXIT_USAGE;
-            }
-            opt.swing_fraction = frac;
-            continue;
-        }
-        if (id == O_METRIC) {
-            kcs_error e;
-            const kcs_metric *mt;
-            if (kcs_metric_lookup(&mt, val, &e) != KCS_OK) {
-                cli_usage_error(cmd, "%s", e.message);
-                return EXIT_USAGE;
-            }
-            int dup = 0;
-            for (size_t k = 0; k < n_metrics; k++)
-                dup |= metrics[k] == mt;
-            if (dup)
-                continue;
-            if (n_metrics == MAX_METRICS) {
-                cli_usage_error(cmd, "at most %d metrics", MAX_METRICS);
-                return EXIT_USAGE;
-            }
-            metrics[n_metrics++] = mt;
-            continue;
-        }
-    }
-    if (a.status >= 0)
-        return a.status;
+    int parsed = cli_parse(cmd, argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     if (c.file == NULL) {
         cli_usage_error(cmd, "missing design or spec file");
         return EXIT_USAGE;
@@ -365,12 +358,7 @@ int cmd_sensitivity(int argc, char **argv)
     x.file = c.file;
     x.swing_fraction = opt.swing_fraction;
     if (cli_is_spec_file(c.file)) {
-        kcs_diag_list diags;
-        kcs_diag_init(&diags);
-        int rc = kcs_spec_load_file(&spec, c.file, &diags);
-        for (size_t i = 0; i < diags.count; i++)
-            cli_print_error(&diags.items[i]);
-        kcs_diag_dispose(&diags);
+        int rc = cli_load_spec(&spec, c.file);
         if (rc != KCS_OK)
             return rc == KCS_ENOMEM ? EXIT_INTERNAL : EXIT_INPUT;
         cli_note_spec(spec, c.file);

@@ -123,8 +123,7 @@ static void write_json(FILE *f, const void *vctx)
 {
     const tyre_out *o = vctx;
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "file", o->file);
     json_kv_str(&j, "version", version_text(o->t));
     json_key(&j, "fittyp");
@@ -136,8 +135,7 @@ static void write_json(FILE *f, const void *vctx)
     json_kv_num(&j, "nominal_load_N", kcs_tyre_mf_nominal_load(o->t));
     json_kv_num(&j, "unloaded_radius_m", kcs_tyre_mf_unloaded_radius(o->t));
     json_kv_num(&j, "pressure_Pa", kcs_tyre_mf_pressure(o->t));
-    json_key(&j, "loads");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "loads");
     for (size_t i = 0; i < o->nload; i++) {
         char_row r;
         char_at(&r, o->t, o->load[i]);
@@ -157,13 +155,11 @@ static void write_json(FILE *f, const void *vctx)
     }
     json_end_array(&j);
     if (o->grid) {
-        json_key(&j, "grid");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "grid");
         grid_walk(o, grid_json, &j);
         json_end_array(&j);
     }
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 static void write_csv(FILE *f, const void *vctx)
@@ -235,20 +231,6 @@ static void write_text(FILE *f, const void *vctx)
     }
 }
 
-/* Parse the list option @p name's value @p val into @p out (SI), range-checked by @p lo/@p hi
- * in SI; -1 on a usage error. */
-static int list_opt(const char *val, const char *name, const char *unit, double lo, double hi,
-                    double per_unit, const char *shown_unit, const char *why, double *out,
-                    size_t *n)
-{
-    if (cli_parse_list(out, TYRE_LIST_MAX, n, name, val, unit))
-        return -1;
-    for (size_t k = 0; k < *n; k++)
-        if (cli_check_range("tyre", name, val, out[k], lo, hi, per_unit, shown_unit, why))
-            return -1;
-    return 0;
-}
-
 static int load_tyre(kcs_tyre_mf **t, const char *path)
 {
     kcs_diag_list diags[2];
@@ -273,45 +255,25 @@ int cmd_tyre(int argc, char **argv)
     static tyre_out o;
     memset(&o, 0, sizeof o);
     const double d = 1.0 / RAD2DEG;
-    enum { O_LOAD = CLI_OPT_OWN, O_SLIP, O_CAMBER, O_KAPPA };
-    static const struct option options[] = {
-        CLI_COMMON_OPTIONS,
-        {"load", required_argument, NULL, O_LOAD},
-        {"slip", required_argument, NULL, O_SLIP},
-        {"camber", required_argument, NULL, O_CAMBER},
-        {"kappa", required_argument, NULL, O_KAPPA},
+    const cli_opt opts[] = {
+        {.name = "load", .kind = CLI_LIST, .dest = o.load, .unit = "N", .cap = TYRE_LIST_MAX,
+         .count = &o.nload, .min = 1.0, .max = 1e6, .per_unit = 1.0, .range_unit = "N",
+         .why = "a wheel load"},
+        {.name = "slip", .kind = CLI_LIST, .dest = o.slip, .unit = "deg", .cap = TYRE_LIST_MAX,
+         .count = &o.nslip, .min = -60 * d, .max = 60 * d, .per_unit = d, .range_unit = "deg",
+         .why = "slip angles beyond 60 deg are outside any fitted range"},
+        {.name = "camber", .kind = CLI_LIST, .dest = o.camber, .unit = "deg",
+         .cap = TYRE_LIST_MAX, .count = &o.ncamber, .min = -30 * d, .max = 30 * d,
+         .per_unit = d, .range_unit = "deg",
+         .why = "inclination angles beyond 30 deg are outside any fitted range"},
+        {.name = "kappa", .kind = CLI_LIST, .dest = o.kappa, .unit = "1", .cap = TYRE_LIST_MAX,
+         .count = &o.nkappa, .min = -1.0, .max = 1.0, .per_unit = 1.0, .range_unit = "",
+         .why = "longitudinal slip from -1 (locked) to 1"},
         {0},
     };
-    cli_args a;
-    cli_args_init(&a, "tyre", argc, argv, options, help);
-    const char *val;
-    for (int id; (id = cli_next(&a, &val)) != 0;) {
-        int r = 0;
-        if (id == O_LOAD)
-            r = list_opt(val, "--load", "N", 1.0, 1e6, 1.0, "N", "a wheel load", o.load,
-                         &o.nload);
-        else if (id == O_SLIP)
-            r = list_opt(val, "--slip", "deg", -60 * d, 60 * d, d, "deg",
-                         "slip angles beyond 60 deg are outside any fitted range", o.slip,
-                         &o.nslip);
-        else if (id == O_CAMBER)
-            r = list_opt(val, "--camber", "deg", -30 * d, 30 * d, d, "deg",
-                         "inclination angles beyond 30 deg are outside any fitted range",
-                         o.camber, &o.ncamber);
-        else if (id == O_KAPPA)
-            r = list_opt(val, "--kappa", "1", -1.0, 1.0, 1.0, "",
-                         "longitudinal slip from -1 (locked) to 1", o.kappa, &o.nkappa);
-        else {
-            r = cli_common(&a, id, val, &c);
-            if (r >= 0)
-                return r;
-            continue;
-        }
-        if (r < 0)
-            return EXIT_USAGE;
-    }
-    if (common_finish(&c, "tyre"))
-        return EXIT_USAGE;
+    int parsed = cli_parse_design("tyre", argc, argv, opts, help, &c);
+    if (parsed >= 0)
+        return parsed;
     o.grid = o.nslip || o.ncamber || o.nkappa;
     if (!o.nslip)
         o.slip[o.nslip++] = 0.0;

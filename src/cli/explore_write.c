@@ -88,8 +88,7 @@ const char *explore_method_name(kcs_explore_method m)
 void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "spec", c->spec->path);
     json_kv_str(&j, "method", explore_method_name(c->plan.method));
     if (c->plan.method == KCS_EXPLORE_MONTECARLO)
@@ -100,15 +99,13 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
     json_int(&j, (long)c->plan.n_samples);
     json_key(&j, "done");
     json_int(&j, (long)done);
-    json_key(&j, "partial");
-    json_bool(&j, partial);
+    json_kv_bool(&j, "partial", partial);
     if (c->plan.levels) {
         json_key(&j, "levels");
         json_int(&j, (long)c->plan.levels);
     }
     json_kv_num(&j, "probability_all", done ? (double)s->met_all / (double)done : (double)NAN);
-    json_key(&j, "targets");
-    json_begin_array(&j);
+    json_kv_begin_array(&j, "targets");
     for (size_t t = 0; t < c->m; t++) {
         const kcs_explore_stat *st = s->stat[t];
         const kcs_explore_summary *sm = kcs_explore_stat_summary(st);
@@ -131,22 +128,19 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
         for (size_t p = 0; p < 5; p++)
             json_kv_num(&j, pct_names[p], kcs_explore_stat_quantile(st, pcts[p]));
         json_kv_num(&j, "percentile_resolution", (sm->hi - sm->lo) / (double)(sm->bins * KCS_EXPLORE_FINE));
-        json_key(&j, "histogram");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "histogram");
         json_kv_num(&j, "lo", sm->lo);
         json_kv_num(&j, "hi", sm->hi);
         json_key(&j, "below");
         json_int(&j, (long)sm->below);
         json_key(&j, "above");
         json_int(&j, (long)sm->above);
-        json_key(&j, "counts");
-        json_begin_array(&j);
+        json_kv_begin_array(&j, "counts");
         for (unsigned b = 0; b < sm->bins; b++)
             json_int(&j, (long)kcs_explore_stat_bin(st, b));
         json_end_array(&j);
         json_end_object(&j);
-        json_key(&j, "worst");
-        json_begin_object(&j);
+        json_kv_begin_object(&j, "worst");
         if (done) {
             double x[KCS_SPEC_MAX_FREE];
             kcs_explore_samples(&c->plan, s->worst_index[t], 1, x, NULL);
@@ -154,8 +148,7 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
             json_int(&j, (long)s->worst_index[t]);
             json_kv_num(&j, "value", s->worst_value[t]);
             json_kv_num(&j, "margin", s->worst_margin[t]);
-            json_key(&j, "params");
-            json_begin_object(&j);
+            json_kv_begin_object(&j, "params");
             for (size_t i = 0; i < c->n; i++)
                 json_kv_num(&j, c->names[0][i], x[i] / c->spec->free[i].field.default_scale);
             json_end_object(&j);
@@ -163,9 +156,7 @@ void explore_write_summary_json(FILE *f, const ctx *c, const summary *s, uint64_
         json_end_object(&j);
         json_end_object(&j);
     }
-    json_end_array(&j);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "]}");
 }
 
 void explore_write_summary_text(FILE *f, const ctx *c, const summary *s, uint64_t done, int partial)

@@ -193,8 +193,7 @@ void cli_quantities_csv(FILE *f, const cli_quantity *q, size_t n)
 
 static void diag_array(json *j, const char *key, const char *file, const kcs_diag_list *diags)
 {
-    json_key(j, key);
-    json_begin_array(j);
+    json_kv_begin_array(j, key);
     for (size_t i = 0; diags && i < diags->count; i++) {
         const kcs_error *e = &diags->items[i];
         json_begin_object(j);
@@ -214,21 +213,17 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
                          const kcs_diag_list *warnings)
 {
     json j;
-    json_init(&j, f);
-    json_begin_object(&j);
+    json_open(&j, f);
     json_kv_str(&j, "file", file);
-    json_key(&j, "valid");
-    json_bool(&j, valid);
+    json_kv_bool(&j, "valid", valid);
     diag_array(&j, "diagnostics", file, diags);
     diag_array(&j, "warnings", file, warnings);
-    json_end_object(&j);
-    json_finish(&j);
+    json_close(&j, "}");
 }
 
 void json_begin_design(json *j, FILE *f, const kcs_design *d)
 {
-    json_init(j, f);
-    json_begin_object(j);
+    json_open(j, f);
     json_kv_str(j, "design", kcs_design_name(d));
     json_kv_str(j, "file", kcs_design_path(d));
 }
