@@ -160,6 +160,11 @@ int cli_exit_for(int status)
     }
 }
 
+int cli_exit_for_input(int status)
+{
+    return status == KCS_EIO ? EXIT_INPUT : cli_exit_for(status);
+}
+
 size_t cli_print_warnings(const kcs_design *d, int as_errors)
 {
     kcs_diag_list w;

@@ -88,6 +88,9 @@ int cli_out_of_memory(const char *cmd, kcs_design *d);
 void cli_print_error(const kcs_error *e);
 /** Exit status for a library status code (KCS_EINTR: cli_interrupted()). */
 int cli_exit_for(int status);
+/** The exit status of a failed load of an input (design, spec, data file): one that cannot
+ *  be read is bad input (EXIT_INPUT), not an output that could not be written. */
+int cli_exit_for_input(int status);
 
 /* options.c: a command's options declared as a table, read by cli_parse() with getopt_long
  * by kcsteer's rules (whole names only, repeats refused: see options.c). */

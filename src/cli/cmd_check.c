@@ -75,5 +75,5 @@ int cmd_check(int argc, char **argv)
     int status = out_close(&o, c.format == FMT_JSON || rc == KCS_OK);
     if (status != EXIT_OK)
         return status;
-    return rc == KCS_OK ? EXIT_OK : cli_exit_for(rc);
+    return rc == KCS_OK ? EXIT_OK : cli_exit_for_input(rc);
 }

@@ -74,5 +74,5 @@ int cmd_check_spec(int argc, char **argv)
     kcs_diag_dispose(&warnings);
     if (fflush(stdout) != 0)
         return EXIT_IO;
-    return rc == KCS_OK ? EXIT_OK : cli_exit_for(rc);
+    return rc == KCS_OK ? EXIT_OK : cli_exit_for_input(rc);
 }

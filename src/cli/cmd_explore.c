@@ -173,7 +173,7 @@ int cmd_explore(int argc, char **argv)
     kcs_spec *spec;
     int rc = cli_load_spec(&spec, co.file);
     if (rc != KCS_OK)
-        return cli_exit_for(rc);
+        return cli_exit_for_input(rc);
     /* An output that is an input, a dangling link or a directory: refused before the run. */
     cli_note_spec(spec, co.file);
     if (cli_check_output(co.output) != EXIT_OK || cli_check_output(summary_path) != EXIT_OK) {

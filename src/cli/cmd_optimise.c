@@ -582,7 +582,7 @@ int cmd_optimise(int argc, char **argv)
     kcs_spec *spec;
     int rc = cli_load_spec(&spec, c.file);
     if (rc != KCS_OK)
-        return cli_exit_for(rc);
+        return cli_exit_for_input(rc);
     /* -o naming the spec, its base design, a dangling link or a directory: refused now,
      * not after the solve. */
     cli_note_spec(spec, c.file);

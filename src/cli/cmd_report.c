@@ -209,7 +209,7 @@ int cmd_report(int argc, char **argv)
         kcs_spec *spec;
         rc = cli_load_spec(&spec, c.file);
         if (rc != KCS_OK)
-            return cli_exit_for(rc);
+            return cli_exit_for_input(rc);
         int bad = cli_check_spec_base(spec);
         if (bad) {
             kcs_spec_free(spec);
