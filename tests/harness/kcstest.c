@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer test harness implementation (TAP version 13 subset). */
+#include <dirent.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -161,6 +162,54 @@ kcs_spec *kcst_load_spec(const char *rel)
     kcs_spec *s = NULL;
     loaded(kcs_spec_load_file(&s, source_path(path, sizeof path, rel), NULL), path);
     return s;
+}
+
+kcs_design *kcst_design_checked(const char *rel, const char *file, int line)
+{
+    char path[2048];
+    if (!kcst_source_path(path, sizeof path, rel))
+        return NULL;
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_design *d = NULL;
+    int rc = kcs_design_load_file(&d, path, &dl);
+    kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, rel);
+    if (rc != KCS_OK)
+        kcst_show_diags(&dl);
+    kcs_diag_dispose(&dl);
+    return rc == KCS_OK ? d : NULL;
+}
+
+/* 1 for a name that ends in ".yaml" after at least one character. */
+static int is_yaml(const struct dirent *de)
+{
+    size_t len = strlen(de->d_name);
+    return len > 5 && strcmp(de->d_name + len - 5, ".yaml") == 0;
+}
+
+size_t kcst_each_design(kcst_design_fn fn, void *ctx)
+{
+    char dir[1024];
+    if (!kcst_source_path(dir, sizeof dir, "designs"))
+        return 0;
+    struct dirent **names = NULL;
+    int n = scandir(dir, &names, is_yaml, alphasort);
+    CHECK(n >= 0);
+    size_t done = 0;
+    for (int i = 0; i < n; i++) {
+        char rel[512], path[2048];
+        snprintf(rel, sizeof rel, "designs/%s", names[i]->d_name);
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]->d_name);
+        kcs_design *d = kcst_design_checked(rel, __FILE__, __LINE__);
+        if (d) {
+            fn(d, path, names[i]->d_name, ctx);
+            kcs_design_free(d);
+            done++;
+        }
+        free(names[i]);
+    }
+    free(names);
+    return done;
 }
 
 #define KCST_PI 3.14159265358979323846

@@ -49,6 +49,18 @@ kcs_vehicle kcst_chassis(double mass_kg, double yaw_inertia_kgm2, double a_m, do
 /** The 1949 Buick of the handling acceptance tables, the 2-DOF parameters only. */
 kcs_vehicle kcst_buick(void);
 kcs_spec *kcst_load_spec(const char *rel);
+/** Load @p rel under $KCS_SOURCE_ROOT with one check that it loads (its findings noted, the
+ *  check reported at @p file:@p line): the design, or NULL (noted) when it does not load or
+ *  the variable is not set (the case is skipped). Use through LOAD_DESIGN(). */
+kcs_design *kcst_design_checked(const char *rel, const char *file, int line);
+#define LOAD_DESIGN(rel) kcst_design_checked((rel), __FILE__, __LINE__)
+/** What kcst_each_design() passes on: the design's full path and its file name. */
+typedef void (*kcst_design_fn)(kcs_design *d, const char *path, const char *name, void *ctx);
+/** Every bundled designs/\*.yaml in name order: one check that the folder opens, one that
+ *  each file loads (as kcst_design_checked()), then @p fn on each design that loaded, which
+ *  is freed after. The number of designs passed to @p fn; 0 (noted) without
+ *  $KCS_SOURCE_ROOT. */
+size_t kcst_each_design(kcst_design_fn fn, void *ctx);
 /** The sedan of the budget, sweep, steering and metric tests: every K&C term, load-sensitive
  *  tyres (front camber by coefficient, rear per tyre), assisted steering with a 7-point
  *  valve curve (0..6 N*m -> 0..8.6 MPa); the roll gradient and distribution derived. */

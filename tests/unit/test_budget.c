@@ -5,7 +5,6 @@
  * deg, N/deg, deg/kN) from the formulas of DESIGN.md and PHYSICS.md 5, so a slip of
  * radians, a factor 2 between wheel and axle, or a dropped term cannot pass.
  */
-#include <dirent.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -361,64 +360,45 @@ static size_t same_budget(const kcs_vehicle *base, const kcs_vehicle *v, double 
  * are its errors. The state's cached divisions (axle shares, forces, steering stiffness)
  * must not change a digit.
  */
+/* The hoisted-state comparisons of one bundled design; @p ctx counts the pairs compared. */
+static void state_one_design(kcs_design *d, const char *path, const char *name, void *ctx)
+{
+    (void)path;
+    size_t *compared = ctx;
+    const kcs_vehicle *base = kcs_design_vehicle(d);
+    kcs_vehicle *v = malloc(sizeof *v);
+    const double As[] = {0.0, 0.3 * G, 0.9 * G}, speeds[] = {KCS_REFERENCE_SPEED_MPS, 33.0};
+    const double scales[] = {1.0, 0.9, 1.1};
+    for (size_t k = 0; k < 3; k++) {
+        *v = *base;
+        const double f = scales[k], g = scales[2 - k];
+        kcs_axle *ax[2] = {&v->front, &v->rear};
+        for (int i = 0; i < 2; i++) {
+            ax[i]->cornering_c1_per_rad *= i ? g : f;
+            ax[i]->axle_cornering_stiffness_n_per_rad *= i ? g : f;
+            ax[i]->tyre_cornering_stiffness_n_per_rad *= i ? g : f;
+            ax[i]->camber_stiffness_n_per_rad *= f;
+            ax[i]->roll_steer *= i ? f : g;
+            ax[i]->roll_camber *= g;
+            ax[i]->lateral_force_steer_rad_per_n *= f;
+            ax[i]->aligning_torque_steer_rad_per_nm *= g;
+        }
+        v->yaw_inertia_kgm2 *= f;
+        for (size_t a = 0; a < 3; a++)
+            for (size_t u = 0; u < 2; u++)
+                for (unsigned parts = 1; parts <= 3; parts++)
+                    *compared += same_budget(base, v, As[a], speeds[u], parts, name);
+    }
+    free(v);
+}
+
 static void test_state_bundled_designs(void)
 {
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    if (!root) {
-        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
-        return;
-    }
     char dir[1024];
-    snprintf(dir, sizeof dir, "%s/designs", root);
-    DIR *dp = opendir(dir);
-    CHECK(dp != NULL);
-    if (!dp)
+    if (!kcst_source_path(dir, sizeof dir, "designs"))
         return;
-    size_t designs = 0, compared = 0;
-    struct dirent *de;
-    while ((de = readdir(dp)) != NULL) {
-        size_t len = strlen(de->d_name);
-        if (len < 6 || strcmp(de->d_name + len - 5, ".yaml") != 0)
-            continue;
-        char path[2048];
-        snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
-        kcs_diag_list dl;
-        kcs_diag_init(&dl);
-        kcs_design *d = NULL;
-        int rc = kcs_design_load_file(&d, path, &dl);
-        CHECK_STATUS(rc, KCS_OK, dl.count ? &dl.items[0] : NULL);
-        kcs_diag_dispose(&dl);
-        if (rc != KCS_OK)
-            continue;
-        designs++;
-        const kcs_vehicle *base = kcs_design_vehicle(d);
-        kcs_vehicle *v = malloc(sizeof *v);
-        const double As[] = {0.0, 0.3 * G, 0.9 * G}, speeds[] = {KCS_REFERENCE_SPEED_MPS, 33.0};
-        const double scales[] = {1.0, 0.9, 1.1};
-        for (size_t k = 0; k < 3; k++) {
-            *v = *base;
-            const double f = scales[k], g = scales[2 - k];
-            kcs_axle *ax[2] = {&v->front, &v->rear};
-            for (int i = 0; i < 2; i++) {
-                ax[i]->cornering_c1_per_rad *= i ? g : f;
-                ax[i]->axle_cornering_stiffness_n_per_rad *= i ? g : f;
-                ax[i]->tyre_cornering_stiffness_n_per_rad *= i ? g : f;
-                ax[i]->camber_stiffness_n_per_rad *= f;
-                ax[i]->roll_steer *= i ? f : g;
-                ax[i]->roll_camber *= g;
-                ax[i]->lateral_force_steer_rad_per_n *= f;
-                ax[i]->aligning_torque_steer_rad_per_nm *= g;
-            }
-            v->yaw_inertia_kgm2 *= f;
-            for (size_t a = 0; a < 3; a++)
-                for (size_t u = 0; u < 2; u++)
-                    for (unsigned parts = 1; parts <= 3; parts++)
-                        compared += same_budget(base, v, As[a], speeds[u], parts, de->d_name);
-        }
-        free(v);
-        kcs_design_free(d);
-    }
-    closedir(dp);
+    size_t compared = 0;
+    size_t designs = kcst_each_design(state_one_design, &compared);
     kcst_note("%zu designs, %zu budget pairs compared", designs, compared);
     CHECK(designs >= 9);
     CHECK(compared >= 9 * 3 * 2 * 3 * 2); /* the 0 g states solve on every design */

@@ -11,10 +11,9 @@
  * loader's output.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* opendir, strdup; meson defines it project-wide */
+#define _POSIX_C_SOURCE 200809L /* strdup; meson defines it project-wide */
 #endif
 
-#include <dirent.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -767,51 +766,31 @@ static void test_roll(void)
 /* ------------------------------------------------------------------------------------------ */
 /* 3. Bundled designs and kcs_vehicle_validate. */
 
+/* One bundled design: its path kept, and the unperturbed model passes the model-only
+ * validation, which does not modify it; @p ctx notes whether the sedan was seen. */
+static void bundled_one(kcs_design *d, const char *path, const char *name, void *ctx)
+{
+    int *saw_sedan = ctx;
+    *saw_sedan |= strcmp(name, "sedan.yaml") == 0;
+    CHECK_STR(kcs_design_path(d), path);
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_vehicle v = *kcs_design_vehicle(d);
+    kcst_check_status(kcs_vehicle_validate(kcs_design_vehicle(d), &dl), KCS_OK,
+                      dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__, name);
+    CHECK(dl.count == 0 && dl.dropped == 0);
+    CHECK(memcmp(&v, kcs_design_vehicle(d), sizeof v) == 0);
+    kcst_check_status(kcs_vehicle_validate(&v, NULL), KCS_OK, NULL, __FILE__, __LINE__, name);
+    kcs_diag_dispose(&dl);
+}
+
 static void test_bundled_designs(void)
 {
     char dir[1024];
     if (!kcst_source_path(dir, sizeof dir, "designs"))
         return;
-    DIR *dp = opendir(dir);
-    CHECK(dp != NULL);
-    if (!dp)
-        return;
-    size_t loaded = 0;
     int saw_sedan = 0;
-    struct dirent *de;
-    while ((de = readdir(dp)) != NULL) {
-        size_t len = strlen(de->d_name);
-        if (len < 6 || strcmp(de->d_name + len - 5, ".yaml") != 0)
-            continue;
-        char path[2048];
-        snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
-        kcs_diag_list dl;
-        kcs_diag_init(&dl);
-        kcs_design *d = NULL;
-        int rc = kcs_design_load_file(&d, path, &dl);
-        kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__,
-                          de->d_name);
-        if (rc != KCS_OK) {
-            kcst_show_diags(&dl);
-            kcs_diag_dispose(&dl);
-            continue;
-        }
-        loaded++;
-        saw_sedan |= strcmp(de->d_name, "sedan.yaml") == 0;
-        CHECK_STR(kcs_design_path(d), path);
-        /* Unperturbed, the model passes the model-only validation, which does not modify it. */
-        kcs_vehicle v = *kcs_design_vehicle(d);
-        kcs_diag_clear(&dl);
-        kcst_check_status(kcs_vehicle_validate(kcs_design_vehicle(d), &dl), KCS_OK,
-                          dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__, de->d_name);
-        CHECK(dl.count == 0 && dl.dropped == 0);
-        CHECK(memcmp(&v, kcs_design_vehicle(d), sizeof v) == 0);
-        kcst_check_status(kcs_vehicle_validate(&v, NULL), KCS_OK, NULL, __FILE__, __LINE__,
-                          de->d_name);
-        kcs_design_free(d);
-        kcs_diag_dispose(&dl);
-    }
-    closedir(dp);
+    size_t loaded = kcst_each_design(bundled_one, &saw_sedan);
     kcst_note("%zu bundled designs loaded", loaded);
     CHECK(loaded >= 6);
     CHECK(saw_sedan);

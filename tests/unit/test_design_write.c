@@ -91,24 +91,7 @@ static kcs_design *reparse_at(const char *text, const char *file, int line)
 }
 #define reparse(text) reparse_at((text), __FILE__, __LINE__)
 
-static kcs_design *load_at(const char *rel, const char *file, int line)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    if (!root) {
-        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
-        return NULL;
-    }
-    char path[2048];
-    snprintf(path, sizeof path, "%s/%s", root, rel);
-    kcs_diag_list dl;
-    kcs_diag_init(&dl);
-    kcs_design *d = NULL;
-    int rc = kcs_design_load_file(&d, path, &dl);
-    kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, rel);
-    kcs_diag_dispose(&dl);
-    return d;
-}
-#define load(rel) load_at((rel), __FILE__, __LINE__)
+#define load(rel) LOAD_DESIGN(rel)
 
 /* A value as the loader reads @p text, so that the written text can be predicted. */
 static double q(const char *text)
@@ -379,54 +362,41 @@ static void test_format_double(void)
 /* ------------------------------------------------------------------------------------------ */
 /* 2. Every bundled design round-trips. */
 
+/* One bundled design written, reloaded and written again; @p ctx counts the round trips. */
+static void round_trip_one(kcs_design *d, const char *path, const char *name, void *ctx)
+{
+    (void)path;
+    size_t *done = ctx;
+    char *text = write_text(d, NULL, "round trip");
+    kcs_design *d2 = text ? reparse(text) : NULL;
+    if (d2) {
+        kcst_note("%s: %zu bytes written", name, strlen(text));
+        check_same_model(kcs_design_vehicle(d2), kcs_design_vehicle(d));
+        /* Both models come from calloc'd designs filled field by field: identical bytes
+         * (a property file's tyre: the same Fy, Mz and Fx). */
+        CHECK(same_vehicle(kcs_design_vehicle(d2), kcs_design_vehicle(d)));
+        CHECK_STR(kcs_design_name(d2), kcs_design_name(d));
+        CHECK((d->description == NULL) == (d2->description == NULL));
+        if (d->description && d2->description) {
+            CHECK_STR(d2->description, d->description);
+        }
+        /* Writing the reloaded design again gives the same text (a fixed point). */
+        char *again = write_text(d2, NULL, "round trip");
+        CHECK(again && strcmp(again, text) == 0);
+        free(again);
+        (*done)++;
+    }
+    free(text);
+    kcs_design_free(d2);
+}
+
 static void test_bundled_round_trip(void)
 {
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    if (!root) {
-        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
-        return;
-    }
     char dir[1024];
-    snprintf(dir, sizeof dir, "%s/designs", root);
-    DIR *dp = opendir(dir);
-    CHECK(dp != NULL);
-    if (!dp)
+    if (!kcst_source_path(dir, sizeof dir, "designs"))
         return;
     size_t done = 0;
-    struct dirent *de;
-    while ((de = readdir(dp)) != NULL) {
-        size_t len = strlen(de->d_name);
-        if (len < 6 || strcmp(de->d_name + len - 5, ".yaml") != 0)
-            continue;
-        char rel[512];
-        snprintf(rel, sizeof rel, "designs/%s", de->d_name);
-        kcs_design *d = load(rel);
-        if (!d)
-            continue;
-        char *text = write_text(d, NULL, "round trip");
-        kcs_design *d2 = text ? reparse(text) : NULL;
-        if (d2) {
-            kcst_note("%s: %zu bytes written", de->d_name, strlen(text));
-            check_same_model(kcs_design_vehicle(d2), kcs_design_vehicle(d));
-            /* Both models come from calloc'd designs filled field by field: identical bytes
-             * (a property file's tyre: the same Fy, Mz and Fx). */
-            CHECK(same_vehicle(kcs_design_vehicle(d2), kcs_design_vehicle(d)));
-            CHECK_STR(kcs_design_name(d2), kcs_design_name(d));
-            CHECK((d->description == NULL) == (d2->description == NULL));
-            if (d->description && d2->description) {
-                CHECK_STR(d2->description, d->description);
-            }
-            /* Writing the reloaded design again gives the same text (a fixed point). */
-            char *again = write_text(d2, NULL, "round trip");
-            CHECK(again && strcmp(again, text) == 0);
-            free(again);
-            done++;
-        }
-        free(text);
-        kcs_design_free(d2);
-        kcs_design_free(d);
-    }
-    closedir(dp);
+    kcst_each_design(round_trip_one, &done);
     kcst_note("%zu bundled designs round-tripped", done);
     CHECK(done >= 7);
 }

@@ -512,20 +512,8 @@ static void test_no_ratio(void)
 
 static void test_sedan(void)
 {
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    if (!root) {
-        kcst_note("KCS_SOURCE_ROOT is not set: skipped");
-        return;
-    }
-    char path[1024];
-    snprintf(path, sizeof path, "%s/designs/sedan.yaml", root);
-    kcs_design *d = NULL;
-    kcs_diag_list dl;
-    kcs_diag_init(&dl);
-    int rc = kcs_design_load_file(&d, path, &dl);
-    CHECK_STATUS(rc, KCS_OK, dl.count ? &dl.items[0] : NULL);
-    kcs_diag_dispose(&dl);
-    if (rc)
+    kcs_design *d = LOAD_DESIGN("designs/sedan.yaml");
+    if (!d)
         return;
     static kcs_vehicle v;
     v = *kcs_design_vehicle(d);
