@@ -68,6 +68,18 @@ static int optimise(kcs_target_result *r, const kcs_spec *s, const kcs_target_op
     return kcs_target_optimise(r, s, o, e);
 }
 
+/* parse(@p yaml) and, on the spec's base design, the closed form's K0 = K and its slope Kp =
+ * the roll gradient (K is linear in the front roll steer, below). */
+static kcs_spec *parse_linear(const char *yaml, double *K0, double *Kp)
+{
+    kcs_spec *s = parse(yaml);
+    if (s) {
+        *K0 = base_metric(s, "K_deg_per_g");
+        *Kp = base_metric(s, "roll_gradient_deg_per_g");
+    }
+    return s;
+}
+
 /* The sedan with the front roll steer free in [0, 20] %, the head of most specs here. */
 #define ROLL_STEER_FREE \
     "design: ../designs/sedan.yaml\nfree:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
@@ -82,12 +94,12 @@ static int optimise(kcs_target_result *r, const kcs_spec *s, const kcs_target_op
  * K* - tol: eps = eps0 + (K* - tol - K0)/Kp, with Kp in deg/g per unit of eps. */
 static void test_closed_form(void)
 {
-    kcs_spec *s = parse(ROLL_STEER_FREE
-                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n");
+    double K0, Kp;
+    kcs_spec *s = parse_linear(ROLL_STEER_FREE
+                               "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n",
+                               &K0, &Kp);
     if (!s)
         return;
-    const double K0 = base_metric(s, "K_deg_per_g");
-    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
     const double eps_want = 0.04 + (2.8 - 0.05 - K0) / Kp;
     kcs_target_result r;
     kcs_error e;
@@ -133,13 +145,13 @@ static void test_bundled_feasible(void)
 static void test_bound_limits(void)
 {
     /* Roll steer alone, capped at 5 %: K >= 4 deg/g cannot be reached, the bound says why. */
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 5 %}\n"
-                        "targets:\n  - {metric: K_deg_per_g, min: 4}\n");
+    double K0, Kp;
+    kcs_spec *s = parse_linear("design: ../designs/sedan.yaml\n"
+                               "free:\n  front.roll_steer: {min: 0 %, max: 5 %}\n"
+                               "targets:\n  - {metric: K_deg_per_g, min: 4}\n",
+                               &K0, &Kp);
     if (!s)
         return;
-    const double K0 = base_metric(s, "K_deg_per_g");
-    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
     kcs_target_result r;
     kcs_error e;
     CHECK_STATUS(optimise(&r, s, NULL, &e), KCS_EINFEASIBLE, &e);
@@ -211,12 +223,12 @@ static void test_weighted_stopped(void)
  * test_closed_form, so eps = eps0 + (2.9 - K0)/Kp. Its scale used to be 0. */
 static void test_equality(void)
 {
-    kcs_spec *s = parse(ROLL_STEER_FREE
-                        "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n");
+    double K0, Kp;
+    kcs_spec *s = parse_linear(ROLL_STEER_FREE
+                               "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n",
+                               &K0, &Kp);
     if (!s)
         return;
-    const double K0 = base_metric(s, "K_deg_per_g");
-    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
     kcs_target_result r;
     kcs_error e;
     CHECK_OK(optimise(&r, s, NULL, &e), &e);
@@ -340,13 +352,13 @@ static void test_valve_closed_form(void)
  * there). Batch and scalar screening give the same merits and the same ranking. */
 static void test_screen_closed_form(void)
 {
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
-                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n");
+    double K0, Kp;
+    kcs_spec *s = parse_linear("design: ../designs/sedan.yaml\n"
+                               "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
+                               "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n",
+                               &K0, &Kp);
     if (!s)
         return;
-    const kcs_vehicle *v = kcs_design_vehicle(s->base);
-    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
     enum { NP = 21 };
     double x[NP], want[NP], mb[NP], ms[NP];
     size_t first_in = NP;
