@@ -96,42 +96,35 @@ static void check_point(kcs_spec_evaluator *ev, const kcs_spec *s, const double 
     free(v);
 }
 
-/* SPEC parsed into *@p s and its evaluator; NULL (a failed check) when either fails. */
-static kcs_spec_evaluator *evaluator(kcs_spec **s, kcs_error *e)
+/* @p body on SPEC parsed and its evaluator (a failed check when either fails), then both
+ * freed. */
+static void with_evaluator(void (*body)(kcs_spec_evaluator *ev, const kcs_spec *s))
 {
     kcs_spec_evaluator *ev = NULL;
-    *s = parse(SPEC);
-    if (*s)
-        CHECK_OK(kcs_spec_evaluator_new(&ev, *s, NULL, e), e);
-    return ev;
-}
-
-static void test_against_metric_eval(void)
-{
-    kcs_spec *s;
     kcs_error e;
-    kcs_spec_evaluator *ev = evaluator(&s, &e);
-    if (!ev) {
-        kcs_spec_free(s);
-        return;
-    }
-    const double pts[][2] = {{0.55, 0.04}, {0.65, 0.02}, {0.45, 0.07}, {0.55, 0.04}};
-    for (size_t k = 0; k < 4; k++)
-        check_point(ev, s, pts[k]);
+    kcs_spec *s = parse(SPEC);
+    if (s)
+        CHECK_OK(kcs_spec_evaluator_new(&ev, s, NULL, &e), &e);
+    if (ev)
+        body(ev, s);
     kcs_spec_evaluator_free(ev);
     kcs_spec_free(s);
 }
 
-/* The CG height feeds the roll solve: the roll gradient follows it, by hand. */
-static void test_roll_by_hand(void)
+static void against_metric_eval(kcs_spec_evaluator *ev, const kcs_spec *s)
 {
-    kcs_spec *s;
+    const double pts[][2] = {{0.55, 0.04}, {0.65, 0.02}, {0.45, 0.07}, {0.55, 0.04}};
+    for (size_t k = 0; k < 4; k++)
+        check_point(ev, s, pts[k]);
+}
+
+static void test_against_metric_eval(void) { with_evaluator(against_metric_eval); }
+
+/* The CG height feeds the roll solve: the roll gradient follows it, by hand. */
+static void roll_by_hand(kcs_spec_evaluator *ev, const kcs_spec *s)
+{
+    (void)s;
     kcs_error e;
-    kcs_spec_evaluator *ev = evaluator(&s, &e);
-    if (!ev) {
-        kcs_spec_free(s);
-        return;
-    }
     const double L = 2.775, a = 1.050, b = L - a;
     const double axis = (b * 0.070 + a * 0.110) / L;
     const double K = 2150.0 / DEG, m = 1600.0;
@@ -144,21 +137,15 @@ static void test_roll_by_hand(void)
         const double kp = m * h1 / (K - m * G * h1); /* rad per m/s^2 */
         CHECK_REL(val[0], kp * G / DEG, 1e-12);
     }
-    kcs_spec_evaluator_free(ev);
-    kcs_spec_free(s);
 }
+
+static void test_roll_by_hand(void) { with_evaluator(roll_by_hand); }
 
 /* Past m g h1 = roll stiffness every target that needs the roll fails; the first one's
  * message, in the spec's order, is the error. */
-static void test_roll_over(void)
+static void roll_over(kcs_spec_evaluator *ev, const kcs_spec *s)
 {
-    kcs_spec *s;
     kcs_error e;
-    kcs_spec_evaluator *ev = evaluator(&s, &e);
-    if (!ev) {
-        kcs_spec_free(s);
-        return;
-    }
     const double x[2] = {9.0, 0.04};
     double val[KCS_SPEC_MAX_TARGETS];
     int st[KCS_SPEC_MAX_TARGETS];
@@ -177,9 +164,9 @@ static void test_roll_over(void)
     /* Back to the base: every value again. */
     const double x0[2] = {0.55, 0.04};
     CHECK(kcs_spec_eval(val, st, ev, x0, &e) == 0);
-    kcs_spec_evaluator_free(ev);
-    kcs_spec_free(s);
 }
+
+static void test_roll_over(void) { with_evaluator(roll_over); }
 
 /* K&C only free (a tolerance study): the roll and steering state is solved once and
  * reused; every sample still equals the from-scratch evaluation to the bit. */
