@@ -180,6 +180,20 @@ kcs_design *kcst_design_checked(const char *rel, const char *file, int line)
     return rc == KCS_OK ? d : NULL;
 }
 
+kcs_spec *kcst_spec_parsed(const char *yaml, const char *rel, const char *file, int line)
+{
+    char path[2048];
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_spec *s = NULL;
+    int rc = kcs_spec_parse(&s, yaml, strlen(yaml), source_path(path, sizeof path, rel), &dl);
+    kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, rel);
+    if (rc != KCS_OK)
+        kcst_show_diags(&dl);
+    kcs_diag_dispose(&dl);
+    return rc == KCS_OK ? s : NULL;
+}
+
 /* 1 for a name that ends in ".yaml" after at least one character. */
 static int is_yaml(const struct dirent *de)
 {

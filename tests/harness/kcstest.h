@@ -54,6 +54,11 @@ kcs_spec *kcst_load_spec(const char *rel);
  *  the variable is not set (the case is skipped). Use through LOAD_DESIGN(). */
 kcs_design *kcst_design_checked(const char *rel, const char *file, int line);
 #define LOAD_DESIGN(rel) kcst_design_checked((rel), __FILE__, __LINE__)
+/** Parse @p yaml as if it were the file @p rel under the source root (so that relative
+ *  design paths resolve from there), with one check that it parses (its findings noted):
+ *  the spec, or NULL. Use through PARSE_SPEC(). */
+kcs_spec *kcst_spec_parsed(const char *yaml, const char *rel, const char *file, int line);
+#define PARSE_SPEC(yaml, rel) kcst_spec_parsed((yaml), (rel), __FILE__, __LINE__)
 /** What kcst_each_design() passes on: the design's full path and its file name. */
 typedef void (*kcst_design_fn)(kcs_design *d, const char *path, const char *name, void *ctx);
 /** Every bundled designs/\*.yaml in name order: one check that the folder opens, one that

@@ -21,20 +21,7 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 
-static char inline_name[4096];
-
-static kcs_spec *parse(const char *yaml)
-{
-    kcs_diag_list dl;
-    kcs_diag_init(&dl);
-    kcs_spec *s = NULL;
-    int rc = kcs_spec_parse(&s, yaml, strlen(yaml), inline_name, &dl);
-    for (size_t i = 0; i < dl.count; i++)
-        kcst_note("finding: %s", dl.items[i].message);
-    kcs_diag_dispose(&dl);
-    CHECK(rc == KCS_OK);
-    return s;
-}
+#define parse(yaml) PARSE_SPEC((yaml), "tests/unit/inline.yaml")
 
 /* Targets in three (ay, speed) groups, interleaved so the order matters. */
 static const char *const SPEC =
@@ -193,8 +180,6 @@ static void test_hoisted(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    snprintf(inline_name, sizeof inline_name, "%s/tests/unit/inline.yaml", root ? root : "../..");
     static const kcst_case cases[] = {
         {"every target as kcs_metric_eval gives it", test_against_metric_eval},
         {"the roll gradient follows a free CG height, by hand", test_roll_by_hand},

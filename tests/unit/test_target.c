@@ -15,20 +15,7 @@
 
 #include "kcstest.h"
 
-static char spec_name[1024];
-
-static kcs_spec *parse(const char *yaml)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    snprintf(spec_name, sizeof spec_name, "%s/specs/inline.yaml", root ? root : "..");
-    kcs_diag_list dl;
-    kcs_diag_init(&dl);
-    kcs_spec *s = NULL;
-    int rc = kcs_spec_parse(&s, yaml, strlen(yaml), spec_name, &dl);
-    CHECK_OK(rc, dl.count ? &dl.items[0] : NULL);
-    kcs_diag_dispose(&dl);
-    return rc == KCS_OK ? s : NULL;
-}
+#define parse(yaml) PARSE_SPEC((yaml), "specs/inline.yaml")
 
 /* The bundled spec specs/@p name, or NULL (a failed check). */
 static kcs_spec *load(const char *name)
