@@ -266,18 +266,16 @@ static void run_sweep(const kcs_vehicle *v)
     }
 }
 
-static void run_steering(const kcs_vehicle *v)
+/* 1 when @p rc is KCS_OK, else the failure @p e of @p what checked (failed()) and 0. */
+static int succeeded(int rc, const char *what, const kcs_error *e)
 {
-    kcs_steering_curves *res = kcs_steering_curves_new();
-    require(res != NULL, "the curve set is allocated");
-    kcs_error e;
-    memset(&e, 0, sizeof e);
-    int rc = kcs_steering_curves_compute(res, v, NULL, &e);
-    if (rc != KCS_OK) {
-        kcs_steering_curves_free(res);
-        failed("steering", rc, &e);
-        return;
-    }
+    if (rc != KCS_OK)
+        failed(what, rc, e);
+    return rc == KCS_OK;
+}
+
+static void check_steering(const kcs_steering_curves *res)
+{
     const kcs_steering_curve_summary *c = kcs_steering_curves_summary(res);
     size_t n_ay, n_valve, n_parking;
     const kcs_steering_ay *ay = kcs_steering_curves_ay(res, &n_ay);
@@ -296,21 +294,21 @@ static void run_steering(const kcs_vehicle *v)
         FINITE(valve[i].assist_pressure_pa, "a valve-curve pressure");
     for (size_t i = 0; i < n_parking; i++)
         FINITE(parking[i].steering_wheel_torque_nm, "a parking torque");
+}
+
+static void run_steering(const kcs_vehicle *v)
+{
+    kcs_steering_curves *res = kcs_steering_curves_new();
+    require(res != NULL, "the curve set is allocated");
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    if (succeeded(kcs_steering_curves_compute(res, v, NULL, &e), "steering", &e))
+        check_steering(res);
     kcs_steering_curves_free(res);
 }
 
-static void run_oncentre(const kcs_vehicle *v)
+static void check_oncentre(const kcs_oncentre_result *res)
 {
-    kcs_oncentre_result *res = kcs_oncentre_result_new();
-    require(res != NULL, "the result is allocated");
-    kcs_error e;
-    memset(&e, 0, sizeof e);
-    int rc = kcs_oncentre_compute(res, v, NULL, &e);
-    if (rc != KCS_OK) {
-        kcs_oncentre_result_free(res);
-        failed("oncentre", rc, &e);
-        return;
-    }
     const kcs_oncentre_summary *r = kcs_oncentre_result_summary(res);
     size_t n;
     const kcs_oncentre_sample *loop = kcs_oncentre_result_loop(res, &n);
@@ -325,6 +323,16 @@ static void run_oncentre(const kcs_vehicle *v)
         FINITE(loop[i].lateral_acceleration_mps2, "a weave ay");
         FINITE(loop[i].steering_wheel_torque_nm, "a weave torque");
     }
+}
+
+static void run_oncentre(const kcs_vehicle *v)
+{
+    kcs_oncentre_result *res = kcs_oncentre_result_new();
+    require(res != NULL, "the result is allocated");
+    kcs_error e;
+    memset(&e, 0, sizeof e);
+    if (succeeded(kcs_oncentre_compute(res, v, NULL, &e), "oncentre", &e))
+        check_oncentre(res);
     kcs_oncentre_result_free(res);
 }
 

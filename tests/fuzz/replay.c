@@ -11,6 +11,7 @@
  */
 #define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
 #include <dirent.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +19,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <kcsteer/error.h>
+
+#include "base.h" /* kcs_fileio__read_all */
 #include "fuzz.h"
 
 static int tests;
@@ -28,27 +32,12 @@ static int read_file(const char *path, unsigned char **out, size_t *len)
     FILE *f = fopen(path, "rb");
     if (!f)
         return -1;
-    size_t cap = 4096, n = 0;
-    unsigned char *buf = malloc(cap);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap)
-            break;
-        unsigned char *nb = realloc(buf, cap * 2);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
-    int bad = !buf || ferror(f);
+    char *buf;
+    size_t n;
+    int rc = kcs_fileio__read_all(&buf, &n, f, SIZE_MAX - 1);
     fclose(f);
-    if (bad) {
-        free(buf);
+    if (rc != KCS_OK)
         return -1;
-    }
     /* An exact-size copy, so that a read past the end is caught by ASan or valgrind. */
     unsigned char *exact = malloc(n ? n : 1);
     if (exact)

@@ -16,12 +16,14 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/kcsteer.h>
 
+#include "base.h" /* kcs_fileio__read_all */
 #include "kcstest.h"
 
 #define PI 3.14159265358979323846
@@ -1303,26 +1305,19 @@ static char *read_file(const char *path)
     FILE *f = fopen(path, "rb");
     if (!f)
         return NULL;
-    size_t cap = 1 << 16, len = 0;
-    char *buf = malloc(cap + 1);
-    while (buf) {
-        size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
-        if (len < cap)
-            break;
-        char *nb = realloc(buf, 2 * cap + 1);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
+    char *buf;
+    size_t len;
+    int rc = kcs_fileio__read_all(&buf, &len, f, SIZE_MAX - 1);
     fclose(f);
-    if (buf)
-        buf[len] = '\0';
-    return buf;
+    if (rc != KCS_OK)
+        return NULL;
+    char *text = realloc(buf, len + 1); /* NUL-terminated */
+    if (!text) {
+        free(buf);
+        return NULL;
+    }
+    text[len] = '\0';
+    return text;
 }
 
 static int is_numeric(const char *type)
