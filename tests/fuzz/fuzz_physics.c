@@ -296,17 +296,6 @@ static void check_steering(const kcs_steering_curves *res)
         FINITE(parking[i].steering_wheel_torque_nm, "a parking torque");
 }
 
-static void run_steering(const kcs_vehicle *v)
-{
-    kcs_steering_curves *res = kcs_steering_curves_new();
-    require(res != NULL, "the curve set is allocated");
-    kcs_error e;
-    memset(&e, 0, sizeof e);
-    if (succeeded(kcs_steering_curves_compute(res, v, NULL, &e), "steering", &e))
-        check_steering(res);
-    kcs_steering_curves_free(res);
-}
-
 static void check_oncentre(const kcs_oncentre_result *res)
 {
     const kcs_oncentre_summary *r = kcs_oncentre_result_summary(res);
@@ -325,15 +314,23 @@ static void check_oncentre(const kcs_oncentre_result *res)
     }
 }
 
-static void run_oncentre(const kcs_vehicle *v)
+/* The two strict analyses (a non-finite value on success aborts): steering, then on-centre. */
+static void run_strict(const kcs_vehicle *v)
 {
-    kcs_oncentre_result *res = kcs_oncentre_result_new();
-    require(res != NULL, "the result is allocated");
+    kcs_steering_curves *sc = kcs_steering_curves_new();
+    kcs_oncentre_result *oc = kcs_oncentre_result_new();
+    require(sc != NULL && oc != NULL, "the results are allocated");
     kcs_error e;
     memset(&e, 0, sizeof e);
-    if (succeeded(kcs_oncentre_compute(res, v, NULL, &e), "oncentre", &e))
-        check_oncentre(res);
-    kcs_oncentre_result_free(res);
+    stage = "steering", stage_strict = 1;
+    if (succeeded(kcs_steering_curves_compute(sc, v, NULL, &e), "steering", &e))
+        check_steering(sc);
+    memset(&e, 0, sizeof e);
+    stage = "oncentre", stage_strict = 1;
+    if (succeeded(kcs_oncentre_compute(oc, v, NULL, &e), "oncentre", &e))
+        check_oncentre(oc);
+    kcs_oncentre_result_free(oc);
+    kcs_steering_curves_free(sc);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -404,10 +401,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     run_budget(v);
     stage = "sweep", stage_strict = 0;
     run_sweep(v);
-    stage = "steering", stage_strict = 1;
-    run_steering(v);
-    stage = "oncentre", stage_strict = 1;
-    run_oncentre(v);
+    run_strict(v);
     kcs_design_free(d);
     return 0;
 }
