@@ -7,19 +7,12 @@
 #include <kcsteer/design.h>
 #include <kcsteer/roll.h>
 
+#define FUZZ_TARGET "fuzz_design"
 #include "fuzz.h"
 
 #define NAME "fuzz.yaml"
 
 /* A broken invariant is a crash, so that libFuzzer keeps the input. */
-static void require(int ok, const char *what)
-{
-    if (!ok) {
-        fprintf(stderr, "fuzz_design: invariant broken: %s\n", what);
-        abort();
-    }
-}
-
 static void format_finding(const kcs_error *e)
 {
     char buf[1024], tiny[8];
@@ -44,10 +37,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     kcs_diag_init(diags);
     kcs_design *d = NULL;
     int rc = kcs_design_parse(&d, (const char *)data, size, NAME, diags);
-    require(diags->count <= KCS_DIAG_MAX, "count <= KCS_DIAG_MAX");
+    require_load(rc, d, diags);
     if (rc == KCS_OK) {
-        require(d != NULL, "success returns a design");
-        require(diags->count == 0 && diags->dropped == 0, "success has no findings");
         const kcs_vehicle *v = kcs_design_vehicle(d);
         require(kcs_vehicle_validate(v, NULL) == KCS_OK, "a loaded design validates");
         require(kcs_design_name(d) != NULL, "a design has a name");
@@ -64,7 +55,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         kcs_diag_clear(diags);
     } else {
-        require(d == NULL, "failure returns no design");
         require(rc < 0, "failure is a negative status");
         require(diags->count > 0, "a failure has a stored finding");
         require(diags->items[0].code == rc, "status is the first finding's code");

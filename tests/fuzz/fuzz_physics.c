@@ -27,6 +27,7 @@
 
 #include <kcsteer/kcsteer.h>
 
+#define FUZZ_TARGET "fuzz_physics"
 #include "fuzz.h"
 
 #ifndef SOURCE_ROOT
@@ -46,14 +47,6 @@ typedef struct base {
 
 static base bases[2];
 static int loaded;
-
-static void require(int ok, const char *what)
-{
-    if (!ok) {
-        fprintf(stderr, "fuzz_physics: invariant broken: %s\n", what);
-        abort();
-    }
-}
 
 static int is_num_char(char c)
 {

@@ -6,18 +6,11 @@
 
 #include <kcsteer/spec.h>
 
+#define FUZZ_TARGET "fuzz_spec"
 #include "fuzz.h"
 
 /* Inside specs/ of the source tree, so `design: ../designs/sedan.yaml` in an input loads. */
 #define NAME SOURCE_ROOT "/specs/fuzz-spec.yaml"
-
-static void require(int ok, const char *what)
-{
-    if (!ok) {
-        fprintf(stderr, "fuzz_spec: invariant broken: %s\n", what);
-        abort();
-    }
-}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -27,10 +20,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     kcs_diag_init(diags);
     kcs_spec *s = NULL;
     int rc = kcs_spec_parse(&s, (const char *)data, size, NAME, diags);
-    require(diags->count <= KCS_DIAG_MAX, "count <= KCS_DIAG_MAX");
+    require_load(rc, s, diags);
     if (rc == KCS_OK) {
-        require(s != NULL && s->base != NULL, "success returns a spec with its design");
-        require(diags->count == 0 && diags->dropped == 0, "success has no findings");
+        require(s->base != NULL, "success returns a spec with its design");
         require(s->n_free >= 1 && s->n_free <= KCS_SPEC_MAX_FREE, "free parameter count");
         require(s->n_targets >= 1 && s->n_targets <= KCS_SPEC_MAX_TARGETS, "target count");
         for (size_t i = 0; i < s->n_free; i++)
@@ -40,9 +32,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         for (size_t j = 0; j < s->n_targets; j++)
             require(s->targets[j].metric != NULL && s->targets[j].min <= s->targets[j].max,
                     "a target has a metric and an ordered range");
-    } else {
-        require(s == NULL, "failure returns no spec");
-        require(diags->count > 0 || diags->dropped > 0, "a failure has a finding");
     }
     for (size_t i = 0; i < diags->count; i++) {
         char buf[1024];

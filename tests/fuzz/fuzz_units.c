@@ -7,15 +7,8 @@
 
 #include <kcsteer/units.h>
 
+#define FUZZ_TARGET "fuzz_units"
 #include "fuzz.h"
-
-static void require(int ok, const char *what)
-{
-    if (!ok) {
-        fprintf(stderr, "fuzz_units: invariant broken: %s\n", what);
-        abort();
-    }
-}
 
 static void check_error(const kcs_error *e)
 {
