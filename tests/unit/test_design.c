@@ -138,6 +138,14 @@ typedef struct ufield {
     const char *bare; /* bare number in the schema's default unit; NULL: the SI number */
 } ufield;
 
+/* The keys both axles of the units template have: the roll geometry, then the tyre's camber
+ * stiffness and trail, then the six K&C terms. */
+#define UNITS_AXLE_ROLL "  track: @\n  roll_centre_height: @\n  roll_stiffness: @\n"
+#define UNITS_AXLE_TYRE_KC                                                                   \
+    "    camber_stiffness: @\n    pneumatic_trail: @\n"                                       \
+    "  roll_steer: @\n  roll_camber: @\n  lateral_force_steer: @\n  lateral_force_camber: @\n" \
+    "  aligning_torque_steer: @\n  aligning_torque_camber: @\n"
+
 /* Placeholders '@' are filled in the order of ufields[]. */
 static const char units_template[] =
     "name: units check\n"
@@ -147,34 +155,12 @@ static const char units_template[] =
     "  cg_to_front_axle: @\n"
     "  cg_to_rear_axle: @\n"
     "  cg_height: @\n"
-    "front:\n"
-    "  track: @\n"
-    "  roll_centre_height: @\n"
-    "  roll_stiffness: @\n"
+    "front:\n" UNITS_AXLE_ROLL
     "  tyre:\n"
-    "    cornering_stiffness: {c1: @, c2: @}\n"
-    "    camber_stiffness: @\n"
-    "    pneumatic_trail: @\n"
-    "  roll_steer: @\n"
-    "  roll_camber: @\n"
-    "  lateral_force_steer: @\n"
-    "  lateral_force_camber: @\n"
-    "  aligning_torque_steer: @\n"
-    "  aligning_torque_camber: @\n"
-    "rear:\n"
-    "  track: @\n"
-    "  roll_centre_height: @\n"
-    "  roll_stiffness: @\n"
+    "    cornering_stiffness: {c1: @, c2: @}\n" UNITS_AXLE_TYRE_KC
+    "rear:\n" UNITS_AXLE_ROLL
     "  axle_cornering_stiffness: @\n"
-    "  tyre:\n"
-    "    camber_stiffness: @\n"
-    "    pneumatic_trail: @\n"
-    "  roll_steer: @\n"
-    "  roll_camber: @\n"
-    "  lateral_force_steer: @\n"
-    "  lateral_force_camber: @\n"
-    "  aligning_torque_steer: @\n"
-    "  aligning_torque_camber: @\n"
+    "  tyre:\n" UNITS_AXLE_TYRE_KC
     "roll:\n"
     "  gradient: @\n"
     "steering:\n"
