@@ -187,24 +187,39 @@ static void expect_fail(const char *text, const char *default_unit, int want_rc,
         kcst_note("input '%s': col %zu, want %zu", text, col, want_col);
 }
 
+/* A row of a table of inputs kcs_quantity_parse_as() refuses: expect_fail()'s arguments. */
+typedef struct fail_row {
+    const char *text, *default_unit;
+    int rc;
+    const char *msg;
+    size_t col;
+} fail_row;
+
+/* expect_fail() on each of the @p n rows. */
+static void expect_fails(const fail_row *rows, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        expect_fail(rows[i].text, rows[i].default_unit, rows[i].rc, rows[i].msg, rows[i].col);
+}
+#define EXPECT_FAILS(rows) expect_fails((rows), sizeof(rows) / sizeof(rows)[0])
+
 static void test_parse_as_rejects_other_dimension(void)
 {
-    expect_fail("2045 m", "kg", KCS_ESCHEMA,
-                "wrong unit in '2045 m': expected kg, got m", 5);
-    /* Juxtaposition multiplies: "kg kg" is kg^2. */
-    expect_fail("12 kg kg", "kg", KCS_ESCHEMA,
-                "wrong unit in '12 kg kg': expected kg, got kg^2", 3);
-    /* '/' takes one group, so deg/N*m is (deg/N)*m; N is folded in on both sides. */
-    expect_fail("0.25 deg/N*m", "deg/kN", KCS_ESCHEMA,
-                "wrong unit in '0.25 deg/N*m': expected rad/N such as deg/kN, got m*rad/N", 5);
-    expect_fail("77.85 kN", "kN/rad", KCS_ESCHEMA,
-                "wrong unit in '77.85 kN': expected N/rad such as kN/rad, got N", 6);
-    /* err_col skips leading blanks and points at the unit, not at the number. */
-    expect_fail("  2045 m", "kg", KCS_ESCHEMA,
-                "wrong unit in '  2045 m': expected kg, got m", 7);
-    expect_fail("-5.5e-6 1/deg", "1/(deg*N)", KCS_ESCHEMA,
-                "wrong unit in '-5.5e-6 1/deg': expected 1/(N*rad) such as 1/(deg*N), got 1/rad",
-                8);
+    static const fail_row rows[] = {
+        {"2045 m", "kg", KCS_ESCHEMA, "wrong unit in '2045 m': expected kg, got m", 5},
+        /* Juxtaposition multiplies: "kg kg" is kg^2. */
+        {"12 kg kg", "kg", KCS_ESCHEMA, "wrong unit in '12 kg kg': expected kg, got kg^2", 3},
+        /* '/' takes one group, so deg/N*m is (deg/N)*m; N is folded in on both sides. */
+        {"0.25 deg/N*m", "deg/kN", KCS_ESCHEMA,
+         "wrong unit in '0.25 deg/N*m': expected rad/N such as deg/kN, got m*rad/N", 5},
+        {"77.85 kN", "kN/rad", KCS_ESCHEMA,
+         "wrong unit in '77.85 kN': expected N/rad such as kN/rad, got N", 6},
+        /* err_col skips leading blanks and points at the unit, not at the number. */
+        {"  2045 m", "kg", KCS_ESCHEMA, "wrong unit in '  2045 m': expected kg, got m", 7},
+        {"-5.5e-6 1/deg", "1/(deg*N)", KCS_ESCHEMA,
+         "wrong unit in '-5.5e-6 1/deg': expected 1/(N*rad) such as 1/(deg*N), got 1/rad", 8},
+    };
+    EXPECT_FAILS(rows);
 
     /* Without a default the number must be dimensionless; the wording here is not pinned. */
     kcs_error e = fresh_error();
@@ -217,39 +232,46 @@ static void test_parse_as_rejects_other_dimension(void)
 
 static void test_rejects_unknown_unit(void)
 {
-    expect_fail("2045 kgf", "kg", KCS_ESCHEMA, "unknown unit 'kgf'", 5);
-    expect_fail("3 N*m/kgf", "N*m", KCS_ESCHEMA, "unknown unit 'kgf'", 6);
-    /* Symbols are matched whole: "gram" is not g. */
-    expect_fail("12 gram", "kg", KCS_ESCHEMA, "unknown unit 'gram'", 3);
+    static const fail_row rows[] = {
+        {"2045 kgf", "kg", KCS_ESCHEMA, "unknown unit 'kgf'", 5},
+        {"3 N*m/kgf", "N*m", KCS_ESCHEMA, "unknown unit 'kgf'", 6},
+        /* Symbols are matched whole: "gram" is not g. */
+        {"12 gram", "kg", KCS_ESCHEMA, "unknown unit 'gram'", 3},
+    };
+    EXPECT_FAILS(rows);
 }
 
 static void test_rejects_non_finite(void)
 {
-    expect_fail("nan", "kg", KCS_ERANGE, "non-finite number 'nan': a finite value is required", 0);
-    expect_fail(".inf", "kg", KCS_ERANGE,
-                "non-finite number '.inf': a finite value is required", 0);
-    expect_fail("-Infinity", "kg", KCS_ERANGE,
-                "non-finite number '-Infinity': a finite value is required", 0);
-    expect_fail("NaN kg", "kg", KCS_ERANGE,
-                "non-finite number 'NaN kg': a finite value is required", 0);
-    expect_fail("1e999", "kg", KCS_ERANGE, "number '1e999' is out of range (not finite)", 0);
-    /* Finite number, infinite SI value: 1e308 kN overflows only after scaling. */
-    expect_fail("1e308 kN", "N", KCS_ERANGE, "value '1e308 kN' is out of range (not finite)", 0);
+    static const fail_row rows[] = {
+        {"nan", "kg", KCS_ERANGE, "non-finite number 'nan': a finite value is required", 0},
+        {".inf", "kg", KCS_ERANGE, "non-finite number '.inf': a finite value is required", 0},
+        {"-Infinity", "kg", KCS_ERANGE,
+         "non-finite number '-Infinity': a finite value is required", 0},
+        {"NaN kg", "kg", KCS_ERANGE, "non-finite number 'NaN kg': a finite value is required", 0},
+        {"1e999", "kg", KCS_ERANGE, "number '1e999' is out of range (not finite)", 0},
+        /* Finite number, infinite SI value: 1e308 kN overflows only after scaling. */
+        {"1e308 kN", "N", KCS_ERANGE, "value '1e308 kN' is out of range (not finite)", 0},
+    };
+    EXPECT_FAILS(rows);
 }
 
 static void test_rejects_malformed_numbers(void)
 {
-    expect_fail("0x1p3", "kg", KCS_ESCHEMA,
-                "hexadecimal number '0x1p3' is not accepted: write it in decimal", 0);
-    expect_fail("-0X10", "kg", KCS_ESCHEMA,
-                "hexadecimal number '-0X10' is not accepted: write it in decimal", 0);
-    expect_fail("", "kg", KCS_ESCHEMA, "expected a number, got ''", 0);
-    expect_fail("abc", "kg", KCS_ESCHEMA, "expected a number, got 'abc'", 0);
-    expect_fail("kg", "kg", KCS_ESCHEMA, "expected a number, got 'kg'", 0);
-    /* Not "1." times a unit ".2": the second point is the error. */
-    expect_fail("1..2", "kg", KCS_ESCHEMA, "expected a number, got '1..2'", 2);
-    expect_fail("1.2.3", NULL, KCS_ESCHEMA, "expected a number, got '1.2.3'", 3);
-    expect_fail("12 kg)", "kg", KCS_ESCHEMA, "unexpected ')' in unit", 5);
+    static const fail_row rows[] = {
+        {"0x1p3", "kg", KCS_ESCHEMA,
+         "hexadecimal number '0x1p3' is not accepted: write it in decimal", 0},
+        {"-0X10", "kg", KCS_ESCHEMA,
+         "hexadecimal number '-0X10' is not accepted: write it in decimal", 0},
+        {"", "kg", KCS_ESCHEMA, "expected a number, got ''", 0},
+        {"abc", "kg", KCS_ESCHEMA, "expected a number, got 'abc'", 0},
+        {"kg", "kg", KCS_ESCHEMA, "expected a number, got 'kg'", 0},
+        /* Not "1." times a unit ".2": the second point is the error. */
+        {"1..2", "kg", KCS_ESCHEMA, "expected a number, got '1..2'", 2},
+        {"1.2.3", NULL, KCS_ESCHEMA, "expected a number, got '1.2.3'", 3},
+        {"12 kg)", "kg", KCS_ESCHEMA, "unexpected ')' in unit", 5},
+    };
+    EXPECT_FAILS(rows);
 }
 
 static void test_unit_parse_errors(void)
