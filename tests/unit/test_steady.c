@@ -26,6 +26,25 @@
 
 static kcs_sweep_point pts[NPTS];
 
+/* The plain vehicle's (kcst_plain()) wheelbase, mass and axle masses, by hand. */
+#define PLAIN_L (1.1273 + 1.5819)
+#define PLAIN_M 1493.7
+#define PLAIN_MF (PLAIN_M * 1.5819 / PLAIN_L)
+#define PLAIN_MR (PLAIN_M * 1.1273 / PLAIN_L)
+
+/* The sweep of @p v under @p o into pts[], with a check (at @p file:@p line) that it runs. */
+static kcs_sweep_summary sweep_at(const kcs_vehicle *v, const kcs_sweep_options *o,
+                                  const char *file, int line)
+{
+    kcs_sweep_summary s;
+    memset(&s, 0, sizeof s);
+    kcs_error e;
+    kcst_check_status(kcs_sweep_compute(pts, NPTS, &s, v, o, &e), KCS_OK, &e, file, line,
+                      "kcs_sweep_compute");
+    return s;
+}
+#define SWEEP(v, o) sweep_at((v), (o), __FILE__, __LINE__)
+
 
 
 /* Per-wheel load transfer per unit ay (PHYSICS.md 5.2) of the plain vehicle, by hand. */
@@ -50,13 +69,10 @@ static void test_closed_form_constant_radius(void)
     o.radius_m = 87.3;
     o.ay_max_mps2 = 0.6 * G;
     o.ay_step_mps2 = 0.05 * G;
-    kcs_sweep_summary s;
-    kcs_error e;
-    CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
+    const kcs_sweep_summary s = SWEEP(&v, &o);
     CHECK(s.n_points == 13);
     CHECK(s.stop == KCS_SWEEP_STOP_AY_MAX);
-    const double L = 1.1273 + 1.5819, m = 1493.7;
-    const double mf = m * 1.5819 / L, mr = m * 1.1273 / L;
+    const double L = PLAIN_L, mf = PLAIN_MF, mr = PLAIN_MR;
     const double K = mf / 101300.0 - mr / 93700.0; /* PHYSICS.md 3.2, K1 */
     double lam[2], fz0[2];
     plain_lambda(&v, lam, fz0);
@@ -101,12 +117,9 @@ static void test_load_sensitive_secant_tangent(void)
     o.speed_mps = 23.7;
     o.ay_max_mps2 = 0.7 * G;
     o.ay_step_mps2 = 0.07 * G;
-    kcs_sweep_summary s;
-    kcs_error e;
-    CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
+    const kcs_sweep_summary s = SWEEP(&v, &o);
     CHECK(s.n_points == 11);
-    const double L = 1.1273 + 1.5819, m = 1493.7;
-    const double mf = m * 1.5819 / L, mr = m * 1.1273 / L;
+    const double L = PLAIN_L, mf = PLAIN_MF, mr = PLAIN_MR;
     double lam[2], fz0[2];
     plain_lambda(&v, lam, fz0);
 #define CT(c1, c2, fz) ((c1) * (fz) + (c2) * (fz) * (fz))
@@ -141,9 +154,7 @@ static void test_handling_diagram(void)
     o.test = KCS_TEST_CONSTANT_SPEED;
     o.speed_mps = 31.3;
     o.ay_max_mps2 = 0.4 * G;
-    kcs_sweep_summary s;
-    kcs_error e;
-    CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
+    const kcs_sweep_summary s = SWEEP(&v, &o);
     CHECK(s.n_points == 41);
     const double L = 1.1273 + 1.5819, m = 1493.7;
     const double K2 = (m * 1.5819 / L / 101300.0 - m * 1.1273 / L / 93700.0) * G;
@@ -163,9 +174,7 @@ static void test_constant_steer(void)
     o.steering_wheel_angle_rad = 15.0 * DEG;
     o.ay_max_mps2 = 1.2 * G;
     o.speed_max_mps = 1e4;
-    kcs_sweep_summary s;
-    kcs_error e;
-    CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
+    const kcs_sweep_summary s = SWEEP(&v, &o);
     const double L = 1.1273 + 1.5819, m = 1493.7;
     const double K = m * 1.5819 / L / 101300.0 - m * 1.1273 / L / 93700.0;
     const double delta = 15.0 * DEG / 15.7;
@@ -476,9 +485,7 @@ static void test_tables(void)
     }
     kcs_curve_prepare(c);
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
-    kcs_sweep_summary s;
-    kcs_error e;
-    CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
+    const kcs_sweep_summary s = SWEEP(&v, &o);
     const double kp = v.roll.gradient_rad_per_mps2;
     for (size_t i = 0; i < s.n_points; i += 7) {
         const kcs_sweep_point *p = &pts[i];
@@ -499,9 +506,7 @@ static void test_wheel_lift(void)
     const int first = lift_r < lift_f;
     CHECK(fmin(lift_f, lift_r) < 0.8 * G);
     kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
-    kcs_sweep_summary s;
-    kcs_error e;
-    CHECK_OK(kcs_sweep_compute(pts, NPTS, &s, &v, &o, &e), &e);
+    const kcs_sweep_summary s = SWEEP(&v, &o);
     CHECK(s.stop == KCS_SWEEP_STOP_WHEEL_LIFT);
     CHECK(s.limiting_axle == first);
     CHECK_REL(s.limit_ay_mps2, fmin(lift_f, lift_r), 1e-11);
