@@ -290,6 +290,30 @@ static void test_missing_inputs(void)
     CHECK_STATUS(kcs_budget_compute_ax(&b, &v, 0.0, 0.5 * G, 20.0, &e), KCS_EINFEASIBLE, &e);
 }
 
+/* simple_vehicle(@p drive) on 1.5 m tracks with roll stiffnesses 1300 (front) and @p rear_roll
+ * N*m/deg and Magic-Formula tyres of shape 1.3 with a cornering coefficient (0.2 front,
+ * @p rear_c1 rear, 1/deg), peak friction 1 front and @p rear_mu rear, and the pneumatic
+ * trails @p trail_f and @p trail_r (m). */
+static kcs_vehicle mf_vehicle(kcs_drive_layout drive, double rear_roll, double rear_c1,
+                              double rear_mu, double trail_f, double trail_r)
+{
+    kcs_vehicle v = simple_vehicle(drive);
+    v.front.track_m = v.rear.track_m = 1.5;
+    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
+    v.rear.roll_stiffness_nm_per_rad = rear_roll / DEG;
+    kcs_axle *axes[2] = {&v.front, &v.rear};
+    for (int i = 0; i < 2; i++) {
+        axes[i]->axle_cornering_stiffness_n_per_rad = 0.0;
+        axes[i]->stiffness_model = KCS_STIFFNESS_COEFF;
+        axes[i]->cornering_c1_per_rad = (i ? rear_c1 : 0.2) / DEG;
+        axes[i]->magic_formula.enabled = 1;
+        axes[i]->magic_formula.peak_friction = i ? rear_mu : 1.0;
+        axes[i]->pneumatic_trail_m = i ? trail_r : trail_f;
+        axes[i]->magic_formula.shape = 1.3;
+    }
+    return v;
+}
+
 /*
  * g-g of the simple vehicle with the sweep's saturating tyres (Magic Formula, cornering
  * stiffness proportional to the load, load-independent mu = 1, no camber thrust) and no
@@ -304,19 +328,7 @@ static void test_missing_inputs(void)
  */
 static void test_gg_by_hand(void)
 {
-    kcs_vehicle v = simple_vehicle(KCS_DRIVE_FWD);
-    v.front.track_m = v.rear.track_m = 1.5;
-    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 800.0 / DEG;
-    kcs_axle *axes[2] = {&v.front, &v.rear};
-    for (int i = 0; i < 2; i++) {
-        axes[i]->axle_cornering_stiffness_n_per_rad = 0.0;
-        axes[i]->stiffness_model = KCS_STIFFNESS_COEFF;
-        axes[i]->cornering_c1_per_rad = 0.2 / DEG;
-        axes[i]->magic_formula.enabled = 1;
-        axes[i]->magic_formula.peak_friction = 1.0;
-        axes[i]->magic_formula.shape = 1.3;
-    }
+    kcs_vehicle v = mf_vehicle(KCS_DRIVE_FWD, 800.0, 0.2, 1.0, 0.0, 0.0);
     kcs_gg_point p[72];
     kcs_error e;
     CHECK_OK(kcs_gg_compute(p, 72, &v, &e), &e);
@@ -346,21 +358,8 @@ static void test_gg_by_hand(void)
  */
 static void test_gg_matches_sweep(void)
 {
-    kcs_vehicle v = simple_vehicle(KCS_DRIVE_RWD);
+    kcs_vehicle v = mf_vehicle(KCS_DRIVE_RWD, 700.0, 0.24, 1.1, 0.03, 0.02);
     v.cg_height_m = 0.35; /* low enough that an axle saturates before a wheel lifts */
-    v.front.track_m = v.rear.track_m = 1.5;
-    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 700.0 / DEG;
-    kcs_axle *ax2[2] = {&v.front, &v.rear};
-    for (int i = 0; i < 2; i++) {
-        ax2[i]->axle_cornering_stiffness_n_per_rad = 0.0;
-        ax2[i]->stiffness_model = KCS_STIFFNESS_COEFF;
-        ax2[i]->cornering_c1_per_rad = (i ? 0.24 : 0.2) / DEG;
-        ax2[i]->magic_formula.enabled = 1;
-        ax2[i]->magic_formula.peak_friction = i ? 1.1 : 1.0;
-        ax2[i]->pneumatic_trail_m = i ? 0.02 : 0.03;
-        ax2[i]->magic_formula.shape = 1.3;
-    }
     kcs_sweep_options opt = KCS_SWEEP_OPTIONS_INIT;
     opt.ay_step_mps2 = 0.05 * G;
     kcs_sweep_point pts[64];
