@@ -197,6 +197,24 @@ static void test_reconcile_designs(void)
     }
 }
 
+/* The turn at (@p ay, @p ax) on radius @p R solved at the reference speed, its budget at the
+ * solve's steer and that budget reconciled; a check (at @p file:@p line) for each step. */
+static void reconcile_turn_at(kcs_budget *b, kcs_reconcile *rc, const kcs_vehicle *v, double ay,
+                              double ax, double R, const char *file, int line)
+{
+    kcs_reconcile_turn t;
+    kcs_error e;
+    const double u = KCS_REFERENCE_SPEED_MPS;
+    kcst_check_status(kcs_reconcile_solve_turn_ax(&t, v, ay, ax, R, u, &e), KCS_OK, &e, file,
+                      line, "kcs_reconcile_solve_turn_ax");
+    kcst_check_status(kcs_budget_compute_ax_turn(b, v, ay, ax, t.steer_rad, u, &e), KCS_OK, &e,
+                      file, line, "kcs_budget_compute_ax_turn");
+    kcst_check_status(kcs_reconcile_budget(rc, v, b, R, &e), KCS_OK, &e, file, line,
+                      "kcs_reconcile_budget");
+}
+#define RECONCILE_TURN(b, rc, v, ay, ax, R) \
+    reconcile_turn_at((b), (rc), (v), (ay), (ax), (R), __FILE__, __LINE__)
+
 /* At ay > 0 with Fx_f != 0: the rows at the solve's own axle forces (F_f A - kf Fx_f delta)
  * reconcile to the ax = 0 standard; sedan FWD under power and braking, 0.1 to 0.5 g. */
 static void test_reconcile_turn_ay(void)
@@ -206,13 +224,9 @@ static void test_reconcile_turn_ay(void)
     for (int i = 0; i < 2; i++)
         for (int k = 1; k <= 5; k++) {
             const double ay = 0.1 * k * G;
-            kcs_reconcile_turn t;
             kcs_budget b;
             kcs_reconcile rc;
-            kcs_error e;
-            CHECK_OK(kcs_reconcile_solve_turn_ax(&t, v, ay, axs[i], R, KCS_REFERENCE_SPEED_MPS, &e), &e);
-            CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, axs[i], t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
-            CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
+            RECONCILE_TURN(&b, &rc, v, ay, axs[i], R);
             kcst_note("ax %.1f g ay %.1f g: residual %.3g (df %.3g, dr %.3g)", axs[i] / G, ay / G,
                       rc.residual, rc.residual_df, rc.residual_dr);
             CHECK(rc.residual < 1e-9);
@@ -525,13 +539,9 @@ static void test_torque_steer_reconcile_sedan(void)
     const double R = 1e4;
     for (int k = 0; k <= 5; k++) {
         const double ay = 0.1 * k * G;
-        kcs_reconcile_turn t;
         kcs_budget b;
         kcs_reconcile rc;
-        kcs_error e;
-        CHECK_OK(kcs_reconcile_solve_turn_ax(&t, v, ay, 0.2 * G, R, KCS_REFERENCE_SPEED_MPS, &e), &e);
-        CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, 0.2 * G, t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
-        CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
+        RECONCILE_TURN(&b, &rc, v, ay, 0.2 * G, R);
         kcst_note("ay %.1f g: torque steer %.4f deg/g, residual %.3g", ay / G,
                   b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, rc.residual);
         CHECK(b.traction_front[KCS_TROW_TORQUE_STEER] < 0.0);
