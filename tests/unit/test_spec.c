@@ -288,78 +288,87 @@ static void test_design_diagnostics(void)
 
 static void test_diagnostics(void)
 {
-    /* Syntax. */
-    expect_one("design: [a\n", KCS_ESYNTAX, "did not find expected", 2, 1);
-    expect_one("", KCS_ESCHEMA, "empty spec", 1, 1);
-    expect_one("- 1\n", KCS_ESCHEMA, "expected a mapping", 1, 1);
-    /* Keys. */
-    expect_one(HEAD "objectve: least_change\n" FREE1 TGT1, KCS_ESCHEMA,
-               "unknown key 'objectve'; did you mean 'objective'?", 3, 1);
-    expect_one(HEAD FREE1 TGT1 "name: u\n", KCS_ESCHEMA, "duplicate key 'name'", 7, 1);
-    expect_one("name: t\n" FREE1 TGT1, KCS_ESCHEMA, "missing required key 'design'", 1, 1);
-    expect_one(HEAD TGT1, KCS_ESCHEMA, "missing required key 'free'", 1, 1);
-    expect_one(HEAD FREE1, KCS_ESCHEMA, "missing required key 'targets'", 1, 1);
-    expect_one(HEAD "objective: least_changes\n" FREE1 TGT1, KCS_ESCHEMA,
-               "did you mean 'least_change'?", 3, 12);
-    /* Free parameters. */
-    expect_one(HEAD "free:\n  front.rol_steer: {min: 0, max: 0.08}\n" TGT1, KCS_ESCHEMA,
-               "did you mean 'front.roll_steer'?", 4, 3);
-    expect_one(HEAD "free:\n  steering.valve_curve: {min: 0, max: 1}\n" TGT1, KCS_ESCHEMA,
-               "not a number", 4, 3);
-    expect_one(HEAD "free:\n  front.roll_steer: {min: 0 %}\n" TGT1, KCS_ESCHEMA,
-               "missing required key 'max' in 'free.front.roll_steer'", 4, 3);
-    expect_one(HEAD "free:\n  front.roll_steer: {lower: 0 %, max: 8 %}\n" TGT1, KCS_ESCHEMA,
-               "did you mean 'min'?", 4, 22);
-    expect_one(HEAD "free:\n  front.roll_steer: 4 %\n" TGT1, KCS_ESCHEMA, "expected a mapping", 4,
-               21);
-    expect_one(HEAD "free:\n  steering.torsion_bar_stiffness: {min: 1 N*m/deg, max: 2 N/deg}\n" TGT1,
-               KCS_ESCHEMA, "wrong unit in '2 N/deg'", 4, 59);
-    expect_one(HEAD "free:\n  front.roll_steer: {min: 8 %, max: 0 %}\n" TGT1, KCS_ERANGE,
-               "min (8 %) must be less than max (0 %)", 4, 37);
-    expect_one(HEAD "free:\n  front.roll_steer: {min: 4 %, max: 4 %}\n" TGT1, KCS_ERANGE,
-               "must be less than", 4, 37);
-    expect_one(HEAD "free:\n  front.roll_steer: {min: 5 %, max: 8 %}\n" TGT1, KCS_ERANGE,
-               "the base design's value 0.04 is below min (5 %)", 4, 27);
-    expect_one(HEAD "free:\n  steering.torsion_bar_stiffness: {min: 1 N*m/deg, max: 1.2 N*m/deg}\n"
-               TGT1, KCS_ERANGE, "value 1.5 N*m/deg is above max", 4, 57);
-    expect_one(HEAD "free:\n  steering.ratio: {min: 0, max: 20}\n" TGT1, KCS_ERANGE,
-               "free.steering.ratio.min must be 1 to 100", 4, 25);
-    expect_one(HEAD "free:\n  front.roll_steer: {min: 0 %, max: 8 %, typical: 0}\n" TGT1,
-               KCS_ERANGE, "typical must be > 0", 4, 51);
-    expect_one(HEAD "free:\n  front.roll_steer: {min: 0, max: 0.08}\n  rear.roll_steer: {min: -0.08, "
-               "max: 0}\n  front.roll_steer: {min: 0, max: 0.06}\n" TGT1,
-               KCS_ESCHEMA, "duplicate key 'front.roll_steer' in 'free'", 6, 3);
-    expect_one(HEAD "free: {}\n" TGT1, KCS_ESCHEMA, "no free parameters", 3, 7);
-    expect_one(HEAD "free: [front.roll_steer]\n" TGT1, KCS_ESCHEMA, "expected a mapping", 3, 7);
-    /* Targets. */
-    expect_one(HEAD FREE1 "targets: []\n", KCS_ESCHEMA, "no targets", 5, 10);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_gg, min: 2}\n", KCS_ESCHEMA,
-               "unknown metric 'K_deg_per_gg'; did you mean 'K_deg_per_g'?", 6, 14);
-    expect_one(HEAD FREE1 "targets:\n  - {min: 2}\n", KCS_ESCHEMA,
-               "missing required key 'metric' in 'targets[0]'", 6, 5);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, at_ay: 0.1}\n", KCS_ESCHEMA,
-               "no limit", 6, 5);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, value: 3}\n", KCS_ESCHEMA,
-               "value needs a tolerance", 6, 27);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, tolerance: 0.1, min: 2}\n",
-               KCS_ESCHEMA, "tolerance needs a value", 6, 27);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, value: 3, tolerance: 0.1, max: 4}\n",
-               KCS_ESCHEMA, "not both", 6, 53);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, value: 3, tolerance: 0}\n",
-               KCS_ERANGE, "targets[0].tolerance must be > 0 (got 0)", 6, 48);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: characteristic_speed_mps, min: 95 km/h, max: 70 "
-               "km/h}\n", KCS_ERANGE, "min (95 km/h) must not exceed max (70 km/h)", 6, 59);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: characteristic_speed_mps, min: 70 km}\n",
-               KCS_ESCHEMA, "wrong unit in '70 km': expected m/s, got m", 6, 48);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, min: 2, weight: -1}\n", KCS_ERANGE,
-               "weight must be > 0", 6, 43);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: torque_at_0_1g_Nm, at_ay: 0.1, min: 2}\n",
-               KCS_ESCHEMA, "does not depend on at_ay", 6, 33);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, at_speed: 0, min: 2}\n", KCS_ERANGE,
-               "at_speed must be > 0", 6, 37);
-    expect_one(HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, min: 2, tolerence: 1}\n", KCS_ESCHEMA,
-               "did you mean 'tolerance'?", 6, 35);
-    expect_one(HEAD FREE1 "targets:\n  - K_deg_per_g\n", KCS_ESCHEMA, "expected a mapping", 6, 5);
+    static const struct {
+        const char *yaml;
+        int code;
+        const char *text;
+        size_t line, col;
+    } rows[] = {
+        /* Syntax. */
+        {"design: [a\n", KCS_ESYNTAX, "did not find expected", 2, 1},
+        {"", KCS_ESCHEMA, "empty spec", 1, 1},
+        {"- 1\n", KCS_ESCHEMA, "expected a mapping", 1, 1},
+        /* Keys. */
+        {HEAD "objectve: least_change\n" FREE1 TGT1, KCS_ESCHEMA,
+         "unknown key 'objectve'; did you mean 'objective'?", 3, 1},
+        {HEAD FREE1 TGT1 "name: u\n", KCS_ESCHEMA, "duplicate key 'name'", 7, 1},
+        {"name: t\n" FREE1 TGT1, KCS_ESCHEMA, "missing required key 'design'", 1, 1},
+        {HEAD TGT1, KCS_ESCHEMA, "missing required key 'free'", 1, 1},
+        {HEAD FREE1, KCS_ESCHEMA, "missing required key 'targets'", 1, 1},
+        {HEAD "objective: least_changes\n" FREE1 TGT1, KCS_ESCHEMA,
+         "did you mean 'least_change'?", 3, 12},
+        /* Free parameters. */
+        {HEAD "free:\n  front.rol_steer: {min: 0, max: 0.08}\n" TGT1, KCS_ESCHEMA,
+         "did you mean 'front.roll_steer'?", 4, 3},
+        {HEAD "free:\n  steering.valve_curve: {min: 0, max: 1}\n" TGT1, KCS_ESCHEMA,
+         "not a number", 4, 3},
+        {HEAD "free:\n  front.roll_steer: {min: 0 %}\n" TGT1, KCS_ESCHEMA,
+         "missing required key 'max' in 'free.front.roll_steer'", 4, 3},
+        {HEAD "free:\n  front.roll_steer: {lower: 0 %, max: 8 %}\n" TGT1, KCS_ESCHEMA,
+         "did you mean 'min'?", 4, 22},
+        {HEAD "free:\n  front.roll_steer: 4 %\n" TGT1, KCS_ESCHEMA, "expected a mapping", 4,
+         21},
+        {HEAD "free:\n  steering.torsion_bar_stiffness: {min: 1 N*m/deg, max: 2 N/deg}\n" TGT1,
+         KCS_ESCHEMA, "wrong unit in '2 N/deg'", 4, 59},
+        {HEAD "free:\n  front.roll_steer: {min: 8 %, max: 0 %}\n" TGT1, KCS_ERANGE,
+         "min (8 %) must be less than max (0 %)", 4, 37},
+        {HEAD "free:\n  front.roll_steer: {min: 4 %, max: 4 %}\n" TGT1, KCS_ERANGE,
+         "must be less than", 4, 37},
+        {HEAD "free:\n  front.roll_steer: {min: 5 %, max: 8 %}\n" TGT1, KCS_ERANGE,
+         "the base design's value 0.04 is below min (5 %)", 4, 27},
+        {HEAD "free:\n  steering.torsion_bar_stiffness: {min: 1 N*m/deg, max: 1.2 N*m/deg}\n"
+         TGT1, KCS_ERANGE, "value 1.5 N*m/deg is above max", 4, 57},
+        {HEAD "free:\n  steering.ratio: {min: 0, max: 20}\n" TGT1, KCS_ERANGE,
+         "free.steering.ratio.min must be 1 to 100", 4, 25},
+        {HEAD "free:\n  front.roll_steer: {min: 0 %, max: 8 %, typical: 0}\n" TGT1,
+         KCS_ERANGE, "typical must be > 0", 4, 51},
+        {HEAD "free:\n  front.roll_steer: {min: 0, max: 0.08}\n  rear.roll_steer: {min: -0.08, "
+         "max: 0}\n  front.roll_steer: {min: 0, max: 0.06}\n" TGT1,
+         KCS_ESCHEMA, "duplicate key 'front.roll_steer' in 'free'", 6, 3},
+        {HEAD "free: {}\n" TGT1, KCS_ESCHEMA, "no free parameters", 3, 7},
+        {HEAD "free: [front.roll_steer]\n" TGT1, KCS_ESCHEMA, "expected a mapping", 3, 7},
+        /* Targets. */
+        {HEAD FREE1 "targets: []\n", KCS_ESCHEMA, "no targets", 5, 10},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_gg, min: 2}\n", KCS_ESCHEMA,
+         "unknown metric 'K_deg_per_gg'; did you mean 'K_deg_per_g'?", 6, 14},
+        {HEAD FREE1 "targets:\n  - {min: 2}\n", KCS_ESCHEMA,
+         "missing required key 'metric' in 'targets[0]'", 6, 5},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, at_ay: 0.1}\n", KCS_ESCHEMA,
+         "no limit", 6, 5},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, value: 3}\n", KCS_ESCHEMA,
+         "value needs a tolerance", 6, 27},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, tolerance: 0.1, min: 2}\n",
+         KCS_ESCHEMA, "tolerance needs a value", 6, 27},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, value: 3, tolerance: 0.1, max: 4}\n",
+         KCS_ESCHEMA, "not both", 6, 53},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, value: 3, tolerance: 0}\n",
+         KCS_ERANGE, "targets[0].tolerance must be > 0 (got 0)", 6, 48},
+        {HEAD FREE1 "targets:\n  - {metric: characteristic_speed_mps, min: 95 km/h, max: 70 "
+         "km/h}\n", KCS_ERANGE, "min (95 km/h) must not exceed max (70 km/h)", 6, 59},
+        {HEAD FREE1 "targets:\n  - {metric: characteristic_speed_mps, min: 70 km}\n",
+         KCS_ESCHEMA, "wrong unit in '70 km': expected m/s, got m", 6, 48},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, min: 2, weight: -1}\n", KCS_ERANGE,
+         "weight must be > 0", 6, 43},
+        {HEAD FREE1 "targets:\n  - {metric: torque_at_0_1g_Nm, at_ay: 0.1, min: 2}\n",
+         KCS_ESCHEMA, "does not depend on at_ay", 6, 33},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, at_speed: 0, min: 2}\n", KCS_ERANGE,
+         "at_speed must be > 0", 6, 37},
+        {HEAD FREE1 "targets:\n  - {metric: K_deg_per_g, min: 2, tolerence: 1}\n", KCS_ESCHEMA,
+         "did you mean 'tolerance'?", 6, 35},
+        {HEAD FREE1 "targets:\n  - K_deg_per_g\n", KCS_ESCHEMA, "expected a mapping", 6, 5},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+        expect_one(rows[i].yaml, rows[i].code, rows[i].text, rows[i].line, rows[i].col);
     /* An alias: reported at the key, with a note at the anchor. */
     kcs_spec *s = NULL;
     CHECK(parse(&s, HEAD "free:\n  front.roll_steer: {min: &a 0 m, max: 0.08}\n"
