@@ -4,6 +4,7 @@ text of an output that may be missing, the rows of a Markdown table in a report.
     from fixtures import write, read_text, md_table
     spec = write(d, "s.yaml", "design: ...")     # the path written
     rows = md_table(read_text(md), "metric")     # [] when the file or the table is absent
+    ok, detail = report_has_rows(run, d, design, free, targets, rows)
 """
 import os
 
@@ -44,3 +45,19 @@ def report_md(run, spec, out_dir):
     text of OUT_DIR/report.md or "")."""
     rc, _, err = run("report", spec, "-o", out_dir)
     return rc, err, read_text(os.path.join(out_dir, "report.md"))
+
+
+# The head of report.md's targets table.
+TARGETS_HEADER = "| metric | at (ay, speed, frequency) | target |"
+
+
+def report_has_rows(run, d, design, free, targets, rows):
+    """Write D/rep.yaml (@p design, the one free-parameter line @p free, the target mappings
+    @p targets), `kcsteer report` it into D/rep and look for the targets table: (ok, detail),
+    ok when the report was written (exit 0) with TARGETS_HEADER and each of @p rows; detail
+    (status, stderr, the table's lines) for the message."""
+    p = write(d, "rep.yaml", "design: %s\nfree:\n  %s\ntargets:\n%s"
+              % (design, free, "".join("  - %s\n" % t for t in targets)))
+    rc, err, text = report_md(run, p, os.path.join(d, "rep"))
+    ok = rc == 0 and TARGETS_HEADER in text and all(r in text for r in rows)
+    return ok, (rc, err, [l for l in text.splitlines() if l.startswith("| `")])

@@ -14,7 +14,7 @@ import sys
 import tempfile
 import tap
 from tap import check
-from fixtures import read_text, report_md, write
+from fixtures import read_text, report_has_rows, write
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 
@@ -102,15 +102,13 @@ def test_new_metrics(d):
 
 def test_report_table(d):
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
-    p = write(d, "rep.yaml", "design: %s\nfree:\n  front.roll_steer: {min: 0, max: 0.2}\n"
-             "targets:\n  - {metric: critical_speed_mps, min: 60 m/s}\n"
-             "  - {metric: characteristic_speed_mps, at_ay: 0.1 g, min: 70 km/h, max: 95 km/h}\n" % sedan)
-    rc, err, text = report_md(run, p, os.path.join(d, "rep"))
-    check("report: the targets table shows the conditions and the units as written",
-          rc == 0 and "| metric | at (ay, speed, frequency) | target |" in text
-          and "| `critical_speed_mps` | 0 g, 100 km/h | >= 60 m/s | none: understeer | none: understeer | unbounded | pass |" in text
-          and "| `characteristic_speed_mps` | 0.1 g, 100 km/h | 70 to 95 km/h |" in text,
-          (rc, err, [l for l in text.splitlines() if "speed_mps" in l][:4]))
+    ok, detail = report_has_rows(
+        run, d, sedan, "front.roll_steer: {min: 0, max: 0.2}",
+        ["{metric: critical_speed_mps, min: 60 m/s}",
+         "{metric: characteristic_speed_mps, at_ay: 0.1 g, min: 70 km/h, max: 95 km/h}"],
+        ["| `critical_speed_mps` | 0 g, 100 km/h | >= 60 m/s | none: understeer | none: understeer | unbounded | pass |",
+         "| `characteristic_speed_mps` | 0.1 g, 100 km/h | 70 to 95 km/h |"])
+    check("report: the targets table shows the conditions and the units as written", ok, detail)
 
 
 def optimum(out, path):
