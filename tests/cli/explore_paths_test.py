@@ -15,13 +15,11 @@ import sys
 import tempfile
 import time
 
+import tap
+from tap import check
+
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
-results = []
 WIDE = "tests/data/explore/batch-wide.yaml"
-
-
-def check(name, cond, detail=""):
-    results.append((name, bool(cond), detail))
 
 
 def run(*args, scalar=False, show=False):
@@ -186,20 +184,9 @@ def test_file_count(d):
 
 def main():
     with tempfile.TemporaryDirectory() as d:
-        for t in (test_paths, test_wide_covers_both_sides, test_which_path, test_jobs, test_jobs_through_pipes, test_shortest, test_no_rows,
-                  test_file_count):
-            sub = os.path.join(d, t.__name__)
-            os.mkdir(sub)
-            try:
-                t(sub)
-            except Exception as e:  # a crash in one test is a failure, not the end of the run
-                check(t.__name__, False, repr(e))
-    print(f"1..{len(results)}")
-    for i, (name, ok, detail) in enumerate(results, 1):
-        print(f"{'ok' if ok else 'not ok'} {i} - {name}")
-        if not ok and detail != "":
-            for line in str(detail).splitlines()[-8:]:
-                print(f"# {line}")
+        tap.run_in_dirs(d, test_paths, test_wide_covers_both_sides, test_which_path, test_jobs,
+                        test_jobs_through_pipes, test_shortest, test_no_rows, test_file_count)
+    tap.emit(max_lines=8, last_lines=True)
     return 0
 
 

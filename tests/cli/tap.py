@@ -47,6 +47,18 @@ def run_tests(*tests):
             results.append((t.__name__, False, repr(e)))
 
 
+def run_in_dirs(parent, *tests):
+    """Call each test function with a fresh folder of its own, @p parent/<its name>; an
+    exception is a failed point named after the function, as in run_tests()."""
+    for t in tests:
+        sub = os.path.join(parent, t.__name__)
+        os.mkdir(sub)
+        try:
+            t(sub)
+        except Exception as e:  # noqa: BLE001 - a crash in one test is a failure, not the end
+            check(t.__name__, False, repr(e))
+
+
 def failed():
     """The number of points that failed (a TODO point's failure does not count)."""
     return sum(1 for i, (_, ok, _) in enumerate(results) if not ok and i not in todos)

@@ -289,14 +289,8 @@ def test_worker_killed(d):
 
 def main():
     with tempfile.TemporaryDirectory() as d:
-        for t in (test_samples_range, test_no_nan, test_same_bytes, test_temporary_bytes, test_interrupted_stream,
-                  test_worker_killed, test_orphans):
-            sub = os.path.join(d, t.__name__)
-            os.mkdir(sub)
-            try:
-                t(sub)
-            except Exception as e:  # a crash in one test is a failure, not the end of the run
-                check(t.__name__, False, repr(e))
+        tap.run_in_dirs(d, test_samples_range, test_no_nan, test_same_bytes, test_temporary_bytes,
+                        test_interrupted_stream, test_worker_killed, test_orphans)
     tap.emit(max_lines=8, last_lines=True)
     return 0
 
