@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * HS071 (Hock & Schittkowski no. 71, the Ipopt example), for the optimiser's unit test and
- * for bench-optimise's floor: the same problem through the same wrapper in both.
+ * for bench-optimise's floor: the same problem through the same wrapper in both; with
+ * box_nlp(), the box-bounded form it and the unit test's other problems start from.
  *
  * min x1 x4 (x1 + x2 + x3) + x3
  * s.t. x1 x2 x3 x4 >= 25,  x1^2 + x2^2 + x3^2 + x4^2 = 40,  1 <= x <= 5
@@ -13,6 +14,23 @@
 #include <string.h>
 
 #include <kcsteer/optim.h>
+
+/* An n-variable problem in the box [lb, ub] from x0, objective f (gradient g, or NULL for
+ * finite differences), no constraints. */
+static inline kcs_optim_nlp box_nlp(size_t n, const double *lb, const double *ub, const double *x0,
+                                    int (*f)(const double *, double *, void *),
+                                    int (*g)(const double *, double *, void *))
+{
+    kcs_optim_nlp p;
+    memset(&p, 0, sizeof p);
+    p.n = n;
+    p.x_lower = lb;
+    p.x_upper = ub;
+    p.x_start = x0;
+    p.cb.f = f;
+    p.cb.grad_f = g;
+    return p;
+}
 
 static const double hs_lb[4] = {1, 1, 1, 1}, hs_ub[4] = {5, 5, 5, 5};
 static const double hs_x0[4] = {1, 5, 5, 1};
@@ -59,21 +77,13 @@ static inline int hs_jac(const double *x, double *j, void *payload)
  * wrapper's finite differences. */
 static inline kcs_optim_nlp hs071(int exact)
 {
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = 4;
+    kcs_optim_nlp p = box_nlp(4, hs_lb, hs_ub, hs_x0, hs_f, exact ? hs_grad : NULL);
     p.m = 2;
-    p.x_lower = hs_lb;
-    p.x_upper = hs_ub;
-    p.x_start = hs_x0;
     p.g_lower = hs_gl;
     p.g_upper = hs_gu;
-    p.cb.f = hs_f;
     p.cb.g = hs_g;
-    if (exact) {
-        p.cb.grad_f = hs_grad;
+    if (exact)
         p.cb.jac_g = hs_jac;
-    }
     return p;
 }
 

@@ -120,23 +120,6 @@ static int rb_grad(const double *x, double *d, void *payload)
 static const double rb_lb[2] = {-HUGE_VAL, -HUGE_VAL}, rb_ub[2] = {HUGE_VAL, HUGE_VAL};
 static const double rb_x0[2] = {-1.2, 1.0};
 
-/* An n-variable problem in the box [lb, ub] from x0, objective f (gradient g, or NULL for
- * finite differences), no constraints. */
-static kcs_optim_nlp box_nlp(size_t n, const double *lb, const double *ub, const double *x0,
-                             int (*f)(const double *, double *, void *),
-                             int (*g)(const double *, double *, void *))
-{
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = n;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
-    p.cb.f = f;
-    p.cb.grad_f = g;
-    return p;
-}
-
 static kcs_optim_nlp rosenbrock(void)
 {
     return box_nlp(2, rb_lb, rb_ub, rb_x0, rb_f, rb_grad);
