@@ -180,6 +180,34 @@ kcs_design *kcst_design_checked(const char *rel, const char *file, int line)
     return rc == KCS_OK ? d : NULL;
 }
 
+kcs_design *kcst_design_parsed(const char *yaml, const char *name, const char *file, int line)
+{
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_design *d = NULL;
+    int rc = kcs_design_parse(&d, yaml, strlen(yaml), name, &dl);
+    kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, name);
+    if (rc != KCS_OK)
+        kcst_show_diags(&dl);
+    kcs_diag_dispose(&dl);
+    return rc == KCS_OK ? d : NULL;
+}
+
+size_t kcst_each_listed(const char *const *rels, size_t n, kcst_design_fn fn, void *ctx)
+{
+    size_t done = 0;
+    for (size_t i = 0; i < n; i++) {
+        kcs_design *d = kcst_design_checked(rels[i], __FILE__, __LINE__);
+        if (d) {
+            const char *slash = strrchr(rels[i], '/');
+            fn(d, rels[i], slash ? slash + 1 : rels[i], ctx);
+            kcs_design_free(d);
+            done++;
+        }
+    }
+    return done;
+}
+
 kcs_spec *kcst_spec_parsed(const char *yaml, const char *rel, const char *file, int line)
 {
     char path[2048];

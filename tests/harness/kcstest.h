@@ -49,18 +49,28 @@ kcs_vehicle kcst_chassis(double mass_kg, double yaw_inertia_kgm2, double a_m, do
 /** The 1949 Buick of the handling acceptance tables, the 2-DOF parameters only. */
 kcs_vehicle kcst_buick(void);
 kcs_spec *kcst_load_spec(const char *rel);
+/** What kcst_each_design() passes on: the design's full path and its file name. */
+typedef void (*kcst_design_fn)(kcs_design *d, const char *path, const char *name, void *ctx);
 /** Load @p rel under $KCS_SOURCE_ROOT with one check that it loads (its findings noted, the
  *  check reported at @p file:@p line): the design, or NULL (noted) when it does not load or
  *  the variable is not set (the case is skipped). Use through LOAD_DESIGN(). */
 kcs_design *kcst_design_checked(const char *rel, const char *file, int line);
 #define LOAD_DESIGN(rel) kcst_design_checked((rel), __FILE__, __LINE__)
+/** Parse the design text @p yaml under the name @p name with one check that it loads (its
+ *  findings noted): the design, or NULL. Use through PARSE_DESIGN(). */
+kcs_design *kcst_design_parsed(const char *yaml, const char *name, const char *file, int line);
+#define PARSE_DESIGN(yaml, name) kcst_design_parsed((yaml), (name), __FILE__, __LINE__)
+/** For each of the @p n files @p rels (paths under the source root): one check that it loads
+ *  (as kcst_design_checked()), then @p fn on the design, which is freed after (@p path is
+ *  the name in @p rels). The number of designs passed to @p fn. */
+size_t kcst_each_listed(const char *const *rels, size_t n, kcst_design_fn fn, void *ctx);
+#define KCST_EACH_LISTED(rels, fn, ctx) \
+    kcst_each_listed((rels), sizeof(rels) / sizeof(rels)[0], (fn), (ctx))
 /** Parse @p yaml as if it were the file @p rel under the source root (so that relative
  *  design paths resolve from there), with one check that it parses (its findings noted):
  *  the spec, or NULL. Use through PARSE_SPEC(). */
 kcs_spec *kcst_spec_parsed(const char *yaml, const char *rel, const char *file, int line);
 #define PARSE_SPEC(yaml, rel) kcst_spec_parsed((yaml), (rel), __FILE__, __LINE__)
-/** What kcst_each_design() passes on: the design's full path and its file name. */
-typedef void (*kcst_design_fn)(kcs_design *d, const char *path, const char *name, void *ctx);
 /** Every bundled designs/\*.yaml in name order: one check that the folder opens, one that
  *  each file loads (as kcst_design_checked()), then @p fn on each design that loaded, which
  *  is freed after. The number of designs passed to @p fn; 0 (noted) without

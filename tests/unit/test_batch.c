@@ -302,6 +302,15 @@ static void report(const tally *t, const char *what)
     CHECK(t->values > 0);
 }
 
+/* A bundled design, batch against scalar. */
+static void compare_one(kcs_design *d, const char *path, const char *name, void *ctx)
+{
+    (void)name, (void)ctx;
+    tally t = {0};
+    compare_design(&t, kcs_design_vehicle(d));
+    report(&t, path);
+}
+
 static void test_bundled_designs(void)
 {
     static const char *const files[] = {"designs/sedan.yaml", "designs/sedan-nonlinear.yaml",
@@ -309,16 +318,7 @@ static void test_bundled_designs(void)
                                         "designs/arbitrary-oversteer.yaml",
                                         "designs/arbitrary-understeer.yaml",
                                         "designs/buick-1949.yaml", "designs/ferrari-monza.yaml"};
-    for (size_t f = 0; f < sizeof files / sizeof files[0]; f++) {
-        kcs_design *d = kcst_load_design(files[f]);
-        CHECK(d != NULL);
-        if (!d)
-            continue;
-        tally t = {0};
-        compare_design(&t, kcs_design_vehicle(d));
-        report(&t, files[f]);
-        kcs_design_free(d);
-    }
+    KCST_EACH_LISTED(files, compare_one, NULL);
 }
 
 static void test_variants(void)
@@ -354,6 +354,22 @@ static void test_variants(void)
     kcs_design_free(d);
 }
 
+/* Blocks of draws of one design with values at the edges mixed in, batch against scalar. */
+static void extremes_one(kcs_design *d, const char *path, const char *name, void *ctx)
+{
+    (void)name, (void)ctx;
+    tally t = {0};
+    for (int pm = 2; pm <= 50; pm *= 5) {
+        draw_extremes = pm;
+        for (size_t nf = 1; nf <= N_CAND; nf += 5)
+            compare_batch(&t, kcs_design_vehicle(d), 640, nf, nf % 2 ? 40.0 : 0.0);
+        compare_batch(&t, kcs_design_vehicle(d), 640, N_CAND, 0.0);
+    }
+    draw_extremes = 0;
+    report(&t, path);
+    CHECK(t.failed > 0 && t.failed < t.designs);
+}
+
 /* Values at the edges of the double range (0, -0, subnormal, tiny, huge, inf, NaN), a few
  * per block among ordinary ones: the designs they touch must get the scalar path's status
  * and values whichever way the kernel takes (docs/batch.md "Speed"), and the ordinary
@@ -362,23 +378,7 @@ static void test_extremes(void)
 {
     static const char *const files[] = {"designs/sedan.yaml", "designs/buick-1949.yaml",
                                         "designs/arbitrary-oversteer.yaml"};
-    for (size_t f = 0; f < sizeof files / sizeof files[0]; f++) {
-        kcs_design *d = kcst_load_design(files[f]);
-        CHECK(d != NULL);
-        if (!d)
-            continue;
-        tally t = {0};
-        for (int pm = 2; pm <= 50; pm *= 5) {
-            draw_extremes = pm;
-            for (size_t nf = 1; nf <= N_CAND; nf += 5)
-                compare_batch(&t, kcs_design_vehicle(d), 640, nf, nf % 2 ? 40.0 : 0.0);
-            compare_batch(&t, kcs_design_vehicle(d), 640, N_CAND, 0.0);
-        }
-        draw_extremes = 0;
-        report(&t, files[f]);
-        CHECK(t.failed > 0 && t.failed < t.designs);
-        kcs_design_free(d);
-    }
+    KCST_EACH_LISTED(files, extremes_one, NULL);
 }
 
 /* Designs that pass every check of the scalar path but one, each in a block of ordinary

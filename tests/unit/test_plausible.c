@@ -29,17 +29,9 @@ static kcs_design *load(const char *extra, kcs_diag_list *w)
 {
     static char buf[4096];
     snprintf(buf, sizeof buf, "%s%s", BASE, extra);
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
-    kcs_design *d = NULL;
-    int rc = kcs_design_parse(&d, buf, strlen(buf), NAME, &diags);
-    CHECK(rc == KCS_OK);
-    if (rc != KCS_OK) {
-        kcst_note("%s", diags.count ? diags.items[0].message : "no diagnostic");
-        kcs_diag_dispose(&diags);
+    kcs_design *d = PARSE_DESIGN(buf, NAME);
+    if (!d)
         return NULL;
-    }
-    kcs_diag_dispose(&diags);
     kcs_diag_clear(w);
     kcs_design_warnings(w, d);
     return d;
@@ -144,10 +136,7 @@ static void test_units_converted(void)
         "front: {axle_cornering_stiffness: 120 kN/rad, roll_steer: 0.3}\n"
         "rear: {axle_cornering_stiffness: 110 kN/rad, roll_steer: -0.31}\n"
         "roll: {gradient: 3.6 deg/g}\n";
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
-    CHECK_OK(kcs_design_parse(&d, txt, strlen(txt), NAME, &diags), diags.count ? &diags.items[0] : NULL);
-    kcs_diag_dispose(&diags);
+    d = PARSE_DESIGN(txt, NAME);
     kcs_diag_init(&w);
     CHECK(d && kcs_design_warnings(&w, d) == 1);
     if (w.count == 1) {
@@ -180,10 +169,7 @@ static void test_forms(void)
         "  rack_c_factor: 48 mm/rev\n"
         "  rack_piston_area: 804 mm^2\n"
         "  valve_curve: {torque: [0, 3, 6], pressure: [0, 16.5, 16.5]}\n";
-    kcs_diag_list diags;
-    kcs_diag_init(&diags);
-    CHECK_OK(kcs_design_parse(&d, txt, strlen(txt), NAME, &diags), diags.count ? &diags.items[0] : NULL);
-    kcs_diag_dispose(&diags);
+    d = PARSE_DESIGN(txt, NAME);
     kcs_diag_init(&w);
     kcs_vehicle before;
     if (d)
@@ -199,25 +185,25 @@ static void test_forms(void)
     kcs_design_free(d);
 }
 
+/* A bundled design gives no warning. */
+static void no_warning(kcs_design *d, const char *path, const char *name, void *ctx)
+{
+    (void)name, (void)ctx;
+    kcs_diag_list w;
+    kcs_diag_init(&w);
+    size_t n = kcs_design_warnings(&w, d);
+    if (n)
+        kcst_note("%s: %s", path, w.items[0].message);
+    CHECK(n == 0);
+    kcs_diag_dispose(&w);
+}
+
 static void test_bundled_designs(void)
 {
     static const char *const names[] = {"designs/sedan.yaml", "designs/sedan-nonlinear.yaml",
                                         "designs/buick-1949.yaml", "designs/ferrari-monza.yaml",
                                         "designs/arbitrary-understeer.yaml"};
-    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-        kcs_design *d = kcst_load_design(names[i]);
-        CHECK(d != NULL);
-        if (!d)
-            continue;
-        kcs_diag_list w;
-        kcs_diag_init(&w);
-        size_t n = kcs_design_warnings(&w, d);
-        if (n)
-            kcst_note("%s: %s", names[i], w.items[0].message);
-        CHECK(n == 0);
-        kcs_diag_dispose(&w);
-        kcs_design_free(d);
-    }
+    KCST_EACH_LISTED(names, no_warning, NULL);
 }
 
 static const kcst_case cases[] = {
