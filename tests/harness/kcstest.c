@@ -380,3 +380,13 @@ kcs_vehicle kcst_buick(void)
     v.rear.axle_cornering_stiffness_n_per_rad = 76510.0;
     return v;
 }
+
+void kcst_reconciled(kcs_budget *b, kcs_reconcile *rc, const kcs_vehicle *v, double ay,
+                     double radius_m, const char *file, int line)
+{
+    kcs_error e;
+    kcst_check_status(kcs_budget_compute(b, v, ay, &e), KCS_OK, &e, file, line,
+                      "kcs_budget_compute");
+    kcst_check_status(kcs_reconcile_budget(rc, v, b, radius_m, &e), KCS_OK, &e, file, line,
+                      "kcs_reconcile_budget");
+}

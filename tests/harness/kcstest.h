@@ -6,7 +6,9 @@
 #include <stddef.h>
 #include <string.h>
 
+#include <kcsteer/budget.h>
 #include <kcsteer/design.h>
+#include <kcsteer/reconcile.h>
 #include <kcsteer/error.h>
 #include <kcsteer/spec.h>
 
@@ -86,6 +88,13 @@ kcs_vehicle kcst_plain(void);
 /** kcst_plain() on Magic-Formula tyres, C = c1 Fz and load-independent peak friction
  *  @p mu_f, @p mu_r (so the limit ay is min(mu_f, mu_r) g); CG 0.43 m high. */
 kcs_vehicle kcst_mf_plain(double mu_f, double mu_r);
+/** The budget of @p v at @p ay (kcs_budget_compute()) and its reconciliation on the radius
+ *  @p radius_m (kcs_reconcile_budget()), one check (at @p file:@p line) that each succeeds.
+ *  Use through RECONCILED(). */
+void kcst_reconciled(kcs_budget *b, kcs_reconcile *rc, const kcs_vehicle *v, double ay,
+                     double radius_m, const char *file, int line);
+#define RECONCILED(b, rc, v, ay, radius_m) \
+    kcst_reconciled((b), (rc), (v), (ay), (radius_m), __FILE__, __LINE__)
 /** The sedan's valve curve (0..6 N*m -> 0..8.6 MPa, 7 points) into @p c, not prepared. */
 void kcst_sedan_valve(kcs_curve *c);
 

@@ -180,9 +180,7 @@ static void test_reconciliation(void)
     for (size_t k = 0; k < sizeof ays / sizeof ays[0]; k++) {
         kcs_budget b;
         kcs_reconcile rc;
-        kcs_error e;
-        CHECK_OK(kcs_budget_compute(&b, &v, ays[k], &e), &e);
-        CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
+        RECONCILED(&b, &rc, &v, ays[k], 100.0);
         CHECK(rc.residual < 1e-6);
         CHECK(rc.residual_df < 1e-6);
         CHECK(rc.residual_dr < 1e-6);

@@ -199,9 +199,7 @@ static void test_reconciled(void)
         for (int k = 0; k < 2; k++) {
             kcs_budget b;
             kcs_reconcile rc;
-            kcs_error e;
-            CHECK_OK(kcs_budget_compute(&b, &v, ays[k], &e), &e);
-            CHECK_OK(kcs_reconcile_budget(&rc, &v, &b, 100.0, &e), &e);
+            RECONCILED(&b, &rc, &v, ays[k], 100.0);
             CHECK(rc.residual < 1e-6);
             kcst_note("%s at %.1f g: residual %.2e", names[i], ays[k] / G, rc.residual);
         }
