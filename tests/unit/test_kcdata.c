@@ -138,16 +138,24 @@ static char *roll_file(double gl, double gr, double c3, double hyst)
     return buf;
 }
 
-static void test_fit_noiseless(void)
+/* roll_file(@p gl, @p gr, @p c3, @p hyst) parsed as roll.csv, with a check that it parses;
+ * NULL when it does not. */
+static kcs_kcdata *roll_data(double gl, double gr, double c3, double hyst)
 {
-    char *buf = roll_file(0.041, -0.039, 0.0, 0.0);
-    kcs_kcdata *d;
+    char *buf = roll_file(gl, gr, c3, hyst);
+    kcs_kcdata *d = NULL;
     kcs_error e;
     CHECK_OK(kcs_kcdata_parse(&d, buf, strlen(buf), "roll.csv", &e), &e);
-    if (!d) {
-        free(buf);
+    free(buf);
+    return d;
+}
+
+static void test_fit_noiseless(void)
+{
+    kcs_kcdata *d = roll_data(0.041, -0.039, 0.0, 0.0);
+    if (!d)
         return;
-    }
+    kcs_error e;
     CHECK(kcs_kcdata_test_count(d) == 1 && kcs_kcdata_row_count(d) == 121);
     size_t t = kcs_kcdata_find_test(d, "roll");
     kcs_kc_fit f;
@@ -168,7 +176,6 @@ static void test_fit_noiseless(void)
     CHECK_REL(s.value_right, 0.039, 1e-12);
     CHECK_REL(s.value, 0.040, 1e-12);
     kcs_kcdata_free(d);
-    free(buf);
 }
 
 /* y = g x + c3 x^3 + (+h/2 up, -h/2 down). Each stroke's window points are symmetric about
@@ -177,14 +184,10 @@ static void test_fit_noiseless(void)
 static void test_fit_nonlinear_hysteresis(void)
 {
     const double g = 0.5, c3 = 0.01, h = 0.03;
-    char *buf = roll_file(g, -g, c3, h);
-    kcs_kcdata *d;
-    kcs_error e;
-    CHECK_OK(kcs_kcdata_parse(&d, buf, strlen(buf), "roll.csv", &e), &e);
-    if (!d) {
-        free(buf);
+    kcs_kcdata *d = roll_data(g, -g, c3, h);
+    if (!d)
         return;
-    }
+    kcs_error e;
     kcs_kc_fit f;
     CHECK_OK(kcs_kcdata_fit(&f, d, 0, "camber_left", 1.5 * DEG, &e), &e);
     /* Down stroke: x = 1.5, 1.4, ..., -1.5 deg; up: the same set with 0 twice (no effect). */
@@ -200,7 +203,6 @@ static void test_fit_nonlinear_hysteresis(void)
     CHECK_REL(f.slope_up, want, 1e-12);
     CHECK_REL(f.hysteresis, h * DEG, 1e-10);
     kcs_kcdata_free(d);
-    free(buf);
 }
 
 /* `as: table` on a noiseless roll file with a cubic, an offset and hysteresis (deg):
