@@ -152,58 +152,72 @@ static void test_bound_limits(void)
     kcs_spec_free(s);
 }
 
-static void test_conflict(void)
-{
-    kcs_spec *s = load("sedan-infeasible.yaml");
-    if (!s)
-        return;
+/* A spec and its optimisation run: what the run returned, its result and error. */
+typedef struct spec_run {
+    kcs_spec *s;
+    int rc;
     kcs_target_result r;
     kcs_error e;
-    int rc = optimise(&r, s, NULL, &e);
-    CHECK(rc == KCS_EINFEASIBLE);
-    CHECK(r.status != KCS_OK);
+} spec_run;
+
+/* Optimise @p s (owned from here) under @p o into @p x: 1, or 0 when @p s is NULL (a spec
+ * that did not load: its check has failed). End with spec_run_done(). */
+static int spec_run_start(spec_run *x, kcs_spec *s, const kcs_target_options *o)
+{
+    memset(&x->e, 0, sizeof x->e);
+    x->s = s;
+    if (s)
+        x->rc = optimise(&x->r, s, o, &x->e);
+    return s != NULL;
+}
+
+static void spec_run_done(spec_run *x)
+{
+    kcs_target_result_dispose(&x->r);
+    kcs_spec_free(x->s);
+}
+
+static void test_conflict(void)
+{
+    spec_run x;
+    if (!spec_run_start(&x, load("sedan-infeasible.yaml"), NULL))
+        return;
+    CHECK(x.rc == KCS_EINFEASIBLE);
+    CHECK(x.r.status != KCS_OK);
     int violated = 0;
-    for (size_t j = 0; j < r.m; j++)
-        violated += !r.target[j].met;
+    for (size_t j = 0; j < x.r.m; j++)
+        violated += !x.r.target[j].met;
     CHECK(violated >= 1);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    spec_run_done(&x);
 }
 
 static void test_weighted(void)
 {
     /* Soft targets that can be met: the weighted-error optimum meets them (objective 0). */
-    kcs_spec *s = parse(WEIGHTED_SPEC);
-    if (!s)
+    spec_run x;
+    if (!spec_run_start(&x, parse(WEIGHTED_SPEC), NULL))
         return;
-    kcs_target_result r;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, NULL, &e), &e);
-    CHECK(r.target[0].met);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    CHECK_OK(x.rc, &x.e);
+    CHECK(x.r.target[0].met);
+    spec_run_done(&x);
 }
 
 /* A weighted run that stops short (here at its iteration limit) says so: the message and
  * the error are set, never blank. */
 static void test_weighted_stopped(void)
 {
-    kcs_spec *s = parse(WEIGHTED_SPEC);
-    if (!s)
-        return;
-    kcs_target_result r;
     kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
     o.max_iter = 1;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
-    CHECK_STATUS(optimise(&r, s, &o, &e), KCS_ENOCONVERGE, &e);
-    CHECK(r.status == KCS_ENOCONVERGE);
-    CHECK_STR(r.message, "the weighted-errors solve did not converge: ipopt: the iteration limit "
-                         "was reached before convergence (Maximum_Iterations_Exceeded, -1)");
-    CHECK_STR(e.message, "ipopt: the iteration limit was reached before convergence "
-                         "(Maximum_Iterations_Exceeded, -1)");
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    spec_run x;
+    if (!spec_run_start(&x, parse(WEIGHTED_SPEC), &o))
+        return;
+    CHECK_STATUS(x.rc, KCS_ENOCONVERGE, &x.e);
+    CHECK(x.r.status == KCS_ENOCONVERGE);
+    CHECK_STR(x.r.message, "the weighted-errors solve did not converge: ipopt: the iteration "
+                           "limit was reached before convergence (Maximum_Iterations_Exceeded, -1)");
+    CHECK_STR(x.e.message, "ipopt: the iteration limit was reached before convergence "
+                           "(Maximum_Iterations_Exceeded, -1)");
+    spec_run_done(&x);
 }
 
 /* An equality target (min = max) is met at its value: K = K0 + (eps - eps0) Kp as in
