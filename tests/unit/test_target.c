@@ -76,31 +76,62 @@ static kcs_spec *parse_linear(const char *yaml, double *K0, double *Kp)
     "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"              \
     "targets:\n  - {metric: K_deg_per_g, min: 3.0, max: 3.4}\n"
 
+/* A spec and its optimisation run: what the run returned, its result and error. */
+typedef struct spec_run {
+    kcs_spec *s;
+    int rc;
+    kcs_target_result r;
+    kcs_error e;
+    double K0, Kp; /* the closed form's, by closed_form_run() */
+} spec_run;
+
+/* Optimise @p s (owned from here) under @p o into @p x: 1, or 0 when @p s is NULL (a spec
+ * that did not load: its check has failed). End with spec_run_done(). */
+static int spec_run_start(spec_run *x, kcs_spec *s, const kcs_target_options *o)
+{
+    memset(&x->e, 0, sizeof x->e);
+    x->s = s;
+    if (s)
+        x->rc = optimise(&x->r, s, o, &x->e);
+    return s != NULL;
+}
+
+static void spec_run_done(spec_run *x)
+{
+    kcs_target_result_dispose(&x->r);
+    kcs_spec_free(x->s);
+}
+
+/* The closed form's run (ROLL_STEER_FREE and @p targets) into @p x with its K0 and Kp
+ * (parse_linear()), and a check that it succeeds: 1, or 0 when the spec did not load. */
+static int closed_form_run(spec_run *x, const char *targets)
+{
+    char yaml[1024];
+    snprintf(yaml, sizeof yaml, "%s%s", ROLL_STEER_FREE, targets);
+    if (!spec_run_start(x, parse_linear(yaml, &x->K0, &x->Kp), NULL))
+        return 0;
+    CHECK_OK(x->rc, &x->e);
+    return 1;
+}
+
 /* K is linear in the front roll steer: K(eps) = K0 + (eps - eps0) Kp (the roll_steer row is
  * eps Kp), so the least change that brings K from below into [K* - tol, K* + tol] stops at
  * K* - tol: eps = eps0 + (K* - tol - K0)/Kp, with Kp in deg/g per unit of eps. */
 static void test_closed_form(void)
 {
-    double K0, Kp;
-    kcs_spec *s = parse_linear(ROLL_STEER_FREE
-                               "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n",
-                               &K0, &Kp);
-    if (!s)
+    spec_run x;
+    if (!closed_form_run(&x, "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n"))
         return;
-    const double eps_want = 0.04 + (2.8 - 0.05 - K0) / Kp;
-    kcs_target_result r;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, NULL, &e), &e);
-    CHECK(r.status == KCS_OK && r.target[0].met);
-    CHECK_REL(r.param[0].optimum, eps_want, 1e-6);
-    CHECK_ABS(r.target[0].achieved, 2.75, 1e-6);
-    CHECK(r.optimum != NULL);
-    if (r.optimum)
-        CHECK_ABS(metric(r.optimum, "K_deg_per_g"), r.target[0].achieved, 1e-12);
-    kcst_note("eps %.8f (closed form %.8f), %zu iterations", r.param[0].optimum, eps_want,
-              r.run.iterations);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    const double eps_want = 0.04 + (2.8 - 0.05 - x.K0) / x.Kp;
+    CHECK(x.r.status == KCS_OK && x.r.target[0].met);
+    CHECK_REL(x.r.param[0].optimum, eps_want, 1e-6);
+    CHECK_ABS(x.r.target[0].achieved, 2.75, 1e-6);
+    CHECK(x.r.optimum != NULL);
+    if (x.r.optimum)
+        CHECK_ABS(metric(x.r.optimum, "K_deg_per_g"), x.r.target[0].achieved, 1e-12);
+    kcst_note("eps %.8f (closed form %.8f), %zu iterations", x.r.param[0].optimum, eps_want,
+              x.r.run.iterations);
+    spec_run_done(&x);
 }
 
 static void test_bundled_feasible(void)
@@ -152,31 +183,6 @@ static void test_bound_limits(void)
     kcs_spec_free(s);
 }
 
-/* A spec and its optimisation run: what the run returned, its result and error. */
-typedef struct spec_run {
-    kcs_spec *s;
-    int rc;
-    kcs_target_result r;
-    kcs_error e;
-} spec_run;
-
-/* Optimise @p s (owned from here) under @p o into @p x: 1, or 0 when @p s is NULL (a spec
- * that did not load: its check has failed). End with spec_run_done(). */
-static int spec_run_start(spec_run *x, kcs_spec *s, const kcs_target_options *o)
-{
-    memset(&x->e, 0, sizeof x->e);
-    x->s = s;
-    if (s)
-        x->rc = optimise(&x->r, s, o, &x->e);
-    return s != NULL;
-}
-
-static void spec_run_done(spec_run *x)
-{
-    kcs_target_result_dispose(&x->r);
-    kcs_spec_free(x->s);
-}
-
 static void test_conflict(void)
 {
     spec_run x;
@@ -224,20 +230,13 @@ static void test_weighted_stopped(void)
  * test_closed_form, so eps = eps0 + (2.9 - K0)/Kp. Its scale used to be 0. */
 static void test_equality(void)
 {
-    double K0, Kp;
-    kcs_spec *s = parse_linear(ROLL_STEER_FREE
-                               "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n",
-                               &K0, &Kp);
-    if (!s)
+    spec_run x;
+    if (!closed_form_run(&x, "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n"))
         return;
-    kcs_target_result r;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, NULL, &e), &e);
-    CHECK(r.status == KCS_OK && r.target[0].met && !r.elastic);
-    CHECK_REL(r.param[0].optimum, 0.04 + (2.9 - K0) / Kp, 1e-6);
-    CHECK_ABS(r.target[0].achieved, 2.9, 1e-7);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    CHECK(x.r.status == KCS_OK && x.r.target[0].met && !x.r.elastic);
+    CHECK_REL(x.r.param[0].optimum, 0.04 + (2.9 - x.K0) / x.Kp, 1e-6);
+    CHECK_ABS(x.r.target[0].achieved, 2.9, 1e-7);
+    spec_run_done(&x);
 }
 
 /* Ipopt's derivative checker on the vehicle problem (exact objective gradient, the optim
