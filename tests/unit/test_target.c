@@ -353,10 +353,8 @@ static void test_valve_closed_form(void)
 static void test_screen_closed_form(void)
 {
     double K0, Kp;
-    kcs_spec *s = parse_linear("design: ../designs/sedan.yaml\n"
-                               "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
-                               "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n",
-                               &K0, &Kp);
+    kcs_spec *s = parse_linear(ROLL_STEER_FREE "targets:\n  - {metric: K_deg_per_g, value: 2.8, "
+                                               "tolerance: 0.05}\n", &K0, &Kp);
     if (!s)
         return;
     enum { NP = 21 };
