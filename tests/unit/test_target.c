@@ -239,6 +239,17 @@ static void test_equality(void)
     spec_run_done(&x);
 }
 
+/* Optimise @p s into a fresh @p r with Ipopt's derivative checker on: the run succeeds and
+ * the checker reports no error. */
+static void derivative_checked(kcs_target_result *r, const kcs_spec *s)
+{
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
+    o.derivative_test = 1;
+    kcs_error e;
+    CHECK_OK(optimise(r, s, &o, &e), &e);
+    CHECK(r->derivative_errors == 0);
+}
+
 /* Ipopt's derivative checker on the vehicle problem (exact objective gradient, the optim
  * layer's finite-difference Jacobian of the metrics) reports no error; several starts find
  * the same least-change optimum (the problem is nearly convex). */
@@ -251,16 +262,13 @@ static void test_derivatives_and_starts(void)
     if (!s)
         return;
     kcs_target_result r;
-    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
-    o.derivative_test = 1;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, &o, &e), &e);
-    CHECK(r.derivative_errors == 0);
+    derivative_checked(&r, s);
     double x1[2] = {r.param[0].optimum, r.param[1].optimum};
     kcs_target_result_dispose(&r);
     kcs_target_result_init(&r);
-    o.derivative_test = 0;
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
     o.starts = 6;
+    kcs_error e;
     CHECK_OK(kcs_target_optimise(&r, s, &o, &e), &e);
     CHECK(r.starts == 6 && r.n_optima >= 1);
     CHECK_ABS(r.param[0].optimum, x1[0], 1e-6 * 0.2);
@@ -286,11 +294,7 @@ static void test_valve_derivatives(void)
         return;
     CHECK(s->n_free == 18 && s->n_targets == 3 + 3);
     kcs_target_result r;
-    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
-    o.derivative_test = 1;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, &o, &e), &e);
-    CHECK(r.derivative_errors == 0);
+    derivative_checked(&r, s);
     /* Monotone by construction, and within relief. */
     for (int c = 0; c < 3; c++) {
         const kcs_curve *cv = kcs_vehicle_valve_curve(r.optimum, c);
