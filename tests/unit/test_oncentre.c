@@ -401,13 +401,21 @@ static void test_loop_cross(void)
     CHECK_ABS(c[1], 8.0, 1e-15);
 }
 
-static void test_errors(void)
+/* @p body on a fresh result object and the vehicle @p v (its copy), the object freed after;
+ * nothing when the object cannot be allocated. */
+static void with_result(kcs_vehicle v, void (*body)(kcs_oncentre_result *r, kcs_vehicle *vp))
 {
-    kcs_vehicle v = linear_vehicle();
     kcs_oncentre_result *r = kcs_oncentre_result_new();
-    kcs_error e;
     if (!r)
         return;
+    body(r, &v);
+    kcs_oncentre_result_free(r);
+}
+
+static void errors(kcs_oncentre_result *r, kcs_vehicle *vp)
+{
+    kcs_vehicle v = *vp;
+    kcs_error e;
     kcs_oncentre_opts o = {.cycles = 1};
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
     o = (kcs_oncentre_opts){.samples_per_cycle = 10};
@@ -422,8 +430,9 @@ static void test_errors(void)
     v.rear.axle_cornering_stiffness_n_per_rad = 1100.0 / DEG;
     o = (kcs_oncentre_opts){.speed_mps = 60.0};
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
-    kcs_oncentre_result_free(r);
 }
+
+static void test_errors(void) { with_result(linear_vehicle(), errors); }
 
 /* The weave's default evaluation budget (oncentre.h), by hand: 20000 + 20 x cycles x
  * samples + 200 x cycles x period x |fastest eigenvalue| of the 2-DOF state matrix. */
@@ -449,13 +458,10 @@ static void test_budget_default(void)
 }
 
 /* The evaluation bound: a weave held to 500 evaluations stops at exactly 500. */
-static void test_step_limit(void)
+static void step_limit(kcs_oncentre_result *r, kcs_vehicle *vp)
 {
-    kcs_vehicle v = assisted_vehicle();
-    kcs_oncentre_result *r = kcs_oncentre_result_new();
+    kcs_vehicle v = *vp;
     kcs_error e;
-    if (!r)
-        return;
     kcs_oncentre_opts o = {.max_evaluations = 500};
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
     CHECK(summ(r)->rhs_evaluations == 500);
@@ -463,8 +469,9 @@ static void test_step_limit(void)
     CHECK(strstr(e.message, " s of 15 s: it needs more than 500 evaluations (its dynamics are "
                             "too fast for the weave: check the steering's frictions and "
                             "stiffnesses and the vehicle's inertia)"));
-    kcs_oncentre_result_free(r);
 }
+
+static void test_step_limit(void) { with_result(assisted_vehicle(), step_limit); }
 
 /* The compliant design with a 1e20 N rack friction through the weave under @p o: it must
  * stop short (KCS_ENOCONVERGE). */
@@ -533,13 +540,10 @@ static void test_stop_flag(void)
 }
 
 /* The weave's frequency and speed ranges (oncentre.h), with the value in the message. */
-static void test_ranges(void)
+static void ranges(kcs_oncentre_result *r, kcs_vehicle *vp)
 {
-    kcs_vehicle v = linear_vehicle();
-    kcs_oncentre_result *r = kcs_oncentre_result_new();
+    kcs_vehicle v = *vp;
     kcs_error e;
-    if (!r)
-        return;
     kcs_oncentre_opts o = {.frequency_hz = 1e-6};
     CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
     CHECK_STR(e.message, "weave frequency must be between 0.01 and 10 Hz (got 1e-06)");
@@ -553,8 +557,9 @@ static void test_ranges(void)
     CHECK_OK(kcs_oncentre_quasi_static(&q, &v, &o, &e), &e); /* no integration: no range */
     o = (kcs_oncentre_opts){.frequency_hz = 0.01, .speed_mps = 1.0};
     CHECK_OK(kcs_oncentre_compute(r, &v, &o, &e), &e); /* the range's ends are in it */
-    kcs_oncentre_result_free(r);
 }
+
+static void test_ranges(void) { with_result(linear_vehicle(), ranges); }
 
 /* A design whose dynamics are far faster than the weave (found by fuzz_physics: the sedan
  * with a yaw inertia of 0.5 kg m^2 took seconds) stops at the capped evaluation budget,
