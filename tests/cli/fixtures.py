@@ -4,9 +4,11 @@ text of an output that may be missing, the rows of a Markdown table in a report.
     from fixtures import write, read_text, md_table
     spec = write(d, "s.yaml", "design: ...")     # the path written
     rows = md_table(read_text(md), "metric")     # [] when the file or the table is absent
-    ok, detail = report_has_rows(run, d, design, free, targets, rows)
+    check_report_rows("the table", run, d, design, free, {target: its row, ...})
 """
 import os
+
+from tap import check
 
 
 def write(d, name, text):
@@ -51,13 +53,13 @@ def report_md(run, spec, out_dir):
 TARGETS_HEADER = "| metric | at (ay, speed, frequency) | target |"
 
 
-def report_has_rows(run, d, design, free, targets, rows):
-    """Write D/rep.yaml (@p design, the one free-parameter line @p free, the target mappings
-    @p targets), `kcsteer report` it into D/rep and look for the targets table: (ok, detail),
-    ok when the report was written (exit 0) with TARGETS_HEADER and each of @p rows; detail
-    (status, stderr, the table's lines) for the message."""
+def check_report_rows(name, run, d, design, free, rows):
+    """Write D/rep.yaml (@p design, the one free-parameter line @p free, the keys of @p rows as
+    its target mappings), `kcsteer report` it into D/rep and check, as the point @p name, that
+    the report was written (exit 0) with TARGETS_HEADER and each target's row, the values
+    of @p rows; the detail shows the status, stderr and the table's lines."""
     p = write(d, "rep.yaml", "design: %s\nfree:\n  %s\ntargets:\n%s"
-              % (design, free, "".join("  - %s\n" % t for t in targets)))
+              % (design, free, "".join("  - %s\n" % t for t in rows)))
     rc, err, text = report_md(run, p, os.path.join(d, "rep"))
-    ok = rc == 0 and TARGETS_HEADER in text and all(r in text for r in rows)
-    return ok, (rc, err, [l for l in text.splitlines() if l.startswith("| `")])
+    ok = rc == 0 and TARGETS_HEADER in text and all(r in text for r in rows.values())
+    return check(name, ok, (rc, err, [l for l in text.splitlines() if l.startswith("| `")]))

@@ -22,7 +22,7 @@ import tempfile
 
 import tap
 from tap import check
-from fixtures import report_has_rows, write
+from fixtures import check_report_rows, write
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 G = 9.80665
@@ -208,13 +208,12 @@ def test_limit_axle_word(d):
 
 def test_report_words(d):
     nonlin = os.path.join(ROOT, "designs", "sedan-nonlinear.yaml")
-    ok, detail = report_has_rows(
-        run, d, nonlin, "front.roll_steer: {min: 0 %, max: 8 %}",
-        ["{metric: limit_axle, value: plough}",
-         "{metric: yaw_rate_phase_lag_deg, at_frequency: 1 Hz, max: 60 deg}"],
-        ["| `limit_axle` | 100 km/h | front (plough) | front | front | 0.5 | pass |",
-         "| `yaw_rate_phase_lag_deg` | 0 g, 100 km/h, 1 Hz | <= 60 deg |"])
-    check("report: limit_axle as words, the phase lag's frequency in the at column", ok, detail)
+    check_report_rows("report: limit_axle as words, the phase lag's frequency in the at column",
+                      run, d, nonlin, "front.roll_steer: {min: 0 %, max: 8 %}", {
+        "{metric: limit_axle, value: plough}":
+            "| `limit_axle` | 100 km/h | front (plough) | front | front | 0.5 | pass |",
+        "{metric: yaw_rate_phase_lag_deg, at_frequency: 1 Hz, max: 60 deg}":
+            "| `yaw_rate_phase_lag_deg` | 0 g, 100 km/h, 1 Hz | <= 60 deg |"})
 
 
 def test_sensitivity_none(d):

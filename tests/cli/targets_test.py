@@ -14,7 +14,7 @@ import sys
 import tempfile
 import tap
 from tap import check
-from fixtures import read_text, report_has_rows, write
+from fixtures import check_report_rows, read_text, write
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 
@@ -102,13 +102,10 @@ def test_new_metrics(d):
 
 def test_report_table(d):
     sedan = os.path.join(ROOT, "designs", "sedan.yaml")
-    ok, detail = report_has_rows(
-        run, d, sedan, "front.roll_steer: {min: 0, max: 0.2}",
-        ["{metric: critical_speed_mps, min: 60 m/s}",
-         "{metric: characteristic_speed_mps, at_ay: 0.1 g, min: 70 km/h, max: 95 km/h}"],
-        ["| `critical_speed_mps` | 0 g, 100 km/h | >= 60 m/s | none: understeer | none: understeer | unbounded | pass |",
-         "| `characteristic_speed_mps` | 0.1 g, 100 km/h | 70 to 95 km/h |"])
-    check("report: the targets table shows the conditions and the units as written", ok, detail)
+    check_report_rows("report: the targets table shows the conditions and the units as written",
+                      run, d, sedan, "front.roll_steer: {min: 0, max: 0.2}", {
+        "{metric: critical_speed_mps, min: 60 m/s}": "| `critical_speed_mps` | 0 g, 100 km/h | >= 60 m/s | none: understeer | none: understeer | unbounded | pass |",
+        "{metric: characteristic_speed_mps, at_ay: 0.1 g, min: 70 km/h, max: 95 km/h}": "| `characteristic_speed_mps` | 0.1 g, 100 km/h | 70 to 95 km/h |"})
 
 
 def optimum(out, path):
