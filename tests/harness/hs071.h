@@ -21,15 +21,8 @@ static inline kcs_optim_nlp box_nlp(size_t n, const double *lb, const double *ub
                                     int (*f)(const double *, double *, void *),
                                     int (*g)(const double *, double *, void *))
 {
-    kcs_optim_nlp p;
-    memset(&p, 0, sizeof p);
-    p.n = n;
-    p.x_lower = lb;
-    p.x_upper = ub;
-    p.x_start = x0;
-    p.cb.f = f;
-    p.cb.grad_f = g;
-    return p;
+    return (kcs_optim_nlp){.n = n, .x_lower = lb, .x_upper = ub, .x_start = x0,
+                           .cb = {.f = f, .grad_f = g}};
 }
 
 static const double hs_lb[4] = {1, 1, 1, 1}, hs_ub[4] = {5, 5, 5, 5};
