@@ -30,16 +30,26 @@ static void write_numbers(kcs_json *j)
     kcs_json_end_array(j);
 }
 
+/* A JSON object on stdout with @p flags, left open after its first member: @p key, the
+ * arguments as strings (an array of rows in the compact layout). */
+static void open_with_strings(kcs_json *j, unsigned flags, const char *key, int argc, char **argv)
+{
+    kcs_json_init(j, stdout, flags, 12);
+    kcs_json_begin_object(j);
+    kcs_json_key(j, key);
+    if (flags == KCS_JSON_COMPACT)
+        kcs_json_begin_array_rows(j);
+    else
+        kcs_json_begin_array(j);
+    for (int i = 1; i < argc; i++)
+        kcs_json_str(j, argv[i]);
+    kcs_json_end_array(j);
+}
+
 int main(int argc, char **argv)
 {
     kcs_json j;
-    kcs_json_init(&j, stdout, KCS_JSON_PRETTY, 12);
-    kcs_json_begin_object(&j);
-    kcs_json_key(&j, "pretty");
-    kcs_json_begin_array(&j);
-    for (int i = 1; i < argc; i++)
-        kcs_json_str(&j, argv[i]);
-    kcs_json_end_array(&j);
+    open_with_strings(&j, KCS_JSON_PRETTY, "pretty", argc, argv);
     kcs_json_end_object(&j);
     kcs_json_finish(&j);
 
@@ -63,13 +73,7 @@ int main(int argc, char **argv)
     }
     fputs("]}\n", stdout);
 
-    kcs_json_init(&j, stdout, KCS_JSON_COMPACT, 12);
-    kcs_json_begin_object(&j);
-    kcs_json_key(&j, "compact");
-    kcs_json_begin_array_rows(&j);
-    for (int i = 1; i < argc; i++)
-        kcs_json_str(&j, argv[i]);
-    kcs_json_end_array(&j);
+    open_with_strings(&j, KCS_JSON_COMPACT, "compact", argc, argv);
     write_numbers(&j);
     kcs_json_end_object(&j);
     kcs_json_finish(&j);
