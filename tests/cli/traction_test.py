@@ -43,26 +43,22 @@ with tempfile.TemporaryDirectory() as tmp:
     fwd = os.path.join(tmp, "fwd.yaml")
     open(fwd, "w").write(SIMPLE + "drive: {layout: FWD}\nbrakes: {front_share: 70 %}\n")
 
-    # (name, command line, exit status, the exact stderr)
-    for case in [
-        ("power without drive: says what to add, exit 1", ["budget", bare, "--ax", "0.2"], 1,
-         f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
-         "drive: {layout: FWD, RWD or AWD} to the design\n"),
-        ("braking without brakes: says what to add, exit 1", ["budget", bare, "--ax", "-0.2"], 1,
-         f"{bare}:1:1: error: an analysis under braking (ax < 0) needs the brake balance: add "
-         "brakes: {front_share: ...} to the design\n"),
-        ("--ax out of range is a usage error", ["budget", fwd, "--ax", "2"], 2,
-         "kcsteer budget: --ax 2: must be between -1.5 and 1.5 g (the range of road-vehicle "
-         "traction and braking)\nTry 'kcsteer budget --help'.\n"),
-        # m ax = 4903 N against W_f = 1000 g 1.15/2.5 - 1000 (0.5 g) 0.5/2.5 = 3530 N.
-        ("--ax beyond the front's traction: no steady turn, exit 3", ["budget", fwd, "--ax", "0.5"], 3,
-         f"{fwd}: error: the front axle cannot transmit 4903 N of tractive force on 3530 N of "
-         "load (friction 1) at ax = 0.500 g\n"),
-        ("--directions outside 4..3600", ["gg", fwd, "--directions", "3"], 2,
-         "kcsteer gg: --directions 3: must be a whole number from 4 to 3600\n"
-         "Try 'kcsteer gg --help'.\n"),
-    ]:
-        expect(*case)
+    expect("power without drive: says what to add, exit 1", ["budget", bare, "--ax", "0.2"], 1,
+           f"{bare}:1:1: error: an analysis under power (ax > 0) needs the drive layout: add "
+           "drive: {layout: FWD, RWD or AWD} to the design\n")
+    expect("braking without brakes: says what to add, exit 1", ["budget", bare, "--ax", "-0.2"], 1,
+           f"{bare}:1:1: error: an analysis under braking (ax < 0) needs the brake balance: add "
+           "brakes: {front_share: ...} to the design\n")
+    expect("--ax out of range is a usage error", ["budget", fwd, "--ax", "2"], 2,
+           "kcsteer budget: --ax 2: must be between -1.5 and 1.5 g (the range of road-vehicle "
+           "traction and braking)\nTry 'kcsteer budget --help'.\n")
+    # m ax = 4903 N against W_f = 1000 g 1.15/2.5 - 1000 (0.5 g) 0.5/2.5 = 3530 N.
+    expect("--ax beyond the front's traction: no steady turn, exit 3", ["budget", fwd, "--ax", "0.5"], 3,
+           f"{fwd}: error: the front axle cannot transmit 4903 N of tractive force on 3530 N of "
+           "load (friction 1) at ax = 0.500 g\n")
+    expect("--directions outside 4..3600", ["gg", fwd, "--directions", "3"], 2,
+           "kcsteer gg: --directions 3: must be a whole number from 4 to 3600\n"
+           "Try 'kcsteer gg --help'.\n")
 
     # ax = 0 prints today's budget, byte for byte, in every format.
     for fmt in ("text", "json", "csv"):
