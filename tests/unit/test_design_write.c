@@ -93,6 +93,22 @@ static kcs_design *reparse_at(const char *text, const char *file, int line)
 
 #define load(rel) LOAD_DESIGN(rel)
 
+/* write_text() into *@p text and, when it wrote, reparse() of it: the design read back, or
+ * NULL. Free both with free_written(). */
+static kcs_design *write_back_at(char **text, const kcs_design *d, const kcs_vehicle *v,
+                                 const char *header, const char *file, int line)
+{
+    *text = write_text_at(d, v, header, KCS_OK, file, line);
+    return *text ? reparse_at(*text, file, line) : NULL;
+}
+#define write_back(text, d, v, header) write_back_at((text), (d), (v), (header), __FILE__, __LINE__)
+
+static void free_written(char *text, kcs_design *back)
+{
+    free(text);
+    kcs_design_free(back);
+}
+
 /* A value as the loader reads @p text, so that the written text can be predicted. */
 static double q(const char *text)
 {
@@ -509,8 +525,8 @@ static void test_modified_model(void)
     kcs_diag_init(&dl);
     CHECK_OK(kcs_vehicle_validate(&v, &dl), dl.count ? &dl.items[0] : NULL);
 
-    char *t = write_text(d, &v, "optimised: several fields changed");
-    kcs_design *d2 = t ? reparse(t) : NULL;
+    char *t;
+    kcs_design *d2 = write_back(&t, d, &v, "optimised: several fields changed");
     if (d2) {
         check_same_model(kcs_design_vehicle(d2), &v);
         /* The file gave a, b and L: L follows the new a + b. */
@@ -523,19 +539,16 @@ static void test_modified_model(void)
         CHECK(strstr(t, "\n  kc_includes_steering_compliance: true\n") != NULL);
         CHECK(!find_key(t, "axle_cornering_stiffness"));
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
 
     /* Without the design: every non-marker value, a and b, no name. */
-    t = write_text(NULL, &v, NULL);
-    d2 = t ? reparse(t) : NULL;
+    d2 = write_back(&t, NULL, &v, NULL);
     if (d2) {
         check_same_model(kcs_design_vehicle(d2), &v);
         CHECK(!find_key(t, "name") && !find_key(t, "wheelbase"));
         CHECK(find_key(t, "cg_to_rear_axle") != NULL);
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     kcs_design_free(d);
     kcs_diag_dispose(&dl);
 }
@@ -553,8 +566,8 @@ static void test_driveshaft(void)
     v.drive.shaft_length_left_m = 0.45;
     v.drive.shaft_length_right_m = 0.65;
     v.drive.drive_wheel_radius_m = 0.31;
-    char *t = write_text(d, &v, "driveshafts added");
-    kcs_design *d2 = t ? reparse(t) : NULL;
+    char *t;
+    kcs_design *d2 = write_back(&t, d, &v, "driveshafts added");
     CHECK(d2 != NULL);
     if (d2) {
         const kcs_drive *g = &kcs_design_vehicle(d2)->drive;
@@ -563,8 +576,7 @@ static void test_driveshaft(void)
         CHECK(g->drive_wheel_radius_m == 0.31);
         CHECK(find_key(t, "angle_left") != NULL);
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     kcs_design_free(d);
 }
 
@@ -630,13 +642,12 @@ static void test_si_fallback(void)
     /* The loader accepts sizes 1e-12 to 1e12 in SI units (KCS_MAGNITUDE_MIN/MAX), so the
      * writer refuses anything outside, and a value at the edge round-trips. */
     v.steering.stiffness_nm_per_rad = 1e-12;      /* 1.7e-14 N*m/deg */
-    char *t = write_text(d, &v, NULL);
-    kcs_design *d2 = t ? reparse(t) : NULL;
+    char *t;
+    kcs_design *d2 = write_back(&t, d, &v, NULL);
     if (d2)
         check_same_model(kcs_design_vehicle(d2), &v);
     CHECK(d2 != NULL);
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     v.steering.stiffness_nm_per_rad = 1e-307;
     t = write_text_at(d, &v, NULL, KCS_ERANGE, __FILE__, __LINE__);
     CHECK(t && t[0] == '\0');
@@ -662,8 +673,8 @@ static void test_alternatives(void)
     v.steering.valve_curve = v.steering.valve_family[1]; /* the family wins */
     v.front.lateral_force_steer_rad_per_n = 0.03 * DEG / 1000.0; /* the table wins */
     v.front.axle_cornering_stiffness_n_per_rad = 77850.0; /* the {c1, c2} model wins */
-    char *t = write_text(d, &v, NULL);
-    kcs_design *d2 = t ? reparse(t) : NULL;
+    char *t;
+    kcs_design *d2 = write_back(&t, d, &v, NULL);
     if (d2) {
         const kcs_vehicle *w = kcs_design_vehicle(d2);
         CHECK(!find_key(t, "roll_stiffness") && !find_key(t, "stiffness_distribution_front"));
@@ -676,8 +687,7 @@ static void test_alternatives(void)
         /* Everything else as loaded. */
         check_same_model(w, kcs_design_vehicle(d));
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     kcs_design_free(d);
 
     /* The other way round: no springs, so roll_stiffness is written; one axle only, so the
@@ -694,16 +704,14 @@ static void test_alternatives(void)
     v.front.cornering_c1_per_rad = q("0.2174 1/deg");
     v.front.camber_model = KCS_CAMBER_TYRE;
     v.front.camber_stiffness_n_per_rad = q("3127.5 N/rad");
-    t = write_text(d, &v, NULL);
-    d2 = t ? reparse(t) : NULL;
+    d2 = write_back(&t, d, &v, NULL);
     if (d2) {
         check_same_model(kcs_design_vehicle(d2), &v);
         CHECK(strstr(t, "\nroll:\n  stiffness_distribution_front: 0.587\n") != NULL);
         CHECK(strstr(t, "\n  tyre:\n    cornering_stiffness: 0.2174 1/deg\n"
                         "    camber_stiffness: 3127.5 N/rad\n") != NULL);
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     kcs_design_free(d);
 }
 
@@ -717,14 +725,13 @@ static void test_geometry(void)
     /* Move the CG keeping the wheelbase, as an optimiser would: a and L again. */
     v.a_m = 1.0934;
     v.b_m = 2.775 - v.a_m;
-    char *t = write_text(d, &v, NULL);
-    kcs_design *d2 = t ? reparse(t) : NULL;
+    char *t;
+    kcs_design *d2 = write_back(&t, d, &v, NULL);
     if (d2) {
         check_same_model(kcs_design_vehicle(d2), &v);
         CHECK(find_key(t, "wheelbase") && !find_key(t, "cg_to_rear_axle"));
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     /* A b that no wheelbase reproduces from a: a and b are written instead. */
     int found = 0;
     for (int k = 0; k < 1000 && !found; k++) {
@@ -733,14 +740,12 @@ static void test_geometry(void)
         found = (v.a_m + v.b_m) - v.a_m != v.b_m && 2.775 - v.a_m != v.b_m;
     }
     CHECK(found);
-    t = write_text(d, &v, NULL);
-    d2 = t ? reparse(t) : NULL;
+    d2 = write_back(&t, d, &v, NULL);
     if (d2) {
         check_same_model(kcs_design_vehicle(d2), &v);
         CHECK(!find_key(t, "wheelbase") && find_key(t, "cg_to_rear_axle"));
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     kcs_design_free(d);
 }
 
@@ -758,8 +763,7 @@ static void test_header_comment(void)
                                "# end\n\nname: ";
     CHECK(t && strncmp(t, head, strlen(head)) == 0);
     kcs_design *d2 = t ? reparse(t) : NULL;
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
 
     /* Breaks YAML knows (CR, CRLF, NEL, LS, PS) start new comment lines; controls, invalid
      * UTF-8 and the BOM become '?': nothing leaks out of the comment. */
@@ -773,8 +777,7 @@ static void test_header_comment(void)
     if (d2) {
         CHECK_STR(kcs_design_name(d2), kcs_design_name(d));
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     kcs_design_free(d);
 }
 
@@ -801,8 +804,7 @@ static void test_strings(void)
     } else if (t) {
         show_text(t);
     }
-    free(t);
-    kcs_design_free(d2);
+    free_written(t, d2);
     kcs_design_free(d);
 }
 
