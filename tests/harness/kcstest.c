@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* kcsteer test harness implementation (TAP version 13 subset). */
+#include <dirent.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -163,6 +164,96 @@ kcs_spec *kcst_load_spec(const char *rel)
     return s;
 }
 
+kcs_design *kcst_design_checked(const char *rel, const char *file, int line)
+{
+    char path[2048];
+    if (!kcst_source_path(path, sizeof path, rel))
+        return NULL;
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_design *d = NULL;
+    int rc = kcs_design_load_file(&d, path, &dl);
+    kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, rel);
+    if (rc != KCS_OK)
+        kcst_show_diags(&dl);
+    kcs_diag_dispose(&dl);
+    return rc == KCS_OK ? d : NULL;
+}
+
+kcs_design *kcst_design_parsed(const char *yaml, const char *name, const char *file, int line)
+{
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_design *d = NULL;
+    int rc = kcs_design_parse(&d, yaml, strlen(yaml), name, &dl);
+    kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, name);
+    if (rc != KCS_OK)
+        kcst_show_diags(&dl);
+    kcs_diag_dispose(&dl);
+    return rc == KCS_OK ? d : NULL;
+}
+
+size_t kcst_each_listed(const char *const *rels, size_t n, kcst_design_fn fn, void *ctx)
+{
+    size_t done = 0;
+    for (size_t i = 0; i < n; i++) {
+        kcs_design *d = kcst_design_checked(rels[i], __FILE__, __LINE__);
+        if (d) {
+            const char *slash = strrchr(rels[i], '/');
+            fn(d, rels[i], slash ? slash + 1 : rels[i], ctx);
+            kcs_design_free(d);
+            done++;
+        }
+    }
+    return done;
+}
+
+kcs_spec *kcst_spec_parsed(const char *yaml, const char *rel, const char *file, int line)
+{
+    char path[2048];
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_spec *s = NULL;
+    int rc = kcs_spec_parse(&s, yaml, strlen(yaml), source_path(path, sizeof path, rel), &dl);
+    kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, file, line, rel);
+    if (rc != KCS_OK)
+        kcst_show_diags(&dl);
+    kcs_diag_dispose(&dl);
+    return rc == KCS_OK ? s : NULL;
+}
+
+/* 1 for a name that ends in ".yaml" after at least one character. */
+static int is_yaml(const struct dirent *de)
+{
+    size_t len = strlen(de->d_name);
+    return len > 5 && strcmp(de->d_name + len - 5, ".yaml") == 0;
+}
+
+size_t kcst_each_design(kcst_design_fn fn, void *ctx)
+{
+    char dir[1024];
+    if (!kcst_source_path(dir, sizeof dir, "designs"))
+        return 0;
+    struct dirent **names = NULL;
+    int n = scandir(dir, &names, is_yaml, alphasort);
+    CHECK(n >= 0);
+    size_t done = 0;
+    for (int i = 0; i < n; i++) {
+        char rel[512], path[2048];
+        snprintf(rel, sizeof rel, "designs/%s", names[i]->d_name);
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]->d_name);
+        kcs_design *d = kcst_design_checked(rel, __FILE__, __LINE__);
+        if (d) {
+            fn(d, path, names[i]->d_name, ctx);
+            kcs_design_free(d);
+            done++;
+        }
+        free(names[i]);
+    }
+    free(names);
+    return done;
+}
+
 #define KCST_PI 3.14159265358979323846
 #define DEG (KCST_PI / 180.0)
 #define KCST_G 9.80665
@@ -288,4 +379,14 @@ kcs_vehicle kcst_buick(void)
     v.rear.stiffness_model = KCS_STIFFNESS_AXLE;
     v.rear.axle_cornering_stiffness_n_per_rad = 76510.0;
     return v;
+}
+
+void kcst_reconciled(kcs_budget *b, kcs_reconcile *rc, const kcs_vehicle *v, double ay,
+                     double radius_m, const char *file, int line)
+{
+    kcs_error e;
+    kcst_check_status(kcs_budget_compute(b, v, ay, &e), KCS_OK, &e, file, line,
+                      "kcs_budget_compute");
+    kcst_check_status(kcs_reconcile_budget(rc, v, b, radius_m, &e), KCS_OK, &e, file, line,
+                      "kcs_reconcile_budget");
 }

@@ -11,18 +11,19 @@
  * loader's output.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* opendir, strdup; meson defines it project-wide */
+#define _POSIX_C_SOURCE 200809L /* strdup; meson defines it project-wide */
 #endif
 
-#include <dirent.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <kcsteer/kcsteer.h>
 
+#include "base.h" /* kcs_fileio__read_all */
 #include "kcstest.h"
 
 #define PI 3.14159265358979323846
@@ -137,6 +138,14 @@ typedef struct ufield {
     const char *bare; /* bare number in the schema's default unit; NULL: the SI number */
 } ufield;
 
+/* The keys both axles of the units template have: the roll geometry, then the tyre's camber
+ * stiffness and trail, then the six K&C terms. */
+#define UNITS_AXLE_ROLL "  track: @\n  roll_centre_height: @\n  roll_stiffness: @\n"
+#define UNITS_AXLE_TYRE_KC                                                                   \
+    "    camber_stiffness: @\n    pneumatic_trail: @\n"                                       \
+    "  roll_steer: @\n  roll_camber: @\n  lateral_force_steer: @\n  lateral_force_camber: @\n" \
+    "  aligning_torque_steer: @\n  aligning_torque_camber: @\n"
+
 /* Placeholders '@' are filled in the order of ufields[]. */
 static const char units_template[] =
     "name: units check\n"
@@ -146,34 +155,12 @@ static const char units_template[] =
     "  cg_to_front_axle: @\n"
     "  cg_to_rear_axle: @\n"
     "  cg_height: @\n"
-    "front:\n"
-    "  track: @\n"
-    "  roll_centre_height: @\n"
-    "  roll_stiffness: @\n"
+    "front:\n" UNITS_AXLE_ROLL
     "  tyre:\n"
-    "    cornering_stiffness: {c1: @, c2: @}\n"
-    "    camber_stiffness: @\n"
-    "    pneumatic_trail: @\n"
-    "  roll_steer: @\n"
-    "  roll_camber: @\n"
-    "  lateral_force_steer: @\n"
-    "  lateral_force_camber: @\n"
-    "  aligning_torque_steer: @\n"
-    "  aligning_torque_camber: @\n"
-    "rear:\n"
-    "  track: @\n"
-    "  roll_centre_height: @\n"
-    "  roll_stiffness: @\n"
+    "    cornering_stiffness: {c1: @, c2: @}\n" UNITS_AXLE_TYRE_KC
+    "rear:\n" UNITS_AXLE_ROLL
     "  axle_cornering_stiffness: @\n"
-    "  tyre:\n"
-    "    camber_stiffness: @\n"
-    "    pneumatic_trail: @\n"
-    "  roll_steer: @\n"
-    "  roll_camber: @\n"
-    "  lateral_force_steer: @\n"
-    "  lateral_force_camber: @\n"
-    "  aligning_torque_steer: @\n"
-    "  aligning_torque_camber: @\n"
+    "  tyre:\n" UNITS_AXLE_TYRE_KC
     "roll:\n"
     "  gradient: @\n"
     "steering:\n"
@@ -767,51 +754,31 @@ static void test_roll(void)
 /* ------------------------------------------------------------------------------------------ */
 /* 3. Bundled designs and kcs_vehicle_validate. */
 
+/* One bundled design: its path kept, and the unperturbed model passes the model-only
+ * validation, which does not modify it; @p ctx notes whether the sedan was seen. */
+static void bundled_one(kcs_design *d, const char *path, const char *name, void *ctx)
+{
+    int *saw_sedan = ctx;
+    *saw_sedan |= strcmp(name, "sedan.yaml") == 0;
+    CHECK_STR(kcs_design_path(d), path);
+    kcs_diag_list dl;
+    kcs_diag_init(&dl);
+    kcs_vehicle v = *kcs_design_vehicle(d);
+    kcst_check_status(kcs_vehicle_validate(kcs_design_vehicle(d), &dl), KCS_OK,
+                      dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__, name);
+    CHECK(dl.count == 0 && dl.dropped == 0);
+    CHECK(memcmp(&v, kcs_design_vehicle(d), sizeof v) == 0);
+    kcst_check_status(kcs_vehicle_validate(&v, NULL), KCS_OK, NULL, __FILE__, __LINE__, name);
+    kcs_diag_dispose(&dl);
+}
+
 static void test_bundled_designs(void)
 {
     char dir[1024];
     if (!kcst_source_path(dir, sizeof dir, "designs"))
         return;
-    DIR *dp = opendir(dir);
-    CHECK(dp != NULL);
-    if (!dp)
-        return;
-    size_t loaded = 0;
     int saw_sedan = 0;
-    struct dirent *de;
-    while ((de = readdir(dp)) != NULL) {
-        size_t len = strlen(de->d_name);
-        if (len < 6 || strcmp(de->d_name + len - 5, ".yaml") != 0)
-            continue;
-        char path[2048];
-        snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
-        kcs_diag_list dl;
-        kcs_diag_init(&dl);
-        kcs_design *d = NULL;
-        int rc = kcs_design_load_file(&d, path, &dl);
-        kcst_check_status(rc, KCS_OK, dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__,
-                          de->d_name);
-        if (rc != KCS_OK) {
-            kcst_show_diags(&dl);
-            kcs_diag_dispose(&dl);
-            continue;
-        }
-        loaded++;
-        saw_sedan |= strcmp(de->d_name, "sedan.yaml") == 0;
-        CHECK_STR(kcs_design_path(d), path);
-        /* Unperturbed, the model passes the model-only validation, which does not modify it. */
-        kcs_vehicle v = *kcs_design_vehicle(d);
-        kcs_diag_clear(&dl);
-        kcst_check_status(kcs_vehicle_validate(kcs_design_vehicle(d), &dl), KCS_OK,
-                          dl.count ? &dl.items[0] : NULL, __FILE__, __LINE__, de->d_name);
-        CHECK(dl.count == 0 && dl.dropped == 0);
-        CHECK(memcmp(&v, kcs_design_vehicle(d), sizeof v) == 0);
-        kcst_check_status(kcs_vehicle_validate(&v, NULL), KCS_OK, NULL, __FILE__, __LINE__,
-                          de->d_name);
-        kcs_design_free(d);
-        kcs_diag_dispose(&dl);
-    }
-    closedir(dp);
+    size_t loaded = kcst_each_design(bundled_one, &saw_sedan);
     kcst_note("%zu bundled designs loaded", loaded);
     CHECK(loaded >= 6);
     CHECK(saw_sedan);
@@ -1324,26 +1291,19 @@ static char *read_file(const char *path)
     FILE *f = fopen(path, "rb");
     if (!f)
         return NULL;
-    size_t cap = 1 << 16, len = 0;
-    char *buf = malloc(cap + 1);
-    while (buf) {
-        size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
-        if (len < cap)
-            break;
-        char *nb = realloc(buf, 2 * cap + 1);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
+    char *buf;
+    size_t len;
+    int rc = kcs_fileio__read_all(&buf, &len, f, SIZE_MAX - 1);
     fclose(f);
-    if (buf)
-        buf[len] = '\0';
-    return buf;
+    if (rc != KCS_OK)
+        return NULL;
+    char *text = realloc(buf, len + 1); /* NUL-terminated */
+    if (!text) {
+        free(buf);
+        return NULL;
+    }
+    text[len] = '\0';
+    return text;
 }
 
 static int is_numeric(const char *type)

@@ -15,20 +15,7 @@
 
 #include "kcstest.h"
 
-static char spec_name[1024];
-
-static kcs_spec *parse(const char *yaml)
-{
-    const char *root = getenv("KCS_SOURCE_ROOT");
-    snprintf(spec_name, sizeof spec_name, "%s/specs/inline.yaml", root ? root : "..");
-    kcs_diag_list dl;
-    kcs_diag_init(&dl);
-    kcs_spec *s = NULL;
-    int rc = kcs_spec_parse(&s, yaml, strlen(yaml), spec_name, &dl);
-    CHECK_OK(rc, dl.count ? &dl.items[0] : NULL);
-    kcs_diag_dispose(&dl);
-    return rc == KCS_OK ? s : NULL;
-}
+#define parse(yaml) PARSE_SPEC((yaml), "specs/inline.yaml")
 
 /* The bundled spec specs/@p name, or NULL (a failed check). */
 static kcs_spec *load(const char *name)
@@ -68,6 +55,18 @@ static int optimise(kcs_target_result *r, const kcs_spec *s, const kcs_target_op
     return kcs_target_optimise(r, s, o, e);
 }
 
+/* parse(@p yaml) and, on the spec's base design, the closed form's K0 = K and its slope Kp =
+ * the roll gradient (K is linear in the front roll steer, below). */
+static kcs_spec *parse_linear(const char *yaml, double *K0, double *Kp)
+{
+    kcs_spec *s = parse(yaml);
+    if (s) {
+        *K0 = base_metric(s, "K_deg_per_g");
+        *Kp = base_metric(s, "roll_gradient_deg_per_g");
+    }
+    return s;
+}
+
 /* The sedan with the front roll steer free in [0, 20] %, the head of most specs here. */
 #define ROLL_STEER_FREE \
     "design: ../designs/sedan.yaml\nfree:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
@@ -77,31 +76,62 @@ static int optimise(kcs_target_result *r, const kcs_spec *s, const kcs_target_op
     "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"              \
     "targets:\n  - {metric: K_deg_per_g, min: 3.0, max: 3.4}\n"
 
+/* A spec and its optimisation run: what the run returned, its result and error. */
+typedef struct spec_run {
+    kcs_spec *s;
+    int rc;
+    kcs_target_result r;
+    kcs_error e;
+    double K0, Kp; /* the closed form's, by closed_form_run() */
+} spec_run;
+
+/* Optimise @p s (owned from here) under @p o into @p x: 1, or 0 when @p s is NULL (a spec
+ * that did not load: its check has failed). End with spec_run_done(). */
+static int spec_run_start(spec_run *x, kcs_spec *s, const kcs_target_options *o)
+{
+    memset(&x->e, 0, sizeof x->e);
+    x->s = s;
+    if (s)
+        x->rc = optimise(&x->r, s, o, &x->e);
+    return s != NULL;
+}
+
+static void spec_run_done(spec_run *x)
+{
+    kcs_target_result_dispose(&x->r);
+    kcs_spec_free(x->s);
+}
+
+/* The closed form's run (ROLL_STEER_FREE and @p targets) into @p x with its K0 and Kp
+ * (parse_linear()), and a check that it succeeds: 1, or 0 when the spec did not load. */
+static int closed_form_run(spec_run *x, const char *targets)
+{
+    char yaml[1024];
+    snprintf(yaml, sizeof yaml, "%s%s", ROLL_STEER_FREE, targets);
+    if (!spec_run_start(x, parse_linear(yaml, &x->K0, &x->Kp), NULL))
+        return 0;
+    CHECK_OK(x->rc, &x->e);
+    return 1;
+}
+
 /* K is linear in the front roll steer: K(eps) = K0 + (eps - eps0) Kp (the roll_steer row is
  * eps Kp), so the least change that brings K from below into [K* - tol, K* + tol] stops at
  * K* - tol: eps = eps0 + (K* - tol - K0)/Kp, with Kp in deg/g per unit of eps. */
 static void test_closed_form(void)
 {
-    kcs_spec *s = parse(ROLL_STEER_FREE
-                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n");
-    if (!s)
+    spec_run x;
+    if (!closed_form_run(&x, "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n"))
         return;
-    const double K0 = base_metric(s, "K_deg_per_g");
-    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
-    const double eps_want = 0.04 + (2.8 - 0.05 - K0) / Kp;
-    kcs_target_result r;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, NULL, &e), &e);
-    CHECK(r.status == KCS_OK && r.target[0].met);
-    CHECK_REL(r.param[0].optimum, eps_want, 1e-6);
-    CHECK_ABS(r.target[0].achieved, 2.75, 1e-6);
-    CHECK(r.optimum != NULL);
-    if (r.optimum)
-        CHECK_ABS(metric(r.optimum, "K_deg_per_g"), r.target[0].achieved, 1e-12);
-    kcst_note("eps %.8f (closed form %.8f), %zu iterations", r.param[0].optimum, eps_want,
-              r.run.iterations);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    const double eps_want = 0.04 + (2.8 - 0.05 - x.K0) / x.Kp;
+    CHECK(x.r.status == KCS_OK && x.r.target[0].met);
+    CHECK_REL(x.r.param[0].optimum, eps_want, 1e-6);
+    CHECK_ABS(x.r.target[0].achieved, 2.75, 1e-6);
+    CHECK(x.r.optimum != NULL);
+    if (x.r.optimum)
+        CHECK_ABS(metric(x.r.optimum, "K_deg_per_g"), x.r.target[0].achieved, 1e-12);
+    kcst_note("eps %.8f (closed form %.8f), %zu iterations", x.r.param[0].optimum, eps_want,
+              x.r.run.iterations);
+    spec_run_done(&x);
 }
 
 static void test_bundled_feasible(void)
@@ -133,13 +163,13 @@ static void test_bundled_feasible(void)
 static void test_bound_limits(void)
 {
     /* Roll steer alone, capped at 5 %: K >= 4 deg/g cannot be reached, the bound says why. */
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 5 %}\n"
-                        "targets:\n  - {metric: K_deg_per_g, min: 4}\n");
+    double K0, Kp;
+    kcs_spec *s = parse_linear("design: ../designs/sedan.yaml\n"
+                               "free:\n  front.roll_steer: {min: 0 %, max: 5 %}\n"
+                               "targets:\n  - {metric: K_deg_per_g, min: 4}\n",
+                               &K0, &Kp);
     if (!s)
         return;
-    const double K0 = base_metric(s, "K_deg_per_g");
-    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
     kcs_target_result r;
     kcs_error e;
     CHECK_STATUS(optimise(&r, s, NULL, &e), KCS_EINFEASIBLE, &e);
@@ -155,76 +185,69 @@ static void test_bound_limits(void)
 
 static void test_conflict(void)
 {
-    kcs_spec *s = load("sedan-infeasible.yaml");
-    if (!s)
+    spec_run x;
+    if (!spec_run_start(&x, load("sedan-infeasible.yaml"), NULL))
         return;
-    kcs_target_result r;
-    kcs_error e;
-    int rc = optimise(&r, s, NULL, &e);
-    CHECK(rc == KCS_EINFEASIBLE);
-    CHECK(r.status != KCS_OK);
+    CHECK(x.rc == KCS_EINFEASIBLE);
+    CHECK(x.r.status != KCS_OK);
     int violated = 0;
-    for (size_t j = 0; j < r.m; j++)
-        violated += !r.target[j].met;
+    for (size_t j = 0; j < x.r.m; j++)
+        violated += !x.r.target[j].met;
     CHECK(violated >= 1);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    spec_run_done(&x);
 }
 
 static void test_weighted(void)
 {
     /* Soft targets that can be met: the weighted-error optimum meets them (objective 0). */
-    kcs_spec *s = parse(WEIGHTED_SPEC);
-    if (!s)
+    spec_run x;
+    if (!spec_run_start(&x, parse(WEIGHTED_SPEC), NULL))
         return;
-    kcs_target_result r;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, NULL, &e), &e);
-    CHECK(r.target[0].met);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    CHECK_OK(x.rc, &x.e);
+    CHECK(x.r.target[0].met);
+    spec_run_done(&x);
 }
 
 /* A weighted run that stops short (here at its iteration limit) says so: the message and
  * the error are set, never blank. */
 static void test_weighted_stopped(void)
 {
-    kcs_spec *s = parse(WEIGHTED_SPEC);
-    if (!s)
-        return;
-    kcs_target_result r;
     kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
     o.max_iter = 1;
-    kcs_error e;
-    memset(&e, 0, sizeof e);
-    CHECK_STATUS(optimise(&r, s, &o, &e), KCS_ENOCONVERGE, &e);
-    CHECK(r.status == KCS_ENOCONVERGE);
-    CHECK_STR(r.message, "the weighted-errors solve did not converge: ipopt: the iteration limit "
-                         "was reached before convergence (Maximum_Iterations_Exceeded, -1)");
-    CHECK_STR(e.message, "ipopt: the iteration limit was reached before convergence "
-                         "(Maximum_Iterations_Exceeded, -1)");
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    spec_run x;
+    if (!spec_run_start(&x, parse(WEIGHTED_SPEC), &o))
+        return;
+    CHECK_STATUS(x.rc, KCS_ENOCONVERGE, &x.e);
+    CHECK(x.r.status == KCS_ENOCONVERGE);
+    CHECK_STR(x.r.message, "the weighted-errors solve did not converge: ipopt: the iteration "
+                           "limit was reached before convergence (Maximum_Iterations_Exceeded, -1)");
+    CHECK_STR(x.e.message, "ipopt: the iteration limit was reached before convergence "
+                           "(Maximum_Iterations_Exceeded, -1)");
+    spec_run_done(&x);
 }
 
 /* An equality target (min = max) is met at its value: K = K0 + (eps - eps0) Kp as in
  * test_closed_form, so eps = eps0 + (2.9 - K0)/Kp. Its scale used to be 0. */
 static void test_equality(void)
 {
-    kcs_spec *s = parse(ROLL_STEER_FREE
-                        "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n");
-    if (!s)
+    spec_run x;
+    if (!closed_form_run(&x, "targets:\n  - {metric: K_deg_per_g, min: 2.9, max: 2.9}\n"))
         return;
-    const double K0 = base_metric(s, "K_deg_per_g");
-    const double Kp = base_metric(s, "roll_gradient_deg_per_g");
-    kcs_target_result r;
+    CHECK(x.r.status == KCS_OK && x.r.target[0].met && !x.r.elastic);
+    CHECK_REL(x.r.param[0].optimum, 0.04 + (2.9 - x.K0) / x.Kp, 1e-6);
+    CHECK_ABS(x.r.target[0].achieved, 2.9, 1e-7);
+    spec_run_done(&x);
+}
+
+/* Optimise @p s into a fresh @p r with Ipopt's derivative checker on: the run succeeds and
+ * the checker reports no error. */
+static void derivative_checked(kcs_target_result *r, const kcs_spec *s)
+{
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
+    o.derivative_test = 1;
     kcs_error e;
-    CHECK_OK(optimise(&r, s, NULL, &e), &e);
-    CHECK(r.status == KCS_OK && r.target[0].met && !r.elastic);
-    CHECK_REL(r.param[0].optimum, 0.04 + (2.9 - K0) / Kp, 1e-6);
-    CHECK_ABS(r.target[0].achieved, 2.9, 1e-7);
-    kcs_target_result_dispose(&r);
-    kcs_spec_free(s);
+    CHECK_OK(optimise(r, s, &o, &e), &e);
+    CHECK(r->derivative_errors == 0);
 }
 
 /* Ipopt's derivative checker on the vehicle problem (exact objective gradient, the optim
@@ -239,16 +262,13 @@ static void test_derivatives_and_starts(void)
     if (!s)
         return;
     kcs_target_result r;
-    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
-    o.derivative_test = 1;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, &o, &e), &e);
-    CHECK(r.derivative_errors == 0);
+    derivative_checked(&r, s);
     double x1[2] = {r.param[0].optimum, r.param[1].optimum};
     kcs_target_result_dispose(&r);
     kcs_target_result_init(&r);
-    o.derivative_test = 0;
+    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
     o.starts = 6;
+    kcs_error e;
     CHECK_OK(kcs_target_optimise(&r, s, &o, &e), &e);
     CHECK(r.starts == 6 && r.n_optima >= 1);
     CHECK_ABS(r.param[0].optimum, x1[0], 1e-6 * 0.2);
@@ -274,11 +294,7 @@ static void test_valve_derivatives(void)
         return;
     CHECK(s->n_free == 18 && s->n_targets == 3 + 3);
     kcs_target_result r;
-    kcs_target_options o = KCS_TARGET_OPTIONS_INIT;
-    o.derivative_test = 1;
-    kcs_error e;
-    CHECK_OK(optimise(&r, s, &o, &e), &e);
-    CHECK(r.derivative_errors == 0);
+    derivative_checked(&r, s);
     /* Monotone by construction, and within relief. */
     for (int c = 0; c < 3; c++) {
         const kcs_curve *cv = kcs_vehicle_valve_curve(r.optimum, c);
@@ -340,13 +356,11 @@ static void test_valve_closed_form(void)
  * there). Batch and scalar screening give the same merits and the same ranking. */
 static void test_screen_closed_form(void)
 {
-    kcs_spec *s = parse("design: ../designs/sedan.yaml\n"
-                        "free:\n  front.roll_steer: {min: 0 %, max: 20 %}\n"
-                        "targets:\n  - {metric: K_deg_per_g, value: 2.8, tolerance: 0.05}\n");
+    double K0, Kp;
+    kcs_spec *s = parse_linear(ROLL_STEER_FREE "targets:\n  - {metric: K_deg_per_g, value: 2.8, "
+                                               "tolerance: 0.05}\n", &K0, &Kp);
     if (!s)
         return;
-    const kcs_vehicle *v = kcs_design_vehicle(s->base);
-    const double K0 = metric(v, "K_deg_per_g"), Kp = metric(v, "roll_gradient_deg_per_g");
     enum { NP = 21 };
     double x[NP], want[NP], mb[NP], ms[NP];
     size_t first_in = NP;

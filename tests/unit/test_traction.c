@@ -197,6 +197,24 @@ static void test_reconcile_designs(void)
     }
 }
 
+/* The turn at (@p ay, @p ax) on radius @p R solved at the reference speed, its budget at the
+ * solve's steer and that budget reconciled; a check (at @p file:@p line) for each step. */
+static void reconcile_turn_at(kcs_budget *b, kcs_reconcile *rc, const kcs_vehicle *v, double ay,
+                              double ax, double R, const char *file, int line)
+{
+    kcs_reconcile_turn t;
+    kcs_error e;
+    const double u = KCS_REFERENCE_SPEED_MPS;
+    kcst_check_status(kcs_reconcile_solve_turn_ax(&t, v, ay, ax, R, u, &e), KCS_OK, &e, file,
+                      line, "kcs_reconcile_solve_turn_ax");
+    kcst_check_status(kcs_budget_compute_ax_turn(b, v, ay, ax, t.steer_rad, u, &e), KCS_OK, &e,
+                      file, line, "kcs_budget_compute_ax_turn");
+    kcst_check_status(kcs_reconcile_budget(rc, v, b, R, &e), KCS_OK, &e, file, line,
+                      "kcs_reconcile_budget");
+}
+#define RECONCILE_TURN(b, rc, v, ay, ax, R) \
+    reconcile_turn_at((b), (rc), (v), (ay), (ax), (R), __FILE__, __LINE__)
+
 /* At ay > 0 with Fx_f != 0: the rows at the solve's own axle forces (F_f A - kf Fx_f delta)
  * reconcile to the ax = 0 standard; sedan FWD under power and braking, 0.1 to 0.5 g. */
 static void test_reconcile_turn_ay(void)
@@ -206,13 +224,9 @@ static void test_reconcile_turn_ay(void)
     for (int i = 0; i < 2; i++)
         for (int k = 1; k <= 5; k++) {
             const double ay = 0.1 * k * G;
-            kcs_reconcile_turn t;
             kcs_budget b;
             kcs_reconcile rc;
-            kcs_error e;
-            CHECK_OK(kcs_reconcile_solve_turn_ax(&t, v, ay, axs[i], R, KCS_REFERENCE_SPEED_MPS, &e), &e);
-            CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, axs[i], t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
-            CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
+            RECONCILE_TURN(&b, &rc, v, ay, axs[i], R);
             kcst_note("ax %.1f g ay %.1f g: residual %.3g (df %.3g, dr %.3g)", axs[i] / G, ay / G,
                       rc.residual, rc.residual_df, rc.residual_dr);
             CHECK(rc.residual < 1e-9);
@@ -290,6 +304,30 @@ static void test_missing_inputs(void)
     CHECK_STATUS(kcs_budget_compute_ax(&b, &v, 0.0, 0.5 * G, 20.0, &e), KCS_EINFEASIBLE, &e);
 }
 
+/* simple_vehicle(@p drive) on 1.5 m tracks with roll stiffnesses 1300 (front) and @p rear_roll
+ * N*m/deg and Magic-Formula tyres of shape 1.3 with a cornering coefficient (0.2 front,
+ * @p rear_c1 rear, 1/deg), peak friction 1 front and @p rear_mu rear, and the pneumatic
+ * trails @p trail_f and @p trail_r (m). */
+static kcs_vehicle mf_vehicle(kcs_drive_layout drive, double rear_roll, double rear_c1,
+                              double rear_mu, double trail_f, double trail_r)
+{
+    kcs_vehicle v = simple_vehicle(drive);
+    v.front.track_m = v.rear.track_m = 1.5;
+    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
+    v.rear.roll_stiffness_nm_per_rad = rear_roll / DEG;
+    kcs_axle *axes[2] = {&v.front, &v.rear};
+    for (int i = 0; i < 2; i++) {
+        axes[i]->axle_cornering_stiffness_n_per_rad = 0.0;
+        axes[i]->stiffness_model = KCS_STIFFNESS_COEFF;
+        axes[i]->cornering_c1_per_rad = (i ? rear_c1 : 0.2) / DEG;
+        axes[i]->magic_formula.enabled = 1;
+        axes[i]->magic_formula.peak_friction = i ? rear_mu : 1.0;
+        axes[i]->pneumatic_trail_m = i ? trail_r : trail_f;
+        axes[i]->magic_formula.shape = 1.3;
+    }
+    return v;
+}
+
 /*
  * g-g of the simple vehicle with the sweep's saturating tyres (Magic Formula, cornering
  * stiffness proportional to the load, load-independent mu = 1, no camber thrust) and no
@@ -304,19 +342,7 @@ static void test_missing_inputs(void)
  */
 static void test_gg_by_hand(void)
 {
-    kcs_vehicle v = simple_vehicle(KCS_DRIVE_FWD);
-    v.front.track_m = v.rear.track_m = 1.5;
-    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 800.0 / DEG;
-    kcs_axle *axes[2] = {&v.front, &v.rear};
-    for (int i = 0; i < 2; i++) {
-        axes[i]->axle_cornering_stiffness_n_per_rad = 0.0;
-        axes[i]->stiffness_model = KCS_STIFFNESS_COEFF;
-        axes[i]->cornering_c1_per_rad = 0.2 / DEG;
-        axes[i]->magic_formula.enabled = 1;
-        axes[i]->magic_formula.peak_friction = 1.0;
-        axes[i]->magic_formula.shape = 1.3;
-    }
+    kcs_vehicle v = mf_vehicle(KCS_DRIVE_FWD, 800.0, 0.2, 1.0, 0.0, 0.0);
     kcs_gg_point p[72];
     kcs_error e;
     CHECK_OK(kcs_gg_compute(p, 72, &v, &e), &e);
@@ -346,21 +372,8 @@ static void test_gg_by_hand(void)
  */
 static void test_gg_matches_sweep(void)
 {
-    kcs_vehicle v = simple_vehicle(KCS_DRIVE_RWD);
+    kcs_vehicle v = mf_vehicle(KCS_DRIVE_RWD, 700.0, 0.24, 1.1, 0.03, 0.02);
     v.cg_height_m = 0.35; /* low enough that an axle saturates before a wheel lifts */
-    v.front.track_m = v.rear.track_m = 1.5;
-    v.front.roll_stiffness_nm_per_rad = 1300.0 / DEG;
-    v.rear.roll_stiffness_nm_per_rad = 700.0 / DEG;
-    kcs_axle *ax2[2] = {&v.front, &v.rear};
-    for (int i = 0; i < 2; i++) {
-        ax2[i]->axle_cornering_stiffness_n_per_rad = 0.0;
-        ax2[i]->stiffness_model = KCS_STIFFNESS_COEFF;
-        ax2[i]->cornering_c1_per_rad = (i ? 0.24 : 0.2) / DEG;
-        ax2[i]->magic_formula.enabled = 1;
-        ax2[i]->magic_formula.peak_friction = i ? 1.1 : 1.0;
-        ax2[i]->pneumatic_trail_m = i ? 0.02 : 0.03;
-        ax2[i]->magic_formula.shape = 1.3;
-    }
     kcs_sweep_options opt = KCS_SWEEP_OPTIONS_INIT;
     opt.ay_step_mps2 = 0.05 * G;
     kcs_sweep_point pts[64];
@@ -526,13 +539,9 @@ static void test_torque_steer_reconcile_sedan(void)
     const double R = 1e4;
     for (int k = 0; k <= 5; k++) {
         const double ay = 0.1 * k * G;
-        kcs_reconcile_turn t;
         kcs_budget b;
         kcs_reconcile rc;
-        kcs_error e;
-        CHECK_OK(kcs_reconcile_solve_turn_ax(&t, v, ay, 0.2 * G, R, KCS_REFERENCE_SPEED_MPS, &e), &e);
-        CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, 0.2 * G, t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
-        CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
+        RECONCILE_TURN(&b, &rc, v, ay, 0.2 * G, R);
         kcst_note("ay %.1f g: torque steer %.4f deg/g, residual %.3g", ay / G,
                   b.traction_front[KCS_TROW_TORQUE_STEER] * U_DEG_G, rc.residual);
         CHECK(b.traction_front[KCS_TROW_TORQUE_STEER] < 0.0);
