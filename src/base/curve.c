@@ -10,6 +10,8 @@
 
 #include <kcsteer/curve.h>
 
+#include "base.h"
+
 static double sign(double v)
 {
     return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
@@ -56,8 +58,7 @@ void kcs_curve_prepare_odd(kcs_curve *c)
  * whenever s is, so a convex interval stays convex; when s is not between them the
  * midpoint keeps db of the sign of s (|d0|, |d1| <= 2 |s|), so monotone stays monotone.
  */
-static double quadratic(double t, double h, double y0, double y1, double s, double d0, double d1,
-                        int centre, double *dydx)
+static inline double inner_knot(double h, double s, double d0, double d1, int centre, double *db)
 {
     double al;
     if (centre)
@@ -68,8 +69,16 @@ static double quadratic(double t, double h, double y0, double y1, double s, doub
         al = 0.5 * h * (d1 - s) / (d1 - d0);
     else
         al = h - 0.5 * h * (s - d0) / (d1 - d0);
+    *db = 2.0 * s - (al * d0 + (h - al) * d1) / h;
+    return al;
+}
+
+static double quadratic(double t, double h, double y0, double y1, double s, double d0, double d1,
+                        int centre, double *dydx)
+{
+    double db;
+    const double al = inner_knot(h, s, d0, d1, centre, &db);
     const double be = h - al;
-    const double db = 2.0 * s - (al * d0 + be * d1) / h;
     if (t <= al && al > 0.0) {
         if (dydx)
             *dydx = d0 + (db - d0) * (t / al);
@@ -134,4 +143,45 @@ double kcs_curve_eval_odd(const kcs_curve *c, double x, double *dydx)
     if (x < 0.0)
         return -kcs_curve_eval(c, -x, dydx);
     return kcs_curve_eval(c, x, dydx);
+}
+
+/*
+ * The x >= 0 where a x + b y(x) = target on a curve of kcs_curve_prepare_odd() (the rack
+ * force balance T/r_p + A_p P(T) = F): the knot interval by bisection of the knot values,
+ * then the root of the quadratic piece in closed form (the stable form of the quadratic
+ * formula), from the left knot on the first piece and from the right knot on the second,
+ * as kcs_curve_eval() evaluates them. Beyond the last knot the curve is held.
+ */
+double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double target)
+{
+    const size_t n = c->n;
+    if (!c->shape || n < 2 || c->x[0] != 0.0 || !(a > 0.0) || !(b >= 0.0) || !(target >= 0.0))
+        return (double)NAN;
+    if (a * c->x[n - 1] + b * c->y[n - 1] <= target)
+        return (target - b * c->y[n - 1]) / a;
+    size_t lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        const size_t mid = (lo + hi) / 2;
+        if (a * c->x[mid] + b * c->y[mid] < target)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    const double x0 = c->x[lo], x1 = c->x[lo + 1], h = x1 - x0;
+    const double y0 = c->y[lo], y1 = c->y[lo + 1], s = (y1 - y0) / h;
+    const double d0 = c->slope[lo], d1 = c->slope[lo + 1];
+    double db;
+    const double al = inner_knot(h, s, d0, d1, lo == 0 && n > 2, &db), be = h - al;
+    const double g0 = a * x0 + b * y0 - target;
+    if (al > 0.0 && a * (x0 + al) + b * (y0 + al * (d0 + 0.5 * (db - d0))) >= target) {
+        /* g0 + (a + b d0) t + b (db - d0)/(2 al) t^2 = 0, g0 <= 0 */
+        const double q1 = a + b * d0, q2 = 0.5 * b * (db - d0) / al;
+        return x0 - 2.0 * g0 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g0));
+    }
+    if (!(be > 0.0))
+        return x1;
+    /* g1 - (a + b d1) u + b (d1 - db)/(2 be) u^2 = 0 with u = x1 - x, g1 >= 0 */
+    const double g1 = a * x1 + b * y1 - target;
+    const double q1 = a + b * d1, q2 = 0.5 * b * (d1 - db) / be;
+    return x1 - 2.0 * g1 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g1));
 }

@@ -23,6 +23,7 @@
 
 #include "../base/base.h"
 #include "model.h"
+#include "steering_priv.h"
 
 /* The row builder's pieces, inlined at -O2 too: the budget benchmark's inner loop. */
 #define HOT static inline __attribute__((always_inline))
@@ -158,12 +159,14 @@ static void axle_forces(double F[2], const kcs_vehicle *v)
 }
 
 /* Steering compliance at the front force of the reference ay (include/kcsteer/steering.h). */
-/* The solve's point goes to @p keep when given (the torque-steer pull reuses it). */
+/* The solve's point goes to @p keep when given (the torque-steer pull reuses it); @p direct:
+ * Newton from the closed-form root (steering_priv.h; the budget at ax != 0 only). */
 static int solve_steering_at(kcs_budget_state *st, const kcs_vehicle *v, double force,
-                             kcs_steering_point *keep, kcs_error *err)
+                             kcs_steering_point *keep, int direct, kcs_error *err)
 {
     kcs_steering_point local, *sp = keep ? keep : &local;
-    int rc = kcs_steering_solve(sp, v, force, st->speed_mps, err);
+    int rc = direct ? kcs_steering__solve_direct(sp, v, force, st->speed_mps, err)
+                    : kcs_steering_solve(sp, v, force, st->speed_mps, err);
     if (rc)
         return rc;
     const double spf = sp->compliance_per_force_rad_per_n;
@@ -179,7 +182,7 @@ static int solve_steering(kcs_budget_state *st, const kcs_vehicle *v, kcs_error 
 {
     axle_forces(st->lateral_force_per_ay_kg, v);
     return solve_steering_at(st, v, st->lateral_force_per_ay_kg[0] * st->reference_ay_mps2, NULL,
-                             err);
+                             0, err);
 }
 
 int kcs_budget_state_solve(kcs_budget_state *st, const kcs_vehicle *v, unsigned parts,
@@ -465,9 +468,9 @@ HOT int build(kcs_budget *out, const kcs_vehicle *v, const kcs_budget_state *st0
         wf.yoff = sh[0], wr.yoff = sh[1], wf.dmz = sh[2], wr.dmz = sh[3], wf.mzoff = sh[4];
         /* As the solve: the moment of Fx as an equivalent force at the steering arm. */
         const double arm = pf + v->steering.caster_trail_m, yf = Ff * A + sh[0];
-        if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * (sh[2] * yf + sh[4]) / arm : 0.0), sp, err)))
+        if ((rc = solve_steering_at(&st, v, yf + (arm > 0.0 ? 2.0 * (sh[2] * yf + sh[4]) / arm : 0.0), sp, 1, err)))
             return failed_early(out, A, st0->speed_mps, kp, rc);
-    } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering_at(&st, v, Ff * A, NULL, err)))
+    } else if (!(st.solved & KCS_BUDGET_STEERING) && (rc = solve_steering_at(&st, v, Ff * A, NULL, 0, err)))
         return failed_early(out, A, st0->speed_mps, kp, rc);
     out->reference_ay_mps2 = A;
     out->speed_mps = st0->speed_mps;

@@ -14,6 +14,7 @@
 
 #include "../base/base.h"
 #include "model.h"
+#include "steering_priv.h"
 
 static const char *const trow_names[KCS_TROW_COUNT] = {
     "longitudinal_transfer",
@@ -263,7 +264,7 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
             solved->direction == KCS_STEER_QUASI_STATIC)
             sp = solved, rc = KCS_OK;
         else
-            rc = kcs_steering_solve(&own, v, force, out->speed_mps, NULL);
+            rc = kcs_steering__solve_direct(&own, v, force, out->speed_mps, NULL);
     }
     if (rc == KCS_OK) {
         steer += sp->compliance_steer_rad;

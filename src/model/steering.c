@@ -15,6 +15,7 @@
 #include <kcsteer/steering.h>
 
 #include "../base/base.h"
+#include "steering_priv.h"
 
 double kcs_steering_ratio(const kcs_steering *s)
 {
@@ -91,10 +92,28 @@ static double balance_residual(double t, double *df, void *params)
     return t / rp + ap * p - b->target;
 }
 
+/* The root of the balance on the one valve curve in closed form (curve.c), as Newton's
+ * start: Newton then stops at its first evaluation. NaN when there is no such start (a
+ * family of curves between two speeds; the relief pressure is Newton's to find). */
+static double direct_start(const kcs_steering *s, double target, double speed)
+{
+    const kcs_curve *c = &s->valve_curve;
+    if (s->valve_family_n >= 2) {
+        const double *u = s->valve_family_speed_mps;
+        const size_t n = s->valve_family_n;
+        if (speed > u[0] && speed < u[n - 1])
+            return (double)NAN;
+        c = &s->valve_family[speed <= u[0] ? 0 : n - 1];
+    }
+    return kcs_curve__solve_affine(c, 1.0 / s->rack_gain_m_per_rad, s->rack_piston_area_m2,
+                                   target);
+}
+
 /* T/r_p + A_p P(T) = F for T, F >= 0: Newton safeguarded by bisection from T = F r_p (no
- * assist), so 100 steps reach the resolution of a double unless P is not a function
- * (NaN); returns 0 then. */
-static int balance_torque(double *t_out, const kcs_steering *s, double rack_force, double speed)
+ * assist), or from the closed-form root when @p direct, so 100 steps reach the resolution
+ * of a double unless P is not a function (NaN); returns 0 then. */
+static int balance_torque(double *t_out, const kcs_steering *s, double rack_force, double speed,
+                          int direct)
 {
     const double target = fabs(rack_force), hi = target * s->rack_gain_m_per_rad;
     if (!(target > 0.0)) {
@@ -102,8 +121,14 @@ static int balance_torque(double *t_out, const kcs_steering *s, double rack_forc
         return 1;
     }
     balance b = {s, speed, target};
+    double x0 = hi;
+    if (direct) {
+        const double t0 = direct_start(s, target, speed);
+        if (t0 >= 0.0 && t0 <= hi)
+            x0 = t0;
+    }
     kcs_root r;
-    int done = kcs_root__newton_bracketed(&r, balance_residual, &b, 0.0, hi, hi, 1e-13 * target,
+    int done = kcs_root__newton_bracketed(&r, balance_residual, &b, 0.0, hi, x0, 1e-13 * target,
                                           0.0, 100);
     *t_out = copysign(r.x, rack_force);
     return done || (isfinite(r.f) && r.hi - r.lo <= 1e-12 * r.hi);
@@ -125,8 +150,9 @@ static int no_finite_solution(kcs_error *err, double fyf, double ratio, double a
                          "(steering ratio %g, steering arm %g m)", fyf, ratio, arm);
 }
 
-int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
-                           int direction, kcs_error *err)
+/* kcs_steering_solve_dir(); @p direct: Newton from the closed-form root (steering_priv.h). */
+static int solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
+                     int direction, int direct, kcs_error *err)
 {
     if (!isfinite(fyf))
         return kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "front force is not finite");
@@ -154,7 +180,7 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         return no_finite_solution(err, fyf, ratio, arm);
     if (kcs_steering_assisted(s) && arm > 0.0) {
         double t, dp;
-        if (!balance_torque(&t, s, out->rack_force_n + out->rack_friction_force_n, speed))
+        if (!balance_torque(&t, s, out->rack_force_n + out->rack_friction_force_n, speed, direct))
             return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
                                  "the rack force balance did not converge at %g N in 100 "
                                  "steps", out->rack_force_n + out->rack_friction_force_n);
@@ -212,6 +238,18 @@ int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double
         !isfinite(out->assist_force_n) || !isfinite(out->wind_up_rad))
         return no_finite_solution(err, fyf, ratio, arm);
     return KCS_OK;
+}
+
+int kcs_steering_solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
+                           int direction, kcs_error *err)
+{
+    return solve_dir(out, v, fyf, speed, direction, 0, err);
+}
+
+int kcs_steering__solve_direct(kcs_steering_point *out, const kcs_vehicle *v, double fyf,
+                               double speed, kcs_error *err)
+{
+    return solve_dir(out, v, fyf, speed, KCS_STEER_QUASI_STATIC, 1, err);
 }
 
 int kcs_steering_solve(kcs_steering_point *out, const kcs_vehicle *v, double fyf, double speed,
@@ -313,7 +351,7 @@ int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double de
         out->rack_friction_force_n = sigma * s->rack_friction_n;
         const double f = out->rack_force_n + out->rack_friction_force_n;
         if (kcs_steering_assisted(s)) {
-            if (!balance_torque(&t, s, f, 0.0))
+            if (!balance_torque(&t, s, f, 0.0, 0))
                 return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
                                      "the rack force balance did not converge at %g N in 100 "
                                      "steps", f);
