@@ -98,11 +98,13 @@ int kcs_fileio__read_all(char **buf, size_t *len, FILE *f, size_t limit);
 /**
  * curve.c: the x >= 0 with a x + b y(x) = @p target on a kcs_curve (include/kcsteer/curve.h)
  * of kcs_curve_prepare_odd() with x[0] = 0, for a > 0, b >= 0, target >= 0 and a x + b y(x)
- * increasing: the closed-form root of the quadratic piece (a start for Newton's method, the
- * rack force balance's). NaN for another curve, or when the piece has no real root.
+ * increasing: the closed-form root on the quadratic piece, with *y and *dydx there as
+ * kcs_curve_eval() gives them to rounding (the rack force balance without Newton's
+ * method). NaN (all three) for another curve; NaN when the piece has no real root.
  */
 struct kcs_curve;
-double kcs_curve__solve_affine(const struct kcs_curve *c, double a, double b, double target);
+double kcs_curve__solve_affine(const struct kcs_curve *c, double a, double b, double target,
+                               double *y, double *dydx);
 
 /** f(x) and its slope *df at @p x. */
 typedef double (*kcs_root_fdf)(double x, double *df, void *params);

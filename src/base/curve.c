@@ -150,15 +150,22 @@ double kcs_curve_eval_odd(const kcs_curve *c, double x, double *dydx)
  * force balance T/r_p + A_p P(T) = F): the knot interval by bisection of the knot values,
  * then the root of the quadratic piece in closed form (the stable form of the quadratic
  * formula), from the left knot on the first piece and from the right knot on the second,
- * as kcs_curve_eval() evaluates them. Beyond the last knot the curve is held.
+ * as kcs_curve_eval() evaluates them; y and its slope there the same way. Beyond the last
+ * knot the curve is held.
  */
-double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double target)
+double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double target, double *y,
+                               double *dydx)
 {
     const size_t n = c->n;
+    *y = *dydx = (double)NAN;
     if (!c->shape || n < 2 || c->x[0] != 0.0 || !(a > 0.0) || !(b >= 0.0) || !(target >= 0.0))
         return (double)NAN;
-    if (a * c->x[n - 1] + b * c->y[n - 1] <= target)
-        return (target - b * c->y[n - 1]) / a;
+    if (a * c->x[n - 1] + b * c->y[n - 1] <= target) {
+        const double x = (target - b * c->y[n - 1]) / a;
+        *y = c->y[n - 1];
+        *dydx = x > c->x[n - 1] ? 0.0 : c->slope[n - 1];
+        return x;
+    }
     size_t lo = 0, hi = n - 1;
     while (hi - lo > 1) {
         const size_t mid = (lo + hi) / 2;
@@ -172,16 +179,25 @@ double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double ta
     const double d0 = c->slope[lo], d1 = c->slope[lo + 1];
     double db;
     const double al = inner_knot(h, s, d0, d1, lo == 0 && n > 2, &db), be = h - al;
-    const double g0 = a * x0 + b * y0 - target;
     if (al > 0.0 && a * (x0 + al) + b * (y0 + al * (d0 + 0.5 * (db - d0))) >= target) {
         /* g0 + (a + b d0) t + b (db - d0)/(2 al) t^2 = 0, g0 <= 0 */
+        const double g0 = a * x0 + b * y0 - target;
         const double q1 = a + b * d0, q2 = 0.5 * b * (db - d0) / al;
-        return x0 - 2.0 * g0 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g0));
+        const double t = -2.0 * g0 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g0));
+        *dydx = d0 + (db - d0) * (t / al);
+        *y = y0 + t * (d0 + 0.5 * (db - d0) * (t / al));
+        return x0 + t;
     }
-    if (!(be > 0.0))
+    if (!(be > 0.0)) {
+        *y = y1;
+        *dydx = d1;
         return x1;
+    }
     /* g1 - (a + b d1) u + b (d1 - db)/(2 be) u^2 = 0 with u = x1 - x, g1 >= 0 */
     const double g1 = a * x1 + b * y1 - target;
     const double q1 = a + b * d1, q2 = 0.5 * b * (d1 - db) / be;
-    return x1 - 2.0 * g1 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g1));
+    const double u = 2.0 * g1 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g1));
+    *dydx = d1 - (d1 - db) * (u / be);
+    *y = y1 - u * (d1 - 0.5 * (d1 - db) * (u / be));
+    return x1 - u;
 }

@@ -92,10 +92,11 @@ static double balance_residual(double t, double *df, void *params)
     return t / rp + ap * p - b->target;
 }
 
-/* The root of the balance on the one valve curve in closed form (curve.c), as Newton's
- * start: Newton then stops at its first evaluation. NaN when there is no such start (a
- * family of curves between two speeds; the relief pressure is Newton's to find). */
-static double direct_start(const kcs_steering *s, double target, double speed)
+/* The root T >= 0 of the balance on the one valve curve in closed form (curve.c), with the
+ * pressure and its slope there: NaN when there is none (a family of curves between two
+ * speeds; a root beyond the relief pressure, which Newton's method finds). */
+static double direct_root(const kcs_steering *s, double target, double speed, double *p,
+                          double *dp)
 {
     const kcs_curve *c = &s->valve_curve;
     if (s->valve_family_n >= 2) {
@@ -105,32 +106,40 @@ static double direct_start(const kcs_steering *s, double target, double speed)
             return (double)NAN;
         c = &s->valve_family[speed <= u[0] ? 0 : n - 1];
     }
-    return kcs_curve__solve_affine(c, 1.0 / s->rack_gain_m_per_rad, s->rack_piston_area_m2,
-                                   target);
+    const double t = kcs_curve__solve_affine(c, 1.0 / s->rack_gain_m_per_rad,
+                                             s->rack_piston_area_m2, target, p, dp);
+    return s->relief_pressure_pa > 0.0 && !(*p <= s->relief_pressure_pa) ? (double)NAN : t;
 }
 
 /* T/r_p + A_p P(T) = F for T, F >= 0: Newton safeguarded by bisection from T = F r_p (no
- * assist), or from the closed-form root when @p direct, so 100 steps reach the resolution
- * of a double unless P is not a function (NaN); returns 0 then. */
-static int balance_torque(double *t_out, const kcs_steering *s, double rack_force, double speed,
-                          int direct)
+ * assist), so 100 steps reach the resolution of a double unless P is not a function
+ * (NaN); returns 0 then. With @p direct the closed-form root when there is one instead.
+ * *p_out and *dp_out: the assist pressure and its slope at the torque. */
+static int balance_torque(double *t_out, double *p_out, double *dp_out, const kcs_steering *s,
+                          double rack_force, double speed, int direct)
 {
     const double target = fabs(rack_force), hi = target * s->rack_gain_m_per_rad;
     if (!(target > 0.0)) {
         *t_out = copysign(hi, rack_force);
+        *p_out = kcs_steering_assist_pressure(s, *t_out, speed, dp_out);
         return 1;
     }
-    balance b = {s, speed, target};
-    double x0 = hi;
     if (direct) {
-        const double t0 = direct_start(s, target, speed);
-        if (t0 >= 0.0 && t0 <= hi)
-            x0 = t0;
+        double p, dp;
+        const double t = direct_root(s, target, speed, &p, &dp);
+        if (t >= 0.0 && t <= hi && isfinite(p) && isfinite(dp)) {
+            *t_out = copysign(t, rack_force);
+            *p_out = rack_force < 0.0 ? -p : p; /* the odd extension */
+            *dp_out = dp;
+            return 1;
+        }
     }
+    balance b = {s, speed, target};
     kcs_root r;
-    int done = kcs_root__newton_bracketed(&r, balance_residual, &b, 0.0, hi, x0, 1e-13 * target,
+    int done = kcs_root__newton_bracketed(&r, balance_residual, &b, 0.0, hi, hi, 1e-13 * target,
                                           0.0, 100);
     *t_out = copysign(r.x, rack_force);
+    *p_out = kcs_steering_assist_pressure(s, *t_out, speed, dp_out);
     return done || (isfinite(r.f) && r.hi - r.lo <= 1e-12 * r.hi);
 }
 
@@ -179,13 +188,14 @@ static int solve_dir(kcs_steering_point *out, const kcs_vehicle *v, double fyf, 
     if (arm > 0.0 && !isfinite(out->rack_force_n + out->rack_friction_force_n))
         return no_finite_solution(err, fyf, ratio, arm);
     if (kcs_steering_assisted(s) && arm > 0.0) {
-        double t, dp;
-        if (!balance_torque(&t, s, out->rack_force_n + out->rack_friction_force_n, speed, direct))
+        double t, p, dp;
+        if (!balance_torque(&t, &p, &dp, s, out->rack_force_n + out->rack_friction_force_n, speed,
+                            direct))
             return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
                                  "the rack force balance did not converge at %g N in 100 "
                                  "steps", out->rack_force_n + out->rack_friction_force_n);
         out->torsion_bar_torque_nm = t;
-        out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, speed, &dp);
+        out->assist_pressure_pa = p;
         out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
         out->manual_force_n = t / rp;
         dT_dF = dF_rack / (1.0 / rp + s->rack_piston_area_m2 * dp);
@@ -351,11 +361,12 @@ int kcs_steering_parking(kcs_parking_point *out, const kcs_vehicle *v, double de
         out->rack_friction_force_n = sigma * s->rack_friction_n;
         const double f = out->rack_force_n + out->rack_friction_force_n;
         if (kcs_steering_assisted(s)) {
-            if (!balance_torque(&t, s, f, 0.0, 0))
+            double p, dp;
+            if (!balance_torque(&t, &p, &dp, s, f, 0.0, 0))
                 return kcs_error_set(err, KCS_ENOCONVERGE, (kcs_srcloc){0},
                                      "the rack force balance did not converge at %g N in 100 "
                                      "steps", f);
-            out->assist_pressure_pa = kcs_steering_assist_pressure(s, t, 0.0, NULL);
+            out->assist_pressure_pa = p;
             out->assist_force_n = s->rack_piston_area_m2 * out->assist_pressure_pa;
         } else {
             t = f * rp;
