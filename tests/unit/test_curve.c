@@ -9,6 +9,7 @@
 
 #include <kcsteer/curve.h>
 
+#include "base.h"
 #include "kcstest.h"
 
 typedef struct table {
@@ -416,6 +417,49 @@ static void test_odd_monotone_general(void)
     }
 }
 
+/*
+ * kcs_curve__solve_affine(): a x + b y(x) = target on the odd valve table. By hand
+ * (test_odd_valve_by_hand): straight on [0, 1/3] with slope 0.025, so there
+ * x = target/(a + 0.025 b); y(2/3) = 0.025/3 + 0.0875/6 with slope 0.0625, y(2.5) =
+ * 0.588125 (interval [2, 3], second piece); beyond the last knot y = 8.6 held (slope 0).
+ * Then every root of a dense set of targets against kcs_curve_eval(), an independent
+ * evaluation: the residual to rounding, y and its slope as eval gives them.
+ */
+static void test_solve_affine(void)
+{
+    kcs_curve c = make_odd(convex[0].x, convex[0].y, 7);
+    const double a = 2.0, b = 3.0;
+    double y, d, x = kcs_curve__solve_affine(&c, a, b, 0.5, &y, &d);
+    CHECK_REL(x, 0.5 / (a + 0.025 * b), 1e-14);
+    CHECK_REL(y, 0.025 * x, 1e-14);
+    CHECK_REL(d, 0.025, 1e-14);
+    const double y23 = 0.025 / 3.0 + 0.0875 / 6.0;
+    CHECK_REL(kcs_curve__solve_affine(&c, a, b, a * 2.0 / 3.0 + b * y23, &y, &d), 2.0 / 3.0, 1e-14);
+    CHECK_REL(y, y23, 1e-14);
+    CHECK_REL(d, 0.0625, 1e-13);
+    CHECK_REL(kcs_curve__solve_affine(&c, a, b, a * 2.5 + b * 0.588125, &y, &d), 2.5, 1e-14);
+    CHECK_REL(y, 0.588125, 1e-14);
+    CHECK_REL(kcs_curve__solve_affine(&c, a, b, a * 7.0 + b * 8.6, &y, &d), 7.0, 1e-14);
+    CHECK(y == 8.6 && d == 0.0);
+    CHECK(kcs_curve__solve_affine(&c, a, b, 0.0, &y, &d) == 0.0 && y == 0.0);
+    for (size_t k = 0; k < sizeof convex / sizeof convex[0]; k++) {
+        const table *t = &convex[k];
+        kcs_curve ck = make_odd(t->x, t->y, t->n);
+        const double top = a * t->x[t->n - 1] + b * t->y[t->n - 1];
+        for (int j = 1; j <= 2000; j++) {
+            const double target = 1.1 * top * j / 2000.0;
+            x = kcs_curve__solve_affine(&ck, a, b, target, &y, &d);
+            double de, ye = kcs_curve_eval(&ck, x, &de);
+            CHECK_ABS(a * x + b * ye, target, 1e-14 * top);
+            CHECK_ABS(y, ye, 1e-14 * t->y[t->n - 1]);
+            CHECK_ABS(d, de, 1e-12 * ck.slope[t->n - 1]);
+        }
+    }
+    /* A Steffen cubic (kcs_curve_prepare) is not its curve: NaN, the caller's Newton. */
+    kcs_curve cubic = make_curve(&tables[0]);
+    CHECK(isnan(kcs_curve__solve_affine(&cubic, a, b, 0.5, &y, &d)) && isnan(y) && isnan(d));
+}
+
 static const kcst_case cases[] = {
     {"value and slope match gsl_interp_steffen to 1e-12", test_matches_gsl_steffen},
     {"valve table: Steffen eq. 11 slopes and a midpoint by hand", test_valve_by_hand},
@@ -429,6 +473,7 @@ static const kcst_case cases[] = {
     {"odd curve of convex data: slope monotone on [0, x_last]", test_odd_convex_slope_monotone},
     {"odd curve: odd, through the knots, C1, monotone", test_odd_shape},
     {"odd curve: monotone and concave data keep their shape; 2 points a line", test_odd_monotone_general},
+    {"a x + b y(x) = target in closed form: by hand and against kcs_curve_eval", test_solve_affine},
     {NULL, NULL},
 };
 

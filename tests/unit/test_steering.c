@@ -16,6 +16,7 @@
 #include <kcsteer/kcsteer.h>
 
 #include "kcstest.h"
+#include "steering_priv.h"
 
 #define G 9.80665
 #define PI 3.14159265358979323846
@@ -225,6 +226,58 @@ static void test_relief_clamp(void)
     CHECK_REL(sp.dtorque_dforce_m, TRAIL / ARM * RP, 1e-13);
 }
 
+/* Two solves of one balance agree to @p tol relative (absolute below 1e-300). */
+static void check_same_point(const kcs_steering_point *a, const kcs_steering_point *b, double tol)
+{
+    const double x[] = {a->torsion_bar_torque_nm, a->assist_pressure_pa, a->assist_force_n,
+                        a->manual_force_n, a->dtorque_dforce_m, a->valve_angle_rad,
+                        a->wind_up_rad, a->compliance_steer_rad,
+                        a->compliance_per_force_rad_per_n, a->steering_wheel_torque_nm};
+    const double y[] = {b->torsion_bar_torque_nm, b->assist_pressure_pa, b->assist_force_n,
+                        b->manual_force_n, b->dtorque_dforce_m, b->valve_angle_rad,
+                        b->wind_up_rad, b->compliance_steer_rad,
+                        b->compliance_per_force_rad_per_n, b->steering_wheel_torque_nm};
+    for (size_t k = 0; k < sizeof x / sizeof x[0]; k++)
+        CHECK_ABS(x[k], y[k], tol * fabs(y[k]) + 1e-300);
+}
+
+/*
+ * kcs_steering__solve_direct() (the budget at ax != 0): the closed-form balance on a valve
+ * curve of kcs_curve_prepare_odd() gives the point Newton's method gives, to 1e-12, across
+ * both signs, every knot interval and beyond the table; with the relief pressure reached
+ * or a family between two speeds it falls back to Newton. By hand, in the straight centre
+ * of the odd curve (|T| <= 1/3 N*m, slope (3 x 0.05 - 0.1)/2 = 0.025 MPa/(N*m), curve.h):
+ * T = F / (1/r_p + A_p 0.025 MPa/(N*m)).
+ */
+static void test_direct_balance(void)
+{
+    kcs_vehicle v = test_vehicle();
+    kcs_curve_prepare_odd(&v.steering.valve_curve);
+    kcs_error e;
+    kcs_steering_point a, b;
+    int n = 0;
+    for (double fyf = -14000.0; fyf <= 14000.0; fyf += 97.0, n++) {
+        CHECK_OK(kcs_steering__solve_direct(&a, &v, fyf, 25.0, &e), &e);
+        CHECK_OK(kcs_steering_solve(&b, &v, fyf, 25.0, &e), &e);
+        check_same_point(&a, &b, 1e-12);
+        double p = kcs_curve_eval_odd(&v.steering.valve_curve, a.torsion_bar_torque_nm, NULL);
+        CHECK_ABS(a.torsion_bar_torque_nm / RP + AP * p, a.rack_force_n,
+                  1e-13 * fabs(a.rack_force_n));
+    }
+    CHECK(n > 250);
+    const double f = 30.0;
+    CHECK_OK(kcs_steering__solve_direct(&a, &v, f * ARM / TRAIL, 25.0, &e), &e);
+    CHECK_REL(a.torsion_bar_torque_nm, f / (1.0 / RP + AP * 0.025 * MPA), 1e-13);
+    CHECK(a.torsion_bar_torque_nm < 1.0 / 3.0);
+    /* Beyond the relief: Newton's answer, (F - A_p P_relief) r_p. */
+    v.steering.relief_pressure_pa = 5.0 * MPA;
+    CHECK_OK(kcs_steering__solve_direct(&a, &v, 8000.0 * ARM / TRAIL, 25.0, &e), &e);
+    CHECK_REL(a.torsion_bar_torque_nm, (8000.0 - AP * 5.0 * MPA) * RP, 1e-10);
+    CHECK_OK(kcs_steering__solve_direct(&a, &v, 1500.0 * ARM / TRAIL, 25.0, &e), &e);
+    CHECK_OK(kcs_steering_solve(&b, &v, 1500.0 * ARM / TRAIL, 25.0, &e), &e);
+    check_same_point(&a, &b, 1e-12);
+}
+
 static void test_family_mix(void)
 {
     kcs_vehicle v = test_vehicle();
@@ -253,6 +306,9 @@ static void test_family_mix(void)
     kcs_steering_point sp;
     double f = 2000.0;
     CHECK_OK(kcs_steering_solve(&sp, &v, f * ARM / TRAIL, u, &e), &e);
+    CHECK_REL(sp.torsion_bar_torque_nm, f / (1.0 / RP + AP * 1.6 * MPA), 1e-12);
+    /* Between the family's speeds the direct solve is Newton's (no one curve). */
+    CHECK_OK(kcs_steering__solve_direct(&sp, &v, f * ARM / TRAIL, u, &e), &e);
     CHECK_REL(sp.torsion_bar_torque_nm, f / (1.0 / RP + AP * 1.6 * MPA), 1e-12);
 }
 
@@ -662,6 +718,7 @@ int main(void)
         {"assist rises monotonically with torque, odd", test_assist_monotone},
         {"torque gradient falls as assist builds", test_torque_gradient_falls},
         {"relief pressure clamp", test_relief_clamp},
+        {"closed-form balance on an odd valve curve equals Newton's; relief and family fall back", test_direct_balance},
         {"speed family: hand-weighted mix", test_family_mix},
         {"friction adds winding on, subtracts returning", test_friction},
         {"steering understeer equals the budget row", test_understeer_is_budget_row},
