@@ -160,6 +160,17 @@ double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double ta
     *y = *dydx = (double)NAN;
     if (!c->shape || n < 2 || c->x[0] != 0.0 || !(a > 0.0) || !(b >= 0.0) || !(target >= 0.0))
         return (double)NAN;
+    if (n > 2 && c->y[0] == 0.0) {
+        /* The odd curve is straight on |x| <= x[1]/3 (curve.h): there the root is linear,
+         * as on centre (a steering solve at small force, the torque-steer pull's). */
+        const double k = a + b * c->slope[0];
+        if (k * (c->x[1] / 3.0) >= target) {
+            *dydx = c->slope[0];
+            const double x = target / k;
+            *y = c->slope[0] * x;
+            return x;
+        }
+    }
     if (a * c->x[n - 1] + b * c->y[n - 1] <= target) {
         const double x = (target - b * c->y[n - 1]) / a;
         *y = c->y[n - 1];
