@@ -23,6 +23,9 @@ typedef struct kcs_curve {
     double y[KCS_CURVE_MAX];
     double slope[KCS_CURVE_MAX];   ///< dy/dx at each knot, set by kcs_curve_prepare()
     int shape;                     ///< 0: Steffen cubic; 1: shape-preserving quadratic (prepare_odd)
+    /** Shape 1: interval i's inner knot, its offset from x[i] and the slope there, set by
+     *  kcs_curve_prepare_odd() (an evaluation is then a few multiply-adds). */
+    double inner_x[KCS_CURVE_MAX - 1], inner_slope[KCS_CURVE_MAX - 1];
 } kcs_curve;
 
 /**

@@ -35,20 +35,27 @@ void kcs_curve_prepare(kcs_curve *c)
     }
 }
 
+static double inner_knot(double h, double s, double d0, double d1, int centre, double *db);
+
 void kcs_curve_prepare_odd(kcs_curve *c)
 {
     size_t n = c->n;
     kcs_curve_prepare(c);
     c->shape = 1;
-    if (n < 3)
-        return; /* the straight line: both end slopes are the secant */
-    /* Steffen's interior slope lies between its two secants and within twice the smaller
-     * one, so (3 s - d) / 2 lies between s/2 and 3s/2 (monotone) and below s when d > s
-     * (convex). */
-    double s_first = (c->y[1] - c->y[0]) / (c->x[1] - c->x[0]);
-    double s_last = (c->y[n - 1] - c->y[n - 2]) / (c->x[n - 1] - c->x[n - 2]);
-    c->slope[0] = 0.5 * (3.0 * s_first - c->slope[1]);
-    c->slope[n - 1] = 0.5 * (3.0 * s_last - c->slope[n - 2]);
+    if (n >= 3) { /* else the straight line: both end slopes are the secant */
+        /* Steffen's interior slope lies between its two secants and within twice the
+         * smaller one, so (3 s - d) / 2 lies between s/2 and 3s/2 (monotone) and below s
+         * when d > s (convex). */
+        double s_first = (c->y[1] - c->y[0]) / (c->x[1] - c->x[0]);
+        double s_last = (c->y[n - 1] - c->y[n - 2]) / (c->x[n - 1] - c->x[n - 2]);
+        c->slope[0] = 0.5 * (3.0 * s_first - c->slope[1]);
+        c->slope[n - 1] = 0.5 * (3.0 * s_last - c->slope[n - 2]);
+    }
+    for (size_t i = 0; i + 1 < n; i++) {
+        const double h = c->x[i + 1] - c->x[i], s = (c->y[i + 1] - c->y[i]) / h;
+        c->inner_x[i] = inner_knot(h, s, c->slope[i], c->slope[i + 1], i == 0 && n > 2,
+                                   &c->inner_slope[i]);
+    }
 }
 
 /*
@@ -58,7 +65,7 @@ void kcs_curve_prepare_odd(kcs_curve *c)
  * whenever s is, so a convex interval stays convex; when s is not between them the
  * midpoint keeps db of the sign of s (|d0|, |d1| <= 2 |s|), so monotone stays monotone.
  */
-static inline double inner_knot(double h, double s, double d0, double d1, int centre, double *db)
+static double inner_knot(double h, double s, double d0, double d1, int centre, double *db)
 {
     double al;
     if (centre)
@@ -73,11 +80,9 @@ static inline double inner_knot(double h, double s, double d0, double d1, int ce
     return al;
 }
 
-static double quadratic(double t, double h, double y0, double y1, double s, double d0, double d1,
-                        int centre, double *dydx)
+static double quadratic(double t, double h, double y0, double y1, double al, double db, double d0,
+                        double d1, double *dydx)
 {
-    double db;
-    const double al = inner_knot(h, s, d0, d1, centre, &db);
     const double be = h - al;
     if (t <= al && al > 0.0) {
         if (dydx)
@@ -126,10 +131,10 @@ double kcs_curve_eval(const kcs_curve *c, double x, double *dydx)
     }
     double h = c->x[lo + 1] - c->x[lo];
     double t = x - c->x[lo];
-    double s = (c->y[lo + 1] - c->y[lo]) / h;
     double y0 = c->y[lo], d0 = c->slope[lo], d1 = c->slope[lo + 1];
-    if (c->shape)
-        return quadratic(t, h, y0, c->y[lo + 1], s, d0, d1, lo == 0 && c->n > 2, dydx);
+    if (c->shape) /* the inner knot of kcs_curve_prepare_odd() */
+        return quadratic(t, h, y0, c->y[lo + 1], c->inner_x[lo], c->inner_slope[lo], d0, d1, dydx);
+    double s = (c->y[lo + 1] - c->y[lo]) / h;
     /* Cubic a (x-xi)^3 + b (x-xi)^2 + d0 (x-xi) + y0 (Steffen eq. 2-5). */
     double a = (d0 + d1 - 2.0 * s) / (h * h);
     double b = (3.0 * s - 2.0 * d0 - d1) / h;
@@ -164,7 +169,7 @@ double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double ta
         /* The odd curve is straight on |x| <= x[1]/3 (curve.h): there the root is linear,
          * as on centre (a steering solve at small force, the torque-steer pull's). */
         const double k = a + b * c->slope[0];
-        if (k * (c->x[1] / 3.0) >= target) {
+        if (k * c->x[1] >= 3.0 * target) {
             *dydx = c->slope[0];
             const double x = target / k;
             *y = c->slope[0] * x;
@@ -186,17 +191,16 @@ double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double ta
             hi = mid;
     }
     const double x0 = c->x[lo], x1 = c->x[lo + 1], h = x1 - x0;
-    const double y0 = c->y[lo], y1 = c->y[lo + 1], s = (y1 - y0) / h;
+    const double y0 = c->y[lo], y1 = c->y[lo + 1];
     const double d0 = c->slope[lo], d1 = c->slope[lo + 1];
-    double db;
-    const double al = inner_knot(h, s, d0, d1, lo == 0 && n > 2, &db), be = h - al;
+    const double al = c->inner_x[lo], db = c->inner_slope[lo], be = h - al;
     if (al > 0.0 && a * (x0 + al) + b * (y0 + al * (d0 + 0.5 * (db - d0))) >= target) {
         /* g0 + (a + b d0) t + b (db - d0)/(2 al) t^2 = 0, g0 <= 0 */
-        const double g0 = a * x0 + b * y0 - target;
-        const double q1 = a + b * d0, q2 = 0.5 * b * (db - d0) / al;
+        const double g0 = a * x0 + b * y0 - target, k = (db - d0) / al; /* y'' */
+        const double q1 = a + b * d0, q2 = 0.5 * b * k;
         const double t = -2.0 * g0 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g0));
-        *dydx = d0 + (db - d0) * (t / al);
-        *y = y0 + t * (d0 + 0.5 * (db - d0) * (t / al));
+        *dydx = d0 + k * t;
+        *y = y0 + t * (d0 + 0.5 * k * t);
         return x0 + t;
     }
     if (!(be > 0.0)) {
@@ -205,10 +209,10 @@ double kcs_curve__solve_affine(const kcs_curve *c, double a, double b, double ta
         return x1;
     }
     /* g1 - (a + b d1) u + b (d1 - db)/(2 be) u^2 = 0 with u = x1 - x, g1 >= 0 */
-    const double g1 = a * x1 + b * y1 - target;
-    const double q1 = a + b * d1, q2 = 0.5 * b * (d1 - db) / be;
+    const double g1 = a * x1 + b * y1 - target, k = (d1 - db) / be; /* y'' */
+    const double q1 = a + b * d1, q2 = 0.5 * b * k;
     const double u = 2.0 * g1 / (q1 + sqrt(q1 * q1 - 4.0 * q2 * g1));
-    *dydx = d1 - (d1 - db) * (u / be);
-    *y = y1 - u * (d1 - 0.5 * (d1 - db) * (u / be));
+    *dydx = d1 - k * u;
+    *y = y1 - u * (d1 - 0.5 * k * u);
     return x1 - u;
 }

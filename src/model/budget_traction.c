@@ -156,10 +156,11 @@ typedef struct trac_axle {
     double mz_camber;    ///< camber per aligning moment of one wheel
 } trac_axle;
 
-static double stiff_part(const trac_axle *t, double A, double c, double dc)
+/* With @p ic = 1/C: one division per stiffness, not two per term (the benchmark's path). */
+static double stiff_part(const trac_axle *t, double A, double ic, double dc)
 {
     const axle_work *w = &t->w;
-    return (w->F + w->cgam * t->dgam) / c - (w->F * A + w->yoff + w->cgam * t->gam) * dc / (c * c);
+    return ((w->F + w->cgam * t->dgam) - (w->F * A + w->yoff + w->cgam * t->gam) * dc * ic) * ic;
 }
 
 /* From the budget just computed: its roll gradient, load transfer, stiffnesses and steering
@@ -227,22 +228,39 @@ double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double 
                       sin(d->shaft_angle_left_rad + z / d->shaft_length_left_m));
 }
 
+/* The shaft moment at the reference ay @p A (roll gradient @p kp) as
+ * kcs_traction__shaft_moment() gives it, and its slope d/dA per unit roll gradient in
+ * *dm_kp: M = (t/2)(sin(thR - z/lR) - sin(thL + z/lL)), z = kp A track/2, so dM/dA =
+ * -kp (t/4) track (cos(thR - z/lR)/lR + cos(thL + z/lL)/lL). The sine and cosine of each
+ * angle together (one sincos each, where the compiler has it). At A = 0 z is 0 whatever
+ * kp is (a caller that has not solved the roll passes 0). */
+static double shaft_moment_slope(const kcs_vehicle *v, double fx_front, double kp, double A,
+                                 double *dm_kp)
+{
+    const kcs_drive *d = &v->drive;
+    const double t = 0.5 * fx_front * d->drive_wheel_radius_m, z = 0.5 * kp * A * v->front.track_m;
+    const double lr = d->shaft_length_right_m, ll = d->shaft_length_left_m;
+    const double ar = d->shaft_angle_right_rad - z / lr, al = d->shaft_angle_left_rad + z / ll;
+    *dm_kp = -0.25 * t * v->front.track_m * (cos(ar) / lr + cos(al) / ll);
+    return 0.5 * t * (sin(ar) - sin(al));
+}
+
 /* Torque steer: the row (the ay-slope of the shaft moment through the path of the
- * tractive_aligning row) and the pull at ay = 0 with the steering wheel held. */
+ * tractive_aligning row) and the pull at ay = 0 with the steering wheel held. @p dm_known:
+ * that slope per unit roll gradient when the caller has it (shaft_moment_slope()), else
+ * NaN. */
 static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axle *tf,
-                           double cc, double fx_front, double m0_known,
+                           double icc, double fx_front, double m0_known, double dm_known,
                            const kcs_steering_point *solved)
 {
     const kcs_drive *d = &v->drive;
     if (!(d->shaft_length_left_m > 0.0) || !(fx_front > 0.0))
         return 0.0;
     const double A = out->reference_ay_mps2, kp = out->roll_gradient_rad_per_mps2;
-    const double t = 0.5 * fx_front * d->drive_wheel_radius_m, z = 0.5 * kp * A * v->front.track_m;
-    const double lr = d->shaft_length_right_m, ll = d->shaft_length_left_m;
-    /* d/dA of M = (t/2)(sin(thR - z/lR) - sin(thL + z/lL)), z = kp A track/2 */
-    const double dm = -0.25 * t * kp * v->front.track_m *
-                      (cos(d->shaft_angle_right_rad - z / lr) / lr +
-                       cos(d->shaft_angle_left_rad + z / ll) / ll);
+    double dm = dm_known;
+    if (isnan(dm))
+        shaft_moment_slope(v, fx_front, kp, A, &dm);
+    dm *= kp;
     const double m0 = isnan(m0_known) ? kcs_traction__shaft_moment(v, fx_front, 0.0) : m0_known;
     out->torque_steer_given = 1;
     /* The pull: the straight-running state (ay = 0), so the K&C value and the steering
@@ -273,12 +291,13 @@ static double torque_steer(kcs_budget *out, const kcs_vehicle *v, const trac_axl
     }
     out->torque_steer_given = 1;
     out->torque_steer_pull_rad = -steer; /* + left: m0 > 0 steers to the right */
-    return dm * (tf->mz_steer + tf->w.cgam * tf->mz_camber / cc);
+    return dm * (tf->mz_steer + tf->w.cgam * tf->mz_camber * icc);
 }
 
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
-                       double mz_front, double m0_known, const kcs_traction_state *given,
-                       const kcs_steering_point *solved, kcs_error *err)
+                       double mz_front, double m0_known, double dm_known,
+                       const kcs_traction_state *given, const kcs_steering_point *solved,
+                       kcs_error *err)
 {
     kcs_traction_state ts;
     int rc = given ? KCS_OK : kcs_traction_state_compute(&ts, v, ax, err);
@@ -302,23 +321,23 @@ int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const d
         const axle_work *w = &t[i].w;
         double *r = rows[i];
         const double cd = w->ca + kcs_traction__stiffness_shift(axes[i], w0[i], ts.load_n[i]);
-        const double ge = ts.ellipse[i], cc = ge * cd;
-        const double s0 = stiff_part(&t[i], A, w->ca, w->dca);
-        const double sd = stiff_part(&t[i], A, cd, w->dca);
+        const double ge = ts.ellipse[i], icd = 1.0 / cd, icc = 1.0 / (ge * cd);
+        const double s0 = stiff_part(&t[i], A, 1.0 / w->ca, w->dca);
+        const double sd = stiff_part(&t[i], A, icd, w->dca);
         r[KCS_TROW_LONGITUDINAL_LOAD_TRANSFER] = sd - s0;
-        r[KCS_TROW_COMBINED_SLIP] = stiff_part(&t[i], A, cc, ge * w->dca) - sd;
+        r[KCS_TROW_COMBINED_SLIP] = stiff_part(&t[i], A, icc, ge * w->dca) - sd;
         const double dmz = dmzs[i];
-        const double dc = dmz * (t[i].mz_steer + w->cgam * t[i].mz_camber / cc);
+        const double dc = dmz * (t[i].mz_steer + w->cgam * t[i].mz_camber * icc);
         r[KCS_TROW_TRACTIVE_ALIGNING] = dc * w->F;
-        c[i] = (1.0 + w->cgam * t[i].hy) / cc + t[i].rest + dc;
+        c[i] = (1.0 + w->cgam * t[i].hy) * icc + t[i].rest + dc;
         for (int k = 0; k < KCS_TROW_TRACTIVE_LATERAL; k++)
             d[i] += r[k];
         if (i == 0)
-            d[0] += r[KCS_TROW_TORQUE_STEER] = torque_steer(out, v, &t[0], cc, ts.fx_n[0], m0_known,
-                                                               solved);
+            d[0] += r[KCS_TROW_TORQUE_STEER] = torque_steer(out, v, &t[0], icc, ts.fx_n[0], m0_known,
+                                                               dm_known, solved);
     }
     /* Fx_f delta acts at the front axle: the tyres give F_f A - kf T, the rear F_r A + kr T. */
-    const double kf = (L + pr) / (L + pr - pf), kr = pf / (L + pr - pf);
+    const double iden = 1.0 / (L + pr - pf), kf = (L + pr) * iden, kr = pf * iden;
     const double fxf = ts.fx_n[0];
     const double k = (d[0] - d[1]) / (1.0 + fxf * (kf * c[0] + kr * c[1]));
     out->traction_front[KCS_TROW_TRACTIVE_LATERAL] = -c[0] * kf * fxf * k;
@@ -347,8 +366,8 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     if (ax == 0.0 || kcs_traction_row_count(v, ax) < KCS_TROW_COUNT) {
         int rc = kcs_budget_compute_at(out, v, A, speed, err);
         return rc || ax == 0.0 ? rc
-                               : kcs_traction__rows(out, v, ax, NULL, 0.0, (double)NAN, NULL,
-                                                    NULL, err);
+                               : kcs_traction__rows(out, v, ax, NULL, 0.0, (double)NAN,
+                                                    (double)NAN, NULL, NULL, err);
     }
     /* The driveshafts' moment at A (with the pull: the wheels' real moment) is part of the
      * front wheels' aligning moment, so the K&C slopes and the steering compliance are
@@ -359,12 +378,13 @@ int kcs_budget_compute_ax(kcs_budget *out, const kcs_vehicle *v, double A, doubl
     if (rc || (A != 0.0 && (rc = kcs_budget__roll(&kp, lambda, v, err))))
         return rc;
     const double zero[2] = {0.0, 0.0};
-    const double mz_front = kcs_traction__shaft_moment(v, ts.fx_n[0], kp * A);
+    double dm; /* the torque-steer row's slope per kp, from the same sines and cosines */
+    const double mz_front = shaft_moment_slope(v, ts.fx_n[0], kp, A, &dm);
     kcs_steering_point sp;
     rc = kcs_budget__compute_shifted(out, v, A, speed, zero, zero, mz_front, &sp, err);
     /* At A = 0 (no roll) the moment at A is the pull's moment at ay = 0, bit for bit. */
     const double m0 = A == 0.0 ? mz_front : (double)NAN;
-    return rc ? rc : kcs_traction__rows(out, v, ax, NULL, mz_front, m0, &ts, &sp, err);
+    return rc ? rc : kcs_traction__rows(out, v, ax, NULL, mz_front, m0, dm, &ts, &sp, err);
 }
 
 int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
@@ -399,5 +419,6 @@ int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A,
     kcs_steering_point sp;
     rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, &sp, err);
     const double m0 = with_pull && A == 0.0 && mz_front != 0.0 ? mz_front : (double)NAN;
-    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, m0, &ts, &sp, err);
+    return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, m0, (double)NAN, &ts, &sp,
+                                        err);
 }

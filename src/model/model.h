@@ -93,12 +93,15 @@ double kcs_traction__shaft_moment(const kcs_vehicle *v, double fx_front, double 
 /** Add the traction rows at @p ax to @p out, a budget of kcs_budget_compute_at() or of
  *  kcs_budget__compute_shifted() with the same @p yoff (axle force offsets, or NULL) and
  *  front wheel moment @p mz_front (0 with NULL yoff). @p m0_known: the driveshaft moment
- *  at ay = 0 (the pull's) when known, else NaN. @p ts: the traction state at @p ax
+ *  at ay = 0 (the pull's) when known, else NaN; @p dm_known its slope with the reference
+ *  ay at the reference ay per unit roll gradient (the torque-steer row's) when known,
+ *  else NaN. @p ts: the traction state at @p ax
  *  when already computed, else NULL; @p sp: the steering point that budget solved (or
  *  NULL), reused by the torque-steer pull when its front force is the same. */
 int kcs_traction__rows(kcs_budget *out, const kcs_vehicle *v, double ax, const double yoff[2],
-                       double mz_front, double m0_known, const kcs_traction_state *ts,
-                       const kcs_steering_point *sp, kcs_error *err);
+                       double mz_front, double m0_known, double dm_known,
+                       const kcs_traction_state *ts, const kcs_steering_point *sp,
+                       kcs_error *err);
 /** kcs_budget_compute_ax_turn(); without @p with_pull the operating point has only the
  *  driveshaft moment's change with roll (the sweep, which mirrors the turn in |ay|). */
 int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
