@@ -17,7 +17,14 @@
 int main(int argc, char **argv)
 {
     kcs_gsl_handler_install();
-    long n = argc > 1 ? atol(argv[1]) : 200;
+    char *end = NULL;
+    long n = argc > 1 ? strtol(argv[1], &end, 10) : 200;
+    if (argc > 1 && (end == argv[1] || *end || n < 1)) {
+        /* no diagram, no time per diagram (it would print inf ms) */
+        fprintf(stderr, "usage: bench-gg [DIAGRAMS] [DESIGN.yaml]: DIAGRAMS must be a whole "
+                        "number >= 1 (got '%s')\n", argv[1]);
+        return 2;
+    }
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
     kcs_design *d = NULL;
     kcs_diag_list *diags = malloc(sizeof *diags);
