@@ -48,3 +48,8 @@ benchmark('numfmt', bench_numfmt, args : ['2000000'], timeout : 300)
 # explore at 1e6 samples (docs/explore.md "Speed"): statistics only, every row, --jobs 2.
 benchmark('explore', find_program('python3'), args : [files('bench_explore.py'), kcs_cli, meson.project_source_root()],
           timeout : 600)
+# The benchmarks refuse a count below 1 (tests/cli/bench_args.py).
+test('bench-args', find_program('python3'), args : [meson.project_source_root() / 'tests/cli/bench_args.py',
+                                                  bench_gg, bench_budget],
+     env : ['PYTHONPATH=' + meson.project_source_root() / 'tests/cli'], protocol : 'tap', suite : 'cli',
+     timeout : 300)
