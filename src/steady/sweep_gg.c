@@ -52,7 +52,7 @@ static double gg_ray(const model *md, double x0, double c, double s, double gues
                      int *axle)
 {
     double lo = 0.0, hi = 0.25 * KCS_G_MPS2;
-    int a = -1;
+    int a = -1, hi_fails = 0; /* a: the failing axle at hi, once hi is known to fail */
     *axle = -1;
     if (guess > 0.0 && guess < GG_MAX_MPS2) {
         /* a neighbouring direction's radius: a 2 % bracket about it, widened as needed */
@@ -60,17 +60,19 @@ static double gg_ray(const model *md, double x0, double c, double s, double gues
         lo = 0.98 * guess;
         while (lo > 1e-3 && !gg_ok(md, x0 + lo * c, lo * s, &a)) {
             hi = lo;
+            hi_fails = 1;
             lo *= 0.8;
         }
         if (!(lo > 1e-3))
             lo = 0.0;
     }
-    while (gg_ok(md, x0 + hi * c, hi * s, &a)) {
+    while (!hi_fails && gg_ok(md, x0 + hi * c, hi * s, &a)) {
         if (hi >= GG_MAX_MPS2)
             return (double)NAN;
         lo = hi;
         hi = fmin(2.0 * hi, GG_MAX_MPS2);
     }
+    /* Only a failure writes a: it stays the failing axle at hi (no evaluation again). */
     for (int k = 0; k < 200 && hi - lo > tol * hi; k++) {
         const double mid = 0.5 * (lo + hi);
         if (gg_ok(md, x0 + mid * c, mid * s, &a))
@@ -78,8 +80,7 @@ static double gg_ray(const model *md, double x0, double c, double s, double gues
         else
             hi = mid;
     }
-    *axle = -1;
-    gg_ok(md, x0 + hi * c, hi * s, axle);
+    *axle = a;
     return lo;
 }
 
