@@ -17,6 +17,8 @@ static double sign(double v)
     return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
 }
 
+static void store_inner_knots(kcs_curve *c);
+
 void kcs_curve_prepare(kcs_curve *c)
 {
     size_t n = c->n;
@@ -33,9 +35,22 @@ void kcs_curve_prepare(kcs_curve *c)
         double m = fmin(fabs(s0), fmin(fabs(s1), 0.5 * fabs(p)));
         c->slope[i] = (sign(s0) + sign(s1)) * m;
     }
+    if (c->shape) /* a curve of kcs_curve_prepare_odd() evaluates through its inner knots */
+        store_inner_knots(c);
 }
 
 static double inner_knot(double h, double s, double d0, double d1, int centre, double *db);
+
+/* Each interval's inner knot from the knot slopes, as kcs_curve_eval() uses them. */
+static void store_inner_knots(kcs_curve *c)
+{
+    const size_t n = c->n;
+    for (size_t i = 0; i + 1 < n; i++) {
+        const double h = c->x[i + 1] - c->x[i], s = (c->y[i + 1] - c->y[i]) / h;
+        c->inner_x[i] = inner_knot(h, s, c->slope[i], c->slope[i + 1], i == 0 && n > 2,
+                                   &c->inner_slope[i]);
+    }
+}
 
 void kcs_curve_prepare_odd(kcs_curve *c)
 {
@@ -51,11 +66,7 @@ void kcs_curve_prepare_odd(kcs_curve *c)
         c->slope[0] = 0.5 * (3.0 * s_first - c->slope[1]);
         c->slope[n - 1] = 0.5 * (3.0 * s_last - c->slope[n - 2]);
     }
-    for (size_t i = 0; i + 1 < n; i++) {
-        const double h = c->x[i + 1] - c->x[i], s = (c->y[i + 1] - c->y[i]) / h;
-        c->inner_x[i] = inner_knot(h, s, c->slope[i], c->slope[i + 1], i == 0 && n > 2,
-                                   &c->inner_slope[i]);
-    }
+    store_inner_knots(c);
 }
 
 /*

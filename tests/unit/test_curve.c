@@ -460,6 +460,31 @@ static void test_solve_affine(void)
     CHECK(isnan(kcs_curve__solve_affine(&cubic, a, b, 0.5, &y, &d)) && isnan(y) && isnan(d));
 }
 
+/*
+ * The inner knots stored by kcs_curve_prepare_odd() follow the table: a shape-1 curve
+ * whose y is changed and prepared again (kcs_curve_prepare() keeps the shape) is still
+ * continuous on every interval (the two quadratic pieces meet: with the old inner knots
+ * they would not) and passes through every knot.
+ */
+static void test_inner_knots_follow(void)
+{
+    kcs_curve c = make_odd(convex[0].x, convex[0].y, 7);
+    for (size_t i = 0; i < 7; i++)
+        c.y[i] = convex[2].y[i < 5 ? i : 4] * (1.0 + 0.3 * (double)i);
+    kcs_curve_prepare(&c);
+    CHECK(c.shape == 1);
+    for (size_t i = 0; i + 1 < c.n; i++) {
+        CHECK_ABS(kcs_curve_eval(&c, c.x[i], NULL), c.y[i], 1e-13 * fabs(c.y[6]));
+        const double h = c.x[i + 1] - c.x[i];
+        double worst = 0.0;
+        for (int j = 1; j < 400; j++) {
+            const double x = c.x[i] + h * j / 400.0, e = 1e-9 * h;
+            worst = fmax(worst, fabs(kcs_curve_eval(&c, x + e, NULL) - kcs_curve_eval(&c, x - e, NULL)));
+        }
+        CHECK(worst < 1e-7 * fabs(c.y[6]));
+    }
+}
+
 static const kcst_case cases[] = {
     {"value and slope match gsl_interp_steffen to 1e-12", test_matches_gsl_steffen},
     {"valve table: Steffen eq. 11 slopes and a midpoint by hand", test_valve_by_hand},
@@ -473,6 +498,7 @@ static const kcst_case cases[] = {
     {"odd curve of convex data: slope monotone on [0, x_last]", test_odd_convex_slope_monotone},
     {"odd curve: odd, through the knots, C1, monotone", test_odd_shape},
     {"odd curve: monotone and concave data keep their shape; 2 points a line", test_odd_monotone_general},
+    {"the stored inner knots follow the table when it is prepared again", test_inner_knots_follow},
     {"a x + b y(x) = target in closed form: by hand and against kcs_curve_eval", test_solve_affine},
     {NULL, NULL},
 };
