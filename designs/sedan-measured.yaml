@@ -79,3 +79,11 @@ steering:
   #                             # N^2 K_tb (1 + r_p A_p dP/dT) = 240.25 x 1.5 x 1.154
   #                             # = 416 N*m/deg at 0 g (and constant: no assist gain
   #                             # with ay once given)
+
+# Front-wheel drive, open differential, and a front-biased brake balance, as
+# designs/sedan.yaml (without its driveshaft angles): the --ax analyses. With the property
+# file the combined_slip row takes the file's combined-slip functions (docs/traction.md).
+drive:
+  layout: FWD
+brakes:
+  front_share: 70 %

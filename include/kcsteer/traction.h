@@ -45,7 +45,9 @@ typedef struct kcs_traction_state {
     double fx_n[2];                 ///< front, rear axle longitudinal force (N, + driving)
     double load_n[2];               ///< axle loads with the longitudinal load transfer
     double friction[2];             ///< mu of each axle's tyres at its mean wheel load
-    double ellipse[2];              ///< g_i = sqrt(1 - (Fx_i/(mu_i W_i))^2)
+    double ellipse[2];              ///< g_i = sqrt(1 - (Fx_i/(mu_i W_i))^2); with a property
+                                    ///< file the combined-slip stiffness factor (docs/traction.md)
+    double kappa[2];                ///< each wheel's longitudinal slip (property file), else 0
 } kcs_traction_state;
 
 /**

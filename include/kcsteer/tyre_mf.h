@@ -85,6 +85,23 @@ KCS_API double kcs_tyre_mf_gyk(const kcs_tyre_mf *t, double fz, double alpha, do
                                double gamma);
 
 /**
+ * The longitudinal slip *@p kappa at which the pure Fx0 at @p fz and @p gamma equals @p fx
+ * (N, + driving), on the rising branch of the curve (the root between Fx0's zero and its
+ * peak, Pacejka's combined model at alpha ~ 0). Returns 0, or -1 when |fx| is not below
+ * the peak (the tyre cannot transmit it).
+ */
+KCS_API int kcs_tyre_mf_kappa_of_fx(const kcs_tyre_mf *t, double fz, double fx, double gamma,
+                                    double *kappa);
+
+/**
+ * The cornering stiffness of the combined lateral force at @p fz, slip @p kappa and zero
+ * camber: |d(Gyk Fy0 + SVyk)/d alpha| at alpha = 0 (N/rad; SVyk has no slope there),
+ * analytic. *@p pure (may be NULL) gets |dFy0/d alpha| at alpha = 0, the same at kappa = 0.
+ */
+KCS_API double kcs_tyre_mf_combined_slope(const kcs_tyre_mf *t, double fz, double kappa,
+                                          double *pure);
+
+/**
  * Cornering stiffness |Kya| (N/rad, >= 0) at @p fz and inclination @p gamma: the slope
  * of Fy0 at its shifted origin (4.E25 for MF 6.1). *@p dkdfz (may be NULL) gets
  * d|Kya|/dFz (1/rad), the load sensitivity.

@@ -247,6 +247,87 @@ double kcs_tyre_mf_gyk(const kcs_tyre_mf *t, double fz, double alpha, double kap
     return safe_div(mf_cos(Byk, Cyk, Eyk, kappa + SHyk), mf_cos(Byk, Cyk, Eyk, SHyk)); /* 4.E59 */
 }
 
+/* u (1 - E) + E atan(u) = phi for u >= 0 (phi >= 0, E <= 1): increasing in u, the root
+ * between 0 and phi / (1 - max(E, 0)); tan(phi) at E = 1. Newton kept in the bracket. */
+static double mf_arg_root(double E, double phi)
+{
+    if (E >= 1.0)
+        return tan(phi);
+    double lo = 0.0, hi = phi / (1.0 - fmax(E, 0.0)), u = phi;
+    for (int it = 0; it < 100; it++) {
+        const double f = u * (1.0 - E) + E * atan(u) - phi;
+        if (f > 0.0)
+            hi = u;
+        else
+            lo = u;
+        const double fp = 1.0 - E + E / (1.0 + u * u);
+        double un = u - f / fp;
+        if (!(un > lo && un < hi))
+            un = 0.5 * (lo + hi);
+        if (fabs(un - u) <= 1e-15 * fabs(un) || !(hi > lo))
+            return un;
+        u = un;
+    }
+    return u;
+}
+
+int kcs_tyre_mf_kappa_of_fx(const kcs_tyre_mf *t, double fz, double fx, double gamma,
+                            double *kappa)
+{
+    basic b;
+    longitudinal x;
+    basic_vars(&b, t, fz, 0.0, gamma);
+    longitudinal_vars(&x, t, &b, fz, 0.0, gamma);
+    const double s = safe_div(fx - x.SVx, x.Dx);
+    /* the rising branch: C atan(phi) = asin(s), within (-pi/2, pi/2) and C pi/2 */
+    const double th = fabs(s) < 1.0 ? asin(s) : (double)NAN;
+    if (!(x.Bx > 0.0) || !(x.Cx > 0.0) || !(fabs(th) < fmin(1.0, x.Cx) * 1.57079632679489661923))
+        return -1;
+    const double phi = tan(th / x.Cx), sg = phi < 0.0 ? -1.0 : 1.0;
+    /* E of the side the root is on (4.E14: PEX4 sgn(kx)); kx has the sign of phi */
+    longitudinal xs;
+    longitudinal_vars(&xs, t, &b, fz, sg - x.SHx, gamma);
+    const double u = sg * mf_arg_root(xs.Ex, fabs(phi));
+    *kappa = u / x.Bx - x.SHx;
+    return 0;
+}
+
+/* d mf_cos(B, C, E, x)/dB */
+static double mf_cos_db(double B, double C, double E, double x)
+{
+    const double bx = B * x, phi = bx - E * (bx - atan(bx));
+    return -sin(C * atan(phi)) * C / (1.0 + phi * phi) * x * (1.0 - E + E / (1.0 + bx * bx));
+}
+
+double kcs_tyre_mf_combined_slope(const kcs_tyre_mf *t, double fz, double kappa, double *pure)
+{
+    basic b;
+    lateral l;
+    basic_vars(&b, t, fz, 0.0, 0.0);
+    lateral_vars(&l, t, &b, fz);
+    /* dFy0/dalpha at alpha = 0 (d tan(alpha)/d alpha = 1 there): 4.E19 differentiated */
+    const double bx = l.By * l.ay, phi = bx - l.Ey * (bx - atan(bx));
+    const double dfy = l.Dy * cos(l.Cy * atan(phi)) * l.Cy / (1.0 + phi * phi) * l.By *
+                       (1.0 - l.Ey + l.Ey / (1.0 + bx * bx));
+    /* Gyk (4.E59) and its alpha-slope through Byk (4.E62) at alpha = gamma = 0 */
+    const double u = -P(RBY2) * P(RBY3), r = sqrt(1.0 + u * u);
+    const double byk = P(RBY1) / r * P(LYKA);
+    const double dbyk = -P(RBY1) * P(LYKA) * (u / r) * P(RBY2) / (1.0 + u * u);
+    const double Cyk = P(RCY1);
+    double Eyk = P(REY1) + P(REY2) * b.dfz;
+    if (Eyk > 1.0)
+        Eyk = 1.0;
+    const double sh = P(RHY1) + P(RHY2) * b.dfz;                        /* 4.E65 */
+    const double n = mf_cos(byk, Cyk, Eyk, kappa + sh), d = mf_cos(byk, Cyk, Eyk, sh);
+    const double g = safe_div(n, d);
+    const double dg = d != 0.0 ? (mf_cos_db(byk, Cyk, Eyk, kappa + sh) * d -
+                                  n * mf_cos_db(byk, Cyk, Eyk, sh)) / (d * d) : 0.0;
+    /* SVyk (4.E66-67) carries cos(atan(RVY4 alpha)): no slope at alpha = 0 */
+    if (pure)
+        *pure = fabs(dfy);
+    return fabs(g * dfy + fy_of(&l) * dg * dbyk);
+}
+
 double kcs_tyre_mf_cornering_stiffness(const kcs_tyre_mf *t, double fz, double gamma,
                                        double *dkdfz)
 {

@@ -11,6 +11,7 @@
 
 #include <kcsteer/steering.h>
 #include <kcsteer/traction.h>
+#include <kcsteer/tyre_mf.h>
 
 #include "../base/base.h"
 #include "model.h"
@@ -65,6 +66,30 @@ double kcs_traction__stiffness_shift(const kcs_axle *ax, double w_static, double
                   ax->cornering_c2_per_rad_n * (f1 * f1 - f0 * f0));
 }
 
+/* A property file's combined slip (Pacejka ch. 4): each wheel's kappa from its share of
+ * the axle force on the pure Fx0, and the stiffness factor of the combined Fy at that
+ * kappa, d(Gyk Fy0 + SVyk)/d alpha over dFy0/d alpha at alpha = 0 and the shifted load. */
+static int mf_combined(kcs_traction_state *out, const kcs_tyre_mf *t, int i, const char *name,
+                       kcs_error *err)
+{
+    const double fz = 0.5 * out->load_n[i], fx = 0.5 * out->fx_n[i];
+    double kappa, pure;
+    if (kcs_tyre_mf_kappa_of_fx(t, fz, fx, 0.0, &kappa)) {
+        const double mux = kcs_tyre_mf_peak_mu_x(t, fz);
+        out->friction[i] = mux;
+        return kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
+                             "the %s axle cannot transmit %.4g N of %s force on %.4g N of load "
+                             "(longitudinal peak friction %.3g of its property file) at "
+                             "ax = %.3f g", name, fabs(out->fx_n[i]),
+                             fx > 0.0 ? "tractive" : "braking", out->load_n[i], mux,
+                             out->ax_mps2 / KCS_G_MPS2);
+    }
+    const double comb = kcs_tyre_mf_combined_slope(t, fz, kappa, &pure);
+    out->kappa[i] = kappa;
+    out->ellipse[i] = pure > 0.0 ? comb / pure : 1.0;
+    return KCS_OK;
+}
+
 int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, double ax,
                                kcs_error *err)
 {
@@ -111,6 +136,7 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
     out->load_n[0] = w0[0] - dw;
     out->load_n[1] = w0[1] + dw;
     const kcs_axle *axes[2] = {&v->front, &v->rear};
+    int rc;
     for (int i = 0; i < 2; i++) {
         const char *name = i ? "rear" : "front";
         if (!(out->load_n[i] > 0.0)) {
@@ -122,6 +148,11 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
         const double mu = kcs_traction__friction(axes[i], 0.5 * out->load_n[i], 0.5 * w0[i]);
         const double u = out->fx_n[i] / (mu * out->load_n[i]);
         out->friction[i] = mu;
+        if (axes[i]->tyre_mf && out->fx_n[i] != 0.0) {
+            if ((rc = mf_combined(out, axes[i]->tyre_mf, i, name, err)))
+                return rc;
+            continue;
+        }
         if (!(fabs(u) < 1.0)) {
             kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
                           "the %s axle cannot transmit %.4g N of %s force on %.4g N of load "

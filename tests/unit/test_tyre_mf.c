@@ -144,11 +144,63 @@ static void test_design(void)
     kcs_design_free(e);
 }
 
+/* kcs_tyre_mf_kappa_of_fx() against the pure Fx0 it inverts, and the combined-slip
+ * cornering stiffness against a central difference of Gyk Fy0 written here (Pacejka
+ * (4.E58): Fy = Gyk Fy0 + SVyk; SVyk carries cos(atan(RVY4 alpha)), flat at alpha = 0). */
+static void test_combined_slip(void)
+{
+    char *p = source_path("data/205-55R16-mf61.tir");
+    kcs_tyre_mf *t = NULL;
+    CHECK(p && kcs_tyre_mf_load(&t, p, NULL, NULL) == KCS_OK);
+    free(p);
+    if (!t)
+        return;
+    const double loads[] = {2800.0, 4000.0, 5300.0};
+    const double shares[] = {-0.6, -0.25, -0.02, 0.03, 0.3, 0.7};
+    for (size_t i = 0; i < 3; i++) {
+        const double fz = loads[i], mux = kcs_tyre_mf_peak_mu_x(t, fz);
+        for (size_t j = 0; j < 6; j++) {
+            const double fx = shares[j] * mux * fz;
+            double kappa = NAN;
+            CHECK(kcs_tyre_mf_kappa_of_fx(t, fz, fx, 0.0, &kappa) == 0);
+            CHECK_ABS(kcs_tyre_mf_fx(t, fz, kappa, 0.0), fx, 1e-9 * fz);
+            /* on the rising branch: Fx0 still increases there */
+            const double h = 1e-6;
+            CHECK(kcs_tyre_mf_fx(t, fz, kappa + h, 0.0) > kcs_tyre_mf_fx(t, fz, kappa - h, 0.0));
+            CHECK(fabs(kappa) < 0.2);
+            double pure = NAN;
+            const double comb = kcs_tyre_mf_combined_slope(t, fz, kappa, &pure);
+            const double a = 1e-5;
+            const double fd = (kcs_tyre_mf_gyk(t, fz, a, kappa, 0.0) * kcs_tyre_mf_fy(t, fz, a, 0.0) -
+                               kcs_tyre_mf_gyk(t, fz, -a, kappa, 0.0) * kcs_tyre_mf_fy(t, fz, -a, 0.0)) /
+                              (2.0 * a);
+            const double fd0 = (kcs_tyre_mf_fy(t, fz, a, 0.0) - kcs_tyre_mf_fy(t, fz, -a, 0.0)) / (2.0 * a);
+            CHECK_REL(comb, fabs(fd), 1e-7);
+            CHECK_REL(pure, fabs(fd0), 1e-7);
+            /* the pure slope at alpha = 0 is within 1 % of |Kya| (the shifts SHy, SVy) */
+            CHECK_REL(pure, kcs_tyre_mf_cornering_stiffness(t, fz, 0.0, NULL), 1e-2);
+            if (fabs(shares[j]) >= 0.25) /* a real longitudinal force costs stiffness */
+                CHECK(comb < pure);
+        }
+        /* Gyk(kappa = 0) = 1 at every alpha: the combined slope is the pure one */
+        double pure = NAN;
+        const double c0 = kcs_tyre_mf_combined_slope(t, fz, 0.0, &pure);
+        CHECK_REL(c0, pure, 1e-14);
+        /* beyond the peak Dx + SVx (SVx is about 1 % of Dx in this file) */
+        double kappa = 0.0;
+        CHECK(kcs_tyre_mf_kappa_of_fx(t, fz, 1.05 * mux * fz, 0.0, &kappa) == -1);
+        CHECK(kcs_tyre_mf_kappa_of_fx(t, fz, -1.05 * mux * fz, 0.0, &kappa) == -1);
+    }
+    kcs_tyre_mf_free(t);
+}
+
 static const kcst_case cases[] = {
     {"closed form: Fy = D sin(C atan(B alpha)), Kya, mu, trail = Dt cos(alpha)", test_closed_form},
     {"odd in slip with no shifts; combined weights 1 at zero slip", test_symmetry},
     {"load, accessors, copy, free; missing and bad files", test_api},
     {"a design's property files: accessors and the model's saturating curve", test_design},
+    {"kappa of Fx0; combined-slip cornering stiffness against a finite difference",
+     test_combined_slip},
     {NULL, NULL},
 };
 
