@@ -541,6 +541,88 @@ static void test_torque_steer_reconcile_sedan(void)
     kcs_design_free(d);
 }
 
+/* The wheel's kappa by bisection of the pure Fx0 between 0 and the peak side (written here,
+ * independent of kcs_tyre_mf_kappa_of_fx()). */
+static double kappa_by_bisection(const kcs_tyre_mf *t, double fz, double fx)
+{
+    double lo = fx > 0.0 ? -0.01 : -0.06, hi = fx > 0.0 ? 0.06 : 0.01;
+    for (int i = 0; i < 200; i++) {
+        const double mid = 0.5 * (lo + hi);
+        if (kcs_tyre_mf_fx(t, fz, mid, 0.0) < fx)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/*
+ * designs/sedan-measured.yaml (property file on both axles, FWD, 70 % front brakes): the
+ * combined_slip factor is the combined Fy's slope over the pure one at each wheel's load
+ * W_i'/2 and kappa (Fx0(kappa) = Fx_i/2), here by a central difference of Gyk Fy0; the
+ * rows reconcile with the numerical solve; the signs the texts give.
+ */
+static void test_mf_combined_sedan_measured(void)
+{
+    LOAD_OR_RETURN(d, v, "designs/sedan-measured.yaml");
+    CHECK(v->drive.layout == KCS_DRIVE_FWD && v->front.tyre_mf && v->rear.tyre_mf);
+    const double m = 1600.0, a = 1.050, L = 2.775, h = 0.55;
+    const double axs[2] = {0.2 * G, -0.2 * G}, share[2] = {1.0, 0.7};
+    kcs_budget b0, b;
+    const double k0 = k_at(v, 0.0, &b0);
+    for (int j = 0; j < 2; j++) {
+        kcs_traction_state ts;
+        kcs_error e;
+        CHECK_OK(kcs_traction_state_compute(&ts, v, axs[j], &e), &e);
+        const double w[2] = {m * G * (L - a) / L - m * axs[j] * h / L, m * G * a / L + m * axs[j] * h / L};
+        const double fx[2] = {share[j] * m * axs[j], (1.0 - share[j]) * m * axs[j]};
+        for (int i = 0; i < 2; i++) {
+            const kcs_tyre_mf *t = i ? v->rear.tyre_mf : v->front.tyre_mf;
+            const double fz = 0.5 * w[i];
+            if (fx[i] == 0.0) {
+                CHECK(ts.ellipse[i] == 1.0); /* the undriven rear under power */
+                continue;
+            }
+            const double kappa = kappa_by_bisection(t, fz, 0.5 * fx[i]);
+            const double da = 1e-5;
+            const double fd = (kcs_tyre_mf_gyk(t, fz, da, kappa, 0.0) * kcs_tyre_mf_fy(t, fz, da, 0.0) -
+                               kcs_tyre_mf_gyk(t, fz, -da, kappa, 0.0) * kcs_tyre_mf_fy(t, fz, -da, 0.0));
+            const double fd0 = kcs_tyre_mf_fy(t, fz, da, 0.0) - kcs_tyre_mf_fy(t, fz, -da, 0.0);
+            kcst_note("ax %.1f g axle %d: kappa %.5f, factor %.6f (ellipse %.6f)", axs[j] / G, i,
+                      kappa, fd / fd0, sqrt(1.0 - pow(fx[i] / (ts.friction[i] * w[i]), 2)));
+            CHECK_REL(ts.kappa[i], kappa, 1e-9);
+            CHECK_REL(ts.ellipse[i], fd / fd0, 1e-7);
+            /* the MF's initial slope falls far less with Fx than the ellipse's */
+            CHECK(ts.ellipse[i] > sqrt(1.0 - pow(fx[i] / (ts.friction[i] * w[i]), 2)));
+        }
+        kcs_reconcile rc;
+        CHECK_OK(kcs_budget_compute_ax(&b, v, 0.0, axs[j], KCS_REFERENCE_SPEED_MPS, &e), &e);
+        CHECK_OK(kcs_reconcile_budget(&rc, v, &b, 1e4, &e), &e);
+        CHECK(rc.residual < 1e-9);
+        if (j == 0) {
+            CHECK(b.k_rad_per_mps2 > k0); /* FWD: more understeer under power */
+            CHECK(b.traction_front[KCS_TROW_COMBINED_SLIP] > 0.0);
+            CHECK(b.traction_rear[KCS_TROW_COMBINED_SLIP] == 0.0);
+        } else {
+            CHECK(b.dr_rad_per_mps2 > b0.dr_rad_per_mps2); /* braking: the rear loosens */
+            CHECK(b.k_rad_per_mps2 < k0);
+        }
+    }
+    /* at ay > 0, the rows at the solve's own steer reconcile as on the sedan */
+    for (int j = 0; j < 2; j++)
+        for (int k = 1; k <= 5; k++) {
+            const double ay = 0.1 * k * G, R = 1e4;
+            kcs_reconcile_turn t;
+            kcs_reconcile rc;
+            kcs_error e;
+            CHECK_OK(kcs_reconcile_solve_turn_ax(&t, v, ay, axs[j], R, KCS_REFERENCE_SPEED_MPS, &e), &e);
+            CHECK_OK(kcs_budget_compute_ax_turn(&b, v, ay, axs[j], t.steer_rad, KCS_REFERENCE_SPEED_MPS, &e), &e);
+            CHECK_OK(kcs_reconcile_budget(&rc, v, &b, R, &e), &e);
+            CHECK(rc.residual < 1e-9);
+        }
+    kcs_design_free(d);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -560,6 +642,8 @@ int main(void)
         {"torque steer reconciles on the sedan, 0..0.5 g", test_torque_steer_reconcile_sedan},
         {"the budget at ax takes the shaft moment in its operating point",
          test_budget_ax_shaft_operating_point},
+        {"Magic Formula combined slip on sedan-measured: factor, reconciliation, signs",
+         test_mf_combined_sedan_measured},
         {NULL, NULL},
     };
     return kcst_run(cases);
