@@ -117,7 +117,9 @@ static int sweep_curves_compute(sweep_curves *out, const kcs_vehicle *v, kcs_err
     for (size_t i = 0; i < out->n; i++) {
         out->c[SW_AY][i] = pt[i].ay_mps2 / G;
         out->c[SW_KT][i] = pt[i].k_tangent_rad_per_mps2 * DEG_PER_G;
-        out->c[SW_KS][i] = i ? pt[i].k_secant_rad_per_mps2 * DEG_PER_G : out->c[SW_KT][i];
+        /* The sweep's own secant: the tangent at 0 g when delta(0) = L/R (ax = 0), NaN (a
+         * gap in the chart) when it has no value there (ax != 0: Fx_f delta at 0 g). */
+        out->c[SW_KS][i] = pt[i].k_secant_rad_per_mps2 * DEG_PER_G;
         out->c[SW_KB][i] = pt[i].k_rad_per_mps2 * DEG_PER_G;
         out->c[SW_SWA][i] = N * pt[i].steer_rad * DEG;
         out->c[SW_ACK][i] = N * pt[i].ackermann_steer_rad * DEG;
