@@ -561,3 +561,14 @@ int kcs_budget__compute_tangent(kcs_budget *out, const kcs_vehicle *v, double A,
     kcs_budget_state_init(&st, A, speed);
     return build_general(out, v, &st, ct, xlt, NULL, NULL, err);
 }
+
+int kcs_budget__compute_tangent_shifted(kcs_budget *out, const kcs_vehicle *v, double A,
+                                        double speed, const double ct[2], const double xlt[2],
+                                        const double yoff[2], const double dmz[2],
+                                        double mz_front, kcs_steering_point *sp, kcs_error *err)
+{
+    kcs_budget_state st;
+    kcs_budget_state_init(&st, A, speed);
+    const double sh[5] = {yoff[0], yoff[1], dmz[0], dmz[1], mz_front};
+    return build_general(out, v, &st, ct, xlt, sh, sp, err);
+}

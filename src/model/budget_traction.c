@@ -403,11 +403,11 @@ int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, 
     return kcs_budget__compute_ax_turn(out, v, A, ax, steer_rad, speed, 1, err);
 }
 
-int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
-                                double steer_rad, double speed, int with_pull, kcs_error *err)
+/* Shared by the linear (ct NULL) and the tangent budget at a turn's steer. */
+static int ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax, double steer_rad,
+                   double speed, int with_pull, const double ct[2], const double xlt[2],
+                   kcs_error *err)
 {
-    if (ax == 0.0)
-        return kcs_budget_compute_at(out, v, A, speed, err);
     kcs_traction_state ts;
     int rc = kcs_traction_state_compute(&ts, v, ax, err);
     if (rc)
@@ -427,7 +427,33 @@ int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A,
                    (with_pull ? 0.0 : kcs_traction__shaft_moment(v, ts.fx_n[0], 0.0));
     }
     kcs_steering_point sp;
-    rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, &sp, err);
+    rc = ct ? kcs_budget__compute_tangent_shifted(out, v, A, speed, ct, xlt, yoff, dmz, mz_front,
+                                                  &sp, err)
+            : kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, &sp, err);
+    if (ct) {
+        /* The tangent stiffness already carries the load shift and the combined slip: the
+         * rows' stiffness at the static load with factor 1 makes those two rows 0. */
+        const double mg = v->mass_kg * KCS_G_MPS2;
+        ts.load_n[0] = mg * v->b_m / L, ts.load_n[1] = mg * v->a_m / L;
+        ts.ellipse[0] = ts.ellipse[1] = 1.0;
+    }
     const double m0 = with_pull && A == 0.0 && mz_front != 0.0 ? mz_front : (double)NAN;
     return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, m0, &ts, &sp, err);
+}
+
+int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                                double steer_rad, double speed, int with_pull, kcs_error *err)
+{
+    if (ax == 0.0)
+        return kcs_budget_compute_at(out, v, A, speed, err);
+    return ax_turn(out, v, A, ax, steer_rad, speed, with_pull, NULL, NULL, err);
+}
+
+int kcs_budget__tangent_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                                double steer_rad, double speed, const double ct[2],
+                                const double xlt[2], kcs_error *err)
+{
+    if (ax == 0.0)
+        return kcs_budget__compute_tangent(out, v, A, speed, ct, xlt, err);
+    return ax_turn(out, v, A, ax, steer_rad, speed, 0, ct, xlt, err);
 }

@@ -110,5 +110,18 @@ int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A,
 int kcs_budget__compute_shifted(kcs_budget *out, const kcs_vehicle *v, double A, double speed,
                                 const double yoff[2], const double dmz[2], double mz_front,
                                 kcs_steering_point *sp, kcs_error *err);
+/** kcs_budget__compute_tangent() at the operating point of kcs_budget__compute_shifted(). */
+int kcs_budget__compute_tangent_shifted(kcs_budget *out, const kcs_vehicle *v, double A,
+                                        double speed, const double ct[2], const double xlt[2],
+                                        const double yoff[2], const double dmz[2],
+                                        double mz_front, kcs_steering_point *sp, kcs_error *err);
+/** The sweep's budget at ax with a saturating tyre: the tangent budget (ct, xlt: the
+ *  sweep's tangent stiffness at the shifted loads with the combined-slip factor, so the
+ *  longitudinal_transfer and combined_slip rows are in its tyre and load_transfer rows,
+ *  and 0) at the turn's steer @p steer_rad, with the tractive_aligning, tractive_lateral
+ *  and torque_steer rows at that tangent stiffness. */
+int kcs_budget__tangent_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                                double steer_rad, double speed, const double ct[2],
+                                const double xlt[2], kcs_error *err);
 
 #endif

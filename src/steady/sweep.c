@@ -388,7 +388,8 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     kcs_budget b, lin;
     if (md->any_mf) {
         const double ct[2] = {st.ax[0].ct, st.ax[1].ct}, xlt[2] = {st.ax[0].xlt, st.ax[1].xlt};
-        rc = kcs_budget__compute_tangent(&b, v, A, U, ct, xlt, err);
+        /* at ax != 0 at the point's own steer, with the traction rows at this tangent */
+        rc = kcs_budget__tangent_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, ct, xlt, err);
         if (rc)
             return rc;
         int lin_ok = kcs_budget_compute_at(&lin, v, A, U, NULL) == KCS_OK;
@@ -404,10 +405,10 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
         rc = kcs_budget__compute_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, 0, err);
         if (rc)
             return rc;
-        if (md->tx.ax != 0.0) {
-            memcpy(out->traction_front, b.traction_front, sizeof out->traction_front);
-            memcpy(out->traction_rear, b.traction_rear, sizeof out->traction_rear);
-        }
+    }
+    if (md->tx.ax != 0.0) {
+        memcpy(out->traction_front, b.traction_front, sizeof out->traction_front);
+        memcpy(out->traction_rear, b.traction_rear, sizeof out->traction_rear);
     }
     out->ax_mps2 = md->tx.ax;
     memcpy(out->front, b.front, sizeof out->front);
