@@ -463,6 +463,69 @@ static void test_residual_bound(void)
     kcst_note("largest residual %.3g; within 0.01 g of a limit %.3g", worst, worst_near);
 }
 
+/* The worst residual of a sweep at @p ax over every point, and over those more than 0.01 g
+ * below the limit (*far). */
+static double ax_sweep_residual(const kcs_vehicle *v, int test, double ax, double *far)
+{
+    static kcs_sweep_point axp[200];
+    kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+    o.test = (kcs_sweep_test)test;
+    o.ay_max_mps2 = 1.5 * G;
+    o.ax_mps2 = ax;
+    kcs_sweep_summary sum;
+    kcs_error e;
+    *far = (double)NAN;
+    CHECK_OK(kcs_sweep_compute(axp, 200, &sum, v, &o, &e), &e);
+    double worst = 0.0, w_far = 0.0;
+    for (size_t i = 0; i < sum.n_points; i++) {
+        const int near = sum.limit_ay_mps2 > 0.0 && isfinite(sum.limit_ay_mps2) &&
+                         sum.limit_ay_mps2 - axp[i].ay_mps2 < 0.01 * G;
+        worst = fmax(worst, axp[i].residual);
+        if (!near)
+            w_far = fmax(w_far, axp[i].residual);
+    }
+    *far = w_far;
+    return sum.n_points ? worst : (double)NAN;
+}
+
+/*
+ * At ax = +-0.2 g the sweep meets the bound of ax = 0 (test_residual_bound: below 2e-5)
+ * on every test: sedan-nonlinear (saturating tyres: the tangent budget at the point's
+ * steer with the traction rows at that tangent; it was 0.93 at +0.2 g and 0.18 at -0.2 g
+ * with tractive_aligning and tractive_lateral left in the residual), sedan (FWD) and
+ * coupe-rwd. sedan-measured (property files) has the residual of the file's Mz against
+ * the budget's zero-slip trail at ax = 0 already (docs/tyre-mf.md: up to 5e-2 here, 1.4e-2
+ * at constant steer), which grows with the front load under braking: more than 0.01 g
+ * below the limit it stays under 0.1 (it was 0.71 at +0.2 g and 1.07 at -0.2 g).
+ */
+static void test_residual_bound_ax(void)
+{
+    static const char *designs[] = {"sedan-nonlinear", "sedan", "coupe-rwd", "sedan-measured"};
+    for (size_t k = 0; k < 4; k++) {
+        char rel[128];
+        snprintf(rel, sizeof rel, "designs/%s.yaml", designs[k]);
+        kcs_design *d = kcst_load_design(rel);
+        CHECK(d != NULL);
+        if (!d)
+            continue;
+        const kcs_vehicle *v = kcs_design_vehicle(d);
+        for (int t = 0; t < 3; t++) {
+            double far0, far;
+            ax_sweep_residual(v, t, 0.0, &far0);
+            for (int j = -1; j <= 1; j += 2) {
+                const double r = ax_sweep_residual(v, t, 0.2 * j * G, &far);
+                kcst_note("%s test %d ax %+.1f g: residual %.3g (%.3g below limit - 0.01 g; "
+                          "ax = 0: %.3g)", designs[k], t, 0.2 * j, r, far, far0);
+                if (k < 3)
+                    CHECK(r < 2e-5);
+                else
+                    CHECK(far < 0.1);
+            }
+        }
+        kcs_design_free(d);
+    }
+}
+
 static void test_tables(void)
 {
     kcs_vehicle v = kcst_plain();
@@ -579,6 +642,8 @@ int main(void)
         {"Magic Formula limit against a brute-force scan", test_mf_limit_brute_force},
         {"tabulated roll steer", test_tables},
         {"reconciliation residual within the documented bound, bundled designs", test_residual_bound},
+        {"the same bound at ax = +-0.2 g (traction rows at the tangent stiffness)",
+         test_residual_bound_ax},
         {"inner wheel lift", test_wheel_lift},
         {"invalid options and stops", test_errors},
         {"stop flag", test_stop_flag},
