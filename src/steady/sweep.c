@@ -437,8 +437,17 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     /* K along the test path: differs from the fixed-speed slope only with a
      * speed-indexed assist in a test where the speed changes with ay. */
     out->k_tangent_rad_per_mps2 = num[2];
-    if (p && ((md->speed_sensitive && p->test != KCS_TEST_CONSTANT_SPEED) ||
-              (md->tx.fxf != 0.0 && p->test != KCS_TEST_CONSTANT_RADIUS))) {
+    /* At 0 g of a constant-radius test at ax != 0 the rack carries the front force of
+     * Fx_f delta, so a speed-sensitive assist makes e(0, U) depend on U, and along the
+     * test (U = sqrt(ay R)) the slope has (de/dU) R/(2U), unbounded as ay -> 0: no path
+     * tangent exists there. The point keeps the fixed-speed gradient (U = 0), the budget's
+     * K; the central difference about 0 g (equal speeds either side) is that gradient
+     * plus rounding (docs/traction.md). */
+    const int no_path_tangent = A == 0.0 && md->tx.fxf != 0.0 && p &&
+                                p->test == KCS_TEST_CONSTANT_RADIUS;
+    if (p && !no_path_tangent &&
+        ((md->speed_sensitive && p->test != KCS_TEST_CONSTANT_SPEED) ||
+         (md->tx.fxf != 0.0 && p->test != KCS_TEST_CONSTANT_RADIUS))) {
         /* On the constant-radius path the curvature is held too: with L/R free to follow
          * A/U^2, delta at A - h < 0 is the mirrored turn, whose e = e_f - e_r is not the
          * continuation of e(A) when e(0) != 0 under power (Fx_f delta), and the difference

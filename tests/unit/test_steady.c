@@ -526,6 +526,56 @@ static void test_residual_bound_ax(void)
     }
 }
 
+/* e = delta - L/R of the point at (A, U) on radius R, at ax. */
+static double e_at(const kcs_vehicle *v, double A, double ax, double R, double U)
+{
+    kcs_sweep_point p;
+    kcs_error e;
+    CHECK_OK(kcs_sweep_point_compute_ax(&p, v, A, ax, R, U, 0.0, &e), &e);
+    return p.steer_rad - p.ackermann_steer_rad;
+}
+
+/*
+ * sedan-nonlinear braking at -0.2 g, constant radius 100 m: the 0 g tangent sat ~1 % under
+ * the right-hand ones. Why: at 0 g the rack carries the front force of Fx_f delta, and the
+ * speed-sensitive assist makes e(0, U) depend on U; along the test (U = sqrt(ay R)) the
+ * slope is the fixed-speed K plus (de/dU) R/(2U), which grows without bound as ay -> 0.
+ * Checked here with de/dU from central differences in U written in the test; the 0 g point
+ * takes the fixed-speed gradient (no path tangent exists there).
+ */
+static void test_ax_zero_g_tangent(void)
+{
+    LOAD_OR_RETURN(d, v, "designs/sedan-nonlinear.yaml");
+    const double R = 100.0, du = 1e-3;
+    for (int j = -1; j <= 1; j += 2) {
+        const double ax = 0.2 * j * G;
+        /* the cause: e(0, U) moves with U at ax != 0, not at ax = 0 */
+        const double de0 = (e_at(v, 0.0, ax, R, 1.0 + du) - e_at(v, 0.0, ax, R, 1.0 - du)) / (2 * du);
+        const double dz = (e_at(v, 0.0, 0.0, R, 1.0 + du) - e_at(v, 0.0, 0.0, R, 1.0 - du)) / (2 * du);
+        kcst_note("ax %+.1f g: de/dU at 0 g %.3g rad/(m/s) (ax = 0: %.3g)", 0.2 * j, de0, dz);
+        CHECK(fabs(de0) > 1e-7 && fabs(dz) < 1e-12);
+        kcs_sweep_point zp[8];
+        kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+        o.ax_mps2 = ax;
+        o.radius_m = R;
+        o.ay_step_mps2 = 0.001 * G;
+        o.ay_max_mps2 = 0.007 * G;
+        kcs_sweep_summary sum;
+        kcs_error e;
+        CHECK_OK(kcs_sweep_compute(zp, 8, &sum, v, &o, &e), &e);
+        CHECK(sum.n_points == 8);
+        CHECK(zp[0].k_tangent_rad_per_mps2 == zp[0].k_numeric_rad_per_mps2);
+        CHECK_REL(zp[0].k_tangent_rad_per_mps2, zp[0].k_rad_per_mps2, 1e-9);
+        for (size_t i = 1; i < sum.n_points; i++) {
+            const double A = zp[i].ay_mps2, U = sqrt(A * R);
+            const double dedu = (e_at(v, A, ax, R, U + du) - e_at(v, A, ax, R, U - du)) / (2 * du);
+            CHECK_REL(zp[i].k_tangent_rad_per_mps2, zp[i].k_numeric_rad_per_mps2 + dedu * R / (2 * U),
+                      1e-5);
+        }
+    }
+    kcs_design_free(d);
+}
+
 static void test_tables(void)
 {
     kcs_vehicle v = kcst_plain();
@@ -644,6 +694,7 @@ int main(void)
         {"reconciliation residual within the documented bound, bundled designs", test_residual_bound},
         {"the same bound at ax = +-0.2 g (traction rows at the tangent stiffness)",
          test_residual_bound_ax},
+        {"0 g tangent at ax: the speed term of the constant-radius path", test_ax_zero_g_tangent},
         {"inner wheel lift", test_wheel_lift},
         {"invalid options and stops", test_errors},
         {"stop flag", test_stop_flag},
