@@ -301,4 +301,33 @@ with tempfile.TemporaryDirectory() as tmp:
           ok and float(rows["reconciliation residual"][1]) < 1e-6
           and float(rows["reconciliation residual"][2]) < 1e-6, str(rows.get("reconciliation residual")))
 
+# designs/sedan-measured.yaml (property files, FWD, 70 % front brakes): the combined_slip row
+# takes the file's combined-slip functions; the texts' signs; a force beyond the file's
+# longitudinal peak. By hand at 0.6 g: W_f = 1600 g 1.725/2.775 - 1600 (0.6 g) 0.55/2.775
+# = 9753.7 - 1865.9 = 7888 N, Fx_f = 1600 (0.6 g) = 9414 N; per wheel 4707 N against the
+# peak Dx + SVx = 1.151 x 3944 + 48 = 4588 N (PDX1 1.15, PDX2 -0.08, PVX1 0.012).
+def budget_json(*args):
+    rc, out, e = run("budget", "designs/sedan-measured.yaml", "--format", "json", *args)
+    return rc, (json.loads(out) if rc == 0 else {}), e
+
+
+rc0, j0, e0 = budget_json()
+rcp, jp, ep = budget_json("--ax", "0.2")
+rcb, jb, eb = budget_json("--ax", "-0.2")
+ok = rc0 == 0 and rcp == 0 and rcb == 0
+tp = {t["name"]: t for t in jp.get("traction_terms", [])}
+check("sedan-measured --ax 0.2: more understeer under power (FWD), combined_slip front > 0",
+      ok and jp["K_deg_per_g"] > j0["K_deg_per_g"]
+      and tp["combined_slip"]["front_deg_per_g"] > 0 and tp["combined_slip"]["rear_deg_per_g"] == 0,
+      f"{e0}{ep}{eb}")
+check("sedan-measured --ax -0.2: braking on a front-biased split loosens the rear",
+      ok and jb["Dr_deg_per_g"] > j0["Dr_deg_per_g"] and jb["K_deg_per_g"] < j0["K_deg_per_g"])
+check("sedan-measured --ax +-0.2: reconciled to rounding",
+      ok and jp["reconciliation"]["residual"] < 1e-9 and jb["reconciliation"]["residual"] < 1e-9)
+expect("sedan-measured --ax 0.6: beyond the property file's longitudinal peak, exit 3",
+       ["budget", "designs/sedan-measured.yaml", "--ax", "0.6"], 3,
+       "designs/sedan-measured.yaml: error: the front axle cannot transmit 9414 N of tractive "
+       "force on 7888 N of load (longitudinal peak friction 1.15 of its property file) at "
+       "ax = 0.600 g\n")
+
 tap.emit()
