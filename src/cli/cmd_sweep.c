@@ -162,12 +162,10 @@ static void num(FILE *f, int width, int prec, double x)
 static void write_traction_text(FILE *f, const kcs_vehicle *v, const kcs_sweep_point *pts,
                                 const kcs_sweep_summary *s)
 {
-    if (kcs_sweep_saturating(v)) {
-        fprintf(f, "\nTraction rows: with the Magic Formula the tangent stiffness of the solve\n"
-                   "carries the load shift and the ellipse (tyre and load_transfer rows); the\n"
-                   "tractive_aligning and tractive_lateral effects are in the residual.\n");
-        return;
-    }
+    if (kcs_sweep_saturating(v))
+        fprintf(f, "\nWith the saturating tyre the tangent stiffness of the solve carries the load\n"
+                   "shift and the combined slip (tyre and load_transfer rows): lg_tr and cb_sl\n"
+                   "are 0, the other rows are taken at that tangent stiffness.\n");
     /* torque_steer is a front row: its column follows the front ones where it applies */
     const int ts = s->n_points && kcs_traction_row_count(v, pts[0].ax_mps2) > KCS_TROW_TORQUE_STEER;
     fprintf(f, "\nTraction rows (deg/g): longitudinal_transfer, combined_slip, tractive_aligning,\n"

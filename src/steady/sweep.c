@@ -392,13 +392,18 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
         rc = kcs_budget__tangent_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, ct, xlt, err);
         if (rc)
             return rc;
-        int lin_ok = kcs_budget_compute_at(&lin, v, A, U, NULL) == KCS_OK;
+        /* The saturation: the tangent's load_transfer row beyond the linear tyre's, whose
+         * load shift and combined slip (at ax) are rows of their own. */
+        int lin_ok = kcs_budget__compute_ax_turn(&lin, v, A, md->tx.ax, out->steer_rad, U, 0,
+                                                 NULL) == KCS_OK;
         for (int i = 0; i < 2; i++) {
             const double *row = i ? b.rear : b.front, *lrow = i ? lin.rear : lin.front;
+            const double *lt = i ? lin.traction_rear : lin.traction_front;
+            const double linear = lrow[KCS_ROW_LOAD_TRANSFER] +
+                                  (md->tx.ax != 0.0 ? lt[KCS_TROW_LONGITUDINAL_LOAD_TRANSFER] +
+                                                          lt[KCS_TROW_COMBINED_SLIP] : 0.0);
             out->saturation_rad_per_mps2[i] =
-                !md->t[i].mf ? 0.0
-                             : (lin_ok ? row[KCS_ROW_LOAD_TRANSFER] - lrow[KCS_ROW_LOAD_TRANSFER]
-                                       : (double)NAN);
+                !md->t[i].mf ? 0.0 : (lin_ok ? row[KCS_ROW_LOAD_TRANSFER] - linear : (double)NAN);
         }
     } else {
         /* at the point's own steer: the front force F_f A - k_f Fx_f delta (docs/traction.md) */
