@@ -48,6 +48,8 @@ typedef struct kcs_traction_state {
     double ellipse[2];              ///< g_i = sqrt(1 - (Fx_i/(mu_i W_i))^2); with a property
                                     ///< file the combined-slip stiffness factor (docs/traction.md)
     double kappa[2];                ///< each wheel's longitudinal slip (property file), else 0
+    double peak[2];                 ///< factor of the lateral peak in the sweep: g_i, or with a
+                                    ///< property file sqrt(1 - (Fx_i/(mu_x,i W_i))^2)
 } kcs_traction_state;
 
 /**

@@ -68,14 +68,17 @@ double kcs_traction__stiffness_shift(const kcs_axle *ax, double w_static, double
 
 /* A property file's combined slip (Pacejka ch. 4): each wheel's kappa from its share of
  * the axle force on the pure Fx0, and the stiffness factor of the combined Fy at that
- * kappa, d(Gyk Fy0 + SVyk)/d alpha over dFy0/d alpha at alpha = 0 and the shifted load. */
+ * kappa, d(Gyk Fy0 + SVyk)/d alpha over dFy0/d alpha at alpha = 0 and the shifted load.
+ * The sweep's lateral peak takes the ellipse of the longitudinal peak (Gxa is not
+ * modelled: the force is given, not the slip). */
 static int mf_combined(kcs_traction_state *out, const kcs_tyre_mf *t, int i, const char *name,
                        kcs_error *err)
 {
     const double fz = 0.5 * out->load_n[i], fx = 0.5 * out->fx_n[i];
     double kappa, pure;
-    if (kcs_tyre_mf_kappa_of_fx(t, fz, fx, 0.0, &kappa)) {
-        const double mux = kcs_tyre_mf_peak_mu_x(t, fz);
+    const double mux = kcs_tyre_mf_peak_mu_x(t, fz), u = fx / (mux * fz);
+    /* the friction ellipse of the longitudinal peak bounds the lateral one (the sweep) */
+    if (!(fabs(u) < 1.0) || kcs_tyre_mf_kappa_of_fx(t, fz, fx, 0.0, &kappa)) {
         out->friction[i] = mux;
         return kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
                              "the %s axle cannot transmit %.4g N of %s force on %.4g N of load "
@@ -87,6 +90,7 @@ static int mf_combined(kcs_traction_state *out, const kcs_tyre_mf *t, int i, con
     const double comb = kcs_tyre_mf_combined_slope(t, fz, kappa, &pure);
     out->kappa[i] = kappa;
     out->ellipse[i] = pure > 0.0 ? comb / pure : 1.0;
+    out->peak[i] = sqrt(1.0 - u * u);
     return KCS_OK;
 }
 
@@ -96,6 +100,7 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
     memset(out, 0, sizeof *out);
     out->ax_mps2 = ax;
     out->ellipse[0] = out->ellipse[1] = 1.0;
+    out->peak[0] = out->peak[1] = 1.0;
     const double L = v->a_m + v->b_m, m = v->mass_kg, g = KCS_G_MPS2;
     const double w0[2] = {m * g * v->b_m / L, m * g * v->a_m / L};
     if (!isfinite(ax))
@@ -160,7 +165,7 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
                           ax > 0.0 ? "tractive" : "braking", out->load_n[i], mu, ax / g);
             return KCS_EINFEASIBLE;
         }
-        out->ellipse[i] = sqrt(1.0 - u * u);
+        out->ellipse[i] = out->peak[i] = sqrt(1.0 - u * u);
     }
     return KCS_OK;
 }

@@ -67,7 +67,7 @@ static void model_setup(model *md, const kcs_vehicle *v)
         t->sens = mf->friction_load_sensitivity;
         t->fzn = mf->nominal_load_n > 0.0 ? mf->nominal_load_n : md->fz0[i];
         t->xpeak = t->mf ? kcs_sweep__mf_peak_x(t->C, t->E) : (double)INFINITY;
-        t->g = 1.0;
+        t->g = t->gp = 1.0;
         md->any_mf |= t->mf;
     }
 }
@@ -541,6 +541,8 @@ int kcs_sweep_point_compute_ax(kcs_sweep_point *out, const kcs_vehicle *v, doubl
         return rc;
     md.t[0].g = md.tx.g[0];
     md.t[1].g = md.tx.g[1];
+    md.t[0].gp = md.tx.gp[0];
+    md.t[1].gp = md.tx.gp[1];
     return point_at(out, &md, NULL, A, 1.0 / R, U, h > 0.0 ? h : 0.002, err);
 }
 
@@ -660,6 +662,8 @@ int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *su
         return arc;
     md.t[0].g = md.tx.g[0];
     md.t[1].g = md.tx.g[1];
+    md.t[0].gp = md.tx.gp[0];
+    md.t[1].gp = md.tx.gp[1];
     memset(sum, 0, sizeof *sum);
     sum->test = o->test;
     sum->limiting_axle = -1;

@@ -18,6 +18,7 @@ int kcs_sweep__ax_setup(sweep_ax *s, const kcs_vehicle *v, double ax, kcs_error 
 {
     memset(s, 0, sizeof *s);
     s->g[0] = s->g[1] = 1.0;
+    s->gp[0] = s->gp[1] = 1.0;
     s->kappa_hold = -1.0;
     if (ax == 0.0)
         return KCS_OK;
@@ -32,6 +33,7 @@ int kcs_sweep__ax_setup(sweep_ax *s, const kcs_vehicle *v, double ax, kcs_error 
     s->ax = ax;
     for (int i = 0; i < 2; i++) {
         s->g[i] = ts.ellipse[i];
+        s->gp[i] = ts.peak[i];
         s->dfz[i] = 0.5 * (ts.load_n[i] - w0[i]);
         const double klat = axes[i]->tyre_lateral_stiffness_n_per_m;
         s->dmz[i] = klat > 0.0 ? 0.5 * ts.fx_n[i] / klat : 0.0;

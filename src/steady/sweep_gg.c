@@ -38,6 +38,8 @@ static int gg_ok(const model *base, double ax, double ay, int *axle)
     }
     md.t[0].g = md.tx.g[0];
     md.t[1].g = md.tx.g[1];
+    md.t[0].gp = md.tx.gp[0];
+    md.t[1].gp = md.tx.gp[1];
     state st;
     if (kcs_sweep__eval(&st, &md, fabs(ay), GG_SPEED_MPS) == KCS_OK)
         return 1;

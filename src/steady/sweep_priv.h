@@ -16,6 +16,8 @@
 typedef struct sweep_ax {
     double ax;              ///< m/s^2
     double g[2];            ///< friction-ellipse factor of each axle's lateral characteristic
+                            ///< (its initial slope; property file: the combined-slip factor)
+    double gp[2];           ///< the factor of its peak (the ellipse; = g for typed tyres)
     double dfz[2];          ///< per-wheel static load change from the longitudinal transfer, N
     double fxf;             ///< front axle longitudinal force, N (its lateral component Fx_f delta)
     double kf, kr;          ///< share of Fx_f delta taken off the front, added to the rear tyres
@@ -42,6 +44,7 @@ typedef struct tyre_model {
     double C, E, mu0, sens, fzn;
     double xpeak;           ///< B alpha at a single tyre's peak; +inf when the curve has none
     double g;               ///< friction-ellipse scale of the characteristic (1 at ax = 0)
+    double gp;              ///< scale of its peak (= g but with a property file)
 } tyre_model;
 
 typedef struct model {

@@ -52,8 +52,12 @@ static int mf_setup(mf_wheel *w, const tyre_model *t, double fz)
         return -1;
     w->B = ca / (w->C * w->D);
     w->dB = (dca * w->D - ca * w->dD) / (w->C * w->D * w->D);
-    w->D *= t->g; /* the ellipse scales the curve, not its slip scale */
-    w->dD *= t->g;
+    w->D *= t->gp; /* the ellipse scales the curve, not its slip scale */
+    w->dD *= t->gp;
+    if (t->g != t->gp) { /* a property file: the slope by its combined-slip factor */
+        w->B *= t->g / t->gp;
+        w->dB *= t->g / t->gp;
+    }
     return 0;
 }
 

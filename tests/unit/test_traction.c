@@ -580,7 +580,7 @@ static void test_mf_combined_sedan_measured(void)
             const kcs_tyre_mf *t = i ? v->rear.tyre_mf : v->front.tyre_mf;
             const double fz = 0.5 * w[i];
             if (fx[i] == 0.0) {
-                CHECK(ts.ellipse[i] == 1.0); /* the undriven rear under power */
+                CHECK(ts.ellipse[i] == 1.0 && ts.peak[i] == 1.0); /* the undriven rear under power */
                 continue;
             }
             const double kappa = kappa_by_bisection(t, fz, 0.5 * fx[i]);
@@ -592,6 +592,9 @@ static void test_mf_combined_sedan_measured(void)
                       kappa, fd / fd0, sqrt(1.0 - pow(fx[i] / (ts.friction[i] * w[i]), 2)));
             CHECK_REL(ts.kappa[i], kappa, 1e-9);
             CHECK_REL(ts.ellipse[i], fd / fd0, 1e-7);
+            /* the sweep's lateral peak: the ellipse of the longitudinal peak mu_x Fz */
+            const double u = 0.5 * fx[i] / (kcs_tyre_mf_peak_mu_x(t, fz) * fz);
+            CHECK_REL(ts.peak[i], sqrt(1.0 - u * u), 1e-12);
             /* the MF's initial slope falls far less with Fx than the ellipse's */
             CHECK(ts.ellipse[i] > sqrt(1.0 - pow(fx[i] / (ts.friction[i] * w[i]), 2)));
         }
