@@ -611,6 +611,23 @@ static void test_mf_combined_sedan_measured(void)
             CHECK(b.k_rad_per_mps2 < k0);
         }
     }
+    /* The sweep's front curve at +0.2 g, 0 g: its peak is the ellipse of the longitudinal
+     * peak times mu(Fz) Fz of each wheel (at W_f'/2); 1e-3 for the small camber the 0 g
+     * front force (Fx_f delta) gives, whose thrust the axle peak is net of. The slope's
+     * factor would put it 5 % higher. */
+    {
+        kcs_sweep_point p;
+        kcs_traction_state ts;
+        kcs_error e;
+        CHECK_OK(kcs_traction_state_compute(&ts, v, 0.2 * G, &e), &e);
+        CHECK_OK(kcs_sweep_point_compute_ax(&p, v, 0.0, 0.2 * G, 100.0, 0.0, 0.0, &e), &e);
+        const kcs_magic_formula *mf = &v->front.magic_formula;
+        const double fz = 0.5 * (m * G * (L - a) / L - m * 0.2 * G * h / L);
+        const double mu = mf->peak_friction * (1.0 + mf->friction_load_sensitivity *
+                                               (fz - mf->nominal_load_n) / mf->nominal_load_n);
+        const double u = 0.5 * 0.2 * G * m / (kcs_tyre_mf_peak_mu_x(v->front.tyre_mf, fz) * fz);
+        CHECK_REL(p.peak_force_n[0], 2.0 * mu * fz * sqrt(1.0 - u * u), 1e-3);
+    }
     /* at ay > 0, the rows at the solve's own steer reconcile as on the sedan */
     for (int j = 0; j < 2; j++)
         for (int k = 1; k <= 5; k++) {
