@@ -141,10 +141,14 @@ void kcs_report__traction(rdoc *d, const kcs_vehicle *v, double ax_extra)
     rdoc_heading(d, 2, "traction", "Traction and braking in the turn");
     rdoc_para(d, "Drive `%s`%s. The budget at a longitudinal acceleration adds four rows per "
                  "axle (docs/traction.md): the longitudinal load transfer through C(Fz), the "
-                 "friction-ellipse loss of cornering stiffness, the tractive force on the "
-                 "displaced contact patch, and its lateral component on the steered wheels%s. "
-                 "Each is reconciled against the numerical steady-state solve.",
+                 "loss of cornering stiffness with the longitudinal force (%s), the tractive "
+                 "force on the displaced contact patch, and its lateral component on the "
+                 "steered wheels%s. Each is reconciled against the numerical steady-state solve.",
               kcs_drive_layout_name(v->drive.layout), brakes ? ", brake balance given" : "",
+              v->front.tyre_mf || v->rear.tyre_mf
+                  ? "the Magic Formula's combined-slip functions for a tyre property file, "
+                    "the friction ellipse otherwise"
+                  : "the friction ellipse",
               v->drive.shaft_length_left_m > 0.0 ? "; with the driveshafts given, a fifth front row: "
                                           "the torque steer under power"
                                         : "");
