@@ -264,7 +264,8 @@ static double mf_arg_root(double E, double phi)
         double un = u - f / fp;
         if (!(un > lo && un < hi))
             un = 0.5 * (lo + hi);
-        if (fabs(un - u) <= 1e-15 * fabs(un) || !(hi > lo))
+        /* quadratic from the start (f is smooth and increasing): a few ulps is converged */
+        if (fabs(un - u) <= 1e-14 * fabs(un) || !(hi > lo))
             return un;
         u = un;
     }
