@@ -11,6 +11,7 @@
 
 #include <kcsteer/steering.h>
 #include <kcsteer/traction.h>
+#include <kcsteer/tyre_mf.h>
 
 #include "../base/base.h"
 #include "model.h"
@@ -66,12 +67,41 @@ double kcs_traction__stiffness_shift(const kcs_axle *ax, double w_static, double
                   ax->cornering_c2_per_rad_n * (f1 * f1 - f0 * f0));
 }
 
+/* A property file's combined slip (Pacejka ch. 4): each wheel's kappa from its share of
+ * the axle force on the pure Fx0, and the stiffness factor of the combined Fy at that
+ * kappa, d(Gyk Fy0 + SVyk)/d alpha over dFy0/d alpha at alpha = 0 and the shifted load.
+ * The sweep's lateral peak takes the ellipse of the longitudinal peak (Gxa is not
+ * modelled: the force is given, not the slip). */
+static int mf_combined(kcs_traction_state *out, const kcs_tyre_mf *t, int i, const char *name,
+                       kcs_error *err)
+{
+    const double fz = 0.5 * out->load_n[i], fx = 0.5 * out->fx_n[i];
+    double kappa, pure;
+    const double mux = kcs_tyre_mf_peak_mu_x(t, fz), u = fx / (mux * fz);
+    /* the friction ellipse of the longitudinal peak bounds the lateral one (the sweep) */
+    if (!(fabs(u) < 1.0) || kcs_tyre_mf_kappa_of_fx(t, fz, fx, 0.0, &kappa)) {
+        out->friction[i] = mux;
+        return kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
+                             "the %s axle cannot transmit %.4g N of %s force on %.4g N of load "
+                             "(longitudinal peak friction %.3g of its property file) at "
+                             "ax = %.3f g", name, fabs(out->fx_n[i]),
+                             fx > 0.0 ? "tractive" : "braking", out->load_n[i], mux,
+                             out->ax_mps2 / KCS_G_MPS2);
+    }
+    const double comb = kcs_tyre_mf_combined_slope(t, fz, kappa, &pure);
+    out->kappa[i] = kappa;
+    out->ellipse[i] = pure > 0.0 ? comb / pure : 1.0;
+    out->peak[i] = sqrt(1.0 - u * u);
+    return KCS_OK;
+}
+
 int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, double ax,
                                kcs_error *err)
 {
     memset(out, 0, sizeof *out);
     out->ax_mps2 = ax;
     out->ellipse[0] = out->ellipse[1] = 1.0;
+    out->peak[0] = out->peak[1] = 1.0;
     const double L = v->a_m + v->b_m, m = v->mass_kg, g = KCS_G_MPS2;
     const double w0[2] = {m * g * v->b_m / L, m * g * v->a_m / L};
     if (!isfinite(ax))
@@ -112,6 +142,7 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
     out->load_n[0] = w0[0] - dw;
     out->load_n[1] = w0[1] + dw;
     const kcs_axle *axes[2] = {&v->front, &v->rear};
+    int rc;
     for (int i = 0; i < 2; i++) {
         const char *name = i ? "rear" : "front";
         if (!(out->load_n[i] > 0.0)) {
@@ -123,6 +154,11 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
         const double mu = kcs_traction__friction(axes[i], 0.5 * out->load_n[i], 0.5 * w0[i]);
         const double u = out->fx_n[i] / (mu * out->load_n[i]);
         out->friction[i] = mu;
+        if (axes[i]->tyre_mf && out->fx_n[i] != 0.0) {
+            if ((rc = mf_combined(out, axes[i]->tyre_mf, i, name, err)))
+                return rc;
+            continue;
+        }
         if (!(fabs(u) < 1.0)) {
             kcs_error_set(err, KCS_EINFEASIBLE, (kcs_srcloc){0},
                           "the %s axle cannot transmit %.4g N of %s force on %.4g N of load "
@@ -130,7 +166,7 @@ int kcs_traction_state_compute(kcs_traction_state *out, const kcs_vehicle *v, do
                           ax > 0.0 ? "tractive" : "braking", out->load_n[i], mu, ax / g);
             return KCS_EINFEASIBLE;
         }
-        out->ellipse[i] = sqrt(1.0 - u * u);
+        out->ellipse[i] = out->peak[i] = sqrt(1.0 - u * u);
     }
     return KCS_OK;
 }
@@ -393,11 +429,11 @@ int kcs_budget_compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, 
     return kcs_budget__compute_ax_turn(out, v, A, ax, steer_rad, speed, 1, err);
 }
 
-int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
-                                double steer_rad, double speed, int with_pull, kcs_error *err)
+/* Shared by the linear (ct NULL) and the tangent budget at a turn's steer. */
+static int ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax, double steer_rad,
+                   double speed, int with_pull, const double ct[2], const double xlt[2],
+                   kcs_error *err)
 {
-    if (ax == 0.0)
-        return kcs_budget_compute_at(out, v, A, speed, err);
     kcs_traction_state ts;
     int rc = kcs_traction_state_compute(&ts, v, ax, err);
     if (rc)
@@ -417,8 +453,34 @@ int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A,
                    (with_pull ? 0.0 : kcs_traction__shaft_moment(v, ts.fx_n[0], 0.0));
     }
     kcs_steering_point sp;
-    rc = kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, &sp, err);
+    rc = ct ? kcs_budget__compute_tangent_shifted(out, v, A, speed, ct, xlt, yoff, dmz, mz_front,
+                                                  &sp, err)
+            : kcs_budget__compute_shifted(out, v, A, speed, yoff, dmz, mz_front, &sp, err);
+    if (ct) {
+        /* The tangent stiffness already carries the load shift and the combined slip: the
+         * rows' stiffness at the static load with factor 1 makes those two rows 0. */
+        const double mg = v->mass_kg * KCS_G_MPS2;
+        ts.load_n[0] = mg * v->b_m / L, ts.load_n[1] = mg * v->a_m / L;
+        ts.ellipse[0] = ts.ellipse[1] = 1.0;
+    }
     const double m0 = with_pull && A == 0.0 && mz_front != 0.0 ? mz_front : (double)NAN;
     return rc ? rc : kcs_traction__rows(out, v, ax, yoff, mz_front, m0, (double)NAN, &ts, &sp,
                                         err);
+}
+
+int kcs_budget__compute_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                                double steer_rad, double speed, int with_pull, kcs_error *err)
+{
+    if (ax == 0.0)
+        return kcs_budget_compute_at(out, v, A, speed, err);
+    return ax_turn(out, v, A, ax, steer_rad, speed, with_pull, NULL, NULL, err);
+}
+
+int kcs_budget__tangent_ax_turn(kcs_budget *out, const kcs_vehicle *v, double A, double ax,
+                                double steer_rad, double speed, const double ct[2],
+                                const double xlt[2], kcs_error *err)
+{
+    if (ax == 0.0)
+        return kcs_budget__compute_tangent(out, v, A, speed, ct, xlt, err);
+    return ax_turn(out, v, A, ax, steer_rad, speed, 0, ct, xlt, err);
 }

@@ -67,7 +67,7 @@ static void model_setup(model *md, const kcs_vehicle *v)
         t->sens = mf->friction_load_sensitivity;
         t->fzn = mf->nominal_load_n > 0.0 ? mf->nominal_load_n : md->fz0[i];
         t->xpeak = t->mf ? kcs_sweep__mf_peak_x(t->C, t->E) : (double)INFINITY;
-        t->g = 1.0;
+        t->g = t->gp = 1.0;
         md->any_mf |= t->mf;
     }
 }
@@ -388,26 +388,32 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     kcs_budget b, lin;
     if (md->any_mf) {
         const double ct[2] = {st.ax[0].ct, st.ax[1].ct}, xlt[2] = {st.ax[0].xlt, st.ax[1].xlt};
-        rc = kcs_budget__compute_tangent(&b, v, A, U, ct, xlt, err);
+        /* at ax != 0 at the point's own steer, with the traction rows at this tangent */
+        rc = kcs_budget__tangent_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, ct, xlt, err);
         if (rc)
             return rc;
-        int lin_ok = kcs_budget_compute_at(&lin, v, A, U, NULL) == KCS_OK;
+        /* The saturation: the tangent's load_transfer row beyond the linear tyre's, whose
+         * load shift and combined slip (at ax) are rows of their own. */
+        int lin_ok = kcs_budget__compute_ax_turn(&lin, v, A, md->tx.ax, out->steer_rad, U, 0,
+                                                 NULL) == KCS_OK;
         for (int i = 0; i < 2; i++) {
             const double *row = i ? b.rear : b.front, *lrow = i ? lin.rear : lin.front;
+            const double *lt = i ? lin.traction_rear : lin.traction_front;
+            const double linear = lrow[KCS_ROW_LOAD_TRANSFER] +
+                                  (md->tx.ax != 0.0 ? lt[KCS_TROW_LONGITUDINAL_LOAD_TRANSFER] +
+                                                          lt[KCS_TROW_COMBINED_SLIP] : 0.0);
             out->saturation_rad_per_mps2[i] =
-                !md->t[i].mf ? 0.0
-                             : (lin_ok ? row[KCS_ROW_LOAD_TRANSFER] - lrow[KCS_ROW_LOAD_TRANSFER]
-                                       : (double)NAN);
+                !md->t[i].mf ? 0.0 : (lin_ok ? row[KCS_ROW_LOAD_TRANSFER] - linear : (double)NAN);
         }
     } else {
         /* at the point's own steer: the front force F_f A - k_f Fx_f delta (docs/traction.md) */
         rc = kcs_budget__compute_ax_turn(&b, v, A, md->tx.ax, out->steer_rad, U, 0, err);
         if (rc)
             return rc;
-        if (md->tx.ax != 0.0) {
-            memcpy(out->traction_front, b.traction_front, sizeof out->traction_front);
-            memcpy(out->traction_rear, b.traction_rear, sizeof out->traction_rear);
-        }
+    }
+    if (md->tx.ax != 0.0) {
+        memcpy(out->traction_front, b.traction_front, sizeof out->traction_front);
+        memcpy(out->traction_rear, b.traction_rear, sizeof out->traction_rear);
     }
     out->ax_mps2 = md->tx.ax;
     memcpy(out->front, b.front, sizeof out->front);
@@ -436,8 +442,17 @@ static int point_at(kcs_sweep_point *out, const model *md, const path *p, double
     /* K along the test path: differs from the fixed-speed slope only with a
      * speed-indexed assist in a test where the speed changes with ay. */
     out->k_tangent_rad_per_mps2 = num[2];
-    if (p && ((md->speed_sensitive && p->test != KCS_TEST_CONSTANT_SPEED) ||
-              (md->tx.fxf != 0.0 && p->test != KCS_TEST_CONSTANT_RADIUS))) {
+    /* At 0 g of a constant-radius test at ax != 0 the rack carries the front force of
+     * Fx_f delta, so a speed-sensitive assist makes e(0, U) depend on U, and along the
+     * test (U = sqrt(ay R)) the slope has (de/dU) R/(2U), unbounded as ay -> 0: no path
+     * tangent exists there. The point keeps the fixed-speed gradient (U = 0), the budget's
+     * K; the central difference about 0 g (equal speeds either side) is that gradient
+     * plus rounding (docs/traction.md). */
+    const int no_path_tangent = A == 0.0 && md->tx.fxf != 0.0 && p &&
+                                p->test == KCS_TEST_CONSTANT_RADIUS;
+    if (p && !no_path_tangent &&
+        ((md->speed_sensitive && p->test != KCS_TEST_CONSTANT_SPEED) ||
+         (md->tx.fxf != 0.0 && p->test != KCS_TEST_CONSTANT_RADIUS))) {
         /* On the constant-radius path the curvature is held too: with L/R free to follow
          * A/U^2, delta at A - h < 0 is the mirrored turn, whose e = e_f - e_r is not the
          * continuation of e(A) when e(0) != 0 under power (Fx_f delta), and the difference
@@ -526,6 +541,8 @@ int kcs_sweep_point_compute_ax(kcs_sweep_point *out, const kcs_vehicle *v, doubl
         return rc;
     md.t[0].g = md.tx.g[0];
     md.t[1].g = md.tx.g[1];
+    md.t[0].gp = md.tx.gp[0];
+    md.t[1].gp = md.tx.gp[1];
     return point_at(out, &md, NULL, A, 1.0 / R, U, h > 0.0 ? h : 0.002, err);
 }
 
@@ -645,6 +662,8 @@ int kcs_sweep_compute(kcs_sweep_point *points, size_t cap, kcs_sweep_summary *su
         return arc;
     md.t[0].g = md.tx.g[0];
     md.t[1].g = md.tx.g[1];
+    md.t[0].gp = md.tx.gp[0];
+    md.t[1].gp = md.tx.gp[1];
     memset(sum, 0, sizeof *sum);
     sum->test = o->test;
     sum->limiting_axle = -1;

@@ -472,6 +472,119 @@ static void test_residual_bound(void)
     kcst_note("largest residual %.3g; within 0.01 g of a limit %.3g", worst, worst_near);
 }
 
+/* The worst residual of a sweep at @p ax over every point, and over those more than 0.01 g
+ * below the limit (*far). */
+static double ax_sweep_residual(const kcs_vehicle *v, int test, double ax, double *far)
+{
+    static kcs_sweep_point axp[200];
+    kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+    o.test = (kcs_sweep_test)test;
+    o.ay_max_mps2 = 1.5 * G;
+    o.ax_mps2 = ax;
+    kcs_sweep_summary sum;
+    kcs_error e;
+    *far = (double)NAN;
+    CHECK_OK(kcs_sweep_compute(axp, 200, &sum, v, &o, &e), &e);
+    double worst = 0.0, w_far = 0.0;
+    for (size_t i = 0; i < sum.n_points; i++) {
+        const int near = sum.limit_ay_mps2 > 0.0 && isfinite(sum.limit_ay_mps2) &&
+                         sum.limit_ay_mps2 - axp[i].ay_mps2 < 0.01 * G;
+        worst = fmax(worst, axp[i].residual);
+        if (!near)
+            w_far = fmax(w_far, axp[i].residual);
+    }
+    *far = w_far;
+    return sum.n_points ? worst : (double)NAN;
+}
+
+/*
+ * At ax = +-0.2 g the sweep meets the bound of ax = 0 (test_residual_bound: below 2e-5)
+ * on every test: sedan-nonlinear (saturating tyres: the tangent budget at the point's
+ * steer with the traction rows at that tangent; it was 0.93 at +0.2 g and 0.18 at -0.2 g
+ * with tractive_aligning and tractive_lateral left in the residual), sedan (FWD) and
+ * coupe-rwd. sedan-measured (property files) has the residual of the file's Mz against
+ * the budget's zero-slip trail at ax = 0 already (docs/tyre-mf.md: up to 5e-2 here, 1.4e-2
+ * at constant steer), which grows with the front load under braking: more than 0.01 g
+ * below the limit it stays under 0.1 (it was 0.71 at +0.2 g and 1.07 at -0.2 g).
+ */
+static void test_residual_bound_ax(void)
+{
+    static const char *designs[] = {"sedan-nonlinear", "sedan", "coupe-rwd", "sedan-measured"};
+    for (size_t k = 0; k < 4; k++) {
+        char rel[128];
+        snprintf(rel, sizeof rel, "designs/%s.yaml", designs[k]);
+        kcs_design *d = kcst_load_design(rel);
+        CHECK(d != NULL);
+        if (!d)
+            continue;
+        const kcs_vehicle *v = kcs_design_vehicle(d);
+        for (int t = 0; t < 3; t++) {
+            double far0, far;
+            ax_sweep_residual(v, t, 0.0, &far0);
+            for (int j = -1; j <= 1; j += 2) {
+                const double r = ax_sweep_residual(v, t, 0.2 * j * G, &far);
+                kcst_note("%s test %d ax %+.1f g: residual %.3g (%.3g below limit - 0.01 g; "
+                          "ax = 0: %.3g)", designs[k], t, 0.2 * j, r, far, far0);
+                if (k < 3)
+                    CHECK(r < 2e-5);
+                else
+                    CHECK(far < 0.1);
+            }
+        }
+        kcs_design_free(d);
+    }
+}
+
+/* e = delta - L/R of the point at (A, U) on radius R, at ax. */
+static double e_at(const kcs_vehicle *v, double A, double ax, double R, double U)
+{
+    kcs_sweep_point p;
+    kcs_error e;
+    CHECK_OK(kcs_sweep_point_compute_ax(&p, v, A, ax, R, U, 0.0, &e), &e);
+    return p.steer_rad - p.ackermann_steer_rad;
+}
+
+/*
+ * sedan-nonlinear braking at -0.2 g, constant radius 100 m: the 0 g tangent sat ~1 % under
+ * the right-hand ones. Why: at 0 g the rack carries the front force of Fx_f delta, and the
+ * speed-sensitive assist makes e(0, U) depend on U; along the test (U = sqrt(ay R)) the
+ * slope is the fixed-speed K plus (de/dU) R/(2U), which grows without bound as ay -> 0.
+ * Checked here with de/dU from central differences in U written in the test; the 0 g point
+ * takes the fixed-speed gradient (no path tangent exists there).
+ */
+static void test_ax_zero_g_tangent(void)
+{
+    LOAD_OR_RETURN(d, v, "designs/sedan-nonlinear.yaml");
+    const double R = 100.0, du = 1e-3;
+    for (int j = -1; j <= 1; j += 2) {
+        const double ax = 0.2 * j * G;
+        /* the cause: e(0, U) moves with U at ax != 0, not at ax = 0 */
+        const double de0 = (e_at(v, 0.0, ax, R, 1.0 + du) - e_at(v, 0.0, ax, R, 1.0 - du)) / (2 * du);
+        const double dz = (e_at(v, 0.0, 0.0, R, 1.0 + du) - e_at(v, 0.0, 0.0, R, 1.0 - du)) / (2 * du);
+        kcst_note("ax %+.1f g: de/dU at 0 g %.3g rad/(m/s) (ax = 0: %.3g)", 0.2 * j, de0, dz);
+        CHECK(fabs(de0) > 1e-7 && fabs(dz) < 1e-12);
+        kcs_sweep_point zp[8];
+        kcs_sweep_options o = KCS_SWEEP_OPTIONS_INIT;
+        o.ax_mps2 = ax;
+        o.radius_m = R;
+        o.ay_step_mps2 = 0.001 * G;
+        o.ay_max_mps2 = 0.007 * G;
+        kcs_sweep_summary sum;
+        kcs_error e;
+        CHECK_OK(kcs_sweep_compute(zp, 8, &sum, v, &o, &e), &e);
+        CHECK(sum.n_points == 8);
+        CHECK(zp[0].k_tangent_rad_per_mps2 == zp[0].k_numeric_rad_per_mps2);
+        CHECK_REL(zp[0].k_tangent_rad_per_mps2, zp[0].k_rad_per_mps2, 1e-9);
+        for (size_t i = 1; i < sum.n_points; i++) {
+            const double A = zp[i].ay_mps2, U = sqrt(A * R);
+            const double dedu = (e_at(v, A, ax, R, U + du) - e_at(v, A, ax, R, U - du)) / (2 * du);
+            CHECK_REL(zp[i].k_tangent_rad_per_mps2, zp[i].k_numeric_rad_per_mps2 + dedu * R / (2 * U),
+                      1e-5);
+        }
+    }
+    kcs_design_free(d);
+}
+
 static void test_tables(void)
 {
     kcs_vehicle v = kcst_plain();
@@ -584,6 +697,9 @@ int main(void)
         {"Magic Formula limit against a brute-force scan", test_mf_limit_brute_force},
         {"tabulated roll steer", test_tables},
         {"reconciliation residual within the documented bound, bundled designs", test_residual_bound},
+        {"the same bound at ax = +-0.2 g (traction rows at the tangent stiffness)",
+         test_residual_bound_ax},
+        {"0 g tangent at ax: the speed term of the constant-radius path", test_ax_zero_g_tangent},
         {"inner wheel lift", test_wheel_lift},
         {"invalid options and stops", test_errors},
         {"stop flag", test_stop_flag},
