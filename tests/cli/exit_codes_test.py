@@ -171,9 +171,23 @@ def test_compare_and_report():
                                         NOWHERE + "/deeper"], 4, err_re=r"nonexistent-kcsteer-dir")
 
 
+def test_missing_inputs():
+    """An input that cannot be read is bad input (1) in every command, never 4 (an output
+    that could not be written): check, check-spec, explore, optimise and report said 4."""
+    gone = "designs/nope.yaml"
+    err = gone + ": error: cannot open: No such file or directory\n"
+    for cmd, extra in list(DESIGN_COMMANDS.items()) + [("check", []), ("gg", []),
+                                                        ("report", ["-o", NOWHERE])]:
+        expect(cmd + " missing design", [cmd, gone] + extra, 1, err=err)
+    for cmd in ["check-spec", "optimise", "explore", "sensitivity"]:
+        expect(cmd + " missing spec", [cmd, "specs/nope.yaml"], 1,
+               err="specs/nope.yaml: error: cannot open: No such file or directory\n")
+    expect("compare missing design", ["compare", "designs/sedan.yaml", gone], 1, err=err)
+
+
 def main():
     for t in [test_check_and_schema, test_design_commands, test_spec_commands,
-              test_compare_and_report]:
+              test_compare_and_report, test_missing_inputs]:
         t()
     return 1 if tap.emit(max_lines=12) else 0
 
