@@ -5,7 +5,8 @@
  * each changed field's scalar is replaced, by its start and end marks, with the new value
  * in the unit the scalar was written in; comments, key order, flow style and formatting
  * stay as they were. A field the file does not write is added beside its siblings with a
- * comment.
+ * comment. A field given by a K&C data source ({from: ...}) gets the number in its place.
+ * Relative file names are rewritten for the folder the text is written to.
  */
 #ifndef KCSTEER_DESIGN_SPLICE_H
 #define KCSTEER_DESIGN_SPLICE_H
@@ -32,6 +33,11 @@ typedef struct kcs_splice_value {
  * @param[out] out_len its length
  * @param[in]  text    the design file's text (a valid design)
  * @param[in]  len     its length
+ * @param[in]  design_file the file @p text was read from (its folder is where the relative
+ *                     file names in it start); NULL: the current folder
+ * @param[in]  target  the file the new text is written to: a tyre `property_file` and a K&C
+ *                     data source's `from:` are rewritten relative to its folder; NULL: every
+ *                     file name kept as written
  * @param[in]  header  comment lines put first (each line gets "# "); may be NULL
  * @param[out] added   optional: how many values were added (not written in the file)
  * @param[out] err     optional
@@ -39,7 +45,8 @@ typedef struct kcs_splice_value {
  *         list item or its parent is not a mapping); KCS_ENOMEM
  */
 KCS_API int kcs_design_splice(char **out, size_t *out_len, const char *text, size_t len,
-                              const kcs_splice_value *v, size_t n, const char *header,
-                              size_t *added, kcs_error *err);
+                              const kcs_splice_value *v, size_t n, const char *design_file,
+                              const char *target, const char *header, size_t *added,
+                              kcs_error *err);
 
 #endif /* KCSTEER_DESIGN_SPLICE_H */

@@ -467,7 +467,7 @@ static size_t valve_knots(kcs_splice_value *v, size_t n, kcs_field_ref *knots, c
 }
 
 /* The user's file with the changed free parameters replaced (docs/optimise.md). */
-static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
+static int splice_design(char **out, size_t *out_len, const char *target, const kcs_spec *spec,
                          const kcs_target_result *res, const char *header, kcs_error *e)
 {
     size_t len = 0;
@@ -488,7 +488,8 @@ static int splice_design(char **out, size_t *out_len, const kcs_spec *spec,
     kcs_field_ref knots[2 * KCS_SPEC_MAX_FREE];
     char paths[2 * KCS_SPEC_MAX_FREE][80];
     n = valve_knots(v, n, knots, paths, spec, res, d);
-    int rc = kcs_design_splice(out, out_len, text, len, v, n, header, NULL, e);
+    int rc = kcs_design_splice(out, out_len, text, len, v, n, spec->design_path, target, header,
+                               NULL, e);
     free(text);
     return rc;
 }
@@ -515,7 +516,7 @@ static int write_design(const char *out, const char *spec_file, const kcs_spec *
         return EXIT_IO;
     char *text = NULL;
     size_t len = 0;
-    if (splice_design(&text, &len, spec, res, header, &e) != KCS_OK) {
+    if (splice_design(&text, &len, out, spec, res, header, &e) != KCS_OK) {
         /* The file cannot be spliced: write the whole design instead, and say so. */
         fprintf(stderr, "kcsteer optimise: %s; the design is written in full instead\n", e.message);
         if (kcs_design_write_file(out, spec->base, res->optimum, header, &e) != KCS_OK) {

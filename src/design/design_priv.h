@@ -109,6 +109,10 @@ int kcs_design__tyre_kept(const kcs_design *d, const kcs_vehicle *v, int i);
  * malloc'd; NULL when out of memory.
  */
 char *kcs_design__tyre_file_text(const kcs_design *d, int i, const char *target);
+/* The text of the relative path @p given of @p design_file for a file written to @p target:
+ * relative to the target's folder (kept as given when the folders are the same; absolute
+ * when the file is gone); an absolute path, or no target, as given. NULL: out of memory. */
+char *kcs_design__rebased_path(const char *given, const char *design_file, const char *target);
 
 /** Defaults of an empty model (the "not given" markers). */
 void kcs_vehicle__defaults(kcs_vehicle *v);

@@ -18,6 +18,7 @@
 #include <kcsteer/units.h>
 
 #include "../base/base.h"
+#include "design_priv.h"
 
 #define MAX_DEPTH 32
 #define PATH_MAX_LEN 256
@@ -32,6 +33,8 @@ typedef struct frame {
     size_t key_col;            ///< column of the keys of this mapping (block style)
     size_t last_end;           ///< byte offset of the end of the last value
     size_t end;                ///< byte offset of the mapping's end event
+    int replaced;              ///< inside a node that a value replaces: no edits
+    size_t replace_edit;       ///< 1 + the edit that replaces this node (0: none)
 } frame;
 
 /* A mapping seen, for adding a missing key to it. */
@@ -53,6 +56,9 @@ typedef struct splicer {
     size_t n_lines;
     mapinfo maps[256];
     size_t n_maps;
+    size_t cap_ed;           ///< room in the edit list
+    const char *design_file; ///< where the text was read (its relative paths' folder)
+    const char *target;      ///< where it is written; NULL: paths kept as written
 } splicer;
 
 static size_t byte_at(const splicer *s, yaml_mark_t m)
@@ -179,6 +185,83 @@ static void replace_scalar(const splicer *s, const kcs_splice_value *v, size_t n
     }
 }
 
+/* The text of @p path as a YAML scalar: plain where that reads back the same, else quoted. */
+static int path_scalar(char *buf, size_t size, const char *path)
+{
+    int plain = path[0] != '\0' && strchr("-?:,[]{}#&*!|>'\"%@`~", path[0]) == NULL;
+    for (const char *c = path; *c && plain; c++)
+        plain = (unsigned char)*c > 0x20 && (unsigned char)*c < 0x7f && !strchr("#:,\"\\{}[]", *c);
+    if (plain)
+        return snprintf(buf, size, "%s", path) < (int)size ? KCS_OK : KCS_EINVAL;
+    size_t k = 0;
+    buf[k++] = '"';
+    for (const char *c = path; *c; c++) {
+        if (k + 4 > size)
+            return KCS_EINVAL;
+        if (*c == '"' || *c == '\\')
+            buf[k++] = '\\';
+        buf[k++] = *c;
+    }
+    buf[k++] = '"';
+    buf[k] = '\0';
+    return KCS_OK;
+}
+
+/* The design's file names (a tyre property file, a K&C data source's from:), relative to
+ * the folder the text is read from: rewritten for the folder it is written to. */
+static void rebase_path(const splicer *s, edit *ed, size_t *n_ed, const char *path,
+                        const char *key, const yaml_event_t *e, size_t b0, size_t b1, int *rc,
+                        kcs_error *err)
+{
+    const char *given = (const char *)e->data.scalar.value;
+    size_t pl = strlen(path);
+    int is_file = (pl > 14 && strcmp(path + pl - 14, ".property_file") == 0) ||
+                  strcmp(key, "from") == 0;
+    if (!s->target || !is_file || given[0] == '/' || given[0] == '\0')
+        return;
+    char *text = kcs_design__rebased_path(given, s->design_file, s->target);
+    if (!text) {
+        *rc = kcs_error_set(err, KCS_ENOMEM, (kcs_srcloc){0}, "out of memory");
+        return;
+    }
+    if (strcmp(text, given) != 0) {
+        if (*n_ed == s->cap_ed)
+            *rc = kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "%s: too many file names", path);
+        else {
+            edit *x = &ed[(*n_ed)++];
+            x->at = b0;
+            x->cut = b1 - b0;
+            if (path_scalar(x->text, sizeof x->text, text))
+                *rc = kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "%s: file name too long", path);
+            else
+                keep_comment_column(s, x);
+        }
+    }
+    free(text);
+}
+
+/* The edit that writes v[i] in place of the mapping or list given for its field (a K&C
+ * data source {from: ...}): the value in the field's default unit. */
+static void replace_node(const splicer *s, const kcs_splice_value *v, edit *ed, size_t *n_ed,
+                         frame *f, size_t b0, int *rc, kcs_error *err)
+{
+    const char *u = v->field->default_unit;
+    char def[64];
+    snprintf(def, sizeof def, "0%s%s", u[0] ? " " : "", u);
+    if (*n_ed == s->cap_ed) {
+        *rc = kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "%s: too many edits", v->field->path);
+        return;
+    }
+    edit *x = &ed[(*n_ed)++];
+    x->at = b0;
+    x->cut = 0;
+    if (value_text(x->text, sizeof x->text, v, def))
+        *rc = kcs_error_set(err, KCS_EINVAL, (kcs_srcloc){0}, "%s: no unit to write it in",
+                            v->field->path);
+    f->replaced = 1;
+    f->replace_edit = *n_ed;
+}
+
 /* Walk the events: replace the scalars of @p v, note the mappings. found[i] = 1 when the
  * value of v[i] is written in the file. */
 static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edit *ed,
@@ -215,12 +298,27 @@ static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edi
                 join(st[depth].path, sizeof st[depth].path, top->path, top->key);
             else if (top)
                 item_path(st[depth].path, sizeof st[depth].path, top);
+            st[depth].replaced = top && top->replaced;
+            for (size_t i = 0; i < n && top && top->is_map && !top->replaced; i++)
+                if (!found[i] && strcmp(st[depth].path, v[i].field->path) == 0) {
+                    found[i] = 1;
+                    replace_node(s, &v[i], ed, n_ed, &st[depth], b0, &rc, err);
+                    break;
+                }
             depth++;
             break;
         case YAML_MAPPING_END_EVENT:
         case YAML_SEQUENCE_END_EVENT: {
             frame *f = &st[--depth];
             f->end = b0;
+            if (f->replace_edit) {
+                /* A block node's end mark is the next key's: cut at its last value. */
+                edit *x = &ed[f->replace_edit - 1];
+                size_t stop = f->flow ? b1 : f->last_end;
+                while (stop > x->at && (s->text[stop - 1] == ' ' || s->text[stop - 1] == '\n'))
+                    stop--;
+                x->cut = stop > x->at ? stop - x->at : 0;
+            }
             if (f->is_map && f->path[0] != '#' && s->n_maps < sizeof s->maps / sizeof s->maps[0]) {
                 mapinfo *m = &s->maps[s->n_maps++];
                 snprintf(m->path, sizeof m->path, "%s", f->path);
@@ -244,7 +342,8 @@ static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edi
                 char ip[PATH_MAX_LEN];
                 item_path(ip, sizeof ip, top);
                 top->index++;
-                replace_scalar(s, v, n, found, ed, n_ed, ip, &e, b0, b1, &rc, err);
+                if (!top->replaced)
+                    replace_scalar(s, v, n, found, ed, n_ed, ip, &e, b0, b1, &rc, err);
                 break;
             }
             if (top->want_key) {
@@ -257,11 +356,14 @@ static int walk(splicer *s, const kcs_splice_value *v, size_t n, int *found, edi
             }
             top->want_key = 1;
             top->last_end = b1;
-            if (top->path[0] == '#')
+            if (top->path[0] == '#' || top->replaced)
                 break;
             char path[PATH_MAX_LEN];
             join(path, sizeof path, top->path, top->key);
+            size_t before = *n_ed;
             replace_scalar(s, v, n, found, ed, n_ed, path, &e, b0, b1, &rc, err);
+            if (*n_ed == before)
+                rebase_path(s, ed, n_ed, path, top->key, &e, b0, b1, &rc, err);
             break;
         case YAML_STREAM_END_EVENT:
             done = 1;
@@ -330,8 +432,8 @@ static int by_offset(const void *a, const void *b)
 }
 
 int kcs_design_splice(char **out, size_t *out_len, const char *text, size_t len,
-                      const kcs_splice_value *v, size_t n, const char *header, size_t *added,
-                      kcs_error *err)
+                      const kcs_splice_value *v, size_t n, const char *design_file,
+                      const char *target, const char *header, size_t *added, kcs_error *err)
 {
     *out = NULL;
     *out_len = 0;
@@ -341,8 +443,11 @@ int kcs_design_splice(char **out, size_t *out_len, const char *text, size_t len,
     splicer s = zero;
     s.text = text;
     s.len = len;
+    s.design_file = design_file;
+    s.target = target;
+    s.cap_ed = n + len / 8 + 1; /* a value each, and a file name per key at the most */
     s.line_start = malloc((len + 2) * sizeof *s.line_start);
-    edit *ed = calloc(n ? n : 1, sizeof *ed);
+    edit *ed = calloc(s.cap_ed, sizeof *ed);
     int *found = calloc(n ? n : 1, sizeof *found);
     int rc = KCS_OK;
     if (!s.line_start || !ed || !found) {

@@ -232,6 +232,33 @@ static char *relative(const char *from, const char *to)
     return out;
 }
 
+char *kcs_design__rebased_path(const char *given, const char *design_file, const char *target)
+{
+    if (given[0] == '/' || !target)
+        return strdup(given);
+    char *from_dir = real_dir(design_file ? design_file : "./x");
+    struct stat st;
+    char *to_dir = stat(target, &st) != 0 || S_ISREG(st.st_mode) ? real_dir(target) : NULL;
+    char *out = NULL;
+    if (from_dir && to_dir && strcmp(from_dir, to_dir) == 0) {
+        out = strdup(given);
+    } else if (from_dir) {
+        size_t n = strlen(from_dir) + strlen(given) + 2;
+        char *joined = malloc(n), *file = NULL;
+        if (joined) {
+            snprintf(joined, n, "%s/%s", from_dir, given);
+            file = realpath(joined, NULL);
+        }
+        /* A file gone since the load, or a target that is a stream: the absolute path. */
+        out = file && to_dir ? relative(to_dir, file) : file ? strdup(file) : joined ? strdup(joined) : NULL;
+        free(file);
+        free(joined);
+    }
+    free(from_dir);
+    free(to_dir);
+    return out;
+}
+
 char *kcs_design__tyre_file_text(const kcs_design *d, int i, const char *target)
 {
     const char *given = d->tyre_file[i];

@@ -108,6 +108,8 @@ cli_tap_tests = [
   # forms of the 2-DOF car), units as written, the conditions of each target, the best
   # compromise written when targets conflict.
   ['targets', 'targets_test.py', 'cli', 300, []],
+  # optimise -o into another folder: file names rewritten, data sources replaced by the value.
+  ['optimise-paths', 'optimise_paths_test.py', 'cli', 600, []],
   # The steering-system and frequency-response targets (swa gradient, torque at ay, phase
   # lag at a frequency against the 2-DOF equations solved in the test), limit_axle as a
   # word, sensitivity of a speed that does not exist.
