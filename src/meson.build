@@ -42,6 +42,13 @@ endif
 dl_dep = cc.find_library('dl', required : false)
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep.partial_dependency(compile_args : true, includes : true),
   plplot_dep.partial_dependency(compile_args : true, includes : true), m_dep, dl_dep]
+# A sanitizer build links them at start all the same: GCC 12's LeakSanitizer crashes at exit
+# scanning the dynamic thread-local storage of a library loaded by dlopen (Ipopt's MUMPS and
+# Fortran runtime). dlopen() then finds them loaded; tests/cli/startup_test.py is told.
+kcs_libraries_at_start = get_option('b_sanitize') != 'none'
+if kcs_libraries_at_start
+  kcs_deps += [ipopt_dep, plplot_dep]
+endif
 # -Dmpi=true: the worker pool (src/study/pool_stream.c) gains its MPI backend. Open MPI
 # comes first: the sequential MUMPS under Ipopt carries MPI_Init stubs of its own, and the
 # first library in the search order provides the symbol.

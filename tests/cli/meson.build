@@ -80,7 +80,7 @@ cli_tap_tests = [
   ['explore-at', 'explore_at_test.py', 'cli', 300, []],
   # Ipopt and PLplot are loaded only by the commands that use them (the dynamic loader's
   # trace): budget, check and explore start without them; optimise and report load them.
-  ['startup', 'startup_test.py', 'cli', 600, []],
+  ['startup', 'startup_test.py', 'cli', 600, [kcs_libraries_at_start ? 'linked' : 'lazy']],
   # Derived steering ratio everywhere; values that do not exist printed with their reason;
   # inputs outside the model's range refused.
   ['physics', 'physics_test.py', 'cli', 300, []],

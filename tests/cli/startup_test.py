@@ -5,7 +5,9 @@
 # libraries (the larger part of a start-up), optimise loads Ipopt and gives its result,
 # report loads PLplot and draws its charts. Which libraries a process initialises is read
 # from the dynamic loader's own trace (LD_DEBUG=libs, glibc).
-# usage: startup_test.py KCSTEER SOURCE_ROOT      (TAP output)
+# A sanitizer build links both at start (src/meson.build: LeakSanitizer and dlopen), so there
+# only the results are checked and the load-on-use points are skipped with that reason.
+# usage: startup_test.py KCSTEER SOURCE_ROOT [lazy|linked]      (TAP output)
 import os
 import subprocess
 import sys
@@ -14,6 +16,16 @@ import tap
 from tap import check
 
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+LAZY = (sys.argv[3] if len(sys.argv) > 3 else "lazy") == "lazy"
+SKIPS = []
+
+
+def check_lazy(name, ok, detail):
+    """A load-on-use point: checked in a normal build, skipped where the build links both."""
+    if LAZY:
+        check(name, ok, detail)
+    else:
+        SKIPS.append((name, "a sanitizer build links Ipopt and PLplot at start (src/meson.build)"))
 
 
 def loaded(*args):
@@ -45,25 +57,25 @@ def test_no_solver_or_plotting_at_start():
             name = " ".join(args[:2])
             check(f"{name} exits 0", rc == 0, err)
             check(f"{name} initialises libkcsteer (the trace is read)", has(libs, "libkcsteer"), sorted(libs))
-            check(f"{name} does not load Ipopt", not has(libs, "libipopt"), sorted(libs))
-            check(f"{name} does not load MUMPS or the Fortran runtime",
+            check_lazy(f"{name} does not load Ipopt", not has(libs, "libipopt"), sorted(libs))
+            check_lazy(f"{name} does not load MUMPS or the Fortran runtime",
                   not has(libs, "libdmumps_seq-5.5") and not has(libs, "libgfortran"), sorted(libs))
-            check(f"{name} does not load PLplot", not has(libs, "libplplot"), sorted(libs))
+            check_lazy(f"{name} does not load PLplot", not has(libs, "libplplot"), sorted(libs))
 
 
 def test_loaded_when_used():
     rc, err, libs = loaded("optimise", "specs/sedan-targets.yaml", "--format", "json")
     check("optimise exits 0 (targets met)", rc == 0, err)
-    check("optimise loads Ipopt", has(libs, "libipopt"), sorted(libs))
+    check_lazy("optimise loads Ipopt", has(libs, "libipopt"), sorted(libs))
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "rep")
         rc, err, libs = loaded("report", "specs/sedan-targets.yaml", "-o", out)
         check("report exits 0", rc == 0, err)
-        check("report loads PLplot", has(libs, "libplplot"), sorted(libs))
+        check_lazy("report loads PLplot", has(libs, "libplplot"), sorted(libs))
         plots = os.path.join(out, "plots")
         charts = [f for f in os.listdir(plots) if f.endswith(".svg")] if os.path.isdir(plots) else []
         check("report draws its charts (plots/*.svg)", len(charts) >= 10, err)
 
 
 tap.run_tests(test_no_solver_or_plotting_at_start, test_loaded_when_used)
-sys.exit(1 if tap.emit() else 0)
+sys.exit(1 if tap.emit(skips=SKIPS) else 0)
