@@ -3,6 +3,11 @@
 # Each folder lists its sources in its own meson.build and is compiled with include/ and its
 # own folder only: a layer reaches a lower one through include/kcsteer/ or that layer's
 # interface header (src/base/base.h, src/model/model.h), never through a *_priv.h.
+# Ipopt and PLplot are loaded on first use (ipopt_lazy.c, plplot_lazy.c; below), except in a
+# sanitizer build, which links them at start: GCC 12's LeakSanitizer crashes at exit scanning
+# the dynamic thread-local storage of a library loaded by dlopen (Ipopt's MUMPS and Fortran
+# runtime). tests/cli/startup_test.py is told which.
+kcs_libraries_at_start = get_option('b_sanitize') != 'none'
 subdir('base')
 subdir('design')
 subdir('model')
@@ -42,10 +47,6 @@ endif
 dl_dep = cc.find_library('dl', required : false)
 kcs_deps = [gsl_dep, yaml_dep, ipopt_dep.partial_dependency(compile_args : true, includes : true),
   plplot_dep.partial_dependency(compile_args : true, includes : true), m_dep, dl_dep]
-# A sanitizer build links them at start all the same: GCC 12's LeakSanitizer crashes at exit
-# scanning the dynamic thread-local storage of a library loaded by dlopen (Ipopt's MUMPS and
-# Fortran runtime). dlopen() then finds them loaded; tests/cli/startup_test.py is told.
-kcs_libraries_at_start = get_option('b_sanitize') != 'none'
 if kcs_libraries_at_start
   kcs_deps += [ipopt_dep, plplot_dep]
 endif

@@ -1,7 +1,7 @@
 # The report layer: plots, the report document and its sections, the report directory
 # (docs/architecture.md).
 kcs_report_sources = files(
-  'plot.c', 'plot_svg.c', 'plplot_lazy.c',
+  'plot.c', 'plot_svg.c',
   'report_doc.c',
   'report_dir.c',
   'report_contrib.c',
@@ -13,3 +13,6 @@ kcs_report_sources = files(
   'report_spec.c',
   'report_front.c',
 )
+if not kcs_libraries_at_start
+  kcs_report_sources += files('plplot_lazy.c') # PLplot loaded on first use (src/meson.build)
+endif

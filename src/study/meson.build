@@ -3,7 +3,6 @@
 kcs_study_sources = files(
   'optim.c',
   'optim_ipopt.c',
-  'ipopt_lazy.c',
   'metrics.c',
   'spec_eval.c',
   'pool.c',
@@ -25,3 +24,6 @@ kcs_study_sources = files(
   'batch.c',
 )
 kcs_study_kernel_sources = files('batch_kernel.c')
+if not kcs_libraries_at_start
+  kcs_study_sources += files('ipopt_lazy.c') # Ipopt loaded on first use (src/meson.build)
+endif
