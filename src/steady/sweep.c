@@ -97,6 +97,7 @@ static int axle_at(axle_state *s, const model *md, int i, double a, double dforc
     s->fz[1] = md->fz0[i] + md->tx.dfz[i] - md->lambda[i] * a;
     s->peak = (double)INFINITY;
     s->peak_slip = (double)NAN;
+    s->grip = (double)INFINITY;
     s->mz[0] = mz[0];
     s->mz[1] = mz[1];
     if (!(s->fz[1] > 0.0)) {

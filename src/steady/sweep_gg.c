@@ -8,8 +8,10 @@
  * steer and camber, camber thrust, the property file's Mz, each axle's lateral
  * characteristic scaled by its friction-ellipse factor, Fx_f delta on the steered wheels.
  * So the pure-ay points are the sweep's limit ay, and the limit at a fixed ax is the
- * constant-speed sweep's at that ax. The radius of each direction is bisected: the pure-ay
- * ones and a limit at fixed ax to the sweep's tolerance, the rest to 1e-10 relative. Tyres without a grip limit (linear, no wheel lift below 10 g) give
+ * constant-speed sweep's at that ax. The radius of each direction is bracketed (holds,
+ * fails) and the bracket closed by Illinois steps on a continuous margin (bisection where
+ * it has none): the pure-ay ones and a limit at fixed ax to the sweep's tolerance, the
+ * rest to 1e-10 relative. Tyres without a grip limit (linear, no wheel lift below 10 g) give
  * no envelope: NaN points, KCS_EINFEASIBLE for a limit.
  */
 #include <math.h>
@@ -25,15 +27,40 @@
 #define GG_SPEED_MPS (100.0 / 3.6) /* KCS_SWEEP_OPTIONS_INIT's constant-speed test */
 #define GG_MAX_MPS2 (10.0 * KCS_G_MPS2) /* beyond it: no grip limit */
 
-/* Whether the turn at (ax, ay) exists; if not, the axle that fails in *axle. */
-static int gg_ok(const model *base, double ax, double ay, int *axle)
+/* The margin of one axle: > 0 fails, <= 0 holds. Its inner wheel's load over the static
+ * one (linear in the radius), and with a grip limit its target over the tyres' peak, less
+ * one: both continuous in the radius where the failure is lift or saturation, and both
+ * close to affine in it (1 + margin about proportional), which the search's steps use. */
+static double gg_axle_margin(const axle_state *s, double fz0)
+{
+    const double lift = -s->fz[1] / fz0;
+    if (s->fail == AXLE_LIFT || !isfinite(s->grip) || !(s->grip > 0.0))
+        return lift;
+    return fmax(lift, s->target / s->grip - 1.0);
+}
+
+/* Whether the turn at (ax, ay) exists; if not, the axle that fails in *axle. *margin is
+ * the larger axle margin (< 0 when it exists, > 0 when not), NaN where it does not agree
+ * with the outcome (another failure: the search bisects there). */
+static int gg_ok(const model *base, double ax, double ay, int *axle, double *margin)
 {
     model md = *base;
-    if (kcs_sweep__ax_setup(&md.tx, md.v, ax, NULL) != KCS_OK) {
+    *margin = (double)NAN;
+    /* the traction margins: each axle's |Fx| over mu W (as far as the state got), its lift */
+    kcs_traction_state ts;
+    const int trc = kcs_traction_state_compute(&ts, md.v, ax, NULL);
+    double mt = -1.0;
+    for (int i = 0; i < 2 && ax != 0.0; i++) {
+        const double w0 = 2.0 * md.fz0[i];
+        mt = fmax(mt, -ts.load_n[i] / w0);
+        if (ts.friction[i] > 0.0 && ts.load_n[i] > 0.0)
+            mt = fmax(mt, fabs(ts.fx_n[i]) / (ts.friction[i] * ts.load_n[i]) - 1.0);
+    }
+    if (trc != KCS_OK || kcs_sweep__ax_setup(&md.tx, md.v, ax, NULL) != KCS_OK) {
         /* an axle cannot transmit its Fx: the driven or braked one that does */
-        kcs_traction_state ts;
-        kcs_traction_state_compute(&ts, md.v, ax, NULL);
         *axle = ax > 0.0 ? (ts.fx_n[0] != 0.0 ? 0 : 1) : 0;
+        if (trc == KCS_EINFEASIBLE && mt > 0.0)
+            *margin = mt;
         return 0;
     }
     md.t[0].g = md.tx.g[0];
@@ -41,46 +68,97 @@ static int gg_ok(const model *base, double ax, double ay, int *axle)
     md.t[0].gp = md.tx.gp[0];
     md.t[1].gp = md.tx.gp[1];
     state st;
-    if (kcs_sweep__eval(&st, &md, fabs(ay), GG_SPEED_MPS) == KCS_OK)
+    /* with the peaks (want_peak): the same outcome as kcs_sweep__eval(), and the margin */
+    const int rc = kcs_sweep__eval_near(&st, &md, fabs(ay), GG_SPEED_MPS, 1, NULL);
+    const double m = fmax(mt, fmax(gg_axle_margin(&st.ax[0], md.fz0[0]),
+                                   gg_axle_margin(&st.ax[1], md.fz0[1])));
+    if (rc == KCS_OK) {
+        *margin = m < 0.0 ? m : (double)NAN;
         return 1;
+    }
+    if (rc == KCS_EINFEASIBLE && m > 0.0)
+        *margin = m;
     *axle = st.ax[0].fail != AXLE_OK ? 0 : st.ax[1].fail != AXLE_OK ? 1 : 0;
     return 0;
 }
 
-/* Largest r at which the turn at (x0 + r c, r s) exists, to @p tol relative: bracket
- * around @p guess (> 0; else by doubling from 0.25 g), then bisect; the axle that fails
- * just beyond in *axle. NaN when the turn exists at r = GG_MAX_MPS2. */
+/* The next radius to try: lo holds (margin ml, NaN unknown), hi fails (+inf: not yet
+ * found). Unbracketed: the affine estimate r / (1 + margin), at least a factor 1 +- pad
+ * beyond the end (pad grows while the estimates fall short: a failure the margin does not
+ * see), else doubling up or 0.8 down; bracketed: regula falsi kept tol/2 inside the ends
+ * (so a step on the root closes the bracket), else bisection. */
+static double gg_next(double lo, double ml, double hi, double xh, double mh, double start,
+                      double tol, double pad, int bisect)
+{
+    if (isinf(hi)) {
+        if (lo == 0.0)
+            return start;
+        if (isfinite(ml))
+            return fmin(fmax(lo / (1.0 + ml), lo * (1.0 + pad)), fmin(4.0 * lo, GG_MAX_MPS2));
+        return fmin(2.0 * lo, GG_MAX_MPS2);
+    }
+    if (lo == 0.0 && isnan(ml))
+        return isfinite(mh) && xh == hi
+                   ? fmax(fmin(hi / (1.0 + mh), hi * (1.0 - fmin(pad, 0.5))), 0.25 * hi)
+                   : 0.8 * hi;
+    const double d = 0.4 * tol * hi;
+    if (bisect || !isfinite(ml) || !isfinite(mh))
+        return 0.5 * (lo + hi);
+    const double x = lo - ml * (xh - lo) / (mh - ml);
+    return fmin(fmax(x, lo + d), hi - d);
+}
+
+/* Largest r at which the turn at (x0 + r c, r s) exists, to @p tol relative: from @p guess
+ * (> 0: a neighbouring direction's radius; else 0.25 g) a bracket [holds, fails] is found
+ * and closed by Illinois steps on the margin, with bisection where the margin is unknown
+ * or the bracket does not shrink; the axle that fails just beyond in *axle. NaN when the
+ * turn exists at r = GG_MAX_MPS2. */
 static double gg_ray(const model *md, double x0, double c, double s, double guess, double tol,
                      int *axle)
 {
-    double lo = 0.0, hi = 0.25 * KCS_G_MPS2;
-    int a = -1, hi_fails = 0; /* a: the failing axle at hi, once hi is known to fail */
+    const double start = guess > 0.0 && guess < GG_MAX_MPS2 ? guess : 0.25 * KCS_G_MPS2;
+    double lo = 0.0, ml = (double)NAN, hi = (double)INFINITY, xh = hi, mh = (double)NAN;
+    double width = (double)INFINITY, pad = 4.0 * tol;
+    double rl = (double)NAN, rh = (double)NAN; /* the margins at lo and hi, not halved */
+    int a = -1, last = 0, slow = 0, blind = 0;
     *axle = -1;
-    if (guess > 0.0 && guess < GG_MAX_MPS2) {
-        /* a neighbouring direction's radius: a 2 % bracket about it, widened as needed */
-        hi = fmin(1.02 * guess, GG_MAX_MPS2);
-        lo = 0.98 * guess;
-        while (lo > 1e-3 && !gg_ok(md, x0 + lo * c, lo * s, &a)) {
-            hi = lo;
-            hi_fails = 1;
-            lo *= 0.8;
+    for (int k = 0; k < 200 && (isinf(hi) || hi - lo > tol * hi); k++) {
+        const double x = gg_next(lo, ml, hi, xh, mh, start, tol, pad, blind);
+        const int bracketed = isfinite(hi) && (lo > 0.0 || !isnan(ml));
+        double m;
+        int ax_ = -1;
+        if (gg_ok(md, x0 + x * c, x * s, &ax_, &m)) {
+            if (x >= GG_MAX_MPS2)
+                return (double)NAN;
+            /* a margin that falls toward the failure is not the failure's: bisection */
+            blind = blind || (isfinite(rl) && !(m > rl));
+            lo = x;
+            ml = rl = m;
+            if (last == 1 && isfinite(mh))
+                mh *= 0.5; /* Illinois: the end kept twice in a row has its margin halved */
+            last = 1;
+        } else {
+            hi = x;
+            /* A failure the margin does not describe (none, or a jump: the steer of Fx_f
+             * delta has no root): bisection from here on. */
+            if (!isfinite(m) || m > 0.5 || (isfinite(rh) && !(m < rh))) {
+                blind = blind || hi - lo > 1e-6 * hi;
+            } else {
+                xh = x;
+                mh = rh = m;
+            }
+            a = ax_;
+            if (last == -1 && isfinite(ml))
+                ml *= 0.5;
+            last = -1;
         }
-        if (!(lo > 1e-3))
-            lo = 0.0;
-    }
-    while (!hi_fails && gg_ok(md, x0 + hi * c, hi * s, &a)) {
-        if (hi >= GG_MAX_MPS2)
-            return (double)NAN;
-        lo = hi;
-        hi = fmin(2.0 * hi, GG_MAX_MPS2);
-    }
-    /* Only a failure writes a: it stays the failing axle at hi (no evaluation again). */
-    for (int k = 0; k < 200 && hi - lo > tol * hi; k++) {
-        const double mid = 0.5 * (lo + hi);
-        if (gg_ok(md, x0 + mid * c, mid * s, &a))
-            lo = mid;
-        else
-            hi = mid;
+        if (!bracketed)
+            pad *= 8.0;
+        if (isfinite(hi)) {
+            slow = hi - lo > 0.5 * width ? slow + 1 : 0;
+            blind = blind || slow >= 2; /* regula falsi that does not close the bracket */
+            width = hi - lo;
+        }
     }
     *axle = a;
     return lo;
@@ -121,6 +199,15 @@ int kcs_gg_compute(kcs_gg_point *points, size_t n, const kcs_vehicle *v, kcs_err
         p->limiting_axle = -1;
         if ((c > 0.0 && !power) || (c < 0.0 && !brakes)) {
             p->ax_mps2 = p->ay_mps2 = (double)NAN;
+            continue;
+        }
+        if (2 * k > n) {
+            /* The turn depends on |ay| only (kcs_sweep__eval() of |A|): the mirror of
+             * direction n - k, already found. */
+            const kcs_gg_point *q = &points[n - k];
+            p->ax_mps2 = q->ax_mps2;
+            p->ay_mps2 = -q->ay_mps2;
+            p->limiting_axle = q->limiting_axle;
             continue;
         }
         /* The pure-ay points to the sweep's own tolerance, the rest to a chart's. */

@@ -68,6 +68,8 @@ typedef struct axle_state {
     double steer, camber, slip, eff;
     double ct, xlt, peak;
     double peak_slip;       ///< |slip| at the axle's peak, set when it saturates
+    double grip;            ///< the tyres' peak S(alpha*) that target is held to; +inf
+                            ///< unless computed (want_peak, a saturating or linear axle)
     double target;          ///< |F A + camber thrust|: what the tyres must give
     double a_abs;           ///< |A| of this state
     int fail;               ///< AXLE_*

@@ -224,13 +224,15 @@ void kcs_sweep__axle_tyres(axle_state *s, const tyre_model *t, double lambda, in
     }
     if (want_peak) {
         double d, apeak = mf_axle_peak(w, plo, phi);
-        s->peak = mf_sum(w, apeak, &d) - s->thrust[0] - s->thrust[1];
+        s->grip = mf_sum(w, apeak, &d);
+        s->peak = s->grip - s->thrust[0] - s->thrust[1];
     }
     if (!solved) {
         double d, s_lo = mf_sum(w, plo, &d), lo = 0.0, hi = plo;
         if (target > s_lo) {
             double apeak = mf_axle_peak(w, plo, phi);
-            if (target > mf_sum(w, apeak, &d)) {
+            s->grip = mf_sum(w, apeak, &d);
+            if (target > s->grip) {
                 s->fail = AXLE_SATURATED;
                 s->peak_slip = apeak;
                 return;
