@@ -39,10 +39,10 @@ static double gg_axle_margin(const axle_state *s, double fz0)
     return fmax(lift, s->target / s->grip - 1.0);
 }
 
-/* Whether the turn at (ax, ay) exists; if not, the axle that fails in *axle. *margin is
- * the larger axle margin (< 0 when it exists, > 0 when not), NaN where it does not agree
+/* Whether the turn at (ax, ay) exists; if not, the axle that fails in *axle. With @p want
+ * (the axles' peaks: dearer) *margin is the largest margin (< 0 when it exists, > 0 when not), NaN where it does not agree
  * with the outcome (another failure: the search bisects there). */
-static int gg_ok(const model *base, double ax, double ay, int *axle, double *margin)
+static int gg_ok(const model *base, double ax, double ay, int want, int *axle, double *margin)
 {
     model md = *base;
     *margin = (double)NAN;
@@ -50,7 +50,7 @@ static int gg_ok(const model *base, double ax, double ay, int *axle, double *mar
     kcs_traction_state ts;
     const int trc = kcs_traction_state_compute(&ts, md.v, ax, NULL);
     double mt = -1.0;
-    for (int i = 0; i < 2 && ax != 0.0; i++) {
+    for (int i = 0; i < 2 && want && ax != 0.0; i++) {
         const double w0 = 2.0 * md.fz0[i];
         mt = fmax(mt, -ts.load_n[i] / w0);
         if (ts.friction[i] > 0.0 && ts.load_n[i] > 0.0)
@@ -59,7 +59,7 @@ static int gg_ok(const model *base, double ax, double ay, int *axle, double *mar
     if (trc != KCS_OK || kcs_sweep__ax_setup(&md.tx, md.v, ax, NULL) != KCS_OK) {
         /* an axle cannot transmit its Fx: the driven or braked one that does */
         *axle = ax > 0.0 ? (ts.fx_n[0] != 0.0 ? 0 : 1) : 0;
-        if (trc == KCS_EINFEASIBLE && mt > 0.0)
+        if (want && trc == KCS_EINFEASIBLE && mt > 0.0)
             *margin = mt;
         return 0;
     }
@@ -69,14 +69,14 @@ static int gg_ok(const model *base, double ax, double ay, int *axle, double *mar
     md.t[1].gp = md.tx.gp[1];
     state st;
     /* with the peaks (want_peak): the same outcome as kcs_sweep__eval(), and the margin */
-    const int rc = kcs_sweep__eval_near(&st, &md, fabs(ay), GG_SPEED_MPS, 1, NULL);
+    const int rc = kcs_sweep__eval_near(&st, &md, fabs(ay), GG_SPEED_MPS, want, NULL);
     const double m = fmax(mt, fmax(gg_axle_margin(&st.ax[0], md.fz0[0]),
                                    gg_axle_margin(&st.ax[1], md.fz0[1])));
     if (rc == KCS_OK) {
-        *margin = m < 0.0 ? m : (double)NAN;
+        *margin = want && m < 0.0 ? m : (double)NAN;
         return 1;
     }
-    if (rc == KCS_EINFEASIBLE && m > 0.0)
+    if (want && rc == KCS_EINFEASIBLE && m > 0.0)
         *margin = m;
     *axle = st.ax[0].fail != AXLE_OK ? 0 : st.ax[1].fail != AXLE_OK ? 1 : 0;
     return 0;
@@ -127,7 +127,7 @@ static double gg_ray(const model *md, double x0, double c, double s, double gues
         const int bracketed = isfinite(hi) && (lo > 0.0 || !isnan(ml));
         double m;
         int ax_ = -1;
-        if (gg_ok(md, x0 + x * c, x * s, &ax_, &m)) {
+        if (gg_ok(md, x0 + x * c, x * s, !blind, &ax_, &m)) {
             if (x >= GG_MAX_MPS2)
                 return (double)NAN;
             /* a margin that falls toward the failure is not the failure's: bisection */
