@@ -115,6 +115,8 @@ cli_tap_tests = [
   # sweep --ax and steering --ax: closed forms by hand, ax = 0 unchanged, the signs.
   # The g-g envelope is the sweep's: pure-ay points = the sweep's limit on every bundled design.
   ['gg-sweep', 'gg_sweep_test.py', 'cli', 300, []],
+  # The fast g-g search against the constant-speed sweep at each direction's ax (dense reference).
+  ['gg-envelope', 'gg_envelope_test.py', 'cli', 300, []],
   ['traction-sweep', 'traction_sweep_test.py', 'cli', 600, []],
   # Steering-feel synthesis (issue 17): a one-knot valve curve whose optimum and write-back are
   # derived by hand, the sedan-nonlinear valve family tuned and written back, trade-off fronts.
