@@ -12,9 +12,10 @@
 # (saturating tyres, FWD under power, front-biased braking), coupe-rwd. The sweep applies
 # where the envelope is a function ay(ax): not on or next to the vertical edge where the
 # driven axle's traction is the limit (the point's ax within 0.001 g of the pure-ax
-# point's: there the set of steady turns at one ax need not be an interval), and only where the sweep
-# ends at a grip limit (its stop is not the steer or the model's domain); at least eight
-# directions must apply.
+# point's: there the set of steady turns at one ax need not be an interval), and only
+# where the sweep ends at a grip limit (its stop is not the steer or the model's domain);
+# at least 30 directions must apply (38 do). The bisection before this search failed it
+# at 100 deg on sedan-nonlinear (0.9449 g, front, against the sweep's 0.9511 g, rear).
 # usage: gg_envelope_test.py KCSTEER SOURCE_ROOT       (TAP output)
 import json
 import os
@@ -26,7 +27,7 @@ from tap import check
 KCS, ROOT = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 REL = 1e-8
 N = 72
-STEP = 3  # every 15 degrees: 0 < direction < 180, ay > 0, plus the mirrors
+STEP = 1  # every direction with ay > 0 (0 < direction < 180), and the mirrors
 
 
 def run(*args):
@@ -68,7 +69,7 @@ def design(name):
 
 def main():
     applied = sum(design(name) or 0 for name in ("sedan", "sedan-nonlinear", "coupe-rwd"))
-    check("the sweep applies to at least eight directions (%d)" % applied, applied >= 8)
+    check("the sweep applies to at least 30 directions (%d)" % applied, applied >= 30)
     tap.emit(max_lines=1000)
     return 0
 
