@@ -204,6 +204,8 @@ int cli_optimise_front(const kcs_spec *spec, const char *front, double points, d
 typedef void (*out_writer)(FILE *f, const void *ctx);
 /** out_open(), @p w, out_close(): returns the exit status (EXIT_IO when not written). */
 int out_write(const char *path, out_writer w, const void *ctx);
+/** The writer of @p format: @p as_json, @p as_csv, or @p as_text for any other. */
+out_writer out_writer_for(out_format format, out_writer as_json, out_writer as_csv, out_writer as_text);
 
 /* JSON through the library's one writer (kcsteer/json.h), under the names the commands
  * use: pretty-printed, numbers to 12 significant digits. */

@@ -39,6 +39,13 @@ static const char help[] =
  * small, KCS_RECONCILE_TRACTION_RADIUS_M (docs/traction.md). */
 #define RECONCILE_RADIUS_M 100.0
 
+/* What the output shows. */
+typedef struct budget_out {
+    const kcs_design *d;
+    const kcs_budget *b;
+    const kcs_reconcile *rc;
+} budget_out;
+
 /* The steady torque-steer pull at ay = 0 (docs/traction.md "Torque steer"). */
 static void write_pull_text(FILE *f, const kcs_budget *b)
 {
@@ -52,8 +59,12 @@ static void write_pull_text(FILE *f, const kcs_budget *b)
         fputs("; holding torque not known (needs steering.ratio and a trail)\n", f);
 }
 
-static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const kcs_reconcile *rc)
+static void write_text(FILE *f, const void *ctx)
 {
+    const budget_out *x = ctx;
+    const kcs_design *d = x->d;
+    const kcs_budget *b = x->b;
+    const kcs_reconcile *rc = x->rc;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     fprintf(f, "Understeer budget: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
     fprintf(f, "Reference lateral acceleration: %.3f g (tangent gradients)%s\n",
@@ -109,8 +120,12 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     cli_kc_sources_text(f, d);
 }
 
-static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const kcs_reconcile *rc)
+static void write_json(FILE *f, const void *ctx)
 {
+    const budget_out *x = ctx;
+    const kcs_design *d = x->d;
+    const kcs_budget *b = x->b;
+    const kcs_reconcile *rc = x->rc;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     json j;
     json_begin_design(&j, f, d);
@@ -172,8 +187,12 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_budget *b, const 
     json_close(&j, "}");
 }
 
-static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_budget *b, const kcs_reconcile *rc)
+static void write_csv(FILE *f, const void *ctx)
 {
+    const budget_out *x = ctx;
+    const kcs_vehicle *v = kcs_design_vehicle(x->d);
+    const kcs_budget *b = x->b;
+    const kcs_reconcile *rc = x->rc;
     fputs("quantity,front,rear,unit\n", f);
     for (int r = 0; r < KCS_ROW_COUNT; r++) {
         fprintf(f, "%s,", kcs_budget_row_name((kcs_budget_row)r));
@@ -218,25 +237,6 @@ static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_budget *b, const 
     fputs(",N/rad\n", f);
 }
 
-/* What the output shows, in the format asked for. */
-typedef struct budget_out {
-    out_format format;
-    const kcs_design *d;
-    const kcs_budget *b;
-    const kcs_reconcile *rc;
-} budget_out;
-
-static void write_out(FILE *f, const void *ctx)
-{
-    const budget_out *x = ctx;
-    if (x->format == FMT_JSON)
-        write_json(f, x->d, x->b, x->rc);
-    else if (x->format == FMT_CSV)
-        write_csv(f, kcs_design_vehicle(x->d), x->b, x->rc);
-    else
-        write_text(f, x->d, x->b, x->rc);
-}
-
 int cmd_budget(int argc, char **argv)
 {
     common_opts c = {FMT_TEXT, NULL, NULL};
@@ -261,8 +261,9 @@ int cmd_budget(int argc, char **argv)
     if (status == KCS_OK)
         status = kcs_reconcile_budget(
             &rc, v, &b, ax != 0.0 ? KCS_RECONCILE_TRACTION_RADIUS_M : RECONCILE_RADIUS_M, &e);
-    const budget_out x = {c.format, d, &b, &rc};
-    status = status != KCS_OK ? cli_analysis_failed(d, &e) : out_write(c.output, write_out, &x);
+    const budget_out x = {d, &b, &rc};
+    status = status != KCS_OK ? cli_analysis_failed(d, &e)
+                              : out_write(c.output, out_writer_for(c.format, write_json, write_csv, write_text), &x);
     kcs_design_free(d);
     return status;
 }

@@ -66,9 +66,21 @@ typedef struct gg_limit {
     int axle;
 } gg_limit;
 
-static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n,
-                       const gg_limit *lim)
+/* What the output shows. */
+typedef struct gg_out {
+    const kcs_design *d;
+    const kcs_gg_point *p;
+    size_t n;
+    const gg_limit *lim;
+} gg_out;
+
+static void write_text(FILE *f, const void *ctx)
 {
+    const gg_out *x = ctx;
+    const kcs_design *d = x->d;
+    const kcs_gg_point *p = x->p;
+    const size_t n = x->n;
+    const gg_limit *lim = x->lim;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     fprintf(f, "g-g diagram: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
     fprintf(f, "Drive %s; brakes %s; %zu directions from +ax (power) counter-clockwise.\n\n",
@@ -96,9 +108,13 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
                 lim->axle ? "spin, limit oversteer" : "plough, limit understeer");
 }
 
-static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size_t n,
-                       const gg_limit *lim)
+static void write_json(FILE *f, const void *ctx)
 {
+    const gg_out *x = ctx;
+    const kcs_design *d = x->d;
+    const kcs_gg_point *p = x->p;
+    const size_t n = x->n;
+    const gg_limit *lim = x->lim;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     json j;
     json_begin_design(&j, f, d);
@@ -126,8 +142,11 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_gg_point *p, size
     json_close(&j, "}");
 }
 
-static void write_csv(FILE *f, const kcs_gg_point *p, size_t n)
+static void write_csv(FILE *f, const void *ctx)
 {
+    const gg_out *x = ctx;
+    const kcs_gg_point *p = x->p;
+    const size_t n = x->n;
     fputs("direction_deg,ax_g,ay_g,limiting_axle\n", f);
     for (size_t k = 0; k < n; k++) {
         csv_num(f, p[k].direction_rad * RAD2DEG);
@@ -137,26 +156,6 @@ static void write_csv(FILE *f, const kcs_gg_point *p, size_t n)
         csv_num(f, p[k].ay_mps2 / MPS2_PER_G);
         fprintf(f, ",%s\n", p[k].limiting_axle == 0 ? "front" : p[k].limiting_axle == 1 ? "rear" : "");
     }
-}
-
-/* What the output shows, in the format asked for. */
-typedef struct gg_out {
-    out_format format;
-    const kcs_design *d;
-    const kcs_gg_point *p;
-    size_t n;
-    const gg_limit *lim;
-} gg_out;
-
-static void write_out(FILE *f, const void *ctx)
-{
-    const gg_out *x = ctx;
-    if (x->format == FMT_JSON)
-        write_json(f, x->d, x->p, x->n, x->lim);
-    else if (x->format == FMT_CSV)
-        write_csv(f, x->p, x->n);
-    else
-        write_text(f, x->d, x->p, x->n, x->lim);
 }
 
 static int read_directions(const char *cmd, const cli_opt *o, const char *val)
@@ -195,8 +194,9 @@ int cmd_gg(int argc, char **argv)
     status = kcs_gg_compute(p, n, v, &e);
     if (status == KCS_OK && lim.asked)
         status = kcs_gg_limit_ay(&lim.ay, &lim.axle, v, lim.ax, &e);
-    const gg_out x = {c.format, d, p, n, &lim};
-    status = status != KCS_OK ? cli_analysis_failed(d, &e) : out_write(c.output, write_out, &x);
+    const gg_out x = {d, p, n, &lim};
+    status = status != KCS_OK ? cli_analysis_failed(d, &e)
+                              : out_write(c.output, out_writer_for(c.format, write_json, write_csv, write_text), &x);
     free(p);
     kcs_design_free(d);
     return status;

@@ -295,8 +295,7 @@ int cmd_identify(int argc, char **argv)
         }
         ctx.corr = &corr;
     }
-    out_writer w = c.format == FMT_JSON ? write_json : c.format == FMT_CSV ? write_csv : write_text;
-    status = out_write(c.output, w, &ctx);
+    status = out_write(c.output, out_writer_for(c.format, write_json, write_csv, write_text), &ctx);
     kcs_design_free(d);
     return status;
 }

@@ -188,8 +188,7 @@ int cli_optimise_front(const kcs_spec *spec, const char *front, double points, d
         return cli_stop_requested ? EXIT_INTERRUPTED : EXIT_COMPUTE;
     }
     front_out fo = {spec, &r};
-    int status = out_write(output, format == FMT_JSON ? write_json : format == FMT_CSV ? write_csv : write_text,
-                           &fo);
+    int status = out_write(output, out_writer_for((out_format)format, write_json, write_csv, write_text), &fo);
     size_t bad = 0;
     for (size_t k = 0; k < r.n; k++)
         bad += r.point[k].status != KCS_OK;

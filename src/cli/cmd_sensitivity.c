@@ -387,11 +387,7 @@ int cmd_sensitivity(int argc, char **argv)
     if (!x.order)
         status = EXIT_INTERNAL;
     else
-        status = out_write(c.output,
-                           c.format == FMT_JSON ? write_json
-                           : c.format == FMT_CSV ? write_csv
-                                                 : write_text,
-                           &x);
+        status = out_write(c.output, out_writer_for(c.format, write_json, write_csv, write_text), &x);
     free(x.order);
     kcs_sensitivity_result_dispose(&r);
 out:

@@ -158,6 +158,13 @@ static void num(FILE *f, int width, int prec, double x)
         fprintf(f, " %*s", width, "-");
 }
 
+/* What the output shows. */
+typedef struct sweep_out {
+    const kcs_design *d;
+    const kcs_sweep_point *pts;
+    const kcs_sweep_summary *s;
+} sweep_out;
+
 /* The traction rows per point (a sweep at ax != 0). */
 static void write_traction_text(FILE *f, const kcs_vehicle *v, const kcs_sweep_point *pts,
                                 const kcs_sweep_summary *s)
@@ -184,9 +191,12 @@ static void write_traction_text(FILE *f, const kcs_vehicle *v, const kcs_sweep_p
     }
 }
 
-static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
-                       const kcs_sweep_summary *s)
+static void write_text(FILE *f, const void *ctx)
 {
+    const sweep_out *x = ctx;
+    const kcs_design *d = x->d;
+    const kcs_sweep_point *pts = x->pts;
+    const kcs_sweep_summary *s = x->s;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     fprintf(f, "Steady-state sweep: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
     fprintf(f, "Test: %s", kcs_sweep_test_name(s->test));
@@ -307,9 +317,12 @@ static void write_text(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
     fprintf(f, "largest reconciliation residual %.2e (relative to max(Df, Dr))\n", s->max_residual);
 }
 
-static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
-                       const kcs_sweep_summary *s)
+static void write_json(FILE *f, const void *ctx)
 {
+    const sweep_out *x = ctx;
+    const kcs_design *d = x->d;
+    const kcs_sweep_point *pts = x->pts;
+    const kcs_sweep_summary *s = x->s;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     json j;
     json_begin_design(&j, f, d);
@@ -379,9 +392,12 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_sweep_point *pts,
     json_close(&j, "]}");
 }
 
-static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_sweep_point *pts,
-                      const kcs_sweep_summary *s)
+static void write_csv(FILE *f, const void *ctx)
 {
+    const sweep_out *x = ctx;
+    const kcs_vehicle *v = kcs_design_vehicle(x->d);
+    const kcs_sweep_point *pts = x->pts;
+    const kcs_sweep_summary *s = x->s;
     for (size_t c = 0; c < NCOLS; c++)
         fprintf(f, "%s%s", c ? "," : "", columns[c].name);
     for (int a = 0; a < 2; a++)
@@ -413,28 +429,8 @@ static void write_csv(FILE *f, const kcs_vehicle *v, const kcs_sweep_point *pts,
             }
         fputc('\n', f);
     }
-}
-
-/* What the output shows, in the format asked for. */
-typedef struct sweep_out {
-    out_format format;
-    const kcs_design *d;
-    const kcs_sweep_point *pts;
-    const kcs_sweep_summary *s;
-} sweep_out;
-
-static void write_out(FILE *f, const void *ctx)
-{
-    const sweep_out *x = ctx;
-    if (x->format == FMT_JSON) {
-        write_json(f, x->d, x->pts, x->s);
-    } else if (x->format == FMT_CSV) {
-        /* why it stopped has no column: stderr */
-        write_csv(f, kcs_design_vehicle(x->d), x->pts, x->s);
-        fprintf(stderr, "kcsteer sweep: %s: %s\n", kcs_sweep_stop_name(x->s->stop), x->s->message);
-    } else {
-        write_text(f, x->d, x->pts, x->s);
-    }
+    /* why it stopped has no column: stderr */
+    fprintf(stderr, "kcsteer sweep: %s: %s\n", kcs_sweep_stop_name(s->stop), s->message);
 }
 
 int cmd_sweep(int argc, char **argv)
@@ -509,8 +505,8 @@ int cmd_sweep(int argc, char **argv)
     } else if (status != KCS_OK) {
         status = status == KCS_EINTR ? cli_interrupted() : cli_analysis_failed(d, &e);
     } else {
-        const sweep_out x = {c.format, d, pts, &s};
-        status = out_write(c.output, write_out, &x);
+        const sweep_out x = {d, pts, &s};
+        status = out_write(c.output, out_writer_for(c.format, write_json, write_csv, write_text), &x);
     }
     free(pts);
     kcs_design_free(d);

@@ -228,6 +228,11 @@ void json_begin_design(json *j, FILE *f, const kcs_design *d)
     json_kv_str(j, "file", kcs_design_path(d));
 }
 
+out_writer out_writer_for(out_format format, out_writer as_json, out_writer as_csv, out_writer as_text)
+{
+    return format == FMT_JSON ? as_json : format == FMT_CSV ? as_csv : as_text;
+}
+
 int out_write(const char *path, out_writer w, const void *ctx)
 {
     out_stream o;
