@@ -79,16 +79,14 @@ static void write_text(FILE *f, const void *ctx)
     const gg_out *x = ctx;
     const kcs_design *d = x->d;
     const kcs_gg_point *p = x->p;
-    const size_t n = x->n;
-    const gg_limit *lim = x->lim;
     const kcs_vehicle *v = kcs_design_vehicle(d);
     fprintf(f, "g-g diagram: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
     fprintf(f, "Drive %s; brakes %s; %zu directions from +ax (power) counter-clockwise.\n\n",
             kcs_drive_layout_name(v->drive.layout),
-            v->drive.brake_front_share > 0.0 ? "given" : "not given", n);
+            v->drive.brake_front_share > 0.0 ? "given" : "not given", x->n);
     fprintf(f, "%12s %10s %10s %12s  %s\n", "direction deg", "ax g", "ay g", "combined g",
             "limiting axle");
-    for (size_t k = 0; k < n; k++) {
+    for (size_t k = 0; k < x->n; k++) {
         if (!isfinite(p[k].ax_mps2)) {
             const double c = cos(p[k].direction_rad);
             fprintf(f, "%12.1f %10s %10s %12s  not computed (%s)\n", p[k].direction_rad * RAD2DEG,
@@ -102,25 +100,23 @@ static void write_text(FILE *f, const void *ctx)
                 p[k].ax_mps2 / MPS2_PER_G, p[k].ay_mps2 / MPS2_PER_G,
                 hypot(p[k].ax_mps2, p[k].ay_mps2) / MPS2_PER_G, axle_word(p[k].limiting_axle));
     }
-    if (lim->asked)
+    if (x->lim->asked)
         fprintf(f, "\nlimit ay at ax = %.4f g: %.4f g; the %s axle saturates first (%s)\n",
-                lim->ax / MPS2_PER_G, lim->ay / MPS2_PER_G, lim->axle ? "rear" : "front",
-                lim->axle ? "spin, limit oversteer" : "plough, limit understeer");
+                x->lim->ax / MPS2_PER_G, x->lim->ay / MPS2_PER_G, x->lim->axle ? "rear" : "front",
+                x->lim->axle ? "spin, limit oversteer" : "plough, limit understeer");
 }
 
 static void write_json(FILE *f, const void *ctx)
 {
     const gg_out *x = ctx;
+    json j;
     const kcs_design *d = x->d;
     const kcs_gg_point *p = x->p;
-    const size_t n = x->n;
-    const gg_limit *lim = x->lim;
     const kcs_vehicle *v = kcs_design_vehicle(d);
-    json j;
     json_begin_design(&j, f, d);
     json_kv_str(&j, "drive_layout", kcs_drive_layout_name(v->drive.layout));
     json_kv_begin_array(&j, "points");
-    for (size_t k = 0; k < n; k++) {
+    for (size_t k = 0; k < x->n; k++) {
         json_begin_object(&j);
         json_kv_num(&j, "direction_deg", p[k].direction_rad * RAD2DEG);
         json_kv_num(&j, "ax_g", p[k].ax_mps2 / MPS2_PER_G);
@@ -131,12 +127,12 @@ static void write_json(FILE *f, const void *ctx)
         json_end_object(&j);
     }
     json_end_array(&j);
-    if (lim->asked) {
+    if (x->lim->asked) {
         json_kv_begin_object(&j, "limit");
-        json_kv_num(&j, "ax_g", lim->ax / MPS2_PER_G);
-        json_kv_num(&j, "ay_g", lim->ay / MPS2_PER_G);
-        json_kv_str(&j, "limiting_axle", lim->axle ? "rear" : "front");
-        json_kv_str(&j, "limit_behaviour", lim->axle ? "spin" : "plough");
+        json_kv_num(&j, "ax_g", x->lim->ax / MPS2_PER_G);
+        json_kv_num(&j, "ay_g", x->lim->ay / MPS2_PER_G);
+        json_kv_str(&j, "limiting_axle", x->lim->axle ? "rear" : "front");
+        json_kv_str(&j, "limit_behaviour", x->lim->axle ? "spin" : "plough");
         json_end_object(&j);
     }
     json_close(&j, "}");
