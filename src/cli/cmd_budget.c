@@ -62,14 +62,12 @@ static void write_pull_text(FILE *f, const kcs_budget *b)
 static void write_text(FILE *f, const void *ctx)
 {
     const budget_out *x = ctx;
-    const kcs_design *d = x->d;
     const kcs_budget *b = x->b;
-    const kcs_reconcile *rc = x->rc;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
-    fprintf(f, "Understeer budget: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
+    const kcs_vehicle *v = kcs_design_vehicle(x->d);
+    fprintf(f, "Understeer budget: %s (%s)\n", kcs_design_name(x->d), kcs_design_path(x->d));
     fprintf(f, "Reference lateral acceleration: %.3f g (tangent gradients)%s\n",
             b->reference_ay_mps2 / MPS2_PER_G,
-            kcs_design_vehicle(d)->steering.valve_family_n ? "; speed-sensitive assist at the --speed given" : "");
+            v->steering.valve_family_n ? "; speed-sensitive assist at the --speed given" : "");
     if (b->longitudinal_accel_mps2 != 0.0)
         fprintf(f, "Longitudinal acceleration: %.3f g (%s; traction rows at the end)\n",
                 b->longitudinal_accel_mps2 / MPS2_PER_G,
@@ -116,19 +114,17 @@ static void write_text(FILE *f, const void *ctx)
     fprintf(f, "reconciliation               K = %.6f deg/g from a numerical steady-state solve\n"
                "                             (constant radius %.0f m); residual %.2e relative to "
                "max(Df, Dr)\n",
-            DEG_PER_G(rc->k_numeric_rad_per_mps2), rc->radius_m, rc->residual);
-    cli_kc_sources_text(f, d);
+            DEG_PER_G(x->rc->k_numeric_rad_per_mps2), x->rc->radius_m, x->rc->residual);
+    cli_kc_sources_text(f, x->d);
 }
 
 static void write_json(FILE *f, const void *ctx)
 {
     const budget_out *x = ctx;
-    const kcs_design *d = x->d;
     const kcs_budget *b = x->b;
-    const kcs_reconcile *rc = x->rc;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
+    const kcs_vehicle *v = kcs_design_vehicle(x->d);
     json j;
-    json_begin_design(&j, f, d);
+    json_begin_design(&j, f, x->d);
     json_kv_num(&j, "reference_ay_g", b->reference_ay_mps2 / MPS2_PER_G);
     json_kv_num(&j, "K_deg_per_g", DEG_PER_G(b->k_rad_per_mps2));
     json_kv_num(&j, "K_rad_per_mps2", b->k_rad_per_mps2);
@@ -165,7 +161,7 @@ static void write_json(FILE *f, const void *ctx)
     }
     json_end_array(&j);
     if (b->longitudinal_accel_mps2 != 0.0)
-        cli_traction_rows_json(&j, kcs_design_vehicle(d), b);
+        cli_traction_rows_json(&j, kcs_design_vehicle(x->d), b);
     if (b->torque_steer_given) {
         json_kv_begin_object(&j, "torque_steer");
         json_kv_num(&j, "front_deg_per_g", DEG_PER_G(b->traction_front[KCS_TROW_TORQUE_STEER]));
@@ -177,13 +173,13 @@ static void write_json(FILE *f, const void *ctx)
         json_end_object(&j);
     }
     json_kv_begin_object(&j, "reconciliation");
-    json_kv_num(&j, "radius_m", rc->radius_m);
-    json_kv_num(&j, "K_numeric_deg_per_g", DEG_PER_G(rc->k_numeric_rad_per_mps2));
-    json_kv_num(&j, "Df_numeric_deg_per_g", DEG_PER_G(rc->df_numeric_rad_per_mps2));
-    json_kv_num(&j, "Dr_numeric_deg_per_g", DEG_PER_G(rc->dr_numeric_rad_per_mps2));
-    json_kv_num(&j, "residual", rc->residual);
+    json_kv_num(&j, "radius_m", x->rc->radius_m);
+    json_kv_num(&j, "K_numeric_deg_per_g", DEG_PER_G(x->rc->k_numeric_rad_per_mps2));
+    json_kv_num(&j, "Df_numeric_deg_per_g", DEG_PER_G(x->rc->df_numeric_rad_per_mps2));
+    json_kv_num(&j, "Dr_numeric_deg_per_g", DEG_PER_G(x->rc->dr_numeric_rad_per_mps2));
+    json_kv_num(&j, "residual", x->rc->residual);
     json_end_object(&j);
-    cli_kc_sources_json(&j, d);
+    cli_kc_sources_json(&j, x->d);
     json_close(&j, "}");
 }
 
@@ -192,7 +188,6 @@ static void write_csv(FILE *f, const void *ctx)
     const budget_out *x = ctx;
     const kcs_vehicle *v = kcs_design_vehicle(x->d);
     const kcs_budget *b = x->b;
-    const kcs_reconcile *rc = x->rc;
     fputs("quantity,front,rear,unit\n", f);
     for (int r = 0; r < KCS_ROW_COUNT; r++) {
         fprintf(f, "%s,", kcs_budget_row_name((kcs_budget_row)r));
@@ -222,8 +217,8 @@ static void write_csv(FILE *f, const void *ctx)
         {"characteristic_speed", b->characteristic_speed_mps, "m/s"},
         {"critical_speed", b->critical_speed_mps, "m/s"},
         {"roll_gradient", DEG_PER_G(b->roll_gradient_rad_per_mps2), "deg/g"},
-        {"K_numeric", DEG_PER_G(rc->k_numeric_rad_per_mps2), "deg/g"},
-        {"reconciliation_residual", rc->residual, "1"},
+        {"K_numeric", DEG_PER_G(x->rc->k_numeric_rad_per_mps2), "deg/g"},
+        {"reconciliation_residual", x->rc->residual, "1"},
     };
     for (size_t i = 0; i < sizeof s / sizeof s[0]; i++) {
         fprintf(f, "%s,", s[i].name);

@@ -194,11 +194,9 @@ static void write_traction_text(FILE *f, const kcs_vehicle *v, const kcs_sweep_p
 static void write_text(FILE *f, const void *ctx)
 {
     const sweep_out *x = ctx;
-    const kcs_design *d = x->d;
-    const kcs_sweep_point *pts = x->pts;
     const kcs_sweep_summary *s = x->s;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
-    fprintf(f, "Steady-state sweep: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
+    const kcs_vehicle *v = kcs_design_vehicle(x->d);
+    fprintf(f, "Steady-state sweep: %s (%s)\n", kcs_design_name(x->d), kcs_design_path(x->d));
     fprintf(f, "Test: %s", kcs_sweep_test_name(s->test));
     if (s->test == KCS_TEST_CONSTANT_RADIUS)
         fprintf(f, ", radius %.1f m", s->radius_m);
@@ -208,7 +206,7 @@ static void write_text(FILE *f, const void *ctx)
         fprintf(f, ", steering-wheel angle %.2f deg", DEG(s->steering_wheel_angle_rad));
     fprintf(f, "; ay 0 to %.3f g in %.4f g steps; tyres: %s\n", s->ay_max_mps2 / MPS2_PER_G,
             s->ay_step_mps2 / MPS2_PER_G, tyre_model(v));
-    const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
+    const double ax = s->n_points ? x->pts[0].ax_mps2 : 0.0;
     if (ax != 0.0)
         fprintf(f, "Longitudinal acceleration %+.3f g (%s), drive %s; Df and Dr include the\n"
                    "traction rows (docs/traction.md), K and the residual at constant radius.\n",
@@ -223,7 +221,7 @@ static void write_text(FILE *f, const void *ctx)
             "deg", "deg", "deg", "deg", "deg", "deg", "deg/g", "deg/g", "N*m");
     int unstable = 0, no_secant = 0;
     for (size_t i = 0; i < s->n_points; i++) {
-        const kcs_sweep_point *p = &pts[i];
+        const kcs_sweep_point *p = &x->pts[i];
         fprintf(f, "%6.3f", p->ay_mps2 / MPS2_PER_G);
         num(f, 7, 2, p->speed_mps * 3.6);
         num(f, 8, 1, p->radius_m);
@@ -257,7 +255,7 @@ static void write_text(FILE *f, const void *ctx)
     fprintf(f, "%6s %7s %7s %7s %7s %7s %7s %7s %7s %6s %6s\n", "ay g", "Fz FO", "Fz FI", "Fz RO",
             "Fz RI", "Fy FO", "Fy FI", "Fy RO", "Fy RI", "use f", "use r");
     for (size_t i = 0; i < s->n_points; i++) {
-        const kcs_sweep_point *p = &pts[i];
+        const kcs_sweep_point *p = &x->pts[i];
         fprintf(f, "%6.3f", p->ay_mps2 / MPS2_PER_G);
         for (int w = 0; w < 4; w++)
             fprintf(f, " %7.0f", p->wheel_load_n[w]);
@@ -275,7 +273,7 @@ static void write_text(FILE *f, const void *ctx)
     fprintf(f, "%6s %8s %8s %8s %8s %8s %8s %9s\n", "ay g", "Df", "Dr", "K", "Df num", "Dr num",
             "K num", "residual");
     for (size_t i = 0; i < s->n_points; i++) {
-        const kcs_sweep_point *p = &pts[i];
+        const kcs_sweep_point *p = &x->pts[i];
         fprintf(f, "%6.3f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %9.2e\n", p->ay_mps2 / MPS2_PER_G,
                 DEG_PER_G(p->df_rad_per_mps2), DEG_PER_G(p->dr_rad_per_mps2),
                 DEG_PER_G(p->k_rad_per_mps2), DEG_PER_G(p->df_numeric_rad_per_mps2),
@@ -295,7 +293,7 @@ static void write_text(FILE *f, const void *ctx)
             fprintf(f, " %7s", abbrev[r]);
         fputc('\n', f);
         for (size_t i = 0; i < s->n_points; i++) {
-            const kcs_sweep_point *p = &pts[i];
+            const kcs_sweep_point *p = &x->pts[i];
             const double *row = a ? p->rear : p->front;
             fprintf(f, "%6.3f", p->ay_mps2 / MPS2_PER_G);
             for (int r = 0; r < KCS_ROW_COUNT; r++)
@@ -304,7 +302,7 @@ static void write_text(FILE *f, const void *ctx)
         }
     }
     if (ax != 0.0)
-        write_traction_text(f, v, pts, s);
+        write_traction_text(f, v, x->pts, s);
     fprintf(f, "\nStopped (%s): %s\n", kcs_sweep_stop_name(s->stop), s->message);
     if (isfinite(s->limit_ay_mps2))
         fprintf(f, "limit lateral acceleration   %.4f g%s%s%s\n", s->limit_ay_mps2 / MPS2_PER_G,
@@ -320,12 +318,10 @@ static void write_text(FILE *f, const void *ctx)
 static void write_json(FILE *f, const void *ctx)
 {
     const sweep_out *x = ctx;
-    const kcs_design *d = x->d;
-    const kcs_sweep_point *pts = x->pts;
     const kcs_sweep_summary *s = x->s;
-    const kcs_vehicle *v = kcs_design_vehicle(d);
+    const kcs_vehicle *v = kcs_design_vehicle(x->d);
     json j;
-    json_begin_design(&j, f, d);
+    json_begin_design(&j, f, x->d);
     json_kv_str(&j, "test", kcs_sweep_test_name(s->test));
     json_kv_str(&j, "tyre_model", tyre_model(v));
     json_kv_str(&j, "convention",
@@ -336,11 +332,11 @@ static void write_json(FILE *f, const void *ctx)
     json_kv_num(&j, "steering_wheel_angle_deg", DEG(s->steering_wheel_angle_rad));
     json_kv_num(&j, "ay_max_g", s->ay_max_mps2 / MPS2_PER_G);
     json_kv_num(&j, "ay_step_g", s->ay_step_mps2 / MPS2_PER_G);
-    const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
-    const int nt = kcs_traction_row_count(kcs_design_vehicle(d), ax); /* torque_steer: front */
+    const double ax = s->n_points ? x->pts[0].ax_mps2 : 0.0;
+    const int nt = kcs_traction_row_count(kcs_design_vehicle(x->d), ax); /* torque_steer: front */
     if (ax != 0.0) {
         json_kv_num(&j, "ax_g", ax / MPS2_PER_G);
-        json_kv_str(&j, "drive", kcs_drive_layout_name(kcs_design_vehicle(d)->drive.layout));
+        json_kv_str(&j, "drive", kcs_drive_layout_name(kcs_design_vehicle(x->d)->drive.layout));
     }
     json_kv_begin_object(&j, "summary");
     json_kv_str(&j, "stop", kcs_sweep_stop_name(s->stop));
@@ -363,7 +359,7 @@ static void write_json(FILE *f, const void *ctx)
     json_end_object(&j);
     json_kv_begin_array(&j, "points");
     for (size_t i = 0; i < s->n_points; i++) {
-        const kcs_sweep_point *p = &pts[i];
+        const kcs_sweep_point *p = &x->pts[i];
         json_begin_object(&j);
         for (size_t c = 0; c < NCOLS; c++)
             json_kv_num(&j, columns[c].name, col_value(p, &columns[c]));
@@ -396,14 +392,13 @@ static void write_csv(FILE *f, const void *ctx)
 {
     const sweep_out *x = ctx;
     const kcs_vehicle *v = kcs_design_vehicle(x->d);
-    const kcs_sweep_point *pts = x->pts;
     const kcs_sweep_summary *s = x->s;
     for (size_t c = 0; c < NCOLS; c++)
         fprintf(f, "%s%s", c ? "," : "", columns[c].name);
     for (int a = 0; a < 2; a++)
         for (int r = 0; r < KCS_ROW_COUNT; r++)
             fprintf(f, ",%s_%s_deg_per_g", a ? "rear" : "front", kcs_budget_row_name((kcs_budget_row)r));
-    const double ax = s->n_points ? pts[0].ax_mps2 : 0.0;
+    const double ax = s->n_points ? x->pts[0].ax_mps2 : 0.0;
     const int nt = kcs_traction_row_count(v, ax); /* torque_steer: a front column */
     for (int a = 0; ax != 0.0 && a < 2; a++)
         for (int r = 0; r < (a ? KCS_TROW_TORQUE_STEER : nt); r++)
@@ -411,7 +406,7 @@ static void write_csv(FILE *f, const void *ctx)
                     kcs_traction_row_name((kcs_traction_row)r));
     fputc('\n', f);
     for (size_t i = 0; i < s->n_points; i++) {
-        const kcs_sweep_point *p = &pts[i];
+        const kcs_sweep_point *p = &x->pts[i];
         for (size_t c = 0; c < NCOLS; c++) {
             if (c)
                 fputc(',', f);
