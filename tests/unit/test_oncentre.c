@@ -401,35 +401,34 @@ static void test_loop_cross(void)
     CHECK_ABS(c[1], 8.0, 1e-15);
 }
 
-/* @p body on a fresh result object and the vehicle @p v (its copy), the object freed after;
- * nothing when the object cannot be allocated. */
-static void with_result(kcs_vehicle v, void (*body)(kcs_oncentre_result *r, kcs_vehicle *vp))
+/* @p body on a fresh result object, the vehicle @p v (its copy, the body's to change) and an
+ * error record, the object freed after; nothing when the object cannot be allocated. */
+static void with_result(kcs_vehicle v, void (*body)(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e))
 {
     kcs_oncentre_result *r = kcs_oncentre_result_new();
     if (!r)
         return;
-    body(r, &v);
+    kcs_error e;
+    body(r, &v, &e);
     kcs_oncentre_result_free(r);
 }
 
-static void errors(kcs_oncentre_result *r, kcs_vehicle *vp)
+static void errors(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e)
 {
-    kcs_vehicle v = *vp;
-    kcs_error e;
     kcs_oncentre_opts o = {.cycles = 1};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_EINVAL, e);
     o = (kcs_oncentre_opts){.samples_per_cycle = 10};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_EINVAL, e);
     o = (kcs_oncentre_opts){.speed_mps = -3.0};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
-    v.steering.ratio = 0.0;
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_EINVAL, e);
+    v->steering.ratio = 0.0;
+    CHECK_STATUS(kcs_oncentre_compute(r, v, NULL, e), KCS_EINVAL, e);
     /* Oversteer beyond the critical speed: no periodic weave. */
-    v = linear_vehicle();
-    v.front.axle_cornering_stiffness_n_per_rad = 2113.7 / DEG;
-    v.rear.axle_cornering_stiffness_n_per_rad = 1100.0 / DEG;
+    *v = linear_vehicle();
+    v->front.axle_cornering_stiffness_n_per_rad = 2113.7 / DEG;
+    v->rear.axle_cornering_stiffness_n_per_rad = 1100.0 / DEG;
     o = (kcs_oncentre_opts){.speed_mps = 60.0};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_EINVAL, e);
 }
 
 static void test_errors(void) { with_result(linear_vehicle(), errors); }
@@ -458,15 +457,13 @@ static void test_budget_default(void)
 }
 
 /* The evaluation bound: a weave held to 500 evaluations stops at exactly 500. */
-static void step_limit(kcs_oncentre_result *r, kcs_vehicle *vp)
+static void step_limit(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e)
 {
-    kcs_vehicle v = *vp;
-    kcs_error e;
     kcs_oncentre_opts o = {.max_evaluations = 500};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_ENOCONVERGE, &e);
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_ENOCONVERGE, e);
     CHECK(summ(r)->rhs_evaluations == 500);
-    CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
-    CHECK(strstr(e.message, " s of 15 s: it needs more than 500 evaluations (its dynamics are "
+    CHECK(strstr(e->message, "weave integration stopped at t = ") == e->message);
+    CHECK(strstr(e->message, " s of 15 s: it needs more than 500 evaluations (its dynamics are "
                             "too fast for the weave: check the steering's frictions and "
                             "stiffnesses and the vehicle's inertia)"));
 }
@@ -475,46 +472,40 @@ static void test_step_limit(void) { with_result(assisted_vehicle(), step_limit);
 
 /* The compliant design with a 1e20 N rack friction through the weave under @p o: it must
  * stop short (KCS_ENOCONVERGE). */
-static void stiff_weave(kcs_oncentre_result *r, const kcs_oncentre_opts *o, kcs_error *e)
+static void stiff_weave(kcs_oncentre_result *r, kcs_vehicle *v, const kcs_oncentre_opts *o,
+                        kcs_error *e)
 {
-    kcs_vehicle v = compliant_vehicle();
-    v.steering.rack_friction_n = 1e20;
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, o, e), KCS_ENOCONVERGE, e);
+    v->steering.rack_friction_n = 1e20;
+    CHECK_STATUS(kcs_oncentre_compute(r, v, o, e), KCS_ENOCONVERGE, e);
 }
 
 /* An absurd rack friction makes the weave stiff beyond any step (the friction force
  * swings by 2e20 N within the tanh's smoothing): the step collapses at once and the
  * default least step, 1e-9 of the 5 s period, ends the run instead of hours of work. */
-static void test_min_step(void)
+static void min_step(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e)
 {
-    kcs_oncentre_result *r = kcs_oncentre_result_new();
-    kcs_error e;
-    if (!r)
-        return;
-    stiff_weave(r, NULL, &e);
-    CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
-    CHECK(strstr(e.message, " s of 15 s: its step fell below 5e-09 s (the steering makes it "
-                            "too stiff to integrate; check its frictions and stiffnesses)"));
+    stiff_weave(r, v, NULL, e);
+    CHECK(strstr(e->message, "weave integration stopped at t = ") == e->message);
+    CHECK(strstr(e->message, " s of 15 s: its step fell below 5e-09 s (the steering makes it "
+                             "too stiff to integrate; check its frictions and stiffnesses)"));
     CHECK(summ(r)->rhs_evaluations < summ(r)->max_evaluations);
-    kcst_note("%s (%zu evaluations)", e.message, summ(r)->rhs_evaluations);
-    kcs_oncentre_result_free(r);
+    kcst_note("%s (%zu evaluations)", e->message, summ(r)->rhs_evaluations);
 }
 
+static void test_min_step(void) { with_result(compliant_vehicle(), min_step); }
+
 /* Without a least step the same weave is held by its evaluation budget instead. */
-static void test_huge_friction(void)
+static void huge_friction(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e)
 {
-    kcs_oncentre_result *r = kcs_oncentre_result_new();
-    kcs_error e;
-    if (!r)
-        return;
     const kcs_oncentre_opts o = {.min_step_s = 1e-300};
-    stiff_weave(r, &o, &e);
+    stiff_weave(r, v, &o, e);
     CHECK(summ(r)->max_evaluations > 20000 && summ(r)->rhs_evaluations == summ(r)->max_evaluations);
     char want[128];
     snprintf(want, sizeof want, "it needs more than %zu evaluations", summ(r)->max_evaluations);
-    CHECK(strstr(e.message, want));
-    kcs_oncentre_result_free(r);
+    CHECK(strstr(e->message, want));
 }
+
+static void test_huge_friction(void) { with_result(compliant_vehicle(), huge_friction); }
 
 /* The stop flag abandons the weave at its first evaluation, and only while it is set. */
 static void test_stop_flag(void)
@@ -540,23 +531,21 @@ static void test_stop_flag(void)
 }
 
 /* The weave's frequency and speed ranges (oncentre.h), with the value in the message. */
-static void ranges(kcs_oncentre_result *r, kcs_vehicle *vp)
+static void ranges(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e)
 {
-    kcs_vehicle v = *vp;
-    kcs_error e;
     kcs_oncentre_opts o = {.frequency_hz = 1e-6};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
-    CHECK_STR(e.message, "weave frequency must be between 0.01 and 10 Hz (got 1e-06)");
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_EINVAL, e);
+    CHECK_STR(e->message, "weave frequency must be between 0.01 and 10 Hz (got 1e-06)");
     o = (kcs_oncentre_opts){.frequency_hz = 10.5};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_EINVAL, e);
     o = (kcs_oncentre_opts){.speed_mps = 0.5};
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, &o, &e), KCS_EINVAL, &e);
-    CHECK_STR(e.message, "weave speed must be between 1 and 100 m/s (got 0.5)");
+    CHECK_STATUS(kcs_oncentre_compute(r, v, &o, e), KCS_EINVAL, e);
+    CHECK_STR(e->message, "weave speed must be between 1 and 100 m/s (got 0.5)");
     o = (kcs_oncentre_opts){.speed_mps = 0.5};
     kcs_oncentre_metrics q;
-    CHECK_OK(kcs_oncentre_quasi_static(&q, &v, &o, &e), &e); /* no integration: no range */
+    CHECK_OK(kcs_oncentre_quasi_static(&q, v, &o, e), e); /* no integration: no range */
     o = (kcs_oncentre_opts){.frequency_hz = 0.01, .speed_mps = 1.0};
-    CHECK_OK(kcs_oncentre_compute(r, &v, &o, &e), &e); /* the range's ends are in it */
+    CHECK_OK(kcs_oncentre_compute(r, v, &o, e), e); /* the range's ends are in it */
 }
 
 static void test_ranges(void) { with_result(linear_vehicle(), ranges); }
