@@ -402,10 +402,11 @@ static void test_loop_cross(void)
 }
 
 /* @p body on a fresh result object, the vehicle @p v (its copy, the body's to change) and an
- * error record, the object freed after; nothing when the object cannot be allocated. */
+ * error record, the object freed after; a failed check when the object cannot be allocated. */
 static void with_result(kcs_vehicle v, void (*body)(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e))
 {
     kcs_oncentre_result *r = kcs_oncentre_result_new();
+    CHECK(r != NULL);
     if (!r)
         return;
     kcs_error e;
@@ -554,42 +555,32 @@ static void test_ranges(void) { with_result(linear_vehicle(), ranges); }
  * with a yaw inertia of 0.5 kg m^2 took seconds) stops at the capped evaluation budget,
  * 20000 + 20 x 3 cycles x 360 samples + 3 cycles x 5 s x 10000 1/s = 191600 (oncentre.h), with an error; the
  * quasi-static metrics, which need no integration, still come. */
-static void test_weave_work_bound(void)
+static void weave_work_bound(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e)
 {
-    kcs_vehicle v = assisted_vehicle();
-    v.yaw_inertia_kgm2 = 0.5;
-    kcs_oncentre_result *r = kcs_oncentre_result_new();
-    CHECK(r != NULL);
-    if (!r)
-        return;
-    kcs_error e;
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ENOCONVERGE, &e);
+    v->yaw_inertia_kgm2 = 0.5;
+    CHECK_STATUS(kcs_oncentre_compute(r, v, NULL, e), KCS_ENOCONVERGE, e);
     CHECK(summ(r)->max_evaluations == 191600 && summ(r)->rhs_evaluations == 191600);
-    CHECK(strstr(e.message, "weave integration stopped at t = ") == e.message);
-    CHECK(strstr(e.message, " s of 15 s: it needs more than 191600 evaluations (its dynamics are "
-                            "too fast for the weave: check the steering's frictions and "
-                            "stiffnesses and the vehicle's inertia)") != NULL);
-    kcst_note("%s", e.message);
+    CHECK(strstr(e->message, "weave integration stopped at t = ") == e->message);
+    CHECK(strstr(e->message, " s of 15 s: it needs more than 191600 evaluations (its dynamics are "
+                             "too fast for the weave: check the steering's frictions and "
+                             "stiffnesses and the vehicle's inertia)") != NULL);
+    kcst_note("%s", e->message);
     kcs_oncentre_metrics q;
-    CHECK_OK(kcs_oncentre_quasi_static(&q, &v, NULL, &e), &e);
-    kcs_oncentre_result_free(r);
+    CHECK_OK(kcs_oncentre_quasi_static(&q, v, NULL, e), e);
 }
+
+static void test_weave_work_bound(void) { with_result(assisted_vehicle(), weave_work_bound); }
 
 /* A finite but absurd understeer gradient (fuzz_physics: lateral_force_steer 1.7e308 deg/kN)
  * gives a weave amplitude that overflows in degrees: an error, not inf. */
-static void test_amplitude_overflow(void)
+static void amplitude_overflow(kcs_oncentre_result *r, kcs_vehicle *v, kcs_error *e)
 {
-    kcs_vehicle v = assisted_vehicle();
-    v.front.lateral_force_steer_rad_per_n = 3e303;
-    kcs_oncentre_result *r = kcs_oncentre_result_new();
-    CHECK(r != NULL);
-    if (!r)
-        return;
-    kcs_error e;
-    CHECK_STATUS(kcs_oncentre_compute(r, &v, NULL, &e), KCS_ERANGE, &e);
-    CHECK_STR(e.message, "the weave's steering-wheel amplitude overflows: the understeer gradient is out of range");
-    kcs_oncentre_result_free(r);
+    v->front.lateral_force_steer_rad_per_n = 3e303;
+    CHECK_STATUS(kcs_oncentre_compute(r, v, NULL, e), KCS_ERANGE, e);
+    CHECK_STR(e->message, "the weave's steering-wheel amplitude overflows: the understeer gradient is out of range");
 }
+
+static void test_amplitude_overflow(void) { with_result(assisted_vehicle(), amplitude_overflow); }
 
 /* A quasi-static part alone gives exactly what the whole computation gives for its metrics
  * (the same operations), and NaN for the rest; column friction makes the friction part
