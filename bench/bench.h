@@ -68,4 +68,24 @@ static inline double bench_jitter(unsigned *state)
     return 0.9 + 0.2 * ((double)(*state >> 8) / 16777216.0);
 }
 
+/**
+ * The count argv[1], @p deflt without it; when it is not a whole number >= 1 (none would
+ * give no time per run: inf), "usage: USAGE: WHAT must be a whole number >= 1 (got 'ARG')"
+ * and exit(2).
+ */
+static inline long bench_count(int argc, char **argv, long deflt, const char *usage,
+                               const char *what)
+{
+    if (argc < 2)
+        return deflt;
+    char *end = NULL;
+    long n = strtol(argv[1], &end, 10);
+    if (end == argv[1] || *end || n < 1) {
+        fprintf(stderr, "usage: %s: %s must be a whole number >= 1 (got '%s')\n", usage, what,
+                argv[1]);
+        exit(2);
+    }
+    return n;
+}
+
 #endif

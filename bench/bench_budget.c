@@ -157,13 +157,8 @@ static void paired_ratio(kcs_vehicle *w, const kcs_vehicle *base, double L, long
 int main(int argc, char **argv)
 {
     kcs_gsl_handler_install();
-    char *end = NULL;
-    long n = argc > 1 ? strtol(argv[1], &end, 10) : 2000000;
-    if (argc > 1 && (end == argv[1] || *end || n < 1)) {
-        fprintf(stderr, "usage: bench-budget [EVALUATIONS] [DESIGN.yaml] [AX_G] [REPETITIONS]: "
-                        "EVALUATIONS must be a whole number >= 1 (got '%s')\n", argv[1]);
-        return 2;
-    }
+    long n = bench_count(argc, argv, 2000000,
+                         "bench-budget [EVALUATIONS] [DESIGN.yaml] [AX_G] [REPETITIONS]", "EVALUATIONS");
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
     bench_ax = argc > 3 ? atof(argv[3]) * KCS_G_MPS2 : 0.0;
     const int reps = argc > 4 ? atoi(argv[4]) : 7;

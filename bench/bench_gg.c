@@ -17,14 +17,7 @@
 int main(int argc, char **argv)
 {
     kcs_gsl_handler_install();
-    char *end = NULL;
-    long n = argc > 1 ? strtol(argv[1], &end, 10) : 200;
-    if (argc > 1 && (end == argv[1] || *end || n < 1)) {
-        /* no diagram, no time per diagram (it would print inf ms) */
-        fprintf(stderr, "usage: bench-gg [DIAGRAMS] [DESIGN.yaml]: DIAGRAMS must be a whole "
-                        "number >= 1 (got '%s')\n", argv[1]);
-        return 2;
-    }
+    long n = bench_count(argc, argv, 200, "bench-gg [DIAGRAMS] [DESIGN.yaml]", "DIAGRAMS");
     const char *path = argc > 2 ? argv[2] : SOURCE_ROOT "/designs/sedan.yaml";
     kcs_design *d = bench_load_design(path);
     const kcs_vehicle *v = kcs_design_vehicle(d);
