@@ -236,13 +236,9 @@ int cmd_dynamics(int argc, char **argv)
         cli_usage_error("dynamics", "missing --speeds");
         return EXIT_USAGE;
     }
-    for (size_t k = 0; k < n; k++) {
-        char text[32];
-        snprintf(text, sizeof text, "%g", speeds[k]);
-        if (cli_check_range("dynamics", "--speeds", text, speeds[k], CLI_SPEED_MIN_MPS,
-                            CLI_SPEED_MAX_MPS, 1.0, "m/s", CLI_SPEED_WHY))
+    for (size_t k = 0; k < n; k++)
+        if (cli_check_speed("dynamics", "--speeds", speeds[k]))
             return EXIT_USAGE;
-    }
     kcs_design *d;
     kcs_bicycle bike;
     kcs_budget b;
