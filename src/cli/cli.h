@@ -273,6 +273,8 @@ static inline void json_kv_str_or_null(json *j, const char *key, const char *s)
 }
 /** Start @p f's JSON object with the design's name and file, as every design command's does. */
 void json_begin_design(json *j, FILE *f, const kcs_design *d);
+/** A text report's first line: "TITLE: NAME (PATH)". */
+void text_begin_design(FILE *f, const char *title, const kcs_design *d);
 /** "key": [numbers] (null where not finite) and "key": [strings]. */
 static inline void json_kv_num_array(json *j, const char *key, const double *v, size_t n)
 {

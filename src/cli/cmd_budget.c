@@ -64,7 +64,7 @@ static void write_text(FILE *f, const void *ctx)
     const budget_out *x = ctx;
     const kcs_budget *b = x->b;
     const kcs_vehicle *v = kcs_design_vehicle(x->d);
-    fprintf(f, "Understeer budget: %s (%s)\n", kcs_design_name(x->d), kcs_design_path(x->d));
+    text_begin_design(f, "Understeer budget", x->d);
     fprintf(f, "Reference lateral acceleration: %.3f g (tangent gradients)%s\n",
             b->reference_ay_mps2 / MPS2_PER_G,
             v->steering.valve_family_n ? "; speed-sensitive assist at the --speed given" : "");

@@ -80,7 +80,7 @@ static void write_text(FILE *f, const void *ctx)
     const kcs_design *d = x->d;
     const kcs_gg_point *p = x->p;
     const kcs_vehicle *v = kcs_design_vehicle(d);
-    fprintf(f, "g-g diagram: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
+    text_begin_design(f, "g-g diagram", d);
     fprintf(f, "Drive %s; brakes %s; %zu directions from +ax (power) counter-clockwise.\n\n",
             kcs_drive_layout_name(v->drive.layout),
             v->drive.brake_front_share > 0.0 ? "given" : "not given", x->n);

@@ -243,7 +243,7 @@ static void write_json(FILE *f, const kcs_design *d, const kcs_vehicle *v, const
 static void write_text(FILE *f, const kcs_design *d, const kcs_vehicle *v, const curve_set *c)
 {
     const kcs_steering *s = &v->steering;
-    fprintf(f, "Steering system: %s (%s)\n", kcs_design_name(d), kcs_design_path(d));
+    text_begin_design(f, "Steering system", d);
     fprintf(f, "speed %.1f km/h; ratio %.3f", c->s->speed_mps * 3.6, kcs_steering_ratio(s));
     if (kcs_steering_arm(s) > 0.0)
         fprintf(f, "; steering arm %.1f mm", kcs_steering_arm(s) * 1e3);

@@ -196,7 +196,7 @@ static void write_text(FILE *f, const void *ctx)
     const sweep_out *x = ctx;
     const kcs_sweep_summary *s = x->s;
     const kcs_vehicle *v = kcs_design_vehicle(x->d);
-    fprintf(f, "Steady-state sweep: %s (%s)\n", kcs_design_name(x->d), kcs_design_path(x->d));
+    text_begin_design(f, "Steady-state sweep", x->d);
     fprintf(f, "Test: %s", kcs_sweep_test_name(s->test));
     if (s->test == KCS_TEST_CONSTANT_RADIUS)
         fprintf(f, ", radius %.1f m", s->radius_m);

@@ -221,6 +221,11 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
     json_close(&j, "}");
 }
 
+void text_begin_design(FILE *f, const char *title, const kcs_design *d)
+{
+    fprintf(f, "%s: %s (%s)\n", title, kcs_design_name(d), kcs_design_path(d));
+}
+
 void json_begin_design(json *j, FILE *f, const kcs_design *d)
 {
     json_open(j, f);
