@@ -221,11 +221,21 @@ void cli_write_diag_json(FILE *f, const char *file, int valid, const kcs_diag_li
     json_close(&j, "}");
 }
 
+void text_begin_design(FILE *f, const char *title, const kcs_design *d)
+{
+    fprintf(f, "%s: %s (%s)\n", title, kcs_design_name(d), kcs_design_path(d));
+}
+
 void json_begin_design(json *j, FILE *f, const kcs_design *d)
 {
     json_open(j, f);
     json_kv_str(j, "design", kcs_design_name(d));
     json_kv_str(j, "file", kcs_design_path(d));
+}
+
+out_writer out_writer_for(out_format format, out_writer as_json, out_writer as_csv, out_writer as_text)
+{
+    return format == FMT_JSON ? as_json : format == FMT_CSV ? as_csv : as_text;
 }
 
 int out_write(const char *path, out_writer w, const void *ctx)
