@@ -4,6 +4,8 @@
 import glob
 import math
 import os
+import subprocess
+import sys
 
 import pytest
 
@@ -134,3 +136,31 @@ def test_load_takes_a_path_object(sedan_path):
     assert d.path == sedan_path and d["rear.roll_steer"] == pytest.approx(-0.05, rel=1e-15)
     with pytest.raises(TypeError):
         kcsteer.load(b"designs/sedan.yaml")
+
+
+def test_failed_loads_do_not_leak(root):
+    """A failed load frees its diagnostics: each of them used to keep its error list (about
+    4.8 kB a call, 96 MB over 20000 failed loads). Peak memory of a fresh interpreter after
+    2000 failed loads and after 20000 more: a leak of even 1 kB a call would add 20 MB."""
+    if "libasan" in os.environ.get("LD_PRELOAD", ""):
+        pytest.skip("AddressSanitizer keeps freed memory in quarantine: peak memory is no "
+                    "measure of a leak there")
+    code = (
+        "import resource, sys, kcsteer\n"
+        "def fail(n):\n"
+        "    for _ in range(n):\n"
+        "        try:\n"
+        "            kcsteer.load(sys.argv[1])\n"
+        "        except kcsteer.Error:\n"
+        "            pass\n"
+        "        else:\n"
+        "            raise SystemExit('the bad design loaded')\n"
+        "fail(2000)\n"
+        "before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
+        "fail(20000)\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before)\n")
+    bad = os.path.join(root, "tests", "data", "bad", "a-negative.yaml")
+    r = subprocess.run([sys.executable, "-c", code, bad], capture_output=True, text=True,
+                       timeout=600, env=dict(os.environ))
+    assert r.returncode == 0, r.stderr
+    assert int(r.stdout) < 20000, "peak memory grew by %s kB over 20000 failed loads" % r.stdout
