@@ -232,53 +232,50 @@ static char *relative(const char *from, const char *to)
     return out;
 }
 
+/* The text of file name @p given (found at @p found when the design was read from
+ * @p design_file) for a design written to @p target: as given beside the design; else
+ * relative to the target's folder, absolute for a stream or a device (it could be read
+ * from anywhere), as found when the file is gone. */
+static char *path_text(const char *given, const char *found, const char *design_file,
+                       const char *target)
+{
+    if (given[0] == '/')
+        return strdup(given);
+    struct stat st;
+    char *to_dir = target && (stat(target, &st) != 0 || S_ISREG(st.st_mode)) ? real_dir(target) : NULL;
+    char *from_dir = design_file ? real_dir(design_file) : NULL;
+    char *file = NULL, *out;
+    if (to_dir && from_dir && strcmp(from_dir, to_dir) == 0)
+        out = strdup(given); /* beside the design: it reads the same, found or not */
+    else if (!(file = realpath(found, NULL)))
+        out = strdup(found); /* gone since the load: as it was found then */
+    else
+        out = to_dir ? relative(to_dir, file) : strdup(file);
+    free(file);
+    free(to_dir);
+    free(from_dir);
+    return out;
+}
+
 char *kcs_design__rebased_path(const char *given, const char *design_file, const char *target)
 {
     if (given[0] == '/' || !target)
         return strdup(given);
     char *from_dir = real_dir(design_file ? design_file : "./x");
-    struct stat st;
-    char *to_dir = stat(target, &st) != 0 || S_ISREG(st.st_mode) ? real_dir(target) : NULL;
-    char *out = NULL;
-    if (from_dir && to_dir && strcmp(from_dir, to_dir) == 0) {
-        out = strdup(given);
-    } else if (from_dir) {
-        size_t n = strlen(from_dir) + strlen(given) + 2;
-        char *joined = malloc(n), *file = NULL;
-        if (joined) {
-            snprintf(joined, n, "%s/%s", from_dir, given);
-            file = realpath(joined, NULL);
-        }
-        /* A file gone since the load, or a target that is a stream: the absolute path. */
-        out = file && to_dir ? relative(to_dir, file) : file ? strdup(file) : joined ? strdup(joined) : NULL;
-        free(file);
-        free(joined);
+    if (!from_dir)
+        return NULL;
+    size_t n = strlen(from_dir) + strlen(given) + 2;
+    char *found = malloc(n), *out = NULL;
+    if (found) {
+        snprintf(found, n, "%s/%s", from_dir, given);
+        out = path_text(given, found, design_file, target);
     }
+    free(found);
     free(from_dir);
-    free(to_dir);
     return out;
 }
 
 char *kcs_design__tyre_file_text(const kcs_design *d, int i, const char *target)
 {
-    const char *given = d->tyre_file[i];
-    if (given[0] == '/')
-        return strdup(given);
-    char *file = realpath(d->tyre_path[i], NULL);
-    if (!file) /* gone since the load: as it was found then */
-        return strdup(d->tyre_path[i]);
-    struct stat st;
-    char *to_dir = target && (stat(target, &st) != 0 || S_ISREG(st.st_mode)) ? real_dir(target) : NULL;
-    char *from_dir = d->path ? real_dir(d->path) : NULL;
-    char *out;
-    if (!to_dir) /* a stream or a device: it could be read from anywhere */
-        out = strdup(file);
-    else if (from_dir && strcmp(from_dir, to_dir) == 0)
-        out = strdup(given);
-    else
-        out = relative(to_dir, file);
-    free(file);
-    free(to_dir);
-    free(from_dir);
-    return out;
+    return path_text(d->tyre_file[i], d->tyre_path[i], d->path, target);
 }
